@@ -1,0 +1,1 @@
+"""Cell: the frame system (the paper's abstract machine) and the simulated cell."""

@@ -1,0 +1,1 @@
+"""The simulated B-LEARN cell in PyBullet (the only package that imports pybullet)."""

@@ -1,0 +1,1 @@
+"""Engine: the CLIPS engine, the causal graph, the supervisor, the journal and the CLI."""

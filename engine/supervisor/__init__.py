@@ -1,0 +1,1 @@
+"""Supervisor: dispatch, monitoring, diagnosis, recovery, training (paper section II)."""

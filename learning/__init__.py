@@ -1,0 +1,1 @@
+"""Learning: features, signals to symbols, CONDIS, SKIL, evaluation, rule export, example store."""
