@@ -1,0 +1,129 @@
+"""Run every benchmark module, print one table, write bench/results.json."""
+from __future__ import annotations
+
+import argparse
+import datetime as _dt
+import importlib
+import json
+import math
+import os
+import platform
+import sys
+import time
+import traceback
+from pathlib import Path
+
+HERE = Path(__file__).resolve().parent
+
+
+def discover(names: list[str] | None = None) -> list[str]:
+    mods = sorted(p.stem for p in HERE.glob("bench_*.py"))
+    if names:
+        wanted = {n if n.startswith("bench_") else f"bench_{n}" for n in names}
+        unknown = wanted - set(mods)
+        if unknown:
+            raise SystemExit(f"bench: no such benchmark(s): {', '.join(sorted(unknown))}; have {', '.join(mods)}")
+        mods = [m for m in mods if m in wanted]
+    return mods
+
+
+def machine_info() -> dict:
+    versions = {}
+    for mod in ("numpy", "scipy", "clips", "pybullet", "networkx", "sklearn", "yaml"):
+        try:
+            m = importlib.import_module(mod)
+            versions[mod] = getattr(m, "__version__", "?")
+        except Exception:  # noqa: BLE001 - a missing optional peer is reported, not fatal
+            versions[mod] = None
+    try:
+        from importlib.metadata import version
+
+        versions["clipspy"] = version("clipspy")
+        versions["pybullet"] = version("pybullet")
+    except Exception:  # noqa: BLE001
+        pass
+    return {
+        "date": _dt.datetime.now(_dt.timezone.utc).isoformat(timespec="seconds"),
+        "python": sys.version.split()[0],
+        "platform": platform.platform(),
+        "processor": platform.processor() or platform.machine(),
+        "cpus": os.cpu_count(),
+        "versions": versions,
+    }
+
+
+def _fmt(v) -> str:
+    if v is None:
+        return "-"
+    if isinstance(v, bool):
+        return "yes" if v else "NO"
+    if isinstance(v, float):
+        if math.isnan(v):
+            return "nan"
+        if v == 0:
+            return "0"
+        a = abs(v)
+        if a >= 1000:
+            return f"{v:,.0f}"
+        if a >= 10:
+            return f"{v:.1f}"
+        if a >= 0.01:
+            return f"{v:.3f}"
+        return f"{v:.2e}"
+    return str(v)
+
+
+def render(rows: list[dict]) -> str:
+    cols = ["bench", "figure", "value", "unit", "baseline", "ratio", "target", "ok"]
+    table = [[_fmt(r.get(c)) if c not in ("bench", "figure", "unit", "target") else str(r.get(c) or "")
+              for c in cols] for r in rows]
+    for r, line in zip(rows, table):
+        if r.get("baseline_name"):
+            line[4] = f"{line[4]} ({r['baseline_name']})"
+    widths = [max(len(c), *(len(t[i]) for t in table)) if table else len(c) for i, c in enumerate(cols)]
+    out = ["  ".join(c.ljust(w) for c, w in zip(cols, widths)), "  ".join("-" * w for w in widths)]
+    out += ["  ".join(x.ljust(w) for x, w in zip(t, widths)) for t in table]
+    notes = [f"- {r['bench']}: {r['figure']}: {r['note']}" for r in rows if r.get("note")]
+    if notes:
+        out += ["", "notes:", *notes]
+    return "\n".join(out)
+
+
+def main(argv: list[str] | None = None) -> int:
+    ap = argparse.ArgumentParser(prog="python -m bench", description=__doc__)
+    ap.add_argument("names", nargs="*", help="benchmarks to run (default: all), e.g. learning cell")
+    ap.add_argument("--quick", action="store_true", help="small sizes: a smoke run of a few seconds each")
+    ap.add_argument("--out", default=str(HERE / "results.json"), help="where to write the JSON results")
+    ap.add_argument("--list", action="store_true", help="list the benchmarks and exit")
+    args = ap.parse_args(argv)
+    mods = discover(args.names)
+    if args.list:
+        print("\n".join(mods))
+        return 0
+    sys.path.insert(0, str(HERE.parent))
+    rows: list[dict] = []
+    failures = 0
+    for name in mods:
+        t0 = time.perf_counter()
+        print(f"bench: running {name}{' (quick)' if args.quick else ''} ...", file=sys.stderr, flush=True)
+        try:
+            module = importlib.import_module(f"bench.{name}")
+            got = module.run(quick=args.quick)
+        except Exception as exc:  # noqa: BLE001 - one broken bench must not hide the others
+            failures += 1
+            traceback.print_exc()
+            got = [{"figure": "bench failed", "value": None, "note": f"{type(exc).__name__}: {exc}"}]
+        for row in got:
+            row = dict(row)
+            row["bench"] = name.removeprefix("bench_")
+            rows.append(row)
+        print(f"bench: {name} done in {time.perf_counter() - t0:.1f} s", file=sys.stderr, flush=True)
+    print(render(rows))
+    result = {"machine": machine_info(), "quick": args.quick, "rows": rows}
+    Path(args.out).write_text(json.dumps(result, indent=2, default=str) + "\n", encoding="utf-8")
+    print(f"\nwrote {args.out}", file=sys.stderr)
+    return 1 if failures else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
