@@ -1,0 +1,113 @@
+"""kb.yamlio: every YAML value keeps its line, and schema problems name file and line."""
+from __future__ import annotations
+
+import pytest
+
+from kb.errors import KBError, InputError
+from kb.yamlio import Checker, load_yaml, parse_yaml
+
+
+def test_lines_of_values_keys_and_list_items(tmp_path):
+    p = tmp_path / "t.yaml"
+    p.write_text("# header\nnodes:\n  a:\n    parent: root\n    tags:\n      - x\n      - y\n", encoding="utf-8")
+    doc = load_yaml(p)
+    a = doc["nodes"]["a"]
+    assert a.line == 4  # a block mapping starts at its first key
+    assert doc["nodes"].key_line("a") == 3
+    assert a["parent"].text == "root" and a["parent"].line == 4
+    assert [t.line for t in a["tags"]] == [6, 7]
+    assert doc.plain() == {"nodes": {"a": {"parent": "root", "tags": ["x", "y"]}}}
+    assert a["parent"].path == str(p)
+
+
+def test_keys_are_source_text_and_scalars_keep_text():
+    doc = parse_yaml("no: false\n1: 0.50\n", "k.yaml")
+    assert list(doc.keys()) == ["no", "1"]
+    assert doc["no"].value is False and doc["no"].text == "false"
+    assert doc["1"].value == 0.5 and doc["1"].text == "0.50"
+
+
+@pytest.mark.parametrize(
+    "text, line",
+    [
+        ("a: [1, 2\n", 1),            # unclosed flow sequence
+        ("a: 1\n b: 2\n", 2),          # bad indentation
+        ("a: 1\nb: 'open\n", 2),       # unterminated quoted scalar: clamped to the last line
+        ("a:\n  - x\n  y: 2\n", 3),    # mapping key inside a list
+    ],
+)
+def test_syntax_errors_carry_the_parser_line(text, line):
+    with pytest.raises(KBError) as info:
+        parse_yaml(text, "s.yaml")
+    d = info.value.diagnostics[0]
+    assert (d.path, d.line, d.code) == ("s.yaml", line, "KB100")
+    assert "YAML syntax error" in d.message
+
+
+def test_duplicate_keys_are_reported_with_both_lines():
+    with pytest.raises(KBError) as info:
+        parse_yaml("a: 1\nb: 2\na: 3\n", "d.yaml")
+    assert str(info.value) == "d.yaml:3: [KB104] duplicate key 'a' (first at line 1)"
+
+
+def test_other_prefix_and_error_class():
+    class CellModelError(InputError):
+        pass
+
+    with pytest.raises(CellModelError) as info:
+        parse_yaml("x: [\n", "cell.yaml", code_prefix="CM1", error=CellModelError)
+    assert info.value.code == "CM100"
+
+
+def test_unreadable_and_non_utf8_files(tmp_path):
+    with pytest.raises(KBError) as info:
+        load_yaml(tmp_path / "missing.yaml")
+    assert info.value.code == "KB100" and "cannot read" in str(info.value)
+    bad = tmp_path / "latin1.yaml"
+    bad.write_bytes(b"a: \xe9t\xe9\n")
+    with pytest.raises(KBError, match="not UTF-8"):
+        load_yaml(bad)
+
+
+def test_empty_document_is_null():
+    assert parse_yaml("", "e.yaml").is_null
+    assert parse_yaml("# only a comment\n", "e.yaml").is_null
+
+
+def test_checker_collects_every_problem_with_its_line():
+    doc = parse_yaml(
+        "link:\n"
+        "  cause: unexpected-object\n"
+        "  weight: heavy\n"
+        "  supports: gripper-state=open\n"
+        "  colour: red\n",
+        "c.yaml",
+    )
+    chk = Checker()
+    link = doc["link"]
+    assert chk.mapping(link, required=("cause", "effect", "weight"), optional=("supports",), what="link")
+    assert chk.number(link["weight"], "weight") is None
+    assert chk.str_list(link["supports"], "supports") is None
+    got = [(d.line, d.code) for d in chk.diagnostics]
+    assert got == [(2, "KB102"), (5, "KB103"), (3, "KB101"), (4, "KB101")]
+    with pytest.raises(KBError) as info:
+        chk.raise_if_any()
+    # raised sorted by line so the user reads the file top to bottom
+    assert [d.line for d in info.value.diagnostics] == [2, 3, 4, 5]
+
+
+def test_checker_choices_ranges_and_types():
+    doc = parse_yaml("f: systm-fault\nl: -1\nb: 'yes'\nn: true\nlst: [a, a]\n", "v.yaml")
+    chk = Checker(code_prefix="PL1")
+    assert chk.str(doc["f"], "family", choices=["system-fault"]) is None
+    assert chk.number(doc["l"], "level", low=0, integer=True) is None
+    assert chk.boolean(doc["b"], "flag") is None       # a quoted 'yes' is a string
+    assert chk.number(doc["n"], "count") is None       # booleans are not numbers
+    assert chk.str_list(doc["lst"], "list", unique=True) == ["a"]
+    assert [d.code for d in chk.diagnostics] == ["PL105", "PL105", "PL101", "PL101", "PL105"]
+    assert "'systm-fault' is not one of: system-fault" in chk.diagnostics[0].message
+
+
+def test_merge_keys_resolve_like_safe_load():
+    doc = parse_yaml("base: &b {x: 1}\nitem:\n  <<: *b\n  y: 2\n", "m.yaml")
+    assert doc["item"].plain() == {"x": 1, "y": 2}
