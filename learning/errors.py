@@ -1,0 +1,38 @@
+"""Errors of the learning package.
+
+``DataError`` codes (stable; tests assert them):
+
+LD1xx, readers (``learning.data``)
+    LD101 file missing or unreadable; LD102 a label line was expected;
+    LD103 a sample line does not hold 6 integers/numbers; LD104 an example has
+    the wrong number of samples; LD105 the file holds no example; LD106 paper
+    format: malformed ``attribute = value`` line; LD107 paper format: bad
+    number in a feature vector; LD108 paper format: vectors of different
+    lengths or a vector not terminated by ``.``; LD109 unknown or undetectable
+    format; LD110 inconsistent arrays given to :class:`~learning.data.Dataset`.
+LD2xx, example store (``learning.store``)
+    LD201 not an example store / unreadable SQLite file; LD202 schema version
+    newer than this code knows; LD203 bad example (shape, label, types);
+    LD204 no examples for the requested operation.
+"""
+from __future__ import annotations
+
+from kb.errors import CellsupError, InputError
+
+__all__ = ["DataError", "NotFittedError"]
+
+
+class DataError(InputError):
+    """Bad training data: a malformed file, a broken store, an unusable example.
+
+    >>> str(DataError("expected 15 samples, got 14", path="lp1.data", line=17, code="LD104"))
+    'lp1.data:17: [LD104] expected 15 samples, got 14'
+    """
+
+
+class NotFittedError(CellsupError, ValueError):
+    """A learner was asked to predict (or export) before ``fit``.
+
+    Derives from ``ValueError`` as scikit-learn's own ``NotFittedError`` does,
+    so code written against scikit-learn catches it.
+    """

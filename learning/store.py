@@ -1,0 +1,292 @@
+"""The example store: classified training examples in one SQLite file.
+
+The training loop (``cellsup train``) appends one example per provoked or
+nominal run; ``cellsup learn store.db`` reads them back as a
+:class:`~learning.data.Dataset`. The file is in WAL mode with a busy timeout,
+so a reader (``cellsup dataset info``) can look while training writes; each
+example is written in its own transaction, so an interrupted training run
+loses at most the example in flight.
+
+The schema is versioned (table ``schema_version``); opening an older file
+migrates it in place, in one transaction. Version history:
+
+1. ``examples(id, operation, label, window BLOB, created)``: the 15×6 window only.
+2. adds ``attributes`` (JSON), ``window_shape``, ``trace`` + ``trace_shape``
+   (the full trace), ``source``, ``seed``, ``meta`` (JSON).
+
+Arrays are stored as little-endian float64 bytes with their shape as text
+(``"15,6"``).
+
+>>> import tempfile, pathlib, numpy as np
+>>> db = pathlib.Path(tempfile.mkdtemp()) / "ex.db"
+>>> with ExampleStore(db) as store:
+...     _ = store.add(Example("approach-ungrasp", "normal", {"behavior": "normal"}, np.zeros((15, 6))))
+...     store.info()["n_examples"]
+1
+"""
+from __future__ import annotations
+
+import json
+import logging
+import sqlite3
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from learning.data import Dataset
+from learning.errors import DataError
+
+__all__ = ["Example", "ExampleStore", "SCHEMA_VERSION"]
+
+log = logging.getLogger(__name__)
+
+SCHEMA_VERSION = 2
+BUSY_TIMEOUT_MS = 10_000
+
+_SCHEMA_V2 = """
+CREATE TABLE IF NOT EXISTS schema_version (version INTEGER NOT NULL);
+CREATE TABLE IF NOT EXISTS examples (
+    id INTEGER PRIMARY KEY AUTOINCREMENT,
+    operation TEXT NOT NULL,
+    label TEXT NOT NULL,
+    attributes TEXT NOT NULL DEFAULT '{}',
+    window BLOB NOT NULL,
+    window_shape TEXT NOT NULL DEFAULT '15,6',
+    trace BLOB,
+    trace_shape TEXT,
+    source TEXT NOT NULL DEFAULT '',
+    seed INTEGER,
+    meta TEXT NOT NULL DEFAULT '{}',
+    created TEXT NOT NULL
+);
+CREATE INDEX IF NOT EXISTS examples_operation ON examples(operation, label);
+"""
+
+
+def _migrate_1_to_2(conn: sqlite3.Connection) -> None:
+    # v1 stored only the 15x6 window; the new columns get neutral defaults.
+    for ddl in (
+        "ALTER TABLE examples ADD COLUMN attributes TEXT NOT NULL DEFAULT '{}'",
+        "ALTER TABLE examples ADD COLUMN window_shape TEXT NOT NULL DEFAULT '15,6'",
+        "ALTER TABLE examples ADD COLUMN trace BLOB",
+        "ALTER TABLE examples ADD COLUMN trace_shape TEXT",
+        "ALTER TABLE examples ADD COLUMN source TEXT NOT NULL DEFAULT ''",
+        "ALTER TABLE examples ADD COLUMN seed INTEGER",
+        "ALTER TABLE examples ADD COLUMN meta TEXT NOT NULL DEFAULT '{}'",
+        "CREATE INDEX IF NOT EXISTS examples_operation ON examples(operation, label)",
+    ):
+        conn.execute(ddl)
+
+
+#: from-version -> function that upgrades the schema by one version
+MIGRATIONS = {1: _migrate_1_to_2}
+
+
+@dataclass
+class Example:
+    """One classified example: the 15×6 window around the event, optionally the full trace."""
+
+    operation: str
+    label: str
+    attributes: dict[str, str] = field(default_factory=dict)
+    window: np.ndarray = field(default_factory=lambda: np.zeros((15, 6)))
+    trace: np.ndarray | None = None
+    source: str = ""
+    seed: int | None = None
+    meta: dict[str, Any] = field(default_factory=dict)
+    id: int | None = None
+    created: str | None = None
+
+
+def _pack(arr: np.ndarray) -> tuple[bytes, str]:
+    a = np.ascontiguousarray(arr, dtype="<f8")
+    return a.tobytes(), ",".join(str(d) for d in a.shape)
+
+
+def _unpack(blob: bytes | None, shape: str | None) -> np.ndarray | None:
+    if blob is None:
+        return None
+    dims = tuple(int(d) for d in shape.split(",")) if shape else (-1, 6)
+    return np.frombuffer(blob, dtype="<f8").reshape(dims).copy()
+
+
+class ExampleStore:
+    """SQLite store of :class:`Example` rows (see the module docstring).
+
+    ``create=False`` refuses a missing file (LD101) instead of creating it.
+    Raises :class:`DataError` LD201 (not a store), LD202 (newer schema).
+    """
+
+    def __init__(self, path: str | Path, create: bool = True) -> None:
+        self.path = Path(path)
+        where = str(self.path)
+        if not create and not self.path.is_file():
+            raise DataError("no such example store", path=where, code="LD101")
+        try:
+            self._conn = sqlite3.connect(str(self.path), timeout=BUSY_TIMEOUT_MS / 1000, isolation_level=None)
+            self._conn.execute(f"PRAGMA busy_timeout = {BUSY_TIMEOUT_MS}")
+            self._conn.execute("PRAGMA journal_mode = WAL")
+            self._open_schema()
+        except sqlite3.DatabaseError as exc:
+            self._close_quietly()
+            raise DataError(f"not an example store: {exc}", path=where, code="LD201") from None
+
+    # -- schema
+    def _open_schema(self) -> None:
+        conn = self._conn
+        tables = {r[0] for r in conn.execute("SELECT name FROM sqlite_master WHERE type='table'")}
+        if not tables:
+            with self._transaction():
+                for stmt in _SCHEMA_V2.split(";"):
+                    if stmt.strip():
+                        conn.execute(stmt)
+                conn.execute("INSERT INTO schema_version(version) VALUES (?)", (SCHEMA_VERSION,))
+            return
+        if "schema_version" not in tables or "examples" not in tables:
+            raise DataError("SQLite file without the example-store tables", path=str(self.path), code="LD201")
+        row = conn.execute("SELECT MAX(version) FROM schema_version").fetchone()
+        version = int(row[0]) if row and row[0] is not None else 1
+        if version > SCHEMA_VERSION:
+            raise DataError(
+                f"store schema version {version} is newer than this cellsup knows ({SCHEMA_VERSION})",
+                path=str(self.path), code="LD202",
+            )
+        if version < SCHEMA_VERSION:
+            with self._transaction():
+                for v in range(version, SCHEMA_VERSION):
+                    MIGRATIONS[v](conn)
+                    log.info("migrated example store %s from schema %d to %d", self.path, v, v + 1)
+                conn.execute("DELETE FROM schema_version")
+                conn.execute("INSERT INTO schema_version(version) VALUES (?)", (SCHEMA_VERSION,))
+
+    def _transaction(self):
+        store = self
+
+        class _Tx:
+            def __enter__(self):
+                store._conn.execute("BEGIN IMMEDIATE")
+
+            def __exit__(self, exc_type, exc, tb):
+                store._conn.execute("ROLLBACK" if exc_type else "COMMIT")
+                return False
+
+        return _Tx()
+
+    @property
+    def schema_version(self) -> int:
+        return int(self._conn.execute("SELECT MAX(version) FROM schema_version").fetchone()[0])
+
+    # -- writing
+    def add(self, example: Example) -> int:
+        """Append ``example`` in its own transaction; returns its row id."""
+        where = str(self.path)
+        if not isinstance(example.operation, str) or not example.operation:
+            raise DataError("example needs an operation name", path=where, code="LD203")
+        if not isinstance(example.label, str) or not example.label:
+            raise DataError("example needs a non-empty label", path=where, code="LD203")
+        window = np.asarray(example.window, dtype=np.float64)
+        if window.ndim != 2 or window.shape[1] != 6 or window.shape[0] == 0:
+            raise DataError(f"window must have shape (T, 6), got {window.shape}", path=where, code="LD203")
+        if not np.all(np.isfinite(window)):
+            raise DataError("window holds NaN or infinite values", path=where, code="LD203")
+        trace_blob = trace_shape = None
+        if example.trace is not None:
+            trace = np.asarray(example.trace, dtype=np.float64)
+            if trace.ndim != 2 or trace.shape[1] != 6:
+                raise DataError(f"trace must have shape (T, 6), got {trace.shape}", path=where, code="LD203")
+            trace_blob, trace_shape = _pack(trace)
+        attrs = {str(k): str(v) for k, v in (example.attributes or {}).items()}
+        try:
+            meta = json.dumps(example.meta or {}, sort_keys=True)
+        except TypeError as exc:
+            raise DataError(f"meta is not JSON-serialisable: {exc}", path=where, code="LD203") from None
+        wblob, wshape = _pack(window)
+        created = example.created or time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime())
+        with self._transaction():
+            cur = self._conn.execute(
+                "INSERT INTO examples(operation, label, attributes, window, window_shape, trace, trace_shape,"
+                " source, seed, meta, created) VALUES (?,?,?,?,?,?,?,?,?,?,?)",
+                (example.operation, example.label, json.dumps(attrs, sort_keys=True), wblob, wshape,
+                 trace_blob, trace_shape, example.source or "", example.seed, meta, created),
+            )
+        return int(cur.lastrowid)
+
+    # -- reading
+    def examples(self, operation: str | None = None) -> list[Example]:
+        """All examples (of ``operation`` when given), in insertion order."""
+        sql = ("SELECT id, operation, label, attributes, window, window_shape, trace, trace_shape,"
+               " source, seed, meta, created FROM examples")
+        args: tuple = ()
+        if operation is not None:
+            sql += " WHERE operation = ?"
+            args = (operation,)
+        out = []
+        for r in self._conn.execute(sql + " ORDER BY id", args):
+            out.append(Example(
+                operation=r[1], label=r[2], attributes=json.loads(r[3] or "{}"),
+                window=_unpack(r[4], r[5]), trace=_unpack(r[6], r[7]), source=r[8] or "",
+                seed=r[9], meta=json.loads(r[10] or "{}"), id=r[0], created=r[11],
+            ))
+        return out
+
+    def dataset(self, operation: str | None = None) -> Dataset:
+        """The windows of the examples (of ``operation``) as a :class:`Dataset`.
+
+        Raises LD204 when there is none, LD203 when their window shapes differ.
+        """
+        rows = self.examples(operation)
+        where = str(self.path)
+        if not rows:
+            what = f"operation '{operation}'" if operation else "any operation"
+            ops = sorted(self.info()["operations"])
+            raise DataError(f"no examples for {what} (operations here: {', '.join(ops) or 'none'})",
+                            path=where, code="LD204")
+        shapes = {r.window.shape for r in rows}
+        if len(shapes) > 1:
+            raise DataError(f"examples have different window shapes {sorted(shapes)}", path=where, code="LD203")
+        ops = {r.operation for r in rows}
+        return Dataset(
+            np.stack([r.window for r in rows]),
+            [r.label for r in rows],
+            [dict(r.attributes) for r in rows],
+            where,
+            operation or (next(iter(ops)) if len(ops) == 1 else None),
+        )
+
+    def info(self) -> dict:
+        """Summary: ``path``, ``schema_version``, ``n_examples``, ``operations``
+        (count per operation) and ``classes`` (count per operation and label)."""
+        classes: dict[str, dict[str, int]] = {}
+        for op, label, n in self._conn.execute(
+            "SELECT operation, label, COUNT(*) FROM examples GROUP BY operation, label ORDER BY operation, label"
+        ):
+            classes.setdefault(op, {})[label] = n
+        return {
+            "path": str(self.path),
+            "schema_version": self.schema_version,
+            "n_examples": sum(sum(c.values()) for c in classes.values()),
+            "operations": {op: sum(c.values()) for op, c in classes.items()},
+            "classes": classes,
+        }
+
+    def __len__(self) -> int:
+        return int(self._conn.execute("SELECT COUNT(*) FROM examples").fetchone()[0])
+
+    # -- lifecycle
+    def _close_quietly(self) -> None:
+        try:
+            self._conn.close()
+        except Exception:  # noqa: BLE001 - closing after a failed open
+            pass
+
+    def close(self) -> None:
+        self._conn.close()
+
+    def __enter__(self) -> "ExampleStore":
+        return self
+
+    def __exit__(self, *exc) -> None:
+        self.close()
