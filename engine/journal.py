@@ -1,0 +1,526 @@
+"""The supervision journal: every step of a supervised run, in SQLite, and "why?" queries over it.
+
+The supervisor records what it dispatched, every trace, every deviation (which
+channel, which sample, by how much), the rules that fired with the facts they
+matched, the classification, the causal path, the recovery and the outcome.
+Each :meth:`Journal.record` call is one transaction, so a reader (another
+process running ``cellsup explain``) never sees half an event. The file is in
+WAL mode so it can be read while a run writes it.
+
+A failure is tied together by its *episode* (a short string the supervisor
+also uses in its CLIPS facts); :func:`explain_event` takes any event of an
+episode and answers across all layers at once.
+
+>>> import tempfile, os
+>>> path = os.path.join(tempfile.mkdtemp(), "j.db")
+>>> with Journal(path) as j:
+...     run = j.start_run("demo-plan", seed=1)
+...     ev = j.record("deviation", run=run, node="approach-ungrasp", episode="e1",
+...                   deviation={"operation": "approach-ungrasp", "channel": "Fy",
+...                              "sample": 7, "value": -40.0, "low": -12.0,
+...                              "high": 10.0, "amount": 28.0})
+>>> explain_event(path, ev)["detection"]["channel"]
+'Fy'
+"""
+from __future__ import annotations
+
+import json
+import logging
+import math
+import sqlite3
+import time
+from pathlib import Path
+from typing import Any, Iterable, Mapping
+
+from kb.errors import CellsupError, InputError
+
+__all__ = ["Journal", "JournalError", "SCHEMA_VERSION", "explain_event", "render_explanation",
+           "plot_event", "CHANNELS"]
+
+log = logging.getLogger(__name__)
+
+SCHEMA_VERSION = 1
+CHANNELS = ("Fx", "Fy", "Fz", "Tx", "Ty", "Tz")
+
+_SCHEMA = """
+CREATE TABLE IF NOT EXISTS meta (key TEXT PRIMARY KEY, value TEXT NOT NULL);
+CREATE TABLE IF NOT EXISTS runs (
+    id INTEGER PRIMARY KEY, started REAL NOT NULL, finished REAL, plan TEXT, seed INTEGER,
+    status TEXT NOT NULL DEFAULT 'running', data TEXT NOT NULL DEFAULT '{}');
+CREATE TABLE IF NOT EXISTS events (
+    id INTEGER PRIMARY KEY, run INTEGER REFERENCES runs(id), time REAL NOT NULL,
+    kind TEXT NOT NULL, node TEXT, episode TEXT, data TEXT NOT NULL DEFAULT '{}');
+CREATE INDEX IF NOT EXISTS events_episode ON events(run, episode);
+CREATE TABLE IF NOT EXISTS traces (
+    id INTEGER PRIMARY KEY, event INTEGER NOT NULL REFERENCES events(id), run INTEGER,
+    episode TEXT, node TEXT, operation TEXT, n_samples INTEGER, channels TEXT,
+    trace TEXT NOT NULL, band_low TEXT, band_high TEXT, band_mean TEXT);
+CREATE TABLE IF NOT EXISTS deviations (
+    id INTEGER PRIMARY KEY, event INTEGER NOT NULL REFERENCES events(id), run INTEGER,
+    episode TEXT, node TEXT, operation TEXT, channel TEXT, sample INTEGER,
+    value REAL, low REAL, high REAL, amount REAL, data TEXT NOT NULL DEFAULT '{}');
+CREATE TABLE IF NOT EXISTS firings (
+    id INTEGER PRIMARY KEY, event INTEGER NOT NULL REFERENCES events(id), run INTEGER,
+    episode TEXT, seq INTEGER, rule TEXT NOT NULL, matched TEXT NOT NULL, asserted TEXT NOT NULL);
+CREATE TABLE IF NOT EXISTS diagnoses (
+    id INTEGER PRIMARY KEY, event INTEGER NOT NULL REFERENCES events(id), run INTEGER,
+    episode TEXT, node TEXT, failure TEXT, family TEXT, level INTEGER, source TEXT,
+    summary TEXT, data TEXT NOT NULL DEFAULT '{}');
+CREATE TABLE IF NOT EXISTS recoveries (
+    id INTEGER PRIMARY KEY, event INTEGER NOT NULL REFERENCES events(id), run INTEGER,
+    episode TEXT, node TEXT, strategy TEXT, reason TEXT, priority REAL, attempt INTEGER,
+    outcome TEXT, data TEXT NOT NULL DEFAULT '{}');
+"""
+
+
+class JournalError(InputError):
+    """The journal file is missing, not a journal, or has no such event (JN1xx)."""
+
+
+def _clean(value: Any) -> Any:
+    """JSON-safe copy: numpy scalars/arrays to Python, NaN/inf to strings."""
+    if hasattr(value, "tolist"):
+        value = value.tolist()
+    if isinstance(value, float):
+        return value if math.isfinite(value) else str(value)
+    if isinstance(value, Mapping):
+        return {str(k): _clean(v) for k, v in value.items()}
+    if isinstance(value, (list, tuple, set, frozenset)):
+        return [_clean(v) for v in value]
+    if isinstance(value, (str, int, bool)) or value is None:
+        return value
+    return str(value)
+
+
+def _dumps(value: Any) -> str:
+    return json.dumps(_clean(value), sort_keys=True)
+
+
+def _num(value: Any) -> float | None:
+    if value is None:
+        return None
+    try:
+        return float(value)
+    except (TypeError, ValueError):
+        return None
+
+
+class Journal:
+    """An append-only SQLite journal of supervised runs (WAL, one transaction per event).
+
+    Use as a context manager, or call :meth:`close`.
+    """
+
+    def __init__(self, path: str | Path) -> None:
+        self.path = Path(path)
+        self.path.parent.mkdir(parents=True, exist_ok=True)
+        self._db = sqlite3.connect(str(self.path), timeout=10.0, isolation_level=None)
+        self._db.execute("PRAGMA journal_mode=WAL")
+        self._db.execute("PRAGMA busy_timeout=10000")
+        self._db.execute("PRAGMA foreign_keys=ON")
+        # executescript commits by itself; run it outside an explicit transaction.
+        self._db.executescript(_SCHEMA)
+        row = self._db.execute("SELECT value FROM meta WHERE key='schema_version'").fetchone()
+        if row is None:
+            self._db.execute("INSERT INTO meta VALUES ('schema_version', ?)", (str(SCHEMA_VERSION),))
+        elif int(row[0]) != SCHEMA_VERSION:
+            raise JournalError(f"journal schema version {row[0]}, this cellsup reads {SCHEMA_VERSION}",
+                               path=str(self.path), code="JN102")
+        self._t0 = time.monotonic()
+
+    # -- plumbing
+    def _tx(self):
+        db = self._db
+
+        class _T:
+            def __enter__(self_inner):
+                db.execute("BEGIN IMMEDIATE")
+
+            def __exit__(self_inner, et, ev, tb):
+                db.execute("COMMIT" if et is None else "ROLLBACK")
+                return False
+        return _T()
+
+    def close(self) -> None:
+        if self._db is not None:
+            self._db.close()
+            self._db = None  # type: ignore[assignment]
+
+    def __enter__(self) -> "Journal":
+        return self
+
+    def __exit__(self, *exc) -> None:
+        self.close()
+
+    # -- writing
+    def start_run(self, plan: str, *, seed: int | None = None, **data: Any) -> int:
+        """Open a run and return its id."""
+        with self._tx():
+            cur = self._db.execute("INSERT INTO runs (started, plan, seed, data) VALUES (?,?,?,?)",
+                                   (time.time(), plan, seed, _dumps(data)))
+            run = int(cur.lastrowid)
+            self._db.execute("INSERT INTO events (run, time, kind, data) VALUES (?,?,?,?)",
+                             (run, time.time(), "run-started", _dumps({"plan": plan, "seed": seed, **data})))
+        return run
+
+    def finish_run(self, run: int, status: str, **data: Any) -> None:
+        """Close a run with its final status (``succeeded``, ``recovered``, ``escalated`` ...)."""
+        with self._tx():
+            self._db.execute("UPDATE runs SET finished=?, status=? WHERE id=?", (time.time(), status, run))
+            self._db.execute("INSERT INTO events (run, time, kind, data) VALUES (?,?,?,?)",
+                             (run, time.time(), "run-finished", _dumps({"status": status, **data})))
+
+    def record(
+        self,
+        kind: str,
+        *,
+        run: int | None = None,
+        node: str | None = None,
+        episode: str | None = None,
+        trace: Mapping[str, Any] | None = None,
+        deviation: Mapping[str, Any] | None = None,
+        firings: Iterable[Any] | None = None,
+        diagnosis: Mapping[str, Any] | None = None,
+        recovery: Mapping[str, Any] | None = None,
+        **data: Any,
+    ) -> int:
+        """Record one event and its details in one transaction; returns the event id.
+
+        ``trace``: ``{"operation", "trace" (T×6), "band_low", "band_high", "band_mean"}``;
+        ``deviation``: ``{"operation", "channel", "sample", "value", "low", "high", "amount"}``;
+        ``firings``: engine ``Firing`` objects or dicts ``{"rule", "matched", "asserted"}``;
+        ``diagnosis``: ``{"failure", "family", "level", "source", "summary", ...}``;
+        ``recovery``: ``{"strategy", "reason", "priority", "attempt", "outcome", ...}``.
+        """
+        now = time.time()
+        with self._tx():
+            cur = self._db.execute(
+                "INSERT INTO events (run, time, kind, node, episode, data) VALUES (?,?,?,?,?,?)",
+                (run, now, kind, node, episode, _dumps(data)))
+            ev = int(cur.lastrowid)
+            if trace is not None:
+                tr = _clean(trace.get("trace"))
+                self._db.execute(
+                    "INSERT INTO traces (event, run, episode, node, operation, n_samples, channels, trace,"
+                    " band_low, band_high, band_mean) VALUES (?,?,?,?,?,?,?,?,?,?,?)",
+                    (ev, run, episode, node, trace.get("operation"), len(tr or []),
+                     _dumps(trace.get("channels", CHANNELS)), json.dumps(tr),
+                     _dumps(trace.get("band_low")), _dumps(trace.get("band_high")),
+                     _dumps(trace.get("band_mean"))))
+            if deviation is not None:
+                d = dict(deviation)
+                self._db.execute(
+                    "INSERT INTO deviations (event, run, episode, node, operation, channel, sample, value,"
+                    " low, high, amount, data) VALUES (?,?,?,?,?,?,?,?,?,?,?,?)",
+                    (ev, run, episode, node, d.pop("operation", None), _clean(d.pop("channel", None)),
+                     d.pop("sample", None), _num(d.pop("value", None)), _num(d.pop("low", None)),
+                     _num(d.pop("high", None)), _num(d.pop("amount", None)), _dumps(d)))
+            for seq, f in enumerate(firings or ()):
+                rule = f.get("rule") if isinstance(f, Mapping) else getattr(f, "rule")
+                matched = f.get("matched", []) if isinstance(f, Mapping) else getattr(f, "matched", [])
+                asserted = f.get("asserted", []) if isinstance(f, Mapping) else getattr(f, "asserted", [])
+                self._db.execute(
+                    "INSERT INTO firings (event, run, episode, seq, rule, matched, asserted) VALUES (?,?,?,?,?,?,?)",
+                    (ev, run, episode, seq, str(rule), _dumps(matched), _dumps(asserted)))
+            if diagnosis is not None:
+                d = dict(diagnosis)
+                self._db.execute(
+                    "INSERT INTO diagnoses (event, run, episode, node, failure, family, level, source, summary, data)"
+                    " VALUES (?,?,?,?,?,?,?,?,?,?)",
+                    (ev, run, episode, node, d.pop("failure", None), d.pop("family", None), d.pop("level", None),
+                     d.pop("source", None), d.pop("summary", None), _dumps(d)))
+            if recovery is not None:
+                d = dict(recovery)
+                self._db.execute(
+                    "INSERT INTO recoveries (event, run, episode, node, strategy, reason, priority, attempt,"
+                    " outcome, data) VALUES (?,?,?,?,?,?,?,?,?,?)",
+                    (ev, run, episode, node, d.pop("strategy", None), d.pop("reason", None),
+                     _num(d.pop("priority", None)), d.pop("attempt", None), d.pop("outcome", None), _dumps(d)))
+        log.debug("journal event %d %s node=%s episode=%s", ev, kind, node, episode)
+        return ev
+
+    # -- reading
+    def events(self, run: int | None = None, kind: str | None = None) -> list[dict]:
+        """Events as dicts, oldest first, optionally of one run and/or kind."""
+        return _events(self._db, run=run, kind=kind)
+
+    def explain_event(self, event_id: int, *, include_trace: bool = False) -> dict:
+        """Same as the module function, on this open journal."""
+        return _explain(self._db, str(self.path), event_id, include_trace=include_trace)
+
+
+# ------------------------------------------------------------------ queries
+
+def _events(db: sqlite3.Connection, *, run: int | None = None, kind: str | None = None,
+            episode: str | None = None) -> list[dict]:
+    q, args = "SELECT id, run, time, kind, node, episode, data FROM events WHERE 1=1", []
+    if run is not None:
+        q += " AND run=?"
+        args.append(run)
+    if kind is not None:
+        q += " AND kind=?"
+        args.append(kind)
+    if episode is not None:
+        q += " AND episode=?"
+        args.append(episode)
+    rows = db.execute(q + " ORDER BY id", args).fetchall()
+    return [{"id": r[0], "run": r[1], "time": r[2], "kind": r[3], "node": r[4], "episode": r[5],
+             **{"data": json.loads(r[6])}} for r in rows]
+
+
+def _open_readonly(path: str | Path) -> sqlite3.Connection:
+    p = Path(path)
+    if not p.is_file():
+        raise JournalError("no journal here (run `cellsup run` or `cellsup demo` first)",
+                           path=str(p), code="JN100")
+    try:
+        db = sqlite3.connect(f"file:{p}?mode=ro", uri=True, timeout=10.0)
+        db.execute("SELECT value FROM meta WHERE key='schema_version'").fetchone()
+    except sqlite3.DatabaseError as exc:
+        raise JournalError(f"not a cellsup journal: {exc}", path=str(p), code="JN101") from None
+    return db
+
+
+def _explain(db: sqlite3.Connection, path: str, event_id: int, *, include_trace: bool) -> dict:
+    row = db.execute("SELECT id, run, time, kind, node, episode, data FROM events WHERE id=?",
+                     (int(event_id),)).fetchone()
+    if row is None:
+        last = db.execute("SELECT max(id) FROM events").fetchone()[0]
+        raise JournalError(f"no event {event_id} in this journal (events are 1..{last or 0})",
+                           path=path, code="JN103")
+    event = {"id": row[0], "run": row[1], "time": row[2], "kind": row[3], "node": row[4],
+             "episode": row[5], "data": json.loads(row[6])}
+    run_row = db.execute("SELECT id, plan, seed, status, data FROM runs WHERE id=?", (event["run"],)).fetchone()
+    out: dict[str, Any] = {
+        "event": event,
+        "run": ({"id": run_row[0], "plan": run_row[1], "seed": run_row[2], "status": run_row[3],
+                 **json.loads(run_row[4])} if run_row else None),
+        "node": event["node"], "operation": None, "episode": event["episode"],
+        "detection": None, "trace": None, "classification": [], "rules": [],
+        "diagnosis": None, "causes": [], "recovery": [], "outcome": None, "timeline": [],
+    }
+    ep, run = event["episode"], event["run"]
+    if ep is None:
+        # An event outside any failure episode (a dispatch, a node that succeeded).
+        out["timeline"] = [event]
+        out["outcome"] = event["data"].get("state") or event["kind"]
+        return out
+    where, args = "run IS ? AND episode=?", (run, ep)
+    out["timeline"] = [{"id": e["id"], "kind": e["kind"], "node": e["node"], "data": e["data"]}
+                       for e in _events(db, run=run, episode=ep)]
+    dev = db.execute(f"SELECT node, operation, channel, sample, value, low, high, amount, data, event"
+                     f" FROM deviations WHERE {where} ORDER BY id", args).fetchone()
+    if dev:
+        out["node"] = dev[0] or out["node"]
+        out["operation"] = dev[1]
+        out["detection"] = {"channel": dev[2], "sample": dev[3], "value": dev[4], "low": dev[5],
+                            "high": dev[6], "amount": dev[7], "event": dev[9], **json.loads(dev[8])}
+    tr = db.execute(f"SELECT operation, channels, trace, band_low, band_high, band_mean, n_samples, event"
+                    f" FROM traces WHERE {where} ORDER BY id", args).fetchone()
+    if tr:
+        out["operation"] = out["operation"] or tr[0]
+        out["trace"] = {"operation": tr[0], "channels": json.loads(tr[1]), "n_samples": tr[6], "event": tr[7]}
+        if include_trace:
+            out["trace"].update(trace=json.loads(tr[2]), band_low=json.loads(tr[3]),
+                                band_high=json.loads(tr[4]), band_mean=json.loads(tr[5]))
+    firings = [{"seq": r[0], "rule": r[1], "matched": json.loads(r[2]), "asserted": json.loads(r[3])}
+               for r in db.execute(f"SELECT seq, rule, matched, asserted FROM firings WHERE {where}"
+                                   f" ORDER BY event, seq", args)]
+    out["rules"] = firings
+    # Which rule concluded each attribute, and from which facts (the "why" of a classification).
+    for f in firings:
+        for fact in f["asserted"]:
+            if fact.get("__template") == "classification":
+                out["classification"].append({
+                    "attribute": fact.get("attribute"), "value": fact.get("value"), "rule": f["rule"],
+                    "support": fact.get("support"), "error": fact.get("error"),
+                    "facts": [m for m in f["matched"]]})
+            elif fact.get("__template") == "diagnosis":
+                out["classification"].append({
+                    "attribute": "failure", "value": fact.get("failure"), "rule": f["rule"],
+                    "support": None, "error": None, "source": fact.get("source"),
+                    "facts": [m for m in f["matched"]]})
+    dg = db.execute(f"SELECT failure, family, level, source, summary, data, event FROM diagnoses"
+                    f" WHERE {where} ORDER BY id DESC", args).fetchone()
+    if dg:
+        extra = json.loads(dg[5])
+        out["diagnosis"] = {"failure": dg[0], "family": dg[1], "level": dg[2], "source": dg[3],
+                            "summary": dg[4], "event": dg[6],
+                            **{k: v for k, v in extra.items() if k != "causes"}}
+        out["causes"] = extra.get("causes", [])
+        # Operator-given classifications come with no rule firing; show them too.
+        if not out["classification"] and extra.get("attributes"):
+            out["classification"] = [{"attribute": k, "value": v, "rule": None, "support": None,
+                                      "error": None, "source": dg[3], "facts": []}
+                                     for k, v in sorted(extra["attributes"].items())]
+    for r in db.execute(f"SELECT strategy, reason, priority, attempt, outcome, data, event FROM recoveries"
+                        f" WHERE {where} ORDER BY id", args):
+        out["recovery"].append({"strategy": r[0], "reason": r[1], "priority": r[2], "attempt": r[3],
+                                "outcome": r[4], "event": r[6], **json.loads(r[5])})
+    for e in reversed(out["timeline"]):
+        if e["kind"] in ("outcome", "escalated", "recovered", "node-failed"):
+            out["outcome"] = e["data"].get("outcome") or e["kind"]
+            break
+    return out
+
+
+def explain_event(journal_path: str | Path, event_id: int, *, include_trace: bool = False) -> dict:
+    """Answer "why?" for a recorded event, across all layers at once.
+
+    Returns a dict with ``event``, ``run``, ``node``, ``operation``,
+    ``detection`` (band breach: channel, sample, value, low, high, amount),
+    ``trace`` (with the samples and the band when ``include_trace``),
+    ``classification`` (each attribute with the rule that concluded it and the
+    facts it matched), ``rules`` (every firing), ``diagnosis`` (failure,
+    family, levels, summary), ``causes`` (ranked causal chains), ``recovery``
+    (each strategy tried, why it was chosen, the alternatives, the outcome),
+    ``outcome`` and ``timeline``.
+
+    Raises :class:`JournalError` (``JN100`` no file, ``JN101`` not a journal,
+    ``JN103`` no such event).
+    """
+    db = _open_readonly(journal_path)
+    try:
+        return _explain(db, str(journal_path), event_id, include_trace=include_trace)
+    finally:
+        db.close()
+
+
+def failure_events(journal_path: str | Path, run: int | None = None) -> list[dict]:
+    """The ``failure`` events of a journal (one per failure episode), oldest first."""
+    db = _open_readonly(journal_path)
+    try:
+        return _events(db, run=run, kind="failure")
+    finally:
+        db.close()
+
+
+# ------------------------------------------------------------------ rendering
+
+def _fmt(v: Any, nd: int = 2) -> str:
+    if isinstance(v, float):
+        return f"{v:.{nd}f}"
+    return str(v)
+
+
+def render_explanation(ex: Mapping[str, Any]) -> str:
+    """A readable account of :func:`explain_event`'s answer."""
+    ev = ex["event"]
+    lines = [f"event {ev['id']} ({ev['kind']}) in run {ev['run']}"
+             + (f", plan {ex['run']['plan']}" if ex.get("run") else "")
+             + (f": node {ex['node']}" if ex.get("node") else "")
+             + (f", operation {ex['operation']}" if ex.get("operation") else "")]
+    if ex.get("episode") is None:
+        lines.append(f"  not part of a failure episode; data: {json.dumps(ev['data'], sort_keys=True)}")
+        return "\n".join(lines)
+    det = ex.get("detection")
+    if det:
+        side = "above high" if det.get("value") is not None and det.get("high") is not None \
+            and det["value"] > det["high"] else "below low"
+        bound = det.get("high") if side == "above high" else det.get("low")
+        lines.append(f"detected: {det['channel']} left the nominal band at sample {det['sample']}: "
+                     f"{_fmt(det.get('value'))} {side} {_fmt(bound)} (by {_fmt(det.get('amount'))})"
+                     if det.get("value") is not None else
+                     f"detected: {det.get('channel')} at sample {det.get('sample')} ({det.get('reason', '')})")
+    elif any(e["kind"] == "precondition-failed" for e in ex.get("timeline", [])):
+        pf = next(e for e in ex["timeline"] if e["kind"] == "precondition-failed")
+        lines.append(f"detected: precondition not met before {pf['node']}: {pf['data'].get('unmet')}")
+    elif any(e["kind"] == "effect-failed" for e in ex.get("timeline", [])):
+        pf = next(e for e in ex["timeline"] if e["kind"] == "effect-failed")
+        lines.append(f"detected: intended effect not achieved by {pf['node']}: {pf['data'].get('unmet')}")
+    if ex.get("classification"):
+        lines.append("classified:")
+        for c in ex["classification"]:
+            by = f"by rule {c['rule']}" if c.get("rule") else f"by the {c.get('source') or 'operator'}"
+            sup = f" (support {c['support']}, error {_fmt(c['error'])})" if c.get("support") is not None else ""
+            facts = []
+            for f in c.get("facts", [])[:4]:
+                t = f.get("__template")
+                if t == "feature":
+                    facts.append(f"{f.get('name')}={_fmt(f.get('value'))}")
+                elif t == "sensor":
+                    facts.append(f"{f.get('name')}={f.get('value')}")
+                elif t:
+                    facts.append(t + "(" + ", ".join(f"{k}={_fmt(v)}" for k, v in f.items()
+                                                      if not k.startswith("__") and k != "episode") + ")")
+            lines.append(f"  {c['attribute']} = {c['value']}  {by}{sup}"
+                         + (f"  from {'; '.join(facts)}" if facts else ""))
+    dg = ex.get("diagnosis")
+    if dg:
+        levels = dg.get("levels") or []
+        lines.append(f"diagnosis ({dg.get('source')}): " + (" < ".join(levels) if levels else str(dg.get("summary"))))
+        if dg.get("family"):
+            lines.append(f"  failure {dg.get('failure')} (family {dg.get('family')}, detail level {dg.get('level')})")
+    for i, ch in enumerate(ex.get("causes") or []):
+        if i >= 3:
+            break
+        nodes = ch.get("nodes") or []
+        ev_txt = []
+        for lj in ch.get("links", []):
+            if lj.get("evidence"):
+                ev_txt.append(f"{lj.get('cause')}->{lj.get('effect')} {lj.get('status')} by "
+                              + ", ".join(str(x) for x in lj["evidence"]))
+        lines.append(f"{'cause' if i == 0 else '  or'}: " + " -> ".join(nodes)
+                     + f"  (score {_fmt(ch.get('score'))})" + (f"; {'; '.join(ev_txt)}" if ev_txt else ""))
+    for r in ex.get("recovery") or []:
+        alt = r.get("alternatives") or []
+        alt_txt = (", alternatives " + ", ".join(f"{a.get('strategy')} ({_fmt(a.get('priority'), 0)})" for a in alt)) if alt else ""
+        lines.append(f"recovery: {r.get('strategy')} (attempt {r.get('attempt')}, priority {_fmt(r.get('priority'), 0)})"
+                     f" because {r.get('reason')}{alt_txt} -> {r.get('outcome')}")
+    if ex.get("outcome"):
+        lines.append(f"outcome: {ex['outcome']}")
+    return "\n".join(lines)
+
+
+def plot_event(journal_path: str | Path, event_id: int, png: str | Path) -> Path:
+    """Plot the failure's trace against the operation's nominal band (as Fig. 19) to ``png``.
+
+    Raises :class:`JournalError` (``JN104``) when the event's episode has no trace.
+    """
+    ex = explain_event(journal_path, event_id, include_trace=True)
+    tr = ex.get("trace")
+    if not tr or not tr.get("trace"):
+        raise JournalError(f"event {event_id} has no recorded trace to plot", path=str(journal_path), code="JN104")
+    return plot_trace_band(tr, png, detection=ex.get("detection"),
+                           title=f"event {event_id}: {ex.get('operation')} at {ex.get('node')}")
+
+
+def plot_trace_band(tr: Mapping[str, Any], png: str | Path, *, detection: Mapping | None = None,
+                    title: str = "") -> Path:
+    """Draw each channel's trace with its nominal band shaded; mark the breach."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    import numpy as np
+
+    trace = np.asarray(tr["trace"], dtype=float)
+    channels = list(tr.get("channels") or CHANNELS)
+    low = np.asarray(tr["band_low"], dtype=float) if tr.get("band_low") is not None else None
+    high = np.asarray(tr["band_high"], dtype=float) if tr.get("band_high") is not None else None
+    fig, axes = plt.subplots(2, 3, figsize=(11, 5.5), sharex=True)
+    t = np.arange(len(trace))
+    for c, ax in enumerate(axes.ravel()):
+        if c >= trace.shape[1]:
+            ax.axis("off")
+            continue
+        if low is not None and high is not None and low.ndim == 2:
+            n = min(len(low), len(trace))
+            ax.fill_between(np.arange(n), low[:n, c], high[:n, c], color="tab:green", alpha=0.25,
+                            label="nominal band")
+        ax.plot(t, trace[:, c], color="tab:blue", lw=1.2, label="trace")
+        ch = channels[c] if c < len(channels) else str(c)
+        if detection and str(detection.get("channel")) in (ch, str(c)) and detection.get("sample") is not None:
+            s = int(detection["sample"])
+            if 0 <= s < len(trace):
+                ax.plot([s], [trace[s, c]], "o", color="tab:red", label="breach")
+        ax.set_title(ch + (" (N)" if ch.startswith("F") else " (N·m)"), fontsize=9)
+    axes[0][0].legend(fontsize=7, loc="best")
+    fig.suptitle(title, fontsize=10)
+    fig.supxlabel("sample")
+    fig.tight_layout()
+    out = Path(png)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(out, dpi=90)
+    plt.close(fig)
+    return out

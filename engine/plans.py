@@ -1,0 +1,427 @@
+"""Executable assembly plans: the hierarchical YAML format and its loader.
+
+A plan is what the scheduler hands the execution supervisor (paper §I–II): a
+tree of operator nodes, each naming its operator from ``kb/operators.yaml``,
+its operands, the resources it uses and the *intended effects* the planner
+meant when it chose the operator (Fig. 1), which are all that discrete
+monitoring checks afterwards. A level may run nodes concurrently: a
+``concurrent:`` item in a ``children`` list groups nodes that are dispatched
+together (e.g. the feeder prepares the next part while the robot transfers).
+
+The format::
+
+    plan: pick-and-place-demo          # plan name
+    description: Fig. 17 of the paper   # optional
+    root:
+      id: pick-and-place                # unique within the plan
+      operator: pick-and-place          # an operator of kb/operators.yaml
+      operands: {part: part-1}          # operator parameter -> constant
+      resources: [robot-1]
+      intended_effects:                 # optional; default: the operator's,
+        - [at, part-1, fixture-1]       #   grounded with the operands
+      children:
+        - {id: pick, operator: pick, operands: {part: part-1}}
+        - concurrent:
+            - {id: transfer, operator: transfer, resources: [robot-1]}
+            - {id: feed-next, operator: feed-part, resources: [feeder-1]}
+
+Every problem is reported as ``path:line: [PLxxx] message`` (all of them at
+once), and a plan that has one is not returned at all.
+
+>>> plan = parse_plan('''
+... plan: p
+... root:
+...   id: top
+...   operator: pick-and-place
+...   children:
+...     - {id: a, operator: approach-grasp}
+...     - concurrent:
+...         - {id: b, operator: transfer, resources: [robot-1]}
+...         - {id: c, operator: feed-part, resources: [feeder-1]}
+... ''', path="p.yaml")
+>>> [n.id for n in plan.walk()]
+['top', 'a', 'b', 'c']
+>>> plan.node("b").group == plan.node("c").group
+True
+"""
+from __future__ import annotations
+
+import logging
+import re
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, Iterator, Mapping
+
+import yaml
+
+from kb.errors import Diagnostic
+
+from engine.errors import PlanError
+
+__all__ = ["Literal", "PlanNode", "Plan", "PlanError", "load_plan", "parse_plan", "ground"]
+
+log = logging.getLogger(__name__)
+
+Literal = tuple  # ("holding", "robot-1", "part-1"): relation then arguments
+
+_NODE_KEYS = {"id", "operator", "operands", "resources", "intended_effects", "children",
+              "description", "max_retries"}
+_TOP_KEYS = {"plan", "description", "cell", "root"}
+_NAME = re.compile(r"^[A-Za-z][A-Za-z0-9_.\-]*$")
+
+
+@dataclass
+class PlanNode:
+    """One operator node of an executable plan.
+
+    ``group`` is the index of the concurrent group the node belongs to within
+    its parent's children (nodes that share a group run concurrently; every
+    sequential child has a group of its own).
+    """
+
+    id: str
+    operator: str
+    operands: dict[str, str] = field(default_factory=dict)
+    resources: list[str] = field(default_factory=list)
+    intended_effects: list[Literal] = field(default_factory=list)
+    children: list["PlanNode"] = field(default_factory=list)
+    description: str = ""
+    max_retries: int | None = None
+    parent: "PlanNode | None" = field(default=None, repr=False, compare=False)
+    group: int = 0
+    level: int = 0  # depth in the plan: 0 = root
+    line: int | None = None
+
+    @property
+    def is_primitive(self) -> bool:
+        return not self.children
+
+    def walk(self) -> Iterator["PlanNode"]:
+        """This node and its descendants, depth first, in plan order."""
+        yield self
+        for child in self.children:
+            yield from child.walk()
+
+    def stages(self) -> list[list["PlanNode"]]:
+        """The children as a sequence of stages; each stage runs concurrently."""
+        out: list[list[PlanNode]] = []
+        for child in self.children:
+            if out and out[-1][0].group == child.group:
+                out[-1].append(child)
+            else:
+                out.append([child])
+        return out
+
+    def ancestors(self) -> list["PlanNode"]:
+        """Parent first, root last."""
+        out, node = [], self.parent
+        while node is not None:
+            out.append(node)
+            node = node.parent
+        return out
+
+
+@dataclass
+class Plan:
+    """A loaded plan: its name, root node and where it came from."""
+
+    name: str
+    root: PlanNode
+    description: str = ""
+    cell: str = ""
+    path: str = "<plan>"
+
+    def walk(self) -> Iterator[PlanNode]:
+        return self.root.walk()
+
+    def node(self, node_id: str) -> PlanNode:
+        """The node with this id; ``KeyError`` naming the known ids otherwise."""
+        for n in self.walk():
+            if n.id == node_id:
+                return n
+        raise KeyError(f"plan {self.name!r} has no node {node_id!r}; nodes: "
+                       + ", ".join(n.id for n in self.walk()))
+
+    def to_dict(self) -> dict:
+        def conv(n: PlanNode) -> dict:
+            return {"id": n.id, "operator": n.operator, "operands": dict(n.operands),
+                    "resources": list(n.resources),
+                    "intended_effects": [list(e) for e in n.intended_effects],
+                    "group": n.group, "children": [conv(c) for c in n.children]}
+        return {"plan": self.name, "description": self.description, "cell": self.cell,
+                "path": self.path, "root": conv(self.root)}
+
+
+def ground(literal: tuple, operands: Mapping[str, str]) -> tuple:
+    """Replace ``?var`` arguments of a STRIPS literal by the plan's operands.
+
+    >>> ground(("holding", "?robot", "?part"), {"robot": "robot-1", "part": "p1"})
+    ('holding', 'robot-1', 'p1')
+    """
+    out = []
+    for a in literal:
+        a = str(a)
+        if a.startswith("?") and a[1:] in operands:
+            out.append(str(operands[a[1:]]))
+        else:
+            out.append(a)
+    return tuple(out)
+
+
+# --------------------------------------------------------------------- loading
+
+class _Ctx:
+    def __init__(self, path: str, operators: Mapping[str, Any] | None):
+        self.path = path
+        self.operators = operators
+        self.diags: list[Diagnostic] = []
+        self.ids: dict[str, int | None] = {}
+
+    def err(self, node: yaml.Node | None, code: str, msg: str) -> None:
+        line = node.start_mark.line + 1 if node is not None else None
+        self.diags.append(Diagnostic(self.path, line, code, msg))
+
+
+def _scalar(node: yaml.Node) -> Any:
+    return yaml.safe_load(yaml.serialize(node)) if isinstance(node, yaml.ScalarNode) else None
+
+
+def _pairs(ctx: _Ctx, node: yaml.Node, what: str, allowed: set[str]) -> dict[str, tuple[yaml.Node, yaml.Node]] | None:
+    if not isinstance(node, yaml.MappingNode):
+        ctx.err(node, "PL103", f"{what} must be a mapping")
+        return None
+    out: dict[str, tuple[yaml.Node, yaml.Node]] = {}
+    for k, v in node.value:
+        key = _scalar(k)
+        if not isinstance(key, str):
+            ctx.err(k, "PL103", f"{what}: keys must be strings")
+            continue
+        if key not in allowed:
+            ctx.err(k, "PL102", f"{what}: unknown key {key!r} (allowed: {', '.join(sorted(allowed))})")
+            continue
+        if key in out:
+            ctx.err(k, "PL102", f"{what}: key {key!r} given twice")
+            continue
+        out[key] = (k, v)
+    return out
+
+
+def _name(ctx: _Ctx, node: yaml.Node, what: str) -> str | None:
+    value = _scalar(node)
+    if not isinstance(value, str) or not _NAME.match(value):
+        ctx.err(node, "PL103", f"{what} must be a name (letters, digits, '-', '_', '.'), got {value!r}")
+        return None
+    return value
+
+
+def _literal(ctx: _Ctx, node: yaml.Node, what: str) -> tuple | None:
+    # A literal is written [relation, arg, ...] or "relation arg ...".
+    if isinstance(node, yaml.SequenceNode):
+        parts = [_scalar(n) for n in node.value]
+    else:
+        v = _scalar(node)
+        parts = v.split() if isinstance(v, str) else [None]
+    if not parts or any(not isinstance(p, (str, int, float)) or isinstance(p, bool) for p in parts) \
+            or not isinstance(parts[0], str):
+        ctx.err(node, "PL114", f"{what}: a literal is [relation, arg, ...], got {_scalar(node) or 'a nested value'!r}")
+        return None
+    return tuple(str(p) for p in parts)
+
+
+def _operator_params(op: Any) -> list[str] | None:
+    params = getattr(op, "parameters", None)
+    if params is None and isinstance(op, Mapping):
+        params = op.get("parameters")
+    if params is None:
+        return None
+    names = []
+    for p in params:
+        name = p if isinstance(p, str) else getattr(p, "name", None) or (p.get("name") if isinstance(p, Mapping) else None)
+        if name:
+            names.append(str(name).lstrip("?"))
+    return names
+
+
+def _operator_effects(op: Any) -> list[tuple]:
+    eff = getattr(op, "intended_effects", None)
+    if eff is None and isinstance(op, Mapping):
+        eff = op.get("intended_effects")
+    return [tuple(str(x) for x in e) for e in (eff or [])]
+
+
+def _node(ctx: _Ctx, ynode: yaml.Node, parent: PlanNode | None, level: int, group: int) -> PlanNode | None:
+    fields = _pairs(ctx, ynode, "plan node", _NODE_KEYS)
+    if fields is None:
+        return None
+    line = ynode.start_mark.line + 1
+    ok = True
+    for req in ("id", "operator"):
+        if req not in fields:
+            ctx.err(ynode, "PL104", f"plan node is missing {req!r}")
+            ok = False
+    if not ok:
+        return None
+    node_id = _name(ctx, fields["id"][1], "node id")
+    operator = _name(ctx, fields["operator"][1], "operator")
+    if node_id is None or operator is None:
+        return None
+    if node_id in ctx.ids:
+        ctx.err(fields["id"][1], "PL105", f"node id {node_id!r} already used at line {ctx.ids[node_id]}")
+    else:
+        ctx.ids[node_id] = line
+    node = PlanNode(id=node_id, operator=operator, parent=parent, level=level, group=group, line=line)
+
+    if "description" in fields:
+        node.description = str(_scalar(fields["description"][1]) or "")
+    if "max_retries" in fields:
+        mr = _scalar(fields["max_retries"][1])
+        if not isinstance(mr, int) or isinstance(mr, bool) or mr < 0:
+            ctx.err(fields["max_retries"][1], "PL103", f"max_retries must be a whole number >= 0, got {mr!r}")
+        else:
+            node.max_retries = mr
+    if "operands" in fields:
+        yops = fields["operands"][1]
+        if not isinstance(yops, yaml.MappingNode):
+            ctx.err(yops, "PL103", "operands must be a mapping of parameter to value")
+        else:
+            for k, v in yops.value:
+                key, val = _scalar(k), _scalar(v)
+                if not isinstance(key, str) or not isinstance(val, (str, int, float)) or isinstance(val, bool):
+                    ctx.err(k, "PL103", f"operand {key!r} must map a name to a value")
+                    continue
+                node.operands[key.lstrip("?")] = str(val)
+    if "resources" in fields:
+        yres = fields["resources"][1]
+        if not isinstance(yres, yaml.SequenceNode):
+            ctx.err(yres, "PL103", "resources must be a list of names")
+        else:
+            for r in yres.value:
+                name = _name(ctx, r, "resource")
+                if name:
+                    node.resources.append(name)
+    if "intended_effects" in fields:
+        yeff = fields["intended_effects"][1]
+        if not isinstance(yeff, yaml.SequenceNode):
+            ctx.err(yeff, "PL103", "intended_effects must be a list of literals")
+        else:
+            for e in yeff.value:
+                lit = _literal(ctx, e, f"node {node_id!r} intended effect")
+                if lit:
+                    node.intended_effects.append(lit)
+
+    if ctx.operators is not None:
+        op = ctx.operators.get(operator)
+        if op is None:
+            known = ", ".join(sorted(ctx.operators)) or "none"
+            ctx.err(fields["operator"][1], "PL110", f"node {node_id!r}: unknown operator {operator!r} (the KB has: {known})")
+        else:
+            params = _operator_params(op)
+            if params is not None:
+                for k in node.operands:
+                    if k not in params:
+                        ctx.err(fields["operands"][1], "PL111",
+                                f"node {node_id!r}: operator {operator!r} has no parameter {k!r} "
+                                f"(parameters: {', '.join(params) or 'none'})")
+            if "intended_effects" not in fields:
+                node.intended_effects = [ground(e, node.operands) for e in _operator_effects(op)]
+
+    if "children" in fields:
+        ykids = fields["children"][1]
+        if not isinstance(ykids, yaml.SequenceNode):
+            ctx.err(ykids, "PL103", "children must be a list of nodes (or concurrent: groups)")
+        else:
+            g = 0
+            for item in ykids.value:
+                conc = None
+                if isinstance(item, yaml.MappingNode) and any(_scalar(k) == "concurrent" for k, _ in item.value):
+                    pairs = _pairs(ctx, item, "concurrent group", {"concurrent"})
+                    conc = pairs["concurrent"][1] if pairs and "concurrent" in pairs else None
+                    if conc is None:
+                        g += 1
+                        continue
+                    if not isinstance(conc, yaml.SequenceNode) or len(conc.value) < 2:
+                        ctx.err(conc, "PL106", "a concurrent group lists two or more nodes")
+                        g += 1
+                        continue
+                    members = [_node(ctx, m, node, level + 1, g) for m in conc.value]
+                    members = [m for m in members if m is not None]
+                    _check_disjoint(ctx, conc, members)
+                    node.children.extend(members)
+                else:
+                    child = _node(ctx, item, node, level + 1, g)
+                    if child is not None:
+                        node.children.append(child)
+                g += 1
+            if not ykids.value:
+                ctx.err(ykids, "PL103", f"node {node_id!r}: children is empty (leave it out for a primitive)")
+    return node
+
+
+def _check_disjoint(ctx: _Ctx, ynode: yaml.Node, members: list[PlanNode]) -> None:
+    # The cell has one of each resource; two concurrent nodes cannot share one.
+    seen: dict[str, str] = {}
+    for m in members:
+        for r in _all_resources(m):
+            if r in seen and seen[r] != m.id:
+                ctx.err(ynode, "PL113", f"concurrent nodes {seen[r]!r} and {m.id!r} both use resource {r!r}")
+            seen.setdefault(r, m.id)
+
+
+def _all_resources(node: PlanNode) -> set[str]:
+    out = set(node.resources)
+    for c in node.children:
+        out |= _all_resources(c)
+    return out
+
+
+def parse_plan(text: str, *, path: str = "<plan>", operators: Mapping[str, Any] | None = None) -> Plan:
+    """Parse plan YAML text; ``operators`` (name → KB operator) enables the KB checks.
+
+    Raises :class:`PlanError` holding every diagnostic found.
+    """
+    ctx = _Ctx(str(path), operators)
+    try:
+        doc = yaml.compose(text, Loader=yaml.SafeLoader)
+    except yaml.YAMLError as exc:
+        mark = getattr(exc, "problem_mark", None) or getattr(exc, "context_mark", None)
+        line = mark.line + 1 if mark is not None else None
+        problem = getattr(exc, "problem", None) or str(exc)
+        raise PlanError(f"YAML syntax error: {problem}", path=str(path), line=line, code="PL100") from None
+    if doc is None:
+        raise PlanError("the plan file is empty", path=str(path), line=1, code="PL101")
+    top = _pairs(ctx, doc, "plan", _TOP_KEYS)
+    root = None
+    name = ""
+    desc = cell = ""
+    if top is not None:
+        for req in ("plan", "root"):
+            if req not in top:
+                ctx.err(doc, "PL101", f"the plan is missing {req!r}")
+        if "plan" in top:
+            name = _name(ctx, top["plan"][1], "plan name") or ""
+        if "description" in top:
+            desc = str(_scalar(top["description"][1]) or "")
+        if "cell" in top:
+            cell = str(_scalar(top["cell"][1]) or "")
+        if "root" in top:
+            root = _node(ctx, top["root"][1], None, 0, 0)
+    if ctx.diags:
+        raise PlanError(diagnostics=sorted(ctx.diags, key=lambda d: (d.line or 0, d.code)))
+    assert root is not None
+    plan = Plan(name=name, root=root, description=desc, cell=cell, path=str(path))
+    log.debug("loaded plan %s (%d nodes) from %s", name, sum(1 for _ in plan.walk()), path)
+    return plan
+
+
+def load_plan(path: str | Path, *, kb: Any = None) -> Plan:
+    """Load a plan file; with a ``kb`` (a ``KnowledgeBase``) operators are checked against it.
+
+    Raises :class:`PlanError` (``PL1xx``) for any problem, with file and line.
+    """
+    p = Path(path)
+    try:
+        text = p.read_text(encoding="utf-8")
+    except OSError as exc:
+        raise PlanError(f"cannot read plan: {exc.strerror}", path=str(p), code="PL100") from None
+    operators = getattr(kb, "operators", None) if kb is not None else None
+    return parse_plan(text, path=str(p), operators=operators)
