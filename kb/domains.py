@@ -1,0 +1,198 @@
+"""Learning domain specifications (``kb/domains/*.yaml``), paper Tables II and IV.
+
+A domain file says, for one operation, which classification attributes SKIL
+learns, their values, where induction starts (``top_level``), which attributes
+become relevant once another takes a value (``enabling`` triples), how traces
+become features, and how flat labels (UCI classes, the paper's seven
+Approach-Ungrasp classes) decompose into attribute values::
+
+    name: approach-ungrasp
+    operation: approach-ungrasp
+    attributes:
+      behavior: [normal, failure]
+      failure_type: [collision, obstruction]
+    top_level: [behavior]
+    enabling:
+      - [behavior, failure, [failure_type]]
+    features: {n_windows: 3, slopes: true, monotonicity: true}
+    label_map:
+      normal: {behavior: normal}
+      collision: {behavior: failure, failure_type: collision}
+
+Checks (codes ``KB1xx`` for shape, ``KB2xx`` for meaning): the usual schema
+checks of :class:`kb.yamlio.Checker`; ``KB210`` an enabling triple, top-level
+attribute or label names an unknown attribute or value; ``KB211`` a label gives
+an attribute that neither is top-level nor is enabled by the label's other
+values (SKIL would never ask for it); ``KB212`` an attribute nothing enables.
+
+>>> from importlib.resources import files
+>>> spec = load_domain(files("kb") / "domains" / "approach-ungrasp.yaml")
+>>> spec.top_level
+['behavior', 'part_status']
+>>> spec.decompose("front_collision_part_lost")["collision_type"]
+'front'
+"""
+from __future__ import annotations
+
+import logging
+import os
+
+from .errors import KBError
+from .model import DomainSpec, FeatureSpec
+from .yamlio import BAD_VALUE, WRONG_TYPE, Checker, Node, load_yaml
+
+__all__ = ["load_domain", "parse_domain"]
+
+log = logging.getLogger(__name__)
+
+_KEYS_REQUIRED = ("name", "attributes", "top_level")
+_KEYS_OPTIONAL = ("operation", "description", "enabling", "features", "label_map")
+_FEATURE_KEYS = ("n_windows", "slopes", "monotonicity", "channels")
+
+
+def load_domain(path: str | os.PathLike) -> DomainSpec:
+    """Read one domain specification file; raises :class:`KBError` with every problem."""
+    chk = Checker()
+    spec = parse_domain(load_yaml(path), chk)
+    chk.raise_if_any()
+    assert spec is not None
+    return spec
+
+
+def parse_domain(doc: Node, chk: Checker) -> DomainSpec | None:
+    """Build a :class:`DomainSpec` from a parsed file, recording problems in ``chk``.
+
+    Returns ``None`` when the file is too broken to build one.
+    """
+    if not chk.mapping(doc, required=_KEYS_REQUIRED, optional=_KEYS_OPTIONAL, what="domain specification"):
+        return None
+    name = chk.str(doc["name"], "domain name") if "name" in doc else None
+    what = f"domain '{name}'" if name else "domain"
+    operation = chk.str(doc["operation"], f"{what}: operation") if "operation" in doc else None
+    description = ""
+    if "description" in doc:
+        description = chk.str(doc["description"], f"{what}: description", nonempty=False) or ""
+
+    attributes: dict[str, list[str]] = {}
+    if "attributes" in doc:
+        anode = doc["attributes"]
+        if chk.mapping(anode, what=f"{what}: attributes", open_keys=True):
+            if len(anode) == 0:
+                chk.error(anode, BAD_VALUE, f"{what}: attributes must not be empty")
+            for attr, vnode in anode.items():
+                values = chk.str_list(vnode, f"{what}: values of attribute '{attr}'", unique=True)
+                if values is not None:
+                    if not values:
+                        chk.error(vnode, BAD_VALUE, f"{what}: attribute '{attr}' has no values")
+                    attributes[attr] = values
+
+    def known_attr(node: Node, text: str | None, ctx: str) -> bool:
+        if text is None:
+            return False
+        if text not in attributes:
+            if attributes or "attributes" not in doc:
+                chk.report(node.path, node.line, "KB210", f"{what}: {ctx} names unknown attribute '{text}'")
+            return False
+        return True
+
+    def known_value(node: Node, attr: str, value: str | None, ctx: str) -> bool:
+        if value is None:
+            return False
+        if value not in attributes.get(attr, []):
+            chk.report(node.path, node.line, "KB210",
+                       f"{what}: {ctx}: '{value}' is not a value of '{attr}' "
+                       f"(values: {', '.join(attributes.get(attr, []))})")
+            return False
+        return True
+
+    top_level: list[str] = []
+    if "top_level" in doc:
+        items = chk.sequence(doc["top_level"], f"{what}: top_level", allow_null=False)
+        for item in items or []:
+            t = chk.str(item, f"{what}: top_level item")
+            if known_attr(item, t, "top_level"):
+                top_level.append(t)
+        if items is not None and not items:
+            chk.error(doc["top_level"], BAD_VALUE, f"{what}: top_level must name at least one attribute")
+
+    enabling: list[tuple[str, str, list[str]]] = []
+    if "enabling" in doc:
+        for item in chk.sequence(doc["enabling"], f"{what}: enabling") or []:
+            if not (item.is_sequence and len(item) == 3):
+                chk.error(item, WRONG_TYPE,
+                          f"{what}: an enabling triple is [attribute, value, [enabled attributes]]")
+                continue
+            a = chk.str(item[0], f"{what}: enabling attribute")
+            v = chk.str(item[1], f"{what}: enabling value")
+            enabled = chk.str_list(item[2], f"{what}: enabled attributes")
+            ok = known_attr(item[0], a, "enabling triple")
+            if ok:
+                ok = known_value(item[1], a, v, "enabling triple")
+            good_enabled = []
+            for e_node, e in zip(item[2] if item[2].is_sequence else [], enabled or []):
+                if known_attr(e_node, e, "enabling triple"):
+                    good_enabled.append(e)
+            if ok and enabled is not None:
+                enabling.append((a, v, good_enabled))
+
+    # every attribute must be reachable, or SKIL never learns it
+    reachable = set(top_level) | {e for _, _, es in enabling for e in es}
+    if "attributes" in doc and doc["attributes"].is_mapping:
+        for attr in attributes:
+            if attr not in reachable and top_level:
+                chk.report(doc.path, doc["attributes"].key_line(attr), "KB212",
+                           f"{what}: attribute '{attr}' is neither top-level nor enabled by any triple")
+
+    features = None
+    if "features" in doc:
+        fnode = doc["features"]
+        if chk.mapping(fnode, optional=_FEATURE_KEYS, what=f"{what}: features"):
+            kw = {}
+            if "n_windows" in fnode:
+                n = chk.number(fnode["n_windows"], f"{what}: features.n_windows", low=1, high=15, integer=True)
+                if n is not None:
+                    kw["n_windows"] = n
+            for flag in ("slopes", "monotonicity"):
+                if flag in fnode:
+                    b = chk.boolean(fnode[flag], f"{what}: features.{flag}")
+                    if b is not None:
+                        kw[flag] = b
+            if "channels" in fnode:
+                ch = chk.str_list(fnode["channels"], f"{what}: features.channels", unique=True)
+                if ch is not None:
+                    if len(ch) != 6:
+                        chk.error(fnode["channels"], BAD_VALUE,
+                                  f"{what}: features.channels must name the 6 force/torque channels")
+                    else:
+                        kw["channels"] = tuple(ch)
+            features = FeatureSpec(**kw)
+
+    label_map: dict[str, dict[str, str]] = {}
+    if "label_map" in doc:
+        lnode = doc["label_map"]
+        if chk.mapping(lnode, what=f"{what}: label_map", open_keys=True):
+            for label, vnode in lnode.items():
+                ctx = f"label '{label}'"
+                if not chk.mapping(vnode, what=f"{what}: {ctx}", open_keys=True):
+                    continue
+                values: dict[str, str] = {}
+                for attr, val_node in vnode.items():
+                    val = chk.str(val_node, f"{what}: {ctx}: value of '{attr}'")
+                    key_node = Node("scalar", attr, vnode.path, vnode.key_line(attr), text=attr)
+                    if known_attr(key_node, attr, ctx) and known_value(val_node, attr, val, ctx):
+                        values[attr] = val
+                if len(values) == len(vnode):  # only judge reachability on a clean assignment
+                    relevant = set(DomainSpec(name or "", attributes, top_level, enabling, None, {})
+                                   .relevant_attributes(values))
+                    for attr in values:
+                        if attr not in relevant:
+                            chk.report(vnode.path, vnode.key_line(attr), "KB211",
+                                       f"{what}: {ctx} gives '{attr}', which no top-level attribute or "
+                                       f"enabling triple makes relevant for this label")
+                label_map[label] = values
+
+    if name is None:
+        return None
+    return DomainSpec(name=name, attributes=attributes, top_level=top_level, enabling=enabling,
+                      features=features, label_map=label_map, operation=operation,
+                      description=description, path=doc.path, line=doc.line)

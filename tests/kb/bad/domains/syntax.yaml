@@ -1,0 +1,4 @@
+name: syntax
+attributes:
+  behavior: [normal, failure
+top_level: [behavior]
