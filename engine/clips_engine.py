@@ -1,0 +1,955 @@
+"""The CLIPS engine: one :class:`Engine` over a ``clips.Environment``.
+
+The engine holds the knowledge base as CLIPS constructs (the deftemplates, the
+hand-written rules of ``kb/rules/*.clp`` and the learned rules of
+``kb/learned/*.clp``) and as facts (every taxonomy node, its classification
+attributes and every causal link), so that rules can reason over the model of
+errors. Python and rules exchange the facts of ``docs/interfaces.md``
+("CLIPS fact templates").
+
+What the engine guarantees:
+
+* **Atomic loads.** Every load or reload builds a fresh environment, loads
+  everything into it and swaps it in only when all of it loaded. A failed
+  reload raises :class:`~engine.errors.ClipsError` (one diagnostic per CLIPS
+  message, with the file and line CLIPS gives) and the previous KB and its
+  facts keep running. On a successful reload the world-model facts (every fact
+  not derived from the KB) are re-asserted into the new environment.
+* **Safe loading by default.** Before CLIPS sees a file, ``kb.clpsafe.check_clp``
+  rejects every call of a function outside the safe allowlist, the engine's
+  registered Python functions and the KB's own deffunctions. ``trust=True``
+  skips the check for files the user vouches for.
+* **No silent callback failures.** A Python exception inside a function called
+  from a rule makes :meth:`Engine.run` raise :class:`~engine.errors.CallbackError`
+  with the original exception as ``__cause__``; a CLIPS run-time error in a
+  rule action raises :class:`~engine.errors.EngineError`.
+* **Output capture.** ``printout`` and CLIPS error messages go to the
+  ``engine.clips`` logger and to a buffer (:meth:`Engine.take_output`), never to
+  the process's stdout.
+* **Firing records.** With ``record=True`` every rule firing is kept as a
+  :class:`Firing`: the rule, the facts that matched it and the facts its actions
+  asserted and retracted. The engine turns on CLIPS's own ``(watch rules)`` and
+  ``(watch facts)`` trace and parses it as it arrives through the router; that
+  trace is the only place CLIPS 6.4 reports an activation's basis at firing
+  time. With ``record=False`` the trace is off and recording costs nothing.
+
+Example:
+
+>>> eng = Engine(record=True)
+>>> eng.build('(deftemplate sensor (slot name) (slot value))')
+>>> eng.build('(defrule low (sensor (name ?n) (value 0)) => (assert (alarm ?n)))')
+>>> eng.assert_fact("sensor", name="feeder-stock", value=0)
+1
+>>> eng.run()
+1
+>>> eng.firings[0].rule, eng.firings[0].matched[0]["name"]
+('low', 'feeder-stock')
+>>> [f["implied"] for f in eng.facts("alarm")]
+[['feeder-stock']]
+"""
+from __future__ import annotations
+
+import logging
+import re
+from collections import deque
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, Callable, Iterable, Sequence
+
+import clips
+from clips._clips import ffi, lib
+from clips.common import environment_builder, environment_modifier
+
+from kb.errors import Diagnostic
+
+from .errors import CallbackError, ClipsError, EngineError
+
+__all__ = ["Engine", "Firing", "KB_TEMPLATES", "clips_diagnostics", "deffunction_names"]
+
+log = logging.getLogger(__name__)
+clips_log = logging.getLogger("engine.clips")
+
+# Templates whose facts the engine derives from the KB object; everything else
+# is world-model state that survives a reload.
+KB_TEMPLATES = frozenset({"taxonomy-node", "taxonomy-attribute", "causal-link", "initial-fact"})
+
+# CLIPS message ids -> our stable codes.
+_CODE_OF = {
+    "PRNTUTIL2": "KB301",   # syntax error
+    "TMPLTDEF1": "KB303",   # invalid slot for the template
+    "EXPRNPSR3": "KB304",   # missing function declaration
+    "CSTRCPSR4": "KB305",   # cannot redefine while in use
+    "CSTRNCHK1": "KB306",   # constraint violation (type / allowed values)
+    "RULECSTR3": "KB306",
+    "FACTRHS1": "KB302",    # template does not exist (RHS)
+}
+_MESSAGE_RE = re.compile(r"\[([A-Z]+\d+)\] (?:(.+?), Line (\d+): )?(.*)")
+_FIRE_RE = re.compile(r"FIRE\s+\d+\s+(\S+?):\s*(.*)")
+_FACT_RE = re.compile(r"(==>|<==) f-(\d+)\s+(.*)")
+_SYMBOL_RE = re.compile(r'[^\s()&|<~;"?$]\S*')
+_BAD_IN_SYMBOL = re.compile(r'[\s()&|~;"]')
+_NUMBER_RE = re.compile(r"[+-]?(\d+\.?\d*([eE][+-]?\d+)?|\.\d+([eE][+-]?\d+)?)$")
+
+
+@dataclass
+class Firing:
+    """One rule firing: which rule, on which facts, concluding what.
+
+    ``matched`` are the facts of the activation's basis in pattern order (a
+    ``not``/``exists`` pattern has no fact and is left out); ``asserted`` and
+    ``retracted`` are what the rule's actions did (a ``modify`` shows up in
+    both, with the same index). Facts are dicts as :meth:`Engine.facts` gives.
+    """
+
+    rule: str
+    matched: list[dict] = field(default_factory=list)
+    asserted: list[dict] = field(default_factory=list)
+    retracted: list[dict] = field(default_factory=list)
+
+    def to_dict(self) -> dict:
+        return {"rule": self.rule, "matched": self.matched, "asserted": self.asserted,
+                "retracted": self.retracted}
+
+
+# ---------------------------------------------------------------------------
+# Value conversion
+
+
+def _is_symbol_text(text: str) -> bool:
+    """True when ``text`` can be written as a bare CLIPS symbol."""
+    return bool(text) and not _BAD_IN_SYMBOL.search(text) and text[0] not in "?$<" \
+        and not _NUMBER_RE.match(text)
+
+
+def to_python(value: Any) -> Any:
+    """A clipspy value as plain Python: symbols and strings -> str, multifields -> list."""
+    if isinstance(value, str):
+        return str(value)
+    if isinstance(value, tuple):
+        return [to_python(v) for v in value]
+    if isinstance(value, (clips.facts.Fact,)):
+        return value.index
+    return value
+
+
+# Slot modes: how a Python str is written into a slot.
+_SYM, _STR, _AUTO = 0, 1, 2
+
+
+def _slot_mode(types: tuple) -> int:
+    has_sym, has_str = "SYMBOL" in types, "STRING" in types
+    if has_sym and not has_str:
+        return _SYM
+    if has_str and not has_sym:
+        return _STR
+    return _AUTO
+
+
+class _Writer:
+    """Writes Python values into CLIPSValue structs of one environment."""
+
+    __slots__ = ("env", "ptr", "val", "item")
+
+    def __init__(self, env: clips.Environment):
+        self.env = env
+        self.ptr = env._env
+        self.val = ffi.new("CLIPSValue *")
+        self.item = ffi.new("CLIPSValue *")
+
+    def atom(self, value: Any, mode: int):
+        ptr = self.ptr
+        if isinstance(value, str):
+            if isinstance(value, clips.Symbol):
+                return lib.CreateSymbol(ptr, value.encode())
+            if mode == _SYM or (mode == _AUTO and _is_symbol_text(value)):
+                return lib.CreateSymbol(ptr, value.encode())
+            return lib.CreateString(ptr, value.encode())
+        if isinstance(value, bool):
+            return lib.CreateBoolean(ptr, value)
+        if isinstance(value, int):
+            return lib.CreateInteger(ptr, value)
+        if isinstance(value, float):
+            return lib.CreateFloat(ptr, value)
+        if value is None:
+            return lib.CreateSymbol(ptr, b"nil")
+        raise TypeError(f"cannot write {type(value).__name__} {value!r} into a CLIPS slot")
+
+    def value(self, value: Any, mode: int):
+        """Fill ``self.val`` with ``value`` (a list/tuple becomes a multifield)."""
+        if isinstance(value, (list, tuple)):
+            if not value:
+                self.val.value = lib.EmptyMultifield(self.ptr)
+                return self.val
+            mb = environment_builder(self.ptr, "multifield")
+            lib.MBReset(mb)
+            for item in value:
+                self.item.value = self.atom(item, mode)
+                lib.MBAppend(mb, self.item)
+            self.val.value = lib.MBCreate(mb)
+        else:
+            self.val.value = self.atom(value, mode)
+        return self.val
+
+
+def format_value(value: Any) -> str:
+    """A Python value as CLIPS source text (strings quoted, lists space-joined)."""
+    if isinstance(value, (list, tuple)):
+        return " ".join(format_value(v) for v in value)
+    if isinstance(value, bool):
+        return "TRUE" if value else "FALSE"
+    if isinstance(value, (int, float)):
+        return repr(value)
+    if value is None:
+        return "nil"
+    text = str(value)
+    if isinstance(value, clips.Symbol) or _is_symbol_text(text):
+        return text
+    return '"' + text.replace("\\", "\\\\").replace('"', '\\"') + '"'
+
+
+# ---------------------------------------------------------------------------
+# Reading CLIPS messages and the watch trace
+
+
+def clips_diagnostics(text: str, default_path: str = "<clips>") -> list[Diagnostic]:
+    """Turn CLIPS error output into diagnostics ``path:line: [KB3xx] message``.
+
+    >>> d = clips_diagnostics("[TMPLTDEF1] r.clp, Line 4: Invalid slot 'y' not defined.\\n")
+    >>> str(d[0])
+    "r.clp:4: [KB303] Invalid slot 'y' not defined. (CLIPS TMPLTDEF1)"
+    """
+    diags: list[Diagnostic] = []
+    lines = text.splitlines()
+    for i, raw in enumerate(lines):
+        m = _MESSAGE_RE.search(raw)
+        if not m or not raw.lstrip().startswith("["):
+            continue
+        clips_id, path, line, message = m.groups()
+        message = message.strip()
+        # The rest of the message runs to the blank line; the echo follows "ERROR:".
+        j = i + 1
+        while j < len(lines) and lines[j].strip() and not lines[j].startswith("ERROR:"):
+            message += " " + lines[j].strip()
+            j += 1
+        echo = []
+        if j < len(lines) and lines[j].startswith("ERROR:"):
+            k = j + 1
+            while k < len(lines) and lines[k].strip() and not lines[k].lstrip().startswith("["):
+                echo.append(lines[k].strip())
+                k += 1
+        code = _CODE_OF.get(clips_id, "KB300")
+        if clips_id == "PRNTUTIL2" and echo:
+            # CLIPS calls a pattern on a template it does not know a syntax error;
+            # the echo ends at the offending "(name (" so the name can be given.
+            tail = re.search(r"\((\S+) \($", " ".join(echo))
+            if tail and not tail.group(1).startswith(("defrule", "deftemplate", "deffacts")):
+                code = "KB302"
+                message = f"pattern on undefined template '{tail.group(1)}' ({message})"
+        diags.append(Diagnostic(path or default_path, int(line) if line else None, code,
+                                f"{message} (CLIPS {clips_id})"))
+    return diags
+
+
+def _tokens(text: str) -> list[str]:
+    out: list[str] = []
+    i, n = 0, len(text)
+    while i < n:
+        c = text[i]
+        if c.isspace():
+            i += 1
+        elif c in "()":
+            out.append(c)
+            i += 1
+        elif c == '"':
+            j, buf = i + 1, []
+            while j < n and text[j] != '"':
+                if text[j] == "\\" and j + 1 < n:
+                    j += 1
+                buf.append(text[j])
+                j += 1
+            out.append('"' + "".join(buf))  # leading quote marks a string
+            i = j + 1
+        else:
+            j = i
+            while j < n and not text[j].isspace() and text[j] not in "()":
+                j += 1
+            out.append(text[i:j])
+            i = j
+    return out
+
+
+def _atom_value(token: str) -> Any:
+    if token.startswith('"'):
+        return token[1:]
+    if _NUMBER_RE.match(token):
+        try:
+            return int(token)
+        except ValueError:
+            return float(token)
+    return token
+
+
+class _Capture(clips.Router):
+    """Router for one environment: output into a buffer and logging, watch trace
+    into firing records."""
+
+    NAMES = frozenset({"stdout", "stderr", "stdwrn"})
+
+    def __init__(self, engine: "Engine"):
+        super().__init__("cellsup-capture", 30)  # below clipspy's error router (40)
+        self.engine = engine
+        self.partial: dict[str, str] = {}
+        self.trace: list[str] | None = None   # chunks of the watch line being read
+        self.lines: deque[str] = deque(maxlen=2000)
+        self.errors: list[str] = []          # stderr text since the last mark
+        self.quiet = False
+
+    def query(self, name: str) -> bool:
+        return name in self.NAMES
+
+    def write(self, name: str, message: str) -> None:
+        rec = self.engine._recorder
+        if rec is not None and name == "stdout":
+            if self.trace is None and (message.startswith("FIRE ") or message in ("==> ", "<== ")):
+                self.trace = [message]
+                return
+            if self.trace is not None:
+                if message == "\n":
+                    line, self.trace = "".join(self.trace), None
+                    rec.line(line)
+                else:
+                    self.trace.append(message)
+                return
+        if name == "stderr":
+            self.errors.append(message)
+        text = self.partial.get(name, "") + message
+        *done, rest = text.split("\n")
+        self.partial[name] = rest
+        for line in done:
+            self.lines.append(line)
+            if not self.quiet:
+                # stderr text becomes an exception or a diagnostic; log it quietly.
+                level = {"stdout": logging.INFO, "stdwrn": logging.WARNING}.get(name, logging.DEBUG)
+                clips_log.log(level, "%s", line)
+
+    def take(self) -> str:
+        text = "\n".join(self.lines)
+        if self.lines:
+            text += "\n"
+        self.lines.clear()
+        for name in list(self.partial):
+            text += self.partial.pop(name)
+        return text
+
+
+class _Recorder:
+    """Turns the ``(watch rules)``/``(watch facts)`` trace into :class:`Firing` records."""
+
+    def __init__(self, engine: "Engine"):
+        self.engine = engine
+        self.known: dict[int, dict] = {}
+        self.last_retracted: dict[int, dict] = {}
+        self.current: Firing | None = None
+
+    def line(self, line: str) -> None:
+        m = _FACT_RE.match(line)
+        if m:
+            arrow, index, text = m.group(1), int(m.group(2)), m.group(3)
+            if arrow == "==>":
+                # A modify prints only the changed slots between "..." marks.
+                base = self.last_retracted.pop(index, None) if " ... " in text or "(... " in text else None
+                fact = self.engine._parse_fact(index, text, base)
+                self.known[index] = fact
+                if self.current is not None:
+                    self.current.asserted.append(fact)
+            else:
+                fact = self.known.pop(index, None) or self.engine._parse_fact(index, text)
+                self.last_retracted[index] = fact
+                if len(self.last_retracted) > 64:
+                    self.last_retracted.pop(next(iter(self.last_retracted)))
+                if self.current is not None:
+                    self.current.retracted.append(fact)
+            return
+        m = _FIRE_RE.match(line)
+        if m:
+            matched = []
+            for item in m.group(2).split(","):
+                item = item.strip()
+                if item.startswith("f-"):
+                    idx = int(item[2:])
+                    matched.append(self.known.get(idx, {"__index": idx}))
+            self.current = Firing(m.group(1), matched)
+            self.engine.firings.append(self.current)
+
+
+def deffunction_names(text: str) -> frozenset[str]:
+    """Names the ``(deffunction NAME`` / ``(defgeneric NAME`` constructs of ``text`` define.
+
+    Comments and strings are skipped, so a name in a comment allows nothing.
+
+    >>> sorted(deffunction_names('; (deffunction system)\\n(deffunction half (?x) (/ ?x 2))'))
+    ['half']
+    """
+    names: set[str] = set()
+    cleaned = []
+    i, n = 0, len(text)
+    while i < n:
+        c = text[i]
+        if c == ";":
+            while i < n and text[i] != "\n":
+                i += 1
+        elif c == '"':
+            i += 1
+            while i < n and text[i] != '"':
+                i += 2 if text[i] == "\\" else 1
+            i += 1
+            cleaned.append(' "" ')
+        else:
+            cleaned.append(c)
+            i += 1
+    for m in re.finditer(r"\(\s*(?:deffunction|defgeneric|defmethod)\s+([^\s()]+)", "".join(cleaned)):
+        name = m.group(1).split("::")[-1]
+        names.add(name)
+    return frozenset(names)
+
+
+# ---------------------------------------------------------------------------
+
+
+class Engine:
+    """A CLIPS engine holding a knowledge base; see the module docstring.
+
+    Parameters
+    ----------
+    kb : KnowledgeBase, optional
+        Loaded at once with :meth:`load_kb`.
+    trust : bool
+        Skip the static safety check of ``.clp`` text (default: check).
+    record : bool
+        Record every rule firing in :attr:`firings`.
+    """
+
+    def __init__(self, kb=None, *, trust: bool = False, record: bool = True):
+        self.trust = trust
+        self.firings: list[Firing] = []
+        self._record = record
+        self._functions: dict[str, Callable] = {}
+        self._callback_errors: list[tuple[str, BaseException]] = []
+        self._files: list[Path] = []
+        self._kb = None
+        self._recorder: _Recorder | None = None
+        self._capture: _Capture
+        self._env = self._fresh_env()
+        self._install(self._env)
+        if kb is not None:
+            self.load_kb(kb)
+
+    # -- environment lifecycle ---------------------------------------------------
+
+    def _fresh_env(self) -> clips.Environment:
+        env = clips.Environment()
+        cap = _Capture(self)
+        env.add_router(cap)
+        return env
+
+    def _install(self, env: clips.Environment) -> None:
+        """Make ``env`` the engine's environment (router, recorder, caches)."""
+        self._env = env
+        self._capture = next(r for r in env.routers() if isinstance(r, _Capture))
+        self._slot_modes: dict[str, dict[str, int]] = {}
+        self._writer = _Writer(env)
+        self._recorder = _Recorder(self) if self._record else None
+        self._set_watch(env, self._record)
+
+    @staticmethod
+    def _set_watch(env: clips.Environment, on: bool) -> None:
+        env.eval("(watch rules)" if on else "(unwatch rules)")
+        env.eval("(watch facts)" if on else "(unwatch facts)")
+
+    @property
+    def env(self) -> clips.Environment:
+        """The raw ``clips.Environment`` (for the shell and benches)."""
+        return self._env
+
+    @property
+    def record(self) -> bool:
+        return self._record
+
+    @record.setter
+    def record(self, on: bool) -> None:
+        on = bool(on)
+        if on and not self._record:
+            # Facts asserted while recording was off are read once so that
+            # firings on them can still show their slots.
+            self._record = True
+            self._recorder = _Recorder(self)
+            for fact in self.facts():
+                self._recorder.known[fact["__index"]] = fact
+        elif not on:
+            self._record = False
+            self._recorder = None
+        self._set_watch(self._env, on)
+
+    @property
+    def files(self) -> list[Path]:
+        """The .clp files loaded, in load order."""
+        return list(self._files)
+
+    @property
+    def kb(self):
+        return self._kb
+
+    # -- loading -------------------------------------------------------------------
+
+    def load_kb(self, kb, *, trust: bool | None = None) -> None:
+        """Load a :class:`kb.KnowledgeBase`: its rule and learned files, then its
+        taxonomy nodes and causal links as facts. Atomic."""
+        files = [Path(p) for p in list(kb.rule_files) + list(kb.learned_files)]
+        self._rebuild(files, kb, trust=trust, carry=False)
+
+    def load_rules(self, paths: Iterable[str | Path], trust: bool | None = None) -> None:
+        """Add .clp files to what is loaded (a file already loaded is re-read). Atomic."""
+        new = [Path(p) for p in paths]
+        files = [f for f in self._files if f not in new] + new
+        self._rebuild(files, self._kb, trust=trust, carry=True)
+
+    def reload_rules(self, paths: Iterable[str | Path] | None = None,
+                     trust: bool | None = None) -> None:
+        """Re-read the loaded .clp files from disk (or load exactly ``paths``
+        instead). Atomic; world-model facts carry over."""
+        files = list(self._files) if paths is None else [Path(p) for p in paths]
+        self._rebuild(files, self._kb, trust=trust, carry=True)
+
+    def check_files(self, paths: Sequence[str | Path], trust: bool | None = None) -> list[Diagnostic]:
+        """Diagnostics for ``paths`` loaded together into a throwaway environment
+        (safety check, then CLIPS's own load errors). Nothing changes in this engine."""
+        try:
+            self._build_env([Path(p) for p in paths], None, trust=trust)
+        except ClipsError as exc:
+            return list(exc.diagnostics)
+        return []
+
+    def _rebuild(self, files: list[Path], kb, *, trust: bool | None, carry: bool) -> None:
+        carried = self._world_facts() if carry else []
+        env = self._build_env(files, kb, trust=trust, carried=carried)
+        old = self._env
+        self._install(env)
+        self._files = files
+        self._kb = kb
+        self._replay_known()
+        del old
+        log.info("loaded %d .clp files, %d facts", len(files), len(self.facts()))
+
+    def _build_env(self, files: list[Path], kb, *, trust: bool | None,
+                   carried: Sequence[dict] = ()) -> clips.Environment:
+        trust = self.trust if trust is None else trust
+        texts: list[tuple[Path, str]] = []
+        diags: list[Diagnostic] = []
+        for path in files:
+            try:
+                texts.append((path, path.read_text(encoding="utf-8")))
+            except (OSError, UnicodeDecodeError) as exc:
+                diags.append(Diagnostic(str(path), None, "KB307", f"cannot read file: {exc}"))
+        if diags:
+            raise ClipsError(diagnostics=diags)
+        if not trust:
+            diags = self._safety_diagnostics(texts)
+            if diags:
+                raise ClipsError(diagnostics=diags)
+        env = self._fresh_env()
+        cap = next(r for r in env.routers() if isinstance(r, _Capture))
+        cap.quiet = True
+        for name, fn in self._functions.items():
+            env.define_function(self._wrap(name, fn), name)
+        for path, _ in texts:
+            cap.errors.clear()
+            try:
+                env.load(str(path))
+            except clips.CLIPSError as exc:
+                found = clips_diagnostics("".join(cap.errors), str(path)) or [
+                    Diagnostic(str(path), None, "KB300", str(exc) or "CLIPS could not load the file")]
+                diags.extend(found)
+        if diags:
+            raise ClipsError(diagnostics=diags)
+        cap.errors.clear()
+        try:
+            env.reset()
+        except clips.CLIPSError as exc:
+            raise ClipsError(f"reset failed: {''.join(cap.errors) or exc}",
+                             path=str(files[0]) if files else "<kb>", code="KB300") from exc
+        if kb is not None:
+            self._assert_kb_facts(env, kb)
+        if carried:
+            self._assert_carried(env, carried)
+        cap.quiet = False
+        cap.errors.clear()
+        return env
+
+    def _safety_diagnostics(self, texts: list[tuple[Path, str]]) -> list[Diagnostic]:
+        from kb.clpsafe import check_clp  # kb's static checker
+
+        own: set[str] = set()
+        for _, text in texts:
+            own |= deffunction_names(text)
+        allowed = frozenset(self._functions)
+        diags: list[Diagnostic] = []
+        for path, text in texts:
+            diags.extend(check_clp(text, str(path), allowed=allowed, deffunctions=frozenset(own)))
+        return diags
+
+    def check_text(self, text: str, path: str = "<input>", *, extra: Iterable[str] = ()) -> list[Diagnostic]:
+        """The safety check for text typed at the shell (``extra`` names more allowed functions)."""
+        from kb.clpsafe import check_clp
+
+        own = set(deffunction_names(text))
+        for f in self._env.functions():
+            own.add(f.name)
+        return check_clp(text, path, allowed=frozenset(self._functions) | frozenset(extra),
+                         deffunctions=frozenset(own))
+
+    def _assert_kb_facts(self, env: clips.Environment, kb) -> None:
+        try:
+            node_t = env.find_template("taxonomy-node")
+            link_t = env.find_template("causal-link")
+        except LookupError as exc:
+            raise ClipsError("the rule files define no taxonomy-node/causal-link template "
+                             "(is 00-templates.clp among them?)", path=str(getattr(kb, "root", "<kb>")),
+                             code="KB302") from exc
+        try:
+            attr_t = env.find_template("taxonomy-attribute")
+        except LookupError:
+            attr_t = None
+        sym = clips.Symbol
+        for node in kb.taxonomy.nodes.values():
+            node_t.assert_fact(name=sym(node.name), parent=sym(node.parent or "nil"),
+                               family=sym(node.family), level=int(node.level),
+                               description=str(node.description or ""))
+            sets = list(getattr(node, "attribute_sets", ()) or ())
+            if not sets and getattr(node, "attributes", None):
+                sets = [node.attributes]
+            if attr_t is not None:
+                for number, attrs in enumerate(sets, start=1):
+                    for attribute, value in sorted(attrs.items()):
+                        attr_t.assert_fact(node=sym(node.name), set=number,
+                                           attribute=sym(str(attribute)), value=sym(str(value)))
+        for link in kb.causal:
+            link_t.assert_fact(
+                cause=sym(link.cause), effect=sym(link.effect), weight=float(link.weight),
+                supports=[sym(f"{e.sensor}={e.value}") for e in link.supports],
+                excludes=[sym(f"{e.sensor}={e.value}") for e in link.excludes])
+
+    def _world_facts(self) -> list[dict]:
+        return [f for f in self.facts() if f["__template"] not in KB_TEMPLATES]
+
+    def _assert_carried(self, env: clips.Environment, facts: Sequence[dict]) -> None:
+        problems = []
+        writer = _Writer(env)
+        modes: dict[str, dict[str, int]] = {}
+        for fact in facts:
+            name = fact["__template"]
+            slots = {k: v for k, v in fact.items() if not k.startswith("__")}
+            try:
+                if "implied" in slots and len(slots) == 1:
+                    env.assert_string(f"({name} {format_value(slots['implied'])})")
+                else:
+                    self._assert_into(env, writer, modes, name, slots)
+            except (LookupError, KeyError, TypeError, ValueError, clips.CLIPSError) as exc:
+                problems.append(Diagnostic("<world model>", None, "KB308",
+                                           f"fact {name} f-{fact['__index']} cannot be carried "
+                                           f"into the reloaded rules: {exc}"))
+        if problems:
+            raise ClipsError(diagnostics=problems)
+
+    def _replay_known(self) -> None:
+        if self._recorder is not None:
+            for fact in self.facts():
+                self._recorder.known[fact["__index"]] = fact
+
+    # -- Python functions ----------------------------------------------------------
+
+    def define_function(self, name: str, fn: Callable) -> None:
+        """Register ``fn`` as CLIPS function ``name`` (kept across reloads; allowed
+        by the safety check)."""
+        self._functions[name] = fn
+        self._env.define_function(self._wrap(name, fn), name)
+
+    @property
+    def functions(self) -> frozenset[str]:
+        return frozenset(self._functions)
+
+    def _wrap(self, name: str, fn: Callable) -> Callable:
+        errors = self._callback_errors
+
+        def call(*args):
+            try:
+                return fn(*[to_python(a) for a in args])
+            except Exception as exc:
+                errors.append((name, exc))
+                raise
+
+        call.__name__ = name
+        return call
+
+    # -- facts ---------------------------------------------------------------------
+
+    def _modes(self, env: clips.Environment, cache: dict, template: str) -> dict[str, int]:
+        modes = cache.get(template)
+        if modes is None:
+            tpl = env.find_template(template)  # LookupError if unknown
+            modes = {s.name: _slot_mode(s.types) for s in tpl.slots}
+            cache[template] = modes
+        return modes
+
+    def _assert_into(self, env, writer: _Writer, cache: dict, template: str, slots: dict) -> int:
+        modes = self._modes(env, cache, template)
+        builder = environment_builder(env._env, "fact")
+        if lib.FBSetDeftemplate(builder, template.encode()) != lib.FBE_NO_ERROR:
+            raise LookupError(f"template '{template}' not found")
+        for slot, value in slots.items():
+            mode = modes.get(slot)
+            if mode is None:
+                lib.FBAbort(builder)
+                raise KeyError(f"template '{template}' has no slot '{slot}'")
+            ret = lib.FBPutSlot(builder, slot.encode(), writer.value(value, mode))
+            if ret != lib.PSE_NO_ERROR:
+                lib.FBAbort(builder)
+                err = clips.common.PUT_SLOT_ERROR[ret](slot)
+                raise type(err)(f"{template}: {err.args[0]} (value {value!r})")
+        fact = lib.FBAssert(builder)
+        if fact == ffi.NULL:
+            raise EngineError(f"CLIPS refused the {template} fact {slots!r}: "
+                              f"{''.join(self._capture.errors).strip()}")
+        return lib.FactIndex(fact)
+
+    def assert_fact(self, template: str, **slots) -> int:
+        """Assert one template fact; returns its fact index.
+
+        A Python ``str`` goes into a SYMBOL-typed slot as a symbol, into a
+        STRING-typed slot as a string, and into an untyped slot as a symbol when
+        it is one word, else as a string. Lists become multifields.
+        Raises LookupError (unknown template), KeyError (unknown slot),
+        TypeError/ValueError (value refused by the slot's constraints).
+        """
+        return self._assert_into(self._env, self._writer, self._slot_modes, template, slots)
+
+    def assert_facts(self, facts: Iterable[tuple[str, dict]]) -> list[int]:
+        """Assert many ``(template, slots)`` facts; returns their indices."""
+        env, writer, cache, put = self._env, self._writer, self._slot_modes, self._assert_into
+        return [put(env, writer, cache, t, s) for t, s in facts]
+
+    def assert_string(self, text: str) -> int:
+        """Assert a fact written in CLIPS syntax, e.g. ``(open door)``."""
+        return self._env.assert_string(text).index
+
+    def _find(self, index: int):
+        ptr = lib.GetNextFact(self._env._env, ffi.NULL)
+        while ptr != ffi.NULL:
+            if lib.FactIndex(ptr) == index:
+                return ptr
+            ptr = lib.GetNextFact(self._env._env, ptr)
+        raise LookupError(f"no fact f-{index}")
+
+    def retract(self, index: int | Iterable[int]) -> None:
+        """Retract one fact by index, or many in one pass (LookupError if missing)."""
+        if isinstance(index, int):
+            wanted = {index}
+        else:
+            wanted = set(index)
+        found = []
+        ptr = lib.GetNextFact(self._env._env, ffi.NULL)
+        while ptr != ffi.NULL and len(found) < len(wanted):
+            if lib.FactIndex(ptr) in wanted:
+                found.append(clips.facts.new_fact(self._env._env, ptr))
+            ptr = lib.GetNextFact(self._env._env, ptr)
+        if len(found) < len(wanted):
+            missing = sorted(wanted - {f.index for f in found})
+            raise LookupError(f"no fact f-{missing[0]}")
+        for fact in found:
+            fact.retract()
+
+    def modify(self, index: int, **slots) -> int:
+        """Change slots of a template fact in place (CLIPS 6.4 keeps its index)."""
+        ptr = self._find(index)
+        name = ffi.string(lib.DeftemplateName(lib.FactDeftemplate(ptr))).decode()
+        modes = self._modes(self._env, self._slot_modes, name)
+        mod = environment_modifier(self._env._env, "fact")
+        if lib.FMSetFact(mod, ptr) != lib.FME_NO_ERROR:
+            raise EngineError(f"cannot modify f-{index}")
+        for slot, value in slots.items():
+            if slot not in modes:
+                lib.FMAbort(mod)
+                raise KeyError(f"template '{name}' has no slot '{slot}'")
+            ret = lib.FMPutSlot(mod, slot.encode(), self._writer.value(value, modes[slot]))
+            if ret != lib.PSE_NO_ERROR:
+                lib.FMAbort(mod)
+                err = clips.common.PUT_SLOT_ERROR[ret](slot)
+                raise type(err)(f"{name}: {err.args[0]} (value {value!r})")
+        new = lib.FMModify(mod)
+        if new == ffi.NULL:
+            raise EngineError(f"CLIPS refused to modify f-{index}: {''.join(self._capture.errors).strip()}")
+        return lib.FactIndex(new)
+
+    def facts(self, template: str | None = None) -> list[dict]:
+        """The facts as plain dicts ``{"__template", "__index", **slots}``; an
+        ordered fact has its values under ``"implied"``.
+
+        >>> eng = Engine(record=False)
+        >>> eng.build('(deftemplate world (slot relation) (multislot args))')
+        >>> eng.assert_fact("world", relation="holding", args=["robot-1", "part-1"])
+        1
+        >>> eng.facts("world")
+        [{'__template': 'world', '__index': 1, 'relation': 'holding', 'args': ['robot-1', 'part-1']}]
+        """
+        env = self._env
+        if template is None:
+            source = env.facts()
+        else:
+            try:
+                source = env.find_template(template).facts()
+            except LookupError:
+                return []
+        out = []
+        for fact in source:
+            name = ffi.string(lib.DeftemplateName(lib.FactDeftemplate(fact._fact))).decode()
+            d = {"__template": name, "__index": fact.index}
+            if isinstance(fact, clips.facts.TemplateFact):
+                for slot, value in fact:
+                    d[slot] = to_python(value)
+            else:
+                d["implied"] = [to_python(v) for v in fact]
+            out.append(d)
+        return out
+
+    def _parse_fact(self, index: int, text: str, base: dict | None = None) -> dict:
+        """A fact from the watch trace's printed form back to a dict (``base``: the
+        fact before a modify, whose unchanged slots CLIPS prints as ``...``)."""
+        toks = [t for t in _tokens(text) if t != "..."]
+        if len(toks) < 3 or toks[0] != "(":
+            return {"__index": index, "__text": text}
+        name = toks[1]
+        fact: dict = dict(base) if base else {"__template": name, "__index": index}
+        if toks[2] != "(" and not base:
+            fact["implied"] = [_atom_value(t) for t in toks[2:-1]]
+            return fact
+        try:
+            multi = self._multislots(name)
+        except LookupError:
+            multi = frozenset()
+        i = 2
+        while i < len(toks) and toks[i] == "(":
+            slot = toks[i + 1]
+            j = i + 2
+            vals = []
+            while j < len(toks) and toks[j] != ")":
+                vals.append(_atom_value(toks[j]))
+                j += 1
+            fact[slot] = vals if slot in multi else (vals[0] if vals else None)
+            i = j + 1
+        return fact
+
+    def _multislots(self, template: str) -> frozenset[str]:
+        cache = self.__dict__.setdefault("_multi_cache", {})
+        key = (id(self._env), template)
+        if key not in cache:
+            tpl = self._env.find_template(template)
+            cache[key] = frozenset(s.name for s in tpl.slots if s.multifield)
+        return cache[key]
+
+    # -- running -------------------------------------------------------------------
+
+    def run(self, limit: int | None = None) -> int:
+        """Fire up to ``limit`` activations (all when None); returns how many fired.
+
+        Raises CallbackError if a Python function called from a rule raised
+        (``__cause__`` is the original exception), EngineError if CLIPS reported
+        a run-time error in a rule action.
+        """
+        env, cap = self._env, self._capture
+        self._callback_errors.clear()
+        env.clear_error_state()
+        cap.errors.clear()
+        n = env.run(limit)
+        if self._recorder is not None:
+            self._recorder.current = None
+        self._raise_run_errors()
+        return n
+
+    def _raise_run_errors(self) -> None:
+        cap = self._capture
+        if self._callback_errors:
+            name, exc = self._callback_errors[0]
+            self._callback_errors.clear()
+            self._env.clear_error_state()
+            rule = _halted_rule("".join(cap.errors))
+            cap.errors.clear()
+            where = f" in the actions of rule '{rule}'" if rule else ""
+            raise CallbackError(f"Python function '{name}'{where} raised "
+                                f"{type(exc).__name__}: {exc}", function=name, rule=rule) from exc
+        text = "".join(cap.errors)
+        cap.errors.clear()
+        if re.search(r"\[[A-Z]+\d+\]", text):
+            msg = " ".join(line.strip() for line in text.strip().splitlines() if line.strip())
+            raise EngineError(f"CLIPS run-time error: {msg}")
+
+    def reset(self) -> None:
+        """CLIPS ``(reset)``, then the KB facts again (world facts are gone)."""
+        self._env.reset()
+        if self._kb is not None:
+            self._assert_kb_facts(self._env, self._kb)
+
+    def build(self, construct: str, *, trust: bool | None = None) -> None:
+        """Add one construct (safety-checked unless trusted). Not atomic with the KB
+        files: the construct lives until the next reload."""
+        trust = self.trust if trust is None else trust
+        if not trust:
+            diags = self.check_text(construct, "<build>")
+            if diags:
+                raise ClipsError(diagnostics=diags)
+        cap = self._capture
+        cap.errors.clear()
+        try:
+            self._env.build(construct)
+        except clips.CLIPSError as exc:
+            diags = clips_diagnostics("".join(cap.errors), "<build>")
+            raise ClipsError(diagnostics=diags or [Diagnostic("<build>", None, "KB300", str(exc))]) from exc
+        finally:
+            cap.errors.clear()
+
+    def eval(self, expression: str) -> Any:
+        """Evaluate a CLIPS expression (unchecked: for trusted callers)."""
+        return to_python(self._env.eval(expression))
+
+    def take_output(self) -> str:
+        """CLIPS output (printout, messages) since the last call."""
+        return self._capture.take()
+
+    def clear_firings(self) -> None:
+        self.firings.clear()
+
+    # -- summaries -----------------------------------------------------------------
+
+    def templates(self) -> list[str]:
+        return [t.name for t in self._env.templates() if not t.implied and t.name != "initial-fact"]
+
+    def rules(self) -> list[str]:
+        return [r.name for r in self._env.rules()]
+
+    def summary(self) -> dict:
+        """What the environment holds, as plain data (for ``kb load``)."""
+        counts: dict[str, int] = {}
+        for fact in self._env.facts():
+            name = ffi.string(lib.DeftemplateName(lib.FactDeftemplate(fact._fact))).decode()
+            counts[name] = counts.get(name, 0) + 1
+        return {
+            "files": [str(p) for p in self._files],
+            "templates": self.templates(),
+            "rules": self.rules(),
+            "functions": [f.name for f in self._env.functions()],
+            "globals": [g.name for g in self._env.globals()],
+            "facts": dict(sorted(counts.items())),
+        }
+
+
+def _halted_rule(text: str) -> str | None:
+    m = re.search(r"actions of defrule '?([^'\s]+?)'?\.?\s", text + " ")
+    return m.group(1) if m else None
