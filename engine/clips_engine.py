@@ -64,7 +64,7 @@ from kb.errors import Diagnostic
 
 from .errors import CallbackError, ClipsError, EngineError
 
-__all__ = ["Engine", "Firing", "KB_TEMPLATES", "clips_diagnostics", "deffunction_names"]
+__all__ = ["Engine", "Firing", "KB_TEMPLATES", "builtin_rule_files", "clips_diagnostics", "deffunction_names"]
 
 log = logging.getLogger(__name__)
 clips_log = logging.getLogger("engine.clips")
@@ -436,6 +436,9 @@ class Engine:
         self._functions: dict[str, Callable] = {}
         self._callback_errors: list[tuple[str, BaseException]] = []
         self._files: list[Path] = []
+        #: rule names per loaded .clp file, in load order
+        self.rules_by_file: dict[str, list[str]] = {}
+        self._loaded_rules_by_file: dict[str, list[str]] = {}
         self._kb = None
         self._recorder: _Recorder | None = None
         self._capture: _Capture
@@ -504,7 +507,11 @@ class Engine:
     def load_kb(self, kb, *, trust: bool | None = None) -> None:
         """Load a :class:`kb.KnowledgeBase`: its rule and learned files, then its
         taxonomy nodes and causal links as facts. Atomic."""
-        files = [Path(p) for p in list(kb.rule_files) + list(kb.learned_files)]
+        rule_files = list(kb.rule_files)
+        if not rule_files:
+            # A KB folder of YAML only still needs the templates that hold its facts.
+            rule_files = builtin_rule_files()
+        files = [Path(p) for p in rule_files + list(kb.learned_files)]
         self._rebuild(files, kb, trust=trust, carry=False)
 
     def load_rules(self, paths: Iterable[str | Path], trust: bool | None = None) -> None:
@@ -536,6 +543,7 @@ class Engine:
         self._install(env)
         self._files = files
         self._kb = kb
+        self.rules_by_file = self._loaded_rules_by_file
         self._replay_known()
         del old
         log.info("loaded %d .clp files, %d facts", len(files), len(self.facts()))
@@ -561,10 +569,15 @@ class Engine:
         cap.quiet = True
         for name, fn in self._functions.items():
             env.define_function(self._wrap(name, fn), name)
+        by_file: dict[str, list[str]] = {}
+        seen: set[str] = set()
         for path, _ in texts:
             cap.errors.clear()
             try:
                 env.load(str(path))
+                names = [r.name for r in env.rules()]
+                by_file[str(path)] = [n for n in names if n not in seen]
+                seen.update(names)
             except clips.CLIPSError as exc:
                 found = clips_diagnostics("".join(cap.errors), str(path)) or [
                     Diagnostic(str(path), None, "KB300", str(exc) or "CLIPS could not load the file")]
@@ -583,6 +596,7 @@ class Engine:
             self._assert_carried(env, carried)
         cap.quiet = False
         cap.errors.clear()
+        self._loaded_rules_by_file = by_file
         return env
 
     def _safety_diagnostics(self, texts: list[tuple[Path, str]]) -> list[Diagnostic]:
@@ -948,6 +962,13 @@ class Engine:
             "globals": [g.name for g in self._env.globals()],
             "facts": dict(sorted(counts.items())),
         }
+
+
+def builtin_rule_files() -> list[Path]:
+    """The built-in ``kb/rules/*.clp``, in load order."""
+    from importlib.resources import files
+
+    return sorted(Path(str(files("kb"))).joinpath("rules").glob("*.clp"))
 
 
 def _halted_rule(text: str) -> str | None:

@@ -1,0 +1,543 @@
+"""``cellsup kb``: check, load, show and explore a knowledge base.
+
+* ``kb check [PATH...] [--trust]``: static checks (YAML, schema, references,
+  .clp syntax and safety) and a CLIPS-level load of the .clp files into a
+  throwaway engine, one ``path:line: [CODE] message`` line per problem.
+* ``kb load [PATH] [--json] [--trust]``: what the loaded environment holds.
+* ``kb show taxonomy|causal|rules [--kb PATH] [--format text|dot|json]``.
+* ``kb shell [PATH] [--trust]``: a CLIPS prompt with the KB loaded.
+
+PATH is a KB folder (``taxonomy.yaml``, ``rules/``...) or a single ``.clp``
+program; without PATH, the built-in KB.
+"""
+from __future__ import annotations
+
+import json
+import re
+import sys
+import time
+from pathlib import Path
+
+from kb.errors import Diagnostic, KBError
+
+__all__ = ["register"]
+
+
+def register(sub) -> None:
+    p = sub.add_parser("kb", help="check, load, show and explore a knowledge base",
+                       description="Check, load, show and explore a knowledge base (KB folder or .clp file).")
+    kbsub = p.add_subparsers(dest="kb_command", metavar="ACTION")
+
+    c = kbsub.add_parser("check", help="validate KB folders, YAML and .clp files")
+    c.add_argument("paths", nargs="*", metavar="PATH", help="KB folders or files (default: the built-in KB)")
+    c.add_argument("--trust", action="store_true", help="skip the .clp safety check (files you vouch for)")
+    c.set_defaults(func=cmd_check)
+
+    lo = kbsub.add_parser("load", help="load into CLIPS and summarise what the environment holds")
+    lo.add_argument("path", nargs="?", metavar="PATH", help="KB folder or .clp file (default: built-in KB)")
+    lo.add_argument("--json", action="store_true", help="print JSON")
+    lo.add_argument("--trust", action="store_true", help="skip the .clp safety check")
+    lo.set_defaults(func=cmd_load)
+
+    sh = kbsub.add_parser("show", help="print the taxonomy, the causal graph or the rules")
+    sh.add_argument("what", choices=("taxonomy", "causal", "rules"))
+    sh.add_argument("--kb", dest="path", metavar="PATH", help="KB folder (default: built-in KB)")
+    sh.add_argument("--format", choices=("text", "dot", "json"), default="text")
+    sh.add_argument("--trust", action="store_true", help="skip the .clp safety check (rules)")
+    sh.set_defaults(func=cmd_show)
+
+    s = kbsub.add_parser("shell", help="a CLIPS prompt with the KB loaded")
+    s.add_argument("path", nargs="?", metavar="PATH", help="KB folder or .clp file (default: built-in KB)")
+    s.add_argument("--trust", action="store_true", help="skip the safety check, also for what you type")
+    s.set_defaults(func=cmd_shell)
+
+    def usage(args):
+        p.print_help()
+        return 2
+
+    p.set_defaults(func=usage)
+
+
+# ---------------------------------------------------------------------------
+# helpers
+
+
+def _is_kb_folder(path: Path) -> bool:
+    return path.is_dir() and any((path / n).exists() for n in ("taxonomy.yaml", "causal.yaml",
+                                                               "operators.yaml", "rules"))
+
+
+def _kb_clp_set(folder: Path) -> list[Path]:
+    from engine.clips_engine import builtin_rule_files
+
+    rules = sorted((folder / "rules").glob("*.clp"))
+    learned = sorted((folder / "learned").glob("*.clp"))
+    if not rules and learned:
+        rules = builtin_rule_files()
+    return rules + learned
+
+
+def clp_sets(paths: list[Path]) -> list[list[Path]]:
+    """The groups of .clp files that load together: a KB folder's rules then its
+    learned rules; any other .clp file alone."""
+    sets: list[list[Path]] = []
+
+    def add(group: list[Path]) -> None:
+        if group and group not in sets:
+            sets.append(group)
+
+    for path in paths:
+        if path.is_dir():
+            if _is_kb_folder(path):
+                add(_kb_clp_set(path))
+            else:
+                for f in sorted(path.rglob("*.clp")):
+                    add([f])
+        elif path.suffix == ".clp":
+            parent = path.parent
+            if parent.name in ("rules", "learned") and _is_kb_folder(parent.parent):
+                add(_kb_clp_set(parent.parent))
+            else:
+                add([path])
+    return sets
+
+
+def _count_files(paths: list[Path]) -> tuple[int, int]:
+    yaml_n = clp_n = 0
+    for path in paths:
+        files = [f for f in path.rglob("*") if f.is_file()] if path.is_dir() else [path]
+        yaml_n += sum(1 for f in files if f.suffix in (".yaml", ".yml"))
+        clp_n += sum(1 for f in files if f.suffix == ".clp")
+    return yaml_n, clp_n
+
+
+def _load_engine(path: str | None, trust: bool):
+    """An Engine with the KB (folder) or the .clp program at ``path`` loaded, and the KB."""
+    from engine.clips_engine import Engine
+    from kb.loader import load_kb
+
+    if path is not None and Path(path).is_file():
+        p = Path(path)
+        if p.suffix != ".clp":
+            raise KBError("expected a KB folder or a .clp file", path=str(p), code="KB240")
+        engine = Engine(trust=trust, record=False)
+        engine.load_rules([p])
+        return engine, None
+    if path is not None and not Path(path).exists():
+        raise KBError("no such file or folder", path=str(path), code="KB240")
+    kb = load_kb(path)
+    engine = Engine(kb, trust=trust, record=False)
+    return engine, kb
+
+
+# ---------------------------------------------------------------------------
+# kb check
+
+
+def check(paths: list[Path], *, trust: bool = False) -> tuple[list[Diagnostic], dict]:
+    """All diagnostics for ``paths`` and counts for the summary line."""
+    from engine.clips_engine import Engine
+    from kb.check import check_paths
+
+    for p in paths:
+        if not p.exists():
+            return [Diagnostic(str(p), None, "KB240", "no such file or folder")], {}
+    diags = list(check_paths(paths))
+    if trust:
+        diags = [d for d in diags if not d.code.startswith("KB4")]
+    unsafe = {Path(d.path).resolve() for d in diags if d.code.startswith("KB4")}
+    stats = {"rules": 0, "sets": 0, "skipped": 0}
+    for group in clp_sets(paths):
+        if any(f.resolve() in unsafe for f in group):
+            # Never hand CLIPS a file with an unsafe call, not even to check it.
+            stats["skipped"] += 1
+            continue
+        engine = Engine(trust=True, record=False)
+        found = engine.check_files(group, trust=True)
+        if not found:
+            engine.reload_rules(group, trust=True)
+            stats["rules"] += len(engine.rules())
+        stats["sets"] += 1
+        diags.extend(found)
+    seen, unique = set(), []
+    for d in diags:
+        key = (str(Path(d.path).resolve()) if d.path and not d.path.startswith("<") else d.path, d.line, d.code)
+        if key not in seen:
+            seen.add(key)
+            unique.append(d)
+    unique.sort(key=lambda d: (d.path, d.line or 0, d.code))
+    return unique, stats
+
+
+def cmd_check(args) -> int:
+    from kb.loader import builtin_root
+
+    t0 = time.perf_counter()
+    paths = [Path(p) for p in args.paths] or [builtin_root()]
+    diags, stats = check(paths, trust=args.trust)
+    if diags:
+        raise KBError(diagnostics=diags)
+    yaml_n, clp_n = _count_files(paths)
+    where = "built-in KB" if not args.paths else ", ".join(args.paths)
+    extra = " (safety check skipped: --trust)" if args.trust else ""
+    print(f"kb check: OK, {where}: {yaml_n} YAML and {clp_n} .clp files, "
+          f"{stats['rules']} rules loaded in CLIPS, no problems{extra} "
+          f"({time.perf_counter() - t0:.2f} s)")
+    return 0
+
+
+# ---------------------------------------------------------------------------
+# kb load
+
+
+def load_summary(engine, kb) -> dict:
+    out = engine.summary()
+    out["rules_by_file"] = {k: v for k, v in engine.rules_by_file.items()}
+    if kb is not None:
+        fam: dict[str, int] = {}
+        for node in kb.taxonomy.nodes.values():
+            fam[node.family] = fam.get(node.family, 0) + 1
+        out["kb"] = str(kb.root)
+        out["taxonomy_nodes"] = len(kb.taxonomy.nodes)
+        out["taxonomy_by_family"] = fam
+        out["causal_links"] = len(kb.causal)
+        out["operators"] = len(kb.operators)
+    return out
+
+
+def cmd_load(args) -> int:
+    engine, kb = _load_engine(args.path, args.trust)
+    summary = load_summary(engine, kb)
+    if args.json:
+        print(json.dumps(summary, indent=2))
+        return 0
+    title = f"KB {summary['kb']}" if kb is not None else f"CLIPS program {args.path}"
+    print(f"{title}: loaded into CLIPS")
+    print(f"  files ({len(summary['files'])}):")
+    for f, rules in summary["rules_by_file"].items():
+        print(f"    {f}  ({len(rules)} rules)")
+    print(f"  templates ({len(summary['templates'])}): {', '.join(summary['templates']) or '-'}")
+    print(f"  rules ({len(summary['rules'])})")
+    if summary["functions"]:
+        print(f"  deffunctions ({len(summary['functions'])}): {', '.join(summary['functions'])}")
+    if summary["globals"]:
+        print(f"  globals ({len(summary['globals'])}): {', '.join(summary['globals'])}")
+    total = sum(summary["facts"].values())
+    print(f"  facts ({total}):")
+    for name, n in summary["facts"].items():
+        print(f"    {name:<22} {n}")
+    if kb is not None:
+        fams = ", ".join(f"{k} {v}" for k, v in summary["taxonomy_by_family"].items())
+        print(f"  taxonomy nodes: {summary['taxonomy_nodes']} ({fams})")
+        print(f"  causal links: {summary['causal_links']}")
+        print(f"  operators: {summary['operators']}")
+    return 0
+
+
+# ---------------------------------------------------------------------------
+# kb show
+
+
+def _dot_quote(s: str) -> str:
+    return '"' + str(s).replace("\\", "\\\\").replace('"', '\\"') + '"'
+
+
+def show_taxonomy(kb, fmt: str) -> str:
+    tax = kb.taxonomy
+    if fmt == "json":
+        return json.dumps([{"name": n.name, "parent": n.parent, "family": n.family, "level": n.level,
+                            "label": n.label, "description": n.description,
+                            "attributes": [dict(s) for s in (n.attribute_sets or ())]}
+                           for n in tax.nodes.values()], indent=2) + "\n"
+    if fmt == "dot":
+        out = ["digraph taxonomy {", "  rankdir=LR;", "  node [shape=box, fontsize=10];"]
+        for n in tax.nodes.values():
+            out.append(f"  {_dot_quote(n.name)} [tooltip={_dot_quote(n.description)}];")
+        for n in tax.nodes.values():
+            if n.parent:
+                out.append(f"  {_dot_quote(n.parent)} -> {_dot_quote(n.name)};")
+        out.append("}")
+        return "\n".join(out) + "\n"
+    lines = []
+
+    def walk(name: str, depth: int) -> None:
+        n = tax.nodes[name]
+        attrs = "; ".join(", ".join(f"{a}={v}" for a, v in s.items()) for s in (n.attribute_sets or ()) if s)
+        lines.append(f"{'  ' * depth}{n.name} [{n.level}]  {n.description}" + (f"  {{{attrs}}}" if attrs else ""))
+        for child in tax.children(name):
+            walk(child, depth + 1)
+
+    for root in tax.roots():
+        walk(root, 0)
+    return "\n".join(lines) + "\n"
+
+
+def show_causal(kb, fmt: str) -> str:
+    from engine.causal import CausalGraph, to_dot
+
+    if fmt == "dot":
+        return to_dot(CausalGraph.from_kb(kb))
+    if fmt == "json":
+        return json.dumps([{"cause": l.cause, "effect": l.effect, "weight": l.weight,
+                            "description": l.description,
+                            "supports": [str(e) for e in l.supports],
+                            "excludes": [str(e) for e in l.excludes]} for l in kb.causal], indent=2) + "\n"
+    lines = []
+    width = max((len(l.cause) + len(l.effect) for l in kb.causal), default=0) + 4
+    for l in kb.causal:
+        edge = f"{l.cause} -> {l.effect}"
+        ev = ""
+        if l.supports:
+            ev += "  supports " + ", ".join(str(e) for e in l.supports)
+        if l.excludes:
+            ev += "  excludes " + ", ".join(str(e) for e in l.excludes)
+        lines.append(f"{edge:<{width}} w={l.weight:<4g} {l.description}{ev}")
+    return "\n".join(lines) + "\n"
+
+
+_DOC_RE = re.compile(r'\(defrule \S+\s+"((?:[^"\\]|\\.)*)"')
+
+
+def rule_table(engine) -> dict[str, list[dict]]:
+    """Rules per file with their documentation string and salience."""
+    out: dict[str, list[dict]] = {}
+    texts = {r.name: str(r) for r in engine.env.rules()}
+    for path, names in engine.rules_by_file.items():
+        rows = []
+        for name in names:
+            text = texts.get(name, "")
+            doc = _DOC_RE.match(text)
+            sal = re.search(r"\(declare \(salience ([^)]+)\)\)", text)
+            lhs, _, rhs = text.partition(" => ")
+            reads = sorted(set(re.findall(r"(?:^|\s|<-\s)\((?!declare|not |test |and |or |exists |forall )([a-z][\w-]*)[\s)]",
+                                          lhs.split('"', 2)[-1] if doc else lhs)))
+            writes = sorted(set(re.findall(r"\(assert \(([a-z][\w-]*)", rhs)))
+            rows.append({"name": name, "doc": " ".join(doc.group(1).split()) if doc else "",
+                         "salience": sal.group(1) if sal else "0", "reads": reads, "asserts": writes})
+        out[path] = rows
+    return out
+
+
+def show_rules(engine, fmt: str) -> str:
+    table = rule_table(engine)
+    if fmt == "json":
+        return json.dumps(table, indent=2) + "\n"
+    if fmt == "dot":
+        out = ["digraph rules {", "  rankdir=LR;", "  node [fontsize=10];"]
+        templates: set[str] = set()
+        for i, (path, rows) in enumerate(table.items()):
+            out.append(f"  subgraph cluster_{i} {{")
+            out.append(f"    label={_dot_quote(Path(path).name)};")
+            for row in rows:
+                out.append(f"    {_dot_quote(row['name'])} [shape=ellipse, tooltip={_dot_quote(row['doc'])}];")
+            out.append("  }")
+            for row in rows:
+                for t in row["reads"]:
+                    templates.add(t)
+                    out.append(f"  {_dot_quote('T:' + t)} -> {_dot_quote(row['name'])} [color=gray];")
+                for t in row["asserts"]:
+                    templates.add(t)
+                    out.append(f"  {_dot_quote(row['name'])} -> {_dot_quote('T:' + t)};")
+        for t in sorted(templates):
+            out.append(f"  {_dot_quote('T:' + t)} [shape=box, label={_dot_quote(t)}];")
+        out.append("}")
+        return "\n".join(out) + "\n"
+    lines = []
+    for path, rows in table.items():
+        lines.append(f"{path} ({len(rows)} rules)")
+        for row in rows:
+            lines.append(f"  {row['name']}  [salience {row['salience']}]")
+            if row["doc"]:
+                lines.append(f"      {row['doc']}")
+    return "\n".join(lines) + "\n"
+
+
+def cmd_show(args) -> int:
+    from kb.loader import load_kb
+
+    if args.what == "rules":
+        engine, _ = _load_engine(args.path, args.trust)
+        sys.stdout.write(show_rules(engine, args.format))
+        return 0
+    if args.path is not None and not Path(args.path).is_dir():
+        raise KBError("expected a KB folder", path=str(args.path), code="KB240")
+    kb = load_kb(args.path)
+    text = show_taxonomy(kb, args.format) if args.what == "taxonomy" else show_causal(kb, args.format)
+    sys.stdout.write(text)
+    return 0
+
+
+# ---------------------------------------------------------------------------
+# kb shell
+
+# CLIPS commands the shell accepts besides the safe functions: they inspect or
+# change the environment only.
+SHELL_COMMANDS = frozenset({
+    "run", "reset", "clear", "facts", "agenda", "rules", "assert", "retract", "modify",
+    "duplicate", "halt", "watch", "unwatch", "matches", "refresh", "ppdefrule", "ppdeftemplate",
+    "ppdeffacts", "ppdeffunction", "ppdefglobal", "list-defrules", "list-deftemplates",
+    "list-deffacts", "list-deffunctions", "list-defglobals", "undefrule", "undeffacts",
+    "undeftemplate", "undeffunction", "set-strategy", "get-strategy", "focus", "printout",
+    "show-defglobals", "bind", "exit",
+})
+
+
+def _balanced(text: str) -> int:
+    """Open parentheses left in ``text`` (strings and comments skipped)."""
+    depth, i, n = 0, 0, len(text)
+    while i < n:
+        c = text[i]
+        if c == '"':
+            i += 1
+            while i < n and text[i] != '"':
+                i += 2 if text[i] == "\\" else 1
+        elif c == ";":
+            while i < n and text[i] != "\n":
+                i += 1
+        elif c == "(":
+            depth += 1
+        elif c == ")":
+            depth -= 1
+        i += 1
+    return depth
+
+
+class Shell:
+    """The ``kb shell`` loop over one engine; :meth:`execute` runs one input."""
+
+    CONSTRUCTS = ("defrule", "deftemplate", "deffacts", "deffunction", "defglobal",
+                  "defgeneric", "defmethod", "defmodule", "defclass", "definstances", "defmessage-handler")
+
+    def __init__(self, engine, *, trust: bool = False, out=sys.stdout):
+        self.engine = engine
+        self.trust = trust
+        self.out = out
+        self.done = False
+
+    def execute(self, text: str) -> None:
+        from engine.errors import CallbackError, ClipsError, EngineError
+
+        import clips
+
+        stripped = text.strip()
+        if not stripped:
+            return
+        if re.fullmatch(r"\(\s*exit\s*(\d+\s*)?\)", stripped):
+            self.done = True
+            return
+        if not self.trust:
+            diags = self.engine.check_text(stripped, "<shell>", extra=SHELL_COMMANDS)
+            if diags:
+                for d in diags:
+                    self.out.write(f"{d}\n")
+                return
+        head = re.match(r"\(\s*([^\s()]+)", stripped)
+        name = head.group(1) if head else ""
+        try:
+            m = re.fullmatch(r"\(\s*run(?:\s+(-?\d+))?\s*\)", stripped)
+            if m:
+                n = self.engine.run(int(m.group(1)) if m.group(1) else None)
+                self._flush()
+                self.out.write(f"{n} rules fired\n")
+                return
+            if re.fullmatch(r"\(\s*reset\s*\)", stripped):
+                self.engine.reset()  # and the KB facts again, as a load would
+                self._flush()
+                return
+            if name in self.CONSTRUCTS:
+                self.engine.build(stripped, trust=True)
+                self._flush()
+                return
+            value = self.engine.env.eval(stripped)
+            self._flush()
+            if value is not None and not (isinstance(value, str) and str(value) == "" and name in ("facts", "agenda")):
+                self.out.write(_clips_repr(value) + "\n")
+        except (ClipsError, CallbackError, EngineError) as exc:
+            self._flush()
+            self.out.write(f"{exc}\n")
+        except clips.CLIPSError as exc:
+            text_out = self.engine.take_output()
+            self.out.write(text_out if text_out.strip() else f"[ERROR] {exc}\n")
+
+    def _flush(self) -> None:
+        text = self.engine.take_output()
+        if text:
+            self.out.write(text if text.endswith("\n") else text + "\n")
+
+    def loop(self, stream) -> None:
+        interactive = stream.isatty()
+        buf = ""
+        while not self.done:
+            if interactive:
+                self.out.write("CLIPS> " if not buf else "  ... ")
+                self.out.flush()
+            line = stream.readline()
+            if not line:
+                if buf.strip():
+                    self.execute(buf)
+                break
+            buf += line
+            if _balanced(buf) > 0:
+                continue
+            # One line may hold several top-level forms.
+            for form in _split_forms(buf):
+                self.execute(form)
+                if self.done:
+                    break
+            buf = ""
+            self.out.flush()
+
+
+def _split_forms(text: str) -> list[str]:
+    forms, depth, start, i, n = [], 0, None, 0, len(text)
+    while i < n:
+        c = text[i]
+        if c == '"':
+            i += 1
+            while i < n and text[i] != '"':
+                i += 2 if text[i] == "\\" else 1
+        elif c == ";":
+            while i < n and text[i] != "\n":
+                i += 1
+            continue
+        elif c == "(":
+            if depth == 0:
+                start = i
+            depth += 1
+        elif c == ")":
+            depth -= 1
+            if depth == 0 and start is not None:
+                forms.append(text[start:i + 1])
+                start = None
+        elif depth == 0 and not c.isspace():
+            j = i
+            while j < n and not text[j].isspace() and text[j] not in "()":
+                j += 1
+            forms.append(text[i:j])  # a bare symbol or ?*global*
+            i = j
+            continue
+        i += 1
+    return forms
+
+
+def _clips_repr(value) -> str:
+    from engine.clips_engine import format_value
+
+    if isinstance(value, (list, tuple)):
+        return "(" + " ".join(_clips_repr(v) for v in value) + ")"
+    if hasattr(value, "index") and hasattr(value, "template"):
+        return f"<Fact-{value.index}>"
+    if isinstance(value, str) and type(value) is str:
+        return '"' + value.replace("\\", "\\\\").replace('"', '\\"') + '"'
+    return format_value(value)
+
+
+def cmd_shell(args) -> int:
+    engine, kb = _load_engine(args.path, args.trust)
+    what = f"KB {kb.root}" if kb is not None else f"{args.path}"
+    interactive = sys.stdin.isatty()
+    if interactive:
+        print(f"cellsup kb shell: {what} loaded ({len(engine.rules())} rules, "
+              f"{len(engine.facts())} facts). (exit) or end of input to leave.")
+    Shell(engine, trust=args.trust).loop(sys.stdin)
+    return 0
