@@ -12,6 +12,8 @@ The format::
 
     plan: pick-and-place-demo          # plan name
     description: Fig. 17 of the paper   # optional
+    initial_state:                      # the world model when the plan starts
+      - [part-at, part-1, feeder-1]
     root:
       id: pick-and-place                # unique within the plan
       operator: pick-and-place          # an operator of kb/operators.yaml
@@ -66,7 +68,7 @@ Literal = tuple  # ("holding", "robot-1", "part-1"): relation then arguments
 
 _NODE_KEYS = {"id", "operator", "operands", "resources", "intended_effects", "children",
               "description", "max_retries"}
-_TOP_KEYS = {"plan", "description", "cell", "root"}
+_TOP_KEYS = {"plan", "description", "cell", "initial_state", "root"}
 _NAME = re.compile(r"^[A-Za-z][A-Za-z0-9_.\-]*$")
 
 
@@ -130,6 +132,7 @@ class Plan:
     description: str = ""
     cell: str = ""
     path: str = "<plan>"
+    initial_state: list[Literal] = field(default_factory=list)
 
     def walk(self) -> Iterator[PlanNode]:
         return self.root.walk()
@@ -149,7 +152,8 @@ class Plan:
                     "intended_effects": [list(e) for e in n.intended_effects],
                     "group": n.group, "children": [conv(c) for c in n.children]}
         return {"plan": self.name, "description": self.description, "cell": self.cell,
-                "path": self.path, "root": conv(self.root)}
+                "path": self.path, "initial_state": [list(e) for e in self.initial_state],
+                "root": conv(self.root)}
 
 
 def ground(literal: tuple, operands: Mapping[str, str]) -> tuple:
@@ -220,7 +224,8 @@ def _literal(ctx: _Ctx, node: yaml.Node, what: str) -> tuple | None:
         parts = [_scalar(n) for n in node.value]
     else:
         v = _scalar(node)
-        parts = v.split() if isinstance(v, str) else [None]
+        # "(at robot-1 feeder-1)" as in kb/operators.yaml, or "at robot-1 feeder-1"
+        parts = v.replace("(", " ").replace(")", " ").split() if isinstance(v, str) else [None]
     if not parts or any(not isinstance(p, (str, int, float)) or isinstance(p, bool) for p in parts) \
             or not isinstance(parts[0], str):
         ctx.err(node, "PL114", f"{what}: a literal is [relation, arg, ...], got {_scalar(node) or 'a nested value'!r}")
@@ -393,6 +398,7 @@ def parse_plan(text: str, *, path: str = "<plan>", operators: Mapping[str, Any] 
     root = None
     name = ""
     desc = cell = ""
+    init: list[tuple] = []
     if top is not None:
         for req in ("plan", "root"):
             if req not in top:
@@ -403,12 +409,21 @@ def parse_plan(text: str, *, path: str = "<plan>", operators: Mapping[str, Any] 
             desc = str(_scalar(top["description"][1]) or "")
         if "cell" in top:
             cell = str(_scalar(top["cell"][1]) or "")
+        if "initial_state" in top:
+            yinit = top["initial_state"][1]
+            if not isinstance(yinit, yaml.SequenceNode):
+                ctx.err(yinit, "PL103", "initial_state must be a list of literals")
+            else:
+                for e in yinit.value:
+                    lit = _literal(ctx, e, "initial_state")
+                    if lit:
+                        init.append(lit)
         if "root" in top:
             root = _node(ctx, top["root"][1], None, 0, 0)
     if ctx.diags:
         raise PlanError(diagnostics=sorted(ctx.diags, key=lambda d: (d.line or 0, d.code)))
     assert root is not None
-    plan = Plan(name=name, root=root, description=desc, cell=cell, path=str(path))
+    plan = Plan(name=name, root=root, description=desc, cell=cell, path=str(path), initial_state=init)
     log.debug("loaded plan %s (%d nodes) from %s", name, sum(1 for _ in plan.walk()), path)
     return plan
 

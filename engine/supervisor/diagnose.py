@@ -1,0 +1,343 @@
+"""Failure diagnosis (paper §II-3, Fig. 3): confirm, classify at every level the evidence supports, explain.
+
+Given a :class:`Symptom` (what monitoring saw: a band breach, a controller
+fault, a precondition or an intended effect not met), the :class:`Diagnoser`
+
+1. confirms it: the signal-health readings (``ft-signal``, ``controller``)
+   and the discrete sensors are read again;
+2. turns the trace window (GET_BEHAVIOR) into features (``learning.features``)
+   and asserts them as ``feature`` facts with the ``sensor``, ``world`` and
+   ``deviation`` facts, then runs the learned rules of ``kb/learned`` together
+   with the hand-written diagnosis rules;
+3. reads back the ``classification`` facts (attribute values with their rule
+   and support) and the hand rules' ``diagnosis`` facts, maps the attribute
+   values to the deepest taxonomy nodes they identify, and gives the
+   diagnosis at every level reached: "deviation detected" < "approach-ungrasp
+   failure" < "collision" < "front collision, part moved";
+4. explains it with the causal graph against the evidence (sensors).
+
+A system fault (a controller that does not answer, a force sensor that drops
+out) is never reported as a collision: when the monitor or a hand rule says
+the signal or the controller is bad, that diagnosis wins and the learned
+classification of the (untrustworthy) force trace is set aside, with the
+reason recorded.
+"""
+from __future__ import annotations
+
+import logging
+from dataclasses import dataclass, field
+from typing import Any, Mapping
+
+import numpy as np
+
+from engine.causal import CausalGraph, explain
+from engine.plans import PlanNode
+
+__all__ = ["Symptom", "Diagnosis", "Diagnoser", "chain_to_dict", "SIGNAL_SENSORS"]
+
+log = logging.getLogger(__name__)
+
+#: Signal-health readings: anything but "ok" means the trace cannot be trusted.
+SIGNAL_SENSORS = {"ft-signal": "ok", "controller": "ok"}
+
+
+@dataclass
+class Symptom:
+    """What monitoring saw. ``kind``: deviation | fault | precondition | effect."""
+
+    kind: str
+    node: PlanNode
+    operation: str | None
+    breach: dict | None = None
+    fault: str | None = None              # taxonomy node of a ControllerFault
+    message: str = ""
+    unmet: list[tuple] = field(default_factory=list)
+    trace: np.ndarray | None = None
+    window: np.ndarray | None = None
+    sensors: dict[str, str] = field(default_factory=dict)
+    clips_episode: str | None = None      # the episode name the monitoring rules gave it
+    firings: list[Any] = field(default_factory=list)  # of the check that found it
+
+
+@dataclass
+class Diagnosis:
+    """The diagnosis of one failure episode, at the depth the evidence supports."""
+
+    episode: str
+    node: str
+    operation: str | None
+    confirmed: bool = True
+    attributes: dict[str, str] = field(default_factory=dict)
+    classifications: list[dict] = field(default_factory=list)
+    failure: str | None = None            # deepest taxonomy node reached
+    also: list[str] = field(default_factory=list)   # other deepest nodes that hold (part-moved ...)
+    family: str | None = None
+    level: int = 0                        # detail level reached (0 = "deviation detected")
+    levels: list[str] = field(default_factory=list)
+    source: str = "none"                  # learned | hand | monitor | operator | none
+    support: float | None = None
+    causes: list[dict] = field(default_factory=list)
+    firings: list[Any] = field(default_factory=list)
+    set_aside: str = ""                   # why a learned classification was not used
+    needs_operator: bool = False
+    reason: str = ""
+    features: dict[str, float] = field(default_factory=dict)
+
+    @property
+    def summary(self) -> str:
+        return self.levels[-1] if self.levels else "deviation detected"
+
+    @property
+    def path(self) -> list[str]:
+        return list(self._path)
+
+    _path: list[str] = field(default_factory=list, repr=False)
+
+    def to_dict(self) -> dict:
+        return {"episode": self.episode, "node": self.node, "operation": self.operation,
+                "confirmed": self.confirmed, "attributes": dict(self.attributes),
+                "failure": self.failure, "also": list(self.also), "family": self.family,
+                "level": self.level, "levels": list(self.levels), "taxonomy_path": list(self._path),
+                "source": self.source, "support": self.support, "summary": self.summary,
+                "causes": list(self.causes), "set_aside": self.set_aside,
+                "needs_operator": self.needs_operator, "reason": self.reason,
+                "classifications": [dict(c) for c in self.classifications]}
+
+
+def chain_to_dict(chain: Any) -> dict:
+    """An ``engine.causal.Chain`` as plain data for the journal and JSON."""
+    links = []
+    for lj in getattr(chain, "links", []) or []:
+        links.append({"cause": getattr(lj, "cause", None), "effect": getattr(lj, "effect", None),
+                      "status": getattr(lj, "status", None),
+                      "evidence": [str(e) for e in (getattr(lj, "evidence", None) or [])]})
+    return {"nodes": list(getattr(chain, "nodes", [])), "score": float(getattr(chain, "score", 0.0)),
+            "links": links}
+
+
+class Diagnoser:
+    """Classify and explain failures with the engine's rules and the causal graph.
+
+    ``min_support``: a learned classification whose rules cover fewer training
+    examples than this is not trusted alone (the operator is asked).
+    """
+
+    def __init__(self, kb: Any, engine: Any, *, feature_extractor: Any = None, graph: Any = None,
+                 min_support: float = 3.0, max_causes: int = 5) -> None:
+        self.kb = kb
+        self.engine = engine
+        self.graph = graph if graph is not None else CausalGraph.from_kb(kb)
+        self.min_support = float(min_support)
+        self.max_causes = max_causes
+        self._fx = feature_extractor
+
+    # -- helpers
+    def _extractor(self, operation: str | None):
+        if self._fx is not None:
+            return self._fx
+        from learning.features import FeatureExtractor
+
+        spec = self.kb.domain_for(operation) if operation else None
+        fs = getattr(spec, "features", None)
+        if fs is not None:
+            return FeatureExtractor(n_windows=fs.n_windows, slopes=fs.slopes, monotonicity=fs.monotonicity)
+        return FeatureExtractor()
+
+    def _levels(self, symptom: Any, path: list[str], also: list[str]) -> list[str]:
+        """Readable diagnoses from the least to the most detailed."""
+        tax = self.kb.taxonomy
+        operation = symptom.operation if symptom is not None else None
+        sensory = symptom is None or symptom.kind in ("deviation", "fault")
+        levels = ["deviation detected"] if sensory else []
+        skip = {"deviation-detected"}
+        op_node = f"{operation}-failure" if operation else None
+        if path and path[0] == "execution-failure" and sensory:
+            levels.append(tax[op_node].title if op_node in tax else f"{operation} failure")
+            skip.add(op_node)
+        for name in path[1:] if path and path[0] == "execution-failure" else path:
+            if name not in skip:
+                levels.append(tax[name].title)
+        if also:
+            levels[-1] = levels[-1] + ", " + ", ".join(tax[a].title for a in also)
+        return levels or ["deviation detected"]
+
+    def explain(self, failure: str, evidence: Mapping[str, str]) -> list[dict]:
+        """Ranked causal chains for ``failure`` given sensor ``evidence``."""
+        try:
+            ex = explain(self.graph, failure, dict(evidence))
+        except Exception as exc:  # an explanation failing must not hide the diagnosis
+            log.warning("causal explanation of %s failed: %s", failure, exc)
+            return []
+        return [chain_to_dict(c) for c in list(getattr(ex, "chains", []))[: self.max_causes]]
+
+    # -- the diagnosis
+    def _generic(self, name: str) -> bool:
+        """A node that says only that something deviated (no classification behind it)."""
+        tax = self.kb.taxonomy
+        node = tax[name]
+        if node.parent is None or name == "deviation-detected":
+            return True
+        return node.parent == "deviation-detected" and not (node.attributes or node.attribute_sets) \
+            and name.endswith("-failure")
+
+    def diagnose(self, episode: str, symptom: Symptom) -> Diagnosis:
+        """Diagnose one failure (``episode`` is its name in the engine's facts).
+
+        The engine's firings for it (with those of the discrete check that
+        found it, if any) are in ``Diagnosis.firings``.
+        """
+        tax = self.kb.taxonomy
+        d = Diagnosis(episode=episode, node=symptom.node.id, operation=symptom.operation)
+        sensors = dict(symptom.sensors)
+        eng = self.engine
+        eng.clear_firings()
+        facts: list[tuple[str, dict]] = []
+        if symptom.kind == "deviation":
+            b = symptom.breach or {}
+            facts.append(("deviation", {"episode": episode, "node": symptom.node.id,
+                                        "operation": symptom.operation or "none", "kind": "sensory",
+                                        "channel": str(b.get("channel")), "sample": int(b.get("sample") or 0),
+                                        "amount": float(b.get("amount") or 0.0)}))
+        elif symptom.kind == "fault":
+            channel = "ft-signal" if (symptom.fault or "").startswith("ft-") else "controller"
+            facts.append(("deviation", {"episode": episode, "node": symptom.node.id,
+                                        "operation": symptom.operation or "none", "kind": "signal",
+                                        "channel": channel, "literal": [str(symptom.fault)]}))
+            if symptom.fault in tax:
+                # The cell itself said what failed (a typed controller fault).
+                facts.append(("diagnosis", {"episode": episode, "failure": symptom.fault,
+                                            "level": int(tax[symptom.fault].level), "source": "hand",
+                                            "reason": f"the cell reported: {symptom.message}"[:200]}))
+        window = symptom.window
+        if window is not None and symptom.kind == "deviation" and np.all(np.isfinite(window)):
+            fx = self._extractor(symptom.operation)
+            X = fx.transform(np.asarray(window, dtype=float)[None, :, :])[0]
+            d.features = {n: float(v) for n, v in zip(fx.names_, X)}
+            facts.extend(("feature", {"episode": episode, "name": n, "value": float(v)})
+                         for n, v in d.features.items())
+        if facts:
+            eng.assert_facts(facts)
+        eng.run()
+        d.firings = list(symptom.firings) + list(eng.firings)
+        cls = [f for f in eng.facts("classification") if str(f.get("episode")) == episode]
+        diags = [f for f in eng.facts("diagnosis") if str(f.get("episode")) == episode]
+        d.classifications = [{k: v for k, v in f.items() if not k.startswith("__")} for f in cls]
+
+        # Attribute values: per attribute, the conclusion with the most support.
+        best: dict[str, dict] = {}
+        for f in cls:
+            a = str(f.get("attribute"))
+            if a not in best or float(f.get("support") or 0) > float(best[a].get("support") or 0):
+                best[a] = f
+        d.attributes = {a: str(f.get("value")) for a, f in best.items()}
+        supports = [float(f.get("support") or 0) for f in best.values()]
+        d.support = min(supports) if supports else None
+
+        names = {str(f["failure"]) for f in diags if str(f.get("failure")) in tax}
+        source_of = {}
+        for f in diags:
+            source_of.setdefault(str(f.get("failure")), str(f.get("source")))
+        deepest = [n for n in names if not any(o != n and tax.is_a(o, n) for o in names)]
+        specific = [n for n in deepest if not self._generic(n)]
+        system = [n for n in specific if tax[n].family == "system-fault"]
+        if d.attributes and (system or symptom.kind == "fault"):
+            d.set_aside = (f"learned classification {d.attributes} set aside: the force signal or the "
+                           "controller is not trustworthy")
+        if system:
+            primary = sorted(system, key=lambda n: (-tax[n].level, n))[0]
+            self._set(d, primary, [], source_of.get(primary, "hand"), None, symptom)
+            d.reason = self._reason(diags, primary) or "system fault"
+        elif specific:
+            order = {"hand": 0, "operator": 1, "learned": 2}
+            # Execution failures first (what happened), then the other families (why).
+            ranked = sorted(specific, key=lambda n: (tax[n].family != "execution-failure", -tax[n].level,
+                                                     order.get(source_of.get(n, ""), 3), n))
+            primary = ranked[0]
+            also = [n for n in ranked[1:] if tax[n].family == "execution-failure"]
+            src = source_of.get(primary, "hand")
+            self._set(d, primary, also, src, d.support if src == "learned" else None, symptom)
+            d.reason = self._reason(diags, primary) or ""
+            if src == "learned" and d.support is not None and d.support < self.min_support:
+                d.needs_operator = True
+                d.reason = f"classification support {d.support:g} below {self.min_support:g}"
+        elif d.attributes.get("behavior") == "normal":
+            d.confirmed = False
+            d.source = "learned"
+            d.levels = ["deviation detected", "not confirmed: the learned rules classify the trace as normal"]
+            d.reason = "the learned rules classify the trace as normal behaviour"
+            return d
+        else:
+            generic = sorted(deepest, key=lambda n: -tax[n].level)
+            self._set(d, generic[0], [], source_of.get(generic[0], "hand"), d.support, symptom) if generic \
+                else None
+            if not generic:
+                d.levels = ["deviation detected"]
+            d.needs_operator = True
+            d.reason = ("the rules could not classify this failure" if not d.attributes else
+                        f"attributes {d.attributes} identify no taxonomy node")
+        if d.failure and not self._generic(d.failure):
+            d.causes = self.explain(d.failure, sensors)
+        return d
+
+    @staticmethod
+    def _reason(diags: list[dict], name: str) -> str | None:
+        for f in diags:
+            if str(f.get("failure")) == name and f.get("reason"):
+                return str(f["reason"])
+        return None
+
+    def apply_answer(self, d: Diagnosis, answer: Any, symptom: Symptom) -> None:
+        """Take the operator's classification (a taxonomy path) into the diagnosis."""
+        if not answer.classification:
+            return
+        tax = self.kb.taxonomy
+        sensors = symptom.sensors
+        self._set(d, answer.failure, [], "operator", None, symptom)
+        d.confirmed = True
+        d.needs_operator = False
+        d.attributes = dict(answer.attributes) or self.attributes_of(answer.failure, d.operation)
+        d.reason = "classified by the operator"
+        d.causes = self.explain(answer.failure, sensors)
+        if answer.explanation:
+            # The operator's cause goes first; the graph's chains stay as alternatives.
+            mine = [c for c in d.causes if c["nodes"] and c["nodes"][0] == answer.explanation]
+            rest = [c for c in d.causes if c not in mine]
+            if not mine:
+                mine = [{"nodes": [answer.explanation, answer.failure], "score": 1.0,
+                         "links": [{"cause": answer.explanation, "effect": answer.failure,
+                                    "status": "operator", "evidence": []}]}]
+            d.causes = mine + rest
+        _ = tax
+
+    def attributes_of(self, failure: str, operation: str | None) -> dict[str, str]:
+        """Classification attribute values that a taxonomy node (and its ancestors) stand for."""
+        tax = self.kb.taxonomy
+        out: dict[str, str] = {}
+        spec = self.kb.domain_for(operation) if operation else None
+        for name in tax.path(failure):
+            node = tax[name]
+            sets = node.attribute_sets or ((node.attributes,) if node.attributes else ())
+            chosen = None
+            for s in sets:
+                if spec is None or all(a in spec.attributes and v in spec.attributes[a] for a, v in s.items()):
+                    chosen = s
+                    break
+            if chosen:
+                out.update(chosen)
+        if out and "behavior" not in out and spec is not None and "behavior" in spec.attributes:
+            out["behavior"] = "failure"
+        return out
+
+    # -- internals
+    def _set(self, d: Diagnosis, failure: str, also: list[str], source: str, support, symptom) -> None:
+        tax = self.kb.taxonomy
+        d.failure = failure
+        d.also = [a for a in also if a != failure]
+        d.family = tax[failure].family
+        d._path = tax.path(failure)
+        d.levels = self._levels(symptom, d._path, d.also)
+        d.level = len(d.levels) - 1
+        d.source = source
+        d.support = support
+
+

@@ -1,0 +1,585 @@
+"""The dispatcher: runs a hierarchical plan, monitors it, and drives diagnosis and recovery (paper §II).
+
+:class:`Supervisor` walks the plan tree (Fig. 17) depth first. For each node:
+
+1. **discrete monitoring before**: the node's preconditions (the operator's,
+   grounded with the node's operands) are asserted as ``condition`` facts and
+   a ``monitor-request`` asks the monitoring rules to check them against the
+   world model (Fig. 1);
+2. **execution**: a primitive is executed through the cell port (frame slots
+   and methods only) while the low-level monitor checks every force/torque
+   sample against the operation's nominal band; a deviation stops the guarded
+   move. A composite node runs its children stage by stage (the nodes of a
+   ``concurrent:`` stage are dispatched together: all are ``running`` at once;
+   the simulated cell is one process, so they execute one after the other);
+3. **discrete monitoring after**: the operator's expected sensor readings are
+   read through the frames; when they hold, the add/delete effects update the
+   world model; the intended effects are then confirmed by the monitoring
+   rules;
+4. on a failure: **diagnosis** (:mod:`.diagnose`), the **operator** when the
+   rules cannot classify with enough support (:mod:`.operator`), then
+   **recovery** (:mod:`.recover`): the chosen strategy runs as a supervised
+   sub-plan and the node is retried, at most ``max_retries`` times. When a
+   level cannot classify, explain or recover, the failure goes up to the
+   parent with its context, and from the top to the operator with a
+   replan/reschedule request. The nominal plan is never altered.
+
+Every step is journalled (:mod:`engine.journal`); ``observer(kind, text, data)``
+gets a readable account as it goes.
+"""
+from __future__ import annotations
+
+import logging
+import time
+from dataclasses import dataclass, field
+from typing import Any, Callable
+
+import numpy as np
+
+from engine.plans import Plan, PlanNode, ground
+from engine.supervisor.cellport import CellPort, Execution, FramePort
+from engine.supervisor.diagnose import Diagnoser, Diagnosis, Symptom
+from engine.supervisor.operator import AbsentOperator, OperatorAnswer, OperatorQuestion
+from engine.supervisor.recover import STRATEGY_ASKS_OPERATOR, Choice, Proposal, Recoverer
+from engine.supervisor.world import WorldModel
+
+__all__ = ["Supervisor", "RunReport", "FailureReport"]
+
+log = logging.getLogger(__name__)
+
+
+@dataclass
+class FailureReport:
+    """One failure episode as the user sees it (``report.json``, ``--json``)."""
+
+    episode: str
+    node: str
+    operation: str | None
+    kind: str
+    event: int                        # journal event id: `cellsup explain --event ID`
+    detection: dict | None
+    diagnosis: dict
+    recoveries: list[dict] = field(default_factory=list)
+    outcome: str = "pending"          # recovered | escalated | not-confirmed
+    operator: dict | None = None
+    escalated_from: str | None = None
+
+    def to_dict(self) -> dict:
+        return {"episode": self.episode, "node": self.node, "operation": self.operation,
+                "kind": self.kind, "event": self.event, "detection": self.detection,
+                "classification": self.diagnosis.get("levels"),
+                "failure": self.diagnosis.get("failure"), "family": self.diagnosis.get("family"),
+                "attributes": self.diagnosis.get("attributes"), "source": self.diagnosis.get("source"),
+                "support": self.diagnosis.get("support"),
+                "explanation": self.diagnosis.get("causes", [])[:3],
+                "recoveries": self.recoveries, "outcome": self.outcome, "operator": self.operator,
+                "escalated_from": self.escalated_from}
+
+
+@dataclass
+class RunReport:
+    """What happened in one supervised run of a plan."""
+
+    plan: str
+    run: int
+    status: str                        # succeeded | recovered | escalated
+    states: dict[str, str]
+    failures: list[FailureReport]
+    journal: str
+    duration_s: float
+    escalation: dict | None = None
+    relearned: list[dict] = field(default_factory=list)
+
+    def to_dict(self) -> dict:
+        return {"plan": self.plan, "run": self.run, "status": self.status, "states": self.states,
+                "failures": [f.to_dict() for f in self.failures], "journal": self.journal,
+                "duration_s": round(self.duration_s, 3), "escalation": self.escalation,
+                "relearned": self.relearned}
+
+
+@dataclass
+class _Failure:
+    """A failure travelling up the plan hierarchy."""
+
+    symptom: Symptom
+    diagnosis: Diagnosis
+    report: FailureReport
+    clips_episode: str
+    stage: int = 0          # the parent's stage where it happened (to resume there)
+
+
+class _Escalated(Exception):
+    def __init__(self, failure: _Failure):
+        self.failure = failure
+
+
+class Supervisor:
+    """Supervise plans on a cell seen through its frame system.
+
+    Parameters
+    ----------
+    kb : the ``KnowledgeBase`` (operators, strategies, taxonomy, causal links).
+    engine : an ``engine.clips_engine.Engine`` with the KB (and learned rules) loaded.
+    frames : the cell's ``FrameSystem`` (or pass ``port=``, a :class:`CellPort`).
+    journal : an :class:`engine.journal.Journal`.
+    bands : operation/profile name → ``learning.band.NominalBand``.
+    operator : an operator (``engine.supervisor.operator``); absent by default.
+    trainer : an :class:`engine.supervisor.train.Trainer` to turn operator answers into
+        examples and re-learn (optional).
+    max_retries : recovery attempts per node before escalating.
+    before_node : ``f(node, attempt)`` called before a primitive runs (the harness arms
+        provoked errors there; the supervisor itself never touches the simulator).
+    observer : ``f(kind, text, data)`` for a readable account as it goes.
+    """
+
+    def __init__(self, kb: Any, engine: Any, frames: Any = None, journal: Any = None, *,
+                 port: CellPort | None = None, bands: dict | None = None, operator: Any = None,
+                 trainer: Any = None, max_retries: int = 2, min_support: float = 3.0,
+                 seed: int | None = None, before_node: Callable | None = None,
+                 observer: Callable | None = None) -> None:
+        if port is None and frames is None:
+            raise ValueError("Supervisor needs the cell's frames (or a port)")
+        self.kb = kb
+        self.engine = engine
+        self.port: CellPort = port if port is not None else FramePort(frames)
+        self.journal = journal
+        self.bands = dict(bands or {})
+        self.operator = operator or AbsentOperator()
+        self.trainer = trainer
+        self.max_retries = int(max_retries)
+        self.seed = seed
+        self.before_node = before_node
+        self.observer = observer
+        self.world = WorldModel(engine)
+        self.diagnoser = Diagnoser(kb, engine, min_support=min_support)
+        self.recoverer = Recoverer(kb, engine)
+        self._run: int | None = None
+        self._plan: Plan | None = None
+        self._failures: list[FailureReport] = []
+        self._n_episodes = 0
+        self._n_questions = 0
+        self._relearned: list[dict] = []
+
+    # ------------------------------------------------------------------ helpers
+    def _say(self, kind: str, text: str, **data: Any) -> None:
+        log.info("%s: %s", kind, text)
+        if self.observer is not None:
+            self.observer(kind, text, data)
+
+    def _rec(self, kind: str, node: PlanNode | None = None, episode: str | None = None, **kw: Any) -> int:
+        if self.journal is None:
+            return 0
+        return self.journal.record(kind, run=self._run, node=node.id if node else None, episode=episode, **kw)
+
+    def _operator(self, name: str):
+        op = self.kb.operators.get(name)
+        if op is None:
+            raise KeyError(f"operator {name!r} is not in the KB")
+        return op
+
+    def _sensors(self) -> dict[str, str]:
+        readings = self.port.sensors()
+        self.world.sync_sensors(readings)
+        return readings
+
+    def _set_state(self, node: PlanNode, state: str, **data: Any) -> None:
+        self.world.set_state(node.id, state)
+        self._rec("node-state", node, state=state, operator=node.operator, **data)
+
+    # ------------------------------------------------------------------ running a plan
+    def run_plan(self, plan: Plan) -> RunReport:
+        """Supervise ``plan`` from its root; returns the :class:`RunReport`."""
+        t0 = time.perf_counter()
+        self._plan = plan
+        self._failures = []
+        self._relearned = []
+        if self.journal is not None:
+            self._run = self.journal.start_run(plan.name, seed=self.seed, path=plan.path)
+        self.world.add(plan.initial_state)
+        for n in plan.walk():
+            op = self.kb.operators.get(n.operator)
+            self.world.add_node(n.id, n.operator, n.parent.id if n.parent else None,
+                                getattr(op, "level", 1) or 1)
+        self._sensors()
+        self._say("run", f"plan {plan.name}: {sum(1 for _ in plan.walk())} nodes")
+        escalation = None
+        try:
+            self._node(plan.root, depth=0)
+            status = "recovered" if self._failures else "succeeded"
+        except _Escalated as esc:
+            status = "escalated"
+            escalation = self._escalate_to_operator(esc.failure)
+        states = self.world.states()
+        states = {n.id: states.get(n.id, "pending") for n in plan.walk()}
+        if self.journal is not None:
+            self.journal.finish_run(self._run, status, failures=len(self._failures))
+        self._say("run", f"plan {plan.name} {status}"
+                  + (f" after {len(self._failures)} failure(s)" if self._failures else ""))
+        return RunReport(plan=plan.name, run=self._run or 0, status=status, states=states,
+                         failures=list(self._failures),
+                         journal=str(getattr(self.journal, "path", "")), duration_s=time.perf_counter() - t0,
+                         escalation=escalation, relearned=list(self._relearned))
+
+    def _node(self, node: PlanNode, depth: int, *, recovery: bool = False) -> str:
+        """Run one node to success (returns its final state) or raise :class:`_Escalated`."""
+        op = self._operator(node.operator)
+        self._set_state(node, "running")
+        self._rec("node-dispatched", node, operator=node.operator, operands=node.operands,
+                  level=depth, recovery=recovery)
+        self._say("dispatch", f"{'  ' * depth}{node.id} ({node.operator})", node=node.id)
+        attempt = 0
+        tried: list[str] = []
+        resume = 0  # for a composite retried after a recovery: the stage to resume at
+        max_retries = node.max_retries if node.max_retries is not None else self.max_retries
+        while True:
+            failure: _Failure | None = None
+            # A composite resumed after a recovery is past its preconditions.
+            symptom = self._check(node, op, "before") if not resume else None
+            if symptom is None:
+                if node.is_primitive:
+                    symptom = self._execute(node, op, attempt)
+                else:
+                    try:
+                        resume = self._children(node, depth, resume, recovery)
+                    except _Escalated as esc:
+                        failure = esc.failure
+                        resume = esc.failure.stage
+            if symptom is None and failure is None:
+                symptom = self._confirm_effects(node, op)
+            if symptom is None and failure is None:
+                state = "recovered" if attempt else "succeeded"
+                self._set_state(node, state)
+                self._say("done", f"{'  ' * depth}{node.id} {state}", node=node.id)
+                return state
+            self.world.set_state(node.id, "failed")
+            if failure is None:
+                failure = self._diagnose(node, symptom, depth)
+            else:
+                failure = self._climb(node, failure, depth)
+            if recovery:
+                # Inside a recovery sub-plan there is no second recovery: the sub-plan fails.
+                failure.report.outcome = "escalated"
+                self._set_state(node, "escalated", episode=failure.report.episode)
+                raise _Escalated(failure)
+            if attempt >= max_retries:
+                self._say("escalate", f"{'  ' * depth}{node.id}: {attempt} recovery attempt(s) used up", node=node.id)
+                failure.report.outcome = "escalated"
+                self._set_state(node, "escalated", episode=failure.report.episode)
+                raise _Escalated(failure)
+            if not failure.diagnosis.confirmed:
+                attempt += 1
+                self._say("retry", f"{'  ' * depth}{node.id}: deviation not confirmed, retrying", node=node.id)
+                failure.report.outcome = "not-confirmed"
+                self._cleanup(failure, node)
+                continue
+            ok = self._recover(node, failure, tried, attempt + 1, depth)
+            self._cleanup(failure, node)
+            if not ok:
+                failure.report.outcome = "escalated"
+                self._set_state(node, "escalated", episode=failure.report.episode)
+                raise _Escalated(failure)
+            attempt += 1
+            self._set_state(node, "running", attempt=attempt)
+
+    def _children(self, node: PlanNode, depth: int, start: int, recovery: bool) -> int:
+        stages = node.stages()
+        for i, stage in enumerate(stages):
+            if i < start:
+                continue
+            if len(stage) > 1:
+                self._say("concurrent", f"{'  ' * (depth + 1)}dispatching together: "
+                          + ", ".join(n.id for n in stage), nodes=[n.id for n in stage])
+                for n in stage:
+                    self.world.set_state(n.id, "running")
+            for child in stage:
+                try:
+                    self._node(child, depth + 1, recovery=recovery)
+                except _Escalated as esc:
+                    esc.failure.stage = i
+                    raise
+        return len(stages)
+
+    # ------------------------------------------------------------------ monitoring
+    def _conditions(self, node: PlanNode, literals: list[tuple], kind: str) -> list[tuple[str, dict]]:
+        out = []
+        for lit in literals:
+            holds = "TRUE"
+            if lit and lit[0] == "not":
+                holds, lit = "FALSE", tuple(lit[1:])
+            if not lit or any(str(a).startswith("?") for a in lit):
+                log.debug("node %s: %s literal %s has unbound variables; not checked", node.id, kind, lit)
+                continue
+            out.append(("condition", {"node": node.id, "kind": kind, "relation": lit[0],
+                                      "args": list(lit[1:]), "holds": holds}))
+        return out
+
+    def _check(self, node: PlanNode, op: Any, phase: str) -> Symptom | None:
+        """Discrete monitoring through the monitoring rules; a Symptom when a literal fails."""
+        eng = self.engine
+        if phase == "before":
+            lits = [ground(l, node.operands) for l in op.preconditions]
+            kind = "precondition"
+        else:
+            lits = list(node.intended_effects) or [ground(l, node.operands) for l in op.intended_effects]
+            kind = "intended-effect"
+        conds = self._conditions(node, lits, kind)
+        if not conds:
+            return None
+        eng.assert_facts(conds + [("monitor-request", {"node": node.id, "phase": phase})])
+        eng.clear_firings()
+        eng.run()
+        firings = list(eng.firings)
+        devs = [f for f in eng.facts("deviation") if str(f.get("node")) == node.id and f.get("kind") == kind]
+        # The conditions were only for this check.
+        idx = [f["__index"] for f in eng.facts("condition") if str(f.get("node")) == node.id]
+        if idx:
+            eng.retract(idx)
+        if not devs:
+            return None
+        unmet = [tuple(str(x) for x in (d.get("literal") or [])) for d in devs]
+        sensors = self.world.sensors()
+        self._say("monitor", f"{node.id}: {kind} not met: " + "; ".join(" ".join(u) for u in unmet), node=node.id)
+        return Symptom(kind="precondition" if phase == "before" else "effect", node=node,
+                       operation=node.operator, unmet=unmet, sensors=sensors,
+                       message=f"{kind} not met", clips_episode=str(devs[0].get("episode")),
+                       firings=firings)
+
+    def _confirm_effects(self, node: PlanNode, op: Any) -> Symptom | None:
+        """Read the sensors the operator names; apply its effects when they agree; confirm."""
+        sensors = self._sensors()
+        expected = [(e.sensor, ground((str(e.value),), node.operands)[0]) for e in getattr(op, "sensors", []) or []]
+        wrong = [(s, v, sensors.get(s)) for s, v in expected if sensors.get(s) is not None and sensors.get(s) != v]
+        if not wrong:
+            self.world.apply([ground(l, node.operands) for l in op.add],
+                             [ground(l, node.operands) for l in op.delete])
+        else:
+            self._say("monitor", f"{node.id}: sensors disagree: "
+                      + ", ".join(f"{s}={got} (expected {v})" for s, v, got in wrong), node=node.id)
+        return self._check(node, op, "after")
+
+    def _execute(self, node: PlanNode, op: Any, attempt: int) -> Symptom | None:
+        if self.before_node is not None:
+            self.before_node(node, attempt)
+        band = self.bands.get(op.profile or node.operator) if op.profile else None
+        ex: Execution = self.port.execute(node, op, band)
+        self._last_execution = ex
+        if ex.ok:
+            if ex.trace is not None:
+                self._rec("trace", node, trace=self._trace_record(node, op, ex, band), samples=ex.samples)
+            return None
+        sensors = self._sensors()
+        kind = "fault" if ex.kind == "fault" else "deviation"
+        if ex.kind == "deviation":
+            b = ex.breach or {}
+            self._say("deviation", f"{node.id}: {b.get('channel')} left the band at sample {b.get('sample')} "
+                      f"(by {float(b.get('amount') or 0):.2f}); move stopped", node=node.id)
+        else:
+            self._say("fault", f"{node.id}: {ex.fault}: {ex.message}", node=node.id)
+        return Symptom(kind=kind, node=node, operation=node.operator, breach=ex.breach, fault=ex.fault,
+                       message=ex.message, trace=ex.trace, window=ex.window, sensors=sensors)
+
+    def _trace_record(self, node: PlanNode, op: Any, ex: Execution, band: Any) -> dict:
+        trace = ex.trace if ex.trace is not None else ex.window
+        rec: dict = {"operation": node.operator, "trace": trace}
+        if band is not None and trace is not None and getattr(band, "low", None) is not None:
+            n = min(len(band.low), len(trace))
+            rec.update(band_low=band.low[:n], band_high=band.high[:n], band_mean=band.mean[:n])
+        return rec
+
+    # ------------------------------------------------------------------ diagnosis
+    def _new_episode(self) -> str:
+        self._n_episodes += 1
+        return f"e{self._n_episodes}"
+
+    def _diagnose(self, node: PlanNode, symptom: Symptom, depth: int) -> _Failure:
+        episode = self._new_episode()
+        clips_ep = symptom.clips_episode or f"{node.id}-{episode}"
+        op = self.kb.operators.get(node.operator)
+        band = self.bands.get(op.profile) if op is not None and op.profile else None
+        ex = getattr(self, "_last_execution", None) if symptom.kind in ("deviation", "fault") else None
+        detection = dict(symptom.breach) if symptom.breach else (
+            {"unmet": [" ".join(u) for u in symptom.unmet]} if symptom.unmet else
+            {"fault": symptom.fault, "message": symptom.message})
+        trace = self._trace_record(node, op, ex, band) if ex is not None and (
+            ex.trace is not None or ex.window is not None) else None
+        dev = dict(symptom.breach, operation=node.operator) if symptom.breach else None
+        ev = self._rec("failure", node, episode, trace=trace, deviation=dev, symptom=symptom.kind,
+                       detection=detection, clips_episode=clips_ep)
+        d = self.diagnoser.diagnose(clips_ep, symptom)
+        d.episode = episode
+        report = FailureReport(episode=episode, node=node.id, operation=node.operator, kind=symptom.kind,
+                               event=ev, detection=detection, diagnosis=d.to_dict())
+        self._failures.append(report)
+        failure = _Failure(symptom, d, report, clips_ep)
+        if d.needs_operator:
+            self._ask(node, failure, reason=d.reason)
+        report.diagnosis = d.to_dict()
+        self._rec("diagnosis", node, episode, firings=d.firings,
+                  diagnosis={"failure": d.failure, "family": d.family, "level": d.level, "source": d.source,
+                             "summary": d.summary, "levels": d.levels, "causes": d.causes,
+                             "attributes": d.attributes, "support": d.support, "set_aside": d.set_aside,
+                             "also": d.also, "reason": d.reason, "confirmed": d.confirmed})
+        cause = d.causes[0]["nodes"][0] if d.causes and d.causes[0].get("nodes") else None
+        self._say("diagnosis", f"{'  ' * depth}{node.id}: " + " < ".join(d.levels)
+                  + (f", caused by {cause}" if cause else "") + f" [{d.source}]", node=node.id)
+        return failure
+
+    def _ask(self, node: PlanNode, failure: _Failure, *, reason: str, kind: str = "classify") -> OperatorAnswer:
+        d = failure.diagnosis
+        self._n_questions += 1
+        q = OperatorQuestion(episode=failure.report.episode, node=node.id, operation=failure.symptom.operation,
+                             kind=kind, number=self._n_questions, detection=failure.report.detection,
+                             proposed=list(d.path), support=d.support,
+                             causes=[c.get("nodes", []) for c in d.causes],
+                             strategies=list(getattr(self._operator(node.operator), "recovery", []) or []),
+                             reason=reason)
+        self._rec("operator-question", node, failure.report.episode, question=kind, reason=reason,
+                  proposed=d.path)
+        self._say("operator", f"{node.id}: asking the operator ({reason})", node=node.id)
+        answer = self.operator.ask(q)
+        self._rec("operator-answer", node, failure.report.episode, **answer.to_dict())
+        failure.report.operator = answer.to_dict()
+        if kind == "classify" and not answer.declined and answer.classification:
+            self.diagnoser.apply_answer(d, answer, failure.symptom)
+            self.engine.assert_fact("diagnosis", episode=failure.clips_episode, failure=answer.failure,
+                                    level=int(self.kb.taxonomy[answer.failure].level), source="operator",
+                                    reason="classified by the operator")
+            self._say("operator", f"{node.id}: operator says " + " > ".join(answer.classification)
+                      + (f", caused by {answer.explanation}" if answer.explanation else ""), node=node.id)
+            if self.trainer is not None and failure.symptom.window is not None and failure.symptom.operation:
+                info = self.trainer.add_operator_example(failure.symptom.operation, d.attributes,
+                                                         failure.symptom.window, failure.symptom.trace,
+                                                         episode=failure.report.episode)
+                self._rec("example-added", node, failure.report.episode, **info)
+                if info.get("relearned"):
+                    self._relearned.append(info["relearned"])
+                    self._rec("relearned", node, failure.report.episode, **info["relearned"])
+                    self._say("learn", f"re-learned {failure.symptom.operation}: {info['relearned'].get('rules')} rules "
+                              f"hot-loaded", node=node.id)
+        elif answer.declined:
+            self._say("operator", f"{node.id}: the operator gives no answer", node=node.id)
+        return answer
+
+    def _climb(self, node: PlanNode, child: _Failure, depth: int) -> _Failure:
+        """A child's failure reaches this node with its context (the diagnosis is kept)."""
+        episode = child.report.episode
+        clips_ep = f"{child.clips_episode}-{node.id}"
+        d = child.diagnosis
+        # The parent sees the same failure: a deviation of this node with the child's diagnoses.
+        facts = [("deviation", {"episode": clips_ep, "node": node.id, "operation": node.operator,
+                                "kind": _clips_kind(child.symptom.kind)})]
+        if d.failure:
+            facts.append(("diagnosis", {"episode": clips_ep, "failure": d.failure,
+                                        "level": int(self.kb.taxonomy[d.failure].level),
+                                        "source": d.source if d.source in ("learned", "hand", "operator") else "hand",
+                                        "reason": f"escalated from {child.report.node}"}))
+            for extra in d.also + ([d.causes[0]["nodes"][0]] if d.causes and _external(self.kb, d.causes[0]["nodes"][0]) else []):
+                if extra in self.kb.taxonomy:
+                    facts.append(("diagnosis", {"episode": clips_ep, "failure": extra,
+                                                "level": int(self.kb.taxonomy[extra].level), "source": "hand",
+                                                "reason": f"escalated from {child.report.node}"}))
+        self.engine.assert_facts(facts)
+        self.engine.run()
+        self._rec("escalated", node, episode, from_node=child.report.node, failure=d.failure)
+        self._say("escalate", f"{'  ' * depth}{child.report.node} -> {node.id}: {d.summary}", node=node.id)
+        report = child.report
+        report.escalated_from = report.escalated_from or child.report.node
+        report.node = node.id
+        return _Failure(child.symptom, d, report, clips_ep, child.stage)
+
+    # ------------------------------------------------------------------ recovery
+    def _recover(self, node: PlanNode, failure: _Failure, tried: list[str], attempt: int, depth: int) -> bool:
+        d = failure.diagnosis
+        failures = ([d.failure] if d.failure else []) + list(d.also)
+        # The root cause found by the causal explanation is evidence for recovery rules too
+        # (a moving object will have gone after a wait; a stopped one will not).
+        if d.causes and d.causes[0].get("nodes"):
+            root = d.causes[0]["nodes"][0]
+            if _external(self.kb, root):
+                self.engine.assert_fact("diagnosis", episode=failure.clips_episode, failure=root,
+                                        level=int(self.kb.taxonomy[root].level), source="hand",
+                                        reason="root cause of the best causal chain")
+                failures.append(root)
+        choice = self.recoverer.propose(failure.clips_episode, node, failures, tried=tried)
+        op = self._operator(node.operator)
+        listed = list(getattr(op, "recovery", []) or [])
+        if listed:
+            # The rules propose; the node's operator says which strategies apply at this level.
+            keep = [p for p in [choice.chosen] + choice.alternatives if p is not None and p.strategy in listed]
+            dropped = [p.strategy for p in [choice.chosen] + choice.alternatives
+                       if p is not None and p.strategy not in listed]
+            choice.chosen = keep[0] if keep else None
+            choice.alternatives = keep[1:]
+            if dropped:
+                log.info("%s: strategies %s not listed by operator %s", node.id, dropped, node.operator)
+        answer = failure.report.operator
+        if answer and answer.get("recovery") and answer["recovery"] not in tried:
+            # The operator's choice, when given, goes first.
+            mine = Proposal(answer["recovery"], "chosen by the operator", 1000.0, "operator")
+            if choice.chosen is not None:
+                choice.alternatives.insert(0, choice.chosen)
+            choice.chosen = mine
+        entry = {"node": node.id, "attempt": attempt, "strategy": choice.chosen.strategy if choice.chosen else None,
+                 "reason": choice.chosen.reason if choice.chosen else "no recovery strategy applies at this level",
+                 "priority": choice.chosen.priority if choice.chosen else None,
+                 "source": choice.chosen.source if choice.chosen else None,
+                 "rule": choice.chosen.rule if choice.chosen else None,
+                 "alternatives": [a.to_dict() for a in choice.alternatives], "tried": list(tried)}
+        if choice.chosen is None:
+            entry["outcome"] = "none"
+            failure.report.recoveries.append(entry)
+            self._rec("recovery-chosen", node, failure.report.episode, firings=choice.firings,
+                      recovery=dict(entry))
+            self._say("recovery", f"{'  ' * depth}{node.id}: no recovery at this level", node=node.id)
+            return False
+        strategy = choice.chosen.strategy
+        tried.append(strategy)
+        self._say("recovery", f"{'  ' * depth}{node.id}: {strategy} ({choice.chosen.reason})", node=node.id)
+        steps = self.recoverer.subplan(strategy, node, self._plan, attempt)
+        ok = True
+        for step in steps:
+            op_s = self.kb.operators.get(step.operator)
+            self.world.add_node(step.id, step.operator, node.id, getattr(op_s, "level", 1) or 1)
+            try:
+                self._node(step, depth + 1, recovery=True)
+            except _Escalated as esc:
+                ok = False
+                entry["failed_step"] = step.id
+                entry["step_failure"] = esc.failure.report.episode
+                break
+        if ok and strategy in STRATEGY_ASKS_OPERATOR:
+            ans = self._ask(node, failure, reason=f"{strategy}: please clear the cell and confirm", kind="clear")
+            ok = not ans.declined
+            entry["operator_confirmed"] = ok
+        entry["steps"] = [s.id for s in steps]
+        entry["outcome"] = "sub-plan done" if ok else "sub-plan failed"
+        failure.report.recoveries.append(entry)
+        self._rec("recovery-chosen", node, failure.report.episode, firings=choice.firings, recovery=dict(entry))
+        if ok:
+            failure.report.outcome = "recovered"
+        return ok
+
+    def _cleanup(self, failure: _Failure, node: PlanNode) -> None:
+        self.world.clear_episode([failure.clips_episode], node.id)
+
+    def _escalate_to_operator(self, failure: _Failure) -> dict:
+        """From the top of the plan: a replan/reschedule request to the operator."""
+        root = self._plan.root
+        ans = self._ask(root, failure, reason="no level of the plan could recover: replan or reschedule",
+                        kind="escalation")
+        request = {"request": "replan-or-reschedule", "episode": failure.report.episode,
+                   "failure": failure.diagnosis.failure, "node": failure.report.escalated_from or failure.report.node,
+                   "operator": ans.to_dict()}
+        self._rec("replan-request", root, failure.report.episode, **request)
+        self._say("escalate", f"top of the plan reached: replan/reschedule requested for "
+                  f"{failure.diagnosis.summary}", node=root.id)
+        return request
+
+
+def _clips_kind(kind: str) -> str:
+    return {"deviation": "sensory", "fault": "signal", "precondition": "precondition",
+            "effect": "intended-effect"}.get(kind, "sensory")
+
+
+def _external(kb: Any, name: str) -> bool:
+    return name in kb.taxonomy and kb.taxonomy[name].family == "external-exception"

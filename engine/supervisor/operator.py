@@ -1,0 +1,357 @@
+"""The human operator in the loop (paper §IV-D): questions about failures, and the answers.
+
+When the rules cannot classify a failure with enough support, or no recovery
+applies at the top of the plan, the supervisor asks the operator: the
+classification at each level of the taxonomy, the explanation (root cause)
+and the recovery to apply. The answer is journalled and becomes a new
+training example.
+
+Three operators:
+
+- :class:`InteractiveOperator` prompts in a terminal (``--operator interactive``);
+- :class:`ScriptedOperator` reads an answers file (``--operator answers.yaml``),
+  for scripts and tests;
+- :class:`AbsentOperator` answers nothing (the failure is escalated).
+
+The answers file::
+
+    answers:
+      - when: {operation: approach-ungrasp}   # optional; node, operation, question (1-based)
+        classification: [execution-failure, collision, front-collision]
+        attributes: {behavior: collision, collision_type: front}   # optional
+        explanation: unexpected-object        # optional: the root cause
+        recovery: retract-wait-retry          # optional
+      - when: {node: transfer}
+        decline: true                         # "I cannot tell": escalate
+
+Entries are used once each, in file order: a question takes the first unused
+entry whose ``when`` matches it (an entry without ``when`` matches any
+question). Errors are ``path:line: [OP1xx] message``.
+
+>>> op = ScriptedOperator.parse('''
+... answers:
+...   - classification: [execution-failure, collision]
+...     recovery: retract-wait-retry
+... ''', path="a.yaml")
+>>> op.ask(OperatorQuestion(episode="e1", node="n", operation="transfer")).classification
+['execution-failure', 'collision']
+"""
+from __future__ import annotations
+
+import logging
+import sys
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, Mapping, Protocol, TextIO
+
+import yaml
+
+from kb.errors import Diagnostic, InputError
+
+__all__ = ["OperatorQuestion", "OperatorAnswer", "Operator", "ScriptedOperator", "InteractiveOperator",
+           "AbsentOperator", "OperatorAnswersError", "operator_from_arg"]
+
+log = logging.getLogger(__name__)
+
+
+class OperatorAnswersError(InputError):
+    """An operator answers file is malformed or names what the KB does not know (OP1xx).
+
+    OP100 YAML syntax / unreadable; OP101 structure; OP102 unknown key; OP103 wrong type;
+    OP110 unknown taxonomy node; OP111 classification levels are not a path down
+    the taxonomy; OP112 unknown recovery strategy; OP113 unknown explanation node.
+    """
+
+
+@dataclass
+class OperatorQuestion:
+    """What the supervisor asks about one failure."""
+
+    episode: str
+    node: str
+    operation: str | None
+    kind: str = "classify"            # classify | escalation (replan/reschedule request)
+    number: int = 0                   # 1-based count of questions in this run
+    detection: dict | None = None     # band breach, precondition or effect not met
+    proposed: list[str] = field(default_factory=list)      # taxonomy path the rules reached
+    support: float | None = None
+    causes: list[list[str]] = field(default_factory=list)  # candidate causal chains
+    strategies: list[str] = field(default_factory=list)    # recovery strategies available
+    reason: str = ""
+
+
+@dataclass
+class OperatorAnswer:
+    """The operator's answer; ``declined`` means "I cannot tell / do not continue"."""
+
+    classification: list[str] = field(default_factory=list)   # family root ... deepest node
+    attributes: dict[str, str] = field(default_factory=dict)
+    explanation: str | None = None
+    recovery: str | None = None
+    declined: bool = False
+    source: str = "operator"
+    line: int | None = None
+
+    @property
+    def failure(self) -> str | None:
+        return self.classification[-1] if self.classification else None
+
+    def to_dict(self) -> dict:
+        return {"classification": list(self.classification), "attributes": dict(self.attributes),
+                "explanation": self.explanation, "recovery": self.recovery,
+                "declined": self.declined, "source": self.source}
+
+
+class Operator(Protocol):
+    def ask(self, question: OperatorQuestion) -> OperatorAnswer: ...
+
+
+class AbsentOperator:
+    """No operator at hand: every question is declined, so the failure is escalated."""
+
+    def ask(self, question: OperatorQuestion) -> OperatorAnswer:
+        return OperatorAnswer(declined=True, source="no-operator")
+
+
+# ---------------------------------------------------------------- answers file
+
+_ENTRY_KEYS = {"when", "classification", "attributes", "explanation", "recovery", "decline"}
+_WHEN_KEYS = {"node", "operation", "question", "kind"}
+
+
+@dataclass
+class _Entry:
+    when: dict[str, Any]
+    answer: OperatorAnswer
+    used: bool = False
+
+
+class ScriptedOperator:
+    """Answers from a file; :meth:`load` validates it against a KB when given one."""
+
+    def __init__(self, entries: list[_Entry], path: str = "<answers>") -> None:
+        self._entries = entries
+        self.path = path
+        self.asked: list[OperatorQuestion] = []
+
+    @classmethod
+    def load(cls, path: str | Path, kb: Any = None) -> "ScriptedOperator":
+        p = Path(path)
+        try:
+            text = p.read_text(encoding="utf-8")
+        except OSError as exc:
+            raise OperatorAnswersError(f"cannot read operator answers: {exc.strerror}",
+                                       path=str(p), code="OP100") from None
+        return cls.parse(text, path=str(p), kb=kb)
+
+    @classmethod
+    def parse(cls, text: str, *, path: str = "<answers>", kb: Any = None) -> "ScriptedOperator":
+        diags: list[Diagnostic] = []
+
+        def err(node: yaml.Node | None, code: str, msg: str) -> None:
+            diags.append(Diagnostic(path, node.start_mark.line + 1 if node is not None else None, code, msg))
+
+        try:
+            doc = yaml.compose(text, Loader=yaml.SafeLoader)
+        except yaml.YAMLError as exc:
+            mark = getattr(exc, "problem_mark", None)
+            raise OperatorAnswersError(f"YAML syntax error: {getattr(exc, 'problem', exc)}", path=path,
+                                       line=mark.line + 1 if mark else None, code="OP100") from None
+        entries: list[_Entry] = []
+        if not isinstance(doc, yaml.MappingNode) or [_s(k) for k, _ in doc.value] != ["answers"]:
+            raise OperatorAnswersError("an answers file is a mapping with one key, 'answers:' (a list)",
+                                       path=path, line=doc.start_mark.line + 1 if doc else 1, code="OP101")
+        seq = doc.value[0][1]
+        if not isinstance(seq, yaml.SequenceNode):
+            raise OperatorAnswersError("'answers' must be a list of answers", path=path,
+                                       line=seq.start_mark.line + 1, code="OP101")
+        taxonomy = getattr(kb, "taxonomy", None)
+        strategies = getattr(kb, "strategies", None) or {}
+        for item in seq.value:
+            if not isinstance(item, yaml.MappingNode):
+                err(item, "OP101", "each answer is a mapping (classification, explanation, recovery ...)")
+                continue
+            ans = OperatorAnswer(line=item.start_mark.line + 1)
+            when: dict[str, Any] = {}
+            for k, v in item.value:
+                key = _s(k)
+                if key not in _ENTRY_KEYS:
+                    err(k, "OP102", f"unknown key {key!r} (allowed: {', '.join(sorted(_ENTRY_KEYS))})")
+                elif key == "when":
+                    if not isinstance(v, yaml.MappingNode):
+                        err(v, "OP103", "'when' is a mapping (node, operation, question, kind)")
+                        continue
+                    for wk, wv in v.value:
+                        if _s(wk) not in _WHEN_KEYS:
+                            err(wk, "OP102", f"'when': unknown key {_s(wk)!r} (allowed: {', '.join(sorted(_WHEN_KEYS))})")
+                        else:
+                            when[_s(wk)] = _s(wv)
+                elif key == "classification":
+                    vals = [_s(x) for x in v.value] if isinstance(v, yaml.SequenceNode) else \
+                        ([_s(v)] if isinstance(_s(v), str) else None)
+                    if not vals or not all(isinstance(x, str) for x in vals):
+                        err(v, "OP103", "'classification' is a list of taxonomy nodes, family first")
+                        continue
+                    if taxonomy is not None:
+                        unknown = [x for x in vals if x not in taxonomy]
+                        if unknown:
+                            err(v, "OP110", f"unknown taxonomy node {unknown[0]!r}")
+                            continue
+                        if len(vals) == 1:
+                            vals = taxonomy.path(vals[0])  # the deepest node alone stands for its path
+                        elif vals != taxonomy.path(vals[-1]):
+                            err(v, "OP111", f"classification {vals} is not a path down the taxonomy "
+                                            f"(the path to {vals[-1]!r} is {taxonomy.path(vals[-1])})")
+                            continue
+                    ans.classification = vals
+                elif key == "attributes":
+                    if not isinstance(v, yaml.MappingNode):
+                        err(v, "OP103", "'attributes' maps classification attributes to values")
+                        continue
+                    ans.attributes = {str(_s(a)): str(_s(b)) for a, b in v.value}
+                elif key == "explanation":
+                    name = _s(v)
+                    if taxonomy is not None and name not in taxonomy:
+                        err(v, "OP113", f"explanation {name!r} is not a taxonomy node")
+                    ans.explanation = str(name)
+                elif key == "recovery":
+                    name = _s(v)
+                    if strategies and name not in strategies:
+                        err(v, "OP112", f"unknown recovery strategy {name!r} "
+                                        f"(the KB has: {', '.join(sorted(strategies))})")
+                    ans.recovery = str(name)
+                elif key == "decline":
+                    if not isinstance(_s(v), bool):
+                        err(v, "OP103", "'decline' is true or false")
+                    ans.declined = bool(_s(v))
+            if not ans.declined and not ans.classification and not ans.recovery:
+                err(item, "OP101", "an answer gives a classification, a recovery, or decline: true")
+            entries.append(_Entry(when, ans))
+        if diags:
+            raise OperatorAnswersError(diagnostics=diags)
+        return cls(entries, path)
+
+    def ask(self, question: OperatorQuestion) -> OperatorAnswer:
+        self.asked.append(question)
+        for e in self._entries:
+            if e.used:
+                continue
+            w = e.when
+            if ("node" in w and w["node"] != question.node) \
+                    or ("operation" in w and w["operation"] != question.operation) \
+                    or ("question" in w and int(w["question"]) != question.number) \
+                    or ("kind" in w and w["kind"] != question.kind):
+                continue
+            e.used = True
+            log.info("operator answer (%s:%s) for %s at %s", self.path, e.answer.line, question.episode,
+                     question.node)
+            return e.answer
+        log.info("no scripted answer for question %d (%s at %s): declined", question.number,
+                 question.kind, question.node)
+        return OperatorAnswer(declined=True, source="no-answer")
+
+    @property
+    def unused(self) -> int:
+        return sum(not e.used for e in self._entries)
+
+
+def _s(node: yaml.Node) -> Any:
+    if isinstance(node, yaml.ScalarNode):
+        return yaml.safe_load(yaml.serialize(node))
+    return None
+
+
+# ---------------------------------------------------------------- interactive
+
+class InteractiveOperator:
+    """Ask in a terminal: the taxonomy level by level, then the cause, then the recovery.
+
+    ``stdin``/``stdout`` are injectable so the prompt can be driven by a script.
+    An empty answer accepts the default shown in brackets (the rules' proposal);
+    ``?`` declines.
+    """
+
+    def __init__(self, kb: Any, stdin: TextIO | None = None, stdout: TextIO | None = None) -> None:
+        self.kb = kb
+        self.stdin = stdin or sys.stdin
+        self.stdout = stdout or sys.stderr
+
+    def _choose(self, title: str, options: list[str], default: str | None, allow_stop: bool) -> str | None:
+        out = self.stdout
+        out.write(f"{title}\n")
+        for i, o in enumerate(options, 1):
+            desc = ""
+            tax = getattr(self.kb, "taxonomy", None)
+            if tax is not None and o in tax:
+                desc = f" - {tax[o].description}"
+            out.write(f"  {i}) {o}{desc}\n")
+        if allow_stop:
+            out.write("  0) stop here (no more detail)\n")
+        prompt = f"choice [{default}]: " if default else "choice: "
+        while True:
+            out.write(prompt)
+            out.flush()
+            line = self.stdin.readline()
+            if line == "":
+                return "?"  # end of input: nobody is there
+            text = line.strip()
+            if text == "" and default:
+                return default
+            if text == "?":
+                return "?"
+            if text == "0" and allow_stop:
+                return None
+            if text in options:
+                return text
+            if text.isdigit() and 1 <= int(text) <= len(options):
+                return options[int(text) - 1]
+            out.write("  please type a number from the list, a name, or ? to decline\n")
+
+    def ask(self, question: OperatorQuestion) -> OperatorAnswer:
+        out = self.stdout
+        out.write(f"\n--- the supervisor asks about failure {question.episode} at node {question.node}"
+                  f" ({question.operation or 'no operation'}) ---\n")
+        if question.reason:
+            out.write(f"why you are asked: {question.reason}\n")
+        if question.detection:
+            out.write(f"detected: {question.detection}\n")
+        if question.proposed:
+            out.write(f"the rules reached: {' > '.join(question.proposed)}"
+                      + (f" (support {question.support})" if question.support is not None else "") + "\n")
+        tax = self.kb.taxonomy
+        path: list[str] = []
+        options = tax.roots()
+        level = 0
+        while options:
+            default = question.proposed[level] if level < len(question.proposed) else None
+            pick = self._choose(f"classification, level {level}:", options, default, allow_stop=bool(path))
+            if pick == "?":
+                return OperatorAnswer(declined=True)
+            if pick is None:
+                break
+            path.append(pick)
+            options = tax.children(pick)
+            level += 1
+        explanation = None
+        roots = [c[0] for c in question.causes if c] or [n.name for n in tax
+                                                          if n.family != "execution-failure" and n.parent]
+        if roots:
+            pick = self._choose("explanation (root cause):", sorted(dict.fromkeys(roots)), roots[0], allow_stop=True)
+            explanation = None if pick in (None, "?") else pick
+        recovery = None
+        strategies = question.strategies or sorted(getattr(self.kb, "strategies", {}) or {})
+        if strategies:
+            pick = self._choose("recovery strategy:", strategies, strategies[0], allow_stop=True)
+            recovery = None if pick in (None, "?") else pick
+        return OperatorAnswer(classification=path, explanation=explanation, recovery=recovery)
+
+
+def operator_from_arg(arg: str | None, kb: Any) -> Operator:
+    """``--operator`` value → operator: None → absent, ``interactive`` → prompt, else an answers file."""
+    if not arg:
+        return AbsentOperator()
+    if arg == "interactive":
+        return InteractiveOperator(kb)
+    return ScriptedOperator.load(arg, kb=kb)
+
+

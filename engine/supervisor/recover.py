@@ -1,0 +1,165 @@
+"""Failure recovery (paper §II-4, Fig. 3): choose a strategy for the classified failure, as a sub-plan.
+
+The recovery rules of the KB (``kb/rules/*recovery*.clp``) look at the
+episode's ``diagnosis`` facts, the plan node and the world model, and assert
+``recovery-proposal`` facts (strategy, reason, priority). The
+:class:`Recoverer` collects them, leaves out what was already tried for this
+node, and picks the highest priority. When the rules propose nothing, the
+KB's tables decide: the strategies the node's operator lists under
+``recovery`` (in that order) whose ``handles`` cover the failure (a
+refinement of a handled node is handled too). A proposal ``none`` means "no
+recovery at this level": the failure goes up to the parent node.
+
+The chosen strategy becomes a sub-plan of :class:`~engine.plans.PlanNode`
+objects built from the strategy's ``steps`` (a step naming a level 2
+operator expands into that operator's children), with operands taken from
+the failed node and the plan, so the dispatcher runs it supervised like any
+other plan. The nominal plan is never altered: the sub-plan is a separate tree.
+"""
+from __future__ import annotations
+
+import logging
+from dataclasses import dataclass, field
+from typing import Any
+
+from engine.plans import Plan, PlanNode, ground
+
+__all__ = ["Proposal", "Recoverer", "STRATEGY_ASKS_OPERATOR"]
+
+log = logging.getLogger(__name__)
+
+#: Strategies that need the operator (they are chosen, then the operator is asked).
+STRATEGY_ASKS_OPERATOR = {"ask-operator", "retract-ask-operator"}
+
+
+@dataclass
+class Proposal:
+    strategy: str
+    reason: str
+    priority: float
+    source: str = "rule"   # rule | kb-table | operator
+    rule: str | None = None
+
+    def to_dict(self) -> dict:
+        return {"strategy": self.strategy, "reason": self.reason, "priority": self.priority,
+                "source": self.source, "rule": self.rule}
+
+
+@dataclass
+class Choice:
+    """What recovery decided for one failure at one plan node."""
+
+    node: str
+    chosen: Proposal | None
+    alternatives: list[Proposal] = field(default_factory=list)
+    tried: list[str] = field(default_factory=list)
+    firings: list[Any] = field(default_factory=list)
+
+
+class Recoverer:
+    """Pick recovery strategies with the engine's rules and the KB's strategy tables."""
+
+    def __init__(self, kb: Any, engine: Any) -> None:
+        self.kb = kb
+        self.engine = engine
+
+    def propose(self, episode: str, node: PlanNode, failures: list[str], *, tried: list[str] = (),
+                escalated_from: str | None = None) -> Choice:
+        """Proposals for recovering ``node`` from the episode's ``failures`` (deepest first)."""
+        eng = self.engine
+        eng.clear_firings()
+        eng.run()
+        firings = list(eng.firings)
+        props: list[Proposal] = []
+        rule_of = {}
+        for f in firings:
+            for a in getattr(f, "asserted", []) or []:
+                if a.get("__template") == "recovery-proposal":
+                    rule_of[(str(a.get("strategy")), str(a.get("node")))] = getattr(f, "rule", None)
+        for p in eng.facts("recovery-proposal"):
+            if p.get("episode") != episode or str(p.get("node")) != node.id:
+                continue
+            strat = str(p.get("strategy"))
+            props.append(Proposal(strat, str(p.get("reason") or ""), float(p.get("priority") or 0),
+                                  "rule", rule_of.get((strat, node.id))))
+        if not props:
+            props = self._from_tables(node, failures)
+        props.sort(key=lambda p: (-p.priority, p.strategy))
+        choice = Choice(node=node.id, chosen=None, tried=list(tried), firings=firings)
+        for p in props:
+            if p.strategy == "none":
+                break  # the rules say: nothing at this level
+            if p.strategy in tried:
+                continue
+            if choice.chosen is None:
+                choice.chosen = p
+            else:
+                choice.alternatives.append(p)
+        log.info("recovery for %s at %s: %s (alternatives %s)", episode, node.id,
+                 choice.chosen.strategy if choice.chosen else None, [a.strategy for a in choice.alternatives])
+        return choice
+
+    def _from_tables(self, node: PlanNode, failures: list[str]) -> list[Proposal]:
+        tax = self.kb.taxonomy
+        op = self.kb.operators.get(node.operator)
+        strategies = getattr(self.kb, "strategies", {}) or {}
+        out = []
+        names = list(getattr(op, "recovery", []) or [])
+        for rank, name in enumerate(names):
+            s = strategies.get(name)
+            if s is None:
+                continue
+            for f in failures:
+                if f in tax and any(h in tax and tax.is_a(f, h) for h in s.handles):
+                    handled = next(h for h in s.handles if h in tax and tax.is_a(f, h))
+                    out.append(Proposal(name, f"operator {node.operator} lists {name} for {handled}"
+                                              f" ({f} is-a {handled})" if f != handled else
+                                        f"operator {node.operator} lists {name} for {f}",
+                                        float(len(names) - rank), "kb-table"))
+                    break
+        return out
+
+    # -- sub-plans
+    def subplan(self, strategy: str, failed: PlanNode, plan: Plan, attempt: int) -> list[PlanNode]:
+        """The strategy's steps as primitive plan nodes, with operands bound from the plan."""
+        s = (getattr(self.kb, "strategies", {}) or {}).get(strategy)
+        if s is None:
+            return []
+        out: list[PlanNode] = []
+        for i, step in enumerate(s.steps):
+            out.extend(self._expand(step, failed, plan, f"{failed.id}~{strategy}{attempt}-{i + 1}", failed.level + 1))
+        return out
+
+    def _expand(self, opname: str, failed: PlanNode, plan: Plan, prefix: str, level: int) -> list[PlanNode]:
+        op = self.kb.operators.get(opname)
+        if op is None:
+            log.warning("recovery step %s is not an operator of the KB; skipped", opname)
+            return []
+        operands = self._bind(op, failed, plan)
+        if op.children:
+            out = []
+            for j, child in enumerate(op.children):
+                out.extend(self._expand(child, failed, plan, f"{prefix}.{j + 1}", level))
+            return out
+        node = PlanNode(id=f"{prefix}-{opname}", operator=opname, operands=operands,
+                        resources=list(failed.resources), level=level,
+                        description=f"recovery step of {failed.id}")
+        node.intended_effects = [ground(e, operands) for e in op.intended_effects]
+        return [node]
+
+    def _bind(self, op: Any, failed: PlanNode, plan: Plan) -> dict[str, str]:
+        params = [p.lstrip("?") for p in op.parameters]
+        # A step whose operator appears in the nominal plan takes that node's operands
+        # (re-pick uses the pick's feeder); otherwise the failed node's, then its ancestors'.
+        same = [n for n in plan.walk() if n.operator == op.name and n.operands]
+        sources = ([same[0].operands] if same else []) + [failed.operands] + [a.operands for a in failed.ancestors()]
+        aliases = {"place": ("place", "to", "from", "base"), "from": ("from", "place"), "to": ("to", "place"),
+                   "base": ("base", "place"), "feeder": ("feeder", "from", "place")}
+        out: dict[str, str] = {}
+        for p in params:
+            for src in sources:
+                hit = next((src[a] for a in aliases.get(p, (p,)) if a in src), None)
+                if hit is not None:
+                    out[p] = hit
+                    break
+        return out

@@ -1,0 +1,130 @@
+"""The supervisor's world model and plan state, kept as CLIPS facts.
+
+The dispatcher owns three kinds of facts in the engine (templates of
+``kb/rules/00-templates.clp``):
+
+- ``world`` literals, e.g. ``(world (relation holding) (args robot-1 part-1))``:
+  the plan's initial state, then updated with each operator's add and delete
+  effects once discrete monitoring confirmed them;
+- ``sensor`` readings, one fact per sensor, modified when a reading changes
+  (readings come from the frame system: each read fires the slot's if-read
+  demon, which asks the cell);
+- ``plan-node`` facts with the lifecycle state of every node.
+
+Rules read them (monitoring, diagnosis, recovery); Python reads them back
+with :meth:`WorldModel.literals` and friends.
+"""
+from __future__ import annotations
+
+import logging
+from typing import Any, Iterable, Mapping
+
+__all__ = ["WorldModel", "NODE_STATES"]
+
+log = logging.getLogger(__name__)
+
+NODE_STATES = ("pending", "running", "succeeded", "failed", "recovered", "escalated")
+
+
+def _bound(lit: tuple) -> bool:
+    return all(not str(a).startswith("?") for a in lit)
+
+
+class WorldModel:
+    """World literals, sensor readings and plan-node states in one engine.
+
+    >>> from engine.clips_engine import Engine   # doctest: +SKIP
+    """
+
+    def __init__(self, engine: Any) -> None:
+        self.engine = engine
+        self._sensor_idx: dict[str, int] = {}
+        self._node_idx: dict[str, int] = {}
+        self._states: dict[str, str] = {}
+
+    # -- world literals
+    def literals(self) -> set[tuple]:
+        return {(str(f["relation"]), *[str(a) for a in (f.get("args") or [])])
+                for f in self.engine.facts("world")}
+
+    def holds(self, lit: tuple) -> bool:
+        if lit and lit[0] == "not":
+            return tuple(lit[1:]) not in self.literals()
+        return tuple(lit) in self.literals()
+
+    def add(self, lits: Iterable[tuple]) -> None:
+        have = self.literals()
+        new = [("world", {"relation": l[0], "args": list(l[1:])}) for l in lits
+               if l and l[0] != "not" and _bound(l) and tuple(l) not in have]
+        if new:
+            self.engine.assert_facts(new)
+
+    def delete(self, lits: Iterable[tuple]) -> None:
+        gone = {tuple(l) for l in lits if l and _bound(l)}
+        idx = [f["__index"] for f in self.engine.facts("world")
+               if (str(f["relation"]), *[str(a) for a in (f.get("args") or [])]) in gone]
+        if idx:
+            self.engine.retract(idx)
+
+    def apply(self, add: Iterable[tuple], delete: Iterable[tuple]) -> None:
+        """STRIPS update: delete list first, then add list."""
+        self.delete(delete)
+        self.add(add)
+
+    # -- sensors
+    def sync_sensors(self, readings: Mapping[str, str]) -> dict[str, tuple[str | None, str]]:
+        """Mirror fresh readings; returns the ones that changed as ``{name: (old, new)}``."""
+        eng = self.engine
+        current = {str(f["name"]): f for f in eng.facts("sensor")}
+        changed = {}
+        for name, value in readings.items():
+            value = str(value)
+            f = current.get(name)
+            if f is None:
+                eng.assert_fact("sensor", name=name, value=value)
+                changed[name] = (None, value)
+            elif str(f.get("value")) != value:
+                eng.modify(f["__index"], value=value)
+                changed[name] = (str(f.get("value")), value)
+        return changed
+
+    def sensors(self) -> dict[str, str]:
+        return {str(f["name"]): str(f.get("value")) for f in self.engine.facts("sensor")}
+
+    # -- plan nodes
+    def add_node(self, node_id: str, operator: str, parent: str | None, level: int, state: str = "pending") -> None:
+        self.engine.assert_fact("plan-node", id=node_id, operator=operator, parent=parent or "nil",
+                                level=int(level), state=state)
+        self._states[node_id] = state
+
+    def set_state(self, node_id: str, state: str) -> None:
+        if state not in NODE_STATES:
+            raise ValueError(f"unknown plan-node state {state!r}; states: {', '.join(NODE_STATES)}")
+        for f in self.engine.facts("plan-node"):
+            if str(f["id"]) == node_id:
+                if str(f.get("state")) != state:
+                    self.engine.modify(f["__index"], state=state)
+                break
+        self._states[node_id] = state
+
+    def state(self, node_id: str) -> str | None:
+        for f in self.engine.facts("plan-node"):
+            if str(f["id"]) == node_id:
+                return str(f.get("state"))
+        return None
+
+    def states(self) -> dict[str, str]:
+        return {str(f["id"]): str(f.get("state")) for f in self.engine.facts("plan-node")}
+
+    # -- episode bookkeeping
+    def clear_episode(self, episodes: Iterable[str], node_id: str | None = None) -> None:
+        """Retract what rules concluded about handled episodes (and the node's deviations)."""
+        eps = {str(e) for e in episodes}
+        idx = []
+        for t in ("deviation", "diagnosis", "classification", "feature", "recovery-proposal"):
+            for f in self.engine.facts(t):
+                if str(f.get("episode")) in eps or (t == "deviation" and node_id is not None
+                                                   and str(f.get("node")) == node_id):
+                    idx.append(f["__index"])
+        if idx:
+            self.engine.retract(idx)
