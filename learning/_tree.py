@@ -1,0 +1,365 @@
+"""The induction engine shared by CONDIS and SKIL (private; use :mod:`learning.condis`, :mod:`learning.skil`).
+
+One recursive procedure, Fig. 14 of the paper: at each node find the
+attributes that can be closed (one value in all examples) and open the ones
+their values enable; stop (R1) or transform the features (R5) for each open
+attribute, select the (attribute, feature) pair of highest information gain
+(R3), test its irrelevance with the chi-square test of independence (R1.2),
+partition the examples (R4) and recurse. CONDIS is the case of one
+attribute (the flat class) and no enabling triples; its nodes are TEST and
+LEAF only.
+
+The hot path is numpy over the examples of a node; Python loops run over
+features and attributes, never over examples.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from typing import Callable, Sequence
+
+import numpy as np
+from scipy.stats import chi2 as _chi2
+
+from learning.discretize import class_interval_cuts, equal_width_cuts
+
+TEST, LEAF, H_NODE, H_LEAF = "TEST", "LEAF", "H_NODE", "H_LEAF"
+
+TRANSFORMS: dict[str, Callable] = {"R5.1": equal_width_cuts, "R5.2": class_interval_cuts}
+
+
+@dataclass
+class Node:
+    """A node of a learned tree.
+
+    ``cuts`` and ``children``: child ``k`` takes the examples whose value of
+    ``feature`` lies in ``[cuts[k-1], cuts[k][`` (open-ended at both ends).
+    ``closed`` holds the attribute values this node determines (a concept of
+    the hierarchy when not empty, SKIL only); ``description`` the complete
+    attribute values predicted for an example reaching this node.
+    """
+
+    id: int
+    kind: str
+    n: int
+    depth: int
+    closed: dict[str, str] = field(default_factory=dict)
+    description: dict[str, str] = field(default_factory=dict)
+    counts: dict[str, dict[str, int]] = field(default_factory=dict)
+    error: float = 0.0
+    feature: int | None = None
+    attribute: str | None = None
+    cuts: np.ndarray | None = None
+    children: list["Node"] = field(default_factory=list)
+    p_value: float | None = None
+    gain: float | None = None
+
+    @property
+    def is_leaf(self) -> bool:
+        return not self.children
+
+    def walk(self):
+        yield self
+        for c in self.children:
+            yield from c.walk()
+
+
+def entropy_rows(table: np.ndarray) -> np.ndarray:
+    """Entropy (bits) of each row of a count table."""
+    tot = table.sum(axis=-1, keepdims=True)
+    p = np.divide(table, tot, out=np.zeros_like(table, dtype=np.float64), where=tot > 0)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        h = -np.where(p > 0, p * np.log2(p), 0.0).sum(axis=-1)
+    return h
+
+
+def info_gain(table: np.ndarray) -> float:
+    """ID3 information gain of a (values × classes) contingency table."""
+    n = table.sum()
+    if n == 0:
+        return 0.0
+    base = entropy_rows(table.sum(axis=0))
+    rows = table.sum(axis=1)
+    return float(base - np.dot(rows / n, entropy_rows(table)))
+
+
+def independence_p_value(table: np.ndarray) -> float:
+    """p-value of the chi-square test of independence of a contingency table (1.0 if degenerate)."""
+    t = table[table.sum(axis=1) > 0][:, table.sum(axis=0) > 0]
+    if t.shape[0] < 2 or t.shape[1] < 2:
+        return 1.0
+    n = t.sum()
+    expected = np.outer(t.sum(axis=1), t.sum(axis=0)) / n
+    stat = float(((t - expected) ** 2 / expected).sum())
+    dof = (t.shape[0] - 1) * (t.shape[1] - 1)
+    return float(_chi2.sf(stat, dof))
+
+
+def _best_binary(codes: np.ndarray, y: np.ndarray, n_cuts: int, n_classes: int):
+    """Best single cut among the R5 cuts: (gain, cut index, 2×classes table)."""
+    table = np.bincount(codes * n_classes + y, minlength=(n_cuts + 1) * n_classes).reshape(n_cuts + 1, n_classes)
+    left = np.cumsum(table, axis=0)[:-1]  # left of cut i: values < cuts[i]
+    right = table.sum(axis=0)[None, :] - left
+    nl, nr = left.sum(axis=1), right.sum(axis=1)
+    n = nl + nr
+    ok = (nl > 0) & (nr > 0)
+    if not ok.any():
+        return 0.0, -1, None
+    base = entropy_rows(table.sum(axis=0))
+    cond = (nl * entropy_rows(left) + nr * entropy_rows(right)) / n
+    gain = np.where(ok, base - cond, -np.inf)
+    i = int(np.argmax(gain))
+    return float(gain[i]), i, np.stack([left[i], right[i]])
+
+
+class Inducer:
+    """Grows one tree; see the module docstring. All arguments are already validated."""
+
+    def __init__(self, *, attributes: Sequence[str], values: Sequence[Sequence[str]], top_level: Sequence[int],
+                 enabling: dict[tuple[int, int], list[int]], hierarchical: bool, stop: str | Callable,
+                 confidence: float, irrelevance: str, transform: str | Callable, partition: str,
+                 select: str | Callable, cost: np.ndarray | None, discrete: np.ndarray,
+                 classify: Callable | None, significance: float, min_split: int, max_depth: int | None) -> None:
+        self.attributes = list(attributes)
+        self.values = [list(v) for v in values]
+        self.top_level = list(top_level)
+        self.enabling = enabling
+        self.hierarchical = hierarchical
+        self.stop = stop
+        self.confidence = confidence
+        self.irrelevance = irrelevance
+        self.transform = TRANSFORMS[transform] if isinstance(transform, str) else transform
+        self.transform_name = transform if isinstance(transform, str) else getattr(transform, "__name__", "custom")
+        self.significance = significance
+        self.partition = partition
+        self.select = select
+        self.cost = cost
+        self.discrete = discrete
+        self.classify = classify
+        self.min_split = min_split
+        self.max_depth = max_depth
+
+    # -- R5 for one attribute
+    def _cuts(self, X: np.ndarray, y: np.ndarray, n_classes: int, feats: np.ndarray) -> list[np.ndarray]:
+        cont = feats[~self.discrete[feats]]
+        out: dict[int, np.ndarray] = {}
+        if len(cont):
+            if self.transform is class_interval_cuts:
+                cuts = class_interval_cuts(X[:, cont], y, n_classes, self.significance)
+            else:
+                cuts = self.transform(X[:, cont], y, n_classes)
+            out.update(zip(cont.tolist(), cuts))
+        for j in feats[self.discrete[feats]].tolist():
+            out[j] = self.discrete_cuts[j]
+        return [out[j] for j in feats.tolist()]
+
+    def fit(self, X: np.ndarray, Y: np.ndarray) -> Node:
+        self.X, self.Y = X, Y
+        self._next_id = 0
+        self.discrete_cuts = {}
+        for j in np.nonzero(self.discrete)[0].tolist():
+            u = np.unique(X[:, j])
+            self.discrete_cuts[j] = (u[:-1] + u[1:]) / 2.0
+        idx = np.arange(X.shape[0])
+        avail = np.ones(X.shape[1], dtype=bool)
+        return self._grow(idx, list(self.top_level), avail, 0, {}, None)
+
+    # -- closing and opening attributes (OpenAttributes / ClosedAttributes of Fig. 14)
+    def _open_closed(self, idx: np.ndarray, open_attrs: list[int], path: dict[int, int]):
+        queue = list(open_attrs)
+        new_open: list[int] = []
+        closed: dict[int, int] = {}
+        seen = set(queue) | set(path)
+        while queue:
+            a = queue.pop(0)
+            col = self.Y[idx, a]
+            known = col[col >= 0]
+            if len(known) == 0:
+                continue  # no example here tells this attribute: it cannot be learned below
+            first = known[0]
+            # closed only when every example knows the value and they agree: with
+            # partly labelled data (UCI classes say nothing of part_status for a
+            # collision) the known few must not close it for all
+            if len(known) == len(col) and np.all(known == first):
+                closed[a] = int(first)
+                for b in self.enabling.get((a, int(first)), []):
+                    if b not in seen:
+                        seen.add(b)
+                        queue.append(b)
+            else:
+                new_open.append(a)
+        return new_open, closed
+
+    def _majority(self, a: int, idx: np.ndarray, parent: dict[int, int] | None) -> tuple[int, np.ndarray]:
+        col = self.Y[idx, a]
+        counts = np.bincount(col[col >= 0], minlength=len(self.values[a])).astype(np.float64)
+        if self.classify is not None:
+            return int(self.classify(counts)), counts
+        if parent is not None and a in parent:
+            counts_t = counts.copy()
+            counts_t[parent[a]] += 0.5  # ties go to the parent's majority
+            return int(np.argmax(counts_t)), counts
+        return int(np.argmax(counts)), counts
+
+    def _describe(self, idx, path, closed, new_open, parent_desc):
+        """Closed values plus majority completion of the open attributes (with enabling).
+
+        Each open attribute takes the majority value among the node's examples
+        that agree with the values assigned so far (R2), so a value is never
+        borrowed from examples of another branch of the hierarchy.
+        """
+        desc = dict(path)
+        desc.update(closed)
+        queue = list(new_open)
+        seen = set(desc) | set(queue)
+        while queue:
+            a = queue.pop(0)
+            agree = np.ones(len(idx), dtype=bool)
+            for b, vb in desc.items():
+                cb = self.Y[idx, b]
+                agree &= (cb < 0) | (cb == vb)
+            sub = idx[agree]
+            col = self.Y[sub, a]
+            if len(sub) == 0 or not np.any(col >= 0):
+                continue
+            v, _ = self._majority(a, sub, parent_desc)
+            desc[a] = v
+            for b in self.enabling.get((a, v), []):
+                if b not in seen:
+                    seen.add(b)
+                    queue.append(b)
+        return desc
+
+    def _node(self, kind, idx, depth, closed, desc):
+        node = Node(self._next_id, kind, int(len(idx)), depth)
+        self._next_id += 1
+        node.closed = {self.attributes[a]: self.values[a][v] for a, v in closed.items()}
+        node.description = {self.attributes[a]: self.values[a][v] for a, v in sorted(desc.items())}
+        for a in desc:
+            col = self.Y[idx, a]
+            cnt = np.bincount(col[col >= 0], minlength=len(self.values[a]))
+            node.counts[self.attributes[a]] = {self.values[a][i]: int(c) for i, c in enumerate(cnt) if c}
+        if len(idx):
+            wrong = np.zeros(len(idx), dtype=bool)
+            for a, v in desc.items():
+                col = self.Y[idx, a]
+                wrong |= (col >= 0) & (col != v)
+            node.error = float(wrong.mean())
+        return node
+
+    def _leaf(self, idx, depth, closed, desc, hier):
+        return self._node(H_LEAF if hier else LEAF, idx, depth, closed, desc)
+
+    def _grow(self, idx, open_attrs, avail, depth, path, parent_desc):
+        new_open, closed = self._open_closed(idx, open_attrs, path)
+        if len(idx) == 0:
+            desc = dict(parent_desc or {})
+            return self._node(LEAF, idx, depth, {}, desc)
+        desc = self._describe(idx, path, closed, new_open, parent_desc)
+        hier = self.hierarchical and bool(closed)
+        feats = np.nonzero(avail)[0]
+        if (not new_open or len(feats) == 0 or len(idx) < self.min_split
+                or (self.max_depth is not None and depth >= self.max_depth)):
+            return self._leaf(idx, depth, closed, desc, hier)
+        if callable(self.stop) and self.stop(self.X[idx], self.Y[idx][:, new_open]):
+            return self._leaf(idx, depth, closed, desc, hier)
+        best = None  # (score, gain, attr, feature, cuts, table)
+        Xn = self.X[idx]
+        for a in new_open:
+            col = self.Y[idx, a]
+            known = col >= 0
+            ya = col[known]
+            Xa = Xn[known]
+            na = len(self.values[a])
+            cuts_list = self._cuts(Xa, ya, na, feats)
+            for j, cuts in zip(feats.tolist(), cuts_list):
+                if len(cuts) == 0:
+                    continue
+                codes = np.searchsorted(cuts, Xa[:, j], side="right")
+                if self.partition == "binary":
+                    gain, ci, table = _best_binary(codes, ya, len(cuts), na)
+                    if table is None:
+                        continue
+                    cuts = cuts[ci:ci + 1]
+                else:
+                    table = np.bincount(codes * na + ya, minlength=(len(cuts) + 1) * na).reshape(-1, na)
+                    gain = info_gain(table)
+                if callable(self.select):
+                    score = float(self.select(table, j))
+                else:
+                    score = gain / (self.cost[j] if self.cost is not None else 1.0)
+                if best is None or score > best[0] + 1e-12:
+                    best = (score, gain, a, j, cuts, table)
+        if best is None or best[1] <= 1e-12:
+            return self._leaf(idx, depth, closed, desc, hier)
+        score, gain, a, j, cuts, table = best
+        p = independence_p_value(table)
+        if self.stop == "R1.2":
+            # "relevance" (default): stop unless the test is `confidence` sure the feature is relevant;
+            # "literal": stop only when it is `confidence` sure the feature is irrelevant.
+            irrelevant = p > (1.0 - self.confidence) if self.irrelevance == "relevance" else p > self.confidence
+            if irrelevant:
+                return self._leaf(idx, depth, closed, desc, hier)
+        node = self._node(H_NODE if hier else TEST, idx, depth, closed, desc)
+        node.feature, node.attribute, node.cuts = j, self.attributes[a], np.asarray(cuts, dtype=np.float64)
+        node.p_value, node.gain = p, gain
+        codes = np.searchsorted(node.cuts, Xn[:, j], side="right")
+        child_avail = avail if self.partition == "binary" else avail & (np.arange(len(avail)) != j)
+        child_path = dict(path)
+        child_path.update(closed)
+        for k in range(len(node.cuts) + 1):
+            node.children.append(self._grow(idx[codes == k], new_open, child_avail, depth + 1, child_path, desc))
+        return node
+
+
+def route(root: Node, X: np.ndarray) -> np.ndarray:
+    """Leaf node id reached by each row of X."""
+    out = np.empty(X.shape[0], dtype=np.int64)
+    stack = [(root, np.arange(X.shape[0]))]
+    while stack:
+        node, rows = stack.pop()
+        if node.is_leaf or len(rows) == 0:
+            out[rows] = node.id
+            continue
+        codes = np.searchsorted(node.cuts, X[rows, node.feature], side="right")
+        for k, child in enumerate(node.children):
+            stack.append((child, rows[codes == k]))
+    return out
+
+
+def tree_statistics(root: Node) -> dict:
+    """The statistics of the paper's Tables I, III and V."""
+    kinds = [n.kind for n in root.walk()]
+    decisions = kinds.count(TEST) + kinds.count(H_NODE)
+    rules = kinds.count(LEAF) + kinds.count(H_LEAF)
+    depth = max(n.depth for n in root.walk())
+    return {
+        "tree_nodes": len(kinds),
+        "decisions": decisions,
+        "rules": rules,
+        "decisions_per_rule": decisions / rules if rules else 0.0,
+        "taxonomy_nodes": kinds.count(H_NODE) + kinds.count(H_LEAF),
+        "taxonomy_leaves": kinds.count(H_LEAF),
+        "taxonomy_interior": kinds.count(H_NODE),
+        "depth": depth,
+    }
+
+
+def leaf_paths(root: Node, feature_names: Sequence[str]):
+    """For each leaf, in tree order: (leaf, conditions) with conditions {feature: (low, high)}."""
+    out = []
+
+    def rec(node, conds):
+        if node.is_leaf:
+            out.append((node, dict(conds)))
+            return
+        name = feature_names[node.feature]
+        edges = np.r_[-np.inf, node.cuts, np.inf]
+        for k, child in enumerate(node.children):
+            lo, hi = conds.get(name, (-math.inf, math.inf))
+            new = dict(conds)
+            new[name] = (max(lo, float(edges[k])), min(hi, float(edges[k + 1])))
+            rec(child, new)
+
+    rec(root, {})
+    return out

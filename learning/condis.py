@@ -1,0 +1,345 @@
+"""CONDIS: the inductive learning kit of §IV-B, with its six pluggable rules.
+
+A decision-tree inducer (Cheng et al.'s four rules plus the two CONDIS adds):
+
+========  ===============================  =========================================
+rule      parameter                        implementations
+========  ===============================  =========================================
+R1 stop   ``stop``                         ``"R1.1"`` pure node or no feature left;
+                                           ``"R1.2"`` R1.1 or the chi-square test of
+                                           independence does not show the best
+                                           feature relevant (see below); a callable
+                                           ``stop(X_node, Y_node) -> bool``
+R2        ``classify``                     None: majority class (ties: the parent's
+                                           majority); a callable ``counts -> index``
+R3        ``select``, ``feature_cost``     ``"entropy"``: ID3 information gain,
+                                           divided by the feature's cost when
+                                           costs are given; a callable
+                                           ``(table, feature) -> score``
+R4        ``partition``                    ``"multiway"``: one branch per
+                                           qualitative value, a feature used once
+                                           per path (ID3, the paper);
+                                           ``"binary"``: the best single cut among
+                                           the qualitative values' bounds, a
+                                           feature may be tested again below
+R5        ``transform``                    ``"R5.1"`` equal width / Sturges;
+                                           ``"R5.2"`` class-interval method
+                                           (Fig. 12), recomputed at every node;
+                                           a callable ``(X, y, n_classes) -> cuts``
+R6 init   ``init``                         None, or a callable ``(X, y) -> X``
+                                           applied before induction and before
+                                           every predict (e.g. a feature
+                                           extractor's ``transform`` on raw traces)
+========  ===============================  =========================================
+
+Reading of R1.2. The paper stops "if the chi-square test ... returns a
+confidence on the irrelevance of the best feature higher than 97.5%". Read
+literally (stop when the p-value exceeds 0.975) the test almost never fires
+(measured: never on LP1/LP4), while the paper's Table I shows R1.2 cutting
+the decisions from 45 to 29. We implement the working reading, usual
+chi-square pre-pruning: **stop unless the test is at least 97.5 % confident
+that the feature is relevant**, i.e. stop when ``p > 1 − confidence`` =
+0.025 (``irrelevance="relevance"``, the default). ``irrelevance="literal"``
+gives the literal reading (stop when ``p > confidence``).
+
+Discrete features (``discrete_features``: column indices) are not
+transformed; they branch on each value seen in training.
+
+The default configuration (``stop="R1.2"``, ``transform="R5.2"``,
+``partition="binary"``) is the same for every dataset; it was chosen on
+synthetic data and on LP1/LP4 together, see ``bench/bench_learning.py``.
+
+>>> import numpy as np
+>>> rng = np.random.default_rng(0)
+>>> X = rng.normal(size=(60, 3)); y = np.where(X[:, 1] > 0.2, "collision", "normal")
+>>> clf = Condis().fit(X, y)
+>>> clf.score(X, y)
+1.0
+>>> clf.tree_.feature, clf.statistics()["decisions"]
+(1, 1)
+"""
+from __future__ import annotations
+
+import logging
+from dataclasses import dataclass
+from typing import Callable, Sequence
+
+import numpy as np
+
+from learning import _tree
+from learning.errors import NotFittedError
+
+__all__ = ["Condis", "Rule"]
+
+log = logging.getLogger(__name__)
+
+
+@dataclass
+class Rule:
+    """One learned rule: ``∀x: ∧ F_i(x, [lo, hi[) ⇒ ∧ A_j(x, v_j)`` (a leaf of the tree)."""
+
+    number: int
+    conditions: dict[str, tuple[float, float]]
+    conclusion: dict[str, str]
+    support: int
+    error: float
+    kind: str
+    node_id: int
+    attribute_error: dict[str, float]
+
+    def __str__(self) -> str:
+        def interval(lo, hi):
+            a = "]-inf" if lo == -np.inf else f"[{lo:.6g}"
+            b = "+inf[" if hi == np.inf else f"{hi:.6g}["
+            return f"{a}, {b}"
+
+        lhs = " ∧ ".join(f"{f}(x, {interval(*b)})" for f, b in self.conditions.items()) or "true"
+        rhs = " ∧ ".join(f"{a}(x, {v})" for a, v in self.conclusion.items())
+        return f"∀x: {lhs} ⇒ {rhs}"
+
+
+def _check_X(X, n_features: int | None = None, name: str = "Condis") -> np.ndarray:
+    try:
+        X = np.asarray(X)
+    except Exception as exc:  # noqa: BLE001 - ragged sequences and the like
+        raise ValueError(f"X cannot be read as a 2-d array: {exc}") from None
+    if np.iscomplexobj(X):
+        raise ValueError("Complex data not supported")
+    if X.dtype.kind not in "biuf":
+        try:
+            X = X.astype(np.float64)
+        except (TypeError, ValueError):
+            raise ValueError(f"X must be numeric, got dtype {X.dtype}") from None
+    X = X.astype(np.float64, copy=False)
+    if X.ndim != 2:
+        raise ValueError(f"Expected 2D array, got {X.ndim}D array instead; reshape your data "
+                         "(X.reshape(-1, 1) for one feature, X.reshape(1, -1) for one sample)")
+    if X.shape[0] == 0:
+        raise ValueError(f"Found array with 0 sample(s) (shape={X.shape}) while a minimum of 1 is required.")
+    if X.shape[1] == 0:
+        raise ValueError(f"Found array with 0 feature(s) (shape={X.shape}) while a minimum of 1 is required.")
+    if not np.all(np.isfinite(X)):
+        raise ValueError("Input X contains NaN or infinity.")
+    if n_features is not None and X.shape[1] != n_features:
+        raise ValueError(f"X has {X.shape[1]} features, but {name} is expecting {n_features} features as input.")
+    return X
+
+
+class _TreeLearner:
+    """What Condis and Skil share: parameters, validation, the fitted tree, rules, statistics."""
+
+    _param_names: tuple[str, ...] = ()
+
+    # -- scikit-learn parameter protocol (no scikit-learn import needed)
+    def get_params(self, deep: bool = True) -> dict:
+        return {k: getattr(self, k) for k in self._param_names}
+
+    def set_params(self, **params):
+        for k, v in params.items():
+            if k not in self._param_names:
+                raise ValueError(f"Invalid parameter {k!r} for estimator {type(self).__name__}.")
+            setattr(self, k, v)
+        return self
+
+    def __repr__(self) -> str:
+        args = ", ".join(f"{k}={getattr(self, k)!r}" for k in self._param_names
+                         if getattr(self, k) != type(self)._defaults().get(k))
+        return f"{type(self).__name__}({args})"
+
+    @classmethod
+    def _defaults(cls) -> dict:
+        import inspect
+
+        return {k: p.default for k, p in inspect.signature(cls.__init__).parameters.items() if k != "self"}
+
+    def __sklearn_tags__(self):
+        # Called only by scikit-learn itself (estimator checks, pipelines), so
+        # importing it here keeps it an optional dependency of `learning`.
+        from sklearn.utils import ClassifierTags, Tags, TargetTags
+
+        tags = Tags(estimator_type="classifier", target_tags=TargetTags(required=True),
+                    classifier_tags=ClassifierTags())
+        tags.input_tags.allow_nan = False
+        return tags
+
+    def _check_fitted(self) -> None:
+        if not hasattr(self, "tree_"):
+            raise NotFittedError(f"This {type(self).__name__} instance is not fitted yet; call fit first.")
+
+    def _validate_common(self, n_features: int):
+        if self.stop not in ("R1.1", "R1.2") and not callable(self.stop):
+            raise ValueError(f"stop must be 'R1.1', 'R1.2' or a callable, got {self.stop!r}")
+        if self.transform not in _tree.TRANSFORMS and not callable(self.transform):
+            raise ValueError(f"transform must be 'R5.1', 'R5.2' or a callable, got {self.transform!r}")
+        if self.partition not in ("multiway", "binary"):
+            raise ValueError(f"partition must be 'multiway' or 'binary', got {self.partition!r}")
+        if self.select != "entropy" and not callable(self.select):
+            raise ValueError(f"select must be 'entropy' or a callable, got {self.select!r}")
+        if self.irrelevance not in ("relevance", "literal"):
+            raise ValueError(f"irrelevance must be 'relevance' or 'literal', got {self.irrelevance!r}")
+        if not 0.0 < float(self.confidence) < 1.0:
+            raise ValueError("confidence must lie in ]0, 1[")
+        if not 0.0 < float(self.significance) < 1.0:
+            raise ValueError("significance must lie in ]0, 1[")
+        cost = None
+        if self.feature_cost is not None:
+            cost = np.asarray(self.feature_cost, dtype=np.float64)
+            if cost.shape != (n_features,) or np.any(cost <= 0):
+                raise ValueError(f"feature_cost needs {n_features} positive values")
+        discrete = np.zeros(n_features, dtype=bool)
+        if self.discrete_features is not None:
+            discrete[np.asarray(list(self.discrete_features), dtype=np.intp)] = True
+        return cost, discrete
+
+    def _inducer(self, attributes, values, top_level, enabling, hierarchical, n_features):
+        cost, discrete = self._validate_common(n_features)
+        return _tree.Inducer(
+            attributes=attributes, values=values, top_level=top_level, enabling=enabling,
+            hierarchical=hierarchical, stop=self.stop, confidence=float(self.confidence),
+            irrelevance=self.irrelevance, transform=self.transform, partition=self.partition,
+            select=self.select, cost=cost, discrete=discrete, classify=self.classify,
+            significance=float(self.significance), min_split=int(self.min_split), max_depth=self.max_depth,
+        )
+
+    def _prepare(self, X) -> np.ndarray:
+        if self.init is not None:
+            X = self.init(X)
+        return X
+
+    # -- reading the model
+    def _feature_names(self) -> list[str]:
+        names = getattr(self, "feature_names_in_", None)
+        if names is None:
+            return [f"x{i}" for i in range(self.n_features_in_)]
+        return list(names)
+
+    def rules(self, feature_names: Sequence[str] | None = None) -> list[Rule]:
+        """The leaves of the tree as rules, in tree order (rule numbers 1..n)."""
+        self._check_fitted()
+        names = list(feature_names) if feature_names is not None else self._feature_names()
+        out = []
+        for k, (leaf, conds) in enumerate(_tree.leaf_paths(self.tree_, names), 1):
+            out.append(Rule(k, conds, self._conclusion(leaf), leaf.n, leaf.error, leaf.kind, leaf.id,
+                            self._attribute_error(leaf)))
+        return out
+
+    @staticmethod
+    def _attribute_error(leaf: _tree.Node) -> dict[str, float]:
+        out = {}
+        for a, v in leaf.description.items():
+            counts = leaf.counts.get(a, {})
+            tot = sum(counts.values())
+            out[a] = 0.0 if tot == 0 else 1.0 - counts.get(v, 0) / tot
+        return out
+
+    def statistics(self) -> dict:
+        """Tree nodes, decisions, rules, decisions per rule (and taxonomy figures): Tables I, III, V."""
+        self._check_fitted()
+        return _tree.tree_statistics(self.tree_)
+
+    def export_text(self, feature_names: Sequence[str] | None = None) -> str:
+        """The rules, one a line, as ``∀x: ... ⇒ ...`` with support and training error."""
+        return "\n".join(f"{r.number:3d}. {r}   [support {r.support}, error {r.error:.2f}]"
+                         for r in self.rules(feature_names))
+
+    def score(self, X, y) -> float:
+        """Mean accuracy of :meth:`predict` on ``X`` against ``y``."""
+        return float(np.mean(self.predict(X) == np.asarray(y)))
+
+
+class Condis(_TreeLearner):
+    """Flat decision-tree learner with the pluggable rules R1–R6 (see the module docstring).
+
+    Learned attributes: ``tree_`` (the root :class:`~learning._tree.Node`),
+    ``classes_``, ``n_features_in_``, ``feature_names_in_`` (when
+    ``feature_names`` is given or ``X`` is a DataFrame).
+    """
+
+    _param_names = ("stop", "transform", "partition", "select", "confidence", "irrelevance", "significance",
+                    "feature_cost", "discrete_features", "classify", "init", "min_split", "max_depth",
+                    "feature_names", "attribute")
+
+    def __init__(self, stop: str | Callable = "R1.2", transform: str | Callable = "R5.2",
+                 partition: str = "binary", select: str | Callable = "entropy", confidence: float = 0.975,
+                 irrelevance: str = "relevance", significance: float = 0.05, feature_cost=None,
+                 discrete_features=None, classify: Callable | None = None, init: Callable | None = None,
+                 min_split: int = 2, max_depth: int | None = None, feature_names=None, attribute: str = "class"):
+        self.stop = stop
+        self.transform = transform
+        self.partition = partition
+        self.select = select
+        self.confidence = confidence
+        self.irrelevance = irrelevance
+        self.significance = significance
+        self.feature_cost = feature_cost
+        self.discrete_features = discrete_features
+        self.classify = classify
+        self.init = init
+        self.min_split = min_split
+        self.max_depth = max_depth
+        self.feature_names = feature_names
+        self.attribute = attribute
+
+    def fit(self, X, y):
+        """Grow the tree on ``X`` (n, f) and class labels ``y`` (n,). Returns self."""
+        columns = getattr(X, "columns", None)
+        X = _check_X(self._prepare(X))
+        y = np.asarray(y)
+        if y.ndim == 2 and y.shape[1] == 1:
+            y = y.ravel()
+        if y.ndim != 1 or len(y) != X.shape[0]:
+            raise ValueError(f"y must have shape ({X.shape[0]},), got {y.shape}")
+        if y.dtype.kind == "f":
+            if not np.all(np.isfinite(y)):
+                raise ValueError("Input y contains NaN or infinity.")
+            if np.any(y != np.round(y)):
+                raise ValueError("Unknown label type: continuous targets; Condis is a classifier.")
+        classes, codes = np.unique(y, return_inverse=True)
+        inducer = self._inducer([self.attribute], [[str(c) for c in classes]], [0], {}, False, X.shape[1])
+        self.tree_ = inducer.fit(X, codes.reshape(-1, 1).astype(np.int64))
+        self.classes_ = classes
+        self.n_features_in_ = X.shape[1]
+        names = self.feature_names if self.feature_names is not None else columns
+        if names is not None:
+            self.feature_names_in_ = np.asarray([str(n) for n in names], dtype=object)
+        self._leaf_class = {n.id: classes.tolist().index(self._class_of(n)) for n in self.tree_.walk() if n.is_leaf}
+        log.debug("Condis fitted: %s", self.statistics())
+        return self
+
+    def _class_of(self, leaf):
+        label = leaf.description.get(self.attribute)
+        for c in self.classes_:
+            if str(c) == label:
+                return c
+        return self.classes_[0]
+
+    def _conclusion(self, leaf) -> dict[str, str]:
+        return dict(leaf.description)
+
+    def apply(self, X) -> np.ndarray:
+        """The id of the leaf each row of ``X`` reaches."""
+        self._check_fitted()
+        X = _check_X(self._prepare(X), self.n_features_in_, type(self).__name__)
+        return _tree.route(self.tree_, X)
+
+    def predict(self, X) -> np.ndarray:
+        """Class of each row of ``X``."""
+        leaves = self.apply(X)
+        lut = np.zeros(max(self._leaf_class) + 1, dtype=np.intp)
+        for k, v in self._leaf_class.items():
+            lut[k] = v
+        return self.classes_[lut[leaves]]
+
+    def predict_proba(self, X) -> np.ndarray:
+        """Class frequencies at the leaf each row reaches (the parent's for an empty leaf)."""
+        leaves = self.apply(X)
+        nodes = {n.id: n for n in self.tree_.walk()}
+        k = len(self.classes_)
+        table = {}
+        for lid in set(leaves.tolist()):
+            counts = nodes[lid].counts.get(self.attribute, {})
+            row = np.array([counts.get(str(c), 0) for c in self.classes_], dtype=np.float64)
+            if row.sum() == 0:
+                row[self.classes_.tolist().index(self._class_of(nodes[lid]))] = 1.0
+            table[lid] = row / row.sum()
+        return np.stack([table[lid] for lid in leaves.tolist()]) if len(leaves) else np.empty((0, k))
