@@ -64,7 +64,7 @@ from kb.errors import Diagnostic
 
 from .errors import CallbackError, ClipsError, EngineError
 
-__all__ = ["Engine", "Firing", "KB_TEMPLATES", "builtin_rule_files", "clips_diagnostics", "deffunction_names"]
+__all__ = ["Engine", "Firing", "KB_TEMPLATES", "builtin_rule_files", "clips_diagnostics"]
 
 log = logging.getLogger(__name__)
 clips_log = logging.getLogger("engine.clips")
@@ -232,6 +232,8 @@ def clips_diagnostics(text: str, default_path: str = "<clips>") -> list[Diagnost
             message += " " + lines[j].strip()
             j += 1
         echo = []
+        while j < len(lines) and not lines[j].strip():
+            j += 1
         if j < len(lines) and lines[j].startswith("ERROR:"):
             k = j + 1
             while k < len(lines) and lines[k].strip() and not lines[k].lstrip().startswith("["):
@@ -380,37 +382,6 @@ class _Recorder:
                     matched.append(self.known.get(idx, {"__index": idx}))
             self.current = Firing(m.group(1), matched)
             self.engine.firings.append(self.current)
-
-
-def deffunction_names(text: str) -> frozenset[str]:
-    """Names the ``(deffunction NAME`` / ``(defgeneric NAME`` constructs of ``text`` define.
-
-    Comments and strings are skipped, so a name in a comment allows nothing.
-
-    >>> sorted(deffunction_names('; (deffunction system)\\n(deffunction half (?x) (/ ?x 2))'))
-    ['half']
-    """
-    names: set[str] = set()
-    cleaned = []
-    i, n = 0, len(text)
-    while i < n:
-        c = text[i]
-        if c == ";":
-            while i < n and text[i] != "\n":
-                i += 1
-        elif c == '"':
-            i += 1
-            while i < n and text[i] != '"':
-                i += 2 if text[i] == "\\" else 1
-            i += 1
-            cleaned.append(' "" ')
-        else:
-            cleaned.append(c)
-            i += 1
-    for m in re.finditer(r"\(\s*(?:deffunction|defgeneric|defmethod)\s+([^\s()]+)", "".join(cleaned)):
-        name = m.group(1).split("::")[-1]
-        names.add(name)
-    return frozenset(names)
 
 
 # ---------------------------------------------------------------------------
@@ -600,26 +571,31 @@ class Engine:
         return env
 
     def _safety_diagnostics(self, texts: list[tuple[Path, str]]) -> list[Diagnostic]:
-        from kb.clpsafe import check_clp  # kb's static checker
+        from kb.clpsafe import check_clp, scan_definitions  # kb's static checker
 
+        # Deffunctions and templates of any file of the set count for all of them.
         own: set[str] = set()
+        templates: dict[str, set[str]] = {}
         for _, text in texts:
-            own |= deffunction_names(text)
+            defs = scan_definitions(text)
+            own |= set(defs.functions)
+            for name, slots in defs.templates.items():
+                templates.setdefault(name, set()).update(slots)
         allowed = frozenset(self._functions)
         diags: list[Diagnostic] = []
         for path, text in texts:
-            diags.extend(check_clp(text, str(path), allowed=allowed, deffunctions=frozenset(own)))
+            diags.extend(check_clp(text, str(path), allowed=allowed, deffunctions=frozenset(own),
+                                   templates=templates))
         return diags
 
     def check_text(self, text: str, path: str = "<input>", *, extra: Iterable[str] = ()) -> list[Diagnostic]:
         """The safety check for text typed at the shell (``extra`` names more allowed functions)."""
         from kb.clpsafe import check_clp
 
-        own = set(deffunction_names(text))
-        for f in self._env.functions():
-            own.add(f.name)
+        own = {f.name for f in self._env.functions()} | {g.name for g in self._env.generics()}
+        templates = {t.name: {sl.name for sl in t.slots} for t in self._env.templates() if not t.implied}
         return check_clp(text, path, allowed=frozenset(self._functions) | frozenset(extra),
-                         deffunctions=frozenset(own))
+                         deffunctions=frozenset(own), templates=templates)
 
     def _assert_kb_facts(self, env: clips.Environment, kb) -> None:
         try:

@@ -370,16 +370,19 @@ def cmd_show(args) -> int:
 # ---------------------------------------------------------------------------
 # kb shell
 
-# CLIPS commands the shell accepts besides the safe functions: they inspect or
-# change the environment only.
-SHELL_COMMANDS = frozenset({
-    "run", "reset", "clear", "facts", "agenda", "rules", "assert", "retract", "modify",
-    "duplicate", "halt", "watch", "unwatch", "matches", "refresh", "ppdefrule", "ppdeftemplate",
-    "ppdeffacts", "ppdeffunction", "ppdefglobal", "list-defrules", "list-deftemplates",
-    "list-deffacts", "list-deffunctions", "list-defglobals", "undefrule", "undeffacts",
-    "undeftemplate", "undeffunction", "set-strategy", "get-strategy", "focus", "printout",
-    "show-defglobals", "bind", "exit",
-})
+# Engine commands the safety check refuses inside rules but a person at the
+# prompt may type: with atoms only as arguments they cannot reach anything
+# else, so the shell evaluates them directly.
+SHELL_COMMANDS = (
+    "run", "reset", "clear", "facts", "agenda", "rules", "watch", "unwatch", "matches",
+    "refresh", "ppdefrule", "ppdeftemplate", "ppdeffacts", "ppdeffunction", "ppdefglobal",
+    "list-defrules", "list-deftemplates", "list-deffacts", "list-deffunctions", "list-defglobals",
+    "list-defmodules", "undefrule", "undeffacts", "undeftemplate", "undeffunction",
+    "set-strategy", "get-strategy", "focus", "show-defglobals", "get-focus-stack", "exit",
+)
+_DIRECT_RE = re.compile(r"\(\s*(?:" + "|".join(re.escape(c) for c in SHELL_COMMANDS)
+                        + r")(?:\s+[^\s()\"]+)*\s*\)")
+_GLOBAL_RE = re.compile(r"\?\*[^\s()\"]+\*")
 
 
 def _balanced(text: str) -> int:
@@ -425,8 +428,9 @@ class Shell:
         if re.fullmatch(r"\(\s*exit\s*(\d+\s*)?\)", stripped):
             self.done = True
             return
-        if not self.trust:
-            diags = self.engine.check_text(stripped, "<shell>", extra=SHELL_COMMANDS)
+        direct = bool(_DIRECT_RE.fullmatch(stripped) or _GLOBAL_RE.fullmatch(stripped))
+        if not self.trust and not direct:
+            diags = self.engine.check_text(stripped, "<shell>")
             if diags:
                 for d in diags:
                     self.out.write(f"{d}\n")

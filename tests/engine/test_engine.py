@@ -1,0 +1,275 @@
+"""The Engine over the real CLIPS (clipspy): facts, loading, callbacks, output, firings."""
+from __future__ import annotations
+
+import logging
+from pathlib import Path
+
+import pytest
+
+from engine.clips_engine import Engine, clips_diagnostics
+from engine.errors import CallbackError, ClipsError, EngineError
+from kb.loader import load_kb
+
+TEMPLATES = """
+(deftemplate sensor (slot name (type SYMBOL)) (slot value))
+(deftemplate world (slot relation (type SYMBOL)) (multislot args))
+(deftemplate note (slot text (type STRING)))
+"""
+
+
+def write(path: Path, text: str) -> Path:
+    path.write_text(text, encoding="utf-8")
+    return path
+
+
+@pytest.fixture(scope="module")
+def kb():
+    return load_kb()
+
+
+@pytest.fixture
+def eng(tmp_path):
+    e = Engine(record=True)
+    e.load_rules([write(tmp_path / "t.clp", TEMPLATES)])
+    return e
+
+
+# -- facts ----------------------------------------------------------------------
+
+def test_facts_round_trip_as_plain_python(eng):
+    i = eng.assert_fact("world", relation="holding", args=["robot-1", "part-1", 3, 2.5])
+    j = eng.assert_fact("note", text="a sentence with spaces")
+    k = eng.assert_fact("sensor", name="gripper-state", value="clamping")
+    world = eng.facts("world")
+    assert world == [{"__template": "world", "__index": i, "relation": "holding",
+                      "args": ["robot-1", "part-1", 3, 2.5]}]
+    assert type(world[0]["relation"]) is str          # not clips.Symbol
+    assert eng.facts("note")[0]["text"] == "a sentence with spaces"
+    # A one-word str in an untyped slot is a symbol, so rules can match it bare.
+    eng.build('(defrule clamped (sensor (name gripper-state) (value clamping)) => (assert (seen)))')
+    assert eng.run() == 1
+    assert [f["__template"] for f in eng.facts()] == ["world", "note", "sensor", "seen"]
+    assert {f["__index"] for f in eng.facts()} >= {i, j, k}
+
+
+def test_assert_facts_batch_modify_and_retract(eng):
+    idx = eng.assert_facts([("sensor", {"name": f"s-{n}", "value": n}) for n in range(50)])
+    assert len(idx) == 50 and len(set(idx)) == 50
+    assert eng.modify(idx[3], value=99) == idx[3]     # CLIPS 6.4 keeps the index
+    assert [f["value"] for f in eng.facts("sensor") if f["__index"] == idx[3]] == [99]
+    eng.retract(idx[:10])
+    eng.retract(idx[10])
+    assert len(eng.facts("sensor")) == 39
+    with pytest.raises(LookupError):
+        eng.retract(idx[0])
+
+
+def test_bad_fact_values_raise_builtin_errors(eng):
+    with pytest.raises(LookupError):
+        eng.assert_fact("no-such-template", x=1)
+    with pytest.raises(KeyError):
+        eng.assert_fact("sensor", nmae="x")
+    with pytest.raises(TypeError):
+        eng.assert_fact("sensor", name=1.5)            # name is SYMBOL-typed
+    assert eng.facts("sensor") == []
+
+
+# -- loading --------------------------------------------------------------------
+
+def test_clips_load_errors_carry_file_line_and_code(tmp_path):
+    eng = Engine(record=False)
+    base = write(tmp_path / "a.clp", TEMPLATES)
+    cases = {
+        "slot.clp": ("(defrule r\n  (sensor (nme x))\n  =>\n  (assert (seen)))\n", "KB303", 2),
+        "func.clp": ("(defrule r\n  (sensor (name x))\n  =>\n  (no-such-function 1))\n", "KB304", 4),
+        "syntax.clp": ("(defrule r\n  (sensor (name x)\n  =>\n  (assert (seen)))\n", "KB301", None),
+        "tpl.clp": ("(defrule r\n  (sensr (name x))\n  =>\n  (assert (seen)))\n", "KB302", 2),
+    }
+    for name, (text, code, line) in cases.items():
+        path = write(tmp_path / name, text)
+        with pytest.raises(ClipsError) as err:
+            eng.load_rules([base, path], trust=True)
+        d = err.value.diagnostics[0]
+        assert (d.path, d.code) == (str(path), code), str(err.value)
+        if line is not None:
+            assert d.line == line, str(err.value)
+        assert str(d).startswith(f"{path}:")
+    assert eng.files == []                           # nothing was swapped in
+
+
+def test_failed_reload_keeps_previous_rules_and_facts(tmp_path):
+    eng = Engine(record=False)
+    rules = write(tmp_path / "r.clp", TEMPLATES + '(defrule greet (sensor (name door)) => (printout t "hello" crlf))\n')
+    eng.load_rules([rules])
+    eng.assert_fact("world", relation="at", args=["robot-1", "home"])
+    write(rules, TEMPLATES + "(defrule greet (sensor (name door)) => (printout t \"hello\" crlf)\n")  # unbalanced
+    with pytest.raises(ClipsError):
+        eng.reload_rules()
+    # The old KB is still running, with its world facts.
+    assert eng.facts("world")[0]["args"] == ["robot-1", "home"]
+    eng.assert_fact("sensor", name="door", value=1)
+    assert eng.run() == 1
+    assert eng.take_output() == "hello\n"
+
+
+def test_successful_reload_carries_world_facts(tmp_path, kb):
+    eng = Engine(kb, record=False)
+    eng.assert_fact("world", relation="holding", args=["robot-1", "part-1"])
+    eng.assert_fact("plan-node", id="n1", operator="transfer", state="running")
+    nodes_before = len(eng.facts("taxonomy-node"))
+    learned = write(tmp_path / "learned-x.clp",
+                    '(defrule learned-x "test" (plan-node (id ?n) (state running)) =>'
+                    ' (assert (classification (episode ?n) (attribute behavior) (value failure))))\n')
+    eng.load_rules([learned])
+    assert eng.facts("world")[0]["args"] == ["robot-1", "part-1"]
+    assert len(eng.facts("taxonomy-node")) == nodes_before      # KB facts not doubled
+    assert "learned-x" in eng.rules()
+    eng.run()
+    assert any(f["attribute"] == "behavior" for f in eng.facts("classification"))
+
+
+def test_load_kb_asserts_taxonomy_and_causal_links(kb):
+    eng = Engine(kb, record=False)
+    nodes = {f["name"]: f for f in eng.facts("taxonomy-node")}
+    assert set(nodes) == set(kb.taxonomy.nodes)
+    fc = kb.taxonomy.nodes["front-collision"]
+    assert nodes["front-collision"]["parent"] == fc.parent
+    assert nodes["front-collision"]["level"] == fc.level
+    links = eng.facts("causal-link")
+    assert len(links) == len(kb.causal)
+    sample = kb.causal[0]
+    got = [l for l in links if (l["cause"], l["effect"]) == (sample.cause, sample.effect)][0]
+    assert got["weight"] == pytest.approx(sample.weight)
+    assert got["supports"] == [f"{e.sensor}={e.value}" for e in sample.supports]
+    n_attr = sum(len(s) for n in kb.taxonomy.nodes.values() for s in (n.attribute_sets or ()))
+    assert len(eng.facts("taxonomy-attribute")) == n_attr
+
+
+# -- safety ---------------------------------------------------------------------
+
+def test_unsafe_file_is_refused_before_clips_sees_it(tmp_path):
+    victim = tmp_path / "created-by-clips.txt"
+    unsafe = write(tmp_path / "unsafe.clp",
+                   TEMPLATES + f'\n(defglobal ?*f* = (open "{victim}" out "w"))\n')
+    eng = Engine(record=False)
+    with pytest.raises(ClipsError) as err:
+        eng.load_rules([unsafe])
+    d = err.value.diagnostics[0]
+    assert (d.path, d.line, d.code) == (str(unsafe), 6, "KB401")
+    assert "open" in d.message
+    assert not victim.exists()
+    assert eng.files == []
+
+
+def test_trusted_file_skips_the_check(tmp_path):
+    prog = write(tmp_path / "p.clp", '(defglobal ?*x* = (eval "(+ 1 2)"))\n')
+    eng = Engine(record=False)
+    with pytest.raises(ClipsError):
+        eng.load_rules([prog])
+    eng.load_rules([prog], trust=True)
+    assert eng.eval("?*x*") == 3
+
+
+def test_registered_functions_are_allowed_and_survive_reload(tmp_path):
+    eng = Engine(record=False)
+    eng.define_function("cell-distance", lambda a, b: abs(a - b))
+    rules = write(tmp_path / "r.clp", TEMPLATES +
+                  "(defrule far (sensor (name ?n) (value ?v&:(> (cell-distance ?v 10) 5)))"
+                  " => (assert (far ?n)))\n")
+    eng.load_rules([rules])
+    eng.reload_rules()
+    eng.assert_facts([("sensor", {"name": "a", "value": 30}), ("sensor", {"name": "b", "value": 12})])
+    eng.run()
+    assert [f["implied"] for f in eng.facts("far")] == [["a"]]
+
+
+# -- callbacks and run-time errors ------------------------------------------------
+
+def test_callback_exception_is_raised_after_run(eng):
+    def broken(x):
+        raise ZeroDivisionError(f"cannot handle {x}")
+
+    eng.define_function("broken", broken)
+    eng.build("(defrule call-broken (sensor (name ?n)) => (broken ?n) (assert (after ?n)))")
+    eng.assert_fact("sensor", name="s1", value=0)
+    with pytest.raises(CallbackError) as err:
+        eng.run()
+    assert isinstance(err.value.__cause__, ZeroDivisionError)
+    assert err.value.function == "broken" and err.value.rule == "call-broken"
+    assert eng.facts("after") == []                  # the action halted
+    # The engine stays usable.
+    eng.build("(defrule ok (sensor (name ?n)) => (assert (fine ?n)))")
+    eng.run()
+    assert eng.facts("fine")
+
+
+def test_runtime_error_in_action_raises(eng):
+    eng.build("(defrule bad-math (sensor (name ?n) (value ?v)) => (assert (r (+ ?v 1))))")
+    eng.assert_fact("sensor", name="s", value="not-a-number")
+    with pytest.raises(EngineError, match="run-time error"):
+        eng.run()
+
+
+# -- output ---------------------------------------------------------------------
+
+def test_router_captures_printout_and_logs_it(eng, capfd, caplog):
+    eng.build('(defrule say (sensor (name ?n)) => (printout t "sensor " ?n " changed" crlf))')
+    eng.assert_fact("sensor", name="feeder-stock", value=0)
+    with caplog.at_level(logging.INFO, logger="engine.clips"):
+        eng.run()
+    assert eng.take_output() == "sensor feeder-stock changed\n"
+    assert eng.take_output() == ""
+    assert "sensor feeder-stock changed" in caplog.text
+    out, err = capfd.readouterr()
+    assert "changed" not in out and "FIRE" not in out      # nothing on the C-level stdout
+
+
+# -- firing records -----------------------------------------------------------------
+
+def test_firings_record_matched_and_asserted_facts(eng):
+    eng.build("(defrule holding-and-clamping"
+              " (world (relation holding) (args ?r ?p))"
+              " (sensor (name gripper-state) (value clamping))"
+              " (not (sensor (name alarm)))"
+              " => (assert (world (relation secured) (args ?p))))")
+    w = eng.assert_fact("world", relation="holding", args=["robot-1", "part-1"])
+    s = eng.assert_fact("sensor", name="gripper-state", value="clamping")
+    eng.run()
+    (f,) = eng.firings
+    assert f.rule == "holding-and-clamping"
+    assert [m["__index"] for m in f.matched] == [w, s]
+    assert f.matched[0]["args"] == ["robot-1", "part-1"]
+    assert f.matched[1] == {"__template": "sensor", "__index": s, "name": "gripper-state", "value": "clamping"}
+    assert f.asserted == [{"__template": "world", "__index": f.asserted[0]["__index"],
+                           "relation": "secured", "args": ["part-1"]}]
+    eng.clear_firings()
+    assert eng.firings == []
+
+
+def test_firings_show_modify_as_retract_and_assert(eng):
+    eng.build("(defrule bump ?f <- (sensor (name counter) (value ?v&:(< ?v 3))) => (modify ?f (value (+ ?v 1))))")
+    i = eng.assert_fact("sensor", name="counter", value=0)
+    assert eng.run() == 3
+    assert [f.rule for f in eng.firings] == ["bump"] * 3
+    last = eng.firings[-1]
+    assert last.retracted[0]["value"] == 2 and last.asserted[0] == {
+        "__template": "sensor", "__index": i, "name": "counter", "value": 3}
+
+
+def test_record_false_records_nothing(tmp_path):
+    eng = Engine(record=False)
+    eng.load_rules([write(tmp_path / "t.clp", TEMPLATES + "(defrule r (sensor) => (assert (x)))\n")])
+    eng.assert_fact("sensor", name="a", value=1)
+    eng.run()
+    assert eng.firings == [] and eng.take_output() == ""
+    eng.record = True
+    eng.assert_fact("sensor", name="b", value=2)
+    eng.run()
+    assert [f.matched[0]["name"] for f in eng.firings] == ["b"]
+
+
+def test_clips_diagnostics_parses_several_messages():
+    text = ("[CSTRCPSR4] k.clp, Line 7: Cannot redefine deftemplate 'a' while it is in use.\n\nERROR:\n"
+            "(deftemplate MAIN::a\n\n[TMPLTDEF1] k.clp, Line 8: Invalid slot 'q' not defined in "
+            "corresponding deftemplate 'a'.\n\nERROR:\n(defrule MAIN::r2\n")
+    assert [(d.line, d.code) for d in clips_diagnostics(text)] == [(7, "KB305"), (8, "KB303")]
