@@ -1,0 +1,681 @@
+"""Static safety check of CLIPS text, run before any text reaches CLIPS.
+
+CLIPS cannot switch off ``system``, ``open``, ``remove``, ``eval``, ``build``,
+``load`` and their friends, and a ``defglobal`` value, a slot ``default``, a
+``(test ...)`` CE or a ``:``/``=`` constraint may call them while a file is
+being loaded or a fact asserted. So the text is parsed here (strings with
+escapes, ``;`` comments, nested parentheses, ``?var``/``$?var``, the ``&``,
+``|``, ``~`` connectives and ``:``/``=`` constraints), the constructs are walked,
+and every **call position** must name
+
+- a function of :data:`SAFE_FUNCTIONS` (side-effect-free CLIPS functions, the
+  fact and instance functions rules need, ``printout``/``format``),
+- a name in ``allowed`` (the Python functions the engine registers), or
+- a deffunction, defgeneric or defmethod of the text itself or of
+  ``deffunctions`` (those defined by the other files of the KB).
+
+Call positions are: rule actions, ``test`` CEs, ``:`` and ``=`` constraints in
+patterns, ``salience`` expressions, deffunction/defmethod/defmessage-handler
+bodies and method parameter queries, defglobal values, ``default`` and
+``default-dynamic`` of template and class slots, values in ``deffacts``,
+``definstances`` and asserted facts, and top-level expressions. Patterns are
+not calls: a template named ``remove-viewpoint``, a fact ``(open door)`` in a
+pattern or a ``deffacts``, a slot named ``load`` are data.
+
+Decisions (documented because they are policy, not syntax):
+
+- ``eval``, ``build``, ``funcall``, ``expand$``, ``python-function``, ``call``
+  and ``new`` are refused whatever their argument: a string built with
+  ``str-cat`` can name anything. ``sort`` is allowed only when its first
+  argument is a literal name of an allowed function (it calls that function).
+- Files, processes and the terminal: ``system``, ``open``, ``close``,
+  ``with-open-file``, ``remove``, ``rename``, ``chdir``, ``read``/``readline``/
+  ``read-number``/``get-char`` (they would block the supervisor on stdin),
+  ``fetch``/``toss``/``print-region``, ``load*``/``batch*``/``bload``/``bsave``,
+  ``save*``/``load-facts``/``load-instances``, ``dribble-on``/``dribble-off``,
+  ``constructs-to-c`` are refused.
+- The engine's settings and life cycle belong to the engine: ``exit``,
+  ``clear``, ``reset``, ``run``, ``undef*``, ``watch``/``unwatch``, ``set-*``
+  (strategy, salience evaluation, fact duplication, ...), breakpoints and
+  profiling are refused.
+- ``printout``, ``print``, ``println`` and ``format`` are allowed to any
+  logical name: since ``open`` and ``dribble-on`` are refused, no logical name
+  can lead to a file, and the engine captures ``t``/``stdout`` through its
+  router.
+- A nested list inside an asserted ordered fact is a function call in CLIPS,
+  inside a template fact it is a slot. When the template is not known (not in
+  the text, ``templates`` or the built-in rules), a nested list whose head is
+  a CLIPS function outside the allowlist is refused; any other head is read as
+  a slot name.
+
+Codes: ``KB301`` syntax (unterminated string, unbalanced parentheses, text
+outside a construct, malformed construct, nesting too deep); ``KB401`` a call
+to a refused function (the message says why); ``KB402`` a call to a function
+that is neither safe, registered nor defined in the KB; ``KB403`` a construct
+that defines a function under a refused name.
+
+>>> for d in check_clp('(defrule r (x) => (system "rm -rf /"))', "r.clp"): print(d)
+r.clp:1: [KB401] unsafe call to 'system' (runs a shell command) in rule 'r' action
+>>> check_clp('(deftemplate remove-viewpoint (slot load))\\n(deffacts f (open door))', "ok.clp")
+[]
+"""
+from __future__ import annotations
+
+import logging
+import re
+from dataclasses import dataclass, field
+from functools import lru_cache
+from pathlib import Path
+from typing import Iterable, Iterator, Mapping
+
+from .errors import Diagnostic, UnsafeRuleError
+
+__all__ = [
+    "SAFE_FUNCTIONS", "REFUSED_FUNCTIONS", "CLIPS_FUNCTIONS", "Atom", "SList", "parse_clp",
+    "check_clp", "assert_safe", "ClpDefinitions", "scan_definitions",
+]
+
+log = logging.getLogger(__name__)
+
+MAX_DEPTH = 200  # deeper nesting than any real program; keeps the walker off Python's recursion limit
+
+# ---------------------------------------------------------------------------- policy
+_SAFE = """
++ - * / ** div abs float integer max min mod round sqrt exp log log10 pi
+sin cos tan sec csc cot asin acos atan atan2 asec acsc acot
+sinh cosh tanh sech csch coth asinh acosh atanh asech acsch acoth
+deg-grad deg-rad grad-deg rad-deg
+= <> != > >= < <= eq neq and or not
+numberp floatp integerp lexemep stringp symbolp evenp oddp multifieldp pointerp
+external-addressp fact-addressp instance-addressp instance-namep instancep
+bind if while loop-for-count progn progn$ foreach switch return break halt try void
+create$ nth$ member$ subsetp delete$ delete-member$ replace$ replace-member$ insert$
+explode$ implode$ subseq$ first$ rest$ length$ union$ intersection$ difference$
+str-cat sym-cat sub-string str-index str-length str-byte-length str-compare str-replace
+upcase lowcase string-to-field symbol-to-instance-name instance-name-to-symbol
+format print println printout
+gensym gensym* setgen random seed time local-time gm-time timer timetag type
+get-error set-error clear-error
+assert assert-string str-assert retract modify duplicate
+fact-index fact-index-to-fact fact-relation fact-slot-names fact-slot-value fact-existp
+get-fact-list ppfact facts agenda matches dependencies dependents
+any-factp find-fact find-all-facts do-for-fact do-for-all-facts delayed-do-for-all-facts
+deftemplate-slot-allowed-values deftemplate-slot-cardinality deftemplate-slot-default-value
+deftemplate-slot-defaultp deftemplate-slot-existp deftemplate-slot-facet-existp
+deftemplate-slot-facet-value deftemplate-slot-multip deftemplate-slot-names
+deftemplate-slot-range deftemplate-slot-singlep deftemplate-slot-types
+focus pop-focus clear-focus-stack get-focus get-focus-stack list-focus-stack refresh refresh-agenda
+get-current-module get-strategy get-salience-evaluation get-fact-duplication
+get-dynamic-constraint-checking get-sequence-operator-recognition get-reset-globals
+get-class-defaults-mode get-beta-memory-resizing get-watch-item get-profile-percent-threshold
+get-function-list get-function-restrictions get-method-restrictions operating-system
+mem-used mem-requests options apropos profile-info show-defglobals show-breaks
+get-defclass-list get-deffacts-list get-deffunction-list get-defgeneric-list get-defglobal-list
+get-definstances-list get-defmessage-handler-list get-defmethod-list get-defmodule-list
+get-defrule-list get-deftemplate-list
+defclass-module deffacts-module deffunction-module defgeneric-module defglobal-module
+definstances-module defrule-module deftemplate-module
+list-defclasses list-deffacts list-deffunctions list-defgenerics list-defglobals
+list-definstances list-defmessage-handlers list-defmethods list-defmodules list-defrules
+list-deftemplates ppdefclass ppdeffacts ppdeffunction ppdefgeneric ppdefglobal
+ppdefinstances ppdefmessage-handler ppdefmethod ppdefmodule ppdefrule ppdeftemplate
+make-instance active-make-instance initialize-instance active-initialize-instance init-slots
+unmake-instance delete-instance send instance-address instance-name instance-existp instances
+ppinstance modify-instance active-modify-instance message-modify-instance
+active-message-modify-instance duplicate-instance active-duplicate-instance
+message-duplicate-instance active-message-duplicate-instance
+any-instancep find-instance find-all-instances do-for-instance do-for-all-instances
+delayed-do-for-all-instances object-pattern-match-delay
+class class-abstractp class-existp class-reactivep class-slots class-subclasses
+class-superclasses subclassp superclassp browse-classes describe-class message-handler-existp
+slot-allowed-classes slot-allowed-values slot-cardinality slot-default-value slot-delete$
+slot-direct-accessp slot-direct-delete$ slot-direct-insert$ slot-direct-replace$ slot-existp
+slot-facets slot-initablep slot-insert$ slot-publicp slot-range slot-replace$ slot-sources
+slot-types slot-writablep get put dynamic-get dynamic-put
+call-next-handler call-next-method call-specific-method override-next-handler
+override-next-method next-handlerp next-methodp preview-generic preview-send
+sort
+"""
+
+#: Side-effect-free CLIPS functions (plus the fact/instance functions rules
+#: need); a call to anything else must be registered or defined in the KB.
+SAFE_FUNCTIONS: frozenset[str] = frozenset(_SAFE.split())
+
+#: Refused whatever the caller allows, with the reason shown to the user.
+REFUSED_FUNCTIONS: dict[str, str] = {
+    "system": "runs a shell command",
+    "open": "opens a file", "close": "closes a file router", "with-open-file": "opens a file",
+    "remove": "deletes a file", "rename": "renames a file", "chdir": "changes the working directory",
+    "read": "reads the terminal or a file", "readline": "reads the terminal or a file",
+    "read-number": "reads the terminal or a file", "get-char": "reads the terminal or a file",
+    "unget-char": "works on an input router", "put-char": "writes to a router",
+    "flush": "works on a file router", "rewind": "works on a file router", "seek": "works on a file router",
+    "tell": "works on a file router",
+    "fetch": "loads a file", "toss": "unloads a text file", "print-region": "reads a loaded text file",
+    "get-region": "reads a loaded text file",
+    "eval": "evaluates a string as code", "build": "evaluates a string as a construct",
+    "funcall": "calls a function chosen at run time", "expand$": "only serves funcall",
+    "python-function": "calls a Python function by a name chosen at run time",
+    "call": "calls external code", "new": "creates external objects",
+    "check-syntax": "parses a string as a construct",
+    "load": "loads a file", "load*": "loads a file", "batch": "runs a command file",
+    "batch*": "runs a command file", "bload": "loads a binary image", "bsave": "writes a file",
+    "save": "writes a file", "save-facts": "writes a file", "load-facts": "reads a file",
+    "bload-facts": "reads a file", "bsave-facts": "writes a file",
+    "save-instances": "writes a file", "load-instances": "reads a file", "bload-instances": "reads a file",
+    "bsave-instances": "writes a file", "restore-instances": "reads a file",
+    "dribble-on": "copies the session to a file", "dribble-off": "closes a dribble file",
+    "constructs-to-c": "writes C files",
+    "exit": "ends the process", "clear": "clears the engine", "reset": "resets the engine",
+    "run": "runs the engine from inside itself",
+    "set-strategy": "changes an engine setting", "set-salience-evaluation": "changes an engine setting",
+    "set-fact-duplication": "changes an engine setting",
+    "set-dynamic-constraint-checking": "changes an engine setting",
+    "set-sequence-operator-recognition": "changes an engine setting",
+    "set-reset-globals": "changes an engine setting", "set-class-defaults-mode": "changes an engine setting",
+    "set-beta-memory-resizing": "changes an engine setting", "set-current-module": "changes an engine setting",
+    "set-locale": "changes an engine setting", "set-profile-percent-threshold": "changes an engine setting",
+    "conserve-mem": "changes an engine setting", "release-mem": "changes an engine setting",
+    "watch": "changes the engine's trace", "unwatch": "changes the engine's trace",
+    "set-break": "sets a breakpoint", "remove-break": "removes a breakpoint",
+    "profile": "changes profiling", "profile-reset": "changes profiling",
+    "join-activity": "changes profiling", "join-activity-reset": "changes profiling",
+    "undefclass": "removes a construct", "undeffacts": "removes a construct",
+    "undeffunction": "removes a construct", "undefgeneric": "removes a construct",
+    "undefglobal": "removes a construct", "undefinstances": "removes a construct",
+    "undefmessage-handler": "removes a construct", "undefmethod": "removes a construct",
+    "undefrule": "removes a construct", "undeftemplate": "removes a construct",
+    "list-watch-items": "is an interactive command",
+    "rules": "is an interactive command",
+}
+
+#: Every function of CLIPS 6.4.2 as clipspy 1.0.6 lists them (``get-function-list``),
+#: less the internal ones in parentheses. Used to tell, in a fact of an unknown
+#: template, a slot name from a function call; a test keeps it in step with CLIPS.
+CLIPS_FUNCTIONS: frozenset[str] = SAFE_FUNCTIONS | frozenset(REFUSED_FUNCTIONS)
+
+CONSTRUCTS = frozenset({
+    "defrule", "deftemplate", "deffacts", "defglobal", "deffunction", "defgeneric", "defmethod",
+    "defclass", "defmessage-handler", "definstances", "defmodule",
+})
+_CE_KEYWORDS = frozenset({"not", "and", "or", "exists", "forall", "logical"})
+
+# ---------------------------------------------------------------------------- reading
+
+
+@dataclass(frozen=True)
+class Atom:
+    """A symbol, number, variable, connective or string, with its line."""
+
+    text: str
+    line: int
+    is_string: bool = False
+
+    @property
+    def is_variable(self) -> bool:
+        return not self.is_string and (self.text.startswith("?") or self.text.startswith("$?"))
+
+    @property
+    def is_symbol(self) -> bool:
+        return not self.is_string and not self.is_variable
+
+
+@dataclass
+class SList:
+    """A parenthesised list; ``line`` is the line of its ``(``."""
+
+    items: list
+    line: int
+
+    @property
+    def head(self) -> str | None:
+        """The first item's text when it is a plain symbol (the name in call position)."""
+        if self.items and isinstance(self.items[0], Atom) and self.items[0].is_symbol:
+            return self.items[0].text
+        return None
+
+
+class ClpSyntaxError(Exception):
+    def __init__(self, line: int, message: str) -> None:
+        super().__init__(message)
+        self.line = line
+        self.message = message
+
+
+# One pass over the text. Strings may span lines; a symbol may start with '<'
+# ('<=', '<-') but a '<' inside a symbol ends it, as in CLIPS.
+_TOKEN = re.compile(
+    r"""(?P<nl>\n)|(?P<ws>[^\S\n]+)|(?P<comment>;[^\n]*)|(?P<lp>\()|(?P<rp>\))"""
+    r"""|(?P<str>"(?:[^"\\]|\\.)*")|(?P<badstr>")|(?P<conn>[&|~])"""
+    r"""|(?P<sym>[^\s"();&|~][^\s"();&|~<]*)""",
+    re.DOTALL,
+)
+
+
+def _tokens(text: str) -> Iterator[tuple[str, str, int]]:
+    line = 1
+    for m in _TOKEN.finditer(text):
+        kind = m.lastgroup
+        value = m.group()
+        if kind == "nl":
+            line += 1
+        elif kind in ("ws", "comment"):
+            continue
+        elif kind == "badstr":
+            raise ClpSyntaxError(line, "unterminated string")
+        else:
+            yield kind, value, line
+            if kind == "str":
+                line += value.count("\n")
+
+
+def parse_clp(text: str) -> list:
+    """Read CLIPS text into top-level :class:`Atom`/:class:`SList` items.
+
+    Raises :class:`ClpSyntaxError` (line, message) on an unterminated string,
+    an unbalanced parenthesis or nesting deeper than :data:`MAX_DEPTH`.
+
+    >>> [x.head for x in parse_clp('(deffacts a (b "c)")) ; (d\\n(e)')]
+    ['deffacts', 'e']
+    """
+    top: list = []
+    stack: list[SList] = []
+    for kind, value, line in _tokens(text):
+        if kind == "lp":
+            if len(stack) >= MAX_DEPTH:
+                raise ClpSyntaxError(line, f"parentheses nested deeper than {MAX_DEPTH}")
+            lst = SList([], line)
+            (stack[-1].items if stack else top).append(lst)
+            stack.append(lst)
+        elif kind == "rp":
+            if not stack:
+                raise ClpSyntaxError(line, "unexpected ')' with no matching '('")
+            stack.pop()
+        else:
+            atom = Atom(value, line, is_string=(kind == "str"))
+            (stack[-1].items if stack else top).append(atom)
+    if stack:
+        raise ClpSyntaxError(stack[0].line, f"'(' opened here is never closed"
+                             + (f" (innermost open at line {stack[-1].line})" if len(stack) > 1 else ""))
+    return top
+
+
+# ---------------------------------------------------------------------------- definitions
+
+
+@dataclass
+class ClpDefinitions:
+    """Functions and templates a text defines, for checking the files that use them."""
+
+    functions: set[str] = field(default_factory=set)
+    templates: dict[str, set[str]] = field(default_factory=dict)
+
+    def update(self, other: "ClpDefinitions") -> None:
+        self.functions |= other.functions
+        for name, slots in other.templates.items():
+            self.templates.setdefault(name, set()).update(slots)
+
+
+def _base(name: str) -> str:
+    return name.split("::")[-1]
+
+
+def _definitions(items: list) -> ClpDefinitions:
+    defs = ClpDefinitions()
+    for item in items:
+        if not isinstance(item, SList) or item.head not in CONSTRUCTS or len(item.items) < 2:
+            continue
+        name_atom = item.items[1]
+        if not (isinstance(name_atom, Atom) and name_atom.is_symbol):
+            continue
+        name = _base(name_atom.text)
+        if item.head in ("deffunction", "defgeneric", "defmethod"):
+            defs.functions.add(name)
+        elif item.head == "deftemplate":
+            slots = {
+                s.items[1].text for s in item.items[2:]
+                if isinstance(s, SList) and s.head in ("slot", "multislot", "field", "multifield")
+                and len(s.items) > 1 and isinstance(s.items[1], Atom)
+            }
+            defs.templates[name] = slots
+    return defs
+
+
+def scan_definitions(text: str) -> ClpDefinitions:
+    """Deffunctions, generics and templates (with slot names) defined by ``text``.
+
+    Unreadable text defines nothing (its syntax error is reported by :func:`check_clp`).
+
+    >>> d = scan_definitions('(deftemplate t (slot a) (multislot b)) (deffunction half (?x) (/ ?x 2))')
+    >>> sorted(d.functions), sorted(d.templates["t"])
+    (['half'], ['a', 'b'])
+    """
+    try:
+        return _definitions(parse_clp(text))
+    except ClpSyntaxError:
+        return ClpDefinitions()
+
+
+@lru_cache(maxsize=1)
+def _builtin_definitions() -> ClpDefinitions:
+    """Definitions of the built-in ``kb/rules/*.clp``, the templates every KB file uses."""
+    defs = ClpDefinitions()
+    rules = Path(__file__).resolve().parent / "rules"
+    for p in sorted(rules.glob("*.clp")):
+        try:
+            defs.update(scan_definitions(p.read_text(encoding="utf-8")))
+        except (OSError, UnicodeDecodeError):
+            continue
+    return defs
+
+
+# ---------------------------------------------------------------------------- checking
+
+
+class _Walker:
+    def __init__(self, path: str, allowed: frozenset[str], functions: frozenset[str],
+                 templates: Mapping[str, set[str]]) -> None:
+        self.path = path
+        self.allowed = allowed
+        self.functions = functions
+        self.templates = templates
+        self.diags: list[Diagnostic] = []
+
+    # -- reporting -----------------------------------------------------------
+    def syntax(self, line: int, message: str) -> None:
+        self.diags.append(Diagnostic(self.path, line, "KB301", message))
+
+    def is_allowed(self, name: str) -> bool:
+        base = _base(name)
+        if base in REFUSED_FUNCTIONS:
+            return False
+        return base in SAFE_FUNCTIONS or name in self.allowed or base in self.allowed or base in self.functions
+
+    def call(self, atom: Atom, ctx: str) -> bool:
+        name = _base(atom.text)
+        if name in REFUSED_FUNCTIONS:
+            self.diags.append(Diagnostic(self.path, atom.line, "KB401",
+                                         f"unsafe call to '{name}' ({REFUSED_FUNCTIONS[name]}) in {ctx}"))
+            return False
+        if not self.is_allowed(atom.text):
+            self.diags.append(Diagnostic(
+                self.path, atom.line, "KB402",
+                f"unsafe call to '{name}' in {ctx}: not a safe CLIPS function, a registered "
+                f"function or a deffunction of the KB"))
+            return False
+        return True
+
+    # -- expressions (call positions) ----------------------------------------
+    def expr(self, node, ctx: str) -> None:
+        if isinstance(node, Atom) or not node.items:
+            return
+        first = node.items[0]
+        if isinstance(first, SList):          # ((f) ...) is no CLIPS, but look inside
+            for item in node.items:
+                self.expr(item, ctx)
+            return
+        if first.is_variable:                 # (?i 1 10), ((?f tmpl)) bindings: values are calls
+            for item in node.items[1:]:
+                self.expr(item, ctx)
+            return
+        if first.is_string:
+            for item in node.items[1:]:
+                self.expr(item, ctx)
+            return
+        self.call(first, ctx)
+        name = _base(first.text)
+        args = node.items[1:]
+        if name == "assert":
+            for fact in args:
+                self.fact(fact, ctx)
+        elif name in ("modify", "duplicate"):
+            if args:
+                self.expr(args[0], ctx)
+            for spec in args[1:]:
+                self.slot_values(spec, ctx)
+        elif name in ("make-instance", "active-make-instance"):
+            self.instance(args, ctx)
+        elif name.endswith("modify-instance") or name.endswith("duplicate-instance"):
+            if args:
+                self.expr(args[0], ctx)
+            for spec in args[1:]:
+                self.slot_values(spec, ctx)
+        elif name == "switch":
+            if args:
+                self.expr(args[0], ctx)
+            for case in args[1:]:
+                if isinstance(case, SList) and case.head in ("case", "default"):
+                    for item in case.items[1:]:
+                        self.expr(item, ctx)
+                else:
+                    self.expr(case, ctx)
+        elif name == "sort":
+            if args and isinstance(args[0], Atom) and args[0].is_symbol:
+                if not self.is_allowed(args[0].text):
+                    self.call(args[0], ctx + " (the function 'sort' calls)")
+            elif args:
+                self.diags.append(Diagnostic(self.path, first.line, "KB401",
+                                             f"unsafe call to 'sort' in {ctx}: its first argument must "
+                                             f"name the comparison function literally"))
+            for item in args[1:]:
+                self.expr(item, ctx)
+        else:
+            for item in args:
+                self.expr(item, ctx)
+
+    def slot_values(self, spec, ctx: str) -> None:
+        """``(slot-name value...)``: the name is data, the values are expressions."""
+        if isinstance(spec, SList):
+            for item in spec.items[1:]:
+                self.expr(item, ctx)
+        else:
+            self.expr(spec, ctx)
+
+    def fact(self, fact, ctx: str) -> None:
+        """An asserted or deffacts fact: template slots, or ordered fields where lists are calls."""
+        if not isinstance(fact, SList) or not fact.items:
+            self.expr(fact, ctx)
+            return
+        name = fact.head
+        if name is None:
+            self.expr(fact, ctx)
+            return
+        if _base(name) in self.templates:
+            for spec in fact.items[1:]:
+                self.slot_values(spec, ctx)
+            return
+        for item in fact.items[1:]:
+            if isinstance(item, SList) and item.head is not None:
+                head = _base(item.head)
+                if head in CLIPS_FUNCTIONS or self.is_allowed(item.head):
+                    self.expr(item, ctx)
+                else:  # not a function at all: CLIPS reads it as a slot of a template defined elsewhere
+                    self.slot_values(item, ctx)
+            else:
+                self.expr(item, ctx)
+
+    def instance(self, args: list, ctx: str) -> None:
+        """``[name] of class (slot value...)...`` of make-instance and definstances."""
+        of = next((i for i, a in enumerate(args) if isinstance(a, Atom) and a.text == "of"), None)
+        if of is None:
+            for a in args:
+                self.expr(a, ctx)
+            return
+        for a in args[:of + 2]:
+            self.expr(a, ctx)
+        for spec in args[of + 2:]:
+            self.slot_values(spec, ctx)
+
+    # -- patterns ---------------------------------------------------------------
+    def ce(self, node, ctx: str) -> None:
+        """A conditional element of a rule's left-hand side."""
+        if not isinstance(node, SList):
+            return
+        head = node.head
+        if head == "test":
+            for item in node.items[1:]:
+                self.expr(item, ctx.replace("pattern", "test CE"))
+        elif head in _CE_KEYWORDS:
+            for item in node.items[1:]:
+                self.ce(item, ctx)
+        else:
+            self.pattern(node, ctx)
+
+    def pattern(self, node: SList, ctx: str) -> None:
+        """Data, except what follows a ``:`` (predicate) or ``=`` (return value) constraint."""
+        items = node.items
+        for i, item in enumerate(items):
+            if isinstance(item, SList):
+                prev = items[i - 1] if i else None
+                if isinstance(prev, Atom) and prev.is_symbol and prev.text in (":", "="):
+                    self.expr(item, ctx + f" ('{prev.text}' constraint)")
+                else:
+                    self.pattern(item, ctx)
+
+    # -- constructs ---------------------------------------------------------------
+    def construct(self, node: SList) -> None:
+        kind = node.head
+        items = node.items
+        if len(items) < 2 or not (isinstance(items[1], Atom) and items[1].is_symbol):
+            if kind == "defglobal":
+                self.defglobal(node, 1)
+                return
+            self.syntax(node.line, f"{kind} needs a name")
+            return
+        name = _base(items[1].text)
+        if kind in ("deffunction", "defgeneric", "defmethod") and name in REFUSED_FUNCTIONS:
+            self.diags.append(Diagnostic(self.path, items[1].line, "KB403",
+                                         f"{kind} '{name}' would redefine the refused function '{name}'"))
+        getattr(self, "c_" + kind.replace("-", "_"))(node, name)
+
+    def c_defrule(self, node: SList, name: str) -> None:
+        body = node.items[2:]
+        arrow = next((i for i, x in enumerate(body) if isinstance(x, Atom) and x.text == "=>"), None)
+        if arrow is None:
+            self.syntax(node.line, f"rule '{name}' has no '=>'")
+            lhs, rhs = body, []
+        else:
+            lhs, rhs = body[:arrow], body[arrow + 1:]
+        for item in lhs:
+            if isinstance(item, SList) and item.head == "declare":
+                for decl in item.items[1:]:
+                    if isinstance(decl, SList):
+                        for v in decl.items[1:]:
+                            self.expr(v, f"rule '{name}' {decl.head or 'declaration'}")
+            elif isinstance(item, SList):
+                self.ce(item, f"rule '{name}' pattern")
+        for action in rhs:
+            self.expr(action, f"rule '{name}' action")
+
+    def _slots(self, node: SList, what: str) -> None:
+        for slot in node.items[2:]:
+            if not isinstance(slot, SList):
+                continue
+            if slot.head in ("slot", "multislot", "single-slot", "field", "multifield"):
+                sname = slot.items[1].text if len(slot.items) > 1 and isinstance(slot.items[1], Atom) else "?"
+                for facet in slot.items[2:]:
+                    if isinstance(facet, SList) and facet.head in ("default", "default-dynamic"):
+                        for v in facet.items[1:]:
+                            self.expr(v, f"{what} slot '{sname}' {facet.head}")
+
+    def c_deftemplate(self, node: SList, name: str) -> None:
+        self._slots(node, f"template '{name}'")
+
+    def c_defclass(self, node: SList, name: str) -> None:
+        self._slots(node, f"class '{name}'")
+
+    def c_deffacts(self, node: SList, name: str) -> None:
+        for fact in node.items[2:]:
+            if isinstance(fact, SList):
+                self.fact(fact, f"deffacts '{name}'")
+
+    def c_definstances(self, node: SList, name: str) -> None:
+        for inst in node.items[2:]:
+            if isinstance(inst, SList):
+                self.instance(inst.items, f"definstances '{name}'")
+
+    def defglobal(self, node: SList, start: int) -> None:
+        items = node.items
+        for i in range(start, len(items)):
+            if isinstance(items[i], Atom) and items[i].text == "=" and i + 1 < len(items):
+                var = items[i - 1].text if i > 0 and isinstance(items[i - 1], Atom) else "?"
+                self.expr(items[i + 1], f"defglobal '{var}' value")
+
+    def c_defglobal(self, node: SList, name: str) -> None:
+        self.defglobal(node, 1)
+
+    def _body(self, node: SList, after: int, ctx: str, method: bool = False) -> None:
+        """Skip optional index/comment, take the parameter list, then the actions."""
+        rest = node.items[after:]
+        params_at = next((i for i, x in enumerate(rest) if isinstance(x, SList)), None)
+        if params_at is None:
+            return
+        if method:
+            for p in rest[params_at].items:
+                if isinstance(p, SList):  # (?x INTEGER (> ?x 0)): the query is a call
+                    for q in p.items[1:]:
+                        self.expr(q, f"{ctx} parameter query")
+        for action in rest[params_at + 1:]:
+            self.expr(action, f"{ctx} body")
+
+    def c_deffunction(self, node: SList, name: str) -> None:
+        self._body(node, 2, f"deffunction '{name}'")
+
+    def c_defmethod(self, node: SList, name: str) -> None:
+        self._body(node, 2, f"method '{name}'", method=True)
+
+    def c_defmessage_handler(self, node: SList, name: str) -> None:
+        hname = node.items[2].text if len(node.items) > 2 and isinstance(node.items[2], Atom) else "?"
+        self._body(node, 3, f"message handler '{name} {hname}'")
+
+    def c_defgeneric(self, node: SList, name: str) -> None:
+        pass
+
+    def c_defmodule(self, node: SList, name: str) -> None:
+        pass
+
+
+def check_clp(text: str, path: str = "<input>", allowed: Iterable[str] = frozenset(),
+              deffunctions: Iterable[str] = frozenset(), *,
+              templates: Mapping[str, Iterable[str]] | None = None) -> list[Diagnostic]:
+    """Every unsafe call and syntax problem of CLIPS ``text``, as diagnostics.
+
+    ``allowed``: the registered Python functions; ``deffunctions``: functions
+    defined by the other files of the KB; ``templates``: template name → slot
+    names defined elsewhere (the built-in rule templates are always known).
+    An empty list means the text may be given to CLIPS. Never raises on bad
+    text: a syntax error comes back as a ``KB301`` diagnostic.
+
+    >>> [d.code for d in check_clp('(defglobal ?*x* = (eval "(system \\\\"ls\\\\")"))')]
+    ['KB401']
+    """
+    try:
+        items = parse_clp(text)
+    except ClpSyntaxError as exc:
+        return [Diagnostic(path, exc.line, "KB301", exc.message)]
+    own = _definitions(items)
+    known_templates: dict[str, set[str]] = {k: set(v) for k, v in _builtin_definitions().templates.items()}
+    for k, v in (templates or {}).items():
+        known_templates.setdefault(_base(k), set()).update(v)
+    for k, v in own.templates.items():
+        known_templates[k] = set(v)
+    w = _Walker(path, frozenset(allowed), frozenset(_base(f) for f in deffunctions) | own.functions,
+                known_templates)
+    for item in items:
+        if isinstance(item, Atom):
+            w.syntax(item.line, f"unexpected {'string' if item.is_string else repr(item.text)} "
+                                f"outside a construct")
+        elif item.head in CONSTRUCTS:
+            w.construct(item)
+        else:
+            w.expr(item, "top-level expression")
+    return sorted(w.diags, key=lambda d: (d.line or 0, d.code, d.message))
+
+
+def assert_safe(text: str, path: str = "<input>", allowed: Iterable[str] = frozenset(),
+                deffunctions: Iterable[str] = frozenset(), *,
+                templates: Mapping[str, Iterable[str]] | None = None) -> None:
+    """:func:`check_clp`, raising :class:`UnsafeRuleError` with every diagnostic."""
+    diags = check_clp(text, path, allowed, deffunctions, templates=templates)
+    if diags:
+        raise UnsafeRuleError(diagnostics=diags)

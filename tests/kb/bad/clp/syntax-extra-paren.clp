@@ -1,0 +1,2 @@
+(deftemplate a (slot b))
+(deffacts f (a (b 1))))

@@ -1,0 +1,6 @@
+(defrule ok
+  (x)
+  =>
+  (printout t "unterminated
+  string" crlf)
+  (printout t "again))

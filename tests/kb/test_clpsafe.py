@@ -1,0 +1,206 @@
+"""kb.clpsafe: unsafe calls are refused in every call position, data is not a call."""
+from __future__ import annotations
+
+import re
+import time
+from pathlib import Path
+
+import clips
+import pytest
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+
+from kb.clpsafe import CLIPS_FUNCTIONS, REFUSED_FUNCTIONS, SAFE_FUNCTIONS, assert_safe, check_clp
+from kb.errors import KBError, UnsafeRuleError
+
+HERE = Path(__file__).parent
+BAD = HERE / "bad" / "clp"
+OK = HERE / "clp_ok"
+RULES = HERE.parent.parent / "kb" / "rules"
+
+
+def _found(text, **kw):
+    return [(d.line, d.code, re.search(r"'([^']+)'", d.message).group(1)) for d in check_clp(text, "t.clp", **kw)]
+
+
+def test_every_call_position_is_checked():
+    """unsafe-positions.clp marks each unsafe line with '; expect: NAME'."""
+    text = (BAD / "unsafe-positions.clp").read_text()
+    expected = []
+    for n, line in enumerate(text.splitlines(), 1):
+        m = re.search(r"; expect: (\S+)", line)
+        if m:
+            expected.append((n, m.group(1)))
+    assert len(expected) == 19
+    diags = check_clp(text, str(BAD / "unsafe-positions.clp"))
+    got = [(d.line, re.search(r"unsafe call to '([^']+)'", d.message).group(1)) for d in diags]
+    assert got == expected
+    assert all(d.path.endswith("unsafe-positions.clp") for d in diags)
+    # refused functions say why; an unknown function is KB402
+    by_name = {re.search(r"'([^']+)'", d.message).group(1): d for d in diags}
+    assert by_name["system"].code == "KB401" and "shell" in by_name["system"].message
+    assert by_name["shell-out"].code == "KB402"
+
+
+@pytest.mark.parametrize(
+    "fname, line, fragment",
+    [
+        ("syntax-string.clp", 6, "unterminated string"),
+        ("syntax-paren.clp", 3, "never closed"),
+        ("syntax-extra-paren.clp", 2, "unexpected ')'"),
+    ],
+)
+def test_syntax_errors_have_their_line(fname, line, fragment):
+    diags = check_clp((BAD / fname).read_text(), fname)
+    assert [(d.path, d.line, d.code) for d in diags] == [(fname, line, "KB301")]
+    assert fragment in diags[0].message
+
+
+def test_text_outside_constructs_is_a_syntax_error():
+    diags = check_clp('(deffacts f (a))\nstray "text"\n', "s.clp")
+    assert [(d.line, d.code) for d in diags] == [(2, "KB301"), (2, "KB301")]
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        '(defrule r => (funcall (sym-cat sys tem) "ls"))',
+        '(defrule r => (eval (str-cat "(sys" "tem \\"ls\\")")))',
+        '(defrule r => (build (str-cat "(defrule x => (system \\"ls\\"))")))',
+        '(defrule r => (bind ?f system) (funcall ?f "ls"))',
+        '(defrule r => (python-function anything))',
+    ],
+)
+def test_dynamic_calls_are_refused_whatever_the_argument(text):
+    codes = [d.code for d in check_clp(text, "d.clp")]
+    assert codes == ["KB401"]
+
+
+def test_sort_must_name_a_safe_comparison():
+    assert check_clp('(defrule r => (sort > 3 1 2))', "s.clp") == []
+    assert _found('(defrule r => (sort system 3 1 2))') == [(1, "KB401", "system")]
+    assert [d.code for d in check_clp('(defrule r => (bind ?f >) (sort ?f 3 1))', "s.clp")] == ["KB401"]
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        # templates, facts and slots named like functions are data
+        "(deftemplate remove-viewpoint (slot load) (slot open))\n"
+        "(defrule r ?f <- (remove-viewpoint (load ?x)) => (modify ?f (load 2)) "
+        "(assert (remove-viewpoint (load 1) (open yes))))",
+        "(deffacts doors (open door) (system ready) (eval pending))",
+        "(defrule r (open door) (remove ?what) (load ?x&~heavy) => (printout t ?what crlf))",
+        # strings and comments that look like calls
+        '(defrule r => (printout t "(system \\"rm -rf /\\")" crlf))  ; (system "ls")',
+        ';; (defrule evil => (system "ls"))\n(deffacts f (note "(open \\"x\\")"))',
+        # printout to any logical name, format to nil
+        '(defrule r => (printout stdout "x" crlf) (printout wclips (format nil "%d" 3)))',
+        # a slot named like a refused function in a template defined in the built-in rules
+        "(defrule r => (assert (sensor (name gripper-state) (value open))))",
+    ],
+)
+def test_harmless_text_passes(text):
+    assert check_clp(text, "h.clp") == []
+
+
+def test_fact_of_unknown_template_refuses_functions_but_not_slots():
+    # 'load' is a CLIPS function: in an ordered fact CLIPS would call it
+    assert _found("(defrule r => (assert (thing (load \"x.clp\"))))") == [(1, "KB401", "load")]
+    # given the template, it is a slot
+    assert check_clp("(defrule r => (assert (thing (load \"x.clp\"))))", "t.clp",
+                     templates={"thing": ["load"]}) == []
+    # a name that is no function at all is read as a slot of a template defined elsewhere
+    assert check_clp("(defrule r => (assert (thing (colour red))))", "t.clp") == []
+
+
+def test_registered_functions_and_deffunctions_of_other_files():
+    text = "(defrule r (x ?v&:(plausible ?v)) => (cellsup-log ?v) (half ?v))"
+    assert {n for _, _, n in _found(text)} == {"plausible", "cellsup-log", "half"}
+    assert check_clp(text, "t.clp", allowed={"cellsup-log", "plausible"}, deffunctions={"half"}) == []
+    # a deffunction in the same text is known, wherever it is defined
+    assert check_clp("(defrule r => (half 2))\n(deffunction half (?x) (/ ?x 2))", "t.clp") == []
+    # allowing a refused name does not make it safe
+    assert _found('(defrule r => (system "ls"))', allowed={"system"}) == [(1, "KB401", "system")]
+
+
+def test_redefining_a_refused_function_is_refused():
+    assert [d.code for d in check_clp('(deffunction system (?c) (printout t ?c))', "f.clp")] == ["KB403"]
+
+
+def test_classic_programs_pass_and_really_run_in_clips(tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    for path in sorted(OK.glob("*.clp")):
+        assert check_clp(path.read_text(), str(path)) == [], path.name
+        env = clips.Environment()
+        env.load(str(path))
+        env.reset()
+        assert env.run() > 0, f"{path.name} fired no rule"
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_builtin_rule_files_pass():
+    files = sorted(RULES.glob("*.clp"))
+    if not files:
+        pytest.skip("no built-in rule files yet")
+    for path in files:
+        assert check_clp(path.read_text(encoding="utf-8"), str(path)) == [], path.name
+
+
+def test_a_refused_file_would_really_have_acted(tmp_path, monkeypatch):
+    """Why the check exists: CLIPS runs a defglobal's value while loading."""
+    monkeypatch.chdir(tmp_path)
+    text = '(defglobal ?*x* = (system "touch created-by-clips"))\n'
+    (tmp_path / "evil.clp").write_text(text)
+    diags = check_clp(text, "evil.clp")
+    assert [(d.line, d.code) for d in diags] == [(1, "KB401")]
+    with pytest.raises(UnsafeRuleError):
+        assert_safe(text, "evil.clp")
+    assert not (tmp_path / "created-by-clips").exists()
+    clips.Environment().load(str(tmp_path / "evil.clp"))  # what would happen without the check
+    assert (tmp_path / "created-by-clips").exists()
+
+
+def test_function_lists_match_the_clips_in_use():
+    """Every function this CLIPS knows is either safe or refused, so none slips through
+    as a 'slot' of an unknown template."""
+    env = clips.Environment()
+    names = {str(f) for f in env.eval("(get-function-list)") if not str(f).startswith("(")}
+    assert names - CLIPS_FUNCTIONS == set()
+    assert not (SAFE_FUNCTIONS & set(REFUSED_FUNCTIONS))
+
+
+def test_deep_nesting_is_a_diagnostic_not_a_crash():
+    diags = check_clp("(defrule r => " + "(+ 1 " * 5000 + ")" * 5000 + ")", "deep.clp")
+    assert [d.code for d in diags] == ["KB301"]
+
+
+_ALPHABET = st.sampled_from(list('()";\n ?$&|~:=<-ab') + ["system", "defrule", "=>", "deffacts", "test", '"x'])
+
+
+@settings(max_examples=200, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(st.lists(_ALPHABET, max_size=60))
+def test_random_text_never_crashes(pieces):
+    text = " ".join(pieces)
+    t0 = time.perf_counter()
+    diags = check_clp(text, "r.clp")
+    assert time.perf_counter() - t0 < 1.0
+    assert all(d.code.startswith(("KB3", "KB4")) and d.path == "r.clp" for d in diags)
+
+
+_SOURCES = [p.read_text() for p in sorted(OK.glob("*.clp"))] + [(BAD / "unsafe-positions.clp").read_text()]
+
+
+@settings(max_examples=150, deadline=None)
+@given(st.sampled_from(_SOURCES), st.lists(st.tuples(st.integers(0, 4000), st.sampled_from(list('()";\n?&:=x')),
+                                                     st.booleans()), max_size=8))
+def test_mutated_programs_never_crash(source, edits):
+    text = source
+    for pos, ch, insert in edits:
+        pos = pos % (len(text) + 1)
+        text = text[:pos] + ch + text[pos:] if insert else text[:pos] + text[pos + 1:]
+    try:
+        diags = check_clp(text, "m.clp")
+    except KBError:  # allowed by the contract, though check_clp reports instead of raising
+        return
+    assert isinstance(diags, list)
