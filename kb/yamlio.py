@@ -163,6 +163,11 @@ class Node:
         return f"<Node {self.kind} {shown!r} at {self.where}>"
 
 
+# libyaml's parser, when PyYAML was built with it, composes ten times faster
+# and gives the same node marks.
+_LOADER = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
+
+
 class _Constructor(yaml.constructor.SafeConstructor):
     """Constructs scalar values only; containers are wrapped by :func:`_wrap`."""
 
@@ -204,14 +209,14 @@ def parse_yaml(text: str, path: str | os.PathLike = "<string>", *, code_prefix: 
     Raises ``error`` (default :class:`KBError`) with code ``<prefix>00`` and the
     parser's line on a syntax error, ``<prefix>04`` on a duplicate key.
 
-    >>> parse_yaml("a: [1, 2", "bad.yaml")
+    >>> parse_yaml("a: [1, 2", "bad.yaml")  # doctest: +ELLIPSIS
     Traceback (most recent call last):
     ...
-    kb.errors.KBError: bad.yaml:1: [KB100] YAML syntax error: expected ',' or ']', but got '<stream end>' (while parsing a flow sequence at line 1)
+    kb.errors.KBError: bad.yaml:1: [KB100] YAML syntax error: ... (while parsing a flow sequence at line 1)
     """
     spath = str(path)
     try:
-        root = yaml.compose(text, Loader=yaml.SafeLoader)
+        root = yaml.compose(text, Loader=_LOADER)
     except yaml.MarkedYAMLError as exc:
         mark = exc.problem_mark or exc.context_mark
         line = mark.line + 1 if mark is not None else None

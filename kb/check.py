@@ -1,0 +1,194 @@
+"""Static checks of KB folders, YAML files and ``.clp`` files (``cellsup kb check``).
+
+:func:`check_paths` takes folders and files and returns every problem found,
+as :class:`~kb.errors.Diagnostic` objects (``path:line: [CODE] message``);
+nothing is loaded into CLIPS (the engine adds the CLIPS-level check on top).
+
+What a path is checked as:
+
+- a **KB root** (a folder with ``taxonomy.yaml``, ``causal.yaml`` or
+  ``operators.yaml``): the whole KB as :func:`kb.loader.load_kb` reads it,
+  plus YAML syntax of ``cell/*.yaml`` and the safety check of
+  ``rules/*.clp`` and ``learned/*.clp``;
+- any **other folder**: each ``.yaml``/``.yml``/``.clp`` file below it;
+- a **file**, by its name: ``taxonomy.yaml``, ``causal.yaml``,
+  ``operators.yaml``, ``sensors.yaml`` with their schema and references
+  (resolved against the sibling KB files, else the built-in ones); a domain
+  specification (in a ``domains`` folder, or a mapping with ``attributes`` and
+  ``top_level``); any other YAML file for syntax; a ``.clp`` file with
+  :func:`kb.clpsafe.check_clp`, knowing the deffunctions and templates of all
+  the ``.clp`` files checked together and of the built-in rules.
+
+>>> check_paths([])   # the built-in KB
+[]
+"""
+from __future__ import annotations
+
+import logging
+import os
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Iterable
+
+from .clpsafe import ClpDefinitions, _builtin_definitions, check_clp, scan_definitions
+from .domains import parse_domain
+from .errors import Diagnostic, KBError
+from .loader import (
+    KB_FILES, REQUIRED_FILES, builtin_root, read_causal, read_domains, read_kb_parts, read_operators,
+    read_sensors, read_taxonomy,
+)
+from .model import Taxonomy
+from .yamlio import Checker, load_yaml, sort_diagnostics
+
+__all__ = ["check_paths", "check_report", "CheckReport"]
+
+log = logging.getLogger(__name__)
+
+YAML_SUFFIXES = (".yaml", ".yml")
+
+
+@dataclass
+class CheckReport:
+    """What :func:`check_report` looked at and what it found."""
+
+    diagnostics: list[Diagnostic] = field(default_factory=list)
+    yaml_files: list[Path] = field(default_factory=list)
+    clp_files: list[Path] = field(default_factory=list)
+
+    @property
+    def ok(self) -> bool:
+        return not self.diagnostics
+
+
+def check_paths(paths: Iterable[str | os.PathLike], *, allowed: Iterable[str] = frozenset()) -> list[Diagnostic]:
+    """Every diagnostic for ``paths`` (the built-in KB when empty), sorted by file and line.
+
+    ``allowed`` names the Python functions the engine registers, which ``.clp``
+    files may call. Never raises for bad input: problems are diagnostics.
+    """
+    return check_report(paths, allowed=allowed).diagnostics
+
+
+def _is_kb_root(p: Path) -> bool:
+    return any((p / name).is_file() for name in ("taxonomy.yaml", "causal.yaml", "operators.yaml"))
+
+
+def check_report(paths: Iterable[str | os.PathLike], *, allowed: Iterable[str] = frozenset()) -> CheckReport:
+    """:func:`check_paths` with the lists of files checked, for a summary line."""
+    report = CheckReport()
+    chk = Checker()
+    targets = [Path(p) for p in paths] or [builtin_root()]
+    roots: list[Path] = []
+    files: list[Path] = []
+    for t in targets:
+        if not t.exists():
+            chk.report(str(t), None, "KB240", "no such file or folder")
+        elif t.is_dir() and _is_kb_root(t):
+            roots.append(t)
+        elif t.is_dir():
+            files.extend(sorted(f for f in t.rglob("*") if f.is_file() and f.suffix in YAML_SUFFIXES + (".clp",)))
+        else:
+            files.append(t)
+
+    clp_files: list[Path] = []
+    for root in roots:
+        for name in REQUIRED_FILES:
+            if not (root / name).is_file():
+                chk.report(str(root / name), None, "KB240", f"KB file '{name}' is missing from {root}")
+        kb = read_kb_parts(root, chk)
+        report.yaml_files.extend(root / n for n in KB_FILES if (root / n).is_file())
+        report.yaml_files.extend(sorted((root / "domains").glob("*.yaml")))
+        for cell_file in kb.cell_files:
+            _syntax_only(cell_file, chk)
+            report.yaml_files.append(cell_file)
+        clp_files.extend(kb.rule_files + kb.learned_files)
+
+    for f in files:
+        if f.suffix == ".clp":
+            clp_files.append(f)
+        elif f.suffix in YAML_SUFFIXES:
+            _check_yaml_file(f, chk)
+            report.yaml_files.append(f)
+        else:
+            chk.report(str(f), None, "KB242", "not a KB file (expected .yaml, .yml or .clp)")
+
+    _check_clp_files(clp_files, chk, frozenset(allowed))
+    report.clp_files = clp_files
+    report.diagnostics = _unique(chk.diagnostics)
+    return report
+
+
+def _unique(diags: list[Diagnostic]) -> list[Diagnostic]:
+    seen: set[tuple] = set()
+    out = []
+    for d in sort_diagnostics(diags):
+        key = (os.path.normpath(d.path), d.line, d.code, d.message)
+        if key not in seen:
+            seen.add(key)
+            out.append(d)
+    return out
+
+
+def _syntax_only(path: Path, chk: Checker) -> None:
+    try:
+        load_yaml(path)
+    except KBError as exc:
+        chk.diagnostics.extend(exc.diagnostics)
+
+
+def _context_file(path: Path, name: str) -> Path | None:
+    """The sibling KB file ``name`` of ``path``, else the built-in one."""
+    for base in (path.parent, builtin_root()):
+        if (base / name).is_file():
+            return base / name
+    return None
+
+
+def _check_yaml_file(path: Path, chk: Checker) -> None:
+    name = path.name
+    quiet = Checker()  # context files are not what the user asked about
+    if name == "sensors.yaml":
+        read_sensors(path, chk)
+        return
+    if name in ("taxonomy.yaml", "causal.yaml", "operators.yaml"):
+        sensors = read_sensors(_context_file(path, "sensors.yaml"), quiet)
+        dom_dir = path.parent / "domains"
+        if not dom_dir.is_dir():
+            dom_dir = builtin_root() / "domains"
+        domains = read_domains(sorted(dom_dir.glob("*.yaml")), quiet)
+        if name == "taxonomy.yaml":
+            read_taxonomy(path, chk, domains=domains)
+            return
+        tax_file = _context_file(path, "taxonomy.yaml")
+        taxonomy = read_taxonomy(tax_file, quiet, domains=domains) if tax_file else Taxonomy([])
+        if name == "causal.yaml":
+            read_causal(path, chk, taxonomy, sensors)
+        else:
+            read_operators(path, chk, taxonomy, sensors)
+        return
+    try:
+        doc = load_yaml(path)
+    except KBError as exc:
+        chk.diagnostics.extend(exc.diagnostics)
+        return
+    if path.parent.name == "domains" or (doc.is_mapping and "attributes" in doc and "top_level" in doc):
+        parse_domain(doc, chk)
+
+
+def _check_clp_files(paths: list[Path], chk: Checker, allowed: frozenset[str]) -> None:
+    texts: list[tuple[Path, str]] = []
+    defs = ClpDefinitions()
+    defs.update(_builtin_definitions())
+    for p in paths:
+        try:
+            text = p.read_text(encoding="utf-8")
+        except UnicodeDecodeError as exc:
+            chk.report(str(p), None, "KB307", f"not UTF-8 text: {exc.reason}")
+            continue
+        except OSError as exc:
+            chk.report(str(p), None, "KB307", f"cannot read file: {exc.strerror or exc}")
+            continue
+        texts.append((p, text))
+        defs.update(scan_definitions(text))
+    for p, text in texts:
+        chk.diagnostics.extend(check_clp(text, str(p), allowed, defs.functions, templates=defs.templates))
