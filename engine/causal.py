@@ -18,10 +18,9 @@ Chains
     ``external-exception`` family. Going backwards from a node X, a link is
     followed when its effect is X *or a taxonomy ancestor of X* (a link into
     ``collision`` explains ``front-collision``: what causes a collision in
-    general causes this one). At the failure itself, links into a
-    *refinement* of it are followed too (a cause of ``front-collision`` is a
-    possible cause of ``collision``), at half weight because the failure may
-    not be that refinement; a link into an ancestor counts ``0.8`` per level
+    general causes this one). Links into a *refinement* of X are followed too
+    (a cause of ``front-collision`` is a possible cause of ``collision``), at
+    half weight because X may not be that refinement; a link into an ancestor counts ``0.8`` per level
     between the ancestor and X, so a specific link outranks a general one of
     the same weight. Chains have at most ``max_links`` links (default
     4); a node never repeats in a chain, so cycles in the graph are harmless.
@@ -248,13 +247,12 @@ def explain(graph: CausalGraph, failure: str, evidence: Mapping[str, str] | None
                            path="<command line>", code="EX101")
     ev = check_evidence(graph, evidence or {})
 
-    def entries(node: str, first: bool) -> list[tuple[str, str, str | None, float]]:
+    def entries(node: str) -> list[tuple[str, str, str | None, float]]:
         """(cause, link effect, via, attach factor) of links explaining ``node``."""
         out = []
         targets = [(node, None, 1.0)] + [(a, node, ANCESTOR_FACTOR ** k)
                                          for k, a in enumerate(graph.ancestors_of(node), 1)]
-        if first:
-            targets += [(d, node, REFINEMENT_FACTOR) for d in graph.descendants_of(node)]
+        targets += [(d, node, REFINEMENT_FACTOR) for d in graph.descendants_of(node)]
         for effect, via, factor in targets:
             for cause in sorted(graph.predecessors(effect)):
                 out.append((cause, effect, via if effect != node else None, factor))
@@ -262,10 +260,10 @@ def explain(graph: CausalGraph, failure: str, evidence: Mapping[str, str] | None
 
     found: dict[tuple, Chain] = {}
 
-    def walk(node: str, tail: list[LinkJudgement], tail_nodes: list[str], score: float, first: bool):
+    def walk(node: str, tail: list[LinkJudgement], tail_nodes: list[str], score: float):
         if len(tail) >= max_links:
             return
-        for cause, effect, via, factor in entries(node, first):
+        for cause, effect, via, factor in entries(node):
             if cause in tail_nodes:
                 continue
             data = graph.edges[cause, effect]
@@ -279,9 +277,9 @@ def explain(graph: CausalGraph, failure: str, evidence: Mapping[str, str] | None
                 key = tuple(nodes)
                 if key not in found or found[key].score < s:
                     found[key] = Chain(nodes, s, links, graph.taxonomy_path(cause))
-            walk(cause, links, nodes, s, False)
+            walk(cause, links, nodes, s)
 
-    walk(failure, [], [failure], 1.0, True)
+    walk(failure, [], [failure], 1.0)
     order = sorted(found.values(), key=lambda c: (-c.score, len(c.links), c.nodes))
     chains = [c for c in order if not c.excluded]
     ruled_out = sorted((c for c in order if c.excluded), key=lambda c: (len(c.links), c.nodes))

@@ -13,11 +13,13 @@ program; without PATH, the built-in KB.
 from __future__ import annotations
 
 import json
+import os
 import re
 import sys
 import time
 from pathlib import Path
 
+from engine.errors import ClipsError
 from kb.errors import Diagnostic, KBError
 
 __all__ = ["register"]
@@ -63,8 +65,9 @@ def register(sub) -> None:
 
 
 def _is_kb_folder(path: Path) -> bool:
-    return path.is_dir() and any((path / n).exists() for n in ("taxonomy.yaml", "causal.yaml",
-                                                               "operators.yaml", "rules"))
+    # The same test as kb.check: a KB root has one of the KB's YAML files.
+    return path.is_dir() and any((path / n).is_file() for n in ("taxonomy.yaml", "causal.yaml",
+                                                               "operators.yaml"))
 
 
 def _kb_clp_set(folder: Path) -> list[Path]:
@@ -77,9 +80,33 @@ def _kb_clp_set(folder: Path) -> list[Path]:
     return rules + learned
 
 
+_BUILTIN_TEMPLATE_RE = re.compile(
+    r"\((?:taxonomy-node|taxonomy-attribute|causal-link|sensor|world|plan-node|condition|"
+    r"monitor-request|deviation|feature|classification|diagnosis|recovery-proposal)[\s)]")
+
+
+def _standalone_set(path: Path) -> list[Path]:
+    """A lone .clp file; one that uses the KB's templates without defining any
+    (a learned-rule file, say) loads after the built-in rules."""
+    from engine.clips_engine import builtin_rule_files
+    from kb.clpsafe import scan_definitions
+
+    try:
+        text = path.read_text(encoding="utf-8")
+    except (OSError, UnicodeDecodeError):
+        return [path]
+    builtin = builtin_rule_files()
+    if path.resolve() in {b.resolve() for b in builtin}:
+        return builtin
+    if not scan_definitions(text).templates and _BUILTIN_TEMPLATE_RE.search(text):
+        return builtin + [path]
+    return [path]
+
+
 def clp_sets(paths: list[Path]) -> list[list[Path]]:
     """The groups of .clp files that load together: a KB folder's rules then its
-    learned rules; any other .clp file alone."""
+    learned rules; any other .clp file alone (after the built-in rules when it
+    uses their templates)."""
     sets: list[list[Path]] = []
 
     def add(group: list[Path]) -> None:
@@ -92,23 +119,14 @@ def clp_sets(paths: list[Path]) -> list[list[Path]]:
                 add(_kb_clp_set(path))
             else:
                 for f in sorted(path.rglob("*.clp")):
-                    add([f])
+                    add(_standalone_set(f))
         elif path.suffix == ".clp":
             parent = path.parent
             if parent.name in ("rules", "learned") and _is_kb_folder(parent.parent):
                 add(_kb_clp_set(parent.parent))
             else:
-                add([path])
+                add(_standalone_set(path))
     return sets
-
-
-def _count_files(paths: list[Path]) -> tuple[int, int]:
-    yaml_n = clp_n = 0
-    for path in paths:
-        files = [f for f in path.rglob("*") if f.is_file()] if path.is_dir() else [path]
-        yaml_n += sum(1 for f in files if f.suffix in (".yaml", ".yml"))
-        clp_n += sum(1 for f in files if f.suffix == ".clp")
-    return yaml_n, clp_n
 
 
 def _load_engine(path: str | None, trust: bool):
@@ -135,33 +153,38 @@ def _load_engine(path: str | None, trust: bool):
 
 
 def check(paths: list[Path], *, trust: bool = False) -> tuple[list[Diagnostic], dict]:
-    """All diagnostics for ``paths`` and counts for the summary line."""
-    from engine.clips_engine import Engine
-    from kb.check import check_paths
+    """All diagnostics for ``paths`` and counts for the summary line.
 
-    for p in paths:
-        if not p.exists():
-            return [Diagnostic(str(p), None, "KB240", "no such file or folder")], {}
-    diags = list(check_paths(paths))
+    The static checks of :func:`kb.check.check_report` first; then each group
+    of .clp files that loads together goes into a throwaway engine, so CLIPS
+    itself reports undefined templates, slots and functions with its file and
+    line. A group with an unsafe file never reaches CLIPS.
+    """
+    from engine.clips_engine import Engine
+    from kb.check import check_report
+
+    report = check_report(paths)
+    diags = list(report.diagnostics)
     if trust:
         diags = [d for d in diags if not d.code.startswith("KB4")]
-    unsafe = {Path(d.path).resolve() for d in diags if d.code.startswith("KB4")}
-    stats = {"rules": 0, "sets": 0, "skipped": 0}
-    for group in clp_sets(paths):
-        if any(f.resolve() in unsafe for f in group):
+    unsafe = {Path(d.path).resolve() for d in report.diagnostics if d.code.startswith("KB4")}
+    stats = {"rules": 0, "skipped": 0, "yaml": len(set(report.yaml_files)),
+             "clp": len(set(report.clp_files))}
+    for group in clp_sets([p for p in paths if p.exists()]):
+        if not trust and any(f.resolve() in unsafe for f in group):
             # Never hand CLIPS a file with an unsafe call, not even to check it.
             stats["skipped"] += 1
             continue
         engine = Engine(trust=True, record=False)
-        found = engine.check_files(group, trust=True)
-        if not found:
+        try:
             engine.reload_rules(group, trust=True)
+        except ClipsError as exc:
+            diags.extend(exc.diagnostics)
+        else:
             stats["rules"] += len(engine.rules())
-        stats["sets"] += 1
-        diags.extend(found)
     seen, unique = set(), []
     for d in diags:
-        key = (str(Path(d.path).resolve()) if d.path and not d.path.startswith("<") else d.path, d.line, d.code)
+        key = (os.path.normpath(d.path), d.line, d.code)
         if key not in seen:
             seen.add(key)
             unique.append(d)
@@ -170,17 +193,18 @@ def check(paths: list[Path], *, trust: bool = False) -> tuple[list[Diagnostic], 
 
 
 def cmd_check(args) -> int:
-    from kb.loader import builtin_root
-
     t0 = time.perf_counter()
-    paths = [Path(p) for p in args.paths] or [builtin_root()]
+    paths = [Path(p) for p in args.paths]
+    if not paths:
+        from kb.loader import builtin_root
+
+        paths = [builtin_root()]
     diags, stats = check(paths, trust=args.trust)
     if diags:
         raise KBError(diagnostics=diags)
-    yaml_n, clp_n = _count_files(paths)
     where = "built-in KB" if not args.paths else ", ".join(args.paths)
     extra = " (safety check skipped: --trust)" if args.trust else ""
-    print(f"kb check: OK, {where}: {yaml_n} YAML and {clp_n} .clp files, "
+    print(f"kb check: OK, {where}: {stats['yaml']} YAML and {stats['clp']} .clp files, "
           f"{stats['rules']} rules loaded in CLIPS, no problems{extra} "
           f"({time.perf_counter() - t0:.2f} s)")
     return 0
