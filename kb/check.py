@@ -11,8 +11,9 @@ What a path is checked as:
   plus YAML syntax of ``cell/*.yaml`` and the safety check of
   ``rules/*.clp`` and ``learned/*.clp``;
 - any **other folder**: each ``.yaml``/``.yml``/``.clp`` file below it;
-- a **file**, by its name: ``taxonomy.yaml``, ``causal.yaml``,
-  ``operators.yaml``, ``sensors.yaml`` with their schema and references
+- a **file**, by its name (``taxonomy.yaml``, ``causal.yaml``,
+  ``operators.yaml``, ``sensors.yaml``) or else by its top-level key
+  (``nodes``, ``links``, ``operators``, ``sensors``): schema and references
   (resolved against the sibling KB files, else the built-in ones); a domain
   specification (in a ``domains`` folder, or a mapping with ``attributes`` and
   ``top_level``); any other YAML file for syntax; a ``.clp`` file with
@@ -144,8 +145,27 @@ def _context_file(path: Path, name: str) -> Path | None:
     return None
 
 
+_KIND_BY_KEY = {"nodes": "taxonomy.yaml", "links": "causal.yaml", "operators": "operators.yaml",
+                "sensors": "sensors.yaml"}
+
+
+def _kind(path: Path) -> str:
+    """The KB file kind of ``path``: by name, else by its top-level key."""
+    if path.name in KB_FILES:
+        return path.name
+    try:
+        doc = load_yaml(path)
+    except KBError:
+        return ""
+    if doc.is_mapping:
+        for key, kind in _KIND_BY_KEY.items():
+            if key in doc:
+                return kind
+    return ""
+
+
 def _check_yaml_file(path: Path, chk: Checker) -> None:
-    name = path.name
+    name = _kind(path)
     quiet = Checker()  # context files are not what the user asked about
     if name == "sensors.yaml":
         read_sensors(path, chk)
