@@ -167,7 +167,10 @@ def check(paths: list[Path], *, trust: bool = False) -> tuple[list[Diagnostic], 
     diags = list(report.diagnostics)
     if trust:
         diags = [d for d in diags if not d.code.startswith("KB4")]
-    unsafe = {Path(d.path).resolve() for d in report.diagnostics if d.code.startswith("KB4")}
+    # KB401/KB403 name refused functions: such a file must not reach CLIPS. A
+    # KB402 (a function nobody defines) is harmless to load: CLIPS refuses it too.
+    unsafe = {Path(d.path).resolve() for d in report.diagnostics if d.code in ("KB401", "KB403")}
+    static_lines = {(os.path.normpath(d.path), d.line) for d in diags if d.line is not None}
     stats = {"rules": 0, "skipped": 0, "yaml": len(set(report.yaml_files)),
              "clp": len(set(report.clp_files))}
     for group in clp_sets([p for p in paths if p.exists()]):
@@ -179,7 +182,10 @@ def check(paths: list[Path], *, trust: bool = False) -> tuple[list[Diagnostic], 
         try:
             engine.reload_rules(group, trust=True)
         except ClipsError as exc:
-            diags.extend(exc.diagnostics)
+            # One line per problem: CLIPS's word on a line the static check already
+            # reported is the same problem.
+            diags.extend(d for d in exc.diagnostics
+                         if (os.path.normpath(d.path), d.line) not in static_lines)
         else:
             stats["rules"] += len(engine.rules())
     seen, unique = set(), []
