@@ -14,6 +14,8 @@ The format::
     description: Fig. 17 of the paper   # optional
     initial_state:                      # the world model when the plan starts
       - [part-at, part-1, feeder-1]
+    positions:                          # taught poses of the tool mount point
+      feeder-1: {approach: [0.40, 0.30, 0.34, 0.0], work: [0.40, 0.30, 0.24, 0.0]}
     root:
       id: pick-and-place                # unique within the plan
       operator: pick-and-place          # an operator of kb/operators.yaml
@@ -67,8 +69,8 @@ log = logging.getLogger(__name__)
 Literal = tuple  # ("holding", "robot-1", "part-1"): relation then arguments
 
 _NODE_KEYS = {"id", "operator", "operands", "resources", "intended_effects", "children",
-              "description", "max_retries"}
-_TOP_KEYS = {"plan", "description", "cell", "initial_state", "root"}
+              "description", "max_retries", "speed"}
+_TOP_KEYS = {"plan", "description", "cell", "initial_state", "positions", "root"}
 _NAME = re.compile(r"^[A-Za-z][A-Za-z0-9_.\-]*$")
 
 
@@ -89,6 +91,7 @@ class PlanNode:
     children: list["PlanNode"] = field(default_factory=list)
     description: str = ""
     max_retries: int | None = None
+    speed: float | None = None   # speed factor of the node's motion (1.0 = nominal)
     parent: "PlanNode | None" = field(default=None, repr=False, compare=False)
     group: int = 0
     level: int = 0  # depth in the plan: 0 = root
@@ -133,6 +136,7 @@ class Plan:
     cell: str = ""
     path: str = "<plan>"
     initial_state: list[Literal] = field(default_factory=list)
+    positions: dict[str, dict[str, list[float]]] = field(default_factory=dict)
 
     def walk(self) -> Iterator[PlanNode]:
         return self.root.walk()
@@ -284,6 +288,12 @@ def _node(ctx: _Ctx, ynode: yaml.Node, parent: PlanNode | None, level: int, grou
             ctx.err(fields["max_retries"][1], "PL103", f"max_retries must be a whole number >= 0, got {mr!r}")
         else:
             node.max_retries = mr
+    if "speed" in fields:
+        sp = _scalar(fields["speed"][1])
+        if not isinstance(sp, (int, float)) or isinstance(sp, bool) or not 0 < sp <= 2:
+            ctx.err(fields["speed"][1], "PL103", f"speed must be a number in (0, 2], got {sp!r}")
+        else:
+            node.speed = float(sp)
     if "operands" in fields:
         yops = fields["operands"][1]
         if not isinstance(yops, yaml.MappingNode):
@@ -379,6 +389,33 @@ def _all_resources(node: PlanNode) -> set[str]:
     return out
 
 
+def _positions(ctx: _Ctx, ynode: yaml.Node) -> dict[str, dict[str, list[float]]]:
+    # place -> {approach: [x, y, z, q], work: [...], ...}; a bare list is the approach pose.
+    out: dict[str, dict[str, list[float]]] = {}
+    if not isinstance(ynode, yaml.MappingNode):
+        ctx.err(ynode, "PL103", "positions maps a place to its taught poses")
+        return out
+    for k, v in ynode.value:
+        place = _name(ctx, k, "position name")
+        if place is None:
+            continue
+        poses = {"approach": v} if isinstance(v, yaml.SequenceNode) else None
+        if poses is None:
+            if not isinstance(v, yaml.MappingNode):
+                ctx.err(v, "PL103", f"position {place!r}: a pose [x, y, z, q] or a mapping of poses")
+                continue
+            poses = {_scalar(pk): pv for pk, pv in v.value}
+        out[place] = {}
+        for kind, pv in poses.items():
+            vals = [_scalar(x) for x in pv.value] if isinstance(pv, yaml.SequenceNode) else None
+            if not vals or len(vals) != 4 or not all(isinstance(x, (int, float)) and not isinstance(x, bool)
+                                                      for x in vals):
+                ctx.err(pv, "PL115", f"position {place!r} {kind}: a pose is [x, y, z, q] (m, rad)")
+                continue
+            out[place][str(kind)] = [float(x) for x in vals]
+    return out
+
+
 def parse_plan(text: str, *, path: str = "<plan>", operators: Mapping[str, Any] | None = None) -> Plan:
     """Parse plan YAML text; ``operators`` (name → KB operator) enables the KB checks.
 
@@ -399,6 +436,7 @@ def parse_plan(text: str, *, path: str = "<plan>", operators: Mapping[str, Any] 
     name = ""
     desc = cell = ""
     init: list[tuple] = []
+    positions: dict[str, dict[str, list[float]]] = {}
     if top is not None:
         for req in ("plan", "root"):
             if req not in top:
@@ -418,12 +456,15 @@ def parse_plan(text: str, *, path: str = "<plan>", operators: Mapping[str, Any] 
                     lit = _literal(ctx, e, "initial_state")
                     if lit:
                         init.append(lit)
+        if "positions" in top:
+            positions = _positions(ctx, top["positions"][1])
         if "root" in top:
             root = _node(ctx, top["root"][1], None, 0, 0)
     if ctx.diags:
         raise PlanError(diagnostics=sorted(ctx.diags, key=lambda d: (d.line or 0, d.code)))
     assert root is not None
-    plan = Plan(name=name, root=root, description=desc, cell=cell, path=str(path), initial_state=init)
+    plan = Plan(name=name, root=root, description=desc, cell=cell, path=str(path), initial_state=init,
+                positions=positions)
     log.debug("loaded plan %s (%d nodes) from %s", name, sum(1 for _ in plan.walk()), path)
     return plan
 

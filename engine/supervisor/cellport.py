@@ -74,30 +74,176 @@ def _text(value: Any) -> str:
         return "true" if value else "false"
     if isinstance(value, Mapping) and "value" in value:
         return _text(value["value"])
+    if value is None:
+        return "none"
     return str(value)
 
 
-class FramePort:
-    """A :class:`CellPort` over a ``cell.frames.FrameSystem``.
+def _frame(name: str) -> str:
+    """Plan names are kebab-case (``feeder-1``); cell-model frames snake_case (``feeder_1``)."""
+    return str(name).replace("-", "_")
 
-    ``runner`` executes one primitive through the frames and returns an
-    :class:`Execution`; the default asks the robot controller's frame for the
-    operation (method ``run_operation`` when the cell model has it).
+
+#: How each primitive of kb/operators.yaml is executed with frame methods:
+#: (kind, pose operand, pose kind). Poses come from the plan's taught positions.
+MOTIONS: dict[str, tuple[str, str, str]] = {
+    "move": ("move", "to", "approach"),
+    "approach-grasp": ("move", "place", "work"),
+    "depart": ("move", "place", "approach"),
+    "transfer": ("move", "to", "approach"),
+    "approach-ungrasp": ("move", "place", "work"),
+    "peg-into-hole": ("move", "base", "insert"),
+    "grasp": ("grip", "close", ""),
+    "ungrasp": ("grip", "open", ""),
+    "feed-part": ("feed", "feeder", ""),
+    "exchange-tool": ("tool", "new", ""),
+}
+
+
+class FramePort:
+    """A :class:`CellPort` over a ``cell.frames.FrameSystem`` (slots, methods, servers).
+
+    ``positions`` are the plan's taught poses (``Plan.positions``); ``robot``
+    the robot component frame whose (inherited) methods move it; the
+    low-level monitor is reached through the server the frames are bound to.
+
+    Continuous monitoring: before a monitored motion the operation's nominal
+    band is given to the low-level monitor (DEFINE_PROFILE, MONITOR_PROFILE);
+    the operational server runs the move in increments and the monitor checks
+    every sample, stopping the move on a deviation; GET_BEHAVIOR returns the
+    trace, from which the 15-sample window around the failure is cut for
+    diagnosis (the paper's window length).
     """
 
-    def __init__(self, frames: Any, *, tool_frame: str = "gripper_1", runner: Any = None) -> None:
+    WINDOW = 15
+
+    def __init__(self, frames: Any, *, positions: Mapping[str, Mapping[str, list[float]]] | None = None,
+                 robot: str = "scara_1", controller: str = "scara_ctrl_1", tool_frame: str = "gripper_1",
+                 magazine: str = "tool_magazine_1", monitor: str = "low_level_monitor") -> None:
         self.frames = frames
+        self.positions = dict(positions or {})
+        self.robot = robot
+        self.controller = controller
         self.tool_frame = tool_frame
-        self._runner = runner
+        self.magazine = magazine
+        self.monitor = monitor
+        self.last_move: dict | None = None
+
+    # -- sensors
+    def _llm(self, service: str, **params: Any) -> dict:
+        return self.frames.server(self.monitor).request(service, **params)
 
     def sensors(self) -> dict[str, str]:
+        """Every discrete sensor (read through its frame slot) and the two signal-health readings."""
+        from cell.errors import ControllerFault
+
         out: dict[str, str] = {}
+        controller = "ok"
+        dead: set[str] = set()   # servers that did not answer: not asked again in this round
         for name, (frame, slot) in SENSOR_SLOTS.items():
             frame = self.tool_frame if frame == "$tool" else frame
-            out[name] = _text(self.frames.get(frame, slot))
+            try:
+                server = self.frames.resolve(frame, slot).slot.if_read.server
+            except Exception:  # no demon: a plain slot, read as is
+                server = None
+            if server in dead:
+                continue
+            try:
+                out[name] = _text(self.frames.get(frame, slot))
+            except ControllerFault as exc:
+                # The device did not answer: no reading; the controller's health says why.
+                controller = {"controller-not-answering": "timeout", "connection-lost": "disconnected",
+                              "controller-late": "late"}.get(exc.fault, "timeout")
+                dead.add(server)
+                log.info("sensor %s unreadable: %s", name, exc)
+        try:
+            if self.monitor not in dead:
+                c = _text(self._llm("CONSULT_SENSOR", sensor="controller"))
+                controller = c if controller == "ok" else controller
+        except ControllerFault as exc:
+            log.info("controller health unreadable: %s", exc)
+        out["controller"] = controller
+        if out.get("tool-attached") not in (None, "none"):
+            self.tool_frame = _frame(out["tool-attached"])
         return out
 
+    # -- execution
+    def _pose(self, place: str | None, kind: str) -> list[float]:
+        if place is None:
+            raise KeyError("the node names no place to move to")
+        poses = self.positions.get(place)
+        if not poses:
+            raise KeyError(f"no taught position for {place!r} (plan positions: {', '.join(self.positions)})")
+        pose = poses.get(kind) or poses.get("approach")
+        return list(pose)
+
     def execute(self, node: PlanNode, operator: Any, band: Any) -> Execution:
-        if self._runner is None:
-            raise NotImplementedError("FramePort needs a runner for primitives")
-        return self._runner(node, operator, band)
+        from cell.errors import ControllerFault
+
+        how = MOTIONS.get(node.operator)
+        if how is None:
+            return Execution(kind="fault", fault="controller-fault",
+                             message=f"the cell has no motion for operator {node.operator!r}")
+        kind, arg, pose_kind = how
+        try:
+            if kind == "move":
+                return self._move(node, self._pose(node.operands.get(arg), pose_kind), band)
+            if kind == "grip":
+                ans = self.frames.call(self.tool_frame, "grip", arg)
+                return Execution(kind="done", data={"answer": ans})
+            if kind == "feed":
+                ans = self.frames.call(_frame(node.operands.get(arg, "feeder-1")), "feed")
+                return Execution(kind="done", data={"answer": ans})
+            if kind == "tool":
+                ans = self.frames.call(self.magazine, "exchange_tool", node.operands.get(arg))
+                return Execution(kind="done", data={"answer": ans})
+        except ControllerFault as exc:
+            return Execution(kind="fault", fault=exc.fault, message=str(exc))
+        return Execution(kind="fault", fault="controller-fault", message=f"unknown motion kind {kind}")
+
+    def _move(self, node: PlanNode, pose: list[float], band: Any) -> Execution:
+        from cell.errors import ControllerFault
+
+        profile = None
+        try:
+            self.frames.set(self.controller, "speed", float(node.speed or 1.0))
+            if band is not None:
+                profile = f"band-{node.operator}"
+                self._llm("DEFINE_PROFILE", name=profile, low=band.low.tolist(), high=band.high.tolist())
+                self._llm("MONITOR_PROFILE", name=profile)
+            ans = self.frames.call(self.robot, "move_wc", *pose)
+            behavior = self._llm("GET_BEHAVIOR")
+        except ControllerFault as exc:
+            return Execution(kind="fault", fault=exc.fault, message=str(exc))
+        finally:
+            if profile is not None:
+                try:
+                    self._llm("MONITOR_PROFILE", name=None)
+                except ControllerFault:
+                    pass
+        self.last_move = ans
+        trace = np.asarray(behavior.get("trace") or [], dtype=float).reshape(-1, 6)
+        dev = ans.get("deviation") if isinstance(ans, Mapping) else None
+        status = ans.get("status") if isinstance(ans, Mapping) else "done"
+        if dev is None and status == "error":
+            return Execution(kind="fault", fault="robot-error-reported", message=str(ans.get("message")),
+                             trace=trace, samples=len(trace))
+        if dev is None:
+            return Execution(kind="done", trace=trace, samples=len(trace))
+        i = int(dev.get("sample") or 0)
+        window = self._window(trace, i)
+        if dev.get("kind") == "signal":
+            return Execution(kind="fault", fault=str(dev.get("name")), message="force/torque signal "
+                             + str(dev.get("name")), trace=trace, window=window, samples=len(trace),
+                             detected_at=i, breach=dict(dev))
+        return Execution(kind="deviation", breach=dict(dev), trace=trace, window=window,
+                         samples=len(trace), detected_at=i)
+
+    def _window(self, trace: np.ndarray, sample: int) -> np.ndarray | None:
+        if len(trace) == 0:
+            return None
+        w = self.WINDOW
+        if len(trace) < w:
+            trace = np.vstack([trace, np.repeat(trace[-1:], w - len(trace), axis=0)])
+        start = int(min(max(0, sample - 1), len(trace) - w))
+        return trace[start:start + w].copy()

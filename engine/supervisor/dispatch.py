@@ -159,6 +159,7 @@ class Supervisor:
         self._n_episodes = 0
         self._n_questions = 0
         self._relearned: list[dict] = []
+        self.traces: list[tuple[str, np.ndarray]] = []   # (profile, trace) of each nominal motion
 
     # ------------------------------------------------------------------ helpers
     def _say(self, kind: str, text: str, **data: Any) -> None:
@@ -192,6 +193,8 @@ class Supervisor:
         t0 = time.perf_counter()
         self._plan = plan
         self._failures = []
+        if hasattr(self.port, "positions") and plan.positions:
+            self.port.positions.update(plan.positions)
         self._relearned = []
         if self.journal is not None:
             self._run = self.journal.start_run(plan.name, seed=self.seed, path=plan.path)
@@ -225,7 +228,7 @@ class Supervisor:
         op = self._operator(node.operator)
         self._set_state(node, "running")
         self._rec("node-dispatched", node, operator=node.operator, operands=node.operands,
-                  level=depth, recovery=recovery)
+                  level=depth, in_recovery=recovery)
         self._say("dispatch", f"{'  ' * depth}{node.id} ({node.operator})", node=node.id)
         attempt = 0
         tried: list[str] = []
@@ -360,10 +363,12 @@ class Supervisor:
     def _execute(self, node: PlanNode, op: Any, attempt: int) -> Symptom | None:
         if self.before_node is not None:
             self.before_node(node, attempt)
-        band = self.bands.get(op.profile or node.operator) if op.profile else None
+        band = self.bands.get(op.profile) if op.profile else None
         ex: Execution = self.port.execute(node, op, band)
         self._last_execution = ex
         if ex.ok:
+            if ex.trace is not None and op.profile and len(ex.trace):
+                self.traces.append((op.profile, ex.trace))
             if ex.trace is not None:
                 self._rec("trace", node, trace=self._trace_record(node, op, ex, band), samples=ex.samples)
             return None
@@ -567,10 +572,11 @@ class Supervisor:
         root = self._plan.root
         ans = self._ask(root, failure, reason="no level of the plan could recover: replan or reschedule",
                         kind="escalation")
-        request = {"request": "replan-or-reschedule", "episode": failure.report.episode,
+        request = {"request": "replan-or-reschedule",
                    "failure": failure.diagnosis.failure, "node": failure.report.escalated_from or failure.report.node,
                    "operator": ans.to_dict()}
         self._rec("replan-request", root, failure.report.episode, **request)
+        request["episode"] = failure.report.episode
         self._say("escalate", f"top of the plan reached: replan/reschedule requested for "
                   f"{failure.diagnosis.summary}", node=root.id)
         return request

@@ -1,0 +1,241 @@
+"""The simulated cell as a training and demonstration bench for the supervisor.
+
+This is the part of a run that plays the human trainer of §IV-D: it builds
+the simulated cell, binds its servers to the cell model's frames, resets the
+scene for a new run, and *provokes* errors (an object placed in the arm's
+path, a part slipping ...) or injects system faults just before a chosen plan
+node runs. The :class:`~engine.supervisor.dispatch.Supervisor` never sees any
+of this: it only reads and writes frames. Only this module (and the CLI that
+uses it) touches ``cell.sim``.
+
+The cell's episode generator (``cell.sim.training.run_episode``) arms a
+provocation from the planned increments of a training move; a supervised move
+is planned by the operational server when the supervisor commands it, so the
+harness plans the same increments (``OperationalServer.plan``) from the pose
+the node will move to, and arms the object the same way.
+"""
+from __future__ import annotations
+
+import logging
+import zlib
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+
+from engine.plans import Plan, PlanNode
+from engine.supervisor.cellport import MOTIONS, FramePort
+from kb.errors import InputError
+
+__all__ = ["SimHarness", "parse_targets", "HarnessError"]
+
+log = logging.getLogger(__name__)
+
+
+class HarnessError(InputError):
+    """A ``--provoke``/``--fault`` argument names an unknown kind or node (RN1xx)."""
+
+
+def parse_targets(values: list[str] | None, plan: Plan, kinds: tuple[str, ...], *, option: str,
+                  node_required: bool) -> list[tuple[str, str | None]]:
+    """``KIND@NODE`` strings → ``[(kind, node)]``; checked against the plan and the known kinds.
+
+    >>> from engine.plans import parse_plan
+    >>> plan = parse_plan("plan: p\\nroot: {id: top, operator: transfer}\\n")
+    >>> parse_targets(["object-still@top"], plan, ("object-still",), option="--provoke", node_required=True)
+    [('object-still', 'top')]
+    """
+    out = []
+    ids = [n.id for n in plan.walk()]
+    for v in values or []:
+        kind, sep, node = v.partition("@")
+        if kind not in kinds:
+            raise HarnessError(f"{option} {v}: unknown kind {kind!r} (known: {', '.join(kinds)})",
+                               path=option, code="RN101")
+        if not sep:
+            if node_required:
+                raise HarnessError(f"{option} {v}: write KIND@NODE (nodes: {', '.join(ids)})",
+                                   path=option, code="RN102")
+            out.append((kind, None))
+            continue
+        if node not in ids:
+            raise HarnessError(f"{option} {v}: plan {plan.name!r} has no node {node!r} (nodes: {', '.join(ids)})",
+                               path=option, code="RN103")
+        out.append((kind, node))
+    return out
+
+
+@dataclass
+class _Armed:
+    kind: str
+    node: str
+    done: bool = False
+    params: dict = field(default_factory=dict)
+
+
+class SimHarness:
+    """A :class:`cell.sim.SimCell` with its frames, reset for plan runs, with provocations.
+
+    ``request_timeout`` is the frames' per-request timeout (a controller that
+    does not answer costs this much per request).
+    """
+
+    def __init__(self, seed: int = 0, *, request_timeout: float = 1.0, gui: bool = False) -> None:
+        from cell.model import load_cell_model
+        from cell.sim import SimCell
+
+        self.seed = seed
+        self.sim = SimCell(seed=seed, gui=gui)
+        self.frames = load_cell_model(request_timeout=request_timeout)
+        self.sim.bind(self.frames)
+        self.port: FramePort | None = None
+        self.provocations: list[_Armed] = []
+        self.faults: list[_Armed] = []
+        self.log: list[dict] = []
+
+    def close(self) -> None:
+        self.sim.close()
+
+    def __enter__(self) -> "SimHarness":
+        return self
+
+    def __exit__(self, *exc) -> None:
+        self.close()
+
+    # -- kinds
+    @staticmethod
+    def provoke_kinds() -> tuple[str, ...]:
+        from cell.sim.provoke import PROVOKE_KINDS
+
+        return tuple(PROVOKE_KINDS)
+
+    @staticmethod
+    def fault_kinds() -> tuple[str, ...]:
+        from cell.sim import FAULT_KINDS
+
+        return tuple(FAULT_KINDS)
+
+    # -- runs
+    def new_port(self, plan: Plan) -> FramePort:
+        self.port = FramePort(self.frames, positions=plan.positions)
+        return self.port
+
+    def reset(self, plan: Plan | None = None) -> None:
+        """A fresh scene for a plan run: faults cleared, robot home, a part in feeder 1."""
+        from cell.sim.training import _part_pose_in_feeder
+
+        sim = self.sim
+        sim.clear_faults()
+        sim.reset()
+        _part_pose_in_feeder(sim)
+        sim.step(8)
+        home = (plan.positions.get("home", {}).get("approach") if plan is not None else None)
+        if home:
+            sim.teleport(*home)
+            sim.step(8)
+        self.provocations = [_Armed(a.kind, a.node, params=a.params) for a in self.provocations]
+        self.faults = [_Armed(a.kind, a.node, params=a.params) for a in self.faults]
+        for f in self.faults:
+            if f.node is None:
+                self._inject(f)
+
+    def arm(self, provocations: list[tuple[str, str]] = (), faults: list[tuple[str, str | None]] = ()) -> None:
+        self.provocations = [_Armed(k, n) for k, n in provocations]
+        self.faults = [_Armed(k, n or "") for k, n in faults]
+        for f in self.faults:
+            f.node = f.node or None  # type: ignore[assignment]
+
+    def _inject(self, f: _Armed) -> None:
+        self.sim.inject_fault(f.kind, **f.params)
+        f.done = True
+        self.log.append({"fault": f.kind, "node": f.node})
+        log.info("fault %s injected%s", f.kind, f" at {f.node}" if f.node else "")
+
+    def before_node(self, node: PlanNode, attempt: int) -> None:
+        """Hook for ``Supervisor(before_node=...)``: arm what was asked for this node."""
+        sim = self.sim
+        if attempt > 0:
+            # Between attempts the provoked object is gone: a moving one has passed,
+            # a stopped one the operator removed when asked to clear the cell.
+            self._clear_objects()
+        sim.sample_index = 0
+        sim.contact_log = []
+        for f in self.faults:
+            if not f.done and f.node == node.id:
+                self._inject(f)
+        for a in self.provocations:
+            if not a.done and a.node == node.id and attempt == 0:
+                self._provoke(a, node)
+
+    def _clear_objects(self) -> None:
+        sim = self.sim
+        if sim.active_obstacle is not None:
+            sim.park(sim.active_obstacle)
+            sim.active_obstacle = None
+            sim.obstacle_path = None
+        sim.slip_at = None
+
+    def _provoke(self, a: _Armed, node: PlanNode) -> None:
+        from cell.sim.provoke import Provocation
+        from cell.sim.scene import TOOL_LENGTH
+        from cell.sim.training import _arm_object
+
+        sim = self.sim
+        a.done = True
+        prov = Provocation.make(a.kind, **a.params).resolved(sim.rng, node.operator)
+        entry = {"provoke": a.kind, "node": node.id, "params": prov.as_dict()}
+        how = MOTIONS.get(node.operator)
+        if prov.is_object:
+            if how is None or how[0] != "move" or self.port is None:
+                raise HarnessError(f"--provoke {a.kind}@{node.id}: {node.operator} is not a motion",
+                                   path="--provoke", code="RN104")
+            target = self.port._pose(node.operands.get(how[1]), how[2])
+            start = list(self.sim.server._commanded_pose())
+            steps = sim.server.plan(start, target, node.speed or 1.0)
+            holding = sim.grasped is not None
+            tool_scale = sim.tips_below_mount() / TOOL_LENGTH
+            entry["object"] = _arm_object(sim, prov, steps, holding, sim.dt * sim.steps_per_sample, tool_scale)
+        elif a.kind == "slippage":
+            sim.slip_at = int(sim.rng.integers(2, 8))
+        elif a.kind == "missing-part":
+            sim.feeder_part["feeder-1"] = False
+        elif a.kind == "wrong-tool":
+            sim._detach_tool()
+            sim._settle_tools()
+            sim._attach_tool("gripper-2")
+        elif a.kind == "misplaced-part":
+            from cell.sim.training import _part_pose_in_feeder
+
+            _part_pose_in_feeder(sim, (0.028, 0.0))
+        else:
+            raise HarnessError(f"--provoke {a.kind}@{node.id}: not supported during a supervised run "
+                               "(use it in training)", path="--provoke", code="RN105")
+        self.log.append(entry)
+        log.info("provoked %s at %s: %s", a.kind, node.id, entry)
+
+    # -- training helpers
+    def nominal_traces(self, plan: Plan, supervisor_factory, runs: int) -> dict[str, list[np.ndarray]]:
+        """Run the plan ``runs`` times without bands; each monitored primitive's trace, by profile."""
+        out: dict[str, list[np.ndarray]] = {}
+        for _ in range(runs):
+            self.reset(plan)
+            sup = supervisor_factory()
+            report = sup.run_plan(plan)
+            if report.status != "succeeded":
+                log.warning("nominal training run %s: %s", report.run, report.status)
+                continue
+            for op, trace in sup.traces:
+                out.setdefault(op, []).append(trace)
+        return out
+
+    def episodes(self, operation: str, n: int, *, nominal_share: float = 0.25, kinds=None) -> list[Any]:
+        """``n`` labelled training episodes of ``operation`` with provoked errors drawn at random."""
+        from cell.sim.provoke import draw_provocation
+        from cell.sim.training import run_episode
+
+        rng = np.random.default_rng([self.seed, zlib.crc32(operation.encode())])
+        out = []
+        for _ in range(n):
+            prov = draw_provocation(rng, operation, kinds=kinds, nominal_share=nominal_share)
+            out.append(run_episode(self.sim, operation, prov))
+        return out

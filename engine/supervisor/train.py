@@ -1,0 +1,184 @@
+"""Training and tutoring (paper §IV-D): nominal bands, provoked errors, learning, hot-loaded rules.
+
+- **Nominal training**: each operation is run N times on the cell; the traces
+  give the operation's nominal band (``learning.band.NominalBand``), which the
+  low-level monitor then watches on every sample.
+- **Provoked-error training**: errors are provoked as in the paper's training
+  (objects in the arm's path, misplaced parts ...); each labelled episode is
+  an example in the example store.
+- **Learning**: SKIL learns a concept hierarchy per operation from the
+  store's examples; it is exported as ``.clp`` rules and hot-loaded into the
+  running engine atomically: the new file is checked in a throwaway
+  environment first and only then replaces the old one, so a bad rule file
+  leaves the old rules in place.
+- **Tutoring**: a failure the rules could not classify is put to the
+  operator; the answer becomes a new example (``source`` ``operator``), and
+  after ``relearn_after`` new examples of an operation it is re-learned.
+"""
+from __future__ import annotations
+
+import logging
+import os
+import time
+from pathlib import Path
+from typing import Any, Callable, Iterable
+
+import numpy as np
+
+__all__ = ["Trainer", "LearnResult"]
+
+log = logging.getLogger(__name__)
+
+
+class LearnResult(dict):
+    """``{"operation", "path", "rules", "n_examples", "statistics", "seconds", "loaded"}``."""
+
+
+class Trainer:
+    """Collect examples, learn rules per operation and hot-load them into ``engine``.
+
+    Parameters
+    ----------
+    kb : the ``KnowledgeBase`` (domain specifications per operation).
+    engine : the running ``engine.clips_engine.Engine``.
+    store : a ``learning.store.ExampleStore``.
+    out_dir : where the learned ``learned-<operation>.clp`` files are written.
+    relearn_after : re-learn an operation after this many new operator examples (0: never).
+    k : band width in standard deviations for nominal bands.
+    """
+
+    def __init__(self, kb: Any, engine: Any, store: Any, out_dir: str | Path, *, relearn_after: int = 3,
+                 k: float = 3.0, learner: Callable | None = None) -> None:
+        self.kb = kb
+        self.engine = engine
+        self.store = store
+        self.out_dir = Path(out_dir)
+        self.relearn_after = int(relearn_after)
+        self.k = float(k)
+        self._learner = learner
+        self.learned: dict[str, Path] = {}
+        self._pending: dict[str, int] = {}
+        self.bands: dict[str, Any] = {}
+
+    # ------------------------------------------------------------------ features
+    def extractor(self, operation: str):
+        from learning.features import FeatureExtractor
+
+        spec = self.kb.domain_for(operation)
+        fs = getattr(spec, "features", None)
+        if fs is not None:
+            return FeatureExtractor(n_windows=fs.n_windows, slopes=fs.slopes, monotonicity=fs.monotonicity)
+        return FeatureExtractor()
+
+    # ------------------------------------------------------------------ nominal training
+    def fit_bands(self, traces_by_op: dict[str, list[np.ndarray]]) -> dict[str, Any]:
+        """Nominal bands from nominal traces (each operation's traces cut to the shortest)."""
+        from learning.band import NominalBand
+
+        for op, traces in traces_by_op.items():
+            if len(traces) < 2:
+                log.warning("operation %s: %d nominal trace(s), need 2 for a band", op, len(traces))
+                continue
+            n = min(len(t) for t in traces)
+            self.bands[op] = NominalBand.fit(np.stack([np.asarray(t, dtype=float)[:n] for t in traces]), k=self.k)
+        return dict(self.bands)
+
+    # ------------------------------------------------------------------ examples
+    def add_example(self, operation: str, label: str, attributes: dict, window: np.ndarray,
+                    trace: np.ndarray | None, *, source: str, seed: int | None = None,
+                    meta: dict | None = None) -> int:
+        from learning.store import Example
+
+        return self.store.add(Example(operation=operation, label=label, attributes=dict(attributes),
+                                      window=np.asarray(window, dtype=float),
+                                      trace=None if trace is None else np.asarray(trace, dtype=float),
+                                      source=source, seed=seed, meta=dict(meta or {})))
+
+    def _domain_attributes(self, operation: str, attributes: dict) -> dict[str, str]:
+        spec = self.kb.domain_for(operation)
+        if spec is None:
+            return dict(attributes)
+        return {a: v for a, v in attributes.items() if a in spec.attributes and v in spec.attributes[a]}
+
+    def add_operator_example(self, operation: str, attributes: dict, window: np.ndarray,
+                             trace: np.ndarray | None, *, episode: str = "") -> dict:
+        """The operator's classification of a failure becomes an example; maybe re-learn."""
+        spec = self.kb.domain_for(operation)
+        attrs = self._domain_attributes(operation, attributes)
+        label = (spec.label_for(attrs) if spec is not None else None) or \
+            "_".join(v for _, v in sorted(attrs.items())) or "operator"
+        window = np.asarray(window, dtype=float)
+        if not np.all(np.isfinite(window)):
+            return {"operation": operation, "added": False, "reason": "the trace holds non-finite samples"}
+        ex_id = self.add_example(operation, label, attrs, window, trace, source="operator",
+                                 meta={"episode": episode})
+        self._pending[operation] = self._pending.get(operation, 0) + 1
+        info: dict = {"operation": operation, "example": ex_id, "label": label, "attributes": attrs,
+                      "pending": self._pending[operation], "added": True}
+        if self.relearn_after and self._pending[operation] >= self.relearn_after:
+            info["relearned"] = dict(self.learn(operation))
+        return info
+
+    # ------------------------------------------------------------------ learning
+    def learn(self, operation: str) -> LearnResult:
+        """Learn ``operation``'s rules from the store, export, check, and hot-load them atomically.
+
+        On a rule file the engine refuses, the old rules stay loaded and the
+        result says ``loaded: False`` with the diagnostics.
+        """
+        from learning.export import export_rules
+        from learning.skil import Skil
+
+        t0 = time.perf_counter()
+        ds = self.store.dataset(operation)
+        spec = self.kb.domain_for(operation)
+        fx = self.extractor(operation)
+        X = fx.transform(ds.traces)
+        attrs = []
+        for label, a in zip(ds.labels, ds.attributes):
+            a = self._domain_attributes(operation, a) if a else {}
+            if not a and spec is not None and label in spec.label_map:
+                a = dict(spec.label_map[label])
+            attrs.append(a)
+        model = (self._learner or (lambda s: Skil(s)))(spec).fit(X, attributes=attrs)
+        text = export_rules(model, operation, fx.names_,
+                            header=f"operation {operation}: {len(ds.labels)} examples from {ds.source}")
+        result = LearnResult(operation=operation, n_examples=len(ds.labels), statistics=model.statistics(),
+                             rules=model.statistics().get("rules"))
+        result.update(self.install(operation, text))
+        result["seconds"] = round(time.perf_counter() - t0, 4)
+        self._pending[operation] = 0
+        log.info("learned %s: %s rules from %d examples (%s)", operation, result["rules"],
+                 result["n_examples"], "loaded" if result["loaded"] else "NOT loaded")
+        return result
+
+    def install(self, operation: str, text: str) -> dict:
+        """Write ``text`` as ``learned-<operation>.clp`` and hot-load it; atomic."""
+        self.out_dir.mkdir(parents=True, exist_ok=True)
+        final = self.out_dir / f"learned-{operation}.clp"
+        tmp = self.out_dir / f".learned-{operation}.clp.new"
+        tmp.write_text(text, encoding="utf-8")
+        current = [Path(p) for p in getattr(self.engine, "files", [])]
+        others = [p for p in current if p.resolve() != final.resolve()]
+        diags = self.engine.check_files(others + [tmp])
+        if diags:
+            tmp.unlink()
+            log.warning("learned rules for %s refused: %s", operation, "; ".join(map(str, diags)))
+            return {"path": str(final), "loaded": False, "diagnostics": [str(d) for d in diags]}
+        old = final.read_text(encoding="utf-8") if final.exists() else None
+        os.replace(tmp, final)
+        try:
+            self.engine.load_rules([final])
+        except Exception as exc:
+            # Put the previous file back so the disk matches the rules still running.
+            if old is None:
+                final.unlink()
+            else:
+                final.write_text(old, encoding="utf-8")
+            log.warning("hot-load of %s failed, old rules kept: %s", final, exc)
+            return {"path": str(final), "loaded": False, "diagnostics": [str(exc)]}
+        self.learned[operation] = final
+        return {"path": str(final), "loaded": True}
+
+    def learn_all(self, operations: Iterable[str]) -> list[LearnResult]:
+        return [self.learn(op) for op in operations]
