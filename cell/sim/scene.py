@@ -1,0 +1,739 @@
+"""The simulated B-LEARN assembly cell (paper §V-A) in PyBullet.
+
+One SCARA robot with a six-axis force/torque sensor between flange and tool
+adapter, three grippers in a tool magazine of three places, two feeders, a
+fixture with a jig, the part, and a pool of foreign objects used to provoke
+external exceptions. DIRECT mode by default (headless, deterministic); ``gui=True``
+opens a window for a person to watch.
+
+Geometry (metres, cell frame = robot base frame, z up). Positions commanded to
+the robot are of the *tool mount point* (the bottom of the tool adapter, on
+the quill axis) ``[x, y, z, q]`` with ``q`` the tool's yaw. The tool frame has
++x its front, +y its left, -z its bottom (paper Fig. 18); at ``q = 0`` it is
+aligned with the cell frame.
+
+Between episodes the scene is reset with ``restoreState`` (no URDF reloads),
+which keeps training fast.
+
+Faults of the cell's devices are injected with :meth:`SimCell.inject_fault`
+(see ``FAULT_KINDS``); external exceptions are armed with
+:meth:`SimCell.provoke` (see :mod:`cell.sim.provoke`).
+"""
+from __future__ import annotations
+
+import logging
+import math
+from dataclasses import dataclass, field
+from importlib import resources
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import pybullet as p
+
+__all__ = ["SimCell", "FAULT_KINDS", "CHANNELS", "ik", "fk"]
+
+log = logging.getLogger(__name__)
+
+CHANNELS = ("Fx", "Fy", "Fz", "Tx", "Ty", "Tz")
+DT = 1.0 / 240.0
+STEPS_PER_SAMPLE = 4            # F/T sampled at 60 Hz
+
+# SCARA kinematics (must match urdf/scara.urdf)
+L1, L2 = 0.35, 0.30
+MOUNT_Z0 = 0.445                # tool mount point height at quill displacement 0
+QUILL_RANGE = (-0.40, 0.0)
+JOINT_FORCES = (400.0, 300.0, 2200.0, 50.0)
+TOOL_LENGTH = 0.13              # mount point to finger tips, gripper-1
+FINGER_OPEN, FINGER_CLAMP, FINGER_CLOSED = 0.045, 0.0255, 0.006
+
+PART_HALF = (0.02, 0.02, 0.039)       # its top sits 2 mm under the palm when grasped
+DEFECTIVE_HALF = (0.031, 0.031, 0.039)
+PART_MASS = 0.6
+PALM_GAP = 0.002                # between the grasped part's top and the palm
+PART_BELOW_TIPS = 0.01          # the grasped part sticks out below the fingers
+
+FEEDERS = {"feeder-1": (0.40, 0.30), "feeder-2": (0.40, -0.30)}
+FEEDER_TOP = 0.10
+FIXTURE_XY = (0.55, 0.0)
+FIXTURE_TOP = 0.08
+JIG_FLOOR = 0.09                # top of the jig plate, where the part is placed
+JIG_POCKET = 0.025              # half width of the pocket (part half width 0.02)
+TOOL_PLACES = {"tool-place-1": (-0.15, 0.45), "tool-place-2": (0.0, 0.47), "tool-place-3": (0.15, 0.45)}
+TOOL_PLACE_TOP = 0.20
+TOOLS = ("gripper-1", "gripper-2", "gripper-3")
+TOOL_SCALE = {"gripper-1": 1.0, "gripper-2": 1.12, "gripper-3": 1.3}
+PARK = (3.0, 3.0, 0.5)
+
+# sensor: per-episode offsets and noise like those of the UCI recordings
+FT_OFFSET_MEAN = np.array([-2.0, 1.0, 0.0, 0.5, -0.5, 0.0])
+FT_OFFSET_STD = np.array([1.5, 1.0, 2.0, 0.3, 0.3, 0.1])
+FT_NOISE_STD = np.array([1.0, 0.8, 2.5, 0.25, 0.25, 0.1])
+FT_LIMIT = np.array([3000.0, 3000.0, 4000.0, 300.0, 300.0, 300.0])
+
+FAULT_KINDS = (
+    "controller-not-answering", "controller-late", "connection-lost",
+    "ft-dropout", "ft-frozen", "ft-saturated", "ft-nan",
+    "sensor-stuck", "gripper-not-closing",
+)
+
+OBJECT_SIZES = {"small": (0.012, 0.015, 0.018), "large": (0.03, 0.036, 0.042)}
+
+
+def _urdf(name: str) -> str:
+    return str(Path(str(resources.files("cell.sim") / "urdf" / name)))
+
+
+def ik(x: float, y: float, z: float, q: float, elbow: float = 1.0) -> tuple[float, float, float, float]:
+    """Joint positions (shoulder, elbow, quill, wrist) for mount point ``x, y, z`` and yaw ``q``.
+
+    >>> [round(v, 4) for v in fk(*ik(0.4, 0.3, 0.25, 0.0))]
+    [0.4, 0.3, 0.25, 0.0]
+    """
+    r2 = x * x + y * y
+    c2 = (r2 - L1 * L1 - L2 * L2) / (2 * L1 * L2)
+    if not -1.0 <= c2 <= 1.0:
+        raise ValueError(f"position ({x:.3f}, {y:.3f}) is out of the robot's reach")
+    t2 = elbow * math.acos(c2)
+    t1 = math.atan2(y, x) - math.atan2(L2 * math.sin(t2), L1 + L2 * math.cos(t2))
+    d = z - MOUNT_Z0
+    if not QUILL_RANGE[0] - 1e-9 <= d <= QUILL_RANGE[1] + 1e-9:
+        raise ValueError(f"height {z:.3f} is out of the quill's stroke")
+    t4 = q - t1 - t2
+    return t1, t2, d, t4
+
+
+def fk(t1: float, t2: float, d: float, t4: float) -> tuple[float, float, float, float]:
+    """Mount point ``x, y, z, q`` of joint positions (the inverse of :func:`ik`)."""
+    x = L1 * math.cos(t1) + L2 * math.cos(t1 + t2)
+    y = L1 * math.sin(t1) + L2 * math.sin(t1 + t2)
+    return x, y, MOUNT_Z0 + d, t1 + t2 + t4
+
+
+@dataclass
+class ContactEvent:
+    """One contact of a robot-side body with something foreign, at one sample."""
+
+    sample: int
+    body: str            # part, tool, tool_tubes, left_finger, right_finger, arm
+    other: str           # object-k, jig, fixture, feeder-1, ...
+    position: tuple      # world
+    local: tuple         # in the frame of the touched robot-side body (tool frame for the gripper)
+    normal: tuple        # world, pointing from the other body onto the robot-side body
+    force: float
+
+
+@dataclass
+class Obstacle:
+    body: int
+    half: float
+    size: str
+    cid: int
+    name: str
+
+
+@dataclass
+class FaultState:
+    kinds: dict[str, dict[str, Any]] = field(default_factory=dict)
+
+    def active(self, kind: str) -> dict[str, Any] | None:
+        return self.kinds.get(kind)
+
+
+class SimCell:
+    """The PyBullet scene of the B-LEARN cell, with its two servers.
+
+    ``server`` is the :class:`~cell.sim.server.OperationalServer`, ``monitor``
+    the :class:`~cell.sim.llm.LowLevelMonitor`; bind them to a frame system
+    with :meth:`bind`.
+
+    >>> sim = SimCell(seed=1)
+    >>> sim.server.request("READ_INPUT", sensor="tool-attached")["value"]
+    'gripper-1'
+    >>> sim.close()
+    """
+
+    def __init__(self, seed: int = 0, gui: bool = False, *, dt: float = DT,
+                 steps_per_sample: int = STEPS_PER_SAMPLE) -> None:
+        from .llm import LowLevelMonitor
+        from .server import OperationalServer
+
+        self.seed = seed
+        self.gui = gui
+        self.dt = dt
+        self.steps_per_sample = steps_per_sample
+        self.rng = np.random.default_rng(seed)
+        self.client = p.connect(p.GUI if gui else p.DIRECT)
+        self._closed = False
+        self._mass_cache: dict[int, list[float]] = {}
+        self._prev_momentum = None
+        self._ft_now = np.zeros(6)
+        self.faults = FaultState()
+        self._build()
+        self.server = OperationalServer(self)
+        self.monitor = LowLevelMonitor(self)
+        self.server.monitor = self.monitor
+        self.provocation = None
+        self.last_truth: dict[str, Any] = {}
+        self._state = p.saveState(physicsClientId=self.client)
+        self.reset()
+
+    # -- building -----------------------------------------------------------------
+    def _p(self, fn, *args, **kwargs):
+        return fn(*args, physicsClientId=self.client, **kwargs)
+
+    def _box(self, half, pos, mass=0.0, rgba=(0.7, 0.7, 0.7, 1)) -> int:
+        col = self._p(p.createCollisionShape, p.GEOM_BOX, halfExtents=half)
+        vis = self._p(p.createVisualShape, p.GEOM_BOX, halfExtents=half, rgbaColor=rgba)
+        return self._p(p.createMultiBody, mass, col, vis, basePosition=pos)
+
+    def _build(self) -> None:
+        c = self.client
+        p.setGravity(0, 0, -9.81, physicsClientId=c)
+        p.setTimeStep(self.dt, physicsClientId=c)
+        p.setPhysicsEngineParameter(numSolverIterations=30, deterministicOverlappingPairs=1, physicsClientId=c)
+        if self.gui:
+            p.configureDebugVisualizer(p.COV_ENABLE_GUI, 0, physicsClientId=c)
+        plane = self._p(p.createCollisionShape, p.GEOM_PLANE)
+        self.plane = self._p(p.createMultiBody, 0, plane)
+        self.robot = self._p(p.loadURDF, _urdf("scara.urdf"), useFixedBase=True,
+                             flags=p.URDF_USE_SELF_COLLISION_EXCLUDE_ALL_PARENTS)
+        self.ft_joint = 4
+        self.names: dict[int, str] = {self.plane: "floor", self.robot: "arm"}
+        # static devices
+        self.feeder_bodies = {}
+        for name, (x, y) in FEEDERS.items():
+            b = self._box((0.06, 0.06, FEEDER_TOP / 2), (x, y, FEEDER_TOP / 2), rgba=(0.3, 0.6, 0.3, 1))
+            self.feeder_bodies[name] = b
+            self.names[b] = name
+        fx, fy = FIXTURE_XY
+        self.fixture = self._box((0.07, 0.07, FIXTURE_TOP / 2), (fx, fy, FIXTURE_TOP / 2), rgba=(0.4, 0.4, 0.45, 1))
+        self.names[self.fixture] = "fixture"
+        self.jig = self._jig((fx, fy, FIXTURE_TOP))
+        self.names[self.jig] = "jig"
+        self.place_bodies = {}
+        for name, (x, y) in TOOL_PLACES.items():
+            b = self._box((0.05, 0.05, 0.005), (x, y, TOOL_PLACE_TOP - 0.005), rgba=(0.35, 0.3, 0.25, 1))
+            self.place_bodies[name] = b
+            self.names[b] = name
+        # tools
+        self.tools: dict[str, int] = {}
+        for tool, (place) in zip(TOOLS, TOOL_PLACES):
+            x, y = TOOL_PLACES[place]
+            b = self._p(p.loadURDF, _urdf("gripper.urdf"), basePosition=(x, y, TOOL_PLACE_TOP + 0.06 * TOOL_SCALE[tool] + 0.3),
+                        globalScaling=TOOL_SCALE[tool])
+            self.tools[tool] = b
+            self.names[b] = tool
+        self.tool_home = {t: pl for t, pl in zip(TOOLS, TOOL_PLACES)}
+        # parts: the good one and a defective (oversized) one
+        self.part = self._box(PART_HALF, PARK, mass=PART_MASS, rgba=(0.85, 0.2, 0.2, 1))
+        self.defective_part = self._box(DEFECTIVE_HALF, (PARK[0], PARK[1] + 0.5, PARK[2]), mass=PART_MASS,
+                                        rgba=(0.6, 0.1, 0.1, 1))
+        self.names[self.part] = "part"
+        self.names[self.defective_part] = "part"
+        for b in (self.part, self.defective_part):
+            self._p(p.changeDynamics, b, -1, lateralFriction=0.6)
+        # foreign objects, each held by a "hand" constraint (still or moving)
+        self.obstacles: list[Obstacle] = []
+        k = 0
+        for size, halves in OBJECT_SIZES.items():
+            for half in halves:
+                pos = (PARK[0] + 0.3 * k, PARK[1] - 1.0, PARK[2])
+                b = self._box((half, half, half), pos, mass=0.5, rgba=(0.9, 0.8, 0.2, 1))
+                cid = self._p(p.createConstraint, b, -1, -1, -1, p.JOINT_FIXED, (0, 0, 0), (0, 0, 0), pos)
+                self._p(p.changeConstraint, cid, jointChildPivot=pos, maxForce=1000)
+                name = f"object-{k + 1}"
+                self.obstacles.append(Obstacle(b, half, size, cid, name))
+                self.names[b] = name
+                k += 1
+        # attach gripper-1 and settle every tool on its place
+        self.tool_on_wrist: str | None = None
+        self._tool_cid: int | None = None
+        self._grasp_cid: int | None = None
+        self.grasped: int | None = None
+        self._settle_tools()
+        self._attach_tool("gripper-1")
+        self.teleport(0.30, 0.0, 0.40, 0.0)
+        for _ in range(30):
+            self._p(p.stepSimulation)
+
+    def _jig(self, base) -> int:
+        x, y, z = base
+        # a plate with a pocket of four walls, as one compound static body
+        halves = [(0.06, 0.06, 0.005)]
+        offs = [(0, 0, 0.005)]
+        wall_t, wall_h = 0.012, 0.0075
+        inner = JIG_POCKET + wall_t
+        for sx, sy, hx, hy in ((1, 0, wall_t, inner + wall_t), (-1, 0, wall_t, inner + wall_t),
+                               (0, 1, inner - wall_t, wall_t), (0, -1, inner - wall_t, wall_t)):
+            halves.append((hx, hy, wall_h))
+            offs.append((sx * inner, sy * inner, 0.01 + wall_h))
+        col = self._p(p.createCollisionShapeArray, [p.GEOM_BOX] * 5, halfExtents=halves, collisionFramePositions=offs)
+        vis = self._p(p.createVisualShapeArray, [p.GEOM_BOX] * 5, halfExtents=halves, visualFramePositions=offs,
+                      rgbaColors=[(0.6, 0.5, 0.3, 1)] * 5)
+        return self._p(p.createMultiBody, 0, col, vis, basePosition=(x, y, z))
+
+    def _settle_tools(self) -> None:
+        for tool, b in self.tools.items():
+            if tool == self.tool_on_wrist:
+                continue
+            x, y = TOOL_PLACES[self.tool_home[tool]]
+            self._p(p.resetBasePositionAndOrientation, b, (x, y, TOOL_PLACE_TOP + 0.06 * TOOL_SCALE[tool] + 0.001), (0, 0, 0, 1))
+            self._p(p.resetBaseVelocity, b, (0, 0, 0), (0, 0, 0))
+            self._set_fingers(tool, FINGER_OPEN)
+
+    def _set_fingers(self, tool: str, opening: float) -> None:
+        b = self.tools[tool]
+        s = TOOL_SCALE[tool]
+        self._p(p.setJointMotorControlArray, b, [1, 2], p.POSITION_CONTROL,
+                targetPositions=[opening * s, opening * s], forces=[80, 80])
+
+    def _attach_tool(self, tool: str) -> None:
+        if self._tool_cid is not None:
+            self._p(p.removeConstraint, self._tool_cid)
+            self._tool_cid = None
+        b = self.tools[tool]
+        pos, orn = self.mount_pose()
+        self._p(p.resetBasePositionAndOrientation, b, pos, orn)
+        self._p(p.resetBaseVelocity, b, (0, 0, 0), (0, 0, 0))
+        # pivots are given in the bodies' centre-of-mass frames: this puts the
+        # tool's base frame on the mount point (adapter bottom)
+        cid = self._p(p.createConstraint, self.robot, self.ft_joint, b, -1, p.JOINT_FIXED,
+                      (0, 0, 0), (0, 0, -0.015), (0, 0, 0))
+        self._p(p.changeConstraint, cid, maxForce=20000)
+        self._tool_cid = cid
+        self.tool_on_wrist = tool
+
+    def _detach_tool(self) -> None:
+        if self._tool_cid is not None:
+            self._p(p.removeConstraint, self._tool_cid)
+        self._tool_cid = None
+        self.tool_on_wrist = None
+
+    # -- robot --------------------------------------------------------------------
+    def mount_pose(self):
+        ls = self._p(p.getLinkState, self.robot, self.ft_joint, computeForwardKinematics=True)
+        pos, orn = ls[4], ls[5]
+        m = self._p(p.getMatrixFromQuaternion, orn)
+        return (pos[0] - 0.03 * m[2], pos[1] - 0.03 * m[5], pos[2] - 0.03 * m[8]), orn
+
+    def joints(self) -> tuple[float, float, float, float]:
+        states = self._p(p.getJointStates, self.robot, [0, 1, 2, 3])
+        return tuple(s[0] for s in states)
+
+    def position(self) -> list[float]:
+        """Measured mount point ``[x, y, z, q]`` (forward kinematics of the joints)."""
+        return list(fk(*self.joints()))
+
+    def _hold_joints(self, targets) -> None:
+        self._p(p.setJointMotorControlArray, self.robot, [0, 1, 2, 3], p.POSITION_CONTROL,
+                targetPositions=list(targets), forces=list(JOINT_FORCES),
+                positionGains=[0.4, 0.4, 0.4, 0.4])
+        self.commanded = list(targets)
+
+    def teleport(self, x: float, y: float, z: float, q: float = 0.0) -> None:
+        """Put the robot (and what it holds) at a mount point without moving through space."""
+        t = ik(x, y, z, q)
+        for j, v in enumerate(t):
+            self._p(p.resetJointState, self.robot, j, v, 0.0)
+        self._hold_joints(t)
+        if self.tool_on_wrist:
+            b = self.tools[self.tool_on_wrist]
+            pos, orn = self.mount_pose()
+            self._p(p.resetBasePositionAndOrientation, b, pos, orn)
+            self._p(p.resetBaseVelocity, b, (0, 0, 0), (0, 0, 0))
+            if self.grasped is not None:
+                self._p(p.resetBasePositionAndOrientation, self.grasped, *self._grasp_pose())
+                self._p(p.resetBaseVelocity, self.grasped, (0, 0, 0), (0, 0, 0))
+
+    def tips_below_mount(self) -> float:
+        return TOOL_LENGTH * TOOL_SCALE.get(self.tool_on_wrist or "gripper-1", 1.0)
+
+    def _grasp_pose(self):
+        pos, orn = self.mount_pose()
+        z = pos[2] - self.tips_below_mount() - PART_BELOW_TIPS + PART_HALF[2]
+        return (pos[0], pos[1], z), orn
+
+    def step(self, n: int = 1) -> None:
+        for _ in range(n):
+            self._p(p.stepSimulation)
+
+    # -- grasping -----------------------------------------------------------------
+    def grasp(self, body: int | None = None, max_force: float = 250.0) -> None:
+        """Hold ``body`` (default: the part) between the fingers of the tool on the wrist."""
+        body = self.part if body is None else body
+        self.release()
+        tool = self.tools[self.tool_on_wrist]
+        pos, orn = self._grasp_pose()
+        self._p(p.resetBasePositionAndOrientation, body, pos, orn)
+        self._p(p.resetBaseVelocity, body, (0, 0, 0), (0, 0, 0))
+        tpos, torn = self._p(p.getBasePositionAndOrientation, tool)
+        inv = self._p(p.invertTransform, tpos, torn)
+        rel, relo = self._p(p.multiplyTransforms, inv[0], inv[1], pos, orn)
+        cid = self._p(p.createConstraint, tool, -1, body, -1, p.JOINT_FIXED, (0, 0, 0), rel, (0, 0, 0),
+                      parentFrameOrientation=relo)
+        self._p(p.changeConstraint, cid, maxForce=max_force)
+        self._grasp_cid = cid
+        self.grasped = body
+        self._grasp_rel = (rel, relo)
+        self._anchor_rel = (rel, relo)
+        self._grasp_force = max_force
+        self._set_fingers(self.tool_on_wrist, FINGER_CLAMP)
+        for f in (1, 2):
+            self._p(p.setCollisionFilterPair, tool, body, f, -1, 0)
+
+    def release(self) -> None:
+        if self._grasp_cid is not None:
+            self._p(p.removeConstraint, self._grasp_cid)
+            tool = self.tools.get(self.tool_on_wrist) if self.tool_on_wrist else None
+            if tool is not None and self.grasped is not None:
+                for f in (1, 2):
+                    self._p(p.setCollisionFilterPair, tool, self.grasped, f, -1, 1)
+        self._grasp_cid = None
+        self.grasped = None
+
+    def _relative_pose(self):
+        tool = self.tools[self.tool_on_wrist]
+        tpos, torn = self._p(p.getBasePositionAndOrientation, tool)
+        bpos, born = self._p(p.getBasePositionAndOrientation, self.grasped)
+        inv = self._p(p.invertTransform, tpos, torn)
+        return self._p(p.multiplyTransforms, inv[0], inv[1], bpos, born)
+
+    def part_in_gripper(self, reference=None) -> tuple[float, float]:
+        """(displacement m, rotation rad) of the grasped part from where it was grasped."""
+        if self.grasped is None:
+            return math.inf, math.inf
+        ref = self._grasp_rel if reference is None else reference
+        rel, relo = self._relative_pose()
+        d = float(np.linalg.norm(np.subtract(rel, ref[0])))
+        dq = self._p(p.getDifferenceQuaternion, ref[1], relo)
+        ang = 2 * math.acos(min(1.0, abs(dq[3])))
+        return d, ang
+
+    def update_grip(self) -> None:
+        """The fingers hold the part by friction: where a push moved it, it stays;
+        pushed out of the fingers, it falls (part lost)."""
+        if self.grasped is None:
+            return
+        d, ang = self.part_in_gripper()
+        rel, _ = self._relative_pose()
+        shift = np.subtract(rel, self._grasp_rel[0])
+        # pushed up, the part stops against the palm; sideways or down it leaves the fingers
+        if math.hypot(shift[0], shift[1]) > 0.015 or shift[2] < -0.02 or ang > 0.5:
+            self.last_part_offset = (d, ang)
+            self.release()
+            self.part_lost = True
+            return
+        da, aa = self.part_in_gripper(self._anchor_rel)
+        if da > 0.0015 or aa > 0.02:
+            tool = self.tools[self.tool_on_wrist]
+            rel, relo = self._relative_pose()
+            rel = list(rel)
+            force = self._grasp_force
+            top = self._grasp_rel[0][2] + PALM_GAP
+            if rel[2] >= top:
+                # pushed up against the palm: the palm stops it, rigidly
+                rel[2] = top
+                force = 20000.0
+            self._p(p.removeConstraint, self._grasp_cid)
+            cid = self._p(p.createConstraint, tool, -1, self.grasped, -1, p.JOINT_FIXED, (0, 0, 0), rel, (0, 0, 0),
+                          parentFrameOrientation=relo)
+            self._p(p.changeConstraint, cid, maxForce=force)
+            self._grasp_cid = cid
+            self._anchor_rel = (rel, relo)
+
+    # -- sensing ------------------------------------------------------------------
+    def ft_true(self) -> np.ndarray:
+        """The sensor's noiseless reading (N, N·m) in the sensor frame.
+
+        The sensor sits between flange and tool adapter, so it carries the tool
+        and whatever the tool holds. Its reading is computed from the free-body
+        balance of that load (gravity, inertia, every contact on tool, fingers,
+        tubes and grasped part): the tool is a separate body fixed to the
+        adapter by a constraint, whose solver drift would otherwise show up as
+        a force proportional to speed. Sign convention of the UCI recordings:
+        the tool's weight reads as +Fz; a push up on the tool makes Fz negative.
+        """
+        return self._ft_now.copy()
+
+    def _free_body(self, contacts_force: np.ndarray, contacts_torque: np.ndarray) -> np.ndarray:
+        """Update the noiseless reading from this sample's contact load about the sensor."""
+        if self.tool_on_wrist is None:
+            self._ft_now = np.zeros(6)
+            return self._ft_now
+        tool = self.tools[self.tool_on_wrist]
+        bodies = [tool] + ([self.grasped] if self.grasped is not None else [])
+        masses, coms, vels = [], [], []
+        for b in bodies:
+            m, com, v = self._body_mass_com_vel(b)
+            masses.extend(m)
+            coms.extend(com)
+            vels.extend(v)
+        masses = np.array(masses)
+        coms = np.array(coms)
+        vels = np.array(vels)
+        m_tot = masses.sum()
+        com = (masses[:, None] * coms).sum(axis=0) / m_tot
+        mom = (masses[:, None] * vels).sum(axis=0)
+        sample_dt = self.dt * self.steps_per_sample
+        acc = (mom - self._prev_momentum) / (m_tot * sample_dt) if self._prev_momentum is not None else np.zeros(3)
+        self._prev_momentum = mom
+        ls = self._p(p.getLinkState, self.robot, self.ft_joint, computeForwardKinematics=True)
+        r_s = np.array(ls[4])
+        g = np.array([0.0, 0.0, -9.81])
+        f_ext = contacts_force + m_tot * g
+        t_ext = contacts_torque + np.cross(com - r_s, m_tot * g)
+        f_s = m_tot * acc - f_ext
+        t_s = np.cross(com - r_s, m_tot * acc) - t_ext
+        rot = np.array(self._p(p.getMatrixFromQuaternion, ls[5])).reshape(3, 3)
+        self._ft_now = np.concatenate([rot.T @ f_s, rot.T @ t_s])
+        return self._ft_now
+
+    def _body_mass_com_vel(self, body: int):
+        cache = self._mass_cache.get(body)
+        if cache is None:
+            n = self._p(p.getNumJoints, body)
+            cache = [self._p(p.getDynamicsInfo, body, j)[0] for j in range(-1, n)]
+            self._mass_cache[body] = cache
+        pos, _ = self._p(p.getBasePositionAndOrientation, body)
+        lin, _ = self._p(p.getBaseVelocity, body)
+        # the links of a tool move with its base; its base stands for all of them
+        return [sum(cache)], [np.array(pos)], [np.array(lin)]
+
+    def read_ft(self) -> np.ndarray:
+        """One sensor sample: true load + offset + noise, rounded as the sensor's counts."""
+        raw = self.ft_true() + self.ft_offset + self.rng.normal(0.0, 1.0, 6) * FT_NOISE_STD
+        raw = np.clip(raw, -FT_LIMIT, FT_LIMIT)
+        return np.concatenate([np.round(raw[:3]), np.round(raw[3:], 2)])
+
+    def discrete(self, sensor: str, device: str | None = None) -> Any:
+        """A discrete sensor of §V-A (names of the shared vocabulary)."""
+        dev = device.replace("_", "-") if isinstance(device, str) else device
+        stuck = self.faults.active("sensor-stuck")
+        if stuck and stuck.get("sensor") == sensor and stuck.get("device") in (None, dev):
+            return stuck.get("value")
+        if sensor == "gripper-state":
+            tool = dev or self.tool_on_wrist
+            if tool not in self.tools:
+                return "open"
+            if tool == self.tool_on_wrist and self.grasped is not None and self.fingers_closed:
+                return "clamping"
+            return "closed" if (tool == self.tool_on_wrist and self.fingers_closed) else "open"
+        if sensor == "tool-attached":
+            return self.tool_on_wrist or "none"
+        if sensor == "tool-in-place":
+            place = dev or "tool-place-1"
+            return self._tool_in_place(place)
+        if sensor.startswith("tool-in-place-"):
+            return self._tool_in_place("tool-place-" + sensor.rsplit("-", 1)[1])
+        if sensor == "part-in-feeder":
+            return bool(self.feeder_part.get(dev or "feeder-1"))
+        if sensor == "feeder-stock":
+            return self.feeder_stock.get(dev or "feeder-1", 0) > 0
+        if sensor == "feeder-problem":
+            return bool(self.feeder_problem.get(dev or "feeder-1"))
+        if sensor == "jig-present":
+            return self.jig_present
+        raise KeyError(f"no discrete sensor '{sensor}'")
+
+    def _tool_in_place(self, place: str) -> bool:
+        if place not in TOOL_PLACES:
+            raise KeyError(f"no tool place '{place}'")
+        x, y = TOOL_PLACES[place]
+        for tool, b in self.tools.items():
+            if tool == self.tool_on_wrist:
+                continue
+            pos = self._p(p.getBasePositionAndOrientation, b)[0]
+            if abs(pos[0] - x) < 0.03 and abs(pos[1] - y) < 0.03 and abs(pos[2] - TOOL_PLACE_TOP) < 0.15:
+                return True
+        return False
+
+    def contacts(self, sample: int) -> list[ContactEvent]:
+        """Contacts of robot-side bodies (tool, fingers, tubes, grasped part) with
+        foreign bodies at this sample; also updates the F/T reading."""
+        out: list[ContactEvent] = []
+        if self.tool_on_wrist is None:
+            self._free_body(np.zeros(3), np.zeros(3))
+            return out
+        tool = self.tools[self.tool_on_wrist]
+        carried = {tool} | ({self.grasped} if self.grasped is not None else set())
+        mine = carried | {self.robot}
+        tpos, torn = self._p(p.getBasePositionAndOrientation, tool)
+        inv = self._p(p.invertTransform, tpos, torn)
+        r_s = np.array(self._p(p.getLinkState, self.robot, self.ft_joint)[4])
+        force = np.zeros(3)
+        torque = np.zeros(3)
+        for body in (tool, self.grasped, self.robot):
+            if body is None:
+                continue
+            for c in self._p(p.getContactPoints, bodyA=body):
+                other = c[2]
+                if other in mine:
+                    continue
+                if body == self.robot and other == self.plane:
+                    continue
+                link = c[3]
+                # getContactPoints: the normal points from B onto A; A is ours
+                f = c[9] * np.array(c[7]) + c[10] * np.array(c[11]) + c[12] * np.array(c[13])
+                if body in carried:
+                    force += f
+                    torque += np.cross(np.array(c[5]) - r_s, f)
+                if body == tool:
+                    where = {-1: "tool", 0: "tool_tubes", 1: "left_finger", 2: "right_finger"}.get(link, "tool")
+                elif body == self.robot:
+                    where = "arm"
+                else:
+                    where = "part"
+                local = self._p(p.multiplyTransforms, inv[0], inv[1], c[5], (0, 0, 0, 1))[0]
+                out.append(ContactEvent(sample, where, self.names.get(other, str(other)), tuple(c[5]),
+                                        tuple(local), tuple(c[7]), float(c[9])))
+        self._free_body(force, torque)
+        return out
+
+    # -- episodes -----------------------------------------------------------------
+    def reset(self) -> None:
+        """Back to the initial scene (restoreState, no reloading), faults kept."""
+        self.release()
+        if self.tool_on_wrist != "gripper-1":
+            self._detach_tool()
+        self._p(p.restoreState, self._state)
+        for ob in self.obstacles:
+            self.park(ob)
+        if self.tool_on_wrist != "gripper-1":
+            self._attach_tool("gripper-1")
+        self._settle_tools()
+        self._set_fingers("gripper-1", FINGER_OPEN)
+        self._hold_joints(self.joints())
+        self.fingers_closed = False
+        self.feeder_part = {"feeder-1": True, "feeder-2": True}
+        self.feeder_stock = {"feeder-1": 20, "feeder-2": 20}
+        self.feeder_problem = {"feeder-1": False, "feeder-2": False}
+        self.jig_present = True
+        self.part_lost = False
+        self.last_part_offset = (0.0, 0.0)
+        self.contact_log: list[ContactEvent] = []
+        self.sample_index = 0
+        self._prev_momentum = None
+        self._ft_now = np.zeros(6)
+        self.ft_offset = FT_OFFSET_MEAN + self.rng.normal(0.0, 1.0, 6) * FT_OFFSET_STD
+        self.speed = 1.0
+        self.acceleration = 1.0
+        self.output = 0
+        self.active_obstacle: Obstacle | None = None
+        self.obstacle_path = None
+        self.slip_at: int | None = None
+        self.monitor.reset()
+        self.server.errors.clear()
+        self._p(p.resetBasePositionAndOrientation, self.part, PARK, (0, 0, 0, 1))
+        self._p(p.resetBasePositionAndOrientation, self.defective_part, (PARK[0], PARK[1] + 0.5, PARK[2]), (0, 0, 0, 1))
+
+    def park(self, ob: Obstacle) -> None:
+        k = self.obstacles.index(ob)
+        pos = (PARK[0] + 0.3 * k, PARK[1] - 1.0, PARK[2])
+        self._p(p.resetBasePositionAndOrientation, ob.body, pos, (0, 0, 0, 1))
+        self._p(p.resetBaseVelocity, ob.body, (0, 0, 0), (0, 0, 0))
+        self._p(p.changeConstraint, ob.cid, jointChildPivot=pos, maxForce=1000)
+
+    def place_obstacle(self, ob: Obstacle, pos, *, hold_force: float, stiffness: float | None,
+                       damping: float | None, mass: float, velocity=(0.0, 0.0, 0.0)) -> None:
+        self._p(p.resetBasePositionAndOrientation, ob.body, pos, (0, 0, 0, 1))
+        self._p(p.resetBaseVelocity, ob.body, velocity, (0, 0, 0))
+        self._p(p.changeDynamics, ob.body, -1, mass=mass, lateralFriction=0.5)
+        if stiffness is not None:
+            self._p(p.changeDynamics, ob.body, -1, contactStiffness=stiffness, contactDamping=damping)
+        self._p(p.changeConstraint, ob.cid, jointChildPivot=pos, maxForce=hold_force)
+        self.active_obstacle = ob
+        self.obstacle_path = (np.array(pos, dtype=float), np.array(velocity, dtype=float), hold_force)
+
+    def advance_world(self, sample: int) -> None:
+        """Per-sample world changes: a moving object's hand, slippage, the grip."""
+        if self.active_obstacle is not None and self.obstacle_path is not None:
+            start, vel, force = self.obstacle_path
+            if np.any(vel):
+                t = (sample + 1) * self.steps_per_sample * self.dt
+                pos = start + vel * t
+                self._p(p.changeConstraint, self.active_obstacle.cid, jointChildPivot=tuple(pos), maxForce=force)
+        if self.slip_at is not None and sample >= self.slip_at and self._grasp_cid is not None:
+            self._grasp_force = 0.5
+            self._p(p.changeConstraint, self._grasp_cid, maxForce=0.5)
+        self.update_grip()
+
+    def provoke(self, kind: str, **params: Any) -> None:
+        """Arm a provoked error for the next operation (see :mod:`cell.sim.provoke`)."""
+        from .provoke import Provocation
+
+        self.provocation = Provocation.make(kind, **params)
+
+    def inject_fault(self, kind: str, **params: Any) -> None:
+        """Switch on a device fault until :meth:`clear_faults` (kinds in ``FAULT_KINDS``).
+
+        ``controller-not-answering``, ``controller-late`` (``delay_s``) and
+        ``connection-lost`` act on the operational server's link (``server=
+        "monitor"`` for the low-level monitor's); ``ft-dropout``, ``ft-frozen``,
+        ``ft-saturated``, ``ft-nan`` corrupt the F/T signal from sample
+        ``from_sample`` (default 0) of every move; ``sensor-stuck`` pins a
+        discrete sensor (``sensor``, ``value``, optional ``device``);
+        ``gripper-not-closing`` makes close commands leave the fingers open.
+        """
+        if kind not in FAULT_KINDS:
+            raise ValueError(f"unknown fault kind '{kind}' (known: {', '.join(FAULT_KINDS)})")
+        target = self.monitor if params.get("server") == "monitor" else self.server
+        if kind == "controller-not-answering":
+            target.faults.not_answering = True
+        elif kind == "controller-late":
+            target.faults.delay_s = float(params.get("delay_s", 0.05))
+        elif kind == "connection-lost":
+            target.faults.disconnected = True
+        elif kind == "sensor-stuck" and "sensor" not in params:
+            raise ValueError("sensor-stuck needs sensor= (and value=)")
+        self.faults.kinds[kind] = dict(params)
+
+    def clear_faults(self) -> None:
+        self.faults.kinds.clear()
+        self.server.faults.clear()
+        self.monitor.faults.clear()
+
+    def ground_truth(self) -> dict[str, Any]:
+        """The paper's attributes for the last operation (see :mod:`cell.sim.labels`)."""
+        return dict(self.last_truth)
+
+    def bind(self, frames, operational: str = "operational_server", monitor: str = "low_level_monitor") -> None:
+        """Bind this cell's servers to a :class:`~cell.frames.FrameSystem`."""
+        frames.bind(operational, self.server)
+        frames.bind(monitor, self.monitor)
+
+    def snapshot(self, path: str, width: int = 640, height: int = 480) -> None:
+        """Write a PNG picture of the cell (TinyRenderer, works headless)."""
+        import zlib, struct
+
+        view = self._p(p.computeViewMatrix, cameraEyePosition=(1.25, -0.9, 0.9), cameraTargetPosition=(0.25, 0.05, 0.15),
+                       cameraUpVector=(0, 0, 1))
+        proj = self._p(p.computeProjectionMatrixFOV, fov=50, aspect=width / height, nearVal=0.05, farVal=5.0)
+        img = self._p(p.getCameraImage, width, height, view, proj, renderer=p.ER_TINY_RENDERER)
+        rgba = np.reshape(np.asarray(img[2], dtype=np.uint8), (height, width, 4))
+        rgb = rgba[:, :, :3]
+        raw = b"".join(b"\x00" + rgb[r].tobytes() for r in range(height))
+
+        def chunk(tag, data):
+            return struct.pack(">I", len(data)) + tag + data + struct.pack(">I", zlib.crc32(tag + data) & 0xFFFFFFFF)
+
+        png = b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", struct.pack(">IIBBBBB", width, height, 8, 2, 0, 0, 0))
+        png += chunk(b"IDAT", zlib.compress(raw, 6)) + chunk(b"IEND", b"")
+        Path(path).write_bytes(png)
+
+    def close(self) -> None:
+        if not self._closed:
+            p.disconnect(physicsClientId=self.client)
+            self._closed = True
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc):
+        self.close()
+
+    def __del__(self):  # pragma: no cover - best effort
+        try:
+            self.close()
+        except Exception:
+            pass

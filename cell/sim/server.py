@@ -1,0 +1,251 @@
+"""The operational server of the simulated cell (paper §V-A).
+
+The paper's robot language had no guarded moves, so a TP emulator decomposed
+each motion into increments sent one by one "until some condition is
+verified"; an adaptation layer on top added the other robot commands, the
+commands of the cell's other resources and the robot's error reports. This
+server is that pair for the simulated SCARA. Services
+(``request(SERVICE, **params) -> dict``; answers carry ``value``):
+
+- ``GET_POSITION`` → ``[x, y, z, q]`` of the tool mount point, measured.
+- ``MOVE_WC(x, y, z, q | target=[x, y, z, q], speed=, until=, guarded=True, post_samples=14)``:
+  a straight-line guarded move in increments, one F/T sample per increment.
+  Stops with ``status`` ``done`` (target reached), ``condition`` (the LLM
+  condition ``until`` held), ``interrupted`` (the LLM found a deviation; the
+  robot then holds the last increment while ``post_samples`` more samples are
+  recorded around the failure) or ``error`` (unreachable target).
+- ``MOVE_JC(m1, m2, m3, m4)``, ``HARDHOME``.
+- ``GET_SPEED``/``SET_SPEED``, ``GET_ACCELERATION``/``SET_ACCELERATION``,
+  ``GET_OUTPUT``/``SET_OUTPUT`` (``value``), ``GET_ERRORS``.
+- ``READ_INPUT(sensor, device=)``: the discrete sensors of §V-A.
+- ``GRIPPER(command=open|close, device=)``, ``TOOL_EXCHANGE(tool)``, ``FEED(device)``.
+"""
+from __future__ import annotations
+
+import logging
+import math
+from typing import Any
+
+import numpy as np
+
+from ..link import RequestServer
+from .scene import FINGER_CLAMP, FINGER_CLOSED, FINGER_OPEN, TOOL_PLACE_TOP, TOOL_PLACES, TOOLS, fk, ik
+
+__all__ = ["OperationalServer", "NOMINAL_SPEED"]
+
+log = logging.getLogger(__name__)
+
+NOMINAL_SPEED = 0.25       # m/s of the tool mount point at speed 1.0
+HOME = (0.30, 0.0, 0.40, 0.0)
+
+
+def _device(name: str | None) -> str | None:
+    return name.replace("_", "-") if isinstance(name, str) else name
+
+
+class OperationalServer(RequestServer):
+    """The TP emulator + adaptation layer of one :class:`~cell.sim.scene.SimCell`."""
+
+    name = "operational_server"
+
+    def __init__(self, sim) -> None:
+        super().__init__()
+        self.sim = sim
+        self.monitor = None
+        self.errors: list[dict] = []
+        self.last_move: dict | None = None
+        self.stop_latency = 3      # increments already sent when a stop is asked
+
+    # -- robot --------------------------------------------------------------------
+    def svc_get_position(self) -> dict:
+        return {"value": [round(v, 6) for v in self.sim.position()]}
+
+    def svc_move_wc(self, x: float | None = None, y: float | None = None, z: float | None = None,
+                    q: float | None = None, *, target=None, speed: float | None = None, until: str | None = None,
+                    guarded: bool = True, post_samples: int = 14) -> dict:
+        current = self._commanded_pose()
+        if target is not None:
+            target = list(target) + [current[3]] * (4 - len(target))
+        else:
+            target = [current[i] if v is None else v for i, v in enumerate((x, y, z, q))]
+        return self.move(target, speed=speed, until=until, guarded=guarded, post_samples=post_samples)
+
+    def svc_move_jc(self, m1: float, m2: float, m3: float, m4: float, speed: float | None = None) -> dict:
+        return self.move(list(fk(m1, m2, m3, m4)), speed=speed, guarded=True)
+
+    def svc_hardhome(self) -> dict:
+        return self.move(list(HOME), guarded=False)
+
+    def svc_get_speed(self) -> dict:
+        return {"value": self.sim.speed}
+
+    def svc_set_speed(self, value: float) -> dict:
+        if not 0 < float(value) <= 2.0:
+            raise ValueError(f"speed {value} outside (0, 2]")
+        self.sim.speed = float(value)
+        return {"value": self.sim.speed}
+
+    def svc_get_acceleration(self) -> dict:
+        return {"value": self.sim.acceleration}
+
+    def svc_set_acceleration(self, value: float) -> dict:
+        if not 0 < float(value) <= 2.0:
+            raise ValueError(f"acceleration {value} outside (0, 2]")
+        self.sim.acceleration = float(value)
+        return {"value": self.sim.acceleration}
+
+    def svc_get_output(self) -> dict:
+        return {"value": self.sim.output}
+
+    def svc_set_output(self, value: int) -> dict:
+        self.sim.output = int(value) & 0xFF
+        return {"value": self.sim.output}
+
+    def svc_get_errors(self) -> dict:
+        return {"value": list(self.errors)}
+
+    # -- other resources ------------------------------------------------------------
+    def svc_read_input(self, sensor: str, device: str | None = None) -> dict:
+        return {"value": self.sim.discrete(sensor, _device(device))}
+
+    def svc_gripper(self, command: str, device: str | None = None) -> dict:
+        sim = self.sim
+        tool = _device(device) or sim.tool_on_wrist
+        if tool != sim.tool_on_wrist:
+            self._error("gripper", f"{tool} is not on the wrist")
+            return {"value": sim.discrete("gripper-state", tool), "ok": False}
+        if command == "open":
+            sim.release()
+            sim._set_fingers(tool, FINGER_OPEN)
+            sim.fingers_closed = False
+        elif command == "close":
+            if sim.faults.active("gripper-not-closing"):
+                return {"value": sim.discrete("gripper-state", tool), "ok": False}
+            part = self._part_between_fingers()
+            if part is not None:
+                sim.grasp(part)
+            else:
+                sim._set_fingers(tool, FINGER_CLOSED)
+            sim.fingers_closed = True
+        else:
+            raise ValueError(f"gripper command must be open or close, not '{command}'")
+        sim.step(20)
+        return {"value": sim.discrete("gripper-state", tool), "ok": True}
+
+    def _part_between_fingers(self):
+        import pybullet as pb
+        sim = self.sim
+        mount, _ = sim.mount_pose()
+        tips = mount[2] - sim.tips_below_mount()
+        for body in (sim.part, sim.defective_part):
+            pos = pb.getBasePositionAndOrientation(body, physicsClientId=sim.client)[0]
+            if math.hypot(pos[0] - mount[0], pos[1] - mount[1]) < 0.02 and tips - 0.02 < pos[2] < tips + 0.07:
+                return body
+        return None
+
+    def svc_tool_exchange(self, tool: str) -> dict:
+        sim = self.sim
+        tool = _device(tool)
+        if tool not in TOOLS:
+            raise ValueError(f"unknown tool '{tool}' (known: {', '.join(TOOLS)})")
+        if tool == sim.tool_on_wrist:
+            return {"value": tool}
+        if sim.grasped is not None:
+            self._error("tool-exchange", "cannot exchange the tool while holding a part")
+            return {"value": sim.tool_on_wrist, "ok": False}
+        if sim.tool_on_wrist is not None:
+            place = sim.tool_home[sim.tool_on_wrist]
+            x, y = TOOL_PLACES[place]
+            self.move([x, y, 0.42, 0.0], guarded=False)
+            sim._detach_tool()
+            sim._settle_tools()
+        if not sim._tool_in_place(sim.tool_home[tool]):
+            self._error("tool-exchange", f"{tool} is not in its place")
+            return {"value": sim.tool_on_wrist or "none", "ok": False}
+        x, y = TOOL_PLACES[sim.tool_home[tool]]
+        self.move([x, y, 0.42, 0.0], guarded=False)
+        sim._attach_tool(tool)
+        sim.step(10)
+        return {"value": tool, "ok": True}
+
+    def svc_feed(self, device: str = "feeder-1") -> dict:
+        sim = self.sim
+        dev = _device(device)
+        if dev not in sim.feeder_part:
+            raise ValueError(f"unknown feeder '{device}'")
+        if sim.feeder_problem.get(dev) or sim.feeder_stock.get(dev, 0) <= 0:
+            self._error("feeder", f"{dev} cannot feed (problem or empty)")
+            return {"value": False, "ok": False}
+        sim.feeder_stock[dev] -= 1
+        sim.feeder_part[dev] = True
+        return {"value": True, "ok": True}
+
+    # -- the guarded move -------------------------------------------------------------
+    def _commanded_pose(self) -> list[float]:
+        return list(fk(*self.sim.commanded))
+
+    def _error(self, source: str, message: str) -> None:
+        self.errors.append({"source": source, "message": message})
+        log.info("robot error report: %s: %s", source, message)
+
+    def plan(self, start, target, speed: float | None = None) -> list[list[float]]:
+        """The increments of a straight move (minimum-jerk timing), one per sample."""
+        sim = self.sim
+        v = NOMINAL_SPEED * sim.speed * (speed or 1.0)
+        dist = float(np.linalg.norm(np.subtract(target[:3], start[:3])))
+        dq = abs(target[3] - start[3])
+        sample_dt = sim.dt * sim.steps_per_sample
+        n = max(3, int(math.ceil(1.5 * max(dist / v, dq / 2.0) / sample_dt / math.sqrt(sim.acceleration))))
+        out = []
+        for i in range(1, n + 1):
+            s = i / n
+            s = s * s * s * (10 - 15 * s + 6 * s * s)
+            out.append([a + (b - a) * s for a, b in zip(start, target)])
+        return out
+
+    def move(self, target, *, speed: float | None = None, until: str | None = None, guarded: bool = True,
+             post_samples: int = 14) -> dict:
+        sim, mon = self.sim, self.monitor
+        start = self._commanded_pose()
+        try:
+            ik(*target)
+        except ValueError as exc:
+            self._error("move", str(exc))
+            return {"status": "error", "message": str(exc), "samples": 0, "deviation": None,
+                    "value": self.sim.position()}
+        steps = self.plan(start, target, speed)
+        mon.begin_action()
+        status, dev = "done", None
+        index = -1
+        for index, pose in enumerate(steps):
+            sim._hold_joints(ik(*pose))
+            sim.step(sim.steps_per_sample)
+            sim.advance_world(sim.sample_index)
+            sim.contact_log.extend(sim.contacts(sim.sample_index))
+            sim.sample_index += 1
+            dev = mon.sample(evaluate=guarded)
+            if until is not None and mon.condition_holds(until):
+                status = "condition"
+                break
+            if dev is not None:
+                status = "interrupted"
+                break
+        if status == "interrupted":
+            # the TP emulator sends increments ahead: those already sent run
+            # before the stop takes effect; then the robot holds the last one and
+            # the monitor keeps recording, since the trace around the failure is
+            # what diagnosis needs
+            sent = steps[index + 1:index + 1 + self.stop_latency]
+            for k in range(post_samples):
+                if k < len(sent):
+                    sim._hold_joints(ik(*sent[k]))
+                sim.step(sim.steps_per_sample)
+                sim.advance_world(sim.sample_index)
+                sim.contact_log.extend(sim.contacts(sim.sample_index))
+                sim.sample_index += 1
+                mon.sample(evaluate=False)
+            self._error("move", f"move interrupted by the low-level monitor ({dev['name']})")
+        result = {"status": status, "samples": len(mon.trace), "deviation": dev,
+                  "value": [round(v, 6) for v in sim.position()]}
+        self.last_move = result
+        return result
