@@ -487,8 +487,12 @@ class _Walker:
         for item in fact.items[1:]:
             if isinstance(item, SList) and item.head is not None:
                 head = _base(item.head)
-                if head in CLIPS_FUNCTIONS or self.is_allowed(item.head):
+                if self.is_allowed(item.head):
                     self.expr(item, ctx)
+                elif head in CLIPS_FUNCTIONS:
+                    # CLIPS calls it: refuse, but say how to make it a slot
+                    self.expr(item, f"{ctx} (CLIPS calls it, since no template '{_base(name)}' is known; "
+                                    f"if '{head}' is a slot, check this file with the one defining the template)")
                 else:  # not a function at all: CLIPS reads it as a slot of a template defined elsewhere
                     self.slot_values(item, ctx)
             else:
