@@ -22,7 +22,7 @@ R4        ``partition``                    ``"multiway"``: one branch per
                                            ``"binary"``: the best single cut among
                                            the qualitative values' bounds, a
                                            feature may be tested again below
-R5        ``transform``                    ``"R5.1"`` equal width / Sturges;
+R5        ``transform_features``           ``"R5.1"`` equal width / Sturges;
                                            ``"R5.2"`` class-interval method
                                            (Fig. 12), recomputed at every node;
                                            a callable ``(X, y, n_classes) -> cuts``
@@ -45,7 +45,7 @@ gives the literal reading (stop when ``p > confidence``).
 Discrete features (``discrete_features``: column indices) are not
 transformed; they branch on each value seen in training.
 
-The default configuration (``stop="R1.2"``, ``transform="R5.2"``,
+The default configuration (``stop="R1.2"``, ``transform_features="R5.2"``,
 ``partition="binary"``) is the same for every dataset; it was chosen on
 synthetic data and on LP1/LP4 together, see ``bench/bench_learning.py``.
 
@@ -67,6 +67,7 @@ from typing import Callable, Sequence
 import numpy as np
 
 from learning import _tree
+from learning.discretize import DEFAULT_SIGNIFICANCE
 from learning.errors import NotFittedError
 
 __all__ = ["Condis", "Rule"]
@@ -108,11 +109,13 @@ def _check_X(X, n_features: int | None = None, name: str = "Condis") -> np.ndarr
     if X.dtype.kind not in "biuf":
         try:
             X = X.astype(np.float64)
-        except (TypeError, ValueError):
-            raise ValueError(f"X must be numeric, got dtype {X.dtype}") from None
+        except TypeError as exc:
+            raise TypeError(f"X must be numeric: {exc}") from None
+        except ValueError as exc:
+            raise ValueError(f"X must be numeric: {exc}") from None
     X = X.astype(np.float64, copy=False)
     if X.ndim != 2:
-        raise ValueError(f"Expected 2D array, got {X.ndim}D array instead; reshape your data "
+        raise ValueError(f"Expected 2D array, got {X.ndim}D array instead. Reshape your data "
                          "(X.reshape(-1, 1) for one feature, X.reshape(1, -1) for one sample)")
     if X.shape[0] == 0:
         raise ValueError(f"Found array with 0 sample(s) (shape={X.shape}) while a minimum of 1 is required.")
@@ -169,8 +172,8 @@ class _TreeLearner:
     def _validate_common(self, n_features: int):
         if self.stop not in ("R1.1", "R1.2") and not callable(self.stop):
             raise ValueError(f"stop must be 'R1.1', 'R1.2' or a callable, got {self.stop!r}")
-        if self.transform not in _tree.TRANSFORMS and not callable(self.transform):
-            raise ValueError(f"transform must be 'R5.1', 'R5.2' or a callable, got {self.transform!r}")
+        if self.transform_features not in _tree.TRANSFORMS and not callable(self.transform_features):
+            raise ValueError(f"transform_features must be 'R5.1', 'R5.2' or a callable, got {self.transform_features!r}")
         if self.partition not in ("multiway", "binary"):
             raise ValueError(f"partition must be 'multiway' or 'binary', got {self.partition!r}")
         if self.select != "entropy" and not callable(self.select):
@@ -196,7 +199,7 @@ class _TreeLearner:
         return _tree.Inducer(
             attributes=attributes, values=values, top_level=top_level, enabling=enabling,
             hierarchical=hierarchical, stop=self.stop, confidence=float(self.confidence),
-            irrelevance=self.irrelevance, transform=self.transform, partition=self.partition,
+            irrelevance=self.irrelevance, transform=self.transform_features, partition=self.partition,
             select=self.select, cost=cost, discrete=discrete, classify=self.classify,
             significance=float(self.significance), min_split=int(self.min_split), max_depth=self.max_depth,
         )
@@ -255,17 +258,17 @@ class Condis(_TreeLearner):
     ``feature_names`` is given or ``X`` is a DataFrame).
     """
 
-    _param_names = ("stop", "transform", "partition", "select", "confidence", "irrelevance", "significance",
+    _param_names = ("stop", "transform_features", "partition", "select", "confidence", "irrelevance", "significance",
                     "feature_cost", "discrete_features", "classify", "init", "min_split", "max_depth",
                     "feature_names", "attribute")
 
-    def __init__(self, stop: str | Callable = "R1.2", transform: str | Callable = "R5.2",
+    def __init__(self, stop: str | Callable = "R1.2", transform_features: str | Callable = "R5.2",
                  partition: str = "binary", select: str | Callable = "entropy", confidence: float = 0.975,
-                 irrelevance: str = "relevance", significance: float = 0.05, feature_cost=None,
+                 irrelevance: str = "relevance", significance: float = DEFAULT_SIGNIFICANCE, feature_cost=None,
                  discrete_features=None, classify: Callable | None = None, init: Callable | None = None,
                  min_split: int = 2, max_depth: int | None = None, feature_names=None, attribute: str = "class"):
         self.stop = stop
-        self.transform = transform
+        self.transform_features = transform_features
         self.partition = partition
         self.select = select
         self.confidence = confidence
@@ -283,6 +286,8 @@ class Condis(_TreeLearner):
     def fit(self, X, y):
         """Grow the tree on ``X`` (n, f) and class labels ``y`` (n,). Returns self."""
         columns = getattr(X, "columns", None)
+        if y is None:
+            raise ValueError("Condis requires y to be passed, but the target y is None")
         X = _check_X(self._prepare(X))
         y = np.asarray(y)
         if y.ndim == 2 and y.shape[1] == 1:

@@ -13,8 +13,11 @@ R5.2, the paper's method (:func:`class_interval_cuts`, Fig. 12)
     values and compared by the chi-square statistic
     ``Σ (N_i − N·q_i)² / (N·q_i)``; the best fit (lowest χ²) gives the interval
     where the class really occurs, the central ``1 − significance`` of the
-    fitted distribution (95 % by default), which drops the values the class
-    takes only rarely; that interval is clipped to the values seen. The
+    fitted distribution, which drops the values the class takes only rarely;
+    that interval is clipped to the values seen. The default significance
+    rate is 0.02 (the central 98 %): with the few dozen examples per class of
+    the paper's data, 95 % intervals drop values the class does take (measured
+    in ``bench/bench_learning.py`` on LP1, LP4 and synthetic traces). The
     qualitative values of the feature are the pieces into which all class
     intervals cut the line (their intersections); neighbouring pieces where
     the same classes occur are merged, and a gap where no class occurs is
@@ -56,7 +59,7 @@ __all__ = [
 
 #: distributions R5.2 fits, in the order of ties
 DISTRIBUTIONS = ("normal", "exponential", "uniform")
-DEFAULT_SIGNIFICANCE = 0.05
+DEFAULT_SIGNIFICANCE = 0.02
 
 
 def sturges(n: int) -> int:
@@ -204,40 +207,34 @@ def class_intervals(X, y, n_classes: int, significance: float = DEFAULT_SIGNIFIC
 def _cuts_from_intervals(lo: np.ndarray, hi: np.ndarray) -> np.ndarray:
     """Cut points from class intervals [lo_c, hi_c] of one feature (NaN rows ignored).
 
-    The line is walked through its *atoms*: each distinct interval end (a
-    point) and the open pieces between ends. An atom's class set is the
-    classes that occur there (a point holds the classes whose interval is that
-    single point, and the ones strictly around it). Where the set changes from
-    one non-empty atom to the next, a cut is placed: at the shared end when
-    the atoms touch, else in the middle of the empty stretch between them.
+    The distinct interval ends split the line into pieces; a piece's class set
+    is the classes whose interval covers it. Where the set changes from one
+    non-empty piece to the next, a cut is placed: at the shared end when the
+    pieces touch, else in the middle of the empty stretch between them. A
+    class that takes a single value gets a tiny interval around it (so a
+    feature constant within a class still separates it).
     """
     keep = ~np.isnan(lo)
-    lo, hi = lo[keep], hi[keep]
+    lo, hi = lo[keep].copy(), hi[keep].copy()
     if len(lo) < 2:
         return np.empty(0)
-    ends = np.unique(np.r_[lo, hi])
     point = lo == hi
-    atoms: list[tuple[float, float, bool, tuple]] = []  # (start, end, is_point, class set)
-    for i, e in enumerate(ends):
-        at = (point & (lo == e)) | (~point & (lo < e) & (hi > e))
-        atoms.append((float(e), float(e), True, tuple(np.nonzero(at)[0])))
-        if i + 1 < len(ends):
-            b = ends[i + 1]
-            inside = ~point & (lo < b) & (hi > e)
-            atoms.append((float(e), float(b), False, tuple(np.nonzero(inside)[0])))
+    if point.any():
+        span = float(np.max(hi) - np.min(lo))
+        delta = 1e-9 * (span if span > 0 else max(1.0, float(np.max(np.abs(lo)))))
+        lo[point] -= delta
+        hi[point] += delta
+    ends = np.unique(np.r_[lo, hi])
+    a, b = ends[:-1], ends[1:]
+    present = (lo[None, :] < b[:, None]) & (hi[None, :] > a[:, None])  # (pieces, classes)
     cuts: list[float] = []
-    prev = None
-    for start, end, is_point, classes in atoms:
-        if not classes:
+    prev = -1
+    for i in range(len(a)):
+        if not present[i].any():
             continue
-        if prev is not None and classes != prev[3]:
-            if prev[1] == start and not (prev[2] and not is_point):
-                cuts.append(start)  # touching, and the right atom may take the shared end
-            elif prev[1] == start:
-                cuts.append((start + end) / 2.0)  # a point class left of an open piece
-            else:
-                cuts.append((prev[1] + start) / 2.0)  # the middle of an empty stretch
-        prev = (start, end, is_point, classes)
+        if prev >= 0 and not np.array_equal(present[i], present[prev]):
+            cuts.append(float(a[i]) if b[prev] == a[i] else float((b[prev] + a[i]) / 2.0))
+        prev = i
     return np.unique(np.asarray(cuts, dtype=np.float64))
 
 

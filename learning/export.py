@@ -74,7 +74,7 @@ def export_rules(model, domain: str, feature_names: Sequence[str] | None = None,
     rules = model.rules(feature_names)
     flat_attr = getattr(model, "attribute", None) if not hasattr(model, "spec_") else None
     params = model.get_params()
-    conf = ", ".join(f"{k}={params[k]}" for k in ("stop", "transform", "partition") if k in params)
+    conf = ", ".join(f"{k}={params[k]}" for k in ("stop", "transform_features", "partition") if k in params)
     stats = model.statistics()
     out = [
         f";;; learned-{domain}.clp: rules learned by cellsup ({type(model).__name__}: {conf}).",

@@ -57,6 +57,7 @@ from typing import Mapping, Sequence
 import numpy as np
 
 from learning import _tree
+from learning.discretize import DEFAULT_SIGNIFICANCE
 from learning.condis import Rule, _check_X, _TreeLearner
 from learning.errors import DataError
 
@@ -88,17 +89,17 @@ class Skil(_TreeLearner):
     flat labels seen, when fitted from labels).
     """
 
-    _param_names = ("spec", "stop", "transform", "partition", "select", "confidence", "irrelevance",
+    _param_names = ("spec", "stop", "transform_features", "partition", "select", "confidence", "irrelevance",
                     "significance", "feature_cost", "discrete_features", "classify", "init", "min_split",
                     "max_depth", "feature_names")
 
-    def __init__(self, spec=None, stop="R1.2", transform="R5.2", partition="binary", select="entropy",
-                 confidence=0.975, irrelevance="relevance", significance=0.05, feature_cost=None,
+    def __init__(self, spec=None, stop="R1.2", transform_features="R5.2", partition="binary", select="entropy",
+                 confidence=0.975, irrelevance="relevance", significance=DEFAULT_SIGNIFICANCE, feature_cost=None,
                  discrete_features=None, classify=None, init=None, min_split=2, max_depth=None,
                  feature_names=None):
         self.spec = spec
         self.stop = stop
-        self.transform = transform
+        self.transform_features = transform_features
         self.partition = partition
         self.select = select
         self.confidence = confidence

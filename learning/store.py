@@ -101,6 +101,10 @@ class Example:
     created: str | None = None
 
 
+_INSERT = ("INSERT INTO examples(operation, label, attributes, window, window_shape, trace, trace_shape,"
+           " source, seed, meta, created) VALUES (?,?,?,?,?,?,?,?,?,?,?)")
+
+
 def _pack(arr: np.ndarray) -> tuple[bytes, str]:
     a = np.ascontiguousarray(arr, dtype="<f8")
     return a.tobytes(), ",".join(str(d) for d in a.shape)
@@ -182,13 +186,30 @@ class ExampleStore:
     # -- writing
     def add(self, example: Example) -> int:
         """Append ``example`` in its own transaction; returns its row id."""
+        row = self._row(example)
+        with self._transaction():
+            cur = self._conn.execute(_INSERT, row)
+        return int(cur.lastrowid)
+
+    def add_many(self, examples) -> list[int]:
+        """Append all ``examples`` in one transaction (an import: all or nothing)."""
+        rows = [self._row(e) for e in examples]  # validate everything before writing anything
+        ids = []
+        with self._transaction():
+            for row in rows:
+                ids.append(int(self._conn.execute(_INSERT, row).lastrowid))
+        return ids
+
+    def _row(self, example: Example) -> tuple:
         where = str(self.path)
         if not isinstance(example.operation, str) or not example.operation:
             raise DataError("example needs an operation name", path=where, code="LD203")
         if not isinstance(example.label, str) or not example.label:
             raise DataError("example needs a non-empty label", path=where, code="LD203")
         window = np.asarray(example.window, dtype=np.float64)
-        if window.ndim != 2 or window.shape[1] != 6 or window.shape[0] == 0:
+        if window.size == 0 and "features" in (example.meta or {}):
+            window = window.reshape(0, 6)  # a paper-format example: feature vector only, in meta
+        elif window.ndim != 2 or window.shape[1] != 6 or window.shape[0] == 0:
             raise DataError(f"window must have shape (T, 6), got {window.shape}", path=where, code="LD203")
         if not np.all(np.isfinite(window)):
             raise DataError("window holds NaN or infinite values", path=where, code="LD203")
@@ -205,14 +226,8 @@ class ExampleStore:
             raise DataError(f"meta is not JSON-serialisable: {exc}", path=where, code="LD203") from None
         wblob, wshape = _pack(window)
         created = example.created or time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime())
-        with self._transaction():
-            cur = self._conn.execute(
-                "INSERT INTO examples(operation, label, attributes, window, window_shape, trace, trace_shape,"
-                " source, seed, meta, created) VALUES (?,?,?,?,?,?,?,?,?,?,?)",
-                (example.operation, example.label, json.dumps(attrs, sort_keys=True), wblob, wshape,
-                 trace_blob, trace_shape, example.source or "", example.seed, meta, created),
-            )
-        return int(cur.lastrowid)
+        return (example.operation, example.label, json.dumps(attrs, sort_keys=True), wblob, wshape,
+                trace_blob, trace_shape, example.source or "", example.seed, meta, created)
 
     # -- reading
     def examples(self, operation: str | None = None) -> list[Example]:
@@ -248,6 +263,15 @@ class ExampleStore:
         if len(shapes) > 1:
             raise DataError(f"examples have different window shapes {sorted(shapes)}", path=where, code="LD203")
         ops = {r.operation for r in rows}
+        if shapes == {(0, 6)}:
+            # feature vectors imported from the paper's format, kept in meta
+            names = rows[0].meta.get("feature_names")
+            if any(r.meta.get("feature_names") != names for r in rows):
+                raise DataError("examples have different feature names", path=where, code="LD203")
+            return Dataset(np.zeros((len(rows), 0, 6)), [r.label for r in rows],
+                           [dict(r.attributes) for r in rows], where,
+                           operation or (next(iter(ops)) if len(ops) == 1 else None),
+                           np.asarray([r.meta["features"] for r in rows], dtype=np.float64), names)
         return Dataset(
             np.stack([r.window for r in rows]),
             [r.label for r in rows],

@@ -1,0 +1,331 @@
+"""``cellsup learn``, ``cellsup evaluate`` and ``cellsup dataset``: induce rules, measure them, manage examples.
+
+- ``cellsup learn DATA [--algorithm condis|skil] [--stop R1.1|R1.2] [--transform R5.1|R5.2]
+  [--partition binary|multiway] [--spec DOMAIN] --out FILE.clp [--json]``
+- ``cellsup evaluate DATA [...] [--loo | --folds K] [--table] [--plot PNG] [--json]``
+- ``cellsup dataset info X.db``, ``dataset import SRC --out X.db``,
+  ``dataset export X.db --format uci --out FILE``
+
+``DATA`` is a UCI ``.data`` file, a paper-format file or an example store
+``.db`` (detected; ``--format`` overrides). ``--spec`` is a domain YAML file
+or the name of a built-in domain (``approach-ungrasp``, ``approach-grasp``,
+``transfer``); SKIL needs one, CONDIS uses its label map to assert attribute
+values and its feature settings.
+"""
+from __future__ import annotations
+
+import json
+import logging
+import re
+from pathlib import Path
+
+from kb.errors import InputError
+
+log = logging.getLogger(__name__)
+
+_FORMATS = ("uci", "paper", "store")
+
+
+def _add_model_args(p, with_out: bool) -> None:
+    p.add_argument("data", metavar="DATA", help="UCI .data file, paper-format file or example store .db")
+    p.add_argument("--format", choices=_FORMATS, help="data format (default: detected)")
+    p.add_argument("--operation", help="for a store: the operation whose examples to use")
+    p.add_argument("--algorithm", choices=("condis", "skil"), default="condis")
+    p.add_argument("--stop", choices=("R1.1", "R1.2"), default="R1.2", help="R1 test stop (default R1.2)")
+    p.add_argument("--transform", choices=("R5.1", "R5.2"), default="R5.2",
+                   help="R5 signals to symbols (default R5.2, the paper's method)")
+    p.add_argument("--partition", choices=("binary", "multiway"), default="binary",
+                   help="R4: binary cuts among the qualitative values (default) or one branch per value")
+    p.add_argument("--spec", metavar="DOMAIN", help="domain spec YAML or built-in domain name (needed by SKIL)")
+    p.add_argument("--json", action="store_true", help="print a JSON object")
+    if with_out:
+        p.add_argument("--out", required=True, metavar="FILE.clp", help="where to write the rules")
+        p.add_argument("--domain", help="domain name in the rule names (default: the spec's, else the operation)")
+
+
+def register(sub) -> None:
+    p = sub.add_parser("learn", help="induce CONDIS/SKIL rules from examples and write them as CLIPS rules")
+    _add_model_args(p, True)
+    p.add_argument("--print-rules", action="store_true", help="also print the rules as ∀x: ... ⇒ ...")
+    p.set_defaults(func=run_learn)
+
+    p = sub.add_parser("evaluate", help="leave-one-out / k-fold error, Tables I and III, Fig. 21")
+    _add_model_args(p, False)
+    g = p.add_mutually_exclusive_group()
+    g.add_argument("--loo", action="store_true", help="leave-one-out (the default)")
+    g.add_argument("--folds", type=int, metavar="K", help="K-fold cross-validation")
+    p.add_argument("--seed", type=int, default=0, help="fold assignment seed (k-fold)")
+    p.add_argument("--table", action="store_true",
+                   help="the four CONDIS variants side by side (Table I), plus SKIL with --spec")
+    p.add_argument("--plot", metavar="PNG", help="write Fig. 21 (error per attribute value) as a PNG")
+    p.set_defaults(func=run_evaluate)
+
+    p = sub.add_parser("dataset", help="inspect, import and export example stores")
+    dsub = p.add_subparsers(dest="dataset_command", metavar="ACTION")
+    q = dsub.add_parser("info", help="counts by operation and class, schema version")
+    q.add_argument("data", metavar="DATA")
+    q.add_argument("--format", choices=_FORMATS)
+    q.add_argument("--json", action="store_true")
+    q.set_defaults(func=run_info)
+    q = dsub.add_parser("import", help="add the examples of a UCI or paper-format file to a store")
+    q.add_argument("source", metavar="FILE")
+    q.add_argument("--out", required=True, metavar="X.db", help="the example store (created if missing)")
+    q.add_argument("--format", choices=("uci", "paper"))
+    q.add_argument("--operation", help="operation of the examples (default: the spec's, else the file name)")
+    q.add_argument("--spec", metavar="DOMAIN", help="decompose labels into attribute values with its label map")
+    q.add_argument("--json", action="store_true")
+    q.set_defaults(func=run_import)
+    q = dsub.add_parser("export", help="write the examples of a store in the UCI format")
+    q.add_argument("data", metavar="X.db")
+    q.add_argument("--format", choices=("uci", "paper"), default="uci")
+    q.add_argument("--operation")
+    q.add_argument("--out", required=True, metavar="FILE")
+    q.set_defaults(func=run_export)
+    p.set_defaults(func=lambda args: (p.print_help(), 2)[1])
+
+
+# ------------------------------------------------------------------ helpers
+
+def _spec(args):
+    if not getattr(args, "spec", None):
+        return None
+    from learning.skil import load_spec
+
+    p = Path(args.spec)
+    if p.suffix in (".yaml", ".yml") and not p.is_file():
+        raise InputError("no such domain spec file", path=str(p), code="LD112")
+    try:
+        return load_spec(args.spec)
+    except FileNotFoundError:
+        raise InputError(f"unknown domain '{args.spec}' (give a YAML file or a built-in domain name)",
+                         path=str(args.spec), code="LD112") from None
+
+
+def _load(args):
+    from learning.data import load_dataset
+
+    return load_dataset(args.data, format=args.format, operation=getattr(args, "operation", None))
+
+
+def _extractor(spec):
+    from learning.features import FeatureExtractor
+
+    f = getattr(spec, "features", None) if spec is not None else None
+    if f is None:
+        return FeatureExtractor()
+    return FeatureExtractor(n_windows=f.n_windows, slopes=f.slopes, monotonicity=f.monotonicity,
+                            channels=tuple(f.channels))
+
+
+def _model(args, spec, feature_names):
+    params = dict(stop=args.stop, transform_features=args.transform, partition=args.partition, feature_names=feature_names)
+    if args.algorithm == "skil":
+        if spec is None:
+            raise InputError("SKIL needs a domain spec: give --spec DOMAIN.yaml or a built-in domain name",
+                             path=args.data, code="LD112")
+        from learning.skil import Skil
+
+        return Skil(spec, **params)
+    from learning.condis import Condis
+
+    return Condis(**params)
+
+
+def _training_data(args, spec):
+    ds = _load(args)
+    X, names = ds.feature_matrix(_extractor(spec))
+    attrs = None
+    if args.algorithm == "skil":
+        known = [bool(a) for a in ds.attributes]
+        if all(known):
+            attrs = ds.attributes
+        else:
+            from learning.errors import DataError
+
+            missing = sorted({lab for lab, k in zip(ds.labels, known) if not k and lab not in spec.label_map})
+            if missing:
+                raise DataError(f"label(s) {', '.join(missing)} have no attribute values and are not in the "
+                                f"label_map of domain '{spec.name}'", path=args.data, code="LD111")
+            attrs = [a if a else dict(spec.label_map[lab]) for a, lab in zip(ds.attributes, ds.labels)]
+    return ds, X, names, attrs
+
+
+def _domain_name(args, spec, ds) -> str:
+    name = getattr(args, "domain", None) or (spec.name if spec is not None else None) or ds.operation \
+        or Path(args.data).stem
+    name = re.sub(r"[^A-Za-z0-9_\-]+", "-", name).strip("-").lower() or "data"
+    return name if name[0].isalpha() else f"d-{name}"
+
+
+# ------------------------------------------------------------------ learn
+
+def run_learn(args) -> int:
+    import time
+
+    from learning.export import export_rules
+
+    spec = _spec(args)
+    ds, X, names, attrs = _training_data(args, spec)
+    model = _model(args, spec, names)
+    t0 = time.perf_counter()
+    if args.algorithm == "skil":
+        model.fit(X, None, attributes=attrs)
+        train_err = 1.0 - model.score(X, attributes=attrs)
+    else:
+        model.fit(X, ds.labels)
+        train_err = 1.0 - model.score(X, ds.labels)
+    fit_s = time.perf_counter() - t0
+    domain = _domain_name(args, spec, ds)
+    text = export_rules(model, domain, names, label_map=spec.label_map if spec is not None else None,
+                        header=f"trained on {len(ds)} examples of {args.data}")
+    out = Path(args.out)
+    tmp = out.with_name(out.name + ".tmp")
+    tmp.write_text(text, encoding="utf-8")
+    tmp.replace(out)  # never leave a half-written rule file for the engine to load
+    stats = model.statistics()
+    summary = {"algorithm": args.algorithm, "data": args.data, "n_examples": len(ds), "n_features": X.shape[1],
+               "n_rules": stats["rules"], "training_error": train_err, "fit_seconds": fit_s,
+               "out": str(out), "domain": domain, **stats}
+    if args.json:
+        print(json.dumps(summary, indent=2))
+    else:
+        print(f"{args.algorithm.upper()} on {len(ds)} examples, {X.shape[1]} features: {stats['rules']} rules, "
+              f"{stats['decisions']} decisions, {stats['tree_nodes']} tree nodes; "
+              f"training error {100 * train_err:.1f}%; fit {1000 * fit_s:.0f} ms")
+        if args.algorithm == "skil":
+            print(f"concept hierarchy: {stats['taxonomy_nodes']} nodes ({stats['taxonomy_interior']} interior, "
+                  f"{stats['taxonomy_leaves']} leaves)")
+        print(f"wrote {out}")
+        if args.print_rules:
+            print(model.export_text(names))
+    return 0
+
+
+# ------------------------------------------------------------------ evaluate
+
+def run_evaluate(args) -> int:
+    from learning.evaluate import condis_table, cross_validate, format_table, plot_value_errors, value_errors
+
+    spec = _spec(args)
+    if args.folds is not None and args.folds < 2:
+        raise InputError("--folds needs K >= 2", path=args.data, code="LD113")
+    ds, X, names, attrs = _training_data(args, spec)
+    folds = args.folds
+    model = _model(args, spec, names)
+    labels = list(ds.labels)
+    result = cross_validate(model, X, labels, attributes=attrs, folds=folds, seed=args.seed)
+    method = "leave-one-out" if result.folds == result.n_examples else f"{result.folds}-fold"
+    out = {"algorithm": args.algorithm, "data": args.data, "method": method, "stop": args.stop,
+           "transform": args.transform, "partition": args.partition, **result.as_dict()}
+    if args.table:
+        cols = condis_table(X, labels, spec=spec if spec is not None and attrs is None else None, folds=folds,
+                            seed=args.seed, partition=args.partition)
+        if spec is not None and attrs is not None:
+            from learning.skil import Skil
+
+            r = cross_validate(Skil(spec, partition=args.partition), X, labels, attributes=attrs, folds=folds,
+                               seed=args.seed)
+            cols["SKIL"] = {**r.statistics, "error_rate": r.error_rate}
+        out["table"] = cols
+    rows = value_errors(result)
+    out["per_value"] = rows
+    if args.plot:
+        plot_value_errors(rows, args.plot, title=f"{Path(args.data).name}: error per attribute value ({method})")
+        out["plot"] = args.plot
+    if args.json:
+        print(json.dumps(out, indent=2, default=float))
+        return 0
+    print(f"{args.algorithm.upper()} ({args.stop}, {args.transform}, {args.partition}) on {args.data}: "
+          f"{method} error {100 * result.error_rate:.1f}% ({result.n_errors}/{result.n_examples}); "
+          f"{out['rules']} rules, {out['decisions']} decisions")
+    if args.table:
+        print()
+        print(format_table(out["table"]))
+    print()
+    print(f"{'attribute value':32s} {'examples':>8s} {'errors':>7s} {'error':>7s}")
+    for r in rows:
+        print(f"{r['attribute'] + ' = ' + r['value']:32s} {r['n_examples']:8d} {r['errors']:7d} "
+              f"{100 * r['error_rate']:6.1f}%")
+    if args.plot:
+        print(f"\nwrote {args.plot}")
+    return 0
+
+
+# ------------------------------------------------------------------ dataset
+
+def run_info(args) -> int:
+    from learning.data import detect_format, load_dataset
+    from learning.store import ExampleStore
+
+    fmt = args.format or detect_format(args.data)
+    if fmt == "store":
+        if not Path(args.data).is_file():
+            from learning.errors import DataError
+
+            raise DataError("no such example store", path=args.data, code="LD101")
+        with ExampleStore(args.data, create=False) as store:
+            info = store.info()
+    else:
+        ds = load_dataset(args.data, format=fmt)
+        info = {"path": args.data, "format": fmt, "schema_version": None, "n_examples": len(ds),
+                "operations": {ds.operation or "-": len(ds)}, "classes": {ds.operation or "-": ds.class_counts()}}
+    if args.json:
+        print(json.dumps(info, indent=2))
+        return 0
+    version = info.get("schema_version")
+    print(f"{info['path']}: {info['n_examples']} examples" + (f", schema version {version}" if version else ""))
+    for op, counts in info["classes"].items():
+        print(f"  {op}: {info['operations'][op]}")
+        for label, n in counts.items():
+            print(f"    {label:30s} {n:6d}")
+    return 0
+
+
+def run_import(args) -> int:
+    from learning.data import load_dataset
+    from learning.store import Example, ExampleStore
+
+    fmt = args.format
+    if fmt is None:
+        from learning.data import detect_format
+
+        fmt = detect_format(args.source)
+        if fmt == "store":
+            raise InputError("the source is already an example store", path=args.source, code="LD109")
+    ds = load_dataset(args.source, format=fmt)
+    spec = _spec(args)
+    if spec is not None:
+        ds = ds.with_label_map(spec.label_map)
+    operation = args.operation or (spec.operation if spec is not None and spec.operation else None) \
+        or (spec.name if spec is not None else Path(args.source).stem)
+    examples = []
+    for i in range(len(ds)):
+        if ds.has_traces:
+            examples.append(Example(operation, ds.labels[i], ds.attributes[i], ds.traces[i], None,
+                                    f"import:{Path(args.source).name}", None, {"index": i + 1}))
+        else:
+            examples.append(Example(operation, ds.labels[i], ds.attributes[i], [], None,
+                                    f"import:{Path(args.source).name}", None,
+                                    {"index": i + 1, "features": ds.features[i].tolist(),
+                                     "feature_names": ds.feature_names}))
+    with ExampleStore(args.out) as store:
+        ids = store.add_many(examples)
+        info = store.info()
+    if args.json:
+        print(json.dumps({"imported": len(ids), "operation": operation, **info}, indent=2))
+    else:
+        print(f"imported {len(ids)} examples of {args.source} into {args.out} as operation '{operation}' "
+              f"({info['n_examples']} examples in the store)")
+    return 0
+
+
+def run_export(args) -> int:
+    from learning.data import load_dataset, write_paper, write_uci
+
+    ds = load_dataset(args.data, format="store", operation=args.operation)
+    out = Path(args.out)
+    tmp = out.with_name(out.name + ".tmp")
+    (write_uci if args.format == "uci" else write_paper)(ds, tmp)
+    tmp.replace(out)
+    print(f"wrote {len(ds)} examples to {out} ({args.format} format)")
+    return 0
