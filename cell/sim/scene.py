@@ -80,6 +80,11 @@ FAULT_KINDS = (
 OBJECT_SIZES = {"small": (0.012, 0.015, 0.018), "large": (0.03, 0.036, 0.042)}
 
 
+def _cross(a, b) -> np.ndarray:
+    """3-vector cross product (numpy's is slow for single small vectors)."""
+    return np.array([a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]])
+
+
 def _urdf(name: str) -> str:
     return str(Path(str(resources.files("cell.sim") / "urdf" / name)))
 
@@ -191,7 +196,7 @@ class SimCell:
         c = self.client
         p.setGravity(0, 0, -9.81, physicsClientId=c)
         p.setTimeStep(self.dt, physicsClientId=c)
-        p.setPhysicsEngineParameter(numSolverIterations=30, deterministicOverlappingPairs=1, physicsClientId=c)
+        p.setPhysicsEngineParameter(numSolverIterations=10, deterministicOverlappingPairs=1, physicsClientId=c)
         if self.gui:
             p.configureDebugVisualizer(p.COV_ENABLE_GUI, 0, physicsClientId=c)
         plane = self._p(p.createCollisionShape, p.GEOM_PLANE)
@@ -251,6 +256,7 @@ class SimCell:
         self._tool_cid: int | None = None
         self._grasp_cid: int | None = None
         self.grasped: int | None = None
+        self._latches: dict[str, int] = {}
         self._settle_tools()
         self._attach_tool("gripper-1")
         self.teleport(0.30, 0.0, 0.40, 0.0)
@@ -274,13 +280,29 @@ class SimCell:
         return self._p(p.createMultiBody, 0, col, vis, basePosition=(x, y, z))
 
     def _settle_tools(self) -> None:
+        """Put every tool not on the wrist in its place, held by the place's latch.
+
+        The latch is a fixed constraint 3 mm above the place: no resting
+        contacts, no finger motors, which keeps the idle tools cheap to simulate.
+        """
         for tool, b in self.tools.items():
             if tool == self.tool_on_wrist:
                 continue
             x, y = TOOL_PLACES[self.tool_home[tool]]
-            self._p(p.resetBasePositionAndOrientation, b, (x, y, TOOL_PLACE_TOP + 0.06 * TOOL_SCALE[tool] + 0.001), (0, 0, 0, 1))
+            pos = (x, y, TOOL_PLACE_TOP + 0.06 * TOOL_SCALE[tool] + 0.003)
+            self._p(p.resetBasePositionAndOrientation, b, pos, (0, 0, 0, 1))
             self._p(p.resetBaseVelocity, b, (0, 0, 0), (0, 0, 0))
-            self._set_fingers(tool, FINGER_OPEN)
+            for j in (1, 2):
+                self._p(p.resetJointState, b, j, FINGER_OPEN * TOOL_SCALE[tool], 0.0)
+                self._p(p.setJointMotorControl2, b, j, p.VELOCITY_CONTROL, force=0)
+            if tool not in self._latches:
+                self._latches[tool] = self._p(p.createConstraint, b, -1, -1, -1, p.JOINT_FIXED, (0, 0, 0), (0, 0, 0), pos)
+            self._p(p.changeConstraint, self._latches[tool], jointChildPivot=pos, maxForce=5000)
+
+    def _unlatch(self, tool: str) -> None:
+        cid = self._latches.pop(tool, None)
+        if cid is not None:
+            self._p(p.removeConstraint, cid)
 
     def _set_fingers(self, tool: str, opening: float) -> None:
         b = self.tools[tool]
@@ -293,6 +315,7 @@ class SimCell:
             self._p(p.removeConstraint, self._tool_cid)
             self._tool_cid = None
         b = self.tools[tool]
+        self._unlatch(tool)
         pos, orn = self.mount_pose()
         self._p(p.resetBasePositionAndOrientation, b, pos, orn)
         self._p(p.resetBaseVelocity, b, (0, 0, 0), (0, 0, 0))
@@ -482,9 +505,9 @@ class SimCell:
         r_s = np.array(ls[4])
         g = np.array([0.0, 0.0, -9.81])
         f_ext = contacts_force + m_tot * g
-        t_ext = contacts_torque + np.cross(com - r_s, m_tot * g)
+        t_ext = contacts_torque + _cross(com - r_s, m_tot * g)
         f_s = m_tot * acc - f_ext
-        t_s = np.cross(com - r_s, m_tot * acc) - t_ext
+        t_s = _cross(com - r_s, m_tot * acc) - t_ext
         rot = np.array(self._p(p.getMatrixFromQuaternion, ls[5])).reshape(3, 3)
         self._ft_now = np.concatenate([rot.T @ f_s, rot.T @ t_s])
         return self._ft_now
@@ -577,7 +600,7 @@ class SimCell:
                 f = c[9] * np.array(c[7]) + c[10] * np.array(c[11]) + c[12] * np.array(c[13])
                 if body in carried:
                     force += f
-                    torque += np.cross(np.array(c[5]) - r_s, f)
+                    torque += _cross(np.array(c[5]) - r_s, f)
                 if body == tool:
                     where = {-1: "tool", 0: "tool_tubes", 1: "left_finger", 2: "right_finger"}.get(link, "tool")
                 elif body == self.robot:

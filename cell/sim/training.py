@@ -84,7 +84,7 @@ def _plan(sim: SimCell, operation: str) -> tuple[list[float], list[float], float
         fx, fy = FEEDERS["feeder-1"]
         z = 0.36 + j(0.005)
         return ([fx + j(0.002), fy + j(0.002), z, q], [FIXTURE_XY[0] + j(0.002), FIXTURE_XY[1] + j(0.002), z, q],
-                2.0 + j(0.15))
+                2.6 + j(0.15))
     raise ValueError(f"unknown operation '{operation}' (known: {', '.join(OPERATIONS)})")
 
 
@@ -238,7 +238,7 @@ def run_episode(sim: SimCell, operation: str, provocation: Provocation | str | N
         sim.grasp(part)
         if kind == "defective-part":
             object_attrs = {"obj_size": "large", "obj_hardness": "hard", "obj_weight": "high"}
-    sim.step(24)  # let the quill, fingers and grasp settle after the teleport
+    sim.step(16)  # let the quill, fingers and grasp settle after the teleport
     steps = sim.server.plan(start, target, speed)
     sample_dt = sim.dt * sim.steps_per_sample
     if prov is not None and prov.is_object:

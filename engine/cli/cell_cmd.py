@@ -1,0 +1,215 @@
+"""``cellsup cell show|snapshot`` and ``cellsup train``: the cell model and the simulated cell.
+
+``cell show`` prints the frames, their slots with facets (inherited slots
+marked with where they come from) and the relations; ``cell snapshot`` writes
+a picture of the simulated cell; ``train`` runs labelled training episodes with
+provoked errors and appends each to an example store as soon as it is done.
+"""
+from __future__ import annotations
+
+import json
+import sys
+import time
+from collections import Counter
+
+from kb.errors import InputError
+
+__all__ = ["register"]
+
+
+class TrainArgumentError(InputError):
+    """A ``cellsup train`` argument is wrong (codes CT1xx)."""
+
+
+def register(sub) -> None:
+    p = sub.add_parser("cell", help="the cell model (frames, relations) and the simulated cell")
+    csub = p.add_subparsers(dest="cell_command", metavar="SUBCOMMAND")
+    q = csub.add_parser("show", help="frames, slots with facets, relations; inherited slots marked")
+    q.add_argument("frames", nargs="*", metavar="FRAME", help="only these frames (default: all)")
+    q.add_argument("--model", nargs="+", metavar="PATH", help="cell model YAML files or folders (default: built-in)")
+    q.add_argument("--json", action="store_true", help="machine-readable output")
+    q.set_defaults(func=run_show)
+    q = csub.add_parser("snapshot", help="a PNG picture of the simulated cell (works headless)")
+    q.add_argument("--png", required=True, metavar="FILE")
+    q.add_argument("--seed", type=int, default=0)
+    q.add_argument("--operation", choices=("approach-grasp", "transfer", "approach-ungrasp"),
+                   help="show the cell at the start of this operation")
+    q.add_argument("--provoke", metavar="KIND", help="with --operation: arm this provocation too")
+    q.add_argument("--size", default="640x480", metavar="WxH")
+    q.set_defaults(func=run_snapshot)
+    p.set_defaults(func=lambda args: (p.print_help(), 2)[1])
+
+    t = sub.add_parser("train", help="collect labelled examples of an operation from the simulated cell")
+    t.add_argument("operation", metavar="OPERATION", help="approach-grasp, transfer or approach-ungrasp")
+    t.add_argument("--episodes", type=int, required=True, metavar="N")
+    t.add_argument("--seed", type=int, default=0)
+    t.add_argument("--provoke", nargs="+", metavar="KIND",
+                   help="kinds of provoked errors to draw from (default: object); see docs/usage-cell.md")
+    t.add_argument("--nominal-share", type=float, default=0.25, metavar="F",
+                   help="share of nominal (unprovoked) episodes (default 0.25)")
+    t.add_argument("--store", required=True, metavar="PATH.db", help="example store to append to (created if missing)")
+    t.add_argument("--gui", action="store_true", help="open the PyBullet window to watch")
+    t.add_argument("--json", action="store_true", help="print the summary as JSON")
+    t.set_defaults(func=run_train)
+
+
+def _facet_text(facets: dict) -> str:
+    parts = []
+    for key in ("value", "default", "if_read", "if_write", "method"):
+        if key in facets:
+            v = facets[key]
+            parts.append(f"{key}: {json.dumps(v) if key in ('value', 'default') else v}")
+    return "; ".join(parts) if parts else "(empty)"
+
+
+def run_show(args) -> int:
+    from cell.model import load_cell_model
+
+    fs = load_cell_model(args.model)
+    names = args.frames or None
+    if names:
+        for n in names:
+            fs.frame(n)
+    d = fs.describe(names)
+    if args.json:
+        print(json.dumps(d, indent=2, sort_keys=False, default=str))
+        return 0
+    for name, f in d["frames"].items():
+        head = f"frame {name}"
+        if f["is_a"]:
+            head += f"  (is_a {', '.join(f['is_a'])})"
+        print(head)
+        if f["doc"]:
+            print(f"  # {f['doc']}")
+        for rel, targets in f["relations"].items():
+            print(f"  {rel} -> {', '.join(targets)}")
+        for slot, s in f["slots"].items():
+            mark = ""
+            if s["inherited"]:
+                mark = "  [inherited from " + s["from"] + ("" if not s.get("via") else " via " + " / ".join(s["via"])) + "]"
+            print(f"  {slot}: {_facet_text(s['facets'])}{mark}")
+    print()
+    print("relations")
+    for name, r in d["relations"].items():
+        extra = f", inherits inclusion({', '.join(r['inherits'])})" if r["inherits"] else ""
+        inv = f", inverse {r['inverse_relation']}" if r["inverse_relation"] else ""
+        print(f"  {name}: {r['type']}{inv}{extra}")
+    return 0
+
+
+def run_snapshot(args) -> int:
+    from cell.sim import SimCell
+    from cell.sim.provoke import Provocation
+
+    try:
+        width, height = (int(v) for v in args.size.lower().split("x"))
+    except ValueError:
+        raise TrainArgumentError(f"--size must read WxH, e.g. 640x480, not '{args.size}'", path="--size",
+                                 code="CT105") from None
+    with SimCell(seed=args.seed) as sim:
+        if args.operation:
+            _arm_scene(sim, args.operation, args.provoke)
+        elif args.provoke:
+            raise TrainArgumentError("--provoke needs --operation", path="--provoke", code="CT104")
+        sim.snapshot(args.png, width, height)
+    print(f"wrote {args.png} ({width}x{height})")
+    return 0
+
+
+def _arm_scene(sim, operation: str, provoke: str | None) -> None:
+    """Set the scene up as at the start of ``operation`` (with its provocation armed)."""
+    from cell.sim import training
+    from cell.sim.provoke import Provocation
+
+    sim.reset()
+    start, target, speed = training._plan(sim, operation)
+    sim.teleport(*start)
+    if operation == "approach-grasp":
+        training._part_pose_in_feeder(sim)
+    else:
+        sim.grasp(sim.part)
+    sim.step(16)
+    if provoke:
+        try:
+            prov = Provocation.make(provoke).resolved(sim.rng, operation)
+        except ValueError as exc:
+            raise TrainArgumentError(str(exc), path="--provoke", code="CT102") from None
+        if prov.is_object:
+            steps = sim.server.plan(start, target, speed)
+            training._arm_object(sim, prov, steps, operation != "approach-grasp",
+                                 sim.dt * sim.steps_per_sample, sim.tips_below_mount() / training.TOOL_LENGTH)
+
+
+def _check_train_args(args):
+    from cell.sim.provoke import PROVOKE_KINDS
+    from cell.sim.training import OPERATIONS
+
+    if args.operation not in OPERATIONS:
+        raise TrainArgumentError(f"unknown operation '{args.operation}' (known: {', '.join(OPERATIONS)})",
+                                 path="OPERATION", code="CT101")
+    for k in args.provoke or ():
+        if k not in PROVOKE_KINDS:
+            raise TrainArgumentError(f"unknown provocation '{k}' (known: {', '.join(PROVOKE_KINDS)})",
+                                     path="--provoke", code="CT102")
+    if args.episodes < 1:
+        raise TrainArgumentError(f"--episodes must be at least 1, not {args.episodes}", path="--episodes", code="CT103")
+    if not 0.0 <= args.nominal_share <= 1.0:
+        raise TrainArgumentError(f"--nominal-share must be in [0, 1], not {args.nominal_share}",
+                                 path="--nominal-share", code="CT103")
+
+
+def _progress(done: int, total: int, failures: int, start: float) -> None:
+    width = 30
+    fill = int(width * done / total)
+    rate = done / max(time.perf_counter() - start, 1e-9)
+    sys.stderr.write(f"\r[{'#' * fill}{'.' * (width - fill)}] {done}/{total} episodes, "
+                     f"{failures} failures provoked, {rate:.1f}/s")
+    if done == total:
+        sys.stderr.write("\n")
+    sys.stderr.flush()
+
+
+def run_train(args) -> int:
+    _check_train_args(args)
+    import numpy as np
+
+    from cell.sim import SimCell
+    from cell.sim.provoke import APPLIES, draw_provocation
+    from cell.sim.training import run_episode
+    from learning.store import Example, ExampleStore
+
+    kinds = args.provoke or ["object"]
+    usable = [k for k in kinds if args.operation in APPLIES.get(k, (args.operation,))]
+    if not usable:
+        raise TrainArgumentError(f"none of --provoke {' '.join(kinds)} applies to {args.operation}",
+                                 path="--provoke", code="CT102")
+    counts: Counter[str] = Counter()
+    provoked = 0
+    start = time.perf_counter()
+    show = sys.stderr.isatty() or not args.json
+    with ExampleStore(args.store) as store, SimCell(seed=args.seed, gui=args.gui) as sim:
+        for i in range(args.episodes):
+            prov = draw_provocation(sim.rng, args.operation, kinds=usable, nominal_share=args.nominal_share)
+            ep = run_episode(sim, args.operation, prov)
+            provoked += prov is not None
+            counts[ep.label] += 1
+            meta = dict(ep.meta)
+            meta.update({"provocation": ep.provocation, "deviation": ep.deviation, "window_start": ep.window_start,
+                         "episode": i})
+            store.add(Example(operation=args.operation, label=ep.label, attributes=dict(ep.labels),
+                              window=np.asarray(ep.window), trace=np.asarray(ep.trace), source="sim",
+                              seed=args.seed, meta=json.loads(json.dumps(meta, default=str))))
+            if show:
+                _progress(i + 1, args.episodes, provoked, start)
+    elapsed = time.perf_counter() - start
+    summary = {"operation": args.operation, "episodes": args.episodes, "provoked": provoked,
+               "seconds": round(elapsed, 2), "episodes_per_s": round(args.episodes / elapsed, 1),
+               "classes": dict(sorted(counts.items())), "store": str(args.store)}
+    if args.json:
+        print(json.dumps(summary, indent=2))
+    else:
+        print(f"{args.episodes} {args.operation} episodes ({provoked} provoked) in {elapsed:.1f} s "
+              f"-> {args.store}")
+        for label, n in sorted(counts.items(), key=lambda kv: (-kv[1], kv[0])):
+            print(f"  {label:<16} {n}")
+    return 0
