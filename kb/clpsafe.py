@@ -65,6 +65,7 @@ import logging
 import re
 from dataclasses import dataclass, field
 from functools import lru_cache
+from importlib.resources import files
 from pathlib import Path
 from typing import Iterable, Iterator, Mapping
 
@@ -356,14 +357,27 @@ def scan_definitions(text: str) -> ClpDefinitions:
         return ClpDefinitions()
 
 
-@lru_cache(maxsize=1)
 def _builtin_definitions() -> ClpDefinitions:
-    """Definitions of the built-in ``kb/rules/*.clp``, the templates every KB file uses."""
-    defs = ClpDefinitions()
-    rules = Path(__file__).resolve().parent / "rules"
+    """Definitions of the built-in ``kb/rules/*.clp``, the templates every KB file uses.
+
+    Cached on the files' modification times, so an edited rule file is re-read.
+    """
+    rules = Path(str(files("kb"))) / "rules"
+    stamp = []
     for p in sorted(rules.glob("*.clp")):
         try:
-            defs.update(scan_definitions(p.read_text(encoding="utf-8")))
+            stamp.append((str(p), p.stat().st_mtime_ns))
+        except OSError:
+            continue
+    return _definitions_of(tuple(stamp))
+
+
+@lru_cache(maxsize=4)
+def _definitions_of(stamp: tuple[tuple[str, int], ...]) -> ClpDefinitions:
+    defs = ClpDefinitions()
+    for name, _ in stamp:
+        try:
+            defs.update(scan_definitions(Path(name).read_text(encoding="utf-8")))
         except (OSError, UnicodeDecodeError):
             continue
     return defs
