@@ -295,10 +295,13 @@ class _Capture(clips.Router):
     """Router for one environment: output into a buffer and logging, watch trace
     into firing records."""
 
-    NAMES = frozenset({"stdout", "stderr", "stdwrn"})
+    NAMES = frozenset({"stdout", "stdwrn"})
 
     def __init__(self, engine: "Engine"):
-        super().__init__("cellsup-capture", 30)  # below clipspy's error router (40)
+        # Above clipspy's error router (40), so the many chunks of the watch
+        # trace are handled by the first router CLIPS asks; stderr is left to
+        # the error router, which passes it on to _ErrorCapture below it.
+        super().__init__("cellsup-capture", 50)
         self.engine = engine
         self.partial: dict[str, str] = {}
         self.trace: list[str] | None = None   # chunks of the watch line being read
@@ -310,18 +313,18 @@ class _Capture(clips.Router):
         return name in self.NAMES
 
     def write(self, name: str, message: str) -> None:
-        rec = self.engine._recorder
-        if rec is not None and name == "stdout":
-            if self.trace is None and (message.startswith("FIRE ") or message in ("==> ", "<== ")):
-                self.trace = [message]
-                return
-            if self.trace is not None:
-                if message == "\n":
-                    line, self.trace = "".join(self.trace), None
-                    rec.line(line)
-                else:
-                    self.trace.append(message)
-                return
+        trace = self.trace
+        if trace is not None:
+            if message == "\n":
+                self.trace = None
+                self.engine._recorder.line("".join(trace))
+            else:
+                trace.append(message)
+            return
+        if self.engine._recorder is not None and name == "stdout" and (
+                message in _ARROWS or message.startswith("FIRE ")):
+            self.trace = [message]
+            return
         if name == "stderr":
             self.errors.append(message)
         text = self.partial.get(name, "") + message
@@ -344,14 +347,65 @@ class _Capture(clips.Router):
         return text
 
 
+def _fact_dict(fact) -> dict:
+    """A clipspy fact as ``{"__template", "__index", **slots}`` (ordered: ``"implied"``)."""
+    name = ffi.string(lib.DeftemplateName(lib.FactDeftemplate(fact._fact))).decode()
+    d = {"__template": name, "__index": fact.index}
+    if isinstance(fact, clips.facts.TemplateFact):
+        for slot, value in fact:
+            d[slot] = to_python(value)
+    else:
+        d["implied"] = [to_python(v) for v in fact]
+    return d
+
+
+_ARROWS = frozenset({"==> ", "<== "})
+
+
+class _ErrorCapture(clips.Router):
+    """Receives stderr from clipspy's error router and hands it to :class:`_Capture`."""
+
+    def __init__(self, capture: _Capture):
+        super().__init__("cellsup-errors", 30)
+        self.capture = capture
+
+    def query(self, name: str) -> bool:
+        return name == "stderr"
+
+    def write(self, name: str, message: str) -> None:
+        self.capture.write(name, message)
+
+
 class _Recorder:
-    """Turns the ``(watch rules)``/``(watch facts)`` trace into :class:`Firing` records."""
+    """Turns the ``(watch rules)``/``(watch facts)`` trace into :class:`Firing` records.
+
+    The trace is on only while rules run. Facts Python asserts are kept as
+    retained CLIPS facts (``pending``) and turned into dicts only when a firing
+    matches them, so recording costs little for facts no rule fires on.
+    """
 
     def __init__(self, engine: "Engine"):
         self.engine = engine
         self.known: dict[int, dict] = {}
+        self.pending: dict[int, Any] = {}
         self.last_retracted: dict[int, dict] = {}
         self.current: Firing | None = None
+
+    def lookup(self, index: int) -> dict:
+        fact = self.known.get(index)
+        if fact is None:
+            raw = self.pending.pop(index, None)
+            if raw is None:
+                try:
+                    raw = clips.facts.new_fact(self.engine._env._env, self.engine._find(index))
+                except LookupError:
+                    return {"__index": index}
+            fact = self.known[index] = _fact_dict(raw)
+        return fact
+
+    def forget(self, index: int) -> None:
+        self.known.pop(index, None)
+        self.pending.pop(index, None)
 
     def line(self, line: str) -> None:
         m = _FACT_RE.match(line)
@@ -365,7 +419,11 @@ class _Recorder:
                 if self.current is not None:
                     self.current.asserted.append(fact)
             else:
-                fact = self.known.pop(index, None) or self.engine._parse_fact(index, text)
+                if index in self.known or index in self.pending:
+                    fact = self.lookup(index)
+                    self.forget(index)
+                else:
+                    fact = self.engine._parse_fact(index, text)
                 self.last_retracted[index] = fact
                 if len(self.last_retracted) > 64:
                     self.last_retracted.pop(next(iter(self.last_retracted)))
@@ -379,7 +437,7 @@ class _Recorder:
                 item = item.strip()
                 if item.startswith("f-"):
                     idx = int(item[2:])
-                    matched.append(self.known.get(idx, {"__index": idx}))
+                    matched.append(self.lookup(idx))
             self.current = Firing(m.group(1), matched)
             self.engine.firings.append(self.current)
 
@@ -424,6 +482,7 @@ class Engine:
         env = clips.Environment()
         cap = _Capture(self)
         env.add_router(cap)
+        env.add_router(_ErrorCapture(cap))
         return env
 
     def _install(self, env: clips.Environment) -> None:
@@ -437,8 +496,9 @@ class Engine:
 
     @staticmethod
     def _set_watch(env: clips.Environment, on: bool) -> None:
+        # (watch facts) is turned on by run() only, for the facts rules assert.
         env.eval("(watch rules)" if on else "(unwatch rules)")
-        env.eval("(watch facts)" if on else "(unwatch facts)")
+        env.eval("(unwatch facts)")
 
     @property
     def env(self) -> clips.Environment:
@@ -457,8 +517,7 @@ class Engine:
             # firings on them can still show their slots.
             self._record = True
             self._recorder = _Recorder(self)
-            for fact in self.facts():
-                self._recorder.known[fact["__index"]] = fact
+            self._replay_known()
         elif not on:
             self._record = False
             self._recorder = None
@@ -652,8 +711,9 @@ class Engine:
 
     def _replay_known(self) -> None:
         if self._recorder is not None:
-            for fact in self.facts():
-                self._recorder.known[fact["__index"]] = fact
+            pending = self._recorder.pending
+            for fact in self._env.facts():
+                pending[fact.index] = fact
 
     # -- Python functions ----------------------------------------------------------
 
@@ -709,7 +769,12 @@ class Engine:
         if fact == ffi.NULL:
             raise EngineError(f"CLIPS refused the {template} fact {slots!r}: "
                               f"{''.join(self._capture.errors).strip()}")
-        return lib.FactIndex(fact)
+        index = lib.FactIndex(fact)
+        rec = self._recorder
+        if rec is not None and env is self._env:
+            rec.known.pop(index, None)
+            rec.pending[index] = clips.facts.TemplateFact(env._env, fact)
+        return index
 
     def assert_fact(self, template: str, **slots) -> int:
         """Assert one template fact; returns its fact index.
@@ -729,7 +794,11 @@ class Engine:
 
     def assert_string(self, text: str) -> int:
         """Assert a fact written in CLIPS syntax, e.g. ``(open door)``."""
-        return self._env.assert_string(text).index
+        fact = self._env.assert_string(text)
+        if self._recorder is not None:
+            self._recorder.known.pop(fact.index, None)
+            self._recorder.pending[fact.index] = fact
+        return fact.index
 
     def _find(self, index: int):
         ptr = lib.GetNextFact(self._env._env, ffi.NULL)
@@ -755,6 +824,8 @@ class Engine:
             missing = sorted(wanted - {f.index for f in found})
             raise LookupError(f"no fact f-{missing[0]}")
         for fact in found:
+            if self._recorder is not None:
+                self._recorder.forget(fact.index)
             fact.retract()
 
     def modify(self, index: int, **slots) -> int:
@@ -777,6 +848,9 @@ class Engine:
         new = lib.FMModify(mod)
         if new == ffi.NULL:
             raise EngineError(f"CLIPS refused to modify f-{index}: {''.join(self._capture.errors).strip()}")
+        if self._recorder is not None:
+            self._recorder.forget(index)
+            self._recorder.pending[lib.FactIndex(new)] = clips.facts.TemplateFact(self._env._env, new)
         return lib.FactIndex(new)
 
     def facts(self, template: str | None = None) -> list[dict]:
@@ -798,17 +872,7 @@ class Engine:
                 source = env.find_template(template).facts()
             except LookupError:
                 return []
-        out = []
-        for fact in source:
-            name = ffi.string(lib.DeftemplateName(lib.FactDeftemplate(fact._fact))).decode()
-            d = {"__template": name, "__index": fact.index}
-            if isinstance(fact, clips.facts.TemplateFact):
-                for slot, value in fact:
-                    d[slot] = to_python(value)
-            else:
-                d["implied"] = [to_python(v) for v in fact]
-            out.append(d)
-        return out
+        return [_fact_dict(fact) for fact in source]
 
     def _parse_fact(self, index: int, text: str, base: dict | None = None) -> dict:
         """A fact from the watch trace's printed form back to a dict (``base``: the
@@ -858,9 +922,16 @@ class Engine:
         self._callback_errors.clear()
         env.clear_error_state()
         cap.errors.clear()
-        n = env.run(limit)
-        if self._recorder is not None:
-            self._recorder.current = None
+        rec = self._recorder
+        if rec is None:
+            n = env.run(limit)
+        else:
+            env.eval("(watch facts)")
+            try:
+                n = env.run(limit)
+            finally:
+                env.eval("(unwatch facts)")
+                rec.current = None
         self._raise_run_errors()
         return n
 
@@ -886,6 +957,9 @@ class Engine:
         self._env.reset()
         if self._kb is not None:
             self._assert_kb_facts(self._env, self._kb)
+        if self._recorder is not None:
+            self._recorder = _Recorder(self)
+            self._replay_known()
 
     def build(self, construct: str, *, trust: bool | None = None) -> None:
         """Add one construct (safety-checked unless trusted). Not atomic with the KB
