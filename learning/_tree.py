@@ -19,13 +19,16 @@ from dataclasses import dataclass, field
 from typing import Callable, Sequence
 
 import numpy as np
-from scipy.stats import chi2 as _chi2
+from scipy.special import chdtrc
 
-from learning.discretize import class_interval_cuts, equal_width_cuts
+from learning.discretize import (class_interval_cut_matrix, equal_width_cut_matrix, equal_width_cuts,
+                                 class_interval_cuts, pad_cuts)
 
 TEST, LEAF, H_NODE, H_LEAF = "TEST", "LEAF", "H_NODE", "H_LEAF"
 
 TRANSFORMS: dict[str, Callable] = {"R5.1": equal_width_cuts, "R5.2": class_interval_cuts}
+#: the same rules, returning padded cut matrices (the fast path)
+_MATRIX = {"R5.1": equal_width_cut_matrix, "R5.2": class_interval_cut_matrix}
 
 
 @dataclass
@@ -92,24 +95,65 @@ def independence_p_value(table: np.ndarray) -> float:
     expected = np.outer(t.sum(axis=1), t.sum(axis=0)) / n
     stat = float(((t - expected) ** 2 / expected).sum())
     dof = (t.shape[0] - 1) * (t.shape[1] - 1)
-    return float(_chi2.sf(stat, dof))
+    return float(chdtrc(dof, stat))
 
 
-def _best_binary(codes: np.ndarray, y: np.ndarray, n_cuts: int, n_classes: int):
-    """Best single cut among the R5 cuts: (gain, cut index, 2×classes table)."""
-    table = np.bincount(codes * n_classes + y, minlength=(n_cuts + 1) * n_classes).reshape(n_cuts + 1, n_classes)
-    left = np.cumsum(table, axis=0)[:-1]  # left of cut i: values < cuts[i]
-    right = table.sum(axis=0)[None, :] - left
-    nl, nr = left.sum(axis=1), right.sum(axis=1)
+def _codes(Xa: np.ndarray, cuts: np.ndarray) -> np.ndarray:
+    """Qualitative value index of each value: (n, F) from X (n, F) and padded cuts (F, K)."""
+    n, F = Xa.shape
+    K = cuts.shape[1]
+    if K == 0:
+        return np.zeros((n, F), dtype=np.int64)
+    if n * F * K <= 4_000_000:
+        return (Xa[:, :, None] >= cuts[None, :, :]).sum(axis=2)
+    out = np.empty((n, F), dtype=np.int64)
+    for j in range(F):  # big nodes: per-feature binary search, memory stays O(n)
+        out[:, j] = np.searchsorted(cuts[j], Xa[:, j], side="right")
+    return out
+
+
+def _tables(codes: np.ndarray, y: np.ndarray, K: int, C: int) -> np.ndarray:
+    """Contingency tables of every feature: (F, K+1, C)."""
+    n, F = codes.shape
+    flat = (np.arange(F)[None, :] * (K + 1) + codes) * C + y[:, None]
+    return np.bincount(flat.ravel(), minlength=F * (K + 1) * C).reshape(F, K + 1, C).astype(np.float64)
+
+
+def _plogp_sum(t: np.ndarray) -> np.ndarray:
+    """Σ c log2 c over the last axis (for entropies from counts)."""
+    with np.errstate(divide="ignore", invalid="ignore"):
+        return np.where(t > 0, t * np.log2(np.where(t > 0, t, 1.0)), 0.0).sum(axis=-1)
+
+
+def _entropy_n(t: np.ndarray) -> np.ndarray:
+    """n · H(t) over the last axis: n log2 n − Σ c log2 c."""
+    n = t.sum(axis=-1)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        nlogn = np.where(n > 0, n * np.log2(np.where(n > 0, n, 1.0)), 0.0)
+    return nlogn - _plogp_sum(t)
+
+
+def _multiway_gain(tables: np.ndarray, valid_k: np.ndarray) -> np.ndarray:
+    """ID3 gain of each feature's multiway split (F,); -inf where the feature has no cut."""
+    total = tables.sum(axis=1)  # (F, C)
+    n = total.sum(axis=1)
+    base = _entropy_n(total)
+    cond = _entropy_n(tables).sum(axis=1)
+    gain = np.where(n > 0, (base - cond) / np.where(n > 0, n, 1.0), 0.0)
+    return np.where(valid_k > 0, gain, -np.inf)
+
+
+def _binary_gain(tables: np.ndarray, cuts: np.ndarray) -> np.ndarray:
+    """Gain of a binary split at each cut (F, K); -inf for padding or a cut that leaves a side empty."""
+    left = np.cumsum(tables, axis=1)[:, :-1, :]  # (F, K, C): values < cuts[k]
+    total = tables.sum(axis=1)[:, None, :]
+    right = total - left
+    nl, nr = left.sum(axis=2), right.sum(axis=2)
     n = nl + nr
-    ok = (nl > 0) & (nr > 0)
-    if not ok.any():
-        return 0.0, -1, None
-    base = entropy_rows(table.sum(axis=0))
-    cond = (nl * entropy_rows(left) + nr * entropy_rows(right)) / n
-    gain = np.where(ok, base - cond, -np.inf)
-    i = int(np.argmax(gain))
-    return float(gain[i]), i, np.stack([left[i], right[i]])
+    base = _entropy_n(total)  # (F, 1)
+    gain = (base - _entropy_n(left) - _entropy_n(right)) / np.where(n > 0, n, 1.0)
+    ok = np.isfinite(cuts) & (nl > 0) & (nr > 0)
+    return np.where(ok, gain, -np.inf)
 
 
 class Inducer:
@@ -128,7 +172,7 @@ class Inducer:
         self.stop = stop
         self.confidence = confidence
         self.irrelevance = irrelevance
-        self.transform = TRANSFORMS[transform] if isinstance(transform, str) else transform
+        self.transform_rule = transform if callable(transform) else None
         self.transform_name = transform if isinstance(transform, str) else getattr(transform, "__name__", "custom")
         self.significance = significance
         self.partition = partition
@@ -140,18 +184,26 @@ class Inducer:
         self.max_depth = max_depth
 
     # -- R5 for one attribute
-    def _cuts(self, X: np.ndarray, y: np.ndarray, n_classes: int, feats: np.ndarray) -> list[np.ndarray]:
-        cont = feats[~self.discrete[feats]]
-        out: dict[int, np.ndarray] = {}
-        if len(cont):
-            if self.transform is class_interval_cuts:
-                cuts = class_interval_cuts(X[:, cont], y, n_classes, self.significance)
+    def _cut_matrix(self, X: np.ndarray, y: np.ndarray, n_classes: int, feats: np.ndarray) -> np.ndarray:
+        """Padded cuts (len(feats), K) for the classes ``y``; ``X`` holds the columns ``feats``."""
+        cont = ~self.discrete[feats]
+        parts: list[np.ndarray] = []
+        if cont.any():
+            Xc = X[:, cont]
+            if self.transform_rule is None and self.transform_name == "R5.2":
+                m = class_interval_cut_matrix(Xc, y, n_classes, self.significance)
+            elif self.transform_rule is None:
+                m = equal_width_cut_matrix(Xc)
             else:
-                cuts = self.transform(X[:, cont], y, n_classes)
-            out.update(zip(cont.tolist(), cuts))
-        for j in feats[self.discrete[feats]].tolist():
-            out[j] = self.discrete_cuts[j]
-        return [out[j] for j in feats.tolist()]
+                m = pad_cuts(list(self.transform_rule(Xc, y, n_classes)))
+            parts.append((cont, m))
+        if (~cont).any():
+            parts.append((~cont, pad_cuts([self.discrete_cuts[j] for j in feats[~cont].tolist()])))
+        K = max((m.shape[1] for _, m in parts), default=0)
+        out = np.full((len(feats), K), np.inf)
+        for mask, m in parts:
+            out[np.nonzero(mask)[0], : m.shape[1]] = m
+        return out
 
     def fit(self, X: np.ndarray, Y: np.ndarray) -> Node:
         self.X, self.Y = X, Y
@@ -265,31 +317,51 @@ class Inducer:
             return self._leaf(idx, depth, closed, desc, hier)
         best = None  # (score, gain, attr, feature, cuts, table)
         Xn = self.X[idx]
+        cost = None if self.cost is None else self.cost[feats]
         for a in new_open:
             col = self.Y[idx, a]
             known = col >= 0
             ya = col[known]
-            Xa = Xn[known]
+            Xa = Xn[known][:, feats]
             na = len(self.values[a])
-            cuts_list = self._cuts(Xa, ya, na, feats)
-            for j, cuts in zip(feats.tolist(), cuts_list):
-                if len(cuts) == 0:
-                    continue
-                codes = np.searchsorted(cuts, Xa[:, j], side="right")
-                if self.partition == "binary":
-                    gain, ci, table = _best_binary(codes, ya, len(cuts), na)
-                    if table is None:
+            cuts = self._cut_matrix(Xa, ya, na, feats)  # (F, K)
+            K = cuts.shape[1]
+            if K == 0:
+                continue
+            codes = _codes(Xa, cuts)
+            tables = _tables(codes, ya, K, na)
+            if callable(self.select):
+                for fi, j in enumerate(feats.tolist()):
+                    valid = np.isfinite(cuts[fi])
+                    if not valid.any():
                         continue
-                    cuts = cuts[ci:ci + 1]
-                else:
-                    table = np.bincount(codes * na + ya, minlength=(len(cuts) + 1) * na).reshape(-1, na)
-                    gain = info_gain(table)
-                if callable(self.select):
+                    kk = int(valid.sum())
+                    table = tables[fi, : kk + 1]
                     score = float(self.select(table, j))
-                else:
-                    score = gain / (self.cost[j] if self.cost is not None else 1.0)
-                if best is None or score > best[0] + 1e-12:
-                    best = (score, gain, a, j, cuts, table)
+                    if best is None or score > best[0] + 1e-12:
+                        best = (score, info_gain(table), a, j, cuts[fi, :kk], table)
+                continue
+            if self.partition == "binary":
+                gains = _binary_gain(tables, cuts)  # (F, K)
+                scores = gains if cost is None else gains / cost[:, None]
+                flat = int(np.argmax(scores))
+                fi, ki = divmod(flat, K)
+                if not np.isfinite(scores[fi, ki]):
+                    continue
+                t = tables[fi]
+                table = np.stack([t[: ki + 1].sum(axis=0), t[ki + 1:].sum(axis=0)])
+                cand = (float(scores[fi, ki]), float(gains[fi, ki]), a, int(feats[fi]), cuts[fi, ki:ki + 1], table)
+            else:
+                valid_k = np.isfinite(cuts).sum(axis=1)
+                gains = _multiway_gain(tables, valid_k)
+                scores = gains if cost is None else gains / cost
+                fi = int(np.argmax(scores))
+                if not np.isfinite(scores[fi]):
+                    continue
+                kk = int(valid_k[fi])
+                cand = (float(scores[fi]), float(gains[fi]), a, int(feats[fi]), cuts[fi, :kk], tables[fi, : kk + 1])
+            if best is None or cand[0] > best[0] + 1e-12:
+                best = cand
         if best is None or best[1] <= 1e-12:
             return self._leaf(idx, depth, closed, desc, hier)
         score, gain, a, j, cuts, table = best

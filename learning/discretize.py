@@ -190,55 +190,154 @@ def fit_distributions(x, significance: float = DEFAULT_SIGNIFICANCE) -> Distribu
 def class_intervals(X, y, n_classes: int, significance: float = DEFAULT_SIGNIFICANCE):
     """Per class and column, the interval where the class occurs: arrays (n_classes, f) low, high.
 
-    A class with no example at the node gets NaN bounds.
+    A class with no example at the node gets NaN bounds. All classes and
+    columns are fitted at once (histograms padded to the largest Sturges
+    count); the result is the same as :func:`fit_distributions` per class.
     """
     X = np.asarray(X, dtype=np.float64)
-    y = np.asarray(y)
-    f = X.shape[1]
+    y = np.asarray(y, dtype=np.int64)
+    n, f = X.shape
     low = np.full((n_classes, f), np.nan)
     high = np.full((n_classes, f), np.nan)
-    for c in range(n_classes):
-        Xc = X[y == c]
-        if len(Xc):
-            _, _, low[c], high[c] = _fit_block(Xc, significance)
+    m_all = np.bincount(y, minlength=n_classes)
+    present = np.nonzero(m_all)[0]
+    if len(present) == 0:
+        return low, high
+    order = np.argsort(y, kind="stable")
+    Xs, ys = X[order], y[order]
+    m = m_all[present].astype(np.float64)  # (P,)
+    starts = np.r_[0, np.cumsum(m_all[present])[:-1]]
+    lo = np.minimum.reduceat(Xs, starts, axis=0)  # (P, f)
+    hi = np.maximum.reduceat(Xs, starts, axis=0)
+    mean = np.add.reduceat(Xs, starts, axis=0) / m[:, None]
+    pos = np.searchsorted(present, ys)  # row -> position among present classes
+    dev = Xs - mean[pos]
+    var = np.add.reduceat(dev * dev, starts, axis=0) / np.maximum(m - 1.0, 1.0)[:, None]
+    std = np.sqrt(var)
+    width = hi - lo
+    ok = (width > 0) & (m[:, None] >= 2)
+    kc = np.array([sturges(int(v)) for v in m], dtype=np.int64)  # (P,)
+    K = int(kc.max())
+    w = np.where(width > 0, width, 1.0)
+    krow = kc[pos][:, None]
+    idx = np.clip(((Xs - lo[pos]) / w[pos] * krow).astype(np.int64), 0, krow - 1)  # (n, f)
+    flat = (pos[:, None] * f + np.arange(f)[None, :]) * K + idx
+    counts = np.bincount(flat.ravel(), minlength=len(present) * f * K).reshape(len(present), f, K).astype(np.float64)
+    steps = np.arange(K + 1)[None, :] / kc[:, None]  # (P, K+1)
+    edges = lo[:, :, None] + w[:, :, None] * steps[:, None, :]  # (P, f, K+1)
+    valid = (np.arange(K)[None, :] < kc[:, None])[:, None, :]  # (P, 1, K)
+    s = np.where(std > 0, std, w)
+    cdf_n = ndtr((edges - mean[:, :, None]) / s[:, :, None])
+    # exponential on the side of the skew: rising from the minimum or from the maximum
+    rising = (mean - lo) <= (hi - mean)
+    scale = np.where(rising, mean - lo, hi - mean)
+    scale = np.where(scale > 0, scale, w)
+    dist_from = np.where(rising[:, :, None], edges - lo[:, :, None], hi[:, :, None] - edges)
+    cdf_e = 1.0 - np.exp(-np.maximum(dist_from, 0.0) / scale[:, :, None])
+    q = np.empty((3,) + counts.shape)
+    q[0] = cdf_n[..., 1:] - cdf_n[..., :-1]
+    q[1] = np.abs(cdf_e[..., 1:] - cdf_e[..., :-1])
+    q[2] = 1.0
+    q = np.where(valid[None], q, 0.0)
+    q /= np.maximum(q.sum(axis=3, keepdims=True), 1e-300)  # mass within the observed range
+    q = np.maximum(q, 1e-9)
+    mq = m[None, :, None, None] * q
+    chi2 = np.where(valid[None], (counts[None] - mq) ** 2 / mq, 0.0).sum(axis=3)  # (3, P, f)
+    best = np.where(ok, np.argmin(chi2, axis=0), 2)
+    z = float(ndtri(1.0 - significance / 2.0))
+    tail = scale * -math.log(significance)
+    lows = np.stack([mean - z * s, np.where(rising, lo, hi - tail), lo])
+    highs = np.stack([mean + z * s, np.where(rising, lo + tail, hi), hi])
+    pick_lo = np.take_along_axis(lows, best[None], axis=0)[0]
+    pick_hi = np.take_along_axis(highs, best[None], axis=0)[0]
+    low[present] = np.where(ok, np.clip(pick_lo, lo, hi), lo)
+    high[present] = np.where(ok, np.clip(pick_hi, lo, hi), hi)
     return low, high
 
 
-def _cuts_from_intervals(lo: np.ndarray, hi: np.ndarray) -> np.ndarray:
-    """Cut points from class intervals [lo_c, hi_c] of one feature (NaN rows ignored).
+def _cut_matrix_from_intervals(lo: np.ndarray, hi: np.ndarray) -> np.ndarray:
+    """Cut points of every feature from class intervals ``lo``, ``hi`` (classes, features).
 
     The distinct interval ends split the line into pieces; a piece's class set
     is the classes whose interval covers it. Where the set changes from one
     non-empty piece to the next, a cut is placed: at the shared end when the
     pieces touch, else in the middle of the empty stretch between them. A
     class that takes a single value gets a tiny interval around it (so a
-    feature constant within a class still separates it).
+    feature constant within a class still separates it). NaN rows (classes
+    absent from the node) are ignored.
+
+    Returns an array (features, K) of sorted cuts padded with ``+inf``.
+    Vectorised over features.
     """
-    keep = ~np.isnan(lo)
-    lo, hi = lo[keep].copy(), hi[keep].copy()
-    if len(lo) < 2:
-        return np.empty(0)
-    point = lo == hi
+    lo = np.array(lo, dtype=np.float64).T  # (F, C)
+    hi = np.array(hi, dtype=np.float64).T
+    F, C = lo.shape
+    absent = np.isnan(lo)
+    point = (lo == hi) & ~absent
     if point.any():
-        span = float(np.max(hi) - np.min(lo))
-        delta = 1e-9 * (span if span > 0 else max(1.0, float(np.max(np.abs(lo)))))
-        lo[point] -= delta
-        hi[point] += delta
-    ends = np.unique(np.r_[lo, hi])
-    a, b = ends[:-1], ends[1:]
-    present = (lo[None, :] < b[:, None]) & (hi[None, :] > a[:, None])  # (pieces, classes)
-    cuts: list[float] = []
-    prev = -1
-    for i in range(len(a)):
-        if not present[i].any():
-            continue
-        if prev >= 0 and not np.array_equal(present[i], present[prev]):
-            cuts.append(float(a[i]) if b[prev] == a[i] else float((b[prev] + a[i]) / 2.0))
-        prev = i
-    return np.unique(np.asarray(cuts, dtype=np.float64))
+        span = np.nanmax(hi, axis=1, initial=-np.inf) - np.nanmin(lo, axis=1, initial=np.inf)
+        scale = np.where(span > 0, span, np.maximum(1.0, np.nanmax(np.abs(lo), axis=1, initial=0.0)))
+        delta = 1e-9 * scale[:, None]
+        lo = np.where(point, lo - delta, lo)
+        hi = np.where(point, hi + delta, hi)
+    # absent classes: an empty interval far away that covers no piece
+    lo_c = np.where(absent, np.inf, lo)
+    hi_c = np.where(absent, -np.inf, hi)
+    ends = np.sort(np.concatenate([np.where(absent, np.nan, lo), np.where(absent, np.nan, hi)], axis=1), axis=1)
+    a, b = ends[:, :-1], ends[:, 1:]  # pieces (F, P); NaN sorts last
+    present = (lo_c[:, None, :] < b[:, :, None]) & (hi_c[:, None, :] > a[:, :, None])  # (F, P, C)
+    nonempty = present.any(axis=2) & (b > a)
+    P = a.shape[1]
+    if P == 0:
+        return np.full((F, 0), np.inf)
+    idx = np.where(nonempty, np.arange(P)[None, :], -1)
+    last = np.maximum.accumulate(idx, axis=1)
+    prev = np.full_like(last, -1)
+    prev[:, 1:] = last[:, :-1]
+    has_prev = nonempty & (prev >= 0)
+    pi = np.maximum(prev, 0)
+    rows = np.arange(F)[:, None]
+    changed = has_prev & np.any(present != present[rows, pi], axis=2)
+    b_prev = b[rows, pi]
+    cut = np.where(b_prev == a, a, (b_prev + a) / 2.0)
+    cut = np.where(changed, cut, np.inf)
+    cut.sort(axis=1)
+    k = int(changed.sum(axis=1).max()) if F else 0
+    return cut[:, :k]
+
+
+def pad_cuts(cuts: list[np.ndarray]) -> np.ndarray:
+    """A list of cut arrays as one (features, K) matrix padded with ``+inf``."""
+    k = max((len(c) for c in cuts), default=0)
+    out = np.full((len(cuts), k), np.inf)
+    for j, c in enumerate(cuts):
+        c = np.unique(np.asarray(c, dtype=np.float64))
+        out[j, : len(c)] = c
+    return out
+
+
+def unpad_cuts(matrix: np.ndarray) -> list[np.ndarray]:
+    """The inverse of :func:`pad_cuts`."""
+    return [row[np.isfinite(row)] for row in matrix]
+
+
+def class_interval_cut_matrix(X, y, n_classes: int, significance: float = DEFAULT_SIGNIFICANCE) -> np.ndarray:
+    """R5.2 cuts of every column of ``X`` as a padded matrix (see :func:`class_interval_cuts`)."""
+    low, high = class_intervals(X, y, n_classes, significance)
+    return _cut_matrix_from_intervals(low, high)
+
+
+def equal_width_cut_matrix(X, y=None, n_classes=None) -> np.ndarray:
+    """R5.1 cuts of every column of ``X`` as a padded matrix (see :func:`equal_width_cuts`)."""
+    X = np.asarray(X, dtype=np.float64)
+    k = sturges(X.shape[0])
+    lo, hi = X.min(axis=0), X.max(axis=0)
+    steps = np.arange(1, k, dtype=np.float64) / k
+    out = lo[:, None] + (hi - lo)[:, None] * steps[None, :]
+    out[hi <= lo] = np.inf
+    return out
 
 
 def class_interval_cuts(X, y, n_classes: int, significance: float = DEFAULT_SIGNIFICANCE) -> list[np.ndarray]:
     """R5.2: the cut points of each column of ``X`` (n, f) from the intervals of the classes ``y`` (codes)."""
-    low, high = class_intervals(X, y, n_classes, significance)
-    return [_cuts_from_intervals(low[:, j], high[:, j]) for j in range(low.shape[1])]
+    return unpad_cuts(class_interval_cut_matrix(X, y, n_classes, significance))

@@ -1,0 +1,172 @@
+"""Learning benchmarks: accuracy on the real UCI data, fit speed, growth with N, side by side with scikit-learn.
+
+Run: ``python -m bench learning`` (or ``python bench/bench_learning.py``).
+``run(quick)`` returns rows for the bench runner (docs/interfaces.md, Benchmarks).
+
+Figures:
+- leave-one-out error on LP1 and LP4 with the default configuration (the same
+  for every dataset) beside scikit-learn's entropy DecisionTreeClassifier and a
+  200-tree RandomForest on the same 30 features, and SKIL on the hierarchical
+  labelling of the built-in domain specs (behavior → failure_type);
+- the four CONDIS variants of the paper's Table I on LP4 (nodes, decisions,
+  rules, error), beside the paper's figures;
+- fit time on LP4 (CONDIS, SKIL) against scikit-learn's tree; a full LOO on LP4;
+- fit time at N = 1,000 / 10,000 / 100,000 synthetic examples and the ratio of
+  successive times against the N log N ratio.
+"""
+from __future__ import annotations
+
+import math
+import time
+from pathlib import Path
+
+import numpy as np
+
+ROOT = Path(__file__).resolve().parent.parent
+UCI = ROOT.parent / "shared" / "data" / "uci-robot-failures"
+
+# paper, Table I (Approach-Ungrasp, seven classes) and Table III
+PAPER_TABLE_I = {("R1.1", "R5.1"): (108, 45, 63, 0.40), ("R1.1", "R5.2"): (91, 35, 56, 0.46),
+                 ("R1.2", "R5.1"): (92, 29, 63, 0.40), ("R1.2", "R5.2"): (72, 16, 56, 0.46)}
+PAPER_SKIL_ERROR = {"lp4": 0.15, "lp1": 0.30}   # Table III (Approach-Ungrasp), Table V (Approach-Grasp)
+README_REF = {"lp1": {"tree": 0.182, "forest": 0.136}, "lp4": {"tree": 0.137, "forest": 0.085}}
+DOMAIN = {"lp1": "approach-grasp", "lp4": "approach-ungrasp"}
+
+
+def _best_time(fn, repeat=3):
+    best = math.inf
+    for _ in range(repeat):
+        t0 = time.perf_counter()
+        fn()
+        best = min(best, time.perf_counter() - t0)
+    return best
+
+
+def _loo_sklearn(make, X, y):
+    from sklearn.model_selection import LeaveOneOut, cross_val_score
+
+    return 1.0 - cross_val_score(make(), X, y, cv=LeaveOneOut()).mean()
+
+
+def _uci(name):
+    from learning.data import read_uci
+    from learning.features import FeatureExtractor
+
+    ds = read_uci(UCI / f"{name}.data")
+    return FeatureExtractor().transform(ds.traces), np.asarray(ds.labels)
+
+
+def run(quick: bool = False) -> list[dict]:
+    from learning.condis import Condis
+    from learning.evaluate import cross_validate
+    from learning.features import FeatureExtractor
+    from learning.skil import Skil
+    from learning.synthetic import make_traces
+
+    try:
+        from sklearn.ensemble import RandomForestClassifier
+        from sklearn.tree import DecisionTreeClassifier
+    except ImportError:  # the bench extra is not installed
+        DecisionTreeClassifier = RandomForestClassifier = None
+
+    rows: list[dict] = []
+    have_uci = (UCI / "lp1.data").is_file() and (UCI / "lp4.data").is_file()
+    if not have_uci:
+        rows.append({"figure": "LOO error LP1/LP4", "value": None, "note": f"UCI data missing at {UCI}"})
+    else:
+        data = {n: _uci(n) for n in ("lp1", "lp4")}
+        folds = 5 if quick else None
+        how = "5-fold" if quick else "LOO"
+        for name, (X, y) in data.items():
+            r = cross_validate(Condis(), X, y, folds=folds)
+            row = {"figure": f"{how} error {name.upper()}, CONDIS default", "value": round(r.error_rate, 3),
+                   "unit": "", "target": f"<= {README_REF[name]['tree']} (sklearn tree, README)",
+                   "ok": r.error_rate <= README_REF[name]["tree"],
+                   "note": f"{r.statistics['rules']} rules, {r.statistics['decisions']} decisions; "
+                           f"README forest {README_REF[name]['forest']}"}
+            if DecisionTreeClassifier is not None and not quick:
+                base = _loo_sklearn(lambda: DecisionTreeClassifier(criterion="entropy", random_state=0), X, y)
+                row.update(baseline_name="sklearn entropy tree, same 30 features", baseline=round(base, 3),
+                           ratio=round(r.error_rate / base, 2))
+            rows.append(row)
+            if RandomForestClassifier is not None and not quick:
+                rf = _loo_sklearn(lambda: RandomForestClassifier(n_estimators=200, random_state=0), X, y)
+                rows.append({"figure": f"LOO error {name.upper()}, sklearn RandomForest(200), same features",
+                             "value": round(rf, 3), "unit": "", "note": "reference, not a target of one rule set"})
+            s = cross_validate(Skil(DOMAIN[name]), X, y, folds=folds)
+            rows.append({"figure": f"{how} error {name.upper()}, SKIL ({DOMAIN[name]} spec, hierarchical)",
+                         "value": round(s.error_rate, 3), "unit": "", "baseline_name": "flat CONDIS, same data",
+                         "baseline": round(r.error_rate, 3),
+                         "note": f"taxonomy {s.statistics['taxonomy_nodes']} nodes "
+                                 f"({s.statistics['taxonomy_interior']} interior, "
+                                 f"{s.statistics['taxonomy_leaves']} leaves), {s.statistics['rules']} rules; "
+                                 f"paper SKIL {PAPER_SKIL_ERROR[name]} on its finer labels"})
+        X4, y4 = data["lp4"]
+        if not quick:
+            for stop in ("R1.1", "R1.2"):
+                for tr in ("R5.1", "R5.2"):
+                    for part in ("multiway", "binary"):
+                        r = cross_validate(Condis(stop=stop, transform_features=tr, partition=part), X4, y4)
+                        st = r.statistics
+                        p = PAPER_TABLE_I[(stop, tr)]
+                        rows.append({"figure": f"Table I LP4 {stop} {tr} {part}: nodes/decisions/rules/error",
+                                     "value": round(r.error_rate, 3), "unit": "",
+                                     "note": f"{st['tree_nodes']}/{st['decisions']}/{st['rules']}/"
+                                             f"{r.error_rate:.3f}; paper (7 classes) "
+                                             f"{p[0]}/{p[1]}/{p[2]}/{p[3]:.2f}"})
+        t_condis = _best_time(lambda: Condis().fit(X4, y4))
+        t_skil = _best_time(lambda: Skil("approach-ungrasp").fit(X4, y4))
+        row = {"figure": "fit time LP4, CONDIS default", "value": round(1000 * t_condis, 1), "unit": "ms",
+               "target": "< 200 ms, <= 5x sklearn tree", "ok": t_condis < 0.2}
+        if DecisionTreeClassifier is not None:
+            t_sk = _best_time(lambda: DecisionTreeClassifier(criterion="entropy", random_state=0).fit(X4, y4))
+            row.update(baseline_name="sklearn DecisionTreeClassifier(entropy)", baseline=round(1000 * t_sk, 2),
+                       ratio=round(t_condis / t_sk, 1))
+            row["ok"] = t_condis < 0.2 and t_condis / t_sk <= 5
+        rows.append(row)
+        rows.append({"figure": "fit time LP4, SKIL (approach-ungrasp)", "value": round(1000 * t_skil, 1),
+                     "unit": "ms", "target": "< 200 ms", "ok": t_skil < 0.2})
+        if not quick:
+            t0 = time.perf_counter()
+            cross_validate(Condis(), X4, y4)
+            t_loo = time.perf_counter() - t0
+            t0 = time.perf_counter()
+            cross_validate(Skil("approach-ungrasp"), X4, y4)
+            t_loo_s = time.perf_counter() - t0
+            rows.append({"figure": "full LOO on LP4 (117 fits), CONDIS / SKIL", "value": round(t_loo, 2),
+                         "unit": "s", "target": "< 10 s", "ok": max(t_loo, t_loo_s) < 10,
+                         "note": f"SKIL {t_loo_s:.2f} s"})
+
+    # growth with N (synthetic traces)
+    sizes = (1_000, 10_000) if quick else (1_000, 10_000, 100_000)
+    fx = FeatureExtractor()
+    times, sk_times = [], []
+    for n in sizes:
+        traces, y = make_traces(n, seed=0)
+        X = fx.transform(traces)
+        times.append(_best_time(lambda: Condis().fit(X, y), repeat=1 if n >= 100_000 else 2))
+        if DecisionTreeClassifier is not None:
+            sk_times.append(_best_time(lambda: DecisionTreeClassifier(criterion="entropy", random_state=0).fit(X, y),
+                                       repeat=1 if n >= 100_000 else 2))
+    for i, n in enumerate(sizes):
+        row = {"figure": f"fit time, {n} synthetic examples (30 features)", "value": round(times[i], 3), "unit": "s"}
+        if sk_times:
+            row.update(baseline_name="sklearn tree", baseline=round(sk_times[i], 3),
+                       ratio=round(times[i] / sk_times[i], 1))
+        if i:
+            nlogn = (n * math.log(n)) / (sizes[i - 1] * math.log(sizes[i - 1]))
+            grow = times[i] / times[i - 1]
+            row.update(target=f"growth x{grow:.1f} vs N log N x{nlogn:.1f}", ok=grow <= 2 * nlogn)
+        rows.append(row)
+    return rows
+
+
+def main() -> None:
+    for r in run(quick=False):
+        base = f"  | {r['baseline_name']}: {r['baseline']}  ratio {r.get('ratio', '-')}" if "baseline" in r else ""
+        tgt = f"  [{r['target']}: {'ok' if r.get('ok') else 'NOT MET'}]" if "target" in r else ""
+        print(f"{r['figure']:70s} {r['value']!s:>8} {r.get('unit', '')}{base}{tgt}  {r.get('note', '')}")
+
+
+if __name__ == "__main__":
+    main()
