@@ -29,7 +29,50 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
-import pybullet as p
+
+
+class _QuietStdout:
+    """Silence C-level stderr while pybullet loads and connects: it prints a
+    build-time banner there that means nothing to a user of the CLI."""
+
+    def __enter__(self):
+        import os
+        import sys
+
+        self._fd = self._saved = None
+        try:
+            fd = sys.stderr.fileno()
+        except (AttributeError, OSError, ValueError):
+            return self
+        sys.stderr.flush()
+        self._fd, self._saved = fd, os.dup(fd)
+        devnull = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(devnull, fd)
+        os.close(devnull)
+        return self
+
+    def __exit__(self, *exc):
+        import os
+
+        if self._fd is None:
+            return False
+        try:
+            import ctypes
+            ctypes.CDLL(None).fflush(None)
+        except (OSError, AttributeError):
+            pass
+        os.dup2(self._saved, self._fd)
+        os.close(self._saved)
+        return False
+
+
+def _import_pybullet():
+    with _QuietStdout():
+        import pybullet
+    return pybullet
+
+
+p = _import_pybullet()
 
 __all__ = ["SimCell", "FAULT_KINDS", "CHANNELS", "ik", "fk"]
 
@@ -168,7 +211,8 @@ class SimCell:
         self.dt = dt
         self.steps_per_sample = steps_per_sample
         self.rng = np.random.default_rng(seed)
-        self.client = p.connect(p.GUI if gui else p.DIRECT)
+        with _QuietStdout():
+            self.client = p.connect(p.GUI if gui else p.DIRECT)
         self._closed = False
         self._mass_cache: dict[int, list[float]] = {}
         self._prev_momentum = None
@@ -351,7 +395,7 @@ class SimCell:
     def _hold_joints(self, targets) -> None:
         self._p(p.setJointMotorControlArray, self.robot, [0, 1, 2, 3], p.POSITION_CONTROL,
                 targetPositions=list(targets), forces=list(JOINT_FORCES),
-                positionGains=[0.4, 0.4, 0.4, 0.4])
+                positionGains=[0.4, 0.4, 0.8, 0.4])
         self.commanded = list(targets)
 
     def teleport(self, x: float, y: float, z: float, q: float = 0.0) -> None:
@@ -679,6 +723,11 @@ class SimCell:
         if self.slip_at is not None and sample >= self.slip_at and self._grasp_cid is not None:
             self._grasp_force = 0.5
             self._p(p.changeConstraint, self._grasp_cid, maxForce=0.5)
+            rel, _ = self._relative_pose()
+            if rel[2] - self._grasp_rel[0][2] < -0.005:
+                # the fingers no longer hold it: it drops
+                self.release()
+                self.part_lost = True
         self.update_grip()
 
     def provoke(self, kind: str, **params: Any) -> None:

@@ -21,10 +21,11 @@ from dataclasses import dataclass, field
 from typing import Any
 
 import numpy as np
-import pybullet as p
+
 
 from .labels import label_episode
 from .provoke import APPLIES, Provocation
+from .scene import p  # noqa: E402  (pybullet, imported quietly)
 from .scene import (DEFECTIVE_HALF, FEEDER_TOP, FEEDERS, FINGER_OPEN, FIXTURE_XY, JIG_FLOOR, OBJECT_SIZES,
                     PART_BELOW_TIPS, PART_HALF, TOOL_LENGTH, SimCell)
 
@@ -225,9 +226,8 @@ def run_episode(sim: SimCell, operation: str, provocation: Provocation | str | N
         if kind == "missing-part":
             sim.feeder_part["feeder-1"] = False
         elif kind == "misplaced-part":
-            axis = int(rng.integers(2))
-            off = [0.0, 0.0]
-            off[axis] = float(rng.choice([-1, 1]) * rng.uniform(0.02, 0.032))
+            # off its nest sideways (tool y), so a finger comes down on it
+            off = [float(rng.normal(0.0, 0.003)), float(rng.choice([-1, 1]) * rng.uniform(0.024, 0.034))]
             _part_pose_in_feeder(sim, off)
             object_attrs = {"obj_size": "small", "obj_hardness": "hard", "obj_weight": "low"}
         else:
@@ -244,7 +244,7 @@ def run_episode(sim: SimCell, operation: str, provocation: Provocation | str | N
     if prov is not None and prov.is_object:
         object_attrs = _arm_object(sim, prov, steps, holding, sample_dt, tool_scale)
     elif kind == "slippage":
-        sim.slip_at = int(rng.integers(2, max(3, len(steps) - 4)))
+        sim.slip_at = int(rng.integers(2, max(3, len(steps) // 2)))
     if kind == "wrong-tool":
         object_attrs = {"obj_size": "large", "obj_hardness": "hard", "obj_weight": "high"}
     ob = sim.active_obstacle
