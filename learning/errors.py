@@ -9,7 +9,9 @@ LD1xx, readers (``learning.data``)
     format: malformed ``attribute = value`` line; LD107 paper format: bad
     number in a feature vector; LD108 paper format: vectors of different
     lengths or a vector not terminated by ``.``; LD109 unknown or undetectable
-    format; LD110 inconsistent arrays given to :class:`~learning.data.Dataset`.
+    format; LD110 inconsistent arrays given to :class:`~learning.data.Dataset`;
+    LD111 a label or attribute value the domain spec does not know; LD112 no
+    such domain spec, or SKIL without one; LD113 bad evaluation option.
 LD2xx, example store (``learning.store``)
     LD201 not an example store / unreadable SQLite file; LD202 schema version
     newer than this code knows; LD203 bad example (shape, label, types);

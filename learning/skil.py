@@ -76,7 +76,14 @@ def load_spec(spec):
     if not p.suffix and not p.exists():
         from importlib.resources import files
 
-        p = Path(str(files("kb") / "domains" / f"{spec}.yaml"))
+        builtin = Path(str(files("kb") / "domains"))
+        p = builtin / f"{spec}.yaml"
+        if not p.is_file():
+            known = ", ".join(sorted(q.stem for q in builtin.glob("*.yaml")))
+            raise DataError(f"unknown domain '{spec}' (built-in domains: {known}; or give a YAML file)",
+                            path=str(spec), code="LD112")
+    elif not p.is_file():
+        raise DataError("no such domain spec file", path=str(p), code="LD112")
     return load_domain(p)
 
 

@@ -88,17 +88,13 @@ def register(sub) -> None:
 
 def _spec(args):
     if not getattr(args, "spec", None):
+        if getattr(args, "algorithm", None) == "skil":
+            raise InputError("SKIL needs a domain spec: give --spec DOMAIN.yaml or a built-in domain name",
+                             path=args.data, code="LD112")
         return None
     from learning.skil import load_spec
 
-    p = Path(args.spec)
-    if p.suffix in (".yaml", ".yml") and not p.is_file():
-        raise InputError("no such domain spec file", path=str(p), code="LD112")
-    try:
-        return load_spec(args.spec)
-    except FileNotFoundError:
-        raise InputError(f"unknown domain '{args.spec}' (give a YAML file or a built-in domain name)",
-                         path=str(args.spec), code="LD112") from None
+    return load_spec(args.spec)
 
 
 def _load(args):
