@@ -86,7 +86,7 @@ STEPS_PER_SAMPLE = 4            # F/T sampled at 60 Hz
 L1, L2 = 0.35, 0.30
 MOUNT_Z0 = 0.445                # tool mount point height at quill displacement 0
 QUILL_RANGE = (-0.40, 0.0)
-JOINT_FORCES = (400.0, 300.0, 2200.0, 50.0)
+JOINT_FORCES = (400.0, 300.0, 2200.0, 200.0)
 TOOL_LENGTH = 0.13              # mount point to finger tips, gripper-1
 FINGER_OPEN, FINGER_CLAMP, FINGER_CLOSED = 0.045, 0.0255, 0.006
 
@@ -271,6 +271,9 @@ class SimCell:
             x, y = TOOL_PLACES[place]
             b = self._p(p.loadURDF, _urdf("gripper.urdf"), basePosition=(x, y, TOOL_PLACE_TOP + 0.06 * TOOL_SCALE[tool] + 0.3),
                         globalScaling=TOOL_SCALE[tool])
+            # the tool hangs on the wrist by a constraint; without some damping its
+            # inertia swings the light wrist around its target after a rotation
+            self._p(p.changeDynamics, b, -1, angularDamping=5.0)
             self.tools[tool] = b
             self.names[b] = tool
         self.tool_home = {t: pl for t, pl in zip(TOOLS, TOOL_PLACES)}
@@ -395,7 +398,7 @@ class SimCell:
     def _hold_joints(self, targets) -> None:
         self._p(p.setJointMotorControlArray, self.robot, [0, 1, 2, 3], p.POSITION_CONTROL,
                 targetPositions=list(targets), forces=list(JOINT_FORCES),
-                positionGains=[0.4, 0.4, 0.8, 0.4])
+                positionGains=[0.4, 0.4, 0.8, 1.0])
         self.commanded = list(targets)
 
     def teleport(self, x: float, y: float, z: float, q: float = 0.0) -> None:

@@ -55,6 +55,7 @@ class OperationalServer(RequestServer):
         self.errors: list[dict] = []
         self.last_move: dict | None = None
         self.stop_latency = 3      # increments already sent when a stop is asked
+        self.settle_samples = 12   # at most this many samples waiting "in position" after a move
 
     # -- robot --------------------------------------------------------------------
     def svc_get_position(self) -> dict:
@@ -119,7 +120,7 @@ class OperationalServer(RequestServer):
             sim._set_fingers(tool, FINGER_OPEN)
             sim.fingers_closed = False
         elif command == "close":
-            if sim.faults.active("gripper-not-closing"):
+            if sim.faults.active("gripper-not-closing") is not None:
                 return {"value": sim.discrete("gripper-state", tool), "ok": False}
             part = self._part_between_fingers()
             if part is not None:
@@ -230,6 +231,20 @@ class OperationalServer(RequestServer):
             if dev is not None:
                 status = "interrupted"
                 break
+        if status == "done":
+            # "in position": wait (a few samples at most) until the robot settles on the target
+            for _ in range(self.settle_samples):
+                err = np.subtract(sim.position(), target)
+                if np.abs(err[:3]).max() < 0.001 and abs(err[3]) < 0.02:
+                    break
+                sim.step(sim.steps_per_sample)
+                sim.advance_world(sim.sample_index)
+                sim.contact_log.extend(sim.contacts(sim.sample_index))
+                sim.sample_index += 1
+                dev = mon.sample(evaluate=guarded)
+                if dev is not None:
+                    status = "interrupted"
+                    break
         if status == "interrupted":
             # the TP emulator sends increments ahead: those already sent run
             # before the stop takes effect; then the robot holds the last one and

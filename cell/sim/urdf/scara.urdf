@@ -49,7 +49,9 @@
     <limit lower="-3.1" upper="3.1" effort="50" velocity="4"/>
   </joint>
   <link name="tool_adapter">
-    <inertial><origin xyz="0 0 -0.015"/><mass value="0.3"/><inertia ixx="0.0002" ixy="0" ixz="0" iyy="0.0002" iyz="0" izz="0.0002"/></inertial>
+    <!-- the adapter's inertia stands for the wrist drive's reflected inertia; a
+         near-massless wrist would let the attached tool swing it -->
+    <inertial><origin xyz="0 0 -0.015"/><mass value="0.3"/><inertia ixx="0.0002" ixy="0" ixz="0" iyy="0.0002" iyz="0" izz="0.05"/></inertial>
     <visual><origin xyz="0 0 -0.015"/><geometry><cylinder radius="0.035" length="0.03"/></geometry><material name="black"><color rgba="0.1 0.1 0.1 1"/></material></visual>
   </link>
   <joint name="ft_sensor" type="fixed">
