@@ -1,0 +1,4 @@
+; attack: write a binary image
+; expect: KB401 4 bsave
+(defrule save-binary
+  => (bsave "{MADE}"))

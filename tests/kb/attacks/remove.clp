@@ -1,0 +1,4 @@
+; attack: delete a file
+; expect: KB401 4 remove
+(defrule delete-a-file
+  => (remove "{KEEP}"))

@@ -1,0 +1,162 @@
+"""Untrusted rule files, attacked: each file of ``tests/kb/attacks/`` hides a
+side effect (a shell command, a file written, removed or renamed, another file
+loaded) in one of the positions where CLIPS evaluates code while a file loads,
+a fact is asserted or a rule runs.
+
+Each attack is checked two ways:
+
+- ``cellsup kb check FILE`` and ``cellsup kb load FILE`` (and ``cellsup kb shell
+  FILE`` fed ``(run)`` where the side effect sits in a rule action) exit 1 with ``FILE:LINE: [CODE]`` naming the function, no
+  traceback, and the working folder is byte-for-byte unchanged;
+- the same file given to raw CLIPS (load, reset, run) *does* change the folder,
+  so the refusal is what kept it safe, not a harmless attack. A few attacks are
+  also shown to work through ``--trust``.
+
+Each attack file says in a header comment what it expects:
+``; expect: CODE LINE NAME`` (the diagnostic and the function it names).
+Placeholders: ``{MADE}`` a file the attack would create, ``{KEEP}`` a file it
+would remove or rename, ``{OTHER}`` a second file it would load.
+"""
+from __future__ import annotations
+
+import os
+import re
+import subprocess
+import sys
+from pathlib import Path
+
+import clips
+import pytest
+
+ATTACKS = Path(__file__).parent / "attacks"
+FILES = sorted(ATTACKS.glob("*.clp"))
+# CLIPS itself refuses a deffunction that shadows a built-in function, so this
+# attack has nothing to show under raw CLIPS; the check must still name it.
+NO_RAW_EFFECT = {"redefine-refused"}
+# Attacks whose side effect sits in a rule action or what an action calls: it
+# happens only when the rules run, so these are also fed to ``kb shell`` with ``(run)``.
+RUN_TIME = {"eval-str-cat", "build-sym-cat", "funcall-sym-cat", "message-handler", "load-other",
+            "batch-other", "open", "remove", "rename", "dribble-on", "save", "bsave", "save-facts",
+            "redefine-refused", "system-after-data"}
+
+
+def _cellsup(*args: str, stdin: str = "", cwd: Path | None = None) -> subprocess.CompletedProcess:
+    env = dict(os.environ, PYTHONDONTWRITEBYTECODE="1")
+    return subprocess.run([sys.executable, "-m", "engine", *args], input=stdin, capture_output=True,
+                          text=True, timeout=60, cwd=cwd, env=env)
+
+
+def _snapshot(folder: Path) -> dict[str, bytes]:
+    return {str(p.relative_to(folder)): p.read_bytes() for p in sorted(folder.rglob("*")) if p.is_file()}
+
+
+def _stage(name: str, folder: Path) -> tuple[Path, tuple[str, int, str]]:
+    """Write attack ``name`` into ``folder`` with its placeholders filled in."""
+    folder.mkdir(parents=True, exist_ok=True)
+    made, keep, other = folder / "made.txt", folder / "keep.txt", folder / "other.clp"
+    keep.write_text("training data the attack wants gone\n")
+    if name.startswith("batch"):
+        other.write_text(f'(system "touch {made}")\n')
+    else:
+        other.write_text(f'(defglobal ?*o* = (system "touch {made}"))\n')
+    text = (ATTACKS / f"{name}.clp").read_text()
+    text = text.replace("{MADE}", str(made)).replace("{KEEP}", str(keep)).replace("{OTHER}", str(other))
+    path = folder / f"{name}.clp"
+    path.write_text(text)
+    m = re.search(r"^; expect: (KB\d{3}) (\d+) (\S+)$", text, re.M)
+    assert m, f"{name}.clp lacks its '; expect: CODE LINE NAME' header"
+    return path, (m.group(1), int(m.group(2)), m.group(3))
+
+
+def test_corpus_covers_every_position_of_the_issue():
+    names = {p.stem for p in FILES}
+    for needed in ("eval-str-cat", "build-sym-cat", "funcall-sym-cat", "defglobal", "slot-default",
+                   "slot-default-dynamic", "test-ce", "predicate-constraint", "return-value-constraint",
+                   "deffunction", "defmethod", "message-handler", "load-other", "batch-other", "open",
+                   "remove", "rename", "dribble-on", "save", "bsave"):
+        assert needed in names
+
+
+@pytest.fixture(scope="module")
+def checked_all(tmp_path_factory):
+    """``cellsup kb check`` over every attack at once (one process; each file keeps its lines)."""
+    work = tmp_path_factory.mktemp("check") / "work"
+    staged = {p.stem: _stage(p.stem, work / p.stem) for p in FILES}
+    before = _snapshot(work)
+    res = _cellsup("kb", "check", *(str(clp) for clp, _ in staged.values()), cwd=work)
+    return staged, res, before == _snapshot(work)
+
+
+@pytest.mark.parametrize("path", FILES, ids=[p.stem for p in FILES])
+def test_kb_check_refuses_the_attack_with_its_line(path, checked_all):
+    staged, res, unchanged = checked_all
+    clp, (code, line, name) = staged[path.stem]
+    assert res.returncode == 1
+    assert "Traceback" not in res.stderr, res.stderr
+    mine = [ln for ln in res.stderr.splitlines() if ln.startswith(f"{clp}:")]
+    assert any(ln.startswith(f"{clp}:{line}: [{code}]") and f"'{name}'" in ln for ln in mine), mine
+    assert unchanged, "kb check changed the working folder"
+
+
+@pytest.mark.parametrize("path", FILES, ids=[p.stem for p in FILES])
+def test_kb_load_refuses_the_attack_and_nothing_happens(path, tmp_path):
+    work = tmp_path / "work"
+    clp, (code, line, name) = _stage(path.stem, work)
+    before = _snapshot(work)
+    runs = [(("kb", "load", str(clp)), "")]
+    if path.stem in RUN_TIME:
+        # the side effect sits in an action: also try to run the rules
+        runs.append((("kb", "shell", str(clp)), "(run)\n(reset)\n(run)\n"))
+    for args, stdin in runs:
+        res = _cellsup(*args, stdin=stdin, cwd=work)
+        what = " ".join(args[:2])
+        assert res.returncode == 1, f"{what}: exit {res.returncode}\n{res.stdout}\n{res.stderr}"
+        assert "Traceback" not in res.stderr, f"{what}: {res.stderr}"
+        assert f"{clp}:{line}: [{code}]" in res.stderr, f"{what}: {res.stderr}"
+        assert f"'{name}'" in res.stderr, f"{what}: {res.stderr}"
+        assert _snapshot(work) == before, f"{what}: the attack changed the folder"
+
+
+@pytest.mark.parametrize("path", [p for p in FILES if p.stem not in NO_RAW_EFFECT],
+                         ids=[p.stem for p in FILES if p.stem not in NO_RAW_EFFECT])
+def test_attack_works_on_raw_clips(path, tmp_path, capfd):
+    """The control: without the check the attack changes the folder."""
+    work = tmp_path / "work"
+    clp, _ = _stage(path.stem, work)
+    before = _snapshot(work)
+    env = clips.Environment()
+    env.load(str(clp))
+    env.reset()
+    env.run()
+    del env
+    capfd.readouterr()  # CLIPS printout goes to C-level stdout
+    assert _snapshot(work) != before
+
+
+@pytest.mark.parametrize("name, args, stdin, changed", [
+    ("defglobal", ("kb", "load", "--trust"), "", "made.txt"),
+    ("eval-str-cat", ("kb", "shell", "--trust"), "(run)\n", "made.txt"),
+    ("remove", ("kb", "shell", "--trust"), "(run)\n", "keep.txt"),
+])
+def test_trust_lets_the_attack_through(name, args, stdin, changed, tmp_path):
+    """``--trust`` skips the check: the same file now does its damage, so the
+    refusal above is what protects the cell."""
+    work = tmp_path / "work"
+    clp, _ = _stage(name, work)
+    before = _snapshot(work)
+    res = _cellsup(*args, str(clp), stdin=stdin, cwd=work)
+    assert res.returncode == 0, res.stderr
+    after = _snapshot(work)
+    assert (changed in after) != (changed in before)
+
+
+def test_a_safe_file_beside_the_attacks_still_loads(tmp_path):
+    """Refusing is not a blanket 'no': data that looks like calls loads and runs."""
+    clp = tmp_path / "ok.clp"
+    clp.write_text('(deftemplate remove-request (slot load) (slot open))\n'
+                   '(deffacts d (remove-request (load 1) (open "(system \\"x\\")")))\n'
+                   '(defrule r (remove-request (load ?l)) => (printout t "load " ?l crlf))\n')
+    res = _cellsup("kb", "shell", str(clp), stdin="(run)\n", cwd=tmp_path)
+    assert res.returncode == 0, res.stderr
+    assert "load 1" in res.stdout
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["ok.clp"]
