@@ -70,7 +70,7 @@ Literal = tuple  # ("holding", "robot-1", "part-1"): relation then arguments
 
 _NODE_KEYS = {"id", "operator", "operands", "resources", "intended_effects", "children",
               "description", "max_retries", "speed"}
-_TOP_KEYS = {"plan", "description", "cell", "initial_state", "positions", "root"}
+_TOP_KEYS = {"plan", "description", "cell", "initial_state", "positions", "recovery_places", "root"}
 _NAME = re.compile(r"^[A-Za-z][A-Za-z0-9_.\-]*$")
 
 
@@ -137,6 +137,7 @@ class Plan:
     path: str = "<plan>"
     initial_state: list[Literal] = field(default_factory=list)
     positions: dict[str, dict[str, list[float]]] = field(default_factory=dict)
+    recovery_places: dict[str, str] = field(default_factory=dict)   # strategy -> place it works at
 
     def walk(self) -> Iterator[PlanNode]:
         return self.root.walk()
@@ -437,6 +438,7 @@ def parse_plan(text: str, *, path: str = "<plan>", operators: Mapping[str, Any] 
     desc = cell = ""
     init: list[tuple] = []
     positions: dict[str, dict[str, list[float]]] = {}
+    recovery_places: dict[str, str] = {}
     if top is not None:
         for req in ("plan", "root"):
             if req not in top:
@@ -458,13 +460,24 @@ def parse_plan(text: str, *, path: str = "<plan>", operators: Mapping[str, Any] 
                         init.append(lit)
         if "positions" in top:
             positions = _positions(ctx, top["positions"][1])
+        if "recovery_places" in top:
+            yrp = top["recovery_places"][1]
+            if not isinstance(yrp, yaml.MappingNode):
+                ctx.err(yrp, "PL103", "recovery_places maps a recovery strategy to a place")
+            else:
+                for k, v in yrp.value:
+                    rp_strategy, rp_place = _name(ctx, k, "strategy"), _name(ctx, v, "place")
+                    if rp_strategy and rp_place:
+                        if rp_place not in positions:
+                            ctx.err(v, "PL116", f"recovery place {rp_place!r} has no taught position")
+                        recovery_places[rp_strategy] = rp_place
         if "root" in top:
             root = _node(ctx, top["root"][1], None, 0, 0)
     if ctx.diags:
         raise PlanError(diagnostics=sorted(ctx.diags, key=lambda d: (d.line or 0, d.code)))
     assert root is not None
     plan = Plan(name=name, root=root, description=desc, cell=cell, path=str(path), initial_state=init,
-                positions=positions)
+                positions=positions, recovery_places=recovery_places)
     log.debug("loaded plan %s (%d nodes) from %s", name, sum(1 for _ in plan.walk()), path)
     return plan
 

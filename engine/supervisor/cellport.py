@@ -63,10 +63,14 @@ class Execution:
         return self.kind == "done"
 
 
+#: The low-level monitor's built-in safety condition (a large force change from the move's start).
+GUARD = "collision-guard"
+
+
 class CellPort(Protocol):
     def sensors(self) -> dict[str, str]: ...
 
-    def execute(self, node: PlanNode, operator: Any, band: Any) -> Execution: ...
+    def execute(self, node: PlanNode, operator: Any, band: Any, *, guard: bool = True) -> Execution: ...
 
 
 def _text(value: Any) -> str:
@@ -128,6 +132,7 @@ class FramePort:
         self.magazine = magazine
         self.monitor = monitor
         self.last_move: dict | None = None
+        self._starts: dict[str, list[float]] = {}   # node id -> pose where its motion first started
 
     # -- sensors
     def _llm(self, service: str, **params: Any) -> dict:
@@ -177,7 +182,11 @@ class FramePort:
         pose = poses.get(kind) or poses.get("approach")
         return list(pose)
 
-    def execute(self, node: PlanNode, operator: Any, band: Any) -> Execution:
+    def execute(self, node: PlanNode, operator: Any, band: Any, *, guard: bool = True,
+                retry: bool = False) -> Execution:
+        """Run one primitive. ``retry``: the node ran before and was stopped; a motion first
+        backs off to where it started (unmonitored), so the band, indexed by the sample
+        number from the start of the motion, fits the motion again."""
         from cell.errors import ControllerFault
 
         how = MOTIONS.get(node.operator)
@@ -186,8 +195,16 @@ class FramePort:
                              message=f"the cell has no motion for operator {node.operator!r}")
         kind, arg, pose_kind = how
         try:
+            if kind == "move" and node.operator == "approach-grasp" \
+                    and _text(self.frames.get(self.tool_frame, "gripper_state")) != "open":
+                # The approach to a grasp is made with open fingers (after a lost part they are closed).
+                self.frames.call(self.tool_frame, "grip", "open")
             if kind == "move":
-                return self._move(node, self._pose(node.operands.get(arg), pose_kind), band)
+                if retry and node.id in self._starts:
+                    back = self._move(node, self._starts[node.id], None, False, record_start=False)
+                    if back.kind == "fault":
+                        return back
+                return self._move(node, self._pose(node.operands.get(arg), pose_kind), band, guard)
             if kind == "grip":
                 ans = self.frames.call(self.tool_frame, "grip", arg)
                 return Execution(kind="done", data={"answer": ans})
@@ -201,11 +218,16 @@ class FramePort:
             return Execution(kind="fault", fault=exc.fault, message=str(exc))
         return Execution(kind="fault", fault="controller-fault", message=f"unknown motion kind {kind}")
 
-    def _move(self, node: PlanNode, pose: list[float], band: Any) -> Execution:
+    def _move(self, node: PlanNode, pose: list[float], band: Any, guard: bool = True, *,
+              record_start: bool = True) -> Execution:
         from cell.errors import ControllerFault
 
         profile = None
         try:
+            if record_start and node.id not in self._starts:
+                self._starts[node.id] = list(self.frames.get(self.robot, "current_position"))
+            if not guard:
+                self._llm("STOP_EVALUATION", name=GUARD)
             self.frames.set(self.controller, "speed", float(node.speed or 1.0))
             if band is not None:
                 profile = f"band-{node.operator}"
@@ -216,11 +238,13 @@ class FramePort:
         except ControllerFault as exc:
             return Execution(kind="fault", fault=exc.fault, message=str(exc))
         finally:
-            if profile is not None:
-                try:
+            try:
+                if profile is not None:
                     self._llm("MONITOR_PROFILE", name=None)
-                except ControllerFault:
-                    pass
+                if not guard:
+                    self._llm("START_EVALUATION", name=GUARD)
+            except ControllerFault:
+                pass
         self.last_move = ans
         trace = np.asarray(behavior.get("trace") or [], dtype=float).reshape(-1, 6)
         dev = ans.get("deviation") if isinstance(ans, Mapping) else None

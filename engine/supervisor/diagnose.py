@@ -56,6 +56,7 @@ class Symptom:
     window: np.ndarray | None = None
     sensors: dict[str, str] = field(default_factory=dict)
     clips_episode: str | None = None      # the episode name the monitoring rules gave it
+    excess_sigma: float | None = None     # a band breach's size in the band's standard deviations
     firings: list[Any] = field(default_factory=list)  # of the check that found it
 
 
@@ -123,7 +124,8 @@ class Diagnoser:
     """
 
     def __init__(self, kb: Any, engine: Any, *, feature_extractor: Any = None, graph: Any = None,
-                 min_support: float = 3.0, max_causes: int = 5) -> None:
+                 min_support: float = 3.0, max_causes: int = 5, confirm_sigma: float = 1.0) -> None:
+        self.confirm_sigma = float(confirm_sigma)
         self.kb = kb
         self.engine = engine
         self.graph = graph if graph is not None else CausalGraph.from_kb(kb)
@@ -190,6 +192,16 @@ class Diagnoser:
         d = Diagnosis(episode=episode, node=symptom.node.id, operation=symptom.operation)
         sensors = dict(symptom.sensors)
         eng = self.engine
+        if symptom.kind == "deviation" and symptom.excess_sigma is not None \
+                and symptom.excess_sigma < self.confirm_sigma:
+            # Failure confirmation (paper II-3): a sample just past the band edge, by less
+            # than the band's own spread, is the sensor's noise, not a failure.
+            d.confirmed = False
+            d.source = "monitor"
+            d.levels = ["deviation detected",
+                        f"not confirmed: {symptom.excess_sigma:.2f} std outside the band (sensor noise)"]
+            d.reason = f"breach of {symptom.excess_sigma:.2f} std < {self.confirm_sigma:g} std"
+            return d
         eng.clear_firings()
         facts: list[tuple[str, dict]] = []
         if symptom.kind == "deviation":
@@ -233,6 +245,21 @@ class Diagnoser:
         supports = [float(f.get("support") or 0) for f in best.values()]
         d.support = min(supports) if supports else None
 
+        if d.attributes:
+            # Several learned rules may conclude one attribute differently (a leaf and a
+            # concept node of the hierarchy); the mapping rules have mapped every value.
+            # Keep the diagnoses the best-supported values identify, withdraw the others,
+            # and the recovery proposals made from them (recovery re-runs on what stays).
+            keep = set()
+            for hit in tax.match(d.attributes):
+                keep.update(tax.path(hit))
+            drop = [f for f in diags if f.get("source") == "learned" and str(f.get("failure")) not in keep]
+            if drop:
+                props = [f for f in eng.facts("recovery-proposal") if str(f.get("episode")) == episode]
+                eng.retract([f["__index"] for f in drop + props])
+                diags = [f for f in diags if f not in drop]
+                d.set_aside = "withdrawn (contradicted by better-supported values): " + ", ".join(
+                    sorted({str(f["failure"]) for f in drop}))
         names = {str(f["failure"]) for f in diags if str(f.get("failure")) in tax}
         source_of = {}
         for f in diags:

@@ -113,6 +113,14 @@ class _Escalated(Exception):
         self.failure = failure
 
 
+class _Restart(Exception):
+    """A recovery re-established the operation's start elsewhere: the parent starts over."""
+
+    def __init__(self, node: PlanNode, strategy: str):
+        self.node = node
+        self.strategy = strategy
+
+
 class Supervisor:
     """Supervise plans on a cell seen through its frame system.
 
@@ -147,6 +155,7 @@ class Supervisor:
         self.operator = operator or AbsentOperator()
         self.trainer = trainer
         self.max_retries = int(max_retries)
+        self.max_unconfirmed = 3
         self.seed = seed
         self.before_node = before_node
         self.observer = observer
@@ -160,6 +169,7 @@ class Supervisor:
         self._n_questions = 0
         self._relearned: list[dict] = []
         self.traces: list[tuple[str, np.ndarray]] = []   # (profile, trace) of each nominal motion
+        self._restarts: dict[str, int] = {}
 
     # ------------------------------------------------------------------ helpers
     def _say(self, kind: str, text: str, **data: Any) -> None:
@@ -198,6 +208,10 @@ class Supervisor:
         self._relearned = []
         if self.journal is not None:
             self._run = self.journal.start_run(plan.name, seed=self.seed, path=plan.path)
+        self.world.reset()
+        self._restarts = {}
+        self._n_episodes = 0
+        self._n_questions = 0
         self.world.add(plan.initial_state)
         for n in plan.walk():
             op = self.kb.operators.get(n.operator)
@@ -231,16 +245,19 @@ class Supervisor:
                   level=depth, in_recovery=recovery)
         self._say("dispatch", f"{'  ' * depth}{node.id} ({node.operator})", node=node.id)
         attempt = 0
+        unconfirmed = 0  # retries after deviations diagnosis did not confirm (own budget)
         tried: list[str] = []
         resume = 0  # for a composite retried after a recovery: the stage to resume at
         max_retries = node.max_retries if node.max_retries is not None else self.max_retries
         while True:
             failure: _Failure | None = None
-            # A composite resumed after a recovery is past its preconditions.
-            symptom = self._check(node, op, "before") if not resume else None
+            # A composite resumed after a recovery is past its preconditions; a recovery
+            # step is a reflexive action from a failure state the STRIPS model does not
+            # describe, so only its intended effects are confirmed.
+            symptom = self._check(node, op, "before") if not (resume or recovery) else None
             if symptom is None:
                 if node.is_primitive:
-                    symptom = self._execute(node, op, attempt)
+                    symptom = self._execute(node, op, attempt, recovery)
                 else:
                     try:
                         resume = self._children(node, depth, resume, recovery)
@@ -264,12 +281,17 @@ class Supervisor:
                 failure.report.outcome = "escalated"
                 self._set_state(node, "escalated", episode=failure.report.episode)
                 raise _Escalated(failure)
-            if attempt >= max_retries:
+            if not failure.diagnosis.confirmed and unconfirmed < self.max_unconfirmed:
+                unconfirmed += 1
+                attempt_nc = True
+            else:
+                attempt_nc = False
+            if not attempt_nc and attempt >= max_retries:
                 self._say("escalate", f"{'  ' * depth}{node.id}: {attempt} recovery attempt(s) used up", node=node.id)
                 failure.report.outcome = "escalated"
                 self._set_state(node, "escalated", episode=failure.report.episode)
                 raise _Escalated(failure)
-            if not failure.diagnosis.confirmed:
+            if attempt_nc:
                 attempt += 1
                 self._say("retry", f"{'  ' * depth}{node.id}: deviation not confirmed, retrying", node=node.id)
                 failure.report.outcome = "not-confirmed"
@@ -282,25 +304,43 @@ class Supervisor:
                 self._set_state(node, "escalated", episode=failure.report.episode)
                 raise _Escalated(failure)
             attempt += 1
+            if node.parent is not None and self.recoverer.regrasps(tried[-1]) and node.is_primitive \
+                    and self._restarts.get(node.parent.id, 0) < self.max_retries:
+                self._restarts[node.parent.id] = self._restarts.get(node.parent.id, 0) + 1
+                # The part was picked anew: this node's start state is gone, the operation
+                # above it starts over (e.g. place: transfer again, then approach-ungrasp).
+                self._set_state(node, "recovered", strategy=tried[-1])
+                raise _Restart(node, tried[-1])
             self._set_state(node, "running", attempt=attempt)
 
     def _children(self, node: PlanNode, depth: int, start: int, recovery: bool) -> int:
         stages = node.stages()
-        for i, stage in enumerate(stages):
-            if i < start:
+        i = start
+        while i < len(stages):
+            stage = stages[i]
+            try:
+                self._stage(node, stage, i, depth, recovery)
+            except _Restart as rs:
+                self._say("restart", f"{'  ' * depth}{node.id}: starting over after {rs.strategy} at {rs.node.id}",
+                          node=node.id)
+                self._rec("restart", node, strategy=rs.strategy, from_node=rs.node.id)
+                i = 0
                 continue
-            if len(stage) > 1:
-                self._say("concurrent", f"{'  ' * (depth + 1)}dispatching together: "
-                          + ", ".join(n.id for n in stage), nodes=[n.id for n in stage])
-                for n in stage:
-                    self.world.set_state(n.id, "running")
-            for child in stage:
-                try:
-                    self._node(child, depth + 1, recovery=recovery)
-                except _Escalated as esc:
-                    esc.failure.stage = i
-                    raise
+            i += 1
         return len(stages)
+
+    def _stage(self, node: PlanNode, stage: list[PlanNode], i: int, depth: int, recovery: bool) -> None:
+        if len(stage) > 1:
+            self._say("concurrent", f"{'  ' * (depth + 1)}dispatching together: "
+                      + ", ".join(n.id for n in stage), nodes=[n.id for n in stage])
+            for n in stage:
+                self.world.set_state(n.id, "running")
+        for child in stage:
+            try:
+                self._node(child, depth + 1, recovery=recovery)
+            except _Escalated as esc:
+                esc.failure.stage = i
+                raise
 
     # ------------------------------------------------------------------ monitoring
     def _conditions(self, node: PlanNode, literals: list[tuple], kind: str) -> list[tuple[str, dict]]:
@@ -360,11 +400,17 @@ class Supervisor:
                       + ", ".join(f"{s}={got} (expected {v})" for s, v, got in wrong), node=node.id)
         return self._check(node, op, "after")
 
-    def _execute(self, node: PlanNode, op: Any, attempt: int) -> Symptom | None:
+    def _execute(self, node: PlanNode, op: Any, attempt: int, recovery: bool = False) -> Symptom | None:
         if self.before_node is not None:
             self.before_node(node, attempt)
-        band = self.bands.get(op.profile) if op.profile else None
-        ex: Execution = self.port.execute(node, op, band)
+        # A recovery step starts from a failure state (in contact, part displaced), not from
+        # the nominal start its band was learned from: it is guarded by the monitor's
+        # collision guard and by discrete monitoring only.
+        band = self.bands.get(op.profile) if op.profile and not recovery else None
+        # A retract starts pressed against whatever stopped the move: releasing that force
+        # is what it is for, so the collision guard (a force change from the start) is off.
+        guard = not (recovery and node.operator == "depart")
+        ex: Execution = self.port.execute(node, op, band, guard=guard, retry=attempt > 0)
         self._last_execution = ex
         if ex.ok:
             if ex.trace is not None and op.profile and len(ex.trace):
@@ -376,12 +422,24 @@ class Supervisor:
         kind = "fault" if ex.kind == "fault" else "deviation"
         if ex.kind == "deviation":
             b = ex.breach or {}
-            self._say("deviation", f"{node.id}: {b.get('channel')} left the band at sample {b.get('sample')} "
-                      f"(by {float(b.get('amount') or 0):.2f}); move stopped", node=node.id)
+            if b.get("kind") == "condition":
+                self._say("deviation", f"{node.id}: condition {b.get('name')} held at sample {b.get('sample')} "
+                          f"({b.get('channel')} {float(b.get('value') or 0):.1f} > {b.get('high')}); move stopped",
+                          node=node.id)
+            else:
+                self._say("deviation", f"{node.id}: {b.get('channel')} left the band at sample {b.get('sample')} "
+                          f"(by {float(b.get('amount') or 0):.2f}); move stopped", node=node.id)
         else:
             self._say("fault", f"{node.id}: {ex.fault}: {ex.message}", node=node.id)
+        noise = None
+        b = ex.breach or {}
+        if kind == "deviation" and band is not None and b.get("kind") == "profile" and b.get("channel") in band.channels:
+            # How far outside the band, in the band's standard deviations at that sample.
+            row = min(int(b.get("sample") or 0), len(band.std) - 1)
+            std = float(band.std[row, band.channels.index(b["channel"])])
+            noise = float(b.get("amount") or 0.0) / std if std > 0 else None
         return Symptom(kind=kind, node=node, operation=node.operator, breach=ex.breach, fault=ex.fault,
-                       message=ex.message, trace=ex.trace, window=ex.window, sensors=sensors)
+                       message=ex.message, trace=ex.trace, window=ex.window, sensors=sensors, excess_sigma=noise)
 
     def _trace_record(self, node: PlanNode, op: Any, ex: Execution, band: Any) -> dict:
         trace = ex.trace if ex.trace is not None else ex.window
@@ -419,6 +477,7 @@ class Supervisor:
         if d.needs_operator:
             self._ask(node, failure, reason=d.reason)
         report.diagnosis = d.to_dict()
+        self._update_world(symptom.sensors)
         self._rec("diagnosis", node, episode, firings=d.firings,
                   diagnosis={"failure": d.failure, "family": d.family, "level": d.level, "source": d.source,
                              "summary": d.summary, "levels": d.levels, "causes": d.causes,
@@ -428,6 +487,17 @@ class Supervisor:
         self._say("diagnosis", f"{'  ' * depth}{node.id}: " + " < ".join(d.levels)
                   + (f", caused by {cause}" if cause else "") + f" [{d.source}]", node=node.id)
         return failure
+
+    def _update_world(self, sensors: dict[str, str]) -> None:
+        """After a diagnosis, the world model follows the discrete sensors (paper II-3: the
+        diagnosis "updates the internal model"): a gripper that is not clamping holds nothing."""
+        if sensors.get("gripper-state") in ("open", "closed"):
+            held = [l for l in self.world.literals() if l[0] == "holding"]
+            if held:
+                self.world.delete(held)
+                self.world.add([("gripper-empty", l[1]) for l in held if len(l) > 1])
+                self._rec("world-update", None, removed=[list(l) for l in held],
+                          reason=f"gripper-state={sensors.get('gripper-state')}")
 
     def _ask(self, node: PlanNode, failure: _Failure, *, reason: str, kind: str = "classify") -> OperatorAnswer:
         d = failure.diagnosis
@@ -442,7 +512,7 @@ class Supervisor:
                   proposed=d.path)
         self._say("operator", f"{node.id}: asking the operator ({reason})", node=node.id)
         answer = self.operator.ask(q)
-        self._rec("operator-answer", node, failure.report.episode, **answer.to_dict())
+        self._rec("operator-answer", node, failure.report.episode, answer=answer.to_dict())
         failure.report.operator = answer.to_dict()
         if kind == "classify" and not answer.declined and answer.classification:
             self.diagnoser.apply_answer(d, answer, failure.symptom)
@@ -573,7 +643,8 @@ class Supervisor:
         ans = self._ask(root, failure, reason="no level of the plan could recover: replan or reschedule",
                         kind="escalation")
         request = {"request": "replan-or-reschedule",
-                   "failure": failure.diagnosis.failure, "node": failure.report.escalated_from or failure.report.node,
+                   "failure": failure.diagnosis.failure,
+                   "failed_node": failure.report.escalated_from or failure.report.node,
                    "operator": ans.to_dict()}
         self._rec("replan-request", root, failure.report.episode, **request)
         request["episode"] = failure.report.episode

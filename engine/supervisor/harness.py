@@ -92,6 +92,7 @@ class SimHarness:
         self.provocations: list[_Armed] = []
         self.faults: list[_Armed] = []
         self.log: list[dict] = []
+        self._active: str | None = None
 
     def close(self) -> None:
         self.sim.close()
@@ -133,6 +134,7 @@ class SimHarness:
         if home:
             sim.teleport(*home)
             sim.step(8)
+        self._active = None
         self.provocations = [_Armed(a.kind, a.node, params=a.params) for a in self.provocations]
         self.faults = [_Armed(a.kind, a.node, params=a.params) for a in self.faults]
         for f in self.faults:
@@ -154,10 +156,12 @@ class SimHarness:
     def before_node(self, node: PlanNode, attempt: int) -> None:
         """Hook for ``Supervisor(before_node=...)``: arm what was asked for this node."""
         sim = self.sim
-        if attempt > 0:
-            # Between attempts the provoked object is gone: a moving one has passed,
-            # a stopped one the operator removed when asked to clear the cell.
+        if self._active is not None:
+            # A provocation lasts one operation: by the next dispatch (a retry after a
+            # recovery, or the next node) a moving object has passed, a stopped one the
+            # operator removed when asked to clear the cell, a slip has happened.
             self._clear_objects()
+            self._active = None
         sim.sample_index = 0
         sim.contact_log = []
         for f in self.faults:
@@ -166,6 +170,15 @@ class SimHarness:
         for a in self.provocations:
             if not a.done and a.node == node.id and attempt == 0:
                 self._provoke(a, node)
+                self._active = node.id
+        if node.operator == "feed-part" and sim.discrete("gripper-state", sim.tool_on_wrist) != "clamping":
+            # The simulated cell has one part body: when the gripper holds nothing (the part
+            # was lost), the feeder "presents the next part" by putting that body back in it.
+            from cell.sim.training import _part_pose_in_feeder
+
+            sim.release()
+            _part_pose_in_feeder(sim)
+            sim.step(8)
 
     def _clear_objects(self) -> None:
         sim = self.sim

@@ -21,8 +21,15 @@ The answers file::
         attributes: {behavior: collision, collision_type: front}   # optional
         explanation: unexpected-object        # optional: the root cause
         recovery: retract-wait-retry          # optional
+      - when: {kind: clear}                   # "please clear the cell": done
+        confirm: true
       - when: {node: transfer}
         decline: true                         # "I cannot tell": escalate
+
+Questions have a ``kind``: ``classify`` (a failure the rules could not
+classify), ``clear`` (a strategy such as retract-ask-operator asks for the
+cell to be cleared) and ``escalation`` (the top of the plan asks for a replan
+or reschedule).
 
 Entries are used once each, in file order: a question takes the first unused
 entry whose ``when`` matches it (an entry without ``when`` matches any
@@ -89,6 +96,7 @@ class OperatorAnswer:
     explanation: str | None = None
     recovery: str | None = None
     declined: bool = False
+    confirmed: bool = False           # "done" to a request (cell cleared, replan accepted)
     source: str = "operator"
     line: int | None = None
 
@@ -99,7 +107,7 @@ class OperatorAnswer:
     def to_dict(self) -> dict:
         return {"classification": list(self.classification), "attributes": dict(self.attributes),
                 "explanation": self.explanation, "recovery": self.recovery,
-                "declined": self.declined, "source": self.source}
+                "declined": self.declined, "confirmed": self.confirmed, "source": self.source}
 
 
 class Operator(Protocol):
@@ -115,7 +123,7 @@ class AbsentOperator:
 
 # ---------------------------------------------------------------- answers file
 
-_ENTRY_KEYS = {"when", "classification", "attributes", "explanation", "recovery", "decline"}
+_ENTRY_KEYS = {"when", "classification", "attributes", "explanation", "recovery", "decline", "confirm"}
 _WHEN_KEYS = {"node", "operation", "question", "kind"}
 
 
@@ -220,12 +228,15 @@ class ScriptedOperator:
                         err(v, "OP112", f"unknown recovery strategy {name!r} "
                                         f"(the KB has: {', '.join(sorted(strategies))})")
                     ans.recovery = str(name)
-                elif key == "decline":
+                elif key in ("decline", "confirm"):
                     if not isinstance(_s(v), bool):
-                        err(v, "OP103", "'decline' is true or false")
-                    ans.declined = bool(_s(v))
-            if not ans.declined and not ans.classification and not ans.recovery:
-                err(item, "OP101", "an answer gives a classification, a recovery, or decline: true")
+                        err(v, "OP103", f"'{key}' is true or false")
+                    elif key == "decline":
+                        ans.declined = bool(_s(v))
+                    else:
+                        ans.confirmed = bool(_s(v))
+            if not ans.declined and not ans.classification and not ans.recovery and not ans.confirmed:
+                err(item, "OP101", "an answer gives a classification, a recovery, confirm: true or decline: true")
             entries.append(_Entry(when, ans))
         if diags:
             raise OperatorAnswersError(diagnostics=diags)
@@ -307,7 +318,25 @@ class InteractiveOperator:
                 return options[int(text) - 1]
             out.write("  please type a number from the list, a name, or ? to decline\n")
 
+    def _confirm(self, question: OperatorQuestion) -> OperatorAnswer:
+        out = self.stdout
+        out.write(f"\n--- the supervisor asks ({question.kind}) at node {question.node}: {question.reason}\n")
+        while True:
+            out.write("done? [y/n]: ")
+            out.flush()
+            line = self.stdin.readline()
+            if line == "":
+                return OperatorAnswer(declined=True)
+            text = line.strip().lower()
+            if text in ("y", "yes"):
+                return OperatorAnswer(confirmed=True)
+            if text in ("n", "no", "?"):
+                return OperatorAnswer(declined=True)
+            out.write("  please answer y or n\n")
+
     def ask(self, question: OperatorQuestion) -> OperatorAnswer:
+        if question.kind in ("clear", "escalation"):
+            return self._confirm(question)
         out = self.stdout
         out.write(f"\n--- the supervisor asks about failure {question.episode} at node {question.node}"
                   f" ({question.operation or 'no operation'}) ---\n")

@@ -26,6 +26,9 @@ from engine.plans import Plan, PlanNode, ground
 
 __all__ = ["Proposal", "Recoverer", "STRATEGY_ASKS_OPERATOR"]
 
+#: Primitives that are guarded motions (a failure stops them mid-way).
+_MOTIONS = ("move", "approach-grasp", "depart", "transfer", "approach-ungrasp", "peg-into-hole")
+
 log = logging.getLogger(__name__)
 
 #: Strategies that need the operator (they are chosen, then the operator is asked).
@@ -120,14 +123,44 @@ class Recoverer:
         return out
 
     # -- sub-plans
+    def regrasps(self, strategy: str) -> bool:
+        """True when the strategy's sub-plan grasps a part anew (the failed node's start is gone)."""
+        s = (getattr(self.kb, "strategies", {}) or {}).get(strategy)
+        if s is None:
+            return False
+
+        def grasps(opname: str, depth: int = 0) -> bool:
+            op = self.kb.operators.get(opname)
+            if op is None or depth > 4:
+                return False
+            return opname == "grasp" or any(grasps(c, depth + 1) for c in op.children)
+        return any(grasps(step) for step in s.steps)
+
     def subplan(self, strategy: str, failed: PlanNode, plan: Plan, attempt: int) -> list[PlanNode]:
         """The strategy's steps as primitive plan nodes, with operands bound from the plan."""
         s = (getattr(self.kb, "strategies", {}) or {}).get(strategy)
         if s is None:
             return []
         out: list[PlanNode] = []
-        for i, step in enumerate(s.steps):
+        steps = list(s.steps)
+        if failed.is_primitive and failed.operator in _MOTIONS and (not steps or steps[0] != "depart"):
+            # A stopped motion leaves the robot in contact with what stopped it: back off to
+            # where the motion started before anything else (a reflexive action).
+            steps.insert(0, "depart")
+        for i, step in enumerate(steps):
             out.extend(self._expand(step, failed, plan, f"{failed.id}~{strategy}{attempt}-{i + 1}", failed.level + 1))
+        place = plan.recovery_places.get(strategy)
+        if place:
+            # The plan says where this strategy works (e.g. the positioning device of Fig. 3):
+            # every step goes there, but a leading retract (it leaves the failure position).
+            for n in out[1 if out and out[0].operator == "depart" else 0:]:
+                for key in ("place", "to", "base"):
+                    if key in n.operands:
+                        n.operands[key] = place
+                if n.operator == "transfer" and "from" in n.operands:
+                    n.operands["from"] = failed.operands.get("place", n.operands["from"])
+                op = self.kb.operators.get(n.operator)
+                n.intended_effects = [ground(e, n.operands) for e in op.intended_effects]
         return out
 
     def _expand(self, opname: str, failed: PlanNode, plan: Plan, prefix: str, level: int) -> list[PlanNode]:
@@ -155,6 +188,10 @@ class Recoverer:
         sources = ([same[0].operands] if same else []) + [failed.operands] + [a.operands for a in failed.ancestors()]
         aliases = {"place": ("place", "to", "from", "base"), "from": ("from", "place"), "to": ("to", "place"),
                    "base": ("base", "place"), "feeder": ("feeder", "from", "place")}
+        if op.name == "depart":
+            # A retract goes back to where the failed motion started.
+            aliases = dict(aliases, place=("from", "place", "base"))
+            sources = [failed.operands] + [a.operands for a in failed.ancestors()]
         out: dict[str, str] = {}
         for p in params:
             for src in sources:

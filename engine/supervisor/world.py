@@ -38,8 +38,6 @@ class WorldModel:
 
     def __init__(self, engine: Any) -> None:
         self.engine = engine
-        self._sensor_idx: dict[str, int] = {}
-        self._node_idx: dict[str, int] = {}
         self._states: dict[str, str] = {}
 
     # -- world literals
@@ -115,6 +113,17 @@ class WorldModel:
 
     def states(self) -> dict[str, str]:
         return {str(f["id"]): str(f.get("state")) for f in self.engine.facts("plan-node")}
+
+    # -- runs
+    RUN_TEMPLATES = ("world", "sensor", "plan-node", "condition", "monitor-request", "deviation",
+                     "diagnosis", "classification", "feature", "recovery-proposal")
+
+    def reset(self) -> None:
+        """Forget the previous run: world, sensors, plan nodes and every episode's conclusions."""
+        idx = [f["__index"] for t in self.RUN_TEMPLATES for f in self.engine.facts(t)]
+        if idx:
+            self.engine.retract(idx)
+        self._states.clear()
 
     # -- episode bookkeeping
     def clear_episode(self, episodes: Iterable[str], node_id: str | None = None) -> None:

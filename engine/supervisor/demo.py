@@ -1,0 +1,278 @@
+"""The main job (``cellsup demo``): train, learn, supervise a Pick-and-Place with provoked failures, report.
+
+On the built-in KB and the simulated B-LEARN cell, with no other input:
+
+1. **nominal training**: the Pick-and-Place plan runs ``nominal_runs`` times
+   unmonitored by bands; each motion's trace goes into its nominal band;
+2. **provoked-error training**: ``episodes`` labelled episodes per trained
+   operation (approach-grasp, transfer, approach-ungrasp) with objects in the
+   arm's path, as in the paper's training, into the example store;
+3. **learning**: SKIL per operation, exported as ``.clp`` and hot-loaded;
+4. **supervised runs**: a nominal run, then runs with provoked failures of
+   different kinds, and one with a system fault, each detected, classified,
+   explained and recovered or escalated; the operator (a scripted one, its
+   answers written to ``operator-answers.yaml``) clears the cell when asked
+   and classifies what the rules could not, and its answers are re-learned;
+5. **report**: ``report.json``, the journal, the learned rules and PNG plots
+   (force profiles against bands, each failure's trace against its band, the
+   learned taxonomies).
+"""
+from __future__ import annotations
+
+import json
+import logging
+import shutil
+import time
+from importlib import resources
+from pathlib import Path
+from typing import Any, Callable
+
+import numpy as np
+
+__all__ = ["run_demo", "SCENARIOS", "DEMO_ANSWERS", "builtin_plan_path"]
+
+log = logging.getLogger(__name__)
+
+OPERATIONS = ("approach-grasp", "transfer", "approach-ungrasp")
+
+#: The supervised runs: (title, provocations [(kind, node, params)], faults [(kind, node)]).
+SCENARIOS: list[tuple[str, list[tuple[str, str, dict]], list[tuple[str, str | None]]]] = [
+    ("nominal run", [], []),
+    ("unexpected object stopped in the approach to the jig",
+     [("object-still", "approach-ungrasp", {"size": "large", "hardness": "hard", "weight": "high"})], []),
+    ("part slips out of the fingers during the transfer", [("slippage", "transfer", {})], []),
+    ("moving object hits the gripper during the transfer",
+     [("object-moving", "transfer", {"size": "large", "hardness": "hard", "weight": "high", "body": "tool",
+                                     "side": "left", "speed": 0.4, "at": 0.5})], []),
+    ("object in the way of the approach to grasp",
+     [("object-still", "approach-grasp", {"size": "small", "hardness": "soft", "weight": "low"})], []),
+]
+
+#: The demo's operator: clears the cell when asked; classifies what the rules cannot.
+DEMO_ANSWERS = """\
+# The scripted operator of `cellsup demo` (the same format as `cellsup run --operator FILE`).
+answers:
+  # A failure in the approach to grasp the rules cannot classify with enough support:
+  # the operator says it was an obstruction caused by an object left in the way.
+  - when: {kind: classify, operation: approach-grasp}
+    classification: [obstruction]
+    explanation: unexpected-stopped-object
+    recovery: retract-ask-operator
+  - when: {kind: classify, operation: approach-ungrasp}
+    classification: [obstruction]
+    explanation: unexpected-stopped-object
+    recovery: retract-ask-operator
+  - when: {kind: classify, operation: transfer}
+    classification: [collision-in-tool]
+    explanation: unexpected-moving-object
+    recovery: retract-wait-retry
+  # Asked to clear the cell (retract-ask-operator): done, every time.
+  - {when: {kind: clear}, confirm: true}
+  - {when: {kind: clear}, confirm: true}
+  - {when: {kind: clear}, confirm: true}
+  - {when: {kind: clear}, confirm: true}
+  - {when: {kind: clear}, confirm: true}
+  - {when: {kind: clear}, confirm: true}
+  # A replan/reschedule request from the top of the plan is acknowledged.
+  - {when: {kind: escalation}, confirm: true}
+  - {when: {kind: escalation}, confirm: true}
+"""
+
+
+def builtin_plan_path(name: str = "pick-and-place") -> Path:
+    """The packaged copy of ``examples/plans/<name>.yaml``."""
+    return Path(str(resources.files("engine.supervisor") / "plans" / f"{name}.yaml"))
+
+
+class _Progress:
+    def __init__(self, fn: Callable[[str], None] | None):
+        self.fn = fn
+        self.t0 = time.perf_counter()
+
+    def __call__(self, text: str) -> None:
+        if self.fn is not None:
+            self.fn(f"[{time.perf_counter() - self.t0:6.1f}s] {text}")
+
+
+def run_demo(seed: int = 0, out: str | Path = "cellsup-demo", *, fault: str = "ft-dropout",
+             episodes: int = 60, nominal_runs: int = 12, progress: Callable[[str], None] | None = None,
+             band_k: float = 6.0) -> dict:
+    """Run the whole demonstration; returns the report (also written to ``out/report.json``)."""
+    from engine.clips_engine import Engine
+    from engine.journal import Journal, plot_event
+    from engine.plans import load_plan
+    from engine.supervisor.dispatch import Supervisor
+    from engine.supervisor.harness import SimHarness
+    from engine.supervisor.operator import ScriptedOperator
+    from engine.supervisor.train import Trainer
+    from kb.loader import load_kb
+    from learning.store import ExampleStore
+
+    say = _Progress(progress)
+    t_start = time.perf_counter()
+    out = Path(out)
+    out.mkdir(parents=True, exist_ok=True)
+    for stale in ("journal.db", "journal.db-wal", "journal.db-shm", "examples.db", "examples.db-wal",
+                  "examples.db-shm"):
+        (out / stale).unlink(missing_ok=True)
+    shutil.rmtree(out / "plots", ignore_errors=True)
+    shutil.rmtree(out / "learned", ignore_errors=True)
+    (out / "plots").mkdir()
+
+    kb = load_kb()
+    engine = Engine(kb)
+    plan = load_plan(builtin_plan_path(), kb=kb)
+    (out / "operator-answers.yaml").write_text(DEMO_ANSWERS, encoding="utf-8")
+    operator = ScriptedOperator.parse(DEMO_ANSWERS, path=str(out / "operator-answers.yaml"), kb=kb)
+    report: dict[str, Any] = {"seed": seed, "plan": plan.name, "episodes_per_operation": episodes,
+                              "nominal_runs": nominal_runs, "band_k": band_k}
+    timings: dict[str, float] = {}
+    with SimHarness(seed=seed) as harness, ExampleStore(out / "examples.db") as store:
+        trainer = Trainer(kb, engine, store, out / "learned", relearn_after=1, k=band_k)
+
+        # 1. nominal training
+        t = time.perf_counter()
+        say(f"nominal training: {nominal_runs} runs of plan {plan.name}")
+
+        def bare():
+            return Supervisor(kb, engine, port=harness.new_port(plan), before_node=harness.before_node)
+
+        harness.arm()
+        traces = harness.nominal_traces(plan, bare, nominal_runs)
+        bands = trainer.fit_bands(traces)
+        timings["nominal_training_s"] = time.perf_counter() - t
+        report["bands"] = {op: {"runs": b.n_runs, "samples": int(b.mean.shape[0])} for op, b in bands.items()}
+        say("nominal bands: " + ", ".join(f"{op} ({b.n_runs} traces)" for op, b in bands.items()))
+
+        # 2. provoked-error training
+        t = time.perf_counter()
+        counts: dict[str, dict[str, int]] = {}
+        for op in OPERATIONS:
+            say(f"provoked-error training: {episodes} episodes of {op}")
+            for ep in harness.episodes(op, episodes):
+                trainer.add_example(op, ep.label, ep.labels, ep.window, ep.trace, source="provoked",
+                                    seed=seed, meta={"provocation": ep.provocation})
+                counts.setdefault(op, {}).setdefault(ep.label, 0)
+                counts[op][ep.label] += 1
+        timings["provoked_training_s"] = time.perf_counter() - t
+        report["training_examples"] = counts
+
+        # 3. learning, export, hot-load
+        t = time.perf_counter()
+        learned = []
+        for op in OPERATIONS:
+            r = trainer.learn(op)
+            learned.append({k: v for k, v in r.items()})
+            say(f"learned {op}: {r['rules']} rules from {r['n_examples']} examples -> {Path(r['path']).name}"
+                + ("" if r["loaded"] else " (REFUSED, old rules kept)"))
+        timings["learning_s"] = time.perf_counter() - t
+        report["learned"] = learned
+
+        # 4. supervised runs
+        t = time.perf_counter()
+        runs = []
+        scenarios = list(SCENARIOS)
+        if fault:
+            scenarios.append((f"system fault: {fault} during the approach to the jig", [],
+                              [(fault, "approach-ungrasp")]))
+        with Journal(out / "journal.db") as journal:
+            for title, provs, faults in scenarios:
+                say(f"supervised run: {title}")
+                harness.arm([(k, n) for k, n, _ in provs], faults)
+                for armed, (_, _, params) in zip(harness.provocations, provs):
+                    armed.params = dict(params)
+                harness.reset(plan)
+
+                def account(kind: str, text: str, data: dict) -> None:
+                    if kind not in ("dispatch", "done", "concurrent", "run"):
+                        say("    " + text.strip())
+
+                sup = Supervisor(kb, engine, journal=journal, port=harness.new_port(plan),
+                                 before_node=harness.before_node, bands=bands, operator=operator,
+                                 trainer=trainer, seed=seed, observer=account)
+                rep = sup.run_plan(plan)
+                say(f"  -> {rep.status} ({len(rep.failures)} failure(s), {rep.duration_s:.2f} s)")
+                entry = {"title": title, "provoked": [{"kind": k, "node": n, **p} for k, n, p in provs],
+                         "faults": [{"kind": k, "node": n} for k, n in faults], **rep.to_dict()}
+                runs.append(entry)
+        timings["supervised_runs_s"] = time.perf_counter() - t
+        report["runs"] = runs
+        report["failures"] = [dict(f, run=r["run"], scenario=r["title"]) for r in runs for f in r["failures"]]
+        report["relearned"] = [x for r in runs for x in r.get("relearned", [])]
+
+        # 5. plots
+        t = time.perf_counter()
+        plots = []
+        plots.append(str(_plot_bands(bands, traces, out / "plots" / "nominal-bands.png")))
+        for f in report["failures"]:
+            if f.get("kind") == "deviation":
+                try:
+                    plots.append(str(plot_event(out / "journal.db", f["event"],
+                                                out / "plots" / f"failure-event-{f['event']}.png")))
+                except Exception as exc:  # a plot is a bonus, never the reason the demo fails
+                    log.warning("plot of event %s failed: %s", f["event"], exc)
+        for op, model in trainer.models.items():
+            plots.append(str(_plot_taxonomy(op, model, out / "plots" / f"learned-taxonomy-{op}.png")))
+        timings["plots_s"] = time.perf_counter() - t
+        report["plots"] = [str(Path(p).relative_to(out)) for p in plots]
+    report["learned_files"] = sorted(str(p.relative_to(out)) for p in (out / "learned").glob("*.clp"))
+    report["journal"] = "journal.db"
+    timings["total_s"] = time.perf_counter() - t_start
+    report["timings"] = {k: round(v, 2) for k, v in timings.items()}
+    report["summary"] = _summary(report)
+    (out / "report.json").write_text(json.dumps(report, indent=2, sort_keys=False, default=str), encoding="utf-8")
+    say(f"done in {timings['total_s']:.1f} s: {out / 'report.json'}")
+    return report
+
+
+def _summary(report: dict) -> dict:
+    fails = report.get("failures", [])
+    return {"runs": len(report.get("runs", [])),
+            "failures": len(fails),
+            "recovered": sum(f["outcome"] == "recovered" for f in fails),
+            "escalated": sum(f["outcome"] == "escalated" for f in fails),
+            "not_confirmed": sum(f["outcome"] == "not-confirmed" for f in fails),
+            "run_status": {r["title"]: r["status"] for r in report.get("runs", [])}}
+
+
+def _plot_bands(bands: dict, traces: dict, png: Path) -> Path:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    ops = list(bands)
+    fig, axes = plt.subplots(len(ops), 3, figsize=(11, 2.2 * len(ops)), squeeze=False)
+    for r, op in enumerate(ops):
+        b = bands[op]
+        for c, ch in enumerate((0, 1, 2)):
+            ax = axes[r][c]
+            t = np.arange(len(b.mean))
+            ax.fill_between(t, b.low[:, ch], b.high[:, ch], color="tab:green", alpha=0.25, label="band")
+            ax.plot(t, b.mean[:, ch], color="tab:green", lw=1, label="mean")
+            for tr in traces.get(op, [])[:3]:
+                ax.plot(np.arange(len(tr)), np.asarray(tr)[:, ch], color="tab:blue", lw=0.6, alpha=0.7)
+            ax.set_title(f"{op}: {('Fx', 'Fy', 'Fz')[ch]} (N)", fontsize=8)
+            ax.tick_params(labelsize=7)
+    axes[0][0].legend(fontsize=6)
+    fig.suptitle("nominal force profiles and their bands (mean ± k·std)", fontsize=10)
+    fig.tight_layout()
+    fig.savefig(png, dpi=80)
+    plt.close(fig)
+    return png
+
+
+def _plot_taxonomy(op: str, model: Any, png: Path) -> Path:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    text = model.hierarchy_text() if hasattr(model, "hierarchy_text") else model.export_text()
+    lines = text.splitlines() or ["(empty)"]
+    fig = plt.figure(figsize=(8, 0.25 * len(lines) + 0.8))
+    fig.text(0.02, 0.98, f"learned concept hierarchy (SKIL): {op}", fontsize=10, va="top", weight="bold")
+    fig.text(0.02, 0.93, "\n".join(lines), fontsize=8, va="top", family="monospace")
+    fig.savefig(png, dpi=80)
+    plt.close(fig)
+    return png
