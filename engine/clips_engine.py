@@ -280,9 +280,43 @@ def _tokens(text: str) -> list[str]:
     return out
 
 
+def _chunk_tokens(chunks: list[str]) -> list[str]:
+    """Tokens of a printed fact from the router chunks CLIPS wrote it in.
+
+    CLIPS prints a string as three writes (quote, text, quote) and does not
+    escape quotes inside it, so strings are taken from the chunk structure, not
+    re-read from the joined text. A string token keeps a leading quote mark.
+    """
+    toks: list[str] = []
+    i, n = 0, len(chunks)
+    while i < n:
+        c = chunks[i]
+        if c == '"':
+            nxt = chunks[i + 1] if i + 1 < n else ""
+            after = chunks[i + 2] if i + 2 < n else ""
+            if nxt == '"' and after != '"':       # empty string: the text write is skipped
+                toks.append('"')
+                i += 2
+                continue
+            toks.append('"' + nxt)
+            i += 3
+            continue
+        if c in ("(", ")"):
+            toks.append(c)
+        elif c.strip():
+            toks.extend(_tokens(c))
+        i += 1
+    return toks
+
+
+_SPECIAL_FLOATS = {"inf.0": float("inf"), "-inf.0": float("-inf"), "+inf.0": float("inf")}
+
+
 def _atom_value(token: str) -> Any:
     if token.startswith('"'):
         return token[1:]
+    if token in _SPECIAL_FLOATS:
+        return _SPECIAL_FLOATS[token]
     if _NUMBER_RE.match(token):
         try:
             return int(token)
@@ -317,7 +351,7 @@ class _Capture(clips.Router):
         if trace is not None:
             if message == "\n":
                 self.trace = None
-                self.engine._recorder.line("".join(trace))
+                self.engine._recorder.line(trace)
             else:
                 trace.append(message)
             return
@@ -407,14 +441,17 @@ class _Recorder:
         self.known.pop(index, None)
         self.pending.pop(index, None)
 
-    def line(self, line: str) -> None:
-        m = _FACT_RE.match(line)
+    def line(self, chunks: list[str]) -> None:
+        """One trace line, as the chunks CLIPS wrote it (a string's text is one chunk)."""
+        head = "".join(chunks[:2])
+        m = _FACT_RE.match(head)
         if m:
-            arrow, index, text = m.group(1), int(m.group(2)), m.group(3)
+            arrow, index = m.group(1), int(m.group(2))
+            toks = _chunk_tokens(chunks[2:])
             if arrow == "==>":
                 # A modify prints only the changed slots between "..." marks.
-                base = self.last_retracted.pop(index, None) if " ... " in text or "(... " in text else None
-                fact = self.engine._parse_fact(index, text, base)
+                base = self.last_retracted.pop(index, None) if "..." in toks else None
+                fact = self.engine._parse_fact(index, toks, base)
                 self.known[index] = fact
                 if self.current is not None:
                     self.current.asserted.append(fact)
@@ -423,14 +460,14 @@ class _Recorder:
                     fact = self.lookup(index)
                     self.forget(index)
                 else:
-                    fact = self.engine._parse_fact(index, text)
+                    fact = self.engine._parse_fact(index, toks)
                 self.last_retracted[index] = fact
                 if len(self.last_retracted) > 64:
                     self.last_retracted.pop(next(iter(self.last_retracted)))
                 if self.current is not None:
                     self.current.retracted.append(fact)
             return
-        m = _FIRE_RE.match(line)
+        m = _FIRE_RE.match("".join(chunks))
         if m:
             matched = []
             for item in m.group(2).split(","):
@@ -874,12 +911,12 @@ class Engine:
                 return []
         return [_fact_dict(fact) for fact in source]
 
-    def _parse_fact(self, index: int, text: str, base: dict | None = None) -> dict:
+    def _parse_fact(self, index: int, tokens: list[str], base: dict | None = None) -> dict:
         """A fact from the watch trace's printed form back to a dict (``base``: the
         fact before a modify, whose unchanged slots CLIPS prints as ``...``)."""
-        toks = [t for t in _tokens(text) if t != "..."]
+        toks = [t for t in tokens if t != "..."]
         if len(toks) < 3 or toks[0] != "(":
-            return {"__index": index, "__text": text}
+            return {"__index": index, "__text": " ".join(tokens)}
         name = toks[1]
         fact: dict = dict(base) if base else {"__template": name, "__index": index}
         if toks[2] != "(" and not base:

@@ -273,3 +273,37 @@ def test_clips_diagnostics_parses_several_messages():
             "(deftemplate MAIN::a\n\n[TMPLTDEF1] k.clp, Line 8: Invalid slot 'q' not defined in "
             "corresponding deftemplate 'a'.\n\nERROR:\n(defrule MAIN::r2\n")
     assert [(d.line, d.code) for d in clips_diagnostics(text)] == [(7, "KB305"), (8, "KB303")]
+
+
+# -- round trip of awkward values through facts() and the firing records --------------
+
+from hypothesis import HealthCheck, given, settings, strategies as st  # noqa: E402
+
+_text = st.text(alphabet=st.characters(blacklist_categories=("Cs",), blacklist_characters="\x00"),
+                max_size=12)
+# CLIPS's trace prints floats with 15 significant digits, so a float asserted by a
+# rule is recorded to that precision (facts() itself is exact).
+_atom = st.one_of(_text, st.integers(-10**9, 10**9),
+                  st.floats(-1e300, 1e300).map(lambda x: float(f"{x:.15g}")))
+
+
+@settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
+@given(text=_text, words=st.lists(_atom, max_size=4), n=_atom)
+def test_awkward_values_round_trip_through_facts_and_firings(tmp_path, text, words, n):
+    eng = Engine(record=True)
+    eng.load_rules([write(tmp_path / "rt.clp",
+                          "(deftemplate note (slot text (type STRING)) (multislot words) (slot n)"
+                          " (slot done (default no)))\n"
+                          "(deftemplate copy (slot text (type STRING)) (multislot words) (slot n))\n"
+                          "(defrule cp ?f <- (note (text ?t) (words $?w) (n ?n) (done no)) =>"
+                          " (assert (copy (text ?t) (words ?w) (n ?n))) (modify ?f (done yes)))\n")])
+    i = eng.assert_fact("note", text=text, words=words, n=n)
+    (stored,) = eng.facts("note")
+    assert stored["text"] == text and stored["words"] == words and stored["n"] == n
+    eng.run()
+    (copy,) = eng.facts("copy")
+    (firing,) = eng.firings
+    assert firing.matched == [stored]
+    assert firing.asserted[0] == copy
+    assert firing.asserted[1] == {**stored, "done": "yes"}   # the modify, unchanged slots kept
+    assert firing.asserted[1]["__index"] == i
