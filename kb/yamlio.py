@@ -23,7 +23,9 @@ document's root :class:`Node`. A node is one of three kinds:
 
 ``node.plain()`` turns a subtree into ordinary Python data. Syntax errors raise
 :class:`~kb.errors.KBError` (or the ``error`` class given) with the parser's
-line and code ``<prefix>00``.
+line and code ``<prefix>00``; so does a document nested deeper than
+:data:`MAX_DEPTH` or expanding, aliases counted at each use, to more than
+:data:`MAX_NODES` values.
 
 Checking
 --------
@@ -167,6 +169,36 @@ class Node:
 # and gives the same node marks.
 _LOADER = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
 
+#: Limits on what a document may expand to. Aliases let a few lines stand for
+#: billions of nodes ("billion laughs"), and deep nesting would exhaust Python's
+#: recursion; no KB, cell model or plan comes near either.
+MAX_DEPTH = 100
+MAX_NODES = 200_000
+
+
+def _check_size(root: yaml.Node, path: str, prefix: str, error: type) -> None:
+    """Refuse a document deeper than MAX_DEPTH or expanding (aliases counted
+    at every use) to more than MAX_NODES nodes. Iterative and bounded by
+    MAX_NODES, so it also ends on recursive aliases."""
+    stack = [(root, 1)]
+    seen = 0
+    while stack:
+        node, depth = stack.pop()
+        seen += 1
+        line = node.start_mark.line + 1
+        if depth > MAX_DEPTH:
+            raise error(f"YAML nested deeper than {MAX_DEPTH} levels", path=path, line=line,
+                        code=prefix + SYNTAX)
+        if seen > MAX_NODES:
+            raise error(f"YAML document expands to more than {MAX_NODES} values (aliases?)",
+                        path=path, line=line, code=prefix + SYNTAX)
+        if isinstance(node, yaml.SequenceNode):
+            stack.extend((n, depth + 1) for n in node.value)
+        elif isinstance(node, yaml.MappingNode):
+            for k, v in node.value:
+                stack.append((k, depth + 1))
+                stack.append((v, depth + 1))
+
 
 class _Constructor(yaml.constructor.SafeConstructor):
     """Constructs scalar values only; containers are wrapped by :func:`_wrap`."""
@@ -232,6 +264,7 @@ def parse_yaml(text: str, path: str | os.PathLike = "<string>", *, code_prefix: 
         raise error(f"YAML syntax error: {exc}", path=spath, line=None, code=code_prefix + SYNTAX) from None
     if root is None:
         return Node("scalar", None, spath, 1, text="")
+    _check_size(root, spath, code_prefix, error)
     try:
         return _wrap(root, spath, _Constructor(), code_prefix, error)
     except yaml.constructor.ConstructorError as exc:
