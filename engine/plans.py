@@ -430,6 +430,8 @@ def parse_plan(text: str, *, path: str = "<plan>", operators: Mapping[str, Any] 
         line = mark.line + 1 if mark is not None else None
         problem = getattr(exc, "problem", None) or str(exc)
         raise PlanError(f"YAML syntax error: {problem}", path=str(path), line=line, code="PL100") from None
+    except RecursionError:  # PyYAML's composer recurses once per nesting level
+        raise PlanError("YAML nested too deeply", path=str(path), line=None, code="PL100") from None
     if doc is None:
         raise PlanError("the plan file is empty", path=str(path), line=1, code="PL101")
     top = _pairs(ctx, doc, "plan", _TOP_KEYS)

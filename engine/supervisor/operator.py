@@ -165,6 +165,8 @@ class ScriptedOperator:
             mark = getattr(exc, "problem_mark", None)
             raise OperatorAnswersError(f"YAML syntax error: {getattr(exc, 'problem', exc)}", path=path,
                                        line=mark.line + 1 if mark else None, code="OP100") from None
+        except RecursionError:  # PyYAML's composer recurses once per nesting level
+            raise OperatorAnswersError("YAML nested too deeply", path=path, line=None, code="OP100") from None
         entries: list[_Entry] = []
         if not isinstance(doc, yaml.MappingNode) or [_s(k) for k, _ in doc.value] != ["answers"]:
             raise OperatorAnswersError("an answers file is a mapping with one key, 'answers:' (a list)",
