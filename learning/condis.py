@@ -26,7 +26,7 @@ R5        ``transform_features``           ``"R5.1"`` equal width / Sturges;
                                            ``"R5.2"`` class-interval method
                                            (Fig. 12), recomputed at every node;
                                            a callable ``(X, y, n_classes) -> cuts``
-R6 init   ``init``                         None, or a callable ``(X, y) -> X``
+R6 init   ``init``                         None, or a callable ``X -> X``
                                            applied before induction and before
                                            every predict (e.g. a feature
                                            extractor's ``transform`` on raw traces)
@@ -145,8 +145,18 @@ class _TreeLearner:
         return self
 
     def __repr__(self) -> str:
-        args = ", ".join(f"{k}={getattr(self, k)!r}" for k in self._param_names
-                         if getattr(self, k) != type(self)._defaults().get(k))
+        defaults = type(self)._defaults()
+
+        def changed(k):
+            v, d = getattr(self, k), defaults.get(k)
+            if v is d:
+                return False
+            try:
+                return bool(v != d)
+            except (TypeError, ValueError):  # arrays (feature_cost) compare element-wise
+                return True
+
+        args = ", ".join(f"{k}={getattr(self, k)!r}" for k in self._param_names if changed(k))
         return f"{type(self).__name__}({args})"
 
     @classmethod

@@ -107,3 +107,34 @@ def test_newer_schema_and_foreign_files_refused(tmp_path):
     with pytest.raises(DataError) as e:
         ExampleStore(tmp_path / "missing.db", create=False)
     assert e.value.code == "LD101"
+
+
+def test_paper_format_examples_keep_their_feature_vectors(tmp_path):
+    from learning.data import Dataset, write_paper
+
+    feats = np.arange(14, dtype=float).reshape(2, 7)
+    ds = Dataset(np.zeros((2, 0, 6)), ["normal", "failure/collision"],
+                 [{"behavior": "normal"}, {"behavior": "failure", "failure_type": "collision"}],
+                 features=feats, feature_names=[f"f{i}" for i in range(7)])
+    src = tmp_path / "ex.txt"
+    write_paper(ds, src)
+    import subprocess
+    import sys
+
+    db = tmp_path / "ex.db"
+    r = subprocess.run([sys.executable, "-m", "engine", "dataset", "import", str(src), "--out", str(db),
+                        "--operation", "transfer"], capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+    back = load_dataset(db)
+    np.testing.assert_array_equal(back.features, feats)
+    assert back.feature_names == ds.feature_names and back.attributes == ds.attributes
+
+
+def test_import_is_all_or_nothing(tmp_path):
+    db = tmp_path / "ex.db"
+    good, bad = _ex(seed=1), _ex(seed=2)
+    bad.window = np.zeros((3, 2))
+    with ExampleStore(db) as s:
+        with pytest.raises(DataError):
+            s.add_many([good, bad])
+        assert len(s) == 0
