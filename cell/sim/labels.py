@@ -49,7 +49,7 @@ from .scene import PART_BELOW_TIPS, PART_HALF
 __all__ = ["label_episode"]
 
 CONTACT_MIN = 1.0
-FAILURE_MIN = 5.0      # a graze below this peak force is not a failure
+FAILURE_MIN = 15.0     # a graze below this peak force is not a failure (nor seen by the guard)
 OBSTRUCTION_FORCE = 100.0
 FRONT_ANGLE = math.radians(50)
 
