@@ -80,10 +80,11 @@ def run(quick: bool = False) -> list[dict]:
         for name, (X, y) in data.items():
             r = cross_validate(Condis(), X, y, folds=folds)
             row = {"figure": f"{how} error {name.upper()}, CONDIS default", "value": round(r.error_rate, 3),
-                   "unit": "", "target": f"<= {README_REF[name]['tree']} (sklearn tree, README)",
-                   "ok": r.error_rate <= README_REF[name]["tree"],
-                   "note": f"{r.statistics['rules']} rules, {r.statistics['decisions']} decisions; "
-                           f"README forest {README_REF[name]['forest']}"}
+                   "unit": "", "note": f"{r.statistics['rules']} rules, {r.statistics['decisions']} decisions; "
+                                       f"README forest {README_REF[name]['forest']}"}
+            if not quick:  # the README references are leave-one-out figures
+                row.update(target=f"<= {README_REF[name]['tree']} (sklearn tree, README)",
+                           ok=r.error_rate <= README_REF[name]["tree"])
             if DecisionTreeClassifier is not None and not quick:
                 base = _loo_sklearn(lambda: DecisionTreeClassifier(criterion="entropy", random_state=0), X, y)
                 row.update(baseline_name="sklearn entropy tree, same 30 features", baseline=round(base, 3),
@@ -136,6 +137,23 @@ def run(quick: bool = False) -> list[dict]:
             rows.append({"figure": "full LOO on LP4 (117 fits), CONDIS / SKIL", "value": round(t_loo, 2),
                          "unit": "s", "target": "< 10 s", "ok": max(t_loo, t_loo_s) < 10,
                          "note": f"SKIL {t_loo_s:.2f} s"})
+
+    # accuracy on synthetic traces (the defaults were not chosen on LP1/LP4 alone)
+    fx = FeatureExtractor()
+    for seed in (0, 1):
+        traces, y = make_traces(400 if quick else 1500, seed=seed, noise=6.0)
+        X = fx.transform(traces)
+        r = cross_validate(Condis(), X, y, folds=5)
+        row = {"figure": f"5-fold error, synthetic traces seed {seed} (5% label noise)",
+               "value": round(r.error_rate, 3), "unit": "", "note": f"{r.statistics['rules']} rules"}
+        if DecisionTreeClassifier is not None:
+            from sklearn.model_selection import KFold, cross_val_score
+
+            base = 1 - cross_val_score(DecisionTreeClassifier(criterion="entropy", random_state=0), X, y,
+                                       cv=KFold(5, shuffle=True, random_state=0)).mean()
+            row.update(baseline_name="sklearn entropy tree", baseline=round(base, 3),
+                       ratio=round(r.error_rate / base, 2) if base else None)
+        rows.append(row)
 
     # growth with N (synthetic traces)
     sizes = (1_000, 10_000) if quick else (1_000, 10_000, 100_000)
