@@ -69,7 +69,9 @@ def test_same_seed_gives_identical_traces_and_labels():
 @pytest.mark.parametrize("kind", PROVOKE_KINDS)
 def test_each_provoked_kind_appears(sim, kind):
     op = APPLIES.get(kind, ("approach-ungrasp",))[-1]
-    ep = run_episode(sim, op, kind)
+    # a small light object may miss or only graze (then the label is rightly normal): ask for one that cannot
+    prov = Provocation.make(kind, size="large", weight="high", at=0.5) if kind.startswith("object") else kind
+    ep = run_episode(sim, op, prov)
     assert ep.provocation["kind"] == kind
     lab = ep.labels
     assert lab["behavior"] == "failure"
