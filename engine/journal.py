@@ -414,23 +414,33 @@ def render_explanation(ex: Mapping[str, Any]) -> str:
         lines.append(f"  not part of a failure episode; data: {json.dumps(ev['data'], sort_keys=True)}")
         return "\n".join(lines)
     det = ex.get("detection")
-    if det:
-        side = "above high" if det.get("value") is not None and det.get("high") is not None \
-            and det["value"] > det["high"] else "below low"
+    if det and det.get("kind") == "condition":
+        lines.append(f"detected: the low-level monitor's condition {det.get('name')} held at sample "
+                     f"{det['sample']}: {det['channel']} {_fmt(det.get('value'))} > {_fmt(det.get('high'))}"
+                     f" (by {_fmt(det.get('amount'))})")
+    elif det and det.get("value") is not None:
+        side = "above high" if det.get("high") is not None and det["value"] > det["high"] else "below low"
         bound = det.get("high") if side == "above high" else det.get("low")
         lines.append(f"detected: {det['channel']} left the nominal band at sample {det['sample']}: "
-                     f"{_fmt(det.get('value'))} {side} {_fmt(bound)} (by {_fmt(det.get('amount'))})"
-                     if det.get("value") is not None else
-                     f"detected: {det.get('channel')} at sample {det.get('sample')} ({det.get('reason', '')})")
-    elif any(e["kind"] == "precondition-failed" for e in ex.get("timeline", [])):
-        pf = next(e for e in ex["timeline"] if e["kind"] == "precondition-failed")
-        lines.append(f"detected: precondition not met before {pf['node']}: {pf['data'].get('unmet')}")
-    elif any(e["kind"] == "effect-failed" for e in ex.get("timeline", [])):
-        pf = next(e for e in ex["timeline"] if e["kind"] == "effect-failed")
-        lines.append(f"detected: intended effect not achieved by {pf['node']}: {pf['data'].get('unmet')}")
+                     f"{_fmt(det.get('value'))} {side} {_fmt(bound)} (by {_fmt(det.get('amount'))})")
+    elif det:
+        lines.append(f"detected: {det.get('channel')} at sample {det.get('sample')}")
+    else:
+        first = next((e for e in ex.get("timeline", []) if e["kind"] == "failure"), None)
+        d = (first or {}).get("data", {})
+        what = {"precondition": "a precondition does not hold before the node runs",
+                "effect": "an intended effect is not confirmed after the node ran",
+                "fault": "the cell reported a fault"}.get(d.get("symptom"), d.get("symptom"))
+        if first is not None:
+            detail = d.get("detection") or {}
+            lines.append(f"detected: {what}: " + (", ".join(detail.get("unmet", [])) or
+                                                   f"{detail.get('fault')} ({detail.get('message')})"))
+    general = [c for c in ex.get("classification", []) if c.get("rule") == "diag-generalise"]
     if ex.get("classification"):
         lines.append("classified:")
         for c in ex["classification"]:
+            if c.get("rule") == "diag-generalise":
+                continue
             by = f"by rule {c['rule']}" if c.get("rule") else f"by the {c.get('source') or 'operator'}"
             sup = f" (support {c['support']}, error {_fmt(c['error'])})" if c.get("support") is not None else ""
             facts = []
@@ -440,11 +450,20 @@ def render_explanation(ex: Mapping[str, Any]) -> str:
                     facts.append(f"{f.get('name')}={_fmt(f.get('value'))}")
                 elif t == "sensor":
                     facts.append(f"{f.get('name')}={f.get('value')}")
+                elif t == "world":
+                    facts.append("world " + " ".join([str(f.get("relation"))] + [str(a) for a in f.get("args") or []]))
+                elif t == "deviation":
+                    facts.append(f"deviation {f.get('kind')} on {f.get('channel')} at sample {f.get('sample')}")
+                elif t == "classification":
+                    facts.append(f"{f.get('attribute')}={f.get('value')}")
+                elif t in ("plan-node", "taxonomy-node", "taxonomy-attribute", "condition"):
+                    continue  # structure, not evidence
                 elif t:
-                    facts.append(t + "(" + ", ".join(f"{k}={_fmt(v)}" for k, v in f.items()
-                                                      if not k.startswith("__") and k != "episode") + ")")
+                    facts.append(t)
             lines.append(f"  {c['attribute']} = {c['value']}  {by}{sup}"
                          + (f"  from {'; '.join(facts)}" if facts else ""))
+        if general:
+            lines.append("  generalised to: " + ", ".join(str(c["value"]) for c in general))
     dg = ex.get("diagnosis")
     if dg:
         levels = dg.get("levels") or []
@@ -510,6 +529,8 @@ def plot_trace_band(tr: Mapping[str, Any], png: str | Path, *, detection: Mappin
                             label="nominal band")
         ax.plot(t, trace[:, c], color="tab:blue", lw=1.2, label="trace")
         ch = channels[c] if c < len(channels) else str(c)
+        if detection and detection.get("sample") is not None:
+            ax.axvline(int(detection["sample"]), color="tab:red", lw=0.8, ls="--")
         if detection and str(detection.get("channel")) in (ch, str(c)) and detection.get("sample") is not None:
             s = int(detection["sample"])
             if 0 <= s < len(trace):

@@ -1,14 +1,60 @@
-"""``cellsup demo``: placeholder until the supervisor lands (issue 5 replaces this module)."""
+"""``cellsup demo``: the main job on the built-in KB and the simulated cell.
+
+Nominal training, provoked-error training, SKIL learning, rule export and
+hot-load, then a supervised Pick-and-Place with provoked failures of several
+kinds and a system fault; progress on stderr, the summary on stdout, files in
+``--out`` (see :mod:`engine.supervisor.demo`).
+"""
 from __future__ import annotations
+
+import json
+import sys
+
+__all__ = ["register", "run"]
 
 
 def register(sub) -> None:
-    p = sub.add_parser("demo", help="the main job: train, learn, supervise a pick-and-place, report")
-    p.add_argument("--seed", type=int, default=0)
-    p.add_argument("--out", default="cellsup-demo")
+    p = sub.add_parser("demo", help="the main job: train, learn, supervise a pick-and-place, report",
+                       description="Train the simulated B-LEARN cell (nominal and provoked-error runs), learn "
+                                   "diagnosis rules with SKIL, then supervise a Pick-and-Place with provoked "
+                                   "failures; writes the journal, report.json, learned rules and plots to --out.")
+    p.add_argument("--seed", type=int, default=0, help="simulation seed (same seed, same run)")
+    p.add_argument("--out", default="cellsup-demo", help="output folder (default: ./cellsup-demo)")
+    p.add_argument("--fault", default="ft-dropout",
+                   help="system fault shown in the last run (a cell fault kind, or 'none'; default ft-dropout)")
+    p.add_argument("--episodes", type=int, default=60,
+                   help="provoked-error training episodes per operation (default 60; small for a quick run)")
+    p.add_argument("--nominal-runs", type=int, default=12, help="nominal training runs of the plan (default 12)")
+    p.add_argument("--json", action="store_true", help="print the whole report as JSON")
     p.set_defaults(func=run)
 
 
 def run(args) -> int:
-    print("cellsup demo: the supervisor is not built yet; nothing to run.")
+    from engine.supervisor.demo import run_demo
+    from engine.supervisor.harness import HarnessError, SimHarness
+
+    fault = None if args.fault in (None, "", "none") else args.fault
+    if fault is not None and fault not in SimHarness.fault_kinds():
+        raise HarnessError(f"--fault {fault}: unknown fault kind (known: {', '.join(SimHarness.fault_kinds())})",
+                           path="--fault", code="RN101")
+    if args.episodes < 4 or args.nominal_runs < 2:
+        raise HarnessError("--episodes must be >= 4 and --nominal-runs >= 2", path="<command line>", code="RN106")
+    report = run_demo(seed=args.seed, out=args.out, fault=fault or "", episodes=args.episodes,
+                      nominal_runs=args.nominal_runs, progress=lambda t: print(t, file=sys.stderr, flush=True))
+    if args.json:
+        print(json.dumps(report, indent=2, default=str))
+        return 0
+    print(f"cellsup demo (seed {args.seed}): {report['summary']['runs']} supervised runs, "
+          f"{report['summary']['failures']} failures, {report['timings']['total_s']:.1f} s")
+    for r in report["runs"]:
+        print(f"\n{r['title']}: {r['status']}")
+        for f in r["failures"]:
+            levels = " < ".join(f["classification"] or [])
+            cause = (f["explanation"][0]["nodes"][0] if f.get("explanation") else None)
+            rec = ", ".join(x["strategy"] for x in f["recoveries"] if x.get("strategy")) or "none"
+            print(f"  event {f['event']}: {f['node']}: {levels}"
+                  + (f" (caused by {cause})" if cause else "")
+                  + f"; recovery: {rec}; {f['outcome']}")
+    print(f"\nwritten to {args.out}/: report.json, journal.db, learned/*.clp, plots/*.png")
+    print(f"ask why: cellsup explain --event ID --journal {args.out}/journal.db")
     return 0

@@ -226,6 +226,8 @@ class Supervisor:
         except _Escalated as esc:
             status = "escalated"
             escalation = self._escalate_to_operator(esc.failure)
+        for f in self._failures:
+            self._rec("outcome", None, f.episode, outcome=f.outcome, node_id=f.node)
         states = self.world.states()
         states = {n.id: states.get(n.id, "pending") for n in plan.walk()}
         if self.journal is not None:

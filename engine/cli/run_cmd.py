@@ -1,0 +1,100 @@
+"""``cellsup run PLAN``: supervise a plan on the simulated cell and tell what happens as it goes.
+
+    cellsup run examples/plans/pick-and-place.yaml --provoke object-still@approach-ungrasp \\
+        --operator examples/operator-answers.yaml --journal run.db
+
+Before supervising, the plan is run ``--nominal-runs`` times to learn the
+nominal bands of its motions (nominal training); the learned rules are those
+of the KB (``kb/learned/``) plus any ``--rules FILE.clp``. Every input (plan,
+answers file, rule files, ``--provoke``/``--fault`` targets) is checked
+before the cell starts: a bad one gives ``path:line: [CODE] message`` and
+nothing runs.
+"""
+from __future__ import annotations
+
+import json
+import sys
+
+__all__ = ["register", "run"]
+
+DEFAULT_JOURNAL = "cellsup-journal.db"
+
+
+def register(sub) -> None:
+    p = sub.add_parser("run", help="supervise a plan on the simulated cell",
+                       description="Supervise a hierarchical plan on the simulated B-LEARN cell: dispatch, "
+                                   "monitor, diagnose, recover or escalate; a readable account as it goes.")
+    p.add_argument("plan", metavar="PLAN", help="plan YAML file (see examples/plans/)")
+    p.add_argument("--seed", type=int, default=0, help="simulation seed")
+    p.add_argument("--provoke", action="append", default=[], metavar="KIND@NODE",
+                   help="provoke an error when NODE runs (object, object-still, object-moving, slippage, "
+                        "missing-part, wrong-tool, misplaced-part); repeatable")
+    p.add_argument("--fault", action="append", default=[], metavar="KIND[@NODE]",
+                   help="inject a system fault (ft-dropout, controller-not-answering ...) from the start "
+                        "or when NODE runs; repeatable")
+    p.add_argument("--operator", metavar="interactive|FILE",
+                   help="who answers the supervisor's questions: a prompt, or an answers file")
+    p.add_argument("--journal", default=DEFAULT_JOURNAL, help=f"journal file (default {DEFAULT_JOURNAL})")
+    p.add_argument("--rules", action="append", default=[], metavar="FILE.clp",
+                   help="extra (learned) rule files to load; repeatable")
+    p.add_argument("--nominal-runs", type=int, default=8,
+                   help="nominal training runs before supervising, for the bands (default 8; 0: no bands)")
+    p.add_argument("--band-k", type=float, default=6.0, help="band half-width in standard deviations")
+    p.add_argument("--max-retries", type=int, default=2, help="recovery attempts per node")
+    p.add_argument("--trust", action="store_true", help="load --rules without the safety check")
+    p.add_argument("--json", action="store_true", help="print the run report as JSON at the end")
+    p.set_defaults(func=run)
+
+
+def run(args) -> int:
+    from engine.clips_engine import Engine
+    from engine.journal import Journal
+    from engine.plans import load_plan
+    from engine.supervisor.dispatch import Supervisor
+    from engine.supervisor.harness import HarnessError, SimHarness, parse_targets
+    from engine.supervisor.operator import operator_from_arg
+    from engine.supervisor.train import Trainer
+    from kb.loader import load_kb
+
+    # Everything the user gave is checked before the cell starts.
+    kb = load_kb()
+    plan = load_plan(args.plan, kb=kb)
+    operator = operator_from_arg(args.operator, kb)
+    provokes = parse_targets(args.provoke, plan, SimHarness.provoke_kinds(), option="--provoke",
+                             node_required=True)
+    faults = parse_targets(args.fault, plan, SimHarness.fault_kinds(), option="--fault", node_required=False)
+    if args.nominal_runs == 1 or args.nominal_runs < 0:
+        raise HarnessError("--nominal-runs is 0 (no bands) or at least 2", path="--nominal-runs", code="RN106")
+    engine = Engine(kb)
+    if args.rules:
+        engine.load_rules(args.rules, trust=args.trust)
+
+    def account(kind: str, text: str, data: dict) -> None:
+        if not args.json:
+            print(f"{kind:>10}  {text}", flush=True)
+
+    with SimHarness(seed=args.seed) as harness:
+        bands = {}
+        if args.nominal_runs:
+            print(f"nominal training: {args.nominal_runs} runs of {plan.name} ...", file=sys.stderr, flush=True)
+            trainer = Trainer(kb, engine, store=None, out_dir=".", k=args.band_k)
+            traces = harness.nominal_traces(
+                plan, lambda: Supervisor(kb, engine, port=harness.new_port(plan), before_node=harness.before_node),
+                args.nominal_runs)
+            bands = trainer.fit_bands(traces)
+        harness.arm(provokes, faults)
+        harness.reset(plan)
+        with Journal(args.journal) as journal:
+            sup = Supervisor(kb, engine, journal=journal, port=harness.new_port(plan),
+                             before_node=harness.before_node, bands=bands, operator=operator,
+                             max_retries=args.max_retries, seed=args.seed, observer=account)
+            report = sup.run_plan(plan)
+    if args.json:
+        print(json.dumps(report.to_dict(), indent=2, default=str))
+    else:
+        print(f"\n{plan.name}: {report.status} ({len(report.failures)} failure(s), {report.duration_s:.2f} s); "
+              f"journal {args.journal}")
+        for f in report.failures:
+            print(f"  event {f.event}: {f.diagnosis.get('summary')} at {f.escalated_from or f.node}: {f.outcome}"
+                  f"  (cellsup explain --event {f.event} --journal {args.journal})")
+    return 0
