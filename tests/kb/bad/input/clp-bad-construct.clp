@@ -1,0 +1,2 @@
+; expect: KB3 2
+(defrule)

@@ -1,0 +1,2 @@
+; expect: KB307 -
+(defrule r => (printout t "café" crlf))

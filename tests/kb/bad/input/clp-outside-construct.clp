@@ -1,0 +1,3 @@
+; expect: KB301 3
+(deftemplate reading (slot value))
+reading value 3

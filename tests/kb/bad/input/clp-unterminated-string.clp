@@ -1,0 +1,4 @@
+; expect: KB301 4
+(defrule greet
+  =>
+  (printout t "hello crlf))

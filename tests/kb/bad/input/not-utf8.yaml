@@ -1,0 +1,3 @@
+# expect: KB100 -
+nodes:
+  collision: {description: "café"}

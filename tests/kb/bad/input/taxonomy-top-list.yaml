@@ -1,0 +1,4 @@
+# expect: KB101 3
+nodes:
+  - system-fault
+  - collision

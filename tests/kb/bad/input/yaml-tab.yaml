@@ -1,0 +1,4 @@
+# expect: KB100 4
+nodes:
+  system-fault: {level: 0, description: root}
+	collision: {parent: execution-failure, level: 1}
