@@ -494,5 +494,7 @@ def load_plan(path: str | Path, *, kb: Any = None) -> Plan:
         text = p.read_text(encoding="utf-8")
     except OSError as exc:
         raise PlanError(f"cannot read plan: {exc.strerror}", path=str(p), code="PL100") from None
+    except UnicodeDecodeError as exc:
+        raise PlanError(f"not UTF-8 text: {exc.reason}", path=str(p), code="PL100") from None
     operators = getattr(kb, "operators", None) if kb is not None else None
     return parse_plan(text, path=str(p), operators=operators)

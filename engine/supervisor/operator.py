@@ -150,6 +150,8 @@ class ScriptedOperator:
         except OSError as exc:
             raise OperatorAnswersError(f"cannot read operator answers: {exc.strerror}",
                                        path=str(p), code="OP100") from None
+        except UnicodeDecodeError as exc:
+            raise OperatorAnswersError(f"not UTF-8 text: {exc.reason}", path=str(p), code="OP100") from None
         return cls.parse(text, path=str(p), kb=kb)
 
     @classmethod
