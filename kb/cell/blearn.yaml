@@ -57,3 +57,9 @@ frames:
   jig_1: {is_a: jig, located_in: fixture_1}
 
   home: {is_a: named_position, value: [0.30, 0.0, 0.40, 0.0]}
+  above_feeder_1: {is_a: named_position, value: [0.40, 0.30, 0.34, 0.0], doc: start of approach-grasp}
+  grasp_feeder_1: {is_a: named_position, value: [0.40, 0.30, 0.24, 0.0], doc: finger tips 1 cm above the feeder top}
+  transfer_start: {is_a: named_position, value: [0.40, 0.30, 0.36, 0.0], doc: start of transfer (safe height)}
+  transfer_end: {is_a: named_position, value: [0.55, 0.0, 0.36, 0.0], doc: end of transfer, above the fixture}
+  above_fixture_1: {is_a: named_position, value: [0.55, 0.0, 0.333, 0.0], doc: start of approach-ungrasp}
+  ungrasp_fixture_1: {is_a: named_position, value: [0.55, 0.0, 0.233, 0.0], doc: part 3 mm above the jig floor}

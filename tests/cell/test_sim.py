@@ -127,3 +127,13 @@ def test_tool_exchange(sim):
     assert read("tool-in-place", "tool-place-1") is True and read("tool-in-place", "tool-place-3") is False
     sim.reset()
     assert read("tool-attached") == "gripper-1"
+
+
+def test_named_positions_of_the_model_are_the_simulated_cell_s(sim):
+    from cell.model import load_cell_model
+    from cell.sim.training import APPROACH_HEIGHT, _grasp_mount_z
+
+    fs = load_cell_model()
+    assert fs.get("ungrasp_fixture_1", "value")[2] == pytest.approx(_ungrasp_mount_z(), abs=1e-3)
+    assert fs.get("grasp_feeder_1", "value")[2] == pytest.approx(_grasp_mount_z(), abs=1e-3)
+    assert fs.get("above_fixture_1", "value")[2] == pytest.approx(_ungrasp_mount_z() + APPROACH_HEIGHT, abs=1e-3)
