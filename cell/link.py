@@ -59,6 +59,7 @@ class RequestServer:
 
     name = "server"
     default_timeout = 2.0
+    enforce_elapsed = True   # an answer that took longer than the timeout is refused
 
     def __init__(self) -> None:
         self.faults = LinkFaults()
@@ -90,7 +91,7 @@ class RequestServer:
             time.sleep(self.faults.delay_s)
         answer = handler(**params)
         elapsed = time.monotonic() - start
-        if elapsed > timeout:
+        if self.enforce_elapsed and elapsed > timeout:
             # the answer came, but too late to be used: the client has given up
             self.last_status = "timeout"
             raise ControllerTimeout(f"{self.name} answered {service} after {elapsed:.3f} s "

@@ -23,6 +23,7 @@ from __future__ import annotations
 
 import logging
 import math
+import time
 from dataclasses import dataclass, field
 from importlib import resources
 from pathlib import Path
@@ -222,6 +223,10 @@ class SimCell:
         self.server = OperationalServer(self)
         self.monitor = LowLevelMonitor(self)
         self.server.monitor = self.monitor
+        if gui:
+            # paced to real time, a move's wall time is its duration, not the
+            # controller's latency: only the simulated link faults time out
+            self.server.enforce_elapsed = self.monitor.enforce_elapsed = False
         self.provocation = None
         self.last_truth: dict[str, Any] = {}
         self._state = p.saveState(physicsClientId=self.client)
@@ -427,6 +432,8 @@ class SimCell:
     def step(self, n: int = 1) -> None:
         for _ in range(n):
             self._p(p.stepSimulation)
+            if self.gui:
+                time.sleep(self.dt)  # real time, so that a person can follow
 
     # -- grasping -----------------------------------------------------------------
     def grasp(self, body: int | None = None, max_force: float = 250.0) -> None:
