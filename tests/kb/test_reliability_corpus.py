@@ -61,7 +61,7 @@ def test_corpus_covers_the_issue():
     for needed in ("yaml-syntax", "yaml-duplicate-key", "taxonomy-schema", "taxonomy-unknown-parent",
                    "taxonomy-cycle", "causal-unknown-node", "operators-unknown-strategy", "clp-unbalanced",
                    "clp-unknown-template", "clp-unknown-slot", "clp-unsafe", "yaml-alias-bomb",
-                   "yaml-deep-nesting"):
+                   "yaml-deep-nesting", "domain-unknown-top-level", "domain-label-map"):
         assert needed in names
 
 

@@ -1,0 +1,3 @@
+# expect: CM101 3
+servers: []
+frames: [robot, gripper]

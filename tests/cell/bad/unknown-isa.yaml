@@ -1,0 +1,5 @@
+# expect: CM110 5
+servers: [operational_server]
+frames:
+  scara:
+    is_a: robt

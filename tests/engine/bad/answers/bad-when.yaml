@@ -1,0 +1,4 @@
+# expect: OP102 3
+answers:
+  - when: {operaton: transfer}
+    decline: true

@@ -1,0 +1,4 @@
+# expect: OP103 4
+answers:
+  - when: {kind: clear}
+    confirm: maybe

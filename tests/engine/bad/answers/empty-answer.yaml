@@ -1,0 +1,3 @@
+# expect: OP101 3
+answers:
+  - when: {node: transfer}

@@ -1,0 +1,2 @@
+# expect: OP101 2
+answers: {classification: [execution-failure]}

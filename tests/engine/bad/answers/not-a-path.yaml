@@ -1,0 +1,3 @@
+# expect: OP111 3
+answers:
+  - classification: [system-fault, collision]

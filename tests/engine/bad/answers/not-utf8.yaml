@@ -1,0 +1,3 @@
+# expect: OP100 -
+answers:
+  - classification: ["café"]

@@ -1,0 +1,3 @@
+# expect: OP110 3
+answers:
+  - classification: [execution-failure, deviation-detected, colision]

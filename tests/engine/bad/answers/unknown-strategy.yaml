@@ -1,0 +1,4 @@
+# expect: OP112 4
+answers:
+  - classification: [execution-failure, deviation-detected, collision]
+    recovery: pray

@@ -1,0 +1,3 @@
+# expect: PL101 2
+plan: p
+description: no root node

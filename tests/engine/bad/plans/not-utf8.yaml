@@ -1,0 +1,2 @@
+# expect: PL100 -
+plan: "café"
