@@ -116,7 +116,10 @@ def label_episode(sim, operation: str, provocation, motion_dir: np.ndarray, *, h
         if body == "arm":
             attrs["affected_body"] = "tool"
         scale = sim.tips_below_mount() / 0.13
-        palm_centre = np.array([0.0, 0.0, -0.03]) * scale
+        # contact points are in the tool's centre-of-mass frame (PyBullet's base
+        # frame), which sits 3 cm (scaled) below the mount point, at the palm's centre
+        com = np.array([0.0, 0.0, -0.03]) * scale
+        palm_centre = np.array([0.0, 0.0, -0.03]) * scale - com
         palm_half = np.array([0.03, 0.05, 0.03]) * scale
         if attrs["affected_body"] in ("tool", "tool_tubes"):
             region = _region(local, palm_centre, palm_half)
@@ -129,7 +132,7 @@ def label_episode(sim, operation: str, provocation, motion_dir: np.ndarray, *, h
             total = left + right
             attrs["fingers_region"] = "both" if min(left, right) > 0.25 * total else ("left" if left > right else "right")
         else:
-            part_centre = np.array([0.0, 0.0, -sim.tips_below_mount() - PART_BELOW_TIPS + PART_HALF[2]])
+            part_centre = np.array([0.0, 0.0, -sim.tips_below_mount() - PART_BELOW_TIPS + PART_HALF[2]]) - com
             attrs["part_region"] = _region(local, part_centre, np.array(PART_HALF))
         if object_attrs:
             attrs.update(object_attrs)

@@ -98,7 +98,7 @@ class Provocation:
         motion = pick("motion", _CHOICES["motion"])
         holding = operation != "approach-grasp"
         bodies = ("part", "part", "tool", "fingers", "tool_tubes") if holding else ("tool", "fingers", "fingers", "tool_tubes")
-        body = pick("body", bodies)
+        body = self.body if self.body else (None if motion == "still" else pick("body", bodies))
         if motion == "still":
             side = self.side or "bottom" if operation != "transfer" else (self.side or "front")
         else:

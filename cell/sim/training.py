@@ -135,8 +135,13 @@ def _arm_object(sim: SimCell, prov: Provocation, steps: list[list[float]], holdi
     if prov.motion == "still":
         # a still object is met by the face leading the motion
         direction = _motion_dir(steps)
-        if prov.body is None or body == "tool_tubes":
-            body = "part" if holding else "fingers"
+        if holding and sim_motion_vertical(steps):
+            body = "part"           # the part leads a downward move: nothing else can meet a still object
+        elif holding and body not in ("part", "tool", "fingers"):
+            body = ("part", "tool", "fingers")[int(rng.integers(3))]
+        elif not holding and body not in ("fingers", "tool"):
+            # under a finger, or in the gap between them, under the palm's bottom
+            body = "fingers" if rng.random() < 0.6 else "tool"
         face, side = _leading_face(sim, steps[i_hit], body, direction, tool_scale)
         normal = direction          # the outward normal of the leading face
         velocity = np.zeros(3)
