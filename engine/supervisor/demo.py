@@ -178,9 +178,7 @@ def run_demo(seed: int = 0, out: str | Path = "cellsup-demo", *, fault: str = "f
         with Journal(out / "journal.db") as journal:
             for title, provs, faults in scenarios:
                 say(f"supervised run: {title}")
-                harness.arm([(k, n) for k, n, _ in provs], faults)
-                for armed, (_, _, params) in zip(harness.provocations, provs):
-                    armed.params = dict(params)
+                harness.arm(provs, faults)
                 harness.reset(plan)
 
                 def account(kind: str, text: str, data: dict) -> None:

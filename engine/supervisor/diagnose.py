@@ -124,7 +124,7 @@ class Diagnoser:
     """
 
     def __init__(self, kb: Any, engine: Any, *, feature_extractor: Any = None, graph: Any = None,
-                 min_support: float = 3.0, max_causes: int = 5, confirm_sigma: float = 1.0) -> None:
+                 min_support: float = 3.0, max_causes: int = 5, confirm_sigma: float = 2.0) -> None:
         self.confirm_sigma = float(confirm_sigma)
         self.kb = kb
         self.engine = engine
@@ -146,22 +146,28 @@ class Diagnoser:
         return FeatureExtractor()
 
     def _levels(self, symptom: Any, path: list[str], also: list[str]) -> list[str]:
-        """Readable diagnoses from the least to the most detailed."""
+        """Readable diagnoses from the least to the most detailed: how it was detected
+        ("deviation detected" < "approach-ungrasp failure", or "discrete check failed" <
+        "intended effect not achieved"), then what it is, then what else holds."""
         tax = self.kb.taxonomy
         operation = symptom.operation if symptom is not None else None
-        sensory = symptom is None or symptom.kind in ("deviation", "fault")
-        levels = ["deviation detected"] if sensory else []
-        skip = {"deviation-detected"}
-        op_node = f"{operation}-failure" if operation else None
-        if path and path[0] == "execution-failure" and sensory:
-            levels.append(tax[op_node].title if op_node in tax else f"{operation} failure")
-            skip.add(op_node)
-        for name in path[1:] if path and path[0] == "execution-failure" else path:
-            if name not in skip:
-                levels.append(tax[name].title)
-        if also:
-            levels[-1] = levels[-1] + ", " + ", ".join(tax[a].title for a in also)
-        return levels or ["deviation detected"]
+        kind = symptom.kind if symptom is not None else "deviation"
+        title = lambda n: tax[n].title if n in tax else n.replace("-", " ")  # noqa: E731
+        if kind in ("deviation", "fault"):
+            levels = ["deviation detected"]
+            if path and path[0] == "execution-failure":
+                levels.append(title(f"{operation}-failure") if operation else "execution failure")
+        else:
+            levels = [title("discrete-check-failed"),
+                      title("precondition-not-met" if kind == "precondition" else "intended-effect-not-achieved")]
+        skip = set(self.DETECTION_NODES) | {f"{operation}-failure", "execution-failure"}
+        for name in path:
+            if name not in skip and title(name) not in levels:
+                levels.append(title(name))
+        extra = [title(a) for a in also if a not in skip]
+        if extra:
+            levels[-1] = levels[-1] + ", " + ", ".join(extra)
+        return levels
 
     def explain(self, failure: str, evidence: Mapping[str, str]) -> list[dict]:
         """Ranked causal chains for ``failure`` given sensor ``evidence``."""
@@ -173,6 +179,10 @@ class Diagnoser:
         return [chain_to_dict(c) for c in list(getattr(ex, "chains", []))[: self.max_causes]]
 
     # -- the diagnosis
+    #: Nodes that say how a failure was detected, not what it is.
+    DETECTION_NODES = ("deviation-detected", "discrete-check-failed", "precondition-not-met",
+                       "intended-effect-not-achieved")
+
     def _generic(self, name: str) -> bool:
         """A node that says only that something deviated (no classification behind it)."""
         tax = self.kb.taxonomy
@@ -277,7 +287,8 @@ class Diagnoser:
         elif specific:
             order = {"hand": 0, "operator": 1, "learned": 2}
             # Execution failures first (what happened), then the other families (why).
-            ranked = sorted(specific, key=lambda n: (tax[n].family != "execution-failure", -tax[n].level,
+            ranked = sorted(specific, key=lambda n: (tax[n].family != "execution-failure",
+                                                     n in self.DETECTION_NODES, -tax[n].level,
                                                      order.get(source_of.get(n, ""), 3), n))
             primary = ranked[0]
             also = [n for n in ranked[1:] if tax[n].family == "execution-failure"]

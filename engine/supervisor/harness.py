@@ -141,8 +141,10 @@ class SimHarness:
             if f.node is None:
                 self._inject(f)
 
-    def arm(self, provocations: list[tuple[str, str]] = (), faults: list[tuple[str, str | None]] = ()) -> None:
-        self.provocations = [_Armed(k, n) for k, n in provocations]
+    def arm(self, provocations: list[tuple] = (), faults: list[tuple[str, str | None]] = ()) -> None:
+        """What to provoke at which node: ``(kind, node)`` or ``(kind, node, params)``
+        (params as for ``cell.sim.provoke.Provocation``); faults ``(kind, node or None)``."""
+        self.provocations = [_Armed(p[0], p[1], params=dict(p[2]) if len(p) > 2 else {}) for p in provocations]
         self.faults = [_Armed(k, n or "") for k, n in faults]
         for f in self.faults:
             f.node = f.node or None  # type: ignore[assignment]

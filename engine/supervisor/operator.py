@@ -271,9 +271,14 @@ class ScriptedOperator:
 
 
 def _s(node: yaml.Node) -> Any:
-    if isinstance(node, yaml.ScalarNode):
-        return yaml.safe_load(yaml.serialize(node))
-    return None
+    # Construct the value straight from the node: re-serialising it and loading
+    # the text again fails on an empty value ("confirm:").
+    if not isinstance(node, yaml.ScalarNode):
+        return None
+    try:
+        return yaml.constructor.SafeConstructor().construct_object(node)
+    except yaml.YAMLError:  # an unknown tag such as !!python/...: keep the text
+        return node.value
 
 
 # ---------------------------------------------------------------- interactive

@@ -81,7 +81,13 @@ class Trainer:
                 log.warning("operation %s: %d nominal trace(s), need 2 for a band", op, len(traces))
                 continue
             n = min(len(t) for t in traces)
-            self.bands[op] = NominalBand.fit(np.stack([np.asarray(t, dtype=float)[:n] for t in traces]), k=self.k)
+            band = NominalBand.fit(np.stack([np.asarray(t, dtype=float)[:n] for t in traces]), k=self.k)
+            # With a handful of runs the standard deviation of one sample is itself noisy (from
+            # 8 runs it ranges over a factor 4 for a stationary noise): each channel's std is
+            # floored at its median over the samples, so one lucky sample is not a tight spot.
+            floor = np.median(band.std, axis=0)
+            self.bands[op] = NominalBand(band.mean, np.maximum(band.std, floor[None, :]), band.k,
+                                         band.channels, band.n_runs)
         return dict(self.bands)
 
     # ------------------------------------------------------------------ examples

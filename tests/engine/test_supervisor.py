@@ -1,0 +1,174 @@
+"""The supervisor on the real KB, the real CLIPS engine and the simulated cell (PyBullet DIRECT).
+
+Each test supervises the Pick-and-Place of Fig. 17 with something provoked in
+the cell and checks what an engineer relies on: the failure is detected at
+the node where it happened, classified at the taxonomy level the evidence
+supports, explained, and recovered with a strategy the KB allows for it (or
+escalated up the plan to the operator), with the journal telling the story.
+"""
+from __future__ import annotations
+
+import subprocess
+import sys
+
+import pytest
+
+from engine.clips_engine import Engine
+from engine.journal import Journal, explain_event
+from engine.plans import load_plan
+from engine.supervisor.demo import builtin_plan_path
+from engine.supervisor.dispatch import Supervisor
+from engine.supervisor.harness import SimHarness
+from engine.supervisor.operator import ScriptedOperator
+from engine.supervisor.train import Trainer
+from kb.loader import load_kb
+
+CLEAR_ANSWERS = """\
+answers:
+  - {when: {kind: clear}, confirm: true}
+  - {when: {kind: clear}, confirm: true}
+  - {when: {kind: clear}, confirm: true}
+"""
+
+
+@pytest.fixture(scope="module")
+def kb():
+    return load_kb()
+
+
+@pytest.fixture(scope="module")
+def plan(kb):
+    return load_plan(builtin_plan_path(), kb=kb)
+
+
+@pytest.fixture(scope="module")
+def cell():
+    with SimHarness(seed=5) as h:
+        yield h
+
+
+@pytest.fixture(scope="module")
+def bands(kb, plan, cell):
+    """Nominal training: the plan run 8 times without bands, each motion's traces -> its band."""
+    engine = Engine(kb)
+    traces = cell.nominal_traces(
+        plan, lambda: Supervisor(kb, engine, port=cell.new_port(plan), before_node=cell.before_node), 8)
+    return Trainer(kb, engine, None, ".", k=6.0).fit_bands(traces)
+
+
+def _run(kb, plan, cell, bands, tmp_path, *, provoke=(), faults=(), operator=None, engine=None):
+    engine = engine or Engine(kb)
+    cell.arm(list(provoke), list(faults))
+    cell.reset(plan)
+    journal = Journal(tmp_path / "journal.db")
+    sup = Supervisor(kb, engine, journal=journal, port=cell.new_port(plan), before_node=cell.before_node,
+                     bands=bands, operator=operator, seed=5)
+    report = sup.run_plan(plan)
+    journal.close()
+    return report, tmp_path / "journal.db"
+
+
+def test_bands_cover_every_monitored_motion_of_the_plan(kb, plan, bands):
+    profiles = {kb.operators[n.operator].profile for n in plan.walk() if n.is_primitive} - {None}
+    assert profiles <= set(bands)
+    for band in bands.values():
+        assert band.n_runs >= 8 and (band.high > band.low).all()
+
+
+def test_plan_runs_clean_without_provoked_errors(kb, plan, cell, bands, tmp_path):
+    report, path = _run(kb, plan, cell, bands, tmp_path)
+    # a deviation diagnosis does not confirm (sensor noise just past the band) may happen;
+    # nothing else may: no failure is recovered, escalated or asked about
+    assert report.status in ("succeeded", "recovered")
+    assert all(f.outcome == "not-confirmed" for f in report.failures), [f.to_dict() for f in report.failures]
+    assert set(report.states.values()) <= {"succeeded", "recovered"}
+    assert report.states["pick-and-place"] in ("succeeded", "recovered")
+    with Journal(path) as j:
+        kinds = [e["kind"] for e in j.events()]
+    assert kinds.count("node-dispatched") >= sum(1 for _ in plan.walk())
+    assert "replan-request" not in kinds and "operator-question" not in kinds
+    # the concurrent stage: the feeder presents the next part while the robot transfers
+    assert report.states["feed-next-part"] == "succeeded"
+
+
+def test_part_slipping_in_transfer_is_part_lost_and_repicked(kb, plan, cell, bands, tmp_path):
+    report, path = _run(kb, plan, cell, bands, tmp_path, provoke=[("slippage", "transfer")])
+    real = [f for f in report.failures if f.outcome != "not-confirmed"]
+    assert real, "the slip was not detected"
+    f = real[0]
+    assert f.node == "transfer"
+    # the gripper closed on nothing while the world model held the part: a hand rule says part lost
+    assert f.diagnosis["failure"] == "part-lost" and f.diagnosis["source"] == "hand"
+    assert f.diagnosis["levels"][0] == "deviation detected" or f.kind == "effect"
+    # the KB's recovery for a lost part, run as a supervised sub-plan, then the place starts over
+    assert f.recoveries[0]["strategy"] == "repick-from-feeder"
+    assert f.outcome == "recovered" and report.status == "recovered"
+    assert report.states["pick-and-place"] in ("succeeded", "recovered")
+    with Journal(path) as j:
+        assert any(e["kind"] == "restart" for e in j.events())
+
+
+def test_stopped_object_in_approach_is_detected_classified_and_cleared(kb, plan, cell, bands, tmp_path):
+    # No learned rules: the evidence supports only "approach-ungrasp failure"; the operator
+    # (an answers file) classifies it and, when asked by retract-ask-operator, clears the cell.
+    answers = ScriptedOperator.parse("""
+answers:
+  - when: {kind: classify}
+    classification: [obstruction]
+    explanation: unexpected-stopped-object
+  - {when: {kind: clear}, confirm: true}
+""", kb=kb)
+    report, path = _run(kb, plan, cell, bands, tmp_path, operator=answers,
+                        provoke=[("object-still", "approach-ungrasp",
+                                  {"size": "large", "hardness": "hard", "weight": "high"})])
+    real = [f for f in report.failures if f.outcome != "not-confirmed"]
+    assert real and real[0].node == "approach-ungrasp"
+    f = real[0]
+    assert f.kind == "deviation" and f.detection.get("sample") is not None
+    assert f.diagnosis["family"] == "execution-failure"
+    strategies = {r["strategy"] for r in f.recoveries}
+    allowed = set(kb.operators["approach-ungrasp"].recovery)
+    assert strategies and strategies <= allowed
+    assert f.outcome in ("recovered", "escalated")
+    if f.operator and f.operator.get("classification"):
+        assert f.diagnosis["source"] == "operator"
+
+
+def test_system_fault_is_not_a_collision_and_escalates_to_the_top(kb, plan, cell, bands, tmp_path):
+    report, path = _run(kb, plan, cell, bands, tmp_path, faults=[("ft-dropout", "approach-ungrasp")])
+    assert report.status == "escalated"
+    f = [f for f in report.failures if f.outcome == "escalated"][0]
+    assert f.escalated_from == "approach-ungrasp"
+    assert f.diagnosis["family"] == "system-fault"
+    assert f.diagnosis["failure"] == "ft-dropout"
+    assert not any("collision" in level for level in f.diagnosis["levels"])
+    # the failure climbed the plan: primitive -> operation -> task -> the operator
+    with Journal(path) as j:
+        ev = j.events()
+    climbed = [e["node"] for e in ev if e["kind"] == "escalated"]
+    assert climbed == ["place", "pick-and-place"]
+    assert [e["kind"] for e in ev].count("replan-request") == 1
+    assert report.escalation["request"] == "replan-or-reschedule"
+    # every node above the failed one is escalated; the nominal plan itself is unchanged
+    assert report.states["approach-ungrasp"] == report.states["place"] == "escalated"
+    assert [n.id for n in plan.walk()] == [n.id for n in load_plan(builtin_plan_path(), kb=kb).walk()]
+
+
+def test_controller_not_answering_is_a_controller_fault(kb, plan, cell, bands, tmp_path):
+    report, _ = _run(kb, plan, cell, bands, tmp_path, faults=[("controller-not-answering", "transfer")])
+    f = report.failures[-1]
+    assert f.diagnosis["failure"] in ("controller-not-answering", "connection-lost"), [x.to_dict() for x in report.failures]
+    assert f.diagnosis["family"] == "system-fault" and report.status == "escalated"
+
+
+def test_journal_answers_explain_event_on_the_command_line(kb, plan, cell, bands, tmp_path):
+    report, path = _run(kb, plan, cell, bands, tmp_path, provoke=[("slippage", "transfer")])
+    f = [f for f in report.failures if f.outcome != "not-confirmed"][0]
+    ex = explain_event(path, f.event)
+    assert ex["diagnosis"]["failure"] == "part-lost"
+    assert any(c["rule"] == "diag-part-lost" for c in ex["classification"])
+    assert ex["recovery"][0]["strategy"] == "repick-from-feeder"
+    r = subprocess.run([sys.executable, "-m", "engine", "explain", "--event", str(f.event), "--journal", str(path)],
+                       capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+    assert "part lost" in r.stdout and "repick-from-feeder" in r.stdout and "diag-part-lost" in r.stdout
