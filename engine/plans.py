@@ -192,7 +192,14 @@ class _Ctx:
 
 
 def _scalar(node: yaml.Node) -> Any:
-    return yaml.safe_load(yaml.serialize(node)) if isinstance(node, yaml.ScalarNode) else None
+    # Construct the value straight from the node: re-serialising it and loading
+    # the text again fails on an empty value ("key:") and costs a parse per scalar.
+    if not isinstance(node, yaml.ScalarNode):
+        return None
+    try:
+        return yaml.constructor.SafeConstructor().construct_object(node)
+    except yaml.YAMLError:  # an unknown tag such as !!python/...: keep the text
+        return node.value
 
 
 def _pairs(ctx: _Ctx, node: yaml.Node, what: str, allowed: set[str]) -> dict[str, tuple[yaml.Node, yaml.Node]] | None:
