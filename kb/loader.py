@@ -139,7 +139,8 @@ def read_sensors(path: Path | None, chk: Checker) -> dict[str, list[str]]:
     if path is None:
         return {}
     doc = _load(path, chk)
-    if doc is None or not chk.mapping(doc, required=("sensors",), what="sensors file"):
+    if doc is None or not chk.mapping(doc, required=("sensors",), what="sensors file") \
+            or "sensors" not in doc:
         return {}
     out: dict[str, list[str]] = {}
     snode = doc["sensors"]
@@ -187,7 +188,8 @@ def read_taxonomy(path: Path, chk: Checker, *, domains: dict[str, DomainSpec] | 
     so that references to them do not cascade into more diagnostics.
     """
     doc = _load(path, chk)
-    if doc is None or not chk.mapping(doc, required=("nodes",), what="taxonomy file"):
+    if doc is None or not chk.mapping(doc, required=("nodes",), what="taxonomy file") \
+            or "nodes" not in doc:
         return Taxonomy([])
     nodes_node = doc["nodes"]
     if not chk.mapping(nodes_node, what="taxonomy nodes", open_keys=True):
@@ -339,7 +341,8 @@ def _read_evidence(node: Node, chk: Checker, what: str, sensors: dict[str, list[
 def read_causal(path: Path, chk: Checker, taxonomy: Taxonomy, sensors: dict[str, list[str]]) -> list[CausalLink]:
     """``causal.yaml``: links between existing taxonomy nodes with valid evidence."""
     doc = _load(path, chk)
-    if doc is None or not chk.mapping(doc, required=("links",), what="causal file"):
+    if doc is None or not chk.mapping(doc, required=("links",), what="causal file") \
+            or "links" not in doc:
         return []
     links: list[CausalLink] = []
     seen: dict[tuple[str, str], int] = {}
@@ -447,7 +450,7 @@ def read_operators(path: Path, chk: Checker, taxonomy: Taxonomy, sensors: dict[s
     """``operators.yaml``: strategies and operators, with their cross-references."""
     doc = _load(path, chk)
     if doc is None or not chk.mapping(doc, required=("operators",), optional=("strategies",),
-                                      what="operators file"):
+                                      what="operators file") or "operators" not in doc:
         return {}, {}
     strategies: dict[str, RecoveryStrategy] = {}
     step_refs: list[tuple[str, Node]] = []
