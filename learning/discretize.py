@@ -277,7 +277,11 @@ def _cut_matrix_from_intervals(lo: np.ndarray, hi: np.ndarray) -> np.ndarray:
     if point.any():
         span = np.nanmax(hi, axis=1, initial=-np.inf) - np.nanmin(lo, axis=1, initial=np.inf)
         scale = np.where(span > 0, span, np.maximum(1.0, np.nanmax(np.abs(lo), axis=1, initial=0.0)))
-        delta = 1e-9 * scale[:, None]
+        # never wider than a quarter of the closest two distinct ends: widening keeps their order
+        e = np.sort(np.concatenate([lo, hi], axis=1), axis=1)
+        d = np.diff(e, axis=1)
+        gap = np.min(np.where(d > 0, d, np.inf), axis=1, initial=np.inf)
+        delta = np.minimum(1e-9 * scale, gap / 4.0)[:, None]
         lo = np.where(point, lo - delta, lo)
         hi = np.where(point, hi + delta, hi)
     # absent classes: an empty interval far away that covers no piece
