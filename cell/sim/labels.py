@@ -151,6 +151,11 @@ def label_episode(sim, operation: str, provocation, motion_dir: np.ndarray, *, h
             attrs["part_status"] = "moved" if (d > 0.003 or ang > 0.05) else "ok"
         if exception == "slippage" and attrs["part_status"] != "ok" and "failure_type" not in attrs:
             pass
+    if operation == "transfer":
+        # the Transfer domain has no tubes and no bottom sub-regions: the tubes are part of the tool
+        if attrs.get("affected_body") == "tool_tubes":
+            attrs["affected_body"] = "tool"
+        attrs.pop("bottom_subregion", None)
     # flat label and the paper's seven classes
     ftype = attrs.get("failure_type")
     if operation == "approach-ungrasp" and ftype is not None:

@@ -158,6 +158,23 @@ def _check_train_args(args):
                                  path="--nominal-share", code="CT103")
 
 
+def _domain_attributes(operation: str) -> dict[str, list[str]] | None:
+    """The classification attributes of the operation's learning domain (``kb/domains``)."""
+    import kb
+
+    for spec in kb.load_kb().domains.values():
+        if getattr(spec, "operation", spec.name) == operation:
+            return {a: list(v) for a, v in spec.attributes.items()}
+    return None
+
+
+def _in_domain(labels: dict[str, str], domain: dict[str, list[str]] | None) -> dict[str, str]:
+    """The labels the learners of the domain know (all labels go to ``meta["ground_truth"]``)."""
+    if domain is None:
+        return dict(labels)
+    return {a: v for a, v in labels.items() if v in domain.get(a, ())}
+
+
 def _progress(done: int, total: int, failures: int, start: float) -> None:
     width = 30
     fill = int(width * done / total)
@@ -183,6 +200,7 @@ def run_train(args) -> int:
     if not usable:
         raise TrainArgumentError(f"none of --provoke {' '.join(kinds)} applies to {args.operation}",
                                  path="--provoke", code="CT102")
+    domain = _domain_attributes(args.operation)
     counts: Counter[str] = Counter()
     provoked = 0
     start = time.perf_counter()
@@ -196,7 +214,8 @@ def run_train(args) -> int:
             meta = dict(ep.meta)
             meta.update({"provocation": ep.provocation, "deviation": ep.deviation, "window_start": ep.window_start,
                          "episode": i})
-            store.add(Example(operation=args.operation, label=ep.label, attributes=dict(ep.labels),
+            meta["ground_truth"] = dict(ep.labels)
+            store.add(Example(operation=args.operation, label=ep.label, attributes=_in_domain(ep.labels, domain),
                               window=np.asarray(ep.window), trace=np.asarray(ep.trace), source="sim",
                               seed=args.seed, meta=json.loads(json.dumps(meta, default=str))))
             if show:

@@ -51,6 +51,9 @@ def test_train_appends_each_episode_to_the_store(tmp_path, capsys):
         assert ex.window.shape == (15, 6) and ex.trace.shape[1] == 6 and ex.source == "sim"
         assert ex.label in ("normal", "collision", "obstruction")
         assert ex.attributes["behavior"] in ("normal", "failure")
+        # the store holds the attributes of the approach-ungrasp domain (Table II); all labels in meta
+        assert set(ex.attributes) <= {"behavior", "part_status", "failure_type", "collision_type"}
+        assert set(ex.meta["ground_truth"]) >= set(ex.attributes)
         counts[ex.label] = counts.get(ex.label, 0) + 1
     for label, n in counts.items():
         assert f"  {label:<16} {n}" in captured.out
