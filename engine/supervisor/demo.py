@@ -42,10 +42,10 @@ SCENARIOS: list[tuple[str, list[tuple[str, str, dict]], list[tuple[str, str | No
      [("object-still", "approach-ungrasp", {"size": "large", "hardness": "hard", "weight": "high"})], []),
     ("part slips out of the fingers during the transfer", [("slippage", "transfer", {})], []),
     ("moving object hits the gripper during the transfer",
-     [("object-moving", "transfer", {"size": "large", "hardness": "hard", "weight": "high", "body": "tool",
-                                     "side": "left", "speed": 0.4, "at": 0.5})], []),
+     [("object-moving", "transfer", {"size": "large", "hardness": "soft", "weight": "low", "body": "tool",
+                                     "side": "right", "speed": 0.3, "at": 0.5})], []),
     ("object in the way of the approach to grasp",
-     [("object-still", "approach-grasp", {"size": "small", "hardness": "soft", "weight": "low"})], []),
+     [("object-still", "approach-grasp", {"size": "large", "hardness": "soft", "weight": "high"})], []),
 ]
 
 #: The demo's operator: clears the cell when asked; classifies what the rules cannot.
@@ -185,6 +185,7 @@ def run_demo(seed: int = 0, out: str | Path = "cellsup-demo", *, fault: str = "f
                     if kind not in ("dispatch", "done", "concurrent", "run"):
                         say("    " + text.strip())
 
+                operator = ScriptedOperator.parse(DEMO_ANSWERS, path=str(out / "operator-answers.yaml"), kb=kb)
                 sup = Supervisor(kb, engine, journal=journal, port=harness.new_port(plan),
                                  before_node=harness.before_node, bands=bands, operator=operator,
                                  trainer=trainer, seed=seed, observer=account)
@@ -202,8 +203,9 @@ def run_demo(seed: int = 0, out: str | Path = "cellsup-demo", *, fault: str = "f
         t = time.perf_counter()
         plots = []
         plots.append(str(_plot_bands(bands, traces, out / "plots" / "nominal-bands.png")))
-        for f in report["failures"]:
-            if f.get("kind") == "deviation":
+        shown = [f for f in report["failures"] if f.get("kind") == "deviation" and f["outcome"] != "not-confirmed"]
+        for f in shown[:6]:
+            if True:
                 try:
                     plots.append(str(plot_event(out / "journal.db", f["event"],
                                                 out / "plots" / f"failure-event-{f['event']}.png")))

@@ -170,6 +170,7 @@ class Supervisor:
         self._relearned: list[dict] = []
         self.traces: list[tuple[str, np.ndarray]] = []   # (profile, trace) of each nominal motion
         self._restarts: dict[str, int] = {}
+        self._after_restart: set[str] = set()
 
     # ------------------------------------------------------------------ helpers
     def _say(self, kind: str, text: str, **data: Any) -> None:
@@ -210,6 +211,7 @@ class Supervisor:
             self._run = self.journal.start_run(plan.name, seed=self.seed, path=plan.path)
         self.world.reset()
         self._restarts = {}
+        self._after_restart = set()
         self._n_episodes = 0
         self._n_questions = 0
         self.world.add(plan.initial_state)
@@ -256,10 +258,12 @@ class Supervisor:
             # A composite resumed after a recovery is past its preconditions; a recovery
             # step is a reflexive action from a failure state the STRIPS model does not
             # describe, so only its intended effects are confirmed.
-            symptom = self._check(node, op, "before") if not (resume or recovery) else None
+            fresh_start = node.id in self._after_restart
+            self._after_restart.discard(node.id)
+            symptom = self._check(node, op, "before") if not (resume or recovery or fresh_start) else None
             if symptom is None:
                 if node.is_primitive:
-                    symptom = self._execute(node, op, attempt, recovery)
+                    symptom = self._execute(node, op, attempt, recovery or fresh_start)
                 else:
                     try:
                         resume = self._children(node, depth, resume, recovery)
@@ -323,6 +327,12 @@ class Supervisor:
             try:
                 self._stage(node, stage, i, depth, recovery)
             except _Restart as rs:
+                # The recovery re-established the start of this operation elsewhere (a part
+                # picked anew): the first motion again starts from there, not from the nominal
+                # start its preconditions and band describe.
+                first = next((n for n in stages[0][0].walk() if n.is_primitive), None)
+                if first is not None:
+                    self._after_restart.add(first.id)
                 self._say("restart", f"{'  ' * depth}{node.id}: starting over after {rs.strategy} at {rs.node.id}",
                           node=node.id)
                 self._rec("restart", node, strategy=rs.strategy, from_node=rs.node.id)

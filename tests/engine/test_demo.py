@@ -1,0 +1,60 @@
+"""`cellsup demo` end to end with a small episode count: what a new user sees after the README's command."""
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+from engine.clips_engine import Engine
+from engine.journal import explain_event
+from engine.supervisor.demo import builtin_plan_path
+from kb.loader import load_kb
+
+ROOT = Path(__file__).resolve().parents[2]
+
+
+def test_demo_end_to_end_small(tmp_path):
+    out = tmp_path / "demo"
+    r = subprocess.run([sys.executable, "-m", "engine", "demo", "--episodes", "8", "--nominal-runs", "3",
+                        "--seed", "0", "--out", str(out)], capture_output=True, text=True, timeout=300)
+    assert r.returncode == 0, r.stderr[-3000:]
+    assert "Traceback" not in r.stderr
+    # progress went to stderr as it worked, the summary to stdout
+    for stage in ("nominal training", "provoked-error training", "learned approach-ungrasp", "supervised run"):
+        assert stage in r.stderr
+    assert "cellsup explain --event" in r.stdout
+
+    report = json.loads((out / "report.json").read_text())
+    failures = report["failures"]
+    real = [f for f in failures if f["outcome"] != "not-confirmed"]
+    assert len({f["kind"] for f in real} | {f["family"] for f in real}) >= 3  # failures of different kinds
+    for f in real:
+        assert f["classification"] and f["classification"][0] in ("deviation detected", "discrete check failed")
+        assert f["outcome"] in ("recovered", "escalated")
+        assert "recoveries" in f and "explanation" in f
+    assert any(f["outcome"] == "recovered" for f in real)
+    # the system fault run: escalated to the top, called a system fault, never a collision
+    fault = [f for f in real if "system fault" in f["scenario"]]
+    assert fault and fault[-1]["family"] == "system-fault" and fault[-1]["outcome"] == "escalated"
+    assert not any("collision" in c for c in fault[-1]["classification"])
+
+    # the learned rules: one file per trained operation, loadable by the engine as they are
+    learned = sorted((out / "learned").glob("*.clp"))
+    assert [p.name for p in learned] == ["learned-approach-grasp.clp", "learned-approach-ungrasp.clp",
+                                         "learned-transfer.clp"]
+    kb = load_kb()
+    assert Engine(kb).check_files(list(kb.rule_files) + learned) == []
+    # plots: force profiles against bands, failure traces, the learned taxonomies
+    pngs = {p.name for p in (out / "plots").glob("*.png")}
+    assert "nominal-bands.png" in pngs and "learned-taxonomy-approach-ungrasp.png" in pngs
+    assert any(n.startswith("failure-event-") for n in pngs)
+    # and the journal answers why for every failure it reports
+    for f in real:
+        ex = explain_event(out / "journal.db", f["event"])
+        assert ex["diagnosis"] is not None and ex["episode"] == f["episode"]
+
+
+def test_packaged_demo_plan_is_the_example_plan():
+    for name in ("pick-and-place", "peg-in-hole"):
+        assert builtin_plan_path(name).read_text() == (ROOT / "examples" / "plans" / f"{name}.yaml").read_text()
