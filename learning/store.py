@@ -240,11 +240,16 @@ class ExampleStore:
             args = (operation,)
         out = []
         for r in self._conn.execute(sql + " ORDER BY id", args):
-            out.append(Example(
-                operation=r[1], label=r[2], attributes=json.loads(r[3] or "{}"),
-                window=_unpack(r[4], r[5]), trace=_unpack(r[6], r[7]), source=r[8] or "",
-                seed=r[9], meta=json.loads(r[10] or "{}"), id=r[0], created=r[11],
-            ))
+            try:
+                out.append(Example(
+                    operation=r[1], label=r[2], attributes=json.loads(r[3] or "{}"),
+                    window=_unpack(r[4], r[5]), trace=_unpack(r[6], r[7]), source=r[8] or "",
+                    seed=r[9], meta=json.loads(r[10] or "{}"), id=r[0], created=r[11],
+                ))
+            except (ValueError, TypeError) as exc:  # JSONDecodeError is a ValueError
+                # A row whose bytes or JSON do not match its shape: refuse it rather
+                # than hand the learner a misread example.
+                raise DataError(f"example {r[0]} is corrupt: {exc}", path=str(self.path), code="LD205") from None
         return out
 
     def dataset(self, operation: str | None = None) -> Dataset:
