@@ -133,6 +133,7 @@ class FramePort:
         self.monitor = monitor
         self.last_move: dict | None = None
         self._starts: dict[str, list[float]] = {}   # node id -> pose where its motion first started
+        self.last_trace: dict[str, np.ndarray] = {}  # node id -> trace of its last motion (GET_BEHAVIOR)
 
     # -- sensors
     def _llm(self, service: str, **params: Any) -> dict:
@@ -247,6 +248,7 @@ class FramePort:
                 pass
         self.last_move = ans
         trace = np.asarray(behavior.get("trace") or [], dtype=float).reshape(-1, 6)
+        self.last_trace[node.id] = trace
         dev = ans.get("deviation") if isinstance(ans, Mapping) else None
         status = ans.get("status") if isinstance(ans, Mapping) else "done"
         if dev is None and status == "error":

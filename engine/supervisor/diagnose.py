@@ -24,6 +24,7 @@ reason recorded.
 """
 from __future__ import annotations
 
+import copy
 import logging
 from dataclasses import dataclass, field
 from typing import Any, Mapping
@@ -126,6 +127,7 @@ class Diagnoser:
     def __init__(self, kb: Any, engine: Any, *, feature_extractor: Any = None, graph: Any = None,
                  min_support: float = 3.0, max_causes: int = 5, confirm_sigma: float = 2.0) -> None:
         self.confirm_sigma = float(confirm_sigma)
+        self._explained: dict[tuple, list[dict]] = {}
         self.kb = kb
         self.engine = engine
         self.graph = graph if graph is not None else CausalGraph.from_kb(kb)
@@ -170,13 +172,20 @@ class Diagnoser:
         return levels
 
     def explain(self, failure: str, evidence: Mapping[str, str]) -> list[dict]:
-        """Ranked causal chains for ``failure`` given sensor ``evidence``."""
-        try:
-            ex = explain(self.graph, failure, dict(evidence))
-        except Exception as exc:  # an explanation failing must not hide the diagnosis
-            log.warning("causal explanation of %s failed: %s", failure, exc)
-            return []
-        return [chain_to_dict(c) for c in list(getattr(ex, "chains", []))[: self.max_causes]]
+        """Ranked causal chains for ``failure`` given sensor ``evidence``.
+
+        The graph does not change while the supervisor runs, so an answer is kept
+        for the next failure with the same evidence (copies are handed out).
+        """
+        key = (failure, tuple(sorted((str(k), str(v)) for k, v in evidence.items())))
+        if key not in self._explained:
+            try:
+                ex = explain(self.graph, failure, dict(evidence))
+            except Exception as exc:  # an explanation failing must not hide the diagnosis
+                log.warning("causal explanation of %s failed: %s", failure, exc)
+                return []
+            self._explained[key] = [chain_to_dict(c) for c in list(getattr(ex, "chains", []))[: self.max_causes]]
+        return copy.deepcopy(self._explained[key])
 
     # -- the diagnosis
     #: Nodes that say how a failure was detected, not what it is.
