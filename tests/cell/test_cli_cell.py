@@ -76,3 +76,37 @@ def test_train_rejects_bad_arguments(tmp_path, capsys):
     assert main(["train", "transfer", "--episodes", "3", "--provoke", "missing-part", "--store", str(db)]) == 1
     assert "none of --provoke missing-part applies to transfer" in capsys.readouterr().err
     assert not db.exists()
+
+
+def test_a_killed_train_run_keeps_every_finished_episode(tmp_path):
+    import os
+    import signal
+    import subprocess
+    import sys
+    import time
+
+    from learning.store import ExampleStore
+
+    db = tmp_path / "killed.db"
+    proc = subprocess.Popen([sys.executable, "-m", "engine", "train", "approach-ungrasp", "--episodes", "2000",
+                             "--seed", "1", "--store", str(db)], stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    try:
+        deadline = time.monotonic() + 60
+        rows = 0
+        while time.monotonic() < deadline and rows < 5:
+            time.sleep(0.2)
+            if db.exists():
+                try:
+                    with sqlite3.connect(db) as conn:
+                        rows = conn.execute("SELECT COUNT(*) FROM examples").fetchone()[0]
+                except sqlite3.OperationalError:
+                    rows = 0
+        assert rows >= 5, "train wrote nothing in 60 s"
+    finally:
+        os.kill(proc.pid, signal.SIGKILL)
+        proc.wait()
+    with ExampleStore(db) as store:
+        examples = store.examples()
+    assert len(examples) >= 5
+    assert [ex.meta["episode"] for ex in examples] == list(range(len(examples)))   # none lost but the one in flight
+    assert all(ex.window.shape == (15, 6) for ex in examples)
