@@ -14,6 +14,8 @@ from __future__ import annotations
 
 import json
 import sys
+from dataclasses import replace
+from pathlib import Path
 
 __all__ = ["register", "run"]
 
@@ -36,7 +38,14 @@ def register(sub) -> None:
                    help="who answers the supervisor's questions: a prompt, or an answers file")
     p.add_argument("--journal", default=DEFAULT_JOURNAL, help=f"journal file (default {DEFAULT_JOURNAL})")
     p.add_argument("--rules", action="append", default=[], metavar="FILE.clp",
-                   help="extra (learned) rule files to load; repeatable")
+                   help="extra (learned) rule files to load, e.g. a demo's learned/*.clp; repeatable")
+    p.add_argument("--store", metavar="PATH.db",
+                   help="example store: the operator's classifications are added to it as examples")
+    p.add_argument("--relearn-after", type=int, default=3, metavar="N",
+                   help="with --store: re-learn an operation after N new operator examples and hot-load "
+                        "the rules (default 3; 0: never)")
+    p.add_argument("--learned-dir", default="learned", metavar="DIR",
+                   help="with --store: where re-learned rule files are written (default ./learned)")
     p.add_argument("--nominal-runs", type=int, default=8,
                    help="nominal training runs before supervising, for the bands (default 8; 0: no bands)")
     p.add_argument("--band-k", type=float, default=6.0, help="band half-width in standard deviations")
@@ -65,6 +74,10 @@ def run(args) -> int:
     faults = parse_targets(args.fault, plan, SimHarness.fault_kinds(), option="--fault", node_required=False)
     if args.nominal_runs == 1 or args.nominal_runs < 0:
         raise HarnessError("--nominal-runs is 0 (no bands) or at least 2", path="--nominal-runs", code="RN106")
+    if args.rules:
+        # A rule file given here replaces the KB's learned file of the same name.
+        names = {Path(r).name for r in args.rules}
+        kb = replace(kb, learned_files=[p for p in kb.learned_files if p.name not in names])
     engine = Engine(kb)
     if args.rules:
         engine.load_rules(args.rules, trust=args.trust)
@@ -84,11 +97,22 @@ def run(args) -> int:
             bands = trainer.fit_bands(traces)
         harness.arm(provokes, faults)
         harness.reset(plan)
-        with Journal(args.journal) as journal:
-            sup = Supervisor(kb, engine, journal=journal, port=harness.new_port(plan),
-                             before_node=harness.before_node, bands=bands, operator=operator,
-                             max_retries=args.max_retries, seed=args.seed, observer=account)
-            report = sup.run_plan(plan)
+        store = None
+        tutor = None
+        if args.store:
+            from learning.store import ExampleStore
+
+            store = ExampleStore(args.store)
+            tutor = Trainer(kb, engine, store, args.learned_dir, relearn_after=args.relearn_after, k=args.band_k)
+        try:
+            with Journal(args.journal) as journal:
+                sup = Supervisor(kb, engine, journal=journal, port=harness.new_port(plan),
+                                 before_node=harness.before_node, bands=bands, operator=operator, trainer=tutor,
+                                 max_retries=args.max_retries, seed=args.seed, observer=account)
+                report = sup.run_plan(plan)
+        finally:
+            if store is not None:
+                store.close()
     if args.json:
         print(json.dumps(report.to_dict(), indent=2, default=str))
     else:

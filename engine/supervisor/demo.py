@@ -22,6 +22,7 @@ from __future__ import annotations
 import json
 import logging
 import shutil
+from dataclasses import replace
 import time
 from importlib import resources
 from pathlib import Path
@@ -119,7 +120,8 @@ def run_demo(seed: int = 0, out: str | Path = "cellsup-demo", *, fault: str = "f
     shutil.rmtree(out / "learned", ignore_errors=True)
     (out / "plots").mkdir()
 
-    kb = load_kb()
+    # The demo trains from scratch: the KB's own learned rules (if any) are left out.
+    kb = replace(load_kb(), learned_files=[])
     engine = Engine(kb)
     plan = load_plan(builtin_plan_path(), kb=kb)
     (out / "operator-answers.yaml").write_text(DEMO_ANSWERS, encoding="utf-8")
