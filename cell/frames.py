@@ -132,13 +132,24 @@ class FrameSystem:
         self.servers: dict[str, Server] = {}
         self.declared_servers: set[str] = set()
         self.request_timeout = request_timeout
+        # where a slot is found depends only on the structure (is_a, relations,
+        # plain slot values), never on device values: lookups are cached until
+        # the structure changes (changed() is called by every structural write)
+        self._version = 0
+        self._lookups: dict[tuple[str, str], tuple[int, Resolution | None]] = {}
+
+    def changed(self) -> None:
+        """Forget cached lookups; call it after editing ``frames``/``relations`` directly."""
+        self._version += 1
 
     # -- building ---------------------------------------------------------------
     def add_frame(self, frame: Frame) -> None:
         self.frames[frame.name] = frame
+        self.changed()
 
     def add_relation(self, relation: Relation) -> None:
         """Declare ``relation`` (and its inverse, if it has one and is not declared)."""
+        self.changed()
         self.relations[relation.name] = relation
         if relation.name not in self.frames:
             self.add_frame(Frame(relation.name, is_a=[RELATION_ROOT]))
@@ -226,14 +237,32 @@ class FrameSystem:
                     return s.default
         return MISSING
 
-    def included(self, name: str, relation: str, source: str | None = None) -> list[str]:
+    def included(self, name: str, relation: str, source: str | None = None,
+                 _seen: frozenset = frozenset()) -> list[str]:
         """The slot names ``name`` passes on through ``relation`` (its ``inclusion``).
 
         An inclusion entry that is a slot holding a list of names (the paper's
         ``main_attributes``) is looked up in ``name``, then in ``source`` (the
         frame asking) and the frames ``source`` is directly related to: Fig. 9
-        keeps ``component_attributes`` in the role, not in the component.
+        keeps ``component_attributes`` in the role, not in the component. A
+        listed name that is itself an inheriting relation of ``name`` passes on
+        what that relation brings (``controlled_by`` in ``component_attributes``
+        gives the agent the controller's operations).
         """
+        out = self._included(name, relation, source)
+        if (name, relation) in _seen:
+            return out
+        seen = _seen | {(name, relation)}
+        for entry in list(out):
+            rel = self.relations.get(entry)
+            if rel is None or not rel.inherits or entry == relation:
+                continue
+            for t in self.targets(name, entry):
+                if t in self.frames:
+                    out.extend(x for x in self.included(t, entry, name, seen) if x not in out)
+        return out
+
+    def _included(self, name: str, relation: str, source: str | None) -> list[str]:
         out: list[str] = []
         for entry in self.relations[relation].inherits:
             listed = self._static(name, entry)
@@ -260,8 +289,15 @@ class FrameSystem:
         Raises :class:`~cell.errors.FrameLookupError` if neither the frame's is-a
         chain nor its inheriting relations provide it.
         """
-        res = self._resolve(name, slot, set())
+        key = (name, slot)
+        hit = self._lookups.get(key)
+        if hit is not None and hit[0] == self._version:
+            res = hit[1]
+        else:
+            res = self._resolve(name, slot, set())
+            self._lookups[key] = (self._version, res)
         if res is None:
+            self.frame(name)
             raise FrameLookupError(f"frame '{name}' has no slot '{slot}'")
         return res
 
@@ -335,10 +371,12 @@ class FrameSystem:
         frame = self.frame(name)
         if slot in self.relations:
             self._relate(frame, slot, list(_as_list(value)))
+            self.changed()
             return None
         res = self._resolve(name, slot, set())
         if res is None:
             frame.slots[slot] = Slot(slot, value=value)
+            self.changed()
             return None
         s = res.slot
         if s.method is not None:
@@ -351,6 +389,7 @@ class FrameSystem:
         holder = self.frames[res.context]
         own = holder.slots.get(slot)
         holder.slots[slot] = replace(own, value=value) if own is not None else Slot(slot, value=value, doc=s.doc)
+        self.changed()
         return None
 
     def call(self, name: str, method: str, *args: Any, **kwargs: Any) -> dict:

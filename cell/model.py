@@ -206,6 +206,7 @@ def load_cell_model(paths: Iterable[str | os.PathLike] | None = None, *,
     for name in fs.relations:
         fs.frames.setdefault(name, Frame(name, is_a=[RELATION_ROOT]))
     chk.raise_if_any(CellModelError)
+    fs.changed()
     for name, rel, targets, _node in links:
         fs.set(name, rel, targets)
     log.info("cell model: %d frames, %d relations from %d files", len(fs.frames), len(fs.relations), len(files))

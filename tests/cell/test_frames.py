@@ -100,3 +100,27 @@ def test_describe_marks_inherited_slots(model):
 def test_method_slot_cannot_be_written(model):
     with pytest.raises(SlotError, match="is a method"):
         model.set("scara_1", "move_wc", 1)
+
+
+def test_agent_reaches_the_controller_operations_through_its_component(model):
+    # component_attributes lists controlled_by: the agent gets what that relation brings (Figs. 9, 10)
+    res = model.resolve("blearn_robot", "move_wc")
+    assert res.owner == "robot_ctrl_component" and res.context == "scara_ctrl_1"
+    assert res.via == (("supported_by", "scara_1"), ("controlled_by", "scara_ctrl_1"))
+    # but not what the component keeps to itself
+    with pytest.raises(FrameLookupError):
+        model.resolve("blearn_robot", "applications")
+
+
+def test_lookups_follow_structural_changes():
+    fs = load_cell_model()
+    with pytest.raises(FrameLookupError):
+        fs.get("blearn_robot", "tools_domain")
+    # the role now passes tools_domain on: the (cached) lookup must see it
+    role_main = fs.get("blearn_assembly_role", "main_attributes")
+    fs.set("blearn_assembly_role", "main_attributes", role_main + ["tools_domain"])
+    assert fs.get("blearn_robot", "tools_domain") == ["grippers", "screwdriver"]
+    fs.set("blearn_robot", "plays", [])
+    with pytest.raises(FrameLookupError):
+        fs.get("blearn_robot", "current_tool")
+    assert fs.get("blearn_assembly_role", "played_by") == []
