@@ -40,13 +40,13 @@ OPERATIONS = ("approach-grasp", "transfer", "approach-ungrasp")
 SCENARIOS: list[tuple[str, list[tuple[str, str, dict]], list[tuple[str, str | None]]]] = [
     ("nominal run", [], []),
     ("unexpected object stopped in the approach to the jig",
-     [("object-still", "approach-ungrasp", {"size": "large", "hardness": "hard", "weight": "high"})], []),
+     [("object-still", "approach-ungrasp", {"size": "large", "hardness": "hard", "weight": "high", "at": 0.5})], []),
     ("part slips out of the fingers during the transfer", [("slippage", "transfer", {})], []),
     ("moving object hits the gripper during the transfer",
      [("object-moving", "transfer", {"size": "large", "hardness": "soft", "weight": "low", "body": "tool",
                                      "side": "right", "speed": 0.3, "at": 0.5})], []),
     ("object in the way of the approach to grasp",
-     [("object-still", "approach-grasp", {"size": "large", "hardness": "soft", "weight": "high"})], []),
+     [("object-still", "approach-grasp", {"size": "large", "hardness": "soft", "weight": "high", "at": 0.5})], []),
 ]
 
 #: The demo's operator: clears the cell when asked; classifies what the rules cannot.

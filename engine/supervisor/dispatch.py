@@ -114,11 +114,14 @@ class _Escalated(Exception):
 
 
 class _Restart(Exception):
-    """A recovery re-established the operation's start elsewhere: the parent starts over."""
+    """A recovery re-established the operation's start elsewhere: the parent starts over,
+    or, when the sub-plan itself did an ancestor's operation (a re-pick does the pick),
+    that ancestor is complete (``complete`` names it)."""
 
-    def __init__(self, node: PlanNode, strategy: str):
+    def __init__(self, node: PlanNode, strategy: str, complete: str | None = None):
         self.node = node
         self.strategy = strategy
+        self.complete = complete
 
 
 class Supervisor:
@@ -171,6 +174,7 @@ class Supervisor:
         self.traces: list[tuple[str, np.ndarray]] = []   # (profile, trace) of each nominal motion
         self._restarts: dict[str, int] = {}
         self._after_restart: set[str] = set()
+        self._completed_by_recovery: set[str] = set()
 
     # ------------------------------------------------------------------ helpers
     def _say(self, kind: str, text: str, **data: Any) -> None:
@@ -212,6 +216,7 @@ class Supervisor:
         self.world.reset()
         self._restarts = {}
         self._after_restart = set()
+        self._completed_by_recovery = set()
         self._n_episodes = 0
         self._n_questions = 0
         self.world.add(plan.initial_state)
@@ -273,7 +278,7 @@ class Supervisor:
             if symptom is None and failure is None:
                 symptom = self._confirm_effects(node, op)
             if symptom is None and failure is None:
-                state = "recovered" if attempt else "succeeded"
+                state = "recovered" if attempt or node.id in self._completed_by_recovery else "succeeded"
                 self._set_state(node, state)
                 self._say("done", f"{'  ' * depth}{node.id} {state}", node=node.id)
                 return state
@@ -316,7 +321,9 @@ class Supervisor:
                 # The part was picked anew: this node's start state is gone, the operation
                 # above it starts over (e.g. place: transfer again, then approach-ungrasp).
                 self._set_state(node, "recovered", strategy=tried[-1])
-                raise _Restart(node, tried[-1])
+                done = self.recoverer.redoes(tried[-1], [a.operator for a in node.ancestors()])
+                complete = next((a.id for a in node.ancestors() if a.operator == done), None) if done else None
+                raise _Restart(node, tried[-1], complete)
             self._set_state(node, "running", attempt=attempt)
 
     def _children(self, node: PlanNode, depth: int, start: int, recovery: bool) -> int:
@@ -327,6 +334,15 @@ class Supervisor:
             try:
                 self._stage(node, stage, i, depth, recovery)
             except _Restart as rs:
+                if rs.complete == node.id:
+                    # The sub-plan did this whole operation (e.g. a re-pick is a pick): done.
+                    self._say("restart", f"{'  ' * depth}{node.id}: done by {rs.strategy} at {rs.node.id}",
+                              node=node.id)
+                    self._rec("completed-by-recovery", node, strategy=rs.strategy, from_node=rs.node.id)
+                    self._completed_by_recovery.add(node.id)
+                    return len(stages)
+                if rs.complete is not None:
+                    raise
                 # The recovery re-established the start of this operation elsewhere (a part
                 # picked anew): the first motion again starts from there, not from the nominal
                 # start its preconditions and band describe.

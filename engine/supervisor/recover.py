@@ -136,6 +136,14 @@ class Recoverer:
             return opname == "grasp" or any(grasps(c, depth + 1) for c in op.children)
         return any(grasps(step) for step in s.steps)
 
+    def redoes(self, strategy: str, operators: list[str]) -> str | None:
+        """The first of ``operators`` (the failed node's ancestors, nearest first) that the
+        strategy's steps perform whole (repick-from-feeder performs a ``pick``), or None."""
+        s = (getattr(self.kb, "strategies", {}) or {}).get(strategy)
+        if s is None:
+            return None
+        return next((op for op in operators if op in s.steps), None)
+
     def subplan(self, strategy: str, failed: PlanNode, plan: Plan, attempt: int) -> list[PlanNode]:
         """The strategy's steps as primitive plan nodes, with operands bound from the plan."""
         s = (getattr(self.kb, "strategies", {}) or {}).get(strategy)

@@ -120,7 +120,7 @@ answers:
 """, kb=kb)
     report, path = _run(kb, plan, cell, bands, tmp_path, operator=answers,
                         provoke=[("object-still", "approach-ungrasp",
-                                  {"size": "large", "hardness": "hard", "weight": "high"})])
+                                  {"size": "large", "hardness": "hard", "weight": "high", "at": 0.5})])
     real = [f for f in report.failures if f.outcome != "not-confirmed"]
     assert real and real[0].node == "approach-ungrasp"
     f = real[0]
