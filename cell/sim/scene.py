@@ -487,27 +487,32 @@ class SimCell:
         ang = 2 * math.acos(min(1.0, abs(dq[3])))
         return d, ang
 
+    def _offset(self, rel, relo, reference) -> tuple[float, float]:
+        d = math.dist(rel, reference[0])
+        dq = self._p(p.getDifferenceQuaternion, reference[1], relo)
+        return d, 2 * math.acos(min(1.0, abs(dq[3])))
+
     def update_grip(self) -> None:
         """The fingers hold the part by friction: where a push moved it, it stays;
         pushed out of the fingers, it falls (part lost)."""
         if self.grasped is None:
             return
-        d, ang = self.part_in_gripper()
-        rel, _ = self._relative_pose()
-        shift = np.subtract(rel, self._grasp_rel[0])
+        rel, relo = self._relative_pose()
+        d, ang = self._offset(rel, relo, self._grasp_rel)
+        base = self._grasp_rel[0]
+        sx, sy, sz = rel[0] - base[0], rel[1] - base[1], rel[2] - base[2]
         # pushed up, the part stops against the palm; sideways or down it leaves the fingers
-        if math.hypot(shift[0], shift[1]) > 0.015 or shift[2] < -0.02 or ang > 0.5:
+        if math.hypot(sx, sy) > 0.015 or sz < -0.02 or ang > 0.5:
             self.last_part_offset = (d, ang)
             self.release()
             self.part_lost = True
             return
-        da, aa = self.part_in_gripper(self._anchor_rel)
+        da, aa = self._offset(rel, relo, self._anchor_rel)
         if da > 0.0015 or aa > 0.02:
             tool = self.tools[self.tool_on_wrist]
-            rel, relo = self._relative_pose()
             rel = list(rel)
             force = self._grasp_force
-            top = self._grasp_rel[0][2] + PALM_GAP
+            top = base[2] + PALM_GAP
             if rel[2] >= top:
                 # pushed up against the palm: the palm stops it, rigidly
                 rel[2] = top
@@ -533,7 +538,7 @@ class SimCell:
         """
         return self._ft_now.copy()
 
-    def _free_body(self, contacts_force: np.ndarray, contacts_torque: np.ndarray) -> np.ndarray:
+    def _free_body(self, contacts_force: np.ndarray, contacts_torque: np.ndarray, ls=None) -> np.ndarray:
         """Update the noiseless reading from this sample's contact load about the sensor."""
         if self.tool_on_wrist is None:
             self._ft_now = np.zeros(6)
@@ -555,7 +560,8 @@ class SimCell:
         sample_dt = self.dt * self.steps_per_sample
         acc = (mom - self._prev_momentum) / (m_tot * sample_dt) if self._prev_momentum is not None else np.zeros(3)
         self._prev_momentum = mom
-        ls = self._p(p.getLinkState, self.robot, self.ft_joint, computeForwardKinematics=True)
+        if ls is None:
+            ls = self._p(p.getLinkState, self.robot, self.ft_joint, computeForwardKinematics=True)
         r_s = np.array(ls[4])
         g = np.array([0.0, 0.0, -9.81])
         f_ext = contacts_force + m_tot * g
@@ -637,10 +643,13 @@ class SimCell:
         mine = carried | {self.robot}
         tpos, torn = self._p(p.getBasePositionAndOrientation, tool)
         inv = self._p(p.invertTransform, tpos, torn)
-        r_s = np.array(self._p(p.getLinkState, self.robot, self.ft_joint)[4])
+        ls = self._p(p.getLinkState, self.robot, self.ft_joint, computeForwardKinematics=True)
+        r_s = np.array(ls[4])
         force = np.zeros(3)
         torque = np.zeros(3)
-        for body in (tool, self.grasped, self.robot):
+        # the arm's links are not queried: objects are met by the tool and what it holds,
+        # and the sensor does not see loads on the arm
+        for body in (tool, self.grasped):
             if body is None:
                 continue
             for c in self._p(p.getContactPoints, bodyA=body):
@@ -664,7 +673,7 @@ class SimCell:
                 local = self._p(p.multiplyTransforms, inv[0], inv[1], c[5], (0, 0, 0, 1))[0]
                 out.append(ContactEvent(sample, where, self.names.get(other, str(other)), tuple(c[5]),
                                         tuple(local), tuple(c[7]), float(c[9])))
-        self._free_body(force, torque)
+        self._free_body(force, torque, ls)
         return out
 
     # -- episodes -----------------------------------------------------------------
