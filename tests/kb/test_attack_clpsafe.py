@@ -19,6 +19,7 @@ would remove or rename, ``{OTHER}`` a second file it would load.
 """
 from __future__ import annotations
 
+import io
 import os
 import re
 import subprocess
@@ -27,6 +28,8 @@ from pathlib import Path
 
 import clips
 import pytest
+
+from engine.cli import main
 
 ATTACKS = Path(__file__).parent / "attacks"
 FILES = sorted(ATTACKS.glob("*.clp"))
@@ -98,8 +101,22 @@ def test_kb_check_refuses_the_attack_with_its_line(path, checked_all):
     assert unchanged, "kb check changed the working folder"
 
 
+@pytest.fixture
+def cli(monkeypatch, capfd):
+    """``cellsup`` in this process (no interpreter start per attack): if an attack
+    got through, its side effect would land in the watched folder all the same."""
+    def run(*args: str, stdin: str = "", cwd: Path) -> subprocess.CompletedProcess:
+        monkeypatch.chdir(cwd)
+        monkeypatch.setattr(sys, "stdin", io.StringIO(stdin))
+        capfd.readouterr()
+        rc = main(list(args))
+        out, err = capfd.readouterr()  # also CLIPS's own C-level output
+        return subprocess.CompletedProcess(args, rc, out, err)
+    return run
+
+
 @pytest.mark.parametrize("path", FILES, ids=[p.stem for p in FILES])
-def test_kb_load_refuses_the_attack_and_nothing_happens(path, tmp_path):
+def test_kb_load_refuses_the_attack_and_nothing_happens(path, tmp_path, cli):
     work = tmp_path / "work"
     clp, (code, line, name) = _stage(path.stem, work)
     before = _snapshot(work)
@@ -108,13 +125,24 @@ def test_kb_load_refuses_the_attack_and_nothing_happens(path, tmp_path):
         # the side effect sits in an action: also try to run the rules
         runs.append((("kb", "shell", str(clp)), "(run)\n(reset)\n(run)\n"))
     for args, stdin in runs:
-        res = _cellsup(*args, stdin=stdin, cwd=work)
+        res = cli(*args, stdin=stdin, cwd=work)
         what = " ".join(args[:2])
         assert res.returncode == 1, f"{what}: exit {res.returncode}\n{res.stdout}\n{res.stderr}"
-        assert "Traceback" not in res.stderr, f"{what}: {res.stderr}"
         assert f"{clp}:{line}: [{code}]" in res.stderr, f"{what}: {res.stderr}"
         assert f"'{name}'" in res.stderr, f"{what}: {res.stderr}"
         assert _snapshot(work) == before, f"{what}: the attack changed the folder"
+
+
+@pytest.mark.parametrize("name", ["defglobal", "remove", "eval-str-cat"])
+def test_kb_load_in_a_child_process(name, tmp_path):
+    """The same refusal from the installed program: exit 1, no traceback."""
+    work = tmp_path / "work"
+    clp, (code, line, _) = _stage(name, work)
+    before = _snapshot(work)
+    res = _cellsup("kb", "shell", str(clp), stdin="(run)\n", cwd=work)
+    assert res.returncode == 1 and "Traceback" not in res.stderr, res.stderr
+    assert f"{clp}:{line}: [{code}]" in res.stderr
+    assert _snapshot(work) == before
 
 
 @pytest.mark.parametrize("path", [p for p in FILES if p.stem not in NO_RAW_EFFECT],
