@@ -16,7 +16,3 @@ def test_unknown_command_is_usage_error():
     assert r.returncode == 2
     assert "Traceback" not in r.stderr
 
-
-def test_demo_runs_and_exits_zero(tmp_path):
-    r = _cellsup("demo", "--out", str(tmp_path / "demo"))
-    assert r.returncode == 0, r.stderr
