@@ -163,42 +163,46 @@ def detection_rows(quick: bool) -> list[dict]:
     from engine.supervisor.train import Trainer
     from kb.loader import load_kb
 
+    import tempfile
+
+    from engine.journal import Journal, explain_event
+
     kb = load_kb()
     plan = load_plan(builtin_plan_path(), kb=kb)
     engine = Engine(kb)
     diffs = []
     runs = 4 if quick else 16
-    with SimHarness(seed=21) as h:
+    with tempfile.TemporaryDirectory() as tmp, SimHarness(seed=21) as h:
         traces = h.nominal_traces(plan, lambda: Supervisor(kb, engine, port=h.new_port(plan),
                                                            before_node=h.before_node), 6 if quick else 10)
         bands = Trainer(kb, engine, None, ".", k=6.0).fit_bands(traces)
         band = bands["approach-ungrasp"]
-        node = plan.node("approach-ungrasp")
+        jpath = Path(tmp) / "journal.db"
         for r in range(runs):
-            h.arm([("object-still", "approach-ungrasp", {"size": "large", "hardness": "hard", "weight": "high"})])
+            h.arm([("object-still", "approach-ungrasp", {"size": "large", "hardness": "hard", "weight": "high",
+                                                          "at": 0.5})])
             h.reset(plan)
             # band only: the collision guard would otherwise stop some moves first
             h.frames.server("low_level_monitor").request("STOP_EVALUATION", name="collision-guard")
-            port = h.new_port(plan)
-            sup = Supervisor(kb, engine, port=port, before_node=h.before_node, bands=bands, max_retries=0)
-            rep = sup.run_plan(plan)
-            hit = [f for f in rep.failures if f.kind == "deviation" and (f.escalated_from or f.node) == node.id
-                   and (f.detection or {}).get("kind") == "profile"]
-            if not hit:
-                continue
-            trace = port.last_trace.get(node.id)
-            if trace is None:
-                continue
-            T = len(band.low)
-            rows = np.minimum(np.arange(len(trace)), T - 1)
-            out = np.any((trace < band.low[rows]) | (trace > band.high[rows]), axis=1)
-            first = int(np.argmax(out)) if out.any() else None
-            if first is not None:
-                diffs.append(int(hit[0].detection["sample"]) - first)
+            with Journal(jpath) as journal:
+                sup = Supervisor(kb, engine, port=h.new_port(plan), before_node=h.before_node, bands=bands,
+                                 journal=journal, max_retries=0)
+                rep = sup.run_plan(plan)
+            for f in rep.failures:
+                if f.kind != "deviation" or (f.detection or {}).get("kind") != "profile":
+                    continue
+                # the trace of the very move that was stopped, as the journal recorded it
+                tr = explain_event(jpath, f.event, include_trace=True)["trace"]
+                trace = np.asarray(tr["trace"], dtype=float)
+                T = len(band.low)
+                rows = np.minimum(np.arange(len(trace)), T - 1)
+                out = np.any((trace < band.low[rows]) | (trace > band.high[rows]), axis=1)
+                if out.any():
+                    diffs.append(int(f.detection["sample"]) - int(np.argmax(out)))
     worst = max((abs(d) for d in diffs), default=None)
     return [{"figure": "detection delay after the band breach (worst case)", "value": worst, "unit": "samples",
              "target": "<= 1", "ok": worst is not None and worst <= 1,
-             "note": f"{len(diffs)} provoked approach-ungrasp runs with a breach; delays {sorted(set(diffs))}"}]
+             "note": f"{len(diffs)} band breaches in {runs} provoked runs; delays seen {sorted(set(diffs))}"}]
 
 
 def run(quick: bool = False) -> list[dict]:

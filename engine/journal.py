@@ -348,6 +348,11 @@ def _explain(db: sqlite3.Connection, path: str, event_id: int, *, include_trace:
                             "summary": dg[4], "event": dg[6],
                             **{k: v for k, v in extra.items() if k != "causes"}}
         out["causes"] = extra.get("causes", [])
+        if dg[3] == "operator" and dg[0]:
+            # The operator's classification is a fact asserted for the episode, not a rule firing.
+            out["classification"].insert(0, {"attribute": "failure", "value": dg[0], "rule": None,
+                                             "support": None, "error": None, "source": "operator",
+                                             "facts": []})
         # Operator-given classifications come with no rule firing; show them too.
         if not out["classification"] and extra.get("attributes"):
             out["classification"] = [{"attribute": k, "value": v, "rule": None, "support": None,
@@ -482,10 +487,19 @@ def render_explanation(ex: Mapping[str, Any]) -> str:
         lines.append(f"{'cause' if i == 0 else '  or'}: " + " -> ".join(nodes)
                      + f"  (score {_fmt(ch.get('score'))})" + (f"; {'; '.join(ev_txt)}" if ev_txt else ""))
     for r in ex.get("recovery") or []:
-        alt = r.get("alternatives") or []
+        where = f" at {r['node']}" if r.get("node") else ""
+        if not r.get("strategy"):
+            lines.append(f"recovery{where}: none (attempt {r.get('attempt')}): {r.get('reason')} -> escalated")
+            continue
+        alt = [a for a in r.get("alternatives") or [] if a.get("strategy") != r.get("strategy")]
         alt_txt = (", alternatives " + ", ".join(f"{a.get('strategy')} ({_fmt(a.get('priority'), 0)})" for a in alt)) if alt else ""
-        lines.append(f"recovery: {r.get('strategy')} (attempt {r.get('attempt')}, priority {_fmt(r.get('priority'), 0)})"
-                     f" because {r.get('reason')}{alt_txt} -> {r.get('outcome')}")
+        if r.get("source") == "operator":
+            why = "chosen by the operator"
+        else:
+            why = (f"priority {_fmt(r.get('priority'), 0)}" + (f", rule {r['rule']}" if r.get("rule") else "")
+                   + f": {r.get('reason')}")
+        lines.append(f"recovery{where}: {r.get('strategy')} (attempt {r.get('attempt')}), {why}{alt_txt}"
+                     f" -> {r.get('outcome')}")
     if ex.get("outcome"):
         lines.append(f"outcome: {ex['outcome']}")
     return "\n".join(lines)

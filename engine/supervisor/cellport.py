@@ -248,7 +248,8 @@ class FramePort:
                 pass
         self.last_move = ans
         trace = np.asarray(behavior.get("trace") or [], dtype=float).reshape(-1, 6)
-        self.last_trace[node.id] = trace
+        if record_start:  # not for the back-off before a retry
+            self.last_trace[node.id] = trace
         dev = ans.get("deviation") if isinstance(ans, Mapping) else None
         status = ans.get("status") if isinstance(ans, Mapping) else "done"
         if dev is None and status == "error":
