@@ -137,3 +137,13 @@ def test_named_positions_of_the_model_are_the_simulated_cell_s(sim):
     assert fs.get("ungrasp_fixture_1", "value")[2] == pytest.approx(_ungrasp_mount_z(), abs=1e-3)
     assert fs.get("grasp_feeder_1", "value")[2] == pytest.approx(_grasp_mount_z(), abs=1e-3)
     assert fs.get("above_fixture_1", "value")[2] == pytest.approx(_ungrasp_mount_z() + APPROACH_HEIGHT, abs=1e-3)
+
+
+def test_provoke_arms_the_next_episode_and_ground_truth_reports_it(sim):
+    sim.provoke("missing-part")
+    ep = run_episode(sim, "approach-grasp")
+    assert ep.provocation == {"kind": "missing-part"}
+    truth = sim.ground_truth()
+    assert truth["exception"] == "missing-part" and truth["label"] == "missing_part"
+    ep = run_episode(sim, "approach-grasp")          # armed for one episode only
+    assert ep.provocation is None and sim.ground_truth()["label"] == "normal"
