@@ -457,6 +457,8 @@ def render_explanation(ex: Mapping[str, Any]) -> str:
                     facts.append(f"{f.get('name')}={f.get('value')}")
                 elif t == "world":
                     facts.append("world " + " ".join([str(f.get("relation"))] + [str(a) for a in f.get("args") or []]))
+                elif t == "deviation" and f.get("kind") in ("precondition", "intended-effect"):
+                    facts.append(f"{f.get('kind')} not met: " + " ".join(str(a) for a in f.get("literal") or []))
                 elif t == "deviation":
                     facts.append(f"deviation {f.get('kind')} on {f.get('channel')} at sample {f.get('sample')}")
                 elif t == "classification":

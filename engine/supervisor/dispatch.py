@@ -603,7 +603,8 @@ class Supervisor:
                                         level=int(self.kb.taxonomy[root].level), source="hand",
                                         reason="root cause of the best causal chain")
                 failures.append(root)
-        choice = self.recoverer.propose(failure.clips_episode, node, failures, tried=tried)
+        choice = self.recoverer.propose(failure.clips_episode, node, failures, tried=tried,
+                                        prior_firings=d.firings)
         op = self._operator(node.operator)
         listed = list(getattr(op, "recovery", []) or [])
         if listed:

@@ -67,15 +67,18 @@ class Recoverer:
         self.engine = engine
 
     def propose(self, episode: str, node: PlanNode, failures: list[str], *, tried: list[str] = (),
-                escalated_from: str | None = None) -> Choice:
-        """Proposals for recovering ``node`` from the episode's ``failures`` (deepest first)."""
+                prior_firings: list = ()) -> Choice:
+        """Proposals for recovering ``node`` from the episode's ``failures`` (deepest first).
+
+        ``prior_firings``: the diagnosis run's firings (recovery rules may have fired there).
+        """
         eng = self.engine
         eng.clear_firings()
         eng.run()
         firings = list(eng.firings)
         props: list[Proposal] = []
         rule_of = {}
-        for f in firings:
+        for f in list(prior_firings) + firings:
             for a in getattr(f, "asserted", []) or []:
                 if a.get("__template") == "recovery-proposal":
                     rule_of[(str(a.get("strategy")), str(a.get("node")))] = getattr(f, "rule", None)
