@@ -1,4 +1,14 @@
-"""Run every benchmark module, print one table, write bench/results.json."""
+"""Run every benchmark module, print one table, write bench/results.json.
+
+Repeats: each module runs ``--repeat N`` times (default: the module's
+``REPEAT`` attribute, else 3). For every figure the runner reports the run
+whose value is the median of the N values (the lower median when N is even),
+with the baseline, ratio and verdict measured in that same run, so a ratio is
+never built from two different runs; all N values go in the row's
+``samples``. A module that repeats internally (and quotes a median or best of
+its own repeats) sets ``REPEAT = 1``; its rows may carry their own
+``samples``, which the runner leaves alone.
+"""
 from __future__ import annotations
 
 import argparse
@@ -27,6 +37,16 @@ def discover(names: list[str] | None = None) -> list[str]:
     return mods
 
 
+def _cpu_model() -> str | None:
+    try:
+        for line in Path("/proc/cpuinfo").read_text().splitlines():
+            if line.startswith("model name"):
+                return line.split(":", 1)[1].strip()
+    except OSError:
+        pass
+    return None
+
+
 def machine_info() -> dict:
     versions = {}
     for mod in ("numpy", "scipy", "clips", "pybullet", "networkx", "sklearn", "yaml"):
@@ -48,6 +68,9 @@ def machine_info() -> dict:
         "platform": platform.platform(),
         "processor": platform.processor() or platform.machine(),
         "cpus": os.cpu_count(),
+        "cpu_model": _cpu_model(),
+        # the machine is shared: the load when the run started says how noisy it was
+        "load_average": os.getloadavg() if hasattr(os, "getloadavg") else None,
         "versions": versions,
     }
 
@@ -89,11 +112,53 @@ def render(rows: list[dict]) -> str:
     return "\n".join(out)
 
 
+def _number(v):
+    return v if isinstance(v, (int, float)) and not isinstance(v, bool) and not math.isnan(v) else None
+
+
+def merge_repeats(runs: list[list[dict]]) -> list[dict]:
+    """One row per figure from N runs of a module: the median run's row, with every value in ``samples``.
+
+    >>> rows = merge_repeats([[{"figure": "f", "value": 3.0, "baseline": 1.0}],
+    ...                       [{"figure": "f", "value": 1.0, "baseline": 0.5}],
+    ...                       [{"figure": "f", "value": 2.0, "baseline": 0.9}]])
+    >>> rows[0]["value"], rows[0]["baseline"], rows[0]["samples"]
+    (2.0, 0.9, [3.0, 1.0, 2.0])
+    """
+    if len(runs) == 1:
+        return [dict(r) for r in runs[0]]
+    order: list[str] = []
+    by_fig: dict[str, list[dict]] = {}
+    for rows in runs:
+        for r in rows:
+            fig = r.get("figure", "")
+            if fig not in by_fig:
+                order.append(fig)
+                by_fig[fig] = []
+            by_fig[fig].append(r)
+    out = []
+    for fig in order:
+        seen = by_fig[fig]
+        numeric = [(v, r) for r in seen if (v := _number(r.get("value"))) is not None]
+        if not numeric:  # e.g. "UCI data missing": nothing to take a median of
+            out.append(dict(seen[-1]))
+            continue
+        ranked = sorted(numeric, key=lambda vr: vr[0])
+        row = dict(ranked[(len(ranked) - 1) // 2][1])
+        if "samples" not in row:
+            row["samples"] = [v for v, _ in numeric]
+        row["repeats"] = len(seen)
+        out.append(row)
+    return out
+
+
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(prog="python -m bench", description=__doc__)
     ap.add_argument("names", nargs="*", help="benchmarks to run (default: all), e.g. learning cell")
     ap.add_argument("--quick", action="store_true", help="small sizes: a smoke run of a few seconds each")
     ap.add_argument("--out", default=str(HERE / "results.json"), help="where to write the JSON results")
+    ap.add_argument("--repeat", type=int, default=None, metavar="N",
+                    help="runs of each module; each figure is the median run (default: the module's REPEAT, else 3)")
     ap.add_argument("--list", action="store_true", help="list the benchmarks and exit")
     args = ap.parse_args(argv)
     mods = discover(args.names)
@@ -105,10 +170,15 @@ def main(argv: list[str] | None = None) -> int:
     failures = 0
     for name in mods:
         t0 = time.perf_counter()
-        print(f"bench: running {name}{' (quick)' if args.quick else ''} ...", file=sys.stderr, flush=True)
         try:
             module = importlib.import_module(f"bench.{name}")
-            got = module.run(quick=args.quick)
+            repeat = args.repeat or getattr(module, "REPEAT", 3)
+            runs = []
+            for k in range(repeat):
+                print(f"bench: running {name}{' (quick)' if args.quick else ''} [{k + 1}/{repeat}] ...",
+                      file=sys.stderr, flush=True)
+                runs.append(module.run(quick=args.quick))
+            got = merge_repeats(runs)
         except Exception as exc:  # noqa: BLE001 - one broken bench must not hide the others
             failures += 1
             traceback.print_exc()
@@ -119,7 +189,9 @@ def main(argv: list[str] | None = None) -> int:
             rows.append(row)
         print(f"bench: {name} done in {time.perf_counter() - t0:.1f} s", file=sys.stderr, flush=True)
     print(render(rows))
-    result = {"machine": machine_info(), "quick": args.quick, "rows": rows}
+    result = {"machine": machine_info(), "quick": args.quick, "repeat": args.repeat,
+              "command": " ".join(["python -m bench", *(argv if argv is not None else sys.argv[1:])]),
+              "rows": rows}
     Path(args.out).write_text(json.dumps(result, indent=2, default=str) + "\n", encoding="utf-8")
     print(f"\nwrote {args.out}", file=sys.stderr)
     return 1 if failures else 0

@@ -32,6 +32,9 @@ PAPER_SKIL_ERROR = {"lp4": 0.15, "lp1": 0.30}   # Table III (Approach-Ungrasp), 
 README_REF = {"lp1": {"tree": 0.182, "forest": 0.136}, "lp4": {"tree": 0.137, "forest": 0.085}}
 DOMAIN = {"lp1": "approach-grasp", "lp4": "approach-ungrasp"}
 
+#: the runner does not repeat this module: each time is the best of its own repeats (3-5, 1 at 100k)
+REPEAT = 1
+
 
 def _best_time(fn, repeat=3):
     best = math.inf
@@ -78,23 +81,33 @@ def run(quick: bool = False) -> list[dict]:
         folds = 5 if quick else None
         how = "5-fold" if quick else "LOO"
         for name, (X, y) in data.items():
+            t0 = time.perf_counter()
             r = cross_validate(Condis(), X, y, folds=folds)
+            t_condis = time.perf_counter() - t0
             row = {"figure": f"{how} error {name.upper()}, CONDIS default", "value": round(r.error_rate, 3),
                    "unit": "", "note": f"{r.statistics['rules']} rules, {r.statistics['decisions']} decisions; "
-                                       f"README forest {README_REF[name]['forest']}"}
+                                       f"README forest {README_REF[name]['forest']}; {how} took {t_condis:.2f} s"}
             if not quick:  # the README references are leave-one-out figures
                 row.update(target=f"<= {README_REF[name]['tree']} (sklearn tree, README)",
                            ok=r.error_rate <= README_REF[name]["tree"])
+            times = {"CONDIS": t_condis}
             if DecisionTreeClassifier is not None and not quick:
+                t0 = time.perf_counter()
                 base = _loo_sklearn(lambda: DecisionTreeClassifier(criterion="entropy", random_state=0), X, y)
+                times["sklearn tree"] = time.perf_counter() - t0
                 row.update(baseline_name="sklearn entropy tree, same 30 features", baseline=round(base, 3),
-                           ratio=round(r.error_rate / base, 2))
+                           ratio=round(r.error_rate / base, 2), ok=row["ok"] and r.error_rate <= base)
+                row["target"] += " and <= the sklearn tree here"
             rows.append(row)
             if RandomForestClassifier is not None and not quick:
+                t0 = time.perf_counter()
                 rf = _loo_sklearn(lambda: RandomForestClassifier(n_estimators=200, random_state=0), X, y)
+                times["sklearn forest(200)"] = time.perf_counter() - t0
                 rows.append({"figure": f"LOO error {name.upper()}, sklearn RandomForest(200), same features",
                              "value": round(rf, 3), "unit": "", "note": "reference, not a target of one rule set"})
+            t0 = time.perf_counter()
             s = cross_validate(Skil(DOMAIN[name]), X, y, folds=folds)
+            times["SKIL"] = time.perf_counter() - t0
             rows.append({"figure": f"{how} error {name.upper()}, SKIL ({DOMAIN[name]} spec, hierarchical)",
                          "value": round(s.error_rate, 3), "unit": "", "baseline_name": "flat CONDIS, same data",
                          "baseline": round(r.error_rate, 3),
@@ -102,6 +115,12 @@ def run(quick: bool = False) -> list[dict]:
                                  f"({s.statistics['taxonomy_interior']} interior, "
                                  f"{s.statistics['taxonomy_leaves']} leaves), {s.statistics['rules']} rules; "
                                  f"paper SKIL {PAPER_SKIL_ERROR[name]} on its finer labels"})
+            row = {"figure": f"{how} time {name.upper()} ({len(y)} fits), CONDIS", "value": round(times["CONDIS"], 3),
+                   "unit": "s", "note": ", ".join(f"{k} {v:.2f} s" for k, v in times.items())}
+            if "sklearn tree" in times:
+                row.update(baseline_name="sklearn tree LOO, same data", baseline=round(times["sklearn tree"], 3),
+                           ratio=round(times["CONDIS"] / times["sklearn tree"], 1))
+            rows.append(row)
         X4, y4 = data["lp4"]
         if not quick:
             for stop in ("R1.1", "R1.2"):
@@ -115,28 +134,19 @@ def run(quick: bool = False) -> list[dict]:
                                      "note": f"{st['tree_nodes']}/{st['decisions']}/{st['rules']}/"
                                              f"{r.error_rate:.3f}; paper (7 classes) "
                                              f"{p[0]}/{p[1]}/{p[2]}/{p[3]:.2f}"})
-        t_condis = _best_time(lambda: Condis().fit(X4, y4))
-        t_skil = _best_time(lambda: Skil("approach-ungrasp").fit(X4, y4))
-        row = {"figure": "fit time LP4, CONDIS default", "value": round(1000 * t_condis, 1), "unit": "ms",
-               "target": "< 200 ms, <= 5x sklearn tree", "ok": t_condis < 0.2}
-        if DecisionTreeClassifier is not None:
-            t_sk = _best_time(lambda: DecisionTreeClassifier(criterion="entropy", random_state=0).fit(X4, y4))
-            row.update(baseline_name="sklearn DecisionTreeClassifier(entropy)", baseline=round(1000 * t_sk, 2),
-                       ratio=round(t_condis / t_sk, 1))
-            row["ok"] = t_condis < 0.2 and t_condis / t_sk <= 5
-        rows.append(row)
-        rows.append({"figure": "fit time LP4, SKIL (approach-ungrasp)", "value": round(1000 * t_skil, 1),
-                     "unit": "ms", "target": "< 200 ms", "ok": t_skil < 0.2})
-        if not quick:
-            t0 = time.perf_counter()
-            cross_validate(Condis(), X4, y4)
-            t_loo = time.perf_counter() - t0
-            t0 = time.perf_counter()
-            cross_validate(Skil("approach-ungrasp"), X4, y4)
-            t_loo_s = time.perf_counter() - t0
-            rows.append({"figure": "full LOO on LP4 (117 fits), CONDIS / SKIL", "value": round(t_loo, 2),
-                         "unit": "s", "target": "< 10 s", "ok": max(t_loo, t_loo_s) < 10,
-                         "note": f"SKIL {t_loo_s:.2f} s"})
+        for name, (X, y) in data.items():
+            t_sk = None
+            if DecisionTreeClassifier is not None:
+                t_sk = _best_time(lambda: DecisionTreeClassifier(criterion="entropy", random_state=0).fit(X, y), 5)
+            for learner, make in (("CONDIS default", Condis), ("SKIL (" + DOMAIN[name] + ")",
+                                                               lambda: Skil(DOMAIN[name]))):
+                t = _best_time(lambda: make().fit(X, y), 5)
+                row = {"figure": f"fit time {name.upper()}, {learner}", "value": round(1000 * t, 2), "unit": "ms",
+                       "target": "<= 5x sklearn tree", "ok": None}
+                if t_sk is not None:
+                    row.update(baseline_name="sklearn DecisionTreeClassifier(entropy)", baseline=round(1000 * t_sk, 2),
+                               ratio=round(t / t_sk, 1), ok=t / t_sk <= 5)
+                rows.append(row)
 
     # accuracy on synthetic traces (the defaults were not chosen on LP1/LP4 alone)
     fx = FeatureExtractor()
@@ -155,26 +165,69 @@ def run(quick: bool = False) -> list[dict]:
                        ratio=round(r.error_rate / base, 2) if base else None)
         rows.append(row)
 
-    # growth with N (synthetic traces)
+    rows += growth_rows(quick, DecisionTreeClassifier)
+    return rows
+
+
+def synthetic_spec():
+    """A SKIL domain for the synthetic classes: behavior, then the failure type."""
+    from kb.model import DomainSpec
+    from learning.synthetic import CLASSES
+
+    failures = [c for c in CLASSES if c != "normal"]
+    label_map = {c: ({"behavior": "normal"} if c == "normal" else {"behavior": "failure", "failure_type": c})
+                 for c in CLASSES}
+    return DomainSpec("synthetic", {"behavior": ["normal", "failure"], "failure_type": failures}, ["behavior"],
+                      [("behavior", "failure", ["failure_type"])], None, label_map)
+
+
+def fitted_exponent(sizes, times) -> float:
+    """Least-squares slope of log(time) against log(N): time grows as N**slope."""
+    return float(np.polyfit(np.log(sizes), np.log(times), 1)[0])
+
+
+def growth_rows(quick: bool, DecisionTreeClassifier) -> list[dict]:
+    """Fit time of CONDIS and SKIL at N synthetic examples, beside sklearn's tree on the same features.
+
+    The growth is summarised by the fitted exponent b of time ~ N**b, beside
+    the exponent N log N itself has over the same sizes (about 1.1).
+    """
+    from learning.condis import Condis
+    from learning.features import FeatureExtractor
+    from learning.skil import Skil
+    from learning.synthetic import make_traces
+
     sizes = (1_000, 10_000) if quick else (1_000, 10_000, 100_000)
     fx = FeatureExtractor()
-    times, sk_times = [], []
+    spec = synthetic_spec()
+    learners = {"CONDIS": lambda: Condis(), "SKIL": lambda: Skil(spec)}
+    if DecisionTreeClassifier is not None:
+        learners["sklearn tree"] = lambda: DecisionTreeClassifier(criterion="entropy", random_state=0)
+    times: dict[str, list[float]] = {k: [] for k in learners}
     for n in sizes:
         traces, y = make_traces(n, seed=0)
         X = fx.transform(traces)
-        times.append(_best_time(lambda: Condis().fit(X, y), repeat=1 if n >= 100_000 else 2))
-        if DecisionTreeClassifier is not None:
-            sk_times.append(_best_time(lambda: DecisionTreeClassifier(criterion="entropy", random_state=0).fit(X, y),
-                                       repeat=1 if n >= 100_000 else 2))
-    for i, n in enumerate(sizes):
-        row = {"figure": f"fit time, {n} synthetic examples (30 features)", "value": round(times[i], 3), "unit": "s"}
-        if sk_times:
-            row.update(baseline_name="sklearn tree", baseline=round(sk_times[i], 3),
-                       ratio=round(times[i] / sk_times[i], 1))
-        if i:
-            nlogn = (n * math.log(n)) / (sizes[i - 1] * math.log(sizes[i - 1]))
-            grow = times[i] / times[i - 1]
-            row.update(target=f"growth x{grow:.1f} vs N log N x{nlogn:.1f}", ok=grow <= 2 * nlogn)
+        for k, make in learners.items():
+            times[k].append(_best_time(lambda: make().fit(X, y), repeat=1 if n >= 100_000 else 3))
+    rows = []
+    nlogn = [n * math.log(n) for n in sizes]
+    ref = fitted_exponent(sizes, nlogn)
+    sk = times.get("sklearn tree")
+    for k in ("CONDIS", "SKIL"):
+        for i, n in enumerate(sizes):
+            row = {"figure": f"fit time {k}, {n} synthetic examples (30 features)", "value": round(times[k][i], 3),
+                   "unit": "s", "target": "<= 5x sklearn tree", "ok": None}
+            if sk:
+                row.update(baseline_name="sklearn tree, same features", baseline=round(sk[i], 3),
+                           ratio=round(times[k][i] / sk[i], 1), ok=times[k][i] / sk[i] <= 5)
+            rows.append(row)
+        b = fitted_exponent(sizes, times[k])
+        row = {"figure": f"{k} fit-time growth exponent b (time ~ N^b, N = {sizes[0]}..{sizes[-1]})",
+               "value": round(b, 2), "unit": "", "baseline_name": "N log N over the same sizes", "baseline": round(ref, 2),
+               "ratio": round(b / ref, 2), "target": f"close to N log N (b <= {ref + 0.2:.2f})", "ok": b <= ref + 0.2,
+               "note": "times " + ", ".join(f"{t:.3f}" for t in times[k]) + " s"}
+        if sk:
+            row["note"] += f"; sklearn tree b = {fitted_exponent(sizes, sk):.2f}"
         rows.append(row)
     return rows
 

@@ -13,6 +13,7 @@ def register(sub) -> None:
     p.add_argument("names", nargs="*", help="benchmarks to run (default: all)")
     p.add_argument("--quick", action="store_true", help="small sizes, a few seconds each")
     p.add_argument("--out", help="JSON results file (default bench/results.json)")
+    p.add_argument("--repeat", type=int, metavar="N", help="runs of each bench; each figure is the median run")
     p.set_defaults(func=run)
 
 
@@ -28,6 +29,8 @@ def run(args) -> int:
     cmd = [sys.executable, "-m", "bench", *args.names]
     if args.quick:
         cmd.append("--quick")
+    if args.repeat:
+        cmd += ["--repeat", str(args.repeat)]
     if args.out:
         cmd += ["--out", args.out]
     return subprocess.call(cmd, cwd=root)
