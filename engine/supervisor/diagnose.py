@@ -230,7 +230,9 @@ class Diagnoser:
                                         "channel": str(b.get("channel")), "sample": int(b.get("sample") or 0),
                                         "amount": float(b.get("amount") or 0.0)}))
         elif symptom.kind == "fault":
-            channel = "ft-signal" if (symptom.fault or "").startswith("ft-") else "controller"
+            fault = symptom.fault or ""
+            channel = ("ft-signal" if fault.startswith("ft-") else
+                       "controller" if fault.startswith(("controller", "connection")) else "discrete-sensor")
             facts.append(("deviation", {"episode": episode, "node": symptom.node.id,
                                         "operation": symptom.operation or "none", "kind": "signal",
                                         "channel": channel, "literal": [str(symptom.fault)]}))

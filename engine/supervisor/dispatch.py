@@ -401,10 +401,19 @@ class Supervisor:
         eng.run()
         firings = list(eng.firings)
         devs = [f for f in eng.facts("deviation") if str(f.get("node")) == node.id and f.get("kind") == kind]
+        signal = [f for f in eng.facts("deviation") if str(f.get("node")) == node.id and f.get("kind") == "signal"]
         # The conditions were only for this check.
         idx = [f["__index"] for f in eng.facts("condition") if str(f.get("node")) == node.id]
         if idx:
             eng.retract(idx)
+        if signal and node.is_primitive:
+            # The monitoring rules saw a signal-health reading go bad (a late controller, a
+            # force/torque signal that dropped out): a system fault, whatever the literals say.
+            return self._signal_symptom(node, signal[0], firings)
+        if signal:
+            # An operation or task does not drive the devices itself: its primitives, where
+            # the signals are watched, will see the fault; this node's copy is dropped.
+            self.world.clear_episode([str(f.get("episode")) for f in signal])
         if not devs:
             return None
         unmet = [tuple(str(x) for x in (d.get("literal") or [])) for d in devs]
@@ -415,9 +424,39 @@ class Supervisor:
                        message=f"{kind} not met", clips_episode=str(devs[0].get("episode")),
                        firings=firings)
 
+    def _signal_symptom(self, node: PlanNode, dev: dict, firings: list) -> Symptom:
+        episode = str(dev.get("episode"))
+        tax = self.kb.taxonomy
+        named = [str(f.get("failure")) for f in self.engine.facts("diagnosis")
+                 if str(f.get("episode")) == episode and str(f.get("failure")) in tax
+                 and tax[str(f["failure"])].family == "system-fault"]
+        fault = max(named, key=lambda n: tax[n].level) if named else None
+        literal = " ".join(str(a) for a in dev.get("literal") or [])
+        self._say("fault", f"{node.id}: signal health: {literal}", node=node.id)
+        return Symptom(kind="fault", node=node, operation=node.operator, fault=fault,
+                       message=f"signal health {literal}", sensors=self.world.sensors(),
+                       clips_episode=episode, firings=firings)
+
+    def _stuck_sensor(self, node: PlanNode, sensors: dict[str, str]) -> Symptom | None:
+        """A device that says it did what it was told while its sensor says otherwise:
+        the sensor is suspect (the feeder answers that it fed a part, part-in-feeder says none)."""
+        ex = getattr(self, "_last_execution", None)
+        answer = (ex.data.get("answer") if ex is not None else None) or {}
+        if node.operator == "feed-part" and answer.get("ok") and answer.get("value") is True \
+                and sensors.get("part-in-feeder") == "false":
+            self._say("fault", f"{node.id}: the feeder reports a part fed, part-in-feeder reads false", node=node.id)
+            return Symptom(kind="fault", node=node, operation=node.operator, fault="discrete-sensor-stuck",
+                           message="FEED answered ok (a part presented) but part-in-feeder reads false",
+                           sensors=sensors)
+        return None
+
     def _confirm_effects(self, node: PlanNode, op: Any) -> Symptom | None:
         """Read the sensors the operator names; apply its effects when they agree; confirm."""
         sensors = self._sensors()
+        if node.is_primitive:
+            stuck = self._stuck_sensor(node, sensors)
+            if stuck is not None:
+                return stuck
         expected = [(e.sensor, ground((str(e.value),), node.operands)[0]) for e in getattr(op, "sensors", []) or []]
         wrong = [(s, v, sensors.get(s)) for s, v in expected if sensors.get(s) is not None and sensors.get(s) != v]
         if not wrong:

@@ -149,8 +149,12 @@ class SimHarness:
         for f in self.faults:
             f.node = f.node or None  # type: ignore[assignment]
 
+    #: Parameters a fault needs when the command line gives none.
+    FAULT_DEFAULTS = {"sensor-stuck": {"sensor": "part-in-feeder", "value": False}}
+
     def _inject(self, f: _Armed) -> None:
-        self.sim.inject_fault(f.kind, **f.params)
+        params = dict(self.FAULT_DEFAULTS.get(f.kind, {}), **f.params)
+        self.sim.inject_fault(f.kind, **params)
         f.done = True
         self.log.append({"fault": f.kind, "node": f.node})
         log.info("fault %s injected%s", f.kind, f" at {f.node}" if f.node else "")

@@ -44,10 +44,9 @@ FAULTS = {
     "sensor-stuck": "discrete-sensor-stuck",
     "gripper-not-closing": "gripper-does-not-close",
 }
-KNOWN_BUGS = {
-    "controller-late": "bugs.md: run --fault controller-late succeeds and the journal never mentions the late controller",
-    "sensor-stuck": "bugs.md: run --fault sensor-stuck ends in a ValueError traceback (harness passes no sensor=)",
-}
+# controller-late and sensor-stuck were fixed in the supervisor (signal-health deviations of a
+# primitive are a system fault; a default stuck sensor, found by the feeder's contradicting answer).
+KNOWN_BUGS: dict[str, str] = {}
 
 
 def _param(kind):
