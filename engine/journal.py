@@ -419,7 +419,10 @@ def render_explanation(ex: Mapping[str, Any]) -> str:
         lines.append(f"  not part of a failure episode; data: {json.dumps(ev['data'], sort_keys=True)}")
         return "\n".join(lines)
     det = ex.get("detection")
-    if det and det.get("kind") == "condition":
+    if det and det.get("kind") == "signal":
+        lines.append(f"detected: the force/torque signal went bad at sample {det.get('sample')}: "
+                     f"{det.get('name')} (signal health, judged by the low-level monitor)")
+    elif det and det.get("kind") == "condition":
         lines.append(f"detected: the low-level monitor's condition {det.get('name')} held at sample "
                      f"{det['sample']}: {det['channel']} {_fmt(det.get('value'))} > {_fmt(det.get('high'))}"
                      f" (by {_fmt(det.get('amount'))})")
@@ -440,12 +443,16 @@ def render_explanation(ex: Mapping[str, Any]) -> str:
             detail = d.get("detection") or {}
             lines.append(f"detected: {what}: " + (", ".join(detail.get("unmet", [])) or
                                                    f"{detail.get('fault')} ({detail.get('message')})"))
-    general = [c for c in ex.get("classification", []) if c.get("rule") == "diag-generalise"]
+    general = list(dict.fromkeys(str(c["value"]) for c in ex.get("classification", [])
+                                 if c.get("rule") == "diag-generalise"))
     if ex.get("classification"):
         lines.append("classified:")
+        seen = set()
         for c in ex["classification"]:
-            if c.get("rule") == "diag-generalise":
+            key = (c.get("attribute"), str(c.get("value")), c.get("rule"))
+            if c.get("rule") == "diag-generalise" or key in seen:
                 continue
+            seen.add(key)
             by = f"by rule {c['rule']}" if c.get("rule") else f"by the {c.get('source') or 'operator'}"
             sup = f" (support {c['support']}, error {_fmt(c['error'])})" if c.get("support") is not None else ""
             facts = []
@@ -470,7 +477,7 @@ def render_explanation(ex: Mapping[str, Any]) -> str:
             lines.append(f"  {c['attribute']} = {c['value']}  {by}{sup}"
                          + (f"  from {'; '.join(facts)}" if facts else ""))
         if general:
-            lines.append("  generalised to: " + ", ".join(str(c["value"]) for c in general))
+            lines.append("  generalised to: " + ", ".join(general))
     dg = ex.get("diagnosis")
     if dg:
         levels = dg.get("levels") or []

@@ -663,7 +663,8 @@ class Supervisor:
                 choice.alternatives.insert(0, choice.chosen)
             choice.chosen = mine
         entry = {"node": node.id, "attempt": attempt, "strategy": choice.chosen.strategy if choice.chosen else None,
-                 "reason": choice.chosen.reason if choice.chosen else "no recovery strategy applies at this level",
+                 "reason": choice.chosen.reason if choice.chosen else
+                 (choice.none_reason or "no recovery strategy applies at this level"),
                  "priority": choice.chosen.priority if choice.chosen else None,
                  "source": choice.chosen.source if choice.chosen else None,
                  "rule": choice.chosen.rule if choice.chosen else None,

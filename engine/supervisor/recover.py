@@ -57,6 +57,7 @@ class Choice:
     alternatives: list[Proposal] = field(default_factory=list)
     tried: list[str] = field(default_factory=list)
     firings: list[Any] = field(default_factory=list)
+    none_reason: str = ""   # why the rules said "no recovery at this level", when they did
 
 
 class Recoverer:
@@ -94,6 +95,8 @@ class Recoverer:
         choice = Choice(node=node.id, chosen=None, tried=list(tried), firings=firings)
         for p in props:
             if p.strategy == "none":
+                if choice.chosen is None:
+                    choice.none_reason = f"{p.reason} ({p.rule or 'rule'})" if p.reason else ""
                 break  # the rules say: nothing at this level
             if p.strategy in tried:
                 continue
