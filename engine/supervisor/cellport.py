@@ -201,7 +201,9 @@ class FramePort:
                 # The approach to a grasp is made with open fingers (after a lost part they are closed).
                 self.frames.call(self.tool_frame, "grip", "open")
             if kind == "move":
-                if retry and node.id in self._starts:
+                if node.id in self._starts:
+                    # the node moved before in this run (a retry, or a re-dispatch after a
+                    # recovery elsewhere): start again from where its motion first started
                     back = self._move(node, self._starts[node.id], None, False, record_start=False)
                     if back.kind == "fault":
                         return back

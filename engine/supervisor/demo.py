@@ -45,6 +45,7 @@ SCENARIOS: list[tuple[str, list[tuple[str, str, dict]], list[tuple[str, str | No
     ("moving object hits the gripper during the transfer",
      [("object-moving", "transfer", {"size": "large", "hardness": "soft", "weight": "low", "body": "tool",
                                      "side": "right", "speed": 0.3, "at": 0.5})], []),
+    ("the wrong gripper is on the wrist", [("wrong-tool", "move-to-feeder", {})], []),
     ("object in the way of the approach to grasp",
      [("object-still", "approach-grasp", {"size": "large", "hardness": "soft", "weight": "high", "at": 0.5})], []),
 ]

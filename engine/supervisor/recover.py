@@ -194,6 +194,15 @@ class Recoverer:
         node.intended_effects = [ground(e, operands) for e in op.intended_effects]
         return [node]
 
+    def _world_literals(self) -> list[tuple]:
+        return [(str(f["relation"]), *[str(a) for a in f.get("args") or []]) for f in self.engine.facts("world")]
+
+    def _sensor(self, name: str) -> str | None:
+        for f in self.engine.facts("sensor"):
+            if str(f.get("name")) == name:
+                return str(f.get("value"))
+        return None
+
     def _bind(self, op: Any, failed: PlanNode, plan: Plan) -> dict[str, str]:
         params = [p.lstrip("?") for p in op.parameters]
         # A step whose operator appears in the nominal plan takes that node's operands
@@ -207,7 +216,18 @@ class Recoverer:
             aliases = dict(aliases, place=("from", "place", "base"))
             sources = [failed.operands] + [a.operands for a in failed.ancestors()]
         out: dict[str, str] = {}
+        if op.name == "exchange-tool":
+            # The tool to take is the one the plan needs; the one to put back is on the wrist.
+            world = self._world_literals()
+            need = next((l[1] for l in world if l[0] == "tool-required" and len(l) > 1), None)
+            have = self._sensor("tool-attached")
+            if need:
+                out["new"] = need
+            if have and have != "none":
+                out["old"] = have
         for p in params:
+            if p in out:
+                continue
             for src in sources:
                 hit = next((src[a] for a in aliases.get(p, (p,)) if a in src), None)
                 if hit is not None:

@@ -11,6 +11,7 @@ initial_state:
   - [gripper-empty, robot-1]
   - [feeder-stocked, feeder-1]
   - [tool-on, robot-1, gripper-1]
+  - [tool-required, gripper-1]        # the tool this plan's nodes need (checked on a failure)
   - [tool-in-magazine, gripper-2]
   - [tool-in-magazine, gripper-3]
 positions:

@@ -134,6 +134,19 @@ answers:
         assert f.diagnosis["source"] == "operator"
 
 
+def test_wrong_tool_is_found_by_the_tool_sensor_and_exchanged(kb, plan, cell, bands, tmp_path):
+    report, _ = _run(kb, plan, cell, bands, tmp_path, provoke=[("wrong-tool", "move-to-feeder")])
+    wrong = [f for f in report.failures if f.diagnosis["failure"] == "wrong-tool-attached"]
+    assert wrong, [f.to_dict() for f in report.failures]
+    # a hand rule from the discrete tool sensor, not a guess from the force trace
+    assert wrong[0].diagnosis["source"] == "hand" and wrong[0].diagnosis["family"] == "external-exception"
+    # the primitive has no tool exchange among its strategies: the operation above it (pick) does
+    assert wrong[0].escalated_from is not None
+    assert "exchange-tool" in [r["strategy"] for r in wrong[0].recoveries]
+    assert report.status == "recovered"
+    assert cell.sim.tool_on_wrist == "gripper-1"
+
+
 def test_system_fault_is_not_a_collision_and_escalates_to_the_top(kb, plan, cell, bands, tmp_path):
     report, path = _run(kb, plan, cell, bands, tmp_path, faults=[("ft-dropout", "approach-ungrasp")])
     assert report.status == "escalated"
@@ -152,6 +165,19 @@ def test_system_fault_is_not_a_collision_and_escalates_to_the_top(kb, plan, cell
     # every node above the failed one is escalated; the nominal plan itself is unchanged
     assert report.states["approach-ungrasp"] == report.states["place"] == "escalated"
     assert [n.id for n in plan.walk()] == [n.id for n in load_plan(builtin_plan_path(), kb=kb).walk()]
+
+
+def test_peg_in_hole_plan_runs_clean(kb, tmp_path):
+    # The Mate with a Peg-into-Hole primitive; no bands (its motions are not the pick-and-place's).
+    peg = load_plan(builtin_plan_path("peg-in-hole"), kb=kb)
+    with SimHarness(seed=2) as h:
+        engine = Engine(kb)
+        h.arm()
+        h.reset(peg)
+        report = Supervisor(kb, engine, port=h.new_port(peg), before_node=h.before_node).run_plan(peg)
+        assert report.status == "succeeded", [f.to_dict() for f in report.failures]
+        assert ("mated", "peg-1", "base-1") in Supervisor(kb, engine, port=h.port).world.literals()
+        assert report.states["peg-into-hole"] == "succeeded"
 
 
 def test_controller_not_answering_is_a_controller_fault(kb, plan, cell, bands, tmp_path):
