@@ -326,6 +326,18 @@ class Diagnoser:
                         f"attributes {d.attributes} identify no taxonomy node")
         if d.failure and not self._generic(d.failure):
             d.causes = self.explain(d.failure, sensors)
+            # A cause the discrete sensors established (a hand rule diagnosed the wrong tool)
+            # is no longer a hypothesis: its chains go first, or it is the cause outright.
+            known = [n for n in deepest if n in tax and tax[n].family == "external-exception"
+                     and source_of.get(n) == "hand" and n != d.failure]
+            if known:
+                first = [c for c in d.causes if c.get("nodes") and c["nodes"][0] in known]
+                rest = [c for c in d.causes if c not in first]
+                if not first:
+                    first = [{"nodes": [known[0], d.failure], "score": 1.0,
+                              "links": [{"cause": known[0], "effect": d.failure, "status": "diagnosed",
+                                         "evidence": [self._reason(diags, known[0]) or "hand rule"]}]}]
+                d.causes = first + rest
         return d
 
     @staticmethod
