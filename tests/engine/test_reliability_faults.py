@@ -145,3 +145,36 @@ def test_every_fault_kind_of_the_cell_is_covered():
     from engine.supervisor.harness import SimHarness
 
     assert set(SimHarness.fault_kinds()) == set(FAULTS)
+
+
+DEMO_KINDS = [
+    pytest.param("connection-lost", id="connection-lost"),
+    pytest.param("gripper-not-closing", id="gripper-not-closing", marks=pytest.mark.xfail(
+        strict=True, reason="bugs.md: demo injects gripper-not-closing at approach-ungrasp, where the gripper "
+                            "never closes again; the run 'succeeds' and the fault is never seen")),
+]
+
+
+@pytest.mark.parametrize("kind", DEMO_KINDS)
+def test_demo_with_another_fault_calls_it_by_its_name(kind, tmp_path):
+    """``cellsup demo --fault KIND``: the demo's own test covers its default
+    (ft-dropout); these a link fault and a gripper fault (the kind most easily
+    mistaken for a lost part)."""
+    out = tmp_path / "demo"
+    res = subprocess.run([sys.executable, "-m", "engine", "demo", "--fault", kind, "--episodes", "6",
+                          "--nominal-runs", "3", "--out", str(out)], capture_output=True, text=True,
+                         timeout=RUN_TIMEOUT * 2, cwd=tmp_path, env=ENV)
+    assert res.returncode == 0 and "Traceback" not in res.stderr, res.stderr[-3000:]
+    report = json.loads((out / "report.json").read_text())
+    fault = [f for f in report["failures"] if "system fault" in f["scenario"]]
+    assert fault, [f["scenario"] for f in report["failures"]]
+    last = fault[-1]
+    assert last["failure"] == FAULTS[kind] and last["family"] == "system-fault"
+    assert last["outcome"] == "escalated"
+    assert not any("collision" in c for c in last["classification"])
+    kb = load_kb()
+    with sqlite3.connect(out / "journal.db") as conn:
+        assert conn.execute("PRAGMA integrity_check").fetchone() == ("ok",)
+        (run_id,) = conn.execute("SELECT run FROM events WHERE id = ?", (last["event"],)).fetchone()
+        named = [r[0] for r in conn.execute("SELECT failure FROM diagnoses WHERE run = ?", (run_id,))]
+    assert named and not [n for n in named if kb.taxonomy.is_a(n, "collision")], named
