@@ -68,6 +68,12 @@ def run(args) -> int:
     # Everything the user gave is checked before the cell starts.
     kb = load_kb()
     plan = load_plan(args.plan, kb=kb)
+    from engine.errors import PlanError
+    from engine.supervisor.cellport import check_positions
+
+    missing = check_positions(plan)
+    if missing:
+        raise PlanError(diagnostics=missing)
     operator = operator_from_arg(args.operator, kb)
     provokes = parse_targets(args.provoke, plan, SimHarness.provoke_kinds(), option="--provoke",
                              node_required=True)

@@ -104,6 +104,25 @@ MOTIONS: dict[str, tuple[str, str, str]] = {
 }
 
 
+def check_positions(plan: Any) -> list:
+    """Diagnostics (``PL117``) for motion nodes whose place has no taught position in the plan."""
+    from kb.errors import Diagnostic
+
+    out = []
+    for node in plan.walk():
+        how = MOTIONS.get(node.operator)
+        if node.children or how is None or how[0] != "move":
+            continue
+        place = node.operands.get(how[1])
+        if place is None:
+            out.append(Diagnostic(plan.path, node.line, "PL117",
+                                  f"node {node.id!r}: {node.operator} needs operand {how[1]!r} (where to move)"))
+        elif place not in plan.positions:
+            out.append(Diagnostic(plan.path, node.line, "PL117",
+                                  f"node {node.id!r}: no taught position for {place!r} under positions:"))
+    return out
+
+
 class FramePort:
     """A :class:`CellPort` over a ``cell.frames.FrameSystem`` (slots, methods, servers).
 

@@ -233,6 +233,11 @@ class Supervisor:
         except _Escalated as esc:
             status = "escalated"
             escalation = self._escalate_to_operator(esc.failure)
+        except BaseException as exc:
+            # Whatever stopped the run (a bug, Ctrl-C), the journal says the run ended and how.
+            if self.journal is not None and self._run is not None:
+                self.journal.finish_run(self._run, "aborted", error=f"{type(exc).__name__}: {exc}")
+            raise
         for f in self._failures:
             self._rec("outcome", None, f.episode, outcome=f.outcome, node_id=f.node)
         states = self.world.states()

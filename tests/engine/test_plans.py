@@ -88,3 +88,33 @@ def test_missing_file_is_an_input_error(tmp_path):
     with pytest.raises(PlanError) as info:
         load_plan(tmp_path / "none.yaml")
     assert info.value.code == "PL100"
+
+
+def test_motions_need_taught_positions_before_anything_runs(tmp_path):
+    import subprocess
+    import sys
+
+    from engine.supervisor.cellport import check_positions
+
+    text = ("plan: p\nroot:\n  id: top\n  operator: pick\n  children:\n"
+            "    - {id: m, operator: move, operands: {robot: robot-1, from: home, to: feeder-1}}\n")
+    path = tmp_path / "nopos.yaml"
+    path.write_text(text)
+    plan = parse_plan(text, path=str(path))
+    assert [(d.line, d.code) for d in check_positions(plan)] == [(6, "PL117")]
+    r = subprocess.run([sys.executable, "-m", "engine", "run", str(path), "--journal", str(tmp_path / "j.db")],
+                       capture_output=True, text=True)
+    assert r.returncode == 1 and "Traceback" not in r.stderr
+    assert f"{path}:6: [PL117]" in r.stderr
+    assert not (tmp_path / "j.db").exists()  # nothing ran
+
+
+def test_example_plans_load_against_the_built_in_kb():
+    from engine.supervisor.cellport import check_positions
+    from kb.loader import load_kb
+
+    kb = load_kb()
+    for name in ("pick-and-place", "peg-in-hole"):
+        plan = load_plan(ROOT / "examples" / "plans" / f"{name}.yaml", kb=kb)
+        assert check_positions(plan) == []
+        assert any(len(stage) > 1 for n in plan.walk() for stage in n.stages()) or name == "peg-in-hole"
