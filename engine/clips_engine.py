@@ -381,16 +381,68 @@ class _Capture(clips.Router):
         return text
 
 
-def _fact_dict(fact) -> dict:
-    """A clipspy fact as ``{"__template", "__index", **slots}`` (ordered: ``"implied"``)."""
-    name = ffi.string(lib.DeftemplateName(lib.FactDeftemplate(fact._fact))).decode()
-    d = {"__template": name, "__index": fact.index}
-    if isinstance(fact, clips.facts.TemplateFact):
-        for slot, value in fact:
-            d[slot] = to_python(value)
+_T = clips.common.CLIPSType
+_LEXEME_TYPES = frozenset({int(_T.SYMBOL), int(_T.STRING), int(_T.INSTANCE_NAME)})
+_FLOAT_TYPE, _INTEGER_TYPE = int(_T.FLOAT), int(_T.INTEGER)
+_MULTIFIELD_TYPE, _FACT_ADDRESS_TYPE = int(_T.MULTIFIELD), int(_T.FACT_ADDRESS)
+
+
+def _plain(env_ptr, v) -> Any:
+    """A CLIPSValue as plain Python, read straight from the C struct (what
+    ``to_python(clips.values.python_value(...))`` gives, without the objects)."""
+    t = v.header.type
+    if t in _LEXEME_TYPES:
+        return ffi.string(v.lexemeValue.contents).decode()
+    if t == _INTEGER_TYPE:
+        return v.integerValue.contents
+    if t == _FLOAT_TYPE:
+        return v.floatValue.contents
+    if t == _MULTIFIELD_TYPE:
+        mf = v.multifieldValue
+        return [_plain(env_ptr, mf.contents + i) for i in range(mf.length)]
+    if t == _FACT_ADDRESS_TYPE:
+        return lib.FactIndex(v.factValue)
+    return to_python(clips.values.python_value(env_ptr, v))
+
+
+def _template_slots(cache: dict, tpl_ptr) -> tuple[str, list[tuple[str, bytes]] | None]:
+    """Name and slot names of a deftemplate, from ``cache`` (keyed by its C
+    pointer; the engine empties it whenever constructs may have changed, since
+    a freed template's address may be reused)."""
+    key = int(ffi.cast("uintptr_t", tpl_ptr))
+    got = cache.get(key)
+    if got is None:
+        name = ffi.string(lib.DeftemplateName(tpl_ptr)).decode()
+        if lib.ImpliedDeftemplate(tpl_ptr):
+            slots = None
+        else:
+            v = ffi.new("CLIPSValue *")
+            lib.DeftemplateSlotNames(tpl_ptr, v)
+            mf = v.multifieldValue
+            names = [ffi.string((mf.contents + i).lexemeValue.contents).decode() for i in range(mf.length)]
+            slots = [(n, n.encode()) for n in names]
+        got = cache[key] = (name, slots)
+    return got
+
+
+def _fact_dict_ptr(env_ptr, ptr, cache: dict, value=None) -> dict:
+    """The fact at C pointer ``ptr`` as ``{"__template", "__index", **slots}``."""
+    name, slots = _template_slots(cache, lib.FactDeftemplate(ptr))
+    d = {"__template": name, "__index": lib.FactIndex(ptr)}
+    v = value if value is not None else ffi.new("CLIPSValue *")
+    if slots is None:
+        lib.GetFactSlot(ptr, ffi.NULL, v)
+        d["implied"] = _plain(env_ptr, v)
     else:
-        d["implied"] = [to_python(v) for v in fact]
+        for slot, key in slots:
+            lib.GetFactSlot(ptr, key, v)
+            d[slot] = _plain(env_ptr, v)
     return d
+
+
+def _fact_dict(fact, cache: dict) -> dict:
+    """A clipspy fact as ``{"__template", "__index", **slots}`` (ordered: ``"implied"``)."""
+    return _fact_dict_ptr(fact._env, fact._fact, cache)
 
 
 _ARROWS = frozenset({"==> ", "<== "})
@@ -434,7 +486,7 @@ class _Recorder:
                     raw = clips.facts.new_fact(self.engine._env._env, self.engine._find(index))
                 except LookupError:
                     return {"__index": index}
-            fact = self.known[index] = _fact_dict(raw)
+            fact = self.known[index] = _fact_dict(raw, self.engine._tpl_slots)
         return fact
 
     def forget(self, index: int) -> None:
@@ -527,6 +579,7 @@ class Engine:
         self._env = env
         self._capture = next(r for r in env.routers() if isinstance(r, _Capture))
         self._slot_modes: dict[str, dict[str, int]] = {}
+        self._tpl_slots: dict = {}
         self._writer = _Writer(env)
         self._recorder = _Recorder(self) if self._record else None
         self._set_watch(env, self._record)
@@ -540,6 +593,8 @@ class Engine:
     @property
     def env(self) -> clips.Environment:
         """The raw ``clips.Environment`` (for the shell and benches)."""
+        # whoever holds the raw environment may change its templates
+        self._tpl_slots.clear()
         return self._env
 
     @property
@@ -901,15 +956,24 @@ class Engine:
         >>> eng.facts("world")
         [{'__template': 'world', '__index': 1, 'relation': 'holding', 'args': ['robot-1', 'part-1']}]
         """
-        env = self._env
+        # Walks the C fact list directly: clipspy's Fact objects cost more than the dicts.
+        e, cache = self._env._env, self._tpl_slots
+        v = ffi.new("CLIPSValue *")
+        out = []
         if template is None:
-            source = env.facts()
+            ptr = lib.GetNextFact(e, ffi.NULL)
+            while ptr != ffi.NULL:
+                out.append(_fact_dict_ptr(e, ptr, cache, v))
+                ptr = lib.GetNextFact(e, ptr)
         else:
-            try:
-                source = env.find_template(template).facts()
-            except LookupError:
+            tpl = lib.FindDeftemplate(e, template.encode())
+            if tpl == ffi.NULL:
                 return []
-        return [_fact_dict(fact) for fact in source]
+            ptr = lib.GetNextFactInTemplate(tpl, ffi.NULL)
+            while ptr != ffi.NULL:
+                out.append(_fact_dict_ptr(e, ptr, cache, v))
+                ptr = lib.GetNextFactInTemplate(tpl, ptr)
+        return out
 
     def _parse_fact(self, index: int, tokens: list[str], base: dict | None = None) -> dict:
         """A fact from the watch trace's printed form back to a dict (``base``: the
@@ -963,12 +1027,22 @@ class Engine:
         if rec is None:
             n = env.run(limit)
         else:
-            env.eval("(watch facts)")
+            # (watch facts) through a function call builder: the same command
+            # without parsing text, 2 us instead of ~60 us, twice per run
+            e = env._env
+            fcb = lib.CreateFunctionCallBuilder(e, 1)
             try:
-                n = env.run(limit)
+                arg, out = ffi.new("CLIPSValue *"), ffi.new("CLIPSValue *")
+                arg.value = lib.CreateSymbol(e, b"facts")
+                lib.FCBAppend(fcb, arg)
+                lib.FCBCall(fcb, b"watch", out)
+                try:
+                    n = env.run(limit)
+                finally:
+                    lib.FCBCall(fcb, b"unwatch", out)
+                    rec.current = None
             finally:
-                env.eval("(unwatch facts)")
-                rec.current = None
+                lib.FCBDispose(fcb)
         self._raise_run_errors()
         return n
 
@@ -1008,6 +1082,7 @@ class Engine:
                 raise ClipsError(diagnostics=diags)
         cap = self._capture
         cap.errors.clear()
+        self._tpl_slots.clear()
         try:
             self._env.build(construct)
         except clips.CLIPSError as exc:
@@ -1018,6 +1093,7 @@ class Engine:
 
     def eval(self, expression: str) -> Any:
         """Evaluate a CLIPS expression (unchecked: for trusted callers)."""
+        self._tpl_slots.clear()  # e.g. (undeftemplate ...) or (clear)
         return to_python(self._env.eval(expression))
 
     def take_output(self) -> str:

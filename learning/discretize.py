@@ -187,6 +187,17 @@ def fit_distributions(x, significance: float = DEFAULT_SIGNIFICANCE) -> Distribu
                            float(low[0]), float(high[0]))
 
 
+_Z: dict[float, float] = {}
+
+
+def _z_of(significance: float) -> float:
+    """The two-sided normal quantile for ``significance`` (cached: a scipy call on a scalar costs ~10 us)."""
+    z = _Z.get(significance)
+    if z is None:
+        z = _Z[significance] = float(ndtri(1.0 - significance / 2.0))
+    return z
+
+
 def class_intervals(X, y, n_classes: int, significance: float = DEFAULT_SIGNIFICANCE):
     """Per class and column, the interval where the class occurs: arrays (n_classes, f) low, high.
 
@@ -200,32 +211,36 @@ def class_intervals(X, y, n_classes: int, significance: float = DEFAULT_SIGNIFIC
     low = np.full((n_classes, f), np.nan)
     high = np.full((n_classes, f), np.nan)
     m_all = np.bincount(y, minlength=n_classes)
-    present = np.nonzero(m_all)[0]
-    if len(present) == 0:
+    present = np.flatnonzero(m_all)
+    P = len(present)
+    if P == 0:
         return low, high
     order = np.argsort(y, kind="stable")
-    Xs, ys = X[order], y[order]
-    m = m_all[present].astype(np.float64)  # (P,)
-    starts = np.r_[0, np.cumsum(m_all[present])[:-1]]
-    lo = np.minimum.reduceat(Xs, starts, axis=0)  # (P, f)
+    Xs = X[order]
+    mi = m_all[present]
+    m = mi.astype(np.float64)
+    starts = np.zeros(P, dtype=np.intp)
+    np.cumsum(mi[:-1], out=starts[1:])
+    lo = np.minimum.reduceat(Xs, starts, axis=0)
     hi = np.maximum.reduceat(Xs, starts, axis=0)
     mean = np.add.reduceat(Xs, starts, axis=0) / m[:, None]
-    pos = np.searchsorted(present, ys)  # row -> position among present classes
+    pos = np.repeat(np.arange(P), mi)  # row -> position among present classes (rows sorted by class)
     dev = Xs - mean[pos]
     var = np.add.reduceat(dev * dev, starts, axis=0) / np.maximum(m - 1.0, 1.0)[:, None]
     std = np.sqrt(var)
     width = hi - lo
     ok = (width > 0) & (m[:, None] >= 2)
-    kc = np.array([sturges(int(v)) for v in m], dtype=np.int64)  # (P,)
+    kc = np.array([sturges(int(v)) for v in mi], dtype=np.int64)  # (P,)
     K = int(kc.max())
     w = np.where(width > 0, width, 1.0)
     krow = kc[pos][:, None]
-    idx = np.clip(((Xs - lo[pos]) / w[pos] * krow).astype(np.int64), 0, krow - 1)  # (n, f)
+    idx = ((Xs - lo[pos]) / w[pos] * krow).astype(np.int64)
+    np.clip(idx, 0, krow - 1, out=idx)
     flat = (pos[:, None] * f + np.arange(f)[None, :]) * K + idx
-    counts = np.bincount(flat.ravel(), minlength=len(present) * f * K).reshape(len(present), f, K).astype(np.float64)
-    steps = np.arange(K + 1)[None, :] / kc[:, None]  # (P, K+1)
-    edges = lo[:, :, None] + w[:, :, None] * steps[:, None, :]  # (P, f, K+1)
-    valid = (np.arange(K)[None, :] < kc[:, None])[:, None, :]  # (P, 1, K)
+    counts = np.bincount(flat.ravel(), minlength=P * f * K).reshape(P, f, K)
+    steps = np.arange(K + 1)[None, :] / kc[:, None]
+    edges = lo[:, :, None] + w[:, :, None] * steps[:, None, :]
+    valid = (np.arange(K)[None, :] < kc[:, None])[:, None, :]
     s = np.where(std > 0, std, w)
     cdf_n = ndtr((edges - mean[:, :, None]) / s[:, :, None])
     # exponential on the side of the skew: rising from the minimum or from the maximum
@@ -235,21 +250,22 @@ def class_intervals(X, y, n_classes: int, significance: float = DEFAULT_SIGNIFIC
     dist_from = np.where(rising[:, :, None], edges - lo[:, :, None], hi[:, :, None] - edges)
     cdf_e = 1.0 - np.exp(-np.maximum(dist_from, 0.0) / scale[:, :, None])
     q = np.empty((3,) + counts.shape)
-    q[0] = cdf_n[..., 1:] - cdf_n[..., :-1]
-    q[1] = np.abs(cdf_e[..., 1:] - cdf_e[..., :-1])
+    np.subtract(cdf_n[..., 1:], cdf_n[..., :-1], out=q[0])
+    np.abs(cdf_e[..., 1:] - cdf_e[..., :-1], out=q[1])
     q[2] = 1.0
-    q = np.where(valid[None], q, 0.0)
+    q *= valid[None]  # padding bins of classes with fewer intervals hold nothing
     q /= np.maximum(q.sum(axis=3, keepdims=True), 1e-300)  # mass within the observed range
-    q = np.maximum(q, 1e-9)
+    np.maximum(q, 1e-9, out=q)
     mq = m[None, :, None, None] * q
-    chi2 = np.where(valid[None], (counts[None] - mq) ** 2 / mq, 0.0).sum(axis=3)  # (3, P, f)
+    r = counts[None] - mq
+    chi2 = (r * r / mq * valid[None]).sum(axis=3)  # (3, P, f)
     best = np.where(ok, np.argmin(chi2, axis=0), 2)
-    z = float(ndtri(1.0 - significance / 2.0))
+    z = _z_of(significance)
     tail = scale * -math.log(significance)
-    lows = np.stack([mean - z * s, np.where(rising, lo, hi - tail), lo])
-    highs = np.stack([mean + z * s, np.where(rising, lo + tail, hi), hi])
-    pick_lo = np.take_along_axis(lows, best[None], axis=0)[0]
-    pick_hi = np.take_along_axis(highs, best[None], axis=0)[0]
+    # 0 normal, 1 exponential, 2 uniform: the interval of the best-fitting distribution
+    b0, b1 = best == 0, best == 1
+    pick_lo = np.where(b0, mean - z * s, np.where(b1, np.where(rising, lo, hi - tail), lo))
+    pick_hi = np.where(b0, mean + z * s, np.where(b1, np.where(rising, lo + tail, hi), hi))
     low[present] = np.where(ok, np.clip(pick_lo, lo, hi), lo)
     high[present] = np.where(ok, np.clip(pick_hi, lo, hi), hi)
     return low, high

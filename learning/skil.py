@@ -84,7 +84,20 @@ def load_spec(spec):
                             path=str(spec), code="LD112")
     elif not p.is_file():
         raise DataError("no such domain spec file", path=str(p), code="LD112")
-    return load_domain(p)
+    # A LOO or a relearn builds one Skil per fold: read each spec file once
+    # while it is unchanged (the spec is a frozen dataclass; errors are not cached).
+    st = p.stat()
+    key = (str(p.resolve()), st.st_mtime_ns, st.st_size)
+    got = _SPEC_CACHE.get(key)
+    if got is None:
+        got = load_domain(p)
+        if len(_SPEC_CACHE) >= 64:
+            _SPEC_CACHE.clear()
+        _SPEC_CACHE[key] = got
+    return got
+
+
+_SPEC_CACHE: dict[tuple, object] = {}
 
 
 class Skil(_TreeLearner):
