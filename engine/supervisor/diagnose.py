@@ -277,10 +277,29 @@ class Diagnoser:
             drop = [f for f in diags if f.get("source") == "learned" and str(f.get("failure")) not in keep]
             if drop:
                 props = [f for f in eng.facts("recovery-proposal") if str(f.get("episode")) == episode]
-                eng.retract([f["__index"] for f in drop + props])
+                # the outvoted conclusions go too, or the mapping rules would map them again
+                losers = [f for f in cls if f is not best.get(str(f.get("attribute")))]
+                eng.retract([f["__index"] for f in drop + props + losers])
                 diags = [f for f in diags if f not in drop]
                 d.set_aside = "withdrawn (contradicted by better-supported values): " + ", ".join(
                     sorted({str(f["failure"]) for f in drop}))
+        # Against the evidence: a learned conclusion every cause of which the discrete
+        # sensors rule out (part lost while the gripper is clamping a part) is withdrawn.
+        ruled_out = sorted({str(f["failure"]) for f in diags if f.get("source") == "learned"
+                            and self._ruled_out(str(f["failure"]), sensors)})
+        if ruled_out:
+            gone = [f for f in diags if f.get("source") == "learned" and
+                    any(tax.is_a(str(f["failure"]), r) for r in ruled_out if str(f["failure"]) in tax)]
+            props = [f for f in eng.facts("recovery-proposal") if str(f.get("episode")) == episode]
+            values = {(a, v) for r in ruled_out for s_ in (tax[r].attribute_sets or ()) for a, v in s_.items()}
+            concl = [f for f in eng.facts("classification") if str(f.get("episode")) == episode
+                     and (str(f.get("attribute")), str(f.get("value"))) in values]
+            eng.retract([f["__index"] for f in gone + props + concl])
+            diags = [f for f in diags if f not in gone]
+            d.attributes = {a: v for a, v in d.attributes.items() if (a, v) not in values}
+            why = ", ".join(f"{r} (every cause excluded by " + ", ".join(sorted(self._excluders(r, sensors))) + ")"
+                            for r in ruled_out)
+            d.set_aside = (d.set_aside + "; " if d.set_aside else "") + "ruled out by the sensors: " + why
         names = {str(f["failure"]) for f in diags if str(f.get("failure")) in tax}
         source_of = {}
         for f in diags:
@@ -339,6 +358,14 @@ class Diagnoser:
                                          "evidence": [self._reason(diags, known[0]) or "hand rule"]}]}]
                 d.causes = first + rest
         return d
+
+    def _ruled_out(self, name: str, sensors: Mapping[str, str]) -> bool:
+        links = [l for l in self.kb.causal if l.effect == name]
+        return bool(links) and all(any(sensors.get(e.sensor) == e.value for e in l.excludes) for l in links)
+
+    def _excluders(self, name: str, sensors: Mapping[str, str]) -> set[str]:
+        return {str(e) for l in self.kb.causal if l.effect == name for e in l.excludes
+                if sensors.get(e.sensor) == e.value}
 
     @staticmethod
     def _reason(diags: list[dict], name: str) -> str | None:

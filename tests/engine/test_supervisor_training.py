@@ -109,3 +109,32 @@ def test_learned_rules_fire_only_for_their_operation(kb, tmp_path):
         kind="deviation", node=PlanNode(id="n2", operator="transfer"), operation="transfer",
         breach={"channel": "Fz", "sample": 1, "amount": 50.0}, window=_window(rng, "normal"), sensors={}))
     assert d.classifications == []
+
+
+def test_learned_conclusion_the_sensors_rule_out_is_withdrawn(kb, tmp_path):
+    # The rules learned that this profile is "collision, part lost". With the gripper still
+    # clamping a part, every cause of part-lost in causal.yaml is excluded: the diagnosis
+    # keeps the collision and drops the lost part (and its recovery, a re-pick).
+    rng = np.random.default_rng(4)
+    engine = Engine(kb)
+    lost = {"behavior": "failure", "part_status": "lost", "failure_type": "collision"}
+    with ExampleStore(tmp_path / "examples.db") as store:
+        trainer = Trainer(kb, engine, store, tmp_path / "learned")
+        for i in range(12):
+            kind = "obstruction" if i % 2 else "normal"
+            trainer.add_example(OP, "x", lost if i % 2 else {"behavior": "normal", "part_status": "ok"},
+                                _window(rng, kind), None, source="test")
+        trainer.learn(OP)
+    window = _window(rng, "obstruction")
+
+    def diag(episode, gripper):
+        return Diagnoser(kb, engine).diagnose(episode, Symptom(
+            kind="deviation", node=PlanNode(id="n1", operator=OP), operation=OP,
+            breach={"channel": "Fz", "sample": 6, "amount": 50.0}, window=window,
+            sensors={"gripper-state": gripper}))
+
+    held = diag("h1", "clamping")
+    assert held.failure == "collision" and "part-lost" not in held.also
+    assert "ruled out by the sensors: part-lost" in held.set_aside
+    dropped = diag("h2", "closed")
+    assert "part-lost" in [dropped.failure] + dropped.also
