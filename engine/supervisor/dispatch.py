@@ -579,7 +579,9 @@ class Supervisor:
                              proposed=list(d.path), support=d.support,
                              causes=[c.get("nodes", []) for c in d.causes],
                              strategies=list(getattr(self._operator(node.operator), "recovery", []) or []),
-                             reason=reason)
+                             reason=reason,
+                             causes_for=lambda f: [c.get("nodes", []) for c in
+                                                   self.diagnoser.explain(f, failure.symptom.sensors)])
         self._rec("operator-question", node, failure.report.episode, question=kind, reason=reason,
                   proposed=d.path)
         self._say("operator", f"{node.id}: asking the operator ({reason})", node=node.id)

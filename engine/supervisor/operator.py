@@ -85,6 +85,7 @@ class OperatorQuestion:
     causes: list[list[str]] = field(default_factory=list)  # candidate causal chains
     strategies: list[str] = field(default_factory=list)    # recovery strategies available
     reason: str = ""
+    causes_for: Any = None   # f(failure) -> candidate causal chains, for a failure the operator names
 
 
 @dataclass
@@ -371,10 +372,18 @@ class InteractiveOperator:
             options = tax.children(pick)
             level += 1
         explanation = None
-        roots = [c[0] for c in question.causes if c] or [n.name for n in tax
-                                                          if n.family != "execution-failure" and n.parent]
+        # The rules' candidate causes hold for the failure they proposed; for another one the
+        # operator names, ask the causal graph again when the supervisor gave the means.
+        same = not question.proposed or (path and path[-1] == question.proposed[-1])
+        chains = question.causes if (same or question.causes_for is None) else []
+        if path and not chains and question.causes_for is not None:
+            chains = question.causes_for(path[-1])
+        roots = list(dict.fromkeys(c[0] for c in chains if c))
+        default = roots[0] if roots else None
+        if not roots:
+            roots = sorted(n.name for n in tax if n.family != "execution-failure" and n.parent)
         if roots:
-            pick = self._choose("explanation (root cause):", sorted(dict.fromkeys(roots)), roots[0], allow_stop=True)
+            pick = self._choose("explanation (root cause):", roots, default, allow_stop=True)
             explanation = None if pick in (None, "?") else pick
         recovery = None
         strategies = question.strategies or sorted(getattr(self.kb, "strategies", {}) or {})
