@@ -126,3 +126,21 @@ def test_supervisor_keeps_running_after_a_refused_hot_load(kb, tmp_path):
         report = sup.run_plan(plan)
     assert report.status == "succeeded", report.to_dict()
     assert "learned-approach-ungrasp-1" in engine.rules()
+
+
+def test_loading_a_kb_with_a_broken_rule_file_keeps_the_kb_that_was_loaded(kb, tmp_path):
+    import shutil
+
+    root = tmp_path / "my-kb"
+    shutil.copytree(kb.root, root, ignore=shutil.ignore_patterns("__pycache__", "*.py"))
+    diag = root / "rules" / "30-diagnosis.clp"
+    diag.write_text(diag.read_text() + "\n(defrule diag-half-written\n  (deviation (episode ?e))\n  =>\n")
+    other = load_kb(root)  # the YAML is fine; rule files are only listed here
+    engine = Engine(kb)
+    engine.assert_fact("world", relation="holding", args=["robot-1", "part-1"])
+    before, facts = _state(engine), engine.facts()
+    with pytest.raises(ClipsError) as exc:
+        engine.load_kb(other)
+    assert any(d.path == str(diag) and d.line for d in exc.value.diagnostics), exc.value
+    assert _state(engine) == before and engine.facts() == facts
+    assert engine.kb is kb
