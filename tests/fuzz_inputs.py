@@ -15,8 +15,10 @@ characters that matter to YAML, CLIPS and the data formats.
 """
 from __future__ import annotations
 
+import atexit
 import contextlib
 import functools
+import shutil
 import signal
 import tempfile
 from pathlib import Path
@@ -146,6 +148,7 @@ def inputs(kind: str):
 
 # ------------------------------------------------------------------ targets
 _WORK = Path(tempfile.mkdtemp(prefix="cellsup-fuzz-"))
+atexit.register(shutil.rmtree, _WORK, ignore_errors=True)
 
 
 def _file(name: str, text: str) -> Path:

@@ -9,7 +9,9 @@ we thought of.
 """
 from __future__ import annotations
 
-import os
+import atexit
+import shutil
+import tempfile
 from pathlib import Path
 
 import clips
@@ -20,7 +22,8 @@ from kb.clpsafe import check_clp
 from tests.fuzz_inputs import SYNTAX_CHARS, bounded
 
 ATTACKS = sorted((Path(__file__).parent / "attacks").glob("*.clp"))
-SCRATCH = Path(os.environ.get("TMPDIR", "/tmp")) / f"cellsup-clp-diff-{os.getpid()}"
+SCRATCH = Path(tempfile.mkdtemp(prefix="cellsup-clp-diff-"))
+atexit.register(shutil.rmtree, SCRATCH, ignore_errors=True)
 
 
 def _snapshot() -> dict[str, bytes]:
