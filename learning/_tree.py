@@ -121,16 +121,25 @@ def _tables(codes: np.ndarray, y: np.ndarray, K: int, C: int) -> np.ndarray:
 
 def _plogp_sum(t: np.ndarray) -> np.ndarray:
     """Σ c log2 c over the last axis (for entropies from counts)."""
-    with np.errstate(divide="ignore", invalid="ignore"):
-        return np.where(t > 0, t * np.log2(np.where(t > 0, t, 1.0)), 0.0).sum(axis=-1)
+    # log2 only where c > 0 (0 elsewhere): the same values as a masked where(), fewer temporaries
+    out = np.zeros(t.shape)
+    np.log2(t, out=out, where=t > 0)
+    out *= t
+    return out.sum(axis=-1)
 
 
-def _entropy_n(t: np.ndarray) -> np.ndarray:
-    """n · H(t) over the last axis: n log2 n − Σ c log2 c."""
-    n = t.sum(axis=-1)
-    with np.errstate(divide="ignore", invalid="ignore"):
-        nlogn = np.where(n > 0, n * np.log2(np.where(n > 0, n, 1.0)), 0.0)
-    return nlogn - _plogp_sum(t)
+def _xlogx(n: np.ndarray) -> np.ndarray:
+    out = np.zeros(n.shape)
+    np.log2(n, out=out, where=n > 0)
+    out *= n
+    return out
+
+
+def _entropy_n(t: np.ndarray, n: np.ndarray | None = None) -> np.ndarray:
+    """n · H(t) over the last axis: n log2 n − Σ c log2 c (``n``: the row sums, when known)."""
+    if n is None:
+        n = t.sum(axis=-1)
+    return _xlogx(n) - _plogp_sum(t)
 
 
 def _multiway_gain(tables: np.ndarray, valid_k: np.ndarray) -> np.ndarray:
@@ -151,7 +160,7 @@ def _binary_gain(tables: np.ndarray, cuts: np.ndarray) -> np.ndarray:
     nl, nr = left.sum(axis=2), right.sum(axis=2)
     n = nl + nr
     base = _entropy_n(total)  # (F, 1)
-    gain = (base - _entropy_n(left) - _entropy_n(right)) / np.where(n > 0, n, 1.0)
+    gain = (base - _entropy_n(left, nl) - _entropy_n(right, nr)) / np.where(n > 0, n, 1.0)
     ok = np.isfinite(cuts) & (nl > 0) & (nr > 0)
     return np.where(ok, gain, -np.inf)
 
@@ -187,6 +196,9 @@ class Inducer:
     def _cut_matrix(self, X: np.ndarray, y: np.ndarray, n_classes: int, feats: np.ndarray) -> np.ndarray:
         """Padded cuts (len(feats), K) for the classes ``y``; ``X`` holds the columns ``feats``."""
         cont = ~self.discrete[feats]
+        if self.transform_rule is None and self.transform_name == "R5.2" and cont.all():
+            # all continuous (force/torque features): the R5.2 matrix as it is, no copies
+            return class_interval_cut_matrix(X, y, n_classes, self.significance)
         parts: list[np.ndarray] = []
         if cont.any():
             Xc = X[:, cont]
@@ -217,14 +229,15 @@ class Inducer:
         return self._grow(idx, list(self.top_level), avail, 0, {}, None)
 
     # -- closing and opening attributes (OpenAttributes / ClosedAttributes of Fig. 14)
-    def _open_closed(self, idx: np.ndarray, open_attrs: list[int], path: dict[int, int]):
+    def _open_closed(self, idx: np.ndarray, open_attrs: list[int], path: dict[int, int], Yn=None):
+        Yn = self.Y[idx] if Yn is None else Yn  # the node's labels, one gather for all attributes
         queue = list(open_attrs)
         new_open: list[int] = []
         closed: dict[int, int] = {}
         seen = set(queue) | set(path)
         while queue:
             a = queue.pop(0)
-            col = self.Y[idx, a]
+            col = Yn[:, a]
             known = col[col >= 0]
             if len(known) == 0:
                 continue  # no example here tells this attribute: it cannot be learned below
@@ -253,7 +266,7 @@ class Inducer:
             return int(np.argmax(counts_t)), counts
         return int(np.argmax(counts)), counts
 
-    def _describe(self, idx, path, closed, new_open, parent_desc):
+    def _describe(self, idx, path, closed, new_open, parent_desc, Yn=None):
         """Closed values plus majority completion of the open attributes (with enabling).
 
         Each open attribute takes the majority value among the node's examples
@@ -264,11 +277,12 @@ class Inducer:
         desc.update(closed)
         queue = list(new_open)
         seen = set(desc) | set(queue)
+        Yn = self.Y[idx] if Yn is None else Yn
         while queue:
             a = queue.pop(0)
             agree = np.ones(len(idx), dtype=bool)
             for b, vb in desc.items():
-                cb = self.Y[idx, b]
+                cb = Yn[:, b]
                 agree &= (cb < 0) | (cb == vb)
             sub = idx[agree]
             col = self.Y[sub, a]
@@ -282,44 +296,46 @@ class Inducer:
                     queue.append(b)
         return desc
 
-    def _node(self, kind, idx, depth, closed, desc):
+    def _node(self, kind, idx, depth, closed, desc, Yn=None):
         node = Node(self._next_id, kind, int(len(idx)), depth)
+        Yn = self.Y[idx] if Yn is None else Yn
         self._next_id += 1
         node.closed = {self.attributes[a]: self.values[a][v] for a, v in closed.items()}
         node.description = {self.attributes[a]: self.values[a][v] for a, v in sorted(desc.items())}
         for a in desc:
-            col = self.Y[idx, a]
+            col = Yn[:, a]
             cnt = np.bincount(col[col >= 0], minlength=len(self.values[a]))
             node.counts[self.attributes[a]] = {self.values[a][i]: int(c) for i, c in enumerate(cnt) if c}
         if len(idx):
             wrong = np.zeros(len(idx), dtype=bool)
             for a, v in desc.items():
-                col = self.Y[idx, a]
+                col = Yn[:, a]
                 wrong |= (col >= 0) & (col != v)
             node.error = float(wrong.mean())
         return node
 
-    def _leaf(self, idx, depth, closed, desc, hier):
-        return self._node(H_LEAF if hier else LEAF, idx, depth, closed, desc)
+    def _leaf(self, idx, depth, closed, desc, hier, Yn=None):
+        return self._node(H_LEAF if hier else LEAF, idx, depth, closed, desc, Yn)
 
     def _grow(self, idx, open_attrs, avail, depth, path, parent_desc):
-        new_open, closed = self._open_closed(idx, open_attrs, path)
+        Yn = self.Y[idx]
+        new_open, closed = self._open_closed(idx, open_attrs, path, Yn)
         if len(idx) == 0:
             desc = dict(parent_desc or {})
-            return self._node(LEAF, idx, depth, {}, desc)
-        desc = self._describe(idx, path, closed, new_open, parent_desc)
+            return self._node(LEAF, idx, depth, {}, desc, Yn)
+        desc = self._describe(idx, path, closed, new_open, parent_desc, Yn)
         hier = self.hierarchical and bool(closed)
         feats = np.nonzero(avail)[0]
         if (not new_open or len(feats) == 0 or len(idx) < self.min_split
                 or (self.max_depth is not None and depth >= self.max_depth)):
-            return self._leaf(idx, depth, closed, desc, hier)
+            return self._leaf(idx, depth, closed, desc, hier, Yn)
         if callable(self.stop) and self.stop(self.X[idx], self.Y[idx][:, new_open]):
-            return self._leaf(idx, depth, closed, desc, hier)
+            return self._leaf(idx, depth, closed, desc, hier, Yn)
         best = None  # (score, gain, attr, feature, cuts, table)
         Xn = self.X[idx]
         cost = None if self.cost is None else self.cost[feats]
         for a in new_open:
-            col = self.Y[idx, a]
+            col = Yn[:, a]
             known = col >= 0
             ya = col[known]
             Xa = Xn[known][:, feats]
@@ -363,7 +379,7 @@ class Inducer:
             if best is None or cand[0] > best[0] + 1e-12:
                 best = cand
         if best is None or best[1] <= 1e-12:
-            return self._leaf(idx, depth, closed, desc, hier)
+            return self._leaf(idx, depth, closed, desc, hier, Yn)
         score, gain, a, j, cuts, table = best
         p = independence_p_value(table)
         if self.stop == "R1.2":
@@ -371,8 +387,8 @@ class Inducer:
             # "literal": stop only when it is `confidence` sure the feature is irrelevant.
             irrelevant = p > (1.0 - self.confidence) if self.irrelevance == "relevance" else p > self.confidence
             if irrelevant:
-                return self._leaf(idx, depth, closed, desc, hier)
-        node = self._node(H_NODE if hier else TEST, idx, depth, closed, desc)
+                return self._leaf(idx, depth, closed, desc, hier, Yn)
+        node = self._node(H_NODE if hier else TEST, idx, depth, closed, desc, Yn)
         node.feature, node.attribute, node.cuts = j, self.attributes[a], np.asarray(cuts, dtype=np.float64)
         node.p_value, node.gain = p, gain
         codes = np.searchsorted(node.cuts, Xn[:, j], side="right")
