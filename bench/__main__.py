@@ -97,9 +97,12 @@ def _fmt(v) -> str:
 
 
 def render(rows: list[dict]) -> str:
-    cols = ["bench", "figure", "value", "unit", "baseline", "ratio", "target", "ok"]
-    table = [[_fmt(r.get(c)) if c not in ("bench", "figure", "unit", "target") else str(r.get(c) or "")
+    cols = ["bench", "figure", "value", "unit", "baseline", "ratio", "target", "ok", "n"]
+    table = [[_fmt(r.get(c)) if c not in ("bench", "figure", "unit", "target", "n") else str(r.get(c) or "")
               for c in cols] for r in rows]
+    for r, line in zip(rows, table):
+        # n: how many runs the quoted median is taken from (1: the bench's own best/median of repeats)
+        line[-1] = str(r.get("repeats") or 1)
     for r, line in zip(rows, table):
         if r.get("baseline_name"):
             line[4] = f"{line[4]} ({r['baseline_name']})"

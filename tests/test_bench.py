@@ -29,10 +29,11 @@ def test_quick_run_prints_the_table_and_writes_results_json(tmp_path):
 
     lines = proc.stdout.splitlines()
     header = lines[0].split()
-    assert header == ["bench", "figure", "value", "unit", "baseline", "ratio", "target", "ok"]
+    assert header == ["bench", "figure", "value", "unit", "baseline", "ratio", "target", "ok", "n"]
     assert set(lines[1]) <= {"-", " "}
     table_rows = [ln for ln in lines[2:] if ln.startswith("kb ")]
     assert any("kb.check_paths, built-in KB" in ln for ln in table_rows)
+    assert all(ln.split()[-1] == "2" for ln in table_rows)  # median of two runs
 
     result = json.loads(out.read_text(encoding="utf-8"))
     machine = result["machine"]
