@@ -50,6 +50,9 @@ SCENARIOS: list[tuple[str, list[tuple[str, str, dict]], list[tuple[str, str | No
      [("object-still", "approach-grasp", {"size": "large", "hardness": "soft", "weight": "high", "at": 0.5})], []),
 ]
 
+#: Where the demo's system fault is injected: where that device is used next.
+FAULT_NODES = {"gripper-not-closing": "grasp", "sensor-stuck": "feed-next-part"}
+
 #: The demo's operator: clears the cell when asked; classifies what the rules cannot.
 DEMO_ANSWERS = """\
 # The scripted operator of `cellsup demo` (the same format as `cellsup run --operator FILE`).
@@ -176,8 +179,8 @@ def run_demo(seed: int = 0, out: str | Path = "cellsup-demo", *, fault: str = "f
         runs = []
         scenarios = list(SCENARIOS)
         if fault:
-            scenarios.append((f"system fault: {fault} during the approach to the jig", [],
-                              [(fault, "approach-ungrasp")]))
+            node = FAULT_NODES.get(fault, "approach-ungrasp")
+            scenarios.append((f"system fault: {fault} at {node}", [], [(fault, node)]))
         with Journal(out / "journal.db") as journal:
             for title, provs, faults in scenarios:
                 say(f"supervised run: {title}")

@@ -311,6 +311,9 @@ class Diagnoser:
             d.set_aside = (f"learned classification {d.attributes} set aside: the force signal or the "
                            "controller is not trustworthy")
         if system:
+            # What the force trace seemed to say is not evidence once the signal or the
+            # device is known to be faulty: it stays in set_aside, not in the attributes.
+            d.attributes = {}
             primary = sorted(system, key=lambda n: (-tax[n].level, n))[0]
             self._set(d, primary, [], source_of.get(primary, "hand"), None, symptom)
             d.reason = self._reason(diags, primary) or "system fault"

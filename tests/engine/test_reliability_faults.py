@@ -149,9 +149,8 @@ def test_every_fault_kind_of_the_cell_is_covered():
 
 DEMO_KINDS = [
     pytest.param("connection-lost", id="connection-lost"),
-    pytest.param("gripper-not-closing", id="gripper-not-closing", marks=pytest.mark.xfail(
-        strict=True, reason="bugs.md: demo injects gripper-not-closing at approach-ungrasp, where the gripper "
-                            "never closes again; the run 'succeeds' and the fault is never seen")),
+    # fixed in the demo: a gripper fault is injected at the grasp, where the gripper closes
+    pytest.param("gripper-not-closing", id="gripper-not-closing"),
 ]
 
 
