@@ -32,7 +32,7 @@ import time
 from pathlib import Path
 from typing import Any, Iterable, Mapping
 
-from kb.errors import CellsupError, InputError
+from kb.errors import InputError
 
 __all__ = ["Journal", "JournalError", "SCHEMA_VERSION", "explain_event", "render_explanation",
            "plot_event", "CHANNELS"]

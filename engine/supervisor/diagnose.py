@@ -381,7 +381,6 @@ class Diagnoser:
         """Take the operator's classification (a taxonomy path) into the diagnosis."""
         if not answer.classification:
             return
-        tax = self.kb.taxonomy
         sensors = symptom.sensors
         self._set(d, answer.failure, [], "operator", None, symptom)
         d.confirmed = True
@@ -398,7 +397,6 @@ class Diagnoser:
                          "links": [{"cause": answer.explanation, "effect": answer.failure,
                                     "status": "operator", "evidence": []}]}]
             d.causes = mine + rest
-        _ = tax
 
     def attributes_of(self, failure: str, operation: str | None) -> dict[str, str]:
         """Classification attribute values that a taxonomy node (and its ancestors) stand for."""

@@ -40,7 +40,7 @@ from engine.plans import Plan, PlanNode, ground
 from engine.supervisor.cellport import CellPort, Execution, FramePort
 from engine.supervisor.diagnose import Diagnoser, Diagnosis, Symptom
 from engine.supervisor.operator import AbsentOperator, OperatorAnswer, OperatorQuestion
-from engine.supervisor.recover import STRATEGY_ASKS_OPERATOR, Choice, Proposal, Recoverer
+from engine.supervisor.recover import STRATEGY_ASKS_OPERATOR, Proposal, Recoverer
 from engine.supervisor.world import WorldModel
 
 __all__ = ["Supervisor", "RunReport", "FailureReport"]

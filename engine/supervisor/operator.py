@@ -49,7 +49,7 @@ import logging
 import sys
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any, Mapping, Protocol, TextIO
+from typing import Any, Protocol, TextIO
 
 import yaml
 

@@ -2,8 +2,6 @@
 from __future__ import annotations
 
 import sqlite3
-import subprocess
-import sys
 
 import numpy as np
 import pytest
