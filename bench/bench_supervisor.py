@@ -142,7 +142,7 @@ def _latency(quick: bool, record: bool) -> list[dict]:
     ms = sorted(t * 1000 for t in times)
     base = sorted(t * 1000 for t in clips_only)
     med, p99 = statistics.median(ms), ms[min(len(ms) - 1, int(0.99 * len(ms)))]
-    how = "firing records on (journal: which rules fired on which facts)" if record else "firing records off"
+    how = "firing records on" if record else "firing records off"
     return [
         {"figure": f"latency deviation -> classification -> explanation -> recovery (median, {how})", "value": med,
          "unit": "ms", "baseline_name": "engine assert+run of the same facts", "baseline": statistics.median(base),
