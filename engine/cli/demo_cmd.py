@@ -55,6 +55,11 @@ def run(args) -> int:
             print(f"  event {f['event']}: {f['node']}: {levels}"
                   + (f" (caused by {cause})" if cause else "")
                   + f"; recovery: {rec}; {f['outcome']}")
+            if (f.get("operator") or {}).get("classification"):
+                print(f"    the operator classified it: {' > '.join(f['operator']['classification'])}")
+        for x in r.get("relearned", []):
+            print(f"  re-learned {x['operation']} from {x['n_examples']} examples: {x['rules']} rules, "
+                  + ("hot-loaded" if x.get("loaded") else "REFUSED (old rules kept)"))
     print(f"\nwritten to {args.out}/: report.json, journal.db, learned/*.clp, plots/*.png")
     print(f"ask why: cellsup explain --event ID --journal {args.out}/journal.db")
     return 0

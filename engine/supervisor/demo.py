@@ -101,8 +101,12 @@ class _Progress:
 
 def run_demo(seed: int = 0, out: str | Path = "cellsup-demo", *, fault: str = "ft-dropout",
              episodes: int = 60, nominal_runs: int = 12, progress: Callable[[str], None] | None = None,
-             band_k: float = 6.0) -> dict:
-    """Run the whole demonstration; returns the report (also written to ``out/report.json``)."""
+             band_k: float = 6.0, min_support: float = 5.0) -> dict:
+    """Run the whole demonstration; returns the report (also written to ``out/report.json``).
+
+    ``min_support``: a learned classification whose rules rest on fewer training examples
+    goes to the (scripted) operator, whose answer becomes an example and is re-learned.
+    """
     from engine.clips_engine import Engine
     from engine.journal import Journal, plot_event
     from engine.plans import load_plan
@@ -194,7 +198,7 @@ def run_demo(seed: int = 0, out: str | Path = "cellsup-demo", *, fault: str = "f
                 operator = ScriptedOperator.parse(DEMO_ANSWERS, path=str(out / "operator-answers.yaml"), kb=kb)
                 sup = Supervisor(kb, engine, journal=journal, port=harness.new_port(plan),
                                  before_node=harness.before_node, bands=bands, operator=operator,
-                                 trainer=trainer, seed=seed, observer=account)
+                                 trainer=trainer, seed=seed, observer=account, min_support=min_support)
                 rep = sup.run_plan(plan)
                 say(f"  -> {rep.status} ({len(rep.failures)} failure(s), {rep.duration_s:.2f} s)")
                 entry = {"title": title, "provoked": [{"kind": k, "node": n, **p} for k, n, p in provs],

@@ -61,8 +61,9 @@ class FailureReport:
     diagnosis: dict
     recoveries: list[dict] = field(default_factory=list)
     outcome: str = "pending"          # recovered | escalated | not-confirmed
-    operator: dict | None = None
+    operator: dict | None = None      # the operator's classification, when asked for one
     escalated_from: str | None = None
+    requests: list[dict] = field(default_factory=list)   # "clear the cell", "replan" and the answers
 
     def to_dict(self) -> dict:
         return {"episode": self.episode, "node": self.node, "operation": self.operation,
@@ -73,7 +74,7 @@ class FailureReport:
                 "support": self.diagnosis.get("support"),
                 "explanation": self.diagnosis.get("causes", [])[:3],
                 "recoveries": self.recoveries, "outcome": self.outcome, "operator": self.operator,
-                "escalated_from": self.escalated_from}
+                "requests": self.requests, "escalated_from": self.escalated_from}
 
 
 @dataclass
@@ -587,7 +588,10 @@ class Supervisor:
         self._say("operator", f"{node.id}: asking the operator ({reason})", node=node.id)
         answer = self.operator.ask(q)
         self._rec("operator-answer", node, failure.report.episode, answer=answer.to_dict())
-        failure.report.operator = answer.to_dict()
+        if kind == "classify":
+            failure.report.operator = answer.to_dict()
+        else:
+            failure.report.requests.append({"kind": kind, "reason": reason, **answer.to_dict()})
         if kind == "classify" and not answer.declined and answer.classification:
             self.diagnoser.apply_answer(d, answer, failure.symptom)
             self.engine.assert_fact("diagnosis", episode=failure.clips_episode, failure=answer.failure,

@@ -34,6 +34,11 @@ def test_demo_end_to_end_small(tmp_path):
         assert f["outcome"] in ("recovered", "escalated")
         assert "recoveries" in f and "explanation" in f
     assert any(f["outcome"] == "recovered" for f in real)
+    # tutoring: a failure the rules could not classify well enough went to the (scripted)
+    # operator; the answer became an example and the operation was re-learned and hot-loaded
+    asked = [f for f in failures if (f.get("operator") or {}).get("classification")]
+    assert asked and report["relearned"] and all(x["loaded"] for x in report["relearned"])
+    assert {x["operation"] for x in report["relearned"]} <= {f["operation"] for f in asked}
     # the system fault run: escalated to the top, called a system fault, never a collision
     fault = [f for f in real if "system fault" in f["scenario"]]
     assert fault and fault[-1]["family"] == "system-fault" and fault[-1]["outcome"] == "escalated"
