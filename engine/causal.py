@@ -5,7 +5,7 @@ cause-effect links at several of its levels. :class:`CausalGraph` is a networkx
 ``DiGraph`` whose nodes are the taxonomy nodes (attributes ``parent``,
 ``family``, ``level``, ``label``, ``description``) and whose edges are the
 causal links (attributes ``weight``, ``description``, ``supports``,
-``excludes``, ``path``, ``line``). Taxonomy edges are not graph edges: the
+``excludes``, ``inherit``, ``path``, ``line``). Taxonomy edges are not graph edges: the
 taxonomy lives in the node attributes, so a path in the graph is always a
 causal chain.
 
@@ -18,7 +18,10 @@ Chains
     ``external-exception`` family. Going backwards from a node X, a link is
     followed when its effect is X *or a taxonomy ancestor of X* (a link into
     ``collision`` explains ``front-collision``: what causes a collision in
-    general causes this one). Links into a *refinement* of X are followed too
+    general causes this one), unless the link says ``inherit: false``: a link
+    into a generic detection node (``ft-dropout -> deviation-detected``: a
+    sensor fault makes an *apparent* deviation) explains that node itself and
+    never a real front collision below it. Links into a *refinement* of X are followed too
     (a cause of ``front-collision`` is a possible cause of ``collision``), at
     half weight because X may not be that refinement; a link into an ancestor counts ``0.8`` per level
     between the ancestor and X, so a specific link outranks a general one of
@@ -107,6 +110,7 @@ class CausalGraph(nx.DiGraph):
                        description=link.description or "",
                        supports=[(e.sensor, str(e.value)) for e in link.supports],
                        excludes=[(e.sensor, str(e.value)) for e in link.excludes],
+                       inherit=bool(getattr(link, "inherit", True)),
                        path=getattr(link, "path", None), line=getattr(link, "line", None))
         return g
 
@@ -250,11 +254,14 @@ def explain(graph: CausalGraph, failure: str, evidence: Mapping[str, str] | None
     def entries(node: str) -> list[tuple[str, str, str | None, float]]:
         """(cause, link effect, via, attach factor) of links explaining ``node``."""
         out = []
+        ancestors = set(graph.ancestors_of(node))
         targets = [(node, None, 1.0)] + [(a, node, ANCESTOR_FACTOR ** k)
                                          for k, a in enumerate(graph.ancestors_of(node), 1)]
         targets += [(d, node, REFINEMENT_FACTOR) for d in graph.descendants_of(node)]
         for effect, via, factor in targets:
             for cause in sorted(graph.predecessors(effect)):
+                if effect in ancestors and not graph.edges[cause, effect]["inherit"]:
+                    continue
                 out.append((cause, effect, via if effect != node else None, factor))
         return out
 

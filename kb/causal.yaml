@@ -9,6 +9,16 @@
 # weight: prior plausibility of the link in (0, 1], before any evidence.
 # supports / excludes: discrete sensor readings (kb/sensors.yaml) that make the
 # link more plausible, or rule it out, in the situation being explained.
+# Evidence must discriminate: a reading that also holds when nothing went
+# wrong (gripper-state=clamping while a part is carried, jig-present=true) is
+# no evidence for a cause and is never listed under supports; such a link
+# ranks by its prior weight alone, and its discrimination, if any, is in
+# excludes (tests/kb/test_causal_evidence.py checks this against the nominal
+# readings of every operator in operators.yaml).
+# inherit: false for a link that explains its effect node only, not the
+# effect's refinements: a sensor or controller fault into deviation-detected
+# (or a stuck sensor into a discrete check) makes an *apparent* failure, and
+# never explains a real collision below it. Links inherit by default.
 # The graph may have cycles (a part lost by a collision lies in the cell as an
 # unexpected object for the next motion); explanation chains are simple paths.
 links:
@@ -21,7 +31,6 @@ links:
     effect: collision-in-part
     weight: 0.4
     description: a moving object crosses the path and hits the carried part from the side
-    supports: [gripper-state=clamping]
   - cause: unexpected-moving-object
     effect: collision-in-tool
     weight: 0.4
@@ -38,28 +47,24 @@ links:
     effect: obstruction
     weight: 0.5
     description: a part out of place blocks the approach (the part to place meets another part or the jig)
-    supports: [jig-present=true]
   - cause: misplaced-part
     effect: front-collision
     weight: 0.3
     description: the carried part runs into a part left out of place at the goal
-    supports: [gripper-state=clamping]
   - cause: misplaced-part
     effect: part-not-grasped
     weight: 0.4
     description: the gripper closes where the part should be, but it is elsewhere
     supports: [gripper-state=closed]
-    excludes: [gripper-state=clamping]
+    excludes: [gripper-state=clamping, gripper-state=open]
   - cause: defective-part
     effect: obstruction
     weight: 0.3
     description: a part out of tolerance jams in the jig or the hole
-    supports: [jig-present=true, gripper-state=clamping]
   - cause: defective-part
     effect: part-slippage
     weight: 0.2
     description: an undersized part is not held firmly and slides in the fingers
-    supports: [gripper-state=clamping]
   - cause: wrong-tool-attached
     effect: precondition-not-met
     weight: 0.7
@@ -74,11 +79,11 @@ links:
     weight: 0.3
     description: the fingers of the wrong tool do not fit the part
     supports: [gripper-state=closed]
+    excludes: [gripper-state=clamping, gripper-state=open]
   - cause: tool-missing-in-magazine
     effect: precondition-not-met
     weight: 0.6
     description: the exchange-tool operation finds no tool in the slot it should take it from
-    supports: [tool-in-place-1=false, tool-in-place-2=false, tool-in-place-3=false]
   - cause: feeder-empty
     effect: part-missing
     weight: 0.7
@@ -102,63 +107,65 @@ links:
     effect: part-missing
     weight: 0.5
     description: the feeder has stock but a fault keeps it from presenting a part
-    supports: [feeder-problem=true, feeder-stock=true, part-in-feeder=false]
+    supports: [feeder-problem=true, part-in-feeder=false]
     excludes: [feeder-problem=false, part-in-feeder=true]
   - cause: gripper-fault
     effect: part-lost
     weight: 0.3
-    description: the gripper opens or loosens during motion and the part falls
-    supports: [gripper-state=open]
-    excludes: [gripper-state=clamping]
+    description: the gripper opens during motion and the part falls (a loose grip that lets it slide is gripper-weak-grip)
+    excludes: [gripper-state=clamping, gripper-state=closed]
   - cause: gripper-weak-grip
     effect: part-slippage
     weight: 0.5
     description: too little clamping force lets the part slide under acceleration
-    supports: [gripper-state=clamping]
   - cause: gripper-does-not-close
     effect: part-not-grasped
     weight: 0.6
     description: the fingers stay open, so the part is not taken
-    supports: [gripper-state=open]
     excludes: [gripper-state=clamping, gripper-state=closed]
   - cause: gripper-does-not-open
     effect: part-not-released
     weight: 0.6
     description: the fingers stay closed on the part after the ungrasp command
-    supports: [gripper-state=clamping]
     excludes: [gripper-state=open]
   - cause: ft-sensor-fault
     effect: deviation-detected
     weight: 0.2
+    inherit: false
     description: a faulty force/torque signal looks like a deviation although the world is nominal
     excludes: [ft-signal=ok]
   - cause: ft-dropout
     effect: deviation-detected
     weight: 0.3
+    inherit: false
     description: missing samples break the profile and trip the nominal band
     supports: [ft-signal=dropout]
     excludes: [ft-signal=ok]
   - cause: ft-frozen
     effect: deviation-detected
     weight: 0.3
+    inherit: false
     description: a frozen signal leaves the band as soon as the nominal profile changes
     supports: [ft-signal=frozen]
     excludes: [ft-signal=ok]
   - cause: ft-saturated
     effect: deviation-detected
     weight: 0.3
+    inherit: false
     description: a saturated signal sits at the range limit, far outside the band
     supports: [ft-signal=saturated]
     excludes: [ft-signal=ok]
   - cause: ft-nan
     effect: deviation-detected
     weight: 0.3
+    inherit: false
     description: non-numeric samples cannot be inside any band
     supports: [ft-signal=nan]
     excludes: [ft-signal=ok]
   - cause: controller-late
     effect: deviation-detected
     weight: 0.2
+    inherit: false
     description: late increments shift the trace in time against the nominal profile
     supports: [controller=late]
     excludes: [controller=ok]
@@ -181,17 +188,18 @@ links:
   - cause: discrete-sensor-stuck
     effect: intended-effect-not-achieved
     weight: 0.1
+    inherit: false
     description: a stuck sensor denies an effect that was in fact achieved
   - cause: discrete-sensor-stuck
     effect: precondition-not-met
     weight: 0.1
+    inherit: false
     description: a stuck sensor denies a precondition that in fact holds
   # ----------------------------------------------- execution failures -> execution failures
   - cause: collision-in-part
     effect: part-moved
     weight: 0.6
     description: the impact on the part moves it in the fingers without dropping it
-    supports: [gripper-state=clamping]
     excludes: [gripper-state=closed, gripper-state=open]
   - cause: collision-in-part
     effect: part-lost
@@ -203,7 +211,6 @@ links:
     effect: part-moved
     weight: 0.5
     description: the head-on impact pushes the part back in the fingers
-    supports: [gripper-state=clamping]
     excludes: [gripper-state=closed, gripper-state=open]
   - cause: front-collision
     effect: part-lost
@@ -215,32 +222,29 @@ links:
     effect: part-slightly-moved
     weight: 0.3
     description: an impact on the gripper body shakes the part a little in the fingers
-    supports: [gripper-state=clamping]
     excludes: [gripper-state=closed]
   - cause: obstruction
     effect: part-moved
     weight: 0.3
     description: the blocked part is pushed against the fingers while the robot presses on
-    supports: [gripper-state=clamping]
     excludes: [gripper-state=closed]
   - cause: part-slippage
     effect: part-lost
     weight: 0.6
     description: a part that slides far enough falls out of the fingers
     supports: [gripper-state=closed]
-    excludes: [gripper-state=clamping]
+    excludes: [gripper-state=clamping, gripper-state=open]
   - cause: part-slippage
     effect: part-slightly-moved
     weight: 0.4
     description: a short slide leaves the part held but out of its nominal pose
-    supports: [gripper-state=clamping]
     excludes: [gripper-state=closed]
   - cause: part-missing
     effect: part-not-grasped
     weight: 0.6
     description: with no part at the pick position the gripper closes on nothing
     supports: [gripper-state=closed, part-in-feeder=false]
-    excludes: [gripper-state=clamping, part-in-feeder=true]
+    excludes: [gripper-state=clamping, gripper-state=open, part-in-feeder=true]
   # ------------------------------------------------ execution failures -> external exceptions
   - cause: part-lost
     effect: unexpected-stopped-object

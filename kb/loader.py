@@ -312,7 +312,7 @@ def _read_attribute_sets(node: Node, chk: Checker, what: str,
 
 # ------------------------------------------------------------------------ causal
 _LINK_REQUIRED = ("cause", "effect", "weight", "description")
-_LINK_OPTIONAL = ("supports", "excludes")
+_LINK_OPTIONAL = ("supports", "excludes", "inherit")
 
 
 def _read_evidence(node: Node, chk: Checker, what: str, sensors: dict[str, list[str]],
@@ -362,6 +362,7 @@ def read_causal(path: Path, chk: Checker, taxonomy: Taxonomy, sensors: dict[str,
         description = chk.str(item["description"], f"{what}: description") if "description" in item else None
         supports = _read_evidence(item["supports"], chk, f"{what}: supports", sensors) if "supports" in item else []
         excludes = _read_evidence(item["excludes"], chk, f"{what}: excludes", sensors) if "excludes" in item else []
+        inherit = chk.boolean(item["inherit"], f"{what}: inherit") if "inherit" in item else True
         for ev in set(supports) & set(excludes):
             chk.report(str(path), item["excludes"].line, "KB225",
                        f"{what}: '{ev}' both supports and excludes the link")
@@ -376,7 +377,8 @@ def read_causal(path: Path, chk: Checker, taxonomy: Taxonomy, sensors: dict[str,
         if None in (cause, effect, weight, description):
             continue
         links.append(CausalLink(cause=cause, effect=effect, description=description, supports=supports,
-                                excludes=excludes, weight=float(weight), path=str(path), line=item.line))
+                                excludes=excludes, weight=float(weight), path=str(path), line=item.line,
+                                inherit=inherit is not False))
     return links
 
 

@@ -173,7 +173,9 @@ class Taxonomy:
 class CausalLink:
     """``cause`` may produce ``effect`` (both taxonomy nodes), with prior ``weight``
     in (0, 1]; ``supports``/``excludes`` are the sensor readings that make the
-    link more or less plausible in a given situation."""
+    link more or less plausible in a given situation. ``inherit`` False: the
+    link explains its effect node only, not the effect's taxonomy descendants
+    (a sensor fault makes an *apparent* deviation, never a real collision)."""
 
     cause: str
     effect: str
@@ -183,6 +185,7 @@ class CausalLink:
     weight: float
     path: str | None = None
     line: int | None = None
+    inherit: bool = True
 
 
 #: A STRIPS literal: predicate name then arguments, e.g. ``("holding", "?robot", "?part")``.

@@ -2,6 +2,9 @@
 # readings the low-level monitor and the operational server derive. Causal-link
 # evidence and operator sensor checks may only name these sensors and values.
 # They reach CLIPS as (sensor (name N) (value V)) facts.
+# Nominal readings: what an operator lists under `sensors` in operators.yaml is
+# nominal during that operation; a sensor no operator names reads its first
+# value here when nothing is wrong (ft-signal=ok, controller=ok, feeder-stock=true).
 sensors:
   gripper-state:
     values: [open, closed, clamping]

@@ -1,6 +1,8 @@
 """The causal graph and explanation queries: ranking, evidence, levels of detail."""
 from __future__ import annotations
 
+import dataclasses
+
 import pytest
 
 from engine.causal import CausalGraph, explain, format_explanation, to_dot
@@ -101,6 +103,37 @@ def test_link_into_a_general_node_explains_its_refinement(toy):
     assert general.links[0].effect == "collision" and general.links[0].via == "front-collision"
 
 
+def test_a_link_marked_inherit_false_explains_its_effect_only():
+    nodes = [node("system-fault", None, "system-fault", 0),
+             node("ft-dropout", "system-fault", "system-fault", 1),
+             node("external-exception", None, "external-exception", 0),
+             node("unexpected-object", "external-exception", "external-exception", 1),
+             node("execution-failure", None, "execution-failure", 0),
+             node("deviation-detected", "execution-failure", "execution-failure", 1),
+             node("collision", "deviation-detected", "execution-failure", 2),
+             node("front-collision", "collision", "execution-failure", 3)]
+    dropout = dataclasses.replace(link("ft-dropout", "deviation-detected", 0.3), inherit=False)
+    g = CausalGraph.from_parts(Taxonomy(nodes), [dropout, link("unexpected-object", "collision", 0.6)])
+    # A sensor fault explains an apparent deviation ...
+    assert [c.nodes for c in explain(g, "deviation-detected", {}).chains][0] == ["ft-dropout", "deviation-detected"]
+    # ... never a real collision; a link into a failure class still explains its refinements.
+    roots = [c.root for c in explain(g, "front-collision", {}).chains]
+    assert roots == ["unexpected-object"]
+    dropout = dataclasses.replace(dropout, inherit=True)
+    g = CausalGraph.from_parts(Taxonomy(nodes), [dropout, link("unexpected-object", "collision", 0.6)])
+    assert "ft-dropout" in [c.root for c in explain(g, "front-collision", {}).chains]
+
+
+def test_builtin_kb_never_explains_a_collision_by_a_sensor_fault():
+    g = CausalGraph.from_kb(load_kb())
+    for failure in ("front-collision", "collision-in-tool-bottom-front", "part-moved", "obstruction"):
+        exp = explain(g, failure, {})
+        assert not [c.nodes for c in exp.chains + exp.ruled_out
+                    if g.nodes[c.root]["family"] == "system-fault" and "deviation-detected" in
+                    [l.effect for l in c.links]], failure
+    assert explain(g, "deviation-detected", {"ft-signal": "dropout"}).chains[0].root == "ft-dropout"
+
+
 def test_link_into_a_refinement_explains_the_general_node_at_half_weight(toy):
     exp = explain(toy, "collision", {"gripper-state": "clamping"})
     scores = dict(chains(exp))
@@ -146,9 +179,12 @@ def test_builtin_kb_explains_the_fig3_case():
     assert top.nodes[-1] == "part-moved"
     assert g.nodes[top.root]["family"] == "external-exception"
     assert any("collision" in n for n in top.nodes)
-    # A healthy force/torque signal rules out the sensor-fault explanations.
-    assert not any(c.root.startswith("ft-") for c in exp.chains)
-    assert any(c.root.startswith("ft-") for c in exp.ruled_out)
+    # A sensor fault explains an apparent deviation, never a part moved by a collision ...
+    assert not any(c.root.startswith("ft-") for c in exp.chains + exp.ruled_out)
+    # ... and a healthy force/torque signal rules it out as the cause of the deviation.
+    dev = explain(g, "deviation-detected", {"gripper-state": "clamping", "ft-signal": "ok"})
+    assert not any(c.root.startswith("ft-") for c in dev.chains)
+    assert any(c.root.startswith("ft-") for c in dev.ruled_out)
     assert set(exp.to_dict()) >= {"failure", "levels", "chains", "ruled_out", "evidence"}
 
 

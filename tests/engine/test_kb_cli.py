@@ -204,15 +204,18 @@ def test_kb_shell_on_a_classic_program():
 # -- explain --------------------------------------------------------------------
 
 def test_explain_failure_with_evidence_text_and_json():
-    r = cellsup("explain", "part-moved", "--evidence", "gripper-state=clamping", "-e", "ft-signal=ok")
+    # A gripper closed on nothing while carrying: the part slid out (clamping, which
+    # holds in every nominal transfer, would be no evidence for any cause).
+    r = cellsup("explain", "part-lost", "--evidence", "gripper-state=closed", "-e", "ft-signal=ok")
     assert r.returncode == 0, r.stderr
-    assert r.stdout.startswith("What could have caused part-moved?")
+    assert r.stdout.startswith("What could have caused part-lost?")
     assert "Levels of detail:" in r.stdout and "Ruled out by the evidence" in r.stdout
-    j = cellsup("explain", "part-moved", "-e", "gripper-state=clamping", "-e", "ft-signal=ok", "--json")
+    j = cellsup("explain", "part-lost", "-e", "gripper-state=closed", "-e", "ft-signal=ok", "--json")
     d = json.loads(j.stdout)
-    assert d["levels"][-1] == "part-moved" and d["evidence"]["gripper-state"] == "clamping"
+    assert d["levels"][-1] == "part-lost" and d["evidence"]["gripper-state"] == "closed"
     top = d["chains"][0]
-    assert top["nodes"][-1] == "part-moved" and top["links"][-1]["status"] == "supported"
+    assert top["nodes"][-1] == "part-lost" and top["links"][-1]["status"] == "supported"
+    assert top["nodes"][-2] == "part-slippage"
     # The text's first chain is the JSON's first chain.
     assert " -> ".join(top["nodes"]) in r.stdout.split("\n 2.")[0]
 

@@ -75,7 +75,12 @@ def test_causal_links_cross_families(kb):
     assert ("part-slippage", "part-lost") in effects and ("gripper-fault", "part-lost") in effects
     assert set(fam.values()) == set(FAMILIES)
     moved = next(l for l in kb.causal if (l.cause, l.effect) == ("collision-in-part", "part-moved"))
-    assert [str(e) for e in moved.supports] == ["gripper-state=clamping"]
+    # Clamping holds in every nominal transfer, so it is no evidence for the link (see
+    # test_causal_evidence.py); a gripper closed on nothing or open rules the link out.
+    assert moved.supports == []
+    assert sorted(str(e) for e in moved.excludes) == ["gripper-state=closed", "gripper-state=open"]
+    dropout = next(l for l in kb.causal if (l.cause, l.effect) == ("ft-dropout", "deviation-detected"))
+    assert dropout.inherit is False and moved.inherit is True
     assert moved.path.endswith("causal.yaml") and moved.line > 1
 
 
@@ -198,3 +203,12 @@ def test_folder_of_mixed_files_and_report(tmp_path):
     assert _triples(report.diagnostics) == [("plan.yaml", 1, "KB100")]
     assert len(report.clp_files) == 2 and len(report.yaml_files) == 1
     assert _triples(check_paths([tmp_path / "notes.txt"])) == [("notes.txt", None, "KB242")]
+
+
+def test_causal_link_inherit_must_be_a_boolean(tmp_path):
+    root = tmp_path / "kb"
+    shutil.copytree(builtin_root(), root)
+    text = (root / "causal.yaml").read_text()
+    line = text.splitlines().index("    inherit: false") + 1
+    (root / "causal.yaml").write_text(text.replace("    inherit: false", "    inherit: sometimes", 1))
+    assert ("causal.yaml", line, "KB101") in _triples(check_paths([root]))
