@@ -51,6 +51,7 @@ def test_kb_check_reports_clips_errors_with_file_and_line(kb_copy):
     n = text.count("\n")
     rules.write_text(text + "\n(defrule diag-typo\n  (diagnosis (episode ?e) (falure x))\n  =>\n  (assert (seen ?e)))\n")
     learned = kb_copy / "learned" / "learned-bad.clp"
+    learned.parent.mkdir(exist_ok=True)  # git keeps no empty folder: a clean clone may lack it
     learned.write_text('(defrule learned-bad\n  (feature (episode ?e))\n  =>\n  (no-such-fn ?e))\n')
     r = cellsup("kb", "check", kb_copy)
     assert_input_error(r, f"{rules}:{n + 3}: [KB303]", "falure", f"{learned}:4: [KB402]", "no-such-fn")
