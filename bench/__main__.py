@@ -187,7 +187,9 @@ def main(argv: list[str] | None = None) -> int:
             traceback.print_exc()
             got = [{"figure": "bench failed", "value": None, "note": f"{type(exc).__name__}: {exc}"}]
         for row in got:
-            row = dict(row)
+            # numpy scalars (a numpy bool is not a bool) as plain Python, for the table and the JSON
+            row = {k: (v.item() if type(v).__module__ == "numpy" and hasattr(v, "item") else v)
+                   for k, v in row.items()}
             row["bench"] = name.removeprefix("bench_")
             rows.append(row)
         print(f"bench: {name} done in {time.perf_counter() - t0:.1f} s", file=sys.stderr, flush=True)

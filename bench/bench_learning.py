@@ -96,7 +96,7 @@ def run(quick: bool = False) -> list[dict]:
                 base = _loo_sklearn(lambda: DecisionTreeClassifier(criterion="entropy", random_state=0), X, y)
                 times["sklearn tree"] = time.perf_counter() - t0
                 row.update(baseline_name="sklearn entropy tree, same 30 features", baseline=round(base, 3),
-                           ratio=round(r.error_rate / base, 2), ok=row["ok"] and r.error_rate <= base)
+                           ratio=round(r.error_rate / base, 2), ok=bool(row["ok"] and r.error_rate <= base))
                 row["target"] += " and <= the sklearn tree here"
             rows.append(row)
             if RandomForestClassifier is not None and not quick:
