@@ -8,6 +8,9 @@
 #   part of the add/delete effects the planner chose the operator for.
 # sensors: discrete readings (kb/sensors.yaml) expected after success; a value
 #   may be a parameter (tool-attached=?tool).
+# A precondition (sensor NAME VALUE) is a discrete reading that must hold before
+#   the node runs; it is read through the frames just before the check (Fig. 1),
+#   not taken from the world model: the tool on the flange, a part in the feeder.
 # profile: the nominal force/torque band watched during the motion (trained
 #   per operation), null when the operator has no monitored motion.
 # recovery: strategy names, tried in order; when none applies the failure goes
@@ -60,8 +63,9 @@ operators:
   approach-grasp:
     level: 1
     description: guarded approach from above the part to the grasp position
-    parameters: ["?robot", "?part", "?place"]
-    preconditions: ["(at ?robot ?place)", "(part-at ?part ?place)", "(gripper-empty ?robot)"]
+    parameters: ["?robot", "?part", "?place", "?tool"]
+    preconditions: ["(at ?robot ?place)", "(part-at ?part ?place)", "(gripper-empty ?robot)",
+                    "(sensor tool-attached ?tool)"]
     add: ["(at-grasp ?robot ?part)"]
     delete: []
     intended_effects: ["(at-grasp ?robot ?part)"]
@@ -71,8 +75,8 @@ operators:
   grasp:
     level: 1
     description: close the gripper on the part
-    parameters: ["?robot", "?part", "?place"]
-    preconditions: ["(at-grasp ?robot ?part)", "(gripper-empty ?robot)"]
+    parameters: ["?robot", "?part", "?place", "?tool"]
+    preconditions: ["(at-grasp ?robot ?part)", "(gripper-empty ?robot)", "(sensor tool-attached ?tool)"]
     add: ["(holding ?robot ?part)"]
     delete: ["(gripper-empty ?robot)", "(part-at ?part ?place)"]
     intended_effects: ["(holding ?robot ?part)"]
@@ -104,7 +108,7 @@ operators:
     level: 1
     description: guarded approach with the part to its final position
     parameters: ["?robot", "?part", "?place"]
-    preconditions: ["(at ?robot ?place)", "(holding ?robot ?part)"]
+    preconditions: ["(at ?robot ?place)", "(holding ?robot ?part)", "(sensor jig-present true)"]
     add: ["(at-ungrasp ?robot ?part ?place)"]
     delete: []
     intended_effects: ["(at-ungrasp ?robot ?part ?place)", "(holding ?robot ?part)"]
@@ -135,10 +139,10 @@ operators:
     recovery: [retract-wait-retry, regrasp-after-calibration, retract-ask-operator]
   exchange-tool:
     level: 1
-    description: leave the attached tool in its magazine slot and take another one
+    description: leave the attached tool in its magazine slot and take another one (the robot goes to the magazine)
     parameters: ["?robot", "?old", "?new"]
     preconditions: ["(tool-on ?robot ?old)", "(tool-in-magazine ?new)", "(gripper-empty ?robot)"]
-    add: ["(tool-on ?robot ?new)", "(tool-in-magazine ?old)"]
+    add: ["(tool-on ?robot ?new)", "(tool-in-magazine ?old)", "(at ?robot tool-magazine)"]
     delete: ["(tool-on ?robot ?old)", "(tool-in-magazine ?new)"]
     intended_effects: ["(tool-on ?robot ?new)"]
     profile: null
@@ -159,8 +163,8 @@ operators:
   pick:
     level: 2
     description: take a part from where it lies
-    parameters: ["?robot", "?part", "?place"]
-    preconditions: ["(part-at ?part ?place)", "(gripper-empty ?robot)"]
+    parameters: ["?robot", "?part", "?place", "?tool"]
+    preconditions: ["(part-at ?part ?place)", "(gripper-empty ?robot)", "(sensor tool-attached ?tool)"]
     add: ["(holding ?robot ?part)"]
     delete: ["(part-at ?part ?place)", "(gripper-empty ?robot)"]
     intended_effects: ["(holding ?robot ?part)"]
@@ -172,7 +176,7 @@ operators:
     level: 2
     description: carry the held part to a place and leave it there
     parameters: ["?robot", "?part", "?place"]
-    preconditions: ["(holding ?robot ?part)"]
+    preconditions: ["(holding ?robot ?part)", "(sensor jig-present true)"]
     add: ["(part-at ?part ?place)", "(gripper-empty ?robot)"]
     delete: ["(holding ?robot ?part)"]
     intended_effects: ["(part-at ?part ?place)"]

@@ -755,6 +755,82 @@ class SimCell:
 
         self.provocation = Provocation.make(kind, **params)
 
+    # -- provocations for a supervised run (the trainer's hand in the cell) -------------
+    def present_part(self, offset: tuple[float, float] = (0.0, 0.0), feeder: str = "feeder-1") -> None:
+        """Put the part on ``feeder``'s nest, ``offset`` (m, cell x/y) off its centre (a
+        misplaced part), and let it settle.
+
+        >>> cell = SimCell(seed=0); cell.reset(); cell.present_part()
+        >>> cell.discrete("part-in-feeder", "feeder-1")
+        True
+        >>> cell.close()
+        """
+        from .training import _part_pose_in_feeder
+
+        if feeder != "feeder-1":
+            raise ValueError(f"the simulated cell presents parts in feeder-1 only, not '{feeder}'")
+        _part_pose_in_feeder(self, offset)
+        self.step(8)
+
+    def put_on_wrist(self, tool: str) -> None:
+        """Put ``tool`` on the wrist by hand, the others back in their places (the trainer
+        leaves a wrong gripper on the robot); the tool sensor then reads ``tool``."""
+        if tool not in self.tools:
+            raise ValueError(f"unknown tool '{tool}' (known: {', '.join(self.tools)})")
+        self._detach_tool()
+        self._settle_tools()
+        self._attach_tool(tool)
+        self._set_fingers(tool, FINGER_OPEN)
+        self.fingers_closed = False
+
+    def arm_for_move(self, provocation: Any, target: list[float] | None = None, *, speed: float = 1.0,
+                     operation: str = "move") -> dict[str, Any]:
+        """Arm a provoked error for the next commanded move (to mount pose ``target``).
+
+        ``provocation`` is a :class:`cell.sim.provoke.Provocation` or a kind name. An
+        object is placed (or sent moving) where the planned increments of the move
+        from the commanded pose to ``target`` will meet it; ``slippage`` makes the
+        part slip a few samples into the move; ``missing-part`` empties the feeder's
+        nest; ``misplaced-part`` puts the part off its nest; ``wrong-tool`` puts
+        another gripper on the wrist. Returns what was armed (for the trainer's log).
+        :meth:`clear_provocations` takes it away again.
+        """
+        from .provoke import Provocation
+        from .training import _arm_object
+
+        prov = Provocation.make(provocation) if isinstance(provocation, str) else provocation
+        prov = prov.resolved(self.rng, operation)
+        out: dict[str, Any] = {"provoke": prov.kind, "params": prov.as_dict()}
+        if prov.is_object:
+            if target is None:
+                raise ValueError(f"provocation {prov.kind}: the move's target pose is needed")
+            start = list(fk(*self.commanded))
+            steps = self.server.plan(start, list(target), speed)
+            out["object"] = _arm_object(self, prov, steps, self.grasped is not None,
+                                        self.dt * self.steps_per_sample, self.tips_below_mount() / TOOL_LENGTH)
+        elif prov.kind == "slippage":
+            self.slip_at = int(self.rng.integers(2, 8))
+        elif prov.kind == "missing-part":
+            self.feeder_part["feeder-1"] = False
+        elif prov.kind == "misplaced-part":
+            self.present_part((float(prov.params.get("dx", 0.028)), float(prov.params.get("dy", 0.0))))
+        elif prov.kind == "wrong-tool":
+            tool = str(prov.params.get("tool") or next(t for t in self.tools if t != self.tool_on_wrist))
+            self.put_on_wrist(tool)
+            out["tool"] = tool
+        else:
+            raise ValueError(f"provocation {prov.kind} cannot be armed for a supervised move")
+        return out
+
+    def clear_provocations(self) -> None:
+        """Take away what :meth:`arm_for_move` armed that is still there: a provoked object
+        is parked (it has passed, or the operator removed it), a pending slip is cancelled."""
+        if self.active_obstacle is not None:
+            self.park(self.active_obstacle)
+            self.active_obstacle = None
+            self.obstacle_path = None
+        self.slip_at = None
+
     def inject_fault(self, kind: str, **params: Any) -> None:
         """Switch on a device fault until :meth:`clear_faults` (kinds in ``FAULT_KINDS``).
 

@@ -43,6 +43,9 @@ def _device(name: str | None) -> str | None:
     return name.replace("_", "-") if isinstance(name, str) else name
 
 
+#: How far (m) a tool exchange backs out of the magazine row after taking the tool.
+MAGAZINE_CLEARANCE = 0.15
+
 class OperationalServer(RequestServer):
     """The TP emulator + adaptation layer of one :class:`~cell.sim.scene.SimCell`."""
 
@@ -166,7 +169,13 @@ class OperationalServer(RequestServer):
         x, y = TOOL_PLACES[sim.tool_home[tool]]
         self.move([x, y, 0.42, 0.0], guarded=False)
         sim._attach_tool(tool)
+        # The tool comes out of the magazine with its fingers open, as a tool changer leaves it.
+        sim._set_fingers(tool, FINGER_OPEN)
+        sim.fingers_closed = False
         sim.step(10)
+        # Leave the magazine outward before the next motion: a straight path from a tool
+        # place to the feeder would sweep the new tool's fingers through the idle tools.
+        self.move([x, y - MAGAZINE_CLEARANCE, 0.42, 0.0], guarded=False)
         return {"value": tool, "ok": True}
 
     def svc_feed(self, device: str = "feeder-1") -> dict:

@@ -193,6 +193,10 @@ class FramePort:
         return out
 
     # -- execution
+    def pose_of(self, place: str | None, kind: str = "approach") -> list[float]:
+        """The taught mount pose ``[x, y, z, q]`` of ``place`` (``kind``: approach or work)."""
+        return self._pose(place, kind)
+
     def _pose(self, place: str | None, kind: str) -> list[float]:
         if place is None:
             raise KeyError("the node names no place to move to")

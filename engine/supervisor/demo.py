@@ -45,7 +45,7 @@ SCENARIOS: list[tuple[str, list[tuple[str, str, dict]], list[tuple[str, str | No
     ("moving object hits the gripper during the transfer",
      [("object-moving", "transfer", {"size": "large", "hardness": "soft", "weight": "low", "body": "tool",
                                      "side": "right", "speed": 0.3, "at": 0.5})], []),
-    ("the wrong gripper is on the wrist", [("wrong-tool", "move-to-feeder", {})], []),
+    ("the wrong gripper is on the wrist", [("wrong-tool", "pick", {})], []),
     ("object in the way of the approach to grasp",
      [("object-still", "approach-grasp", {"size": "large", "hardness": "soft", "weight": "high", "at": 0.5})], []),
 ]
@@ -101,8 +101,12 @@ class _Progress:
 
 def run_demo(seed: int = 0, out: str | Path = "cellsup-demo", *, fault: str = "ft-dropout",
              episodes: int = 60, nominal_runs: int = 12, progress: Callable[[str], None] | None = None,
-             band_k: float = 6.0, min_support: float = 5.0) -> dict:
+             band_k: float = 6.0, min_support: float = 5.0, train_only: bool = False) -> dict:
     """Run the whole demonstration; returns the report (also written to ``out/report.json``).
+
+    ``train_only``: stop after learning (steps 1-3): ``out/learned/`` then holds the rules
+    learned from the simulated training alone (how ``kb/learned/`` is made, see
+    ``examples/scripts/regenerate-learned.sh``).
 
     ``min_support``: a learned classification whose rules rest on fewer training examples
     goes to the (scripted) operator, whose answer becomes an example and is re-learned.
@@ -177,6 +181,13 @@ def run_demo(seed: int = 0, out: str | Path = "cellsup-demo", *, fault: str = "f
                 + ("" if r["loaded"] else " (REFUSED, old rules kept)"))
         timings["learning_s"] = time.perf_counter() - t
         report["learned"] = learned
+        if train_only:
+            report["learned_files"] = sorted(str(p.relative_to(out)) for p in (out / "learned").glob("*.clp"))
+            timings["total_s"] = time.perf_counter() - t_start
+            report["timings"] = {k: round(v, 2) for k, v in timings.items()}
+            (out / "report.json").write_text(json.dumps(report, indent=2, default=str), encoding="utf-8")
+            say(f"training done in {timings['total_s']:.1f} s: {out / 'learned'}")
+            return report
 
         # 4. supervised runs
         t = time.perf_counter()

@@ -319,9 +319,11 @@ class Diagnoser:
             d.reason = self._reason(diags, primary) or "system fault"
         elif specific:
             order = {"hand": 0, "operator": 1, "learned": 2}
-            # Execution failures first (what happened), then the other families (why).
-            ranked = sorted(specific, key=lambda n: (tax[n].family != "execution-failure",
-                                                     n in self.DETECTION_NODES, -tax[n].level,
+            # Execution failures first (what happened), then the other families (why); a node
+            # that only says how the failure was noticed (precondition not met) comes after a
+            # diagnosed cause (the wrong tool attached, the jig missing).
+            ranked = sorted(specific, key=lambda n: (n in self.DETECTION_NODES,
+                                                     tax[n].family != "execution-failure", -tax[n].level,
                                                      order.get(source_of.get(n, ""), 3), n))
             primary = ranked[0]
             also = [n for n in ranked[1:] if tax[n].family == "execution-failure"]

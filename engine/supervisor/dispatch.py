@@ -5,7 +5,10 @@
 1. **discrete monitoring before**: the node's preconditions (the operator's,
    grounded with the node's operands) are asserted as ``condition`` facts and
    a ``monitor-request`` asks the monitoring rules to check them against the
-   world model (Fig. 1);
+   world model (Fig. 1); a ``(sensor NAME VALUE)`` precondition (the tool on
+   the flange, the jig in place) is checked against the discrete sensors, read
+   through the frames just before, so a wrong tool is found before the robot
+   moves, not by what it hits;
 2. **execution**: a primitive is executed through the cell port (frame slots
    and methods only) while the low-level monitor checks every force/torque
    sample against the operation's nominal band; a deviation stops the guarded
@@ -139,8 +142,9 @@ class Supervisor:
     trainer : an :class:`engine.supervisor.train.Trainer` to turn operator answers into
         examples and re-learn (optional).
     max_retries : recovery attempts per node before escalating.
-    before_node : ``f(node, attempt)`` called before a primitive runs (the harness arms
-        provoked errors there; the supervisor itself never touches the simulator).
+    before_node : ``f(node, attempt)`` called before each try of a node, ahead of its
+        discrete check (the harness arms provoked errors there; the supervisor itself
+        never touches the simulator).
     observer : ``f(kind, text, data)`` for a readable account as it goes.
     """
 
@@ -271,6 +275,10 @@ class Supervisor:
             # describe, so only its intended effects are confirmed.
             fresh_start = node.id in self._after_restart
             self._after_restart.discard(node.id)
+            if self.before_node is not None:
+                # Before the discrete check: what the harness arms (a wrong tool put on the
+                # wrist) is part of the world the preconditions are checked against.
+                self.before_node(node, attempt)
             symptom = self._check(node, op, "before") if not (resume or recovery or fresh_start) else None
             if symptom is None:
                 if node.is_primitive:
@@ -321,6 +329,16 @@ class Supervisor:
                 self._set_state(node, "escalated", episode=failure.report.episode)
                 raise _Escalated(failure)
             attempt += 1
+            if not node.is_primitive and not self._resumable(node, resume):
+                # The sub-plan took the robot away from where the failed stage starts (a tool
+                # exchange goes to the magazine): the operation starts over from its first
+                # stage, its preconditions checked again; its first motion starts from here.
+                first = next((n for n in node.stages()[0][0].walk() if n.is_primitive), None)
+                if first is not None:
+                    self._after_restart.add(first.id)
+                self._say("restart", f"{'  ' * depth}{node.id}: starting over after {tried[-1]}", node=node.id)
+                self._rec("restart", node, strategy=tried[-1], from_node=failure.report.escalated_from)
+                resume = 0
             if node.parent is not None and self.recoverer.regrasps(tried[-1]) and node.is_primitive \
                     and self._restarts.get(node.parent.id, 0) < self.max_retries:
                 self._restarts[node.parent.id] = self._restarts.get(node.parent.id, 0) + 1
@@ -331,6 +349,25 @@ class Supervisor:
                 complete = next((a.id for a in node.ancestors() if a.operator == done), None) if done else None
                 raise _Restart(node, tried[-1], complete)
             self._set_state(node, "running", attempt=attempt)
+
+    def _resumable(self, node: PlanNode, stage: int) -> bool:
+        """Whether the world model still holds the preconditions of the first primitive of
+        ``node``'s stage ``stage`` (after a recovery, before resuming there)."""
+        stages = node.stages()
+        if stage >= len(stages):
+            return True
+        first = next((n for n in stages[stage][0].walk() if n.is_primitive), None)
+        op = self.kb.operators.get(first.operator) if first is not None else None
+        if op is None:
+            return True
+        for lit in (ground(l, first.operands) for l in op.preconditions):
+            positive = not (lit and lit[0] == "not")
+            lit = tuple(lit if positive else lit[1:])
+            if not lit or lit[0] == "sensor" or any(str(a).startswith("?") for a in lit):
+                continue
+            if self.world.holds(lit) != positive:
+                return False
+        return True
 
     def _children(self, node: PlanNode, depth: int, start: int, recovery: bool) -> int:
         stages = node.stages()
@@ -402,6 +439,10 @@ class Supervisor:
         conds = self._conditions(node, lits, kind)
         if not conds:
             return None
+        if phase == "before" and any(c[1]["relation"] == "sensor" for c in conds):
+            # A (sensor NAME VALUE) precondition is checked against the cell as it is now,
+            # read through the frames (a tool changed by hand since the last reading).
+            self._sensors()
         eng.assert_facts(conds + [("monitor-request", {"node": node.id, "phase": phase})])
         eng.clear_firings()
         eng.run()
@@ -474,8 +515,6 @@ class Supervisor:
         return self._check(node, op, "after")
 
     def _execute(self, node: PlanNode, op: Any, attempt: int, recovery: bool = False) -> Symptom | None:
-        if self.before_node is not None:
-            self.before_node(node, attempt)
         # A recovery step starts from a failure state (in contact, part displaced), not from
         # the nominal start its band was learned from: it is guarded by the monitor's
         # collision guard and by discrete monitoring only.

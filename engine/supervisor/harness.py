@@ -123,13 +123,10 @@ class SimHarness:
 
     def reset(self, plan: Plan | None = None) -> None:
         """A fresh scene for a plan run: faults cleared, robot home, a part in feeder 1."""
-        from cell.sim.training import _part_pose_in_feeder
-
         sim = self.sim
         sim.clear_faults()
         sim.reset()
-        _part_pose_in_feeder(sim)
-        sim.step(8)
+        sim.present_part()
         home = (plan.positions.get("home", {}).get("approach") if plan is not None else None)
         if home:
             sim.teleport(*home)
@@ -180,55 +177,30 @@ class SimHarness:
         if node.operator == "feed-part" and sim.discrete("gripper-state", sim.tool_on_wrist) != "clamping":
             # The simulated cell has one part body: when the gripper holds nothing (the part
             # was lost), the feeder "presents the next part" by putting that body back in it.
-            from cell.sim.training import _part_pose_in_feeder
-
             sim.release()
-            _part_pose_in_feeder(sim)
-            sim.step(8)
+            sim.present_part()
 
     def _clear_objects(self) -> None:
-        sim = self.sim
-        if sim.active_obstacle is not None:
-            sim.park(sim.active_obstacle)
-            sim.active_obstacle = None
-            sim.obstacle_path = None
-        sim.slip_at = None
+        self.sim.clear_provocations()
 
     def _provoke(self, a: _Armed, node: PlanNode) -> None:
         from cell.sim.provoke import Provocation
-        from cell.sim.scene import TOOL_LENGTH
-        from cell.sim.training import _arm_object
 
-        sim = self.sim
         a.done = True
-        prov = Provocation.make(a.kind, **a.params).resolved(sim.rng, node.operator)
-        entry = {"provoke": a.kind, "node": node.id, "params": prov.as_dict()}
+        prov = Provocation.make(a.kind, **a.params)
         how = MOTIONS.get(node.operator)
+        target = None
         if prov.is_object:
             if how is None or how[0] != "move" or self.port is None:
                 raise HarnessError(f"--provoke {a.kind}@{node.id}: {node.operator} is not a motion",
                                    path="--provoke", code="RN104")
-            target = self.port._pose(node.operands.get(how[1]), how[2])
-            start = list(self.sim.server._commanded_pose())
-            steps = sim.server.plan(start, target, node.speed or 1.0)
-            holding = sim.grasped is not None
-            tool_scale = sim.tips_below_mount() / TOOL_LENGTH
-            entry["object"] = _arm_object(sim, prov, steps, holding, sim.dt * sim.steps_per_sample, tool_scale)
-        elif a.kind == "slippage":
-            sim.slip_at = int(sim.rng.integers(2, 8))
-        elif a.kind == "missing-part":
-            sim.feeder_part["feeder-1"] = False
-        elif a.kind == "wrong-tool":
-            sim._detach_tool()
-            sim._settle_tools()
-            sim._attach_tool("gripper-2")
-        elif a.kind == "misplaced-part":
-            from cell.sim.training import _part_pose_in_feeder
-
-            _part_pose_in_feeder(sim, (0.028, 0.0))
-        else:
-            raise HarnessError(f"--provoke {a.kind}@{node.id}: not supported during a supervised run "
-                               "(use it in training)", path="--provoke", code="RN105")
+            target = self.port.pose_of(node.operands.get(how[1]), how[2])
+        try:
+            armed = self.sim.arm_for_move(prov, target, speed=node.speed or 1.0, operation=node.operator)
+        except ValueError as exc:
+            raise HarnessError(f"--provoke {a.kind}@{node.id}: {exc} (use it in training)",
+                               path="--provoke", code="RN105") from None
+        entry = dict(armed, node=node.id)
         self.log.append(entry)
         log.info("provoked %s at %s: %s", a.kind, node.id, entry)
 

@@ -65,7 +65,17 @@ class WorldModel:
             self.engine.retract(idx)
 
     def apply(self, add: Iterable[tuple], delete: Iterable[tuple]) -> None:
-        """STRIPS update: delete list first, then add list."""
+        """STRIPS update: delete list first, then add list.
+
+        A robot is at one place: adding ``(at R P)`` also deletes R's other ``at``
+        literals (a tool exchange takes the robot to the magazine from wherever it was).
+        """
+        add = list(add)
+        moved = {l[1] for l in add if len(l) == 3 and l[0] == "at" and _bound(l)}
+        if moved:
+            places = {tuple(l) for l in add if len(l) == 3 and l[0] == "at"}
+            delete = list(delete) + [l for l in self.literals() if len(l) == 3 and l[0] == "at"
+                                     and l[1] in moved and l not in places]
         self.delete(delete)
         self.add(add)
 

@@ -32,7 +32,7 @@ root:
   children:
     - id: pick
       operator: pick
-      operands: {robot: robot-1, part: part-1, place: feeder-1}
+      operands: {robot: robot-1, part: part-1, place: feeder-1, tool: gripper-1}
       resources: [robot-1, gripper-1]
       children:
         - id: move-to-feeder
@@ -41,11 +41,11 @@ root:
           resources: [robot-1]
         - id: approach-grasp
           operator: approach-grasp
-          operands: {robot: robot-1, part: part-1, place: feeder-1}
+          operands: {robot: robot-1, part: part-1, place: feeder-1, tool: gripper-1}
           resources: [robot-1, gripper-1]
         - id: grasp
           operator: grasp
-          operands: {robot: robot-1, part: part-1, place: feeder-1}
+          operands: {robot: robot-1, part: part-1, place: feeder-1, tool: gripper-1}
           resources: [gripper-1]
         - id: depart-feeder
           operator: depart

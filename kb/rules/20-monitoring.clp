@@ -17,11 +17,24 @@
   (declare (salience ?*salience-monitoring*))
   (monitor-request (node ?n) (phase before))
   (plan-node (id ?n) (operator ?op))
-  (condition (node ?n) (kind precondition) (relation ?r) (args $?a) (holds TRUE))
+  (condition (node ?n) (kind precondition) (relation ?r&~sensor) (args $?a) (holds TRUE))
   (not (world (relation ?r) (args $?a)))
   =>
   (assert (deviation (episode (sym-cat ?n -before)) (node ?n) (operation ?op)
                      (kind precondition) (literal ?r $?a))))
+
+(defrule mon-precondition-sensor
+  "A discrete reading the node needs before it runs, (sensor NAME VALUE), is
+   not what the sensor reads now (the supervisor reads the sensors through
+   the frames just before the check): the wrong tool on the flange, no jig."
+  (declare (salience ?*salience-monitoring*))
+  (monitor-request (node ?n) (phase before))
+  (plan-node (id ?n) (operator ?op))
+  (condition (node ?n) (kind precondition) (relation sensor) (args ?s ?v) (holds TRUE))
+  (not (sensor (name ?s) (value ?v)))
+  =>
+  (assert (deviation (episode (sym-cat ?n -before)) (node ?n) (operation ?op)
+                     (kind precondition) (literal sensor ?s ?v))))
 
 (defrule mon-precondition-present
   "A literal that must be absent before the node runs is in the world model."

@@ -33,6 +33,18 @@
   (assert (diagnosis (episode ?e) (failure wrong-tool-attached) (level ?l) (source hand)
                      (reason (str-cat "tool-attached=" ?t ", the node needs " ?tool)))))
 
+(defrule diag-wrong-tool-before-node
+  "Discrete monitoring before the node: the tool sensor does not read the
+   tool the node needs (paper V-B-1: one discrete sensor tells a wrong tool)."
+  (declare (salience ?*salience-hand-diagnosis*))
+  (deviation (episode ?e) (kind precondition) (literal sensor tool-attached ?tool))
+  (sensor (name tool-attached) (value ?t&~?tool&~none))
+  (taxonomy-node (name wrong-tool-attached) (level ?l))
+  (not (diagnosis (episode ?e) (failure wrong-tool-attached)))
+  =>
+  (assert (diagnosis (episode ?e) (failure wrong-tool-attached) (level ?l) (source hand)
+                     (reason (str-cat "tool-attached=" ?t " before the node, it needs " ?tool)))))
+
 (defrule diag-feeder-empty
   "The feeder reports no stock."
   (declare (salience ?*salience-hand-diagnosis*))

@@ -147,3 +147,28 @@ def test_provoke_arms_the_next_episode_and_ground_truth_reports_it(sim):
     assert truth["exception"] == "missing-part" and truth["label"] == "missing_part"
     ep = run_episode(sim, "approach-grasp")          # armed for one episode only
     assert ep.provocation is None and sim.ground_truth()["label"] == "normal"
+
+
+def test_provocations_armed_for_a_supervised_move(sim):
+    """The public provocation API the supervisor's harness uses (no private helpers)."""
+    sim.reset()
+    sim.present_part()
+    read = lambda s, d=None: sim.server.request("READ_INPUT", sensor=s, device=d)["value"]  # noqa: E731
+    assert read("part-in-feeder", "feeder-1") is True
+    out = sim.arm_for_move("wrong-tool")
+    assert out["tool"] != "gripper-1" and read("tool-attached") == out["tool"]
+    sim.put_on_wrist("gripper-1")
+    assert read("tool-attached") == "gripper-1" and read("gripper-state") == "open"
+    # an object on the path of the next move, met where the planned increments reach it
+    start = sim.position()
+    target = [start[0] + 0.1, start[1], start[2], start[3]]
+    out = sim.arm_for_move("object-still", target, operation="move")
+    assert out["object"] and sim.active_obstacle is not None
+    sim.clear_provocations()
+    assert sim.active_obstacle is None and sim.slip_at is None
+    sim.arm_for_move("missing-part")
+    assert read("part-in-feeder", "feeder-1") is False
+    with pytest.raises(ValueError):
+        sim.arm_for_move("defective-part")
+    with pytest.raises(ValueError):
+        sim.arm_for_move("object-moving")        # an object needs the move's target

@@ -43,6 +43,12 @@ def test_demo_end_to_end_small(tmp_path):
     fault = [f for f in real if "system fault" in f["scenario"]]
     assert fault and fault[-1]["family"] == "system-fault" and fault[-1]["outcome"] == "escalated"
     assert not any("collision" in c for c in fault[-1]["classification"])
+    # what the learned rules said about the faulty trace was withdrawn: not reported as its attributes
+    assert not any(v in ("collision", "fr_collision", "obstruction") for v in (fault[-1]["attributes"] or {}).values())
+    # the wrong gripper is found by the tool sensor before the pick, and exchanged: nothing is hit
+    tool = [f for f in real if f["scenario"] == "the wrong gripper is on the wrist"]
+    assert [f["failure"] for f in tool] == ["wrong-tool-attached"] and tool[0]["kind"] == "precondition"
+    assert [r["strategy"] for r in tool[0]["recoveries"]] == ["exchange-tool"] and tool[0]["outcome"] == "recovered"
 
     # the learned rules: one file per trained operation, loadable by the engine as they are
     learned = sorted((out / "learned").glob("*.clp"))

@@ -147,6 +147,53 @@ def test_wrong_tool_is_found_by_the_tool_sensor_and_exchanged(kb, plan, cell, ba
     assert cell.sim.tool_on_wrist == "gripper-1"
 
 
+@pytest.mark.parametrize("at", ["pick", "move-to-feeder"])
+def test_wrong_tool_is_found_before_the_robot_grasps_and_nothing_is_hit(kb, plan, cell, bands, tmp_path, at):
+    """Paper V-B-1 and Fig. 1: one discrete sensor tells a wrong tool, and discrete
+    monitoring checks it before the node runs, so the robot never moves in with it."""
+    import sqlite3
+
+    report, path = _run(kb, plan, cell, bands, tmp_path, provoke=[("wrong-tool", at)])
+    real = [f for f in report.failures if f.outcome != "not-confirmed"]
+    assert real, [f.to_dict() for f in report.failures]
+    first = real[0]
+    # found by the precondition check of the first node that uses the tool
+    assert first.kind == "precondition"
+    assert (first.escalated_from or first.node) == ("pick" if at == "pick" else "approach-grasp")
+    assert first.diagnosis["failure"] == "wrong-tool-attached" and first.diagnosis["source"] == "hand"
+    assert first.diagnosis["family"] == "external-exception"
+    assert [r["strategy"] for r in first.recoveries if r["strategy"]] == ["exchange-tool"]
+    assert first.recoveries[-1]["outcome"] == "sub-plan done"
+    # then the pick runs with the right tool: no other failure, no collision, no band breach
+    assert len(real) == 1, [f.to_dict() for f in real]
+    assert report.status == "recovered" and cell.sim.tool_on_wrist == "gripper-1"
+    with sqlite3.connect(path) as conn:
+        collisions = [r[0] for r in conn.execute("SELECT failure FROM diagnoses")
+                      if r[0] and kb.taxonomy.is_a(r[0], "collision")]
+        breaches = conn.execute("SELECT node FROM deviations WHERE node LIKE 'approach-grasp%'").fetchall()
+    assert not collisions and not breaches
+
+
+def test_missing_jig_is_found_before_the_approach_to_it(kb, plan, cell, bands, tmp_path):
+    engine = Engine(kb)
+    cell.arm([], [])
+    cell.reset(plan)
+    cell.sim.jig_present = False     # the trainer takes the jig away before the run
+    journal = Journal(tmp_path / "journal.db")
+    sup = Supervisor(kb, engine, journal=journal, port=cell.new_port(plan), before_node=cell.before_node,
+                     bands=bands, seed=5)
+    report = sup.run_plan(plan)
+    journal.close()
+    real = [f for f in report.failures if f.outcome != "not-confirmed"]
+    first = real[0]
+    assert first.kind == "precondition"
+    assert (first.escalated_from or first.node) == "place"
+    assert first.diagnosis["failure"] == "jig-missing" and first.diagnosis["source"] == "hand"
+    # the part never went down to where the jig should be
+    assert report.states["transfer"] == "pending" and report.states["approach-ungrasp"] == "pending"
+    assert report.status == "escalated"
+
+
 def test_system_fault_is_not_a_collision_and_escalates_to_the_top(kb, plan, cell, bands, tmp_path):
     report, path = _run(kb, plan, cell, bands, tmp_path, faults=[("ft-dropout", "approach-ungrasp")])
     assert report.status == "escalated"

@@ -26,12 +26,12 @@ root:
   children:
     - id: pick-peg
       operator: pick
-      operands: {robot: robot-1, part: peg-1, place: feeder-1}
+      operands: {robot: robot-1, part: peg-1, place: feeder-1, tool: gripper-1}
       resources: [robot-1, gripper-1]
       children:
         - {id: move-to-feeder, operator: move, operands: {robot: robot-1, from: home, to: feeder-1}}
-        - {id: approach-grasp, operator: approach-grasp, operands: {robot: robot-1, part: peg-1, place: feeder-1}}
-        - {id: grasp, operator: grasp, operands: {robot: robot-1, part: peg-1, place: feeder-1}}
+        - {id: approach-grasp, operator: approach-grasp, operands: {robot: robot-1, part: peg-1, place: feeder-1, tool: gripper-1}}
+        - {id: grasp, operator: grasp, operands: {robot: robot-1, part: peg-1, place: feeder-1, tool: gripper-1}}
         - {id: depart-feeder, operator: depart, operands: {robot: robot-1, place: feeder-1}}
     - id: mate-peg
       operator: mate
