@@ -17,6 +17,11 @@ given a domain spec's ``label_map``, the attribute values of the predicted
 label. The file uses only ``>=``, ``<``, ``and`` and ``assert``: it passes
 ``kb.clpsafe``.
 
+With ``operation=OP`` every rule's first pattern is ``(deviation (episode ?e)
+(operation OP))``: the rules of several operations can be loaded together and
+each classifies only the deviations of its own operation (the transfer's rules
+never classify an approach-ungrasp trace).
+
 >>> import numpy as np
 >>> from learning.condis import Condis
 >>> X = np.r_[np.zeros((5, 1)), np.ones((5, 1))]; y = ["normal"] * 5 + ["collision"] * 5
@@ -62,15 +67,19 @@ def _interval(lo: float, hi: float) -> str:
 
 
 def export_rules(model, domain: str, feature_names: Sequence[str] | None = None,
-                 label_map: Mapping[str, Mapping[str, str]] | None = None, header: str | None = None) -> str:
+                 label_map: Mapping[str, Mapping[str, str]] | None = None, header: str | None = None,
+                 operation: str | None = None) -> str:
     """The ``.clp`` text of ``model``'s leaves (see the module docstring).
 
     ``model`` is a fitted :class:`~learning.condis.Condis` or :class:`~learning.skil.Skil`;
-    ``feature_names`` name its columns (the engine's feature fact names).
+    ``feature_names`` name its columns (the engine's feature fact names);
+    ``operation`` scopes every rule to the deviations of that operation.
     """
     if not hasattr(model, "tree_"):
         raise NotFittedError("export_rules needs a fitted model")
     _symbol(domain, "domain name")
+    if operation is not None:
+        _symbol(operation, "operation name")
     rules = model.rules(feature_names)
     flat_attr = getattr(model, "attribute", None) if not hasattr(model, "spec_") else None
     params = model.get_params()
@@ -93,6 +102,8 @@ def export_rules(model, domain: str, feature_names: Sequence[str] | None = None,
         qual = "; ".join(f"{f} in {_interval(lo, hi)}" for f, (lo, hi) in r.conditions.items()) or "any episode"
         lines = [f"(defrule {name}",
                  f'  "leaf {r.number}: support {r.support}, training error {r.error:.2f}; {qual}"']
+        if operation is not None:
+            lines.append(f"  (deviation (episode ?e) (operation {operation}))")
         if not r.conditions:
             lines.append(f"  (feature (episode ?e) (name {first_feature}))")
         for k, (f, (lo, hi)) in enumerate(r.conditions.items(), 1):

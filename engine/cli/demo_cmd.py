@@ -25,6 +25,9 @@ def register(sub) -> None:
     p.add_argument("--episodes", type=int, default=60,
                    help="provoked-error training episodes per operation (default 60; small for a quick run)")
     p.add_argument("--nominal-runs", type=int, default=12, help="nominal training runs of the plan (default 12)")
+    p.add_argument("--train-only", action="store_true",
+                   help="stop after learning: write the rules learned from the simulated training to "
+                        "--out/learned/ (how kb/learned/ is made)")
     p.add_argument("--json", action="store_true", help="print the whole report as JSON")
     p.set_defaults(func=run)
 
@@ -40,9 +43,14 @@ def run(args) -> int:
     if args.episodes < 4 or args.nominal_runs < 2:
         raise HarnessError("--episodes must be >= 4 and --nominal-runs >= 2", path="<command line>", code="RN106")
     report = run_demo(seed=args.seed, out=args.out, fault=fault or "", episodes=args.episodes,
-                      nominal_runs=args.nominal_runs, progress=lambda t: print(t, file=sys.stderr, flush=True))
+                      nominal_runs=args.nominal_runs, progress=lambda t: print(t, file=sys.stderr, flush=True),
+                      train_only=args.train_only)
     if args.json:
         print(json.dumps(report, indent=2, default=str))
+        return 0
+    if args.train_only:
+        for r in report["learned"]:
+            print(f"learned {r['operation']}: {r['rules']} rules from {r['n_examples']} examples -> {r['path']}")
         return 0
     print(f"cellsup demo (seed {args.seed}): {report['summary']['runs']} supervised runs, "
           f"{report['summary']['failures']} failures, {report['timings']['total_s']:.1f} s")

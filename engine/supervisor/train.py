@@ -149,7 +149,7 @@ class Trainer:
             attrs.append(a)
         model = (self._learner or (lambda s: Skil(s)))(spec).fit(X, attributes=attrs)
         self.models[operation] = model
-        text = export_rules(model, operation, fx.names_,
+        text = export_rules(model, operation, fx.names_, operation=operation,
                             header=f"operation {operation}: {len(ds.labels)} examples from {ds.source}")
         result = LearnResult(operation=operation, n_examples=len(ds.labels), statistics=model.statistics(),
                              rules=model.statistics().get("rules"))
@@ -160,35 +160,13 @@ class Trainer:
                  result["n_examples"], "loaded" if result["loaded"] else "NOT loaded")
         return result
 
-    @staticmethod
-    def scope_to_operation(text: str, operation: str) -> str:
-        """Make each learned rule fire only on episodes of ``operation``.
-
-        ``learning.export`` writes rules that match any episode's ``feature``
-        facts; with the rules of several operations loaded together, the
-        rules of transfer would classify an approach-ungrasp trace. Each rule
-        gets a first pattern on the episode's ``deviation`` fact, which names
-        the operation.
-        """
-        out, pending = [], False
-        for line in text.splitlines():
-            out.append(line)
-            if line.startswith("(defrule "):
-                pending = True
-                continue
-            if pending and line.strip().startswith('"') and line.rstrip().endswith('"'):
-                out.append(f"  (deviation (episode ?e) (operation {operation}))")
-                pending = False
-            elif pending and (line.strip().startswith("(") or line.strip() == "=>"):
-                # no documentation string: the guard goes before the first pattern
-                out.insert(len(out) - 1, f"  (deviation (episode ?e) (operation {operation}))")
-                pending = False
-        return "\n".join(out) + "\n"
-
     def install(self, operation: str, text: str) -> dict:
-        """Write ``text`` as ``learned-<operation>.clp`` and hot-load it; atomic."""
+        """Write ``text`` as ``learned-<operation>.clp`` and hot-load it; atomic.
+
+        ``text`` is used as given: :meth:`learn` exports it scoped to the operation
+        (``learning.export.export_rules(..., operation=)``).
+        """
         self.out_dir.mkdir(parents=True, exist_ok=True)
-        text = self.scope_to_operation(text, operation)
         final = self.out_dir / f"learned-{operation}.clp"
         tmp = self.out_dir / f".learned-{operation}.clp.new"
         tmp.write_text(text, encoding="utf-8")

@@ -95,3 +95,26 @@ def test_names_that_are_not_clips_symbols_are_refused(traces):
         export_rules(clf, "approach-grasp", ["bad name"] + names[1:])
     with pytest.raises(ValueError, match="domain"):
         export_rules(clf, "approach grasp", names)
+
+
+def test_rules_scoped_to_an_operation_classify_only_its_deviations(tmp_path, traces):
+    """With operation=, each rule first matches the episode's deviation of that operation:
+    the rules of several operations loaded together never classify another's trace."""
+    X, y, names = traces
+    clf = Condis(stop="R1.1").fit(X, y)
+    text = export_rules(clf, "transfer", names, operation="transfer")
+    for rule in text.split("(defrule ")[1:]:
+        patterns = [l.strip() for l in rule.splitlines() if l.strip().startswith("(")]
+        assert patterns[0] == "(deviation (episode ?e) (operation transfer))"
+    clp = tmp_path / "learned-transfer.clp"
+    clp.write_text(text)
+    eng = Engine(record=False)
+    eng.load_rules([TEMPLATES, clp])
+    for i, op in ((0, "transfer"), (1, "approach-ungrasp")):
+        eng.assert_fact("deviation", episode=i, node="n", operation=op, kind="sensory")
+        eng.assert_facts(("feature", {"episode": i, "name": n, "value": float(v)}) for n, v in zip(names, X[0]))
+    eng.run()
+    got = {f["episode"]: str(f["value"]) for f in eng.facts("classification")}
+    assert got == {0: clf.predict(X[:1])[0]}
+    with pytest.raises(ValueError):
+        export_rules(clf, "transfer", names, operation="not a symbol")
