@@ -171,7 +171,10 @@ class Trainer:
         tmp = self.out_dir / f".learned-{operation}.clp.new"
         tmp.write_text(text, encoding="utf-8")
         current = [Path(p) for p in getattr(self.engine, "files", [])]
-        others = [p for p in current if p.resolve() != final.resolve()]
+        # The operation's new rules replace its old ones wherever those came from (the KB's
+        # kb/learned/learned-<operation>.clp too): two rule sets for one operation would
+        # both classify its deviations.
+        others = [p for p in current if p.resolve() != final.resolve() and p.name != final.name]
         diags = self.engine.check_files(others + [tmp])
         if diags:
             tmp.unlink()
@@ -180,7 +183,7 @@ class Trainer:
         old = final.read_text(encoding="utf-8") if final.exists() else None
         os.replace(tmp, final)
         try:
-            self.engine.load_rules([final])
+            self.engine.reload_rules(others + [final])
         except Exception as exc:
             # Put the previous file back so the disk matches the rules still running.
             if old is None:

@@ -24,7 +24,7 @@ for OP in approach-grasp transfer approach-ungrasp; do
         echo ";;; Generated: never edit by hand; run the script again to change them."
         echo ";;; Every rule first matches (deviation (episode ?e) (operation $OP)): it classifies"
         echo ";;; only deviations of $OP."
-        cat "$TMP/learned/learned-$OP.clp"
+        sed "s|$TMP/|(demo --out)/|g" "$TMP/learned/learned-$OP.clp"
     } > "kb/learned/learned-$OP.clp"
     echo "kb/learned/learned-$OP.clp"
 done

@@ -113,7 +113,7 @@ def test_kb_load_json_says_what_the_environment_holds():
     assert d["facts"]["taxonomy-node"] == len(kb.taxonomy.nodes) == d["taxonomy_nodes"]
     assert d["facts"]["causal-link"] == len(kb.causal) == d["causal_links"]
     assert {"plan-node", "diagnosis", "recovery-proposal"} <= set(d["templates"])
-    assert [Path(f).name for f in d["rules_by_file"]] == [p.name for p in kb.rule_files]
+    assert [Path(f).name for f in d["rules_by_file"]] == [p.name for p in kb.rule_files + kb.learned_files]
     assert "rec-regrasp-after-calibration" in d["rules"]
 
 

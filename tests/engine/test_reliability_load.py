@@ -6,6 +6,7 @@ count after a plan does not grow with the number of plans."""
 from __future__ import annotations
 
 import collections
+import dataclasses
 from pathlib import Path
 
 from engine.clips_engine import Engine
@@ -22,7 +23,9 @@ BETWEEN_PLANS = {"world", "plan-node", "sensor"}
 
 
 def test_facts_do_not_pile_up_over_plans_with_failures(tmp_path):
-    kb = load_kb()
+    # Without the shipped learned rules, two recovered plans take the same recovery (the
+    # count below compares plans with the same outcome, sub-plan nodes included).
+    kb = dataclasses.replace(load_kb(), learned_files=[])
     engine = Engine(kb, record=False)
     plan = load_plan(PLAN, kb=kb)
     counts, statuses = [], []

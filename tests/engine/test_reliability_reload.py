@@ -8,6 +8,8 @@ file on disk in step with the rules that run.
 """
 from __future__ import annotations
 
+import dataclasses
+
 from pathlib import Path
 
 import pytest
@@ -45,7 +47,9 @@ def _classify(engine: Engine, episode: str) -> list[tuple[str, str]]:
 
 @pytest.fixture(scope="module")
 def kb():
-    return load_kb()
+    # The rules under test are the ones these tests learn or write; the KB's shipped
+    # kb/learned/ rules would classify the same deviations too.
+    return dataclasses.replace(load_kb(), learned_files=[])
 
 
 def _state(engine: Engine):

@@ -7,6 +7,8 @@ a nominal profile, and an obstruction-like profile whose Fz climbs.
 """
 from __future__ import annotations
 
+import dataclasses
+
 import numpy as np
 import pytest
 
@@ -22,7 +24,9 @@ OP = "approach-ungrasp"
 
 @pytest.fixture(scope="module")
 def kb():
-    return load_kb()
+    # The rules under test are the ones these tests learn or write; the KB's shipped
+    # kb/learned/ rules would classify the same deviations too.
+    return dataclasses.replace(load_kb(), learned_files=[])
 
 
 def _window(rng, kind: str) -> np.ndarray:
