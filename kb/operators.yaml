@@ -65,7 +65,7 @@ operators:
     description: guarded approach from above the part to the grasp position
     parameters: ["?robot", "?part", "?place", "?tool"]
     preconditions: ["(at ?robot ?place)", "(part-at ?part ?place)", "(gripper-empty ?robot)",
-                    "(sensor tool-attached ?tool)"]
+                    "(sensor tool-attached ?tool)", "(sensor part-in-feeder true)"]
     add: ["(at-grasp ?robot ?part)"]
     delete: []
     intended_effects: ["(at-grasp ?robot ?part)"]
@@ -170,7 +170,7 @@ operators:
     intended_effects: ["(holding ?robot ?part)"]
     profile: null
     sensors: [gripper-state=clamping]
-    recovery: [repick-from-feeder, exchange-tool, ask-operator]
+    recovery: [repick-from-feeder, wait-for-feeder, exchange-tool, ask-operator]
     children: [move, approach-grasp, grasp, depart]
   place:
     level: 2

@@ -135,6 +135,9 @@ class SimHarness:
         self.provocations = [_Armed(a.kind, a.node, params=a.params) for a in self.provocations]
         self.faults = [_Armed(a.kind, a.node, params=a.params) for a in self.faults]
         for f in self.faults:
+            if f.node is None and plan is not None and f.kind in self.FAULT_DEFAULT_OPERATOR:
+                f.node = next((n.id for n in plan.walk() if n.operator == self.FAULT_DEFAULT_OPERATOR[f.kind]),
+                              None)
             if f.node is None:
                 self._inject(f)
 
@@ -148,6 +151,10 @@ class SimHarness:
 
     #: Parameters a fault needs when the command line gives none.
     FAULT_DEFAULTS = {"sensor-stuck": {"sensor": "part-in-feeder", "value": False}}
+    #: Where a fault given without @NODE is injected when not from the start: before the
+    #: first node of this operator (a feeder sensor sticks when the feeder is next used;
+    #: stuck from the start, the pick would first see a part missing).
+    FAULT_DEFAULT_OPERATOR = {"sensor-stuck": "feed-part"}
 
     def _inject(self, f: _Armed) -> None:
         params = dict(self.FAULT_DEFAULTS.get(f.kind, {}), **f.params)

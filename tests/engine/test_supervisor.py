@@ -174,6 +174,17 @@ def test_wrong_tool_is_found_before_the_robot_grasps_and_nothing_is_hit(kb, plan
     assert not collisions and not breaches
 
 
+def test_missing_part_is_found_before_the_approach_and_the_feeder_asked_for_one(kb, plan, cell, bands, tmp_path):
+    report, _ = _run(kb, plan, cell, bands, tmp_path, provoke=[("missing-part", "pick")])
+    real = [f for f in report.failures if f.outcome != "not-confirmed"]
+    assert len(real) == 1, [f.to_dict() for f in real]
+    f = real[0]
+    assert f.kind == "precondition" and (f.escalated_from or f.node) == "approach-grasp"
+    assert f.diagnosis["failure"] == "part-missing" and f.diagnosis["source"] == "hand"
+    assert [r["strategy"] for r in f.recoveries if r["strategy"]] == ["wait-for-feeder"]
+    assert report.status == "recovered" and report.states["grasp"] in ("succeeded", "recovered")
+
+
 def test_missing_jig_is_found_before_the_approach_to_it(kb, plan, cell, bands, tmp_path):
     engine = Engine(kb)
     cell.arm([], [])
