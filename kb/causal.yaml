@@ -45,7 +45,10 @@ links:
     description: an object standing in the path blocks the motion before the goal
   - cause: misplaced-part
     effect: obstruction
-    weight: 0.5
+    # below unexpected-stopped-object -> obstruction (0.4): with no evidence either way, an
+    # object standing in the path is the more common blocker (paper V-B-1: "in most cases an
+    # object was placed ... in the robot arm motion path")
+    weight: 0.3
     description: a part out of place blocks the approach (the part to place meets another part or the jig)
   - cause: misplaced-part
     effect: front-collision

@@ -73,7 +73,7 @@ def test_a_collision_with_no_discriminating_evidence_falls_back_on_the_priors(kb
     collision: the documented priors decide, and an unexpected object leads."""
     g = CausalGraph.from_kb(kb)
     nominal = {"gripper-state": "clamping", "jig-present": "true", "ft-signal": "ok", "controller": "ok"}
-    for failure in ("collision", "front-collision"):
+    for failure in ("collision", "front-collision", "obstruction"):
         exp = explain(g, failure, nominal)
         top = exp.chains[0]
         assert kb.taxonomy[top.root].parent in ("unexpected-object", "external-exception"), top.nodes
