@@ -103,6 +103,26 @@ def test_mon_precondition_not_met_fails_the_pending_node(eng):
     assert "precondition-not-met" in diagnoses(eng, "g1-before")
 
 
+def test_mon_sensor_precondition_is_checked_against_the_sensor_reading(eng, kb):
+    """(sensor tool-attached gripper-1) before a grasp: the tool sensor reads gripper-2, so the
+    node fails before it runs and the hand rule calls it a wrong tool (no world literal needed)."""
+    eng.assert_fact("plan-node", id="g1", operator="grasp", state="pending")
+    eng.assert_fact("sensor", name="tool-attached", value="gripper-2")
+    eng.assert_fact("sensor", name="jig-present", value="true")
+    eng.assert_fact("condition", node="g1", kind="precondition", relation="sensor",
+                    args=["tool-attached", "gripper-1"])
+    eng.assert_fact("condition", node="g1", kind="precondition", relation="sensor", args=["jig-present", "true"])
+    eng.assert_fact("monitor-request", node="g1", phase="before")
+    eng.run()
+    devs = [tuple(f["literal"]) for f in eng.facts("deviation")]
+    assert devs == [("sensor", "tool-attached", "gripper-1")]      # the jig reading holds
+    assert state(eng, "g1") == "failed"
+    found = {f["failure"]: f for f in eng.facts("diagnosis") if f["episode"] == "g1-before"}
+    assert found["wrong-tool-attached"]["source"] == "hand"
+    assert set(kb.taxonomy.path("wrong-tool-attached")) <= set(found)
+    assert proposals(eng, "g1-before")[0] == (90, "exchange-tool")
+
+
 def test_mon_preconditions_met_gives_no_deviation(eng):
     eng.assert_fact("plan-node", id="g1", operator="grasp", state="pending")
     eng.assert_fact("condition", node="g1", kind="precondition", relation="at", args=["robot-1", "feeder-1"])
