@@ -110,6 +110,7 @@ class _Failure:
     report: FailureReport
     clips_episode: str
     stage: int = 0          # the parent's stage where it happened (to resume there)
+    failed_strategies: list[str] = field(default_factory=list)   # sub-plans that failed below
 
 
 class _Escalated(Exception):
@@ -301,6 +302,9 @@ class Supervisor:
                 failure = self._diagnose(node, symptom, depth)
             else:
                 failure = self._climb(node, failure, depth)
+                # A strategy whose sub-plan already failed below is not tried again from here
+                # (a regrasp that could not grasp the part would start by carrying nothing).
+                tried.extend(s for s in failure.failed_strategies if s not in tried)
             if recovery:
                 # Inside a recovery sub-plan there is no second recovery: the sub-plan fails.
                 failure.report.outcome = "escalated"
@@ -325,6 +329,9 @@ class Supervisor:
             ok = self._recover(node, failure, tried, attempt + 1, depth)
             self._cleanup(failure, node)
             if not ok:
+                last = failure.report.recoveries[-1] if failure.report.recoveries else {}
+                if last.get("outcome") == "sub-plan failed" and last.get("strategy"):
+                    failure.failed_strategies.append(last["strategy"])
                 failure.report.outcome = "escalated"
                 self._set_state(node, "escalated", episode=failure.report.episode)
                 raise _Escalated(failure)
@@ -465,7 +472,9 @@ class Supervisor:
             return None
         unmet = [tuple(str(x) for x in (d.get("literal") or [])) for d in devs]
         sensors = self.world.sensors()
-        self._say("monitor", f"{node.id}: {kind} not met: " + "; ".join(" ".join(u) for u in unmet), node=node.id)
+        shown = [f"{u[1]}={u[2]} (reads {sensors.get(u[1], 'nothing')})" if len(u) == 3 and u[0] == "sensor"
+                 else " ".join(u) for u in unmet]
+        self._say("monitor", f"{node.id}: {kind} not met: " + "; ".join(shown), node=node.id)
         return Symptom(kind="precondition" if phase == "before" else "effect", node=node,
                        operation=node.operator, unmet=unmet, sensors=sensors,
                        message=f"{kind} not met", clips_episode=str(devs[0].get("episode")),
@@ -677,7 +686,7 @@ class Supervisor:
         report = child.report
         report.escalated_from = report.escalated_from or child.report.node
         report.node = node.id
-        return _Failure(child.symptom, d, report, clips_ep, child.stage)
+        return _Failure(child.symptom, d, report, clips_ep, child.stage, list(child.failed_strategies))
 
     # ------------------------------------------------------------------ recovery
     def _recover(self, node: PlanNode, failure: _Failure, tried: list[str], attempt: int, depth: int) -> bool:
