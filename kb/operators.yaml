@@ -22,7 +22,7 @@ strategies:
       place the part in the positioning device, calibrate its position and
       grasp it again (the recovery of Fig. 3)
     handles: [part-moved]
-    steps: [transfer, ungrasp, depart, approach-grasp, grasp, depart]
+    steps: [transfer, approach-ungrasp, ungrasp, depart, approach-grasp, grasp, depart]
   repick-from-feeder:
     description: take a new part from the feeder and carry on with the plan
     handles: [part-lost, part-not-grasped]

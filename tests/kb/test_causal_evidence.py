@@ -82,3 +82,4 @@ def test_a_collision_with_no_discriminating_evidence_falls_back_on_the_priors(kb
         mis = [c for c in exp.chains if c.root == "misplaced-part"]
         assert all(c.score < top.score for c in mis)
         assert all(l.status != "supported" for c in mis for l in c.links)
+
