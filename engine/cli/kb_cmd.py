@@ -311,7 +311,8 @@ def show_causal(kb, fmt: str) -> str:
         return json.dumps([{"cause": l.cause, "effect": l.effect, "weight": l.weight,
                             "description": l.description,
                             "supports": [str(e) for e in l.supports],
-                            "excludes": [str(e) for e in l.excludes]} for l in kb.causal], indent=2) + "\n"
+                            "excludes": [str(e) for e in l.excludes],
+                            "inherit": l.inherit} for l in kb.causal], indent=2) + "\n"
     lines = []
     width = max((len(l.cause) + len(l.effect) for l in kb.causal), default=0) + 4
     for l in kb.causal:
@@ -321,6 +322,8 @@ def show_causal(kb, fmt: str) -> str:
             ev += "  supports " + ", ".join(str(e) for e in l.supports)
         if l.excludes:
             ev += "  excludes " + ", ".join(str(e) for e in l.excludes)
+        if not l.inherit:
+            ev += f"  (explains {l.effect} only, not its refinements)"
         lines.append(f"{edge:<{width}} w={l.weight:<4g} {l.description}{ev}")
     return "\n".join(lines) + "\n"
 

@@ -154,6 +154,10 @@ def test_kb_show_formats(what):
     elif what == "causal":
         assert re.search(r"unexpected-object -> collision\s+w=0\.6", text.stdout)
         assert any(l["cause"] == "unexpected-object" and l["effect"] == "collision" for l in data)
+        # a sensor fault explains an apparent deviation only: the user sees that it is not inherited
+        dropout = [l for l in data if (l["cause"], l["effect"]) == ("ft-dropout", "deviation-detected")]
+        assert dropout and dropout[0]["inherit"] is False
+        assert re.search(r"ft-dropout -> deviation-detected .*explains deviation-detected only", text.stdout)
     else:
         assert "40-recovery.clp (8 rules)" in text.stdout or "40-recovery.clp" in text.stdout
         rec = [v for k, v in data.items() if k.endswith("40-recovery.clp")][0]
