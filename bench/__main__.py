@@ -169,6 +169,7 @@ def main(argv: list[str] | None = None) -> int:
         print("\n".join(mods))
         return 0
     sys.path.insert(0, str(HERE.parent))
+    machine = machine_info()  # date and load average as the run starts
     rows: list[dict] = []
     failures = 0
     for name in mods:
@@ -194,7 +195,7 @@ def main(argv: list[str] | None = None) -> int:
             rows.append(row)
         print(f"bench: {name} done in {time.perf_counter() - t0:.1f} s", file=sys.stderr, flush=True)
     print(render(rows))
-    result = {"machine": machine_info(), "quick": args.quick, "repeat": args.repeat,
+    result = {"machine": machine, "quick": args.quick, "repeat": args.repeat,
               "command": " ".join(["python -m bench", *(argv if argv is not None else sys.argv[1:])]),
               "rows": rows}
     Path(args.out).write_text(json.dumps(result, indent=2, default=str) + "\n", encoding="utf-8")
