@@ -199,14 +199,18 @@ def monitoring_rows(quick: bool) -> list[dict]:
     return [
         {"figure": "F/T sample checked against its nominal band", "value": round(cost * 1e6, 2), "unit": "us",
          "baseline_name": "bare numpy comparison of the same sample", "baseline": round(bare * 1e6, 2),
-         "ratio": round(cost / bare, 2), "target": "<= 100 us", "ok": cost * 1e6 <= 100.0,
+         "ratio": round(cost / bare, 2), "target": "<= 10 us", "ok": cost * 1e6 <= 10.0,
          "note": "learning.band.NominalBand.check_sample, 6 channels"},
         {"figure": "cells monitored at 1 kHz on one core", "value": cells, "unit": "cells",
          "baseline_name": "cells by the bare numpy check", "baseline": int(1.0 / (bare * T)),
-         "ratio": round(cells / max(1, int(1.0 / (bare * T))), 2), "target": ">= 10", "ok": cells >= 10 and wall <= 1.0,
+         "ratio": round(cells / max(1, int(1.0 / (bare * T))), 2), "target": ">= 100", "ok": cells >= 100 and wall <= 1.0,
          "note": f"{k} streams interleaved: 1 s of data checked in {wall:.2f} s ({breaches} breaches in "
                  f"{span * k} samples)"},
     ]
+
+
+# one run is minutes long (kills, fuzzing, 1,000 primitives): the runner repeats it once
+REPEAT = 1
 
 
 def run(quick: bool = False) -> list[dict]:

@@ -68,10 +68,10 @@ def monitoring_rows(quick: bool) -> list[dict]:
          "ratio": cost_llm / cost_bare, "note": f"{n} samples, 6 channels"},
         {"figure": "monitoring cost per F/T sample (NominalBand.check_sample)", "value": cost_band, "unit": "us",
          "baseline_name": "bare numpy band check, per sample", "baseline": cost_bare,
-         "ratio": cost_band / cost_bare},
+         "ratio": cost_band / cost_bare, "target": "<= 10 us", "ok": cost_band <= 10.0},
         {"figure": "1 kHz cells one core could watch (low-level monitor)", "value": 1000.0 / cost_llm,
          "unit": "cells", "baseline_name": "with the bare numpy check", "baseline": 1000.0 / cost_bare,
-         "ratio": cost_bare / cost_llm, "target": ">= 1", "ok": 1000.0 / cost_llm >= 1},
+         "ratio": cost_bare / cost_llm, "target": ">= 100 cells (<= 10 us/sample)", "ok": 1000.0 / cost_llm >= 100},
     ]
     return rows
 
