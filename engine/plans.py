@@ -59,6 +59,7 @@ from typing import Any, Iterator, Mapping
 import yaml
 
 from kb.errors import Diagnostic
+from kb.yamlio import scalar_value as _scalar
 
 from engine.errors import PlanError
 
@@ -189,17 +190,6 @@ class _Ctx:
     def err(self, node: yaml.Node | None, code: str, msg: str) -> None:
         line = node.start_mark.line + 1 if node is not None else None
         self.diags.append(Diagnostic(self.path, line, code, msg))
-
-
-def _scalar(node: yaml.Node) -> Any:
-    # Construct the value straight from the node: re-serialising it and loading
-    # the text again fails on an empty value ("key:") and costs a parse per scalar.
-    if not isinstance(node, yaml.ScalarNode):
-        return None
-    try:
-        return yaml.constructor.SafeConstructor().construct_object(node)
-    except yaml.YAMLError:  # an unknown tag such as !!python/...: keep the text
-        return node.value
 
 
 def _pairs(ctx: _Ctx, node: yaml.Node, what: str, allowed: set[str]) -> dict[str, tuple[yaml.Node, yaml.Node]] | None:

@@ -71,7 +71,7 @@ import yaml
 
 from .errors import Diagnostic, InputError, KBError
 
-__all__ = ["Node", "load_yaml", "parse_yaml", "Checker", "sort_diagnostics"]
+__all__ = ["Node", "load_yaml", "parse_yaml", "Checker", "sort_diagnostics", "scalar_value"]
 
 log = logging.getLogger(__name__)
 
@@ -202,6 +202,25 @@ def _check_size(root: yaml.Node, path: str, prefix: str, error: type) -> None:
 
 class _Constructor(yaml.constructor.SafeConstructor):
     """Constructs scalar values only; containers are wrapped by :func:`_wrap`."""
+
+
+def scalar_value(node: yaml.Node) -> Any:
+    """The value of a raw PyYAML scalar node as ``safe_load`` would give it; None for a container.
+
+    For readers that walk PyYAML nodes themselves (plans, operator answers).
+    An unknown tag such as ``!!python/...`` gives the scalar's text.
+
+    >>> scalar_value(yaml.compose("speed: 0.5").value[0][1])
+    0.5
+    """
+    # Construct the value straight from the node: re-serialising it and loading
+    # the text again fails on an empty value ("key:") and costs a parse per scalar.
+    if not isinstance(node, yaml.ScalarNode):
+        return None
+    try:
+        return yaml.constructor.SafeConstructor().construct_object(node)
+    except yaml.YAMLError:  # an unknown tag: keep the text
+        return node.value
 
 
 def _wrap(node: yaml.Node, path: str, ctor: _Constructor, prefix: str, error: type) -> Node:

@@ -54,6 +54,7 @@ from typing import Any, Protocol, TextIO
 import yaml
 
 from kb.errors import Diagnostic, InputError
+from kb.yamlio import scalar_value as _s
 
 __all__ = ["OperatorQuestion", "OperatorAnswer", "Operator", "ScriptedOperator", "InteractiveOperator",
            "AbsentOperator", "OperatorAnswersError", "operator_from_arg"]
@@ -269,17 +270,6 @@ class ScriptedOperator:
     @property
     def unused(self) -> int:
         return sum(not e.used for e in self._entries)
-
-
-def _s(node: yaml.Node) -> Any:
-    # Construct the value straight from the node: re-serialising it and loading
-    # the text again fails on an empty value ("confirm:").
-    if not isinstance(node, yaml.ScalarNode):
-        return None
-    try:
-        return yaml.constructor.SafeConstructor().construct_object(node)
-    except yaml.YAMLError:  # an unknown tag such as !!python/...: keep the text
-        return node.value
 
 
 # ---------------------------------------------------------------- interactive
