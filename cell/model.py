@@ -234,24 +234,29 @@ def _cycles(start: str, raws: dict[str, _Raw]) -> list[str] | None:
 def _demon(node: Node, where: str, chk: Checker, servers: set[str]) -> Demon | None:
     if not chk.mapping(node, required=("server", "service"), optional=("params", "result", "timeout"), what=where):
         return None
-    server = chk.str(node["server"], f"{where}: server") if "server" in node else None
-    service = chk.str(node["service"], f"{where}: service") if "service" in node else None
-    if server is None or service is None:
+    target = _server_service(node, where, chk, servers)
+    if target is None:
         return None
-    if server not in servers:
-        chk.error(node["server"], "17", f"{where}: server '{server}' is not declared under 'servers:'")
-        return None
-    params = {}
-    if "params" in node and chk.mapping(node["params"], what=f"{where}: params", open_keys=True):
-        params = node["params"].plain()
+    params = _params(node, where, chk)
     result = chk.str(node["result"], f"{where}: result") if "result" in node else "value"
     timeout = chk.number(node["timeout"], f"{where}: timeout", low=0) if "timeout" in node else None
-    return Demon(server, service, params, result or "value", timeout)
+    return Demon(*target, params, result or "value", timeout)
 
 
 def _method(node: Node, where: str, chk: Checker, servers: set[str]) -> Method | None:
     if not chk.mapping(node, required=("server", "service"), optional=("args", "params", "timeout"), what=where):
         return None
+    target = _server_service(node, where, chk, servers)
+    if target is None:
+        return None
+    args = tuple(chk.str_list(node["args"], f"{where}: args") or ()) if "args" in node else ()
+    params = _params(node, where, chk)
+    timeout = chk.number(node["timeout"], f"{where}: timeout", low=0) if "timeout" in node else None
+    return Method(*target, args, params, timeout)
+
+
+def _server_service(node: Node, where: str, chk: Checker, servers: set[str]) -> tuple[str, str] | None:
+    """The ``(server, service)`` a demon or method asks, or None (the problem recorded in ``chk``)."""
     server = chk.str(node["server"], f"{where}: server") if "server" in node else None
     service = chk.str(node["service"], f"{where}: service") if "service" in node else None
     if server is None or service is None:
@@ -259,12 +264,14 @@ def _method(node: Node, where: str, chk: Checker, servers: set[str]) -> Method |
     if server not in servers:
         chk.error(node["server"], "17", f"{where}: server '{server}' is not declared under 'servers:'")
         return None
-    args = tuple(chk.str_list(node["args"], f"{where}: args") or ()) if "args" in node else ()
-    params = {}
+    return server, service
+
+
+def _params(node: Node, where: str, chk: Checker) -> dict:
+    """The fixed request parameters of a demon or method (``{}`` when absent or not a mapping)."""
     if "params" in node and chk.mapping(node["params"], what=f"{where}: params", open_keys=True):
-        params = node["params"].plain()
-    timeout = chk.number(node["timeout"], f"{where}: timeout", low=0) if "timeout" in node else None
-    return Method(server, service, args, params, timeout)
+        return node["params"].plain()
+    return {}
 
 
 def _slot(name: str, node: Node, line: int, where: str, chk: Checker, servers: set[str]) -> Slot | None:
