@@ -418,18 +418,30 @@ _DIRECT_RE = re.compile(r"\(\s*(?:" + "|".join(re.escape(c) for c in SHELL_COMMA
 _GLOBAL_RE = re.compile(r"\?\*[^\s()\"]+\*")
 
 
+def _skip_literal(text: str, i: int) -> int | None:
+    """Where a string or comment starting at ``text[i]`` ends (its closing quote or
+    newline, ``len(text)`` if unclosed); None when ``text[i]`` starts neither."""
+    n = len(text)
+    if text[i] == '"':
+        i += 1
+        while i < n and text[i] != '"':
+            i += 2 if text[i] == "\\" else 1
+        return i
+    if text[i] == ";":
+        while i < n and text[i] != "\n":
+            i += 1
+        return i
+    return None
+
+
 def _balanced(text: str) -> int:
     """Open parentheses left in ``text`` (strings and comments skipped)."""
     depth, i, n = 0, 0, len(text)
     while i < n:
         c = text[i]
-        if c == '"':
-            i += 1
-            while i < n and text[i] != '"':
-                i += 2 if text[i] == "\\" else 1
-        elif c == ";":
-            while i < n and text[i] != "\n":
-                i += 1
+        end = _skip_literal(text, i)
+        if end is not None:
+            i = end
         elif c == "(":
             depth += 1
         elif c == ")":
@@ -529,14 +541,9 @@ def _split_forms(text: str) -> list[str]:
     forms, depth, start, i, n = [], 0, None, 0, len(text)
     while i < n:
         c = text[i]
-        if c == '"':
-            i += 1
-            while i < n and text[i] != '"':
-                i += 2 if text[i] == "\\" else 1
-        elif c == ";":
-            while i < n and text[i] != "\n":
-                i += 1
-            continue
+        end = _skip_literal(text, i)
+        if end is not None:
+            i = end  # past it below: a closing quote or newline is no form of its own
         elif c == "(":
             if depth == 0:
                 start = i
