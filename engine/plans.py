@@ -54,7 +54,7 @@ import logging
 import re
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any, Iterator, Mapping
+from typing import Any, Callable, Iterator, Mapping
 
 import yaml
 
@@ -220,6 +220,15 @@ def _name(ctx: _Ctx, node: yaml.Node, what: str) -> str | None:
     return value
 
 
+def _items(ctx: _Ctx, node: yaml.Node, message: str, read: Callable[[yaml.Node], Any]) -> list:
+    """The items of the YAML list ``node`` as ``read`` gives them, those it refuses (None) left out;
+    ``[]`` and a PL103 ``message`` when ``node`` is not a list."""
+    if not isinstance(node, yaml.SequenceNode):
+        ctx.err(node, "PL103", message)
+        return []
+    return [v for v in map(read, node.value) if v]
+
+
 def _literal(ctx: _Ctx, node: yaml.Node, what: str) -> tuple | None:
     # A literal is written [relation, arg, ...] or "relation arg ...".
     if isinstance(node, yaml.SequenceNode):
@@ -304,23 +313,12 @@ def _node(ctx: _Ctx, ynode: yaml.Node, parent: PlanNode | None, level: int, grou
                     continue
                 node.operands[key.lstrip("?")] = str(val)
     if "resources" in fields:
-        yres = fields["resources"][1]
-        if not isinstance(yres, yaml.SequenceNode):
-            ctx.err(yres, "PL103", "resources must be a list of names")
-        else:
-            for r in yres.value:
-                name = _name(ctx, r, "resource")
-                if name:
-                    node.resources.append(name)
+        node.resources.extend(_items(ctx, fields["resources"][1], "resources must be a list of names",
+                                     lambda r: _name(ctx, r, "resource")))
     if "intended_effects" in fields:
-        yeff = fields["intended_effects"][1]
-        if not isinstance(yeff, yaml.SequenceNode):
-            ctx.err(yeff, "PL103", "intended_effects must be a list of literals")
-        else:
-            for e in yeff.value:
-                lit = _literal(ctx, e, f"node {node_id!r} intended effect")
-                if lit:
-                    node.intended_effects.append(lit)
+        node.intended_effects.extend(_items(ctx, fields["intended_effects"][1],
+                                            "intended_effects must be a list of literals",
+                                            lambda e: _literal(ctx, e, f"node {node_id!r} intended effect")))
 
     if ctx.operators is not None:
         op = ctx.operators.get(operator)
@@ -449,14 +447,8 @@ def parse_plan(text: str, *, path: str = "<plan>", operators: Mapping[str, Any] 
         if "cell" in top:
             cell = str(_scalar(top["cell"][1]) or "")
         if "initial_state" in top:
-            yinit = top["initial_state"][1]
-            if not isinstance(yinit, yaml.SequenceNode):
-                ctx.err(yinit, "PL103", "initial_state must be a list of literals")
-            else:
-                for e in yinit.value:
-                    lit = _literal(ctx, e, "initial_state")
-                    if lit:
-                        init.append(lit)
+            init.extend(_items(ctx, top["initial_state"][1], "initial_state must be a list of literals",
+                               lambda e: _literal(ctx, e, "initial_state")))
         if "positions" in top:
             positions = _positions(ctx, top["positions"][1])
         if "recovery_places" in top:
