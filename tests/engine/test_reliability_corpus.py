@@ -62,34 +62,33 @@ def _has_command(name: str) -> bool:
     return name in sub.choices
 
 
+def _run_refused(args: list[str], tmp_path: Path, bad: Path) -> subprocess.CompletedProcess:
+    """Run ``cellsup ARGS``; it must exit 1 with the diagnostic ``bad``'s first line expects, no traceback."""
+    code, line = _expect(bad)
+    res = subprocess.run([sys.executable, "-m", "engine", *args],
+                         capture_output=True, text=True, timeout=120, cwd=tmp_path,
+                         env=dict(os.environ, PYTHONDONTWRITEBYTECODE="1"))
+    assert res.returncode == 1, res.stderr
+    assert "Traceback" not in res.stderr
+    where = str(bad) if line is None else f"{bad}:{line}"
+    assert f"{where}: [{code}]" in res.stderr
+    return res
+
+
 @pytest.mark.skipif(not _has_command("run"), reason="cellsup run is not there yet (supervisor area)")
 @pytest.mark.parametrize("path", [p for p in PLANS if p.name in ("syntax.yaml", "unknown-operator.yaml",
                                                                  "duplicate-id.yaml", "not-utf8.yaml")],
                          ids=lambda p: p.name)
 def test_cellsup_run_refuses_a_bad_plan(path, tmp_path):
-    code, line = _expect(path)
-    res = subprocess.run([sys.executable, "-m", "engine", "run", str(path), "--journal", str(tmp_path / "j.db")],
-                         capture_output=True, text=True, timeout=120, cwd=tmp_path,
-                         env=dict(os.environ, PYTHONDONTWRITEBYTECODE="1"))
-    assert res.returncode == 1, res.stderr
-    assert "Traceback" not in res.stderr
-    where = str(path) if line is None else f"{path}:{line}"
-    assert f"{where}: [{code}]" in res.stderr
+    _run_refused(["run", str(path), "--journal", str(tmp_path / "j.db")], tmp_path, path)
 
 
 @pytest.mark.skipif(not _has_command("run"), reason="cellsup run is not there yet (supervisor area)")
 @pytest.mark.parametrize("path", [p for p in ANSWERS if p.name in ("syntax.yaml", "unknown-node.yaml",
                                                                    "not-utf8.yaml")], ids=lambda p: p.name)
 def test_cellsup_run_refuses_a_bad_answers_file_before_the_cell_starts(path, tmp_path):
-    code, line = _expect(path)
     plan = Path(__file__).resolve().parents[2] / "examples" / "plans" / "pick-and-place.yaml"
-    res = subprocess.run([sys.executable, "-m", "engine", "run", str(plan), "--operator", str(path),
-                          "--journal", str(tmp_path / "j.db")],
-                         capture_output=True, text=True, timeout=120, cwd=tmp_path,
-                         env=dict(os.environ, PYTHONDONTWRITEBYTECODE="1"))
-    assert res.returncode == 1, res.stderr
-    assert "Traceback" not in res.stderr
-    where = str(path) if line is None else f"{path}:{line}"
-    assert f"{where}: [{code}]" in res.stderr
+    res = _run_refused(["run", str(plan), "--operator", str(path), "--journal", str(tmp_path / "j.db")],
+                       tmp_path, path)
     assert "nominal training" not in res.stderr  # refused before any run of the cell
     assert not (tmp_path / "j.db").exists()
