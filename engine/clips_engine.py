@@ -58,7 +58,7 @@ from typing import Any, Callable, Iterable, Sequence
 
 import clips
 from clips._clips import ffi, lib
-from clips.common import environment_builder, environment_modifier
+from clips.common import environment_builder
 
 from kb.errors import Diagnostic
 
@@ -122,14 +122,35 @@ def _is_symbol_text(text: str) -> bool:
 
 
 def to_python(value: Any) -> Any:
-    """A clipspy value as plain Python: symbols and strings -> str, multifields -> list."""
+    """A clipspy value as plain Python: symbols and strings -> str, multifields -> list.
+
+    A fact becomes its index and its clipspy wrapper is released (see :func:`_unpin`).
+    """
     if isinstance(value, str):
         return str(value)
     if isinstance(value, tuple):
         return [to_python(v) for v in value]
     if isinstance(value, (clips.facts.Fact,)):
-        return value.index
+        index = value.index
+        _unpin(value)
+        return index
     return value
+
+
+def _unpin(fact) -> None:
+    """Give back, now, the hold a clipspy ``Fact`` wrapper has on its CLIPS fact.
+
+    A wrapper calls ``RetainFact`` when made, but clipspy 1.0.6's ``Fact.__del__``
+    calls the one-argument ``ReleaseFact`` with two arguments and swallows the
+    TypeError: the fact stays busy for the environment's life. CLIPS then never
+    frees it once retracted, and ``DestroyEnvironment`` cannot free the
+    multifields of such facts ("[ENVRNMNT8] Environment data not fully
+    deallocated"). Removing ``_fact`` makes the wrapper's own ``__del__`` a no-op,
+    so this stays right should clipspy fix its release.
+    """
+    ptr = fact._fact
+    del fact._fact
+    lib.ReleaseFact(ptr)
 
 
 # Slot modes: how a Python str is written into a slot.
@@ -440,11 +461,6 @@ def _fact_dict_ptr(env_ptr, ptr, cache: dict, value=None) -> dict:
     return d
 
 
-def _fact_dict(fact, cache: dict) -> dict:
-    """A clipspy fact as ``{"__template", "__index", **slots}`` (ordered: ``"implied"``)."""
-    return _fact_dict_ptr(fact._env, fact._fact, cache)
-
-
 _ARROWS = frozenset({"==> ", "<== "})
 
 
@@ -466,32 +482,59 @@ class _Recorder:
     """Turns the ``(watch rules)``/``(watch facts)`` trace into :class:`Firing` records.
 
     The trace is on only while rules run. Facts Python asserts are kept as
-    retained CLIPS facts (``pending``) and turned into dicts only when a firing
-    matches them, so recording costs little for facts no rule fires on.
+    retained CLIPS facts (``pending``: C pointers this recorder holds with
+    ``RetainFact``, so a fact retracted during a run can still be read) and
+    turned into dicts only when a firing matches them, so recording costs little
+    for facts no rule fires on. :meth:`close` gives the holds back; it must run
+    before the environment is destroyed.
     """
 
     def __init__(self, engine: "Engine"):
         self.engine = engine
+        self.env_ptr = engine._env._env
         self.known: dict[int, dict] = {}
         self.pending: dict[int, Any] = {}
         self.last_retracted: dict[int, dict] = {}
         self.current: Firing | None = None
 
+    def hold(self, index: int, ptr) -> None:
+        """Keep the fact at ``ptr`` readable until a firing needs it."""
+        self.known.pop(index, None)
+        lib.RetainFact(ptr)
+        old = self.pending.pop(index, None)
+        if old is not None:
+            lib.ReleaseFact(old)
+        self.pending[index] = ptr
+
+    def close(self) -> None:
+        """Release every held fact (CLIPS can then free the retracted ones)."""
+        pending, self.pending = self.pending, {}
+        for ptr in pending.values():
+            lib.ReleaseFact(ptr)
+
     def lookup(self, index: int) -> dict:
         fact = self.known.get(index)
         if fact is None:
-            raw = self.pending.pop(index, None)
-            if raw is None:
+            cache = self.engine._tpl_slots
+            ptr = self.pending.pop(index, None)
+            if ptr is not None:
                 try:
-                    raw = clips.facts.new_fact(self.engine._env._env, self.engine._find(index))
+                    fact = _fact_dict_ptr(self.env_ptr, ptr, cache)
+                finally:
+                    lib.ReleaseFact(ptr)
+            else:
+                try:
+                    fact = _fact_dict_ptr(self.env_ptr, self.engine._find(index), cache)
                 except LookupError:
                     return {"__index": index}
-            fact = self.known[index] = _fact_dict(raw, self.engine._tpl_slots)
+            self.known[index] = fact
         return fact
 
     def forget(self, index: int) -> None:
         self.known.pop(index, None)
-        self.pending.pop(index, None)
+        ptr = self.pending.pop(index, None)
+        if ptr is not None:
+            lib.ReleaseFact(ptr)
 
     def line(self, chunks: list[str]) -> None:
         """One trace line, as the chunks CLIPS wrote it (a string's text is one chunk)."""
@@ -581,8 +624,31 @@ class Engine:
         self._slot_modes: dict[str, dict[str, int]] = {}
         self._tpl_slots: dict = {}
         self._writer = _Writer(env)
+        if self._recorder is not None:
+            self._recorder.close()
         self._recorder = _Recorder(self) if self._record else None
         self._set_watch(env, self._record)
+
+    @staticmethod
+    def _flush_garbage(env: clips.Environment) -> None:
+        """Let CLIPS free the facts retracted while something held them.
+
+        A fact retracted while held (``RetainFact``) is kept as garbage after
+        it is released, until a later top-level call runs CLIPS's garbage
+        collection; ``DestroyEnvironment`` frees such facts but not their
+        multislot values. clipspy exposes no call for the collection itself, so a
+        side-effect-free function call stands in for it (~1 us, no parsing).
+        """
+        fcb = lib.CreateFunctionCallBuilder(env._env, 0)
+        try:
+            lib.FCBCall(fcb, b"time", ffi.new("CLIPSValue *"))
+        finally:
+            lib.FCBDispose(fcb)
+
+    def _retire(self, env: clips.Environment) -> None:
+        """Everything to do before ``env`` (no longer the engine's) is destroyed:
+        the engine's holds on its facts were given back by :meth:`_install`."""
+        self._flush_garbage(env)
 
     @staticmethod
     def _set_watch(env: clips.Environment, on: bool) -> None:
@@ -612,6 +678,8 @@ class Engine:
             self._replay_known()
         elif not on:
             self._record = False
+            if self._recorder is not None:
+                self._recorder.close()
             self._recorder = None
         self._set_watch(self._env, on)
 
@@ -667,6 +735,7 @@ class Engine:
         self._kb = kb
         self.rules_by_file = self._loaded_rules_by_file
         self._replay_known()
+        self._retire(old)
         del old
         log.info("loaded %d .clp files, %d facts", len(files), len(self.facts()))
 
@@ -762,22 +831,22 @@ class Engine:
             attr_t = None
         sym = clips.Symbol
         for node in kb.taxonomy.nodes.values():
-            node_t.assert_fact(name=sym(node.name), parent=sym(node.parent or "nil"),
-                               family=sym(node.family), level=int(node.level),
-                               description=str(node.description or ""))
+            _unpin(node_t.assert_fact(name=sym(node.name), parent=sym(node.parent or "nil"),
+                                      family=sym(node.family), level=int(node.level),
+                                      description=str(node.description or "")))
             sets = list(getattr(node, "attribute_sets", ()) or ())
             if not sets and getattr(node, "attributes", None):
                 sets = [node.attributes]
             if attr_t is not None:
                 for number, attrs in enumerate(sets, start=1):
                     for attribute, value in sorted(attrs.items()):
-                        attr_t.assert_fact(node=sym(node.name), set=number,
-                                           attribute=sym(str(attribute)), value=sym(str(value)))
+                        _unpin(attr_t.assert_fact(node=sym(node.name), set=number,
+                                                  attribute=sym(str(attribute)), value=sym(str(value))))
         for link in kb.causal:
-            link_t.assert_fact(
+            _unpin(link_t.assert_fact(
                 cause=sym(link.cause), effect=sym(link.effect), weight=float(link.weight),
                 supports=[sym(f"{e.sensor}={e.value}") for e in link.supports],
-                excludes=[sym(f"{e.sensor}={e.value}") for e in link.excludes])
+                excludes=[sym(f"{e.sensor}={e.value}") for e in link.excludes]))
 
     def _world_facts(self) -> list[dict]:
         return [f for f in self.facts() if f["__template"] not in KB_TEMPLATES]
@@ -791,7 +860,7 @@ class Engine:
             slots = {k: v for k, v in fact.items() if not k.startswith("__")}
             try:
                 if "implied" in slots and len(slots) == 1:
-                    env.assert_string(f"({name} {format_value(slots['implied'])})")
+                    _unpin(env.assert_string(f"({name} {format_value(slots['implied'])})"))
                 else:
                     self._assert_into(env, writer, modes, name, slots)
             except (LookupError, KeyError, TypeError, ValueError, clips.CLIPSError) as exc:
@@ -802,10 +871,13 @@ class Engine:
             raise ClipsError(diagnostics=problems)
 
     def _replay_known(self) -> None:
-        if self._recorder is not None:
-            pending = self._recorder.pending
-            for fact in self._env.facts():
-                pending[fact.index] = fact
+        rec = self._recorder
+        if rec is not None:
+            e = self._env._env
+            ptr = lib.GetNextFact(e, ffi.NULL)
+            while ptr != ffi.NULL:
+                rec.hold(lib.FactIndex(ptr), ptr)
+                ptr = lib.GetNextFact(e, ptr)
 
     # -- Python functions ----------------------------------------------------------
 
@@ -864,8 +936,7 @@ class Engine:
         index = lib.FactIndex(fact)
         rec = self._recorder
         if rec is not None and env is self._env:
-            rec.known.pop(index, None)
-            rec.pending[index] = clips.facts.TemplateFact(env._env, fact)
+            rec.hold(index, fact)
         return index
 
     def assert_fact(self, template: str, **slots) -> int:
@@ -887,10 +958,11 @@ class Engine:
     def assert_string(self, text: str) -> int:
         """Assert a fact written in CLIPS syntax, e.g. ``(open door)``."""
         fact = self._env.assert_string(text)
+        index = fact.index
         if self._recorder is not None:
-            self._recorder.known.pop(fact.index, None)
-            self._recorder.pending[fact.index] = fact
-        return fact.index
+            self._recorder.hold(index, fact._fact)
+        _unpin(fact)
+        return index
 
     def _find(self, index: int):
         ptr = lib.GetNextFact(self._env._env, ffi.NULL)
@@ -907,42 +979,62 @@ class Engine:
         else:
             wanted = set(index)
         found = []
-        ptr = lib.GetNextFact(self._env._env, ffi.NULL)
+        e = self._env._env
+        ptr = lib.GetNextFact(e, ffi.NULL)
         while ptr != ffi.NULL and len(found) < len(wanted):
             if lib.FactIndex(ptr) in wanted:
-                found.append(clips.facts.new_fact(self._env._env, ptr))
-            ptr = lib.GetNextFact(self._env._env, ptr)
+                found.append(ptr)
+            ptr = lib.GetNextFact(e, ptr)
         if len(found) < len(wanted):
-            missing = sorted(wanted - {f.index for f in found})
+            missing = sorted(wanted - {lib.FactIndex(p) for p in found})
             raise LookupError(f"no fact f-{missing[0]}")
-        for fact in found:
-            if self._recorder is not None:
-                self._recorder.forget(fact.index)
-            fact.retract()
+        # Held while retracting: one retraction may retract (and let CLIPS free)
+        # another of them through logical support; Retract skips a retracted fact.
+        for ptr in found:
+            lib.RetainFact(ptr)
+        failed = None
+        try:
+            for ptr in found:
+                if self._recorder is not None:
+                    self._recorder.forget(lib.FactIndex(ptr))
+                if lib.Retract(ptr) != lib.RE_NO_ERROR and failed is None:
+                    failed = lib.FactIndex(ptr)
+        finally:
+            for ptr in found:
+                lib.ReleaseFact(ptr)
+            self._flush_garbage(self._env)
+        if failed is not None:
+            raise EngineError(f"CLIPS could not retract f-{failed}: "
+                              f"{''.join(self._capture.errors).strip()}")
 
     def modify(self, index: int, **slots) -> int:
         """Change slots of a template fact in place (CLIPS 6.4 keeps its index)."""
         ptr = self._find(index)
         name = ffi.string(lib.DeftemplateName(lib.FactDeftemplate(ptr))).decode()
         modes = self._modes(self._env, self._slot_modes, name)
-        mod = environment_modifier(self._env._env, "fact")
-        if lib.FMSetFact(mod, ptr) != lib.FME_NO_ERROR:
+        # A modifier of its own for each modify, not clipspy's one per environment:
+        # re-pointing that one (FMSetFact) at a fact of a template with another
+        # slot count corrupts CLIPS's memory accounting, which DestroyEnvironment
+        # then reports as "not fully deallocated". Creating one costs ~0.3 us.
+        mod = lib.CreateFactModifier(self._env._env, ptr)
+        if mod == ffi.NULL:
             raise EngineError(f"cannot modify f-{index}")
-        for slot, value in slots.items():
-            if slot not in modes:
-                lib.FMAbort(mod)
-                raise KeyError(f"template '{name}' has no slot '{slot}'")
-            ret = lib.FMPutSlot(mod, slot.encode(), self._writer.value(value, modes[slot]))
-            if ret != lib.PSE_NO_ERROR:
-                lib.FMAbort(mod)
-                err = clips.common.PUT_SLOT_ERROR[ret](slot)
-                raise type(err)(f"{name}: {err.args[0]} (value {value!r})")
-        new = lib.FMModify(mod)
+        try:
+            for slot, value in slots.items():
+                if slot not in modes:
+                    raise KeyError(f"template '{name}' has no slot '{slot}'")
+                ret = lib.FMPutSlot(mod, slot.encode(), self._writer.value(value, modes[slot]))
+                if ret != lib.PSE_NO_ERROR:
+                    err = clips.common.PUT_SLOT_ERROR[ret](slot)
+                    raise type(err)(f"{name}: {err.args[0]} (value {value!r})")
+            new = lib.FMModify(mod)
+        finally:
+            lib.FMDispose(mod)
         if new == ffi.NULL:
             raise EngineError(f"CLIPS refused to modify f-{index}: {''.join(self._capture.errors).strip()}")
         if self._recorder is not None:
             self._recorder.forget(index)
-            self._recorder.pending[lib.FactIndex(new)] = clips.facts.TemplateFact(self._env._env, new)
+            self._recorder.hold(lib.FactIndex(new), new)
         return lib.FactIndex(new)
 
     def facts(self, template: str | None = None) -> list[dict]:
@@ -1065,6 +1157,8 @@ class Engine:
 
     def reset(self) -> None:
         """CLIPS ``(reset)``, then the KB facts again (world facts are gone)."""
+        if self._recorder is not None:
+            self._recorder.close()
         self._env.reset()
         if self._kb is not None:
             self._assert_kb_facts(self._env, self._kb)
@@ -1114,9 +1208,12 @@ class Engine:
     def summary(self) -> dict:
         """What the environment holds, as plain data (for ``kb load``)."""
         counts: dict[str, int] = {}
-        for fact in self._env.facts():
-            name = ffi.string(lib.DeftemplateName(lib.FactDeftemplate(fact._fact))).decode()
+        e = self._env._env
+        ptr = lib.GetNextFact(e, ffi.NULL)
+        while ptr != ffi.NULL:
+            name = ffi.string(lib.DeftemplateName(lib.FactDeftemplate(ptr))).decode()
             counts[name] = counts.get(name, 0) + 1
+            ptr = lib.GetNextFact(e, ptr)
         return {
             "files": [str(p) for p in self._files],
             "templates": self.templates(),

@@ -307,3 +307,63 @@ def test_awkward_values_round_trip_through_facts_and_firings(tmp_path, text, wor
     assert firing.asserted[0] == copy
     assert firing.asserted[1] == {**stored, "done": "yes"}   # the modify, unchanged slots kept
     assert firing.asserted[1]["__index"] == i
+
+
+# -- CLIPS memory ------------------------------------------------------------------
+
+# Run in a child process: CLIPS reports memory it could not free with
+# ``[ENVRNMNT8] Environment data not fully deallocated`` on the C-level stdout
+# when an environment is destroyed, which pytest's capture of sys.stdout misses.
+_RELEASE_SCRIPT = r"""
+from dataclasses import replace
+from kb.loader import load_kb
+from engine.clips_engine import Engine
+
+# What the supervisor does between two hot-loads of learned rules: world facts
+# with multislots asserted, modified and retracted from Python, rules run.
+eng = Engine(replace(load_kb(), learned_files=[]))
+for record in (True, False):
+    eng.record = record
+    i = eng.assert_fact("condition", node="pick", kind="precondition", relation="part-at",
+                        args=["part-1", "feeder-1"], holds="TRUE")
+    j, k = eng.assert_facts([("world", {"relation": "at", "args": ["robot-1", "home"]}),
+                             ("world", {"relation": "gripper-empty", "args": ["robot-1"]})])
+    eng.modify(i, holds="FALSE")                  # templates of different slot counts
+    eng.modify(j, args=["robot-1", "feeder-1"])
+    eng.retract([i, k])
+    s = eng.assert_string("(scratch a b c)")
+    eng.run()
+    eng.retract(s)
+    eng.reload_rules()          # Trainer.install: the old environment is destroyed here
+eng.reset()
+eng.reload_rules()
+print("done", flush=True)
+"""
+
+
+def test_reload_frees_all_clips_memory_of_the_old_environment():
+    import subprocess
+    import sys
+
+    out = subprocess.run([sys.executable, "-c", _RELEASE_SCRIPT], capture_output=True, text=True,
+                         timeout=120, cwd=str(Path(__file__).resolve().parents[2]))
+    assert out.returncode == 0, out.stderr
+    assert "done" in out.stdout
+    assert "not fully deallocated" not in out.stdout, out.stdout
+
+
+def test_retracted_facts_are_freed_during_a_session(eng):
+    # Before: every fact a Python wrapper had touched stayed busy in CLIPS, so
+    # each asserted-and-retracted fact was kept for the environment's life.
+    def cycle(n):
+        for step in range(n):
+            i = eng.assert_fact("world", relation="holding", args=["robot-1", f"part-{step}"])
+            eng.modify(i, args=["robot-1", "nothing"])
+            eng.retract(i)
+        eng.run()
+
+    cycle(50)
+    before = eng.eval("(mem-used)")
+    cycle(2000)
+    grown = eng.eval("(mem-used)") - before
+    assert grown < 100_000, f"CLIPS memory grew by {grown} bytes over 2000 retracted facts"
