@@ -1,0 +1,35 @@
+"""The README's Python tour runs as written, and its commands exist."""
+from __future__ import annotations
+
+import re
+from pathlib import Path
+
+import pytest
+
+from tests.conftest import UCI_DIR
+
+ROOT = Path(__file__).resolve().parent.parent
+README = (ROOT / "README.md").read_text(encoding="utf-8")
+
+
+def test_python_tour_runs(monkeypatch):
+    if not (UCI_DIR / "lp4.data").is_file():
+        pytest.skip(f"shared UCI robot-failure data not found at {UCI_DIR}")
+    block = re.search(r"## From Python.*?```python\n(.*?)```", README, re.S)
+    assert block, "README has no Python tour"
+    monkeypatch.chdir(ROOT)
+    scope: dict = {}
+    exec(compile(block.group(1), "README.md", "exec"), scope)
+    # the values the README shows in its comments
+    assert len(scope["engine"].facts("taxonomy-node")) == 69
+    assert scope["answer"].chains[0].nodes == ["gripper-weak-grip", "part-slippage", "part-lost"]
+    assert "(defrule learned-approach-ungrasp-1" in scope["clp"]
+
+
+def test_readme_commands_are_real_commands():
+    from engine.cli import build_parser
+
+    sub = next(a for a in build_parser()._actions if a.dest == "command")
+    listed = set(re.findall(r"^\| `cellsup (\w+)", README, re.M))
+    assert listed, "README has no command table"
+    assert listed <= set(sub.choices), f"README lists unknown commands: {sorted(listed - set(sub.choices))}"
