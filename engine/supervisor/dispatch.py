@@ -674,11 +674,16 @@ class Supervisor:
                                         "level": int(self.kb.taxonomy[d.failure].level),
                                         "source": d.source if d.source in ("learned", "hand", "operator") else "hand",
                                         "reason": f"escalated from {child.report.node}"}))
-            for extra in d.also + ([d.causes[0]["nodes"][0]] if d.causes and _external(self.kb, d.causes[0]["nodes"][0]) else []):
+            for extra in d.also:
                 if extra in self.kb.taxonomy:
                     facts.append(("diagnosis", {"episode": clips_ep, "failure": extra,
                                                 "level": int(self.kb.taxonomy[extra].level), "source": "hand",
                                                 "reason": f"escalated from {child.report.node}"}))
+            root = _root_cause(self.kb, child)
+            if root is not None:
+                facts.append(("diagnosis", {"episode": clips_ep, "failure": root[0],
+                                            "level": int(self.kb.taxonomy[root[0]].level), "source": root[1],
+                                            "reason": root[2]}))
         self.engine.assert_facts(facts)
         self.engine.run()
         self._rec("escalated", node, episode, from_node=child.report.node, failure=d.failure)
@@ -694,13 +699,12 @@ class Supervisor:
         failures = ([d.failure] if d.failure else []) + list(d.also)
         # The root cause found by the causal explanation is evidence for recovery rules too
         # (a moving object will have gone after a wait; a stopped one will not).
-        if d.causes and d.causes[0].get("nodes"):
-            root = d.causes[0]["nodes"][0]
-            if _external(self.kb, root):
-                self.engine.assert_fact("diagnosis", episode=failure.clips_episode, failure=root,
-                                        level=int(self.kb.taxonomy[root].level), source="hand",
-                                        reason="root cause of the best causal chain")
-                failures.append(root)
+        root = _root_cause(self.kb, failure)
+        if root is not None:
+            self.engine.assert_fact("diagnosis", episode=failure.clips_episode, failure=root[0],
+                                    level=int(self.kb.taxonomy[root[0]].level), source=root[1],
+                                    reason=root[2])
+            failures.append(root[0])
         choice = self.recoverer.propose(failure.clips_episode, node, failures, tried=tried,
                                         prior_firings=d.firings)
         op = self._operator(node.operator)
@@ -784,6 +788,24 @@ class Supervisor:
 def _clips_kind(kind: str) -> str:
     return {"deviation": "sensory", "fault": "signal", "precondition": "precondition",
             "effect": "intended-effect"}.get(kind, "sensory")
+
+
+def _root_cause(kb: Any, failure: _Failure) -> tuple[str, str, str] | None:
+    """(cause, source, reason) of the best causal chain's root when it is an external exception.
+
+    The operator's explanation is the operator's word (source operator); the causal
+    ranking's best chain is only a guess and says so in its reason, which recovery
+    rules read (40-recovery.clp: a guessed stopped object does not rule out a retry).
+    """
+    d = failure.diagnosis
+    if not (d.causes and d.causes[0].get("nodes")):
+        return None
+    root = d.causes[0]["nodes"][0]
+    if not _external(kb, root):
+        return None
+    if (failure.report.operator or {}).get("explanation") == root:
+        return root, "operator", "cause given by the operator"
+    return root, "hand", "root cause of the best causal chain"
 
 
 def _external(kb: Any, name: str) -> bool:

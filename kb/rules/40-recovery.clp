@@ -9,6 +9,13 @@
 ;;; on part-moved also covers part-slightly-moved, one on collision every
 ;;; kind of collision.
 ;;;
+;;; Collisions follow the paper's recovery list: a collision with a moving
+;;; object is retracted from, waited out and retried; an obstruction (or a
+;;; collision with an object a hand rule or the operator says stands still)
+;;; is retracted from and the operator asked. With the object's motion
+;;; unknown, a collision is first treated as a moving object (retried once),
+;;; then, if it happens again, as a stopped one.
+;;;
 ;;; Priorities: 100 escalate a system fault; 90 fix a resource (tool, feeder);
 ;;; 80 regrasp; 70 repick; 60 retract and retry; 50 retract and ask;
 ;;; 0 nothing known (escalate).
@@ -66,15 +73,27 @@
                              (reason (str-cat ?f ": take a new part from the feeder")))))
 
 (defrule rec-retract-wait-retry
-  "A moving object hit the robot: it will have gone after a short wait."
+  "A collision whose object is not known to stand still: a moving object will
+   have gone after a short wait, so retract, wait and retry once. The force
+   trace alone does not tell a moving object from a stopped one, so only a
+   hand rule or the operator saying stopped object rules this out; the
+   causal ranking's best chain is a guess, not that evidence. If the retry
+   collides again, this strategy is spent for the node and
+   retract-ask-operator (priority 50) is next."
   (declare (salience ?*salience-recovery*))
-  (deviation (episode ?e) (node ?n))
-  (diagnosis (episode ?e) (failure collision))
-  (diagnosis (episode ?e) (failure unexpected-moving-object))
+  ;; logical: the operator's "stopped object" may come after this fired.
+  (logical (deviation (episode ?e) (node ?n))
+           (diagnosis (episode ?e) (failure collision))
+           (not (diagnosis (episode ?e) (failure unexpected-stopped-object) (source hand|operator)
+                           (reason ~"root cause of the best causal chain"))))
   (not (recovery-proposal (episode ?e) (strategy retract-wait-retry)))
   =>
+  (bind ?why (if (any-factp ((?d diagnosis)) (and (eq ?d:episode ?e)
+                                                  (eq ?d:failure unexpected-moving-object)))
+                 then "collision with a moving object"
+                 else "collision, the object's motion unknown: it may have gone after a wait"))
   (assert (recovery-proposal (episode ?e) (node ?n) (strategy retract-wait-retry) (priority 60)
-                             (reason "collision with a moving object"))))
+                             (reason ?why))))
 
 (defrule rec-retract-ask-operator
   "Something stands in the way (obstruction, collision with a stopped or

@@ -45,6 +45,10 @@ def test_demo_end_to_end_small(tmp_path):
     assert not any("collision" in c for c in fault[-1]["classification"])
     # what the learned rules said about the faulty trace was withdrawn: not reported as its attributes
     assert not any(v in ("collision", "fr_collision", "obstruction") for v in (fault[-1]["attributes"] or {}).values())
+    # the moving object has passed after a retract and a wait: retried, nobody asked to clear the cell
+    moving = [f for f in real if f["scenario"] == "moving object hits the gripper during the transfer"]
+    assert moving and moving[0]["outcome"] == "recovered"
+    assert [r["strategy"] for r in moving[0]["recoveries"]] == ["retract-wait-retry"]
     # the wrong gripper is found by the tool sensor before the pick, and exchanged: nothing is hit
     tool = [f for f in real if f["scenario"] == "the wrong gripper is on the wrist"]
     assert [f["failure"] for f in tool] == ["wrong-tool-attached"] and tool[0]["kind"] == "precondition"

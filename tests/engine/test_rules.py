@@ -270,3 +270,43 @@ def test_rec_obstruction_asks_the_operator(eng, kb):
     assert attrs
     situation(eng, operator="approach-ungrasp", classes={"behavior": "failure", **attrs[0]})
     assert proposals(eng)[0] == (50, "retract-ask-operator")
+    # an obstruction is not a collision: nothing will have moved away, no wait-and-retry
+    assert [s for _, s in proposals(eng)] == ["retract-ask-operator"]
+
+
+FRONT = {"behavior": "failure", "failure_type": "collision", "collision_type": "front"}
+
+
+def test_rec_collision_of_unknown_motion_retries_before_asking(eng):
+    """Paper's list: moving object -> retract, wait, retry; the trace cannot tell moving from stopped."""
+    situation(eng, classes=FRONT)
+    assert "front-collision" in diagnoses(eng)
+    assert not {"unexpected-moving-object", "unexpected-stopped-object"} & diagnoses(eng)
+    assert proposals(eng)[:2] == [(60, "retract-wait-retry"), (50, "retract-ask-operator")]
+
+
+def test_rec_collision_guessed_stopped_by_causal_ranking_still_retries(eng):
+    # the supervisor asserts the causal ranking's best root like this (dispatch._root_cause)
+    eng.assert_fact("diagnosis", episode=1, failure="unexpected-stopped-object", level=2, source="hand",
+                    reason="root cause of the best causal chain")
+    situation(eng, classes=FRONT)
+    assert proposals(eng)[:2] == [(60, "retract-wait-retry"), (50, "retract-ask-operator")]
+
+
+@pytest.mark.parametrize("source, reason", [("hand", "diag-test: object seen standing in the path"),
+                                            ("operator", "cause given by the operator")])
+def test_rec_collision_with_established_stopped_object_asks_the_operator(eng, source, reason):
+    eng.assert_fact("diagnosis", episode=1, failure="unexpected-stopped-object", level=2, source=source,
+                    reason=reason)
+    situation(eng, classes=FRONT)
+    assert [s for _, s in proposals(eng)] == ["retract-ask-operator"]
+
+
+def test_rec_stopped_object_told_after_the_proposal_withdraws_the_retry(eng):
+    """The operator's cause arrives after the diagnosis run has already proposed a retry."""
+    situation(eng, classes=FRONT)
+    assert (60, "retract-wait-retry") in proposals(eng)
+    eng.assert_fact("diagnosis", episode=1, failure="unexpected-stopped-object", level=2, source="operator",
+                    reason="cause given by the operator")
+    eng.run()
+    assert [s for _, s in proposals(eng)] == ["retract-ask-operator"]

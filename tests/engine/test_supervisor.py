@@ -56,13 +56,13 @@ def bands(kb, plan, cell):
     return Trainer(kb, engine, None, ".", k=6.0).fit_bands(traces)
 
 
-def _run(kb, plan, cell, bands, tmp_path, *, provoke=(), faults=(), operator=None, engine=None):
+def _run(kb, plan, cell, bands, tmp_path, *, provoke=(), faults=(), operator=None, engine=None, **options):
     engine = engine or Engine(kb)
     cell.arm(list(provoke), list(faults))
     cell.reset(plan)
     journal = Journal(tmp_path / "journal.db")
     sup = Supervisor(kb, engine, journal=journal, port=cell.new_port(plan), before_node=cell.before_node,
-                     bands=bands, operator=operator, seed=5)
+                     bands=bands, operator=operator, seed=5, **options)
     report = sup.run_plan(plan)
     journal.close()
     return report, tmp_path / "journal.db"
@@ -256,3 +256,64 @@ def test_journal_answers_explain_event_on_the_command_line(kb, plan, cell, bands
                        capture_output=True, text=True)
     assert r.returncode == 0, r.stderr
     assert "part lost" in r.stdout and "repick-from-feeder" in r.stdout and "diag-part-lost" in r.stdout
+
+
+def test_collision_of_unknown_motion_is_retracted_waited_out_and_retried(kb, plan, cell, bands, tmp_path):
+    # The paper's list: a collision with a moving object -> retract, wait, retry. The learned
+    # rules say "front collision" and nothing tells a moving object from a stopped one, so
+    # the retry comes first (the causal ranking's guess of a stopped object does not rule it
+    # out); the object has passed by then and the transfer goes through.
+    report, _ = _run(kb, plan, cell, bands, tmp_path, operator=ScriptedOperator.parse(CLEAR_ANSWERS, kb=kb),
+                     provoke=[("object-moving", "transfer",
+                               {"size": "large", "hardness": "soft", "weight": "low", "body": "tool",
+                                "side": "right", "speed": 0.3, "at": 0.5})])
+    real = [f for f in report.failures if f.outcome != "not-confirmed"]
+    assert real and real[0].node == "transfer", [f.to_dict() for f in report.failures]
+    f = real[0]
+    assert "collision" in kb.taxonomy.path(f.diagnosis["failure"])
+    assert f.diagnosis["source"] == "learned" and not f.operator   # the rules classified it
+    assert f.diagnosis["causes"][0]["nodes"][0] == "unexpected-stopped-object"   # only a guess
+    first = f.recoveries[0]
+    assert (first["strategy"], first["source"]) == ("retract-wait-retry", "rule")
+    assert "retract-ask-operator" in [a["strategy"] for a in first["alternatives"]]
+    assert f.outcome == "recovered", [(g.node, g.diagnosis.get("failure"), g.outcome, [r["strategy"] for r in g.recoveries]) for g in report.failures]
+    assert report.states["transfer"] == "recovered" and report.status == "recovered", report.states
+
+
+def test_collision_the_operator_says_was_a_stopped_object_asks_to_clear_the_cell(kb, plan, cell, bands, tmp_path):
+    # The operator's cause is evidence the causal ranking is not: no wait-and-retry. A high
+    # min_support sends the classification to the operator.
+    answers = ScriptedOperator.parse("""
+answers:
+  - when: {kind: classify}
+    classification: [front-collision]
+    explanation: unexpected-stopped-object
+  - {when: {kind: clear}, confirm: true}
+""", kb=kb)
+    report, _ = _run(kb, plan, cell, bands, tmp_path, operator=answers,
+                     provoke=[("object-moving", "transfer",
+                               {"size": "large", "hardness": "soft", "weight": "low", "body": "tool",
+                                "side": "right", "speed": 0.3, "at": 0.5})], min_support=1000.0)
+    f = [f for f in report.failures if f.outcome != "not-confirmed"][0]
+    assert f.node == "transfer" and f.diagnosis["source"] == "operator"
+    assert f.operator["explanation"] == "unexpected-stopped-object" and not f.operator["recovery"]
+    assert [(r["strategy"], r["source"]) for r in f.recoveries] == [("retract-ask-operator", "rule")]
+    assert not any(a["strategy"] == "retract-wait-retry" for a in f.recoveries[0]["alternatives"])
+    assert f.outcome == "recovered"
+
+
+def test_second_collision_after_the_retry_falls_through_to_asking_the_operator(kb):
+    """The node's second recovery attempt skips the retry already spent (Recoverer, real rules)."""
+    from engine.plans import PlanNode
+    from engine.supervisor.recover import Recoverer
+    engine = Engine(kb)
+    engine.assert_fact("plan-node", id="transfer", operator="transfer", state="running")
+    engine.assert_fact("deviation", episode="e1", node="transfer", operation="transfer",
+                       channel="Fz", sample=31, amount=20.0)
+    engine.assert_fact("diagnosis", episode="e1", failure="front-collision", level=3, source="operator")
+    engine.run()
+    node = PlanNode(id="transfer", operator="transfer", operands={}, level=2)
+    rec = Recoverer(kb, engine)
+    assert rec.propose("e1", node, ["front-collision"]).chosen.strategy == "retract-wait-retry"
+    again = rec.propose("e1", node, ["front-collision"], tried=["retract-wait-retry"])
+    assert again.chosen.strategy == "retract-ask-operator" and not again.alternatives
