@@ -130,6 +130,18 @@
   (assert (diagnosis (episode ?e) (failure part-lost) (level ?l) (source hand)
                      (reason "gripper-state=closed while the world model holds a part"))))
 
+(defrule diag-part-lost-before-node
+  "A node that needs the part held finds, before it runs, no part in the world
+   model and the gripper closed on nothing: the part fell since the last node."
+  (declare (salience ?*salience-hand-diagnosis*))
+  (deviation (episode ?e) (node ?n) (kind precondition) (literal holding $?))
+  (sensor (name gripper-state) (value closed))
+  (taxonomy-node (name part-lost) (level ?l))
+  (not (diagnosis (episode ?e) (failure part-lost)))
+  =>
+  (assert (diagnosis (episode ?e) (failure part-lost) (level ?l) (source hand)
+                     (reason "a part must be held but gripper-state=closed: it fell"))))
+
 (defrule diag-controller-fault
   "The operational server reports the controller link's health."
   (declare (salience ?*salience-hand-diagnosis*))

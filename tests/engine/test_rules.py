@@ -310,3 +310,20 @@ def test_rec_stopped_object_told_after_the_proposal_withdraws_the_retry(eng):
                     reason="cause given by the operator")
     eng.run()
     assert [s for _, s in proposals(eng)] == ["retract-ask-operator"]
+
+
+@pytest.mark.parametrize("gripper, lost", [("closed", True), ("clamping", False), ("open", False)])
+def test_diag_part_lost_before_a_node_that_needs_it_held(eng, gripper, lost):
+    # A transfer that must start holding the part finds none in the world model:
+    # with the gripper closed on nothing the part fell (repick), otherwise it is
+    # only a precondition not met.
+    eng.assert_fact("plan-node", id="t1", operator="transfer", state="pending")
+    eng.assert_fact("condition", node="t1", kind="precondition", relation="holding", args=["robot-1", "part-1"])
+    eng.assert_fact("sensor", name="gripper-state", value=gripper)
+    eng.assert_fact("monitor-request", node="t1", phase="before")
+    eng.run()
+    found = diagnoses(eng, "t1-before")
+    assert "precondition-not-met" in found
+    assert ("part-lost" in found) is lost
+    if lost:
+        assert "repick-from-feeder" in [s for _, s in proposals(eng, "t1-before")]

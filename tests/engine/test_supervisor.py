@@ -250,12 +250,15 @@ def test_journal_answers_explain_event_on_the_command_line(kb, plan, cell, bands
     f = [f for f in report.failures if f.outcome != "not-confirmed"][0]
     ex = explain_event(path, f.event)
     assert ex["diagnosis"]["failure"] == "part-lost"
-    assert any(c["rule"] == "diag-part-lost" for c in ex["classification"])
+    # the hand rule that concluded part-lost: after the transfer (intended effect) or, when a
+    # noise breach made the transfer retry, before it (precondition holding not met)
+    rules = [c["rule"] for c in ex["classification"] if c["rule"] in ("diag-part-lost", "diag-part-lost-before-node")]
+    assert rules, ex["classification"]
     assert ex["recovery"][0]["strategy"] == "repick-from-feeder"
     r = subprocess.run([sys.executable, "-m", "engine", "explain", "--event", str(f.event), "--journal", str(path)],
                        capture_output=True, text=True)
     assert r.returncode == 0, r.stderr
-    assert "part lost" in r.stdout and "repick-from-feeder" in r.stdout and "diag-part-lost" in r.stdout
+    assert "part lost" in r.stdout and "repick-from-feeder" in r.stdout and rules[0] in r.stdout
 
 
 def test_collision_of_unknown_motion_is_retracted_waited_out_and_retried(kb, plan, cell, bands, tmp_path):
