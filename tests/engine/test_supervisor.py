@@ -99,7 +99,9 @@ def test_part_slipping_in_transfer_is_part_lost_and_repicked(kb, plan, cell, ban
     assert f.node == "transfer"
     # the gripper closed on nothing while the world model held the part: a hand rule says part lost
     assert f.diagnosis["failure"] == "part-lost" and f.diagnosis["source"] == "hand"
-    assert f.diagnosis["levels"][0] == "deviation detected" or f.kind == "effect"
+    # found by the band, by the intended effect after the transfer, or - when a noise breach
+    # made the transfer retry after the slip - by its precondition (holding) before the retry
+    assert f.diagnosis["levels"][0] == "deviation detected" or f.kind in ("effect", "precondition")
     # the KB's recovery for a lost part, run as a supervised sub-plan, then the place starts over
     assert f.recoveries[0]["strategy"] == "repick-from-feeder"
     assert f.outcome == "recovered" and report.status == "recovered"
