@@ -15,7 +15,6 @@ from pathlib import Path
 
 import pytest
 
-from engine.cli import build_parser
 from engine.errors import PlanError
 from engine.plans import load_plan
 from engine.supervisor.operator import OperatorAnswersError, ScriptedOperator
@@ -57,11 +56,6 @@ def test_bad_answers_file_is_refused_with_its_line(path, kb):
     assert (str(path), line, code) in got, got
 
 
-def _has_command(name: str) -> bool:
-    sub = next(a for a in build_parser()._actions if a.dest == "command")
-    return name in sub.choices
-
-
 def _run_refused(args: list[str], tmp_path: Path, bad: Path) -> subprocess.CompletedProcess:
     """Run ``cellsup ARGS``; it must exit 1 with the diagnostic ``bad``'s first line expects, no traceback."""
     code, line = _expect(bad)
@@ -75,7 +69,6 @@ def _run_refused(args: list[str], tmp_path: Path, bad: Path) -> subprocess.Compl
     return res
 
 
-@pytest.mark.skipif(not _has_command("run"), reason="cellsup run is not there yet (supervisor area)")
 @pytest.mark.parametrize("path", [p for p in PLANS if p.name in ("syntax.yaml", "unknown-operator.yaml",
                                                                  "duplicate-id.yaml", "not-utf8.yaml")],
                          ids=lambda p: p.name)
@@ -83,7 +76,6 @@ def test_cellsup_run_refuses_a_bad_plan(path, tmp_path):
     _run_refused(["run", str(path), "--journal", str(tmp_path / "j.db")], tmp_path, path)
 
 
-@pytest.mark.skipif(not _has_command("run"), reason="cellsup run is not there yet (supervisor area)")
 @pytest.mark.parametrize("path", [p for p in ANSWERS if p.name in ("syntax.yaml", "unknown-node.yaml",
                                                                    "not-utf8.yaml")], ids=lambda p: p.name)
 def test_cellsup_run_refuses_a_bad_answers_file_before_the_cell_starts(path, tmp_path):

@@ -141,8 +141,7 @@ def test_classic_programs_pass_and_really_run_in_clips(tmp_path, monkeypatch):
 
 def test_builtin_rule_files_pass():
     files = sorted(RULES.glob("*.clp"))
-    if not files:
-        pytest.skip("no built-in rule files yet")
+    assert files, f"no built-in rule files in {RULES}"
     for path in files:
         assert check_clp(path.read_text(encoding="utf-8"), str(path)) == [], path.name
 
