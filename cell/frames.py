@@ -29,7 +29,7 @@ from __future__ import annotations
 
 import logging
 from dataclasses import dataclass, field, replace
-from typing import Any, Callable, Iterable
+from typing import Any, Iterable
 
 from .demons import Demon, Method, Server
 from .errors import ConnectionLost, FrameLookupError, SlotError

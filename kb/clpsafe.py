@@ -296,7 +296,7 @@ def parse_clp(text: str) -> list:
             atom = Atom(value, line, is_string=(kind == "str"))
             (stack[-1].items if stack else top).append(atom)
     if stack:
-        raise ClpSyntaxError(stack[0].line, f"'(' opened here is never closed"
+        raise ClpSyntaxError(stack[0].line, "'(' opened here is never closed"
                              + (f" (innermost open at line {stack[-1].line})" if len(stack) > 1 else ""))
     return top
 

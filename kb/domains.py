@@ -37,7 +37,6 @@ from __future__ import annotations
 import logging
 import os
 
-from .errors import KBError
 from .model import DomainSpec, FeatureSpec
 from .yamlio import BAD_VALUE, WRONG_TYPE, Checker, Node, load_yaml
 

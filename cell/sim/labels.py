@@ -91,7 +91,6 @@ def label_episode(sim, operation: str, provocation, motion_dir: np.ndarray, *, h
         w = np.array([e.force for e in mine])
         normal = np.average(np.array([e.normal for e in mine]), axis=0, weights=w)
         local = np.average(np.array([e.local for e in mine]), axis=0, weights=w)
-        peak = max(e.force for e in events)
         n = np.linalg.norm(normal)
         head_on = False
         if n > 1e-9 and np.linalg.norm(motion_dir) > 1e-9:

@@ -26,7 +26,6 @@ same seed gives the same episode.
 """
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass, field, fields
 from typing import Any
 

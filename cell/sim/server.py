@@ -24,12 +24,11 @@ from __future__ import annotations
 
 import logging
 import math
-from typing import Any
 
 import numpy as np
 
 from ..link import RequestServer
-from .scene import FINGER_CLAMP, FINGER_CLOSED, FINGER_OPEN, TOOL_PLACE_TOP, TOOL_PLACES, TOOLS, fk, ik
+from .scene import FINGER_CLOSED, FINGER_OPEN, TOOL_PLACES, TOOLS, fk, ik
 
 __all__ = ["OperationalServer", "NOMINAL_SPEED"]
 

@@ -26,7 +26,7 @@ import numpy as np
 from .labels import label_episode
 from .provoke import APPLIES, Provocation
 from .scene import p  # noqa: E402  (pybullet, imported quietly)
-from .scene import (DEFECTIVE_HALF, FEEDER_TOP, FEEDERS, FINGER_OPEN, FIXTURE_XY, JIG_FLOOR, OBJECT_SIZES,
+from .scene import (FEEDER_TOP, FEEDERS, FINGER_OPEN, FIXTURE_XY, JIG_FLOOR,
                     PART_BELOW_TIPS, PART_HALF, TOOL_LENGTH, SimCell)
 
 __all__ = ["Episode", "run_episode", "OPERATIONS", "WINDOW"]

@@ -99,7 +99,6 @@ def run_show(args) -> int:
 
 def run_snapshot(args) -> int:
     from cell.sim import SimCell
-    from cell.sim.provoke import Provocation
 
     try:
         width, height = (int(v) for v in args.size.lower().split("x"))
