@@ -289,16 +289,20 @@ class FrameSystem:
         Raises :class:`~cell.errors.FrameLookupError` if neither the frame's is-a
         chain nor its inheriting relations provide it.
         """
-        key = (name, slot)
-        hit = self._lookups.get(key)
-        if hit is not None and hit[0] == self._version:
-            res = hit[1]
-        else:
-            res = self._resolve(name, slot, set())
-            self._lookups[key] = (self._version, res)
+        res = self._lookup(name, slot)
         if res is None:
             self.frame(name)
             raise FrameLookupError(f"frame '{name}' has no slot '{slot}'")
+        return res
+
+    def _lookup(self, name: str, slot: str) -> Resolution | None:
+        """:meth:`_resolve` through the cache (``None`` when nothing provides ``slot``)."""
+        key = (name, slot)
+        hit = self._lookups.get(key)
+        if hit is not None and hit[0] == self._version:
+            return hit[1]
+        res = self._resolve(name, slot, set())
+        self._lookups[key] = (self._version, res)
         return res
 
     def _resolve(self, name: str, slot: str, visited: set[str]) -> Resolution | None:
@@ -373,7 +377,7 @@ class FrameSystem:
             self._relate(frame, slot, list(_as_list(value)))
             self.changed()
             return None
-        res = self._resolve(name, slot, set())
+        res = self._lookup(name, slot)
         if res is None:
             frame.slots[slot] = Slot(slot, value=value)
             self.changed()
