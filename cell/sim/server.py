@@ -193,6 +193,14 @@ class OperationalServer(RequestServer):
     def _commanded_pose(self) -> list[float]:
         return list(fk(*self.sim.commanded))
 
+    def _advance_sample(self) -> None:
+        """Run the world for one monitor sample and log the contacts it made."""
+        sim = self.sim
+        sim.step(sim.steps_per_sample)
+        sim.advance_world(sim.sample_index)
+        sim.contact_log.extend(sim.contacts(sim.sample_index))
+        sim.sample_index += 1
+
     def _error(self, source: str, message: str) -> None:
         self.errors.append({"source": source, "message": message})
         log.info("robot error report: %s: %s", source, message)
@@ -228,10 +236,7 @@ class OperationalServer(RequestServer):
         index = -1
         for index, pose in enumerate(steps):
             sim._hold_joints(ik(*pose))
-            sim.step(sim.steps_per_sample)
-            sim.advance_world(sim.sample_index)
-            sim.contact_log.extend(sim.contacts(sim.sample_index))
-            sim.sample_index += 1
+            self._advance_sample()
             dev = mon.sample(evaluate=guarded)
             if until is not None and mon.condition_holds(until):
                 status = "condition"
@@ -245,10 +250,7 @@ class OperationalServer(RequestServer):
                 err = np.subtract(sim.position(), target)
                 if np.abs(err[:3]).max() < 0.001 and abs(err[3]) < 0.02:
                     break
-                sim.step(sim.steps_per_sample)
-                sim.advance_world(sim.sample_index)
-                sim.contact_log.extend(sim.contacts(sim.sample_index))
-                sim.sample_index += 1
+                self._advance_sample()
                 dev = mon.sample(evaluate=guarded)
                 if dev is not None:
                     status = "interrupted"
@@ -262,10 +264,7 @@ class OperationalServer(RequestServer):
             for k in range(post_samples):
                 if k < len(sent):
                     sim._hold_joints(ik(*sent[k]))
-                sim.step(sim.steps_per_sample)
-                sim.advance_world(sim.sample_index)
-                sim.contact_log.extend(sim.contacts(sim.sample_index))
-                sim.sample_index += 1
+                self._advance_sample()
                 mon.sample(evaluate=False)
             self._error("move", f"move interrupted by the low-level monitor ({dev['name']})")
         result = {"status": status, "samples": len(mon.trace), "deviation": dev,
