@@ -42,12 +42,12 @@ import numpy as np
 
 from ..errors import SensorFault
 from ..link import RequestServer
+from .scene import CHANNELS, FT_LIMIT
 
 __all__ = ["LowLevelMonitor", "Condition", "CHANNELS"]
 
 log = logging.getLogger(__name__)
 
-CHANNELS = ("Fx", "Fy", "Fz", "Tx", "Ty", "Tz")
 _SPECIAL = ("force", "torque", "any_force", "any_torque")
 GUARD = "collision-guard"
 
@@ -185,7 +185,6 @@ class LowLevelMonitor(RequestServer):
             elif kind == "ft-frozen":
                 sample = self.last_sample.copy() if self.last_sample is not None else sample
             elif kind == "ft-saturated":
-                from .scene import FT_LIMIT
                 sample = np.where(np.arange(6) == CHANNELS.index(params.get("channel", "Fz")),
                                   np.sign(params.get("sign", 1.0)) * FT_LIMIT, sample)
             else:
@@ -193,7 +192,6 @@ class LowLevelMonitor(RequestServer):
         return sample
 
     def _health(self, sample: np.ndarray) -> str:
-        from .scene import FT_LIMIT
         if np.isnan(sample).any():
             self.health = "nan"
         elif np.any(np.abs(sample) >= FT_LIMIT):
