@@ -99,18 +99,7 @@ def qualitative_values(feature: str, cuts) -> list[QualitativeValue]:
 
 def equal_width_cuts(X, y=None, n_classes=None) -> list[np.ndarray]:
     """R5.1: ``sturges(N) − 1`` equally spaced cuts per column of ``X`` (n, f)."""
-    X = np.asarray(X, dtype=np.float64)
-    n = X.shape[0]
-    k = sturges(n)
-    lo, hi = X.min(axis=0), X.max(axis=0)
-    steps = np.arange(1, k, dtype=np.float64) / k
-    out = []
-    for j in range(X.shape[1]):
-        if hi[j] > lo[j]:
-            out.append(lo[j] + (hi[j] - lo[j]) * steps)
-        else:
-            out.append(np.empty(0))
-    return out
+    return unpad_cuts(equal_width_cut_matrix(X))
 
 
 # ------------------------------------------------------------------ R5.2
