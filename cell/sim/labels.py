@@ -112,8 +112,6 @@ def label_episode(sim, operation: str, provocation, motion_dir: np.ndarray, *, h
         attrs["behavior"] = "failure"
         attrs["failure_type"] = ftype
         attrs["affected_body"] = "fingers" if body in ("left_finger", "right_finger") else body
-        if body == "arm":
-            attrs["affected_body"] = "tool"
         scale = sim.tips_below_mount() / 0.13
         # contact points are in the tool's centre-of-mass frame (PyBullet's base
         # frame), which sits 3 cm (scaled) below the mount point, at the palm's centre

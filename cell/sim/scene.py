@@ -656,18 +656,13 @@ class SimCell:
                 other = c[2]
                 if other in mine:
                     continue
-                if body == self.robot and other == self.plane:
-                    continue
                 link = c[3]
                 # getContactPoints: the normal points from B onto A; A is ours
                 f = c[9] * np.array(c[7]) + c[10] * np.array(c[11]) + c[12] * np.array(c[13])
-                if body in carried:
-                    force += f
-                    torque += _cross(np.array(c[5]) - r_s, f)
+                force += f
+                torque += _cross(np.array(c[5]) - r_s, f)
                 if body == tool:
                     where = {-1: "tool", 0: "tool_tubes", 1: "left_finger", 2: "right_finger"}.get(link, "tool")
-                elif body == self.robot:
-                    where = "arm"
                 else:
                     where = "part"
                 local = self._p(p.multiplyTransforms, inv[0], inv[1], c[5], (0, 0, 0, 1))[0]
