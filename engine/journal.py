@@ -251,9 +251,18 @@ class Journal:
 
 # ------------------------------------------------------------------ queries
 
+_EVENT_COLUMNS = "id, run, time, kind, node, episode, data"
+
+
+def _event(r: tuple) -> dict:
+    """An ``events`` row (selected as ``_EVENT_COLUMNS``) as a dict."""
+    return {"id": r[0], "run": r[1], "time": r[2], "kind": r[3], "node": r[4], "episode": r[5],
+            "data": json.loads(r[6])}
+
+
 def _events(db: sqlite3.Connection, *, run: int | None = None, kind: str | None = None,
             episode: str | None = None) -> list[dict]:
-    q, args = "SELECT id, run, time, kind, node, episode, data FROM events WHERE 1=1", []
+    q, args = f"SELECT {_EVENT_COLUMNS} FROM events WHERE 1=1", []
     if run is not None:
         q += " AND run=?"
         args.append(run)
@@ -263,9 +272,7 @@ def _events(db: sqlite3.Connection, *, run: int | None = None, kind: str | None 
     if episode is not None:
         q += " AND episode=?"
         args.append(episode)
-    rows = db.execute(q + " ORDER BY id", args).fetchall()
-    return [{"id": r[0], "run": r[1], "time": r[2], "kind": r[3], "node": r[4], "episode": r[5],
-             **{"data": json.loads(r[6])}} for r in rows]
+    return [_event(r) for r in db.execute(q + " ORDER BY id", args).fetchall()]
 
 
 def _open_readonly(path: str | Path) -> sqlite3.Connection:
@@ -282,14 +289,12 @@ def _open_readonly(path: str | Path) -> sqlite3.Connection:
 
 
 def _explain(db: sqlite3.Connection, path: str, event_id: int, *, include_trace: bool) -> dict:
-    row = db.execute("SELECT id, run, time, kind, node, episode, data FROM events WHERE id=?",
-                     (int(event_id),)).fetchone()
+    row = db.execute(f"SELECT {_EVENT_COLUMNS} FROM events WHERE id=?", (int(event_id),)).fetchone()
     if row is None:
         last = db.execute("SELECT max(id) FROM events").fetchone()[0]
         raise JournalError(f"no event {event_id} in this journal (events are 1..{last or 0})",
                            path=path, code="JN103")
-    event = {"id": row[0], "run": row[1], "time": row[2], "kind": row[3], "node": row[4],
-             "episode": row[5], "data": json.loads(row[6])}
+    event = _event(row)
     run_row = db.execute("SELECT id, plan, seed, status, data FROM runs WHERE id=?", (event["run"],)).fetchone()
     out: dict[str, Any] = {
         "event": event,
