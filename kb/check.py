@@ -35,7 +35,7 @@ from .clpsafe import ClpDefinitions, _builtin_definitions, check_clp, scan_defin
 from .domains import parse_domain
 from .errors import Diagnostic, KBError
 from .loader import (
-    KB_FILES, REQUIRED_FILES, builtin_root, read_causal, read_domains, read_kb_parts, read_operators,
+    KB_FILES, REQUIRED_FILES, _load, builtin_root, read_causal, read_domains, read_kb_parts, read_operators,
     read_sensors, read_taxonomy,
 )
 from .model import Taxonomy
@@ -100,7 +100,7 @@ def check_report(paths: Iterable[str | os.PathLike], *, allowed: Iterable[str] =
         report.yaml_files.extend(root / n for n in KB_FILES if (root / n).is_file())
         report.yaml_files.extend(sorted((root / "domains").glob("*.yaml")))
         for cell_file in kb.cell_files:
-            _syntax_only(cell_file, chk)
+            _load(cell_file, chk)  # syntax only
             report.yaml_files.append(cell_file)
         clp_files.extend(kb.rule_files + kb.learned_files)
 
@@ -128,13 +128,6 @@ def _unique(diags: list[Diagnostic]) -> list[Diagnostic]:
             seen.add(key)
             out.append(d)
     return out
-
-
-def _syntax_only(path: Path, chk: Checker) -> None:
-    try:
-        load_yaml(path)
-    except KBError as exc:
-        chk.diagnostics.extend(exc.diagnostics)
 
 
 def _context_file(path: Path, name: str) -> Path | None:
@@ -186,10 +179,8 @@ def _check_yaml_file(path: Path, chk: Checker) -> None:
         else:
             read_operators(path, chk, taxonomy, sensors)
         return
-    try:
-        doc = load_yaml(path)
-    except KBError as exc:
-        chk.diagnostics.extend(exc.diagnostics)
+    doc = _load(path, chk)
+    if doc is None:
         return
     if path.parent.name == "domains" or (doc.is_mapping and "attributes" in doc and "top_level" in doc):
         parse_domain(doc, chk)
