@@ -196,18 +196,19 @@ class Inducer:
     def _cut_matrix(self, X: np.ndarray, y: np.ndarray, n_classes: int, feats: np.ndarray) -> np.ndarray:
         """Padded cuts (len(feats), K) for the classes ``y``; ``X`` holds the columns ``feats``."""
         cont = ~self.discrete[feats]
-        if self.transform_rule is None and self.transform_name == "R5.2" and cont.all():
-            # all continuous (force/torque features): the R5.2 matrix as it is, no copies
-            return class_interval_cut_matrix(X, y, n_classes, self.significance)
         parts: list[np.ndarray] = []
         if cont.any():
-            Xc = X[:, cont]
-            if self.transform_rule is None and self.transform_name == "R5.2":
+            # all continuous (force/torque features): the built-in rules read X as it is and
+            # their matrix is returned as it is, no copies; a user's rule gets its own copy
+            Xc = X if cont.all() else X[:, cont]
+            if self.transform_rule is not None:
+                m = pad_cuts(list(self.transform_rule(X[:, cont], y, n_classes)))
+            elif self.transform_name == "R5.2":
                 m = class_interval_cut_matrix(Xc, y, n_classes, self.significance)
-            elif self.transform_rule is None:
-                m = equal_width_cut_matrix(Xc)
             else:
-                m = pad_cuts(list(self.transform_rule(Xc, y, n_classes)))
+                m = equal_width_cut_matrix(Xc)
+            if cont.all():
+                return m
             parts.append((cont, m))
         if (~cont).any():
             parts.append((~cont, pad_cuts([self.discrete_cuts[j] for j in feats[~cont].tolist()])))
