@@ -737,7 +737,8 @@ class Engine:
         self._replay_known()
         self._retire(old)
         del old
-        log.info("loaded %d .clp files, %d facts", len(files), len(self.facts()))
+        # a count, not facts(): that reads every slot of every fact
+        log.info("loaded %d .clp files, %d facts", len(files), sum(1 for _ in self._fact_ptrs()))
 
     def _build_env(self, files: list[Path], kb, *, trust: bool | None,
                    carried: Sequence[dict] = ()) -> clips.Environment:
@@ -873,11 +874,8 @@ class Engine:
     def _replay_known(self) -> None:
         rec = self._recorder
         if rec is not None:
-            e = self._env._env
-            ptr = lib.GetNextFact(e, ffi.NULL)
-            while ptr != ffi.NULL:
+            for ptr in self._fact_ptrs():
                 rec.hold(lib.FactIndex(ptr), ptr)
-                ptr = lib.GetNextFact(e, ptr)
 
     # -- Python functions ----------------------------------------------------------
 
@@ -963,6 +961,14 @@ class Engine:
             self._recorder.hold(index, fact._fact)
         _unpin(fact)
         return index
+
+    def _fact_ptrs(self):
+        """C pointers of the environment's facts, in fact-list order."""
+        e = self._env._env
+        ptr = lib.GetNextFact(e, ffi.NULL)
+        while ptr != ffi.NULL:
+            yield ptr
+            ptr = lib.GetNextFact(e, ptr)
 
     def _find(self, index: int):
         ptr = lib.GetNextFact(self._env._env, ffi.NULL)
@@ -1208,12 +1214,9 @@ class Engine:
     def summary(self) -> dict:
         """What the environment holds, as plain data (for ``kb load``)."""
         counts: dict[str, int] = {}
-        e = self._env._env
-        ptr = lib.GetNextFact(e, ffi.NULL)
-        while ptr != ffi.NULL:
+        for ptr in self._fact_ptrs():
             name = ffi.string(lib.DeftemplateName(lib.FactDeftemplate(ptr))).decode()
             counts[name] = counts.get(name, 0) + 1
-            ptr = lib.GetNextFact(e, ptr)
         return {
             "files": [str(p) for p in self._files],
             "templates": self.templates(),
