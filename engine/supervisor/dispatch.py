@@ -454,8 +454,9 @@ class Supervisor:
         eng.clear_firings()
         eng.run()
         firings = list(eng.firings)
-        devs = [f for f in eng.facts("deviation") if str(f.get("node")) == node.id and f.get("kind") == kind]
-        signal = [f for f in eng.facts("deviation") if str(f.get("node")) == node.id and f.get("kind") == "signal"]
+        mine = [f for f in eng.facts("deviation") if str(f.get("node")) == node.id]
+        devs = [f for f in mine if f.get("kind") == kind]
+        signal = [f for f in mine if f.get("kind") == "signal"]
         # The conditions were only for this check.
         idx = [f["__index"] for f in eng.facts("condition") if str(f.get("node")) == node.id]
         if idx:
