@@ -199,6 +199,11 @@ class Supervisor:
             raise KeyError(f"operator {name!r} is not in the KB")
         return op
 
+    def _diagnosis_fact(self, episode: str, failure: str, source: str, reason: str) -> dict:
+        """The slots of a CLIPS ``diagnosis`` fact naming ``failure`` at its taxonomy level."""
+        return {"episode": episode, "failure": failure, "level": int(self.kb.taxonomy[failure].level),
+                "source": source, "reason": reason}
+
     def _sensors(self) -> dict[str, str]:
         readings = self.port.sensors()
         self.world.sync_sensors(readings)
@@ -643,9 +648,8 @@ class Supervisor:
             failure.report.requests.append({"kind": kind, "reason": reason, **answer.to_dict()})
         if kind == "classify" and not answer.declined and answer.classification:
             self.diagnoser.apply_answer(d, answer, failure.symptom)
-            self.engine.assert_fact("diagnosis", episode=failure.clips_episode, failure=answer.failure,
-                                    level=int(self.kb.taxonomy[answer.failure].level), source="operator",
-                                    reason="classified by the operator")
+            self.engine.assert_fact("diagnosis", **self._diagnosis_fact(
+                failure.clips_episode, answer.failure, "operator", "classified by the operator"))
             self._say("operator", f"{node.id}: operator says " + " > ".join(answer.classification)
                       + (f", caused by {answer.explanation}" if answer.explanation else ""), node=node.id)
             if self.trainer is not None and failure.symptom.window is not None and failure.symptom.operation:
@@ -671,20 +675,16 @@ class Supervisor:
         facts = [("deviation", {"episode": clips_ep, "node": node.id, "operation": node.operator,
                                 "kind": _clips_kind(child.symptom.kind)})]
         if d.failure:
-            facts.append(("diagnosis", {"episode": clips_ep, "failure": d.failure,
-                                        "level": int(self.kb.taxonomy[d.failure].level),
-                                        "source": d.source if d.source in ("learned", "hand", "operator") else "hand",
-                                        "reason": f"escalated from {child.report.node}"}))
+            facts.append(("diagnosis", self._diagnosis_fact(
+                clips_ep, d.failure, d.source if d.source in ("learned", "hand", "operator") else "hand",
+                f"escalated from {child.report.node}")))
             for extra in d.also:
                 if extra in self.kb.taxonomy:
-                    facts.append(("diagnosis", {"episode": clips_ep, "failure": extra,
-                                                "level": int(self.kb.taxonomy[extra].level), "source": "hand",
-                                                "reason": f"escalated from {child.report.node}"}))
+                    facts.append(("diagnosis", self._diagnosis_fact(
+                        clips_ep, extra, "hand", f"escalated from {child.report.node}")))
             root = _root_cause(self.kb, child)
             if root is not None:
-                facts.append(("diagnosis", {"episode": clips_ep, "failure": root[0],
-                                            "level": int(self.kb.taxonomy[root[0]].level), "source": root[1],
-                                            "reason": root[2]}))
+                facts.append(("diagnosis", self._diagnosis_fact(clips_ep, *root)))
         self.engine.assert_facts(facts)
         self.engine.run()
         self._rec("escalated", node, episode, from_node=child.report.node, failure=d.failure)
@@ -702,9 +702,7 @@ class Supervisor:
         # (a moving object will have gone after a wait; a stopped one will not).
         root = _root_cause(self.kb, failure)
         if root is not None:
-            self.engine.assert_fact("diagnosis", episode=failure.clips_episode, failure=root[0],
-                                    level=int(self.kb.taxonomy[root[0]].level), source=root[1],
-                                    reason=root[2])
+            self.engine.assert_fact("diagnosis", **self._diagnosis_fact(failure.clips_episode, *root))
             failures.append(root[0])
         choice = self.recoverer.propose(failure.clips_episode, node, failures, tried=tried,
                                         prior_firings=d.firings)
