@@ -251,12 +251,19 @@ def explain(graph: CausalGraph, failure: str, evidence: Mapping[str, str] | None
                            path="<command line>", code="EX101")
     ev = check_evidence(graph, evidence or {})
 
+    known_entries: dict[str, list[tuple[str, str, str | None, float]]] = {}
+
     def entries(node: str) -> list[tuple[str, str, str | None, float]]:
-        """(cause, link effect, via, attach factor) of links explaining ``node``."""
-        out = []
-        ancestors = set(graph.ancestors_of(node))
+        """(cause, link effect, via, attach factor) of links explaining ``node``
+        (the same for every chain that reaches ``node``: made once per node)."""
+        got = known_entries.get(node)
+        if got is not None:
+            return got
+        out = known_entries[node] = []
+        lineage = graph.ancestors_of(node)
+        ancestors = set(lineage)
         targets = [(node, None, 1.0)] + [(a, node, ANCESTOR_FACTOR ** k)
-                                         for k, a in enumerate(graph.ancestors_of(node), 1)]
+                                         for k, a in enumerate(lineage, 1)]
         targets += [(d, node, REFINEMENT_FACTOR) for d in graph.descendants_of(node)]
         for effect, via, factor in targets:
             for cause in sorted(graph.predecessors(effect)):
