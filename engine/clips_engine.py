@@ -623,6 +623,7 @@ class Engine:
         self._capture = next(r for r in env.routers() if isinstance(r, _Capture))
         self._slot_modes: dict[str, dict[str, int]] = {}
         self._tpl_slots: dict = {}
+        self._multi_cache: dict[str, frozenset[str]] = {}
         self._writer = _Writer(env)
         if self._recorder is not None:
             self._recorder.close()
@@ -660,7 +661,7 @@ class Engine:
     def env(self) -> clips.Environment:
         """The raw ``clips.Environment`` (for the shell and benches)."""
         # whoever holds the raw environment may change its templates
-        self._tpl_slots.clear()
+        self._forget_templates()
         return self._env
 
     @property
@@ -1100,13 +1101,17 @@ class Engine:
             i = j + 1
         return fact
 
+    def _forget_templates(self) -> None:
+        """Drop what is cached about templates: they may have been redefined."""
+        self._tpl_slots.clear()
+        self._multi_cache.clear()
+
     def _multislots(self, template: str) -> frozenset[str]:
-        cache = self.__dict__.setdefault("_multi_cache", {})
-        key = (id(self._env), template)
-        if key not in cache:
+        multi = self._multi_cache.get(template)
+        if multi is None:
             tpl = self._env.find_template(template)
-            cache[key] = frozenset(s.name for s in tpl.slots if s.multifield)
-        return cache[key]
+            multi = self._multi_cache[template] = frozenset(s.name for s in tpl.slots if s.multifield)
+        return multi
 
     # -- running -------------------------------------------------------------------
 
@@ -1182,7 +1187,7 @@ class Engine:
                 raise ClipsError(diagnostics=diags)
         cap = self._capture
         cap.errors.clear()
-        self._tpl_slots.clear()
+        self._forget_templates()
         try:
             self._env.build(construct)
         except clips.CLIPSError as exc:
@@ -1193,7 +1198,7 @@ class Engine:
 
     def eval(self, expression: str) -> Any:
         """Evaluate a CLIPS expression (unchecked: for trusted callers)."""
-        self._tpl_slots.clear()  # e.g. (undeftemplate ...) or (clear)
+        self._forget_templates()  # e.g. (undeftemplate ...) or (clear)
         return to_python(self._env.eval(expression))
 
     def take_output(self) -> str:

@@ -367,3 +367,21 @@ def test_retracted_facts_are_freed_during_a_session(eng):
     cycle(2000)
     grown = eng.eval("(mem-used)") - before
     assert grown < 100_000, f"CLIPS memory grew by {grown} bytes over 2000 retracted facts"
+
+
+def test_firing_records_follow_a_redefined_template():
+    # The recorder parses asserted facts with the template's multislots; after the
+    # template is redefined (here through (clear) and build) it must not use the old ones.
+    eng = Engine(record=True, trust=True)
+    eng.build("(deftemplate t (multislot a))")
+    eng.build("(defrule r1 (go) => (assert (t (a x y))))")
+    eng.assert_string("(go)")
+    eng.run()
+    assert eng.firings[-1].asserted[0]["a"] == ["x", "y"]
+    eng.eval("(clear)")
+    eng.build("(deftemplate t (slot a))")
+    eng.build("(defrule r2 (go) => (assert (t (a x))))")
+    eng.clear_firings()
+    eng.assert_string("(go)")
+    eng.run()
+    assert eng.firings[-1].asserted[0]["a"] == "x"
