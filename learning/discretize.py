@@ -194,69 +194,99 @@ def class_intervals(X, y, n_classes: int, significance: float = DEFAULT_SIGNIFIC
     columns are fitted at once (histograms padded to the largest Sturges
     count); the result is the same as :func:`fit_distributions` per class.
     """
+    # The arrays at a node are small (a few classes x 30 features x 8 bins):
+    # the cost is the number of numpy calls, not their size. So the per-class
+    # figures (counts, Sturges numbers, starts) are Python lists, and only
+    # ufuncs and array methods are used (np.clip, np.flatnonzero and the like
+    # go through slow Python wrappers). The float arithmetic is the one of
+    # fit_distributions, operation for operation, so the cuts are bit-identical.
     X = np.asarray(X, dtype=np.float64)
     y = np.asarray(y, dtype=np.int64)
     n, f = X.shape
-    low = np.full((n_classes, f), np.nan)
-    high = np.full((n_classes, f), np.nan)
     m_all = np.bincount(y, minlength=n_classes)
-    present = np.flatnonzero(m_all)
-    P = len(present)
+    counts_all = m_all.tolist()
+    mi_l = [c for c in counts_all if c]
+    P = len(mi_l)
     if P == 0:
-        return low, high
-    order = np.argsort(y, kind="stable")
+        return np.full((n_classes, f), np.nan), np.full((n_classes, f), np.nan)
+    order = y.argsort(kind="stable")
     Xs = X[order]
-    mi = m_all[present]
-    m = mi.astype(np.float64)
-    starts = np.zeros(P, dtype=np.intp)
-    np.cumsum(mi[:-1], out=starts[1:])
+    if P == n_classes:
+        pos = y[order]  # row -> its class, which is its position among the present ones
+    else:
+        rank = np.cumsum(m_all > 0) - 1
+        pos = rank[y[order]]
+    starts_l = [0] * P
+    for i in range(1, P):
+        starts_l[i] = starts_l[i - 1] + mi_l[i - 1]
+    starts = np.array(starts_l, dtype=np.intp)
+    m = np.array(mi_l, dtype=np.float64)
     lo = np.minimum.reduceat(Xs, starts, axis=0)
     hi = np.maximum.reduceat(Xs, starts, axis=0)
     mean = np.add.reduceat(Xs, starts, axis=0) / m[:, None]
-    pos = np.repeat(np.arange(P), mi)  # row -> position among present classes (rows sorted by class)
     dev = Xs - mean[pos]
-    var = np.add.reduceat(dev * dev, starts, axis=0) / np.maximum(m - 1.0, 1.0)[:, None]
+    var = np.add.reduceat(dev * dev, starts, axis=0) / np.array([max(v - 1.0, 1.0) for v in mi_l])[:, None]
     std = np.sqrt(var)
     width = hi - lo
-    ok = (width > 0) & (m[:, None] >= 2)
-    kc = np.array([sturges(int(v)) for v in mi], dtype=np.int64)  # (P,)
-    K = int(kc.max())
-    w = np.where(width > 0, width, 1.0)
+    wide = width > 0
+    ok = wide & np.array([v >= 2 for v in mi_l])[:, None]
+    kc_l = [sturges(v) for v in mi_l]
+    K = max(kc_l)
+    kc = np.array(kc_l, dtype=np.int64)
+    w = np.where(wide, width, 1.0)
     krow = kc[pos][:, None]
     idx = ((Xs - lo[pos]) / w[pos] * krow).astype(np.int64)
-    np.clip(idx, 0, krow - 1, out=idx)
-    flat = (pos[:, None] * f + np.arange(f)[None, :]) * K + idx
-    counts = np.bincount(flat.ravel(), minlength=P * f * K).reshape(P, f, K)
+    np.maximum(idx, 0, out=idx)
+    np.minimum(idx, krow - 1, out=idx)
+    idx += (pos * (f * K))[:, None] + np.arange(0, f * K, K)[None, :]
+    counts = np.bincount(idx.ravel(), minlength=P * f * K).reshape(P, f, K)
     steps = np.arange(K + 1)[None, :] / kc[:, None]
     edges = lo[:, :, None] + w[:, :, None] * steps[:, None, :]
     valid = (np.arange(K)[None, :] < kc[:, None])[:, None, :]
     s = np.where(std > 0, std, w)
     cdf_n = ndtr((edges - mean[:, :, None]) / s[:, :, None])
     # exponential on the side of the skew: rising from the minimum or from the maximum
-    rising = (mean - lo) <= (hi - mean)
-    scale = np.where(rising, mean - lo, hi - mean)
+    above, below = mean - lo, hi - mean
+    rising = above <= below
+    scale = np.where(rising, above, below)
     scale = np.where(scale > 0, scale, w)
     dist_from = np.where(rising[:, :, None], edges - lo[:, :, None], hi[:, :, None] - edges)
-    cdf_e = 1.0 - np.exp(-np.maximum(dist_from, 0.0) / scale[:, :, None])
+    np.maximum(dist_from, 0.0, out=dist_from)
+    cdf_e = 1.0 - np.exp(-dist_from / scale[:, :, None])
     q = np.empty((3,) + counts.shape)
     np.subtract(cdf_n[..., 1:], cdf_n[..., :-1], out=q[0])
-    np.abs(cdf_e[..., 1:] - cdf_e[..., :-1], out=q[1])
+    np.subtract(cdf_e[..., 1:], cdf_e[..., :-1], out=q[1])
+    np.abs(q[1], out=q[1])
     q[2] = 1.0
     q *= valid[None]  # padding bins of classes with fewer intervals hold nothing
     q /= np.maximum(q.sum(axis=3, keepdims=True), 1e-300)  # mass within the observed range
     np.maximum(q, 1e-9, out=q)
     mq = m[None, :, None, None] * q
     r = counts[None] - mq
-    chi2 = (r * r / mq * valid[None]).sum(axis=3)  # (3, P, f)
-    best = np.where(ok, np.argmin(chi2, axis=0), 2)
+    r *= r
+    r /= mq
+    r *= valid[None]
+    chi2 = r.sum(axis=3)  # (3, P, f)
+    best = chi2.argmin(axis=0)
     z = _z_of(significance)
     tail = scale * -math.log(significance)
     # 0 normal, 1 exponential, 2 uniform: the interval of the best-fitting distribution
-    b0, b1 = best == 0, best == 1
-    pick_lo = np.where(b0, mean - z * s, np.where(b1, np.where(rising, lo, hi - tail), lo))
-    pick_hi = np.where(b0, mean + z * s, np.where(b1, np.where(rising, lo + tail, hi), hi))
-    low[present] = np.where(ok, np.clip(pick_lo, lo, hi), lo)
-    high[present] = np.where(ok, np.clip(pick_hi, lo, hi), hi)
+    # (a column that is not ok keeps the observed range, as the uniform fit does)
+    b0, b1 = (best == 0) & ok, (best == 1) & ok
+    zs = z * s
+    pick_lo = np.where(b0, mean - zs, np.where(b1, np.where(rising, lo, hi - tail), lo))
+    pick_hi = np.where(b0, mean + zs, np.where(b1, np.where(rising, lo + tail, hi), hi))
+    np.maximum(pick_lo, lo, out=pick_lo)
+    np.minimum(pick_lo, hi, out=pick_lo)
+    np.maximum(pick_hi, lo, out=pick_hi)
+    np.minimum(pick_hi, hi, out=pick_hi)
+    if P == n_classes == len(counts_all):
+        return pick_lo, pick_hi
+    low = np.full((n_classes, f), np.nan)
+    high = np.full((n_classes, f), np.nan)
+    present = m_all.nonzero()[0]
+    low[present] = pick_lo
+    high[present] = pick_hi
     return low, high
 
 
@@ -274,44 +304,61 @@ def _cut_matrix_from_intervals(lo: np.ndarray, hi: np.ndarray) -> np.ndarray:
     Returns an array (features, K) of sorted cuts padded with ``+inf``.
     Vectorised over features.
     """
+    # As in class_intervals: few numpy calls, ufuncs and methods only (nanmax,
+    # np.diff, np.any... are Python wrappers that cost more than the work here).
     lo = np.array(lo, dtype=np.float64).T  # (F, C)
     hi = np.array(hi, dtype=np.float64).T
     F, C = lo.shape
     absent = np.isnan(lo)
-    point = (lo == hi) & ~absent
+    point = lo == hi  # False for the NaN of absent classes
     if point.any():
-        span = np.nanmax(hi, axis=1, initial=-np.inf) - np.nanmin(lo, axis=1, initial=np.inf)
-        scale = np.where(span > 0, span, np.maximum(1.0, np.nanmax(np.abs(lo), axis=1, initial=0.0)))
+        # fmax/fmin skip NaN; every row has a class present (a point one)
+        span = np.fmax.reduce(hi, axis=1) - np.fmin.reduce(lo, axis=1)
+        scale = np.where(span > 0, span, np.maximum(1.0, np.fmax.reduce(np.abs(lo), axis=1)))
         # never wider than a quarter of the closest two distinct ends: widening keeps their order
-        e = np.sort(np.concatenate([lo, hi], axis=1), axis=1)
-        d = np.diff(e, axis=1)
-        gap = np.min(np.where(d > 0, d, np.inf), axis=1, initial=np.inf)
+        e = np.concatenate((lo, hi), axis=1)
+        e.sort(axis=1)
+        d = e[:, 1:] - e[:, :-1]
+        gap = np.minimum.reduce(np.where(d > 0, d, np.inf), axis=1, initial=np.inf)
         delta = np.minimum(1e-9 * scale, gap / 4.0)[:, None]
         lo = np.where(point, lo - delta, lo)
         hi = np.where(point, hi + delta, hi)
     # absent classes: an empty interval far away that covers no piece
-    lo_c = np.where(absent, np.inf, lo)
-    hi_c = np.where(absent, -np.inf, hi)
-    ends = np.sort(np.concatenate([np.where(absent, np.nan, lo), np.where(absent, np.nan, hi)], axis=1), axis=1)
+    any_absent = absent.any()
+    if any_absent:
+        lo_c = np.where(absent, np.inf, lo)
+        hi_c = np.where(absent, -np.inf, hi)
+        ends = np.concatenate((lo, np.where(absent, np.nan, hi)), axis=1)
+    else:
+        lo_c, hi_c = lo, hi
+        ends = np.concatenate((lo, hi), axis=1)
+    ends.sort(axis=1)
     a, b = ends[:, :-1], ends[:, 1:]  # pieces (F, P); NaN sorts last
-    present = (lo_c[:, None, :] < b[:, :, None]) & (hi_c[:, None, :] > a[:, :, None])  # (F, P, C)
-    nonempty = present.any(axis=2) & (b > a)
     P = a.shape[1]
     if P == 0:
         return np.full((F, 0), np.inf)
+    present = (lo_c[:, None, :] < b[:, :, None]) & (hi_c[:, None, :] > a[:, :, None])  # (F, P, C)
+    nonempty = present.any(axis=2) & (b > a)
     idx = np.where(nonempty, np.arange(P)[None, :], -1)
     last = np.maximum.accumulate(idx, axis=1)
-    prev = np.full_like(last, -1)
+    prev = np.empty_like(last)
+    prev[:, 0] = -1
     prev[:, 1:] = last[:, :-1]
     has_prev = nonempty & (prev >= 0)
     pi = np.maximum(prev, 0)
     rows = np.arange(F)[:, None]
-    changed = has_prev & np.any(present != present[rows, pi], axis=2)
+    if C <= 8:
+        # each piece's class set as one byte (its bits), compared at once
+        code = np.packbits(present, axis=2).reshape(F, P)
+        changed = has_prev & (code != code[rows, pi])
+    else:
+        changed = has_prev & (present != present[rows, pi]).any(axis=2)
     b_prev = b[rows, pi]
     cut = np.where(b_prev == a, a, (b_prev + a) / 2.0)
     cut = np.where(changed, cut, np.inf)
     cut.sort(axis=1)
-    k = int(changed.sum(axis=1).max()) if F else 0
+    # rows are sorted, so the column minima are too: k = the columns holding a finite cut
+    k = int(cut.min(axis=0).searchsorted(np.inf)) if F else 0
     return cut[:, :k]
 
 
