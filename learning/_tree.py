@@ -88,11 +88,17 @@ def info_gain(table: np.ndarray) -> float:
 
 def independence_p_value(table: np.ndarray) -> float:
     """p-value of the chi-square test of independence of a contingency table (1.0 if degenerate)."""
-    t = table[table.sum(axis=1) > 0][:, table.sum(axis=0) > 0]
+    rows, cols = table.sum(axis=1), table.sum(axis=0)
+    keep_r, keep_c = rows > 0, cols > 0
+    if keep_r.all() and keep_c.all():  # the usual case: no copy, the same sums
+        t = table
+    else:
+        t = table[keep_r][:, keep_c]
+        rows, cols = t.sum(axis=1), t.sum(axis=0)
     if t.shape[0] < 2 or t.shape[1] < 2:
         return 1.0
     n = t.sum()
-    expected = np.outer(t.sum(axis=1), t.sum(axis=0)) / n
+    expected = rows[:, None] * cols[None, :] / n
     stat = float(((t - expected) ** 2 / expected).sum())
     dof = (t.shape[0] - 1) * (t.shape[1] - 1)
     return float(chdtrc(dof, stat))
@@ -104,8 +110,10 @@ def _codes(Xa: np.ndarray, cuts: np.ndarray) -> np.ndarray:
     K = cuts.shape[1]
     if K == 0:
         return np.zeros((n, F), dtype=np.int64)
-    if n * F * K <= 4_000_000:
-        return (Xa[:, :, None] >= cuts[None, :, :]).sum(axis=2)
+    if n * F * K <= 4_000_000 and K < 255:
+        # one comparison per cut, summed over the cuts as bytes: summing bools over a short
+        # last axis (n, F, K) casts every element and costs five times more
+        return np.add.reduce((Xa[None, :, :] >= cuts.T[:, None, :]).view(np.uint8), axis=0, dtype=np.uint8)
     out = np.empty((n, F), dtype=np.int64)
     for j in range(F):  # big nodes: per-feature binary search, memory stays O(n)
         out[:, j] = np.searchsorted(cuts[j], Xa[:, j], side="right")
@@ -152,17 +160,26 @@ def _multiway_gain(tables: np.ndarray, valid_k: np.ndarray) -> np.ndarray:
     return np.where(valid_k > 0, gain, -np.inf)
 
 
-def _binary_gain(tables: np.ndarray, cuts: np.ndarray) -> np.ndarray:
-    """Gain of a binary split at each cut (F, K); -inf for padding or a cut that leaves a side empty."""
-    left = np.cumsum(tables, axis=1)[:, :-1, :]  # (F, K, C): values < cuts[k]
-    total = tables.sum(axis=1)[:, None, :]
-    right = total - left
-    nl, nr = left.sum(axis=2), right.sum(axis=2)
-    n = nl + nr
+def _binary_gain(tables: np.ndarray, cuts: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Gain of a binary split at each cut (F, K); -inf for padding or a cut that leaves a side empty.
+
+    Also returns the two sides' class counts (2, F, K, C): ``[0]`` the values
+    below each cut, ``[1]`` the others (the split's contingency table).
+    """
+    F, K1, C = tables.shape
+    # left and right side in one array, so each entropy step is one numpy call for both;
+    # the counts are whole numbers, exact in any order of summation
+    sides = np.empty((2, F, K1 - 1, C))
+    np.cumsum(tables[:, :-1, :], axis=1, out=sides[0])  # values < cuts[k]
+    total = sides[0, :, -1:, :] + tables[:, -1:, :]  # (F, 1, C)
+    np.subtract(total, sides[0], out=sides[1])
+    ns = sides.sum(axis=3)  # (2, F, K)
+    n = ns[0] + ns[1]
+    h = _xlogx(ns) - _plogp_sum(sides)
     base = _entropy_n(total)  # (F, 1)
-    gain = (base - _entropy_n(left, nl) - _entropy_n(right, nr)) / np.where(n > 0, n, 1.0)
-    ok = np.isfinite(cuts) & (nl > 0) & (nr > 0)
-    return np.where(ok, gain, -np.inf)
+    gain = (base - h[0] - h[1]) / np.where(n > 0, n, 1.0)
+    ok = np.isfinite(cuts) & (ns[0] > 0) & (ns[1] > 0)
+    return np.where(ok, gain, -np.inf), sides
 
 
 class Inducer:
@@ -246,7 +263,7 @@ class Inducer:
             # closed only when every example knows the value and they agree: with
             # partly labelled data (UCI classes say nothing of part_status for a
             # collision) the known few must not close it for all
-            if len(known) == len(col) and np.all(known == first):
+            if len(known) == len(col) and (known == first).all():
                 closed[a] = int(first)
                 for b in self.enabling.get((a, int(first)), []):
                     if b not in seen:
@@ -256,16 +273,16 @@ class Inducer:
                 new_open.append(a)
         return new_open, closed
 
-    def _majority(self, a: int, idx: np.ndarray, parent: dict[int, int] | None) -> tuple[int, np.ndarray]:
-        col = self.Y[idx, a]
-        counts = np.bincount(col[col >= 0], minlength=len(self.values[a])).astype(np.float64)
+    def _majority(self, a: int, known: np.ndarray, parent: dict[int, int] | None) -> tuple[int, np.ndarray]:
+        """R2 for attribute ``a`` from the known values ``known`` of the examples that count."""
+        counts = np.bincount(known, minlength=len(self.values[a])).astype(np.float64)
         if self.classify is not None:
             return int(self.classify(counts)), counts
         if parent is not None and a in parent:
             counts_t = counts.copy()
             counts_t[parent[a]] += 0.5  # ties go to the parent's majority
-            return int(np.argmax(counts_t)), counts
-        return int(np.argmax(counts)), counts
+            return int(counts_t.argmax()), counts
+        return int(counts.argmax()), counts
 
     def _describe(self, idx, path, closed, new_open, parent_desc, Yn=None):
         """Closed values plus majority completion of the open attributes (with enabling).
@@ -281,15 +298,18 @@ class Inducer:
         Yn = self.Y[idx] if Yn is None else Yn
         while queue:
             a = queue.pop(0)
-            agree = np.ones(len(idx), dtype=bool)
-            for b, vb in desc.items():
-                cb = Yn[:, b]
-                agree &= (cb < 0) | (cb == vb)
-            sub = idx[agree]
-            col = self.Y[sub, a]
-            if len(sub) == 0 or not np.any(col >= 0):
+            col = Yn[:, a]
+            if desc:
+                agree = None
+                for b, vb in desc.items():
+                    cb = Yn[:, b]
+                    ok = (cb < 0) | (cb == vb)
+                    agree = ok if agree is None else agree & ok
+                col = col[agree]
+            known = col[col >= 0]
+            if len(known) == 0:
                 continue
-            v, _ = self._majority(a, sub, parent_desc)
+            v, _ = self._majority(a, known, parent_desc)
             desc[a] = v
             for b in self.enabling.get((a, v), []):
                 if b not in seen:
@@ -303,16 +323,20 @@ class Inducer:
         self._next_id += 1
         node.closed = {self.attributes[a]: self.values[a][v] for a, v in closed.items()}
         node.description = {self.attributes[a]: self.values[a][v] for a, v in sorted(desc.items())}
-        for a in desc:
+        wrong = None
+        for a, v in desc.items():
             col = Yn[:, a]
-            cnt = np.bincount(col[col >= 0], minlength=len(self.values[a]))
-            node.counts[self.attributes[a]] = {self.values[a][i]: int(c) for i, c in enumerate(cnt) if c}
-        if len(idx):
-            wrong = np.zeros(len(idx), dtype=bool)
-            for a, v in desc.items():
-                col = Yn[:, a]
-                wrong |= (col >= 0) & (col != v)
-            node.error = float(wrong.mean())
+            known = col >= 0
+            names = self.values[a]
+            cnt = np.bincount(col[known], minlength=len(names)).tolist()
+            node.counts[self.attributes[a]] = {names[i]: c for i, c in enumerate(cnt) if c}
+            w = known & (col != v)
+            wrong = w if wrong is None else wrong | w
+        if len(idx) and wrong is not None:
+            # the fraction of examples some attribute value of the description is wrong for
+            node.error = int(np.count_nonzero(wrong)) / len(idx)
+        elif len(idx):
+            node.error = 0.0
         return node
 
     def _leaf(self, idx, depth, closed, desc, hier, Yn=None):
@@ -359,20 +383,19 @@ class Inducer:
                         best = (score, info_gain(table), a, j, cuts[fi, :kk], table)
                 continue
             if self.partition == "binary":
-                gains = _binary_gain(tables, cuts)  # (F, K)
+                gains, sides = _binary_gain(tables, cuts)  # (F, K)
                 scores = gains if cost is None else gains / cost[:, None]
-                flat = int(np.argmax(scores))
+                flat = int(scores.argmax())
                 fi, ki = divmod(flat, K)
                 if not np.isfinite(scores[fi, ki]):
                     continue
-                t = tables[fi]
-                table = np.stack([t[: ki + 1].sum(axis=0), t[ki + 1:].sum(axis=0)])
+                table = sides[:, fi, ki].copy()
                 cand = (float(scores[fi, ki]), float(gains[fi, ki]), a, int(feats[fi]), cuts[fi, ki:ki + 1], table)
             else:
                 valid_k = np.isfinite(cuts).sum(axis=1)
                 gains = _multiway_gain(tables, valid_k)
                 scores = gains if cost is None else gains / cost
-                fi = int(np.argmax(scores))
+                fi = int(scores.argmax())
                 if not np.isfinite(scores[fi]):
                     continue
                 kk = int(valid_k[fi])
