@@ -317,8 +317,14 @@ class Condis(_TreeLearner):
         names = self.feature_names if self.feature_names is not None else columns
         if names is not None:
             self.feature_names_in_ = np.asarray([str(n) for n in names], dtype=object)
-        self._leaf_class = {n.id: classes.tolist().index(self._class_of(n)) for n in self.tree_.walk() if n.is_leaf}
-        log.debug("Condis fitted: %s", self.statistics())
+        # a leaf's class: the first class whose text is the leaf's label, else the first class
+        index_of: dict[str, int] = {}
+        for i, c in enumerate(classes.tolist()):
+            index_of.setdefault(str(c), i)
+        self._leaf_class = {n.id: index_of.get(n.description.get(self.attribute), 0)
+                            for n in self.tree_.walk() if n.is_leaf}
+        if log.isEnabledFor(logging.DEBUG):
+            log.debug("Condis fitted: %s", self.statistics())
         return self
 
     def _class_of(self, leaf):

@@ -50,7 +50,9 @@ True
 """
 from __future__ import annotations
 
+import functools
 import logging
+import os
 from pathlib import Path
 from typing import Mapping, Sequence
 
@@ -74,9 +76,7 @@ def load_spec(spec):
 
     p = Path(str(spec))
     if not p.suffix and not p.exists():
-        from importlib.resources import files
-
-        builtin = Path(str(files("kb") / "domains"))
+        builtin = _builtin_domains()
         p = builtin / f"{spec}.yaml"
         if not p.is_file():
             known = ", ".join(sorted(q.stem for q in builtin.glob("*.yaml")))
@@ -87,7 +87,7 @@ def load_spec(spec):
     # A LOO or a relearn builds one Skil per fold: read each spec file once
     # while it is unchanged (the spec is a frozen dataclass; errors are not cached).
     st = p.stat()
-    key = (str(p.resolve()), st.st_mtime_ns, st.st_size)
+    key = (_resolved(str(p)), st.st_mtime_ns, st.st_size)
     got = _SPEC_CACHE.get(key)
     if got is None:
         got = load_domain(p)
@@ -98,6 +98,27 @@ def load_spec(spec):
 
 
 _SPEC_CACHE: dict[tuple, object] = {}
+_RESOLVED: dict[tuple[str, str], str] = {}
+
+
+@functools.lru_cache(maxsize=1)
+def _builtin_domains() -> Path:
+    """The folder of the built-in domain specs (it does not move while the process runs)."""
+    from importlib.resources import files
+
+    return Path(str(files("kb") / "domains"))
+
+
+def _resolved(path: str) -> str:
+    """``Path(path).resolve()`` as text, remembered per working directory (a resolve is several
+    system calls, and a LOO asks for the same spec once per fold)."""
+    key = (path, os.getcwd())
+    got = _RESOLVED.get(key)
+    if got is None:
+        if len(_RESOLVED) >= 256:
+            _RESOLVED.clear()
+        got = _RESOLVED[key] = str(Path(path).resolve())
+    return got
 
 
 class Skil(_TreeLearner):
@@ -144,6 +165,21 @@ class Skil(_TreeLearner):
             out.append(dict(spec.label_map[str(label)]))
         return out
 
+    @staticmethod
+    def _value_codes(spec, descriptions, names, values, pos):
+        """The attribute-value codes (len(descriptions), attributes) of attribute dicts; -1 unknown.
+
+        Raises DataError naming the first bad ``(index, attribute, value)``.
+        """
+        Y = np.full((len(descriptions), len(names)), -1, dtype=np.int64)
+        for i, d in enumerate(descriptions):
+            for a, v in d.items():
+                if a not in pos or v not in values[pos[a]]:
+                    raise DataError(f"example {i + 1}: {a} = {v} is not an attribute value of domain '{spec.name}'",
+                                    path=spec.path or spec.name, code="LD111")
+                Y[i, pos[a]] = values[pos[a]].index(v)
+        return Y
+
     def fit(self, X, y=None, attributes: Sequence[Mapping[str, str]] | None = None):
         """Learn the hierarchy from ``X`` and flat labels ``y`` or attribute dicts. Returns self."""
         spec = load_spec(self.spec)
@@ -156,20 +192,23 @@ class Skil(_TreeLearner):
             y = np.asarray(y)
             if len(y) != X.shape[0]:
                 raise ValueError(f"y must have {X.shape[0]} labels, got {len(y)}")
-            attributes = self._decompose(spec, y)
-            self.classes_ = np.unique(y)
         elif len(attributes) != X.shape[0]:
             raise ValueError(f"need {X.shape[0]} attribute dicts, got {len(attributes)}")
         names = list(spec.attributes)
         values = [list(spec.attributes[a]) for a in names]
         pos = {a: i for i, a in enumerate(names)}
-        Y = np.full((X.shape[0], len(names)), -1, dtype=np.int64)
-        for i, d in enumerate(attributes):
-            for a, v in d.items():
-                if a not in pos or v not in values[pos[a]]:
-                    raise DataError(f"example {i + 1}: {a} = {v} is not an attribute value of domain '{spec.name}'",
-                                    path=spec.path or spec.name, code="LD111")
-                Y[i, pos[a]] = values[pos[a]].index(v)
+        if attributes is None:
+            # decompose each distinct label once, then one gather (not a dict per example)
+            classes, inverse = np.unique(y, return_inverse=True)
+            descriptions = self._decompose(spec, classes)
+            try:
+                Y = self._value_codes(spec, descriptions, names, values, pos)[inverse.reshape(-1)]
+            except DataError:  # name the first bad example, as for attribute dicts
+                self._value_codes(spec, self._decompose(spec, y), names, values, pos)
+                raise
+            self.classes_ = classes
+        else:
+            Y = self._value_codes(spec, attributes, names, values, pos)
         enabling: dict[tuple[int, int], list[int]] = {}
         for a, v, enabled in spec.enabling:
             key = (pos[a], values[pos[a]].index(v))
@@ -183,7 +222,8 @@ class Skil(_TreeLearner):
         if self.feature_names is not None:
             self.feature_names_in_ = np.asarray([str(n) for n in self.feature_names], dtype=object)
         self._nodes = {n.id: n for n in self.tree_.walk()}
-        log.debug("Skil fitted: %s", self.statistics())
+        if log.isEnabledFor(logging.DEBUG):
+            log.debug("Skil fitted: %s", self.statistics())
         return self
 
     def _conclusion(self, leaf) -> dict[str, str]:
