@@ -22,7 +22,7 @@ strategies:
       place the part in the positioning device, calibrate its position and
       grasp it again (the recovery of Fig. 3)
     handles: [part-moved]
-    steps: [transfer, approach-ungrasp, ungrasp, depart, approach-grasp, grasp, depart]
+    steps: [transfer, approach-ungrasp, ungrasp, depart, calibrate-position, approach-grasp, grasp, depart]
   repick-from-feeder:
     description: take a new part from the feeder and carry on with the plan
     handles: [part-lost, part-not-grasped]
@@ -159,6 +159,20 @@ operators:
     profile: null
     sensors: [part-in-feeder=true, feeder-problem=false]
     recovery: [wait-for-feeder, ask-operator]
+  calibrate-position:
+    level: 1
+    description: >-
+      measure where the part lies in a positioning device by touching its top
+      with the closed fingers (the calibration of Fig. 3); the grasp that
+      follows goes to the measured pose
+    parameters: ["?robot", "?part", "?place"]
+    preconditions: ["(part-at ?part ?place)", "(gripper-empty ?robot)"]
+    add: ["(calibrated ?part ?place)"]
+    delete: []
+    intended_effects: ["(calibrated ?part ?place)"]
+    profile: null
+    sensors: [gripper-state=open]
+    recovery: [ask-operator]
   # ---------------------------------------------------------------- level 2: operations
   pick:
     level: 2

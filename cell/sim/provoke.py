@@ -19,6 +19,9 @@ Kinds (``PROVOKE_KINDS``):
 ``defective-part``   an oversized part that does not fit the jig (approach-ungrasp)
 ``slippage``         the part slips out of the fingers (transfer, approach-ungrasp)
 ``missing-part``     no part in the feeder (approach-grasp)
+``feeder-empty``     the feeder's stock has run out: no part in it and none to feed
+                     (approach-grasp); ``refill_after`` (simulated s) brings its supply
+                     back after that long, otherwise only the operator refills it
 ``wrong-tool``       a gripper other than the planned one is on the wrist
 
 Parameters not given are drawn at random from the cell's generator, so the
@@ -34,7 +37,7 @@ import numpy as np
 __all__ = ["Provocation", "PROVOKE_KINDS", "OBJECT_KINDS", "draw_provocation"]
 
 PROVOKE_KINDS = ("object", "object-still", "object-moving", "misplaced-part", "defective-part",
-                 "slippage", "missing-part", "wrong-tool")
+                 "slippage", "missing-part", "feeder-empty", "wrong-tool")
 OBJECT_KINDS = ("object", "object-still", "object-moving")
 _CHOICES = {
     "motion": ("still", "moving"),
@@ -48,6 +51,7 @@ _CHOICES = {
 APPLIES = {
     "misplaced-part": ("approach-grasp",),
     "missing-part": ("approach-grasp",),
+    "feeder-empty": ("approach-grasp",),
     "defective-part": ("approach-ungrasp",),
     "slippage": ("transfer", "approach-ungrasp"),
 }

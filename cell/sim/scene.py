@@ -103,6 +103,15 @@ FIXTURE_XY = (0.55, 0.0)
 FIXTURE_TOP = 0.08
 JIG_FLOOR = 0.09                # top of the jig plate, where the part is placed
 JIG_POCKET = 0.025              # half width of the pocket (part half width 0.02)
+# The positioning device of Fig. 3 stands on feeder 2: a nest whose four walls slope at 45
+# degrees down to a pocket 2.5 mm wider than the part on each side. A part released above
+# it, tilted or off centre in the fingers, slides down the slopes and comes to rest flat in
+# the pocket, so its position is known to the pocket's clearance; its height is then
+# calibrated by touching its top (cellport's calibrate-position). The slopes stay below
+# the open fingers (inner faces 40 mm off the axis) and below the finger tips at grasp height.
+POSITIONING_DEVICE = "feeder-2"
+NEST_POCKET = 0.0225            # half width of the pocket floor (part half width 0.02)
+NEST_RISE = 0.012               # height of the slopes above the feeder top
 TOOL_PLACES = {"tool-place-1": (-0.15, 0.45), "tool-place-2": (0.0, 0.47), "tool-place-3": (0.15, 0.45)}
 TOOL_PLACE_TOP = 0.20
 TOOLS = ("gripper-1", "gripper-2", "gripper-3")
@@ -215,6 +224,7 @@ class SimCell:
         with _QuietStdout():
             self.client = p.connect(p.GUI if gui else p.DIRECT)
         self._closed = False
+        self.steps_run = 0
         self._mass_cache: dict[int, list[float]] = {}
         self._prev_momentum = None
         self._ft_now = np.zeros(6)
@@ -223,10 +233,11 @@ class SimCell:
         self.server = OperationalServer(self)
         self.monitor = LowLevelMonitor(self)
         self.server.monitor = self.monitor
-        if gui:
-            # paced to real time, a move's wall time is its duration, not the
-            # controller's latency: only the simulated link faults time out
-            self.server.enforce_elapsed = self.monitor.enforce_elapsed = False
+        # The simulated controllers answer in simulated time: how long a request took on this
+        # machine (a move simulated slowly on a loaded machine, or paced to real time in the
+        # GUI) is not the controller's latency. Only the simulated link faults time out
+        # (controller-not-answering, controller-late past the timeout, connection-lost).
+        self.server.enforce_elapsed = self.monitor.enforce_elapsed = False
         self.provocation = None
         self.last_truth: dict[str, Any] = {}
         self._state = p.saveState(physicsClientId=self.client)
@@ -265,6 +276,9 @@ class SimCell:
         self.names[self.fixture] = "fixture"
         self.jig = self._jig((fx, fy, FIXTURE_TOP))
         self.names[self.jig] = "jig"
+        px, py = FEEDERS[POSITIONING_DEVICE]
+        self.nest = self._nest((px, py, FEEDER_TOP))
+        self.names[self.nest] = "positioning-device"
         self.place_bodies = {}
         for name, (x, y) in TOOL_PLACES.items():
             b = self._box((0.05, 0.05, 0.005), (x, y, TOOL_PLACE_TOP - 0.005), rgba=(0.35, 0.3, 0.25, 1))
@@ -330,6 +344,31 @@ class SimCell:
         vis = self._p(p.createVisualShapeArray, [p.GEOM_BOX] * 5, halfExtents=halves, visualFramePositions=offs,
                       rgbaColors=[(0.6, 0.5, 0.3, 1)] * 5)
         return self._p(p.createMultiBody, 0, col, vis, basePosition=(x, y, z))
+
+    def _nest(self, base) -> int:
+        """The positioning device: four plates sloping at 45 degrees around a pocket, one static body."""
+        slope = NEST_RISE * math.sqrt(2.0)          # length of a plate along its slope
+        t = 0.002                                   # half thickness of a plate
+        # centre of a plate: the middle of its inner face, moved outwards-down by t
+        r = NEST_POCKET + NEST_RISE / 2 + t / math.sqrt(2.0)
+        z = NEST_RISE / 2 - t / math.sqrt(2.0)
+        length = NEST_POCKET + NEST_RISE + 0.004
+        s45 = math.sin(math.pi / 8)
+        c45 = math.cos(math.pi / 8)
+        halves, offs, orns = [], [], []
+        # +y and -y plates: rotated about x; +x and -x plates: rotated about y
+        for pos, orn, half in (((0, r, z), (s45, 0, 0, c45), (length, slope / 2, t)),
+                               ((0, -r, z), (-s45, 0, 0, c45), (length, slope / 2, t)),
+                               ((r, 0, z), (0, -s45, 0, c45), (slope / 2, length, t)),
+                               ((-r, 0, z), (0, s45, 0, c45), (slope / 2, length, t))):
+            halves.append(half)
+            offs.append(pos)
+            orns.append(orn)
+        col = self._p(p.createCollisionShapeArray, [p.GEOM_BOX] * 4, halfExtents=halves,
+                      collisionFramePositions=offs, collisionFrameOrientations=orns)
+        vis = self._p(p.createVisualShapeArray, [p.GEOM_BOX] * 4, halfExtents=halves, visualFramePositions=offs,
+                      visualFrameOrientations=orns, rgbaColors=[(0.5, 0.5, 0.6, 1)] * 4)
+        return self._p(p.createMultiBody, 0, col, vis, basePosition=base)
 
     def _settle_tools(self) -> None:
         """Put every tool not on the wrist in its place, held by the place's latch.
@@ -429,9 +468,15 @@ class SimCell:
         z = pos[2] - self.tips_below_mount() - PART_BELOW_TIPS + PART_HALF[2]
         return (pos[0], pos[1], z), orn
 
+    @property
+    def sim_time(self) -> float:
+        """Simulated seconds since the cell was built (steps run x time step)."""
+        return self.steps_run * self.dt
+
     def step(self, n: int = 1) -> None:
         for _ in range(n):
             self._p(p.stepSimulation)
+            self.steps_run += 1
             if self.gui:
                 time.sleep(self.dt)  # real time, so that a person can follow
 
@@ -689,6 +734,7 @@ class SimCell:
         self.feeder_part = {"feeder-1": True, "feeder-2": True}
         self.feeder_stock = {"feeder-1": 20, "feeder-2": 20}
         self.feeder_problem = {"feeder-1": False, "feeder-2": False}
+        self.feeder_refill_at: dict[str, float] = {}   # feeder -> sim time its supply refills it
         self.jig_present = True
         self.part_lost = False
         self.last_part_offset = (0.0, 0.0)
@@ -767,6 +813,22 @@ class SimCell:
         _part_pose_in_feeder(self, offset)
         self.step(8)
 
+    def supply(self, feeder: str) -> bool:
+        """Refill ``feeder`` when its supply is due (a ``feeder-empty`` provocation's
+        ``refill_after``); True when it has stock."""
+        due = self.feeder_refill_at.get(feeder)
+        if due is not None and self.sim_time >= due:
+            del self.feeder_refill_at[feeder]
+            self.refill(feeder)
+        return self.feeder_stock.get(feeder, 0) > 0
+
+    def refill(self, feeder: str = "feeder-1", parts: int = 20) -> None:
+        """Put ``parts`` parts in ``feeder``'s stock (the supply, or the operator's hands)."""
+        if feeder not in self.feeder_stock:
+            raise ValueError(f"no feeder '{feeder}' (known: {', '.join(self.feeder_stock)})")
+        self.feeder_stock[feeder] = int(parts)
+        self.feeder_refill_at.pop(feeder, None)
+
     def put_on_wrist(self, tool: str) -> None:
         """Put ``tool`` on the wrist by hand, the others back in their places (the trainer
         leaves a wrong gripper on the robot); the tool sensor then reads ``tool``."""
@@ -786,7 +848,8 @@ class SimCell:
         object is placed (or sent moving) where the planned increments of the move
         from the commanded pose to ``target`` will meet it; ``slippage`` makes the
         part slip a few samples into the move; ``missing-part`` empties the feeder's
-        nest; ``misplaced-part`` puts the part off its nest; ``wrong-tool`` puts
+        nest; ``feeder-empty`` empties its nest and its stock (``refill_after``: simulated
+        seconds until its supply refills it; none: only the operator will); ``misplaced-part`` puts the part off its nest; ``wrong-tool`` puts
         another gripper on the wrist. Returns what was armed (for the trainer's log).
         :meth:`clear_provocations` takes it away again.
         """
@@ -807,6 +870,16 @@ class SimCell:
             self.slip_at = int(self.rng.integers(2, 8))
         elif prov.kind == "missing-part":
             self.feeder_part["feeder-1"] = False
+        elif prov.kind == "feeder-empty":
+            feeder = str(prov.params.get("feeder", "feeder-1"))
+            if feeder not in self.feeder_stock:
+                raise ValueError(f"no feeder '{feeder}' (known: {', '.join(self.feeder_stock)})")
+            self.feeder_stock[feeder] = 0
+            self.feeder_part[feeder] = False
+            refill = prov.params.get("refill_after")
+            if refill is not None:
+                self.feeder_refill_at[feeder] = self.sim_time + float(refill)
+            out["feeder"] = feeder
         elif prov.kind == "misplaced-part":
             self.present_part((float(prov.params.get("dx", 0.028)), float(prov.params.get("dy", 0.0))))
         elif prov.kind == "wrong-tool":

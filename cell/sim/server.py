@@ -18,7 +18,8 @@ server is that pair for the simulated SCARA. Services
 - ``GET_SPEED``/``SET_SPEED``, ``GET_ACCELERATION``/``SET_ACCELERATION``,
   ``GET_OUTPUT``/``SET_OUTPUT`` (``value``), ``GET_ERRORS``.
 - ``READ_INPUT(sensor, device=)``: the discrete sensors of §V-A.
-- ``GRIPPER(command=open|close, device=)``, ``TOOL_EXCHANGE(tool)``, ``FEED(device)``.
+- ``GRIPPER(command=open|close, device=)``, ``TOOL_EXCHANGE(tool)``,
+  ``FEED(device, wait_s=)`` (an empty feeder waits ``wait_s`` simulated seconds for its supply).
 """
 from __future__ import annotations
 
@@ -41,6 +42,9 @@ HOME = (0.30, 0.0, 0.40, 0.0)
 def _device(name: str | None) -> str | None:
     return name.replace("_", "-") if isinstance(name, str) else name
 
+
+#: How long (simulated s) FEED waits for an empty feeder's supply before it gives up.
+FEED_WAIT_S = 3.0
 
 #: How far (m) a tool exchange backs out of the magazine row after taking the tool.
 MAGAZINE_CLEARANCE = 0.15
@@ -177,17 +181,26 @@ class OperationalServer(RequestServer):
         self.move([x, y - MAGAZINE_CLEARANCE, 0.42, 0.0], guarded=False)
         return {"value": tool, "ok": True}
 
-    def svc_feed(self, device: str = "feeder-1") -> dict:
+    def svc_feed(self, device: str = "feeder-1", wait_s: float | None = None) -> dict:
+        """Present a part. An empty feeder waits (simulated time, ``wait_s``, default
+        ``FEED_WAIT_S``) for its supply to refill it, then gives up: a bounded wait."""
         sim = self.sim
         dev = _device(device)
         if dev not in sim.feeder_part:
             raise ValueError(f"unknown feeder '{device}'")
+        wait = FEED_WAIT_S if wait_s is None else float(wait_s)
+        waited = 0.0
+        chunk = sim.steps_per_sample * sim.dt
+        while not sim.feeder_problem.get(dev) and not sim.supply(dev) and waited < wait:
+            sim.step(sim.steps_per_sample)
+            waited += chunk
         if sim.feeder_problem.get(dev) or sim.feeder_stock.get(dev, 0) <= 0:
-            self._error("feeder", f"{dev} cannot feed (problem or empty)")
-            return {"value": False, "ok": False}
+            why = "a feeder problem" if sim.feeder_problem.get(dev) else f"empty after waiting {waited:.1f} s"
+            self._error("feeder", f"{dev} cannot feed ({why})")
+            return {"value": False, "ok": False, "waited_s": round(waited, 3)}
         sim.feeder_stock[dev] -= 1
         sim.feeder_part[dev] = True
-        return {"value": True, "ok": True}
+        return {"value": True, "ok": True, "waited_s": round(waited, 3)}
 
     # -- the guarded move -------------------------------------------------------------
     def _commanded_pose(self) -> list[float]:

@@ -101,7 +101,20 @@ MOTIONS: dict[str, tuple[str, str, str]] = {
     "ungrasp": ("grip", "open", ""),
     "feed-part": ("feed", "feeder", ""),
     "exchange-tool": ("tool", "new", ""),
+    "calibrate-position": ("calibrate", "place", "touch"),
 }
+
+#: A place whose taught poses include ``touch`` is a positioning device (Fig. 3): the pose
+#: where the closed finger tips touch the top of a part seated in it.
+TOUCH_POSE = "touch"
+#: Placing a part into a positioning device: the move down stops on the device's own contact
+#: condition (the expected contact, a success), not on the collision guard.
+DEVICE_CONTACT = ("device-contact", "force", ">", 20.0)
+#: Calibration by touch: the closed fingers go down on the part's top, slowly, until this force.
+TOUCH = ("calibration-touch", "force", ">", 25.0)
+TOUCH_SPEED = 0.2          # of the nominal speed: about 0.8 mm per monitor sample
+TOUCH_STROKE = 0.015       # m searched below the taught touch height
+TOUCH_TOLERANCE = 0.004    # m: a part whose top is further from the taught height is not seated
 
 
 def check_positions(plan: Any) -> list:
@@ -152,6 +165,8 @@ class FramePort:
         self.monitor = monitor
         self.last_move: dict | None = None
         self._starts: dict[str, list[float]] = {}   # node id -> pose where its motion first started
+        self.calibrated: dict[str, list[float]] = {}  # place -> grasp pose measured by calibrate-position
+        self.last_calibration: dict | None = None
         self.last_trace: dict[str, np.ndarray] = {}  # node id -> trace of its last motion (GET_BEHAVIOR)
 
     # -- sensors
@@ -203,8 +218,15 @@ class FramePort:
         poses = self.positions.get(place)
         if not poses:
             raise KeyError(f"no taught position for {place!r} (plan positions: {', '.join(self.positions)})")
+        if kind == "work" and place in self.calibrated:
+            # the grasp pose measured by the last calibration of the part in this device
+            return list(self.calibrated[place])
         pose = poses.get(kind) or poses.get("approach")
         return list(pose)
+
+    def is_positioning_device(self, place: str | None) -> bool:
+        """Whether ``place`` is a positioning device (its taught poses include ``touch``)."""
+        return bool(place) and TOUCH_POSE in (self.positions.get(place) or {})
 
     def execute(self, node: PlanNode, operator: Any, band: Any, *, guard: bool = True,
                 retry: bool = False) -> Execution:
@@ -230,7 +252,17 @@ class FramePort:
                     back = self._move(node, self._starts[node.id], None, False, record_start=False)
                     if back.kind == "fault":
                         return back
-                return self._move(node, self._pose(node.operands.get(arg), pose_kind), band, guard)
+                place = node.operands.get(arg)
+                if node.operator == "approach-ungrasp" and self.is_positioning_device(place):
+                    # Into a positioning device the part goes down until it touches the device
+                    # (the slopes of its nest, or its floor): that contact is expected, so the
+                    # move stops on the device's own condition, not on the collision guard,
+                    # and a part tilted in the fingers is put down where it first touches.
+                    self.calibrated.pop(place, None)
+                    return self._move(node, self._pose(place, pose_kind), None, False, until=DEVICE_CONTACT)
+                return self._move(node, self._pose(place, pose_kind), band, guard)
+            if kind == "calibrate":
+                return self._calibrate(node, node.operands.get(arg))
             if kind == "grip":
                 ans = self.frames.call(self.tool_frame, "grip", arg)
                 return Execution(kind="done", data={"answer": ans})
@@ -245,7 +277,10 @@ class FramePort:
         return Execution(kind="fault", fault="controller-fault", message=f"unknown motion kind {kind}")
 
     def _move(self, node: PlanNode, pose: list[float], band: Any, guard: bool = True, *,
-              record_start: bool = True) -> Execution:
+              record_start: bool = True, until: tuple | None = None, speed: float | None = None) -> Execution:
+        """One guarded move to ``pose``. ``until``: a low-level monitor condition
+        ``(name, channel, op, threshold)`` that ends the move as a success when it holds
+        (``data["stopped_on"]`` then names it)."""
         from cell.errors import ControllerFault
 
         profile = None
@@ -254,12 +289,17 @@ class FramePort:
                 self._starts[node.id] = list(self.frames.get(self.robot, "current_position"))
             if not guard:
                 self._llm("STOP_EVALUATION", name=GUARD)
-            self.frames.set(self.controller, "speed", float(node.speed or 1.0))
+            self.frames.set(self.controller, "speed", float(speed or node.speed or 1.0))
             if band is not None:
                 profile = f"band-{node.operator}"
                 self._llm("DEFINE_PROFILE", name=profile, low=band.low.tolist(), high=band.high.tolist())
                 self._llm("MONITOR_PROFILE", name=profile)
-            ans = self.frames.call(self.robot, "move_wc", *pose)
+            if until is not None:
+                name, channel, op, threshold = until
+                self._llm("DEFINE_CONDITION", name=name, channel=channel, op=op, threshold=threshold)
+                ans = self.frames.call(self.robot, "move_guarded", *pose, name)
+            else:
+                ans = self.frames.call(self.robot, "move_wc", *pose)
             behavior = self._llm("GET_BEHAVIOR")
         except ControllerFault as exc:
             return Execution(kind="fault", fault=exc.fault, message=str(exc))
@@ -281,7 +321,10 @@ class FramePort:
             return Execution(kind="fault", fault="robot-error-reported", message=str(ans.get("message")),
                              trace=trace, samples=len(trace))
         if dev is None:
-            return Execution(kind="done", trace=trace, samples=len(trace))
+            data = {"stopped_on": until[0]} if until is not None and status == "condition" else {}
+            if isinstance(ans, Mapping) and ans.get("value") is not None:
+                data["position"] = list(ans["value"])
+            return Execution(kind="done", trace=trace, samples=len(trace), data=data)
         i = int(dev.get("sample") or 0)
         window = self._window(trace, i)
         if dev.get("kind") == "signal":
@@ -290,6 +333,62 @@ class FramePort:
                              detected_at=i, breach=dict(dev))
         return Execution(kind="deviation", breach=dict(dev), trace=trace, window=window,
                          samples=len(trace), detected_at=i)
+
+    def _calibrate(self, node: PlanNode, place: str | None) -> Execution:
+        """Calibrate the position of the part lying in the positioning device ``place`` by touch.
+
+        The gripper closes (on nothing) above the device and goes down slowly on the part's
+        top until the wrist's force/torque sensor feels the contact; the height where it
+        stopped, against the taught ``touch`` pose, says whether the part lies seated in the
+        nest and by how much its grasp pose differs in height from the taught one. Across,
+        the nest's pocket holds the part to its clearance (2.5 mm), well inside the open
+        fingers' reach. ``data["effects"]`` is False when the part was not found (no
+        contact in the search stroke) or is not seated (contact too high): its position is
+        then not calibrated and the step's intended effect is not met.
+        """
+        if not self.is_positioning_device(place):
+            return Execution(kind="fault", fault="controller-fault",
+                             message=f"{place!r} has no taught touch pose: it is not a positioning device")
+        poses = self.positions[place]
+        touch = list(poses[TOUCH_POSE])
+        above = list(poses.get("approach") or touch)
+        work = list(poses.get("work") or above)
+        self.calibrated.pop(place, None)
+        self.frames.call(self.tool_frame, "grip", "close")
+        if np.abs(np.subtract(self.frames.get(self.robot, "current_position"), above)).max() > 1e-3:
+            first = self._move(node, above, None, True, record_start=False)
+            if not first.ok:
+                return first
+        low = touch[:2] + [touch[2] - TOUCH_STROKE, touch[3]]
+        down = self._move(node, low, None, False, until=TOUCH, speed=TOUCH_SPEED)
+        if down.kind == "fault":
+            return down
+        found = down.data.get("stopped_on") == TOUCH[0]
+        measured = (down.data.get("position") or low)[2]
+        # back up off the part (the guard would take the released contact force for a
+        # collision) and open the fingers for the grasp
+        back = self._move(node, above, None, False, record_start=False)
+        self.frames.call(self.tool_frame, "grip", "open")
+        if back.kind == "fault":
+            return back
+        dz = float(measured - touch[2])
+        seated = found and abs(dz) <= TOUCH_TOLERANCE
+        result = {"place": place, "touched": found, "touch_z": round(float(measured), 4),
+                  "taught_z": touch[2], "dz": round(dz, 4), "seated": seated}
+        if seated:
+            grasp = [work[0], work[1], work[2] + dz, work[3]]
+            self.calibrated[place] = grasp
+            result["grasp_pose"] = [round(v, 4) for v in grasp]
+            result["message"] = f"part seated in {place}: grasp height corrected by {dz * 1000:+.1f} mm"
+        elif not found:
+            result["message"] = (f"no part in {place}: nothing touched within {TOUCH_STROKE * 1000:.0f} mm "
+                                 f"below the taught height")
+        else:
+            result["message"] = f"part not seated in {place}: its top is {dz * 1000:+.1f} mm from the taught height"
+        self.last_calibration = result
+        log.info("calibration: %s", result["message"])
+        return Execution(kind="done", trace=down.trace, samples=down.samples,
+                         data={"calibration": result, "effects": seated})
 
     def _window(self, trace: np.ndarray, sample: int) -> np.ndarray | None:
         if len(trace) == 0:

@@ -72,7 +72,8 @@ class FailureReport:
         return {"episode": self.episode, "node": self.node, "operation": self.operation,
                 "kind": self.kind, "event": self.event, "detection": self.detection,
                 "classification": self.diagnosis.get("levels"),
-                "failure": self.diagnosis.get("failure"), "family": self.diagnosis.get("family"),
+                "failure": self.diagnosis.get("failure"), "also": self.diagnosis.get("also") or [],
+                "family": self.diagnosis.get("family"),
                 "attributes": self.diagnosis.get("attributes"), "source": self.diagnosis.get("source"),
                 "support": self.diagnosis.get("support"),
                 "explanation": self.diagnosis.get("causes", [])[:3],
@@ -181,6 +182,9 @@ class Supervisor:
         self._restarts: dict[str, int] = {}
         self._after_restart: set[str] = set()
         self._completed_by_recovery: set[str] = set()
+        # nodes recovered through a restart of their operation (a regrasp, a re-pick): the
+        # failed node and the operation that started over end "recovered", not "succeeded"
+        self._recovered: set[str] = set()
 
     # ------------------------------------------------------------------ helpers
     def _say(self, kind: str, text: str, **data: Any) -> None:
@@ -228,6 +232,7 @@ class Supervisor:
         self._restarts = {}
         self._after_restart = set()
         self._completed_by_recovery = set()
+        self._recovered = set()
         self._n_episodes = 0
         self._n_questions = 0
         self.world.add(plan.initial_state)
@@ -298,7 +303,8 @@ class Supervisor:
             if symptom is None and failure is None:
                 symptom = self._confirm_effects(node, op)
             if symptom is None and failure is None:
-                state = "recovered" if attempt or node.id in self._completed_by_recovery else "succeeded"
+                state = "recovered" if attempt or node.id in self._completed_by_recovery \
+                    or node.id in self._recovered else "succeeded"
                 self._set_state(node, state)
                 self._say("done", f"{'  ' * depth}{node.id} {state}", node=node.id)
                 return state
@@ -357,6 +363,7 @@ class Supervisor:
                 # The part was picked anew: this node's start state is gone, the operation
                 # above it starts over (e.g. place: transfer again, then approach-ungrasp).
                 self._set_state(node, "recovered", strategy=tried[-1])
+                self._recovered.add(node.id)
                 done = self.recoverer.redoes(tried[-1], [a.operator for a in node.ancestors()])
                 complete = next((a.id for a in node.ancestors() if a.operator == done), None) if done else None
                 raise _Restart(node, tried[-1], complete)
@@ -398,6 +405,7 @@ class Supervisor:
                     return len(stages)
                 if rs.complete is not None:
                     raise
+                self._recovered.add(node.id)
                 # The recovery re-established the start of this operation elsewhere (a part
                 # picked anew): the first motion again starts from there, not from the nominal
                 # start its preconditions and band describe.
@@ -521,10 +529,18 @@ class Supervisor:
                 return stuck
         expected = [(e.sensor, ground((str(e.value),), node.operands)[0]) for e in getattr(op, "sensors", []) or []]
         wrong = [(s, v, sensors.get(s)) for s, v in expected if sensors.get(s) is not None and sensors.get(s) != v]
-        if not wrong:
+        ex = getattr(self, "_last_execution", None)
+        measured = (ex.data.get("calibration") if ex is not None and node.is_primitive else None) or None
+        if measured is not None:
+            self._rec("calibration", node, **measured)
+            self._say("calibrate", f"{node.id}: {measured.get('message')}", node=node.id)
+        # The device measured that the action did not achieve its effect (no part seated
+        # where it was to be calibrated): the effects are not applied, the check below fails.
+        refused = node.is_primitive and ex is not None and ex.data.get("effects") is False
+        if not wrong and not refused:
             self.world.apply([ground(l, node.operands) for l in op.add],
                              [ground(l, node.operands) for l in op.delete])
-        else:
+        elif wrong:
             self._say("monitor", f"{node.id}: sensors disagree: "
                       + ", ".join(f"{s}={got} (expected {v})" for s, v, got in wrong), node=node.id)
         return self._check(node, op, "after")
@@ -754,7 +770,9 @@ class Supervisor:
                 entry["step_failure"] = esc.failure.report.episode
                 break
         if ok and strategy in STRATEGY_ASKS_OPERATOR:
-            ans = self._ask(node, failure, reason=f"{strategy}: please clear the cell and confirm", kind="clear")
+            what = "please clear the cell and confirm" if strategy != "ask-operator" or not choice.chosen.reason \
+                else f"{choice.chosen.reason}, please, and confirm"
+            ans = self._ask(node, failure, reason=f"{strategy}: {what}", kind="clear")
             ok = not ans.declined
             entry["operator_confirmed"] = ok
         entry["steps"] = [s.id for s in steps]

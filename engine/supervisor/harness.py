@@ -93,6 +93,7 @@ class SimHarness:
         self.faults: list[_Armed] = []
         self.log: list[dict] = []
         self._active: str | None = None
+        self._emptied: list[str] = []   # feeders a provocation emptied that only the operator refills
 
     def close(self) -> None:
         self.sim.close()
@@ -132,6 +133,7 @@ class SimHarness:
             sim.teleport(*home)
             sim.step(8)
         self._active = None
+        self._emptied = []
         self.provocations = [_Armed(a.kind, a.node, params=a.params) for a in self.provocations]
         self.faults = [_Armed(a.kind, a.node, params=a.params) for a in self.faults]
         for f in self.faults:
@@ -181,7 +183,21 @@ class SimHarness:
             if not a.done and a.node == node.id and attempt == 0:
                 self._provoke(a, node)
                 self._active = node.id
-        if node.operator == "feed-part" and sim.discrete("gripper-state", sim.tool_on_wrist) != "clamping":
+        if attempt > 0 and self._emptied:
+            # A feeder emptied by a provocation is refilled by nobody but the operator (unless
+            # its supply was given a refill time). A node is tried again after a recovery only
+            # when that recovery succeeded, and for an empty feeder that took the operator's
+            # confirmed refill: the operator's hands have put parts in it by now.
+            for feeder in self._emptied:
+                if sim.feeder_stock.get(feeder, 0) <= 0:
+                    sim.refill(feeder)
+                    sim.feeder_part[feeder] = True
+                    sim.present_part(feeder=feeder)
+                    self.log.append({"refill": feeder, "node": node.id, "by": "operator"})
+                    log.info("the operator refilled %s before %s is retried", feeder, node.id)
+            self._emptied = []
+        if node.operator == "feed-part" and sim.discrete("gripper-state", sim.tool_on_wrist) != "clamping" \
+                and sim.feeder_stock.get("feeder-1", 0) > 0:
             # The simulated cell has one part body: when the gripper holds nothing (the part
             # was lost), the feeder "presents the next part" by putting that body back in it.
             sim.release()
@@ -207,6 +223,8 @@ class SimHarness:
         except ValueError as exc:
             raise HarnessError(f"--provoke {a.kind}@{node.id}: {exc} (use it in training)",
                                path="--provoke", code="RN105") from None
+        if prov.kind == "feeder-empty" and "refill_after" not in prov.params:
+            self._emptied.append(armed.get("feeder", "feeder-1"))
         entry = dict(armed, node=node.id)
         self.log.append(entry)
         log.info("provoked %s at %s: %s", a.kind, node.id, entry)

@@ -18,7 +18,7 @@
 ;;;
 ;;; Priorities: 100 escalate a system fault; 90 fix a resource (tool, feeder);
 ;;; 80 regrasp; 70 repick; 60 retract and retry; 50 retract and ask;
-;;; 0 nothing known (escalate).
+;;; 40 ask the operator to refill an empty feeder; 0 nothing known (escalate).
 
 (defrule rec-escalate-system-fault
   "A system fault cannot be recovered from here: hand it up."
@@ -49,6 +49,19 @@
   =>
   (assert (recovery-proposal (episode ?e) (node ?n) (strategy wait-for-feeder) (priority 90)
                              (reason (str-cat ?f ": wait for the feeder to present a part")))))
+
+(defrule rec-ask-operator-refill-feeder
+  "An empty feeder: waiting comes first (rec-wait-for-feeder); when the wait
+   ran out with no part, the operator is asked to refill the feeder (the
+   paper's empty feeder -> wait or ask). Below waiting in priority, so it is
+   the next strategy once waiting has failed, here or at the node below."
+  (declare (salience ?*salience-recovery*))
+  (deviation (episode ?e) (node ?n))
+  (diagnosis (episode ?e) (failure feeder-empty))
+  (not (recovery-proposal (episode ?e) (strategy ask-operator)))
+  =>
+  (assert (recovery-proposal (episode ?e) (node ?n) (strategy ask-operator) (priority 40)
+                             (reason "feeder empty: refill the feeder"))))
 
 (defrule rec-regrasp-after-calibration
   "The part moved in the gripper: place it in the positioning device and

@@ -1,30 +1,215 @@
-"""Recovery across the plan hierarchy, through the CLI on the simulated cell: a strategy
-whose supervised sub-plan failed below is not tried again by the node above."""
+"""Recovery strategies run end to end on the simulated cell: the regrasp of Fig. 3 in the
+positioning device (and its honest failure), and the empty feeder (wait, then ask).
+
+The CLI runs (``cellsup run ... --provoke KIND@NODE``) are what a user types; the Python
+runs are the same supervision with a hand in the cell (the trainer taking the part away)
+or a look at the simulated part that the command line cannot give.
+"""
 from __future__ import annotations
 
 import json
+import math
 import os
+import re
 import subprocess
 import sys
 from pathlib import Path
 
+import pybullet as pb
+import pytest
+
+from engine.clips_engine import Engine
+from engine.journal import Journal
+from engine.plans import load_plan
+from engine.supervisor.dispatch import Supervisor
+from engine.supervisor.harness import SimHarness
+from engine.supervisor.operator import ScriptedOperator
+from engine.supervisor.train import Trainer
+from kb.loader import load_kb
+
 PLAN = Path(__file__).resolve().parents[2] / "examples" / "plans" / "pick-and-place.yaml"
+ENV = dict(os.environ, PYTHONDONTWRITEBYTECODE="1")
+#: a large, hard, firmly held object under the part in the approach to the jig: the part
+#: is pushed up and tilted in the fingers (part moved)
+TILTING = ("object-still", "approach-ungrasp", {"size": "large", "hardness": "hard", "weight": "high", "at": 0.5})
+REFILL_ANSWERS = "answers:\n  - {when: {kind: clear}, confirm: true}\n"
 
 
-def test_a_strategy_that_failed_below_is_not_retried_above(tmp_path):
-    # A large stopped object in the approach to the jig: the part moves in the fingers, the
-    # regrasp of Fig. 3 runs and (the simulated cell does not calibrate) cannot grasp the part
-    # again in the positioning device. The place above must not start the same regrasp, whose
-    # first step would carry a part the gripper no longer holds.
-    res = subprocess.run([sys.executable, "-m", "engine", "run", str(PLAN), "--provoke",
-                          "object-still@approach-ungrasp", "--nominal-runs", "6", "--journal",
-                          str(tmp_path / "j.db"), "--json"], capture_output=True, text=True, timeout=180,
-                         cwd=tmp_path, env=dict(os.environ, PYTHONDONTWRITEBYTECODE="1"))
+def _cli(tmp_path, *args):
+    res = subprocess.run([sys.executable, "-m", "engine", "run", str(PLAN), "--nominal-runs", "6",
+                          "--journal", str(tmp_path / "j.db"), "--json", *args],
+                         capture_output=True, text=True, timeout=180, cwd=tmp_path, env=ENV)
     assert res.returncode == 0, res.stderr[-2000:]
-    report = json.loads(res.stdout)
-    failed_below = [(f, r) for f in report["failures"] for r in f["recoveries"]
-                    if r.get("outcome") == "sub-plan failed"]
-    assert failed_below, "the scenario no longer makes a sub-plan fail: pick another"
-    for f, r in failed_below:
-        later = f["recoveries"][f["recoveries"].index(r) + 1:]
-        assert r["strategy"] not in [x.get("strategy") for x in later], f["recoveries"]
+    assert "Traceback" not in res.stderr
+    with Journal(tmp_path / "j.db") as j:
+        events = j.events()
+    return json.loads(res.stdout), events
+
+
+@pytest.fixture(scope="module")
+def kb():
+    return load_kb()
+
+
+@pytest.fixture(scope="module")
+def plan(kb):
+    return load_plan(PLAN, kb=kb)
+
+
+@pytest.fixture(scope="module")
+def cell():
+    with SimHarness(seed=0) as h:
+        yield h
+
+
+@pytest.fixture(scope="module")
+def bands(kb, plan, cell):
+    engine = Engine(kb)
+    traces = cell.nominal_traces(
+        plan, lambda: Supervisor(kb, engine, port=cell.new_port(plan), before_node=cell.before_node), 6)
+    return Trainer(kb, engine, None, ".", k=6.0).fit_bands(traces)
+
+
+def _supervise(kb, plan, cell, bands, tmp_path, provoke, *, before=None, operator=None, observer=None):
+    cell.arm([provoke], [])
+    cell.reset(plan)
+    journal = Journal(tmp_path / "journal.db")
+
+    def before_node(node, attempt):
+        cell.before_node(node, attempt)
+        if before is not None:
+            before(node, attempt)
+
+    sup = Supervisor(kb, Engine(kb), journal=journal, port=cell.new_port(plan), before_node=before_node,
+                     bands=bands, operator=operator, seed=0, observer=observer)
+    report = sup.run_plan(plan)
+    events = journal.events()
+    journal.close()
+    return report, events
+
+
+def _part_moved(kb, f) -> bool:
+    names = [f.get("failure")] + list(f.get("also") or [])
+    return any(n in kb.taxonomy and kb.taxonomy.is_a(n, "part-moved") for n in names if n)
+
+
+# ---------------------------------------------------------------- Fig. 3 regrasp
+
+def test_tilted_part_is_regrasped_in_the_positioning_device_and_placed(kb, plan, cell, bands, tmp_path):
+    sim = cell.sim
+    seen = {}
+
+    def observer(kind, text, data):
+        if kind == "deviation" and data.get("node") == "approach-ungrasp" and "tilt" not in seen:
+            seen["tilt"] = sim.part_in_gripper()[1]
+
+    report, events = _supervise(kb, plan, cell, bands, tmp_path, TILTING, observer=observer)
+    # the part was really tilted in the fingers when the approach to the jig was stopped
+    assert seen.get("tilt", 0.0) > 0.05, seen
+    f = [f for f in report.failures if f.outcome != "not-confirmed"][0]
+    assert f.node == "approach-ungrasp" and f.kind == "deviation"
+    assert _part_moved(kb, f.diagnosis), f.diagnosis
+    assert [r["strategy"] for r in f.recoveries] == ["regrasp-after-calibration"]
+    assert f.recoveries[0]["outcome"] == "sub-plan done" and f.outcome == "recovered"
+    assert report.status == "recovered"
+    assert report.states["approach-ungrasp"] == "recovered" and report.states["place"] == "recovered"
+    # the calibration touched the part's top where a seated part's top is
+    cal = [e["data"] for e in events if e["kind"] == "calibration"]
+    assert len(cal) == 1 and cal[0]["touched"] and cal[0]["seated"] and abs(cal[0]["dz"]) <= 0.004, cal
+    # and the part ends flat in the jig's pocket
+    pos, orn = pb.getBasePositionAndOrientation(sim.part, physicsClientId=sim.client)
+    assert math.dist(pos[:2], (0.55, 0.0)) < 0.005 and abs(pos[2] - 0.129) < 0.003, pos
+    assert max(abs(a) for a in pb.getEulerFromQuaternion(orn)[:2]) < 0.03
+
+
+def test_cli_regrasp_after_calibration_recovers_and_the_journal_shows_the_sub_plan(kb, tmp_path):
+    report, events = _cli(tmp_path, "--provoke", "object-still@approach-ungrasp")
+    real = [f for f in report["failures"] if f["outcome"] != "not-confirmed"]
+    assert len(real) == 1, real
+    f = real[0]
+    assert f["node"] == "approach-ungrasp" and f["classification"][0] == "deviation detected"
+    assert _part_moved(kb, f), f
+    rec = f["recoveries"][0]
+    assert rec["strategy"] == "regrasp-after-calibration" and rec["outcome"] == "sub-plan done"
+    assert f["outcome"] == "recovered" and report["status"] == "recovered"
+    assert report["states"]["approach-ungrasp"] == "recovered"
+    # the sub-plan: back off, carry the part to the device, put it down, calibrate, regrasp
+    ops = [re.fullmatch(r"approach-ungrasp~regrasp-after-calibration\d+-\d+-(.+)", s).group(1) for s in rec["steps"]]
+    assert ops == ["depart", "transfer", "approach-ungrasp", "ungrasp", "depart",
+                   "calibrate-position", "approach-grasp", "grasp", "depart"], rec["steps"]
+    dispatched = [e["node"] for e in events if e["kind"] == "node-dispatched"]
+    assert all(s in dispatched for s in rec["steps"])
+    done = {e["node"] for e in events if e["kind"] == "node-state" and e["data"].get("state") == "succeeded"}
+    assert set(rec["steps"]) <= done
+    # the interrupted operation resumed after the regrasp and finished
+    i = dispatched.index(rec["steps"][-1])
+    assert "approach-ungrasp" in dispatched[i:] and "ungrasp" in dispatched[i:]
+
+
+def test_regrasp_escalates_when_the_part_is_gone_from_the_positioning_device(kb, plan, cell, bands, tmp_path):
+    sim = cell.sim
+
+    def knock_away(node, attempt):
+        # the part falls off the device, out of reach, before its position is calibrated
+        if node.operator == "calibrate-position":
+            pb.resetBasePositionAndOrientation(sim.part, (3.0, 3.0, 0.5), (0, 0, 0, 1), physicsClientId=sim.client)
+
+    report, events = _supervise(kb, plan, cell, bands, tmp_path, TILTING, before=knock_away)
+    cal = [e["data"] for e in events if e["kind"] == "calibration"]
+    assert cal and not cal[0]["touched"] and not cal[0]["seated"], cal
+    f = [f for f in report.failures if f.node in ("approach-ungrasp", "place", "pick-and-place")
+         and f.recoveries][0]
+    first = f.recoveries[0]
+    assert first["strategy"] == "regrasp-after-calibration" and first["outcome"] == "sub-plan failed"
+    assert first["failed_step"].endswith("calibrate-position")
+    # nothing claims the part was recovered: the failure goes up to the operator
+    assert f.outcome == "escalated" and report.status == "escalated"
+    assert report.escalation["request"] == "replan-or-reschedule"
+    assert report.states["approach-ungrasp"] == "escalated"
+    # a strategy whose sub-plan failed below is not tried again above
+    assert [r["strategy"] for r in f.recoveries].count("regrasp-after-calibration") == 1, f.recoveries
+
+
+# ---------------------------------------------------------------- empty feeder
+
+def test_cli_empty_feeder_waits_then_the_operator_refills_it(tmp_path):
+    (tmp_path / "answers.yaml").write_text(REFILL_ANSWERS)
+    report, events = _cli(tmp_path, "--provoke", "feeder-empty@approach-grasp", "--operator", "answers.yaml")
+    real = [f for f in report["failures"] if f["outcome"] != "not-confirmed"]
+    first = real[0]
+    assert first["failure"] == "feeder-empty" and first["source"] == "hand"
+    assert first["escalated_from"] == "approach-grasp"
+    strategies = [(r["node"], r["strategy"], r["outcome"]) for r in first["recoveries"]]
+    # the bounded wait at the pick found no part; then the operator was asked to refill
+    assert ("pick", "wait-for-feeder", "sub-plan failed") in strategies, strategies
+    assert strategies[-1][1:] == ("ask-operator", "sub-plan done"), strategies
+    assert first["outcome"] == "recovered" and report["status"] == "recovered"
+    asked = [r for r in first["requests"] if r["kind"] == "clear"]
+    assert asked and "refill" in asked[0]["reason"] and asked[0]["confirmed"]
+    errors = [e for e in events if e["kind"] == "replan-request"]
+    assert not errors
+    assert report["states"]["grasp"] in ("succeeded", "recovered")
+    assert report["states"]["pick-and-place"] == "recovered"
+
+
+def test_cli_empty_feeder_with_no_operator_escalates_with_a_replan_request(tmp_path):
+    report, events = _cli(tmp_path, "--provoke", "feeder-empty@pick")
+    assert report["status"] == "escalated"
+    assert report["escalation"]["request"] == "replan-or-reschedule"
+    assert report["escalation"]["failure"] == "feeder-empty"
+    first = [f for f in report["failures"] if f["outcome"] != "not-confirmed"][0]
+    tried = [r["strategy"] for r in first["recoveries"] if r["strategy"]]
+    assert tried[:2] == ["wait-for-feeder", "ask-operator"], first["recoveries"]
+    assert [e for e in events if e["kind"] == "replan-request"]
+    # nothing was picked: the robot never went down to an empty feeder
+    assert report["states"]["grasp"] == "pending"
+
+
+def test_empty_feeder_whose_supply_comes_during_the_wait_is_recovered_by_waiting(kb, plan, cell, bands, tmp_path):
+    report, _ = _supervise(kb, plan, cell, bands, tmp_path, ("feeder-empty", "approach-grasp", {"refill_after": 1.0}))
+    real = [f for f in report.failures if f.outcome != "not-confirmed"]
+    assert len(real) == 1, [f.to_dict() for f in real]
+    f = real[0]
+    assert f.diagnosis["failure"] == "feeder-empty"
+    assert [(r["strategy"], r["outcome"]) for r in f.recoveries if r["strategy"]] == [("wait-for-feeder", "sub-plan done")]
+    assert not f.requests and report.status == "recovered"

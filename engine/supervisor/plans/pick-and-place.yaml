@@ -20,8 +20,11 @@ positions:
   home: [0.30, 0.0, 0.40, 0.0]
   feeder-1: {approach: [0.40, 0.30, 0.34, 0.0], work: [0.40, 0.30, 0.24, 0.0]}
   fixture-1: {approach: [0.55, 0.0, 0.333, 0.0], work: [0.55, 0.0, 0.233, 0.0]}
-  # the flat nest of feeder 2 serves as the positioning device of Fig. 3
-  positioning-device: {approach: [0.40, -0.30, 0.34, 0.0], work: [0.40, -0.30, 0.24, 0.0]}
+  # the positioning device of Fig. 3, on feeder 2: a nest with sloping walls that re-seats a
+  # part put down in it; touch = where the closed finger tips touch the top of a seated part
+  # (its position is calibrated by touching it there before it is grasped again)
+  positioning-device: {approach: [0.40, -0.30, 0.34, 0.0], work: [0.40, -0.30, 0.24, 0.0],
+                       touch: [0.40, -0.30, 0.278, 0.0]}
 recovery_places:
   regrasp-after-calibration: positioning-device
 root:
