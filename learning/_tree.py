@@ -238,6 +238,9 @@ class Inducer:
     def fit(self, X: np.ndarray, Y: np.ndarray) -> Node:
         self.X, self.Y = X, Y
         self._next_id = 0
+        sizes = [len(v) for v in self.values]
+        self._offsets = np.array([sum(sizes[:i]) for i in range(len(sizes))], dtype=np.int64)
+        self._n_values = sum(sizes)
         self.discrete_cuts = {}
         for j in np.nonzero(self.discrete)[0].tolist():
             u = np.unique(X[:, j])
@@ -246,26 +249,32 @@ class Inducer:
         avail = np.ones(X.shape[1], dtype=bool)
         return self._grow(idx, list(self.top_level), avail, 0, {}, None)
 
+    # -- what a node's labels say, counted once for the rules below
+    def _value_counts(self, Yn: np.ndarray) -> list[list[int]]:
+        """For each attribute, the number of the node's examples known to have each value."""
+        known = Yn >= 0
+        flat = (Yn + self._offsets)[known]
+        cnt = np.bincount(flat, minlength=self._n_values).tolist()
+        return [cnt[o: o + len(v)] for o, v in zip(self._offsets.tolist(), self.values)]
+
     # -- closing and opening attributes (OpenAttributes / ClosedAttributes of Fig. 14)
-    def _open_closed(self, idx: np.ndarray, open_attrs: list[int], path: dict[int, int], Yn=None):
-        Yn = self.Y[idx] if Yn is None else Yn  # the node's labels, one gather for all attributes
+    def _open_closed(self, n: int, open_attrs: list[int], path: dict[int, int], vc: list[list[int]]):
         queue = list(open_attrs)
         new_open: list[int] = []
         closed: dict[int, int] = {}
         seen = set(queue) | set(path)
         while queue:
             a = queue.pop(0)
-            col = Yn[:, a]
-            known = col[col >= 0]
-            if len(known) == 0:
+            counts = vc[a]
+            if not any(counts):
                 continue  # no example here tells this attribute: it cannot be learned below
-            first = known[0]
             # closed only when every example knows the value and they agree: with
             # partly labelled data (UCI classes say nothing of part_status for a
             # collision) the known few must not close it for all
-            if len(known) == len(col) and (known == first).all():
-                closed[a] = int(first)
-                for b in self.enabling.get((a, int(first)), []):
+            if n in counts:
+                first = counts.index(n)
+                closed[a] = first
+                for b in self.enabling.get((a, first), []):
                     if b not in seen:
                         seen.add(b)
                         queue.append(b)
@@ -273,89 +282,99 @@ class Inducer:
                 new_open.append(a)
         return new_open, closed
 
-    def _majority(self, a: int, known: np.ndarray, parent: dict[int, int] | None) -> tuple[int, np.ndarray]:
-        """R2 for attribute ``a`` from the known values ``known`` of the examples that count."""
-        counts = np.bincount(known, minlength=len(self.values[a])).astype(np.float64)
+    def _majority(self, a: int, counts: np.ndarray, parent: dict[int, int] | None) -> int:
+        """R2 for attribute ``a`` from the value counts of the examples that count."""
         if self.classify is not None:
-            return int(self.classify(counts)), counts
+            return int(self.classify(counts))
         if parent is not None and a in parent:
             counts_t = counts.copy()
             counts_t[parent[a]] += 0.5  # ties go to the parent's majority
-            return int(counts_t.argmax()), counts
-        return int(counts.argmax()), counts
+            return int(counts_t.argmax())
+        return int(counts.argmax())
 
-    def _describe(self, idx, path, closed, new_open, parent_desc, Yn=None):
+    def _describe(self, path, closed, new_open, parent_desc, Yn, vc):
         """Closed values plus majority completion of the open attributes (with enabling).
 
         Each open attribute takes the majority value among the node's examples
         that agree with the values assigned so far (R2), so a value is never
         borrowed from examples of another branch of the hierarchy.
+
+        Returns the description and the attributes completed by majority, in
+        order. (Every example of the node has the path's and the closed values,
+        so only the completed ones narrow the examples that agree.)
         """
         desc = dict(path)
         desc.update(closed)
         queue = list(new_open)
         seen = set(desc) | set(queue)
-        Yn = self.Y[idx] if Yn is None else Yn
+        agree = None
+        assigned: list[int] = []
         while queue:
             a = queue.pop(0)
-            col = Yn[:, a]
-            if desc:
-                agree = None
-                for b, vb in desc.items():
-                    cb = Yn[:, b]
-                    ok = (cb < 0) | (cb == vb)
-                    agree = ok if agree is None else agree & ok
-                col = col[agree]
-            known = col[col >= 0]
-            if len(known) == 0:
+            if agree is None:
+                counts = np.array(vc[a], dtype=np.float64)
+            else:
+                col = Yn[agree, a]
+                counts = np.bincount(col[col >= 0], minlength=len(self.values[a])).astype(np.float64)
+            if not counts.any():
                 continue
-            v, _ = self._majority(a, known, parent_desc)
+            v = self._majority(a, counts, parent_desc)
             desc[a] = v
+            assigned.append(a)
+            col = Yn[:, a]
+            ok = (col < 0) | (col == v)
+            agree = ok if agree is None else agree & ok
             for b in self.enabling.get((a, v), []):
                 if b not in seen:
                     seen.add(b)
                     queue.append(b)
-        return desc
+        return desc, assigned
 
-    def _node(self, kind, idx, depth, closed, desc, Yn=None):
-        node = Node(self._next_id, kind, int(len(idx)), depth)
-        Yn = self.Y[idx] if Yn is None else Yn
+    def _node(self, kind, n, depth, closed, desc, Yn, vc, assigned=()):
+        node = Node(self._next_id, kind, n, depth)
         self._next_id += 1
         node.closed = {self.attributes[a]: self.values[a][v] for a, v in closed.items()}
         node.description = {self.attributes[a]: self.values[a][v] for a, v in sorted(desc.items())}
-        wrong = None
-        for a, v in desc.items():
-            col = Yn[:, a]
-            known = col >= 0
+        for a in desc:
             names = self.values[a]
-            cnt = np.bincount(col[known], minlength=len(names)).tolist()
-            node.counts[self.attributes[a]] = {names[i]: c for i, c in enumerate(cnt) if c}
-            w = known & (col != v)
-            wrong = w if wrong is None else wrong | w
-        if len(idx) and wrong is not None:
-            # the fraction of examples some attribute value of the description is wrong for
-            node.error = int(np.count_nonzero(wrong)) / len(idx)
-        elif len(idx):
-            node.error = 0.0
+            node.counts[self.attributes[a]] = {names[i]: c for i, c in enumerate(vc[a]) if c}
+        if n:
+            # the fraction of examples some value of the description is wrong for: only a
+            # value completed by majority can be (the others every example here has)
+            if not assigned:
+                wrong = 0
+            elif len(assigned) == 1:
+                a = assigned[0]
+                wrong = sum(vc[a]) - vc[a][desc[a]]
+            else:
+                w = None
+                for a in assigned:
+                    col = Yn[:, a]
+                    wa = (col >= 0) & (col != desc[a])
+                    w = wa if w is None else w | wa
+                wrong = int(np.count_nonzero(w))
+            node.error = wrong / n
         return node
 
-    def _leaf(self, idx, depth, closed, desc, hier, Yn=None):
-        return self._node(H_LEAF if hier else LEAF, idx, depth, closed, desc, Yn)
+    def _leaf(self, n, depth, closed, desc, hier, Yn, vc, assigned):
+        return self._node(H_LEAF if hier else LEAF, n, depth, closed, desc, Yn, vc, assigned)
 
     def _grow(self, idx, open_attrs, avail, depth, path, parent_desc):
         Yn = self.Y[idx]
-        new_open, closed = self._open_closed(idx, open_attrs, path, Yn)
-        if len(idx) == 0:
+        n = len(idx)
+        vc = self._value_counts(Yn)
+        new_open, closed = self._open_closed(n, open_attrs, path, vc)
+        if n == 0:
             desc = dict(parent_desc or {})
-            return self._node(LEAF, idx, depth, {}, desc, Yn)
-        desc = self._describe(idx, path, closed, new_open, parent_desc, Yn)
+            return self._node(LEAF, 0, depth, {}, desc, Yn, vc)
+        desc, assigned = self._describe(path, closed, new_open, parent_desc, Yn, vc)
         hier = self.hierarchical and bool(closed)
         feats = np.nonzero(avail)[0]
         if (not new_open or len(feats) == 0 or len(idx) < self.min_split
                 or (self.max_depth is not None and depth >= self.max_depth)):
-            return self._leaf(idx, depth, closed, desc, hier, Yn)
+            return self._leaf(n, depth, closed, desc, hier, Yn, vc, assigned)
         if callable(self.stop) and self.stop(self.X[idx], self.Y[idx][:, new_open]):
-            return self._leaf(idx, depth, closed, desc, hier, Yn)
+            return self._leaf(n, depth, closed, desc, hier, Yn, vc, assigned)
         best = None  # (score, gain, attr, feature, cuts, table)
         Xn = self.X[idx]
         cost = None if self.cost is None else self.cost[feats]
@@ -403,7 +422,7 @@ class Inducer:
             if best is None or cand[0] > best[0] + 1e-12:
                 best = cand
         if best is None or best[1] <= 1e-12:
-            return self._leaf(idx, depth, closed, desc, hier, Yn)
+            return self._leaf(n, depth, closed, desc, hier, Yn, vc, assigned)
         score, gain, a, j, cuts, table = best
         p = independence_p_value(table)
         if self.stop == "R1.2":
@@ -411,8 +430,8 @@ class Inducer:
             # "literal": stop only when it is `confidence` sure the feature is irrelevant.
             irrelevant = p > (1.0 - self.confidence) if self.irrelevance == "relevance" else p > self.confidence
             if irrelevant:
-                return self._leaf(idx, depth, closed, desc, hier, Yn)
-        node = self._node(H_NODE if hier else TEST, idx, depth, closed, desc, Yn)
+                return self._leaf(n, depth, closed, desc, hier, Yn, vc, assigned)
+        node = self._node(H_NODE if hier else TEST, n, depth, closed, desc, Yn, vc, assigned)
         node.feature, node.attribute, node.cuts = j, self.attributes[a], np.asarray(cuts, dtype=np.float64)
         node.p_value, node.gain = p, gain
         codes = np.searchsorted(node.cuts, Xn[:, j], side="right")
