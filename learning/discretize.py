@@ -194,6 +194,23 @@ def class_intervals(X, y, n_classes: int, significance: float = DEFAULT_SIGNIFIC
     columns are fitted at once (histograms padded to the largest Sturges
     count); the result is the same as :func:`fit_distributions` per class.
     """
+    got = _present_intervals(X, y, n_classes, significance)
+    f = np.shape(X)[1]
+    if got is None:
+        return np.full((n_classes, f), np.nan), np.full((n_classes, f), np.nan)
+    present, pick_lo, pick_hi = got
+    if present is None:
+        return pick_lo, pick_hi
+    low = np.full((n_classes, f), np.nan)
+    high = np.full((n_classes, f), np.nan)
+    low[present] = pick_lo
+    high[present] = pick_hi
+    return low, high
+
+
+def _present_intervals(X, y, n_classes: int, significance: float):
+    """:func:`class_intervals` of the classes present only: (present, low, high), low and high
+    (P, f); ``present`` is None when all ``n_classes`` are. None when no class is."""
     # The arrays at a node are small (a few classes x 30 features x 8 bins):
     # the cost is the number of numpy calls, not their size. So the per-class
     # figures (counts, Sturges numbers, starts) are Python lists, and only
@@ -208,7 +225,7 @@ def class_intervals(X, y, n_classes: int, significance: float = DEFAULT_SIGNIFIC
     mi_l = [c for c in counts_all if c]
     P = len(mi_l)
     if P == 0:
-        return np.full((n_classes, f), np.nan), np.full((n_classes, f), np.nan)
+        return None
     order = y.argsort(kind="stable")
     Xs = X[order]
     if P == n_classes:
@@ -244,7 +261,8 @@ def class_intervals(X, y, n_classes: int, significance: float = DEFAULT_SIGNIFIC
     edges = lo[:, :, None] + w[:, :, None] * steps[:, None, :]
     valid = (np.arange(K)[None, :] < kc[:, None])[:, None, :]
     s = np.where(std > 0, std, w)
-    cdf_n = ndtr((edges - mean[:, :, None]) / s[:, :, None])
+    cdf = np.empty((2,) + edges.shape)  # the normal and exponential CDFs at the bin edges
+    ndtr((edges - mean[:, :, None]) / s[:, :, None], out=cdf[0])
     # exponential on the side of the skew: rising from the minimum or from the maximum
     above, below = mean - lo, hi - mean
     rising = above <= below
@@ -252,11 +270,10 @@ def class_intervals(X, y, n_classes: int, significance: float = DEFAULT_SIGNIFIC
     scale = np.where(scale > 0, scale, w)
     dist_from = np.where(rising[:, :, None], edges - lo[:, :, None], hi[:, :, None] - edges)
     np.maximum(dist_from, 0.0, out=dist_from)
-    cdf_e = 1.0 - np.exp(-dist_from / scale[:, :, None])
+    np.subtract(1.0, np.exp(-dist_from / scale[:, :, None]), out=cdf[1])
     q = np.empty((3,) + counts.shape)
-    np.subtract(cdf_n[..., 1:], cdf_n[..., :-1], out=q[0])
-    np.subtract(cdf_e[..., 1:], cdf_e[..., :-1], out=q[1])
-    np.abs(q[1], out=q[1])
+    np.subtract(cdf[..., 1:], cdf[..., :-1], out=q[:2])
+    np.abs(q[:2], out=q[:2])  # the normal's masses are >= 0 already: abs changes no bit of them
     q[2] = 1.0
     q *= valid[None]  # padding bins of classes with fewer intervals hold nothing
     q /= np.maximum(q.sum(axis=3, keepdims=True), 1e-300)  # mass within the observed range
@@ -281,13 +298,8 @@ def class_intervals(X, y, n_classes: int, significance: float = DEFAULT_SIGNIFIC
     np.maximum(pick_hi, lo, out=pick_hi)
     np.minimum(pick_hi, hi, out=pick_hi)
     if P == n_classes == len(counts_all):
-        return pick_lo, pick_hi
-    low = np.full((n_classes, f), np.nan)
-    high = np.full((n_classes, f), np.nan)
-    present = m_all.nonzero()[0]
-    low[present] = pick_lo
-    high[present] = pick_hi
-    return low, high
+        return None, pick_lo, pick_hi
+    return m_all.nonzero()[0], pick_lo, pick_hi
 
 
 def _cut_matrix_from_intervals(lo: np.ndarray, hi: np.ndarray) -> np.ndarray:
@@ -306,8 +318,8 @@ def _cut_matrix_from_intervals(lo: np.ndarray, hi: np.ndarray) -> np.ndarray:
     """
     # As in class_intervals: few numpy calls, ufuncs and methods only (nanmax,
     # np.diff, np.any... are Python wrappers that cost more than the work here).
-    lo = np.array(lo, dtype=np.float64).T  # (F, C)
-    hi = np.array(hi, dtype=np.float64).T
+    lo = np.asarray(lo, dtype=np.float64).T  # (F, C), views: nothing below writes into them
+    hi = np.asarray(hi, dtype=np.float64).T
     F, C = lo.shape
     absent = np.isnan(lo)
     point = lo == hi  # False for the NaN of absent classes
@@ -379,8 +391,11 @@ def unpad_cuts(matrix: np.ndarray) -> list[np.ndarray]:
 
 def class_interval_cut_matrix(X, y, n_classes: int, significance: float = DEFAULT_SIGNIFICANCE) -> np.ndarray:
     """R5.2 cuts of every column of ``X`` as a padded matrix (see :func:`class_interval_cuts`)."""
-    low, high = class_intervals(X, y, n_classes, significance)
-    return _cut_matrix_from_intervals(low, high)
+    # classes absent from the node add nothing to the pieces: leave them out
+    got = _present_intervals(X, y, n_classes, significance)
+    if got is None:
+        return np.full((np.shape(X)[1], 0), np.inf)
+    return _cut_matrix_from_intervals(got[1], got[2])
 
 
 def equal_width_cut_matrix(X, y=None, n_classes=None) -> np.ndarray:
