@@ -106,7 +106,7 @@ def run(quick: bool = False) -> list[dict]:
         {"figure": f"Engine assert+fire throughput, record=True ({n} facts)", "value": on_rate,
          "unit": "facts/s", "baseline_name": "raw clipspy Template.assert_fact + run", "baseline": raw_rate,
          "ratio": on_rate / raw_rate,
-         "note": "firing records parsed from (watch rules)/(watch facts); ratio = Engine rate / raw rate"},
+         "note": "firing records from the (watch rules)/(watch facts) trace, written in C; ratio = Engine rate / raw rate"},
         {"figure": "Engine(kb) load of the built-in KB (safety check, 5 .clp files, KB facts)",
          "value": load * 1000, "unit": "ms"},
         {"figure": "Engine.reload_rules() with 200 world facts carried over", "value": reload * 1000,

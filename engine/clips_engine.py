@@ -29,9 +29,10 @@ What the engine guarantees:
 * **Firing records.** With ``record=True`` every rule firing is kept as a
   :class:`Firing`: the rule, the facts that matched it and the facts its actions
   asserted and retracted. The engine turns on CLIPS's own ``(watch rules)`` and
-  ``(watch facts)`` trace and parses it as it arrives through the router; that
-  trace is the only place CLIPS 6.4 reports an activation's basis at firing
-  time. With ``record=False`` the trace is off and recording costs nothing.
+  ``(watch facts)`` trace (the only place CLIPS 6.4 reports an activation's
+  basis at firing time), has CLIPS write it into C string buffers, and reads
+  the facts themselves from CLIPS after each firing (see ``engine/_trace.py``).
+  With ``record=False`` the trace is off and recording costs nothing.
 
 Example:
 
@@ -52,7 +53,6 @@ from __future__ import annotations
 import logging
 import re
 from collections import deque
-from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Callable, Iterable, Sequence
 
@@ -62,6 +62,8 @@ from clips.common import environment_builder
 
 from kb.errors import Diagnostic
 
+from . import _trace
+from ._trace import Firing, atom_value as _atom_value
 from .errors import CallbackError, ClipsError, EngineError
 
 __all__ = ["Engine", "Firing", "KB_TEMPLATES", "builtin_rule_files", "clips_diagnostics"]
@@ -84,31 +86,10 @@ _CODE_OF = {
     "FACTRHS1": "KB302",    # template does not exist (RHS)
 }
 _MESSAGE_RE = re.compile(r"\[([A-Z]+\d+)\] (?:(.+?), Line (\d+): )?(.*)")
-_FIRE_RE = re.compile(r"FIRE\s+\d+\s+(\S+?):\s*(.*)")
-_FACT_RE = re.compile(r"(==>|<==) f-(\d+)\s+(.*)")
 _SYMBOL_RE = re.compile(r'[^\s()&|<~;"?$]\S*')
 _BAD_IN_SYMBOL = re.compile(r'[\s()&|~;"]')
 _NUMBER_RE = re.compile(r"[+-]?(\d+\.?\d*([eE][+-]?\d+)?|\.\d+([eE][+-]?\d+)?)$")
-
-
-@dataclass
-class Firing:
-    """One rule firing: which rule, on which facts, concluding what.
-
-    ``matched`` are the facts of the activation's basis in pattern order (a
-    ``not``/``exists`` pattern has no fact and is left out); ``asserted`` and
-    ``retracted`` are what the rule's actions did (a ``modify`` shows up in
-    both, with the same index). Facts are dicts as :meth:`Engine.facts` gives.
-    """
-
-    rule: str
-    matched: list[dict] = field(default_factory=list)
-    asserted: list[dict] = field(default_factory=list)
-    retracted: list[dict] = field(default_factory=list)
-
-    def to_dict(self) -> dict:
-        return {"rule": self.rule, "matched": self.matched, "asserted": self.asserted,
-                "retracted": self.retracted}
+_RESTARTS_FACTS = re.compile(r"\(\s*(?:clear|reset)[\s)]")
 
 
 # ---------------------------------------------------------------------------
@@ -273,93 +254,18 @@ def clips_diagnostics(text: str, default_path: str = "<clips>") -> list[Diagnost
     return diags
 
 
-def _tokens(text: str) -> list[str]:
-    out: list[str] = []
-    i, n = 0, len(text)
-    while i < n:
-        c = text[i]
-        if c.isspace():
-            i += 1
-        elif c in "()":
-            out.append(c)
-            i += 1
-        elif c == '"':
-            j, buf = i + 1, []
-            while j < n and text[j] != '"':
-                if text[j] == "\\" and j + 1 < n:
-                    j += 1
-                buf.append(text[j])
-                j += 1
-            out.append('"' + "".join(buf))  # leading quote marks a string
-            i = j + 1
-        else:
-            j = i
-            while j < n and not text[j].isspace() and text[j] not in "()":
-                j += 1
-            out.append(text[i:j])
-            i = j
-    return out
-
-
-def _chunk_tokens(chunks: list[str]) -> list[str]:
-    """Tokens of a printed fact from the router chunks CLIPS wrote it in.
-
-    CLIPS prints a string as three writes (quote, text, quote) and does not
-    escape quotes inside it, so strings are taken from the chunk structure, not
-    re-read from the joined text. A string token keeps a leading quote mark.
-    """
-    toks: list[str] = []
-    i, n = 0, len(chunks)
-    while i < n:
-        c = chunks[i]
-        if c == '"':
-            nxt = chunks[i + 1] if i + 1 < n else ""
-            after = chunks[i + 2] if i + 2 < n else ""
-            if nxt == '"' and after != '"':       # empty string: the text write is skipped
-                toks.append('"')
-                i += 2
-                continue
-            toks.append('"' + nxt)
-            i += 3
-            continue
-        if c in ("(", ")"):
-            toks.append(c)
-        elif c.strip():
-            toks.extend(_tokens(c))
-        i += 1
-    return toks
-
-
-_SPECIAL_FLOATS = {"inf.0": float("inf"), "-inf.0": float("-inf"), "+inf.0": float("inf")}
-
-
-def _atom_value(token: str) -> Any:
-    if token.startswith('"'):
-        return token[1:]
-    if token in _SPECIAL_FLOATS:
-        return _SPECIAL_FLOATS[token]
-    if _NUMBER_RE.match(token):
-        try:
-            return int(token)
-        except ValueError:
-            return float(token)
-    return token
-
-
 class _Capture(clips.Router):
-    """Router for one environment: output into a buffer and logging, watch trace
-    into firing records."""
+    """Router for one environment: output into a buffer and logging. (During a
+    recorded run CLIPS writes into C buffers instead, handed here afterwards.)"""
 
     NAMES = frozenset({"stdout", "stdwrn"})
 
     def __init__(self, engine: "Engine"):
-        # Above clipspy's error router (40), so the many chunks of the watch
-        # trace are handled by the first router CLIPS asks; stderr is left to
-        # the error router, which passes it on to _ErrorCapture below it.
+        # Above clipspy's error router (40); stderr is left to that router,
+        # which passes it on to _ErrorCapture below it.
         super().__init__("cellsup-capture", 50)
         self.engine = engine
         self.partial: dict[str, str] = {}
-        self.trace: list[str] | None = None   # chunks of the watch line being read
         self.lines: deque[str] = deque(maxlen=2000)
         self.errors: list[str] = []          # stderr text since the last mark
         self.quiet = False
@@ -368,18 +274,6 @@ class _Capture(clips.Router):
         return name in self.NAMES
 
     def write(self, name: str, message: str) -> None:
-        trace = self.trace
-        if trace is not None:
-            if message == "\n":
-                self.trace = None
-                self.engine._recorder.line(trace)
-            else:
-                trace.append(message)
-            return
-        if self.engine._recorder is not None and name == "stdout" and (
-                message in _ARROWS or message.startswith("FIRE ")):
-            self.trace = [message]
-            return
         if name == "stderr":
             self.errors.append(message)
         text = self.partial.get(name, "") + message
@@ -461,9 +355,6 @@ def _fact_dict_ptr(env_ptr, ptr, cache: dict, value=None) -> dict:
     return d
 
 
-_ARROWS = frozenset({"==> ", "<== "})
-
-
 class _ErrorCapture(clips.Router):
     """Receives stderr from clipspy's error router and hands it to :class:`_Capture`."""
 
@@ -476,102 +367,6 @@ class _ErrorCapture(clips.Router):
 
     def write(self, name: str, message: str) -> None:
         self.capture.write(name, message)
-
-
-class _Recorder:
-    """Turns the ``(watch rules)``/``(watch facts)`` trace into :class:`Firing` records.
-
-    The trace is on only while rules run. Facts Python asserts are kept as
-    retained CLIPS facts (``pending``: C pointers this recorder holds with
-    ``RetainFact``, so a fact retracted during a run can still be read) and
-    turned into dicts only when a firing matches them, so recording costs little
-    for facts no rule fires on. :meth:`close` gives the holds back; it must run
-    before the environment is destroyed.
-    """
-
-    def __init__(self, engine: "Engine"):
-        self.engine = engine
-        self.env_ptr = engine._env._env
-        self.known: dict[int, dict] = {}
-        self.pending: dict[int, Any] = {}
-        self.last_retracted: dict[int, dict] = {}
-        self.current: Firing | None = None
-
-    def hold(self, index: int, ptr) -> None:
-        """Keep the fact at ``ptr`` readable until a firing needs it."""
-        self.known.pop(index, None)
-        lib.RetainFact(ptr)
-        old = self.pending.pop(index, None)
-        if old is not None:
-            lib.ReleaseFact(old)
-        self.pending[index] = ptr
-
-    def close(self) -> None:
-        """Release every held fact (CLIPS can then free the retracted ones)."""
-        pending, self.pending = self.pending, {}
-        for ptr in pending.values():
-            lib.ReleaseFact(ptr)
-
-    def lookup(self, index: int) -> dict:
-        fact = self.known.get(index)
-        if fact is None:
-            cache = self.engine._tpl_slots
-            ptr = self.pending.pop(index, None)
-            if ptr is not None:
-                try:
-                    fact = _fact_dict_ptr(self.env_ptr, ptr, cache)
-                finally:
-                    lib.ReleaseFact(ptr)
-            else:
-                try:
-                    fact = _fact_dict_ptr(self.env_ptr, self.engine._find(index), cache)
-                except LookupError:
-                    return {"__index": index}
-            self.known[index] = fact
-        return fact
-
-    def forget(self, index: int) -> None:
-        self.known.pop(index, None)
-        ptr = self.pending.pop(index, None)
-        if ptr is not None:
-            lib.ReleaseFact(ptr)
-
-    def line(self, chunks: list[str]) -> None:
-        """One trace line, as the chunks CLIPS wrote it (a string's text is one chunk)."""
-        head = "".join(chunks[:2])
-        m = _FACT_RE.match(head)
-        if m:
-            arrow, index = m.group(1), int(m.group(2))
-            toks = _chunk_tokens(chunks[2:])
-            if arrow == "==>":
-                # A modify prints only the changed slots between "..." marks.
-                base = self.last_retracted.pop(index, None) if "..." in toks else None
-                fact = self.engine._parse_fact(index, toks, base)
-                self.known[index] = fact
-                if self.current is not None:
-                    self.current.asserted.append(fact)
-            else:
-                if index in self.known or index in self.pending:
-                    fact = self.lookup(index)
-                    self.forget(index)
-                else:
-                    fact = self.engine._parse_fact(index, toks)
-                self.last_retracted[index] = fact
-                if len(self.last_retracted) > 64:
-                    self.last_retracted.pop(next(iter(self.last_retracted)))
-                if self.current is not None:
-                    self.current.retracted.append(fact)
-            return
-        m = _FIRE_RE.match("".join(chunks))
-        if m:
-            matched = []
-            for item in m.group(2).split(","):
-                item = item.strip()
-                if item.startswith("f-"):
-                    idx = int(item[2:])
-                    matched.append(self.lookup(idx))
-            self.current = Firing(m.group(1), matched)
-            self.engine.firings.append(self.current)
 
 
 # ---------------------------------------------------------------------------
@@ -601,7 +396,8 @@ class Engine:
         self.rules_by_file: dict[str, list[str]] = {}
         self._loaded_rules_by_file: dict[str, list[str]] = {}
         self._kb = None
-        self._recorder: _Recorder | None = None
+        self._recorder: _trace.Recorder | None = None
+        self._may_halt = False     # a loaded construct can call (halt)
         self._capture: _Capture
         self._env = self._fresh_env()
         self._install(self._env)
@@ -627,8 +423,24 @@ class Engine:
         self._writer = _Writer(env)
         if self._recorder is not None:
             self._recorder.close()
-        self._recorder = _Recorder(self) if self._record else None
+        self._recorder = self._new_recorder() if self._record else None
         self._set_watch(env, self._record)
+
+    def _new_recorder(self) -> "_trace.Recorder":
+        if not _trace.AVAILABLE:
+            raise EngineError("this clipspy build does not export CLIPS's string-builder "
+                              "router functions; firing records need them (use record=False)")
+        e, cache = self._env._env, self._tpl_slots
+        rec = _trace.Recorder(e, lambda ptr: _fact_dict_ptr(e, ptr, cache), self._parse_fact, self.firings)
+        rec.halt_possible = self._may_halt
+        return rec
+
+    def _note_constructs(self, text: str) -> None:
+        """Remember when CLIPS text entering the engine can call ``(halt)``."""
+        if not self._may_halt and _trace.HALT_RE.search(text):
+            self._may_halt = True
+            if self._recorder is not None:
+                self._recorder.halt_possible = True
 
     @staticmethod
     def _flush_garbage(env: clips.Environment) -> None:
@@ -660,8 +472,10 @@ class Engine:
     @property
     def env(self) -> clips.Environment:
         """The raw ``clips.Environment`` (for the shell and benches)."""
-        # whoever holds the raw environment may change its templates
+        # whoever holds the raw environment may change its templates, or build
+        # a rule that halts
         self._forget_templates()
+        self._note_constructs("(halt)")
         return self._env
 
     @property
@@ -675,7 +489,7 @@ class Engine:
             # Facts asserted while recording was off are read once so that
             # firings on them can still show their slots.
             self._record = True
-            self._recorder = _Recorder(self)
+            self._recorder = self._new_recorder()
             self._replay_known()
         elif not on:
             self._record = False
@@ -731,6 +545,7 @@ class Engine:
         carried = self._world_facts() if carry else []
         env = self._build_env(files, kb, trust=trust, carried=carried)
         old = self._env
+        self._may_halt = self._built_may_halt
         self._install(env)
         self._files = files
         self._kb = kb
@@ -790,6 +605,7 @@ class Engine:
         cap.quiet = False
         cap.errors.clear()
         self._loaded_rules_by_file = by_file
+        self._built_may_halt = any(_trace.HALT_RE.search(text) for _, text in texts)
         return env
 
     def _safety_diagnostics(self, texts: list[tuple[Path, str]]) -> list[Diagnostic]:
@@ -1140,10 +956,9 @@ class Engine:
                 lib.FCBAppend(fcb, arg)
                 lib.FCBCall(fcb, b"watch", out)
                 try:
-                    n = env.run(limit)
+                    n = rec.run(env, limit, cap.write, lambda: bool(self._callback_errors))
                 finally:
                     lib.FCBCall(fcb, b"unwatch", out)
-                    rec.current = None
             finally:
                 lib.FCBDispose(fcb)
         self._raise_run_errors()
@@ -1174,7 +989,7 @@ class Engine:
         if self._kb is not None:
             self._assert_kb_facts(self._env, self._kb)
         if self._recorder is not None:
-            self._recorder = _Recorder(self)
+            self._recorder = self._new_recorder()
             self._replay_known()
 
     def build(self, construct: str, *, trust: bool | None = None) -> None:
@@ -1188,6 +1003,7 @@ class Engine:
         cap = self._capture
         cap.errors.clear()
         self._forget_templates()
+        self._note_constructs(construct)
         try:
             self._env.build(construct)
         except clips.CLIPSError as exc:
@@ -1196,10 +1012,20 @@ class Engine:
         finally:
             cap.errors.clear()
 
-    def eval(self, expression: str) -> Any:
-        """Evaluate a CLIPS expression (unchecked: for trusted callers)."""
+    def eval(self, expression: str, *, raw: bool = False) -> Any:
+        """Evaluate a CLIPS expression (unchecked: for trusted callers); the
+        value as plain Python, or as clipspy gives it with ``raw=True``."""
         self._forget_templates()  # e.g. (undeftemplate ...) or (clear)
-        return to_python(self._env.eval(expression))
+        self._note_constructs(expression)
+        try:
+            value = self._env.eval(expression)
+        finally:
+            if self._recorder is not None and _RESTARTS_FACTS.search(expression):
+                # fact indices start again at 1: what the recorder holds is stale
+                self._recorder.close()
+                self._recorder = self._new_recorder()
+                self._replay_known()
+        return value if raw else to_python(value)
 
     def take_output(self) -> str:
         """CLIPS output (printout, messages) since the last call."""

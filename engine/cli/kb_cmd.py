@@ -497,7 +497,7 @@ class Shell:
                 self.engine.build(stripped, trust=True)
                 self._flush()
                 return
-            value = self.engine.env.eval(stripped)
+            value = self.engine.eval(stripped, raw=True)
             self._flush()
             if value is not None and not (isinstance(value, str) and str(value) == "" and name in ("facts", "agenda")):
                 self.out.write(_clips_repr(value) + "\n")

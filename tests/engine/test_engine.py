@@ -256,6 +256,68 @@ def test_firings_show_modify_as_retract_and_assert(eng):
         "__template": "sensor", "__index": i, "name": "counter", "value": 3}
 
 
+def test_firings_record_a_fact_asserted_and_retracted_by_one_firing(eng):
+    # Gone when the firing ends: read back from the printed trace, newline included.
+    eng.build('(defrule scratch (sensor (name ?n)) => (bind ?f (assert (note (text "line one\nline two"))))'
+              ' (retract ?f) (assert (world (relation done) (args ?n))))')
+    eng.assert_fact("sensor", name="s1", value=1)
+    eng.run()
+    (f,) = eng.firings
+    assert [a["__template"] for a in f.asserted] == ["note", "world"]
+    assert f.asserted[0]["text"] == "line one\nline two"
+    assert f.retracted == [f.asserted[0]]
+    assert f.asserted[1]["args"] == ["s1"]
+
+
+def test_printout_between_trace_lines_is_output_not_a_record(eng):
+    eng.build('(defrule talk (sensor (name ?n)) => (printout t "before ") (assert (world (relation seen) (args ?n)))'
+              ' (printout t "after" crlf) (printout t "==> f-999 (not a fact)" crlf))')
+    eng.assert_fact("sensor", name="s1", value=1)
+    eng.run()
+    (f,) = eng.firings
+    assert [a["relation"] for a in f.asserted] == ["seen"]
+    out = eng.take_output()
+    assert "before " in out and "after\n" in out
+    assert len(eng.facts("world")) == 1
+
+
+def test_halt_stops_a_recorded_run(eng):
+    # (halt) is invisible when activations are run one at a time, so a KB that
+    # can halt is run in one go; the records stay complete.
+    eng.build("(defrule count ?f <- (sensor (name counter) (value ?v&:(< ?v 10)))"
+              " => (modify ?f (value (+ ?v 1))) (if (= ?v 2) then (halt)))")
+    eng.assert_fact("sensor", name="counter", value=0)
+    assert eng.run() == 3
+    assert [f.matched[0]["value"] for f in eng.firings] == [0, 1, 2]
+    assert [f.asserted[0]["value"] for f in eng.firings] == [1, 2, 3]
+    assert eng.facts("sensor")[0]["value"] == 3
+    eng.clear_firings()
+    assert eng.run() == 7                  # the rest runs on the next call
+    assert eng.firings[-1].asserted[0]["value"] == 10
+
+
+def test_run_limit_and_callback_stop_with_records(eng):
+    calls = []
+    eng.define_function("note-call", lambda n: calls.append(n))
+    eng.build("(defrule each (sensor (name ?n)) => (note-call ?n))")
+    for k in range(5):
+        eng.assert_fact("sensor", name=f"s{k}", value=k)
+    assert eng.run(2) == 2 and len(eng.firings) == 2 and len(calls) == 2
+    assert eng.run() == 3 and len(eng.firings) == 5
+    assert sorted(f.matched[0]["name"] for f in eng.firings) == [f"s{k}" for k in range(5)]
+
+
+def test_a_recorded_run_writes_nothing_to_the_process_output(eng, capfd):
+    eng.build('(defrule say (sensor (name ?n)) => (printout t "said " ?n crlf) (assert (world (relation said))))')
+    for k in range(50):
+        eng.assert_fact("sensor", name=f"s{k}", value=k)
+    eng.run()
+    assert len(eng.firings) == 50
+    out, err = capfd.readouterr()
+    assert out == "" and err == ""
+    assert eng.take_output().count("said ") == 50
+
+
 def test_record_false_records_nothing(tmp_path):
     eng = Engine(record=False)
     eng.load_rules([write(tmp_path / "t.clp", TEMPLATES + "(defrule r (sensor) => (assert (x)))\n")])
