@@ -16,6 +16,11 @@ positions:
   home: [0.30, 0.0, 0.40, 0.0]
   feeder-1: {approach: [0.40, 0.30, 0.34, 0.0], work: [0.40, 0.30, 0.24, 0.0]}
   base-1: {approach: [0.55, 0.0, 0.333, 0.0], work: [0.55, 0.0, 0.25, 0.0], insert: [0.55, 0.0, 0.233, 0.0]}
+  # the positioning device of Fig. 3 on feeder 2 (see pick-and-place.yaml)
+  positioning-device: {approach: [0.40, -0.30, 0.34, 0.0], work: [0.40, -0.30, 0.24, 0.0],
+                       touch: [0.40, -0.30, 0.278, 0.0]}
+recovery_places:
+  regrasp-after-calibration: positioning-device
 root:
   id: assemble-peg
   operator: pick-and-place
