@@ -130,31 +130,42 @@ def load_rows(primitives: int) -> list[dict]:
     per_plan = sum(1 for n in plan.walk() if not n.children)
     statuses: collections.Counter[str] = collections.Counter()
     done = 0
-    facts_first = rss_first = None
+    rss_first = None
+    # Facts after a plan, by the kind of plan (a plan with a provoked failure
+    # ends holding its diagnosis facts): growth is a later plan of one kind
+    # ending with more than the first plan of that kind.
+    first: dict[str, int] = {}
+    latest: dict[str, int] = {}
     peak_facts = 0
     t0 = time.perf_counter()
     with tempfile.TemporaryDirectory() as d, SimHarness(seed=0) as harness, Journal(Path(d) / "j.db") as journal:
         i = 0
         while done < primitives:
-            harness.arm(provocations=[("object", "approach-ungrasp")] if i % 3 == 2 else [], faults=[])
+            kind = "failure" if i % 3 == 2 else "clean"
+            harness.arm(provocations=[("object", "approach-ungrasp")] if kind == "failure" else [], faults=[])
             harness.reset(plan)
             sup = Supervisor(kb, engine, journal=journal, port=harness.new_port(plan), before_node=harness.before_node)
             statuses[sup.run_plan(plan).status] += 1
             done += per_plan
             n_facts = len(engine.facts())
             peak_facts = max(peak_facts, n_facts)
-            if facts_first is None:
-                facts_first, rss_first = n_facts, _rss_mb()
+            first.setdefault(kind, n_facts)
+            latest[kind] = n_facts
+            if rss_first is None:
+                rss_first = _rss_mb()
             i += 1
-        facts_end, rss_end = len(engine.facts()), _rss_mb()
+        rss_end = _rss_mb()
     seconds = time.perf_counter() - t0
     kb_facts = len(kb.taxonomy.nodes) + len(kb.causal) + sum(
         len(s) for n in kb.taxonomy.nodes.values() for s in (n.attribute_sets or [n.attributes] if n.attributes else []))
+    facts_end, facts_first = latest["clean"], first["clean"]
+    growth = max(latest[k] / first[k] for k in first)
     return [
         {"figure": f"CLIPS facts after {done} supervised primitives ({i} plans)", "value": facts_end, "unit": "facts",
-         "baseline_name": "after the first plan", "baseline": facts_first, "ratio": round(facts_end / facts_first, 3),
-         "target": "no growth (ratio <= 1.05)", "ok": facts_end <= 1.05 * facts_first and peak_facts <= 1.2 * facts_first,
-         "note": f"peak {peak_facts}; about {kb_facts} are the KB's own; plans {dict(statuses)}; {seconds:.0f} s"},
+         "baseline_name": "after the first clean plan", "baseline": facts_first, "ratio": round(facts_end / facts_first, 3),
+         "target": "no growth (ratio <= 1.05 for clean and failure plans)", "ok": growth <= 1.05,
+         "note": f"after plans with a provoked failure: first {first.get('failure')}, last {latest.get('failure')}; "
+                 f"peak {peak_facts}; about {kb_facts} are the KB's own; plans {dict(statuses)}; {seconds:.0f} s"},
         {"figure": f"resident memory after {done} supervised primitives", "value": round(rss_end, 1), "unit": "MB",
          "baseline_name": "after the first plan", "baseline": round(rss_first, 1),
          "ratio": round(rss_end / rss_first, 3), "target": "<= +10 MB", "ok": rss_end - rss_first <= 10.0,
