@@ -143,6 +143,14 @@ class Journal:
 
     def close(self) -> None:
         if self._db is not None:
+            # Back to a rollback journal: the WAL is checkpointed into the file
+            # and the -wal/-shm files go, so journal.db is one self-contained
+            # file and read-only readers (explain) create none. Refused while
+            # another connection has the file open; that one finishes the job.
+            try:
+                self._db.execute("PRAGMA journal_mode=DELETE")
+            except sqlite3.OperationalError:
+                pass
             self._db.close()
             self._db = None  # type: ignore[assignment]
 

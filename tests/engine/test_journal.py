@@ -96,9 +96,25 @@ def test_each_record_is_one_transaction(tmp_path):
             # a firing without a rule name fails halfway: the event row must not stay behind
             j.record("diagnosis", run=run, episode="e9", firings=[object()])
         kinds = [e["kind"] for e in j.events(run)]
+        # while a run writes, readers see committed events alongside (WAL)
+        db = sqlite3.connect(path)
+        assert db.execute("PRAGMA journal_mode").fetchone()[0] == "wal"
+        db.close()
     assert kinds == ["run-started"]
-    db = sqlite3.connect(path)
-    assert db.execute("PRAGMA journal_mode").fetchone()[0] == "wal"
+
+
+def test_a_closed_journal_is_one_file_and_explain_leaves_none_beside_it(tmp_path):
+    path = tmp_path / "journal.db"
+    with Journal(path) as j:
+        ids = _failure_episode(j, j.start_run("p"))
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["journal.db"]
+    explain_event(path, ids["deviation"], include_trace=True)
+    plot_event(path, ids["deviation"], tmp_path / "fig.png")
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["fig.png", "journal.db"]
+    with Journal(path) as j:               # a later run appends to it, in WAL again
+        j.start_run("q")
+        assert {p.name for p in tmp_path.iterdir()} >= {"journal.db-wal"}
+    assert len(explain_event(path, ids["outcome"])["recovery"]) == 1
 
 
 def test_unknown_event_and_missing_journal_are_input_errors(tmp_path):
