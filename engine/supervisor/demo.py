@@ -48,6 +48,8 @@ SCENARIOS: list[tuple[str, list[tuple[str, str, dict]], list[tuple[str, str | No
     ("the wrong gripper is on the wrist", [("wrong-tool", "pick", {})], []),
     ("object in the way of the approach to grasp",
      [("object-still", "approach-grasp", {"size": "large", "hardness": "soft", "weight": "high", "at": 0.5})], []),
+    # nobody refills the feeder during the bounded wait: the operator is asked to
+    ("feeder 1 runs out of parts", [("feeder-empty", "approach-grasp", {})], []),
 ]
 
 #: Where the demo's system fault is injected: where that device is used next.
@@ -71,7 +73,8 @@ answers:
     classification: [collision-in-tool]
     explanation: unexpected-moving-object
     recovery: retract-wait-retry
-  # Asked to clear the cell (retract-ask-operator): done, every time.
+  # Asked to clear the cell (retract-ask-operator) or to refill a feeder: done, every time.
+  - {when: {kind: clear}, confirm: true}
   - {when: {kind: clear}, confirm: true}
   - {when: {kind: clear}, confirm: true}
   - {when: {kind: clear}, confirm: true}
