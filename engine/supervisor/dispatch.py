@@ -555,6 +555,12 @@ class Supervisor:
         guard = not (recovery and node.operator == "depart")
         ex: Execution = self.port.execute(node, op, band, guard=guard, retry=attempt > 0)
         self._last_execution = ex
+        answer = ex.data.get("answer")
+        if isinstance(answer, dict) and answer.get("waited_s"):
+            # a device that waited (an empty feeder waiting for its supply): say how long
+            self._say("wait", f"{node.id}: waited {float(answer['waited_s']):.1f} s for the device"
+                      + ("" if answer.get("ok") else ", in vain"), node=node.id)
+            self._rec("device-wait", node, waited_s=float(answer["waited_s"]), ok=bool(answer.get("ok")))
         if ex.ok:
             if ex.trace is not None and op.profile and len(ex.trace):
                 self.traces.append((op.profile, ex.trace))

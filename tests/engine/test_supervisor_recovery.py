@@ -186,8 +186,10 @@ def test_cli_empty_feeder_waits_then_the_operator_refills_it(tmp_path):
     assert first["outcome"] == "recovered" and report["status"] == "recovered"
     asked = [r for r in first["requests"] if r["kind"] == "clear"]
     assert asked and "refill" in asked[0]["reason"] and asked[0]["confirmed"]
-    errors = [e for e in events if e["kind"] == "replan-request"]
-    assert not errors
+    assert not [e for e in events if e["kind"] == "replan-request"]
+    # the wait was bounded, in simulated time, and in vain
+    waits = [e["data"] for e in events if e["kind"] == "device-wait"]
+    assert waits and waits[0]["waited_s"] == pytest.approx(3.0, abs=0.05) and not waits[0]["ok"]
     assert report["states"]["grasp"] in ("succeeded", "recovered")
     assert report["states"]["pick-and-place"] == "recovered"
 
