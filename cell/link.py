@@ -66,6 +66,11 @@ class RequestServer:
         self.requests: dict[str, int] = {}
         self.last_status = "ok"      # ok, timeout, late, disconnected: the `controller` signal
 
+    def _wait(self, seconds: float) -> None:
+        """How the client's wait for a late or missing answer passes: in real time here;
+        a simulated controller (``cell.sim``) counts it in simulated time instead."""
+        time.sleep(seconds)
+
     def services(self) -> list[str]:
         return sorted(n[4:].upper() for n in dir(self) if n.startswith("svc_"))
 
@@ -82,13 +87,13 @@ class RequestServer:
         if self.faults.not_answering or self.faults.delay_s > timeout:
             # emulate a controller that does not answer: the client waits its
             # timeout, not a moment longer, then gets the typed fault
-            time.sleep(timeout)
+            self._wait(timeout)
             self.last_status = "timeout"
             raise ControllerTimeout(f"{self.name} did not answer {service} within {timeout:g} s",
                                     server=self.name, service=service)
         start = time.monotonic()
         if self.faults.delay_s > 0:
-            time.sleep(self.faults.delay_s)
+            self._wait(self.faults.delay_s)
         answer = handler(**params)
         elapsed = time.monotonic() - start
         if self.enforce_elapsed and elapsed > timeout:

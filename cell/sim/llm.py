@@ -93,6 +93,10 @@ class LowLevelMonitor(RequestServer):
         self.profiles: dict[str, tuple[np.ndarray, np.ndarray]] = {}
         self.reset()
 
+    def _wait(self, seconds: float) -> None:
+        # a simulated controller's late or missing answer costs simulated time, not wall time
+        self.sim.link_wait_s += float(seconds)
+
     def reset(self) -> None:
         """Forget the last action; keep definitions; re-arm the collision guard."""
         self.conditions.setdefault(GUARD, Condition(GUARD, "any_force", ">", 30.0))

@@ -225,6 +225,7 @@ class SimCell:
             self.client = p.connect(p.GUI if gui else p.DIRECT)
         self._closed = False
         self.steps_run = 0
+        self.link_wait_s = 0.0          # simulated seconds clients waited on the servers' link faults
         self._mass_cache: dict[int, list[float]] = {}
         self._prev_momentum = None
         self._ft_now = np.zeros(6)

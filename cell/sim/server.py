@@ -63,6 +63,10 @@ class OperationalServer(RequestServer):
         self.stop_latency = 3      # increments already sent when a stop is asked
         self.settle_samples = 12   # at most this many samples waiting "in position" after a move
 
+    def _wait(self, seconds: float) -> None:
+        # a simulated controller's late or missing answer costs simulated time, not wall time
+        self.sim.link_wait_s += float(seconds)
+
     # -- robot --------------------------------------------------------------------
     def svc_get_position(self) -> dict:
         return {"value": [round(v, 6) for v in self.sim.position()]}

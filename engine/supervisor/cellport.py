@@ -149,6 +149,11 @@ class FramePort:
     every sample, stopping the move on a deviation; GET_BEHAVIOR returns the
     trace, from which the 15-sample window around the failure is cut for
     diagnosis (the paper's window length).
+
+    Positioning devices (Fig. 3): a place whose taught poses include ``touch``.
+    The approach into one stops on the device's own contact condition (the
+    contact is expected there), and ``calibrate-position`` measures the part
+    lying in it by touch; the next grasp there goes to the measured pose.
     """
 
     WINDOW = 15

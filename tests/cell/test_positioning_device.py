@@ -114,6 +114,9 @@ def test_simulated_controllers_answer_in_simulated_time(harness):
         sim.server.request("GET_SPEED", timeout=0.1)
     sim.clear_faults()
     sim.inject_fault("controller-not-answering")
+    waited, t = sim.link_wait_s, time.monotonic()
     with pytest.raises(ControllerTimeout):
-        sim.server.request("GET_SPEED", timeout=0.05)
+        sim.server.request("GET_SPEED", timeout=5.0)
+    # the client waited its timeout in simulated time, not on the wall clock
+    assert sim.link_wait_s - waited == pytest.approx(5.0) and time.monotonic() - t < 1.0
     sim.clear_faults()
