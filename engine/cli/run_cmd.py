@@ -30,7 +30,7 @@ def register(sub) -> None:
     p.add_argument("--seed", type=int, default=0, help="simulation seed")
     p.add_argument("--provoke", action="append", default=[], metavar="KIND@NODE",
                    help="provoke an error when NODE runs (object, object-still, object-moving, slippage, "
-                        "missing-part, wrong-tool, misplaced-part); repeatable")
+                        "missing-part, feeder-empty, wrong-tool, misplaced-part, defective-part); repeatable")
     p.add_argument("--fault", action="append", default=[], metavar="KIND[@NODE]",
                    help="inject a system fault (ft-dropout, controller-not-answering ...) from the start "
                         "or when NODE runs; repeatable")
