@@ -21,8 +21,8 @@ from typing import Callable, Sequence
 import numpy as np
 from scipy.special import chdtrc
 
-from learning.discretize import (class_interval_cut_matrix, equal_width_cut_matrix, equal_width_cuts,
-                                 class_interval_cuts, pad_cuts)
+from learning.discretize import (_unit_cut_matrices, class_interval_cut_matrix, class_interval_cuts,
+                                 equal_width_cut_matrix, equal_width_cuts, pad_cuts)
 
 TEST, LEAF, H_NODE, H_LEAF = "TEST", "LEAF", "H_NODE", "H_LEAF"
 
@@ -241,6 +241,10 @@ class Inducer:
         sizes = [len(v) for v in self.values]
         self._offsets = np.array([sum(sizes[:i]) for i in range(len(sizes))], dtype=np.int64)
         self._n_values = sum(sizes)
+        # the children of a split get their R5.2 cuts in one call: built-in R5.2 on continuous
+        # features, and no user stop rule (which sees the node first)
+        self._batch = (self.transform_rule is None and self.transform_name == "R5.2"
+                       and not self.discrete.any() and not callable(self.stop))
         self.discrete_cuts = {}
         for j in np.nonzero(self.discrete)[0].tolist():
             u = np.unique(X[:, j])
@@ -359,11 +363,54 @@ class Inducer:
     def _leaf(self, n, depth, closed, desc, hier, Yn, vc, assigned):
         return self._node(H_LEAF if hier else LEAF, n, depth, closed, desc, Yn, vc, assigned)
 
-    def _grow(self, idx, open_attrs, avail, depth, path, parent_desc):
-        Yn = self.Y[idx]
+    def _prepare_children(self, children, open_attrs, avail, depth, path):
+        """For each child of a split: its labels, value counts, open and closed attributes, and the
+        R5.2 cut matrices it will need, made for all children at once.
+
+        The children's cut matrices of one attribute size are one call of
+        _unit_cut_matrices (the arrays are small, so one call costs about what
+        one child costs); each is the matrix the child would make itself.
+        """
+        feats = np.nonzero(avail)[0]
+        deep_ok = self.max_depth is None or depth < self.max_depth
+        pres, units, owners = [], [], []
+        for cidx in children:
+            Yn = self.Y[cidx]
+            n = len(cidx)
+            vc = self._value_counts(Yn)
+            new_open, closed = self._open_closed(n, open_attrs, path, vc)
+            ready: dict[int, tuple] = {}
+            pres.append((Yn, vc, new_open, closed, ready))
+            # the child's own tests before R5 (see _grow)
+            if n == 0 or not new_open or len(feats) == 0 or n < self.min_split or not deep_ok:
+                continue
+            Xn = self.X[cidx]
+            for a in new_open:
+                col = Yn[:, a]
+                known = col >= 0
+                units.append((Xn[known][:, feats], col[known]))
+                owners.append((ready, a, len(self.values[a])))
+        if len(units) == 1:
+            Xa, ya = units[0]
+            mats = [class_interval_cut_matrix(Xa, ya, owners[0][2], self.significance)]
+        elif units:
+            # attributes with fewer values simply have absent classes up to the largest count
+            mats = _unit_cut_matrices(units, max(na for _, _, na in owners), self.significance)
+        else:
+            mats = []
+        for (ready, a, _), (Xa, ya), m in zip(owners, units, mats):
+            ready[a] = (Xa, ya, m)
+        return pres
+
+    def _grow(self, idx, open_attrs, avail, depth, path, parent_desc, pre=None):
         n = len(idx)
-        vc = self._value_counts(Yn)
-        new_open, closed = self._open_closed(n, open_attrs, path, vc)
+        if pre is None:
+            Yn = self.Y[idx]
+            vc = self._value_counts(Yn)
+            new_open, closed = self._open_closed(n, open_attrs, path, vc)
+            ready = {}
+        else:  # made by the parent's _prepare_children
+            Yn, vc, new_open, closed, ready = pre
         if n == 0:
             desc = dict(parent_desc or {})
             return self._node(LEAF, 0, depth, {}, desc, Yn, vc)
@@ -379,12 +426,16 @@ class Inducer:
         Xn = self.X[idx]
         cost = None if self.cost is None else self.cost[feats]
         for a in new_open:
-            col = Yn[:, a]
-            known = col >= 0
-            ya = col[known]
-            Xa = Xn[known][:, feats]
             na = len(self.values[a])
-            cuts = self._cut_matrix(Xa, ya, na, feats)  # (F, K)
+            got = ready.get(a)
+            if got is not None:
+                Xa, ya, cuts = got
+            else:
+                col = Yn[:, a]
+                known = col >= 0
+                ya = col[known]
+                Xa = Xn[known][:, feats]
+                cuts = self._cut_matrix(Xa, ya, na, feats)  # (F, K)
             K = cuts.shape[1]
             if K == 0:
                 continue
@@ -438,8 +489,11 @@ class Inducer:
         child_avail = avail if self.partition == "binary" else avail & (np.arange(len(avail)) != j)
         child_path = dict(path)
         child_path.update(closed)
-        for k in range(len(node.cuts) + 1):
-            node.children.append(self._grow(idx[codes == k], new_open, child_avail, depth + 1, child_path, desc))
+        children = [idx[codes == k] for k in range(len(node.cuts) + 1)]
+        pres = (self._prepare_children(children, new_open, child_avail, depth + 1, child_path) if self._batch
+                else [None] * len(children))
+        for cidx, pre in zip(children, pres):
+            node.children.append(self._grow(cidx, new_open, child_avail, depth + 1, child_path, desc, pre))
         return node
 
 

@@ -208,9 +208,15 @@ def class_intervals(X, y, n_classes: int, significance: float = DEFAULT_SIGNIFIC
     return low, high
 
 
-def _present_intervals(X, y, n_classes: int, significance: float):
+def _present_intervals(X, y, n_classes: int, significance: float, unit_classes: int | None = None):
     """:func:`class_intervals` of the classes present only: (present, low, high), low and high
-    (P, f); ``present`` is None when all ``n_classes`` are. None when no class is."""
+    (P, f); ``present`` is None when all ``n_classes`` are. None when no class is.
+
+    With ``unit_classes`` = C, the classes are the groups ``u * C + c`` of several
+    nodes ("units") at once; each unit's histograms are padded to its own
+    largest Sturges count, as a call for that unit alone would pad them (a sum
+    over more padding bins can round differently).
+    """
     # The arrays at a node are small (a few classes x 30 features x 8 bins):
     # the cost is the number of numpy calls, not their size. So the per-class
     # figures (counts, Sturges numbers, starts) are Python lists, and only
@@ -276,14 +282,39 @@ def _present_intervals(X, y, n_classes: int, significance: float):
     np.abs(q[:2], out=q[:2])  # the normal's masses are >= 0 already: abs changes no bit of them
     q[2] = 1.0
     q *= valid[None]  # padding bins of classes with fewer intervals hold nothing
-    q /= np.maximum(q.sum(axis=3, keepdims=True), 1e-300)  # mass within the observed range
+    spans = None
+    if unit_classes is not None:
+        # (first group, end group, bins) of each unit, its groups being contiguous (sorted)
+        units: dict[int, list[int]] = {}
+        g = 0
+        for c, cnt in enumerate(counts_all):
+            if cnt:
+                u = units.setdefault(c // unit_classes, [g, g, 0])
+                u[1] = g + 1
+                u[2] = max(u[2], kc_l[g])
+                g += 1
+        spans = list(units.values())
+        if all(sp[2] == K for sp in spans):
+            spans = None  # one padding for all: the plain sums are the units' own
+    if spans is None:
+        q /= np.maximum(q.sum(axis=3, keepdims=True), 1e-300)  # mass within the observed range
+    else:
+        qs = np.empty(q.shape[:3] + (1,))
+        for a, b, k in spans:
+            qs[:, a:b] = q[:, a:b, :, :k].sum(axis=3, keepdims=True)
+        q /= np.maximum(qs, 1e-300)
     np.maximum(q, 1e-9, out=q)
     mq = m[None, :, None, None] * q
     r = counts[None] - mq
     r *= r
     r /= mq
     r *= valid[None]
-    chi2 = r.sum(axis=3)  # (3, P, f)
+    if spans is None:
+        chi2 = r.sum(axis=3)  # (3, P, f)
+    else:
+        chi2 = np.empty(r.shape[:3])
+        for a, b, k in spans:
+            chi2[:, a:b] = r[:, a:b, :, :k].sum(axis=3)
     best = chi2.argmin(axis=0)
     z = _z_of(significance)
     tail = scale * -math.log(significance)
@@ -396,6 +427,33 @@ def class_interval_cut_matrix(X, y, n_classes: int, significance: float = DEFAUL
     if got is None:
         return np.full((np.shape(X)[1], 0), np.inf)
     return _cut_matrix_from_intervals(got[1], got[2])
+
+
+def _unit_cut_matrices(units, n_classes: int, significance: float = DEFAULT_SIGNIFICANCE) -> list[np.ndarray]:
+    """R5.2 cut matrices of several nodes at once: ``units`` is a list of ``(X, y)`` with the same
+    columns, ``y`` codes below ``n_classes``, none empty. Each matrix is the one
+    :func:`class_interval_cut_matrix` gives for that unit alone, bit for bit; one call costs
+    about what one node costs, the arrays being small (the inducer batches a split's children)."""
+    U = len(units)
+    X = np.concatenate([u[0] for u in units])
+    y = np.concatenate([np.asarray(u[1], dtype=np.int64) + i * n_classes for i, u in enumerate(units)])
+    f = X.shape[1]
+    G = U * n_classes
+    present, lo, hi = _present_intervals(X, y, G, significance, unit_classes=n_classes)
+    if present is not None:  # absent classes as NaN rows: they add nothing to the pieces
+        lo_all, hi_all = np.full((G, f), np.nan), np.full((G, f), np.nan)
+        lo_all[present], hi_all[present] = lo, hi
+        lo, hi = lo_all, hi_all
+    # one row of the cut matrix per (unit, feature): rows are independent in _cut_matrix_from_intervals
+    rows_lo = lo.reshape(U, n_classes, f).transpose(1, 0, 2).reshape(n_classes, U * f)
+    rows_hi = hi.reshape(U, n_classes, f).transpose(1, 0, 2).reshape(n_classes, U * f)
+    cut = _cut_matrix_from_intervals(rows_lo, rows_hi)
+    out = []
+    for i in range(U):
+        block = cut[i * f:(i + 1) * f]
+        k = int(block.min(axis=0).searchsorted(np.inf)) if block.shape[1] else 0
+        out.append(block[:, :k])
+    return out
 
 
 def equal_width_cut_matrix(X, y=None, n_classes=None) -> np.ndarray:

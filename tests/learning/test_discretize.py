@@ -97,3 +97,24 @@ def test_cuts_move_with_the_data(shift, scale, seed):
     base = class_interval_cuts(x, y, 2)[0]
     moved = class_interval_cuts(x * scale + shift, y, 2)[0]
     np.testing.assert_allclose(moved, base * scale + shift, rtol=1e-7, atol=1e-6 * scale)
+
+
+@settings(max_examples=60, deadline=None)
+@given(seed=st.integers(0, 10_000), n_units=st.integers(2, 4), n_classes=st.integers(1, 10),
+       big=st.booleans(), sig=st.sampled_from([0.02, 0.05, 0.3]))
+def test_cuts_of_several_nodes_at_once_are_each_nodes_own(seed, n_units, n_classes, big, sig):
+    """The inducer makes a split's children's R5.2 cuts in one call: they must be, bit for bit,
+    the cuts each child would make alone (else batching would change the learned rules)."""
+    from learning.discretize import _unit_cut_matrices, class_interval_cut_matrix
+
+    rng = np.random.default_rng(seed)
+    units = []
+    for u in range(n_units):
+        n = int(rng.integers(1, 300 if big else 60))  # Sturges counts on both sides of 8 bins
+        x = np.round(rng.normal(size=(n, 3)) * 10 ** rng.integers(0, 3), int(rng.integers(0, 3)))
+        x[:, 2] = 4.0  # a constant column
+        y = rng.integers(0, n_classes, size=n)
+        units.append((x, y))
+    for (x, y), got in zip(units, _unit_cut_matrices(units, n_classes, sig)):
+        want = class_interval_cut_matrix(x, y, n_classes, sig)
+        assert got.shape == want.shape and np.array_equal(got, want)
