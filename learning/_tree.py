@@ -167,19 +167,20 @@ def _binary_gain(tables: np.ndarray, cuts: np.ndarray) -> tuple[np.ndarray, np.n
     below each cut, ``[1]`` the others (the split's contingency table).
     """
     F, K1, C = tables.shape
-    # left and right side in one array, so each entropy step is one numpy call for both;
-    # the counts are whole numbers, exact in any order of summation
-    sides = np.empty((2, F, K1 - 1, C))
-    np.cumsum(tables[:, :-1, :], axis=1, out=sides[0])  # values < cuts[k]
-    total = sides[0, :, -1:, :] + tables[:, -1:, :]  # (F, 1, C)
-    np.subtract(total, sides[0], out=sides[1])
-    ns = sides.sum(axis=3)  # (2, F, K)
-    n = ns[0] + ns[1]
-    h = _xlogx(ns) - _plogp_sum(sides)
-    base = _entropy_n(total)  # (F, 1)
-    gain = (base - h[0] - h[1]) / np.where(n > 0, n, 1.0)
-    ok = np.isfinite(cuts) & (ns[0] > 0) & (ns[1] > 0)
-    return np.where(ok, gain, -np.inf), sides
+    # left side, right side and the whole node in one array, so each entropy step is one
+    # numpy call for the three (the node's entropy is the same in every cut's row); the
+    # counts are whole numbers, exact in any order of summation
+    parts = np.empty((3, F, K1 - 1, C))
+    np.cumsum(tables[:, :-1, :], axis=1, out=parts[0])  # values < cuts[k]
+    parts[2] = parts[0, :, -1:, :] + tables[:, -1:, :]  # all values
+    np.subtract(parts[2], parts[0], out=parts[1])
+    ns = parts.sum(axis=3)  # (3, F, K)
+    h = _xlogx(ns) - _plogp_sum(parts)  # n * entropy of each part
+    n = ns[2]
+    gain = (h[2] - h[0] - h[1]) / np.where(n > 0, n, 1.0)
+    # a padding cut (+inf) leaves the right side empty: the side test rules it out too
+    ok = (ns[0] > 0) & (ns[1] > 0)
+    return np.where(ok, gain, -np.inf), parts[:2]
 
 
 class Inducer:
@@ -251,6 +252,8 @@ class Inducer:
             self.discrete_cuts[j] = (u[:-1] + u[1:]) / 2.0
         idx = np.arange(X.shape[0])
         avail = np.ones(X.shape[1], dtype=bool)
+        # binary splits pass this very mask down: its features need no np.nonzero, nor a column gather
+        self._all_avail, self._all_feats = avail, np.arange(X.shape[1])
         return self._grow(idx, list(self.top_level), avail, 0, {}, None)
 
     # -- what a node's labels say, counted once for the rules below
@@ -311,13 +314,19 @@ class Inducer:
         desc.update(closed)
         queue = list(new_open)
         seen = set(desc) | set(queue)
-        agree = None
+        agree = None  # the examples that agree with the completed values (all: None)
+        folded = 0  # how many completed values agree holds: a mask is made only when needed
         assigned: list[int] = []
         while queue:
             a = queue.pop(0)
-            if agree is None:
+            if not assigned:
                 counts = np.array(vc[a], dtype=np.float64)
             else:
+                for b in assigned[folded:]:
+                    cb = Yn[:, b]
+                    ok = (cb < 0) | (cb == desc[b])
+                    agree = ok if agree is None else agree & ok
+                folded = len(assigned)
                 col = Yn[agree, a]
                 counts = np.bincount(col[col >= 0], minlength=len(self.values[a])).astype(np.float64)
             if not counts.any():
@@ -325,9 +334,6 @@ class Inducer:
             v = self._majority(a, counts, parent_desc)
             desc[a] = v
             assigned.append(a)
-            col = Yn[:, a]
-            ok = (col < 0) | (col == v)
-            agree = ok if agree is None else agree & ok
             for b in self.enabling.get((a, v), []):
                 if b not in seen:
                     seen.add(b)
@@ -363,6 +369,15 @@ class Inducer:
     def _leaf(self, n, depth, closed, desc, hier, Yn, vc, assigned):
         return self._node(H_LEAF if hier else LEAF, n, depth, closed, desc, Yn, vc, assigned)
 
+    def _feats(self, avail: np.ndarray) -> np.ndarray:
+        return self._all_feats if avail is self._all_avail else np.nonzero(avail)[0]
+
+    def _rows_cols(self, Xn: np.ndarray, known: np.ndarray, avail: np.ndarray, feats: np.ndarray) -> np.ndarray:
+        """``Xn[known][:, feats]``, without the copies that select everything (it is only read)."""
+        if not known.all():
+            Xn = Xn[known]
+        return Xn if avail is self._all_avail else Xn[:, feats]
+
     def _prepare_children(self, children, open_attrs, avail, depth, path):
         """For each child of a split: its labels, value counts, open and closed attributes, and the
         R5.2 cut matrices it will need, made for all children at once.
@@ -371,7 +386,7 @@ class Inducer:
         _unit_cut_matrices (the arrays are small, so one call costs about what
         one child costs); each is the matrix the child would make itself.
         """
-        feats = np.nonzero(avail)[0]
+        feats = self._feats(avail)
         deep_ok = self.max_depth is None or depth < self.max_depth
         pres, units, owners = [], [], []
         for cidx in children:
@@ -388,7 +403,7 @@ class Inducer:
             for a in new_open:
                 col = Yn[:, a]
                 known = col >= 0
-                units.append((Xn[known][:, feats], col[known]))
+                units.append((self._rows_cols(Xn, known, avail, feats), col[known]))
                 owners.append((ready, a, len(self.values[a])))
         if len(units) == 1:
             Xa, ya = units[0]
@@ -416,7 +431,7 @@ class Inducer:
             return self._node(LEAF, 0, depth, {}, desc, Yn, vc)
         desc, assigned = self._describe(path, closed, new_open, parent_desc, Yn, vc)
         hier = self.hierarchical and bool(closed)
-        feats = np.nonzero(avail)[0]
+        feats = self._feats(avail)
         if (not new_open or len(feats) == 0 or len(idx) < self.min_split
                 or (self.max_depth is not None and depth >= self.max_depth)):
             return self._leaf(n, depth, closed, desc, hier, Yn, vc, assigned)
@@ -434,7 +449,7 @@ class Inducer:
                 col = Yn[:, a]
                 known = col >= 0
                 ya = col[known]
-                Xa = Xn[known][:, feats]
+                Xa = self._rows_cols(Xn, known, avail, feats)
                 cuts = self._cut_matrix(Xa, ya, na, feats)  # (F, K)
             K = cuts.shape[1]
             if K == 0:

@@ -237,8 +237,11 @@ def _present_intervals(X, y, n_classes: int, significance: float, unit_classes: 
     if P == n_classes:
         pos = y[order]  # row -> its class, which is its position among the present ones
     else:
-        rank = np.cumsum(m_all > 0) - 1
-        pos = rank[y[order]]
+        rank, r = [], 0  # class -> its position among the present ones
+        for c in counts_all:
+            rank.append(r)
+            r += c > 0
+        pos = np.array(rank, dtype=np.intp)[y[order]]
     starts_l = [0] * P
     for i in range(1, P):
         starts_l[i] = starts_l[i - 1] + mi_l[i - 1]
