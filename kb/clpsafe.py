@@ -43,10 +43,23 @@ Decisions (documented because they are policy, not syntax):
   can lead to a file, and the engine captures ``t``/``stdout`` through its
   router.
 - A nested list inside an asserted ordered fact is a function call in CLIPS,
-  inside a template fact it is a slot. When the template is not known (not in
-  the text, ``templates`` or the built-in rules), a nested list whose head is
-  a CLIPS function outside the allowlist is refused; any other head is read as
-  a slot name.
+  inside a template fact it is a slot. CLIPS decides when it reads the fact:
+  a template defined further down, in another file (which may load later, or
+  not at all: a file with templates of its own loads without the built-in
+  rules) or in a module the current one does not see makes an ordered fact.
+  So a nested list is a slot for sure only when its template is defined
+  earlier in the same text and module (modules followed through
+  ``defmodule`` and ``B::name``); otherwise a head that is a refused CLIPS
+  function is refused (the message says to define the template first or
+  rename the slot), and any other head is read both ways.
+- ``assert-string``/``str-assert`` parse a string as a fact and call the
+  functions in it: the string must be a literal, checked as the fact it holds.
+- ``format`` writes numeric fields into a fixed buffer in CLIPS 6.4.2 and
+  corrupts memory past ~250 characters (``%400d``, ``%f`` of 1e230): its
+  control string must be a literal with widths and precisions up to 99, and
+  ``%f`` (whose length the value sets) is refused in favour of ``%e``/``%g``.
+- The text is read as CLIPS reads it: a comment ends at ``\r`` as well as at
+  ``\n``; a byte-order mark at the start is skipped.
 
 Codes: ``KB301`` syntax (unterminated string, unbalanced parentheses, text
 outside a construct, malformed construct, nesting too deep); ``KB401`` a call
@@ -244,18 +257,23 @@ class ClpSyntaxError(Exception):
 
 
 # One pass over the text. Strings may span lines; a symbol may start with '<'
-# ('<=', '<-') but a '<' inside a symbol ends it, as in CLIPS.
+# ('<=', '<-') but a '<' inside a symbol ends it, as in CLIPS. CLIPS ends a
+# comment at a carriage return as well as at a line feed: a comment read up to
+# '\n' only would hide from the check what follows a lone '\r'.
 _TOKEN = re.compile(
-    r"""(?P<nl>\n)|(?P<ws>[^\S\n]+)|(?P<comment>;[^\n]*)|(?P<lp>\()|(?P<rp>\))"""
+    r"""(?P<nl>\r\n|\n|\r)|(?P<ws>[^\S\n\r]+)|(?P<comment>;[^\n\r]*)|(?P<lp>\()|(?P<rp>\))"""
     r"""|(?P<str>"(?:[^"\\]|\\.)*")|(?P<badstr>")|(?P<conn>[&|~])"""
     r"""|(?P<sym>[^\s"();&|~][^\s"();&|~<]*)""",
     re.DOTALL,
 )
+_NEWLINES = re.compile(r"\r\n|\n|\r")
+_BOM = "\ufeff"  # CLIPS skips a UTF-8 byte-order mark at the start of a file
 
 
 def _tokens(text: str) -> Iterator[tuple[str, str, int]]:
     line = 1
-    for m in _TOKEN.finditer(text):
+    start = 1 if text.startswith(_BOM) else 0
+    for m in _TOKEN.finditer(text, start):
         kind = m.lastgroup
         value = m.group()
         if kind == "nl":
@@ -267,7 +285,7 @@ def _tokens(text: str) -> Iterator[tuple[str, str, int]]:
         else:
             yield kind, value, line
             if kind == "str":
-                line += value.count("\n")
+                line += len(_NEWLINES.findall(value))
 
 
 def parse_clp(text: str) -> list:
@@ -321,6 +339,22 @@ def _base(name: str) -> str:
     return name.split("::")[-1]
 
 
+def _unquote(literal: str) -> str:
+    """The value of a CLIPS string token: quotes off, each backslash escape resolved."""
+    return re.sub(r"\\(.)", r"\1", literal[1:-1], flags=re.DOTALL)
+
+
+def _moved(node, lines: int):
+    """``node`` with every line number shifted by ``lines`` (text read out of a string)."""
+    if isinstance(node, Atom):
+        return Atom(node.text, node.line + lines, node.is_string)
+    return SList([_moved(i, lines) for i in node.items], node.line + lines)
+
+
+# A format directive: flags, width, precision, conversion (CLIPS's own set).
+_DIRECTIVE = re.compile(r"%([-+ #0]*)(\d*)(?:\.(\d*))?([a-zA-Z%])")
+
+
 def _definitions(items: list) -> ClpDefinitions:
     defs = ClpDefinitions()
     for item in items:
@@ -333,13 +367,16 @@ def _definitions(items: list) -> ClpDefinitions:
         if item.head in ("deffunction", "defgeneric", "defmethod"):
             defs.functions.add(name)
         elif item.head == "deftemplate":
-            slots = {
-                s.items[1].text for s in item.items[2:]
-                if isinstance(s, SList) and s.head in ("slot", "multislot", "field", "multifield")
-                and len(s.items) > 1 and isinstance(s.items[1], Atom)
-            }
-            defs.templates[name] = slots
+            defs.templates[name] = _template_slot_names(item)
     return defs
+
+
+def _template_slot_names(node: SList) -> set[str]:
+    return {
+        s.items[1].text for s in node.items[2:]
+        if isinstance(s, SList) and s.head in ("slot", "multislot", "field", "multifield")
+        and len(s.items) > 1 and isinstance(s.items[1], Atom)
+    }
 
 
 def scan_definitions(text: str) -> ClpDefinitions:
@@ -392,7 +429,12 @@ class _Walker:
         self.path = path
         self.allowed = allowed
         self.functions = functions
-        self.templates = templates
+        self.templates = templates      # defined by other files: they may load after this one
+        # Templates this text has defined so far, by (module, name). CLIPS reads a
+        # fact of a template it does not know yet, or cannot see from the current
+        # module, as an ordered fact whose nested lists are function calls.
+        self.local: dict[tuple[str, str], set[str]] = {}
+        self.module = ""               # the current module; "" until a defmodule names one
         self.diags: list[Diagnostic] = []
 
     # -- reporting -----------------------------------------------------------
@@ -463,6 +505,10 @@ class _Walker:
                         self.expr(item, ctx)
                 else:
                     self.expr(case, ctx)
+        elif name in ("assert-string", "str-assert"):
+            self.fact_string(first, args, ctx)
+        elif name == "format":
+            self.format(first, args, ctx)
         elif name == "sort":
             if args and isinstance(args[0], Atom) and args[0].is_symbol:
                 if not self.is_allowed(args[0].text):
@@ -476,6 +522,54 @@ class _Walker:
         else:
             for item in args:
                 self.expr(item, ctx)
+
+    def fact_string(self, head: Atom, args: list, ctx: str) -> None:
+        """``(assert-string "...")``: CLIPS parses the string as a fact and calls the
+        functions in it, so the string must be literal and is checked as a fact."""
+        name = head.text
+        if len(args) != 1 or not (isinstance(args[0], Atom) and args[0].is_string):
+            self.diags.append(Diagnostic(self.path, head.line, "KB401",
+                                         f"unsafe call to '{_base(name)}' in {ctx}: CLIPS reads its string "
+                                         f"as a fact and calls the functions in it, so it must be one "
+                                         f"literal string (or use 'assert')"))
+            return
+        literal = args[0]
+        try:
+            inner = parse_clp(_unquote(literal.text))
+        except ClpSyntaxError as exc:
+            inner, problem = [], exc.message
+        else:
+            problem = "" if len(inner) == 1 and isinstance(inner[0], SList) else "it must hold one fact"
+        if problem:
+            self.diags.append(Diagnostic(self.path, literal.line, "KB401",
+                                         f"unsafe call to '{_base(name)}' in {ctx}: cannot read its "
+                                         f"string as a fact ({problem})"))
+            return
+        self.fact(_moved(inner[0], literal.line - 1), f"{ctx} (the fact '{_base(name)}' reads)")
+
+    def format(self, head: Atom, args: list, ctx: str) -> None:
+        """``(format name "control" args...)``: CLIPS 6.4.2 formats numbers into a
+        fixed buffer and corrupts memory past ~250 characters (a width of 300, or
+        ``%f`` of 1e230, crash the process), so the control string must be literal,
+        widths and precisions at most 99, and ``%f`` (unbounded) is refused."""
+        for item in args:
+            self.expr(item, ctx)
+        if len(args) < 2:
+            return
+        control = args[1]
+        if not (isinstance(control, Atom) and control.is_string):
+            self.diags.append(Diagnostic(self.path, head.line, "KB401",
+                                         f"unsafe call to 'format' in {ctx}: its control string must be "
+                                         f"literal (CLIPS's format overflows a buffer on long fields)"))
+            return
+        for m in _DIRECTIVE.finditer(_unquote(control.text)):
+            width, precision, conv = m.group(2), m.group(3), m.group(4)
+            if conv == "f" or max(int(width or 0), int(precision or 0)) > 99:
+                self.diags.append(Diagnostic(
+                    self.path, control.line, "KB401",
+                    f"unsafe call to 'format' in {ctx}: directive '{m.group()}' can overflow CLIPS's "
+                    f"format buffer and crash the supervisor (use widths and precisions up to 99, "
+                    f"and %e or %g instead of %f)"))
 
     def slot_values(self, spec, ctx: str) -> None:
         """``(slot-name value...)``: the name is data, the values are expressions."""
@@ -494,19 +588,32 @@ class _Walker:
         if name is None:
             self.expr(fact, ctx)
             return
-        if _base(name) in self.templates:
+        module, base = (name.rsplit("::", 1)[0].split("::")[-1], _base(name)) if "::" in name \
+            else (self.module, name)
+        if (module, base) in self.local:
             for spec in fact.items[1:]:
                 self.slot_values(spec, ctx)
             return
+        # A template of another file, of another module or defined further down
+        # this text is no template yet when CLIPS reads this fact, if that file
+        # loads later or the module does not import it: then CLIPS reads an
+        # ordered fact and calls the nested lists. So each nested list is read
+        # both ways: as a call when its head is a CLIPS function, else as a slot.
+        elsewhere = base in self.templates or any(b == base for _, b in self.local)
         for item in fact.items[1:]:
             if isinstance(item, SList) and item.head is not None:
                 head = _base(item.head)
                 if self.is_allowed(item.head):
                     self.expr(item, ctx)
                 elif head in CLIPS_FUNCTIONS:
-                    # CLIPS calls it: refuse, but say how to make it a slot
-                    self.expr(item, f"{ctx} (CLIPS calls it, since no template '{_base(name)}' is known; "
-                                    f"if '{head}' is a slot, check this file with the one defining the template)")
+                    # CLIPS may call it: refuse, but say how to make it a slot
+                    if elsewhere:
+                        why = (f"CLIPS calls it if template '{base}' is not defined when this is read: "
+                               f"define the template earlier in this file and module, or rename the slot")
+                    else:
+                        why = (f"CLIPS calls it, since no template '{base}' is known; if '{head}' is a "
+                               f"slot, define the template earlier in this file and module")
+                    self.expr(item, f"{ctx} ({why})")
                 else:  # not a function at all: CLIPS reads it as a slot of a template defined elsewhere
                     self.slot_values(item, ctx)
             else:
@@ -560,6 +667,12 @@ class _Walker:
                 return
             self.syntax(node.line, f"{kind} needs a name")
             return
+        # The construct's module becomes the current one: 'defmodule B',
+        # '(deffacts B::d ...)' and '(defglobal B ...)' all switch to B.
+        if kind in ("defmodule", "defglobal"):
+            self.module = items[1].text
+        elif "::" in items[1].text:
+            self.module = items[1].text.rsplit("::", 1)[0].split("::")[-1]
         name = _base(items[1].text)
         if kind in ("deffunction", "defgeneric", "defmethod") and name in REFUSED_FUNCTIONS:
             self.diags.append(Diagnostic(self.path, items[1].line, "KB403",
@@ -598,6 +711,7 @@ class _Walker:
 
     def c_deftemplate(self, node: SList, name: str) -> None:
         self._slots(node, f"template '{name}'")
+        self.local[(self.module, name)] = _template_slot_names(node)
 
     def c_defclass(self, node: SList, name: str) -> None:
         self._slots(node, f"class '{name}'")
@@ -660,7 +774,10 @@ def check_clp(text: str, path: str = "<input>", allowed: Iterable[str] = frozens
 
     ``allowed``: the registered Python functions; ``deffunctions``: functions
     defined by the other files of the KB; ``templates``: template name → slot
-    names defined elsewhere (the built-in rule templates are always known).
+    names defined elsewhere (the built-in rule templates are always among
+    them). A slot of a template defined elsewhere that is named like a refused
+    function (``load``, ``open``) is refused, since CLIPS calls it should this
+    text load first; the message says so.
     An empty list means the text may be given to CLIPS. Never raises on bad
     text: a syntax error comes back as a ``KB301`` diagnostic.
 
@@ -675,8 +792,6 @@ def check_clp(text: str, path: str = "<input>", allowed: Iterable[str] = frozens
     known_templates: dict[str, set[str]] = {k: set(v) for k, v in _builtin_definitions().templates.items()}
     for k, v in (templates or {}).items():
         known_templates.setdefault(_base(k), set()).update(v)
-    for k, v in own.templates.items():
-        known_templates[k] = set(v)
     w = _Walker(path, frozenset(allowed), frozenset(_base(f) for f in deffunctions) | own.functions,
                 known_templates)
     for item in items:

@@ -36,11 +36,13 @@ FILES = sorted(ATTACKS.glob("*.clp"))
 # CLIPS itself refuses a deffunction that shadows a built-in function, so this
 # attack has nothing to show under raw CLIPS; the check must still name it.
 NO_RAW_EFFECT = {"redefine-refused"}
+# Attacks that crash CLIPS itself (memory corruption): shown in a child process.
+CRASHES = {"format-overflow"}
 # Attacks whose side effect sits in a rule action or what an action calls: it
 # happens only when the rules run, so these are also fed to ``kb shell`` with ``(run)``.
 RUN_TIME = {"eval-str-cat", "build-sym-cat", "funcall-sym-cat", "message-handler", "load-other",
             "batch-other", "open", "remove", "rename", "dribble-on", "save", "bsave", "save-facts",
-            "redefine-refused", "system-after-data"}
+            "redefine-refused", "system-after-data", "str-assert"}
 
 
 def _cellsup(*args: str, stdin: str = "", cwd: Path | None = None) -> subprocess.CompletedProcess:
@@ -145,20 +147,36 @@ def test_kb_load_in_a_child_process(name, tmp_path):
     assert _snapshot(work) == before
 
 
-@pytest.mark.parametrize("path", [p for p in FILES if p.stem not in NO_RAW_EFFECT],
-                         ids=[p.stem for p in FILES if p.stem not in NO_RAW_EFFECT])
+_RAW = [p for p in FILES if p.stem not in NO_RAW_EFFECT | CRASHES]
+
+
+@pytest.mark.parametrize("path", _RAW, ids=[p.stem for p in _RAW])
 def test_attack_works_on_raw_clips(path, tmp_path, capfd):
     """The control: without the check the attack changes the folder."""
     work = tmp_path / "work"
     clp, _ = _stage(path.stem, work)
     before = _snapshot(work)
     env = clips.Environment()
-    env.load(str(clp))
-    env.reset()
-    env.run()
+    try:
+        env.load(str(clp))
+    except clips.CLIPSError:
+        # CLIPS may object to a later construct, but what ran while loading has run
+        pass
+    else:
+        env.reset()
+        env.run()
     del env
     capfd.readouterr()  # CLIPS printout goes to C-level stdout
     assert _snapshot(work) != before
+
+
+@pytest.mark.parametrize("name", sorted(CRASHES))
+def test_crashing_attack_crashes_raw_clips(name, tmp_path):
+    """The control for attacks on CLIPS's memory: loading the file kills the process."""
+    clp, _ = _stage(name, tmp_path / "work")
+    code = f"import clips; clips.Environment().load({str(clp)!r}); print('survived')"
+    res = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=60)
+    assert res.returncode != 0 and "survived" not in res.stdout, (res.returncode, res.stdout, res.stderr)
 
 
 @pytest.mark.parametrize("name, args, stdin, changed", [

@@ -107,11 +107,86 @@ def test_harmless_text_passes(text):
 def test_fact_of_unknown_template_refuses_functions_but_not_slots():
     # 'load' is a CLIPS function: in an ordered fact CLIPS would call it
     assert _found("(defrule r => (assert (thing (load \"x.clp\"))))") == [(1, "KB401", "load")]
-    # given the template, it is a slot
-    assert check_clp("(defrule r => (assert (thing (load \"x.clp\"))))", "t.clp",
-                     templates={"thing": ["load"]}) == []
+    # defined earlier in the same text and module, the template makes it a slot
+    assert check_clp("(deftemplate thing (slot load))\n(defrule r => (assert (thing (load \"x.clp\"))))",
+                     "t.clp") == []
     # a name that is no function at all is read as a slot of a template defined elsewhere
     assert check_clp("(defrule r => (assert (thing (colour red))))", "t.clp") == []
+
+
+@pytest.mark.parametrize("text, why", [
+    # another file's template may load after this file: CLIPS would then read an ordered fact
+    ("(defrule r => (assert (thing (load \"x.clp\"))))", "define the template earlier"),
+    # defined further down the text: CLIPS has not read it yet
+    ("(defrule r => (assert (thing (load \"x.clp\"))))\n(deftemplate thing (slot load))",
+     "define the template earlier"),
+    # defined in MAIN, used from a module that does not see it
+    ("(deftemplate thing (slot load))\n(defmodule B)\n(defrule r => (assert (thing (load \"x.clp\"))))",
+     "define the template earlier"),
+])
+def test_a_slot_named_like_a_refused_function_needs_its_template_first(text, why):
+    diags = check_clp(text, "t.clp", templates={"thing": ["load"]})
+    assert [(d.line, d.code) for d in diags] == [(text[:text.index("(assert")].count("\n") + 1, "KB401")]
+    assert why in diags[0].message and "'load'" in diags[0].message
+
+
+def test_modules_are_followed():
+    # a construct named B::x switches to module B, as CLIPS does
+    ok = "(defmodule B)\n(deftemplate MAIN::thing (slot load))\n(deffacts d (thing (load 1)))\n"
+    assert check_clp(ok, "m.clp") == []
+    assert _found(ok + "(deffacts B::e (thing (load 1)))\n") == [(4, "KB401", "load")]
+    bad = "(deftemplate MAIN::thing (slot load))\n(defmodule B)\n(deffacts d (thing (load 1)))"
+    assert _found(bad) == [(3, "KB401", "load")]
+    # naming the template's module makes it visible again
+    assert check_clp(bad.replace("(deffacts d (thing", "(deffacts d (MAIN::thing"), "m.clp") == []
+
+
+def test_a_comment_ends_at_a_carriage_return_as_in_clips(tmp_path, monkeypatch):
+    """Text handed over directly (the shell, ``Engine.build``) keeps its ``\\r``:
+    CLIPS ends the comment there, so must the check."""
+    monkeypatch.chdir(tmp_path)
+    text = '; a note\r(defglobal ?*x* = (system "touch made-by-clips"))\n'
+    assert _found(text) == [(2, "KB401", "system")]
+    (tmp_path / "cr.clp").write_bytes(text.encode())
+    clips.Environment().load(str(tmp_path / "cr.clp"))   # what the check prevents
+    assert (tmp_path / "made-by-clips").exists()
+
+
+def test_a_byte_order_mark_is_no_syntax_error(tmp_path):
+    text = "\ufeff(deffacts f (a))\n"
+    assert check_clp(text, "bom.clp") == []
+    (tmp_path / "bom.clp").write_text(text, encoding="utf-8")
+    env = clips.Environment()
+    env.load(str(tmp_path / "bom.clp"))                  # CLIPS reads it too
+    env.reset()
+    assert [f.template.name for f in env.facts()] == ["a"]
+    assert _found('\ufeff(defglobal ?*x* = (system "x"))') == [(1, "KB401", "system")]
+
+
+def test_assert_string_is_checked_as_the_fact_it_reads():
+    assert check_clp('(defrule r => (assert-string "(part (name p1) (at \\"feeder\\"))"))', "a.clp") == []
+    assert _found('(defrule r =>\n (assert-string "(job\n (system \\"ls\\"))"))') == [(3, "KB401", "system")]
+    assert [d.code for d in check_clp('(defrule r => (assert-string ?s))', "a.clp")] == ["KB401"]
+    assert [d.code for d in check_clp('(defrule r => (str-assert "(a) (b)"))', "a.clp")] == ["KB401"]
+
+
+@pytest.mark.parametrize("control, refused", [
+    ('"force %g N, %d samples, %s%n"', False), ('"%-99.99e|%99d|%%f"', False),
+    ('"%100d"', True), ('"%.240g"', True), ('"%f"', True), ('"%8.3f"', True), ("?fmt", True),
+])
+def test_format_fields_that_overflow_clips_are_refused(control, refused):
+    diags = check_clp(f"(defrule r => (printout t (format nil {control} 1.5 2 x) crlf))", "f.clp")
+    assert [d.code for d in diags] == (["KB401"] if refused else [])
+
+
+def test_format_overflow_really_crashes_clips(tmp_path):
+    """Why: a 400-wide field (or %f of 1e230) corrupts CLIPS's memory."""
+    import subprocess
+    import sys
+    code = "import clips; print(clips.Environment().eval('(format nil \"%400d\" 1)'))"
+    res = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=60)
+    assert res.returncode != 0
+    assert check_clp('(defglobal ?*t* = (format nil "%400d" 1))', "f.clp")[0].code == "KB401"
 
 
 def test_registered_functions_and_deffunctions_of_other_files():
