@@ -25,6 +25,10 @@ from learning.discretize import (_unit_cut_matrices, class_interval_cut_matrix, 
                                  equal_width_cut_matrix, equal_width_cuts, pad_cuts)
 
 TEST, LEAF, H_NODE, H_LEAF = "TEST", "LEAF", "H_NODE", "H_LEAF"
+#: children's cut matrices are made in one call up to this many examples in all; above it
+#: the work is in the rows, and one call per child saves the copies of concatenating them
+#: (measured on 30,000 synthetic examples: 5% faster fits than batching every split)
+_BATCH_ROWS = 4096
 
 TRANSFORMS: dict[str, Callable] = {"R5.1": equal_width_cuts, "R5.2": class_interval_cuts}
 #: the same rules, returning padded cut matrices (the fast path)
@@ -110,14 +114,19 @@ def _codes(Xa: np.ndarray, cuts: np.ndarray) -> np.ndarray:
     K = cuts.shape[1]
     if K == 0:
         return np.zeros((n, F), dtype=np.int64)
+    # feature-major (F, n) rows, contiguous: column-major Xa is that already (the inducer's
+    # gathers give it), a row-major one is copied once (else the comparisons below run
+    # strided, 4 to 14 times slower)
+    cols = Xa.T if Xa.flags.f_contiguous else np.ascontiguousarray(Xa.T)
     if n * F * K <= 4_000_000 and K < 255:
         # one comparison per cut, summed over the cuts as bytes: summing bools over a short
         # last axis (n, F, K) casts every element and costs five times more
-        return np.add.reduce((Xa[None, :, :] >= cuts.T[:, None, :]).view(np.uint8), axis=0, dtype=np.uint8)
-    out = np.empty((n, F), dtype=np.int64)
-    for j in range(F):  # big nodes: per-feature binary search, memory stays O(n)
-        out[:, j] = np.searchsorted(cuts[j], Xa[:, j], side="right")
-    return out
+        return np.add.reduce((cols[None, :, :] >= cuts.T[:, :, None]).view(np.uint8), axis=0, dtype=np.uint8).T
+    # big nodes: per-feature binary search, memory stays O(n)
+    out = np.empty((F, n), dtype=np.int64)
+    for j in range(F):
+        out[j] = np.searchsorted(cuts[j], cols[j], side="right")
+    return out.T
 
 
 def _tables(codes: np.ndarray, y: np.ndarray, K: int, C: int) -> np.ndarray:
@@ -372,11 +381,11 @@ class Inducer:
     def _feats(self, avail: np.ndarray) -> np.ndarray:
         return self._all_feats if avail is self._all_avail else np.nonzero(avail)[0]
 
-    def _rows_cols(self, Xn: np.ndarray, known: np.ndarray, avail: np.ndarray, feats: np.ndarray) -> np.ndarray:
-        """``Xn[known][:, feats]``, without the copies that select everything (it is only read)."""
-        if not known.all():
-            Xn = Xn[known]
-        return Xn if avail is self._all_avail else Xn[:, feats]
+    @staticmethod
+    def _rows_cols(Xn: np.ndarray, known: np.ndarray, avail: np.ndarray, feats: np.ndarray) -> np.ndarray:
+        """``Xn[known][:, feats]``: the column gather also gives the column-major layout that the
+        R5 sums were measured (and kept bit-identical) with, and that _codes reads fastest."""
+        return Xn[known][:, feats]
 
     def _prepare_children(self, children, open_attrs, avail, depth, path):
         """For each child of a split: its labels, value counts, open and closed attributes, and the
@@ -405,9 +414,10 @@ class Inducer:
                 known = col >= 0
                 units.append((self._rows_cols(Xn, known, avail, feats), col[known]))
                 owners.append((ready, a, len(self.values[a])))
-        if len(units) == 1:
-            Xa, ya = units[0]
-            mats = [class_interval_cut_matrix(Xa, ya, owners[0][2], self.significance)]
+        if len(units) == 1 or sum(len(ya) for _, ya in units) > _BATCH_ROWS:
+            # one unit, or big ones: nothing to gain from one call (the work is in the rows)
+            mats = [class_interval_cut_matrix(Xa, ya, na, self.significance)
+                    for (Xa, ya), (_, _, na) in zip(units, owners)]
         elif units:
             # attributes with fewer values simply have absent classes up to the largest count
             mats = _unit_cut_matrices(units, max(na for _, _, na in owners), self.significance)
