@@ -72,24 +72,25 @@ def load_spec(spec):
     """A DomainSpec from a spec object, a YAML path, or a built-in domain name (``approach-grasp``)."""
     if spec is None or hasattr(spec, "attributes"):
         return spec
-    from kb.domains import load_domain
-
+    # os.path and os.stat: the same tests as Path's methods, without their wrappers
     p = Path(str(spec))
-    if not p.suffix and not p.exists():
+    if not p.suffix and not os.path.exists(p):
         builtin = _builtin_domains()
         p = builtin / f"{spec}.yaml"
-        if not p.is_file():
+        if not os.path.isfile(p):
             known = ", ".join(sorted(q.stem for q in builtin.glob("*.yaml")))
             raise DataError(f"unknown domain '{spec}' (built-in domains: {known}; or give a YAML file)",
                             path=str(spec), code="LD112")
-    elif not p.is_file():
+    elif not os.path.isfile(p):
         raise DataError("no such domain spec file", path=str(p), code="LD112")
     # A LOO or a relearn builds one Skil per fold: read each spec file once
     # while it is unchanged (the spec is a frozen dataclass; errors are not cached).
-    st = p.stat()
+    st = os.stat(p)
     key = (_resolved(str(p)), st.st_mtime_ns, st.st_size)
     got = _SPEC_CACHE.get(key)
     if got is None:
+        from kb.domains import load_domain
+
         got = load_domain(p)
         if len(_SPEC_CACHE) >= 64:
             _SPEC_CACHE.clear()
