@@ -262,7 +262,7 @@ class ClpSyntaxError(Exception):
 # '\n' only would hide from the check what follows a lone '\r'.
 _TOKEN = re.compile(
     r"""(?P<nl>\r\n|\n|\r)|(?P<ws>[^\S\n\r]+)|(?P<comment>;[^\n\r]*)|(?P<lp>\()|(?P<rp>\))"""
-    r"""|(?P<str>"(?:[^"\\]|\\.)*")|(?P<badstr>")|(?P<conn>[&|~])"""
+    r"""|(?P<str>"[^"\\]*(?:\\.[^"\\]*)*")|(?P<badstr>")|(?P<conn>[&|~])"""
     r"""|(?P<sym>[^\s"();&|~][^\s"();&|~<]*)""",
     re.DOTALL,
 )
@@ -795,13 +795,18 @@ def check_clp(text: str, path: str = "<input>", allowed: Iterable[str] = frozens
     w = _Walker(path, frozenset(allowed), frozenset(_base(f) for f in deffunctions) | own.functions,
                 known_templates)
     for item in items:
-        if isinstance(item, Atom):
-            w.syntax(item.line, f"unexpected {'string' if item.is_string else repr(item.text)} "
-                                f"outside a construct")
-        elif item.head in CONSTRUCTS:
-            w.construct(item)
-        else:
-            w.expr(item, "top-level expression")
+        try:
+            if isinstance(item, Atom):
+                w.syntax(item.line, f"unexpected {'string' if item.is_string else repr(item.text)} "
+                                    f"outside a construct")
+            elif item.head in CONSTRUCTS:
+                w.construct(item)
+            else:
+                w.expr(item, "top-level expression")
+        except RecursionError:
+            # MAX_DEPTH keeps plain text well inside Python's limit; a fact read out of
+            # an assert-string literal nests on top of the text around it
+            w.syntax(item.line, "expressions nested too deep to check")
     return sorted(w.diags, key=lambda d: (d.line or 0, d.code, d.message))
 
 

@@ -63,7 +63,9 @@ taxonomy.yaml:4: [KB103] node 'collision': unknown key 'levle' (expected one of:
 from __future__ import annotations
 
 import logging
+import math
 import os
+import re
 from pathlib import Path
 from typing import Any, Iterable, Iterator, Sequence
 
@@ -175,6 +177,9 @@ _LOADER = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
 MAX_DEPTH = 100
 MAX_NODES = 200_000
 
+# What the YAML reader refuses (YAML 1.1 printable set, as PyYAML's reader has it).
+_NON_PRINTABLE = re.compile("[^\x09\x0A\x0D\x20-\x7E\x85\xA0-\uD7FF\uE000-\uFFFD\U00010000-\U0010FFFF]")
+
 
 def _check_size(root: yaml.Node, path: str, prefix: str, error: type) -> None:
     """Refuse a document deeper than MAX_DEPTH or expanding (aliases counted
@@ -280,7 +285,12 @@ def parse_yaml(text: str, path: str | os.PathLike = "<string>", *, code_prefix: 
             problem += f" ({exc.context} at line {exc.context_mark.line + 1})"
         raise error(f"YAML syntax error: {problem}", path=spath, line=line, code=code_prefix + SYNTAX) from None
     except yaml.YAMLError as exc:  # e.g. reader errors on control characters
-        raise error(f"YAML syntax error: {exc}", path=spath, line=None, code=code_prefix + SYNTAX) from None
+        # The reader's message ends in a second line with an offset (bytes under
+        # libyaml, characters otherwise): give the line of the character instead.
+        bad = _NON_PRINTABLE.search(text)
+        problem = str(exc).splitlines()[0] if str(exc) else type(exc).__name__
+        line = text.count("\n", 0, bad.start()) + 1 if bad else None
+        raise error(f"YAML syntax error: {problem}", path=spath, line=line, code=code_prefix + SYNTAX) from None
     if root is None:
         return Node("scalar", None, spath, 1, text="")
     _check_size(root, spath, code_prefix, error)
@@ -431,6 +441,9 @@ class Checker:
         if isinstance(v, bool) or not isinstance(v, ok_types):
             self.error(node, WRONG_TYPE, f"{what}: expected {'an integer' if integer else 'a number'}, "
                                          f"got {_describe(node)}")
+            return None
+        if isinstance(v, float) and math.isnan(v):  # .nan passes every range test
+            self.error(node, BAD_VALUE, f"{what}: expected a number, got .nan")
             return None
         if (low is not None and v < low) or (high is not None and v > high):
             rng = f"[{'-inf' if low is None else low}, {'inf' if high is None else high}]"

@@ -111,3 +111,19 @@ def test_checker_choices_ranges_and_types():
 def test_merge_keys_resolve_like_safe_load():
     doc = parse_yaml("base: &b {x: 1}\nitem:\n  <<: *b\n  y: 2\n", "m.yaml")
     assert doc["item"].plain() == {"x": 1, "y": 2}
+
+
+def test_nan_is_no_number_whatever_the_range():
+    """``.nan`` compares false with every bound, so a range check alone lets it through."""
+    doc = parse_yaml("w: .nan\nx: .nan\n", "n.yaml")
+    chk = Checker()
+    assert chk.number(doc["w"], "weight", low=0, high=1) is None
+    assert chk.number(doc["x"], "gain") is None
+    assert [(d.line, d.code) for d in chk.diagnostics] == [(1, "KB105"), (2, "KB105")]
+
+
+def test_a_control_character_is_reported_on_its_line_in_one_line():
+    with pytest.raises(KBError) as info:
+        parse_yaml("a: 1\nb: 'é x'\nc: 'bell \x07'\n", "c.yaml")
+    (d,) = info.value.diagnostics
+    assert (d.line, d.code) == (3, "KB100") and "\n" not in d.message and "#x0007" in d.message
