@@ -46,6 +46,8 @@ __all__ = ["check_paths", "check_report", "CheckReport"]
 log = logging.getLogger(__name__)
 
 YAML_SUFFIXES = (".yaml", ".yml")
+#: A .clp file larger than this is refused unread (checking runs at ~1 MB/s).
+MAX_CLP_BYTES = 32 * 2**20
 
 
 @dataclass
@@ -192,6 +194,14 @@ def _check_clp_files(paths: list[Path], chk: Checker, allowed: frozenset[str]) -
     defs.update(_builtin_definitions())
     for p in paths:
         try:
+            if not p.is_file():  # a FIFO or a device would block or never end
+                chk.report(str(p), None, "KB307", "not a regular file")
+                continue
+            size = p.stat().st_size
+            if size > MAX_CLP_BYTES:
+                chk.report(str(p), None, "KB307", f"file too large ({size / 2**20:.0f} MiB; the limit is "
+                                                  f"{MAX_CLP_BYTES // 2**20} MiB)")
+                continue
             text = p.read_text(encoding="utf-8")
         except UnicodeDecodeError as exc:
             chk.report(str(p), None, "KB307", f"not UTF-8 text: {exc.reason}")

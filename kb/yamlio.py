@@ -176,6 +176,9 @@ _LOADER = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
 #: recursion; no KB, cell model or plan comes near either.
 MAX_DEPTH = 100
 MAX_NODES = 200_000
+#: A file larger than this is refused unread (the built-in KB is ~100 kB; a
+#: link to /dev/zero or a runaway export would otherwise fill the memory).
+MAX_BYTES = 32 * 2**20
 
 # What the YAML reader refuses (YAML 1.1 printable set, as PyYAML's reader has it).
 _NON_PRINTABLE = re.compile("[^\x09\x0A\x0D\x20-\x7E\x85\xA0-\uD7FF\uE000-\uFFFD\U00010000-\U0010FFFF]")
@@ -310,6 +313,11 @@ def load_yaml(path: str | os.PathLike, *, code_prefix: str = "KB1", error: type[
     """
     p = Path(path)
     try:
+        if p.is_file() and p.stat().st_size > MAX_BYTES:
+            raise error(f"file too large ({p.stat().st_size / 2**20:.0f} MiB; the limit is "
+                        f"{MAX_BYTES // 2**20} MiB)", path=str(p), code=code_prefix + SYNTAX)
+        if p.exists() and not p.is_file() and not p.is_dir():
+            raise error("not a regular file", path=str(p), code=code_prefix + SYNTAX)
         text = p.read_text(encoding="utf-8")
     except UnicodeDecodeError as exc:
         raise error(f"not UTF-8 text: {exc.reason}", path=str(p), code=code_prefix + SYNTAX) from None

@@ -212,3 +212,32 @@ def test_causal_link_inherit_must_be_a_boolean(tmp_path):
     line = text.splitlines().index("    inherit: false") + 1
     (root / "causal.yaml").write_text(text.replace("    inherit: false", "    inherit: sometimes", 1))
     assert ("causal.yaml", line, "KB101") in _triples(check_paths([root]))
+
+
+def test_huge_and_special_files_are_refused_unread(tmp_path):
+    """A runaway export or a link to a device must not fill the memory or hang the check."""
+    import os
+
+    from kb.check import MAX_CLP_BYTES
+    from kb.yamlio import MAX_BYTES
+    big_yaml, big_clp = tmp_path / "taxonomy.yaml", tmp_path / "big.clp"
+    for p, limit in ((big_yaml, MAX_BYTES), (big_clp, MAX_CLP_BYTES)):
+        with open(p, "wb") as f:
+            f.truncate(limit + 1)   # sparse: no disk used, nothing worth reading
+    fifo = tmp_path / "pipe.clp"
+    os.mkfifo(fifo)                 # reading it would block for ever
+    diags = check_paths([big_yaml, big_clp, fifo])
+    assert sorted(_triples(diags)) == [("big.clp", None, "KB307"), ("pipe.clp", None, "KB307"),
+                                       ("taxonomy.yaml", None, "KB100")]
+    assert all("too large" in d.message or "regular file" in d.message for d in diags)
+
+
+def test_a_nan_weight_is_refused(tmp_path):
+    root = tmp_path / "kb"
+    shutil.copytree(builtin_root(), root, ignore=shutil.ignore_patterns("*.py", "__pycache__"))
+    text = (root / "causal.yaml").read_text()
+    line = text.splitlines().index("    weight: 0.6") + 1
+    (root / "causal.yaml").write_text(text.replace("    weight: 0.6", "    weight: .nan", 1))
+    with pytest.raises(KBError) as info:
+        load_kb(root)
+    assert _triples(info.value.diagnostics) == [("causal.yaml", line, "KB105")]
