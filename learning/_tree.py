@@ -328,6 +328,8 @@ class Inducer:
         assigned: list[int] = []
         while queue:
             a = queue.pop(0)
+            if not any(vc[a]):
+                continue  # no example of the node knows it (UCI labels say no collision type)
             if not assigned:
                 counts = np.array(vc[a], dtype=np.float64)
             else:
