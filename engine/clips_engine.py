@@ -260,11 +260,10 @@ class _Capture(clips.Router):
 
     NAMES = frozenset({"stdout", "stdwrn"})
 
-    def __init__(self, engine: "Engine"):
+    def __init__(self):
         # Above clipspy's error router (40); stderr is left to that router,
         # which passes it on to _ErrorCapture below it.
         super().__init__("cellsup-capture", 50)
-        self.engine = engine
         self.partial: dict[str, str] = {}
         self.lines: deque[str] = deque(maxlen=2000)
         self.errors: list[str] = []          # stderr text since the last mark
@@ -408,7 +407,7 @@ class Engine:
 
     def _fresh_env(self) -> clips.Environment:
         env = clips.Environment()
-        cap = _Capture(self)
+        cap = _Capture()
         env.add_router(cap)
         env.add_router(_ErrorCapture(cap))
         return env

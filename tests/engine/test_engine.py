@@ -447,3 +447,20 @@ def test_firing_records_follow_a_redefined_template():
     eng.assert_string("(go)")
     eng.run()
     assert eng.firings[-1].asserted[0]["a"] == "x"
+
+
+def test_a_dropped_engine_and_its_environment_are_freed(tmp_path):
+    # Each Engine holds about 2 MB of CLIPS memory; the output router once
+    # referenced its engine from clipspy's module-level router table, so no
+    # engine was ever freed in a long-running process.
+    import gc
+    import weakref
+
+    eng = Engine(record=True)
+    eng.load_rules([write(tmp_path / "t.clp", TEMPLATES + "(defrule r (sensor) => (assert (x)))\n")])
+    eng.assert_fact("sensor", name="a", value=1)
+    eng.run()
+    engine_ref = weakref.ref(eng)
+    del eng
+    gc.collect()
+    assert engine_ref() is None      # and with it the environment (clipspy destroys it in __del__)
