@@ -251,10 +251,11 @@ class Inducer:
         sizes = [len(v) for v in self.values]
         self._offsets = np.array([sum(sizes[:i]) for i in range(len(sizes))], dtype=np.int64)
         self._n_values = sum(sizes)
-        # the children of a split get their R5.2 cuts in one call: built-in R5.2 on continuous
-        # features, and no user stop rule (which sees the node first)
+        # grow level by level, each level's R5.2 cuts in few calls: with the built-in R5.2 on
+        # continuous features and no user rule (user rules see the nodes depth first, as always)
         self._batch = (self.transform_rule is None and self.transform_name == "R5.2"
-                       and not self.discrete.any() and not callable(self.stop))
+                       and not self.discrete.any() and not callable(self.stop)
+                       and not callable(self.select) and self.classify is None)
         self.discrete_cuts = {}
         for j in np.nonzero(self.discrete)[0].tolist():
             u = np.unique(X[:, j])
@@ -263,7 +264,8 @@ class Inducer:
         avail = np.ones(X.shape[1], dtype=bool)
         # binary splits pass this very mask down: its features need no np.nonzero, nor a column gather
         self._all_avail, self._all_feats = avail, np.arange(X.shape[1])
-        return self._grow(idx, list(self.top_level), avail, 0, {}, None)
+        grow = self._grow_by_levels if self._batch else self._grow
+        return grow(idx, list(self.top_level), avail, 0, {}, None)
 
     # -- what a node's labels say, counted once for the rules below
     def _value_counts(self, Yn: np.ndarray) -> list[list[int]]:
@@ -389,26 +391,27 @@ class Inducer:
         R5 sums were measured (and kept bit-identical) with, and that _codes reads fastest."""
         return Xn[known][:, feats]
 
-    def _prepare_children(self, children, open_attrs, avail, depth, path):
-        """For each child of a split: its labels, value counts, open and closed attributes, and the
-        R5.2 cut matrices it will need, made for all children at once.
+    def _prepare(self, tasks):
+        """For each node to grow (a task of _expand): its labels, value counts, open and closed
+        attributes, and the R5.2 cut matrices it will need, made for all the tasks at once.
 
-        The children's cut matrices of one attribute size are one call of
-        _unit_cut_matrices (the arrays are small, so one call costs about what
-        one child costs); each is the matrix the child would make itself.
+        The cut matrices are made by few calls of _unit_cut_matrices (the arrays
+        of a node are small, so one call for several nodes costs about what one
+        node costs), up to _BATCH_ROWS examples a call; each is bit for bit the
+        matrix the node would make itself.
         """
-        feats = self._feats(avail)
-        deep_ok = self.max_depth is None or depth < self.max_depth
         pres, units, owners = [], [], []
-        for cidx in children:
+        for cidx, open_attrs, avail, depth, path, _ in tasks:
             Yn = self.Y[cidx]
             n = len(cidx)
             vc = self._value_counts(Yn)
             new_open, closed = self._open_closed(n, open_attrs, path, vc)
             ready: dict[int, tuple] = {}
             pres.append((Yn, vc, new_open, closed, ready))
-            # the child's own tests before R5 (see _grow)
-            if n == 0 or not new_open or len(feats) == 0 or n < self.min_split or not deep_ok:
+            feats = self._feats(avail)
+            # the node's own tests before R5 (see _expand)
+            if (n == 0 or not new_open or len(feats) == 0 or n < self.min_split
+                    or (self.max_depth is not None and depth >= self.max_depth)):
                 continue
             Xn = self.X[cidx]
             for a in new_open:
@@ -416,39 +419,82 @@ class Inducer:
                 known = col >= 0
                 units.append((self._rows_cols(Xn, known, avail, feats), col[known]))
                 owners.append((ready, a, len(self.values[a])))
-        if len(units) == 1 or sum(len(ya) for _, ya in units) > _BATCH_ROWS:
-            # one unit, or big ones: nothing to gain from one call (the work is in the rows)
-            mats = [class_interval_cut_matrix(Xa, ya, na, self.significance)
-                    for (Xa, ya), (_, _, na) in zip(units, owners)]
-        elif units:
-            # attributes with fewer values simply have absent classes up to the largest count
-            mats = _unit_cut_matrices(units, max(na for _, _, na in owners), self.significance)
-        else:
-            mats = []
-        for (ready, a, _), (Xa, ya), m in zip(owners, units, mats):
-            ready[a] = (Xa, ya, m)
+        # consecutive units of the same width, up to _BATCH_ROWS examples a call
+        groups: list[list[int]] = []
+        rows = width = 0
+        for i, (Xa, ya) in enumerate(units):
+            if groups and (rows + len(ya) > _BATCH_ROWS or Xa.shape[1] != width):
+                groups.append([])
+                rows = 0
+            if not groups:
+                groups.append([])
+            groups[-1].append(i)
+            rows += len(ya)
+            width = Xa.shape[1]
+        for g in groups:
+            if len(g) == 1:
+                Xa, ya = units[g[0]]
+                mats = [class_interval_cut_matrix(Xa, ya, owners[g[0]][2], self.significance)]
+            else:
+                # attributes with fewer values simply have absent classes up to the largest count
+                mats = _unit_cut_matrices([units[i] for i in g], max(owners[i][2] for i in g), self.significance)
+            for i, m in zip(g, mats):
+                ready, a, _ = owners[i]
+                ready[a] = (units[i][0], units[i][1], m)
         return pres
 
-    def _grow(self, idx, open_attrs, avail, depth, path, parent_desc, pre=None):
+    def _grow(self, idx, open_attrs, avail, depth, path, parent_desc):
+        """Grow depth first: the order in which user rules (stop, select, classify) see the nodes."""
+        node, tasks = self._expand(idx, open_attrs, avail, depth, path, parent_desc)
+        for task in tasks:
+            node.children.append(self._grow(*task))
+        return node
+
+    def _grow_by_levels(self, idx, open_attrs, avail, depth, path, parent_desc):
+        """Grow level by level, the cut matrices of each level's nodes made together (_prepare).
+
+        The same tree as :meth:`_grow`: every node is expanded from the same
+        task, and the ids are then given in depth-first order, as _grow gives them.
+        """
+        top: list[Node] = []
+        level = [((idx, open_attrs, avail, depth, path, parent_desc), top)]
+        pres: list = [None]
+        while level:
+            following = []
+            for (task, siblings), pre in zip(level, pres):
+                node, tasks = self._expand(*task, pre)
+                siblings.append(node)
+                following.extend((t, node.children) for t in tasks)
+            level = following
+            pres = self._prepare([t for t, _ in level])
+        root = top[0]
+        for i, node in enumerate(root.walk()):
+            node.id = i
+        return root
+
+    def _expand(self, idx, open_attrs, avail, depth, path, parent_desc, pre=None):
+        """One node: R1 (stop?), R5 and R3 (the best test), R1.2, R4. Returns the node and the
+        tasks ``(idx, open_attrs, avail, depth, path, parent_desc)`` of its children (none for a
+        leaf); ``pre`` is what _prepare made for it."""
         n = len(idx)
         if pre is None:
             Yn = self.Y[idx]
             vc = self._value_counts(Yn)
             new_open, closed = self._open_closed(n, open_attrs, path, vc)
             ready = {}
-        else:  # made by the parent's _prepare_children
+        else:  # made by _prepare
             Yn, vc, new_open, closed, ready = pre
         if n == 0:
             desc = dict(parent_desc or {})
-            return self._node(LEAF, 0, depth, {}, desc, Yn, vc)
+            return self._node(LEAF, 0, depth, {}, desc, Yn, vc), []
         desc, assigned = self._describe(path, closed, new_open, parent_desc, Yn, vc)
         hier = self.hierarchical and bool(closed)
         feats = self._feats(avail)
         if (not new_open or len(feats) == 0 or len(idx) < self.min_split
                 or (self.max_depth is not None and depth >= self.max_depth)):
-            return self._leaf(n, depth, closed, desc, hier, Yn, vc, assigned)
+            return self._leaf(n, depth, closed, desc, hier, Yn, vc, assigned), []
         if callable(self.stop) and self.stop(self.X[idx], self.Y[idx][:, new_open]):
-            return self._leaf(n, depth, closed, desc, hier, Yn, vc, assigned)
+            return self._leaf(n, depth, closed, desc, hier, Yn, vc, assigned), []
         best = None  # (score, gain, attr, feature, cuts, table)
         Xn = self.X[idx]
         cost = None if self.cost is None else self.cost[feats]
@@ -500,7 +546,7 @@ class Inducer:
             if best is None or cand[0] > best[0] + 1e-12:
                 best = cand
         if best is None or best[1] <= 1e-12:
-            return self._leaf(n, depth, closed, desc, hier, Yn, vc, assigned)
+            return self._leaf(n, depth, closed, desc, hier, Yn, vc, assigned), []
         score, gain, a, j, cuts, table = best
         p = independence_p_value(table)
         if self.stop == "R1.2":
@@ -508,7 +554,7 @@ class Inducer:
             # "literal": stop only when it is `confidence` sure the feature is irrelevant.
             irrelevant = p > (1.0 - self.confidence) if self.irrelevance == "relevance" else p > self.confidence
             if irrelevant:
-                return self._leaf(n, depth, closed, desc, hier, Yn, vc, assigned)
+                return self._leaf(n, depth, closed, desc, hier, Yn, vc, assigned), []
         node = self._node(H_NODE if hier else TEST, n, depth, closed, desc, Yn, vc, assigned)
         node.feature, node.attribute, node.cuts = j, self.attributes[a], np.asarray(cuts, dtype=np.float64)
         node.p_value, node.gain = p, gain
@@ -516,12 +562,8 @@ class Inducer:
         child_avail = avail if self.partition == "binary" else avail & (np.arange(len(avail)) != j)
         child_path = dict(path)
         child_path.update(closed)
-        children = [idx[codes == k] for k in range(len(node.cuts) + 1)]
-        pres = (self._prepare_children(children, new_open, child_avail, depth + 1, child_path) if self._batch
-                else [None] * len(children))
-        for cidx, pre in zip(children, pres):
-            node.children.append(self._grow(cidx, new_open, child_avail, depth + 1, child_path, desc, pre))
-        return node
+        return node, [(idx[codes == k], new_open, child_avail, depth + 1, child_path, desc)
+                      for k in range(len(node.cuts) + 1)]
 
 
 def route(root: Node, X: np.ndarray) -> np.ndarray:
