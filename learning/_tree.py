@@ -10,7 +10,11 @@ attribute (the flat class) and no enabling triples; its nodes are TEST and
 LEAF only.
 
 The hot path is numpy over the examples of a node; Python loops run over
-features and attributes, never over examples.
+features and attributes, never over examples. With the built-in R5.2 and no
+user rule, the tree is grown level by level and the R5.2 cuts of a level's
+nodes are made in few calls (the arrays of one node are small, so a call
+costs about what a node costs); the tree, ids included, is the one
+depth-first growth gives.
 """
 from __future__ import annotations
 
