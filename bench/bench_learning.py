@@ -45,6 +45,23 @@ def _best_time(fn, repeat=3):
     return best
 
 
+def _best_in_rounds(fns: dict, rounds: int = 3, repeat: int = 5) -> dict:
+    """Best and median time of each callable: ``rounds`` rounds, each running every callable
+    ``repeat`` times in a row (warm, as a tight loop of its own).
+
+    A burst of load on the shared machine then falls on one round, not on all
+    the repeats of one learner; the ratio of best times is the side-by-side figure.
+    """
+    times = {k: [] for k in fns}
+    for _ in range(rounds):
+        for k, fn in fns.items():
+            for _ in range(repeat):
+                t0 = time.perf_counter()
+                fn()
+                times[k].append(time.perf_counter() - t0)
+    return {k: (min(v), float(np.median(v))) for k, v in times.items()}
+
+
 def _loo_sklearn(make, X, y):
     from sklearn.model_selection import LeaveOneOut, cross_val_score
 
@@ -135,17 +152,22 @@ def run(quick: bool = False) -> list[dict]:
                                              f"{r.error_rate:.3f}; paper (7 classes) "
                                              f"{p[0]}/{p[1]}/{p[2]}/{p[3]:.2f}"})
         for name, (X, y) in data.items():
-            t_sk = None
+            # best of 15 fits each, in 3 rounds of 5 in a row, the learners taking turns
+            fns = {"CONDIS default": lambda: Condis().fit(X, y),
+                   f"SKIL ({DOMAIN[name]})": lambda: Skil(DOMAIN[name]).fit(X, y)}
             if DecisionTreeClassifier is not None:
-                t_sk = _best_time(lambda: DecisionTreeClassifier(criterion="entropy", random_state=0).fit(X, y), 5)
-            for learner, make in (("CONDIS default", Condis), ("SKIL (" + DOMAIN[name] + ")",
-                                                               lambda: Skil(DOMAIN[name]))):
-                t = _best_time(lambda: make().fit(X, y), 5)
+                fns["sklearn"] = lambda: DecisionTreeClassifier(criterion="entropy", random_state=0).fit(X, y)
+            med = _best_in_rounds(fns)
+            t_sk = med.get("sklearn")
+            for learner in list(fns)[:2]:
+                t, median = med[learner]
                 row = {"figure": f"fit time {name.upper()}, {learner}", "value": round(1000 * t, 2), "unit": "ms",
-                       "target": "<= 5x sklearn tree", "ok": None}
+                       "target": "<= 5x sklearn tree", "ok": None,
+                       "note": f"best of 3 rounds x 5; median {1000 * median:.2f} ms"}
                 if t_sk is not None:
-                    row.update(baseline_name="sklearn DecisionTreeClassifier(entropy)", baseline=round(1000 * t_sk, 2),
-                               ratio=round(t / t_sk, 1), ok=t / t_sk <= 5)
+                    row.update(baseline_name="sklearn DecisionTreeClassifier(entropy)", baseline=round(1000 * t_sk[0], 2),
+                               ratio=round(t / t_sk[0], 1), ok=t / t_sk[0] <= 5)
+                    row["note"] += f" (sklearn {1000 * t_sk[1]:.2f} ms, ratio {median / t_sk[1]:.1f})"
                 rows.append(row)
 
     # accuracy on synthetic traces (the defaults were not chosen on LP1/LP4 alone)
