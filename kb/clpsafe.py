@@ -42,6 +42,13 @@ Decisions (documented because they are policy, not syntax):
   logical name: since ``open`` and ``dribble-on`` are refused, no logical name
   can lead to a file, and the engine captures ``t``/``stdout`` through its
   router.
+- What CLIPS evaluates while it loads a file (defglobal values, static
+  ``default`` facets, ``salience``, top-level expressions) may not change
+  facts or instances, send messages or call the KB's own functions
+  (``KB404``): at that point CLIPS has not read the whole KB, so a fact's
+  template may not exist yet, and a pattern's ``test`` or a handler would run
+  in the middle of the load. Rules, deffacts and definstances run only after
+  a load without errors (the engine never resets a KB that failed to load).
 - A nested list inside an asserted ordered fact is a function call in CLIPS,
   inside a template fact it is a slot. CLIPS decides when it reads the fact:
   a template defined further down, in another file (which may load later, or
@@ -49,9 +56,10 @@ Decisions (documented because they are policy, not syntax):
   rules) or in a module the current one does not see makes an ordered fact.
   So a nested list is a slot for sure only when its template is defined
   earlier in the same text and module (modules followed through
-  ``defmodule`` and ``B::name``); otherwise a head that is a refused CLIPS
-  function is refused (the message says to define the template first or
-  rename the slot), and any other head is read both ways.
+  ``defmodule`` and ``B::name``; a module the text does not define may not
+  exist); otherwise a head that is a refused CLIPS function is refused (the
+  message says to define the template first or rename the slot), and any
+  other head is read both ways.
 - ``assert-string``/``str-assert`` parse a string as a fact and call the
   functions in it: the string must be a literal, checked as the fact it holds.
 - ``format`` writes numeric fields into a fixed buffer in CLIPS 6.4.2 and
@@ -65,7 +73,9 @@ Codes: ``KB301`` syntax (unterminated string, unbalanced parentheses, text
 outside a construct, malformed construct, nesting too deep); ``KB401`` a call
 to a refused function (the message says why); ``KB402`` a call to a function
 that is neither safe, registered nor defined in the KB; ``KB403`` a construct
-that defines a function under a refused name.
+that defines a function under a refused name; ``KB404`` a call, in what CLIPS
+evaluates while loading, to a function that changes facts or instances, sends
+a message or is defined in the KB.
 
 >>> for d in check_clp('(defrule r (x) => (system "rm -rf /"))', "r.clp"): print(d)
 r.clp:1: [KB401] unsafe call to 'system' (runs a shell command) in rule 'r' action
@@ -201,6 +211,22 @@ REFUSED_FUNCTIONS: dict[str, str] = {
     "undefrule": "removes a construct", "undeftemplate": "removes a construct",
     "list-watch-items": "is an interactive command",
     "rules": "is an interactive command",
+}
+
+#: Safe functions that change facts or instances or send messages: refused in
+#: what CLIPS evaluates while loading (defglobal values, static defaults,
+#: salience), where the templates of the KB may not all be read yet and where
+#: a pattern's test or a message handler would run in the middle of the load.
+LOAD_TIME_REFUSED: dict[str, str] = {
+    **dict.fromkeys(("assert", "assert-string", "str-assert", "retract", "modify", "duplicate"),
+                    "changes the facts"),
+    **dict.fromkeys(("make-instance", "active-make-instance", "initialize-instance",
+                     "active-initialize-instance", "unmake-instance", "delete-instance", "modify-instance",
+                     "active-modify-instance", "message-modify-instance", "active-message-modify-instance",
+                     "duplicate-instance", "active-duplicate-instance", "message-duplicate-instance",
+                     "active-message-duplicate-instance", "send", "put", "dynamic-put", "slot-insert$",
+                     "slot-replace$", "slot-delete$", "slot-direct-insert$", "slot-direct-replace$",
+                     "slot-direct-delete$", "init-slots"), "changes instances or sends a message"),
 }
 
 #: Every function of CLIPS 6.4.2 as clipspy 1.0.6 lists them (``get-function-list``),
@@ -371,6 +397,111 @@ def _definitions(items: list) -> ClpDefinitions:
     return defs
 
 
+_NUMBER = re.compile(r"[+-]?(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?")
+_TYPES = frozenset("SYMBOL STRING LEXEME INTEGER FLOAT NUMBER INSTANCE-NAME INSTANCE-ADDRESS INSTANCE "
+                   "EXTERNAL-ADDRESS FACT-ADDRESS".split())
+_RESERVED = frozenset({"test", "and", "or", "not", "exists", "forall", "logical", "object", "declare",
+                       "initial-fact", "=>", "<-"})
+# What each allowed-* facet takes (besides ?VARIABLE alone).
+_ALLOWED: dict[str, object] = {
+    "allowed-symbols": lambda a: _plain_symbol(a), "allowed-strings": lambda a: a.is_string,
+    "allowed-lexemes": lambda a: a.is_string or _plain_symbol(a),
+    "allowed-integers": lambda a: a.is_symbol and re.fullmatch(r"[+-]?\d+", a.text) is not None,
+    "allowed-floats": lambda a: a.is_symbol and _NUMBER.fullmatch(a.text) is not None
+    and re.fullmatch(r"[+-]?\d+", a.text) is None,
+    "allowed-numbers": lambda a: a.is_symbol and _NUMBER.fullmatch(a.text) is not None,
+    "allowed-values": lambda a: not a.is_variable,
+}
+# Functions whose value is one field: a default-dynamic of a single slot may call them.
+_ONE_FIELD = frozenset({"gensym", "gensym*", "time", "random", "str-cat", "sym-cat", "+", "-", "*", "/",
+                        "integer", "float", "abs", "max", "min", "round", "upcase", "lowcase"})
+
+
+def _plain_symbol(a) -> bool:
+    return isinstance(a, Atom) and a.is_symbol and not _NUMBER.fullmatch(a.text) \
+        and a.text not in ("&", "|", "~", ":", "=")
+
+
+def _field_type(a: Atom) -> str:
+    if a.is_string:
+        return "STRING"
+    if re.fullmatch(r"[+-]?\d+", a.text):
+        return "INTEGER"
+    if _NUMBER.fullmatch(a.text):
+        return "FLOAT"
+    return "SYMBOL" if _plain_symbol(a) and not a.text.startswith("[") else "?"
+
+
+def _type_set(types: SList) -> set[str]:
+    """The field types a ``(type ...)`` facet admits, its compound names spread out."""
+    out: set[str] = set()
+    for t in types.items[1:]:
+        name = getattr(t, "text", "")
+        out |= {"LEXEME": {"SYMBOL", "STRING"}, "NUMBER": {"INTEGER", "FLOAT"},
+                "?VARIABLE": {"SYMBOL", "STRING", "INTEGER", "FLOAT"}}.get(name, {name})
+    return out
+
+
+def _sound_template(node: SList) -> bool:
+    """Whether CLIPS surely accepts this deftemplate (checked conservatively:
+    no facet combination whose constraints could conflict). A template CLIPS
+    refuses leaves its name an ordered fact whose nested lists are calls."""
+    items = node.items[2:]
+    if not _plain_symbol(node.items[1]) or _base(node.items[1].text) in _RESERVED:
+        return False
+    if items and isinstance(items[0], Atom) and items[0].is_string:
+        items = items[1:]
+    names: set[str] = set()
+    for slot in items:
+        if not (isinstance(slot, SList) and slot.head in ("slot", "multislot") and len(slot.items) >= 2
+                and _plain_symbol(slot.items[1]) and slot.items[1].text not in names):
+            return False
+        names.add(slot.items[1].text)
+        single = slot.head == "slot"
+        facets = slot.items[2:]
+        heads = [f.head if isinstance(f, SList) else None for f in facets]
+        if None in heads or len(set(heads)) != len(heads):
+            return False
+        types = next((f for f in facets if f.head == "type"), None)
+        allowed = [f for f in facets if f.head in _ALLOWED]
+        constraints = ([types] if types else []) + allowed
+        if len(allowed) > 1 or ("default" in heads and "default-dynamic" in heads):
+            return False
+        if types and allowed and not all(
+                isinstance(a, Atom) and _field_type(a) in _type_set(types) for a in allowed[0].items[1:]):
+            return False
+        for f in facets:
+            args = f.items[1:]
+            if f.head == "type":
+                if [a.text for a in args] != ["?VARIABLE"] and not (
+                        args and all(_plain_symbol(a) and a.text in _TYPES for a in args)
+                        and len({a.text for a in args}) == len(args)):
+                    return False
+            elif f.head in _ALLOWED:
+                if [getattr(a, "text", None) for a in args] != ["?VARIABLE"] and not (
+                        args and all(isinstance(a, Atom) and _ALLOWED[f.head](a) for a in args)):
+                    return False
+            elif f.head == "default":
+                if len(args) == 1 and isinstance(args[0], Atom) and args[0].text in ("?NONE", "?DERIVE"):
+                    continue
+                if not all(isinstance(a, Atom) and not a.is_variable for a in args) \
+                        or (single and len(args) != 1):
+                    return False
+                for a in args:  # a literal default must meet the slot's constraints
+                    if types and _field_type(a) not in _type_set(types):
+                        return False
+                    if allowed and a.text not in {x.text for x in allowed[0].items[1:]}:
+                        return False
+            elif f.head == "default-dynamic":
+                if constraints or (single and not (len(args) == 1 and (
+                        (isinstance(args[0], Atom) and not args[0].is_variable)
+                        or (isinstance(args[0], SList) and args[0].head in _ONE_FIELD)))):
+                    return False
+            else:
+                return False
+    return True
+
+
 def _template_slot_names(node: SList) -> set[str]:
     return {
         s.items[1].text for s in node.items[2:]
@@ -435,6 +566,10 @@ class _Walker:
         # module, as an ordered fact whose nested lists are function calls.
         self.local: dict[tuple[str, str], set[str]] = {}
         self.module = ""               # the current module; "" until a defmodule names one
+        self.modules = {"MAIN"}        # modules known to exist
+        self.stretches = 0             # numbers the stretches of text in a module not known for sure
+        self.load_time = False         # walking an expression CLIPS evaluates while it loads the file
+        self.used: set[tuple[str, str]] = set()   # (module, name) read as a fact or pattern so far
         self.diags: list[Diagnostic] = []
 
     # -- reporting -----------------------------------------------------------
@@ -458,6 +593,14 @@ class _Walker:
                 self.path, atom.line, "KB402",
                 f"unsafe call to '{name}' in {ctx}: not a safe CLIPS function, a registered "
                 f"function or a deffunction of the KB"))
+            return False
+        if self.load_time and (name in LOAD_TIME_REFUSED or (name in self.functions and name not in self.allowed)):
+            what = "a function of the KB" if name not in LOAD_TIME_REFUSED else LOAD_TIME_REFUSED[name]
+            self.diags.append(Diagnostic(
+                self.path, atom.line, "KB404",
+                f"unsafe call to '{name}' ({what}) in {ctx}: CLIPS evaluates this while it loads the "
+                f"file, before it has read the whole KB, so it may not change facts or instances or call "
+                f"the KB's functions (move it into a rule action or a deffacts)"))
             return False
         return True
 
@@ -590,7 +733,8 @@ class _Walker:
             return
         module, base = (name.rsplit("::", 1)[0].split("::")[-1], _base(name)) if "::" in name \
             else (self.module, name)
-        if (module, base) in self.local:
+        self.used.add((module, base))
+        if (module, base) in self.local and not self.load_time:
             for spec in fact.items[1:]:
                 self.slot_values(spec, ctx)
             return
@@ -644,6 +788,9 @@ class _Walker:
             for item in node.items[1:]:
                 self.ce(item, ctx)
         else:
+            if head is not None:  # a pattern of a template not yet defined makes it an ordered one
+                self.used.add((head.rsplit("::", 1)[0].split("::")[-1], _base(head)) if "::" in head
+                              else (self.module, head))
             self.pattern(node, ctx)
 
     def pattern(self, node: SList, ctx: str) -> None:
@@ -669,15 +816,34 @@ class _Walker:
             return
         # The construct's module becomes the current one: 'defmodule B',
         # '(deffacts B::d ...)' and '(defglobal B ...)' all switch to B.
-        if kind in ("defmodule", "defglobal"):
-            self.module = items[1].text
-        elif "::" in items[1].text:
-            self.module = items[1].text.rsplit("::", 1)[0].split("::")[-1]
+        # A module this text has not defined may not exist (CLIPS then refuses the
+        # construct and stays where it was) and a defmodule may be refused as a
+        # redefinition: from there on the module is "some module", the same for
+        # the rest of that stretch of text but no module that a name can prefix.
+        if kind == "defmodule":
+            new = items[1].text not in self.modules
+            self.modules.add(items[1].text)
+            self.module = items[1].text if new else self._unknown_module()
+        elif kind == "defglobal" or "::" in items[1].text:
+            module = items[1].text if kind == "defglobal" else items[1].text.rsplit("::", 1)[0].split("::")[-1]
+            self.module = module if module in self.modules else self._unknown_module()
         name = _base(items[1].text)
         if kind in ("deffunction", "defgeneric", "defmethod") and name in REFUSED_FUNCTIONS:
             self.diags.append(Diagnostic(self.path, items[1].line, "KB403",
                                          f"{kind} '{name}' would redefine the refused function '{name}'"))
         getattr(self, "c_" + kind.replace("-", "_"))(node, name)
+
+    def _unknown_module(self) -> str:
+        self.stretches += 1
+        return f"?{self.stretches}"  # '?' starts no module name
+
+    def loading(self, node, ctx: str) -> None:
+        """``expr`` for an expression CLIPS evaluates while loading the file."""
+        was, self.load_time = self.load_time, True
+        try:
+            self.expr(node, ctx)
+        finally:
+            self.load_time = was
 
     def c_defrule(self, node: SList, name: str) -> None:
         body = node.items[2:]
@@ -692,7 +858,7 @@ class _Walker:
                 for decl in item.items[1:]:
                     if isinstance(decl, SList):
                         for v in decl.items[1:]:
-                            self.expr(v, f"rule '{name}' {decl.head or 'declaration'}")
+                            self.loading(v, f"rule '{name}' {decl.head or 'declaration'}")
             elif isinstance(item, SList):
                 self.ce(item, f"rule '{name}' pattern")
         for action in rhs:
@@ -707,11 +873,17 @@ class _Walker:
                 for facet in slot.items[2:]:
                     if isinstance(facet, SList) and facet.head in ("default", "default-dynamic"):
                         for v in facet.items[1:]:
-                            self.expr(v, f"{what} slot '{sname}' {facet.head}")
+                            # a static default is evaluated when the construct is read
+                            walk = self.loading if facet.head == "default" else self.expr
+                            walk(v, f"{what} slot '{sname}' {facet.head}")
 
     def c_deftemplate(self, node: SList, name: str) -> None:
         self._slots(node, f"template '{name}'")
-        self.local[(self.module, name)] = _template_slot_names(node)
+        # Only a definition CLIPS surely accepts, of a name not yet read as an
+        # ordered fact or pattern (that makes CLIPS refuse it), is a template.
+        if (not self.module.startswith("?") or "::" not in node.items[1].text) \
+                and (self.module, name) not in self.used and _sound_template(node):
+            self.local[(self.module, name)] = _template_slot_names(node)
 
     def c_defclass(self, node: SList, name: str) -> None:
         self._slots(node, f"class '{name}'")
@@ -731,7 +903,7 @@ class _Walker:
         for i in range(start, len(items)):
             if isinstance(items[i], Atom) and items[i].text == "=" and i + 1 < len(items):
                 var = items[i - 1].text if i > 0 and isinstance(items[i - 1], Atom) else "?"
-                self.expr(items[i + 1], f"defglobal '{var}' value")
+                self.loading(items[i + 1], f"defglobal '{var}' value")
 
     def c_defglobal(self, node: SList, name: str) -> None:
         self.defglobal(node, 1)
@@ -802,7 +974,7 @@ def check_clp(text: str, path: str = "<input>", allowed: Iterable[str] = frozens
             elif item.head in CONSTRUCTS:
                 w.construct(item)
             else:
-                w.expr(item, "top-level expression")
+                w.loading(item, "top-level expression")
         except RecursionError:
             # MAX_DEPTH keeps plain text well inside Python's limit; a fact read out of
             # an assert-string literal nests on top of the text around it

@@ -278,3 +278,51 @@ def test_mutated_programs_never_crash(source, edits):
     except KBError:  # allowed by the contract, though check_clp reports instead of raising
         return
     assert isinstance(diags, list)
+
+
+# ------------------------------------------------ templates CLIPS might refuse
+_FACETS = st.sampled_from([
+    "(type SYMBOL)", "(type INTEGER)", "(type INTEGER FLOAT)", "(type LEXEME)", "(type ?VARIABLE)",
+    "(type FOO)", "(type SYMBOL SYMBOL)", "(allowed-symbols yes no)", "(allowed-symbols 1 2)",
+    "(allowed-strings \"a\" \"b\")", "(allowed-values 1 x)", "(allowed-integers 1 2)",
+    "(allowed-numbers 1 2.5)", "(default no)", "(default 1)", "(default \"a\")", "(default x 1)",
+    "(default 2.5)", "(default ?DERIVE)", "(default ?NONE)", "(default-dynamic (gensym*))",
+    "(default-dynamic (create$ 1 2))", "(range 1 5)", "(cardinality 1 2)"])
+
+
+@settings(max_examples=300, deadline=None)
+@given(st.lists(st.tuples(st.sampled_from(["slot", "multislot"]), st.sampled_from(["open", "load", "s"]),
+                          st.lists(_FACETS, max_size=3)), min_size=1, max_size=3))
+def test_a_template_trusted_by_the_check_is_one_clips_accepts(slots):
+    """A template CLIPS refuses leaves its name an ordered fact, whose nested
+    lists CLIPS calls: the check trusts a definition only when CLIPS surely takes it."""
+    from kb.clpsafe import _sound_template, parse_clp
+    text = "(deftemplate job " + " ".join(f"({k} {n} {' '.join(f)})" for k, n, f in slots) + ")"
+    if not _sound_template(parse_clp(text)[0]):
+        return
+    env = clips.Environment()
+    env.build(text)  # raises CLIPSError if CLIPS refuses it
+    assert env.find_template("job").slots
+
+
+def test_a_slot_named_like_a_refused_function_in_a_sound_template_is_data():
+    text = ("(deftemplate gripper (slot open (type SYMBOL) (allowed-symbols yes no) (default no)))\n"
+            "(deffacts g (gripper (open yes)))\n(defrule r => (assert (gripper (open no))))\n")
+    assert check_clp(text, "g.clp") == []
+    # the same slot after a definition CLIPS refuses (a duplicate slot) is a call
+    bad = text.replace("(slot open (type", "(slot open) (slot open (type")
+    assert {(d.line, d.code) for d in check_clp(bad, "g.clp")} == {(2, "KB401"), (3, "KB401")}
+    # as is one read before the template is defined
+    late = "(defrule p (gripper (open ?o)) => )\n" + text
+    assert {(d.line, d.code) for d in check_clp(late, "g.clp")} == {(3, "KB401"), (4, "KB401")}
+
+
+def test_what_clips_evaluates_while_loading_may_not_assert_or_call_the_kb():
+    assert _found("(defglobal ?*f* = (assert (go)))") == [(1, "KB404", "assert")]
+    assert _found("(deffunction f () 1)\n(defglobal ?*x* = (f))") == [(2, "KB404", "f")]
+    assert _found("(defrule r (declare (salience (make-instance a of USER))) => )") == \
+        [(1, "KB404", "make-instance")]
+    # values, arithmetic and registered functions are fine; so is a default-dynamic (run at assert)
+    assert check_clp("(defglobal ?*x* = (+ 1 (cellsup-now)) ?*y* = (create$ a b))\n"
+                     "(deffunction f () 1)\n(deftemplate t (slot a (default-dynamic (f))))", "g.clp",
+                     allowed={"cellsup-now"}) == []
