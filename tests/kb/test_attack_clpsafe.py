@@ -38,6 +38,9 @@ FILES = sorted(ATTACKS.glob("*.clp"))
 NO_RAW_EFFECT = {"redefine-refused"}
 # Attacks that crash CLIPS itself (memory corruption): shown in a child process.
 CRASHES = {"format-overflow"}
+# Attacks on a construct CLIPS refuses while loading the rest of the file: the
+# damage comes with a reset after that load error (which the engine never does).
+RESET_AFTER_ERROR = {"template-refused"}
 # Attacks whose side effect sits in a rule action or what an action calls: it
 # happens only when the rules run, so these are also fed to ``kb shell`` with ``(run)``.
 RUN_TIME = {"eval-str-cat", "build-sym-cat", "funcall-sym-cat", "message-handler", "load-other",
@@ -161,7 +164,9 @@ def test_attack_works_on_raw_clips(path, tmp_path, capfd):
         env.load(str(clp))
     except clips.CLIPSError:
         # CLIPS may object to a later construct, but what ran while loading has run
-        pass
+        if path.stem in RESET_AFTER_ERROR:
+            env.reset()
+            env.run()
     else:
         env.reset()
         env.run()
@@ -206,3 +211,28 @@ def test_a_safe_file_beside_the_attacks_still_loads(tmp_path):
     assert res.returncode == 0, res.stderr
     assert "load 1" in res.stdout
     assert sorted(p.name for p in tmp_path.iterdir()) == ["ok.clp"]
+
+
+def test_a_template_turned_ordered_by_another_file_fails_the_load(tmp_path):
+    """File a.clp makes 'job' an ordered fact; b.clp then defines it as a template
+    with a slot 'remove', which the check of b.clp alone takes as a slot. CLIPS
+    refuses that definition, so b.clp's fact would call remove: the engine must
+    stop at the load error and never reset."""
+    from engine.clips_engine import ClipsError, Engine
+    keep = tmp_path / "keep.txt"
+    keep.write_text("training data\n")
+    a, b = tmp_path / "a.clp", tmp_path / "b.clp"
+    a.write_text("(deffacts early (job a b))\n")
+    b.write_text(f'(deftemplate job (slot remove))\n(deffacts late (job (remove "{keep}")))\n')
+    engine = Engine()
+    with pytest.raises(ClipsError) as info:
+        engine.load_rules([a, b])
+    assert any(str(b) in str(d) for d in info.value.diagnostics), info.value.diagnostics
+    assert keep.exists()
+    # what the engine avoids: raw CLIPS, reset after the load error, deletes the file
+    env = clips.Environment()
+    env.load(str(a))
+    with pytest.raises(clips.CLIPSError):
+        env.load(str(b))
+    env.reset()
+    assert not keep.exists()
