@@ -43,7 +43,7 @@ Decisions (documented because they are policy, not syntax):
   can lead to a file, and the engine captures ``t``/``stdout`` through its
   router.
 - What CLIPS evaluates while it loads a file (defglobal values, static
-  ``default`` facets, ``salience``, top-level expressions) may not change
+  ``default`` facets, ``salience``) may not change
   facts or instances, send messages or call the KB's own functions
   (``KB404``): at that point CLIPS has not read the whole KB, so a fact's
   template may not exist yet, and a pattern's ``test`` or a handler would run
@@ -654,8 +654,7 @@ class _Walker:
             self.format(first, args, ctx)
         elif name == "sort":
             if args and isinstance(args[0], Atom) and args[0].is_symbol:
-                if not self.is_allowed(args[0].text):
-                    self.call(args[0], ctx + " (the function 'sort' calls)")
+                self.call(args[0], ctx + " (the function 'sort' calls)")
             elif args:
                 self.diags.append(Diagnostic(self.path, first.line, "KB401",
                                              f"unsafe call to 'sort' in {ctx}: its first argument must "
@@ -974,7 +973,9 @@ def check_clp(text: str, path: str = "<input>", allowed: Iterable[str] = frozens
             elif item.head in CONSTRUCTS:
                 w.construct(item)
             else:
-                w.loading(item, "top-level expression")
+                # CLIPS's load refuses a top-level call; the shell and eval run it
+                # with the whole KB loaded
+                w.expr(item, "top-level expression")
         except RecursionError:
             # MAX_DEPTH keeps plain text well inside Python's limit; a fact read out of
             # an assert-string literal nests on top of the text around it
