@@ -20,7 +20,8 @@ bodies and method parameter queries, defglobal values, ``default`` and
 ``default-dynamic`` of template and class slots, values in ``deffacts``,
 ``definstances`` and asserted facts, and top-level expressions. Patterns are
 not calls: a template named ``remove-viewpoint``, a fact ``(open door)`` in a
-pattern or a ``deffacts``, a slot named ``load`` are data.
+pattern or a ``deffacts``, a slot named ``load`` in a pattern or a ``modify``
+are data (in an asserted fact, see below).
 
 Decisions (documented because they are policy, not syntax):
 
@@ -43,12 +44,14 @@ Decisions (documented because they are policy, not syntax):
   can lead to a file, and the engine captures ``t``/``stdout`` through its
   router.
 - What CLIPS evaluates while it loads a file (defglobal values, static
-  ``default`` facets, ``salience``) may not change
-  facts or instances, send messages or call the KB's own functions
-  (``KB404``): at that point CLIPS has not read the whole KB, so a fact's
-  template may not exist yet, and a pattern's ``test`` or a handler would run
-  in the middle of the load. Rules, deffacts and definstances run only after
-  a load without errors (the engine never resets a KB that failed to load).
+  ``default`` facets, ``salience``) may not change facts or instances, send
+  messages or call the KB's own functions (``KB404``): at that point CLIPS
+  has not read the whole KB, so a fact's template may not exist yet, and a
+  pattern's ``test`` or a handler would run in the middle of the load. Rules,
+  deffacts and definstances run only after a load: the check relies on no
+  one resetting an environment whose load failed (the engine never does; a
+  definition CLIPS refused, in another file too, can leave a name an ordered
+  fact).
 - A nested list inside an asserted ordered fact is a function call in CLIPS,
   inside a template fact it is a slot. CLIPS decides when it reads the fact:
   a template defined further down, in another file (which may load later, or
