@@ -943,7 +943,8 @@ class _Walker:
 
 def check_clp(text: str, path: str = "<input>", allowed: Iterable[str] = frozenset(),
               deffunctions: Iterable[str] = frozenset(), *,
-              templates: Mapping[str, Iterable[str]] | None = None) -> list[Diagnostic]:
+              templates: Mapping[str, Iterable[str]] | None = None,
+              present: Iterable[str] = frozenset()) -> list[Diagnostic]:
     """Every unsafe call and syntax problem of CLIPS ``text``, as diagnostics.
 
     ``allowed``: the registered Python functions; ``deffunctions``: functions
@@ -951,7 +952,9 @@ def check_clp(text: str, path: str = "<input>", allowed: Iterable[str] = frozens
     names defined elsewhere (the built-in rule templates are always among
     them). A slot of a template defined elsewhere that is named like a refused
     function (``load``, ``open``) is refused, since CLIPS calls it should this
-    text load first; the message says so.
+    text load first; the message says so. ``present``: templates that exist,
+    seen from the current module, before ``text`` is read (those of an
+    engine's loaded KB, for text typed at its shell): their slots are slots.
     An empty list means the text may be given to CLIPS. Never raises on bad
     text: a syntax error comes back as a ``KB301`` diagnostic.
 
@@ -968,6 +971,8 @@ def check_clp(text: str, path: str = "<input>", allowed: Iterable[str] = frozens
         known_templates.setdefault(_base(k), set()).update(v)
     w = _Walker(path, frozenset(allowed), frozenset(_base(f) for f in deffunctions) | own.functions,
                 known_templates)
+    for name in present:
+        w.local[("", _base(name))] = known_templates.get(_base(name), set())
     for item in items:
         try:
             if isinstance(item, Atom):
@@ -988,8 +993,9 @@ def check_clp(text: str, path: str = "<input>", allowed: Iterable[str] = frozens
 
 def assert_safe(text: str, path: str = "<input>", allowed: Iterable[str] = frozenset(),
                 deffunctions: Iterable[str] = frozenset(), *,
-                templates: Mapping[str, Iterable[str]] | None = None) -> None:
+                templates: Mapping[str, Iterable[str]] | None = None,
+                present: Iterable[str] = frozenset()) -> None:
     """:func:`check_clp`, raising :class:`UnsafeRuleError` with every diagnostic."""
-    diags = check_clp(text, path, allowed, deffunctions, templates=templates)
+    diags = check_clp(text, path, allowed, deffunctions, templates=templates, present=present)
     if diags:
         raise UnsafeRuleError(diagnostics=diags)

@@ -326,3 +326,25 @@ def test_what_clips_evaluates_while_loading_may_not_assert_or_call_the_kb():
     assert check_clp("(defglobal ?*x* = (+ 1 (cellsup-now)) ?*y* = (create$ a b))\n"
                      "(deffunction f () 1)\n(deftemplate t (slot a (default-dynamic (f))))", "g.clp",
                      allowed={"cellsup-now"}) == []
+
+
+def test_templates_present_in_a_loaded_engine_make_slots():
+    """At a shell over a loaded KB the template exists: 'open' is its slot."""
+    typed = "(assert (gripper (open yes)))"
+    assert _found(typed, templates={"gripper": ["open"]}) == [(1, "KB401", "open")]
+    assert check_clp(typed, "<shell>", templates={"gripper": ["open"]}, present={"gripper"}) == []
+    # still not while loading, nor in another module
+    assert [d.code for d in check_clp("(defglobal ?*g* = " + typed + ")", "<shell>",
+                                      present={"gripper"})] == ["KB401", "KB404"]
+    assert _found("(defmodule B)\n(defrule r => " + typed + ")", present={"gripper"}) == [(2, "KB401", "open")]
+
+
+@pytest.mark.parametrize("text", [
+    "(defrule r => (assert (command eval)) (bind ?x system) (printout t (create$ open load) crlf))",
+    "(defrule r (command ?c&:(eq ?c remove)) => (printout t \"(system \\\"x\\\") \" ?c crlf))",
+    "(deftemplate door (slot open (type SYMBOL) (allowed-symbols yes no) (default no)))\n"
+    "(defrule r ?d <- (door (open no)) => (modify ?d (open yes)) (assert (door (open yes))))",
+    "(defrule r => (printout t (format nil \"%-8s %5d %.3g%n\" name 3 2.5)))",
+])
+def test_what_engineers_write_passes(text):
+    assert check_clp(text, "e.clp") == []
