@@ -718,6 +718,12 @@ class SimCell:
         return out
 
     # -- episodes -----------------------------------------------------------------
+    def reseed(self, seed) -> None:
+        """Restart the random stream (sensor noise and offsets, provocation
+        draws) from ``seed`` (an int or a sequence of ints), so that what
+        follows does not depend on what the cell did before."""
+        self.rng = np.random.default_rng(seed)
+
     def reset(self) -> None:
         """Back to the initial scene (restoreState, no reloading), faults kept."""
         self.release()

@@ -122,9 +122,13 @@ class SimHarness:
         self.port = FramePort(self.frames, positions=plan.positions)
         return self.port
 
-    def reset(self, plan: Plan | None = None) -> None:
-        """A fresh scene for a plan run: faults cleared, robot home, a part in feeder 1."""
+    def reset(self, plan: Plan | None = None, *, seed=None) -> None:
+        """A fresh scene for a plan run: faults cleared, robot home, a part in feeder 1.
+        With ``seed`` the cell's random stream restarts from it first (see
+        ``SimCell.reseed``): the run then does not depend on the runs before."""
         sim = self.sim
+        if seed is not None:
+            sim.reseed(seed)
         sim.clear_faults()
         sim.reset()
         sim.present_part()

@@ -51,6 +51,7 @@ def cell():
 def bands(kb, plan, cell):
     """Nominal training: the plan run 8 times without bands, each motion's traces -> its band."""
     engine = Engine(kb)
+    cell.sim.reseed(1000)      # the same bands whichever test comes first
     traces = cell.nominal_traces(
         plan, lambda: Supervisor(kb, engine, port=cell.new_port(plan), before_node=cell.before_node), 8)
     return Trainer(kb, engine, None, ".", k=6.0).fit_bands(traces)
@@ -59,7 +60,7 @@ def bands(kb, plan, cell):
 def _run(kb, plan, cell, bands, tmp_path, *, provoke=(), faults=(), operator=None, engine=None, **options):
     engine = engine or Engine(kb)
     cell.arm(list(provoke), list(faults))
-    cell.reset(plan)
+    cell.reset(plan, seed=5)   # the run does not depend on the tests before it
     journal = Journal(tmp_path / "journal.db")
     sup = Supervisor(kb, engine, journal=journal, port=cell.new_port(plan), before_node=cell.before_node,
                      bands=bands, operator=operator, seed=5, **options)
@@ -190,7 +191,7 @@ def test_missing_part_is_found_before_the_approach_and_the_feeder_asked_for_one(
 def test_missing_jig_is_found_before_the_approach_to_it(kb, plan, cell, bands, tmp_path):
     engine = Engine(kb)
     cell.arm([], [])
-    cell.reset(plan)
+    cell.reset(plan, seed=5)
     cell.sim.jig_present = False     # the trainer takes the jig away before the run
     journal = Journal(tmp_path / "journal.db")
     sup = Supervisor(kb, engine, journal=journal, port=cell.new_port(plan), before_node=cell.before_node,

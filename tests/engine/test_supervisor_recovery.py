@@ -65,14 +65,16 @@ def cell():
 @pytest.fixture(scope="module")
 def bands(kb, plan, cell):
     engine = Engine(kb)
+    cell.sim.reseed(1000)      # the same bands whichever test comes first
     traces = cell.nominal_traces(
         plan, lambda: Supervisor(kb, engine, port=cell.new_port(plan), before_node=cell.before_node), 6)
     return Trainer(kb, engine, None, ".", k=6.0).fit_bands(traces)
 
 
-def _supervise(kb, plan, cell, bands, tmp_path, provoke, *, before=None, operator=None, observer=None):
+def _supervise(kb, plan, cell, bands, tmp_path, provoke, *, before=None, operator=None, observer=None,
+               seed=0):
     cell.arm([provoke], [])
-    cell.reset(plan)
+    cell.reset(plan, seed=seed)   # the run does not depend on the tests before it
     journal = Journal(tmp_path / "journal.db")
 
     def before_node(node, attempt):
