@@ -883,9 +883,14 @@ class _Walker:
         self._slots(node, f"template '{name}'")
         # Only a definition CLIPS surely accepts, of a name not yet read as an
         # ordered fact or pattern (that makes CLIPS refuse it), is a template.
+        # The name is checked against every module's use: the text's first
+        # stretch ("") may well be MAIN.
         if (not self.module.startswith("?") or "::" not in node.items[1].text) \
-                and (self.module, name) not in self.used and _sound_template(node):
+                and all(b != name for _, b in self.used) and _sound_template(node):
             self.local[(self.module, name)] = _template_slot_names(node)
+        else:
+            # a redefinition CLIPS refuses has taken the old definition away too
+            self.local.pop((self.module, name), None)
 
     def c_defclass(self, node: SList, name: str) -> None:
         self._slots(node, f"class '{name}'")

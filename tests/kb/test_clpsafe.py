@@ -348,3 +348,14 @@ def test_templates_present_in_a_loaded_engine_make_slots():
 ])
 def test_what_engineers_write_passes(text):
     assert check_clp(text, "e.clp") == []
+
+
+@pytest.mark.parametrize("text", [
+    # a redefinition CLIPS refuses takes the first definition with it
+    "(deftemplate job (slot remove))\n(deftemplate job (slot remove) (slot remove))\n"
+    "(deffacts d (job (remove \"f\")))",
+    # an ordered 'job' read first (the first stretch of a file may be MAIN)
+    "(deffacts pre (job a b))\n(deftemplate MAIN::job (slot remove))\n(deffacts d (job (remove \"f\")))",
+])
+def test_a_template_clips_may_not_hold_is_no_template(text):
+    assert _found(text) == [(3, "KB401", "remove")]
