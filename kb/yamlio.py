@@ -320,10 +320,24 @@ def load_yaml(path: str | os.PathLike, *, code_prefix: str = "KB1", error: type[
             raise error("not a regular file", path=str(p), code=code_prefix + SYNTAX)
         text = p.read_text(encoding="utf-8")
     except UnicodeDecodeError as exc:
-        raise error(f"not UTF-8 text: {exc.reason}", path=str(p), code=code_prefix + SYNTAX) from None
+        raise error(f"not UTF-8 text: {exc.reason}", path=str(p), line=_bad_byte_line(p),
+                    code=code_prefix + SYNTAX) from None
     except OSError as exc:
         raise error(f"cannot read file: {exc.strerror or exc}", path=str(p), code=code_prefix + SYNTAX) from None
     return parse_yaml(text, p, code_prefix=code_prefix, error=error)
+
+
+def _bad_byte_line(p: Path) -> int | None:
+    """The line of the first byte of ``p`` that is no UTF-8 (the text decoder's
+    offset is within a buffer, so the whole file is decoded again)."""
+    try:
+        data = p.read_bytes()
+        data.decode("utf-8")
+    except UnicodeDecodeError as exc:
+        return data.count(b"\n", 0, exc.start) + 1
+    except OSError:
+        return None
+    return None
 
 
 _TYPE_NAMES = {"mapping": "a mapping", "sequence": "a list", "scalar": "a single value"}

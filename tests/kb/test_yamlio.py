@@ -64,9 +64,10 @@ def test_unreadable_and_non_utf8_files(tmp_path):
         load_yaml(tmp_path / "missing.yaml")
     assert info.value.code == "KB100" and "cannot read" in str(info.value)
     bad = tmp_path / "latin1.yaml"
-    bad.write_bytes(b"a: \xe9t\xe9\n")
-    with pytest.raises(KBError, match="not UTF-8"):
+    bad.write_bytes(b"a: 1\n" * 5000 + b"b: \xe9t\xe9\n")   # past the decoder's first buffer
+    with pytest.raises(KBError, match="not UTF-8") as info:
         load_yaml(bad)
+    assert info.value.diagnostics[0].line == 5001
 
 
 def test_empty_document_is_null():

@@ -1,3 +1,3 @@
-# expect: KB100 -
+# expect: KB100 3
 nodes:
   collision: {description: "café"}
