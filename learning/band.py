@@ -73,6 +73,9 @@ class NominalBand:
         self.n_runs = int(n_runs)
         self.low = self.mean - self.k * self.std
         self.high = self.mean + self.k * self.std
+        # The per-sample check compares a handful of floats: plain Python on
+        # rows of (low, high) pairs does it in a fraction of numpy's call cost.
+        self._rows = [list(zip(lo, hi)) for lo, hi in zip(self.low.tolist(), self.high.tolist())]
 
     @classmethod
     def fit(cls, traces, k: float = DEFAULT_K, min_std: float = DEFAULT_MIN_STD,
@@ -93,7 +96,18 @@ class NominalBand:
 
         "Worst" is the largest excursion in standard deviations.
         """
-        s = np.asarray(sample, dtype=np.float64).reshape(-1)
+        if type(sample) is np.ndarray and sample.ndim == 1:
+            values = sample.tolist()
+        else:
+            values = np.asarray(sample, dtype=np.float64).reshape(-1).tolist()
+        row = self._rows[i]
+        if len(values) == len(row):
+            for v, (lo_v, hi_v) in zip(values, row):
+                if v < lo_v or v > hi_v:
+                    break
+            else:
+                return None           # inside the band (a NaN compares inside, as below)
+        s = np.asarray(values, dtype=np.float64)
         lo, hi = self.low[i], self.high[i]
         over = np.where(s > hi, s - hi, np.where(s < lo, s - lo, 0.0))
         if not np.any(over):
