@@ -58,6 +58,27 @@ def test_band_reports_channel_sample_and_amount():
     assert band.check_sample(3, quiet[3]) is None
 
 
+def test_check_sample_agrees_with_the_whole_trace_check_sample_by_sample():
+    # The per-sample check (the one run on every sample of a guarded move) and
+    # the trace check must see the same breaches: none, or the worst one in std.
+    rng = np.random.default_rng(11)
+    band = NominalBand.fit(rng.normal(0.0, 1.0, size=(20, 40, 6)), k=2.0)
+    for _ in range(30):
+        trace = rng.normal(0.0, 1.6, size=(40, 6))
+        trace[rng.integers(0, 40), rng.integers(0, 6)] = np.nan      # a NaN compares inside
+        by_sample: dict[int, list] = {}
+        for br in band.check(trace):
+            by_sample.setdefault(br.sample, []).append(br)
+        for i in range(40):
+            for sample in (trace[i], list(trace[i]), trace[i:i + 1]):    # array, list, (1, 6)
+                got = band.check_sample(i, sample)
+                if i not in by_sample:
+                    assert got is None
+                else:
+                    worst = max(by_sample[i], key=lambda b: abs(b.amount) / band.std[i][band.channels.index(b.channel)])
+                    assert got == worst
+
+
 def test_constant_nominal_channel_gets_a_floor_not_a_zero_width_band():
     nominal = np.zeros((10, 15, 6))
     nominal[:, :, 2] = 60.0 + np.random.default_rng(0).normal(0, 2, size=(10, 15))
