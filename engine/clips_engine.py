@@ -52,6 +52,7 @@ from __future__ import annotations
 
 import logging
 import re
+import tempfile
 from collections import deque
 from pathlib import Path
 from typing import Any, Callable, Iterable, Sequence
@@ -578,17 +579,25 @@ class Engine:
             env.define_function(self._wrap(name, fn), name)
         by_file: dict[str, list[str]] = {}
         seen: set[str] = set()
-        for path, _ in texts:
-            cap.errors.clear()
-            try:
-                env.load(str(path))
-                names = [r.name for r in env.rules()]
-                by_file[str(path)] = [n for n in names if n not in seen]
-                seen.update(names)
-            except clips.CLIPSError as exc:
-                found = clips_diagnostics("".join(cap.errors), str(path)) or [
-                    Diagnostic(str(path), None, "KB300", str(exc) or "CLIPS could not load the file")]
-                diags.extend(found)
+        # CLIPS loads the very text that was checked, from a private copy: the
+        # file itself may change between the check and the load. Its messages
+        # name the copy; they are given the file's own path back.
+        with tempfile.TemporaryDirectory(prefix="cellsup-load-") as tmp:
+            for number, (path, text) in enumerate(texts):
+                copy = Path(tmp) / f"{number}.clp"
+                copy.write_text(text, encoding="utf-8")
+                cap.errors.clear()
+                try:
+                    env.load(str(copy))
+                    names = [r.name for r in env.rules()]
+                    by_file[str(path)] = [n for n in names if n not in seen]
+                    seen.update(names)
+                except clips.CLIPSError as exc:
+                    said = "".join(cap.errors).replace(str(copy), str(path))
+                    found = clips_diagnostics(said, str(path)) or [
+                        Diagnostic(str(path), None, "KB300",
+                                   str(exc).replace(str(copy), str(path)) or "CLIPS could not load the file")]
+                    diags.extend(found)
         if diags:
             raise ClipsError(diagnostics=diags)
         cap.errors.clear()
@@ -631,8 +640,9 @@ class Engine:
 
         own = {f.name for f in self._env.functions()} | {g.name for g in self._env.generics()}
         templates = {t.name: {sl.name for sl in t.slots} for t in self._env.templates() if not t.implied}
+        # the loaded templates exist before this text is read: their slots are slots
         return check_clp(text, path, allowed=frozenset(self._functions) | frozenset(extra),
-                         deffunctions=frozenset(own), templates=templates)
+                         deffunctions=frozenset(own), templates=templates, present=frozenset(templates))
 
     def _assert_kb_facts(self, env: clips.Environment, kb) -> None:
         try:
@@ -769,8 +779,17 @@ class Engine:
         env, writer, cache, put = self._env, self._writer, self._slot_modes, self._assert_into
         return [put(env, writer, cache, t, s) for t, s in facts]
 
-    def assert_string(self, text: str) -> int:
-        """Assert a fact written in CLIPS syntax, e.g. ``(open door)``."""
+    def assert_string(self, text: str, *, trust: bool | None = None) -> int:
+        """Assert a fact written in CLIPS syntax, e.g. ``(open door)``.
+
+        CLIPS calls the functions nested in the text (``(x (remove "f"))``
+        deletes a file), so unless trusted the text is safety-checked as a
+        fact first (ClipsError with the diagnostics)."""
+        trust = self.trust if trust is None else trust
+        if not trust:
+            diags = self.check_text(f"(deffacts cellsup-assert-string {text})", "<assert_string>")
+            if diags:
+                raise ClipsError(diagnostics=diags)
         fact = self._env.assert_string(text)
         index = fact.index
         if self._recorder is not None:

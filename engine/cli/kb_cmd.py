@@ -190,7 +190,7 @@ def check(paths: list[Path], *, trust: bool = False) -> tuple[list[Diagnostic], 
             stats["rules"] += len(engine.rules())
     seen, unique = set(), []
     for d in diags:
-        key = (os.path.normpath(d.path), d.line, d.code)
+        key = (os.path.normpath(d.path), d.line, d.code, d.message)
         if key not in seen:
             seen.add(key)
             unique.append(d)

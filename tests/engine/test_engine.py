@@ -464,3 +464,34 @@ def test_a_dropped_engine_and_its_environment_are_freed(tmp_path):
     del eng
     gc.collect()
     assert engine_ref() is None      # and with it the environment (clipspy destroys it in __del__)
+
+
+def test_assert_string_is_checked_unless_trusted(tmp_path):
+    # CLIPS calls the functions nested in an asserted fact's text.
+    victim = tmp_path / "victim.txt"
+    victim.write_text("keep me")
+    eng = Engine(record=True)
+    with pytest.raises(ClipsError) as info:
+        eng.assert_string(f'(note (remove "{victim}"))')
+    assert info.value.diagnostics[0].code == "KB401" and "remove" in str(info.value)
+    assert victim.exists() and eng.facts() == []
+    eng.assert_string("(scratch a b c)")
+    assert eng.facts()[-1]["implied"] == ["a", "b", "c"]
+
+
+def test_a_loaded_template_slot_named_like_a_refused_function_can_be_built_on(tmp_path):
+    eng = Engine(record=True)
+    eng.load_rules([write(tmp_path / "t.clp", "(deftemplate door (slot open))\n")])
+    eng.build("(defrule shut (door (open yes)) => (assert (door (open no))))")
+    eng.assert_fact("door", open="yes")
+    eng.run()
+    assert sorted(f["open"] for f in eng.facts("door")) == ["no", "yes"]
+
+
+def test_clips_load_errors_name_the_file_not_the_private_copy(tmp_path):
+    bad = write(tmp_path / "bad.clp", TEMPLATES + "\n(defrule broken (sensor (name ?n)) => (assert (x ?n))\n")
+    eng = Engine(record=True)
+    with pytest.raises(ClipsError) as info:
+        eng.load_rules([bad])
+    assert {d.path for d in info.value.diagnostics} == {str(bad)}
+    assert "cellsup-load-" not in str(info.value)
