@@ -159,7 +159,10 @@ def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(prog="python -m bench", description=__doc__)
     ap.add_argument("names", nargs="*", help="benchmarks to run (default: all), e.g. learning cell")
     ap.add_argument("--quick", action="store_true", help="small sizes: a smoke run of a few seconds each")
-    ap.add_argument("--out", default=str(HERE / "results.json"), help="where to write the JSON results")
+    ap.add_argument("--out", default=None,
+                    help="where to write the JSON results (default: bench/results.json for a full run, "
+                         "bench/results-partial.json when benchmarks are named or --quick is given, so that "
+                         "a partial run does not replace the recorded full one)")
     ap.add_argument("--repeat", type=int, default=None, metavar="N",
                     help="runs of each module; each figure is the median run (default: the module's REPEAT, else 3)")
     ap.add_argument("--list", action="store_true", help="list the benchmarks and exit")
@@ -198,8 +201,9 @@ def main(argv: list[str] | None = None) -> int:
     result = {"machine": machine, "quick": args.quick, "repeat": args.repeat,
               "command": " ".join(["python -m bench", *(argv if argv is not None else sys.argv[1:])]),
               "rows": rows}
-    Path(args.out).write_text(json.dumps(result, indent=2, default=str) + "\n", encoding="utf-8")
-    print(f"\nwrote {args.out}", file=sys.stderr)
+    out = args.out or str(HERE / ("results-partial.json" if args.names or args.quick else "results.json"))
+    Path(out).write_text(json.dumps(result, indent=2, default=str) + "\n", encoding="utf-8")
+    print(f"\nwrote {out}", file=sys.stderr)
     return 1 if failures else 0
 
 
