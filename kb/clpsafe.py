@@ -715,6 +715,13 @@ class _Walker:
                     f"unsafe call to 'format' in {ctx}: directive '{m.group()}' can overflow CLIPS's "
                     f"format buffer and crash the supervisor (use widths and precisions up to 99, "
                     f"and %e or %g instead of %f)"))
+            elif conv == "c":
+                # (format nil "%c" 255) makes a string that is not UTF-8: every
+                # later read of it (output, facts) fails in Python
+                self.diags.append(Diagnostic(
+                    self.path, control.line, "KB401",
+                    f"unsafe call to 'format' in {ctx}: directive '{m.group()}' writes a raw byte, "
+                    f"which can make text that is not UTF-8 (write the character itself instead)"))
 
     def slot_values(self, spec, ctx: str) -> None:
         """``(slot-name value...)``: the name is data, the values are expressions."""

@@ -173,6 +173,7 @@ def test_assert_string_is_checked_as_the_fact_it_reads():
 @pytest.mark.parametrize("control, refused", [
     ('"force %g N, %d samples, %s%n"', False), ('"%-99.99e|%99d|%%f"', False),
     ('"%100d"', True), ('"%.240g"', True), ('"%f"', True), ('"%8.3f"', True), ("?fmt", True),
+    ('"%c"', True),
 ])
 def test_format_fields_that_overflow_clips_are_refused(control, refused):
     diags = check_clp(f"(defrule r => (printout t (format nil {control} 1.5 2 x) crlf))", "f.clp")
@@ -187,6 +188,14 @@ def test_format_overflow_really_crashes_clips(tmp_path):
     res = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=60)
     assert res.returncode != 0
     assert check_clp('(defglobal ?*t* = (format nil "%400d" 1))', "f.clp")[0].code == "KB401"
+
+
+def test_format_c_makes_text_python_cannot_read(tmp_path):
+    """Why %c is refused: (format nil "%c" 255) gives a string that is not UTF-8."""
+    import clips
+    env = clips.Environment()
+    with pytest.raises(UnicodeDecodeError):
+        str(env.eval('(format nil "%c" 255)'))
 
 
 def test_registered_functions_and_deffunctions_of_other_files():
