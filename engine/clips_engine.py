@@ -738,10 +738,13 @@ class Engine:
             cache[template] = modes
         return modes
 
-    def _assert_into(self, env, writer: _Writer, cache: dict, template: str, slots: dict) -> int:
+    def _assert_into(self, env, writer: _Writer, cache: dict, template: str, slots: dict,
+                     set_template: bool = True) -> int:
         modes = self._modes(env, cache, template)
         builder = environment_builder(env._env, "fact")
-        if lib.FBSetDeftemplate(builder, template.encode()) != lib.FBE_NO_ERROR:
+        # A fact builder keeps its template after FBAssert: a batch of facts of
+        # one template sets it once (set_template=False for the next ones).
+        if set_template and lib.FBSetDeftemplate(builder, template.encode()) != lib.FBE_NO_ERROR:
             raise LookupError(f"template '{template}' not found")
         for slot, value in slots.items():
             mode = modes.get(slot)
@@ -777,7 +780,11 @@ class Engine:
     def assert_facts(self, facts: Iterable[tuple[str, dict]]) -> list[int]:
         """Assert many ``(template, slots)`` facts; returns their indices."""
         env, writer, cache, put = self._env, self._writer, self._slot_modes, self._assert_into
-        return [put(env, writer, cache, t, s) for t, s in facts]
+        out, last = [], None
+        for t, s in facts:
+            out.append(put(env, writer, cache, t, s, t != last))
+            last = t
+        return out
 
     def assert_string(self, text: str, *, trust: bool | None = None) -> int:
         """Assert a fact written in CLIPS syntax, e.g. ``(open door)``.
