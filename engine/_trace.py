@@ -331,6 +331,8 @@ class Recorder:
         e = env._env
         whole = self.halt_possible
         fired = 0
+        if limit is not None and limit < 0:      # CLIPS's (run -1): no limit
+            limit = None
         with Destinations(e, RUN_BUFFER if whole else STEP_BUFFER) as dest:
             if whole:
                 for index in list(self.ptrs):

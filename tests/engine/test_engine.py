@@ -303,7 +303,8 @@ def test_run_limit_and_callback_stop_with_records(eng):
     for k in range(5):
         eng.assert_fact("sensor", name=f"s{k}", value=k)
     assert eng.run(2) == 2 and len(eng.firings) == 2 and len(calls) == 2
-    assert eng.run() == 3 and len(eng.firings) == 5
+    assert eng.run(0) == 0 and len(calls) == 2
+    assert eng.run(-1) == 3 and len(eng.firings) == 5       # CLIPS's (run -1): all
     assert sorted(f.matched[0]["name"] for f in eng.firings) == [f"s{k}" for k in range(5)]
 
 
