@@ -46,6 +46,7 @@ __all__ = [
     "Dataset",
     "detect_format",
     "load_dataset",
+    "read_source",
     "read_paper",
     "read_uci",
     "write_paper",
@@ -165,13 +166,31 @@ class Dataset:
 
 # ---------------------------------------------------------------- readers
 
-def _read_lines(path: Path) -> list[str]:
+_SQLITE_MAGIC = b"SQLite format 3\x00"
+
+
+def _read_bytes(path: Path) -> bytes:
+    # One read of the whole source: DATA may be a pipe (``<(zcat lp1.data.gz)``),
+    # which cannot be opened a second time to look at its start.
     try:
-        return Path(path).read_text(encoding="utf-8").splitlines()
+        with open(path, "rb") as fh:
+            return fh.read()
     except FileNotFoundError:
         raise DataError("no such file", path=str(path), code="LD101") from None
-    except (OSError, UnicodeDecodeError) as exc:
+    except OSError as exc:
+        raise DataError(f"cannot read: {exc.strerror or exc}", path=str(path), code="LD101") from None
+
+
+def _decode(data: bytes, path: Path) -> list[str]:
+    try:
+        text = data.decode("utf-8")
+    except UnicodeDecodeError as exc:
         raise DataError(f"cannot read: {exc}", path=str(path), code="LD101") from None
+    return text.splitlines()
+
+
+def _read_lines(path: Path) -> list[str]:
+    return _decode(_read_bytes(path), path)
 
 
 def _number(token: str) -> float:
@@ -189,8 +208,10 @@ def read_uci(path: str | Path, n_samples: int | None = 15, operation: str | None
     Raises :class:`DataError` LD101–LD105.
     """
     path = Path(path)
-    where = str(path)
-    lines = _read_lines(path)
+    return _parse_uci(_read_lines(path), str(path), n_samples, operation)
+
+
+def _parse_uci(lines: list[str], where: str, n_samples: int | None, operation: str | None) -> Dataset:
     labels: list[str] = []
     traces: list[list[list[float]]] = []
     current: list[list[float]] | None = None
@@ -261,8 +282,10 @@ def read_paper(path: str | Path, operation: str | None = None) -> Dataset:
     Raises :class:`DataError` LD101, LD105–LD108.
     """
     path = Path(path)
-    where = str(path)
-    lines = _read_lines(path)
+    return _parse_paper(_read_lines(path), str(path), operation)
+
+
+def _parse_paper(lines: list[str], where: str, operation: str | None) -> Dataset:
     names: list[str] | None = None
     attr_order: list[str] = []
     examples: list[tuple[dict[str, str], list[float], int]] = []
@@ -333,26 +356,55 @@ def read_paper(path: str | Path, operation: str | None = None) -> Dataset:
                    feats, names or [f"f{i + 1}" for i in range(width)])
 
 
-def detect_format(path: str | Path) -> str:
-    """``'uci'``, ``'paper'`` or ``'store'`` for a data file, by suffix then content."""
-    path = Path(path)
-    if path.suffix == ".db":
-        return "store"
-    try:
-        with open(path, "rb") as fh:
-            head = fh.read(4096)
-    except OSError:
-        raise DataError("no such file" if not path.exists() else "cannot read", path=str(path), code="LD101") from None
-    if head.startswith(b"SQLite format 3\x00"):
-        return "store"
-    if path.suffix == ".data":
-        return "uci"
-    for raw in head.decode("utf-8", "replace").splitlines():
+def _format_of_text(lines: list[str], path: Path) -> str:
+    # The content decides; the suffix only when there is no content to go by.
+    for raw in lines:
         text = raw.strip()
         if not text or text[0] in "#;":
             continue
         return "paper" if "=" in text else "uci"
+    if path.suffix == ".data":
+        return "uci"  # an empty .data file: the UCI reader says it holds no example
     raise DataError("cannot tell the format of an empty file; use --format", path=str(path), code="LD109")
+
+
+def read_source(path: str | Path, format: str | None = None,
+                operation: str | None = None) -> tuple[str, Dataset | None]:
+    """``(format, dataset)`` of a data source, reading it only once.
+
+    ``format`` None detects it: a ``.db`` suffix or an SQLite header is a
+    store, otherwise the first line that is neither blank nor a comment
+    decides (``attribute = value``: paper, else UCI). For a store the dataset
+    is None (open it with :class:`~learning.store.ExampleStore`). A pipe or
+    FIFO works as well as a file, since it is read once.
+    """
+    path = Path(path)
+    if format not in (None, "uci", "paper", "store"):
+        raise DataError(f"unknown format {format!r} (uci, paper, store)", path=str(path), code="LD109")
+    if format == "store" or (format is None and path.suffix == ".db"):
+        return "store", None
+    data = _read_bytes(path)
+    if format is None and data.startswith(_SQLITE_MAGIC):
+        return "store", None
+    lines = _decode(data, path)
+    fmt = format or _format_of_text(lines, path)
+    if fmt == "uci":
+        return fmt, _parse_uci(lines, str(path), 15, operation)
+    return fmt, _parse_paper(lines, str(path), operation)
+
+
+def detect_format(path: str | Path) -> str:
+    """``'uci'``, ``'paper'`` or ``'store'`` for a data file (see :func:`read_source`).
+
+    It reads the file; for a pipe use :func:`read_source`, which reads it once.
+    """
+    path = Path(path)
+    if path.suffix == ".db":
+        return "store"
+    data = _read_bytes(path)
+    if data.startswith(_SQLITE_MAGIC):
+        return "store"
+    return _format_of_text(_decode(data, path), path)
 
 
 def load_dataset(path: str | Path, format: str | None = None, operation: str | None = None) -> Dataset:
@@ -360,19 +412,16 @@ def load_dataset(path: str | Path, format: str | None = None, operation: str | N
 
     For a store, ``operation`` selects the examples of one operation.
     """
-    fmt = format or detect_format(path)
-    if fmt == "uci":
-        return read_uci(path, operation=operation)
-    if fmt == "paper":
-        return read_paper(path, operation=operation)
-    if fmt == "store":
-        from learning.store import ExampleStore
+    fmt, ds = read_source(path, format, operation)
+    if ds is not None:
+        return ds
+    from learning.store import ExampleStore
 
-        if not Path(path).is_file():
-            raise DataError("no such file", path=str(path), code="LD101")
-        with ExampleStore(path, create=False) as store:
-            return store.dataset(operation)
-    raise DataError(f"unknown format {fmt!r} (uci, paper, store)", path=str(path), code="LD109")
+    if not Path(path).is_file():
+        raise DataError("no such file" if not Path(path).exists() else "not a regular file (an example store "
+                        "is an SQLite file)", path=str(path), code="LD101")
+    with ExampleStore(path, create=False) as store:
+        return store.dataset(operation)
 
 
 # ---------------------------------------------------------------- writers

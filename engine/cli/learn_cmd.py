@@ -250,10 +250,10 @@ def run_evaluate(args) -> int:
 # ------------------------------------------------------------------ dataset
 
 def run_info(args) -> int:
-    from learning.data import detect_format, load_dataset
+    from learning.data import read_source
     from learning.store import ExampleStore
 
-    fmt = args.format or detect_format(args.data)
+    fmt, ds = read_source(args.data, args.format)  # once: DATA may be a pipe
     if fmt == "store":
         if not Path(args.data).is_file():
             from learning.errors import DataError
@@ -262,7 +262,6 @@ def run_info(args) -> int:
         with ExampleStore(args.data, create=False) as store:
             info = store.info()
     else:
-        ds = load_dataset(args.data, format=fmt)
         info = {"path": args.data, "format": fmt, "schema_version": None, "n_examples": len(ds),
                 "operations": {ds.operation or "-": len(ds)}, "classes": {ds.operation or "-": ds.class_counts()}}
     if args.json:
@@ -278,17 +277,12 @@ def run_info(args) -> int:
 
 
 def run_import(args) -> int:
-    from learning.data import load_dataset
+    from learning.data import read_source
     from learning.store import Example, ExampleStore
 
-    fmt = args.format
-    if fmt is None:
-        from learning.data import detect_format
-
-        fmt = detect_format(args.source)
-        if fmt == "store":
-            raise InputError("the source is already an example store", path=args.source, code="LD109")
-    ds = load_dataset(args.source, format=fmt)
+    fmt, ds = read_source(args.source, args.format)  # once: the source may be a pipe
+    if ds is None:
+        raise InputError("the source is already an example store", path=args.source, code="LD109")
     spec = _spec(args)
     if spec is not None:
         ds = ds.with_label_map(spec.label_map)

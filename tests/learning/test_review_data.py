@@ -1,0 +1,68 @@
+"""Review of the data readers and writers: inputs a user really passes (a pipe,
+a file saved with a BOM, a paper file named ``.data``) and files the writers
+produce, each as it reaches ``cellsup`` or the public functions."""
+from __future__ import annotations
+
+import os
+import shutil
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+
+from learning.data import Dataset, detect_format, load_dataset, read_paper, read_uci, write_paper, write_uci
+from learning.errors import DataError
+
+ENV = dict(os.environ, PYTHONDONTWRITEBYTECODE="1")
+
+
+def _uci_text(n=2, T=15):
+    rng = np.random.default_rng(n)
+    out = []
+    for i in range(n):
+        out.append("normal" if i % 2 else "collision")
+        out += ["\t" + "\t".join(str(v) for v in row) for row in rng.integers(-400, 400, size=(T, 6))]
+        out += ["", ""]
+    return "\n".join(out)
+
+
+@pytest.mark.skipif(shutil.which("bash") is None, reason="needs bash for process substitution")
+def test_data_from_a_pipe_is_read_once_and_whole(tmp_path):
+    """``cellsup dataset info <(zcat lp1.data.gz)``: the detector must not eat the
+    start of a pipe that the reader then reads without it."""
+    src = tmp_path / "big.data"
+    src.write_text(_uci_text(40))  # well over the 4 KiB the detector used to read
+    cmd = f'"{sys.executable}" -m engine dataset info --json <(cat "{src}")'
+    r = subprocess.run(["bash", "-c", cmd], capture_output=True, text=True, timeout=60, env=ENV)
+    assert r.returncode == 0, r.stderr
+    assert '"n_examples": 40' in r.stdout
+
+
+PAPER = "behavior = failure\nfailure_type = collision\n1 2 3 4.\n\nbehavior = normal\n5 6 7 8.\n"
+
+
+def test_a_paper_file_named_dot_data_is_read_as_paper(tmp_path):
+    """The content decides the format, not the suffix: a paper file saved as ``.data``."""
+    p = tmp_path / "examples.data"
+    p.write_text(PAPER)
+    assert detect_format(p) == "paper"
+    ds = load_dataset(p)
+    assert ds.labels == ["failure/collision", "normal"] and ds.features.shape == (2, 4)
+    # and a UCI file with another suffix is read as UCI; --format still overrides
+    q = tmp_path / "lp.txt"
+    q.write_text(_uci_text(2))
+    assert detect_format(q) == "uci" and len(load_dataset(q)) == 2
+    with pytest.raises(DataError) as e:
+        load_dataset(p, format="uci")
+    assert (e.value.code, e.value.line) == ("LD102", 1)
+
+
+def test_a_long_comment_header_does_not_hide_the_format(tmp_path):
+    """A ``# features:`` line longer than the first 4 KiB is not an 'empty file'."""
+    p = tmp_path / "ex.txt"
+    names = [f"mean_feature_number_{i}_of_a_long_list" for i in range(200)]
+    p.write_text("# features: " + " ".join(names) + "\n" + PAPER.replace("1 2 3 4.", " ".join(["1"] * 199) + " 4.")
+                 .replace("5 6 7 8.", " ".join(["2"] * 199) + " 8."))
+    assert detect_format(p) == "paper"
+    assert load_dataset(p).feature_names == names
