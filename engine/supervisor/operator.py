@@ -57,7 +57,7 @@ from kb.errors import Diagnostic, InputError
 from kb.yamlio import scalar_value as _s
 
 __all__ = ["OperatorQuestion", "OperatorAnswer", "Operator", "ScriptedOperator", "InteractiveOperator",
-           "AbsentOperator", "OperatorAnswersError", "operator_from_arg"]
+           "AbsentOperator", "OperatorAnswersError", "operator_from_arg", "QUESTION_KINDS"]
 
 log = logging.getLogger(__name__)
 
@@ -65,9 +65,13 @@ log = logging.getLogger(__name__)
 class OperatorAnswersError(InputError):
     """An operator answers file is malformed or names what the KB does not know (OP1xx).
 
-    OP100 YAML syntax / unreadable; OP101 structure; OP102 unknown key; OP103 wrong type;
-    OP110 unknown taxonomy node; OP111 classification levels are not a path down
-    the taxonomy; OP112 unknown recovery strategy; OP113 unknown explanation node.
+    OP100 YAML syntax / unreadable; OP101 structure (an answer gives nothing, or
+    declines and answers at once); OP102 unknown key; OP103 wrong type; OP104 a key
+    given twice in one mapping; OP110 unknown taxonomy node; OP111 classification
+    levels are not a path down the taxonomy; OP112 unknown recovery strategy; OP113
+    unknown explanation node; OP114 ``when`` names an operation the KB does not have
+    or a question kind that does not exist; OP115 ``attributes`` names a classification
+    attribute or value the operation's domain does not have.
     """
 
 
@@ -127,6 +131,43 @@ class AbsentOperator:
 
 _ENTRY_KEYS = {"when", "classification", "attributes", "explanation", "recovery", "decline", "confirm"}
 _WHEN_KEYS = {"node", "operation", "question", "kind"}
+#: The kinds of question the supervisor asks (``OperatorQuestion.kind``).
+QUESTION_KINDS = ("classify", "clear", "escalation")
+
+
+def _name(v: yaml.Node) -> str | None:
+    """A scalar that can be a name (node, operation, strategy ...): text or a number, not a container."""
+    x = _s(v)
+    return None if x is None or isinstance(x, bool) or not isinstance(v, yaml.ScalarNode) else str(x)
+
+
+def _duplicates(node: yaml.MappingNode) -> list[yaml.Node]:
+    """The key nodes of ``node`` whose key was already given (PyYAML keeps the last silently)."""
+    seen: set = set()
+    out = []
+    for k, _ in node.value:
+        key = _s(k)
+        try:
+            if key in seen:
+                out.append(k)
+            seen.add(key)
+        except TypeError:  # an unhashable key: reported as an unknown key
+            pass
+    return out
+
+
+def _domain_values(kb: Any, operation: str | None) -> dict[str, set[str]] | None:
+    """Attribute → allowed values for answers about ``operation`` (every domain's when unknown)."""
+    domains = getattr(kb, "domains", None)
+    if not domains:
+        return None
+    spec = kb.domain_for(operation) if operation else None
+    specs = [spec] if spec is not None else list(domains.values())
+    out: dict[str, set[str]] = {}
+    for d in specs:
+        for a, vals in d.attributes.items():
+            out.setdefault(a, set()).update(vals)
+    return out
 
 
 @dataclass
@@ -181,12 +222,16 @@ class ScriptedOperator:
                                        line=seq.start_mark.line + 1, code="OP101")
         taxonomy = getattr(kb, "taxonomy", None)
         strategies = getattr(kb, "strategies", None) or {}
+        operators = getattr(kb, "operators", None) or {}
         for item in seq.value:
             if not isinstance(item, yaml.MappingNode):
                 err(item, "OP101", "each answer is a mapping (classification, explanation, recovery ...)")
                 continue
             ans = OperatorAnswer(line=item.start_mark.line + 1)
             when: dict[str, Any] = {}
+            attributes: list[tuple[yaml.Node, str, str]] = []   # checked once 'when' is known
+            for k in _duplicates(item):
+                err(k, "OP104", f"key {_s(k)!r} given twice in one answer")
             for k, v in item.value:
                 key = _s(k)
                 if key not in _ENTRY_KEYS:
@@ -195,14 +240,36 @@ class ScriptedOperator:
                     if not isinstance(v, yaml.MappingNode):
                         err(v, "OP103", "'when' is a mapping (node, operation, question, kind)")
                         continue
+                    for wk in _duplicates(v):
+                        err(wk, "OP104", f"'when': key {_s(wk)!r} given twice")
                     for wk, wv in v.value:
-                        if _s(wk) not in _WHEN_KEYS:
-                            err(wk, "OP102", f"'when': unknown key {_s(wk)!r} (allowed: {', '.join(sorted(_WHEN_KEYS))})")
+                        wkey = _s(wk)
+                        if wkey not in _WHEN_KEYS:
+                            err(wk, "OP102", f"'when': unknown key {wkey!r} (allowed: {', '.join(sorted(_WHEN_KEYS))})")
+                        elif wkey == "question":
+                            # A question number that is not a positive integer would never match
+                            # (or stop the run with a ValueError at the first question).
+                            n = _s(wv)
+                            if not isinstance(wv, yaml.ScalarNode) or isinstance(n, bool) \
+                                    or not isinstance(n, int) or n < 1:
+                                err(wv, "OP103", f"'when: question' is the question's number, 1 or more "
+                                                 f"(got {wv.value if isinstance(wv, yaml.ScalarNode) else 'a list'!r})")
+                            else:
+                                when["question"] = n
                         else:
-                            when[_s(wk)] = _s(wv)
+                            name = _name(wv)
+                            if name is None:
+                                err(wv, "OP103", f"'when: {wkey}' is a name")
+                            elif wkey == "kind" and name not in QUESTION_KINDS:
+                                err(wv, "OP114", f"'when: kind' {name!r} is no question kind "
+                                                 f"(kinds: {', '.join(QUESTION_KINDS)})")
+                            elif wkey == "operation" and operators and name not in operators:
+                                err(wv, "OP114", f"'when: operation' {name!r} is not an operator of the KB")
+                            else:
+                                when[wkey] = name
                 elif key == "classification":
-                    vals = [_s(x) for x in v.value] if isinstance(v, yaml.SequenceNode) else \
-                        ([_s(v)] if isinstance(_s(v), str) else None)
+                    vals = [_name(x) for x in v.value] if isinstance(v, yaml.SequenceNode) else \
+                        ([_name(v)] if _name(v) is not None else None)
                     if not vals or not all(isinstance(x, str) for x in vals):
                         err(v, "OP103", "'classification' is a list of taxonomy nodes, family first")
                         continue
@@ -222,18 +289,31 @@ class ScriptedOperator:
                     if not isinstance(v, yaml.MappingNode):
                         err(v, "OP103", "'attributes' maps classification attributes to values")
                         continue
-                    ans.attributes = {str(_s(a)): str(_s(b)) for a, b in v.value}
+                    for ak in _duplicates(v):
+                        err(ak, "OP104", f"attribute {_s(ak)!r} given twice")
+                    for ak, av in v.value:
+                        an, vn = _name(ak), _name(av)
+                        if an is None or vn is None:
+                            err(av if an is not None else ak, "OP103",
+                                "'attributes' maps an attribute name to one value (behavior: failure)")
+                            continue
+                        attributes.append((av, an, vn))
+                        ans.attributes[an] = vn
                 elif key == "explanation":
-                    name = _s(v)
-                    if taxonomy is not None and name not in taxonomy:
+                    name = _name(v)
+                    if name is None:
+                        err(v, "OP103", "'explanation' is the taxonomy node of the root cause")
+                    elif taxonomy is not None and name not in taxonomy:
                         err(v, "OP113", f"explanation {name!r} is not a taxonomy node")
-                    ans.explanation = str(name)
+                    ans.explanation = name
                 elif key == "recovery":
-                    name = _s(v)
-                    if strategies and name not in strategies:
+                    name = _name(v)
+                    if name is None:
+                        err(v, "OP103", "'recovery' is the name of a recovery strategy")
+                    elif strategies and name not in strategies:
                         err(v, "OP112", f"unknown recovery strategy {name!r} "
                                         f"(the KB has: {', '.join(sorted(strategies))})")
-                    ans.recovery = str(name)
+                    ans.recovery = name
                 elif key in ("decline", "confirm"):
                     if not isinstance(_s(v), bool):
                         err(v, "OP103", f"'{key}' is true or false")
@@ -241,7 +321,24 @@ class ScriptedOperator:
                         ans.declined = bool(_s(v))
                     else:
                         ans.confirmed = bool(_s(v))
-            if not ans.declined and not ans.classification and not ans.recovery and not ans.confirmed:
+            # The attributes become the example's labels: a name or value the domain does not
+            # know would be dropped from the example without a word (or label it wrongly).
+            allowed = _domain_values(kb, when.get("operation"))
+            if allowed is not None:
+                where = f"operation {when['operation']!r}" if kb.domain_for(when.get("operation") or "") \
+                    else "any classification domain"
+                for node_, an, vn in attributes:
+                    if an not in allowed:
+                        err(node_, "OP115", f"attribute {an!r} is not a classification attribute of {where} "
+                                            f"(attributes: {', '.join(sorted(allowed))})")
+                    elif vn not in allowed[an]:
+                        err(node_, "OP115", f"{an}: {vn!r} is not a value of {an} for {where} "
+                                            f"(values: {', '.join(sorted(allowed[an]))})")
+            if ans.declined and (ans.classification or ans.recovery or ans.confirmed or ans.explanation):
+                # Which one did the operator mean? The supervisor would silently drop the answer.
+                err(item, "OP101", "an answer that declines gives no classification, explanation, "
+                                   "recovery or confirm")
+            elif not ans.declined and not ans.classification and not ans.recovery and not ans.confirmed:
                 err(item, "OP101", "an answer gives a classification, a recovery, confirm: true or decline: true")
             entries.append(_Entry(when, ans))
         if diags:
@@ -256,7 +353,7 @@ class ScriptedOperator:
             w = e.when
             if ("node" in w and w["node"] != question.node) \
                     or ("operation" in w and w["operation"] != question.operation) \
-                    or ("question" in w and int(w["question"]) != question.number) \
+                    or ("question" in w and w["question"] != question.number) \
                     or ("kind" in w and w["kind"] != question.kind):
                 continue
             e.used = True

@@ -1,0 +1,108 @@
+"""Review of the operator in the loop: answers files a user gets wrong, and the interactive prompt.
+
+Each case here was a bug: a file that loaded but stopped the run at its first
+question with a ValueError, or whose answer was silently never used, or
+whose attributes were silently dropped from the training example; and a
+prompt whose default could make a classification that is no taxonomy path.
+"""
+from __future__ import annotations
+
+import io
+import subprocess
+import sys
+
+import pytest
+
+from engine.supervisor.operator import (
+    InteractiveOperator, OperatorAnswersError, OperatorQuestion, ScriptedOperator, operator_from_arg,
+)
+from kb.loader import load_kb
+
+
+@pytest.fixture(scope="module")
+def kb():
+    return load_kb()
+
+
+def _q(node="n1", operation="transfer", number=1, kind="classify"):
+    return OperatorQuestion(episode="e1", node=node, operation=operation, number=number, kind=kind)
+
+
+@pytest.mark.parametrize("text, line, code", [
+    # a question number that is not a number stopped the run at the first question (ValueError)
+    ("answers:\n  - when: {question: first}\n    decline: true\n", 2, "OP103"),
+    ("answers:\n  - when: {question: 0}\n    decline: true\n", 2, "OP103"),
+    ("answers:\n  - when: {question: true}\n    decline: true\n", 2, "OP103"),
+    # a misspelt kind or operation, or a list, matched no question: the answer was never used
+    ("answers:\n  - when: {kind: clasify}\n    decline: true\n", 2, "OP114"),
+    ("answers:\n  - when: {operation: aproach-ungrasp}\n    decline: true\n", 2, "OP114"),
+    ("answers:\n  - when: {node: [a, b]}\n    decline: true\n", 2, "OP103"),
+    # attributes become the example's labels: unknown ones were dropped without a word
+    ("answers:\n  - when: {operation: transfer}\n    classification: [collision]\n"
+     "    attributes: {behaviour: failure}\n", 4, "OP115"),
+    ("answers:\n  - when: {operation: transfer}\n    classification: [collision]\n"
+     "    attributes: {failure_type: crash}\n", 4, "OP115"),
+    # collision_type is an approach-ungrasp attribute, not one of transfer's
+    ("answers:\n  - when: {operation: transfer}\n    classification: [collision]\n"
+     "    attributes: {collision_type: front}\n", 4, "OP115"),
+    ("answers:\n  - classification: [collision]\n    attributes: {behavior: [failure]}\n", 3, "OP103"),
+    # a key given twice: YAML keeps the last one silently
+    ("answers:\n  - classification: [collision]\n    classification: [obstruction]\n", 3, "OP104"),
+    # declining and answering at once: the supervisor took "declined" and dropped the rest
+    ("answers:\n  - classification: [collision]\n    decline: true\n", 2, "OP101"),
+    # an empty or list-valued explanation/recovery was reported as the strategy "None"
+    ("answers:\n  - classification: [collision]\n    recovery:\n", 3, "OP103"),
+    ("answers:\n  - classification: [collision]\n    explanation: [misplaced-part]\n", 3, "OP103"),
+])
+def test_bad_answers_are_refused_with_line_and_code(tmp_path, kb, text, line, code):
+    path = tmp_path / "answers.yaml"
+    path.write_text(text)
+    with pytest.raises(OperatorAnswersError) as info:
+        operator_from_arg(str(path), kb)
+    d = info.value.diagnostics[0]
+    assert (d.path, d.line, d.code) == (str(path), line, code), str(info.value)
+
+
+def test_good_answers_still_load_and_match(kb):
+    op = ScriptedOperator.parse("""
+answers:
+  - when: {question: 2, kind: classify, operation: transfer}
+    classification: [collision-in-tool]
+    attributes: {behavior: failure, failure_type: collision, affected_body: tool}
+  - when: {kind: clear}
+    confirm: true
+""", path="a.yaml", kb=kb)
+    assert op.ask(_q(number=1)).declined                      # question 1: no entry for it
+    a = op.ask(_q(number=2))
+    assert a.failure == "collision-in-tool" and a.attributes["affected_body"] == "tool"
+    assert op.ask(_q(kind="clear", number=3)).confirmed
+
+
+def test_shipped_answers_files_are_valid(kb):
+    from pathlib import Path
+
+    from engine.supervisor.demo import DEMO_ANSWERS
+
+    ScriptedOperator.parse(DEMO_ANSWERS, path="demo", kb=kb)
+    ScriptedOperator.load(Path(__file__).resolve().parents[2] / "examples" / "operator-answers.yaml", kb=kb)
+
+
+def test_cli_run_with_a_bad_answers_file_fails_before_the_cell_starts(tmp_path):
+    answers = tmp_path / "answers.yaml"
+    answers.write_text("answers:\n  - when: {question: first}\n    decline: true\n")
+    journal = tmp_path / "j.db"
+    r = subprocess.run([sys.executable, "-m", "engine", "run", "examples/plans/pick-and-place.yaml",
+                        "--operator", str(answers), "--journal", str(journal), "--nominal-runs", "0"],
+                       capture_output=True, text=True, timeout=120,
+                       cwd=str(__import__("pathlib").Path(__file__).resolve().parents[2]))
+    assert r.returncode == 1 and "Traceback" not in r.stderr
+    assert f"{answers}:2: [OP103]" in r.stderr
+    assert not journal.exists()   # nothing ran, nothing half-written
+
+
+def test_prompt_fed_garbage_then_end_of_input_declines_without_looping(kb):
+    garbage = "\n".join(["banana", "-1", "1e9", "\x00", "??"] * 200) + "\n"
+    op = InteractiveOperator(kb, stdin=io.StringIO(garbage), stdout=io.StringIO())
+    assert op.ask(_q()).declined
+    op = InteractiveOperator(kb, stdin=io.StringIO("maybe\nperhaps\n"), stdout=io.StringIO())
+    assert op.ask(_q(kind="clear")).declined
