@@ -450,6 +450,10 @@ class InteractiveOperator:
         level = 0
         while options:
             default = question.proposed[level] if level < len(question.proposed) else None
+            if default not in options:
+                # The operator left the rules' path higher up: their proposal for this level is
+                # not a child of what was picked, so Enter must not take it.
+                default = None
             pick = self._choose(f"classification, level {level}:", options, default, allow_stop=bool(path))
             if pick == "?":
                 return OperatorAnswer(declined=True)

@@ -100,6 +100,26 @@ def test_cli_run_with_a_bad_answers_file_fails_before_the_cell_starts(tmp_path):
     assert not journal.exists()   # nothing ran, nothing half-written
 
 
+def test_prompt_default_is_never_a_node_outside_the_choices(kb):
+    # The rules proposed ... collision-in-fingers > collision-in-left-finger; the operator picks
+    # collision-in-tool-bottom instead and presses Enter at the next level: the rules' proposal
+    # for that level (collision-in-left-finger) is no child of it and must not be the default.
+    tax = kb.taxonomy
+    proposed = tax.path("collision-in-left-finger")
+    path = tax.path("collision-in-tool-bottom")
+    assert len(path) == len(proposed) - 1 and tax.children(path[-1])
+    lines = path + ["", "1"]      # Enter (no default there: asked again), then the first child
+    lines += ["0", "0"]           # no cause, no recovery
+    out = io.StringIO()
+    op = InteractiveOperator(kb, stdin=io.StringIO("\n".join(lines) + "\n"), stdout=out)
+    q = _q(operation="transfer")
+    q.proposed = proposed
+    ans = op.ask(q)
+    assert ans.classification == tax.path(ans.classification[-1])   # a path down the taxonomy
+    assert ans.classification == path + [tax.children(path[-1])[0]]
+    assert "collision-in-left-finger" not in ans.classification
+
+
 def test_prompt_fed_garbage_then_end_of_input_declines_without_looping(kb):
     garbage = "\n".join(["banana", "-1", "1e9", "\x00", "??"] * 200) + "\n"
     op = InteractiveOperator(kb, stdin=io.StringIO(garbage), stdout=io.StringIO())
