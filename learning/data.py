@@ -183,17 +183,29 @@ def _read_bytes(path: Path) -> bytes:
 
 def _decode(data: bytes, path: Path) -> list[str]:
     try:
-        text = data.decode("utf-8")
+        text = data.decode("utf-8-sig")  # a BOM (Windows editors write one) is no part of the first line
     except UnicodeDecodeError as exc:
         raise DataError(f"cannot read: {exc}", path=str(path), code="LD101") from None
-    return text.splitlines()
+    # Lines end at LF, CRLF or CR only, as an editor numbers them; str.splitlines
+    # also breaks at form feeds and Unicode separators, which shifts line numbers.
+    lines = text.replace("\r\n", "\n").replace("\r", "\n").split("\n")
+    if lines and lines[-1] == "":
+        lines.pop()
+    return lines
 
 
 def _read_lines(path: Path) -> list[str]:
     return _decode(_read_bytes(path), path)
 
 
+_NUMBER_RE = re.compile(r"[+-]?(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?", re.ASCII)
+
+
 def _number(token: str) -> float:
+    # float() alone also takes '1_000', 'nan', 'infinity' and non-ASCII digits:
+    # in a data file those are damage, not numbers.
+    if not _NUMBER_RE.fullmatch(token):
+        raise ValueError(token)
     value = float(token)
     if not math.isfinite(value):
         raise ValueError(token)

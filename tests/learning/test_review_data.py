@@ -66,3 +66,63 @@ def test_a_long_comment_header_does_not_hide_the_format(tmp_path):
                  .replace("5 6 7 8.", " ".join(["2"] * 199) + " 8."))
     assert detect_format(p) == "paper"
     assert load_dataset(p).feature_names == names
+
+
+def test_a_file_saved_with_a_bom_or_crlf_reads_like_the_plain_one(tmp_path):
+    """Windows editors write a UTF-8 BOM and CRLF; the examples are the same."""
+    plain = tmp_path / "plain.data"
+    plain.write_text(_uci_text(3))
+    want = read_uci(plain)
+    for name, data in [("bom.data", b"\xef\xbb\xbf" + plain.read_bytes()),
+                       ("crlf.data", plain.read_bytes().replace(b"\n", b"\r\n")),
+                       ("both.data", b"\xef\xbb\xbf" + plain.read_bytes().replace(b"\n", b"\r\n"))]:
+        p = tmp_path / name
+        p.write_bytes(data)
+        got = load_dataset(p)
+        assert got.labels == want.labels, name
+        np.testing.assert_array_equal(got.traces, want.traces)
+    p = tmp_path / "bom.txt"
+    p.write_bytes(b"\xef\xbb\xbf" + PAPER.encode())
+    assert read_paper(p).attributes[0] == {"behavior": "failure", "failure_type": "collision"}
+
+
+def test_line_numbers_count_newlines_only(tmp_path):
+    """A form feed or other Unicode line separator inside a line does not shift the
+    line numbers an editor shows (nor split a sample line in two)."""
+    lines = _uci_text(1).split("\n")
+    lines[3] = "\x0c" + lines[3]  # a form feed before a sample: still that sample's line
+    lines[5] = lines[5] + "\u2028"
+    lines[8] = "\t1\t2\tx\t4\t5\t6"
+    p = tmp_path / "ff.data"
+    p.write_text("\n".join(lines))
+    with pytest.raises(DataError) as e:
+        read_uci(p)
+    assert (e.value.code, e.value.line) == ("LD103", 9)
+
+
+@pytest.mark.parametrize("token", ["1_000", "\u0661\u0662", "0x10", "1e", "--1", "+-1", "1,5", "٣"])
+def test_only_plain_decimal_numbers_are_numbers(tmp_path, token):
+    """Python's float() also takes '1_000' and Arabic-Indic digits; a data file
+    holding them is damaged, not a sample of 1000 or 12."""
+    lines = _uci_text(1).split("\n")
+    lines[4] = f"\t1\t2\t{token}\t4\t5\t6"
+    p = tmp_path / "x.data"
+    p.write_text("\n".join(lines))
+    with pytest.raises(DataError) as e:
+        read_uci(p)
+    assert (e.value.code, e.value.line) == ("LD103", 5)
+    q = tmp_path / "x.txt"
+    q.write_text(f"behavior = normal\n1 2 {token} 4.\n")
+    with pytest.raises(DataError) as e:
+        read_paper(q)
+    assert (e.value.code, e.value.line) == ("LD107", 2)
+
+
+@pytest.mark.parametrize("token, value", [("-12", -12.0), ("+3", 3.0), ("1.5", 1.5), (".5", 0.5), ("5.", None),
+                                          ("-1e3", -1000.0), ("2E-2", 0.02)])
+def test_plain_decimal_numbers_are_read(tmp_path, token, value):
+    lines = _uci_text(1).split("\n")
+    lines[4] = f"\t1\t2\t{token}\t4\t5\t6"
+    p = tmp_path / "x.data"
+    p.write_text("\n".join(lines))
+    assert read_uci(p).traces[0, 3, 2] == (value if value is not None else 5.0)
