@@ -442,39 +442,81 @@ def _fmt(value: float) -> str:
     return str(int(value)) if float(value).is_integer() and abs(value) < 2**53 else repr(float(value))
 
 
+def _write_text(path: str | Path, text: str) -> None:
+    # A regular file is replaced in one step, so a failed or interrupted write
+    # never leaves half a dataset where a whole one was; anything else (a pipe,
+    # /dev/stdout) is written to directly.
+    path = Path(path)
+    if path.exists() and not path.is_file():
+        path.write_text(text, encoding="utf-8")
+        return
+    tmp = path.with_name(path.name + ".tmp")
+    try:
+        tmp.write_text(text, encoding="utf-8")
+        tmp.replace(path)
+    except OSError as exc:
+        tmp.unlink(missing_ok=True)
+        raise DataError(f"cannot write: {exc.strerror or exc}", path=str(path), code="LD101") from None
+
+
 def write_uci(dataset: Dataset, path: str | Path) -> None:
     """Write the traces and flat labels of ``dataset`` in the UCI format.
 
     Integral values are written as integers (as in the UCI files), others in
-    full precision, so :func:`read_uci` gives the same numbers back.
+    full precision, so :func:`read_uci` gives the same numbers back. What the
+    reader would refuse (a label with a space, NaN) raises LD110 and writes
+    nothing.
     """
     if not dataset.has_traces:
         raise DataError("dataset has no traces to write in the UCI format", path=str(path), code="LD110")
     for label in dataset.labels:
         if not _LABEL_RE.match(label):
             raise DataError(f"label {label!r} cannot be written as a UCI label line", path=str(path), code="LD110")
+    if not np.all(np.isfinite(dataset.traces)):
+        i = int(np.argwhere(~np.isfinite(dataset.traces))[0][0])
+        raise DataError(f"example {i + 1} holds NaN or infinite values, which the UCI format cannot hold",
+                        path=str(path), code="LD110")
     out = []
     for label, trace in zip(dataset.labels, dataset.traces):
         out.append(label)
         out.extend("\t" + "\t".join(_fmt(v) for v in row) for row in trace)
         out.append("")
         out.append("")
-    Path(path).write_text("\n".join(out), encoding="utf-8")
+    _write_text(path, "\n".join(out))
+
+
+_VALUE_RE = re.compile(r"^[A-Za-z0-9_][\w\-.]*$")
 
 
 def write_paper(dataset: Dataset, path: str | Path, extractor=None, per_line: int = 13) -> None:
     """Write ``dataset`` in the paper's example format (feature vectors).
 
-    Examples with no attributes get ``class = <label>``.
+    Examples with no attributes get ``class = <label>``. What :func:`read_paper`
+    would refuse or read differently (a key or value with a space or ``/``, a
+    feature name with a space, NaN) raises LD110 and writes nothing.
     """
+    where = str(path)
     X, names = dataset.feature_matrix(extractor)
+    for name in names:
+        if not name or any(c.isspace() for c in name):
+            raise DataError(f"feature name {name!r} cannot be written on the '# features:' line",
+                            path=where, code="LD110")
+    if not np.all(np.isfinite(X)):
+        i = int(np.argwhere(~np.isfinite(X))[0][0])
+        raise DataError(f"example {i + 1} holds NaN or infinite feature values", path=where, code="LD110")
+    if per_line < 1:
+        raise DataError("per_line must be at least 1", path=where, code="LD110")
     out = ["# features: " + " ".join(names)]
-    for label, attrs, row in zip(dataset.labels, dataset.attributes, X):
+    for i, (label, attrs, row) in enumerate(zip(dataset.labels, dataset.attributes, X), 1):
         items = attrs or {"class": label}
+        for k, v in items.items():
+            if not _LABEL_RE.match(str(k)) or not _VALUE_RE.match(str(v)):
+                raise DataError(f"example {i}: '{k} = {v}' cannot be written as an 'attribute = value' line",
+                                path=where, code="LD110")
         out.extend(f"{k} = {v}" for k, v in items.items())
         tokens = [repr(float(v)) for v in row]
         chunks = [" ".join(tokens[i:i + per_line]) for i in range(0, len(tokens), per_line)] or [""]
         chunks[-1] = (chunks[-1] + " .").strip()
         out.extend(chunks)
         out.append("")
-    Path(path).write_text("\n".join(out), encoding="utf-8")
+    _write_text(path, "\n".join(out))

@@ -314,8 +314,6 @@ def run_export(args) -> int:
 
     ds = load_dataset(args.data, format="store", operation=args.operation)
     out = Path(args.out)
-    tmp = out.with_name(out.name + ".tmp")
-    (write_uci if args.format == "uci" else write_paper)(ds, tmp)
-    tmp.replace(out)
+    (write_uci if args.format == "uci" else write_paper)(ds, out)  # validated first, then replaced in one step
     print(f"wrote {len(ds)} examples to {out} ({args.format} format)")
     return 0

@@ -126,3 +126,56 @@ def test_plain_decimal_numbers_are_read(tmp_path, token, value):
     p = tmp_path / "x.data"
     p.write_text("\n".join(lines))
     assert read_uci(p).traces[0, 3, 2] == (value if value is not None else 5.0)
+
+
+# ---- writers write only what their reader reads back
+
+def _paper_ds(attrs, names=("a", "b", "c"), feats=None):
+    n = len(attrs)
+    return Dataset(np.zeros((n, 0, 6)), ["x"] * n, attrs,
+                   features=np.ones((n, len(names))) if feats is None else feats, feature_names=list(names))
+
+
+@pytest.mark.parametrize("ds", [
+    _paper_ds([{"behavior": "fr collision"}]),            # a value with a space
+    _paper_ds([{"failure type": "collision"}]),           # a key with a space
+    _paper_ds([{"behavior": "failure/collision"}]),       # '/' (the flat-label joiner)
+    _paper_ds([{"behavior": ""}]),
+    _paper_ds([{"behavior": "normal"}], names=("mean Fz", "b", "c")),
+    _paper_ds([{"behavior": "normal"}], feats=np.array([[1.0, np.nan, 2.0]])),
+    _paper_ds([{"behavior": "normal"}], feats=np.array([[1.0, np.inf, 2.0]])),
+], ids=["value-space", "key-space", "slash", "empty-value", "name-space", "nan", "inf"])
+def test_write_paper_refuses_what_read_paper_cannot_read(tmp_path, ds):
+    p = tmp_path / "out.txt"
+    with pytest.raises(DataError) as e:
+        write_paper(ds, p)
+    assert e.value.code == "LD110" and e.value.path == str(p)
+    assert not p.exists() and list(tmp_path.iterdir()) == []
+
+
+def test_write_paper_refuses_a_flat_label_it_cannot_write_as_a_value(tmp_path):
+    ds = Dataset(np.zeros((2, 0, 6)), ["failure/collision", "normal"], [{}, {}],
+                 features=np.eye(2), feature_names=["f1", "f2"])
+    p = tmp_path / "out.txt"
+    with pytest.raises(DataError) as e:  # 'class = failure/collision' cannot be read back
+        write_paper(ds, p)
+    assert e.value.code == "LD110"
+
+
+@pytest.mark.parametrize("bad", [np.nan, np.inf, -np.inf])
+def test_write_uci_refuses_non_finite_values(tmp_path, bad):
+    tr = np.zeros((1, 15, 6))
+    tr[0, 4, 2] = bad
+    p = tmp_path / "out.data"
+    with pytest.raises(DataError) as e:
+        write_uci(Dataset(tr, ["normal"]), p)
+    assert e.value.code == "LD110" and not p.exists()
+
+
+def test_a_failed_write_keeps_the_old_file(tmp_path):
+    p = tmp_path / "out.data"
+    write_uci(Dataset(np.ones((1, 15, 6)), ["normal"]), p)
+    before = p.read_text()
+    with pytest.raises(DataError):
+        write_uci(Dataset(np.ones((1, 15, 6)), ["not a label"]), p)
+    assert p.read_text() == before and sorted(x.name for x in tmp_path.iterdir()) == ["out.data"]
