@@ -129,6 +129,9 @@ class ExampleStore:
         where = str(self.path)
         if not create and not self.path.is_file():
             raise DataError("no such example store", path=where, code="LD101")
+        if create and not self.path.exists() and not self.path.parent.is_dir():
+            raise DataError(f"cannot create the example store: folder {self.path.parent} does not exist",
+                            path=where, code="LD101")
         try:
             self._conn = sqlite3.connect(str(self.path), timeout=BUSY_TIMEOUT_MS / 1000, isolation_level=None)
             self._conn.execute(f"PRAGMA busy_timeout = {BUSY_TIMEOUT_MS}")

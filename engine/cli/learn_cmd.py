@@ -153,6 +153,39 @@ def _domain_name(args, spec, ds) -> str:
     return name if name[0].isalpha() else f"d-{name}"
 
 
+def _check_out(out, *inputs, what: str = "output") -> Path:
+    """``out`` as a Path, once it is sure a file can be written there without
+    touching an input; checked before any work, so a long fit is not lost."""
+    from learning.errors import DataError
+
+    out = Path(out)
+    if out.is_dir():
+        raise DataError(f"{what} is a folder, not a file", path=str(out), code="LD101")
+    parent = out.parent if str(out.parent) else Path(".")
+    if not parent.is_dir():
+        raise DataError(f"cannot write the {what}: folder {parent} does not exist", path=str(out), code="LD101")
+    for src in inputs:
+        try:
+            same = out.exists() and Path(src).exists() and out.samefile(src)
+        except OSError:
+            same = False
+        if same:
+            raise DataError(f"the {what} would overwrite the input {src}", path=str(out), code="LD101")
+    return out
+
+
+def _write_atomic(out: Path, text: str) -> None:
+    from learning.errors import DataError
+
+    tmp = out.with_name(out.name + ".tmp")
+    try:
+        tmp.write_text(text, encoding="utf-8")
+        tmp.replace(out)  # never leave a half-written rule file for the engine to load
+    except OSError as exc:
+        tmp.unlink(missing_ok=True)
+        raise DataError(f"cannot write: {exc.strerror or exc}", path=str(out), code="LD101") from None
+
+
 # ------------------------------------------------------------------ learn
 
 def run_learn(args) -> int:
@@ -160,6 +193,7 @@ def run_learn(args) -> int:
 
     from learning.export import export_rules
 
+    out = _check_out(args.out, args.data, what="rule file")
     spec = _spec(args)
     ds, X, names, attrs = _training_data(args, spec)
     model = _model(args, spec, names)
@@ -174,10 +208,7 @@ def run_learn(args) -> int:
     domain = _domain_name(args, spec, ds)
     text = export_rules(model, domain, names, label_map=spec.label_map if spec is not None else None,
                         header=f"trained on {len(ds)} examples of {args.data}")
-    out = Path(args.out)
-    tmp = out.with_name(out.name + ".tmp")
-    tmp.write_text(text, encoding="utf-8")
-    tmp.replace(out)  # never leave a half-written rule file for the engine to load
+    _write_atomic(out, text)
     stats = model.statistics()
     summary = {"algorithm": args.algorithm, "data": args.data, "n_examples": len(ds), "n_features": X.shape[1],
                "n_rules": stats["rules"], "training_error": train_err, "fit_seconds": fit_s,
@@ -202,6 +233,8 @@ def run_learn(args) -> int:
 def run_evaluate(args) -> int:
     from learning.evaluate import condis_table, cross_validate, format_table, plot_value_errors, value_errors
 
+    if args.plot:
+        _check_out(args.plot, args.data, what="plot")
     spec = _spec(args)
     if args.folds is not None and args.folds < 2:
         raise InputError("--folds needs K >= 2", path=args.data, code="LD113")
@@ -280,6 +313,7 @@ def run_import(args) -> int:
     from learning.data import read_source
     from learning.store import Example, ExampleStore
 
+    _check_out(args.out, args.source, what="example store")
     fmt, ds = read_source(args.source, args.format)  # once: the source may be a pipe
     if ds is None:
         raise InputError("the source is already an example store", path=args.source, code="LD109")
@@ -312,8 +346,8 @@ def run_import(args) -> int:
 def run_export(args) -> int:
     from learning.data import load_dataset, write_paper, write_uci
 
+    out = _check_out(args.out, args.data)
     ds = load_dataset(args.data, format="store", operation=args.operation)
-    out = Path(args.out)
     (write_uci if args.format == "uci" else write_paper)(ds, out)  # validated first, then replaced in one step
     print(f"wrote {len(ds)} examples to {out} ({args.format} format)")
     return 0

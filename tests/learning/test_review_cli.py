@@ -1,0 +1,90 @@
+"""Review of ``cellsup learn|evaluate|dataset``: where the output goes wrong
+(a missing folder, a folder, the input itself) the user gets one diagnostic,
+exit 1, and the input is untouched."""
+from __future__ import annotations
+
+import re
+import sqlite3
+
+import numpy as np
+import pytest
+
+from engine.cli import main
+from learning.data import Dataset, write_uci
+from learning.store import Example, ExampleStore
+
+
+def _run(capsys, *args):
+    capsys.readouterr()
+    rc = main([str(a) for a in args])
+    out, err = capsys.readouterr()
+    return rc, out, err
+
+
+def _diagnostic(err, code):
+    assert re.match(rf"^\S+: \[{code}\] \S", err), err
+    assert "Traceback" not in err
+
+
+@pytest.fixture
+def uci_file(tmp_path):
+    rng = np.random.default_rng(0)
+    T = rng.integers(-50, 50, size=(12, 15, 6)).astype(float)
+    T[6:, :, 2] += 200
+    p = tmp_path / "syn.data"
+    write_uci(Dataset(T, ["normal"] * 6 + ["collision"] * 6), p)
+    return p
+
+
+@pytest.fixture
+def store(tmp_path):
+    db = tmp_path / "ex.db"
+    with ExampleStore(db) as s:
+        for i in range(4):
+            s.add(Example("approach-ungrasp", "normal" if i % 2 else "collision", {}, np.full((15, 6), float(i))))
+    return db
+
+
+@pytest.mark.parametrize("cmd", ["learn", "export", "plot"])
+def test_output_into_a_missing_folder_is_a_diagnostic(capsys, tmp_path, uci_file, store, cmd):
+    target = tmp_path / "no-such-folder" / "out"
+    args = {"learn": ["learn", uci_file, "--out", target],
+            "export": ["dataset", "export", store, "--out", target],
+            "plot": ["evaluate", uci_file, "--folds", "2", "--plot", target]}[cmd]
+    rc, _, err = _run(capsys, *args)
+    assert rc == 1
+    _diagnostic(err, "LD1\\d\\d")
+    assert str(target) in err
+    assert not (tmp_path / "no-such-folder").exists()
+
+
+def test_output_that_is_a_folder_is_a_diagnostic(capsys, tmp_path, uci_file):
+    rc, _, err = _run(capsys, "learn", uci_file, "--out", tmp_path)
+    assert rc == 1
+    _diagnostic(err, "LD1\\d\\d")
+
+
+def test_export_over_its_own_store_is_refused(capsys, store):
+    """``dataset export ex.db --out ex.db`` used to replace the store with a text file."""
+    before = store.read_bytes()
+    rc, _, err = _run(capsys, "dataset", "export", store, "--out", store)
+    assert rc == 1
+    _diagnostic(err, "LD1\\d\\d")
+    assert store.read_bytes() == before
+    with sqlite3.connect(store) as conn:
+        assert conn.execute("SELECT COUNT(*) FROM examples").fetchone() == (4,)
+
+
+def test_learn_over_its_own_data_is_refused(capsys, uci_file):
+    before = uci_file.read_text()
+    rc, _, err = _run(capsys, "learn", uci_file, "--out", uci_file)
+    assert rc == 1
+    _diagnostic(err, "LD1\\d\\d")
+    assert uci_file.read_text() == before
+
+
+def test_import_into_a_missing_folder_says_so(capsys, tmp_path, uci_file):
+    rc, _, err = _run(capsys, "dataset", "import", uci_file, "--out", tmp_path / "nowhere" / "ex.db")
+    assert rc == 1
+    _diagnostic(err, "LD101")
+    assert "not an example store" not in err
