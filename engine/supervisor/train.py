@@ -25,6 +25,8 @@ from typing import Any, Callable, Iterable
 
 import numpy as np
 
+from kb.errors import CellsupError
+
 __all__ = ["Trainer", "LearnResult"]
 
 log = logging.getLogger(__name__)
@@ -109,9 +111,25 @@ class Trainer:
 
     def add_operator_example(self, operation: str, attributes: dict, window: np.ndarray,
                              trace: np.ndarray | None, *, episode: str = "") -> dict:
-        """The operator's classification of a failure becomes an example; maybe re-learn."""
+        """The operator's classification of a failure becomes one example; maybe re-learn.
+
+        Returns ``{"operation", "added", ...}``: with ``added`` True also ``example`` (the
+        store's id), ``label``, ``attributes``, ``pending`` and, when re-learned, ``relearned``
+        (the :meth:`learn` result, ``loaded`` False when the rules could not be made or
+        loaded: the old ones stay); with ``added`` False a ``reason``. Nothing is added
+        for a classification that names no value of the operation's classification
+        attributes (a system fault, say): an example without labels would teach the
+        learner nothing but to unlearn what it knew.
+        """
         spec = self.kb.domain_for(operation)
         attrs = self._domain_attributes(operation, attributes)
+        dropped = sorted(set(attributes) - set(attrs))
+        if dropped:
+            log.warning("operator example for %s: %s not in the operation's domain, left out", operation,
+                        ", ".join(f"{a}={attributes[a]}" for a in dropped))
+        if spec is not None and not attrs:
+            return {"operation": operation, "added": False,
+                    "reason": f"the classification gives no value of {operation}'s classification attributes"}
         label = (spec.label_for(attrs) if spec is not None else None) or \
             "_".join(v for _, v in sorted(attrs.items())) or "operator"
         window = np.asarray(window, dtype=float)
@@ -122,8 +140,21 @@ class Trainer:
         self._pending[operation] = self._pending.get(operation, 0) + 1
         info: dict = {"operation": operation, "example": ex_id, "label": label, "attributes": attrs,
                       "pending": self._pending[operation], "added": True}
-        if self.relearn_after and self._pending[operation] >= self.relearn_after:
+        if dropped:
+            info["dropped"] = {a: attributes[a] for a in dropped}
+        if not (self.relearn_after and self._pending[operation] >= self.relearn_after):
+            return info
+        if spec is None and self._learner is None:
+            # SKIL learns over a domain's attributes (kb/domains/): kept for when one is written.
+            info["not_learned"] = f"no classification domain for {operation} in the KB (kb/domains/)"
+            return info
+        try:
             info["relearned"] = dict(self.learn(operation))
+        except (ValueError, ArithmeticError, CellsupError) as exc:
+            # A supervised run must go on with the rules it has: learning is a bonus here.
+            log.warning("re-learning %s failed, old rules kept: %s", operation, exc)
+            info["relearned"] = {"operation": operation, "loaded": False, "rules": None,
+                                 "diagnostics": [f"learning failed: {exc}"]}
         return info
 
     # ------------------------------------------------------------------ learning
@@ -148,12 +179,14 @@ class Trainer:
                 a = dict(spec.label_map[label])
             attrs.append(a)
         model = (self._learner or (lambda s: Skil(s)))(spec).fit(X, attributes=attrs)
-        self.models[operation] = model
         text = export_rules(model, operation, fx.names_, operation=operation,
                             header=f"operation {operation}: {len(ds.labels)} examples from {ds.source}")
         result = LearnResult(operation=operation, n_examples=len(ds.labels), statistics=model.statistics(),
                              rules=model.statistics().get("rules"))
         result.update(self.install(operation, text))
+        if result["loaded"]:
+            # the model whose rules are running (a refused one is not: plots and reports use this)
+            self.models[operation] = model
         result["seconds"] = round(time.perf_counter() - t0, 4)
         self._pending[operation] = 0
         log.info("learned %s: %s rules from %d examples (%s)", operation, result["rules"],
@@ -166,10 +199,16 @@ class Trainer:
         ``text`` is used as given: :meth:`learn` exports it scoped to the operation
         (``learning.export.export_rules(..., operation=)``).
         """
-        self.out_dir.mkdir(parents=True, exist_ok=True)
         final = self.out_dir / f"learned-{operation}.clp"
         tmp = self.out_dir / f".learned-{operation}.clp.new"
-        tmp.write_text(text, encoding="utf-8")
+        try:
+            self.out_dir.mkdir(parents=True, exist_ok=True)
+            tmp.write_text(text, encoding="utf-8")
+        except OSError as exc:
+            # Nothing written, nothing loaded: the rules running stay (a run is not stopped by it).
+            log.warning("cannot write learned rules for %s: %s", operation, exc)
+            return {"path": str(final), "loaded": False,
+                    "diagnostics": [f"{final}: cannot write the learned rules: {exc.strerror or exc}"]}
         current = [Path(p) for p in getattr(self.engine, "files", [])]
         # The operation's new rules replace its old ones wherever those came from (the KB's
         # kb/learned/learned-<operation>.clp too): two rule sets for one operation would
@@ -180,8 +219,14 @@ class Trainer:
             tmp.unlink()
             log.warning("learned rules for %s refused: %s", operation, "; ".join(map(str, diags)))
             return {"path": str(final), "loaded": False, "diagnostics": [str(d) for d in diags]}
-        old = final.read_text(encoding="utf-8") if final.exists() else None
-        os.replace(tmp, final)
+        try:
+            old = final.read_text(encoding="utf-8") if final.exists() else None
+            os.replace(tmp, final)
+        except (OSError, UnicodeDecodeError) as exc:
+            tmp.unlink(missing_ok=True)
+            log.warning("cannot replace %s: %s", final, exc)
+            return {"path": str(final), "loaded": False,
+                    "diagnostics": [f"{final}: cannot replace the learned rules: {exc}"]}
         try:
             self.engine.reload_rules(others + [final])
         except Exception as exc:
