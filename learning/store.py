@@ -26,8 +26,10 @@ Arrays are stored as little-endian float64 bytes with their shape as text
 """
 from __future__ import annotations
 
+import contextlib
 import json
 import logging
+import math
 import sqlite3
 import time
 from dataclasses import dataclass, field
@@ -117,11 +119,30 @@ def _unpack(blob: bytes | None, shape: str | None) -> np.ndarray | None:
     return np.frombuffer(blob, dtype="<f8").reshape(dims).copy()
 
 
+def _store_error(exc: sqlite3.Error, where: str) -> DataError:
+    """The DataError a user sees for what SQLite said about the store file."""
+    text = str(exc)
+    if "locked" in text or "busy" in text:
+        return DataError(f"the example store is locked by another program (waited {BUSY_TIMEOUT_MS / 1000:g} s): "
+                         f"{text}", path=where, code="LD201")
+    if "readonly" in text or "read-only" in text:
+        return DataError(f"cannot write to the example store: {text}", path=where, code="LD201")
+    if "unable to open" in text:
+        return DataError(f"cannot open the example store: {text}", path=where, code="LD101")
+    if "malformed" in text or "not a database" in text or "encrypted" in text:
+        return DataError(f"not an example store, or a damaged one: {text}", path=where, code="LD201")
+    return DataError(f"example store error: {text}", path=where, code="LD201")
+
+
 class ExampleStore:
     """SQLite store of :class:`Example` rows (see the module docstring).
 
-    ``create=False`` refuses a missing file (LD101) instead of creating it.
-    Raises :class:`DataError` LD201 (not a store), LD202 (newer schema).
+    ``create=False`` refuses a missing file (LD101) instead of creating it, and
+    an empty one (LD201) instead of writing a schema into it. Raises
+    :class:`DataError` LD201 (not a store, a damaged one, or locked by another
+    program past the busy timeout; also from reads and writes later), LD202
+    (newer schema). :meth:`dataset` without an operation refuses a store of
+    several operations (LD204).
     """
 
     def __init__(self, path: str | Path, create: bool = True) -> None:
@@ -132,42 +153,72 @@ class ExampleStore:
         if create and not self.path.exists() and not self.path.parent.is_dir():
             raise DataError(f"cannot create the example store: folder {self.path.parent} does not exist",
                             path=where, code="LD101")
+        self._create = create
+        self._conn = None
         try:
             self._conn = sqlite3.connect(str(self.path), timeout=BUSY_TIMEOUT_MS / 1000, isolation_level=None)
             self._conn.execute(f"PRAGMA busy_timeout = {BUSY_TIMEOUT_MS}")
-            self._conn.execute("PRAGMA journal_mode = WAL")
             self._open_schema()
-        except sqlite3.DatabaseError as exc:
+        except sqlite3.Error as exc:
             self._close_quietly()
-            raise DataError(f"not an example store: {exc}", path=where, code="LD201") from None
+            raise _store_error(exc, where) from None
+        except DataError:
+            self._close_quietly()
+            raise
+
+    @contextlib.contextmanager
+    def _sqlite(self):
+        """SQLite's errors (locked, damaged, read-only) as a DataError on this store."""
+        try:
+            yield
+        except sqlite3.Error as exc:
+            raise _store_error(exc, str(self.path)) from None
 
     # -- schema
     def _open_schema(self) -> None:
         conn = self._conn
-        tables = {r[0] for r in conn.execute("SELECT name FROM sqlite_master WHERE type='table'")}
-        if not tables:
-            with self._transaction():
+        # Look before writing anything: reading an empty or foreign file must not
+        # turn it into a store (nor switch its journal mode).
+        tables = self._tables()
+        if not tables and not self._create:
+            raise DataError("an empty SQLite file, not an example store", path=str(self.path), code="LD201")
+        if tables and ("schema_version" not in tables or "examples" not in tables):
+            raise DataError("SQLite file without the example-store tables", path=str(self.path), code="LD201")
+        if tables and self._version() > SCHEMA_VERSION:
+            self._newer(self._version())
+        conn.execute("PRAGMA journal_mode = WAL")
+        if tables and self._version() == SCHEMA_VERSION:
+            return
+        with self._transaction():
+            # Decide again under the write lock: another program may have created
+            # or migrated the store since we looked.
+            tables = self._tables()
+            if not tables:
                 for stmt in _SCHEMA_V2.split(";"):
                     if stmt.strip():
                         conn.execute(stmt)
                 conn.execute("INSERT INTO schema_version(version) VALUES (?)", (SCHEMA_VERSION,))
-            return
-        if "schema_version" not in tables or "examples" not in tables:
-            raise DataError("SQLite file without the example-store tables", path=str(self.path), code="LD201")
-        row = conn.execute("SELECT MAX(version) FROM schema_version").fetchone()
-        version = int(row[0]) if row and row[0] is not None else 1
-        if version > SCHEMA_VERSION:
-            raise DataError(
-                f"store schema version {version} is newer than this cellsup knows ({SCHEMA_VERSION})",
-                path=str(self.path), code="LD202",
-            )
-        if version < SCHEMA_VERSION:
-            with self._transaction():
-                for v in range(version, SCHEMA_VERSION):
-                    MIGRATIONS[v](conn)
-                    log.info("migrated example store %s from schema %d to %d", self.path, v, v + 1)
+                return
+            version = self._version()
+            if version > SCHEMA_VERSION:
+                self._newer(version)
+            for v in range(version, SCHEMA_VERSION):
+                MIGRATIONS[v](conn)
+                log.info("migrated example store %s from schema %d to %d", self.path, v, v + 1)
+            if version < SCHEMA_VERSION:
                 conn.execute("DELETE FROM schema_version")
                 conn.execute("INSERT INTO schema_version(version) VALUES (?)", (SCHEMA_VERSION,))
+
+    def _tables(self) -> set[str]:
+        return {r[0] for r in self._conn.execute("SELECT name FROM sqlite_master WHERE type='table'")}
+
+    def _version(self) -> int:
+        row = self._conn.execute("SELECT MAX(version) FROM schema_version").fetchone()
+        return int(row[0]) if row and row[0] is not None else 1
+
+    def _newer(self, version: int) -> None:
+        raise DataError(f"store schema version {version} is newer than this cellsup knows ({SCHEMA_VERSION})",
+                        path=str(self.path), code="LD202")
 
     def _transaction(self):
         store = self
@@ -177,20 +228,32 @@ class ExampleStore:
                 store._conn.execute("BEGIN IMMEDIATE")
 
             def __exit__(self, exc_type, exc, tb):
-                store._conn.execute("ROLLBACK" if exc_type else "COMMIT")
+                if exc_type is None:
+                    try:
+                        store._conn.execute("COMMIT")
+                        return False
+                    except sqlite3.Error:
+                        # a failed COMMIT leaves the transaction open: end it, so the
+                        # next add() does not meet "transaction within a transaction"
+                        if store._conn.in_transaction:
+                            store._conn.execute("ROLLBACK")
+                        raise
+                if store._conn.in_transaction:
+                    store._conn.execute("ROLLBACK")
                 return False
 
         return _Tx()
 
     @property
     def schema_version(self) -> int:
-        return int(self._conn.execute("SELECT MAX(version) FROM schema_version").fetchone()[0])
+        with self._sqlite():
+            return self._version()
 
     # -- writing
     def add(self, example: Example) -> int:
         """Append ``example`` in its own transaction; returns its row id."""
         row = self._row(example)
-        with self._transaction():
+        with self._sqlite(), self._transaction():
             cur = self._conn.execute(_INSERT, row)
         return int(cur.lastrowid)
 
@@ -198,7 +261,7 @@ class ExampleStore:
         """Append all ``examples`` in one transaction (an import: all or nothing)."""
         rows = [self._row(e) for e in examples]  # validate everything before writing anything
         ids = []
-        with self._transaction():
+        with self._sqlite(), self._transaction():
             for row in rows:
                 ids.append(int(self._conn.execute(_INSERT, row).lastrowid))
         return ids
@@ -212,6 +275,7 @@ class ExampleStore:
         window = np.asarray(example.window, dtype=np.float64)
         if window.size == 0 and "features" in (example.meta or {}):
             window = window.reshape(0, 6)  # a paper-format example: feature vector only, in meta
+            self._check_features(example.meta)
         elif window.ndim != 2 or window.shape[1] != 6 or window.shape[0] == 0:
             raise DataError(f"window must have shape (T, 6), got {window.shape}", path=where, code="LD203")
         if not np.all(np.isfinite(window)):
@@ -232,6 +296,15 @@ class ExampleStore:
         return (example.operation, example.label, json.dumps(attrs, sort_keys=True), wblob, wshape,
                 trace_blob, trace_shape, example.source or "", example.seed, meta, created)
 
+    def _check_features(self, meta: dict) -> None:
+        where = str(self.path)
+        feats, names = meta.get("features"), meta.get("feature_names")
+        if not isinstance(feats, (list, tuple)) or not all(
+                isinstance(v, (int, float)) and not isinstance(v, bool) and math.isfinite(v) for v in feats):
+            raise DataError("meta 'features' must be a list of finite numbers", path=where, code="LD203")
+        if names is not None and (not isinstance(names, (list, tuple)) or len(names) != len(feats)):
+            raise DataError(f"meta 'feature_names' must name the {len(feats)} features", path=where, code="LD203")
+
     # -- reading
     def examples(self, operation: str | None = None) -> list[Example]:
         """All examples (of ``operation`` when given), in insertion order."""
@@ -241,8 +314,10 @@ class ExampleStore:
         if operation is not None:
             sql += " WHERE operation = ?"
             args = (operation,)
+        with self._sqlite():
+            found = self._conn.execute(sql + " ORDER BY id", args).fetchall()
         out = []
-        for r in self._conn.execute(sql + " ORDER BY id", args):
+        for r in found:
             try:
                 out.append(Example(
                     operation=r[1], label=r[2], attributes=json.loads(r[3] or "{}"),
@@ -271,30 +346,50 @@ class ExampleStore:
         if len(shapes) > 1:
             raise DataError(f"examples have different window shapes {sorted(shapes)}", path=where, code="LD203")
         ops = {r.operation for r in rows}
+        if len(ops) > 1:
+            # the operations have their own failure classes: one rule set over all
+            # of them would be silently wrong
+            counts = ", ".join(f"{op}: {n}" for op, n in sorted(self.info()["operations"].items()))
+            raise DataError(f"the store holds examples of several operations ({counts}); choose one with "
+                            "--operation", path=where, code="LD204")
+        for r in rows:
+            if not isinstance(r.attributes, dict) or not isinstance(r.meta, dict):
+                raise DataError(f"example {r.id} is corrupt: its attributes or meta are not a JSON object",
+                                path=where, code="LD205")
         if shapes == {(0, 6)}:
             # feature vectors imported from the paper's format, kept in meta
             names = rows[0].meta.get("feature_names")
             if any(r.meta.get("feature_names") != names for r in rows):
                 raise DataError("examples have different feature names", path=where, code="LD203")
+            for r in rows:
+                try:
+                    self._check_features(r.meta)
+                except DataError as exc:
+                    raise DataError(f"example {r.id} is corrupt: {exc.diagnostics[0].message}", path=where,
+                                    code="LD205") from None
+            widths = {len(r.meta["features"]) for r in rows}
+            if len(widths) > 1:
+                raise DataError(f"examples have feature vectors of different lengths {sorted(widths)}",
+                                path=where, code="LD203")
             return Dataset(np.zeros((len(rows), 0, 6)), [r.label for r in rows],
-                           [dict(r.attributes) for r in rows], where,
-                           operation or (next(iter(ops)) if len(ops) == 1 else None),
+                           [dict(r.attributes) for r in rows], where, operation or next(iter(ops)),
                            np.asarray([r.meta["features"] for r in rows], dtype=np.float64), names)
         return Dataset(
             np.stack([r.window for r in rows]),
             [r.label for r in rows],
             [dict(r.attributes) for r in rows],
             where,
-            operation or (next(iter(ops)) if len(ops) == 1 else None),
+            operation or next(iter(ops)),
         )
 
     def info(self) -> dict:
         """Summary: ``path``, ``schema_version``, ``n_examples``, ``operations``
         (count per operation) and ``classes`` (count per operation and label)."""
         classes: dict[str, dict[str, int]] = {}
-        for op, label, n in self._conn.execute(
-            "SELECT operation, label, COUNT(*) FROM examples GROUP BY operation, label ORDER BY operation, label"
-        ):
+        with self._sqlite():
+            counted = self._conn.execute("SELECT operation, label, COUNT(*) FROM examples"
+                                         " GROUP BY operation, label ORDER BY operation, label").fetchall()
+        for op, label, n in counted:
             classes.setdefault(op, {})[label] = n
         return {
             "path": str(self.path),
@@ -305,12 +400,14 @@ class ExampleStore:
         }
 
     def __len__(self) -> int:
-        return int(self._conn.execute("SELECT COUNT(*) FROM examples").fetchone()[0])
+        with self._sqlite():
+            return int(self._conn.execute("SELECT COUNT(*) FROM examples").fetchone()[0])
 
     # -- lifecycle
     def _close_quietly(self) -> None:
         try:
-            self._conn.close()
+            if self._conn is not None:
+                self._conn.close()
         except Exception:  # noqa: BLE001 - closing after a failed open
             pass
 
