@@ -30,9 +30,24 @@ from typing import Any, Callable
 
 import numpy as np
 
-__all__ = ["run_demo", "SCENARIOS", "DEMO_ANSWERS", "builtin_plan_path"]
+from kb.errors import InputError
+
+__all__ = ["run_demo", "SCENARIOS", "DEMO_ANSWERS", "builtin_plan_path", "DemoError", "OUTPUTS"]
 
 log = logging.getLogger(__name__)
+
+
+class DemoError(InputError):
+    """``--out`` cannot hold the demo's files (DM1xx).
+
+    DM101 not a folder, or it cannot be created or written; DM102 it holds files
+    of the names the demo replaces (``OUTPUTS``) that a demo did not write.
+    """
+
+
+#: What the demo writes in ``--out`` (and removes there first, from an earlier demo).
+OUTPUTS = ("report.json", "operator-answers.yaml", "journal.db", "journal.db-wal", "journal.db-shm",
+           "examples.db", "examples.db-wal", "examples.db-shm", "plots", "learned")
 
 OPERATIONS = ("approach-grasp", "transfer", "approach-ungrasp")
 
@@ -126,20 +141,12 @@ def run_demo(seed: int = 0, out: str | Path = "cellsup-demo", *, fault: str = "f
 
     say = _Progress(progress)
     t_start = time.perf_counter()
-    out = Path(out)
-    out.mkdir(parents=True, exist_ok=True)
-    for stale in ("journal.db", "journal.db-wal", "journal.db-shm", "examples.db", "examples.db-wal",
-                  "examples.db-shm"):
-        (out / stale).unlink(missing_ok=True)
-    shutil.rmtree(out / "plots", ignore_errors=True)
-    shutil.rmtree(out / "learned", ignore_errors=True)
-    (out / "plots").mkdir()
+    out = _prepare_out(Path(out))
 
     # The demo trains from scratch: the KB's own learned rules (if any) are left out.
     kb = replace(load_kb(), learned_files=[])
     engine = Engine(kb)
     plan = load_plan(builtin_plan_path(), kb=kb)
-    (out / "operator-answers.yaml").write_text(DEMO_ANSWERS, encoding="utf-8")
     operator = ScriptedOperator.parse(DEMO_ANSWERS, path=str(out / "operator-answers.yaml"), kb=kb)
     report: dict[str, Any] = {"seed": seed, "plan": plan.name, "episodes_per_operation": episodes,
                               "nominal_runs": nominal_runs, "band_k": band_k}
@@ -247,6 +254,48 @@ def run_demo(seed: int = 0, out: str | Path = "cellsup-demo", *, fault: str = "f
     (out / "report.json").write_text(json.dumps(report, indent=2, sort_keys=False, default=str), encoding="utf-8")
     say(f"done in {timings['total_s']:.1f} s: {out / 'report.json'}")
     return report
+
+
+def _is_demo_output(out: Path) -> bool:
+    """Whether ``out`` was written by a demo (its answers file, or its report, is there)."""
+    answers = out / "operator-answers.yaml"
+    try:
+        if answers.is_file() and answers.read_text(encoding="utf-8").startswith(DEMO_ANSWERS.splitlines()[0]):
+            return True
+        report = json.loads((out / "report.json").read_text(encoding="utf-8"))
+        return isinstance(report, dict) and {"seed", "plan", "episodes_per_operation"} <= set(report)
+    except (OSError, UnicodeDecodeError, ValueError):
+        return False
+
+
+def _prepare_out(out: Path) -> Path:
+    """Make ``out`` ready: created, checked writable, an earlier demo's files removed.
+
+    Refuses (``DemoError``) a path that is a file, a folder that cannot be written, and a
+    folder holding a ``learned/``, ``plots/``, ``report.json`` ... the demo did not write
+    (``--out kb`` would otherwise delete ``kb/learned``). Other files there are left alone.
+    """
+    if out.exists() and not out.is_dir():
+        raise DemoError(f"--out {out}: is a file, not a folder", path=str(out), code="DM101")
+    if out.is_dir() and not _is_demo_output(out):
+        clash = sorted(n for n in OUTPUTS if (out / n).exists())
+        if clash:
+            raise DemoError(f"--out {out}: holds {', '.join(clash)} that no demo wrote, and the demo replaces "
+                            f"them; give an empty or new folder", path=str(out), code="DM102")
+    try:
+        out.mkdir(parents=True, exist_ok=True)
+        # The answers file first: it marks the folder as a demo's, even if this run stops early.
+        (out / "operator-answers.yaml").write_text(DEMO_ANSWERS, encoding="utf-8")
+        for stale in OUTPUTS[2:8] + ("report.json",):
+            (out / stale).unlink(missing_ok=True)   # an old report must not pass for this run's
+        for folder in ("plots", "learned"):
+            if (out / folder).is_dir():
+                shutil.rmtree(out / folder)
+        (out / "plots").mkdir()
+    except OSError as exc:
+        raise DemoError(f"--out {out}: cannot write there: {exc.strerror or exc}",
+                        path=str(exc.filename or out), code="DM101") from None
+    return out
 
 
 def _summary(report: dict) -> dict:
