@@ -38,16 +38,31 @@ def _cellsup(*args: str, cwd: Path) -> subprocess.CompletedProcess:
                           timeout=120, cwd=cwd, env=ENV)
 
 
-def kill_train_at(db: Path, delay: float, episodes: int = 400, seed: int = 0) -> int:
+def kill_train_at(db: Path, delay: float, episodes: int = 400, seed: int = 0, after_first: bool = False) -> int:
     """Start ``cellsup train`` on ``db``, SIGKILL it ``delay`` s later; the number
-    of examples it reported as stored."""
+    of examples it reported as stored.
+
+    ``after_first``: count ``delay`` from its first stored example instead of
+    from its start, so that the kill surely lands while it writes (on a loaded
+    machine the start alone can take longer than ``delay``)."""
     proc = subprocess.Popen(
         [sys.executable, "-m", "engine", "train", "approach-ungrasp", "--episodes", str(episodes),
          "--seed", str(seed), "--store", str(db)],
         stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, cwd=db.parent, env=ENV)
     chunks: list[bytes] = []
-    reader = threading.Thread(target=lambda: chunks.extend(iter(lambda: proc.stderr.read1(4096), b"")))
+    first = threading.Event()
+
+    def read() -> None:
+        for chunk in iter(lambda: proc.stderr.read1(4096), b""):
+            chunks.append(chunk)
+            if PROGRESS.search(b"".join(chunks).decode("utf-8", "replace")):
+                first.set()
+        first.set()  # ended (or died) before storing anything
+
+    reader = threading.Thread(target=read)
     reader.start()
+    if after_first:
+        first.wait(timeout=120)
     time.sleep(delay)
     proc.send_signal(signal.SIGKILL)
     proc.wait(timeout=30)
@@ -87,7 +102,8 @@ def check_store_after_kill(db: Path, reported: int, before: int = 0) -> int:
 def test_train_killed_at_a_random_moment_loses_nothing_it_reported(seed, tmp_path):
     rng = random.Random(seed)
     db = tmp_path / "store.db"
-    reported = kill_train_at(db, rng.uniform(1.0, 2.5), seed=seed)
+    reported = kill_train_at(db, rng.uniform(0.0, 1.0), seed=seed, after_first=True)
+    assert 1 <= reported < 400, "the kill must land while training writes, or the test proves nothing"
     n = check_store_after_kill(db, reported)
     # the store stays usable: a second run appends after the kill
     res = _cellsup("train", "approach-ungrasp", "--episodes", "3", "--store", str(db), "--json", cwd=tmp_path)
