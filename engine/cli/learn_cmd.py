@@ -239,6 +239,9 @@ def run_evaluate(args) -> int:
     if args.folds is not None and args.folds < 2:
         raise InputError("--folds needs K >= 2", path=args.data, code="LD113")
     ds, X, names, attrs = _training_data(args, spec)
+    if len(ds) < 2:
+        raise InputError(f"cross-validation needs at least 2 examples, the data holds {len(ds)}",
+                         path=args.data, code="LD113")
     folds = args.folds
     model = _model(args, spec, names)
     labels = list(ds.labels)

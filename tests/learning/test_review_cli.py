@@ -88,3 +88,15 @@ def test_import_into_a_missing_folder_says_so(capsys, tmp_path, uci_file):
     assert rc == 1
     _diagnostic(err, "LD101")
     assert "not an example store" not in err
+
+
+@pytest.mark.parametrize("extra", [[], ["--folds", "3"], ["--table"]])
+def test_evaluate_on_a_single_example_is_a_diagnostic(capsys, tmp_path, extra):
+    """Cross-validation of one example has no fold to test on: it was a
+    scikit-learn ValueError traceback."""
+    p = tmp_path / "one.data"
+    write_uci(Dataset(np.ones((1, 15, 6)), ["normal"]), p)
+    rc, _, err = _run(capsys, "evaluate", p, *extra)
+    assert rc == 1
+    _diagnostic(err, "LD113")
+    assert err.startswith(str(p))
