@@ -179,3 +179,39 @@ def test_a_failed_write_keeps_the_old_file(tmp_path):
     with pytest.raises(DataError):
         write_uci(Dataset(np.ones((1, 15, 6)), ["not a label"]), p)
     assert p.read_text() == before and sorted(x.name for x in tmp_path.iterdir()) == ["out.data"]
+
+
+# ---- round trips over every label and value the formats allow
+from hypothesis import HealthCheck, given, settings, strategies as st  # noqa: E402
+
+from learning.data import _LABEL_RE, _VALUE_RE  # noqa: E402
+
+name_st = st.from_regex(_LABEL_RE, fullmatch=True).filter(lambda s: len(s) <= 20)
+value_st = st.from_regex(_VALUE_RE, fullmatch=True).filter(lambda s: len(s) <= 20)
+num_st = st.floats(allow_nan=False, allow_infinity=False) | st.integers(-2**53, 2**53).map(float)
+
+
+@settings(max_examples=40, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
+@given(labels=st.lists(name_st, min_size=1, max_size=4), data=st.data())
+def test_uci_round_trip_any_label_any_finite_value(tmp_path, labels, data):
+    tr = np.array(data.draw(st.lists(num_st, min_size=90 * len(labels), max_size=90 * len(labels)))).reshape(-1, 15, 6)
+    p = tmp_path / "rt.data"
+    write_uci(Dataset(tr, labels), p)
+    back = load_dataset(p)
+    assert back.labels == labels
+    np.testing.assert_array_equal(back.traces, tr)
+
+
+@settings(max_examples=40, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
+@given(attrs=st.lists(st.dictionaries(name_st, value_st, min_size=1, max_size=3), min_size=1, max_size=4),
+       width=st.integers(0, 9), per_line=st.integers(1, 5), data=st.data())
+def test_paper_round_trip_any_attribute_any_finite_value(tmp_path, attrs, width, per_line, data):
+    feats = np.array(data.draw(st.lists(num_st, min_size=width * len(attrs), max_size=width * len(attrs))),
+                     dtype=float).reshape(len(attrs), width)
+    names = [f"f{i}" for i in range(width)]
+    ds = Dataset(np.zeros((len(attrs), 0, 6)), ["x"] * len(attrs), attrs, features=feats, feature_names=names)
+    p = tmp_path / "rt.txt"
+    write_paper(ds, p, per_line=per_line)
+    back = load_dataset(p)
+    assert back.attributes == attrs and back.feature_names == names
+    np.testing.assert_array_equal(back.features, feats)
