@@ -185,7 +185,10 @@ class FramePort:
         out: dict[str, str] = {}
         controller = "ok"
         dead: set[str] = set()   # servers that did not answer: not asked again in this round
-        for name, (frame, slot) in SENSOR_SLOTS.items():
+        # Which tool is on the wrist first: the gripper state is read from that tool's frame
+        # (read after it, the first reading after a tool change was the old gripper's).
+        for name in sorted(SENSOR_SLOTS, key=lambda n: n != "tool-attached"):
+            frame, slot = SENSOR_SLOTS[name]
             frame = self.tool_frame if frame == "$tool" else frame
             try:
                 server = self.frames.resolve(frame, slot).slot.if_read.server
@@ -195,6 +198,8 @@ class FramePort:
                 continue
             try:
                 out[name] = _text(self.frames.get(frame, slot))
+                if name == "tool-attached" and out[name] != "none":
+                    self.tool_frame = _frame(out[name])
             except ControllerFault as exc:
                 # The device did not answer: no reading; the controller's health says why.
                 controller = {"controller-not-answering": "timeout", "connection-lost": "disconnected",
@@ -207,9 +212,8 @@ class FramePort:
                 controller = c if controller == "ok" else controller
         except ControllerFault as exc:
             log.info("controller health unreadable: %s", exc)
+        out = {n: out[n] for n in SENSOR_SLOTS if n in out}
         out["controller"] = controller
-        if out.get("tool-attached") not in (None, "none"):
-            self.tool_frame = _frame(out["tool-attached"])
         return out
 
     # -- execution
@@ -276,6 +280,11 @@ class FramePort:
                 return Execution(kind="done", data={"answer": ans})
             if kind == "tool":
                 ans = self.frames.call(self.magazine, "exchange_tool", node.operands.get(arg))
+                on_wrist = _text(ans)   # the answer's value: the tool on the wrist afterwards
+                if on_wrist not in ("none", ""):
+                    # the next grip goes to the tool now on the wrist, whether or not the
+                    # sensors are read in between
+                    self.tool_frame = _frame(on_wrist)
                 return Execution(kind="done", data={"answer": ans})
         except ControllerFault as exc:
             return Execution(kind="fault", fault=exc.fault, message=str(exc))

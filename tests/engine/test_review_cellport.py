@@ -1,0 +1,48 @@
+"""Review of the frame port: readings and commands follow the tool on the wrist.
+
+The gripper state used to be read before the tool sensor, from the frame of the
+tool the port last knew: the first reading after a tool change was the old
+gripper's (open, in the magazine) while the one on the wrist was closed; and a
+grip right after an exchange went to the old gripper's frame. Real cell model,
+real PyBullet scene (DIRECT); the harness changes the tool as a trainer would.
+"""
+from __future__ import annotations
+
+import pytest
+
+from engine.plans import PlanNode, load_plan
+from engine.supervisor.demo import builtin_plan_path
+from engine.supervisor.harness import SimHarness
+from kb.loader import load_kb
+
+
+@pytest.fixture(scope="module")
+def harness():
+    kb = load_kb()
+    plan = load_plan(builtin_plan_path(), kb=kb)
+    with SimHarness(seed=0) as h:
+        h.plan = plan
+        yield h
+
+
+def test_gripper_state_is_read_from_the_tool_on_the_wrist(harness):
+    harness.reset(harness.plan)
+    port = harness.new_port(harness.plan)
+    assert port.sensors()["tool-attached"] == "gripper-1"
+    harness.sim.put_on_wrist("gripper-2")          # a wrong tool, put there behind the port's back
+    harness.frames.call("gripper_2", "grip", "close")
+    first = port.sensors()
+    assert first["tool-attached"] == "gripper-2"
+    assert first["gripper-state"] == harness.sim.discrete("gripper-state") == "closed"
+
+
+def test_a_grip_after_a_tool_exchange_goes_to_the_new_tool(harness):
+    harness.reset(harness.plan)
+    port = harness.new_port(harness.plan)
+    port.sensors()
+    ex = port.execute(PlanNode(id="x", operator="exchange-tool", operands={"new": "gripper-3"}), None, None)
+    assert ex.ok and harness.sim.discrete("tool-attached") == "gripper-3"
+    # no sensor reading in between: the command must still reach the tool on the wrist
+    grip = port.execute(PlanNode(id="g", operator="grasp"), None, None)
+    assert grip.ok and harness.sim.discrete("gripper-state") in ("closed", "clamping")
+    assert port.sensors()["gripper-state"] == harness.sim.discrete("gripper-state")
