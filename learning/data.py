@@ -177,15 +177,27 @@ def _read_bytes(path: Path) -> bytes:
             return fh.read()
     except FileNotFoundError:
         raise DataError("no such file", path=str(path), code="LD101") from None
+    except IsADirectoryError:
+        raise DataError("is a folder, not a data file", path=str(path), code="LD101") from None
     except OSError as exc:
         raise DataError(f"cannot read: {exc.strerror or exc}", path=str(path), code="LD101") from None
+
+
+def _not_a_file(path: Path) -> str:
+    if not path.exists():
+        return "no such file"
+    if path.is_dir():
+        return "is a folder, not an example store (an SQLite file)"
+    return "not a regular file (an example store is an SQLite file)"
 
 
 def _decode(data: bytes, path: Path) -> list[str]:
     try:
         text = data.decode("utf-8-sig")  # a BOM (Windows editors write one) is no part of the first line
     except UnicodeDecodeError as exc:
-        raise DataError(f"cannot read: {exc}", path=str(path), code="LD101") from None
+        line = data[:exc.start].count(b"\n") + 1
+        raise DataError(f"cannot read: not UTF-8 text, byte 0x{data[exc.start]:02x} on line {line} "
+                        f"(save the file as UTF-8)", path=str(path), code="LD101") from None
     # Lines end at LF, CRLF or CR only, as an editor numbers them; str.splitlines
     # also breaks at form feeds and Unicode separators, which shifts line numbers.
     lines = text.replace("\r\n", "\n").replace("\r", "\n").split("\n")
@@ -234,6 +246,9 @@ def _parse_uci(lines: list[str], where: str, n_samples: int | None, operation: s
         nonlocal current, expected
         if current is None:
             return
+        if not current:
+            raise DataError(f"example '{labels[-1]}' (line {start}) has no samples", path=where, line=lineno,
+                            code="LD104")
         if expected is None:
             expected = len(current)
         if len(current) != expected:
@@ -299,6 +314,7 @@ def read_paper(path: str | Path, operation: str | None = None) -> Dataset:
 
 def _parse_paper(lines: list[str], where: str, operation: str | None) -> Dataset:
     names: list[str] | None = None
+    names_line = 0
     attr_order: list[str] = []
     examples: list[tuple[dict[str, str], list[float], int]] = []
     attrs: dict[str, str] = {}
@@ -312,6 +328,7 @@ def _parse_paper(lines: list[str], where: str, operation: str | None) -> Dataset
             body = text[1:].strip()
             if body.startswith("features:"):
                 names = body[len("features:"):].split()
+                names_line = lineno
             continue
         if vector is None and "=" in text:
             m = _ATTR_RE.match(text)
@@ -360,7 +377,7 @@ def _parse_paper(lines: list[str], where: str, operation: str | None) -> Dataset
             raise DataError(f"example has {len(vec)} feature values, the first one has {width}",
                             path=where, line=line, code="LD108")
     if names is not None and len(names) != width:
-        raise DataError(f"'# features:' names {len(names)} features, the vectors have {width}",
+        raise DataError(f"'# features:' (line {names_line}) names {len(names)} features, the vectors have {width}",
                         path=where, code="LD108")
     labels = ["/".join(a[k] for k in attr_order if k in a) for a, _, _ in examples]
     feats = np.asarray([v for _, v, _ in examples], dtype=np.float64).reshape(len(examples), width)
@@ -430,8 +447,7 @@ def load_dataset(path: str | Path, format: str | None = None, operation: str | N
     from learning.store import ExampleStore
 
     if not Path(path).is_file():
-        raise DataError("no such file" if not Path(path).exists() else "not a regular file (an example store "
-                        "is an SQLite file)", path=str(path), code="LD101")
+        raise DataError(_not_a_file(Path(path)), path=str(path), code="LD101")
     with ExampleStore(path, create=False) as store:
         return store.dataset(operation)
 

@@ -292,9 +292,10 @@ def run_info(args) -> int:
     fmt, ds = read_source(args.data, args.format)  # once: DATA may be a pipe
     if fmt == "store":
         if not Path(args.data).is_file():
+            from learning.data import _not_a_file
             from learning.errors import DataError
 
-            raise DataError("no such example store", path=args.data, code="LD101")
+            raise DataError(_not_a_file(Path(args.data)), path=args.data, code="LD101")
         with ExampleStore(args.data, create=False) as store:
             info = store.info()
     else:

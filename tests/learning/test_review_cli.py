@@ -100,3 +100,16 @@ def test_evaluate_on_a_single_example_is_a_diagnostic(capsys, tmp_path, extra):
     assert rc == 1
     _diagnostic(err, "LD113")
     assert err.startswith(str(p))
+
+
+@pytest.mark.parametrize("cmd", ["info", "learn"])
+def test_a_folder_given_as_data_is_named_a_folder(capsys, tmp_path, cmd):
+    for name in ("runs.db", "runs.data"):
+        d = tmp_path / name
+        d.mkdir()
+        args = ["dataset", "info", d] if cmd == "info" else ["learn", d, "--out", tmp_path / "r.clp"]
+        rc, _, err = _run(capsys, *args)
+        assert rc == 1
+        _diagnostic(err, "LD101")
+        message = err.split("] ", 1)[1]  # the path itself may hold the word
+        assert "no such" not in message and ("folder" in message or "directory" in message.lower()), err

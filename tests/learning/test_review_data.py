@@ -215,3 +215,28 @@ def test_paper_round_trip_any_attribute_any_finite_value(tmp_path, attrs, width,
     back = load_dataset(p)
     assert back.attributes == attrs and back.feature_names == names
     np.testing.assert_array_equal(back.features, feats)
+
+
+def test_a_non_utf8_file_names_the_line_of_its_first_bad_byte(tmp_path):
+    lines = _uci_text(1).split("\n")
+    p = tmp_path / "latin1.data"
+    p.write_bytes(("\n".join(lines[:6]) + "\n").encode() + "\t1\t2\t3\t4\t5\t6 \u00b5N\n".encode("latin-1"))
+    with pytest.raises(DataError) as e:
+        read_uci(p)
+    assert e.value.code == "LD101" and "line 7" in str(e.value)
+
+
+def test_feature_names_that_do_not_fit_name_their_line(tmp_path):
+    p = tmp_path / "ex.txt"
+    p.write_text("behavior = normal\n1 2 3.\n\n# features: a b\n")
+    with pytest.raises(DataError) as e:
+        read_paper(p)
+    assert e.value.code == "LD108" and "line 4" in str(e.value)
+
+
+def test_an_example_without_samples_is_refused_whatever_the_length(tmp_path):
+    p = tmp_path / "x.data"
+    p.write_text("normal\n\ncollision\n\n")
+    with pytest.raises(DataError) as e:
+        read_uci(p, n_samples=None)
+    assert (e.value.code, e.value.line) == ("LD104", 2)
