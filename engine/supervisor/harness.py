@@ -27,7 +27,7 @@ from engine.plans import Plan, PlanNode
 from engine.supervisor.cellport import MOTIONS, FramePort
 from kb.errors import InputError
 
-__all__ = ["SimHarness", "parse_targets", "HarnessError"]
+__all__ = ["SimHarness", "parse_targets", "HarnessError", "SUPERVISED_PROVOCATIONS"]
 
 log = logging.getLogger(__name__)
 
@@ -36,9 +36,21 @@ class HarnessError(InputError):
     """A ``--provoke``/``--fault`` argument names an unknown kind or node (RN1xx)."""
 
 
+#: Provocations the harness can arm for a node of a supervised run (``SimCell.arm_for_move``);
+#: the others (defective-part) exist for training episodes only.
+SUPERVISED_PROVOCATIONS = ("object", "object-still", "object-moving", "slippage", "missing-part",
+                           "feeder-empty", "misplaced-part", "wrong-tool")
+#: Provocations that put an object in the arm's path: they need a motion node.
+OBJECT_PROVOCATIONS = ("object", "object-still", "object-moving")
+
+
 def parse_targets(values: list[str] | None, plan: Plan, kinds: tuple[str, ...], *, option: str,
-                  node_required: bool) -> list[tuple[str, str | None]]:
+                  node_required: bool, provocations: bool | None = None) -> list[tuple[str, str | None]]:
     """``KIND@NODE`` strings → ``[(kind, node)]``; checked against the plan and the known kinds.
+
+    ``provocations`` (default: ``option == "--provoke"``): also check what the harness
+    can arm there (RN104 an object for a node that is not a motion, RN105 a kind for
+    training only), so that the run does not stop at that node after the cell started.
 
     >>> from engine.plans import parse_plan
     >>> plan = parse_plan("plan: p\\nroot: {id: top, operator: transfer}\\n")
@@ -61,6 +73,16 @@ def parse_targets(values: list[str] | None, plan: Plan, kinds: tuple[str, ...], 
         if node not in ids:
             raise HarnessError(f"{option} {v}: plan {plan.name!r} has no node {node!r} (nodes: {', '.join(ids)})",
                                path=option, code="RN103")
+        if provocations if provocations is not None else option == "--provoke":
+            if kind not in SUPERVISED_PROVOCATIONS:
+                raise HarnessError(f"{option} {v}: {kind} is provoked in training episodes only (in a run: "
+                                   f"{', '.join(SUPERVISED_PROVOCATIONS)})", path=option, code="RN105")
+            target = next(n for n in plan.walk() if n.id == node)
+            how = MOTIONS.get(target.operator)
+            if kind in OBJECT_PROVOCATIONS and (target.children or how is None or how[0] != "move"):
+                motions = [n.id for n in plan.walk() if not n.children and MOTIONS.get(n.operator, ("",))[0] == "move"]
+                raise HarnessError(f"{option} {v}: {node} ({target.operator}) is not a motion; an object is put "
+                                   f"in the path of one (motions: {', '.join(motions)})", path=option, code="RN104")
         out.append((kind, node))
     return out
 
