@@ -134,6 +134,13 @@ def _store_error(exc: sqlite3.Error, where: str) -> DataError:
     return DataError(f"example store error: {text}", path=where, code="LD201")
 
 
+def _json_scalar(value):
+    # numpy scalars in meta (an episode counter, a measured time) as the plain number
+    if isinstance(value, np.generic) and np.ndim(value) == 0:
+        return value.item()
+    raise TypeError(f"Object of type {type(value).__name__} is not JSON serializable")
+
+
 class ExampleStore:
     """SQLite store of :class:`Example` rows (see the module docstring).
 
@@ -286,15 +293,22 @@ class ExampleStore:
             if trace.ndim != 2 or trace.shape[1] != 6:
                 raise DataError(f"trace must have shape (T, 6), got {trace.shape}", path=where, code="LD203")
             trace_blob, trace_shape = _pack(trace)
+        seed = example.seed
+        if seed is not None:
+            # sqlite3 binds a numpy integer through the buffer protocol, as an
+            # 8-byte BLOB that reads back as bytes: store the plain int
+            if isinstance(seed, (bool, np.bool_)) or not isinstance(seed, (int, np.integer)):
+                raise DataError(f"seed must be an integer, got {seed!r}", path=where, code="LD203")
+            seed = int(seed)
         attrs = {str(k): str(v) for k, v in (example.attributes or {}).items()}
         try:
-            meta = json.dumps(example.meta or {}, sort_keys=True)
+            meta = json.dumps(example.meta or {}, sort_keys=True, default=_json_scalar)
         except TypeError as exc:
             raise DataError(f"meta is not JSON-serialisable: {exc}", path=where, code="LD203") from None
         wblob, wshape = _pack(window)
         created = example.created or time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime())
         return (example.operation, example.label, json.dumps(attrs, sort_keys=True), wblob, wshape,
-                trace_blob, trace_shape, example.source or "", example.seed, meta, created)
+                trace_blob, trace_shape, example.source or "", seed, meta, created)
 
     def _check_features(self, meta: dict) -> None:
         where = str(self.path)

@@ -209,3 +209,22 @@ def test_examples_come_back_identical(tmp_path, rows):
             assert got.trace.shape == (T, 6)
     ds = load_dataset(db)
     assert ds.labels == [r[0] for r in rows] and ds.attributes == [r[1] for r in rows]
+
+
+def test_a_numpy_seed_is_stored_as_the_number(tmp_path):
+    """A seed drawn with numpy (np.int64) was bound by sqlite3 as an 8-byte BLOB
+    and read back as bytes."""
+    db = tmp_path / "ex.db"
+    with ExampleStore(db) as s:
+        s.add(Example("op", "a", {}, np.zeros((15, 6)), seed=np.random.default_rng(0).integers(1, 2**40)))
+        s.add(Example("op", "a", {}, np.zeros((15, 6)), seed=np.int32(7), meta={"episode": np.int64(3),
+                                                                                   "t": np.float32(0.5)}))
+        for bad in ("7", 1.5, True):
+            with pytest.raises(DataError) as e:
+                s.add(Example("op", "a", {}, np.zeros((15, 6)), seed=bad))
+            assert e.value.code == "LD203"
+    with ExampleStore(db, create=False) as s:
+        rows = s.examples()
+    assert [type(r.seed) for r in rows] == [int, int] and rows[1].seed == 7
+    assert rows[0].seed == int(np.random.default_rng(0).integers(1, 2**40))
+    assert rows[1].meta == {"episode": 3, "t": 0.5}
