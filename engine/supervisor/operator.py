@@ -384,6 +384,16 @@ class InteractiveOperator:
         self.stdin = stdin or sys.stdin
         self.stdout = stdout or sys.stderr
 
+    def _readline(self) -> str:
+        """One line typed; ``""`` at the end of input and for input that cannot be read
+        (bytes that are not text in the terminal's encoding, a closed stream): nobody
+        answering is a decline, never a traceback in the middle of a run."""
+        try:
+            return self.stdin.readline()
+        except (UnicodeDecodeError, OSError, ValueError) as exc:
+            log.warning("operator input unreadable (%s): taken as no answer", exc)
+            return ""
+
     def _choose(self, title: str, options: list[str], default: str | None, allow_stop: bool) -> str | None:
         out = self.stdout
         out.write(f"{title}\n")
@@ -399,7 +409,7 @@ class InteractiveOperator:
         while True:
             out.write(prompt)
             out.flush()
-            line = self.stdin.readline()
+            line = self._readline()
             if line == "":
                 return "?"  # end of input: nobody is there
             text = line.strip()
@@ -421,7 +431,7 @@ class InteractiveOperator:
         while True:
             out.write("done? [y/n]: ")
             out.flush()
-            line = self.stdin.readline()
+            line = self._readline()
             if line == "":
                 return OperatorAnswer(declined=True)
             text = line.strip().lower()

@@ -126,3 +126,14 @@ def test_prompt_fed_garbage_then_end_of_input_declines_without_looping(kb):
     assert op.ask(_q()).declined
     op = InteractiveOperator(kb, stdin=io.StringIO("maybe\nperhaps\n"), stdout=io.StringIO())
     assert op.ask(_q(kind="clear")).declined
+
+
+@pytest.mark.parametrize("kind", ["classify", "clear"])
+def test_prompt_on_unreadable_input_declines_instead_of_crashing(kb, kind):
+    # Bytes that are not UTF-8 (a binary piped in by mistake) raised UnicodeDecodeError
+    # out of the prompt, and a closed stream ValueError: a traceback in the middle of a run.
+    raw = io.TextIOWrapper(io.BytesIO(b"\xff\xfe\x00garbage\n" * 3), encoding="utf-8")
+    assert InteractiveOperator(kb, stdin=raw, stdout=io.StringIO()).ask(_q(kind=kind)).declined
+    closed = io.StringIO("1\n")
+    closed.close()
+    assert InteractiveOperator(kb, stdin=closed, stdout=io.StringIO()).ask(_q(kind=kind)).declined
