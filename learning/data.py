@@ -348,6 +348,9 @@ def _parse_paper(lines: list[str], where: str, operation: str | None) -> Dataset
         if not attrs and vector is None:
             raise DataError("an example starts with its 'attribute = value' lines",
                             path=where, line=lineno, code="LD106")
+        if vector is not None and _ATTR_RE.match(text):
+            raise DataError(f"the example of line {start} is not terminated by '.' before this next example",
+                            path=where, line=lineno, code="LD108")
         if vector is None:
             vector = []
         done = False

@@ -240,3 +240,14 @@ def test_an_example_without_samples_is_refused_whatever_the_length(tmp_path):
     with pytest.raises(DataError) as e:
         read_uci(p, n_samples=None)
     assert (e.value.code, e.value.line) == ("LD104", 2)
+
+
+def test_a_forgotten_terminator_is_named_as_such(tmp_path):
+    """The next example's first line after a vector without '.' used to be
+    'not a finite number: behavior'."""
+    p = tmp_path / "ex.txt"
+    p.write_text("behavior = failure\n1 2 3\n\nbehavior = normal\n4 5 6.\n")
+    with pytest.raises(DataError) as e:
+        read_paper(p)
+    assert (e.value.code, e.value.line) == ("LD108", 4)
+    assert "'.'" in str(e.value) and "line 1" in str(e.value)
