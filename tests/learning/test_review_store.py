@@ -228,3 +228,20 @@ def test_a_numpy_seed_is_stored_as_the_number(tmp_path):
     assert [type(r.seed) for r in rows] == [int, int] and rows[1].seed == 7
     assert rows[0].seed == int(np.random.default_rng(0).integers(1, 2**40))
     assert rows[1].meta == {"episode": 3, "t": 0.5}
+
+
+def test_real_data_through_a_store_comes_back_identical(uci_dir, tmp_path, capsys):
+    """LP1 and LP4 imported into one store and exported again: the same labels and numbers."""
+    from learning.data import read_uci
+
+    db = tmp_path / "ex.db"
+    for name in ("lp1", "lp4"):
+        rc, _, err = _run(capsys, "dataset", "import", uci_dir / f"{name}.data", "--out", db, "--operation", name)
+        assert rc == 0, err
+    for name in ("lp1", "lp4"):
+        out = tmp_path / f"{name}.data"
+        rc, _, err = _run(capsys, "dataset", "export", db, "--operation", name, "--out", out)
+        assert rc == 0, err
+        want, got = read_uci(uci_dir / f"{name}.data"), read_uci(out)
+        assert got.labels == want.labels
+        np.testing.assert_array_equal(got.traces, want.traces)
