@@ -261,7 +261,6 @@ class Recorder:
         self.firings = out
         self.ptrs: dict[int, Any] = {}
         self.known: dict[int, dict] = {}
-        self.max_index = 0
         self.halt_possible = False
 
     # -- holds ---------------------------------------------------------------------
@@ -274,8 +273,6 @@ class Recorder:
         if old is not None:
             lib.ReleaseFact(old)
         self.ptrs[index] = ptr
-        if index > self.max_index:
-            self.max_index = index
 
     def forget(self, index: int) -> None:
         self.known.pop(index, None)
@@ -437,8 +434,6 @@ class Recorder:
                     last[ev[1]] = pos
         else:
             fake = []
-        if last:
-            self.max_index = max(self.max_index, max(last))
         retracted_before: dict[int, dict] = {}
         current: Firing | None = None
         for pos, ev in enumerate(events):
