@@ -17,9 +17,12 @@ Three formats hold classified examples:
 ``store``
     An :class:`~learning.store.ExampleStore` SQLite file (``.db``).
 
-Every reader checks the whole file and raises :class:`~learning.errors.DataError`
+Files are UTF-8 (a BOM is allowed), lines end at LF, CRLF or CR, and numbers
+are plain ASCII decimals. :func:`load_dataset` reads a file or pipe once and
+lets its content decide the format (:func:`read_source`). Every reader checks
+the whole file and raises :class:`~learning.errors.DataError`
 (``path:line: [LDxxx] message``) at the first problem; it never returns part
-of a file.
+of a file. The writers refuse (LD110) what their reader would not read back.
 
 >>> import tempfile, pathlib
 >>> p = pathlib.Path(tempfile.mkdtemp()) / "tiny.data"
