@@ -175,15 +175,9 @@ def _check_out(out, *inputs, what: str = "output") -> Path:
 
 
 def _write_atomic(out: Path, text: str) -> None:
-    from learning.errors import DataError
+    from learning.data import _write_text
 
-    tmp = out.with_name(out.name + ".tmp")
-    try:
-        tmp.write_text(text, encoding="utf-8")
-        tmp.replace(out)  # never leave a half-written rule file for the engine to load
-    except OSError as exc:
-        tmp.unlink(missing_ok=True)
-        raise DataError(f"cannot write: {exc.strerror or exc}", path=str(out), code="LD101") from None
+    _write_text(out, text)  # a regular file is replaced in one step: never half a rule file for the engine
 
 
 # ------------------------------------------------------------------ learn

@@ -3,8 +3,11 @@
 exit 1, and the input is untouched."""
 from __future__ import annotations
 
+import os
 import re
 import sqlite3
+import subprocess
+import sys
 
 import numpy as np
 import pytest
@@ -113,3 +116,13 @@ def test_a_folder_given_as_data_is_named_a_folder(capsys, tmp_path, cmd):
         _diagnostic(err, "LD101")
         message = err.split("] ", 1)[1]  # the path itself may hold the word
         assert "no such" not in message and ("folder" in message or "directory" in message.lower()), err
+
+
+@pytest.mark.skipif(not os.path.exists("/dev/stdout"), reason="needs /dev/stdout")
+def test_rules_and_exports_can_go_to_stdout(tmp_path, uci_file, store):
+    """``--out /dev/stdout`` (to pipe the rules on) used to try to create /dev/stdout.tmp."""
+    for args in (["learn", uci_file, "--out", "/dev/stdout"], ["dataset", "export", store, "--out", "/dev/stdout"]):
+        r = subprocess.run([sys.executable, "-m", "engine", *map(str, args)], capture_output=True, text=True,
+                           timeout=60, cwd=tmp_path)
+        assert r.returncode == 0, r.stderr
+        assert "(defrule learned-" in r.stdout or "\t0\t0\t0" in r.stdout or "collision\n" in r.stdout
