@@ -466,14 +466,17 @@ def _fmt(value: float) -> str:
 
 def _write_text(path: str | Path, text: str) -> None:
     # A regular file is replaced in one step, so a failed or interrupted write
-    # never leaves half a dataset where a whole one was; anything else (a pipe,
-    # /dev/stdout) is written to directly.
+    # never leaves half a dataset where a whole one was. Anything else is written
+    # through: a pipe or device, and a symbolic link, which a rename would
+    # replace by a file (/dev/stdout -> /proc/self/fd/1 when stdout is a file).
     path = Path(path)
-    if path.exists() and not path.is_file():
-        path.write_text(text, encoding="utf-8")
-        return
+    if path.is_dir():
+        raise DataError("is a folder, not a file to write", path=str(path), code="LD101")
     tmp = path.with_name(path.name + ".tmp")
     try:
+        if path.is_symlink() or (path.exists() and not path.is_file()):
+            path.write_text(text, encoding="utf-8")
+            return
         tmp.write_text(text, encoding="utf-8")
         tmp.replace(path)
     except OSError as exc:

@@ -3,11 +3,8 @@
 exit 1, and the input is untouched."""
 from __future__ import annotations
 
-import os
 import re
 import sqlite3
-import subprocess
-import sys
 
 import numpy as np
 import pytest
@@ -118,11 +115,17 @@ def test_a_folder_given_as_data_is_named_a_folder(capsys, tmp_path, cmd):
         assert "no such" not in message and ("folder" in message or "directory" in message.lower()), err
 
 
-@pytest.mark.skipif(not os.path.exists("/dev/stdout"), reason="needs /dev/stdout")
-def test_rules_and_exports_can_go_to_stdout(tmp_path, uci_file, store):
-    """``--out /dev/stdout`` (to pipe the rules on) used to try to create /dev/stdout.tmp."""
-    for args in (["learn", uci_file, "--out", "/dev/stdout"], ["dataset", "export", store, "--out", "/dev/stdout"]):
-        r = subprocess.run([sys.executable, "-m", "engine", *map(str, args)], capture_output=True, text=True,
-                           timeout=60, cwd=tmp_path)
-        assert r.returncode == 0, r.stderr
-        assert "(defrule learned-" in r.stdout or "\t0\t0\t0" in r.stdout or "collision\n" in r.stdout
+def test_rules_and_exports_go_through_a_link(tmp_path, capsys, uci_file, store):
+    """``--out /dev/stdout`` (a link to /proc/self/fd/1) with stdout a file or a
+    pipe: the output is written through the link, the link stays. Tested on a
+    link of its own, so a regression cannot replace the machine's /dev/stdout."""
+    for name, args in (("rules.clp", ["learn", uci_file]), ("x.data", ["dataset", "export", store])):
+        real = tmp_path / f"real-{name}"
+        real.write_text("")
+        link = tmp_path / name
+        link.symlink_to(real)
+        rc, _, err = _run(capsys, *args, "--out", link)
+        assert rc == 0, err
+        assert link.is_symlink() and real.stat().st_size > 0
+    assert "(defrule learned-" in (tmp_path / "real-rules.clp").read_text()
+    assert not [p for p in tmp_path.iterdir() if p.name.endswith(".tmp")]

@@ -251,3 +251,25 @@ def test_a_forgotten_terminator_is_named_as_such(tmp_path):
         read_paper(p)
     assert (e.value.code, e.value.line) == ("LD108", 4)
     assert "'.'" in str(e.value) and "line 1" in str(e.value)
+
+
+def test_writing_into_a_folder_or_a_missing_one_is_a_data_error(tmp_path):
+    ds = Dataset(np.ones((1, 15, 6)), ["normal"])
+    for target in (tmp_path, tmp_path / "missing" / "x.data"):
+        with pytest.raises(DataError) as e:
+            write_uci(ds, target)
+        assert e.value.code == "LD101" and e.value.path == str(target)
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_a_symbolic_link_is_written_through_not_replaced(tmp_path):
+    """``--out /dev/stdout`` with stdout redirected to a file: /dev/stdout is a link
+    to that file; renaming a temporary file over it replaced the link itself
+    (as root, /dev/stdout became a plain file)."""
+    target = tmp_path / "real.data"
+    target.write_text("old\n")
+    link = tmp_path / "link.data"
+    link.symlink_to(target)
+    write_uci(Dataset(np.ones((1, 15, 6)), ["normal"]), link)
+    assert link.is_symlink() and read_uci(target).labels == ["normal"]
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["link.data", "real.data"]
