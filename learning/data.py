@@ -219,7 +219,8 @@ _NUMBER_RE = re.compile(r"[+-]?(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?", re.ASCII)
 def _number(token: str) -> float:
     # float() alone also takes '1_000', 'nan', 'infinity' and non-ASCII digits:
     # in a data file those are damage, not numbers.
-    if not _NUMBER_RE.fullmatch(token):
+    plain_int = token.isascii() and token[1:].isdigit() and (token[0].isdigit() or token[0] in "+-")
+    if not plain_int and not _NUMBER_RE.fullmatch(token):  # the UCI files are plain integers: skip the regex
         raise ValueError(token)
     value = float(token)
     if not math.isfinite(value):
