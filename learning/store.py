@@ -221,7 +221,13 @@ class ExampleStore:
 
     def _version(self) -> int:
         row = self._conn.execute("SELECT MAX(version) FROM schema_version").fetchone()
-        return int(row[0]) if row and row[0] is not None else 1
+        if not row or row[0] is None:
+            return 1  # the first files wrote no version row
+        version = row[0]
+        if isinstance(version, bool) or not isinstance(version, int) or version < 1:
+            raise DataError(f"store schema version {version!r} is not a version cellsup knows (1 to {SCHEMA_VERSION})",
+                            path=str(self.path), code="LD201")
+        return version
 
     def _newer(self, version: int) -> None:
         raise DataError(f"store schema version {version} is newer than this cellsup knows ({SCHEMA_VERSION})",

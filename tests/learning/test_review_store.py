@@ -63,7 +63,8 @@ def test_feature_vectors_of_different_lengths_are_refused(tmp_path):
         assert len(s) == 1
     with sqlite3.connect(db) as conn:  # ... and when found in a store written otherwise
         conn.execute("INSERT INTO examples(operation, label, window, window_shape, meta, created) "
-                     "VALUES ('op', 'b', x'', '0,6', '{\"features\": [1, 2, 3], \"feature_names\": [\"f1\", \"f2\"]}', 'now')")
+                     "VALUES ('op', 'b', x'', '0,6', ?, 'now')",
+                     ('{"features": [1, 2, 3], "feature_names": ["f1", "f2"]}',))
     with pytest.raises(DataError) as e:
         load_dataset(db)
     assert e.value.code in ("LD203", "LD205")
@@ -245,3 +246,13 @@ def test_real_data_through_a_store_comes_back_identical(uci_dir, tmp_path, capsy
         want, got = read_uci(uci_dir / f"{name}.data"), read_uci(out)
         assert got.labels == want.labels
         np.testing.assert_array_equal(got.traces, want.traces)
+
+
+@pytest.mark.parametrize("version", ["0", "-1", "'two'", "2.5"])
+def test_a_schema_version_that_is_no_known_version_is_refused(tmp_path, capsys, version):
+    db = _store(tmp_path / "ex.db", 1)
+    with sqlite3.connect(db) as conn:
+        conn.execute(f"UPDATE schema_version SET version = {version}")
+    rc, _, err = _run(capsys, "dataset", "info", db)
+    assert rc == 1 and err.startswith(f"{db}: [LD20"), err
+    assert "Traceback" not in err
