@@ -46,3 +46,20 @@ def test_a_grip_after_a_tool_exchange_goes_to_the_new_tool(harness):
     grip = port.execute(PlanNode(id="g", operator="grasp"), None, None)
     assert grip.ok and harness.sim.discrete("gripper-state") in ("closed", "clamping")
     assert port.sensors()["gripper-state"] == harness.sim.discrete("gripper-state")
+
+
+def test_only_the_harness_reaches_into_the_simulator():
+    # The supervisor reaches the cell through frames only; swapping the simulator for a real
+    # controller must not touch it. Read from the source: which modules import cell.sim.
+    import ast
+    from pathlib import Path
+
+    folder = Path(__file__).resolve().parents[2] / "engine" / "supervisor"
+    users = set()
+    for path in folder.glob("*.py"):
+        for node in ast.walk(ast.parse(path.read_text(encoding="utf-8"))):
+            names = [a.name for a in node.names] if isinstance(node, ast.Import) else \
+                [node.module or ""] if isinstance(node, ast.ImportFrom) else []
+            if any(n == "cell.sim" or n.startswith("cell.sim.") for n in names):
+                users.add(path.name)
+    assert users == {"harness.py"}
