@@ -71,7 +71,8 @@ class OperatorAnswersError(InputError):
     levels are not a path down the taxonomy; OP112 unknown recovery strategy; OP113
     unknown explanation node; OP114 ``when`` names an operation the KB does not have
     or a question kind that does not exist; OP115 ``attributes`` names a classification
-    attribute or value the operation's domain does not have.
+    attribute or value the operation's domain does not have; OP116 ``attributes`` contradict
+    the classification (a value other than the one a taxonomy node of it stands for).
     """
 
 
@@ -334,6 +335,23 @@ class ScriptedOperator:
                     elif vn not in allowed[an]:
                         err(node_, "OP115", f"{an}: {vn!r} is not a value of {an} for {where} "
                                             f"(values: {', '.join(sorted(allowed[an]))})")
+            if taxonomy is not None and ans.classification and ans.attributes:
+                # The attributes label the training example, the classification the diagnosis:
+                # when they disagree (obstruction, failure_type: collision) the learner is
+                # taught the opposite of what the operator said.
+                spec = kb.domain_for(when["operation"]) if when.get("operation") and \
+                    getattr(kb, "domains", None) else None
+                for name in ans.classification:
+                    # a node's attribute sets are alternatives, one per domain vocabulary: those of
+                    # the question's domain (when known) that share an attribute with the answer
+                    sets = [dict(x) for x in (taxonomy[name].attribute_sets or ())
+                            if spec is None or all(a in spec.attributes for a in x)]
+                    sets = [st for st in sets if set(st) & set(ans.attributes)]
+                    if sets and not any(all(ans.attributes.get(a, v) == v for a, v in st.items()) for st in sets):
+                        want = " or ".join(", ".join(f"{a}: {v}" for a, v in st.items()) for st in sets)
+                        err(item, "OP116", f"attributes {ans.attributes} contradict the classification "
+                                           f"{name!r} ({want})")
+                        break
             if ans.declined and (ans.classification or ans.recovery or ans.confirmed or ans.explanation):
                 # Which one did the operator mean? The supervisor would silently drop the answer.
                 err(item, "OP101", "an answer that declines gives no classification, explanation, "

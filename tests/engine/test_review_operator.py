@@ -53,6 +53,12 @@ def _q(node="n1", operation="transfer", number=1, kind="classify"):
     # an empty or list-valued explanation/recovery was reported as the strategy "None"
     ("answers:\n  - classification: [collision]\n    recovery:\n", 3, "OP103"),
     ("answers:\n  - classification: [collision]\n    explanation: [misplaced-part]\n", 3, "OP103"),
+    # attributes that contradict the classification labelled the example against the operator's word
+    ("answers:\n  - when: {operation: transfer}\n    classification: [obstruction]\n"
+     "    attributes: {behavior: failure, failure_type: collision}\n", 2, "OP116"),
+    ("answers:\n  - when: {operation: transfer}\n    classification: [collision-in-tool]\n"
+     "    attributes: {failure_type: collision, affected_body: fingers}\n", 2, "OP116"),
+    ("answers:\n  - classification: [part-lost]\n    attributes: {behavior: normal}\n", 2, "OP116"),
 ])
 def test_bad_answers_are_refused_with_line_and_code(tmp_path, kb, text, line, code):
     path = tmp_path / "answers.yaml"
