@@ -199,8 +199,8 @@ def _decode(data: bytes, path: Path) -> list[str]:
         text = data.decode("utf-8-sig")  # a BOM (Windows editors write one) is no part of the first line
     except UnicodeDecodeError as exc:
         line = data[:exc.start].count(b"\n") + 1
-        raise DataError(f"cannot read: not UTF-8 text, byte 0x{data[exc.start]:02x} on line {line} "
-                        f"(save the file as UTF-8)", path=str(path), code="LD101") from None
+        raise DataError(f"cannot read: not UTF-8 text, byte 0x{data[exc.start]:02x} "
+                        f"(save the file as UTF-8)", path=str(path), line=line, code="LD101") from None
     # Lines end at LF, CRLF or CR only, as an editor numbers them; str.splitlines
     # also breaks at form feeds and Unicode separators, which shifts line numbers.
     lines = text.replace("\r\n", "\n").replace("\r", "\n").split("\n")
@@ -384,8 +384,8 @@ def _parse_paper(lines: list[str], where: str, operation: str | None) -> Dataset
             raise DataError(f"example has {len(vec)} feature values, the first one has {width}",
                             path=where, line=line, code="LD108")
     if names is not None and len(names) != width:
-        raise DataError(f"'# features:' (line {names_line}) names {len(names)} features, the vectors have {width}",
-                        path=where, code="LD108")
+        raise DataError(f"'# features:' names {len(names)} features, the vectors have {width}",
+                        path=where, line=names_line, code="LD108")
     labels = ["/".join(a[k] for k in attr_order if k in a) for a, _, _ in examples]
     feats = np.asarray([v for _, v, _ in examples], dtype=np.float64).reshape(len(examples), width)
     return Dataset(np.zeros((len(examples), 0, 6)), labels, [a for a, _, _ in examples], where, operation,

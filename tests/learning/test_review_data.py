@@ -223,7 +223,7 @@ def test_a_non_utf8_file_names_the_line_of_its_first_bad_byte(tmp_path):
     p.write_bytes(("\n".join(lines[:6]) + "\n").encode() + "\t1\t2\t3\t4\t5\t6 \u00b5N\n".encode("latin-1"))
     with pytest.raises(DataError) as e:
         read_uci(p)
-    assert e.value.code == "LD101" and "line 7" in str(e.value)
+    assert e.value.code == "LD101" and e.value.line == 7 and str(e.value).startswith(f"{p}:7: [LD101]")
 
 
 def test_feature_names_that_do_not_fit_name_their_line(tmp_path):
@@ -231,7 +231,7 @@ def test_feature_names_that_do_not_fit_name_their_line(tmp_path):
     p.write_text("behavior = normal\n1 2 3.\n\n# features: a b\n")
     with pytest.raises(DataError) as e:
         read_paper(p)
-    assert e.value.code == "LD108" and "line 4" in str(e.value)
+    assert e.value.code == "LD108" and e.value.line == 4
 
 
 def test_an_example_without_samples_is_refused_whatever_the_length(tmp_path):
