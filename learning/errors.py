@@ -15,7 +15,8 @@ LD1xx, readers (``learning.data``)
 LD2xx, example store (``learning.store``)
     LD201 not an example store / unreadable SQLite file; LD202 schema version
     newer than this code knows; LD203 bad example (shape, label, types);
-    LD204 no examples for the requested operation; LD205 a stored example is
+    LD204 no examples for the requested operation, or a store of several
+    operations read without one chosen; LD205 a stored example is
     corrupt (its bytes do not fit its shape, or its JSON does not parse).
 """
 from __future__ import annotations
