@@ -25,6 +25,9 @@ def register(sub) -> None:
     p.add_argument("--episodes", type=int, default=60,
                    help="provoked-error training episodes per operation (default 60; small for a quick run)")
     p.add_argument("--nominal-runs", type=int, default=12, help="nominal training runs of the plan (default 12)")
+    p.add_argument("--quick", action="store_true",
+                   help="the same pipeline with small counts (8 episodes per operation, 3 nominal runs): "
+                        "a few seconds, for a smoke test")
     p.add_argument("--train-only", action="store_true",
                    help="stop after learning: write the rules learned from the simulated training to "
                         "--out/learned/ (how kb/learned/ is made)")
@@ -40,6 +43,8 @@ def run(args) -> int:
     if fault is not None and fault not in SimHarness.fault_kinds():
         raise HarnessError(f"--fault {fault}: unknown fault kind (known: {', '.join(SimHarness.fault_kinds())})",
                            path="--fault", code="RN101")
+    if args.quick:
+        args.episodes, args.nominal_runs = 8, 3
     if args.episodes < 4 or args.nominal_runs < 2:
         raise HarnessError("--episodes must be >= 4 and --nominal-runs >= 2", path="<command line>", code="RN106")
     report = run_demo(seed=args.seed, out=args.out, fault=fault or "", episodes=args.episodes,

@@ -30,7 +30,7 @@ def register(sub) -> None:
     p.add_argument("--seed", type=int, default=0, help="simulation seed")
     p.add_argument("--provoke", action="append", default=[], metavar="KIND@NODE",
                    help="provoke an error when NODE runs (object, object-still, object-moving, slippage, "
-                        "missing-part, feeder-empty, wrong-tool, misplaced-part, defective-part); repeatable")
+                        "missing-part, feeder-empty, wrong-tool, misplaced-part); repeatable")
     p.add_argument("--fault", action="append", default=[], metavar="KIND[@NODE]",
                    help="inject a system fault (ft-dropout, controller-not-answering ...) from the start "
                         "or when NODE runs; repeatable")
@@ -80,6 +80,9 @@ def run(args) -> int:
     faults = parse_targets(args.fault, plan, SimHarness.fault_kinds(), option="--fault", node_required=False)
     if args.nominal_runs == 1 or args.nominal_runs < 0:
         raise HarnessError("--nominal-runs is 0 (no bands) or at least 2", path="--nominal-runs", code="RN106")
+    if args.relearn_after < 0:
+        raise HarnessError("--relearn-after is 0 (never) or a number of new examples", path="--relearn-after",
+                           code="RN106")
     if args.rules:
         # A rule file given here replaces the KB's learned file of the same name.
         names = {Path(r).name for r in args.rules}

@@ -174,6 +174,15 @@ class FramePort:
         self.last_calibration: dict | None = None
         self.last_trace: dict[str, np.ndarray] = {}  # node id -> trace of its last motion (GET_BEHAVIOR)
 
+    def new_run(self) -> None:
+        """Forget what the previous plan run left (motion start poses, calibrations,
+        traces): a run starts from what the cell reports now."""
+        self.last_move = None
+        self._starts.clear()
+        self.calibrated.clear()
+        self.last_calibration = None
+        self.last_trace.clear()
+
     # -- sensors
     def _llm(self, service: str, **params: Any) -> dict:
         return self.frames.server(self.monitor).request(service, **params)

@@ -225,6 +225,8 @@ class Supervisor:
         self._failures = []
         if hasattr(self.port, "positions") and plan.positions:
             self.port.positions.update(plan.positions)
+        if hasattr(self.port, "new_run"):
+            self.port.new_run()     # a second run on one port does not back off to the first's poses
         self._relearned = []
         if self.journal is not None:
             self._run = self.journal.start_run(plan.name, seed=self.seed, path=plan.path)
@@ -680,10 +682,17 @@ class Supervisor:
                                                          episode=failure.report.episode)
                 self._rec("example-added", node, failure.report.episode, **info)
                 if info.get("relearned"):
-                    self._relearned.append(info["relearned"])
-                    self._rec("relearned", node, failure.report.episode, **info["relearned"])
-                    self._say("learn", f"re-learned {failure.symptom.operation}: {info['relearned'].get('rules')} rules "
-                              f"hot-loaded", node=node.id)
+                    relearned = info["relearned"]
+                    self._relearned.append(relearned)
+                    self._rec("relearned", node, failure.report.episode, **relearned)
+                    if relearned.get("loaded", True):
+                        self._say("learn", f"re-learned {failure.symptom.operation}: {relearned.get('rules')} rules "
+                                  f"hot-loaded", node=node.id)
+                    else:
+                        diags = relearned.get("diagnostics") or []
+                        why = relearned.get("reason") or (str(diags[0]) if diags else "the new rules were refused")
+                        self._say("learn", f"re-learning {failure.symptom.operation} did not load ({why}); "
+                                  f"the previous rules stay", node=node.id)
         elif answer.declined:
             self._say("operator", f"{node.id}: the operator gives no answer", node=node.id)
         return answer

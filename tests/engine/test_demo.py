@@ -16,7 +16,7 @@ ROOT = Path(__file__).resolve().parents[2]
 
 def test_demo_end_to_end_small(tmp_path):
     out = tmp_path / "demo"
-    r = subprocess.run([sys.executable, "-m", "engine", "demo", "--episodes", "8", "--nominal-runs", "3",
+    r = subprocess.run([sys.executable, "-m", "engine", "demo", "--quick",
                         "--seed", "0", "--out", str(out)], capture_output=True, text=True, timeout=300)
     assert r.returncode == 0, r.stderr[-3000:]
     assert "Traceback" not in r.stderr

@@ -63,3 +63,29 @@ def test_only_the_harness_reaches_into_the_simulator():
             if any(n == "cell.sim" or n.startswith("cell.sim.") for n in names):
                 users.add(path.name)
     assert users == {"harness.py"}
+
+
+def test_a_second_run_on_one_port_starts_without_the_first_runs_poses(harness):
+    # A Supervisor run twice on the same port backed off to the previous run's
+    # motion start poses (and used its calibrations): run_plan now starts the
+    # port afresh.
+    from engine.clips_engine import Engine
+    from engine.supervisor.dispatch import Supervisor
+
+    kb = load_kb()
+    harness.arm([], [])
+    harness.reset(harness.plan, seed=3)
+    port = harness.new_port(harness.plan)
+    seen = []
+
+    def before(node, attempt):
+        harness.before_node(node, attempt)
+        seen.append(dict(port._starts))
+
+    sup = Supervisor(kb, Engine(kb), port=port, before_node=before)
+    assert sup.run_plan(harness.plan).status == "succeeded"
+    assert port._starts                      # the first run's motions left their start poses
+    harness.reset(harness.plan, seed=3)
+    seen.clear()
+    assert sup.run_plan(harness.plan).status == "succeeded"
+    assert seen[0] == {}

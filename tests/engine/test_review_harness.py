@@ -59,3 +59,11 @@ def test_motion_targets_still_pass():
         ("object-still", "transfer"), ("slippage", "transfer"), ("wrong-tool", "pick")]
     with pytest.raises(HarnessError):
         parse_targets(["object@ungrasp"], plan, SimHarness.provoke_kinds(), option="--provoke", node_required=True)
+
+
+def test_a_negative_relearn_after_is_refused(tmp_path):
+    r = subprocess.run([sys.executable, "-m", "engine", "run", str(PLAN), "--relearn-after", "-1",
+                        "--journal", str(tmp_path / "j.db")], capture_output=True, text=True, timeout=120,
+                       cwd=str(tmp_path))
+    assert r.returncode == 1 and "Traceback" not in r.stderr
+    assert r.stderr.startswith("--relearn-after: [RN106]") and not (tmp_path / "j.db").exists()
