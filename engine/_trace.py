@@ -77,6 +77,16 @@ def _addr(ptr) -> int:
     return int(ffi.cast("uintptr_t", ptr))
 
 
+def find_fact(env_ptr, index: int):
+    """The C fact of index ``index`` in the environment's fact list, or None."""
+    ptr = lib.GetNextFact(env_ptr, ffi.NULL)
+    while ptr != ffi.NULL:
+        if lib.FactIndex(ptr) == index:
+            return ptr
+        ptr = lib.GetNextFact(env_ptr, ptr)
+    return None
+
+
 class Destinations:
     """``stdout``/``stdwrn``/``stderr`` of one environment written into C string
     builders for as long as the ``with`` block lasts; the Python routers are off."""
@@ -115,7 +125,7 @@ class Destinations:
 
     def __exit__(self, *exc) -> None:
         e = self.env_ptr
-        for name, sb in zip(_NAMES, self.builders):
+        for name in _NAMES[:len(self.builders)]:
             _close_sb(self.addr, name)
         for sb in self.builders:
             lib.SBDispose(sb)
@@ -293,20 +303,11 @@ class Recorder:
         if fact is None:
             ptr = self.ptrs.get(index)
             if ptr is None:
-                ptr = self._find(index)
+                ptr = find_fact(self.env_ptr, index)
                 if ptr is None:
                     return {"__index": index}
             fact = self.known[index] = self.read(ptr)
         return fact
-
-    def _find(self, index: int):
-        e = self.env_ptr
-        ptr = lib.GetNextFact(e, ffi.NULL)
-        while ptr != ffi.NULL:
-            if lib.FactIndex(ptr) == index:
-                return ptr
-            ptr = lib.GetNextFact(e, ptr)
-        return None
 
     def _tail(self):
         """A held fact still in the fact list, as late in it as known (new facts
@@ -414,6 +415,8 @@ class Recorder:
                     index = lib.FactIndex(ptr)
                     if index in wanted:
                         wanted.discard(index)
+                        # held as hold() would, but its dict stays known: a fact
+                        # modified here was read before its firing changed it
                         lib.RetainFact(ptr)
                         old = self.ptrs.pop(index, None)
                         if old is not None:
@@ -428,7 +431,7 @@ class Recorder:
         if bogus:
             fake = [ev[0] + f" f-{ev[1]} " + ev[2] + "\n" for ev in events if ev[0] == "==>" and ev[1] in bogus]
             events = [ev for ev in events if ev[0] == "fire" or ev[1] not in bogus]
-            last = {i: pos for i, pos in last.items() if i not in bogus}
+            last = {}
             for pos, ev in enumerate(events):
                 if ev[0] != "fire":
                     last[ev[1]] = pos
@@ -457,10 +460,7 @@ class Recorder:
                 if current is not None:
                     current.retracted.append(fact)
                 if last[index] == pos:          # gone for good
-                    self.known.pop(index, None)
-                    ptr = self.ptrs.pop(index, None)
-                    if ptr is not None:
-                        lib.ReleaseFact(ptr)
+                    self.forget(index)
                 continue
             # "==>": read from CLIPS when this is the version still there
             ptr = alive.get(index) if last[index] == pos else None

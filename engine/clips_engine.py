@@ -435,6 +435,11 @@ class Engine:
         rec.halt_possible = self._may_halt
         return rec
 
+    def _fresh_recorder(self) -> None:
+        """A new recorder that holds every fact now in the environment."""
+        self._recorder = self._new_recorder()
+        self._replay_known()
+
     def _note_constructs(self, text: str) -> None:
         """Remember when CLIPS text entering the engine can call ``(halt)``."""
         if not self._may_halt and _trace.HALT_RE.search(text):
@@ -489,8 +494,7 @@ class Engine:
             # Facts asserted while recording was off are read once so that
             # firings on them can still show their slots.
             self._record = True
-            self._recorder = self._new_recorder()
-            self._replay_known()
+            self._fresh_recorder()
         elif not on:
             self._record = False
             if self._recorder is not None:
@@ -813,12 +817,10 @@ class Engine:
             ptr = lib.GetNextFact(e, ptr)
 
     def _find(self, index: int):
-        ptr = lib.GetNextFact(self._env._env, ffi.NULL)
-        while ptr != ffi.NULL:
-            if lib.FactIndex(ptr) == index:
-                return ptr
-            ptr = lib.GetNextFact(self._env._env, ptr)
-        raise LookupError(f"no fact f-{index}")
+        ptr = _trace.find_fact(self._env._env, index)
+        if ptr is None:
+            raise LookupError(f"no fact f-{index}")
+        return ptr
 
     def retract(self, index: int | Iterable[int]) -> None:
         """Retract one fact by index, or many in one pass (LookupError if missing)."""
@@ -1014,8 +1016,7 @@ class Engine:
         if self._kb is not None:
             self._assert_kb_facts(self._env, self._kb)
         if self._recorder is not None:
-            self._recorder = self._new_recorder()
-            self._replay_known()
+            self._fresh_recorder()
 
     def build(self, construct: str, *, trust: bool | None = None) -> None:
         """Add one construct (safety-checked unless trusted). Not atomic with the KB
@@ -1048,8 +1049,7 @@ class Engine:
             if self._recorder is not None and _RESTARTS_FACTS.search(expression):
                 # fact indices start again at 1: what the recorder holds is stale
                 self._recorder.close()
-                self._recorder = self._new_recorder()
-                self._replay_known()
+                self._fresh_recorder()
         return value if raw else to_python(value)
 
     def take_output(self) -> str:

@@ -174,12 +174,6 @@ def _check_out(out, *inputs, what: str = "output") -> Path:
     return out
 
 
-def _write_atomic(out: Path, text: str) -> None:
-    from learning.data import _write_text
-
-    _write_text(out, text)  # a regular file is replaced in one step: never half a rule file for the engine
-
-
 # ------------------------------------------------------------------ learn
 
 def run_learn(args) -> int:
@@ -202,7 +196,9 @@ def run_learn(args) -> int:
     domain = _domain_name(args, spec, ds)
     text = export_rules(model, domain, names, label_map=spec.label_map if spec is not None else None,
                         header=f"trained on {len(ds)} examples of {args.data}")
-    _write_atomic(out, text)
+    from learning.data import _write_text
+
+    _write_text(out, text)  # a regular file is replaced in one step: never half a rule file for the engine
     stats = model.statistics()
     summary = {"algorithm": args.algorithm, "data": args.data, "n_examples": len(ds), "n_features": X.shape[1],
                "n_rules": stats["rules"], "training_error": train_err, "fit_seconds": fit_s,

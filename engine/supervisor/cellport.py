@@ -168,20 +168,16 @@ class FramePort:
         self.tool_frame = tool_frame
         self.magazine = magazine
         self.monitor = monitor
+        self.new_run()
+
+    def new_run(self) -> None:
+        """Forget what the previous plan run left (motion start poses, calibrations,
+        traces): a run starts from what the cell reports now."""
         self.last_move: dict | None = None
         self._starts: dict[str, list[float]] = {}   # node id -> pose where its motion first started
         self.calibrated: dict[str, list[float]] = {}  # place -> grasp pose measured by calibrate-position
         self.last_calibration: dict | None = None
         self.last_trace: dict[str, np.ndarray] = {}  # node id -> trace of its last motion (GET_BEHAVIOR)
-
-    def new_run(self) -> None:
-        """Forget what the previous plan run left (motion start poses, calibrations,
-        traces): a run starts from what the cell reports now."""
-        self.last_move = None
-        self._starts.clear()
-        self.calibrated.clear()
-        self.last_calibration = None
-        self.last_trace.clear()
 
     # -- sensors
     def _llm(self, service: str, **params: Any) -> dict:
