@@ -30,7 +30,7 @@ import logging
 import time
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Mapping, Sequence
+from typing import Callable, Mapping, Sequence
 
 import numpy as np
 
@@ -78,10 +78,12 @@ def _fold_ids(n: int, folds: int | None, seed: int) -> np.ndarray:
 
 
 def cross_validate(estimator, X, y=None, attributes: Sequence[Mapping[str, str]] | None = None,
-                   folds: int | None = None, seed: int = 0) -> CVResult:
+                   folds: int | None = None, seed: int = 0,
+                   progress: Callable[[], None] | None = None) -> CVResult:
     """Leave-one-out (``folds=None``) or k-fold error of ``estimator`` on ``X``.
 
     ``y`` are flat labels; for SKIL, ``attributes`` may replace them.
+    ``progress`` is called after each fold (a progress bar's step).
     ``statistics`` of the result are those of the learner fitted on all examples.
     """
     X = np.asarray(X, dtype=np.float64)
@@ -113,6 +115,8 @@ def cross_validate(estimator, X, y=None, attributes: Sequence[Mapping[str, str]]
         t_fit += time.perf_counter() - t0
         for i, p in zip(test.tolist(), pred):
             predicted[i] = p
+        if progress is not None:
+            progress()
     wrong = sum(any(p.get(a) != v for a, v in t.items()) for t, p in zip(truth, predicted))
     stats = dict(full.statistics())
     stats["n_rules"] = stats["rules"]

@@ -13,6 +13,8 @@ HTML comments right above a block steer it (several may be stacked)::
     <!-- doc-test: needs uci -->           skipped without the UCI data
     <!-- doc-test: needs graphviz -->      skipped without Graphviz's ``dot``
     <!-- doc-test: setup: COMMAND -->      run first, output not compared
+    <!-- doc-test: omit: REGEX -->         drop output lines that match (say so
+                                           in the text)
     <!-- doc-test: cache -->               share the run (and the files it
                                            wrote) with identical commands
     <!-- doc-test: file NAME -->           (above any block) write its text
@@ -51,6 +53,7 @@ SHOWN_ROOT = "~/cellsup"
 END = "\x1e--doc-test-end--\x1e"
 TIMEOUT_S = 300
 
+_WITH_COLON = ("skip", "setup", "omit")
 _FENCE = re.compile(r"^```(\w*)\s*$")
 _MARKER = re.compile(r"^<!--\s*doc-test:\s*(.*?)\s*-->\s*$")
 _DURATION = re.compile(r"(?<![\w.])\d+(?:\.\d+)?(?=\s?(?:s|ms|µs|us|min)\b|/s\b)")
@@ -83,10 +86,11 @@ class Block:
     def marker(self, key: str) -> list[str]:
         out = []
         for m in self.markers:
-            head, _, rest = m.partition(":") if m.startswith(("skip", "setup")) else (m, "", "")
-            if key in ("skip", "setup") and head.strip() == key:
-                out.append(rest.strip())
-            elif key not in ("skip", "setup") and m.split()[0] == key:
+            if key in _WITH_COLON:
+                head, _, rest = m.partition(":")
+                if head.strip() == key:
+                    out.append(rest.strip())
+            elif m.split()[0] == key:
                 out.append(m[len(key):].strip())
         return out
 
@@ -213,13 +217,12 @@ class Session:
                 continue
             for setup in block.marker("setup"):
                 out = run_script(self.cwd, [setup + "; exit $?"])[0]
-            outputs = []
-            for cmd in block.commands:
-                if block.marker("cache"):
-                    outputs.append(self._cached(cmd.text))
-                else:
-                    outputs.append(run_script(self.cwd, [cmd.text])[0])
-            self.results[block.line] = [self.mask_paths(o) for o in outputs]
+            if block.marker("cache"):
+                outputs = [self._cached(cmd.text) for cmd in block.commands]
+            else:
+                outputs = run_script(self.cwd, [cmd.text for cmd in block.commands])
+            omit = [re.compile(rx) for rx in block.marker("omit")]
+            self.results[block.line] = [_omit(self.mask_paths(o), omit) for o in outputs]
 
     def _cached(self, text: str) -> str:
         if text not in Session.cache:
@@ -244,6 +247,12 @@ class Session:
         out = out.replace(str(self.cwd.parent / "shared"), "../shared")
         out = out.replace(str(self.cwd) + "/", "").replace(str(self.cwd), ".")
         return out.replace(str(ROOT), SHOWN_ROOT)
+
+
+def _omit(out: str, patterns: list[re.Pattern]) -> str:
+    if not patterns:
+        return out
+    return "\n".join(ln for ln in out.split("\n") if not any(p.search(ln) for p in patterns))
 
 
 # ---------------------------------------------------------------- comparing

@@ -7,17 +7,104 @@ so that ``cellsup kb check`` starts fast.
 
 Exit codes: 0 success, 1 a problem in the user's input (``path:line: [CODE]
 message`` on stderr, no traceback; ``--debug`` shows it), 2 bad usage.
+
+The global flags (``--debug``, ``-v``, ``-q``) may come before or after the
+command; ``--json`` before the command means the command's own ``--json``.
+A misspelt command or option gets the nearest one suggested, and every
+command's ``--help`` shows its defaults and an example from :data:`EXAMPLES`.
 """
 from __future__ import annotations
 
 import argparse
+import difflib
 import importlib
 import logging
+import re
 import sys
 
 from kb.errors import CellsupError, InputError
 
-__all__ = ["main", "build_parser"]
+__all__ = ["main", "build_parser", "EXAMPLES", "version"]
+
+#: Flags of the whole program, accepted anywhere on the command line.
+GLOBAL_FLAGS = ("--debug", "-v", "--verbose", "-q", "--quiet")
+
+#: One real example per command (shown at the end of its --help; tests/test_cli_help.py runs the parser on each).
+EXAMPLES = {
+    "demo": "cellsup demo --seed 0 --out cellsup-demo",
+    "kb check": "cellsup kb check examples/clp/typo.clp",
+    "kb load": "cellsup kb load --json",
+    "kb show": "cellsup kb show causal --format png --out causal.png",
+    "kb shell": "cellsup kb shell < session.txt",
+    "explain": "cellsup explain part-lost -e gripper-state=closed --top 3",
+    "cell show": "cellsup cell show scara_1",
+    "cell snapshot": "cellsup cell snapshot --png cell.png --operation approach-ungrasp --provoke object-moving",
+    "train": "cellsup train approach-ungrasp --episodes 20 --seed 1 --store sim.db",
+    "learn": "cellsup learn sim.db --algorithm skil --spec approach-ungrasp --out learned.clp",
+    "evaluate": "cellsup evaluate sim.db --folds 5",
+    "dataset info": "cellsup dataset info sim.db",
+    "dataset import": "cellsup dataset import ../shared/data/uci-robot-failures/lp4.data --spec approach-ungrasp "
+                      "--out examples.db",
+    "dataset export": "cellsup dataset export sim.db --format uci --out sim.data",
+    "run": "cellsup run examples/plans/pick-and-place.yaml --provoke slippage@transfer --journal run.db",
+    "bench": "cellsup bench kb",
+}
+
+
+def version() -> str:
+    from importlib.metadata import PackageNotFoundError
+    from importlib.metadata import version as _version
+
+    try:
+        return _version("cellsup")
+    except PackageNotFoundError:  # a source tree that is not installed
+        return "unknown"
+
+
+class HelpFormatter(argparse.RawDescriptionHelpFormatter):
+    """Shows each option's default unless its help already says it."""
+
+    def _get_help_string(self, action):
+        text = action.help or ""
+        default = action.default
+        if ("default" in text or default is None or default is False or default is argparse.SUPPRESS
+                or action.nargs == 0 or not action.option_strings or default == []):
+            return text
+        return f"{text} (default: %(default)s)".lstrip()
+
+
+class CellsupParser(argparse.ArgumentParser):
+    """An ArgumentParser that suggests the nearest command for a misspelt one."""
+
+    def __init__(self, *args, **kwargs):
+        kwargs.setdefault("formatter_class", HelpFormatter)
+        super().__init__(*args, **kwargs)
+
+    def error(self, message: str):
+        m = re.search(r"invalid choice: '([^']*)' \(choose from (.*)\)", message)
+        if m:
+            choices = re.findall(r"'([^']*)'", m.group(2)) or [c.strip() for c in m.group(2).split(",")]
+            near = difflib.get_close_matches(m.group(1), choices, n=1, cutoff=0.5)
+            if near:
+                message += f"; did you mean '{near[0]}'?"
+        super().error(message)
+
+
+def _hoist_global_flags(argv: list[str]) -> list[str]:
+    """Move the global flags to the front, wherever they are (up to a ``--``)."""
+    end = argv.index("--") if "--" in argv else len(argv)
+    flags = [a for a in argv[:end] if a in GLOBAL_FLAGS]
+    rest = [a for a in argv[:end] if a not in GLOBAL_FLAGS]
+    return flags + rest + argv[end:]
+
+
+def _leaves(parser: argparse.ArgumentParser, path: tuple[str, ...] = ()):
+    subs = [a for a in parser._actions if isinstance(a, argparse._SubParsersAction)]
+    if not subs:
+        yield path, parser
+    for action in subs:
+        for name, child in action.choices.items():
+            yield from _leaves(child, path + (name,))
 
 # Command-group modules, in the order their commands appear in --help.
 COMMAND_MODULES = (
@@ -32,12 +119,19 @@ COMMAND_MODULES = (
 
 
 def build_parser() -> argparse.ArgumentParser:
-    parser = argparse.ArgumentParser(
+    parser = CellsupParser(
         prog="cellsup",
         description="Evolutive execution supervisor for robotized assembly cells.",
+        epilog="The flags above may also follow the command (cellsup kb load --debug).\n"
+               "example: cellsup demo, then cellsup explain --event 77 --journal cellsup-demo/journal.db",
     )
+    parser.add_argument("--version", action="version", version=f"cellsup {version()}")
     parser.add_argument("--debug", action="store_true", help="show tracebacks and debug logging")
     parser.add_argument("-v", "--verbose", action="store_true", help="info-level logging")
+    parser.add_argument("-q", "--quiet", action="store_true",
+                        help="no progress on stderr (also: environment CELLSUP_PROGRESS=off)")
+    parser.add_argument("--json", dest="global_json", action="store_true",
+                        help="the command's own --json (for the commands that have one)")
     sub = parser.add_subparsers(dest="command", metavar="COMMAND")
     for name in COMMAND_MODULES:
         try:
@@ -47,12 +141,42 @@ def build_parser() -> argparse.ArgumentParser:
                 raise
             continue
         module.register(sub)
+    for path, leaf in _leaves(parser):
+        if not path:
+            continue
+        leaf.set_defaults(_parser=leaf)
+        example = EXAMPLES.get(" ".join(path))
+        if example and not leaf.epilog:
+            leaf.epilog = f"example:\n  {example}"
     return parser
+
+
+def _parse(parser: argparse.ArgumentParser, argv: list[str]) -> argparse.Namespace:
+    args, extra = parser.parse_known_args(argv)
+    if extra:
+        leaf = getattr(args, "_parser", parser)
+        options = [o for a in leaf._actions for o in a.option_strings]
+        hints = []
+        for token in extra:
+            if token.startswith("-"):
+                near = difflib.get_close_matches(token.split("=")[0], options + list(GLOBAL_FLAGS), n=1, cutoff=0.6)
+                if near:
+                    hints.append(near[0] if len(extra) == 1 else f"{near[0]} for {token}")
+        leaf.error(f"unrecognized arguments: {' '.join(extra)}" + (f"; did you mean {', '.join(hints)}?" if hints else ""))
+    if args.global_json:
+        if not hasattr(args, "json"):
+            getattr(args, "_parser", parser).error("--json: this command has no JSON output")
+        args.json = True
+    return args
 
 
 def main(argv: list[str] | None = None) -> int:
     parser = build_parser()
-    args = parser.parse_args(argv)
+    argv = _hoist_global_flags(list(sys.argv[1:] if argv is None else argv))
+    args = _parse(parser, argv)
+    from engine.cli import progress
+
+    progress.configure(False if args.quiet else None)
     level = logging.DEBUG if args.debug else (logging.INFO if args.verbose else logging.WARNING)
     logging.basicConfig(level=level, format="%(levelname)s %(name)s: %(message)s")
     if not getattr(args, "func", None):

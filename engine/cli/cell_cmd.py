@@ -8,7 +8,6 @@ provoked errors and appends each to an example store as soon as it is done.
 from __future__ import annotations
 
 import json
-import sys
 import time
 from collections import Counter
 
@@ -174,17 +173,6 @@ def _in_domain(labels: dict[str, str], domain: dict[str, list[str]] | None) -> d
     return {a: v for a, v in labels.items() if v in domain.get(a, ())}
 
 
-def _progress(done: int, total: int, failures: int, start: float) -> None:
-    width = 30
-    fill = int(width * done / total)
-    rate = done / max(time.perf_counter() - start, 1e-9)
-    sys.stderr.write(f"\r[{'#' * fill}{'.' * (width - fill)}] {done}/{total} episodes, "
-                     f"{failures} failures provoked, {rate:.1f}/s")
-    if done == total:
-        sys.stderr.write("\n")
-    sys.stderr.flush()
-
-
 def run_train(args) -> int:
     _check_train_args(args)
     import numpy as np
@@ -192,6 +180,7 @@ def run_train(args) -> int:
     from cell.sim import SimCell
     from cell.sim.provoke import APPLIES, draw_provocation
     from cell.sim.training import run_episode
+    from engine.cli.progress import Progress
     from learning.store import Example, ExampleStore
 
     kinds = args.provoke or ["object"]
@@ -203,8 +192,8 @@ def run_train(args) -> int:
     counts: Counter[str] = Counter()
     provoked = 0
     start = time.perf_counter()
-    show = sys.stderr.isatty() or not args.json
-    with ExampleStore(args.store) as store, SimCell(seed=args.seed, gui=args.gui) as sim:
+    with ExampleStore(args.store) as store, SimCell(seed=args.seed, gui=args.gui) as sim, \
+            Progress(args.episodes, "episodes") as bar:
         for i in range(args.episodes):
             prov = draw_provocation(sim.rng, args.operation, kinds=usable, nominal_share=args.nominal_share)
             ep = run_episode(sim, args.operation, prov)
@@ -217,8 +206,7 @@ def run_train(args) -> int:
             store.add(Example(operation=args.operation, label=ep.label, attributes=_in_domain(ep.labels, domain),
                               window=np.asarray(ep.window), trace=np.asarray(ep.trace), source="sim",
                               seed=args.seed, meta=json.loads(json.dumps(meta, default=str))))
-            if show:
-                _progress(i + 1, args.episodes, provoked, start)
+            bar.update(note=f"{provoked} failures provoked")
     elapsed = time.perf_counter() - start
     summary = {"operation": args.operation, "episodes": args.episodes, "provoked": provoked,
                "seconds": round(elapsed, 2), "episodes_per_s": round(args.episodes / elapsed, 1),

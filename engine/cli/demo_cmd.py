@@ -47,9 +47,11 @@ def run(args) -> int:
         args.episodes, args.nominal_runs = 8, 3
     if args.episodes < 4 or args.nominal_runs < 2:
         raise HarnessError("--episodes must be >= 4 and --nominal-runs >= 2", path="<command line>", code="RN106")
+    from engine.cli import progress
+
+    say = (lambda t: print(t, file=sys.stderr, flush=True)) if progress.enabled() else None
     report = run_demo(seed=args.seed, out=args.out, fault=fault or "", episodes=args.episodes,
-                      nominal_runs=args.nominal_runs, progress=lambda t: print(t, file=sys.stderr, flush=True),
-                      train_only=args.train_only)
+                      nominal_runs=args.nominal_runs, progress=say, train_only=args.train_only)
     if args.json:
         print(json.dumps(report, indent=2, default=str))
         return 0

@@ -221,6 +221,7 @@ def run_learn(args) -> int:
 # ------------------------------------------------------------------ evaluate
 
 def run_evaluate(args) -> int:
+    from engine.cli.progress import Progress
     from learning.evaluate import condis_table, cross_validate, format_table, plot_value_errors, value_errors
 
     if args.plot:
@@ -235,7 +236,10 @@ def run_evaluate(args) -> int:
     folds = args.folds
     model = _model(args, spec, names)
     labels = list(ds.labels)
-    result = cross_validate(model, X, labels, attributes=attrs, folds=folds, seed=args.seed)
+    n_folds = len(ds) if folds is None else min(folds, len(ds))
+    with Progress(n_folds, "folds") as bar:
+        result = cross_validate(model, X, labels, attributes=attrs, folds=folds, seed=args.seed,
+                                progress=bar.update)
     method = "leave-one-out" if result.folds == result.n_examples else f"{result.folds}-fold"
     out = {"algorithm": args.algorithm, "data": args.data, "method": method, "stop": args.stop,
            "transform": args.transform, "partition": args.partition, **result.as_dict()}

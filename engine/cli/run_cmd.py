@@ -13,7 +13,6 @@ nothing runs.
 from __future__ import annotations
 
 import json
-import sys
 from dataclasses import replace
 from pathlib import Path
 
@@ -56,6 +55,7 @@ def register(sub) -> None:
 
 
 def run(args) -> int:
+    from engine.cli.progress import Progress
     from engine.clips_engine import Engine
     from engine.journal import Journal
     from engine.plans import load_plan
@@ -98,11 +98,11 @@ def run(args) -> int:
     with SimHarness(seed=args.seed) as harness:
         bands = {}
         if args.nominal_runs:
-            print(f"nominal training: {args.nominal_runs} runs of {plan.name} ...", file=sys.stderr, flush=True)
             trainer = Trainer(kb, engine, store=None, out_dir=".", k=args.band_k)
-            traces = harness.nominal_traces(
-                plan, lambda: Supervisor(kb, engine, port=harness.new_port(plan), before_node=harness.before_node),
-                args.nominal_runs)
+            with Progress(args.nominal_runs, f"nominal training runs of {plan.name}") as bar:
+                traces = harness.nominal_traces(
+                    plan, lambda: Supervisor(kb, engine, port=harness.new_port(plan), before_node=harness.before_node),
+                    args.nominal_runs, progress=bar.update)
             bands = trainer.fit_bands(traces)
         harness.arm(provokes, faults)
         harness.reset(plan)

@@ -19,7 +19,7 @@ from __future__ import annotations
 import logging
 import zlib
 from dataclasses import dataclass, field
-from typing import Any
+from typing import Any, Callable
 
 import numpy as np
 
@@ -256,13 +256,19 @@ class SimHarness:
         log.info("provoked %s at %s: %s", a.kind, node.id, entry)
 
     # -- training helpers
-    def nominal_traces(self, plan: Plan, supervisor_factory, runs: int) -> dict[str, list[np.ndarray]]:
-        """Run the plan ``runs`` times without bands; each monitored primitive's trace, by profile."""
+    def nominal_traces(self, plan: Plan, supervisor_factory, runs: int,
+                       progress: Callable[[], None] | None = None) -> dict[str, list[np.ndarray]]:
+        """Run the plan ``runs`` times without bands; each monitored primitive's trace, by profile.
+
+        ``progress`` is called after each run (a progress bar's step).
+        """
         out: dict[str, list[np.ndarray]] = {}
         for _ in range(runs):
             self.reset(plan)
             sup = supervisor_factory()
             report = sup.run_plan(plan)
+            if progress is not None:
+                progress()
             if report.status != "succeeded":
                 log.warning("nominal training run %s: %s", report.run, report.status)
                 continue
