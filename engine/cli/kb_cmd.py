@@ -44,7 +44,9 @@ def register(sub) -> None:
     sh = kbsub.add_parser("show", help="print the taxonomy, the causal graph or the rules")
     sh.add_argument("what", choices=("taxonomy", "causal", "rules"))
     sh.add_argument("--kb", dest="path", metavar="PATH", help="KB folder (default: built-in KB)")
-    sh.add_argument("--format", choices=("text", "dot", "json"), default="text")
+    sh.add_argument("--format", choices=("text", "dot", "json", "png"), default="text",
+                    help="png: a picture (taxonomy, causal), with Graphviz if installed, else a built-in layout")
+    sh.add_argument("--out", metavar="FILE.png", help="with --format png: the file to write (default: WHAT.png)")
     sh.add_argument("--trust", action="store_true", help="skip the .clp safety check (rules)")
     sh.set_defaults(func=cmd_show)
 
@@ -395,6 +397,16 @@ def cmd_show(args) -> int:
     if args.path is not None and not Path(args.path).is_dir():
         raise KBError("expected a KB folder", path=str(args.path), code="KB240")
     kb = load_kb(args.path)
+    if args.format == "png":
+        from engine import graphdraw
+
+        out = args.out or f"{args.what}.png"
+        draw = graphdraw.draw_taxonomy if args.what == "taxonomy" else graphdraw.draw_causal
+        how = draw(kb, out)
+        what = (f"taxonomy: {len(kb.taxonomy.nodes)} nodes" if args.what == "taxonomy"
+                else f"causal graph: {len(kb.causal)} links")
+        print(f"wrote {out} ({what}, drawn with {'Graphviz' if how == 'graphviz' else 'the built-in layout'})")
+        return 0
     text = show_taxonomy(kb, args.format) if args.what == "taxonomy" else show_causal(kb, args.format)
     sys.stdout.write(text)
     return 0
