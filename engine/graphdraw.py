@@ -223,3 +223,42 @@ def draw_explanation(answer, png: str | Path, top: int | None = None, **kw) -> s
     nodes[answer.failure] = {"label": answer.failure, "color": "#f6d5d5"}
     return draw_png(nodes, [(u, v, a) for (u, v), a in edges.items()], png,
                     title=f"what could have caused {answer.failure}? ({len(chains)} chains)", **kw)
+
+
+def _interval(cuts, k: int) -> str:
+    cuts = [float(c) for c in cuts]
+    if k == 0:
+        return f"< {cuts[0]:.3g}"
+    if k >= len(cuts):
+        return f"≥ {cuts[-1]:.3g}"
+    return f"[{cuts[k - 1]:.3g}, {cuts[k]:.3g}["
+
+
+def draw_learned_tree(model, png: str | Path, *, title: str = "", feature_names=None, **kw) -> str:
+    """A fitted CONDIS or SKIL model as a tree: each test node its feature and support, each
+    edge its interval, each leaf (or SKIL concept) the values it closes, its support and error."""
+    root = model.tree_
+    names = list(feature_names) if feature_names is not None else model._feature_names()
+    nodes: dict[str, dict] = {}
+    edges: list[Edge] = []
+
+    def values(d: Mapping[str, str]) -> str:
+        return "\n".join(f"{a} = {v}" for a, v in d.items())
+
+    def rec(node) -> str:
+        key = f"n{node.id}"
+        concept = values(node.closed) if node.closed else ""
+        if node.children:
+            feat = names[node.feature] if node.feature is not None and node.feature < len(names) else "?"
+            label = (concept + "\n" if concept else "") + f"test: {feat}\nsupport {node.n}"
+            nodes[key] = {"label": label, "color": "#fbe8c8" if concept else "#e8eef7"}
+            for k, child in enumerate(node.children):
+                edges.append((key, rec(child), {"label": _interval(node.cuts, k) if node.cuts is not None else ""}))
+        else:
+            shown = concept or values(node.description)
+            nodes[key] = {"label": f"{shown}\nsupport {node.n}, error {node.error:.2f}",
+                          "color": "#d9f0d9" if concept else "#eeeeee"}
+        return key
+
+    rec(root)
+    return draw_png(nodes, edges, png, title=title, rankdir="TB", **kw)

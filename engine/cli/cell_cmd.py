@@ -154,6 +154,31 @@ def _check_train_args(args):
     if not 0.0 <= args.nominal_share <= 1.0:
         raise TrainArgumentError(f"--nominal-share must be in [0, 1], not {args.nominal_share}",
                                  path="--nominal-share", code="CT103")
+    if args.gui:
+        missing = _no_display()
+        if missing:
+            raise TrainArgumentError(f"no display: --gui opens a PyBullet window, but {missing}; "
+                                     "run without --gui (headless), or where a display is available",
+                                     path="--gui", code="CT106")
+
+
+def _no_display() -> str | None:
+    """Why no window can open here (None when one may): only X11/Wayland need a variable."""
+    import os
+    import sys
+
+    if not sys.platform.startswith("linux"):
+        return None
+    display = os.environ.get("DISPLAY", "")
+    if not display and not os.environ.get("WAYLAND_DISPLAY"):
+        return "neither DISPLAY nor WAYLAND_DISPLAY is set"
+    # a local X display (":N" or "unix:N") has a socket; without it PyBullet's C code exits the process
+    host, _, number = display.partition(":")
+    if display and host in ("", "unix") and not os.environ.get("WAYLAND_DISPLAY"):
+        n = number.split(".")[0]
+        if n.isdigit() and not os.path.exists(f"/tmp/.X11-unix/X{n}"):
+            return f"DISPLAY={display} names no running X server"
+    return None
 
 
 def _domain_attributes(operation: str) -> dict[str, list[str]] | None:
@@ -192,8 +217,15 @@ def run_train(args) -> int:
     counts: Counter[str] = Counter()
     provoked = 0
     start = time.perf_counter()
-    with ExampleStore(args.store) as store, SimCell(seed=args.seed, gui=args.gui) as sim, \
-            Progress(args.episodes, "episodes") as bar:
+    try:
+        sim = SimCell(seed=args.seed, gui=args.gui)
+    except Exception as exc:  # PyBullet could not open its window (no or unusable display)
+        if not args.gui:
+            raise
+        raise TrainArgumentError(f"no display: PyBullet could not open its window ({exc})",
+                                 path="--gui", code="CT106") from exc
+    # the cell first: a run that cannot start leaves no empty store behind
+    with sim, ExampleStore(args.store) as store, Progress(args.episodes, "episodes") as bar:
         for i in range(args.episodes):
             prov = draw_provocation(sim.rng, args.operation, kinds=usable, nominal_share=args.nominal_share)
             ep = run_episode(sim, args.operation, prov)

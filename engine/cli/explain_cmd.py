@@ -31,6 +31,8 @@ def register(sub) -> None:
     p.add_argument("--journal", metavar="PATH", default=None,
                    help=f"journal file for --event (default: {DEFAULT_JOURNAL})")
     p.add_argument("--plot", metavar="PNG", help="with --event: plot the trace against its band")
+    p.add_argument("--png", metavar="PNG", help="draw the causal chains (the --top most plausible) to PNG, "
+                                                 "with Graphviz if installed, else a built-in layout")
     p.add_argument("--json", action="store_true", help="print JSON")
     p.set_defaults(func=run, _parser=p)
 
@@ -67,7 +69,16 @@ def run(args) -> int:
         print(json.dumps(exp.to_dict(), indent=2))
     else:
         sys.stdout.write(format_explanation(exp, top=args.top))
+    if args.png:
+        _draw(exp, args.png, args.top)
     return 0
+
+
+def _draw(exp, png: str, top: int) -> None:
+    from engine.graphdraw import draw_explanation
+
+    how = draw_explanation(exp, png, top=top)
+    print(f"chains drawn to {png} ({'Graphviz' if how == 'graphviz' else 'built-in layout'})", file=sys.stderr)
 
 
 def _explain_event(args) -> int:
@@ -90,6 +101,21 @@ def _explain_event(args) -> int:
             raise EngineError("--plot needs engine.journal.plot_event, which is not there yet")
         png = journal.plot_event(path, args.event, args.plot)
         print(f"plot written to {png}", file=sys.stderr)
+    if args.png:
+        from engine.causal import CausalGraph, explain
+        from kb.loader import load_kb
+
+        failure = (answer.get("diagnosis") or {}).get("failure")
+        if not failure:
+            raise EngineError(f"event {args.event} has no diagnosis whose causes could be drawn")
+        evidence = {}
+        for c in answer.get("causes") or []:
+            for link in c.get("links") or []:
+                for e in link.get("evidence") or []:
+                    name, _, value = str(e).partition("=")
+                    if value:
+                        evidence[name] = value
+        _draw(explain(CausalGraph.from_kb(load_kb()), failure, evidence), args.png, args.top)
     if args.json:
         print(json.dumps(answer, indent=2, default=str))
     else:

@@ -243,7 +243,8 @@ def run_demo(seed: int = 0, out: str | Path = "cellsup-demo", *, fault: str = "f
                 except Exception as exc:  # a plot is a bonus, never the reason the demo fails
                     log.warning("plot of event %s failed: %s", f["event"], exc)
         for op, model in trainer.models.items():
-            plots.append(str(_plot_taxonomy(op, model, out / "plots" / f"learned-taxonomy-{op}.png")))
+            plots.append(str(_plot_taxonomy(op, model, out / "plots" / f"learned-taxonomy-{op}.png",
+                                            names=trainer.extractor(op).feature_names())))
         timings["plots_s"] = time.perf_counter() - t
         report["plots"] = [str(Path(p).relative_to(out)) for p in plots]
     report["learned_files"] = sorted(str(p.relative_to(out)) for p in (out / "learned").glob("*.clp"))
@@ -313,39 +314,38 @@ def _plot_bands(bands: dict, traces: dict, png: Path) -> Path:
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
+    from matplotlib.ticker import MaxNLocator
 
     ops = list(bands)
-    fig, axes = plt.subplots(len(ops), 3, figsize=(11, 2.2 * len(ops)), squeeze=False)
+    fig, axes = plt.subplots(len(ops), 3, figsize=(11, 2.3 * len(ops) + 0.6), squeeze=False)
+    ks = sorted({f"{b.k:g}" for b in bands.values()})
     for r, op in enumerate(ops):
         b = bands[op]
         for c, ch in enumerate((0, 1, 2)):
             ax = axes[r][c]
             t = np.arange(len(b.mean))
-            ax.fill_between(t, b.low[:, ch], b.high[:, ch], color="tab:green", alpha=0.25, label="band")
+            ax.fill_between(t, b.low[:, ch], b.high[:, ch], color="tab:green", alpha=0.25,
+                            label=f"band: mean ± {b.k:g}·std")
             ax.plot(t, b.mean[:, ch], color="tab:green", lw=1, label="mean")
-            for tr in traces.get(op, [])[:3]:
-                ax.plot(np.arange(len(tr)), np.asarray(tr)[:, ch], color="tab:blue", lw=0.6, alpha=0.7)
-            ax.set_title(f"{op}: {('Fx', 'Fy', 'Fz')[ch]} (N)", fontsize=8)
+            for i, tr in enumerate(traces.get(op, [])[:3]):
+                ax.plot(np.arange(len(tr)), np.asarray(tr)[:, ch], color="tab:blue", lw=0.6, alpha=0.7,
+                        label="nominal runs (3 shown)" if i == 0 else None)
+            ax.set_title(f"{op}: {('Fx', 'Fy', 'Fz')[ch]} (N), {b.n_runs} runs", fontsize=8)
             ax.tick_params(labelsize=7)
+            ax.xaxis.set_major_locator(MaxNLocator(integer=True))
+            if r == len(ops) - 1:
+                ax.set_xlabel("sample (one per motion increment)", fontsize=8)
     axes[0][0].legend(fontsize=6)
-    fig.suptitle("nominal force profiles and their bands (mean ± k·std)", fontsize=10)
+    fig.suptitle(f"nominal force profiles and their bands (mean ± k·std, k = {', '.join(ks)})", fontsize=10)
     fig.tight_layout()
     fig.savefig(png, dpi=80)
     plt.close(fig)
     return png
 
 
-def _plot_taxonomy(op: str, model: Any, png: Path) -> Path:
-    import matplotlib
+def _plot_taxonomy(op: str, model: Any, png: Path, names=None) -> Path:
+    from engine.graphdraw import draw_learned_tree
 
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    text = model.hierarchy_text() if hasattr(model, "hierarchy_text") else model.export_text()
-    lines = text.splitlines() or ["(empty)"]
-    fig = plt.figure(figsize=(8, 0.25 * len(lines) + 0.8))
-    fig.text(0.02, 0.98, f"learned concept hierarchy (SKIL): {op}", fontsize=10, va="top", weight="bold")
-    fig.text(0.02, 0.93, "\n".join(lines), fontsize=8, va="top", family="monospace")
-    fig.savefig(png, dpi=80)
-    plt.close(fig)
+    kind = "SKIL concept hierarchy" if hasattr(model, "hierarchy_text") else "CONDIS tree"
+    draw_learned_tree(model, png, title=f"learned {kind}: {op} ({model.tree_.n} examples)", feature_names=names)
     return png
