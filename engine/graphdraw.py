@@ -133,8 +133,8 @@ def _builtin(nodes: Mapping[str, Mapping], edges: Sequence[Edge], out: Path, tit
     n_rows = max(counter[0], 1)
     lines_per_node = max(len(str(a.get("label", n)).split("\n")) for n, a in nodes.items())
     if rankdir == "TB":
-        xy = {n: (pos_in[n] * 3.2, -col[n] * (1.0 + 0.35 * lines_per_node)) for n in names}
-        size = (max(6, 2.4 * n_rows), max(3, (1.0 + 0.35 * lines_per_node) * n_cols + 1))
+        xy = {n: (pos_in[n] * 3.2, -col[n] * (0.9 + 0.16 * lines_per_node)) for n in names}
+        size = (max(6, 2.2 * n_rows), max(3, (0.9 + 0.16 * lines_per_node) * n_cols + 1))
     else:
         xy = {n: (col[n] * 3.6, -pos_in[n] * (0.6 + 0.3 * lines_per_node)) for n in names}
         size = (max(6, 3.1 * n_cols), max(3, (0.45 + 0.22 * lines_per_node) * n_rows + 1))
