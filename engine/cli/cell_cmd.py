@@ -35,6 +35,9 @@ def register(sub) -> None:
                    help="show the cell at the start of this operation")
     q.add_argument("--provoke", metavar="KIND", help="with --operation: arm this provocation too")
     q.add_argument("--size", default="640x480", metavar="WxH")
+    q.add_argument("--labels", action="store_true",
+                   help="name the devices (feeders, fixture, jig, tools, part, robot) on the picture, "
+                        "and ring a provoked object in red")
     q.set_defaults(func=run_snapshot)
     p.set_defaults(func=lambda args: (p.print_help(), 2)[1])
 
@@ -109,6 +112,15 @@ def run_snapshot(args) -> int:
             _arm_scene(sim, args.operation, args.provoke)
         elif args.provoke:
             raise TrainArgumentError("--provoke needs --operation", path="--provoke", code="CT104")
+        if args.labels:
+            from cell.sim.render import labelled_snapshot
+
+            what = f"{args.operation}" + (f", {args.provoke} provoked" if args.provoke else "") if args.operation else ""
+            named = labelled_snapshot(sim, args.png, width, height, title=what)
+            ringed = "provoked object" in named
+            print(f"wrote {args.png} ({width}x{height}; {len(named) - ringed} devices labelled"
+                  + ("; the provoked object ringed in red" if ringed else "") + ")")
+            return 0
         sim.snapshot(args.png, width, height)
     print(f"wrote {args.png} ({width}x{height})")
     return 0

@@ -390,6 +390,10 @@ def show_rules(engine, fmt: str) -> str:
 def cmd_show(args) -> int:
     from kb.loader import load_kb
 
+    if args.format == "png" and args.what == "rules":
+        args._parser.error("--format png draws the taxonomy or the causal graph, not the rules (use --format dot)")
+    if args.out and args.format != "png":
+        args._parser.error("--out goes with --format png")
     if args.what == "rules":
         engine, _ = _load_engine(args.path, args.trust)
         sys.stdout.write(show_rules(engine, args.format))
