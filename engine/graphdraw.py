@@ -18,7 +18,8 @@ import subprocess
 from pathlib import Path
 from typing import Mapping, Sequence
 
-__all__ = ["draw_png", "graphviz_available", "layers", "to_dot"]
+__all__ = ["draw_causal", "draw_explanation", "draw_learned_tree", "draw_png", "draw_taxonomy", "graphviz_available",
+           "layers", "learned_tree_graph", "to_dot"]
 
 Edge = tuple[str, str, Mapping]
 
@@ -237,6 +238,12 @@ def _interval(cuts, k: int) -> str:
 def draw_learned_tree(model, png: str | Path, *, title: str = "", feature_names=None, **kw) -> str:
     """A fitted CONDIS or SKIL model as a tree: each test node its feature and support, each
     edge its interval, each leaf (or SKIL concept) the values it closes, its support and error."""
+    nodes, edges = learned_tree_graph(model, feature_names)
+    return draw_png(nodes, edges, png, title=title, rankdir="TB", **kw)
+
+
+def learned_tree_graph(model, feature_names=None) -> tuple[dict[str, dict], list[Edge]]:
+    """The nodes (with labels) and edges (with intervals) :func:`draw_learned_tree` draws."""
     root = model.tree_
     names = list(feature_names) if feature_names is not None else model._feature_names()
     nodes: dict[str, dict] = {}
@@ -261,4 +268,4 @@ def draw_learned_tree(model, png: str | Path, *, title: str = "", feature_names=
         return key
 
     rec(root)
-    return draw_png(nodes, edges, png, title=title, rankdir="TB", **kw)
+    return nodes, edges

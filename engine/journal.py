@@ -35,7 +35,7 @@ from typing import Any, Iterable, Mapping
 from kb.errors import InputError
 
 __all__ = ["Journal", "JournalError", "SCHEMA_VERSION", "explain_event", "render_explanation",
-           "plot_event", "CHANNELS"]
+           "plot_event", "plot_trace_band", "trace_figure", "CHANNELS"]
 
 log = logging.getLogger(__name__)
 
@@ -564,7 +564,19 @@ def _limit_lines(detection: Mapping | None, channels: list[str], trace) -> dict[
 
 def plot_trace_band(tr: Mapping[str, Any], png: str | Path, *, detection: Mapping | None = None,
                     title: str = "") -> Path:
-    """Draw each channel's trace with its nominal band shaded; mark the detection.
+    """Draw :func:`trace_figure` to ``png``."""
+    import matplotlib.pyplot as plt
+
+    fig = trace_figure(tr, detection=detection, title=title)
+    out = Path(png)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(out, dpi=90)
+    plt.close(fig)
+    return out
+
+
+def trace_figure(tr: Mapping[str, Any], *, detection: Mapping | None = None, title: str = ""):
+    """Each channel's trace with its nominal band shaded, the detection marked (a matplotlib figure).
 
     The detection sample is where the low-level monitor stopped the move; the
     samples after it (recorded while the stop takes effect and the arm holds)
@@ -625,8 +637,4 @@ def plot_trace_band(tr: Mapping[str, Any], png: str | Path, *, detection: Mappin
     fig.legend(list(handles.values()), list(handles), loc="lower center", ncol=3, fontsize=8, frameon=False)
     fig.suptitle(title, fontsize=11)
     fig.tight_layout(rect=(0, 0.08, 1, 1))
-    out = Path(png)
-    out.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(out, dpi=90)
-    plt.close(fig)
-    return out
+    return fig

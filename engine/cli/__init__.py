@@ -145,6 +145,10 @@ def build_parser() -> argparse.ArgumentParser:
         if not path:
             continue
         leaf.set_defaults(_parser=leaf)
+        for action in leaf._actions:  # an option with no help text still shows its default
+            if action.help is None and action.option_strings and action.nargs != 0 \
+                    and not (action.default is None or action.default is False or action.default == []):
+                action.help = "default: %(default)s"
         example = EXAMPLES.get(" ".join(path))
         if example and not leaf.epilog:
             leaf.epilog = f"example:\n  {example}"
