@@ -24,7 +24,8 @@ The scratch folder holds links to the checkout's ``examples/``, ``tests/`` and
 ``kb/``, and ``../shared/data/uci-robot-failures`` points at the UCI data, so
 the documented paths work as written. Before comparing, both sides are masked:
 durations and rates (``0.08 s``, ``6 ms``, ``30.8/s``) become ``#``; the
-checkout's path is shown as ``~/cellsup`` and the scratch folder as ``.``.
+checkout's path is shown as ``~/cellsup`` and the scratch folder as ``.``;
+"drawn with Graphviz" reads as "drawn with the built-in layout".
 
 ``python -m tests.docblocks --update [FILE...]`` (or
 ``CELLSUP_UPDATE_DOCS=1 python -m pytest tests/test_docs.py``) rewrites the
@@ -259,6 +260,8 @@ def _omit(out: str, patterns: list[re.Pattern]) -> str:
 
 
 def mask(line: str) -> str:
+    # a picture is drawn by Graphviz where it is installed, by the built-in layout elsewhere
+    line = line.replace("drawn with Graphviz", "drawn with the built-in layout").replace("(Graphviz)", "(built-in layout)")
     return _DURATION.sub("#", line.rstrip())
 
 
