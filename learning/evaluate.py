@@ -141,19 +141,23 @@ def table(result: CVResult) -> dict:
     return {**result.statistics, "error_rate": result.error_rate}
 
 
-def condis_table(X, y, spec=None, folds: int | None = None, seed: int = 0, **params) -> dict[str, dict]:
-    """The four CONDIS variants of Table I (and SKIL with ``spec``): column name -> figures."""
+def condis_table(X, y, spec=None, folds: int | None = None, seed: int = 0,
+                 progress: Callable[[], None] | None = None, **params) -> dict[str, dict]:
+    """The four CONDIS variants of Table I (and SKIL with ``spec``): column name -> figures.
+
+    ``progress`` is called after each fold of each variant."""
     from learning.condis import Condis
 
     cols: dict[str, dict] = {}
     for stop in ("R1.1", "R1.2"):
         for transform in ("R5.1", "R5.2"):
-            r = cross_validate(Condis(stop=stop, transform_features=transform, **params), X, y, folds=folds, seed=seed)
+            r = cross_validate(Condis(stop=stop, transform_features=transform, **params), X, y, folds=folds, seed=seed,
+                               progress=progress)
             cols[f"CONDIS {stop} {transform}"] = {**table(r), "stop": stop, "transform": transform}
     if spec is not None:
         from learning.skil import Skil
 
-        r = cross_validate(Skil(spec, **params), X, y, folds=folds, seed=seed)
+        r = cross_validate(Skil(spec, **params), X, y, folds=folds, seed=seed, progress=progress)
         cols["SKIL"] = table(r)
     return cols
 

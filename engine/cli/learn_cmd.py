@@ -244,14 +244,15 @@ def run_evaluate(args) -> int:
     out = {"algorithm": args.algorithm, "data": args.data, "method": method, "stop": args.stop,
            "transform": args.transform, "partition": args.partition, **result.as_dict()}
     if args.table:
-        cols = condis_table(X, labels, spec=spec if spec is not None and attrs is None else None, folds=folds,
-                            seed=args.seed, partition=args.partition)
-        if spec is not None and attrs is not None:
-            from learning.skil import Skil
+        with Progress(5 * n_folds if spec is not None else 4 * n_folds, "folds of Table I") as bar:
+            cols = condis_table(X, labels, spec=spec if spec is not None and attrs is None else None, folds=folds,
+                                seed=args.seed, partition=args.partition, progress=bar.update)
+            if spec is not None and attrs is not None:
+                from learning.skil import Skil
 
-            r = cross_validate(Skil(spec, partition=args.partition), X, labels, attributes=attrs, folds=folds,
-                               seed=args.seed)
-            cols["SKIL"] = {**r.statistics, "error_rate": r.error_rate}
+                r = cross_validate(Skil(spec, partition=args.partition), X, labels, attributes=attrs, folds=folds,
+                                   seed=args.seed, progress=bar.update)
+                cols["SKIL"] = {**r.statistics, "error_rate": r.error_rate}
         out["table"] = cols
     rows = value_errors(result)
     out["per_value"] = rows
