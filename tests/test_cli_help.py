@@ -113,7 +113,9 @@ def test_train_progress_in_a_log_is_plain_lines(tmp_path):
                        capture_output=True, text=True, timeout=120, env=env)
     assert r.returncode == 0, r.stderr
     assert "\r" not in r.stderr
-    assert r.stderr.splitlines()[-1].startswith("episodes: 3/3 (100%)")
+    # one plain line per stored episode: each is a report that the example is in the store
+    assert [ln.split(",")[0] for ln in r.stderr.splitlines()] == [
+        "episodes: 1/3 (33%)", "episodes: 2/3 (66%)", "episodes: 3/3 (100%)"]
     q = subprocess.run([CELLSUP, "-q", "train", "approach-ungrasp", "--episodes", "3", "--store",
                         str(tmp_path / "q.db")], capture_output=True, text=True, timeout=120, env=env)
     assert q.returncode == 0 and q.stderr == ""

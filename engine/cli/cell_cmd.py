@@ -237,7 +237,8 @@ def run_train(args) -> int:
         raise TrainArgumentError(f"no display: PyBullet could not open its window ({exc})",
                                  path="--gui", code="CT106") from exc
     # the cell first: a run that cannot start leaves no empty store behind
-    with sim, ExampleStore(args.store) as store, Progress(args.episodes, "episodes") as bar:
+    with sim, ExampleStore(args.store) as store, \
+            Progress(args.episodes, "episodes", plain_every_s=0) as bar:  # each line reports a stored example
         for i in range(args.episodes):
             prov = draw_provocation(sim.rng, args.operation, kinds=usable, nominal_share=args.nominal_share)
             ep = run_episode(sim, args.operation, prov)

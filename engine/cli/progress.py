@@ -2,7 +2,8 @@
 
 On a terminal a :class:`Progress` redraws one bar line with ``\\r``; when
 stderr is a file or a pipe it prints plain lines instead, at most one every
-``PLAIN_EVERY_S`` seconds, and always the last one, so a log stays readable.
+``PLAIN_EVERY_S`` seconds (``plain_every_s``; 0: one per step), and always the
+last one, so a log stays readable.
 :func:`say` prints one line for a phase of a longer job (the demo's steps).
 
 Progress is off with ``cellsup --quiet`` (:func:`configure`) or the
@@ -60,8 +61,10 @@ def say(text: str, stream: TextIO | None = None) -> None:
 class Progress:
     """A bar for ``total`` steps of ``what`` (``episodes``, ``folds``, ``runs``)."""
 
-    def __init__(self, total: int, what: str, *, stream: TextIO | None = None, tty: bool | None = None):
+    def __init__(self, total: int, what: str, *, stream: TextIO | None = None, tty: bool | None = None,
+                 plain_every_s: float | None = None):
         self.total = max(int(total), 1)
+        self.plain_every_s = PLAIN_EVERY_S if plain_every_s is None else float(plain_every_s)
         self.what = what
         self.stream = stream or sys.stderr
         self.tty = self.stream.isatty() if tty is None else tty
@@ -70,7 +73,7 @@ class Progress:
         self.note = ""
         self.start = time.perf_counter()
         # a plain log gets its first line only when the work is not over in a moment
-        self._last = float("-inf") if self.tty else self.start
+        self._last = float("-inf") if self.tty or not self.plain_every_s else self.start
         self._drawn = False
 
     def __enter__(self) -> "Progress":
@@ -84,7 +87,7 @@ class Progress:
         self.note = note or self.note
         now = time.perf_counter()
         final = self.done >= self.total
-        every = REDRAW_EVERY_S if self.tty else PLAIN_EVERY_S
+        every = REDRAW_EVERY_S if self.tty else self.plain_every_s
         if self.on and (final or now - self._last >= every):
             self._draw(now)
 

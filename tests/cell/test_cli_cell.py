@@ -41,7 +41,8 @@ def test_train_appends_each_episode_to_the_store(tmp_path, capsys):
     db = tmp_path / "train.db"
     assert main(["train", "approach-ungrasp", "--episodes", "12", "--seed", "4", "--store", str(db)]) == 0
     captured = capsys.readouterr()
-    assert "12/12 episodes" in captured.err and "failures provoked" in captured.err
+    # stderr is not a terminal here: plain progress lines, no \r redraws
+    assert "episodes: 12/12 (100%)" in captured.err and "failures provoked" in captured.err and "\r" not in captured.err
     assert "12 approach-ungrasp episodes" in captured.out
     with ExampleStore(db) as store:
         examples = store.examples("approach-ungrasp")

@@ -2,7 +2,7 @@
 ``cellsup train``, two writers at once, and files of older or damaged schemas.
 
 The kill test starts the real command in a child process and SIGKILLs it at a
-random moment. ``cellsup train`` prints ``N/TOTAL episodes`` on stderr after
+random moment. ``cellsup train`` prints ``episodes: N/TOTAL`` on stderr after
 each example is committed, so N is what it *reported as stored*; the store
 must then pass ``PRAGMA integrity_check``, be readable by ``cellsup dataset
 info``, hold every reported example, and at most the one in flight more
@@ -30,7 +30,7 @@ from learning.errors import DataError
 from learning.store import SCHEMA_VERSION, Example, ExampleStore
 
 ENV = dict(os.environ, PYTHONDONTWRITEBYTECODE="1")
-PROGRESS = re.compile(r"(\d+)/(\d+) episodes")
+PROGRESS = re.compile(r"episodes: (?P<log>\d+)/\d+|(?P<bar>\d+)/\d+ episodes")  # a log's line, a terminal's bar
 
 
 def _cellsup(*args: str, cwd: Path) -> subprocess.CompletedProcess:
@@ -69,7 +69,7 @@ def kill_train_at(db: Path, delay: float, episodes: int = 400, seed: int = 0, af
     reader.join(timeout=30)  # the pipe holds whatever it printed before it died
     text = b"".join(chunks).decode("utf-8", "replace")
     assert "Traceback" not in text, text
-    done = [int(m.group(1)) for m in PROGRESS.finditer(text)]
+    done = [int(m.group("log") or m.group("bar")) for m in PROGRESS.finditer(text)]
     return max(done, default=0)
 
 
