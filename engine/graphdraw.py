@@ -214,13 +214,17 @@ def draw_explanation(answer, png: str | Path, top: int | None = None, **kw) -> s
     chains = answer.chains[:top] if top else answer.chains
     nodes: dict[str, dict] = {}
     edges: dict[tuple[str, str], dict] = {}
-    for ch in chains:
+    roots: set[str] = set()
+    for ch in chains:  # most plausible first: a root keeps the score of its best chain
         for n in ch.nodes:
             nodes.setdefault(n, {"label": n, "color": "#d9e8f6"})
-        nodes[ch.nodes[0]] = {"label": f"{ch.nodes[0]}\nscore {ch.score:.3f}", "color": "#fbe8c8"}
+        if ch.nodes[0] not in roots:
+            roots.add(ch.nodes[0])
+            nodes[ch.nodes[0]] = {"label": f"{ch.nodes[0]}\nscore {ch.score:.3f}", "color": "#fbe8c8"}
         for (u, v), lj in zip(zip(ch.nodes, ch.nodes[1:]), ch.links):
-            edges.setdefault((u, v), {"label": f"{lj.status} w={lj.weight:g}",
-                                                      "style": "dashed" if lj.status == "unknown" else "solid"})
+            weight = getattr(lj, "weight", None)
+            edges.setdefault((u, v), {"label": lj.status + (f" w={weight:g}" if weight is not None else ""),
+                                      "style": "dashed" if lj.status == "unknown" else "solid"})
     nodes[answer.failure] = {"label": answer.failure, "color": "#f6d5d5"}
     return draw_png(nodes, [(u, v, a) for (u, v), a in edges.items()], png,
                     title=f"what could have caused {answer.failure}? ({len(chains)} chains)", **kw)

@@ -147,3 +147,19 @@ def test_snapshot_labels_and_rings_the_provoked_object(tmp_path):
     r = subprocess.run([CELLSUP, "cell", "snapshot", "--png", str(plain), "--labels"], capture_output=True,
                        text=True, timeout=120)
     assert r.returncode == 0 and "ringed" not in r.stdout and "devices labelled" in r.stdout
+
+
+def test_explain_event_png_draws_the_recorded_causes(tmp_path):
+    journal = tmp_path / "run.db"
+    r = subprocess.run([CELLSUP, "-q", "run", str(Path(__file__).resolve().parent.parent / "examples" / "plans"
+                                                  / "pick-and-place.yaml"),
+                        "--provoke", "slippage@transfer", "--nominal-runs", "0", "--journal", str(journal)],
+                       capture_output=True, text=True, timeout=180, cwd=tmp_path)
+    assert r.returncode == 0, r.stderr
+    event = int(r.stdout.split("event ")[1].split(":")[0])
+    out = tmp_path / "why.png"
+    r = subprocess.run([CELLSUP, "explain", "--event", str(event), "--journal", str(journal), "--png", str(out)],
+                       capture_output=True, text=True, timeout=120)
+    assert r.returncode == 0, r.stderr
+    assert f"chains drawn to {out}" in r.stderr and "cause: gripper-weak-grip" in r.stdout
+    png_size(out)

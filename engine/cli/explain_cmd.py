@@ -74,6 +74,23 @@ def run(args) -> int:
     return 0
 
 
+def _recorded_explanation(answer: dict, event: int):
+    """The causes the journal recorded for the event, shaped as the chains of an explanation."""
+    from types import SimpleNamespace
+
+    from engine.errors import ExplainError
+
+    failure = (answer.get("diagnosis") or {}).get("failure")
+    causes = [c for c in answer.get("causes") or [] if c.get("nodes")]
+    if not failure or not causes:
+        raise ExplainError(f"event {event} has no recorded causes to draw", path="--event", code="EX105")
+    chains = [SimpleNamespace(nodes=list(c["nodes"]), score=float(c.get("score") or 0.0),
+                              links=[SimpleNamespace(status=link.get("status", "unknown"), weight=link.get("weight"))
+                                     for link in c.get("links") or []])
+              for c in causes]
+    return SimpleNamespace(failure=failure, chains=chains)
+
+
 def _draw(exp, png: str, top: int) -> None:
     from engine.graphdraw import draw_explanation
 
@@ -102,20 +119,7 @@ def _explain_event(args) -> int:
         png = journal.plot_event(path, args.event, args.plot)
         print(f"plot written to {png}", file=sys.stderr)
     if args.png:
-        from engine.causal import CausalGraph, explain
-        from kb.loader import load_kb
-
-        failure = (answer.get("diagnosis") or {}).get("failure")
-        if not failure:
-            raise EngineError(f"event {args.event} has no diagnosis whose causes could be drawn")
-        evidence = {}
-        for c in answer.get("causes") or []:
-            for link in c.get("links") or []:
-                for e in link.get("evidence") or []:
-                    name, _, value = str(e).partition("=")
-                    if value:
-                        evidence[name] = value
-        _draw(explain(CausalGraph.from_kb(load_kb()), failure, evidence), args.png, args.top)
+        _draw(_recorded_explanation(answer, args.event), args.png, args.top)
     if args.json:
         print(json.dumps(answer, indent=2, default=str))
     else:
