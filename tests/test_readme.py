@@ -33,3 +33,11 @@ def test_readme_commands_are_real_commands():
     listed = set(re.findall(r"^\| `cellsup (\w+)", README, re.M))
     assert listed, "README has no command table"
     assert listed <= set(sub.choices), f"README lists unknown commands: {sorted(listed - set(sub.choices))}"
+    assert set(sub.choices) <= listed, f"README does not list: {sorted(set(sub.choices) - listed)}"
+
+
+def test_readme_says_how_to_get_the_optional_parts():
+    # the real data: where from, where to put it, what uses it; Graphviz: how to install it
+    assert "10.24432/C5C02M" in README and "lp1.data" in README and "lp5.data" in README
+    assert "../shared/data/uci-robot-failures/" in README and "python -m bench learning" in README
+    assert "apt-get install graphviz" in README and "brew install graphviz" in README
