@@ -38,6 +38,6 @@ def test_readme_commands_are_real_commands():
 
 def test_readme_says_how_to_get_the_optional_parts():
     # the real data: where from, where to put it, what uses it; Graphviz: how to install it
-    assert "10.24432/C5C02M" in README and "lp1.data" in README and "lp5.data" in README
+    assert "10.24432/C5M89N" in README and "lp1.data" in README and "lp5.data" in README
     assert "../shared/data/uci-robot-failures/" in README and "python -m bench learning" in README
     assert "apt-get install graphviz" in README and "brew install graphviz" in README
