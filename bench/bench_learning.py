@@ -263,3 +263,83 @@ def main() -> None:
 
 if __name__ == "__main__":
     main()
+
+
+# ------------------------------------------------------------------ simulated problems
+#: (name, operation, store seed, examples): stand-ins for problems the defaults were never tuned on;
+#: the sizes span the real collection's (47 to 164 examples)
+SIM_PROBLEMS = (("grasp-40", "approach-grasp", 1, 40), ("grasp-100", "approach-grasp", 2, 100),
+                ("grasp-200", "approach-grasp", 3, 200), ("transfer-47", "transfer", 1, 47),
+                ("transfer-100", "transfer", 2, 100), ("transfer-164", "transfer", 3, 164),
+                ("ungrasp-47", "approach-ungrasp", 1, 47), ("ungrasp-117", "approach-ungrasp", 2, 117),
+                ("ungrasp-200", "approach-ungrasp", 3, 200))
+SIM_EPISODES = 200
+PAPER7_SEEDS = (11, 12, 13)
+PAPER7_EPISODES = 500
+PAPER7_OBSTRUCTIONS = 60  # of each store: the cell provokes mostly obstructions; the paper's classes are mixed
+
+
+def sim_cache() -> Path:
+    """Where generated example stores are kept between runs (``CELLSUP_SIM_CACHE``, default a temp folder)."""
+    import os
+    import tempfile
+
+    return Path(os.environ.get("CELLSUP_SIM_CACHE") or Path(tempfile.gettempdir()) / "cellsup-sim-stores")
+
+
+def sim_store(operation: str, seed: int, episodes: int, nominal_share: float = 0.25) -> Path:
+    """An example store of ``episodes`` simulated episodes (made once, then read from the cache)."""
+    import contextlib
+    import io
+
+    from engine.cli import main
+
+    folder = sim_cache()
+    folder.mkdir(parents=True, exist_ok=True)
+    path = folder / f"{operation}-s{seed}-n{episodes}-p{nominal_share:g}.db"
+    if path.is_file():
+        return path
+    tmp = path.with_name(path.stem + "-part.db")
+    tmp.unlink(missing_ok=True)
+    with contextlib.redirect_stdout(io.StringIO()), contextlib.redirect_stderr(io.StringIO()):
+        rc = main(["train", operation, "--episodes", str(episodes), "--seed", str(seed),
+                   "--nominal-share", str(nominal_share), "--store", str(tmp), "--json"])
+    if rc != 0:
+        raise RuntimeError(f"cellsup train {operation} failed ({rc})")
+    tmp.rename(path)
+    return path
+
+
+def sim_problems() -> dict[str, tuple[np.ndarray, np.ndarray]]:
+    """The simulated problems of :data:`SIM_PROBLEMS`: name -> (X, y) on the 30 window features."""
+    from learning.features import FeatureExtractor
+    from learning.store import ExampleStore
+
+    out = {}
+    fx = FeatureExtractor()
+    for name, op, seed, n in SIM_PROBLEMS:
+        with ExampleStore(sim_store(op, seed, SIM_EPISODES), create=False) as store:
+            ds = store.dataset(op).subset(np.arange(n))
+        out[name] = (fx.transform(ds.traces), np.asarray(ds.labels))
+    return out
+
+
+def paper7_examples(seed: int) -> tuple[np.ndarray, np.ndarray]:
+    """The simulated approach-ungrasp examples of one store with the paper's seven classes (``paper_label``)."""
+    from learning.features import FeatureExtractor
+    from learning.store import ExampleStore
+
+    with ExampleStore(sim_store("approach-ungrasp", seed, PAPER7_EPISODES, 0.15), create=False) as store:
+        rows = store.examples("approach-ungrasp")
+    keep, obstructions = [], 0
+    for r in rows:
+        label = r.meta.get("paper_label")
+        if label is None:
+            continue
+        if label == "obstruction":
+            obstructions += 1
+            if obstructions > PAPER7_OBSTRUCTIONS:
+                continue
+        keep.append(r)
+    X = FeatureExtractor().transform(np.stack([r.window for r in keep]))
+    return X, np.asarray([r.meta["paper_label"] for r in keep])

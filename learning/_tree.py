@@ -26,7 +26,8 @@ import numpy as np
 from scipy.special import chdtrc
 
 from learning.discretize import (_unit_cut_matrices, class_interval_cut_matrix, class_interval_cuts,
-                                 equal_width_cut_matrix, equal_width_cuts, pad_cuts)
+                                 equal_width_cut_matrix, equal_width_cuts, midpoint_cut_matrix, midpoint_cuts,
+                                 pad_cuts)
 
 TEST, LEAF, H_NODE, H_LEAF = "TEST", "LEAF", "H_NODE", "H_LEAF"
 #: children's cut matrices are made in one call up to this many examples in all; above it
@@ -34,7 +35,8 @@ TEST, LEAF, H_NODE, H_LEAF = "TEST", "LEAF", "H_NODE", "H_LEAF"
 #: (measured on 30,000 synthetic examples: 5% faster fits than batching every split)
 _BATCH_ROWS = 4096
 
-TRANSFORMS: dict[str, Callable] = {"R5.1": equal_width_cuts, "R5.2": class_interval_cuts}
+TRANSFORMS: dict[str, Callable] = {"R5.1": equal_width_cuts, "R5.2": class_interval_cuts,
+                                   "midpoints": midpoint_cuts}
 #: the same rules, returning padded cut matrices (the fast path)
 _MATRIX = {"R5.1": equal_width_cut_matrix, "R5.2": class_interval_cut_matrix}
 
@@ -236,6 +238,8 @@ class Inducer:
                 m = pad_cuts(list(self.transform_rule(X[:, cont], y, n_classes)))
             elif self.transform_name == "R5.2":
                 m = class_interval_cut_matrix(Xc, y, n_classes, self.significance)
+            elif self.transform_name == "midpoints":
+                m = midpoint_cut_matrix(Xc)
             else:
                 m = equal_width_cut_matrix(Xc)
             if cont.all():

@@ -66,9 +66,10 @@ from typing import Callable, Sequence
 
 import numpy as np
 
-from learning import _tree
+from learning import _tree, tune
 from learning.discretize import DEFAULT_SIGNIFICANCE
 from learning.errors import NotFittedError
+from learning.tune import AUTO
 
 __all__ = ["Condis", "Rule"]
 
@@ -180,12 +181,17 @@ class _TreeLearner:
             raise NotFittedError(f"This {type(self).__name__} instance is not fitted yet; call fit first.")
 
     def _validate_common(self, n_features: int):
-        if self.stop not in ("R1.1", "R1.2") and not callable(self.stop):
-            raise ValueError(f"stop must be 'R1.1', 'R1.2' or a callable, got {self.stop!r}")
-        if self.transform_features not in _tree.TRANSFORMS and not callable(self.transform_features):
-            raise ValueError(f"transform_features must be 'R5.1', 'R5.2' or a callable, got {self.transform_features!r}")
-        if self.partition not in ("multiway", "binary"):
-            raise ValueError(f"partition must be 'multiway' or 'binary', got {self.partition!r}")
+        if self.stop not in ("R1.1", "R1.2", AUTO) and not callable(self.stop):
+            raise ValueError(f"stop must be 'auto', 'R1.1', 'R1.2' or a callable, got {self.stop!r}")
+        if (self.transform_features not in _tree.TRANSFORMS and self.transform_features != AUTO
+                and not callable(self.transform_features)):
+            raise ValueError("transform_features must be 'auto', 'R5.1', 'R5.2', 'midpoints' or a callable, "
+                             f"got {self.transform_features!r}")
+        if self.partition not in ("multiway", "binary", AUTO):
+            raise ValueError(f"partition must be 'auto', 'multiway' or 'binary', got {self.partition!r}")
+        if isinstance(self.inner_folds, bool) or not isinstance(self.inner_folds, (int, np.integer)) \
+                or self.inner_folds < 2:
+            raise ValueError(f"inner_folds must be an integer >= 2, got {self.inner_folds!r}")
         if self.select != "entropy" and not callable(self.select):
             raise ValueError(f"select must be 'entropy' or a callable, got {self.select!r}")
         if self.irrelevance not in ("relevance", "literal"):
@@ -204,15 +210,61 @@ class _TreeLearner:
             discrete[np.asarray(list(self.discrete_features), dtype=np.intp)] = True
         return cost, discrete
 
-    def _inducer(self, attributes, values, top_level, enabling, hierarchical, n_features):
-        cost, discrete = self._validate_common(n_features)
-        return _tree.Inducer(
-            attributes=attributes, values=values, top_level=top_level, enabling=enabling,
-            hierarchical=hierarchical, stop=self.stop, confidence=float(self.confidence),
-            irrelevance=self.irrelevance, transform=self.transform_features, partition=self.partition,
-            select=self.select, cost=cost, discrete=discrete, classify=self.classify,
-            significance=float(self.significance), min_split=int(self.min_split), max_depth=self.max_depth,
-        )
+    def _grow_tree(self, X, Y, strata, attributes, values, top_level, enabling, hierarchical) -> _tree.Node:
+        """Choose the settings left ``"auto"`` (inner cross-validation, :mod:`learning.tune`), record
+        them as ``stop_``, ``confidence_``, ``transform_features_``, ``partition_`` and ``search_``,
+        and grow the tree with them on all of ``X``."""
+        cost, discrete = self._validate_common(X.shape[1])
+
+        def make(transform, partition, stop, confidence=float(self.confidence)):
+            return _tree.Inducer(
+                attributes=attributes, values=values, top_level=top_level, enabling=enabling,
+                hierarchical=hierarchical, stop=stop, confidence=confidence,
+                irrelevance=self.irrelevance, transform=transform, partition=partition,
+                select=self.select, cost=cost, discrete=discrete, classify=self.classify,
+                significance=float(self.significance), min_split=int(self.min_split), max_depth=self.max_depth,
+            )
+
+        auto = AUTO in (self.stop, self.transform_features, self.partition)
+        if auto and X.shape[0] >= 4:
+            choice, summary = tune.search(
+                make, X, Y, strata, stop=self.stop, confidence=float(self.confidence), irrelevance=self.irrelevance,
+                transform=self.transform_features, partition=self.partition, folds=int(self.inner_folds),
+                seed=int(self.random_state), attributes=attributes, values=values)
+            stop, conf, transform, partition = (choice.stop, choice.confidence, choice.transform_features,
+                                                choice.partition)
+        else:  # nothing to choose (or too few examples to split: the paper's rules)
+            stop = "R1.2" if self.stop == AUTO else self.stop
+            transform = "R5.2" if self.transform_features == AUTO else self.transform_features
+            partition = "binary" if self.partition == AUTO else self.partition
+            conf, summary = float(self.confidence), None
+        self.stop_, self.confidence_ = stop, conf
+        self.transform_features_, self.partition_ = transform, partition
+        self.search_ = summary
+        return make(transform, partition, stop, conf).fit(X, Y)
+
+    def settings(self) -> dict:
+        """The settings the fitted tree was grown with (chosen by the inner search where ``"auto"``)."""
+        self._check_fitted()
+        out = {"stop": self.stop_, "confidence": self.confidence_, "transform_features": self.transform_features_,
+               "partition": self.partition_}
+        if self.search_ is not None:
+            out["chosen_by"] = (f"{self.search_['inner_folds']}-fold inner cross-validation "
+                                f"({self.search_['chosen_errors']}/{self.search_['n_examples']} errors)")
+        return out
+
+    def settings_text(self) -> str:
+        """The fitted settings in one line, e.g. ``R1.2 (confidence 0.975), R5.2, binary``."""
+        s = self.settings()
+        stop = s["stop"] if not callable(s["stop"]) else getattr(s["stop"], "__name__", "custom stop")
+        if stop == "R1.2":
+            stop += f" (confidence {s['confidence']:g})"
+        tr = s["transform_features"]
+        tr = tr if isinstance(tr, str) else getattr(tr, "__name__", "custom R5")
+        text = f"{stop}, {tr}, {s['partition']}"
+        if "chosen_by" in s:
+            text += f"; chosen by {s['chosen_by']}"
+        return text
 
     def _prepare(self, X) -> np.ndarray:
         if self.init is not None:
@@ -270,13 +322,16 @@ class Condis(_TreeLearner):
 
     _param_names = ("stop", "transform_features", "partition", "select", "confidence", "irrelevance", "significance",
                     "feature_cost", "discrete_features", "classify", "init", "min_split", "max_depth",
-                    "feature_names", "attribute")
+                    "feature_names", "attribute", "inner_folds", "random_state")
 
-    def __init__(self, stop: str | Callable = "R1.2", transform_features: str | Callable = "R5.2",
-                 partition: str = "binary", select: str | Callable = "entropy", confidence: float = 0.975,
+    def __init__(self, stop: str | Callable = AUTO, transform_features: str | Callable = AUTO,
+                 partition: str = AUTO, select: str | Callable = "entropy", confidence: float = 0.975,
                  irrelevance: str = "relevance", significance: float = DEFAULT_SIGNIFICANCE, feature_cost=None,
                  discrete_features=None, classify: Callable | None = None, init: Callable | None = None,
-                 min_split: int = 2, max_depth: int | None = None, feature_names=None, attribute: str = "class"):
+                 min_split: int = 2, max_depth: int | None = None, feature_names=None, attribute: str = "class",
+                 inner_folds: int = 4, random_state: int = 0):
+        self.inner_folds = inner_folds
+        self.random_state = random_state
         self.stop = stop
         self.transform_features = transform_features
         self.partition = partition
@@ -310,8 +365,9 @@ class Condis(_TreeLearner):
             if np.any(y != np.round(y)):
                 raise ValueError("Unknown label type: continuous targets; Condis is a classifier.")
         classes, codes = np.unique(y, return_inverse=True)
-        inducer = self._inducer([self.attribute], [[str(c) for c in classes]], [0], {}, False, X.shape[1])
-        self.tree_ = inducer.fit(X, codes.reshape(-1, 1).astype(np.int64))
+        codes = codes.reshape(-1)
+        self.tree_ = self._grow_tree(X, codes.reshape(-1, 1).astype(np.int64), codes, [self.attribute],
+                                     [[str(c) for c in classes]], [0], {}, False)
         self.classes_ = classes
         self.n_features_in_ = X.shape[1]
         names = self.feature_names if self.feature_names is not None else columns

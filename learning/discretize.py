@@ -53,6 +53,8 @@ __all__ = [
     "class_intervals",
     "equal_width_cuts",
     "fit_distributions",
+    "midpoint_cut_matrix",
+    "midpoint_cuts",
     "qualitative_values",
     "sturges",
 ]
@@ -468,6 +470,40 @@ def equal_width_cut_matrix(X, y=None, n_classes=None) -> np.ndarray:
     out = lo[:, None] + (hi - lo)[:, None] * steps[None, :]
     out[hi <= lo] = np.inf
     return out
+
+
+#: at most this many midpoint cuts per feature (above it, the midpoints at evenly spaced ranks)
+MAX_MIDPOINTS = 255
+
+
+def midpoint_cut_matrix(X, y=None, n_classes=None) -> np.ndarray:
+    """Every midpoint between two successive distinct values of each column, as a padded matrix.
+
+    Not one of the paper's rules: the cuts a CART/C4.5 tree tries. With more
+    than :data:`MAX_MIDPOINTS` distinct values, the midpoints at evenly spaced
+    ranks among them.
+    """
+    X = np.asarray(X, dtype=np.float64)
+    n, f = X.shape
+    S = np.sort(X, axis=0)
+    rows = []
+    for j in range(f):
+        u = S[:, j]
+        u = u[np.r_[True, u[1:] != u[:-1]]]
+        mid = (u[:-1] + u[1:]) / 2.0
+        if len(mid) > MAX_MIDPOINTS:
+            mid = mid[np.linspace(0, len(mid) - 1, MAX_MIDPOINTS).round().astype(np.intp)]
+        rows.append(mid)
+    k = max((len(r) for r in rows), default=0)
+    out = np.full((f, k), np.inf)
+    for j, r in enumerate(rows):
+        out[j, : len(r)] = r
+    return out
+
+
+def midpoint_cuts(X, y=None, n_classes=None) -> list[np.ndarray]:
+    """The cuts of :func:`midpoint_cut_matrix`, one array per column."""
+    return unpad_cuts(midpoint_cut_matrix(X))
 
 
 def class_interval_cuts(X, y, n_classes: int, significance: float = DEFAULT_SIGNIFICANCE) -> list[np.ndarray]:

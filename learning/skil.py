@@ -62,6 +62,7 @@ from learning import _tree
 from learning.discretize import DEFAULT_SIGNIFICANCE
 from learning.condis import Rule, _check_X, _TreeLearner
 from learning.errors import DataError
+from learning.tune import AUTO
 
 __all__ = ["Skil", "load_spec"]
 
@@ -133,12 +134,14 @@ class Skil(_TreeLearner):
 
     _param_names = ("spec", "stop", "transform_features", "partition", "select", "confidence", "irrelevance",
                     "significance", "feature_cost", "discrete_features", "classify", "init", "min_split",
-                    "max_depth", "feature_names")
+                    "max_depth", "feature_names", "inner_folds", "random_state")
 
-    def __init__(self, spec=None, stop="R1.2", transform_features="R5.2", partition="binary", select="entropy",
+    def __init__(self, spec=None, stop=AUTO, transform_features=AUTO, partition=AUTO, select="entropy",
                  confidence=0.975, irrelevance="relevance", significance=DEFAULT_SIGNIFICANCE, feature_cost=None,
                  discrete_features=None, classify=None, init=None, min_split=2, max_depth=None,
-                 feature_names=None):
+                 feature_names=None, inner_folds=4, random_state=0):
+        self.inner_folds = inner_folds
+        self.random_state = random_state
         self.spec = spec
         self.stop = stop
         self.transform_features = transform_features
@@ -215,8 +218,8 @@ class Skil(_TreeLearner):
             key = (pos[a], values[pos[a]].index(v))
             enabling.setdefault(key, [])
             enabling[key] += [pos[e] for e in enabled if pos[e] not in enabling[key]]
-        inducer = self._inducer(names, values, [pos[a] for a in spec.top_level], enabling, True, X.shape[1])
-        self.tree_ = inducer.fit(X, Y)
+        strata = np.unique(Y, axis=0, return_inverse=True)[1].reshape(-1)
+        self.tree_ = self._grow_tree(X, Y, strata, names, values, [pos[a] for a in spec.top_level], enabling, True)
         self.spec_ = spec
         self.attributes_ = names
         self.n_features_in_ = X.shape[1]

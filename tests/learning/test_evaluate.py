@@ -55,12 +55,23 @@ def _uci(uci_dir, name):
 
 
 @pytest.mark.parametrize("name, reference", [("lp1", 0.182), ("lp4", 0.137)])
-def test_default_condis_beats_the_sklearn_tree_reference_on_uci(uci_dir, name, reference):
-    """README reference: scikit-learn entropy tree on the same 30 features, leave-one-out."""
+def test_paper_settings_beat_the_sklearn_tree_reference_on_uci(uci_dir, name, reference):
+    """README reference: scikit-learn entropy tree on the same 30 features, leave-one-out.
+    The fixed settings R1.2/R5.2/binary were chosen looking at LP1 and LP4 (not a fair test of them)."""
     X, y = _uci(uci_dir, name)
-    r = cross_validate(Condis(), X, y)
+    r = cross_validate(Condis(stop="R1.2", transform_features="R5.2", partition="binary"), X, y)
     assert r.error_rate <= reference
     assert r.statistics["rules"] <= 30               # one readable rule set
+
+
+@pytest.mark.parametrize("name, tree_errors", [("lp1", 16), ("lp4", 16)])
+def test_default_condis_within_two_errors_of_the_sklearn_tree_on_uci(uci_dir, name, tree_errors):
+    """The defaults choose their settings inside each fit (nested leave-one-out): at most 2 errors
+    more than scikit-learn's entropy tree on the same features (16 on LP1, 16 on LP4)."""
+    X, y = _uci(uci_dir, name)
+    r = cross_validate(Condis(), X, y)
+    assert r.n_errors <= tree_errors + 2
+    assert r.statistics["rules"] <= 30
 
 
 def test_skil_learns_a_hierarchy_on_lp1(uci_dir):

@@ -99,7 +99,7 @@ def test_r12_stops_on_irrelevant_features():
     rng = np.random.default_rng(1)
     X = rng.normal(size=(120, 2))
     y = rng.choice(["normal", "obstruction"], size=120)
-    assert Skil(SPEC).fit(X, y).tree_.is_leaf
+    assert Skil(SPEC, stop="R1.2").fit(X, y).tree_.is_leaf
     assert not Skil(SPEC, stop="R1.1").fit(X, y).tree_.is_leaf
 
 
