@@ -114,12 +114,20 @@ def independence_p_value(table: np.ndarray) -> float:
     return float(chdtrc(dof, stat))
 
 
-def _codes(Xa: np.ndarray, cuts: np.ndarray) -> np.ndarray:
-    """Qualitative value index of each value: (n, F) from X (n, F) and padded cuts (F, K)."""
+def _codes(Xa: np.ndarray, cuts: np.ndarray, many: bool = False) -> np.ndarray:
+    """Qualitative value index of each value: (n, F) from X (n, F) and padded cuts (F, K).
+
+    ``many``: the cuts are about as many as the values (midpoints): one binary search per
+    feature is then cheaper than comparing every value with every cut."""
     n, F = Xa.shape
     K = cuts.shape[1]
     if K == 0:
         return np.zeros((n, F), dtype=np.int64)
+    if many:
+        out = np.empty((F, n), dtype=np.int64)
+        for j in range(F):
+            out[j] = np.searchsorted(cuts[j], Xa[:, j], side="right")
+        return out.T
     # feature-major (F, n) rows, contiguous: column-major Xa is that already (the inducer's
     # gathers give it), a row-major one is copied once (else the comparisons below run
     # strided, 4 to 14 times slower)
@@ -520,7 +528,7 @@ class Inducer:
             K = cuts.shape[1]
             if K == 0:
                 continue
-            codes = _codes(Xa, cuts)
+            codes = _codes(Xa, cuts, self.transform_name == "midpoints" and self.transform_rule is None)
             tables = _tables(codes, ya, K, na)
             if callable(self.select):
                 for fi, j in enumerate(feats.tolist()):

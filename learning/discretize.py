@@ -485,19 +485,22 @@ def midpoint_cut_matrix(X, y=None, n_classes=None) -> np.ndarray:
     """
     X = np.asarray(X, dtype=np.float64)
     n, f = X.shape
+    if n < 2:
+        return np.full((f, 0), np.inf)
     S = np.sort(X, axis=0)
-    rows = []
+    mid = (S[1:] + S[:-1]) / 2.0
+    mid[S[1:] == S[:-1]] = np.inf  # no cut between equal values
+    mid.sort(axis=0)
+    counts = np.isfinite(mid).sum(axis=0)
+    k = int(counts.max())
+    if k <= MAX_MIDPOINTS:
+        return np.ascontiguousarray(mid[:k].T)
+    out = np.full((f, MAX_MIDPOINTS), np.inf)
     for j in range(f):
-        u = S[:, j]
-        u = u[np.r_[True, u[1:] != u[:-1]]]
-        mid = (u[:-1] + u[1:]) / 2.0
-        if len(mid) > MAX_MIDPOINTS:
-            mid = mid[np.linspace(0, len(mid) - 1, MAX_MIDPOINTS).round().astype(np.intp)]
-        rows.append(mid)
-    k = max((len(r) for r in rows), default=0)
-    out = np.full((f, k), np.inf)
-    for j, r in enumerate(rows):
-        out[j, : len(r)] = r
+        m = mid[: counts[j], j]
+        if len(m) > MAX_MIDPOINTS:
+            m = m[np.linspace(0, len(m) - 1, MAX_MIDPOINTS).round().astype(np.intp)]
+        out[j, : len(m)] = m
     return out
 
 

@@ -60,10 +60,37 @@ class CVResult:
     predicted: list[dict[str, str]]
     fit_seconds: float
     statistics: dict = field(default_factory=dict)
+    #: the settings the learner fitted on all examples grew its tree with (see ``settings()``)
+    settings: dict = field(default_factory=dict)
+    #: the settings of each fold's learner, in fold order (chosen on that fold's training examples)
+    fold_settings: list = field(default_factory=list)
+
+    def settings_counts(self) -> dict[str, int]:
+        """How many folds chose each setting (text as ``R1.2@0.975 R5.2 binary``), most chosen first."""
+        counts: dict[str, int] = {}
+        for s in self.fold_settings:
+            key = _settings_key(s)
+            counts[key] = counts.get(key, 0) + 1
+        return dict(sorted(counts.items(), key=lambda kv: (-kv[1], kv[0])))
 
     def as_dict(self) -> dict:
         return {"error_rate": self.error_rate, "n_examples": self.n_examples, "n_errors": self.n_errors,
-                "folds": self.folds, "fit_seconds": self.fit_seconds, **self.statistics}
+                "folds": self.folds, "fit_seconds": self.fit_seconds, **self.statistics,
+                "settings": self.settings, "fold_settings": self.settings_counts()}
+
+
+def _settings_key(s: Mapping) -> str:
+    stop = s.get("stop")
+    stop = stop if isinstance(stop, str) else getattr(stop, "__name__", "custom")
+    if stop == "R1.2":
+        stop = f"R1.2@{s.get('confidence'):g}"
+    tr = s.get("transform_features")
+    tr = tr if isinstance(tr, str) else getattr(tr, "__name__", "custom")
+    return f"{stop} {tr} {s.get('partition')}"
+
+
+def _settings_of(est) -> dict:
+    return dict(est.settings()) if hasattr(est, "settings") else {}
 
 
 def _fold_ids(n: int, folds: int | None, seed: int) -> np.ndarray:
@@ -98,6 +125,7 @@ def cross_validate(estimator, X, y=None, attributes: Sequence[Mapping[str, str]]
     ids = _fold_ids(n, folds, seed)
     k = int(ids.max()) + 1
     predicted: list[dict[str, str] | None] = [None] * n
+    fold_settings = []
     t_fit = 0.0
     for f in range(k):
         test = np.nonzero(ids == f)[0]
@@ -111,12 +139,14 @@ def cross_validate(estimator, X, y=None, attributes: Sequence[Mapping[str, str]]
             est.fit(X[train], yv[train])
             pred = [{"class": str(v)} for v in est.predict(X[test])]
         t_fit += time.perf_counter() - t0
+        fold_settings.append(_settings_of(est))
         for i, p in zip(test.tolist(), pred):
             predicted[i] = p
     wrong = sum(any(p.get(a) != v for a, v in t.items()) for t, p in zip(truth, predicted))
     stats = dict(full.statistics())
     stats["n_rules"] = stats["rules"]
-    return CVResult(wrong / n, n, int(wrong), k, truth, predicted, t_fit / k, stats)
+    return CVResult(wrong / n, n, int(wrong), k, truth, predicted, t_fit / k, stats, _settings_of(full),
+                    fold_settings)
 
 
 #: row order and labels of the paper's tables
@@ -137,8 +167,13 @@ def table(result: CVResult) -> dict:
     return {**result.statistics, "error_rate": result.error_rate}
 
 
-def condis_table(X, y, spec=None, folds: int | None = None, seed: int = 0, **params) -> dict[str, dict]:
-    """The four CONDIS variants of Table I (and SKIL with ``spec``): column name -> figures."""
+def condis_table(X, y, spec=None, folds: int | None = None, seed: int = 0, auto: bool = False,
+                 **params) -> dict[str, dict]:
+    """The four CONDIS variants of Table I (and SKIL R1.2/R5.2 with ``spec``): column name -> figures.
+
+    ``partition`` defaults to the paper's multiway partition; ``auto`` adds the learner that
+    chooses its settings in each fold (``CONDIS auto``)."""
+    params.setdefault("partition", "multiway")
     from learning.condis import Condis
 
     cols: dict[str, dict] = {}
@@ -146,10 +181,15 @@ def condis_table(X, y, spec=None, folds: int | None = None, seed: int = 0, **par
         for transform in ("R5.1", "R5.2"):
             r = cross_validate(Condis(stop=stop, transform_features=transform, **params), X, y, folds=folds, seed=seed)
             cols[f"CONDIS {stop} {transform}"] = {**table(r), "stop": stop, "transform": transform}
+    if auto:
+        r = cross_validate(Condis(**{k: v for k, v in params.items() if k != "partition"}), X, y, folds=folds,
+                           seed=seed)
+        cols["CONDIS auto"] = {**table(r), "settings": r.settings_counts()}
     if spec is not None:
         from learning.skil import Skil
 
-        r = cross_validate(Skil(spec, **params), X, y, folds=folds, seed=seed)
+        r = cross_validate(Skil(spec, **{"stop": "R1.2", "transform_features": "R5.2", **params}), X, y,
+                           folds=folds, seed=seed)
         cols["SKIL"] = table(r)
     return cols
 

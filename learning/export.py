@@ -82,8 +82,16 @@ def export_rules(model, domain: str, feature_names: Sequence[str] | None = None,
         _symbol(operation, "operation name")
     rules = model.rules(feature_names)
     flat_attr = getattr(model, "attribute", None) if not hasattr(model, "spec_") else None
-    params = model.get_params()
-    conf = ", ".join(f"{k}={params[k]}" for k in ("stop", "transform_features", "partition") if k in params)
+    if hasattr(model, "settings"):
+        chosen = model.settings()
+        conf = ", ".join(f"{k}={chosen[k]}" for k in ("stop", "transform_features", "partition"))
+        if chosen["stop"] == "R1.2":
+            conf += f", confidence={chosen['confidence']:g}"
+        if chosen.get("chosen_by"):
+            conf += f"; chosen by {chosen['chosen_by']}"
+    else:
+        params = model.get_params()
+        conf = ", ".join(f"{k}={params[k]}" for k in ("stop", "transform_features", "partition") if k in params)
     stats = model.statistics()
     out = [
         f";;; learned-{domain}.clp: rules learned by cellsup ({type(model).__name__}: {conf}).",

@@ -72,7 +72,11 @@ def candidates(stop, confidence: float, transform, partition) -> list[tuple[str,
         for p in partitions:
             if t == "midpoints" and p == "multiway" and AUTO in (transform, partition):
                 continue  # one branch per distinct value: not a partition a rule can use
-            out.append((t, p, stops))
+            # every midpoint as a cut grows R1.1 trees down to single examples: the search
+            # leaves R1.1 out there (measured: chosen in 1 of 90 simulated training sets, and
+            # the largest trees of the search)
+            group = [sc for sc in stops if not (t == "midpoints" and stop == AUTO and sc[0] == "R1.1")]
+            out.append((t, p, group))
     return out
 
 
@@ -135,7 +139,7 @@ def search(make_inducer, X: np.ndarray, Y: np.ndarray, strata: np.ndarray, *, st
            attributes, values) -> tuple[Choice, dict]:
     """Score every candidate by ``folds``-fold cross-validation on ``X``, ``Y`` (value codes, -1 unknown).
 
-    ``make_inducer(transform, partition, stop)`` returns an :class:`~learning._tree.Inducer`;
+    ``make_inducer(transform, partition, stop, confidence)`` returns an :class:`~learning._tree.Inducer`;
     ``strata`` is one label per example for the stratified folds. An example is an
     error when a known value of it differs from the prediction (as in Table III).
     Returns the chosen :class:`Choice` and a summary (candidates and their errors).
@@ -145,16 +149,22 @@ def search(make_inducer, X: np.ndarray, Y: np.ndarray, strata: np.ndarray, *, st
     ids = inner_fold_ids(strata, max(2, min(folds, n)), seed)
     k = int(ids.max()) + 1
     errors: dict[Choice, int] = {}
-    grow_stop = stop if callable(stop) else "R1.1"
     for t, p, stops in groups:
         thresholds = [_threshold(s, c, irrelevance) for s, c in stops]
+        # one tree per fold, grown with the loosest stop of the group and cut back for the others
+        if callable(stop):
+            grow = (stop, confidence)
+        elif all(s == "R1.2" for s, _ in stops):
+            grow = stops[int(np.argmax(thresholds))]
+        else:
+            grow = ("R1.1", confidence)
         wrong = np.zeros(len(stops), dtype=np.int64)
         for f in range(k):
             test = np.nonzero(ids == f)[0]
             train = np.nonzero(ids != f)[0]
             if len(test) == 0 or len(train) == 0:
                 continue
-            root = make_inducer(t, p, grow_stop).fit(X[train], Y[train])
+            root = make_inducer(t, p, *grow).fit(X[train], Y[train])
             leaves = _tree.route(root, X[test])
             table = _stop_nodes(root, thresholds)
             codes_of: dict[int, np.ndarray] = {}

@@ -31,11 +31,17 @@ def _add_model_args(p, with_out: bool) -> None:
     p.add_argument("--format", choices=_FORMATS, help="data format (default: detected)")
     p.add_argument("--operation", help="for a store: the operation whose examples to use")
     p.add_argument("--algorithm", choices=("condis", "skil"), default="condis")
-    p.add_argument("--stop", choices=("R1.1", "R1.2"), default="R1.2", help="R1 test stop (default R1.2)")
-    p.add_argument("--transform", choices=("R5.1", "R5.2"), default="R5.2",
-                   help="R5 signals to symbols (default R5.2, the paper's method)")
-    p.add_argument("--partition", choices=("binary", "multiway"), default="binary",
-                   help="R4: binary cuts among the qualitative values (default) or one branch per value")
+    p.add_argument("--stop", choices=("auto", "R1.1", "R1.2"), default="auto",
+                   help="R1 stop rule (default auto: chosen with its confidence by cross-validation on the "
+                        "training examples)")
+    p.add_argument("--confidence", type=float, default=0.975, metavar="C",
+                   help="with --stop R1.2: the chi-square test's confidence (default 0.975)")
+    p.add_argument("--transform", choices=("auto", "R5.1", "R5.2", "midpoints"), default="auto",
+                   help="R5 signals to symbols (default auto; R5.2 is the paper's method)")
+    p.add_argument("--partition", choices=("auto", "binary", "multiway"), default="auto",
+                   help="R4: binary cuts among the qualitative values or one branch per value (default auto)")
+    p.add_argument("--inner-folds", type=int, default=4, metavar="K",
+                   help="folds of the inner cross-validation that chooses the auto settings (default 4)")
     p.add_argument("--spec", metavar="DOMAIN", help="domain spec YAML or built-in domain name (needed by SKIL)")
     p.add_argument("--json", action="store_true", help="print a JSON object")
     if with_out:
@@ -114,7 +120,12 @@ def _extractor(spec):
 
 
 def _model(args, spec, feature_names):
-    params = dict(stop=args.stop, transform_features=args.transform, partition=args.partition, feature_names=feature_names)
+    if args.inner_folds < 2:
+        raise InputError("--inner-folds needs K >= 2", path=args.data, code="LD113")
+    if not 0.0 < args.confidence < 1.0:
+        raise InputError("--confidence must lie in ]0, 1[", path=args.data, code="LD113")
+    params = dict(stop=args.stop, transform_features=args.transform, partition=args.partition,
+                  confidence=args.confidence, inner_folds=args.inner_folds, feature_names=feature_names)
     if args.algorithm == "skil":
         if spec is None:
             raise InputError("SKIL needs a domain spec: give --spec DOMAIN.yaml or a built-in domain name",
@@ -202,13 +213,14 @@ def run_learn(args) -> int:
     stats = model.statistics()
     summary = {"algorithm": args.algorithm, "data": args.data, "n_examples": len(ds), "n_features": X.shape[1],
                "n_rules": stats["rules"], "training_error": train_err, "fit_seconds": fit_s,
-               "out": str(out), "domain": domain, **stats}
+               "out": str(out), "domain": domain, "settings": model.settings(), **stats}
     if args.json:
         print(json.dumps(summary, indent=2))
     else:
         print(f"{args.algorithm.upper()} on {len(ds)} examples, {X.shape[1]} features: {stats['rules']} rules, "
               f"{stats['decisions']} decisions, {stats['tree_nodes']} tree nodes; "
               f"training error {100 * train_err:.1f}%; fit {1000 * fit_s:.0f} ms")
+        print(f"settings: {model.settings_text()}")
         if args.algorithm == "skil":
             print(f"concept hierarchy: {stats['taxonomy_nodes']} nodes ({stats['taxonomy_interior']} interior, "
                   f"{stats['taxonomy_leaves']} leaves)")
@@ -219,6 +231,17 @@ def run_learn(args) -> int:
 
 
 # ------------------------------------------------------------------ evaluate
+
+def model_settings_text(settings: dict) -> str:
+    """``settings()`` of a fitted learner in one line (as its ``settings_text()``)."""
+    stop = settings.get("stop")
+    if stop == "R1.2":
+        stop = f"R1.2 (confidence {settings.get('confidence'):g})"
+    text = f"{stop}, {settings.get('transform_features')}, {settings.get('partition')}"
+    if settings.get("chosen_by"):
+        text += f"; chosen by {settings['chosen_by']}"
+    return text
+
 
 def run_evaluate(args) -> int:
     from learning.evaluate import condis_table, cross_validate, format_table, plot_value_errors, value_errors
@@ -239,14 +262,16 @@ def run_evaluate(args) -> int:
     method = "leave-one-out" if result.folds == result.n_examples else f"{result.folds}-fold"
     out = {"algorithm": args.algorithm, "data": args.data, "method": method, "stop": args.stop,
            "transform": args.transform, "partition": args.partition, **result.as_dict()}
+    fixed = "auto" not in (args.stop, args.transform, args.partition)
     if args.table:
+        part = "multiway" if args.partition == "auto" else args.partition  # Table I: the paper's partition
         cols = condis_table(X, labels, spec=spec if spec is not None and attrs is None else None, folds=folds,
-                            seed=args.seed, partition=args.partition)
+                            seed=args.seed, partition=part, auto=True)
         if spec is not None and attrs is not None:
             from learning.skil import Skil
 
-            r = cross_validate(Skil(spec, partition=args.partition), X, labels, attributes=attrs, folds=folds,
-                               seed=args.seed)
+            r = cross_validate(Skil(spec, stop="R1.2", transform_features="R5.2", partition=part), X, labels,
+                               attributes=attrs, folds=folds, seed=args.seed)
             cols["SKIL"] = {**r.statistics, "error_rate": r.error_rate}
         out["table"] = cols
     rows = value_errors(result)
@@ -260,6 +285,12 @@ def run_evaluate(args) -> int:
     print(f"{args.algorithm.upper()} ({args.stop}, {args.transform}, {args.partition}) on {args.data}: "
           f"{method} error {100 * result.error_rate:.1f}% ({result.n_errors}/{result.n_examples}); "
           f"{out['rules']} rules, {out['decisions']} decisions")
+    if not fixed:
+        print(f"settings on all examples: {model_settings_text(result.settings)}")
+        counts = result.settings_counts()
+        shown = ", ".join(f"{k} ({v})" for k, v in list(counts.items())[:4])
+        more = f", {len(counts) - 4} more" if len(counts) > 4 else ""
+        print(f"settings chosen in the {result.folds} folds (each on its training examples only): {shown}{more}")
     if args.table:
         print()
         print(format_table(out["table"]))

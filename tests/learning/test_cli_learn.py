@@ -52,7 +52,10 @@ def test_evaluate_json_table_and_plot(uci_file, tmp_path):
     assert {"error_rate", "n_examples", "n_rules"} <= set(out)
     assert out["method"] == "3-fold" and out["n_examples"] == 90
     assert set(out["table"]) == {"CONDIS R1.1 R5.1", "CONDIS R1.1 R5.2", "CONDIS R1.2 R5.1", "CONDIS R1.2 R5.2",
-                                 "SKIL"}
+                                 "CONDIS auto", "SKIL"}
+    # the settings the defaults chose: on all examples, and how often each in the folds
+    assert {"stop", "transform_features", "partition"} <= set(out["settings"])
+    assert sum(out["fold_settings"].values()) == 3
     assert png.is_file()
     r = _cellsup("evaluate", str(uci_file), "--folds", "3", "--table")
     assert r.returncode == 0 and "Number of Decisions per Rule" in r.stdout
