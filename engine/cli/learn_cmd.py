@@ -64,6 +64,9 @@ def register(sub) -> None:
     p.add_argument("--table", action="store_true",
                    help="the four CONDIS variants side by side (Table I), plus SKIL with --spec")
     p.add_argument("--plot", metavar="PNG", help="write Fig. 21 (error per attribute value) as a PNG")
+    p.add_argument("--rules", action="append", metavar="FILE.clp",
+                   help="score this rule file (run in CLIPS) on DATA instead of learning, no cross-validation; "
+                        "repeat to load several together")
     p.set_defaults(func=run_evaluate)
 
     p = sub.add_parser("dataset", help="inspect, import and export example stores")
@@ -140,6 +143,8 @@ def _model(args, spec, feature_names):
 
 def _training_data(args, spec):
     ds = _load(args)
+    if spec is not None:
+        _check_spec_matches(spec, ds, args.data)
     X, names = ds.feature_matrix(_extractor(spec))
     attrs = None
     if args.algorithm == "skil":
@@ -248,6 +253,8 @@ def run_evaluate(args) -> int:
 
     if args.plot:
         _check_out(args.plot, args.data, what="plot")
+    if args.rules:
+        return _evaluate_rules(args)
     spec = _spec(args)
     if args.folds is not None and args.folds < 2:
         raise InputError("--folds needs K >= 2", path=args.data, code="LD113")
@@ -302,6 +309,118 @@ def run_evaluate(args) -> int:
     if args.plot:
         print(f"\nwrote {args.plot}")
     return 0
+
+
+def _rules_domain(rule_files, ds):
+    """The domain spec that decomposes the data's labels for rules that conclude attribute values:
+    the one the rule names say (``learned-<domain>-n``) when built in, else the data's operation's."""
+    from learning.skil import load_spec
+
+    from engine.learned_rules import _texts
+
+    names = []
+    for _, text in _texts(rule_files):
+        names += re.findall(r"\(defrule learned-([A-Za-z][A-Za-z0-9_\-]*?)-(?:\d+|vote|tally)", text)
+    for name in [*names, ds.operation]:
+        if not name:
+            continue
+        try:
+            return load_spec(name)
+        except InputError:
+            continue
+    return None
+
+
+def _evaluate_rules(args) -> int:
+    """``evaluate --rules FILE.clp ... DATA``: the rules' error on DATA, classified through CLIPS."""
+    from engine.learned_rules import score
+
+    if args.table or args.folds is not None or args.loo:
+        raise InputError("--rules scores existing rules: --table, --loo and --folds do not apply",
+                         path=args.rules[0], code="LD113")
+    spec = _spec(args)
+    ds = _load(args)
+    if spec is not None:
+        _check_spec_matches(spec, ds, args.data)
+    X, names = ds.feature_matrix(_extractor(spec))
+    attrs = None
+    if not all(ds.attributes):
+        spec = spec or _rules_domain(args.rules, ds)
+        if spec is not None:
+            ds = ds.with_label_map(spec.label_map)
+    attrs = ds.attributes
+    from engine.learned_rules import rule_operations
+
+    ops = rule_operations(args.rules)
+    operation = args.operation or ds.operation
+    result = score(args.rules, X, names, labels=ds.labels, attributes=attrs,
+                   operation=operation if operation in ops else None)
+    rows = result.per_value()
+    out = {"rules": [str(r) for r in args.rules], "data": args.data, "method": "rules as given",
+           **result.as_dict()}
+    if args.plot:
+        from learning.evaluate import plot_value_errors
+
+        plot_value_errors([{**r, "n_training": 0} for r in rows], args.plot,
+                          title=f"{Path(args.data).name}: error per attribute value of the given rules")
+        out["plot"] = args.plot
+    if args.json:
+        print(json.dumps(out, indent=2, default=float))
+        return 0
+    files_text = ", ".join(str(r) for r in args.rules)
+    print(f"rules {files_text} on {args.data}: error {100 * result.error_rate:.1f}% "
+          f"({result.n_errors}/{result.n_examples}); {result.n_unclassified} unclassified; "
+          f"{len(result.rules_fired)} rules fired; scored on {', '.join(result.attributes)}")
+    print()
+    print(f"{'attribute value':32s} {'examples':>8s} {'errors':>7s} {'error':>7s}")
+    for r in rows:
+        print(f"{r['attribute'] + ' = ' + r['value']:32s} {r['n_examples']:8d} {r['errors']:7d} "
+              f"{100 * r['error_rate']:6.1f}%")
+    if args.plot:
+        print(f"\nwrote {args.plot}")
+    return 0
+
+
+def _spec_line(spec, *keys) -> int | None:
+    """The line of ``keys`` (a path of mapping keys) in the spec's YAML file, else the spec's own line."""
+    if not getattr(spec, "path", None):
+        return getattr(spec, "line", None)
+    try:
+        from kb.yamlio import load_yaml
+
+        node = load_yaml(spec.path)
+        line = node.line
+        for k in keys:
+            line = node.key_line(k)
+            node = node[k]
+        return line
+    except Exception:  # noqa: BLE001 - the line is a courtesy; the spec itself was read before
+        return getattr(spec, "line", None)
+
+
+def _check_spec_matches(spec, ds, data) -> None:
+    """Refuse a domain whose attributes do not fit the data (LD111 at the spec's line): an
+    attribute or value of an example that the domain does not have, or a label without
+    attribute values that its label map does not know."""
+    from learning.errors import DataError
+
+    bad: dict[tuple[str, str], int] = {}
+    for a in ds.attributes:
+        for k, v in a.items():
+            if k not in spec.attributes or str(v) not in spec.attributes[k]:
+                bad[(k, str(v))] = bad.get((k, str(v)), 0) + 1
+    if bad:
+        (k, v), n = next(iter(sorted(bad.items())))
+        what = (f"attribute {k}" if k not in spec.attributes else f"value {v} of attribute {k}")
+        more = f" (and {len(bad) - 1} more attribute values)" if len(bad) > 1 else ""
+        keys = ("attributes",) if k not in spec.attributes else ("attributes", k)
+        raise DataError(f"domain '{spec.name}' does not fit {data}: it has no {what}, which {n} of its examples "
+                        f"have{more}", path=spec.path or spec.name, line=_spec_line(spec, *keys), code="LD111")
+    missing = sorted({lab for lab, a in zip(ds.labels, ds.attributes) if not a and lab not in spec.label_map})
+    if missing:
+        raise DataError(f"domain '{spec.name}' does not fit {data}: its label_map has no "
+                        f"{', '.join(missing)}", path=spec.path or spec.name,
+                        line=_spec_line(spec, "label_map"), code="LD111")
 
 
 # ------------------------------------------------------------------ dataset

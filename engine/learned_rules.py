@@ -1,0 +1,194 @@
+"""Learned rule files run in the real CLIPS engine: classify examples with them, score them on new data.
+
+:func:`classify` loads the built-in templates and the rule files (through
+``kb.clpsafe``, as the supervisor does), asserts one ``feature`` fact per
+feature of each example (and a ``deviation`` fact of the operation when the
+rules are scoped to one), runs the engine and reads back, per example, the
+``classification`` facts and the ``vote`` facts of a rule ensemble.
+
+:func:`score` compares what the rules conclude with what is known of each
+example: an example is an error when an attribute the rules can conclude and
+the example is known to have is missing or different (Table III's reading);
+a flat rule file (attribute ``class``) is compared with the label.
+
+>>> import numpy as np
+>>> from learning.condis import Condis
+>>> from learning.export import export_rules
+>>> import tempfile, pathlib
+>>> X = np.r_[np.zeros((5, 1)), np.ones((5, 1))]; y = ["normal"] * 5 + ["collision"] * 5
+>>> clp = pathlib.Path(tempfile.mkdtemp()) / "toy.clp"
+>>> _ = clp.write_text(export_rules(Condis(stop="R1.1").fit(X, y), "toy", ["mean_Fz_2of3"]))
+>>> r = score([clp], X, ["mean_Fz_2of3"], labels=y)
+>>> r.n_errors, r.n_examples, r.attributes
+(0, 10, ['class'])
+"""
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass, field
+from importlib.resources import files
+from pathlib import Path
+from typing import Mapping, Sequence
+
+import numpy as np
+
+from kb.errors import InputError
+
+__all__ = ["RuleScore", "classify", "rule_features", "rule_operations", "score"]
+
+_FEATURE = re.compile(r"\(feature \(episode \?e\) \(name ([A-Za-z][A-Za-z0-9_\-]*)\)")
+_ATTRIBUTE = re.compile(r"\(attribute ([A-Za-z][A-Za-z0-9_\-]*)\)")
+_OPERATION = re.compile(r"\(deviation \(episode \?e\) \(operation ([A-Za-z][A-Za-z0-9_\-]*)\)\)")
+
+
+def _templates() -> Path:
+    return Path(str(files("kb") / "rules" / "00-templates.clp"))
+
+
+def _texts(rule_files: Sequence[str | Path]) -> list[tuple[Path, str]]:
+    out = []
+    for f in rule_files:
+        p = Path(f)
+        try:
+            out.append((p, p.read_text(encoding="utf-8")))
+        except FileNotFoundError:
+            raise InputError("no such rule file", path=str(p), code="LD101") from None
+        except (OSError, UnicodeDecodeError) as exc:
+            raise InputError(f"cannot read the rule file: {exc}", path=str(p), code="LD101") from None
+    return out
+
+
+def rule_features(rule_files: Sequence[str | Path]) -> dict[str, tuple[str, int]]:
+    """The feature names the rules test: name -> (file, line of the first test)."""
+    out: dict[str, tuple[str, int]] = {}
+    for p, text in _texts(rule_files):
+        for lineno, line in enumerate(text.splitlines(), 1):
+            if line.lstrip().startswith(";"):
+                continue
+            for m in _FEATURE.finditer(line):
+                out.setdefault(m.group(1), (str(p), lineno))
+    return out
+
+
+def _attributes(texts) -> list[str]:
+    seen: list[str] = []
+    for _, text in texts:
+        for m in _ATTRIBUTE.finditer(text):
+            if m.group(1) not in seen:
+                seen.append(m.group(1))
+    return seen
+
+
+def rule_operations(rule_files: Sequence[str | Path]) -> list[str]:
+    """The operations the rules are scoped to (their ``(deviation ... (operation OP))`` pattern)."""
+    return sorted({m.group(1) for _, t in _texts(rule_files) for m in _OPERATION.finditer(t)})
+
+
+def classify(rule_files: Sequence[str | Path], X, feature_names: Sequence[str],
+             operation: str | None = None) -> list[dict]:
+    """Run the rules on each row of ``X``: per example ``{"attributes": {a: v}, "rules": [...], "votes": [...]}``.
+
+    Rules are checked by ``kb.clpsafe`` and loaded as the supervisor loads them;
+    a rule file that tests a feature ``feature_names`` lacks is refused (LD121,
+    at the line of the test). Rules scoped to an operation see each example as
+    a deviation of ``operation`` (default: of each operation they are scoped to).
+    """
+    from engine.clips_engine import Engine
+
+    X = np.asarray(X, dtype=np.float64)
+    texts = _texts(rule_files)
+    names = [str(n) for n in feature_names]
+    for name, (path, line) in rule_features(rule_files).items():
+        if name not in names:
+            raise InputError(f"the rules test feature {name}, which the data does not have "
+                             f"(its features: {', '.join(names[:6])}{', ...' if len(names) > 6 else ''})",
+                             path=path, line=line, code="LD121")
+    ops = [operation] if operation is not None else rule_operations(rule_files)
+    eng = Engine(record=False)
+    eng.load_rules([_templates(), *[p for p, _ in texts]])
+    facts = [("feature", {"episode": i, "name": n, "value": float(v)})
+             for i, row in enumerate(X) for n, v in zip(names, row)]
+    facts += [("deviation", {"episode": i, "operation": op}) for i in range(len(X)) for op in ops]
+    eng.assert_facts(facts)
+    eng.run()
+    out = [{"attributes": {}, "rules": [], "votes": []} for _ in range(len(X))]
+    for f in eng.facts("classification"):
+        e = out[int(f["episode"])]
+        e["attributes"][str(f["attribute"])] = str(f["value"])
+        if str(f["rule"]) not in e["rules"]:
+            e["rules"].append(str(f["rule"]))
+    if "vote" in _template_names(eng):
+        for f in eng.facts("vote"):
+            out[int(f["episode"])]["votes"].append({k: (str(v) if isinstance(v, str) else v)
+                                                    for k, v in f.items() if not k.startswith("__")})
+    return out
+
+
+def _template_names(eng) -> set[str]:
+    return {t.name for t in eng.env.templates()}
+
+
+@dataclass
+class RuleScore:
+    """What :func:`score` found."""
+
+    n_examples: int
+    n_errors: int
+    n_unclassified: int
+    attributes: list[str]
+    truth: list[dict[str, str]]
+    predicted: list[dict[str, str]]
+    rules_fired: dict[str, int] = field(default_factory=dict)
+
+    @property
+    def error_rate(self) -> float:
+        return self.n_errors / self.n_examples if self.n_examples else 0.0
+
+    def per_value(self) -> list[dict]:
+        """Per attribute value of the examples: how many have it and how many the rules got wrong."""
+        rows: dict[tuple[str, str], list[int]] = {}
+        for t, p in zip(self.truth, self.predicted):
+            for a, v in t.items():
+                r = rows.setdefault((a, v), [0, 0])
+                r[0] += 1
+                r[1] += int(p.get(a) != v)
+        return [{"attribute": a, "value": v, "n_examples": c, "errors": w, "error_rate": w / c}
+                for (a, v), (c, w) in sorted(rows.items())]
+
+    def as_dict(self) -> dict:
+        return {"n_examples": self.n_examples, "n_errors": self.n_errors, "error_rate": self.error_rate,
+                "n_unclassified": self.n_unclassified, "attributes": self.attributes,
+                "rules_fired": self.rules_fired, "per_value": self.per_value()}
+
+
+def score(rule_files: Sequence[str | Path], X, feature_names: Sequence[str], labels: Sequence[str] | None = None,
+          attributes: Sequence[Mapping[str, str]] | None = None, operation: str | None = None) -> RuleScore:
+    """Score rule files on examples they were (presumably) not learned from.
+
+    A flat rule file (it concludes ``class``) is compared with ``labels``; one
+    that concludes attribute values with ``attributes`` (what is known of each
+    example), on the attributes the rules can conclude.
+    """
+    texts = _texts(rule_files)
+    concl = _attributes(texts)
+    if not concl:
+        raise InputError("the file holds no rule that asserts a classification", path=str(texts[0][0]),
+                         code="LD121")
+    flat = concl == ["class"]
+    if flat:
+        if labels is None:
+            raise ValueError("flat rules (attribute class) are scored against labels")
+        truth = [{"class": str(v)} for v in labels]
+    else:
+        if attributes is None:
+            raise ValueError("rules that assert attribute values are scored against attributes")
+        truth = [{a: str(v) for a, v in t.items() if a in concl} for t in attributes]
+    got = classify(rule_files, X, feature_names, operation)
+    predicted = [g["attributes"] for g in got]
+    wrong = sum(any(p.get(a) != v for a, v in t.items()) for t, p in zip(truth, predicted))
+    fired: dict[str, int] = {}
+    for g in got:
+        for r in g["rules"]:
+            fired[r] = fired.get(r, 0) + 1
+    return RuleScore(len(truth), int(wrong), sum(not p for p in predicted), concl, truth, predicted,
+                     dict(sorted(fired.items())))
