@@ -37,7 +37,7 @@ from kb.errors import InputError
 __all__ = ["RuleScore", "classify", "rule_features", "rule_operations", "score"]
 
 _FEATURE = re.compile(r"\(feature \(episode \?e\) \(name ([A-Za-z][A-Za-z0-9_\-]*)\)")
-_ATTRIBUTE = re.compile(r"\(attribute ([A-Za-z][A-Za-z0-9_\-]*)\)")
+_ATTRIBUTE = re.compile(r"\(classification \(episode \?e\) \(attribute ([A-Za-z][A-Za-z0-9_\-]*)\)")
 _OPERATION = re.compile(r"\(deviation \(episode \?e\) \(operation ([A-Za-z][A-Za-z0-9_\-]*)\)\)")
 
 

@@ -232,6 +232,8 @@ class Inducer:
         self.classify = classify
         self.min_split = min_split
         self.max_depth = max_depth
+        #: None, or a callable ``features -> subset`` drawn at every node (random-subspace ensembles)
+        self.feature_sampler: Callable | None = None
 
     # -- R5 for one attribute
     def _cut_matrix(self, X: np.ndarray, y: np.ndarray, n_classes: int, feats: np.ndarray) -> np.ndarray:
@@ -271,7 +273,7 @@ class Inducer:
         # continuous features and no user rule (user rules see the nodes depth first, as always)
         self._batch = (self.transform_rule is None and self.transform_name == "R5.2"
                        and not self.discrete.any() and not callable(self.stop)
-                       and not callable(self.select) and self.classify is None)
+                       and not callable(self.select) and self.classify is None and self.feature_sampler is None)
         self.discrete_cuts = {}
         for j in np.nonzero(self.discrete)[0].tolist():
             u = np.unique(X[:, j])
@@ -506,6 +508,8 @@ class Inducer:
         desc, assigned = self._describe(path, closed, new_open, parent_desc, Yn, vc)
         hier = self.hierarchical and bool(closed)
         feats = self._feats(avail)
+        if self.feature_sampler is not None and len(feats):
+            feats = np.sort(np.asarray(self.feature_sampler(feats), dtype=np.intp))
         if (not new_open or len(feats) == 0 or len(idx) < self.min_split
                 or (self.max_depth is not None and depth >= self.max_depth)):
             return self._leaf(n, depth, closed, desc, hier, Yn, vc, assigned), []

@@ -241,7 +241,9 @@ class _TreeLearner:
         self.stop_, self.confidence_ = stop, conf
         self.transform_features_, self.partition_ = transform, partition
         self.search_ = summary
-        return make(transform, partition, stop, conf).fit(X, Y)
+        inducer = make(transform, partition, stop, conf)
+        inducer.feature_sampler = getattr(self, "_feature_sampler", None)  # set by learning.ensemble
+        return inducer.fit(X, Y)
 
     def settings(self) -> dict:
         """The settings the fitted tree was grown with (chosen by the inner search where ``"auto"``)."""

@@ -41,7 +41,7 @@ from typing import Mapping, Sequence
 
 from learning.errors import NotFittedError
 
-__all__ = ["export_rules", "rule_name"]
+__all__ = ["export_ensemble", "export_rules", "rule_name"]
 
 _SYMBOL = re.compile(r"^[A-Za-z][A-Za-z0-9_\-]*$")
 
@@ -136,4 +136,109 @@ def export_rules(model, domain: str, feature_names: Sequence[str] | None = None,
                          f"(error {round(errors.get(a, r.error), 4)!r})))")
         lines[-1] += ")"
         out.append("\n".join(lines))
+    return "\n\n".join(out) + "\n"
+
+
+#: the ensemble's tally runs after every vote of the episode is in (the votes keep salience 0),
+#: before recovery (salience -100) looks at the diagnoses
+TALLY_SALIENCE = -50
+
+
+def export_ensemble(model, domain: str, feature_names: Sequence[str] | None = None,
+                    label_map: Mapping[str, Mapping[str, str]] | None = None, header: str | None = None,
+                    operation: str | None = None) -> str:
+    """The ``.clp`` text of a :class:`~learning.ensemble.RuleEnsemble`: rules that vote, and the tally.
+
+    Each leaf of each member is a rule ``learned-<domain>-m<member>-<leaf>``
+    asserting one ``vote`` fact per class it votes for (weight, member, its
+    support). The rule ``learned-<domain>-tally`` (salience
+    :data:`TALLY_SALIENCE`) sums the weights per class, in whole numbers, and
+    asserts the winner as ``classification`` facts (``class``, or the label's
+    attribute values with ``label_map``) with ``support`` the training examples
+    of the leaves that voted and ``error`` 1 − the margin ``(best − second) / total``.
+    """
+    if not hasattr(model, "members_"):
+        raise NotFittedError("export_ensemble needs a fitted ensemble")
+    _symbol(domain, "domain name")
+    if operation is not None:
+        _symbol(operation, "operation name")
+    names = list(feature_names) if feature_names is not None else model._feature_names()
+    for name in names:
+        _symbol(name, "feature name")
+    classes = [_symbol(str(c), "class") for c in model.classes_]
+    stats = model.statistics()
+    s = model.settings()
+    tally = f"learned-{domain}-tally"
+    out = [
+        f";;; learned-{domain}.clp: a rule ensemble learned by cellsup ({s['ensemble']} of {stats['members']} "
+        f"CONDIS trees: stop={s['stop']}, transform_features={s['transform_features']}, "
+        f"partition={s['partition']}, max_features={s['max_features']}).",
+        ";;; Generated file: never edit by hand; relearn with `cellsup learn --ensemble`.",
+        f";;; {stats['rules']} voting rules ({stats['rules_per_member']:.1f} per member) and one tally rule, "
+        f"{tally}: the class with the largest summed vote weight wins.",
+    ]
+    if header:
+        out += [f";;; {line}" for line in header.splitlines()]
+    out = ["\n".join(out)]
+    first_feature = names[0]
+    for v in model.votes(names):
+        name = f"learned-{domain}-m{v.member}-{v.leaf}"
+        qual = "; ".join(f"{f} in {_interval(lo, hi)}" for f, (lo, hi) in v.conditions.items()) or "any episode"
+        votes = ", ".join(f"{c} {w}" for c, w in v.weights.items())
+        lines = [f"(defrule {name}",
+                 f'  "member {v.member}, leaf {v.leaf}: support {v.support}; votes {votes}; {qual}"']
+        if operation is not None:
+            lines.append(f"  (deviation (episode ?e) (operation {operation}))")
+        if not v.conditions:
+            lines.append(f"  (feature (episode ?e) (name {first_feature}))")
+        for k, (f, (lo, hi)) in enumerate(v.conditions.items(), 1):
+            tests = []
+            if lo != -math.inf:
+                tests.append(f"&:(>= ?v{k} {_num(lo)})")
+            if hi != math.inf:
+                tests.append(f"&:(< ?v{k} {_num(hi)})")
+            lines.append(f"  (feature (episode ?e) (name {f}) (value ?v{k}{''.join(tests)}))")
+        lines.append("  =>")
+        for c, w in v.weights.items():
+            lines.append(f"  (assert (vote (episode ?e) (ensemble {domain}) (attribute class) (value {c}) "
+                         f"(weight {int(w)}) (member {v.member}) (support {v.support}) (rule {name})))")
+        lines[-1] += ")"
+        out.append("\n".join(lines))
+    body = [f"(defrule {tally}",
+            '  "the ensemble decides: the class with the largest summed vote weight (ties: the first listed)"',
+            f"  (declare (salience {TALLY_SALIENCE}))",
+            f"  (vote (episode ?e) (ensemble {domain}))",
+            f"  (not (classification (episode ?e) (rule {tally})))",
+            "  =>",
+            "  (bind ?support 0)",
+            f"  (do-for-all-facts ((?v vote)) (and (eq ?v:episode ?e) (eq ?v:ensemble {domain}))",
+            "    (bind ?support (+ ?support ?v:support)))"]
+    for i, c in enumerate(classes, 1):
+        body += [f"  (bind ?w{i} 0)",
+                 f"  (do-for-all-facts ((?v vote)) (and (eq ?v:episode ?e) (eq ?v:ensemble {domain}) "
+                 f"(eq ?v:value {c}))",
+                 f"    (bind ?w{i} (+ ?w{i} ?v:weight)))"]
+    body += [f"  (bind ?best {classes[0]})", "  (bind ?bw ?w1)", "  (bind ?sw 0)"]
+    for i, c in enumerate(classes[1:], 2):
+        body.append(f"  (if (> ?w{i} ?bw) then (bind ?sw ?bw) (bind ?bw ?w{i}) (bind ?best {c}) "
+                    f"else (if (> ?w{i} ?sw) then (bind ?sw ?w{i})))")
+    body.append(f"  (bind ?total (+ 0 {' '.join(f'?w{i}' for i in range(1, len(classes) + 1))}))")
+    body.append("  (bind ?error (- 1.0 (/ (- ?bw ?sw) (max ?total 1))))")
+
+    def assert_fact(a, value):
+        return (f"(assert (classification (episode ?e) (attribute {_symbol(a, 'attribute')}) (value {value}) "
+                f"(rule {tally}) (support ?support) (error ?error)))")
+
+    if label_map is None:
+        body.append("  " + assert_fact(getattr(model, "attribute", "class"), "?best"))
+    else:
+        body.append("  (switch ?best")
+        for c in classes:
+            facts = label_map.get(c) or {getattr(model, "attribute", "class"): c}
+            body.append(f"    (case {c} then")
+            body += [f"      {assert_fact(a, _symbol(str(val), 'attribute value'))}" for a, val in facts.items()]
+            body[-1] += ")"
+        body[-1] += ")"
+    body[-1] += ")"
+    out.append("\n".join(body))
     return "\n\n".join(out) + "\n"

@@ -42,6 +42,9 @@ def _add_model_args(p, with_out: bool) -> None:
                    help="R4: binary cuts among the qualitative values or one branch per value (default auto)")
     p.add_argument("--inner-folds", type=int, default=4, metavar="K",
                    help="folds of the inner cross-validation that chooses the auto settings (default 4)")
+    p.add_argument("--ensemble", choices=("boosting", "bagging"),
+                   help="learn a rule ensemble of CONDIS trees whose rules vote (AdaBoost or bootstrap samples)")
+    p.add_argument("--members", type=int, default=50, metavar="N", help="trees in the ensemble (default 50)")
     p.add_argument("--spec", metavar="DOMAIN", help="domain spec YAML or built-in domain name (needed by SKIL)")
     p.add_argument("--json", action="store_true", help="print a JSON object")
     if with_out:
@@ -127,6 +130,18 @@ def _model(args, spec, feature_names):
         raise InputError("--inner-folds needs K >= 2", path=args.data, code="LD113")
     if not 0.0 < args.confidence < 1.0:
         raise InputError("--confidence must lie in ]0, 1[", path=args.data, code="LD113")
+    if args.ensemble:
+        if args.algorithm == "skil":
+            raise InputError("--ensemble builds CONDIS trees; it does not combine with --algorithm skil",
+                             path=args.data, code="LD113")
+        if args.members < 1:
+            raise InputError("--members needs N >= 1", path=args.data, code="LD113")
+        from learning.ensemble import RuleEnsemble
+
+        fixed = {k: v for k, v in (("stop", args.stop), ("transform_features", args.transform),
+                                   ("partition", args.partition)) if v != "auto"}
+        return RuleEnsemble(n_estimators=args.members, method=args.ensemble, feature_names=feature_names,
+                            confidence=args.confidence, **fixed)
     params = dict(stop=args.stop, transform_features=args.transform, partition=args.partition,
                   confidence=args.confidence, inner_folds=args.inner_folds, feature_names=feature_names)
     if args.algorithm == "skil":
@@ -210,8 +225,14 @@ def run_learn(args) -> int:
         train_err = 1.0 - model.score(X, ds.labels)
     fit_s = time.perf_counter() - t0
     domain = _domain_name(args, spec, ds)
-    text = export_rules(model, domain, names, label_map=spec.label_map if spec is not None else None,
-                        header=f"trained on {len(ds)} examples of {args.data}")
+    if args.ensemble:
+        from learning.export import export_ensemble
+
+        text = export_ensemble(model, domain, names, label_map=spec.label_map if spec is not None else None,
+                               header=f"trained on {len(ds)} examples of {args.data}")
+    else:
+        text = export_rules(model, domain, names, label_map=spec.label_map if spec is not None else None,
+                            header=f"trained on {len(ds)} examples of {args.data}")
     from learning.data import _write_text
 
     _write_text(out, text)  # a regular file is replaced in one step: never half a rule file for the engine
@@ -222,15 +243,20 @@ def run_learn(args) -> int:
     if args.json:
         print(json.dumps(summary, indent=2))
     else:
-        print(f"{args.algorithm.upper()} on {len(ds)} examples, {X.shape[1]} features: {stats['rules']} rules, "
+        what = (f"{args.ensemble} ensemble of {stats['members']} CONDIS trees" if args.ensemble
+                else args.algorithm.upper())
+        print(f"{what} on {len(ds)} examples, {X.shape[1]} features: {stats['rules']} rules, "
               f"{stats['decisions']} decisions, {stats['tree_nodes']} tree nodes; "
               f"training error {100 * train_err:.1f}%; fit {1000 * fit_s:.0f} ms")
-        print(f"settings: {model.settings_text()}")
+        if args.ensemble:
+            print(f"each rule votes with a weight; the tally rule learned-{domain}-tally decides")
+        else:
+            print(f"settings: {model.settings_text()}")
         if args.algorithm == "skil":
             print(f"concept hierarchy: {stats['taxonomy_nodes']} nodes ({stats['taxonomy_interior']} interior, "
                   f"{stats['taxonomy_leaves']} leaves)")
         print(f"wrote {out}")
-        if args.print_rules:
+        if args.print_rules and not args.ensemble:
             print(model.export_text(names))
     return 0
 
@@ -269,7 +295,7 @@ def run_evaluate(args) -> int:
     method = "leave-one-out" if result.folds == result.n_examples else f"{result.folds}-fold"
     out = {"algorithm": args.algorithm, "data": args.data, "method": method, "stop": args.stop,
            "transform": args.transform, "partition": args.partition, **result.as_dict()}
-    fixed = "auto" not in (args.stop, args.transform, args.partition)
+    fixed = "auto" not in (args.stop, args.transform, args.partition) or bool(args.ensemble)
     if args.table:
         part = "multiway" if args.partition == "auto" else args.partition  # Table I: the paper's partition
         cols = condis_table(X, labels, spec=spec if spec is not None and attrs is None else None, folds=folds,
@@ -289,7 +315,8 @@ def run_evaluate(args) -> int:
     if args.json:
         print(json.dumps(out, indent=2, default=float))
         return 0
-    print(f"{args.algorithm.upper()} ({args.stop}, {args.transform}, {args.partition}) on {args.data}: "
+    what = f"{args.ensemble} ensemble of {args.members} CONDIS trees" if args.ensemble else args.algorithm.upper()
+    print(f"{what} ({args.stop}, {args.transform}, {args.partition}) on {args.data}: "
           f"{method} error {100 * result.error_rate:.1f}% ({result.n_errors}/{result.n_examples}); "
           f"{out['rules']} rules, {out['decisions']} decisions")
     if not fixed:

@@ -118,6 +118,19 @@
   (slot support (type INTEGER) (default 0))
   (slot error (type FLOAT INTEGER) (default 0.0)))
 
+(deftemplate vote
+  "One rule of a learned ensemble votes: VALUE of ATTRIBUTE for the episode,
+   with a whole-number WEIGHT; the ensemble's tally rule turns the votes of
+   one episode into classification facts."
+  (slot episode)
+  (slot ensemble (type SYMBOL))
+  (slot attribute (type SYMBOL))
+  (slot value (type SYMBOL))
+  (slot weight (type INTEGER) (default 1))
+  (slot member (type INTEGER) (default 0))
+  (slot support (type INTEGER) (default 0))
+  (slot rule (type SYMBOL) (default nil)))
+
 (deftemplate diagnosis
   "The failure the episode is diagnosed as, at one taxonomy level; source
    hand (a rule of this KB from discrete sensors), learned (from

@@ -1,0 +1,253 @@
+"""Rule ensembles: bagged or boosted CONDIS trees whose leaves vote, exported as readable CLIPS rules.
+
+:class:`RuleEnsemble` grows ``n_estimators`` CONDIS trees, each on a
+bootstrap sample of the training examples (``method="bagging"``) or on a
+sample drawn with the weights of multi-class AdaBoost (``"boosting"``,
+SAMME: the examples a member gets wrong weigh more for the next one). At
+every node a tree looks at a random subset of the features
+(``max_features``, as a random forest does), so the members differ.
+
+Every leaf of every member is a rule that *votes*: the leaf's classes with
+whole-number weights (bagging: the class shares of the leaf's training
+examples, in thousandths; boosting: the member's AdaBoost weight, in
+thousandths, for the leaf's class). The ensemble's class is the one with
+the largest summed weight (ties: the first class in ``classes_`` order).
+Whole numbers add up the same in any order, so the CLIPS rules
+(:func:`learning.export.export_ensemble`) decide exactly as :meth:`predict`.
+
+The margin ``(best − second) / total`` of the summed weights is the
+ensemble's confidence (:meth:`margin`); abstention uses it.
+
+>>> import numpy as np
+>>> rng = np.random.default_rng(0)
+>>> X = rng.normal(size=(80, 3)); y = np.where(X[:, 1] > 0.2, "collision", "normal")
+>>> ens = RuleEnsemble(n_estimators=5).fit(X, y)
+>>> ens.score(X, y) > 0.95, len(ens.members_)
+(True, 5)
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Sequence
+
+import numpy as np
+
+from learning import _tree
+from learning.condis import Condis, _check_X
+from learning.errors import NotFittedError
+
+__all__ = ["RuleEnsemble", "Vote"]
+
+#: vote weights are whole numbers: shares and AdaBoost weights in thousandths
+SCALE = 1000
+
+
+@dataclass(frozen=True)
+class Vote:
+    """One leaf rule of one member: its conditions and its weighted votes ``{class: weight}``."""
+
+    member: int
+    leaf: int
+    node_id: int
+    conditions: dict
+    weights: dict
+    support: int
+
+
+class RuleEnsemble:
+    """Bagged or boosted CONDIS trees (see the module docstring).
+
+    Fitted attributes: ``members_`` (the :class:`~learning.condis.Condis` trees),
+    ``member_weights_`` (whole numbers), ``classes_``, ``n_features_in_``, ``votes_``
+    (per member, leaf id -> {class index: weight}).
+    """
+
+    _param_names = ("n_estimators", "method", "max_features", "stop", "confidence", "transform_features",
+                    "partition", "min_split", "random_state", "feature_names", "attribute")
+
+    def __init__(self, n_estimators: int = 50, method: str = "boosting", max_features="sqrt", stop: str = "R1.1",
+                 confidence: float = 0.975, transform_features: str = "midpoints", partition: str = "binary",
+                 min_split: int = 2, random_state: int = 0, feature_names=None, attribute: str = "class"):
+        self.n_estimators = n_estimators
+        self.method = method
+        self.max_features = max_features
+        self.stop = stop
+        self.confidence = confidence
+        self.transform_features = transform_features
+        self.partition = partition
+        self.min_split = min_split
+        self.random_state = random_state
+        self.feature_names = feature_names
+        self.attribute = attribute
+
+    # -- scikit-learn parameter protocol
+    def get_params(self, deep: bool = True) -> dict:
+        return {k: getattr(self, k) for k in self._param_names}
+
+    def set_params(self, **params):
+        for k, v in params.items():
+            if k not in self._param_names:
+                raise ValueError(f"Invalid parameter {k!r} for estimator {type(self).__name__}.")
+            setattr(self, k, v)
+        return self
+
+    def __repr__(self) -> str:
+        return f"RuleEnsemble(n_estimators={self.n_estimators}, method={self.method!r})"
+
+    def _n_features_per_node(self, f: int) -> int:
+        m = self.max_features
+        if m is None:
+            return f
+        if m == "sqrt":
+            return max(1, int(math.sqrt(f)))
+        if m == "log2":
+            return max(1, int(math.log2(f)))
+        if isinstance(m, float) and 0 < m <= 1:
+            return max(1, int(round(m * f)))
+        if isinstance(m, (int, np.integer)) and m >= 1:
+            return min(int(m), f)
+        raise ValueError(f"max_features must be 'sqrt', 'log2', a share in ]0, 1], a count or None, got {m!r}")
+
+    def fit(self, X, y):
+        """Grow the members on ``X`` (n, f) and labels ``y``. Returns self."""
+        if self.method not in ("bagging", "boosting"):
+            raise ValueError(f"method must be 'bagging' or 'boosting', got {self.method!r}")
+        if int(self.n_estimators) < 1:
+            raise ValueError("n_estimators must be at least 1")
+        X = _check_X(X, name="RuleEnsemble")
+        y = np.asarray(y)
+        if y.ndim != 1 or len(y) != X.shape[0]:
+            raise ValueError(f"y must have shape ({X.shape[0]},), got {y.shape}")
+        classes, codes = np.unique(y, return_inverse=True)
+        n, f = X.shape
+        k = len(classes)
+        per_node = self._n_features_per_node(f)
+        rng = np.random.default_rng(self.random_state)
+        w = np.full(n, 1.0 / n)
+        self.members_, self.member_weights_, self.votes_ = [], [], []
+        for m in range(int(self.n_estimators)):
+            if self.method == "bagging":
+                idx = rng.integers(0, n, size=n)
+            else:
+                idx = rng.choice(n, size=n, replace=True, p=w)
+            tree = Condis(stop=self.stop, confidence=self.confidence, transform_features=self.transform_features,
+                          partition=self.partition, min_split=self.min_split, attribute=self.attribute)
+            tree_rng = np.random.default_rng(rng.integers(2**63))
+            tree._feature_sampler = (None if per_node >= f else
+                                     (lambda feats, r=tree_rng: r.choice(feats, size=min(per_node, len(feats)),
+                                                                         replace=False)))
+            tree.fit(X[idx], classes[codes[idx]])
+            # the member's class indices in the ensemble's classes (a bootstrap may miss a class)
+            own = np.searchsorted(classes, tree.classes_)
+            if self.method == "bagging":
+                weight = 1
+                votes = {}
+                for node in tree.tree_.walk():
+                    if node.is_leaf:
+                        votes[node.id] = self._shares(node, tree, own)
+            else:
+                pred = own[np.searchsorted(tree.classes_, tree.predict(X))]
+                wrong = pred != codes
+                err = float(np.dot(w, wrong))
+                if err >= 1.0 - 1.0 / k:  # no better than chance: stop (keep at least one member)
+                    if self.members_:
+                        break
+                    err = 1.0 - 1.0 / k - 1e-9
+                err = max(err, 1e-6)
+                alpha = math.log((1.0 - err) / err) + math.log(k - 1) if k > 1 else 1.0
+                weight = max(1, int(round(SCALE * alpha)))
+                w = w * np.exp(alpha * wrong)
+                w /= w.sum()
+                votes = {}
+                for node in tree.tree_.walk():
+                    if node.is_leaf:
+                        c = own[int(np.searchsorted(tree.classes_, tree._class_of(node)))]
+                        votes[node.id] = {int(c): weight}
+            self.members_.append(tree)
+            self.member_weights_.append(weight)
+            self.votes_.append(votes)
+        self.classes_ = classes
+        self.n_features_in_ = f
+        if self.feature_names is not None:
+            self.feature_names_in_ = np.asarray([str(v) for v in self.feature_names], dtype=object)
+        return self
+
+    def _shares(self, node: _tree.Node, tree: Condis, own: np.ndarray) -> dict[int, int]:
+        counts = node.counts.get(self.attribute, {})
+        total = sum(counts.values())
+        if total == 0:  # an empty leaf votes for the class it predicts
+            c = own[int(np.searchsorted(tree.classes_, tree._class_of(node)))]
+            return {int(c): SCALE}
+        out = {}
+        for i, cls in enumerate(tree.classes_):
+            share = int(round(SCALE * counts.get(str(cls), 0) / total))
+            if share:
+                out[int(own[i])] = share
+        return out
+
+    def _check_fitted(self):
+        if not hasattr(self, "members_"):
+            raise NotFittedError("This RuleEnsemble instance is not fitted yet; call fit first.")
+
+    def tally(self, X) -> np.ndarray:
+        """The summed vote weights (n, classes) of each row of ``X`` (whole numbers)."""
+        self._check_fitted()
+        X = _check_X(X, self.n_features_in_, "RuleEnsemble")
+        out = np.zeros((X.shape[0], len(self.classes_)), dtype=np.int64)
+        for tree, votes in zip(self.members_, self.votes_):
+            leaves = _tree.route(tree.tree_, X)
+            for lid in np.unique(leaves).tolist():
+                rows = leaves == lid
+                for c, wgt in votes[lid].items():
+                    out[rows, c] += wgt
+        return out
+
+    def predict(self, X) -> np.ndarray:
+        """The class with the largest summed vote (ties: the first in ``classes_``)."""
+        return self.classes_[self.tally(X).argmax(axis=1)]
+
+    def predict_proba(self, X) -> np.ndarray:
+        t = self.tally(X).astype(np.float64)
+        return t / np.maximum(t.sum(axis=1, keepdims=True), 1.0)
+
+    def margin(self, X) -> np.ndarray:
+        """``(best − second) / total`` of the summed votes of each row: 1 unanimous, 0 a tie."""
+        t = np.sort(self.tally(X), axis=1)
+        total = np.maximum(t.sum(axis=1), 1)
+        second = t[:, -2] if t.shape[1] > 1 else 0
+        return (t[:, -1] - second) / total
+
+    def score(self, X, y) -> float:
+        return float(np.mean(self.predict(X) == np.asarray(y)))
+
+    def _feature_names(self) -> list[str]:
+        names = getattr(self, "feature_names_in_", None)
+        return [f"x{i}" for i in range(self.n_features_in_)] if names is None else list(names)
+
+    def votes(self, feature_names: Sequence[str] | None = None) -> list[Vote]:
+        """Every leaf rule of every member with its weighted votes (class names), in member and tree order."""
+        self._check_fitted()
+        names = list(feature_names) if feature_names is not None else self._feature_names()
+        out = []
+        for m, (tree, votes) in enumerate(zip(self.members_, self.votes_), 1):
+            for k, (leaf, conds) in enumerate(_tree.leaf_paths(tree.tree_, names), 1):
+                out.append(Vote(m, k, leaf.id, conds, {str(self.classes_[c]): w for c, w in votes[leaf.id].items()},
+                                leaf.n))
+        return out
+
+    def statistics(self) -> dict:
+        """Members, rules (leaves of all members), decisions, and the rules per member."""
+        self._check_fitted()
+        stats = [m.statistics() for m in self.members_]
+        rules = sum(s["rules"] for s in stats)
+        decisions = sum(s["decisions"] for s in stats)
+        return {"members": len(stats), "rules": rules, "decisions": decisions,
+                "tree_nodes": sum(s["tree_nodes"] for s in stats),
+                "rules_per_member": rules / len(stats), "decisions_per_rule": decisions / rules if rules else 0.0}
+
+    def settings(self) -> dict:
+        self._check_fitted()
+        return {"stop": self.stop, "confidence": self.confidence, "transform_features": self.transform_features,
+                "partition": self.partition, "ensemble": self.method, "members": len(self.members_),
+                "max_features": self.max_features}

@@ -1,0 +1,83 @@
+"""Rule ensembles: CONDIS trees whose rules vote, exported as CLIPS rules that decide as predict does."""
+from __future__ import annotations
+
+from importlib.resources import files
+
+import numpy as np
+import pytest
+
+from learning.ensemble import RuleEnsemble
+from learning.export import export_ensemble
+from learning.features import FeatureExtractor
+from learning.synthetic import make_traces
+
+pytest.importorskip("engine.clips_engine")
+from engine.learned_rules import classify  # noqa: E402
+
+
+@pytest.fixture(scope="module")
+def data():
+    T, y = make_traces(150, seed=11, noise=7.0)
+    fx = FeatureExtractor()
+    X2 = fx.transform(make_traces(60, seed=12, noise=9.0)[0])
+    return fx.transform(T), np.asarray(y), X2, fx.names_
+
+
+@pytest.mark.parametrize("method", ["boosting", "bagging"])
+def test_ensemble_round_trips_through_clips(tmp_path, data, method):
+    X, y, X2, names = data
+    ens = RuleEnsemble(n_estimators=8, method=method, random_state=3).fit(X, y)
+    clp = tmp_path / "learned-toy.clp"
+    text = export_ensemble(ens, "toy", names)
+    clp.write_text(text)
+    for rows in (X, X2):   # training examples and examples never seen
+        got = classify([clp], rows, names)
+        assert [g["attributes"]["class"] for g in got] == list(ens.predict(rows))
+        # every member votes once per episode (one leaf each), named and weighted
+        tally = ens.tally(rows)
+        for i, g in enumerate(got):
+            assert sorted({v["member"] for v in g["votes"]}) == list(range(1, 9))
+            summed = {}
+            for v in g["votes"]:
+                assert v["rule"].startswith(f"learned-toy-m{v['member']}-")
+                summed[v["value"]] = summed.get(v["value"], 0) + v["weight"]
+            assert summed == {str(c): int(w) for c, w in zip(ens.classes_, tally[i]) if w}
+    assert text.count("(defrule ") == ens.statistics()["rules"] + 1
+
+
+def test_ensemble_with_a_label_map_asserts_attribute_values_and_hot_loads(tmp_path, data):
+    from kb.domains import load_domain
+
+    import kb as kbmod
+    from engine.clips_engine import Engine
+    from engine.supervisor.train import Trainer
+
+    spec = load_domain(files("kb") / "domains" / "approach-grasp.yaml")
+    X, y, X2, names = data
+    ens = RuleEnsemble(n_estimators=6).fit(X, y)
+    text = export_ensemble(ens, "approach-grasp", names, label_map=spec.label_map, operation="approach-grasp")
+    clp = tmp_path / "learned-approach-grasp.clp"
+    clp.write_text(text)
+    got = classify([clp], X2, names)
+    assert [g["attributes"] for g in got] == [dict(spec.label_map[c]) for c in ens.predict(X2)]
+    assert all(g["rules"] == ["learned-approach-grasp-tally"] for g in got)
+    # hot-loaded into the running engine with the whole knowledge base, as learned rules are
+    k = kbmod.load_kb()
+    eng = Engine(k)
+    res = Trainer(k, eng, store=None, out_dir=tmp_path / "out").install("approach-grasp", text)
+    assert res["loaded"], res
+    assert "learned-approach-grasp-tally" in {r.name for r in eng.env.rules()}
+
+
+def test_margin_and_votes():
+    rng = np.random.default_rng(0)
+    X = rng.normal(size=(120, 3))
+    y = np.where(X[:, 0] > 0, "a", "b")
+    ens = RuleEnsemble(n_estimators=10).fit(X, y)
+    m = ens.margin(X)
+    assert ((0 <= m) & (m <= 1)).all()
+    far = np.array([[5.0, 0, 0], [-5.0, 0, 0]])
+    assert (ens.margin(far) > 0.5).all() and m.mean() < ens.margin(far).mean()  # far from the boundary: agreement
+    assert ens.statistics()["members"] == 10 and len(ens.votes()) == ens.statistics()["rules"]
+    with pytest.raises(ValueError):
+        RuleEnsemble(method="stacking").fit(X, y)
