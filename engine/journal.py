@@ -353,6 +353,7 @@ def _explain(db: sqlite3.Connection, path: str, event_id: int, *, include_trace:
                     "attribute": "failure", "value": fact.get("failure"), "rule": f["rule"],
                     "support": None, "error": None, "source": fact.get("source"),
                     "facts": [m for m in f["matched"]]})
+    out["votes"] = _votes_of(firings)
     dg = db.execute(f"SELECT failure, family, level, source, summary, data, event FROM diagnoses"
                     f" WHERE {where} ORDER BY id DESC", args).fetchone()
     if dg:
@@ -419,6 +420,33 @@ def _fmt(v: Any, nd: int = 2) -> str:
     if isinstance(v, float):
         return f"{v:.{nd}f}"
     return str(v)
+
+
+def _votes_of(firings: list[dict]) -> list[dict]:
+    """The votes of a rule ensemble's rules (``vote`` facts they asserted), in firing order."""
+    return [{"rule": f["rule"], "attribute": fact.get("attribute"), "value": fact.get("value"),
+             "weight": fact.get("weight"), "member": fact.get("member"), "support": fact.get("support"),
+             "ensemble": fact.get("ensemble")}
+            for f in firings for fact in f["asserted"] if fact.get("__template") == "vote"]
+
+
+def _vote_lines(votes: list[dict], shown: int = 8) -> list[str]:
+    """Per value voted for: the summed weight, how many rules voted for it, and the heaviest rules."""
+    if not votes:
+        return []
+    by_value: dict[str, list[dict]] = {}
+    for v in votes:
+        by_value.setdefault(str(v.get("value")), []).append(v)
+    total = sum(int(v.get("weight") or 0) for v in votes)
+    lines = [f"votes of the ensemble ({len({v.get('rule') for v in votes})} rules, total weight {total}):"]
+    for value, vs in sorted(by_value.items(), key=lambda kv: -sum(int(v.get("weight") or 0) for v in kv[1])):
+        w = sum(int(v.get("weight") or 0) for v in vs)
+        heavy = sorted(vs, key=lambda v: -int(v.get("weight") or 0))
+        names = ", ".join(f"{v['rule']} ({v.get('weight')})" for v in heavy[:shown])
+        more = f", {len(heavy) - shown} more" if len(heavy) > shown else ""
+        lines.append(f"  {vs[0].get('attribute')} = {value}: weight {w} ({100 * w / max(total, 1):.0f}%) "
+                     f"from {len(vs)} rules: {names}{more}")
+    return lines
 
 
 def render_explanation(ex: Mapping[str, Any]) -> str:
@@ -491,6 +519,7 @@ def render_explanation(ex: Mapping[str, Any]) -> str:
                          + (f"  from {'; '.join(facts)}" if facts else ""))
         if general:
             lines.append("  generalised to: " + ", ".join(general))
+    lines += _vote_lines(ex.get("votes") or [])
     dg = ex.get("diagnosis")
     if dg:
         levels = dg.get("levels") or []

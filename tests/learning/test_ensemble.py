@@ -81,3 +81,44 @@ def test_margin_and_votes():
     assert ens.statistics()["members"] == 10 and len(ens.votes()) == ens.statistics()["rules"]
     with pytest.raises(ValueError):
         RuleEnsemble(method="stacking").fit(X, y)
+
+
+def test_explain_event_shows_which_rules_voted_for_what(tmp_path):
+    """Learn an ensemble from the simulated cell's examples, supervise a run with it, explain the failure."""
+    import json
+    import re
+    import subprocess
+    import sys
+    from pathlib import Path
+
+    def cellsup(*args):
+        r = subprocess.run([sys.executable, "-m", "engine", *args], capture_output=True, text=True, timeout=300,
+                           cwd=tmp_path)
+        assert r.returncode == 0, r.stderr
+        return r.stdout
+
+    plan = Path(__file__).resolve().parents[2] / "examples" / "plans" / "pick-and-place.yaml"
+    cellsup("train", "approach-ungrasp", "--episodes", "40", "--seed", "1", "--store", "ex.db", "--json")
+    cellsup("learn", "ex.db", "--ensemble", "boosting", "--members", "6", "--spec", "approach-ungrasp",
+            "--out", "ens.clp")
+    out = cellsup("run", str(plan), "--provoke", "object-still@approach-ungrasp", "--journal", "run.db",
+                  "--rules", "ens.clp")
+    event = re.search(r"cellsup explain --event (\d+)", out).group(1)
+    text = cellsup("explain", "--event", event, "--journal", "run.db")
+    assert "votes of the ensemble (6 rules" in text
+    assert "by rule learned-approach-ungrasp-tally" in text
+    ex = json.loads(cellsup("explain", "--event", event, "--journal", "run.db", "--json"))
+    votes = ex["votes"]
+    assert sorted(v["member"] for v in votes) == [1, 2, 3, 4, 5, 6]
+    assert all(re.fullmatch(r"learned-approach-ungrasp-m\d+-\d+", v["rule"]) and v["weight"] > 0 for v in votes)
+    # the tally's winner is the value with the largest summed weight
+    summed = {}
+    for v in votes:
+        summed[v["value"]] = summed.get(v["value"], 0) + v["weight"]
+    winner = max(summed, key=summed.get)
+    tallied = {c["attribute"]: c["value"] for c in ex["classification"] if c["rule"] == "learned-approach-ungrasp-tally"}
+    from kb.domains import load_domain
+    from importlib.resources import files
+
+    spec = load_domain(files("kb") / "domains" / "approach-ungrasp.yaml")
+    assert tallied == dict(spec.label_map[winner])
