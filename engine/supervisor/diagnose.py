@@ -136,7 +136,9 @@ class Diagnoser:
     """
 
     def __init__(self, kb: Any, engine: Any, *, feature_extractor: Any = None, graph: Any = None,
-                 min_support: float = 3.0, max_causes: int = 5, confirm_sigma: float = 2.0) -> None:
+                 min_support: float = 3.0, max_causes: int = 5, confirm_sigma: float = 2.0,
+                 min_confidence: float = 0.5) -> None:
+        self.min_confidence = float(min_confidence)
         self.confirm_sigma = float(confirm_sigma)
         self._explained: dict[tuple, list[dict]] = {}
         self.kb = kb
@@ -274,6 +276,7 @@ class Diagnoser:
             if a not in best or float(f.get("support") or 0) > float(best[a].get("support") or 0):
                 best[a] = f
         d.attributes = {a: str(f.get("value")) for a, f in best.items()}
+        abstained, cls, diags = self._abstain(d, best, cls, diags, eng, episode)
         supports = [float(f.get("support") or 0) for f in best.values()]
         d.support = min(supports) if supports else None
 
@@ -359,6 +362,9 @@ class Diagnoser:
             d.needs_operator = True
             d.reason = ("the rules could not classify this failure" if not d.attributes else
                         f"attributes {d.attributes} identify no taxonomy node")
+        if abstained:
+            d.needs_operator = True
+            d.reason = abstained
         if d.failure and not self._generic(d.failure):
             d.causes = self.explain(d.failure, sensors)
             # A cause the discrete sensors established (a hand rule diagnosed the wrong tool)
@@ -374,6 +380,80 @@ class Diagnoser:
                                          "evidence": [self._reason(diags, known[0]) or "hand rule"]}]}]
                 d.causes = first + rest
         return d
+
+    # -- abstention: stop at the taxonomy level the evidence supports
+    @staticmethod
+    def confidence(fact: Mapping[str, Any]) -> float:
+        """How far a learned conclusion can be trusted: the Laplace estimate of its rule's accuracy
+        for that attribute, ``(support · (1 − error) + 1) / (support + 2)`` (an ensemble's tally
+        gives as error 1 − the vote share of the value)."""
+        n = max(float(fact.get("support") or 0), 0.0)
+        err = min(max(float(fact.get("error") or 0.0), 0.0), 1.0)
+        return (n * (1.0 - err) + 1.0) / (n + 2.0)
+
+    def _level_order(self, operation: str | None, attributes) -> list[str]:
+        """The attributes in the order of the operation's hierarchy: top level first, then what each
+        value enables (attributes the domain does not order come last)."""
+        spec = self.kb.domain_for(operation) if operation else None
+        if spec is None:
+            return sorted(attributes)
+        order = list(spec.top_level)
+        for a in order:
+            for attr, _value, enabled in spec.enabling:
+                if attr == a:
+                    order += [e for e in enabled if e not in order]
+        return [a for a in order if a in attributes] + sorted(a for a in attributes if a not in order)
+
+    def _abstain(self, d: Diagnosis, best: dict[str, dict], cls: list[dict], diags: list[dict], eng: Any,
+                 episode: str) -> tuple[str, list[dict], list[dict]]:
+        """Drop the attribute values below ``min_confidence`` and every value below them in the
+        hierarchy (their classification facts are retracted, so the diagnosis stops at the level
+        above). Returns the reason for the operator ("" when all were confident enough) and the
+        classification and diagnosis facts that remain."""
+        if self.min_confidence <= 0 or not best:
+            return "", cls, diags
+        order = self._level_order(d.operation, best)
+        enabled_by: dict[str, set[str]] = {}
+        spec = self.kb.domain_for(d.operation) if d.operation else None
+        for attr, _value, enabled in (spec.enabling if spec is not None else []):
+            for e in enabled:
+                enabled_by.setdefault(e, set()).add(attr)
+        dropped: list[str] = []
+        first = None
+        top = best.get("behavior")
+        if top is not None and str(top.get("value")) == "normal" and float(top.get("support") or 0) < self.min_support:
+            # "normal" dismisses a deviation the monitor saw: not on the word of fewer than
+            # min_support training examples
+            dropped = list(order)
+            first = ("behavior", self.confidence(top))
+        for a in order if not dropped else ():
+            c = self.confidence(best[a])
+            if c < self.min_confidence or enabled_by.get(a, set()) & set(dropped):
+                dropped.append(a)
+                if first is None:
+                    first = (a, c)
+        if not dropped:
+            return "", cls, diags
+        gone = [f for f in cls if str(f.get("attribute")) in dropped]
+        for a in dropped:
+            best.pop(a, None)
+            d.attributes.pop(a, None)
+        if not d.attributes:
+            # nothing learned is left: the learned diagnoses and what recovery proposed from them go too
+            learned = [f for f in diags if f.get("source") == "learned"]
+            props = [f for f in eng.facts("recovery-proposal") if str(f.get("episode")) == episode] \
+                if learned else []
+            gone += learned + props
+            diags = [f for f in diags if f not in learned]
+        eng.retract([f["__index"] for f in gone if "__index" in f])
+        a, c = first
+        if a == "behavior" and str(top.get("value")) == "normal" and c >= self.min_confidence:
+            reason = (f"the learned rules call the trace normal on {float(top.get('support') or 0):g} training "
+                      f"examples, fewer than {self.min_support:g}: not enough to dismiss the deviation")
+        else:
+            reason = (f"not confident enough from {a} down (confidence {c:.2f} below {self.min_confidence:g}): "
+                      f"the learned rules stop at the level above")
+        return reason, [f for f in cls if str(f.get("attribute")) not in dropped], diags
 
     def _ruled_out(self, name: str, sensors: Mapping[str, str]) -> bool:
         links = [l for l in self.kb.causal if l.effect == name]
