@@ -409,6 +409,19 @@ class Condis(_TreeLearner):
             lut[k] = v
         return self.classes_[lut[leaves]]
 
+    def prediction_confidence(self, X) -> np.ndarray:
+        """How far each prediction can be trusted: the Laplace estimate ``(c + 1) / (n + 2)`` of the
+        accuracy of the leaf reached (``n`` its training examples, ``c`` those of its class)."""
+        leaves = self.apply(X)
+        nodes = {n.id: n for n in self.tree_.walk()}
+        out = np.empty(len(leaves))
+        for i, lid in enumerate(leaves.tolist()):
+            node = nodes[lid]
+            counts = node.counts.get(self.attribute, {})
+            n = sum(counts.values())
+            out[i] = (counts.get(node.description.get(self.attribute), 0) + 1.0) / (n + 2.0)
+        return out
+
     def predict_proba(self, X) -> np.ndarray:
         """Class frequencies at the leaf each row reaches (the parent's for an empty leaf)."""
         leaves = self.apply(X)

@@ -211,6 +211,11 @@ class RuleEnsemble:
         t = self.tally(X).astype(np.float64)
         return t / np.maximum(t.sum(axis=1, keepdims=True), 1.0)
 
+    def prediction_confidence(self, X) -> np.ndarray:
+        """The winner's share of the summed vote weight (what the CLIPS tally gives as 1 − error)."""
+        t = self.tally(X)
+        return t.max(axis=1) / np.maximum(t.sum(axis=1), 1)
+
     def margin(self, X) -> np.ndarray:
         """``(best − second) / total`` of the summed votes of each row: 1 unanimous, 0 a tie."""
         t = np.sort(self.tally(X), axis=1)

@@ -34,8 +34,8 @@ from typing import Mapping, Sequence
 
 import numpy as np
 
-__all__ = ["CVResult", "ROW_LABELS", "condis_table", "cross_validate", "format_table", "plot_value_errors",
-           "table", "value_errors"]
+__all__ = ["CVResult", "ROW_LABELS", "condis_table", "cross_validate", "format_risk_coverage", "format_table",
+           "plot_risk_coverage", "plot_value_errors", "risk_coverage", "table", "value_errors"]
 
 log = logging.getLogger(__name__)
 
@@ -64,6 +64,8 @@ class CVResult:
     settings: dict = field(default_factory=dict)
     #: the settings of each fold's learner, in fold order (chosen on that fold's training examples)
     fold_settings: list = field(default_factory=list)
+    #: per example, the held-out prediction's confidence (the learner's ``prediction_confidence``), when it has one
+    confidence: list = field(default_factory=list)
 
     def settings_counts(self) -> dict[str, int]:
         """How many folds chose each setting (text as ``R1.2@0.975 R5.2 binary``), most chosen first."""
@@ -125,6 +127,7 @@ def cross_validate(estimator, X, y=None, attributes: Sequence[Mapping[str, str]]
     ids = _fold_ids(n, folds, seed)
     k = int(ids.max()) + 1
     predicted: list[dict[str, str] | None] = [None] * n
+    conf: list[float | None] = [None] * n
     fold_settings = []
     t_fit = 0.0
     for f in range(k):
@@ -139,6 +142,9 @@ def cross_validate(estimator, X, y=None, attributes: Sequence[Mapping[str, str]]
             est.fit(X[train], yv[train])
             pred = [{"class": str(v)} for v in est.predict(X[test])]
         t_fit += time.perf_counter() - t0
+        if hasattr(est, "prediction_confidence"):
+            for i, c in zip(test.tolist(), est.prediction_confidence(X[test]).tolist()):
+                conf[i] = float(c)
         fold_settings.append(_settings_of(est))
         for i, p in zip(test.tolist(), pred):
             predicted[i] = p
@@ -146,7 +152,7 @@ def cross_validate(estimator, X, y=None, attributes: Sequence[Mapping[str, str]]
     stats = dict(full.statistics())
     stats["n_rules"] = stats["rules"]
     return CVResult(wrong / n, n, int(wrong), k, truth, predicted, t_fit / k, stats, _settings_of(full),
-                    fold_settings)
+                    fold_settings, conf if all(c is not None for c in conf) else [])
 
 
 #: row order and labels of the paper's tables
@@ -258,6 +264,71 @@ def plot_value_errors(rows: Sequence[Mapping], path: str | Path, title: str = ""
     ax.set_ylabel("error rate (%)")
     ax.set_ylim(bottom=0)
     ax.set_title(title or "Error rate per attribute value (cf. paper Fig. 21)")
+    fig.tight_layout()
+    path = Path(path)
+    fig.savefig(path)
+    plt.close(fig)
+    return path
+
+
+# ------------------------------------------------------------------ risk and coverage
+
+#: the coverages the risk-coverage table reports
+COVERAGES = (1.0, 0.9, 0.8, 0.7, 0.6, 0.5, 0.4, 0.3, 0.2, 0.1)
+
+
+def risk_coverage(result: CVResult, coverages: Sequence[float] = COVERAGES) -> list[dict]:
+    """Error against coverage: the share of held-out examples classified to a leaf when the least
+    confident are left at the level above (the operator asked), and the error among those classified.
+
+    Examples are ranked by their prediction's confidence (ties keep example order); at coverage
+    ``c`` the ``ceil(c·n)`` most confident are classified. Each row gives the coverage, the
+    confidence threshold it takes, how many examples are classified and how many of them are wrong.
+    """
+    if not result.confidence:
+        raise ValueError("the learner gives no confidence: no risk-coverage curve")
+    conf = np.asarray(result.confidence, dtype=np.float64)
+    wrong = np.asarray([any(p.get(a) != v for a, v in t.items()) for t, p in zip(result.truth, result.predicted)])
+    order = np.argsort(-conf, kind="stable")
+    n = len(conf)
+    rows = []
+    for c in coverages:
+        k = max(1, int(np.ceil(c * n - 1e-9)))
+        sel = order[:k]
+        errors = int(wrong[sel].sum())
+        rows.append({"coverage": k / n, "target_coverage": c, "threshold": float(conf[order[k - 1]]),
+                     "n_classified": k, "errors": errors, "error_rate": errors / k})
+    return rows
+
+
+def format_risk_coverage(rows: Sequence[Mapping]) -> str:
+    lines = [f"{'coverage':>9s} {'threshold':>10s} {'classified':>11s} {'errors':>7s} {'error':>7s}"]
+    for r in rows:
+        lines.append(f"{100 * r['coverage']:8.0f}% {r['threshold']:10.3f} {r['n_classified']:11d} "
+                     f"{r['errors']:7d} {100 * r['error_rate']:6.1f}%")
+    return "\n".join(lines)
+
+
+def plot_risk_coverage(rows: Sequence[Mapping], path: str | Path, title: str = "") -> Path:
+    """The risk-coverage curve as a PNG: error of the classified examples against their share."""
+    import matplotlib
+
+    matplotlib.use("Agg", force=False)
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots(figsize=(6.0, 4.0), dpi=100)
+    x = [100 * r["coverage"] for r in rows]
+    e = [100 * r["error_rate"] for r in rows]
+    ax.plot(x, e, marker="o", color="tab:red")
+    full = e[0] if rows and rows[0]["target_coverage"] == 1.0 else None
+    if full is not None:
+        ax.axhline(full / 2, color="tab:gray", linestyle="--", linewidth=1, label="half the full-coverage error")
+        ax.legend(loc="upper left", fontsize=8)
+    ax.set_xlabel("coverage: examples classified to a leaf (%)")
+    ax.set_ylabel("error among them (%)")
+    ax.set_xlim(0, 102)
+    ax.set_ylim(bottom=0)
+    ax.set_title(title or "Risk-coverage")
     fig.tight_layout()
     path = Path(path)
     fig.savefig(path)

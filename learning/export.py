@@ -105,6 +105,7 @@ def export_rules(model, domain: str, feature_names: Sequence[str] | None = None,
     for name in names:
         _symbol(name, "feature name")
     first_feature = names[0]
+    nodes = {n.id: n for n in model.tree_.walk()}
     for r in rules:
         name = rule_name(domain, r.number)
         qual = "; ".join(f"{f} in {_interval(lo, hi)}" for f, (lo, hi) in r.conditions.items()) or "any episode"
@@ -128,7 +129,8 @@ def export_rules(model, domain: str, feature_names: Sequence[str] | None = None,
             label = conclusion.get(flat_attr)
             if label in label_map:
                 conclusion = dict(label_map[label])
-                errors = {a: errors.get(flat_attr, r.error) for a in conclusion}
+                errors = _mapped_errors(nodes[r.node_id].counts.get(flat_attr, {}), conclusion, label_map,
+                                        errors.get(flat_attr, r.error))
         for a, v in conclusion.items():
             lines.append(f"  (assert (classification (episode ?e) (attribute {_symbol(a, 'attribute')}) "
                          f"(value {_symbol(str(v), 'attribute value')})")
@@ -137,6 +139,18 @@ def export_rules(model, domain: str, feature_names: Sequence[str] | None = None,
         lines[-1] += ")"
         out.append("\n".join(lines))
     return "\n\n".join(out) + "\n"
+
+
+def _mapped_errors(counts: Mapping[str, int], conclusion: Mapping[str, str],
+                   label_map: Mapping[str, Mapping[str, str]], default: float) -> dict[str, float]:
+    """Per attribute of a flat leaf's mapped conclusion: the share of the leaf's training examples
+    whose label says otherwise for it (a leaf of collisions and obstructions is sure of behavior =
+    failure, not of the failure type)."""
+    total = sum(counts.values())
+    if not total:
+        return {a: default for a in conclusion}
+    return {a: sum(n for c, n in counts.items() if (label_map.get(c) or {}).get(a) != v) / total
+            for a, v in conclusion.items()}
 
 
 #: the ensemble's tally runs after every vote of the episode is in (the votes keep salience 0),
@@ -223,20 +237,25 @@ def export_ensemble(model, domain: str, feature_names: Sequence[str] | None = No
         body.append(f"  (if (> ?w{i} ?bw) then (bind ?sw ?bw) (bind ?bw ?w{i}) (bind ?best {c}) "
                     f"else (if (> ?w{i} ?sw) then (bind ?sw ?w{i})))")
     body.append(f"  (bind ?total (+ 0 {' '.join(f'?w{i}' for i in range(1, len(classes) + 1))}))")
-    body.append("  (bind ?error (- 1.0 (/ (- ?bw ?sw) (max ?total 1))))")
 
-    def assert_fact(a, value):
+    def assert_fact(a, value, error):
         return (f"(assert (classification (episode ?e) (attribute {_symbol(a, 'attribute')}) (value {value}) "
-                f"(rule {tally}) (support ?support) (error ?error)))")
+                f"(rule {tally}) (support ?support) (error {error})))")
 
+    flat = getattr(model, "attribute", "class")
     if label_map is None:
-        body.append("  " + assert_fact(getattr(model, "attribute", "class"), "?best"))
+        body.append("  " + assert_fact(flat, "?best", "(- 1.0 (/ ?bw (max ?total 1)))"))
     else:
+        # each attribute's error: the share of the vote weight of classes that say otherwise for it
         body.append("  (switch ?best")
         for c in classes:
-            facts = label_map.get(c) or {getattr(model, "attribute", "class"): c}
+            facts = label_map.get(c) or {flat: c}
             body.append(f"    (case {c} then")
-            body += [f"      {assert_fact(a, _symbol(str(val), 'attribute value'))}" for a, val in facts.items()]
+            for a, val in facts.items():
+                agree = [f"?w{i}" for i, o in enumerate(classes, 1)
+                         if (label_map.get(o) or {flat: o}).get(a) == val]
+                err = f"(- 1.0 (/ (+ 0 {' '.join(agree)}) (max ?total 1)))"
+                body.append(f"      {assert_fact(a, _symbol(str(val), 'attribute value'), err)}")
             body[-1] += ")"
         body[-1] += ")"
     body[-1] += ")"

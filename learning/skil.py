@@ -246,6 +246,13 @@ class Skil(_TreeLearner):
         """The attribute values (a concept description) of each row of ``X``."""
         return [self._ordered(self._nodes[i].description) for i in self.apply(X).tolist()]
 
+    def prediction_confidence(self, X) -> np.ndarray:
+        """The Laplace estimate ``(n (1 − error) + 1) / (n + 2)`` of the accuracy of the leaf each row
+        reaches (``n`` its training examples, ``error`` the share some value of its description is wrong for)."""
+        leaves = self.apply(X)
+        return np.asarray([(self._nodes[i].n * (1.0 - self._nodes[i].error) + 1.0) / (self._nodes[i].n + 2.0)
+                           for i in leaves.tolist()])
+
     def label_of(self, description: Mapping[str, str]) -> str:
         """The flat label whose label_map entry equals ``description``, else the one it
         contains with most attributes, else ``attr=value;...``."""

@@ -67,6 +67,7 @@ def register(sub) -> None:
     p.add_argument("--table", action="store_true",
                    help="the four CONDIS variants side by side (Table I), plus SKIL with --spec")
     p.add_argument("--plot", metavar="PNG", help="write Fig. 21 (error per attribute value) as a PNG")
+    p.add_argument("--risk-plot", metavar="PNG", help="write the risk-coverage curve as a PNG")
     p.add_argument("--rules", action="append", metavar="FILE.clp",
                    help="score this rule file (run in CLIPS) on DATA instead of learning, no cross-validation; "
                         "repeat to load several together")
@@ -279,6 +280,8 @@ def run_evaluate(args) -> int:
 
     if args.plot:
         _check_out(args.plot, args.data, what="plot")
+    if args.risk_plot:
+        _check_out(args.risk_plot, args.data, what="plot")
     if args.rules:
         return _evaluate_rules(args)
     spec = _spec(args)
@@ -309,6 +312,13 @@ def run_evaluate(args) -> int:
         out["table"] = cols
     rows = value_errors(result)
     out["per_value"] = rows
+    from learning.evaluate import format_risk_coverage, plot_risk_coverage, risk_coverage
+
+    risk = risk_coverage(result) if result.confidence else []
+    out["risk_coverage"] = risk
+    if args.risk_plot and risk:
+        plot_risk_coverage(risk, args.risk_plot, title=f"{Path(args.data).name}: risk-coverage ({method})")
+        out["risk_plot"] = args.risk_plot
     if args.plot:
         plot_value_errors(rows, args.plot, title=f"{Path(args.data).name}: error per attribute value ({method})")
         out["plot"] = args.plot
@@ -333,8 +343,14 @@ def run_evaluate(args) -> int:
     for r in rows:
         print(f"{r['attribute'] + ' = ' + r['value']:32s} {r['n_examples']:8d} {r['errors']:7d} "
               f"{100 * r['error_rate']:6.1f}%")
+    if risk:
+        print()
+        print("risk-coverage (the least confident left at the level above):")
+        print(format_risk_coverage(risk))
     if args.plot:
         print(f"\nwrote {args.plot}")
+    if args.risk_plot and risk:
+        print(f"wrote {args.risk_plot}")
     return 0
 
 
