@@ -343,3 +343,125 @@ def paper7_examples(seed: int) -> tuple[np.ndarray, np.ndarray]:
         keep.append(r)
     X = FeatureExtractor().transform(np.stack([r.window for r in keep]))
     return X, np.asarray([r.meta["paper_label"] for r in keep])
+
+
+# ------------------------------------------------------------------ generalisation, ensembles, abstention
+def _errors_on_folds(make, X, y, ids) -> tuple[int, list]:
+    """Held-out errors of a fresh ``make()`` per fold of ``ids``; also the (confidence, wrong) pairs."""
+    wrong, pairs = 0, []
+    for f in np.unique(ids):
+        tr, te = ids != f, ids == f
+        est = make().fit(X[tr], y[tr])
+        pred = est.predict(X[te])
+        bad = pred != y[te]
+        wrong += int(bad.sum())
+        if hasattr(est, "prediction_confidence"):
+            pairs += list(zip(est.prediction_confidence(X[te]).tolist(), bad.tolist()))
+    return wrong, pairs
+
+
+def _error_at_coverage(pairs, coverage=0.8) -> tuple[float, float]:
+    """(error at full coverage, error among the ``coverage`` most confident)."""
+    conf = np.asarray([c for c, _ in pairs])
+    bad = np.asarray([b for _, b in pairs], dtype=float)
+    order = np.argsort(-conf, kind="stable")
+    k = int(np.ceil(coverage * len(conf) - 1e-9))
+    return float(bad.mean()), float(bad[order[:k]].mean())
+
+
+def generalisation_rows(include_uci: bool = True) -> list[dict]:
+    """Errors of the defaults (settings chosen inside fit), the paper's fixed settings, the rule
+    ensemble, scikit-learn's entropy tree and a 200-tree forest on every simulated problem
+    (10-fold, the same folds for all) and on LP1/LP4 (leave-one-out); the error at 80 % coverage."""
+    from sklearn.ensemble import RandomForestClassifier
+    from sklearn.tree import DecisionTreeClassifier
+
+    from learning.condis import Condis
+    from learning.ensemble import RuleEnsemble
+    from learning.evaluate import _fold_ids
+
+    learners = {
+        "defaults": lambda: Condis(),
+        "paper R1.2/R5.2/binary": lambda: Condis(stop="R1.2", transform_features="R5.2", partition="binary"),
+        "ensemble (boosting, 50)": lambda: RuleEnsemble(),
+        "sklearn entropy tree": lambda: DecisionTreeClassifier(criterion="entropy", random_state=0),
+        "sklearn forest(200)": lambda: RandomForestClassifier(n_estimators=200, random_state=0),
+    }
+    problems = {name: (X, y, _fold_ids(len(y), 10, 0), "10-fold") for name, (X, y) in sim_problems().items()}
+    X7, y7 = paper7_examples(PAPER7_SEEDS[0])
+    problems["paper7-164"] = (X7[:164], y7[:164], _fold_ids(164, 10, 0), "10-fold")
+    if include_uci and (UCI / "lp1.data").is_file():
+        for name in ("lp1", "lp4"):
+            X, y = _uci(name)
+            problems[name.upper()] = (X, y, np.arange(len(y)), "LOO")
+    rows = []
+    for name, (X, y, ids, how) in problems.items():
+        row = {"problem": name, "n": len(y), "classes": len(set(y.tolist())), "method": how}
+        for k, make in learners.items():
+            t0 = time.perf_counter()
+            wrong, pairs = _errors_on_folds(make, X, y, ids)
+            row[k] = wrong
+            row[f"{k} seconds"] = round(time.perf_counter() - t0, 2)
+            if pairs and not k.startswith("sklearn"):
+                full, at80 = _error_at_coverage(pairs)
+                row[f"{k} error@80%"] = round(at80, 3)
+                row[f"{k} error@100%"] = round(full, 3)
+        ens = RuleEnsemble().fit(X, y)
+        row["ensemble rules"] = ens.statistics()["rules"]
+        rows.append(row)
+    return rows
+
+
+def paper_experiment(sizes=(40, 80, 160), seeds=PAPER7_SEEDS) -> dict:
+    """SKIL with the Table II hierarchy against flat CONDIS on the simulated seven-class
+    approach-ungrasp examples (``paper_label``), leave-one-out, at several sizes and seeds; scored
+    the paper's way (an example is wrong when its description misses or contradicts a known value)
+    and per attribute; and Table I the paper's way (multiway partition) at the largest size."""
+    from learning.condis import Condis
+    from learning.evaluate import cross_validate
+    from learning.skil import Skil, load_spec
+
+    spec = load_spec("approach-ungrasp")
+    runs = []
+    for seed in seeds:
+        X, y = paper7_examples(seed)
+        for n in sizes:
+            Xs, ys = X[:n], y[:n]
+            row = {"seed": seed, "n": n, "classes": len(set(ys.tolist()))}
+            configs = {"SKIL (defaults)": Skil(spec), "SKIL R1.2/R5.2 multiway":
+                       Skil(spec, stop="R1.2", transform_features="R5.2", partition="multiway"),
+                       "CONDIS (defaults)": Condis(), "CONDIS R1.2/R5.2 multiway":
+                       Condis(stop="R1.2", transform_features="R5.2", partition="multiway")}
+            for k, est in configs.items():
+                r = cross_validate(est, Xs, ys)
+                if k.startswith("CONDIS"):
+                    # the flat class decomposed by the label map: the same per-attribute scoring as SKIL
+                    truth = [dict(spec.label_map[t["class"]]) for t in r.truth]
+                    pred = [dict(spec.label_map[p["class"]]) for p in r.predicted]
+                else:
+                    truth, pred = r.truth, r.predicted
+                row[k] = round(r.error_rate, 3)
+                per = {}
+                for t, p in zip(truth, pred):
+                    for a, v in t.items():
+                        c = per.setdefault(a, [0, 0])
+                        c[0] += 1
+                        c[1] += int(p.get(a) != v)
+                row[f"{k} per attribute"] = {a: round(w / c, 3) for a, (c, w) in sorted(per.items())}
+                row[f"{k} rules"] = r.statistics["rules"]
+            runs.append(row)
+    X, y = paper7_examples(seeds[0])
+    Xs, ys = X[:max(sizes)], y[:max(sizes)]
+    table = {}
+    for stop in ("R1.1", "R1.2"):
+        for tr in ("R5.1", "R5.2"):
+            r = cross_validate(Condis(stop=stop, transform_features=tr, partition="multiway"), Xs, ys)
+            st = r.statistics
+            table[f"{stop} {tr}"] = {"tree_nodes": st["tree_nodes"], "decisions": st["decisions"],
+                                     "rules": st["rules"], "error_rate": round(r.error_rate, 3),
+                                     "paper": PAPER_TABLE_I[(stop, tr)]}
+    r = cross_validate(Skil(spec, stop="R1.2", transform_features="R5.2", partition="multiway"), Xs, ys)
+    table["SKIL R1.2 R5.2"] = {"tree_nodes": r.statistics["tree_nodes"], "decisions": r.statistics["decisions"],
+                               "rules": r.statistics["rules"], "error_rate": round(r.error_rate, 3),
+                               "taxonomy_nodes": r.statistics["taxonomy_nodes"], "paper_error": 0.15}
+    return {"runs": runs, "table_i": table, "n_table": len(ys), "classes": sorted(set(ys.tolist()))}

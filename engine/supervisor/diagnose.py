@@ -447,6 +447,13 @@ class Diagnoser:
             diags = [f for f in diags if f not in learned]
         eng.retract([f["__index"] for f in gone if "__index" in f])
         a, c = first
+        tax = self.kb.taxonomy
+        on_taxonomy = {k for node in tax for s_ in (node.attribute_sets or ()) for k in s_}
+        if not set(dropped) & on_taxonomy:
+            # only descriptive values (object size, weight ...) were unsure: the diagnosis keeps its level
+            note = f"not confident enough, withdrawn: {', '.join(dropped)} (confidence of {a} {c:.2f})"
+            d.set_aside = (d.set_aside + "; " if d.set_aside else "") + note
+            return "", [f for f in cls if str(f.get("attribute")) not in dropped], diags
         if a == "behavior" and str(top.get("value")) == "normal" and c >= self.min_confidence:
             reason = (f"the learned rules call the trace normal on {float(top.get('support') or 0):g} training "
                       f"examples, fewer than {self.min_support:g}: not enough to dismiss the deviation")
