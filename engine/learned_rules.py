@@ -146,14 +146,10 @@ class RuleScore:
 
     def per_value(self) -> list[dict]:
         """Per attribute value of the examples: how many have it and how many the rules got wrong."""
-        rows: dict[tuple[str, str], list[int]] = {}
-        for t, p in zip(self.truth, self.predicted):
-            for a, v in t.items():
-                r = rows.setdefault((a, v), [0, 0])
-                r[0] += 1
-                r[1] += int(p.get(a) != v)
+        from learning.evaluate import value_counts
+
         return [{"attribute": a, "value": v, "n_examples": c, "errors": w, "error_rate": w / c}
-                for (a, v), (c, w) in sorted(rows.items())]
+                for (a, v), (c, w) in value_counts(self.truth, self.predicted).items()]
 
     def as_dict(self) -> dict:
         return {"n_examples": self.n_examples, "n_errors": self.n_errors, "error_rate": self.error_rate,

@@ -129,12 +129,11 @@ def _check_X(X, n_features: int | None = None, name: str = "Condis") -> np.ndarr
     return X
 
 
-class _TreeLearner:
-    """What Condis and Skil share: parameters, validation, the fitted tree, rules, statistics."""
+class _Params:
+    """scikit-learn's parameter protocol over ``_param_names`` (no scikit-learn import needed)."""
 
     _param_names: tuple[str, ...] = ()
 
-    # -- scikit-learn parameter protocol (no scikit-learn import needed)
     def get_params(self, deep: bool = True) -> dict:
         return {k: getattr(self, k) for k in self._param_names}
 
@@ -144,6 +143,10 @@ class _TreeLearner:
                 raise ValueError(f"Invalid parameter {k!r} for estimator {type(self).__name__}.")
             setattr(self, k, v)
         return self
+
+
+class _TreeLearner(_Params):
+    """What Condis and Skil share: parameters, validation, the fitted tree, rules, statistics."""
 
     def __repr__(self) -> str:
         defaults = type(self)._defaults()

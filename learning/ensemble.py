@@ -34,7 +34,7 @@ from typing import Sequence
 import numpy as np
 
 from learning import _tree
-from learning.condis import Condis, _check_X
+from learning.condis import Condis, _check_X, _Params
 from learning.errors import NotFittedError
 
 __all__ = ["RuleEnsemble", "Vote"]
@@ -55,7 +55,7 @@ class Vote:
     support: int
 
 
-class RuleEnsemble:
+class RuleEnsemble(_Params):
     """Bagged or boosted CONDIS trees (see the module docstring).
 
     Fitted attributes: ``members_`` (the :class:`~learning.condis.Condis` trees),
@@ -80,17 +80,6 @@ class RuleEnsemble:
         self.random_state = random_state
         self.feature_names = feature_names
         self.attribute = attribute
-
-    # -- scikit-learn parameter protocol
-    def get_params(self, deep: bool = True) -> dict:
-        return {k: getattr(self, k) for k in self._param_names}
-
-    def set_params(self, **params):
-        for k, v in params.items():
-            if k not in self._param_names:
-                raise ValueError(f"Invalid parameter {k!r} for estimator {type(self).__name__}.")
-            setattr(self, k, v)
-        return self
 
     def __repr__(self) -> str:
         return f"RuleEnsemble(n_estimators={self.n_estimators}, method={self.method!r})"

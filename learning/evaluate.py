@@ -224,14 +224,21 @@ def format_table(columns: Mapping[str, Mapping]) -> str:
     return "\n".join(lines)
 
 
-def value_errors(result: CVResult) -> list[dict]:
-    """Per attribute value: examples that have it and the held-out error rate on them (Fig. 21)."""
+def value_counts(truth: Sequence[Mapping[str, str]], predicted: Sequence[Mapping[str, str]]
+                 ) -> dict[tuple[str, str], list[int]]:
+    """Per (attribute, value) the examples known to have it: ``[count, wrong]``, sorted."""
     rows: dict[tuple[str, str], list[int]] = {}
-    for t, p in zip(result.truth, result.predicted):
+    for t, p in zip(truth, predicted):
         for a, v in t.items():
             r = rows.setdefault((a, v), [0, 0])
             r[0] += 1
             r[1] += int(p.get(a) != v)
+    return dict(sorted(rows.items()))
+
+
+def value_errors(result: CVResult) -> list[dict]:
+    """Per attribute value: examples that have it and the held-out error rate on them (Fig. 21)."""
+    rows = value_counts(result.truth, result.predicted)
     n = result.n_examples
     out = []
     for (a, v), (count, wrong) in sorted(rows.items()):

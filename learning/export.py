@@ -66,6 +66,25 @@ def _interval(lo: float, hi: float) -> str:
     return f"{a}, {b}"
 
 
+def _patterns(conditions, operation: str | None, first_feature: str) -> list[str]:
+    """A leaf rule's left-hand side: the operation's deviation (when scoped), one ``feature``
+    pattern per feature on the leaf's path with its interval test, then ``=>``."""
+    lines = []
+    if operation is not None:
+        lines.append(f"  (deviation (episode ?e) (operation {operation}))")
+    if not conditions:
+        lines.append(f"  (feature (episode ?e) (name {first_feature}))")
+    for k, (f, (lo, hi)) in enumerate(conditions.items(), 1):
+        tests = []
+        if lo != -math.inf:
+            tests.append(f"&:(>= ?v{k} {_num(lo)})")
+        if hi != math.inf:
+            tests.append(f"&:(< ?v{k} {_num(hi)})")
+        lines.append(f"  (feature (episode ?e) (name {f}) (value ?v{k}{''.join(tests)}))")
+    lines.append("  =>")
+    return lines
+
+
 def export_rules(model, domain: str, feature_names: Sequence[str] | None = None,
                  label_map: Mapping[str, Mapping[str, str]] | None = None, header: str | None = None,
                  operation: str | None = None) -> str:
@@ -111,18 +130,7 @@ def export_rules(model, domain: str, feature_names: Sequence[str] | None = None,
         qual = "; ".join(f"{f} in {_interval(lo, hi)}" for f, (lo, hi) in r.conditions.items()) or "any episode"
         lines = [f"(defrule {name}",
                  f'  "leaf {r.number}: support {r.support}, training error {r.error:.2f}; {qual}"']
-        if operation is not None:
-            lines.append(f"  (deviation (episode ?e) (operation {operation}))")
-        if not r.conditions:
-            lines.append(f"  (feature (episode ?e) (name {first_feature}))")
-        for k, (f, (lo, hi)) in enumerate(r.conditions.items(), 1):
-            tests = []
-            if lo != -math.inf:
-                tests.append(f"&:(>= ?v{k} {_num(lo)})")
-            if hi != math.inf:
-                tests.append(f"&:(< ?v{k} {_num(hi)})")
-            lines.append(f"  (feature (episode ?e) (name {f}) (value ?v{k}{''.join(tests)}))")
-        lines.append("  =>")
+        lines += _patterns(r.conditions, operation, first_feature)
         conclusion = dict(r.conclusion)
         errors = dict(r.attribute_error)
         if flat_attr is not None and label_map is not None:
@@ -201,18 +209,7 @@ def export_ensemble(model, domain: str, feature_names: Sequence[str] | None = No
         votes = ", ".join(f"{c} {w}" for c, w in v.weights.items())
         lines = [f"(defrule {name}",
                  f'  "member {v.member}, leaf {v.leaf}: support {v.support}; votes {votes}; {qual}"']
-        if operation is not None:
-            lines.append(f"  (deviation (episode ?e) (operation {operation}))")
-        if not v.conditions:
-            lines.append(f"  (feature (episode ?e) (name {first_feature}))")
-        for k, (f, (lo, hi)) in enumerate(v.conditions.items(), 1):
-            tests = []
-            if lo != -math.inf:
-                tests.append(f"&:(>= ?v{k} {_num(lo)})")
-            if hi != math.inf:
-                tests.append(f"&:(< ?v{k} {_num(hi)})")
-            lines.append(f"  (feature (episode ?e) (name {f}) (value ?v{k}{''.join(tests)}))")
-        lines.append("  =>")
+        lines += _patterns(v.conditions, operation, first_feature)
         for c, w in v.weights.items():
             lines.append(f"  (assert (vote (episode ?e) (ensemble {domain}) (attribute class) (value {c}) "
                          f"(weight {int(w)}) (member {v.member}) (support {v.support}) (rule {name})))")
