@@ -249,14 +249,29 @@ def value_errors(result: CVResult) -> list[dict]:
     return out
 
 
-def plot_value_errors(rows: Sequence[Mapping], path: str | Path, title: str = "") -> Path:
-    """Fig. 21 as a PNG: error rate per attribute value against its number of training examples."""
+def _axes(size):
+    """A figure and its axes, drawn without a display (matplotlib's Agg backend)."""
     import matplotlib
 
     matplotlib.use("Agg", force=False)
     import matplotlib.pyplot as plt
 
-    fig, ax = plt.subplots(figsize=(6.4, 4.2), dpi=100)
+    return plt.subplots(figsize=size, dpi=100)
+
+
+def _save(fig, path) -> Path:
+    import matplotlib.pyplot as plt
+
+    fig.tight_layout()
+    path = Path(path)
+    fig.savefig(path)
+    plt.close(fig)
+    return path
+
+
+def plot_value_errors(rows: Sequence[Mapping], path: str | Path, title: str = "") -> Path:
+    """Fig. 21 as a PNG: error rate per attribute value against its number of training examples."""
+    fig, ax = _axes((6.4, 4.2))
     x = [r["n_training"] for r in rows]
     e = [100 * r["error_rate"] for r in rows]
     ax.scatter(x, e, color="tab:blue")
@@ -271,11 +286,7 @@ def plot_value_errors(rows: Sequence[Mapping], path: str | Path, title: str = ""
     ax.set_ylabel("error rate (%)")
     ax.set_ylim(bottom=0)
     ax.set_title(title or "Error rate per attribute value (cf. paper Fig. 21)")
-    fig.tight_layout()
-    path = Path(path)
-    fig.savefig(path)
-    plt.close(fig)
-    return path
+    return _save(fig, path)
 
 
 # ------------------------------------------------------------------ risk and coverage
@@ -318,12 +329,7 @@ def format_risk_coverage(rows: Sequence[Mapping]) -> str:
 
 def plot_risk_coverage(rows: Sequence[Mapping], path: str | Path, title: str = "") -> Path:
     """The risk-coverage curve as a PNG: error of the classified examples against their share."""
-    import matplotlib
-
-    matplotlib.use("Agg", force=False)
-    import matplotlib.pyplot as plt
-
-    fig, ax = plt.subplots(figsize=(6.0, 4.0), dpi=100)
+    fig, ax = _axes((6.0, 4.0))
     x = [100 * r["coverage"] for r in rows]
     e = [100 * r["error_rate"] for r in rows]
     ax.plot(x, e, marker="o", color="tab:red")
@@ -336,8 +342,4 @@ def plot_risk_coverage(rows: Sequence[Mapping], path: str | Path, title: str = "
     ax.set_xlim(0, 102)
     ax.set_ylim(bottom=0)
     ax.set_title(title or "Risk-coverage")
-    fig.tight_layout()
-    path = Path(path)
-    fig.savefig(path)
-    plt.close(fig)
-    return path
+    return _save(fig, path)
