@@ -231,7 +231,8 @@ def summary_rows(gen: list[dict]) -> list[dict]:
                      "value": pooled["ensemble (boosting, 50)"], "unit": "errors",
                      "baseline_name": "sklearn forest(200)", "baseline": pooled["sklearn forest(200)"],
                      "ratio": round(pooled["ensemble (boosting, 50)"] / max(pooled["sklearn forest(200)"], 1), 2),
-                     "target": "<= the forest", "ok": pooled["ensemble (boosting, 50)"] <= pooled["sklearn forest(200)"],
+                     "target": "<= the forest",
+                     "ok": pooled["ensemble (boosting, 50)"] <= pooled["sklearn forest(200)"],
                      "note": "rules per problem: " + ", ".join(f"{g['problem']} {g['ensemble rules']}" for g in group)})
     for g in gen:
         for k in ("defaults", "ensemble (boosting, 50)"):

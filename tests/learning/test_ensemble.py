@@ -116,7 +116,8 @@ def test_explain_event_shows_which_rules_voted_for_what(tmp_path):
     for v in votes:
         summed[v["value"]] = summed.get(v["value"], 0) + v["weight"]
     winner = max(summed, key=summed.get)
-    tallied = {c["attribute"]: c["value"] for c in ex["classification"] if c["rule"] == "learned-approach-ungrasp-tally"}
+    tallied = {c["attribute"]: c["value"] for c in ex["classification"]
+               if c["rule"] == "learned-approach-ungrasp-tally"}
     from kb.domains import load_domain
     from importlib.resources import files
 
