@@ -26,7 +26,8 @@ import numpy as np
 from scipy.special import chdtrc
 
 from learning.discretize import (_unit_cut_matrices, class_interval_cut_matrix, class_interval_cuts,
-                                 equal_width_cut_matrix, equal_width_cuts, pad_cuts)
+                                 equal_width_cut_matrix, equal_width_cuts, midpoint_cut_matrix, midpoint_cuts,
+                                 pad_cuts)
 
 TEST, LEAF, H_NODE, H_LEAF = "TEST", "LEAF", "H_NODE", "H_LEAF"
 #: children's cut matrices are made in one call up to this many examples in all; above it
@@ -34,7 +35,8 @@ TEST, LEAF, H_NODE, H_LEAF = "TEST", "LEAF", "H_NODE", "H_LEAF"
 #: (measured on 30,000 synthetic examples: 5% faster fits than batching every split)
 _BATCH_ROWS = 4096
 
-TRANSFORMS: dict[str, Callable] = {"R5.1": equal_width_cuts, "R5.2": class_interval_cuts}
+TRANSFORMS: dict[str, Callable] = {"R5.1": equal_width_cuts, "R5.2": class_interval_cuts,
+                                   "midpoints": midpoint_cuts}
 #: the same rules, returning padded cut matrices (the fast path)
 _MATRIX = {"R5.1": equal_width_cut_matrix, "R5.2": class_interval_cut_matrix}
 
@@ -112,12 +114,20 @@ def independence_p_value(table: np.ndarray) -> float:
     return float(chdtrc(dof, stat))
 
 
-def _codes(Xa: np.ndarray, cuts: np.ndarray) -> np.ndarray:
-    """Qualitative value index of each value: (n, F) from X (n, F) and padded cuts (F, K)."""
+def _codes(Xa: np.ndarray, cuts: np.ndarray, many: bool = False) -> np.ndarray:
+    """Qualitative value index of each value: (n, F) from X (n, F) and padded cuts (F, K).
+
+    ``many``: the cuts are about as many as the values (midpoints): one binary search per
+    feature is then cheaper than comparing every value with every cut."""
     n, F = Xa.shape
     K = cuts.shape[1]
     if K == 0:
         return np.zeros((n, F), dtype=np.int64)
+    if many:
+        out = np.empty((F, n), dtype=np.int64)
+        for j in range(F):
+            out[j] = np.searchsorted(cuts[j], Xa[:, j], side="right")
+        return out.T
     # feature-major (F, n) rows, contiguous: column-major Xa is that already (the inducer's
     # gathers give it), a row-major one is copied once (else the comparisons below run
     # strided, 4 to 14 times slower)
@@ -222,6 +232,8 @@ class Inducer:
         self.classify = classify
         self.min_split = min_split
         self.max_depth = max_depth
+        #: None, or a callable ``features -> subset`` drawn at every node (random-subspace ensembles)
+        self.feature_sampler: Callable | None = None
 
     # -- R5 for one attribute
     def _cut_matrix(self, X: np.ndarray, y: np.ndarray, n_classes: int, feats: np.ndarray) -> np.ndarray:
@@ -236,6 +248,8 @@ class Inducer:
                 m = pad_cuts(list(self.transform_rule(X[:, cont], y, n_classes)))
             elif self.transform_name == "R5.2":
                 m = class_interval_cut_matrix(Xc, y, n_classes, self.significance)
+            elif self.transform_name == "midpoints":
+                m = midpoint_cut_matrix(Xc)
             else:
                 m = equal_width_cut_matrix(Xc)
             if cont.all():
@@ -259,7 +273,7 @@ class Inducer:
         # continuous features and no user rule (user rules see the nodes depth first, as always)
         self._batch = (self.transform_rule is None and self.transform_name == "R5.2"
                        and not self.discrete.any() and not callable(self.stop)
-                       and not callable(self.select) and self.classify is None)
+                       and not callable(self.select) and self.classify is None and self.feature_sampler is None)
         self.discrete_cuts = {}
         for j in np.nonzero(self.discrete)[0].tolist():
             u = np.unique(X[:, j])
@@ -494,6 +508,8 @@ class Inducer:
         desc, assigned = self._describe(path, closed, new_open, parent_desc, Yn, vc)
         hier = self.hierarchical and bool(closed)
         feats = self._feats(avail)
+        if self.feature_sampler is not None and len(feats):
+            feats = np.sort(np.asarray(self.feature_sampler(feats), dtype=np.intp))
         if (not new_open or len(feats) == 0 or len(idx) < self.min_split
                 or (self.max_depth is not None and depth >= self.max_depth)):
             return self._leaf(n, depth, closed, desc, hier, Yn, vc, assigned), []
@@ -516,7 +532,7 @@ class Inducer:
             K = cuts.shape[1]
             if K == 0:
                 continue
-            codes = _codes(Xa, cuts)
+            codes = _codes(Xa, cuts, self.transform_name == "midpoints" and self.transform_rule is None)
             tables = _tables(codes, ya, K, na)
             if callable(self.select):
                 for fi, j in enumerate(feats.tolist()):

@@ -53,6 +53,8 @@ __all__ = [
     "class_intervals",
     "equal_width_cuts",
     "fit_distributions",
+    "midpoint_cut_matrix",
+    "midpoint_cuts",
     "qualitative_values",
     "sturges",
 ]
@@ -468,6 +470,43 @@ def equal_width_cut_matrix(X, y=None, n_classes=None) -> np.ndarray:
     out = lo[:, None] + (hi - lo)[:, None] * steps[None, :]
     out[hi <= lo] = np.inf
     return out
+
+
+#: at most this many midpoint cuts per feature (above it, the midpoints at evenly spaced ranks)
+MAX_MIDPOINTS = 255
+
+
+def midpoint_cut_matrix(X, y=None, n_classes=None) -> np.ndarray:
+    """Every midpoint between two successive distinct values of each column, as a padded matrix.
+
+    Not one of the paper's rules: the cuts a CART/C4.5 tree tries. With more
+    than :data:`MAX_MIDPOINTS` distinct values, the midpoints at evenly spaced
+    ranks among them.
+    """
+    X = np.asarray(X, dtype=np.float64)
+    n, f = X.shape
+    if n < 2:
+        return np.full((f, 0), np.inf)
+    S = np.sort(X, axis=0)
+    mid = (S[1:] + S[:-1]) / 2.0
+    mid[S[1:] == S[:-1]] = np.inf  # no cut between equal values
+    mid.sort(axis=0)
+    counts = np.isfinite(mid).sum(axis=0)
+    k = int(counts.max())
+    if k <= MAX_MIDPOINTS:
+        return np.ascontiguousarray(mid[:k].T)
+    out = np.full((f, MAX_MIDPOINTS), np.inf)
+    for j in range(f):
+        m = mid[: counts[j], j]
+        if len(m) > MAX_MIDPOINTS:
+            m = m[np.linspace(0, len(m) - 1, MAX_MIDPOINTS).round().astype(np.intp)]
+        out[j, : len(m)] = m
+    return out
+
+
+def midpoint_cuts(X, y=None, n_classes=None) -> list[np.ndarray]:
+    """The cuts of :func:`midpoint_cut_matrix`, one array per column."""
+    return unpad_cuts(midpoint_cut_matrix(X))
 
 
 def class_interval_cuts(X, y, n_classes: int, significance: float = DEFAULT_SIGNIFICANCE) -> list[np.ndarray]:

@@ -34,8 +34,8 @@ from typing import Callable, Mapping, Sequence
 
 import numpy as np
 
-__all__ = ["CVResult", "ROW_LABELS", "condis_table", "cross_validate", "format_table", "plot_value_errors",
-           "table", "value_errors"]
+__all__ = ["CVResult", "ROW_LABELS", "condis_table", "cross_validate", "format_risk_coverage", "format_table",
+           "plot_risk_coverage", "plot_value_errors", "risk_coverage", "table", "value_errors"]
 
 log = logging.getLogger(__name__)
 
@@ -60,10 +60,39 @@ class CVResult:
     predicted: list[dict[str, str]]
     fit_seconds: float
     statistics: dict = field(default_factory=dict)
+    #: the settings the learner fitted on all examples grew its tree with (see ``settings()``)
+    settings: dict = field(default_factory=dict)
+    #: the settings of each fold's learner, in fold order (chosen on that fold's training examples)
+    fold_settings: list = field(default_factory=list)
+    #: per example, the held-out prediction's confidence (the learner's ``prediction_confidence``), when it has one
+    confidence: list = field(default_factory=list)
+
+    def settings_counts(self) -> dict[str, int]:
+        """How many folds chose each setting (text as ``R1.2@0.975 R5.2 binary``), most chosen first."""
+        counts: dict[str, int] = {}
+        for s in self.fold_settings:
+            key = _settings_key(s)
+            counts[key] = counts.get(key, 0) + 1
+        return dict(sorted(counts.items(), key=lambda kv: (-kv[1], kv[0])))
 
     def as_dict(self) -> dict:
         return {"error_rate": self.error_rate, "n_examples": self.n_examples, "n_errors": self.n_errors,
-                "folds": self.folds, "fit_seconds": self.fit_seconds, **self.statistics}
+                "folds": self.folds, "fit_seconds": self.fit_seconds, **self.statistics,
+                "settings": self.settings, "fold_settings": self.settings_counts()}
+
+
+def _settings_key(s: Mapping) -> str:
+    stop = s.get("stop")
+    stop = stop if isinstance(stop, str) else getattr(stop, "__name__", "custom")
+    if stop == "R1.2":
+        stop = f"R1.2@{s.get('confidence'):g}"
+    tr = s.get("transform_features")
+    tr = tr if isinstance(tr, str) else getattr(tr, "__name__", "custom")
+    return f"{stop} {tr} {s.get('partition')}"
+
+
+def _settings_of(est) -> dict:
+    return dict(est.settings()) if hasattr(est, "settings") else {}
 
 
 def _fold_ids(n: int, folds: int | None, seed: int) -> np.ndarray:
@@ -100,6 +129,8 @@ def cross_validate(estimator, X, y=None, attributes: Sequence[Mapping[str, str]]
     ids = _fold_ids(n, folds, seed)
     k = int(ids.max()) + 1
     predicted: list[dict[str, str] | None] = [None] * n
+    conf: list[float | None] = [None] * n
+    fold_settings = []
     t_fit = 0.0
     for f in range(k):
         test = np.nonzero(ids == f)[0]
@@ -113,6 +144,10 @@ def cross_validate(estimator, X, y=None, attributes: Sequence[Mapping[str, str]]
             est.fit(X[train], yv[train])
             pred = [{"class": str(v)} for v in est.predict(X[test])]
         t_fit += time.perf_counter() - t0
+        if hasattr(est, "prediction_confidence"):
+            for i, c in zip(test.tolist(), est.prediction_confidence(X[test]).tolist()):
+                conf[i] = float(c)
+        fold_settings.append(_settings_of(est))
         for i, p in zip(test.tolist(), pred):
             predicted[i] = p
         if progress is not None:
@@ -120,7 +155,8 @@ def cross_validate(estimator, X, y=None, attributes: Sequence[Mapping[str, str]]
     wrong = sum(any(p.get(a) != v for a, v in t.items()) for t, p in zip(truth, predicted))
     stats = dict(full.statistics())
     stats["n_rules"] = stats["rules"]
-    return CVResult(wrong / n, n, int(wrong), k, truth, predicted, t_fit / k, stats)
+    return CVResult(wrong / n, n, int(wrong), k, truth, predicted, t_fit / k, stats, _settings_of(full),
+                    fold_settings, conf if all(c is not None for c in conf) else [])
 
 
 #: row order and labels of the paper's tables
@@ -141,11 +177,14 @@ def table(result: CVResult) -> dict:
     return {**result.statistics, "error_rate": result.error_rate}
 
 
-def condis_table(X, y, spec=None, folds: int | None = None, seed: int = 0,
+def condis_table(X, y, spec=None, folds: int | None = None, seed: int = 0, auto: bool = False,
                  progress: Callable[[], None] | None = None, **params) -> dict[str, dict]:
-    """The four CONDIS variants of Table I (and SKIL with ``spec``): column name -> figures.
+    """The four CONDIS variants of Table I (and SKIL R1.2/R5.2 with ``spec``): column name -> figures.
 
-    ``progress`` is called after each fold of each variant."""
+    ``partition`` defaults to the paper's multiway partition; ``auto`` adds the learner that
+    chooses its settings in each fold (``CONDIS auto``). ``progress`` is called after each fold
+    of each variant."""
+    params.setdefault("partition", "multiway")
     from learning.condis import Condis
 
     cols: dict[str, dict] = {}
@@ -154,10 +193,15 @@ def condis_table(X, y, spec=None, folds: int | None = None, seed: int = 0,
             r = cross_validate(Condis(stop=stop, transform_features=transform, **params), X, y, folds=folds, seed=seed,
                                progress=progress)
             cols[f"CONDIS {stop} {transform}"] = {**table(r), "stop": stop, "transform": transform}
+    if auto:
+        r = cross_validate(Condis(**{k: v for k, v in params.items() if k != "partition"}), X, y, folds=folds,
+                           seed=seed, progress=progress)
+        cols["CONDIS auto"] = {**table(r), "settings": r.settings_counts()}
     if spec is not None:
         from learning.skil import Skil
 
-        r = cross_validate(Skil(spec, **params), X, y, folds=folds, seed=seed, progress=progress)
+        r = cross_validate(Skil(spec, **{"stop": "R1.2", "transform_features": "R5.2", **params}), X, y,
+                           folds=folds, seed=seed, progress=progress)
         cols["SKIL"] = table(r)
     return cols
 
@@ -186,14 +230,21 @@ def format_table(columns: Mapping[str, Mapping]) -> str:
     return "\n".join(lines)
 
 
-def value_errors(result: CVResult) -> list[dict]:
-    """Per attribute value: examples that have it and the held-out error rate on them (Fig. 21)."""
+def value_counts(truth: Sequence[Mapping[str, str]], predicted: Sequence[Mapping[str, str]]
+                 ) -> dict[tuple[str, str], list[int]]:
+    """Per (attribute, value) the examples known to have it: ``[count, wrong]``, sorted."""
     rows: dict[tuple[str, str], list[int]] = {}
-    for t, p in zip(result.truth, result.predicted):
+    for t, p in zip(truth, predicted):
         for a, v in t.items():
             r = rows.setdefault((a, v), [0, 0])
             r[0] += 1
             r[1] += int(p.get(a) != v)
+    return dict(sorted(rows.items()))
+
+
+def value_errors(result: CVResult) -> list[dict]:
+    """Per attribute value: examples that have it and the held-out error rate on them (Fig. 21)."""
+    rows = value_counts(result.truth, result.predicted)
     n = result.n_examples
     out = []
     for (a, v), (count, wrong) in sorted(rows.items()):
@@ -204,14 +255,29 @@ def value_errors(result: CVResult) -> list[dict]:
     return out
 
 
-def plot_value_errors(rows: Sequence[Mapping], path: str | Path, title: str = "") -> Path:
-    """Fig. 21 as a PNG: error rate per attribute value against its number of training examples."""
+def _axes(size):
+    """A figure and its axes, drawn without a display (matplotlib's Agg backend)."""
     import matplotlib
 
     matplotlib.use("Agg", force=False)
     import matplotlib.pyplot as plt
 
-    fig, ax = plt.subplots(figsize=(6.4, 4.2), dpi=100)
+    return plt.subplots(figsize=size, dpi=100)
+
+
+def _save(fig, path) -> Path:
+    import matplotlib.pyplot as plt
+
+    fig.tight_layout()
+    path = Path(path)
+    fig.savefig(path)
+    plt.close(fig)
+    return path
+
+
+def plot_value_errors(rows: Sequence[Mapping], path: str | Path, title: str = "") -> Path:
+    """Fig. 21 as a PNG: error rate per attribute value against its number of training examples."""
+    fig, ax = _axes((6.4, 4.2))
     x = [r["n_training"] for r in rows]
     e = [100 * r["error_rate"] for r in rows]
     ax.scatter(x, e, color="tab:blue")
@@ -226,8 +292,60 @@ def plot_value_errors(rows: Sequence[Mapping], path: str | Path, title: str = ""
     ax.set_ylabel("error rate (%)")
     ax.set_ylim(bottom=0)
     ax.set_title(title or "Error rate per attribute value (cf. paper Fig. 21)")
-    fig.tight_layout()
-    path = Path(path)
-    fig.savefig(path)
-    plt.close(fig)
-    return path
+    return _save(fig, path)
+
+
+# ------------------------------------------------------------------ risk and coverage
+
+#: the coverages the risk-coverage table reports
+COVERAGES = (1.0, 0.9, 0.8, 0.7, 0.6, 0.5, 0.4, 0.3, 0.2, 0.1)
+
+
+def risk_coverage(result: CVResult, coverages: Sequence[float] = COVERAGES) -> list[dict]:
+    """Error against coverage: the share of held-out examples classified to a leaf when the least
+    confident are left at the level above (the operator asked), and the error among those classified.
+
+    Examples are ranked by their prediction's confidence (ties keep example order); at coverage
+    ``c`` the ``ceil(c·n)`` most confident are classified. Each row gives the coverage, the
+    confidence threshold it takes, how many examples are classified and how many of them are wrong.
+    """
+    if not result.confidence:
+        raise ValueError("the learner gives no confidence: no risk-coverage curve")
+    conf = np.asarray(result.confidence, dtype=np.float64)
+    wrong = np.asarray([any(p.get(a) != v for a, v in t.items()) for t, p in zip(result.truth, result.predicted)])
+    order = np.argsort(-conf, kind="stable")
+    n = len(conf)
+    rows = []
+    for c in coverages:
+        k = max(1, int(np.ceil(c * n - 1e-9)))
+        sel = order[:k]
+        errors = int(wrong[sel].sum())
+        rows.append({"coverage": k / n, "target_coverage": c, "threshold": float(conf[order[k - 1]]),
+                     "n_classified": k, "errors": errors, "error_rate": errors / k})
+    return rows
+
+
+def format_risk_coverage(rows: Sequence[Mapping]) -> str:
+    lines = [f"{'coverage':>9s} {'threshold':>10s} {'classified':>11s} {'errors':>7s} {'error':>7s}"]
+    for r in rows:
+        lines.append(f"{100 * r['coverage']:8.0f}% {r['threshold']:10.3f} {r['n_classified']:11d} "
+                     f"{r['errors']:7d} {100 * r['error_rate']:6.1f}%")
+    return "\n".join(lines)
+
+
+def plot_risk_coverage(rows: Sequence[Mapping], path: str | Path, title: str = "") -> Path:
+    """The risk-coverage curve as a PNG: error of the classified examples against their share."""
+    fig, ax = _axes((6.0, 4.0))
+    x = [100 * r["coverage"] for r in rows]
+    e = [100 * r["error_rate"] for r in rows]
+    ax.plot(x, e, marker="o", color="tab:red")
+    full = e[0] if rows and rows[0]["target_coverage"] == 1.0 else None
+    if full is not None:
+        ax.axhline(full / 2, color="tab:gray", linestyle="--", linewidth=1, label="half the full-coverage error")
+        ax.legend(loc="upper left", fontsize=8)
+    ax.set_xlabel("coverage: examples classified to a leaf (%)")
+    ax.set_ylabel("error among them (%)")
+    ax.set_xlim(0, 102)
+    ax.set_ylim(bottom=0)
+    ax.set_title(title or "Risk-coverage")
+    return _save(fig, path)
