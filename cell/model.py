@@ -87,7 +87,8 @@ def load_cell_model(paths: Iterable[str | os.PathLike] | None = None, *,
         doc = load_yaml(path, code_prefix="CM1", error=CellModelError)
         if doc.is_null:
             continue
-        if not chk.mapping(doc, optional=("servers", "frames", "doc"), what="cell model file"):
+        if not chk.mapping(doc, optional=("servers", "frames", "doc", "opcua"),
+                           what="cell model file"):
             continue
         if "servers" in doc:
             servers.update(chk.str_list(doc["servers"], "servers") or [])

@@ -1,0 +1,152 @@
+"""Certificates, endpoints and logins of the OPC UA boundary.
+
+Secure by default: the server offers only Basic256Sha256 with Sign&Encrypt
+and refuses anonymous sessions; a client logs in with a user name and
+password or with its certificate. Both sides create a self-signed
+application certificate on first use, in a folder the user names (the
+*PKI folder*), and keep it there. ``insecure=True`` (security mode None,
+anonymous login) is allowed only on a loopback endpoint.
+
+>>> parse_endpoint("opc.tcp://127.0.0.1:4840/cellsup")
+('127.0.0.1', 4840, '/cellsup')
+>>> is_loopback("localhost"), is_loopback("10.0.0.7")
+(True, False)
+"""
+from __future__ import annotations
+
+import hashlib
+import ipaddress
+import logging
+import os
+import socket
+from dataclasses import dataclass
+from pathlib import Path
+from urllib.parse import urlparse
+
+from .errors import OpcuaInputError
+
+__all__ = ["parse_endpoint", "is_loopback", "check_endpoint", "Pki", "Credentials", "fingerprint",
+           "PASSWORD_ENV", "APP_URI_SERVER", "APP_URI_CLIENT"]
+
+log = logging.getLogger(__name__)
+
+PASSWORD_ENV = "CELLSUP_OPCUA_PASSWORD"
+APP_URI_SERVER = "urn:cellsup:server"
+APP_URI_CLIENT = "urn:cellsup:client"
+
+
+def parse_endpoint(endpoint: str) -> tuple[str, int, str]:
+    """``opc.tcp://HOST:PORT/PATH`` → ``(host, port, path)``; UA101 when it is not one."""
+    u = urlparse(endpoint)
+    try:
+        port = u.port
+    except ValueError:
+        port = None
+    if u.scheme != "opc.tcp" or not u.hostname or port is None:
+        raise OpcuaInputError(f"endpoint {endpoint!r} is not opc.tcp://HOST:PORT[/PATH]", path="--cell",
+                              code="UA101")
+    return u.hostname, port, u.path or "/"
+
+
+def is_loopback(host: str) -> bool:
+    """Whether ``host`` names this machine's loopback interface (127.0.0.0/8, ::1, localhost)."""
+    if host == "localhost":
+        return True
+    try:
+        return ipaddress.ip_address(host).is_loopback
+    except ValueError:
+        return False
+
+
+def check_endpoint(endpoint: str, *, insecure: bool, option: str = "--cell") -> tuple[str, int, str]:
+    """Parse ``endpoint``; refuse ``insecure`` unless it is a loopback endpoint (UA102)."""
+    host, port, path = parse_endpoint(endpoint)
+    if insecure and not is_loopback(host):
+        raise OpcuaInputError(f"--insecure (no encryption, anonymous login) is allowed only on a loopback "
+                              f"endpoint, not {host}", path=option, code="UA102")
+    return host, port, path
+
+
+def fingerprint(der: bytes) -> str:
+    """SHA-256 fingerprint of a DER certificate, as colon-separated hex pairs."""
+    digest = hashlib.sha256(der).hexdigest().upper()
+    return ":".join(digest[i:i + 2] for i in range(0, len(digest), 2))
+
+
+@dataclass(frozen=True)
+class Credentials:
+    """How a client logs in: ``user`` with ``password``, or its certificate (``certificate=True``),
+    or anonymously (only with ``insecure``)."""
+
+    user: str | None = None
+    password: str | None = None
+    certificate: bool = False
+    insecure: bool = False
+
+    @classmethod
+    def from_options(cls, user: str | None, login: str | None, insecure: bool) -> "Credentials":
+        """From command-line options; the password is read from ``CELLSUP_OPCUA_PASSWORD``."""
+        if login == "certificate":
+            return cls(certificate=True, insecure=insecure)
+        if user:
+            password = os.environ.get(PASSWORD_ENV)
+            if password is None:
+                raise OpcuaInputError(f"--user {user}: set the password in the environment variable {PASSWORD_ENV}",
+                                      path="--user", code="UA103")
+            return cls(user=user, password=password, insecure=insecure)
+        if insecure:
+            return cls(insecure=True)
+        raise OpcuaInputError(f"no credentials: give --user NAME (password in {PASSWORD_ENV}) or --login "
+                              f"certificate (or --insecure on a loopback endpoint)", path="--user", code="UA103")
+
+
+class Pki:
+    """A PKI folder: this side's key and self-signed certificate (made on first use) and
+    ``trusted/``, the client certificates a server accepts for certificate login.
+
+    >>> import tempfile
+    >>> pki = Pki(tempfile.mkdtemp(), "client")
+    >>> pki.cert_path.name, pki.trusted_dir.name
+    ('client-cert.der', 'trusted')
+    """
+
+    def __init__(self, folder: str | os.PathLike, role: str) -> None:
+        self.folder = Path(folder)
+        self.role = role
+        self.cert_path = self.folder / f"{role}-cert.der"
+        self.key_path = self.folder / f"{role}-key.pem"
+        self.trusted_dir = self.folder / "trusted"
+
+    @property
+    def app_uri(self) -> str:
+        return APP_URI_SERVER if self.role == "server" else APP_URI_CLIENT
+
+    async def ensure(self) -> None:
+        """Create the folder, the key and the certificate when missing (or no longer valid)."""
+        from asyncua.crypto.cert_gen import setup_self_signed_certificate
+        from cryptography.x509.oid import ExtendedKeyUsageOID
+
+        self.folder.mkdir(parents=True, exist_ok=True)
+        self.trusted_dir.mkdir(exist_ok=True)
+        use = [ExtendedKeyUsageOID.SERVER_AUTH if self.role == "server" else ExtendedKeyUsageOID.CLIENT_AUTH]
+        fresh = not self.cert_path.exists()
+        await setup_self_signed_certificate(self.key_path, self.cert_path, self.app_uri, socket.gethostname(),
+                                            use, {"commonName": f"cellsup {self.role}"})
+        try:
+            os.chmod(self.key_path, 0o600)
+        except OSError:  # pragma: no cover - a file system without modes
+            pass
+        if fresh:
+            log.info("created %s certificate %s (%s)", self.role, self.cert_path, self.fingerprint())
+
+    def fingerprint(self) -> str:
+        return fingerprint(self.cert_path.read_bytes())
+
+    def trusted_certificates(self) -> list[Path]:
+        """Client certificates accepted for certificate login: ``trusted/*.der|*.pem``, and this
+        folder's own client certificate (a server and a client sharing one folder trust each other)."""
+        out = sorted(p for p in self.trusted_dir.glob("*") if p.suffix in (".der", ".pem"))
+        own = self.folder / "client-cert.der"
+        if own.exists():
+            out.append(own)
+        return out
