@@ -62,6 +62,9 @@ REFUSED = {ua.StatusCodes.BadUserAccessDenied, ua.StatusCodes.BadIdentityTokenRe
            ua.StatusCodes.BadCertificateUntrusted, ua.StatusCodes.BadSecurityChecksFailed}
 
 SLOT_READ, SLOT_WRITE, SLOT_CALL = "@READ", "@WRITE", "@CALL"
+#: How often the server publishes the deviation notifications (ms): a stopped move's
+#: answer waits for its notification, so this bounds the added latency.
+PUBLISHING_INTERVAL_MS = 2.0
 
 
 class _Deviations:
@@ -190,7 +193,14 @@ class OpcuaLink:
                 self._nodes[text] = _node_id(self.mapping.node_string(text), namespaces, self.mapping)
             if self.mapping.deviation:
                 self._deviations = _Deviations()
-                self._subscription = await client.create_subscription(0, self._deviations)
+                params = ua.CreateSubscriptionParameters()
+                params.RequestedPublishingInterval = PUBLISHING_INTERVAL_MS
+                params.RequestedMaxKeepAliveCount = int(1000 / PUBLISHING_INTERVAL_MS)   # a keep-alive a second
+                params.RequestedLifetimeCount = 10 * params.RequestedMaxKeepAliveCount
+                params.Priority = 0
+                params.PublishingEnabled = True
+                params.MaxNotificationsPerPublish = 0
+                self._subscription = await client.create_subscription(params, self._deviations)
                 await self._subscription.subscribe_data_change(client.get_node(self._nodes[self.mapping.deviation]))
         except BaseException:
             await client.disconnect()
@@ -211,6 +221,11 @@ class OpcuaLink:
         except OpcuaInputError:
             raise
         except Exception as exc:  # noqa: BLE001 - asyncua raises plain exceptions for refused sessions
+            if "No matching endpoints" in str(exc):
+                mode = "None (no encryption)" if self.credentials.insecure and not self.credentials.certificate \
+                    else "Basic256Sha256 Sign&Encrypt"
+                raise OpcuaInputError(f"{self.endpoint} refused the connection: it offers no endpoint with "
+                                      f"security mode {mode}", path="--cell", code="UA104") from None
             raise OpcuaInputError(f"{self.endpoint} refused the connection: {exc}", path="--cell",
                                   code="UA104") from None
         log.info("connected to %s (server certificate %s)", self.endpoint, self.server_fingerprint)
@@ -353,6 +368,35 @@ class OpcuaLink:
             except Exception:  # noqa: BLE001 - a server without diagnostics: the status code alone
                 record = None
         codec.raise_fault(status, record, what=what, server=server, service=service)
+
+    def simulation(self, request: dict, *, timeout: float | None = None) -> Any:
+        """One request of a simulated cell's control object (``cellsup cell serve`` only; the
+        supervisor never uses it): provocations, faults, scene resets for tests and training."""
+        with self._lock:
+            self._ensure("simulation", str(request.get("name") or request.get("op")))
+            return self._submit(self._simulation(request), timeout or self.call_timeout)
+
+    async def _simulation(self, request: dict) -> Any:
+        ns = self.mapping.namespace or ""
+        namespaces = await self.client.get_namespace_array()
+        obj = _node_id(f"nsu={ns};s=simulation", namespaces, self.mapping)
+        op = request.get("op")
+        try:
+            if op == "hang":
+                await self.client.get_node(obj).call_method(
+                    _node_id(f"nsu={ns};s=simulation.Hang", namespaces, self.mapping),
+                    ua.Variant(float(request["seconds"]), ua.VariantType.Double))
+                return None
+            if op == "drop-subscriptions":
+                await self.client.get_node(obj).call_method(
+                    _node_id(f"nsu={ns};s=simulation.DropSubscriptions", namespaces, self.mapping))
+                return None
+            out = await self.client.get_node(obj).call_method(
+                _node_id(f"nsu={ns};s=simulation.Sim", namespaces, self.mapping),
+                ua.Variant(codec.dumps(request), ua.VariantType.String))
+        except ua.UaStatusCodeError as exc:
+            await self._bad(self.client, exc.code, f"simulation {op}", "simulation", str(op))
+        return codec.loads(out[0] if isinstance(out, list) else out)
 
     # -- binding -----------------------------------------------------------------------------------
     def bind(self, frames: Any) -> None:

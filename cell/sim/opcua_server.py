@@ -68,10 +68,20 @@ class _Users(UserManager):
     """Who may open a session: the named users with their passwords, the trusted client
     certificates, and (insecure servers only) anonymous clients."""
 
-    def __init__(self, users: dict[str, str], trusted: list[bytes], anonymous: bool) -> None:
+    def __init__(self, users: dict[str, str], pki: Pki, anonymous: bool) -> None:
         self.users = dict(users)
-        self.trusted = list(trusted)
+        self.pki = pki
         self.anonymous = anonymous
+
+    @property
+    def trusted(self) -> list[bytes]:
+        """The trusted client certificates, read at each login (a certificate put in
+        ``trusted/`` is accepted without restarting the server)."""
+        out = []
+        for p in self.pki.trusted_certificates():
+            data = p.read_bytes()
+            out.append(data if p.suffix == ".der" else uacrypto.der_from_x509(uacrypto.x509_from_pem(data)))
+        return out
 
     def get_user(self, iserver, username=None, password=None, certificate=None):
         if username is not None:
@@ -183,9 +193,7 @@ class CellServer:
         await self._run(self._build)
         services = {name: s.services() for name, s in self._servers().items()}
         self.mapping = generate_mapping(self.frames, services)
-        srv = Server(user_manager=_Users(self.users, [uacrypto.der_from_x509(await uacrypto.load_certificate(p))
-                                                      for p in self.pki.trusted_certificates()],
-                                         anonymous=self.insecure))
+        srv = Server(user_manager=_Users(self.users, self.pki, anonymous=self.insecure))
         await srv.init()
         srv.set_endpoint(self.endpoint)
         srv.set_server_name("cellsup simulated B-LEARN cell")
@@ -300,16 +308,15 @@ class CellServer:
             kwargs = codec.loads(options) if isinstance(options, str) else (options or {})
             while args and args[-1] is None:   # trailing arguments not given
                 args.pop()
-            return await self._answer(self.frames.call, frame, slot, *args, **kwargs)
+            return await self._answer(lambda: self.frames.call(frame, slot, *args, **kwargs))
         return handler
 
     def _service(self, server: str, service: str):
-        target = self._servers()[server]
-
         async def handler(parent, params):
             p = codec.loads(params.Value if isinstance(params, ua.Variant) else params) or {}
             timeout = p.pop("timeout", None)
-            return await self._answer(target.request, service, timeout=timeout, **p)
+            # looked up per call: a restarted simulation has new servers
+            return await self._answer(lambda: self._servers()[server].request(service, timeout=timeout, **p))
         return handler
 
     # -- the simulation-only control object ----------------------------------------------------
@@ -331,6 +338,12 @@ class CellServer:
             if name == "arm_for_move" and isinstance(args[0], dict):
                 args[0] = Provocation.make(args[0]["kind"], **args[0].get("params", {}))
             return getattr(self.sim, name)(*args, **kwargs)
+        if op == "restart":
+            # a fresh simulated cell from a seed, as a new in-process cell would be
+            self.sim.close()
+            self.seed = int(request.get("seed", self.seed))
+            self._build()
+            return None
         if op == "plan":
             return self.sim.server.plan(*request.get("args", []))
         raise ValueError(f"the simulation control object offers no {op} {name!r}")

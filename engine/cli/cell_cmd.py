@@ -28,6 +28,9 @@ def register(sub) -> None:
     q.add_argument("frames", nargs="*", metavar="FRAME", help="only these frames (default: all)")
     q.add_argument("--model", nargs="+", metavar="PATH", help="cell model YAML files or folders (default: built-in)")
     q.add_argument("--json", action="store_true", help="machine-readable output")
+    from engine.cli.cell_link import add_cell_options
+
+    add_cell_options(q, what="browse (through the mapping, reporting the mapped nodes it lacks)")
     q.set_defaults(func=run_show)
     q = csub.add_parser("snapshot", help="a PNG picture of the simulated cell (works headless)")
     q.add_argument("--png", required=True, metavar="FILE")
@@ -37,6 +40,19 @@ def register(sub) -> None:
     q.add_argument("--provoke", metavar="KIND", help="with --operation: arm this provocation too")
     q.add_argument("--size", default="640x480", metavar="WxH")
     q.set_defaults(func=run_snapshot)
+    q = csub.add_parser("serve", help="serve the simulated cell over OPC UA until stopped (docs/usage-opcua.md)")
+    q.add_argument("--endpoint", default="opc.tcp://127.0.0.1:4840/cellsup", metavar="URL",
+                   help="where to listen (default opc.tcp://127.0.0.1:4840/cellsup)")
+    q.add_argument("--seed", type=int, default=0)
+    q.add_argument("--gui", action="store_true", help="open the PyBullet window to watch")
+    q.add_argument("--pki", default="cellsup-pki", metavar="DIR",
+                   help="folder of the server certificate (created on first use) and of trusted/ client "
+                        "certificates for certificate login (default ./cellsup-pki)")
+    q.add_argument("--user", action="append", default=[], metavar="NAME",
+                   help="accept this user; the password is read from CELLSUP_OPCUA_PASSWORD; repeatable")
+    q.add_argument("--insecure", action="store_true",
+                   help="also accept security mode None and anonymous logins (loopback endpoints only)")
+    q.set_defaults(func=run_serve)
     p.set_defaults(func=lambda args: (p.print_help(), 2)[1])
 
     t = sub.add_parser("train", help="collect labelled examples of an operation from the simulated cell")
@@ -65,6 +81,8 @@ def _facet_text(facets: dict) -> str:
 def run_show(args) -> int:
     from cell.model import load_cell_model
 
+    if getattr(args, "cell", None):
+        return run_browse(args)
     fs = load_cell_model(args.model)
     names = args.frames or None
     if names:
@@ -94,6 +112,66 @@ def run_show(args) -> int:
         extra = f", inherits inclusion({', '.join(r['inherits'])})" if r["inherits"] else ""
         inv = f", inverse {r['inverse_relation']}" if r["inverse_relation"] else ""
         print(f"  {name}: {r['type']}{inv}{extra}")
+    return 0
+
+
+def run_serve(args) -> int:
+    import os
+    import signal
+    import threading
+
+    from cell.opcua.errors import OpcuaInputError
+    from cell.opcua.security import PASSWORD_ENV, check_endpoint
+    from cell.sim.opcua_server import serve
+
+    check_endpoint(args.endpoint, insecure=args.insecure, option="--endpoint")
+    users = {}
+    if args.user:
+        password = os.environ.get(PASSWORD_ENV)
+        if not password:
+            raise OpcuaInputError(f"--user: set the password in the environment variable {PASSWORD_ENV}",
+                                  path="--user", code="UA103")
+        users = {u: password for u in args.user}
+    stop = threading.Event()
+    signal.signal(signal.SIGTERM, lambda *_: stop.set())
+
+    def ready(cs) -> None:
+        logins = ["user " + u for u in users] + ["trusted client certificates (" + str(cs.pki.trusted_dir) + ")"]
+        if args.insecure:
+            logins.append("anonymous (insecure)")
+        print(f"serving the simulated cell (seed {args.seed}) at {args.endpoint}", flush=True)
+        print(f"security: Basic256Sha256 Sign&Encrypt{' and None (insecure)' if args.insecure else ''}; "
+              f"logins: {', '.join(logins)}", flush=True)
+        print(f"server certificate {cs.pki.cert_path} SHA-256 {cs.fingerprint()}", flush=True)
+        print("stop with Ctrl-C", flush=True)
+
+    serve(args.endpoint, ready=ready, stop=stop, seed=args.seed, gui=args.gui, pki=args.pki, users=users,
+          insecure=args.insecure)
+    return 0
+
+
+def run_browse(args) -> int:
+    from cell.model import load_cell_model
+    from engine.cli.cell_link import open_link
+
+    link = open_link(args)
+    try:
+        from cell.opcua.mapping import check_against_model
+
+        check_against_model(link.mapping, load_cell_model(args.model))
+        missing = link.missing_nodes()
+        total = len({n for _w, n in link.mapping.nodes()})
+    finally:
+        link.close()
+    report = {"endpoint": args.cell, "mapping": link.mapping.name, "server_certificate": link.server_fingerprint,
+              "nodes": total, "missing": [{"slot": w, "node": n} for w, n in missing]}
+    if args.json:
+        print(json.dumps(report, indent=2))
+    else:
+        print(f"{args.cell}: mapping {link.mapping.name}, {total} nodes, {len(missing)} missing "
+              f"(server certificate SHA-256 {link.server_fingerprint})")
+        for w, n in missing:
+            print(f"  missing: {w} -> {n}")
     return 0
 
 

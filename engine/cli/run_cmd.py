@@ -52,6 +52,9 @@ def register(sub) -> None:
     p.add_argument("--max-retries", type=int, default=2, help="recovery attempts per node")
     p.add_argument("--trust", action="store_true", help="load --rules without the safety check")
     p.add_argument("--json", action="store_true", help="print the run report as JSON at the end")
+    from engine.cli.cell_link import add_cell_options
+
+    add_cell_options(p)
     p.set_defaults(func=run)
 
 
@@ -95,7 +98,9 @@ def run(args) -> int:
         if not args.json:
             print(f"{kind:>10}  {text}", flush=True)
 
-    with SimHarness(seed=args.seed) as harness:
+    from engine.cli.cell_link import open_harness
+
+    with open_harness(args) as harness:
         bands = {}
         if args.nominal_runs:
             print(f"nominal training: {args.nominal_runs} runs of {plan.name} ...", file=sys.stderr, flush=True)

@@ -102,14 +102,21 @@ class SimHarness:
     does not answer costs this much per request).
     """
 
-    def __init__(self, seed: int = 0, *, request_timeout: float = 1.0, gui: bool = False) -> None:
+    def __init__(self, seed: int = 0, *, request_timeout: float = 1.0, gui: bool = False, remote=None) -> None:
         from cell.model import load_cell_model
-        from cell.sim import SimCell
 
         self.seed = seed
-        self.sim = SimCell(seed=seed, gui=gui)
         self.frames = load_cell_model(request_timeout=request_timeout)
-        self.sim.bind(self.frames)
+        if remote is None:
+            from cell.sim import SimCell
+
+            self.sim = SimCell(seed=seed, gui=gui)
+            self.sim.bind(self.frames)
+        else:
+            # a simulated cell served over OPC UA (engine.supervisor.remote): its frames are
+            # bound to the link, the harness's scene work goes through its control object
+            self.sim = remote.sim(seed)
+            remote.bind(self.frames)
         self.port: FramePort | None = None
         self.provocations: list[_Armed] = []
         self.faults: list[_Armed] = []

@@ -1,0 +1,57 @@
+"""``--cell ENDPOINT`` and its options, shared by the commands that drive a cell.
+
+Without ``--cell`` a command builds the simulated cell in its own process (the
+in-process link). With ``--cell opc.tcp://HOST:PORT/PATH`` it supervises
+through OPC UA (see docs/usage-opcua.md): the frames are bound to the
+server's nodes through ``--mapping``, and a simulated cell's provocations go
+through the server's simulation-only control object.
+"""
+from __future__ import annotations
+
+__all__ = ["add_cell_options", "open_harness", "open_link"]
+
+
+def add_cell_options(p, *, what: str = "supervise") -> None:
+    g = p.add_argument_group("OPC UA cell (docs/usage-opcua.md)")
+    g.add_argument("--cell", metavar="ENDPOINT",
+                   help=f"{what} the cell served at this OPC UA endpoint (opc.tcp://HOST:PORT/PATH) instead of "
+                        "a simulated cell in this process")
+    g.add_argument("--mapping", default="blearn-sim", metavar="NAME",
+                   help="which OPC UA mapping of the cell model binds the frames (default blearn-sim)")
+    g.add_argument("--pki", default="cellsup-pki", metavar="DIR",
+                   help="folder of this client's certificate, created on first use (default ./cellsup-pki)")
+    g.add_argument("--user", metavar="NAME", help="log in as NAME; the password is read from CELLSUP_OPCUA_PASSWORD")
+    g.add_argument("--login", choices=("password", "certificate"), default=None,
+                   help="certificate: log in with this client's certificate (the server must trust it)")
+    g.add_argument("--insecure", action="store_true",
+                   help="no encryption, anonymous login: allowed only on a loopback endpoint")
+
+
+def open_link(args):
+    """The connected :class:`cell.opcua.OpcuaLink` the options name."""
+    import logging
+
+    from cell.opcua import Credentials, OpcuaLink
+
+    if logging.getLogger("asyncua").level == logging.NOTSET:
+        # asyncua reports revised subscription values and reconnects as warnings; the
+        # link reports what matters itself (see --debug for everything)
+        logging.getLogger("asyncua").setLevel(logging.ERROR)
+    creds = Credentials.from_options(args.user, args.login, args.insecure)
+    return OpcuaLink(args.cell, mapping=args.mapping, credentials=creds, pki=args.pki).connect()
+
+
+def open_harness(args, **kwargs):
+    """A :class:`~engine.supervisor.harness.SimHarness`: in process, or over ``--cell``."""
+    from engine.supervisor.harness import SimHarness
+
+    if not getattr(args, "cell", None):
+        return SimHarness(seed=args.seed, **kwargs)
+    from engine.supervisor.remote import RemoteCell
+
+    link = open_link(args)
+    try:
+        return SimHarness(seed=args.seed, remote=RemoteCell(link), **kwargs)
+    except BaseException:
+        link.close()
+        raise

@@ -1,0 +1,106 @@
+"""A simulated cell served over OPC UA (``cellsup cell serve``), as the harness sees it.
+
+``cellsup run PLAN --cell opc.tcp://...`` supervises through an
+:class:`~cell.opcua.OpcuaLink`: the frames are bound to the server's nodes,
+and the supervisor works exactly as with the in-process cell. The harness
+(provocations, faults, scene resets between runs) reaches the simulation
+through the server's separate, simulation-only control object, with the same
+calls it makes on an in-process :class:`cell.sim.SimCell`; so the same plan,
+seed and provocations give the same journal either way.
+
+>>> RemoteSim.__name__
+'RemoteSim'
+"""
+from __future__ import annotations
+
+import logging
+from dataclasses import fields
+from typing import Any
+
+__all__ = ["RemoteCell", "RemoteSim"]
+
+log = logging.getLogger(__name__)
+
+
+class _RemoteDict(dict):
+    """A copy of a dict attribute of the simulation; item writes go back to it."""
+
+    def __init__(self, sim: "RemoteSim", name: str, value: dict) -> None:
+        super().__init__(value)
+        self._sim, self._name = sim, name
+
+    def __setitem__(self, key, value) -> None:
+        super().__setitem__(key, value)
+        self._sim._request({"op": "setitem", "name": self._name, "key": key, "value": value})
+
+
+class _RemotePlanner:
+    def __init__(self, sim: "RemoteSim") -> None:
+        self._sim = sim
+
+    def plan(self, start, target, speed=None):
+        return self._sim._request({"op": "plan", "args": [list(start), list(target), speed]})
+
+
+def _provocation(value: Any) -> Any:
+    """A :class:`cell.sim.provoke.Provocation` as the control object rebuilds it."""
+    if hasattr(value, "__dataclass_fields__") and hasattr(value, "kind"):
+        params = {f.name: getattr(value, f.name) for f in fields(value)
+                  if f.name not in ("kind", "params") and getattr(value, f.name) is not None}
+        params.update(value.params)
+        return {"kind": value.kind, "params": params}
+    return value
+
+
+class RemoteSim:
+    """The simulated cell behind a server's control object, with the attributes and
+    calls the harness uses on a :class:`cell.sim.SimCell`."""
+
+    def __init__(self, link: Any) -> None:
+        object.__setattr__(self, "_link", link)
+        object.__setattr__(self, "server", _RemotePlanner(self))
+
+    def _request(self, request: dict) -> Any:
+        return self._link.simulation(request)
+
+    def __getattr__(self, name: str) -> Any:
+        from cell.sim.opcua_server import SIM_ATTRIBUTES, SIM_CALLS
+
+        if name in SIM_CALLS:
+            def call(*args: Any, **kwargs: Any) -> Any:
+                args = tuple(_provocation(a) for a in args)
+                return self._request({"op": "call", "name": name, "args": list(args), "kwargs": kwargs})
+            return call
+        if name in SIM_ATTRIBUTES:
+            value = self._request({"op": "get", "name": name})
+            return _RemoteDict(self, name, value) if isinstance(value, dict) else value
+        raise AttributeError(f"the simulation's control object offers no {name!r}")
+
+    def __setattr__(self, name: str, value: Any) -> None:
+        self._request({"op": "set", "name": name, "value": value})
+
+    def close(self) -> None:
+        """The server owns the simulation: nothing to close here."""
+
+
+class RemoteCell:
+    """What :class:`~engine.supervisor.harness.SimHarness` needs of a served cell:
+    ``sim(seed)`` (a fresh simulation from ``seed``, through the control object) and
+    ``bind(frames)`` (the frames bound to the link)."""
+
+    def __init__(self, link: Any) -> None:
+        self.link = link
+
+    def sim(self, seed: int) -> RemoteSim:
+        self.link.simulation({"op": "restart", "seed": int(seed)})
+        return _ClosingSim(self.link)
+
+    def bind(self, frames: Any) -> None:
+        self.link.bind(frames)
+
+
+class _ClosingSim(RemoteSim):
+    """A RemoteSim whose ``close`` closes the link (the harness closes its cell when done)."""
+
+    def close(self) -> None:
+        self._link.close()
