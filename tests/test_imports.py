@@ -40,7 +40,8 @@ def test_project_imports_go_one_way(package):
 
 @pytest.mark.parametrize(
     "module, owner",
-    [("clips", "engine"), ("networkx", "engine"), ("pybullet", "cell/sim"), ("pybullet_data", "cell/sim")],
+    [("clips", "engine"), ("networkx", "engine"), ("pybullet", "cell/sim"), ("pybullet_data", "cell/sim"),
+     ("asyncua", "cell")],
 )
 def test_only_owner_imports(module, owner):
     for package in sorted(PROJECT):
@@ -57,3 +58,13 @@ def test_kb_imports_only_stdlib_and_yaml():
     for path in _sources("kb"):
         extra = _imports(path) - stdlib - {"yaml", "kb", "__future__"}
         assert not extra, f"{path.relative_to(ROOT)} imports {sorted(extra)}"
+
+
+def test_supervisor_does_not_know_the_link():
+    """The supervisor cannot tell the two links apart: nothing in engine/supervisor (but the
+    module that gives the harness a served cell) names the OPC UA link."""
+    for path in _sources("engine/supervisor"):
+        if path.name == "remote.py":
+            continue
+        text = path.read_text(encoding="utf-8")
+        assert "cell.opcua" not in text and "asyncua" not in text, f"{path.relative_to(ROOT)} knows the OPC UA link"

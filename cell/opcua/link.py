@@ -162,7 +162,8 @@ class OpcuaLink:
     # -- connecting ----------------------------------------------------------------------------
     async def _connect(self) -> None:
         creds = self.credentials
-        client = Client(self.endpoint, timeout=self.read_timeout)
+        # the link's own timeouts decide when a controller is not answering
+        client = Client(self.endpoint, timeout=max(self.read_timeout, self.call_timeout) + 5.0)
         client.session_timeout = int(self.session_timeout * 1000)
         client.application_uri = APP_URI_CLIENT
         client.name = client.description = "cellsup supervisor"
@@ -276,7 +277,9 @@ class OpcuaLink:
             try:
                 answer = self._submit(self._request(server, service, timeout, params), limit)
             except concurrent.futures.TimeoutError:
+                # the session may be half-dead now: the next request starts a fresh one
                 self.last_status = "timeout"
+                self._lost()
                 raise ControllerTimeout(f"{server} did not answer {what} within {limit:g} s", server=server,
                                         service=service) from None
             except ControllerFault:
@@ -387,9 +390,10 @@ class OpcuaLink:
                     _node_id(f"nsu={ns};s=simulation.Hang", namespaces, self.mapping),
                     ua.Variant(float(request["seconds"]), ua.VariantType.Double))
                 return None
-            if op == "drop-subscriptions":
+            if op in ("drop-subscriptions", "expire-sessions"):
+                name = "DropSubscriptions" if op == "drop-subscriptions" else "ExpireSessions"
                 await self.client.get_node(obj).call_method(
-                    _node_id(f"nsu={ns};s=simulation.DropSubscriptions", namespaces, self.mapping))
+                    _node_id(f"nsu={ns};s=simulation.{name}", namespaces, self.mapping))
                 return None
             out = await self.client.get_node(obj).call_method(
                 _node_id(f"nsu={ns};s=simulation.Sim", namespaces, self.mapping),

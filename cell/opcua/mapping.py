@@ -250,6 +250,19 @@ def builtin_mapping(name: str = DEFAULT_MAPPING, paths: Iterable[str | os.PathLi
     return mappings[name]
 
 
+def mapping_from_arg(value: str) -> Mapping:
+    """``--mapping``: a mapping's name in the cell model, or a file holding one ``opcua:`` section."""
+    if value.endswith((".yaml", ".yml")) or os.sep in value:
+        if not Path(value).is_file():
+            raise OpcuaInputError(f"no mapping file {value}", path="--mapping", code="UA112")
+        mappings = load_mappings([value])
+        if len(mappings) != 1:
+            raise OpcuaInputError(f"{value} holds {len(mappings)} OPC UA mappings; give one by name "
+                                  f"({', '.join(mappings) or 'none'})", path=value, code="UA112")
+        return next(iter(mappings.values()))
+    return builtin_mapping(value)
+
+
 def check_against_model(mapping: Mapping, frames: Any) -> None:
     """UA111 for each mapped frame or slot the cell model does not have."""
     from cell.errors import FrameLookupError

@@ -80,7 +80,11 @@ class _Users(UserManager):
         out = []
         for p in self.pki.trusted_certificates():
             data = p.read_bytes()
-            out.append(data if p.suffix == ".der" else uacrypto.der_from_x509(uacrypto.x509_from_pem(data)))
+            if p.suffix == ".pem":
+                from cryptography import x509
+
+                data = uacrypto.der_from_x509(x509.load_pem_x509_certificate(data))
+            out.append(data)
         return out
 
     def get_user(self, iserver, username=None, password=None, certificate=None):
@@ -262,6 +266,8 @@ class CellServer:
                              _arguments(["answer"], {"answer": ua.ObjectIds.String}))
         await sim.add_method(self._node("simulation.Hang"), ua.QualifiedName("Hang", self.idx), self._sim_hang,
                              _arguments(["seconds"], {"seconds": ua.ObjectIds.Double}), [])
+        await sim.add_method(self._node("simulation.ExpireSessions"), ua.QualifiedName("ExpireSessions", self.idx),
+                             self._sim_expire, [], [])
         await sim.add_method(self._node("simulation.DropSubscriptions"), ua.QualifiedName("DropSubscriptions", self.idx),
                              self._sim_drop, [], [])
 
@@ -361,6 +367,15 @@ class CellServer:
     async def _sim_hang(self, parent, seconds):
         s = seconds.Value if isinstance(seconds, ua.Variant) else seconds
         self._hang_until = time.monotonic() + float(s)
+        return []
+
+    async def _sim_expire(self, parent):
+        async def expire() -> None:
+            await asyncio.sleep(0.2)   # after this call's answer has gone out
+            for session in list(self.server.iserver._external_sessions.values()):
+                await session.close_session()
+            log.info("closed every session, as a session timeout does")
+        asyncio.get_running_loop().create_task(expire())
         return []
 
     async def _sim_drop(self, parent):

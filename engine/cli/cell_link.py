@@ -17,7 +17,8 @@ def add_cell_options(p, *, what: str = "supervise") -> None:
                    help=f"{what} the cell served at this OPC UA endpoint (opc.tcp://HOST:PORT/PATH) instead of "
                         "a simulated cell in this process")
     g.add_argument("--mapping", default="blearn-sim", metavar="NAME",
-                   help="which OPC UA mapping of the cell model binds the frames (default blearn-sim)")
+                   help="the OPC UA mapping that binds the frames: a name in the cell model (default blearn-sim) "
+                        "or a YAML file with one opcua: section")
     g.add_argument("--pki", default="cellsup-pki", metavar="DIR",
                    help="folder of this client's certificate, created on first use (default ./cellsup-pki)")
     g.add_argument("--user", metavar="NAME", help="log in as NAME; the password is read from CELLSUP_OPCUA_PASSWORD")
@@ -37,8 +38,10 @@ def open_link(args):
         # asyncua reports revised subscription values and reconnects as warnings; the
         # link reports what matters itself (see --debug for everything)
         logging.getLogger("asyncua").setLevel(logging.ERROR)
+    from cell.opcua.mapping import mapping_from_arg
+
     creds = Credentials.from_options(args.user, args.login, args.insecure)
-    return OpcuaLink(args.cell, mapping=args.mapping, credentials=creds, pki=args.pki).connect()
+    return OpcuaLink(args.cell, mapping=mapping_from_arg(args.mapping), credentials=creds, pki=args.pki).connect()
 
 
 def open_harness(args, **kwargs):
