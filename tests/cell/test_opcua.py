@@ -298,5 +298,6 @@ def test_server_killed_mid_move_is_a_system_fault_and_the_journal_keeps_everythi
     kinds = [r[0] for r in db.execute("SELECT kind FROM events ORDER BY id")]
     assert kinds[0] == "run-started" and kinds[-1] == "run-finished"
     # everything dispatched before the kill is in the journal
-    nodes = [r[0] for r in db.execute("SELECT node FROM events WHERE kind='dispatched'")]
-    assert "transfer" in nodes or any("transfer" in (n or "") for n in nodes)
+    dispatched = [r[0] for r in db.execute("SELECT node FROM events WHERE kind='node-dispatched'")]
+    plan_nodes = {n.id: n.operator for n in plan.walk()}
+    assert "transfer" in [plan_nodes.get(n) for n in dispatched]
