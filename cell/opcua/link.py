@@ -133,6 +133,7 @@ class OpcuaLink:
         self.server_fingerprint: str | None = None
         self.last_status = "ok"
         self.reconnects = 0
+        self.last_deviation: dict | None = None   # the last deviation notification (with the server's time)
         self._nodes: dict[str, ua.NodeId] = {}
         self._deviations = _Deviations()
         self._subscription = None
@@ -308,6 +309,7 @@ class OpcuaLink:
             raise ConnectionLost(f"the low-level monitor's deviation {seq} did not reach the supervisor within "
                                  f"{self.deviation_timeout:g} s (subscription lost)", server=server, service=service)
         answer["deviation"] = note["deviation"]
+        self.last_deviation = note
         return answer
 
     async def _request(self, server: str, service: str, timeout: float | None, params: dict) -> dict:

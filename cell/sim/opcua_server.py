@@ -301,7 +301,8 @@ class CellServer:
         if isinstance(answer, dict) and answer.get("status") == "interrupted" and answer.get("deviation"):
             # the deviation found beside the controller: a status change subscribers see
             self._deviation_seq += 1
-            note = {"seq": self._deviation_seq, "deviation": answer["deviation"], "samples": answer.get("samples")}
+            note = {"seq": self._deviation_seq, "deviation": answer["deviation"], "samples": answer.get("samples"),
+                    "answered_at": time.time()}
             answer = dict(answer, deviation_seq=self._deviation_seq)
             await self.server.write_attribute_value(self.deviation_node.nodeid,
                                                     ua.DataValue(ua.Variant(codec.dumps(note), ua.VariantType.String)))

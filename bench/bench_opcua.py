@@ -1,0 +1,237 @@
+"""The OPC UA boundary, measured side by side with the in-process link (not tests).
+
+A served simulated cell (``cell.sim.opcua_server.CellServer``) on a loopback
+endpoint, with the default security (Basic256Sha256 Sign&Encrypt, password
+login), in this process's background thread:
+
+- **deviation -> chosen recovery over OPC UA**: supervised runs of the
+  pick-and-place plan with a stopped object in the transfer's way; from the
+  moment the stopped move's answer leaves the cell (the server's clock; in
+  process, the operational server's return) to the supervisor's announcement of
+  the chosen recovery (or of none at this level): the deviation's travel, the
+  trace (GET_BEHAVIOR), the sensors read through their slots, the journal's
+  records, diagnosis and the recovery choice. Median, beside the
+  same runs on the in-process link (target <= 5 ms);
+- **slot read through frames + OPC UA** (``feeder_1.part_present``) beside a
+  raw asyncua read of the same node on its own session, and the in-process read;
+- **guarded move round trip** (``move_wc``, a short move back and forth) through
+  frames + OPC UA beside a raw asyncua call of the same method, and in process.
+
+Run ``python bench/bench_opcua.py [--quick]`` or ``python -m bench opcua``.
+"""
+from __future__ import annotations
+
+import asyncio
+import statistics
+import sys
+import tempfile
+import threading
+import time
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parent.parent
+if str(ROOT) not in sys.path:  # runnable as a script from anywhere
+    sys.path.insert(0, str(ROOT))
+
+REPEAT = 1   # the figures are medians of many measurements within one run
+PASSWORD = "bench-password"
+
+
+def _port() -> int:
+    import socket
+
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+class _Served:
+    def __init__(self, pki: Path) -> None:
+        from cell.sim.opcua_server import serve
+
+        self.endpoint = f"opc.tcp://127.0.0.1:{_port()}/cellsup"
+        self.stop_event = threading.Event()
+        ready = threading.Event()
+        self.thread = threading.Thread(target=serve, args=(self.endpoint,), daemon=True,
+                                       kwargs=dict(ready=lambda cs: ready.set(), stop=self.stop_event, pki=pki,
+                                                   users={"bench": PASSWORD}))
+        self.thread.start()
+        if not ready.wait(120):
+            raise RuntimeError("the OPC UA server did not start")
+
+    def stop(self) -> None:
+        self.stop_event.set()
+        self.thread.join(30)
+
+
+def _link(endpoint: str, pki: Path):
+    from cell.opcua import Credentials, OpcuaLink
+
+    return OpcuaLink(endpoint, credentials=Credentials(user="bench", password=PASSWORD), pki=pki).connect()
+
+
+def _latencies(harness, plan, kb, engine, runs: int, answered_at) -> list[float]:
+    """Milliseconds from the stopped move's answer to the recovery chosen, one per failure."""
+    from engine.journal import Journal
+    from engine.supervisor.dispatch import Supervisor
+
+    out = []
+    with tempfile.TemporaryDirectory() as tmp:
+        for r in range(runs):
+            harness.arm([("object-still", "transfer", {"size": "large", "hardness": "hard", "at": 0.5})])
+            harness.reset(plan)
+            path = Path(tmp) / f"j{r}.db"
+            marks: list[float] = []
+            chosen: list[float] = []
+
+            def observe(kind, text, data):
+                if kind == "deviation" and not marks:
+                    marks.append(answered_at())
+                elif kind in ("recovery", "escalate") and marks and not chosen:
+                    chosen.append(time.time())   # the recovery chosen, or none at this level
+            with Journal(path) as journal:
+                sup = Supervisor(kb, engine, journal=journal, port=harness.new_port(plan),
+                                 before_node=harness.before_node, max_retries=1, seed=r, observer=observe)
+                sup.run_plan(plan)
+            if marks and chosen and marks[0] is not None:
+                out.append((chosen[0] - marks[0]) * 1000.0)
+    return out
+
+
+def latency_rows(quick: bool, endpoint: str, pki: Path) -> list[dict]:
+    from engine.clips_engine import Engine
+    from engine.plans import load_plan
+    from engine.supervisor.harness import SimHarness
+    from engine.supervisor.remote import RemoteCell
+    from kb.loader import load_kb
+
+    kb = load_kb()
+    plan = load_plan(ROOT / "examples" / "plans" / "pick-and-place.yaml", kb=kb)
+    runs = 6 if quick else 20
+    # in process: the operational server's return of the stopped move
+    local = SimHarness(seed=5)
+    stamp: dict[str, float | None] = {"t": None}
+    server = local.sim.server
+    original = server.request
+
+    def timed(service, **kw):
+        ans = original(service, **kw)
+        if service == "MOVE_WC" and isinstance(ans, dict) and ans.get("status") == "interrupted":
+            stamp["t"] = time.time()
+        return ans
+    server.request = timed
+    try:
+        in_process = _latencies(local, plan, kb, Engine(kb), runs, lambda: stamp["t"])
+    finally:
+        local.close()
+    link = _link(endpoint, pki / "client")
+    remote = SimHarness(seed=5, remote=RemoteCell(link))
+    try:
+        over = _latencies(remote, plan, kb, Engine(kb), runs,
+                          lambda: (link.last_deviation or {}).get("answered_at"))
+    finally:
+        remote.close()
+    med, base = statistics.median(over), statistics.median(in_process)
+    return [{"figure": "latency deviation -> chosen recovery over OPC UA (median, loopback, Sign&Encrypt)",
+             "value": med, "unit": "ms", "baseline_name": "in-process link, same runs", "baseline": base,
+             "ratio": med / base, "target": "<= 5 ms", "ok": med <= 5.0,
+             "note": f"{len(over)} failures over OPC UA, {len(in_process)} in process; p90 "
+                     f"{sorted(over)[int(0.9 * (len(over) - 1))]:.2f} ms"}]
+
+
+async def _raw(endpoint: str, pki: Path, n: int) -> tuple[float, float]:
+    """A plain asyncua client, same security: median read and move call (ms)."""
+    from asyncua import Client, ua
+    from asyncua.crypto.security_policies import SecurityPolicyBasic256Sha256
+
+    from cell.opcua.security import APP_URI_CLIENT, Pki
+
+    p = Pki(pki, "client")
+    await p.ensure()
+    c = Client(endpoint, timeout=30)
+    c.application_uri = APP_URI_CLIENT
+    await c.set_security(SecurityPolicyBasic256Sha256, str(p.cert_path), str(p.key_path),
+                         mode=ua.MessageSecurityMode.SignAndEncrypt)
+    c.set_user("bench")
+    c.set_password(PASSWORD)
+    async with c:
+        idx = await c.get_namespace_index("urn:cellsup:blearn-sim")
+        var = c.get_node(ua.NodeId("feeder_1.part_present", idx))
+        obj = c.get_node(ua.NodeId("scara_ctrl_1", idx))
+        meth = ua.NodeId("scara_ctrl_1.move_wc", idx)
+        reads, moves = [], []
+        for _ in range(n):
+            t0 = time.perf_counter()
+            await var.read_value()
+            reads.append(time.perf_counter() - t0)
+        for k in range(max(4, n // 10)):
+            y = 0.05 if k % 2 else 0.1
+            t0 = time.perf_counter()
+            await obj.call_method(meth, 0.35, y, 0.38, 0.0, "{}")
+            moves.append(time.perf_counter() - t0)
+    return statistics.median(reads) * 1000, statistics.median(moves) * 1000
+
+
+def _frames(fs, n: int) -> tuple[float, float]:
+    reads, moves = [], []
+    for _ in range(n):
+        t0 = time.perf_counter()
+        fs.get("feeder_1", "part_present")
+        reads.append(time.perf_counter() - t0)
+    for k in range(max(4, n // 10)):
+        y = 0.05 if k % 2 else 0.1
+        t0 = time.perf_counter()
+        fs.call("scara_1", "move_wc", 0.35, y, 0.38, 0.0)
+        moves.append(time.perf_counter() - t0)
+    return statistics.median(reads) * 1000, statistics.median(moves) * 1000
+
+
+def round_trip_rows(quick: bool, endpoint: str, pki: Path) -> list[dict]:
+    from cell.model import load_cell_model
+    from cell.sim import SimCell
+
+    n = 100 if quick else 400
+    link = _link(endpoint, pki / "client")
+    try:
+        fs = load_cell_model()
+        link.bind(fs)
+        read_ua, move_ua = _frames(fs, n)
+    finally:
+        link.close()
+    read_raw, move_raw = asyncio.run(_raw(endpoint, pki / "raw", n))
+    with SimCell(seed=0) as sim:
+        fs = load_cell_model()
+        sim.bind(fs)
+        read_local, move_local = _frames(fs, n)
+    return [
+        {"figure": "slot read through frames + OPC UA (feeder_1.part_present, median)", "value": read_ua, "unit": "ms",
+         "baseline_name": "raw asyncua read of the same node", "baseline": read_raw, "ratio": read_ua / read_raw,
+         "note": f"{n} reads; in process {read_local * 1000:.1f} us"},
+        {"figure": "guarded move round trip through frames + OPC UA (move_wc, median)", "value": move_ua, "unit": "ms",
+         "baseline_name": "raw asyncua call of the same method", "baseline": move_raw, "ratio": move_ua / move_raw,
+         "note": f"{max(4, n // 10)} moves of 5 cm; in process {move_local:.1f} ms (the simulated move itself)"},
+    ]
+
+
+def run(quick: bool = False) -> list[dict]:
+    import logging
+
+    logging.getLogger("asyncua").setLevel(logging.ERROR)
+    with tempfile.TemporaryDirectory() as tmp:
+        pki = Path(tmp)
+        served = _Served(pki / "server")
+        try:
+            return latency_rows(quick, served.endpoint, pki) + round_trip_rows(quick, served.endpoint, pki)
+        finally:
+            served.stop()
+
+
+if __name__ == "__main__":  # pragma: no cover
+    quick = "--quick" in sys.argv
+    for row in run(quick=quick):
+        base = row.get("baseline")
+        print(f"{row['figure']}: {row['value']:.3f} {row['unit']}",
+              f"| {row.get('baseline_name')}: {base:.3f}" if isinstance(base, float) else "",
+              f"| ratio {row['ratio']:.2f}" if row.get("ratio") else "",
+              f"| target {row['target']} ok={row.get('ok')}" if row.get("target") else "",
+              f"| {row.get('note', '')}")
