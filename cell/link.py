@@ -7,6 +7,12 @@ method ``svc_<service>`` (lower case), and it never lets a client wait longer
 than the request's timeout. A server living in another process would offer
 the same ``request`` over a socket; the frames would not change.
 
+A *link* binds a cell's servers to the frames (:class:`Link`): the
+:class:`InProcessLink` binds servers living in this process (the simulated
+cell's, by default); :class:`cell.opcua.OpcuaLink` binds OPC UA servers through
+a mapping in the cell model. The frames, and the supervisor above them, cannot
+tell the two apart.
+
 A simulated link fault (see :class:`LinkFaults`) makes requests fail the way a
 real link does: no answer within the timeout (:class:`~cell.errors.ControllerTimeout`),
 a late answer, or a dropped connection (:class:`~cell.errors.ConnectionLost`).
@@ -29,11 +35,11 @@ from __future__ import annotations
 import logging
 import time
 from dataclasses import dataclass
-from typing import Any
+from typing import Any, Mapping, Protocol
 
 from .errors import ConnectionLost, ControllerTimeout, UnknownServiceError
 
-__all__ = ["RequestServer", "LinkFaults"]
+__all__ = ["RequestServer", "LinkFaults", "Link", "InProcessLink"]
 
 log = logging.getLogger(__name__)
 
@@ -104,3 +110,33 @@ class RequestServer:
         self.last_status = "late" if self.faults.delay_s > 0 else "ok"
         self.requests[service] = self.requests.get(service, 0) + 1
         return answer
+
+
+class Link(Protocol):
+    """How a cell's servers reach the frames: ``bind(frames)`` connects the servers the
+    frames' demons and methods name; ``close()`` lets them go."""
+
+    def bind(self, frames: Any) -> None: ...
+
+    def close(self) -> None: ...
+
+
+class InProcessLink:
+    """Servers in this process, by the names the cell model gives them.
+
+    >>> from cell.frames import FrameSystem
+    >>> fs = FrameSystem()
+    >>> InProcessLink({"echo": RequestServer()}).bind(fs)
+    >>> sorted(fs.servers)
+    ['echo']
+    """
+
+    def __init__(self, servers: Mapping[str, Any]) -> None:
+        self.servers = dict(servers)
+
+    def bind(self, frames: Any) -> None:
+        for name, server in self.servers.items():
+            frames.bind(name, server)
+
+    def close(self) -> None:
+        """In-process servers belong to their owner (the simulated cell closes them)."""

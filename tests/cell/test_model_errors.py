@@ -24,7 +24,9 @@ def test_builtin_model_loads():
     assert {"cell", "Assembly-Cell", "assembly_robot", "assembly_role", "robot_component",
             "robot_ctrl_component", "plays", "supported_by", "controlled_by"} <= set(fs.frames)
     assert fs.relations["controlled_by"].inverse == "controls"
-    assert [p.name for p in builtin_cell_files()] == ["blearn.yaml", "frames.yaml"]
+    # the frames, and the OPC UA mappings (opcua: sections, see docs/usage-opcua.md)
+    assert [p.name for p in builtin_cell_files()] == ["blearn-opcua.yaml", "blearn.yaml", "frames.yaml",
+                                                     "generic-robot-opcua.yaml"]
 
 
 def test_unknown_is_a_and_relation_target_with_lines(tmp_path):
