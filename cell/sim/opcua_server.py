@@ -46,6 +46,7 @@ from asyncua.server.user_managers import UserManager
 
 from ..errors import ControllerFault
 from ..opcua import codec
+from ..opcua.control import SIM_ATTRIBUTES, SIM_CALLS
 from ..opcua.mapping import SIM_NAMESPACE, Mapping, generate_mapping
 from ..opcua.security import Pki, check_endpoint
 
@@ -54,15 +55,6 @@ __all__ = ["CellServer", "serve", "SIM_CALLS", "DEFAULT_ENDPOINT"]
 log = logging.getLogger(__name__)
 
 DEFAULT_ENDPOINT = "opc.tcp://127.0.0.1:4840/cellsup"
-
-#: What the simulation-only control object may call on the simulated cell (methods) or
-#: read and write (attributes). Nothing else of the simulation is reachable.
-SIM_CALLS = ("reseed", "clear_faults", "reset", "present_part", "teleport", "step", "inject_fault",
-             "clear_provocations", "arm_for_move", "discrete", "refill", "release", "ground_truth", "grasp",
-             "put_on_wrist", "position", "supply")
-SIM_ATTRIBUTES = ("sample_index", "contact_log", "feeder_stock", "feeder_part", "feeder_problem", "tool_on_wrist",
-                  "grasped", "speed", "link_wait_s", "jig_present", "sim_time")
-
 
 class _Users(UserManager):
     """Who may open a session: the named users with their passwords, the trusted client

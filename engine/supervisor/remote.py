@@ -64,7 +64,7 @@ class RemoteSim:
         return self._link.simulation(request)
 
     def __getattr__(self, name: str) -> Any:
-        from cell.sim.opcua_server import SIM_ATTRIBUTES, SIM_CALLS
+        from cell.opcua.control import SIM_ATTRIBUTES, SIM_CALLS
 
         if name in SIM_CALLS:
             def call(*args: Any, **kwargs: Any) -> Any:
