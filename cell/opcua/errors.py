@@ -14,6 +14,7 @@ UA102  ``--insecure`` on an endpoint that is not a loopback address
 UA103  no credentials: give ``--user`` (password in ``CELLSUP_OPCUA_PASSWORD``) or ``--login certificate``
 UA104  the server refused the connection (security mode, identity, password, certificate)
 UA105  no OPC UA server answers at the endpoint
+UA106  ``--provoke``/``--fault`` on a cell that is not a served simulation
 UA110  a mapping file or section is malformed (keys, node ids)
 UA111  a mapping names a frame or slot the cell model does not have
 UA112  no mapping of that name

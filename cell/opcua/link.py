@@ -203,7 +203,13 @@ class OpcuaLink:
                 params.PublishingEnabled = True
                 params.MaxNotificationsPerPublish = 0
                 self._subscription = await client.create_subscription(params, self._deviations)
-                await self._subscription.subscribe_data_change(client.get_node(self._nodes[self.mapping.deviation]))
+                try:
+                    await self._subscription.subscribe_data_change(
+                        client.get_node(self._nodes[self.mapping.deviation]))
+                except ua.UaStatusCodeError as exc:
+                    # a server without the variable: its moves' answers carry their deviations
+                    log.warning("%s has no deviation variable %s (%s)", self.endpoint, self.mapping.deviation,
+                                ua.StatusCode(exc.code).name)
         except BaseException:
             await client.disconnect()
             raise
@@ -373,6 +379,21 @@ class OpcuaLink:
             except Exception:  # noqa: BLE001 - a server without diagnostics: the status code alone
                 record = None
         codec.raise_fault(status, record, what=what, server=server, service=service)
+
+    def has_simulation(self) -> bool:
+        """Whether the server is a simulated cell with its control object (``cellsup cell serve``)."""
+        with self._lock:
+            self._ensure("simulation", "browse")
+            return self._submit(self._has_simulation(), self.read_timeout)
+
+    async def _has_simulation(self) -> bool:
+        namespaces = await self.client.get_namespace_array()
+        node = _node_id(f"nsu={self.mapping.namespace or ''};s=simulation", namespaces, self.mapping)
+        try:
+            await self.client.get_node(node).read_browse_name()
+            return True
+        except ua.UaStatusCodeError:
+            return False
 
     def simulation(self, request: dict, *, timeout: float | None = None) -> Any:
         """One request of a simulated cell's control object (``cellsup cell serve`` only; the

@@ -54,7 +54,14 @@ def open_harness(args, **kwargs):
 
     link = open_link(args)
     try:
-        return SimHarness(seed=args.seed, remote=RemoteCell(link), **kwargs)
+        remote = RemoteCell(link)
+        if not remote.simulated and (getattr(args, "provoke", None) or getattr(args, "fault", None)):
+            from cell.opcua.errors import OpcuaInputError
+
+            raise OpcuaInputError(f"{args.cell} is not a simulated cell (it has no simulation control object): "
+                                  f"--provoke and --fault work only with `cellsup cell serve`",
+                                  path="--provoke" if args.provoke else "--fault", code="UA106")
+        return SimHarness(seed=args.seed, remote=remote, **kwargs)
     except BaseException:
         link.close()
         raise

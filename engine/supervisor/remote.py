@@ -86,12 +86,19 @@ class RemoteSim:
 class RemoteCell:
     """What :class:`~engine.supervisor.harness.SimHarness` needs of a served cell:
     ``sim(seed)`` (a fresh simulation from ``seed``, through the control object) and
-    ``bind(frames)`` (the frames bound to the link)."""
+    ``bind(frames)`` (the frames bound to the link).
+
+    A server without the control object is a real cell: ``simulated`` is then False,
+    and the harness's scene work does nothing (the cell is as its operators left it)."""
 
     def __init__(self, link: Any) -> None:
         self.link = link
+        self.simulated = link.has_simulation()
 
-    def sim(self, seed: int) -> RemoteSim:
+    def sim(self, seed: int) -> Any:
+        if not self.simulated:
+            log.info("%s has no simulation control object: a real cell, no scene resets", self.link.endpoint)
+            return _RealCell(self.link)
         self.link.simulation({"op": "restart", "seed": int(seed)})
         return _ClosingSim(self.link)
 
@@ -101,6 +108,27 @@ class RemoteCell:
 
 class _ClosingSim(RemoteSim):
     """A RemoteSim whose ``close`` closes the link (the harness closes its cell when done)."""
+
+    def close(self) -> None:
+        self._link.close()
+
+
+class _RealCell:
+    """The harness's scene work on a real cell: nothing to reset, arm or inject (its
+    provocations and faults are refused before the run starts)."""
+
+    feeder_stock: dict = {}
+    feeder_part: dict = {}
+    tool_on_wrist = None
+
+    def __init__(self, link: Any) -> None:
+        object.__setattr__(self, "_link", link)
+
+    def __getattr__(self, name: str) -> Any:
+        return lambda *args, **kwargs: None
+
+    def __setattr__(self, name: str, value: Any) -> None:
+        pass
 
     def close(self) -> None:
         self._link.close()

@@ -301,3 +301,54 @@ def test_server_killed_mid_move_is_a_system_fault_and_the_journal_keeps_everythi
     dispatched = [r[0] for r in db.execute("SELECT node FROM events WHERE kind='node-dispatched'")]
     plan_nodes = {n.id: n.operator for n in plan.walk()}
     assert "transfer" in [plan_nodes.get(n) for n in dispatched]
+
+
+def test_same_journal_with_a_simulated_controller_fault(served, tmp_path):
+    # a fault of the simulated controller travels as a Bad status and comes out as the same
+    # fault, with the same message, as in process
+    common = [PLAN, "--seed", "1", "--nominal-runs", "0", "--fault", "controller-not-answering@grasp",
+              "--operator", ANSWERS]
+    local = _cli("run", *common, "--journal", str(tmp_path / "local.db"))
+    remote = _cli("run", *common, "--journal", str(tmp_path / "remote.db"), "--cell", served.endpoint, "--insecure",
+                  "--pki", str(tmp_path / "client"))
+    assert local.returncode == 0 and remote.returncode == 0, remote.stderr
+    a, b = _journal(tmp_path / "local.db"), _journal(tmp_path / "remote.db")
+    assert any("controller-not-answering" in str(row) for row in a["diagnoses"])
+    assert a == b
+
+
+def test_a_server_without_the_control_object_is_a_real_cell(tmp_path):
+    # a plain OPC UA server (no simulation object): supervised as a real cell, so the
+    # simulation's provocations are refused before anything runs
+    import asyncio
+
+    from asyncua import Server
+
+    from .opcua_helpers import free_port
+
+    endpoint = f"opc.tcp://127.0.0.1:{free_port()}/plain"
+    started, stop = threading.Event(), threading.Event()
+
+    def run_server():
+        async def main():
+            srv = Server()
+            await srv.init()
+            srv.set_endpoint(endpoint)
+            async with srv:
+                started.set()
+                while not stop.is_set():
+                    await asyncio.sleep(0.05)
+        asyncio.run(main())
+
+    t = threading.Thread(target=run_server, daemon=True)
+    t.start()
+    try:
+        assert started.wait(30)
+        with _link(endpoint, pki=tmp_path) as link:
+            assert link.has_simulation() is False
+        out = _cli("run", PLAN, "--cell", endpoint, "--insecure", "--pki", str(tmp_path), "--provoke",
+                   "object-still@transfer", "--nominal-runs", "0")
+        assert out.returncode == 1 and "[UA106]" in out.stderr and "Traceback" not in out.stderr
+    finally:
+        stop.set()
+        t.join(10)
