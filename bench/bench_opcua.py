@@ -1,8 +1,8 @@
 """The OPC UA boundary, measured side by side with the in-process link (not tests).
 
-A served simulated cell (``cell.sim.opcua_server.CellServer``) on a loopback
-endpoint, with the default security (Basic256Sha256 Sign&Encrypt, password
-login), in this process's background thread:
+A served simulated cell (``cellsup cell serve``, in its own process) on a
+loopback endpoint, with the default security (Basic256Sha256 Sign&Encrypt,
+password login):
 
 - **deviation -> chosen recovery over OPC UA**: supervised runs of the
   pick-and-place plan with a stopped object in the transfer's way; from the
@@ -25,7 +25,6 @@ import asyncio
 import statistics
 import sys
 import tempfile
-import threading
 import time
 from pathlib import Path
 
@@ -46,22 +45,26 @@ def _port() -> int:
 
 
 class _Served:
+    """``cellsup cell serve`` in its own process, as a cell's server would be."""
+
     def __init__(self, pki: Path) -> None:
-        from cell.sim.opcua_server import serve
+        import os
+        import subprocess
 
         self.endpoint = f"opc.tcp://127.0.0.1:{_port()}/cellsup"
-        self.stop_event = threading.Event()
-        ready = threading.Event()
-        self.thread = threading.Thread(target=serve, args=(self.endpoint,), daemon=True,
-                                       kwargs=dict(ready=lambda cs: ready.set(), stop=self.stop_event, pki=pki,
-                                                   users={"bench": PASSWORD}))
-        self.thread.start()
-        if not ready.wait(120):
-            raise RuntimeError("the OPC UA server did not start")
+        env = dict(os.environ, CELLSUP_OPCUA_PASSWORD=PASSWORD)
+        self.proc = subprocess.Popen([sys.executable, "-m", "engine", "cell", "serve", "--endpoint", self.endpoint,
+                                      "--pki", str(pki), "--user", "bench"], cwd=ROOT, env=env,
+                                     stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+        for line in self.proc.stdout:
+            if line.startswith("stop with"):
+                return
+        raise RuntimeError("the OPC UA server did not start")
 
     def stop(self) -> None:
-        self.stop_event.set()
-        self.thread.join(30)
+        self.proc.terminate()
+        self.proc.wait(30)
+        self.proc.stdout.close()
 
 
 def _link(endpoint: str, pki: Path):
@@ -70,12 +73,13 @@ def _link(endpoint: str, pki: Path):
     return OpcuaLink(endpoint, credentials=Credentials(user="bench", password=PASSWORD), pki=pki).connect()
 
 
-def _latencies(harness, plan, kb, engine, runs: int, answered_at) -> list[float]:
-    """Milliseconds from the stopped move's answer to the recovery chosen, one per failure."""
+def _latencies(harness, plan, kb, engine, runs: int, answered_at) -> tuple[list[float], list[float]]:
+    """Milliseconds from the stopped move's answer to the recovery chosen, and to the
+    supervisor holding the deviation with its trace (what the boundary adds), per failure."""
     from engine.journal import Journal
     from engine.supervisor.dispatch import Supervisor
 
-    out = []
+    out, arrived = [], []
     with tempfile.TemporaryDirectory() as tmp:
         for r in range(runs):
             harness.arm([("object-still", "transfer", {"size": "large", "hardness": "hard", "at": 0.5})])
@@ -83,9 +87,11 @@ def _latencies(harness, plan, kb, engine, runs: int, answered_at) -> list[float]
             path = Path(tmp) / f"j{r}.db"
             marks: list[float] = []
             chosen: list[float] = []
+            seen: list[float] = []
 
             def observe(kind, text, data):
                 if kind == "deviation" and not marks:
+                    seen.append(time.time())
                     marks.append(answered_at())
                 elif kind in ("recovery", "escalate") and marks and not chosen:
                     chosen.append(time.time())   # the recovery chosen, or none at this level
@@ -95,7 +101,8 @@ def _latencies(harness, plan, kb, engine, runs: int, answered_at) -> list[float]
                 sup.run_plan(plan)
             if marks and chosen and marks[0] is not None:
                 out.append((chosen[0] - marks[0]) * 1000.0)
-    return out
+                arrived.append((seen[0] - marks[0]) * 1000.0)
+    return out, arrived
 
 
 def latency_rows(quick: bool, endpoint: str, pki: Path) -> list[dict]:
@@ -121,13 +128,13 @@ def latency_rows(quick: bool, endpoint: str, pki: Path) -> list[dict]:
         return ans
     server.request = timed
     try:
-        in_process = _latencies(local, plan, kb, Engine(kb), runs, lambda: stamp["t"])
+        in_process, in_arrived = _latencies(local, plan, kb, Engine(kb), runs, lambda: stamp["t"])
     finally:
         local.close()
     link = _link(endpoint, pki / "client")
     remote = SimHarness(seed=5, remote=RemoteCell(link))
     try:
-        over = _latencies(remote, plan, kb, Engine(kb), runs,
+        over, arrived = _latencies(remote, plan, kb, Engine(kb), runs,
                           lambda: (link.last_deviation or {}).get("answered_at"))
     finally:
         remote.close()
@@ -136,7 +143,12 @@ def latency_rows(quick: bool, endpoint: str, pki: Path) -> list[dict]:
              "value": med, "unit": "ms", "baseline_name": "in-process link, same runs", "baseline": base,
              "ratio": med / base, "target": "<= 5 ms", "ok": med <= 5.0,
              "note": f"{len(over)} failures over OPC UA, {len(in_process)} in process; p90 "
-                     f"{sorted(over)[int(0.9 * (len(over) - 1))]:.2f} ms"}]
+                     f"{sorted(over)[int(0.9 * (len(over) - 1))]:.2f} ms"},
+            {"figure": "deviation reaches the supervisor with its trace over OPC UA (median; notification + "
+                       "GET_BEHAVIOR)", "value": statistics.median(arrived), "unit": "ms",
+             "baseline_name": "in-process link, same runs", "baseline": statistics.median(in_arrived),
+             "ratio": statistics.median(arrived) / max(statistics.median(in_arrived), 1e-9),
+             "note": "from the stopped move's answer leaving the cell to the supervisor announcing the deviation"}]
 
 
 async def _raw(endpoint: str, pki: Path, n: int) -> tuple[float, float]:
