@@ -15,6 +15,7 @@ UA103  no credentials: give ``--user`` (password in ``CELLSUP_OPCUA_PASSWORD``) 
 UA104  the server refused the connection (security mode, identity, password, certificate)
 UA105  no OPC UA server answers at the endpoint
 UA106  ``--provoke``/``--fault`` on a cell that is not a served simulation
+UA107  the server shows another certificate than the one trusted on first use
 UA110  a mapping file or section is malformed (keys, node ids)
 UA111  a mapping names a frame or slot the cell model does not have
 UA112  no mapping of that name

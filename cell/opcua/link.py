@@ -189,6 +189,8 @@ class OpcuaLink:
         try:
             cert = client.security_policy.peer_certificate
             self.server_fingerprint = fingerprint(cert) if cert else None
+            if self.server_fingerprint:
+                self.pki.check_server(self.endpoint, self.server_fingerprint)
             namespaces = await client.get_namespace_array()
             self._nodes = {}
             for _what, text in self.mapping.nodes():
@@ -226,7 +228,9 @@ class OpcuaLink:
         except (OSError, concurrent.futures.TimeoutError, asyncio.TimeoutError) as exc:
             raise OpcuaInputError(f"no OPC UA server answers at {self.endpoint} ({type(exc).__name__}: {exc})",
                                   path="--cell", code="UA105") from None
-        except OpcuaInputError:
+        except OpcuaInputError as exc:
+            if exc.code == "UA107":
+                raise OpcuaInputError(str(exc.diagnostics[0].message), path="--cell", code="UA107") from None
             raise
         except Exception as exc:  # noqa: BLE001 - asyncua raises plain exceptions for refused sessions
             if "No matching endpoints" in str(exc):

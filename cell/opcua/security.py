@@ -142,6 +142,22 @@ class Pki:
     def fingerprint(self) -> str:
         return fingerprint(self.cert_path.read_bytes())
 
+    def check_server(self, endpoint: str, seen: str) -> None:
+        """Trust on first use: the first certificate a server shows at ``endpoint`` is kept
+        (``servers/HOST_PORT.sha256``); a different one later is refused (UA107)."""
+        host, port, _path = parse_endpoint(endpoint)
+        known = self.folder / "servers" / f"{host}_{port}.sha256"
+        if not known.exists():
+            known.parent.mkdir(parents=True, exist_ok=True)
+            known.write_text(seen + "\n")
+            log.info("trusting the server certificate of %s on first use: %s", endpoint, seen)
+            return
+        expected = known.read_text().strip()
+        if expected != seen:
+            raise OpcuaInputError(f"the server at {endpoint} shows another certificate than the first time "
+                                  f"(SHA-256 {seen}, expected {expected}); if the server's certificate was "
+                                  f"renewed on purpose, delete {known}", path=str(known), code="UA107")
+
     def trusted_certificates(self) -> list[Path]:
         """Client certificates accepted for certificate login: ``trusted/*.der|*.pem``, and this
         folder's own client certificate (a server and a client sharing one folder trust each other)."""

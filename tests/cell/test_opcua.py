@@ -57,7 +57,10 @@ def _cli(*args, env=None, timeout=300):
 
 
 def _link(endpoint, **kw):
+    import tempfile
+
     kw.setdefault("credentials", Credentials(insecure=True))
+    kw.setdefault("pki", tempfile.mkdtemp(prefix="cellsup-pki-"))
     return OpcuaLink(endpoint, **kw)
 
 
@@ -193,6 +196,25 @@ def test_certificate_login_once_trusted(secure, tmp_path):
         fs = load_cell_model()
         link.bind(fs)
         assert fs.get("fixture_1", "jig_present") is True
+
+
+def test_a_server_with_another_certificate_is_refused(pki, tmp_path):
+    # trust on first use: the client keeps the first certificate a server showed at an
+    # endpoint and refuses a different one there later (another server, or an impostor)
+    first = Served(pki / "first", insecure=False)
+    port = first.port
+    try:
+        with OpcuaLink(first.endpoint, credentials=Credentials(user="op", password=PASSWORD), pki=tmp_path):
+            pass
+    finally:
+        first.stop()
+    other = Served(pki / "other", insecure=False, port=port)
+    try:
+        with pytest.raises(OpcuaInputError) as e:
+            OpcuaLink(other.endpoint, credentials=Credentials(user="op", password=PASSWORD), pki=tmp_path).connect()
+    finally:
+        other.stop()
+    assert e.value.code == "UA107" and "another certificate" in str(e.value)
 
 
 def test_cli_refuses_without_credentials_and_insecure_off_loopback(tmp_path):
