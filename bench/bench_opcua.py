@@ -144,11 +144,11 @@ def latency_rows(quick: bool, endpoint: str, pki: Path) -> list[dict]:
              "ratio": med / base, "target": "<= 5 ms", "ok": med <= 5.0,
              "note": f"{len(over)} failures over OPC UA, {len(in_process)} in process; p90 "
                      f"{sorted(over)[int(0.9 * (len(over) - 1))]:.2f} ms"},
-            {"figure": "deviation reaches the supervisor with its trace over OPC UA (median; notification + "
-                       "GET_BEHAVIOR)", "value": statistics.median(arrived), "unit": "ms",
+            {"figure": "deviation reaches the supervisor over OPC UA (median; notification, trace, sensor sweep)", "value": statistics.median(arrived), "unit": "ms",
              "baseline_name": "in-process link, same runs", "baseline": statistics.median(in_arrived),
              "ratio": statistics.median(arrived) / max(statistics.median(in_arrived), 1e-9),
-             "note": "from the stopped move's answer leaving the cell to the supervisor announcing the deviation"}]
+             "note": "from the stopped move's answer leaving the cell to the supervisor announcing the deviation: "
+                     "the notification, GET_BEHAVIOR and the sensors read one slot at a time"}]
 
 
 async def _raw(endpoint: str, pki: Path, n: int) -> tuple[float, float]:
