@@ -21,8 +21,9 @@ The address space is generated from the cell model (``kb/cell/``), through
 - ``simulation``: the simulation-only control object (provocations, faults,
   scene resets for tests and training). A supervisor never uses it.
 
-All simulation work runs on one worker thread, so the server keeps answering
-(keep-alives, publishing) while a move runs.
+Methods run on one worker thread, so the server keeps answering (keep-alives,
+publishing) while a move runs; reads and writes of variables run at once; a
+lock keeps any two uses of the simulation apart.
 
 Security (see :mod:`cell.opcua.security`): Basic256Sha256 Sign&Encrypt only,
 user name/password or certificate login; ``insecure`` (loopback only) adds
@@ -138,6 +139,7 @@ class CellServer:
         self.mapping: Mapping | None = None
         self.idx = 2
         self._worker = ThreadPoolExecutor(max_workers=1, thread_name_prefix="cellsup-sim")
+        self._sim_lock = threading.Lock()   # one user of the simulation at a time
         self._fault_seq = 0
         self.last_fault: dict | None = None
         self._deviation_seq = 0
@@ -146,10 +148,19 @@ class CellServer:
 
     # -- the simulation thread -----------------------------------------------------------
     async def _run(self, fn: Callable, *args: Any, **kwargs: Any) -> Any:
-        return await asyncio.get_running_loop().run_in_executor(self._worker, lambda: fn(*args, **kwargs))
+        """Simulation work that may take a while (a move), on the worker thread."""
+        def locked():
+            with self._sim_lock:
+                return fn(*args, **kwargs)
+        return await asyncio.get_running_loop().run_in_executor(self._worker, locked)
 
     def _run_sync(self, fn: Callable, *args: Any) -> Any:
-        return self._worker.submit(fn, *args).result()
+        """A quick read or write, right here (a Read callback cannot wait for the worker
+        without blocking the loop anyway); the lock keeps it apart from a running move."""
+        if self.gui:   # the PyBullet window belongs to the worker thread that opened it
+            return self._worker.submit(fn, *args).result()
+        with self._sim_lock:
+            return fn(*args)
 
     def _build(self) -> None:
         from cell.model import load_cell_model
