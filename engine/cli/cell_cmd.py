@@ -30,7 +30,8 @@ def register(sub) -> None:
     q.add_argument("--json", action="store_true", help="machine-readable output")
     from engine.cli.cell_link import add_cell_options
 
-    add_cell_options(q, what="browse (through the mapping, reporting the mapped nodes it lacks)")
+    add_cell_options(q, cell_help="browse the live OPC UA server at this endpoint through the mapping and "
+                                  "report the mapped nodes it lacks (instead of printing the frames)")
     q.set_defaults(func=run_show)
     q = csub.add_parser("snapshot", help="a PNG picture of the simulated cell (works headless)")
     q.add_argument("--png", required=True, metavar="FILE")

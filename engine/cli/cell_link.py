@@ -11,11 +11,11 @@ from __future__ import annotations
 __all__ = ["add_cell_options", "open_harness", "open_link"]
 
 
-def add_cell_options(p, *, what: str = "supervise") -> None:
+def add_cell_options(p, *, cell_help: str | None = None) -> None:
     g = p.add_argument_group("OPC UA cell (docs/usage-opcua.md)")
     g.add_argument("--cell", metavar="ENDPOINT",
-                   help=f"{what} the cell served at this OPC UA endpoint (opc.tcp://HOST:PORT/PATH) instead of "
-                        "a simulated cell in this process")
+                   help=cell_help or "supervise the cell served at this OPC UA endpoint (opc.tcp://HOST:PORT/PATH) "
+                                     "instead of a simulated cell in this process")
     g.add_argument("--mapping", default="blearn-sim", metavar="NAME",
                    help="the OPC UA mapping that binds the frames: a name in the cell model (default blearn-sim) "
                         "or a YAML file with one opcua: section")
