@@ -56,9 +56,12 @@ class Demon:
     result: str = "value"
     timeout: float | None = None
 
+    def read_params(self, frame: str) -> dict:
+        """The parameters a read on behalf of ``frame`` sends."""
+        return _substitute(self.params, frame)
+
     def read(self, server: Server, frame: str, *, timeout: float | None = None) -> Any:
-        answer = server.request(self.service, timeout=self.timeout or timeout,
-                                **_substitute(self.params, frame))
+        answer = server.request(self.service, timeout=self.timeout or timeout, **self.read_params(frame))
         return answer.get(self.result)
 
     def write(self, server: Server, frame: str, value: Any, *, timeout: float | None = None) -> dict:

@@ -78,6 +78,7 @@ class _Deviations:
     def datachange_notification(self, node, val, data) -> None:
         note = codec.from_plain(val, "json") if val else None
         if isinstance(note, dict) and "seq" in note:
+            note["received_at"] = time.time()   # when the deviation reached the supervisor
             with self.cond:
                 self.seen[int(note["seq"])] = note
                 self.cond.notify_all()
@@ -133,6 +134,7 @@ class OpcuaLink:
         self.server_fingerprint: str | None = None
         self.last_status = "ok"
         self.reconnects = 0
+        self.exchanges = 0    # OPC UA requests sent for the frames (reads, writes, calls; one batched Read is one)
         self.last_deviation: dict | None = None   # the last deviation notification (with the server's time)
         self._nodes: dict[str, ua.NodeId] = {}
         self._deviations = _Deviations()
@@ -278,15 +280,65 @@ class OpcuaLink:
     # -- requests --------------------------------------------------------------------------------
     def request(self, server: str, service: str, *, timeout: float | None = None, **params: Any) -> dict:
         """One request of ``server``'s ``service`` (or a slot operation, see :meth:`bind`)."""
+        if service in (SLOT_READ, SLOT_WRITE):
+            limit = max(self.read_timeout, timeout or 0.0)
+        else:
+            limit = self.call_timeout if service == SLOT_CALL else max(self.read_timeout, timeout or 0.0)
+        what = params.get("_slot") or f"{server}.{service}"
+        answer = self._exchange(server, service, what, limit, lambda: self._request(server, service, timeout, params))
+        if isinstance(answer, dict) and "deviation_seq" in answer:
+            answer = self._with_deviation(server, service, answer)
+        return answer
+
+    def read_slots(self, reads: list[tuple[str, str, dict]], *, timeout: float | None = None) -> list:
+        """Many slot reads in one OPC UA Read request: ``reads`` are the ``(server, service,
+        params)`` the slots' if-read demons would send one at a time. Returns, in order, each
+        read's answer (``{"value": ...}``) or the :class:`~cell.errors.ControllerFault` that read
+        alone would have raised (a sensor's bad status). A fault of the whole request (no answer
+        within the timeout, a dropped connection) is raised, as one read's would be. Requests
+        that are not variable reads are sent one at a time."""
+        if not reads:
+            return []
+        server = reads[0][0]
+        what = f"{len(reads)} slots"
+        limit = max(self.read_timeout, timeout or 0.0)
+        return self._exchange(server, SLOT_READ, what, limit, lambda: self._read_many(reads, timeout))
+
+    async def _read_many(self, reads: list[tuple[str, str, dict]], timeout: float | None) -> list:
+        client = self.client
+        if client is None:
+            raise ConnectionResetError("not connected")
+        batch = [i for i, (_s, service, _p) in enumerate(reads) if service == SLOT_READ]
+        keys = {i: tuple(reads[i][2]["_slot"].split(".", 1)) for i in batch}
+        values = await client.read_attributes([client.get_node(self._nodes[self.mapping.slots[keys[i]].read])
+                                               for i in batch]) if batch else []
+        out: list = [None] * len(reads)
+        for i, dv in zip(batch, values):
+            server, service, _params = reads[i]
+            entry = self.mapping.slots[keys[i]]
+            if dv.StatusCode is not None and dv.StatusCode.is_bad():
+                try:
+                    await self._bad(client, dv.StatusCode.value, f"{keys[i][0]}.{keys[i][1]}", server, service)
+                except ControllerFault as exc:
+                    out[i] = exc
+                continue
+            out[i] = {"value": codec.from_plain(dv.Value.Value if dv.Value is not None else None, entry.encoding)}
+        for i, (server, service, params) in enumerate(reads):
+            if i not in keys:
+                try:
+                    out[i] = await self._request(server, service, timeout, dict(params))
+                except ControllerFault as exc:
+                    out[i] = exc
+        return out
+
+    def _exchange(self, server: str, service: str, what: str, limit: float, make) -> Any:
+        """Run the coroutine ``make()`` on the link's loop within ``limit`` seconds, reconnecting
+        first when needed; link failures come out as the cell's named system faults."""
         with self._lock:
             self._ensure(server, service)
-            if service in (SLOT_READ, SLOT_WRITE):
-                limit = max(self.read_timeout, timeout or 0.0)
-            else:
-                limit = self.call_timeout if service == SLOT_CALL else max(self.read_timeout, timeout or 0.0)
-            what = params.get("_slot") or f"{server}.{service}"
+            self.exchanges += 1
             try:
-                answer = self._submit(self._request(server, service, timeout, params), limit)
+                answer = self._submit(make(), limit)
             except concurrent.futures.TimeoutError:
                 # the session may be half-dead now: the next request starts a fresh one
                 self.last_status = "timeout"
@@ -306,8 +358,6 @@ class OpcuaLink:
                 raise ConnectionLost(f"connection to {server} lost during {what} ({type(exc).__name__})",
                                      server=server, service=service) from None
             self.last_status = "ok"
-        if isinstance(answer, dict) and "deviation_seq" in answer:
-            answer = self._with_deviation(server, service, answer)
         return answer
 
     def _with_deviation(self, server: str, service: str, answer: dict) -> dict:

@@ -190,6 +190,9 @@ class FramePort:
         out: dict[str, str] = {}
         controller = "ok"
         dead: set[str] = set()   # servers that did not answer: not asked again in this round
+        wanted = {name: (self.tool_frame if frame == "$tool" else frame, slot)
+                  for name, (frame, slot) in SENSOR_SLOTS.items()}
+        read = self._read_together(wanted)
         # Which tool is on the wrist first: the gripper state is read from that tool's frame
         # (read after it, the first reading after a tool change was the old gripper's).
         for name in sorted(SENSOR_SLOTS, key=lambda n: n != "tool-attached"):
@@ -202,7 +205,13 @@ class FramePort:
             if server in dead:
                 continue
             try:
-                out[name] = _text(self.frames.get(frame, slot))
+                if name in read and wanted[name] == (frame, slot):
+                    value = read[name]
+                    if isinstance(value, ControllerFault):
+                        raise value
+                else:   # not read together (a plain slot, an in-process server, another tool)
+                    value = self.frames.get(frame, slot)
+                out[name] = _text(value)
                 if name == "tool-attached" and out[name] != "none":
                     self.tool_frame = _frame(out[name])
             except ControllerFault as exc:
@@ -219,6 +228,37 @@ class FramePort:
             log.info("controller health unreadable: %s", exc)
         out = {n: out[n] for n in SENSOR_SLOTS if n in out}
         out["controller"] = controller
+        return out
+
+    def _read_together(self, wanted: Mapping[str, tuple[str, str]]) -> dict[str, Any]:
+        """The slots in ``wanted`` (name -> frame, slot) whose if-read demons go through a link
+        that reads many variables in one request (``link.read_slots``, the OPC UA link), read
+        in one request per link: name -> the value the demon's read gives, or the
+        :class:`~cell.errors.ControllerFault` it would raise. Every read is still a new
+        request to the device (nothing is cached); the rest are left to ``frames.get``."""
+        from cell.errors import ControllerFault
+
+        groups: dict[int, tuple[Any, list]] = {}
+        for name, (frame, slot) in wanted.items():
+            try:
+                res = self.frames.resolve(frame, slot)
+                demon = res.slot.if_read
+                link = getattr(self.frames.server(demon.server), "link", None) if demon is not None else None
+            except Exception:  # noqa: BLE001 - no such slot or server: frames.get says why
+                continue
+            if demon is None or not callable(getattr(link, "read_slots", None)):
+                continue
+            groups.setdefault(id(link), (link, []))[1].append(
+                (name, (demon.server, demon.service, demon.read_params(res.context)), demon))
+        out: dict[str, Any] = {}
+        for link, items in groups.values():
+            timeout = max(d.timeout or self.frames.request_timeout for _n, _r, d in items)
+            try:
+                answers = link.read_slots([r for _n, r, _d in items], timeout=timeout)
+            except ControllerFault as exc:   # the whole request failed: each read would have
+                answers = [exc] * len(items)
+            for (name, _r, demon), answer in zip(items, answers):
+                out[name] = answer if isinstance(answer, ControllerFault) else answer.get(demon.result)
         return out
 
     # -- execution

@@ -145,6 +145,8 @@ class Diagnoser:
         self.min_support = float(min_support)
         self.max_causes = max_causes
         self._fx = feature_extractor
+        if feature_extractor is None:
+            import learning.features  # noqa: F401 - imported now, not at the first failure
 
     # -- helpers
     def _extractor(self, operation: str | None):

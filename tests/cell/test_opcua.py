@@ -141,6 +141,41 @@ def test_deviation_arrives_by_subscription_with_its_trace(served):
         assert behavior["deviation"] == ans["deviation"] and behavior["samples"] == len(behavior["trace"]) > 0
 
 
+def test_sensor_sweep_is_one_read_with_the_values_of_single_reads(served):
+    from engine.supervisor.cellport import SENSOR_SLOTS, FramePort, _text
+
+    with _link(served.endpoint) as link:
+        fs = load_cell_model(request_timeout=2.0)
+        link.bind(fs)
+        port = FramePort(fs)
+        link.simulation({"op": "set", "name": "tool_on_wrist", "value": "gripper-2"})
+        one_by_one = {}
+        for name, (frame, slot) in SENSOR_SLOTS.items():
+            if name == "gripper-state":
+                continue
+            one_by_one[name] = _text(fs.get(frame, slot))
+        one_by_one["gripper-state"] = _text(fs.get(_frame_of(one_by_one["tool-attached"]), "gripper_state"))
+        before = link.exchanges
+        first = port.sensors()
+        # the ten sensors in one Read, the controller's health in one call; the wrist's tool
+        # was not the one the port knew: its gripper state read once more, from the new tool
+        assert link.exchanges - before == 3 and first["gripper-state"] == one_by_one["gripper-state"]
+        before = link.exchanges
+        swept = port.sensors()
+        assert link.exchanges - before == 2
+        assert swept.pop("controller") == "ok"
+        assert swept == one_by_one
+        assert swept["tool-attached"] == "gripper-2" and port.tool_frame == "gripper_2"
+        # read_slots on its own: the answers of the single reads, in order
+        answers = link.read_slots([("operational_server", "@READ", {"_slot": "feeder_1.part_present"}),
+                                   ("operational_server", "@READ", {"_slot": "fixture_1.jig_present"})])
+        assert [a["value"] for a in answers] == [fs.get("feeder_1", "part_present"), fs.get("fixture_1", "jig_present")]
+
+
+def _frame_of(tool):
+    return str(tool).replace("-", "_")
+
+
 def test_cell_show_browses_through_the_mapping_and_reports_what_is_missing(served, tmp_path):
     ok = _cli("cell", "show", "--cell", served.endpoint, "--insecure", "--pki", str(tmp_path / "c"), "--json")
     assert ok.returncode == 0, ok.stderr
