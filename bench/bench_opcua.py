@@ -19,6 +19,8 @@ password login):
   same runs on the in-process link;
 - **slot read through frames + OPC UA** (``feeder_1.part_present``) beside a
   raw asyncua read of the same node on its own session, and the in-process read;
+- **sensor sweep** (the ten discrete sensors and the controller's health) in
+  one batched Read beside the same slots read one request at a time;
 - **guarded move round trip** (``move_wc``, a short move back and forth) through
   frames + OPC UA beside a raw asyncua call of the same method, and in process.
 
@@ -249,6 +251,26 @@ def _frames(fs, n: int) -> tuple[float, float]:
     return statistics.median(reads) * 1000, statistics.median(moves) * 1000
 
 
+def _sweeps(fs, n: int) -> tuple[float, float]:
+    """Median ms of the supervisor's sensor sweep (one batched Read) and of the same slots
+    and the controller's health read one request at a time."""
+    from engine.supervisor.cellport import SENSOR_SLOTS, FramePort
+
+    port = FramePort(fs)
+    port.sensors()
+    batched, single = [], []
+    for _ in range(n):
+        t0 = time.perf_counter()
+        port.sensors()
+        batched.append(time.perf_counter() - t0)
+        t0 = time.perf_counter()
+        for frame, slot in SENSOR_SLOTS.values():
+            fs.get(port.tool_frame if frame == "$tool" else frame, slot)
+        fs.server(port.monitor).request("CONSULT_SENSOR", sensor="controller")
+        single.append(time.perf_counter() - t0)
+    return statistics.median(batched) * 1000, statistics.median(single) * 1000
+
+
 def round_trip_rows(quick: bool, endpoint: str, pki: Path) -> list[dict]:
     from cell.model import load_cell_model
     from cell.sim import SimCell
@@ -259,6 +281,7 @@ def round_trip_rows(quick: bool, endpoint: str, pki: Path) -> list[dict]:
         fs = load_cell_model()
         link.bind(fs)
         read_ua, move_ua = _frames(fs, n)
+        sweep, single = _sweeps(fs, n // 4)
     finally:
         link.close()
     read_raw, move_raw = asyncio.run(_raw(endpoint, pki / "raw", n))
@@ -270,6 +293,9 @@ def round_trip_rows(quick: bool, endpoint: str, pki: Path) -> list[dict]:
         {"figure": "slot read through frames + OPC UA (feeder_1.part_present, median)", "value": read_ua, "unit": "ms",
          "baseline_name": "raw asyncua read of the same node", "baseline": read_raw, "ratio": read_ua / read_raw,
          "note": f"{n} reads; in process {read_local * 1000:.1f} us"},
+        {"figure": "sensor sweep over OPC UA (ten sensors and the controller's health, median)", "value": sweep,
+         "unit": "ms", "baseline_name": "the same slots read one at a time", "baseline": single,
+         "ratio": sweep / single, "note": f"{n // 4} sweeps each way, same session"},
         {"figure": "guarded move round trip through frames + OPC UA (move_wc, median)", "value": move_ua, "unit": "ms",
          "baseline_name": "raw asyncua call of the same method", "baseline": move_raw, "ratio": move_ua / move_raw,
          "note": f"{max(4, n // 10)} moves of 5 cm; in process {move_local:.1f} ms (the simulated move itself)"},

@@ -296,7 +296,8 @@ class OpcuaLink:
         read's answer (``{"value": ...}``) or the :class:`~cell.errors.ControllerFault` that read
         alone would have raised (a sensor's bad status). A fault of the whole request (no answer
         within the timeout, a dropped connection) is raised, as one read's would be. Requests
-        that are not variable reads are sent one at a time."""
+        that are not variable reads (a service call) are sent in order right behind the Read,
+        without waiting for its answer."""
         if not reads:
             return []
         server = reads[0][0]
@@ -310,9 +311,26 @@ class OpcuaLink:
             raise ConnectionResetError("not connected")
         batch = [i for i, (_s, service, _p) in enumerate(reads) if service == SLOT_READ]
         keys = {i: tuple(reads[i][2]["_slot"].split(".", 1)) for i in batch}
-        values = await client.read_attributes([client.get_node(self._nodes[self.mapping.slots[keys[i]].read])
-                                               for i in batch]) if batch else []
         out: list = [None] * len(reads)
+
+        async def others() -> None:
+            # the other requests, one after the other, sent behind the Read without waiting for it
+            for i, (server, service, params) in enumerate(reads):
+                if i not in keys:
+                    try:
+                        out[i] = await self._request(server, service, timeout, dict(params))
+                    except ControllerFault as exc:
+                        out[i] = exc
+        read = asyncio.ensure_future(client.read_attributes(
+            [client.get_node(self._nodes[self.mapping.slots[keys[i]].read]) for i in batch])) if batch else None
+        await asyncio.sleep(0)   # the Read goes out first
+        rest = asyncio.ensure_future(others())
+        try:
+            values = await read if read is not None else []
+        except BaseException:
+            rest.cancel()
+            raise
+        await rest
         for i, dv in zip(batch, values):
             server, service, _params = reads[i]
             entry = self.mapping.slots[keys[i]]
@@ -323,12 +341,6 @@ class OpcuaLink:
                     out[i] = exc
                 continue
             out[i] = {"value": codec.from_plain(dv.Value.Value if dv.Value is not None else None, entry.encoding)}
-        for i, (server, service, params) in enumerate(reads):
-            if i not in keys:
-                try:
-                    out[i] = await self._request(server, service, timeout, dict(params))
-                except ControllerFault as exc:
-                    out[i] = exc
         return out
 
     def _exchange(self, server: str, service: str, what: str, limit: float, make) -> Any:

@@ -192,7 +192,8 @@ class FramePort:
         dead: set[str] = set()   # servers that did not answer: not asked again in this round
         wanted = {name: (self.tool_frame if frame == "$tool" else frame, slot)
                   for name, (frame, slot) in SENSOR_SLOTS.items()}
-        read = self._read_together(wanted)
+        # the controller's health goes with the sensors when the monitor is behind the same link
+        read = self._read_together(wanted, {"controller": (self.monitor, "CONSULT_SENSOR", {"sensor": "controller"})})
         # Which tool is on the wrist first: the gripper state is read from that tool's frame
         # (read after it, the first reading after a tool change was the old gripper's).
         for name in sorted(SENSOR_SLOTS, key=lambda n: n != "tool-attached"):
@@ -222,7 +223,10 @@ class FramePort:
                 log.info("sensor %s unreadable: %s", name, exc)
         try:
             if self.monitor not in dead:
-                c = _text(self._llm("CONSULT_SENSOR", sensor="controller"))
+                c = read["controller"] if "controller" in read else self._llm("CONSULT_SENSOR", sensor="controller")
+                if isinstance(c, ControllerFault):
+                    raise c
+                c = _text(c)
                 controller = c if controller == "ok" else controller
         except ControllerFault as exc:
             log.info("controller health unreadable: %s", exc)
@@ -230,12 +234,15 @@ class FramePort:
         out["controller"] = controller
         return out
 
-    def _read_together(self, wanted: Mapping[str, tuple[str, str]]) -> dict[str, Any]:
+    def _read_together(self, wanted: Mapping[str, tuple[str, str]],
+                       requests: Mapping[str, tuple[str, str, dict]] | None = None) -> dict[str, Any]:
         """The slots in ``wanted`` (name -> frame, slot) whose if-read demons go through a link
         that reads many variables in one request (``link.read_slots``, the OPC UA link), read
         in one request per link: name -> the value the demon's read gives, or the
         :class:`~cell.errors.ControllerFault` it would raise. Every read is still a new
-        request to the device (nothing is cached); the rest are left to ``frames.get``."""
+        request to the device (nothing is cached); the rest are left to ``frames.get``.
+        ``requests`` (name -> server, service, params) go with a link's reads when that
+        server is behind the same link (the whole answer, or the fault, under their name)."""
         from cell.errors import ControllerFault
 
         groups: dict[int, tuple[Any, list]] = {}
@@ -250,15 +257,21 @@ class FramePort:
                 continue
             groups.setdefault(id(link), (link, []))[1].append(
                 (name, (demon.server, demon.service, demon.read_params(res.context)), demon))
+        for name, (server_name, service, params) in (requests or {}).items():
+            link = getattr(self.frames.servers.get(server_name), "link", None)
+            if id(link) in groups:
+                groups[id(link)][1].append((name, (server_name, service, dict(params)), None))
         out: dict[str, Any] = {}
         for link, items in groups.values():
-            timeout = max(d.timeout or self.frames.request_timeout for _n, _r, d in items)
+            timeout = max((d.timeout if d is not None else None) or self.frames.request_timeout
+                          for _n, _r, d in items)
             try:
                 answers = link.read_slots([r for _n, r, _d in items], timeout=timeout)
             except ControllerFault as exc:   # the whole request failed: each read would have
                 answers = [exc] * len(items)
             for (name, _r, demon), answer in zip(items, answers):
-                out[name] = answer if isinstance(answer, ControllerFault) else answer.get(demon.result)
+                out[name] = answer if isinstance(answer, ControllerFault) or demon is None \
+                    else answer.get(demon.result)
         return out
 
     # -- execution

@@ -157,12 +157,13 @@ def test_sensor_sweep_is_one_read_with_the_values_of_single_reads(served):
         one_by_one["gripper-state"] = _text(fs.get(_frame_of(one_by_one["tool-attached"]), "gripper_state"))
         before = link.exchanges
         first = port.sensors()
-        # the ten sensors in one Read, the controller's health in one call; the wrist's tool
-        # was not the one the port knew: its gripper state read once more, from the new tool
-        assert link.exchanges - before == 3 and first["gripper-state"] == one_by_one["gripper-state"]
+        # the ten sensors and the controller's health in one exchange (a Read, and the health's
+        # call right behind it); the wrist's tool was not the one the port knew: its gripper
+        # state read once more, from the new tool
+        assert link.exchanges - before == 2 and first["gripper-state"] == one_by_one["gripper-state"]
         before = link.exchanges
         swept = port.sensors()
-        assert link.exchanges - before == 2
+        assert link.exchanges - before == 1
         assert swept.pop("controller") == "ok"
         assert swept == one_by_one
         assert swept["tool-attached"] == "gripper-2" and port.tool_frame == "gripper_2"
