@@ -257,7 +257,7 @@ class FramePort:
                 continue
             groups.setdefault(id(link), (link, []))[1].append(
                 (name, (demon.server, demon.service, demon.read_params(res.context)), demon))
-        for name, (server_name, service, params) in (requests or {}).items():
+        for name, (server_name, service, params) in (requests or {}).items() if groups else ():
             link = getattr(self.frames.servers.get(server_name), "link", None)
             if id(link) in groups:
                 groups[id(link)][1].append((name, (server_name, service, dict(params)), None))
