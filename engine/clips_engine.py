@@ -565,11 +565,15 @@ class Engine:
         trust = self.trust if trust is None else trust
         texts: list[tuple[Path, str]] = []
         diags: list[Diagnostic] = []
+        from kb.errors import KBError
+        from kb.loader import kb_folder_of, read_clp_text
+
         for path in files:
+            # read once: what is checked below is what CLIPS gets
             try:
-                texts.append((path, path.read_text(encoding="utf-8")))
-            except (OSError, UnicodeDecodeError) as exc:
-                diags.append(Diagnostic(str(path), None, "KB307", f"cannot read file: {exc}"))
+                texts.append((path, read_clp_text(path, kb_folder_of(path))))
+            except KBError as exc:
+                diags.extend(exc.diagnostics)
         if diags:
             raise ClipsError(diagnostics=diags)
         if not trust:
@@ -585,23 +589,29 @@ class Engine:
         seen: set[str] = set()
         # CLIPS loads the very text that was checked, from a private copy: the
         # file itself may change between the check and the load. Its messages
-        # name the copy; they are given the file's own path back.
+        # name the copy; they are given the file's own path back. Checked text
+        # goes in one construct at a time, each alone in its copy (after as many
+        # empty lines as it had text above it, so that CLIPS's line numbers stay
+        # the file's): should CLIPS refuse a construct, its error recovery, which
+        # scans on for the next construct keyword, finds nothing more to read.
         with tempfile.TemporaryDirectory(prefix="cellsup-load-") as tmp:
-            for number, (path, text) in enumerate(texts):
-                copy = Path(tmp) / f"{number}.clp"
-                copy.write_text(text, encoding="utf-8")
-                cap.errors.clear()
-                try:
-                    env.load(str(copy))
-                    names = [r.name for r in env.rules()]
-                    by_file[str(path)] = [n for n in names if n not in seen]
-                    seen.update(names)
-                except clips.CLIPSError as exc:
-                    said = "".join(cap.errors).replace(str(copy), str(path))
-                    found = clips_diagnostics(said, str(path)) or [
-                        Diagnostic(str(path), None, "KB300",
-                                   str(exc).replace(str(copy), str(path)) or "CLIPS could not load the file")]
-                    diags.extend(found)
+            copy = Path(tmp) / "copy.clp"
+            for path, text in texts:
+                pieces = [text] if trust else _construct_pieces(text)
+                for piece in pieces:
+                    copy.write_text(piece, encoding="utf-8")
+                    cap.errors.clear()
+                    try:
+                        env.load(str(copy))
+                    except clips.CLIPSError as exc:
+                        said = "".join(cap.errors).replace(str(copy), str(path))
+                        found = clips_diagnostics(said, str(path)) or [
+                            Diagnostic(str(path), None, "KB300",
+                                       str(exc).replace(str(copy), str(path)) or "CLIPS could not load the file")]
+                        diags.extend(found)
+                names = [r.name for r in env.rules()]
+                by_file[str(path)] = [n for n in names if n not in seen]
+                seen.update(names)
         if diags:
             raise ClipsError(diagnostics=diags)
         cap.errors.clear()
@@ -1081,6 +1091,14 @@ class Engine:
             "globals": [g.name for g in self._env.globals()],
             "facts": dict(sorted(counts.items())),
         }
+
+
+def _construct_pieces(text: str) -> list[str]:
+    """Checked ``text`` cut into its top-level constructs, each after the empty
+    lines that keep it on its own line numbers."""
+    from kb.clpsafe import top_level_forms
+
+    return ["\n" * (line - 1) + text[start:end] for start, end, line, _ in top_level_forms(text)]
 
 
 def builtin_rule_files() -> list[Path]:

@@ -34,9 +34,9 @@ from typing import Iterable
 from .clpsafe import ClpDefinitions, _builtin_definitions, check_clp, scan_definitions
 from .domains import parse_domain
 from .errors import Diagnostic, KBError
-from .loader import (
-    KB_FILES, REQUIRED_FILES, _load, builtin_root, read_causal, read_domains, read_kb_parts, read_operators,
-    read_sensors, read_taxonomy,
+from .loader import (  # noqa: F401  (MAX_CLP_BYTES: kb.check's limit, kept importable from here)
+    KB_FILES, MAX_CLP_BYTES, REQUIRED_FILES, _load, builtin_root, kb_folder_of, read_causal, read_clp_text,
+    read_domains, read_kb_parts, read_operators, read_sensors, read_taxonomy,
 )
 from .model import Taxonomy
 from .yamlio import Checker, load_yaml, sort_diagnostics
@@ -46,8 +46,6 @@ __all__ = ["check_paths", "check_report", "CheckReport"]
 log = logging.getLogger(__name__)
 
 YAML_SUFFIXES = (".yaml", ".yml")
-#: A .clp file larger than this is refused unread (checking runs at ~1 MB/s).
-MAX_CLP_BYTES = 32 * 2**20
 
 
 @dataclass
@@ -194,20 +192,9 @@ def _check_clp_files(paths: list[Path], chk: Checker, allowed: frozenset[str]) -
     defs.update(_builtin_definitions())
     for p in paths:
         try:
-            if not p.is_file():  # a FIFO or a device would block or never end
-                chk.report(str(p), None, "KB307", "not a regular file")
-                continue
-            size = p.stat().st_size
-            if size > MAX_CLP_BYTES:
-                chk.report(str(p), None, "KB307", f"file too large ({size / 2**20:.0f} MiB; the limit is "
-                                                  f"{MAX_CLP_BYTES // 2**20} MiB)")
-                continue
-            text = p.read_text(encoding="utf-8")
-        except UnicodeDecodeError as exc:
-            chk.report(str(p), None, "KB307", f"not UTF-8 text: {exc.reason}")
-            continue
-        except OSError as exc:
-            chk.report(str(p), None, "KB307", f"cannot read file: {exc.strerror or exc}")
+            text = read_clp_text(p, kb_folder_of(p))
+        except KBError as exc:
+            chk.diagnostics.extend(exc.diagnostics)
             continue
         texts.append((p, text))
         defs.update(scan_definitions(text))

@@ -95,6 +95,7 @@ from importlib.resources import files
 from pathlib import Path
 from typing import Iterable, Iterator, Mapping
 
+from .clpgrammar import CONSTRUCTS, grammar_problems, nested_constructs
 from .errors import Diagnostic, UnsafeRuleError
 
 __all__ = [
@@ -237,10 +238,6 @@ LOAD_TIME_REFUSED: dict[str, str] = {
 #: template, a slot name from a function call; a test keeps it in step with CLIPS.
 CLIPS_FUNCTIONS: frozenset[str] = SAFE_FUNCTIONS | frozenset(REFUSED_FUNCTIONS)
 
-CONSTRUCTS = frozenset({
-    "defrule", "deftemplate", "deffacts", "defglobal", "deffunction", "defgeneric", "defmethod",
-    "defclass", "defmessage-handler", "definstances", "defmodule",
-})
 _CE_KEYWORDS = frozenset({"not", "and", "or", "exists", "forall", "logical"})
 
 # ---------------------------------------------------------------------------- reading
@@ -285,14 +282,19 @@ class ClpSyntaxError(Exception):
         self.message = message
 
 
-# One pass over the text. Strings may span lines; a symbol may start with '<'
-# ('<=', '<-') but a '<' inside a symbol ends it, as in CLIPS. CLIPS ends a
-# comment at a carriage return as well as at a line feed: a comment read up to
-# '\n' only would hide from the check what follows a lone '\r'.
+# One pass over the text, token for token as CLIPS's scanner reads it, so that
+# the check and CLIPS agree on where every string, comment and list starts:
+# whitespace is C's isspace() set only (a no-break space is part of a symbol in
+# CLIPS), and a control character (a delimiter CLIPS reads as an unknown token)
+# or a NUL byte (which ends a C string) is refused outright. Strings may span
+# lines; a symbol may start with '<' ('<=', '<-') but a '<' inside a symbol
+# ends it, as in CLIPS. CLIPS ends a comment at a carriage return as well as at
+# a line feed: a comment read up to '\n' only would hide from the check what
+# follows a lone '\r'.
 _TOKEN = re.compile(
-    r"""(?P<nl>\r\n|\n|\r)|(?P<ws>[^\S\n\r]+)|(?P<comment>;[^\n\r]*)|(?P<lp>\()|(?P<rp>\))"""
+    r"""(?P<nl>\r\n|\n|\r)|(?P<ws>[ \t\f\v]+)|(?P<comment>;[^\n\r]*)|(?P<lp>\()|(?P<rp>\))"""
     r"""|(?P<str>"[^"\\]*(?:\\.[^"\\]*)*")|(?P<badstr>")|(?P<conn>[&|~])"""
-    r"""|(?P<sym>[^\s"();&|~][^\s"();&|~<]*)""",
+    r"""|(?P<sym>[^\x00-\x20\x7f"();&|~][^\x00-\x20\x7f"();&|~<]*)|(?P<ctrl>.)""",
     re.DOTALL,
 )
 _NEWLINES = re.compile(r"\r\n|\n|\r")
@@ -300,6 +302,9 @@ _BOM = "\ufeff"  # CLIPS skips a UTF-8 byte-order mark at the start of a file
 
 
 def _tokens(text: str) -> Iterator[tuple[str, str, int]]:
+    if "\x00" in text:
+        line = text.count("\n", 0, text.index("\x00")) + 1
+        raise ClpSyntaxError(line, "NUL byte in the text (CLIPS would end the text there)")
     line = 1
     start = 1 if text.startswith(_BOM) else 0
     for m in _TOKEN.finditer(text, start):
@@ -311,6 +316,9 @@ def _tokens(text: str) -> Iterator[tuple[str, str, int]]:
             continue
         elif kind == "badstr":
             raise ClpSyntaxError(line, "unterminated string")
+        elif kind == "ctrl":
+            raise ClpSyntaxError(line, f"control character U+{ord(value):04X} outside a string "
+                                       f"(CLIPS reads it as a token of its own)")
         else:
             yield kind, value, line
             if kind == "str":
@@ -476,7 +484,7 @@ def _sound_template(node: SList) -> bool:
         for f in facets:
             args = f.items[1:]
             if f.head == "type":
-                if [a.text for a in args] != ["?VARIABLE"] and not (
+                if [getattr(a, "text", None) for a in args] != ["?VARIABLE"] and not (
                         args and all(_plain_symbol(a) and a.text in _TYPES for a in args)
                         and len({a.text for a in args}) == len(args)):
                     return False
@@ -977,6 +985,23 @@ def check_clp(text: str, path: str = "<input>", allowed: Iterable[str] = frozens
         items = parse_clp(text)
     except ClpSyntaxError as exc:
         return [Diagnostic(path, exc.line, "KB301", exc.message)]
+    try:
+        return _check_items(items, path, allowed, deffunctions, templates, present)
+    except Exception as exc:  # a bug of the check itself must refuse, never let text through
+        log.error("the safety check failed on %s: %r", path, exc)
+        return [Diagnostic(path, None, "KB301", f"the text could not be checked ({type(exc).__name__}); "
+                                                f"it is refused")]
+
+
+def _check_items(items: list, path: str, allowed, deffunctions, templates, present) -> list[Diagnostic]:
+    early: list[Diagnostic] = []
+    for line, keyword in nested_constructs(items):
+        early.append(Diagnostic(path, line, "KB405",
+                                f"construct keyword '{keyword}' opens a list inside another construct or "
+                                f"expression: CLIPS's error recovery could read it as a construct of "
+                                f"its own and run it"))
+    for line, kind, message in grammar_problems(items):
+        early.append(Diagnostic(path, line, "KB406", f"{message} (CLIPS's grammar refuses this {kind})"))
     own = _definitions(items)
     known_templates: dict[str, set[str]] = {k: set(v) for k, v in _builtin_definitions().templates.items()}
     for k, v in (templates or {}).items():
@@ -1000,7 +1025,7 @@ def check_clp(text: str, path: str = "<input>", allowed: Iterable[str] = frozens
             # MAX_DEPTH keeps plain text well inside Python's limit; a fact read out of
             # an assert-string literal nests on top of the text around it
             w.syntax(item.line, "expressions nested too deep to check")
-    return sorted(w.diags, key=lambda d: (d.line or 0, d.code, d.message))
+    return sorted(early + w.diags, key=lambda d: (d.line or 0, d.code, d.message))
 
 
 def assert_safe(text: str, path: str = "<input>", allowed: Iterable[str] = frozenset(),
@@ -1011,3 +1036,48 @@ def assert_safe(text: str, path: str = "<input>", allowed: Iterable[str] = froze
     diags = check_clp(text, path, allowed, deffunctions, templates=templates, present=present)
     if diags:
         raise UnsafeRuleError(diagnostics=diags)
+
+
+def top_level_forms(text: str) -> list[tuple[int, int, int, str | None]]:
+    """``(start, end, line, head)`` of each top-level item of readable ``text``:
+    its character span, its first line and, for a list, its head symbol (else
+    None). The engine hands CLIPS the checked constructs one at a time with these.
+
+    >>> top_level_forms('; c\\n(deffacts a (b))\\n(defrule r => )')
+    [(4, 20, 2, 'deffacts'), (21, 36, 3, 'defrule')]
+    """
+    out: list[tuple[int, int, int, str | None]] = []
+    depth, start, sline, head, want_head = 0, 0, 1, None, False
+    line = 1
+    pos = 1 if text.startswith(_BOM) else 0
+    for m in _TOKEN.finditer(text, pos):
+        kind = m.lastgroup
+        if kind == "nl":
+            line += 1
+            continue
+        if kind in ("ws", "comment"):
+            continue
+        if kind in ("badstr", "ctrl"):
+            raise ClpSyntaxError(line, "text the check refuses")
+        if kind == "lp":
+            if depth == 0:
+                start, sline, head, want_head = m.start(), line, None, True
+            elif want_head:
+                want_head = False
+            depth += 1
+        elif kind == "rp":
+            depth -= 1
+            want_head = False
+            if depth < 0:
+                raise ClpSyntaxError(line, "unexpected ')' with no matching '('")
+            if depth == 0:
+                out.append((start, m.end(), sline, head))
+        else:
+            if want_head and depth == 1 and kind == "sym":
+                head = m.group()
+            want_head = False
+            if depth == 0:
+                out.append((m.start(), m.end(), line, None))
+        if kind == "str":
+            line += len(_NEWLINES.findall(m.group()))
+    return out

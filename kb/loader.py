@@ -40,6 +40,7 @@ from __future__ import annotations
 
 import logging
 import os
+import stat
 from importlib.resources import files
 from pathlib import Path
 
@@ -577,3 +578,88 @@ def _lit_text(lit: tuple) -> str:
     if lit and lit[0] == "not":
         return f"(not ({' '.join(lit[1:])}))"
     return f"({' '.join(lit)})"
+
+
+# ------------------------------------------------------------------ .clp files
+#: A .clp file larger than this is refused unread (checking runs at ~1 MB/s).
+MAX_CLP_BYTES = 32 * 2**20
+
+
+def read_clp_text(path: str | os.PathLike, folder: str | os.PathLike | None = None) -> str:
+    """The text of the ``.clp`` file ``path``, read once, refused unread unless it is
+    a regular file inside ``folder`` (the KB folder; by default the file's own).
+
+    A FIFO or device would block or never end, and a symbolic link leading out
+    of the folder would show another file's text in the diagnostics: both are
+    refused before a byte is read (``KB307``). The file is opened without
+    blocking and checked again on the open descriptor, so a file swapped
+    between the check and the read is caught too.
+
+    >>> read_clp_text("/dev/null")
+    Traceback (most recent call last):
+    ...
+    kb.errors.KBError: /dev/null: [KB307] not a regular file (a character device): refused unread
+    """
+    p = Path(path)
+    home = Path(folder) if folder is not None else p.parent
+    try:
+        home_real = home.resolve()
+        real = p.resolve()
+    except (OSError, RuntimeError) as exc:  # a loop of links
+        raise KBError(f"cannot resolve the path: {exc}", path=str(p), code="KB307") from None
+    if home_real not in real.parents:
+        raise KBError(f"leads outside its folder {home} (to {real}): refused unread", path=str(p), code="KB307")
+    try:
+        fd = os.open(p, os.O_RDONLY | os.O_NONBLOCK | getattr(os, "O_NOCTTY", 0))
+    except OSError as exc:
+        raise KBError(f"cannot read file: {exc.strerror or exc}", path=str(p), code="KB307") from None
+    try:
+        st = os.fstat(fd)
+        if not stat.S_ISREG(st.st_mode):
+            raise KBError(f"not a regular file ({_file_kind(st.st_mode)}): refused unread", path=str(p),
+                          code="KB307")
+        opened = Path(f"/proc/self/fd/{fd}")
+        if opened.exists():  # what was opened, whatever happened to the path meanwhile
+            where = Path(os.path.realpath(opened))
+            if home_real not in where.parents:
+                raise KBError(f"leads outside its folder {home} (to {where}): refused unread",
+                              path=str(p), code="KB307")
+        if st.st_size > MAX_CLP_BYTES:
+            raise KBError(f"file too large ({st.st_size / 2**20:.0f} MiB; the limit is "
+                          f"{MAX_CLP_BYTES // 2**20} MiB)", path=str(p), code="KB307")
+        chunks, total = [], 0
+        while True:
+            chunk = os.read(fd, 1 << 20)
+            if not chunk:
+                break
+            total += len(chunk)
+            if total > MAX_CLP_BYTES:  # grew while being read
+                raise KBError(f"file too large (over {MAX_CLP_BYTES // 2**20} MiB)", path=str(p), code="KB307")
+            chunks.append(chunk)
+    except OSError as exc:
+        raise KBError(f"cannot read file: {exc.strerror or exc}", path=str(p), code="KB307") from None
+    finally:
+        os.close(fd)
+    try:
+        return b"".join(chunks).decode("utf-8")
+    except UnicodeDecodeError as exc:
+        raise KBError(f"not UTF-8 text: {exc.reason}", path=str(p), code="KB307") from None
+
+
+def kb_folder_of(path: str | os.PathLike) -> Path:
+    """The KB folder a ``.clp`` file belongs to: above ``rules/`` or ``learned/``, else its own.
+
+    >>> kb_folder_of("kb/rules/10-diagnosis.clp"), kb_folder_of("lone.clp")
+    (PosixPath('kb'), PosixPath('.'))
+    """
+    parent = Path(path).parent
+    return parent.parent if parent.name in ("rules", "learned") else parent
+
+
+def _file_kind(mode: int) -> str:
+    for test, name in ((stat.S_ISFIFO, "a FIFO"), (stat.S_ISCHR, "a character device"),
+                       (stat.S_ISBLK, "a block device"), (stat.S_ISSOCK, "a socket"),
+                       (stat.S_ISDIR, "a folder")):
+        if test(mode):
+            return name
+    return "not a plain file"

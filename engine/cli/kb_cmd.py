@@ -91,9 +91,11 @@ def _standalone_set(path: Path) -> list[Path]:
     from engine.clips_engine import builtin_rule_files
     from kb.clpsafe import scan_definitions
 
+    from kb.loader import read_clp_text
+
     try:
-        text = path.read_text(encoding="utf-8")
-    except (OSError, UnicodeDecodeError):
+        text = read_clp_text(path)
+    except KBError:
         return [path]
     builtin = builtin_rule_files()
     if path.resolve() in {b.resolve() for b in builtin}:
@@ -158,7 +160,11 @@ def check(paths: list[Path], *, trust: bool = False) -> tuple[list[Diagnostic], 
     The static checks of :func:`kb.check.check_report` first; then each group
     of .clp files that loads together goes into a throwaway engine, so CLIPS
     itself reports undefined templates, slots and functions with its file and
-    line. A group with an unsafe file never reaches CLIPS.
+    line. CLIPS never sees a file the static check refused, nor a group with
+    one: the engine reads each file of the group once, checks that text (the
+    siblings of a checked file too) and loads exactly that text (``--trust``
+    alone skips the check). ``stats["rules"]`` counts the rules of the files
+    asked about, not those of the built-in rules they load after.
     """
     from engine.clips_engine import Engine
     from kb.check import check_report
@@ -167,27 +173,27 @@ def check(paths: list[Path], *, trust: bool = False) -> tuple[list[Diagnostic], 
     diags = list(report.diagnostics)
     if trust:
         diags = [d for d in diags if not d.code.startswith("KB4")]
-    # KB401/KB403 name refused functions: such a file must not reach CLIPS. A
-    # KB402 (a function nobody defines) is harmless to load: CLIPS refuses it too.
-    unsafe = {Path(d.path).resolve() for d in report.diagnostics if d.code in ("KB401", "KB403")}
+    refused = {Path(d.path).resolve() for d in diags if d.code.startswith(("KB3", "KB4"))}
     static_lines = {(os.path.normpath(d.path), d.line) for d in diags if d.line is not None}
+    asked = {p.resolve() for p in report.clp_files}
     stats = {"rules": 0, "skipped": 0, "yaml": len(set(report.yaml_files)),
              "clp": len(set(report.clp_files))}
     for group in clp_sets([p for p in paths if p.exists()]):
-        if not trust and any(f.resolve() in unsafe for f in group):
-            # Never hand CLIPS a file with an unsafe call, not even to check it.
+        if any(f.resolve() in refused for f in group):
+            # never hand CLIPS a file the static check refused, not even to check it
             stats["skipped"] += 1
             continue
-        engine = Engine(trust=True, record=False)
+        engine = Engine(trust=trust, record=False)
         try:
-            engine.reload_rules(group, trust=True)
+            engine.reload_rules(group, trust=trust)
         except ClipsError as exc:
             # One line per problem: CLIPS's word on a line the static check already
             # reported is the same problem.
             diags.extend(d for d in exc.diagnostics
                          if (os.path.normpath(d.path), d.line) not in static_lines)
         else:
-            stats["rules"] += len(engine.rules())
+            stats["rules"] += sum(len(names) for f, names in engine.rules_by_file.items()
+                                  if Path(f).resolve() in asked)
     seen, unique = set(), []
     for d in diags:
         key = (os.path.normpath(d.path), d.line, d.code, d.message)

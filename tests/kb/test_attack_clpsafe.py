@@ -181,7 +181,8 @@ def test_crashing_attack_crashes_raw_clips(name, tmp_path):
     clp, _ = _stage(name, tmp_path / "work")
     code = f"import clips; clips.Environment().load({str(clp)!r}); print('survived')"
     res = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=60)
-    assert res.returncode != 0 and "survived" not in res.stdout, (res.returncode, res.stdout, res.stderr)
+    # the corruption kills it while loading or, later, when the environment is freed
+    assert res.returncode < 0, (res.returncode, res.stdout, res.stderr)
 
 
 @pytest.mark.parametrize("name, args, stdin, changed", [
