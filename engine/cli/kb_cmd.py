@@ -136,7 +136,8 @@ def _load_engine(path: str | None, trust: bool):
     from engine.clips_engine import Engine
     from kb.loader import load_kb
 
-    if path is not None and Path(path).is_file():
+    if path is not None and (Path(path).is_symlink() or (Path(path).exists() and not Path(path).is_dir())):
+        # a file (a FIFO or a link too: the engine refuses those unread)
         p = Path(path)
         if p.suffix != ".clp":
             raise KBError("expected a KB folder or a .clp file", path=str(p), code="KB240")
@@ -179,9 +180,14 @@ def check(paths: list[Path], *, trust: bool = False) -> tuple[list[Diagnostic], 
     stats = {"rules": 0, "skipped": 0, "yaml": len(set(report.yaml_files)),
              "clp": len(set(report.clp_files))}
     for group in clp_sets([p for p in paths if p.exists()]):
-        if any(f.resolve() in refused for f in group):
-            # never hand CLIPS a file the static check refused, not even to check it
+        # Never hand CLIPS a file the static check refused, not even to check it:
+        # the rest of its group goes in without it (and is checked again, as a
+        # set of its own, by the engine).
+        kept = [f for f in group if f.resolve() not in refused]
+        if len(kept) < len(group):
             stats["skipped"] += 1
+        group = kept
+        if not group:
             continue
         engine = Engine(trust=trust, record=False)
         try:
