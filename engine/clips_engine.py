@@ -63,9 +63,9 @@ from clips.common import environment_builder
 
 from kb.errors import Diagnostic
 
-from . import _trace
+from . import _trace, sandbox as _sandbox
 from ._trace import Firing, atom_value as _atom_value
-from .errors import CallbackError, ClipsError, EngineError
+from .errors import BudgetError, CallbackError, ClipsError, EngineError
 
 __all__ = ["Engine", "Firing", "KB_TEMPLATES", "builtin_rule_files", "clips_diagnostics"]
 
@@ -385,8 +385,14 @@ class Engine:
         Record every rule firing in :attr:`firings`.
     """
 
-    def __init__(self, kb=None, *, trust: bool = False, record: bool = True):
+    def __init__(self, kb=None, *, trust: bool = False, record: bool = True,
+                 load_budget: "_sandbox.LoadBudget | None" = _sandbox.LoadBudget(),
+                 max_firings: int | None = 1_000_000):
         self.trust = trust
+        #: budget of an unchecked load's trial in a child process (None: no trial)
+        self.load_budget = load_budget
+        #: rule firings one :meth:`run` may take before it is stopped (None: no limit)
+        self.max_firings = max_firings
         self.firings: list[Firing] = []
         self._record = record
         self._functions: dict[str, Callable] = {}
@@ -580,6 +586,15 @@ class Engine:
             diags = self._safety_diagnostics(texts)
             if diags:
                 raise ClipsError(diagnostics=diags)
+            if self.load_budget is not None:
+                # what passed the check may still crash, hang or exhaust CLIPS:
+                # try it in a disposable child first
+                fault = _sandbox.probe_load([(str(p), _construct_pieces(t)) for p, t in texts],
+                                            functions=tuple(self._functions),
+                                            seconds=self.load_budget.seconds,
+                                            memory_mib=self.load_budget.memory_mib)
+                if fault is not None:
+                    raise ClipsError(diagnostics=[fault])
         env = self._fresh_env()
         cap = next(r for r in env.routers() if isinstance(r, _Capture))
         cap.quiet = True
@@ -979,6 +994,12 @@ class Engine:
         self._callback_errors.clear()
         env.clear_error_state()
         cap.errors.clear()
+        budget = self.max_firings
+        if limit is not None and limit < 0:  # CLIPS's (run -1): no limit
+            limit = None
+        capped = budget is not None and (limit is None or limit > budget)
+        if capped:
+            limit = budget
         rec = self._recorder
         if rec is None:
             n = env.run(limit)
@@ -999,7 +1020,18 @@ class Engine:
             finally:
                 lib.FCBDispose(fcb)
         self._raise_run_errors()
+        if capped and n >= budget:
+            nxt = lib.GetNextActivation(env._env, ffi.NULL)
+            if nxt != ffi.NULL:
+                rule = ffi.string(lib.ActivationRuleName(nxt)).decode()
+                raise BudgetError(
+                    f"the run was stopped after {n} rule firings, its budget (rule '{rule}', "
+                    f"of {self._file_of_rule(rule) or 'the rules typed in'}, was about to fire again): "
+                    f"a rule set that does not come to rest", rule=rule, file=self._file_of_rule(rule))
         return n
+
+    def _file_of_rule(self, rule: str) -> str | None:
+        return next((f for f, names in self.rules_by_file.items() if rule in names), None)
 
     def _raise_run_errors(self) -> None:
         cap = self._capture

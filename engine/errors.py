@@ -15,7 +15,9 @@ KB303     slot not defined in the template
 KB304     call of an undefined function
 KB305     construct redefined while in use
 KB306     a value violates a slot constraint (type, allowed values)
-KB307     a .clp file cannot be read
+KB307     a .clp file cannot be read, or is refused unread (a FIFO, a device, a link out of its folder)
+KB310     loading a .clp file (tried first in a separate process) crashed CLIPS or ran past its
+          time or memory budget
 PL1xx     plan files (see the supervisor's plan loader)
 EX1xx     explanation queries (unknown failure, bad evidence)
 ========  ==========================================================
@@ -24,7 +26,7 @@ from __future__ import annotations
 
 from kb.errors import CellsupError, InputError
 
-__all__ = ["EngineError", "ClipsError", "CallbackError", "PlanError", "ExplainError"]
+__all__ = ["EngineError", "ClipsError", "CallbackError", "BudgetError", "PlanError", "ExplainError"]
 
 
 class EngineError(CellsupError):
@@ -54,6 +56,19 @@ class CallbackError(EngineError):
         super().__init__(message)
         self.function = function
         self.rule = rule
+
+
+class BudgetError(EngineError):
+    """A run of the rules went past its budget of rule firings and was stopped.
+
+    A fault of the knowledge base: ``rule`` names the rule that was about to fire
+    again, ``file`` the ``.clp`` file that defines it (None when typed in).
+    """
+
+    def __init__(self, message: str, *, rule: str | None = None, file: str | None = None):
+        super().__init__(message)
+        self.rule = rule
+        self.file = file
 
 
 class PlanError(InputError):

@@ -105,6 +105,8 @@ __all__ = [
 
 log = logging.getLogger(__name__)
 
+MAX_LITERAL_LOOP = 10_000_000  # literal loop-for-count iterations allowed
+_INT = re.compile(r"[+-]?\d+")
 MAX_DEPTH = 200  # deeper nesting than any real program; keeps the walker off Python's recursion limit
 
 # ---------------------------------------------------------------------------- policy
@@ -231,6 +233,7 @@ LOAD_TIME_REFUSED: dict[str, str] = {
                      "active-message-duplicate-instance", "send", "put", "dynamic-put", "slot-insert$",
                      "slot-replace$", "slot-delete$", "slot-direct-insert$", "slot-direct-replace$",
                      "slot-direct-delete$", "init-slots"), "changes instances or sends a message"),
+    **dict.fromkeys(("while", "loop-for-count"), "loops, and a load must end"),
 }
 
 #: Every function of CLIPS 6.4.2 as clipspy 1.0.6 lists them (``get-function-list``),
@@ -663,6 +666,10 @@ class _Walker:
             self.fact_string(first, args, ctx)
         elif name == "format":
             self.format(first, args, ctx)
+        elif name == "random":
+            self.random(first, args, ctx)
+        elif name == "loop-for-count":
+            self.loop_count(first, args, ctx)
         elif name == "sort":
             if args and isinstance(args[0], Atom) and args[0].is_symbol:
                 self.call(args[0], ctx + " (the function 'sort' calls)")
@@ -675,6 +682,41 @@ class _Walker:
         else:
             for item in args:
                 self.expr(item, ctx)
+
+    def random(self, head: Atom, args: list, ctx: str) -> None:
+        """``(random lo hi)``: CLIPS divides by ``hi - lo + 1``, which overflows to 0
+        over the whole integer range and kills the process (SIGFPE); so the bounds
+        must be literal integers less than 2**62 apart."""
+        for item in args:
+            self.expr(item, ctx)
+        if not args:
+            return
+        ints = [int(a.text) for a in args if isinstance(a, Atom) and a.is_symbol and _INT.fullmatch(a.text)]
+        if len(args) == 2 and len(ints) == 2 and 0 <= ints[1] - ints[0] < 2**62:
+            return
+        self.diags.append(Diagnostic(
+            self.path, head.line, "KB401",
+            f"unsafe call to 'random' in {ctx}: its bounds must be two literal integers, the second "
+            f"at most 2**62 above the first (over a wider range CLIPS divides by zero and the process dies)"))
+
+    def loop_count(self, head: Atom, args: list, ctx: str) -> None:
+        """``(loop-for-count N ...)`` / ``(loop-for-count (?i lo hi) ...)``: a literal
+        count over :data:`MAX_LITERAL_LOOP` is a hang, refused (the run budget is
+        the backstop for counts computed at run time)."""
+        for item in args:
+            self.expr(item, ctx)
+        if not args:
+            return
+        spec = args[0]
+        bounds = spec.items[1:] if isinstance(spec, SList) else [spec]
+        lits = [int(b.text) for b in bounds if isinstance(b, Atom) and b.is_symbol and _INT.fullmatch(b.text)]
+        if len(lits) == len(bounds) and lits:
+            count = lits[-1] - (lits[0] if len(lits) > 1 else 1) + 1
+            if count > MAX_LITERAL_LOOP:
+                self.diags.append(Diagnostic(
+                    self.path, head.line, "KB401",
+                    f"unsafe call to 'loop-for-count' in {ctx}: {count} iterations (at most "
+                    f"{MAX_LITERAL_LOOP:,}): the run would not end"))
 
     def fact_string(self, head: Atom, args: list, ctx: str) -> None:
         """``(assert-string "...")``: CLIPS parses the string as a fact and calls the

@@ -127,6 +127,15 @@ def read_kb_parts(base: Path, chk: Checker, *, fallback: bool = True) -> Knowled
 
 
 def _load(path: Path, chk: Checker) -> Node | None:
+    home = path.parent.parent if path.parent.name in ("domains", "cell") else path.parent
+    try:
+        if path.is_symlink() and home.resolve() not in path.resolve().parents:
+            chk.report(str(path), None, "KB100", f"leads outside its folder {home} (to {path.resolve()}): "
+                                                 f"refused unread")
+            return None
+    except (OSError, RuntimeError) as exc:
+        chk.report(str(path), None, "KB100", f"cannot resolve the path: {exc}")
+        return None
     try:
         return load_yaml(path)
     except KBError as exc:

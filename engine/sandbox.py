@@ -1,0 +1,185 @@
+"""A disposable child process for CLIPS work that may crash, hang or exhaust memory.
+
+A segfault or SIGFPE in CLIPS's C code cannot be caught inside the process
+that runs it, a ``(while TRUE)`` in a defglobal value never gives control
+back, and a deffacts of many facts against a rule of many patterns can fill
+the memory without one function call. So before the engine loads checked
+text into its own process it loads the same text, construct by construct,
+and resets it (which asserts the deffacts) in a forked child under budgets:
+a wall-clock time limit, a memory limit (``RLIMIT_AS``) and a CPU limit. The
+child defines the engine's Python functions as stand-ins that do nothing, and
+never touches the parent's state: what it does is lost when it exits.
+
+The child is confined as well as the platform allows (see :func:`_confine`):
+it cannot write a file or start a process, and run as root it sees an empty
+folder as its whole file system and runs as nobody.
+
+A child that dies by a signal, runs past its time or its memory, or stops
+for any other reason is a knowledge-base fault (``KB310``) naming the file it
+was loading (or the reset of the whole set), and the engine loads nothing.
+
+Where the platform has no ``fork`` the probe is skipped (:data:`AVAILABLE`).
+
+>>> probe_load([("ok.clp", ["(deffacts d (a))"])], seconds=10, memory_mib=256)
+"""
+from __future__ import annotations
+
+import os
+import resource
+import select
+import signal
+import tempfile
+import time
+from dataclasses import dataclass
+
+from kb.errors import Diagnostic
+
+__all__ = ["AVAILABLE", "LoadBudget", "probe_load"]
+
+AVAILABLE = hasattr(os, "fork")
+
+_SIGNALS = {signal.SIGSEGV: "a segmentation fault", signal.SIGFPE: "an arithmetic fault (SIGFPE)",
+            signal.SIGBUS: "a bus error", signal.SIGABRT: "an abort", signal.SIGILL: "an illegal instruction",
+            signal.SIGXCPU: "its CPU time budget"}
+
+
+@dataclass(frozen=True)
+class LoadBudget:
+    """What one load (and the reset after it) may take: wall-clock seconds and
+    memory above what the process already uses, in MiB."""
+
+    seconds: float = 20.0
+    memory_mib: int = 1024
+
+
+def _vm_bytes() -> int:
+    try:
+        with open("/proc/self/statm") as f:
+            return int(f.read().split()[0]) * os.sysconf("SC_PAGE_SIZE")
+    except (OSError, ValueError):
+        return 0
+
+
+def _confine(jail: str) -> None:  # pragma: no cover - runs in the forked child
+    """Take from the child what it could touch: no file may grow (``RLIMIT_FSIZE``
+    0, SIGXFSZ ignored so a write fails), no process may start (``RLIMIT_NPROC``
+    0); run as root, the child also moves into an empty folder as its root
+    (``chroot``) and drops to user and group 65534 (nobody)."""
+    signal.signal(signal.SIGXFSZ, signal.SIG_IGN)
+    resource.setrlimit(resource.RLIMIT_FSIZE, (0, 0))
+    if os.geteuid() == 0:
+        os.chroot(jail)
+        os.chdir("/")
+        os.setgroups([])
+        os.setgid(65534)
+        os.setuid(65534)
+    resource.setrlimit(resource.RLIMIT_NPROC, (0, 0))
+
+
+def _child(pieces: list[tuple[str, list[str]]], functions: list[str], seconds: float, memory: int,
+           report: int, jail: str) -> None:  # pragma: no cover - runs in the forked child
+    code = 4
+    try:
+        quiet = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(quiet, 1)  # CLIPS's own messages (out of memory...) are the engine load's to give
+        os.dup2(quiet, 2)
+        signal.signal(signal.SIGALRM, signal.SIG_DFL)
+        signal.alarm(max(1, int(seconds) + 1))
+        cpu = max(1, int(seconds) + 1)
+        resource.setrlimit(resource.RLIMIT_CPU, (cpu, cpu))
+        base = _vm_bytes()
+        if base:
+            resource.setrlimit(resource.RLIMIT_AS, (base + memory, base + memory))
+        import clips
+
+        env = clips.Environment()
+        for name in functions:
+            def stand_in(*_args):
+                return clips.Symbol("nil")
+            stand_in.__name__ = name
+            env.define_function(stand_in, name)
+        _confine(jail)
+        failed = False
+        for number, (_, texts) in enumerate(pieces):
+            os.write(report, f"{number}\n".encode())
+            for text in texts:
+                try:
+                    env.build(text)
+                except clips.CLIPSError:
+                    failed = True  # the engine's own load reports it
+        if not failed:  # the engine never resets rules whose load failed
+            os.write(report, b"reset\n")
+            env.reset()
+        os.write(report, b"done\n")
+        code = 0
+    except MemoryError:
+        code = 3
+    except BaseException:  # noqa: BLE001 - whatever it was, the child must exit here
+        code = 4
+    finally:
+        os._exit(code)
+
+
+def probe_load(pieces: list[tuple[str, list[str]]], *, functions: tuple[str, ...] = (),
+               seconds: float = 20.0, memory_mib: int = 1024) -> Diagnostic | None:
+    """Load ``pieces`` (``(path, [construct text, ...])`` per file) and reset, in a
+    child; None when that ended well, else the ``KB310`` diagnostic of the fault."""
+    if not AVAILABLE or not pieces:
+        return None
+    jail = tempfile.mkdtemp(prefix="cellsup-probe-")
+    os.chmod(jail, 0o555)
+    read, write = os.pipe()
+    pid = os.fork()
+    if pid == 0:  # pragma: no cover - the child
+        os.close(read)
+        _child(pieces, list(functions), seconds, memory_mib * 2**20, write, jail)
+    os.close(write)
+    said = b""
+    deadline = time.monotonic() + seconds
+    timed_out = False
+    try:
+        while True:
+            left = deadline - time.monotonic()
+            if left <= 0:
+                timed_out = True
+                break
+            ready, _, _ = select.select([read], [], [], left)
+            if not ready:
+                continue
+            chunk = os.read(read, 4096)
+            if not chunk:
+                break
+            said += chunk
+    finally:
+        os.close(read)
+        if timed_out:
+            try:
+                os.kill(pid, signal.SIGKILL)
+            except ProcessLookupError:
+                pass
+        _, status = os.waitpid(pid, 0)
+        os.chmod(jail, 0o700)
+        os.rmdir(jail)
+    lines = said.decode(errors="replace").split()
+    if lines and lines[-1] == "done" and os.WIFEXITED(status) and os.WEXITSTATUS(status) == 0:
+        return None
+    stage = lines[-1] if lines else "0"
+    if stage == "reset":
+        path, doing = pieces[-1][0], "the reset after loading this file and those before it (their " \
+                                     "deffacts and definstances, and the rules they match)"
+    else:
+        path = pieces[int(stage) if stage.isdigit() else 0][0]
+        doing = "loading this file into CLIPS"
+    if timed_out or (os.WIFSIGNALED(status) and os.WTERMSIG(status) in (signal.SIGALRM, signal.SIGKILL)):
+        why = f"did not end within its time budget of {seconds:g} s"
+    elif os.WIFSIGNALED(status):
+        sig = os.WTERMSIG(status)
+        why = f"crashed CLIPS with {_SIGNALS.get(sig, signal.Signals(sig).name)}"
+        if sig == signal.SIGXCPU:
+            why = f"ran past its CPU time budget of {seconds:g} s"
+    elif os.WEXITSTATUS(status) in (1, 3):
+        why = f"ran out of its memory budget of {memory_mib} MiB"
+    else:
+        why = f"stopped CLIPS (exit status {os.WEXITSTATUS(status)})"
+    return Diagnostic(str(path), None, "KB310",
+                      f"{doing} {why} (tried in a separate process first); nothing was loaded")
