@@ -387,7 +387,7 @@ class Engine:
 
     def __init__(self, kb=None, *, trust: bool = False, record: bool = True,
                  load_budget: "_sandbox.LoadBudget | None" = _sandbox.LoadBudget(),
-                 max_firings: int | None = 1_000_000):
+                 max_firings: int | None = 100_000):
         self.trust = trust
         #: budget of an unchecked load's trial in a child process (None: no trial)
         self.load_budget = load_budget
@@ -563,6 +563,7 @@ class Engine:
         self._replay_known()
         self._retire(old)
         del old
+        _sandbox.note("F " + "\0".join(str(f) for f in files))  # the guardian's "rules in use"
         # a count, not facts(): that reads every slot of every fact
         log.info("loaded %d .clp files, %d facts", len(files), sum(1 for _ in self._fact_ptrs()))
 
@@ -1001,34 +1002,41 @@ class Engine:
         if capped:
             limit = budget
         rec = self._recorder
-        if rec is None:
-            n = env.run(limit)
-        else:
-            # (watch facts) through a function call builder: the same command
-            # without parsing text, 2 us instead of ~60 us, twice per run
-            e = env._env
-            fcb = lib.CreateFunctionCallBuilder(e, 1)
-            try:
-                arg, out = ffi.new("CLIPSValue *"), ffi.new("CLIPSValue *")
-                arg.value = lib.CreateSymbol(e, b"facts")
-                lib.FCBAppend(fcb, arg)
-                lib.FCBCall(fcb, b"watch", out)
-                try:
-                    n = rec.run(env, limit, cap.write, lambda: bool(self._callback_errors))
-                finally:
-                    lib.FCBCall(fcb, b"unwatch", out)
-            finally:
-                lib.FCBDispose(fcb)
+        _sandbox.run_started()
+        try:
+            n = self._fire(env, cap, rec, limit)
+        finally:
+            _sandbox.run_ended()
         self._raise_run_errors()
         if capped and n >= budget:
             nxt = lib.GetNextActivation(env._env, ffi.NULL)
             if nxt != ffi.NULL:
                 rule = ffi.string(lib.ActivationRuleName(nxt)).decode()
+                file = self._file_of_rule(rule)
                 raise BudgetError(
-                    f"the run was stopped after {n} rule firings, its budget (rule '{rule}', "
-                    f"of {self._file_of_rule(rule) or 'the rules typed in'}, was about to fire again): "
-                    f"a rule set that does not come to rest", rule=rule, file=self._file_of_rule(rule))
+                    f"the run was stopped after {n} rule firings, its budget: rule '{rule}' (of "
+                    f"{file or 'the rules typed in'}) was about to fire again, so the rules do not "
+                    f"come to rest", rule=rule, file=file)
         return n
+
+    def _fire(self, env, cap, rec, limit: int | None) -> int:
+        if rec is None:
+            return env.run(limit)
+        # (watch facts) through a function call builder: the same command
+        # without parsing text, 2 us instead of ~60 us, twice per run
+        e = env._env
+        fcb = lib.CreateFunctionCallBuilder(e, 1)
+        try:
+            arg, out = ffi.new("CLIPSValue *"), ffi.new("CLIPSValue *")
+            arg.value = lib.CreateSymbol(e, b"facts")
+            lib.FCBAppend(fcb, arg)
+            lib.FCBCall(fcb, b"watch", out)
+            try:
+                return rec.run(env, limit, cap.write, lambda: bool(self._callback_errors))
+            finally:
+                lib.FCBCall(fcb, b"unwatch", out)
+        finally:
+            lib.FCBDispose(fcb)
 
     def _file_of_rule(self, rule: str) -> str | None:
         return next((f for f, names in self.rules_by_file.items() if rule in names), None)

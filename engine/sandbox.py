@@ -183,3 +183,140 @@ def probe_load(pieces: list[tuple[str, list[str]]], *, functions: tuple[str, ...
         why = f"stopped CLIPS (exit status {os.WEXITSTATUS(status)})"
     return Diagnostic(str(path), None, "KB310",
                       f"{doing} {why} (tried in a separate process first); nothing was loaded")
+
+
+# ---------------------------------------------------------------------------
+# A guardian process for supervision
+
+#: The pipe to the guardian, in a process :func:`guarded` started (else None):
+#: the engine writes on it when a run of the rules starts and ends and which
+#: rule files it holds, so that the guardian can time runs and name the files.
+WATCH_FD: int | None = None
+
+
+def note(message: str) -> None:
+    """Tell the guardian ``message`` (one line), if there is one. Costs one write."""
+    if WATCH_FD is not None:
+        try:
+            os.write(WATCH_FD, message.encode() + b"\n")
+        except OSError:
+            pass
+
+
+def run_started() -> None:
+    if WATCH_FD is not None:
+        try:
+            os.write(WATCH_FD, b"R\n")
+        except OSError:
+            pass
+
+
+def run_ended() -> None:
+    if WATCH_FD is not None:
+        try:
+            os.write(WATCH_FD, b"E\n")
+        except OSError:
+            pass
+
+
+def guarded(fn, *, run_seconds: float = 30.0, report=None) -> int:
+    """Run ``fn()`` (a command's body; returns its exit status) in a forked child
+    watched by this process, the guardian, which CLIPS's code never runs in.
+
+    Should the child die by a signal (a segfault or SIGFPE in CLIPS), stop
+    without finishing (CLIPS ends the process when it runs out of memory), or
+    spend more than ``run_seconds`` in one run of the rules (the guardian kills
+    it), the guardian prints a ``KB310`` knowledge-base fault naming the rule
+    files the engine held and returns 1: the cell, simulated inside the child,
+    stops with it, and supervision stops cleanly. ``report(exc)`` turns an
+    exception of ``fn`` into an exit status in the child (printing it). Where
+    there is no ``fork``, ``fn`` runs here.
+    """
+    import sys
+
+    if not AVAILABLE:
+        return fn()
+    sys.stdout.flush()
+    sys.stderr.flush()
+    read, write = os.pipe()
+    pid = os.fork()
+    if pid == 0:  # pragma: no cover - the child
+        global WATCH_FD
+        os.close(read)
+        WATCH_FD = write
+        code = 1
+        try:
+            try:
+                code = int(fn() or 0)
+            except BaseException as exc:  # noqa: BLE001 - the child reports and exits here
+                try:
+                    code = report(exc) if report is not None else 1
+                except BaseException:  # noqa: BLE001 - not the user's error: show it
+                    import traceback
+
+                    traceback.print_exc()
+                    code = 1
+            sys.stdout.flush()
+            sys.stderr.flush()
+            note(f"X {code}")
+        finally:
+            os._exit(code)
+    os.close(write)
+    files: list[str] = []
+    started: float | None = None
+    finished: int | None = None
+    buf = b""
+    timed_out = False
+    try:
+        while True:
+            wait = None if started is None else max(0.0, started + run_seconds - time.monotonic())
+            try:
+                ready, _, _ = select.select([read], [], [], wait)
+            except KeyboardInterrupt:
+                os.kill(pid, signal.SIGINT)
+                continue
+            if not ready:
+                timed_out = True
+                os.kill(pid, signal.SIGKILL)
+                break
+            chunk = os.read(read, 65536)
+            if not chunk:
+                break
+            buf += chunk
+            *lines, buf = buf.split(b"\n")
+            for line in lines:
+                if line == b"R":
+                    started = time.monotonic()
+                elif line == b"E":
+                    started = None
+                elif line.startswith(b"F "):
+                    files = [f for f in line[2:].decode(errors="replace").split("\0") if f]
+                elif line.startswith(b"X "):
+                    finished = int(line[2:])
+    finally:
+        os.close(read)
+        while True:
+            try:
+                _, status = os.waitpid(pid, 0)
+                break
+            except KeyboardInterrupt:
+                continue
+    if finished is not None and not timed_out and os.WIFEXITED(status):
+        return finished
+    if timed_out:
+        why = f"a run of the rules did not end within its time budget of {run_seconds:g} s (the guardian " \
+              f"stopped it)"
+    elif os.WIFSIGNALED(status):
+        sig = os.WTERMSIG(status)
+        why = f"the rules crashed CLIPS with {_SIGNALS.get(sig, signal.Signals(sig).name)}"
+    else:
+        why = f"CLIPS ended the process (exit status {os.WEXITSTATUS(status)}; out of memory?)"
+    from engine.clips_engine import builtin_rule_files
+
+    builtin = {str(p) for p in builtin_rule_files()}
+    own = [f for f in files if f not in builtin] or files
+    where = own[-1] if own else "<rules>"
+    print(f"{where}: [KB310] {why} during supervision: a fault of the knowledge base (rule files "
+          f"in use: {', '.join(own) or 'none'}). The cell stopped with the supervising process; "
+          f"supervision stopped.", file=sys.stderr)
+    return 1

@@ -60,22 +60,26 @@ def main(argv: list[str] | None = None) -> int:
         return 2
     try:
         return int(args.func(args) or 0)
-    except InputError as exc:
-        if args.debug:
-            raise
+    except BaseException as exc:  # noqa: BLE001 - report_error re-raises what is not ours
+        return report_error(exc, args)
+
+
+def report_error(exc: BaseException, args) -> int:
+    """Print ``exc`` as the command line does and give its exit status (re-raise
+    what is no error of the user's, or everything under --debug)."""
+    if isinstance(exc, InputError) and not args.debug:
         for diag in exc.diagnostics:
             print(str(diag), file=sys.stderr)
         return 1
-    except CellsupError as exc:
-        if args.debug:
-            raise
+    if isinstance(exc, CellsupError) and not args.debug:
         print(f"cellsup: error: {exc}", file=sys.stderr)
         return 1
-    except KeyboardInterrupt:
+    if isinstance(exc, KeyboardInterrupt):
         print("cellsup: interrupted", file=sys.stderr)
         return 130
-    except BrokenPipeError:
+    if isinstance(exc, BrokenPipeError):
         return 0
+    raise exc
 
 
 if __name__ == "__main__":  # pragma: no cover

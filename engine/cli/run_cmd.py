@@ -56,6 +56,15 @@ def register(sub) -> None:
 
 
 def run(args) -> int:
+    # Supervision runs in a child process watched by this one: a rule set that
+    # crashes CLIPS or hangs a run cannot take the guardian down with it.
+    from engine.cli import report_error
+    from engine.sandbox import guarded
+
+    return guarded(lambda: _run(args), report=lambda exc: report_error(exc, args))
+
+
+def _run(args) -> int:
     from engine.clips_engine import Engine
     from engine.journal import Journal
     from engine.plans import load_plan
