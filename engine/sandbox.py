@@ -80,6 +80,9 @@ def _child(pieces: list[tuple[str, list[str]]], functions: list[str], seconds: f
            report: int, jail: str) -> None:  # pragma: no cover - runs in the forked child
     code = 4
     try:
+        import faulthandler
+
+        faulthandler.disable()  # a crash here is the expected outcome, reported by the parent
         quiet = os.open(os.devnull, os.O_WRONLY)
         os.dup2(quiet, 1)  # CLIPS's own messages (out of memory...) are the engine load's to give
         os.dup2(quiet, 2)

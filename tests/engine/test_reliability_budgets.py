@@ -1,0 +1,148 @@
+"""Rule sets that crash, hang or exhaust CLIPS, though every call they make is allowed.
+
+Three lines of defence, each shown here with real CLIPS:
+
+- static refusals for the known crash and hang paths (``random`` over the
+  whole integer range, literal loop counts near the integer maximum, loops in
+  what CLIPS evaluates while loading);
+- every unchecked load is first tried in a confined child process under time
+  and memory budgets: a load that crashes, hangs or fills the memory there is a
+  ``KB310`` fault naming the file, and nothing is loaded;
+- runs have a firing budget (``BudgetError`` names the rule and its file), and
+  ``cellsup run`` supervises in a child watched by a guardian process that
+  survives a crash or hang of CLIPS and reports it as a fault of the rule file.
+"""
+from __future__ import annotations
+
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+from engine.clips_engine import ClipsError, Engine
+from engine.errors import BudgetError
+from engine.sandbox import LoadBudget, probe_load
+from kb.clpsafe import check_clp
+
+PLAN = Path(__file__).resolve().parents[2] / "examples" / "plans" / "pick-and-place.yaml"
+ROOT = Path(__file__).resolve().parents[2]
+
+
+@pytest.mark.parametrize("text, code", [
+    ("(defrule r => (random -9223372036854775808 9223372036854775807))", "KB401"),
+    ("(defrule r (a ?lo ?hi) => (random ?lo ?hi))", "KB401"),
+    ("(defrule r => (loop-for-count (?i 1 9223372036854775807) (+ 1 1)))", "KB401"),
+    ("(defglobal ?*x* = (while TRUE))", "KB404"),
+    ("(defglobal ?*x* = (loop-for-count 5 (+ 1 1)))", "KB404"),
+])
+def test_known_crash_and_hang_paths_are_refused(text, code):
+    assert [d.code for d in check_clp(text)] == [code]
+
+
+def test_random_over_the_whole_range_does_kill_raw_clips():
+    """The control: this is why the bounds are checked."""
+    code = "import clips; clips.Environment().eval('(random -9223372036854775808 9223372036854775807)')"
+    res = subprocess.run([sys.executable, "-c", code], capture_output=True, timeout=60)
+    assert res.returncode < 0
+
+
+def test_a_small_random_range_still_works():
+    assert check_clp("(defrule r => (random 1 6) (random))") == []
+
+
+# What passes the static check but not the budgets: shown with the engine's own
+# trial of the load in a child process.
+DOUBLING = ['(defglobal ?*a0* = "0123456789012345678901234567890123456789")'] + [
+    f"(defglobal ?*a{i + 1}* = (str-cat ?*a{i}* ?*a{i}*))" for i in range(40)]
+JOIN = ["(deffacts many " + " ".join(f"(n {i})" for i in range(40)) + ")",
+        "(defrule join " + " ".join(f"(n ?x{i})" for i in range(8)) + " => )"]
+
+
+@pytest.mark.parametrize("name, lines, why", [
+    ("doubling", DOUBLING, "memory budget"),
+    ("join", JOIN, "memory budget"),
+])
+def test_a_load_past_its_memory_budget_is_a_fault_of_the_file(name, lines, why, tmp_path):
+    clp = tmp_path / f"{name}.clp"
+    clp.write_text("\n".join(lines) + "\n")
+    assert check_clp(clp.read_text(), str(clp)) == []  # the walker has nothing against it
+    engine = Engine(record=False, load_budget=LoadBudget(seconds=30, memory_mib=256))
+    with pytest.raises(ClipsError) as info:
+        engine.load_rules([clp])
+    [d] = info.value.diagnostics
+    assert (d.path, d.code) == (str(clp), "KB310") and why in d.message, d
+    assert engine.rules() == []  # nothing was loaded
+
+
+@pytest.mark.parametrize("texts, why", [
+    (["(defglobal ?*x* = (while TRUE))"], "time budget"),
+    (["(defglobal ?*x* = (random -9223372036854775808 9223372036854775807))"], "SIGFPE"),
+    (["(deffunction f (?n) (+ 1 (f (+ ?n 1))))", "(defglobal ?*x* = (f 0))"], "segmentation fault"),
+])
+def test_the_trial_survives_what_the_static_check_refuses_anyway(texts, why):
+    """The trial is the backstop: even text the check refuses cannot take the
+    engine's process down there (the child dies, the parent reports)."""
+    d = probe_load([("x.clp", texts)], seconds=2, memory_mib=256)
+    assert d is not None and d.code == "KB310" and why in d.message, d
+
+
+def test_the_trial_child_cannot_touch_the_file_system(tmp_path):
+    made = tmp_path / "made.txt"
+    assert probe_load([("x.clp", [f'(defglobal ?*x* = (system "touch {made}"))',
+                                  f'(defglobal ?*y* = (open "{made}" f "w"))'])]) is None
+    assert not made.exists()
+
+
+def test_a_run_past_its_firing_budget_names_the_rule_and_file(tmp_path):
+    clp = tmp_path / "again.clp"
+    clp.write_text("(deffacts t (tick 0))\n(defrule again ?f <- (tick ?n) => (retract ?f) (assert (tick (+ ?n 1))))\n")
+    for record in (False, True):
+        engine = Engine(record=record, max_firings=500)
+        engine.load_rules([clp])
+        with pytest.raises(BudgetError) as info:
+            engine.run()
+        assert info.value.rule == "again" and info.value.file == str(clp)
+        assert "500 rule firings" in str(info.value)
+        assert engine.run(10) == 10  # a run asked for fewer firings is no fault
+
+
+def _supervise(rules: Path, cwd: Path, *extra: str) -> subprocess.CompletedProcess:
+    env = dict(os.environ, PYTHONDONTWRITEBYTECODE="1")
+    return subprocess.run([sys.executable, "-m", "engine", "run", str(PLAN), "--rules", str(rules),
+                           "--journal", str(cwd / "j.db"), "--nominal-runs", "0", *extra],
+                          capture_output=True, text=True, timeout=240, cwd=cwd, env=env)
+
+
+def test_a_rule_that_crashes_clips_during_supervision_is_a_fault_of_its_file(tmp_path):
+    clp = tmp_path / "boom.clp"
+    clp.write_text("(deffunction deeper (?n) (+ 1 (deeper (+ ?n 1))))\n"
+                   "(defrule boom (plan-node (id ?i)) => (deeper 0))\n")
+    res = _supervise(clp, tmp_path)
+    assert res.returncode == 1, (res.stdout, res.stderr)
+    assert f"{clp}: [KB310]" in res.stderr and "segmentation fault" in res.stderr, res.stderr
+    assert "Traceback" not in res.stderr
+
+
+def test_a_rule_that_never_ends_is_stopped_by_the_guardian(tmp_path):
+    clp = tmp_path / "spin.clp"
+    clp.write_text("(defrule spin (plan-node (id ?i)) => (bind ?n 0) (while TRUE (bind ?n (+ ?n 1))))\n")
+    code = ("import sys, engine.sandbox as s\n"
+            "from engine.cli import main\n"
+            "orig = s.guarded\n"
+            "s.guarded = lambda fn, **k: orig(fn, run_seconds=2, **k)\n"
+            f"sys.exit(main(['run', {str(PLAN)!r}, '--rules', {str(clp)!r}, '--journal', "
+            f"{str(tmp_path / 'j.db')!r}, '--nominal-runs', '0']))\n")
+    res = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=240,
+                         cwd=tmp_path, env=dict(os.environ, PYTHONPATH=str(ROOT)))
+    assert res.returncode == 1, (res.stdout, res.stderr)
+    assert f"{clp}: [KB310]" in res.stderr and "time budget of 2 s" in res.stderr, res.stderr
+
+
+def test_supervision_with_good_rules_is_unchanged_by_the_guardian(tmp_path):
+    clp = tmp_path / "quiet.clp"
+    clp.write_text("(defrule quiet (plan-node (id ?i)) => )\n")
+    res = _supervise(clp, tmp_path)
+    assert res.returncode == 0, res.stderr
+    assert "succeeded" in res.stdout
