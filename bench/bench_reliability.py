@@ -220,6 +220,59 @@ def monitoring_rows(quick: bool) -> list[dict]:
     ]
 
 
+def isolation_rows(quick: bool) -> list[dict]:
+    """What keeping CLIPS from taking the supervisor down costs, side by side.
+
+    The deviation -> recovery latency (``bench_supervisor._latency``: diagnosis
+    and recovery proposal of a provoked failure, records on) with the engine
+    reporting each run to a guardian over a pipe, as under ``cellsup run``,
+    and without, in alternating calls; then a load of the built-in KB with its
+    trial in a confined child process and without.
+    """
+    import os as _os
+    import statistics
+    import threading
+
+    from bench.bench_supervisor import _latency
+    from engine import sandbox
+    from engine.clips_engine import Engine
+    from kb.loader import load_kb
+
+    read, write = _os.pipe()
+    drain = threading.Thread(target=lambda: [None for _ in iter(lambda: _os.read(read, 65536), b"")], daemon=True)
+    drain.start()
+    guarded, bare = [], []
+    try:
+        for _ in range(1 if quick else 2):
+            for on in (False, True):
+                sandbox.WATCH_FD = write if on else None
+                median, _ = _latency(quick, record=True)
+                (guarded if on else bare).append(median["value"])
+    finally:
+        sandbox.WATCH_FD = None
+        _os.close(write)
+    kb = load_kb()
+    trial, plain = [], []
+    for _ in range(3 if quick else 10):
+        for budget, out in ((sandbox.LoadBudget(), trial), (None, plain)):
+            t0 = time.perf_counter()
+            Engine(kb, record=False, load_budget=budget)
+            out.append((time.perf_counter() - t0) * 1000)
+    g, b = statistics.median(guarded), statistics.median(bare)
+    lt, lp = statistics.median(trial), statistics.median(plain)
+    return [
+        {"figure": "deviation -> recovery latency under the guardian (median)", "value": round(g, 3), "unit": "ms",
+         "baseline_name": "same, no guardian", "baseline": round(b, 3), "ratio": round(g / b, 3),
+         "target": "cost <= 5 % of the latency", "ok": g <= b * 1.05,
+         "note": f"records on; alternating calls, medians {guarded} vs {bare} ms; the guardian cost is one "
+                 f"pipe write when a run starts and one when it ends"},
+        {"figure": "loading the built-in KB with its trial in a confined child", "value": round(lt, 1), "unit": "ms",
+         "baseline_name": "same load, no trial", "baseline": round(lp, 1), "ratio": round(lt / lp, 2),
+         "target": "a load, not the latency path: reported", "ok": True,
+         "note": "fork, load and reset in the child under time and memory budgets, then the load itself"},
+    ]
+
+
 # one run is minutes long (kills, fuzzing, 1,000 primitives): the runner repeats it once
 REPEAT = 1
 
@@ -235,6 +288,7 @@ def run(quick: bool = False) -> list[dict]:
         rows += train_kill_rows(20)
         rows += journal_kill_rows(20)
     rows += load_rows(18 if quick else 1000)
+    rows += isolation_rows(quick)
     return rows
 
 

@@ -611,10 +611,12 @@ class Engine:
         # the file's): should CLIPS refuse a construct, its error recovery, which
         # scans on for the next construct keyword, finds nothing more to read.
         with tempfile.TemporaryDirectory(prefix="cellsup-load-") as tmp:
-            copy = Path(tmp) / "copy.clp"
+            number = 0
             for path, text in texts:
                 pieces = [text] if trust else _construct_pieces(text)
                 for piece in pieces:
+                    number += 1  # a new file each time: truncating one is slow on some file systems
+                    copy = Path(tmp) / f"{number}.clp"
                     copy.write_text(piece, encoding="utf-8")
                     cap.errors.clear()
                     try:
