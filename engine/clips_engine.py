@@ -214,6 +214,19 @@ def format_value(value: Any) -> str:
 # Reading CLIPS messages and the watch trace
 
 
+_CONTROL = re.compile(r"[\x00-\x08\x0b-\x1f\x7f-\x9f]")
+
+
+def escape_controls(text: str) -> str:
+    """``text`` with its control characters (but line feeds and tabs) written as
+    ``\\xNN`` escapes, so that rule output cannot drive the terminal.
+
+    >>> escape_controls("red\x1b[2Jalert\n")
+    'red\\x1b[2Jalert\n'
+    """
+    return _CONTROL.sub(lambda m: f"\\x{ord(m.group()):02x}", text)
+
+
 def clips_diagnostics(text: str, default_path: str = "<clips>") -> list[Diagnostic]:
     """Turn CLIPS error output into diagnostics ``path:line: [KB3xx] message``.
 
@@ -284,7 +297,8 @@ class _Capture(clips.Router):
             if not self.quiet:
                 # stderr text becomes an exception or a diagnostic; log it quietly.
                 level = {"stdout": logging.INFO, "stdwrn": logging.WARNING}.get(name, logging.DEBUG)
-                clips_log.log(level, "%s", line)
+                if clips_log.isEnabledFor(level):
+                    clips_log.log(level, "%s", escape_controls(line))
 
     def take(self) -> str:
         text = "\n".join(self.lines)
@@ -355,6 +369,38 @@ def _fact_dict_ptr(env_ptr, ptr, cache: dict, value=None) -> dict:
     return d
 
 
+class _Input(clips.Router):
+    """The terminal's input (``stdin``) for ``read``/``readline`` in rules: the
+    engine's :attr:`Engine.input` stream, at end of input when there is none,
+    so that a rule never blocks on the process's own stdin."""
+
+    def __init__(self, box: list):
+        super().__init__("cellsup-input", 20)
+        self.box = box            # [stream or None], shared with the engine across reloads
+        self.back: list[int] = []
+
+    def query(self, name: str) -> bool:
+        return name == "stdin"
+
+    def read(self, name: str) -> int:
+        if self.back:
+            return self.back.pop()
+        stream = self.box[0]
+        if stream is None:
+            return -1
+        ch = stream.read(1)
+        if not ch:
+            return -1
+        data = ch.encode() if isinstance(ch, str) else ch
+        if len(data) > 1:  # a multi-byte character: CLIPS reads bytes
+            self.back.extend(reversed(data[1:]))
+        return data[0]
+
+    def unread(self, name: str, char: int) -> int:
+        self.back.append(char)
+        return 1
+
+
 class _ErrorCapture(clips.Router):
     """Receives stderr from clipspy's error router and hands it to :class:`_Capture`."""
 
@@ -405,6 +451,7 @@ class Engine:
         self._recorder: _trace.Recorder | None = None
         self._may_halt = False     # a loaded construct can call (halt)
         self._capture: _Capture
+        self._input: list = [None]
         self._env = self._fresh_env()
         self._install(self._env)
         if kb is not None:
@@ -417,7 +464,18 @@ class Engine:
         cap = _Capture()
         env.add_router(cap)
         env.add_router(_ErrorCapture(cap))
+        env.add_router(_Input(self._input))
         return env
+
+    @property
+    def input(self):
+        """The text stream ``read``/``readline`` of the rules read the terminal
+        from (None, the default: end of input at once)."""
+        return self._input[0]
+
+    @input.setter
+    def input(self, stream) -> None:
+        self._input[0] = stream
 
     def _install(self, env: clips.Environment) -> None:
         """Make ``env`` the engine's environment (router, recorder, caches)."""

@@ -29,16 +29,28 @@ Decisions (documented because they are policy, not syntax):
   and ``new`` are refused whatever their argument: a string built with
   ``str-cat`` can name anything. ``sort`` is allowed only when its first
   argument is a literal name of an allowed function (it calls that function).
-- Files, processes and the terminal: ``system``, ``open``, ``close``,
-  ``with-open-file``, ``remove``, ``rename``, ``chdir``, ``read``/``readline``/
-  ``read-number``/``get-char`` (they would block the supervisor on stdin),
-  ``fetch``/``toss``/``print-region``, ``load*``/``batch*``/``bload``/``bsave``,
-  ``save*``/``load-facts``/``load-instances``, ``dribble-on``/``dribble-off``,
-  ``constructs-to-c`` are refused.
-- The engine's settings and life cycle belong to the engine: ``exit``,
-  ``clear``, ``reset``, ``run``, ``undef*``, ``watch``/``unwatch``, ``set-*``
-  (strategy, salience evaluation, fact duplication, ...), breakpoints and
-  profiling are refused.
+- Files and processes: ``system``, ``open``, ``close``, ``with-open-file``,
+  ``remove``, ``rename``, ``chdir``, ``fetch``/``toss``/``print-region``,
+  ``load*``/``batch*``/``bload``/``bsave``, ``save*``/``load-facts``/
+  ``load-instances``, ``dribble-on``/``dribble-off``, ``constructs-to-c`` are
+  refused. ``read``, ``readline``, ``read-number`` and ``get-char`` may read
+  the terminal only (no argument, ``t`` or ``stdin``): with ``open`` refused
+  there is no file to read from. (Under ``cellsup run`` a rule that waits on
+  the terminal is a run that does not end: its time budget stops it.)
+- The engine's life cycle and what the supervisor relies on belong to the
+  engine: ``exit``, ``clear``, ``reset``, ``run``, ``undef*``,
+  ``watch``/``unwatch`` (the firing records use the trace), breakpoints,
+  profiling and ``set-locale`` (the whole process's) are refused. Settings
+  that change only this engine's behaviour (``set-strategy``,
+  ``set-fact-duplication``, ``set-salience-evaluation``, ...) are allowed.
+- ``random`` takes literal bounds less than 2**62 apart (a wider range kills
+  the process with SIGFPE); a literal ``loop-for-count`` runs at most
+  :data:`MAX_LITERAL_LOOP` times; what CLIPS evaluates while loading may not
+  loop.
+- Construct keywords opening a list inside another construct (``KB405``) and
+  constructs CLIPS's grammar refuses (``KB406``) never reach CLIPS: its load
+  recovers from a parse error by reading on for the next construct keyword,
+  even inside the broken construct (see :mod:`kb.clpgrammar`).
 - ``printout``, ``print``, ``println`` and ``format`` are allowed to any
   logical name: since ``open`` and ``dribble-on`` are refused, no logical name
   can lead to a file, and the engine captures ``t``/``stdout`` through its
@@ -78,7 +90,8 @@ to a refused function (the message says why); ``KB402`` a call to a function
 that is neither safe, registered nor defined in the KB; ``KB403`` a construct
 that defines a function under a refused name; ``KB404`` a call, in what CLIPS
 evaluates while loading, to a function that changes facts or instances, sends
-a message or is defined in the KB.
+a message or is defined in the KB, or loops; ``KB405`` a construct keyword
+opening a nested list; ``KB406`` a construct CLIPS's grammar refuses.
 
 >>> for d in check_clp('(defrule r (x) => (system "rm -rf /"))', "r.clp"): print(d)
 r.clp:1: [KB401] unsafe call to 'system' (runs a shell command) in rule 'r' action
@@ -165,7 +178,16 @@ slot-types slot-writablep get put dynamic-get dynamic-put
 call-next-handler call-next-method call-specific-method override-next-handler
 override-next-method next-handlerp next-methodp preview-generic preview-send
 sort
+read readline read-number get-char
+set-strategy set-salience-evaluation set-fact-duplication set-dynamic-constraint-checking
+set-sequence-operator-recognition set-reset-globals set-class-defaults-mode set-beta-memory-resizing
+set-current-module conserve-mem release-mem
 """
+
+#: Functions that read a router: allowed on the terminal only (no argument, or
+#: ``t``/``stdin``); ``open`` is refused, so no other name leads to a file.
+TERMINAL_READERS = frozenset({"read", "readline", "read-number", "get-char"})
+TERMINAL_NAMES = frozenset({"t", "stdin"})
 
 #: Side-effect-free CLIPS functions (plus the fact/instance functions rules
 #: need); a call to anything else must be registered or defined in the KB.
@@ -176,8 +198,6 @@ REFUSED_FUNCTIONS: dict[str, str] = {
     "system": "runs a shell command",
     "open": "opens a file", "close": "closes a file router", "with-open-file": "opens a file",
     "remove": "deletes a file", "rename": "renames a file", "chdir": "changes the working directory",
-    "read": "reads the terminal or a file", "readline": "reads the terminal or a file",
-    "read-number": "reads the terminal or a file", "get-char": "reads the terminal or a file",
     "unget-char": "works on an input router", "put-char": "writes to a router",
     "flush": "works on a file router", "rewind": "works on a file router", "seek": "works on a file router",
     "tell": "works on a file router",
@@ -198,14 +218,7 @@ REFUSED_FUNCTIONS: dict[str, str] = {
     "constructs-to-c": "writes C files",
     "exit": "ends the process", "clear": "clears the engine", "reset": "resets the engine",
     "run": "runs the engine from inside itself",
-    "set-strategy": "changes an engine setting", "set-salience-evaluation": "changes an engine setting",
-    "set-fact-duplication": "changes an engine setting",
-    "set-dynamic-constraint-checking": "changes an engine setting",
-    "set-sequence-operator-recognition": "changes an engine setting",
-    "set-reset-globals": "changes an engine setting", "set-class-defaults-mode": "changes an engine setting",
-    "set-beta-memory-resizing": "changes an engine setting", "set-current-module": "changes an engine setting",
     "set-locale": "changes an engine setting", "set-profile-percent-threshold": "changes an engine setting",
-    "conserve-mem": "changes an engine setting", "release-mem": "changes an engine setting",
     "watch": "changes the engine's trace", "unwatch": "changes the engine's trace",
     "set-break": "sets a breakpoint", "remove-break": "removes a breakpoint",
     "profile": "changes profiling", "profile-reset": "changes profiling",
@@ -666,6 +679,14 @@ class _Walker:
             self.fact_string(first, args, ctx)
         elif name == "format":
             self.format(first, args, ctx)
+        elif name in TERMINAL_READERS:
+            for item in args:
+                self.expr(item, ctx)
+            if args and not (isinstance(args[0], Atom) and args[0].is_symbol and args[0].text in TERMINAL_NAMES):
+                self.diags.append(Diagnostic(
+                    self.path, first.line, "KB401",
+                    f"unsafe call to '{name}' in {ctx}: it may read the terminal only (no argument, "
+                    f"'t' or 'stdin'), not another router"))
         elif name == "random":
             self.random(first, args, ctx)
         elif name == "loop-for-count":

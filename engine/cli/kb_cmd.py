@@ -19,6 +19,7 @@ import sys
 import time
 from pathlib import Path
 
+from engine.clips_engine import escape_controls
 from engine.errors import ClipsError
 from kb.errors import Diagnostic, KBError
 
@@ -473,12 +474,16 @@ class Shell:
         self.trust = trust
         self.out = out
         self.done = False
+        self.errors = 0  # inputs refused or failed
 
-    def execute(self, text: str) -> None:
+    def execute(self, text: str, line: int = 1) -> None:
+        """Run one form typed at the shell; ``line``: the input line it starts on
+        (diagnostics name it). A refusal or an error counts in :attr:`errors`."""
         from engine.errors import CallbackError, ClipsError, EngineError
 
         import clips
 
+        line += text[:len(text) - len(text.lstrip())].count("\n")
         stripped = text.strip()
         if not stripped:
             return
@@ -490,7 +495,9 @@ class Shell:
             diags = self.engine.check_text(stripped, "<shell>")
             if diags:
                 for d in diags:
-                    self.out.write(f"{d}\n")
+                    at = d.line + line - 1 if d.line is not None else line
+                    self.out.write(f"{Diagnostic(d.path, at, d.code, escape_controls(d.message))}\n")
+                self.errors += 1
                 return
         head = re.match(r"\(\s*([^\s()]+)", stripped)
         name = head.group(1) if head else ""
@@ -512,22 +519,34 @@ class Shell:
             value = self.engine.eval(stripped, raw=True)
             self._flush()
             if value is not None and not (isinstance(value, str) and str(value) == "" and name in ("facts", "agenda")):
-                self.out.write(_clips_repr(value) + "\n")
+                self.out.write(escape_controls(_clips_repr(value)) + "\n")
         except (ClipsError, CallbackError, EngineError) as exc:
             self._flush()
-            self.out.write(f"{exc}\n")
+            self.errors += 1
+            if isinstance(exc, ClipsError):
+                for d in exc.diagnostics:
+                    at = d.line + line - 1 if d.line is not None and d.path == "<build>" else (d.line or line)
+                    path = "<shell>" if d.path == "<build>" else d.path
+                    self.out.write(f"{Diagnostic(path, at, d.code, escape_controls(d.message))}\n")
+            else:
+                self.out.write(f"<shell>:{line}: {escape_controls(str(exc))}\n")
         except clips.CLIPSError as exc:
+            self.errors += 1
             text_out = self.engine.take_output()
-            self.out.write(text_out if text_out.strip() else f"[ERROR] {exc}\n")
+            self.out.write(escape_controls(text_out) if text_out.strip()
+                           else f"<shell>:{line}: [ERROR] {escape_controls(str(exc))}\n")
 
     def _flush(self) -> None:
-        text = self.engine.take_output()
+        text = escape_controls(self.engine.take_output())
         if text:
             self.out.write(text if text.endswith("\n") else text + "\n")
 
     def loop(self, stream) -> None:
         interactive = stream.isatty()
+        self.engine.input = stream  # a rule's (read) takes the next input line
         buf = ""
+        start = 1   # the input line buf starts on
+        lines = 0   # input lines read so far
         while not self.done:
             if interactive:
                 self.out.write("CLIPS> " if not buf else "  ... ")
@@ -535,21 +554,25 @@ class Shell:
             line = stream.readline()
             if not line:
                 if buf.strip():
-                    self.execute(buf)
+                    self.execute(buf, start)
                 break
+            lines += 1
+            if not buf:
+                start = lines
             buf += line
             if _balanced(buf) > 0:
                 continue
             # One line may hold several top-level forms.
-            for form in _split_forms(buf):
-                self.execute(form)
+            for at, form in _split_forms(buf, with_offsets=True):
+                self.execute(form, start + buf.count("\n", 0, at))
                 if self.done:
                     break
             buf = ""
             self.out.flush()
 
 
-def _split_forms(text: str) -> list[str]:
+def _split_forms(text: str, *, with_offsets: bool = False) -> list:
+    """The top-level forms of ``text`` (with their start offsets: ``(offset, form)``)."""
     forms, depth, start, i, n = [], 0, None, 0, len(text)
     while i < n:
         c = text[i]
@@ -563,17 +586,17 @@ def _split_forms(text: str) -> list[str]:
         elif c == ")":
             depth -= 1
             if depth == 0 and start is not None:
-                forms.append(text[start:i + 1])
+                forms.append((start, text[start:i + 1]))
                 start = None
         elif depth == 0 and not c.isspace():
             j = i
             while j < n and not text[j].isspace() and text[j] not in "()":
                 j += 1
-            forms.append(text[i:j])  # a bare symbol or ?*global*
+            forms.append((i, text[i:j]))  # a bare symbol or ?*global*
             i = j
             continue
         i += 1
-    return forms
+    return forms if with_offsets else [f for _, f in forms]
 
 
 def _clips_repr(value) -> str:
@@ -595,5 +618,7 @@ def cmd_shell(args) -> int:
     if interactive:
         print(f"cellsup kb shell: {what} loaded ({len(engine.rules())} rules, "
               f"{len(engine.facts())} facts). (exit) or end of input to leave.")
-    Shell(engine, trust=args.trust).loop(sys.stdin)
-    return 0
+    shell = Shell(engine, trust=args.trust)
+    shell.loop(sys.stdin)
+    # piped input (a script) with a refused or failed form fails as a whole
+    return 1 if shell.errors and not interactive else 0

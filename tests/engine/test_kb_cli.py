@@ -187,17 +187,35 @@ def test_kb_shell_runs_clips_commands(tmp_path):
         "(printout t \"not reached\" crlf)",
     ]) + "\n"
     r = cellsup("kb", "shell", stdin=script)
-    assert r.returncode == 0, r.stderr
+    # piped input with a refused form fails as a whole, once everything ran
+    assert r.returncode == 1, r.stderr
     out = r.stdout
     assert "my-alarm" in out                                   # (agenda) lists the activation
     assert "feeder empty!" in out and "rules fired" in out
-    assert "[KB401]" in out and "'system'" in out
+    assert "<shell>:9: [KB401]" in out and "'system'" in out   # on its true input line
     assert not victim.exists()
     assert "\n3\n" in out
     from kb.loader import load_kb
 
     assert f"\n{len(load_kb().taxonomy.nodes)}\n" in out     # (reset) keeps the KB facts
     assert "not reached" not in out
+
+
+def test_kb_shell_reports_errors_on_their_input_line_and_escapes_control_characters():
+    script = ('(printout t "a\x1b[2Jb" crlf)\n\n(deffacts d\n  (x))\n(defrule r\n  (x)\n  =>\n'
+              '  (open "f" f))\n(no-such-function 1)\n')
+    r = cellsup("kb", "shell", stdin=script)
+    assert r.returncode == 1
+    assert "a\\x1b[2Jb" in r.stdout and "\x1b" not in r.stdout
+    assert "<shell>:8: [KB401]" in r.stdout and "'open'" in r.stdout, r.stdout
+    assert "<shell>:9: [KB402]" in r.stdout, r.stdout
+
+
+def test_kb_shell_feeds_its_input_to_read_in_rules():
+    script = "(reset)\n(run)\nmeat\nno\n"
+    r = cellsup("kb", "shell", ROOT / "tests/kb/clp_interactive/meal-advisor.clp", stdin=script)
+    assert r.returncode == 0, r.stderr
+    assert re.search(r"red\s+80%", r.stdout), r.stdout
 
 
 def test_kb_shell_on_a_classic_program():
