@@ -236,8 +236,8 @@ def _c_class(node):
             if len(part.items) < 2 or not all(_symbol(c) for c in part.items[1:]):
                 yield part.line, f"{who}: 'is-a' takes class names"
         elif head == "role":
-            if len(part.items) != 2 or part.items[1].text not in ("concrete", "abstract") \
-                    or not _is_atom(part.items[1]):
+            if len(part.items) != 2 or not _is_atom(part.items[1]) \
+                    or part.items[1].text not in ("concrete", "abstract"):
                 yield part.line, f"{who}: 'role' takes concrete or abstract"
         elif head == "pattern-match":
             if len(part.items) != 2 or not _is_atom(part.items[1]) \

@@ -247,6 +247,10 @@ LOAD_TIME_REFUSED: dict[str, str] = {
                      "slot-replace$", "slot-delete$", "slot-direct-insert$", "slot-direct-replace$",
                      "slot-direct-delete$", "init-slots"), "changes instances or sends a message"),
     **dict.fromkeys(("while", "loop-for-count"), "loops, and a load must end"),
+    # The engine first tries each load in a child process under budgets: what a
+    # load evaluates must come out the same there and then in the engine.
+    **dict.fromkeys(("random", "seed", "time", "local-time", "gm-time", "timer", "mem-used", "mem-requests"),
+                    "differs from one load to the next"),
 }
 
 #: Every function of CLIPS 6.4.2 as clipspy 1.0.6 lists them (``get-function-list``),
@@ -621,8 +625,10 @@ class _Walker:
                 f"unsafe call to '{name}' in {ctx}: not a safe CLIPS function, a registered "
                 f"function or a deffunction of the KB"))
             return False
-        if self.load_time and (name in LOAD_TIME_REFUSED or (name in self.functions and name not in self.allowed)):
-            what = "a function of the KB" if name not in LOAD_TIME_REFUSED else LOAD_TIME_REFUSED[name]
+        if self.load_time and (name in LOAD_TIME_REFUSED or name in self.functions or name in self.allowed
+                               or atom.text in self.allowed):
+            what = "a function of the KB" if name in self.functions else (
+                LOAD_TIME_REFUSED.get(name) or "a function of the engine")
             self.diags.append(Diagnostic(
                 self.path, atom.line, "KB404",
                 f"unsafe call to '{name}' ({what}) in {ctx}: CLIPS evaluates this while it loads the "

@@ -331,8 +331,12 @@ def test_what_clips_evaluates_while_loading_may_not_assert_or_call_the_kb():
     assert _found("(deffunction f () 1)\n(defglobal ?*x* = (f))") == [(2, "KB404", "f")]
     assert _found("(defrule r (declare (salience (make-instance a of USER))) => )") == \
         [(1, "KB404", "make-instance")]
-    # values, arithmetic and registered functions are fine; so is a default-dynamic (run at assert)
-    assert check_clp("(defglobal ?*x* = (+ 1 (cellsup-now)) ?*y* = (create$ a b))\n"
+    # values and arithmetic are fine; so is a default-dynamic (run at assert). The engine's
+    # registered functions, the clock and random numbers are not: the engine first tries each
+    # load in a child process, where they would not give what they give in the engine.
+    for call in ("(cellsup-now)", "(random 1 6)", "(time)"):
+        assert [c for _, c, _ in _found(f"(defglobal ?*t* = (+ 1 {call}))", allowed={"cellsup-now"})] == ["KB404"]
+    assert check_clp("(defglobal ?*x* = (+ 1 2) ?*y* = (create$ a b))\n"
                      "(deffunction f () 1)\n(deftemplate t (slot a (default-dynamic (f))))", "g.clp",
                      allowed={"cellsup-now"}) == []
 
