@@ -1150,3 +1150,73 @@ def top_level_forms(text: str) -> list[tuple[int, int, int, str | None]]:
         if kind == "str":
             line += len(_NEWLINES.findall(m.group()))
     return out
+
+
+# What each allowed function is, for the table of decisions in docs/usage-kb.md.
+_SAFE_GROUPS = [
+    ("arithmetic and mathematics", "+ - * / ** div abs float integer max min mod round sqrt exp log log10 pi "
+     "sin cos tan sec csc cot asin acos atan atan2 asec acsc acot sinh cosh tanh sech csch coth asinh acosh "
+     "atanh asech acsch acoth deg-grad deg-rad grad-deg rad-deg"),
+    ("comparison, logic and type predicates", "= <> != > >= < <= eq neq and or not numberp floatp integerp "
+     "lexemep stringp symbolp evenp oddp multifieldp pointerp external-addressp fact-addressp "
+     "instance-addressp instance-namep instancep type"),
+    ("control flow (loops are bounded by the run's firing and time budgets)", "bind if while loop-for-count "
+     "progn progn$ foreach switch return break halt try void"),
+    ("multifield values", "create$ nth$ member$ subsetp delete$ delete-member$ replace$ replace-member$ "
+     "insert$ explode$ implode$ subseq$ first$ rest$ length$ union$ intersection$ difference$"),
+    ("strings and symbols", "str-cat sym-cat sub-string str-index str-length str-byte-length str-compare "
+     "str-replace upcase lowcase string-to-field symbol-to-instance-name instance-name-to-symbol gensym "
+     "gensym* setgen"),
+    ("output: goes to the engine's capture (no logical name leads to a file while open is refused); "
+     "format's control string is checked", "format print println printout"),
+    ("terminal input only: no argument, t or stdin (the engine feeds them its input, else end of input)",
+     "read readline read-number get-char"),
+    ("values of the clock and random numbers (random's bounds are checked; not while loading)",
+     "random seed time local-time gm-time timer"),
+    ("error state of the running rules", "get-error set-error clear-error"),
+    ("the rules' own facts", "assert assert-string str-assert retract modify duplicate fact-index "
+     "fact-index-to-fact fact-relation fact-slot-names fact-slot-value fact-existp get-fact-list ppfact "
+     "facts any-factp find-fact find-all-facts do-for-fact do-for-all-facts delayed-do-for-all-facts"),
+    ("agenda and focus of this engine", "agenda matches dependencies dependents focus pop-focus "
+     "clear-focus-stack get-focus get-focus-stack list-focus-stack refresh refresh-agenda"),
+    ("settings that change only this engine's behaviour", "set-strategy set-salience-evaluation "
+     "set-fact-duplication set-dynamic-constraint-checking set-sequence-operator-recognition "
+     "set-reset-globals set-class-defaults-mode set-beta-memory-resizing set-current-module conserve-mem "
+     "release-mem"),
+    ("reading the engine's settings, memory and constructs (printing included)", None),
+    ("objects: instances, classes and messages of this engine", "make-instance active-make-instance "
+     "initialize-instance active-initialize-instance init-slots unmake-instance delete-instance send "
+     "instance-address instance-name instance-existp instances ppinstance modify-instance "
+     "active-modify-instance message-modify-instance active-message-modify-instance duplicate-instance "
+     "active-duplicate-instance message-duplicate-instance active-message-duplicate-instance any-instancep "
+     "find-instance find-all-instances do-for-instance do-for-all-instances delayed-do-for-all-instances "
+     "object-pattern-match-delay slot-delete$ slot-direct-delete$ slot-direct-insert$ slot-direct-replace$ "
+     "slot-insert$ slot-replace$ get put dynamic-get dynamic-put call-next-handler call-next-method "
+     "call-specific-method override-next-handler override-next-method next-handlerp next-methodp "
+     "preview-generic preview-send"),
+    ("sort: its first argument must name an allowed function literally", "sort"),
+]
+
+
+def function_table() -> list[tuple[str, str, list[str]]]:
+    """``(decision, why, functions)`` rows covering every function of
+    :data:`CLIPS_FUNCTIONS`: the table of docs/usage-kb.md."""
+    rows: list[tuple[str, str, list[str]]] = []
+    placed: set[str] = set()
+    rest_at = None
+    for why, names in _SAFE_GROUPS:
+        if names is None:
+            rest_at = len(rows)
+            rows.append(("allowed", why, []))
+            continue
+        group = names.split()
+        assert set(group) <= SAFE_FUNCTIONS, set(group) - SAFE_FUNCTIONS
+        rows.append(("allowed", why, group))
+        placed |= set(group)
+    if rest_at is not None:
+        rows[rest_at] = ("allowed", rows[rest_at][1], sorted(SAFE_FUNCTIONS - placed))
+    by_reason: dict[str, list[str]] = {}
+    for name, why in REFUSED_FUNCTIONS.items():
+        by_reason.setdefault(why, []).append(name)
+    rows += [("refused", why, names) for why, names in by_reason.items()]
+    return rows
