@@ -264,3 +264,12 @@ def test_explain_event_reads_the_journal(tmp_path):
     assert json.loads(r.stdout)["event"]["id"] == ev
     assert cellsup("explain", "--event", ev, "--journal", path).returncode == 0
     assert_input_error(cellsup("explain", "--event", 1, "--journal", tmp_path / "none.db"), "[JN100]")
+
+
+def test_kb_check_of_one_file_counts_that_files_rules_only(tmp_path):
+    """A learned-rule file loads after the built-in rules; the count is its own."""
+    clp = tmp_path / "learned-x.clp"
+    clp.write_text("(defrule lx-1 (feature (episode ?e)) => )\n(defrule lx-2 (deviation (episode ?e)) => )\n")
+    r = cellsup("kb", "check", clp)
+    assert r.returncode == 0, r.stderr
+    assert ", 2 rules loaded in CLIPS" in r.stdout, r.stdout

@@ -372,3 +372,33 @@ def test_what_engineers_write_passes(text):
 ])
 def test_a_template_clips_may_not_hold_is_no_template(text):
     assert _found(text) == [(3, "KB401", "remove")]
+
+
+def test_docs_decide_every_clips_function_once_as_the_check_does():
+    """docs/usage-kb.md's table: each function of CLIPS's own list in exactly one
+    row, allowed exactly when the check allows it."""
+    docs = (HERE.parents[1] / "docs" / "usage-kb.md").read_text()
+    rows: dict[str, list[str]] = {}
+    for line in docs.splitlines():
+        m = re.match(r"\| (allowed|refused) \| .*? \| (.*) \|$", line)
+        if m:
+            for name in re.findall(r"`([^`]+)`", m.group(2)):
+                rows.setdefault(name, []).append(m.group(1))
+    env = clips.Environment()
+    names = {str(f) for f in env.eval("(get-function-list)") if not str(f).startswith("(")}
+    for name in names:
+        assert len(rows.get(name, [])) == 1, f"{name}: {rows.get(name)}"
+        assert (rows[name][0] == "allowed") == (name in SAFE_FUNCTIONS), name
+
+
+def test_terminal_reads_and_engine_settings_are_allowed_other_routers_are_not():
+    assert check_clp("(deffunction ask () (read) (read t) (readline stdin) (get-char) (read-number))\n"
+                     "(defrule r => (set-fact-duplication TRUE) (set-strategy breadth))") == []
+    assert [d.code for d in check_clp('(defrule r => (readline data))')] == ["KB401"]
+    assert [d.code for d in check_clp('(defrule r => (set-locale "C"))')] == ["KB401"]
+    assert [d.code for d in check_clp('(defrule r => (watch facts))')] == ["KB401"]
+
+
+def test_a_classic_question_and_answer_program_passes_unchanged():
+    path = HERE / "clp_interactive" / "meal-advisor.clp"
+    assert check_clp(path.read_text(), str(path)) == []
