@@ -198,28 +198,41 @@ WATCH_FD: int | None = None
 
 
 def note(message: str) -> None:
-    """Tell the guardian ``message`` (one line), if there is one. Costs one write."""
+    """Tell the guardian ``message`` (one line), if there is one."""
     if WATCH_FD is not None:
-        try:
-            os.write(WATCH_FD, message.encode() + b"\n")
-        except OSError:
-            pass
+        _say(message.encode() + b"\n")
 
 
 def run_started() -> None:
+    """A run of the rules starts (the guardian times it). Costs one write."""
     if WATCH_FD is not None:
-        try:
-            os.write(WATCH_FD, b"R\n")
-        except OSError:
-            pass
+        _say(b"R\n")
 
 
 def run_ended() -> None:
     if WATCH_FD is not None:
-        try:
-            os.write(WATCH_FD, b"E\n")
-        except OSError:
-            pass
+        _say(b"E\n")
+
+
+def _say(data: bytes) -> None:
+    try:
+        os.write(WATCH_FD, data)
+    except OSError:
+        pass
+
+
+def _die_with(parent: int) -> None:  # pragma: no cover - runs in the forked child
+    """Have the kernel kill this process when ``parent`` ends (Linux): a guardian
+    killed outright must not leave its supervising child behind."""
+    try:
+        import ctypes
+
+        libc = ctypes.CDLL(None, use_errno=True)
+        libc.prctl(1, int(signal.SIGKILL), 0, 0, 0)  # PR_SET_PDEATHSIG
+    except (OSError, AttributeError):
+        pass
+    if os.getppid() != parent:  # it ended before the request took effect
+        os._exit(1)
 
 
 def guarded(fn, *, run_seconds: float = 30.0, report=None) -> int:
@@ -242,10 +255,12 @@ def guarded(fn, *, run_seconds: float = 30.0, report=None) -> int:
     sys.stdout.flush()
     sys.stderr.flush()
     read, write = os.pipe()
+    guardian = os.getpid()
     pid = os.fork()
     if pid == 0:  # pragma: no cover - the child
         global WATCH_FD
         os.close(read)
+        _die_with(guardian)
         WATCH_FD = write
         code = 1
         try:
@@ -276,8 +291,7 @@ def guarded(fn, *, run_seconds: float = 30.0, report=None) -> int:
             try:
                 ready, _, _ = select.select([read], [], [], wait)
             except KeyboardInterrupt:
-                os.kill(pid, signal.SIGINT)
-                continue
+                continue  # Ctrl-C reached the child too (one process group): it ends its run
             if not ready:
                 timed_out = True
                 os.kill(pid, signal.SIGKILL)

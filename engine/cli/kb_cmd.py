@@ -19,7 +19,6 @@ import sys
 import time
 from pathlib import Path
 
-from engine.clips_engine import escape_controls
 from engine.errors import ClipsError
 from kb.errors import Diagnostic, KBError
 
@@ -429,6 +428,14 @@ SHELL_COMMANDS = (
 _DIRECT_RE = re.compile(r"\(\s*(?:" + "|".join(re.escape(c) for c in SHELL_COMMANDS)
                         + r")(?:\s+[^\s()\"]+)*\s*\)")
 _GLOBAL_RE = re.compile(r"\?\*[^\s()\"]+\*")
+
+
+def escape_controls(text: str) -> str:
+    """See :func:`engine.clips_engine.escape_controls` (imported when first needed:
+    the CLI starts without loading CLIPS)."""
+    from engine.clips_engine import escape_controls as escape
+
+    return escape(text)
 
 
 def _skip_literal(text: str, i: int) -> int | None:
