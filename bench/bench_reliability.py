@@ -229,28 +229,36 @@ def isolation_rows(quick: bool) -> list[dict]:
     and without, in alternating calls; then a load of the built-in KB with its
     trial in a confined child process and without.
     """
-    import os as _os
     import statistics
-    import threading
+    import subprocess
 
     from bench.bench_supervisor import _latency
     from engine import sandbox
     from engine.clips_engine import Engine
     from kb.loader import load_kb
 
-    read, write = _os.pipe()
-    drain = threading.Thread(target=lambda: [None for _ in iter(lambda: _os.read(read, 65536), b"")], daemon=True)
-    drain.start()
+    # the guardian is another process reading the pipe (a thread here would
+    # contend for the GIL, which the real guardian does not)
+    reader = subprocess.Popen(["cat"], stdin=subprocess.PIPE, stdout=subprocess.DEVNULL)
     guarded, bare = [], []
     try:
-        for _ in range(1 if quick else 2):
+        for _ in range(1 if quick else 3):
             for on in (False, True):
-                sandbox.WATCH_FD = write if on else None
+                sandbox.WATCH_FD = reader.stdin.fileno() if on else None
                 median, _ = _latency(quick, record=True)
-                (guarded if on else bare).append(median["value"])
+                (guarded if on else bare).append(round(median["value"], 3))
+        # the guardian's part of one run alone, many times: the two notes
+        sandbox.WATCH_FD = reader.stdin.fileno()
+        n = 2_000 if quick else 20_000
+        t0 = time.perf_counter()
+        for _ in range(n):
+            sandbox.run_started()
+            sandbox.run_ended()
+        notes_us = (time.perf_counter() - t0) / n * 1e6
     finally:
         sandbox.WATCH_FD = None
-        _os.close(write)
+        reader.stdin.close()
+        reader.wait()
     kb = load_kb()
     trial, plain = [], []
     for _ in range(3 if quick else 10):
@@ -266,6 +274,10 @@ def isolation_rows(quick: bool) -> list[dict]:
          "target": "cost <= 5 % of the latency", "ok": g <= b * 1.05,
          "note": f"records on; alternating calls, medians {guarded} vs {bare} ms; the guardian cost is one "
                  f"pipe write when a run starts and one when it ends"},
+        {"figure": "the guardian's notes for one run of the rules", "value": round(notes_us, 2), "unit": "us",
+         "baseline_name": "deviation -> recovery latency, no guardian (median)", "baseline": round(b * 1000, 1),
+         "ratio": round(notes_us / (b * 1000), 5), "target": "<= 1 % of the latency per run", "ok": notes_us <= b * 10,
+         "note": "run_started() and run_ended(): one pipe write each, read by another process"},
         {"figure": "loading the built-in KB with its trial in a confined child", "value": round(lt, 1), "unit": "ms",
          "baseline_name": "same load, no trial", "baseline": round(lp, 1), "ratio": round(lt / lp, 2),
          "target": "a load, not the latency path: reported", "ok": True,

@@ -42,7 +42,7 @@ _TYPES = frozenset("SYMBOL STRING LEXEME INTEGER FLOAT NUMBER INSTANCE-NAME INST
                    "EXTERNAL-ADDRESS FACT-ADDRESS".split())
 _CONSTRAINT_FACETS = frozenset({
     "type", "allowed-symbols", "allowed-strings", "allowed-lexemes", "allowed-integers",
-    "allowed-floats", "allowed-numbers", "allowed-instance-names", "allowed-values", "range",
+    "allowed-floats", "allowed-numbers", "allowed-instance-names", "allowed-values", "allowed-classes", "range",
     "cardinality",
 })
 _TEMPLATE_FACETS = _CONSTRAINT_FACETS | {"default", "default-dynamic"}
