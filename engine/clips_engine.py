@@ -91,6 +91,7 @@ _SYMBOL_RE = re.compile(r'[^\s()&|<~;"?$]\S*')
 _BAD_IN_SYMBOL = re.compile(r'[\s()&|~;"]')
 _NUMBER_RE = re.compile(r"[+-]?(\d+\.?\d*([eE][+-]?\d+)?|\.\d+([eE][+-]?\d+)?)$")
 _RESTARTS_FACTS = re.compile(r"\(\s*(?:clear|reset)[\s)]")
+_KEEP = object()
 
 
 # ---------------------------------------------------------------------------
@@ -594,11 +595,12 @@ class Engine:
         self._rebuild(files, self._kb, trust=trust, carry=True)
 
     def reload_rules(self, paths: Iterable[str | Path] | None = None,
-                     trust: bool | None = None) -> None:
+                     trust: bool | None = None, *, kb=_KEEP) -> None:
         """Re-read the loaded .clp files from disk (or load exactly ``paths``
-        instead). Atomic; world-model facts carry over."""
+        instead). Atomic; world-model facts carry over. ``kb``: the knowledge
+        base whose facts go in with the rules (default: the one held)."""
         files = list(self._files) if paths is None else [Path(p) for p in paths]
-        self._rebuild(files, self._kb, trust=trust, carry=True)
+        self._rebuild(files, self._kb if kb is _KEEP else kb, trust=trust, carry=True)
 
     def check_files(self, paths: Sequence[str | Path], trust: bool | None = None) -> list[Diagnostic]:
         """Diagnostics for ``paths`` loaded together into a throwaway environment
@@ -611,7 +613,16 @@ class Engine:
 
     def _rebuild(self, files: list[Path], kb, *, trust: bool | None, carry: bool) -> None:
         carried = self._world_facts() if carry else []
-        env = self._build_env(files, kb, trust=trust, carried=carried)
+        # the guardian learns the new files before CLIPS sees them, and times the load
+        _sandbox.note_files(files)
+        _sandbox.load_started()
+        try:
+            env = self._build_env(files, kb, trust=trust, carried=carried)
+        except BaseException:
+            _sandbox.note_files(self._files)  # the previous rules stay in use
+            raise
+        finally:
+            _sandbox.load_ended()
         old = self._env
         self._may_halt = self._built_may_halt
         self._install(env)
@@ -621,7 +632,6 @@ class Engine:
         self._replay_known()
         self._retire(old)
         del old
-        _sandbox.note("F " + "\0".join(str(f) for f in files))  # the guardian's "rules in use"
         # a count, not facts(): that reads every slot of every fact
         log.info("loaded %d .clp files, %d facts", len(files), sum(1 for _ in self._fact_ptrs()))
 
@@ -648,10 +658,17 @@ class Engine:
             if self.load_budget is not None:
                 # what passed the check may still crash, hang or exhaust CLIPS:
                 # try it in a disposable child first
+                populate = None
+                if kb is not None or carried:
+                    def populate(env):  # the engine's own facts, as below
+                        if kb is not None:
+                            self._assert_kb_facts(env, kb)
+                        if carried:
+                            self._assert_carried(env, carried)
                 fault = _sandbox.probe_load([(str(p), _construct_pieces(t)) for p, t in texts],
                                             functions=tuple(self._functions),
                                             seconds=self.load_budget.seconds,
-                                            memory_mib=self.load_budget.memory_mib)
+                                            memory_mib=self.load_budget.memory_mib, populate=populate)
                 if fault is not None:
                     raise ClipsError(diagnostics=[fault])
         env = self._fresh_env()

@@ -76,8 +76,19 @@ def _confine(jail: str) -> None:  # pragma: no cover - runs in the forked child
     resource.setrlimit(resource.RLIMIT_NPROC, (0, 0))
 
 
+def _limit_memory(limit: int) -> None:
+    """Cap this process's address space at ``limit`` bytes (never above a cap it
+    already has: an unprivileged process cannot raise its hard limit)."""
+    soft, hard = resource.getrlimit(resource.RLIMIT_AS)
+    if hard != resource.RLIM_INFINITY:
+        limit = min(limit, hard)
+    if soft != resource.RLIM_INFINITY:
+        limit = min(limit, soft)
+    resource.setrlimit(resource.RLIMIT_AS, (limit, limit))
+
+
 def _child(pieces: list[tuple[str, list[str]]], functions: list[str], seconds: float, memory: int,
-           report: int, jail: str) -> None:  # pragma: no cover - runs in the forked child
+           report: int, jail: str, populate=None) -> None:  # pragma: no cover - runs in the forked child
     code = 4
     try:
         import faulthandler
@@ -92,7 +103,7 @@ def _child(pieces: list[tuple[str, list[str]]], functions: list[str], seconds: f
         resource.setrlimit(resource.RLIMIT_CPU, (cpu, cpu))
         base = _vm_bytes()
         if base:
-            resource.setrlimit(resource.RLIMIT_AS, (base + memory, base + memory))
+            _limit_memory(base + memory)
         import clips
 
         env = clips.Environment()
@@ -103,6 +114,7 @@ def _child(pieces: list[tuple[str, list[str]]], functions: list[str], seconds: f
             env.define_function(stand_in, name)
         _confine(jail)
         failed = False
+        last = len(pieces) - 1
         for number, (_, texts) in enumerate(pieces):
             os.write(report, f"{number}\n".encode())
             for text in texts:
@@ -110,9 +122,21 @@ def _child(pieces: list[tuple[str, list[str]]], functions: list[str], seconds: f
                     env.build(text)
                 except clips.CLIPSError:
                     failed = True  # the engine's own load reports it
-        if not failed:  # the engine never resets rules whose load failed
-            os.write(report, b"reset\n")
-            env.reset()
+            if failed:  # the engine never resets rules whose load failed
+                break
+            if populate is not None or number == last:
+                # after each file when the engine asserts facts of its own after
+                # the reset: a fault then names the file whose rules met them
+                os.write(report, f"reset {number}\n".encode())
+                env.reset()
+                if populate is not None:
+                    try:
+                        populate(env)
+                    except (MemoryError, RecursionError):
+                        raise
+                    except Exception:  # noqa: BLE001 - templates not all loaded yet: the engine reports
+                        if number == last:
+                            failed = True
         os.write(report, b"done\n")
         code = 0
     except MemoryError:
@@ -124,9 +148,15 @@ def _child(pieces: list[tuple[str, list[str]]], functions: list[str], seconds: f
 
 
 def probe_load(pieces: list[tuple[str, list[str]]], *, functions: tuple[str, ...] = (),
-               seconds: float = 20.0, memory_mib: int = 1024) -> Diagnostic | None:
+               seconds: float = 20.0, memory_mib: int = 1024, populate=None) -> Diagnostic | None:
     """Load ``pieces`` (``(path, [construct text, ...])`` per file) and reset, in a
-    child; None when that ended well, else the ``KB310`` diagnostic of the fault."""
+    child; None when that ended well, else the ``KB310`` diagnostic of the fault.
+
+    ``populate(env)``, when given, asserts after each reset the facts the engine
+    asserts after its own (the KB's taxonomy and causal links, the carried world
+    facts), exactly as the engine will: the child then resets and populates after
+    each file, so that rules meeting those facts are tried too and a fault names
+    the file whose rules it came from."""
     if not AVAILABLE or not pieces:
         return None
     jail = tempfile.mkdtemp(prefix="cellsup-probe-")
@@ -135,7 +165,7 @@ def probe_load(pieces: list[tuple[str, list[str]]], *, functions: tuple[str, ...
     pid = os.fork()
     if pid == 0:  # pragma: no cover - the child
         os.close(read)
-        _child(pieces, list(functions), seconds, memory_mib * 2**20, write, jail)
+        _child(pieces, list(functions), seconds, memory_mib * 2**20, write, jail, populate)
     os.close(write)
     said = b""
     deadline = time.monotonic() + seconds
@@ -163,13 +193,15 @@ def probe_load(pieces: list[tuple[str, list[str]]], *, functions: tuple[str, ...
         _, status = os.waitpid(pid, 0)
         os.chmod(jail, 0o700)
         os.rmdir(jail)
-    lines = said.decode(errors="replace").split()
+    lines = said.decode(errors="replace").splitlines()
     if lines and lines[-1] == "done" and os.WIFEXITED(status) and os.WEXITSTATUS(status) == 0:
         return None
     stage = lines[-1] if lines else "0"
-    if stage == "reset":
-        path, doing = pieces[-1][0], "the reset after loading this file and those before it (their " \
-                                     "deffacts and definstances, and the rules they match)"
+    if stage.startswith("reset "):
+        number = int(stage.split()[1])
+        facts = " and the knowledge base's own facts" if populate is not None else ""
+        path, doing = pieces[number][0], f"the reset after loading this file and those before it (their " \
+                                         f"deffacts and definstances{facts}, and the rules they match)"
     else:
         path = pieces[int(stage) if stage.isdigit() else 0][0]
         doing = "loading this file into CLIPS"
@@ -201,6 +233,26 @@ def note(message: str) -> None:
     """Tell the guardian ``message`` (one line), if there is one."""
     if WATCH_FD is not None:
         _say(message.encode() + b"\n")
+
+
+def note_files(files) -> None:
+    """Tell the guardian which rule files the engine is about to hold (JSON, so
+    that no character of a path can end the line or forge another note)."""
+    if WATCH_FD is not None:
+        import json
+
+        _say(b"F " + json.dumps([str(f) for f in files]).encode() + b"\n")
+
+
+def load_started() -> None:
+    """A load of rule files starts (the guardian times it)."""
+    if WATCH_FD is not None:
+        _say(b"L\n")
+
+
+def load_ended() -> None:
+    if WATCH_FD is not None:
+        _say(b"M\n")
 
 
 def run_started() -> None:
@@ -235,19 +287,22 @@ def _die_with(parent: int) -> None:  # pragma: no cover - runs in the forked chi
         os._exit(1)
 
 
-def guarded(fn, *, run_seconds: float = 30.0, report=None) -> int:
+def guarded(fn, *, run_seconds: float = 30.0, load_seconds: float = 60.0, memory_mib: int = 4096,
+            report=None) -> int:
     """Run ``fn()`` (a command's body; returns its exit status) in a forked child
     watched by this process, the guardian, which CLIPS's code never runs in.
 
     Should the child die by a signal (a segfault or SIGFPE in CLIPS), stop
     without finishing (CLIPS ends the process when it runs out of memory), or
-    spend more than ``run_seconds`` in one run of the rules (the guardian kills
-    it), the guardian prints a ``KB310`` knowledge-base fault naming the rule
+    spend more than ``run_seconds`` in one run of the rules or ``load_seconds``
+    in one load of rule files (the guardian kills it), or use more than
+    ``memory_mib`` MiB of memory above what it started with, the guardian prints a ``KB310`` knowledge-base fault naming the rule
     files the engine held and returns 1: the cell, simulated inside the child,
     stops with it, and supervision stops cleanly. ``report(exc)`` turns an
     exception of ``fn`` into an exit status in the child (printing it). Where
     there is no ``fork``, ``fn`` runs here.
     """
+    import json
     import sys
 
     if not AVAILABLE:
@@ -262,6 +317,12 @@ def guarded(fn, *, run_seconds: float = 30.0, report=None) -> int:
         os.close(read)
         _die_with(guardian)
         WATCH_FD = write
+        base = _vm_bytes()
+        if base and memory_mib:
+            try:
+                _limit_memory(base + memory_mib * 2**20)
+            except (ValueError, OSError):
+                pass
         code = 1
         try:
             try:
@@ -282,12 +343,13 @@ def guarded(fn, *, run_seconds: float = 30.0, report=None) -> int:
     os.close(write)
     files: list[str] = []
     started: float | None = None
+    budget, doing = run_seconds, "run"
     finished: int | None = None
     buf = b""
     timed_out = False
     try:
         while True:
-            wait = None if started is None else max(0.0, started + run_seconds - time.monotonic())
+            wait = None if started is None else max(0.0, started + budget - time.monotonic())
             try:
                 ready, _, _ = select.select([read], [], [], wait)
             except KeyboardInterrupt:
@@ -303,12 +365,19 @@ def guarded(fn, *, run_seconds: float = 30.0, report=None) -> int:
             *lines, buf = buf.split(b"\n")
             for line in lines:
                 if line == b"R":
-                    started = time.monotonic()
-                elif line == b"E":
+                    started, budget, doing = time.monotonic(), run_seconds, "run"
+                elif line == b"L":
+                    started, budget, doing = time.monotonic(), load_seconds, "load"
+                elif line in (b"E", b"M"):
                     started = None
                 elif line.startswith(b"F "):
-                    files = [f for f in line[2:].decode(errors="replace").split("\0") if f]
-                elif line.startswith(b"X "):
+                    try:
+                        got = json.loads(line[2:].decode(errors="replace"))
+                    except ValueError:
+                        continue
+                    if isinstance(got, list):
+                        files = [str(f) for f in got if f]
+                elif line.startswith(b"X ") and line[2:].lstrip(b"-").isdigit():
                     finished = int(line[2:])
     finally:
         os.close(read)
@@ -321,8 +390,8 @@ def guarded(fn, *, run_seconds: float = 30.0, report=None) -> int:
     if finished is not None and not timed_out and os.WIFEXITED(status):
         return finished
     if timed_out:
-        why = f"a run of the rules did not end within its time budget of {run_seconds:g} s (the guardian " \
-              f"stopped it)"
+        what = "a run of the rules" if doing == "run" else "a load of the rule files"
+        why = f"{what} did not end within its time budget of {budget:g} s (the guardian stopped it)"
     elif os.WIFSIGNALED(status):
         sig = os.WTERMSIG(status)
         why = f"the rules crashed CLIPS with {_SIGNALS.get(sig, signal.Signals(sig).name)}"

@@ -600,6 +600,7 @@ class _Walker:
         self.modules = {"MAIN"}        # modules known to exist
         self.stretches = 0             # numbers the stretches of text in a module not known for sure
         self.load_time = False         # walking an expression CLIPS evaluates while it loads the file
+        self.loops = 1                 # iterations of the literal loop-for-count loops around this point
         self.used: set[tuple[str, str]] = set()   # (module, name) read as a fact or pattern so far
         self.diags: list[Diagnostic] = []
 
@@ -730,20 +731,28 @@ class _Walker:
         """``(loop-for-count N ...)`` / ``(loop-for-count (?i lo hi) ...)``: a literal
         count over :data:`MAX_LITERAL_LOOP` is a hang, refused (the run budget is
         the backstop for counts computed at run time)."""
-        for item in args:
-            self.expr(item, ctx)
-        if not args:
-            return
-        spec = args[0]
-        bounds = spec.items[1:] if isinstance(spec, SList) else [spec]
-        lits = [int(b.text) for b in bounds if isinstance(b, Atom) and b.is_symbol and _INT.fullmatch(b.text)]
-        if len(lits) == len(bounds) and lits:
-            count = lits[-1] - (lits[0] if len(lits) > 1 else 1) + 1
-            if count > MAX_LITERAL_LOOP:
-                self.diags.append(Diagnostic(
-                    self.path, head.line, "KB401",
-                    f"unsafe call to 'loop-for-count' in {ctx}: {count} iterations (at most "
-                    f"{MAX_LITERAL_LOOP:,}): the run would not end"))
+        count = 1
+        if args:
+            spec = args[0]
+            bounds = spec.items[1:] if isinstance(spec, SList) else [spec]
+            lits = [int(b.text) for b in bounds if isinstance(b, Atom) and b.is_symbol and _INT.fullmatch(b.text)]
+            if len(lits) == len(bounds) and lits:
+                count = max(1, lits[-1] - (lits[0] if len(lits) > 1 else 1) + 1)
+        outer = self.loops
+        total = outer * count  # loops nested in one another multiply
+        if total > MAX_LITERAL_LOOP:
+            nested = f" ({count:,} inside loops of {outer:,})" if outer > 1 else ""
+            self.diags.append(Diagnostic(
+                self.path, head.line, "KB401",
+                f"unsafe call to 'loop-for-count' in {ctx}: {total:,} iterations{nested} (at most "
+                f"{MAX_LITERAL_LOOP:,}): the run would not end"))
+            total = 1  # one diagnostic per loop nest
+        self.loops = total
+        try:
+            for item in args:
+                self.expr(item, ctx)
+        finally:
+            self.loops = outer
 
     def fact_string(self, head: Atom, args: list, ctx: str) -> None:
         """``(assert-string "...")``: CLIPS parses the string as a fact and calls the

@@ -627,6 +627,11 @@ def read_clp_text(path: str | os.PathLike, folder: str | os.PathLike | None = No
         if not stat.S_ISREG(st.st_mode):
             raise KBError(f"not a regular file ({_file_kind(st.st_mode)}): refused unread", path=str(p),
                           code="KB307")
+        if st.st_nlink > 1:
+            # a hard link is the same file as another name, perhaps outside the folder:
+            # where it leads cannot be told, so it is refused unread
+            raise KBError(f"a file with {st.st_nlink} hard links (another name for it may lie outside "
+                          f"the folder {home}): refused unread", path=str(p), code="KB307")
         opened = Path(f"/proc/self/fd/{fd}")
         if opened.exists():  # what was opened, whatever happened to the path meanwhile
             where = Path(os.path.realpath(opened))

@@ -64,6 +64,12 @@ def register(sub) -> None:
 # helpers
 
 
+def _real(path) -> Path:
+    """``path`` with its links followed as far as they go (a loop of links is
+    left as it is: the engine refuses that file with a diagnostic)."""
+    return Path(os.path.realpath(path))
+
+
 def _is_kb_folder(path: Path) -> bool:
     # The same test as kb.check: a KB root has one of the KB's YAML files.
     return path.is_dir() and any((path / n).is_file() for n in ("taxonomy.yaml", "causal.yaml",
@@ -98,7 +104,7 @@ def _standalone_set(path: Path) -> list[Path]:
     except KBError:
         return [path]
     builtin = builtin_rule_files()
-    if path.resolve() in {b.resolve() for b in builtin}:
+    if _real(path) in {_real(b) for b in builtin}:
         return builtin
     if not scan_definitions(text).templates and _BUILTIN_TEMPLATE_RE.search(text):
         return builtin + [path]
@@ -155,6 +161,30 @@ def _load_engine(path: str | None, trust: bool):
 # kb check
 
 
+def _facts_kb(group: list[Path]):
+    """The knowledge base whose facts (taxonomy, causal links) load with the
+    .clp ``group``: the KB folder its files are in, or the built-in KB when it
+    loads after the built-in rules; None for a program of its own (or a KB whose
+    YAML files do not load: they are reported on their own)."""
+    from engine.clips_engine import builtin_rule_files
+    from kb.loader import load_kb
+
+    builtin = {_real(b) for b in builtin_rule_files()}
+    root = None
+    for f in group:
+        parent = f.parent
+        if _real(f) in builtin:
+            root = root or "builtin"
+        elif parent.name in ("rules", "learned") and _is_kb_folder(parent.parent):
+            root = parent.parent
+    if root is None:
+        return None
+    try:
+        return load_kb(None if root == "builtin" else root)
+    except KBError:
+        return None
+
+
 def check(paths: list[Path], *, trust: bool = False) -> tuple[list[Diagnostic], dict]:
     """All diagnostics for ``paths`` and counts for the summary line.
 
@@ -174,16 +204,16 @@ def check(paths: list[Path], *, trust: bool = False) -> tuple[list[Diagnostic], 
     diags = list(report.diagnostics)
     if trust:
         diags = [d for d in diags if not d.code.startswith("KB4")]
-    refused = {Path(d.path).resolve() for d in diags if d.code.startswith(("KB3", "KB4"))}
+    refused = {_real(d.path) for d in diags if d.code.startswith(("KB3", "KB4"))}
     static_lines = {(os.path.normpath(d.path), d.line) for d in diags if d.line is not None}
-    asked = {p.resolve() for p in report.clp_files}
+    asked = {_real(p) for p in report.clp_files}
     stats = {"rules": 0, "skipped": 0, "yaml": len(set(report.yaml_files)),
              "clp": len(set(report.clp_files))}
     for group in clp_sets([p for p in paths if p.exists()]):
         # Never hand CLIPS a file the static check refused, not even to check it:
         # the rest of its group goes in without it (and is checked again, as a
         # set of its own, by the engine).
-        kept = [f for f in group if f.resolve() not in refused]
+        kept = [f for f in group if _real(f) not in refused]
         if len(kept) < len(group):
             stats["skipped"] += 1
         group = kept
@@ -191,7 +221,8 @@ def check(paths: list[Path], *, trust: bool = False) -> tuple[list[Diagnostic], 
             continue
         engine = Engine(trust=trust, record=False)
         try:
-            engine.reload_rules(group, trust=trust)
+            # with the facts of the KB the group loads with, as the real load asserts them
+            engine.reload_rules(group, trust=trust, kb=_facts_kb(group))
         except ClipsError as exc:
             # One line per problem: CLIPS's word on a line the static check already
             # reported is the same problem.
@@ -199,7 +230,7 @@ def check(paths: list[Path], *, trust: bool = False) -> tuple[list[Diagnostic], 
                          if (os.path.normpath(d.path), d.line) not in static_lines)
         else:
             stats["rules"] += sum(len(names) for f, names in engine.rules_by_file.items()
-                                  if Path(f).resolve() in asked)
+                                  if _real(f) in asked)
     seen, unique = set(), []
     for d in diags:
         key = (os.path.normpath(d.path), d.line, d.code, d.message)

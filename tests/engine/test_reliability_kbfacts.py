@@ -1,0 +1,155 @@
+"""Rule sets that pass the static check but crash, exhaust or hang CLIPS only
+once the knowledge base's own facts (taxonomy nodes, causal links) are in:
+the load trial asserts those facts as the engine does, so the fault is a
+``KB310`` naming the right file, through ``kb check``, ``kb load``,
+``cellsup run --rules`` and the API. Also: the guardian learns the rule files
+before they load, times loads, and cannot be fed forged notes by a path."""
+from __future__ import annotations
+
+import os
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+from engine import sandbox
+from engine.clips_engine import Engine
+from engine.errors import ClipsError
+from engine.sandbox import LoadBudget
+from kb.loader import load_kb
+
+ROOT = Path(__file__).resolve().parents[2]
+PLAN = ROOT / "examples" / "plans" / "pick-and-place.yaml"
+
+RECURSE = """(deffunction r (?n) (+ 1 (r (+ ?n 1))))
+(defrule go (taxonomy-node (name ?x)) (test (> (r 0) 0)) =>)
+"""
+JOIN = "(defrule boom " + " ".join(f"(taxonomy-node (name ?{v}))" for v in "abcdef") + " =>)\n"
+SPIN = """(deffunction spin () (while TRUE do (bind ?x 1)) FALSE)
+(defrule hang (taxonomy-node (name ?a)) (test (spin)) =>)
+"""
+
+
+def _cellsup(*args, timeout=120):
+    return subprocess.run([sys.executable, "-m", "engine", *map(str, args)], capture_output=True, text=True,
+                          timeout=timeout, cwd=ROOT)
+
+
+def _kb_with(tmp_path, name, text) -> Path:
+    kb = tmp_path / "kb"
+    shutil.copytree(ROOT / "kb", kb, ignore=shutil.ignore_patterns("__pycache__", "*.py"))
+    (kb / "rules" / name).write_text(text)
+    return kb
+
+
+@pytest.mark.parametrize("command", ["check", "load"])
+def test_a_rule_over_the_kb_facts_that_crashes_clips_is_named(tmp_path, command):
+    kb = _kb_with(tmp_path, "zz-rec.clp", RECURSE)
+    res = _cellsup("kb", command, kb)
+    assert res.returncode == 1, res.stdout + res.stderr
+    assert f"{kb / 'rules' / 'zz-rec.clp'}: [KB310]" in res.stderr
+    assert "segmentation fault" in res.stderr and "Traceback" not in res.stderr
+
+
+def test_a_lone_file_over_the_builtin_kb_is_tried_with_its_facts(tmp_path):
+    f = tmp_path / "join.clp"
+    f.write_text(JOIN)
+    res = _cellsup("kb", "check", f)
+    assert res.returncode == 1 and f"{f}: [KB310]" in res.stderr and "memory budget" in res.stderr, res.stderr
+
+
+def test_run_rules_names_the_file_that_crashes_with_the_kb_facts(tmp_path):
+    f = tmp_path / "rec2.clp"
+    f.write_text(RECURSE)
+    res = _cellsup("run", PLAN, "--rules", f, "--nominal-runs", "0", "--journal", tmp_path / "j.db")
+    assert res.returncode == 1, res.stdout + res.stderr
+    assert f"{f}: [KB310]" in res.stderr and "learned-transfer" not in res.stderr
+
+
+def test_api_load_trial_times_a_hang_over_the_kb_facts(tmp_path):
+    f = tmp_path / "spin.clp"
+    f.write_text(SPIN)
+    engine = Engine(load_kb(), record=False, load_budget=LoadBudget(seconds=2))
+    with pytest.raises(ClipsError) as err:
+        engine.load_rules([f])
+    (d,) = err.value.diagnostics
+    assert d.code == "KB310" and d.path == str(f) and "time budget of 2 s" in d.message
+    assert str(f) not in map(str, engine.files)  # nothing was loaded
+
+
+def test_nested_literal_loops_multiply(tmp_path):
+    f = tmp_path / "loops.clp"
+    f.write_text("(deffunction spin () (loop-for-count (?i 1 10000000) do "
+                 "(loop-for-count (?j 1 10000000) do (bind ?x 1))) FALSE)\n")
+    res = _cellsup("kb", "check", f)
+    assert res.returncode == 1 and "[KB401]" in res.stderr and "inside loops of" in res.stderr, res.stderr
+    f.write_text("(deffunction ok () (loop-for-count (?i 1 1000) do (loop-for-count (?j 1 1000) do "
+                 "(bind ?x 1))) FALSE)\n")
+    assert _cellsup("kb", "check", f).returncode == 0
+
+
+def _guarded_crash(path: str) -> None:  # runs in a child interpreter
+    engine = Engine(load_kb(), record=False, load_budget=None)  # no trial: the real load crashes
+    engine.load_rules([path])
+
+
+def test_guardian_blames_the_file_that_crashed_during_its_load(tmp_path):
+    f = tmp_path / "rec2.clp"
+    f.write_text(RECURSE)
+    code = ("import sys; from engine import sandbox; from tests.engine.test_reliability_kbfacts import "
+            "_guarded_crash; sys.exit(sandbox.guarded(lambda: _guarded_crash(sys.argv[1])))")
+    res = subprocess.run([sys.executable, "-c", code, str(f)], capture_output=True, text=True, timeout=120,
+                         cwd=ROOT)
+    assert res.returncode == 1, res.stderr
+    assert res.stderr.startswith(f"{f}: [KB310]"), res.stderr
+
+
+def test_guardian_times_a_load(tmp_path):
+    def hang():
+        sandbox.load_started()
+        import time
+        time.sleep(30)
+        return 0
+
+    assert sandbox.guarded(hang, load_seconds=1) == 1
+
+
+def test_a_path_cannot_forge_guardian_notes():
+    def body():
+        sandbox.note_files(["/tmp/x\nX oops\nR\n.clp"])
+        return 3
+
+    assert sandbox.guarded(body, run_seconds=1) == 3
+
+
+def test_guarded_child_has_a_memory_budget():
+    def grow():
+        try:
+            bytearray(600 * 2**20)
+        except MemoryError:
+            return 7
+        return 0
+
+    assert sandbox.guarded(grow, memory_mib=256) == 7
+
+
+@pytest.mark.skipif(not hasattr(os, "link"), reason="no hard links here")
+def test_a_hard_link_is_refused_unread(tmp_path):
+    outside = tmp_path / "secret.txt"
+    outside.write_text("top-secret-token\n")
+    (tmp_path / "kb" / "rules").mkdir(parents=True)
+    link = tmp_path / "kb" / "rules" / "leak.clp"
+    os.link(outside, link)
+    res = _cellsup("kb", "check", link)
+    assert res.returncode == 1 and "[KB307]" in res.stderr and "hard links" in res.stderr
+    assert "top-secret-token" not in res.stdout + res.stderr
+
+
+def test_a_loop_of_links_in_a_kb_folder_is_a_diagnostic(tmp_path):
+    kb = _kb_with(tmp_path, "00-x.clp", "")
+    (kb / "rules" / "00-x.clp").unlink()
+    (kb / "rules" / "zz-loop.clp").symlink_to("zz-loop.clp")
+    res = _cellsup("kb", "check", kb)
+    assert res.returncode == 1 and "[KB307]" in res.stderr and "Traceback" not in res.stderr, res.stderr
