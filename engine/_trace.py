@@ -60,6 +60,21 @@ else:
 
 AVAILABLE = _open_sb is not None
 
+# CLIPS calls the functions added with AddAfterRuleFiresFunction right after each
+# firing, inside Run, before it looks at the halt flag: the one exact place to
+# cut a whole run's trace into firings (and to learn which rule fired).
+_FIRED = ctypes.CFUNCTYPE(None, ctypes.c_void_p, ctypes.c_void_p, ctypes.c_void_p)
+try:
+    _add_after = _SO.AddAfterRuleFiresFunction
+    _remove_after = _SO.RemoveAfterRuleFiresFunction
+except AttributeError:  # pragma: no cover - every clipspy 1.0.6 build has them
+    _add_after = _remove_after = None
+else:
+    _add_after.argtypes = [ctypes.c_void_p, ctypes.c_char_p, _FIRED, ctypes.c_int, ctypes.c_void_p]
+    _add_after.restype = ctypes.c_bool
+    _remove_after.argtypes = [ctypes.c_void_p, ctypes.c_char_p]
+    _remove_after.restype = ctypes.c_bool
+
 # Python routers that would otherwise be asked about every trace token: the
 # engine's own two and clipspy's error router.
 ROUTERS = (b"cellsup-capture", b"cellsup-errors", b"python-error-router")
@@ -71,6 +86,23 @@ STEP_BUFFER = 1 << 16
 RUN_BUFFER = 1 << 22
 
 HALT_RE = re.compile(r"\(\s*halt[\s)]")
+
+
+def calls_halt(text: str) -> bool:
+    """True when CLIPS text calls ``(halt)`` (in code: not in a comment or a string).
+
+    >>> calls_halt('; (halt)\\n(defrule r => (printout t "(halt)" crlf))'), calls_halt("(defrule r => (halt))")
+    (False, True)
+    """
+    if not HALT_RE.search(text):
+        return False
+    from kb.clpsafe import ClpSyntaxError, _tokens
+
+    try:
+        tokens = [value for _, value, _ in _tokens(text)]
+    except ClpSyntaxError:
+        return True  # text the checker cannot read: assume the worst
+    return any(a == "(" and b.rpartition("::")[2] == "halt" for a, b in zip(tokens, tokens[1:]))
 
 
 def _addr(ptr) -> int:
@@ -335,8 +367,19 @@ class Recorder:
             if whole:
                 for index in list(self.ptrs):
                     self.lookup(index)
-                fired = lib.Run(e, -1 if limit is None else limit)
-                self._take(dest, output)
+                # one piece of stdout per firing, cut by CLIPS itself after each: the
+                # firing's FIRE line is the first line of its piece, so text a rule
+                # prints that looks like a trace line is never taken for one
+                pieces: list[str] = []
+                hook = _FIRED(lambda _env, _act, _ctx: pieces.append(dest.take(0)))
+                added = _add_after is not None and _add_after(_addr(e), b"cellsup-trace", hook, 0, None)
+                try:
+                    fired = lib.Run(e, -1 if limit is None else limit)
+                finally:
+                    if added:
+                        _remove_after(_addr(e), b"cellsup-trace")
+                tail = dest.take(0)
+                self._take(dest, output, pieces + [tail] if added else None)
             else:
                 act_text = lib.CreateStringBuilder(e, 256)
                 try:
@@ -360,10 +403,28 @@ class Recorder:
                     lib.SBDispose(act_text)
         return fired
 
-    def _take(self, dest: Destinations, output: Callable[[str, str], None]) -> bool:
+    def _take(self, dest: Destinations, output: Callable[[str, str], None],
+              pieces: list[str] | None = None) -> bool:
         """Turn what the destinations hold into records and output; True when
-        CLIPS wrote to stderr (an error: the run stops there)."""
-        text = dest.take(0)
+        CLIPS wrote to stderr (an error: the run stops there). ``pieces``: a whole
+        run's stdout cut after each firing (the last one: what came after them)."""
+        if pieces is not None:
+            events, other = [], []
+            for number, piece in enumerate(pieces):
+                if number == len(pieces) - 1:  # after the last firing: no trace line there
+                    other.append(piece)
+                    continue
+                got, said = split_trace(piece, one_firing=True)
+                events += got
+                other += said
+            other = [piece for piece in other if piece]
+            if events:
+                other += self._events(events)
+            for piece in other:
+                output("stdout", piece)
+            text = ""
+        else:
+            text = dest.take(0)
         if text:
             events, other = split_trace(text, one_firing=not self.halt_possible)
             if events:

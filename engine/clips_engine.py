@@ -507,7 +507,7 @@ class Engine:
 
     def _note_constructs(self, text: str) -> None:
         """Remember when CLIPS text entering the engine can call ``(halt)``."""
-        if not self._may_halt and _trace.HALT_RE.search(text):
+        if not self._may_halt and _trace.calls_halt(text):
             self._may_halt = True
             if self._recorder is not None:
                 self._recorder.halt_possible = True
@@ -720,7 +720,7 @@ class Engine:
         cap.quiet = False
         cap.errors.clear()
         self._loaded_rules_by_file = by_file
-        self._built_may_halt = any(_trace.HALT_RE.search(text) for _, text in texts)
+        self._built_may_halt = any(_trace.calls_halt(text) for _, text in texts)
         return env
 
     def _safety_diagnostics(self, texts: list[tuple[Path, str]]) -> list[Diagnostic]:
