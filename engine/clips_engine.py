@@ -724,7 +724,8 @@ class Engine:
         return env
 
     def _safety_diagnostics(self, texts: list[tuple[Path, str]]) -> list[Diagnostic]:
-        from kb.clpsafe import check_clp, scan_definitions  # kb's static checker
+        from kb.clpsafe import (ClpSyntaxError, call_graph, check_clp, parse_clp,  # kb's static checker
+                                recursion_diagnostics, scan_definitions)
 
         # Deffunctions and templates of any file of the set count for all of them.
         own: set[str] = set()
@@ -736,9 +737,17 @@ class Engine:
                 templates.setdefault(name, set()).update(slots)
         allowed = frozenset(self._functions)
         diags: list[Diagnostic] = []
+        graphs = []
         for path, text in texts:
             diags.extend(check_clp(text, str(path), allowed=allowed, deffunctions=frozenset(own),
                                    templates=templates))
+            try:
+                graphs.append((str(path), call_graph(parse_clp(text))))
+            except ClpSyntaxError:
+                pass  # reported above
+        # recursion through functions of several files
+        seen = {(d.path, d.line, d.code) for d in diags}
+        diags.extend(d for d in recursion_diagnostics(graphs) if (d.path, d.line, d.code) not in seen)
         return diags
 
     def check_text(self, text: str, path: str = "<input>", *, extra: Iterable[str] = ()) -> list[Diagnostic]:

@@ -45,12 +45,30 @@ def _kb_with(tmp_path, name, text) -> Path:
 
 
 @pytest.mark.parametrize("command", ["check", "load"])
-def test_a_rule_over_the_kb_facts_that_crashes_clips_is_named(tmp_path, command):
-    kb = _kb_with(tmp_path, "zz-rec.clp", RECURSE)
+def test_a_rule_over_the_kb_facts_that_exhausts_clips_is_named(tmp_path, command):
+    kb = _kb_with(tmp_path, "zz-join.clp", JOIN)
     res = _cellsup("kb", command, kb)
     assert res.returncode == 1, res.stdout + res.stderr
-    assert f"{kb / 'rules' / 'zz-rec.clp'}: [KB310]" in res.stderr
-    assert "segmentation fault" in res.stderr and "Traceback" not in res.stderr
+    assert f"{kb / 'rules' / 'zz-join.clp'}: [KB310]" in res.stderr
+    assert "memory budget" in res.stderr and "Traceback" not in res.stderr
+
+
+def test_recursion_is_refused_before_clips_sees_it(tmp_path):
+    a, b = tmp_path / "a.clp", tmp_path / "b.clp"
+    a.write_text(RECURSE)
+    res = _cellsup("kb", "check", a)
+    assert res.returncode == 1 and f"{a}:1: [KB407]" in res.stderr, res.stderr
+    # through two files: f in one calls g of the other, which calls f
+    a.write_text("(deffunction g (?n))\n(deffunction f (?n) (g ?n))\n")
+    b.write_text("(deffunction g (?n) (f ?n))\n")
+    engine = Engine(record=False)
+    with pytest.raises(ClipsError) as err:
+        engine.load_rules([a, b])
+    assert "KB407" in {d.code for d in err.value.diagnostics}
+    # handlers that send themselves their own message
+    a.write_text("(defclass C (is-a USER))\n(defmessage-handler C go () (send ?self go))\n")
+    res = _cellsup("kb", "check", a)
+    assert res.returncode == 1 and "[KB407] recursive message go" in res.stderr, res.stderr
 
 
 def test_a_lone_file_over_the_builtin_kb_is_tried_with_its_facts(tmp_path):
@@ -60,9 +78,9 @@ def test_a_lone_file_over_the_builtin_kb_is_tried_with_its_facts(tmp_path):
     assert res.returncode == 1 and f"{f}: [KB310]" in res.stderr and "memory budget" in res.stderr, res.stderr
 
 
-def test_run_rules_names_the_file_that_crashes_with_the_kb_facts(tmp_path):
-    f = tmp_path / "rec2.clp"
-    f.write_text(RECURSE)
+def test_run_rules_names_the_file_that_fails_with_the_kb_facts(tmp_path):
+    f = tmp_path / "join.clp"
+    f.write_text(JOIN)
     res = _cellsup("run", PLAN, "--rules", f, "--nominal-runs", "0", "--journal", tmp_path / "j.db")
     assert res.returncode == 1, res.stdout + res.stderr
     assert f"{f}: [KB310]" in res.stderr and "learned-transfer" not in res.stderr
@@ -90,16 +108,16 @@ def test_nested_literal_loops_multiply(tmp_path):
     assert _cellsup("kb", "check", f).returncode == 0
 
 
-def _guarded_crash(path: str) -> None:  # runs in a child interpreter
-    engine = Engine(load_kb(), record=False, load_budget=None)  # no trial: the real load crashes
+def _guarded_load(path: str) -> None:  # runs in a child interpreter
+    engine = Engine(load_kb(), record=False, load_budget=None)  # no trial: the real load fails
     engine.load_rules([path])
 
 
-def test_guardian_blames_the_file_that_crashed_during_its_load(tmp_path):
-    f = tmp_path / "rec2.clp"
-    f.write_text(RECURSE)
+def test_guardian_blames_the_file_that_exhausted_clips_during_its_load(tmp_path):
+    f = tmp_path / "join.clp"
+    f.write_text(JOIN)
     code = ("import sys; from engine import sandbox; from tests.engine.test_reliability_kbfacts import "
-            "_guarded_crash; sys.exit(sandbox.guarded(lambda: _guarded_crash(sys.argv[1])))")
+            "_guarded_load; sys.exit(sandbox.guarded(lambda: _guarded_load(sys.argv[1]), memory_mib=512))")
     res = subprocess.run([sys.executable, "-c", code, str(f)], capture_output=True, text=True, timeout=120,
                          cwd=ROOT)
     assert res.returncode == 1, res.stderr
