@@ -117,7 +117,8 @@ def _supervise(rules: Path, cwd: Path, *extra: str) -> subprocess.CompletedProce
 
 def test_a_rule_that_crashes_clips_during_supervision_is_a_fault_of_its_file(tmp_path):
     clp = tmp_path / "boom.clp"
-    clp.write_text("(deffunction deeper (?n) (+ 1 (deeper (+ ?n 1))))\n"
+    # a base case that never holds: past the static check (KB407), caught by the guardian
+    clp.write_text("(deffunction deeper (?n) (if (> ?n -1) then (+ 1 (deeper (+ ?n 1))) else 0))\n"
                    "(defrule boom (plan-node (id ?i)) => (deeper 0))\n")
     res = _supervise(clp, tmp_path)
     assert res.returncode == 1, (res.stdout, res.stderr)
