@@ -34,6 +34,8 @@ from typing import Any, Iterable, Mapping
 
 from kb.errors import InputError
 
+from . import sandbox as _sandbox
+
 __all__ = ["Journal", "JournalError", "SCHEMA_VERSION", "explain_event", "render_explanation",
            "plot_event", "CHANNELS"]
 
@@ -169,6 +171,8 @@ class Journal:
             run = int(cur.lastrowid)
             self._db.execute("INSERT INTO events (run, time, kind, data) VALUES (?,?,?,?)",
                              (run, time.time(), "run-started", _dumps({"plan": plan, "seed": seed, **data})))
+        # a guardian, if any, closes this run should the process die before it ends
+        _sandbox.note_journal_run(str(self.path.resolve()), run, open_=True)
         return run
 
     def finish_run(self, run: int, status: str, **data: Any) -> None:
@@ -177,6 +181,7 @@ class Journal:
             self._db.execute("UPDATE runs SET finished=?, status=? WHERE id=?", (time.time(), status, run))
             self._db.execute("INSERT INTO events (run, time, kind, data) VALUES (?,?,?,?)",
                              (run, time.time(), "run-finished", _dumps({"status": status, **data})))
+        _sandbox.note_journal_run(str(self.path.resolve()), run, open_=False)
 
     def record(
         self,

@@ -244,6 +244,39 @@ def note_files(files) -> None:
         _say(b"F " + json.dumps([str(f) for f in files]).encode() + b"\n")
 
 
+def note_journal_run(path: str, run: int, *, open_: bool) -> None:
+    """Tell the guardian that run ``run`` of the journal at ``path`` opened (or
+    closed): one the process leaves open when it dies, the guardian closes."""
+    if WATCH_FD is not None:
+        import json
+
+        _say(b"J " + json.dumps([path, int(run), bool(open_)]).encode() + b"\n")
+
+
+#: The last fault :func:`guarded` reported in this process (None: none):
+#: ``{"files": [...], "why": str, "doing": "run"|"load"|None}``.
+LAST_FAULT: dict | None = None
+
+
+def _close_runs(runs: dict, status: str, reason: str) -> None:
+    """Close the journal runs a dead child left open (status ``status``)."""
+    from engine.journal import Journal  # no CLIPS: the guardian may import it
+
+    by_path: dict[str, list[int]] = {}
+    for path, run in runs:
+        by_path.setdefault(path, []).append(run)
+    for path, ids in by_path.items():
+        try:
+            with Journal(path) as journal:
+                for run in ids:
+                    journal.finish_run(run, status, reason=reason)
+        except Exception as exc:  # noqa: BLE001 - the fault is reported anyway
+            import sys
+
+            print(f"{path}: [JN105] could not close the interrupted run(s) {ids} in the journal: {exc}",
+                  file=sys.stderr)
+
+
 def load_started() -> None:
     """A load of rule files starts (the guardian times it)."""
     if WATCH_FD is not None:
@@ -288,7 +321,7 @@ def _die_with(parent: int) -> None:  # pragma: no cover - runs in the forked chi
 
 
 def guarded(fn, *, run_seconds: float = 30.0, load_seconds: float = 60.0, memory_mib: int = 4096,
-            report=None) -> int:
+            report=None, then: str = "supervision stopped") -> int:
     """Run ``fn()`` (a command's body; returns its exit status) in a forked child
     watched by this process, the guardian, which CLIPS's code never runs in.
 
@@ -341,7 +374,11 @@ def guarded(fn, *, run_seconds: float = 30.0, load_seconds: float = 60.0, memory
         finally:
             os._exit(code)
     os.close(write)
+    global LAST_FAULT
+    LAST_FAULT = None
     files: list[str] = []
+    runs: dict[tuple[str, int], bool] = {}   # journal runs the child opened and has not closed
+    doing_now: str | None = None
     started: float | None = None
     budget, doing = run_seconds, "run"
     finished: int | None = None
@@ -366,10 +403,22 @@ def guarded(fn, *, run_seconds: float = 30.0, load_seconds: float = 60.0, memory
             for line in lines:
                 if line == b"R":
                     started, budget, doing = time.monotonic(), run_seconds, "run"
+                    doing_now = "run"
                 elif line == b"L":
                     started, budget, doing = time.monotonic(), load_seconds, "load"
+                    doing_now = "load"
                 elif line in (b"E", b"M"):
-                    started = None
+                    started = doing_now = None
+                elif line.startswith(b"J "):
+                    try:
+                        path, run, opened = json.loads(line[2:].decode(errors="replace"))
+                        key = (str(path), int(run))
+                    except (ValueError, TypeError):
+                        continue
+                    if opened:
+                        runs[key] = True
+                    else:
+                        runs.pop(key, None)
                 elif line.startswith(b"F "):
                     try:
                         got = json.loads(line[2:].decode(errors="replace"))
@@ -388,6 +437,9 @@ def guarded(fn, *, run_seconds: float = 30.0, load_seconds: float = 60.0, memory
             except KeyboardInterrupt:
                 continue
     if finished is not None and not timed_out and os.WIFEXITED(status):
+        if runs:  # ended on an error with a run open (the child reported the error)
+            _close_runs(runs, "interrupted", f"the supervising process ended (exit status {finished}) "
+                                             f"before the run did")
         return finished
     if timed_out:
         what = "a run of the rules" if doing == "run" else "a load of the rule files"
@@ -402,7 +454,11 @@ def guarded(fn, *, run_seconds: float = 30.0, load_seconds: float = 60.0, memory
     builtin = {str(p) for p in builtin_rule_files()}
     own = [f for f in files if f not in builtin] or files
     where = own[-1] if own else "<rules>"
-    print(f"{where}: [KB310] {why} during supervision: a fault of the knowledge base (rule files "
-          f"in use: {', '.join(own) or 'none'}). The cell stopped with the supervising process; "
-          f"supervision stopped.", file=sys.stderr)
+    message = f"{why} during supervision: a fault of the knowledge base (rule files in use: " \
+              f"{', '.join(own) or 'none'})"
+    LAST_FAULT = {"files": own, "why": why, "doing": doing_now, "file": where}
+    if runs:
+        _close_runs(runs, "kb-fault", f"{where}: [KB310] {message}")
+    print(f"{where}: [KB310] {message}. The cell stopped with the supervising process; {then}.",
+          file=sys.stderr)
     return 1

@@ -58,10 +58,32 @@ def register(sub) -> None:
 def run(args) -> int:
     # Supervision runs in a child process watched by this one: a rule set that
     # crashes CLIPS or hangs a run cannot take the guardian down with it.
-    from engine.cli import report_error
-    from engine.sandbox import guarded
+    import copy
 
-    return guarded(lambda: _run(args), report=lambda exc: report_error(exc, args))
+    from engine import sandbox
+    from engine.cli import report_error
+
+    own = {str(Path(r)) for r in args.rules}
+    code = sandbox.guarded(lambda: _run(args), report=lambda exc: report_error(exc, args),
+                           then="supervision goes on with the last good rules" if own else
+                           "supervision stopped (there are no earlier rules to go on with)")
+    fault = sandbox.LAST_FAULT
+    if fault is None or not own:
+        return code
+    if not own & set(fault["files"]):
+        print("the fault is in the knowledge base's own rules, not in --rules: supervision stopped",
+              file=sys.stderr)
+        return 1
+    # The last good rules: the knowledge base's own, before the --rules files were loaded.
+    # The cell stopped with the process that died: the plan starts again from a reset cell.
+    print(f"supervision goes on with the knowledge base's own rules, without {', '.join(sorted(own))}; "
+          f"the plan starts again on a reset cell (the faulty run is closed in the journal as a "
+          f"knowledge-base fault)", file=sys.stderr, flush=True)
+    again = copy.copy(args)
+    again.rules = []
+    sandbox.guarded(lambda: _run(again), report=lambda exc: report_error(exc, again),
+                    then="supervision stopped (there are no earlier rules to go on with)")
+    return 1  # the --rules files are faulty: the command fails, whatever the plan did after
 
 
 def _run(args) -> int:
