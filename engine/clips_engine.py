@@ -50,6 +50,7 @@ Example:
 """
 from __future__ import annotations
 
+import dataclasses
 import logging
 import re
 import tempfile
@@ -665,7 +666,7 @@ class Engine:
                             self._assert_kb_facts(env, kb)
                         if carried:
                             self._assert_carried(env, carried)
-                fault = _sandbox.probe_load([(str(p), _construct_pieces(t)) for p, t in texts],
+                fault = _sandbox.probe_load([(str(p), [c for _, c in _construct_pieces(t)]) for p, t in texts],
                                             functions=tuple(self._functions),
                                             seconds=self.load_budget.seconds,
                                             memory_mib=self.load_budget.memory_mib, populate=populate)
@@ -681,15 +682,15 @@ class Engine:
         # CLIPS loads the very text that was checked, from a private copy: the
         # file itself may change between the check and the load. Its messages
         # name the copy; they are given the file's own path back. Checked text
-        # goes in one construct at a time, each alone in its copy (after as many
-        # empty lines as it had text above it, so that CLIPS's line numbers stay
-        # the file's): should CLIPS refuse a construct, its error recovery, which
+        # goes in one construct at a time, each alone in its copy (CLIPS's line
+        # numbers in it are moved by the line it starts on in the file, back to
+        # the file's own): should CLIPS refuse a construct, its error recovery, which
         # scans on for the next construct keyword, finds nothing more to read.
         with tempfile.TemporaryDirectory(prefix="cellsup-load-") as tmp:
             number = 0
             for path, text in texts:
-                pieces = [text] if trust else _construct_pieces(text)
-                for piece in pieces:
+                pieces = [(1, text)] if trust else _construct_pieces(text)
+                for first, piece in pieces:
                     number += 1  # a new file each time: truncating one is slow on some file systems
                     copy = Path(tmp) / f"{number}.clp"
                     copy.write_text(piece, encoding="utf-8")
@@ -698,7 +699,8 @@ class Engine:
                         env.load(str(copy))
                     except clips.CLIPSError as exc:
                         said = "".join(cap.errors).replace(str(copy), str(path))
-                        found = clips_diagnostics(said, str(path)) or [
+                        found = [d if d.line is None else dataclasses.replace(d, line=d.line + first - 1)
+                                 for d in clips_diagnostics(said, str(path))] or [
                             Diagnostic(str(path), None, "KB300",
                                        str(exc).replace(str(copy), str(path)) or "CLIPS could not load the file")]
                         diags.extend(found)
@@ -1219,12 +1221,12 @@ class Engine:
         }
 
 
-def _construct_pieces(text: str) -> list[str]:
-    """Checked ``text`` cut into its top-level constructs, each after the empty
-    lines that keep it on its own line numbers."""
+def _construct_pieces(text: str) -> list[tuple[int, str]]:
+    """Checked ``text`` cut into its top-level constructs, each with the line it
+    starts on (the text of each costs its own length, whatever its line)."""
     from kb.clpsafe import top_level_forms
 
-    return ["\n" * (line - 1) + text[start:end] for start, end, line, _ in top_level_forms(text)]
+    return [(line, text[start:end]) for start, end, line, _ in top_level_forms(text)]
 
 
 def builtin_rule_files() -> list[Path]:

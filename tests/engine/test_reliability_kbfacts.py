@@ -171,3 +171,21 @@ def test_a_loop_of_links_in_a_kb_folder_is_a_diagnostic(tmp_path):
     (kb / "rules" / "zz-loop.clp").symlink_to("zz-loop.clp")
     res = _cellsup("kb", "check", kb)
     assert res.returncode == 1 and "[KB307]" in res.stderr and "Traceback" not in res.stderr, res.stderr
+
+
+def test_a_long_file_of_many_constructs_loads_in_memory_of_its_own_size(tmp_path):
+    """Each construct goes to CLIPS on its own with its line base, not after the
+    empty lines above it (which made memory grow as constructs x lines)."""
+    import resource
+
+    f = tmp_path / "long.clp"
+    f.write_text("\n" * 1_000_000 + "(deffacts a)\n" * 1000 + "(defrule r (nothing (y 1)) =>)\n")
+
+    def cap():  # 1 GiB of address space: the old pieces alone took 1 GB
+        resource.setrlimit(resource.RLIMIT_AS, (2**30, 2**30))
+
+    res = subprocess.run([sys.executable, "-m", "engine", "kb", "check", str(f)], capture_output=True,
+                         text=True, timeout=120, cwd=ROOT, preexec_fn=cap)
+    assert res.returncode == 1 and "MemoryError" not in res.stderr, res.stderr
+    # CLIPS's own word on the last construct keeps the file's line number
+    assert f"{f}:1001001: [KB3" in res.stderr, res.stderr
