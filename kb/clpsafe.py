@@ -312,7 +312,7 @@ class ClpSyntaxError(Exception):
 # a line feed: a comment read up to '\n' only would hide from the check what
 # follows a lone '\r'.
 _TOKEN = re.compile(
-    r"""(?P<nl>\r\n|\n|\r)|(?P<ws>[ \t\f\v]+)|(?P<comment>;[^\n\r]*)|(?P<lp>\()|(?P<rp>\))"""
+    r"""(?P<nl>\r\n|\n|\r)|(?P<ws>[ \t\f]+)|(?P<comment>;[^\n\r]*)|(?P<lp>\()|(?P<rp>\))"""
     r"""|(?P<str>"[^"\\]*(?:\\.[^"\\]*)*")|(?P<badstr>")|(?P<conn>[&|~])"""
     r"""|(?P<sym>[^\x00-\x20\x7f"();&|~][^\x00-\x20\x7f"();&|~<]*)|(?P<ctrl>.)""",
     re.DOTALL,
@@ -340,6 +340,12 @@ def _tokens(text: str) -> Iterator[tuple[str, str, int]]:
             raise ClpSyntaxError(line, f"control character U+{ord(value):04X} outside a string "
                                        f"(CLIPS reads it as a token of its own)")
         else:
+            if kind == "sym" and value[0] in "?$":
+                name = value[1:] if value[0] == "?" else (value[2:] if value.startswith("$?") else "")
+                if name and name[0] != "*" and not (name[0].isalpha() or ord(name[0]) > 127):
+                    # CLIPS reads the '?' as a wildcard and refuses what follows
+                    raise ClpSyntaxError(line, f"'{name[0]}' is not valid as the first character of a "
+                                               f"variable name ({value})")
             yield kind, value, line
             if kind == "str":
                 line += len(_NEWLINES.findall(value))

@@ -87,7 +87,7 @@ def run(args) -> int:
 
 
 def _run(args) -> int:
-    from engine.clips_engine import Engine
+    from engine.clips_engine import Engine, escape_controls
     from engine.journal import Journal
     from engine.plans import load_plan
     from engine.supervisor.dispatch import Supervisor
@@ -124,7 +124,7 @@ def _run(args) -> int:
 
     def account(kind: str, text: str, data: dict) -> None:
         if not args.json:
-            print(f"{kind:>10}  {text}", flush=True)
+            print(escape_controls(f"{kind:>10}  {text}"), flush=True)
 
     with SimHarness(seed=args.seed) as harness:
         bands = {}

@@ -1,0 +1,35 @@
+"""The checker reads variables and white space exactly as CLIPS's scanner does:
+a variable name starts with a letter (``?1`` is a wildcard followed by an
+error in CLIPS), and a vertical tab is no white space but a token of its own."""
+from __future__ import annotations
+
+import clips
+import pytest
+
+from kb.clpsafe import check_clp
+
+
+@pytest.mark.parametrize("text", [
+    "(deffunction f (?1) 1)",
+    "(defrule r ?1 <- (a) => (retract ?1))",
+    "(defrule r (a $?2x) =>)",
+    "(defrule r (a ?-x) =>)",
+    "(deffacts d\v(a))",
+    "(defglobal ?*x* = 1 ?*y* =\v2)",
+])
+def test_text_clips_refuses_is_refused(text):
+    env = clips.Environment()
+    with pytest.raises(clips.CLIPSError):
+        env.build(text)
+    assert [d.code for d in check_clp(text, "t.clp")] == ["KB301"]
+
+
+@pytest.mark.parametrize("text", [
+    "(defrule r ?f <- (a ?x $?rest ? $?) => (retract ?f))",
+    "(defglobal ?*x* = 1)",
+    "(deffunction f (?\u00e4x) ?\u00e4x)",
+    "(deffacts d\f(a)\t(b))",
+])
+def test_text_clips_takes_is_taken(text):
+    clips.Environment().build(text)
+    assert check_clp(text, "t.clp") == []
