@@ -116,6 +116,8 @@ def _supervise(rules: Path, cwd: Path, *extra: str) -> subprocess.CompletedProce
 
 
 def test_a_rule_that_crashes_clips_during_supervision_is_a_fault_of_its_file(tmp_path):
+    import sqlite3
+
     clp = tmp_path / "boom.clp"
     # a base case that never holds: past the static check (KB407), caught by the guardian
     clp.write_text("(deffunction deeper (?n) (if (> ?n -1) then (+ 1 (deeper (+ ?n 1))) else 0))\n"
@@ -124,6 +126,14 @@ def test_a_rule_that_crashes_clips_during_supervision_is_a_fault_of_its_file(tmp
     assert res.returncode == 1, (res.stdout, res.stderr)
     assert f"{clp}: [KB310]" in res.stderr and "segmentation fault" in res.stderr, res.stderr
     assert "Traceback" not in res.stderr
+    # the interrupted run is closed in the journal; supervision goes on with the KB's own rules
+    assert "goes on with the knowledge base's own rules" in res.stderr
+    assert "pick-and-place: succeeded" in res.stdout  # the plan, again, without the faulty file
+    db = sqlite3.connect(tmp_path / "j.db")
+    runs = db.execute("SELECT status, finished IS NOT NULL FROM runs ORDER BY id").fetchall()
+    assert runs == [("kb-fault", 1), ("succeeded", 1)]
+    (reason,) = db.execute("SELECT data FROM events WHERE kind='run-finished' AND run=1").fetchone()
+    assert "KB310" in reason and str(clp) in reason
 
 
 def test_a_rule_that_never_ends_is_stopped_by_the_guardian(tmp_path):
@@ -147,23 +157,6 @@ def test_supervision_with_good_rules_is_unchanged_by_the_guardian(tmp_path):
     res = _supervise(clp, tmp_path)
     assert res.returncode == 0, res.stderr
     assert "succeeded" in res.stdout
-
-
-def test_a_crash_closes_the_run_in_the_journal_and_supervision_goes_on_with_the_kb_rules(tmp_path):
-    import sqlite3
-
-    clp = tmp_path / "boom.clp"
-    clp.write_text("(deffunction deeper (?n) (if (> ?n -1) then (+ 1 (deeper (+ ?n 1))) else 0))\n"
-                   "(defrule boom (plan-node (id ?i)) => (deeper 0))\n")
-    res = _supervise(clp, tmp_path)
-    assert res.returncode == 1, (res.stdout, res.stderr)
-    assert f"{clp}: [KB310]" in res.stderr and "goes on with the knowledge base's own rules" in res.stderr
-    assert "pick-and-place: succeeded" in res.stdout  # the plan, again, without the faulty file
-    db = sqlite3.connect(tmp_path / "j.db")
-    runs = db.execute("SELECT status, finished IS NOT NULL FROM runs ORDER BY id").fetchall()
-    assert runs == [("kb-fault", 1), ("succeeded", 1)]
-    (reason,) = db.execute("SELECT data FROM events WHERE kind='run-finished' AND run=1").fetchone()
-    assert "KB310" in reason and str(clp) in reason
 
 
 def test_a_crash_in_the_kb_own_rules_stops_supervision(tmp_path):
