@@ -232,6 +232,9 @@ REFUSED_FUNCTIONS: dict[str, str] = {
     "rules": "is an interactive command",
 }
 
+#: What differs from one evaluation to the next (the clock, random numbers, memory use).
+_DIFFERS = ("random", "seed", "time", "local-time", "gm-time", "timer", "mem-used", "mem-requests")
+
 #: Safe functions that change facts or instances or send messages: refused in
 #: what CLIPS evaluates while loading (defglobal values, static defaults,
 #: salience), where the templates of the KB may not all be read yet and where
@@ -249,9 +252,12 @@ LOAD_TIME_REFUSED: dict[str, str] = {
     **dict.fromkeys(("while", "loop-for-count"), "loops, and a load must end"),
     # The engine first tries each load in a child process under budgets: what a
     # load evaluates must come out the same there and then in the engine.
-    **dict.fromkeys(("random", "seed", "time", "local-time", "gm-time", "timer", "mem-used", "mem-requests"),
-                    "differs from one load to the next"),
+    **dict.fromkeys(_DIFFERS, "differs from one load to the next"),
 }
+
+#: Refused in what a reset evaluates (deffacts and definstances values, a slot's
+#: default-dynamic): the load trial resets too, and must come out as the engine.
+RESET_TIME_REFUSED: frozenset[str] = frozenset(_DIFFERS)
 
 #: Every function of CLIPS 6.4.2 as clipspy 1.0.6 lists them (``get-function-list``),
 #: less the internal ones in parentheses. Used to tell, in a fact of an unknown
@@ -607,6 +613,7 @@ class _Walker:
         self.stretches = 0             # numbers the stretches of text in a module not known for sure
         self.load_time = False         # walking an expression CLIPS evaluates while it loads the file
         self.loops = 1                 # iterations of the literal loop-for-count loops around this point
+        self.at_reset = False          # walking what a reset evaluates (deffacts values, default-dynamic)
         self.used: set[tuple[str, str]] = set()   # (module, name) read as a fact or pattern so far
         self.diags: list[Diagnostic] = []
 
@@ -631,6 +638,13 @@ class _Walker:
                 self.path, atom.line, "KB402",
                 f"unsafe call to '{name}' in {ctx}: not a safe CLIPS function, a registered "
                 f"function or a deffunction of the KB"))
+            return False
+        if self.at_reset and name in RESET_TIME_REFUSED:
+            self.diags.append(Diagnostic(
+                self.path, atom.line, "KB404",
+                f"unsafe call to '{name}' (differs from one reset to the next) in {ctx}: CLIPS evaluates "
+                f"this at a reset, which the load trial makes too, and the two must come out the same "
+                f"(move it into a rule action)"))
             return False
         if self.load_time and (name in LOAD_TIME_REFUSED or name in self.functions or name in self.allowed
                                or atom.text in self.allowed):
@@ -938,6 +952,15 @@ class _Walker:
         self.stretches += 1
         return f"?{self.stretches}"  # '?' starts no module name
 
+    def reset_expr(self, node, ctx: str) -> None:
+        """``expr`` for an expression CLIPS evaluates when a fact is made, at a
+        reset too (a slot's ``default-dynamic``)."""
+        was, self.at_reset = self.at_reset, True
+        try:
+            self.expr(node, ctx)
+        finally:
+            self.at_reset = was
+
     def loading(self, node, ctx: str) -> None:
         """``expr`` for an expression CLIPS evaluates while loading the file."""
         was, self.load_time = self.load_time, True
@@ -975,7 +998,7 @@ class _Walker:
                     if isinstance(facet, SList) and facet.head in ("default", "default-dynamic"):
                         for v in facet.items[1:]:
                             # a static default is evaluated when the construct is read
-                            walk = self.loading if facet.head == "default" else self.expr
+                            walk = self.loading if facet.head == "default" else self.reset_expr
                             walk(v, f"{what} slot '{sname}' {facet.head}")
 
     def c_deftemplate(self, node: SList, name: str) -> None:
@@ -995,14 +1018,22 @@ class _Walker:
         self._slots(node, f"class '{name}'")
 
     def c_deffacts(self, node: SList, name: str) -> None:
-        for fact in node.items[2:]:
-            if isinstance(fact, SList):
-                self.fact(fact, f"deffacts '{name}'")
+        was, self.at_reset = self.at_reset, True
+        try:
+            for fact in node.items[2:]:
+                if isinstance(fact, SList):
+                    self.fact(fact, f"deffacts '{name}'")
+        finally:
+            self.at_reset = was
 
     def c_definstances(self, node: SList, name: str) -> None:
-        for inst in node.items[2:]:
-            if isinstance(inst, SList):
-                self.instance(inst.items, f"definstances '{name}'")
+        was, self.at_reset = self.at_reset, True
+        try:
+            for inst in node.items[2:]:
+                if isinstance(inst, SList):
+                    self.instance(inst.items, f"definstances '{name}'")
+        finally:
+            self.at_reset = was
 
     def defglobal(self, node: SList, start: int) -> None:
         items = node.items
