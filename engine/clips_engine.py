@@ -50,6 +50,7 @@ Example:
 """
 from __future__ import annotations
 
+import dataclasses
 import logging
 import re
 import tempfile
@@ -63,9 +64,9 @@ from clips.common import environment_builder
 
 from kb.errors import Diagnostic
 
-from . import _trace
+from . import _trace, sandbox as _sandbox
 from ._trace import Firing, atom_value as _atom_value
-from .errors import CallbackError, ClipsError, EngineError
+from .errors import BudgetError, CallbackError, ClipsError, EngineError
 
 __all__ = ["Engine", "Firing", "KB_TEMPLATES", "builtin_rule_files", "clips_diagnostics"]
 
@@ -91,6 +92,7 @@ _SYMBOL_RE = re.compile(r'[^\s()&|<~;"?$]\S*')
 _BAD_IN_SYMBOL = re.compile(r'[\s()&|~;"]')
 _NUMBER_RE = re.compile(r"[+-]?(\d+\.?\d*([eE][+-]?\d+)?|\.\d+([eE][+-]?\d+)?)$")
 _RESTARTS_FACTS = re.compile(r"\(\s*(?:clear|reset)[\s)]")
+_KEEP = object()
 
 
 # ---------------------------------------------------------------------------
@@ -214,6 +216,19 @@ def format_value(value: Any) -> str:
 # Reading CLIPS messages and the watch trace
 
 
+_CONTROL = re.compile(r"[\x00-\x08\x0b-\x1f\x7f-\x9f]")
+
+
+def escape_controls(text: str) -> str:
+    """``text`` with its control characters (but line feeds and tabs) written as
+    ``\\xNN`` escapes, so that rule output cannot drive the terminal.
+
+    >>> escape_controls("red\x1b[2Jalert\n")
+    'red\\x1b[2Jalert\n'
+    """
+    return _CONTROL.sub(lambda m: f"\\x{ord(m.group()):02x}", text)
+
+
 def clips_diagnostics(text: str, default_path: str = "<clips>") -> list[Diagnostic]:
     """Turn CLIPS error output into diagnostics ``path:line: [KB3xx] message``.
 
@@ -284,7 +299,8 @@ class _Capture(clips.Router):
             if not self.quiet:
                 # stderr text becomes an exception or a diagnostic; log it quietly.
                 level = {"stdout": logging.INFO, "stdwrn": logging.WARNING}.get(name, logging.DEBUG)
-                clips_log.log(level, "%s", line)
+                if clips_log.isEnabledFor(level):
+                    clips_log.log(level, "%s", escape_controls(line))
 
     def take(self) -> str:
         text = "\n".join(self.lines)
@@ -355,6 +371,38 @@ def _fact_dict_ptr(env_ptr, ptr, cache: dict, value=None) -> dict:
     return d
 
 
+class _Input(clips.Router):
+    """The terminal's input (``stdin``) for ``read``/``readline`` in rules: the
+    engine's :attr:`Engine.input` stream, at end of input when there is none,
+    so that a rule never blocks on the process's own stdin."""
+
+    def __init__(self, box: list):
+        super().__init__("cellsup-input", 20)
+        self.box = box            # [stream or None], shared with the engine across reloads
+        self.back: list[int] = []
+
+    def query(self, name: str) -> bool:
+        return name == "stdin"
+
+    def read(self, name: str) -> int:
+        if self.back:
+            return self.back.pop()
+        stream = self.box[0]
+        if stream is None:
+            return -1
+        ch = stream.read(1)
+        if not ch:
+            return -1
+        data = ch.encode() if isinstance(ch, str) else ch
+        if len(data) > 1:  # a multi-byte character: CLIPS reads bytes
+            self.back.extend(reversed(data[1:]))
+        return data[0]
+
+    def unread(self, name: str, char: int) -> int:
+        self.back.append(char)
+        return 1
+
+
 class _ErrorCapture(clips.Router):
     """Receives stderr from clipspy's error router and hands it to :class:`_Capture`."""
 
@@ -385,8 +433,14 @@ class Engine:
         Record every rule firing in :attr:`firings`.
     """
 
-    def __init__(self, kb=None, *, trust: bool = False, record: bool = True):
+    def __init__(self, kb=None, *, trust: bool = False, record: bool = True,
+                 load_budget: "_sandbox.LoadBudget | None" = _sandbox.LoadBudget(),
+                 max_firings: int | None = 100_000):
         self.trust = trust
+        #: budget of an unchecked load's trial in a child process (None: no trial)
+        self.load_budget = load_budget
+        #: rule firings one :meth:`run` may take before it is stopped (None: no limit)
+        self.max_firings = max_firings
         self.firings: list[Firing] = []
         self._record = record
         self._functions: dict[str, Callable] = {}
@@ -399,6 +453,7 @@ class Engine:
         self._recorder: _trace.Recorder | None = None
         self._may_halt = False     # a loaded construct can call (halt)
         self._capture: _Capture
+        self._input: list = [None]
         self._env = self._fresh_env()
         self._install(self._env)
         if kb is not None:
@@ -411,7 +466,18 @@ class Engine:
         cap = _Capture()
         env.add_router(cap)
         env.add_router(_ErrorCapture(cap))
+        env.add_router(_Input(self._input))
         return env
+
+    @property
+    def input(self):
+        """The text stream ``read``/``readline`` of the rules read the terminal
+        from (None, the default: end of input at once)."""
+        return self._input[0]
+
+    @input.setter
+    def input(self, stream) -> None:
+        self._input[0] = stream
 
     def _install(self, env: clips.Environment) -> None:
         """Make ``env`` the engine's environment (router, recorder, caches)."""
@@ -442,7 +508,7 @@ class Engine:
 
     def _note_constructs(self, text: str) -> None:
         """Remember when CLIPS text entering the engine can call ``(halt)``."""
-        if not self._may_halt and _trace.HALT_RE.search(text):
+        if not self._may_halt and _trace.calls_halt(text):
             self._may_halt = True
             if self._recorder is not None:
                 self._recorder.halt_possible = True
@@ -530,11 +596,12 @@ class Engine:
         self._rebuild(files, self._kb, trust=trust, carry=True)
 
     def reload_rules(self, paths: Iterable[str | Path] | None = None,
-                     trust: bool | None = None) -> None:
+                     trust: bool | None = None, *, kb=_KEEP) -> None:
         """Re-read the loaded .clp files from disk (or load exactly ``paths``
-        instead). Atomic; world-model facts carry over."""
+        instead). Atomic; world-model facts carry over. ``kb``: the knowledge
+        base whose facts go in with the rules (default: the one held)."""
         files = list(self._files) if paths is None else [Path(p) for p in paths]
-        self._rebuild(files, self._kb, trust=trust, carry=True)
+        self._rebuild(files, self._kb if kb is _KEEP else kb, trust=trust, carry=True)
 
     def check_files(self, paths: Sequence[str | Path], trust: bool | None = None) -> list[Diagnostic]:
         """Diagnostics for ``paths`` loaded together into a throwaway environment
@@ -547,7 +614,16 @@ class Engine:
 
     def _rebuild(self, files: list[Path], kb, *, trust: bool | None, carry: bool) -> None:
         carried = self._world_facts() if carry else []
-        env = self._build_env(files, kb, trust=trust, carried=carried)
+        # the guardian learns the new files before CLIPS sees them, and times the load
+        _sandbox.note_files(files)
+        _sandbox.load_started()
+        try:
+            env = self._build_env(files, kb, trust=trust, carried=carried)
+        except BaseException:
+            _sandbox.note_files(self._files)  # the previous rules stay in use
+            raise
+        finally:
+            _sandbox.load_ended()
         old = self._env
         self._may_halt = self._built_may_halt
         self._install(env)
@@ -565,17 +641,37 @@ class Engine:
         trust = self.trust if trust is None else trust
         texts: list[tuple[Path, str]] = []
         diags: list[Diagnostic] = []
+        from kb.errors import KBError
+        from kb.loader import kb_folder_of, read_clp_text
+
         for path in files:
+            # read once: what is checked below is what CLIPS gets
             try:
-                texts.append((path, path.read_text(encoding="utf-8")))
-            except (OSError, UnicodeDecodeError) as exc:
-                diags.append(Diagnostic(str(path), None, "KB307", f"cannot read file: {exc}"))
+                texts.append((path, read_clp_text(path, kb_folder_of(path))))
+            except KBError as exc:
+                diags.extend(exc.diagnostics)
         if diags:
             raise ClipsError(diagnostics=diags)
         if not trust:
             diags = self._safety_diagnostics(texts)
             if diags:
                 raise ClipsError(diagnostics=diags)
+            if self.load_budget is not None:
+                # what passed the check may still crash, hang or exhaust CLIPS:
+                # try it in a disposable child first
+                populate = None
+                if kb is not None or carried:
+                    def populate(env):  # the engine's own facts, as below
+                        if kb is not None:
+                            self._assert_kb_facts(env, kb)
+                        if carried:
+                            self._assert_carried(env, carried)
+                fault = _sandbox.probe_load([(str(p), [c for _, c in _construct_pieces(t)]) for p, t in texts],
+                                            functions=tuple(self._functions),
+                                            seconds=self.load_budget.seconds,
+                                            memory_mib=self.load_budget.memory_mib, populate=populate)
+                if fault is not None:
+                    raise ClipsError(diagnostics=[fault])
         env = self._fresh_env()
         cap = next(r for r in env.routers() if isinstance(r, _Capture))
         cap.quiet = True
@@ -585,23 +681,32 @@ class Engine:
         seen: set[str] = set()
         # CLIPS loads the very text that was checked, from a private copy: the
         # file itself may change between the check and the load. Its messages
-        # name the copy; they are given the file's own path back.
+        # name the copy; they are given the file's own path back. Checked text
+        # goes in one construct at a time, each alone in its copy (CLIPS's line
+        # numbers in it are moved by the line it starts on in the file, back to
+        # the file's own): should CLIPS refuse a construct, its error recovery, which
+        # scans on for the next construct keyword, finds nothing more to read.
         with tempfile.TemporaryDirectory(prefix="cellsup-load-") as tmp:
-            for number, (path, text) in enumerate(texts):
-                copy = Path(tmp) / f"{number}.clp"
-                copy.write_text(text, encoding="utf-8")
-                cap.errors.clear()
-                try:
-                    env.load(str(copy))
-                    names = [r.name for r in env.rules()]
-                    by_file[str(path)] = [n for n in names if n not in seen]
-                    seen.update(names)
-                except clips.CLIPSError as exc:
-                    said = "".join(cap.errors).replace(str(copy), str(path))
-                    found = clips_diagnostics(said, str(path)) or [
-                        Diagnostic(str(path), None, "KB300",
-                                   str(exc).replace(str(copy), str(path)) or "CLIPS could not load the file")]
-                    diags.extend(found)
+            number = 0
+            for path, text in texts:
+                pieces = [(1, text)] if trust else _construct_pieces(text)
+                for first, piece in pieces:
+                    number += 1  # a new file each time: truncating one is slow on some file systems
+                    copy = Path(tmp) / f"{number}.clp"
+                    copy.write_text(piece, encoding="utf-8")
+                    cap.errors.clear()
+                    try:
+                        env.load(str(copy))
+                    except clips.CLIPSError as exc:
+                        said = "".join(cap.errors).replace(str(copy), str(path))
+                        found = [d if d.line is None else dataclasses.replace(d, line=d.line + first - 1)
+                                 for d in clips_diagnostics(said, str(path))] or [
+                            Diagnostic(str(path), None, "KB300",
+                                       str(exc).replace(str(copy), str(path)) or "CLIPS could not load the file")]
+                        diags.extend(found)
+                names = [r.name for r in env.rules()]
+                by_file[str(path)] = [n for n in names if n not in seen]
+                seen.update(names)
         if diags:
             raise ClipsError(diagnostics=diags)
         cap.errors.clear()
@@ -617,11 +722,12 @@ class Engine:
         cap.quiet = False
         cap.errors.clear()
         self._loaded_rules_by_file = by_file
-        self._built_may_halt = any(_trace.HALT_RE.search(text) for _, text in texts)
+        self._built_may_halt = any(_trace.calls_halt(text) for _, text in texts)
         return env
 
     def _safety_diagnostics(self, texts: list[tuple[Path, str]]) -> list[Diagnostic]:
-        from kb.clpsafe import check_clp, scan_definitions  # kb's static checker
+        from kb.clpsafe import (ClpSyntaxError, call_graph, check_clp, parse_clp,  # kb's static checker
+                                recursion_diagnostics, scan_definitions)
 
         # Deffunctions and templates of any file of the set count for all of them.
         own: set[str] = set()
@@ -633,9 +739,17 @@ class Engine:
                 templates.setdefault(name, set()).update(slots)
         allowed = frozenset(self._functions)
         diags: list[Diagnostic] = []
+        graphs = []
         for path, text in texts:
             diags.extend(check_clp(text, str(path), allowed=allowed, deffunctions=frozenset(own),
                                    templates=templates))
+            try:
+                graphs.append((str(path), call_graph(parse_clp(text))))
+            except ClpSyntaxError:
+                pass  # reported above
+        # recursion through functions of several files
+        seen = {(d.path, d.line, d.code) for d in diags}
+        diags.extend(d for d in recursion_diagnostics(graphs) if (d.path, d.line, d.code) not in seen)
         return diags
 
     def check_text(self, text: str, path: str = "<input>", *, extra: Iterable[str] = ()) -> list[Diagnostic]:
@@ -969,27 +1083,51 @@ class Engine:
         self._callback_errors.clear()
         env.clear_error_state()
         cap.errors.clear()
+        budget = self.max_firings
+        if limit is not None and limit < 0:  # CLIPS's (run -1): no limit
+            limit = None
+        capped = budget is not None and (limit is None or limit > budget)
+        if capped:
+            limit = budget
         rec = self._recorder
-        if rec is None:
-            n = env.run(limit)
-        else:
-            # (watch facts) through a function call builder: the same command
-            # without parsing text, 2 us instead of ~60 us, twice per run
-            e = env._env
-            fcb = lib.CreateFunctionCallBuilder(e, 1)
-            try:
-                arg, out = ffi.new("CLIPSValue *"), ffi.new("CLIPSValue *")
-                arg.value = lib.CreateSymbol(e, b"facts")
-                lib.FCBAppend(fcb, arg)
-                lib.FCBCall(fcb, b"watch", out)
-                try:
-                    n = rec.run(env, limit, cap.write, lambda: bool(self._callback_errors))
-                finally:
-                    lib.FCBCall(fcb, b"unwatch", out)
-            finally:
-                lib.FCBDispose(fcb)
+        _sandbox.run_started()
+        try:
+            n = self._fire(env, cap, rec, limit)
+        finally:
+            _sandbox.run_ended()
         self._raise_run_errors()
+        if capped and n >= budget:
+            nxt = lib.GetNextActivation(env._env, ffi.NULL)
+            if nxt != ffi.NULL:
+                rule = ffi.string(lib.ActivationRuleName(nxt)).decode()
+                file = self._file_of_rule(rule)
+                raise BudgetError(
+                    f"the run was stopped after {n} rule firings, its budget: rule '{rule}' (of "
+                    f"{file or 'the rules typed in'}) was about to fire again, so the rules do not "
+                    f"come to rest", rule=rule, file=file)
         return n
+
+    def _fire(self, env, cap, rec, limit: int | None) -> int:
+        if rec is None:
+            return env.run(limit)
+        # (watch facts) through a function call builder: the same command
+        # without parsing text, 2 us instead of ~60 us, twice per run
+        e = env._env
+        fcb = lib.CreateFunctionCallBuilder(e, 1)
+        try:
+            arg, out = ffi.new("CLIPSValue *"), ffi.new("CLIPSValue *")
+            arg.value = lib.CreateSymbol(e, b"facts")
+            lib.FCBAppend(fcb, arg)
+            lib.FCBCall(fcb, b"watch", out)
+            try:
+                return rec.run(env, limit, cap.write, lambda: bool(self._callback_errors))
+            finally:
+                lib.FCBCall(fcb, b"unwatch", out)
+        finally:
+            lib.FCBDispose(fcb)
+
+    def _file_of_rule(self, rule: str) -> str | None:
+        return next((f for f, names in self.rules_by_file.items() if rule in names), None)
 
     def _raise_run_errors(self) -> None:
         cap = self._capture
@@ -1081,6 +1219,14 @@ class Engine:
             "globals": [g.name for g in self._env.globals()],
             "facts": dict(sorted(counts.items())),
         }
+
+
+def _construct_pieces(text: str) -> list[tuple[int, str]]:
+    """Checked ``text`` cut into its top-level constructs, each with the line it
+    starts on (the text of each costs its own length, whatever its line)."""
+    from kb.clpsafe import top_level_forms
+
+    return [(line, text[start:end]) for start, end, line, _ in top_level_forms(text)]
 
 
 def builtin_rule_files() -> list[Path]:

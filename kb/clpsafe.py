@@ -29,16 +29,28 @@ Decisions (documented because they are policy, not syntax):
   and ``new`` are refused whatever their argument: a string built with
   ``str-cat`` can name anything. ``sort`` is allowed only when its first
   argument is a literal name of an allowed function (it calls that function).
-- Files, processes and the terminal: ``system``, ``open``, ``close``,
-  ``with-open-file``, ``remove``, ``rename``, ``chdir``, ``read``/``readline``/
-  ``read-number``/``get-char`` (they would block the supervisor on stdin),
-  ``fetch``/``toss``/``print-region``, ``load*``/``batch*``/``bload``/``bsave``,
-  ``save*``/``load-facts``/``load-instances``, ``dribble-on``/``dribble-off``,
-  ``constructs-to-c`` are refused.
-- The engine's settings and life cycle belong to the engine: ``exit``,
-  ``clear``, ``reset``, ``run``, ``undef*``, ``watch``/``unwatch``, ``set-*``
-  (strategy, salience evaluation, fact duplication, ...), breakpoints and
-  profiling are refused.
+- Files and processes: ``system``, ``open``, ``close``, ``with-open-file``,
+  ``remove``, ``rename``, ``chdir``, ``fetch``/``toss``/``print-region``,
+  ``load*``/``batch*``/``bload``/``bsave``, ``save*``/``load-facts``/
+  ``load-instances``, ``dribble-on``/``dribble-off``, ``constructs-to-c`` are
+  refused. ``read``, ``readline``, ``read-number`` and ``get-char`` may read
+  the terminal only (no argument, ``t`` or ``stdin``): with ``open`` refused
+  there is no file to read from. (Under ``cellsup run`` a rule that waits on
+  the terminal is a run that does not end: its time budget stops it.)
+- The engine's life cycle and what the supervisor relies on belong to the
+  engine: ``exit``, ``clear``, ``reset``, ``run``, ``undef*``,
+  ``watch``/``unwatch`` (the firing records use the trace), breakpoints,
+  profiling and ``set-locale`` (the whole process's) are refused. Settings
+  that change only this engine's behaviour (``set-strategy``,
+  ``set-fact-duplication``, ``set-salience-evaluation``, ...) are allowed.
+- ``random`` takes literal bounds less than 2**62 apart (a wider range kills
+  the process with SIGFPE); a literal ``loop-for-count`` runs at most
+  :data:`MAX_LITERAL_LOOP` times; what CLIPS evaluates while loading may not
+  loop.
+- Construct keywords opening a list inside another construct (``KB405``) and
+  constructs CLIPS's grammar refuses (``KB406``) never reach CLIPS: its load
+  recovers from a parse error by reading on for the next construct keyword,
+  even inside the broken construct (see :mod:`kb.clpgrammar`).
 - ``printout``, ``print``, ``println`` and ``format`` are allowed to any
   logical name: since ``open`` and ``dribble-on`` are refused, no logical name
   can lead to a file, and the engine captures ``t``/``stdout`` through its
@@ -78,7 +90,8 @@ to a refused function (the message says why); ``KB402`` a call to a function
 that is neither safe, registered nor defined in the KB; ``KB403`` a construct
 that defines a function under a refused name; ``KB404`` a call, in what CLIPS
 evaluates while loading, to a function that changes facts or instances, sends
-a message or is defined in the KB.
+a message or is defined in the KB, or loops; ``KB405`` a construct keyword
+opening a nested list; ``KB406`` a construct CLIPS's grammar refuses.
 
 >>> for d in check_clp('(defrule r (x) => (system "rm -rf /"))', "r.clp"): print(d)
 r.clp:1: [KB401] unsafe call to 'system' (runs a shell command) in rule 'r' action
@@ -95,6 +108,7 @@ from importlib.resources import files
 from pathlib import Path
 from typing import Iterable, Iterator, Mapping
 
+from .clpgrammar import CONSTRUCTS, grammar_problems, nested_constructs
 from .errors import Diagnostic, UnsafeRuleError
 
 __all__ = [
@@ -104,6 +118,8 @@ __all__ = [
 
 log = logging.getLogger(__name__)
 
+MAX_LITERAL_LOOP = 10_000_000  # literal loop-for-count iterations allowed
+_INT = re.compile(r"[+-]?\d+")
 MAX_DEPTH = 200  # deeper nesting than any real program; keeps the walker off Python's recursion limit
 
 # ---------------------------------------------------------------------------- policy
@@ -162,7 +178,16 @@ slot-types slot-writablep get put dynamic-get dynamic-put
 call-next-handler call-next-method call-specific-method override-next-handler
 override-next-method next-handlerp next-methodp preview-generic preview-send
 sort
+read readline read-number get-char
+set-strategy set-salience-evaluation set-fact-duplication set-dynamic-constraint-checking
+set-sequence-operator-recognition set-reset-globals set-class-defaults-mode set-beta-memory-resizing
+set-current-module conserve-mem release-mem
 """
+
+#: Functions that read a router: allowed on the terminal only (no argument, or
+#: ``t``/``stdin``); ``open`` is refused, so no other name leads to a file.
+TERMINAL_READERS = frozenset({"read", "readline", "read-number", "get-char"})
+TERMINAL_NAMES = frozenset({"t", "stdin"})
 
 #: Side-effect-free CLIPS functions (plus the fact/instance functions rules
 #: need); a call to anything else must be registered or defined in the KB.
@@ -173,8 +198,6 @@ REFUSED_FUNCTIONS: dict[str, str] = {
     "system": "runs a shell command",
     "open": "opens a file", "close": "closes a file router", "with-open-file": "opens a file",
     "remove": "deletes a file", "rename": "renames a file", "chdir": "changes the working directory",
-    "read": "reads the terminal or a file", "readline": "reads the terminal or a file",
-    "read-number": "reads the terminal or a file", "get-char": "reads the terminal or a file",
     "unget-char": "works on an input router", "put-char": "writes to a router",
     "flush": "works on a file router", "rewind": "works on a file router", "seek": "works on a file router",
     "tell": "works on a file router",
@@ -195,14 +218,7 @@ REFUSED_FUNCTIONS: dict[str, str] = {
     "constructs-to-c": "writes C files",
     "exit": "ends the process", "clear": "clears the engine", "reset": "resets the engine",
     "run": "runs the engine from inside itself",
-    "set-strategy": "changes an engine setting", "set-salience-evaluation": "changes an engine setting",
-    "set-fact-duplication": "changes an engine setting",
-    "set-dynamic-constraint-checking": "changes an engine setting",
-    "set-sequence-operator-recognition": "changes an engine setting",
-    "set-reset-globals": "changes an engine setting", "set-class-defaults-mode": "changes an engine setting",
-    "set-beta-memory-resizing": "changes an engine setting", "set-current-module": "changes an engine setting",
     "set-locale": "changes an engine setting", "set-profile-percent-threshold": "changes an engine setting",
-    "conserve-mem": "changes an engine setting", "release-mem": "changes an engine setting",
     "watch": "changes the engine's trace", "unwatch": "changes the engine's trace",
     "set-break": "sets a breakpoint", "remove-break": "removes a breakpoint",
     "profile": "changes profiling", "profile-reset": "changes profiling",
@@ -215,6 +231,9 @@ REFUSED_FUNCTIONS: dict[str, str] = {
     "list-watch-items": "is an interactive command",
     "rules": "is an interactive command",
 }
+
+#: What differs from one evaluation to the next (the clock, random numbers, memory use).
+_DIFFERS = ("random", "seed", "time", "local-time", "gm-time", "timer", "mem-used", "mem-requests")
 
 #: Safe functions that change facts or instances or send messages: refused in
 #: what CLIPS evaluates while loading (defglobal values, static defaults,
@@ -230,17 +249,21 @@ LOAD_TIME_REFUSED: dict[str, str] = {
                      "active-message-duplicate-instance", "send", "put", "dynamic-put", "slot-insert$",
                      "slot-replace$", "slot-delete$", "slot-direct-insert$", "slot-direct-replace$",
                      "slot-direct-delete$", "init-slots"), "changes instances or sends a message"),
+    **dict.fromkeys(("while", "loop-for-count"), "loops, and a load must end"),
+    # The engine first tries each load in a child process under budgets: what a
+    # load evaluates must come out the same there and then in the engine.
+    **dict.fromkeys(_DIFFERS, "differs from one load to the next"),
 }
+
+#: Refused in what a reset evaluates (deffacts and definstances values, a slot's
+#: default-dynamic): the load trial resets too, and must come out as the engine.
+RESET_TIME_REFUSED: frozenset[str] = frozenset(_DIFFERS)
 
 #: Every function of CLIPS 6.4.2 as clipspy 1.0.6 lists them (``get-function-list``),
 #: less the internal ones in parentheses. Used to tell, in a fact of an unknown
 #: template, a slot name from a function call; a test keeps it in step with CLIPS.
 CLIPS_FUNCTIONS: frozenset[str] = SAFE_FUNCTIONS | frozenset(REFUSED_FUNCTIONS)
 
-CONSTRUCTS = frozenset({
-    "defrule", "deftemplate", "deffacts", "defglobal", "deffunction", "defgeneric", "defmethod",
-    "defclass", "defmessage-handler", "definstances", "defmodule",
-})
 _CE_KEYWORDS = frozenset({"not", "and", "or", "exists", "forall", "logical"})
 
 # ---------------------------------------------------------------------------- reading
@@ -285,14 +308,19 @@ class ClpSyntaxError(Exception):
         self.message = message
 
 
-# One pass over the text. Strings may span lines; a symbol may start with '<'
-# ('<=', '<-') but a '<' inside a symbol ends it, as in CLIPS. CLIPS ends a
-# comment at a carriage return as well as at a line feed: a comment read up to
-# '\n' only would hide from the check what follows a lone '\r'.
+# One pass over the text, token for token as CLIPS's scanner reads it, so that
+# the check and CLIPS agree on where every string, comment and list starts:
+# whitespace is C's isspace() set only (a no-break space is part of a symbol in
+# CLIPS), and a control character (a delimiter CLIPS reads as an unknown token)
+# or a NUL byte (which ends a C string) is refused outright. Strings may span
+# lines; a symbol may start with '<' ('<=', '<-') but a '<' inside a symbol
+# ends it, as in CLIPS. CLIPS ends a comment at a carriage return as well as at
+# a line feed: a comment read up to '\n' only would hide from the check what
+# follows a lone '\r'.
 _TOKEN = re.compile(
-    r"""(?P<nl>\r\n|\n|\r)|(?P<ws>[^\S\n\r]+)|(?P<comment>;[^\n\r]*)|(?P<lp>\()|(?P<rp>\))"""
+    r"""(?P<nl>\r\n|\n|\r)|(?P<ws>[ \t\f]+)|(?P<comment>;[^\n\r]*)|(?P<lp>\()|(?P<rp>\))"""
     r"""|(?P<str>"[^"\\]*(?:\\.[^"\\]*)*")|(?P<badstr>")|(?P<conn>[&|~])"""
-    r"""|(?P<sym>[^\s"();&|~][^\s"();&|~<]*)""",
+    r"""|(?P<sym>[^\x00-\x20\x7f"();&|~][^\x00-\x20\x7f"();&|~<]*)|(?P<ctrl>.)""",
     re.DOTALL,
 )
 _NEWLINES = re.compile(r"\r\n|\n|\r")
@@ -300,6 +328,9 @@ _BOM = "\ufeff"  # CLIPS skips a UTF-8 byte-order mark at the start of a file
 
 
 def _tokens(text: str) -> Iterator[tuple[str, str, int]]:
+    if "\x00" in text:
+        line = text.count("\n", 0, text.index("\x00")) + 1
+        raise ClpSyntaxError(line, "NUL byte in the text (CLIPS would end the text there)")
     line = 1
     start = 1 if text.startswith(_BOM) else 0
     for m in _TOKEN.finditer(text, start):
@@ -311,7 +342,16 @@ def _tokens(text: str) -> Iterator[tuple[str, str, int]]:
             continue
         elif kind == "badstr":
             raise ClpSyntaxError(line, "unterminated string")
+        elif kind == "ctrl":
+            raise ClpSyntaxError(line, f"control character U+{ord(value):04X} outside a string "
+                                       f"(CLIPS reads it as a token of its own)")
         else:
+            if kind == "sym" and value[0] in "?$":
+                name = value[1:] if value[0] == "?" else (value[2:] if value.startswith("$?") else "")
+                if name and name[0] != "*" and not (name[0].isalpha() or ord(name[0]) > 127):
+                    # CLIPS reads the '?' as a wildcard and refuses what follows
+                    raise ClpSyntaxError(line, f"'{name[0]}' is not valid as the first character of a "
+                                               f"variable name ({value})")
             yield kind, value, line
             if kind == "str":
                 line += len(_NEWLINES.findall(value))
@@ -476,7 +516,7 @@ def _sound_template(node: SList) -> bool:
         for f in facets:
             args = f.items[1:]
             if f.head == "type":
-                if [a.text for a in args] != ["?VARIABLE"] and not (
+                if [getattr(a, "text", None) for a in args] != ["?VARIABLE"] and not (
                         args and all(_plain_symbol(a) and a.text in _TYPES for a in args)
                         and len({a.text for a in args}) == len(args)):
                     return False
@@ -572,6 +612,8 @@ class _Walker:
         self.modules = {"MAIN"}        # modules known to exist
         self.stretches = 0             # numbers the stretches of text in a module not known for sure
         self.load_time = False         # walking an expression CLIPS evaluates while it loads the file
+        self.loops = 1                 # iterations of the literal loop-for-count loops around this point
+        self.at_reset = False          # walking what a reset evaluates (deffacts values, default-dynamic)
         self.used: set[tuple[str, str]] = set()   # (module, name) read as a fact or pattern so far
         self.diags: list[Diagnostic] = []
 
@@ -597,8 +639,17 @@ class _Walker:
                 f"unsafe call to '{name}' in {ctx}: not a safe CLIPS function, a registered "
                 f"function or a deffunction of the KB"))
             return False
-        if self.load_time and (name in LOAD_TIME_REFUSED or (name in self.functions and name not in self.allowed)):
-            what = "a function of the KB" if name not in LOAD_TIME_REFUSED else LOAD_TIME_REFUSED[name]
+        if self.at_reset and name in RESET_TIME_REFUSED:
+            self.diags.append(Diagnostic(
+                self.path, atom.line, "KB404",
+                f"unsafe call to '{name}' (differs from one reset to the next) in {ctx}: CLIPS evaluates "
+                f"this at a reset, which the load trial makes too, and the two must come out the same "
+                f"(move it into a rule action)"))
+            return False
+        if self.load_time and (name in LOAD_TIME_REFUSED or name in self.functions or name in self.allowed
+                               or atom.text in self.allowed):
+            what = "a function of the KB" if name in self.functions else (
+                LOAD_TIME_REFUSED.get(name) or "a function of the engine")
             self.diags.append(Diagnostic(
                 self.path, atom.line, "KB404",
                 f"unsafe call to '{name}' ({what}) in {ctx}: CLIPS evaluates this while it loads the "
@@ -655,6 +706,18 @@ class _Walker:
             self.fact_string(first, args, ctx)
         elif name == "format":
             self.format(first, args, ctx)
+        elif name in TERMINAL_READERS:
+            for item in args:
+                self.expr(item, ctx)
+            if args and not (isinstance(args[0], Atom) and args[0].is_symbol and args[0].text in TERMINAL_NAMES):
+                self.diags.append(Diagnostic(
+                    self.path, first.line, "KB401",
+                    f"unsafe call to '{name}' in {ctx}: it may read the terminal only (no argument, "
+                    f"'t' or 'stdin'), not another router"))
+        elif name == "random":
+            self.random(first, args, ctx)
+        elif name == "loop-for-count":
+            self.loop_count(first, args, ctx)
         elif name == "sort":
             if args and isinstance(args[0], Atom) and args[0].is_symbol:
                 self.call(args[0], ctx + " (the function 'sort' calls)")
@@ -667,6 +730,49 @@ class _Walker:
         else:
             for item in args:
                 self.expr(item, ctx)
+
+    def random(self, head: Atom, args: list, ctx: str) -> None:
+        """``(random lo hi)``: CLIPS divides by ``hi - lo + 1``, which overflows to 0
+        over the whole integer range and kills the process (SIGFPE); so the bounds
+        must be literal integers less than 2**62 apart."""
+        for item in args:
+            self.expr(item, ctx)
+        if not args:
+            return
+        ints = [int(a.text) for a in args if isinstance(a, Atom) and a.is_symbol and _INT.fullmatch(a.text)]
+        if len(args) == 2 and len(ints) == 2 and 0 <= ints[1] - ints[0] < 2**62:
+            return
+        self.diags.append(Diagnostic(
+            self.path, head.line, "KB401",
+            f"unsafe call to 'random' in {ctx}: its bounds must be two literal integers, the second "
+            f"at most 2**62 above the first (over a wider range CLIPS divides by zero and the process dies)"))
+
+    def loop_count(self, head: Atom, args: list, ctx: str) -> None:
+        """``(loop-for-count N ...)`` / ``(loop-for-count (?i lo hi) ...)``: a literal
+        count over :data:`MAX_LITERAL_LOOP` is a hang, refused (the run budget is
+        the backstop for counts computed at run time)."""
+        count = 1
+        if args:
+            spec = args[0]
+            bounds = spec.items[1:] if isinstance(spec, SList) else [spec]
+            lits = [int(b.text) for b in bounds if isinstance(b, Atom) and b.is_symbol and _INT.fullmatch(b.text)]
+            if len(lits) == len(bounds) and lits:
+                count = max(1, lits[-1] - (lits[0] if len(lits) > 1 else 1) + 1)
+        outer = self.loops
+        total = outer * count  # loops nested in one another multiply
+        if total > MAX_LITERAL_LOOP:
+            nested = f" ({count:,} inside loops of {outer:,})" if outer > 1 else ""
+            self.diags.append(Diagnostic(
+                self.path, head.line, "KB401",
+                f"unsafe call to 'loop-for-count' in {ctx}: {total:,} iterations{nested} (at most "
+                f"{MAX_LITERAL_LOOP:,}): the run would not end"))
+            total = 1  # one diagnostic per loop nest
+        self.loops = total
+        try:
+            for item in args:
+                self.expr(item, ctx)
+        finally:
+            self.loops = outer
 
     def fact_string(self, head: Atom, args: list, ctx: str) -> None:
         """``(assert-string "...")``: CLIPS parses the string as a fact and calls the
@@ -846,6 +952,15 @@ class _Walker:
         self.stretches += 1
         return f"?{self.stretches}"  # '?' starts no module name
 
+    def reset_expr(self, node, ctx: str) -> None:
+        """``expr`` for an expression CLIPS evaluates when a fact is made, at a
+        reset too (a slot's ``default-dynamic``)."""
+        was, self.at_reset = self.at_reset, True
+        try:
+            self.expr(node, ctx)
+        finally:
+            self.at_reset = was
+
     def loading(self, node, ctx: str) -> None:
         """``expr`` for an expression CLIPS evaluates while loading the file."""
         was, self.load_time = self.load_time, True
@@ -883,7 +998,7 @@ class _Walker:
                     if isinstance(facet, SList) and facet.head in ("default", "default-dynamic"):
                         for v in facet.items[1:]:
                             # a static default is evaluated when the construct is read
-                            walk = self.loading if facet.head == "default" else self.expr
+                            walk = self.loading if facet.head == "default" else self.reset_expr
                             walk(v, f"{what} slot '{sname}' {facet.head}")
 
     def c_deftemplate(self, node: SList, name: str) -> None:
@@ -903,14 +1018,22 @@ class _Walker:
         self._slots(node, f"class '{name}'")
 
     def c_deffacts(self, node: SList, name: str) -> None:
-        for fact in node.items[2:]:
-            if isinstance(fact, SList):
-                self.fact(fact, f"deffacts '{name}'")
+        was, self.at_reset = self.at_reset, True
+        try:
+            for fact in node.items[2:]:
+                if isinstance(fact, SList):
+                    self.fact(fact, f"deffacts '{name}'")
+        finally:
+            self.at_reset = was
 
     def c_definstances(self, node: SList, name: str) -> None:
-        for inst in node.items[2:]:
-            if isinstance(inst, SList):
-                self.instance(inst.items, f"definstances '{name}'")
+        was, self.at_reset = self.at_reset, True
+        try:
+            for inst in node.items[2:]:
+                if isinstance(inst, SList):
+                    self.instance(inst.items, f"definstances '{name}'")
+        finally:
+            self.at_reset = was
 
     def defglobal(self, node: SList, start: int) -> None:
         items = node.items
@@ -953,6 +1076,126 @@ class _Walker:
         pass
 
 
+# ---------------------------------------------------------------------------- recursion
+
+_FUNCTION_CONSTRUCTS = ("deffunction", "defmethod", "defmessage-handler")
+
+
+#: Calls under these may not happen: a recursion through them can end (a base case).
+_CONDITIONAL = frozenset({"if", "while", "switch", "loop-for-count", "progn$", "foreach", "and", "or",
+                          "do-for-fact", "do-for-all-facts", "delayed-do-for-all-facts", "do-for-instance",
+                          "do-for-all-instances", "delayed-do-for-all-instances"})
+
+
+def _callees(node, out: set[str]) -> None:
+    """The calls ``node`` always makes (not those under a condition or loop)."""
+    if not isinstance(node, SList):
+        return
+    head = node.head
+    if head is not None and _base(head) in _CONDITIONAL:
+        if _base(head) in ("if", "while", "switch") and len(node.items) > 1:
+            _callees(node.items[1], out)  # the condition itself is always evaluated
+        return
+    if head is not None:
+        out.add(_base(head))
+        if _base(head) == "send" and len(node.items) > 2 and isinstance(node.items[2], Atom) \
+                and node.items[2].is_symbol:
+            out.add("message " + node.items[2].text)
+    for item in node.items:
+        _callees(item, out)
+
+
+def call_graph(items: list) -> dict[str, tuple[int, set[str]]]:
+    """What each deffunction, generic function (its methods) and message (its
+    handlers) of parsed ``items`` always calls, whatever its arguments: name ->
+    (line defined, callee names).
+    A message is named ``"message <name>"``; what ``send`` sends with a literal
+    message name is an edge to it."""
+    graph: dict[str, tuple[int, set[str]]] = {}
+    for node in items:
+        if not isinstance(node, SList) or node.head is None or _base(node.head) not in _FUNCTION_CONSTRUCTS:
+            continue
+        kind = _base(node.head)
+        at = 2 if kind == "defmessage-handler" else 1
+        if len(node.items) <= at or not isinstance(node.items[at], Atom):
+            continue
+        name = node.items[at].text if kind != "defmessage-handler" else "message " + node.items[at].text
+        name = name if kind == "defmessage-handler" else _base(name)
+        line, calls = graph.setdefault(name, (node.line, set()))
+        for item in node.items[at + 1:]:
+            _callees(item, calls)
+    return graph
+
+
+def recursion_diagnostics(graphs: list[tuple[str, dict[str, tuple[int, set[str]]]]]) -> list[Diagnostic]:
+    """``KB407`` for every function, generic function or message on a cycle of
+    calls it always makes (no condition, loop or base case on the way), across
+    the ``(path, call_graph)`` of the files that load together: such a
+    recursion never ends. CLIPS has no limit on the depth of calls: it
+    overflows the C stack and kills the process, which no budget can catch.
+    A recursion with a base case is not refused (it may still go too deep)."""
+    where: dict[str, tuple[str, int]] = {}
+    edges: dict[str, set[str]] = {}
+    for path, graph in graphs:
+        for name, (line, calls) in graph.items():
+            where.setdefault(name, (path, line))
+            edges.setdefault(name, set()).update(calls)
+    for name in edges:
+        edges[name] &= set(edges)
+    # Tarjan's strongly connected components, iteratively
+    index: dict[str, int] = {}
+    low: dict[str, int] = {}
+    stack: list[str] = []
+    on: set[str] = set()
+    cyclic: list[list[str]] = []
+    counter = 0
+    for root in sorted(edges):
+        if root in index:
+            continue
+        work = [(root, iter(sorted(edges[root])))]
+        index[root] = low[root] = counter
+        counter += 1
+        stack.append(root)
+        on.add(root)
+        while work:
+            node, children = work[-1]
+            child = next(children, None)
+            if child is not None:
+                if child not in index:
+                    index[child] = low[child] = counter
+                    counter += 1
+                    stack.append(child)
+                    on.add(child)
+                    work.append((child, iter(sorted(edges[child]))))
+                elif child in on:
+                    low[node] = min(low[node], index[child])
+                continue
+            work.pop()
+            if work:
+                low[work[-1][0]] = min(low[work[-1][0]], low[node])
+            if low[node] == index[node]:
+                members = []
+                while True:
+                    m = stack.pop()
+                    on.discard(m)
+                    members.append(m)
+                    if m == node:
+                        break
+                if len(members) > 1 or node in edges[node]:
+                    cyclic.append(sorted(members))
+    diags = []
+    for members in cyclic:
+        cycle = " -> ".join(members + [members[0]]) if len(members) > 1 else f"{members[0]} -> {members[0]}"
+        for name in members:
+            path, line = where[name]
+            what = name if name.startswith("message ") else f"function '{name}'"
+            diags.append(Diagnostic(path, line, "KB407",
+                                    f"recursive {what} with no base case (calls: {cycle}, whatever the "
+                                    f"arguments): the recursion never ends, and CLIPS, which has no limit on "
+                                    f"the depth of calls, dies of it (put the recursive call under an 'if')"))
+    return diags
+
+
 def check_clp(text: str, path: str = "<input>", allowed: Iterable[str] = frozenset(),
               deffunctions: Iterable[str] = frozenset(), *,
               templates: Mapping[str, Iterable[str]] | None = None,
@@ -977,6 +1220,24 @@ def check_clp(text: str, path: str = "<input>", allowed: Iterable[str] = frozens
         items = parse_clp(text)
     except ClpSyntaxError as exc:
         return [Diagnostic(path, exc.line, "KB301", exc.message)]
+    try:
+        return _check_items(items, path, allowed, deffunctions, templates, present) + \
+            recursion_diagnostics([(path, call_graph(items))])
+    except Exception as exc:  # a bug of the check itself must refuse, never let text through
+        log.error("the safety check failed on %s: %r", path, exc)
+        return [Diagnostic(path, None, "KB301", f"the text could not be checked ({type(exc).__name__}); "
+                                                f"it is refused")]
+
+
+def _check_items(items: list, path: str, allowed, deffunctions, templates, present) -> list[Diagnostic]:
+    early: list[Diagnostic] = []
+    for line, keyword in nested_constructs(items):
+        early.append(Diagnostic(path, line, "KB405",
+                                f"construct keyword '{keyword}' opens a list inside another construct or "
+                                f"expression: CLIPS's error recovery could read it as a construct of "
+                                f"its own and run it"))
+    for line, kind, message in grammar_problems(items):
+        early.append(Diagnostic(path, line, "KB406", f"{message} (CLIPS's grammar refuses this {kind})"))
     own = _definitions(items)
     known_templates: dict[str, set[str]] = {k: set(v) for k, v in _builtin_definitions().templates.items()}
     for k, v in (templates or {}).items():
@@ -1000,7 +1261,7 @@ def check_clp(text: str, path: str = "<input>", allowed: Iterable[str] = frozens
             # MAX_DEPTH keeps plain text well inside Python's limit; a fact read out of
             # an assert-string literal nests on top of the text around it
             w.syntax(item.line, "expressions nested too deep to check")
-    return sorted(w.diags, key=lambda d: (d.line or 0, d.code, d.message))
+    return sorted(early + w.diags, key=lambda d: (d.line or 0, d.code, d.message))
 
 
 def assert_safe(text: str, path: str = "<input>", allowed: Iterable[str] = frozenset(),
@@ -1011,3 +1272,118 @@ def assert_safe(text: str, path: str = "<input>", allowed: Iterable[str] = froze
     diags = check_clp(text, path, allowed, deffunctions, templates=templates, present=present)
     if diags:
         raise UnsafeRuleError(diagnostics=diags)
+
+
+def top_level_forms(text: str) -> list[tuple[int, int, int, str | None]]:
+    """``(start, end, line, head)`` of each top-level item of readable ``text``:
+    its character span, its first line and, for a list, its head symbol (else
+    None). The engine hands CLIPS the checked constructs one at a time with these.
+
+    >>> top_level_forms('; c\\n(deffacts a (b))\\n(defrule r => )')
+    [(4, 20, 2, 'deffacts'), (21, 36, 3, 'defrule')]
+    """
+    out: list[tuple[int, int, int, str | None]] = []
+    depth, start, sline, head, want_head = 0, 0, 1, None, False
+    line = 1
+    pos = 1 if text.startswith(_BOM) else 0
+    for m in _TOKEN.finditer(text, pos):
+        kind = m.lastgroup
+        if kind == "nl":
+            line += 1
+            continue
+        if kind in ("ws", "comment"):
+            continue
+        if kind in ("badstr", "ctrl"):
+            raise ClpSyntaxError(line, "text the check refuses")
+        if kind == "lp":
+            if depth == 0:
+                start, sline, head, want_head = m.start(), line, None, True
+            elif want_head:
+                want_head = False
+            depth += 1
+        elif kind == "rp":
+            depth -= 1
+            want_head = False
+            if depth < 0:
+                raise ClpSyntaxError(line, "unexpected ')' with no matching '('")
+            if depth == 0:
+                out.append((start, m.end(), sline, head))
+        else:
+            if want_head and depth == 1 and kind == "sym":
+                head = m.group()
+            want_head = False
+            if depth == 0:
+                out.append((m.start(), m.end(), line, None))
+        if kind == "str":
+            line += len(_NEWLINES.findall(m.group()))
+    return out
+
+
+# What each allowed function is, for the table of decisions in docs/usage-kb.md.
+_SAFE_GROUPS = [
+    ("arithmetic and mathematics", "+ - * / ** div abs float integer max min mod round sqrt exp log log10 pi "
+     "sin cos tan sec csc cot asin acos atan atan2 asec acsc acot sinh cosh tanh sech csch coth asinh acosh "
+     "atanh asech acsch acoth deg-grad deg-rad grad-deg rad-deg"),
+    ("comparison, logic and type predicates", "= <> != > >= < <= eq neq and or not numberp floatp integerp "
+     "lexemep stringp symbolp evenp oddp multifieldp pointerp external-addressp fact-addressp "
+     "instance-addressp instance-namep instancep type"),
+    ("control flow (loops are bounded by the run's firing and time budgets)", "bind if while loop-for-count "
+     "progn progn$ foreach switch return break halt try void"),
+    ("multifield values", "create$ nth$ member$ subsetp delete$ delete-member$ replace$ replace-member$ "
+     "insert$ explode$ implode$ subseq$ first$ rest$ length$ union$ intersection$ difference$"),
+    ("strings and symbols", "str-cat sym-cat sub-string str-index str-length str-byte-length str-compare "
+     "str-replace upcase lowcase string-to-field symbol-to-instance-name instance-name-to-symbol gensym "
+     "gensym* setgen"),
+    ("output: goes to the engine's capture (no logical name leads to a file while open is refused); "
+     "format's control string is checked", "format print println printout"),
+    ("terminal input only: no argument, t or stdin (the engine feeds them its input, else end of input)",
+     "read readline read-number get-char"),
+    ("values of the clock and random numbers (random's bounds are checked; not while loading)",
+     "random seed time local-time gm-time timer"),
+    ("error state of the running rules", "get-error set-error clear-error"),
+    ("the rules' own facts", "assert assert-string str-assert retract modify duplicate fact-index "
+     "fact-index-to-fact fact-relation fact-slot-names fact-slot-value fact-existp get-fact-list ppfact "
+     "facts any-factp find-fact find-all-facts do-for-fact do-for-all-facts delayed-do-for-all-facts"),
+    ("agenda and focus of this engine", "agenda matches dependencies dependents focus pop-focus "
+     "clear-focus-stack get-focus get-focus-stack list-focus-stack refresh refresh-agenda"),
+    ("settings that change only this engine's behaviour", "set-strategy set-salience-evaluation "
+     "set-fact-duplication set-dynamic-constraint-checking set-sequence-operator-recognition "
+     "set-reset-globals set-class-defaults-mode set-beta-memory-resizing set-current-module conserve-mem "
+     "release-mem"),
+    ("reading the engine's settings, memory and constructs (printing included)", None),
+    ("objects: instances, classes and messages of this engine", "make-instance active-make-instance "
+     "initialize-instance active-initialize-instance init-slots unmake-instance delete-instance send "
+     "instance-address instance-name instance-existp instances ppinstance modify-instance "
+     "active-modify-instance message-modify-instance active-message-modify-instance duplicate-instance "
+     "active-duplicate-instance message-duplicate-instance active-message-duplicate-instance any-instancep "
+     "find-instance find-all-instances do-for-instance do-for-all-instances delayed-do-for-all-instances "
+     "object-pattern-match-delay slot-delete$ slot-direct-delete$ slot-direct-insert$ slot-direct-replace$ "
+     "slot-insert$ slot-replace$ get put dynamic-get dynamic-put call-next-handler call-next-method "
+     "call-specific-method override-next-handler override-next-method next-handlerp next-methodp "
+     "preview-generic preview-send"),
+    ("sort: its first argument must name an allowed function literally", "sort"),
+]
+
+
+def function_table() -> list[tuple[str, str, list[str]]]:
+    """``(decision, why, functions)`` rows covering every function of
+    :data:`CLIPS_FUNCTIONS`: the table of docs/usage-kb.md."""
+    rows: list[tuple[str, str, list[str]]] = []
+    placed: set[str] = set()
+    rest_at = None
+    for why, names in _SAFE_GROUPS:
+        if names is None:
+            rest_at = len(rows)
+            rows.append(("allowed", why, []))
+            continue
+        group = names.split()
+        assert set(group) <= SAFE_FUNCTIONS, set(group) - SAFE_FUNCTIONS
+        rows.append(("allowed", why, group))
+        placed |= set(group)
+    if rest_at is not None:
+        rows[rest_at] = ("allowed", rows[rest_at][1], sorted(SAFE_FUNCTIONS - placed))
+    by_reason: dict[str, list[str]] = {}
+    for name, why in REFUSED_FUNCTIONS.items():
+        by_reason.setdefault(why, []).append(name)
+    rows += [("refused", why, names) for why, names in by_reason.items()]
+    return rows

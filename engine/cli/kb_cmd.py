@@ -66,6 +66,12 @@ def register(sub) -> None:
 # helpers
 
 
+def _real(path) -> Path:
+    """``path`` with its links followed as far as they go (a loop of links is
+    left as it is: the engine refuses that file with a diagnostic)."""
+    return Path(os.path.realpath(path))
+
+
 def _is_kb_folder(path: Path) -> bool:
     # The same test as kb.check: a KB root has one of the KB's YAML files.
     return path.is_dir() and any((path / n).is_file() for n in ("taxonomy.yaml", "causal.yaml",
@@ -93,12 +99,14 @@ def _standalone_set(path: Path) -> list[Path]:
     from engine.clips_engine import builtin_rule_files
     from kb.clpsafe import scan_definitions
 
+    from kb.loader import read_clp_text
+
     try:
-        text = path.read_text(encoding="utf-8")
-    except (OSError, UnicodeDecodeError):
+        text = read_clp_text(path)
+    except KBError:
         return [path]
     builtin = builtin_rule_files()
-    if path.resolve() in {b.resolve() for b in builtin}:
+    if _real(path) in {_real(b) for b in builtin}:
         return builtin
     if not scan_definitions(text).templates and _BUILTIN_TEMPLATE_RE.search(text):
         return builtin + [path]
@@ -136,7 +144,8 @@ def _load_engine(path: str | None, trust: bool):
     from engine.clips_engine import Engine
     from kb.loader import load_kb
 
-    if path is not None and Path(path).is_file():
+    if path is not None and (Path(path).is_symlink() or (Path(path).exists() and not Path(path).is_dir())):
+        # a file (a FIFO or a link too: the engine refuses those unread)
         p = Path(path)
         if p.suffix != ".clp":
             raise KBError("expected a KB folder or a .clp file", path=str(p), code="KB240")
@@ -154,13 +163,41 @@ def _load_engine(path: str | None, trust: bool):
 # kb check
 
 
+def _facts_kb(group: list[Path]):
+    """The knowledge base whose facts (taxonomy, causal links) load with the
+    .clp ``group``: the KB folder its files are in, or the built-in KB when it
+    loads after the built-in rules; None for a program of its own (or a KB whose
+    YAML files do not load: they are reported on their own)."""
+    from engine.clips_engine import builtin_rule_files
+    from kb.loader import load_kb
+
+    builtin = {_real(b) for b in builtin_rule_files()}
+    root = None
+    for f in group:
+        parent = f.parent
+        if _real(f) in builtin:
+            root = root or "builtin"
+        elif parent.name in ("rules", "learned") and _is_kb_folder(parent.parent):
+            root = parent.parent
+    if root is None:
+        return None
+    try:
+        return load_kb(None if root == "builtin" else root)
+    except KBError:
+        return None
+
+
 def check(paths: list[Path], *, trust: bool = False) -> tuple[list[Diagnostic], dict]:
     """All diagnostics for ``paths`` and counts for the summary line.
 
     The static checks of :func:`kb.check.check_report` first; then each group
     of .clp files that loads together goes into a throwaway engine, so CLIPS
     itself reports undefined templates, slots and functions with its file and
-    line. A group with an unsafe file never reaches CLIPS.
+    line. CLIPS never sees a file the static check refused, nor a group with
+    one: the engine reads each file of the group once, checks that text (the
+    siblings of a checked file too) and loads exactly that text (``--trust``
+    alone skips the check). ``stats["rules"]`` counts the rules of the files
+    asked about, not those of the built-in rules they load after.
     """
     from engine.clips_engine import Engine
     from kb.check import check_report
@@ -169,27 +206,33 @@ def check(paths: list[Path], *, trust: bool = False) -> tuple[list[Diagnostic], 
     diags = list(report.diagnostics)
     if trust:
         diags = [d for d in diags if not d.code.startswith("KB4")]
-    # KB401/KB403 name refused functions: such a file must not reach CLIPS. A
-    # KB402 (a function nobody defines) is harmless to load: CLIPS refuses it too.
-    unsafe = {Path(d.path).resolve() for d in report.diagnostics if d.code in ("KB401", "KB403")}
+    refused = {_real(d.path) for d in diags if d.code.startswith(("KB3", "KB4"))}
     static_lines = {(os.path.normpath(d.path), d.line) for d in diags if d.line is not None}
+    asked = {_real(p) for p in report.clp_files}
     stats = {"rules": 0, "skipped": 0, "yaml": len(set(report.yaml_files)),
              "clp": len(set(report.clp_files))}
     for group in clp_sets([p for p in paths if p.exists()]):
-        if not trust and any(f.resolve() in unsafe for f in group):
-            # Never hand CLIPS a file with an unsafe call, not even to check it.
+        # Never hand CLIPS a file the static check refused, not even to check it:
+        # the rest of its group goes in without it (and is checked again, as a
+        # set of its own, by the engine).
+        kept = [f for f in group if _real(f) not in refused]
+        if len(kept) < len(group):
             stats["skipped"] += 1
+        group = kept
+        if not group:
             continue
-        engine = Engine(trust=True, record=False)
+        engine = Engine(trust=trust, record=False)
         try:
-            engine.reload_rules(group, trust=True)
+            # with the facts of the KB the group loads with, as the real load asserts them
+            engine.reload_rules(group, trust=trust, kb=_facts_kb(group))
         except ClipsError as exc:
             # One line per problem: CLIPS's word on a line the static check already
             # reported is the same problem.
             diags.extend(d for d in exc.diagnostics
                          if (os.path.normpath(d.path), d.line) not in static_lines)
         else:
-            stats["rules"] += len(engine.rules())
+            stats["rules"] += sum(len(names) for f, names in engine.rules_by_file.items()
+                                  if _real(f) in asked)
     seen, unique = set(), []
     for d in diags:
         key = (os.path.normpath(d.path), d.line, d.code, d.message)
@@ -434,6 +477,14 @@ _DIRECT_RE = re.compile(r"\(\s*(?:" + "|".join(re.escape(c) for c in SHELL_COMMA
 _GLOBAL_RE = re.compile(r"\?\*[^\s()\"]+\*")
 
 
+def escape_controls(text: str) -> str:
+    """See :func:`engine.clips_engine.escape_controls` (imported when first needed:
+    the CLI starts without loading CLIPS)."""
+    from engine.clips_engine import escape_controls as escape
+
+    return escape(text)
+
+
 def _skip_literal(text: str, i: int) -> int | None:
     """Where a string or comment starting at ``text[i]`` ends (its closing quote or
     newline, ``len(text)`` if unclosed); None when ``text[i]`` starts neither."""
@@ -477,12 +528,16 @@ class Shell:
         self.trust = trust
         self.out = out
         self.done = False
+        self.errors = 0  # inputs refused or failed
 
-    def execute(self, text: str) -> None:
+    def execute(self, text: str, line: int = 1) -> None:
+        """Run one form typed at the shell; ``line``: the input line it starts on
+        (diagnostics name it). A refusal or an error counts in :attr:`errors`."""
         from engine.errors import CallbackError, ClipsError, EngineError
 
         import clips
 
+        line += text[:len(text) - len(text.lstrip())].count("\n")
         stripped = text.strip()
         if not stripped:
             return
@@ -494,7 +549,9 @@ class Shell:
             diags = self.engine.check_text(stripped, "<shell>")
             if diags:
                 for d in diags:
-                    self.out.write(f"{d}\n")
+                    at = d.line + line - 1 if d.line is not None else line
+                    self.out.write(f"{Diagnostic(d.path, at, d.code, escape_controls(d.message))}\n")
+                self.errors += 1
                 return
         head = re.match(r"\(\s*([^\s()]+)", stripped)
         name = head.group(1) if head else ""
@@ -516,22 +573,34 @@ class Shell:
             value = self.engine.eval(stripped, raw=True)
             self._flush()
             if value is not None and not (isinstance(value, str) and str(value) == "" and name in ("facts", "agenda")):
-                self.out.write(_clips_repr(value) + "\n")
+                self.out.write(escape_controls(_clips_repr(value)) + "\n")
         except (ClipsError, CallbackError, EngineError) as exc:
             self._flush()
-            self.out.write(f"{exc}\n")
+            self.errors += 1
+            if isinstance(exc, ClipsError):
+                for d in exc.diagnostics:
+                    at = d.line + line - 1 if d.line is not None and d.path == "<build>" else (d.line or line)
+                    path = "<shell>" if d.path == "<build>" else d.path
+                    self.out.write(f"{Diagnostic(path, at, d.code, escape_controls(d.message))}\n")
+            else:
+                self.out.write(f"<shell>:{line}: {escape_controls(str(exc))}\n")
         except clips.CLIPSError as exc:
+            self.errors += 1
             text_out = self.engine.take_output()
-            self.out.write(text_out if text_out.strip() else f"[ERROR] {exc}\n")
+            self.out.write(escape_controls(text_out) if text_out.strip()
+                           else f"<shell>:{line}: [ERROR] {escape_controls(str(exc))}\n")
 
     def _flush(self) -> None:
-        text = self.engine.take_output()
+        text = escape_controls(self.engine.take_output())
         if text:
             self.out.write(text if text.endswith("\n") else text + "\n")
 
     def loop(self, stream) -> None:
         interactive = stream.isatty()
+        self.engine.input = stream  # a rule's (read) takes the next input line
         buf = ""
+        start = 1   # the input line buf starts on
+        lines = 0   # input lines read so far
         while not self.done:
             if interactive:
                 self.out.write("CLIPS> " if not buf else "  ... ")
@@ -539,21 +608,25 @@ class Shell:
             line = stream.readline()
             if not line:
                 if buf.strip():
-                    self.execute(buf)
+                    self.execute(buf, start)
                 break
+            lines += 1
+            if not buf:
+                start = lines
             buf += line
             if _balanced(buf) > 0:
                 continue
             # One line may hold several top-level forms.
-            for form in _split_forms(buf):
-                self.execute(form)
+            for at, form in _split_forms(buf, with_offsets=True):
+                self.execute(form, start + buf.count("\n", 0, at))
                 if self.done:
                     break
             buf = ""
             self.out.flush()
 
 
-def _split_forms(text: str) -> list[str]:
+def _split_forms(text: str, *, with_offsets: bool = False) -> list:
+    """The top-level forms of ``text`` (with their start offsets: ``(offset, form)``)."""
     forms, depth, start, i, n = [], 0, None, 0, len(text)
     while i < n:
         c = text[i]
@@ -567,17 +640,17 @@ def _split_forms(text: str) -> list[str]:
         elif c == ")":
             depth -= 1
             if depth == 0 and start is not None:
-                forms.append(text[start:i + 1])
+                forms.append((start, text[start:i + 1]))
                 start = None
         elif depth == 0 and not c.isspace():
             j = i
             while j < n and not text[j].isspace() and text[j] not in "()":
                 j += 1
-            forms.append(text[i:j])  # a bare symbol or ?*global*
+            forms.append((i, text[i:j]))  # a bare symbol or ?*global*
             i = j
             continue
         i += 1
-    return forms
+    return forms if with_offsets else [f for _, f in forms]
 
 
 def _clips_repr(value) -> str:
@@ -599,5 +672,7 @@ def cmd_shell(args) -> int:
     if interactive:
         print(f"cellsup kb shell: {what} loaded ({len(engine.rules())} rules, "
               f"{len(engine.facts())} facts). (exit) or end of input to leave.")
-    Shell(engine, trust=args.trust).loop(sys.stdin)
-    return 0
+    shell = Shell(engine, trust=args.trust)
+    shell.loop(sys.stdin)
+    # piped input (a script) with a refused or failed form fails as a whole
+    return 1 if shell.errors and not interactive else 0

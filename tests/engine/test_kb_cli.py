@@ -187,17 +187,35 @@ def test_kb_shell_runs_clips_commands(tmp_path):
         "(printout t \"not reached\" crlf)",
     ]) + "\n"
     r = cellsup("kb", "shell", stdin=script)
-    assert r.returncode == 0, r.stderr
+    # piped input with a refused form fails as a whole, once everything ran
+    assert r.returncode == 1, r.stderr
     out = r.stdout
     assert "my-alarm" in out                                   # (agenda) lists the activation
     assert "feeder empty!" in out and "rules fired" in out
-    assert "[KB401]" in out and "'system'" in out
+    assert "<shell>:9: [KB401]" in out and "'system'" in out   # on its true input line
     assert not victim.exists()
     assert "\n3\n" in out
     from kb.loader import load_kb
 
     assert f"\n{len(load_kb().taxonomy.nodes)}\n" in out     # (reset) keeps the KB facts
     assert "not reached" not in out
+
+
+def test_kb_shell_reports_errors_on_their_input_line_and_escapes_control_characters():
+    script = ('(printout t "a\x1b[2Jb" crlf)\n\n(deffacts d\n  (x))\n(defrule r\n  (x)\n  =>\n'
+              '  (open "f" f))\n(no-such-function 1)\n')
+    r = cellsup("kb", "shell", stdin=script)
+    assert r.returncode == 1
+    assert "a\\x1b[2Jb" in r.stdout and "\x1b" not in r.stdout
+    assert "<shell>:8: [KB401]" in r.stdout and "'open'" in r.stdout, r.stdout
+    assert "<shell>:9: [KB402]" in r.stdout, r.stdout
+
+
+def test_kb_shell_feeds_its_input_to_read_in_rules():
+    script = "(reset)\n(run)\nmeat\nno\n"
+    r = cellsup("kb", "shell", ROOT / "tests/kb/clp_interactive/meal-advisor.clp", stdin=script)
+    assert r.returncode == 0, r.stderr
+    assert re.search(r"red\s+80%", r.stdout), r.stdout
 
 
 def test_kb_shell_on_a_classic_program():
@@ -246,3 +264,12 @@ def test_explain_event_reads_the_journal(tmp_path):
     assert json.loads(r.stdout)["event"]["id"] == ev
     assert cellsup("explain", "--event", ev, "--journal", path).returncode == 0
     assert_input_error(cellsup("explain", "--event", 1, "--journal", tmp_path / "none.db"), "[JN100]")
+
+
+def test_kb_check_of_one_file_counts_that_files_rules_only(tmp_path):
+    """A learned-rule file loads after the built-in rules; the count is its own."""
+    clp = tmp_path / "learned-x.clp"
+    clp.write_text("(defrule lx-1 (feature (episode ?e)) => )\n(defrule lx-2 (deviation (episode ?e)) => )\n")
+    r = cellsup("kb", "check", clp)
+    assert r.returncode == 0, r.stderr
+    assert ", 2 rules loaded in CLIPS" in r.stdout, r.stdout

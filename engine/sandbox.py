@@ -1,0 +1,464 @@
+"""A disposable child process for CLIPS work that may crash, hang or exhaust memory.
+
+A segfault or SIGFPE in CLIPS's C code cannot be caught inside the process
+that runs it, a ``(while TRUE)`` in a defglobal value never gives control
+back, and a deffacts of many facts against a rule of many patterns can fill
+the memory without one function call. So before the engine loads checked
+text into its own process it loads the same text, construct by construct,
+and resets it (which asserts the deffacts) in a forked child under budgets:
+a wall-clock time limit, a memory limit (``RLIMIT_AS``) and a CPU limit. The
+child defines the engine's Python functions as stand-ins that do nothing, and
+never touches the parent's state: what it does is lost when it exits.
+
+The child is confined as well as the platform allows (see :func:`_confine`):
+it cannot write a file or start a process, and run as root it sees an empty
+folder as its whole file system and runs as nobody.
+
+A child that dies by a signal, runs past its time or its memory, or stops
+for any other reason is a knowledge-base fault (``KB310``) naming the file it
+was loading (or the reset of the whole set), and the engine loads nothing.
+
+Where the platform has no ``fork`` the probe is skipped (:data:`AVAILABLE`).
+
+>>> probe_load([("ok.clp", ["(deffacts d (a))"])], seconds=10, memory_mib=256)
+"""
+from __future__ import annotations
+
+import os
+import resource
+import select
+import signal
+import tempfile
+import time
+from dataclasses import dataclass
+
+from kb.errors import Diagnostic
+
+__all__ = ["AVAILABLE", "LoadBudget", "probe_load"]
+
+AVAILABLE = hasattr(os, "fork")
+
+_SIGNALS = {signal.SIGSEGV: "a segmentation fault", signal.SIGFPE: "an arithmetic fault (SIGFPE)",
+            signal.SIGBUS: "a bus error", signal.SIGABRT: "an abort", signal.SIGILL: "an illegal instruction",
+            signal.SIGXCPU: "its CPU time budget"}
+
+
+@dataclass(frozen=True)
+class LoadBudget:
+    """What one load (and the reset after it) may take: wall-clock seconds and
+    memory above what the process already uses, in MiB."""
+
+    seconds: float = 20.0
+    memory_mib: int = 1024
+
+
+def _vm_bytes() -> int:
+    try:
+        with open("/proc/self/statm") as f:
+            return int(f.read().split()[0]) * os.sysconf("SC_PAGE_SIZE")
+    except (OSError, ValueError):
+        return 0
+
+
+def _confine(jail: str) -> None:  # pragma: no cover - runs in the forked child
+    """Take from the child what it could touch: no file may grow (``RLIMIT_FSIZE``
+    0, SIGXFSZ ignored so a write fails), no process may start (``RLIMIT_NPROC``
+    0); run as root, the child also moves into an empty folder as its root
+    (``chroot``) and drops to user and group 65534 (nobody)."""
+    signal.signal(signal.SIGXFSZ, signal.SIG_IGN)
+    resource.setrlimit(resource.RLIMIT_FSIZE, (0, 0))
+    if os.geteuid() == 0:
+        os.chroot(jail)
+        os.chdir("/")
+        os.setgroups([])
+        os.setgid(65534)
+        os.setuid(65534)
+    resource.setrlimit(resource.RLIMIT_NPROC, (0, 0))
+
+
+def _limit_memory(limit: int) -> None:
+    """Cap this process's address space at ``limit`` bytes (never above a cap it
+    already has: an unprivileged process cannot raise its hard limit)."""
+    soft, hard = resource.getrlimit(resource.RLIMIT_AS)
+    if hard != resource.RLIM_INFINITY:
+        limit = min(limit, hard)
+    if soft != resource.RLIM_INFINITY:
+        limit = min(limit, soft)
+    resource.setrlimit(resource.RLIMIT_AS, (limit, limit))
+
+
+def _child(pieces: list[tuple[str, list[str]]], functions: list[str], seconds: float, memory: int,
+           report: int, jail: str, populate=None) -> None:  # pragma: no cover - runs in the forked child
+    code = 4
+    try:
+        import faulthandler
+
+        faulthandler.disable()  # a crash here is the expected outcome, reported by the parent
+        quiet = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(quiet, 1)  # CLIPS's own messages (out of memory...) are the engine load's to give
+        os.dup2(quiet, 2)
+        signal.signal(signal.SIGALRM, signal.SIG_DFL)
+        signal.alarm(max(1, int(seconds) + 1))
+        cpu = max(1, int(seconds) + 1)
+        resource.setrlimit(resource.RLIMIT_CPU, (cpu, cpu))
+        base = _vm_bytes()
+        if base:
+            _limit_memory(base + memory)
+        import clips
+
+        env = clips.Environment()
+        for name in functions:
+            def stand_in(*_args):
+                return clips.Symbol("nil")
+            stand_in.__name__ = name
+            env.define_function(stand_in, name)
+        _confine(jail)
+        failed = False
+        last = len(pieces) - 1
+        for number, (_, texts) in enumerate(pieces):
+            os.write(report, f"{number}\n".encode())
+            for text in texts:
+                try:
+                    env.build(text)
+                except clips.CLIPSError:
+                    failed = True  # the engine's own load reports it
+            if failed:  # the engine never resets rules whose load failed
+                break
+            if populate is not None or number == last:
+                # after each file when the engine asserts facts of its own after
+                # the reset: a fault then names the file whose rules met them
+                os.write(report, f"reset {number}\n".encode())
+                env.reset()
+                if populate is not None:
+                    try:
+                        populate(env)
+                    except (MemoryError, RecursionError):
+                        raise
+                    except Exception:  # noqa: BLE001 - templates not all loaded yet: the engine reports
+                        if number == last:
+                            failed = True
+        os.write(report, b"done\n")
+        code = 0
+    except MemoryError:
+        code = 3
+    except BaseException:  # noqa: BLE001 - whatever it was, the child must exit here
+        code = 4
+    finally:
+        os._exit(code)
+
+
+def probe_load(pieces: list[tuple[str, list[str]]], *, functions: tuple[str, ...] = (),
+               seconds: float = 20.0, memory_mib: int = 1024, populate=None) -> Diagnostic | None:
+    """Load ``pieces`` (``(path, [construct text, ...])`` per file) and reset, in a
+    child; None when that ended well, else the ``KB310`` diagnostic of the fault.
+
+    ``populate(env)``, when given, asserts after each reset the facts the engine
+    asserts after its own (the KB's taxonomy and causal links, the carried world
+    facts), exactly as the engine will: the child then resets and populates after
+    each file, so that rules meeting those facts are tried too and a fault names
+    the file whose rules it came from."""
+    if not AVAILABLE or not pieces:
+        return None
+    jail = tempfile.mkdtemp(prefix="cellsup-probe-")
+    os.chmod(jail, 0o555)
+    read, write = os.pipe()
+    pid = os.fork()
+    if pid == 0:  # pragma: no cover - the child
+        os.close(read)
+        _child(pieces, list(functions), seconds, memory_mib * 2**20, write, jail, populate)
+    os.close(write)
+    said = b""
+    deadline = time.monotonic() + seconds
+    timed_out = False
+    try:
+        while True:
+            left = deadline - time.monotonic()
+            if left <= 0:
+                timed_out = True
+                break
+            ready, _, _ = select.select([read], [], [], left)
+            if not ready:
+                continue
+            chunk = os.read(read, 4096)
+            if not chunk:
+                break
+            said += chunk
+    finally:
+        os.close(read)
+        if timed_out:
+            try:
+                os.kill(pid, signal.SIGKILL)
+            except ProcessLookupError:
+                pass
+        _, status = os.waitpid(pid, 0)
+        os.chmod(jail, 0o700)
+        os.rmdir(jail)
+    lines = said.decode(errors="replace").splitlines()
+    if lines and lines[-1] == "done" and os.WIFEXITED(status) and os.WEXITSTATUS(status) == 0:
+        return None
+    stage = lines[-1] if lines else "0"
+    if stage.startswith("reset "):
+        number = int(stage.split()[1])
+        facts = " and the knowledge base's own facts" if populate is not None else ""
+        path, doing = pieces[number][0], f"the reset after loading this file and those before it (their " \
+                                         f"deffacts and definstances{facts}, and the rules they match)"
+    else:
+        path = pieces[int(stage) if stage.isdigit() else 0][0]
+        doing = "loading this file into CLIPS"
+    if timed_out or (os.WIFSIGNALED(status) and os.WTERMSIG(status) in (signal.SIGALRM, signal.SIGKILL)):
+        why = f"did not end within its time budget of {seconds:g} s"
+    elif os.WIFSIGNALED(status):
+        sig = os.WTERMSIG(status)
+        why = f"crashed CLIPS with {_SIGNALS.get(sig, signal.Signals(sig).name)}"
+        if sig == signal.SIGXCPU:
+            why = f"ran past its CPU time budget of {seconds:g} s"
+    elif os.WEXITSTATUS(status) in (1, 3):
+        why = f"ran out of its memory budget of {memory_mib} MiB"
+    else:
+        why = f"stopped CLIPS (exit status {os.WEXITSTATUS(status)})"
+    return Diagnostic(str(path), None, "KB310",
+                      f"{doing} {why} (tried in a separate process first); nothing was loaded")
+
+
+# ---------------------------------------------------------------------------
+# A guardian process for supervision
+
+#: The pipe to the guardian, in a process :func:`guarded` started (else None):
+#: the engine writes on it when a run of the rules starts and ends and which
+#: rule files it holds, so that the guardian can time runs and name the files.
+WATCH_FD: int | None = None
+
+
+def note(message: str) -> None:
+    """Tell the guardian ``message`` (one line), if there is one."""
+    if WATCH_FD is not None:
+        _say(message.encode() + b"\n")
+
+
+def note_files(files) -> None:
+    """Tell the guardian which rule files the engine is about to hold (JSON, so
+    that no character of a path can end the line or forge another note)."""
+    if WATCH_FD is not None:
+        import json
+
+        _say(b"F " + json.dumps([str(f) for f in files]).encode() + b"\n")
+
+
+def note_journal_run(path: str, run: int, *, open_: bool) -> None:
+    """Tell the guardian that run ``run`` of the journal at ``path`` opened (or
+    closed): one the process leaves open when it dies, the guardian closes."""
+    if WATCH_FD is not None:
+        import json
+
+        _say(b"J " + json.dumps([path, int(run), bool(open_)]).encode() + b"\n")
+
+
+#: The last fault :func:`guarded` reported in this process (None: none):
+#: ``{"files": [...], "why": str, "doing": "run"|"load"|None}``.
+LAST_FAULT: dict | None = None
+
+
+def _close_runs(runs: dict, status: str, reason: str) -> None:
+    """Close the journal runs a dead child left open (status ``status``)."""
+    from engine.journal import Journal  # no CLIPS: the guardian may import it
+
+    by_path: dict[str, list[int]] = {}
+    for path, run in runs:
+        by_path.setdefault(path, []).append(run)
+    for path, ids in by_path.items():
+        try:
+            with Journal(path) as journal:
+                for run in ids:
+                    journal.finish_run(run, status, reason=reason)
+        except Exception as exc:  # noqa: BLE001 - the fault is reported anyway
+            import sys
+
+            print(f"{path}: [JN105] could not close the interrupted run(s) {ids} in the journal: {exc}",
+                  file=sys.stderr)
+
+
+def load_started() -> None:
+    """A load of rule files starts (the guardian times it)."""
+    if WATCH_FD is not None:
+        _say(b"L\n")
+
+
+def load_ended() -> None:
+    if WATCH_FD is not None:
+        _say(b"M\n")
+
+
+def run_started() -> None:
+    """A run of the rules starts (the guardian times it). Costs one write."""
+    if WATCH_FD is not None:
+        _say(b"R\n")
+
+
+def run_ended() -> None:
+    if WATCH_FD is not None:
+        _say(b"E\n")
+
+
+def _say(data: bytes) -> None:
+    try:
+        os.write(WATCH_FD, data)
+    except OSError:
+        pass
+
+
+def _die_with(parent: int) -> None:  # pragma: no cover - runs in the forked child
+    """Have the kernel kill this process when ``parent`` ends (Linux): a guardian
+    killed outright must not leave its supervising child behind."""
+    try:
+        import ctypes
+
+        libc = ctypes.CDLL(None, use_errno=True)
+        libc.prctl(1, int(signal.SIGKILL), 0, 0, 0)  # PR_SET_PDEATHSIG
+    except (OSError, AttributeError):
+        pass
+    if os.getppid() != parent:  # it ended before the request took effect
+        os._exit(1)
+
+
+def guarded(fn, *, run_seconds: float = 30.0, load_seconds: float = 60.0, memory_mib: int = 4096,
+            report=None, then: str = "supervision stopped") -> int:
+    """Run ``fn()`` (a command's body; returns its exit status) in a forked child
+    watched by this process, the guardian, which CLIPS's code never runs in.
+
+    Should the child die by a signal (a segfault or SIGFPE in CLIPS), stop
+    without finishing (CLIPS ends the process when it runs out of memory), or
+    spend more than ``run_seconds`` in one run of the rules or ``load_seconds``
+    in one load of rule files (the guardian kills it), or use more than
+    ``memory_mib`` MiB of memory above what it started with, the guardian prints a ``KB310`` knowledge-base fault naming the rule
+    files the engine held and returns 1: the cell, simulated inside the child,
+    stops with it, and supervision stops cleanly. ``report(exc)`` turns an
+    exception of ``fn`` into an exit status in the child (printing it). Where
+    there is no ``fork``, ``fn`` runs here.
+    """
+    import json
+    import sys
+
+    if not AVAILABLE:
+        return fn()
+    sys.stdout.flush()
+    sys.stderr.flush()
+    read, write = os.pipe()
+    guardian = os.getpid()
+    pid = os.fork()
+    if pid == 0:  # pragma: no cover - the child
+        global WATCH_FD
+        os.close(read)
+        _die_with(guardian)
+        WATCH_FD = write
+        base = _vm_bytes()
+        if base and memory_mib:
+            try:
+                _limit_memory(base + memory_mib * 2**20)
+            except (ValueError, OSError):
+                pass
+        code = 1
+        try:
+            try:
+                code = int(fn() or 0)
+            except BaseException as exc:  # noqa: BLE001 - the child reports and exits here
+                try:
+                    code = report(exc) if report is not None else 1
+                except BaseException:  # noqa: BLE001 - not the user's error: show it
+                    import traceback
+
+                    traceback.print_exc()
+                    code = 1
+            sys.stdout.flush()
+            sys.stderr.flush()
+            note(f"X {code}")
+        finally:
+            os._exit(code)
+    os.close(write)
+    global LAST_FAULT
+    LAST_FAULT = None
+    files: list[str] = []
+    runs: dict[tuple[str, int], bool] = {}   # journal runs the child opened and has not closed
+    doing_now: str | None = None
+    started: float | None = None
+    budget, doing = run_seconds, "run"
+    finished: int | None = None
+    buf = b""
+    timed_out = False
+    try:
+        while True:
+            wait = None if started is None else max(0.0, started + budget - time.monotonic())
+            try:
+                ready, _, _ = select.select([read], [], [], wait)
+            except KeyboardInterrupt:
+                continue  # Ctrl-C reached the child too (one process group): it ends its run
+            if not ready:
+                timed_out = True
+                os.kill(pid, signal.SIGKILL)
+                break
+            chunk = os.read(read, 65536)
+            if not chunk:
+                break
+            buf += chunk
+            *lines, buf = buf.split(b"\n")
+            for line in lines:
+                if line == b"R":
+                    started, budget, doing = time.monotonic(), run_seconds, "run"
+                    doing_now = "run"
+                elif line == b"L":
+                    started, budget, doing = time.monotonic(), load_seconds, "load"
+                    doing_now = "load"
+                elif line in (b"E", b"M"):
+                    started = doing_now = None
+                elif line.startswith(b"J "):
+                    try:
+                        path, run, opened = json.loads(line[2:].decode(errors="replace"))
+                        key = (str(path), int(run))
+                    except (ValueError, TypeError):
+                        continue
+                    if opened:
+                        runs[key] = True
+                    else:
+                        runs.pop(key, None)
+                elif line.startswith(b"F "):
+                    try:
+                        got = json.loads(line[2:].decode(errors="replace"))
+                    except ValueError:
+                        continue
+                    if isinstance(got, list):
+                        files = [str(f) for f in got if f]
+                elif line.startswith(b"X ") and line[2:].lstrip(b"-").isdigit():
+                    finished = int(line[2:])
+    finally:
+        os.close(read)
+        while True:
+            try:
+                _, status = os.waitpid(pid, 0)
+                break
+            except KeyboardInterrupt:
+                continue
+    if finished is not None and not timed_out and os.WIFEXITED(status):
+        if runs:  # ended on an error with a run open (the child reported the error)
+            _close_runs(runs, "interrupted", f"the supervising process ended (exit status {finished}) "
+                                             f"before the run did")
+        return finished
+    if timed_out:
+        what = "a run of the rules" if doing == "run" else "a load of the rule files"
+        why = f"{what} did not end within its time budget of {budget:g} s (the guardian stopped it)"
+    elif os.WIFSIGNALED(status):
+        sig = os.WTERMSIG(status)
+        why = f"the rules crashed CLIPS with {_SIGNALS.get(sig, signal.Signals(sig).name)}"
+    else:
+        why = f"CLIPS ended the process (exit status {os.WEXITSTATUS(status)}; out of memory?)"
+    from engine.clips_engine import builtin_rule_files
+
+    builtin = {str(p) for p in builtin_rule_files()}
+    own = [f for f in files if f not in builtin] or files
+    where = own[-1] if own else "<rules>"
+    message = f"{why} during supervision: a fault of the knowledge base (rule files in use: " \
+              f"{', '.join(own) or 'none'})"
+    LAST_FAULT = {"files": own, "why": why, "doing": doing_now, "file": where}
+    if runs:
+        _close_runs(runs, "kb-fault", f"{where}: [KB310] {message}")
+    print(f"{where}: [KB310] {message}. The cell stopped with the supervising process; {then}.",
+          file=sys.stderr)
+    return 1
