@@ -35,7 +35,7 @@ from typing import Any, Iterable, Mapping
 from kb.errors import InputError
 
 __all__ = ["Journal", "JournalError", "SCHEMA_VERSION", "explain_event", "render_explanation",
-           "plot_event", "CHANNELS"]
+           "plot_event", "CHANNELS", "truth_rows", "render_truth"]
 
 log = logging.getLogger(__name__)
 
@@ -70,6 +70,13 @@ CREATE TABLE IF NOT EXISTS recoveries (
     id INTEGER PRIMARY KEY, event INTEGER NOT NULL REFERENCES events(id), run INTEGER,
     episode TEXT, node TEXT, strategy TEXT, reason TEXT, priority REAL, attempt INTEGER,
     outcome TEXT, data TEXT NOT NULL DEFAULT '{}');
+CREATE TABLE IF NOT EXISTS truth (
+    id INTEGER PRIMARY KEY, run INTEGER REFERENCES runs(id), seq INTEGER NOT NULL, node TEXT NOT NULL,
+    operation TEXT, attempt INTEGER, in_recovery INTEGER NOT NULL DEFAULT 0,
+    failure INTEGER NOT NULL, label TEXT, failure_type TEXT, cause TEXT,
+    event INTEGER REFERENCES events(id), link TEXT, first_event INTEGER, last_event INTEGER,
+    data TEXT NOT NULL DEFAULT '{}');
+CREATE INDEX IF NOT EXISTS truth_run ON truth(run, seq);
 """
 
 
@@ -247,6 +254,32 @@ class Journal:
         log.debug("journal event %d %s node=%s episode=%s", ev, kind, node, episode)
         return ev
 
+    def last_event_id(self) -> int:
+        """The id of the newest event (0 for an empty journal)."""
+        return int(self._db.execute("SELECT coalesce(max(id), 0) FROM events").fetchone()[0])
+
+    def record_truth(self, run: int, rows: Iterable[Mapping[str, Any]]) -> int:
+        """Write the ground truth of a run's node runs, in one transaction; returns how many.
+
+        Only the simulation harness writes it, after the run (the supervisor never sees it).
+        Each row: ``seq``, ``node``, ``operation``, ``attempt``, ``in_recovery``, ``failure``
+        (bool), ``label``, ``failure_type``, ``cause``, ``event`` (the failure event linked
+        to it, or None), ``link``, ``first_event``, ``last_event``; anything else goes to ``data``.
+        """
+        cols = ("seq", "node", "operation", "attempt", "in_recovery", "failure", "label", "failure_type",
+                "cause", "event", "link", "first_event", "last_event")
+        n = 0
+        with self._tx():
+            for row in rows:
+                r = dict(row)
+                vals = [r.pop(c, None) for c in cols]
+                vals[4] = int(bool(vals[4]))
+                vals[5] = int(bool(vals[5]))
+                self._db.execute(f"INSERT INTO truth (run, {', '.join(cols)}, data) VALUES "
+                                 f"({', '.join('?' * (len(cols) + 2))})", [run, *vals, _dumps(r)])
+                n += 1
+        return n
+
     # -- reading
     def events(self, run: int | None = None, kind: str | None = None) -> list[dict]:
         """Events as dicts, oldest first, optionally of one run and/or kind."""
@@ -379,7 +412,43 @@ def _explain(db: sqlite3.Connection, path: str, event_id: int, *, include_trace:
         if e["kind"] in ("outcome", "escalated", "recovered", "node-failed"):
             out["outcome"] = e["data"].get("outcome") or e["kind"]
             break
+    failures = [e["id"] for e in out["timeline"] if e["kind"] == "failure"]
+    out["truth"] = next((t for t in _truth(db, run=run) if t["event"] in failures), None)
     return out
+
+
+_TRUTH_COLUMNS = ("id", "run", "seq", "node", "operation", "attempt", "in_recovery", "failure", "label",
+                  "failure_type", "cause", "event", "link", "first_event", "last_event", "data")
+
+
+def _truth(db: sqlite3.Connection, *, run: int | None = None) -> list[dict]:
+    q, args = f"SELECT {', '.join(_TRUTH_COLUMNS)} FROM truth", []
+    if run is not None:
+        q += " WHERE run IS ?"
+        args.append(run)
+    try:
+        rows = db.execute(q + " ORDER BY run, seq", args).fetchall()
+    except sqlite3.OperationalError:
+        return []       # a journal written before ground truth was recorded
+    out = []
+    for r in rows:
+        d = dict(zip(_TRUTH_COLUMNS, r))
+        d["in_recovery"], d["failure"] = bool(d["in_recovery"]), bool(d["failure"])
+        d.update(json.loads(d.pop("data")))
+        out.append(d)
+    return out
+
+
+def truth_rows(journal_path: str | Path, run: int | None = None) -> list[dict]:
+    """The ground truth the simulation harness recorded, one row per node run, by run and order.
+
+    Empty for a journal of a real cell (nobody knows the truth there) or an older journal.
+    """
+    db = _open_readonly(journal_path)
+    try:
+        return _truth(db, run=run)
+    finally:
+        db.close()
 
 
 def explain_event(journal_path: str | Path, event_id: int, *, include_trace: bool = False) -> dict:
@@ -524,7 +593,38 @@ def render_explanation(ex: Mapping[str, Any]) -> str:
                      f" -> {r.get('outcome')}")
     if ex.get("outcome"):
         lines.append(f"outcome: {ex['outcome']}")
+    if ex.get("truth"):
+        lines.extend(render_truth(ex["truth"], ex.get("diagnosis"), ex.get("causes")))
     return "\n".join(lines)
+
+
+def render_truth(t: Mapping[str, Any], diagnosis: Mapping[str, Any] | None = None,
+                 causes: list | None = None) -> list[str]:
+    """Lines showing what really happened (the simulation's labels) beside the conclusion."""
+    attrs = t.get("attributes") or {}
+    what = "a real failure" if t.get("failure") else "no real failure (a false stop)"
+    lines = [f"truth (simulation, node {t.get('node')} attempt {t.get('attempt')}): {what}"
+             + (f", {t.get('label')}" if t.get("failure") and t.get("label") else "")]
+    shown = {k: v for k, v in sorted(attrs.items()) if k not in ("behavior",)}
+    if shown:
+        lines.append("  labels: " + ", ".join(f"{k}={v}" for k, v in shown.items()))
+    for prov in t.get("provoked") or []:
+        lines.append(f"  provoked: {prov.get('kind')} (onset sample {prov.get('onset')})"
+                     + (f", {prov.get('motion')} object" if prov.get("motion") else ""))
+    for f in t.get("faults") or []:
+        lines.append(f"  system fault injected: {f.get('kind')} (onset sample {f.get('onset')})")
+    if t.get("cause"):
+        lines.append(f"  real cause: {t['cause']}")
+    if diagnosis:
+        got = (diagnosis.get("attributes") or {}).get("failure_type") or diagnosis.get("failure")
+        lines.append(f"  supervisor concluded: {got}" + (f" (real: {t.get('failure_type')})"
+                                                          if t.get("failure_type") else ""))
+    root = next((c["nodes"][0] for c in causes or [] if c.get("nodes")), None)
+    if root and t.get("cause"):
+        lines.append(f"  cause concluded: {root} ({'right' if root == t['cause'] else 'real: ' + t['cause']})")
+    if t.get("link") == "later":
+        lines.append("  (detected at a later node than where it happened)")
+    return lines
 
 
 def plot_event(journal_path: str | Path, event_id: int, png: str | Path) -> Path:

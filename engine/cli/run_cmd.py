@@ -118,7 +118,7 @@ def run(args) -> int:
                 sup = Supervisor(kb, engine, journal=journal, port=harness.new_port(plan),
                                  before_node=harness.before_node, bands=bands, operator=operator, trainer=tutor,
                                  max_retries=args.max_retries, seed=args.seed, observer=account)
-                report = sup.run_plan(plan)
+                report = harness.supervise(sup, plan)
         finally:
             if store is not None:
                 store.close()

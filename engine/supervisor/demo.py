@@ -220,7 +220,7 @@ def run_demo(seed: int = 0, out: str | Path = "cellsup-demo", *, fault: str = "f
                 sup = Supervisor(kb, engine, journal=journal, port=harness.new_port(plan),
                                  before_node=harness.before_node, bands=bands, operator=operator,
                                  trainer=trainer, seed=seed, observer=account, min_support=min_support)
-                rep = sup.run_plan(plan)
+                rep = harness.supervise(sup, plan)
                 say(f"  -> {rep.status} ({len(rep.failures)} failure(s), {rep.duration_s:.2f} s)")
                 entry = {"title": title, "provoked": [{"kind": k, "node": n, **p} for k, n, p in provs],
                          "faults": [{"kind": k, "node": n} for k, n in faults], **rep.to_dict()}

@@ -13,6 +13,16 @@ provocation from the planned increments of a training move; a supervised move
 is planned by the operational server when the supervisor commands it, so the
 harness plans the same increments (``OperationalServer.plan``) from the pose
 the node will move to, and arms the object the same way.
+
+**Ground truth.** Every node run (each try of a node, recovery steps included)
+is labelled with what really happened there, by the labeller and vocabulary
+of the training episodes (:func:`cell.sim.labels.label_episode`): failure or
+not, failure type, affected body and region, the object's motion, size,
+hardness and weight, the part's status, and every provoked exception and
+injected system fault with its onset sample. The labels are kept here, out of
+the supervisor's reach, and written to the journal's ``truth`` table only
+when the run is over (:meth:`SimHarness.supervise`), each linked to the
+failure event the supervisor reported for it, or to none (a missed failure).
 """
 from __future__ import annotations
 
@@ -27,7 +37,7 @@ from engine.plans import Plan, PlanNode
 from engine.supervisor.cellport import MOTIONS, FramePort
 from kb.errors import InputError
 
-__all__ = ["SimHarness", "parse_targets", "HarnessError", "SUPERVISED_PROVOCATIONS"]
+__all__ = ["SimHarness", "parse_targets", "HarnessError", "SUPERVISED_PROVOCATIONS", "TRUE_CAUSE"]
 
 log = logging.getLogger(__name__)
 
@@ -87,6 +97,36 @@ def parse_targets(values: list[str] | None, plan: Plan, kinds: tuple[str, ...], 
     return out
 
 
+#: The taxonomy node that is the real root cause of each provoked kind and fault kind
+#: (an object's by its motion); the causal explanation's root is scored against it.
+TRUE_CAUSE = {
+    "object-still": "unexpected-stopped-object", "object-moving": "unexpected-moving-object",
+    "slippage": "gripper-weak-grip", "missing-part": "part-missing", "feeder-empty": "feeder-empty",
+    "misplaced-part": "misplaced-part", "wrong-tool": "wrong-tool-attached", "defective-part": "defective-part",
+    "controller-not-answering": "controller-not-answering", "controller-late": "controller-late",
+    "connection-lost": "connection-lost", "ft-dropout": "ft-dropout", "ft-frozen": "ft-frozen",
+    "ft-saturated": "ft-saturated", "ft-nan": "ft-nan", "sensor-stuck": "discrete-sensor-stuck",
+    "gripper-not-closing": "gripper-does-not-close",
+}
+
+
+@dataclass
+class _Try:
+    """One run of one node, as the simulation saw it (labelled when it ends)."""
+
+    seq: int
+    node: PlanNode
+    attempt: int
+    in_recovery: bool
+    first_event: int
+    t0: float
+    start: np.ndarray
+    holding: bool
+    target: list | None = None
+    provoked: list = field(default_factory=list)    # (Provocation, armed dict)
+    faults: list = field(default_factory=list)      # injected at this try: {"kind", "onset", "params"}
+
+
 @dataclass
 class _Armed:
     kind: str
@@ -116,6 +156,11 @@ class SimHarness:
         self.log: list[dict] = []
         self._active: str | None = None
         self._emptied: list[str] = []   # feeders a provocation emptied that only the operator refills
+        self.truth: list[dict] = []     # the labelled node runs of the current run
+        self._try: _Try | None = None
+        self._pending_faults: list[dict] = []
+        self._journal: Any = None
+        self._plan_ids: set[str] = set()
 
     def close(self) -> None:
         self.sim.close()
@@ -160,6 +205,10 @@ class SimHarness:
             sim.step(8)
         self._active = None
         self._emptied = []
+        self.truth = []
+        self._try = None
+        self._pending_faults = []
+        self._plan_ids = {n.id for n in plan.walk()} if plan is not None else set()
         self.provocations = [_Armed(a.kind, a.node, params=a.params) for a in self.provocations]
         self.faults = [_Armed(a.kind, a.node, params=a.params) for a in self.faults]
         for f in self.faults:
@@ -189,11 +238,19 @@ class SimHarness:
         self.sim.inject_fault(f.kind, **params)
         f.done = True
         self.log.append({"fault": f.kind, "node": f.node})
+        entry = {"kind": f.kind, "onset": int(params.get("from_sample", 0)),
+                 "params": {k: v for k, v in params.items() if k != "from_sample"}}
+        if self._try is not None:
+            self._try.faults.append(entry)
+        else:
+            self._pending_faults.append(entry)   # injected before the first node: its first run
         log.info("fault %s injected%s", f.kind, f" at {f.node}" if f.node else "")
 
     def before_node(self, node: PlanNode, attempt: int) -> None:
         """Hook for ``Supervisor(before_node=...)``: arm what was asked for this node."""
         sim = self.sim
+        self._close_try()
+        self._open_try(node, attempt)
         if self._active is not None:
             # A provocation lasts one operation: by the next dispatch (a retry after a
             # recovery, or the next node) a moving object has passed, a stopped one the
@@ -252,8 +309,126 @@ class SimHarness:
         if prov.kind == "feeder-empty" and "refill_after" not in prov.params:
             self._emptied.append(armed.get("feeder", "feeder-1"))
         entry = dict(armed, node=node.id)
+        if self._try is not None:
+            self._try.provoked.append((prov, armed))
+            self._try.target = list(target) if target is not None else None
         self.log.append(entry)
         log.info("provoked %s at %s: %s", a.kind, node.id, entry)
+
+    # -- ground truth
+    def supervise(self, supervisor: Any, plan: Plan) -> Any:
+        """``supervisor.run_plan(plan)``, then the run's ground truth into its journal.
+
+        Call :meth:`reset` (and :meth:`arm`) first, as for any run. The labels are
+        written after the run has ended, so nothing the supervisor does can read them.
+        Returns the supervisor's ``RunReport``.
+        """
+        self._journal = supervisor.journal
+        try:
+            report = supervisor.run_plan(plan)
+        finally:
+            self._close_try()
+            journal, self._journal = self._journal, None
+        if journal is not None and report.run:
+            journal.record_truth(report.run, self._linked(journal, report.run))
+        return report
+
+    def _open_try(self, node: PlanNode, attempt: int) -> None:
+        sim = self.sim
+        how = MOTIONS.get(node.operator)
+        target = None
+        if how is not None and how[0] == "move" and not node.children and self.port is not None:
+            try:
+                target = self.port.pose_of(node.operands.get(how[1]), how[2])
+            except Exception:   # a pose the port cannot give: the try is labelled without a direction
+                target = None
+        first = self._journal.last_event_id() if self._journal is not None else 0
+        self._try = _Try(len(self.truth), node, attempt, bool(self._plan_ids) and node.id not in self._plan_ids,
+                         first, sim.sim_time, np.asarray(sim.position()[:3], dtype=float),
+                         sim.grasped is not None, target)
+        if self._pending_faults:
+            self._try.faults.extend(self._pending_faults)
+            self._pending_faults = []
+
+    def _close_try(self) -> None:
+        """Label the node run that just ended from what happened in the simulation."""
+        t, self._try = self._try, None
+        if t is None:
+            return
+        from cell.sim.labels import label_episode
+
+        sim = self.sim
+        node = t.node
+        how = MOTIONS.get(node.operator)
+        motion = how is not None and how[0] == "move" and not node.children
+        prov = t.provoked[0][0] if t.provoked else None
+        armed = t.provoked[0][1] if t.provoked else {}
+        truth: dict[str, Any] = {"attributes": {"behavior": "normal"}, "label": "normal", "onset": None,
+                                 "contacts": []}
+        if motion:
+            end = np.asarray(t.target[:3] if t.target is not None else sim.position()[:3], dtype=float)
+            truth = label_episode(sim, node.operator, prov, end - t.start, holding=t.holding,
+                                  other_moved=0.0, object_attrs=armed.get("object"))
+        elif prov is not None:
+            truth["attributes"] = {"behavior": "failure", "exception": prov.kind}
+            truth["label"] = prov.kind.replace("-", "_")
+        attrs = dict(truth["attributes"])
+        provoked = []
+        for p_, a_ in t.provoked:
+            onset = truth["onset"] if p_.is_object else (sim.slip_at if p_.kind == "slippage" else 0)
+            provoked.append({"kind": p_.kind, **({"motion": p_.motion} if p_.is_object else {}),
+                             "onset": onset, "params": a_.get("params", {})})
+        faults = [dict(f) for f in t.faults]
+        if faults:
+            attrs["behavior"] = "failure"
+            attrs.setdefault("exception", faults[0]["kind"])
+        failure = attrs.get("behavior") == "failure"
+        cause = None
+        if faults:
+            cause = TRUE_CAUSE.get(faults[0]["kind"])
+        elif prov is not None and failure:
+            cause = TRUE_CAUSE.get(f"object-{prov.motion}" if prov.is_object else prov.kind)
+        self.truth.append({
+            "seq": t.seq, "node": node.id, "operation": node.operator, "attempt": t.attempt,
+            "in_recovery": t.in_recovery, "failure": failure, "label": truth["label"],
+            "failure_type": attrs.get("failure_type"), "cause": cause,
+            "first_event": t.first_event,
+            "last_event": self._journal.last_event_id() if self._journal is not None else 0,
+            "motion": motion, "attributes": attrs, "onset": truth["onset"], "provoked": provoked,
+            "faults": faults, "faults_active": sorted(sim.faults.kinds),
+            "paper_label": truth.get("paper_label"), "contacts": truth.get("contacts", [])[:8],
+            "sim_t0": round(t.t0, 4), "sim_t1": round(sim.sim_time, 4)})
+
+    def _linked(self, journal: Any, run: int) -> list[dict]:
+        """The run's truth rows, each with the failure event the supervisor reported for it.
+
+        A failure event recorded while a node ran is that node run's report. One recorded
+        where nothing really failed goes to the latest earlier real failure of the run not
+        yet reported (a part lost in the transfer and found missing at the next check:
+        ``link`` is then ``later``); with none, it stays a false stop (no truth row names it).
+        """
+        events = [e for e in journal.events(run=run, kind="failure")]
+        rows = [dict(r, event=None, link=None, events=[]) for r in self.truth]
+        loose = []
+        for e in events:
+            home = next((r for r in rows if r["first_event"] < e["id"] <= r["last_event"]), None)
+            if home is not None and home["failure"]:
+                home["events"].append(e["id"])
+                if home["event"] is None:
+                    home["event"], home["link"] = e["id"], "same-node"
+            else:
+                loose.append((e, home))
+        for e, home in loose:
+            earlier = [r for r in rows if r["failure"] and r["event"] is None and r["last_event"] < e["id"]]
+            if earlier:
+                r = earlier[-1]
+                r["event"], r["link"] = e["id"], "later"
+                r["events"].append(e["id"])
+            elif home is not None:
+                home["events"].append(e["id"])
+                if home["event"] is None:
+                    home["event"], home["link"] = e["id"], "same-node"
+        return rows
 
     # -- training helpers
     def nominal_traces(self, plan: Plan, supervisor_factory, runs: int) -> dict[str, list[np.ndarray]]:
