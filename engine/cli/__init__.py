@@ -27,6 +27,7 @@ COMMAND_MODULES = (
     "engine.cli.cell_cmd",
     "engine.cli.learn_cmd",
     "engine.cli.run_cmd",
+    "engine.cli.campaign_cmd",
     "engine.cli.bench_cmd",
 )
 

@@ -412,7 +412,8 @@ class SimHarness:
         loose = []
         for e in events:
             home = next((r for r in rows if r["first_event"] < e["id"] <= r["last_event"]), None)
-            if home is not None and home["failure"]:
+            if home is not None and (home["failure"] or home["in_recovery"]):
+                # a recovery step's own failure belongs to that step (its sub-plan failed)
                 home["events"].append(e["id"])
                 if home["event"] is None:
                     home["event"], home["link"] = e["id"], "same-node"
