@@ -326,12 +326,13 @@ def _progress_printer(stream=None) -> Callable[[str, bool], None]:
 def run_campaign(plan: str | Path | None = None, *, runs: int = 100, seed: int = 0, mix: str | Path | Mix | None = None,
                  band_k: tuple[float, ...] | list[float] = (6.0,), out: str | Path = "cellsup-campaign",
                  nominal_runs: int = 8, max_retries: int = 2, progress: Callable[[str], None] | None = None,
-                 every: int = 10) -> dict:
+                 every: int = 10, kb: Any = None, engine: Any = None) -> dict:
     """Run a campaign and write ``out/report.json``, ``out/summary.md``, PNGs and ``out/journal.db``.
 
     ``plan``: a plan file (default: the built-in pick-and-place); ``mix``: a mix file or
     :class:`Mix` (default :func:`default_mix`); ``band_k``: one campaign per value, on the
-    same draws. Returns the report (what ``report.json`` holds, plus ``timing``, which
+    same draws. ``kb``/``engine``: the knowledge base and a loaded engine to supervise with
+    (default: the built-in KB with its learned rules). Returns the report (what ``report.json`` holds, plus ``timing``, which
     the file leaves out so that the same arguments give the same file).
 
     Raises :class:`CampaignError` (CP1xx) and the plan's ``PlanError`` for bad input,
@@ -356,7 +357,7 @@ def run_campaign(plan: str | Path | None = None, *, runs: int = 100, seed: int =
     if nominal_runs < 2:
         raise CampaignError("--nominal-runs: at least 2 (the bands need them)", path="--nominal-runs",
                             code="CP120")
-    kb = load_kb()
+    kb = kb if kb is not None else load_kb()
     plan_path = Path(plan) if plan is not None else builtin_plan_path()
     plan_obj = load_plan(plan_path, kb=kb)
     missing = check_positions(plan_obj)
@@ -372,7 +373,7 @@ def run_campaign(plan: str | Path | None = None, *, runs: int = 100, seed: int =
     _prepare_out(out)
     say = progress or (lambda text: None)
 
-    engine = Engine(kb)
+    engine = engine if engine is not None else Engine(kb)
     t0 = time.perf_counter()
     index: list[dict] = []
     with SimHarness(seed=seed) as harness, Journal(out / "journal.db") as journal:

@@ -31,6 +31,9 @@ def register(sub) -> None:
     p.add_argument("--train-only", action="store_true",
                    help="stop after learning: write the rules learned from the simulated training to "
                         "--out/learned/ (how kb/learned/ is made)")
+    p.add_argument("--campaign-runs", type=int, default=20, metavar="N",
+                   help="runs of the short campaign scored against the ground truth at the end (default 20; "
+                        "0: none)")
     p.add_argument("--json", action="store_true", help="print the whole report as JSON")
     p.set_defaults(func=run)
 
@@ -45,11 +48,14 @@ def run(args) -> int:
                            path="--fault", code="RN101")
     if args.quick:
         args.episodes, args.nominal_runs = 8, 3
+        args.campaign_runs = min(args.campaign_runs, 4)
+    if args.campaign_runs < 0:
+        raise HarnessError("--campaign-runs must be >= 0", path="<command line>", code="RN106")
     if args.episodes < 4 or args.nominal_runs < 2:
         raise HarnessError("--episodes must be >= 4 and --nominal-runs >= 2", path="<command line>", code="RN106")
     report = run_demo(seed=args.seed, out=args.out, fault=fault or "", episodes=args.episodes,
                       nominal_runs=args.nominal_runs, progress=lambda t: print(t, file=sys.stderr, flush=True),
-                      train_only=args.train_only)
+                      train_only=args.train_only, campaign_runs=args.campaign_runs)
     if args.json:
         print(json.dumps(report, indent=2, default=str))
         return 0
@@ -73,6 +79,13 @@ def run(args) -> int:
         for x in r.get("relearned", []):
             print(f"  re-learned {x['operation']} from {x['n_examples']} examples: {x['rules']} rules, "
                   + ("hot-loaded" if x.get("loaded") else "REFUSED (old rules kept)"))
-    print(f"\nwritten to {args.out}/: report.json, journal.db, learned/*.clp, plots/*.png")
+    if report.get("campaign"):
+        from engine.cli.campaign_cmd import _headline_text
+
+        c = report["campaign"]
+        print(f"\ncampaign of {c['runs']} runs (seed {c['seed']}), against the ground truth: "
+              + _headline_text(c["headline"]))
+    print(f"\nwritten to {args.out}/: report.json, journal.db, learned/*.clp, plots/*.png"
+          + (", campaign/" if report.get("campaign") else ""))
     print(f"ask why: cellsup explain --event ID --journal {args.out}/journal.db")
     return 0

@@ -47,7 +47,7 @@ class DemoError(InputError):
 
 #: What the demo writes in ``--out`` (and removes there first, from an earlier demo).
 OUTPUTS = ("report.json", "operator-answers.yaml", "journal.db", "journal.db-wal", "journal.db-shm",
-           "examples.db", "examples.db-wal", "examples.db-shm", "plots", "learned")
+           "examples.db", "examples.db-wal", "examples.db-shm", "plots", "learned", "campaign")
 
 OPERATIONS = ("approach-grasp", "transfer", "approach-ungrasp")
 
@@ -119,12 +119,17 @@ class _Progress:
 
 def run_demo(seed: int = 0, out: str | Path = "cellsup-demo", *, fault: str = "ft-dropout",
              episodes: int = 60, nominal_runs: int = 12, progress: Callable[[str], None] | None = None,
-             band_k: float = 6.0, min_support: float = 5.0, train_only: bool = False) -> dict:
+             band_k: float = 6.0, min_support: float = 5.0, train_only: bool = False,
+             campaign_runs: int = 20) -> dict:
     """Run the whole demonstration; returns the report (also written to ``out/report.json``).
 
     ``train_only``: stop after learning (steps 1-3): ``out/learned/`` then holds the rules
     learned from the simulated training alone (how ``kb/learned/`` is made, see
     ``examples/scripts/regenerate-learned.sh``).
+
+    ``campaign_runs``: after the scenarios, a short campaign (:func:`engine.campaign.run_campaign`,
+    the default mix, seed ``90000 + seed``) of this many runs with the rules just learned,
+    scored against the simulation's ground truth (``out/campaign/``; 0: none).
 
     ``min_support``: a learned classification whose rules rest on fewer training examples
     goes to the (scripted) operator, whose answer becomes an example and is re-learned.
@@ -246,6 +251,17 @@ def run_demo(seed: int = 0, out: str | Path = "cellsup-demo", *, fault: str = "f
             plots.append(str(_plot_taxonomy(op, model, out / "plots" / f"learned-taxonomy-{op}.png")))
         timings["plots_s"] = time.perf_counter() - t
         report["plots"] = [str(Path(p).relative_to(out)) for p in plots]
+    if campaign_runs:
+        from engine.campaign import run_campaign
+
+        t = time.perf_counter()
+        say(f"campaign: {campaign_runs} runs with the default mix, scored against the ground truth")
+        camp = run_campaign(plan.path or builtin_plan_path(), runs=campaign_runs, seed=90000 + seed,
+                            band_k=(band_k,), out=out / "campaign", nominal_runs=nominal_runs, kb=kb,
+                            engine=engine, progress=lambda text: say("  " + text), every=max(5, campaign_runs // 4))
+        timings["campaign_s"] = time.perf_counter() - t
+        report["campaign"] = {"runs": campaign_runs, "seed": 90000 + seed, "headline": camp["headline"],
+                              "report": "campaign/report.json", "summary": "campaign/summary.md"}
     report["learned_files"] = sorted(str(p.relative_to(out)) for p in (out / "learned").glob("*.clp"))
     report["journal"] = "journal.db"
     timings["total_s"] = time.perf_counter() - t_start
@@ -288,7 +304,7 @@ def _prepare_out(out: Path) -> Path:
         (out / "operator-answers.yaml").write_text(DEMO_ANSWERS, encoding="utf-8")
         for stale in OUTPUTS[2:8] + ("report.json",):
             (out / stale).unlink(missing_ok=True)   # an old report must not pass for this run's
-        for folder in ("plots", "learned"):
+        for folder in ("plots", "learned", "campaign"):
             if (out / folder).is_dir():
                 shutil.rmtree(out / folder)
         (out / "plots").mkdir()
