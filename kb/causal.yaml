@@ -27,22 +27,45 @@ links:
     effect: collision
     weight: 0.6
     description: an object the world model does not know stands or moves in the robot's path and is hit
+  # contact-motion: how what the robot touched behaved while the arm was held still after
+  # the stop (engine/supervisor/diagnose.py, object_motion): the one reading that tells a
+  # moving object from a still one, which the force trace of the move itself cannot.
   - cause: unexpected-moving-object
     effect: collision-in-part
     weight: 0.4
     description: a moving object crosses the path and hits the carried part from the side
+    supports: [contact-motion=moving]
+    excludes: [contact-motion=still]
   - cause: unexpected-moving-object
     effect: collision-in-tool
     weight: 0.4
     description: a moving object crosses the path and hits the gripper
+    supports: [contact-motion=moving]
+    excludes: [contact-motion=still]
+  - cause: unexpected-moving-object
+    effect: front-collision
+    weight: 0.2
+    description: an object moving across the path meets the robot's leading face
+    supports: [contact-motion=moving]
+    excludes: [contact-motion=still]
+  - cause: unexpected-moving-object
+    effect: obstruction
+    weight: 0.2
+    description: an object pushed into the robot's path keeps pressing against it, so it cannot go on
+    supports: [contact-motion=moving]
+    excludes: [contact-motion=still]
   - cause: unexpected-stopped-object
     effect: front-collision
     weight: 0.5
     description: the robot runs head-on into an object standing in its path
+    supports: [contact-motion=still]
+    excludes: [contact-motion=moving]
   - cause: unexpected-stopped-object
     effect: obstruction
     weight: 0.4
     description: an object standing in the path blocks the motion before the goal
+    supports: [contact-motion=still]
+    excludes: [contact-motion=moving]
   - cause: misplaced-part
     effect: obstruction
     # below unexpected-stopped-object -> obstruction (0.4): with no evidence either way, an

@@ -1,5 +1,6 @@
-# Discrete sensors of the B-LEARN cell (paper §V-A) and two signal-health
-# readings the low-level monitor and the operational server derive. Causal-link
+# Discrete sensors of the B-LEARN cell (paper §V-A), two signal-health
+# readings the low-level monitor and the operational server derive, and one
+# reading diagnosis derives from the force trace of the hold after a stop. Causal-link
 # evidence and operator sensor checks may only name these sensors and values.
 # They reach CLIPS as (sensor (name N) (value V)) facts.
 # Nominal readings: what an operator lists under `sensors` in operators.yaml is
@@ -39,3 +40,6 @@ sensors:
   controller:
     values: [ok, timeout, late, disconnected]
     description: health of the robot controller link, judged by the operational server
+  contact-motion:
+    values: [none, still, moving]
+    description: after a stop, with the arm held still, whether what it touched stands still (a steady push back along the motion) or moves (a push from the side, or one that keeps changing); none without a contact

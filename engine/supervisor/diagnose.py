@@ -16,6 +16,17 @@ fault, a precondition or an intended effect not met), the :class:`Diagnoser`
    failure" < "collision" < "front collision, part moved";
 4. explains it with the causal graph against the evidence (sensors).
 
+**Was the object moving?** The force/torque trace of the interrupted move
+alone does not tell a moving object from a still one. After a stop the robot
+holds its last increment while the monitor keeps recording, as the paper's
+cell could: :func:`object_motion` judges the object from that hold. A still
+object is met head-on by the face leading the motion and, the arm held still,
+presses back with a steady force; a moving object comes from the side, or
+keeps pushing (the force grows) or passes (it falls) while the arm stands
+still. The judgement is the ``contact-motion`` reading (``still``,
+``moving``, ``none`` without a contact), evidence for the causal links of
+``kb/causal.yaml`` and a ``sensor`` fact for the rules.
+
 A system fault (a controller that does not answer, a force sensor that drops
 out) is never reported as a collision: when the monitor or a hand rule says
 the signal or the controller is bad, that diagnosis wins and the learned
@@ -33,12 +44,86 @@ import numpy as np
 from engine.causal import CausalGraph, explain
 from engine.plans import PlanNode
 
-__all__ = ["Symptom", "Diagnosis", "Diagnoser", "chain_to_dict", "SIGNAL_SENSORS"]
+__all__ = ["Symptom", "Diagnosis", "Diagnoser", "chain_to_dict", "SIGNAL_SENSORS", "object_motion",
+           "motion_direction"]
 
 log = logging.getLogger(__name__)
 
 #: Signal-health readings: anything but "ok" means the trace cannot be trusted.
 SIGNAL_SENSORS = {"ft-signal": "ok", "controller": "ok"}
+
+
+#: The hold after a stop: the increments already sent still run for this many samples.
+HOLD_START = 4
+CONTACT_N = 15.0        # a contact force below this (over the rest reading) is no contact
+LATERAL_COS = 0.3       # a contact force this far off the motion's axis comes from the side
+CHANGE = 0.1            # the force changing this much (std / mean) while the arm is held still
+
+
+def object_motion(trace: np.ndarray | None, sample: int | None, direction: np.ndarray | None
+                  ) -> tuple[str | None, dict]:
+    """Judge, from the hold after a stop, whether what the robot touched stands still.
+
+    ``trace``: the move's F/T samples (T x 6, from before the motion started);
+    ``sample``: where the move was stopped; ``direction``: the motion's unit
+    direction, in the sensor's frame (None: not known). Returns ``("still" |
+    "moving" | "none" | None, details)``; ``None`` when the hold is too short.
+
+    >>> t = np.zeros((30, 6)); t[12:, 2] = 80.0          # pushed back along the motion, steadily
+    >>> object_motion(t, 8, np.array([0.0, 0.0, 1.0]))[0]
+    'still'
+    >>> t[12:, 2] = np.linspace(80, 200, 18)              # ... and the push keeps growing
+    >>> object_motion(t, 8, np.array([0.0, 0.0, 1.0]))[0]
+    'moving'
+    """
+    if trace is None or sample is None:
+        return None, {}
+    tr = np.asarray(trace, dtype=float)
+    if tr.ndim != 2 or tr.shape[1] < 3 or not np.all(np.isfinite(tr[:, :3])):
+        return None, {}
+    hold = tr[int(sample) + HOLD_START:, :3]
+    if len(hold) < 4:
+        return None, {}
+    rest = tr[:2, :3].mean(axis=0)     # before the move gets going: no motion, no contact
+    push = hold - rest
+    mag = np.linalg.norm(push, axis=1)
+    first = float(mag[:3].mean())
+    if first < CONTACT_N and float(mag.max()) < CONTACT_N:
+        return "none", {"force": round(first, 2)}
+    change = float(np.std(mag) / max(float(mag.mean()), 1e-9))
+    info = {"force": round(first, 2), "change": round(change, 3)}
+    lateral = False
+    if direction is not None and np.linalg.norm(direction) > 1e-9:
+        mean = push[:3].mean(axis=0)
+        n = float(np.linalg.norm(mean))
+        cos = float(mean @ np.asarray(direction, dtype=float) / (n * float(np.linalg.norm(direction)))) \
+            if n > 1e-9 else 0.0
+        info["axis_cos"] = round(cos, 3)
+        lateral = cos < LATERAL_COS
+    return ("moving" if lateral or change > CHANGE else "still"), info
+
+
+def motion_direction(port: Any, node: PlanNode) -> np.ndarray | None:
+    """The unit direction of ``node``'s motion (cell frame), from where its move started to
+    its taught target, as the port commanded them; None when that is not known."""
+    from engine.supervisor.cellport import MOTIONS
+
+    how = MOTIONS.get(node.operator)
+    starts = getattr(port, "_starts", None)
+    if how is None or how[0] != "move" or not starts or node.id not in starts:
+        return None
+    try:
+        target = np.asarray(port.pose_of(node.operands.get(how[1]), how[2]), dtype=float)
+        start = np.asarray(starts[node.id], dtype=float)
+    except Exception:   # a pose the port cannot give: no direction
+        return None
+    d = target[:3] - start[:3]
+    n = float(np.linalg.norm(d))
+    if n < 1e-6:
+        return None
+    q = float(start[3]) if len(start) > 3 else 0.0
+    c, s_ = np.cos(-q), np.sin(-q)      # into the tool's (the sensor's) frame
+    return np.array([c * d[0] - s_ * d[1], s_ * d[0] + c * d[1], d[2]]) / n
 
 
 @dataclass
@@ -57,6 +142,7 @@ class Symptom:
     sensors: dict[str, str] = field(default_factory=dict)
     clips_episode: str | None = None      # the episode name the monitoring rules gave it
     excess_sigma: float | None = None     # a band breach's size in the band's standard deviations
+    direction: np.ndarray | None = None   # the interrupted motion's unit direction (sensor frame)
     firings: list[Any] = field(default_factory=list)  # of the check that found it
 
 
@@ -83,6 +169,7 @@ class Diagnosis:
     needs_operator: bool = False
     reason: str = ""
     features: dict[str, float] = field(default_factory=dict)
+    contact: dict = field(default_factory=dict)   # the hold after the stop (object_motion's details)
 
     @property
     def summary(self) -> str:
@@ -101,7 +188,7 @@ class Diagnosis:
                 "level": self.level, "levels": list(self.levels), "taxonomy_path": list(self._path),
                 "source": self.source, "support": self.support, "summary": self.summary,
                 "causes": list(self.causes), "set_aside": self.set_aside,
-                "needs_operator": self.needs_operator, "reason": self.reason,
+                "needs_operator": self.needs_operator, "reason": self.reason, "contact": dict(self.contact),
                 "classifications": [dict(c) for c in self.classifications]}
 
 
@@ -222,6 +309,11 @@ class Diagnoser:
         d = Diagnosis(episode=episode, node=symptom.node.id, operation=symptom.operation)
         sensors = dict(symptom.sensors)
         eng = self.engine
+        if symptom.kind == "deviation" and symptom.trace is not None:
+            judged, d.contact = object_motion(symptom.trace, (symptom.breach or {}).get("sample"),
+                                              symptom.direction)
+            if judged is not None:
+                sensors["contact-motion"] = judged
         if symptom.kind == "deviation" and symptom.excess_sigma is not None \
                 and symptom.excess_sigma < self.confirm_sigma:
             # Failure confirmation (paper II-3): a sample just past the band edge, by less
@@ -361,6 +453,15 @@ class Diagnoser:
                         f"attributes {d.attributes} identify no taxonomy node")
         if d.failure and not self._generic(d.failure):
             d.causes = self.explain(d.failure, sensors)
+            if sensors.get("contact-motion") in ("still", "moving") and d.also:
+                # The robot touched something (the hold says so): a part lost or moved along
+                # with a collision is explained through that collision too, and the chains of
+                # both are ranked together.
+                more = [c for a in d.also if a in tax and tax[a].family == "execution-failure"
+                        for c in self.explain(a, sensors)]
+                if more:
+                    d.causes = sorted(d.causes + more, key=lambda c: -float(c.get("score") or 0.0))[
+                        : self.max_causes]
             # A cause the discrete sensors established (a hand rule diagnosed the wrong tool)
             # is no longer a hypothesis: its chains go first, or it is the cause outright.
             known = [n for n in deepest if n in tax and tax[n].family == "external-exception"

@@ -41,7 +41,7 @@ import numpy as np
 
 from engine.plans import Plan, PlanNode, ground
 from engine.supervisor.cellport import CellPort, Execution, FramePort
-from engine.supervisor.diagnose import Diagnoser, Diagnosis, Symptom
+from engine.supervisor.diagnose import Diagnoser, Diagnosis, Symptom, motion_direction
 from engine.supervisor.operator import AbsentOperator, OperatorAnswer, OperatorQuestion
 from engine.supervisor.recover import STRATEGY_ASKS_OPERATOR, Proposal, Recoverer
 from engine.supervisor.world import WorldModel
@@ -590,7 +590,8 @@ class Supervisor:
             std = float(band.std[row, band.channels.index(b["channel"])])
             noise = float(b.get("amount") or 0.0) / std if std > 0 else None
         return Symptom(kind=kind, node=node, operation=node.operator, breach=ex.breach, fault=ex.fault,
-                       message=ex.message, trace=ex.trace, window=ex.window, sensors=sensors, excess_sigma=noise)
+                       message=ex.message, trace=ex.trace, window=ex.window, sensors=sensors, excess_sigma=noise,
+                       direction=motion_direction(self.port, node))
 
     def _trace_record(self, node: PlanNode, op: Any, ex: Execution, band: Any) -> dict:
         trace = ex.trace if ex.trace is not None else ex.window
@@ -837,6 +838,9 @@ def _root_cause(kb: Any, failure: _Failure) -> tuple[str, str, str] | None:
         return None
     if (failure.report.operator or {}).get("explanation") == root:
         return root, "operator", "cause given by the operator"
+    first = (d.causes[0].get("links") or [{}])[0]
+    if first.get("status") == "supported" and first.get("cause") == root:
+        return root, "hand", "root cause supported by " + ", ".join(str(e) for e in first.get("evidence") or [])
     return root, "hand", "root cause of the best causal chain"
 
 

@@ -108,6 +108,19 @@
   (assert (recovery-proposal (episode ?e) (node ?n) (strategy retract-wait-retry) (priority 60)
                              (reason ?why))))
 
+(defrule rec-retract-wait-retry-moving-obstruction
+  "An object pushed against the robot that the hold after the stop showed moving:
+   it will have gone after a wait, as for a collision with a moving object."
+  (declare (salience ?*salience-recovery*))
+  (deviation (episode ?e) (node ?n))
+  (diagnosis (episode ?e) (failure obstruction))
+  (diagnosis (episode ?e) (failure unexpected-moving-object) (source hand|operator)
+             (reason ~"root cause of the best causal chain"))
+  (not (recovery-proposal (episode ?e) (strategy retract-wait-retry)))
+  =>
+  (assert (recovery-proposal (episode ?e) (node ?n) (strategy retract-wait-retry) (priority 60)
+                             (reason "obstruction by a moving object: it may have gone after a wait"))))
+
 (defrule rec-retract-ask-operator
   "Something stands in the way (obstruction, collision with a stopped or
    unknown object): retract and ask the operator to clear the cell."
