@@ -650,8 +650,12 @@ def _score(runs: list[int], truth: dict, failures: dict, plan: Any, kb: Any) -> 
     cause_rows = []
     for t, f in caused:
         d = f["diagnosis"] or {}
-        cands = ([d["failure"]] if d.get("family") == "system-fault" and d.get("failure") else []) + \
+        # a failure diagnosed as a system fault or an external exception is its own root cause
+        cands = ([d["failure"]] if d.get("family") in ("system-fault", "external-exception")
+                 and d.get("failure") else []) + \
             [c["nodes"][0] for c in d.get("causes") or [] if c.get("nodes")]
+        if not cands and d.get("failure"):
+            cands = [d["failure"]]      # nothing deeper to explain it by: the failure is its own account
         cands = list(dict.fromkeys(cands))
         ok = set(ACCEPTED_CAUSES.get(t["cause"], (t["cause"],)))
         h1 = bool(cands) and cands[0] in ok

@@ -45,7 +45,7 @@ from engine.causal import CausalGraph, explain
 from engine.plans import PlanNode
 
 __all__ = ["Symptom", "Diagnosis", "Diagnoser", "chain_to_dict", "SIGNAL_SENSORS", "object_motion",
-           "motion_direction"]
+           "motion_direction", "breach_excess"]
 
 log = logging.getLogger(__name__)
 
@@ -101,6 +101,37 @@ def object_motion(trace: np.ndarray | None, sample: int | None, direction: np.nd
         info["axis_cos"] = round(cos, 3)
         lateral = cos < LATERAL_COS
     return ("moving" if lateral or change > CHANGE else "still"), info
+
+
+def breach_excess(band: Any, trace: np.ndarray | None, breach: Mapping | None, *, hold: int = HOLD_START + 3
+                  ) -> float | None:
+    """How far a band breach went outside the band, in the band's standard deviations, at
+    its worst from the breach sample through the first samples of the hold after the stop.
+
+    Sensor noise puts one sample just past the band and the next back inside; a contact
+    keeps the force outside while the arm stops and holds still (failure confirmation,
+    paper II-3). None when the breach is not of the band's profile.
+    """
+    b = breach or {}
+    if band is None or b.get("kind") != "profile" or b.get("channel") not in band.channels:
+        return None
+    s = int(b.get("sample") or 0)
+    row = min(s, len(band.std) - 1)
+    std0 = float(band.std[row, band.channels.index(b["channel"])])
+    worst = float(b.get("amount") or 0.0) / std0 if std0 > 0 else None
+    if trace is None or worst is None:
+        return worst
+    tr = np.asarray(trace, dtype=float)
+    for i in range(s, min(len(tr), s + hold + 1)):
+        r = min(i, len(band.std) - 1)
+        for c, ch in enumerate(band.channels):
+            if c >= tr.shape[1] or not np.isfinite(tr[i, c]):
+                continue
+            out = max(float(band.low[r, c]) - tr[i, c], tr[i, c] - float(band.high[r, c]), 0.0)
+            sd = float(band.std[r, c])
+            if sd > 0:
+                worst = max(worst, out / sd)
+    return worst
 
 
 def motion_direction(port: Any, node: PlanNode) -> np.ndarray | None:
@@ -462,6 +493,7 @@ class Diagnoser:
                 if more:
                     d.causes = sorted(d.causes + more, key=lambda c: -float(c.get("score") or 0.0))[
                         : self.max_causes]
+            d.causes = self._refined(d.causes)
             # A cause the discrete sensors established (a hand rule diagnosed the wrong tool)
             # is no longer a hypothesis: its chains go first, or it is the cause outright.
             known = [n for n in deepest if n in tax and tax[n].family == "external-exception"
@@ -475,6 +507,22 @@ class Diagnoser:
                                          "evidence": [self._reason(diags, known[0]) or "hand rule"]}]}]
                 d.causes = first + rest
         return d
+
+    def _refined(self, causes: list[dict]) -> list[dict]:
+        """A general root (unexpected object) ranked first goes behind a refinement of it whose
+        link the evidence supports (unexpected moving object, by the hold after the stop):
+        the evidence says which kind it was."""
+        tax = self.kb.taxonomy
+        if len(causes) < 2 or not causes[0].get("nodes"):
+            return causes
+        top = causes[0]["nodes"][0]
+        for i, c in enumerate(causes[1:], start=1):
+            root = (c.get("nodes") or [None])[0]
+            first = (c.get("links") or [{}])[0]
+            if root in tax and top in tax and root != top and top in tax.path(root) \
+                    and first.get("status") == "supported":
+                return [c] + causes[:i] + causes[i + 1:]
+        return causes
 
     def _ruled_out(self, name: str, sensors: Mapping[str, str]) -> bool:
         links = [l for l in self.kb.causal if l.effect == name]

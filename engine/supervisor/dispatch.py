@@ -41,7 +41,7 @@ import numpy as np
 
 from engine.plans import Plan, PlanNode, ground
 from engine.supervisor.cellport import CellPort, Execution, FramePort
-from engine.supervisor.diagnose import Diagnoser, Diagnosis, Symptom, motion_direction
+from engine.supervisor.diagnose import Diagnoser, Diagnosis, Symptom, breach_excess, motion_direction
 from engine.supervisor.operator import AbsentOperator, OperatorAnswer, OperatorQuestion
 from engine.supervisor.recover import STRATEGY_ASKS_OPERATOR, Proposal, Recoverer
 from engine.supervisor.world import WorldModel
@@ -582,13 +582,9 @@ class Supervisor:
                           f"(by {float(b.get('amount') or 0):.2f}); move stopped", node=node.id)
         else:
             self._say("fault", f"{node.id}: {ex.fault}: {ex.message}", node=node.id)
-        noise = None
-        b = ex.breach or {}
-        if kind == "deviation" and band is not None and b.get("kind") == "profile" and b.get("channel") in band.channels:
-            # How far outside the band, in the band's standard deviations at that sample.
-            row = min(int(b.get("sample") or 0), len(band.std) - 1)
-            std = float(band.std[row, band.channels.index(b["channel"])])
-            noise = float(b.get("amount") or 0.0) / std if std > 0 else None
+        # How far outside the band, in the band's standard deviations, from the breach
+        # through the hold after the stop.
+        noise = breach_excess(band, ex.trace, ex.breach) if kind == "deviation" else None
         return Symptom(kind=kind, node=node, operation=node.operator, breach=ex.breach, fault=ex.fault,
                        message=ex.message, trace=ex.trace, window=ex.window, sensors=sensors, excess_sigma=noise,
                        direction=motion_direction(self.port, node))

@@ -413,15 +413,24 @@ class SimHarness:
         for e in events:
             home = next((r for r in rows if r["first_event"] < e["id"] <= r["last_event"]), None)
             if home is not None and (home["failure"] or home["in_recovery"]):
-                # a recovery step's own failure belongs to that step (its sub-plan failed)
+                # a recovery step's own failure belongs to that step (its sub-plan failed);
+                # of several failure events in one node run, the last is the supervisor's
+                # final word on it (a band breach, then the signal found bad)
                 home["events"].append(e["id"])
-                if home["event"] is None:
-                    home["event"], home["link"] = e["id"], "same-node"
+                home["event"], home["link"] = e["id"], "same-node"
             else:
                 loose.append((e, home))
         for e, home in loose:
             earlier = [r for r in rows if r["failure"] and r["event"] is None and r["last_event"] < e["id"]]
-            if earlier:
+            faulty = [r for r in rows if r["faults"] and r["last_event"] < e["id"]] \
+                if home is not None and home["faults_active"] else []
+            if faulty:
+                # an injected fault lasts: what the supervisor says of it on a later try (the
+                # signal found bad after a retry) is its last word on that fault
+                r = faulty[-1]
+                r["event"], r["link"] = e["id"], r["link"] or "later"
+                r["events"].append(e["id"])
+            elif earlier:
                 r = earlier[-1]
                 r["event"], r["link"] = e["id"], "later"
                 r["events"].append(e["id"])
