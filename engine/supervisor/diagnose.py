@@ -467,6 +467,16 @@ class Diagnoser:
             if src == "learned" and d.support is not None and d.support < self.min_support:
                 d.needs_operator = True
                 d.reason = f"classification support {d.support:g} below {self.min_support:g}"
+        elif d.attributes.get("behavior") == "normal" and sensors.get("contact-motion") in ("still", "moving"):
+            # The window looks normal to the learned rules, but something still presses on the
+            # robot while the arm is held still: a collision, of the kind the rules cannot say.
+            self._set(d, "collision", [], "hand", None, symptom)
+            d.reason = (f"the learned rules see a normal window, but a contact of {d.contact.get('force')} N "
+                        f"stays while the arm is held still")
+            eng.assert_fact("diagnosis", episode=episode, failure="collision", level=int(tax["collision"].level),
+                            source="hand", reason=d.reason[:200])
+            eng.run()
+            d.firings = d.firings + list(eng.firings)
         elif d.attributes.get("behavior") == "normal":
             d.confirmed = False
             d.source = "learned"

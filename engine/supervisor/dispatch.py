@@ -630,7 +630,8 @@ class Supervisor:
                   diagnosis={"failure": d.failure, "family": d.family, "level": d.level, "source": d.source,
                              "summary": d.summary, "levels": d.levels, "causes": d.causes,
                              "attributes": d.attributes, "support": d.support, "set_aside": d.set_aside,
-                             "also": d.also, "reason": d.reason, "confirmed": d.confirmed})
+                             "also": d.also, "reason": d.reason, "confirmed": d.confirmed,
+                             "contact": d.contact})
         cause = d.causes[0]["nodes"][0] if d.causes and d.causes[0].get("nodes") else None
         self._say("diagnosis", f"{'  ' * depth}{node.id}: " + " < ".join(d.levels)
                   + (f", caused by {cause}" if cause else "") + f" [{d.source}]", node=node.id)
@@ -834,9 +835,6 @@ def _root_cause(kb: Any, failure: _Failure) -> tuple[str, str, str] | None:
         return None
     if (failure.report.operator or {}).get("explanation") == root:
         return root, "operator", "cause given by the operator"
-    first = (d.causes[0].get("links") or [{}])[0]
-    if first.get("status") == "supported" and first.get("cause") == root:
-        return root, "hand", "root cause supported by " + ", ".join(str(e) for e in first.get("evidence") or [])
     return root, "hand", "root cause of the best causal chain"
 
 

@@ -109,13 +109,15 @@
                              (reason ?why))))
 
 (defrule rec-retract-wait-retry-moving-obstruction
-  "An object pushed against the robot that the hold after the stop showed moving:
-   it will have gone after a wait, as for a collision with a moving object."
+  "An object pushed against the robot, explained as a moving one (the hold after the
+   stop showed it moving: the causal ranking puts a moving object first only on that
+   evidence): it will have gone after a wait, as for a collision with a moving object.
+   A steady push along the motion is no proof of a still object (a hand may keep pushing
+   one), so for a collision the retry still comes first (rec-retract-wait-retry)."
   (declare (salience ?*salience-recovery*))
   (deviation (episode ?e) (node ?n))
   (diagnosis (episode ?e) (failure obstruction))
-  (diagnosis (episode ?e) (failure unexpected-moving-object) (source hand|operator)
-             (reason ~"root cause of the best causal chain"))
+  (diagnosis (episode ?e) (failure unexpected-moving-object))
   (not (recovery-proposal (episode ?e) (strategy retract-wait-retry)))
   =>
   (assert (recovery-proposal (episode ?e) (node ?n) (strategy retract-wait-retry) (priority 60)
