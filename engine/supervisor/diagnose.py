@@ -23,7 +23,8 @@ cell could: :func:`object_motion` judges the object from that hold. A still
 object is met head-on by the face leading the motion and, the arm held still,
 presses back with a steady force; a moving object comes from the side, or
 keeps pushing (the force grows) or passes (it falls) while the arm stands
-still. The judgement is the ``contact-motion`` reading (``still``,
+still; a head-on push that falls away over the hold is an object the robot
+pushed aside, which stood still. The judgement is the ``contact-motion`` reading (``still``,
 ``moving``, ``none`` without a contact), evidence for the causal links of
 ``kb/causal.yaml`` and a ``sensor`` fact for the rules.
 
@@ -58,6 +59,7 @@ HOLD_START = 4
 CONTACT_N = 15.0        # a contact force below this (over the rest reading) is no contact
 LATERAL_COS = 0.3       # a contact force this far off the motion's axis comes from the side
 CHANGE = 0.1            # the force changing this much (std / mean) while the arm is held still
+GAVE_WAY = -0.5         # a head-on push falling by half over the hold: the object was pushed aside
 
 
 def object_motion(trace: np.ndarray | None, sample: int | None, direction: np.ndarray | None
@@ -90,8 +92,11 @@ def object_motion(trace: np.ndarray | None, sample: int | None, direction: np.nd
     first = float(mag[:3].mean())
     if first < CONTACT_N and float(mag.max()) < CONTACT_N:
         return "none", {"force": round(first, 2)}
-    change = float(np.std(mag) / max(float(mag.mean()), 1e-9))
-    info = {"force": round(first, 2), "change": round(change, 3)}
+    med = float(np.median(mag))
+    kept = mag[mag >= 0.2 * med] if med > CONTACT_N else mag   # a contact flickering off for one sample
+    change = float(np.std(kept) / max(float(kept.mean()), 1e-9))
+    trend = float((kept[-3:].mean() - kept[:3].mean()) / max(float(kept[:3].mean()), 1e-9))
+    info = {"force": round(first, 2), "change": round(change, 3), "trend": round(trend, 3)}
     lateral = False
     if direction is not None and np.linalg.norm(direction) > 1e-9:
         mean = push[:3].mean(axis=0)
@@ -100,7 +105,11 @@ def object_motion(trace: np.ndarray | None, sample: int | None, direction: np.nd
             if n > 1e-9 else 0.0
         info["axis_cos"] = round(cos, 3)
         lateral = cos < LATERAL_COS
-    return ("moving" if lateral or change > CHANGE else "still"), info
+    if lateral:
+        return "moving", info           # met from the side: it came across the path
+    if trend < GAVE_WAY:
+        return "still", info            # met head-on and pushed aside: it gave way, it did not come
+    return ("moving" if change > CHANGE else "still"), info
 
 
 def breach_excess(band: Any, trace: np.ndarray | None, breach: Mapping | None, *, hold: int = HOLD_START + 3
