@@ -497,17 +497,15 @@ def _type_of(diag: dict, operation: str | None, kb: Any) -> str | None:
     name = diag.get("failure")
     if not name or kb is None or name not in kb.taxonomy:
         return name
-    chain = [name]
-    node = kb.taxonomy[name]
-    while getattr(node, "parent", None):
-        chain.append(node.parent)
-        node = kb.taxonomy[node.parent]
-    if "obstruction" in chain:
-        return "obstruction"
-    if "front-collision" in chain:
-        return "collision" if operation == "approach-ungrasp" else "fr_collision"
-    if "collision" in chain:
-        return "collision"
+    # the primary diagnosis, then what else holds ("part lost, collision in tool": a collision)
+    for candidate in [name] + [a for a in diag.get("also") or [] if a in kb.taxonomy]:
+        chain = kb.taxonomy.path(candidate)
+        if "obstruction" in chain:
+            return "obstruction"
+        if "front-collision" in chain:
+            return "collision" if operation == "approach-ungrasp" else "fr_collision"
+        if "collision" in chain:
+            return "collision"
     return name
 
 
