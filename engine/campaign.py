@@ -74,6 +74,8 @@ SUITABLE = {
     "feeder-empty": ("ask-operator", "wait-for-feeder"),
     "wrong-tool-attached": ("exchange-tool",),
 }
+#: Strategies that suit any failure that left the part moved in the gripper or lost.
+PART_STRATEGIES = ("regrasp-after-calibration", "repick-from-feeder")
 #: Taxonomy nodes taken as the right root cause for each real cause (besides the cause itself).
 ACCEPTED_CAUSES = {
     "gripper-weak-grip": ("gripper-weak-grip", "part-slippage"),
@@ -676,6 +678,8 @@ def _score(runs: list[int], truth: dict, failures: dict, plan: Any, kb: Any) -> 
         retries.append(len(used))
         won = next((r["strategy"] for r in reversed(used) if r["outcome"] == "sub-plan done"), None)
         fit = SUITABLE.get(t.get("cause") or "", ())
+        if fit and (t["attributes"] or {}).get("part_status") in ("moved", "lost"):
+            fit = fit + PART_STRATEGIES     # the collision displaced the part: putting it right suits
         if f["outcome"] == "recovered":
             cats["recovered" if (not fit or won in fit) else "recovered_unsuitable"] += 1
         elif f["outcome"] == "escalated":
