@@ -112,6 +112,21 @@ def object_motion(trace: np.ndarray | None, sample: int | None, direction: np.nd
     return ("moving" if change > CHANGE else "still"), info
 
 
+OBSTRUCTION_N = 100.0   # the labels' obstruction: still pressing this hard at the end (cell.sim.labels)
+#: Operations whose failures have a failure type (collision, front collision, obstruction).
+TYPED_OPERATIONS = ("approach-grasp", "transfer", "approach-ungrasp")
+
+
+def end_push(trace: np.ndarray | None, last: int = 4) -> float | None:
+    """The least force over the rest reading in the ``last`` samples of a trace (N)."""
+    if trace is None:
+        return None
+    tr = np.asarray(trace, dtype=float)
+    if tr.ndim != 2 or len(tr) < last + 2 or not np.all(np.isfinite(tr[:, :3])):
+        return None
+    return float(np.linalg.norm(tr[-last:, :3] - tr[:2, :3].mean(axis=0), axis=1).min())
+
+
 def breach_excess(band: Any, trace: np.ndarray | None, breach: Mapping | None, *, hold: int = HOLD_START + 3
                   ) -> float | None:
     """How far a band breach went outside the band, in the band's standard deviations, at
@@ -501,6 +516,9 @@ class Diagnoser:
             d.needs_operator = True
             d.reason = ("the rules could not classify this failure" if not d.attributes else
                         f"attributes {d.attributes} identify no taxonomy node")
+        if symptom.kind == "deviation" and sensors.get("contact-motion") in ("still", "moving") \
+                and d.confirmed and symptom.operation in TYPED_OPERATIONS:
+            self._type_from_hold(d, symptom, episode)
         if d.failure and not self._generic(d.failure):
             d.causes = self.explain(d.failure, sensors)
             if sensors.get("contact-motion") in ("still", "moving") and d.also:
@@ -526,6 +544,46 @@ class Diagnoser:
                                          "evidence": [self._reason(diags, known[0]) or "hand rule"]}]}]
                 d.causes = first + rest
         return d
+
+    def _type_from_hold(self, d: Diagnosis, symptom: Symptom, episode: str) -> None:
+        """Obstruction or collision, from how hard the robot still presses at the end of the hold.
+
+        The labels call a failure an obstruction when the robot, holding its last
+        increment, still presses on something with more than 100 N in each of the last
+        four samples (``cell.sim.labels``); the F/T sensor measures that push (over its
+        reading before the move). A learned type that contradicts it gives way.
+        """
+        tax = self.kb.taxonomy
+        push = end_push(symptom.trace)
+        if push is None:
+            return
+        d.contact["end_force"] = round(push, 2)
+        learned = d.attributes.get("failure_type")
+        if push > OBSTRUCTION_N:
+            kind = "obstruction"
+        elif learned in ("collision", "fr_collision"):
+            return
+        else:
+            kind = "collision"
+        if learned == kind:
+            return
+        d.attributes["failure_type"] = kind
+        chain = tax.path(d.failure) if d.failure in tax else []
+        if kind in chain or (kind == "collision" and "collision" in chain):
+            return
+        reason = (f"the robot still presses with {push:.0f} N at the end of the hold" if kind == "obstruction"
+                  else f"the push falls to {push:.0f} N by the end of the hold: nothing blocks the motion")
+        consequence = d.failure if d.failure in tax and any(
+            x in tax.path(d.failure) for x in ("part-moved", "part-lost")) else None
+        also = [a for a in ([consequence] if consequence else []) + list(d.also)
+                if a in tax and "collision" not in tax.path(a) and "obstruction" not in tax.path(a)]
+        self._set(d, kind, also, "hand", d.support, symptom)
+        d.reason = (d.reason + "; " if d.reason else "") + reason
+        d.needs_operator = False
+        self.engine.assert_fact("diagnosis", episode=episode, failure=kind, level=int(tax[kind].level),
+                                source="hand", reason=reason[:200])
+        self.engine.run()
+        d.firings = d.firings + list(self.engine.firings)
 
     def _refined(self, causes: list[dict]) -> list[dict]:
         """A general root (unexpected object) ranked first goes behind a refinement of it whose
