@@ -64,10 +64,16 @@ def test_demo_end_to_end_small(tmp_path):
     pngs = {p.name for p in (out / "plots").glob("*.png")}
     assert "nominal-bands.png" in pngs and "learned-taxonomy-approach-ungrasp.png" in pngs
     assert any(n.startswith("failure-event-") for n in pngs)
-    # and the journal answers why for every failure it reports
+    # and the journal answers why for every failure it reports, with what really happened
     for f in real:
         ex = explain_event(out / "journal.db", f["event"])
         assert ex["diagnosis"] is not None and ex["episode"] == f["episode"]
+        assert ex["truth"] is not None and ex["truth"]["event"] is not None
+    # the short campaign closes it: its headline figures, scored against the ground truth
+    camp = report["campaign"]
+    assert camp["runs"] == 4 and set(camp["headline"]) >= {"detection_recall_pct", "cause_top1_pct"}
+    assert "campaign of 4 runs" in r.stdout and "detection recall" in r.stdout
+    assert (out / "campaign" / "report.json").is_file() and (out / "campaign" / "journal.db").is_file()
 
 
 def test_packaged_demo_plan_is_the_example_plan():
