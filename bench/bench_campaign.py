@@ -64,7 +64,7 @@ def run(quick: bool = False) -> list[dict]:
     base = runs / plain
     h = rep["headline"]
     note = f"{runs} runs, seed {seed}, default mix, band k 6"
-    rows = [{"figure": "campaign: supervised runs per second (truth and scoring included)", "value": rate,
+    rows = [{"figure": "campaign: supervised runs per second (truth recorded)", "value": rate,
              "unit": "runs/s", "baseline_name": "plain supervised runs (nothing provoked, no truth)",
              "baseline": round(base, 2), "ratio": rate / base if base else None, "note": note}]
     for key, figure, target, test in TARGETS:

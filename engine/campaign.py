@@ -384,6 +384,7 @@ def run_campaign(plan: str | Path | None = None, *, runs: int = 100, seed: int =
             plan_obj, lambda: Supervisor(kb, engine, port=harness.new_port(plan_obj),
                                          before_node=harness.before_node), nominal_runs)
         draws = [the_mix.draw(np.random.default_rng([seed, i])) for i in range(int(runs))]
+        t_runs = time.perf_counter()
         total = len(ks) * int(runs)
         done = 0
         for k in ks:
@@ -400,9 +401,9 @@ def run_campaign(plan: str | Path | None = None, *, runs: int = 100, seed: int =
                               "provoked": [f"{a}@{b}" for a, b in provs], "faults": [f"{a}@{b}" for a, b in faults]})
                 done += 1
                 if done % max(1, every) == 0 or done == total:
-                    rate = done / max(time.perf_counter() - t0, 1e-9)
+                    rate = done / max(time.perf_counter() - t_runs, 1e-9)
                     say(f"run {done}/{total} (band k {k:g}): {rate:.1f} runs/s")
-    wall = time.perf_counter() - t0
+    supervised = time.perf_counter() - t_runs
     report = score_journal(out / "journal.db", plan=plan_obj, kb=kb)
     report = {"plan": plan_obj.name, "runs": int(runs), "seed": int(seed), "band_k": ks,
               "nominal_runs": int(nominal_runs), "max_retries": int(max_retries),
@@ -410,7 +411,9 @@ def run_campaign(plan: str | Path | None = None, *, runs: int = 100, seed: int =
     (out / "report.json").write_text(json.dumps(report, indent=2, sort_keys=True), encoding="utf-8")
     (out / "summary.md").write_text(render_summary(report), encoding="utf-8")
     report["plots"] = _plots(report, out)
-    report["timing"] = {"wall_s": round(wall, 2), "runs_per_s": round(total / wall, 2) if wall > 0 else None}
+    # runs/s of the supervised runs (their truth recorded), nominal training and scoring not counted
+    report["timing"] = {"wall_s": round(time.perf_counter() - t0, 2),
+                        "runs_per_s": round(total / supervised, 2) if supervised > 0 else None}
     return report
 
 
