@@ -323,3 +323,25 @@ def test_second_collision_after_the_retry_falls_through_to_asking_the_operator(k
     assert rec.propose("e1", node, ["front-collision"]).chosen.strategy == "retract-wait-retry"
     again = rec.propose("e1", node, ["front-collision"], tried=["retract-wait-retry"])
     assert again.chosen.strategy == "retract-ask-operator" and not again.alternatives
+
+
+@pytest.mark.parametrize("provoke,judged,cause", [
+    # a large object standing under the fingers, met head-on: a steady push back along the motion
+    (("object-still", "approach-grasp", {"size": "large", "hardness": "soft", "weight": "high", "at": 0.5}),
+     "still", "unexpected-stopped-object"),
+    # a heavy object pushed into the gripper from its left while it comes down: the push is sideways
+    (("object-moving", "approach-grasp", {"size": "large", "hardness": "hard", "weight": "high", "body": "tool",
+                                          "side": "left", "speed": 0.3, "at": 0.5}),
+     "moving", "unexpected-moving-object"),
+])
+def test_the_hold_after_the_stop_tells_a_moving_object_from_a_still_one(kb, plan, cell, bands, tmp_path,
+                                                                        provoke, judged, cause):
+    report, path = _run(kb, plan, cell, bands, tmp_path, operator=ScriptedOperator.parse(CLEAR_ANSWERS, kb=kb),
+                        provoke=[provoke])
+    f = next(f for f in report.failures if f.node == provoke[1] or f.escalated_from == provoke[1])
+    ex = explain_event(path, f.event)
+    # the judgement is journalled with the diagnosis and is the evidence of the best chain
+    assert ex["diagnosis"]["contact"]["force"] > 15.0, ex["diagnosis"]["contact"]
+    first = ex["causes"][0]
+    assert first["nodes"][0] == cause, ex["diagnosis"]["contact"]
+    assert first["links"][0]["status"] == "supported" and f"contact-motion={judged}" in first["links"][0]["evidence"]
