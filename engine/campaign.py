@@ -352,12 +352,13 @@ def run_campaign(plan: str | Path | None = None, *, runs: int = 100, seed: int =
     from kb.loader import load_kb
 
     if int(runs) < 1:
-        raise CampaignError("--runs: at least 1", path="--runs", code="CP120")
+        raise CampaignError("give at least 1 run", path="--runs", code="CP120")
     ks = [float(k) for k in band_k]
     if not ks or any(not math.isfinite(k) or k <= 0 for k in ks):
-        raise CampaignError("--band-k: positive numbers of standard deviations", path="--band-k", code="CP120")
+        raise CampaignError("band half-widths are positive numbers of standard deviations", path="--band-k",
+                            code="CP120")
     if nominal_runs < 2:
-        raise CampaignError("--nominal-runs: at least 2 (the bands need them)", path="--nominal-runs",
+        raise CampaignError("at least 2 nominal runs (a band needs them)", path="--nominal-runs",
                             code="CP120")
     kb = kb if kb is not None else load_kb()
     plan_path = Path(plan) if plan is not None else builtin_plan_path()
