@@ -28,14 +28,17 @@ def test_facts_do_not_pile_up_over_plans_with_failures(tmp_path):
     kb = dataclasses.replace(load_kb(), learned_files=[])
     engine = Engine(kb, record=False)
     plan = load_plan(PLAN, kb=kb)
-    counts, statuses = [], []
+    counts, statuses, taken = [], [], []
     with SimHarness(seed=0) as harness, Journal(tmp_path / "j.db") as journal:
         for i in range(6):
             # every other plan has an object in the way of the final approach
             harness.arm(provocations=[("object", "approach-ungrasp")] if i % 2 else [], faults=[])
             harness.reset(plan)
             sup = Supervisor(kb, engine, journal=journal, port=harness.new_port(plan), before_node=harness.before_node)
-            statuses.append(sup.run_plan(plan).status)
+            report = sup.run_plan(plan)
+            # the outcome and the recoveries taken (a part lost too is picked anew: more nodes)
+            statuses.append(report.status)
+            taken.append((report.status, tuple(r["strategy"] for f in report.failures for r in f.recoveries)))
             by_template = collections.Counter(f["__template"] for f in engine.facts())
             left = set(by_template) - KB_TEMPLATES - BETWEEN_PLANS
             assert not left, f"plan {i} ({statuses[-1]}) left {sorted(left)} facts behind"
@@ -44,6 +47,6 @@ def test_facts_do_not_pile_up_over_plans_with_failures(tmp_path):
     # plans with the same outcome leave the same number of facts, however many came before
     # (a recovered plan keeps its recovery sub-plan's nodes until the next plan starts)
     by_status = collections.defaultdict(set)
-    for status, n in zip(statuses, counts):
-        by_status[status].add(n)
-    assert all(len(ns) == 1 for ns in by_status.values()), (statuses, counts)
+    for key, n in zip(taken, counts):
+        by_status[key].add(n)
+    assert all(len(ns) == 1 for ns in by_status.values()), (taken, counts)
