@@ -115,6 +115,9 @@ TOUCH = ("calibration-touch", "force", ">", 25.0)
 TOUCH_SPEED = 0.2          # of the nominal speed: about 0.8 mm per monitor sample
 TOUCH_STROKE = 0.015       # m searched below the taught touch height
 TOUCH_TOLERANCE = 0.004    # m: a part whose top is further from the taught height is not seated
+PROBE_BACK = 0.025         # m backed off along the reverse motion after a stop (the active probe)
+PROBE_SPEED = 0.2          # of the nominal speed
+PROBE_HOLDS = 2            # short holds at the backed-off pose, recorded after the back-off
 
 
 def check_positions(plan: Any) -> list:
@@ -168,6 +171,7 @@ class FramePort:
         self.tool_frame = tool_frame
         self.magazine = magazine
         self.monitor = monitor
+        self.probe_back = PROBE_BACK
         self.new_run()
 
     def new_run(self) -> None:
@@ -274,7 +278,11 @@ class FramePort:
                     # and a part tilted in the fingers is put down where it first touches.
                     self.calibrated.pop(place, None)
                     return self._move(node, self._pose(place, pose_kind), None, False, until=DEVICE_CONTACT)
-                return self._move(node, self._pose(place, pose_kind), band, guard)
+                ex = self._move(node, self._pose(place, pose_kind), band, guard)
+                if ex.kind == "deviation" and band is not None and guard and self.probe_back > 0:
+                    # stopped by the band or by the collision guard: probe what stopped it
+                    ex.data["probe"] = self._probe(node)
+                return ex
             if kind == "calibrate":
                 return self._calibrate(node, node.operands.get(arg))
             if kind == "grip":
@@ -352,6 +360,43 @@ class FramePort:
                              detected_at=i, breach=dict(dev))
         return Execution(kind="deviation", breach=dict(dev), trace=trace, window=window,
                          samples=len(trace), detected_at=i)
+
+    def _probe(self, node: PlanNode) -> dict | None:
+        """The active probe after a stop: back off ``probe_back`` m along the reverse of the
+        interrupted motion (slowly, the collision guard off: the contact force is released on
+        purpose) and hold there, recording the wrist's force/torque sensor.
+
+        A still object stays where it was met: once the fingers leave it the force drops to
+        the rest reading and stays there. A moving object keeps coming: it follows the robot
+        back and presses on, or its push keeps changing. Returns the recorded samples
+        (``trace``: the back-off then the holds) and how far the robot backed off; None when
+        the motion's direction is not known or the controller refused.
+        """
+        from cell.errors import ControllerFault
+
+        try:
+            here = np.asarray(self.frames.get(self.robot, "current_position"), dtype=float)
+            start = np.asarray(self._starts.get(node.id), dtype=float)
+            how = MOTIONS.get(node.operator)
+            target = np.asarray(self._pose(node.operands.get(how[1]), how[2]), dtype=float)
+        except (ControllerFault, TypeError, ValueError, KeyError):
+            return None
+        d = target[:3] - start[:3]
+        n = float(np.linalg.norm(d))
+        if n < 1e-6:
+            return None
+        back = list(here[:3] - self.probe_back * d / n) + [float(here[3])]
+        parts = []
+        for k in range(1 + PROBE_HOLDS):
+            ex = self._move(node, back, None, False, record_start=False, speed=PROBE_SPEED)
+            if ex.kind == "fault":
+                return None
+            if ex.trace is not None and len(ex.trace):
+                parts.append(ex.trace)
+        if not parts:
+            return None
+        trace = np.vstack(parts)
+        return {"trace": trace, "back_m": self.probe_back, "backoff_samples": int(len(parts[0]))}
 
     def _calibrate(self, node: PlanNode, place: str | None) -> Execution:
         """Calibrate the position of the part lying in the positioning device ``place`` by touch.

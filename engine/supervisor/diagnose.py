@@ -46,7 +46,7 @@ from engine.causal import CausalGraph, explain
 from engine.plans import PlanNode
 
 __all__ = ["Symptom", "Diagnosis", "Diagnoser", "chain_to_dict", "SIGNAL_SENSORS", "object_motion",
-           "motion_direction", "breach_excess"]
+           "motion_direction", "breach_excess", "probed_motion"]
 
 log = logging.getLogger(__name__)
 
@@ -110,6 +110,47 @@ def object_motion(trace: np.ndarray | None, sample: int | None, direction: np.nd
     if trend < GAVE_WAY:
         return "still", info            # met head-on and pushed aside: it gave way, it did not come
     return ("moving" if change > CHANGE else "still"), info
+
+
+PROBE_CONTACT_N = 15.0  # a force below this (over the rest reading) at the probe's start: no contact
+PROBE_KEPT = 0.6        # a push keeping this share of its force while the robot backs away follows it
+
+
+def probed_motion(trace: np.ndarray | None, probe: Mapping | None, judged: str, info: dict
+                  ) -> tuple[str, dict]:
+    """Revise the hold's judgement (:func:`object_motion`) with the active probe after it:
+    the robot backed off slowly along the reverse motion and held still there.
+
+    A still object stays where it was met: as the robot backs away, its push relaxes (a
+    soft object springs back, a hard one lets go at once). A contact that keeps its force
+    while the robot backs away is something that follows the robot and keeps pushing: a
+    moving object. A push that relaxes or is gone says nothing new (a still object left
+    behind, or a moving one that passed): the hold's judgement stands.
+
+    >>> t = np.zeros((20, 6)); t[8:, 2] = 80.0
+    >>> p = {"trace": np.zeros((12, 6))}; p["trace"][:, 2] = 78.0      # it followed
+    >>> probed_motion(t, p, "still", {"axis_cos": 0.99})[0]
+    'moving'
+    >>> p["trace"][:, 2] = np.linspace(80.0, 20.0, 12)                 # it stayed behind
+    >>> probed_motion(t, p, "still", {"axis_cos": 0.99})[0]
+    'still'
+    """
+    info = dict(info)
+    pt = None if probe is None else probe.get("trace")
+    if trace is None or pt is None:
+        return judged, info
+    tr = np.asarray(trace, dtype=float)
+    pt = np.asarray(pt, dtype=float).reshape(-1, 6)
+    if len(pt) < 5 or len(tr) < 2 or not np.all(np.isfinite(pt[:, :3])):
+        return judged, info
+    rest = tr[:2, :3].mean(axis=0)
+    mag = np.linalg.norm(pt[:, :3] - rest, axis=1)
+    first, last = float(np.median(mag[:3])), float(np.median(mag[-3:]))
+    kept = last / first if first > 1e-9 else 0.0
+    info.update(probe_first=round(first, 2), probe_last=round(last, 2), probe_kept=round(kept, 3))
+    verdict = "moving" if first > PROBE_CONTACT_N and kept >= PROBE_KEPT else judged
+    info["probe"] = verdict
+    return verdict, info
 
 
 OBSTRUCTION_N = 100.0   # the labels' obstruction: still pressing this hard at the end (cell.sim.labels)
@@ -198,6 +239,7 @@ class Symptom:
     clips_episode: str | None = None      # the episode name the monitoring rules gave it
     excess_sigma: float | None = None     # a band breach's size in the band's standard deviations
     direction: np.ndarray | None = None   # the interrupted motion's unit direction (sensor frame)
+    probe: dict | None = None             # the active probe after the stop (FramePort._probe)
     firings: list[Any] = field(default_factory=list)  # of the check that found it
 
 
@@ -367,6 +409,8 @@ class Diagnoser:
         if symptom.kind == "deviation" and symptom.trace is not None:
             judged, d.contact = object_motion(symptom.trace, (symptom.breach or {}).get("sample"),
                                               symptom.direction)
+            if symptom.probe is not None and judged in ("still", "moving"):
+                judged, d.contact = probed_motion(symptom.trace, symptom.probe, judged, d.contact)
             if judged is not None:
                 sensors["contact-motion"] = judged
         if symptom.kind == "deviation" and symptom.excess_sigma is not None \

@@ -587,7 +587,7 @@ class Supervisor:
         noise = breach_excess(band, ex.trace, ex.breach) if kind == "deviation" else None
         return Symptom(kind=kind, node=node, operation=node.operator, breach=ex.breach, fault=ex.fault,
                        message=ex.message, trace=ex.trace, window=ex.window, sensors=sensors, excess_sigma=noise,
-                       direction=motion_direction(self.port, node))
+                       direction=motion_direction(self.port, node), probe=ex.data.get("probe"))
 
     def _trace_record(self, node: PlanNode, op: Any, ex: Execution, band: Any) -> dict:
         trace = ex.trace if ex.trace is not None else ex.window

@@ -125,6 +125,7 @@ class _Try:
     target: list | None = None
     provoked: list = field(default_factory=list)    # (Provocation, armed dict)
     faults: list = field(default_factory=list)      # injected at this try: {"kind", "onset", "params"}
+    stop: tuple | None = None   # (sample index, contacts logged) when its motion was stopped
 
 
 @dataclass
@@ -161,6 +162,24 @@ class SimHarness:
         self._pending_faults: list[dict] = []
         self._journal: Any = None
         self._plan_ids: set[str] = set()
+        self._wrap_moves()
+
+    def _wrap_moves(self) -> None:
+        """Note where the try's motion was stopped. What the supervisor commands after the
+        stop (backing off to probe the contact) is a motion of its own: the try is labelled
+        from the interrupted motion and its hold, as a training episode is."""
+        server = self.sim.server
+        move = server.move
+
+        def noted(*args: Any, **kwargs: Any) -> dict:
+            result = move(*args, **kwargs)
+            t = self._try
+            if t is not None and t.stop is None and isinstance(result, dict) \
+                    and result.get("status") == "interrupted":
+                t.stop = (self.sim.sample_index, len(self.sim.contact_log))
+            return result
+
+        server.move = noted
 
     def close(self) -> None:
         self.sim.close()
@@ -367,8 +386,16 @@ class SimHarness:
                                  "contacts": []}
         if motion:
             end = np.asarray(t.target[:3] if t.target is not None else sim.position()[:3], dtype=float)
-            truth = label_episode(sim, node.operator, prov, end - t.start, holding=t.holding,
-                                  other_moved=0.0, object_attrs=armed.get("object"))
+            kept = None
+            if t.stop is not None:
+                kept = (sim.sample_index, sim.contact_log)
+                sim.sample_index, sim.contact_log = t.stop[0], sim.contact_log[:t.stop[1]]
+            try:
+                truth = label_episode(sim, node.operator, prov, end - t.start, holding=t.holding,
+                                      other_moved=0.0, object_attrs=armed.get("object"))
+            finally:
+                if kept is not None:
+                    sim.sample_index, sim.contact_log = kept
         elif prov is not None:
             truth["attributes"] = {"behavior": "failure", "exception": prov.kind}
             truth["label"] = prov.kind.replace("-", "_")

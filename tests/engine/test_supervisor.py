@@ -333,6 +333,12 @@ def test_second_collision_after_the_retry_falls_through_to_asking_the_operator(k
     (("object-moving", "approach-grasp", {"size": "large", "hardness": "hard", "weight": "high", "body": "tool",
                                           "side": "left", "speed": 0.3, "at": 0.5}),
      "moving", "unexpected-moving-object"),
+    # a small light object swept into the tool from its right during the transfer, nearly along
+    # the motion: it pushes back as steadily as a still one would, but backed away from (the
+    # probe after the hold) it follows the robot and keeps its push
+    (("object-moving", "transfer", {"size": "small", "hardness": "hard", "weight": "low", "body": "tool",
+                                    "side": "right", "speed": 0.56, "at": 0.54}),
+     "moving", "unexpected-moving-object"),
 ])
 def test_the_hold_after_the_stop_tells_a_moving_object_from_a_still_one(kb, plan, cell, bands, tmp_path,
                                                                         provoke, judged, cause):
@@ -342,6 +348,8 @@ def test_the_hold_after_the_stop_tells_a_moving_object_from_a_still_one(kb, plan
     ex = explain_event(path, f.event)
     # the judgement is journalled with the diagnosis and is the evidence of the best chain
     assert ex["diagnosis"]["contact"]["force"] > 15.0, ex["diagnosis"]["contact"]
+    # the probe after the hold (backed off, held again) is journalled and agrees
+    assert ex["diagnosis"]["contact"].get("probe") == judged, ex["diagnosis"]["contact"]
     first = ex["causes"][0]
     assert first["nodes"][0] == cause, ex["diagnosis"]["contact"]
     assert first["links"][0]["status"] == "supported" and f"contact-motion={judged}" in first["links"][0]["evidence"]
