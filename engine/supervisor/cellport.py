@@ -278,11 +278,7 @@ class FramePort:
                     # and a part tilted in the fingers is put down where it first touches.
                     self.calibrated.pop(place, None)
                     return self._move(node, self._pose(place, pose_kind), None, False, until=DEVICE_CONTACT)
-                ex = self._move(node, self._pose(place, pose_kind), band, guard)
-                if ex.kind == "deviation" and band is not None and guard and self.probe_back > 0:
-                    # stopped by the band or by the collision guard: probe what stopped it
-                    ex.data["probe"] = self._probe(node)
-                return ex
+                return self._move(node, self._pose(place, pose_kind), band, guard)
             if kind == "calibrate":
                 return self._calibrate(node, node.operands.get(arg))
             if kind == "grip":
@@ -361,8 +357,8 @@ class FramePort:
         return Execution(kind="deviation", breach=dict(dev), trace=trace, window=window,
                          samples=len(trace), detected_at=i)
 
-    def _probe(self, node: PlanNode) -> dict | None:
-        """The active probe after a stop: back off ``probe_back`` m along the reverse of the
+    def probe(self, node: PlanNode) -> dict | None:
+        """The active probe after ``node``'s motion was stopped: back off ``probe_back`` m along the reverse of the
         interrupted motion (slowly, the collision guard off: the contact force is released on
         purpose) and hold there, recording the wrist's force/torque sensor.
 
@@ -370,10 +366,13 @@ class FramePort:
         the rest reading and stays there. A moving object keeps coming: it follows the robot
         back and presses on, or its push keeps changing. Returns the recorded samples
         (``trace``: the back-off then the holds) and how far the robot backed off; None when
-        the motion's direction is not known or the controller refused.
+        the motion's direction is not known, the probe is off (``probe_back`` 0) or the
+        controller refused.
         """
         from cell.errors import ControllerFault
 
+        if self.probe_back <= 0 or node.id not in self._starts or MOTIONS.get(node.operator, ("",))[0] != "move":
+            return None
         try:
             here = np.asarray(self.frames.get(self.robot, "current_position"), dtype=float)
             start = np.asarray(self._starts.get(node.id), dtype=float)

@@ -147,7 +147,7 @@ def probed_motion(trace: np.ndarray | None, probe: Mapping | None, judged: str, 
     mag = np.linalg.norm(pt[:, :3] - rest, axis=1)
     first, last = float(np.median(mag[:3])), float(np.median(mag[-3:]))
     kept = last / first if first > 1e-9 else 0.0
-    info.update(probe_first=round(first, 2), probe_last=round(last, 2), probe_kept=round(kept, 3))
+    info.update(hold=judged, probe_first=round(first, 2), probe_last=round(last, 2), probe_kept=round(kept, 3))
     verdict = "moving" if first > PROBE_CONTACT_N and kept >= PROBE_KEPT else judged
     info["probe"] = verdict
     return verdict, info

@@ -41,7 +41,7 @@ import numpy as np
 
 from engine.plans import Plan, PlanNode, ground
 from engine.supervisor.cellport import CellPort, Execution, FramePort
-from engine.supervisor.diagnose import Diagnoser, Diagnosis, Symptom, breach_excess, motion_direction
+from engine.supervisor.diagnose import Diagnoser, Diagnosis, Symptom, breach_excess, motion_direction, object_motion
 from engine.supervisor.operator import AbsentOperator, OperatorAnswer, OperatorQuestion
 from engine.supervisor.recover import STRATEGY_ASKS_OPERATOR, Proposal, Recoverer
 from engine.supervisor.world import WorldModel
@@ -569,6 +569,8 @@ class Supervisor:
             if ex.trace is not None:
                 self._rec("trace", node, trace=self._trace_record(node, op, ex, band), samples=ex.samples)
             return None
+        direction = motion_direction(self.port, node)
+        probe = self._probe(node, ex, direction) if ex.kind == "deviation" and band is not None and guard else None
         sensors = self._sensors()
         kind = "fault" if ex.kind == "fault" else "deviation"
         if ex.kind == "deviation":
@@ -587,7 +589,23 @@ class Supervisor:
         noise = breach_excess(band, ex.trace, ex.breach) if kind == "deviation" else None
         return Symptom(kind=kind, node=node, operation=node.operator, breach=ex.breach, fault=ex.fault,
                        message=ex.message, trace=ex.trace, window=ex.window, sensors=sensors, excess_sigma=noise,
-                       direction=motion_direction(self.port, node), probe=ex.data.get("probe"))
+                       direction=direction, probe=probe)
+
+    def _probe(self, node: PlanNode, ex: Execution, direction: Any) -> dict | None:
+        """Probe the contact that stopped a guarded move when the hold after the stop says the
+        object stands still: a hand pushing an object steadily looks the same through the
+        wrist sensor. The port backs off and holds again (``FramePort.probe``); the sensors
+        are read after it."""
+        probe = getattr(self.port, "probe", None)
+        if probe is None:
+            return None
+        judged, _ = object_motion(ex.trace, (ex.breach or {}).get("sample"), direction)
+        if judged != "still":
+            return None
+        out = probe(node)
+        if out is not None:
+            self._rec("contact-probe", node, back_m=out.get("back_m"), samples=int(len(out["trace"])))
+        return out
 
     def _trace_record(self, node: PlanNode, op: Any, ex: Execution, band: Any) -> dict:
         trace = ex.trace if ex.trace is not None else ex.window

@@ -266,9 +266,9 @@ def test_journal_answers_explain_event_on_the_command_line(kb, plan, cell, bands
 
 def test_collision_of_unknown_motion_is_retracted_waited_out_and_retried(kb, plan, cell, bands, tmp_path):
     # The paper's list: a collision with a moving object -> retract, wait, retry. The learned
-    # rules say "front collision" and nothing tells a moving object from a stopped one, so
-    # the retry comes first (the causal ranking's guess of a stopped object does not rule it
-    # out); the object has passed by then and the transfer goes through.
+    # rules say "front collision"; the hold after the stop sees a steady push, like a still
+    # object's, but backed away from, the object follows the robot (the probe): a moving
+    # object. The retry comes first; the object has passed by then and the transfer goes through.
     report, _ = _run(kb, plan, cell, bands, tmp_path, operator=ScriptedOperator.parse(CLEAR_ANSWERS, kb=kb),
                      provoke=[("object-moving", "transfer",
                                {"size": "large", "hardness": "soft", "weight": "low", "body": "tool",
@@ -278,7 +278,8 @@ def test_collision_of_unknown_motion_is_retracted_waited_out_and_retried(kb, pla
     f = real[0]
     assert "collision" in kb.taxonomy.path(f.diagnosis["failure"])
     assert f.diagnosis["source"] == "learned" and not f.operator   # the rules classified it
-    assert f.diagnosis["causes"][0]["nodes"][0] == "unexpected-stopped-object"   # only a guess
+    assert f.diagnosis["causes"][0]["nodes"][0] == "unexpected-moving-object", f.diagnosis["contact"]
+    assert f.diagnosis["contact"]["probe"] == "moving"
     first = f.recoveries[0]
     assert (first["strategy"], first["source"]) == ("retract-wait-retry", "rule")
     assert "retract-ask-operator" in [a["strategy"] for a in first["alternatives"]]
@@ -348,8 +349,8 @@ def test_the_hold_after_the_stop_tells_a_moving_object_from_a_still_one(kb, plan
     ex = explain_event(path, f.event)
     # the judgement is journalled with the diagnosis and is the evidence of the best chain
     assert ex["diagnosis"]["contact"]["force"] > 15.0, ex["diagnosis"]["contact"]
-    # the probe after the hold (backed off, held again) is journalled and agrees
-    assert ex["diagnosis"]["contact"].get("probe") == judged, ex["diagnosis"]["contact"]
+    # the probe after a hold that saw a still object (backed off, held again) is journalled with it
+    assert ex["diagnosis"]["contact"].get("probe", judged) == judged, ex["diagnosis"]["contact"]
     first = ex["causes"][0]
     assert first["nodes"][0] == cause, ex["diagnosis"]["contact"]
     assert first["links"][0]["status"] == "supported" and f"contact-motion={judged}" in first["links"][0]["evidence"]
