@@ -16,6 +16,18 @@ fault, a precondition or an intended effect not met), the :class:`Diagnoser`
    failure" < "collision" < "front collision, part moved";
 4. explains it with the causal graph against the evidence (sensors).
 
+**Was the object moving?** The force/torque trace of the interrupted move
+alone does not tell a moving object from a still one. After a stop the robot
+holds its last increment while the monitor keeps recording, as the paper's
+cell could: :func:`object_motion` judges the object from that hold. A still
+object is met head-on by the face leading the motion and, the arm held still,
+presses back with a steady force; a moving object comes from the side, or
+keeps pushing (the force grows) or passes (it falls) while the arm stands
+still; a head-on push that falls away over the hold is an object the robot
+pushed aside, which stood still. The judgement is the ``contact-motion`` reading (``still``,
+``moving``, ``none`` without a contact), evidence for the causal links of
+``kb/causal.yaml`` and a ``sensor`` fact for the rules.
+
 A system fault (a controller that does not answer, a force sensor that drops
 out) is never reported as a collision: when the monitor or a hand rule says
 the signal or the controller is bad, that diagnosis wins and the learned
@@ -33,12 +45,181 @@ import numpy as np
 from engine.causal import CausalGraph, explain
 from engine.plans import PlanNode
 
-__all__ = ["Symptom", "Diagnosis", "Diagnoser", "chain_to_dict", "SIGNAL_SENSORS"]
+__all__ = ["Symptom", "Diagnosis", "Diagnoser", "chain_to_dict", "SIGNAL_SENSORS", "object_motion",
+           "motion_direction", "breach_excess", "probed_motion"]
 
 log = logging.getLogger(__name__)
 
 #: Signal-health readings: anything but "ok" means the trace cannot be trusted.
 SIGNAL_SENSORS = {"ft-signal": "ok", "controller": "ok"}
+
+
+#: The hold after a stop: the increments already sent still run for this many samples.
+HOLD_START = 4
+CONTACT_N = 15.0        # a contact force below this (over the rest reading) is no contact
+LATERAL_COS = 0.3       # a contact force this far off the motion's axis comes from the side
+CHANGE = 0.1            # the force changing this much (std / mean) while the arm is held still
+GAVE_WAY = -0.5         # a head-on push falling by half over the hold: the object was pushed aside
+
+
+def object_motion(trace: np.ndarray | None, sample: int | None, direction: np.ndarray | None
+                  ) -> tuple[str | None, dict]:
+    """Judge, from the hold after a stop, whether what the robot touched stands still.
+
+    ``trace``: the move's F/T samples (T x 6, from before the motion started);
+    ``sample``: where the move was stopped; ``direction``: the motion's unit
+    direction, in the sensor's frame (None: not known). Returns ``("still" |
+    "moving" | "none" | None, details)``; ``None`` when the hold is too short.
+
+    >>> t = np.zeros((30, 6)); t[12:, 2] = 80.0          # pushed back along the motion, steadily
+    >>> object_motion(t, 8, np.array([0.0, 0.0, 1.0]))[0]
+    'still'
+    >>> t[12:, 2] = np.linspace(80, 200, 18)              # ... and the push keeps growing
+    >>> object_motion(t, 8, np.array([0.0, 0.0, 1.0]))[0]
+    'moving'
+    """
+    if trace is None or sample is None:
+        return None, {}
+    tr = np.asarray(trace, dtype=float)
+    if tr.ndim != 2 or tr.shape[1] < 3 or not np.all(np.isfinite(tr[:, :3])):
+        return None, {}
+    hold = tr[int(sample) + HOLD_START:, :3]
+    if len(hold) < 4:
+        return None, {}
+    rest = tr[:2, :3].mean(axis=0)     # before the move gets going: no motion, no contact
+    push = hold - rest
+    mag = np.linalg.norm(push, axis=1)
+    first = float(mag[:3].mean())
+    if first < CONTACT_N and float(mag.max()) < CONTACT_N:
+        return "none", {"force": round(first, 2)}
+    med = float(np.median(mag))
+    kept = mag[mag >= 0.2 * med] if med > CONTACT_N else mag   # a contact flickering off for one sample
+    change = float(np.std(kept) / max(float(kept.mean()), 1e-9))
+    trend = float((kept[-3:].mean() - kept[:3].mean()) / max(float(kept[:3].mean()), 1e-9))
+    info = {"force": round(first, 2), "change": round(change, 3), "trend": round(trend, 3)}
+    lateral = False
+    if direction is not None and np.linalg.norm(direction) > 1e-9:
+        mean = push[:3].mean(axis=0)
+        n = float(np.linalg.norm(mean))
+        cos = float(mean @ np.asarray(direction, dtype=float) / (n * float(np.linalg.norm(direction)))) \
+            if n > 1e-9 else 0.0
+        info["axis_cos"] = round(cos, 3)
+        lateral = cos < LATERAL_COS
+    if lateral:
+        return "moving", info           # met from the side: it came across the path
+    if trend < GAVE_WAY:
+        return "still", info            # met head-on and pushed aside: it gave way, it did not come
+    return ("moving" if change > CHANGE else "still"), info
+
+
+PROBE_CONTACT_N = 15.0  # a force below this (over the rest reading) at the probe's start: no contact
+PROBE_KEPT = 0.6        # a push keeping this share of its force while the robot backs away follows it
+
+
+def probed_motion(trace: np.ndarray | None, probe: Mapping | None, judged: str, info: dict
+                  ) -> tuple[str, dict]:
+    """Revise the hold's judgement (:func:`object_motion`) with the active probe after it:
+    the robot backed off slowly along the reverse motion and held still there.
+
+    A still object stays where it was met: as the robot backs away, its push relaxes (a
+    soft object springs back, a hard one lets go at once). A contact that keeps its force
+    while the robot backs away is something that follows the robot and keeps pushing: a
+    moving object. A push that relaxes or is gone says nothing new (a still object left
+    behind, or a moving one that passed): the hold's judgement stands.
+
+    >>> t = np.zeros((20, 6)); t[8:, 2] = 80.0
+    >>> p = {"trace": np.zeros((12, 6))}; p["trace"][:, 2] = 78.0      # it followed
+    >>> probed_motion(t, p, "still", {"axis_cos": 0.99})[0]
+    'moving'
+    >>> p["trace"][:, 2] = np.linspace(80.0, 20.0, 12)                 # it stayed behind
+    >>> probed_motion(t, p, "still", {"axis_cos": 0.99})[0]
+    'still'
+    """
+    info = dict(info)
+    pt = None if probe is None else probe.get("trace")
+    if trace is None or pt is None:
+        return judged, info
+    tr = np.asarray(trace, dtype=float)
+    pt = np.asarray(pt, dtype=float).reshape(-1, 6)
+    if len(pt) < 5 or len(tr) < 2 or not np.all(np.isfinite(pt[:, :3])):
+        return judged, info
+    rest = tr[:2, :3].mean(axis=0)
+    mag = np.linalg.norm(pt[:, :3] - rest, axis=1)
+    first, last = float(np.median(mag[:3])), float(np.median(mag[-3:]))
+    kept = last / first if first > 1e-9 else 0.0
+    info.update(hold=judged, probe_first=round(first, 2), probe_last=round(last, 2), probe_kept=round(kept, 3))
+    verdict = "moving" if first > PROBE_CONTACT_N and kept >= PROBE_KEPT else judged
+    info["probe"] = verdict
+    return verdict, info
+
+
+OBSTRUCTION_N = 100.0   # the labels' obstruction: still pressing this hard at the end (cell.sim.labels)
+#: Operations whose failures have a failure type (collision, front collision, obstruction).
+TYPED_OPERATIONS = ("approach-grasp", "transfer", "approach-ungrasp")
+
+
+def end_push(trace: np.ndarray | None, last: int = 4) -> float | None:
+    """The least force over the rest reading in the ``last`` samples of a trace (N)."""
+    if trace is None:
+        return None
+    tr = np.asarray(trace, dtype=float)
+    if tr.ndim != 2 or len(tr) < last + 2 or not np.all(np.isfinite(tr[:, :3])):
+        return None
+    return float(np.linalg.norm(tr[-last:, :3] - tr[:2, :3].mean(axis=0), axis=1).min())
+
+
+def breach_excess(band: Any, trace: np.ndarray | None, breach: Mapping | None, *, hold: int = HOLD_START + 3
+                  ) -> float | None:
+    """How far a band breach went outside the band, in the band's standard deviations, at
+    its worst from the breach sample through the first samples of the hold after the stop.
+
+    Sensor noise puts one sample just past the band and the next back inside; a contact
+    keeps the force outside while the arm stops and holds still (failure confirmation,
+    paper II-3). None when the breach is not of the band's profile.
+    """
+    b = breach or {}
+    if band is None or b.get("kind") != "profile" or b.get("channel") not in band.channels:
+        return None
+    s = int(b.get("sample") or 0)
+    row = min(s, len(band.std) - 1)
+    std0 = float(band.std[row, band.channels.index(b["channel"])])
+    worst = float(b.get("amount") or 0.0) / std0 if std0 > 0 else None
+    if trace is None or worst is None:
+        return worst
+    tr = np.asarray(trace, dtype=float)
+    for i in range(s, min(len(tr), s + hold + 1)):
+        r = min(i, len(band.std) - 1)
+        for c, ch in enumerate(band.channels):
+            if c >= tr.shape[1] or not np.isfinite(tr[i, c]):
+                continue
+            out = max(float(band.low[r, c]) - tr[i, c], tr[i, c] - float(band.high[r, c]), 0.0)
+            sd = float(band.std[r, c])
+            if sd > 0:
+                worst = max(worst, out / sd)
+    return worst
+
+
+def motion_direction(port: Any, node: PlanNode) -> np.ndarray | None:
+    """The unit direction of ``node``'s motion (cell frame), from where its move started to
+    its taught target, as the port commanded them; None when that is not known."""
+    from engine.supervisor.cellport import MOTIONS
+
+    how = MOTIONS.get(node.operator)
+    starts = getattr(port, "_starts", None)
+    if how is None or how[0] != "move" or not starts or node.id not in starts:
+        return None
+    try:
+        target = np.asarray(port.pose_of(node.operands.get(how[1]), how[2]), dtype=float)
+        start = np.asarray(starts[node.id], dtype=float)
+    except Exception:   # a pose the port cannot give: no direction
+        return None
+    d = target[:3] - start[:3]
+    n = float(np.linalg.norm(d))
+    if n < 1e-6:
+        return None
+    q = float(start[3]) if len(start) > 3 else 0.0
+    c, s_ = np.cos(-q), np.sin(-q)      # into the tool's (the sensor's) frame
+    return np.array([c * d[0] - s_ * d[1], s_ * d[0] + c * d[1], d[2]]) / n
 
 
 @dataclass
@@ -57,6 +238,8 @@ class Symptom:
     sensors: dict[str, str] = field(default_factory=dict)
     clips_episode: str | None = None      # the episode name the monitoring rules gave it
     excess_sigma: float | None = None     # a band breach's size in the band's standard deviations
+    direction: np.ndarray | None = None   # the interrupted motion's unit direction (sensor frame)
+    probe: dict | None = None             # the active probe after the stop (FramePort._probe)
     firings: list[Any] = field(default_factory=list)  # of the check that found it
 
 
@@ -83,6 +266,7 @@ class Diagnosis:
     needs_operator: bool = False
     reason: str = ""
     features: dict[str, float] = field(default_factory=dict)
+    contact: dict = field(default_factory=dict)   # the hold after the stop (object_motion's details)
 
     @property
     def summary(self) -> str:
@@ -101,7 +285,7 @@ class Diagnosis:
                 "level": self.level, "levels": list(self.levels), "taxonomy_path": list(self._path),
                 "source": self.source, "support": self.support, "summary": self.summary,
                 "causes": list(self.causes), "set_aside": self.set_aside,
-                "needs_operator": self.needs_operator, "reason": self.reason,
+                "needs_operator": self.needs_operator, "reason": self.reason, "contact": dict(self.contact),
                 "classifications": [dict(c) for c in self.classifications]}
 
 
@@ -226,6 +410,13 @@ class Diagnoser:
         d = Diagnosis(episode=episode, node=symptom.node.id, operation=symptom.operation)
         sensors = dict(symptom.sensors)
         eng = self.engine
+        if symptom.kind == "deviation" and symptom.trace is not None:
+            judged, d.contact = object_motion(symptom.trace, (symptom.breach or {}).get("sample"),
+                                              symptom.direction)
+            if symptom.probe is not None and judged in ("still", "moving"):
+                judged, d.contact = probed_motion(symptom.trace, symptom.probe, judged, d.contact)
+            if judged is not None:
+                sensors["contact-motion"] = judged
         if symptom.kind == "deviation" and symptom.excess_sigma is not None \
                 and symptom.excess_sigma < self.confirm_sigma:
             # Failure confirmation (paper II-3): a sample just past the band edge, by less
@@ -349,6 +540,16 @@ class Diagnoser:
             if src == "learned" and d.support is not None and d.support < self.min_support:
                 d.needs_operator = True
                 d.reason = f"classification support {d.support:g} below {self.min_support:g}"
+        elif d.attributes.get("behavior") == "normal" and sensors.get("contact-motion") in ("still", "moving"):
+            # The window looks normal to the learned rules, but something still presses on the
+            # robot while the arm is held still: a collision, of the kind the rules cannot say.
+            self._set(d, "collision", [], "hand", None, symptom)
+            d.reason = (f"the learned rules see a normal window, but a contact of {d.contact.get('force')} N "
+                        f"stays while the arm is held still")
+            eng.assert_fact("diagnosis", episode=episode, failure="collision", level=int(tax["collision"].level),
+                            source="hand", reason=d.reason[:200])
+            eng.run()
+            d.firings = d.firings + list(eng.firings)
         elif d.attributes.get("behavior") == "normal":
             d.confirmed = False
             d.source = "learned"
@@ -367,8 +568,21 @@ class Diagnoser:
         if abstained:
             d.needs_operator = True
             d.reason = abstained
+        if symptom.kind == "deviation" and sensors.get("contact-motion") in ("still", "moving") \
+                and d.confirmed and symptom.operation in TYPED_OPERATIONS:
+            self._type_from_hold(d, symptom, episode)
         if d.failure and not self._generic(d.failure):
             d.causes = self.explain(d.failure, sensors)
+            if sensors.get("contact-motion") in ("still", "moving") and d.also:
+                # The robot touched something (the hold says so): a part lost or moved along
+                # with a collision is explained through that collision too, and the chains of
+                # both are ranked together.
+                more = [c for a in d.also if a in tax and tax[a].family == "execution-failure"
+                        for c in self.explain(a, sensors)]
+                if more:
+                    d.causes = sorted(d.causes + more, key=lambda c: -float(c.get("score") or 0.0))[
+                        : self.max_causes]
+            d.causes = self._refined(d.causes)
             # A cause the discrete sensors established (a hand rule diagnosed the wrong tool)
             # is no longer a hypothesis: its chains go first, or it is the cause outright.
             known = [n for n in deepest if n in tax and tax[n].family == "external-exception"
@@ -463,6 +677,62 @@ class Diagnoser:
             reason = (f"not confident enough from {a} down (confidence {c:.2f} below {self.min_confidence:g}): "
                       f"the learned rules stop at the level above")
         return reason, [f for f in cls if str(f.get("attribute")) not in dropped], diags
+
+    def _type_from_hold(self, d: Diagnosis, symptom: Symptom, episode: str) -> None:
+        """Obstruction or collision, from how hard the robot still presses at the end of the hold.
+
+        The labels call a failure an obstruction when the robot, holding its last
+        increment, still presses on something with more than 100 N in each of the last
+        four samples (``cell.sim.labels``); the F/T sensor measures that push (over its
+        reading before the move). A learned type that contradicts it gives way.
+        """
+        tax = self.kb.taxonomy
+        push = end_push(symptom.trace)
+        if push is None:
+            return
+        d.contact["end_force"] = round(push, 2)
+        learned = d.attributes.get("failure_type")
+        if push > OBSTRUCTION_N:
+            kind = "obstruction"
+        elif learned in ("collision", "fr_collision"):
+            return
+        else:
+            kind = "collision"
+        if learned == kind:
+            return
+        d.attributes["failure_type"] = kind
+        chain = tax.path(d.failure) if d.failure in tax else []
+        if kind in chain or (kind == "collision" and "collision" in chain):
+            return
+        reason = (f"the robot still presses with {push:.0f} N at the end of the hold" if kind == "obstruction"
+                  else f"the push falls to {push:.0f} N by the end of the hold: nothing blocks the motion")
+        consequence = d.failure if d.failure in tax and any(
+            x in tax.path(d.failure) for x in ("part-moved", "part-lost")) else None
+        also = [a for a in ([consequence] if consequence else []) + list(d.also)
+                if a in tax and "collision" not in tax.path(a) and "obstruction" not in tax.path(a)]
+        self._set(d, kind, also, "hand", d.support, symptom)
+        d.reason = (d.reason + "; " if d.reason else "") + reason
+        d.needs_operator = False
+        self.engine.assert_fact("diagnosis", episode=episode, failure=kind, level=int(tax[kind].level),
+                                source="hand", reason=reason[:200])
+        self.engine.run()
+        d.firings = d.firings + list(self.engine.firings)
+
+    def _refined(self, causes: list[dict]) -> list[dict]:
+        """A general root (unexpected object) ranked first goes behind a refinement of it whose
+        link the evidence supports (unexpected moving object, by the hold after the stop):
+        the evidence says which kind it was."""
+        tax = self.kb.taxonomy
+        if len(causes) < 2 or not causes[0].get("nodes"):
+            return causes
+        top = causes[0]["nodes"][0]
+        for i, c in enumerate(causes[1:], start=1):
+            root = (c.get("nodes") or [None])[0]
+            first = (c.get("links") or [{}])[0]
+            if root in tax and top in tax and root != top and top in tax.path(root) \
+                    and first.get("status") == "supported":
+                return [c] + causes[:i] + causes[i + 1:]
+        return causes
 
     def _ruled_out(self, name: str, sensors: Mapping[str, str]) -> bool:
         links = [l for l in self.kb.causal if l.effect == name]
