@@ -24,4 +24,4 @@ SIM_CALLS = ("reseed", "clear_faults", "reset", "present_part", "teleport", "ste
              "put_on_wrist", "position", "supply")
 #: What it may read and write.
 SIM_ATTRIBUTES = ("sample_index", "contact_log", "feeder_stock", "feeder_part", "feeder_problem", "tool_on_wrist",
-                  "grasped", "speed", "link_wait_s", "jig_present", "sim_time")
+                  "grasped", "speed", "link_wait_s", "jig_present", "sim_time", "stops")

@@ -746,6 +746,9 @@ class SimCell:
         self.part_lost = False
         self.last_part_offset = (0.0, 0.0)
         self.contact_log: list[ContactEvent] = []
+        # (sample index, contacts logged) after each move the low-level monitor stopped
+        # and its hold: what a node run is labelled from, before any motion that follows
+        self.stops: list[tuple[int, int]] = []
         self.sample_index = 0
         self._prev_momentum = None
         self._ft_now = np.zeros(6)

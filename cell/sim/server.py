@@ -283,6 +283,7 @@ class OperationalServer(RequestServer):
                     sim._hold_joints(ik(*sent[k]))
                 self._advance_sample()
                 mon.sample(evaluate=False)
+            sim.stops.append((sim.sample_index, len(sim.contact_log)))
             self._error("move", f"move interrupted by the low-level monitor ({dev['name']})")
         result = {"status": status, "samples": len(mon.trace), "deviation": dev,
                   "value": [round(v, 6) for v in sim.position()]}

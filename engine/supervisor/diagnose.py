@@ -565,12 +565,14 @@ class Diagnoser:
             d.needs_operator = True
             d.reason = ("the rules could not classify this failure" if not d.attributes else
                         f"attributes {d.attributes} identify no taxonomy node")
-        if abstained:
-            d.needs_operator = True
-            d.reason = abstained
         if symptom.kind == "deviation" and sensors.get("contact-motion") in ("still", "moving") \
                 and d.confirmed and symptom.operation in TYPED_OPERATIONS:
             self._type_from_hold(d, symptom, episode)
+        if abstained:
+            # the hold may settle the failure type, not the levels below it that were withdrawn:
+            # the operator is still asked from there down
+            d.needs_operator = True
+            d.reason = abstained
         if d.failure and not self._generic(d.failure):
             d.causes = self.explain(d.failure, sensors)
             if sensors.get("contact-motion") in ("still", "moving") and d.also:

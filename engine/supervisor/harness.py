@@ -125,6 +125,7 @@ class _Try:
     target: list | None = None
     provoked: list = field(default_factory=list)    # (Provocation, armed dict)
     faults: list = field(default_factory=list)      # injected at this try: {"kind", "onset", "params"}
+    first_stop: int = 0         # how many stops the cell had noted when the try began
     stop: tuple | None = None   # (sample index, contacts logged) when its motion was stopped
 
 
@@ -158,6 +159,9 @@ class SimHarness:
             # bound to the link, the harness's scene work goes through its control object
             self.sim = remote.sim(seed)
             remote.bind(self.frames)
+        # The ground truth is labelled from the simulation's own state (contacts, faults,
+        # the part), which only an in-process simulated cell shows: a served one gives none.
+        self.labels_truth = remote is None
         self.port: FramePort | None = None
         self.provocations: list[_Armed] = []
         self.faults: list[_Armed] = []
@@ -169,24 +173,6 @@ class SimHarness:
         self._pending_faults: list[dict] = []
         self._journal: Any = None
         self._plan_ids: set[str] = set()
-        self._wrap_moves()
-
-    def _wrap_moves(self) -> None:
-        """Note where the try's motion was stopped. What the supervisor commands after the
-        stop (backing off to probe the contact) is a motion of its own: the try is labelled
-        from the interrupted motion and its hold, as a training episode is."""
-        server = self.sim.server
-        move = server.move
-
-        def noted(*args: Any, **kwargs: Any) -> dict:
-            result = move(*args, **kwargs)
-            t = self._try
-            if t is not None and t.stop is None and isinstance(result, dict) \
-                    and result.get("status") == "interrupted":
-                t.stop = (self.sim.sample_index, len(self.sim.contact_log))
-            return result
-
-        server.move = noted
 
     def close(self) -> None:
         self.sim.close()
@@ -360,6 +346,8 @@ class SimHarness:
         return report
 
     def _open_try(self, node: PlanNode, attempt: int) -> None:
+        if not self.labels_truth:
+            return
         sim = self.sim
         how = MOTIONS.get(node.operator)
         target = None
@@ -371,7 +359,7 @@ class SimHarness:
         first = self._journal.last_event_id() if self._journal is not None else 0
         self._try = _Try(len(self.truth), node, attempt, bool(self._plan_ids) and node.id not in self._plan_ids,
                          first, sim.sim_time, np.asarray(sim.position()[:3], dtype=float),
-                         sim.grasped is not None, target)
+                         sim.grasped is not None, target, first_stop=len(sim.stops))
         if self._pending_faults:
             self._try.faults.extend(self._pending_faults)
             self._pending_faults = []
@@ -384,6 +372,12 @@ class SimHarness:
         from cell.sim.labels import label_episode
 
         sim = self.sim
+        # The try is labelled from the interrupted motion and its hold, as a training
+        # episode is: what the supervisor commands after the stop (backing off to probe
+        # the contact) is a motion of its own.
+        stops = sim.stops[t.first_stop:]
+        if stops:
+            t.stop = tuple(stops[0])
         node = t.node
         how = MOTIONS.get(node.operator)
         motion = how is not None and how[0] == "move" and not node.children

@@ -101,6 +101,9 @@ def _journal(path):
     db = sqlite3.connect(path)
     out = {}
     for (table,) in db.execute("SELECT name FROM sqlite_master WHERE type='table' ORDER BY name"):
+        if table == "truth":
+            # the ground truth is labelled from an in-process simulation's own state only
+            continue
         cols = [r[1] for r in db.execute(f"PRAGMA table_info({table})")]
         keep = [c for c in cols if c not in ("time", "started", "finished")]
         out[table] = db.execute(f"SELECT {', '.join(keep)} FROM {table} ORDER BY rowid").fetchall()
