@@ -58,22 +58,35 @@ def converse(argv: list[str], answers: dict[str, str], cwd: Path, timeout: float
     return rc, out.decode("utf-8", "replace").replace("\r\n", "\n")
 
 
+# What the supervisor proposes at each question of its classification dialogue
+PROPOSED = ("execution-failure", "deviation-detected", "obstruction", "unexpected-stopped-object",
+            "retract-wait-retry")
+
+
 @pytest.mark.slow
 def test_interactive_operator_asks_at_the_terminal(tmp_path):
+    # The learned rules are not confident enough about this obstruction: the supervisor asks the
+    # operator to classify it, level by level; Enter takes each proposal, and the run goes on with it
     (tmp_path / "examples").symlink_to(ROOT / "examples")
-    rc, transcript = converse(COMMAND + ["--journal", str(tmp_path / "run.db")], {"done? [y/n]:": "y"}, tmp_path)
+    rc, transcript = converse(COMMAND + ["--journal", str(tmp_path / "run.db")],
+                              {f"choice [{p}]:": "" for p in PROPOSED}, tmp_path)
     assert rc == 0, transcript
-    assert "--- the supervisor asks (clear) at node approach-grasp" in transcript
-    assert "done? [y/n]: y" in transcript  # the terminal echoes what was typed
+    assert "--- the supervisor asks about failure e1 at node approach-grasp" in transcript
+    assert "classification, level 1:" in transcript and "recovery strategy:" in transcript
+    assert ("operator says execution-failure > deviation-detected > obstruction, caused by "
+            "unexpected-stopped-object") in transcript
     assert "pick-and-place: recovered" in transcript
 
 
 @pytest.mark.slow
 def test_declining_at_the_terminal_escalates(tmp_path):
+    # declining the classification leaves the supervisor's own diagnosis; declining to clear the
+    # cell leaves nothing at any level of the plan: the run escalates with a replan request
     (tmp_path / "examples").symlink_to(ROOT / "examples")
     rc, transcript = converse(COMMAND + ["--journal", str(tmp_path / "run.db")],
-                              {"done? [y/n]:": "n", "choice:": "?"}, tmp_path)
+                              {"choice [execution-failure]:": "?", "done? [y/n]:": "n", "choice:": "?"}, tmp_path)
     assert rc == 0, transcript
+    assert "the operator gives no answer" in transcript
     assert "done? [y/n]: n" in transcript
     assert "pick-and-place: recovered" not in transcript
     assert "replan/reschedule requested" in transcript

@@ -38,6 +38,7 @@ EXAMPLES = {
     "kb shell": "cellsup kb shell < session.txt",
     "explain": "cellsup explain part-lost -e gripper-state=closed --top 3",
     "cell show": "cellsup cell show scara_1",
+    "cell serve": "cellsup cell serve --endpoint opc.tcp://127.0.0.1:4840/cellsup --user operator --pki cellsup-pki",
     "cell snapshot": "cellsup cell snapshot --png cell.png --operation approach-ungrasp --provoke object-moving",
     "train": "cellsup train approach-ungrasp --episodes 20 --seed 1 --store sim.db",
     "learn": "cellsup learn sim.db --algorithm skil --spec approach-ungrasp --out learned.clp",
@@ -46,6 +47,7 @@ EXAMPLES = {
     "dataset import": "cellsup dataset import ../shared/data/uci-robot-failures/lp4.data --spec approach-ungrasp "
                       "--out examples.db",
     "dataset export": "cellsup dataset export sim.db --format uci --out sim.data",
+    "campaign": "cellsup campaign --runs 100 --seed 90000 --band-k 4 6 8 --out campaign",
     "run": "cellsup run examples/plans/pick-and-place.yaml --provoke slippage@transfer --journal run.db",
     "bench": "cellsup bench kb",
 }
