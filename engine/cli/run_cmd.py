@@ -13,6 +13,7 @@ nothing runs.
 from __future__ import annotations
 
 import json
+import sys
 from dataclasses import replace
 from pathlib import Path
 
