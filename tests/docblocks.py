@@ -41,6 +41,7 @@ import hashlib
 import os
 import re
 import shutil
+import signal
 import subprocess
 import sys
 import tempfile
@@ -52,7 +53,7 @@ UCI_DIR = ROOT.parent / "shared" / "data" / "uci-robot-failures"
 DOCS = [ROOT / "README.md", *sorted((ROOT / "docs").glob("*.md"))]
 SHOWN_ROOT = "~/cellsup"
 END = "\x1e--doc-test-end--\x1e"
-TIMEOUT_S = 300
+TIMEOUT_S = 600  # the demo (training, learning, eight runs and a short campaign) on a loaded 2-core machine
 
 _WITH_COLON = ("skip", "setup", "omit")
 _FENCE = re.compile(r"^```(\w*)\s*$")
@@ -185,10 +186,19 @@ def run_script(cwd: Path, texts: list[str]) -> list[str]:
     script = ["set +e", "__rc=0"]
     for text in texts:
         script.append(f"(exit $__rc); {{ {text}\n}} 2>&1; __rc=$?; printf '\\n{END}\\n'")
-    proc = subprocess.run(["bash", "-c", "\n".join(script)], cwd=cwd, env=_env(),
-                          stdin=subprocess.DEVNULL, stdout=subprocess.PIPE,
-                          stderr=subprocess.STDOUT, timeout=TIMEOUT_S)
-    parts = proc.stdout.decode("utf-8", "replace").split(f"\n{END}\n")
+    # its own process group: whatever a documented command leaves running is ended with it
+    proc = subprocess.Popen(["bash", "-c", "\n".join(script)], cwd=cwd, env=_env(),
+                            stdin=subprocess.DEVNULL, stdout=subprocess.PIPE,
+                            stderr=subprocess.STDOUT, start_new_session=True)
+    try:
+        out, _ = proc.communicate(timeout=TIMEOUT_S)
+    finally:
+        try:
+            os.killpg(proc.pid, signal.SIGKILL)
+        except ProcessLookupError:
+            pass
+        proc.wait()
+    parts = out.decode("utf-8", "replace").split(f"\n{END}\n")
     return parts[: len(texts)]
 
 

@@ -8,6 +8,7 @@ from __future__ import annotations
 import json
 import os
 import shutil
+import re
 import sqlite3
 import subprocess
 import sys
@@ -109,6 +110,13 @@ def _journal(path):
         out[table] = db.execute(f"SELECT {', '.join(keep)} FROM {table} ORDER BY rowid").fetchall()
     db.close()
     return out
+
+
+def test_serve_prints_its_endpoint_and_certificate_fingerprint(served):
+    banner = "".join(served.banner)
+    assert f"serving the simulated cell (seed 0) at {served.endpoint}" in banner
+    assert re.search(r"server certificate \S+ SHA-256 ([0-9A-F]{2}:){31}[0-9A-F]{2}", banner), banner
+    assert "stop with Ctrl-C" in banner
 
 
 def test_same_plan_seed_provocations_give_the_same_journal(served, tmp_path):
