@@ -58,7 +58,8 @@ def run(args) -> int:
     say = (lambda t: print(t, file=sys.stderr, flush=True)) if progress.enabled() else None
     report = run_demo(seed=args.seed, out=args.out, fault=fault or "", episodes=args.episodes,
                       nominal_runs=args.nominal_runs, progress=say, train_only=args.train_only,
-                      campaign_runs=args.campaign_runs)
+                      campaign_runs=args.campaign_runs,
+                      bar=progress.Progress if progress.enabled() else None)
     if args.json:
         print(json.dumps(report, indent=2, default=str))
         return 0

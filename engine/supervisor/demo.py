@@ -19,6 +19,8 @@ On the built-in KB and the simulated B-LEARN cell, with no other input:
 """
 from __future__ import annotations
 
+import contextlib
+
 import json
 import logging
 import shutil
@@ -119,6 +121,7 @@ class _Progress:
 
 def run_demo(seed: int = 0, out: str | Path = "cellsup-demo", *, fault: str = "ft-dropout",
              episodes: int = 60, nominal_runs: int = 12, progress: Callable[[str], None] | None = None,
+             bar: Callable[[int, str], Any] | None = None,
              band_k: float = 6.0, min_support: float = 5.0, train_only: bool = False,
              campaign_runs: int = 20) -> dict:
     """Run the whole demonstration; returns the report (also written to ``out/report.json``).
@@ -167,7 +170,8 @@ def run_demo(seed: int = 0, out: str | Path = "cellsup-demo", *, fault: str = "f
             return Supervisor(kb, engine, port=harness.new_port(plan), before_node=harness.before_node)
 
         harness.arm()
-        traces = harness.nominal_traces(plan, bare, nominal_runs)
+        with _bar(bar, nominal_runs, "nominal runs") as b:
+            traces = harness.nominal_traces(plan, bare, nominal_runs, progress=b.update if b else None)
         bands = trainer.fit_bands(traces)
         timings["nominal_training_s"] = time.perf_counter() - t
         report["bands"] = {op: {"runs": b.n_runs, "samples": int(b.mean.shape[0])} for op, b in bands.items()}
@@ -178,7 +182,9 @@ def run_demo(seed: int = 0, out: str | Path = "cellsup-demo", *, fault: str = "f
         counts: dict[str, dict[str, int]] = {}
         for op in OPERATIONS:
             say(f"provoked-error training: {episodes} episodes of {op}")
-            for ep in harness.episodes(op, episodes):
+            with _bar(bar, episodes, f"episodes of {op}") as b:
+                eps = harness.episodes(op, episodes, progress=b.update if b else None)
+            for ep in eps:
                 trainer.add_example(op, ep.label, ep.labels, ep.window, ep.trace, source="provoked",
                                     seed=seed, meta={"provocation": ep.provocation})
                 counts.setdefault(op, {}).setdefault(ep.label, 0)
@@ -283,6 +289,12 @@ def _is_demo_output(out: Path) -> bool:
         return isinstance(report, dict) and {"seed", "plan", "episodes_per_operation"} <= set(report)
     except (OSError, UnicodeDecodeError, ValueError):
         return False
+
+
+def _bar(factory: Callable[[int, str], Any] | None, total: int, what: str) -> Any:
+    """A progress bar of ``factory`` (``engine.cli.progress.Progress``) for ``total`` steps, or
+    a context that yields None when there is none."""
+    return factory(total, what) if factory is not None else contextlib.nullcontext(None)
 
 
 def _prepare_out(out: Path) -> Path:

@@ -489,8 +489,10 @@ class SimHarness:
                 out.setdefault(op, []).append(trace)
         return out
 
-    def episodes(self, operation: str, n: int, *, nominal_share: float = 0.25, kinds=None) -> list[Any]:
-        """``n`` labelled training episodes of ``operation`` with provoked errors drawn at random."""
+    def episodes(self, operation: str, n: int, *, nominal_share: float = 0.25, kinds=None,
+                 progress: Callable[[], None] | None = None) -> list[Any]:
+        """``n`` labelled training episodes of ``operation`` with provoked errors drawn at random;
+        ``progress`` is called after each (a progress bar's step)."""
         from cell.sim.provoke import draw_provocation
         from cell.sim.training import run_episode
 
@@ -499,4 +501,6 @@ class SimHarness:
         for _ in range(n):
             prov = draw_provocation(rng, operation, kinds=kinds, nominal_share=nominal_share)
             out.append(run_episode(self.sim, operation, prov))
+            if progress is not None:
+                progress()
         return out
