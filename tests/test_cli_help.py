@@ -133,3 +133,14 @@ def test_gui_without_a_display_says_so_and_leaves_no_store(tmp_path):
                        capture_output=True, text=True, timeout=120, env=dict(env, DISPLAY=":97"))
     assert r.returncode == 1 and "[CT106]" in r.stderr and "DISPLAY=:97" in r.stderr
     assert not store.exists()
+
+
+def test_serve_with_gui_and_no_display_says_so_and_creates_no_certificates(tmp_path):
+    env = {k: v for k, v in os.environ.items() if k not in ("DISPLAY", "WAYLAND_DISPLAY")}
+    pki = tmp_path / "pki"
+    r = subprocess.run([CELLSUP, "cell", "serve", "--gui", "--insecure", "--pki", str(pki),
+                        "--endpoint", "opc.tcp://127.0.0.1:4999/cellsup"],
+                       capture_output=True, text=True, timeout=60, env=env)
+    assert r.returncode == 1
+    assert r.stderr.startswith("--gui: [CT106] no display:")
+    assert not pki.exists()

@@ -128,6 +128,10 @@ def run_serve(args) -> int:
     from cell.sim.opcua_server import serve
 
     check_endpoint(args.endpoint, insecure=args.insecure, option="--endpoint")
+    if args.gui and _no_display():
+        raise TrainArgumentError(f"no display: --gui opens a PyBullet window, but {_no_display()}; "
+                                 "serve without --gui (headless), or where a display is available",
+                                 path="--gui", code="CT106")
     users = {}
     if args.user:
         password = os.environ.get(PASSWORD_ENV)
