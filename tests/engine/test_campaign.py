@@ -9,7 +9,6 @@ the same arguments give the same report.
 from __future__ import annotations
 
 import ast
-import json
 import sqlite3
 import subprocess
 import sys
@@ -20,12 +19,9 @@ import pytest
 from engine.campaign import Mix, CampaignError, default_mix, run_campaign, score_journal
 from engine.clips_engine import Engine
 from engine.journal import Journal, explain_event, truth_rows
-from engine.plans import load_plan
-from engine.supervisor.demo import builtin_plan_path
 from engine.supervisor.dispatch import Supervisor
 from engine.supervisor.harness import SimHarness
 from engine.supervisor.train import Trainer
-from kb.loader import load_kb
 
 ROOT = Path(__file__).resolve().parents[2]
 
@@ -37,16 +33,6 @@ provoke:
 faults:
   - {kind: ft-dropout, nodes: [approach-grasp]}
 """
-
-
-@pytest.fixture(scope="module")
-def kb():
-    return load_kb()
-
-
-@pytest.fixture(scope="module")
-def plan(kb):
-    return load_plan(builtin_plan_path(), kb=kb)
 
 
 @pytest.fixture(scope="module")

@@ -21,7 +21,6 @@ from engine.supervisor.dispatch import Supervisor
 from engine.supervisor.harness import SimHarness
 from engine.supervisor.operator import ScriptedOperator
 from engine.supervisor.train import Trainer
-from kb.loader import load_kb
 
 CLEAR_ANSWERS = """\
 answers:
@@ -29,16 +28,6 @@ answers:
   - {when: {kind: clear}, confirm: true}
   - {when: {kind: clear}, confirm: true}
 """
-
-
-@pytest.fixture(scope="module")
-def kb():
-    return load_kb()
-
-
-@pytest.fixture(scope="module")
-def plan(kb):
-    return load_plan(builtin_plan_path(), kb=kb)
 
 
 @pytest.fixture(scope="module")

@@ -1,0 +1,19 @@
+"""Fixtures shared by the engine tests: the built-in KB and its pick-and-place plan (one of
+each per test module, as they are read-only)."""
+from __future__ import annotations
+
+import pytest
+
+from engine.plans import load_plan
+from engine.supervisor.demo import builtin_plan_path
+from kb.loader import load_kb
+
+
+@pytest.fixture(scope="module")
+def kb():
+    return load_kb()
+
+
+@pytest.fixture(scope="module")
+def plan(kb):
+    return load_plan(builtin_plan_path(), kb=kb)
