@@ -23,7 +23,7 @@ HTML comments right above a block steer it (several may be stacked)::
 The scratch folder holds links to the checkout's ``examples/``, ``tests/`` and
 ``kb/``, and ``../shared/data/uci-robot-failures`` points at the UCI data, so
 the documented paths work as written. Before comparing, both sides are masked:
-durations and rates (``0.08 s``, ``6 ms``, ``30.8/s``) become ``#``; the
+durations and rates (``0.08 s``, ``6 ms``, ``30.8/s``, ``3.7 runs/s``) become ``#``; the
 checkout's path is shown as ``~/cellsup`` and the scratch folder as ``.``;
 "drawn with Graphviz" reads as "drawn with the built-in layout".
 
@@ -58,7 +58,7 @@ TIMEOUT_S = 600  # the demo (training, learning, eight runs and a short campaign
 _WITH_COLON = ("skip", "setup", "omit")
 _FENCE = re.compile(r"^```(\w*)\s*$")
 _MARKER = re.compile(r"^<!--\s*doc-test:\s*(.*?)\s*-->\s*$")
-_DURATION = re.compile(r"(?<![\w.])\d+(?:\.\d+)?(?=\s?(?:s|ms|µs|us|min)\b|/s\b)")
+_DURATION = re.compile(r"(?<![\w.])\d+(?:\.\d+)?(?=\s?(?:s|ms|µs|us|min)\b|/s\b|\s(?:runs|episodes)/s\b)")
 
 
 @dataclass
