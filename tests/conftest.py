@@ -1,12 +1,26 @@
 """Shared fixtures. The UCI data lives outside the repository; tests skip without it."""
 from __future__ import annotations
 
+import dataclasses
+
 from pathlib import Path
 
 import pytest
 
 ROOT = Path(__file__).resolve().parent.parent
 UCI_DIR = ROOT.parent / "shared" / "data" / "uci-robot-failures"
+
+
+@pytest.fixture(scope="module")
+def kb(request):
+    """The built-in KB. A test module that sets ``KB_LEARNED_RULES = False`` gets it
+    without the shipped kb/learned/ rules (its tests learn or write their own)."""
+    from kb.loader import load_kb
+
+    loaded = load_kb()
+    if not getattr(request.module, "KB_LEARNED_RULES", True):
+        loaded = dataclasses.replace(loaded, learned_files=[])
+    return loaded
 
 
 @pytest.fixture

@@ -6,12 +6,8 @@ import pytest
 
 from engine.plans import load_plan
 from engine.supervisor.demo import builtin_plan_path
-from kb.loader import load_kb
 
 
-@pytest.fixture(scope="module")
-def kb():
-    return load_kb()
 
 
 @pytest.fixture(scope="module")

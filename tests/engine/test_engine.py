@@ -8,7 +8,6 @@ import pytest
 
 from engine.clips_engine import Engine, clips_diagnostics
 from engine.errors import CallbackError, ClipsError, EngineError
-from kb.loader import load_kb
 
 TEMPLATES = """
 (deftemplate sensor (slot name (type SYMBOL)) (slot value))
@@ -22,9 +21,6 @@ def write(path: Path, text: str) -> Path:
     return path
 
 
-@pytest.fixture(scope="module")
-def kb():
-    return load_kb()
 
 
 @pytest.fixture

@@ -18,7 +18,6 @@ import pytest
 from engine.errors import PlanError
 from engine.plans import load_plan
 from engine.supervisor.operator import OperatorAnswersError, ScriptedOperator
-from kb.loader import load_kb
 
 BAD = Path(__file__).parent / "bad"
 PLANS = sorted((BAD / "plans").glob("*.yaml"))
@@ -32,9 +31,6 @@ def _expect(path: Path) -> tuple[str, int | None]:
     return m.group(1), None if m.group(2) == "-" else int(m.group(2))
 
 
-@pytest.fixture(scope="module")
-def kb():
-    return load_kb()
 
 
 @pytest.mark.parametrize("path", PLANS, ids=[p.name for p in PLANS])

@@ -8,7 +8,6 @@ file on disk in step with the rules that run.
 """
 from __future__ import annotations
 
-import dataclasses
 
 from pathlib import Path
 
@@ -45,11 +44,9 @@ def _classify(engine: Engine, episode: str) -> list[tuple[str, str]]:
     return sorted((f["rule"], f["value"]) for f in engine.facts("classification") if f["episode"] == episode)
 
 
-@pytest.fixture(scope="module")
-def kb():
-    # The rules under test are the ones these tests learn or write; the KB's shipped
-    # kb/learned/ rules would classify the same deviations too.
-    return dataclasses.replace(load_kb(), learned_files=[])
+# The rules under test are the ones these tests learn or write; the KB's shipped
+# kb/learned/ rules would classify the same deviations too (see the kb fixture, tests/conftest.py).
+KB_LEARNED_RULES = False
 
 
 def _state(engine: Engine):

@@ -16,12 +16,8 @@ import pytest
 from engine.supervisor.operator import (
     InteractiveOperator, OperatorAnswersError, OperatorQuestion, ScriptedOperator, operator_from_arg,
 )
-from kb.loader import load_kb
 
 
-@pytest.fixture(scope="module")
-def kb():
-    return load_kb()
 
 
 def _q(node="n1", operation="transfer", number=1, kind="classify"):

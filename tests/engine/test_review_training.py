@@ -6,17 +6,14 @@ and for the end-to-end case the `cellsup run` command on the simulated cell.
 """
 from __future__ import annotations
 
-import dataclasses
 import subprocess
 import sys
 from pathlib import Path
 
 import numpy as np
-import pytest
 
 from engine.clips_engine import Engine
 from engine.supervisor.train import Trainer
-from kb.loader import load_kb
 from learning.store import ExampleStore
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -24,9 +21,9 @@ OP = "approach-ungrasp"
 OBSTRUCTION = {"behavior": "failure", "failure_type": "obstruction"}
 
 
-@pytest.fixture(scope="module")
-def kb():
-    return dataclasses.replace(load_kb(), learned_files=[])
+# The rules under test are the ones these tests learn or write; the KB's shipped
+# kb/learned/ rules would classify the same deviations too (see the kb fixture, tests/conftest.py).
+KB_LEARNED_RULES = False
 
 
 def _window(rng, kind="normal"):

@@ -8,7 +8,6 @@ from __future__ import annotations
 
 import collections
 
-import pytest
 
 from engine.clips_engine import Engine
 from engine.plans import load_plan
@@ -17,14 +16,10 @@ from engine.supervisor.dispatch import Supervisor
 from engine.supervisor.harness import SimHarness
 from engine.supervisor.operator import ScriptedOperator
 from engine.supervisor.world import WorldModel
-from kb.loader import load_kb
 
 KB_TEMPLATES = {"taxonomy-node", "taxonomy-attribute", "causal-link"}
 
 
-@pytest.fixture(scope="module")
-def kb():
-    return load_kb()
 
 
 def _counts(engine) -> dict[str, int]:

@@ -10,12 +10,8 @@ import re
 import pytest
 
 from engine.clips_engine import Engine, builtin_rule_files
-from kb.loader import load_kb
 
 
-@pytest.fixture(scope="module")
-def kb():
-    return load_kb()
 
 
 @pytest.fixture

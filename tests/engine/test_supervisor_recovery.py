@@ -25,7 +25,6 @@ from engine.supervisor.dispatch import Supervisor
 from engine.supervisor.harness import SimHarness
 from engine.supervisor.operator import ScriptedOperator
 from engine.supervisor.train import Trainer
-from kb.loader import load_kb
 
 PLAN = Path(__file__).resolve().parents[2] / "examples" / "plans" / "pick-and-place.yaml"
 ENV = dict(os.environ, PYTHONDONTWRITEBYTECODE="1")
@@ -46,9 +45,6 @@ def _cli(tmp_path, *args):
     return json.loads(res.stdout), events
 
 
-@pytest.fixture(scope="module")
-def kb():
-    return load_kb()
 
 
 @pytest.fixture(scope="module")

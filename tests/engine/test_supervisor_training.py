@@ -7,26 +7,20 @@ a nominal profile, and an obstruction-like profile whose Fz climbs.
 """
 from __future__ import annotations
 
-import dataclasses
-
 import numpy as np
-import pytest
 
 from engine.clips_engine import Engine
 from engine.plans import PlanNode
 from engine.supervisor.diagnose import Diagnoser, Symptom
 from engine.supervisor.train import Trainer
-from kb.loader import load_kb
 from learning.store import ExampleStore
 
 OP = "approach-ungrasp"
 
 
-@pytest.fixture(scope="module")
-def kb():
-    # The rules under test are the ones these tests learn or write; the KB's shipped
-    # kb/learned/ rules would classify the same deviations too.
-    return dataclasses.replace(load_kb(), learned_files=[])
+# The rules under test are the ones these tests learn or write; the KB's shipped
+# kb/learned/ rules would classify the same deviations too (see the kb fixture, tests/conftest.py).
+KB_LEARNED_RULES = False
 
 
 def _window(rng, kind: str) -> np.ndarray:

@@ -10,15 +10,10 @@ sensors.yaml (the convention that file documents).
 """
 from __future__ import annotations
 
-import pytest
 
 from engine.causal import CausalGraph, explain
-from kb import load_kb
 
 
-@pytest.fixture(scope="module")
-def kb():
-    return load_kb()
 
 
 def _named_values(kb, value: str, sensor: str) -> set[str]:

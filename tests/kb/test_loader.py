@@ -17,9 +17,6 @@ def _triples(diags):
 
 
 # ----------------------------------------------------------------- built-in KB
-@pytest.fixture(scope="module")
-def kb():
-    return load_kb()
 
 
 def test_builtin_kb_is_clean():

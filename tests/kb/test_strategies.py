@@ -4,15 +4,10 @@ from __future__ import annotations
 from collections import defaultdict
 from pathlib import Path
 
-import pytest
 
 from engine.plans import load_plan
-from kb import load_kb
 
 
-@pytest.fixture(scope="module")
-def kb():
-    return load_kb()
 
 
 def test_recovery_steps_reach_the_position_each_step_needs(kb):
