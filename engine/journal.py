@@ -33,6 +33,7 @@ from pathlib import Path
 from typing import Any, Iterable, Mapping
 
 from kb.errors import InputError
+from kb.model import CHANNELS
 
 from . import sandbox as _sandbox
 
@@ -42,7 +43,6 @@ __all__ = ["Journal", "JournalError", "SCHEMA_VERSION", "explain_event", "render
 log = logging.getLogger(__name__)
 
 SCHEMA_VERSION = 1
-CHANNELS = ("Fx", "Fy", "Fz", "Tx", "Ty", "Tz")
 
 _SCHEMA = """
 CREATE TABLE IF NOT EXISTS meta (key TEXT PRIMARY KEY, value TEXT NOT NULL);

@@ -17,9 +17,12 @@ from pathlib import Path
 from typing import Iterable, Mapping
 
 __all__ = [
-    "FAMILIES", "PLAN_LEVELS", "Evidence", "TaxonomyNode", "Taxonomy", "CausalLink",
+    "CHANNELS", "FAMILIES", "PLAN_LEVELS", "Evidence", "TaxonomyNode", "Taxonomy", "CausalLink",
     "Literal", "Operator", "RecoveryStrategy", "FeatureSpec", "DomainSpec", "KnowledgeBase",
 ]
+
+#: The six channels of the wrist force/torque sensor, in the order every trace keeps.
+CHANNELS = ("Fx", "Fy", "Fz", "Tx", "Ty", "Tz")
 
 #: The three error families of the paper (§II-3), each the root of one tree.
 FAMILIES = ("system-fault", "external-exception", "execution-failure")

@@ -42,6 +42,7 @@ from typing import Mapping, Sequence
 
 import numpy as np
 
+from kb.model import CHANNELS
 from learning.errors import DataError
 
 __all__ = [
@@ -59,7 +60,6 @@ __all__ = [
 log = logging.getLogger(__name__)
 
 #: The six force/torque channels, in the order of the UCI files.
-CHANNELS = ("Fx", "Fy", "Fz", "Tx", "Ty", "Tz")
 
 _LABEL_RE = re.compile(r"^[A-Za-z_][\w\-]*$")
 _ATTR_RE = re.compile(r"^([A-Za-z_][\w\-]*)\s*=\s*([A-Za-z0-9_][\w\-.]*)$")

@@ -31,6 +31,8 @@ from typing import Any
 
 import numpy as np
 
+from kb.model import CHANNELS
+
 
 class _QuietStdout:
     """Silence C-level stderr while pybullet loads and connects: it prints a
@@ -79,7 +81,6 @@ __all__ = ["SimCell", "FAULT_KINDS", "CHANNELS", "ik", "fk"]
 
 log = logging.getLogger(__name__)
 
-CHANNELS = ("Fx", "Fy", "Fz", "Tx", "Ty", "Tz")
 DT = 1.0 / 240.0
 STEPS_PER_SAMPLE = 4            # F/T sampled at 60 Hz
 
