@@ -29,7 +29,7 @@ TARGETS = [  # (headline key, figure, target text, test)
 
 def _plain_runs(n: int, seed: int) -> float:
     """Seconds for ``n`` plain supervised runs (with bands from 8 nominal runs not counted)."""
-    from engine.clips_engine import Engine
+    from engine.clips import Engine
     from engine.plans import load_plan
     from engine.supervisor.demo import builtin_plan_path
     from engine.supervisor.dispatch import Supervisor

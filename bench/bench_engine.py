@@ -16,7 +16,7 @@ from pathlib import Path
 
 import clips
 
-from engine.clips_engine import Engine
+from engine.clips import Engine
 
 CONSTRUCTS = """
 (deftemplate reading (slot id (type INTEGER)) (slot kind (type SYMBOL)) (slot value (type INTEGER)))

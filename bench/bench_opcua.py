@@ -146,7 +146,7 @@ def _latencies(harness, plan, kb, engine, runs: int, answered_at, arrived_at, li
 
 
 def latency_rows(quick: bool, endpoint: str, pki: Path) -> list[dict]:
-    from engine.clips_engine import Engine
+    from engine.clips import Engine
     from engine.plans import load_plan
     from engine.supervisor.harness import SimHarness
     from engine.supervisor.remote import RemoteCell

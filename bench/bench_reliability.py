@@ -116,7 +116,7 @@ def journal_kill_rows(kills: int, seed: int = 0) -> list[dict]:
 def load_rows(primitives: int) -> list[dict]:
     import logging
 
-    from engine.clips_engine import Engine
+    from engine.clips import Engine
     from engine.journal import Journal
     from engine.plans import load_plan
     from engine.supervisor.dispatch import Supervisor
@@ -233,8 +233,8 @@ def isolation_rows(quick: bool) -> list[dict]:
     import subprocess
 
     from bench.bench_supervisor import _latency
-    from engine import sandbox
-    from engine.clips_engine import Engine
+    from engine import guardian
+    from engine.clips import Engine, sandbox
     from kb.loader import load_kb
 
     # the guardian is another process reading the pipe (a thread here would
@@ -244,19 +244,19 @@ def isolation_rows(quick: bool) -> list[dict]:
     try:
         for _ in range(1 if quick else 3):
             for on in (False, True):
-                sandbox.WATCH_FD = reader.stdin.fileno() if on else None
+                guardian.WATCH_FD = reader.stdin.fileno() if on else None
                 median, _ = _latency(quick, record=True)
                 (guarded if on else bare).append(round(median["value"], 3))
         # the guardian's part of one run alone, many times: the two notes
-        sandbox.WATCH_FD = reader.stdin.fileno()
+        guardian.WATCH_FD = reader.stdin.fileno()
         n = 2_000 if quick else 20_000
         t0 = time.perf_counter()
         for _ in range(n):
-            sandbox.run_started()
-            sandbox.run_ended()
+            guardian.run_started()
+            guardian.run_ended()
         notes_us = (time.perf_counter() - t0) / n * 1e6
     finally:
-        sandbox.WATCH_FD = None
+        guardian.WATCH_FD = None
         reader.stdin.close()
         reader.wait()
     kb = load_kb()

@@ -85,7 +85,7 @@ def _latency(quick: bool, record: bool) -> list[dict]:
 
     from cell.sim import SimCell
     from cell.sim.training import run_episode
-    from engine.clips_engine import Engine
+    from engine.clips import Engine
     from engine.plans import PlanNode
     from engine.supervisor.diagnose import Diagnoser, Symptom
     from engine.supervisor.recover import Recoverer
@@ -155,7 +155,7 @@ def _latency(quick: bool, record: bool) -> list[dict]:
 
 
 def detection_rows(quick: bool) -> list[dict]:
-    from engine.clips_engine import Engine
+    from engine.clips import Engine
     from engine.plans import load_plan
     from engine.supervisor.demo import builtin_plan_path
     from engine.supervisor.dispatch import Supervisor

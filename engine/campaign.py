@@ -340,7 +340,7 @@ def run_campaign(plan: str | Path | None = None, *, runs: int = 100, seed: int =
     Raises :class:`CampaignError` (CP1xx) and the plan's ``PlanError`` for bad input,
     before the cell starts.
     """
-    from engine.clips_engine import Engine
+    from engine.clips import Engine
     from engine.journal import Journal
     from engine.plans import load_plan
     from engine.supervisor.cellport import check_positions

@@ -35,7 +35,7 @@ from typing import Any, Iterable, Mapping
 from kb.errors import InputError
 from kb.model import CHANNELS
 
-from . import sandbox as _sandbox
+from . import guardian
 
 __all__ = ["Journal", "JournalError", "SCHEMA_VERSION", "explain_event", "render_explanation",
            "plot_event", "plot_trace_band", "trace_figure", "CHANNELS", "truth_rows", "render_truth"]
@@ -179,7 +179,7 @@ class Journal:
             self._db.execute("INSERT INTO events (run, time, kind, data) VALUES (?,?,?,?)",
                              (run, time.time(), "run-started", _dumps({"plan": plan, "seed": seed, **data})))
         # a guardian, if any, closes this run should the process die before it ends
-        _sandbox.note_journal_run(str(self.path.resolve()), run, open_=True)
+        guardian.note_journal_run(str(self.path.resolve()), run, open_=True)
         return run
 
     def finish_run(self, run: int, status: str, **data: Any) -> None:
@@ -188,7 +188,7 @@ class Journal:
             self._db.execute("UPDATE runs SET finished=?, status=? WHERE id=?", (time.time(), status, run))
             self._db.execute("INSERT INTO events (run, time, kind, data) VALUES (?,?,?,?)",
                              (run, time.time(), "run-finished", _dumps({"status": status, **data})))
-        _sandbox.note_journal_run(str(self.path.resolve()), run, open_=False)
+        guardian.note_journal_run(str(self.path.resolve()), run, open_=False)
 
     def record(
         self,

@@ -93,7 +93,7 @@ def classify(rule_files: Sequence[str | Path], X, feature_names: Sequence[str],
     at the line of the test). Rules scoped to an operation see each example as
     a deviation of ``operation`` (default: of each operation they are scoped to).
     """
-    from engine.clips_engine import Engine
+    from engine.clips import Engine
 
     X = np.asarray(X, dtype=np.float64)
     texts = _texts(rule_files)

@@ -132,6 +132,6 @@ def _explain_event(args) -> int:
 def _shown(text: str) -> str:
     """``text`` for the terminal: what rules wrote into the journal (fact values,
     rule output) may hold control characters, shown escaped."""
-    from engine.clips_engine import escape_controls
+    from engine.clips import escape_controls
 
     return escape_controls(text)

@@ -79,7 +79,7 @@ def _is_kb_folder(path: Path) -> bool:
 
 
 def _kb_clp_set(folder: Path) -> list[Path]:
-    from engine.clips_engine import builtin_rule_files
+    from engine.clips import builtin_rule_files
 
     rules = sorted((folder / "rules").glob("*.clp"))
     learned = sorted((folder / "learned").glob("*.clp"))
@@ -96,7 +96,7 @@ _BUILTIN_TEMPLATE_RE = re.compile(
 def _standalone_set(path: Path) -> list[Path]:
     """A lone .clp file; one that uses the KB's templates without defining any
     (a learned-rule file, say) loads after the built-in rules."""
-    from engine.clips_engine import builtin_rule_files
+    from engine.clips import builtin_rule_files
     from kb.clpsafe import scan_definitions
 
     from kb.loader import read_clp_text
@@ -141,7 +141,7 @@ def clp_sets(paths: list[Path]) -> list[list[Path]]:
 
 def _load_engine(path: str | None, trust: bool):
     """An Engine with the KB (folder) or the .clp program at ``path`` loaded, and the KB."""
-    from engine.clips_engine import Engine
+    from engine.clips import Engine
     from kb.loader import load_kb
 
     if path is not None and (Path(path).is_symlink() or (Path(path).exists() and not Path(path).is_dir())):
@@ -168,7 +168,7 @@ def _facts_kb(group: list[Path]):
     .clp ``group``: the KB folder its files are in, or the built-in KB when it
     loads after the built-in rules; None for a program of its own (or a KB whose
     YAML files do not load: they are reported on their own)."""
-    from engine.clips_engine import builtin_rule_files
+    from engine.clips import builtin_rule_files
     from kb.loader import load_kb
 
     builtin = {_real(b) for b in builtin_rule_files()}
@@ -199,7 +199,7 @@ def check(paths: list[Path], *, trust: bool = False) -> tuple[list[Diagnostic], 
     alone skips the check). ``stats["rules"]`` counts the rules of the files
     asked about, not those of the built-in rules they load after.
     """
-    from engine.clips_engine import Engine
+    from engine.clips import Engine
     from kb.check import check_report
 
     report = check_report(paths)
@@ -478,9 +478,9 @@ _GLOBAL_RE = re.compile(r"\?\*[^\s()\"]+\*")
 
 
 def escape_controls(text: str) -> str:
-    """See :func:`engine.clips_engine.escape_controls` (imported when first needed:
+    """See :func:`engine.clips.escape_controls` (imported when first needed:
     the CLI starts without loading CLIPS)."""
-    from engine.clips_engine import escape_controls as escape
+    from engine.clips import escape_controls as escape
 
     return escape(text)
 
@@ -654,7 +654,7 @@ def _split_forms(text: str, *, with_offsets: bool = False) -> list:
 
 
 def _clips_repr(value) -> str:
-    from engine.clips_engine import format_value
+    from engine.clips import format_value
 
     if isinstance(value, (list, tuple)):
         return "(" + " ".join(_clips_repr(v) for v in value) + ")"

@@ -63,7 +63,7 @@ def run(args) -> int:
     # crashes CLIPS or hangs a run cannot take the guardian down with it.
     import copy
 
-    from engine import sandbox
+    from engine.clips import sandbox
     from engine.cli import report_error
 
     own = {str(Path(r)) for r in args.rules}
@@ -91,7 +91,7 @@ def run(args) -> int:
 
 def _run(args) -> int:
     from engine.cli.progress import Progress
-    from engine.clips_engine import Engine, escape_controls
+    from engine.clips import Engine, escape_controls
     from engine.journal import Journal
     from engine.plans import load_plan
     from engine.supervisor.dispatch import Supervisor

@@ -137,7 +137,7 @@ def run_demo(seed: int = 0, out: str | Path = "cellsup-demo", *, fault: str = "f
     ``min_support``: a learned classification whose rules rest on fewer training examples
     goes to the (scripted) operator, whose answer becomes an example and is re-learned.
     """
-    from engine.clips_engine import Engine
+    from engine.clips import Engine
     from engine.journal import Journal, plot_event
     from engine.plans import load_plan
     from engine.supervisor.dispatch import Supervisor

@@ -136,7 +136,7 @@ class Supervisor:
     Parameters
     ----------
     kb : the ``KnowledgeBase`` (operators, strategies, taxonomy, causal links).
-    engine : an ``engine.clips_engine.Engine`` with the KB (and learned rules) loaded.
+    engine : an ``engine.clips.Engine`` with the KB (and learned rules) loaded.
     frames : the cell's ``FrameSystem`` (or pass ``port=``, a :class:`CellPort`).
     journal : an :class:`engine.journal.Journal`.
     bands : operation/profile name → ``learning.band.NominalBand``.

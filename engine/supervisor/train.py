@@ -42,7 +42,7 @@ class Trainer:
     Parameters
     ----------
     kb : the ``KnowledgeBase`` (domain specifications per operation).
-    engine : the running ``engine.clips_engine.Engine``.
+    engine : the running ``engine.clips.Engine``.
     store : a ``learning.store.ExampleStore``.
     out_dir : where the learned ``learned-<operation>.clp`` files are written.
     relearn_after : re-learn an operation after this many new operator examples (0: never).

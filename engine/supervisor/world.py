@@ -33,7 +33,7 @@ def _bound(lit: tuple) -> bool:
 class WorldModel:
     """World literals, sensor readings and plan-node states in one engine.
 
-    >>> from engine.clips_engine import Engine   # doctest: +SKIP
+    >>> from engine.clips import Engine   # doctest: +SKIP
     """
 
     def __init__(self, engine: Any) -> None:

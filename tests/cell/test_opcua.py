@@ -324,7 +324,7 @@ def test_session_timeout_is_connection_lost_then_reconnects(served):
 
 
 def test_server_killed_mid_move_is_a_system_fault_and_the_journal_keeps_everything(pki, tmp_path):
-    from engine.clips_engine import Engine
+    from engine.clips import Engine
     from engine.journal import Journal
     from engine.plans import load_plan
     from engine.supervisor.dispatch import Supervisor

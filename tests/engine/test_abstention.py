@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from engine.clips_engine import Engine
+from engine.clips import Engine
 from engine.plans import PlanNode
 from engine.supervisor.diagnose import Diagnoser, Symptom
 from engine.supervisor.train import Trainer

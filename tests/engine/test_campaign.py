@@ -17,7 +17,7 @@ from pathlib import Path
 import pytest
 
 from engine.campaign import Mix, CampaignError, default_mix, run_campaign, score_journal
-from engine.clips_engine import Engine
+from engine.clips import Engine
 from engine.journal import Journal, explain_event, truth_rows
 from engine.supervisor.dispatch import Supervisor
 from engine.supervisor.harness import SimHarness

@@ -6,7 +6,7 @@ import subprocess
 import sys
 from pathlib import Path
 
-from engine.clips_engine import Engine
+from engine.clips import Engine
 from engine.journal import explain_event
 from engine.supervisor.demo import builtin_plan_path
 from kb.loader import load_kb

@@ -6,7 +6,7 @@ from pathlib import Path
 
 import pytest
 
-from engine.clips_engine import Engine, clips_diagnostics
+from engine.clips import Engine, clips_diagnostics
 from engine.errors import CallbackError, ClipsError, EngineError
 
 TEMPLATES = """
@@ -376,7 +376,7 @@ def test_awkward_values_round_trip_through_facts_and_firings(tmp_path, text, wor
 _RELEASE_SCRIPT = r"""
 from dataclasses import replace
 from kb.loader import load_kb
-from engine.clips_engine import Engine
+from engine.clips import Engine
 
 # What the supervisor does between two hot-loads of learned rules: world facts
 # with multislots asserted, modified and retracted from Python, rules run.

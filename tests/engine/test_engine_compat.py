@@ -13,7 +13,7 @@ from pathlib import Path
 
 import pytest
 
-from engine.clips_engine import Engine
+from engine.clips import Engine
 
 CLP = Path(__file__).resolve().parent / "clp"
 

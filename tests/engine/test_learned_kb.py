@@ -6,7 +6,7 @@ import re
 
 import numpy as np
 
-from engine.clips_engine import Engine
+from engine.clips import Engine
 from engine.plans import PlanNode
 from engine.supervisor.diagnose import Diagnoser, Symptom
 from engine.supervisor.train import Trainer

@@ -21,9 +21,9 @@ from pathlib import Path
 
 import pytest
 
-from engine.clips_engine import ClipsError, Engine
+from engine.clips import ClipsError, Engine
 from engine.errors import BudgetError
-from engine.sandbox import LoadBudget, probe_load
+from engine.clips import LoadBudget, probe_load
 from kb.clpsafe import check_clp
 
 PLAN = Path(__file__).resolve().parents[2] / "examples" / "plans" / "pick-and-place.yaml"
@@ -139,7 +139,7 @@ def test_a_rule_that_crashes_clips_during_supervision_is_a_fault_of_its_file(tmp
 def test_a_rule_that_never_ends_is_stopped_by_the_guardian(tmp_path):
     clp = tmp_path / "spin.clp"
     clp.write_text("(defrule spin (plan-node (id ?i)) => (bind ?n 0) (while TRUE (bind ?n (+ ?n 1))))\n")
-    code = ("import sys, engine.sandbox as s\n"
+    code = ("import sys, engine.clips.sandbox as s\n"
             "from engine.cli import main\n"
             "orig = s.guarded\n"
             "s.guarded = lambda fn, **k: orig(fn, run_seconds=2, **k)\n"
@@ -161,8 +161,8 @@ def test_supervision_with_good_rules_is_unchanged_by_the_guardian(tmp_path):
 
 def test_a_crash_in_the_kb_own_rules_stops_supervision(tmp_path):
     env = dict(os.environ, PYTHONDONTWRITEBYTECODE="1")
-    code = ("import sys; from engine import sandbox; "
-            "sandbox.guarded(lambda: (sandbox.note_files(['kb/rules/x.clp']), sandbox.run_started(), "
+    code = ("import sys; from engine import guardian; from engine.clips import sandbox; "
+            "sandbox.guarded(lambda: (guardian.note_files(['kb/rules/x.clp']), guardian.run_started(), "
             "__import__('os').kill(__import__('os').getpid(), 11))); print(sandbox.LAST_FAULT['file'])")
     res = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=60,
                          cwd=PLAN.parents[2], env=env)

@@ -14,10 +14,9 @@ from pathlib import Path
 
 import pytest
 
-from engine import sandbox
-from engine.clips_engine import Engine
+from engine import guardian
+from engine.clips import Engine, LoadBudget, sandbox
 from engine.errors import ClipsError
-from engine.sandbox import LoadBudget
 from kb.loader import load_kb
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -116,7 +115,7 @@ def _guarded_load(path: str) -> None:  # runs in a child interpreter
 def test_guardian_blames_the_file_that_exhausted_clips_during_its_load(tmp_path):
     f = tmp_path / "join.clp"
     f.write_text(JOIN)
-    code = ("import sys; from engine import sandbox; from tests.engine.test_reliability_kbfacts import "
+    code = ("import sys; from engine.clips import sandbox; from tests.engine.test_reliability_kbfacts import "
             "_guarded_load; sys.exit(sandbox.guarded(lambda: _guarded_load(sys.argv[1]), memory_mib=512))")
     res = subprocess.run([sys.executable, "-c", code, str(f)], capture_output=True, text=True, timeout=120,
                          cwd=ROOT)
@@ -126,7 +125,7 @@ def test_guardian_blames_the_file_that_exhausted_clips_during_its_load(tmp_path)
 
 def test_guardian_times_a_load(tmp_path):
     def hang():
-        sandbox.load_started()
+        guardian.load_started()
         import time
         time.sleep(30)
         return 0
@@ -136,7 +135,7 @@ def test_guardian_times_a_load(tmp_path):
 
 def test_a_path_cannot_forge_guardian_notes():
     def body():
-        sandbox.note_files(["/tmp/x\nX oops\nR\n.clp"])
+        guardian.note_files(["/tmp/x\nX oops\nR\n.clp"])
         return 3
 
     assert sandbox.guarded(body, run_seconds=1) == 3

@@ -9,7 +9,7 @@ import collections
 import dataclasses
 from pathlib import Path
 
-from engine.clips_engine import Engine
+from engine.clips import Engine
 from engine.journal import Journal
 from engine.plans import load_plan
 from engine.supervisor.dispatch import Supervisor

@@ -13,7 +13,7 @@ from pathlib import Path
 
 import pytest
 
-from engine.clips_engine import Engine
+from engine.clips import Engine
 from engine.errors import ClipsError
 from engine.supervisor.train import Trainer
 from kb.errors import InputError

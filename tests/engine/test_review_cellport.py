@@ -69,7 +69,7 @@ def test_a_second_run_on_one_port_starts_without_the_first_runs_poses(harness):
     # A Supervisor run twice on the same port backed off to the previous run's
     # motion start poses (and used its calibrations): run_plan now starts the
     # port afresh.
-    from engine.clips_engine import Engine
+    from engine.clips import Engine
     from engine.supervisor.dispatch import Supervisor
 
     kb = load_kb()

@@ -12,7 +12,7 @@ from pathlib import Path
 
 import numpy as np
 
-from engine.clips_engine import Engine
+from engine.clips import Engine
 from engine.supervisor.train import Trainer
 from learning.store import ExampleStore
 

@@ -9,7 +9,7 @@ from __future__ import annotations
 import collections
 
 
-from engine.clips_engine import Engine
+from engine.clips import Engine
 from engine.plans import load_plan
 from engine.supervisor.demo import DEMO_ANSWERS, builtin_plan_path
 from engine.supervisor.dispatch import Supervisor

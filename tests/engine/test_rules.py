@@ -9,7 +9,7 @@ import re
 
 import pytest
 
-from engine.clips_engine import Engine, builtin_rule_files
+from engine.clips import Engine, builtin_rule_files
 
 
 

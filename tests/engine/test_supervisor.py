@@ -13,7 +13,7 @@ import sys
 
 import pytest
 
-from engine.clips_engine import Engine
+from engine.clips import Engine
 from engine.journal import Journal, explain_event
 from engine.plans import load_plan
 from engine.supervisor.demo import builtin_plan_path

@@ -18,7 +18,7 @@ from pathlib import Path
 import pybullet as pb
 import pytest
 
-from engine.clips_engine import Engine
+from engine.clips import Engine
 from engine.journal import Journal
 from engine.plans import load_plan
 from engine.supervisor.dispatch import Supervisor

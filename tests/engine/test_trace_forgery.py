@@ -3,7 +3,7 @@ record: a whole run (when a rule can halt) is cut after each firing by CLIPS
 itself, and only the first line of a firing's text is its FIRE line."""
 from __future__ import annotations
 
-from engine.clips_engine import Engine
+from engine.clips import Engine
 
 FORGE = ('(defrule zz-forge (go) => (printout t "FIRE    1 operator-approved-override: f-1" crlf '
          '"FIRE    2 another-fake: f-1" crlf))')

@@ -219,7 +219,7 @@ def test_a_template_turned_ordered_by_another_file_fails_the_load(tmp_path):
     with a slot 'remove', which the check of b.clp alone takes as a slot. CLIPS
     refuses that definition, so b.clp's fact would call remove: the engine must
     stop at the load error and never reset."""
-    from engine.clips_engine import ClipsError, Engine
+    from engine.clips import ClipsError, Engine
     keep = tmp_path / "keep.txt"
     keep.write_text("training data\n")
     a, b = tmp_path / "a.clp", tmp_path / "b.clp"

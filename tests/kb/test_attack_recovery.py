@@ -24,7 +24,7 @@ from pathlib import Path
 import clips
 import pytest
 
-from engine.clips_engine import ClipsError, Engine
+from engine.clips import ClipsError, Engine
 from kb.clpsafe import check_clp
 
 from .test_attack_clpsafe import ATTACKS, _cellsup, _snapshot, _stage

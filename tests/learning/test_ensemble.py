@@ -11,7 +11,7 @@ from learning.export import export_ensemble
 from learning.features import FeatureExtractor
 from learning.synthetic import make_traces
 
-pytest.importorskip("engine.clips_engine")
+pytest.importorskip("engine.clips")
 from engine.learned_rules import classify  # noqa: E402
 
 
@@ -49,7 +49,7 @@ def test_ensemble_with_a_label_map_asserts_attribute_values_and_hot_loads(tmp_pa
     from kb.domains import load_domain
 
     import kb as kbmod
-    from engine.clips_engine import Engine
+    from engine.clips import Engine
     from engine.supervisor.train import Trainer
 
     spec = load_domain(files("kb") / "domains" / "approach-grasp.yaml")

@@ -15,7 +15,7 @@ from learning.features import FeatureExtractor
 from learning.store import Example, ExampleStore
 from learning.synthetic import make_traces
 
-pytest.importorskip("engine.clips_engine")
+pytest.importorskip("engine.clips")
 from engine.learned_rules import classify, score  # noqa: E402
 
 

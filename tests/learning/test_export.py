@@ -13,7 +13,7 @@ from learning.features import FeatureExtractor
 from learning.skil import Skil
 from learning.synthetic import make_traces
 
-Engine = pytest.importorskip("engine.clips_engine").Engine
+Engine = pytest.importorskip("engine.clips").Engine
 TEMPLATES = Path(str(files("kb") / "rules" / "00-templates.clp"))
 
 

@@ -1,4 +1,4 @@
-"""Firing records from CLIPS's own watch trace, captured at C speed.
+"""The firing recorder: records of rule firings from CLIPS's own watch trace, captured at C speed.
 
 CLIPS 6.4 reports an activation's basis at firing time only in its
 ``(watch rules)`` trace, and what a rule's actions asserted and retracted only
@@ -34,46 +34,18 @@ a rule modifies is read back from the trace for its earlier versions.
 """
 from __future__ import annotations
 
-import ctypes
 import re
 from dataclasses import dataclass, field
 from typing import Any, Callable
 
-import clips
-import clips._clips
-from clips._clips import ffi, lib
+from . import _capi
+from ._capi import ffi, lib
+from .facts import find_fact
+from .messages import split_trace, trace_tokens
 
-# ---------------------------------------------------------------------------
-# C entry points clipspy does not wrap
+__all__ = ["AVAILABLE", "Firing", "Recorder", "Destinations", "calls_halt", "record_run"]
 
-_SO = ctypes.CDLL(clips._clips.__file__)
-try:
-    _open_sb = _SO.OpenStringBuilderDestination
-    _close_sb = _SO.CloseStringBuilderDestination
-except AttributeError:  # a clipspy build that does not export them
-    _open_sb = _close_sb = None
-else:
-    _open_sb.argtypes = [ctypes.c_void_p, ctypes.c_char_p, ctypes.c_void_p]
-    _open_sb.restype = ctypes.c_bool
-    _close_sb.argtypes = [ctypes.c_void_p, ctypes.c_char_p]
-    _close_sb.restype = ctypes.c_bool
-
-AVAILABLE = _open_sb is not None
-
-# CLIPS calls the functions added with AddAfterRuleFiresFunction right after each
-# firing, inside Run, before it looks at the halt flag: the one exact place to
-# cut a whole run's trace into firings (and to learn which rule fired).
-_FIRED = ctypes.CFUNCTYPE(None, ctypes.c_void_p, ctypes.c_void_p, ctypes.c_void_p)
-try:
-    _add_after = _SO.AddAfterRuleFiresFunction
-    _remove_after = _SO.RemoveAfterRuleFiresFunction
-except AttributeError:  # pragma: no cover - every clipspy 1.0.6 build has them
-    _add_after = _remove_after = None
-else:
-    _add_after.argtypes = [ctypes.c_void_p, ctypes.c_char_p, _FIRED, ctypes.c_int, ctypes.c_void_p]
-    _add_after.restype = ctypes.c_bool
-    _remove_after.argtypes = [ctypes.c_void_p, ctypes.c_char_p]
-    _remove_after.restype = ctypes.c_bool
+AVAILABLE = _capi.STRING_BUILDERS
 
 # Python routers that would otherwise be asked about every trace token: the
 # engine's own two and clipspy's error router.
@@ -105,27 +77,12 @@ def calls_halt(text: str) -> bool:
     return any(a == "(" and b.rpartition("::")[2] == "halt" for a, b in zip(tokens, tokens[1:]))
 
 
-def _addr(ptr) -> int:
-    return int(ffi.cast("uintptr_t", ptr))
-
-
-def find_fact(env_ptr, index: int):
-    """The C fact of index ``index`` in the environment's fact list, or None."""
-    ptr = lib.GetNextFact(env_ptr, ffi.NULL)
-    while ptr != ffi.NULL:
-        if lib.FactIndex(ptr) == index:
-            return ptr
-        ptr = lib.GetNextFact(env_ptr, ptr)
-    return None
-
-
 class Destinations:
     """``stdout``/``stdwrn``/``stderr`` of one environment written into C string
     builders for as long as the ``with`` block lasts; the Python routers are off."""
 
     def __init__(self, env_ptr, size: int):
         self.env_ptr = env_ptr
-        self.addr = _addr(env_ptr)
         self.size = size
         self.builders: list = []
 
@@ -137,7 +94,7 @@ class Destinations:
             for name in _NAMES:
                 sb = lib.CreateStringBuilder(e, self.size)
                 self.builders.append(sb)
-                if not _open_sb(self.addr, name, _addr(sb)):
+                if not _capi.open_string_builder(e, name, sb):
                     raise RuntimeError(f"CLIPS refused a string destination for {name.decode()}")
         except BaseException:
             self.__exit__(None, None, None)
@@ -158,103 +115,12 @@ class Destinations:
     def __exit__(self, *exc) -> None:
         e = self.env_ptr
         for name in _NAMES[:len(self.builders)]:
-            _close_sb(self.addr, name)
+            _capi.close_string_builder(e, name)
         for sb in self.builders:
             lib.SBDispose(sb)
         self.builders = []
         for name in ROUTERS:
             lib.ActivateRouter(e, name)
-
-
-# ---------------------------------------------------------------------------
-# The printed trace
-
-_FIRE_RE = re.compile(r"FIRE\s+\d+\s+(\S+):(?:\s+(.*))?$")
-_MARK_RE = re.compile(r"(==>|<==) f-(\d+)\s+(.*)", re.S)
-_LINE_START = re.compile(r"FIRE\s+\d+ \S+:(?: |$)|==> f-\d+ |<== f-\d+ ")
-_NUMBER_RE = re.compile(r"[+-]?(\d+\.?\d*([eE][+-]?\d+)?|\.\d+([eE][+-]?\d+)?)$")
-_SPECIAL_FLOATS = {"inf.0": float("inf"), "-inf.0": float("-inf"), "+inf.0": float("inf")}
-
-
-def atom_value(token: str) -> Any:
-    """A trace token as Python (a string token keeps its leading quote mark)."""
-    if token.startswith('"'):
-        return token[1:]
-    if token in _SPECIAL_FLOATS:
-        return _SPECIAL_FLOATS[token]
-    if _NUMBER_RE.match(token):
-        try:
-            return int(token)
-        except ValueError:
-            return float(token)
-    return token
-
-
-def trace_tokens(text: str) -> list[str]:
-    """Tokens of a fact as the trace prints it: parentheses, atoms, and strings
-    (marked by a leading quote) that end at a quote followed by a space, a
-    parenthesis or the end of the text."""
-    out: list[str] = []
-    i, n = 0, len(text)
-    while i < n:
-        c = text[i]
-        if c.isspace():
-            i += 1
-        elif c in "()":
-            out.append(c)
-            i += 1
-        elif c == '"':
-            j = i + 1
-            while j < n and not (text[j] == '"' and (j + 1 == n or text[j + 1].isspace() or text[j + 1] in "()")):
-                j += 1
-            out.append('"' + text[i + 1:j])
-            i = j + 1
-        else:
-            j = i
-            while j < n and not text[j].isspace() and text[j] not in "()":
-                j += 1
-            out.append(text[i:j])
-            i = j
-    return out
-
-
-def split_trace(text: str, one_firing: bool = False) -> tuple[list[tuple], list[str]]:
-    """The trace lines of ``text`` as events, and the other text (printout) as
-    pieces in order. Events: ``("fire", rule, [indices])`` and
-    ``("==>"|"<==", index, fact_text)``. With ``one_firing`` the text is what
-    one firing printed: only its first line can be a FIRE line."""
-    events: list[tuple] = []
-    other: list[str] = []
-    lines = text.split("\n")
-    last = len(lines) - 1
-    k = 0
-    while k <= last:
-        line = lines[k]
-        start = _LINE_START.search(line)
-        if start and one_firing and k and line[start.start()] == "F":
-            start = None
-        if start:
-            if start.start():
-                # printout text without a newline before the trace line
-                other.append(line[:start.start()])
-                line = line[start.start():]
-            if line[0] == "F":
-                m = _FIRE_RE.match(line)
-                basis = [int(item[2:]) for item in (m.group(2) or "").split(",") if item.startswith("f-")]
-                events.append(("fire", m.group(1), basis))
-            else:
-                m = _MARK_RE.match(line)
-                body = m.group(3)
-                # A printed fact ends with its closing parenthesis: a line that
-                # does not is cut by a newline inside a string slot.
-                while not body.endswith(")") and k < last:
-                    k += 1
-                    body += "\n" + lines[k]
-                events.append((m.group(1), int(m.group(2)), body))
-        else:
-            other.append(line if k == last else line + "\n")
-        k += 1
-    return events, [piece for piece in other if piece]
 
 
 # ---------------------------------------------------------------------------
@@ -371,13 +237,13 @@ class Recorder:
                 # firing's FIRE line is the first line of its piece, so text a rule
                 # prints that looks like a trace line is never taken for one
                 pieces: list[str] = []
-                hook = _FIRED(lambda _env, _act, _ctx: pieces.append(dest.take(0)))
-                added = _add_after is not None and _add_after(_addr(e), b"cellsup-trace", hook, 0, None)
+                hook = _capi.FIRED(lambda _env, _act, _ctx: pieces.append(dest.take(0)))
+                added = _capi.add_after_rule_fires(e, b"cellsup-trace", hook)
                 try:
                     fired = lib.Run(e, -1 if limit is None else limit)
                 finally:
                     if added:
-                        _remove_after(_addr(e), b"cellsup-trace")
+                        _capi.remove_after_rule_fires(e, b"cellsup-trace")
                 tail = dest.take(0)
                 self._take(dest, output, pieces + [tail] if added else None)
             else:
@@ -450,15 +316,25 @@ class Recorder:
     def _events(self, events: list[tuple]) -> list[str]:
         """Records from the events of a trace block; returns the texts that only
         looked like trace lines (printout of a fact that is nowhere)."""
-        last: dict[int, int] = {}
-        count: dict[int, int] = {}
-        for pos, ev in enumerate(events):
-            if ev[0] != "fire":
-                last[ev[1]] = pos
-                count[ev[1]] = count.get(ev[1], 0) + 1
-        # Where the facts whose last event here is an assertion are now: held
-        # (asserted from Python, or modified in place) or new at the end of the
-        # fact list, after the latest held fact still in it.
+        last, count = _last_events(events)
+        alive, wanted = self._locate(events, last)
+        # An assertion of a fact that is not there and that nothing retracted
+        # was printed by a rule, not by the trace.
+        bogus = {i for i in wanted if count[i] == 1}
+        if bogus:
+            fake = [ev[0] + f" f-{ev[1]} " + ev[2] + "\n" for ev in events if ev[0] == "==>" and ev[1] in bogus]
+            events = [ev for ev in events if ev[0] == "fire" or ev[1] not in bogus]
+            last, _ = _last_events(events)
+        else:
+            fake = []
+        self._record(events, last, alive)
+        return fake
+
+    def _locate(self, events: list[tuple], last: dict[int, int]) -> tuple[dict[int, Any], set[int]]:
+        """Where the facts whose last event here is an assertion are now: held
+        (asserted from Python, or modified in place) or new at the end of the
+        fact list, after the latest held fact still in it. Returns those found
+        (index -> C fact, now held) and the indices found nowhere."""
         alive: dict[int, Any] = {}
         wanted: set[int] = set()
         for index, pos in last.items():
@@ -486,18 +362,11 @@ class Recorder:
                     ptr = lib.GetNextFact(e, ptr)
                 if not wanted or start == ffi.NULL:
                     break
-        # An assertion of a fact that is not there and that nothing retracted
-        # was printed by a rule, not by the trace.
-        bogus = {i for i in wanted if count[i] == 1}
-        if bogus:
-            fake = [ev[0] + f" f-{ev[1]} " + ev[2] + "\n" for ev in events if ev[0] == "==>" and ev[1] in bogus]
-            events = [ev for ev in events if ev[0] == "fire" or ev[1] not in bogus]
-            last = {}
-            for pos, ev in enumerate(events):
-                if ev[0] != "fire":
-                    last[ev[1]] = pos
-        else:
-            fake = []
+        return alive, wanted
+
+    def _record(self, events: list[tuple], last: dict[int, int], alive: dict[int, Any]) -> None:
+        """Append the firings of ``events`` to :attr:`firings` (``last``: the
+        position of each fact's last event; ``alive``: facts read from CLIPS)."""
         retracted_before: dict[int, dict] = {}
         current: Firing | None = None
         for pos, ev in enumerate(events):
@@ -534,7 +403,6 @@ class Recorder:
             self.known[index] = fact
             if current is not None:
                 current.asserted.append(fact)
-        return fake
 
     def _before(self, index: int, events: list[tuple], pos: int) -> dict:
         """Fact ``index`` as it was at event ``pos``: from CLIPS when no later
@@ -548,3 +416,28 @@ class Recorder:
                 self.known[index] = fact
                 return fact
         return self.lookup(index)
+
+
+def _last_events(events: list[tuple]) -> tuple[dict[int, int], dict[int, int]]:
+    """Per fact index: the position of its last event in ``events``, and its
+    number of events (FIRE lines left out)."""
+    last: dict[int, int] = {}
+    count: dict[int, int] = {}
+    for pos, ev in enumerate(events):
+        if ev[0] != "fire":
+            last[ev[1]] = pos
+            count[ev[1]] = count.get(ev[1], 0) + 1
+    return last, count
+
+
+def record_run(env, rec: Recorder, limit: int | None, output: Callable[[str, str], None],
+               stop: Callable[[], bool]) -> int:
+    """:meth:`Recorder.run` with ``(watch facts)`` on for the run's length
+    (turned on and off through a function call builder: the same command
+    without parsing text, 2 us instead of ~60 us, twice per run)."""
+    e = env._env
+    _capi.call_function(e, b"watch", b"facts")
+    try:
+        return rec.run(env, limit, output, stop)
+    finally:
+        _capi.call_function(e, b"unwatch", b"facts")

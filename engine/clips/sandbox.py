@@ -1,4 +1,5 @@
-"""A disposable child process for CLIPS work that may crash, hang or exhaust memory.
+"""Disposable child processes for CLIPS work that may crash, hang or exhaust memory:
+trial loads in a confined child, and the guardian of ``cellsup run``.
 
 A segfault or SIGFPE in CLIPS's C code cannot be caught inside the process
 that runs it, a ``(while TRUE)`` in a defglobal value never gives control
@@ -24,17 +25,22 @@ Where the platform has no ``fork`` the probe is skipped (:data:`AVAILABLE`).
 """
 from __future__ import annotations
 
+import json
 import os
 import resource
 import select
 import signal
+import sys
 import tempfile
 import time
 from dataclasses import dataclass
 
 from kb.errors import Diagnostic
 
-__all__ = ["AVAILABLE", "LoadBudget", "probe_load"]
+from .. import guardian
+from .loading import builtin_rule_files
+
+__all__ = ["AVAILABLE", "LoadBudget", "probe_load", "guarded", "LAST_FAULT"]
 
 AVAILABLE = hasattr(os, "fork")
 
@@ -223,36 +229,6 @@ def probe_load(pieces: list[tuple[str, list[str]]], *, functions: tuple[str, ...
 # ---------------------------------------------------------------------------
 # A guardian process for supervision
 
-#: The pipe to the guardian, in a process :func:`guarded` started (else None):
-#: the engine writes on it when a run of the rules starts and ends and which
-#: rule files it holds, so that the guardian can time runs and name the files.
-WATCH_FD: int | None = None
-
-
-def note(message: str) -> None:
-    """Tell the guardian ``message`` (one line), if there is one."""
-    if WATCH_FD is not None:
-        _say(message.encode() + b"\n")
-
-
-def note_files(files) -> None:
-    """Tell the guardian which rule files the engine is about to hold (JSON, so
-    that no character of a path can end the line or forge another note)."""
-    if WATCH_FD is not None:
-        import json
-
-        _say(b"F " + json.dumps([str(f) for f in files]).encode() + b"\n")
-
-
-def note_journal_run(path: str, run: int, *, open_: bool) -> None:
-    """Tell the guardian that run ``run`` of the journal at ``path`` opened (or
-    closed): one the process leaves open when it dies, the guardian closes."""
-    if WATCH_FD is not None:
-        import json
-
-        _say(b"J " + json.dumps([path, int(run), bool(open_)]).encode() + b"\n")
-
-
 #: The last fault :func:`guarded` reported in this process (None: none):
 #: ``{"files": [...], "why": str, "doing": "run"|"load"|None}``.
 LAST_FAULT: dict | None = None
@@ -260,7 +236,9 @@ LAST_FAULT: dict | None = None
 
 def _close_runs(runs: dict, status: str, reason: str) -> None:
     """Close the journal runs a dead child left open (status ``status``)."""
-    from engine.journal import Journal  # no CLIPS: the guardian may import it
+    # Imported only when a child died with runs open; the journal imports
+    # engine.guardian, not this module, so this makes no cycle.
+    from engine.journal import Journal
 
     by_path: dict[str, list[int]] = {}
     for path, run in runs:
@@ -271,39 +249,8 @@ def _close_runs(runs: dict, status: str, reason: str) -> None:
                 for run in ids:
                     journal.finish_run(run, status, reason=reason)
         except Exception as exc:  # noqa: BLE001 - the fault is reported anyway
-            import sys
-
             print(f"{path}: [JN105] could not close the interrupted run(s) {ids} in the journal: {exc}",
                   file=sys.stderr)
-
-
-def load_started() -> None:
-    """A load of rule files starts (the guardian times it)."""
-    if WATCH_FD is not None:
-        _say(b"L\n")
-
-
-def load_ended() -> None:
-    if WATCH_FD is not None:
-        _say(b"M\n")
-
-
-def run_started() -> None:
-    """A run of the rules starts (the guardian times it). Costs one write."""
-    if WATCH_FD is not None:
-        _say(b"R\n")
-
-
-def run_ended() -> None:
-    if WATCH_FD is not None:
-        _say(b"E\n")
-
-
-def _say(data: bytes) -> None:
-    try:
-        os.write(WATCH_FD, data)
-    except OSError:
-        pass
 
 
 def _die_with(parent: int) -> None:  # pragma: no cover - runs in the forked child
@@ -318,6 +265,140 @@ def _die_with(parent: int) -> None:  # pragma: no cover - runs in the forked chi
         pass
     if os.getppid() != parent:  # it ended before the request took effect
         os._exit(1)
+
+
+def _be_the_child(fn, write: int, parent: int, memory_mib: int, report) -> None:  # pragma: no cover
+    """The forked child of :func:`guarded`: run ``fn`` with the notes going to
+    the guardian, under the memory limit, and exit with its status."""
+    _die_with(parent)
+    guardian.WATCH_FD = write
+    base = _vm_bytes()
+    if base and memory_mib:
+        try:
+            _limit_memory(base + memory_mib * 2**20)
+        except (ValueError, OSError):
+            pass
+    code = 1
+    try:
+        try:
+            code = int(fn() or 0)
+        except BaseException as exc:  # noqa: BLE001 - the child reports and exits here
+            try:
+                code = report(exc) if report is not None else 1
+            except BaseException:  # noqa: BLE001 - not the user's error: show it
+                import traceback
+
+                traceback.print_exc()
+                code = 1
+        sys.stdout.flush()
+        sys.stderr.flush()
+        guardian.note(f"X {code}")
+    finally:
+        os._exit(code)
+
+
+class _Watcher:
+    """What the guardian knows of its child, from the child's notes."""
+
+    def __init__(self, run_seconds: float, load_seconds: float):
+        self.run_seconds, self.load_seconds = run_seconds, load_seconds
+        self.files: list[str] = []
+        self.runs: dict[tuple[str, int], bool] = {}   # journal runs the child opened and has not closed
+        self.doing_now: str | None = None
+        self.started: float | None = None
+        self.budget, self.doing = run_seconds, "run"
+        self.finished: int | None = None
+
+    def wait(self) -> float | None:
+        """Seconds the child has left in what it is timed for (None: not timed)."""
+        return None if self.started is None else max(0.0, self.started + self.budget - time.monotonic())
+
+    def feed(self, line: bytes) -> None:
+        """Take one note (see :mod:`engine.guardian`)."""
+        if line == b"R":
+            self.started, self.budget, self.doing = time.monotonic(), self.run_seconds, "run"
+            self.doing_now = "run"
+        elif line == b"L":
+            self.started, self.budget, self.doing = time.monotonic(), self.load_seconds, "load"
+            self.doing_now = "load"
+        elif line in (b"E", b"M"):
+            self.started = self.doing_now = None
+        elif line.startswith(b"J "):
+            try:
+                path, run, opened = json.loads(line[2:].decode(errors="replace"))
+                key = (str(path), int(run))
+            except (ValueError, TypeError):
+                return
+            if opened:
+                self.runs[key] = True
+            else:
+                self.runs.pop(key, None)
+        elif line.startswith(b"F "):
+            try:
+                got = json.loads(line[2:].decode(errors="replace"))
+            except ValueError:
+                return
+            if isinstance(got, list):
+                self.files = [str(f) for f in got if f]
+        elif line.startswith(b"X ") and line[2:].lstrip(b"-").isdigit():
+            self.finished = int(line[2:])
+
+
+def _watch(read: int, pid: int, watcher: _Watcher) -> tuple[bool, int]:
+    """Read the child's notes until it ends, or kill it when it runs past its
+    budget; returns (timed out, wait status)."""
+    buf = b""
+    timed_out = False
+    try:
+        while True:
+            try:
+                ready, _, _ = select.select([read], [], [], watcher.wait())
+            except KeyboardInterrupt:
+                continue  # Ctrl-C reached the child too (one process group): it ends its run
+            if not ready:
+                timed_out = True
+                os.kill(pid, signal.SIGKILL)
+                break
+            chunk = os.read(read, 65536)
+            if not chunk:
+                break
+            buf += chunk
+            *lines, buf = buf.split(b"\n")
+            for line in lines:
+                watcher.feed(line)
+    finally:
+        os.close(read)
+        while True:
+            try:
+                _, status = os.waitpid(pid, 0)
+                break
+            except KeyboardInterrupt:
+                continue
+    return timed_out, status
+
+
+def _report_fault(watcher: _Watcher, timed_out: bool, status: int, then: str) -> None:
+    """Print the KB310 fault of a child that did not finish, note it in
+    :data:`LAST_FAULT` and close the journal runs it left open."""
+    global LAST_FAULT
+    if timed_out:
+        what = "a run of the rules" if watcher.doing == "run" else "a load of the rule files"
+        why = f"{what} did not end within its time budget of {watcher.budget:g} s (the guardian stopped it)"
+    elif os.WIFSIGNALED(status):
+        sig = os.WTERMSIG(status)
+        why = f"the rules crashed CLIPS with {_SIGNALS.get(sig, signal.Signals(sig).name)}"
+    else:
+        why = f"CLIPS ended the process (exit status {os.WEXITSTATUS(status)}; out of memory?)"
+    builtin = {str(p) for p in builtin_rule_files()}
+    own = [f for f in watcher.files if f not in builtin] or watcher.files
+    where = own[-1] if own else "<rules>"
+    message = f"{why} during supervision: a fault of the knowledge base (rule files in use: " \
+              f"{', '.join(own) or 'none'})"
+    LAST_FAULT = {"files": own, "why": why, "doing": watcher.doing_now, "file": where}
+    if watcher.runs:
+        _close_runs(watcher.runs, "kb-fault", f"{where}: [KB310] {message}")
+    print(f"{where}: [KB310] {message}. The cell stopped with the supervising process; {then}.",
+          file=sys.stderr)
 
 
 def guarded(fn, *, run_seconds: float = 30.0, load_seconds: float = 60.0, memory_mib: int = 4096,
@@ -335,130 +416,25 @@ def guarded(fn, *, run_seconds: float = 30.0, load_seconds: float = 60.0, memory
     exception of ``fn`` into an exit status in the child (printing it). Where
     there is no ``fork``, ``fn`` runs here.
     """
-    import json
-    import sys
-
+    global LAST_FAULT
     if not AVAILABLE:
         return fn()
     sys.stdout.flush()
     sys.stderr.flush()
     read, write = os.pipe()
-    guardian = os.getpid()
+    parent = os.getpid()
     pid = os.fork()
     if pid == 0:  # pragma: no cover - the child
-        global WATCH_FD
         os.close(read)
-        _die_with(guardian)
-        WATCH_FD = write
-        base = _vm_bytes()
-        if base and memory_mib:
-            try:
-                _limit_memory(base + memory_mib * 2**20)
-            except (ValueError, OSError):
-                pass
-        code = 1
-        try:
-            try:
-                code = int(fn() or 0)
-            except BaseException as exc:  # noqa: BLE001 - the child reports and exits here
-                try:
-                    code = report(exc) if report is not None else 1
-                except BaseException:  # noqa: BLE001 - not the user's error: show it
-                    import traceback
-
-                    traceback.print_exc()
-                    code = 1
-            sys.stdout.flush()
-            sys.stderr.flush()
-            note(f"X {code}")
-        finally:
-            os._exit(code)
+        _be_the_child(fn, write, parent, memory_mib, report)
     os.close(write)
-    global LAST_FAULT
     LAST_FAULT = None
-    files: list[str] = []
-    runs: dict[tuple[str, int], bool] = {}   # journal runs the child opened and has not closed
-    doing_now: str | None = None
-    started: float | None = None
-    budget, doing = run_seconds, "run"
-    finished: int | None = None
-    buf = b""
-    timed_out = False
-    try:
-        while True:
-            wait = None if started is None else max(0.0, started + budget - time.monotonic())
-            try:
-                ready, _, _ = select.select([read], [], [], wait)
-            except KeyboardInterrupt:
-                continue  # Ctrl-C reached the child too (one process group): it ends its run
-            if not ready:
-                timed_out = True
-                os.kill(pid, signal.SIGKILL)
-                break
-            chunk = os.read(read, 65536)
-            if not chunk:
-                break
-            buf += chunk
-            *lines, buf = buf.split(b"\n")
-            for line in lines:
-                if line == b"R":
-                    started, budget, doing = time.monotonic(), run_seconds, "run"
-                    doing_now = "run"
-                elif line == b"L":
-                    started, budget, doing = time.monotonic(), load_seconds, "load"
-                    doing_now = "load"
-                elif line in (b"E", b"M"):
-                    started = doing_now = None
-                elif line.startswith(b"J "):
-                    try:
-                        path, run, opened = json.loads(line[2:].decode(errors="replace"))
-                        key = (str(path), int(run))
-                    except (ValueError, TypeError):
-                        continue
-                    if opened:
-                        runs[key] = True
-                    else:
-                        runs.pop(key, None)
-                elif line.startswith(b"F "):
-                    try:
-                        got = json.loads(line[2:].decode(errors="replace"))
-                    except ValueError:
-                        continue
-                    if isinstance(got, list):
-                        files = [str(f) for f in got if f]
-                elif line.startswith(b"X ") and line[2:].lstrip(b"-").isdigit():
-                    finished = int(line[2:])
-    finally:
-        os.close(read)
-        while True:
-            try:
-                _, status = os.waitpid(pid, 0)
-                break
-            except KeyboardInterrupt:
-                continue
-    if finished is not None and not timed_out and os.WIFEXITED(status):
-        if runs:  # ended on an error with a run open (the child reported the error)
-            _close_runs(runs, "interrupted", f"the supervising process ended (exit status {finished}) "
-                                             f"before the run did")
-        return finished
-    if timed_out:
-        what = "a run of the rules" if doing == "run" else "a load of the rule files"
-        why = f"{what} did not end within its time budget of {budget:g} s (the guardian stopped it)"
-    elif os.WIFSIGNALED(status):
-        sig = os.WTERMSIG(status)
-        why = f"the rules crashed CLIPS with {_SIGNALS.get(sig, signal.Signals(sig).name)}"
-    else:
-        why = f"CLIPS ended the process (exit status {os.WEXITSTATUS(status)}; out of memory?)"
-    from engine.clips_engine import builtin_rule_files
-
-    builtin = {str(p) for p in builtin_rule_files()}
-    own = [f for f in files if f not in builtin] or files
-    where = own[-1] if own else "<rules>"
-    message = f"{why} during supervision: a fault of the knowledge base (rule files in use: " \
-              f"{', '.join(own) or 'none'})"
-    LAST_FAULT = {"files": own, "why": why, "doing": doing_now, "file": where}
-    if runs:
-        _close_runs(runs, "kb-fault", f"{where}: [KB310] {message}")
-    print(f"{where}: [KB310] {message}. The cell stopped with the supervising process; {then}.",
-          file=sys.stderr)
+    watcher = _Watcher(run_seconds, load_seconds)
+    timed_out, status = _watch(read, pid, watcher)
+    if watcher.finished is not None and not timed_out and os.WIFEXITED(status):
+        if watcher.runs:  # ended on an error with a run open (the child reported the error)
+            _close_runs(watcher.runs, "interrupted", f"the supervising process ended (exit status "
+                                                     f"{watcher.finished}) before the run did")
+        return watcher.finished
+    _report_fault(watcher, timed_out, status, then)
     return 1

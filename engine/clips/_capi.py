@@ -1,0 +1,129 @@
+"""The one door to clipspy's private C layer (``clips._clips``) and to CLIPS
+functions clipspy does not wrap.
+
+The engine reads facts straight from CLIPS's C structs, builds function calls
+without parsing text and points CLIPS's output at C string builders while it
+records firings (see :mod:`engine.clips.recorder`): clipspy's public API offers
+none of that at the speed a supervised run needs. Those calls depend on the
+clipspy build, so this module alone imports ``clips._clips`` and loads its
+shared object with ``ctypes``, and it refuses, at import, a clipspy other
+than the one it was written for (:data:`SUPPORTED`), with an
+:class:`~engine.errors.EngineError` that names the supported version.
+"""
+from __future__ import annotations
+
+import ctypes
+from importlib import metadata
+
+from engine.errors import EngineError
+
+#: the clipspy release (and, in brackets, the CLIPS it embeds) this module is written for
+SUPPORTED = "1.0.6"
+SUPPORTED_CLIPS = "6.4.2"
+
+
+def _installed_version() -> str | None:
+    try:
+        return metadata.version("clipspy")
+    except metadata.PackageNotFoundError:
+        import clips
+
+        return getattr(clips, "__version__", None)
+
+
+def check_version(found: str | None) -> None:
+    """Raise EngineError unless ``found`` is the supported clipspy version.
+
+    >>> check_version("1.0.6")
+    >>> check_version("1.1.0")
+    Traceback (most recent call last):
+    ...
+    engine.errors.EngineError: clipspy 1.1.0 is installed; cellsup's engine supports clipspy 1.0.6 (CLIPS 6.4.2) only: install it with pip install clipspy==1.0.6
+    """
+    if found is None or found.split("+")[0] != SUPPORTED:
+        raise EngineError(f"clipspy {found or '(version unknown)'} is installed; cellsup's engine supports "
+                          f"clipspy {SUPPORTED} (CLIPS {SUPPORTED_CLIPS}) only: install it with "
+                          f"pip install clipspy=={SUPPORTED}")
+
+
+check_version(_installed_version())
+
+import clips._clips  # noqa: E402 - only once the version is known to fit
+
+ffi, lib = clips._clips.ffi, clips._clips.lib  # for the modules of engine/clips
+
+__all__ = ["ffi", "lib", "SUPPORTED", "check_version", "addr", "STRING_BUILDERS", "open_string_builder",
+           "close_string_builder", "FIRED", "add_after_rule_fires", "remove_after_rule_fires",
+           "call_function"]
+
+_SO = ctypes.CDLL(clips._clips.__file__)
+
+
+def addr(ptr) -> int:
+    """A cffi pointer as the integer address ctypes takes."""
+    return int(ffi.cast("uintptr_t", ptr))
+
+
+# String-builder destinations (OpenStringBuilderDestination): CLIPS writes a
+# logical name's output into a C string builder, without a router callback.
+try:
+    _open_sb = _SO.OpenStringBuilderDestination
+    _close_sb = _SO.CloseStringBuilderDestination
+except AttributeError:  # a clipspy build that does not export them
+    _open_sb = _close_sb = None
+else:
+    _open_sb.argtypes = [ctypes.c_void_p, ctypes.c_char_p, ctypes.c_void_p]
+    _open_sb.restype = ctypes.c_bool
+    _close_sb.argtypes = [ctypes.c_void_p, ctypes.c_char_p]
+    _close_sb.restype = ctypes.c_bool
+
+#: True when this clipspy build exports the string-builder destination functions
+STRING_BUILDERS = _open_sb is not None
+
+
+def open_string_builder(env_ptr, name: bytes, builder) -> bool:
+    """Send logical name ``name`` of the environment into C string ``builder``."""
+    return _open_sb(addr(env_ptr), name, addr(builder))
+
+
+def close_string_builder(env_ptr, name: bytes) -> bool:
+    return _close_sb(addr(env_ptr), name)
+
+
+# CLIPS calls the functions added with AddAfterRuleFiresFunction right after each
+# firing, inside Run, before it looks at the halt flag.
+FIRED = ctypes.CFUNCTYPE(None, ctypes.c_void_p, ctypes.c_void_p, ctypes.c_void_p)
+try:
+    _add_after = _SO.AddAfterRuleFiresFunction
+    _remove_after = _SO.RemoveAfterRuleFiresFunction
+except AttributeError:  # pragma: no cover - every clipspy 1.0.6 build has them
+    _add_after = _remove_after = None
+else:
+    _add_after.argtypes = [ctypes.c_void_p, ctypes.c_char_p, FIRED, ctypes.c_int, ctypes.c_void_p]
+    _add_after.restype = ctypes.c_bool
+    _remove_after.argtypes = [ctypes.c_void_p, ctypes.c_char_p]
+    _remove_after.restype = ctypes.c_bool
+
+
+def add_after_rule_fires(env_ptr, name: bytes, hook) -> bool:
+    """Have CLIPS call ``hook`` (a :data:`FIRED`) after each firing; False when
+    this build cannot."""
+    return _add_after is not None and bool(_add_after(addr(env_ptr), name, hook, 0, None))
+
+
+def remove_after_rule_fires(env_ptr, name: bytes) -> None:
+    _remove_after(addr(env_ptr), name)
+
+
+def call_function(env_ptr, name: bytes, *symbols: bytes) -> None:
+    """Call CLIPS function ``name`` with symbol arguments, through a function
+    call builder: no text is parsed (~1-2 us)."""
+    fcb = lib.CreateFunctionCallBuilder(env_ptr, len(symbols))
+    try:
+        arg = ffi.new("CLIPSValue *")
+        for sym in symbols:
+            arg.value = lib.CreateSymbol(env_ptr, sym)
+            lib.FCBAppend(fcb, arg)
+        lib.FCBCall(fcb, name, ffi.new("CLIPSValue *"))
+    finally:
+        lib.FCBDispose(fcb)

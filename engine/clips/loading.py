@@ -1,0 +1,139 @@
+"""Loading ``.clp`` text into a CLIPS environment, checked and construct by construct.
+
+Every file is read once (what is checked is what CLIPS gets), checked by the
+knowledge base's static safety check unless trusted, and handed to CLIPS one
+top-level construct at a time from a private copy, so that CLIPS's error
+recovery after a refused construct (it scans on for the next construct
+keyword, even inside the broken one, and runs load-time code) finds nothing
+more to read. CLIPS's messages are turned back into diagnostics naming the
+file and line of the original.
+"""
+from __future__ import annotations
+
+import dataclasses
+import tempfile
+from importlib.resources import files as _resources
+from pathlib import Path
+from typing import Iterable
+
+import clips
+
+from kb.errors import Diagnostic, KBError
+from kb.loader import kb_folder_of, read_clp_text
+
+from .messages import clips_diagnostics
+
+__all__ = ["builtin_rule_files", "read_texts", "safety_diagnostics", "check_typed", "construct_pieces", "load_texts"]
+
+
+def builtin_rule_files() -> list[Path]:
+    """The built-in ``kb/rules/*.clp``, in load order."""
+    return sorted(Path(str(_resources("kb"))).joinpath("rules").glob("*.clp"))
+
+
+def read_texts(files: Iterable[Path]) -> tuple[list[tuple[Path, str]], list[Diagnostic]]:
+    """Each file's text (read once, refused unread when it is no regular file),
+    and the diagnostics of those that could not be read."""
+    texts: list[tuple[Path, str]] = []
+    diags: list[Diagnostic] = []
+    for path in files:
+        try:
+            texts.append((path, read_clp_text(path, kb_folder_of(path))))
+        except KBError as exc:
+            diags.extend(exc.diagnostics)
+    return texts, diags
+
+
+def safety_diagnostics(texts: list[tuple[Path, str]], functions: Iterable[str]) -> list[Diagnostic]:
+    """The static safety check of a set of files loaded together (``functions``:
+    the Python functions the engine registered, allowed as well)."""
+    from kb.clpsafe import (ClpSyntaxError, call_graph, check_clp, parse_clp,  # kb's static checker
+                            recursion_diagnostics, scan_definitions)
+
+    # Deffunctions and templates of any file of the set count for all of them.
+    own: set[str] = set()
+    templates: dict[str, set[str]] = {}
+    for _, text in texts:
+        defs = scan_definitions(text)
+        own |= set(defs.functions)
+        for name, slots in defs.templates.items():
+            templates.setdefault(name, set()).update(slots)
+    allowed = frozenset(functions)
+    diags: list[Diagnostic] = []
+    graphs = []
+    for path, text in texts:
+        diags.extend(check_clp(text, str(path), allowed=allowed, deffunctions=frozenset(own),
+                               templates=templates))
+        try:
+            graphs.append((str(path), call_graph(parse_clp(text))))
+        except ClpSyntaxError:
+            pass  # reported above
+    # recursion through functions of several files
+    seen = {(d.path, d.line, d.code) for d in diags}
+    diags.extend(d for d in recursion_diagnostics(graphs) if (d.path, d.line, d.code) not in seen)
+    return diags
+
+
+def check_typed(env: clips.Environment, text: str, path: str, allowed: frozenset[str]) -> list[Diagnostic]:
+    """The safety check of ``text`` typed into ``env`` (at the shell, or built):
+    its functions, generics and templates count as defined."""
+    from kb.clpsafe import check_clp
+
+    own = {f.name for f in env.functions()} | {g.name for g in env.generics()}
+    templates = {t.name: {sl.name for sl in t.slots} for t in env.templates() if not t.implied}
+    # the loaded templates exist before this text is read: their slots are slots
+    return check_clp(text, path, allowed=allowed, deffunctions=frozenset(own), templates=templates,
+                     present=frozenset(templates))
+
+
+def construct_pieces(text: str) -> list[tuple[int, str]]:
+    """Checked ``text`` cut into its top-level constructs, each with the line it
+    starts on (the text of each costs its own length, whatever its line)."""
+    from kb.clpsafe import top_level_forms
+
+    return [(line, text[start:end]) for start, end, line, _ in top_level_forms(text)]
+
+
+def load_texts(env: clips.Environment, capture, texts: list[tuple[Path, str]], *,
+               trust: bool) -> tuple[list[Diagnostic], dict[str, list[str]]]:
+    """Load ``texts`` into ``env``; the diagnostics of what CLIPS refused, and
+    the names of the rules each file defined (``capture``: the environment's
+    :class:`~engine.clips.messages.Capture`, whose stderr text is read).
+
+    CLIPS loads the very text that was checked, from a private copy: the
+    file itself may change between the check and the load. Its messages name
+    the copy; they are given the file's own path back. Checked text goes in
+    one construct at a time, each alone in its copy (CLIPS's line numbers in
+    it are moved by the line it starts on in the file, back to the file's
+    own); trusted text goes in whole.
+    """
+    diags: list[Diagnostic] = []
+    by_file: dict[str, list[str]] = {}
+    seen: set[str] = set()
+    with tempfile.TemporaryDirectory(prefix="cellsup-load-") as tmp:
+        number = 0
+        for path, text in texts:
+            pieces = [(1, text)] if trust else construct_pieces(text)
+            for first, piece in pieces:
+                number += 1  # a new file each time: truncating one is slow on some file systems
+                copy = Path(tmp) / f"{number}.clp"
+                copy.write_text(piece, encoding="utf-8")
+                capture.errors.clear()
+                try:
+                    env.load(str(copy))
+                except clips.CLIPSError as exc:
+                    diags.extend(_load_diagnostics(exc, "".join(capture.errors), copy, path, first))
+            names = [r.name for r in env.rules()]
+            by_file[str(path)] = [n for n in names if n not in seen]
+            seen.update(names)
+    return diags, by_file
+
+
+def _load_diagnostics(exc: Exception, said: str, copy: Path, path: Path, first: int) -> list[Diagnostic]:
+    """CLIPS's refusal of the construct copied from line ``first`` of ``path``
+    into ``copy``, as diagnostics on ``path``."""
+    said = said.replace(str(copy), str(path))
+    return [d if d.line is None else dataclasses.replace(d, line=d.line + first - 1)
+            for d in clips_diagnostics(said, str(path))] or [
+        Diagnostic(str(path), None, "KB300",
+                   str(exc).replace(str(copy), str(path)) or "CLIPS could not load the file")]

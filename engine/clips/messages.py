@@ -1,0 +1,302 @@
+r"""What CLIPS writes, read: its error messages turned into diagnostics, the
+routers that catch its output (and feed its input), control characters made
+harmless, and the text of its ``(watch rules)``/``(watch facts)`` trace.
+
+>>> escape_controls("red\x1b[2Jalert\n")
+'red\\x1b[2Jalert\n'
+>>> split_trace("FIRE    1 low: f-1\n==> f-2     (alarm feeder-stock)\n")[0]
+[('fire', 'low', [1]), ('==>', 2, '(alarm feeder-stock)')]
+"""
+from __future__ import annotations
+
+import logging
+import re
+from collections import deque
+
+import clips
+
+from kb.errors import Diagnostic
+
+from ..errors import CallbackError, EngineError
+
+__all__ = ["escape_controls", "clips_diagnostics", "halted_rule", "raise_run_errors", "Capture", "ErrorCapture",
+           "Input", "fresh_env", "capture_of", "set_watch",
+           "trace_tokens", "split_trace"]
+
+clips_log = logging.getLogger("engine.clips")
+
+# CLIPS message ids -> our stable codes.
+_CODE_OF = {
+    "PRNTUTIL2": "KB301",   # syntax error
+    "TMPLTDEF1": "KB303",   # invalid slot for the template
+    "EXPRNPSR3": "KB304",   # missing function declaration
+    "CSTRCPSR4": "KB305",   # cannot redefine while in use
+    "CSTRNCHK1": "KB306",   # constraint violation (type / allowed values)
+    "RULECSTR3": "KB306",
+    "FACTRHS1": "KB302",    # template does not exist (RHS)
+}
+
+_MESSAGE_RE = re.compile(r"\[([A-Z]+\d+)\] (?:(.+?), Line (\d+): )?(.*)")
+_CONTROL = re.compile(r"[\x00-\x08\x0b-\x1f\x7f-\x9f]")
+
+
+def escape_controls(text: str) -> str:
+    r"""``text`` with its control characters (but line feeds and tabs) written as
+    ``\\xNN`` escapes, so that rule output cannot drive the terminal.
+
+    >>> escape_controls("red\x1b[2Jalert\n")
+    'red\\x1b[2Jalert\n'
+    """
+    return _CONTROL.sub(lambda m: f"\\x{ord(m.group()):02x}", text)
+
+
+def clips_diagnostics(text: str, default_path: str = "<clips>") -> list[Diagnostic]:
+    """Turn CLIPS error output into diagnostics ``path:line: [KB3xx] message``.
+
+    >>> d = clips_diagnostics("[TMPLTDEF1] r.clp, Line 4: Invalid slot 'y' not defined.\\n")
+    >>> str(d[0])
+    "r.clp:4: [KB303] Invalid slot 'y' not defined. (CLIPS TMPLTDEF1)"
+    """
+    diags: list[Diagnostic] = []
+    lines = text.splitlines()
+    for i, raw in enumerate(lines):
+        m = _MESSAGE_RE.search(raw)
+        if not m or not raw.lstrip().startswith("["):
+            continue
+        clips_id, path, line, message = m.groups()
+        message = message.strip()
+        # The rest of the message runs to the blank line; the echo follows "ERROR:".
+        j = i + 1
+        while j < len(lines) and lines[j].strip() and not lines[j].startswith("ERROR:"):
+            message += " " + lines[j].strip()
+            j += 1
+        echo = []
+        while j < len(lines) and not lines[j].strip():
+            j += 1
+        if j < len(lines) and lines[j].startswith("ERROR:"):
+            k = j + 1
+            while k < len(lines) and lines[k].strip() and not lines[k].lstrip().startswith("["):
+                echo.append(lines[k].strip())
+                k += 1
+        code = _CODE_OF.get(clips_id, "KB300")
+        if clips_id == "PRNTUTIL2" and echo:
+            # CLIPS calls a pattern on a template it does not know a syntax error;
+            # the echo ends at the offending "(name (" so the name can be given.
+            tail = re.search(r"\((\S+) \($", " ".join(echo))
+            if tail and not tail.group(1).startswith(("defrule", "deftemplate", "deffacts")):
+                code = "KB302"
+                message = f"pattern on undefined template '{tail.group(1)}' ({message})"
+        diags.append(Diagnostic(path or default_path, int(line) if line else None, code,
+                                f"{message} (CLIPS {clips_id})"))
+    return diags
+
+
+class Capture(clips.Router):
+    """Router for one environment: output into a buffer and logging. (During a
+    recorded run CLIPS writes into C buffers instead, handed here afterwards.)"""
+
+    NAMES = frozenset({"stdout", "stdwrn"})
+
+    def __init__(self):
+        # Above clipspy's error router (40); stderr is left to that router,
+        # which passes it on to _ErrorCapture below it.
+        super().__init__("cellsup-capture", 50)
+        self.partial: dict[str, str] = {}
+        self.lines: deque[str] = deque(maxlen=2000)
+        self.errors: list[str] = []          # stderr text since the last mark
+        self.quiet = False
+
+    def query(self, name: str) -> bool:
+        return name in self.NAMES
+
+    def write(self, name: str, message: str) -> None:
+        if name == "stderr":
+            self.errors.append(message)
+        text = self.partial.get(name, "") + message
+        *done, rest = text.split("\n")
+        self.partial[name] = rest
+        for line in done:
+            self.lines.append(line)
+            if not self.quiet:
+                # stderr text becomes an exception or a diagnostic; log it quietly.
+                level = {"stdout": logging.INFO, "stdwrn": logging.WARNING}.get(name, logging.DEBUG)
+                if clips_log.isEnabledFor(level):
+                    clips_log.log(level, "%s", escape_controls(line))
+
+    def take(self) -> str:
+        text = "\n".join(self.lines)
+        if self.lines:
+            text += "\n"
+        self.lines.clear()
+        for name in list(self.partial):
+            text += self.partial.pop(name)
+        return text
+
+
+def halted_rule(text: str) -> str | None:
+    """The rule CLIPS names in its "actions of defrule" error text, if any."""
+    m = re.search(r"actions of defrule '?([^'\s]+?)'?\.?\s", text + " ")
+    return m.group(1) if m else None
+
+class Input(clips.Router):
+    """The terminal's input (``stdin``) for ``read``/``readline`` in rules: the
+    engine's :attr:`Engine.input` stream, at end of input when there is none,
+    so that a rule never blocks on the process's own stdin."""
+
+    def __init__(self, box: list):
+        super().__init__("cellsup-input", 20)
+        self.box = box            # [stream or None], shared with the engine across reloads
+        self.back: list[int] = []
+
+    def query(self, name: str) -> bool:
+        return name == "stdin"
+
+    def read(self, name: str) -> int:
+        if self.back:
+            return self.back.pop()
+        stream = self.box[0]
+        if stream is None:
+            return -1
+        ch = stream.read(1)
+        if not ch:
+            return -1
+        data = ch.encode() if isinstance(ch, str) else ch
+        if len(data) > 1:  # a multi-byte character: CLIPS reads bytes
+            self.back.extend(reversed(data[1:]))
+        return data[0]
+
+    def unread(self, name: str, char: int) -> int:
+        self.back.append(char)
+        return 1
+
+
+class ErrorCapture(clips.Router):
+    """Receives stderr from clipspy's error router and hands it to :class:`Capture`."""
+
+    def __init__(self, capture: Capture):
+        super().__init__("cellsup-errors", 30)
+        self.capture = capture
+
+    def query(self, name: str) -> bool:
+        return name == "stderr"
+
+    def write(self, name: str, message: str) -> None:
+        self.capture.write(name, message)
+
+
+
+def fresh_env(input_box: list) -> clips.Environment:
+    """A new environment with the engine's routers (output capture, stderr, input)."""
+    env = clips.Environment()
+    cap = Capture()
+    env.add_router(cap)
+    env.add_router(ErrorCapture(cap))
+    env.add_router(Input(input_box))
+    return env
+
+
+def capture_of(env: clips.Environment) -> Capture:
+    """The output capture router of an environment :func:`fresh_env` made."""
+    return next(r for r in env.routers() if isinstance(r, Capture))
+
+
+def set_watch(env: clips.Environment, on: bool) -> None:
+    """Turn the ``(watch rules)`` trace on or off (``(watch facts)`` stays off)."""
+    # (watch facts) is turned on by run() only, for the facts rules assert.
+    env.eval("(watch rules)" if on else "(unwatch rules)")
+    env.eval("(unwatch facts)")
+
+
+def raise_run_errors(cap: Capture, callback_errors: list, env: clips.Environment) -> None:
+    """After a run: CallbackError for the first Python exception a rule's call
+    raised (``callback_errors``: ``(function, exception)`` pairs), EngineError
+    for a CLIPS run-time error written to stderr; the error state is cleared."""
+    if callback_errors:
+        name, exc = callback_errors[0]
+        callback_errors.clear()
+        env.clear_error_state()
+        rule = halted_rule("".join(cap.errors))
+        cap.errors.clear()
+        where = f" in the actions of rule '{rule}'" if rule else ""
+        raise CallbackError(f"Python function '{name}'{where} raised "
+                            f"{type(exc).__name__}: {exc}", function=name, rule=rule) from exc
+    text = "".join(cap.errors)
+    cap.errors.clear()
+    if re.search(r"\[[A-Z]+\d+\]", text):
+        msg = " ".join(line.strip() for line in text.strip().splitlines() if line.strip())
+        raise EngineError(f"CLIPS run-time error: {msg}")
+
+
+# ---------------------------------------------------------------------------
+# The printed watch trace
+
+_FIRE_RE = re.compile(r"FIRE\s+\d+\s+(\S+):(?:\s+(.*))?$")
+_MARK_RE = re.compile(r"(==>|<==) f-(\d+)\s+(.*)", re.S)
+_LINE_START = re.compile(r"FIRE\s+\d+ \S+:(?: |$)|==> f-\d+ |<== f-\d+ ")
+
+
+def trace_tokens(text: str) -> list[str]:
+    """Tokens of a fact as the trace prints it: parentheses, atoms, and strings
+    (marked by a leading quote) that end at a quote followed by a space, a
+    parenthesis or the end of the text."""
+    out: list[str] = []
+    i, n = 0, len(text)
+    while i < n:
+        c = text[i]
+        if c.isspace():
+            i += 1
+        elif c in "()":
+            out.append(c)
+            i += 1
+        elif c == '"':
+            j = i + 1
+            while j < n and not (text[j] == '"' and (j + 1 == n or text[j + 1].isspace() or text[j + 1] in "()")):
+                j += 1
+            out.append('"' + text[i + 1:j])
+            i = j + 1
+        else:
+            j = i
+            while j < n and not text[j].isspace() and text[j] not in "()":
+                j += 1
+            out.append(text[i:j])
+            i = j
+    return out
+
+
+def split_trace(text: str, one_firing: bool = False) -> tuple[list[tuple], list[str]]:
+    """The trace lines of ``text`` as events, and the other text (printout) as
+    pieces in order. Events: ``("fire", rule, [indices])`` and
+    ``("==>"|"<==", index, fact_text)``. With ``one_firing`` the text is what
+    one firing printed: only its first line can be a FIRE line."""
+    events: list[tuple] = []
+    other: list[str] = []
+    lines = text.split("\n")
+    last = len(lines) - 1
+    k = 0
+    while k <= last:
+        line = lines[k]
+        start = _LINE_START.search(line)
+        if start and one_firing and k and line[start.start()] == "F":
+            start = None
+        if start:
+            if start.start():
+                # printout text without a newline before the trace line
+                other.append(line[:start.start()])
+                line = line[start.start():]
+            if line[0] == "F":
+                m = _FIRE_RE.match(line)
+                basis = [int(item[2:]) for item in (m.group(2) or "").split(",") if item.startswith("f-")]
+                events.append(("fire", m.group(1), basis))
+            else:
+                m = _MARK_RE.match(line)
+                body = m.group(3)
+                # A printed fact ends with its closing parenthesis: a line that
+                # does not is cut by a newline inside a string slot.
+                while not body.endswith(")") and k < last:
+                    k += 1
+                    body += "\n" + lines[k]
+                events.append((m.group(1), int(m.group(2)), body))
+        else:
+            other.append(line if k == last else line + "\n")
+        k += 1
+    return events, [piece for piece in other if piece]

@@ -1,0 +1,179 @@
+"""Value conversion between Python and CLIPS: plain Python from clipspy values
+and C structs, CLIPS source text from Python values, and Python values written
+into CLIPS's C value structs (for facts asserted and modified without parsing).
+
+>>> format_value(["robot-1", "a b", 3, None])
+'robot-1 "a b" 3 nil'
+>>> atom_value("-2.5e3"), atom_value('"hello'), atom_value("gripper")
+(-2500.0, 'hello', 'gripper')
+"""
+from __future__ import annotations
+
+import re
+from typing import Any
+
+import clips
+from clips.common import environment_builder
+
+from ._capi import ffi, lib
+
+__all__ = ["NUMBER_RE", "is_symbol_text", "to_python", "unpin", "format_value", "atom_value", "plain",
+           "slot_mode", "Writer", "SYM", "STR", "AUTO"]
+
+#: a CLIPS number (integer or float) as a whole token
+NUMBER_RE = re.compile(r"[+-]?(\d+\.?\d*([eE][+-]?\d+)?|\.\d+([eE][+-]?\d+)?)$")
+_BAD_IN_SYMBOL = re.compile(r'[\s()&|~;"]')
+_SPECIAL_FLOATS = {"inf.0": float("inf"), "-inf.0": float("-inf"), "+inf.0": float("inf")}
+
+
+def is_symbol_text(text: str) -> bool:
+    """True when ``text`` can be written as a bare CLIPS symbol."""
+    return bool(text) and not _BAD_IN_SYMBOL.search(text) and text[0] not in "?$<" \
+        and not NUMBER_RE.match(text)
+
+
+def to_python(value: Any) -> Any:
+    """A clipspy value as plain Python: symbols and strings -> str, multifields -> list.
+
+    A fact becomes its index and its clipspy wrapper is released (see :func:`unpin`).
+    """
+    if isinstance(value, str):
+        return str(value)
+    if isinstance(value, tuple):
+        return [to_python(v) for v in value]
+    if isinstance(value, (clips.facts.Fact,)):
+        index = value.index
+        unpin(value)
+        return index
+    return value
+
+
+def unpin(fact) -> None:
+    """Give back, now, the hold a clipspy ``Fact`` wrapper has on its CLIPS fact.
+
+    A wrapper calls ``RetainFact`` when made, but clipspy 1.0.6's ``Fact.__del__``
+    calls the one-argument ``ReleaseFact`` with two arguments and swallows the
+    TypeError: the fact stays busy for the environment's life. CLIPS then never
+    frees it once retracted, and ``DestroyEnvironment`` cannot free the
+    multifields of such facts ("[ENVRNMNT8] Environment data not fully
+    deallocated"). Removing ``_fact`` makes the wrapper's own ``__del__`` a no-op,
+    so this stays right should clipspy fix its release.
+    """
+    ptr = fact._fact
+    del fact._fact
+    lib.ReleaseFact(ptr)
+
+
+def format_value(value: Any) -> str:
+    """A Python value as CLIPS source text (strings quoted, lists space-joined)."""
+    if isinstance(value, (list, tuple)):
+        return " ".join(format_value(v) for v in value)
+    if isinstance(value, bool):
+        return "TRUE" if value else "FALSE"
+    if isinstance(value, (int, float)):
+        return repr(value)
+    if value is None:
+        return "nil"
+    text = str(value)
+    if isinstance(value, clips.Symbol) or is_symbol_text(text):
+        return text
+    return '"' + text.replace("\\", "\\\\").replace('"', '\\"') + '"'
+
+
+def atom_value(token: str) -> Any:
+    """A token of CLIPS's printed trace as Python (a string token keeps its
+    leading quote mark, which is dropped here)."""
+    if token.startswith('"'):
+        return token[1:]
+    if token in _SPECIAL_FLOATS:
+        return _SPECIAL_FLOATS[token]
+    if NUMBER_RE.match(token):
+        try:
+            return int(token)
+        except ValueError:
+            return float(token)
+    return token
+
+
+_T = clips.common.CLIPSType
+_LEXEME_TYPES = frozenset({int(_T.SYMBOL), int(_T.STRING), int(_T.INSTANCE_NAME)})
+_FLOAT_TYPE, _INTEGER_TYPE = int(_T.FLOAT), int(_T.INTEGER)
+_MULTIFIELD_TYPE, _FACT_ADDRESS_TYPE = int(_T.MULTIFIELD), int(_T.FACT_ADDRESS)
+
+
+def plain(env_ptr, v) -> Any:
+    """A CLIPSValue as plain Python, read straight from the C struct (what
+    ``to_python(clips.values.python_value(...))`` gives, without the objects)."""
+    t = v.header.type
+    if t in _LEXEME_TYPES:
+        return ffi.string(v.lexemeValue.contents).decode()
+    if t == _INTEGER_TYPE:
+        return v.integerValue.contents
+    if t == _FLOAT_TYPE:
+        return v.floatValue.contents
+    if t == _MULTIFIELD_TYPE:
+        mf = v.multifieldValue
+        return [plain(env_ptr, mf.contents + i) for i in range(mf.length)]
+    if t == _FACT_ADDRESS_TYPE:
+        return lib.FactIndex(v.factValue)
+    return to_python(clips.values.python_value(env_ptr, v))
+
+
+# Slot modes: how a Python str is written into a slot.
+SYM, STR, AUTO = 0, 1, 2
+
+
+def slot_mode(types: tuple) -> int:
+    """The mode of a slot of CLIPS types ``types``: symbol, string, or either by its text."""
+    has_sym, has_str = "SYMBOL" in types, "STRING" in types
+    if has_sym and not has_str:
+        return SYM
+    if has_str and not has_sym:
+        return STR
+    return AUTO
+
+
+class Writer:
+    """Writes Python values into CLIPSValue structs of one environment."""
+
+    __slots__ = ("env", "ptr", "val", "item")
+
+    def __init__(self, env: clips.Environment):
+        self.env = env
+        self.ptr = env._env
+        self.val = ffi.new("CLIPSValue *")
+        self.item = ffi.new("CLIPSValue *")
+
+    def atom(self, value: Any, mode: int):
+        ptr = self.ptr
+        if isinstance(value, str):
+            if isinstance(value, clips.Symbol):
+                return lib.CreateSymbol(ptr, value.encode())
+            if mode == SYM or (mode == AUTO and is_symbol_text(value)):
+                return lib.CreateSymbol(ptr, value.encode())
+            return lib.CreateString(ptr, value.encode())
+        if isinstance(value, bool):
+            return lib.CreateBoolean(ptr, value)
+        if isinstance(value, int):
+            return lib.CreateInteger(ptr, value)
+        if isinstance(value, float):
+            return lib.CreateFloat(ptr, value)
+        if value is None:
+            return lib.CreateSymbol(ptr, b"nil")
+        raise TypeError(f"cannot write {type(value).__name__} {value!r} into a CLIPS slot")
+
+    def value(self, value: Any, mode: int):
+        """Fill ``self.val`` with ``value`` (a list/tuple becomes a multifield)."""
+        if isinstance(value, (list, tuple)):
+            if not value:
+                self.val.value = lib.EmptyMultifield(self.ptr)
+                return self.val
+            mb = environment_builder(self.ptr, "multifield")
+            lib.MBReset(mb)
+            for item in value:
+                self.item.value = self.atom(item, mode)
+                lib.MBAppend(mb, self.item)
+            self.val.value = lib.MBCreate(mb)
+        else:
+            self.val.value = self.atom(value, mode)
+        return self.val
