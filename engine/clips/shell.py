@@ -1,0 +1,217 @@
+r"""The ``cellsup kb shell`` prompt: a CLIPS read-eval loop over one :class:`~engine.clips.Engine`.
+
+What is typed is checked like a rule file (unless ``--trust``), but for the
+engine commands a person may type with plain atoms as arguments
+(:data:`SHELL_COMMANDS`); ``(run)`` and ``(reset)`` go through the engine, so
+firings are bounded and the KB facts come back after a reset. Output and
+diagnostics have their control characters escaped.
+
+>>> import io
+>>> from engine.clips import Engine
+>>> out = io.StringIO()
+>>> Shell(Engine(record=False), out=out).loop(io.StringIO("(+ 1 2) (str-cat a b)\n"))
+>>> out.getvalue()
+'3\n"ab"\n'
+"""
+from __future__ import annotations
+
+import re
+import sys
+
+import clips
+
+from kb.errors import Diagnostic
+
+from ..errors import CallbackError, ClipsError, EngineError
+from .messages import escape_controls
+from .values import format_value
+
+__all__ = ["Shell", "SHELL_COMMANDS"]
+
+# Engine commands the safety check refuses inside rules but a person at the
+# prompt may type: with atoms only as arguments they cannot reach anything
+# else, so the shell evaluates them directly.
+SHELL_COMMANDS = (
+    "run", "reset", "clear", "facts", "agenda", "rules", "watch", "unwatch", "matches",
+    "refresh", "ppdefrule", "ppdeftemplate", "ppdeffacts", "ppdeffunction", "ppdefglobal",
+    "list-defrules", "list-deftemplates", "list-deffacts", "list-deffunctions", "list-defglobals",
+    "list-defmodules", "undefrule", "undeffacts", "undeftemplate", "undeffunction",
+    "set-strategy", "get-strategy", "focus", "show-defglobals", "get-focus-stack", "exit",
+)
+_DIRECT_RE = re.compile(r"\(\s*(?:" + "|".join(re.escape(c) for c in SHELL_COMMANDS)
+                        + r")(?:\s+[^\s()\"]+)*\s*\)")
+_GLOBAL_RE = re.compile(r"\?\*[^\s()\"]+\*")
+
+
+def _skip_literal(text: str, i: int) -> int | None:
+    """Where a string or comment starting at ``text[i]`` ends (its closing quote or
+    newline, ``len(text)`` if unclosed); None when ``text[i]`` starts neither."""
+    n = len(text)
+    if text[i] == '"':
+        i += 1
+        while i < n and text[i] != '"':
+            i += 2 if text[i] == "\\" else 1
+        return i
+    if text[i] == ";":
+        while i < n and text[i] != "\n":
+            i += 1
+        return i
+    return None
+
+
+def _balanced(text: str) -> int:
+    """Open parentheses left in ``text`` (strings and comments skipped)."""
+    depth, i, n = 0, 0, len(text)
+    while i < n:
+        c = text[i]
+        end = _skip_literal(text, i)
+        if end is not None:
+            i = end
+        elif c == "(":
+            depth += 1
+        elif c == ")":
+            depth -= 1
+        i += 1
+    return depth
+
+
+class Shell:
+    """The ``kb shell`` loop over one engine; :meth:`execute` runs one input."""
+
+    CONSTRUCTS = ("defrule", "deftemplate", "deffacts", "deffunction", "defglobal",
+                  "defgeneric", "defmethod", "defmodule", "defclass", "definstances", "defmessage-handler")
+
+    def __init__(self, engine, *, trust: bool = False, out=sys.stdout):
+        self.engine = engine
+        self.trust = trust
+        self.out = out
+        self.done = False
+        self.errors = 0  # inputs refused or failed
+
+    def execute(self, text: str, line: int = 1) -> None:
+        """Run one form typed at the shell; ``line``: the input line it starts on
+        (diagnostics name it). A refusal or an error counts in :attr:`errors`."""
+        line += text[:len(text) - len(text.lstrip())].count("\n")
+        stripped = text.strip()
+        if not stripped:
+            return
+        if re.fullmatch(r"\(\s*exit\s*(\d+\s*)?\)", stripped):
+            self.done = True
+            return
+        direct = bool(_DIRECT_RE.fullmatch(stripped) or _GLOBAL_RE.fullmatch(stripped))
+        if not self.trust and not direct:
+            diags = self.engine.check_text(stripped, "<shell>")
+            if diags:
+                for d in diags:
+                    at = d.line + line - 1 if d.line is not None else line
+                    self.out.write(f"{Diagnostic(d.path, at, d.code, escape_controls(d.message))}\n")
+                self.errors += 1
+                return
+        head = re.match(r"\(\s*([^\s()]+)", stripped)
+        name = head.group(1) if head else ""
+        try:
+            m = re.fullmatch(r"\(\s*run(?:\s+(-?\d+))?\s*\)", stripped)
+            if m:
+                n = self.engine.run(int(m.group(1)) if m.group(1) else None)
+                self._flush()
+                self.out.write(f"{n} rules fired\n")
+                return
+            if re.fullmatch(r"\(\s*reset\s*\)", stripped):
+                self.engine.reset()  # and the KB facts again, as a load would
+                self._flush()
+                return
+            if name in self.CONSTRUCTS:
+                self.engine.build(stripped, trust=True)
+                self._flush()
+                return
+            value = self.engine.eval(stripped, raw=True)
+            self._flush()
+            if value is not None and not (isinstance(value, str) and str(value) == "" and name in ("facts", "agenda")):
+                self.out.write(escape_controls(_clips_repr(value)) + "\n")
+        except (ClipsError, CallbackError, EngineError) as exc:
+            self._flush()
+            self.errors += 1
+            if isinstance(exc, ClipsError):
+                for d in exc.diagnostics:
+                    at = d.line + line - 1 if d.line is not None and d.path == "<build>" else (d.line or line)
+                    path = "<shell>" if d.path == "<build>" else d.path
+                    self.out.write(f"{Diagnostic(path, at, d.code, escape_controls(d.message))}\n")
+            else:
+                self.out.write(f"<shell>:{line}: {escape_controls(str(exc))}\n")
+        except clips.CLIPSError as exc:
+            self.errors += 1
+            text_out = self.engine.take_output()
+            self.out.write(escape_controls(text_out) if text_out.strip()
+                           else f"<shell>:{line}: [ERROR] {escape_controls(str(exc))}\n")
+
+    def _flush(self) -> None:
+        text = escape_controls(self.engine.take_output())
+        if text:
+            self.out.write(text if text.endswith("\n") else text + "\n")
+
+    def loop(self, stream) -> None:
+        interactive = stream.isatty()
+        self.engine.input = stream  # a rule's (read) takes the next input line
+        buf = ""
+        start = 1   # the input line buf starts on
+        lines = 0   # input lines read so far
+        while not self.done:
+            if interactive:
+                self.out.write("CLIPS> " if not buf else "  ... ")
+                self.out.flush()
+            line = stream.readline()
+            if not line:
+                if buf.strip():
+                    self.execute(buf, start)
+                break
+            lines += 1
+            if not buf:
+                start = lines
+            buf += line
+            if _balanced(buf) > 0:
+                continue
+            # One line may hold several top-level forms.
+            for at, form in _split_forms(buf, with_offsets=True):
+                self.execute(form, start + buf.count("\n", 0, at))
+                if self.done:
+                    break
+            buf = ""
+            self.out.flush()
+
+
+def _split_forms(text: str, *, with_offsets: bool = False) -> list:
+    """The top-level forms of ``text`` (with their start offsets: ``(offset, form)``)."""
+    forms, depth, start, i, n = [], 0, None, 0, len(text)
+    while i < n:
+        c = text[i]
+        end = _skip_literal(text, i)
+        if end is not None:
+            i = end  # past it below: a closing quote or newline is no form of its own
+        elif c == "(":
+            if depth == 0:
+                start = i
+            depth += 1
+        elif c == ")":
+            depth -= 1
+            if depth == 0 and start is not None:
+                forms.append((start, text[start:i + 1]))
+                start = None
+        elif depth == 0 and not c.isspace():
+            j = i
+            while j < n and not text[j].isspace() and text[j] not in "()":
+                j += 1
+            forms.append((i, text[i:j]))  # a bare symbol or ?*global*
+            i = j
+            continue
+        i += 1
+    return forms if with_offsets else [f for _, f in forms]
+
+
+def _clips_repr(value) -> str:
+    if isinstance(value, (list, tuple)):
+        return "(" + " ".join(_clips_repr(v) for v in value) + ")"
+    if hasattr(value, "index") and hasattr(value, "template"):
+        return f"<Fact-{value.index}>"
+    if isinstance(value, str) and type(value) is str:
+        return '"' + value.replace("\\", "\\\\").replace('"', '\\"') + '"'
+    return format_value(value)
