@@ -115,7 +115,7 @@ def _guarded_load(path: str) -> None:  # runs in a child interpreter
 def test_guardian_blames_the_file_that_exhausted_clips_during_its_load(tmp_path):
     f = tmp_path / "join.clp"
     f.write_text(JOIN)
-    code = ("import sys; from engine.clips import sandbox; from tests.engine.test_reliability_kbfacts import "
+    code = ("import sys; from engine.clips import sandbox; from tests.engine.test_trial_loads import "
             "_guarded_load; sys.exit(sandbox.guarded(lambda: _guarded_load(sys.argv[1]), memory_mib=512))")
     res = subprocess.run([sys.executable, "-c", code, str(f)], capture_output=True, text=True, timeout=120,
                          cwd=ROOT)
