@@ -115,6 +115,7 @@ def _supervise(rules: Path, cwd: Path, *extra: str) -> subprocess.CompletedProce
                           capture_output=True, text=True, timeout=240, cwd=cwd, env=env)
 
 
+@pytest.mark.slow
 def test_a_rule_that_crashes_clips_during_supervision_is_a_fault_of_its_file(tmp_path):
     import sqlite3
 
@@ -136,6 +137,7 @@ def test_a_rule_that_crashes_clips_during_supervision_is_a_fault_of_its_file(tmp
     assert "KB310" in reason and str(clp) in reason
 
 
+@pytest.mark.slow
 def test_a_rule_that_never_ends_is_stopped_by_the_guardian(tmp_path):
     clp = tmp_path / "spin.clp"
     clp.write_text("(defrule spin (plan-node (id ?i)) => (bind ?n 0) (while TRUE (bind ?n (+ ?n 1))))\n")

@@ -346,6 +346,7 @@ _atom = st.one_of(_text, st.integers(-10**9, 10**9),
                   st.floats(-1e300, 1e300).map(lambda x: float(f"{x:.15g}")))
 
 
+@pytest.mark.slow
 @settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
 @given(text=_text, words=st.lists(_atom, max_size=4), n=_atom)
 def test_awkward_values_round_trip_through_facts_and_firings(tmp_path, text, words, n):

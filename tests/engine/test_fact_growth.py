@@ -9,6 +9,8 @@ import collections
 import dataclasses
 from pathlib import Path
 
+import pytest
+
 from engine.clips import Engine
 from engine.journal import Journal
 from engine.plans import load_plan
@@ -22,6 +24,7 @@ KB_TEMPLATES = {"taxonomy-node", "taxonomy-attribute", "causal-link"}
 BETWEEN_PLANS = {"world", "plan-node", "sensor"}
 
 
+@pytest.mark.slow
 def test_facts_do_not_pile_up_over_plans_with_failures(tmp_path):
     # Without the shipped learned rules, two recovered plans take the same recovery (the
     # count below compares plans with the same outcome, sub-plan nodes included).

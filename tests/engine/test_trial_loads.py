@@ -77,6 +77,7 @@ def test_a_lone_file_over_the_builtin_kb_is_tried_with_its_facts(tmp_path):
     assert res.returncode == 1 and f"{f}: [KB310]" in res.stderr and "memory budget" in res.stderr, res.stderr
 
 
+@pytest.mark.slow
 def test_run_rules_names_the_file_that_fails_with_the_kb_facts(tmp_path):
     f = tmp_path / "join.clp"
     f.write_text(JOIN)
@@ -172,6 +173,7 @@ def test_a_loop_of_links_in_a_kb_folder_is_a_diagnostic(tmp_path):
     assert res.returncode == 1 and "[KB307]" in res.stderr and "Traceback" not in res.stderr, res.stderr
 
 
+@pytest.mark.slow
 def test_a_long_file_of_many_constructs_loads_in_memory_of_its_own_size(tmp_path):
     """Each construct goes to CLIPS on its own with its line base, not after the
     empty lines above it (which made memory grow as constructs x lines)."""
