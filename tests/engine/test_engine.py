@@ -6,7 +6,7 @@ from pathlib import Path
 
 import pytest
 
-from engine.clips_engine import Engine, clips_diagnostics
+from engine.clips import Engine, clips_diagnostics
 from engine.errors import CallbackError, ClipsError, EngineError
 
 TEMPLATES = """
@@ -346,6 +346,7 @@ _atom = st.one_of(_text, st.integers(-10**9, 10**9),
                   st.floats(-1e300, 1e300).map(lambda x: float(f"{x:.15g}")))
 
 
+@pytest.mark.slow
 @settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
 @given(text=_text, words=st.lists(_atom, max_size=4), n=_atom)
 def test_awkward_values_round_trip_through_facts_and_firings(tmp_path, text, words, n):
@@ -376,7 +377,7 @@ def test_awkward_values_round_trip_through_facts_and_firings(tmp_path, text, wor
 _RELEASE_SCRIPT = r"""
 from dataclasses import replace
 from kb.loader import load_kb
-from engine.clips_engine import Engine
+from engine.clips import Engine
 
 # What the supervisor does between two hot-loads of learned rules: world facts
 # with multislots asserted, modified and retracted from Python, rules run.

@@ -14,10 +14,9 @@ from pathlib import Path
 
 import pytest
 
-from engine import sandbox
-from engine.clips_engine import Engine
+from engine import guardian
+from engine.clips import Engine, LoadBudget, sandbox
 from engine.errors import ClipsError
-from engine.sandbox import LoadBudget
 from kb.loader import load_kb
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -78,6 +77,7 @@ def test_a_lone_file_over_the_builtin_kb_is_tried_with_its_facts(tmp_path):
     assert res.returncode == 1 and f"{f}: [KB310]" in res.stderr and "memory budget" in res.stderr, res.stderr
 
 
+@pytest.mark.slow
 def test_run_rules_names_the_file_that_fails_with_the_kb_facts(tmp_path):
     f = tmp_path / "join.clp"
     f.write_text(JOIN)
@@ -116,7 +116,7 @@ def _guarded_load(path: str) -> None:  # runs in a child interpreter
 def test_guardian_blames_the_file_that_exhausted_clips_during_its_load(tmp_path):
     f = tmp_path / "join.clp"
     f.write_text(JOIN)
-    code = ("import sys; from engine import sandbox; from tests.engine.test_reliability_kbfacts import "
+    code = ("import sys; from engine.clips import sandbox; from tests.engine.test_trial_loads import "
             "_guarded_load; sys.exit(sandbox.guarded(lambda: _guarded_load(sys.argv[1]), memory_mib=512))")
     res = subprocess.run([sys.executable, "-c", code, str(f)], capture_output=True, text=True, timeout=120,
                          cwd=ROOT)
@@ -126,7 +126,7 @@ def test_guardian_blames_the_file_that_exhausted_clips_during_its_load(tmp_path)
 
 def test_guardian_times_a_load(tmp_path):
     def hang():
-        sandbox.load_started()
+        guardian.load_started()
         import time
         time.sleep(30)
         return 0
@@ -136,7 +136,7 @@ def test_guardian_times_a_load(tmp_path):
 
 def test_a_path_cannot_forge_guardian_notes():
     def body():
-        sandbox.note_files(["/tmp/x\nX oops\nR\n.clp"])
+        guardian.note_files(["/tmp/x\nX oops\nR\n.clp"])
         return 3
 
     assert sandbox.guarded(body, run_seconds=1) == 3
@@ -173,6 +173,7 @@ def test_a_loop_of_links_in_a_kb_folder_is_a_diagnostic(tmp_path):
     assert res.returncode == 1 and "[KB307]" in res.stderr and "Traceback" not in res.stderr, res.stderr
 
 
+@pytest.mark.slow
 def test_a_long_file_of_many_constructs_loads_in_memory_of_its_own_size(tmp_path):
     """Each construct goes to CLIPS on its own with its line base, not after the
     empty lines above it (which made memory grow as constructs x lines)."""
