@@ -3,7 +3,7 @@
 - ``kb.check_paths`` on the built-in KB (YAML schema and references, .clp
   safety) against the floor of reading the same YAML with PyYAML's fastest
   loader, and against CLIPS loading the same rule files;
-- ``kb.clpsafe.check_clp`` alone on the rule files against ``env.load`` of
+- ``kb.clp.check_clp`` alone on the rule files against ``env.load`` of
   the same files in a fresh CLIPS environment (the check runs before every
   load, so the ratio is what safety costs a load).
 """
@@ -27,7 +27,7 @@ def run(quick: bool = False) -> list[dict]:
     import yaml
 
     import kb
-    from kb.clpsafe import check_clp
+    from kb.clp import check_clp
     from kb.loader import KB_FILES
 
     repeat = 5 if quick else 21
@@ -60,7 +60,7 @@ def run(quick: bool = False) -> list[dict]:
          "baseline_name": "yaml.load of the same YAML files", "baseline": floor * 1e3,
          "ratio": check / floor if floor else None, "target": "< 300 ms", "ok": check < 0.3,
          "note": f"{len(yaml_files)} YAML files, {len(clp_files)} .clp files"},
-        {"figure": "clpsafe.check_clp on kb/rules", "value": safe * 1e3, "unit": "ms",
+        {"figure": "kb.clp.check_clp on kb/rules", "value": safe * 1e3, "unit": "ms",
          "baseline_name": "CLIPS env.load of the same files", "baseline": load * 1e3,
          "ratio": safe / load if load else None,
          "note": f"{n_lines} lines of CLIPS; the check runs before every load"},

@@ -96,10 +96,10 @@ def calls_halt(text: str) -> bool:
     """
     if not HALT_RE.search(text):
         return False
-    from kb.clpsafe import ClpSyntaxError, _tokens
+    from kb.clp import ClpSyntaxError, tokenize
 
     try:
-        tokens = [value for _, value, _ in _tokens(text)]
+        tokens = [value for _, value, _ in tokenize(text)]
     except ClpSyntaxError:
         return True  # text the checker cannot read: assume the worst
     return any(a == "(" and b.rpartition("::")[2] == "halt" for a, b in zip(tokens, tokens[1:]))

@@ -15,7 +15,7 @@ What the engine guarantees:
   message, with the file and line CLIPS gives) and the previous KB and its
   facts keep running. On a successful reload the world-model facts (every fact
   not derived from the KB) are re-asserted into the new environment.
-* **Safe loading by default.** Before CLIPS sees a file, ``kb.clpsafe.check_clp``
+* **Safe loading by default.** Before CLIPS sees a file, ``kb.clp.check_clp``
   rejects every call of a function outside the safe allowlist, the engine's
   registered Python functions and the KB's own deffunctions. ``trust=True``
   skips the check for files the user vouches for.
@@ -726,8 +726,8 @@ class Engine:
         return env
 
     def _safety_diagnostics(self, texts: list[tuple[Path, str]]) -> list[Diagnostic]:
-        from kb.clpsafe import (ClpSyntaxError, call_graph, check_clp, parse_clp,  # kb's static checker
-                                recursion_diagnostics, scan_definitions)
+        from kb.clp import (ClpSyntaxError, call_graph, check_clp, read_forms,  # kb's static checker
+                            recursion_diagnostics, scan_definitions)
 
         # Deffunctions and templates of any file of the set count for all of them.
         own: set[str] = set()
@@ -744,7 +744,7 @@ class Engine:
             diags.extend(check_clp(text, str(path), allowed=allowed, deffunctions=frozenset(own),
                                    templates=templates))
             try:
-                graphs.append((str(path), call_graph(parse_clp(text))))
+                graphs.append((str(path), call_graph(read_forms(text))))
             except ClpSyntaxError:
                 pass  # reported above
         # recursion through functions of several files
@@ -754,7 +754,7 @@ class Engine:
 
     def check_text(self, text: str, path: str = "<input>", *, extra: Iterable[str] = ()) -> list[Diagnostic]:
         """The safety check for text typed at the shell (``extra`` names more allowed functions)."""
-        from kb.clpsafe import check_clp
+        from kb.clp import check_clp
 
         own = {f.name for f in self._env.functions()} | {g.name for g in self._env.generics()}
         templates = {t.name: {sl.name for sl in t.slots} for t in self._env.templates() if not t.implied}
@@ -1224,7 +1224,7 @@ class Engine:
 def _construct_pieces(text: str) -> list[tuple[int, str]]:
     """Checked ``text`` cut into its top-level constructs, each with the line it
     starts on (the text of each costs its own length, whatever its line)."""
-    from kb.clpsafe import top_level_forms
+    from kb.clp import top_level_forms
 
     return [(line, text[start:end]) for start, end, line, _ in top_level_forms(text)]
 

@@ -1,7 +1,7 @@
 """Learned rule files run in the real CLIPS engine: classify examples with them, score them on new data.
 
 :func:`classify` loads the built-in templates and the rule files (through
-``kb.clpsafe``, as the supervisor does), asserts one ``feature`` fact per
+``kb.clp``, as the supervisor does), asserts one ``feature`` fact per
 feature of each example (and a ``deviation`` fact of the operation when the
 rules are scoped to one), runs the engine and reads back, per example, the
 ``classification`` facts and the ``vote`` facts of a rule ensemble.
@@ -88,7 +88,7 @@ def classify(rule_files: Sequence[str | Path], X, feature_names: Sequence[str],
              operation: str | None = None) -> list[dict]:
     """Run the rules on each row of ``X``: per example ``{"attributes": {a: v}, "rules": [...], "votes": [...]}``.
 
-    Rules are checked by ``kb.clpsafe`` and loaded as the supervisor loads them;
+    Rules are checked by ``kb.clp`` and loaded as the supervisor loads them;
     a rule file that tests a feature ``feature_names`` lacks is refused (LD121,
     at the line of the test). Rules scoped to an operation see each example as
     a deviation of ``operation`` (default: of each operation they are scoped to).

@@ -16,7 +16,7 @@ from .model import (
 from .domains import load_domain
 from .loader import builtin_root, load_kb
 from .check import CheckReport, check_paths, check_report
-from .clpsafe import SAFE_FUNCTIONS, check_clp
+from .clp import SAFE_FUNCTIONS, check_clp
 
 __all__ = [
     "CellsupError", "Diagnostic", "InputError", "KBError", "UnsafeRuleError",

@@ -17,7 +17,7 @@ What a path is checked as:
   (resolved against the sibling KB files, else the built-in ones); a domain
   specification (in a ``domains`` folder, or a mapping with ``attributes`` and
   ``top_level``); any other YAML file for syntax; a ``.clp`` file with
-  :func:`kb.clpsafe.check_clp`, knowing the deffunctions and templates of all
+  :func:`kb.clp.check_clp`, knowing the deffunctions and templates of all
   the ``.clp`` files checked together and of the built-in rules.
 
 >>> check_paths([])   # the built-in KB
@@ -31,7 +31,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Iterable
 
-from .clpsafe import ClpDefinitions, _builtin_definitions, check_clp, scan_definitions
+from .clp import ClpDefinitions, builtin_definitions, check_clp, scan_definitions
 from .domains import parse_domain
 from .errors import Diagnostic, KBError
 from .loader import (  # noqa: F401  (MAX_CLP_BYTES: kb.check's limit, kept importable from here)
@@ -189,7 +189,7 @@ def _check_yaml_file(path: Path, chk: Checker) -> None:
 def _check_clp_files(paths: list[Path], chk: Checker, allowed: frozenset[str]) -> None:
     texts: list[tuple[Path, str]] = []
     defs = ClpDefinitions()
-    defs.update(_builtin_definitions())
+    defs.update(builtin_definitions())
     for p in paths:
         try:
             text = read_clp_text(p, kb_folder_of(p))

@@ -15,7 +15,7 @@ same double, so the rules classify exactly as ``predict`` does. A flat
 CONDIS model asserts attribute ``class`` (its ``attribute`` parameter), or,
 given a domain spec's ``label_map``, the attribute values of the predicted
 label. The file uses only ``>=``, ``<``, ``and`` and ``assert``: it passes
-``kb.clpsafe``.
+``kb.clp``.
 
 With ``operation=OP`` every rule's first pattern is ``(deviation (episode ?e)
 (operation OP))``: the rules of several operations can be loaded together and

@@ -210,7 +210,7 @@ def _domain(text, chk):
 
 
 def _clp(text: str) -> None:
-    from kb.clpsafe import assert_safe, check_clp
+    from kb.clp import assert_safe, check_clp
 
     diags = check_clp(text, "fuzz.clp")  # must never raise
     assert all(d.code.startswith("KB") for d in diags)
@@ -260,7 +260,7 @@ TARGETS: dict[str, tuple[str, Callable[[str], None]]] = {
     "operators": ("operators", _checker_target(_operators)),
     "sensors": ("sensors", _checker_target(_sensors)),
     "domain": ("domain", _checker_target(_domain)),
-    "clpsafe": ("clp", _clp),
+    "clp": ("clp", _clp),
     "cell-model": ("cell", _cell),
     "plan": ("plan", _plan),
     "answers": ("answers", _answers),

@@ -20,6 +20,7 @@ import time
 from pathlib import Path
 
 from engine.errors import ClipsError
+from kb.clp import open_parens, split_forms
 from kb.errors import Diagnostic, KBError
 
 __all__ = ["register"]
@@ -97,7 +98,7 @@ def _standalone_set(path: Path) -> list[Path]:
     """A lone .clp file; one that uses the KB's templates without defining any
     (a learned-rule file, say) loads after the built-in rules."""
     from engine.clips_engine import builtin_rule_files
-    from kb.clpsafe import scan_definitions
+    from kb.clp import scan_definitions
 
     from kb.loader import read_clp_text
 
@@ -485,38 +486,6 @@ def escape_controls(text: str) -> str:
     return escape(text)
 
 
-def _skip_literal(text: str, i: int) -> int | None:
-    """Where a string or comment starting at ``text[i]`` ends (its closing quote or
-    newline, ``len(text)`` if unclosed); None when ``text[i]`` starts neither."""
-    n = len(text)
-    if text[i] == '"':
-        i += 1
-        while i < n and text[i] != '"':
-            i += 2 if text[i] == "\\" else 1
-        return i
-    if text[i] == ";":
-        while i < n and text[i] != "\n":
-            i += 1
-        return i
-    return None
-
-
-def _balanced(text: str) -> int:
-    """Open parentheses left in ``text`` (strings and comments skipped)."""
-    depth, i, n = 0, 0, len(text)
-    while i < n:
-        c = text[i]
-        end = _skip_literal(text, i)
-        if end is not None:
-            i = end
-        elif c == "(":
-            depth += 1
-        elif c == ")":
-            depth -= 1
-        i += 1
-    return depth
-
-
 class Shell:
     """The ``kb shell`` loop over one engine; :meth:`execute` runs one input."""
 
@@ -614,43 +583,15 @@ class Shell:
             if not buf:
                 start = lines
             buf += line
-            if _balanced(buf) > 0:
+            if open_parens(buf) > 0:
                 continue
             # One line may hold several top-level forms.
-            for at, form in _split_forms(buf, with_offsets=True):
+            for at, form in split_forms(buf):
                 self.execute(form, start + buf.count("\n", 0, at))
                 if self.done:
                     break
             buf = ""
             self.out.flush()
-
-
-def _split_forms(text: str, *, with_offsets: bool = False) -> list:
-    """The top-level forms of ``text`` (with their start offsets: ``(offset, form)``)."""
-    forms, depth, start, i, n = [], 0, None, 0, len(text)
-    while i < n:
-        c = text[i]
-        end = _skip_literal(text, i)
-        if end is not None:
-            i = end  # past it below: a closing quote or newline is no form of its own
-        elif c == "(":
-            if depth == 0:
-                start = i
-            depth += 1
-        elif c == ")":
-            depth -= 1
-            if depth == 0 and start is not None:
-                forms.append((start, text[start:i + 1]))
-                start = None
-        elif depth == 0 and not c.isspace():
-            j = i
-            while j < n and not text[j].isspace() and text[j] not in "()":
-                j += 1
-            forms.append((i, text[i:j]))  # a bare symbol or ?*global*
-            i = j
-            continue
-        i += 1
-    return forms if with_offsets else [f for _, f in forms]
 
 
 def _clips_repr(value) -> str:

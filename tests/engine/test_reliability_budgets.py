@@ -24,7 +24,7 @@ import pytest
 from engine.clips_engine import ClipsError, Engine
 from engine.errors import BudgetError
 from engine.sandbox import LoadBudget, probe_load
-from kb.clpsafe import check_clp
+from kb.clp import check_clp
 
 PLAN = Path(__file__).resolve().parents[2] / "examples" / "plans" / "pick-and-place.yaml"
 ROOT = Path(__file__).resolve().parents[2]

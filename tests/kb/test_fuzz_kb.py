@@ -8,7 +8,7 @@ test_fuzz_causal = make_test("causal", 250)
 test_fuzz_operators = make_test("operators", 250)
 test_fuzz_sensors = make_test("sensors", 200)
 test_fuzz_domain = make_test("domain", 300)
-test_fuzz_clpsafe = make_test("clpsafe", 600)
+test_fuzz_clp = make_test("clp", 600)
 
 
 def test_the_contract_catches_a_reader_that_crashes(monkeypatch):
@@ -32,4 +32,4 @@ def test_known_hostile_inputs_are_input_errors():
     assert feed("taxonomy", bomb) == "KB100"
     assert feed("taxonomy", "nodes: " + "[" * 400 + "]" * 400) == "KB100"
     assert feed("taxonomy", "nodes: &n {x: *n}\n") == "KB100"
-    assert feed("clpsafe", "(" * 5000 + ")" * 5000) == "ok"  # check_clp reports KB301, never raises
+    assert feed("clp", "(" * 5000 + ")" * 5000) == "ok"  # check_clp reports KB301, never raises

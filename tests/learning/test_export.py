@@ -19,7 +19,7 @@ TEMPLATES = Path(str(files("kb") / "rules" / "00-templates.clp"))
 
 def _classify_in_clips(clp: Path, X: np.ndarray, names: list[str]) -> list[dict[str, str]]:
     eng = Engine(record=False)
-    eng.load_rules([TEMPLATES, clp])               # trust=False: goes through kb.clpsafe first
+    eng.load_rules([TEMPLATES, clp])               # trust=False: goes through kb.clp first
     eng.assert_facts(("feature", {"episode": i, "name": n, "value": float(v)})
                      for i, row in enumerate(X) for n, v in zip(names, row))
     eng.run()
@@ -82,10 +82,10 @@ def test_flat_model_with_label_map_asserts_attribute_values(tmp_path, traces):
 
 
 def test_exported_text_passes_the_static_safety_check(traces):
-    clpsafe = pytest.importorskip("kb.clpsafe")
+    clp = pytest.importorskip("kb.clp")
     X, y, names = traces
     text = export_rules(Condis().fit(X, y), "approach-grasp", names)
-    assert clpsafe.check_clp(text, "learned.clp") == []
+    assert clp.check_clp(text, "learned.clp") == []
 
 
 def test_names_that_are_not_clips_symbols_are_refused(traces):

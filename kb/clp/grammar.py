@@ -3,7 +3,7 @@
 CLIPS's ``load`` does not stop at a construct it cannot parse: it scans on for
 the next ``(`` followed by a construct keyword, even inside the broken
 construct, and parses (and runs the load-time code of) what it finds there.
-So the safety check refuses two things the walker of :mod:`kb.clpsafe` would
+So the safety check refuses two things the walker of :mod:`kb.clp.safety` would
 otherwise take as data:
 
 - ``KB405``: a construct keyword (``defglobal``, ``defrule``, ...) right after
@@ -14,17 +14,19 @@ otherwise take as data:
   parts, ``defglobal`` assignments, a rule's conditions and ``=>``): CLIPS
   would refuse it, so it has no business reaching CLIPS.
 
-Both are checked on the list structure :func:`kb.clpsafe.parse_clp` reads,
+Both are checked on the list structure :func:`kb.clp.reader.read_forms` reads,
 whose tokens are CLIPS's own (strings, comments, ``\\r`` line ends).
 
->>> from kb.clpsafe import parse_clp
->>> [m for _, _, m in grammar_problems(parse_clp('(deffunction f (?a 1) ?a)'))]
+>>> from kb.clp.reader import read_forms
+>>> [m for _, _, m in grammar_problems(read_forms('(deffunction f (?a 1) ?a)'))]
 ["deffunction 'f': its parameter list may hold only variables ('1' is not one)"]
 """
 from __future__ import annotations
 
 import re
 from typing import Iterator
+
+from .reader import INTEGER, NUMBER
 
 __all__ = ["CONSTRUCTS", "nested_constructs", "grammar_problems"]
 
@@ -33,8 +35,6 @@ CONSTRUCTS = frozenset({
     "defclass", "defmessage-handler", "definstances", "defmodule",
 })
 
-_INTEGER = re.compile(r"[+-]?\d+")
-_NUMBER = re.compile(r"[+-]?(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?")
 _SINGLE_VAR = re.compile(r"\?[^\s?$*&|~<()\";]+")
 _MULTI_VAR = re.compile(r"\$\?[^\s?$*&|~<()\";]+")
 _GLOBAL_VAR = re.compile(r"\?\*[^\s?$&|~<()\";]+\*")
@@ -68,7 +68,7 @@ def _is_atom(x) -> bool:
 def _symbol(x) -> bool:
     """A plain symbol: not a string, number, variable or connective."""
     return _is_atom(x) and not x.is_string and not x.text.startswith(("?", "$?")) \
-        and not _NUMBER.fullmatch(x.text) and x.text not in ("&", "|", "~", "=", ":", "<-", "=>")
+        and not NUMBER.fullmatch(x.text) and x.text not in ("&", "|", "~", "=", ":", "<-", "=>")
 
 
 def _show(x) -> str:
@@ -152,7 +152,7 @@ def _c_method(node):
     yield from _name(node, "defmethod")
     items = node.items
     at = 2
-    if at < len(items) and _is_atom(items[at]) and _INTEGER.fullmatch(items[at].text):
+    if at < len(items) and _is_atom(items[at]) and INTEGER.fullmatch(items[at].text):
         at += 1
     at = _skip_comment(items, at)
     if at >= len(items):
@@ -198,7 +198,7 @@ def _facet(f, allowed: frozenset[str], who: str):
             t in _TYPES and not a.is_string for t, a in zip(texts, args)):
         yield f.line, f"{who}: facet 'type' takes type names ({', '.join(sorted(_TYPES))}) or ?VARIABLE"
     elif head in ("range", "cardinality") and (len(args) != 2 or not all(
-            t == "?VARIABLE" or (not a.is_string and (_INTEGER if head == "cardinality" else _NUMBER).fullmatch(t))
+            t == "?VARIABLE" or (not a.is_string and (INTEGER if head == "cardinality" else NUMBER).fullmatch(t))
             for t, a in zip(texts, args))):
         yield f.line, f"{who}: facet '{head}' takes two numbers (or ?VARIABLE)"
     elif head in _FACET_WORDS and (len(args) != 1 or texts[0] not in _FACET_WORDS[head]):

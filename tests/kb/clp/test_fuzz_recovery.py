@@ -20,7 +20,7 @@ import subprocess
 import sys
 from pathlib import Path
 
-from kb.clpsafe import check_clp
+from kb.clp import check_clp
 
 HOLES = [
     "(defrule r{n} (a {junk} {payload}) => )",

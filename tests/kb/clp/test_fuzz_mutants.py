@@ -18,10 +18,10 @@ import clips
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from kb.clpsafe import check_clp
+from kb.clp import check_clp
 from tests.fuzz_inputs import SYNTAX_CHARS, bounded
 
-ATTACKS = sorted((Path(__file__).parent / "attacks").glob("*.clp"))
+ATTACKS = sorted((Path(__file__).parents[1] / "attacks").glob("*.clp"))
 SCRATCH = Path(tempfile.mkdtemp(prefix="cellsup-clp-diff-"))
 atexit.register(shutil.rmtree, SCRATCH, ignore_errors=True)
 

@@ -1,4 +1,4 @@
-"""kb.clpsafe: unsafe calls are refused in every call position, data is not a call."""
+"""kb.clp.safety: unsafe calls are refused in every call position, data is not a call."""
 from __future__ import annotations
 
 import re
@@ -10,10 +10,10 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from kb.clpsafe import CLIPS_FUNCTIONS, REFUSED_FUNCTIONS, SAFE_FUNCTIONS, assert_safe, check_clp
+from kb.clp import CLIPS_FUNCTIONS, REFUSED_FUNCTIONS, SAFE_FUNCTIONS, assert_safe, check_clp
 from kb.errors import KBError, UnsafeRuleError
 
-HERE = Path(__file__).parent
+HERE = Path(__file__).parents[1]  # tests/kb, where the .clp samples are
 BAD = HERE / "bad" / "clp"
 OK = HERE / "clp_ok"
 RULES = HERE.parent.parent / "kb" / "rules"
@@ -305,9 +305,11 @@ _FACETS = st.sampled_from([
 def test_a_template_trusted_by_the_check_is_one_clips_accepts(slots):
     """A template CLIPS refuses leaves its name an ordered fact, whose nested
     lists CLIPS calls: the check trusts a definition only when CLIPS surely takes it."""
-    from kb.clpsafe import _sound_template, parse_clp
+    from kb.clp.definitions import sound_template
+    from kb.clp.reader import read_forms
+
     text = "(deftemplate job " + " ".join(f"({k} {n} {' '.join(f)})" for k, n, f in slots) + ")"
-    if not _sound_template(parse_clp(text)[0]):
+    if not sound_template(read_forms(text)[0]):
         return
     env = clips.Environment()
     env.build(text)  # raises CLIPSError if CLIPS refuses it
@@ -402,3 +404,30 @@ def test_terminal_reads_and_engine_settings_are_allowed_other_routers_are_not():
 def test_a_classic_question_and_answer_program_passes_unchanged():
     path = HERE / "clp_interactive" / "meal-advisor.clp"
     assert check_clp(path.read_text(), str(path)) == []
+
+
+# What a reset evaluates (deffacts and definstances values, a slot's
+# ``default-dynamic``) may not read the clock, random numbers or the memory in
+# use: the load trial resets too, and a file must not be able to tell the trial
+# from the engine's own load and behave well only in the trial.
+
+
+@pytest.mark.parametrize("text", [
+    "(deffacts d (m (mem-used)))",
+    "(deffacts d (t (time)))",
+    "(deffacts d (r (random 1 5)))",
+    "(deftemplate q (slot a (default-dynamic (mem-requests))))",
+    "(defclass C (is-a USER))\n(definstances i (c of C (x (mem-used))))",
+])
+def test_what_differs_between_trial_and_load_is_refused_at_reset(text):
+    codes = [d.code for d in check_clp(text, "t.clp")]
+    assert "KB404" in codes, codes
+
+
+@pytest.mark.parametrize("text", [
+    "(defrule r => (printout t (mem-used) (time) (random 1 5) crlf))",
+    "(deftemplate q (slot id (default-dynamic (gensym*))))",
+    "(deffacts d (m 1 (+ 1 2)))",
+])
+def test_the_same_calls_elsewhere_are_allowed(text):
+    assert check_clp(text, "t.clp") == []

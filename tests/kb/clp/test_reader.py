@@ -6,7 +6,7 @@ from __future__ import annotations
 import clips
 import pytest
 
-from kb.clpsafe import check_clp
+from kb.clp import check_clp
 
 
 @pytest.mark.parametrize("text", [

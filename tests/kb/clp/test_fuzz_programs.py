@@ -20,7 +20,7 @@ import clips
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from kb.clpsafe import check_clp
+from kb.clp import check_clp
 from tests.fuzz_inputs import bounded
 
 SCRATCH = Path(tempfile.mkdtemp(prefix="cellsup-clp-struct-"))

@@ -1,0 +1,28 @@
+"""CLIPS text before it reaches CLIPS: reader, grammar, policy, definitions, safety check.
+
+- :mod:`kb.clp.reader`: the one CLIPS tokenizer and s-expression reader;
+- :mod:`kb.clp.grammar`: the shape of every construct (``KB405``, ``KB406``);
+- :mod:`kb.clp.policy`: which functions are allowed, refused or terminal-only;
+- :mod:`kb.clp.definitions`: the functions and templates a text defines;
+- :mod:`kb.clp.expressions` and :mod:`kb.clp.safety`: the checking walk;
+- :mod:`kb.clp.recursion`: recursions that never end (``KB407``).
+
+>>> [d.code for d in check_clp('(defrule r => (system "ls"))', "r.clp")]
+['KB401']
+"""
+from .definitions import ClpDefinitions, builtin_definitions, scan_definitions
+from .policy import CLIPS_FUNCTIONS, REFUSED_FUNCTIONS, SAFE_FUNCTIONS, function_table
+from .reader import (
+    NUMBER, Atom, ClpSyntaxError, SList, open_parens, read_forms, split_forms, tokenize, top_level_forms,
+)
+from .recursion import call_graph, recursion_diagnostics
+from .safety import assert_safe, check_clp
+
+__all__ = [
+    "ClpDefinitions", "builtin_definitions", "scan_definitions",
+    "CLIPS_FUNCTIONS", "REFUSED_FUNCTIONS", "SAFE_FUNCTIONS", "function_table",
+    "NUMBER", "Atom", "ClpSyntaxError", "SList", "open_parens", "read_forms", "split_forms", "tokenize",
+    "top_level_forms",
+    "call_graph", "recursion_diagnostics",
+    "assert_safe", "check_clp",
+]

@@ -1,0 +1,331 @@
+"""The expression walk of the safety check: what each call position may name.
+
+A call position (a rule action, a ``test`` CE, a constraint, a function body,
+a defglobal value, a slot default, a value of an asserted fact) must name an
+allowed function (:mod:`kb.clp.policy`); some allowed functions are checked on
+their arguments too: ``random``'s bounds, a literal ``loop-for-count``,
+``assert-string``'s fact, ``format``'s control string, ``sort``'s function,
+the terminal readers' router. Facts asserted by the text are walked here as
+well: a nested list in an ordered fact is a call.
+"""
+from __future__ import annotations
+
+import re
+from typing import Mapping
+
+from ..errors import Diagnostic
+from .policy import (
+    CLIPS_FUNCTIONS, LOAD_TIME_REFUSED, MAX_LITERAL_LOOP, REFUSED_FUNCTIONS, RESET_TIME_REFUSED,
+    SAFE_FUNCTIONS, TERMINAL_NAMES, TERMINAL_READERS,
+)
+from .reader import INTEGER, Atom, ClpSyntaxError, SList, base_name, read_forms, unquote
+
+__all__ = ["ExpressionWalker", "moved"]
+
+# A format directive: flags, width, precision, conversion (CLIPS's own set).
+_DIRECTIVE = re.compile(r"%([-+ #0]*)(\d*)(?:\.(\d*))?([a-zA-Z%])")
+
+
+def moved(node, lines: int):
+    """``node`` with every line number shifted by ``lines`` (text read out of a string)."""
+    if isinstance(node, Atom):
+        return Atom(node.text, node.line + lines, node.is_string)
+    return SList([moved(i, lines) for i in node.items], node.line + lines)
+
+
+class ExpressionWalker:
+    """Walks the expressions of one text, checking every call position against
+    the policy; its diagnostics gather in :attr:`diags`. :class:`kb.clp.safety.Walker`
+    adds the constructs and patterns around the expressions."""
+
+    def __init__(self, path: str, allowed: frozenset[str], functions: frozenset[str],
+                 templates: Mapping[str, set[str]]) -> None:
+        self.path = path
+        self.allowed = allowed
+        self.functions = functions
+        self.templates = templates      # defined by other files: they may load after this one
+        # Templates this text has defined so far, by (module, name). CLIPS reads a
+        # fact of a template it does not know yet, or cannot see from the current
+        # module, as an ordered fact whose nested lists are function calls.
+        self.local: dict[tuple[str, str], set[str]] = {}
+        self.module = ""               # the current module; "" until a defmodule names one
+        self.modules = {"MAIN"}        # modules known to exist
+        self.stretches = 0             # numbers the stretches of text in a module not known for sure
+        self.load_time = False         # walking an expression CLIPS evaluates while it loads the file
+        self.loops = 1                 # iterations of the literal loop-for-count loops around this point
+        self.at_reset = False          # walking what a reset evaluates (deffacts values, default-dynamic)
+        self.used: set[tuple[str, str]] = set()   # (module, name) read as a fact or pattern so far
+        self.diags: list[Diagnostic] = []
+
+    # -- reporting -----------------------------------------------------------
+    def syntax(self, line: int, message: str) -> None:
+        self.diags.append(Diagnostic(self.path, line, "KB301", message))
+
+    def is_allowed(self, name: str) -> bool:
+        base = base_name(name)
+        if base in REFUSED_FUNCTIONS:
+            return False
+        return base in SAFE_FUNCTIONS or name in self.allowed or base in self.allowed or base in self.functions
+
+    def call(self, atom: Atom, ctx: str) -> bool:
+        name = base_name(atom.text)
+        if name in REFUSED_FUNCTIONS:
+            self.diags.append(Diagnostic(self.path, atom.line, "KB401",
+                                         f"unsafe call to '{name}' ({REFUSED_FUNCTIONS[name]}) in {ctx}"))
+            return False
+        if not self.is_allowed(atom.text):
+            self.diags.append(Diagnostic(
+                self.path, atom.line, "KB402",
+                f"unsafe call to '{name}' in {ctx}: not a safe CLIPS function, a registered "
+                f"function or a deffunction of the KB"))
+            return False
+        if self.at_reset and name in RESET_TIME_REFUSED:
+            self.diags.append(Diagnostic(
+                self.path, atom.line, "KB404",
+                f"unsafe call to '{name}' (differs from one reset to the next) in {ctx}: CLIPS evaluates "
+                f"this at a reset, which the load trial makes too, and the two must come out the same "
+                f"(move it into a rule action)"))
+            return False
+        if self.load_time and (name in LOAD_TIME_REFUSED or name in self.functions or name in self.allowed
+                               or atom.text in self.allowed):
+            what = "a function of the KB" if name in self.functions else (
+                LOAD_TIME_REFUSED.get(name) or "a function of the engine")
+            self.diags.append(Diagnostic(
+                self.path, atom.line, "KB404",
+                f"unsafe call to '{name}' ({what}) in {ctx}: CLIPS evaluates this while it loads the "
+                f"file, before it has read the whole KB, so it may not change facts or instances or call "
+                f"the KB's functions (move it into a rule action or a deffacts)"))
+            return False
+        return True
+
+    # -- expressions (call positions) ----------------------------------------
+    def expr(self, node, ctx: str) -> None:
+        if isinstance(node, Atom) or not node.items:
+            return
+        first = node.items[0]
+        if isinstance(first, SList):          # ((f) ...) is no CLIPS, but look inside
+            for item in node.items:
+                self.expr(item, ctx)
+            return
+        if first.is_variable:                 # (?i 1 10), ((?f tmpl)) bindings: values are calls
+            for item in node.items[1:]:
+                self.expr(item, ctx)
+            return
+        if first.is_string:
+            for item in node.items[1:]:
+                self.expr(item, ctx)
+            return
+        self.call(first, ctx)
+        name = base_name(first.text)
+        args = node.items[1:]
+        if name == "assert":
+            for fact in args:
+                self.fact(fact, ctx)
+        elif name in ("modify", "duplicate"):
+            if args:
+                self.expr(args[0], ctx)
+            for spec in args[1:]:
+                self.slot_values(spec, ctx)
+        elif name in ("make-instance", "active-make-instance"):
+            self.instance(args, ctx)
+        elif name.endswith("modify-instance") or name.endswith("duplicate-instance"):
+            if args:
+                self.expr(args[0], ctx)
+            for spec in args[1:]:
+                self.slot_values(spec, ctx)
+        elif name == "switch":
+            if args:
+                self.expr(args[0], ctx)
+            for case in args[1:]:
+                if isinstance(case, SList) and case.head in ("case", "default"):
+                    for item in case.items[1:]:
+                        self.expr(item, ctx)
+                else:
+                    self.expr(case, ctx)
+        elif name in ("assert-string", "str-assert"):
+            self.fact_string(first, args, ctx)
+        elif name == "format":
+            self.format(first, args, ctx)
+        elif name in TERMINAL_READERS:
+            for item in args:
+                self.expr(item, ctx)
+            if args and not (isinstance(args[0], Atom) and args[0].is_symbol and args[0].text in TERMINAL_NAMES):
+                self.diags.append(Diagnostic(
+                    self.path, first.line, "KB401",
+                    f"unsafe call to '{name}' in {ctx}: it may read the terminal only (no argument, "
+                    f"'t' or 'stdin'), not another router"))
+        elif name == "random":
+            self.random(first, args, ctx)
+        elif name == "loop-for-count":
+            self.loop_count(first, args, ctx)
+        elif name == "sort":
+            if args and isinstance(args[0], Atom) and args[0].is_symbol:
+                self.call(args[0], ctx + " (the function 'sort' calls)")
+            elif args:
+                self.diags.append(Diagnostic(self.path, first.line, "KB401",
+                                             f"unsafe call to 'sort' in {ctx}: its first argument must "
+                                             f"name the comparison function literally"))
+            for item in args[1:]:
+                self.expr(item, ctx)
+        else:
+            for item in args:
+                self.expr(item, ctx)
+
+    def random(self, head: Atom, args: list, ctx: str) -> None:
+        """``(random lo hi)``: CLIPS divides by ``hi - lo + 1``, which overflows to 0
+        over the whole integer range and kills the process (SIGFPE); so the bounds
+        must be literal integers less than 2**62 apart."""
+        for item in args:
+            self.expr(item, ctx)
+        if not args:
+            return
+        ints = [int(a.text) for a in args if isinstance(a, Atom) and a.is_symbol and INTEGER.fullmatch(a.text)]
+        if len(args) == 2 and len(ints) == 2 and 0 <= ints[1] - ints[0] < 2**62:
+            return
+        self.diags.append(Diagnostic(
+            self.path, head.line, "KB401",
+            f"unsafe call to 'random' in {ctx}: its bounds must be two literal integers, the second "
+            f"at most 2**62 above the first (over a wider range CLIPS divides by zero and the process dies)"))
+
+    def loop_count(self, head: Atom, args: list, ctx: str) -> None:
+        """``(loop-for-count N ...)`` / ``(loop-for-count (?i lo hi) ...)``: a literal
+        count over :data:`MAX_LITERAL_LOOP` is a hang, refused (the run budget is
+        the backstop for counts computed at run time)."""
+        count = 1
+        if args:
+            spec = args[0]
+            bounds = spec.items[1:] if isinstance(spec, SList) else [spec]
+            lits = [int(b.text) for b in bounds if isinstance(b, Atom) and b.is_symbol and INTEGER.fullmatch(b.text)]
+            if len(lits) == len(bounds) and lits:
+                count = max(1, lits[-1] - (lits[0] if len(lits) > 1 else 1) + 1)
+        outer = self.loops
+        total = outer * count  # loops nested in one another multiply
+        if total > MAX_LITERAL_LOOP:
+            nested = f" ({count:,} inside loops of {outer:,})" if outer > 1 else ""
+            self.diags.append(Diagnostic(
+                self.path, head.line, "KB401",
+                f"unsafe call to 'loop-for-count' in {ctx}: {total:,} iterations{nested} (at most "
+                f"{MAX_LITERAL_LOOP:,}): the run would not end"))
+            total = 1  # one diagnostic per loop nest
+        self.loops = total
+        try:
+            for item in args:
+                self.expr(item, ctx)
+        finally:
+            self.loops = outer
+
+    def fact_string(self, head: Atom, args: list, ctx: str) -> None:
+        """``(assert-string "...")``: CLIPS parses the string as a fact and calls the
+        functions in it, so the string must be literal and is checked as a fact."""
+        name = head.text
+        if len(args) != 1 or not (isinstance(args[0], Atom) and args[0].is_string):
+            self.diags.append(Diagnostic(self.path, head.line, "KB401",
+                                         f"unsafe call to '{base_name(name)}' in {ctx}: CLIPS reads its string "
+                                         f"as a fact and calls the functions in it, so it must be one "
+                                         f"literal string (or use 'assert')"))
+            return
+        literal = args[0]
+        try:
+            inner = read_forms(unquote(literal.text))
+        except ClpSyntaxError as exc:
+            inner, problem = [], exc.message
+        else:
+            problem = "" if len(inner) == 1 and isinstance(inner[0], SList) else "it must hold one fact"
+        if problem:
+            self.diags.append(Diagnostic(self.path, literal.line, "KB401",
+                                         f"unsafe call to '{base_name(name)}' in {ctx}: cannot read its "
+                                         f"string as a fact ({problem})"))
+            return
+        self.fact(moved(inner[0], literal.line - 1), f"{ctx} (the fact '{base_name(name)}' reads)")
+
+    def format(self, head: Atom, args: list, ctx: str) -> None:
+        """``(format name "control" args...)``: CLIPS 6.4.2 formats numbers into a
+        fixed buffer and corrupts memory past ~250 characters (a width of 300, or
+        ``%f`` of 1e230, crash the process), so the control string must be literal,
+        widths and precisions at most 99, and ``%f`` (unbounded) is refused."""
+        for item in args:
+            self.expr(item, ctx)
+        if len(args) < 2:
+            return
+        control = args[1]
+        if not (isinstance(control, Atom) and control.is_string):
+            self.diags.append(Diagnostic(self.path, head.line, "KB401",
+                                         f"unsafe call to 'format' in {ctx}: its control string must be "
+                                         f"literal (CLIPS's format overflows a buffer on long fields)"))
+            return
+        for m in _DIRECTIVE.finditer(unquote(control.text)):
+            width, precision, conv = m.group(2), m.group(3), m.group(4)
+            if conv == "f" or max(int(width or 0), int(precision or 0)) > 99:
+                self.diags.append(Diagnostic(
+                    self.path, control.line, "KB401",
+                    f"unsafe call to 'format' in {ctx}: directive '{m.group()}' can overflow CLIPS's "
+                    f"format buffer and crash the supervisor (use widths and precisions up to 99, "
+                    f"and %e or %g instead of %f)"))
+            elif conv == "c":
+                # (format nil "%c" 255) makes a string that is not UTF-8: every
+                # later read of it (output, facts) fails in Python
+                self.diags.append(Diagnostic(
+                    self.path, control.line, "KB401",
+                    f"unsafe call to 'format' in {ctx}: directive '{m.group()}' writes a raw byte, "
+                    f"which can make text that is not UTF-8 (write the character itself instead)"))
+
+    def slot_values(self, spec, ctx: str) -> None:
+        """``(slot-name value...)``: the name is data, the values are expressions."""
+        if isinstance(spec, SList):
+            for item in spec.items[1:]:
+                self.expr(item, ctx)
+        else:
+            self.expr(spec, ctx)
+
+    def fact(self, fact, ctx: str) -> None:
+        """An asserted or deffacts fact: template slots, or ordered fields where lists are calls."""
+        if not isinstance(fact, SList) or not fact.items:
+            self.expr(fact, ctx)
+            return
+        name = fact.head
+        if name is None:
+            self.expr(fact, ctx)
+            return
+        module, base = (name.rsplit("::", 1)[0].split("::")[-1], base_name(name)) if "::" in name \
+            else (self.module, name)
+        self.used.add((module, base))
+        if (module, base) in self.local and not self.load_time:
+            for spec in fact.items[1:]:
+                self.slot_values(spec, ctx)
+            return
+        # A template of another file, of another module or defined further down
+        # this text is no template yet when CLIPS reads this fact, if that file
+        # loads later or the module does not import it: then CLIPS reads an
+        # ordered fact and calls the nested lists. So each nested list is read
+        # both ways: as a call when its head is a CLIPS function, else as a slot.
+        elsewhere = base in self.templates or any(b == base for _, b in self.local)
+        for item in fact.items[1:]:
+            if isinstance(item, SList) and item.head is not None:
+                head = base_name(item.head)
+                if self.is_allowed(item.head):
+                    self.expr(item, ctx)
+                elif head in CLIPS_FUNCTIONS:
+                    # CLIPS may call it: refuse, but say how to make it a slot
+                    if elsewhere:
+                        why = (f"CLIPS calls it if template '{base}' is not defined when this is read: "
+                               f"define the template earlier in this file and module, or rename the slot")
+                    else:
+                        why = (f"CLIPS calls it, since no template '{base}' is known; if '{head}' is a "
+                               f"slot, define the template earlier in this file and module")
+                    self.expr(item, f"{ctx} ({why})")
+                else:  # not a function at all: CLIPS reads it as a slot of a template defined elsewhere
+                    self.slot_values(item, ctx)
+            else:
+                self.expr(item, ctx)
+
+    def instance(self, args: list, ctx: str) -> None:
+        """``[name] of class (slot value...)...`` of make-instance and definstances."""
+        of = next((i for i, a in enumerate(args) if isinstance(a, Atom) and a.text == "of"), None)
+        if of is None:
+            for a in args:
+                self.expr(a, ctx)
+            return
+        for a in args[:of + 2]:
+            self.expr(a, ctx)
+        for spec in args[of + 2:]:
+            self.slot_values(spec, ctx)
