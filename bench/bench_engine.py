@@ -17,6 +17,7 @@ from pathlib import Path
 import clips
 
 from engine.clips_engine import Engine
+from kb.clp import top_level_forms
 
 CONSTRUCTS = """
 (deftemplate reading (slot id (type INTEGER)) (slot kind (type SYMBOL)) (slot value (type INTEGER)))
@@ -59,17 +60,7 @@ def _engine(n: int, record: bool, path: Path) -> float:
 
 def _constructs() -> list[str]:
     text = CONSTRUCTS.strip()
-    out, depth, start = [], 0, 0
-    for i, c in enumerate(text):
-        if c == "(":
-            if depth == 0:
-                start = i
-            depth += 1
-        elif c == ")":
-            depth -= 1
-            if depth == 0:
-                out.append(text[start:i + 1])
-    return out
+    return [text[start:end] for start, end, _, _ in top_level_forms(text)]
 
 
 def _best(fn, repeat: int) -> float:
