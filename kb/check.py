@@ -32,16 +32,16 @@ from pathlib import Path
 from typing import Iterable
 
 from .clp import ClpDefinitions, builtin_definitions, check_clp, scan_definitions
-from .domains import parse_domain
+from .domains import parse_domain, read_domains
 from .errors import Diagnostic, KBError
-from .loader import (  # noqa: F401  (MAX_CLP_BYTES: kb.check's limit, kept importable from here)
-    KB_FILES, MAX_CLP_BYTES, REQUIRED_FILES, _load, builtin_root, kb_folder_of, read_causal, read_clp_text,
-    read_domains, read_kb_parts, read_operators, read_sensors, read_taxonomy,
+from .loader import (
+    KB_FILES, REQUIRED_FILES, builtin_root, is_kb_root, kb_folder_of, read_clp_text, read_kb_parts,
 )
+from .readers import load_node, read_causal, read_operators, read_sensors, read_taxonomy
 from .model import Taxonomy
 from .yamlio import Checker, load_yaml, sort_diagnostics
 
-__all__ = ["check_paths", "check_report", "CheckReport"]
+__all__ = ["check_paths", "check_report", "CheckReport", "unique_diagnostics"]
 
 log = logging.getLogger(__name__)
 
@@ -70,10 +70,6 @@ def check_paths(paths: Iterable[str | os.PathLike], *, allowed: Iterable[str] = 
     return check_report(paths, allowed=allowed).diagnostics
 
 
-def _is_kb_root(p: Path) -> bool:
-    return any((p / name).is_file() for name in ("taxonomy.yaml", "causal.yaml", "operators.yaml"))
-
-
 def check_report(paths: Iterable[str | os.PathLike], *, allowed: Iterable[str] = frozenset()) -> CheckReport:
     """:func:`check_paths` with the lists of files checked, for a summary line."""
     report = CheckReport()
@@ -84,7 +80,7 @@ def check_report(paths: Iterable[str | os.PathLike], *, allowed: Iterable[str] =
     for t in targets:
         if not t.exists():
             chk.report(str(t), None, "KB240", "no such file or folder")
-        elif t.is_dir() and _is_kb_root(t):
+        elif is_kb_root(t):
             roots.append(t)
         elif t.is_dir():
             files.extend(sorted(f for f in t.rglob("*") if f.is_file() and f.suffix in YAML_SUFFIXES + (".clp",)))
@@ -100,7 +96,7 @@ def check_report(paths: Iterable[str | os.PathLike], *, allowed: Iterable[str] =
         report.yaml_files.extend(root / n for n in KB_FILES if (root / n).is_file())
         report.yaml_files.extend(sorted((root / "domains").glob("*.yaml")))
         for cell_file in kb.cell_files:
-            _load(cell_file, chk)  # syntax only
+            load_node(cell_file, chk)  # syntax only
             report.yaml_files.append(cell_file)
         clp_files.extend(kb.rule_files + kb.learned_files)
 
@@ -115,11 +111,19 @@ def check_report(paths: Iterable[str | os.PathLike], *, allowed: Iterable[str] =
 
     _check_clp_files(clp_files, chk, frozenset(allowed))
     report.clp_files = clp_files
-    report.diagnostics = _unique(chk.diagnostics)
+    report.diagnostics = unique_diagnostics(chk.diagnostics)
     return report
 
 
-def _unique(diags: list[Diagnostic]) -> list[Diagnostic]:
+def unique_diagnostics(diags: Iterable[Diagnostic]) -> list[Diagnostic]:
+    """``diags`` sorted by file, line and code, each problem once: two diagnostics
+    are the same when their file (as :func:`os.path.normpath` writes it), line,
+    code and message are.
+
+    >>> d = Diagnostic("a/./b.clp", 3, "KB401", "x")
+    >>> unique_diagnostics([d, Diagnostic("a/b.clp", 3, "KB401", "x")]) == [d]
+    True
+    """
     seen: set[tuple] = set()
     out = []
     for d in sort_diagnostics(diags):
@@ -179,7 +183,7 @@ def _check_yaml_file(path: Path, chk: Checker) -> None:
         else:
             read_operators(path, chk, taxonomy, sensors)
         return
-    doc = _load(path, chk)
+    doc = load_node(path, chk)
     if doc is None:
         return
     if path.parent.name == "domains" or (doc.is_mapping and "attributes" in doc and "top_level" in doc):

@@ -37,10 +37,13 @@ from __future__ import annotations
 import logging
 import os
 
+from pathlib import Path
+
 from .model import DomainSpec, FeatureSpec
+from .readers.yamlfile import load_node
 from .yamlio import BAD_VALUE, WRONG_TYPE, Checker, Node, load_yaml
 
-__all__ = ["load_domain", "parse_domain"]
+__all__ = ["load_domain", "parse_domain", "read_domains"]
 
 log = logging.getLogger(__name__)
 
@@ -195,3 +198,21 @@ def parse_domain(doc: Node, chk: Checker) -> DomainSpec | None:
     return DomainSpec(name=name, attributes=attributes, top_level=top_level, enabling=enabling,
                       features=features, label_map=label_map, operation=operation,
                       description=description, path=doc.path, line=doc.line)
+
+
+def read_domains(paths: list[Path], chk: Checker) -> dict[str, DomainSpec]:
+    """The domain files of a KB folder, by name (``KB241``: a name defined twice)."""
+    out: dict[str, DomainSpec] = {}
+    for p in paths:
+        doc = load_node(p, chk)
+        if doc is None:
+            continue
+        spec = parse_domain(doc, chk)
+        if spec is None:
+            continue
+        if spec.name in out:
+            chk.report(str(p), doc.key_line("name"), "KB241",
+                       f"domain '{spec.name}' is also defined in {out[spec.name].path}")
+            continue
+        out[spec.name] = spec
+    return out

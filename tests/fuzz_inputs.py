@@ -179,25 +179,25 @@ def _checker_target(reader: Callable) -> Callable[[str], None]:
 
 
 def _taxonomy(text, chk):
-    from kb.loader import read_taxonomy
+    from kb.readers import read_taxonomy
 
     read_taxonomy(_file("taxonomy.yaml", text), chk, domains=_kb().domains)
 
 
 def _causal(text, chk):
-    from kb.loader import read_causal
+    from kb.readers import read_causal
 
     read_causal(_file("causal.yaml", text), chk, _kb().taxonomy, _kb().sensors)
 
 
 def _operators(text, chk):
-    from kb.loader import read_operators
+    from kb.readers import read_operators
 
     read_operators(_file("operators.yaml", text), chk, _kb().taxonomy, _kb().sensors)
 
 
 def _sensors(text, chk):
-    from kb.loader import read_sensors
+    from kb.readers import read_sensors
 
     read_sensors(_file("sensors.yaml", text), chk)
 

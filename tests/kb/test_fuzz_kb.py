@@ -15,12 +15,12 @@ def test_the_contract_catches_a_reader_that_crashes(monkeypatch):
     """The harness itself can fail: a reader raising KeyError is reported, not swallowed."""
     import pytest
 
-    import kb.loader
+    import kb.readers
 
     def broken(*a, **k):
         raise KeyError("boom")
 
-    monkeypatch.setattr(kb.loader, "read_sensors", broken)
+    monkeypatch.setattr(kb.readers, "read_sensors", broken)
     with pytest.raises(KeyError):
         feed("sensors", "sensors: {}\n")
 

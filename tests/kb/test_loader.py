@@ -7,7 +7,8 @@ from pathlib import Path
 import pytest
 
 from kb import FAMILIES, KBError, check_paths, check_report, load_kb
-from kb.loader import builtin_root, parse_literal
+from kb.loader import builtin_root
+from kb.readers import parse_literal
 
 BAD = Path(__file__).parent / "bad"
 
@@ -215,7 +216,7 @@ def test_huge_and_special_files_are_refused_unread(tmp_path):
     """A runaway export or a link to a device must not fill the memory or hang the check."""
     import os
 
-    from kb.check import MAX_CLP_BYTES
+    from kb.loader import MAX_CLP_BYTES
     from kb.yamlio import MAX_BYTES
     big_yaml, big_clp = tmp_path / "taxonomy.yaml", tmp_path / "big.clp"
     for p, limit in ((big_yaml, MAX_BYTES), (big_clp, MAX_CLP_BYTES)):
