@@ -179,25 +179,25 @@ def _checker_target(reader: Callable) -> Callable[[str], None]:
 
 
 def _taxonomy(text, chk):
-    from kb.loader import read_taxonomy
+    from kb.readers import read_taxonomy
 
     read_taxonomy(_file("taxonomy.yaml", text), chk, domains=_kb().domains)
 
 
 def _causal(text, chk):
-    from kb.loader import read_causal
+    from kb.readers import read_causal
 
     read_causal(_file("causal.yaml", text), chk, _kb().taxonomy, _kb().sensors)
 
 
 def _operators(text, chk):
-    from kb.loader import read_operators
+    from kb.readers import read_operators
 
     read_operators(_file("operators.yaml", text), chk, _kb().taxonomy, _kb().sensors)
 
 
 def _sensors(text, chk):
-    from kb.loader import read_sensors
+    from kb.readers import read_sensors
 
     read_sensors(_file("sensors.yaml", text), chk)
 
@@ -210,7 +210,7 @@ def _domain(text, chk):
 
 
 def _clp(text: str) -> None:
-    from kb.clpsafe import assert_safe, check_clp
+    from kb.clp import assert_safe, check_clp
 
     diags = check_clp(text, "fuzz.clp")  # must never raise
     assert all(d.code.startswith("KB") for d in diags)
@@ -260,7 +260,7 @@ TARGETS: dict[str, tuple[str, Callable[[str], None]]] = {
     "operators": ("operators", _checker_target(_operators)),
     "sensors": ("sensors", _checker_target(_sensors)),
     "domain": ("domain", _checker_target(_domain)),
-    "clpsafe": ("clp", _clp),
+    "clp": ("clp", _clp),
     "cell-model": ("cell", _cell),
     "plan": ("plan", _plan),
     "answers": ("answers", _answers),

@@ -97,7 +97,7 @@ def _standalone_set(path: Path) -> list[Path]:
     """A lone .clp file; one that uses the KB's templates without defining any
     (a learned-rule file, say) loads after the built-in rules."""
     from engine.clips import builtin_rule_files
-    from kb.clpsafe import scan_definitions
+    from kb.clp import scan_definitions
 
     from kb.loader import read_clp_text
 

@@ -15,7 +15,7 @@ What the engine guarantees:
   message, with the file and line CLIPS gives) and the previous KB and its
   facts keep running. On a successful reload the world-model facts (every fact
   not derived from the KB) are re-asserted into the new environment.
-* **Safe loading by default.** Before CLIPS sees a file, ``kb.clpsafe.check_clp``
+* **Safe loading by default.** Before CLIPS sees a file, ``kb.clp.check_clp``
   rejects every call of a function outside the safe allowlist, the engine's
   registered Python functions and the KB's own deffunctions. ``trust=True``
   skips the check for files the user vouches for.

@@ -47,8 +47,8 @@ def read_texts(files: Iterable[Path]) -> tuple[list[tuple[Path, str]], list[Diag
 def safety_diagnostics(texts: list[tuple[Path, str]], functions: Iterable[str]) -> list[Diagnostic]:
     """The static safety check of a set of files loaded together (``functions``:
     the Python functions the engine registered, allowed as well)."""
-    from kb.clpsafe import (ClpSyntaxError, call_graph, check_clp, parse_clp,  # kb's static checker
-                            recursion_diagnostics, scan_definitions)
+    from kb.clp import (ClpSyntaxError, call_graph, check_clp, read_forms,  # kb's static checker
+                        recursion_diagnostics, scan_definitions)
 
     # Deffunctions and templates of any file of the set count for all of them.
     own: set[str] = set()
@@ -65,7 +65,7 @@ def safety_diagnostics(texts: list[tuple[Path, str]], functions: Iterable[str]) 
         diags.extend(check_clp(text, str(path), allowed=allowed, deffunctions=frozenset(own),
                                templates=templates))
         try:
-            graphs.append((str(path), call_graph(parse_clp(text))))
+            graphs.append((str(path), call_graph(read_forms(text))))
         except ClpSyntaxError:
             pass  # reported above
     # recursion through functions of several files
@@ -77,7 +77,7 @@ def safety_diagnostics(texts: list[tuple[Path, str]], functions: Iterable[str]) 
 def check_typed(env: clips.Environment, text: str, path: str, allowed: frozenset[str]) -> list[Diagnostic]:
     """The safety check of ``text`` typed into ``env`` (at the shell, or built):
     its functions, generics and templates count as defined."""
-    from kb.clpsafe import check_clp
+    from kb.clp import check_clp
 
     own = {f.name for f in env.functions()} | {g.name for g in env.generics()}
     templates = {t.name: {sl.name for sl in t.slots} for t in env.templates() if not t.implied}
@@ -89,7 +89,7 @@ def check_typed(env: clips.Environment, text: str, path: str, allowed: frozenset
 def construct_pieces(text: str) -> list[tuple[int, str]]:
     """Checked ``text`` cut into its top-level constructs, each with the line it
     starts on (the text of each costs its own length, whatever its line)."""
-    from kb.clpsafe import top_level_forms
+    from kb.clp import top_level_forms
 
     return [(line, text[start:end]) for start, end, line, _ in top_level_forms(text)]
 

@@ -8,19 +8,19 @@ test_fuzz_causal = make_test("causal", 250)
 test_fuzz_operators = make_test("operators", 250)
 test_fuzz_sensors = make_test("sensors", 200)
 test_fuzz_domain = make_test("domain", 300)
-test_fuzz_clpsafe = make_test("clpsafe", 600)
+test_fuzz_clp = make_test("clp", 600)
 
 
 def test_the_contract_catches_a_reader_that_crashes(monkeypatch):
     """The harness itself can fail: a reader raising KeyError is reported, not swallowed."""
     import pytest
 
-    import kb.loader
+    import kb.readers
 
     def broken(*a, **k):
         raise KeyError("boom")
 
-    monkeypatch.setattr(kb.loader, "read_sensors", broken)
+    monkeypatch.setattr(kb.readers, "read_sensors", broken)
     with pytest.raises(KeyError):
         feed("sensors", "sensors: {}\n")
 
@@ -32,4 +32,4 @@ def test_known_hostile_inputs_are_input_errors():
     assert feed("taxonomy", bomb) == "KB100"
     assert feed("taxonomy", "nodes: " + "[" * 400 + "]" * 400) == "KB100"
     assert feed("taxonomy", "nodes: &n {x: *n}\n") == "KB100"
-    assert feed("clpsafe", "(" * 5000 + ")" * 5000) == "ok"  # check_clp reports KB301, never raises
+    assert feed("clp", "(" * 5000 + ")" * 5000) == "ok"  # check_clp reports KB301, never raises
