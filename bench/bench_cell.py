@@ -34,8 +34,8 @@ def _raw_step_rate(sim, steps: int) -> float:
 def run(quick: bool = False) -> list[dict]:
     from cell.model import load_cell_model
     from cell.sim import SimCell
-    from cell.sim.provoke import draw_provocation
-    from cell.sim.training import run_episode
+    from cell.sim.faults import draw_provocation
+    from cell.sim.episodes import run_episode
 
     n = 10 if quick else 60
     rows: list[dict] = []

@@ -41,7 +41,7 @@ def _per_sample(fn, trace, repeat: int) -> float:
 
 
 def monitoring_rows(quick: bool) -> list[dict]:
-    from cell.sim.llm import LowLevelMonitor
+    from cell.sim.low_level_monitor import LowLevelMonitor
     from learning.band import NominalBand
 
     rng = np.random.default_rng(0)
@@ -84,7 +84,7 @@ def _latency(quick: bool, record: bool) -> list[dict]:
     import tempfile
 
     from cell.sim import SimCell
-    from cell.sim.training import run_episode
+    from cell.sim.episodes import run_episode
     from engine.clips_engine import Engine
     from engine.plans import PlanNode
     from engine.supervisor.diagnose import Diagnoser, Symptom
@@ -101,7 +101,7 @@ def _latency(quick: bool, record: bool) -> list[dict]:
     failures = []
     with tempfile.TemporaryDirectory() as tmp, SimCell(seed=11) as sim, ExampleStore(Path(tmp) / "ex.db") as store:
         trainer = Trainer(kb, engine, store, Path(tmp) / "learned")
-        from cell.sim.provoke import draw_provocation
+        from cell.sim.faults import draw_provocation
 
         rng = np.random.default_rng(3)
         for _ in range(n_train):

@@ -44,7 +44,7 @@ from typing import Any
 
 import numpy as np
 
-from .scene import PART_BELOW_TIPS, PART_HALF
+from .geometry import PART_BELOW_TIPS, PART_HALF
 
 __all__ = ["label_episode"]
 
@@ -82,55 +82,7 @@ def label_episode(sim, operation: str, provocation, motion_dir: np.ndarray, *, h
         events = []
     if events:
         onset = min(e.sample for e in events)
-        by_body: dict[str, float] = {}
-        for e in events:
-            key = "fingers" if e.body.endswith("finger") else e.body
-            by_body[key] = by_body.get(key, 0.0) + e.force
-        body = max(sorted(by_body), key=lambda k: by_body[k])
-        mine = [e for e in events if ("fingers" if e.body.endswith("finger") else e.body) == body]
-        w = np.array([e.force for e in mine])
-        normal = np.average(np.array([e.normal for e in mine]), axis=0, weights=w)
-        local = np.average(np.array([e.local for e in mine]), axis=0, weights=w)
-        n = np.linalg.norm(normal)
-        head_on = False
-        if n > 1e-9 and np.linalg.norm(motion_dir) > 1e-9:
-            # the normal points onto the robot-side body: head-on means against the motion
-            cosang = float(np.dot(-normal / n, motion_dir / np.linalg.norm(motion_dir)))
-            head_on = cosang > math.cos(FRONT_ANGLE)
-        last = max(e.sample for e in sim.contact_log) if sim.contact_log else -1
-        end = sim.sample_index - 1
-        per_sample: dict[int, float] = {}
-        for e in events:
-            per_sample[e.sample] = per_sample.get(e.sample, 0.0) + e.force
-        tail = [per_sample.get(i, 0.0) for i in range(end - 3, end + 1)]
-        if last >= end - 1 and min(tail) > OBSTRUCTION_FORCE:
-            ftype = "obstruction"
-        elif head_on:
-            ftype = "fr_collision"
-        else:
-            ftype = "collision"
-        attrs["behavior"] = "failure"
-        attrs["failure_type"] = ftype
-        attrs["affected_body"] = "fingers" if body in ("left_finger", "right_finger") else body
-        scale = sim.tips_below_mount() / 0.13
-        # contact points are in the tool's centre-of-mass frame (PyBullet's base
-        # frame), which sits 3 cm (scaled) below the mount point, at the palm's centre
-        com = np.array([0.0, 0.0, -0.03]) * scale
-        palm_centre = np.array([0.0, 0.0, -0.03]) * scale - com
-        palm_half = np.array([0.03, 0.05, 0.03]) * scale
-        if attrs["affected_body"] in ("tool", "tool_tubes"):
-            region = _region(local, palm_centre, palm_half)
-            attrs["tool_region"] = region
-            if region == "bottom":
-                attrs["bottom_subregion"] = "front" if local[0] > 0.01 else ("back" if local[0] < -0.01 else "middle")
-        elif attrs["affected_body"] == "fingers":
-            left = by_body_finger(events, "left_finger")
-            right = by_body_finger(events, "right_finger")
-            total = left + right
-            attrs["fingers_region"] = "both" if min(left, right) > 0.25 * total else ("left" if left > right else "right")
-        else:
-            part_centre = np.array([0.0, 0.0, -sim.tips_below_mount() - PART_BELOW_TIPS + PART_HALF[2]]) - com
-            attrs["part_region"] = _region(local, part_centre, np.array(PART_HALF))
+        _label_contact_failure(sim, events, motion_dir, attrs)
         if object_attrs:
             attrs.update(object_attrs)
         summary = [{"sample": e.sample, "body": e.body, "other": e.other, "force": round(e.force, 2)} for e in events[:50]]
@@ -141,19 +93,91 @@ def label_episode(sim, operation: str, provocation, motion_dir: np.ndarray, *, h
         if attrs["behavior"] == "normal":
             attrs["behavior"] = "failure"
     if holding:
-        if sim.part_lost:
-            attrs["part_status"] = "lost"
-        else:
-            d, ang = sim.part_in_gripper()
-            attrs["part_status"] = "moved" if (d > 0.003 or ang > 0.05) else "ok"
-        if exception == "slippage" and attrs["part_status"] != "ok" and "failure_type" not in attrs:
-            pass
+        attrs["part_status"] = _part_status(sim)
     if operation == "transfer":
         # the Transfer domain has no tubes and no bottom sub-regions: the tubes are part of the tool
         if attrs.get("affected_body") == "tool_tubes":
             attrs["affected_body"] = "tool"
         attrs.pop("bottom_subregion", None)
-    # flat label and the paper's seven classes
+    label, paper = _flat_and_paper_labels(operation, attrs, exception)
+    return {"attributes": attrs, "label": label, "paper_label": paper, "onset": onset, "contacts": summary}
+
+
+def _body_key(event) -> str:
+    return "fingers" if event.body.endswith("finger") else event.body
+
+
+def _failure_type(sim, events, motion_dir: np.ndarray, normal: np.ndarray) -> str:
+    """obstruction, fr_collision or collision (see the module doc)."""
+    n = np.linalg.norm(normal)
+    head_on = False
+    if n > 1e-9 and np.linalg.norm(motion_dir) > 1e-9:
+        # the normal points onto the robot-side body: head-on means against the motion
+        cosang = float(np.dot(-normal / n, motion_dir / np.linalg.norm(motion_dir)))
+        head_on = cosang > math.cos(FRONT_ANGLE)
+    last = max(e.sample for e in sim.contact_log) if sim.contact_log else -1
+    end = sim.sample_index - 1
+    per_sample: dict[int, float] = {}
+    for e in events:
+        per_sample[e.sample] = per_sample.get(e.sample, 0.0) + e.force
+    tail = [per_sample.get(i, 0.0) for i in range(end - 3, end + 1)]
+    if last >= end - 1 and min(tail) > OBSTRUCTION_FORCE:
+        return "obstruction"
+    if head_on:
+        return "fr_collision"
+    return "collision"
+
+
+def _label_contact_failure(sim, events, motion_dir: np.ndarray, attrs: dict[str, str]) -> None:
+    """A failure seen in the contacts: its type, the affected body and the region hit."""
+    by_body: dict[str, float] = {}
+    for e in events:
+        key = _body_key(e)
+        by_body[key] = by_body.get(key, 0.0) + e.force
+    body = max(sorted(by_body), key=lambda k: by_body[k])
+    mine = [e for e in events if _body_key(e) == body]
+    w = np.array([e.force for e in mine])
+    normal = np.average(np.array([e.normal for e in mine]), axis=0, weights=w)
+    local = np.average(np.array([e.local for e in mine]), axis=0, weights=w)
+    attrs["behavior"] = "failure"
+    attrs["failure_type"] = _failure_type(sim, events, motion_dir, normal)
+    attrs["affected_body"] = "fingers" if body in ("left_finger", "right_finger") else body
+    _label_region(sim, events, local, attrs)
+
+
+def _label_region(sim, events, local: np.ndarray, attrs: dict[str, str]) -> None:
+    """Where on the affected body the force-weighted contact point lies (tool frame)."""
+    scale = sim.tips_below_mount() / 0.13
+    # contact points are in the tool's centre-of-mass frame (PyBullet's base
+    # frame), which sits 3 cm (scaled) below the mount point, at the palm's centre
+    com = np.array([0.0, 0.0, -0.03]) * scale
+    palm_centre = np.array([0.0, 0.0, -0.03]) * scale - com
+    palm_half = np.array([0.03, 0.05, 0.03]) * scale
+    if attrs["affected_body"] in ("tool", "tool_tubes"):
+        region = _region(local, palm_centre, palm_half)
+        attrs["tool_region"] = region
+        if region == "bottom":
+            attrs["bottom_subregion"] = "front" if local[0] > 0.01 else ("back" if local[0] < -0.01 else "middle")
+    elif attrs["affected_body"] == "fingers":
+        left = _finger_force(events, "left_finger")
+        right = _finger_force(events, "right_finger")
+        total = left + right
+        attrs["fingers_region"] = "both" if min(left, right) > 0.25 * total else ("left" if left > right else "right")
+    else:
+        part_centre = np.array([0.0, 0.0, -sim.tips_below_mount() - PART_BELOW_TIPS + PART_HALF[2]]) - com
+        attrs["part_region"] = _region(local, part_centre, np.array(PART_HALF))
+
+
+def _part_status(sim) -> str:
+    """lost, moved or ok (see the module doc)."""
+    if sim.part_lost:
+        return "lost"
+    d, ang = sim.part_in_gripper()
+    return "moved" if (d > 0.003 or ang > 0.05) else "ok"
+
+
+def _flat_and_paper_labels(operation: str, attrs: dict[str, str], exception: str | None) -> tuple[str, str | None]:
+    """The flat (UCI) label and the paper's seven approach-ungrasp classes; sets ``collision_type``."""
     ftype = attrs.get("failure_type")
     if operation == "approach-ungrasp" and ftype is not None:
         if ftype == "fr_collision":
@@ -180,10 +204,9 @@ def label_episode(sim, operation: str, provocation, motion_dir: np.ndarray, *, h
         elif ct in ("part", "front"):
             stem = "collision_in_part" if ct == "part" else "front_collision"
             paper = f"{stem}_part_{'lost' if ps == 'lost' else 'moved'}"
-    return {"attributes": attrs, "label": label, "paper_label": paper, "onset": onset, "contacts": summary}
+    return label, paper
 
 
-
-
-def by_body_finger(events, name: str) -> float:
+def _finger_force(events, name: str) -> float:
+    """The summed contact force on one finger."""
     return float(sum(e.force for e in events if e.body == name))

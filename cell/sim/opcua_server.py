@@ -46,10 +46,13 @@ from asyncua.crypto.permission_rules import User, UserRole
 from asyncua.server.user_managers import UserManager
 
 from ..errors import ControllerFault
+from ..model import load_cell_model
 from ..opcua import codec
 from ..opcua.control import SIM_ATTRIBUTES, SIM_CALLS
 from ..opcua.mapping import SIM_NAMESPACE, Mapping, generate_mapping
 from ..opcua.security import Pki, check_endpoint
+from .faults import Provocation
+from .scene import SimCell
 
 __all__ = ["CellServer", "serve", "SIM_CALLS", "DEFAULT_ENDPOINT"]
 
@@ -163,10 +166,6 @@ class CellServer:
             return fn(*args)
 
     def _build(self) -> None:
-        from cell.model import load_cell_model
-
-        from . import SimCell
-
         self.sim = SimCell(seed=self.seed, gui=self.gui)
         self.frames = load_cell_model(self.model, request_timeout=self.request_timeout)
         self.sim.bind(self.frames)
@@ -331,8 +330,6 @@ class CellServer:
 
     # -- the simulation-only control object ----------------------------------------------------
     def _sim(self, request: dict) -> Any:
-        from .provoke import Provocation
-
         op, name = request.get("op"), request.get("name")
         if op == "get" and name in SIM_ATTRIBUTES:
             return getattr(self.sim, name)

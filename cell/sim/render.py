@@ -1,18 +1,22 @@
-"""A labelled picture of the simulated cell (TinyRenderer, no display needed).
+"""Pictures of the simulated cell (TinyRenderer, no display needed).
 
-:func:`labelled_snapshot` renders the scene as :meth:`SimCell.snapshot` does,
-then names the devices (feeders, fixture and jig, positioning device, tool
+:func:`write_png` writes the camera's picture as a PNG file (what
+:meth:`SimCell.snapshot` does, without matplotlib); :func:`labelled_snapshot`
+renders the same picture, then names the devices (feeders, fixture and jig, positioning device, tool
 places, tools, the part, the robot) at their projected positions and can
 ring a provoked object in red, drawn with matplotlib.
 """
 from __future__ import annotations
 
+import struct
+import zlib
 from pathlib import Path
 
 import numpy as np
-import pybullet as p
 
-__all__ = ["labelled_snapshot", "project"]
+from .bullet import p
+
+__all__ = ["labelled_snapshot", "project", "write_png", "camera_image"]
 
 EYE, TARGET, UP, FOV = (1.25, -0.9, 0.9), (0.25, 0.05, 0.15), (0, 0, 1), 50
 
@@ -21,6 +25,27 @@ def _matrices(sim, width: int, height: int):
     view = sim._p(p.computeViewMatrix, cameraEyePosition=EYE, cameraTargetPosition=TARGET, cameraUpVector=UP)
     proj = sim._p(p.computeProjectionMatrixFOV, fov=FOV, aspect=width / height, nearVal=0.05, farVal=5.0)
     return view, proj
+
+
+def camera_image(sim, width: int, height: int):
+    """The camera's view and projection matrices and its RGB picture (height, width, 3) of ``sim``."""
+    view, proj = _matrices(sim, width, height)
+    img = sim._p(p.getCameraImage, width, height, view, proj, renderer=p.ER_TINY_RENDERER)
+    rgb = np.reshape(np.asarray(img[2], dtype=np.uint8), (height, width, 4))[:, :, :3]
+    return view, proj, rgb
+
+
+def write_png(sim, path, width: int = 640, height: int = 480) -> None:
+    """Write the camera's picture of ``sim`` to ``path`` as a PNG file (zlib, no image library)."""
+    _, _, rgb = camera_image(sim, width, height)
+    raw = b"".join(b"\x00" + rgb[r].tobytes() for r in range(height))
+
+    def chunk(tag, data):
+        return struct.pack(">I", len(data)) + tag + data + struct.pack(">I", zlib.crc32(tag + data) & 0xFFFFFFFF)
+
+    png = b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", struct.pack(">IIBBBBB", width, height, 8, 2, 0, 0, 0))
+    png += chunk(b"IDAT", zlib.compress(raw, 6)) + chunk(b"IEND", b"")
+    Path(path).write_bytes(png)
 
 
 def project(point, view, proj, width: int, height: int) -> tuple[float, float] | None:
@@ -56,9 +81,7 @@ def labelled_snapshot(sim, png: str | Path, width: int = 640, height: int = 480,
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    view, proj = _matrices(sim, width, height)
-    img = sim._p(p.getCameraImage, width, height, view, proj, renderer=p.ER_TINY_RENDERER)
-    rgb = np.reshape(np.asarray(img[2], dtype=np.uint8), (height, width, 4))[:, :, :3]
+    view, proj, rgb = camera_image(sim, width, height)
     dpi = 100
     fig = plt.figure(figsize=(width / dpi, height / dpi), dpi=dpi)
     ax = fig.add_axes((0, 0, 1, 1))

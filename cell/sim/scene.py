@@ -1,209 +1,60 @@
-"""The simulated B-LEARN assembly cell (paper §V-A) in PyBullet.
+"""The simulated B-LEARN assembly cell (paper §V-A) in PyBullet: building the scene, the SimCell.
 
 One SCARA robot with a six-axis force/torque sensor between flange and tool
 adapter, three grippers in a tool magazine of three places, two feeders, a
 fixture with a jig, the part, and a pool of foreign objects used to provoke
 external exceptions. DIRECT mode by default (headless, deterministic); ``gui=True``
-opens a window for a person to watch.
+opens a window for a person to watch. Dimensions and kinematics are in
+:mod:`cell.sim.geometry`.
 
-Geometry (metres, cell frame = robot base frame, z up). Positions commanded to
-the robot are of the *tool mount point* (the bottom of the tool adapter, on
-the quill axis) ``[x, y, z, q]`` with ``q`` the tool's yaw. The tool frame has
-+x its front, +y its left, -z its bottom (paper Fig. 18); at ``q = 0`` it is
-aligned with the cell frame.
+:class:`SimCell` is the scene with its two controller servers (the
+:class:`~cell.sim.operational_server.OperationalServer` and the
+:class:`~cell.sim.low_level_monitor.LowLevelMonitor`). Its parts live by
+concept: the grippers in :mod:`cell.sim.gripper`, the sensors in
+:mod:`cell.sim.sensors`, provocations and device faults in
+:mod:`cell.sim.faults`. This module holds the bodies, the robot's joints and
+the world's clock: :meth:`SimCell.advance_sample` runs the world for one
+sensor sample, the tick every controller's motion is stepped on.
 
 Between episodes the scene is reset with ``restoreState`` (no URDF reloads),
 which keeps training fast.
-
-Faults of the cell's devices are injected with :meth:`SimCell.inject_fault`
-(see ``FAULT_KINDS``); external exceptions are armed with
-:meth:`SimCell.provoke` (see :mod:`cell.sim.provoke`).
 """
 from __future__ import annotations
 
 import logging
 import math
 import time
-from dataclasses import dataclass, field
 from importlib import resources
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 
-from kb.model import CHANNELS
+from .bullet import QuietStderr, p
+from .faults import FaultState, Faults, Obstacle
+from .geometry import (DEFECTIVE_HALF, DT, FEEDER_TOP, FEEDERS, FINGER_OPEN, FIXTURE_TOP, FIXTURE_XY, JIG_POCKET,
+                       JOINT_FORCES, NEST_POCKET, NEST_RISE, OBJECT_SIZES, PARK, PART_HALF, PART_MASS,
+                       POSITIONING_DEVICE, STEPS_PER_SAMPLE, TOOL_PLACE_TOP, TOOL_PLACES, TOOL_SCALE, TOOLS, fk, ik)
+from .gripper import Gripper
+from .low_level_monitor import LowLevelMonitor
+from .operational_server import OperationalServer
+from .render import write_png
+from .sensors import ContactEvent, Sensors
 
-
-class _QuietStdout:
-    """Silence C-level stderr while pybullet loads and connects: it prints a
-    build-time banner there that means nothing to a user of the CLI."""
-
-    def __enter__(self):
-        import os
-        import sys
-
-        self._fd = self._saved = None
-        try:
-            fd = sys.stderr.fileno()
-        except (AttributeError, OSError, ValueError):
-            return self
-        sys.stderr.flush()
-        self._fd, self._saved = fd, os.dup(fd)
-        devnull = os.open(os.devnull, os.O_WRONLY)
-        os.dup2(devnull, fd)
-        os.close(devnull)
-        return self
-
-    def __exit__(self, *exc):
-        import os
-
-        if self._fd is None:
-            return False
-        try:
-            import ctypes
-            ctypes.CDLL(None).fflush(None)
-        except (OSError, AttributeError):
-            pass
-        os.dup2(self._saved, self._fd)
-        os.close(self._saved)
-        return False
-
-
-def _import_pybullet():
-    with _QuietStdout():
-        import pybullet
-    return pybullet
-
-
-p = _import_pybullet()
-
-__all__ = ["SimCell", "FAULT_KINDS", "CHANNELS", "ik", "fk"]
+__all__ = ["SimCell"]
 
 log = logging.getLogger(__name__)
-
-DT = 1.0 / 240.0
-STEPS_PER_SAMPLE = 4            # F/T sampled at 60 Hz
-
-# SCARA kinematics (must match urdf/scara.urdf)
-L1, L2 = 0.35, 0.30
-MOUNT_Z0 = 0.445                # tool mount point height at quill displacement 0
-QUILL_RANGE = (-0.40, 0.0)
-JOINT_FORCES = (400.0, 300.0, 2200.0, 200.0)
-TOOL_LENGTH = 0.13              # mount point to finger tips, gripper-1
-FINGER_OPEN, FINGER_CLAMP, FINGER_CLOSED = 0.045, 0.0255, 0.006
-
-PART_HALF = (0.02, 0.02, 0.039)       # its top sits 2 mm under the palm when grasped
-DEFECTIVE_HALF = (0.031, 0.031, 0.039)
-PART_MASS = 0.6
-PALM_GAP = 0.002                # between the grasped part's top and the palm
-PART_BELOW_TIPS = 0.01          # the grasped part sticks out below the fingers
-
-FEEDERS = {"feeder-1": (0.40, 0.30), "feeder-2": (0.40, -0.30)}
-FEEDER_TOP = 0.10
-FIXTURE_XY = (0.55, 0.0)
-FIXTURE_TOP = 0.08
-JIG_FLOOR = 0.09                # top of the jig plate, where the part is placed
-JIG_POCKET = 0.025              # half width of the pocket (part half width 0.02)
-# The positioning device of Fig. 3 stands on feeder 2: a nest whose four walls slope at 45
-# degrees down to a pocket 2.5 mm wider than the part on each side. A part released above
-# it, tilted or off centre in the fingers, slides down the slopes and comes to rest flat in
-# the pocket, so its position is known to the pocket's clearance; its height is then
-# calibrated by touching its top (cellport's calibrate-position). The slopes stay below
-# the open fingers (inner faces 40 mm off the axis) and below the finger tips at grasp height.
-POSITIONING_DEVICE = "feeder-2"
-NEST_POCKET = 0.0225            # half width of the pocket floor (part half width 0.02)
-NEST_RISE = 0.012               # height of the slopes above the feeder top
-TOOL_PLACES = {"tool-place-1": (-0.15, 0.45), "tool-place-2": (0.0, 0.47), "tool-place-3": (0.15, 0.45)}
-TOOL_PLACE_TOP = 0.20
-TOOLS = ("gripper-1", "gripper-2", "gripper-3")
-TOOL_SCALE = {"gripper-1": 1.0, "gripper-2": 1.12, "gripper-3": 1.3}
-PARK = (3.0, 3.0, 0.5)
-
-# sensor: per-episode offsets and noise like those of the UCI recordings
-FT_OFFSET_MEAN = np.array([-2.0, 1.0, 0.0, 0.5, -0.5, 0.0])
-FT_OFFSET_STD = np.array([1.5, 1.0, 2.0, 0.3, 0.3, 0.1])
-FT_NOISE_STD = np.array([1.0, 0.8, 2.5, 0.25, 0.25, 0.1])
-FT_LIMIT = np.array([3000.0, 3000.0, 4000.0, 300.0, 300.0, 300.0])
-
-FAULT_KINDS = (
-    "controller-not-answering", "controller-late", "connection-lost",
-    "ft-dropout", "ft-frozen", "ft-saturated", "ft-nan",
-    "sensor-stuck", "gripper-not-closing",
-)
-
-OBJECT_SIZES = {"small": (0.012, 0.015, 0.018), "large": (0.03, 0.036, 0.042)}
-
-
-def _cross(a, b) -> np.ndarray:
-    """3-vector cross product (numpy's is slow for single small vectors)."""
-    return np.array([a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]])
 
 
 def _urdf(name: str) -> str:
     return str(Path(str(resources.files("cell.sim") / "urdf" / name)))
 
 
-def ik(x: float, y: float, z: float, q: float, elbow: float = 1.0) -> tuple[float, float, float, float]:
-    """Joint positions (shoulder, elbow, quill, wrist) for mount point ``x, y, z`` and yaw ``q``.
-
-    >>> [round(v, 4) for v in fk(*ik(0.4, 0.3, 0.25, 0.0))]
-    [0.4, 0.3, 0.25, 0.0]
-    """
-    r2 = x * x + y * y
-    c2 = (r2 - L1 * L1 - L2 * L2) / (2 * L1 * L2)
-    if not -1.0 <= c2 <= 1.0:
-        raise ValueError(f"position ({x:.3f}, {y:.3f}) is out of the robot's reach")
-    t2 = elbow * math.acos(c2)
-    t1 = math.atan2(y, x) - math.atan2(L2 * math.sin(t2), L1 + L2 * math.cos(t2))
-    d = z - MOUNT_Z0
-    if not QUILL_RANGE[0] - 1e-9 <= d <= QUILL_RANGE[1] + 1e-9:
-        raise ValueError(f"height {z:.3f} is out of the quill's stroke")
-    t4 = q - t1 - t2
-    return t1, t2, d, t4
-
-
-def fk(t1: float, t2: float, d: float, t4: float) -> tuple[float, float, float, float]:
-    """Mount point ``x, y, z, q`` of joint positions (the inverse of :func:`ik`)."""
-    x = L1 * math.cos(t1) + L2 * math.cos(t1 + t2)
-    y = L1 * math.sin(t1) + L2 * math.sin(t1 + t2)
-    return x, y, MOUNT_Z0 + d, t1 + t2 + t4
-
-
-@dataclass
-class ContactEvent:
-    """One contact of a robot-side body with something foreign, at one sample."""
-
-    sample: int
-    body: str            # part, tool, tool_tubes, left_finger, right_finger, arm
-    other: str           # object-k, jig, fixture, feeder-1, ...
-    position: tuple      # world
-    local: tuple         # in the frame of the touched robot-side body (tool frame for the gripper)
-    normal: tuple        # world, pointing from the other body onto the robot-side body
-    force: float
-
-
-@dataclass
-class Obstacle:
-    body: int
-    half: float
-    size: str
-    cid: int
-    name: str
-
-
-@dataclass
-class FaultState:
-    kinds: dict[str, dict[str, Any]] = field(default_factory=dict)
-
-    def active(self, kind: str) -> dict[str, Any] | None:
-        return self.kinds.get(kind)
-
-
-class SimCell:
+class SimCell(Gripper, Sensors, Faults):
     """The PyBullet scene of the B-LEARN cell, with its two servers.
 
-    ``server`` is the :class:`~cell.sim.server.OperationalServer`, ``monitor``
-    the :class:`~cell.sim.llm.LowLevelMonitor`; bind them to a frame system
+    ``server`` is the :class:`~cell.sim.operational_server.OperationalServer`, ``monitor``
+    the :class:`~cell.sim.low_level_monitor.LowLevelMonitor`; bind them to a frame system
     with :meth:`bind`.
 
     >>> sim = SimCell(seed=1)
@@ -214,15 +65,12 @@ class SimCell:
 
     def __init__(self, seed: int = 0, gui: bool = False, *, dt: float = DT,
                  steps_per_sample: int = STEPS_PER_SAMPLE) -> None:
-        from .llm import LowLevelMonitor
-        from .server import OperationalServer
-
         self.seed = seed
         self.gui = gui
         self.dt = dt
         self.steps_per_sample = steps_per_sample
         self.rng = np.random.default_rng(seed)
-        with _QuietStdout():
+        with QuietStderr():
             self.client = p.connect(p.GUI if gui else p.DIRECT)
         self._closed = False
         self.steps_run = 0
@@ -372,60 +220,6 @@ class SimCell:
                       visualFrameOrientations=orns, rgbaColors=[(0.5, 0.5, 0.6, 1)] * 4)
         return self._p(p.createMultiBody, 0, col, vis, basePosition=base)
 
-    def _settle_tools(self) -> None:
-        """Put every tool not on the wrist in its place, held by the place's latch.
-
-        The latch is a fixed constraint 3 mm above the place: no resting
-        contacts, no finger motors, which keeps the idle tools cheap to simulate.
-        """
-        for tool, b in self.tools.items():
-            if tool == self.tool_on_wrist:
-                continue
-            x, y = TOOL_PLACES[self.tool_home[tool]]
-            pos = (x, y, TOOL_PLACE_TOP + 0.06 * TOOL_SCALE[tool] + 0.003)
-            self._p(p.resetBasePositionAndOrientation, b, pos, (0, 0, 0, 1))
-            self._p(p.resetBaseVelocity, b, (0, 0, 0), (0, 0, 0))
-            for j in (1, 2):
-                self._p(p.resetJointState, b, j, FINGER_OPEN * TOOL_SCALE[tool], 0.0)
-                self._p(p.setJointMotorControl2, b, j, p.VELOCITY_CONTROL, force=0)
-            if tool not in self._latches:
-                self._latches[tool] = self._p(p.createConstraint, b, -1, -1, -1, p.JOINT_FIXED, (0, 0, 0), (0, 0, 0), pos)
-            self._p(p.changeConstraint, self._latches[tool], jointChildPivot=pos, maxForce=5000)
-
-    def _unlatch(self, tool: str) -> None:
-        cid = self._latches.pop(tool, None)
-        if cid is not None:
-            self._p(p.removeConstraint, cid)
-
-    def _set_fingers(self, tool: str, opening: float) -> None:
-        b = self.tools[tool]
-        s = TOOL_SCALE[tool]
-        self._p(p.setJointMotorControlArray, b, [1, 2], p.POSITION_CONTROL,
-                targetPositions=[opening * s, opening * s], forces=[80, 80])
-
-    def _attach_tool(self, tool: str) -> None:
-        if self._tool_cid is not None:
-            self._p(p.removeConstraint, self._tool_cid)
-            self._tool_cid = None
-        b = self.tools[tool]
-        self._unlatch(tool)
-        pos, orn = self.mount_pose()
-        self._p(p.resetBasePositionAndOrientation, b, pos, orn)
-        self._p(p.resetBaseVelocity, b, (0, 0, 0), (0, 0, 0))
-        # pivots are given in the bodies' centre-of-mass frames: this puts the
-        # tool's base frame on the mount point (adapter bottom)
-        cid = self._p(p.createConstraint, self.robot, self.ft_joint, b, -1, p.JOINT_FIXED,
-                      (0, 0, 0), (0, 0, -0.015), (0, 0, 0))
-        self._p(p.changeConstraint, cid, maxForce=20000)
-        self._tool_cid = cid
-        self.tool_on_wrist = tool
-
-    def _detach_tool(self) -> None:
-        if self._tool_cid is not None:
-            self._p(p.removeConstraint, self._tool_cid)
-        self._tool_cid = None
-        self.tool_on_wrist = None
-
     # -- robot --------------------------------------------------------------------
     def mount_pose(self):
         ls = self._p(p.getLinkState, self.robot, self.ft_joint, computeForwardKinematics=True)
@@ -462,14 +256,6 @@ class SimCell:
                 self._p(p.resetBasePositionAndOrientation, self.grasped, *self._grasp_pose())
                 self._p(p.resetBaseVelocity, self.grasped, (0, 0, 0), (0, 0, 0))
 
-    def tips_below_mount(self) -> float:
-        return TOOL_LENGTH * TOOL_SCALE.get(self.tool_on_wrist or "gripper-1", 1.0)
-
-    def _grasp_pose(self):
-        pos, orn = self.mount_pose()
-        z = pos[2] - self.tips_below_mount() - PART_BELOW_TIPS + PART_HALF[2]
-        return (pos[0], pos[1], z), orn
-
     @property
     def sim_time(self) -> float:
         """Simulated seconds since the cell was built (steps run x time step)."""
@@ -482,241 +268,23 @@ class SimCell:
             if self.gui:
                 time.sleep(self.dt)  # real time, so that a person can follow
 
-    # -- grasping -----------------------------------------------------------------
-    def grasp(self, body: int | None = None, max_force: float = 250.0) -> None:
-        """Hold ``body`` (default: the part) between the fingers of the tool on the wrist."""
-        body = self.part if body is None else body
-        self.release()
-        tool = self.tools[self.tool_on_wrist]
-        pos, orn = self._grasp_pose()
-        self._p(p.resetBasePositionAndOrientation, body, pos, orn)
-        self._p(p.resetBaseVelocity, body, (0, 0, 0), (0, 0, 0))
-        tpos, torn = self._p(p.getBasePositionAndOrientation, tool)
-        inv = self._p(p.invertTransform, tpos, torn)
-        rel, relo = self._p(p.multiplyTransforms, inv[0], inv[1], pos, orn)
-        cid = self._p(p.createConstraint, tool, -1, body, -1, p.JOINT_FIXED, (0, 0, 0), rel, (0, 0, 0),
-                      parentFrameOrientation=relo)
-        self._p(p.changeConstraint, cid, maxForce=max_force)
-        self._grasp_cid = cid
-        self.grasped = body
-        self._grasp_rel = (rel, relo)
-        self._anchor_rel = (rel, relo)
-        self._grasp_force = max_force
-        self._set_fingers(self.tool_on_wrist, FINGER_CLAMP)
-        for f in (1, 2):
-            self._p(p.setCollisionFilterPair, tool, body, f, -1, 0)
+    def advance_sample(self) -> None:
+        """Run the world for one sensor sample and log the contacts it made.
 
-    def release(self) -> None:
-        if self._grasp_cid is not None:
-            self._p(p.removeConstraint, self._grasp_cid)
-            tool = self.tools.get(self.tool_on_wrist) if self.tool_on_wrist else None
-            if tool is not None and self.grasped is not None:
-                for f in (1, 2):
-                    self._p(p.setCollisionFilterPair, tool, self.grasped, f, -1, 1)
-        self._grasp_cid = None
-        self.grasped = None
-
-    def _relative_pose(self):
-        tool = self.tools[self.tool_on_wrist]
-        tpos, torn = self._p(p.getBasePositionAndOrientation, tool)
-        bpos, born = self._p(p.getBasePositionAndOrientation, self.grasped)
-        inv = self._p(p.invertTransform, tpos, torn)
-        return self._p(p.multiplyTransforms, inv[0], inv[1], bpos, born)
-
-    def part_in_gripper(self, reference=None) -> tuple[float, float]:
-        """(displacement m, rotation rad) of the grasped part from where it was grasped."""
-        if self.grasped is None:
-            return math.inf, math.inf
-        ref = self._grasp_rel if reference is None else reference
-        rel, relo = self._relative_pose()
-        d = float(np.linalg.norm(np.subtract(rel, ref[0])))
-        dq = self._p(p.getDifferenceQuaternion, ref[1], relo)
-        ang = 2 * math.acos(min(1.0, abs(dq[3])))
-        return d, ang
-
-    def _offset(self, rel, relo, reference) -> tuple[float, float]:
-        d = math.dist(rel, reference[0])
-        dq = self._p(p.getDifferenceQuaternion, reference[1], relo)
-        return d, 2 * math.acos(min(1.0, abs(dq[3])))
-
-    def update_grip(self) -> None:
-        """The fingers hold the part by friction: where a push moved it, it stays;
-        pushed out of the fingers, it falls (part lost)."""
-        if self.grasped is None:
-            return
-        rel, relo = self._relative_pose()
-        d, ang = self._offset(rel, relo, self._grasp_rel)
-        base = self._grasp_rel[0]
-        sx, sy, sz = rel[0] - base[0], rel[1] - base[1], rel[2] - base[2]
-        # pushed up, the part stops against the palm; sideways or down it leaves the fingers
-        if math.hypot(sx, sy) > 0.015 or sz < -0.02 or ang > 0.5:
-            self.last_part_offset = (d, ang)
-            self.release()
-            self.part_lost = True
-            return
-        da, aa = self._offset(rel, relo, self._anchor_rel)
-        if da > 0.0015 or aa > 0.02:
-            tool = self.tools[self.tool_on_wrist]
-            rel = list(rel)
-            force = self._grasp_force
-            top = base[2] + PALM_GAP
-            if rel[2] >= top:
-                # pushed up against the palm: the palm stops it, rigidly
-                rel[2] = top
-                force = 20000.0
-            self._p(p.removeConstraint, self._grasp_cid)
-            cid = self._p(p.createConstraint, tool, -1, self.grasped, -1, p.JOINT_FIXED, (0, 0, 0), rel, (0, 0, 0),
-                          parentFrameOrientation=relo)
-            self._p(p.changeConstraint, cid, maxForce=force)
-            self._grasp_cid = cid
-            self._anchor_rel = (rel, relo)
-
-    # -- sensing ------------------------------------------------------------------
-    def ft_true(self) -> np.ndarray:
-        """The sensor's noiseless reading (N, N·m) in the sensor frame.
-
-        The sensor sits between flange and tool adapter, so it carries the tool
-        and whatever the tool holds. Its reading is computed from the free-body
-        balance of that load (gravity, inertia, every contact on tool, fingers,
-        tubes and grasped part): the tool is a separate body fixed to the
-        adapter by a constraint, whose solver drift would otherwise show up as
-        a force proportional to speed. Sign convention of the UCI recordings:
-        the tool's weight reads as +Fz; a push up on the tool makes Fz negative.
+        One sample is ``steps_per_sample`` physics steps; then the per-sample
+        world changes (:meth:`advance_world`) and the contact log. Every motion
+        a controller commands advances the world by this tick.
         """
-        return self._ft_now.copy()
+        self.step(self.steps_per_sample)
+        self.advance_world(self.sample_index)
+        self.contact_log.extend(self.contacts(self.sample_index))
+        self.sample_index += 1
 
-    def _free_body(self, contacts_force: np.ndarray, contacts_torque: np.ndarray, ls=None) -> np.ndarray:
-        """Update the noiseless reading from this sample's contact load about the sensor."""
-        if self.tool_on_wrist is None:
-            self._ft_now = np.zeros(6)
-            return self._ft_now
-        tool = self.tools[self.tool_on_wrist]
-        bodies = [tool] + ([self.grasped] if self.grasped is not None else [])
-        masses, coms, vels = [], [], []
-        for b in bodies:
-            m, com, v = self._body_mass_com_vel(b)
-            masses.extend(m)
-            coms.extend(com)
-            vels.extend(v)
-        masses = np.array(masses)
-        coms = np.array(coms)
-        vels = np.array(vels)
-        m_tot = masses.sum()
-        com = (masses[:, None] * coms).sum(axis=0) / m_tot
-        mom = (masses[:, None] * vels).sum(axis=0)
-        sample_dt = self.dt * self.steps_per_sample
-        acc = (mom - self._prev_momentum) / (m_tot * sample_dt) if self._prev_momentum is not None else np.zeros(3)
-        self._prev_momentum = mom
-        if ls is None:
-            ls = self._p(p.getLinkState, self.robot, self.ft_joint, computeForwardKinematics=True)
-        r_s = np.array(ls[4])
-        g = np.array([0.0, 0.0, -9.81])
-        f_ext = contacts_force + m_tot * g
-        t_ext = contacts_torque + _cross(com - r_s, m_tot * g)
-        f_s = m_tot * acc - f_ext
-        t_s = _cross(com - r_s, m_tot * acc) - t_ext
-        rot = np.array(self._p(p.getMatrixFromQuaternion, ls[5])).reshape(3, 3)
-        self._ft_now = np.concatenate([rot.T @ f_s, rot.T @ t_s])
-        return self._ft_now
-
-    def _body_mass_com_vel(self, body: int):
-        cache = self._mass_cache.get(body)
-        if cache is None:
-            n = self._p(p.getNumJoints, body)
-            cache = [self._p(p.getDynamicsInfo, body, j)[0] for j in range(-1, n)]
-            self._mass_cache[body] = cache
-        pos, _ = self._p(p.getBasePositionAndOrientation, body)
-        lin, _ = self._p(p.getBaseVelocity, body)
-        # the links of a tool move with its base; its base stands for all of them
-        return [sum(cache)], [np.array(pos)], [np.array(lin)]
-
-    def read_ft(self) -> np.ndarray:
-        """One sensor sample: true load + offset + noise, rounded as the sensor's counts."""
-        raw = self.ft_true() + self.ft_offset + self.rng.normal(0.0, 1.0, 6) * FT_NOISE_STD
-        raw = np.clip(raw, -FT_LIMIT, FT_LIMIT)
-        return np.concatenate([np.round(raw[:3]), np.round(raw[3:], 2)])
-
-    def discrete(self, sensor: str, device: str | None = None) -> Any:
-        """A discrete sensor of §V-A (names of the shared vocabulary)."""
-        dev = device.replace("_", "-") if isinstance(device, str) else device
-        stuck = self.faults.active("sensor-stuck")
-        if stuck and stuck.get("sensor") == sensor and stuck.get("device") in (None, dev):
-            return stuck.get("value")
-        if sensor == "gripper-state":
-            tool = dev or self.tool_on_wrist
-            if tool not in self.tools:
-                return "open"
-            if tool == self.tool_on_wrist and self.grasped is not None and self.fingers_closed:
-                return "clamping"
-            return "closed" if (tool == self.tool_on_wrist and self.fingers_closed) else "open"
-        if sensor == "tool-attached":
-            return self.tool_on_wrist or "none"
-        if sensor == "tool-in-place":
-            place = dev or "tool-place-1"
-            return self._tool_in_place(place)
-        if sensor.startswith("tool-in-place-"):
-            return self._tool_in_place("tool-place-" + sensor.rsplit("-", 1)[1])
-        if sensor == "part-in-feeder":
-            return bool(self.feeder_part.get(dev or "feeder-1"))
-        if sensor == "feeder-stock":
-            return self.feeder_stock.get(dev or "feeder-1", 0) > 0
-        if sensor == "feeder-problem":
-            return bool(self.feeder_problem.get(dev or "feeder-1"))
-        if sensor == "jig-present":
-            return self.jig_present
-        raise KeyError(f"no discrete sensor '{sensor}'")
-
-    def _tool_in_place(self, place: str) -> bool:
-        if place not in TOOL_PLACES:
-            raise KeyError(f"no tool place '{place}'")
-        x, y = TOOL_PLACES[place]
-        for tool, b in self.tools.items():
-            if tool == self.tool_on_wrist:
-                continue
-            pos = self._p(p.getBasePositionAndOrientation, b)[0]
-            if abs(pos[0] - x) < 0.03 and abs(pos[1] - y) < 0.03 and abs(pos[2] - TOOL_PLACE_TOP) < 0.15:
-                return True
-        return False
-
-    def contacts(self, sample: int) -> list[ContactEvent]:
-        """Contacts of robot-side bodies (tool, fingers, tubes, grasped part) with
-        foreign bodies at this sample; also updates the F/T reading."""
-        out: list[ContactEvent] = []
-        if self.tool_on_wrist is None:
-            self._free_body(np.zeros(3), np.zeros(3))
-            return out
-        tool = self.tools[self.tool_on_wrist]
-        carried = {tool} | ({self.grasped} if self.grasped is not None else set())
-        mine = carried | {self.robot}
-        tpos, torn = self._p(p.getBasePositionAndOrientation, tool)
-        inv = self._p(p.invertTransform, tpos, torn)
-        ls = self._p(p.getLinkState, self.robot, self.ft_joint, computeForwardKinematics=True)
-        r_s = np.array(ls[4])
-        force = np.zeros(3)
-        torque = np.zeros(3)
-        # the arm's links are not queried: objects are met by the tool and what it holds,
-        # and the sensor does not see loads on the arm
-        for body in (tool, self.grasped):
-            if body is None:
-                continue
-            for c in self._p(p.getContactPoints, bodyA=body):
-                other = c[2]
-                if other in mine:
-                    continue
-                link = c[3]
-                # getContactPoints: the normal points from B onto A; A is ours
-                f = c[9] * np.array(c[7]) + c[10] * np.array(c[11]) + c[12] * np.array(c[13])
-                force += f
-                torque += _cross(np.array(c[5]) - r_s, f)
-                if body == tool:
-                    where = {-1: "tool", 0: "tool_tubes", 1: "left_finger", 2: "right_finger"}.get(link, "tool")
-                else:
-                    where = "part"
-                local = self._p(p.multiplyTransforms, inv[0], inv[1], c[5], (0, 0, 0, 1))[0]
-                out.append(ContactEvent(sample, where, self.names.get(other, str(other)), tuple(c[5]),
-                                        tuple(local), tuple(c[7]), float(c[9])))
-        self._free_body(force, torque, ls)
-        return out
+    def put_part_in_feeder(self, offset: tuple[float, float] = (0.0, 0.0)) -> None:
+        """Put the part on feeder-1's nest, ``offset`` (m, cell x/y) off its centre, at once."""
+        fx, fy = FEEDERS["feeder-1"]
+        self._p(p.resetBasePositionAndOrientation, self.part,
+                (fx + offset[0], fy + offset[1], FEEDER_TOP + PART_HALF[2] + 0.0005), (0, 0, 0, 1))
 
     # -- episodes -----------------------------------------------------------------
     def reseed(self, seed) -> None:
@@ -753,7 +321,7 @@ class SimCell:
         self.sample_index = 0
         self._prev_momentum = None
         self._ft_now = np.zeros(6)
-        self.ft_offset = FT_OFFSET_MEAN + self.rng.normal(0.0, 1.0, 6) * FT_OFFSET_STD
+        self.ft_offset = self.new_ft_offset(self.rng)
         self.speed = 1.0
         self.acceleration = 1.0
         self.output = 0
@@ -764,24 +332,6 @@ class SimCell:
         self.server.errors.clear()
         self._p(p.resetBasePositionAndOrientation, self.part, PARK, (0, 0, 0, 1))
         self._p(p.resetBasePositionAndOrientation, self.defective_part, (PARK[0], PARK[1] + 0.5, PARK[2]), (0, 0, 0, 1))
-
-    def park(self, ob: Obstacle) -> None:
-        k = self.obstacles.index(ob)
-        pos = (PARK[0] + 0.3 * k, PARK[1] - 1.0, PARK[2])
-        self._p(p.resetBasePositionAndOrientation, ob.body, pos, (0, 0, 0, 1))
-        self._p(p.resetBaseVelocity, ob.body, (0, 0, 0), (0, 0, 0))
-        self._p(p.changeConstraint, ob.cid, jointChildPivot=pos, maxForce=1000)
-
-    def place_obstacle(self, ob: Obstacle, pos, *, hold_force: float, stiffness: float | None,
-                       damping: float | None, mass: float, velocity=(0.0, 0.0, 0.0)) -> None:
-        self._p(p.resetBasePositionAndOrientation, ob.body, pos, (0, 0, 0, 1))
-        self._p(p.resetBaseVelocity, ob.body, velocity, (0, 0, 0))
-        self._p(p.changeDynamics, ob.body, -1, mass=mass, lateralFriction=0.5)
-        if stiffness is not None:
-            self._p(p.changeDynamics, ob.body, -1, contactStiffness=stiffness, contactDamping=damping)
-        self._p(p.changeConstraint, ob.cid, jointChildPivot=pos, maxForce=hold_force)
-        self.active_obstacle = ob
-        self.obstacle_path = (np.array(pos, dtype=float), np.array(velocity, dtype=float), hold_force)
 
     def advance_world(self, sample: int) -> None:
         """Per-sample world changes: a moving object's hand, slippage, the grip."""
@@ -801,144 +351,6 @@ class SimCell:
                 self.part_lost = True
         self.update_grip()
 
-    def provoke(self, kind: str, **params: Any) -> None:
-        """Arm a provoked error for the next operation (see :mod:`cell.sim.provoke`)."""
-        from .provoke import Provocation
-
-        self.provocation = Provocation.make(kind, **params)
-
-    # -- provocations for a supervised run (the trainer's hand in the cell) -------------
-    def present_part(self, offset: tuple[float, float] = (0.0, 0.0), feeder: str = "feeder-1") -> None:
-        """Put the part on ``feeder``'s nest, ``offset`` (m, cell x/y) off its centre (a
-        misplaced part), and let it settle.
-
-        >>> cell = SimCell(seed=0); cell.reset(); cell.present_part()
-        >>> cell.discrete("part-in-feeder", "feeder-1")
-        True
-        >>> cell.close()
-        """
-        from .training import _part_pose_in_feeder
-
-        if feeder != "feeder-1":
-            raise ValueError(f"the simulated cell presents parts in feeder-1 only, not '{feeder}'")
-        _part_pose_in_feeder(self, offset)
-        self.step(8)
-
-    def supply(self, feeder: str) -> bool:
-        """Refill ``feeder`` when its supply is due (a ``feeder-empty`` provocation's
-        ``refill_after``); True when it has stock."""
-        due = self.feeder_refill_at.get(feeder)
-        if due is not None and self.sim_time >= due:
-            del self.feeder_refill_at[feeder]
-            self.refill(feeder)
-        return self.feeder_stock.get(feeder, 0) > 0
-
-    def refill(self, feeder: str = "feeder-1", parts: int = 20) -> None:
-        """Put ``parts`` parts in ``feeder``'s stock (the supply, or the operator's hands)."""
-        if feeder not in self.feeder_stock:
-            raise ValueError(f"no feeder '{feeder}' (known: {', '.join(self.feeder_stock)})")
-        self.feeder_stock[feeder] = int(parts)
-        self.feeder_refill_at.pop(feeder, None)
-
-    def put_on_wrist(self, tool: str) -> None:
-        """Put ``tool`` on the wrist by hand, the others back in their places (the trainer
-        leaves a wrong gripper on the robot); the tool sensor then reads ``tool``."""
-        if tool not in self.tools:
-            raise ValueError(f"unknown tool '{tool}' (known: {', '.join(self.tools)})")
-        self._detach_tool()
-        self._settle_tools()
-        self._attach_tool(tool)
-        self._set_fingers(tool, FINGER_OPEN)
-        self.fingers_closed = False
-
-    def arm_for_move(self, provocation: Any, target: list[float] | None = None, *, speed: float = 1.0,
-                     operation: str = "move") -> dict[str, Any]:
-        """Arm a provoked error for the next commanded move (to mount pose ``target``).
-
-        ``provocation`` is a :class:`cell.sim.provoke.Provocation` or a kind name. An
-        object is placed (or sent moving) where the planned increments of the move
-        from the commanded pose to ``target`` will meet it; ``slippage`` makes the
-        part slip a few samples into the move; ``missing-part`` empties the feeder's
-        nest; ``feeder-empty`` empties its nest and its stock (``refill_after``: simulated
-        seconds until its supply refills it; none: only the operator will); ``misplaced-part`` puts the part off its nest; ``wrong-tool`` puts
-        another gripper on the wrist. Returns what was armed (for the trainer's log).
-        :meth:`clear_provocations` takes it away again.
-        """
-        from .provoke import Provocation
-        from .training import _arm_object
-
-        prov = Provocation.make(provocation) if isinstance(provocation, str) else provocation
-        prov = prov.resolved(self.rng, operation)
-        out: dict[str, Any] = {"provoke": prov.kind, "params": prov.as_dict()}
-        if prov.is_object:
-            if target is None:
-                raise ValueError(f"provocation {prov.kind}: the move's target pose is needed")
-            start = list(fk(*self.commanded))
-            steps = self.server.plan(start, list(target), speed)
-            out["object"] = _arm_object(self, prov, steps, self.grasped is not None,
-                                        self.dt * self.steps_per_sample, self.tips_below_mount() / TOOL_LENGTH)
-        elif prov.kind == "slippage":
-            self.slip_at = int(self.rng.integers(2, 8))
-        elif prov.kind == "missing-part":
-            self.feeder_part["feeder-1"] = False
-        elif prov.kind == "feeder-empty":
-            feeder = str(prov.params.get("feeder", "feeder-1"))
-            if feeder not in self.feeder_stock:
-                raise ValueError(f"no feeder '{feeder}' (known: {', '.join(self.feeder_stock)})")
-            self.feeder_stock[feeder] = 0
-            self.feeder_part[feeder] = False
-            refill = prov.params.get("refill_after")
-            if refill is not None:
-                self.feeder_refill_at[feeder] = self.sim_time + float(refill)
-            out["feeder"] = feeder
-        elif prov.kind == "misplaced-part":
-            self.present_part((float(prov.params.get("dx", 0.028)), float(prov.params.get("dy", 0.0))))
-        elif prov.kind == "wrong-tool":
-            tool = str(prov.params.get("tool") or next(t for t in self.tools if t != self.tool_on_wrist))
-            self.put_on_wrist(tool)
-            out["tool"] = tool
-        else:
-            raise ValueError(f"provocation {prov.kind} cannot be armed for a supervised move")
-        return out
-
-    def clear_provocations(self) -> None:
-        """Take away what :meth:`arm_for_move` armed that is still there: a provoked object
-        is parked (it has passed, or the operator removed it), a pending slip is cancelled."""
-        if self.active_obstacle is not None:
-            self.park(self.active_obstacle)
-            self.active_obstacle = None
-            self.obstacle_path = None
-        self.slip_at = None
-
-    def inject_fault(self, kind: str, **params: Any) -> None:
-        """Switch on a device fault until :meth:`clear_faults` (kinds in ``FAULT_KINDS``).
-
-        ``controller-not-answering``, ``controller-late`` (``delay_s``) and
-        ``connection-lost`` act on the operational server's link (``server=
-        "monitor"`` for the low-level monitor's); ``ft-dropout``, ``ft-frozen``,
-        ``ft-saturated``, ``ft-nan`` corrupt the F/T signal from sample
-        ``from_sample`` (default 0) of every move; ``sensor-stuck`` pins a
-        discrete sensor (``sensor``, ``value``, optional ``device``);
-        ``gripper-not-closing`` makes close commands leave the fingers open.
-        """
-        if kind not in FAULT_KINDS:
-            raise ValueError(f"unknown fault kind '{kind}' (known: {', '.join(FAULT_KINDS)})")
-        target = self.monitor if params.get("server") == "monitor" else self.server
-        if kind == "controller-not-answering":
-            target.faults.not_answering = True
-        elif kind == "controller-late":
-            target.faults.delay_s = float(params.get("delay_s", 0.05))
-        elif kind == "connection-lost":
-            target.faults.disconnected = True
-        elif kind == "sensor-stuck" and "sensor" not in params:
-            raise ValueError("sensor-stuck needs sensor= (and value=)")
-        self.faults.kinds[kind] = dict(params)
-
-    def clear_faults(self) -> None:
-        self.faults.kinds.clear()
-        self.server.faults.clear()
-        self.monitor.faults.clear()
-
     def ground_truth(self) -> dict[str, Any]:
         """The paper's attributes for the last operation (see :mod:`cell.sim.labels`)."""
         return dict(self.last_truth)
@@ -950,22 +362,7 @@ class SimCell:
 
     def snapshot(self, path: str, width: int = 640, height: int = 480) -> None:
         """Write a PNG picture of the cell (TinyRenderer, works headless)."""
-        import zlib, struct
-
-        view = self._p(p.computeViewMatrix, cameraEyePosition=(1.25, -0.9, 0.9), cameraTargetPosition=(0.25, 0.05, 0.15),
-                       cameraUpVector=(0, 0, 1))
-        proj = self._p(p.computeProjectionMatrixFOV, fov=50, aspect=width / height, nearVal=0.05, farVal=5.0)
-        img = self._p(p.getCameraImage, width, height, view, proj, renderer=p.ER_TINY_RENDERER)
-        rgba = np.reshape(np.asarray(img[2], dtype=np.uint8), (height, width, 4))
-        rgb = rgba[:, :, :3]
-        raw = b"".join(b"\x00" + rgb[r].tobytes() for r in range(height))
-
-        def chunk(tag, data):
-            return struct.pack(">I", len(data)) + tag + data + struct.pack(">I", zlib.crc32(tag + data) & 0xFFFFFFFF)
-
-        png = b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", struct.pack(">IIBBBBB", width, height, 8, 2, 0, 0, 0))
-        png += chunk(b"IDAT", zlib.compress(raw, 6)) + chunk(b"IEND", b"")
-        Path(path).write_bytes(png)
+        write_png(self, path, width, height)
 
     def close(self) -> None:
         if not self._closed:

@@ -211,14 +211,15 @@ def run_snapshot(args) -> int:
 
 def _arm_scene(sim, operation: str, provoke: str | None) -> None:
     """Set the scene up as at the start of ``operation`` (with its provocation armed)."""
-    from cell.sim import training
-    from cell.sim.provoke import Provocation
+    from cell.sim.episodes import plan_operation
+    from cell.sim.faults import Provocation, arm_object
+    from cell.sim.geometry import TOOL_LENGTH
 
     sim.reset()
-    start, target, speed = training._plan(sim, operation)
+    start, target, speed = plan_operation(sim, operation)
     sim.teleport(*start)
     if operation == "approach-grasp":
-        training._part_pose_in_feeder(sim)
+        sim.put_part_in_feeder()
     else:
         sim.grasp(sim.part)
     sim.step(16)
@@ -229,13 +230,13 @@ def _arm_scene(sim, operation: str, provoke: str | None) -> None:
             raise TrainArgumentError(str(exc), path="--provoke", code="CT102") from None
         if prov.is_object:
             steps = sim.server.plan(start, target, speed)
-            training._arm_object(sim, prov, steps, operation != "approach-grasp",
-                                 sim.dt * sim.steps_per_sample, sim.tips_below_mount() / training.TOOL_LENGTH)
+            arm_object(sim, prov, steps, operation != "approach-grasp",
+                       sim.dt * sim.steps_per_sample, sim.tips_below_mount() / TOOL_LENGTH)
 
 
 def _check_train_args(args):
-    from cell.sim.provoke import PROVOKE_KINDS
-    from cell.sim.training import OPERATIONS
+    from cell.sim.faults import PROVOKE_KINDS
+    from cell.sim.episodes import OPERATIONS
 
     if args.operation not in OPERATIONS:
         raise TrainArgumentError(f"unknown operation '{args.operation}' (known: {', '.join(OPERATIONS)})",
@@ -298,8 +299,8 @@ def run_train(args) -> int:
     import numpy as np
 
     from cell.sim import SimCell
-    from cell.sim.provoke import APPLIES, draw_provocation
-    from cell.sim.training import run_episode
+    from cell.sim.faults import APPLIES, draw_provocation
+    from cell.sim.episodes import run_episode
     from engine.cli.progress import Progress
     from learning.store import Example, ExampleStore
 

@@ -8,7 +8,7 @@ node runs. The :class:`~engine.supervisor.dispatch.Supervisor` never sees any
 of this: it only reads and writes frames. Only this module (and the CLI that
 uses it) touches ``cell.sim``.
 
-The cell's episode generator (``cell.sim.training.run_episode``) arms a
+The cell's episode generator (``cell.sim.episodes.run_episode``) arms a
 provocation from the planned increments of a training move; a supervised move
 is planned by the operational server when the supervisor commands it, so the
 harness plans the same increments (``OperationalServer.plan``) from the pose
@@ -186,7 +186,7 @@ class SimHarness:
     # -- kinds
     @staticmethod
     def provoke_kinds() -> tuple[str, ...]:
-        from cell.sim.provoke import PROVOKE_KINDS
+        from cell.sim.faults import PROVOKE_KINDS
 
         return tuple(PROVOKE_KINDS)
 
@@ -232,7 +232,7 @@ class SimHarness:
 
     def arm(self, provocations: list[tuple] = (), faults: list[tuple[str, str | None]] = ()) -> None:
         """What to provoke at which node: ``(kind, node)`` or ``(kind, node, params)``
-        (params as for ``cell.sim.provoke.Provocation``); faults ``(kind, node or None)``."""
+        (params as for ``cell.sim.faults.Provocation``); faults ``(kind, node or None)``."""
         self.provocations = [_Armed(p[0], p[1], params=dict(p[2]) if len(p) > 2 else {}) for p in provocations]
         self.faults = [_Armed(k, n or "") for k, n in faults]
         for f in self.faults:
@@ -302,7 +302,7 @@ class SimHarness:
         self.sim.clear_provocations()
 
     def _provoke(self, a: _Armed, node: PlanNode) -> None:
-        from cell.sim.provoke import Provocation
+        from cell.sim.faults import Provocation
 
         a.done = True
         prov = Provocation.make(a.kind, **a.params)
@@ -493,8 +493,8 @@ class SimHarness:
                  progress: Callable[[], None] | None = None) -> list[Any]:
         """``n`` labelled training episodes of ``operation`` with provoked errors drawn at random;
         ``progress`` is called after each (a progress bar's step)."""
-        from cell.sim.provoke import draw_provocation
-        from cell.sim.training import run_episode
+        from cell.sim.faults import draw_provocation
+        from cell.sim.episodes import run_episode
 
         rng = np.random.default_rng([self.seed, zlib.crc32(operation.encode())])
         out = []

@@ -43,7 +43,7 @@ class _RemotePlanner:
 
 
 def _provocation(value: Any) -> Any:
-    """A :class:`cell.sim.provoke.Provocation` as the control object rebuilds it."""
+    """A :class:`cell.sim.faults.Provocation` as the control object rebuilds it."""
     if hasattr(value, "__dataclass_fields__") and hasattr(value, "kind"):
         params = {f.name: getattr(value, f.name) for f in fields(value)
                   if f.name not in ("kind", "params") and getattr(value, f.name) is not None}

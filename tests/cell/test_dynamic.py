@@ -9,7 +9,7 @@ import pytest
 from cell.errors import ConnectionLost, ControllerFault, ControllerTimeout, SensorFault, SlotError
 from cell.model import load_cell_model
 from cell.sim import SimCell
-from cell.sim.training import run_episode
+from cell.sim.episodes import run_episode
 
 
 @pytest.fixture(scope="module")
@@ -177,14 +177,14 @@ def test_guarded_move_until_a_condition_holds(fresh):
     sim, frames = fresh
     mon = sim.monitor
     # approach the jig holding a part, until the part touches (Fz drops 8 N below the tare)
-    from cell.sim.training import _ungrasp_mount_z
+    from cell.sim.episodes import ungrasp_mount_z
 
-    sim.teleport(0.55, 0.0, _ungrasp_mount_z() + 0.05, 0.0)
+    sim.teleport(0.55, 0.0, ungrasp_mount_z() + 0.05, 0.0)
     sim.grasp(sim.part)
     sim.step(16)
     mon.request("DEFINE_CONDITION", name="touch", channel="Fz", op="<", threshold=-8.0)
-    r = frames.call("scara_1", "move_guarded", 0.55, 0.0, _ungrasp_mount_z() - 0.02, 0.0, until="touch")
+    r = frames.call("scara_1", "move_guarded", 0.55, 0.0, ungrasp_mount_z() - 0.02, 0.0, until="touch")
     assert r["status"] == "condition"
-    assert sim.position()[2] == pytest.approx(_ungrasp_mount_z(), abs=0.006)
+    assert sim.position()[2] == pytest.approx(ungrasp_mount_z(), abs=0.006)
     with pytest.raises(ValueError, match="unknown channel"):
         mon.request("DEFINE_CONDITION", name="x", channel="Fw", op=">", threshold=1)

@@ -70,8 +70,8 @@ def _link(endpoint, **kw):
 def test_shipped_mapping_is_the_one_the_server_generates():
     # kb/cell/blearn-opcua.yaml is the generated address space written out: a user reads it as
     # the example of a mapping, and the client binds with it
-    from cell.sim.llm import LowLevelMonitor
-    from cell.sim.server import OperationalServer
+    from cell.sim.low_level_monitor import LowLevelMonitor
+    from cell.sim.operational_server import OperationalServer
 
     def services(cls):
         return sorted(n[4:].upper() for n in dir(cls) if n.startswith("svc_"))

@@ -9,7 +9,7 @@ import pybullet as pb
 import pytest
 
 from cell.errors import ControllerTimeout
-from cell.sim.scene import FEEDER_TOP, FEEDERS, PART_HALF, POSITIONING_DEVICE
+from cell.sim.geometry import FEEDER_TOP, FEEDERS, PART_HALF, POSITIONING_DEVICE
 from engine.plans import PlanNode, load_plan
 from engine.supervisor.demo import builtin_plan_path
 from engine.supervisor.harness import SimHarness
@@ -92,7 +92,7 @@ def test_an_empty_feeder_waits_a_bounded_simulated_time_for_its_supply(harness):
     assert sim.discrete("part-in-feeder", "feeder-1") is False
 
     sim.reset()
-    from cell.sim.provoke import Provocation
+    from cell.sim.faults import Provocation
     sim.arm_for_move(Provocation.make("feeder-empty", refill_after=0.5))
     ans = sim.server.request("FEED", device="feeder-1", wait_s=2.0)
     assert ans["ok"] is True and 0.5 <= ans["waited_s"] < 0.6

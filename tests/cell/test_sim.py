@@ -5,8 +5,8 @@ import numpy as np
 import pytest
 
 from cell.sim import SimCell
-from cell.sim.provoke import APPLIES, PROVOKE_KINDS, Provocation
-from cell.sim.training import WINDOW, _ungrasp_mount_z, run_episode
+from cell.sim.faults import APPLIES, PROVOKE_KINDS, Provocation
+from cell.sim.episodes import WINDOW, ungrasp_mount_z, run_episode
 
 
 @pytest.fixture(scope="module")
@@ -24,7 +24,7 @@ def test_nominal_approach_ungrasp_has_no_deviation(sim):
         assert ep.window.shape == (WINDOW, 6) and ep.trace.shape[1] == 6 and ep.trace.shape[0] >= WINDOW
         # UCI-like magnitudes: tool + part weight ~ +20 N on Fz, small lateral forces
         assert 10 < ep.window[:, 2].mean() < 30 and np.abs(ep.window[:, :2]).max() < 10
-        assert abs(sim.position()[2] - _ungrasp_mount_z()) < 0.003   # the part was brought to the jig
+        assert abs(sim.position()[2] - ungrasp_mount_z()) < 0.003   # the part was brought to the jig
 
 
 def test_object_in_path_interrupts_and_is_labelled_part_bottom(sim):
@@ -32,7 +32,7 @@ def test_object_in_path_interrupts_and_is_labelled_part_bottom(sim):
     ep = run_episode(sim, "approach-ungrasp", prov)
     assert ep.deviation is not None and ep.status == "interrupted"
     # the guarded move stopped well above its target
-    assert sim.position()[2] > _ungrasp_mount_z() + 0.02
+    assert sim.position()[2] > ungrasp_mount_z() + 0.02
     assert ep.labels["behavior"] == "failure" and ep.label == "obstruction"
     assert ep.labels["affected_body"] == "part" and ep.labels["part_region"] == "bottom"
     assert ep.labels["obj_size"] == "large" and ep.labels["obj_hardness"] == "hard" and ep.labels["obj_weight"] == "high"
@@ -131,12 +131,12 @@ def test_tool_exchange(sim):
 
 def test_named_positions_of_the_model_are_the_simulated_cell_s(sim):
     from cell.model import load_cell_model
-    from cell.sim.training import APPROACH_HEIGHT, _grasp_mount_z
+    from cell.sim.episodes import APPROACH_HEIGHT, grasp_mount_z
 
     fs = load_cell_model()
-    assert fs.get("ungrasp_fixture_1", "value")[2] == pytest.approx(_ungrasp_mount_z(), abs=1e-3)
-    assert fs.get("grasp_feeder_1", "value")[2] == pytest.approx(_grasp_mount_z(), abs=1e-3)
-    assert fs.get("above_fixture_1", "value")[2] == pytest.approx(_ungrasp_mount_z() + APPROACH_HEIGHT, abs=1e-3)
+    assert fs.get("ungrasp_fixture_1", "value")[2] == pytest.approx(ungrasp_mount_z(), abs=1e-3)
+    assert fs.get("grasp_feeder_1", "value")[2] == pytest.approx(grasp_mount_z(), abs=1e-3)
+    assert fs.get("above_fixture_1", "value")[2] == pytest.approx(ungrasp_mount_z() + APPROACH_HEIGHT, abs=1e-3)
 
 
 def test_provoke_arms_the_next_episode_and_ground_truth_reports_it(sim):

@@ -14,7 +14,7 @@ from pathlib import Path
 import pytest
 
 from cell.sim import SimCell
-from cell.sim.provoke import PROVOKE_KINDS, Provocation
+from cell.sim.faults import PROVOKE_KINDS, Provocation
 from engine.plans import load_plan
 from engine.supervisor.harness import SUPERVISED_PROVOCATIONS, HarnessError, SimHarness, parse_targets
 from kb.loader import load_kb

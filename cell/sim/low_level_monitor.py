@@ -1,4 +1,4 @@
-"""The low-level monitor (LLM) of the simulated cell (paper §V-A).
+"""The low-level monitor (LLM) of the simulated cell (paper §V-A): the F/T watch beside the controller.
 
 It samples the force/torque sensor during every move of the operational
 server, evaluates the conditions and the profile its client asked for on
@@ -40,11 +40,13 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from kb.model import CHANNELS
+
 from ..errors import SensorFault
 from ..link import RequestServer
-from .scene import CHANNELS, FT_LIMIT
+from .sensors import FT_LIMIT
 
-__all__ = ["LowLevelMonitor", "Condition", "CHANNELS"]
+__all__ = ["LowLevelMonitor", "Condition"]
 
 log = logging.getLogger(__name__)
 

@@ -29,7 +29,7 @@ import math
 import numpy as np
 
 from ..link import RequestServer
-from .scene import FINGER_CLOSED, FINGER_OPEN, TOOL_PLACES, TOOLS, fk, ik
+from .geometry import FINGER_CLOSED, FINGER_OPEN, TOOL_PLACES, TOOLS, fk, ik
 
 __all__ = ["OperationalServer", "NOMINAL_SPEED"]
 
@@ -50,7 +50,13 @@ FEED_WAIT_S = 3.0
 MAGAZINE_CLEARANCE = 0.15
 
 class OperationalServer(RequestServer):
-    """The TP emulator + adaptation layer of one :class:`~cell.sim.scene.SimCell`."""
+    """The TP emulator + adaptation layer of one :class:`~cell.sim.scene.SimCell`.
+
+    A move is planned as increments (:meth:`plan`), stepped one sensor sample
+    each under the low-level monitor's watch (:meth:`guarded_steps`), settled
+    "in position" and, when the monitor stopped it, held while the trace
+    around the failure is recorded (:meth:`move`).
+    """
 
     name = "operational_server"
 
@@ -132,7 +138,7 @@ class OperationalServer(RequestServer):
         elif command == "close":
             if sim.faults.active("gripper-not-closing") is not None:
                 return {"value": sim.discrete("gripper-state", tool), "ok": False}
-            part = self._part_between_fingers()
+            part = sim.part_between_fingers()
             if part is not None:
                 sim.grasp(part)
             else:
@@ -142,17 +148,6 @@ class OperationalServer(RequestServer):
             raise ValueError(f"gripper command must be open or close, not '{command}'")
         sim.step(20)
         return {"value": sim.discrete("gripper-state", tool), "ok": True}
-
-    def _part_between_fingers(self):
-        import pybullet as pb
-        sim = self.sim
-        mount, _ = sim.mount_pose()
-        tips = mount[2] - sim.tips_below_mount()
-        for body in (sim.part, sim.defective_part):
-            pos = pb.getBasePositionAndOrientation(body, physicsClientId=sim.client)[0]
-            if math.hypot(pos[0] - mount[0], pos[1] - mount[1]) < 0.02 and tips - 0.02 < pos[2] < tips + 0.07:
-                return body
-        return None
 
     def svc_tool_exchange(self, tool: str) -> dict:
         sim = self.sim
@@ -210,14 +205,6 @@ class OperationalServer(RequestServer):
     def _commanded_pose(self) -> list[float]:
         return list(fk(*self.sim.commanded))
 
-    def _advance_sample(self) -> None:
-        """Run the world for one monitor sample and log the contacts it made."""
-        sim = self.sim
-        sim.step(sim.steps_per_sample)
-        sim.advance_world(sim.sample_index)
-        sim.contact_log.extend(sim.contacts(sim.sample_index))
-        sim.sample_index += 1
-
     def _error(self, source: str, message: str) -> None:
         self.errors.append({"source": source, "message": message})
         log.info("robot error report: %s: %s", source, message)
@@ -239,6 +226,7 @@ class OperationalServer(RequestServer):
 
     def move(self, target, *, speed: float | None = None, until: str | None = None, guarded: bool = True,
              post_samples: int = 14) -> dict:
+        """A straight move to ``target`` (see the module doc for the answer's ``status``)."""
         sim, mon = self.sim, self.monitor
         start = self._commanded_pose()
         try:
@@ -249,11 +237,32 @@ class OperationalServer(RequestServer):
                     "value": self.sim.position()}
         steps = self.plan(start, target, speed)
         mon.begin_action()
+        status, dev, index = self.guarded_steps(steps, until=until, guarded=guarded)
+        if status == "done":
+            status, dev = self._settle(target, guarded)
+        if status == "interrupted":
+            self._hold_after_stop(steps[index + 1:index + 1 + self.stop_latency], post_samples, dev)
+        result = {"status": status, "samples": len(mon.trace), "deviation": dev,
+                  "value": [round(v, 6) for v in sim.position()]}
+        self.last_move = result
+        return result
+
+    def guarded_steps(self, steps, *, until: str | None = None, guarded: bool = True):
+        """Send the increments ``steps`` one per sensor sample until one stops the move.
+
+        Each increment sets the joints' targets, advances the world one sample
+        (:meth:`SimCell.advance_sample`) and lets the low-level monitor take its
+        sample. Returns ``(status, deviation, index)``: ``done`` (every increment
+        sent), ``condition`` (the monitor's condition ``until`` held) or
+        ``interrupted`` (the monitor found a deviation), with the index of the
+        last increment sent (-1 when there were none).
+        """
+        sim, mon = self.sim, self.monitor
         status, dev = "done", None
         index = -1
         for index, pose in enumerate(steps):
             sim._hold_joints(ik(*pose))
-            self._advance_sample()
+            sim.advance_sample()
             dev = mon.sample(evaluate=guarded)
             if until is not None and mon.condition_holds(until):
                 status = "condition"
@@ -261,31 +270,34 @@ class OperationalServer(RequestServer):
             if dev is not None:
                 status = "interrupted"
                 break
-        if status == "done":
-            # "in position": wait (a few samples at most) until the robot settles on the target
-            for _ in range(self.settle_samples):
-                err = np.subtract(sim.position(), target)
-                if np.abs(err[:3]).max() < 0.001 and abs(err[3]) < 0.02:
-                    break
-                self._advance_sample()
-                dev = mon.sample(evaluate=guarded)
-                if dev is not None:
-                    status = "interrupted"
-                    break
-        if status == "interrupted":
-            # the TP emulator sends increments ahead: those already sent run
-            # before the stop takes effect; then the robot holds the last one and
-            # the monitor keeps recording, since the trace around the failure is
-            # what diagnosis needs
-            sent = steps[index + 1:index + 1 + self.stop_latency]
-            for k in range(post_samples):
-                if k < len(sent):
-                    sim._hold_joints(ik(*sent[k]))
-                self._advance_sample()
-                mon.sample(evaluate=False)
-            sim.stops.append((sim.sample_index, len(sim.contact_log)))
-            self._error("move", f"move interrupted by the low-level monitor ({dev['name']})")
-        result = {"status": status, "samples": len(mon.trace), "deviation": dev,
-                  "value": [round(v, 6) for v in sim.position()]}
-        self.last_move = result
-        return result
+        return status, dev, index
+
+    def _settle(self, target, guarded: bool):
+        """ "In position": wait (a few samples at most) until the robot settles on the target."""
+        sim, mon = self.sim, self.monitor
+        dev = None
+        for _ in range(self.settle_samples):
+            err = np.subtract(sim.position(), target)
+            if np.abs(err[:3]).max() < 0.001 and abs(err[3]) < 0.02:
+                break
+            sim.advance_sample()
+            dev = mon.sample(evaluate=guarded)
+            if dev is not None:
+                return "interrupted", dev
+        return "done", dev
+
+    def _hold_after_stop(self, sent, post_samples: int, dev: dict) -> None:
+        """After the monitor stopped a move: the increments already ``sent`` run, then the robot holds.
+
+        The TP emulator sends increments ahead: those already sent run before the
+        stop takes effect; then the robot holds the last one and the monitor keeps
+        recording, since the trace around the failure is what diagnosis needs.
+        """
+        sim, mon = self.sim, self.monitor
+        for k in range(post_samples):
+            if k < len(sent):
+                sim._hold_joints(ik(*sent[k]))
+            sim.advance_sample()
+            mon.sample(evaluate=False)
+        sim.stops.append((sim.sample_index, len(sim.contact_log)))
+        self._error("move", f"move interrupted by the low-level monitor ({dev['name']})")
