@@ -81,6 +81,23 @@ def load_cell_model(paths: Iterable[str | os.PathLike] | None = None, *,
     """Read, check and build the cell model (see the module doc)."""
     files = builtin_cell_files() if paths is None else _expand(paths)
     chk = Checker("CM1")
+    raws, servers = _read_files(files, chk)
+    _check_is_a(raws, chk)
+    fs = FrameSystem(request_timeout=request_timeout)
+    fs.declared_servers = set(servers)
+    # relations first: slot names depend on them
+    _build_relations(fs, raws, chk)
+    links = _build_frames(fs, raws, chk, servers)
+    chk.raise_if_any(CellModelError)
+    fs.changed()
+    for name, rel, targets, _node in links:
+        fs.set(name, rel, targets)
+    log.info("cell model: %d frames, %d relations from %d files", len(fs.frames), len(fs.relations), len(files))
+    return fs
+
+
+def _read_files(files: list[Path], chk: Checker) -> tuple[dict[str, _Raw], set[str]]:
+    """Every file's frames as read (name -> :class:`_Raw`) and the servers they declare."""
     raws: dict[str, _Raw] = {}
     servers: set[str] = set()
     for path in files:
@@ -111,8 +128,11 @@ def load_cell_model(paths: Iterable[str | os.PathLike] | None = None, *,
             if not chk.mapping(node, what=f"frame '{name}'", open_keys=True):
                 continue
             raws[name] = _Raw(name, node, frames.key_line(name))
+    return raws, servers
 
-    # is_a references and cycles
+
+def _check_is_a(raws: dict[str, _Raw], chk: Checker) -> None:
+    """Resolve every frame's is_a references; report unknown parents and cycles."""
     for raw in raws.values():
         if "is_a" not in raw.node:
             continue
@@ -127,25 +147,26 @@ def load_cell_model(paths: Iterable[str | os.PathLike] | None = None, *,
         if _cycles(raw.name, raws):
             chk.error(raw.node["is_a"], "11", f"frame '{raw.name}': is_a cycle ({' -> '.join(_cycles(raw.name, raws))})")
 
-    def is_relation(name: str) -> bool:
-        seen, queue = set(), [name]
-        while queue:
-            n = queue.pop()
-            if n == RELATION_ROOT:
-                return True
-            if n in seen or n not in raws:
-                continue
-            seen.add(n)
-            queue.extend(raws[n].is_a)
-        return False
 
-    fs = FrameSystem(request_timeout=request_timeout)
-    fs.declared_servers = set(servers)
+def _is_relation(name: str, raws: dict[str, _Raw]) -> bool:
+    """Whether frame ``name`` is (below) the relation root."""
+    seen, queue = set(), [name]
+    while queue:
+        n = queue.pop()
+        if n == RELATION_ROOT:
+            return True
+        if n in seen or n not in raws:
+            continue
+        seen.add(n)
+        queue.extend(raws[n].is_a)
+    return False
 
-    # relations first: slot names depend on them
+
+def _build_relations(fs: FrameSystem, raws: dict[str, _Raw], chk: Checker) -> None:
+    """The relation frames as :class:`Relation` objects, inverses made consistent."""
     inverse_of: dict[str, tuple[str, Node]] = {}
     for raw in raws.values():
-        if raw.name == RELATION_ROOT or not is_relation(raw.name):
+        if raw.name == RELATION_ROOT or not _is_relation(raw.name, raws):
             continue
         rel = Relation(raw.name)
         node = raw.node
@@ -175,7 +196,10 @@ def load_cell_model(paths: Iterable[str | os.PathLike] | None = None, *,
         elif fs.relations[inv].inverse is None:
             fs.relations[inv].inverse = name
 
-    # frames and slots
+
+def _build_frames(fs: FrameSystem, raws: dict[str, _Raw], chk: Checker,
+                  servers: set[str]) -> list[tuple[str, str, list[str], Node]]:
+    """The frames and their slots; returns the relation links to set once every frame exists."""
     links: list[tuple[str, str, list[str], Node]] = []
     for raw in raws.values():
         node = raw.node
@@ -183,7 +207,7 @@ def load_cell_model(paths: Iterable[str | os.PathLike] | None = None, *,
         if "doc" in node:
             doc = chk.str(node["doc"], f"frame '{raw.name}': doc", nonempty=False) or ""
         frame = Frame(raw.name, is_a=list(raw.is_a), doc=doc, path=str(node.path), line=raw.line)
-        relation_frame = is_relation(raw.name) or raw.name == RELATION_ROOT
+        relation_frame = _is_relation(raw.name, raws) or raw.name == RELATION_ROOT
         for key, value in node.items():
             if key in FRAME_KEYS or (relation_frame and key in RELATION_KEYS):
                 if relation_frame and key in RELATION_KEYS:
@@ -206,12 +230,7 @@ def load_cell_model(paths: Iterable[str | os.PathLike] | None = None, *,
         fs.frames[raw.name] = frame
     for name in fs.relations:
         fs.frames.setdefault(name, Frame(name, is_a=[RELATION_ROOT]))
-    chk.raise_if_any(CellModelError)
-    fs.changed()
-    for name, rel, targets, _node in links:
-        fs.set(name, rel, targets)
-    log.info("cell model: %d frames, %d relations from %d files", len(fs.frames), len(fs.relations), len(files))
-    return fs
+    return links
 
 
 def _cycles(start: str, raws: dict[str, _Raw]) -> list[str] | None:
