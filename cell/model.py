@@ -44,7 +44,7 @@ from .errors import CellModelError
 from .frames import MISSING, Frame, FrameSystem, Slot
 from .relations import INTRANSITIVE, RELATION_ROOT, TRANSITIVE, Relation, parse_inclusion
 
-__all__ = ["load_cell_model", "builtin_cell_files"]
+__all__ = ["load_cell_model", "builtin_cell_files", "model_files"]
 
 log = logging.getLogger(__name__)
 
@@ -60,7 +60,11 @@ def builtin_cell_files() -> list[Path]:
     return sorted(folder.glob("*.yaml"))
 
 
-def _expand(paths: Iterable[str | os.PathLike]) -> list[Path]:
+def model_files(paths: Iterable[str | os.PathLike] | None = None) -> list[Path]:
+    """The cell model's ``*.yaml`` files: the built-in ones for ``None``; else each path, a
+    folder standing for its ``*.yaml`` files in name order."""
+    if paths is None:
+        return builtin_cell_files()
     out: list[Path] = []
     for p in map(Path, paths):
         out.extend(sorted(p.glob("*.yaml")) if p.is_dir() else [p])
@@ -79,7 +83,7 @@ class _Raw:
 def load_cell_model(paths: Iterable[str | os.PathLike] | None = None, *,
                     request_timeout: float = 2.0) -> "FrameSystem":
     """Read, check and build the cell model (see the module doc)."""
-    files = builtin_cell_files() if paths is None else _expand(paths)
+    files = model_files(paths)
     chk = Checker("CM1")
     raws, servers = _read_files(files, chk)
     _check_is_a(raws, chk)

@@ -42,6 +42,8 @@ from typing import Any, Iterable
 
 from kb.yamlio import Checker, Node, load_yaml
 
+from ..errors import FrameLookupError
+from ..model import model_files
 from .errors import OpcuaInputError
 
 __all__ = ["Mapping", "SlotNode", "CallNode", "load_mappings", "builtin_mapping", "generate_mapping",
@@ -158,17 +160,6 @@ def _call_plain(c: CallNode) -> dict[str, Any]:
     return entry
 
 
-def _expand(paths: Iterable[str | os.PathLike] | None) -> list[Path]:
-    from cell.model import builtin_cell_files
-
-    if paths is None:
-        return builtin_cell_files()
-    out: list[Path] = []
-    for p in map(Path, paths):
-        out.extend(sorted(p.glob("*.yaml")) if p.is_dir() else [p])
-    return out
-
-
 def _call(node: Node, where: str, chk: Checker) -> CallNode | None:
     if not chk.mapping(node, required=("call", "object"), optional=("inputs", "options", "answer", "doc"),
                        what=where):
@@ -187,7 +178,7 @@ def load_mappings(paths: Iterable[str | os.PathLike] | None = None) -> dict[str,
     """Every ``opcua:`` section of the cell model files (default: the built-in ``kb/cell/``)."""
     chk = Checker("UA1")
     out: dict[str, Mapping] = {}
-    for path in _expand(paths):
+    for path in model_files(paths):
         doc = load_yaml(path, code_prefix="UA1", error=OpcuaInputError)
         if not doc.is_mapping or "opcua" not in doc:
             continue
@@ -265,8 +256,6 @@ def mapping_from_arg(value: str) -> Mapping:
 
 def check_against_model(mapping: Mapping, frames: Any) -> None:
     """UA111 for each mapped frame or slot the cell model does not have."""
-    from cell.errors import FrameLookupError
-
     problems = []
     for frame, slot in mapping.slots:
         try:
