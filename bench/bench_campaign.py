@@ -32,7 +32,7 @@ def _plain_runs(n: int, seed: int) -> float:
     from engine.clips_engine import Engine
     from engine.plans import load_plan
     from engine.supervisor.demo import builtin_plan_path
-    from engine.supervisor.dispatch import Supervisor
+    from engine.supervisor.dispatcher import Supervisor
     from engine.supervisor.harness import SimHarness
     from engine.supervisor.train import Trainer
     from kb.loader import load_kb

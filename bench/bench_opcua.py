@@ -101,7 +101,7 @@ def _latencies(harness, plan, kb, engine, runs: int, answered_at, arrived_at, li
     time in the journal's commits (``journal``), in the sensor sweep (``sweep``) and in the
     other requests to the cell (``requests``: trace, monitor resets)."""
     from engine.journal import Journal
-    from engine.supervisor.dispatch import Supervisor
+    from engine.supervisor.dispatcher import Supervisor
 
     out: dict[str, list[float]] = {k: [] for k in ("total", "arrived", "decision", "journal", "sweep", "requests")}
     with tempfile.TemporaryDirectory() as tmp:
@@ -254,7 +254,7 @@ def _frames(fs, n: int) -> tuple[float, float]:
 def _sweeps(fs, n: int) -> tuple[float, float]:
     """Median ms of the supervisor's sensor sweep (one batched Read) and of the same slots
     and the controller's health read one request at a time."""
-    from engine.supervisor.cellport import SENSOR_SLOTS, FramePort
+    from engine.supervisor.frameport import SENSOR_SLOTS, FramePort
 
     port = FramePort(fs)
     port.sensors()

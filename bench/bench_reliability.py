@@ -119,7 +119,7 @@ def load_rows(primitives: int) -> list[dict]:
     from engine.clips_engine import Engine
     from engine.journal import Journal
     from engine.plans import load_plan
-    from engine.supervisor.dispatch import Supervisor
+    from engine.supervisor.dispatcher import Supervisor
     from engine.supervisor.harness import SimHarness
     from kb.loader import load_kb
 

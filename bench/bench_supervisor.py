@@ -87,8 +87,9 @@ def _latency(quick: bool, record: bool) -> list[dict]:
     from cell.sim.training import run_episode
     from engine.clips_engine import Engine
     from engine.plans import PlanNode
-    from engine.supervisor.diagnose import Diagnoser, Symptom
-    from engine.supervisor.recover import Recoverer
+    from engine.supervisor.diagnoser import Diagnoser
+    from engine.supervisor.monitor import Symptom
+    from engine.supervisor.recovery import Recoverer
     from engine.supervisor.train import Trainer
     from engine.supervisor.world import WorldModel
     from kb.loader import load_kb
@@ -158,7 +159,7 @@ def detection_rows(quick: bool) -> list[dict]:
     from engine.clips_engine import Engine
     from engine.plans import load_plan
     from engine.supervisor.demo import builtin_plan_path
-    from engine.supervisor.dispatch import Supervisor
+    from engine.supervisor.dispatcher import Supervisor
     from engine.supervisor.harness import SimHarness
     from engine.supervisor.train import Trainer
     from kb.loader import load_kb

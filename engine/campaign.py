@@ -345,7 +345,7 @@ def run_campaign(plan: str | Path | None = None, *, runs: int = 100, seed: int =
     from engine.plans import load_plan
     from engine.supervisor.cellport import check_positions
     from engine.supervisor.demo import builtin_plan_path
-    from engine.supervisor.dispatch import Supervisor
+    from engine.supervisor.dispatcher import Supervisor
     from engine.supervisor.harness import SimHarness
     from engine.supervisor.train import Trainer
     from engine.errors import PlanError

@@ -94,7 +94,7 @@ def _run(args) -> int:
     from engine.clips_engine import Engine, escape_controls
     from engine.journal import Journal
     from engine.plans import load_plan
-    from engine.supervisor.dispatch import Supervisor
+    from engine.supervisor.dispatcher import Supervisor
     from engine.supervisor.harness import HarnessError, SimHarness, parse_targets
     from engine.supervisor.operator import operator_from_arg
     from engine.supervisor.train import Trainer

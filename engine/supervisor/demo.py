@@ -140,7 +140,7 @@ def run_demo(seed: int = 0, out: str | Path = "cellsup-demo", *, fault: str = "f
     from engine.clips_engine import Engine
     from engine.journal import Journal, plot_event
     from engine.plans import load_plan
-    from engine.supervisor.dispatch import Supervisor
+    from engine.supervisor.dispatcher import Supervisor
     from engine.supervisor.harness import SimHarness
     from engine.supervisor.operator import ScriptedOperator
     from engine.supervisor.train import Trainer

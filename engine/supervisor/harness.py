@@ -4,7 +4,7 @@ This is the part of a run that plays the human trainer of §IV-D: it builds
 the simulated cell, binds its servers to the cell model's frames, resets the
 scene for a new run, and *provokes* errors (an object placed in the arm's
 path, a part slipping ...) or injects system faults just before a chosen plan
-node runs. The :class:`~engine.supervisor.dispatch.Supervisor` never sees any
+node runs. The :class:`~engine.supervisor.dispatcher.Supervisor` never sees any
 of this: it only reads and writes frames. Only this module (and the CLI that
 uses it) touches ``cell.sim``.
 
@@ -34,7 +34,9 @@ from typing import Any, Callable
 import numpy as np
 
 from engine.plans import Plan, PlanNode
-from engine.supervisor.cellport import MOTIONS, FramePort
+from engine.supervisor.cellport import MOTIONS
+from engine.supervisor.frameport import FramePort
+from engine.supervisor.truth import link_failures
 from kb.errors import InputError
 
 __all__ = ["SimHarness", "parse_targets", "HarnessError", "SUPERVISED_PROVOCATIONS", "TRUE_CAUSE"]
@@ -342,7 +344,7 @@ class SimHarness:
             self._close_try()
             journal, self._journal = self._journal, None
         if journal is not None and report.run:
-            journal.record_truth(report.run, self._linked(journal, report.run))
+            journal.record_truth(report.run, link_failures(self.truth, journal.events(run=report.run, kind="failure")))
         return report
 
     def _open_try(self, node: PlanNode, attempt: int) -> None:
@@ -426,47 +428,6 @@ class SimHarness:
             "faults": faults, "faults_active": sorted(sim.faults.kinds),
             "paper_label": truth.get("paper_label"), "contacts": truth.get("contacts", [])[:8],
             "sim_t0": round(t.t0, 4), "sim_t1": round(sim.sim_time, 4)})
-
-    def _linked(self, journal: Any, run: int) -> list[dict]:
-        """The run's truth rows, each with the failure event the supervisor reported for it.
-
-        A failure event recorded while a node ran is that node run's report. One recorded
-        where nothing really failed goes to the latest earlier real failure of the run not
-        yet reported (a part lost in the transfer and found missing at the next check:
-        ``link`` is then ``later``); with none, it stays a false stop (no truth row names it).
-        """
-        events = [e for e in journal.events(run=run, kind="failure")]
-        rows = [dict(r, event=None, link=None, events=[]) for r in self.truth]
-        loose = []
-        for e in events:
-            home = next((r for r in rows if r["first_event"] < e["id"] <= r["last_event"]), None)
-            if home is not None and (home["failure"] or home["in_recovery"]):
-                # a recovery step's own failure belongs to that step (its sub-plan failed);
-                # of several failure events in one node run, the last is the supervisor's
-                # final word on it (a band breach, then the signal found bad)
-                home["events"].append(e["id"])
-                home["event"], home["link"] = e["id"], "same-node"
-            else:
-                loose.append((e, home))
-        for e, home in loose:
-            earlier = [r for r in rows if r["failure"] and r["event"] is None and r["last_event"] < e["id"]]
-            faulty = [r for r in rows if r["faults"] and r["last_event"] < e["id"]] \
-                if home is not None and home["faults_active"] else []
-            if faulty:
-                # an injected fault lasts: what the supervisor says of it on a later try (the
-                # signal found bad after a retry) is its last word on that fault
-                r = faulty[-1]
-                r["event"], r["link"] = e["id"], r["link"] or "later"
-                r["events"].append(e["id"])
-            elif earlier:
-                r = earlier[-1]
-                r["event"], r["link"] = e["id"], "later"
-                r["events"].append(e["id"])
-            elif home is not None:
-                home["events"].append(e["id"])
-                if home["event"] is None:
-                    home["event"], home["link"] = e["id"], "same-node"
-        return rows
 
     # -- training helpers
     def nominal_traces(self, plan: Plan, supervisor_factory, runs: int,

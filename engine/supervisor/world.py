@@ -100,6 +100,13 @@ class WorldModel:
         return {str(f["name"]): str(f.get("value")) for f in self.engine.facts("sensor")}
 
     # -- plan nodes
+    def load_plan(self, plan: Any, kb: Any) -> None:
+        """The plan's initial state and its nodes (pending, at their operators' levels)."""
+        self.add(plan.initial_state)
+        for n in plan.walk():
+            op = kb.operators.get(n.operator)
+            self.add_node(n.id, n.operator, n.parent.id if n.parent else None, getattr(op, "level", 1) or 1)
+
     def add_node(self, node_id: str, operator: str, parent: str | None, level: int, state: str = "pending") -> None:
         self.engine.assert_fact("plan-node", id=node_id, operator=operator, parent=parent or "nil",
                                 level=int(level), state=state)
@@ -147,3 +154,15 @@ class WorldModel:
                     idx.append(f["__index"])
         if idx:
             self.engine.retract(idx)
+
+    def follow_gripper(self, sensors: Mapping[str, str]) -> list[tuple]:
+        """After a diagnosis, the model follows the discrete sensors (paper II-3: the diagnosis
+        "updates the internal model"): a gripper that is not clamping holds nothing. Returns
+        the ``holding`` literals removed."""
+        if sensors.get("gripper-state") not in ("open", "closed"):
+            return []
+        held = [l for l in self.literals() if l[0] == "holding"]
+        if held:
+            self.delete(held)
+            self.add([("gripper-empty", l[1]) for l in held if len(l) > 1])
+        return held

@@ -153,7 +153,8 @@ def test_deviation_arrives_by_subscription_with_its_trace(served):
 
 
 def test_sensor_sweep_is_one_read_with_the_values_of_single_reads(served):
-    from engine.supervisor.cellport import SENSOR_SLOTS, FramePort, _text
+    from engine.supervisor.frameport import SENSOR_SLOTS, FramePort
+    from engine.supervisor.frameport import slot_text as _text
 
     with _link(served.endpoint) as link:
         fs = load_cell_model(request_timeout=2.0)
@@ -327,7 +328,7 @@ def test_server_killed_mid_move_is_a_system_fault_and_the_journal_keeps_everythi
     from engine.clips_engine import Engine
     from engine.journal import Journal
     from engine.plans import load_plan
-    from engine.supervisor.dispatch import Supervisor
+    from engine.supervisor.dispatcher import Supervisor
     from engine.supervisor.harness import SimHarness
     from engine.supervisor.remote import RemoteCell
     from kb.loader import load_kb

@@ -7,7 +7,8 @@ import pytest
 
 from engine.clips_engine import Engine
 from engine.plans import PlanNode
-from engine.supervisor.diagnose import Diagnoser, Symptom
+from engine.supervisor.diagnoser import Diagnoser
+from engine.supervisor.monitor import Symptom
 from engine.supervisor.train import Trainer
 from kb.loader import load_kb
 

@@ -19,7 +19,7 @@ import pytest
 from engine.campaign import Mix, CampaignError, default_mix, run_campaign, score_journal
 from engine.clips_engine import Engine
 from engine.journal import Journal, explain_event, truth_rows
-from engine.supervisor.dispatch import Supervisor
+from engine.supervisor.dispatcher import Supervisor
 from engine.supervisor.harness import SimHarness
 from engine.supervisor.train import Trainer
 

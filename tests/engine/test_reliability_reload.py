@@ -113,7 +113,7 @@ def test_supervisor_keeps_running_after_a_refused_hot_load(kb, tmp_path):
     """A refused hot-load between two plans does not stop the next plan."""
     from engine.journal import Journal
     from engine.plans import load_plan
-    from engine.supervisor.dispatch import Supervisor
+    from engine.supervisor.dispatcher import Supervisor
     from engine.supervisor.harness import SimHarness
 
     engine = Engine(kb)

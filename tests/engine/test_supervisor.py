@@ -17,7 +17,7 @@ from engine.clips_engine import Engine
 from engine.journal import Journal, explain_event
 from engine.plans import load_plan
 from engine.supervisor.demo import builtin_plan_path
-from engine.supervisor.dispatch import Supervisor
+from engine.supervisor.dispatcher import Supervisor
 from engine.supervisor.harness import SimHarness
 from engine.supervisor.operator import ScriptedOperator
 from engine.supervisor.train import Trainer
@@ -301,7 +301,7 @@ answers:
 def test_second_collision_after_the_retry_falls_through_to_asking_the_operator(kb):
     """The node's second recovery attempt skips the retry already spent (Recoverer, real rules)."""
     from engine.plans import PlanNode
-    from engine.supervisor.recover import Recoverer
+    from engine.supervisor.recovery import Recoverer
     engine = Engine(kb)
     engine.assert_fact("plan-node", id="transfer", operator="transfer", state="running")
     engine.assert_fact("deviation", episode="e1", node="transfer", operation="transfer",

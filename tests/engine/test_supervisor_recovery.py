@@ -21,7 +21,7 @@ import pytest
 from engine.clips_engine import Engine
 from engine.journal import Journal
 from engine.plans import load_plan
-from engine.supervisor.dispatch import Supervisor
+from engine.supervisor.dispatcher import Supervisor
 from engine.supervisor.harness import SimHarness
 from engine.supervisor.operator import ScriptedOperator
 from engine.supervisor.train import Trainer

@@ -15,6 +15,14 @@ objects built from the strategy's ``steps`` (a step naming a level 2
 operator expands into that operator's children), with operands taken from
 the failed node and the plan, so the dispatcher runs it supervised like any
 other plan. The nominal plan is never altered: the sub-plan is a separate tree.
+
+**Escalation.** A failure a level cannot classify, explain or recover goes up
+to the parent node with its context (:func:`climb`: the parent sees a
+deviation of its own with the child's diagnoses); from the top of the plan it
+goes to the human operator as a replan/reschedule request
+(:func:`replan_request`). A :class:`Failure` is the failure travelling up;
+:class:`Escalated` and :class:`Restart` carry it, or a restarted operation, up
+the dispatcher's plan walk.
 """
 from __future__ import annotations
 
@@ -23,15 +31,19 @@ from dataclasses import dataclass, field
 from typing import Any
 
 from engine.plans import Plan, PlanNode, ground
+from engine.supervisor.diagnoser import Diagnosis
+from engine.supervisor.monitor import Symptom
+from engine.supervisor.reports import FailureReport
 
-__all__ = ["Proposal", "Recoverer", "STRATEGY_ASKS_OPERATOR"]
+__all__ = ["Proposal", "Choice", "Recoverer", "STRATEGY_ASKS_OPERATOR", "Failure", "Escalated", "Restart",
+           "climb", "diagnosis_fact", "replan_request", "root_cause", "strips_operator"]
 
 #: Primitives that are guarded motions (a failure stops them mid-way).
 _MOTIONS = ("move", "approach-grasp", "depart", "transfer", "approach-ungrasp", "peg-into-hole")
 
 log = logging.getLogger(__name__)
 
-#: Strategies that need the operator (they are chosen, then the operator is asked).
+#: Strategies that need the human operator (they are chosen, then the human operator is asked).
 STRATEGY_ASKS_OPERATOR = {"ask-operator", "retract-ask-operator"}
 
 
@@ -58,6 +70,17 @@ class Choice:
     tried: list[str] = field(default_factory=list)
     firings: list[Any] = field(default_factory=list)
     none_reason: str = ""   # why the rules said "no recovery at this level", when they did
+
+    def entry(self, node: str, attempt: int, tried: list[str]) -> dict:
+        """The recovery entry of a failure report (and the journal) for this choice."""
+        chosen = self.chosen
+        return {"node": node, "attempt": attempt, "strategy": chosen.strategy if chosen else None,
+                "reason": chosen.reason if chosen else
+                (self.none_reason or "no recovery strategy applies at this level"),
+                "priority": chosen.priority if chosen else None,
+                "source": chosen.source if chosen else None,
+                "rule": chosen.rule if chosen else None,
+                "alternatives": [a.to_dict() for a in self.alternatives], "tried": list(tried)}
 
 
 class Recoverer:
@@ -106,6 +129,39 @@ class Recoverer:
                 choice.alternatives.append(p)
         log.info("recovery for %s at %s: %s (alternatives %s)", episode, node.id,
                  choice.chosen.strategy if choice.chosen else None, [a.strategy for a in choice.alternatives])
+        return choice
+
+    def choose(self, node: PlanNode, failure: "Failure", tried: list[str]) -> Choice:
+        """The recovery choice for ``failure`` at ``node``: the rules' proposals (or the KB's
+        tables) for its diagnoses and the causal root cause, narrowed to the strategies
+        ``node``'s operator lists, the human operator's own choice first when given."""
+        d = failure.diagnosis
+        failures = ([d.failure] if d.failure else []) + list(d.also)
+        # The root cause found by the causal explanation is evidence for recovery rules too
+        # (a moving object will have gone after a wait; a stopped one will not).
+        root = root_cause(self.kb, failure)
+        if root is not None:
+            self.engine.assert_fact("diagnosis", **diagnosis_fact(self.kb, failure.clips_episode, *root))
+            failures.append(root[0])
+        choice = self.propose(failure.clips_episode, node, failures, tried=tried, prior_firings=d.firings)
+        op = strips_operator(self.kb, node.operator)
+        listed = list(getattr(op, "recovery", []) or [])
+        if listed:
+            # The rules propose; the node's operator says which strategies apply at this level.
+            keep = [p for p in [choice.chosen] + choice.alternatives if p is not None and p.strategy in listed]
+            dropped = [p.strategy for p in [choice.chosen] + choice.alternatives
+                       if p is not None and p.strategy not in listed]
+            choice.chosen = keep[0] if keep else None
+            choice.alternatives = keep[1:]
+            if dropped:
+                log.info("%s: strategies %s not listed by operator %s", node.id, dropped, node.operator)
+        answer = failure.report.operator
+        if answer and answer.get("recovery") and answer["recovery"] not in tried:
+            # The human operator's choice, when given, goes first.
+            mine = Proposal(answer["recovery"], "chosen by the operator", 1000.0, "operator")
+            if choice.chosen is not None:
+                choice.alternatives.insert(0, choice.chosen)
+            choice.chosen = mine
         return choice
 
     def _from_tables(self, node: PlanNode, failures: list[str]) -> list[Proposal]:
@@ -234,3 +290,107 @@ class Recoverer:
                     out[p] = hit
                     break
         return out
+
+
+# ---------------------------------------------------------------------- escalation
+@dataclass
+class Failure:
+    """A failure travelling up the plan hierarchy."""
+
+    symptom: Symptom
+    diagnosis: Diagnosis
+    report: FailureReport
+    clips_episode: str
+    stage: int = 0          # the parent's stage where it happened (to resume there)
+    failed_strategies: list[str] = field(default_factory=list)   # sub-plans that failed below
+
+
+class Escalated(Exception):
+    """A node could not recover: its :class:`Failure` goes up to the parent."""
+
+    def __init__(self, failure: Failure):
+        self.failure = failure
+
+
+class Restart(Exception):
+    """A recovery re-established the operation's start elsewhere: the parent starts over,
+    or, when the sub-plan itself did an ancestor's operation (a re-pick does the pick),
+    that ancestor is complete (``complete`` names it)."""
+
+    def __init__(self, node: PlanNode, strategy: str, complete: str | None = None):
+        self.node = node
+        self.strategy = strategy
+        self.complete = complete
+
+
+def strips_operator(kb: Any, name: str) -> Any:
+    """The KB's STRIPS operator ``name``; ``KeyError`` when the KB has none."""
+    op = kb.operators.get(name)
+    if op is None:
+        raise KeyError(f"operator {name!r} is not in the KB")
+    return op
+
+
+def diagnosis_fact(kb: Any, episode: str, failure: str, source: str, reason: str) -> dict:
+    """The slots of a CLIPS ``diagnosis`` fact naming ``failure`` at its taxonomy level."""
+    return {"episode": episode, "failure": failure, "level": int(kb.taxonomy[failure].level),
+            "source": source, "reason": reason}
+
+
+def clips_kind(kind: str) -> str:
+    """The ``deviation`` fact's kind for a symptom's kind."""
+    return {"deviation": "sensory", "fault": "signal", "precondition": "precondition",
+            "effect": "intended-effect"}.get(kind, "sensory")
+
+
+def root_cause(kb: Any, failure: Failure) -> tuple[str, str, str] | None:
+    """(cause, source, reason) of the best causal chain's root when it is an external exception.
+
+    The human operator's explanation is the operator's word (source operator); the causal
+    ranking's best chain is only a guess and says so in its reason, which recovery
+    rules read (40-recovery.clp: a guessed stopped object does not rule out a retry).
+    """
+    d = failure.diagnosis
+    if not (d.causes and d.causes[0].get("nodes")):
+        return None
+    root = d.causes[0]["nodes"][0]
+    if not (root in kb.taxonomy and kb.taxonomy[root].family == "external-exception"):
+        return None
+    if (failure.report.operator or {}).get("explanation") == root:
+        return root, "operator", "cause given by the operator"
+    return root, "hand", "root cause of the best causal chain"
+
+
+def climb(kb: Any, engine: Any, node: PlanNode, child: Failure) -> Failure:
+    """A child's failure reaches ``node`` with its context (the diagnosis is kept): the
+    parent sees a deviation of its own with the child's diagnoses, and the report now
+    names ``node``."""
+    clips_ep = f"{child.clips_episode}-{node.id}"
+    d = child.diagnosis
+    facts = [("deviation", {"episode": clips_ep, "node": node.id, "operation": node.operator,
+                            "kind": clips_kind(child.symptom.kind)})]
+    if d.failure:
+        facts.append(("diagnosis", diagnosis_fact(
+            kb, clips_ep, d.failure, d.source if d.source in ("learned", "hand", "operator") else "hand",
+            f"escalated from {child.report.node}")))
+        for extra in d.also:
+            if extra in kb.taxonomy:
+                facts.append(("diagnosis", diagnosis_fact(
+                    kb, clips_ep, extra, "hand", f"escalated from {child.report.node}")))
+        root = root_cause(kb, child)
+        if root is not None:
+            facts.append(("diagnosis", diagnosis_fact(kb, clips_ep, *root)))
+    engine.assert_facts(facts)
+    engine.run()
+    report = child.report
+    report.escalated_from = report.escalated_from or child.report.node
+    report.node = node.id
+    return Failure(child.symptom, d, report, clips_ep, child.stage, list(child.failed_strategies))
+
+
+def replan_request(failure: Failure, answer: dict) -> dict:
+    """The request to the human operator from the top of the plan: replan or reschedule."""
+    return {"request": "replan-or-reschedule",
+            "failure": failure.diagnosis.failure,
+            "failed_node": failure.report.escalated_from or failure.report.node,
+            "operator": answer}

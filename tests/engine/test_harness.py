@@ -1,4 +1,4 @@
-"""Review of the harness's ``--provoke`` checks: refused before the cell starts, not at the node.
+"""The harness's ``--provoke`` checks: refused before the cell starts, not at the node.
 
 ``--provoke object-still@pick`` (a task, not a motion) and ``--provoke
 defective-part@transfer`` (a training-only provocation) passed the checks

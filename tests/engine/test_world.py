@@ -1,4 +1,4 @@
-"""Review of the world model: what one plan run leaves in the engine is gone at the next.
+"""The world model: what one plan run leaves in the engine is gone at the next.
 
 One engine supervises run after run (``cellsup demo`` does eight). After each run the
 facts the supervisor owns are counted: a run after failures, recoveries and an
@@ -12,7 +12,7 @@ import collections
 from engine.clips_engine import Engine
 from engine.plans import load_plan
 from engine.supervisor.demo import DEMO_ANSWERS, builtin_plan_path
-from engine.supervisor.dispatch import Supervisor
+from engine.supervisor.dispatcher import Supervisor
 from engine.supervisor.harness import SimHarness
 from engine.supervisor.operator import ScriptedOperator
 from engine.supervisor.world import WorldModel

@@ -1,4 +1,4 @@
-"""Review of the frame port: readings and commands follow the tool on the wrist.
+"""The frame port: readings and commands follow the tool on the wrist.
 
 The gripper state used to be read before the tool sensor, from the frame of the
 tool the port last knew: the first reading after a tool change was the old
@@ -70,7 +70,7 @@ def test_a_second_run_on_one_port_starts_without_the_first_runs_poses(harness):
     # motion start poses (and used its calibrations): run_plan now starts the
     # port afresh.
     from engine.clips_engine import Engine
-    from engine.supervisor.dispatch import Supervisor
+    from engine.supervisor.dispatcher import Supervisor
 
     kb = load_kb()
     harness.arm([], [])
