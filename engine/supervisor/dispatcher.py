@@ -384,7 +384,8 @@ class Supervisor:
                 self._rec("trace", node, trace=trace_record(node.operator, ex, band), samples=ex.samples)
             return None
         direction = motion_direction(self.port, node)
-        probe = self.monitor.probe(node, ex, direction) if ex.kind == "deviation" and band is not None and guard else None
+        guarded = ex.kind == "deviation" and band is not None and guard
+        probe = self.monitor.probe(node, ex, direction) if guarded else None
         sensors = self.monitor.read_sensors()
         kind = "fault" if ex.kind == "fault" else "deviation"
         self.monitor.say_stopped(node, ex)

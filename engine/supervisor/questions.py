@@ -14,7 +14,7 @@ from typing import Any, Callable
 
 from engine.plans import PlanNode
 from engine.supervisor.operator import OperatorAnswer, OperatorQuestion
-from engine.supervisor.recovery import diagnosis_fact, strips_operator
+from engine.supervisor.recovery import Failure, diagnosis_fact, strips_operator
 
 __all__ = ["HumanOperatorQuestions"]
 
@@ -48,7 +48,7 @@ class HumanOperatorQuestions:
         self._n_questions = 0
         self.relearned = []
 
-    def ask(self, node: PlanNode, failure: Any, *, reason: str, kind: str = "classify") -> OperatorAnswer:
+    def ask(self, node: PlanNode, failure: Failure, *, reason: str, kind: str = "classify") -> OperatorAnswer:
         """Ask the human operator to classify a failure (``kind`` classify), clear the cell
         (clear) or replan (escalation); a classification is taken into the diagnosis and,
         with a trainer, into the examples the rules are re-learned from."""
@@ -58,7 +58,8 @@ class HumanOperatorQuestions:
                              kind=kind, number=self._n_questions, detection=failure.report.detection,
                              proposed=list(d.path), support=d.support,
                              causes=[c.get("nodes", []) for c in d.causes],
-                             strategies=list(getattr(strips_operator(self.kb, node.operator), "recovery", []) or []),
+                             strategies=list(getattr(strips_operator(self.kb, node.operator), "recovery", [])
+                                             or []),
                              reason=reason,
                              causes_for=lambda f: [c.get("nodes", []) for c in
                                                    self.diagnoser.explain(f, failure.symptom.sensors)])
@@ -83,7 +84,7 @@ class HumanOperatorQuestions:
             self._say("operator", f"{node.id}: the operator gives no answer", node=node.id)
         return answer
 
-    def _learn_from_answer(self, node: PlanNode, failure: Any) -> None:
+    def _learn_from_answer(self, node: PlanNode, failure: Failure) -> None:
         """The human operator's classification becomes a training example; the trainer may re-learn."""
         operation = failure.symptom.operation
         info = self.trainer.add_operator_example(operation, failure.diagnosis.attributes,
