@@ -45,7 +45,8 @@ def campaign(tmp_path_factory, plan):
 
 # ------------------------------------------------------------------ truth is hidden from the supervisor
 
-SUPERVISOR_MODULES = ["cellport", "diagnose", "dispatch", "operator", "recover", "train", "world"]
+SUPERVISOR_MODULES = ["abstention", "cellport", "diagnoser", "dispatcher", "explanation", "frameport", "monitor",
+                      "operator", "questions", "recovery", "reports", "train", "world"]
 
 
 @pytest.mark.parametrize("name", SUPERVISOR_MODULES)
