@@ -19,7 +19,7 @@ import pytest
 from engine.campaign import Mix, CampaignError, default_mix, run_campaign, score_journal
 from engine.clips import Engine
 from engine.journal import Journal, explain_event, truth_rows
-from engine.supervisor.dispatch import Supervisor
+from engine.supervisor.dispatcher import Supervisor
 from engine.supervisor.harness import SimHarness
 from engine.supervisor.train import Trainer
 
@@ -45,7 +45,8 @@ def campaign(tmp_path_factory, plan):
 
 # ------------------------------------------------------------------ truth is hidden from the supervisor
 
-SUPERVISOR_MODULES = ["cellport", "diagnose", "dispatch", "operator", "recover", "train", "world"]
+SUPERVISOR_MODULES = ["abstention", "cellport", "diagnoser", "dispatcher", "explanation", "frameport", "monitor",
+                      "operator", "questions", "recovery", "reports", "train", "world"]
 
 
 @pytest.mark.parametrize("name", SUPERVISOR_MODULES)
