@@ -456,10 +456,10 @@ def _rows(db: sqlite3.Connection, q: str, args=()) -> list[tuple]:
 
 def _load(db: sqlite3.Connection) -> tuple[dict, dict, dict]:
     """Per run: the truth rows; per (run, event id): the failure's journal record; run -> band k."""
-    from engine.journal import _truth
+    from engine.journal import read_truth
 
     truth: dict[int, list[dict]] = {}
-    for t in _truth(db):
+    for t in read_truth(db):
         truth.setdefault(t["run"], []).append(t)
     failures: dict[int, dict] = {}
     for ev, run, node, episode, data in _rows(db, "SELECT id, run, node, episode, data FROM events "
@@ -534,9 +534,9 @@ def score_journal(journal: str | Path, *, plan: Any = None, kb: Any = None) -> d
     Returns ``{"results": {band_k: figures}, "headline": figures of the first band k}``;
     a journal without campaign runs is scored as one group (band k ``None``).
     """
-    from engine.journal import _open_readonly
+    from engine.journal import open_readonly
 
-    db = _open_readonly(journal)
+    db = open_readonly(journal)
     try:
         truth, failures, kmap = _load(db)
     finally:

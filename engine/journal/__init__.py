@@ -1,0 +1,35 @@
+"""The supervision journal: every step of a supervised run, in SQLite, and "why?" queries over it.
+
+The supervisor records what it dispatched, every trace, every deviation (which
+channel, which sample, by how much), the rules that fired with the facts they
+matched, the classification, the causal path, the recovery and the outcome.
+Each :meth:`Journal.record` call is one transaction, so a reader (another
+process running ``cellsup explain``) never sees half an event. The file is in
+WAL mode so it can be read while a run writes it.
+
+A failure is tied together by its *episode* (a short string the supervisor
+also uses in its CLIPS facts); :func:`explain_event` takes any event of an
+episode and answers across all layers at once.
+
+>>> import tempfile, os
+>>> path = os.path.join(tempfile.mkdtemp(), "j.db")
+>>> with Journal(path) as j:
+...     run = j.start_run("demo-plan", seed=1)
+...     ev = j.record("deviation", run=run, node="approach-ungrasp", episode="e1",
+...                   deviation={"operation": "approach-ungrasp", "channel": "Fy",
+...                              "sample": 7, "value": -40.0, "low": -12.0,
+...                              "high": 10.0, "amount": 28.0})
+>>> explain_event(path, ev)["detection"]["channel"]
+'Fy'
+"""
+from kb.model import CHANNELS
+
+from .explain import explain_event, failure_events, truth_rows
+from .plot import plot_event, plot_trace_band, trace_figure
+from .render import render_explanation, render_truth
+from .schema import SCHEMA_VERSION, JournalError, open_readonly, read_truth
+from .store import Journal
+
+__all__ = ["Journal", "JournalError", "SCHEMA_VERSION", "explain_event", "render_explanation",
+           "plot_event", "plot_trace_band", "trace_figure", "CHANNELS", "truth_rows", "render_truth",
+           "failure_events", "open_readonly", "read_truth"]

@@ -1,0 +1,155 @@
+"""The journal's SQLite format and its row reads: the schema, the error type, JSON cleaning.
+
+The lowest module of :mod:`engine.journal`: :mod:`.store` writes with it,
+:mod:`.explain` reads with it, and the campaign scorer opens a journal
+read-only through :func:`open_readonly` and reads the ground truth with
+:func:`read_truth`.
+"""
+from __future__ import annotations
+
+import json
+import math
+import sqlite3
+from pathlib import Path
+from typing import Any, Mapping
+
+from kb.errors import InputError
+
+__all__ = ["JournalError", "SCHEMA_VERSION", "open_readonly", "read_truth"]
+
+SCHEMA_VERSION = 1
+
+_SCHEMA = """
+CREATE TABLE IF NOT EXISTS meta (key TEXT PRIMARY KEY, value TEXT NOT NULL);
+CREATE TABLE IF NOT EXISTS runs (
+    id INTEGER PRIMARY KEY, started REAL NOT NULL, finished REAL, plan TEXT, seed INTEGER,
+    status TEXT NOT NULL DEFAULT 'running', data TEXT NOT NULL DEFAULT '{}');
+CREATE TABLE IF NOT EXISTS events (
+    id INTEGER PRIMARY KEY, run INTEGER REFERENCES runs(id), time REAL NOT NULL,
+    kind TEXT NOT NULL, node TEXT, episode TEXT, data TEXT NOT NULL DEFAULT '{}');
+CREATE INDEX IF NOT EXISTS events_episode ON events(run, episode);
+CREATE TABLE IF NOT EXISTS traces (
+    id INTEGER PRIMARY KEY, event INTEGER NOT NULL REFERENCES events(id), run INTEGER,
+    episode TEXT, node TEXT, operation TEXT, n_samples INTEGER, channels TEXT,
+    trace TEXT NOT NULL, band_low TEXT, band_high TEXT, band_mean TEXT);
+CREATE TABLE IF NOT EXISTS deviations (
+    id INTEGER PRIMARY KEY, event INTEGER NOT NULL REFERENCES events(id), run INTEGER,
+    episode TEXT, node TEXT, operation TEXT, channel TEXT, sample INTEGER,
+    value REAL, low REAL, high REAL, amount REAL, data TEXT NOT NULL DEFAULT '{}');
+CREATE TABLE IF NOT EXISTS firings (
+    id INTEGER PRIMARY KEY, event INTEGER NOT NULL REFERENCES events(id), run INTEGER,
+    episode TEXT, seq INTEGER, rule TEXT NOT NULL, matched TEXT NOT NULL, asserted TEXT NOT NULL);
+CREATE TABLE IF NOT EXISTS diagnoses (
+    id INTEGER PRIMARY KEY, event INTEGER NOT NULL REFERENCES events(id), run INTEGER,
+    episode TEXT, node TEXT, failure TEXT, family TEXT, level INTEGER, source TEXT,
+    summary TEXT, data TEXT NOT NULL DEFAULT '{}');
+CREATE TABLE IF NOT EXISTS recoveries (
+    id INTEGER PRIMARY KEY, event INTEGER NOT NULL REFERENCES events(id), run INTEGER,
+    episode TEXT, node TEXT, strategy TEXT, reason TEXT, priority REAL, attempt INTEGER,
+    outcome TEXT, data TEXT NOT NULL DEFAULT '{}');
+CREATE TABLE IF NOT EXISTS truth (
+    id INTEGER PRIMARY KEY, run INTEGER REFERENCES runs(id), seq INTEGER NOT NULL, node TEXT NOT NULL,
+    operation TEXT, attempt INTEGER, in_recovery INTEGER NOT NULL DEFAULT 0,
+    failure INTEGER NOT NULL, label TEXT, failure_type TEXT, cause TEXT,
+    event INTEGER REFERENCES events(id), link TEXT, first_event INTEGER, last_event INTEGER,
+    data TEXT NOT NULL DEFAULT '{}');
+CREATE INDEX IF NOT EXISTS truth_run ON truth(run, seq);
+"""
+
+
+class JournalError(InputError):
+    """The journal file is missing, not a journal, or has no such event (JN1xx)."""
+
+
+def _clean(value: Any) -> Any:
+    """JSON-safe copy: numpy scalars/arrays to Python, NaN/inf to strings."""
+    if hasattr(value, "tolist"):
+        value = value.tolist()
+    if isinstance(value, float):
+        return value if math.isfinite(value) else str(value)
+    if isinstance(value, Mapping):
+        return {str(k): _clean(v) for k, v in value.items()}
+    if isinstance(value, (list, tuple, set, frozenset)):
+        return [_clean(v) for v in value]
+    if isinstance(value, (str, int, bool)) or value is None:
+        return value
+    return str(value)
+
+
+def _dumps(value: Any) -> str:
+    return json.dumps(_clean(value), sort_keys=True)
+
+
+def _num(value: Any) -> float | None:
+    if value is None:
+        return None
+    try:
+        return float(value)
+    except (TypeError, ValueError):
+        return None
+
+
+
+# ------------------------------------------------------------------ row reads
+
+_EVENT_COLUMNS = "id, run, time, kind, node, episode, data"
+
+
+def _event(r: tuple) -> dict:
+    """An ``events`` row (selected as ``_EVENT_COLUMNS``) as a dict."""
+    return {"id": r[0], "run": r[1], "time": r[2], "kind": r[3], "node": r[4], "episode": r[5],
+            "data": json.loads(r[6])}
+
+
+def _events(db: sqlite3.Connection, *, run: int | None = None, kind: str | None = None,
+            episode: str | None = None) -> list[dict]:
+    q, args = f"SELECT {_EVENT_COLUMNS} FROM events WHERE 1=1", []
+    if run is not None:
+        q += " AND run=?"
+        args.append(run)
+    if kind is not None:
+        q += " AND kind=?"
+        args.append(kind)
+    if episode is not None:
+        q += " AND episode=?"
+        args.append(episode)
+    return [_event(r) for r in db.execute(q + " ORDER BY id", args).fetchall()]
+
+
+def open_readonly(path: str | Path) -> sqlite3.Connection:
+    """Open a journal file read-only; :class:`JournalError` JN100 (no file) or JN101 (not a journal)."""
+    p = Path(path)
+    if not p.is_file():
+        raise JournalError("no journal here (run `cellsup run` or `cellsup demo` first)",
+                           path=str(p), code="JN100")
+    try:
+        db = sqlite3.connect(f"file:{p}?mode=ro", uri=True, timeout=10.0)
+        db.execute("SELECT value FROM meta WHERE key='schema_version'").fetchone()
+    except sqlite3.DatabaseError as exc:
+        raise JournalError(f"not a cellsup journal: {exc}", path=str(p), code="JN101") from None
+    return db
+
+
+
+_TRUTH_COLUMNS = ("id", "run", "seq", "node", "operation", "attempt", "in_recovery", "failure", "label",
+                  "failure_type", "cause", "event", "link", "first_event", "last_event", "data")
+
+
+def read_truth(db: sqlite3.Connection, *, run: int | None = None) -> list[dict]:
+    """The ``truth`` rows of an open journal (one per node run), by run and order; [] for an older journal."""
+    q, args = f"SELECT {', '.join(_TRUTH_COLUMNS)} FROM truth", []
+    if run is not None:
+        q += " WHERE run IS ?"
+        args.append(run)
+    try:
+        rows = db.execute(q + " ORDER BY run, seq", args).fetchall()
+    except sqlite3.OperationalError:
+        return []       # a journal written before ground truth was recorded
+    out = []
+    for r in rows:
+        d = dict(zip(_TRUTH_COLUMNS, r))
+        d["in_recovery"], d["failure"] = bool(d["in_recovery"]), bool(d["failure"])
+        d.update(json.loads(d.pop("data")))
+        out.append(d)
+    return out
+

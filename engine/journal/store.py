@@ -1,0 +1,210 @@
+"""The journal store: an append-only SQLite file of supervised runs (WAL, one transaction per event).
+
+The supervisor records what it dispatched, every trace, every deviation (which
+channel, which sample, by how much), the rules that fired with the facts they
+matched, the classification, the causal path, the recovery and the outcome.
+Each :meth:`Journal.record` call is one transaction, so a reader (another
+process running ``cellsup explain``) never sees half an event. The file is in
+WAL mode so it can be read while a run writes it.
+"""
+from __future__ import annotations
+
+import json
+import logging
+import sqlite3
+import time
+from pathlib import Path
+from typing import Any, Iterable, Mapping
+
+from kb.model import CHANNELS
+
+from engine import sandbox as _sandbox
+
+from .explain import _explain
+from .schema import _SCHEMA, SCHEMA_VERSION, JournalError, _clean, _dumps, _events, _num
+
+__all__ = ["Journal"]
+
+log = logging.getLogger(__name__)
+
+
+class Journal:
+    """An append-only SQLite journal of supervised runs (WAL, one transaction per event).
+
+    Use as a context manager, or call :meth:`close`.
+    """
+
+    def __init__(self, path: str | Path) -> None:
+        self.path = Path(path)
+        self.path.parent.mkdir(parents=True, exist_ok=True)
+        self._db = sqlite3.connect(str(self.path), timeout=10.0, isolation_level=None)
+        self._db.execute("PRAGMA journal_mode=WAL")
+        self._db.execute("PRAGMA busy_timeout=10000")
+        self._db.execute("PRAGMA foreign_keys=ON")
+        # executescript commits by itself; run it outside an explicit transaction.
+        self._db.executescript(_SCHEMA)
+        row = self._db.execute("SELECT value FROM meta WHERE key='schema_version'").fetchone()
+        if row is None:
+            self._db.execute("INSERT INTO meta VALUES ('schema_version', ?)", (str(SCHEMA_VERSION),))
+        elif int(row[0]) != SCHEMA_VERSION:
+            raise JournalError(f"journal schema version {row[0]}, this cellsup reads {SCHEMA_VERSION}",
+                               path=str(self.path), code="JN102")
+        self._t0 = time.monotonic()
+
+    # -- plumbing
+    def _tx(self):
+        db = self._db
+
+        class _T:
+            def __enter__(self_inner):
+                db.execute("BEGIN IMMEDIATE")
+
+            def __exit__(self_inner, et, ev, tb):
+                db.execute("COMMIT" if et is None else "ROLLBACK")
+                return False
+        return _T()
+
+    def close(self) -> None:
+        if self._db is not None:
+            # Back to a rollback journal: the WAL is checkpointed into the file
+            # and the -wal/-shm files go, so journal.db is one self-contained
+            # file and read-only readers (explain) create none. Refused while
+            # another connection has the file open; that one finishes the job.
+            try:
+                self._db.execute("PRAGMA journal_mode=DELETE")
+            except sqlite3.OperationalError:
+                pass
+            self._db.close()
+            self._db = None  # type: ignore[assignment]
+
+    def __enter__(self) -> "Journal":
+        return self
+
+    def __exit__(self, *exc) -> None:
+        self.close()
+
+    # -- writing
+    def start_run(self, plan: str, *, seed: int | None = None, **data: Any) -> int:
+        """Open a run and return its id."""
+        with self._tx():
+            cur = self._db.execute("INSERT INTO runs (started, plan, seed, data) VALUES (?,?,?,?)",
+                                   (time.time(), plan, seed, _dumps(data)))
+            run = int(cur.lastrowid)
+            self._db.execute("INSERT INTO events (run, time, kind, data) VALUES (?,?,?,?)",
+                             (run, time.time(), "run-started", _dumps({"plan": plan, "seed": seed, **data})))
+        # a guardian, if any, closes this run should the process die before it ends
+        _sandbox.note_journal_run(str(self.path.resolve()), run, open_=True)
+        return run
+
+    def finish_run(self, run: int, status: str, **data: Any) -> None:
+        """Close a run with its final status (``succeeded``, ``recovered``, ``escalated`` ...)."""
+        with self._tx():
+            self._db.execute("UPDATE runs SET finished=?, status=? WHERE id=?", (time.time(), status, run))
+            self._db.execute("INSERT INTO events (run, time, kind, data) VALUES (?,?,?,?)",
+                             (run, time.time(), "run-finished", _dumps({"status": status, **data})))
+        _sandbox.note_journal_run(str(self.path.resolve()), run, open_=False)
+
+    def record(
+        self,
+        kind: str,
+        *,
+        run: int | None = None,
+        node: str | None = None,
+        episode: str | None = None,
+        trace: Mapping[str, Any] | None = None,
+        deviation: Mapping[str, Any] | None = None,
+        firings: Iterable[Any] | None = None,
+        diagnosis: Mapping[str, Any] | None = None,
+        recovery: Mapping[str, Any] | None = None,
+        **data: Any,
+    ) -> int:
+        """Record one event and its details in one transaction; returns the event id.
+
+        ``trace``: ``{"operation", "trace" (T×6), "band_low", "band_high", "band_mean"}``;
+        ``deviation``: ``{"operation", "channel", "sample", "value", "low", "high", "amount"}``;
+        ``firings``: engine ``Firing`` objects or dicts ``{"rule", "matched", "asserted"}``;
+        ``diagnosis``: ``{"failure", "family", "level", "source", "summary", ...}``;
+        ``recovery``: ``{"strategy", "reason", "priority", "attempt", "outcome", ...}``.
+        """
+        now = time.time()
+        with self._tx():
+            cur = self._db.execute(
+                "INSERT INTO events (run, time, kind, node, episode, data) VALUES (?,?,?,?,?,?)",
+                (run, now, kind, node, episode, _dumps(data)))
+            ev = int(cur.lastrowid)
+            if trace is not None:
+                tr = _clean(trace.get("trace"))
+                self._db.execute(
+                    "INSERT INTO traces (event, run, episode, node, operation, n_samples, channels, trace,"
+                    " band_low, band_high, band_mean) VALUES (?,?,?,?,?,?,?,?,?,?,?)",
+                    (ev, run, episode, node, trace.get("operation"), len(tr or []),
+                     _dumps(trace.get("channels", CHANNELS)), json.dumps(tr),
+                     _dumps(trace.get("band_low")), _dumps(trace.get("band_high")),
+                     _dumps(trace.get("band_mean"))))
+            if deviation is not None:
+                d = dict(deviation)
+                self._db.execute(
+                    "INSERT INTO deviations (event, run, episode, node, operation, channel, sample, value,"
+                    " low, high, amount, data) VALUES (?,?,?,?,?,?,?,?,?,?,?,?)",
+                    (ev, run, episode, node, d.pop("operation", None), _clean(d.pop("channel", None)),
+                     d.pop("sample", None), _num(d.pop("value", None)), _num(d.pop("low", None)),
+                     _num(d.pop("high", None)), _num(d.pop("amount", None)), _dumps(d)))
+            for seq, f in enumerate(firings or ()):
+                rule = f.get("rule") if isinstance(f, Mapping) else getattr(f, "rule")
+                matched = f.get("matched", []) if isinstance(f, Mapping) else getattr(f, "matched", [])
+                asserted = f.get("asserted", []) if isinstance(f, Mapping) else getattr(f, "asserted", [])
+                self._db.execute(
+                    "INSERT INTO firings (event, run, episode, seq, rule, matched, asserted) VALUES (?,?,?,?,?,?,?)",
+                    (ev, run, episode, seq, str(rule), _dumps(matched), _dumps(asserted)))
+            if diagnosis is not None:
+                d = dict(diagnosis)
+                self._db.execute(
+                    "INSERT INTO diagnoses (event, run, episode, node, failure, family, level, source, summary, data)"
+                    " VALUES (?,?,?,?,?,?,?,?,?,?)",
+                    (ev, run, episode, node, d.pop("failure", None), d.pop("family", None), d.pop("level", None),
+                     d.pop("source", None), d.pop("summary", None), _dumps(d)))
+            if recovery is not None:
+                d = dict(recovery)
+                self._db.execute(
+                    "INSERT INTO recoveries (event, run, episode, node, strategy, reason, priority, attempt,"
+                    " outcome, data) VALUES (?,?,?,?,?,?,?,?,?,?)",
+                    (ev, run, episode, node, d.pop("strategy", None), d.pop("reason", None),
+                     _num(d.pop("priority", None)), d.pop("attempt", None), d.pop("outcome", None), _dumps(d)))
+        log.debug("journal event %d %s node=%s episode=%s", ev, kind, node, episode)
+        return ev
+
+    def last_event_id(self) -> int:
+        """The id of the newest event (0 for an empty journal)."""
+        return int(self._db.execute("SELECT coalesce(max(id), 0) FROM events").fetchone()[0])
+
+    def record_truth(self, run: int, rows: Iterable[Mapping[str, Any]]) -> int:
+        """Write the ground truth of a run's node runs, in one transaction; returns how many.
+
+        Only the simulation harness writes it, after the run (the supervisor never sees it).
+        Each row: ``seq``, ``node``, ``operation``, ``attempt``, ``in_recovery``, ``failure``
+        (bool), ``label``, ``failure_type``, ``cause``, ``event`` (the failure event linked
+        to it, or None), ``link``, ``first_event``, ``last_event``; anything else goes to ``data``.
+        """
+        cols = ("seq", "node", "operation", "attempt", "in_recovery", "failure", "label", "failure_type",
+                "cause", "event", "link", "first_event", "last_event")
+        n = 0
+        with self._tx():
+            for row in rows:
+                r = dict(row)
+                vals = [r.pop(c, None) for c in cols]
+                vals[4] = int(bool(vals[4]))
+                vals[5] = int(bool(vals[5]))
+                self._db.execute(f"INSERT INTO truth (run, {', '.join(cols)}, data) VALUES "
+                                 f"({', '.join('?' * (len(cols) + 2))})", [run, *vals, _dumps(r)])
+                n += 1
+        return n
+
+    # -- reading
+    def events(self, run: int | None = None, kind: str | None = None) -> list[dict]:
+        """Events as dicts, oldest first, optionally of one run and/or kind."""
+        return _events(self._db, run=run, kind=kind)
+
+    def explain_event(self, event_id: int, *, include_trace: bool = False) -> dict:
+        """Same as the module function, on this open journal."""
+        return _explain(self._db, str(self.path), event_id, include_trace=include_trace)
+
