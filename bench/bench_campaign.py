@@ -34,7 +34,7 @@ def _plain_runs(n: int, seed: int) -> float:
     from engine.supervisor.demo import builtin_plan_path
     from engine.supervisor.dispatch import Supervisor
     from engine.supervisor.harness import SimHarness
-    from engine.supervisor.train import Trainer
+    from engine.tutor import Trainer
     from kb.loader import load_kb
 
     kb = load_kb()

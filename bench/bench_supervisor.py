@@ -89,7 +89,7 @@ def _latency(quick: bool, record: bool) -> list[dict]:
     from engine.plans import PlanNode
     from engine.supervisor.diagnose import Diagnoser, Symptom
     from engine.supervisor.recover import Recoverer
-    from engine.supervisor.train import Trainer
+    from engine.tutor import Trainer
     from engine.supervisor.world import WorldModel
     from kb.loader import load_kb
     from learning.store import ExampleStore
@@ -160,7 +160,7 @@ def detection_rows(quick: bool) -> list[dict]:
     from engine.supervisor.demo import builtin_plan_path
     from engine.supervisor.dispatch import Supervisor
     from engine.supervisor.harness import SimHarness
-    from engine.supervisor.train import Trainer
+    from engine.tutor import Trainer
     from kb.loader import load_kb
 
     import tempfile

@@ -303,7 +303,7 @@ class _CellHand:
     cause scored is the supervisor's own."""
 
     def ask(self, question: Any) -> Any:
-        from engine.supervisor.operator import OperatorAnswer
+        from engine.tutor import OperatorAnswer
 
         if question.kind in ("clear", "escalation"):
             return OperatorAnswer(confirmed=True, source="campaign")
@@ -347,7 +347,7 @@ def run_campaign(plan: str | Path | None = None, *, runs: int = 100, seed: int =
     from engine.supervisor.demo import builtin_plan_path
     from engine.supervisor.dispatch import Supervisor
     from engine.supervisor.harness import SimHarness
-    from engine.supervisor.train import Trainer
+    from engine.tutor import Trainer
     from engine.errors import PlanError
     from kb.loader import load_kb
 

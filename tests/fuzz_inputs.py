@@ -236,7 +236,7 @@ def _plan(text: str) -> None:
 
 
 def _answers(text: str) -> None:
-    from engine.supervisor.operator import ScriptedOperator
+    from engine.tutor import ScriptedOperator
 
     ScriptedOperator.parse(text, path="answers.yaml", kb=_kb())
 

@@ -96,8 +96,7 @@ def _run(args) -> int:
     from engine.plans import load_plan
     from engine.supervisor.dispatch import Supervisor
     from engine.supervisor.harness import HarnessError, SimHarness, parse_targets
-    from engine.supervisor.operator import operator_from_arg
-    from engine.supervisor.train import Trainer
+    from engine.tutor import Trainer, operator_from_arg
     from kb.loader import load_kb
 
     # Everything the user gave is checked before the cell starts.

@@ -142,8 +142,7 @@ def run_demo(seed: int = 0, out: str | Path = "cellsup-demo", *, fault: str = "f
     from engine.plans import load_plan
     from engine.supervisor.dispatch import Supervisor
     from engine.supervisor.harness import SimHarness
-    from engine.supervisor.operator import ScriptedOperator
-    from engine.supervisor.train import Trainer
+    from engine.tutor import ScriptedOperator, Trainer
     from kb.loader import load_kb
     from learning.store import ExampleStore
 

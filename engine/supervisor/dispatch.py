@@ -42,7 +42,7 @@ import numpy as np
 from engine.plans import Plan, PlanNode, ground
 from engine.supervisor.cellport import CellPort, Execution, FramePort
 from engine.supervisor.diagnose import Diagnoser, Diagnosis, Symptom, breach_excess, motion_direction, object_motion
-from engine.supervisor.operator import AbsentOperator, OperatorAnswer, OperatorQuestion
+from engine.tutor import AbsentOperator, OperatorAnswer, OperatorQuestion
 from engine.supervisor.recover import STRATEGY_ASKS_OPERATOR, Proposal, Recoverer
 from engine.supervisor.world import WorldModel
 
@@ -140,8 +140,8 @@ class Supervisor:
     frames : the cell's ``FrameSystem`` (or pass ``port=``, a :class:`CellPort`).
     journal : an :class:`engine.journal.Journal`.
     bands : operation/profile name → ``learning.band.NominalBand``.
-    operator : an operator (``engine.supervisor.operator``); absent by default.
-    trainer : an :class:`engine.supervisor.train.Trainer` to turn operator answers into
+    operator : an operator (``engine.tutor``); absent by default.
+    trainer : an :class:`engine.tutor.Trainer` to turn operator answers into
         examples and re-learn (optional).
     max_retries : recovery attempts per node before escalating.
     before_node : ``f(node, attempt)`` called before each try of a node, ahead of its

@@ -21,7 +21,7 @@ from engine.clips_engine import Engine
 from engine.journal import Journal, explain_event, truth_rows
 from engine.supervisor.dispatch import Supervisor
 from engine.supervisor.harness import SimHarness
-from engine.supervisor.train import Trainer
+from engine.tutor import Trainer
 
 ROOT = Path(__file__).resolve().parents[2]
 
@@ -45,14 +45,15 @@ def campaign(tmp_path_factory, plan):
 
 # ------------------------------------------------------------------ truth is hidden from the supervisor
 
-SUPERVISOR_MODULES = ["cellport", "diagnose", "dispatch", "operator", "recover", "train", "world"]
+SUPERVISOR_MODULES = ["supervisor/cellport", "supervisor/diagnose", "supervisor/dispatch", "supervisor/recover",
+                      "supervisor/world", "tutor/answers", "tutor/operator", "tutor/relearn"]
 
 
 @pytest.mark.parametrize("name", SUPERVISOR_MODULES)
 def test_no_supervisor_module_can_read_the_truth(name):
     # Nothing in the supervisor names the truth table, its reader or writer, the harness's
     # labels, or the labeller; nor imports the campaign, the harness or the simulation.
-    tree = ast.parse((ROOT / "engine" / "supervisor" / f"{name}.py").read_text(encoding="utf-8"))
+    tree = ast.parse((ROOT / "engine" / f"{name}.py").read_text(encoding="utf-8"))
     for node in ast.walk(tree):
         if isinstance(node, (ast.Import, ast.ImportFrom)):
             mods = [a.name for a in node.names] if isinstance(node, ast.Import) else [node.module or ""]

@@ -9,7 +9,7 @@ import numpy as np
 from engine.clips_engine import Engine
 from engine.plans import PlanNode
 from engine.supervisor.diagnose import Diagnoser, Symptom
-from engine.supervisor.train import Trainer
+from engine.tutor import Trainer
 from kb.loader import load_kb
 from learning.store import ExampleStore
 

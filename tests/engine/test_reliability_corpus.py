@@ -17,7 +17,7 @@ import pytest
 
 from engine.errors import PlanError
 from engine.plans import load_plan
-from engine.supervisor.operator import OperatorAnswersError, ScriptedOperator
+from engine.tutor import OperatorAnswersError, ScriptedOperator
 
 BAD = Path(__file__).parent / "bad"
 PLANS = sorted((BAD / "plans").glob("*.yaml"))

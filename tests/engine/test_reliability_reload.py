@@ -15,7 +15,7 @@ import pytest
 
 from engine.clips_engine import Engine
 from engine.errors import ClipsError
-from engine.supervisor.train import Trainer
+from engine.tutor import Trainer
 from kb.errors import InputError
 from kb.loader import load_kb
 

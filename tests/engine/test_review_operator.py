@@ -13,7 +13,7 @@ import sys
 
 import pytest
 
-from engine.supervisor.operator import (
+from engine.tutor import (
     InteractiveOperator, OperatorAnswersError, OperatorQuestion, ScriptedOperator, operator_from_arg,
 )
 

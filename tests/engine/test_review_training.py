@@ -13,7 +13,7 @@ from pathlib import Path
 import numpy as np
 
 from engine.clips_engine import Engine
-from engine.supervisor.train import Trainer
+from engine.tutor import Trainer
 from learning.store import ExampleStore
 
 ROOT = Path(__file__).resolve().parents[2]

@@ -14,7 +14,7 @@ from engine.plans import load_plan
 from engine.supervisor.demo import DEMO_ANSWERS, builtin_plan_path
 from engine.supervisor.dispatch import Supervisor
 from engine.supervisor.harness import SimHarness
-from engine.supervisor.operator import ScriptedOperator
+from engine.tutor import ScriptedOperator
 from engine.supervisor.world import WorldModel
 
 KB_TEMPLATES = {"taxonomy-node", "taxonomy-attribute", "causal-link"}

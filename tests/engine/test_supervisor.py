@@ -19,8 +19,7 @@ from engine.plans import load_plan
 from engine.supervisor.demo import builtin_plan_path
 from engine.supervisor.dispatch import Supervisor
 from engine.supervisor.harness import SimHarness
-from engine.supervisor.operator import ScriptedOperator
-from engine.supervisor.train import Trainer
+from engine.tutor import ScriptedOperator, Trainer
 
 CLEAR_ANSWERS = """\
 answers:

@@ -5,7 +5,7 @@ import io
 
 import pytest
 
-from engine.supervisor.operator import (
+from engine.tutor import (
     InteractiveOperator, OperatorAnswersError, OperatorQuestion, ScriptedOperator, operator_from_arg,
 )
 

@@ -23,8 +23,7 @@ from engine.journal import Journal
 from engine.plans import load_plan
 from engine.supervisor.dispatch import Supervisor
 from engine.supervisor.harness import SimHarness
-from engine.supervisor.operator import ScriptedOperator
-from engine.supervisor.train import Trainer
+from engine.tutor import ScriptedOperator, Trainer
 
 PLAN = Path(__file__).resolve().parents[2] / "examples" / "plans" / "pick-and-place.yaml"
 ENV = dict(os.environ, PYTHONDONTWRITEBYTECODE="1")

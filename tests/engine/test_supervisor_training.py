@@ -12,7 +12,7 @@ import numpy as np
 from engine.clips_engine import Engine
 from engine.plans import PlanNode
 from engine.supervisor.diagnose import Diagnoser, Symptom
-from engine.supervisor.train import Trainer
+from engine.tutor import Trainer
 from learning.store import ExampleStore
 
 OP = "approach-ungrasp"

@@ -50,7 +50,7 @@ def test_ensemble_with_a_label_map_asserts_attribute_values_and_hot_loads(tmp_pa
 
     import kb as kbmod
     from engine.clips_engine import Engine
-    from engine.supervisor.train import Trainer
+    from engine.tutor import Trainer
 
     spec = load_domain(files("kb") / "domains" / "approach-grasp.yaml")
     X, y, X2, names = data

@@ -1,4 +1,4 @@
-"""Training and tutoring (paper §IV-D): nominal bands, provoked errors, learning, hot-loaded rules.
+"""Re-learning from the tutor (paper §IV-D): nominal bands, examples from answers, learning, hot-loaded rules.
 
 - **Nominal training**: each operation is run N times on the cell; the traces
   give the operation's nominal band (``learning.band.NominalBand``), which the
