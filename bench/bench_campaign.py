@@ -31,7 +31,7 @@ def _plain_runs(n: int, seed: int) -> float:
     """Seconds for ``n`` plain supervised runs (with bands from 8 nominal runs not counted)."""
     from engine.clips_engine import Engine
     from engine.plans import load_plan
-    from engine.supervisor.demo import builtin_plan_path
+    from engine.plans import builtin_plan_path
     from engine.supervisor.dispatch import Supervisor
     from engine.supervisor.harness import SimHarness
     from engine.tutor import Trainer

@@ -157,7 +157,7 @@ def _latency(quick: bool, record: bool) -> list[dict]:
 def detection_rows(quick: bool) -> list[dict]:
     from engine.clips_engine import Engine
     from engine.plans import load_plan
-    from engine.supervisor.demo import builtin_plan_path
+    from engine.plans import builtin_plan_path
     from engine.supervisor.dispatch import Supervisor
     from engine.supervisor.harness import SimHarness
     from engine.tutor import Trainer

@@ -53,6 +53,7 @@ from __future__ import annotations
 import logging
 import re
 from dataclasses import dataclass, field
+from importlib import resources
 from pathlib import Path
 from typing import Any, Callable, Iterator, Mapping
 
@@ -63,7 +64,7 @@ from kb.yamlio import scalar_value as _scalar
 
 from engine.errors import PlanError
 
-__all__ = ["Literal", "PlanNode", "Plan", "PlanError", "load_plan", "parse_plan", "ground"]
+__all__ = ["Literal", "PlanNode", "Plan", "PlanError", "load_plan", "parse_plan", "ground", "builtin_plan_path"]
 
 log = logging.getLogger(__name__)
 
@@ -487,3 +488,8 @@ def load_plan(path: str | Path, *, kb: Any = None) -> Plan:
         raise PlanError(f"not UTF-8 text: {exc.reason}", path=str(p), code="PL100") from None
     operators = getattr(kb, "operators", None) if kb is not None else None
     return parse_plan(text, path=str(p), operators=operators)
+
+
+def builtin_plan_path(name: str = "pick-and-place") -> Path:
+    """The packaged plan ``<name>.yaml`` (``examples/plans/`` links to the same files)."""
+    return Path(str(resources.files("engine.supervisor") / "plans" / f"{name}.yaml"))

@@ -51,9 +51,9 @@ def register(sub) -> None:
 
 
 def run(args) -> int:
-    from engine.campaign import _progress_printer, run_campaign
+    from engine.campaign import progress_printer, run_campaign
 
-    say = _progress_printer(sys.stderr)
+    say = progress_printer(sys.stderr)
     report = run_campaign(args.plan, runs=args.runs, seed=args.seed, mix=args.mix, band_k=args.band_k,
                           out=args.out, nominal_runs=args.nominal_runs, max_retries=args.max_retries,
                           progress=say)

@@ -3,7 +3,7 @@
 Nominal training, provoked-error training, SKIL learning, rule export and
 hot-load, then a supervised Pick-and-Place with provoked failures of several
 kinds and a system fault; progress on stderr, the summary on stdout, files in
-``--out`` (see :mod:`engine.supervisor.demo`).
+``--out`` (see :mod:`engine.demo`).
 """
 from __future__ import annotations
 
@@ -39,7 +39,7 @@ def register(sub) -> None:
 
 
 def run(args) -> int:
-    from engine.supervisor.demo import run_demo
+    from engine.demo import run_demo
     from engine.supervisor.harness import HarnessError, SimHarness
 
     fault = None if args.fault in (None, "", "none") else args.fault

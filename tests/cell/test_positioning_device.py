@@ -11,7 +11,7 @@ import pytest
 from cell.errors import ControllerTimeout
 from cell.sim.scene import FEEDER_TOP, FEEDERS, PART_HALF, POSITIONING_DEVICE
 from engine.plans import PlanNode, load_plan
-from engine.supervisor.demo import builtin_plan_path
+from engine.plans import builtin_plan_path
 from engine.supervisor.harness import SimHarness
 from kb.loader import load_kb
 

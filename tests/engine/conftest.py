@@ -5,7 +5,7 @@ from __future__ import annotations
 import pytest
 
 from engine.plans import load_plan
-from engine.supervisor.demo import builtin_plan_path
+from engine.plans import builtin_plan_path
 
 
 

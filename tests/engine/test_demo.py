@@ -8,7 +8,7 @@ from pathlib import Path
 
 from engine.clips_engine import Engine
 from engine.journal import explain_event
-from engine.supervisor.demo import builtin_plan_path
+from engine.plans import builtin_plan_path
 from kb.loader import load_kb
 
 ROOT = Path(__file__).resolve().parents[2]

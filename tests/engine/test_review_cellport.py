@@ -11,7 +11,7 @@ from __future__ import annotations
 import pytest
 
 from engine.plans import PlanNode, load_plan
-from engine.supervisor.demo import builtin_plan_path
+from engine.plans import builtin_plan_path
 from engine.supervisor.harness import SimHarness
 from kb.loader import load_kb
 

@@ -14,7 +14,7 @@ from pathlib import Path
 
 import pytest
 
-from engine.supervisor.demo import DEMO_ANSWERS
+from engine.demo import DEMO_ANSWERS
 
 ROOT = Path(__file__).resolve().parents[2]
 
@@ -79,7 +79,7 @@ def test_out_of_an_earlier_demo_is_renewed_and_every_file_the_report_names_is_th
 
 def test_an_earlier_report_is_gone_before_the_new_run_starts(tmp_path):
     # If the new run stops early (Ctrl-C, a crash), the old report must not pass for its result.
-    from engine.supervisor.demo import _prepare_out
+    from engine.demo import _prepare_out
 
     out = tmp_path / "demo"
     out.mkdir()

@@ -83,7 +83,7 @@ answers:
 def test_shipped_answers_files_are_valid(kb):
     from pathlib import Path
 
-    from engine.supervisor.demo import DEMO_ANSWERS
+    from engine.demo import DEMO_ANSWERS
 
     ScriptedOperator.parse(DEMO_ANSWERS, path="demo", kb=kb)
     ScriptedOperator.load(Path(__file__).resolve().parents[2] / "examples" / "operator-answers.yaml", kb=kb)

@@ -11,7 +11,8 @@ import collections
 
 from engine.clips_engine import Engine
 from engine.plans import load_plan
-from engine.supervisor.demo import DEMO_ANSWERS, builtin_plan_path
+from engine.demo import DEMO_ANSWERS
+from engine.plans import builtin_plan_path
 from engine.supervisor.dispatch import Supervisor
 from engine.supervisor.harness import SimHarness
 from engine.tutor import ScriptedOperator

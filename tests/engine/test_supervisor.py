@@ -16,7 +16,7 @@ import pytest
 from engine.clips_engine import Engine
 from engine.journal import Journal, explain_event
 from engine.plans import load_plan
-from engine.supervisor.demo import builtin_plan_path
+from engine.plans import builtin_plan_path
 from engine.supervisor.dispatch import Supervisor
 from engine.supervisor.harness import SimHarness
 from engine.tutor import ScriptedOperator, Trainer

@@ -26,7 +26,6 @@ import logging
 import shutil
 from dataclasses import replace
 import time
-from importlib import resources
 from pathlib import Path
 from typing import Any, Callable
 
@@ -34,7 +33,7 @@ import numpy as np
 
 from kb.errors import InputError
 
-__all__ = ["run_demo", "SCENARIOS", "DEMO_ANSWERS", "builtin_plan_path", "DemoError", "OUTPUTS"]
+__all__ = ["run_demo", "SCENARIOS", "DEMO_ANSWERS", "DemoError", "OUTPUTS"]
 
 log = logging.getLogger(__name__)
 
@@ -104,11 +103,6 @@ answers:
 """
 
 
-def builtin_plan_path(name: str = "pick-and-place") -> Path:
-    """The packaged copy of ``examples/plans/<name>.yaml``."""
-    return Path(str(resources.files("engine.supervisor") / "plans" / f"{name}.yaml"))
-
-
 class _Progress:
     def __init__(self, fn: Callable[[str], None] | None):
         self.fn = fn
@@ -139,7 +133,7 @@ def run_demo(seed: int = 0, out: str | Path = "cellsup-demo", *, fault: str = "f
     """
     from engine.clips_engine import Engine
     from engine.journal import Journal, plot_event
-    from engine.plans import load_plan
+    from engine.plans import builtin_plan_path, load_plan
     from engine.supervisor.dispatch import Supervisor
     from engine.supervisor.harness import SimHarness
     from engine.tutor import ScriptedOperator, Trainer
