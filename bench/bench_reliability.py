@@ -18,7 +18,7 @@ reference where one exists:
 
 The fuzz targets and the kill checks are the ones the CI tests use
 (``tests/fuzz_inputs.py``, ``tests/learning/test_reliability_store.py``,
-``tests/engine/test_reliability_journal.py``).
+``tests/engine/test_journal_kill.py``).
 """
 from __future__ import annotations
 
@@ -94,7 +94,7 @@ def train_kill_rows(kills: int, seed: int = 0) -> list[dict]:
 
 
 def journal_kill_rows(kills: int, seed: int = 0) -> list[dict]:
-    from tests.engine.test_reliability_journal import check_journal_after_kill, kill_run_after_first_event
+    from tests.engine.test_journal_kill import check_journal_after_kill, kill_run_after_first_event
 
     rng = random.Random(seed)
     lost, kept, problems = 0, [], []

@@ -20,7 +20,6 @@ On the built-in KB and the simulated B-LEARN cell, with no other input:
 from __future__ import annotations
 
 import contextlib
-
 import json
 import logging
 import shutil
@@ -32,6 +31,16 @@ from typing import Any, Callable
 import numpy as np
 
 from kb.errors import InputError
+from kb.loader import load_kb
+from learning.store import ExampleStore
+
+from engine.campaign import run_campaign
+from engine.clips_engine import Engine
+from engine.journal import Journal, plot_event
+from engine.plans import builtin_plan_path, load_plan
+from engine.supervisor.dispatch import Supervisor
+from engine.supervisor.harness import SimHarness
+from engine.tutor import ScriptedOperator, Trainer
 
 __all__ = ["run_demo", "SCENARIOS", "DEMO_ANSWERS", "DemoError", "OUTPUTS"]
 
@@ -131,15 +140,6 @@ def run_demo(seed: int = 0, out: str | Path = "cellsup-demo", *, fault: str = "f
     ``min_support``: a learned classification whose rules rest on fewer training examples
     goes to the (scripted) operator, whose answer becomes an example and is re-learned.
     """
-    from engine.clips_engine import Engine
-    from engine.journal import Journal, plot_event
-    from engine.plans import builtin_plan_path, load_plan
-    from engine.supervisor.dispatch import Supervisor
-    from engine.supervisor.harness import SimHarness
-    from engine.tutor import ScriptedOperator, Trainer
-    from kb.loader import load_kb
-    from learning.store import ExampleStore
-
     say = _Progress(progress)
     t_start = time.perf_counter()
     out = _prepare_out(Path(out))
@@ -148,53 +148,19 @@ def run_demo(seed: int = 0, out: str | Path = "cellsup-demo", *, fault: str = "f
     kb = replace(load_kb(), learned_files=[])
     engine = Engine(kb)
     plan = load_plan(builtin_plan_path(), kb=kb)
-    operator = ScriptedOperator.parse(DEMO_ANSWERS, path=str(out / "operator-answers.yaml"), kb=kb)
+    ScriptedOperator.parse(DEMO_ANSWERS, path=str(out / "operator-answers.yaml"), kb=kb)  # checked before any run
     report: dict[str, Any] = {"seed": seed, "plan": plan.name, "episodes_per_operation": episodes,
                               "nominal_runs": nominal_runs, "band_k": band_k}
     timings: dict[str, float] = {}
     with SimHarness(seed=seed) as harness, ExampleStore(out / "examples.db") as store:
         trainer = Trainer(kb, engine, store, out / "learned", relearn_after=1, k=band_k)
-
-        # 1. nominal training
-        t = time.perf_counter()
-        say(f"nominal training: {nominal_runs} runs of plan {plan.name}")
-
-        def bare():
-            return Supervisor(kb, engine, port=harness.new_port(plan), before_node=harness.before_node)
-
-        harness.arm()
-        with _bar(bar, nominal_runs, "nominal runs") as b:
-            traces = harness.nominal_traces(plan, bare, nominal_runs, progress=b.update if b else None)
-        bands = trainer.fit_bands(traces)
-        timings["nominal_training_s"] = time.perf_counter() - t
-        report["bands"] = {op: {"runs": b.n_runs, "samples": int(b.mean.shape[0])} for op, b in bands.items()}
-        say("nominal bands: " + ", ".join(f"{op} ({b.n_runs} traces)" for op, b in bands.items()))
-
-        # 2. provoked-error training
-        t = time.perf_counter()
-        counts: dict[str, dict[str, int]] = {}
-        for op in OPERATIONS:
-            say(f"provoked-error training: {episodes} episodes of {op}")
-            with _bar(bar, episodes, f"episodes of {op}") as b:
-                eps = harness.episodes(op, episodes, progress=b.update if b else None)
-            for ep in eps:
-                trainer.add_example(op, ep.label, ep.labels, ep.window, ep.trace, source="provoked",
-                                    seed=seed, meta={"provocation": ep.provocation})
-                counts.setdefault(op, {}).setdefault(ep.label, 0)
-                counts[op][ep.label] += 1
-        timings["provoked_training_s"] = time.perf_counter() - t
-        report["training_examples"] = counts
-
-        # 3. learning, export, hot-load
-        t = time.perf_counter()
-        learned = []
-        for op in OPERATIONS:
-            r = trainer.learn(op)
-            learned.append({k: v for k, v in r.items()})
-            say(f"learned {op}: {r['rules']} rules from {r['n_examples']} examples -> {Path(r['path']).name}"
-                + ("" if r["loaded"] else " (REFUSED, old rules kept)"))
-        timings["learning_s"] = time.perf_counter() - t
-        report["learned"] = learned
+        steps = _Steps(kb, engine, plan, harness, trainer, out, say, bar, seed)
+        with _timed(timings, "nominal_training_s"):
+            traces, bands = steps.nominal_training(nominal_runs, report)
+        with _timed(timings, "provoked_training_s"):
+            report["training_examples"] = steps.provoked_training(episodes)
+        with _timed(timings, "learning_s"):
+            report["learned"] = steps.learn()
         if train_only:
             report["learned_files"] = sorted(str(p.relative_to(out)) for p in (out / "learned").glob("*.clp"))
             timings["total_s"] = time.perf_counter() - t_start
@@ -202,66 +168,16 @@ def run_demo(seed: int = 0, out: str | Path = "cellsup-demo", *, fault: str = "f
             (out / "report.json").write_text(json.dumps(report, indent=2, default=str), encoding="utf-8")
             say(f"training done in {timings['total_s']:.1f} s: {out / 'learned'}")
             return report
-
-        # 4. supervised runs
-        t = time.perf_counter()
-        runs = []
-        scenarios = list(SCENARIOS)
-        if fault:
-            node = FAULT_NODES.get(fault, "approach-ungrasp")
-            scenarios.append((f"system fault: {fault} at {node}", [], [(fault, node)]))
-        with Journal(out / "journal.db") as journal:
-            for title, provs, faults in scenarios:
-                say(f"supervised run: {title}")
-                harness.arm(provs, faults)
-                harness.reset(plan)
-
-                def account(kind: str, text: str, data: dict) -> None:
-                    if kind not in ("dispatch", "done", "concurrent", "run"):
-                        say("    " + text.strip())
-
-                operator = ScriptedOperator.parse(DEMO_ANSWERS, path=str(out / "operator-answers.yaml"), kb=kb)
-                sup = Supervisor(kb, engine, journal=journal, port=harness.new_port(plan),
-                                 before_node=harness.before_node, bands=bands, operator=operator,
-                                 trainer=trainer, seed=seed, observer=account, min_support=min_support)
-                rep = harness.supervise(sup, plan)
-                say(f"  -> {rep.status} ({len(rep.failures)} failure(s), {rep.duration_s:.2f} s)")
-                entry = {"title": title, "provoked": [{"kind": k, "node": n, **p} for k, n, p in provs],
-                         "faults": [{"kind": k, "node": n} for k, n in faults], **rep.to_dict()}
-                runs.append(entry)
-        timings["supervised_runs_s"] = time.perf_counter() - t
+        with _timed(timings, "supervised_runs_s"):
+            runs = steps.supervised_runs(bands, fault, min_support)
         report["runs"] = runs
         report["failures"] = [dict(f, run=r["run"], scenario=r["title"]) for r in runs for f in r["failures"]]
         report["relearned"] = [x for r in runs for x in r.get("relearned", [])]
-
-        # 5. plots
-        t = time.perf_counter()
-        plots = []
-        plots.append(str(_plot_bands(bands, traces, out / "plots" / "nominal-bands.png")))
-        shown = [f for f in report["failures"] if f.get("kind") == "deviation" and f["outcome"] != "not-confirmed"]
-        for f in shown[:6]:
-            if True:
-                try:
-                    plots.append(str(plot_event(out / "journal.db", f["event"],
-                                                out / "plots" / f"failure-event-{f['event']}.png")))
-                except Exception as exc:  # a plot is a bonus, never the reason the demo fails
-                    log.warning("plot of event %s failed: %s", f["event"], exc)
-        for op, model in trainer.models.items():
-            plots.append(str(_plot_taxonomy(op, model, out / "plots" / f"learned-taxonomy-{op}.png",
-                                            names=trainer.extractor(op).feature_names())))
-        timings["plots_s"] = time.perf_counter() - t
-        report["plots"] = [str(Path(p).relative_to(out)) for p in plots]
+        with _timed(timings, "plots_s"):
+            report["plots"] = steps.plots(bands, traces, report["failures"])
     if campaign_runs:
-        from engine.campaign import run_campaign
-
-        t = time.perf_counter()
-        say(f"campaign: {campaign_runs} runs with the default mix, scored against the ground truth")
-        camp = run_campaign(plan.path or builtin_plan_path(), runs=campaign_runs, seed=90000 + seed,
-                            band_k=(band_k,), out=out / "campaign", nominal_runs=nominal_runs, kb=kb,
-                            engine=engine, progress=lambda text: say("  " + text), every=max(5, campaign_runs // 4))
-        timings["campaign_s"] = time.perf_counter() - t
-        report["campaign"] = {"runs": campaign_runs, "seed": 90000 + seed, "headline": camp["headline"],
-                              "report": "campaign/report.json", "summary": "campaign/summary.md"}
+        with _timed(timings, "campaign_s"):
+            report["campaign"] = steps.campaign(campaign_runs, band_k, nominal_runs)
     report["learned_files"] = sorted(str(p.relative_to(out)) for p in (out / "learned").glob("*.clp"))
     report["journal"] = "journal.db"
     timings["total_s"] = time.perf_counter() - t_start
@@ -270,6 +186,117 @@ def run_demo(seed: int = 0, out: str | Path = "cellsup-demo", *, fault: str = "f
     (out / "report.json").write_text(json.dumps(report, indent=2, sort_keys=False, default=str), encoding="utf-8")
     say(f"done in {timings['total_s']:.1f} s: {out / 'report.json'}")
     return report
+
+
+@contextlib.contextmanager
+def _timed(timings: dict[str, float], key: str):
+    """Time the block into ``timings[key]`` (seconds)."""
+    t = time.perf_counter()
+    yield
+    timings[key] = time.perf_counter() - t
+
+
+class _Steps:
+    """The demo's steps on one KB, engine, plan, harness and trainer (see the module's docstring)."""
+
+    def __init__(self, kb: Any, engine: Any, plan: Any, harness: Any, trainer: Any, out: Path, say: "_Progress",
+                 bar: Callable[[int, str], Any] | None, seed: int) -> None:
+        self.kb, self.engine, self.plan, self.harness, self.trainer = kb, engine, plan, harness, trainer
+        self.out, self.say, self.bar, self.seed = out, say, bar, seed
+
+    def nominal_training(self, nominal_runs: int, report: dict) -> tuple[dict, dict]:
+        """1. Unmonitored runs of the plan; each motion's traces give its nominal band."""
+        kb, engine, plan, harness = self.kb, self.engine, self.plan, self.harness
+        self.say(f"nominal training: {nominal_runs} runs of plan {plan.name}")
+
+        def bare():
+            return Supervisor(kb, engine, port=harness.new_port(plan), before_node=harness.before_node)
+
+        harness.arm()
+        with _bar(self.bar, nominal_runs, "nominal runs") as b:
+            traces = harness.nominal_traces(plan, bare, nominal_runs, progress=b.update if b else None)
+        bands = self.trainer.fit_bands(traces)
+        report["bands"] = {op: {"runs": b.n_runs, "samples": int(b.mean.shape[0])} for op, b in bands.items()}
+        self.say("nominal bands: " + ", ".join(f"{op} ({b.n_runs} traces)" for op, b in bands.items()))
+        return traces, bands
+
+    def provoked_training(self, episodes: int) -> dict[str, dict[str, int]]:
+        """2. Labelled episodes with provoked errors per trained operation, into the example store."""
+        counts: dict[str, dict[str, int]] = {}
+        for op in OPERATIONS:
+            self.say(f"provoked-error training: {episodes} episodes of {op}")
+            with _bar(self.bar, episodes, f"episodes of {op}") as b:
+                eps = self.harness.episodes(op, episodes, progress=b.update if b else None)
+            for ep in eps:
+                self.trainer.add_example(op, ep.label, ep.labels, ep.window, ep.trace, source="provoked",
+                                         seed=self.seed, meta={"provocation": ep.provocation})
+                counts.setdefault(op, {}).setdefault(ep.label, 0)
+                counts[op][ep.label] += 1
+        return counts
+
+    def learn(self) -> list[dict]:
+        """3. SKIL per operation, exported as ``.clp`` and hot-loaded."""
+        learned = []
+        for op in OPERATIONS:
+            r = self.trainer.learn(op)
+            learned.append({k: v for k, v in r.items()})
+            self.say(f"learned {op}: {r['rules']} rules from {r['n_examples']} examples -> {Path(r['path']).name}"
+                     + ("" if r["loaded"] else " (REFUSED, old rules kept)"))
+        return learned
+
+    def supervised_runs(self, bands: dict, fault: str, min_support: float) -> list[dict]:
+        """4. The scenarios (and one system fault) under the supervisor, journalled."""
+        kb, plan, harness, out, say = self.kb, self.plan, self.harness, self.out, self.say
+        runs = []
+        scenarios = list(SCENARIOS)
+        if fault:
+            node = FAULT_NODES.get(fault, "approach-ungrasp")
+            scenarios.append((f"system fault: {fault} at {node}", [], [(fault, node)]))
+
+        def account(kind: str, text: str, data: dict) -> None:
+            if kind not in ("dispatch", "done", "concurrent", "run"):
+                say("    " + text.strip())
+
+        with Journal(out / "journal.db") as journal:
+            for title, provs, faults in scenarios:
+                say(f"supervised run: {title}")
+                harness.arm(provs, faults)
+                harness.reset(plan)
+                operator = ScriptedOperator.parse(DEMO_ANSWERS, path=str(out / "operator-answers.yaml"), kb=kb)
+                sup = Supervisor(kb, self.engine, journal=journal, port=harness.new_port(plan),
+                                 before_node=harness.before_node, bands=bands, operator=operator,
+                                 trainer=self.trainer, seed=self.seed, observer=account, min_support=min_support)
+                rep = harness.supervise(sup, plan)
+                say(f"  -> {rep.status} ({len(rep.failures)} failure(s), {rep.duration_s:.2f} s)")
+                runs.append({"title": title, "provoked": [{"kind": k, "node": n, **p} for k, n, p in provs],
+                             "faults": [{"kind": k, "node": n} for k, n in faults], **rep.to_dict()})
+        return runs
+
+    def plots(self, bands: dict, traces: dict, failures: list[dict]) -> list[str]:
+        """5. The nominal bands, the first failures' traces against their bands, the learned taxonomies."""
+        out = self.out
+        plots = [str(_plot_bands(bands, traces, out / "plots" / "nominal-bands.png"))]
+        shown = [f for f in failures if f.get("kind") == "deviation" and f["outcome"] != "not-confirmed"]
+        for f in shown[:6]:
+            try:
+                plots.append(str(plot_event(out / "journal.db", f["event"],
+                                            out / "plots" / f"failure-event-{f['event']}.png")))
+            except Exception as exc:  # a plot is a bonus, never the reason the demo fails
+                log.warning("plot of event %s failed: %s", f["event"], exc)
+        for op, model in self.trainer.models.items():
+            plots.append(str(_plot_taxonomy(op, model, out / "plots" / f"learned-taxonomy-{op}.png",
+                                            names=self.trainer.extractor(op).feature_names())))
+        return [str(Path(p).relative_to(out)) for p in plots]
+
+    def campaign(self, campaign_runs: int, band_k: float, nominal_runs: int) -> dict:
+        """6. A short campaign with the rules just learned, scored against the ground truth."""
+        self.say(f"campaign: {campaign_runs} runs with the default mix, scored against the ground truth")
+        camp = run_campaign(self.plan.path or builtin_plan_path(), runs=campaign_runs, seed=90000 + self.seed,
+                            band_k=(band_k,), out=self.out / "campaign", nominal_runs=nominal_runs, kb=self.kb,
+                            engine=self.engine, progress=lambda text: self.say("  " + text),
+                            every=max(5, campaign_runs // 4))
+        return {"runs": campaign_runs, "seed": 90000 + self.seed, "headline": camp["headline"],
+                "report": "campaign/report.json", "summary": "campaign/summary.md"}
 
 
 def _is_demo_output(out: Path) -> bool:

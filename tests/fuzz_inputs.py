@@ -92,8 +92,8 @@ def seeds(kind: str) -> tuple[str, ...]:
     if kind == "plan":
         return tuple(_read(sorted((ROOT / "examples" / "plans").glob("*.yaml")) + sorted((tests / "engine" / "bad" / "plans").glob("*.yaml"))))
     if kind == "answers":
-        doc = (ROOT / "engine" / "supervisor" / "operator.py").read_text()
-        example = doc[doc.index("    answers:\n"):doc.index("Questions have")].replace("\n    ", "\n").strip() + "\n"
+        doc = (ROOT / "engine" / "tutor" / "answers.py").read_text()
+        example = doc[doc.index("    answers:\n"):doc.index(":func:`parse_answers`")].replace("\n    ", "\n").strip() + "\n"
         return tuple([example] + _read(sorted((tests / "engine" / "bad" / "answers").glob("*.yaml"))))
     if kind == "clp":
         rules = sorted((KB / "rules").glob("*.clp"))

@@ -14,6 +14,17 @@ from typing import Any, Callable
 
 import numpy as np
 
+from kb.loader import load_kb
+
+from engine.clips_engine import Engine
+from engine.errors import PlanError
+from engine.journal import Journal
+from engine.plans import builtin_plan_path, load_plan
+from engine.supervisor.cellport import check_positions
+from engine.supervisor.dispatch import Supervisor
+from engine.supervisor.harness import SimHarness
+from engine.tutor import OperatorAnswer, Trainer
+
 from .mix import CampaignError, Mix, default_mix
 from .report import render_summary, write_plots
 from .scoring import score_journal
@@ -22,13 +33,11 @@ __all__ = ["run_campaign", "progress_printer", "OUTPUTS"]
 
 
 class _CellHand:
-    """The campaign's operator: does what the cell needs done by hand (clears it, refills a
+    """The campaign's human operator: does what the cell needs done by hand (clears it, refills a
     feeder, acknowledges a replan) and classifies nothing, so every classification and
     cause scored is the supervisor's own."""
 
     def ask(self, question: Any) -> Any:
-        from engine.tutor import OperatorAnswer
-
         if question.kind in ("clear", "escalation"):
             return OperatorAnswer(confirmed=True, source="campaign")
         return OperatorAnswer(declined=True, source="campaign")
@@ -50,6 +59,20 @@ def progress_printer(stream=None) -> Callable[[str, bool], None]:
     return say
 
 
+def _check_counts(runs: int, band_k, nominal_runs: int) -> list[float]:
+    """The band half-widths as floats; CP120 for a count or half-width that cannot be run."""
+    if int(runs) < 1:
+        raise CampaignError("give at least 1 run", path="--runs", code="CP120")
+    ks = [float(k) for k in band_k]
+    if not ks or any(not math.isfinite(k) or k <= 0 for k in ks):
+        raise CampaignError("band half-widths are positive numbers of standard deviations", path="--band-k",
+                            code="CP120")
+    if nominal_runs < 2:
+        raise CampaignError("at least 2 nominal runs (a band needs them)", path="--nominal-runs",
+                            code="CP120")
+    return ks
+
+
 def run_campaign(plan: str | Path | None = None, *, runs: int = 100, seed: int = 0, mix: str | Path | Mix | None = None,
                  band_k: tuple[float, ...] | list[float] = (6.0,), out: str | Path = "cellsup-campaign",
                  nominal_runs: int = 8, max_retries: int = 2, progress: Callable[[str], None] | None = None,
@@ -65,25 +88,7 @@ def run_campaign(plan: str | Path | None = None, *, runs: int = 100, seed: int =
     Raises :class:`CampaignError` (CP1xx) and the plan's ``PlanError`` for bad input,
     before the cell starts.
     """
-    from engine.clips_engine import Engine
-    from engine.journal import Journal
-    from engine.plans import builtin_plan_path, load_plan
-    from engine.supervisor.cellport import check_positions
-    from engine.supervisor.dispatch import Supervisor
-    from engine.supervisor.harness import SimHarness
-    from engine.tutor import Trainer
-    from engine.errors import PlanError
-    from kb.loader import load_kb
-
-    if int(runs) < 1:
-        raise CampaignError("give at least 1 run", path="--runs", code="CP120")
-    ks = [float(k) for k in band_k]
-    if not ks or any(not math.isfinite(k) or k <= 0 for k in ks):
-        raise CampaignError("band half-widths are positive numbers of standard deviations", path="--band-k",
-                            code="CP120")
-    if nominal_runs < 2:
-        raise CampaignError("at least 2 nominal runs (a band needs them)", path="--nominal-runs",
-                            code="CP120")
+    ks = _check_counts(runs, band_k, nominal_runs)
     kb = kb if kb is not None else load_kb()
     plan_path = Path(plan) if plan is not None else builtin_plan_path()
     plan_obj = load_plan(plan_path, kb=kb)

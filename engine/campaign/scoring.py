@@ -154,13 +154,24 @@ def _ladder(plan: Any, node_id: str) -> list[str]:
 
 
 def _score(runs: list[int], truth: dict, failures: dict, plan: Any, kb: Any) -> dict:
+    """The figures of one campaign (one band half-width): detection, classification, cause, recovery, per kind."""
     # A recovery step starts from a failure state (pressed against what stopped the move, the
     # part between closing fingers): its node runs are recorded but not scored on their own.
     rows = [t for r in runs for t in truth[r] if not t["in_recovery"]]
     real = [t for t in rows if t["failure"]]
-    linked = {t["event"] for t in real if t["event"] is not None}
     ops = {n.id: n.operator for n in plan.walk()} if plan is not None else {}
-    # -- detection
+    detection, confirmed = _score_detection(rows, real, failures)
+    classification = _score_classification(confirmed, real, ops, kb)
+    cause, cause_rows = _score_cause(confirmed)
+    recovery = _score_recovery(confirmed, runs, truth, plan, ops, kb)
+    per_kind = _score_per_kind(real, confirmed, cause_rows, failures, kb)
+    return {"runs": len(runs), "node_runs": len(rows), "detection": detection, "classification": classification,
+            "cause": cause, "recovery": recovery, "per_kind": dict(sorted(per_kind.items()))}
+
+
+def _score_detection(rows: list[dict], real: list[dict], failures: dict) -> tuple[dict, list[tuple]]:
+    """Recall, misses, false stops per 100 nominal motions, detection delay; and the confirmed (truth, failure) pairs."""
+    linked = {t["event"] for t in real if t["event"] is not None}
     nominal_motions = [t for t in rows if t["motion"] and not t["failure"] and not t["faults_active"]]
     false_stops = []
     for t in rows:
@@ -202,7 +213,11 @@ def _score(runs: list[int], truth: dict, failures: dict, plan: Any, kb: Any) -> 
         "missed_examples": [{"run": t["run"], "node": t["node"], "kind": _kind_of(t), "label": t["label"]}
                             for t in missed[:10]],
     }
-    # -- classification
+    return detection, confirmed
+
+
+def _score_classification(confirmed: list[tuple], real: list[dict], ops: dict, kb: Any) -> dict:
+    """Failure type and affected body against the labels, the confusion per operation, system faults named."""
     typed = [(t, f) for t, f in confirmed if t.get("failure_type")]
     type_right = 0
     confusion: dict[str, dict[str, dict[str, int]]] = {}
@@ -231,7 +246,11 @@ def _score(runs: list[int], truth: dict, failures: dict, plan: Any, kb: Any) -> 
         "named_system_fault_wrongly": wrongly_fault,
         "confusion": confusion,
     }
-    # -- cause
+    return classification
+
+
+def _score_cause(confirmed: list[tuple]) -> tuple[dict, list[tuple]]:
+    """Top-1/top-3 root causes against the provoked cause, moving versus still objects; and each row's hits."""
     caused = [(t, f) for t, f in confirmed if t.get("cause")]
     top1 = top3 = 0
     mv_n = mv_ok = 0
@@ -257,7 +276,11 @@ def _score(runs: list[int], truth: dict, failures: dict, plan: Any, kb: Any) -> 
     cause = {"n": len(caused), "top1": top1, "top3": top3, "top1_pct": _pct(top1, len(caused)),
              "top3_pct": _pct(top3, len(caused)), "moving_vs_still_n": mv_n,
              "moving_vs_still_pct": _pct(mv_ok, mv_n)}
-    # -- recovery
+    return cause, cause_rows
+
+
+def _score_recovery(confirmed: list[tuple], runs: list[int], truth: dict, plan: Any, ops: dict, kb: Any) -> dict:
+    """Recovered (suitably or not), escalated rightly or wrongly, unresolved; retries; simulated time lost."""
     cats = {"recovered": 0, "recovered_unsuitable": 0, "escalated_rightly": 0, "escalated_wrongly": 0,
             "unresolved": 0}
     retries = []
@@ -298,7 +321,12 @@ def _score(runs: list[int], truth: dict, failures: dict, plan: Any, kb: Any) -> 
                 "retries_mean": round(float(np.mean(retries)), 2) if retries else None,
                 "sim_time_lost_per_failure_s": round(float(np.mean(lost)), 3) if lost else None,
                 "clean_run_sim_s": round(base, 3) if base is not None else None}
-    # -- per kind of truth
+    return recovery
+
+
+def _score_per_kind(real: list[dict], confirmed: list[tuple], cause_rows: list[tuple], failures: dict,
+                    kb: Any) -> dict[str, dict]:
+    """The detection, type and cause counts per kind of truth (provocation or fault)."""
     per_kind: dict[str, dict] = {}
     for t in real:
         k = per_kind.setdefault(_kind_of(t), {"real": 0, "confirmed": 0, "missed": 0, "type_n": 0, "type_right": 0,
@@ -317,5 +345,4 @@ def _score(runs: list[int], truth: dict, failures: dict, plan: Any, kb: Any) -> 
         k = per_kind[_kind_of(t)]
         k["cause_n"] += 1
         k["cause_top1"] += h1
-    return {"runs": len(runs), "node_runs": len(rows), "detection": detection, "classification": classification,
-            "cause": cause, "recovery": recovery, "per_kind": dict(sorted(per_kind.items()))}
+    return per_kind
