@@ -1,1 +1,1 @@
-../../engine/supervisor/plans/peg-in-hole.yaml
+../../engine/plans/peg-in-hole.yaml

@@ -1,1 +1,1 @@
-../../engine/supervisor/plans/pick-and-place.yaml
+../../engine/plans/pick-and-place.yaml

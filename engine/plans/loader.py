@@ -1,4 +1,4 @@
-"""Executable assembly plans: the hierarchical YAML format and its loader.
+"""The plan file: the hierarchical YAML format and its loader.
 
 A plan is what the scheduler hands the execution supervisor (paper §I–II): a
 tree of operator nodes, each naming its operator from ``kb/operators.yaml``,
@@ -52,10 +52,9 @@ from __future__ import annotations
 
 import logging
 import re
-from dataclasses import dataclass, field
 from importlib import resources
 from pathlib import Path
-from typing import Any, Callable, Iterator, Mapping
+from typing import Any, Callable, Mapping
 
 import yaml
 
@@ -64,120 +63,16 @@ from kb.yamlio import scalar_value as _scalar
 
 from engine.errors import PlanError
 
-__all__ = ["Literal", "PlanNode", "Plan", "PlanError", "load_plan", "parse_plan", "ground", "builtin_plan_path"]
+from .model import Plan, PlanNode, ground
+
+__all__ = ["load_plan", "parse_plan", "builtin_plan_path"]
 
 log = logging.getLogger(__name__)
-
-Literal = tuple  # ("holding", "robot-1", "part-1"): relation then arguments
 
 _NODE_KEYS = {"id", "operator", "operands", "resources", "intended_effects", "children",
               "description", "max_retries", "speed"}
 _TOP_KEYS = {"plan", "description", "cell", "initial_state", "positions", "recovery_places", "root"}
 _NAME = re.compile(r"^[A-Za-z][A-Za-z0-9_.\-]*$")
-
-
-@dataclass
-class PlanNode:
-    """One operator node of an executable plan.
-
-    ``group`` is the index of the concurrent group the node belongs to within
-    its parent's children (nodes that share a group run concurrently; every
-    sequential child has a group of its own).
-    """
-
-    id: str
-    operator: str
-    operands: dict[str, str] = field(default_factory=dict)
-    resources: list[str] = field(default_factory=list)
-    intended_effects: list[Literal] = field(default_factory=list)
-    children: list["PlanNode"] = field(default_factory=list)
-    description: str = ""
-    max_retries: int | None = None
-    speed: float | None = None   # speed factor of the node's motion (1.0 = nominal)
-    parent: "PlanNode | None" = field(default=None, repr=False, compare=False)
-    group: int = 0
-    level: int = 0  # depth in the plan: 0 = root
-    line: int | None = None
-
-    @property
-    def is_primitive(self) -> bool:
-        return not self.children
-
-    def walk(self) -> Iterator["PlanNode"]:
-        """This node and its descendants, depth first, in plan order."""
-        yield self
-        for child in self.children:
-            yield from child.walk()
-
-    def stages(self) -> list[list["PlanNode"]]:
-        """The children as a sequence of stages; each stage runs concurrently."""
-        out: list[list[PlanNode]] = []
-        for child in self.children:
-            if out and out[-1][0].group == child.group:
-                out[-1].append(child)
-            else:
-                out.append([child])
-        return out
-
-    def ancestors(self) -> list["PlanNode"]:
-        """Parent first, root last."""
-        out, node = [], self.parent
-        while node is not None:
-            out.append(node)
-            node = node.parent
-        return out
-
-
-@dataclass
-class Plan:
-    """A loaded plan: its name, root node and where it came from."""
-
-    name: str
-    root: PlanNode
-    description: str = ""
-    cell: str = ""
-    path: str = "<plan>"
-    initial_state: list[Literal] = field(default_factory=list)
-    positions: dict[str, dict[str, list[float]]] = field(default_factory=dict)
-    recovery_places: dict[str, str] = field(default_factory=dict)   # strategy -> place it works at
-
-    def walk(self) -> Iterator[PlanNode]:
-        return self.root.walk()
-
-    def node(self, node_id: str) -> PlanNode:
-        """The node with this id; ``KeyError`` naming the known ids otherwise."""
-        for n in self.walk():
-            if n.id == node_id:
-                return n
-        raise KeyError(f"plan {self.name!r} has no node {node_id!r}; nodes: "
-                       + ", ".join(n.id for n in self.walk()))
-
-    def to_dict(self) -> dict:
-        def conv(n: PlanNode) -> dict:
-            return {"id": n.id, "operator": n.operator, "operands": dict(n.operands),
-                    "resources": list(n.resources),
-                    "intended_effects": [list(e) for e in n.intended_effects],
-                    "group": n.group, "children": [conv(c) for c in n.children]}
-        return {"plan": self.name, "description": self.description, "cell": self.cell,
-                "path": self.path, "initial_state": [list(e) for e in self.initial_state],
-                "root": conv(self.root)}
-
-
-def ground(literal: tuple, operands: Mapping[str, str]) -> tuple:
-    """Replace ``?var`` arguments of a STRIPS literal by the plan's operands.
-
-    >>> ground(("holding", "?robot", "?part"), {"robot": "robot-1", "part": "p1"})
-    ('holding', 'robot-1', 'p1')
-    """
-    out = []
-    for a in literal:
-        a = str(a)
-        if a.startswith("?") and a[1:] in operands:
-            out.append(str(operands[a[1:]]))
-        else:
-            out.append(a)
-    return tuple(out)
-
 
 # --------------------------------------------------------------------- loading
 
@@ -266,7 +161,8 @@ def _operator_effects(op: Any) -> list[tuple]:
     return [tuple(str(x) for x in e) for e in (eff or [])]
 
 
-def _node(ctx: _Ctx, ynode: yaml.Node, parent: PlanNode | None, level: int, group: int) -> PlanNode | None:
+def _parse_node(ctx: _Ctx, ynode: yaml.Node, parent: PlanNode | None, level: int, group: int) -> PlanNode | None:
+    """One plan node and, recursively, its children (None when it cannot be built)."""
     fields = _pairs(ctx, ynode, "plan node", _NODE_KEYS)
     if fields is None:
         return None
@@ -288,6 +184,17 @@ def _node(ctx: _Ctx, ynode: yaml.Node, parent: PlanNode | None, level: int, grou
         ctx.ids[node_id] = line
     node = PlanNode(id=node_id, operator=operator, parent=parent, level=level, group=group, line=line)
 
+    _parse_node_fields(ctx, node, fields)
+    if ctx.operators is not None:
+        _check_operator(ctx, node, fields)
+    if "children" in fields:
+        _parse_children(ctx, node, fields["children"][1], level)
+    return node
+
+
+def _parse_node_fields(ctx: _Ctx, node: PlanNode, fields: dict) -> None:
+    """A node's optional fields: description, retries, speed, operands, resources, intended effects."""
+    node_id = node.id
     if "description" in fields:
         node.description = str(_scalar(fields["description"][1]) or "")
     if "max_retries" in fields:
@@ -321,52 +228,56 @@ def _node(ctx: _Ctx, ynode: yaml.Node, parent: PlanNode | None, level: int, grou
                                             "intended_effects must be a list of literals",
                                             lambda e: _literal(ctx, e, f"node {node_id!r} intended effect")))
 
-    if ctx.operators is not None:
-        op = ctx.operators.get(operator)
-        if op is None:
-            known = ", ".join(sorted(ctx.operators)) or "none"
-            ctx.err(fields["operator"][1], "PL110", f"node {node_id!r}: unknown operator {operator!r} (the KB has: {known})")
-        else:
-            params = _operator_params(op)
-            if params is not None:
-                for k in node.operands:
-                    if k not in params:
-                        ctx.err(fields["operands"][1], "PL111",
-                                f"node {node_id!r}: operator {operator!r} has no parameter {k!r} "
-                                f"(parameters: {', '.join(params) or 'none'})")
-            if "intended_effects" not in fields:
-                node.intended_effects = [ground(e, node.operands) for e in _operator_effects(op)]
 
-    if "children" in fields:
-        ykids = fields["children"][1]
-        if not isinstance(ykids, yaml.SequenceNode):
-            ctx.err(ykids, "PL103", "children must be a list of nodes (or concurrent: groups)")
-        else:
-            g = 0
-            for item in ykids.value:
-                conc = None
-                if isinstance(item, yaml.MappingNode) and any(_scalar(k) == "concurrent" for k, _ in item.value):
-                    pairs = _pairs(ctx, item, "concurrent group", {"concurrent"})
-                    conc = pairs["concurrent"][1] if pairs and "concurrent" in pairs else None
-                    if conc is None:
-                        g += 1
-                        continue
-                    if not isinstance(conc, yaml.SequenceNode) or len(conc.value) < 2:
-                        ctx.err(conc, "PL106", "a concurrent group lists two or more nodes")
-                        g += 1
-                        continue
-                    members = [_node(ctx, m, node, level + 1, g) for m in conc.value]
-                    members = [m for m in members if m is not None]
-                    _check_disjoint(ctx, conc, members)
-                    node.children.extend(members)
-                else:
-                    child = _node(ctx, item, node, level + 1, g)
-                    if child is not None:
-                        node.children.append(child)
-                g += 1
-            if not ykids.value:
-                ctx.err(ykids, "PL103", f"node {node_id!r}: children is empty (leave it out for a primitive)")
-    return node
+def _check_operator(ctx: _Ctx, node: PlanNode, fields: dict) -> None:
+    """The node's STRIPS operator is the KB's, with those parameters; its effects by default."""
+    node_id, operator = node.id, node.operator
+    op = ctx.operators.get(operator)
+    if op is None:
+        known = ", ".join(sorted(ctx.operators)) or "none"
+        ctx.err(fields["operator"][1], "PL110", f"node {node_id!r}: unknown operator {operator!r} (the KB has: {known})")
+    else:
+        params = _operator_params(op)
+        if params is not None:
+            for k in node.operands:
+                if k not in params:
+                    ctx.err(fields["operands"][1], "PL111",
+                            f"node {node_id!r}: operator {operator!r} has no parameter {k!r} "
+                            f"(parameters: {', '.join(params) or 'none'})")
+        if "intended_effects" not in fields:
+            node.intended_effects = [ground(e, node.operands) for e in _operator_effects(op)]
+
+
+def _parse_children(ctx: _Ctx, node: PlanNode, ykids: yaml.Node, level: int) -> None:
+    """A node's children, in sequence or in ``concurrent:`` groups."""
+    node_id = node.id
+    if not isinstance(ykids, yaml.SequenceNode):
+        ctx.err(ykids, "PL103", "children must be a list of nodes (or concurrent: groups)")
+    else:
+        g = 0
+        for item in ykids.value:
+            conc = None
+            if isinstance(item, yaml.MappingNode) and any(_scalar(k) == "concurrent" for k, _ in item.value):
+                pairs = _pairs(ctx, item, "concurrent group", {"concurrent"})
+                conc = pairs["concurrent"][1] if pairs and "concurrent" in pairs else None
+                if conc is None:
+                    g += 1
+                    continue
+                if not isinstance(conc, yaml.SequenceNode) or len(conc.value) < 2:
+                    ctx.err(conc, "PL106", "a concurrent group lists two or more nodes")
+                    g += 1
+                    continue
+                members = [_parse_node(ctx, m, node, level + 1, g) for m in conc.value]
+                members = [m for m in members if m is not None]
+                _check_disjoint(ctx, conc, members)
+                node.children.extend(members)
+            else:
+                child = _parse_node(ctx, item, node, level + 1, g)
+                if child is not None:
+                    node.children.append(child)
+            g += 1
+        if not ykids.value:
+            ctx.err(ykids, "PL103", f"node {node_id!r}: children is empty (leave it out for a primitive)")
 
 
 def _check_disjoint(ctx: _Ctx, ynode: yaml.Node, members: list[PlanNode]) -> None:
@@ -464,7 +375,7 @@ def parse_plan(text: str, *, path: str = "<plan>", operators: Mapping[str, Any] 
                             ctx.err(v, "PL116", f"recovery place {rp_place!r} has no taught position")
                         recovery_places[rp_strategy] = rp_place
         if "root" in top:
-            root = _node(ctx, top["root"][1], None, 0, 0)
+            root = _parse_node(ctx, top["root"][1], None, 0, 0)
     if ctx.diags:
         raise PlanError(diagnostics=sorted(ctx.diags, key=lambda d: (d.line or 0, d.code)))
     assert root is not None
@@ -492,4 +403,4 @@ def load_plan(path: str | Path, *, kb: Any = None) -> Plan:
 
 def builtin_plan_path(name: str = "pick-and-place") -> Path:
     """The packaged plan ``<name>.yaml`` (``examples/plans/`` links to the same files)."""
-    return Path(str(resources.files("engine.supervisor") / "plans" / f"{name}.yaml"))
+    return Path(str(resources.files("engine.plans") / f"{name}.yaml"))
