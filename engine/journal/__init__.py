@@ -1,15 +1,10 @@
 """The supervision journal: every step of a supervised run, in SQLite, and "why?" queries over it.
 
-The supervisor records what it dispatched, every trace, every deviation (which
-channel, which sample, by how much), the rules that fired with the facts they
-matched, the classification, the causal path, the recovery and the outcome.
-Each :meth:`Journal.record` call is one transaction, so a reader (another
-process running ``cellsup explain``) never sees half an event. The file is in
-WAL mode so it can be read while a run writes it.
-
-A failure is tied together by its *episode* (a short string the supervisor
-also uses in its CLIPS facts); :func:`explain_event` takes any event of an
-episode and answers across all layers at once.
+- :mod:`.schema`: the tables, :class:`JournalError`, reading rows;
+- :mod:`.store`: :class:`Journal`, which the supervisor writes (one transaction per event);
+- :mod:`.explain`: :func:`explain_event` (any event of a failure episode, answered across all
+  layers at once), :func:`truth_rows`, :func:`failure_events`;
+- :mod:`.render`: the answers as text; :mod:`.plot`: a trace against its band (Fig. 19).
 
 >>> import tempfile, os
 >>> path = os.path.join(tempfile.mkdtemp(), "j.db")

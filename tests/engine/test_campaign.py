@@ -69,6 +69,7 @@ def test_no_supervisor_module_can_read_the_truth(name):
             assert "from truth" not in node.value.lower() and "label_episode" not in node.value, name
 
 
+@pytest.mark.slow
 def test_truth_is_written_after_the_run_and_the_supervisor_acts_the_same_without_it(kb, plan, tmp_path):
     engine = Engine(kb)
     seen_during_run = []
@@ -107,6 +108,7 @@ def test_truth_is_written_after_the_run_and_the_supervisor_acts_the_same_without
     assert not move["failure"] and move["label"] == "normal" and move["event"] is None
 
 
+@pytest.mark.slow
 def test_explain_shows_the_truth_beside_the_conclusion(campaign):
     out, _, report = campaign
     journal = out / "a" / "journal.db"
@@ -177,6 +179,7 @@ def test_false_stops_of_a_tight_band_are_counted_in_a_real_campaign(tmp_path, pl
     assert d["false_stops"] == raised and d["false_stops_per_100_motions"] > 0
 
 
+@pytest.mark.slow
 def test_the_report_is_computed_from_the_journal(campaign, plan, kb, tmp_path):
     out, _, report = campaign
     journal = out / "a" / "journal.db"
@@ -196,6 +199,7 @@ def test_the_report_is_computed_from_the_journal(campaign, plan, kb, tmp_path):
     assert changed["real_failures"] == 0
 
 
+@pytest.mark.slow
 def test_a_campaign_is_reproducible(campaign, tmp_path):
     out, mix, report = campaign
     run_campaign(runs=6, seed=7, mix=mix, nominal_runs=3, out=tmp_path / "b")

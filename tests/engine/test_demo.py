@@ -6,6 +6,8 @@ import subprocess
 import sys
 from pathlib import Path
 
+import pytest
+
 from engine.clips_engine import Engine
 from engine.journal import explain_event
 from engine.plans import builtin_plan_path
@@ -14,6 +16,7 @@ from kb.loader import load_kb
 ROOT = Path(__file__).resolve().parents[2]
 
 
+@pytest.mark.slow
 def test_demo_end_to_end_small(tmp_path):
     out = tmp_path / "demo"
     r = subprocess.run([sys.executable, "-m", "engine", "demo", "--quick",

@@ -96,6 +96,7 @@ def check_journal_after_kill(journal: Path, seen: int, capsys=None) -> int:
     return len(ids)
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("seed", [1, 2])
 def test_run_killed_mid_journal_keeps_every_committed_event(seed, tmp_path, capsys):
     journal = tmp_path / "journal.db"
