@@ -31,10 +31,10 @@ def _plain_runs(n: int, seed: int) -> float:
     """Seconds for ``n`` plain supervised runs (with bands from 8 nominal runs not counted)."""
     from engine.clips import Engine
     from engine.plans import load_plan
-    from engine.supervisor.demo import builtin_plan_path
     from engine.supervisor.dispatcher import Supervisor
+    from engine.plans import builtin_plan_path
     from engine.supervisor.harness import SimHarness
-    from engine.supervisor.train import Trainer
+    from engine.tutor import Trainer
     from kb.loader import load_kb
 
     kb = load_kb()

@@ -90,7 +90,7 @@ def _latency(quick: bool, record: bool) -> list[dict]:
     from engine.supervisor.diagnoser import Diagnoser
     from engine.supervisor.monitor import Symptom
     from engine.supervisor.recovery import Recoverer
-    from engine.supervisor.train import Trainer
+    from engine.tutor import Trainer
     from engine.supervisor.world import WorldModel
     from kb.loader import load_kb
     from learning.store import ExampleStore
@@ -158,10 +158,10 @@ def _latency(quick: bool, record: bool) -> list[dict]:
 def detection_rows(quick: bool) -> list[dict]:
     from engine.clips import Engine
     from engine.plans import load_plan
-    from engine.supervisor.demo import builtin_plan_path
     from engine.supervisor.dispatcher import Supervisor
+    from engine.plans import builtin_plan_path
     from engine.supervisor.harness import SimHarness
-    from engine.supervisor.train import Trainer
+    from engine.tutor import Trainer
     from kb.loader import load_kb
 
     import tempfile

@@ -41,7 +41,7 @@ from engine.supervisor.cellport import CellPort, Execution
 from engine.supervisor.diagnoser import Diagnoser
 from engine.supervisor.frameport import FramePort
 from engine.supervisor.monitor import ExecutionMonitor, Symptom, breach_excess, motion_direction
-from engine.supervisor.operator import AbsentOperator
+from engine.tutor import AbsentOperator
 from engine.supervisor.questions import HumanOperatorQuestions
 from engine.supervisor.recovery import (STRATEGY_ASKS_OPERATOR, Escalated, Failure, Recoverer, Restart, climb,
                                         replan_request, strips_operator)
@@ -74,8 +74,8 @@ class Supervisor:
     frames : the cell's ``FrameSystem`` (or pass ``port=``, a :class:`CellPort`).
     journal : an :class:`engine.journal.Journal`.
     bands : operation/profile name → ``learning.band.NominalBand``.
-    operator : the human operator (``engine.supervisor.operator``); absent by default.
-    trainer : an :class:`engine.supervisor.train.Trainer` to turn the human operator's answers into
+    operator : the human operator (``engine.tutor``); absent by default.
+    trainer : an :class:`engine.tutor.Trainer` to turn the human operator's answers into
         examples and re-learn (optional).
     max_retries : recovery attempts per node before escalating.
     before_node : ``f(node, attempt)`` called before each try of a node, ahead of its

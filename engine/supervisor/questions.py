@@ -13,7 +13,7 @@ from __future__ import annotations
 from typing import Any, Callable
 
 from engine.plans import PlanNode
-from engine.supervisor.operator import OperatorAnswer, OperatorQuestion
+from engine.tutor import OperatorAnswer, OperatorQuestion
 from engine.supervisor.recovery import Failure, diagnosis_fact, strips_operator
 
 __all__ = ["HumanOperatorQuestions"]
@@ -26,8 +26,8 @@ class HumanOperatorQuestions:
     ----------
     kb, engine : the ``KnowledgeBase`` and the CLIPS engine.
     diagnoser : the :class:`~engine.supervisor.diagnoser.Diagnoser` answers are applied to.
-    human_operator : who answers (``engine.supervisor.operator``: scripted, on a terminal, absent).
-    trainer : an :class:`engine.supervisor.train.Trainer`, or None (no re-learning).
+    human_operator : who answers (``engine.tutor``: scripted, on a terminal, absent).
+    trainer : an :class:`engine.tutor.Trainer`, or None (no re-learning).
     say, record : the supervisor's readable account and journal record.
     """
 

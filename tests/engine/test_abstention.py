@@ -9,7 +9,7 @@ from engine.clips import Engine
 from engine.plans import PlanNode
 from engine.supervisor.diagnoser import Diagnoser
 from engine.supervisor.monitor import Symptom
-from engine.supervisor.train import Trainer
+from engine.tutor import Trainer
 from kb.loader import load_kb
 
 OP = "approach-ungrasp"

@@ -21,7 +21,7 @@ from engine.clips import Engine
 from engine.journal import Journal, explain_event, truth_rows
 from engine.supervisor.dispatcher import Supervisor
 from engine.supervisor.harness import SimHarness
-from engine.supervisor.train import Trainer
+from engine.tutor import Trainer
 
 ROOT = Path(__file__).resolve().parents[2]
 
@@ -45,15 +45,19 @@ def campaign(tmp_path_factory, plan):
 
 # ------------------------------------------------------------------ truth is hidden from the supervisor
 
-SUPERVISOR_MODULES = ["abstention", "cellport", "diagnoser", "dispatcher", "explanation", "frameport", "monitor",
-                      "operator", "questions", "recovery", "reports", "train", "world"]
+# Every module of the supervisor and the tutor, except the harness side: the harness, the
+# truth linking it does (truth.py) and the remote harness for a served cell.
+HARNESS_SIDE = {"supervisor/harness", "supervisor/truth", "supervisor/remote"}
+SUPERVISOR_MODULES = sorted(
+    f"{p.parent.name}/{p.stem}" for d in ("supervisor", "tutor") for p in (ROOT / "engine" / d).glob("*.py")
+    if f"{d}/{p.stem}" not in HARNESS_SIDE and p.stem != "__init__")
 
 
 @pytest.mark.parametrize("name", SUPERVISOR_MODULES)
 def test_no_supervisor_module_can_read_the_truth(name):
     # Nothing in the supervisor names the truth table, its reader or writer, the harness's
     # labels, or the labeller; nor imports the campaign, the harness or the simulation.
-    tree = ast.parse((ROOT / "engine" / "supervisor" / f"{name}.py").read_text(encoding="utf-8"))
+    tree = ast.parse((ROOT / "engine" / f"{name}.py").read_text(encoding="utf-8"))
     for node in ast.walk(tree):
         if isinstance(node, (ast.Import, ast.ImportFrom)):
             mods = [a.name for a in node.names] if isinstance(node, ast.Import) else [node.module or ""]
@@ -69,6 +73,7 @@ def test_no_supervisor_module_can_read_the_truth(name):
             assert "from truth" not in node.value.lower() and "label_episode" not in node.value, name
 
 
+@pytest.mark.slow
 def test_truth_is_written_after_the_run_and_the_supervisor_acts_the_same_without_it(kb, plan, tmp_path):
     engine = Engine(kb)
     seen_during_run = []
@@ -107,6 +112,7 @@ def test_truth_is_written_after_the_run_and_the_supervisor_acts_the_same_without
     assert not move["failure"] and move["label"] == "normal" and move["event"] is None
 
 
+@pytest.mark.slow
 def test_explain_shows_the_truth_beside_the_conclusion(campaign):
     out, _, report = campaign
     journal = out / "a" / "journal.db"
@@ -177,6 +183,7 @@ def test_false_stops_of_a_tight_band_are_counted_in_a_real_campaign(tmp_path, pl
     assert d["false_stops"] == raised and d["false_stops_per_100_motions"] > 0
 
 
+@pytest.mark.slow
 def test_the_report_is_computed_from_the_journal(campaign, plan, kb, tmp_path):
     out, _, report = campaign
     journal = out / "a" / "journal.db"
@@ -196,6 +203,7 @@ def test_the_report_is_computed_from_the_journal(campaign, plan, kb, tmp_path):
     assert changed["real_failures"] == 0
 
 
+@pytest.mark.slow
 def test_a_campaign_is_reproducible(campaign, tmp_path):
     out, mix, report = campaign
     run_campaign(runs=6, seed=7, mix=mix, nominal_runs=3, out=tmp_path / "b")

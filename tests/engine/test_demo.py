@@ -7,13 +7,16 @@ import sys
 from pathlib import Path
 
 from engine.clips import Engine
+import pytest
+
 from engine.journal import explain_event
-from engine.supervisor.demo import builtin_plan_path
+from engine.plans import builtin_plan_path
 from kb.loader import load_kb
 
 ROOT = Path(__file__).resolve().parents[2]
 
 
+@pytest.mark.slow
 def test_demo_end_to_end_small(tmp_path):
     out = tmp_path / "demo"
     r = subprocess.run([sys.executable, "-m", "engine", "demo", "--quick",

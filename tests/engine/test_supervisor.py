@@ -16,11 +16,10 @@ import pytest
 from engine.clips import Engine
 from engine.journal import Journal, explain_event
 from engine.plans import load_plan
-from engine.supervisor.demo import builtin_plan_path
 from engine.supervisor.dispatcher import Supervisor
+from engine.plans import builtin_plan_path
 from engine.supervisor.harness import SimHarness
-from engine.supervisor.operator import ScriptedOperator
-from engine.supervisor.train import Trainer
+from engine.tutor import ScriptedOperator, Trainer
 
 CLEAR_ANSWERS = """\
 answers:

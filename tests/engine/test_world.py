@@ -11,10 +11,11 @@ import collections
 
 from engine.clips import Engine
 from engine.plans import load_plan
-from engine.supervisor.demo import DEMO_ANSWERS, builtin_plan_path
 from engine.supervisor.dispatcher import Supervisor
+from engine.demo import DEMO_ANSWERS
+from engine.plans import builtin_plan_path
 from engine.supervisor.harness import SimHarness
-from engine.supervisor.operator import ScriptedOperator
+from engine.tutor import ScriptedOperator
 from engine.supervisor.world import WorldModel
 
 KB_TEMPLATES = {"taxonomy-node", "taxonomy-attribute", "causal-link"}

@@ -13,7 +13,7 @@ from engine.clips import Engine
 from engine.plans import PlanNode
 from engine.supervisor.diagnoser import Diagnoser
 from engine.supervisor.monitor import Symptom
-from engine.supervisor.train import Trainer
+from engine.tutor import Trainer
 from learning.store import ExampleStore
 
 OP = "approach-ungrasp"
