@@ -28,3 +28,13 @@ def test_checker_sees_each_rule(tmp_path, monkeypatch):
     monkeypatch.setattr(structure, "ROOT", tmp_path)
     codes = sorted({f.code for f in structure.check(("kb",))})
     assert codes == ["ST1", "ST2", "ST3", "ST4"]
+
+
+def test_every_package_is_declared_for_the_wheel():
+    """pyproject.toml names each package explicitly; one left out would be missing from an installed wheel."""
+    import tomllib
+
+    declared = set(tomllib.loads((structure.ROOT / "pyproject.toml").read_text())["tool"]["setuptools"]["packages"])
+    found = {".".join(p.parent.relative_to(structure.ROOT).parts)
+             for pkg in structure.PACKAGES for p in (structure.ROOT / pkg).rglob("__init__.py")}
+    assert found - declared == set(), "declare these in pyproject.toml"
