@@ -20,7 +20,9 @@ import time
 from pathlib import Path
 
 from engine.errors import ClipsError
+from kb.check import unique_diagnostics
 from kb.errors import Diagnostic, KBError
+from kb.loader import is_kb_root
 
 __all__ = ["register"]
 
@@ -72,12 +74,6 @@ def _real(path) -> Path:
     return Path(os.path.realpath(path))
 
 
-def _is_kb_folder(path: Path) -> bool:
-    # The same test as kb.check: a KB root has one of the KB's YAML files.
-    return path.is_dir() and any((path / n).is_file() for n in ("taxonomy.yaml", "causal.yaml",
-                                                               "operators.yaml"))
-
-
 def _kb_clp_set(folder: Path) -> list[Path]:
     from engine.clips import builtin_rule_files
 
@@ -125,14 +121,14 @@ def clp_sets(paths: list[Path]) -> list[list[Path]]:
 
     for path in paths:
         if path.is_dir():
-            if _is_kb_folder(path):
+            if is_kb_root(path):
                 add(_kb_clp_set(path))
             else:
                 for f in sorted(path.rglob("*.clp")):
                     add(_standalone_set(f))
         elif path.suffix == ".clp":
             parent = path.parent
-            if parent.name in ("rules", "learned") and _is_kb_folder(parent.parent):
+            if parent.name in ("rules", "learned") and is_kb_root(parent.parent):
                 add(_kb_clp_set(parent.parent))
             else:
                 add(_standalone_set(path))
@@ -177,7 +173,7 @@ def _facts_kb(group: list[Path]):
         parent = f.parent
         if _real(f) in builtin:
             root = root or "builtin"
-        elif parent.name in ("rules", "learned") and _is_kb_folder(parent.parent):
+        elif parent.name in ("rules", "learned") and is_kb_root(parent.parent):
             root = parent.parent
     if root is None:
         return None
@@ -233,14 +229,7 @@ def check(paths: list[Path], *, trust: bool = False) -> tuple[list[Diagnostic], 
         else:
             stats["rules"] += sum(len(names) for f, names in engine.rules_by_file.items()
                                   if _real(f) in asked)
-    seen, unique = set(), []
-    for d in diags:
-        key = (os.path.normpath(d.path), d.line, d.code, d.message)
-        if key not in seen:
-            seen.add(key)
-            unique.append(d)
-    unique.sort(key=lambda d: (d.path, d.line or 0, d.code))
-    return unique, stats
+    return unique_diagnostics(diags), stats
 
 
 def cmd_check(args) -> int:

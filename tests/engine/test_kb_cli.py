@@ -36,13 +36,13 @@ def kb_copy(tmp_path):
 
 # -- kb check -------------------------------------------------------------------
 
-def test_kb_check_builtin_is_clean_and_fast():
+def test_kb_check_builtin_is_clean():
+    # How fast it is, is measured by bench/bench_cli.py beside its baseline, not here.
     r = cellsup("kb", "check")
     assert r.returncode == 0, r.stderr
     line = r.stdout.strip()
     assert line.startswith("kb check: OK, built-in KB:") and "rules loaded in CLIPS" in line
-    seconds = float(re.search(r"\(([\d.]+) s\)$", line).group(1))
-    assert seconds < 1.0
+    assert re.search(r"\(([\d.]+) s\)$", line), line  # the time it took is shown
 
 
 def test_kb_check_reports_clips_errors_with_file_and_line(kb_copy):
