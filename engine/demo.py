@@ -36,6 +36,7 @@ from learning.store import ExampleStore
 
 from engine.campaign import run_campaign
 from engine.clips import Engine
+from engine.graphdraw import draw_learned_tree
 from engine.journal import Journal, plot_event
 from engine.plans import builtin_plan_path, load_plan
 from engine.supervisor.dispatcher import Supervisor
@@ -358,7 +359,7 @@ def _summary(report: dict) -> dict:
 
 
 def _plot_bands(bands: dict, traces: dict, png: Path) -> Path:
-    import matplotlib
+    import matplotlib  # deliberate: matplotlib (heavy) loads only when a picture is drawn
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
@@ -392,8 +393,6 @@ def _plot_bands(bands: dict, traces: dict, png: Path) -> Path:
 
 
 def _plot_taxonomy(op: str, model: Any, png: Path, names=None) -> Path:
-    from engine.graphdraw import draw_learned_tree
-
     kind = "SKIL concept hierarchy" if hasattr(model, "hierarchy_text") else "CONDIS tree"
     draw_learned_tree(model, png, title=f"learned {kind}: {op} ({model.tree_.n} examples)", feature_names=names)
     return png

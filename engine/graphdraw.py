@@ -92,7 +92,7 @@ def layers(nodes: Sequence[str], edges: Sequence[tuple[str, str]]) -> dict[str, 
 
 
 def _builtin(nodes: Mapping[str, Mapping], edges: Sequence[Edge], out: Path, title: str, rankdir: str) -> None:
-    import matplotlib
+    import matplotlib  # deliberate: matplotlib (heavy) loads only when a picture is drawn
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt

@@ -33,6 +33,9 @@ from typing import Mapping, Sequence
 import numpy as np
 
 from kb.errors import InputError
+from learning.evaluate import value_counts
+
+from engine.clips import Engine
 
 __all__ = ["RuleScore", "classify", "rule_features", "rule_operations", "score"]
 
@@ -93,8 +96,6 @@ def classify(rule_files: Sequence[str | Path], X, feature_names: Sequence[str],
     at the line of the test). Rules scoped to an operation see each example as
     a deviation of ``operation`` (default: of each operation they are scoped to).
     """
-    from engine.clips import Engine
-
     X = np.asarray(X, dtype=np.float64)
     texts = _texts(rule_files)
     names = [str(n) for n in feature_names]
@@ -146,8 +147,6 @@ class RuleScore:
 
     def per_value(self) -> list[dict]:
         """Per attribute value of the examples: how many have it and how many the rules got wrong."""
-        from learning.evaluate import value_counts
-
         return [{"attribute": a, "value": v, "n_examples": c, "errors": w, "error_rate": w / c}
                 for (a, v), (c, w) in value_counts(self.truth, self.predicted).items()]
 

@@ -19,6 +19,9 @@ import yaml
 
 from kb.errors import Diagnostic, InputError
 
+from engine.supervisor.cellport import MOTIONS
+from engine.supervisor.harness import OBJECT_PROVOCATIONS, SUPERVISED_PROVOCATIONS, SimHarness
+
 __all__ = ["Mix", "MixItem", "CampaignError", "default_mix"]
 
 
@@ -99,9 +102,6 @@ class Mix:
 
         Raises :class:`CampaignError` with every problem found, each ``path:line: [CPxxx]``.
         """
-        from engine.supervisor.harness import (OBJECT_PROVOCATIONS, SUPERVISED_PROVOCATIONS, SimHarness)
-        from engine.supervisor.cellport import MOTIONS
-
         diags: list[Diagnostic] = []
 
         def err(node: Any, code: str, msg: str) -> None:
@@ -226,8 +226,6 @@ def default_mix(plan: Any) -> Mix:
     device is used (a gripper at a grasp, a feeder sensor at a feed, the others at
     a motion).
     """
-    from engine.supervisor.harness import SUPERVISED_PROVOCATIONS, SimHarness
-
     by_op: dict[str, list[str]] = {}
     for n in plan.walk():
         by_op.setdefault(n.operator, []).append(n.id)

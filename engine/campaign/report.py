@@ -62,7 +62,7 @@ def render_summary(report: dict) -> str:
 
 def write_plots(report: dict, out: Path) -> list[str]:
     """The confusion matrix of each operation and the operating curve as PNGs in ``out``; their names."""
-    import matplotlib
+    import matplotlib  # deliberate: matplotlib (heavy) loads only when a picture is drawn
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt

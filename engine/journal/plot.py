@@ -7,6 +7,8 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Any, Mapping
 
+import numpy as np
+
 from kb.model import CHANNELS
 
 from .explain import explain_event
@@ -53,7 +55,7 @@ def _limit_lines(detection: Mapping | None, channels: list[str], trace) -> dict[
 def plot_trace_band(tr: Mapping[str, Any], png: str | Path, *, detection: Mapping | None = None,
                     title: str = "") -> Path:
     """Draw :func:`trace_figure` to ``png``."""
-    import matplotlib.pyplot as plt
+    import matplotlib.pyplot as plt  # deliberate: matplotlib (heavy) loads only when a picture is drawn
 
     fig = trace_figure(tr, detection=detection, title=title)
     out = Path(png)
@@ -71,11 +73,10 @@ def trace_figure(tr: Mapping[str, Any], *, detection: Mapping | None = None, tit
     are shaded. A condition's limit (e.g. ``any_force > 30 N`` from the move's
     start) is drawn as dotted lines on the channels it watches.
     """
-    import matplotlib
+    import matplotlib  # deliberate: matplotlib (heavy) loads only when a picture is drawn
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-    import numpy as np
 
     trace = np.asarray(tr["trace"], dtype=float)
     channels = list(tr.get("channels") or CHANNELS)
@@ -117,7 +118,7 @@ def trace_figure(tr: Mapping[str, Any], *, detection: Mapping | None = None, tit
                 (handles["detected value"],) = ax.plot([stop], [trace[stop, c]], "o", color="tab:red")
         ax.set_title(ch + (" (N)" if ch.startswith("F") else " (N·m)"), fontsize=9)
         ax.tick_params(labelsize=8)
-    from matplotlib.ticker import MaxNLocator
+    from matplotlib.ticker import MaxNLocator  # deliberate: matplotlib (heavy) loads only when a picture is drawn
 
     for ax in axes[1]:
         ax.set_xlabel("sample", fontsize=9)

@@ -16,6 +16,7 @@ from typing import Any, Protocol
 
 import numpy as np
 
+from kb.errors import Diagnostic
 from engine.plans import PlanNode
 
 __all__ = ["Execution", "CellPort", "MOTIONS", "GUARD", "check_positions"]
@@ -75,8 +76,6 @@ MOTIONS: dict[str, tuple[str, str, str]] = {
 
 def check_positions(plan: Any) -> list:
     """Diagnostics (``PL117``) for motion nodes whose place has no taught position in the plan."""
-    from kb.errors import Diagnostic
-
     out = []
     for node in plan.walk():
         how = MOTIONS.get(node.operator)

@@ -14,6 +14,7 @@ from typing import Any, Mapping
 
 import numpy as np
 
+from cell.errors import ControllerFault
 from engine.plans import PlanNode
 from engine.supervisor.cellport import GUARD, MOTIONS, Execution
 
@@ -118,8 +119,6 @@ class FramePort:
 
     def sensors(self) -> dict[str, str]:
         """Every discrete sensor (read through its frame slot) and the two signal-health readings."""
-        from cell.errors import ControllerFault
-
         out: dict[str, str] = {}
         controller = "ok"
         dead: set[str] = set()   # servers that did not answer: not asked again in this round
@@ -176,8 +175,6 @@ class FramePort:
         request to the device (nothing is cached); the rest are left to ``frames.get``.
         ``requests`` (name -> server, service, params) go with a link's reads when that
         server is behind the same link (the whole answer, or the fault, under their name)."""
-        from cell.errors import ControllerFault
-
         groups: dict[int, tuple[Any, list]] = {}
         for name, (frame, slot) in wanted.items():
             try:
@@ -233,8 +230,6 @@ class FramePort:
         """Run one primitive. ``retry``: the node ran before and was stopped; a motion first
         backs off to where it started (unmonitored), so the band, indexed by the sample
         number from the start of the motion, fits the motion again."""
-        from cell.errors import ControllerFault
-
         how = MOTIONS.get(node.operator)
         if how is None:
             return Execution(kind="fault", fault="controller-fault",
@@ -286,8 +281,6 @@ class FramePort:
         """One guarded move to ``pose``. ``until``: a low-level monitor condition
         ``(name, channel, op, threshold)`` that ends the move as a success when it holds
         (``data["stopped_on"]`` then names it)."""
-        from cell.errors import ControllerFault
-
         profile = None
         try:
             if record_start and node.id not in self._starts:
@@ -351,8 +344,6 @@ class FramePort:
         the motion's direction is not known, the probe is off (``probe_back`` 0) or the
         controller refused.
         """
-        from cell.errors import ControllerFault
-
         if self.probe_back <= 0 or node.id not in self._starts or MOTIONS.get(node.operator, ("",))[0] != "move":
             return None
         try:

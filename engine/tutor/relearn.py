@@ -26,6 +26,11 @@ from typing import Any, Callable, Iterable
 import numpy as np
 
 from kb.errors import CellsupError
+from learning.band import NominalBand
+from learning.export import export_rules
+from learning.features import FeatureExtractor
+from learning.skil import Skil
+from learning.store import Example
 
 __all__ = ["Trainer", "LearnResult"]
 
@@ -65,8 +70,6 @@ class Trainer:
 
     # ------------------------------------------------------------------ features
     def extractor(self, operation: str):
-        from learning.features import FeatureExtractor
-
         spec = self.kb.domain_for(operation)
         fs = getattr(spec, "features", None)
         if fs is not None:
@@ -76,8 +79,6 @@ class Trainer:
     # ------------------------------------------------------------------ nominal training
     def fit_bands(self, traces_by_op: dict[str, list[np.ndarray]]) -> dict[str, Any]:
         """Nominal bands from nominal traces (each operation's traces cut to the shortest)."""
-        from learning.band import NominalBand
-
         for op, traces in traces_by_op.items():
             if len(traces) < 2:
                 log.warning("operation %s: %d nominal trace(s), need 2 for a band", op, len(traces))
@@ -96,8 +97,6 @@ class Trainer:
     def add_example(self, operation: str, label: str, attributes: dict, window: np.ndarray,
                     trace: np.ndarray | None, *, source: str, seed: int | None = None,
                     meta: dict | None = None) -> int:
-        from learning.store import Example
-
         return self.store.add(Example(operation=operation, label=label, attributes=dict(attributes),
                                       window=np.asarray(window, dtype=float),
                                       trace=None if trace is None else np.asarray(trace, dtype=float),
@@ -164,9 +163,6 @@ class Trainer:
         On a rule file the engine refuses, the old rules stay loaded and the
         result says ``loaded: False`` with the diagnostics.
         """
-        from learning.export import export_rules
-        from learning.skil import Skil
-
         t0 = time.perf_counter()
         ds = self.store.dataset(operation)
         spec = self.kb.domain_for(operation)
