@@ -73,7 +73,7 @@ import yaml
 
 from .errors import Diagnostic, InputError, KBError
 
-__all__ = ["Node", "load_yaml", "parse_yaml", "Checker", "sort_diagnostics", "scalar_value"]
+__all__ = ["Node", "load_yaml", "parse_yaml", "Checker", "sort_diagnostics"]
 
 log = logging.getLogger(__name__)
 
@@ -90,16 +90,19 @@ class Node:
     {'a': [1, 'two']}
     """
 
-    __slots__ = ("kind", "value", "text", "path", "line", "_key_lines")
+    __slots__ = ("kind", "value", "text", "path", "line", "_key_lines", "pairs")
 
     def __init__(self, kind: str, value: Any, path: str, line: int, text: str | None = None,
-                 key_lines: dict[str, int] | None = None) -> None:
+                 key_lines: dict[str, int] | None = None, pairs: list | None = None) -> None:
         self.kind = kind
         self.value = value
         self.text = text
         self.path = path
         self.line = line
         self._key_lines = key_lines or {}
+        #: A mapping's ``(key node, value node)`` in file order, repeated and
+        #: non-text keys included: only in documents read by :func:`kb.yamlpairs.parse_yaml_pairs`.
+        self.pairs: list[tuple[Node, Node]] = pairs or []
 
     # -- kind tests -------------------------------------------------------
     @property
@@ -117,6 +120,11 @@ class Node:
     @property
     def is_null(self) -> bool:
         return self.kind == "scalar" and self.value is None
+
+    @property
+    def scalar(self) -> Any:
+        """A scalar's value; ``None`` for a mapping or a list."""
+        return self.value if self.kind == "scalar" else None
 
     # -- container protocol -------------------------------------------------
     def __getitem__(self, key):
@@ -212,22 +220,13 @@ class _Constructor(yaml.constructor.SafeConstructor):
     """Constructs scalar values only; containers are wrapped by :func:`_wrap`."""
 
 
-def scalar_value(node: yaml.Node) -> Any:
-    """The value of a raw PyYAML scalar node as ``safe_load`` would give it; None for a container.
-
-    For readers that walk PyYAML nodes themselves (plans, operator answers).
-    An unknown tag such as ``!!python/...`` gives the scalar's text.
-
-    >>> scalar_value(yaml.compose("speed: 0.5").value[0][1])
-    0.5
-    """
-    # Construct the value straight from the node: re-serialising it and loading
-    # the text again fails on an empty value ("key:") and costs a parse per scalar.
-    if not isinstance(node, yaml.ScalarNode):
-        return None
+def _scalar_value(node: yaml.ScalarNode) -> Any:
+    """A raw scalar's value as ``safe_load`` gives it; an unknown tag (``!!python/...``) gives its text."""
+    # A fresh constructor per scalar: one that failed keeps the node in its
+    # recursion guard and would refuse it at its next use (an alias).
     try:
         return yaml.constructor.SafeConstructor().construct_object(node)
-    except yaml.YAMLError:  # an unknown tag: keep the text
+    except yaml.YAMLError:
         return node.value
 
 
@@ -377,6 +376,10 @@ class Checker:
     def report(self, path: str, line: int | None, code: str, message: str) -> None:
         """Record a diagnostic with a full code (e.g. ``KB201``)."""
         self.diagnostics.append(Diagnostic(str(path), line, code, message))
+
+    def at(self, node: Node, code: str, message: str) -> None:
+        """Record ``message`` with the full ``code`` at ``node``'s file and line."""
+        self.report(node.path, node.line, code, message)
 
     def error(self, node: Node, suffix: str, message: str, line: int | None = None) -> None:
         """Record ``message`` at ``node`` with code ``code_prefix + suffix``."""

@@ -56,10 +56,8 @@ from importlib import resources
 from pathlib import Path
 from typing import Any, Callable, Mapping
 
-import yaml
-
-from kb.errors import Diagnostic
-from kb.yamlio import scalar_value as _scalar
+from kb.yamlio import Checker, Node
+from kb.yamlpairs import parse_yaml_pairs
 
 from engine.errors import PlanError
 
@@ -77,24 +75,24 @@ _NAME = re.compile(r"^[A-Za-z][A-Za-z0-9_.\-]*$")
 # --------------------------------------------------------------------- loading
 
 class _Ctx:
-    def __init__(self, path: str, operators: Mapping[str, Any] | None):
-        self.path = path
+    """One plan being read: the checker collecting its diagnostics, the KB's operators, the ids seen."""
+
+    def __init__(self, operators: Mapping[str, Any] | None):
         self.operators = operators
-        self.diags: list[Diagnostic] = []
+        self.chk = Checker("PL1")
         self.ids: dict[str, int | None] = {}
 
-    def err(self, node: yaml.Node | None, code: str, msg: str) -> None:
-        line = node.start_mark.line + 1 if node is not None else None
-        self.diags.append(Diagnostic(self.path, line, code, msg))
+    def err(self, node: Node, code: str, msg: str) -> None:
+        self.chk.at(node, code, msg)
 
 
-def _pairs(ctx: _Ctx, node: yaml.Node, what: str, allowed: set[str]) -> dict[str, tuple[yaml.Node, yaml.Node]] | None:
-    if not isinstance(node, yaml.MappingNode):
+def _pairs(ctx: _Ctx, node: Node, what: str, allowed: set[str]) -> dict[str, tuple[Node, Node]] | None:
+    if not node.is_mapping:
         ctx.err(node, "PL103", f"{what} must be a mapping")
         return None
-    out: dict[str, tuple[yaml.Node, yaml.Node]] = {}
-    for k, v in node.value:
-        key = _scalar(k)
+    out: dict[str, tuple[Node, Node]] = {}
+    for k, v in node.pairs:
+        key = k.scalar
         if not isinstance(key, str):
             ctx.err(k, "PL103", f"{what}: keys must be strings")
             continue
@@ -108,34 +106,34 @@ def _pairs(ctx: _Ctx, node: yaml.Node, what: str, allowed: set[str]) -> dict[str
     return out
 
 
-def _name(ctx: _Ctx, node: yaml.Node, what: str) -> str | None:
-    value = _scalar(node)
+def _name(ctx: _Ctx, node: Node, what: str) -> str | None:
+    value = node.scalar
     if not isinstance(value, str) or not _NAME.match(value):
         ctx.err(node, "PL103", f"{what} must be a name (letters, digits, '-', '_', '.'), got {value!r}")
         return None
     return value
 
 
-def _items(ctx: _Ctx, node: yaml.Node, message: str, read: Callable[[yaml.Node], Any]) -> list:
+def _items(ctx: _Ctx, node: Node, message: str, read: Callable[[Node], Any]) -> list:
     """The items of the YAML list ``node`` as ``read`` gives them, those it refuses (None) left out;
     ``[]`` and a PL103 ``message`` when ``node`` is not a list."""
-    if not isinstance(node, yaml.SequenceNode):
+    if not node.is_sequence:
         ctx.err(node, "PL103", message)
         return []
-    return [v for v in map(read, node.value) if v]
+    return [v for v in map(read, node) if v]
 
 
-def _literal(ctx: _Ctx, node: yaml.Node, what: str) -> tuple | None:
+def _literal(ctx: _Ctx, node: Node, what: str) -> tuple | None:
     # A literal is written [relation, arg, ...] or "relation arg ...".
-    if isinstance(node, yaml.SequenceNode):
-        parts = [_scalar(n) for n in node.value]
+    if node.is_sequence:
+        parts = [n.scalar for n in node]
     else:
-        v = _scalar(node)
+        v = node.scalar
         # "(at robot-1 feeder-1)" as in kb/operators.yaml, or "at robot-1 feeder-1"
         parts = v.replace("(", " ").replace(")", " ").split() if isinstance(v, str) else [None]
     if not parts or any(not isinstance(p, (str, int, float)) or isinstance(p, bool) for p in parts) \
             or not isinstance(parts[0], str):
-        ctx.err(node, "PL114", f"{what}: a literal is [relation, arg, ...], got {_scalar(node) or 'a nested value'!r}")
+        ctx.err(node, "PL114", f"{what}: a literal is [relation, arg, ...], got {node.scalar or 'a nested value'!r}")
         return None
     return tuple(str(p) for p in parts)
 
@@ -161,12 +159,12 @@ def _operator_effects(op: Any) -> list[tuple]:
     return [tuple(str(x) for x in e) for e in (eff or [])]
 
 
-def _parse_node(ctx: _Ctx, ynode: yaml.Node, parent: PlanNode | None, level: int, group: int) -> PlanNode | None:
+def _parse_node(ctx: _Ctx, ynode: Node, parent: PlanNode | None, level: int, group: int) -> PlanNode | None:
     """One plan node and, recursively, its children (None when it cannot be built)."""
     fields = _pairs(ctx, ynode, "plan node", _NODE_KEYS)
     if fields is None:
         return None
-    line = ynode.start_mark.line + 1
+    line = ynode.line
     ok = True
     for req in ("id", "operator"):
         if req not in fields:
@@ -196,26 +194,26 @@ def _parse_node_fields(ctx: _Ctx, node: PlanNode, fields: dict) -> None:
     """A node's optional fields: description, retries, speed, operands, resources, intended effects."""
     node_id = node.id
     if "description" in fields:
-        node.description = str(_scalar(fields["description"][1]) or "")
+        node.description = str(fields["description"][1].scalar or "")
     if "max_retries" in fields:
-        mr = _scalar(fields["max_retries"][1])
+        mr = fields["max_retries"][1].scalar
         if not isinstance(mr, int) or isinstance(mr, bool) or mr < 0:
             ctx.err(fields["max_retries"][1], "PL103", f"max_retries must be a whole number >= 0, got {mr!r}")
         else:
             node.max_retries = mr
     if "speed" in fields:
-        sp = _scalar(fields["speed"][1])
+        sp = fields["speed"][1].scalar
         if not isinstance(sp, (int, float)) or isinstance(sp, bool) or not 0 < sp <= 2:
             ctx.err(fields["speed"][1], "PL103", f"speed must be a number in (0, 2], got {sp!r}")
         else:
             node.speed = float(sp)
     if "operands" in fields:
         yops = fields["operands"][1]
-        if not isinstance(yops, yaml.MappingNode):
+        if not yops.is_mapping:
             ctx.err(yops, "PL103", "operands must be a mapping of parameter to value")
         else:
-            for k, v in yops.value:
-                key, val = _scalar(k), _scalar(v)
+            for k, v in yops.pairs:
+                key, val = k.scalar, v.scalar
                 if not isinstance(key, str) or not isinstance(val, (str, int, float)) or isinstance(val, bool):
                     ctx.err(k, "PL103", f"operand {key!r} must map a name to a value")
                     continue
@@ -248,22 +246,22 @@ def _check_operator(ctx: _Ctx, node: PlanNode, fields: dict) -> None:
             node.intended_effects = [ground(e, node.operands) for e in _operator_effects(op)]
 
 
-def _parse_children(ctx: _Ctx, node: PlanNode, ykids: yaml.Node, level: int) -> None:
+def _parse_children(ctx: _Ctx, node: PlanNode, ykids: Node, level: int) -> None:
     """A node's children, in sequence or in ``concurrent:`` groups."""
     node_id = node.id
-    if not isinstance(ykids, yaml.SequenceNode):
+    if not ykids.is_sequence:
         ctx.err(ykids, "PL103", "children must be a list of nodes (or concurrent: groups)")
     else:
         g = 0
         for item in ykids.value:
             conc = None
-            if isinstance(item, yaml.MappingNode) and any(_scalar(k) == "concurrent" for k, _ in item.value):
+            if item.is_mapping and any(k.scalar == "concurrent" for k, _ in item.pairs):
                 pairs = _pairs(ctx, item, "concurrent group", {"concurrent"})
                 conc = pairs["concurrent"][1] if pairs and "concurrent" in pairs else None
                 if conc is None:
                     g += 1
                     continue
-                if not isinstance(conc, yaml.SequenceNode) or len(conc.value) < 2:
+                if not conc.is_sequence or len(conc.value) < 2:
                     ctx.err(conc, "PL106", "a concurrent group lists two or more nodes")
                     g += 1
                     continue
@@ -280,7 +278,7 @@ def _parse_children(ctx: _Ctx, node: PlanNode, ykids: yaml.Node, level: int) -> 
             ctx.err(ykids, "PL103", f"node {node_id!r}: children is empty (leave it out for a primitive)")
 
 
-def _check_disjoint(ctx: _Ctx, ynode: yaml.Node, members: list[PlanNode]) -> None:
+def _check_disjoint(ctx: _Ctx, ynode: Node, members: list[PlanNode]) -> None:
     # The cell has one of each resource; two concurrent nodes cannot share one.
     seen: dict[str, str] = {}
     for m in members:
@@ -297,25 +295,25 @@ def _all_resources(node: PlanNode) -> set[str]:
     return out
 
 
-def _positions(ctx: _Ctx, ynode: yaml.Node) -> dict[str, dict[str, list[float]]]:
+def _positions(ctx: _Ctx, ynode: Node) -> dict[str, dict[str, list[float]]]:
     # place -> {approach: [x, y, z, q], work: [...], ...}; a bare list is the approach pose.
     out: dict[str, dict[str, list[float]]] = {}
-    if not isinstance(ynode, yaml.MappingNode):
+    if not ynode.is_mapping:
         ctx.err(ynode, "PL103", "positions maps a place to its taught poses")
         return out
-    for k, v in ynode.value:
+    for k, v in ynode.pairs:
         place = _name(ctx, k, "position name")
         if place is None:
             continue
-        poses = {"approach": v} if isinstance(v, yaml.SequenceNode) else None
+        poses = {"approach": v} if v.is_sequence else None
         if poses is None:
-            if not isinstance(v, yaml.MappingNode):
+            if not v.is_mapping:
                 ctx.err(v, "PL103", f"position {place!r}: a pose [x, y, z, q] or a mapping of poses")
                 continue
-            poses = {_scalar(pk): pv for pk, pv in v.value}
+            poses = {pk.scalar: pv for pk, pv in v.pairs}
         out[place] = {}
         for kind, pv in poses.items():
-            vals = [_scalar(x) for x in pv.value] if isinstance(pv, yaml.SequenceNode) else None
+            vals = [x.scalar for x in pv.value] if pv.is_sequence else None
             if not vals or len(vals) != 4 or not all(isinstance(x, (int, float)) and not isinstance(x, bool)
                                                       for x in vals):
                 ctx.err(pv, "PL115", f"position {place!r} {kind}: a pose is [x, y, z, q] (m, rad)")
@@ -329,16 +327,8 @@ def parse_plan(text: str, *, path: str = "<plan>", operators: Mapping[str, Any] 
 
     Raises :class:`PlanError` holding every diagnostic found.
     """
-    ctx = _Ctx(str(path), operators)
-    try:
-        doc = yaml.compose(text, Loader=yaml.SafeLoader)
-    except yaml.YAMLError as exc:
-        mark = getattr(exc, "problem_mark", None) or getattr(exc, "context_mark", None)
-        line = mark.line + 1 if mark is not None else None
-        problem = getattr(exc, "problem", None) or str(exc)
-        raise PlanError(f"YAML syntax error: {problem}", path=str(path), line=line, code="PL100") from None
-    except RecursionError:  # PyYAML's composer recurses once per nesting level
-        raise PlanError("YAML nested too deeply", path=str(path), line=None, code="PL100") from None
+    ctx = _Ctx(operators)
+    doc = parse_yaml_pairs(text, path, code="PL100", error=PlanError)
     if doc is None:
         raise PlanError("the plan file is empty", path=str(path), line=1, code="PL101")
     top = _pairs(ctx, doc, "plan", _TOP_KEYS)
@@ -355,9 +345,9 @@ def parse_plan(text: str, *, path: str = "<plan>", operators: Mapping[str, Any] 
         if "plan" in top:
             name = _name(ctx, top["plan"][1], "plan name") or ""
         if "description" in top:
-            desc = str(_scalar(top["description"][1]) or "")
+            desc = str(top["description"][1].scalar or "")
         if "cell" in top:
-            cell = str(_scalar(top["cell"][1]) or "")
+            cell = str(top["cell"][1].scalar or "")
         if "initial_state" in top:
             init.extend(_items(ctx, top["initial_state"][1], "initial_state must be a list of literals",
                                lambda e: _literal(ctx, e, "initial_state")))
@@ -365,10 +355,10 @@ def parse_plan(text: str, *, path: str = "<plan>", operators: Mapping[str, Any] 
             positions = _positions(ctx, top["positions"][1])
         if "recovery_places" in top:
             yrp = top["recovery_places"][1]
-            if not isinstance(yrp, yaml.MappingNode):
+            if not yrp.is_mapping:
                 ctx.err(yrp, "PL103", "recovery_places maps a recovery strategy to a place")
             else:
-                for k, v in yrp.value:
+                for k, v in yrp.pairs:
                     rp_strategy, rp_place = _name(ctx, k, "strategy"), _name(ctx, v, "place")
                     if rp_strategy and rp_place:
                         if rp_place not in positions:
@@ -376,8 +366,8 @@ def parse_plan(text: str, *, path: str = "<plan>", operators: Mapping[str, Any] 
                         recovery_places[rp_strategy] = rp_place
         if "root" in top:
             root = _parse_node(ctx, top["root"][1], None, 0, 0)
-    if ctx.diags:
-        raise PlanError(diagnostics=sorted(ctx.diags, key=lambda d: (d.line or 0, d.code)))
+    if ctx.chk:
+        raise PlanError(diagnostics=sorted(ctx.chk.diagnostics, key=lambda d: (d.line or 0, d.code)))
     assert root is not None
     plan = Plan(name=name, root=root, description=desc, cell=cell, path=str(path), initial_state=init,
                 positions=positions, recovery_places=recovery_places)

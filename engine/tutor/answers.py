@@ -23,10 +23,9 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Callable
 
-import yaml
-
-from kb.errors import Diagnostic, InputError
-from kb.yamlio import scalar_value as _s
+from kb.errors import InputError
+from kb.yamlio import Checker, Node
+from kb.yamlpairs import parse_yaml_pairs
 
 __all__ = ["OperatorQuestion", "OperatorAnswer", "OperatorAnswersError", "QUESTION_KINDS", "AnswerEntry",
            "parse_answers", "read_answers"]
@@ -93,21 +92,21 @@ _WHEN_KEYS = {"node", "operation", "question", "kind"}
 QUESTION_KINDS = ("classify", "clear", "escalation")
 
 #: ``err(node, code, message)``: record a diagnostic at ``node``'s line.
-_Err = Callable[[Any, str, str], None]
+_Err = Callable[[Node, str, str], None]
 
 
-def _name(v: yaml.Node) -> str | None:
+def _name(v: Node) -> str | None:
     """A scalar that can be a name (node, operation, strategy ...): text or a number, not a container."""
-    x = _s(v)
-    return None if x is None or isinstance(x, bool) or not isinstance(v, yaml.ScalarNode) else str(x)
+    x = v.scalar
+    return None if x is None or isinstance(x, bool) else str(x)
 
 
-def _duplicates(node: yaml.MappingNode) -> list[yaml.Node]:
-    """The key nodes of ``node`` whose key was already given (PyYAML keeps the last silently)."""
+def _duplicates(node: Node) -> list[Node]:
+    """The key nodes of the mapping ``node`` whose key was already given (YAML would keep the last)."""
     seen: set = set()
     out = []
-    for k, _ in node.value:
-        key = _s(k)
+    for k, _ in node.pairs:
+        key = k.scalar
         try:
             if key in seen:
                 out.append(k)
@@ -157,55 +156,44 @@ def read_answers(path: str | Path, kb: Any = None) -> list[AnswerEntry]:
 def parse_answers(text: str, *, path: str = "<answers>", kb: Any = None) -> list[AnswerEntry]:
     """The entries of an answers file, checked against ``kb`` when given; :class:`OperatorAnswersError`
     holding every problem found."""
-    diags: list[Diagnostic] = []
-
-    def err(node: yaml.Node | None, code: str, msg: str) -> None:
-        diags.append(Diagnostic(path, node.start_mark.line + 1 if node is not None else None, code, msg))
-
+    chk = Checker("OP1")
     seq = _answers_list(text, path)
     entries: list[AnswerEntry] = []
-    for item in seq.value:
-        if not isinstance(item, yaml.MappingNode):
-            err(item, "OP101", "each answer is a mapping (classification, explanation, recovery ...)")
+    for item in seq:
+        if not item.is_mapping:
+            chk.at(item, "OP101", "each answer is a mapping (classification, explanation, recovery ...)")
             continue
-        entries.append(_parse_entry(item, err, kb))
-    if diags:
-        raise OperatorAnswersError(diagnostics=diags)
+        entries.append(_parse_entry(item, chk.at, kb))
+    if chk:  # in the order found (an answer's repeated keys first), not sorted
+        raise OperatorAnswersError(diagnostics=chk.diagnostics)
     return entries
 
 
-def _answers_list(text: str, path: str) -> yaml.SequenceNode:
+def _answers_list(text: str, path: str) -> Node:
     """The ``answers:`` list node of a file (OP100 syntax, OP101 shape: raised at once)."""
-    try:
-        doc = yaml.compose(text, Loader=yaml.SafeLoader)
-    except yaml.YAMLError as exc:
-        mark = getattr(exc, "problem_mark", None)
-        raise OperatorAnswersError(f"YAML syntax error: {getattr(exc, 'problem', exc)}", path=path,
-                                   line=mark.line + 1 if mark else None, code="OP100") from None
-    except RecursionError:  # PyYAML's composer recurses once per nesting level
-        raise OperatorAnswersError("YAML nested too deeply", path=path, line=None, code="OP100") from None
-    if not isinstance(doc, yaml.MappingNode) or [_s(k) for k, _ in doc.value] != ["answers"]:
+    doc = parse_yaml_pairs(text, path, code="OP100", error=OperatorAnswersError)
+    if doc is None or not doc.is_mapping or [k.scalar for k, _ in doc.pairs] != ["answers"]:
         raise OperatorAnswersError("an answers file is a mapping with one key, 'answers:' (a list)",
-                                   path=path, line=doc.start_mark.line + 1 if doc else 1, code="OP101")
-    seq = doc.value[0][1]
-    if not isinstance(seq, yaml.SequenceNode):
+                                   path=path, line=doc.line if doc is not None else 1, code="OP101")
+    seq = doc.pairs[0][1]
+    if not seq.is_sequence:
         raise OperatorAnswersError("'answers' must be a list of answers", path=path,
-                                   line=seq.start_mark.line + 1, code="OP101")
+                                   line=seq.line, code="OP101")
     return seq
 
 
-def _parse_entry(item: yaml.MappingNode, err: _Err, kb: Any) -> AnswerEntry:
+def _parse_entry(item: Node, err: _Err, kb: Any) -> AnswerEntry:
     """One answer: each key checked in file order, then the checks across keys."""
     taxonomy = getattr(kb, "taxonomy", None)
     strategies = getattr(kb, "strategies", None) or {}
     operators = getattr(kb, "operators", None) or {}
-    ans = OperatorAnswer(line=item.start_mark.line + 1)
+    ans = OperatorAnswer(line=item.line)
     when: dict[str, Any] = {}
-    attributes: list[tuple[yaml.Node, str, str]] = []   # checked once 'when' is known
+    attributes: list[tuple[Node, str, str]] = []   # checked once 'when' is known
     for k in _duplicates(item):
-        err(k, "OP104", f"key {_s(k)!r} given twice in one answer")
-    for k, v in item.value:
-        key = _s(k)
+        err(k, "OP104", f"key {k.scalar!r} given twice in one answer")
+    for k, v in item.pairs:
+        key = k.scalar
         if key not in _ENTRY_KEYS:
             err(k, "OP102", f"unknown key {key!r} (allowed: {', '.join(sorted(_ENTRY_KEYS))})")
         elif key == "when":
@@ -232,12 +220,12 @@ def _parse_entry(item: yaml.MappingNode, err: _Err, kb: Any) -> AnswerEntry:
                                 f"(the KB has: {', '.join(sorted(strategies))})")
             ans.recovery = name
         elif key in ("decline", "confirm"):
-            if not isinstance(_s(v), bool):
+            if not isinstance(v.scalar, bool):
                 err(v, "OP103", f"'{key}' is true or false")
             elif key == "decline":
-                ans.declined = bool(_s(v))
+                ans.declined = bool(v.scalar)
             else:
-                ans.confirmed = bool(_s(v))
+                ans.confirmed = bool(v.scalar)
     _check_domain_values(kb, when, attributes, err)
     _check_attributes_agree(item, kb, ans, when, err)
     if ans.declined and (ans.classification or ans.recovery or ans.confirmed or ans.explanation):
@@ -249,25 +237,24 @@ def _parse_entry(item: yaml.MappingNode, err: _Err, kb: Any) -> AnswerEntry:
     return AnswerEntry(when, ans)
 
 
-def _parse_when(v: yaml.Node, err: _Err, operators: Any, when: dict[str, Any]) -> None:
+def _parse_when(v: Node, err: _Err, operators: Any, when: dict[str, Any]) -> None:
     """The ``when`` mapping into ``when`` (node, operation, question number, question kind)."""
-    if not isinstance(v, yaml.MappingNode):
+    if not v.is_mapping:
         err(v, "OP103", "'when' is a mapping (node, operation, question, kind)")
         return
     for wk in _duplicates(v):
-        err(wk, "OP104", f"'when': key {_s(wk)!r} given twice")
-    for wk, wv in v.value:
-        wkey = _s(wk)
+        err(wk, "OP104", f"'when': key {wk.scalar!r} given twice")
+    for wk, wv in v.pairs:
+        wkey = wk.scalar
         if wkey not in _WHEN_KEYS:
             err(wk, "OP102", f"'when': unknown key {wkey!r} (allowed: {', '.join(sorted(_WHEN_KEYS))})")
         elif wkey == "question":
             # A question number that is not a positive integer would never match
             # (or stop the run with a ValueError at the first question).
-            n = _s(wv)
-            if not isinstance(wv, yaml.ScalarNode) or isinstance(n, bool) \
-                    or not isinstance(n, int) or n < 1:
+            n = wv.scalar
+            if not wv.is_scalar or isinstance(n, bool) or not isinstance(n, int) or n < 1:
                 err(wv, "OP103", f"'when: question' is the question's number, 1 or more "
-                                 f"(got {wv.value if isinstance(wv, yaml.ScalarNode) else 'a list'!r})")
+                                 f"(got {wv.text if wv.is_scalar else 'a list'!r})")
             else:
                 when["question"] = n
         else:
@@ -283,9 +270,9 @@ def _parse_when(v: yaml.Node, err: _Err, operators: Any, when: dict[str, Any]) -
                 when[wkey] = name
 
 
-def _parse_classification(v: yaml.Node, err: _Err, taxonomy: Any) -> list[str] | None:
+def _parse_classification(v: Node, err: _Err, taxonomy: Any) -> list[str] | None:
     """The taxonomy path of a ``classification`` (its deepest node alone stands for the path)."""
-    vals = [_name(x) for x in v.value] if isinstance(v, yaml.SequenceNode) else \
+    vals = [_name(x) for x in v] if v.is_sequence else \
         ([_name(v)] if _name(v) is not None else None)
     if not vals or not all(isinstance(x, str) for x in vals):
         err(v, "OP103", "'classification' is a list of taxonomy nodes, family first")
@@ -304,15 +291,15 @@ def _parse_classification(v: yaml.Node, err: _Err, taxonomy: Any) -> list[str] |
     return vals
 
 
-def _parse_attributes(v: yaml.Node, err: _Err, ans: OperatorAnswer,
-                      attributes: list[tuple[yaml.Node, str, str]]) -> None:
+def _parse_attributes(v: Node, err: _Err, ans: OperatorAnswer,
+                      attributes: list[tuple[Node, str, str]]) -> None:
     """The ``attributes`` mapping into ``ans.attributes`` (and ``attributes``, to check once ``when`` is known)."""
-    if not isinstance(v, yaml.MappingNode):
+    if not v.is_mapping:
         err(v, "OP103", "'attributes' maps classification attributes to values")
         return
     for ak in _duplicates(v):
-        err(ak, "OP104", f"attribute {_s(ak)!r} given twice")
-    for ak, av in v.value:
+        err(ak, "OP104", f"attribute {ak.scalar!r} given twice")
+    for ak, av in v.pairs:
         an, vn = _name(ak), _name(av)
         if an is None or vn is None:
             err(av if an is not None else ak, "OP103",
@@ -322,7 +309,7 @@ def _parse_attributes(v: yaml.Node, err: _Err, ans: OperatorAnswer,
         ans.attributes[an] = vn
 
 
-def _check_domain_values(kb: Any, when: dict[str, Any], attributes: list[tuple[yaml.Node, str, str]],
+def _check_domain_values(kb: Any, when: dict[str, Any], attributes: list[tuple[Node, str, str]],
                          err: _Err) -> None:
     """OP115: the attributes become the example's labels, so a name or value the domain does not
     know would be dropped from the example without a word (or label it wrongly)."""
@@ -340,7 +327,7 @@ def _check_domain_values(kb: Any, when: dict[str, Any], attributes: list[tuple[y
                                 f"(values: {', '.join(sorted(allowed[an]))})")
 
 
-def _check_attributes_agree(item: yaml.Node, kb: Any, ans: OperatorAnswer, when: dict[str, Any],
+def _check_attributes_agree(item: Node, kb: Any, ans: OperatorAnswer, when: dict[str, Any],
                             err: _Err) -> None:
     """OP116: the attributes label the training example, the classification the diagnosis: when
     they disagree (obstruction, failure_type: collision) the learner is taught the opposite of
