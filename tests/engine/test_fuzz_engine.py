@@ -8,3 +8,10 @@ test_fuzz_answers = make_test("answers", 400)
 def test_deep_and_aliased_yaml_are_input_errors():
     assert feed("plan", "root: " + "[" * 600 + "]" * 600) == "PL100"
     assert feed("answers", "answers: " + "[" * 600 + "]" * 600) == "OP100"
+
+
+def test_a_recursive_alias_is_an_input_error():
+    # a node that contains itself once made the plan walk recurse until Python gave up
+    recursive = "plan: p\nroot: &r {id: a, operator: pick, children: [*r, *r]}\n"
+    assert feed("plan", recursive) == "PL100"
+    assert feed("answers", "answers: &a [*a]\n") == "OP100"

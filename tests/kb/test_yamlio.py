@@ -5,6 +5,7 @@ import pytest
 
 from kb.errors import KBError, InputError
 from kb.yamlio import Checker, load_yaml, parse_yaml
+from kb.yamlpairs import parse_yaml_pairs
 
 
 def test_lines_of_values_keys_and_list_items(tmp_path):
@@ -128,3 +129,17 @@ def test_a_control_character_is_reported_on_its_line_in_one_line():
         parse_yaml("a: 1\nb: 'é x'\nc: 'bell \x07'\n", "c.yaml")
     (d,) = info.value.diagnostics
     assert (d.line, d.code) == (3, "KB100") and "\n" not in d.message and "#x0007" in d.message
+
+
+def test_pairs_keep_every_key_for_formats_that_report_them():
+    """Plans and answers files name a repeated or numeric key themselves: nothing is dropped or merged."""
+    doc = parse_yaml_pairs("a: 1\na: 2\n1: x\n[k]: y\n<<: {z: 3}\nt: !unknown tag\n", "p.yaml",
+                           code="PL100", error=InputError)
+    keys = [(k.kind, k.scalar, k.line) for k, _ in doc.pairs]
+    assert keys == [("scalar", "a", 1), ("scalar", "a", 2), ("scalar", 1, 3), ("sequence", None, 4),
+                    ("scalar", "<<", 5), ("scalar", "t", 6)]
+    assert doc["a"].value == 1 and doc["t"].value == "tag"   # first value; an unknown tag keeps its text
+    assert parse_yaml_pairs("# only a comment\n", "e.yaml", code="PL100", error=InputError) is None
+    with pytest.raises(InputError) as info:
+        parse_yaml_pairs("a: [1, 2\n", "s.yaml", code="OP100", error=InputError)
+    assert info.value.code == "OP100" and info.value.diagnostics[0].line == 2
