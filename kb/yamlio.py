@@ -93,7 +93,7 @@ class Node:
     __slots__ = ("kind", "value", "text", "path", "line", "_key_lines", "pairs")
 
     def __init__(self, kind: str, value: Any, path: str, line: int, text: str | None = None,
-                 key_lines: dict[str, int] | None = None, pairs: list | None = None) -> None:
+                 key_lines: dict[str, int] | None = None, pairs: Sequence | None = None) -> None:
         self.kind = kind
         self.value = value
         self.text = text
@@ -102,7 +102,7 @@ class Node:
         self._key_lines = key_lines or {}
         #: A mapping's ``(key node, value node)`` in file order, repeated and
         #: non-text keys included: only in documents read by :func:`kb.yamlpairs.parse_yaml_pairs`.
-        self.pairs: list[tuple[Node, Node]] = pairs or []
+        self.pairs: Sequence[tuple[Node, Node]] = pairs or ()   # shared (): no list per KB node
 
     # -- kind tests -------------------------------------------------------
     @property
