@@ -23,7 +23,10 @@ object is met head-on by the face leading the motion and, the arm held still,
 presses back with a steady force; a moving object comes from the side, or
 keeps pushing (the force grows) or passes (it falls) while the arm stands
 still; a head-on push that falls away over the hold is an object the robot
-pushed aside, which stood still. The judgement is the ``contact-motion`` reading (``still``,
+pushed aside, which stood still. A push strong enough to stop the move that is
+gone once the arm holds still is a moving object too: a still object stays
+where the arm stopped against it, so what hit the robot went on (it passed, or
+knocked the part out of the fingers). The judgement is the ``contact-motion`` reading (``still``,
 ``moving``, ``none`` without a contact), evidence for the causal links of
 ``kb/causal.yaml`` and a ``sensor`` fact for the rules; :func:`probed_motion`
 revises it with the active probe after the stop.
@@ -50,6 +53,7 @@ CONTACT_N = 15.0        # a contact force below this (over the rest reading) is 
 LATERAL_COS = 0.3       # a contact force this far off the motion's axis comes from the side
 CHANGE = 0.1            # the force changing this much (std / mean) while the arm is held still
 GAVE_WAY = -0.5         # a head-on push falling by half over the hold: the object was pushed aside
+GONE_N = 30.0           # a push this strong at the stop, gone once the arm holds still: the object moved on
 
 
 def object_motion(trace: np.ndarray | None, sample: int | None, direction: np.ndarray | None
@@ -67,6 +71,9 @@ def object_motion(trace: np.ndarray | None, sample: int | None, direction: np.nd
     >>> t[12:, 2] = np.linspace(80, 200, 18)              # ... and the push keeps growing
     >>> object_motion(t, 8, np.array([0.0, 0.0, 1.0]))[0]
     'moving'
+    >>> t[:] = 0.0; t[8:12, 2] = 60.0                     # a hard push at the stop, then nothing
+    >>> object_motion(t, 8, np.array([0.0, 0.0, 1.0]))
+    ('moving', {'force': 0.0, 'stop_force': 60.0, 'gone': True})
     """
     if trace is None or sample is None:
         return None, {}
@@ -81,7 +88,13 @@ def object_motion(trace: np.ndarray | None, sample: int | None, direction: np.nd
     mag = np.linalg.norm(push, axis=1)
     first = float(mag[:3].mean())
     if first < CONTACT_N and float(mag.max()) < CONTACT_N:
-        return "none", {"force": round(first, 2)}
+        stop = tr[max(int(sample), 0):int(sample) + HOLD_START, :3] - rest
+        peak = float(np.linalg.norm(stop, axis=1).max()) if len(stop) else 0.0
+        if peak >= GONE_N:
+            # Hard enough to stop the move, yet nothing touches the arm held still: a still
+            # object stays where the arm stopped against it, so this one went on.
+            return "moving", {"force": round(first, 2), "stop_force": round(peak, 2), "gone": True}
+        return "none", {"force": round(first, 2), "stop_force": round(peak, 2)}
     med = float(np.median(mag))
     kept = mag[mag >= 0.2 * med] if med > CONTACT_N else mag   # a contact flickering off for one sample
     change = float(np.std(kept) / max(float(kept.mean()), 1e-9))

@@ -45,6 +45,8 @@ log = logging.getLogger(__name__)
 
 #: Strategies that need the human operator (they are chosen, then the human operator is asked).
 STRATEGY_ASKS_OPERATOR = {"ask-operator", "retract-ask-operator"}
+#: The reason of a still object the hold and the probe established (a recovery rule reads it).
+STILL_BY_PROBE = "the hold after the stop and the probe: the object stands still"
 
 
 @dataclass
@@ -348,7 +350,8 @@ def root_cause(kb: Any, failure: Failure) -> tuple[str, str, str] | None:
 
     The human operator's explanation is the operator's word (source operator); the causal
     ranking's best chain is only a guess and says so in its reason, which recovery
-    rules read (40-recovery.clp: a guessed stopped object does not rule out a retry).
+    rules read (40-recovery.clp: a guessed stopped object does not rule out a retry). A still
+    object that the hold after the stop and the probe both showed is evidence, and says so.
     """
     d = failure.diagnosis
     if not (d.causes and d.causes[0].get("nodes")):
@@ -358,6 +361,11 @@ def root_cause(kb: Any, failure: Failure) -> tuple[str, str, str] | None:
         return None
     if (failure.report.operator or {}).get("explanation") == root:
         return root, "operator", "cause given by the operator"
+    link = (d.causes[0].get("links") or [{}])[0]
+    if link.get("status") == "supported" and (d.contact or {}).get("probe") == "still":
+        # Held still after the stop, then backed off: the push stayed behind where the robot
+        # met it. That is the evidence of a still object, not the ranking's guess.
+        return root, "hand", STILL_BY_PROBE
     return root, "hand", "root cause of the best causal chain"
 
 

@@ -108,6 +108,21 @@
   (assert (recovery-proposal (episode ?e) (node ?n) (strategy retract-wait-retry) (priority 60)
                              (reason ?why))))
 
+(defrule rec-retract-wait-retry-after-clearing
+  "A collision with an object the hold and the probe showed standing still (or the
+   operator said so): the operator clears the cell first (rec-retract-ask-operator,
+   priority 50); a retry after a wait stays the fallback, so a node where the operator
+   was already asked is not escalated at once."
+  (declare (salience ?*salience-recovery*))
+  (deviation (episode ?e) (node ?n))
+  (diagnosis (episode ?e) (failure collision))
+  (diagnosis (episode ?e) (failure unexpected-stopped-object) (source hand|operator)
+             (reason ~"root cause of the best causal chain"))
+  (not (recovery-proposal (episode ?e) (strategy retract-wait-retry)))
+  =>
+  (assert (recovery-proposal (episode ?e) (node ?n) (strategy retract-wait-retry) (priority 40)
+                             (reason "collision with a still object: retry after a wait, once the cell was cleared"))))
+
 (defrule rec-retract-wait-retry-moving-obstruction
   "An object pushed against the robot, explained as a moving one (the hold after the
    stop showed it moving: the causal ranking puts a moving object first only on that

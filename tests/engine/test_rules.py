@@ -10,6 +10,7 @@ import re
 import pytest
 
 from engine.clips import Engine, builtin_rule_files
+from engine.supervisor.recovery import STILL_BY_PROBE
 
 
 
@@ -290,12 +291,14 @@ def test_rec_collision_guessed_stopped_by_causal_ranking_still_retries(eng):
 
 
 @pytest.mark.parametrize("source, reason", [("hand", "diag-test: object seen standing in the path"),
+                                            ("hand", STILL_BY_PROBE),
                                             ("operator", "cause given by the operator")])
 def test_rec_collision_with_established_stopped_object_asks_the_operator(eng, source, reason):
     eng.assert_fact("diagnosis", episode=1, failure="unexpected-stopped-object", level=2, source=source,
                     reason=reason)
     situation(eng, classes=FRONT)
-    assert [s for _, s in proposals(eng)] == ["retract-ask-operator"]
+    # the operator clears the cell first; a retry after a wait is only the fallback
+    assert proposals(eng) == [(50, "retract-ask-operator"), (40, "retract-wait-retry")]
 
 
 def test_rec_stopped_object_told_after_the_proposal_withdraws_the_retry(eng):
@@ -305,7 +308,7 @@ def test_rec_stopped_object_told_after_the_proposal_withdraws_the_retry(eng):
     eng.assert_fact("diagnosis", episode=1, failure="unexpected-stopped-object", level=2, source="operator",
                     reason="cause given by the operator")
     eng.run()
-    assert [s for _, s in proposals(eng)] == ["retract-ask-operator"]
+    assert proposals(eng) == [(50, "retract-ask-operator"), (40, "retract-wait-retry")]
 
 
 @pytest.mark.parametrize("gripper, lost", [("closed", True), ("clamping", False), ("open", False)])

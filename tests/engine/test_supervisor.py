@@ -8,9 +8,11 @@ escalated up the plan to the operator), with the journal telling the story.
 """
 from __future__ import annotations
 
+import json
 import subprocess
 import sys
 
+import numpy as np
 import pytest
 
 from engine.clips import Engine
@@ -342,3 +344,39 @@ def test_the_hold_after_the_stop_tells_a_moving_object_from_a_still_one(kb, plan
     first = ex["causes"][0]
     assert first["nodes"][0] == cause, ex["diagnosis"]["contact"]
     assert first["links"][0]["status"] == "supported" and f"contact-motion={judged}" in first["links"][0]["evidence"]
+
+
+def test_a_hard_push_gone_once_the_arm_holds_still_is_a_moving_object():
+    """A push strong enough to stop the move, with nothing touching the arm held still after
+    it: a still object would still be there, so the object went on (it passed, or knocked the
+    part out of the fingers). A weak touch that is gone stays 'no contact'."""
+    from engine.supervisor.monitor import GONE_N, object_motion
+    down = np.array([0.0, 0.0, 1.0])
+    t = np.zeros((30, 6))
+    t[:, 2] = 3.0                          # the rest reading, taken off
+    t[9:12, 2] = 3.0 + GONE_N + 20.0       # the push at the stop, gone by the hold
+    judged, info = object_motion(t, 8, down)
+    assert (judged, info["gone"]) == ("moving", True) and info["stop_force"] == GONE_N + 20.0
+    t[9:12, 2] = 3.0 + GONE_N - 10.0       # too weak to be sure what it was
+    judged, info = object_motion(t, 8, down)
+    assert judged == "none" and "gone" not in info
+
+
+def test_a_still_object_shown_by_the_hold_and_the_probe_is_cleared_before_any_retry(kb, plan, cell, bands,
+                                                                                    tmp_path):
+    # Held still after the stop, then backed off: the push stayed behind. That is evidence
+    # of a still object, not the causal ranking's guess: the operator clears the cell first,
+    # and a retry after a wait is left only as the fallback.
+    from engine.supervisor.recovery import STILL_BY_PROBE
+    report, path = _run(kb, plan, cell, bands, tmp_path, operator=ScriptedOperator.parse(CLEAR_ANSWERS, kb=kb),
+                        provoke=[("object-still", "approach-grasp",
+                                  {"size": "large", "hardness": "soft", "weight": "high", "at": 0.5})])
+    f = next(f for f in report.failures if f.node == "approach-grasp" and f.outcome != "not-confirmed")
+    assert f.diagnosis["contact"].get("probe") == "still", f.diagnosis["contact"]
+    assert f.diagnosis["causes"][0]["nodes"][0] == "unexpected-stopped-object"
+    first = f.recoveries[0]
+    assert first["strategy"] == "retract-ask-operator", f.recoveries
+    fallback = [a for a in first["alternatives"] if a["strategy"] == "retract-wait-retry"]
+    assert [(a["priority"], a["rule"]) for a in fallback] == [(40, "rec-retract-wait-retry-after-clearing")]
+    assert STILL_BY_PROBE in json.dumps(explain_event(path, f.event), default=str)
+    assert f.outcome == "recovered"
