@@ -37,7 +37,7 @@ import numpy as np
 from engine.causal import CausalGraph
 from engine.supervisor.abstention import abstain, confidence
 from engine.supervisor.explanation import CausalExplainer, fact_reason
-from engine.supervisor.monitor import Symptom, object_motion, probed_motion
+from engine.supervisor.monitor import Symptom, hold_evidence
 
 __all__ = ["Diagnosis", "Diagnoser", "SIGNAL_SENSORS", "end_push"]
 
@@ -229,16 +229,8 @@ class Diagnoser:
 
     # -- the steps of a diagnosis
     def _hold_evidence(self, d: Diagnosis, symptom: Symptom) -> dict[str, str]:
-        """The symptom's sensors with the ``contact-motion`` reading the hold after the stop
-        (and the probe) give, when there is one."""
-        sensors = dict(symptom.sensors)
-        if symptom.kind == "deviation" and symptom.trace is not None:
-            judged, d.contact = object_motion(symptom.trace, (symptom.breach or {}).get("sample"),
-                                              symptom.direction)
-            if symptom.probe is not None and judged in ("still", "moving"):
-                judged, d.contact = probed_motion(symptom.trace, symptom.probe, judged, d.contact)
-            if judged is not None:
-                sensors["contact-motion"] = judged
+        """The symptom's sensors with what the hold after the stop (and the probe) give."""
+        sensors, d.contact = hold_evidence(symptom)
         return sensors
 
     def _sensor_noise(self, d: Diagnosis, symptom: Symptom) -> bool:
@@ -267,6 +259,8 @@ class Diagnoser:
                                         "operation": symptom.operation or "none", "kind": "sensory",
                                         "channel": str(b.get("channel")), "sample": int(b.get("sample") or 0),
                                         "amount": float(b.get("amount") or 0.0)}))
+            if "push_kept" in d.contact:   # read by 40-recovery.clp: did the part slide in the fingers?
+                facts.append(("feature", {"episode": episode, "name": "hold-push-kept", "value": d.contact["push_kept"]}))
         elif symptom.kind == "fault":
             fault = symptom.fault or ""
             channel = ("ft-signal" if fault.startswith("ft-") else

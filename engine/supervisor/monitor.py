@@ -42,7 +42,7 @@ import numpy as np
 from engine.plans import PlanNode, ground
 from engine.supervisor.cellport import MOTIONS
 
-__all__ = ["ExecutionMonitor", "Symptom", "object_motion", "probed_motion", "breach_excess",
+__all__ = ["ExecutionMonitor", "Symptom", "object_motion", "probed_motion", "hold_evidence", "breach_excess",
            "motion_direction"]
 
 log = logging.getLogger(__name__)
@@ -99,7 +99,8 @@ def object_motion(trace: np.ndarray | None, sample: int | None, direction: np.nd
     kept = mag[mag >= 0.2 * med] if med > CONTACT_N else mag   # a contact flickering off for one sample
     change = float(np.std(kept) / max(float(kept.mean()), 1e-9))
     trend = float((kept[-3:].mean() - kept[:3].mean()) / max(float(kept[:3].mean()), 1e-9))
-    info = {"force": round(first, 2), "change": round(change, 3), "trend": round(trend, 3)}
+    info = {"force": round(first, 2), "change": round(change, 3), "trend": round(trend, 3),
+            "push_kept": round(float(mag[-4:].min()) / max(first, 1e-9), 3)}
     lateral = False
     if direction is not None and np.linalg.norm(direction) > 1e-9:
         mean = push[:3].mean(axis=0)
@@ -154,6 +155,21 @@ def probed_motion(trace: np.ndarray | None, probe: Mapping | None, judged: str, 
     verdict = "moving" if first > PROBE_CONTACT_N and kept >= PROBE_KEPT else judged
     info["probe"] = verdict
     return verdict, info
+
+
+def hold_evidence(symptom: "Symptom") -> tuple[dict[str, str], dict]:
+    """The symptom's sensors with the ``contact-motion`` reading that the hold after the stop
+    (:func:`object_motion`) and the probe (:func:`probed_motion`) give, and their details
+    (the diagnosis's ``contact`` record; ``push_kept``: the share of the push left at the
+    end of the hold, which a part sliding in the fingers lowers)."""
+    sensors, contact = dict(symptom.sensors), {}
+    if symptom.kind == "deviation" and symptom.trace is not None:
+        judged, contact = object_motion(symptom.trace, (symptom.breach or {}).get("sample"), symptom.direction)
+        if symptom.probe is not None and judged in ("still", "moving"):
+            judged, contact = probed_motion(symptom.trace, symptom.probe, judged, contact)
+        if judged is not None:
+            sensors["contact-motion"] = judged
+    return sensors, contact
 
 
 def breach_excess(band: Any, trace: np.ndarray | None, breach: Mapping | None, *, hold: int = HOLD_START + 3

@@ -18,7 +18,9 @@
 ;;;
 ;;; Priorities: 100 escalate a system fault; 90 fix a resource (tool, feeder);
 ;;; 80 regrasp; 70 repick; 60 retract and retry; 50 retract and ask;
-;;; 40 ask the operator to refill an empty feeder; 0 nothing known (escalate).
+;;; 45 regrasp of a part moved that the hold does not confirm; 40 ask the
+;;; operator to refill an empty feeder, or retry after the cell was cleared;
+;;; 0 nothing known (escalate).
 
 (defrule rec-escalate-system-fault
   "A system fault cannot be recovered from here: hand it up."
@@ -65,15 +67,36 @@
 
 (defrule rec-regrasp-after-calibration
   "The part moved in the gripper: place it in the positioning device and
-   grasp it again after calibrating its position (Fig. 3)."
+   grasp it again after calibrating its position (Fig. 3). A part moved that
+   only the learned rules see, while the push on the arm held still stayed
+   steady, is not confirmed (rec-regrasp-after-calibration-unconfirmed)."
   (declare (salience ?*salience-recovery*))
   (deviation (episode ?e) (node ?n))
   (diagnosis (episode ?e) (failure part-moved))
   (not (diagnosis (episode ?e) (failure part-lost)))
+  (not (and (diagnosis (episode ?e) (failure part-moved) (source learned))
+            (feature (episode ?e) (name hold-push-kept) (value ?k&:(>= ?k 0.95)))))
   (not (recovery-proposal (episode ?e) (strategy regrasp-after-calibration)))
   =>
   (assert (recovery-proposal (episode ?e) (node ?n) (strategy regrasp-after-calibration)
                              (priority 80) (reason "part moved in the gripper"))))
+
+(defrule rec-regrasp-after-calibration-unconfirmed
+  "The learned rules say the part moved in the gripper, but over the hold after
+   the stop the push kept at least 95% of its force: a part pushed out of
+   place in the fingers slides and eases the push, one that stays put does
+   not. The object strategies come first (retract and retry, retract and ask);
+   the regrasp stays as the next one, after clearing the cell (priority 45)."
+  (declare (salience ?*salience-recovery*))
+  (deviation (episode ?e) (node ?n))
+  (diagnosis (episode ?e) (failure part-moved) (source learned))
+  (feature (episode ?e) (name hold-push-kept) (value ?k&:(>= ?k 0.95)))
+  (not (diagnosis (episode ?e) (failure part-lost)))
+  (not (recovery-proposal (episode ?e) (strategy regrasp-after-calibration)))
+  =>
+  (assert (recovery-proposal (episode ?e) (node ?n) (strategy regrasp-after-calibration) (priority 45)
+                             (reason (str-cat "part moved by the learned rules, not confirmed by the hold (the push kept "
+                                              ?k "): after the object strategies")))))
 
 (defrule rec-repick-from-feeder
   "The part is gone from the gripper (lost, or never grasped): take a new one."

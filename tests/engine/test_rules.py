@@ -255,6 +255,30 @@ def test_rec_part_moved_is_the_fig3_case(eng, kb):
     assert prop["node"] == "n1"
 
 
+@pytest.mark.parametrize("kept, ladder", [
+    # the push eased over the hold: the part slid in the fingers, the regrasp comes first
+    (0.82, [(80, "regrasp-after-calibration"), (60, "retract-wait-retry"), (50, "retract-ask-operator")]),
+    # the push stayed steady: the learned "part moved" is not confirmed, the object strategies first
+    (0.99, [(60, "retract-wait-retry"), (50, "retract-ask-operator"), (45, "regrasp-after-calibration")]),
+])
+def test_rec_learned_part_moved_is_confirmed_by_the_hold_before_the_regrasp(eng, kept, ladder):
+    eng.assert_fact("feature", episode=1, name="hold-push-kept", value=kept)
+    situation(eng, operator="transfer", sensors={"gripper-state": "clamping"},
+              world=[("holding", "robot-1", "part-1")],
+              classes={"behavior": "failure", "failure_type": "collision", "collision_type": "front",
+                       "part_status": "moved"})
+    assert "part-moved" in diagnoses(eng, source="learned")
+    assert proposals(eng) == ladder
+
+
+def test_rec_part_moved_said_by_a_hand_rule_needs_no_confirmation_from_the_hold(eng):
+    eng.assert_fact("feature", episode=1, name="hold-push-kept", value=0.99)
+    eng.assert_fact("diagnosis", episode=1, failure="part-moved", level=2, source="hand", reason="diag-test")
+    situation(eng, operator="transfer", classes={"behavior": "failure", "failure_type": "collision",
+                                                 "collision_type": "front", "part_status": "moved"})
+    assert proposals(eng)[0] == (80, "regrasp-after-calibration")
+
+
 def test_rec_collision_with_moving_object_retracts_and_retries(eng):
     eng.assert_fact("diagnosis", episode=1, failure="unexpected-moving-object", level=2, source="operator")
     situation(eng, classes={"behavior": "failure", "failure_type": "collision", "collision_type": "front"})
