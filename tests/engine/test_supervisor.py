@@ -295,7 +295,9 @@ answers:
     assert f.node == "transfer" and f.diagnosis["source"] == "operator"
     assert f.operator["explanation"] == "unexpected-stopped-object" and not f.operator["recovery"]
     assert [(r["strategy"], r["source"]) for r in f.recoveries] == [("retract-ask-operator", "rule")]
-    assert not any(a["strategy"] == "retract-wait-retry" for a in f.recoveries[0]["alternatives"])
+    # no wait-and-retry first: it is left only as the fallback once the cell was cleared
+    assert [(a["priority"], a["rule"]) for a in f.recoveries[0]["alternatives"]
+            if a["strategy"] == "retract-wait-retry"] == [(40, "rec-retract-wait-retry-after-clearing")]
     assert f.outcome == "recovered"
 
 
