@@ -55,6 +55,7 @@ class ExpressionWalker:
         self.loops = 1                 # iterations of the literal loop-for-count loops around this point
         self.at_reset = False          # walking what a reset evaluates (deffacts values, default-dynamic)
         self.used: set[tuple[str, str]] = set()   # (module, name) read as a fact or pattern so far
+        self.run_time_fact = False     # walking a fact CLIPS reads when an action runs, in a module unknown here
         self.diags: list[Diagnostic] = []
 
     # -- reporting -----------------------------------------------------------
@@ -236,7 +237,14 @@ class ExpressionWalker:
                                          f"unsafe call to '{base_name(name)}' in {ctx}: cannot read its "
                                          f"string as a fact ({problem})"))
             return
-        self.fact(moved(inner[0], literal.line - 1), f"{ctx} (the fact '{base_name(name)}' reads)")
+        # CLIPS reads the string when the action runs, in the module current
+        # then (the firing rule's, or a deffunction's caller's): a template this
+        # text defined may not be visible there, so its slots count as unknown
+        outer, self.run_time_fact = self.run_time_fact, True
+        try:
+            self.fact(moved(inner[0], literal.line - 1), f"{ctx} (the fact '{base_name(name)}' reads)")
+        finally:
+            self.run_time_fact = outer
 
     def format(self, head: Atom, args: list, ctx: str) -> None:
         """``(format name "control" args...)``: CLIPS 6.4.2 formats numbers into a
@@ -289,7 +297,7 @@ class ExpressionWalker:
         module, base = (name.rsplit("::", 1)[0].split("::")[-1], base_name(name)) if "::" in name \
             else (self.module, name)
         self.used.add((module, base))
-        if (module, base) in self.local and not self.load_time:
+        if (module, base) in self.local and not self.load_time and not self.run_time_fact:
             for spec in fact.items[1:]:
                 self.slot_values(spec, ctx)
             return
@@ -299,6 +307,9 @@ class ExpressionWalker:
         # ordered fact and calls the nested lists. So each nested list is read
         # both ways: as a call when its head is a CLIPS function, else as a slot.
         elsewhere = base in self.templates or any(b == base for _, b in self.local)
+        if self.run_time_fact and elsewhere:
+            why_unknown = (f"CLIPS reads this string when the action runs, in the module current then, "
+                           f"which may not see template '{base}': rename the slot or use 'assert'")
         for item in fact.items[1:]:
             if isinstance(item, SList) and item.head is not None:
                 head = base_name(item.head)
@@ -306,7 +317,9 @@ class ExpressionWalker:
                     self.expr(item, ctx)
                 elif head in CLIPS_FUNCTIONS:
                     # CLIPS may call it: refuse, but say how to make it a slot
-                    if elsewhere:
+                    if self.run_time_fact and elsewhere:
+                        why = why_unknown
+                    elif elsewhere:
                         why = (f"CLIPS calls it if template '{base}' is not defined when this is read: "
                                f"define the template earlier in this file and module, or rename the slot")
                     else:

@@ -23,6 +23,10 @@ Decisions (documented because they are policy, not syntax):
   profiling and ``set-locale`` (the whole process's) are refused. Settings
   that change only this engine's behaviour (``set-strategy``,
   ``set-fact-duplication``, ``set-salience-evaluation``, ...) are allowed.
+  ``set-current-module`` is refused: CLIPS reads every later construct and
+  every ``assert-string`` fact in the current module, and a template that
+  module does not see turns a fact's slots into function calls; the check
+  follows the modules only through ``defmodule`` and ``MODULE::`` names.
 - ``random`` takes literal bounds less than 2**62 apart (a wider range kills
   the process with SIGFPE); a literal ``loop-for-count`` runs at most
   :data:`MAX_LITERAL_LOOP` times; what CLIPS evaluates while loading may not
@@ -57,6 +61,9 @@ Decisions (documented because they are policy, not syntax):
   other head is read both ways.
 - ``assert-string``/``str-assert`` parse a string as a fact and call the
   functions in it: the string must be a literal, checked as the fact it holds.
+  CLIPS reads it when the action runs, in the module current then (a rule's
+  own, or the caller's in a deffunction), so its template counts as unknown:
+  a nested list naming a CLIPS function is refused as a call.
 - ``format`` writes numeric fields into a fixed buffer in CLIPS 6.4.2 and
   corrupts memory past ~250 characters (``%400d``, ``%f`` of 1e230): its
   control string must be a literal with widths and precisions up to 99, and
@@ -131,7 +138,7 @@ sort
 read readline read-number get-char
 set-strategy set-salience-evaluation set-fact-duplication set-dynamic-constraint-checking
 set-sequence-operator-recognition set-reset-globals set-class-defaults-mode set-beta-memory-resizing
-set-current-module conserve-mem release-mem
+conserve-mem release-mem
 """
 
 #: Functions that read a router: allowed on the terminal only (no argument, or
@@ -168,6 +175,7 @@ REFUSED_FUNCTIONS: dict[str, str] = {
     "constructs-to-c": "writes C files",
     "exit": "ends the process", "clear": "clears the engine", "reset": "resets the engine",
     "run": "runs the engine from inside itself",
+    "set-current-module": "changes the module CLIPS reads later text and fact strings in",
     "set-locale": "changes an engine setting", "set-profile-percent-threshold": "changes an engine setting",
     "watch": "changes the engine's trace", "unwatch": "changes the engine's trace",
     "set-break": "sets a breakpoint", "remove-break": "removes a breakpoint",
@@ -200,6 +208,10 @@ LOAD_TIME_REFUSED: dict[str, str] = {
                      "slot-replace$", "slot-delete$", "slot-direct-insert$", "slot-direct-replace$",
                      "slot-direct-delete$", "init-slots"), "changes instances or sends a message"),
     **dict.fromkeys(("while", "loop-for-count"), "loops, and a load must end"),
+    # The focus sets the current module, in which CLIPS reads the rest of the
+    # file; the check follows modules only through defmodule and MODULE:: names.
+    **dict.fromkeys(("focus", "pop-focus", "clear-focus-stack"),
+                    "changes the current module, in which CLIPS reads the rest of the file"),
     # The engine first tries each load in a child process under budgets: what a
     # load evaluates must come out the same there and then in the engine.
     **dict.fromkeys(_DIFFERS, "differs from one load to the next"),
@@ -240,12 +252,12 @@ _SAFE_GROUPS = [
     ("the rules' own facts", "assert assert-string str-assert retract modify duplicate fact-index "
      "fact-index-to-fact fact-relation fact-slot-names fact-slot-value fact-existp get-fact-list ppfact "
      "facts any-factp find-fact find-all-facts do-for-fact do-for-all-facts delayed-do-for-all-facts"),
-    ("agenda and focus of this engine", "agenda matches dependencies dependents focus pop-focus "
+    ("agenda and focus of this engine (the focus not while loading: it sets the module CLIPS reads "
+     "the rest of the file in)", "agenda matches dependencies dependents focus pop-focus "
      "clear-focus-stack get-focus get-focus-stack list-focus-stack refresh refresh-agenda"),
     ("settings that change only this engine's behaviour", "set-strategy set-salience-evaluation "
      "set-fact-duplication set-dynamic-constraint-checking set-sequence-operator-recognition "
-     "set-reset-globals set-class-defaults-mode set-beta-memory-resizing set-current-module conserve-mem "
-     "release-mem"),
+     "set-reset-globals set-class-defaults-mode set-beta-memory-resizing conserve-mem release-mem"),
     ("reading the engine's settings, memory and constructs (printing included)", None),
     ("objects: instances, classes and messages of this engine", "make-instance active-make-instance "
      "initialize-instance active-initialize-instance init-slots unmake-instance delete-instance send "

@@ -63,7 +63,8 @@ RESET_AFTER_ERROR = {"template-refused"}
 # happens only when the rules run, so these are also fed to ``kb shell`` with ``(run)``.
 RUN_TIME = {"eval-str-cat", "build-sym-cat", "funcall-sym-cat", "message-handler", "load-other",
             "batch-other", "open", "remove", "rename", "dribble-on", "save", "bsave", "save-facts",
-            "redefine-refused", "system-after-data", "str-assert"}
+            "redefine-refused", "system-after-data", "str-assert", "set-current-module-action",
+            "focus-assert-string"}
 
 
 def _cellsup(*args: str, stdin: str = "", cwd: Path | None = None) -> subprocess.CompletedProcess:
