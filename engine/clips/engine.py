@@ -486,7 +486,7 @@ class Engine:
         return [t.name for t in self._env.templates() if not t.implied and t.name != "initial-fact"]
 
     def rules(self) -> list[str]:
-        return [r.name for r in self._env.rules()]
+        return loading.rule_names(self._env)
 
     def summary(self) -> dict:
         """What the environment holds, as plain data (for ``kb load``)."""

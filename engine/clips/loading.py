@@ -23,7 +23,8 @@ from kb.loader import kb_folder_of, read_clp_text
 
 from .messages import clips_diagnostics
 
-__all__ = ["builtin_rule_files", "read_texts", "safety_diagnostics", "check_typed", "construct_pieces", "load_texts"]
+__all__ = ["builtin_rule_files", "read_texts", "safety_diagnostics", "check_typed", "construct_pieces", "load_texts",
+           "rule_names"]
 
 
 def builtin_rule_files() -> list[Path]:
@@ -113,6 +114,9 @@ def load_texts(env: clips.Environment, capture, texts: list[tuple[Path, str]], *
     with tempfile.TemporaryDirectory(prefix="cellsup-load-") as tmp:
         number = 0
         for path, text in texts:
+            # each file starts in MAIN, as the check reads it (CLIPS would carry
+            # over the module the previous file ended in)
+            env.current_module = env.find_module("MAIN")
             pieces = [(1, text)] if trust else construct_pieces(text)
             for first, piece in pieces:
                 number += 1  # a new file each time: truncating one is slow on some file systems
@@ -123,10 +127,24 @@ def load_texts(env: clips.Environment, capture, texts: list[tuple[Path, str]], *
                     env.load(str(copy))
                 except clips.CLIPSError as exc:
                     diags.extend(_load_diagnostics(exc, "".join(capture.errors), copy, path, first))
-            names = [r.name for r in env.rules()]
+            names = rule_names(env)
             by_file[str(path)] = [n for n in names if n not in seen]
             seen.update(names)
     return diags, by_file
+
+
+def rule_names(env: clips.Environment) -> list[str]:
+    """The names of the rules of every module (clipspy's ``rules()`` lists the
+    current module's only); the current module is left as it was."""
+    current = env.current_module
+    names: list[str] = []
+    try:
+        for module in env.modules():
+            env.current_module = module
+            names.extend(r.name for r in env.rules() if r.name not in names)
+    finally:
+        env.current_module = current
+    return names
 
 
 def _load_diagnostics(exc: Exception, said: str, copy: Path, path: Path, first: int) -> list[Diagnostic]:

@@ -94,7 +94,8 @@ def _limit_memory(limit: int) -> None:
 
 
 def _child(pieces: list[tuple[str, list[str]]], functions: list[str], seconds: float, memory: int,
-           report: int, jail: str, populate=None) -> None:  # pragma: no cover - runs in the forked child
+           report: int, jail: str, populate=None,
+           per_file: bool = False) -> None:  # pragma: no cover - runs in the forked child
     code = 4
     try:
         import faulthandler
@@ -123,16 +124,18 @@ def _child(pieces: list[tuple[str, list[str]]], functions: list[str], seconds: f
         last = len(pieces) - 1
         for number, (_, texts) in enumerate(pieces):
             os.write(report, f"{number}\n".encode())
+            env.current_module = env.find_module("MAIN")  # as the engine's load: each file starts in MAIN
             for text in texts:
                 try:
                     env.build(text)
                 except clips.CLIPSError:
-                    failed = True  # the engine's own load reports it
+                    failed = True  # the engine's own load reports it, after loading the rest as here
             if failed:  # the engine never resets rules whose load failed
-                break
-            if populate is not None or number == last:
-                # after each file when the engine asserts facts of its own after
-                # the reset: a fault then names the file whose rules met them
+                continue
+            if (per_file and populate is not None) or number == last:
+                # per_file: after each file, to name the file whose rules met the
+                # facts the engine asserts after its reset (a second trial, made
+                # only to blame a fault of the first, which resets as the engine does)
                 os.write(report, f"reset {number}\n".encode())
                 env.reset()
                 if populate is not None:
@@ -158,20 +161,60 @@ def probe_load(pieces: list[tuple[str, list[str]]], *, functions: tuple[str, ...
     """Load ``pieces`` (``(path, [construct text, ...])`` per file) and reset, in a
     child; None when that ended well, else the ``KB310`` diagnostic of the fault.
 
-    ``populate(env)``, when given, asserts after each reset the facts the engine
-    asserts after its own (the KB's taxonomy and causal links, the carried world
-    facts), exactly as the engine will: the child then resets and populates after
-    each file, so that rules meeting those facts are tried too and a fault names
-    the file whose rules it came from."""
+    The child does what the engine's load does, in the same order: each file
+    from module MAIN, every file loaded even after one CLIPS refused, one reset
+    after the last file (none after a refusal), then ``populate(env)``, when
+    given, which asserts the facts the engine asserts after its reset (the KB's
+    taxonomy and causal links, the carried world facts). When that one reset
+    faults, a second child resets and populates after each file, only to name
+    the file whose rules met those facts (loaded into a network that holds them
+    already, a file can fault while it loads); if the second does not fault, the
+    fault of the first stands, named on the last file."""
     if not AVAILABLE or not pieces:
         return None
+    lines, status, timed_out = _trial(pieces, functions, seconds, memory_mib, populate, per_file=False)
+    if lines and lines[-1] == "done" and os.WIFEXITED(status) and os.WEXITSTATUS(status) == 0:
+        return None
+    stage = lines[-1] if lines else "0"
+    if stage.startswith("reset ") and populate is not None and len(pieces) > 1:
+        again, again_status, again_timed_out = _trial(pieces, functions, seconds, memory_mib, populate,
+                                                      per_file=True)
+        if again and not (again[-1] == "done" and os.WIFEXITED(again_status)
+                          and os.WEXITSTATUS(again_status) == 0):
+            lines, status, timed_out, stage = again, again_status, again_timed_out, again[-1]
+    if stage.startswith("reset "):
+        number = int(stage.split()[1])
+        facts = " and the knowledge base's own facts" if populate is not None else ""
+        path, doing = pieces[number][0], f"the reset after loading this file and those before it (their " \
+                                         f"deffacts and definstances{facts}, and the rules they match)"
+    else:
+        path = pieces[int(stage) if stage.isdigit() else 0][0]
+        doing = "loading this file into CLIPS"
+    if timed_out or (os.WIFSIGNALED(status) and os.WTERMSIG(status) in (signal.SIGALRM, signal.SIGKILL)):
+        why = f"did not end within its time budget of {seconds:g} s"
+    elif os.WIFSIGNALED(status):
+        sig = os.WTERMSIG(status)
+        why = f"crashed CLIPS with {_SIGNALS.get(sig, signal.Signals(sig).name)}"
+        if sig == signal.SIGXCPU:
+            why = f"ran past its CPU time budget of {seconds:g} s"
+    elif os.WEXITSTATUS(status) in (1, 3):
+        why = f"ran out of its memory budget of {memory_mib} MiB"
+    else:
+        why = f"stopped CLIPS (exit status {os.WEXITSTATUS(status)})"
+    return Diagnostic(str(path), None, "KB310",
+                      f"{doing} {why} (tried in a separate process first); nothing was loaded")
+
+
+def _trial(pieces, functions, seconds: float, memory_mib: int, populate,
+           per_file: bool) -> tuple[list[str], int, bool]:
+    """One trial child: the stages it reported, its wait status, whether it timed out."""
     jail = tempfile.mkdtemp(prefix="cellsup-probe-")
     os.chmod(jail, 0o555)
     read, write = os.pipe()
     pid = os.fork()
     if pid == 0:  # pragma: no cover - the child
         os.close(read)
-        _child(pieces, list(functions), seconds, memory_mib * 2**20, write, jail, populate)
+        _child(pieces, list(functions), seconds, memory_mib * 2**20, write, jail, populate, per_file)
     os.close(write)
     said = b""
     deadline = time.monotonic() + seconds
@@ -199,31 +242,7 @@ def probe_load(pieces: list[tuple[str, list[str]]], *, functions: tuple[str, ...
         _, status = os.waitpid(pid, 0)
         os.chmod(jail, 0o700)
         os.rmdir(jail)
-    lines = said.decode(errors="replace").splitlines()
-    if lines and lines[-1] == "done" and os.WIFEXITED(status) and os.WEXITSTATUS(status) == 0:
-        return None
-    stage = lines[-1] if lines else "0"
-    if stage.startswith("reset "):
-        number = int(stage.split()[1])
-        facts = " and the knowledge base's own facts" if populate is not None else ""
-        path, doing = pieces[number][0], f"the reset after loading this file and those before it (their " \
-                                         f"deffacts and definstances{facts}, and the rules they match)"
-    else:
-        path = pieces[int(stage) if stage.isdigit() else 0][0]
-        doing = "loading this file into CLIPS"
-    if timed_out or (os.WIFSIGNALED(status) and os.WTERMSIG(status) in (signal.SIGALRM, signal.SIGKILL)):
-        why = f"did not end within its time budget of {seconds:g} s"
-    elif os.WIFSIGNALED(status):
-        sig = os.WTERMSIG(status)
-        why = f"crashed CLIPS with {_SIGNALS.get(sig, signal.Signals(sig).name)}"
-        if sig == signal.SIGXCPU:
-            why = f"ran past its CPU time budget of {seconds:g} s"
-    elif os.WEXITSTATUS(status) in (1, 3):
-        why = f"ran out of its memory budget of {memory_mib} MiB"
-    else:
-        why = f"stopped CLIPS (exit status {os.WEXITSTATUS(status)})"
-    return Diagnostic(str(path), None, "KB310",
-                      f"{doing} {why} (tried in a separate process first); nothing was loaded")
+    return said.decode(errors="replace").splitlines(), status, timed_out
 
 
 # ---------------------------------------------------------------------------
