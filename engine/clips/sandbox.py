@@ -38,6 +38,7 @@ from dataclasses import dataclass
 from kb.errors import Diagnostic
 
 from .. import guardian
+from ..errors import BudgetError
 from .loading import builtin_rule_files
 
 __all__ = ["AVAILABLE", "LoadBudget", "probe_load", "guarded", "LAST_FAULT"]
@@ -301,6 +302,11 @@ def _be_the_child(fn, write: int, parent: int, memory_mib: int, report) -> None:
     try:
         try:
             code = int(fn() or 0)
+        except BudgetError as exc:
+            # a fault of the knowledge base, like a crash: the guardian reports it
+            # and falls back on the last good rules
+            guardian.note("B " + json.dumps([exc.file, exc.rule, str(exc)]))
+            code = 1
         except BaseException as exc:  # noqa: BLE001 - the child reports and exits here
             try:
                 code = report(exc) if report is not None else 1
@@ -327,6 +333,9 @@ class _Watcher:
         self.started: float | None = None
         self.budget, self.doing = run_seconds, "run"
         self.finished: int | None = None
+        self.over_budget: list | None = None  # [file, rule, message] of a run stopped by its firing budget
+        self.last_closed: tuple[str, int] | None = None  # the journal run the child closed last
+        self.stopped_run: tuple[str, int] | None = None  # the one it closed before its budget note
 
     def wait(self) -> float | None:
         """Seconds the child has left in what it is timed for (None: not timed)."""
@@ -352,6 +361,7 @@ class _Watcher:
                 self.runs[key] = True
             else:
                 self.runs.pop(key, None)
+                self.last_closed = key
         elif line.startswith(b"F "):
             try:
                 got = json.loads(line[2:].decode(errors="replace"))
@@ -359,6 +369,14 @@ class _Watcher:
                 return
             if isinstance(got, list):
                 self.files = [str(f) for f in got if f]
+        elif line.startswith(b"B "):
+            try:
+                got = json.loads(line[2:].decode(errors="replace"))
+            except ValueError:
+                return
+            if isinstance(got, list) and len(got) == 3:
+                self.over_budget = [None if g is None else str(g) for g in got]
+                self.stopped_run = self.last_closed  # the run the stopped rules were in, closed as aborted
         elif line.startswith(b"X ") and line[2:].lstrip(b"-").isdigit():
             self.finished = int(line[2:])
 
@@ -400,7 +418,9 @@ def _report_fault(watcher: _Watcher, timed_out: bool, status: int, then: str) ->
     """Print the KB310 fault of a child that did not finish, note it in
     :data:`LAST_FAULT` and close the journal runs it left open."""
     global LAST_FAULT
-    if timed_out:
+    if watcher.over_budget is not None and not timed_out:
+        why = f"a run of the rules went past its firing budget ({watcher.over_budget[2]})"
+    elif timed_out:
         what = "a run of the rules" if watcher.doing == "run" else "a load of the rule files"
         why = f"{what} did not end within its time budget of {watcher.budget:g} s (the guardian stopped it)"
     elif os.WIFSIGNALED(status):
@@ -411,11 +431,17 @@ def _report_fault(watcher: _Watcher, timed_out: bool, status: int, then: str) ->
     builtin = {str(p) for p in builtin_rule_files()}
     own = [f for f in watcher.files if f not in builtin] or watcher.files
     where = own[-1] if own else "<rules>"
+    if watcher.over_budget is not None and watcher.over_budget[0]:
+        where = watcher.over_budget[0]  # the file of the rule that was stopped
+        own = [where]
     message = f"{why} during supervision: a fault of the knowledge base (rule files in use: " \
               f"{', '.join(own) or 'none'})"
     LAST_FAULT = {"files": own, "why": why, "doing": watcher.doing_now, "file": where}
-    if watcher.runs:
-        _close_runs(watcher.runs, "kb-fault", f"{where}: [KB310] {message}")
+    runs = dict(watcher.runs)
+    if watcher.over_budget is not None and watcher.stopped_run is not None:
+        runs.setdefault(watcher.stopped_run, True)  # a fault of the knowledge base, not an abort
+    if runs:
+        _close_runs(runs, "kb-fault", f"{where}: [KB310] {message}")
     print(f"{where}: [KB310] {message}. The cell stopped with the supervising process; {then}.",
           file=sys.stderr)
 
@@ -428,7 +454,8 @@ def guarded(fn, *, run_seconds: float = 30.0, load_seconds: float = 60.0, memory
     Should the child die by a signal (a segfault or SIGFPE in CLIPS), stop
     without finishing (CLIPS ends the process when it runs out of memory), or
     spend more than ``run_seconds`` in one run of the rules or ``load_seconds``
-    in one load of rule files (the guardian kills it), or use more than
+    in one load of rule files (the guardian kills it), have a run stopped by its
+    firing budget (:class:`~engine.errors.BudgetError`), or use more than
     ``memory_mib`` MiB of memory above what it started with, the guardian prints a ``KB310`` knowledge-base fault naming the rule
     files the engine held and returns 1: the cell, simulated inside the child,
     stops with it, and supervision stops cleanly. ``report(exc)`` turns an
@@ -450,7 +477,7 @@ def guarded(fn, *, run_seconds: float = 30.0, load_seconds: float = 60.0, memory
     LAST_FAULT = None
     watcher = _Watcher(run_seconds, load_seconds)
     timed_out, status = _watch(read, pid, watcher)
-    if watcher.finished is not None and not timed_out and os.WIFEXITED(status):
+    if watcher.finished is not None and not timed_out and os.WIFEXITED(status) and watcher.over_budget is None:
         if watcher.runs:  # ended on an error with a run open (the child reported the error)
             _close_runs(watcher.runs, "interrupted", f"the supervising process ended (exit status "
                                                      f"{watcher.finished}) before the run did")

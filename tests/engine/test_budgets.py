@@ -116,6 +116,28 @@ def _supervise(rules: Path, cwd: Path, *extra: str) -> subprocess.CompletedProce
 
 
 @pytest.mark.slow
+def test_a_rule_over_its_firing_budget_during_supervision_is_a_fault_of_its_file(tmp_path):
+    """A rule that never comes to rest, in a file that ends in another module
+    (so the rule is not in the module current after the load): the run stops on
+    its budget, the fault names the rule's file, and supervision goes on with the
+    knowledge base's own rules."""
+    import sqlite3
+
+    clp = tmp_path / "loop.clp"
+    clp.write_text("(defrule zz-loop ?f <- (zz-tick ?n) => (retract ?f) (assert (zz-tick (+ ?n 1))))\n"
+                   "(deffacts zz-start (zz-tick 0))\n(defmodule ZZ)\n")
+    res = _supervise(clp, tmp_path)
+    assert res.returncode == 1, (res.stdout, res.stderr)
+    assert f"{clp}: [KB310]" in res.stderr and "firing budget" in res.stderr and "'zz-loop'" in res.stderr
+    assert "Traceback" not in res.stderr and "cellsup: error" not in res.stderr, res.stderr
+    assert "goes on with the knowledge base's own rules" in res.stderr
+    assert "pick-and-place: succeeded" in res.stdout
+    db = sqlite3.connect(tmp_path / "j.db")
+    runs = db.execute("SELECT status, finished IS NOT NULL FROM runs ORDER BY id").fetchall()
+    assert runs == [("kb-fault", 1), ("succeeded", 1)]
+
+
+@pytest.mark.slow
 def test_a_rule_that_crashes_clips_during_supervision_is_a_fault_of_its_file(tmp_path):
     import sqlite3
 
