@@ -168,6 +168,14 @@ class ExpressionWalker:
                                              f"name the comparison function literally"))
             for item in args[1:]:
                 self.expr(item, ctx)
+        elif name in self.functions:
+            for item in args:
+                if isinstance(item, SList) and item.head == "expand$":
+                    # spread into the KB's own function, whose body is checked on its own
+                    for inner in item.items[1:]:
+                        self.expr(inner, ctx)
+                else:
+                    self.expr(item, ctx)
         else:
             for item in args:
                 self.expr(item, ctx)

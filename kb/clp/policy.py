@@ -5,9 +5,12 @@ turns them into the table of docs/usage-kb.md.
 
 Decisions (documented because they are policy, not syntax):
 
-- ``eval``, ``build``, ``funcall``, ``expand$``, ``python-function``, ``call``
-  and ``new`` are refused whatever their argument: a string built with
-  ``str-cat`` can name anything. ``sort`` is allowed only when its first
+- ``eval``, ``build``, ``funcall``, ``python-function``, ``call`` and ``new``
+  are refused whatever their argument: a string built with ``str-cat`` can
+  name anything. ``expand$`` spreads a multifield into the arguments of the
+  call around it, where the checks that read a written argument (``format``'s
+  control string, a reader's router) would not see them: it is allowed only
+  as an argument of a deffunction or generic function of the KB. ``sort`` is allowed only when its first
   argument is a literal name of an allowed function (it calls that function).
 - Files and processes: ``system``, ``open``, ``close``, ``with-open-file``,
   ``remove``, ``rename``, ``chdir``, ``fetch``/``toss``/``print-region``,
@@ -161,7 +164,9 @@ REFUSED_FUNCTIONS: dict[str, str] = {
     "fetch": "loads a file", "toss": "unloads a text file", "print-region": "reads a loaded text file",
     "get-region": "reads a loaded text file",
     "eval": "evaluates a string as code", "build": "evaluates a string as a construct",
-    "funcall": "calls a function chosen at run time", "expand$": "only serves funcall",
+    "funcall": "calls a function chosen at run time", "expand$": "spreads a multifield into the arguments of the call around it, whose checks read "
+               "the written arguments; allowed only as an argument of the KB's own deffunctions and "
+               "generic functions",
     "python-function": "calls a Python function by a name chosen at run time",
     "call": "calls external code", "new": "creates external objects",
     "check-syntax": "parses a string as a construct",

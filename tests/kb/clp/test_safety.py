@@ -431,3 +431,29 @@ def test_what_differs_between_trial_and_load_is_refused_at_reset(text):
 ])
 def test_the_same_calls_elsewhere_are_allowed(text):
     assert check_clp(text, "t.clp") == []
+
+
+def test_expand_spreads_only_into_the_kbs_own_functions():
+    """``expand$`` into a deffunction or generic of the KB is allowed (its body is
+    checked on its own); into a call whose check reads written arguments, refused."""
+    own = "(deffunction f ($?a) (length$ ?a))\n(defgeneric g)\n(defmethod g (?x ?y) (+ ?x ?y))\n"
+    assert _found(own + "(defrule r => (f (expand$ (create$ 1 2))) (g (expand$ (create$ 1 2))))") == []
+    assert _found(own + '(defrule r => (format t (expand$ (create$ "%400d" 1))))') == [
+        (4, "KB401", "expand$"), (4, "KB401", "format")]
+    assert _found(own + "(defrule r => (printout t (expand$ (create$ 1 2))))") == [(4, "KB401", "expand$")]
+    # what is spread is still walked
+    assert _found(own + '(defrule r => (f (expand$ (create$ (system "x")))))') == [(4, "KB401", "system")]
+
+
+@pytest.mark.parametrize("text, expected", [
+    # N1: the module switched while loading; the deffacts' template is not visible in B
+    ("(deftemplate MAIN::foo (slot system))\n(defmodule B)\n(defglobal MAIN ?*x* = (set-current-module B))\n"
+     "(deffacts d (foo (system \"x\")))", (3, "KB401", "set-current-module")),
+    ("(deftemplate MAIN::foo (slot system))\n(defmodule B)\n(defglobal MAIN ?*x* = (focus B))\n"
+     "(deffacts d (foo (system \"x\")))", (3, "KB404", "focus")),
+    # N2: a fact string is read in the module current when the action runs
+    ("(deftemplate MAIN::foo (slot system))\n(defmodule B)\n"
+     "(defrule MAIN::r => (focus B) (assert-string \"(foo (system \\\"x\\\"))\"))", (3, "KB401", "system")),
+])
+def test_nothing_changes_the_module_clips_reads_in_unseen(text, expected):
+    assert expected in _found(text)
