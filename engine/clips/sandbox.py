@@ -38,6 +38,7 @@ from dataclasses import dataclass
 from kb.errors import Diagnostic
 
 from .. import guardian
+from ..errors import BudgetError
 from .loading import builtin_rule_files
 
 __all__ = ["AVAILABLE", "LoadBudget", "probe_load", "guarded", "LAST_FAULT"]
@@ -94,7 +95,8 @@ def _limit_memory(limit: int) -> None:
 
 
 def _child(pieces: list[tuple[str, list[str]]], functions: list[str], seconds: float, memory: int,
-           report: int, jail: str, populate=None) -> None:  # pragma: no cover - runs in the forked child
+           report: int, jail: str, populate=None,
+           per_file: bool = False) -> None:  # pragma: no cover - runs in the forked child
     code = 4
     try:
         import faulthandler
@@ -123,16 +125,18 @@ def _child(pieces: list[tuple[str, list[str]]], functions: list[str], seconds: f
         last = len(pieces) - 1
         for number, (_, texts) in enumerate(pieces):
             os.write(report, f"{number}\n".encode())
+            env.current_module = env.find_module("MAIN")  # as the engine's load: each file starts in MAIN
             for text in texts:
                 try:
                     env.build(text)
                 except clips.CLIPSError:
-                    failed = True  # the engine's own load reports it
+                    failed = True  # the engine's own load reports it, after loading the rest as here
             if failed:  # the engine never resets rules whose load failed
-                break
-            if populate is not None or number == last:
-                # after each file when the engine asserts facts of its own after
-                # the reset: a fault then names the file whose rules met them
+                continue
+            if (per_file and populate is not None) or number == last:
+                # per_file: after each file, to name the file whose rules met the
+                # facts the engine asserts after its reset (a second trial, made
+                # only to blame a fault of the first, which resets as the engine does)
                 os.write(report, f"reset {number}\n".encode())
                 env.reset()
                 if populate is not None:
@@ -158,20 +162,60 @@ def probe_load(pieces: list[tuple[str, list[str]]], *, functions: tuple[str, ...
     """Load ``pieces`` (``(path, [construct text, ...])`` per file) and reset, in a
     child; None when that ended well, else the ``KB310`` diagnostic of the fault.
 
-    ``populate(env)``, when given, asserts after each reset the facts the engine
-    asserts after its own (the KB's taxonomy and causal links, the carried world
-    facts), exactly as the engine will: the child then resets and populates after
-    each file, so that rules meeting those facts are tried too and a fault names
-    the file whose rules it came from."""
+    The child does what the engine's load does, in the same order: each file
+    from module MAIN, every file loaded even after one CLIPS refused, one reset
+    after the last file (none after a refusal), then ``populate(env)``, when
+    given, which asserts the facts the engine asserts after its reset (the KB's
+    taxonomy and causal links, the carried world facts). When that one reset
+    faults, a second child resets and populates after each file, only to name
+    the file whose rules met those facts (loaded into a network that holds them
+    already, a file can fault while it loads); if the second does not fault, the
+    fault of the first stands, named on the last file."""
     if not AVAILABLE or not pieces:
         return None
+    lines, status, timed_out = _trial(pieces, functions, seconds, memory_mib, populate, per_file=False)
+    if lines and lines[-1] == "done" and os.WIFEXITED(status) and os.WEXITSTATUS(status) == 0:
+        return None
+    stage = lines[-1] if lines else "0"
+    if stage.startswith("reset ") and populate is not None and len(pieces) > 1:
+        again, again_status, again_timed_out = _trial(pieces, functions, seconds, memory_mib, populate,
+                                                      per_file=True)
+        if again and not (again[-1] == "done" and os.WIFEXITED(again_status)
+                          and os.WEXITSTATUS(again_status) == 0):
+            lines, status, timed_out, stage = again, again_status, again_timed_out, again[-1]
+    if stage.startswith("reset "):
+        number = int(stage.split()[1])
+        facts = " and the knowledge base's own facts" if populate is not None else ""
+        path, doing = pieces[number][0], f"the reset after loading this file and those before it (their " \
+                                         f"deffacts and definstances{facts}, and the rules they match)"
+    else:
+        path = pieces[int(stage) if stage.isdigit() else 0][0]
+        doing = "loading this file into CLIPS"
+    if timed_out or (os.WIFSIGNALED(status) and os.WTERMSIG(status) in (signal.SIGALRM, signal.SIGKILL)):
+        why = f"did not end within its time budget of {seconds:g} s"
+    elif os.WIFSIGNALED(status):
+        sig = os.WTERMSIG(status)
+        why = f"crashed CLIPS with {_SIGNALS.get(sig, signal.Signals(sig).name)}"
+        if sig == signal.SIGXCPU:
+            why = f"ran past its CPU time budget of {seconds:g} s"
+    elif os.WEXITSTATUS(status) in (1, 3):
+        why = f"ran out of its memory budget of {memory_mib} MiB"
+    else:
+        why = f"stopped CLIPS (exit status {os.WEXITSTATUS(status)})"
+    return Diagnostic(str(path), None, "KB310",
+                      f"{doing} {why} (tried in a separate process first); nothing was loaded")
+
+
+def _trial(pieces, functions, seconds: float, memory_mib: int, populate,
+           per_file: bool) -> tuple[list[str], int, bool]:
+    """One trial child: the stages it reported, its wait status, whether it timed out."""
     jail = tempfile.mkdtemp(prefix="cellsup-probe-")
     os.chmod(jail, 0o555)
     read, write = os.pipe()
     pid = os.fork()
     if pid == 0:  # pragma: no cover - the child
         os.close(read)
-        _child(pieces, list(functions), seconds, memory_mib * 2**20, write, jail, populate)
+        _child(pieces, list(functions), seconds, memory_mib * 2**20, write, jail, populate, per_file)
     os.close(write)
     said = b""
     deadline = time.monotonic() + seconds
@@ -199,31 +243,7 @@ def probe_load(pieces: list[tuple[str, list[str]]], *, functions: tuple[str, ...
         _, status = os.waitpid(pid, 0)
         os.chmod(jail, 0o700)
         os.rmdir(jail)
-    lines = said.decode(errors="replace").splitlines()
-    if lines and lines[-1] == "done" and os.WIFEXITED(status) and os.WEXITSTATUS(status) == 0:
-        return None
-    stage = lines[-1] if lines else "0"
-    if stage.startswith("reset "):
-        number = int(stage.split()[1])
-        facts = " and the knowledge base's own facts" if populate is not None else ""
-        path, doing = pieces[number][0], f"the reset after loading this file and those before it (their " \
-                                         f"deffacts and definstances{facts}, and the rules they match)"
-    else:
-        path = pieces[int(stage) if stage.isdigit() else 0][0]
-        doing = "loading this file into CLIPS"
-    if timed_out or (os.WIFSIGNALED(status) and os.WTERMSIG(status) in (signal.SIGALRM, signal.SIGKILL)):
-        why = f"did not end within its time budget of {seconds:g} s"
-    elif os.WIFSIGNALED(status):
-        sig = os.WTERMSIG(status)
-        why = f"crashed CLIPS with {_SIGNALS.get(sig, signal.Signals(sig).name)}"
-        if sig == signal.SIGXCPU:
-            why = f"ran past its CPU time budget of {seconds:g} s"
-    elif os.WEXITSTATUS(status) in (1, 3):
-        why = f"ran out of its memory budget of {memory_mib} MiB"
-    else:
-        why = f"stopped CLIPS (exit status {os.WEXITSTATUS(status)})"
-    return Diagnostic(str(path), None, "KB310",
-                      f"{doing} {why} (tried in a separate process first); nothing was loaded")
+    return said.decode(errors="replace").splitlines(), status, timed_out
 
 
 # ---------------------------------------------------------------------------
@@ -282,6 +302,11 @@ def _be_the_child(fn, write: int, parent: int, memory_mib: int, report) -> None:
     try:
         try:
             code = int(fn() or 0)
+        except BudgetError as exc:
+            # a fault of the knowledge base, like a crash: the guardian reports it
+            # and falls back on the last good rules
+            guardian.note("B " + json.dumps([exc.file, exc.rule, str(exc)]))
+            code = 1
         except BaseException as exc:  # noqa: BLE001 - the child reports and exits here
             try:
                 code = report(exc) if report is not None else 1
@@ -308,6 +333,9 @@ class _Watcher:
         self.started: float | None = None
         self.budget, self.doing = run_seconds, "run"
         self.finished: int | None = None
+        self.over_budget: list | None = None  # [file, rule, message] of a run stopped by its firing budget
+        self.last_closed: tuple[str, int] | None = None  # the journal run the child closed last
+        self.stopped_run: tuple[str, int] | None = None  # the one it closed before its budget note
 
     def wait(self) -> float | None:
         """Seconds the child has left in what it is timed for (None: not timed)."""
@@ -333,6 +361,7 @@ class _Watcher:
                 self.runs[key] = True
             else:
                 self.runs.pop(key, None)
+                self.last_closed = key
         elif line.startswith(b"F "):
             try:
                 got = json.loads(line[2:].decode(errors="replace"))
@@ -340,6 +369,14 @@ class _Watcher:
                 return
             if isinstance(got, list):
                 self.files = [str(f) for f in got if f]
+        elif line.startswith(b"B "):
+            try:
+                got = json.loads(line[2:].decode(errors="replace"))
+            except ValueError:
+                return
+            if isinstance(got, list) and len(got) == 3:
+                self.over_budget = [None if g is None else str(g) for g in got]
+                self.stopped_run = self.last_closed  # the run the stopped rules were in, closed as aborted
         elif line.startswith(b"X ") and line[2:].lstrip(b"-").isdigit():
             self.finished = int(line[2:])
 
@@ -381,7 +418,9 @@ def _report_fault(watcher: _Watcher, timed_out: bool, status: int, then: str) ->
     """Print the KB310 fault of a child that did not finish, note it in
     :data:`LAST_FAULT` and close the journal runs it left open."""
     global LAST_FAULT
-    if timed_out:
+    if watcher.over_budget is not None and not timed_out:
+        why = f"a run of the rules went past its firing budget ({watcher.over_budget[2]})"
+    elif timed_out:
         what = "a run of the rules" if watcher.doing == "run" else "a load of the rule files"
         why = f"{what} did not end within its time budget of {watcher.budget:g} s (the guardian stopped it)"
     elif os.WIFSIGNALED(status):
@@ -392,11 +431,17 @@ def _report_fault(watcher: _Watcher, timed_out: bool, status: int, then: str) ->
     builtin = {str(p) for p in builtin_rule_files()}
     own = [f for f in watcher.files if f not in builtin] or watcher.files
     where = own[-1] if own else "<rules>"
+    if watcher.over_budget is not None and watcher.over_budget[0]:
+        where = watcher.over_budget[0]  # the file of the rule that was stopped
+        own = [where]
     message = f"{why} during supervision: a fault of the knowledge base (rule files in use: " \
               f"{', '.join(own) or 'none'})"
     LAST_FAULT = {"files": own, "why": why, "doing": watcher.doing_now, "file": where}
-    if watcher.runs:
-        _close_runs(watcher.runs, "kb-fault", f"{where}: [KB310] {message}")
+    runs = dict(watcher.runs)
+    if watcher.over_budget is not None and watcher.stopped_run is not None:
+        runs.setdefault(watcher.stopped_run, True)  # a fault of the knowledge base, not an abort
+    if runs:
+        _close_runs(runs, "kb-fault", f"{where}: [KB310] {message}")
     print(f"{where}: [KB310] {message}. The cell stopped with the supervising process; {then}.",
           file=sys.stderr)
 
@@ -409,7 +454,8 @@ def guarded(fn, *, run_seconds: float = 30.0, load_seconds: float = 60.0, memory
     Should the child die by a signal (a segfault or SIGFPE in CLIPS), stop
     without finishing (CLIPS ends the process when it runs out of memory), or
     spend more than ``run_seconds`` in one run of the rules or ``load_seconds``
-    in one load of rule files (the guardian kills it), or use more than
+    in one load of rule files (the guardian kills it), have a run stopped by its
+    firing budget (:class:`~engine.errors.BudgetError`), or use more than
     ``memory_mib`` MiB of memory above what it started with, the guardian prints a ``KB310`` knowledge-base fault naming the rule
     files the engine held and returns 1: the cell, simulated inside the child,
     stops with it, and supervision stops cleanly. ``report(exc)`` turns an
@@ -431,7 +477,7 @@ def guarded(fn, *, run_seconds: float = 30.0, load_seconds: float = 60.0, memory
     LAST_FAULT = None
     watcher = _Watcher(run_seconds, load_seconds)
     timed_out, status = _watch(read, pid, watcher)
-    if watcher.finished is not None and not timed_out and os.WIFEXITED(status):
+    if watcher.finished is not None and not timed_out and os.WIFEXITED(status) and watcher.over_budget is None:
         if watcher.runs:  # ended on an error with a run open (the child reported the error)
             _close_runs(watcher.runs, "interrupted", f"the supervising process ended (exit status "
                                                      f"{watcher.finished}) before the run did")
