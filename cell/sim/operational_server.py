@@ -19,7 +19,8 @@ server is that pair for the simulated SCARA. Services
   ``GET_OUTPUT``/``SET_OUTPUT`` (``value``), ``GET_ERRORS``.
 - ``READ_INPUT(sensor, device=)``: the discrete sensors of §V-A.
 - ``GRIPPER(command=open|close, device=)``, ``TOOL_EXCHANGE(tool)``,
-  ``FEED(device, wait_s=)`` (an empty feeder waits ``wait_s`` simulated seconds for its supply).
+  ``FEED(device, wait_s=, mode=)`` (an empty feeder waits ``wait_s`` simulated seconds for its
+  supply; ``mode=start`` runs the feed beside the robot's motions, see :meth:`svc_feed`).
 """
 from __future__ import annotations
 
@@ -46,6 +47,9 @@ def _device(name: str | None) -> str | None:
 #: How long (simulated s) FEED waits for an empty feeder's supply before it gives up.
 FEED_WAIT_S = 3.0
 
+#: How long (simulated s) a feeder's escapement takes to present the next part.
+FEED_CYCLE_S = 1.0
+
 #: How far (m) a tool exchange backs out of the magazine row after taking the tool.
 MAGAZINE_CLEARANCE = 0.15
 
@@ -68,6 +72,7 @@ class OperationalServer(RequestServer):
         self.last_move: dict | None = None
         self.stop_latency = 3      # increments already sent when a stop is asked
         self.settle_samples = 12   # at most this many samples waiting "in position" after a move
+        self.feed_cycle_s = FEED_CYCLE_S
 
     def _wait(self, seconds: float) -> None:
         # a simulated controller's late or missing answer costs simulated time, not wall time
@@ -180,23 +185,53 @@ class OperationalServer(RequestServer):
         self.move([x, y - MAGAZINE_CLEARANCE, 0.42, 0.0], guarded=False)
         return {"value": tool, "ok": True}
 
-    def svc_feed(self, device: str = "feeder-1", wait_s: float | None = None) -> dict:
-        """Present a part. An empty feeder waits (simulated time, ``wait_s``, default
-        ``FEED_WAIT_S``) for its supply to refill it, then gives up: a bounded wait."""
+    def svc_feed(self, device: str = "feeder-1", wait_s: float | None = None, mode: str | None = None) -> dict:
+        """Present a part: the feeder's escapement runs its cycle (``FEED_CYCLE_S`` simulated s).
+        An empty feeder first waits (``wait_s``, default ``FEED_WAIT_S``) for its supply to
+        refill it, then gives up: a bounded wait.
+
+        ``mode``: None runs the feed to its end; ``start`` starts it and answers at once (the
+        feed then runs in the cell's stepping loop, beside a robot motion); ``wait`` waits for
+        a started feed's end and answers as a whole feed does; ``pause`` stops it where it is.
+        Answers carry the samples the feed started and finished at (``started_at``, ``finished_at``).
+        """
         sim = self.sim
         dev = _device(device)
         if dev not in sim.feeder_part:
             raise ValueError(f"unknown feeder '{device}'")
-        wait = FEED_WAIT_S if wait_s is None else float(wait_s)
+        if mode not in (None, "start", "wait", "pause"):
+            raise ValueError(f"feed mode must be start, wait or pause, not '{mode}'")
+        if mode == "pause":
+            paused = sim.devices.pause(dev)
+            return {"value": False, "ok": paused is not None, "paused": True, **(paused or {})}
+        if mode != "wait":
+            wait = FEED_WAIT_S if wait_s is None else float(wait_s)
+            started = sim.devices.start(dev, self._feed_action(dev, wait))
+            if mode == "start":
+                return {"value": "started", "ok": True, **started}
+        elif not sim.devices.busy(dev) and dev not in sim.devices.done:
+            raise ValueError(f"no feed of '{device}' was started")
+        asked_at, asked_t = sim.sample_index, round(sim.sim_time, 4)
+        while sim.devices.busy(dev):
+            sim.advance_sample()
+        answer = sim.devices.take(dev)
+        answer.update(asked_at=asked_at, asked_t=asked_t)
+        return answer
+
+    def _feed_action(self, dev: str, wait: float):
+        """The feed as a device action (:mod:`cell.sim.devices`): one ``yield`` per sample."""
+        sim = self.sim
         waited = 0.0
         chunk = sim.steps_per_sample * sim.dt
         while not sim.feeder_problem.get(dev) and not sim.supply(dev) and waited < wait:
-            sim.step(sim.steps_per_sample)
+            yield
             waited += chunk
         if sim.feeder_problem.get(dev) or sim.feeder_stock.get(dev, 0) <= 0:
             why = "a feeder problem" if sim.feeder_problem.get(dev) else f"empty after waiting {waited:.1f} s"
             self._error("feeder", f"{dev} cannot feed ({why})")
             return {"value": False, "ok": False, "waited_s": round(waited, 3)}
+        for _ in range(int(round(self.feed_cycle_s / chunk))):
+            yield
         sim.feeder_stock[dev] -= 1
         sim.feeder_part[dev] = True
         return {"value": True, "ok": True, "waited_s": round(waited, 3)}

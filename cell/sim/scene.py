@@ -31,6 +31,7 @@ from typing import Any
 import numpy as np
 
 from .bullet import QuietStderr, p
+from .devices import DeviceActions
 from .faults import FaultState, Faults, Obstacle
 from .geometry import (DEFECTIVE_HALF, DT, FEEDER_TOP, FEEDERS, FINGER_OPEN, FIXTURE_TOP, FIXTURE_XY, JIG_POCKET,
                        JOINT_FORCES, NEST_POCKET, NEST_RISE, OBJECT_SIZES, PARK, PART_HALF, PART_MASS,
@@ -79,6 +80,8 @@ class SimCell(Gripper, Sensors, Faults):
         self._prev_momentum = None
         self._ft_now = np.zeros(6)
         self.faults = FaultState()
+        # the actions of devices other than the robot, advanced in the same stepping loop
+        self.devices = DeviceActions(lambda: self.sample_index, lambda: self.sim_time)
         self._build()
         self.server = OperationalServer(self)
         self.monitor = LowLevelMonitor(self)
@@ -273,12 +276,14 @@ class SimCell(Gripper, Sensors, Faults):
 
         One sample is ``steps_per_sample`` physics steps; then the per-sample
         world changes (:meth:`advance_world`) and the contact log. Every motion
-        a controller commands advances the world by this tick.
+        a controller commands advances the world by this tick, and every device
+        action in progress (:mod:`cell.sim.devices`) advances with it.
         """
         self.step(self.steps_per_sample)
         self.advance_world(self.sample_index)
         self.contact_log.extend(self.contacts(self.sample_index))
         self.sample_index += 1
+        self.devices.advance()
 
     def put_part_in_feeder(self, offset: tuple[float, float] = (0.0, 0.0)) -> None:
         """Put the part on feeder-1's nest, ``offset`` (m, cell x/y) off its centre, at once."""
@@ -329,6 +334,7 @@ class SimCell(Gripper, Sensors, Faults):
         self.obstacle_path = None
         self.slip_at: int | None = None
         self.monitor.reset()
+        self.devices.reset()
         self.server.errors.clear()
         self._p(p.resetBasePositionAndOrientation, self.part, PARK, (0, 0, 0, 1))
         self._p(p.resetBasePositionAndOrientation, self.defective_part, (PARK[0], PARK[1] + 0.5, PARK[2]), (0, 0, 0, 1))

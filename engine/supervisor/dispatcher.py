@@ -12,8 +12,8 @@
    sample against the operation's nominal band; a deviation stops the guarded
    move. A composite node runs its children stage by stage
    (:meth:`Supervisor._run_stage`: the nodes of a ``concurrent:`` stage are
-   dispatched together, all ``running`` at once; the simulated cell is one
-   process, so they execute one after the other);
+   dispatched together and run at the same time, in the cell's one stepping
+   loop: :mod:`.concurrency`);
 3. **discrete monitoring after**: expected sensor readings, add/delete effects, intended effects;
 4. on a failure: **diagnosis** (:mod:`.diagnoser`), the **human operator**
    when the rules cannot classify with enough support (the dispatcher
@@ -38,6 +38,7 @@ import numpy as np
 
 from engine.plans import Plan, PlanNode
 from engine.supervisor.cellport import CellPort, Execution
+from engine.supervisor.concurrency import StageState, run_concurrent_stage
 from engine.supervisor.diagnoser import Diagnoser
 from engine.supervisor.frameport import FramePort
 from engine.supervisor.monitor import ExecutionMonitor, Symptom, breach_excess, motion_direction
@@ -119,6 +120,7 @@ class Supervisor:
         # nodes recovered through a restart of their operation (a regrasp, a re-pick): the
         # failed node and the operation that started over end "recovered", not "succeeded"
         self._recovered: set[str] = set()
+        self.stages = StageState()     # concurrent stages in progress (:mod:`.concurrency`)
 
     @property
     def human_operator(self) -> Any:
@@ -191,6 +193,7 @@ class Supervisor:
         self._after_restart = set()
         self._completed_by_recovery = set()
         self._recovered = set()
+        self.stages.reset()
         self._n_episodes = 0
         self.questions.new_run()
         self.world.load_plan(plan, self.kb)
@@ -232,12 +235,16 @@ class Supervisor:
         # describe, so only its intended effects are confirmed.
         fresh_start = node.id in self._after_restart
         self._after_restart.discard(node.id)
-        if self.before_node is not None:
-            # Before the discrete check: what the harness arms (a wrong tool put on the
-            # wrist) is part of the world the preconditions are checked against.
-            self.before_node(node, tries.attempt)
-        symptom = self.monitor.check(node, op, "before") if not (tries.resume or recovery or fresh_start) \
-            else None
+        if node.id in self.stages.prechecked:
+            # its concurrent stage already checked it (and armed what the harness arms) at dispatch
+            symptom = self.stages.prechecked.pop(node.id)
+        else:
+            if self.before_node is not None:
+                # Before the discrete check: what the harness arms (a wrong tool put on the
+                # wrist) is part of the world the preconditions are checked against.
+                self.before_node(node, tries.attempt)
+            symptom = self.monitor.check(node, op, "before") if not (tries.resume or recovery or fresh_start) \
+                else None
         if symptom is None:
             if node.is_primitive:
                 symptom = self._execute(node, op, tries.attempt, recovery or fresh_start)
@@ -345,19 +352,16 @@ class Supervisor:
 
     def _run_stage(self, node: PlanNode, stage: list[PlanNode], i: int, depth: int, recovery: bool) -> None:
         """Execute stage ``i`` of ``node``: one child, or a concurrent group dispatched together
-        (all ``running`` at once, then executed in order). A child's failure leaves with the
-        stage's index, where the parent resumes after a recovery."""
-        if len(stage) > 1:
-            self._say("concurrent", f"{'  ' * (depth + 1)}dispatching together: "
-                      + ", ".join(n.id for n in stage), nodes=[n.id for n in stage])
-            for n in stage:
-                self.world.set_state(n.id, "running")
-        for child in stage:
-            try:
-                self._run_node(child, depth + 1, recovery=recovery)
-            except Escalated as esc:
-                esc.failure.stage = i
-                raise
+        run at the same time (:func:`~engine.supervisor.concurrency.run_concurrent_stage`).
+        A child's failure leaves with the stage's index, where the parent resumes after a recovery."""
+        try:
+            if len(stage) > 1:
+                run_concurrent_stage(self, node, stage, depth, recovery)
+            else:
+                self._run_node(stage[0], depth + 1, recovery=recovery)
+        except Escalated as esc:
+            esc.failure.stage = i
+            raise
 
     # ------------------------------------------------------------------ execution of primitives
     def _execute(self, node: PlanNode, op: Any, attempt: int, recovery: bool = False) -> Symptom | None:
@@ -369,7 +373,9 @@ class Supervisor:
         # A retract starts pressed against whatever stopped the move: releasing that force
         # is what it is for, so the collision guard (a force change from the start) is off.
         guard = not (recovery and node.operator == "depart")
-        ex: Execution = self.port.execute(node, op, band, guard=guard, retry=attempt > 0)
+        # a node started with its concurrent stage is waited for; any other is executed
+        ex: Execution = self.stages.join(self.port, node) \
+            or self.port.execute(node, op, band, guard=guard, retry=attempt > 0)
         self._last_execution = ex
         answer = ex.data.get("answer")
         if isinstance(answer, dict) and answer.get("waited_s"):

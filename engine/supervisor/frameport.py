@@ -281,6 +281,37 @@ class FramePort:
             return Execution(kind="fault", fault=exc.fault, message=str(exc))
         return Execution(kind="fault", fault="controller-fault", message=f"unknown motion kind {kind}")
 
+    # -- device actions beside the robot (a concurrent stage)
+    def start(self, node: PlanNode, operator: Any) -> dict | None:
+        """Start primitive ``node`` on its device without waiting for its end, when its device
+        runs beside the robot (a feed); None when the node must run as a whole (a motion).
+        The answer says the sample it started at."""
+        from cell.errors import ControllerFault
+
+        how = MOTIONS.get(node.operator)
+        if how is None or how[0] != "feed":
+            return None
+        frame = _frame(node.operands.get(how[1], "feeder-1"))
+        try:
+            ans = self.frames.call(frame, "feed", mode="start")
+        except ControllerFault:
+            return None     # the device did not take it: the node runs as a whole, and faults there
+        return {"frame": frame, "answer": ans} if isinstance(ans, Mapping) and ans.get("ok") else None
+
+    def join(self, node: PlanNode, started: dict) -> Execution:
+        """Wait for the end of a node :meth:`start` started; its :class:`Execution`."""
+        from cell.errors import ControllerFault
+
+        try:
+            ans = self.frames.call(started["frame"], "feed", mode="wait")
+        except ControllerFault as exc:
+            return Execution(kind="fault", fault=exc.fault, message=str(exc))
+        return Execution(kind="done", data={"answer": ans})
+
+    def pause(self, node: PlanNode, started: dict) -> dict:
+        """Stop a node :meth:`start` started where it is (its effects not applied)."""
+        return dict(self.frames.call(started["frame"], "feed", mode="pause"))
+
     def _move(self, node: PlanNode, pose: list[float], band: Any, guard: bool = True, *,
               record_start: bool = True, until: tuple | None = None, speed: float | None = None) -> Execution:
         """One guarded move to ``pose``. ``until``: a low-level monitor condition
