@@ -185,15 +185,18 @@ class OperationalServer(RequestServer):
         self.move([x, y - MAGAZINE_CLEARANCE, 0.42, 0.0], guarded=False)
         return {"value": tool, "ok": True}
 
-    def svc_feed(self, device: str = "feeder-1", wait_s: float | None = None, mode: str | None = None) -> dict:
+    def svc_feed(self, device: str = "feeder-1", wait_s: float | None = None, mode: str | None = None,
+                 ticket: int | None = None) -> dict:
         """Present a part: the feeder's escapement runs its cycle (``FEED_CYCLE_S`` simulated s).
         An empty feeder first waits (``wait_s``, default ``FEED_WAIT_S``) for its supply to
         refill it, then gives up: a bounded wait.
 
-        ``mode``: None runs the feed to its end; ``start`` starts it and answers at once (the
-        feed then runs in the cell's stepping loop, beside a robot motion); ``wait`` waits for
-        a started feed's end and answers as a whole feed does; ``pause`` stops it where it is.
-        Answers carry the samples the feed started and finished at (``started_at``, ``finished_at``).
+        ``mode``: None runs the feed to its end; ``start`` starts it and answers at once with
+        its ``ticket`` (the feed then runs in the cell's stepping loop, beside the robot's
+        motions); ``wait`` waits for the end of feed ``ticket`` and answers as a whole feed
+        does; ``pause`` stops it where it is. A feed asked of a feeder still busy with one
+        starts when that one ends. Answers carry the samples and simulated times the feed
+        started and finished at (``started_at``/``started_t``, ``finished_at``/``finished_t``).
         """
         sim = self.sim
         dev = _device(device)
@@ -201,20 +204,24 @@ class OperationalServer(RequestServer):
             raise ValueError(f"unknown feeder '{device}'")
         if mode not in (None, "start", "wait", "pause"):
             raise ValueError(f"feed mode must be start, wait or pause, not '{mode}'")
+        if mode in ("wait", "pause") and (ticket is None or not (sim.devices.running(int(ticket))
+                                                                 or int(ticket) in sim.devices.done)):
+            raise ValueError(f"no feed {ticket} of '{device}' was started")
         if mode == "pause":
-            paused = sim.devices.pause(dev)
-            return {"value": False, "ok": paused is not None, "paused": True, **(paused or {})}
+            paused = sim.devices.pause(dev, int(ticket))
+            return {"value": False, "ok": paused is not None, "paused": paused is not None, **(paused or {})}
         if mode != "wait":
+            while sim.devices.busy(dev):
+                sim.advance_sample()
             wait = FEED_WAIT_S if wait_s is None else float(wait_s)
             started = sim.devices.start(dev, self._feed_action(dev, wait))
             if mode == "start":
                 return {"value": "started", "ok": True, **started}
-        elif not sim.devices.busy(dev) and dev not in sim.devices.done:
-            raise ValueError(f"no feed of '{device}' was started")
-        asked_at, asked_t = sim.sample_index, round(sim.sim_time, 4)
-        while sim.devices.busy(dev):
+            ticket = started["ticket"]
+        asked_at, asked_t = sim.sample_index, round(sim.scene_time, 4)
+        while sim.devices.running(int(ticket)):
             sim.advance_sample()
-        answer = sim.devices.take(dev)
+        answer = sim.devices.take(int(ticket))
         answer.update(asked_at=asked_at, asked_t=asked_t)
         return answer
 

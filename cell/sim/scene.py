@@ -81,7 +81,7 @@ class SimCell(Gripper, Sensors, Faults):
         self._ft_now = np.zeros(6)
         self.faults = FaultState()
         # the actions of devices other than the robot, advanced in the same stepping loop
-        self.devices = DeviceActions(lambda: self.sample_index, lambda: self.sim_time)
+        self.devices = DeviceActions(lambda: self.sample_index, lambda: self.scene_time)
         self._build()
         self.server = OperationalServer(self)
         self.monitor = LowLevelMonitor(self)
@@ -264,6 +264,11 @@ class SimCell(Gripper, Sensors, Faults):
         """Simulated seconds since the cell was built (steps run x time step)."""
         return self.steps_run * self.dt
 
+    @property
+    def scene_time(self) -> float:
+        """Simulated seconds since the scene's last :meth:`reset` (the clock of a plan run)."""
+        return (self.steps_run - self._reset_at) * self.dt
+
     def step(self, n: int = 1) -> None:
         for _ in range(n):
             self._p(p.stepSimulation)
@@ -335,6 +340,7 @@ class SimCell(Gripper, Sensors, Faults):
         self.slip_at: int | None = None
         self.monitor.reset()
         self.devices.reset()
+        self._reset_at = self.steps_run
         self.server.errors.clear()
         self._p(p.resetBasePositionAndOrientation, self.part, PARK, (0, 0, 0, 1))
         self._p(p.resetBasePositionAndOrientation, self.defective_part, (PARK[0], PARK[1] + 0.5, PARK[2]), (0, 0, 0, 1))

@@ -351,9 +351,8 @@ class Supervisor:
         return len(stages)
 
     def _run_stage(self, node: PlanNode, stage: list[PlanNode], i: int, depth: int, recovery: bool) -> None:
-        """Execute stage ``i`` of ``node``: one child, or a concurrent group dispatched together
-        run at the same time (:func:`~engine.supervisor.concurrency.run_concurrent_stage`).
-        A child's failure leaves with the stage's index, where the parent resumes after a recovery."""
+        """Execute stage ``i`` of ``node``: one child, or a concurrent group run at the same time
+        (:mod:`.concurrency`). A failure leaves with the stage's index, where the parent resumes."""
         try:
             if len(stage) > 1:
                 run_concurrent_stage(self, node, stage, depth, recovery)
@@ -422,6 +421,7 @@ class Supervisor:
                                event=ev, detection=detection, diagnosis=d.to_dict())
         self._failures.append(report)
         failure = Failure(symptom, d, report, clips_ep)
+        self.stages.branch_failed(self, node, depth)   # the branches beside it: finish or pause
         if d.needs_operator:
             self.questions.ask(node, failure, reason=d.reason)
         report.diagnosis = d.to_dict()

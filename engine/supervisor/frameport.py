@@ -303,14 +303,14 @@ class FramePort:
         from cell.errors import ControllerFault
 
         try:
-            ans = self.frames.call(started["frame"], "feed", mode="wait")
+            ans = self.frames.call(started["frame"], "feed", mode="wait", ticket=started["answer"]["ticket"])
         except ControllerFault as exc:
             return Execution(kind="fault", fault=exc.fault, message=str(exc))
         return Execution(kind="done", data={"answer": ans})
 
     def pause(self, node: PlanNode, started: dict) -> dict:
         """Stop a node :meth:`start` started where it is (its effects not applied)."""
-        return dict(self.frames.call(started["frame"], "feed", mode="pause"))
+        return dict(self.frames.call(started["frame"], "feed", mode="pause", ticket=started["answer"]["ticket"]))
 
     def _move(self, node: PlanNode, pose: list[float], band: Any, guard: bool = True, *,
               record_start: bool = True, until: tuple | None = None, speed: float | None = None) -> Execution:
