@@ -42,12 +42,12 @@ def bands(kb, plan, cell):
     return Trainer(kb, engine, None, ".", k=6.0).fit_bands(traces)
 
 
-def _run(kb, plan, cell, bands, path, provoke=()):
+def _run(kb, plan, cell, bands, path, provoke=(), seed=3):
     cell.arm(list(provoke), [])
-    cell.reset(plan, seed=7)
+    cell.reset(plan, seed=seed)
     journal = Journal(path)
     sup = Supervisor(kb, Engine(kb), journal=journal, port=cell.new_port(plan), before_node=cell.before_node,
-                     bands=bands, operator=ScriptedOperator.parse(CLEAR, kb=kb), seed=7)
+                     bands=bands, operator=ScriptedOperator.parse(CLEAR, kb=kb), seed=seed)
     report = sup.run_plan(plan)
     events = [(e["kind"], e["node"], e["episode"], e["data"]) for e in journal.events()]
     journal.close()
@@ -93,9 +93,10 @@ def test_a_failure_in_the_motion_is_diagnosed_in_its_own_context_and_the_feed_fi
     report, events = _run(kb, plan, cell, bands, tmp_path / "f.db", provoke=[("object-still", "transfer")])
     real = [f for f in report.failures if f.outcome != "not-confirmed"]
     assert real and real[0].node == "transfer" and real[0].kind == "deviation"
-    # the failure's event, trace and diagnosis are the transfer's own
+    # the failure's event and detection are the transfer's own (its band, its trace's sample)
     failure = next(e for e in events if e[0] == "failure" and e[2] == real[0].episode)
-    assert failure[1] == "transfer" and failure[3]["trace"]["operation"] == "transfer"
+    assert failure[1] == "transfer" and failure[3]["detection"]["name"] == "band-transfer"
+    assert failure[3]["clips_episode"].startswith("transfer-")
     assert not any(e[0] == "failure" and e[1] == "feed-next-part" for e in events)
     # the KB's rule decided: the feeder, a device action apart from the robot, finishes
     decision = _one(events, "branch-decision")
@@ -119,13 +120,16 @@ def test_the_rules_pause_a_motion_and_finish_a_feed(kb, plan):
     assert not engine.facts("branch-decision") and not engine.facts("concurrent-branch")
 
 
-def test_a_motion_failure_that_leaves_the_stage_pauses_nothing_and_finishes_the_feed(kb, plan, cell, bands,
-                                                                                   tmp_path):
-    # a slip in the transfer: the part is lost, place starts over after a re-pick; the feed
-    # had been decided "finish": it is not fed twice
-    report, events = _run(kb, plan, cell, bands, tmp_path / "s.db", provoke=[("slippage", "transfer")])
-    assert report.status in ("recovered", "succeeded")
-    fed = [e for e in events if e[0] == "node-dispatched" and e[1] == "feed-next-part"]
-    kinds = [e[0] for e in events]
-    assert "branch-paused" not in kinds
-    assert len(fed) == 1 or "branch-finished" in kinds
+def test_a_motion_failure_that_leaves_the_stage_finishes_the_feed_and_it_is_not_fed_again(kb, plan, cell, bands,
+                                                                                         tmp_path):
+    # the object makes the transfer lose its part: place starts over after a re-pick; the
+    # feed beside it, decided "finish", ran to its end and is not run again
+    report, events = _run(kb, plan, cell, bands, tmp_path / "s.db", provoke=[("object-still", "transfer")], seed=0)
+    assert report.status == "recovered"
+    assert any(e[0] == "restart" for e in events)
+    finished = _one(events, "branch-finished")
+    assert finished[1] == "feed-next-part" and finished[3]["failed_node"] == "transfer"
+    assert finished[3]["sim_t"] is not None
+    assert sum(1 for e in events if e[0] == "node-dispatched" and e[1] == "feed-next-part") == 1
+    assert report.states["feed-next-part"] == "succeeded"
+    assert "branch-paused" not in [e[0] for e in events]
