@@ -12,7 +12,11 @@
 - **detection within one sample**: supervised approach-ungrasp motions with a
   stopped object in the way, monitored by the band only; the sample where the
   monitor stopped the move against the first sample of the recorded trace
-  outside the band (computed afterwards): the largest difference, in samples.
+  outside the band (computed afterwards): the largest difference, in samples;
+- **concurrent nodes**: the Pick-and-Place plan's concurrent stage (the transfer
+  beside the feeder's next part) in simulated time against the sum of its
+  branches' times, and the whole plan's simulated time with the stage run
+  concurrently against the same plan with the stage's nodes in sequence.
 
 Run ``python bench/bench_supervisor.py [--quick]`` or ``python -m bench supervisor``.
 """
@@ -206,8 +210,73 @@ def detection_rows(quick: bool) -> list[dict]:
              "note": f"{len(diffs)} band breaches in {runs} provoked runs; delays seen {sorted(set(diffs))}"}]
 
 
+def _sequential(plan_path: Path, out: Path) -> Path:
+    """The plan with every ``concurrent:`` group written as consecutive nodes."""
+    import yaml
+
+    doc = yaml.safe_load(plan_path.read_text(encoding="utf-8"))
+
+    def flatten(node: dict) -> None:
+        kids = []
+        for child in node.get("children", []):
+            kids.extend(child["concurrent"] if "concurrent" in child else [child])
+        if "children" in node:
+            node["children"] = kids
+        for child in kids:
+            flatten(child)
+    flatten(doc["root"])
+    out.write_text(yaml.safe_dump(doc, sort_keys=False), encoding="utf-8")
+    return out
+
+
+def concurrency_rows(quick: bool) -> list[dict]:
+    import tempfile
+
+    from engine.clips import Engine
+    from engine.journal import Journal
+    from engine.plans import builtin_plan_path, load_plan
+    from engine.supervisor.dispatcher import Supervisor
+    from engine.supervisor.harness import SimHarness
+    from kb.loader import load_kb
+
+    kb = load_kb()
+    runs = 1 if quick else 3
+    stage, branches, plan_t = [], [], {"concurrent": [], "sequential": []}
+    with tempfile.TemporaryDirectory() as tmp, SimHarness(seed=4) as h:
+        plans = {"concurrent": load_plan(builtin_plan_path(), kb=kb),
+                 "sequential": load_plan(_sequential(Path(builtin_plan_path()), Path(tmp) / "seq.yaml"), kb=kb)}
+        for r in range(runs):
+            for how, plan in plans.items():      # side by side: the same seed for both
+                h.arm([])
+                h.reset(plan, seed=100 + r)
+                with Journal(Path(tmp) / f"{how}{r}.db") as journal:
+                    rep = Supervisor(kb, Engine(kb), port=h.new_port(plan), before_node=h.before_node,
+                                     journal=journal).run_plan(plan)
+                    events = list(journal.events())
+                if rep.status != "succeeded":
+                    continue
+                plan_t[how].append(h.sim.scene_time)
+                for e in events:
+                    if e["kind"] == "stage-finished":
+                        stage.append(e["data"]["sim_duration_s"])
+                        branches.append(e["data"]["sum_sim_s"])
+    if not stage or not plan_t["sequential"]:
+        return [{"figure": "concurrent nodes: stage simulated time", "value": None, "unit": "s",
+                 "note": "no nominal run succeeded"}]
+    med = statistics.median
+    return [
+        {"figure": "concurrent nodes: stage simulated time", "value": med(stage), "unit": "s",
+         "baseline": med(branches), "baseline_name": "sum of the nodes' times", "ratio": med(stage) / med(branches),
+         "note": f"transfer beside feed-next-part, {len(stage)} runs"},
+        {"figure": "concurrent nodes: plan simulated time", "value": med(plan_t["concurrent"]), "unit": "s",
+         "baseline": med(plan_t["sequential"]), "baseline_name": "the stage's nodes in sequence",
+         "ratio": med(plan_t["concurrent"]) / med(plan_t["sequential"]),
+         "note": f"pick-and-place, {len(plan_t['concurrent'])}/{len(plan_t['sequential'])} runs"},
+    ]
+
+
 def run(quick: bool = False) -> list[dict]:
-    return monitoring_rows(quick) + latency_rows(quick) + detection_rows(quick)
+    return monitoring_rows(quick) + latency_rows(quick) + detection_rows(quick) + concurrency_rows(quick)
 
 
 if __name__ == "__main__":  # pragma: no cover
