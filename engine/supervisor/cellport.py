@@ -56,6 +56,10 @@ class CellPort(Protocol):
 
     def execute(self, node: PlanNode, operator: Any, band: Any, *, guard: bool = True) -> Execution: ...
 
+    # Optional, for concurrent stages (engine.supervisor.concurrency): start(node, operator) ->
+    # handle | None (a device action started beside the robot), join(node, handle) -> Execution,
+    # pause(node, handle) -> dict. A port without them runs a stage's nodes one after the other.
+
 
 #: How each primitive of kb/operators.yaml is executed with frame methods:
 #: (kind, pose operand, pose kind). Poses come from the plan's taught positions.
