@@ -54,9 +54,10 @@ def state(eng, node="n1"):
 def test_rule_files_are_split_by_concern_with_prefixed_names(eng):
     names = [p.name for p in builtin_rule_files()]
     assert names == ["00-templates.clp", "10-salience.clp", "20-monitoring.clp",
-                     "30-diagnosis.clp", "40-recovery.clp"]
+                     "30-diagnosis.clp", "40-recovery.clp", "50-concurrency.clp"]
     for path, rules in eng.rules_by_file.items():
-        prefix = {"20-monitoring.clp": "mon-", "30-diagnosis.clp": "diag-", "40-recovery.clp": "rec-"}.get(
+        prefix = {"20-monitoring.clp": "mon-", "30-diagnosis.clp": "diag-", "40-recovery.clp": "rec-",
+                  "50-concurrency.clp": "conc-"}.get(
             path.rsplit("/", 1)[-1])
         if prefix:
             assert rules and all(r.startswith(prefix) for r in rules), (path, rules)
