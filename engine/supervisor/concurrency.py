@@ -86,8 +86,9 @@ def run_concurrent_stage(sup: Any, parent: PlanNode, stage: list[PlanNode], dept
     failed branch's node does (:class:`Escalated`, :class:`Restart`)."""
     st = sup.stages
     todo = [n for n in stage if n.id not in st.done]
-    sup._say("concurrent", f"{'  ' * (depth + 1)}dispatching together: " + ", ".join(n.id for n in todo),
-             nodes=[n.id for n in todo])
+    if len(todo) > 1:       # (a branch finished beside a failure is not run again)
+        sup._say("concurrent", f"{'  ' * (depth + 1)}dispatching together: " + ", ".join(n.id for n in todo),
+                 nodes=[n.id for n in todo])
     for n in todo:
         sup.world.set_state(n.id, "running")
     started = _start_devices(sup, todo, recovery)
