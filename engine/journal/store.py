@@ -5,7 +5,9 @@ channel, which sample, by how much), the rules that fired with the facts they
 matched, the classification, the causal path, the recovery and the outcome.
 Each :meth:`Journal.record` call is one transaction, so a reader (another
 process running ``cellsup explain``) never sees half an event. The file is in
-WAL mode so it can be read while a run writes it.
+WAL mode so it can be read while a run writes it, with ``synchronous=NORMAL``:
+every committed event survives the supervisor's process being killed; an OS
+crash or a power loss can lose the last few commits (the file stays sound).
 """
 from __future__ import annotations
 
@@ -39,6 +41,12 @@ class Journal:
         self.path.parent.mkdir(parents=True, exist_ok=True)
         self._db = sqlite3.connect(str(self.path), timeout=10.0, isolation_level=None)
         self._db.execute("PRAGMA journal_mode=WAL")
+        # In WAL mode, synchronous=NORMAL writes each commit to the WAL file without
+        # waiting for the disk: a killed process (SIGKILL, a crash of CLIPS's C code)
+        # loses no committed event, since the OS holds what was written; only an OS
+        # crash or power loss can lose the last commits (never corrupt the file). FULL
+        # waited for an fsync per event, 2 to 15 ms each, on the supervisor's path.
+        self._db.execute("PRAGMA synchronous=NORMAL")
         self._db.execute("PRAGMA busy_timeout=10000")
         self._db.execute("PRAGMA foreign_keys=ON")
         # executescript commits by itself; run it outside an explicit transaction.
