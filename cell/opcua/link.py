@@ -45,6 +45,9 @@ __all__ = ["OpcuaLink", "ServerProxy"]
 log = logging.getLogger(__name__)
 
 SLOT_READ, SLOT_WRITE, SLOT_CALL = "@READ", "@WRITE", "@CALL"
+# what a request raises when the link itself failed (exchange() names the fault)
+_LINK_FAILURES = (ua.UaStatusCodeError, OSError, ConnectionError, asyncio.CancelledError, asyncio.TimeoutError,
+                  RuntimeError)
 
 
 class ServerProxy:
@@ -97,6 +100,39 @@ class OpcuaLink(Session):
         what = f"{len(reads)} slots"
         limit = max(self.read_timeout, timeout or 0.0)
         return self.exchange(server, SLOT_READ, what, limit, lambda: self._read_many(reads, timeout))
+
+    def request_many(self, server: str, requests: list[tuple[str, dict]], *, timeout: float | None = None) -> list:
+        """Many requests of ``server`` (``(service, params)``, no slot operations) in one exchange:
+        all are sent at once, in order, and the server answers them in that order, so the link
+        waits one round trip instead of one per request. Returns, in order, each answer or the
+        exception that request alone would have raised (a :class:`~cell.errors.ControllerFault`,
+        the server's refusal); a fault of the whole exchange (no answer within the timeout, a
+        dropped connection) is raised."""
+        if not requests:
+            return []
+        what = f"{server} " + ", ".join(service for service, _p in requests)
+        limit = max(self.read_timeout, timeout or 0.0)
+        answers = self.exchange(server, requests[0][0], what, limit,
+                                lambda: self._request_many(server, requests, timeout))
+        return [self._with_deviation(server, service, a) if isinstance(a, dict) and "deviation_seq" in a else a
+                for (service, _p), a in zip(requests, answers)]
+
+    async def _request_many(self, server: str, requests: list[tuple[str, dict]], timeout: float | None) -> list:
+        async def one(service: str, params: dict) -> Any:
+            try:
+                return await self._request(server, service, timeout, dict(params))
+            except _LINK_FAILURES:
+                raise   # the whole exchange's fault, named by exchange()
+            except Exception as exc:  # noqa: BLE001 - what this request alone would raise, in its place
+                return exc
+        # each task writes its request before its first wait: they go out in this order
+        tasks = [asyncio.ensure_future(one(service, params)) for service, params in requests]
+        try:
+            return list(await asyncio.gather(*tasks))
+        except BaseException:
+            for t in tasks:
+                t.cancel()
+            raise
 
     async def _read_many(self, reads: list[tuple[str, str, dict]], timeout: float | None) -> list:
         client = self.client

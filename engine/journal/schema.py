@@ -13,6 +13,8 @@ import sqlite3
 from pathlib import Path
 from typing import Any, Mapping
 
+import numpy as np
+
 from kb.errors import InputError
 
 __all__ = ["JournalError", "SCHEMA_VERSION", "open_readonly", "read_truth"]
@@ -61,8 +63,14 @@ class JournalError(InputError):
     """The journal file is missing, not a journal, or has no such event (JN1xx)."""
 
 
+_PLAIN = (str, int, bool, type(None))
+
+
 def _clean(value: Any) -> Any:
     """JSON-safe copy: numpy scalars/arrays to Python, NaN/inf to strings."""
+    kind = getattr(getattr(value, "dtype", None), "kind", None)
+    if kind in ("b", "i", "u") or (kind == "f" and bool(np.isfinite(value).all())):
+        return value.tolist()   # plain Python numbers already: nothing to clean (a trace's T×6 samples)
     if hasattr(value, "tolist"):
         value = value.tolist()
     if isinstance(value, float):
@@ -70,6 +78,9 @@ def _clean(value: Any) -> Any:
     if isinstance(value, Mapping):
         return {str(k): _clean(v) for k, v in value.items()}
     if isinstance(value, (list, tuple, set, frozenset)):
+        if isinstance(value, (list, tuple)) and all(type(v) in _PLAIN or (type(v) is float and math.isfinite(v))
+                                                    for v in value):
+            return list(value)
         return [_clean(v) for v in value]
     if isinstance(value, (str, int, bool)) or value is None:
         return value

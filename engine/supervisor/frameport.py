@@ -305,7 +305,13 @@ class FramePort:
                 ans = self.frames.call(self.robot, "move_guarded", *pose, name)
             else:
                 ans = self.frames.call(self.robot, "move_wc", *pose)
-            behavior = self._llm("GET_BEHAVIOR")
+            resets = ([("MONITOR_PROFILE", {"name": None})] if profile is not None else []) \
+                + ([("START_EVALUATION", {"name": GUARD})] if not guard else [])
+            behavior, sent = self._behavior(resets)
+            if sent:   # the resets went with the trace's request
+                profile, guard = None, True
+            if isinstance(behavior, Exception):
+                raise behavior
         except ControllerFault as exc:
             return Execution(kind="fault", fault=exc.fault, message=str(exc))
         finally:
@@ -338,6 +344,25 @@ class FramePort:
                              detected_at=i, breach=dict(dev))
         return Execution(kind="deviation", breach=dict(dev), trace=trace, window=window,
                          samples=len(trace), detected_at=i)
+
+    def _behavior(self, resets: list[tuple[str, dict]]) -> tuple[Any, bool]:
+        """The low-level monitor's trace of the last move (GET_BEHAVIOR; or the exception it
+        gave when the resets went with it), and whether the
+        monitor's ``resets`` after it went too: through a link that sends many requests in one
+        exchange (``link.request_many``, the OPC UA link) they go right behind it, in order, and
+        the supervisor waits one round trip; elsewhere the caller sends them one at a time."""
+        from cell.errors import ControllerFault
+
+        many = getattr(getattr(self.frames.server(self.monitor), "link", None), "request_many", None)
+        if not resets or not callable(many):
+            return self._llm("GET_BEHAVIOR"), False
+        answers = many(self.monitor, [("GET_BEHAVIOR", {})] + resets)
+        for answer in answers[1:]:   # a reset that faulted: as one sent alone, not the move's fault
+            if isinstance(answer, ControllerFault):
+                log.info("monitor reset after the move failed: %s", answer)
+            elif isinstance(answer, Exception):
+                raise answer
+        return answers[0], True
 
     def probe(self, node: PlanNode) -> dict | None:
         """The active probe after ``node``'s motion was stopped: back off ``probe_back`` m along the reverse of the

@@ -152,6 +152,26 @@ def test_deviation_arrives_by_subscription_with_its_trace(served):
         assert behavior["deviation"] == ans["deviation"] and behavior["samples"] == len(behavior["trace"]) > 0
 
 
+def test_the_trace_and_the_monitors_resets_go_in_one_exchange(served):
+    """After a stopped move the supervisor needs the trace and the monitor reset: both go in
+    one round trip, answered as if sent one at a time, in order; a refused one in its place."""
+    with _link(served.endpoint) as link:
+        fs = load_cell_model(request_timeout=1.0)
+        link.bind(fs)
+        mon = fs.server("low_level_monitor")
+        mon.request("DEFINE_CONDITION", name="always", channel="force", op=">", threshold=-1.0)
+        mon.request("START_EVALUATION", name="always")
+        assert fs.call("scara_1", "move_wc", 0.35, 0.1, 0.38, 0.0)["status"] == "interrupted"
+        before = link.exchanges
+        got = link.request_many("low_level_monitor", [("GET_BEHAVIOR", {}), ("MONITOR_PROFILE", {"name": "no-such"}),
+                                                      ("STOP_EVALUATION", {"name": "always"})])
+        assert link.exchanges - before == 1
+        assert got[0] == mon.request("GET_BEHAVIOR") and got[0]["deviation"]["name"] == "always"
+        assert isinstance(got[1], KeyError) and "no-such" in str(got[1])
+        # the request behind the refused one went: the condition no longer stops a move
+        assert fs.call("scara_1", "move_wc", 0.35, 0.05, 0.38, 0.0)["status"] != "interrupted"
+
+
 def test_sensor_sweep_is_one_read_with_the_values_of_single_reads(served):
     from engine.supervisor.frameport import SENSOR_SLOTS, FramePort
     from engine.supervisor.frameport import slot_text as _text
