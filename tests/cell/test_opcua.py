@@ -135,18 +135,23 @@ def test_same_plan_seed_provocations_give_the_same_journal(served, tmp_path):
     assert ra["status"] == rb["status"]
 
 
+def _stopped_move(link):
+    """The frames bound to ``link``, and a move the monitor beside the controller stopped (a
+    condition ``always`` that holds on the first sample, still evaluated): frames, monitor, answer."""
+    fs = load_cell_model(request_timeout=1.0)
+    link.bind(fs)
+    mon = fs.server("low_level_monitor")
+    mon.request("DEFINE_CONDITION", name="always", channel="force", op=">", threshold=-1.0)
+    mon.request("START_EVALUATION", name="always")
+    return fs, mon, fs.call("scara_1", "move_wc", 0.35, 0.1, 0.38, 0.0)
+
+
 def test_deviation_arrives_by_subscription_with_its_trace(served):
     with _link(served.endpoint) as link:
-        fs = load_cell_model(request_timeout=1.0)
-        link.bind(fs)
-        # a condition that holds on the first sample: the monitor beside the controller stops the move
-        mon = fs.server("low_level_monitor")
-        mon.request("DEFINE_CONDITION", name="always", channel="force", op=">", threshold=-1.0)
-        mon.request("START_EVALUATION", name="always")
         try:
-            ans = fs.call("scara_1", "move_wc", 0.35, 0.1, 0.38, 0.0)
+            fs, mon, ans = _stopped_move(link)
         finally:
-            mon.request("STOP_EVALUATION", name="always")
+            link.request("low_level_monitor", "STOP_EVALUATION", name="always")
         assert ans["status"] == "interrupted" and ans["deviation"]["name"] == "always"
         behavior = mon.request("GET_BEHAVIOR")
         assert behavior["deviation"] == ans["deviation"] and behavior["samples"] == len(behavior["trace"]) > 0
@@ -156,12 +161,8 @@ def test_the_trace_and_the_monitors_resets_go_in_one_exchange(served):
     """After a stopped move the supervisor needs the trace and the monitor reset: both go in
     one round trip, answered as if sent one at a time, in order; a refused one in its place."""
     with _link(served.endpoint) as link:
-        fs = load_cell_model(request_timeout=1.0)
-        link.bind(fs)
-        mon = fs.server("low_level_monitor")
-        mon.request("DEFINE_CONDITION", name="always", channel="force", op=">", threshold=-1.0)
-        mon.request("START_EVALUATION", name="always")
-        assert fs.call("scara_1", "move_wc", 0.35, 0.1, 0.38, 0.0)["status"] == "interrupted"
+        fs, mon, ans = _stopped_move(link)
+        assert ans["status"] == "interrupted"
         before = link.exchanges
         got = link.request_many("low_level_monitor", [("GET_BEHAVIOR", {}), ("MONITOR_PROFILE", {"name": "no-such"}),
                                                       ("STOP_EVALUATION", {"name": "always"})])
