@@ -78,7 +78,7 @@ def _loo_sklearn(make, X, y):
 
 
 def _uci(name):
-    from learning.data import read_uci
+    from learning.formats import read_uci
     from learning.features import FeatureExtractor
 
     ds = read_uci(UCI / f"{name}.data")

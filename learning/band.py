@@ -32,7 +32,7 @@ from dataclasses import asdict, dataclass
 
 import numpy as np
 
-from learning.data import CHANNELS
+from kb.model import CHANNELS
 
 __all__ = ["Breach", "NominalBand"]
 

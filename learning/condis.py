@@ -66,7 +66,8 @@ from typing import Callable, Sequence
 
 import numpy as np
 
-from learning import _tree, tune
+from learning import tune
+from learning.tree import Inducer, Node, TRANSFORMS, leaf_paths, route, tree_statistics
 from learning.discretize import DEFAULT_SIGNIFICANCE
 from learning.errors import NotFittedError
 from learning.tune import AUTO
@@ -186,7 +187,7 @@ class _TreeLearner(_Params):
     def _validate_common(self, n_features: int):
         if self.stop not in ("R1.1", "R1.2", AUTO) and not callable(self.stop):
             raise ValueError(f"stop must be 'auto', 'R1.1', 'R1.2' or a callable, got {self.stop!r}")
-        if (self.transform_features not in _tree.TRANSFORMS and self.transform_features != AUTO
+        if (self.transform_features not in TRANSFORMS and self.transform_features != AUTO
                 and not callable(self.transform_features)):
             raise ValueError("transform_features must be 'auto', 'R5.1', 'R5.2', 'midpoints' or a callable, "
                              f"got {self.transform_features!r}")
@@ -213,14 +214,14 @@ class _TreeLearner(_Params):
             discrete[np.asarray(list(self.discrete_features), dtype=np.intp)] = True
         return cost, discrete
 
-    def _grow_tree(self, X, Y, strata, attributes, values, top_level, enabling, hierarchical) -> _tree.Node:
+    def _grow_tree(self, X, Y, strata, attributes, values, top_level, enabling, hierarchical) -> Node:
         """Choose the settings left ``"auto"`` (inner cross-validation, :mod:`learning.tune`), record
         them as ``stop_``, ``confidence_``, ``transform_features_``, ``partition_`` and ``search_``,
         and grow the tree with them on all of ``X``."""
         cost, discrete = self._validate_common(X.shape[1])
 
         def make(transform, partition, stop, confidence=float(self.confidence)):
-            return _tree.Inducer(
+            return Inducer(
                 attributes=attributes, values=values, top_level=top_level, enabling=enabling,
                 hierarchical=hierarchical, stop=stop, confidence=confidence,
                 irrelevance=self.irrelevance, transform=transform, partition=partition,
@@ -288,13 +289,13 @@ class _TreeLearner(_Params):
         self._check_fitted()
         names = list(feature_names) if feature_names is not None else self._feature_names()
         out = []
-        for k, (leaf, conds) in enumerate(_tree.leaf_paths(self.tree_, names), 1):
+        for k, (leaf, conds) in enumerate(leaf_paths(self.tree_, names), 1):
             out.append(Rule(k, conds, self._conclusion(leaf), leaf.n, leaf.error, leaf.kind, leaf.id,
                             self._attribute_error(leaf)))
         return out
 
     @staticmethod
-    def _attribute_error(leaf: _tree.Node) -> dict[str, float]:
+    def _attribute_error(leaf: Node) -> dict[str, float]:
         out = {}
         for a, v in leaf.description.items():
             counts = leaf.counts.get(a, {})
@@ -305,7 +306,7 @@ class _TreeLearner(_Params):
     def statistics(self) -> dict:
         """Tree nodes, decisions, rules, decisions per rule (and taxonomy figures): Tables I, III, V."""
         self._check_fitted()
-        return _tree.tree_statistics(self.tree_)
+        return tree_statistics(self.tree_)
 
     def export_text(self, feature_names: Sequence[str] | None = None) -> str:
         """The rules, one a line, as ``∀x: ... ⇒ ...`` with support and training error."""
@@ -320,7 +321,7 @@ class _TreeLearner(_Params):
 class Condis(_TreeLearner):
     """Flat decision-tree learner with the pluggable rules R1–R6 (see the module docstring).
 
-    Learned attributes: ``tree_`` (the root :class:`~learning._tree.Node`),
+    Learned attributes: ``tree_`` (the root :class:`~learning.Node`),
     ``classes_``, ``n_features_in_``, ``feature_names_in_`` (when
     ``feature_names`` is given or ``X`` is a DataFrame).
     """
@@ -402,7 +403,7 @@ class Condis(_TreeLearner):
         """The id of the leaf each row of ``X`` reaches."""
         self._check_fitted()
         X = _check_X(self._prepare(X), self.n_features_in_, type(self).__name__)
-        return _tree.route(self.tree_, X)
+        return route(self.tree_, X)
 
     def predict(self, X) -> np.ndarray:
         """Class of each row of ``X``."""

@@ -227,6 +227,41 @@ def _present_intervals(X, y, n_classes: int, significance: float, unit_classes: 
     # fit_distributions, operation for operation, so the cuts are bit-identical.
     X = np.asarray(X, dtype=np.float64)
     y = np.asarray(y, dtype=np.int64)
+    got = _class_histograms(X, y, n_classes)
+    if got is None:
+        return None
+    m_all, kc_l, K, kc, m, lo, hi, mean, std, w, ok, counts = got
+    P, counts_all = len(kc_l), m_all.tolist()
+    q, valid, s, rising, scale = _fit_masses(lo, hi, mean, std, w, kc, K, counts.shape)
+    spans = _unit_spans(counts_all, kc_l, K, unit_classes)
+    chi2 = _chi_square(q, counts, m, valid, spans)
+    best = chi2.argmin(axis=0)
+    z = _z_of(significance)
+    tail = scale * -math.log(significance)
+    # 0 normal, 1 exponential, 2 uniform: the interval of the best-fitting distribution
+    # (a column that is not ok keeps the observed range, as the uniform fit does)
+    b0, b1 = (best == 0) & ok, (best == 1) & ok
+    zs = z * s
+    pick_lo = np.where(b0, mean - zs, np.where(b1, np.where(rising, lo, hi - tail), lo))
+    pick_hi = np.where(b0, mean + zs, np.where(b1, np.where(rising, lo + tail, hi), hi))
+    np.maximum(pick_lo, lo, out=pick_lo)
+    np.minimum(pick_lo, hi, out=pick_lo)
+    np.maximum(pick_hi, lo, out=pick_hi)
+    np.minimum(pick_hi, hi, out=pick_hi)
+    if P == n_classes == len(counts_all):
+        return None, pick_lo, pick_hi
+    return m_all.nonzero()[0], pick_lo, pick_hi
+
+
+def _class_histograms(X: np.ndarray, y: np.ndarray, n_classes: int):
+    """The present classes' ranges, moments and Sturges histograms of every column (None: no class).
+
+    Returns ``(m_all, kc_l, K, kc, m, lo, hi, mean, std, w, ok, counts)``: the
+    count of every class, the Sturges numbers of the present ones (list and
+    array) and their largest, then per present class and column: its count,
+    range, mean, deviation, histogram width, whether a fit is possible, and
+    the bin counts (P, f, K).
+    """
     n, f = X.shape
     m_all = np.bincount(y, minlength=n_classes)
     counts_all = m_all.tolist()
@@ -268,6 +303,12 @@ def _present_intervals(X, y, n_classes: int, significance: float, unit_classes: 
     np.minimum(idx, krow - 1, out=idx)
     idx += (pos * (f * K))[:, None] + np.arange(0, f * K, K)[None, :]
     counts = np.bincount(idx.ravel(), minlength=P * f * K).reshape(P, f, K)
+    return m_all, kc_l, K, kc, m, lo, hi, mean, std, w, ok, counts
+
+
+def _fit_masses(lo, hi, mean, std, w, kc, K: int, shape):
+    """Each distribution's mass in each histogram bin, ``(q, valid, s, rising, scale)``: q (3, P, f, K)
+    for the normal, the exponential (on the side of the skew) and the uniform, 0 in padding bins."""
     steps = np.arange(K + 1)[None, :] / kc[:, None]
     edges = lo[:, :, None] + w[:, :, None] * steps[:, None, :]
     valid = (np.arange(K)[None, :] < kc[:, None])[:, None, :]
@@ -282,11 +323,16 @@ def _present_intervals(X, y, n_classes: int, significance: float, unit_classes: 
     dist_from = np.where(rising[:, :, None], edges - lo[:, :, None], hi[:, :, None] - edges)
     np.maximum(dist_from, 0.0, out=dist_from)
     np.subtract(1.0, np.exp(-dist_from / scale[:, :, None]), out=cdf[1])
-    q = np.empty((3,) + counts.shape)
+    q = np.empty((3,) + shape)
     np.subtract(cdf[..., 1:], cdf[..., :-1], out=q[:2])
     np.abs(q[:2], out=q[:2])  # the normal's masses are >= 0 already: abs changes no bit of them
     q[2] = 1.0
     q *= valid[None]  # padding bins of classes with fewer intervals hold nothing
+    return q, valid, s, rising, scale
+
+
+def _unit_spans(counts_all: list[int], kc_l: list[int], K: int, unit_classes: int | None):
+    """``[first group, end group, bins]`` of each unit where units pad differently, else None."""
     spans = None
     if unit_classes is not None:
         # (first group, end group, bins) of each unit, its groups being contiguous (sorted)
@@ -301,6 +347,11 @@ def _present_intervals(X, y, n_classes: int, significance: float, unit_classes: 
         spans = list(units.values())
         if all(sp[2] == K for sp in spans):
             spans = None  # one padding for all: the plain sums are the units' own
+    return spans
+
+
+def _chi_square(q, counts, m, valid, spans):
+    """The chi-square statistic (3, P, f) of each fit, the masses normalised to the observed range."""
     if spans is None:
         q /= np.maximum(q.sum(axis=3, keepdims=True), 1e-300)  # mass within the observed range
     else:
@@ -320,22 +371,7 @@ def _present_intervals(X, y, n_classes: int, significance: float, unit_classes: 
         chi2 = np.empty(r.shape[:3])
         for a, b, k in spans:
             chi2[:, a:b] = r[:, a:b, :, :k].sum(axis=3)
-    best = chi2.argmin(axis=0)
-    z = _z_of(significance)
-    tail = scale * -math.log(significance)
-    # 0 normal, 1 exponential, 2 uniform: the interval of the best-fitting distribution
-    # (a column that is not ok keeps the observed range, as the uniform fit does)
-    b0, b1 = (best == 0) & ok, (best == 1) & ok
-    zs = z * s
-    pick_lo = np.where(b0, mean - zs, np.where(b1, np.where(rising, lo, hi - tail), lo))
-    pick_hi = np.where(b0, mean + zs, np.where(b1, np.where(rising, lo + tail, hi), hi))
-    np.maximum(pick_lo, lo, out=pick_lo)
-    np.minimum(pick_lo, hi, out=pick_lo)
-    np.maximum(pick_hi, lo, out=pick_hi)
-    np.minimum(pick_hi, hi, out=pick_hi)
-    if P == n_classes == len(counts_all):
-        return None, pick_lo, pick_hi
-    return m_all.nonzero()[0], pick_lo, pick_hi
+    return chi2
 
 
 def _cut_matrix_from_intervals(lo: np.ndarray, hi: np.ndarray) -> np.ndarray:
@@ -434,7 +470,7 @@ def class_interval_cut_matrix(X, y, n_classes: int, significance: float = DEFAUL
     return _cut_matrix_from_intervals(got[1], got[2])
 
 
-def _unit_cut_matrices(units, n_classes: int, significance: float = DEFAULT_SIGNIFICANCE) -> list[np.ndarray]:
+def unit_cut_matrices(units, n_classes: int, significance: float = DEFAULT_SIGNIFICANCE) -> list[np.ndarray]:
     """R5.2 cut matrices of several nodes at once: ``units`` is a list of ``(X, y)`` with the same
     columns, ``y`` codes below ``n_classes``, none empty. Each matrix is the one
     :func:`class_interval_cut_matrix` gives for that unit alone, bit for bit; one call costs

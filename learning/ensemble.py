@@ -33,7 +33,7 @@ from typing import Sequence
 
 import numpy as np
 
-from learning import _tree
+from learning.tree import Node, leaf_paths, route
 from learning.condis import Condis, _check_X, _Params
 from learning.errors import NotFittedError
 
@@ -162,7 +162,7 @@ class RuleEnsemble(_Params):
             self.feature_names_in_ = np.asarray([str(v) for v in self.feature_names], dtype=object)
         return self
 
-    def _shares(self, node: _tree.Node, tree: Condis, own: np.ndarray) -> dict[int, int]:
+    def _shares(self, node: Node, tree: Condis, own: np.ndarray) -> dict[int, int]:
         counts = node.counts.get(self.attribute, {})
         total = sum(counts.values())
         if total == 0:  # an empty leaf votes for the class it predicts
@@ -185,7 +185,7 @@ class RuleEnsemble(_Params):
         X = _check_X(X, self.n_features_in_, "RuleEnsemble")
         out = np.zeros((X.shape[0], len(self.classes_)), dtype=np.int64)
         for tree, votes in zip(self.members_, self.votes_):
-            leaves = _tree.route(tree.tree_, X)
+            leaves = route(tree.tree_, X)
             for lid in np.unique(leaves).tolist():
                 rows = leaves == lid
                 for c, wgt in votes[lid].items():
@@ -225,7 +225,7 @@ class RuleEnsemble(_Params):
         names = list(feature_names) if feature_names is not None else self._feature_names()
         out = []
         for m, (tree, votes) in enumerate(zip(self.members_, self.votes_), 1):
-            for k, (leaf, conds) in enumerate(_tree.leaf_paths(tree.tree_, names), 1):
+            for k, (leaf, conds) in enumerate(leaf_paths(tree.tree_, names), 1):
                 out.append(Vote(m, k, leaf.id, conds, {str(self.classes_[c]): w for c, w in votes[leaf.id].items()},
                                 leaf.n))
         return out

@@ -2,14 +2,14 @@
 
 ``DataError`` codes (stable; tests assert them):
 
-LD1xx, readers (``learning.data``)
+LD1xx, readers (``learning.formats``)
     LD101 file missing or unreadable; LD102 a label line was expected;
     LD103 a sample line does not hold 6 integers/numbers; LD104 an example has
     the wrong number of samples; LD105 the file holds no example; LD106 paper
     format: malformed ``attribute = value`` line; LD107 paper format: bad
     number in a feature vector; LD108 paper format: vectors of different
     lengths or a vector not terminated by ``.``; LD109 unknown or undetectable
-    format; LD110 inconsistent arrays given to :class:`~learning.data.Dataset`;
+    format; LD110 inconsistent arrays given to :class:`~learning.dataset.Dataset`;
     LD111 a label or attribute value the domain spec does not know; LD112 no
     such domain spec, or SKIL without one; LD113 bad evaluation option.
 LD2xx, example store (``learning.store``)

@@ -31,7 +31,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from learning.data import CHANNELS
+from kb.model import CHANNELS
 
 __all__ = ["FeatureExtractor"]
 

@@ -58,7 +58,7 @@ from typing import Mapping, Sequence
 
 import numpy as np
 
-from learning import _tree
+from learning.tree import H_LEAF, H_NODE, route
 from learning.discretize import DEFAULT_SIGNIFICANCE
 from learning.condis import Rule, _check_X, _TreeLearner
 from learning.errors import DataError
@@ -240,7 +240,7 @@ class Skil(_TreeLearner):
     def apply(self, X) -> np.ndarray:
         self._check_fitted()
         X = _check_X(self._prepare(X), self.n_features_in_, "Skil")
-        return _tree.route(self.tree_, X)
+        return route(self.tree_, X)
 
     def predict_attributes(self, X) -> list[dict[str, str]]:
         """The attribute values (a concept description) of each row of ``X``."""
@@ -291,7 +291,7 @@ class Skil(_TreeLearner):
 
         def rec(node, conds, closed):
             closed = {**closed, **node.closed}
-            if node.kind in (_tree.H_NODE, _tree.H_LEAF):
+            if node.kind in (H_NODE, H_LEAF):
                 out.append(Rule(len(out) + 1, dict(conds), self._ordered(closed), node.n, 0.0, node.kind,
                                 node.id, {a: 0.0 for a in closed}))
             if node.is_leaf:
@@ -311,7 +311,7 @@ class Skil(_TreeLearner):
         lines: list[str] = []
 
         def rec(node, depth):
-            if node.kind in (_tree.H_NODE, _tree.H_LEAF):
+            if node.kind in (H_NODE, H_LEAF):
                 what = ", ".join(f"{a}={v}" for a, v in self._ordered(node.closed).items())
                 lines.append(f"{'  ' * depth}{node.kind} {what}  (n={node.n})")
                 depth += 1

@@ -2,7 +2,7 @@
 
 The training loop (``cellsup train``) appends one example per provoked or
 nominal run; ``cellsup learn store.db`` reads them back as a
-:class:`~learning.data.Dataset`. The file is in WAL mode with a busy timeout,
+:class:`~learning.dataset.Dataset`. The file is in WAL mode with a busy timeout,
 so a reader (``cellsup dataset info``) can look while training writes; each
 example is written in its own transaction, so an interrupted training run
 loses at most the example in flight.
@@ -38,7 +38,7 @@ from typing import Any
 
 import numpy as np
 
-from learning.data import Dataset
+from learning.dataset import Dataset
 from learning.errors import DataError
 
 __all__ = ["Example", "ExampleStore", "SCHEMA_VERSION"]

@@ -30,7 +30,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from learning import _tree
+from learning.tree import Inducer, Node, route
 
 __all__ = ["AUTO", "CONFIDENCES", "Choice", "candidates", "inner_fold_ids", "search"]
 
@@ -101,9 +101,9 @@ def _threshold(stop: str, confidence: float, irrelevance: str) -> float:
     return 1.0 - confidence if irrelevance == "relevance" else confidence
 
 
-def _stop_nodes(root: _tree.Node, thresholds: list[float]) -> dict[int, list[_tree.Node]]:
+def _stop_nodes(root: Node, thresholds: list[float]) -> dict[int, list[Node]]:
     """For each leaf id: the node where an example reaching it stops, one per threshold."""
-    out: dict[int, list[_tree.Node]] = {}
+    out: dict[int, list[Node]] = {}
 
     def rec(node, ancestors):
         if node.is_leaf:
@@ -125,7 +125,7 @@ def _stop_nodes(root: _tree.Node, thresholds: list[float]) -> dict[int, list[_tr
     return out
 
 
-def _desc_codes(node: _tree.Node, attributes, values) -> np.ndarray:
+def _desc_codes(node: Node, attributes, values) -> np.ndarray:
     codes = np.full(len(attributes), -1, dtype=np.int64)
     for i, a in enumerate(attributes):
         v = node.description.get(a)
@@ -139,7 +139,7 @@ def search(make_inducer, X: np.ndarray, Y: np.ndarray, strata: np.ndarray, *, st
            attributes, values) -> tuple[Choice, dict]:
     """Score every candidate by ``folds``-fold cross-validation on ``X``, ``Y`` (value codes, -1 unknown).
 
-    ``make_inducer(transform, partition, stop, confidence)`` returns an :class:`~learning._tree.Inducer`;
+    ``make_inducer(transform, partition, stop, confidence)`` returns an :class:`~learning.Inducer`;
     ``strata`` is one label per example for the stratified folds. An example is an
     error when a known value of it differs from the prediction (as in Table III).
     Returns the chosen :class:`Choice` and a summary (candidates and their errors).
@@ -165,7 +165,7 @@ def search(make_inducer, X: np.ndarray, Y: np.ndarray, strata: np.ndarray, *, st
             if len(test) == 0 or len(train) == 0:
                 continue
             root = make_inducer(t, p, *grow).fit(X[train], Y[train])
-            leaves = _tree.route(root, X[test])
+            leaves = route(root, X[test])
             table = _stop_nodes(root, thresholds)
             codes_of: dict[int, np.ndarray] = {}
             Yt = Y[test]

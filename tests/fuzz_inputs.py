@@ -242,13 +242,13 @@ def _answers(text: str) -> None:
 
 
 def _uci(text: str) -> None:
-    from learning.data import read_uci
+    from learning.formats import read_uci
 
     read_uci(_file("x.data", text))
 
 
 def _paper(text: str) -> None:
-    from learning.data import read_paper
+    from learning.formats import read_paper
 
     read_paper(_file("x.txt", text))
 

@@ -111,7 +111,7 @@ def _spec(args):
 
 
 def _load(args):
-    from learning.data import load_dataset
+    from learning.formats import load_dataset
 
     return load_dataset(args.data, format=args.format, operation=getattr(args, "operation", None))
 
@@ -234,9 +234,9 @@ def run_learn(args) -> int:
     else:
         text = export_rules(model, domain, names, label_map=spec.label_map if spec is not None else None,
                             header=f"trained on {len(ds)} examples of {args.data}")
-    from learning.data import _write_text
+    from learning.formats import write_text
 
-    _write_text(out, text)  # a regular file is replaced in one step: never half a rule file for the engine
+    write_text(out, text)  # a regular file is replaced in one step: never half a rule file for the engine
     stats = model.statistics()
     summary = {"algorithm": args.algorithm, "data": args.data, "n_examples": len(ds), "n_features": X.shape[1],
                "n_rules": stats["rules"], "training_error": train_err, "fit_seconds": fit_s,
@@ -475,16 +475,16 @@ def _check_spec_matches(spec, ds, data) -> None:
 # ------------------------------------------------------------------ dataset
 
 def run_info(args) -> int:
-    from learning.data import read_source
+    from learning.formats import read_source
     from learning.store import ExampleStore
 
     fmt, ds = read_source(args.data, args.format)  # once: DATA may be a pipe
     if fmt == "store":
         if not Path(args.data).is_file():
-            from learning.data import _not_a_file
+            from learning.formats.text import not_a_store
             from learning.errors import DataError
 
-            raise DataError(_not_a_file(Path(args.data)), path=args.data, code="LD101")
+            raise DataError(not_a_store(Path(args.data)), path=args.data, code="LD101")
         with ExampleStore(args.data, create=False) as store:
             info = store.info()
     else:
@@ -503,7 +503,7 @@ def run_info(args) -> int:
 
 
 def run_import(args) -> int:
-    from learning.data import read_source
+    from learning.formats import read_source
     from learning.store import Example, ExampleStore
 
     _check_out(args.out, args.source, what="example store")
@@ -537,7 +537,7 @@ def run_import(args) -> int:
 
 
 def run_export(args) -> int:
-    from learning.data import load_dataset, write_paper, write_uci
+    from learning.formats import load_dataset, write_paper, write_uci
 
     out = _check_out(args.out, args.data)
     ds = load_dataset(args.data, format="store", operation=args.operation)

@@ -8,7 +8,9 @@ import sys
 import numpy as np
 import pytest
 
-from learning.data import Dataset, write_uci
+from learning.dataset import Dataset
+
+from learning.formats import write_uci
 from learning.synthetic import make_traces
 
 

@@ -5,7 +5,9 @@ import numpy as np
 import pytest
 from hypothesis import given, settings, strategies as st, HealthCheck
 
-from learning.data import Dataset, detect_format, load_dataset, read_paper, read_uci, write_paper, write_uci
+from learning.dataset import Dataset
+
+from learning.formats import detect_format, load_dataset, read_paper, read_uci, write_paper, write_uci
 from learning.errors import DataError
 
 

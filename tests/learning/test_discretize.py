@@ -105,7 +105,7 @@ def test_cuts_move_with_the_data(shift, scale, seed):
 def test_cuts_of_several_nodes_at_once_are_each_nodes_own(seed, n_units, n_classes, big, sig):
     """The inducer makes a split's children's R5.2 cuts in one call: they must be, bit for bit,
     the cuts each child would make alone (else batching would change the learned rules)."""
-    from learning.discretize import _unit_cut_matrices, class_interval_cut_matrix
+    from learning.discretize import class_interval_cut_matrix, unit_cut_matrices
 
     rng = np.random.default_rng(seed)
     units = []
@@ -115,6 +115,6 @@ def test_cuts_of_several_nodes_at_once_are_each_nodes_own(seed, n_units, n_class
         x[:, 2] = 4.0  # a constant column
         y = rng.integers(0, n_classes, size=n)
         units.append((x, y))
-    for (x, y), got in zip(units, _unit_cut_matrices(units, n_classes, sig)):
+    for (x, y), got in zip(units, unit_cut_matrices(units, n_classes, sig)):
         want = class_interval_cut_matrix(x, y, n_classes, sig)
         assert got.shape == want.shape and np.array_equal(got, want)

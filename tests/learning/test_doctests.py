@@ -6,7 +6,7 @@ import importlib
 
 import pytest
 
-MODULES = ["learning.data", "learning.store", "learning.features", "learning.band", "learning.discretize",
+MODULES = ["learning.dataset", "learning.formats.uci", "learning.formats.paper", "learning.store", "learning.features", "learning.band", "learning.discretize",
            "learning.condis", "learning.skil", "learning.export", "learning.evaluate", "learning.synthetic",
            "learning.errors"]
 

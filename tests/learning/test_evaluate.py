@@ -48,7 +48,7 @@ def test_table_layout_and_value_errors(tmp_path):
 
 
 def _uci(uci_dir, name):
-    from learning.data import read_uci
+    from learning.formats import read_uci
 
     ds = read_uci(uci_dir / f"{name}.data")
     return FeatureExtractor().transform(ds.traces), np.asarray(ds.labels)

@@ -10,7 +10,8 @@ import numpy as np
 import pytest
 
 from learning.condis import Condis
-from learning.data import Dataset, write_uci
+from learning.dataset import Dataset
+from learning.formats import write_uci
 from learning.features import FeatureExtractor
 from learning.store import Example, ExampleStore
 from learning.synthetic import make_traces
@@ -42,7 +43,7 @@ def test_rules_learned_on_one_set_are_scored_on_another(two_sets):
     assert r.returncode == 0, r.stderr
     out = json.loads(r.stdout)
     # the same errors as the model's own predictions on the new set (the rules are the model)
-    from learning.data import read_uci
+    from learning.formats import read_uci
 
     ds = read_uci(train)
     fx = FeatureExtractor()

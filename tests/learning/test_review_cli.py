@@ -10,7 +10,8 @@ import numpy as np
 import pytest
 
 from engine.cli import main
-from learning.data import Dataset, write_uci
+from learning.dataset import Dataset
+from learning.formats import write_uci
 from learning.store import Example, ExampleStore
 
 

@@ -11,7 +11,9 @@ import sys
 import numpy as np
 import pytest
 
-from learning.data import Dataset, detect_format, load_dataset, read_paper, read_uci, write_paper, write_uci
+from learning.dataset import Dataset
+
+from learning.formats import detect_format, load_dataset, read_paper, read_uci, write_paper, write_uci
 from learning.errors import DataError
 
 ENV = dict(os.environ, PYTHONDONTWRITEBYTECODE="1")
@@ -184,10 +186,10 @@ def test_a_failed_write_keeps_the_old_file(tmp_path):
 # ---- round trips over every label and value the formats allow
 from hypothesis import HealthCheck, given, settings, strategies as st  # noqa: E402
 
-from learning.data import _LABEL_RE, _VALUE_RE  # noqa: E402
+from learning.formats.text import LABEL_RE, VALUE_RE  # noqa: E402
 
-name_st = st.from_regex(_LABEL_RE, fullmatch=True).filter(lambda s: len(s) <= 20)
-value_st = st.from_regex(_VALUE_RE, fullmatch=True).filter(lambda s: len(s) <= 20)
+name_st = st.from_regex(LABEL_RE, fullmatch=True).filter(lambda s: len(s) <= 20)
+value_st = st.from_regex(VALUE_RE, fullmatch=True).filter(lambda s: len(s) <= 20)
 num_st = st.floats(allow_nan=False, allow_infinity=False) | st.integers(-2**53, 2**53).map(float)
 
 

@@ -12,7 +12,7 @@ import pytest
 from hypothesis import HealthCheck, given, settings, strategies as st
 
 from engine.cli import main
-from learning.data import load_dataset
+from learning.formats import load_dataset
 from learning.errors import DataError
 from learning.store import SCHEMA_VERSION, Example, ExampleStore
 
@@ -233,7 +233,7 @@ def test_a_numpy_seed_is_stored_as_the_number(tmp_path):
 
 def test_real_data_through_a_store_comes_back_identical(uci_dir, tmp_path, capsys):
     """LP1 and LP4 imported into one store and exported again: the same labels and numbers."""
-    from learning.data import read_uci
+    from learning.formats import read_uci
 
     db = tmp_path / "ex.db"
     for name in ("lp1", "lp4"):

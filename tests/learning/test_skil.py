@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 
 from kb.model import DomainSpec
-from learning._tree import H_LEAF, H_NODE, LEAF, TEST
+from learning.tree import H_LEAF, H_NODE, LEAF, TEST
 from learning.errors import DataError
 from learning.skil import Skil
 
@@ -115,7 +115,7 @@ def test_labels_outside_the_label_map_are_refused():
 
 
 def test_builtin_domain_specs_load_by_name(uci_dir):
-    from learning.data import read_uci
+    from learning.formats import read_uci
     from learning.features import FeatureExtractor
 
     ds = read_uci(uci_dir / "lp1.data")

@@ -6,7 +6,7 @@ import sqlite3
 import numpy as np
 import pytest
 
-from learning.data import load_dataset
+from learning.formats import load_dataset
 from learning.errors import DataError
 from learning.store import SCHEMA_VERSION, Example, ExampleStore
 
@@ -110,7 +110,8 @@ def test_newer_schema_and_foreign_files_refused(tmp_path):
 
 
 def test_paper_format_examples_keep_their_feature_vectors(tmp_path):
-    from learning.data import Dataset, write_paper
+    from learning.dataset import Dataset
+    from learning.formats import write_paper
 
     feats = np.arange(14, dtype=float).reshape(2, 7)
     ds = Dataset(np.zeros((2, 0, 6)), ["normal", "failure/collision"],

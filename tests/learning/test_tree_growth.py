@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 from kb.model import DomainSpec
-from learning import _tree
+from learning.tree import Inducer, LEAF
 from learning.condis import Condis
 from learning.features import FeatureExtractor
 from learning.skil import Skil
@@ -36,7 +36,7 @@ def test_level_by_level_growth_gives_the_depth_first_tree(monkeypatch, make, n, 
     traces, y = make_traces(n, seed=seed, noise=6.0)
     X = FeatureExtractor().transform(traces)
     levels = _nodes(make().fit(X, y).tree_)
-    assert len(levels) > 5 and any(node[1] != _tree.LEAF for node in levels)
-    monkeypatch.setattr(_tree.Inducer, "_grow_by_levels", _tree.Inducer._grow)
+    assert len(levels) > 5 and any(node[1] != LEAF for node in levels)
+    monkeypatch.setattr(Inducer, "_grow_by_levels", Inducer._grow)
     depth_first = _nodes(make().fit(X, y).tree_)
     assert levels == depth_first

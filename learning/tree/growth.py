@@ -1,4 +1,4 @@
-"""The induction engine shared by CONDIS and SKIL (private; use :mod:`learning.condis`, :mod:`learning.skil`).
+"""Tree growth, the induction procedure shared by CONDIS and SKIL.
 
 One recursive procedure, Fig. 14 of the paper: at each node find the
 attributes that can be closed (one value in all examples) and open the ones
@@ -18,192 +18,21 @@ depth-first growth gives.
 """
 from __future__ import annotations
 
-import math
-from dataclasses import dataclass, field
 from typing import Callable, Sequence
 
 import numpy as np
-from scipy.special import chdtrc
 
-from learning.discretize import (_unit_cut_matrices, class_interval_cut_matrix, class_interval_cuts,
-                                 equal_width_cut_matrix, equal_width_cuts, midpoint_cut_matrix, midpoint_cuts,
-                                 pad_cuts)
+from learning.discretize import (class_interval_cut_matrix, equal_width_cut_matrix, midpoint_cut_matrix, pad_cuts,
+                                 unit_cut_matrices)
+from learning.tree.gain import _binary_gain, _multiway_gain, info_gain
+from learning.tree.node import H_LEAF, H_NODE, LEAF, TEST, Node
+from learning.tree.partition import _codes, _tables
+from learning.tree.stop import independence_p_value
 
-TEST, LEAF, H_NODE, H_LEAF = "TEST", "LEAF", "H_NODE", "H_LEAF"
 #: children's cut matrices are made in one call up to this many examples in all; above it
 #: the work is in the rows, and one call per child saves the copies of concatenating them
 #: (measured on 30,000 synthetic examples: 5% faster fits than batching every split)
 _BATCH_ROWS = 4096
-
-TRANSFORMS: dict[str, Callable] = {"R5.1": equal_width_cuts, "R5.2": class_interval_cuts,
-                                   "midpoints": midpoint_cuts}
-#: the same rules, returning padded cut matrices (the fast path)
-_MATRIX = {"R5.1": equal_width_cut_matrix, "R5.2": class_interval_cut_matrix}
-
-
-@dataclass
-class Node:
-    """A node of a learned tree.
-
-    ``cuts`` and ``children``: child ``k`` takes the examples whose value of
-    ``feature`` lies in ``[cuts[k-1], cuts[k][`` (open-ended at both ends).
-    ``closed`` holds the attribute values this node determines (a concept of
-    the hierarchy when not empty, SKIL only); ``description`` the complete
-    attribute values predicted for an example reaching this node.
-    """
-
-    id: int
-    kind: str
-    n: int
-    depth: int
-    closed: dict[str, str] = field(default_factory=dict)
-    description: dict[str, str] = field(default_factory=dict)
-    counts: dict[str, dict[str, int]] = field(default_factory=dict)
-    error: float = 0.0
-    feature: int | None = None
-    attribute: str | None = None
-    cuts: np.ndarray | None = None
-    children: list["Node"] = field(default_factory=list)
-    p_value: float | None = None
-    gain: float | None = None
-
-    @property
-    def is_leaf(self) -> bool:
-        return not self.children
-
-    def walk(self):
-        yield self
-        for c in self.children:
-            yield from c.walk()
-
-
-def entropy_rows(table: np.ndarray) -> np.ndarray:
-    """Entropy (bits) of each row of a count table."""
-    tot = table.sum(axis=-1, keepdims=True)
-    p = np.divide(table, tot, out=np.zeros_like(table, dtype=np.float64), where=tot > 0)
-    with np.errstate(divide="ignore", invalid="ignore"):
-        h = -np.where(p > 0, p * np.log2(p), 0.0).sum(axis=-1)
-    return h
-
-
-def info_gain(table: np.ndarray) -> float:
-    """ID3 information gain of a (values × classes) contingency table."""
-    n = table.sum()
-    if n == 0:
-        return 0.0
-    base = entropy_rows(table.sum(axis=0))
-    rows = table.sum(axis=1)
-    return float(base - np.dot(rows / n, entropy_rows(table)))
-
-
-def independence_p_value(table: np.ndarray) -> float:
-    """p-value of the chi-square test of independence of a contingency table (1.0 if degenerate)."""
-    rows, cols = table.sum(axis=1), table.sum(axis=0)
-    keep_r, keep_c = rows > 0, cols > 0
-    if keep_r.all() and keep_c.all():  # the usual case: no copy, the same sums
-        t = table
-    else:
-        t = table[keep_r][:, keep_c]
-        rows, cols = t.sum(axis=1), t.sum(axis=0)
-    if t.shape[0] < 2 or t.shape[1] < 2:
-        return 1.0
-    n = t.sum()
-    expected = rows[:, None] * cols[None, :] / n
-    stat = float(((t - expected) ** 2 / expected).sum())
-    dof = (t.shape[0] - 1) * (t.shape[1] - 1)
-    return float(chdtrc(dof, stat))
-
-
-def _codes(Xa: np.ndarray, cuts: np.ndarray, many: bool = False) -> np.ndarray:
-    """Qualitative value index of each value: (n, F) from X (n, F) and padded cuts (F, K).
-
-    ``many``: the cuts are about as many as the values (midpoints): one binary search per
-    feature is then cheaper than comparing every value with every cut."""
-    n, F = Xa.shape
-    K = cuts.shape[1]
-    if K == 0:
-        return np.zeros((n, F), dtype=np.int64)
-    if many:
-        out = np.empty((F, n), dtype=np.int64)
-        for j in range(F):
-            out[j] = np.searchsorted(cuts[j], Xa[:, j], side="right")
-        return out.T
-    # feature-major (F, n) rows, contiguous: column-major Xa is that already (the inducer's
-    # gathers give it), a row-major one is copied once (else the comparisons below run
-    # strided, 4 to 14 times slower)
-    cols = Xa.T if Xa.flags.f_contiguous else np.ascontiguousarray(Xa.T)
-    if n * F * K <= 4_000_000 and K < 255:
-        # one comparison per cut, summed over the cuts as bytes: summing bools over a short
-        # last axis (n, F, K) casts every element and costs five times more
-        return np.add.reduce((cols[None, :, :] >= cuts.T[:, :, None]).view(np.uint8), axis=0, dtype=np.uint8).T
-    # big nodes: per-feature binary search, memory stays O(n)
-    out = np.empty((F, n), dtype=np.int64)
-    for j in range(F):
-        out[j] = np.searchsorted(cuts[j], cols[j], side="right")
-    return out.T
-
-
-def _tables(codes: np.ndarray, y: np.ndarray, K: int, C: int) -> np.ndarray:
-    """Contingency tables of every feature: (F, K+1, C)."""
-    n, F = codes.shape
-    flat = (np.arange(F)[None, :] * (K + 1) + codes) * C + y[:, None]
-    return np.bincount(flat.ravel(), minlength=F * (K + 1) * C).reshape(F, K + 1, C).astype(np.float64)
-
-
-def _plogp_sum(t: np.ndarray) -> np.ndarray:
-    """Σ c log2 c over the last axis (for entropies from counts)."""
-    # log2 only where c > 0 (0 elsewhere): the same values as a masked where(), fewer temporaries
-    out = np.zeros(t.shape)
-    np.log2(t, out=out, where=t > 0)
-    out *= t
-    return out.sum(axis=-1)
-
-
-def _xlogx(n: np.ndarray) -> np.ndarray:
-    out = np.zeros(n.shape)
-    np.log2(n, out=out, where=n > 0)
-    out *= n
-    return out
-
-
-def _entropy_n(t: np.ndarray, n: np.ndarray | None = None) -> np.ndarray:
-    """n · H(t) over the last axis: n log2 n − Σ c log2 c (``n``: the row sums, when known)."""
-    if n is None:
-        n = t.sum(axis=-1)
-    return _xlogx(n) - _plogp_sum(t)
-
-
-def _multiway_gain(tables: np.ndarray, valid_k: np.ndarray) -> np.ndarray:
-    """ID3 gain of each feature's multiway split (F,); -inf where the feature has no cut."""
-    total = tables.sum(axis=1)  # (F, C)
-    n = total.sum(axis=1)
-    base = _entropy_n(total)
-    cond = _entropy_n(tables).sum(axis=1)
-    gain = np.where(n > 0, (base - cond) / np.where(n > 0, n, 1.0), 0.0)
-    return np.where(valid_k > 0, gain, -np.inf)
-
-
-def _binary_gain(tables: np.ndarray, cuts: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Gain of a binary split at each cut (F, K); -inf for padding or a cut that leaves a side empty.
-
-    Also returns the two sides' class counts (2, F, K, C): ``[0]`` the values
-    below each cut, ``[1]`` the others (the split's contingency table).
-    """
-    F, K1, C = tables.shape
-    # left side, right side and the whole node in one array, so each entropy step is one
-    # numpy call for the three (the node's entropy is the same in every cut's row); the
-    # counts are whole numbers, exact in any order of summation
-    parts = np.empty((3, F, K1 - 1, C))
-    np.cumsum(tables[:, :-1, :], axis=1, out=parts[0])  # values < cuts[k]
-    parts[2] = parts[0, :, -1:, :] + tables[:, -1:, :]  # all values
-    np.subtract(parts[2], parts[0], out=parts[1])
-    ns = parts.sum(axis=3)  # (3, F, K)
-    h = _xlogx(ns) - _plogp_sum(parts)  # n * entropy of each part
-    n = ns[2]
-    gain = (h[2] - h[0] - h[1]) / np.where(n > 0, n, 1.0)
-    # a padding cut (+inf) leaves the right side empty: the side test rules it out too
-    ok = (ns[0] > 0) & (ns[1] > 0)
-    return np.where(ok, gain, -np.inf), parts[:2]
 
 
 class Inducer:
@@ -413,7 +242,7 @@ class Inducer:
         """For each node to grow (a task of _expand): its labels, value counts, open and closed
         attributes, and the R5.2 cut matrices it will need, made for all the tasks at once.
 
-        The cut matrices are made by few calls of _unit_cut_matrices (the arrays
+        The cut matrices are made by few calls of unit_cut_matrices (the arrays
         of a node are small, so one call for several nodes costs about what one
         node costs), up to _BATCH_ROWS examples a call; each is bit for bit the
         matrix the node would make itself.
@@ -455,7 +284,7 @@ class Inducer:
                 mats = [class_interval_cut_matrix(Xa, ya, owners[g[0]][2], self.significance)]
             else:
                 # attributes with fewer values simply have absent classes up to the largest count
-                mats = _unit_cut_matrices([units[i] for i in g], max(owners[i][2] for i in g), self.significance)
+                mats = unit_cut_matrices([units[i] for i in g], max(owners[i][2] for i in g), self.significance)
             for i, m in zip(g, mats):
                 ready, a, _ = owners[i]
                 ready[a] = (units[i][0], units[i][1], m)
@@ -490,33 +319,10 @@ class Inducer:
             node.id = i
         return root
 
-    def _expand(self, idx, open_attrs, avail, depth, path, parent_desc, pre=None):
-        """One node: R1 (stop?), R5 and R3 (the best test), R1.2, R4. Returns the node and the
-        tasks ``(idx, open_attrs, avail, depth, path, parent_desc)`` of its children (none for a
-        leaf); ``pre`` is what _prepare made for it."""
-        n = len(idx)
-        if pre is None:
-            Yn = self.Y[idx]
-            vc = self._value_counts(Yn)
-            new_open, closed = self._open_closed(n, open_attrs, path, vc)
-            ready = {}
-        else:  # made by _prepare
-            Yn, vc, new_open, closed, ready = pre
-        if n == 0:
-            desc = dict(parent_desc or {})
-            return self._node(LEAF, 0, depth, {}, desc, Yn, vc), []
-        desc, assigned = self._describe(path, closed, new_open, parent_desc, Yn, vc)
-        hier = self.hierarchical and bool(closed)
-        feats = self._feats(avail)
-        if self.feature_sampler is not None and len(feats):
-            feats = np.sort(np.asarray(self.feature_sampler(feats), dtype=np.intp))
-        if (not new_open or len(feats) == 0 or len(idx) < self.min_split
-                or (self.max_depth is not None and depth >= self.max_depth)):
-            return self._leaf(n, depth, closed, desc, hier, Yn, vc, assigned), []
-        if callable(self.stop) and self.stop(self.X[idx], self.Y[idx][:, new_open]):
-            return self._leaf(n, depth, closed, desc, hier, Yn, vc, assigned), []
-        best = None  # (score, gain, attr, feature, cuts, table)
-        Xn = self.X[idx]
+    def _best_test(self, Xn, Yn, new_open, avail, feats, ready):
+        """R5 and R3 at a node: the best ``(score, gain, attribute, feature, cuts, table)`` over the
+        open attributes and available features, or None when no feature has a cut."""
+        best = None
         cost = None if self.cost is None else self.cost[feats]
         for a in new_open:
             na = len(self.values[a])
@@ -565,6 +371,35 @@ class Inducer:
                 cand = (float(scores[fi]), float(gains[fi]), a, int(feats[fi]), cuts[fi, :kk], tables[fi, : kk + 1])
             if best is None or cand[0] > best[0] + 1e-12:
                 best = cand
+        return best
+
+    def _expand(self, idx, open_attrs, avail, depth, path, parent_desc, pre=None):
+        """One node: R1 (stop?), R5 and R3 (the best test), R1.2, R4. Returns the node and the
+        tasks ``(idx, open_attrs, avail, depth, path, parent_desc)`` of its children (none for a
+        leaf); ``pre`` is what _prepare made for it."""
+        n = len(idx)
+        if pre is None:
+            Yn = self.Y[idx]
+            vc = self._value_counts(Yn)
+            new_open, closed = self._open_closed(n, open_attrs, path, vc)
+            ready = {}
+        else:  # made by _prepare
+            Yn, vc, new_open, closed, ready = pre
+        if n == 0:
+            desc = dict(parent_desc or {})
+            return self._node(LEAF, 0, depth, {}, desc, Yn, vc), []
+        desc, assigned = self._describe(path, closed, new_open, parent_desc, Yn, vc)
+        hier = self.hierarchical and bool(closed)
+        feats = self._feats(avail)
+        if self.feature_sampler is not None and len(feats):
+            feats = np.sort(np.asarray(self.feature_sampler(feats), dtype=np.intp))
+        if (not new_open or len(feats) == 0 or len(idx) < self.min_split
+                or (self.max_depth is not None and depth >= self.max_depth)):
+            return self._leaf(n, depth, closed, desc, hier, Yn, vc, assigned), []
+        if callable(self.stop) and self.stop(self.X[idx], self.Y[idx][:, new_open]):
+            return self._leaf(n, depth, closed, desc, hier, Yn, vc, assigned), []
+        Xn = self.X[idx]
+        best = self._best_test(Xn, Yn, new_open, avail, feats, ready)
         if best is None or best[1] <= 1e-12:
             return self._leaf(n, depth, closed, desc, hier, Yn, vc, assigned), []
         score, gain, a, j, cuts, table = best
@@ -585,55 +420,3 @@ class Inducer:
         return node, [(idx[codes == k], new_open, child_avail, depth + 1, child_path, desc)
                       for k in range(len(node.cuts) + 1)]
 
-
-def route(root: Node, X: np.ndarray) -> np.ndarray:
-    """Leaf node id reached by each row of X."""
-    out = np.empty(X.shape[0], dtype=np.int64)
-    stack = [(root, np.arange(X.shape[0]))]
-    while stack:
-        node, rows = stack.pop()
-        if node.is_leaf or len(rows) == 0:
-            out[rows] = node.id
-            continue
-        codes = np.searchsorted(node.cuts, X[rows, node.feature], side="right")
-        for k, child in enumerate(node.children):
-            stack.append((child, rows[codes == k]))
-    return out
-
-
-def tree_statistics(root: Node) -> dict:
-    """The statistics of the paper's Tables I, III and V."""
-    kinds = [n.kind for n in root.walk()]
-    decisions = kinds.count(TEST) + kinds.count(H_NODE)
-    rules = kinds.count(LEAF) + kinds.count(H_LEAF)
-    depth = max(n.depth for n in root.walk())
-    return {
-        "tree_nodes": len(kinds),
-        "decisions": decisions,
-        "rules": rules,
-        "decisions_per_rule": decisions / rules if rules else 0.0,
-        "taxonomy_nodes": kinds.count(H_NODE) + kinds.count(H_LEAF),
-        "taxonomy_leaves": kinds.count(H_LEAF),
-        "taxonomy_interior": kinds.count(H_NODE),
-        "depth": depth,
-    }
-
-
-def leaf_paths(root: Node, feature_names: Sequence[str]):
-    """For each leaf, in tree order: (leaf, conditions) with conditions {feature: (low, high)}."""
-    out = []
-
-    def rec(node, conds):
-        if node.is_leaf:
-            out.append((node, dict(conds)))
-            return
-        name = feature_names[node.feature]
-        edges = np.r_[-np.inf, node.cuts, np.inf]
-        for k, child in enumerate(node.children):
-            lo, hi = conds.get(name, (-math.inf, math.inf))
-            new = dict(conds)
-            new[name] = (max(lo, float(edges[k])), min(hi, float(edges[k + 1])))
-            rec(child, new)
-
-    rec(root, {})
-    return out

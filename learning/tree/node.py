@@ -1,0 +1,106 @@
+"""A learned tree: its :class:`Node`, the node kinds, routing examples to leaves, the rules its leaves make.
+
+Child ``k`` of a test node takes the examples whose value of the node's
+feature lies in ``[cuts[k-1], cuts[k][``. CONDIS trees have TEST and LEAF
+nodes; SKIL's concept hierarchy adds H_NODE and H_LEAF (nodes that determine
+attribute values).
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from typing import Sequence
+
+import numpy as np
+
+TEST, LEAF, H_NODE, H_LEAF = "TEST", "LEAF", "H_NODE", "H_LEAF"
+
+
+@dataclass
+class Node:
+    """A node of a learned tree.
+
+    ``cuts`` and ``children``: child ``k`` takes the examples whose value of
+    ``feature`` lies in ``[cuts[k-1], cuts[k][`` (open-ended at both ends).
+    ``closed`` holds the attribute values this node determines (a concept of
+    the hierarchy when not empty, SKIL only); ``description`` the complete
+    attribute values predicted for an example reaching this node.
+    """
+
+    id: int
+    kind: str
+    n: int
+    depth: int
+    closed: dict[str, str] = field(default_factory=dict)
+    description: dict[str, str] = field(default_factory=dict)
+    counts: dict[str, dict[str, int]] = field(default_factory=dict)
+    error: float = 0.0
+    feature: int | None = None
+    attribute: str | None = None
+    cuts: np.ndarray | None = None
+    children: list["Node"] = field(default_factory=list)
+    p_value: float | None = None
+    gain: float | None = None
+
+    @property
+    def is_leaf(self) -> bool:
+        return not self.children
+
+    def walk(self):
+        yield self
+        for c in self.children:
+            yield from c.walk()
+
+
+
+def route(root: Node, X: np.ndarray) -> np.ndarray:
+    """Leaf node id reached by each row of X."""
+    out = np.empty(X.shape[0], dtype=np.int64)
+    stack = [(root, np.arange(X.shape[0]))]
+    while stack:
+        node, rows = stack.pop()
+        if node.is_leaf or len(rows) == 0:
+            out[rows] = node.id
+            continue
+        codes = np.searchsorted(node.cuts, X[rows, node.feature], side="right")
+        for k, child in enumerate(node.children):
+            stack.append((child, rows[codes == k]))
+    return out
+
+
+def tree_statistics(root: Node) -> dict:
+    """The statistics of the paper's Tables I, III and V."""
+    kinds = [n.kind for n in root.walk()]
+    decisions = kinds.count(TEST) + kinds.count(H_NODE)
+    rules = kinds.count(LEAF) + kinds.count(H_LEAF)
+    depth = max(n.depth for n in root.walk())
+    return {
+        "tree_nodes": len(kinds),
+        "decisions": decisions,
+        "rules": rules,
+        "decisions_per_rule": decisions / rules if rules else 0.0,
+        "taxonomy_nodes": kinds.count(H_NODE) + kinds.count(H_LEAF),
+        "taxonomy_leaves": kinds.count(H_LEAF),
+        "taxonomy_interior": kinds.count(H_NODE),
+        "depth": depth,
+    }
+
+
+def leaf_paths(root: Node, feature_names: Sequence[str]):
+    """For each leaf, in tree order: (leaf, conditions) with conditions {feature: (low, high)}."""
+    out = []
+
+    def rec(node, conds):
+        if node.is_leaf:
+            out.append((node, dict(conds)))
+            return
+        name = feature_names[node.feature]
+        edges = np.r_[-np.inf, node.cuts, np.inf]
+        for k, child in enumerate(node.children):
+            lo, hi = conds.get(name, (-math.inf, math.inf))
+            new = dict(conds)
+            new[name] = (max(lo, float(edges[k])), min(hi, float(edges[k + 1])))
+            rec(child, new)
+
+    rec(root, {})
+    return out
