@@ -6,8 +6,8 @@ import importlib
 
 import pytest
 
-MODULES = ["learning.dataset", "learning.formats.uci", "learning.formats.paper", "learning.store", "learning.features", "learning.band", "learning.discretize",
-           "learning.condis", "learning.skil", "learning.export", "learning.evaluate", "learning.synthetic",
+MODULES = ["learning.dataset", "learning.formats.uci", "learning.formats.paper", "learning.store", "learning.features", "learning.band", "learning.discretize", "learning.discretize.fit",
+           "learning.condis", "learning.skil", "learning.export.rules", "learning.evaluate", "learning.synthetic",
            "learning.errors"]
 
 
