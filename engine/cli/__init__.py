@@ -115,6 +115,8 @@ COMMAND_MODULES = (
     "engine.cli.explain_cmd",
     "engine.cli.cell_cmd",
     "engine.cli.learn_cmd",
+    "engine.cli.evaluate_cmd",
+    "engine.cli.dataset_cmd",
     "engine.cli.run_cmd",
     "engine.cli.campaign_cmd",
     "engine.cli.bench_cmd",
