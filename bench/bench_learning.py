@@ -439,7 +439,7 @@ def generalisation_rows(include_uci: bool = True) -> list[dict]:
 
     from learning.condis import Condis
     from learning.ensemble import RuleEnsemble
-    from learning.evaluate import _fold_ids
+    from learning.evaluate import fold_ids
 
     learners = {
         "defaults": lambda: Condis(),
@@ -448,9 +448,9 @@ def generalisation_rows(include_uci: bool = True) -> list[dict]:
         "sklearn entropy tree": lambda: DecisionTreeClassifier(criterion="entropy", random_state=0),
         "sklearn forest(200)": lambda: RandomForestClassifier(n_estimators=200, random_state=0),
     }
-    problems = {name: (X, y, _fold_ids(len(y), 10, 0), "10-fold") for name, (X, y) in sim_problems().items()}
+    problems = {name: (X, y, fold_ids(len(y), 10, 0), "10-fold") for name, (X, y) in sim_problems().items()}
     X7, y7 = paper7_examples(PAPER7_SEEDS[0])
-    problems["paper7-164"] = (X7[:164], y7[:164], _fold_ids(164, 10, 0), "10-fold")
+    problems["paper7-164"] = (X7[:164], y7[:164], fold_ids(164, 10, 0), "10-fold")
     if include_uci and (UCI / "lp1.data").is_file():
         for name in ("lp1", "lp4"):
             X, y = _uci(name)

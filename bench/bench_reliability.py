@@ -17,7 +17,7 @@ reference where one exists:
   that that many streams interleaved really keep up for one second of data.
 
 The fuzz targets and the kill checks are the ones the CI tests use
-(``tests/fuzz_inputs.py``, ``tests/learning/test_reliability_store.py``,
+(``tests/fuzz_inputs.py``, ``tests/learning/test_store_durability.py``,
 ``tests/engine/test_reliability_journal.py``).
 """
 from __future__ import annotations
@@ -70,7 +70,7 @@ def fuzz_rows(per_target: int) -> list[dict]:
 
 
 def train_kill_rows(kills: int, seed: int = 0) -> list[dict]:
-    from tests.learning.test_reliability_store import check_store_after_kill, kill_train_at
+    from tests.learning.test_store_durability import check_store_after_kill, kill_train_at
 
     rng = random.Random(seed)
     lost, reported, extra, problems = 0, [], 0, []

@@ -34,7 +34,7 @@ from typing import Callable, Mapping, Sequence
 
 import numpy as np
 
-__all__ = ["CVResult", "ROW_LABELS", "condis_table", "cross_validate", "format_risk_coverage", "format_table",
+__all__ = ["CVResult", "ROW_LABELS", "condis_table", "cross_validate", "fold_ids", "format_risk_coverage", "format_table",
            "plot_risk_coverage", "plot_value_errors", "risk_coverage", "table", "value_errors"]
 
 log = logging.getLogger(__name__)
@@ -95,7 +95,8 @@ def _settings_of(est) -> dict:
     return dict(est.settings()) if hasattr(est, "settings") else {}
 
 
-def _fold_ids(n: int, folds: int | None, seed: int) -> np.ndarray:
+def fold_ids(n: int, folds: int | None, seed: int) -> np.ndarray:
+    """The fold of each of ``n`` examples: leave-one-out when ``folds`` is None or >= n, else seeded k-fold."""
     if folds is None or folds >= n:
         return np.arange(n)
     if folds < 2:
@@ -126,7 +127,7 @@ def cross_validate(estimator, X, y=None, attributes: Sequence[Mapping[str, str]]
     else:
         full = _clone(estimator).fit(X, yv)
         truth = [{"class": str(v)} for v in yv]
-    ids = _fold_ids(n, folds, seed)
+    ids = fold_ids(n, folds, seed)
     k = int(ids.max()) + 1
     predicted: list[dict[str, str] | None] = [None] * n
     conf: list[float | None] = [None] * n

@@ -45,6 +45,7 @@ def test_learn_skil_prints_hierarchy(uci_file, tmp_path):
     assert "concept hierarchy:" in r.stdout and "⇒ behavior(x, " in r.stdout
 
 
+@pytest.mark.slow
 def test_evaluate_json_table_and_plot(uci_file, tmp_path):
     png = tmp_path / "fig21.png"
     r = _cellsup("evaluate", str(uci_file), "--folds", "3", "--table", "--spec", "approach-grasp",
@@ -63,6 +64,7 @@ def test_evaluate_json_table_and_plot(uci_file, tmp_path):
     assert r.returncode == 0 and "Number of Decisions per Rule" in r.stdout
 
 
+@pytest.mark.slow
 def test_dataset_import_info_export_round_trip(uci_file, tmp_path):
     db = tmp_path / "ex.db"
     r = _cellsup("dataset", "import", str(uci_file), "--out", str(db), "--spec", "approach-grasp")

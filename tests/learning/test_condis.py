@@ -138,6 +138,7 @@ def test_params_protocol():
         clf.set_params(nope=1)
 
 
+@pytest.mark.slow
 def test_fit_is_vectorised_enough_for_100k_examples():
     from learning.features import FeatureExtractor
     from learning.synthetic import make_traces

@@ -45,6 +45,7 @@ def test_ensemble_round_trips_through_clips(tmp_path, data, method):
     assert text.count("(defrule ") == ens.statistics()["rules"] + 1
 
 
+@pytest.mark.slow
 def test_ensemble_with_a_label_map_asserts_attribute_values_and_hot_loads(tmp_path, data):
     from kb.domains import load_domain
 
@@ -83,6 +84,7 @@ def test_margin_and_votes():
         RuleEnsemble(method="stacking").fit(X, y)
 
 
+@pytest.mark.slow
 def test_explain_event_shows_which_rules_voted_for_what(tmp_path):
     """Learn an ensemble from the simulated cell's examples, supervise a run with it, explain the failure."""
     import json

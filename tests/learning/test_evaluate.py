@@ -65,6 +65,7 @@ def test_paper_settings_beat_the_sklearn_tree_reference_on_uci(uci_dir, name, re
 
 
 @pytest.mark.parametrize("name, tree_errors", [("lp1", 16), ("lp4", 16)])
+@pytest.mark.slow
 def test_default_condis_within_two_errors_of_the_sklearn_tree_on_uci(uci_dir, name, tree_errors):
     """The defaults choose their settings inside each fit (nested leave-one-out): at most 2 errors
     more than scikit-learn's entropy tree on the same features (16 on LP1, 16 on LP4)."""
@@ -74,6 +75,7 @@ def test_default_condis_within_two_errors_of_the_sklearn_tree_on_uci(uci_dir, na
     assert r.statistics["rules"] <= 30
 
 
+@pytest.mark.slow
 def test_skil_learns_a_hierarchy_on_lp1(uci_dir):
     X, y = _uci(uci_dir, "lp1")
     r = cross_validate(Skil("approach-grasp"), X, y)

@@ -32,6 +32,7 @@ def _spec():
 @pytest.mark.parametrize("make", [lambda: Condis(), lambda: Condis(partition="multiway"),
                                   lambda: Skil(_spec()), lambda: Skil(_spec(), stop="R1.1")],
                          ids=["condis", "condis-multiway", "skil", "skil-R1.1"])
+@pytest.mark.slow
 def test_level_by_level_growth_gives_the_depth_first_tree(monkeypatch, make, n, seed):
     traces, y = make_traces(n, seed=seed, noise=6.0)
     X = FeatureExtractor().transform(traces)

@@ -6,7 +6,7 @@ import pytest
 
 from learning import tune
 from learning.condis import Condis
-from learning.evaluate import _fold_ids, cross_validate
+from learning.evaluate import fold_ids, cross_validate
 from learning.export import export_rules
 from learning.skil import Skil
 from tests.learning.test_skil import SPEC, _data
@@ -81,7 +81,7 @@ def test_a_label_leak_planted_in_the_held_out_fold_is_not_used():
     tree never tests the leak: the search saw only the training folds."""
     X, y = _noisy(100, seed=5)
     rng = np.random.default_rng(9)
-    ids = _fold_ids(len(y), 5, 0)
+    ids = fold_ids(len(y), 5, 0)
     held = ids == 0
     clean = np.c_[X, rng.normal(size=len(y))]
     leaky = clean.copy()

@@ -1,4 +1,4 @@
-"""Review of the example store: damaged, empty, locked and old files, the way
+"""The example store on damaged, empty, locked and old files, the way
 ``cellsup`` meets them, and what comes back out of a store."""
 from __future__ import annotations
 

@@ -99,6 +99,7 @@ def check_store_after_kill(db: Path, reported: int, before: int = 0) -> int:
 
 
 @pytest.mark.parametrize("seed", [1, 2, 3])
+@pytest.mark.slow
 def test_train_killed_at_a_random_moment_loses_nothing_it_reported(seed, tmp_path):
     rng = random.Random(seed)
     db = tmp_path / "store.db"
@@ -157,6 +158,7 @@ def test_two_processes_appending_at_once_lose_nothing(tmp_path):
     assert len({r.id for r in rows}) == 2 * n
 
 
+@pytest.mark.slow
 def test_two_train_commands_into_one_store(tmp_path):
     db = tmp_path / "store.db"
     cmd = [sys.executable, "-m", "engine", "train", "approach-ungrasp", "--episodes", "25", "--store", str(db),

@@ -1,4 +1,4 @@
-"""Review of the data readers and writers: inputs a user really passes (a pipe,
+"""The data readers and writers on inputs a user really passes (a pipe,
 a file saved with a BOM, a paper file named ``.data``) and files the writers
 produce, each as it reaches ``cellsup`` or the public functions."""
 from __future__ import annotations

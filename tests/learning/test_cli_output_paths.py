@@ -1,4 +1,4 @@
-"""Review of ``cellsup learn|evaluate|dataset``: where the output goes wrong
+"""``cellsup learn|evaluate|dataset`` output paths: where the output goes wrong
 (a missing folder, a folder, the input itself) the user gets one diagnostic,
 exit 1, and the input is untouched."""
 from __future__ import annotations
@@ -28,7 +28,7 @@ def _diagnostic(err, code):
 
 
 @pytest.fixture
-def uci_file(tmp_path):
+def small_uci(tmp_path):
     rng = np.random.default_rng(0)
     T = rng.integers(-50, 50, size=(12, 15, 6)).astype(float)
     T[6:, :, 2] += 200
@@ -47,11 +47,11 @@ def store(tmp_path):
 
 
 @pytest.mark.parametrize("cmd", ["learn", "export", "plot"])
-def test_output_into_a_missing_folder_is_a_diagnostic(capsys, tmp_path, uci_file, store, cmd):
+def test_output_into_a_missing_folder_is_a_diagnostic(capsys, tmp_path, small_uci, store, cmd):
     target = tmp_path / "no-such-folder" / "out"
-    args = {"learn": ["learn", uci_file, "--out", target],
+    args = {"learn": ["learn", small_uci, "--out", target],
             "export": ["dataset", "export", store, "--out", target],
-            "plot": ["evaluate", uci_file, "--folds", "2", "--plot", target]}[cmd]
+            "plot": ["evaluate", small_uci, "--folds", "2", "--plot", target]}[cmd]
     rc, _, err = _run(capsys, *args)
     assert rc == 1
     _diagnostic(err, "LD1\\d\\d")
@@ -59,8 +59,8 @@ def test_output_into_a_missing_folder_is_a_diagnostic(capsys, tmp_path, uci_file
     assert not (tmp_path / "no-such-folder").exists()
 
 
-def test_output_that_is_a_folder_is_a_diagnostic(capsys, tmp_path, uci_file):
-    rc, _, err = _run(capsys, "learn", uci_file, "--out", tmp_path)
+def test_output_that_is_a_folder_is_a_diagnostic(capsys, tmp_path, small_uci):
+    rc, _, err = _run(capsys, "learn", small_uci, "--out", tmp_path)
     assert rc == 1
     _diagnostic(err, "LD1\\d\\d")
 
@@ -76,16 +76,16 @@ def test_export_over_its_own_store_is_refused(capsys, store):
         assert conn.execute("SELECT COUNT(*) FROM examples").fetchone() == (4,)
 
 
-def test_learn_over_its_own_data_is_refused(capsys, uci_file):
-    before = uci_file.read_text()
-    rc, _, err = _run(capsys, "learn", uci_file, "--out", uci_file)
+def test_learn_over_its_own_data_is_refused(capsys, small_uci):
+    before = small_uci.read_text()
+    rc, _, err = _run(capsys, "learn", small_uci, "--out", small_uci)
     assert rc == 1
     _diagnostic(err, "LD1\\d\\d")
-    assert uci_file.read_text() == before
+    assert small_uci.read_text() == before
 
 
-def test_import_into_a_missing_folder_says_so(capsys, tmp_path, uci_file):
-    rc, _, err = _run(capsys, "dataset", "import", uci_file, "--out", tmp_path / "nowhere" / "ex.db")
+def test_import_into_a_missing_folder_says_so(capsys, tmp_path, small_uci):
+    rc, _, err = _run(capsys, "dataset", "import", small_uci, "--out", tmp_path / "nowhere" / "ex.db")
     assert rc == 1
     _diagnostic(err, "LD101")
     assert "not an example store" not in err
@@ -116,11 +116,11 @@ def test_a_folder_given_as_data_is_named_a_folder(capsys, tmp_path, cmd):
         assert "no such" not in message and ("folder" in message or "directory" in message.lower()), err
 
 
-def test_rules_and_exports_go_through_a_link(tmp_path, capsys, uci_file, store):
+def test_rules_and_exports_go_through_a_link(tmp_path, capsys, small_uci, store):
     """``--out /dev/stdout`` (a link to /proc/self/fd/1) with stdout a file or a
     pipe: the output is written through the link, the link stays. Tested on a
     link of its own, so a regression cannot replace the machine's /dev/stdout."""
-    for name, args in (("rules.clp", ["learn", uci_file]), ("x.data", ["dataset", "export", store])):
+    for name, args in (("rules.clp", ["learn", small_uci]), ("x.data", ["dataset", "export", store])):
         real = tmp_path / f"real-{name}"
         real.write_text("")
         link = tmp_path / name
