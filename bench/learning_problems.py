@@ -1,0 +1,238 @@
+"""The learning benchmarks' problems: simulated example stores, LP1/LP4, and the experiments run on them.
+
+- :func:`sim_store`: an example store of simulated episodes, made once by ``cellsup train`` and cached
+  (:func:`sim_cache`); :data:`SIM_PROBLEMS` the problems the bench reports, :data:`HELDOUT_PROBLEMS`
+  the same operations and sizes at seeds used for nothing else (a check of the defaults on unseen data);
+- :func:`generalisation_rows`: the defaults, the paper's fixed settings, the rule ensemble,
+  scikit-learn's entropy tree and forest on every problem, and the error at 80 % coverage;
+- :func:`paper_experiment`: SKIL against flat CONDIS on the seven-class simulated approach-ungrasp problem.
+"""
+from __future__ import annotations
+
+import time
+from pathlib import Path
+
+import numpy as np
+
+ROOT = Path(__file__).resolve().parent.parent
+UCI = ROOT.parent / "shared" / "data" / "uci-robot-failures"
+
+# paper, Table I (Approach-Ungrasp, seven classes) and Table III
+PAPER_TABLE_I = {("R1.1", "R5.1"): (108, 45, 63, 0.40), ("R1.1", "R5.2"): (91, 35, 56, 0.46),
+                 ("R1.2", "R5.1"): (92, 29, 63, 0.40), ("R1.2", "R5.2"): (72, 16, 56, 0.46)}
+
+
+def _uci(name):
+    from learning.formats import read_uci
+    from learning.features import FeatureExtractor
+
+    ds = read_uci(UCI / f"{name}.data")
+    return FeatureExtractor().transform(ds.traces), np.asarray(ds.labels)
+
+
+
+
+# ------------------------------------------------------------------ simulated problems
+#: (name, operation, store seed, examples): stand-ins for problems the defaults were never tuned on;
+#: the sizes span the real collection's (47 to 164 examples)
+SIM_PROBLEMS = (("grasp-40", "approach-grasp", 1, 40), ("grasp-100", "approach-grasp", 2, 100),
+                ("grasp-200", "approach-grasp", 3, 200), ("transfer-47", "transfer", 1, 47),
+                ("transfer-100", "transfer", 2, 100), ("transfer-164", "transfer", 3, 164),
+                ("ungrasp-47", "approach-ungrasp", 1, 47), ("ungrasp-117", "approach-ungrasp", 2, 117),
+                ("ungrasp-200", "approach-ungrasp", 3, 200))
+#: the same operations and sizes at store seeds never used to develop or choose anything
+HELDOUT_PROBLEMS = tuple((name + "-heldout", op, seed + 30, n) for name, op, seed, n in SIM_PROBLEMS)
+SIM_EPISODES = 200
+PAPER7_SEEDS = (11, 12, 13)
+PAPER7_EPISODES = 500
+PAPER7_OBSTRUCTIONS = 60  # of each store: the cell provokes mostly obstructions; the paper's classes are mixed
+
+
+def sim_cache() -> Path:
+    """Where generated example stores are kept between runs (``CELLSUP_SIM_CACHE``, default a temp folder)."""
+    import os
+    import tempfile
+
+    return Path(os.environ.get("CELLSUP_SIM_CACHE") or Path(tempfile.gettempdir()) / "cellsup-sim-stores")
+
+
+def sim_store(operation: str, seed: int, episodes: int, nominal_share: float = 0.25) -> Path:
+    """An example store of ``episodes`` simulated episodes (made once, then read from the cache)."""
+    import contextlib
+    import io
+
+    from engine.cli import main
+
+    folder = sim_cache()
+    folder.mkdir(parents=True, exist_ok=True)
+    path = folder / f"{operation}-s{seed}-n{episodes}-p{nominal_share:g}.db"
+    if path.is_file():
+        return path
+    tmp = path.with_name(path.stem + "-part.db")
+    tmp.unlink(missing_ok=True)
+    with contextlib.redirect_stdout(io.StringIO()), contextlib.redirect_stderr(io.StringIO()):
+        rc = main(["train", operation, "--episodes", str(episodes), "--seed", str(seed),
+                   "--nominal-share", str(nominal_share), "--store", str(tmp), "--json"])
+    if rc != 0:
+        raise RuntimeError(f"cellsup train {operation} failed ({rc})")
+    tmp.rename(path)
+    return path
+
+
+def sim_problems(problems=None) -> dict[str, tuple[np.ndarray, np.ndarray]]:
+    """The simulated ``problems`` (default :data:`SIM_PROBLEMS`): name -> (X, y) on the 30 window features."""
+    from learning.features import FeatureExtractor
+    from learning.store import ExampleStore
+
+    out = {}
+    fx = FeatureExtractor()
+    for name, op, seed, n in problems or SIM_PROBLEMS:
+        with ExampleStore(sim_store(op, seed, SIM_EPISODES), create=False) as store:
+            ds = store.dataset(op).subset(np.arange(n))
+        out[name] = (fx.transform(ds.traces), np.asarray(ds.labels))
+    return out
+
+
+def paper7_examples(seed: int) -> tuple[np.ndarray, np.ndarray]:
+    """The simulated approach-ungrasp examples of one store with the paper's seven classes (``paper_label``)."""
+    from learning.features import FeatureExtractor
+    from learning.store import ExampleStore
+
+    with ExampleStore(sim_store("approach-ungrasp", seed, PAPER7_EPISODES, 0.15), create=False) as store:
+        rows = store.examples("approach-ungrasp")
+    keep, obstructions = [], 0
+    for r in rows:
+        label = r.meta.get("paper_label")
+        if label is None:
+            continue
+        if label == "obstruction":
+            obstructions += 1
+            if obstructions > PAPER7_OBSTRUCTIONS:
+                continue
+        keep.append(r)
+    X = FeatureExtractor().transform(np.stack([r.window for r in keep]))
+    return X, np.asarray([r.meta["paper_label"] for r in keep])
+
+
+# ------------------------------------------------------------------ generalisation, ensembles, abstention
+def _errors_on_folds(make, X, y, ids) -> tuple[int, list]:
+    """Held-out errors of a fresh ``make()`` per fold of ``ids``; also the (confidence, wrong) pairs."""
+    wrong, pairs = 0, []
+    for f in np.unique(ids):
+        tr, te = ids != f, ids == f
+        est = make().fit(X[tr], y[tr])
+        pred = est.predict(X[te])
+        bad = pred != y[te]
+        wrong += int(bad.sum())
+        if hasattr(est, "prediction_confidence"):
+            pairs += list(zip(est.prediction_confidence(X[te]).tolist(), bad.tolist()))
+    return wrong, pairs
+
+
+def _error_at_coverage(pairs, coverage=0.8) -> tuple[float, float]:
+    """(error at full coverage, error among the ``coverage`` most confident)."""
+    conf = np.asarray([c for c, _ in pairs])
+    bad = np.asarray([b for _, b in pairs], dtype=float)
+    order = np.argsort(-conf, kind="stable")
+    k = int(np.ceil(coverage * len(conf) - 1e-9))
+    return float(bad.mean()), float(bad[order[:k]].mean())
+
+
+def generalisation_rows(include_uci: bool = True, problems=None) -> list[dict]:
+    """Errors of the defaults (settings chosen inside fit), the paper's fixed settings, the rule
+    ensemble, scikit-learn's entropy tree and a 200-tree forest on every simulated problem
+    (10-fold, the same folds for all) and on LP1/LP4 (leave-one-out); the error at 80 % coverage."""
+    from sklearn.ensemble import RandomForestClassifier
+    from sklearn.tree import DecisionTreeClassifier
+
+    from learning.condis import Condis
+    from learning.ensemble import RuleEnsemble
+    from learning.evaluate import fold_ids
+
+    learners = {
+        "defaults": lambda: Condis(),
+        "paper R1.2/R5.2/binary": lambda: Condis(stop="R1.2", transform_features="R5.2", partition="binary"),
+        "ensemble (boosting, 50)": lambda: RuleEnsemble(),
+        "sklearn entropy tree": lambda: DecisionTreeClassifier(criterion="entropy", random_state=0),
+        "sklearn forest(200)": lambda: RandomForestClassifier(n_estimators=200, random_state=0),
+    }
+    sim = problems
+    problems = {name: (X, y, fold_ids(len(y), 10, 0), "10-fold") for name, (X, y) in sim_problems(sim).items()}
+    if sim is None:
+        X7, y7 = paper7_examples(PAPER7_SEEDS[0])
+        problems["paper7-164"] = (X7[:164], y7[:164], fold_ids(164, 10, 0), "10-fold")
+    if include_uci and (UCI / "lp1.data").is_file():
+        for name in ("lp1", "lp4"):
+            X, y = _uci(name)
+            problems[name.upper()] = (X, y, np.arange(len(y)), "LOO")
+    rows = []
+    for name, (X, y, ids, how) in problems.items():
+        row = {"problem": name, "n": len(y), "classes": len(set(y.tolist())), "method": how}
+        for k, make in learners.items():
+            t0 = time.perf_counter()
+            wrong, pairs = _errors_on_folds(make, X, y, ids)
+            row[k] = wrong
+            row[f"{k} seconds"] = round(time.perf_counter() - t0, 2)
+            if pairs and not k.startswith("sklearn"):
+                full, at80 = _error_at_coverage(pairs)
+                row[f"{k} error@80%"] = round(at80, 3)
+                row[f"{k} error@100%"] = round(full, 3)
+        ens = RuleEnsemble().fit(X, y)
+        row["ensemble rules"] = ens.statistics()["rules"]
+        rows.append(row)
+    return rows
+
+
+def paper_experiment(sizes=(40, 80, 160), seeds=PAPER7_SEEDS) -> dict:
+    """SKIL with the Table II hierarchy against flat CONDIS on the simulated seven-class
+    approach-ungrasp examples (``paper_label``), leave-one-out, at several sizes and seeds; scored
+    the paper's way (an example is wrong when its description misses or contradicts a known value)
+    and per attribute; and Table I the paper's way (multiway partition) at the largest size."""
+    from learning.condis import Condis
+    from learning.evaluate import cross_validate
+    from learning.skil import Skil, load_spec
+
+    spec = load_spec("approach-ungrasp")
+    runs = []
+    for seed in seeds:
+        X, y = paper7_examples(seed)
+        for n in sizes:
+            Xs, ys = X[:n], y[:n]
+            row = {"seed": seed, "n": n, "classes": len(set(ys.tolist()))}
+            configs = {"SKIL (defaults)": Skil(spec), "SKIL R1.2/R5.2 multiway":
+                       Skil(spec, stop="R1.2", transform_features="R5.2", partition="multiway"),
+                       "CONDIS (defaults)": Condis(), "CONDIS R1.2/R5.2 multiway":
+                       Condis(stop="R1.2", transform_features="R5.2", partition="multiway")}
+            for k, est in configs.items():
+                r = cross_validate(est, Xs, ys)
+                if k.startswith("CONDIS"):
+                    # the flat class decomposed by the label map: the same per-attribute scoring as SKIL
+                    truth = [dict(spec.label_map[t["class"]]) for t in r.truth]
+                    pred = [dict(spec.label_map[p["class"]]) for p in r.predicted]
+                else:
+                    truth, pred = r.truth, r.predicted
+                row[k] = round(r.error_rate, 3)
+                per = {}
+                for t, p in zip(truth, pred):
+                    for a, v in t.items():
+                        c = per.setdefault(a, [0, 0])
+                        c[0] += 1
+                        c[1] += int(p.get(a) != v)
+                row[f"{k} per attribute"] = {a: round(w / c, 3) for a, (c, w) in sorted(per.items())}
+                row[f"{k} rules"] = r.statistics["rules"]
+            runs.append(row)
+    X, y = paper7_examples(seeds[0])
+    Xs, ys = X[:max(sizes)], y[:max(sizes)]
+    table = {}
+    for stop in ("R1.1", "R1.2"):
+        for tr in ("R5.1", "R5.2"):
+            r = cross_validate(Condis(stop=stop, transform_features=tr, partition="multiway"), Xs, ys)
+            st = r.statistics
+            table[f"{stop} {tr}"] = {"tree_nodes": st["tree_nodes"], "decisions": st["decisions"],
+                                     "rules": st["rules"], "error_rate": round(r.error_rate, 3),
+                                     "paper": PAPER_TABLE_I[(stop, tr)]}
+    r = cross_validate(Skil(spec, stop="R1.2", transform_features="R5.2", partition="multiway"), Xs, ys)
+    table["SKIL R1.2 R5.2"] = {"tree_nodes": r.statistics["tree_nodes"], "decisions": r.statistics["decisions"],
+                               "rules": r.statistics["rules"], "error_rate": round(r.error_rate, 3),
+                               "taxonomy_nodes": r.statistics["taxonomy_nodes"], "paper_error": 0.15}
+    return {"runs": runs, "table_i": table, "n_table": len(ys), "classes": sorted(set(ys.tolist()))}
