@@ -27,7 +27,11 @@ import time
 
 import numpy as np
 
-from bench.learning_problems import (HELDOUT_PROBLEMS, PAPER_TABLE_I, UCI, _uci, generalisation_rows,
+if __package__ in (None, ""):  # run as a script (python bench/bench_learning.py): the repository root on the path
+    import sys
+
+    sys.path.insert(0, str(__import__("pathlib").Path(__file__).resolve().parent.parent))
+from bench.learning_problems import (HELDOUT_PROBLEMS, LEARNERS, PAPER_TABLE_I, UCI, _uci, generalisation_rows,
                                      paper_experiment)
 
 PAPER_SKIL_ERROR = {"lp4": 0.15, "lp1": 0.30}   # Table III (Approach-Ungrasp), Table V (Approach-Grasp)
@@ -325,7 +329,14 @@ def main() -> None:
         print(json.dumps(paper_experiment(), indent=1, default=float))
         return
     if "--heldout" in sys.argv:  # the defaults on problems at seeds used for nothing else
-        for r in summary_rows(generalisation_rows(problems=HELDOUT_PROBLEMS, include_uci=False)):
+        gen = generalisation_rows(problems=HELDOUT_PROBLEMS, include_uci=False)
+        keys = [k for k in gen[0] if k in LEARNERS]
+        print("| problem | examples | classes | " + " | ".join(keys) + " | ensemble rules |")
+        print("|---" * (len(keys) + 4) + "|")
+        for g in gen:
+            print(f"| {g['problem']} | {g['n']} | {g['classes']} | " + " | ".join(str(g[k]) for k in keys)
+                  + f" | {g['ensemble rules']} |")
+        for r in summary_rows(gen):
             _print_row(r)
         return
     for r in run(quick=False):

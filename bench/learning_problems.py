@@ -138,24 +138,35 @@ def _error_at_coverage(pairs, coverage=0.8) -> tuple[float, float]:
     return float(bad.mean()), float(bad[order[:k]].mean())
 
 
-def generalisation_rows(include_uci: bool = True, problems=None) -> list[dict]:
-    """Errors of the defaults (settings chosen inside fit), the paper's fixed settings, the rule
-    ensemble, scikit-learn's entropy tree and a 200-tree forest on every simulated problem
-    (10-fold, the same folds for all) and on LP1/LP4 (leave-one-out); the error at 80 % coverage."""
+def _make(name: str):
+    """A fresh learner of :data:`LEARNERS` (imported on first use)."""
     from sklearn.ensemble import RandomForestClassifier
     from sklearn.tree import DecisionTreeClassifier
 
     from learning.condis import Condis
     from learning.ensemble import RuleEnsemble
+
+    return {"defaults": lambda: Condis(),
+            "paper R1.2/R5.2/binary": lambda: Condis(stop="R1.2", transform_features="R5.2", partition="binary"),
+            "ensemble (boosting, 50)": lambda: RuleEnsemble(),
+            "sklearn entropy tree": lambda: DecisionTreeClassifier(criterion="entropy", random_state=0),
+            "sklearn forest(200)": lambda: RandomForestClassifier(n_estimators=200, random_state=0)}[name]()
+
+
+#: the learners compared on every problem, by the name of their column
+LEARNERS = {name: (lambda name=name: _make(name)) for name in
+            ("defaults", "paper R1.2/R5.2/binary", "ensemble (boosting, 50)", "sklearn entropy tree",
+             "sklearn forest(200)")}
+
+
+def generalisation_rows(include_uci: bool = True, problems=None) -> list[dict]:
+    """Errors of the defaults (settings chosen inside fit), the paper's fixed settings, the rule
+    ensemble, scikit-learn's entropy tree and a 200-tree forest on every simulated problem
+    (10-fold, the same folds for all) and on LP1/LP4 (leave-one-out); the error at 80 % coverage."""
+    from learning.ensemble import RuleEnsemble
     from learning.evaluate import fold_ids
 
-    learners = {
-        "defaults": lambda: Condis(),
-        "paper R1.2/R5.2/binary": lambda: Condis(stop="R1.2", transform_features="R5.2", partition="binary"),
-        "ensemble (boosting, 50)": lambda: RuleEnsemble(),
-        "sklearn entropy tree": lambda: DecisionTreeClassifier(criterion="entropy", random_state=0),
-        "sklearn forest(200)": lambda: RandomForestClassifier(n_estimators=200, random_state=0),
-    }
+    learners = LEARNERS
     sim = problems
     problems = {name: (X, y, fold_ids(len(y), 10, 0), "10-fold") for name, (X, y) in sim_problems(sim).items()}
     if sim is None:
