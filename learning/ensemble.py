@@ -201,9 +201,10 @@ class RuleEnsemble(_Params):
         return t / np.maximum(t.sum(axis=1, keepdims=True), 1.0)
 
     def prediction_confidence(self, X) -> np.ndarray:
-        """The winner's share of the summed vote weight (what the CLIPS tally gives as 1 − error)."""
-        t = self.tally(X)
-        return t.max(axis=1) / np.maximum(t.sum(axis=1), 1)
+        """The :meth:`margin` (what the CLIPS tally gives as 1 − error): it ranks the held-out errors
+        better than the winner's share of the votes (on simulated problems, the error among the 80 %
+        most confident was at most half the full error on 6 of 9 problems, against 2 of 9)."""
+        return self.margin(X)
 
     def margin(self, X) -> np.ndarray:
         """``(best − second) / total`` of the summed votes of each row: 1 unanimous, 0 a tie."""

@@ -109,7 +109,7 @@ def _tally_rule(model, domain: str, classes: list[str], label_map) -> str:
 
     flat = getattr(model, "attribute", "class")
     if label_map is None:
-        body.append("  " + assert_fact(flat, "?best", "(- 1.0 (/ ?bw (max ?total 1)))"))
+        body.append("  " + assert_fact(flat, "?best", "(- 1.0 (/ (- ?bw ?sw) (max ?total 1)))"))
     else:
         # each attribute's error: the share of the vote weight of classes that say otherwise for it
         body.append("  (switch ?best")

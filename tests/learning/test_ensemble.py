@@ -79,6 +79,8 @@ def test_margin_and_votes():
     assert ((0 <= m) & (m <= 1)).all()
     far = np.array([[5.0, 0, 0], [-5.0, 0, 0]])
     assert (ens.margin(far) > 0.5).all() and m.mean() < ens.margin(far).mean()  # far from the boundary: agreement
+    # abstention ranks by the margin: a 6-4 vote is less sure than its 60 % share says
+    np.testing.assert_array_equal(ens.prediction_confidence(X), m)
     assert ens.statistics()["members"] == 10 and len(ens.votes()) == ens.statistics()["rules"]
     with pytest.raises(ValueError):
         RuleEnsemble(method="stacking").fit(X, y)
