@@ -5,8 +5,6 @@ import pytest
 from tests import structure
 
 
-# Lifted once the restructuring lands in every package.
-@pytest.mark.xfail(reason="restructuring in progress", strict=False)
 @pytest.mark.parametrize("package", structure.PACKAGES)
 def test_package_structure(package):
     found = [str(f) for f in structure.check(structure.PACKAGES) if f.path.startswith(package + "/")]

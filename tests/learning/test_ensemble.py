@@ -45,6 +45,7 @@ def test_ensemble_round_trips_through_clips(tmp_path, data, method):
     assert text.count("(defrule ") == ens.statistics()["rules"] + 1
 
 
+@pytest.mark.slow
 def test_ensemble_with_a_label_map_asserts_attribute_values_and_hot_loads(tmp_path, data):
     from kb.domains import load_domain
 
@@ -78,11 +79,14 @@ def test_margin_and_votes():
     assert ((0 <= m) & (m <= 1)).all()
     far = np.array([[5.0, 0, 0], [-5.0, 0, 0]])
     assert (ens.margin(far) > 0.5).all() and m.mean() < ens.margin(far).mean()  # far from the boundary: agreement
+    # abstention ranks by the margin: a 6-4 vote is less sure than its 60 % share says
+    np.testing.assert_array_equal(ens.prediction_confidence(X), m)
     assert ens.statistics()["members"] == 10 and len(ens.votes()) == ens.statistics()["rules"]
     with pytest.raises(ValueError):
         RuleEnsemble(method="stacking").fit(X, y)
 
 
+@pytest.mark.slow
 def test_explain_event_shows_which_rules_voted_for_what(tmp_path):
     """Learn an ensemble from the simulated cell's examples, supervise a run with it, explain the failure."""
     import json
