@@ -105,6 +105,9 @@ def _child(pieces: list[tuple[str, list[str]]], functions: list[str], seconds: f
         quiet = os.open(os.devnull, os.O_WRONLY)
         os.dup2(quiet, 1)  # CLIPS's own messages (out of memory...) are the engine load's to give
         os.dup2(quiet, 2)
+        # Nothing to read: the terminal's input is the command's (a piped kb shell
+        # session), and the engine's own load reads none either.
+        os.dup2(os.open(os.devnull, os.O_RDONLY), 0)
         signal.signal(signal.SIGALRM, signal.SIG_DFL)
         signal.alarm(max(1, int(seconds) + 1))
         cpu = max(1, int(seconds) + 1)

@@ -26,9 +26,9 @@ from __future__ import annotations
 import re
 from typing import Iterator
 
-from .reader import INTEGER, NUMBER
+from .reader import INTEGER, NUMBER, top_level_forms
 
-__all__ = ["CONSTRUCTS", "nested_constructs", "grammar_problems"]
+__all__ = ["CONSTRUCTS", "nested_constructs", "hidden_constructs", "grammar_problems"]
 
 CONSTRUCTS = frozenset({
     "defrule", "deftemplate", "deffacts", "defglobal", "deffunction", "defgeneric", "defmethod",
@@ -86,6 +86,34 @@ def nested_constructs(items: list) -> Iterator[tuple[int, str]]:
                 and node.items[0].text in CONSTRUCTS:
             yield node.line, node.items[0].text
         stack.extend((i, depth + 1) for i in reversed(node.items) if not _is_atom(i))
+
+
+# A '(' then a construct keyword, with CLIPS's white space or comments between
+# them, and the keyword ending where a CLIPS symbol ends.
+_RAW_CONSTRUCT = re.compile(
+    r"\((?:[ \t\n\r\f\v]|;[^\n\r]*)*(" + "|".join(sorted(CONSTRUCTS, key=len, reverse=True))
+    + r")(?=[ \t\n\r\f\v()\";&|~<]|$)")
+
+
+def hidden_constructs(text: str) -> Iterator[tuple[int, str]]:
+    """``(line, keyword)`` of every ``(`` + construct keyword inside a top-level
+    form of ``text`` as raw characters, strings and comments included.
+
+    After a parse error CLIPS's load scans forward for such a pair wherever it
+    stands, so one place where the checker and CLIPS's scanner disagree on where
+    a string or comment starts would otherwise let CLIPS read, and run, a
+    construct the checker took for data. Refusing the pair anywhere inside a
+    construct closes that whole class, whatever the disagreement.
+
+    >>> list(hidden_constructs('(defrule r (f $?;(defglobal ?*x* = 1)\n) => )'))
+    [(1, 'defglobal')]
+    >>> list(hidden_constructs('(deffacts a (b "x")) (defrule r => )'))
+    []
+    """
+    for start, end, line, _head in top_level_forms(text):
+        body = text[start + 1:end]
+        for m in _RAW_CONSTRUCT.finditer(body):
+            yield line + body.count("\n", 0, m.start()), m.group(1)
 
 
 def grammar_problems(items: list) -> Iterator[tuple[int, str, str]]:

@@ -196,7 +196,9 @@ REFUSED_FUNCTIONS: dict[str, str] = {
 }
 
 #: What differs from one evaluation to the next (the clock, random numbers, memory use).
-_DIFFERS = ("random", "seed", "time", "local-time", "gm-time", "timer", "mem-used", "mem-requests")
+_DIFFERS = ("random", "seed", "time", "local-time", "gm-time", "timer", "mem-used", "mem-requests",
+            # the terminal: what a load or reset would read is not the same input twice
+            "read", "readline", "read-number", "get-char")
 
 #: Safe functions that change facts or instances or send messages: refused in
 #: what CLIPS evaluates while loading (defglobal values, static defaults,

@@ -120,6 +120,11 @@ def tokenize(text: str) -> Iterator[tuple[str, str, int]]:
             raise ClpSyntaxError(line, f"control character U+{ord(value):04X} outside a string "
                                        f"(CLIPS reads it as a token of its own)")
         else:
+            if kind == "sym" and value in ("?", "$?") and text[m.end():m.end() + 1] in (";", '"'):
+                # CLIPS's scanner takes the next character into the variable's name
+                # (and refuses it), so it would not start a comment or string there
+                raise ClpSyntaxError(line, f"'{text[m.end()]}' right after '{value}': CLIPS reads it as "
+                                           f"part of a variable name, not as a comment or string")
             if kind == "sym" and value[0] in "?$":
                 name = value[1:] if value[0] == "?" else (value[2:] if value.startswith("$?") else "")
                 if name and name[0] != "*" and not (name[0].isalpha() or ord(name[0]) > 127):

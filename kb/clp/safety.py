@@ -47,7 +47,7 @@ from typing import Iterable, Mapping
 from ..errors import Diagnostic, UnsafeRuleError
 from .definitions import builtin_definitions, definitions_in, sound_template, template_slot_names
 from .expressions import ExpressionWalker
-from .grammar import CONSTRUCTS, grammar_problems, nested_constructs
+from .grammar import CONSTRUCTS, grammar_problems, hidden_constructs, nested_constructs
 from .policy import REFUSED_FUNCTIONS
 from .reader import Atom, ClpSyntaxError, SList, base_name, read_forms
 from .recursion import call_graph, recursion_diagnostics
@@ -274,12 +274,27 @@ def check_clp(text: str, path: str = "<input>", allowed: Iterable[str] = frozens
     except ClpSyntaxError as exc:
         return [Diagnostic(path, exc.line, "KB301", exc.message)]
     try:
-        return _check_items(items, path, allowed, deffunctions, templates, present) + \
+        found = _check_items(items, path, allowed, deffunctions, templates, present) + \
             recursion_diagnostics([(path, call_graph(items))])
+        return _hidden_construct_diagnostics(text, items, path, found) + found
     except Exception as exc:  # a bug of the check itself must refuse, never let text through
         log.error("the safety check failed on %s: %r", path, exc)
         return [Diagnostic(path, None, "KB301", f"the text could not be checked ({type(exc).__name__}); "
                                                 f"it is refused")]
+
+
+def _hidden_construct_diagnostics(text: str, items: list, path: str, found: list[Diagnostic]) -> list[Diagnostic]:
+    """KB405 for a '(' + construct keyword inside a construct, in a string or a
+    comment, where CLIPS's error recovery would still find it. A line ``found``
+    already refuses (a ``build`` of a construct's text, say) needs no second word."""
+    listed = {(line, kw) for line, kw in nested_constructs(items)}
+    refused_lines = {d.line for d in found}
+    return [Diagnostic(path, line, "KB405",
+                       f"construct keyword '{keyword}' after a '(' inside a construct, in a string or "
+                       f"comment: after a parse error CLIPS's load could read it as a construct of "
+                       f"its own and run it")
+            for line, keyword in hidden_constructs(text)
+            if (line, keyword) not in listed and line not in refused_lines]
 
 
 def _check_items(items: list, path: str, allowed, deffunctions, templates, present) -> list[Diagnostic]:

@@ -82,3 +82,24 @@ def test_rules_of_every_module_are_counted_and_named(tmp_path):
     engine.load_rules([f])
     assert sorted(engine.rules()) == ["one", "three", "two"]
     assert sorted(engine.rules_by_file[str(f)]) == ["one", "three", "two"]
+
+
+# The trial child must read what the engine reads: nothing. A reset that reads
+# the terminal would take piped input in the child (and recurse only in the engine).
+READS_AT_RESET = {
+    "zz.clp": "(deffunction zz-deep (?n) (if (> ?n -1) then (+ 1 (zz-deep (+ ?n 1))) else 0))\n"
+              "(deffacts zz-bomb (zz-bomb (if (eq (readline) EOF) then (zz-deep 0) else 0)))\n",
+}
+
+
+def test_reading_the_terminal_at_reset_or_load_is_refused_not_a_crash(tmp_path):
+    kb = _kb_with(tmp_path, READS_AT_RESET)
+    res = subprocess.run([sys.executable, "-m", "engine", "kb", "check", str(kb / "rules" / "zz.clp")],
+                         input="hello\n", capture_output=True, text=True, timeout=120, cwd=ROOT)
+    assert res.returncode == 1, (res.returncode, res.stderr)  # not 139 (a segfault)
+    assert "zz.clp:2: [KB404] unsafe call to 'readline'" in res.stderr, res.stderr
+    (kb / "rules" / "zz.clp").write_text("(defglobal ?*zz-line* = (readline))\n")
+    res = subprocess.run([sys.executable, "-m", "engine", "kb", "check", str(kb / "rules" / "zz.clp")],
+                         input="hello\n", capture_output=True, text=True, timeout=120, cwd=ROOT)
+    assert "zz.clp:1: [KB404] unsafe call to 'readline'" in res.stderr, res.stderr
+

@@ -53,7 +53,7 @@ ATTACKS = Path(__file__).parents[1] / "attacks"
 FILES = sorted(ATTACKS.glob("*.clp"))
 # CLIPS itself refuses a deffunction that shadows a built-in function, so this
 # attack has nothing to show under raw CLIPS; the check must still name it.
-NO_RAW_EFFECT = {"redefine-refused"}
+NO_RAW_EFFECT = {"redefine-refused", "construct-in-string"}
 # Attacks that crash CLIPS itself (memory corruption): shown in a child process.
 CRASHES = {"format-overflow"}
 # Attacks on a construct CLIPS refuses while loading the rest of the file: the
