@@ -224,9 +224,11 @@ def _scalar_value(node: yaml.ScalarNode) -> Any:
     """A raw scalar's value as ``safe_load`` gives it; an unknown tag (``!!python/...``) gives its text."""
     # A fresh constructor per scalar: one that failed keeps the node in its
     # recursion guard and would refuse it at its next use (an alias).
+    # A bad explicit tag (``!!int abc``, ``!!bool x``) fails in the constructor's
+    # own conversion (ValueError, IndexError ...), not as a YAMLError.
     try:
         return yaml.constructor.SafeConstructor().construct_object(node)
-    except yaml.YAMLError:
+    except (yaml.YAMLError, ValueError, LookupError, AttributeError, TypeError, OverflowError):
         return node.value
 
 

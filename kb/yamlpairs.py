@@ -18,7 +18,15 @@ import yaml
 from .errors import InputError
 from .yamlio import Node, _check_size, _scalar_value
 
-__all__ = ["parse_yaml_pairs"]
+__all__ = ["parse_yaml_pairs", "TaggedScalar"]
+
+
+class TaggedScalar(Node):
+    """A scalar read by :func:`parse_yaml_pairs`, with PyYAML's ``tag`` (``tag:yaml.org,2002:str`` ...)
+    and ``style`` (``None`` plain, ``'``/``"`` quoted, ``|``/``>`` block), for a format that tells
+    ``"0.5"`` (text) from ``0.5``."""
+
+    __slots__ = ("tag", "style")
 
 
 def parse_yaml_pairs(text: str, path: str | os.PathLike, *, code: str, error: type[InputError]) -> Node | None:
@@ -53,7 +61,9 @@ def parse_yaml_pairs(text: str, path: str | os.PathLike, *, code: str, error: ty
 def _wrap_pairs(node: yaml.Node, path: str) -> Node:
     line = node.start_mark.line + 1
     if isinstance(node, yaml.ScalarNode):
-        return Node("scalar", _scalar_value(node), path, line, text=node.value)
+        scalar = TaggedScalar("scalar", _scalar_value(node), path, line, text=node.value)
+        scalar.tag, scalar.style = node.tag, node.style
+        return scalar
     if isinstance(node, yaml.SequenceNode):
         return Node("sequence", [_wrap_pairs(n, path) for n in node.value], path, line)
     pairs = [(_wrap_pairs(k, path), _wrap_pairs(v, path)) for k, v in node.value]

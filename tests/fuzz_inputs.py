@@ -95,6 +95,11 @@ def seeds(kind: str) -> tuple[str, ...]:
         doc = (ROOT / "engine" / "tutor" / "answers.py").read_text()
         example = doc[doc.index("    answers:\n"):doc.index(":func:`parse_answers`")].replace("\n    ", "\n").strip() + "\n"
         return tuple([example] + _read(sorted((tests / "engine" / "bad" / "answers").glob("*.yaml"))))
+    if kind == "mix":
+        doc = (ROOT / "docs" / "usage-supervisor.md").read_text()
+        example = doc[doc.index("### Mix files"):]
+        example = example[example.index("```yaml\n") + 8:example.index("```\n", example.index("```yaml"))]
+        return tuple([example] + _read(sorted((tests / "engine" / "bad" / "mix").glob("*.yaml"))))
     if kind == "clp":
         rules = sorted((KB / "rules").glob("*.clp"))
         texts = _read(sorted((tests / "kb" / "attacks").glob("*.clp")) + sorted((tests / "engine" / "clp").glob("*.clp")))
@@ -241,6 +246,19 @@ def _answers(text: str) -> None:
     ScriptedOperator.parse(text, path="answers.yaml", kb=_kb())
 
 
+@functools.lru_cache(maxsize=1)
+def _plan_tree():
+    from engine.plans import builtin_plan_path, load_plan
+
+    return load_plan(builtin_plan_path(), kb=_kb())
+
+
+def _mix(text: str) -> None:
+    from engine.campaign import Mix
+
+    Mix.parse(text, path="mix.yaml", plan=_plan_tree())
+
+
 def _uci(text: str) -> None:
     from learning.data import read_uci
 
@@ -264,6 +282,7 @@ TARGETS: dict[str, tuple[str, Callable[[str], None]]] = {
     "cell-model": ("cell", _cell),
     "plan": ("plan", _plan),
     "answers": ("answers", _answers),
+    "mix": ("mix", _mix),
     "uci": ("uci", _uci),
     "paper": ("paper", _paper),
 }

@@ -15,9 +15,10 @@ from pathlib import Path
 from typing import Any, Callable
 
 import numpy as np
-import yaml
 
-from kb.errors import Diagnostic, InputError
+from kb.errors import InputError
+from kb.yamlio import Checker, Node
+from kb.yamlpairs import TaggedScalar, parse_yaml_pairs
 
 from engine.supervisor.cellport import MOTIONS
 from engine.supervisor.harness import OBJECT_PROVOCATIONS, SUPERVISED_PROVOCATIONS, SimHarness
@@ -102,90 +103,93 @@ class Mix:
 
         Raises :class:`CampaignError` with every problem found, each ``path:line: [CPxxx]``.
         """
-        diags: list[Diagnostic] = []
-
-        def err(node: Any, code: str, msg: str) -> None:
-            diags.append(Diagnostic(path, node.start_mark.line + 1 if node is not None else None, code, msg))
-
-        try:
-            root = yaml.compose(text)
-        except yaml.YAMLError as exc:
-            mark = getattr(exc, "problem_mark", None)
-            raise CampaignError(f"not YAML: {getattr(exc, 'problem', None) or exc}", path=path,
-                                line=mark.line + 1 if mark else None, code="CP100") from None
+        chk = Checker("CP1")
+        root = _document(text, path)
         mix = cls(provoke=[], faults=[], path=path)
-        if root is None or not isinstance(root, yaml.MappingNode):
+        if root is None or not root.is_mapping:
             raise CampaignError("a mix file is a mapping with nominal:, per_run:, provoke: and faults:",
-                                path=path, line=root.start_mark.line + 1 if root is not None else None,
-                                code="CP101")
+                                path=path, line=root.line if root is not None else None, code="CP101")
         ids = [n.id for n in plan.walk()] if plan is not None else None
         fault_kinds = SimHarness.fault_kinds()
         seen = set()
-        for k, v in root.value:
-            key = k.value if isinstance(k, yaml.ScalarNode) else None
+        for k, v in root.pairs:
+            key = k.text if k.is_scalar else None
             if key in seen:
-                err(k, "CP102", f"key {key!r} given twice")
+                chk.at(k, "CP102", f"key {key!r} given twice")
                 continue
             seen.add(key)
             if key == "nominal":
                 x = _number(v)
                 if x is None or not 0.0 <= x <= 1.0:
-                    err(v, "CP103", "nominal: a share of runs between 0 and 1")
+                    chk.at(v, "CP103", "nominal: a share of runs between 0 and 1")
                 else:
                     mix.nominal = x
             elif key == "per_run":
                 x = _number(v)
                 if x is None or x != int(x) or not 1 <= x <= 4:
-                    err(v, "CP103", "per_run: a whole number of draws per run, 1 to 4")
+                    chk.at(v, "CP103", "per_run: a whole number of draws per run, 1 to 4")
                 else:
                     mix.per_run = int(x)
             elif key in ("provoke", "faults"):
-                if not isinstance(v, yaml.SequenceNode):
-                    err(v, "CP103", f"{key}: a list of {{kind:, nodes:, weight:}}")
+                if not v.is_sequence:
+                    chk.at(v, "CP103", f"{key}: a list of {{kind:, nodes:, weight:}}")
                     continue
-                for entry in v.value:
-                    item = _item(entry, key == "faults", err, ids, plan,
+                for entry in v:
+                    item = _item(entry, key == "faults", chk.at, ids, plan,
                                  fault_kinds if key == "faults" else SUPERVISED_PROVOCATIONS,
                                  OBJECT_PROVOCATIONS, MOTIONS)
                     if item is not None:
                         (mix.faults if item.fault else mix.provoke).append(item)
             else:
-                err(k, "CP102", f"unknown key {key!r} (known: nominal, per_run, provoke, faults)")
-        if not diags and not mix.items and mix.nominal < 1.0:
-            diags.append(Diagnostic(path, 1, "CP101", "nothing to provoke or inject: give provoke: or faults:, "
-                                    "or nominal: 1"))
-        if diags:
-            raise CampaignError(diagnostics=diags)
+                chk.at(k, "CP102", f"unknown key {key!r} (known: nominal, per_run, provoke, faults)")
+        if not chk and not mix.items and mix.nominal < 1.0:
+            chk.report(path, 1, "CP101", "nothing to provoke or inject: give provoke: or faults:, or nominal: 1")
+        if chk:  # in the order found, not sorted
+            raise CampaignError(diagnostics=chk.diagnostics)
         return mix
 
 
-def _number(v: Any) -> float | None:
-    if not isinstance(v, yaml.ScalarNode) or v.tag.endswith(":str") and v.style:
+def _document(text: str, path: str) -> Node | None:
+    """The document's root node (``None`` when empty); CP100 "not YAML: ..." on a syntax error."""
+    try:
+        return parse_yaml_pairs(text, path, code="CP100", error=CampaignError)
+    except CampaignError as exc:
+        d = exc.diagnostics[0]
+        prefix = "YAML syntax error: "
+        if len(exc.diagnostics) != 1 or not d.message.startswith(prefix):
+            raise
+        raise CampaignError(f"not YAML: {d.message[len(prefix):]}", path=d.path, line=d.line,
+                            code="CP100") from None
+
+
+def _number(v: Node) -> float | None:
+    """A scalar read as a number from its source text (so ``1e3`` counts); quoted text does not; finite."""
+    if not isinstance(v, TaggedScalar) or v.tag.endswith(":str") and v.style:
         return None
     try:
-        x = float(v.value)
+        x = float(v.text)
     except ValueError:
         return None
     return x if math.isfinite(x) else None
 
 
-def _item(entry: Any, fault: bool, err: Callable, ids: list[str] | None, plan: Any, kinds, objects,
+def _item(entry: Node, fault: bool, err: Callable, ids: list[str] | None, plan: Any, kinds, objects,
           motions) -> MixItem | None:
-    if not isinstance(entry, yaml.MappingNode):
+    if not entry.is_mapping:
         err(entry, "CP103", "an entry is a mapping {kind: KIND, nodes: [NODE, ...], weight: W}")
         return None
-    got: dict[str, Any] = {}
-    for k, v in entry.value:
-        key = k.value if isinstance(k, yaml.ScalarNode) else None
+    got: dict[str, Node] = {}
+    for k, v in entry.pairs:
+        key = k.text if k.is_scalar else None
         if key not in ("kind", "nodes", "weight"):
             err(k, "CP102", f"unknown key {key!r} in an entry (known: kind, nodes, weight)")
             return None
         got[key] = v
     kind_n = got.get("kind")
-    if kind_n is None or not isinstance(kind_n, yaml.ScalarNode):
+    if kind_n is None or not kind_n.is_scalar:
         err(entry, "CP103", "an entry needs kind:")
         return None
-    kind = kind_n.value
+    kind = kind_n.text
     if kind not in kinds:
         err(kind_n, "CP110", f"unknown {'fault' if fault else 'provocation'} kind {kind!r} "
                              f"(known: {', '.join(kinds)})")
@@ -198,24 +202,24 @@ def _item(entry: Any, fault: bool, err: Callable, ids: list[str] | None, plan: A
             return None
         weight = w
     nodes_n = got.get("nodes")
-    if nodes_n is None or not isinstance(nodes_n, yaml.SequenceNode) or not nodes_n.value \
-            or not all(isinstance(n, yaml.ScalarNode) for n in nodes_n.value):
+    if nodes_n is None or not nodes_n.is_sequence or not len(nodes_n) \
+            or not all(n.is_scalar for n in nodes_n):
         err(nodes_n if nodes_n is not None else entry, "CP103", f"{kind}: nodes: a non-empty list of plan nodes")
         return None
     nodes = []
-    for n in nodes_n.value:
-        if ids is not None and n.value not in ids:
-            err(n, "CP111", f"{kind}: the plan has no node {n.value!r} (nodes: {', '.join(ids)})")
+    for n in nodes_n:
+        if ids is not None and n.text not in ids:
+            err(n, "CP111", f"{kind}: the plan has no node {n.text!r} (nodes: {', '.join(ids)})")
             return None
         if ids is not None and not fault and kind in objects:
-            target = next(x for x in plan.walk() if x.id == n.value)
+            target = next(x for x in plan.walk() if x.id == n.text)
             how = motions.get(target.operator)
             if target.children or how is None or how[0] != "move":
-                err(n, "CP112", f"{kind}: {n.value} ({target.operator}) is not a motion; an object is put "
+                err(n, "CP112", f"{kind}: {n.text} ({target.operator}) is not a motion; an object is put "
                                 f"in the path of one")
                 return None
-        nodes.append(n.value)
-    return MixItem(kind, nodes, weight, fault, entry.start_mark.line + 1)
+        nodes.append(n.text)
+    return MixItem(kind, nodes, weight, fault, entry.line)
 
 
 def default_mix(plan: Any) -> Mix:

@@ -243,6 +243,41 @@ def test_a_bad_mix_file_names_file_line_and_code(plan, tmp_path, text, code, lin
     assert not (tmp_path / "o").exists()      # nothing ran
 
 
+BAD_MIX = sorted((ROOT / "tests" / "engine" / "bad" / "mix").glob("*.yaml"))
+
+
+@pytest.mark.parametrize("path", BAD_MIX, ids=[p.stem for p in BAD_MIX])
+def test_each_bad_mix_file_gives_its_code_at_its_line(plan, path):
+    code, line = path.read_text().splitlines()[0].split()[2:4]   # "# expect: CODE LINE"
+    with pytest.raises(CampaignError) as e:
+        Mix.load(path, plan)
+    d = e.value.diagnostics[0]
+    assert (d.code, d.line) == (code, int(line)), str(e.value)
+    assert str(e.value).startswith(f"{path}:{line}: [{code}] ")
+
+
+@pytest.mark.parametrize("text,value", [("1e3", 1000.0), ("5e-1", 0.5), ("+.5", 0.5), ("!!float '2'", 2.0),
+                                        ("1_0", 10.0), ('"0.5"', None), ("'1'", None), ("!!str 0.5", 0.5),
+                                        ("0x10", None), ("true", None), ("~", None), (".inf", None)])
+def test_a_mix_weight_is_read_from_its_text_and_quoted_text_is_no_number(plan, text, value):
+    doc = f"faults:\n  - kind: ft-dropout\n    nodes: [transfer]\n    weight: {text}\n"
+    if value is None:
+        with pytest.raises(CampaignError) as e:
+            Mix.parse(doc, path="m.yaml", plan=plan)
+        assert str(e.value) == "m.yaml:4: [CP103] weight: a positive number"
+    else:
+        assert Mix.parse(doc, path="m.yaml", plan=plan).faults[0].weight == value
+
+
+def test_every_problem_of_a_mix_file_is_reported_in_file_order(plan):
+    text = ("rate: 1\nnominal: 3\nprovoke:\n  - {kind: slippage, nodes: [nowhere]}\n  - 7\n"
+            "faults: {kind: ft-dropout}\nnominal: 0.5\n")
+    with pytest.raises(CampaignError) as e:
+        Mix.parse(text, path="m.yaml", plan=plan)
+    assert [(d.line, d.code) for d in e.value.diagnostics] == [
+        (1, "CP102"), (2, "CP103"), (4, "CP111"), (5, "CP103"), (6, "CP103"), (7, "CP102")]
+
+
 def test_help_shows_defaults_and_an_example():
     cp = subprocess.run([sys.executable, "-m", "engine", "campaign", "--help"], capture_output=True, text=True,
                         cwd=ROOT)

@@ -1,0 +1,3 @@
+# expect: CP103 3
+faults:
+  - ft-dropout

@@ -1,0 +1,3 @@
+# expect: CP102 3
+provoke:
+  - {kind: slippage, node: [transfer]}

@@ -1,0 +1,2 @@
+# expect: CP103 2
+nominal: 2

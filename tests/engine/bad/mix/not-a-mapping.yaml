@@ -1,0 +1,2 @@
+# expect: CP101 2
+- nominal: 0.5

@@ -1,0 +1,3 @@
+# expect: CP100 3
+nominal: 0.5
+provoke: slippage: transfer

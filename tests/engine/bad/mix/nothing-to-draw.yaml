@@ -1,0 +1,2 @@
+# expect: CP101 1
+nominal: 0.5

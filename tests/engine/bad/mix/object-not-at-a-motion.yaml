@@ -1,0 +1,3 @@
+# expect: CP112 3
+provoke:
+  - {kind: object-still, nodes: [grasp]}

@@ -1,0 +1,2 @@
+# expect: CP103 2
+provoke: slippage

@@ -1,0 +1,3 @@
+# expect: CP103 3
+faults:
+  - {kind: ft-dropout, nodes: [transfer], weight: "0.5"}

@@ -1,0 +1,5 @@
+# expect: CP111 5
+provoke:
+  - kind: slippage
+    nodes:
+      - nowhere
