@@ -1,4 +1,4 @@
-"""YAML for the formats that check their mapping keys themselves: plans and operator answers files.
+"""YAML for the formats that check their mapping keys themselves: plans, operator answers and campaign mix files.
 
 :func:`kb.yamlio.parse_yaml` refuses a repeated key as a syntax-level error
 (``<prefix>04``). A plan or an answers file reports a repeated key in its own
