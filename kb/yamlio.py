@@ -235,7 +235,13 @@ def _scalar_value(node: yaml.ScalarNode) -> Any:
 def _wrap(node: yaml.Node, path: str, ctor: _Constructor, prefix: str, error: type) -> Node:
     line = node.start_mark.line + 1
     if isinstance(node, yaml.ScalarNode):
-        return Node("scalar", ctor.construct_object(node), path, line, text=node.value)
+        try:
+            value = ctor.construct_object(node)
+        except (ValueError, LookupError, AttributeError, TypeError, OverflowError):
+            # a bad explicit tag (``!!int abc``) fails in the conversion itself
+            raise error(f"'{node.value}' is not a valid {node.tag.rpartition(':')[2]}", path=path, line=line,
+                        code=prefix + WRONG_TYPE) from None
+        return Node("scalar", value, path, line, text=node.value)
     if isinstance(node, yaml.SequenceNode):
         return Node("sequence", [_wrap(n, path, ctor, prefix, error) for n in node.value], path, line)
     if isinstance(node, yaml.MappingNode):

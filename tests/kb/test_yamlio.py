@@ -143,3 +143,9 @@ def test_pairs_keep_every_key_for_formats_that_report_them():
     with pytest.raises(InputError) as info:
         parse_yaml_pairs("a: [1, 2\n", "s.yaml", code="OP100", error=InputError)
     assert info.value.code == "OP100" and info.value.diagnostics[0].line == 2
+
+
+def test_a_bad_explicit_tag_is_a_diagnostic_not_a_traceback():
+    with pytest.raises(KBError) as info:
+        parse_yaml("sensors:\n  x: !!int abc\n", "s.yaml")
+    assert str(info.value) == "s.yaml:2: [KB101] 'abc' is not a valid int"
