@@ -54,7 +54,7 @@ ffi, lib = clips._clips.ffi, clips._clips.lib  # for the modules of engine/clips
 
 __all__ = ["ffi", "lib", "SUPPORTED", "check_version", "addr", "STRING_BUILDERS", "open_string_builder",
            "close_string_builder", "FIRED", "add_after_rule_fires", "remove_after_rule_fires",
-           "call_function"]
+           "call_function", "HALT_EXECUTION", "set_halt_execution"]
 
 _SO = ctypes.CDLL(clips._clips.__file__)
 
@@ -127,3 +127,25 @@ def call_function(env_ptr, name: bytes, *symbols: bytes) -> None:
         lib.FCBCall(fcb, name, ffi.new("CLIPSValue *"))
     finally:
         lib.FCBDispose(fcb)
+
+
+# SetHaltExecution: clipspy's cffi layer does not declare it. CLIPS checks the
+# flag between the actions of a rule and in every loop (while, loop-for-count,
+# progn$...), so setting it from another thread stops a run that never ends;
+# cffi lets go of the GIL while CLIPS runs, so that thread gets to run.
+try:
+    _set_halt = _SO.SetHaltExecution
+except AttributeError:  # pragma: no cover - every clipspy 1.0.6 build has it
+    _set_halt = None
+else:
+    _set_halt.argtypes = [ctypes.c_void_p, ctypes.c_bool]
+    _set_halt.restype = None
+
+#: True when this clipspy build exports SetHaltExecution (the run time budget needs it)
+HALT_EXECUTION = _set_halt is not None
+
+
+def set_halt_execution(env_address: int, on: bool) -> None:
+    """Set (or clear) CLIPS's halt-execution flag of the environment at ``env_address``
+    (an :func:`addr`): safe from any thread."""
+    _set_halt(env_address, on)

@@ -30,10 +30,10 @@ import clips
 
 from kb.errors import Diagnostic
 
-from ..errors import BudgetError, ClipsError, EngineError
+from ..errors import ClipsError, EngineError
 from .. import guardian
-from . import loading, sandbox
-from ._capi import ffi, lib
+from . import budget, loading, sandbox
+from ._capi import lib
 from .facts import FactList, assert_carried, assert_kb_facts, fact_ptrs, flush_garbage
 from .messages import Capture, capture_of, clips_diagnostics, fresh_env, raise_run_errors, set_watch
 from .recorder import AVAILABLE as _RECORDING, Firing, Recorder, calls_halt, record_run
@@ -66,16 +66,20 @@ class Engine:
         Budget of an unchecked load's trial in a child process (None: no trial).
     max_firings : int or None
         Rule firings one :meth:`run` may take before it is stopped (None: no limit).
+    max_seconds : float or None
+        Wall-clock seconds one :meth:`run` may take before it is halted (None: no limit).
     """
 
     def __init__(self, kb=None, *, trust: bool = False, record: bool = True,
                  load_budget: "sandbox.LoadBudget | None" = sandbox.LoadBudget(),
-                 max_firings: int | None = 100_000):
+                 max_firings: int | None = 100_000, max_seconds: float | None = budget.RUN_SECONDS):
         self.trust = trust
         #: budget of an unchecked load's trial in a child process (None: no trial)
         self.load_budget = load_budget
         #: rule firings one :meth:`run` may take before it is stopped (None: no limit)
         self.max_firings = max_firings
+        #: wall-clock seconds one :meth:`run` may take before it is halted (None: no limit)
+        self.max_seconds = max_seconds
         self.firings: list[Firing] = []
         self._record = record
         self._functions: dict[str, Callable] = {}
@@ -392,42 +396,34 @@ class Engine:
         Raises CallbackError if a Python function called from a rule raised
         (``__cause__`` is the original exception), EngineError if CLIPS reported
         a run-time error in a rule action, BudgetError when the rules do not come
-        to rest within :attr:`max_firings`.
+        to rest within :attr:`max_firings` or do not end within :attr:`max_seconds`.
         """
         env, cap = self._env, self._capture
         self._callback_errors.clear()
         env.clear_error_state()
         cap.errors.clear()
-        budget = self.max_firings
+        most = self.max_firings
         if limit is not None and limit < 0:  # CLIPS's (run -1): no limit
             limit = None
-        capped = budget is not None and (limit is None or limit > budget)
+        capped = most is not None and (limit is None or limit > most)
         if capped:
-            limit = budget
-        rec = self._recorder
+            limit = most
+        rec, token = self._recorder, budget.WATCHDOG.arm(env._env, self.max_seconds)
         guardian.run_started()
         try:
             if rec is None:
                 n = env.run(limit)
             else:
-                n = record_run(env, rec, limit, cap.write, lambda: bool(self._callback_errors))
+                n = record_run(env, rec, limit, cap.write, lambda: bool(self._callback_errors) or token.expired)
         finally:
             guardian.run_ended()
+            halted = budget.WATCHDOG.disarm(token)
+        if halted:
+            budget.raise_halted(env, cap, self._callback_errors, self.max_seconds, self.rules_by_file)
         raise_run_errors(self._capture, self._callback_errors, self._env)
-        if capped and n >= budget:
-            self._check_rest(n)
+        if capped and n >= most:
+            budget.check_rest(env._env, n, self.rules_by_file)
         return n
-
-    def _check_rest(self, n: int) -> None:
-        """BudgetError when an activation is still waiting after ``n`` firings, the budget."""
-        nxt = lib.GetNextActivation(self._env._env, ffi.NULL)
-        if nxt != ffi.NULL:
-            rule = ffi.string(lib.ActivationRuleName(nxt)).decode()
-            file = next((f for f, names in self.rules_by_file.items() if rule in names), None)
-            raise BudgetError(
-                f"the run was stopped after {n} rule firings, its budget: rule '{rule}' (of "
-                f"{file or 'the rules typed in'}) was about to fire again, so the rules do not "
-                f"come to rest", rule=rule, file=file)
 
     def reset(self) -> None:
         """CLIPS ``(reset)``, then the KB facts again (world facts are gone)."""

@@ -1,0 +1,111 @@
+"""The time budget of one ``Engine.run()``: an action that never ends, such as
+``(while TRUE)``, fires no more rules, so the firing budget cannot stop it; the
+engine's watchdog halts CLIPS when the run's seconds are over.
+
+Each hanging run is done in a child process with a hard timeout, so that a
+watchdog that fails cannot hang the test suite.
+"""
+from __future__ import annotations
+
+import inspect
+import json
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+from engine.clips import Engine
+from engine.clips import budget, sandbox
+
+ROOT = Path(__file__).resolve().parents[2]
+
+CHILD = """
+import json, sys, time
+from engine.clips import Engine
+from engine.errors import BudgetError
+clp, record, seconds = sys.argv[1], sys.argv[2] == "1", float(sys.argv[3])
+engine = Engine(record=record, max_seconds=seconds)
+engine.load_rules([clp])
+t0 = time.monotonic()
+try:
+    engine.run()
+    out = {"error": None}
+except BudgetError as exc:
+    out = {"error": str(exc), "rule": exc.rule, "file": exc.file}
+out["elapsed"] = time.monotonic() - t0
+# the engine is usable again: the halt flag is cleared, the next rules fire
+engine.build("(defrule after => (assert (after-ran)))")
+out["next"] = engine.run()
+out["after"] = [f["__template"] for f in engine.facts("after-ran")]
+print(json.dumps(out))
+"""
+
+
+def _child(clp: Path, record: bool, seconds: float) -> dict:
+    res = subprocess.run([sys.executable, "-c", CHILD, str(clp), "1" if record else "0", str(seconds)],
+                         capture_output=True, text=True, timeout=60, cwd=ROOT,
+                         env=dict(os.environ, PYTHONPATH=str(ROOT)))
+    assert res.returncode == 0, res.stderr
+    return json.loads(res.stdout.strip().splitlines()[-1])
+
+
+@pytest.mark.parametrize("record", [False, True])
+@pytest.mark.parametrize("text", [
+    "(defrule r => (while TRUE))",
+    "(defrule r => (bind ?n 0) (while TRUE (bind ?n (+ ?n 1))))",
+    # a rule set that can call (halt) is recorded in one whole run: (halt) stops
+    # the agenda, not the action, so the while still spins
+    "(deffunction halt-later () (halt))\n(defrule r => (halt-later) (while TRUE))",
+], ids=["bare", "counting", "halt-capable"])
+def test_an_action_that_never_ends_is_stopped_at_the_time_budget(tmp_path, record, text):
+    clp = tmp_path / "spin.clp"
+    clp.write_text(text + "\n")
+    out = _child(clp, record, 1.0)
+    assert out["error"] is not None, out
+    assert out["rule"] == "r" and out["file"] == str(clp), out
+    assert "time budget" in out["error"] and "'r'" in out["error"] and str(clp) in out["error"]
+    assert 1.0 <= out["elapsed"] < 1.0 + 1.5, out  # the budget, plus a margin for a busy machine
+    assert out["next"] == 1 and out["after"] == ["after-ran"], out
+
+
+def test_a_run_within_its_time_budget_is_unchanged(tmp_path):
+    clp = tmp_path / "count.clp"
+    clp.write_text("(deffacts t (tick 0))\n"
+                   "(defrule count ?f <- (tick ?n&:(< ?n 50)) => (retract ?f) (assert (tick (+ ?n 1))))\n")
+    for record in (False, True):
+        engine = Engine(record=record, max_seconds=5.0)
+        engine.load_rules([clp])
+        assert engine.run() == 50
+        assert [f["implied"] for f in engine.facts("tick")] == [[50]]
+
+
+def test_the_default_time_budget_is_the_guardian_run_budget():
+    assert Engine(record=False).max_seconds == budget.RUN_SECONDS
+    assert inspect.signature(sandbox.guarded).parameters["run_seconds"].default == budget.RUN_SECONDS
+
+
+def test_no_time_budget_means_no_watchdog(tmp_path):
+    engine = Engine(record=False, max_seconds=None)
+    engine.build("(defrule r => (assert (done)))")
+    assert engine.run() == 1
+
+
+SHELL_CHILD = """
+import io, sys
+from engine.clips import Engine
+from engine.clips.shell import Shell
+out = io.StringIO()
+Shell(Engine(record=False, max_seconds=1.0), out=out).loop(io.StringIO(
+    "(defrule r => (while TRUE))\\n(run)\\n(+ 1 2)\\n"))
+print(out.getvalue())
+"""
+
+
+def test_the_shell_run_of_a_rule_that_never_ends_is_stopped_and_the_shell_goes_on():
+    res = subprocess.run([sys.executable, "-c", SHELL_CHILD], capture_output=True, text=True, timeout=60,
+                         cwd=ROOT, env=dict(os.environ, PYTHONPATH=str(ROOT)))
+    assert res.returncode == 0, res.stderr
+    assert "time budget" in res.stdout and "'r'" in res.stdout, res.stdout
+    assert "3" in res.stdout.split("time budget", 1)[1], res.stdout  # the next input is answered
