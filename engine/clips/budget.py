@@ -29,10 +29,10 @@ RUN_SECONDS = 30.0
 
 
 class _Armed:
-    __slots__ = ("address", "deadline", "expired")
+    __slots__ = ("address", "deadline", "expired", "capture")
 
-    def __init__(self, address: int, deadline: float):
-        self.address, self.deadline, self.expired = address, deadline, False
+    def __init__(self, address: int, deadline: float, capture):
+        self.address, self.deadline, self.expired, self.capture = address, deadline, False, capture
 
 
 class Watchdog:
@@ -44,10 +44,12 @@ class Watchdog:
         self._wake: float | None = None   # when the thread will look next (None: idle)
         self._thread: threading.Thread | None = None
 
-    def arm(self, env_ptr, seconds: float | None) -> _Armed:
+    def arm(self, env_ptr, seconds: float | None, capture=None) -> _Armed:
         """Start watching a run of the environment ``env_ptr``; returns its token
-        (``seconds`` None: a token that never expires, nothing is watched)."""
-        token = _Armed(_capi.addr(env_ptr), time.monotonic() + (seconds or 0.0))
+        (``seconds`` None: a token that never expires, nothing is watched).
+        ``capture``: the environment's output capture, made quiet at the halt (CLIPS's
+        warning about it becomes the BudgetError, not a log line)."""
+        token = _Armed(_capi.addr(env_ptr), time.monotonic() + (seconds or 0.0), capture)
         if seconds is None:
             return token
         with self._cv:
@@ -74,6 +76,8 @@ class Watchdog:
                 for token in [t for t in self._armed if t.deadline <= now]:
                     token.expired = True
                     self._armed.discard(token)
+                    if token.capture is not None:
+                        token.capture.quiet = True
                     _capi.set_halt_execution(token.address, True)
                 self._wake = min((t.deadline for t in self._armed), default=None)
                 self._cv.wait(None if self._wake is None else self._wake - now)
@@ -114,6 +118,7 @@ def raise_halted(env, cap, callback_errors: list, seconds: float, rules_by_file:
     cap.lines.clear()
     cap.lines.extend(kept)
     cap.errors.clear()
+    cap.quiet = False
     callback_errors.clear()
     env.clear_error_state()
     file = _file_of(rule, rules_by_file)

@@ -408,7 +408,7 @@ class Engine:
         capped = most is not None and (limit is None or limit > most)
         if capped:
             limit = most
-        rec, token = self._recorder, budget.WATCHDOG.arm(env._env, self.max_seconds)
+        rec, token = self._recorder, budget.WATCHDOG.arm(env._env, self.max_seconds, cap)
         guardian.run_started()
         try:
             if rec is None:
