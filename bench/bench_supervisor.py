@@ -118,7 +118,8 @@ def _latency(quick: bool, record: bool) -> list[dict]:
     node = PlanNode(id="n1", operator=op, operands={"robot": "robot-1", "part": "part-1", "place": "fixture-1"})
     sensors = {"gripper-state": "clamping", "ft-signal": "ok", "controller": "ok", "jig-present": "true"}
     world.sync_sensors(sensors)
-    times, clips_only = [], []
+    times, clips_only, no_watchdog = [], [], []
+    run_seconds = engine.max_seconds
     reps = max(20, len(failures)) if quick else max(200, 4 * len(failures))
     for k in range(reps):
         ep = failures[k % len(failures)]
@@ -131,6 +132,14 @@ def _latency(quick: bool, record: bool) -> list[dict]:
         rec.propose(e, node, failures_)
         times.append(time.perf_counter() - t0)
         world.clear_episode([e], "n1")
+        if record:  # the same diagnosis with the run's time budget (its watchdog) off
+            engine.max_seconds = None
+            t0 = time.perf_counter()
+            d2 = diag.diagnose(e + "w", sym)
+            rec.propose(e + "w", node, ([d2.failure] if d2.failure else []) + d2.also)
+            no_watchdog.append(time.perf_counter() - t0)
+            engine.max_seconds = run_seconds
+            world.clear_episode([e + "w"], "n1")
         # the engine alone: the same facts asserted and run, no Python diagnosis around it
         facts = [("deviation", {"episode": e + "c", "node": "n1", "operation": op, "kind": "sensory",
                                 "channel": "Fz", "sample": 5, "amount": 40.0})]
@@ -152,7 +161,17 @@ def _latency(quick: bool, record: bool) -> list[dict]:
         {"figure": f"latency deviation -> chosen recovery (99th percentile, {how})", "value": p99, "unit": "ms",
          "baseline_name": "engine assert+run (99th percentile)", "baseline": base[min(len(base) - 1, int(0.99 * len(base)))],
          "target": "<= 10 ms", "ok": p99 <= 10.0},
-    ]
+    ] + ([_watchdog_row(med, no_watchdog, run_seconds, len(ms))] if record else [])
+
+
+def _watchdog_row(med: float, no_watchdog: list[float], run_seconds, n: int) -> dict:
+    """What the run's time budget (a watchdog armed and disarmed per run) costs the latency."""
+    off = statistics.median(t * 1000 for t in no_watchdog)
+    return {"figure": f"latency deviation -> chosen recovery, run time budget of {run_seconds:g} s on "
+                      "(median, firing records on)", "value": med, "unit": "ms",
+            "baseline_name": "the same with the time budget off", "baseline": off, "ratio": med / off,
+            "target": "<= 1.05 (no measurable cost)", "ok": med / off <= 1.05,
+            "note": f"{n} diagnoses each way, interleaved"}
 
 
 def detection_rows(quick: bool) -> list[dict]:
