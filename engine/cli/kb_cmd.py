@@ -452,6 +452,20 @@ def cmd_show(args) -> int:
 # kb shell
 
 def cmd_shell(args) -> int:
+    if args.trust:
+        return _shell(args)
+    from engine.cli import report_error
+    from engine.clips import budget, sandbox
+
+    # Untrusted files: the shell runs in a child watched by a guardian, so that a
+    # crash of CLIPS in a rule action is a KB310 fault of the files, not a dead
+    # terminal. The engine's own time budget stops a run first; the guardian's,
+    # a little longer, is the backstop.
+    return sandbox.guarded(lambda: _shell(args), run_seconds=budget.RUN_SECONDS + 5,
+                           report=lambda exc: report_error(exc, args), then="the shell stopped")
+
+
+def _shell(args) -> int:
     from engine.clips.shell import Shell
 
     engine, kb = _load_engine(args.path, args.trust)

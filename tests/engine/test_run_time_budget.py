@@ -109,3 +109,29 @@ def test_the_shell_run_of_a_rule_that_never_ends_is_stopped_and_the_shell_goes_o
     assert res.returncode == 0, res.stderr
     assert "time budget" in res.stdout and "'r'" in res.stdout, res.stdout
     assert "3" in res.stdout.split("time budget", 1)[1], res.stdout  # the next input is answered
+
+
+def test_a_crash_in_kb_shell_on_untrusted_files_is_a_fault_of_the_files(tmp_path):
+    """A recursion whose base case never holds passes the static check and
+    overflows CLIPS's C stack when the rule runs: the shell runs under the
+    guardian, which reports the crash as KB310 naming the file, and exits 1."""
+    clp = tmp_path / "boom.clp"
+    clp.write_text("(deffunction deeper (?n) (if (> ?n -1) then (+ 1 (deeper (+ ?n 1))) else 0))\n"
+                   "(defrule boom (go) => (deeper 0))\n")
+    res = subprocess.run([sys.executable, "-m", "engine", "kb", "shell", str(clp)], input="(+ 1 2)\n(assert (go))\n(run)\n",
+                         capture_output=True, text=True, timeout=120, cwd=tmp_path,
+                         env=dict(os.environ, PYTHONPATH=str(ROOT)))
+    assert res.returncode == 1, (res.stdout, res.stderr)
+    assert f"{clp}: [KB310]" in res.stderr and "segmentation fault" in res.stderr, res.stderr
+    assert "the shell stopped" in res.stderr and "Traceback" not in res.stderr, res.stderr
+    assert res.stdout.splitlines()[0] == "3"  # what came before the crash was answered
+
+
+def test_kb_shell_on_good_files_is_unchanged_by_the_guardian(tmp_path):
+    clp = tmp_path / "good.clp"
+    clp.write_text("(defrule hello (go) => (printout t \"hello\" crlf))\n")
+    res = subprocess.run([sys.executable, "-m", "engine", "kb", "shell", str(clp)], input="(assert (go))\n(run)\n",
+                         capture_output=True, text=True, timeout=120, cwd=tmp_path,
+                         env=dict(os.environ, PYTHONPATH=str(ROOT)))
+    assert res.returncode == 0, res.stderr
+    assert "hello" in res.stdout and res.stderr == "", res.stderr
