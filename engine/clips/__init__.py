@@ -36,12 +36,15 @@ What the engine guarantees:
 * **Trial loads.** Checked text may still crash, hang or exhaust CLIPS: it is
   loaded first in a confined child process under a time and memory budget
   (:mod:`engine.clips.sandbox`, which also holds the guardian of ``cellsup run``).
+* **Run budgets.** One :meth:`Engine.run` stops after ``max_firings`` firings, and
+  a watchdog thread halts it after ``max_seconds``, even inside an action that
+  never ends (:mod:`engine.clips.budget`); both raise a ``BudgetError`` naming the rule.
 
 The parts, one module each: ``engine`` (the :class:`Engine`), ``values``
 (Python <-> CLIPS values), ``messages`` (CLIPS's messages, the routers, the
 printed trace), ``facts`` (reading and writing facts), ``loading`` (checked
 text, construct by construct), ``recorder`` (the firing recorder),
-``sandbox`` (trial loads and the guardian), ``shell`` (the ``kb shell`` prompt) and ``_capi``, the
+``sandbox`` (trial loads and the guardian), ``budget`` (the run budgets), ``shell`` (the ``kb shell`` prompt) and ``_capi``, the
 only module that reaches below clipspy's public API.
 
 >>> from engine.clips import Engine
