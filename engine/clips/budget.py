@@ -12,6 +12,7 @@ costs two lock round trips; the thread wakes at most once per budget period.
 """
 from __future__ import annotations
 
+import os
 import threading
 import time
 
@@ -85,6 +86,8 @@ class Watchdog:
 
 #: the process's watchdog
 WATCHDOG = Watchdog()
+# a forked child has no watchdog thread: it starts its own at its first run
+os.register_at_fork(after_in_child=lambda: WATCHDOG.__init__())
 
 
 def _file_of(rule: str | None, rules_by_file: dict[str, list[str]]) -> str | None:

@@ -135,3 +135,30 @@ def test_kb_shell_on_good_files_is_unchanged_by_the_guardian(tmp_path):
                          env=dict(os.environ, PYTHONPATH=str(ROOT)))
     assert res.returncode == 0, res.stderr
     assert "hello" in res.stdout and res.stderr == "", res.stderr
+
+
+FORK_CHILD = """
+import os, sys
+from engine.clips import Engine
+from engine.errors import BudgetError
+Engine(record=False).run()          # the parent's watchdog thread is started
+pid = os.fork()
+if pid == 0:
+    import signal
+    signal.alarm(10)                 # dies anyway should the watchdog fail
+    engine = Engine(record=False, max_seconds=0.5)
+    engine.build("(defrule r => (while TRUE))")
+    try:
+        engine.run()
+    except BudgetError:
+        os._exit(7)
+    os._exit(0)
+_, status = os.waitpid(pid, 0)
+print(os.waitstatus_to_exitcode(status))
+"""
+
+
+def test_a_forked_child_has_its_own_watchdog():
+    res = subprocess.run([sys.executable, "-c", FORK_CHILD], capture_output=True, text=True, timeout=60,
+                         cwd=ROOT, env=dict(os.environ, PYTHONPATH=str(ROOT)))
+    assert res.returncode == 0 and res.stdout.strip() == "7", (res.stdout, res.stderr)
