@@ -119,6 +119,7 @@ def test_serve_prints_its_endpoint_and_certificate_fingerprint(served):
     assert "stop with Ctrl-C" in banner
 
 
+@pytest.mark.slow
 def test_same_plan_seed_provocations_give_the_same_journal(served, tmp_path):
     common = [PLAN, "--seed", "3", "--nominal-runs", "2", "--provoke", "object-still@approach-ungrasp",
               "--operator", ANSWERS, "--json"]
@@ -267,6 +268,7 @@ def test_certificate_login_once_trusted(secure, tmp_path):
         assert fs.get("fixture_1", "jig_present") is True
 
 
+@pytest.mark.slow
 def test_a_server_with_another_certificate_is_refused(pki, tmp_path):
     # trust on first use: the client keeps the first certificate a server showed at an
     # endpoint and refuses a different one there later (another server, or an impostor)

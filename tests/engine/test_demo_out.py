@@ -47,6 +47,7 @@ def test_out_holding_someone_elses_learned_rules_is_refused_and_left_alone(tmp_p
     assert mine.read_text() == ";; my rules\n" and sorted(p.name for p in out.iterdir()) == ["learned", "notes.txt"]
 
 
+@pytest.mark.slow
 def test_out_of_an_earlier_demo_is_renewed_and_every_file_the_report_names_is_there(tmp_path):
     out = tmp_path / "demo"
     (out / "plots").mkdir(parents=True)

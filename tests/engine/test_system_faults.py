@@ -154,6 +154,7 @@ DEMO_KINDS = [
 ]
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("kind", DEMO_KINDS)
 def test_demo_with_another_fault_calls_it_by_its_name(kind, tmp_path):
     """``cellsup demo --fault KIND``: the demo's own test covers its default
