@@ -25,6 +25,16 @@ def _q(node="n1", operation="transfer", number=1, kind="classify"):
 
 
 @pytest.mark.parametrize("text, line, code", [
+    # unknown taxonomy nodes, strategies and causes, unknown keys, syntax
+    ("answers:\n  - classification: [colision]\n", 2, "OP110"),
+    ("answers:\n  - classification: [execution-failure, front-collision]\n", 2, "OP111"),
+    ("answers:\n  - classification: [collision]\n    recovery: pray\n", 3, "OP112"),
+    ("answers:\n  - classification: [collision]\n    explanation: gremlins\n", 3, "OP113"),
+    ("answers:\n  - classification: [collision]\n    colour: red\n", 3, "OP102"),
+    ("answers:\n  - when: {nod: x}\n    decline: true\n", 2, "OP102"),
+    ("answers:\n  - explanation: misplaced-part\n", 2, "OP101"),
+    ("answer:\n  - decline: true\n", 1, "OP101"),
+    ("answers:\n  - classification: [collision\n", 3, "OP100"),
     # a question number that is not a number stopped the run at the first question (ValueError)
     ("answers:\n  - when: {question: first}\n    decline: true\n", 2, "OP103"),
     ("answers:\n  - when: {question: 0}\n    decline: true\n", 2, "OP103"),

@@ -1,13 +1,10 @@
-"""The operator in the loop: answers files (validated against the real KB) and the interactive prompt."""
+"""The human operator in the loop: a scripted operator's answers and the interactive prompt
+(the answers-file format's refusals are in test_tutor_answers.py)."""
 from __future__ import annotations
 
 import io
 
-import pytest
-
-from engine.tutor import (
-    InteractiveOperator, OperatorAnswersError, OperatorQuestion, ScriptedOperator, operator_from_arg,
-)
+from engine.tutor import InteractiveOperator, OperatorQuestion, ScriptedOperator
 
 
 
@@ -36,26 +33,6 @@ answers:
     # nothing left: the operator declines, so the supervisor escalates
     assert op.ask(_q(number=3)).declined
     assert op.unused == 0
-
-
-@pytest.mark.parametrize("text, line, code", [
-    ("answers:\n  - classification: [colision]\n", 2, "OP110"),
-    ("answers:\n  - classification: [execution-failure, front-collision]\n", 2, "OP111"),
-    ("answers:\n  - classification: [collision]\n    recovery: pray\n", 3, "OP112"),
-    ("answers:\n  - classification: [collision]\n    explanation: gremlins\n", 3, "OP113"),
-    ("answers:\n  - classification: [collision]\n    colour: red\n", 3, "OP102"),
-    ("answers:\n  - when: {nod: x}\n    decline: true\n", 2, "OP102"),
-    ("answers:\n  - explanation: misplaced-part\n", 2, "OP101"),
-    ("answer:\n  - decline: true\n", 1, "OP101"),
-    ("answers:\n  - classification: [collision\n", 3, "OP100"),
-])
-def test_bad_answers_files_name_line_and_code(tmp_path, kb, text, line, code):
-    path = tmp_path / "answers.yaml"
-    path.write_text(text)
-    with pytest.raises(OperatorAnswersError) as info:
-        operator_from_arg(str(path), kb)
-    d = info.value.diagnostics[0]
-    assert (d.path, d.line, d.code) == (str(path), line, code), str(info.value)
 
 
 def test_interactive_prompt_walks_the_taxonomy(kb):
