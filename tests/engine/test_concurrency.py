@@ -15,7 +15,7 @@ from engine.plans import load_plan
 from engine.supervisor.concurrency import branch_decisions
 from engine.supervisor.dispatcher import Supervisor
 from engine.supervisor.harness import SimHarness
-from engine.tutor import ScriptedOperator, Trainer
+from engine.tutor import ScriptedOperator
 from tests.cell.opcua_helpers import ROOT
 
 PLAN = ROOT / "examples" / "plans" / "pick-and-place.yaml"
@@ -33,13 +33,6 @@ def cell():
         yield h
 
 
-@pytest.fixture(scope="module")
-def bands(kb, plan, cell):
-    engine = Engine(kb)
-    cell.sim.reseed(1000)
-    traces = cell.nominal_traces(
-        plan, lambda: Supervisor(kb, engine, port=cell.new_port(plan), before_node=cell.before_node), 8)
-    return Trainer(kb, engine, None, ".", k=6.0).fit_bands(traces)
 
 
 def _run(kb, plan, cell, bands, path, provoke=(), seed=3):

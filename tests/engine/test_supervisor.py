@@ -21,7 +21,7 @@ from engine.plans import load_plan
 from engine.supervisor.dispatcher import Supervisor
 from engine.plans import builtin_plan_path
 from engine.supervisor.harness import SimHarness
-from engine.tutor import ScriptedOperator, Trainer
+from engine.tutor import ScriptedOperator
 
 CLEAR_ANSWERS = """\
 answers:
@@ -37,14 +37,6 @@ def cell():
         yield h
 
 
-@pytest.fixture(scope="module")
-def bands(kb, plan, cell):
-    """Nominal training: the plan run 8 times without bands, each motion's traces -> its band."""
-    engine = Engine(kb)
-    cell.sim.reseed(1000)      # the same bands whichever test comes first
-    traces = cell.nominal_traces(
-        plan, lambda: Supervisor(kb, engine, port=cell.new_port(plan), before_node=cell.before_node), 8)
-    return Trainer(kb, engine, None, ".", k=6.0).fit_bands(traces)
 
 
 def _run(kb, plan, cell, bands, tmp_path, *, provoke=(), faults=(), operator=None, engine=None, **options):

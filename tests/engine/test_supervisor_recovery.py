@@ -23,7 +23,6 @@ from engine.journal import Journal
 from engine.plans import load_plan
 from engine.supervisor.dispatcher import Supervisor
 from engine.supervisor.harness import SimHarness
-from engine.tutor import ScriptedOperator, Trainer
 
 PLAN = Path(__file__).resolve().parents[2] / "examples" / "plans" / "pick-and-place.yaml"
 ENV = dict(os.environ, PYTHONDONTWRITEBYTECODE="1")
@@ -57,13 +56,8 @@ def cell():
         yield h
 
 
-@pytest.fixture(scope="module")
-def bands(kb, plan, cell):
-    engine = Engine(kb)
-    cell.sim.reseed(1000)      # the same bands whichever test comes first
-    traces = cell.nominal_traces(
-        plan, lambda: Supervisor(kb, engine, port=cell.new_port(plan), before_node=cell.before_node), 6)
-    return Trainer(kb, engine, None, ".", k=6.0).fit_bands(traces)
+# nominal training runs for the bands fixture (tests/engine/conftest.py)
+NOMINAL_RUNS = 6
 
 
 def _supervise(kb, plan, cell, bands, tmp_path, provoke, *, before=None, operator=None, observer=None,
