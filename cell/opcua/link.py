@@ -74,6 +74,36 @@ class OpcuaLink(Session):
     ``call_timeout`` for frame methods (a move runs while the call waits).
     """
 
+    def __init__(self, *args: Any, **kwargs: Any) -> None:
+        super().__init__(*args, **kwargs)
+        #: What a stopped move's deviation notification should carry, taken by the server at
+        #: detection time (``{"slots": [[frame, slot] ...], "requests": [[server, service,
+        #: params] ...]}``; set by the supervisor's port before a move; None: nothing).
+        self.deviation_snapshot: dict | None = None
+        self._deferred: list[tuple[str, list[tuple[str, dict]]]] = []
+
+    def defer(self, server: str, requests: list[tuple[str, dict]]) -> None:
+        """Send ``requests`` of ``server`` (as :meth:`request_many`) in one exchange right before
+        the link's next exchange, whatever it is, instead of now: the server still runs them
+        before anything asked after them. A fault of one is logged (as a reset sent alone
+        whose fault nobody waited for); a fault of the link meets that next exchange."""
+        if requests:
+            self._deferred.append((server, list(requests)))
+
+    def exchange(self, server: str, service: str, what: str, limit: float, make) -> Any:
+        self._send_deferred()
+        return super().exchange(server, service, what, limit, make)
+
+    def _send_deferred(self) -> None:
+        while self._deferred:
+            server, requests = self._deferred.pop(0)
+            what = f"{server} " + ", ".join(service for service, _p in requests)
+            answers = super().exchange(server, requests[0][0], what, self.read_timeout,
+                                       lambda: self._request_many(server, requests, None))
+            for (service, _p), answer in zip(requests, answers):
+                if isinstance(answer, Exception):
+                    log.info("%s %s (sent after the move) failed: %s", server, service, answer)
+
     def request(self, server: str, service: str, *, timeout: float | None = None, **params: Any) -> dict:
         """One request of ``server``'s ``service`` (or a slot operation, see :meth:`bind`)."""
         if service in (SLOT_READ, SLOT_WRITE):
@@ -181,6 +211,8 @@ class OpcuaLink(Session):
             raise ConnectionLost(f"the low-level monitor's deviation {seq} did not reach the supervisor within "
                                  f"{self.deviation_timeout:g} s (subscription lost)", server=server, service=service)
         answer["deviation"] = note["deviation"]
+        if note.get("snapshot") is not None:
+            answer["snapshot"] = note["snapshot"]
         self.last_deviation = note
         return answer
 
@@ -219,6 +251,8 @@ class OpcuaLink(Session):
         if entry.options:
             if timeout is not None:
                 params["timeout"] = timeout
+            if service == SLOT_CALL and self.deviation_snapshot and self.mapping.deviation:
+                params["snapshot"] = self.deviation_snapshot
             inputs.append(ua.Variant(codec.dumps(params), ua.VariantType.String))
         try:
             out = await client.get_node(self._nodes[entry.object]).call_method(self._nodes[entry.call], *inputs)
@@ -262,6 +296,7 @@ class OpcuaLink(Session):
     def simulation(self, request: dict, *, timeout: float | None = None) -> Any:
         """One request of a simulated cell's control object (``cellsup cell serve`` only; the
         supervisor never uses it): provocations, faults, scene resets for tests and training."""
+        self._send_deferred()
         with self._lock:
             self._ensure("simulation", str(request.get("name") or request.get("op")))
             return self._submit(self._simulation(request), timeout or self.call_timeout)

@@ -303,9 +303,13 @@ class CellServer:
         if isinstance(answer, dict) and answer.get("status") == "interrupted" and answer.get("deviation"):
             # the deviation found beside the controller: a status change subscribers see
             self._deviation_seq += 1
+            answer = dict(answer)
             note = {"seq": self._deviation_seq, "deviation": answer["deviation"], "samples": answer.get("samples"),
                     "answered_at": time.time()}
-            answer = dict(answer, deviation_seq=self._deviation_seq)
+            snapshot = answer.pop("snapshot", None)
+            if snapshot is not None:
+                note["snapshot"] = snapshot
+            answer["deviation_seq"] = self._deviation_seq
             await self.server.write_attribute_value(self.deviation_node.nodeid,
                                                     ua.DataValue(ua.Variant(codec.dumps(note), ua.VariantType.String)))
         return [ua.Variant(codec.dumps(answer), ua.VariantType.String)]
@@ -317,8 +321,32 @@ class CellServer:
             kwargs = codec.loads(options) if isinstance(options, str) else (options or {})
             while args and args[-1] is None:   # trailing arguments not given
                 args.pop()
-            return await self._answer(lambda: self.frames.call(frame, slot, *args, **kwargs))
+            wanted = kwargs.pop("snapshot", None)
+
+            def call():
+                answer = self.frames.call(frame, slot, *args, **kwargs)
+                if wanted and isinstance(answer, dict) and answer.get("status") == "interrupted" \
+                        and answer.get("deviation"):
+                    answer = dict(answer, snapshot=self._snapshot(wanted))
+                return answer
+            return await self._answer(call)
         return handler
+
+    def _snapshot(self, wanted: dict) -> dict | None:
+        """What the supervisor asked to have with a deviation, taken beside the controller at
+        detection time (on the worker, the move just stopped): ``wanted["slots"]``
+        (``[frame, slot]``: each slot's value, as a Read gives it) and ``wanted["requests"]``
+        (``[server, service, params]``: each answer). None when one of them fails: the
+        supervisor then asks for each itself, and meets the fault there."""
+        try:
+            slots = [self.frames.get(str(f), str(s)) for f, s in wanted.get("slots") or []]
+            answers = [self._servers()[str(srv)].request(str(svc), **dict(params or {}))
+                       for srv, svc, params in wanted.get("requests") or []]
+        except Exception as exc:  # noqa: BLE001 - the supervisor's own request meets it
+            log.info("no deviation snapshot: %r", exc)
+            return None
+        return {"slots": [[f, s, v] for (f, s), v in zip(wanted.get("slots") or [], slots)],
+                "requests": answers}
 
     def _service(self, server: str, service: str):
         async def handler(parent, params):

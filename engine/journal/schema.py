@@ -68,6 +68,17 @@ _PLAIN = (str, int, bool, type(None))
 
 def _clean(value: Any) -> Any:
     """JSON-safe copy: numpy scalars/arrays to Python, NaN/inf to strings."""
+    t = type(value)
+    # the common plain types first, without the generic checks below (a failure's
+    # records hold thousands of small values)
+    if t is str or t is int or t is bool or value is None:
+        return value
+    if t is float:
+        return value if math.isfinite(value) else str(value)
+    if t is dict:
+        return {str(k): _clean(v) for k, v in value.items()}
+    if t is list or t is tuple:
+        return _clean_list(value)
     kind = getattr(getattr(value, "dtype", None), "kind", None)
     if kind in ("b", "i", "u") or (kind == "f" and bool(np.isfinite(value).all())):
         return value.tolist()   # plain Python numbers already: nothing to clean (a trace's T×6 samples)
@@ -77,14 +88,19 @@ def _clean(value: Any) -> Any:
         return value if math.isfinite(value) else str(value)
     if isinstance(value, Mapping):
         return {str(k): _clean(v) for k, v in value.items()}
-    if isinstance(value, (list, tuple, set, frozenset)):
-        if isinstance(value, (list, tuple)) and all(type(v) in _PLAIN or (type(v) is float and math.isfinite(v))
-                                                    for v in value):
-            return list(value)
+    if isinstance(value, (list, tuple)):
+        return _clean_list(value)
+    if isinstance(value, (set, frozenset)):
         return [_clean(v) for v in value]
     if isinstance(value, (str, int, bool)) or value is None:
         return value
     return str(value)
+
+
+def _clean_list(value: list | tuple) -> list:
+    if all(type(v) in _PLAIN or (type(v) is float and math.isfinite(v)) for v in value):
+        return list(value)
+    return [_clean(v) for v in value]
 
 
 def _dumps(value: Any) -> str:

@@ -25,7 +25,7 @@ from engine import guardian
 from .explain import _explain
 from .schema import _SCHEMA, SCHEMA_VERSION, JournalError, _clean, _dumps, _events, _num
 
-__all__ = ["Journal"]
+__all__ = ["Journal", "journal_batch", "journal_flush"]
 
 log = logging.getLogger(__name__)
 
@@ -58,22 +58,66 @@ class Journal:
             raise JournalError(f"journal schema version {row[0]}, this cellsup reads {SCHEMA_VERSION}",
                                path=str(self.path), code="JN102")
         self._t0 = time.monotonic()
+        self._batch: bool | None = None   # None: no batch; False: a batch, nothing written yet; True: written
 
     # -- plumbing
     def _tx(self):
+        """One event's transaction; inside :meth:`batch`, a savepoint of the batch's transaction
+        (an event that fails is undone alone, the batch's earlier events are kept)."""
+        journal = self
         db = self._db
 
         class _T:
             def __enter__(self_inner):
-                db.execute("BEGIN IMMEDIATE")
+                if journal._batch is None:
+                    db.execute("BEGIN IMMEDIATE")
+                    return
+                if not journal._batch:
+                    db.execute("BEGIN IMMEDIATE")
+                    journal._batch = True
+                db.execute("SAVEPOINT journal_event")
 
             def __exit__(self_inner, et, ev, tb):
-                db.execute("COMMIT" if et is None else "ROLLBACK")
+                if journal._batch is None:
+                    db.execute("COMMIT" if et is None else "ROLLBACK")
+                else:
+                    if et is not None:
+                        db.execute("ROLLBACK TO journal_event")
+                    db.execute("RELEASE journal_event")
                 return False
         return _T()
 
+    def batch(self):
+        """A context in which events are recorded (ids given, rows written) but committed
+        together: at :meth:`flush` or when the context ends, whichever comes first. Until
+        then a reader in another process does not see them, and a supervisor process killed
+        in between loses them. Events recorded after :meth:`flush` commit one by one again."""
+        journal = self
+
+        class _B:
+            def __enter__(self_inner):
+                if journal._batch is None:
+                    journal._batch = False
+                    self_inner.mine = True
+                else:   # a batch already open: this one is part of it
+                    self_inner.mine = False
+                return journal
+
+            def __exit__(self_inner, et, ev, tb):
+                if self_inner.mine:
+                    journal.flush()
+                return False
+        return _B()
+
+    def flush(self) -> None:
+        """Commit the events recorded in the open :meth:`batch` now, and end the batch."""
+        started, self._batch = self._batch, None
+        if started:
+            self._db.execute("COMMIT")
+
     def close(self) -> None:
         if self._db is not None:
+            self.flush()
             # Back to a rollback journal: the WAL is checkpointed into the file
             # and the -wal/-shm files go, so journal.db is one self-contained
             # file and read-only readers (explain) create none. Refused while
@@ -216,3 +260,16 @@ class Journal:
         """Same as the module function, on this open journal."""
         return _explain(self._db, str(self.path), event_id, include_trace=include_trace)
 
+
+
+def journal_batch(journal: Journal | None):
+    """``journal.batch()``, or a context that does nothing without a journal."""
+    import contextlib
+
+    return journal.batch() if journal is not None else contextlib.nullcontext()
+
+
+def journal_flush(journal: Journal | None) -> None:
+    """``journal.flush()`` when there is a journal."""
+    if journal is not None:
+        journal.flush()

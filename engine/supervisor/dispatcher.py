@@ -7,21 +7,17 @@
    world model and, for a ``(sensor NAME VALUE)`` precondition, against the
    discrete sensors read just before, so a wrong tool is found before the
    robot moves, not by what it hits;
-2. **execution**: a primitive is executed through the cell port (frame slots
-   and methods only) while the low-level monitor checks every force/torque
-   sample against the operation's nominal band; a deviation stops the guarded
-   move. A composite node runs its children stage by stage
-   (:meth:`Supervisor._run_stage`: the nodes of a ``concurrent:`` stage are
-   dispatched together and run at the same time, in the cell's one stepping
-   loop: :mod:`.concurrency`);
+2. **execution**: a primitive is executed through the cell port (frame slots and methods only) while
+   the low-level monitor checks every force/torque sample against the operation's nominal band; a
+   deviation stops the guarded move. A composite node runs its children stage by stage
+   (:meth:`Supervisor._run_stage`: the nodes of a ``concurrent:`` stage are dispatched together and
+   run at the same time, in the cell's one stepping loop: :mod:`.concurrency`);
 3. **discrete monitoring after**: expected sensor readings, add/delete effects, intended effects;
-4. on a failure: **diagnosis** (:mod:`.diagnoser`), the **human operator**
-   when the rules cannot classify with enough support (the dispatcher
-   coordinates that interaction: :mod:`.questions`), then
-   **recovery** (:mod:`.recovery`): the chosen strategy runs as a supervised
-   sub-plan and the node is retried, at most ``max_retries`` times. When a
-   level cannot classify, explain or recover, the failure goes up to the
-   parent with its context, and from the top to the human operator with a
+4. on a failure: **diagnosis** (:mod:`.diagnoser`), the **human operator** when the rules cannot
+   classify with enough support (the dispatcher coordinates that interaction: :mod:`.questions`),
+   then **recovery** (:mod:`.recovery`): the chosen strategy runs as a supervised sub-plan and the
+   node is retried, at most ``max_retries`` times. When a level cannot classify, explain or recover,
+   the failure goes up to the parent with its context, and from the top to the human operator with a
    replan/reschedule request. The nominal plan is never altered.
 
 Every step is journalled (:mod:`engine.journal`); ``observer(kind, text, data)`` gets a
@@ -36,6 +32,7 @@ from typing import Any, Callable
 
 import numpy as np
 
+from engine.journal.store import journal_batch, journal_flush
 from engine.plans import Plan, PlanNode
 from engine.supervisor.cellport import CellPort, Execution
 from engine.supervisor.concurrency import StageState, run_concurrent_stage
@@ -139,9 +136,8 @@ class Supervisor:
             self.observer(kind, text, data)
 
     def _rec(self, kind: str, node: PlanNode | None = None, episode: str | None = None, **kw: Any) -> int:
-        if self.journal is None:
-            return 0
-        return self.journal.record(kind, run=self._run, node=node.id if node else None, episode=episode, **kw)
+        return 0 if self.journal is None else self.journal.record(
+            kind, run=self._run, node=node.id if node else None, episode=episode, **kw)
 
     def _set_state(self, node: PlanNode, state: str, **data: Any) -> None:
         self.world.set_state(node.id, state)
@@ -216,14 +212,15 @@ class Supervisor:
                 self._say("done", f"{'  ' * depth}{node.id} {state}", node=node.id)
                 return state
             self.world.set_state(node.id, "failed")
-            if failure is None:
-                failure = self._diagnose(node, symptom, depth)
-            else:
-                failure = self._climb(node, failure, depth)
-                # A strategy whose sub-plan already failed below is not tried again from here
-                # (a regrasp that could not grasp the part would start by carrying nothing).
-                tries.tried.extend(s for s in failure.failed_strategies if s not in tries.tried)
-            self._handle_failure(node, failure, depth, tries, recovery)
+            with journal_batch(self.journal):   # committed when the recovery is chosen (_recover)
+                if failure is None:
+                    failure = self._diagnose(node, symptom, depth)
+                else:
+                    failure = self._climb(node, failure, depth)
+                    # A strategy whose sub-plan already failed below is not tried again from here
+                    # (a regrasp that could not grasp the part would start by carrying nothing).
+                    tries.tried.extend(s for s in failure.failed_strategies if s not in tries.tried)
+                self._handle_failure(node, failure, depth, tries, recovery)
 
     def _try_node(self, node: PlanNode, op: Any, depth: int, tries: _Tries,
                   recovery: bool) -> tuple[Symptom | None, Failure | None]:
@@ -423,6 +420,7 @@ class Supervisor:
         failure = Failure(symptom, d, report, clips_ep)
         self.stages.branch_failed(self, node, depth)   # the branches beside it: finish or pause
         if d.needs_operator:
+            journal_flush(self.journal)   # what is known so far, before waiting for the operator
             self.questions.ask(node, failure, reason=d.reason)
         report.diagnosis = d.to_dict()
         removed = self.world.follow_gripper(symptom.sensors)
@@ -454,10 +452,12 @@ class Supervisor:
             self._rec("recovery-chosen", node, failure.report.episode, firings=choice.firings,
                       recovery=dict(entry))
             self._say("recovery", f"{'  ' * depth}{node.id}: no recovery at this level", node=node.id)
+            journal_flush(self.journal)
             return False
         strategy = choice.chosen.strategy
         tried.append(strategy)
         self._say("recovery", f"{'  ' * depth}{node.id}: {strategy} ({choice.chosen.reason})", node=node.id)
+        journal_flush(self.journal)   # the failure's events, committed before the recovery acts
         steps = self.recoverer.subplan(strategy, node, self._plan, attempt)
         ok = self._run_subplan(node, steps, depth, entry)
         if ok and strategy in STRATEGY_ASKS_OPERATOR:

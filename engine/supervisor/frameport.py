@@ -17,25 +17,11 @@ import numpy as np
 from cell.errors import ControllerFault
 from engine.plans import PlanNode
 from engine.supervisor.cellport import GUARD, MOTIONS, Execution
+from engine.supervisor.linkreads import SENSOR_SLOTS, ask_snapshot, from_snapshot, read_together
 
 __all__ = ["FramePort", "SENSOR_SLOTS", "slot_text"]
 
 log = logging.getLogger(__name__)
-
-#: Discrete sensors (kb/sensors.yaml) and the frame slot each is read from.
-SENSOR_SLOTS: dict[str, tuple[str, str]] = {
-    "gripper-state": ("$tool", "gripper_state"),
-    "part-in-feeder": ("feeder_1", "part_present"),
-    "feeder-stock": ("feeder_1", "stock"),
-    "feeder-problem": ("feeder_1", "problem"),
-    "tool-attached": ("tool_magazine_1", "tool_on_wrist"),
-    "tool-in-place-1": ("tool_place_1", "tool_present"),
-    "tool-in-place-2": ("tool_place_2", "tool_present"),
-    "tool-in-place-3": ("tool_place_3", "tool_present"),
-    "jig-present": ("fixture_1", "jig_present"),
-    "ft-signal": ("ft_sensor_1", "signal"),
-}
-
 
 def slot_text(value: Any) -> str:
     """A frame slot's value as a sensor reading (``true``/``false``, ``none``, the text)."""
@@ -112,6 +98,7 @@ class FramePort:
         self.calibrated: dict[str, list[float]] = {}  # place -> grasp pose measured by calibrate-position
         self.last_calibration: dict | None = None
         self.last_trace: dict[str, np.ndarray] = {}  # node id -> trace of its last motion (GET_BEHAVIOR)
+        self._snapshot: dict | None = None   # the sensors a deviation came with (the OPC UA link)
 
     # -- sensors
     def _llm(self, service: str, **params: Any) -> dict:
@@ -125,7 +112,9 @@ class FramePort:
         wanted = {name: (self.tool_frame if frame == "$tool" else frame, slot)
                   for name, (frame, slot) in SENSOR_SLOTS.items()}
         # the controller's health goes with the sensors when the monitor is behind the same link
-        read = self._read_together(wanted, {"controller": (self.monitor, "CONSULT_SENSOR", {"sensor": "controller"})})
+        snap, self._snapshot = self._snapshot, None   # used once
+        read = from_snapshot(snap, wanted) or read_together(
+            self.frames, wanted, {"controller": (self.monitor, "CONSULT_SENSOR", {"sensor": "controller"})})
         # Which tool is on the wrist first: the gripper state is read from that tool's frame
         # (read after it, the first reading after a tool change was the old gripper's).
         for name in sorted(SENSOR_SLOTS, key=lambda n: n != "tool-attached"):
@@ -164,44 +153,6 @@ class FramePort:
             log.info("controller health unreadable: %s", exc)
         out = {n: out[n] for n in SENSOR_SLOTS if n in out}
         out["controller"] = controller
-        return out
-
-    def _read_together(self, wanted: Mapping[str, tuple[str, str]],
-                       requests: Mapping[str, tuple[str, str, dict]] | None = None) -> dict[str, Any]:
-        """The slots in ``wanted`` (name -> frame, slot) whose if-read demons go through a link
-        that reads many variables in one request (``link.read_slots``, the OPC UA link), read
-        in one request per link: name -> the value the demon's read gives, or the
-        :class:`~cell.errors.ControllerFault` it would raise. Every read is still a new
-        request to the device (nothing is cached); the rest are left to ``frames.get``.
-        ``requests`` (name -> server, service, params) go with a link's reads when that
-        server is behind the same link (the whole answer, or the fault, under their name)."""
-        groups: dict[int, tuple[Any, list]] = {}
-        for name, (frame, slot) in wanted.items():
-            try:
-                res = self.frames.resolve(frame, slot)
-                demon = res.slot.if_read
-                link = getattr(self.frames.server(demon.server), "link", None) if demon is not None else None
-            except Exception:  # noqa: BLE001 - no such slot or server: frames.get says why
-                continue
-            if demon is None or not callable(getattr(link, "read_slots", None)):
-                continue
-            groups.setdefault(id(link), (link, []))[1].append(
-                (name, (demon.server, demon.service, demon.read_params(res.context)), demon))
-        for name, (server_name, service, params) in (requests or {}).items() if groups else ():
-            link = getattr(self.frames.servers.get(server_name), "link", None)
-            if id(link) in groups:
-                groups[id(link)][1].append((name, (server_name, service, dict(params)), None))
-        out: dict[str, Any] = {}
-        for link, items in groups.values():
-            timeout = max((d.timeout if d is not None else None) or self.frames.request_timeout
-                          for _n, _r, d in items)
-            try:
-                answers = link.read_slots([r for _n, r, _d in items], timeout=timeout)
-            except ControllerFault as exc:   # the whole request failed: each read would have
-                answers = [exc] * len(items)
-            for (name, _r, demon), answer in zip(items, answers):
-                out[name] = answer if isinstance(answer, ControllerFault) or demon is None \
-                    else answer.get(demon.result)
         return out
 
     # -- execution
@@ -323,6 +274,8 @@ class FramePort:
                 profile = f"band-{node.operator}"
                 self._llm("DEFINE_PROFILE", name=profile, low=band.low.tolist(), high=band.high.tolist())
                 self._llm("MONITOR_PROFILE", name=profile)
+            self._snapshot = None   # a move makes the last one old
+            link = ask_snapshot(self.frames, self.monitor, self.tool_frame)
             if until is not None:
                 name, channel, op, threshold = until
                 self._llm("DEFINE_CONDITION", name=name, channel=channel, op=op, threshold=threshold)
@@ -331,7 +284,16 @@ class FramePort:
                 ans = self.frames.call(self.robot, "move_wc", *pose)
             resets = ([("MONITOR_PROFILE", {"name": None})] if profile is not None else []) \
                 + ([("START_EVALUATION", {"name": GUARD})] if not guard else [])
-            behavior, sent = self._behavior(resets)
+            snap = ans.pop("snapshot", None) if isinstance(ans, dict) else None
+            if snap is not None and link is not None:
+                # the deviation came with the trace and the sensors, taken beside the controller
+                # when it stopped the move: nothing to ask before the diagnosis; the monitor's
+                # resets go out in front of the next request
+                behavior, sent = snap["requests"][0], True
+                self._snapshot = snap
+                link.defer(self.monitor, resets)
+            else:
+                behavior, sent = self._behavior(resets)
             if sent:   # the resets went with the trace's request
                 profile, guard = None, True
             if isinstance(behavior, Exception):
