@@ -125,15 +125,26 @@ class CausalGraph(nx.DiGraph):
             parent = self.nodes[parent]["parent"]
         return out
 
+    def _children(self) -> dict[str, list[str]]:
+        """The taxonomy's children of each node, sorted: made once (again if nodes were added)."""
+        index = getattr(self, "_children_index", None)
+        if index is None or index[0] != self.number_of_nodes():
+            children: dict[str, list[str]] = {}
+            for n, d in self.nodes(data=True):
+                children.setdefault(d["parent"], []).append(n)
+            index = self._children_index = (self.number_of_nodes(), {k: sorted(v) for k, v in children.items()})
+        return index[1]
+
     def children_of(self, name: str) -> list[str]:
-        return sorted(n for n, d in self.nodes(data=True) if d["parent"] == name)
+        return list(self._children().get(name, ()))
 
     def descendants_of(self, name: str) -> list[str]:
-        out, stack = [], self.children_of(name)[::-1]
+        children = self._children()
+        out, stack = [], children.get(name, [])[::-1]
         while stack:
             n = stack.pop()
             out.append(n)
-            stack.extend(self.children_of(n)[::-1])
+            stack.extend(children.get(n, [])[::-1])
         return out
 
     def taxonomy_path(self, name: str) -> list[str]:

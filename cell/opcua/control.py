@@ -8,7 +8,13 @@ uses it. Its ``Sim(request)`` method takes one JSON request and answers JSON:
 - ``{"op": "get" | "set", "name": NAME, "value": ...}``: one of ``SIM_ATTRIBUTES``;
 - ``{"op": "setitem", "name": NAME, "key": K, "value": V}``: an item of a dict attribute;
 - ``{"op": "plan", "args": [start, target, speed]}``: a move's increments;
-- ``{"op": "restart", "seed": S}``: a fresh simulated cell from seed ``S``.
+- ``{"op": "restart", "seed": S}``: a fresh simulated cell from seed ``S``;
+- ``{"op": "node-run", "phase": "open"}`` and ``{"op": "node-run", "phase": "label",
+  "opened": ..., "operation": ..., "motion": ..., "target": ..., "provoked": [...]}``:
+  the ground truth of one node run of a supervised plan, labelled by
+  :mod:`cell.sim.node_truth` (the labeller of training episodes) on the served
+  simulation, for a test or campaign harness;
+- ``{"op": "episode", ...}``: one labelled training episode (see :data:`EPISODE`).
 
 ``Hang(seconds)`` makes the server hold its answers (a controller not
 answering); ``DropSubscriptions()`` and ``ExpireSessions()`` drop what a

@@ -381,6 +381,17 @@ class CellServer:
             return None
         if op == "plan":
             return self.sim.server.plan(*request.get("args", []))
+        if op == "node-run":
+            # the ground truth of a node run, labelled here where the simulation is
+            from .node_truth import label_node_run, open_node_run
+
+            if request.get("phase") == "open":
+                return open_node_run(self.sim)
+            provoked = [(Provocation.make(p["kind"], **(p.get("params") or {})), armed)
+                        for p, armed in request.get("provoked") or []]
+            return label_node_run(self.sim, request["opened"], operation=str(request["operation"]),
+                                  motion=bool(request.get("motion")), target=request.get("target"),
+                                  provoked=provoked)
         raise ValueError(f"the simulation control object offers no {op} {name!r}")
 
     async def _sim_call(self, parent, request):

@@ -1,4 +1,4 @@
-"""The journal store: an append-only SQLite file of supervised runs (WAL, one transaction per event).
+"""The journal store: an append-only SQLite file of supervised runs (WAL, one transaction per event or batch).
 
 The supervisor records what it dispatched, every trace, every deviation (which
 channel, which sample, by how much), the rules that fired with the facts they
@@ -8,6 +8,8 @@ process running ``cellsup explain``) never sees half an event. The file is in
 WAL mode so it can be read while a run writes it, with ``synchronous=NORMAL``:
 every committed event survives the supervisor's process being killed; an OS
 crash or a power loss can lose the last few commits (the file stays sound).
+A :meth:`Journal.batch` commits several events together (the supervisor's
+records of one failure, from its report to the recovery chosen).
 """
 from __future__ import annotations
 
@@ -59,6 +61,7 @@ class Journal:
                                path=str(self.path), code="JN102")
         self._t0 = time.monotonic()
         self._batch: bool | None = None   # None: no batch; False: a batch, nothing written yet; True: written
+        self._pending: list[tuple] = []    # a batch's event details, written at its commit
 
     # -- plumbing
     def _tx(self):
@@ -112,8 +115,15 @@ class Journal:
     def flush(self) -> None:
         """Commit the events recorded in the open :meth:`batch` now, and end the batch."""
         started, self._batch = self._batch, None
-        if started:
-            self._db.execute("COMMIT")
+        if not started:
+            return
+        try:
+            self._write_pending()
+        except BaseException:
+            self._pending = []
+            self._db.execute("ROLLBACK")
+            raise
+        self._db.execute("COMMIT")
 
     def close(self) -> None:
         if self._db is not None:
@@ -184,46 +194,64 @@ class Journal:
                 "INSERT INTO events (run, time, kind, node, episode, data) VALUES (?,?,?,?,?,?)",
                 (run, now, kind, node, episode, _dumps(data)))
             ev = int(cur.lastrowid)
-            if trace is not None:
-                tr = _clean(trace.get("trace"))
-                self._db.execute(
-                    "INSERT INTO traces (event, run, episode, node, operation, n_samples, channels, trace,"
-                    " band_low, band_high, band_mean) VALUES (?,?,?,?,?,?,?,?,?,?,?)",
-                    (ev, run, episode, node, trace.get("operation"), len(tr or []),
-                     _dumps(trace.get("channels", CHANNELS)), json.dumps(tr),
-                     _dumps(trace.get("band_low")), _dumps(trace.get("band_high")),
-                     _dumps(trace.get("band_mean"))))
-            if deviation is not None:
-                d = dict(deviation)
-                self._db.execute(
-                    "INSERT INTO deviations (event, run, episode, node, operation, channel, sample, value,"
-                    " low, high, amount, data) VALUES (?,?,?,?,?,?,?,?,?,?,?,?)",
-                    (ev, run, episode, node, d.pop("operation", None), _clean(d.pop("channel", None)),
-                     d.pop("sample", None), _num(d.pop("value", None)), _num(d.pop("low", None)),
-                     _num(d.pop("high", None)), _num(d.pop("amount", None)), _dumps(d)))
-            for seq, f in enumerate(firings or ()):
-                rule = f.get("rule") if isinstance(f, Mapping) else getattr(f, "rule")
-                matched = f.get("matched", []) if isinstance(f, Mapping) else getattr(f, "matched", [])
-                asserted = f.get("asserted", []) if isinstance(f, Mapping) else getattr(f, "asserted", [])
-                self._db.execute(
-                    "INSERT INTO firings (event, run, episode, seq, rule, matched, asserted) VALUES (?,?,?,?,?,?,?)",
-                    (ev, run, episode, seq, str(rule), _dumps(matched), _dumps(asserted)))
-            if diagnosis is not None:
-                d = dict(diagnosis)
-                self._db.execute(
-                    "INSERT INTO diagnoses (event, run, episode, node, failure, family, level, source, summary, data)"
-                    " VALUES (?,?,?,?,?,?,?,?,?,?)",
-                    (ev, run, episode, node, d.pop("failure", None), d.pop("family", None), d.pop("level", None),
-                     d.pop("source", None), d.pop("summary", None), _dumps(d)))
-            if recovery is not None:
-                d = dict(recovery)
-                self._db.execute(
-                    "INSERT INTO recoveries (event, run, episode, node, strategy, reason, priority, attempt,"
-                    " outcome, data) VALUES (?,?,?,?,?,?,?,?,?,?)",
-                    (ev, run, episode, node, d.pop("strategy", None), d.pop("reason", None),
-                     _num(d.pop("priority", None)), d.pop("attempt", None), d.pop("outcome", None), _dumps(d)))
+            details = (ev, run, node, episode, dict(trace) if trace is not None else None,
+                       dict(deviation) if deviation is not None else None,
+                       list(firings) if firings is not None else None,
+                       dict(diagnosis) if diagnosis is not None else None,
+                       dict(recovery) if recovery is not None else None)
+            if self._batch is None:
+                self._details(*details)
+            else:   # written with the batch's commit, in this order (the event's row is there now)
+                self._pending.append(details)
         log.debug("journal event %d %s node=%s episode=%s", ev, kind, node, episode)
         return ev
+
+    def _write_pending(self) -> None:
+        pending, self._pending = self._pending, []
+        for details in pending:
+            self._details(*details)
+
+    def _details(self, ev: int, run: int | None, node: str | None, episode: str | None, trace, deviation,
+                 firings, diagnosis, recovery) -> None:
+        """The rows of event ``ev``'s trace, deviation, firings, diagnosis and recovery."""
+        if trace is not None:
+            tr = _clean(trace.get("trace"))
+            self._db.execute(
+                "INSERT INTO traces (event, run, episode, node, operation, n_samples, channels, trace,"
+                " band_low, band_high, band_mean) VALUES (?,?,?,?,?,?,?,?,?,?,?)",
+                (ev, run, episode, node, trace.get("operation"), len(tr or []),
+                 _dumps(trace.get("channels", CHANNELS)), json.dumps(tr),
+                 _dumps(trace.get("band_low")), _dumps(trace.get("band_high")),
+                 _dumps(trace.get("band_mean"))))
+        if deviation is not None:
+            d = dict(deviation)
+            self._db.execute(
+                "INSERT INTO deviations (event, run, episode, node, operation, channel, sample, value,"
+                " low, high, amount, data) VALUES (?,?,?,?,?,?,?,?,?,?,?,?)",
+                (ev, run, episode, node, d.pop("operation", None), _clean(d.pop("channel", None)),
+                 d.pop("sample", None), _num(d.pop("value", None)), _num(d.pop("low", None)),
+                 _num(d.pop("high", None)), _num(d.pop("amount", None)), _dumps(d)))
+        for seq, f in enumerate(firings or ()):
+            rule = f.get("rule") if isinstance(f, Mapping) else getattr(f, "rule")
+            matched = f.get("matched", []) if isinstance(f, Mapping) else getattr(f, "matched", [])
+            asserted = f.get("asserted", []) if isinstance(f, Mapping) else getattr(f, "asserted", [])
+            self._db.execute(
+                "INSERT INTO firings (event, run, episode, seq, rule, matched, asserted) VALUES (?,?,?,?,?,?,?)",
+                (ev, run, episode, seq, str(rule), _dumps(matched), _dumps(asserted)))
+        if diagnosis is not None:
+            d = dict(diagnosis)
+            self._db.execute(
+                "INSERT INTO diagnoses (event, run, episode, node, failure, family, level, source, summary, data)"
+                " VALUES (?,?,?,?,?,?,?,?,?,?)",
+                (ev, run, episode, node, d.pop("failure", None), d.pop("family", None), d.pop("level", None),
+                 d.pop("source", None), d.pop("summary", None), _dumps(d)))
+        if recovery is not None:
+            d = dict(recovery)
+            self._db.execute(
+                "INSERT INTO recoveries (event, run, episode, node, strategy, reason, priority, attempt,"
+                " outcome, data) VALUES (?,?,?,?,?,?,?,?,?,?)",
+                (ev, run, episode, node, d.pop("strategy", None), d.pop("reason", None),
+                 _num(d.pop("priority", None)), d.pop("attempt", None), d.pop("outcome", None), _dumps(d)))
 
     def last_event_id(self) -> int:
         """The id of the newest event (0 for an empty journal)."""
@@ -254,10 +282,12 @@ class Journal:
     # -- reading
     def events(self, run: int | None = None, kind: str | None = None) -> list[dict]:
         """Events as dicts, oldest first, optionally of one run and/or kind."""
+        self._write_pending()
         return _events(self._db, run=run, kind=kind)
 
     def explain_event(self, event_id: int, *, include_trace: bool = False) -> dict:
         """Same as the module function, on this open journal."""
+        self._write_pending()
         return _explain(self._db, str(self.path), event_id, include_trace=include_trace)
 
 

@@ -121,14 +121,10 @@ class _Try:
     attempt: int
     in_recovery: bool
     first_event: int
-    t0: float
-    start: np.ndarray
-    holding: bool
+    opened: dict                # what cell.sim.node_truth.open_node_run noted at its start
     target: list | None = None
     provoked: list = field(default_factory=list)    # (Provocation, armed dict)
     faults: list = field(default_factory=list)      # injected at this try: {"kind", "onset", "params"}
-    first_stop: int = 0         # how many stops the cell had noted when the try began
-    stop: tuple | None = None   # (sample index, contacts logged) when its motion was stopped
 
 
 @dataclass
@@ -162,8 +158,10 @@ class SimHarness:
             self.sim = remote.sim(seed)
             remote.bind(self.frames)
         # The ground truth is labelled from the simulation's own state (contacts, faults,
-        # the part), which only an in-process simulated cell shows: a served one gives none.
-        self.labels_truth = remote is None
+        # the part), where the simulation is: here, or for a served simulated cell in the
+        # server, through its control object (a real cell has none: no truth).
+        self._served = remote is not None
+        self.labels_truth = remote is None or remote.simulated
         self.port: FramePort | None = None
         self.provocations: list[_Armed] = []
         self.faults: list[_Armed] = []
@@ -359,9 +357,11 @@ class SimHarness:
             except Exception:   # a pose the port cannot give: the try is labelled without a direction
                 target = None
         first = self._journal.last_event_id() if self._journal is not None else 0
+        from cell.sim.node_truth import open_node_run
+
+        opened = sim.open_node_run() if self._served else open_node_run(sim)
         self._try = _Try(len(self.truth), node, attempt, bool(self._plan_ids) and node.id not in self._plan_ids,
-                         first, sim.sim_time, np.asarray(sim.position()[:3], dtype=float),
-                         sim.grasped is not None, target, first_stop=len(sim.stops))
+                         first, opened, target)
         if self._pending_faults:
             self._try.faults.extend(self._pending_faults)
             self._pending_faults = []
@@ -371,43 +371,19 @@ class SimHarness:
         t, self._try = self._try, None
         if t is None:
             return
-        from cell.sim.labels import label_episode
+        from cell.sim.node_truth import label_node_run
 
-        sim = self.sim
-        # The try is labelled from the interrupted motion and its hold, as a training
-        # episode is: what the supervisor commands after the stop (backing off to probe
-        # the contact) is a motion of its own.
-        stops = sim.stops[t.first_stop:]
-        if stops:
-            t.stop = tuple(stops[0])
         node = t.node
         how = MOTIONS.get(node.operator)
         motion = how is not None and how[0] == "move" and not node.children
         prov = t.provoked[0][0] if t.provoked else None
-        armed = t.provoked[0][1] if t.provoked else {}
-        truth: dict[str, Any] = {"attributes": {"behavior": "normal"}, "label": "normal", "onset": None,
-                                 "contacts": []}
-        if motion:
-            end = np.asarray(t.target[:3] if t.target is not None else sim.position()[:3], dtype=float)
-            kept = None
-            if t.stop is not None:
-                kept = (sim.sample_index, sim.contact_log)
-                sim.sample_index, sim.contact_log = t.stop[0], sim.contact_log[:t.stop[1]]
-            try:
-                truth = label_episode(sim, node.operator, prov, end - t.start, holding=t.holding,
-                                      other_moved=0.0, object_attrs=armed.get("object"))
-            finally:
-                if kept is not None:
-                    sim.sample_index, sim.contact_log = kept
-        elif prov is not None:
-            truth["attributes"] = {"behavior": "failure", "exception": prov.kind}
-            truth["label"] = prov.kind.replace("-", "_")
+        kw = {"operation": node.operator, "motion": motion, "target": t.target, "provoked": t.provoked}
+        done = self.sim.label_node_run(t.opened, **kw) if self._served else label_node_run(self.sim, t.opened, **kw)
+        truth = done["truth"]
         attrs = dict(truth["attributes"])
-        provoked = []
-        for p_, a_ in t.provoked:
-            onset = truth["onset"] if p_.is_object else (sim.slip_at if p_.kind == "slippage" else 0)
-            provoked.append({"kind": p_.kind, **({"motion": p_.motion} if p_.is_object else {}),
-                             "onset": onset, "params": a_.get("params", {})})
+        provoked = [{"kind": p_.kind, **({"motion": p_.motion} if p_.is_object else {}),
+                     "onset": onset, "params": a_.get("params", {})}
+                    for (p_, a_), onset in zip(t.provoked, done["onsets"])]
         faults = [dict(f) for f in t.faults]
         if faults:
             attrs["behavior"] = "failure"
@@ -425,9 +401,9 @@ class SimHarness:
             "first_event": t.first_event,
             "last_event": self._journal.last_event_id() if self._journal is not None else 0,
             "motion": motion, "attributes": attrs, "onset": truth["onset"], "provoked": provoked,
-            "faults": faults, "faults_active": sorted(sim.faults.kinds),
+            "faults": faults, "faults_active": done["faults_active"],
             "paper_label": truth.get("paper_label"), "contacts": truth.get("contacts", [])[:8],
-            "sim_t0": round(t.t0, 4), "sim_t1": round(sim.sim_time, 4)})
+            "sim_t0": round(t.opened["t0"], 4), "sim_t1": round(done["sim_t1"], 4)})
 
     # -- training helpers
     def nominal_traces(self, plan: Plan, supervisor_factory, runs: int,

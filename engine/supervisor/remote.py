@@ -6,7 +6,9 @@ and the supervisor works exactly as with the in-process cell. The harness
 (provocations, faults, scene resets between runs) reaches the simulation
 through the server's separate, simulation-only control object, with the same
 calls it makes on an in-process :class:`cell.sim.SimCell`; so the same plan,
-seed and provocations give the same journal either way.
+seed and provocations give the same journal either way. The ground truth of
+each node run is labelled there too, in the server, by the same labeller
+(:mod:`cell.sim.node_truth`): the journal's truth table is the same as well.
 
 >>> RemoteSim.__name__
 'RemoteSim'
@@ -78,6 +80,17 @@ class RemoteSim:
 
     def __setattr__(self, name: str, value: Any) -> None:
         self._request({"op": "set", "name": name, "value": value})
+
+    def open_node_run(self) -> dict:
+        """:func:`cell.sim.node_truth.open_node_run`, in the server, on its simulation."""
+        return self._request({"op": "node-run", "phase": "open"})
+
+    def label_node_run(self, opened: dict, *, operation: str, motion: bool, target: Any, provoked: list) -> dict:
+        """:func:`cell.sim.node_truth.label_node_run`, in the server, on its simulation."""
+        return self._request({"op": "node-run", "phase": "label", "opened": opened, "operation": operation,
+                              "motion": bool(motion),
+                              "target": None if target is None else [float(x) for x in target],
+                              "provoked": [[_provocation(p), armed] for p, armed in provoked]})
 
     def close(self) -> None:
         """The server owns the simulation: nothing to close here."""
