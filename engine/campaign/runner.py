@@ -5,6 +5,7 @@
 """
 from __future__ import annotations
 
+import contextlib
 import json
 import math
 import sys
@@ -29,7 +30,7 @@ from .mix import CampaignError, Mix, default_mix
 from .report import render_summary, write_plots
 from .scoring import score_journal
 
-__all__ = ["run_campaign", "progress_printer", "OUTPUTS"]
+__all__ = ["run_campaign", "check_campaign", "progress_printer", "OUTPUTS"]
 
 
 class _CellHand:
@@ -76,31 +77,22 @@ def _check_counts(runs: int, band_k, nominal_runs: int) -> list[float]:
 def run_campaign(plan: str | Path | None = None, *, runs: int = 100, seed: int = 0, mix: str | Path | Mix | None = None,
                  band_k: tuple[float, ...] | list[float] = (6.0,), out: str | Path = "cellsup-campaign",
                  nominal_runs: int = 8, max_retries: int = 2, progress: Callable[[str], None] | None = None,
-                 every: int = 10, kb: Any = None, engine: Any = None) -> dict:
+                 every: int = 10, kb: Any = None, engine: Any = None, harness: SimHarness | None = None) -> dict:
     """Run a campaign and write ``out/report.json``, ``out/summary.md``, PNGs and ``out/journal.db``.
 
     ``plan``: a plan file (default: the built-in pick-and-place); ``mix``: a mix file or
     :class:`Mix` (default :func:`default_mix`); ``band_k``: one campaign per value, on the
     same draws. ``kb``/``engine``: the knowledge base and a loaded engine to supervise with
-    (default: the built-in KB with its learned rules). Returns the report (what ``report.json`` holds, plus ``timing``, which
+    (default: the built-in KB with its learned rules). ``harness``: the simulated cell to run
+    on, e.g. one served over OPC UA (``SimHarness(seed, remote=RemoteCell(link))``; the
+    caller closes it); default: a new in-process one from ``seed``. Returns the report (what ``report.json`` holds, plus ``timing``, which
     the file leaves out so that the same arguments give the same file).
 
     Raises :class:`CampaignError` (CP1xx) and the plan's ``PlanError`` for bad input,
     before the cell starts.
     """
-    ks = _check_counts(runs, band_k, nominal_runs)
     kb = kb if kb is not None else load_kb()
-    plan_path = Path(plan) if plan is not None else builtin_plan_path()
-    plan_obj = load_plan(plan_path, kb=kb)
-    missing = check_positions(plan_obj)
-    if missing:
-        raise PlanError(diagnostics=missing)
-    if isinstance(mix, Mix):
-        the_mix = mix
-    elif mix is not None:
-        the_mix = Mix.load(mix, plan_obj)
-    else:
-        the_mix = default_mix(plan_obj)
+    ks, plan_obj, the_mix = _checked(plan, runs, band_k, nominal_runs, mix, out, kb)
     out = Path(out)
     _prepare_out(out)
     say = progress or (lambda text: None)
@@ -108,7 +100,9 @@ def run_campaign(plan: str | Path | None = None, *, runs: int = 100, seed: int =
     engine = engine if engine is not None else Engine(kb)
     t0 = time.perf_counter()
     index: list[dict] = []
-    with SimHarness(seed=seed) as harness, Journal(out / "journal.db") as journal:
+    own = harness is None
+    with (SimHarness(seed=seed) if own else contextlib.nullcontext(harness)) as harness, \
+            Journal(out / "journal.db") as journal:
         say(f"nominal training: {nominal_runs} runs of {plan_obj.name}")
         traces = harness.nominal_traces(
             plan_obj, lambda: Supervisor(kb, engine, port=harness.new_port(plan_obj),
@@ -147,11 +141,36 @@ def run_campaign(plan: str | Path | None = None, *, runs: int = 100, seed: int =
     return report
 
 
+def check_campaign(plan: str | Path | None = None, *, runs: int = 100, mix: str | Path | Mix | None = None,
+                   band_k=(6.0,), out: str | Path = "cellsup-campaign", nominal_runs: int = 8,
+                   kb: Any = None, **_ignored: Any) -> None:
+    """Check a campaign's arguments as :func:`run_campaign` does, without running it or touching
+    ``out`` (before connecting to a served cell)."""
+    _checked(plan, runs, band_k, nominal_runs, mix, out, kb if kb is not None else load_kb())
+
+
+def _checked(plan, runs, band_k, nominal_runs, mix, out, kb) -> tuple[list[float], Any, Mix]:
+    ks = _check_counts(runs, band_k, nominal_runs)
+    plan_path = Path(plan) if plan is not None else builtin_plan_path()
+    plan_obj = load_plan(plan_path, kb=kb)
+    missing = check_positions(plan_obj)
+    if missing:
+        raise PlanError(diagnostics=missing)
+    if isinstance(mix, Mix):
+        the_mix = mix
+    elif mix is not None:
+        the_mix = Mix.load(mix, plan_obj)
+    else:
+        the_mix = default_mix(plan_obj)
+    _check_out(Path(out))
+    return ks, plan_obj, the_mix
+
+
 #: Files a campaign writes in ``out`` (an earlier campaign's are replaced).
 OUTPUTS = ("report.json", "summary.md", "journal.db", "journal.db-wal", "journal.db-shm")
 
 
-def _prepare_out(out: Path) -> None:
+def _check_out(out: Path) -> None:
     if out.exists() and not out.is_dir():
         raise CampaignError(f"--out {out}: is a file, not a folder", path=str(out), code="CP121")
     if out.is_dir():
@@ -165,6 +184,10 @@ def _prepare_out(out: Path) -> None:
         if clash and not mine:
             raise CampaignError(f"--out {out}: holds {', '.join(clash)} that no campaign wrote; give an empty "
                                 f"or new folder", path=str(out), code="CP121")
+
+
+def _prepare_out(out: Path) -> None:
+    _check_out(out)
     try:
         out.mkdir(parents=True, exist_ok=True)
         for n in OUTPUTS:

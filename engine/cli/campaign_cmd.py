@@ -47,6 +47,10 @@ def register(sub) -> None:
     p.add_argument("--nominal-runs", type=int, default=8, help="nominal training runs for the bands (default 8)")
     p.add_argument("--max-retries", type=int, default=2, help="recovery attempts per node (default 2)")
     p.add_argument("--json", action="store_true", help="print the whole report as JSON")
+    from engine.cli.cell_link import add_cell_options
+
+    add_cell_options(p, cell_help="run the campaign on the simulated cell served at this OPC UA endpoint "
+                                  "(`cellsup cell serve`) instead of one in this process")
     p.set_defaults(func=run)
 
 
@@ -54,9 +58,17 @@ def run(args) -> int:
     from engine.campaign import progress_printer, run_campaign
 
     say = progress_printer(sys.stderr)
-    report = run_campaign(args.plan, runs=args.runs, seed=args.seed, mix=args.mix, band_k=args.band_k,
-                          out=args.out, nominal_runs=args.nominal_runs, max_retries=args.max_retries,
-                          progress=say)
+    kwargs = dict(runs=args.runs, seed=args.seed, mix=args.mix, band_k=args.band_k, out=args.out,
+                  nominal_runs=args.nominal_runs, max_retries=args.max_retries, progress=say)
+    if getattr(args, "cell", None):
+        from engine.campaign.runner import check_campaign
+        from engine.cli.cell_link import open_harness
+
+        check_campaign(args.plan, **kwargs)   # bad input is refused before connecting
+        with open_harness(args, needs_simulation="a campaign") as harness:
+            report = run_campaign(args.plan, harness=harness, **kwargs)
+    else:
+        report = run_campaign(args.plan, **kwargs)
     if args.json:
         print(json.dumps(report, indent=2, sort_keys=True))
         return 0

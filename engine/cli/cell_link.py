@@ -8,7 +8,7 @@ through the server's simulation-only control object.
 """
 from __future__ import annotations
 
-__all__ = ["add_cell_options", "open_harness", "open_link"]
+__all__ = ["add_cell_options", "open_harness", "open_link", "check_simulated"]
 
 
 def add_cell_options(p, *, cell_help: str | None = None) -> None:
@@ -44,8 +44,11 @@ def open_link(args):
     return OpcuaLink(args.cell, mapping=mapping_from_arg(args.mapping), credentials=creds, pki=args.pki).connect()
 
 
-def open_harness(args, **kwargs):
-    """A :class:`~engine.supervisor.harness.SimHarness`: in process, or over ``--cell``."""
+def open_harness(args, *, needs_simulation: str | None = None, **kwargs):
+    """A :class:`~engine.supervisor.harness.SimHarness`: in process, or over ``--cell``.
+
+    ``needs_simulation`` (what the command does, e.g. "a campaign"): refuse (UA106) a
+    ``--cell`` that is not a served simulated cell, since that needs its control object."""
     from engine.supervisor.harness import SimHarness
 
     if not getattr(args, "cell", None):
@@ -55,13 +58,23 @@ def open_harness(args, **kwargs):
     link = open_link(args)
     try:
         remote = RemoteCell(link)
-        if not remote.simulated and (getattr(args, "provoke", None) or getattr(args, "fault", None)):
-            from cell.opcua.errors import OpcuaInputError
-
-            raise OpcuaInputError(f"{args.cell} is not a simulated cell (it has no simulation control object): "
-                                  f"--provoke and --fault work only with `cellsup cell serve`",
-                                  path="--provoke" if args.provoke else "--fault", code="UA106")
+        check_simulated(args, remote.simulated, needs_simulation)
         return SimHarness(seed=args.seed, remote=remote, **kwargs)
     except BaseException:
         link.close()
         raise
+
+
+def check_simulated(args, simulated: bool, needs_simulation: str | None = None) -> None:
+    """UA106 when what the command asks of ``--cell`` needs a served simulated cell and it is not one."""
+    from cell.opcua.errors import OpcuaInputError
+
+    if simulated:
+        return
+    if needs_simulation:
+        raise OpcuaInputError(f"{args.cell} is not a simulated cell (it has no simulation control object): "
+                              f"{needs_simulation} needs `cellsup cell serve`", path="--cell", code="UA106")
+    if getattr(args, "provoke", None) or getattr(args, "fault", None):
+        raise OpcuaInputError(f"{args.cell} is not a simulated cell (it has no simulation control object): "
+                              f"--provoke and --fault work only with `cellsup cell serve`",
+                              path="--provoke" if args.provoke else "--fault", code="UA106")

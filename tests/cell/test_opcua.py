@@ -102,9 +102,7 @@ def _journal(path):
     db = sqlite3.connect(path)
     out = {}
     for (table,) in db.execute("SELECT name FROM sqlite_master WHERE type='table' ORDER BY name"):
-        if table == "truth":
-            # the ground truth is labelled from an in-process simulation's own state only
-            continue
+        # the ground truth too: labelled by the same labeller where the simulation is
         cols = [r[1] for r in db.execute(f"PRAGMA table_info({table})")]
         keep = [c for c in cols if c not in ("time", "started", "finished")]
         out[table] = db.execute(f"SELECT {', '.join(keep)} FROM {table} ORDER BY rowid").fetchall()
@@ -131,6 +129,13 @@ def test_same_plan_seed_provocations_give_the_same_journal(served, tmp_path):
     a, b = _journal(tmp_path / "local.db"), _journal(tmp_path / "remote.db")
     # the provoked object was met, diagnosed and recovered or escalated: something to compare
     assert a["deviations"] and a["diagnoses"]
+    # the truth was labelled over OPC UA as in process: the provoked object is a real failure
+    cols = [r[1] for r in sqlite3.connect(tmp_path / "remote.db").execute("PRAGMA table_info(truth)")]
+    rows = [dict(zip([c for c in cols if c not in ("time", "started", "finished")], r)) for r in b["truth"]]
+    hit = next(r for r in rows if r["node"] == "approach-ungrasp" and r["attempt"] == 0)
+    assert hit["failure"] and hit["cause"] == "unexpected-stopped-object" and hit["event"] is not None
+    assert json.loads(hit["data"])["provoked"][0]["kind"] == "object-still"
+    assert a["truth"] == b["truth"]
     assert a == b
     ra, rb = json.loads(local.stdout), json.loads(remote.stdout)
     assert ra["status"] == rb["status"]
