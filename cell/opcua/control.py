@@ -14,7 +14,10 @@ uses it. Its ``Sim(request)`` method takes one JSON request and answers JSON:
   the ground truth of one node run of a supervised plan, labelled by
   :mod:`cell.sim.node_truth` (the labeller of training episodes) on the served
   simulation, for a test or campaign harness;
-- ``{"op": "episode", ...}``: one labelled training episode (see :data:`EPISODE`).
+- ``{"op": "episode", "operation": OP, "kinds": [...], "nominal_share": F}``: one
+  labelled training episode (``cell.sim.episodes.run_episode``), its provocation
+  drawn from the simulation's random stream as ``cellsup train`` draws it; the
+  answer holds the :class:`~cell.sim.episodes.Episode`'s fields.
 
 ``Hang(seconds)`` makes the server hold its answers (a controller not
 answering); ``DropSubscriptions()`` and ``ExpireSessions()`` drop what a

@@ -381,6 +381,15 @@ class CellServer:
             return None
         if op == "plan":
             return self.sim.server.plan(*request.get("args", []))
+        if op == "episode":
+            # one training episode, drawn and run here as `cellsup train` does in its own process
+            from .episodes import run_episode
+            from .faults import draw_provocation
+
+            operation = str(request["operation"])
+            prov = draw_provocation(self.sim.rng, operation, kinds=request.get("kinds"),
+                                    nominal_share=float(request.get("nominal_share", 0.25)))
+            return run_episode(self.sim, operation, prov)
         if op == "node-run":
             # the ground truth of a node run, labelled here where the simulation is
             from .node_truth import label_node_run, open_node_run

@@ -69,6 +69,8 @@ def register(sub) -> None:
     t.add_argument("--store", required=True, metavar="PATH.db", help="example store to append to (created if missing)")
     t.add_argument("--gui", action="store_true", help="open the PyBullet window to watch")
     t.add_argument("--json", action="store_true", help="print the summary as JSON")
+    add_cell_options(t, cell_help="run the episodes on the simulated cell served at this OPC UA endpoint "
+                                  "(`cellsup cell serve`), through its simulation control object")
     t.set_defaults(func=run_train)
 
 
@@ -258,6 +260,24 @@ def _check_train_args(args):
                                      path="--gui", code="CT106")
 
 
+def _served_sim(args):
+    """The simulated cell served at ``--cell``, restarted from ``--seed`` (its control object)."""
+    from engine.cli.cell_link import check_simulated, open_link
+    from engine.supervisor.remote import RemoteCell
+
+    if args.gui:
+        raise TrainArgumentError("--gui with --cell: the served cell's window is the server's "
+                                 "(`cellsup cell serve --gui`)", path="--gui", code="CT107")
+    link = open_link(args)
+    try:
+        remote = RemoteCell(link)
+        check_simulated(args, remote.simulated, "training episodes")
+        return remote.sim(args.seed)
+    except BaseException:
+        link.close()
+        raise
+
+
 def _no_display() -> str | None:
     """Why no window can open here (None when one may): only X11/Wayland need a variable."""
     import os
@@ -313,20 +333,27 @@ def run_train(args) -> int:
     counts: Counter[str] = Counter()
     provoked = 0
     start = time.perf_counter()
-    try:
-        sim = SimCell(seed=args.seed, gui=args.gui)
-    except Exception as exc:  # PyBullet could not open its window (no or unusable display)
-        if not args.gui:
-            raise
-        raise TrainArgumentError(f"no display: PyBullet could not open its window ({exc})",
-                                 path="--gui", code="CT106") from exc
+    if getattr(args, "cell", None):
+        sim = _served_sim(args)
+        episode = lambda: sim.episode(args.operation, kinds=usable, nominal_share=args.nominal_share)  # noqa: E731
+    else:
+        try:
+            sim = SimCell(seed=args.seed, gui=args.gui)
+        except Exception as exc:  # PyBullet could not open its window (no or unusable display)
+            if not args.gui:
+                raise
+            raise TrainArgumentError(f"no display: PyBullet could not open its window ({exc})",
+                                     path="--gui", code="CT106") from exc
+
+        def episode():
+            prov = draw_provocation(sim.rng, args.operation, kinds=usable, nominal_share=args.nominal_share)
+            return run_episode(sim, args.operation, prov)
     # the cell first: a run that cannot start leaves no empty store behind
     with sim, ExampleStore(args.store) as store, \
             Progress(args.episodes, "episodes", plain_every_s=0) as bar:  # each line reports a stored example
         for i in range(args.episodes):
-            prov = draw_provocation(sim.rng, args.operation, kinds=usable, nominal_share=args.nominal_share)
-            ep = run_episode(sim, args.operation, prov)
-            provoked += prov is not None
+            ep = episode()
+            provoked += ep.provocation is not None
             counts[ep.label] += 1
             meta = dict(ep.meta)
             meta.update({"provocation": ep.provocation, "deviation": ep.deviation, "window_start": ep.window_start,

@@ -92,6 +92,25 @@ class RemoteSim:
                               "target": None if target is None else [float(x) for x in target],
                               "provoked": [[_provocation(p), armed] for p, armed in provoked]})
 
+    def episode(self, operation: str, *, kinds: list[str] | None, nominal_share: float) -> Any:
+        """One labelled training episode of ``operation``, drawn and run by the server (as
+        ``cellsup train`` does in process): a :class:`cell.sim.episodes.Episode`."""
+        import numpy as np
+
+        from cell.sim.episodes import Episode
+
+        got = self._request({"op": "episode", "operation": operation, "kinds": list(kinds) if kinds else None,
+                             "nominal_share": float(nominal_share)})
+        got["trace"] = np.asarray(got["trace"], dtype=float).reshape(-1, 6)
+        got["window"] = np.asarray(got["window"], dtype=float).reshape(-1, 6)
+        return Episode(**got)
+
+    def __enter__(self) -> "RemoteSim":
+        return self
+
+    def __exit__(self, *exc: Any) -> None:
+        self.close()
+
     def close(self) -> None:
         """The server owns the simulation: nothing to close here."""
 

@@ -447,6 +447,13 @@ def test_a_server_without_the_control_object_is_a_real_cell(tmp_path):
         out = _cli("run", PLAN, "--cell", endpoint, "--insecure", "--pki", str(tmp_path), "--provoke",
                    "object-still@transfer", "--nominal-runs", "0")
         assert out.returncode == 1 and "[UA106]" in out.stderr and "Traceback" not in out.stderr
+        # a campaign and training episodes need the simulation too: refused, nothing written
+        for cmd in (["campaign", "--runs", "1", "--nominal-runs", "2", "--out", str(tmp_path / "camp")],
+                    ["train", "approach-ungrasp", "--episodes", "1", "--store", str(tmp_path / "s.db")]):
+            out = _cli(*cmd, "--cell", endpoint, "--insecure", "--pki", str(tmp_path))
+            assert out.returncode == 1 and "[UA106]" in out.stderr and "cellsup cell serve" in out.stderr, cmd
+            assert "Traceback" not in out.stderr
+        assert not (tmp_path / "camp").exists() and not (tmp_path / "s.db").exists()
     finally:
         stop.set()
         t.join(10)
