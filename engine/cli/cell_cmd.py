@@ -252,6 +252,9 @@ def _check_train_args(args):
     if not 0.0 <= args.nominal_share <= 1.0:
         raise TrainArgumentError(f"--nominal-share must be in [0, 1], not {args.nominal_share}",
                                  path="--nominal-share", code="CT103")
+    if args.gui and getattr(args, "cell", None):
+        raise TrainArgumentError("--gui with --cell: the served cell's window is the server's "
+                                 "(`cellsup cell serve --gui`)", path="--gui", code="CT107")
     if args.gui:
         missing = _no_display()
         if missing:
@@ -265,9 +268,6 @@ def _served_sim(args):
     from engine.cli.cell_link import check_simulated, open_link
     from engine.supervisor.remote import RemoteCell
 
-    if args.gui:
-        raise TrainArgumentError("--gui with --cell: the served cell's window is the server's "
-                                 "(`cellsup cell serve --gui`)", path="--gui", code="CT107")
     link = open_link(args)
     try:
         remote = RemoteCell(link)
