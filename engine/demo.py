@@ -127,7 +127,7 @@ def run_demo(seed: int = 0, out: str | Path = "cellsup-demo", *, fault: str = "f
              episodes: int = 60, nominal_runs: int = 12, progress: Callable[[str], None] | None = None,
              bar: Callable[[int, str], Any] | None = None,
              band_k: float = 6.0, min_support: float = 5.0, train_only: bool = False,
-             campaign_runs: int = 20) -> dict:
+             campaign_runs: int = 20, cell: Callable[[int], Any] | None = None) -> dict:
     """Run the whole demonstration; returns the report (also written to ``out/report.json``).
 
     ``train_only``: stop after learning (steps 1-3): ``out/learned/`` then holds the rules
@@ -140,6 +140,10 @@ def run_demo(seed: int = 0, out: str | Path = "cellsup-demo", *, fault: str = "f
 
     ``min_support``: a learned classification whose rules rest on fewer training examples
     goes to the (scripted) operator, whose answer becomes an example and is re-learned.
+
+    ``cell``: ``cell(seed)`` gives the simulated cell to run on, a
+    :class:`~engine.supervisor.harness.SimHarness` (e.g. one served over OPC UA); default:
+    a new in-process one.
     """
     say = _Progress(progress)
     t_start = time.perf_counter()
@@ -153,7 +157,7 @@ def run_demo(seed: int = 0, out: str | Path = "cellsup-demo", *, fault: str = "f
     report: dict[str, Any] = {"seed": seed, "plan": plan.name, "episodes_per_operation": episodes,
                               "nominal_runs": nominal_runs, "band_k": band_k}
     timings: dict[str, float] = {}
-    with SimHarness(seed=seed) as harness, ExampleStore(out / "examples.db") as store:
+    with (cell or _local_cell)(seed) as harness, ExampleStore(out / "examples.db") as store:
         trainer = Trainer(kb, engine, store, out / "learned", relearn_after=1, k=band_k)
         steps = _Steps(kb, engine, plan, harness, trainer, out, say, bar, seed)
         with _timed(timings, "nominal_training_s"):
@@ -178,7 +182,7 @@ def run_demo(seed: int = 0, out: str | Path = "cellsup-demo", *, fault: str = "f
             report["plots"] = steps.plots(bands, traces, report["failures"])
     if campaign_runs:
         with _timed(timings, "campaign_s"):
-            report["campaign"] = steps.campaign(campaign_runs, band_k, nominal_runs)
+            report["campaign"] = steps.campaign(campaign_runs, band_k, nominal_runs, cell)
     report["learned_files"] = sorted(str(p.relative_to(out)) for p in (out / "learned").glob("*.clp"))
     report["journal"] = "journal.db"
     timings["total_s"] = time.perf_counter() - t_start
@@ -289,15 +293,20 @@ class _Steps:
                                             names=self.trainer.extractor(op).feature_names())))
         return [str(Path(p).relative_to(out)) for p in plots]
 
-    def campaign(self, campaign_runs: int, band_k: float, nominal_runs: int) -> dict:
+    def campaign(self, campaign_runs: int, band_k: float, nominal_runs: int, cell: Any = None) -> dict:
         """6. A short campaign with the rules just learned, scored against the ground truth."""
         self.say(f"campaign: {campaign_runs} runs with the default mix, scored against the ground truth")
-        camp = run_campaign(self.plan.path or builtin_plan_path(), runs=campaign_runs, seed=90000 + self.seed,
-                            band_k=(band_k,), out=self.out / "campaign", nominal_runs=nominal_runs, kb=self.kb,
-                            engine=self.engine, progress=lambda text: self.say("  " + text),
-                            every=max(5, campaign_runs // 4))
+        with (cell(90000 + self.seed) if cell is not None else contextlib.nullcontext()) as harness:
+            camp = run_campaign(self.plan.path or builtin_plan_path(), runs=campaign_runs, seed=90000 + self.seed,
+                                band_k=(band_k,), out=self.out / "campaign", nominal_runs=nominal_runs,
+                                kb=self.kb, engine=self.engine, progress=lambda text: self.say("  " + text),
+                                every=max(5, campaign_runs // 4), harness=harness)
         return {"runs": campaign_runs, "seed": 90000 + self.seed, "headline": camp["headline"],
                 "report": "campaign/report.json", "summary": "campaign/summary.md"}
+
+
+def _local_cell(seed: int) -> SimHarness:
+    return SimHarness(seed=seed)
 
 
 def _is_demo_output(out: Path) -> bool:

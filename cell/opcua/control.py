@@ -16,8 +16,9 @@ uses it. Its ``Sim(request)`` method takes one JSON request and answers JSON:
   simulation, for a test or campaign harness;
 - ``{"op": "episode", "operation": OP, "kinds": [...], "nominal_share": F}``: one
   labelled training episode (``cell.sim.episodes.run_episode``), its provocation
-  drawn from the simulation's random stream as ``cellsup train`` draws it; the
-  answer holds the :class:`~cell.sim.episodes.Episode`'s fields.
+  drawn from the simulation's random stream as ``cellsup train`` draws it (or the
+  one given as ``"provocation": {"kind", "params"}``, null for none); the answer
+  holds the :class:`~cell.sim.episodes.Episode`'s fields.
 
 ``Hang(seconds)`` makes the server hold its answers (a controller not
 answering); ``DropSubscriptions()`` and ``ExpireSessions()`` drop what a

@@ -387,8 +387,12 @@ class CellServer:
             from .faults import draw_provocation
 
             operation = str(request["operation"])
-            prov = draw_provocation(self.sim.rng, operation, kinds=request.get("kinds"),
-                                    nominal_share=float(request.get("nominal_share", 0.25)))
+            if "provocation" in request:   # the one the harness drew
+                p = request["provocation"]
+                prov = Provocation.make(p["kind"], **(p.get("params") or {})) if p else None
+            else:
+                prov = draw_provocation(self.sim.rng, operation, kinds=request.get("kinds"),
+                                        nominal_share=float(request.get("nominal_share", 0.25)))
             return run_episode(self.sim, operation, prov)
         if op == "node-run":
             # the ground truth of a node run, labelled here where the simulation is

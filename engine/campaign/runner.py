@@ -77,7 +77,8 @@ def _check_counts(runs: int, band_k, nominal_runs: int) -> list[float]:
 def run_campaign(plan: str | Path | None = None, *, runs: int = 100, seed: int = 0, mix: str | Path | Mix | None = None,
                  band_k: tuple[float, ...] | list[float] = (6.0,), out: str | Path = "cellsup-campaign",
                  nominal_runs: int = 8, max_retries: int = 2, progress: Callable[[str], None] | None = None,
-                 every: int = 10, kb: Any = None, engine: Any = None, harness: SimHarness | None = None) -> dict:
+                 every: int = 10, kb: Any = None, engine: Any = None,
+                 harness: SimHarness | None = None) -> dict:
     """Run a campaign and write ``out/report.json``, ``out/summary.md``, PNGs and ``out/journal.db``.
 
     ``plan``: a plan file (default: the built-in pick-and-place); ``mix``: a mix file or

@@ -35,6 +35,11 @@ def register(sub) -> None:
                    help="runs of the short campaign scored against the ground truth at the end (default 20; "
                         "0: none)")
     p.add_argument("--json", action="store_true", help="print the whole report as JSON")
+    from engine.cli.cell_link import add_cell_options
+
+    add_cell_options(p, cell_help="run the whole demo on the simulated cell served at this OPC UA endpoint "
+                                  "(`cellsup cell serve`): its training, provocations and campaign go through "
+                                  "the server's simulation control object")
     p.set_defaults(func=run)
 
 
@@ -56,10 +61,22 @@ def run(args) -> int:
     from engine.cli import progress
 
     say = (lambda t: print(t, file=sys.stderr, flush=True)) if progress.enabled() else None
+    cell = None
+    if getattr(args, "cell", None):
+        import copy
+
+        from engine.cli.cell_link import open_harness
+
+        def served(seed: int):
+            # the demo provokes errors and runs training episodes: a served simulated cell only
+            at = copy.copy(args)
+            at.seed = seed
+            return open_harness(at, needs_simulation="the demo")
+        cell = served
     report = run_demo(seed=args.seed, out=args.out, fault=fault or "", episodes=args.episodes,
                       nominal_runs=args.nominal_runs, progress=say, train_only=args.train_only,
                       campaign_runs=args.campaign_runs,
-                      bar=progress.Progress if progress.enabled() else None)
+                      bar=progress.Progress if progress.enabled() else None, cell=cell)
     if args.json:
         print(json.dumps(report, indent=2, default=str))
         return 0

@@ -437,7 +437,9 @@ class SimHarness:
         out = []
         for _ in range(n):
             prov = draw_provocation(rng, operation, kinds=kinds, nominal_share=nominal_share)
-            out.append(run_episode(self.sim, operation, prov))
+            # a served simulated cell runs it itself, through its control object
+            out.append(self.sim.run_episode(operation, prov) if self._served
+                       else run_episode(self.sim, operation, prov))
             if progress is not None:
                 progress()
         return out

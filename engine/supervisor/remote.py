@@ -95,12 +95,21 @@ class RemoteSim:
     def episode(self, operation: str, *, kinds: list[str] | None, nominal_share: float) -> Any:
         """One labelled training episode of ``operation``, drawn and run by the server (as
         ``cellsup train`` does in process): a :class:`cell.sim.episodes.Episode`."""
+        return self._episode({"op": "episode", "operation": operation, "kinds": list(kinds) if kinds else None,
+                              "nominal_share": float(nominal_share)})
+
+    def run_episode(self, operation: str, provocation: Any = None) -> Any:
+        """``cell.sim.episodes.run_episode`` of ``operation`` with ``provocation`` (a
+        :class:`cell.sim.faults.Provocation` or None), run by the server."""
+        return self._episode({"op": "episode", "operation": operation,
+                              "provocation": None if provocation is None else _provocation(provocation)})
+
+    def _episode(self, request: dict) -> Any:
         import numpy as np
 
         from cell.sim.episodes import Episode
 
-        got = self._request({"op": "episode", "operation": operation, "kinds": list(kinds) if kinds else None,
-                             "nominal_share": float(nominal_share)})
+        got = self._request(request)
         got["trace"] = np.asarray(got["trace"], dtype=float).reshape(-1, 6)
         got["window"] = np.asarray(got["window"], dtype=float).reshape(-1, 6)
         return Episode(**got)

@@ -96,3 +96,31 @@ def test_campaign_input_is_checked_before_connecting(tmp_path):
     out = _cli("campaign", "--runs", "0", "--out", str(tmp_path / "c"), "--cell", "opc.tcp://127.0.0.1:4999/none",
                "--insecure", timeout=120)
     assert out.returncode == 1 and "[CP120]" in out.stderr and "Traceback" not in out.stderr
+
+
+def _plain(report, out):
+    """The demo's report without its wall times, and with its output folder named OUT."""
+    text = json.dumps({k: v for k, v in report.items() if k != "timings"}, sort_keys=True).replace(str(out), "OUT")
+
+    def strip(x):
+        if isinstance(x, dict):
+            return {k: strip(v) for k, v in x.items() if k not in ("seconds", "wall_s", "duration_s")}
+        if isinstance(x, list):
+            return [strip(v) for v in x]
+        return x
+    return strip(json.loads(text))
+
+
+def test_demo_over_opcua_gives_the_same_report(served, tmp_path):
+    common = ["demo", "--quick", "--seed", "2", "--campaign-runs", "2"]
+    local = _cli(*common, "--out", str(tmp_path / "local"))
+    assert local.returncode == 0, local.stderr
+    remote = _cli(*common, "--out", str(tmp_path / "remote"), "--cell", served.endpoint, "--insecure",
+                  "--pki", str(tmp_path / "client"))
+    assert remote.returncode == 0, remote.stderr
+    a = _plain(json.loads((tmp_path / "local" / "report.json").read_text(encoding="utf-8")), tmp_path / "local")
+    b = _plain(json.loads((tmp_path / "remote" / "report.json").read_text(encoding="utf-8")), tmp_path / "remote")
+    assert a["runs"] and a["failures"] and a == b
+    # the truth of the demo's campaign was labelled over OPC UA as in process
+    ja, jb = (_rows(tmp_path / side / "campaign" / "journal.db") for side in ("local", "remote"))
+    assert jb["truth"] and ja["truth"] == jb["truth"]
