@@ -6,16 +6,20 @@ password login):
 
 - **deviation arrival -> chosen recovery over OPC UA** (target <= 5 ms): the runs
   below, from the deviation notification reaching the supervisor to the recovery
-  chosen, with the time its requests to the cell (trace, monitor resets), the
-  sensor sweep (one batched Read and the controller's health) and the journal's
-  commits take of it; in process from the operational server's return;
+  chosen, with the time of it spent waiting for the stopped move's own answer
+  (it follows its notification), in requests to the cell after that (none: the
+  notification carries the trace and the sensors, taken beside the controller,
+  and the monitor's resets go out after the choice), in the sensor sweep (served
+  from the notification) and in the journal's records; and the commit of the
+  failure's records, which follows the choice; in process from the operational
+  server's return;
 - **deviation -> chosen recovery over OPC UA**: supervised runs of the
   pick-and-place plan with a stopped object in the transfer's way; from the
   moment the stopped move's answer leaves the cell (the server's clock; in
   process, the operational server's return) to the supervisor's announcement of
-  the chosen recovery (or of none at this level): the deviation's travel, the
-  trace (GET_BEHAVIOR), the sensors read through their slots, the journal's
-  records, diagnosis and the recovery choice. Median, beside the
+  the chosen recovery (or of none at this level): the deviation's travel (with
+  the trace and the sensors), the journal's records, diagnosis and the recovery
+  choice. Median, beside the
   same runs on the in-process link;
 - **slot read through frames + OPC UA** (``feeder_1.part_present``) beside a
   raw asyncua read of the same node on its own session, and the in-process read;
@@ -98,12 +102,14 @@ def _latencies(harness, plan, kb, engine, runs: int, answered_at, arrived_at, li
     recovery chosen (or none at this level); ``arrived`` from that answer to the supervisor
     announcing the deviation (with its trace and sensors); ``decision`` from the deviation's
     arrival at the supervisor (``arrived_at()``) to the recovery chosen, and of that span the
-    time in the journal's commits (``journal``), in the sensor sweep (``sweep``) and in the
-    other requests to the cell (``requests``: trace, monitor resets)."""
+    time in the journal's records (``journal``), in the sensor sweep (``sweep``) and in the
+    link's requests (``requests``: the stopped move's own call until its answer came, any
+    other request); ``commit``: the commit of the failure's records after the choice."""
     from engine.journal import Journal
     from engine.supervisor.dispatcher import Supervisor
 
-    out: dict[str, list[float]] = {k: [] for k in ("total", "arrived", "decision", "journal", "sweep", "requests")}
+    out: dict[str, list[float]] = {k: [] for k in ("total", "arrived", "decision", "journal", "sweep", "requests",
+                                                   "commit")}
     with tempfile.TemporaryDirectory() as tmp:
         for r in range(runs):
             harness.arm([("object-still", "transfer", {"size": "large", "hardness": "hard", "at": 0.5})])
@@ -124,6 +130,7 @@ def _latencies(harness, plan, kb, engine, runs: int, answered_at, arrived_at, li
             with Journal(path) as journal:
                 port = harness.new_port(plan)
                 _timed(journal, "record", "journal", spans)
+                _timed(journal, "flush", "commit", spans)
                 _timed(port, "sensors", "sweep", spans)
                 if link is not None:
                     _timed(link, "request", "requests", spans)
@@ -136,6 +143,8 @@ def _latencies(harness, plan, kb, engine, runs: int, answered_at, arrived_at, li
                 out["arrived"].append((seen[0] - marks[0]) * 1000.0)
                 out["decision"].append((end - start) * 1000.0)
                 sweeps = [(a, b) for k, a, b in spans if k == "sweep"]
+                commits = [b - a for k, a, b in spans if k == "commit" and a >= end]
+                out["commit"].append((commits[0] if commits else 0.0) * 1000.0)
                 for kind in ("journal", "sweep", "requests"):
                     # a request made by the sweep counts in the sweep only
                     out[kind].append(sum(min(b, end) - max(a, start) for k, a, b in spans
@@ -181,8 +190,9 @@ def latency_rows(quick: bool, endpoint: str, pki: Path) -> list[dict]:
         remote.close()
     med = statistics.median
     over, in_process = over_["total"], local_["total"]
-    parts = ", ".join(f"{k} {med(over_[k]):.2f} ms" for k in ("requests", "sweep", "journal"))
-    local_parts = f"journal {med(local_['journal']):.2f} ms, sweep {med(local_['sweep']):.2f} ms"
+    parts = (f"the stopped move's answer after its notification {med(over_['requests']):.2f} ms, "
+             f"sweep {med(over_['sweep']):.2f} ms, journal records {med(over_['journal']):.2f} ms")
+    local_parts = f"journal records {med(local_['journal']):.2f} ms, sweep {med(local_['sweep']):.2f} ms"
     rest = med([d - j - w - q for d, j, w, q in zip(over_["decision"], over_["journal"], over_["sweep"],
                                                      over_["requests"])])
     return [{"figure": "latency deviation -> chosen recovery over OPC UA (median, loopback, Sign&Encrypt)",
@@ -195,13 +205,15 @@ def latency_rows(quick: bool, endpoint: str, pki: Path) -> list[dict]:
              "baseline": med(local_["decision"]), "ratio": med(over_["decision"]) / med(local_["decision"]),
              "target": "<= 5 ms", "ok": med(over_["decision"]) <= 5.0,
              "note": f"from the deviation notification reaching the supervisor: of it over OPC UA {parts}, "
-                     f"diagnosis, recovery and the rest {rest:.2f} ms; in process {local_parts}"},
+                     f"diagnosis, recovery and the rest {rest:.2f} ms; in process {local_parts}; then the "
+                     f"commit of the failure's records {med(over_['commit']):.2f} ms over OPC UA, "
+                     f"{med(local_['commit']):.2f} ms in process"},
             {"figure": "deviation reaches the supervisor over OPC UA (median; notification, trace, sensor sweep)",
              "value": med(over_["arrived"]), "unit": "ms",
              "baseline_name": "in-process link, same runs", "baseline": med(local_["arrived"]),
              "ratio": med(over_["arrived"]) / max(med(local_["arrived"]), 1e-9),
              "note": "from the stopped move's answer leaving the cell to the supervisor announcing the deviation: "
-                     "the notification, GET_BEHAVIOR, the monitor's resets and the sensors in one Read"}]
+                     "the notification (with the trace and the sensors) and the move's answer"}]
 
 
 async def _raw(endpoint: str, pki: Path, n: int) -> tuple[float, float]:

@@ -196,7 +196,7 @@ class Journal:
             ev = int(cur.lastrowid)
             details = (ev, run, node, episode, dict(trace) if trace is not None else None,
                        dict(deviation) if deviation is not None else None,
-                       list(firings) if firings is not None else None,
+                       [_firing(f) for f in firings] if firings is not None else None,
                        dict(diagnosis) if diagnosis is not None else None,
                        dict(recovery) if recovery is not None else None)
             if self._batch is None:
@@ -231,10 +231,7 @@ class Journal:
                 (ev, run, episode, node, d.pop("operation", None), _clean(d.pop("channel", None)),
                  d.pop("sample", None), _num(d.pop("value", None)), _num(d.pop("low", None)),
                  _num(d.pop("high", None)), _num(d.pop("amount", None)), _dumps(d)))
-        for seq, f in enumerate(firings or ()):
-            rule = f.get("rule") if isinstance(f, Mapping) else getattr(f, "rule")
-            matched = f.get("matched", []) if isinstance(f, Mapping) else getattr(f, "matched", [])
-            asserted = f.get("asserted", []) if isinstance(f, Mapping) else getattr(f, "asserted", [])
+        for seq, (rule, matched, asserted) in enumerate(firings or ()):
             self._db.execute(
                 "INSERT INTO firings (event, run, episode, seq, rule, matched, asserted) VALUES (?,?,?,?,?,?,?)",
                 (ev, run, episode, seq, str(rule), _dumps(matched), _dumps(asserted)))
@@ -290,6 +287,13 @@ class Journal:
         self._write_pending()
         return _explain(self._db, str(self.path), event_id, include_trace=include_trace)
 
+
+
+def _firing(f: Any) -> tuple[Any, Any, Any]:
+    """A firing's rule, matched and asserted facts (an engine ``Firing`` or a dict)."""
+    if isinstance(f, Mapping):
+        return f.get("rule"), f.get("matched", []), f.get("asserted", [])
+    return getattr(f, "rule"), getattr(f, "matched", []), getattr(f, "asserted", [])
 
 
 def journal_batch(journal: Journal | None):

@@ -132,3 +132,36 @@ def test_unknown_event_and_missing_journal_are_input_errors(tmp_path):
     with pytest.raises(JournalError) as info:
         explain_event(junk, 1)
     assert info.value.code == "JN101"
+
+
+def test_a_batch_commits_its_events_together_and_keeps_their_order(tmp_path):
+    # the supervisor's records of one failure: written at once, seen by other readers
+    # only when the batch commits, in the order and with the ids they were given
+    path = tmp_path / "journal.db"
+    reader = sqlite3.connect(path, isolation_level=None)
+
+    def seen():
+        return [k for (k,) in reader.execute("SELECT kind FROM events ORDER BY id")]
+
+    with Journal(path) as j:
+        run = j.start_run("p")
+        with j.batch():
+            a = j.record("failure", run=run, node="n", episode="e1", trace={"operation": "transfer", "trace": np.ones((4, 6))},
+                         deviation={"operation": "transfer", "channel": "Fz", "sample": 2, "value": 9.0})
+            with pytest.raises(AttributeError):
+                # an event that fails is undone alone; the batch's others stay
+                j.record("diagnosis", run=run, firings=[object()])
+            b = j.record("diagnosis", run=run, node="n", episode="e1", firings=[{"rule": "r1", "matched": [], "asserted": []}],
+                         diagnosis={"failure": "collision", "summary": "s"})
+            assert seen() == ["run-started"]
+            assert [e["kind"] for e in j.events(run)] == ["run-started", "failure", "diagnosis"]
+            j.flush()
+            assert seen() == ["run-started", "failure", "diagnosis"] and b == a + 1
+            assert reader.execute("SELECT n_samples FROM traces WHERE event=?", (a,)).fetchone() == (4,)
+            assert reader.execute("SELECT rule FROM firings WHERE event=?", (b,)).fetchall() == [("r1",)]
+            # after the commit, each event commits alone again
+            j.record("node-state", run=run, state="running")
+            assert seen()[-1] == "node-state"
+        ex = j.explain_event(a)
+        assert ex["diagnosis"]["failure"] == "collision" and ex["detection"]["channel"] == "Fz"
+    reader.close()
