@@ -38,6 +38,15 @@ def _cli(*args, timeout=600):
                           capture_output=True, text=True, timeout=timeout)
 
 
+def _both(served, tmp_path, args, local_out, remote_out):
+    """The command in process and over ``--cell`` (each with its own output argument)."""
+    local = _cli(*args, *local_out)
+    assert local.returncode == 0, local.stderr
+    remote = _cli(*args, *remote_out, "--cell", served.endpoint, "--insecure", "--pki", str(tmp_path / "client"))
+    assert remote.returncode == 0, remote.stderr
+    return local, remote
+
+
 def _rows(path, skip=("time", "started", "finished", "created")):
     """Every row of every table, without wall-clock columns."""
     db = sqlite3.connect(path)
@@ -54,11 +63,7 @@ def test_campaign_over_opcua_gives_the_same_report_and_truth(served, tmp_path):
     mix.write_text(MIX, encoding="utf-8")
     common = ["campaign", "--runs", "2", "--seed", "11", "--nominal-runs", "4", "--band-k", "8", "--mix", str(mix),
               "--json"]
-    local = _cli(*common, "--out", str(tmp_path / "local"))
-    assert local.returncode == 0, local.stderr
-    remote = _cli(*common, "--out", str(tmp_path / "remote"), "--cell", served.endpoint, "--insecure",
-                  "--pki", str(tmp_path / "client"))
-    assert remote.returncode == 0, remote.stderr
+    _both(served, tmp_path, common, ["--out", str(tmp_path / "local")], ["--out", str(tmp_path / "remote")])
     a = json.loads((tmp_path / "local" / "report.json").read_text(encoding="utf-8"))
     b = json.loads((tmp_path / "remote" / "report.json").read_text(encoding="utf-8"))
     assert a == b
@@ -73,11 +78,8 @@ def test_campaign_over_opcua_gives_the_same_report_and_truth(served, tmp_path):
 def test_train_over_opcua_stores_the_same_examples(served, tmp_path):
     common = ["train", "approach-ungrasp", "--episodes", "3", "--seed", "4", "--provoke", "object", "slippage",
               "--json"]
-    local = _cli(*common, "--store", str(tmp_path / "local.db"))
-    assert local.returncode == 0, local.stderr
-    remote = _cli(*common, "--store", str(tmp_path / "remote.db"), "--cell", served.endpoint, "--insecure",
-                  "--pki", str(tmp_path / "client"))
-    assert remote.returncode == 0, remote.stderr
+    local, remote = _both(served, tmp_path, common, ["--store", str(tmp_path / "local.db")],
+                          ["--store", str(tmp_path / "remote.db")])
     sa, sb = json.loads(local.stdout), json.loads(remote.stdout)
     assert sa["classes"] == sb["classes"] and sa["provoked"] == sb["provoked"]
     ra, rb = _rows(tmp_path / "local.db"), _rows(tmp_path / "remote.db")
@@ -113,11 +115,7 @@ def _plain(report, out):
 
 def test_demo_over_opcua_gives_the_same_report(served, tmp_path):
     common = ["demo", "--quick", "--seed", "2", "--campaign-runs", "2"]
-    local = _cli(*common, "--out", str(tmp_path / "local"))
-    assert local.returncode == 0, local.stderr
-    remote = _cli(*common, "--out", str(tmp_path / "remote"), "--cell", served.endpoint, "--insecure",
-                  "--pki", str(tmp_path / "client"))
-    assert remote.returncode == 0, remote.stderr
+    _both(served, tmp_path, common, ["--out", str(tmp_path / "local")], ["--out", str(tmp_path / "remote")])
     a = _plain(json.loads((tmp_path / "local" / "report.json").read_text(encoding="utf-8")), tmp_path / "local")
     b = _plain(json.loads((tmp_path / "remote" / "report.json").read_text(encoding="utf-8")), tmp_path / "remote")
     assert a["runs"] and a["failures"] and a == b

@@ -53,22 +53,29 @@ SUPERVISOR_MODULES = sorted(
     if f"{d}/{p.stem}" not in HARNESS_SIDE and p.stem != "__init__")
 
 
+#: Names no supervisor module uses: the truth, and what reaches it over OPC UA (a served
+#: simulated cell labels it in the server; its simulation control object hands it over).
+HIDDEN = ("truth", "simulation", "remotesim", "remotecell", "node_run")
+
+
 @pytest.mark.parametrize("name", SUPERVISOR_MODULES)
 def test_no_supervisor_module_can_read_the_truth(name):
     # Nothing in the supervisor names the truth table, its reader or writer, the harness's
-    # labels, or the labeller; nor imports the campaign, the harness or the simulation.
+    # labels, or the labeller; nor imports the campaign, the harness or the simulation, nor
+    # reaches a served cell's control object (tests/engine/test_remote_truth.py: the link).
     tree = ast.parse((ROOT / "engine" / f"{name}.py").read_text(encoding="utf-8"))
     for node in ast.walk(tree):
         if isinstance(node, (ast.Import, ast.ImportFrom)):
             mods = [a.name for a in node.names] if isinstance(node, ast.Import) else [node.module or ""]
             for m in mods:
-                assert not m.startswith(("cell.sim", "engine.campaign", "engine.supervisor.harness")), (name, m)
+                assert not m.startswith(("cell.sim", "engine.campaign", "engine.supervisor.harness",
+                                         "engine.supervisor.remote", "cell.opcua.control")), (name, m)
             for a in node.names:
-                assert "truth" not in a.name.lower(), (name, a.name)
+                assert not any(w in a.name.lower() for w in HIDDEN), (name, a.name)
         if isinstance(node, ast.Attribute):
-            assert "truth" not in node.attr.lower(), (name, node.attr)
+            assert not any(w in node.attr.lower() for w in HIDDEN), (name, node.attr)
         if isinstance(node, ast.Name):
-            assert "truth" not in node.id.lower(), (name, node.id)
+            assert not any(w in node.id.lower() for w in HIDDEN), (name, node.id)
         if isinstance(node, ast.Constant) and isinstance(node.value, str):
             assert "from truth" not in node.value.lower() and "label_episode" not in node.value, name
 
