@@ -335,7 +335,10 @@ def run_train(args) -> int:
     start = time.perf_counter()
     if getattr(args, "cell", None):
         sim = _served_sim(args)
-        episode = lambda: sim.episode(args.operation, kinds=usable, nominal_share=args.nominal_share)  # noqa: E731
+        from cell.sim.episodes import Episode
+
+        def episode():
+            return Episode(**sim.episode(args.operation, kinds=usable, nominal_share=args.nominal_share))
     else:
         try:
             sim = SimCell(seed=args.seed, gui=args.gui)

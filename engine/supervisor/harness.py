@@ -431,14 +431,14 @@ class SimHarness:
         """``n`` labelled training episodes of ``operation`` with provoked errors drawn at random;
         ``progress`` is called after each (a progress bar's step)."""
         from cell.sim.faults import draw_provocation
-        from cell.sim.episodes import run_episode
+        from cell.sim.episodes import Episode, run_episode
 
         rng = np.random.default_rng([self.seed, zlib.crc32(operation.encode())])
         out = []
         for _ in range(n):
             prov = draw_provocation(rng, operation, kinds=kinds, nominal_share=nominal_share)
             # a served simulated cell runs it itself, through its control object
-            out.append(self.sim.run_episode(operation, prov) if self._served
+            out.append(Episode(**self.sim.run_episode(operation, prov)) if self._served
                        else run_episode(self.sim, operation, prov))
             if progress is not None:
                 progress()

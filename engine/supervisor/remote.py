@@ -92,27 +92,27 @@ class RemoteSim:
                               "target": None if target is None else [float(x) for x in target],
                               "provoked": [[_provocation(p), armed] for p, armed in provoked]})
 
-    def episode(self, operation: str, *, kinds: list[str] | None, nominal_share: float) -> Any:
+    def episode(self, operation: str, *, kinds: list[str] | None, nominal_share: float) -> dict:
         """One labelled training episode of ``operation``, drawn and run by the server (as
-        ``cellsup train`` does in process): a :class:`cell.sim.episodes.Episode`."""
+        ``cellsup train`` does in process): the fields of a :class:`cell.sim.episodes.Episode`
+        (``Episode(**fields)``), trace and window as arrays."""
         return self._episode({"op": "episode", "operation": operation, "kinds": list(kinds) if kinds else None,
                               "nominal_share": float(nominal_share)})
 
-    def run_episode(self, operation: str, provocation: Any = None) -> Any:
+    def run_episode(self, operation: str, provocation: Any = None) -> dict:
         """``cell.sim.episodes.run_episode`` of ``operation`` with ``provocation`` (a
-        :class:`cell.sim.faults.Provocation` or None), run by the server."""
+        :class:`cell.sim.faults.Provocation` or None), run by the server: the episode's fields
+        as :meth:`episode` gives them."""
         return self._episode({"op": "episode", "operation": operation,
                               "provocation": None if provocation is None else _provocation(provocation)})
 
-    def _episode(self, request: dict) -> Any:
+    def _episode(self, request: dict) -> dict:
         import numpy as np
-
-        from cell.sim.episodes import Episode
 
         got = self._request(request)
         got["trace"] = np.asarray(got["trace"], dtype=float).reshape(-1, 6)
         got["window"] = np.asarray(got["window"], dtype=float).reshape(-1, 6)
-        return Episode(**got)
+        return got
 
     def __enter__(self) -> "RemoteSim":
         return self
