@@ -26,6 +26,7 @@ from typing import Any, Callable, Iterable
 import numpy as np
 
 from kb.errors import CellsupError
+from kb.fileio import create_new, folder_refusal, read_regular, refusal, replace_file
 from learning.band import NominalBand
 from learning.export import export_rules
 from learning.features import FeatureExtractor
@@ -193,18 +194,26 @@ class Trainer:
         """Write ``text`` as ``learned-<operation>.clp`` and hot-load it; atomic.
 
         ``text`` is used as given: :meth:`learn` exports it scoped to the operation
-        (``learning.export.export_rules(..., operation=)``).
+        (``learning.export.export_rules(..., operation=)``). The learned folder may
+        come from elsewhere (a checkout, a shared disk): nothing is written through
+        a link there. A folder or final file that is a link, or not a folder or a
+        regular file, is refused (``KB307``); the new rules go to a file created
+        exclusively under a fresh name and are renamed over the final one.
         """
         final = self.out_dir / f"learned-{operation}.clp"
-        tmp = self.out_dir / f".learned-{operation}.clp.new"
+        why = folder_refusal(self.out_dir)
+        where = self.out_dir
+        if why is None:
+            why, where = refusal(final), final
+        if why is not None:
+            return self._refused(operation, final, f"{where}: [KB307] {why}: the learned rules are not written "
+                                                   f"there (remove it, or give another folder)")
         try:
             self.out_dir.mkdir(parents=True, exist_ok=True)
-            tmp.write_text(text, encoding="utf-8")
+            tmp = create_new(self.out_dir, text, prefix=f".learned-{operation}.", suffix=".clp.new")
         except OSError as exc:
-            # Nothing written, nothing loaded: the rules running stay (a run is not stopped by it).
-            log.warning("cannot write learned rules for %s: %s", operation, exc)
-            return {"path": str(final), "loaded": False,
-                    "diagnostics": [f"{final}: cannot write the learned rules: {exc.strerror or exc}"]}
+            return self._refused(operation, final, f"{final}: cannot write the learned rules: "
+                                                   f"{exc.strerror or exc}")
         current = [Path(p) for p in getattr(self.engine, "files", [])]
         # The operation's new rules replace its old ones wherever those came from (the KB's
         # kb/learned/learned-<operation>.clp too): two rule sets for one operation would
@@ -216,25 +225,33 @@ class Trainer:
             log.warning("learned rules for %s refused: %s", operation, "; ".join(map(str, diags)))
             return {"path": str(final), "loaded": False, "diagnostics": [str(d) for d in diags]}
         try:
-            old = final.read_text(encoding="utf-8") if final.exists() else None
+            old = read_regular(final)
             os.replace(tmp, final)
-        except (OSError, UnicodeDecodeError) as exc:
+        except OSError as exc:
             tmp.unlink(missing_ok=True)
-            log.warning("cannot replace %s: %s", final, exc)
-            return {"path": str(final), "loaded": False,
-                    "diagnostics": [f"{final}: cannot replace the learned rules: {exc}"]}
+            return self._refused(operation, final, f"{final}: cannot replace the learned rules: "
+                                                   f"{exc.strerror or exc}")
         try:
             self.engine.reload_rules(others + [final])
         except Exception as exc:
             # Put the previous file back so the disk matches the rules still running.
-            if old is None:
-                final.unlink()
-            else:
-                final.write_text(old, encoding="utf-8")
+            try:
+                if old is None:
+                    final.unlink()
+                else:
+                    replace_file(final, old)
+            except OSError as undo:
+                log.warning("cannot put back the previous %s: %s", final, undo)
             log.warning("hot-load of %s failed, old rules kept: %s", final, exc)
             return {"path": str(final), "loaded": False, "diagnostics": [str(exc)]}
         self.learned[operation] = final
         return {"path": str(final), "loaded": True}
+
+    @staticmethod
+    def _refused(operation: str, final: Path, diagnostic: str) -> dict:
+        """Nothing written, nothing loaded: the rules running stay (a run is not stopped by it)."""
+        log.warning("learned rules for %s not installed: %s", operation, diagnostic)
+        return {"path": str(final), "loaded": False, "diagnostics": [diagnostic]}
 
     def learn_all(self, operations: Iterable[str]) -> list[LearnResult]:
         return [self.learn(op) for op in operations]

@@ -6,6 +6,7 @@ and for the end-to-end case the `cellsup run` command on the simulated cell.
 """
 from __future__ import annotations
 
+import os
 import subprocess
 import sys
 from pathlib import Path
@@ -128,3 +129,72 @@ def test_cli_run_where_the_operator_classifies_a_depart_failure(tmp_path):
     with ExampleStore(store) as s:
         ex = s.examples("depart")
     assert len(ex) == 1 and ex[0].source == "operator" and ex[0].attributes.get("failure_type") == "collision"
+
+
+# ------------------------------------------------------------------ links planted in the learned folder
+RULES = "; learned rules\n(defrule zz-learned (deviation) => )\n"
+
+
+def _victim(tmp_path):
+    victim = tmp_path / "victim" / "important.txt"
+    victim.parent.mkdir()
+    victim.write_text("precious user data")
+    return victim
+
+
+def test_a_link_planted_under_the_temporary_name_is_never_written_through(kb, tmp_path):
+    # The old install wrote learned/.learned-OP.clp.new with write_text, which follows a
+    # link planted under that name: the victim file got the rules, and the final file
+    # was left a link to it.
+    victim = _victim(tmp_path)
+    learned = tmp_path / "learned"
+    learned.mkdir()
+    (learned / f".learned-{OP}.clp.new").symlink_to(victim)
+    trainer = Trainer(kb, Engine(kb), None, learned)
+    assert trainer.install(OP, RULES)["loaded"] is True
+    final = learned / f"learned-{OP}.clp"
+    assert victim.read_text() == "precious user data"
+    assert final.is_file() and not final.is_symlink() and final.read_text() == RULES
+    assert (learned / f".learned-{OP}.clp.new").is_symlink()   # left alone, not followed
+
+
+def test_a_final_file_that_is_a_link_is_refused_unwritten(kb, tmp_path):
+    victim = _victim(tmp_path)
+    learned = tmp_path / "learned"
+    learned.mkdir()
+    final = learned / f"learned-{OP}.clp"
+    final.symlink_to(victim)
+    engine = Engine(kb)
+    files = list(engine.files)
+    result = Trainer(kb, engine, None, learned).install(OP, RULES)
+    assert result["loaded"] is False
+    assert result["diagnostics"][0].startswith(f"{final}: [KB307] a symbolic link (to {victim})")
+    assert victim.read_text() == "precious user data" and final.is_symlink()
+    assert list(engine.files) == files and list(learned.iterdir()) == [final]   # no temporary left
+
+
+def test_a_dangling_link_as_the_final_file_creates_nothing_where_it_leads(kb, tmp_path):
+    learned = tmp_path / "learned"
+    learned.mkdir()
+    target = tmp_path / "elsewhere" / "planted.clp"
+    target.parent.mkdir()
+    (learned / f"learned-{OP}.clp").symlink_to(target)
+    result = Trainer(kb, Engine(kb), None, learned).install(OP, RULES)
+    assert result["loaded"] is False and "[KB307]" in result["diagnostics"][0]
+    assert not target.exists()
+
+
+def test_a_learned_folder_that_is_a_link_or_a_fifo_name_is_refused(kb, tmp_path):
+    elsewhere = tmp_path / "elsewhere"
+    elsewhere.mkdir()
+    (tmp_path / "learned").symlink_to(elsewhere, target_is_directory=True)
+    result = Trainer(kb, Engine(kb), None, tmp_path / "learned").install(OP, RULES)
+    assert result["loaded"] is False
+    assert result["diagnostics"][0].startswith(f"{tmp_path / 'learned'}: [KB307] a symbolic link")
+    assert list(elsewhere.iterdir()) == []
+    real = tmp_path / "real"
+    real.mkdir()
+    os.mkfifo(real / f"learned-{OP}.clp")
+    result = Trainer(kb, Engine(kb), None, real).install(OP, RULES)
+    assert result["loaded"] is False and "[KB307] a FIFO, not a regular file" in result["diagnostics"][0]
+

@@ -1,0 +1,123 @@
+"""Writing files into folders someone else may have prepared, never through a link.
+
+A folder the user points cellsup at (``./learned``, a demo's ``--out``, a
+PKI folder) may come from a checkout or a shared disk, and so may hold a
+symbolic link under a name cellsup writes, leading to a file of the user's
+elsewhere. Opening that name for writing would overwrite the file the link
+leads to. The functions here never open an existing name for writing: a new
+file is created under a fresh random name (``O_CREAT | O_EXCL |
+O_NOFOLLOW``, by :func:`tempfile.mkstemp`) and renamed over the final name,
+which replaces a link there by the new file rather than writing through it.
+:func:`refusal` tells why a name must not be used at all.
+
+>>> import tempfile, pathlib
+>>> d = pathlib.Path(tempfile.mkdtemp())
+>>> (d / "victim.txt").write_text("precious")
+8
+>>> (d / "out.txt").symlink_to(d / "victim.txt")
+>>> refusal(d / "out.txt").startswith("a symbolic link")
+True
+>>> replace_file(d / "out.txt", "new text")
+>>> (d / "victim.txt").read_text(), (d / "out.txt").is_symlink()
+('precious', False)
+"""
+from __future__ import annotations
+
+import os
+import stat
+import tempfile
+from pathlib import Path
+
+__all__ = ["create_new", "folder_refusal", "read_regular", "refusal", "replace_file"]
+
+
+def _kind(mode: int) -> str:
+    if stat.S_ISDIR(mode):
+        return "a folder"
+    if stat.S_ISFIFO(mode):
+        return "a FIFO"
+    if stat.S_ISCHR(mode) or stat.S_ISBLK(mode):
+        return "a device"
+    if stat.S_ISSOCK(mode):
+        return "a socket"
+    return "not a regular file"
+
+
+def refusal(path: str | os.PathLike) -> str | None:
+    """Why ``path`` must not be written as a file: it is a symbolic link or not a
+    regular file (the reason, as a phrase); None when it is absent or a regular file."""
+    p = Path(path)
+    try:
+        st = os.lstat(p)
+    except (FileNotFoundError, NotADirectoryError):  # absent (writing it fails in its own words)
+        return None
+    except OSError as exc:
+        return f"cannot be examined: {exc.strerror or exc}"
+    if stat.S_ISLNK(st.st_mode):
+        return f"a symbolic link (to {os.readlink(p)}), not a file cellsup wrote"
+    if not stat.S_ISREG(st.st_mode):
+        return f"{_kind(st.st_mode)}, not a regular file"
+    return None
+
+
+def folder_refusal(path: str | os.PathLike) -> str | None:
+    """Why files must not be written into the folder ``path``: it is a symbolic link
+    or not a folder; None when it is absent (it may be created) or a real folder."""
+    p = Path(path)
+    try:
+        st = os.lstat(p)
+    except (FileNotFoundError, NotADirectoryError):  # absent (writing it fails in its own words)
+        return None
+    except OSError as exc:
+        return f"cannot be examined: {exc.strerror or exc}"
+    if stat.S_ISLNK(st.st_mode):
+        return f"a symbolic link (to {os.readlink(p)}), not a folder of its own"
+    if not stat.S_ISDIR(st.st_mode):
+        return f"{'a file' if stat.S_ISREG(st.st_mode) else _kind(st.st_mode)}, not a folder"
+    return None
+
+
+def _data(text: str | bytes) -> bytes:
+    return text.encode("utf-8") if isinstance(text, str) else bytes(text)
+
+
+def create_new(folder: str | os.PathLike, text: str | bytes, *, prefix: str = ".", suffix: str = ".new",
+               mode: int = 0o644) -> Path:
+    """A new file in ``folder`` holding ``text``, under a fresh name (``prefix`` +
+    random + ``suffix``) created exclusively, never following a link; its path.
+    Raises ``OSError``; a file half written is removed."""
+    fd, name = tempfile.mkstemp(prefix=prefix, suffix=suffix, dir=os.fspath(folder))
+    try:
+        with os.fdopen(fd, "wb") as f:
+            os.fchmod(f.fileno(), mode)
+            f.write(_data(text))
+    except BaseException:
+        Path(name).unlink(missing_ok=True)
+        raise
+    return Path(name)
+
+
+def replace_file(path: str | os.PathLike, text: str | bytes, *, mode: int = 0o644) -> None:
+    """Make ``path`` a regular file holding ``text``, whole or not at all: written to
+    a new file beside it and renamed over it, so a link at ``path`` is replaced,
+    never written through. Raises ``OSError`` (``IsADirectoryError`` for a folder)."""
+    p = Path(path)
+    tmp = create_new(p.parent, text, prefix=f".{p.name}.", suffix=".tmp", mode=mode)
+    try:
+        os.replace(tmp, p)
+    except BaseException:
+        tmp.unlink(missing_ok=True)
+        raise
+
+
+def read_regular(path: str | os.PathLike) -> bytes | None:
+    """The bytes of the regular file ``path`` (None when absent), read without
+    following a link; ``OSError`` for a link or anything but a regular file."""
+    try:
+        fd = os.open(os.fspath(path), os.O_RDONLY | os.O_NONBLOCK | getattr(os, "O_NOFOLLOW", 0))
+    except FileNotFoundError:
+        return None
+    with os.fdopen(fd, "rb") as f:
+        if not stat.S_ISREG(os.fstat(f.fileno()).st_mode):
+            raise OSError(f"{path}: not a regular file")
+        return f.read()
