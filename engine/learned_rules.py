@@ -24,7 +24,12 @@ a flat rule file (attribute ``class``) is compared with the label.
 """
 from __future__ import annotations
 
+import contextlib
+import io
+import pickle
 import re
+import sys
+import tempfile
 from dataclasses import dataclass, field
 from importlib.resources import files
 from pathlib import Path
@@ -35,7 +40,9 @@ import numpy as np
 from kb.errors import InputError
 from learning.evaluate import value_counts
 
-from engine.clips import Engine
+from engine import guardian
+from engine.clips import BudgetError, ClipsError, Engine, EngineError, sandbox
+from engine.clips.budget import RUN_SECONDS
 
 __all__ = ["RuleScore", "classify", "rule_features", "rule_operations", "score"]
 
@@ -88,13 +95,21 @@ def rule_operations(rule_files: Sequence[str | Path]) -> list[str]:
 
 
 def classify(rule_files: Sequence[str | Path], X, feature_names: Sequence[str],
-             operation: str | None = None) -> list[dict]:
+             operation: str | None = None, *, trust: bool = False,
+             seconds: float = RUN_SECONDS + 5) -> list[dict]:
     """Run the rules on each row of ``X``: per example ``{"attributes": {a: v}, "rules": [...], "votes": [...]}``.
 
     Rules are checked by ``kb.clp`` and loaded as the supervisor loads them;
     a rule file that tests a feature ``feature_names`` lacks is refused (LD121,
     at the line of the test). Rules scoped to an operation see each example as
     a deviation of ``operation`` (default: of each operation they are scoped to).
+
+    Unless ``trust`` is given (no safety check, CLIPS in this process), CLIPS
+    runs in a child process watched by this one (:func:`engine.clips.sandbox.guarded`):
+    rules that crash CLIPS, go past the run's firing budget, or spend more than
+    ``seconds`` in asserting the examples' facts or in one run are a ``KB310``
+    :class:`~engine.errors.ClipsError` naming the rule file, and this process
+    goes on.
     """
     X = np.asarray(X, dtype=np.float64)
     texts = _texts(rule_files)
@@ -105,11 +120,26 @@ def classify(rule_files: Sequence[str | Path], X, feature_names: Sequence[str],
                              f"(its features: {', '.join(names[:6])}{', ...' if len(names) > 6 else ''})",
                              path=path, line=line, code="LD121")
     ops = [operation] if operation is not None else rule_operations(rule_files)
-    eng = Engine(record=False)
-    eng.load_rules([_templates(), *[p for p, _ in texts]])
+    paths = [p for p, _ in texts]
+    try:
+        if trust or not sandbox.AVAILABLE:
+            return _classify_here(paths, X, names, ops, trust)
+        return _classify_guarded(paths, X, names, ops, seconds)
+    except BudgetError as exc:
+        raise ClipsError(f"{exc} while classifying the examples: nothing was scored",
+                         path=exc.file or str(paths[-1]), code="KB310") from None
+
+
+def _classify_here(paths: list[Path], X: np.ndarray, names: list[str], ops: list[str], trust: bool) -> list[dict]:
+    """:func:`classify`'s CLIPS part, in this process."""
+    eng = Engine(record=False, trust=trust)
+    eng.load_rules([_templates(), *paths])
     facts = [("feature", {"episode": i, "name": n, "value": float(v)})
              for i, row in enumerate(X) for n, v in zip(names, row)]
     facts += [("deviation", {"episode": i, "operation": op}) for i in range(len(X)) for op in ops]
+    # Asserting runs the rules' pattern tests (a test CE is arbitrary code): timed
+    # by the guardian like a run; the run that follows restarts the clock.
+    guardian.run_started()
     eng.assert_facts(facts)
     eng.run()
     out = [{"attributes": {}, "rules": [], "votes": []} for _ in range(len(X))]
@@ -123,6 +153,54 @@ def classify(rule_files: Sequence[str | Path], X, feature_names: Sequence[str],
             out[int(f["episode"])]["votes"].append({k: (str(v) if isinstance(v, str) else v)
                                                     for k, v in f.items() if not k.startswith("__")})
     return out
+
+
+def _classify_guarded(paths: list[Path], X: np.ndarray, names: list[str], ops: list[str],
+                      seconds: float) -> list[dict]:
+    """:func:`classify`'s CLIPS part in a child watched by this process; the child
+    hands back its result (or its error) through an unnamed temporary file."""
+    real_stderr = sys.stderr
+    with tempfile.TemporaryFile() as handed:
+        def body() -> int:
+            sys.stderr = real_stderr  # the guardian's own fault message is replaced below
+            try:
+                got: tuple = ("result", _classify_here(paths, X, names, ops, False))
+            except BudgetError:
+                raise  # the guardian reports it as a fault of the rules
+            except Exception as exc:  # noqa: BLE001 - handed to the caller as it was raised
+                got = ("error", _picklable(exc))
+            handed.write(pickle.dumps(got))
+            handed.flush()
+            return 0
+
+        caught = io.StringIO()
+        with contextlib.redirect_stderr(caught):
+            code = sandbox.guarded(body, run_seconds=seconds, load_seconds=max(seconds, 60.0),
+                                   then="nothing was scored")
+        fault = sandbox.LAST_FAULT
+        if fault is not None:
+            raise ClipsError(f"{fault['why']} while classifying the examples (in a separate process): "
+                             f"nothing was scored", path=fault["file"], code="KB310")
+        handed.seek(0)
+        data = handed.read()
+    if code != 0 or not data:
+        raise EngineError(f"classifying the examples stopped without a result (exit status {code}): "
+                          f"{caught.getvalue().strip()}")
+    kind, value = pickle.loads(data)
+    if kind == "error":
+        raise value
+    return value
+
+
+def _picklable(exc: Exception) -> Exception:
+    """``exc``, or an error with its text where it cannot be handed over as it is."""
+    try:
+        pickle.loads(pickle.dumps(exc))
+        return exc
+    except Exception:  # noqa: BLE001 - an exception class with its own constructor arguments
+        if isinstance(exc, InputError):
+            return InputError(diagnostics=exc.diagnostics)
+        return EngineError(f"{type(exc).__name__}: {exc}")
 
 
 def _template_names(eng) -> set[str]:
@@ -157,12 +235,14 @@ class RuleScore:
 
 
 def score(rule_files: Sequence[str | Path], X, feature_names: Sequence[str], labels: Sequence[str] | None = None,
-          attributes: Sequence[Mapping[str, str]] | None = None, operation: str | None = None) -> RuleScore:
+          attributes: Sequence[Mapping[str, str]] | None = None, operation: str | None = None, *,
+          trust: bool = False, seconds: float = RUN_SECONDS + 5) -> RuleScore:
     """Score rule files on examples they were (presumably) not learned from.
 
     A flat rule file (it concludes ``class``) is compared with ``labels``; one
     that concludes attribute values with ``attributes`` (what is known of each
-    example), on the attributes the rules can conclude.
+    example), on the attributes the rules can conclude. ``trust`` and ``seconds``: as for
+    :func:`classify`.
     """
     texts = _texts(rule_files)
     concl = _attributes(texts)
@@ -178,7 +258,7 @@ def score(rule_files: Sequence[str | Path], X, feature_names: Sequence[str], lab
         if attributes is None:
             raise ValueError("rules that assert attribute values are scored against attributes")
         truth = [{a: str(v) for a, v in t.items() if a in concl} for t in attributes]
-    got = classify(rule_files, X, feature_names, operation)
+    got = classify(rule_files, X, feature_names, operation, trust=trust, seconds=seconds)
     predicted = [g["attributes"] for g in got]
     wrong = sum(any(p.get(a) != v for a, v in t.items()) for t, p in zip(truth, predicted))
     fired: dict[str, int] = {}

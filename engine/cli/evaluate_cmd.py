@@ -26,6 +26,8 @@ def register(sub) -> None:
     p.add_argument("--rules", action="append", metavar="FILE.clp",
                    help="score this rule file (run in CLIPS) on DATA instead of learning, no cross-validation; "
                         "repeat to load several together")
+    p.add_argument("--trust", action="store_true",
+                   help="with --rules: load them without the safety check, CLIPS in this process (files you vouch for)")
     p.set_defaults(func=run_evaluate)
 
 
@@ -176,7 +178,7 @@ def _evaluate_rules(args) -> int:
     ops = rule_operations(args.rules)
     operation = args.operation or ds.operation
     result = score(args.rules, X, names, labels=ds.labels, attributes=attrs,
-                   operation=operation if operation in ops else None)
+                   operation=operation if operation in ops else None, trust=args.trust)
     rows = result.per_value()
     out = {"rules": [str(r) for r in args.rules], "data": args.data, "method": "rules as given",
            **result.as_dict()}
