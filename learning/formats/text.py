@@ -10,6 +10,7 @@ import math
 import re
 from pathlib import Path
 
+from kb.fileio import replace_file
 from learning.errors import DataError
 
 #: a class label or attribute name as the formats write it
@@ -90,19 +91,18 @@ def format_number(value: float) -> str:
 def write_text(path: str | Path, text: str) -> None:
     """Write ``text`` to ``path`` whole or not at all (LD101 when it cannot be written)."""
     # A regular file is replaced in one step, so a failed or interrupted write
-    # never leaves half a dataset where a whole one was. Anything else is written
+    # never leaves half a dataset where a whole one was; the new text goes to a file
+    # created under a fresh name beside it (a link planted under a fixed temporary
+    # name would be written through). Anything else the user named is written
     # through: a pipe or device, and a symbolic link, which a rename would
     # replace by a file (/dev/stdout -> /proc/self/fd/1 when stdout is a file).
     path = Path(path)
     if path.is_dir():
         raise DataError("is a folder, not a file to write", path=str(path), code="LD101")
-    tmp = path.with_name(path.name + ".tmp")
     try:
         if path.is_symlink() or (path.exists() and not path.is_file()):
             path.write_text(text, encoding="utf-8")
             return
-        tmp.write_text(text, encoding="utf-8")
-        tmp.replace(path)
+        replace_file(path, text)
     except OSError as exc:
-        tmp.unlink(missing_ok=True)
         raise DataError(f"cannot write: {exc.strerror or exc}", path=str(path), code="LD101") from None
