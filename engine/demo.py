@@ -31,6 +31,7 @@ from typing import Any, Callable
 import numpy as np
 
 from kb.errors import InputError
+from kb.fileio import replace_file
 from kb.loader import load_kb
 from learning.store import ExampleStore
 
@@ -52,7 +53,8 @@ class DemoError(InputError):
     """``--out`` cannot hold the demo's files (DM1xx).
 
     DM101 not a folder, or it cannot be created or written; DM102 it holds files
-    of the names the demo replaces (``OUTPUTS``) that a demo did not write.
+    of the names the demo replaces (``OUTPUTS``) that a demo did not write, or a
+    symbolic link under one of them.
     """
 
 
@@ -323,10 +325,18 @@ def _prepare_out(out: Path) -> Path:
 
     Refuses (``DemoError``) a path that is a file, a folder that cannot be written, and a
     folder holding a ``learned/``, ``plots/``, ``report.json`` ... the demo did not write
-    (``--out kb`` would otherwise delete ``kb/learned``). Other files there are left alone.
+    (``--out kb`` would otherwise delete ``kb/learned``), or a symbolic link under one of
+    those names (the demo would write through it). Other files there are left alone.
     """
     if out.exists() and not out.is_dir():
         raise DemoError(f"--out {out}: is a file, not a folder", path=str(out), code="DM101")
+    linked = sorted(n for n in OUTPUTS if (out / n).is_symlink()) if out.is_dir() else []
+    if linked:
+        # the demo writes these names: a link there (a prepared folder) would have a
+        # file it leads to overwritten, or a folder elsewhere emptied
+        what = "is a symbolic link" if len(linked) == 1 else "are symbolic links"
+        raise DemoError(f"--out {out}: {', '.join(linked)} {what}, and the demo writes there; give an empty "
+                        f"or new folder", path=str(out / linked[0]), code="DM102")
     if out.is_dir() and not _is_demo_output(out):
         clash = sorted(n for n in OUTPUTS if (out / n).exists())
         if clash:
@@ -335,7 +345,7 @@ def _prepare_out(out: Path) -> Path:
     try:
         out.mkdir(parents=True, exist_ok=True)
         # The answers file first: it marks the folder as a demo's, even if this run stops early.
-        (out / "operator-answers.yaml").write_text(DEMO_ANSWERS, encoding="utf-8")
+        replace_file(out / "operator-answers.yaml", DEMO_ANSWERS)
         for stale in OUTPUTS[2:8] + ("report.json",):
             (out / stale).unlink(missing_ok=True)   # an old report must not pass for this run's
         for folder in ("plots", "learned", "campaign"):

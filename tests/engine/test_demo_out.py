@@ -88,3 +88,22 @@ def test_an_earlier_report_is_gone_before_the_new_run_starts(tmp_path):
     (out / "report.json").write_text("{}")
     _prepare_out(out)
     assert not (out / "report.json").exists() and (out / "plots").is_dir()
+
+
+@pytest.mark.parametrize("name", ["operator-answers.yaml", "learned"])
+def test_a_link_planted_under_a_name_the_demo_writes_is_refused_untouched(tmp_path, name):
+    # operator-answers.yaml was written with write_text before anything was removed: a
+    # dangling link there created the file it led to (anywhere the user may write),
+    # and a link to a file overwrote it; a link named learned/ led the re-learning
+    # elsewhere.
+    out = tmp_path / "shared"
+    out.mkdir()
+    elsewhere = tmp_path / "elsewhere"
+    elsewhere.mkdir()
+    target = elsewhere / ("created-by-the-demo.txt" if name.endswith(".yaml") else "")
+    (out / name).symlink_to(target, target_is_directory=not name.endswith(".yaml"))
+    r = _demo(out)
+    assert r.returncode == 1 and "Traceback" not in r.stderr, r.stderr[-2000:]
+    assert r.stderr.strip() == (f"{out / name}: [DM102] --out {out}: {name} is a symbolic link, and the demo "
+                                f"writes there; give an empty or new folder")
+    assert list(elsewhere.iterdir()) == [] and sorted(p.name for p in out.iterdir()) == [name]
