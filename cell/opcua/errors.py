@@ -19,6 +19,7 @@ UA107  the server shows another certificate than the one trusted on first use
 UA110  a mapping file or section is malformed (keys, node ids)
 UA111  a mapping names a frame or slot the cell model does not have
 UA112  no mapping of that name
+UA113  a file of the PKI folder is a symbolic link or not a regular file (refused, nothing written)
 ====== ==================================================================
 
 >>> str(OpcuaInputError("--insecure needs a loopback endpoint", path="--insecure", code="UA102"))

@@ -23,6 +23,8 @@ from dataclasses import dataclass
 from pathlib import Path
 from urllib.parse import urlparse
 
+from kb.fileio import folder_refusal, refusal, replace_file
+
 from .errors import OpcuaInputError
 
 __all__ = ["parse_endpoint", "is_loopback", "check_endpoint", "Pki", "Credentials", "fingerprint",
@@ -100,6 +102,14 @@ class Credentials:
                               f"certificate (or --insecure on a loopback endpoint)", path="--user", code="UA103")
 
 
+def _refuse(path: Path, why: str | None) -> None:
+    """A PKI file or folder that is a link (or not what it should be) is refused (UA113):
+    a folder from elsewhere must not have cellsup write a key or a trust through it."""
+    if why is not None:
+        raise OpcuaInputError(f"{why}: refused, nothing written (remove it, or give another --pki folder)",
+                              path=str(path), code="UA113")
+
+
 class Pki:
     """A PKI folder: this side's key and self-signed certificate (made on first use) and
     ``trusted/``, the client certificates a server accepts for certificate login.
@@ -126,6 +136,10 @@ class Pki:
         from asyncua.crypto.cert_gen import setup_self_signed_certificate
         from cryptography.x509.oid import ExtendedKeyUsageOID
 
+        for p in (self.folder, self.trusted_dir):
+            _refuse(p, folder_refusal(p))
+        for p in (self.key_path, self.cert_path):
+            _refuse(p, refusal(p))  # the key would be written wherever a link leads
         self.folder.mkdir(parents=True, exist_ok=True)
         self.trusted_dir.mkdir(exist_ok=True)
         use = [ExtendedKeyUsageOID.SERVER_AUTH if self.role == "server" else ExtendedKeyUsageOID.CLIENT_AUTH]
@@ -147,9 +161,11 @@ class Pki:
         (``servers/HOST_PORT.sha256``); a different one later is refused (UA107)."""
         host, port, _path = parse_endpoint(endpoint)
         known = self.folder / "servers" / f"{host}_{port}.sha256"
+        _refuse(known.parent, folder_refusal(known.parent))
+        _refuse(known, refusal(known))
         if not known.exists():
             known.parent.mkdir(parents=True, exist_ok=True)
-            known.write_text(seen + "\n")
+            replace_file(known, seen + "\n")
             log.info("trusting the server certificate of %s on first use: %s", endpoint, seen)
             return
         expected = known.read_text().strip()
