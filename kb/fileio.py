@@ -46,24 +46,16 @@ def _kind(mode: int) -> str:
 def refusal(path: str | os.PathLike) -> str | None:
     """Why ``path`` must not be written as a file: it is a symbolic link or not a
     regular file (the reason, as a phrase); None when it is absent or a regular file."""
-    p = Path(path)
-    try:
-        st = os.lstat(p)
-    except (FileNotFoundError, NotADirectoryError):  # absent (writing it fails in its own words)
-        return None
-    except OSError as exc:
-        return f"cannot be examined: {exc.strerror or exc}"
-    if stat.S_ISLNK(st.st_mode):
-        return f"a symbolic link (to {os.readlink(p)}), not a file cellsup wrote"
-    if not stat.S_ISREG(st.st_mode):
-        return f"{_kind(st.st_mode)}, not a regular file"
-    return None
+    return _refusal(Path(path), folder=False)
 
 
 def folder_refusal(path: str | os.PathLike) -> str | None:
     """Why files must not be written into the folder ``path``: it is a symbolic link
     or not a folder; None when it is absent (it may be created) or a real folder."""
-    p = Path(path)
+    return _refusal(Path(path), folder=True)
+
+
+def _refusal(p: Path, *, folder: bool) -> str | None:
     try:
         st = os.lstat(p)
     except (FileNotFoundError, NotADirectoryError):  # absent (writing it fails in its own words)
@@ -71,9 +63,12 @@ def folder_refusal(path: str | os.PathLike) -> str | None:
     except OSError as exc:
         return f"cannot be examined: {exc.strerror or exc}"
     if stat.S_ISLNK(st.st_mode):
-        return f"a symbolic link (to {os.readlink(p)}), not a folder of its own"
-    if not stat.S_ISDIR(st.st_mode):
+        return f"a symbolic link (to {os.readlink(p)}), " + ("not a folder of its own" if folder else
+                                                             "not a file cellsup wrote")
+    if folder and not stat.S_ISDIR(st.st_mode):
         return f"{'a file' if stat.S_ISREG(st.st_mode) else _kind(st.st_mode)}, not a folder"
+    if not folder and not stat.S_ISREG(st.st_mode):
+        return f"{_kind(st.st_mode)}, not a regular file"
     return None
 
 

@@ -28,3 +28,12 @@ def uci_dir() -> Path:
     if not (UCI_DIR / "lp1.data").is_file() or not (UCI_DIR / "lp4.data").is_file():
         pytest.skip(f"shared UCI robot-failure data not found at {UCI_DIR}")
     return UCI_DIR
+
+
+@pytest.fixture
+def victim(tmp_path) -> Path:
+    """A file of the user's outside the folder under test, which a link planted there leads to."""
+    v = tmp_path / "victim" / "important.txt"
+    v.parent.mkdir()
+    v.write_text("precious user data")
+    return v

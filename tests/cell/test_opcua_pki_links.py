@@ -34,11 +34,9 @@ def test_a_pki_folder_that_is_a_link_is_refused(tmp_path):
     assert info.value.code == "UA113" and list(elsewhere.iterdir()) == []
 
 
-def test_a_planted_fingerprint_link_is_refused_and_a_real_one_is_kept(tmp_path):
+def test_a_planted_fingerprint_link_is_refused_and_a_real_one_is_kept(tmp_path, victim):
     pki = Pki(tmp_path / "pki", "client")
     asyncio.run(pki.ensure())
-    victim = tmp_path / "victim.txt"
-    victim.write_text("precious user data")
     servers = tmp_path / "pki" / "servers"
     servers.mkdir()
     (servers / "127.0.0.1_4840.sha256").symlink_to(victim)

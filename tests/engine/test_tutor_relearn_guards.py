@@ -135,18 +135,10 @@ def test_cli_run_where_the_operator_classifies_a_depart_failure(tmp_path):
 RULES = "; learned rules\n(defrule zz-learned (deviation) => )\n"
 
 
-def _victim(tmp_path):
-    victim = tmp_path / "victim" / "important.txt"
-    victim.parent.mkdir()
-    victim.write_text("precious user data")
-    return victim
-
-
-def test_a_link_planted_under_the_temporary_name_is_never_written_through(kb, tmp_path):
+def test_a_link_planted_under_the_temporary_name_is_never_written_through(kb, tmp_path, victim):
     # The old install wrote learned/.learned-OP.clp.new with write_text, which follows a
     # link planted under that name: the victim file got the rules, and the final file
     # was left a link to it.
-    victim = _victim(tmp_path)
     learned = tmp_path / "learned"
     learned.mkdir()
     (learned / f".learned-{OP}.clp.new").symlink_to(victim)
@@ -158,8 +150,7 @@ def test_a_link_planted_under_the_temporary_name_is_never_written_through(kb, tm
     assert (learned / f".learned-{OP}.clp.new").is_symlink()   # left alone, not followed
 
 
-def test_a_final_file_that_is_a_link_is_refused_unwritten(kb, tmp_path):
-    victim = _victim(tmp_path)
+def test_a_final_file_that_is_a_link_is_refused_unwritten(kb, tmp_path, victim):
     learned = tmp_path / "learned"
     learned.mkdir()
     final = learned / f"learned-{OP}.clp"

@@ -9,14 +9,6 @@ import pytest
 from kb.fileio import create_new, folder_refusal, read_regular, refusal, replace_file
 
 
-@pytest.fixture
-def victim(tmp_path):
-    v = tmp_path / "victim" / "important.txt"
-    v.parent.mkdir()
-    v.write_text("precious user data")
-    return v
-
-
 def test_replace_file_replaces_a_planted_link_and_keeps_the_file_it_led_to(tmp_path, victim):
     out = tmp_path / "out"
     out.mkdir()

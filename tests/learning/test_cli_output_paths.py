@@ -132,12 +132,10 @@ def test_rules_and_exports_go_through_a_link(tmp_path, capsys, small_uci, store)
     assert not [p for p in tmp_path.iterdir() if p.name.endswith(".tmp")]
 
 
-def test_a_link_planted_beside_the_output_is_not_written_through(tmp_path, capsys, small_uci, store):
+def test_a_link_planted_beside_the_output_is_not_written_through(tmp_path, capsys, small_uci, store, victim):
     """The output used to be written first to ``NAME.tmp``, a fixed name: a link planted
     there (a shared folder) had the rules or the export written into the file it leads
     to. The temporary file now gets a fresh name, created exclusively."""
-    victim = tmp_path / "victim.txt"
-    victim.write_text("precious user data")
     for name, args in (("rules.clp", ["learn", small_uci]), ("x.data", ["dataset", "export", store])):
         (tmp_path / f"{name}.tmp").symlink_to(victim)
         rc, _, err = _run(capsys, *args, "--out", tmp_path / name)
