@@ -132,3 +132,19 @@ def test_unknown_event_and_missing_journal_are_input_errors(tmp_path):
     with pytest.raises(JournalError) as info:
         explain_event(junk, 1)
     assert info.value.code == "JN101"
+
+
+def test_a_link_planted_under_the_journal_name_is_refused_and_nothing_written(tmp_path, victim):
+    # `cellsup run` writes ./cellsup-journal.db by default: in a folder from elsewhere a
+    # link there had SQLite create a database wherever it led, or write into the file.
+    dangling = tmp_path / "elsewhere" / "new.db"
+    dangling.parent.mkdir()
+    for target in (dangling, victim):
+        link = tmp_path / "cellsup-journal.db"
+        link.unlink(missing_ok=True)
+        link.symlink_to(target)
+        with pytest.raises(JournalError) as info:
+            Journal(link)
+        assert str(info.value).startswith(f"{link}: [JN106] a symbolic link (to {target})")
+    assert not dangling.exists() and victim.read_text() == "precious user data"
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["cellsup-journal.db", "elsewhere", "victim"]
