@@ -26,9 +26,9 @@ from __future__ import annotations
 import re
 from typing import Iterator
 
-from .reader import INTEGER, NUMBER, top_level_forms
+from .reader import _NEWLINES, _TOKEN, INTEGER, NUMBER, top_level_forms
 
-__all__ = ["CONSTRUCTS", "nested_constructs", "hidden_constructs", "grammar_problems"]
+__all__ = ["CONSTRUCTS", "nested_constructs", "hidden_constructs", "unreadable_constructs", "grammar_problems"]
 
 CONSTRUCTS = frozenset({
     "defrule", "deftemplate", "deffacts", "defglobal", "deffunction", "defgeneric", "defmethod",
@@ -114,6 +114,41 @@ def hidden_constructs(text: str) -> Iterator[tuple[int, str]]:
         body = text[start + 1:end]
         for m in _RAW_CONSTRUCT.finditer(body):
             yield line + body.count("\n", 0, m.start()), m.group(1)
+
+
+def unreadable_constructs(text: str) -> Iterator[tuple[int, str]]:
+    """``(line, keyword)`` of every ``(`` + construct keyword of ``text`` that is
+    not the start of a top-level form, for text the reader refuses (a NUL, an
+    unterminated string, a ``?`` before a ``;``): each is where CLIPS's error
+    recovery would find a construct, read with a tolerant copy of the reader
+    (strings, comments and lists as it reads them; what it refuses skipped;
+    an unterminated string runs to the end of the text).
+
+    >>> list(unreadable_constructs('(defrule r (a ?;(defglobal ?*x* = 1)\\n) => )\\n(deffacts d)'))
+    [(1, 'defglobal')]
+    """
+    tops: set[int] = set()     # where a top-level list opens
+    inside: list[tuple[int, int]] = []   # spans of strings and comments below the top level
+    depth = 0
+    for m in _TOKEN.finditer(text):
+        kind = m.lastgroup
+        if kind == "lp":
+            if depth == 0:
+                tops.add(m.start())
+            depth += 1
+        elif kind == "rp":
+            depth = max(0, depth - 1)
+        elif kind == "badstr":
+            if depth:
+                inside.append((m.start(), len(text)))
+            break
+        elif kind in ("str", "comment") and depth:
+            inside.append((m.start(), m.end()))
+    for m in _RAW_CONSTRUCT.finditer(text):
+        at = m.start()
+        if at in tops and not any(a <= at < b for a, b in inside):
+            continue
+        yield len(_NEWLINES.findall(text, 0, at)) + 1, m.group(1)
 
 
 def grammar_problems(items: list) -> Iterator[tuple[int, str, str]]:

@@ -47,7 +47,7 @@ from typing import Iterable, Mapping
 from ..errors import Diagnostic, UnsafeRuleError
 from .definitions import builtin_definitions, definitions_in, sound_template, template_slot_names
 from .expressions import ExpressionWalker
-from .grammar import CONSTRUCTS, grammar_problems, hidden_constructs, nested_constructs
+from .grammar import CONSTRUCTS, grammar_problems, hidden_constructs, nested_constructs, unreadable_constructs
 from .policy import REFUSED_FUNCTIONS
 from .reader import Atom, ClpSyntaxError, SList, base_name, read_forms
 from .recursion import call_graph, recursion_diagnostics
@@ -272,7 +272,13 @@ def check_clp(text: str, path: str = "<input>", allowed: Iterable[str] = frozens
     try:
         items = read_forms(text)
     except ClpSyntaxError as exc:
-        return [Diagnostic(path, exc.line, "KB301", exc.message)]
+        # where the reader stops, CLIPS's scanner may read on differently: every
+        # construct keyword CLIPS's error recovery could reach is named as well
+        return [Diagnostic(path, exc.line, "KB301", exc.message)] + [
+            Diagnostic(path, line, "KB405", f"construct keyword '{keyword}' after a '(' inside text the "
+                                            f"check cannot read: after a parse error CLIPS's load could "
+                                            f"read it as a construct of its own and run it")
+            for line, keyword in unreadable_constructs(text)]
     try:
         found = _check_items(items, path, allowed, deffunctions, templates, present) + \
             recursion_diagnostics([(path, call_graph(items))])
