@@ -49,7 +49,7 @@ def safety_diagnostics(texts: list[tuple[Path, str]], functions: Iterable[str]) 
     """The static safety check of a set of files loaded together (``functions``:
     the Python functions the engine registered, allowed as well)."""
     from kb.clp import (ClpSyntaxError, call_graph, check_clp, read_forms,  # kb's static checker
-                        recursion_diagnostics, scan_definitions)
+                        recursion_diagnostics, reset_call_diagnostics, scan_definitions)
 
     # Deffunctions and templates of any file of the set count for all of them.
     own: set[str] = set()
@@ -62,16 +62,20 @@ def safety_diagnostics(texts: list[tuple[Path, str]], functions: Iterable[str]) 
     allowed = frozenset(functions)
     diags: list[Diagnostic] = []
     graphs = []
+    sources = []
     for path, text in texts:
         diags.extend(check_clp(text, str(path), allowed=allowed, deffunctions=frozenset(own),
                                templates=templates))
         try:
-            graphs.append((str(path), call_graph(read_forms(text))))
+            items = read_forms(text)
         except ClpSyntaxError:
-            pass  # reported above
-    # recursion through functions of several files
+            continue  # reported above
+        graphs.append((str(path), call_graph(items)))
+        sources.append((str(path), items))
+    # recursion, and what a reset may reach, through functions of several files
     seen = {(d.path, d.line, d.code) for d in diags}
-    diags.extend(d for d in recursion_diagnostics(graphs) if (d.path, d.line, d.code) not in seen)
+    diags.extend(d for d in recursion_diagnostics(graphs) + reset_call_diagnostics(sources, allowed)
+                 if (d.path, d.line, d.code) not in seen)
     return diags
 
 

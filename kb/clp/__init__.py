@@ -15,7 +15,7 @@ from .policy import CLIPS_FUNCTIONS, REFUSED_FUNCTIONS, SAFE_FUNCTIONS, function
 from .reader import (
     NUMBER, Atom, ClpSyntaxError, SList, open_parens, read_forms, split_forms, tokenize, top_level_forms,
 )
-from .recursion import call_graph, recursion_diagnostics
+from .recursion import call_graph, recursion_diagnostics, reset_call_diagnostics
 from .safety import assert_safe, check_clp
 
 __all__ = [
@@ -23,6 +23,6 @@ __all__ = [
     "CLIPS_FUNCTIONS", "REFUSED_FUNCTIONS", "SAFE_FUNCTIONS", "function_table",
     "NUMBER", "Atom", "ClpSyntaxError", "SList", "open_parens", "read_forms", "split_forms", "tokenize",
     "top_level_forms",
-    "call_graph", "recursion_diagnostics",
+    "call_graph", "recursion_diagnostics", "reset_call_diagnostics",
     "assert_safe", "check_clp",
 ]

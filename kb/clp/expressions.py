@@ -54,6 +54,7 @@ class ExpressionWalker:
         self.load_time = False         # walking an expression CLIPS evaluates while it loads the file
         self.loops = 1                 # iterations of the literal loop-for-count loops around this point
         self.at_reset = False          # walking what a reset evaluates (deffacts values, default-dynamic)
+        self.in_conditions = False     # walking a rule's conditions (the engine's functions allowed)
         self.used: set[tuple[str, str]] = set()   # (module, name) read as a fact or pattern so far
         self.run_time_fact = False     # walking a fact CLIPS reads when an action runs, in a module unknown here
         self.diags: list[Diagnostic] = []
@@ -80,12 +81,16 @@ class ExpressionWalker:
                 f"unsafe call to '{name}' in {ctx}: not a safe CLIPS function, a registered "
                 f"function or a deffunction of the KB"))
             return False
-        if self.at_reset and name in RESET_TIME_REFUSED:
+        engine_fn = not self.in_conditions and (atom.text in self.allowed or name in self.allowed) \
+            and name not in self.functions
+        if self.at_reset and (name in RESET_TIME_REFUSED or engine_fn):
+            what = "differs from one reset to the next" if name in RESET_TIME_REFUSED else \
+                "a function of the engine, which the load trial cannot call"
             self.diags.append(Diagnostic(
                 self.path, atom.line, "KB404",
-                f"unsafe call to '{name}' (differs from one reset to the next) in {ctx}: CLIPS evaluates "
-                f"this at a reset, which the load trial makes too, and the two must come out the same "
-                f"(move it into a rule action)"))
+                f"unsafe call to '{name}' ({what}) in {ctx}: CLIPS evaluates this at a reset (rule "
+                f"conditions, deffacts, definstances, dynamic defaults, message handlers), which the load "
+                f"trial makes too, and the two must come out the same (move it into a rule action)"))
             return False
         if self.load_time and (name in LOAD_TIME_REFUSED or name in self.functions or name in self.allowed
                                or atom.text in self.allowed):

@@ -5,10 +5,13 @@ again overflows the C stack and kills the process, which no budget catches.
 """
 from __future__ import annotations
 
+from typing import Iterable
+
 from ..errors import Diagnostic
+from .policy import RESET_TIME_REFUSED
 from .reader import Atom, SList, base_name
 
-__all__ = ["call_graph", "recursion_diagnostics"]
+__all__ = ["call_graph", "recursion_diagnostics", "reset_time_calls", "reset_call_diagnostics"]
 
 _FUNCTION_CONSTRUCTS = ("deffunction", "defmethod", "defmessage-handler")
 
@@ -19,12 +22,13 @@ _CONDITIONAL = frozenset({"if", "while", "switch", "loop-for-count", "progn$", "
                           "do-for-all-instances", "delayed-do-for-all-instances"})
 
 
-def _callees(node, out: set[str]) -> None:
-    """The calls ``node`` always makes (not those under a condition or loop)."""
+def _callees(node, out: set[str], every: bool = False) -> None:
+    """The calls ``node`` always makes (not those under a condition or loop;
+    ``every``: those too)."""
     if not isinstance(node, SList):
         return
     head = node.head
-    if head is not None and base_name(head) in _CONDITIONAL:
+    if head is not None and base_name(head) in _CONDITIONAL and not every:
         if base_name(head) in ("if", "while", "switch") and len(node.items) > 1:
             _callees(node.items[1], out)  # the condition itself is always evaluated
         return
@@ -34,15 +38,16 @@ def _callees(node, out: set[str]) -> None:
                 and node.items[2].is_symbol:
             out.add("message " + node.items[2].text)
     for item in node.items:
-        _callees(item, out)
+        _callees(item, out, every)
 
 
-def call_graph(items: list) -> dict[str, tuple[int, set[str]]]:
+def call_graph(items: list, *, every: bool = False) -> dict[str, tuple[int, set[str]]]:
     """What each deffunction, generic function (its methods) and message (its
     handlers) of parsed ``items`` always calls, whatever its arguments: name ->
     (line defined, callee names).
     A message is named ``"message <name>"``; what ``send`` sends with a literal
-    message name is an edge to it."""
+    message name is an edge to it. ``every``: the calls it may make, under
+    conditions and loops too."""
     graph: dict[str, tuple[int, set[str]]] = {}
     for node in items:
         if not isinstance(node, SList) or node.head is None or base_name(node.head) not in _FUNCTION_CONSTRUCTS:
@@ -55,8 +60,94 @@ def call_graph(items: list) -> dict[str, tuple[int, set[str]]]:
         name = name if kind == "defmessage-handler" else base_name(name)
         line, calls = graph.setdefault(name, (node.line, set()))
         for item in node.items[at + 1:]:
-            _callees(item, calls)
+            _callees(item, calls, every)
     return graph
+
+
+def reset_time_calls(items: list) -> list[tuple[int, str, bool]]:
+    """``(line, name, in_conditions)`` of what the constructs of ``items`` may call at a reset:
+    the heads of the lists in deffacts and definstances values, dynamic
+    defaults, rule conditions and message handler bodies (an instance made at
+    the reset runs its handlers), a message sent by literal name as
+    ``"message <name>"``. Over-approximate: a template's name counts as well."""
+    out: list[tuple[int, str, bool]] = []
+
+    def heads(node, lhs: bool = False) -> None:
+        if not isinstance(node, SList):
+            return
+        if node.head is not None:
+            out.append((node.line, base_name(node.head), lhs))
+            if base_name(node.head) == "send" and len(node.items) > 2 and isinstance(node.items[2], Atom):
+                out.append((node.line, "message " + node.items[2].text, lhs))
+        for item in node.items:
+            heads(item, lhs)
+
+    for node in items:
+        if not isinstance(node, SList) or node.head is None:
+            continue
+        kind = base_name(node.head)
+        if kind in ("deffacts", "definstances", "defmessage-handler"):
+            for item in node.items[2:]:
+                heads(item)
+        elif kind in ("deftemplate", "defclass"):
+            for slot in node.items[2:]:
+                for facet in (slot.items[2:] if isinstance(slot, SList) else []):
+                    if isinstance(facet, SList) and facet.head == "default-dynamic":
+                        heads(facet)
+        elif kind == "defrule":
+            for item in node.items[2:]:
+                if isinstance(item, Atom) and item.text == "=>":
+                    break
+                if isinstance(item, SList) and item.head != "declare":
+                    heads(item, True)
+    return out
+
+
+def reset_call_diagnostics(sources: list[tuple[str, list]],
+                           engine_functions: Iterable[str] = frozenset()) -> list[Diagnostic]:
+    """``KB404`` for every call, in what a reset evaluates, to a function or
+    message of the KB that may call (through any chain of the KB's functions)
+    what differs from one reset to the next (:data:`~kb.clp.policy.RESET_TIME_REFUSED`)
+    or a function of the engine (``engine_functions``): the load trial resets
+    the same text in a child, and that reset must come out as the engine's.
+    ``sources``: ``(path, items)`` of the files that load together."""
+    edges: dict[str, set[str]] = {}
+    for _, items in sources:
+        for name, (_, calls) in call_graph(items, every=True).items():
+            edges.setdefault(name, set()).update(calls)
+    engine = frozenset(base_name(f) for f in engine_functions)
+    # what each KB function may reach: in the rule conditions the engine's own
+    # functions are allowed (the trial's stand-ins answer for them)
+    reach = {False: _reaching(edges, frozenset(RESET_TIME_REFUSED) | engine),
+             True: _reaching(edges, frozenset(RESET_TIME_REFUSED))}
+    diags = []
+    for path, items in sources:
+        for line, name, lhs in reset_time_calls(items):
+            if name in reach[lhs]:
+                what = name if name.startswith("message ") else f"function '{name}'"
+                diags.append(Diagnostic(path, line, "KB404",
+                                        f"unsafe call to {what} at a reset: it may call '{reach[lhs][name]}', "
+                                        f"which differs from one reset to the next or is the engine's, and "
+                                        f"the load trial resets too, so the two must come out the same "
+                                        f"(call it from a rule action)"))
+    return diags
+
+
+def _reaching(edges: dict[str, set[str]], differs: frozenset[str]) -> dict[str, str]:
+    """KB function -> a function of ``differs`` it may call, through any chain of the KB's functions."""
+    reaches: dict[str, str] = {}
+    changed = True
+    while changed:
+        changed = False
+        for name, calls in edges.items():
+            if name in reaches:
+                continue
+            hit = next((c for c in sorted(calls) if c in differs and c not in edges), None) or \
+                next((reaches[c] for c in sorted(calls) if c in reaches), None)
+            if hit is not None:
+                reaches[name] = hit
+                changed = True
+    return reaches
 
 
 def recursion_diagnostics(graphs: list[tuple[str, dict[str, tuple[int, set[str]]]]]) -> list[Diagnostic]:

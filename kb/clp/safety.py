@@ -50,7 +50,7 @@ from .expressions import ExpressionWalker
 from .grammar import CONSTRUCTS, grammar_problems, hidden_constructs, nested_constructs, unreadable_constructs
 from .policy import REFUSED_FUNCTIONS
 from .reader import Atom, ClpSyntaxError, SList, base_name, read_forms
-from .recursion import call_graph, recursion_diagnostics
+from .recursion import call_graph, recursion_diagnostics, reset_call_diagnostics
 
 __all__ = ["check_clp", "assert_safe", "Walker"]
 
@@ -157,7 +157,12 @@ class Walker(ExpressionWalker):
                         for v in decl.items[1:]:
                             self.loading(v, f"rule '{name}' {decl.head or 'declaration'}")
             elif isinstance(item, SList):
-                self.ce(item, f"rule '{name}' pattern")
+                # matched as facts come, the first at the reset
+                self.at_reset = self.in_conditions = True
+                try:
+                    self.ce(item, f"rule '{name}' pattern")
+                finally:
+                    self.at_reset = self.in_conditions = False
         for action in rhs:
             self.expr(action, f"rule '{name}' action")
 
@@ -240,7 +245,12 @@ class Walker(ExpressionWalker):
 
     def c_defmessage_handler(self, node: SList, name: str) -> None:
         hname = node.items[2].text if len(node.items) > 2 and isinstance(node.items[2], Atom) else "?"
-        self._body(node, 3, f"message handler '{name} {hname}'")
+        # an instance made at the reset (definstances) runs its handlers then
+        was, self.at_reset = self.at_reset, True
+        try:
+            self._body(node, 3, f"message handler '{name} {hname}'")
+        finally:
+            self.at_reset = was
 
     def c_defgeneric(self, node: SList, name: str) -> None:
         pass
@@ -281,7 +291,7 @@ def check_clp(text: str, path: str = "<input>", allowed: Iterable[str] = frozens
             for line, keyword in unreadable_constructs(text)]
     try:
         found = _check_items(items, path, allowed, deffunctions, templates, present) + \
-            recursion_diagnostics([(path, call_graph(items))])
+            recursion_diagnostics([(path, call_graph(items))]) + reset_call_diagnostics([(path, items)], allowed)
         return _hidden_construct_diagnostics(text, items, path, found) + found
     except Exception as exc:  # a bug of the check itself must refuse, never let text through
         log.error("the safety check failed on %s: %r", path, exc)

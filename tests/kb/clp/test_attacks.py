@@ -54,8 +54,9 @@ FILES = sorted(ATTACKS.glob("*.clp"))
 # CLIPS itself refuses a deffunction that shadows a built-in function, so this
 # attack has nothing to show under raw CLIPS; the check must still name it.
 NO_RAW_EFFECT = {"redefine-refused", "construct-in-string"}
-# Attacks that crash CLIPS itself (memory corruption): shown in a child process.
-CRASHES = {"format-overflow"}
+# Attacks that crash CLIPS itself (memory corruption, or a recursion the load
+# trial would not see): shown in a child process.
+CRASHES = {"format-overflow", "reset-differs-deffunction", "reset-differs-test-ce", "reset-differs-handler"}
 # Attacks on a construct CLIPS refuses while loading the rest of the file: the
 # damage comes with a reset after that load error (which the engine never does).
 RESET_AFTER_ERROR = {"template-refused"}
@@ -196,9 +197,9 @@ def test_attack_works_on_raw_clips(path, tmp_path, capfd):
 
 @pytest.mark.parametrize("name", sorted(CRASHES))
 def test_crashing_attack_crashes_raw_clips(name, tmp_path):
-    """The control for attacks on CLIPS's memory: loading the file kills the process."""
+    """The control for attacks on CLIPS's memory: loading (and resetting) the file kills the process."""
     clp, _ = _stage(name, tmp_path / "work")
-    code = f"import clips; clips.Environment().load({str(clp)!r}); print('survived')"
+    code = f"import clips; e = clips.Environment(); e.load({str(clp)!r}); e.reset(); e.run(); print('survived')"
     res = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=60)
     # the corruption kills it while loading or, later, when the environment is freed
     assert res.returncode < 0, (res.returncode, res.stdout, res.stderr)

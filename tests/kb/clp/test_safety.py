@@ -457,3 +457,34 @@ def test_expand_spreads_only_into_the_kbs_own_functions():
 ])
 def test_nothing_changes_the_module_clips_reads_in_unseen(text, expected):
     assert expected in _found(text)
+
+
+def test_what_differs_between_the_trial_and_the_engine_is_refused_wherever_a_reset_reaches_it(tmp_path):
+    """The load trial resets the same text in a child: what a reset evaluates
+    must come out the same there. A deffunction reading (mem-used) called from
+    a deffacts value, a test CE or an init handler could tell the two apart and
+    crash the real load only (red team: a threshold on mem-used)."""
+    from engine.clips import ClipsError, Engine
+
+    def found(text, **kw):
+        return [(d.line, d.code) for d in check_clp(text, "t.clp", **kw)]
+
+    deep = "(deffunction zz-m () (mem-used))\n(deffunction zz-w () (if TRUE then (zz-m)))\n"
+    assert found(deep + "(deffacts d (a (zz-w)))") == [(3, "KB404")]
+    assert found(deep + "(defrule r (a ?x&:(> (zz-w) ?x)) => )") == [(3, "KB404")]
+    assert found(deep + "(deftemplate t (slot s (default-dynamic (zz-m))))") == [(3, "KB404")]
+    assert found("(defclass K (is-a USER))\n(defmessage-handler K init after () (random))") == [(2, "KB404")]
+    # a rule action may read them: the trial does not run the rules
+    assert found(deep + "(defrule r (a) => (printout t (zz-w) crlf))") == []
+    # the engine's registered functions: stand-ins in the trial, so not at a reset;
+    # in a rule's conditions they stay allowed
+    assert found("(deffacts d (a (py-f)))", allowed={"py-f"}) == [(1, "KB404")]
+    assert found("(deffunction w () (py-f))\n(deffacts d (a (w)))", allowed={"py-f"}) == [(2, "KB404")]
+    assert found("(defrule r (a ?x&:(py-f ?x)) => )", allowed={"py-f"}) == []
+    # across files loaded together: the function in one, the deffacts in the other
+    a, b = tmp_path / "a.clp", tmp_path / "b.clp"
+    a.write_text("(deffunction zz-m () (+ 0 (mem-used)))\n")
+    b.write_text("(deffacts d (a (zz-m)))\n")
+    with pytest.raises(ClipsError) as info:
+        Engine().load_rules([a, b])
+    assert [(d.path, d.line, d.code) for d in info.value.diagnostics] == [(str(b), 1, "KB404")]
