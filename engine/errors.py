@@ -26,7 +26,7 @@ from __future__ import annotations
 
 from kb.errors import CellsupError, InputError
 
-__all__ = ["EngineError", "ClipsError", "CallbackError", "BudgetError", "PlanError", "ExplainError"]
+__all__ = ["EngineError", "ClipsError", "CallbackError", "BudgetError", "RuleError", "PlanError", "ExplainError"]
 
 
 class EngineError(CellsupError):
@@ -64,6 +64,18 @@ class BudgetError(EngineError):
     A fault of the knowledge base: ``rule`` names the rule that was about to fire
     again, ``file`` the ``.clp`` file that defines it (None when typed in).
     """
+
+    def __init__(self, message: str, *, rule: str | None = None, file: str | None = None):
+        super().__init__(message)
+        self.rule = rule
+        self.file = file
+
+
+class RuleError(EngineError):
+    """CLIPS stopped a run on an error in a rule's actions (an argument of the
+    wrong type, an index out of range...): a fault of the knowledge base.
+    ``rule`` names the rule CLIPS named, ``file`` the ``.clp`` file that
+    defines it (None when typed in or unknown)."""
 
     def __init__(self, message: str, *, rule: str | None = None, file: str | None = None):
         super().__init__(message)

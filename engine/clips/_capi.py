@@ -54,7 +54,7 @@ ffi, lib = clips._clips.ffi, clips._clips.lib  # for the modules of engine/clips
 
 __all__ = ["ffi", "lib", "SUPPORTED", "check_version", "addr", "STRING_BUILDERS", "open_string_builder",
            "close_string_builder", "FIRED", "add_after_rule_fires", "remove_after_rule_fires",
-           "call_function", "HALT_EXECUTION", "set_halt_execution"]
+           "call_function", "HALT_EXECUTION", "set_halt_execution", "halt_execution"]
 
 _SO = ctypes.CDLL(clips._clips.__file__)
 
@@ -135,11 +135,14 @@ def call_function(env_ptr, name: bytes, *symbols: bytes) -> None:
 # cffi lets go of the GIL while CLIPS runs, so that thread gets to run.
 try:
     _set_halt = _SO.SetHaltExecution
+    _get_halt = _SO.GetHaltExecution
 except AttributeError:  # pragma: no cover - every clipspy 1.0.6 build has it
-    _set_halt = None
+    _set_halt = _get_halt = None
 else:
     _set_halt.argtypes = [ctypes.c_void_p, ctypes.c_bool]
     _set_halt.restype = None
+    _get_halt.argtypes = [ctypes.c_void_p]
+    _get_halt.restype = ctypes.c_bool
 
 #: True when this clipspy build exports SetHaltExecution (the run time budget needs it)
 HALT_EXECUTION = _set_halt is not None
@@ -149,3 +152,11 @@ def set_halt_execution(env_address: int, on: bool) -> None:
     """Set (or clear) CLIPS's halt-execution flag of the environment at ``env_address``
     (an :func:`addr`): safe from any thread."""
     _set_halt(env_address, on)
+
+
+def halt_execution(env_address: int) -> bool:
+    """CLIPS's halt-execution flag: set by CLIPS itself when an error stops the
+    actions of a rule (or by :func:`set_halt_execution`). What a rule prints to
+    ``stderr`` does not set it, so it tells CLIPS's own errors from text that
+    only looks like them."""
+    return bool(_get_halt(env_address))

@@ -420,7 +420,7 @@ class Engine:
             halted = budget.WATCHDOG.disarm(token)
         if halted:
             budget.raise_halted(env, cap, self._callback_errors, self.max_seconds, self.rules_by_file)
-        raise_run_errors(self._capture, self._callback_errors, self._env)
+        raise_run_errors(self._capture, self._callback_errors, self._env, self.rules_by_file)
         if capped and n >= most:
             budget.check_rest(env._env, n, self.rules_by_file)
         return n

@@ -17,7 +17,8 @@ import clips
 
 from kb.errors import Diagnostic
 
-from ..errors import CallbackError, EngineError
+from ..errors import CallbackError, EngineError, RuleError
+from . import _capi
 
 __all__ = ["escape_controls", "clips_diagnostics", "halted_rule", "raise_run_errors", "Capture", "ErrorCapture",
            "Input", "fresh_env", "capture_of", "set_watch",
@@ -207,10 +208,14 @@ def set_watch(env: clips.Environment, on: bool) -> None:
     env.eval("(unwatch facts)")
 
 
-def raise_run_errors(cap: Capture, callback_errors: list, env: clips.Environment) -> None:
+def raise_run_errors(cap: Capture, callback_errors: list, env: clips.Environment,
+                     rules_by_file: dict[str, list[str]] | None = None) -> None:
     """After a run: CallbackError for the first Python exception a rule's call
-    raised (``callback_errors``: ``(function, exception)`` pairs), EngineError
-    for a CLIPS run-time error written to stderr; the error state is cleared."""
+    raised (``callback_errors``: ``(function, exception)`` pairs), RuleError
+    for a CLIPS run-time error, naming the rule CLIPS named and its file
+    (``rules_by_file``); the error state is cleared. Only an error CLIPS itself
+    stopped the run on counts (its halt flag is set): text a rule printed to
+    ``stderr`` that looks like one is output."""
     if callback_errors:
         name, exc = callback_errors[0]
         callback_errors.clear()
@@ -222,9 +227,17 @@ def raise_run_errors(cap: Capture, callback_errors: list, env: clips.Environment
                             f"{type(exc).__name__}: {exc}", function=name, rule=rule) from exc
     text = "".join(cap.errors)
     cap.errors.clear()
-    if re.search(r"\[[A-Z]+\d+\]", text):
+    stopped = _capi.halt_execution(_capi.addr(env._env))
+    if stopped:
+        _capi.set_halt_execution(_capi.addr(env._env), False)
+    if stopped and re.search(r"\[[A-Z]+\d+\]", text):
         msg = " ".join(line.strip() for line in text.strip().splitlines() if line.strip())
-        raise EngineError(f"CLIPS run-time error: {msg}")
+        # CLIPS names the rule last, after the error it stopped on (a rule's own
+        # printout to stderr comes before it)
+        named = re.findall(r"actions of defrule '?([^'\s]+?)'?\.?\s", text + " ")
+        rule = named[-1] if named else None
+        file = next((f for f, names in (rules_by_file or {}).items() if rule in names), None)
+        raise RuleError(f"CLIPS run-time error: {msg}", rule=rule, file=file)
 
 
 # ---------------------------------------------------------------------------

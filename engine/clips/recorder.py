@@ -272,7 +272,7 @@ class Recorder:
     def _take(self, dest: Destinations, output: Callable[[str, str], None],
               pieces: list[str] | None = None) -> bool:
         """Turn what the destinations hold into records and output; True when
-        CLIPS wrote to stderr (an error: the run stops there). ``pieces``: a whole
+        CLIPS stopped on an error (the run stops there). ``pieces``: a whole
         run's stdout cut after each firing (the last one: what came after them)."""
         if pieces is not None:
             events, other = [], []
@@ -303,7 +303,8 @@ class Recorder:
         err = dest.take(2)
         if err:
             output("stderr", err)
-            return True
+            # an error of CLIPS's stops the run; a rule's own text on stderr does not
+            return _capi.halt_execution(_capi.addr(self.env_ptr))
         return False
 
     def _live(self, index: int):
@@ -440,4 +441,8 @@ def record_run(env, rec: Recorder, limit: int | None, output: Callable[[str, str
     try:
         return rec.run(env, limit, output, stop)
     finally:
+        # a function call clears the halt flag that tells CLIPS's own errors apart
+        stopped = _capi.halt_execution(_capi.addr(e))
         _capi.call_function(e, b"unwatch", b"facts")
+        if stopped:
+            _capi.set_halt_execution(_capi.addr(e), True)

@@ -38,7 +38,7 @@ from dataclasses import dataclass
 from kb.errors import Diagnostic
 
 from .. import guardian
-from ..errors import BudgetError
+from ..errors import BudgetError, RuleError
 from .loading import builtin_rule_files
 
 __all__ = ["AVAILABLE", "LoadBudget", "probe_load", "guarded", "LAST_FAULT"]
@@ -305,10 +305,11 @@ def _be_the_child(fn, write: int, parent: int, memory_mib: int, report) -> None:
     try:
         try:
             code = int(fn() or 0)
-        except BudgetError as exc:
+        except (BudgetError, RuleError) as exc:
             # a fault of the knowledge base, like a crash: the guardian reports it
             # and falls back on the last good rules
-            guardian.note("B " + json.dumps([exc.file, exc.rule, str(exc)]))
+            kind = "budget" if isinstance(exc, BudgetError) else "error"
+            guardian.note("B " + json.dumps([exc.file, exc.rule, str(exc), kind]))
             code = 1
         except BaseException as exc:  # noqa: BLE001 - the child reports and exits here
             try:
@@ -336,7 +337,7 @@ class _Watcher:
         self.started: float | None = None
         self.budget, self.doing = run_seconds, "run"
         self.finished: int | None = None
-        self.over_budget: list | None = None  # [file, rule, message] of a run stopped by its firing budget
+        self.over_budget: list | None = None  # [file, rule, message, kind] of a run stopped by a budget or error
         self.last_closed: tuple[str, int] | None = None  # the journal run the child closed last
         self.stopped_run: tuple[str, int] | None = None  # the one it closed before its budget note
 
@@ -377,8 +378,8 @@ class _Watcher:
                 got = json.loads(line[2:].decode(errors="replace"))
             except ValueError:
                 return
-            if isinstance(got, list) and len(got) == 3:
-                self.over_budget = [None if g is None else str(g) for g in got]
+            if isinstance(got, list) and len(got) in (3, 4):
+                self.over_budget = [None if g is None else str(g) for g in got] + ["budget"] * (4 - len(got))
                 self.stopped_run = self.last_closed  # the run the stopped rules were in, closed as aborted
         elif line.startswith(b"X ") and line[2:].lstrip(b"-").isdigit():
             self.finished = int(line[2:])
@@ -422,7 +423,9 @@ def _report_fault(watcher: _Watcher, timed_out: bool, status: int, then: str) ->
     :data:`LAST_FAULT` and close the journal runs it left open."""
     global LAST_FAULT
     if watcher.over_budget is not None and not timed_out:
-        why = f"a run of the rules went past its firing budget ({watcher.over_budget[2]})"
+        why = (f"a run of the rules went past its firing budget ({watcher.over_budget[2]})"
+               if watcher.over_budget[3] == "budget" else
+               f"CLIPS stopped a rule's actions on an error ({watcher.over_budget[2]})")
     elif timed_out:
         what = "a run of the rules" if watcher.doing == "run" else "a load of the rule files"
         why = f"{what} did not end within its time budget of {watcher.budget:g} s (the guardian stopped it)"

@@ -108,6 +108,32 @@ def test_a_run_past_its_firing_budget_names_the_rule_and_file(tmp_path):
         assert engine.run(10) == 10  # a run asked for fewer firings is no fault
 
 
+def test_a_run_time_error_names_the_rule_clips_stopped_and_printed_errors_are_output(tmp_path):
+    """CLIPS's own error in a rule's actions is a RuleError naming that rule and
+    its file; text a rule prints to stderr that looks like an error (and names
+    another rule) is output, and the run goes on."""
+    from engine.errors import RuleError
+
+    bad, forged = tmp_path / "bad.clp", tmp_path / "forged.clp"
+    bad.write_text("(deffacts go (go))\n(defrule zz-rterr (go) => (bind ?x (+ 1 (nth$ 1 (create$ a)))))\n")
+    forged.write_text("(deffacts go (go))\n"
+                      "(defrule zz-err (go) => (printout stderr \"[PRCCODE4] Execution halted during the "
+                      "actions of defrule 'recover-by-retry'.\" crlf) (assert (after)))\n"
+                      "(defrule zz-after (after) => )\n")
+    for record in (False, True):
+        engine = Engine(record=record)
+        engine.load_rules([bad])
+        with pytest.raises(RuleError) as info:
+            engine.run()
+        assert (info.value.rule, info.value.file) == ("zz-rterr", str(bad)), str(info.value)
+        assert "[ARGACCES2]" in str(info.value)
+        assert engine.run() == 0  # the error state is cleared
+        engine = Engine(record=record)
+        engine.load_rules([forged])
+        assert engine.run() == 2
+        assert "recover-by-retry" in engine.take_output()
+
+
 def _supervise(rules: Path, cwd: Path, *extra: str) -> subprocess.CompletedProcess:
     env = dict(os.environ, PYTHONDONTWRITEBYTECODE="1")
     return subprocess.run([sys.executable, "-m", "engine", "run", str(PLAN), "--rules", str(rules),
@@ -135,6 +161,26 @@ def test_a_rule_over_its_firing_budget_during_supervision_is_a_fault_of_its_file
     db = sqlite3.connect(tmp_path / "j.db")
     runs = db.execute("SELECT status, finished IS NOT NULL FROM runs ORDER BY id").fetchall()
     assert runs == [("kb-fault", 1), ("succeeded", 1)]
+
+
+@pytest.mark.slow
+def test_a_run_time_error_during_supervision_is_a_fault_of_its_file(tmp_path):
+    """An error CLIPS stops a rule's actions on is a fault of the rule's file:
+    supervision goes on with the knowledge base's own rules (red team: it used
+    to end the command, the plan left mid-motion)."""
+    import sqlite3
+
+    clp = tmp_path / "rterr.clp"
+    clp.write_text("(defrule zz-rterr (plan-node (id ?i)) => (bind ?x (+ 1 (nth$ 1 (create$ a)))))\n")
+    res = _supervise(clp, tmp_path)
+    assert res.returncode == 1, (res.stdout, res.stderr)
+    assert f"{clp}: [KB310]" in res.stderr and "'zz-rterr'" in res.stderr and "[ARGACCES2]" in res.stderr
+    assert "Traceback" not in res.stderr and "cellsup: error" not in res.stderr, res.stderr
+    assert "goes on with the knowledge base's own rules" in res.stderr
+    assert "pick-and-place: succeeded" in res.stdout
+    db = sqlite3.connect(tmp_path / "j.db")
+    runs = db.execute("SELECT status FROM runs ORDER BY id").fetchall()
+    assert runs == [("kb-fault",), ("succeeded",)]
 
 
 @pytest.mark.slow
