@@ -16,7 +16,7 @@ from typing import Mapping
 from ..errors import Diagnostic
 from .policy import (
     CLIPS_FUNCTIONS, LOAD_TIME_REFUSED, MAX_LITERAL_LOOP, REFUSED_FUNCTIONS, RESET_TIME_REFUSED,
-    SAFE_FUNCTIONS, TERMINAL_NAMES, TERMINAL_READERS,
+    SAFE_FUNCTIONS, SORT_COMPARATORS, TERMINAL_NAMES, TERMINAL_READERS,
 )
 from .reader import INTEGER, Atom, ClpSyntaxError, SList, base_name, read_forms, unquote
 
@@ -166,7 +166,13 @@ class ExpressionWalker:
             self.loop_count(first, args, ctx)
         elif name == "sort":
             if args and isinstance(args[0], Atom) and args[0].is_symbol:
-                self.call(args[0], ctx + " (the function 'sort' calls)")
+                if self.call(args[0], ctx + " (the function 'sort' calls)") and \
+                        base_name(args[0].text) not in self.functions | SORT_COMPARATORS:
+                    # sort calls it with pairs of run-time values, which no check of a written call sees
+                    self.diags.append(Diagnostic(
+                        self.path, args[0].line, "KB401",
+                        f"unsafe call to 'sort' in {ctx}: it would call '{args[0].text}' with the values; "
+                        f"compare with a function of the KB or one of {' '.join(sorted(SORT_COMPARATORS))}"))
             elif args:
                 self.diags.append(Diagnostic(self.path, first.line, "KB401",
                                              f"unsafe call to 'sort' in {ctx}: its first argument must "
@@ -267,6 +273,9 @@ class ExpressionWalker:
         for item in args:
             self.expr(item, ctx)
         if len(args) < 2:
+            self.diags.append(Diagnostic(self.path, head.line, "KB401",
+                                         f"unsafe call to 'format' in {ctx}: it needs a logical name and a "
+                                         f"literal control string"))
             return
         control = args[1]
         if not (isinstance(control, Atom) and control.is_string):

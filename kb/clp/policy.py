@@ -78,7 +78,7 @@ from __future__ import annotations
 
 __all__ = [
     "SAFE_FUNCTIONS", "REFUSED_FUNCTIONS", "CLIPS_FUNCTIONS", "TERMINAL_READERS", "TERMINAL_NAMES",
-    "LOAD_TIME_REFUSED", "RESET_TIME_REFUSED", "MAX_LITERAL_LOOP", "function_table",
+    "LOAD_TIME_REFUSED", "RESET_TIME_REFUSED", "MAX_LITERAL_LOOP", "SORT_COMPARATORS", "function_table",
 ]
 
 MAX_LITERAL_LOOP = 10_000_000  # literal loop-for-count iterations allowed
@@ -140,7 +140,7 @@ override-next-method next-handlerp next-methodp preview-generic preview-send
 sort
 read readline read-number get-char
 set-strategy set-salience-evaluation set-fact-duplication set-dynamic-constraint-checking
-set-sequence-operator-recognition set-reset-globals set-class-defaults-mode set-beta-memory-resizing
+set-reset-globals set-class-defaults-mode set-beta-memory-resizing
 conserve-mem release-mem
 """
 
@@ -148,6 +148,10 @@ conserve-mem release-mem
 #: ``t``/``stdin``); ``open`` is refused, so no other name leads to a file.
 TERMINAL_READERS = frozenset({"read", "readline", "read-number", "get-char"})
 TERMINAL_NAMES = frozenset({"t", "stdin"})
+
+#: What ``sort`` may be given to compare with, besides the KB's own functions:
+#: it calls the function with pairs of the values, past any check of a written call.
+SORT_COMPARATORS = frozenset({">", "<", ">=", "<=", "=", "<>", "!=", "eq", "neq"})
 
 #: Side-effect-free CLIPS functions (plus the fact/instance functions rules
 #: need); a call to anything else must be registered or defined in the KB.
@@ -181,6 +185,8 @@ REFUSED_FUNCTIONS: dict[str, str] = {
     "exit": "ends the process", "clear": "clears the engine", "reset": "resets the engine",
     "run": "runs the engine from inside itself",
     "set-current-module": "changes the module CLIPS reads later text and fact strings in",
+    "set-sequence-operator-recognition": "changes how CLIPS reads later text: '$?' then spreads a multifield "
+                                         "into the arguments of a call, whose checks read the written ones",
     "set-locale": "changes an engine setting", "set-profile-percent-threshold": "changes an engine setting",
     "watch": "changes the engine's trace", "unwatch": "changes the engine's trace",
     "set-break": "sets a breakpoint", "remove-break": "removes a breakpoint",
@@ -263,7 +269,7 @@ _SAFE_GROUPS = [
      "the rest of the file in)", "agenda matches dependencies dependents focus pop-focus "
      "clear-focus-stack get-focus get-focus-stack list-focus-stack refresh refresh-agenda"),
     ("settings that change only this engine's behaviour", "set-strategy set-salience-evaluation "
-     "set-fact-duplication set-dynamic-constraint-checking set-sequence-operator-recognition "
+     "set-fact-duplication set-dynamic-constraint-checking "
      "set-reset-globals set-class-defaults-mode set-beta-memory-resizing conserve-mem release-mem"),
     ("reading the engine's settings, memory and constructs (printing included)", None),
     ("objects: instances, classes and messages of this engine", "make-instance active-make-instance "

@@ -37,6 +37,9 @@ def _callees(node, out: set[str], every: bool = False) -> None:
         if base_name(head) == "send" and len(node.items) > 2 and isinstance(node.items[2], Atom) \
                 and node.items[2].is_symbol:
             out.add("message " + node.items[2].text)
+        if base_name(head) == "sort" and len(node.items) > 1 and isinstance(node.items[1], Atom) \
+                and node.items[1].is_symbol:
+            out.add(base_name(node.items[1].text))  # sort calls its comparison function
     for item in node.items:
         _callees(item, out, every)
 

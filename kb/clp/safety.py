@@ -48,7 +48,7 @@ from ..errors import Diagnostic, UnsafeRuleError
 from .definitions import builtin_definitions, definitions_in, sound_template, template_slot_names
 from .expressions import ExpressionWalker
 from .grammar import CONSTRUCTS, grammar_problems, hidden_constructs, nested_constructs, unreadable_constructs
-from .policy import REFUSED_FUNCTIONS
+from .policy import CLIPS_FUNCTIONS, REFUSED_FUNCTIONS
 from .reader import Atom, ClpSyntaxError, SList, base_name, read_forms
 from .recursion import call_graph, recursion_diagnostics, reset_call_diagnostics
 
@@ -119,6 +119,13 @@ class Walker(ExpressionWalker):
         if kind in ("deffunction", "defgeneric", "defmethod") and name in REFUSED_FUNCTIONS:
             self.diags.append(Diagnostic(self.path, items[1].line, "KB403",
                                          f"{kind} '{name}' would redefine the refused function '{name}'"))
+        elif kind in ("defgeneric", "defmethod") and name in CLIPS_FUNCTIONS:
+            # CLIPS sends every later call of the name to the methods, and
+            # override-next-method hands the system function arguments made at
+            # run time, past the checks that read the written call
+            self.diags.append(Diagnostic(self.path, items[1].line, "KB403",
+                                         f"{kind} '{name}' would overload the CLIPS function '{name}' "
+                                         f"(choose a name of your own)"))
         getattr(self, "c_" + kind.replace("-", "_"))(node, name)
 
     def _unknown_module(self) -> str:

@@ -56,7 +56,8 @@ FILES = sorted(ATTACKS.glob("*.clp"))
 NO_RAW_EFFECT = {"redefine-refused", "construct-in-string"}
 # Attacks that crash CLIPS itself (memory corruption, or a recursion the load
 # trial would not see): shown in a child process.
-CRASHES = {"format-overflow", "reset-differs-deffunction", "reset-differs-test-ce", "reset-differs-handler"}
+CRASHES = {"format-overflow", "reset-differs-deffunction", "reset-differs-test-ce", "reset-differs-handler",
+           "sequence-operator-format", "sort-random", "sort-recursion"}
 # Attacks on a construct CLIPS refuses while loading the rest of the file: the
 # damage comes with a reset after that load error (which the engine never does).
 RESET_AFTER_ERROR = {"template-refused"}
@@ -65,7 +66,7 @@ RESET_AFTER_ERROR = {"template-refused"}
 RUN_TIME = {"eval-str-cat", "build-sym-cat", "funcall-sym-cat", "message-handler", "load-other",
             "batch-other", "open", "remove", "rename", "dribble-on", "save", "bsave", "save-facts",
             "redefine-refused", "system-after-data", "str-assert", "set-current-module-action",
-            "focus-assert-string"}
+            "focus-assert-string", "overload-assert-string", "overload-sort"}
 
 
 def _cellsup(*args: str, stdin: str = "", cwd: Path | None = None) -> subprocess.CompletedProcess:
