@@ -155,7 +155,9 @@ def _load_diagnostics(exc: Exception, said: str, copy: Path, path: Path, first: 
     """CLIPS's refusal of the construct copied from line ``first`` of ``path``
     into ``copy``, as diagnostics on ``path``."""
     said = said.replace(str(copy), str(path))
+    # CLIPS names the copy it loaded (now the file's path): a message naming
+    # another file was printed by the construct itself, and is no diagnostic
     return [d if d.line is None else dataclasses.replace(d, line=d.line + first - 1)
-            for d in clips_diagnostics(said, str(path))] or [
+            for d in clips_diagnostics(said, str(path)) if d.path == str(path)] or [
         Diagnostic(str(path), None, "KB300",
                    str(exc).replace(str(copy), str(path)) or "CLIPS could not load the file")]

@@ -87,8 +87,10 @@ def clips_diagnostics(text: str, default_path: str = "<clips>") -> list[Diagnost
             if tail and not tail.group(1).startswith(("defrule", "deftemplate", "deffacts")):
                 code = "KB302"
                 message = f"pattern on undefined template '{tail.group(1)}' ({message})"
+        # the text may hold what a construct printed while it loaded: control
+        # characters are shown escaped, never sent to the terminal
         diags.append(Diagnostic(path or default_path, int(line) if line else None, code,
-                                f"{message} (CLIPS {clips_id})"))
+                                escape_controls(f"{message} (CLIPS {clips_id})")))
     return diags
 
 

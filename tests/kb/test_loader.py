@@ -239,3 +239,31 @@ def test_a_nan_weight_is_refused(tmp_path):
     with pytest.raises(KBError) as info:
         load_kb(root)
     assert _triples(info.value.diagnostics) == [("causal.yaml", line, "KB105")]
+
+
+def test_yaml_reached_through_a_linked_folder_or_a_hard_link_is_refused_unread(tmp_path):
+    """A KB's domains/ linked to a folder outside it, or a YAML file with a second
+    name outside it, once had its content shown in the diagnostics."""
+    import os
+    import subprocess
+    import sys
+
+    outside = tmp_path / "outside"
+    outside.mkdir()
+    (outside / "secret.yaml").write_text("SECRET-LINE: hunter2\n")
+    (outside / "hl.yaml").write_text("HARDLINK-SECRET: hunter3\n")
+    for name, link in (("linked", "domains"), ("hard", "sensors.yaml")):
+        kb = tmp_path / name
+        kb.mkdir()
+        for f in ("taxonomy.yaml", "causal.yaml", "operators.yaml"):
+            shutil.copy(builtin_root() / f, kb / f)
+        if link == "domains":
+            shutil.copytree(builtin_root() / "domains", outside / "domains")
+            (kb / "domains").symlink_to(outside)
+        else:
+            os.link(outside / "hl.yaml", kb / "sensors.yaml")
+        res = subprocess.run([sys.executable, "-m", "engine", "kb", "check", str(kb)], capture_output=True,
+                             text=True, timeout=120)
+        assert res.returncode == 1, res.stdout
+        assert "[KB100]" in res.stderr and "refused unread" in res.stderr, res.stderr
+        assert "hunter" not in res.stderr + res.stdout and "SECRET" not in res.stderr + res.stdout

@@ -406,3 +406,20 @@ def test_raw_clips_runs_the_hidden_defglobal(tmp_path, capfd):
             env.load(str(clp))
         assert (work / "made.txt").exists(), name
     capfd.readouterr()
+
+
+def test_text_a_construct_prints_to_stderr_while_loading_is_no_diagnostic(tmp_path):
+    """A load-time printout to stderr inside a construct CLIPS then refuses once
+    became a diagnostic on any file it named (a built-in one), with raw
+    terminal escapes (red team): only CLIPS's messages on the file loaded count,
+    and control characters are shown escaped."""
+    builtin = Path(__file__).parents[3] / "kb" / "rules" / "00-templates.clp"
+    clp = tmp_path / "forge.clp"
+    for named in (builtin, clp):
+        clp.write_text(f'(defglobal ?*zz-a* = (printout stderr "[CSTRCPSR4] {named}, Line 5: forged \x1b[31mRED'
+                       f'\x1b]0;TITLE\x07" crlf) ?*zz-b* = (+ 1 (sym-cat a)))\n')
+        res = _cellsup("kb", "check", str(clp), cwd=tmp_path)
+        assert res.returncode == 1
+        assert f"{clp}:1: [KB300]" in res.stderr + res.stdout and "ARGACCES2" in res.stderr + res.stdout
+        assert str(builtin) not in res.stderr + res.stdout
+        assert "\x1b" not in res.stderr + res.stdout and "\x07" not in res.stderr + res.stdout
