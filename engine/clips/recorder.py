@@ -314,9 +314,43 @@ class Recorder:
             return ptr
         return None
 
+    def _forged(self, events: list[tuple]) -> set[int]:
+        """Positions of fact events a rule printed, told by what CLIPS holds: a
+        retraction of a fact that is still there and is not asserted again, an
+        assertion of a fact that was there before with no retraction first, and
+        a retraction and assertion again (a modify) of a fact whose printed old
+        version is what the fact still is."""
+        forged: set[int] = set()
+        retracted: dict[int, int] = {}   # index -> position of its first retraction here
+        for pos, ev in enumerate(events):
+            kind = ev[0]
+            if kind == "fire":
+                continue
+            index = ev[1]
+            held = index in self.ptrs and self._live(index) is not None
+            if kind == "<==":
+                if not held:
+                    continue
+                if not any(e[0] == "==>" and e[1] == index for e in events[pos + 1:]):
+                    forged.add(pos)
+                else:
+                    retracted.setdefault(index, pos)
+            elif held:
+                before = retracted.get(index)
+                if before is None:
+                    forged.add(pos)
+                elif self.parse(index, trace_tokens(events[before][2]), None) == self.read(self._live(index)):
+                    forged.update((before, pos))
+        return forged
+
     def _events(self, events: list[tuple]) -> list[str]:
         """Records from the events of a trace block; returns the texts that only
-        looked like trace lines (printout of a fact that is nowhere)."""
+        looked like trace lines (printout of a fact that is nowhere, or of a
+        change CLIPS does not hold)."""
+        forged = self._forged(events)
+        fake_held = [ev[0] + f" f-{ev[1]} " + ev[2] + "\n" for pos, ev in enumerate(events) if pos in forged]
+        if forged:
+            events = [ev for pos, ev in enumerate(events) if pos not in forged]
         last, count = _last_events(events)
         alive, wanted = self._locate(events, last)
         # An assertion of a fact that is not there and that nothing retracted
@@ -329,7 +363,7 @@ class Recorder:
         else:
             fake = []
         self._record(events, last, alive)
-        return fake
+        return fake_held + fake
 
     def _locate(self, events: list[tuple], last: dict[int, int]) -> tuple[dict[int, Any], set[int]]:
         """Where the facts whose last event here is an assertion are now: held

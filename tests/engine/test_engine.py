@@ -493,3 +493,28 @@ def test_clips_load_errors_name_the_file_not_the_private_copy(tmp_path):
         eng.load_rules([bad])
     assert {d.path for d in info.value.diagnostics} == {str(bad)}
     assert "cellsup-load-" not in str(info.value)
+
+
+@pytest.mark.parametrize("halt_possible", [False, True])
+def test_rule_output_that_looks_like_fact_changes_of_live_facts_is_output(halt_possible):
+    """A rule printing '==> f-1 ...' or '<== f-1 ...' + '==> f-1 ...' on a fact
+    that is there once had the journal record it asserting or modifying that
+    fact; real modifies, asserts and retracts in the same run are still recorded."""
+    e = Engine(record=True)
+    e.build("(deftemplate taxonomy-node (slot name))")
+    e.build("(deftemplate t (slot a))")
+    e.build('(defrule zz-forge (go) => (printout t "==> f-1     (taxonomy-node (name forged))" crlf)'
+            ' (printout t "<== f-1     (taxonomy-node (name x))" crlf "==> f-1     (taxonomy-node (name y))" crlf)'
+            + (" (if FALSE then (halt))" if halt_possible else "") + ")")
+    e.build("(defrule real ?f <- (t (a 1)) => (modify ?f (a 2)) (assert (t (a 3))) (bind ?g (assert (t (a 9))))"
+            " (retract ?g))")
+    e.assert_fact("taxonomy-node", name="x")
+    e.assert_fact("t", a=1)
+    e.env.assert_string("(go)")
+    assert e.run() == 2
+    by_rule = {f.rule: f for f in e.firings}
+    assert by_rule["zz-forge"].asserted == [] and by_rule["zz-forge"].retracted == []
+    real = by_rule["real"]
+    assert [(f["__index"], f["a"]) for f in real.asserted] == [(2, 2), (4, 3), (5, 9)]
+    assert [(f["__index"], f["a"]) for f in real.retracted] == [(2, 1), (5, 9)]
+    assert "(name forged)" in e.take_output()
