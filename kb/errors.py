@@ -8,10 +8,23 @@ and the other packages subclass it.
 """
 from __future__ import annotations
 
+import re
 from dataclasses import dataclass
 from typing import Iterable
 
-__all__ = ["CellsupError", "Diagnostic", "InputError", "KBError", "UnsafeRuleError"]
+__all__ = ["CellsupError", "Diagnostic", "InputError", "KBError", "UnsafeRuleError", "escape_controls"]
+
+_CONTROL = re.compile(r"[\x00-\x08\x0b-\x1f\x7f-\x9f]")
+
+
+def escape_controls(text: str) -> str:
+    r"""``text`` with its control characters (but line feeds and tabs) written as
+    ``\\xNN`` escapes, so that a file's name or text cannot drive the terminal.
+
+    >>> escape_controls("red\x1b[2Jalert\n")
+    'red\\x1b[2Jalert\n'
+    """
+    return _CONTROL.sub(lambda m: f"\\x{ord(m.group()):02x}", text)
 
 
 class CellsupError(Exception):
@@ -32,8 +45,9 @@ class Diagnostic:
     message: str
 
     def __str__(self) -> str:
+        # a file's name or text may hold terminal escapes: shown escaped
         where = self.path if self.line is None else f"{self.path}:{self.line}"
-        return f"{where}: [{self.code}] {self.message}"
+        return escape_controls(f"{where}: [{self.code}] {self.message}")
 
 
 class InputError(CellsupError):

@@ -21,7 +21,7 @@ from pathlib import Path
 
 from engine.errors import ClipsError
 from kb.check import unique_diagnostics
-from kb.errors import Diagnostic, KBError
+from kb.errors import Diagnostic, KBError, escape_controls
 from kb.loader import is_kb_root
 
 __all__ = ["register"]
@@ -244,7 +244,7 @@ def cmd_check(args) -> int:
         raise KBError(diagnostics=diags)
     where = "built-in KB" if not args.paths else ", ".join(args.paths)
     extra = " (safety check skipped: --trust)" if args.trust else ""
-    print(f"kb check: OK, {where}: {stats['yaml']} YAML and {stats['clp']} .clp files, "
+    _say(f"kb check: OK, {where}: {stats['yaml']} YAML and {stats['clp']} .clp files, "
           f"{stats['rules']} rules loaded in CLIPS, no problems{extra} "
           f"({time.perf_counter() - t0:.2f} s)")
     return 0
@@ -269,6 +269,11 @@ def load_summary(engine, kb) -> dict:
     return out
 
 
+def _say(text: str) -> None:
+    """Print a line that may hold file names or CLIPS names (escapes shown escaped)."""
+    print(escape_controls(text))
+
+
 def cmd_load(args) -> int:
     engine, kb = _load_engine(args.path, args.trust)
     summary = load_summary(engine, kb)
@@ -276,25 +281,25 @@ def cmd_load(args) -> int:
         print(json.dumps(summary, indent=2))
         return 0
     title = f"KB {summary['kb']}" if kb is not None else f"CLIPS program {args.path}"
-    print(f"{title}: loaded into CLIPS")
-    print(f"  files ({len(summary['files'])}):")
+    _say(f"{title}: loaded into CLIPS")
+    _say(f"  files ({len(summary['files'])}):")
     for f, rules in summary["rules_by_file"].items():
-        print(f"    {f}  ({len(rules)} rules)")
-    print(f"  templates ({len(summary['templates'])}): {', '.join(summary['templates']) or '-'}")
-    print(f"  rules ({len(summary['rules'])})")
+        _say(f"    {f}  ({len(rules)} rules)")
+    _say(f"  templates ({len(summary['templates'])}): {', '.join(summary['templates']) or '-'}")
+    _say(f"  rules ({len(summary['rules'])})")
     if summary["functions"]:
-        print(f"  deffunctions ({len(summary['functions'])}): {', '.join(summary['functions'])}")
+        _say(f"  deffunctions ({len(summary['functions'])}): {', '.join(summary['functions'])}")
     if summary["globals"]:
-        print(f"  globals ({len(summary['globals'])}): {', '.join(summary['globals'])}")
+        _say(f"  globals ({len(summary['globals'])}): {', '.join(summary['globals'])}")
     total = sum(summary["facts"].values())
-    print(f"  facts ({total}):")
+    _say(f"  facts ({total}):")
     for name, n in summary["facts"].items():
-        print(f"    {name:<22} {n}")
+        _say(f"    {name:<22} {n}")
     if kb is not None:
         fams = ", ".join(f"{k} {v}" for k, v in summary["taxonomy_by_family"].items())
-        print(f"  taxonomy nodes: {summary['taxonomy_nodes']} ({fams})")
-        print(f"  causal links: {summary['causal_links']}")
-        print(f"  operators: {summary['operators']}")
+        _say(f"  taxonomy nodes: {summary['taxonomy_nodes']} ({fams})")
+        _say(f"  causal links: {summary['causal_links']}")
+        _say(f"  operators: {summary['operators']}")
     return 0
 
 

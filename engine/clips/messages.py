@@ -15,7 +15,7 @@ from collections import deque
 
 import clips
 
-from kb.errors import Diagnostic
+from kb.errors import Diagnostic, escape_controls
 
 from ..errors import CallbackError, EngineError, RuleError
 from . import _capi
@@ -38,17 +38,6 @@ _CODE_OF = {
 }
 
 _MESSAGE_RE = re.compile(r"\[([A-Z]+\d+)\] (?:(.+?), Line (\d+): )?(.*)")
-_CONTROL = re.compile(r"[\x00-\x08\x0b-\x1f\x7f-\x9f]")
-
-
-def escape_controls(text: str) -> str:
-    r"""``text`` with its control characters (but line feeds and tabs) written as
-    ``\\xNN`` escapes, so that rule output cannot drive the terminal.
-
-    >>> escape_controls("red\x1b[2Jalert\n")
-    'red\\x1b[2Jalert\n'
-    """
-    return _CONTROL.sub(lambda m: f"\\x{ord(m.group()):02x}", text)
 
 
 def clips_diagnostics(text: str, default_path: str = "<clips>") -> list[Diagnostic]:

@@ -35,7 +35,7 @@ import tempfile
 import time
 from dataclasses import dataclass
 
-from kb.errors import Diagnostic
+from kb.errors import Diagnostic, escape_controls
 
 from .. import guardian
 from ..errors import BudgetError, RuleError
@@ -448,7 +448,7 @@ def _report_fault(watcher: _Watcher, timed_out: bool, status: int, then: str) ->
         runs.setdefault(watcher.stopped_run, True)  # a fault of the knowledge base, not an abort
     if runs:
         _close_runs(runs, "kb-fault", f"{where}: [KB310] {message}")
-    print(f"{where}: [KB310] {message}. The cell stopped with the supervising process; {then}.",
+    print(escape_controls(f"{where}: [KB310] {message}. The cell stopped with the supervising process; {then}."),
           file=sys.stderr)
 
 

@@ -90,8 +90,10 @@ def nested_constructs(items: list) -> Iterator[tuple[int, str]]:
 
 # A '(' then a construct keyword, with CLIPS's white space or comments between
 # them, and the keyword ending where a CLIPS symbol ends.
+# A comment runs to the end of its line (the lookahead), so a run of ';' splits
+# into comments one way only: the scan stays linear.
 _RAW_CONSTRUCT = re.compile(
-    r"\((?:[ \t\n\r\f\v]|;[^\n\r]*)*(" + "|".join(sorted(CONSTRUCTS, key=len, reverse=True))
+    r"\((?:[ \t\n\r\f\v]|;[^\n\r]*(?=[\n\r]|$))*(" + "|".join(sorted(CONSTRUCTS, key=len, reverse=True))
     + r")(?=[ \t\n\r\f\v()\";&|~<]|$)")
 
 

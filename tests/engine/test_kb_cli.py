@@ -273,3 +273,21 @@ def test_kb_check_of_one_file_counts_that_files_rules_only(tmp_path):
     r = cellsup("kb", "check", clp)
     assert r.returncode == 0, r.stderr
     assert ", 2 rules loaded in CLIPS" in r.stdout, r.stdout
+
+
+def test_a_file_name_with_terminal_escapes_is_shown_escaped(tmp_path):
+    """A rule file named with ESC/BEL once retitled the terminal through kb check's diagnostics."""
+    import subprocess
+    import sys
+
+    name = "zz-\x1b]0;PWNED\x07\x1b[2J.clp"
+    (tmp_path / name).write_text("(defrule zz-r => (bogus-fn))\n")
+    ok = tmp_path / "ok"
+    ok.mkdir()
+    (ok / name).write_text("(defrule zz-r => )\n")
+    for args in (("check", str(tmp_path / name)), ("load", str(ok / name))):
+        res = subprocess.run([sys.executable, "-m", "engine", "kb", *args], capture_output=True, text=True,
+                             timeout=120)
+        out = res.stdout + res.stderr
+        assert "zz-\\x1b]0;PWNED\\x07\\x1b[2J.clp" in out, out
+        assert "\x1b" not in out and "\x07" not in out

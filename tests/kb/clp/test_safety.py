@@ -488,3 +488,14 @@ def test_what_differs_between_the_trial_and_the_engine_is_refused_wherever_a_res
     with pytest.raises(ClipsError) as info:
         Engine().load_rules([a, b])
     assert [(d.path, d.line, d.code) for d in info.value.diagnostics] == [(str(b), 1, "KB404")]
+
+
+def test_long_runs_of_semicolons_parentheses_and_spaces_do_not_hang_the_check():
+    """The scan for construct keywords once split a run of ';' into comments in
+    2^n ways: 40 of them in a string hung the check (red team)."""
+    from tests.fuzz_inputs import bounded
+
+    for body in (";" * 40, ";" * 20000, "(" * 5000 + ";" * 5000, "( " * 5000 + "\n;" * 5000, "(\t;\n" * 5000):
+        with bounded():
+            assert check_clp(f'(deffacts zz-d (zz "{body}"))', "r.clp") == []
+    assert [d.code for d in check_clp('(defrule r (a "(;c\ndefglobal") => )', "r.clp")] == ["KB405"]
