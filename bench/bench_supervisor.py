@@ -122,8 +122,8 @@ def _latency(quick: bool, record: bool) -> list[dict]:
     node = PlanNode(id="n1", operator=op, operands={"robot": "robot-1", "part": "part-1", "place": "fixture-1"})
     sensors = {"gripper-state": "clamping", "ft-signal": "ok", "controller": "ok", "jig-present": "true"}
     world.sync_sensors(sensors)
-    times, clips_only, no_watchdog = [], [], []
-    run_seconds = engine.max_seconds
+    times, clips_only, no_watchdog, no_memory = [], [], [], []
+    run_seconds, run_memory = engine.max_seconds, engine.max_memory_mib
     reps = max(20, len(failures)) if quick else max(200, 4 * len(failures))
     for k in range(reps):
         ep = failures[k % len(failures)]
@@ -136,14 +136,17 @@ def _latency(quick: bool, record: bool) -> list[dict]:
         rec.propose(e, node, failures_)
         times.append(time.perf_counter() - t0)
         world.clear_episode([e], "n1")
-        if record:  # the same diagnosis with the run's time budget (its watchdog) off
-            engine.max_seconds = None
-            t0 = time.perf_counter()
-            d2 = diag.diagnose(e + "w", sym)
-            rec.propose(e + "w", node, ([d2.failure] if d2.failure else []) + d2.also)
-            no_watchdog.append(time.perf_counter() - t0)
-            engine.max_seconds = run_seconds
-            world.clear_episode([e + "w"], "n1")
+        if record:  # the same diagnosis with the run's budgets (its watchdog) off, then the memory one only
+            for tag, off, into in (("w", ("max_seconds", "max_memory_mib"), no_watchdog),
+                                   ("m", ("max_memory_mib",), no_memory)):
+                for name in off:
+                    setattr(engine, name, None)
+                t0 = time.perf_counter()
+                d2 = diag.diagnose(e + tag, sym)
+                rec.propose(e + tag, node, ([d2.failure] if d2.failure else []) + d2.also)
+                into.append(time.perf_counter() - t0)
+                engine.max_seconds, engine.max_memory_mib = run_seconds, run_memory
+                world.clear_episode([e + tag], "n1")
         # the engine alone: the same facts asserted and run, no Python diagnosis around it
         facts = [("deviation", {"episode": e + "c", "node": "n1", "operation": op, "kind": "sensory",
                                 "channel": "Fz", "sample": 5, "amount": 40.0})]
@@ -165,15 +168,19 @@ def _latency(quick: bool, record: bool) -> list[dict]:
         {"figure": f"latency deviation -> chosen recovery (99th percentile, {how})", "value": p99, "unit": "ms",
          "baseline_name": "engine assert+run (99th percentile)", "baseline": base[min(len(base) - 1, int(0.99 * len(base)))],
          "target": "<= 10 ms", "ok": p99 <= 10.0},
-    ] + ([_watchdog_row(med, no_watchdog, run_seconds, len(ms))] if record else [])
+    ] + ([_watchdog_row(med, no_watchdog, f"time budget of {run_seconds:g} s and memory budget of "
+                                           f"{run_memory:g} MiB", "both budgets off", len(ms)),
+          _watchdog_row(med, no_memory, f"memory budget of {run_memory:g} MiB", "the memory budget off "
+                                        "(time budget on)", len(ms))] if record else [])
 
 
-def _watchdog_row(med: float, no_watchdog: list[float], run_seconds, n: int) -> dict:
-    """What the run's time budget (a watchdog armed and disarmed per run) costs the latency."""
-    off = statistics.median(t * 1000 for t in no_watchdog)
-    return {"figure": f"latency deviation -> chosen recovery, run time budget of {run_seconds:g} s on "
+def _watchdog_row(med: float, without: list[float], what: str, off_name: str, n: int) -> dict:
+    """What the run's budgets (a watchdog armed and disarmed per run, reading
+    CLIPS's memory while it lasts) cost the latency."""
+    off = statistics.median(t * 1000 for t in without)
+    return {"figure": f"latency deviation -> chosen recovery, run {what} on "
                       "(median, firing records on)", "value": med, "unit": "ms",
-            "baseline_name": "the same with the time budget off", "baseline": off, "ratio": med / off,
+            "baseline_name": f"the same with {off_name}", "baseline": off, "ratio": med / off,
             "target": "<= 1.05 (no measurable cost)", "ok": med / off <= 1.05,
             "note": f"{n} diagnoses each way, interleaved"}
 

@@ -54,7 +54,7 @@ ffi, lib = clips._clips.ffi, clips._clips.lib  # for the modules of engine/clips
 
 __all__ = ["ffi", "lib", "SUPPORTED", "check_version", "addr", "STRING_BUILDERS", "open_string_builder",
            "close_string_builder", "FIRED", "add_after_rule_fires", "remove_after_rule_fires",
-           "call_function", "HALT_EXECUTION", "set_halt_execution", "halt_execution"]
+           "call_function", "HALT_EXECUTION", "set_halt_execution", "halt_execution", "mem_used"]
 
 _SO = ctypes.CDLL(clips._clips.__file__)
 
@@ -160,3 +160,15 @@ def halt_execution(env_address: int) -> bool:
     ``stderr`` does not set it, so it tells CLIPS's own errors from text that
     only looks like them."""
     return bool(_get_halt(env_address))
+
+
+# MemUsed: the bytes CLIPS's own allocator holds for an environment (what
+# (mem-used) gives); a plain counter, read from the watchdog thread too.
+_mem_used = _SO.MemUsed
+_mem_used.argtypes = [ctypes.c_void_p]
+_mem_used.restype = ctypes.c_longlong
+
+
+def mem_used(env_address: int) -> int:
+    """The bytes of memory CLIPS holds for the environment at ``env_address``."""
+    return int(_mem_used(env_address))

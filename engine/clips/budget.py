@@ -1,4 +1,4 @@
-"""The budgets of one :meth:`Engine.run`: rule firings, and wall-clock seconds.
+"""The budgets of one :meth:`Engine.run`: rule firings, wall-clock seconds, memory.
 
 A run that never comes to rest (rules that fire each other for ever) is
 stopped by the firing budget. A single action that never ends, such as
@@ -6,9 +6,13 @@ stopped by the firing budget. A single action that never ends, such as
 halt-execution flag once the run's time budget is over: CLIPS stops the
 action at its next loop turn or action, and the run ends with a
 :class:`~engine.errors.BudgetError` that names the rule that was firing.
+The same thread reads the memory CLIPS holds (``MemUsed``) every
+:data:`POLL` seconds while a run with a memory budget goes on, and halts it
+the same way once the run has taken more than its budget.
 
 One watchdog thread serves every engine of the process. Arming it for a run
-costs two lock round trips; the thread wakes at most once per budget period.
+costs two lock round trips; the thread wakes at most once per budget period,
+or every :data:`POLL` seconds while a run with a memory budget lasts.
 """
 from __future__ import annotations
 
@@ -21,23 +25,29 @@ from . import _capi
 from ._capi import ffi, lib
 from .messages import halted_rule
 
-__all__ = ["RUN_SECONDS", "Watchdog", "WATCHDOG", "check_rest", "raise_halted"]
+__all__ = ["RUN_SECONDS", "RUN_MEMORY_MIB", "POLL", "Watchdog", "WATCHDOG", "check_rest", "raise_halted"]
 
 _HALTED = "[PRCCODE4]"    # CLIPS's "Execution halted during the actions of defrule"
 
 #: default wall-clock seconds one run of the rules may take (the guardian's run budget)
 RUN_SECONDS = 30.0
+#: default memory one run of the rules may add to what CLIPS holds, in MiB
+RUN_MEMORY_MIB = 1024
+#: seconds between two readings of a running environment's memory
+POLL = 0.01
 
 
 class _Armed:
-    __slots__ = ("address", "deadline", "expired", "capture")
+    __slots__ = ("address", "deadline", "expired", "capture", "limit", "why")
 
-    def __init__(self, address: int, deadline: float, capture):
+    def __init__(self, address: int, deadline: float, capture, limit: int | None):
         self.address, self.deadline, self.expired, self.capture = address, deadline, False, capture
+        self.limit = limit        # bytes CLIPS may hold before the run is halted (None: no limit)
+        self.why = "time"         # what halted it: "time" or "memory"
 
 
 class Watchdog:
-    """Halts a CLIPS environment whose run is past its deadline."""
+    """Halts a CLIPS environment whose run is past its deadline or its memory budget."""
 
     def __init__(self):
         self._cv = threading.Condition()
@@ -45,20 +55,25 @@ class Watchdog:
         self._wake: float | None = None   # when the thread will look next (None: idle)
         self._thread: threading.Thread | None = None
 
-    def arm(self, env_ptr, seconds: float | None, capture=None) -> _Armed:
+    def arm(self, env_ptr, seconds: float | None, capture=None, memory_mib: float | None = None) -> _Armed:
         """Start watching a run of the environment ``env_ptr``; returns its token
-        (``seconds`` None: a token that never expires, nothing is watched).
-        ``capture``: the environment's output capture, made quiet at the halt (CLIPS's
-        warning about it becomes the BudgetError, not a log line)."""
-        token = _Armed(_capi.addr(env_ptr), time.monotonic() + (seconds or 0.0), capture)
-        if seconds is None:
+        (``seconds`` and ``memory_mib`` None: a token that never expires, nothing
+        is watched). ``memory_mib``: what the run may add to the memory CLIPS
+        holds now. ``capture``: the environment's output capture, made quiet at
+        the halt (CLIPS's warning about it becomes the BudgetError, not a log line)."""
+        address = _capi.addr(env_ptr)
+        limit = None if memory_mib is None else _capi.mem_used(address) + int(memory_mib * 2**20)
+        deadline = time.monotonic() + (seconds if seconds is not None else 365 * 86400.0)
+        token = _Armed(address, deadline, capture, limit)
+        if seconds is None and limit is None:
             return token
+        look = min(deadline, time.monotonic() + POLL) if limit is not None else deadline
         with self._cv:
             self._armed.add(token)
             if self._thread is None:
                 self._thread = threading.Thread(target=self._watch, name="cellsup-run-watchdog", daemon=True)
                 self._thread.start()
-            elif self._wake is None or self._wake > token.deadline:
+            elif self._wake is None or self._wake > look:
                 self._cv.notify()
         return token
 
@@ -70,18 +85,27 @@ class Watchdog:
             _capi.set_halt_execution(token.address, False)
         return token.expired
 
+    def _halt(self, token: _Armed, why: str) -> None:
+        token.expired, token.why = True, why
+        self._armed.discard(token)
+        if token.capture is not None:
+            token.capture.quiet = True
+        _capi.set_halt_execution(token.address, True)
+
     def _watch(self) -> None:
         with self._cv:
             while True:
                 now = time.monotonic()
-                for token in [t for t in self._armed if t.deadline <= now]:
-                    token.expired = True
-                    self._armed.discard(token)
-                    if token.capture is not None:
-                        token.capture.quiet = True
-                    _capi.set_halt_execution(token.address, True)
-                self._wake = min((t.deadline for t in self._armed), default=None)
-                self._cv.wait(None if self._wake is None else self._wake - now)
+                for token in list(self._armed):
+                    if token.deadline <= now:
+                        self._halt(token, "time")
+                    elif token.limit is not None and _capi.mem_used(token.address) > token.limit:
+                        self._halt(token, "memory")
+                wake = min((t.deadline for t in self._armed), default=None)
+                if any(t.limit is not None for t in self._armed):
+                    wake = min(wake, now + POLL)
+                self._wake = wake
+                self._cv.wait(None if wake is None else max(0.0, wake - now))
 
 
 #: the process's watchdog
@@ -107,8 +131,9 @@ def check_rest(env_ptr, n: int, rules_by_file: dict[str, list[str]]) -> None:
         f"come to rest", rule=rule, file=file)
 
 
-def raise_halted(env, cap, callback_errors: list, seconds: float, rules_by_file: dict[str, list[str]]) -> None:
-    """BudgetError for a run the watchdog halted at its time budget: CLIPS's
+def raise_halted(env, cap, callback_errors: list, seconds: float, rules_by_file: dict[str, list[str]],
+                 why: str = "time", memory_mib: float | None = None) -> None:
+    """BudgetError for a run the watchdog halted at its time or memory budget (``why``): CLIPS's
     warning (on ``stdwrn``, in the captured output) names the rule whose actions
     were halted; that warning, the error text, the callback errors and the error
     state are cleared."""
@@ -127,5 +152,8 @@ def raise_halted(env, cap, callback_errors: list, seconds: float, rules_by_file:
     file = _file_of(rule, rules_by_file)
     where = (f"rule '{rule}' (of {file or 'the rules typed in'}) was firing"
              if rule else "no rule was named by CLIPS")
+    if why == "memory":
+        raise BudgetError(f"the run was stopped when it had taken more than {memory_mib:g} MiB of memory, its "
+                          f"memory budget: {where}", rule=rule, file=file)
     raise BudgetError(f"the run was stopped after {seconds:g} s, its time budget: {where}, "
                        f"so it does not end", rule=rule, file=file)

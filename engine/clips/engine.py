@@ -68,11 +68,15 @@ class Engine:
         Rule firings one :meth:`run` may take before it is stopped (None: no limit).
     max_seconds : float or None
         Wall-clock seconds one :meth:`run` may take before it is halted (None: no limit).
+    max_memory_mib : float or None
+        Memory one :meth:`run` may add to what CLIPS holds, in MiB, before it is halted
+        (None: no limit).
     """
 
     def __init__(self, kb=None, *, trust: bool = False, record: bool = True,
                  load_budget: "sandbox.LoadBudget | None" = sandbox.LoadBudget(),
-                 max_firings: int | None = 100_000, max_seconds: float | None = budget.RUN_SECONDS):
+                 max_firings: int | None = 100_000, max_seconds: float | None = budget.RUN_SECONDS,
+                 max_memory_mib: float | None = budget.RUN_MEMORY_MIB):
         self.trust = trust
         #: budget of an unchecked load's trial in a child process (None: no trial)
         self.load_budget = load_budget
@@ -80,6 +84,8 @@ class Engine:
         self.max_firings = max_firings
         #: wall-clock seconds one :meth:`run` may take before it is halted (None: no limit)
         self.max_seconds = max_seconds
+        #: memory one :meth:`run` may add to what CLIPS holds before it is halted, MiB (None: no limit)
+        self.max_memory_mib = max_memory_mib
         self.firings: list[Firing] = []
         self._record = record
         self._functions: dict[str, Callable] = {}
@@ -396,7 +402,8 @@ class Engine:
         Raises CallbackError if a Python function called from a rule raised
         (``__cause__`` is the original exception), EngineError if CLIPS reported
         a run-time error in a rule action, BudgetError when the rules do not come
-        to rest within :attr:`max_firings` or do not end within :attr:`max_seconds`.
+        to rest within :attr:`max_firings`, do not end within :attr:`max_seconds`
+        or take more than :attr:`max_memory_mib` of memory.
         """
         env, cap = self._env, self._capture
         self._callback_errors.clear()
@@ -408,7 +415,7 @@ class Engine:
         capped = most is not None and (limit is None or limit > most)
         if capped:
             limit = most
-        rec, token = self._recorder, budget.WATCHDOG.arm(env._env, self.max_seconds, cap)
+        rec, token = self._recorder, budget.WATCHDOG.arm(env._env, self.max_seconds, cap, self.max_memory_mib)
         guardian.run_started()
         try:
             if rec is None:
@@ -419,7 +426,8 @@ class Engine:
             guardian.run_ended()
             halted = budget.WATCHDOG.disarm(token)
         if halted:
-            budget.raise_halted(env, cap, self._callback_errors, self.max_seconds, self.rules_by_file)
+            budget.raise_halted(env, cap, self._callback_errors, self.max_seconds, self.rules_by_file,
+                                token.why, self.max_memory_mib)
         raise_run_errors(self._capture, self._callback_errors, self._env, self.rules_by_file)
         if capped and n >= most:
             budget.check_rest(env._env, n, self.rules_by_file)

@@ -162,3 +162,49 @@ def test_a_forked_child_has_its_own_watchdog():
     res = subprocess.run([sys.executable, "-c", FORK_CHILD], capture_output=True, text=True, timeout=60,
                          cwd=ROOT, env=dict(os.environ, PYTHONPATH=str(ROOT)))
     assert res.returncode == 0 and res.stdout.strip() == "7", (res.stdout, res.stderr)
+
+
+MEMORY_CHILD = """
+import json, resource, sys
+resource.setrlimit(resource.RLIMIT_AS, (3 * 2**30, 3 * 2**30))   # a budget that fails cannot take the host
+from engine.clips import Engine
+from engine.errors import BudgetError
+clp, record = sys.argv[1], sys.argv[2] == "1"
+engine = Engine(record=record, max_memory_mib=64)
+engine.load_rules([clp])
+out = []
+for _ in range(2):
+    try:
+        engine.run()
+        out.append(None)
+    except BudgetError as exc:
+        out.append([str(exc), exc.rule, exc.file])
+engine.build("(defrule after => (assert (after-ran)))")
+print(json.dumps({"stops": out, "next": engine.run()}))
+"""
+
+
+@pytest.mark.parametrize("record", [False, True])
+def test_a_run_that_fills_the_memory_is_stopped_by_its_memory_budget_naming_the_rule(record, tmp_path):
+    """Doubling a string or a multifield in a loop, with allowed functions only:
+    the watchdog reads CLIPS's memory while the run goes on and halts it past
+    the budget, naming the rule and its file; the engine stays usable."""
+    clp = tmp_path / "grow.clp"
+    clp.write_text('(defrule zz-grow => (bind ?s "xxxxxxxxxxxxxxxx") (loop-for-count (?i 1 40) do '
+                   '(bind ?s (str-cat ?s ?s))))\n'
+                   '(defrule zz-many => (bind ?m (create$ a)) (loop-for-count (?i 1 40) do '
+                   '(bind ?m (create$ ?m ?m))))\n')
+    res = subprocess.run([sys.executable, "-c", MEMORY_CHILD, str(clp), "1" if record else "0"],
+                         capture_output=True, text=True, timeout=120, cwd=ROOT,
+                         env=dict(os.environ, PYTHONPATH=str(ROOT)))
+    assert res.returncode == 0, res.stderr[-2000:]
+    out = json.loads(res.stdout.strip().splitlines()[-1])
+    assert sorted(stop[1] for stop in out["stops"]) == ["zz-grow", "zz-many"], out
+    for message, _, file in out["stops"]:
+        assert file == str(clp) and "64 MiB of memory, its memory budget" in message
+    assert out["next"] == 1
+
+
+def test_the_memory_budget_is_on_by_default_and_can_be_changed():
+    assert Engine(record=False).max_memory_mib == budget.RUN_MEMORY_MIB
+    assert Engine(record=False, max_memory_mib=None).max_memory_mib is None
