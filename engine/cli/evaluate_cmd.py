@@ -49,7 +49,12 @@ def run_evaluate(args) -> int:
     if args.risk_plot:
         check_out(args.risk_plot, args.data, what="plot")
     if args.rules:
-        return _evaluate_rules(args)
+        from engine.cli import report_error
+        from engine.clips import sandbox
+
+        # rule files from anywhere: a crash or a hang in CLIPS is a fault of the files (KB310)
+        return sandbox.guarded(lambda: _evaluate_rules(args), report=lambda exc: report_error(exc, args),
+                               then="the evaluation stopped")
     spec = spec_of(args)
     if args.folds is not None and args.folds < 2:
         raise InputError("--folds needs K >= 2", path=args.data, code="LD113")

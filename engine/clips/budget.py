@@ -16,16 +16,18 @@ or every :data:`POLL` seconds while a run with a memory budget lasts.
 """
 from __future__ import annotations
 
+import contextlib
 import os
 import threading
 import time
 
+from .. import guardian
 from ..errors import BudgetError
 from . import _capi
 from ._capi import ffi, lib
 from .messages import halted_rule
 
-__all__ = ["RUN_SECONDS", "RUN_MEMORY_MIB", "POLL", "Watchdog", "WATCHDOG", "check_rest", "raise_halted"]
+__all__ = ["RUN_SECONDS", "RUN_MEMORY_MIB", "POLL", "Watchdog", "WATCHDOG", "check_rest", "raise_halted", "matching"]
 
 _HALTED = "[PRCCODE4]"    # CLIPS's "Execution halted during the actions of defrule"
 
@@ -152,8 +154,31 @@ def raise_halted(env, cap, callback_errors: list, seconds: float, rules_by_file:
     file = _file_of(rule, rules_by_file)
     where = (f"rule '{rule}' (of {file or 'the rules typed in'}) was firing"
              if rule else "no rule was named by CLIPS")
+    if why == "matching":
+        # CLIPS names no rule whose conditions it was matching: a rule named in
+        # its messages fired earlier
+        raise BudgetError(f"a call from Python that made CLIPS match facts (an assert, a retract, a reset) was "
+                          f"stopped after {seconds:g} s, its time budget: the conditions of a rule do not end "
+                          f"(CLIPS does not say which rule's)")
     if why == "memory":
         raise BudgetError(f"the run was stopped when it had taken more than {memory_mib:g} MiB of memory, its "
                           f"memory budget: {where}", rule=rule, file=file)
     raise BudgetError(f"the run was stopped after {seconds:g} s, its time budget: {where}, "
                        f"so it does not end", rule=rule, file=file)
+
+
+@contextlib.contextmanager
+def matching(env, cap, callback_errors: list, seconds: float | None, rules_by_file: dict[str, list[str]]):
+    """The time budget around a call from Python that makes CLIPS match facts
+    against the rules' conditions (an assert, a retract, a modify, a reset): a
+    ``test`` CE that never ends runs there, outside any run. The watchdog halts
+    it as it does a run (BudgetError), and the guardian times it as a run."""
+    token = WATCHDOG.arm(env._env, seconds, cap)
+    guardian.run_started()
+    try:
+        yield
+    finally:
+        guardian.run_ended()
+        halted = WATCHDOG.disarm(token)
+    if halted:
+        raise_halted(env, cap, callback_errors, seconds, rules_by_file, "matching")

@@ -35,7 +35,7 @@ from .. import guardian
 from . import budget, loading, sandbox
 from ._capi import lib
 from .facts import FactList, assert_carried, assert_kb_facts, fact_ptrs, flush_garbage
-from .messages import Capture, capture_of, clips_diagnostics, fresh_env, raise_run_errors, set_watch
+from .messages import Capture, capture_of, clips_diagnostics, fresh_env, raise_run_errors, set_watch, wrap_callback
 from .recorder import AVAILABLE as _RECORDING, Firing, Recorder, calls_halt, record_run
 from .values import to_python
 
@@ -64,13 +64,9 @@ class Engine:
         Record every rule firing in :attr:`firings`.
     load_budget : LoadBudget or None
         Budget of an unchecked load's trial in a child process (None: no trial).
-    max_firings : int or None
-        Rule firings one :meth:`run` may take before it is stopped (None: no limit).
-    max_seconds : float or None
-        Wall-clock seconds one :meth:`run` may take before it is halted (None: no limit).
-    max_memory_mib : float or None
-        Memory one :meth:`run` may add to what CLIPS holds, in MiB, before it is halted
-        (None: no limit).
+    max_firings, max_seconds, max_memory_mib : int, float, float or None
+        The budgets of one :meth:`run` (None: no limit): rule firings, wall-clock
+        seconds, memory added to what CLIPS holds in MiB; see the attributes.
     """
 
     def __init__(self, kb=None, *, trust: bool = False, record: bool = True,
@@ -331,19 +327,13 @@ class Engine:
         return frozenset(self._functions)
 
     def _wrap(self, name: str, fn: Callable) -> Callable:
-        errors = self._callback_errors
-
-        def call(*args):
-            try:
-                return fn(*[to_python(a) for a in args])
-            except Exception as exc:
-                errors.append((name, exc))
-                raise
-
-        call.__name__ = name
-        return call
+        return wrap_callback(name, fn, self._callback_errors)
 
     # -- facts ---------------------------------------------------------------------
+
+    def _matching(self):  # what asserts from Python make CLIPS evaluate (test CEs) has a budget too
+        return budget.matching(self._env, self._capture, self._callback_errors, self.max_seconds,
+                               self.rules_by_file)
 
     def assert_fact(self, template: str, **slots) -> int:
         """Assert one template fact; returns its fact index.
@@ -354,11 +344,13 @@ class Engine:
         Raises LookupError (unknown template), KeyError (unknown slot),
         TypeError/ValueError (value refused by the slot's constraints).
         """
-        return self._table.assert_fact(template, slots)
+        with self._matching():
+            return self._table.assert_fact(template, slots)
 
     def assert_facts(self, facts: Iterable[tuple[str, dict]]) -> list[int]:
         """Assert many ``(template, slots)`` facts; returns their indices."""
-        return self._table.assert_facts(facts)
+        with self._matching():
+            return self._table.assert_facts(facts)
 
     def assert_string(self, text: str, *, trust: bool | None = None) -> int:
         """Assert a fact written in CLIPS syntax, e.g. ``(open door)``.
@@ -371,15 +363,18 @@ class Engine:
             diags = self.check_text(f"(deffacts cellsup-assert-string {text})", "<assert_string>")
             if diags:
                 raise ClipsError(diagnostics=diags)
-        return self._table.assert_string(text)
+        with self._matching():
+            return self._table.assert_string(text)
 
     def retract(self, index: int | Iterable[int]) -> None:
         """Retract one fact by index, or many in one pass (LookupError if missing)."""
-        self._table.retract({index} if isinstance(index, int) else set(index))
+        with self._matching():
+            self._table.retract({index} if isinstance(index, int) else set(index))
 
     def modify(self, index: int, **slots) -> int:
         """Change slots of a template fact in place (CLIPS 6.4 keeps its index)."""
-        return self._table.modify(index, slots)
+        with self._matching():
+            return self._table.modify(index, slots)
 
     def facts(self, template: str | None = None) -> list[dict]:
         """The facts as plain dicts ``{"__template", "__index", **slots}``; an
@@ -437,9 +432,10 @@ class Engine:
         """CLIPS ``(reset)``, then the KB facts again (world facts are gone)."""
         if self._recorder is not None:
             self._recorder.close()
-        self._env.reset()
-        if self._kb is not None:
-            assert_kb_facts(self._env, self._kb)
+        with self._matching():
+            self._env.reset()
+            if self._kb is not None:
+                assert_kb_facts(self._env, self._kb)
         if self._recorder is not None:
             self._fresh_recorder()
 

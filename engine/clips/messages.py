@@ -19,8 +19,10 @@ from kb.errors import Diagnostic, escape_controls
 
 from ..errors import CallbackError, EngineError, RuleError
 from . import _capi
+from .values import to_python
 
-__all__ = ["escape_controls", "clips_diagnostics", "halted_rule", "raise_run_errors", "Capture", "ErrorCapture",
+__all__ = ["escape_controls", "clips_diagnostics", "halted_rule", "raise_run_errors", "wrap_callback", "Capture",
+           "ErrorCapture",
            "Input", "fresh_env", "capture_of", "set_watch",
            "trace_tokens", "split_trace"]
 
@@ -197,6 +199,21 @@ def set_watch(env: clips.Environment, on: bool) -> None:
     # (watch facts) is turned on by run() only, for the facts rules assert.
     env.eval("(watch rules)" if on else "(unwatch rules)")
     env.eval("(unwatch facts)")
+
+
+def wrap_callback(name: str, fn, errors: list):
+    """``fn`` as CLIPS function ``name`` calls it: arguments as plain Python; an
+    exception it raises is noted in ``errors`` (``(name, exception)``), for
+    :func:`raise_run_errors` to raise after the run (CLIPS cannot)."""
+    def call(*args):
+        try:
+            return fn(*[to_python(a) for a in args])
+        except Exception as exc:
+            errors.append((name, exc))
+            raise
+
+    call.__name__ = name
+    return call
 
 
 def raise_run_errors(cap: Capture, callback_errors: list, env: clips.Environment,

@@ -423,7 +423,7 @@ def _report_fault(watcher: _Watcher, timed_out: bool, status: int, then: str) ->
     :data:`LAST_FAULT` and close the journal runs it left open."""
     global LAST_FAULT
     if watcher.over_budget is not None and not timed_out:
-        why = (f"a run of the rules went past its firing budget ({watcher.over_budget[2]})"
+        why = (f"the rules went past a budget ({watcher.over_budget[2]})"
                if watcher.over_budget[3] == "budget" else
                f"CLIPS stopped a rule's actions on an error ({watcher.over_budget[2]})")
     elif timed_out:

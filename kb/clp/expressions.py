@@ -165,20 +165,7 @@ class ExpressionWalker:
         elif name == "loop-for-count":
             self.loop_count(first, args, ctx)
         elif name == "sort":
-            if args and isinstance(args[0], Atom) and args[0].is_symbol:
-                if self.call(args[0], ctx + " (the function 'sort' calls)") and \
-                        base_name(args[0].text) not in self.functions | SORT_COMPARATORS:
-                    # sort calls it with pairs of run-time values, which no check of a written call sees
-                    self.diags.append(Diagnostic(
-                        self.path, args[0].line, "KB401",
-                        f"unsafe call to 'sort' in {ctx}: it would call '{args[0].text}' with the values; "
-                        f"compare with a function of the KB or one of {' '.join(sorted(SORT_COMPARATORS))}"))
-            elif args:
-                self.diags.append(Diagnostic(self.path, first.line, "KB401",
-                                             f"unsafe call to 'sort' in {ctx}: its first argument must "
-                                             f"name the comparison function literally"))
-            for item in args[1:]:
-                self.expr(item, ctx)
+            self.sort(first, args, ctx)
         elif name in self.functions:
             for item in args:
                 if isinstance(item, SList) and item.head == "expand$":
@@ -190,6 +177,24 @@ class ExpressionWalker:
         else:
             for item in args:
                 self.expr(item, ctx)
+
+    def sort(self, head: Atom, args: list, ctx: str) -> None:
+        """``(sort f values...)``: CLIPS calls ``f`` with pairs of the values, past
+        any check of a written call, so ``f`` must be a function of the KB (whose
+        body is checked) or a plain comparison."""
+        if args and isinstance(args[0], Atom) and args[0].is_symbol:
+            if self.call(args[0], ctx + " (the function 'sort' calls)") and \
+                    base_name(args[0].text) not in self.functions | SORT_COMPARATORS:
+                self.diags.append(Diagnostic(
+                    self.path, args[0].line, "KB401",
+                    f"unsafe call to 'sort' in {ctx}: it would call '{args[0].text}' with the values; "
+                    f"compare with a function of the KB or one of {' '.join(sorted(SORT_COMPARATORS))}"))
+        elif args:
+            self.diags.append(Diagnostic(self.path, head.line, "KB401",
+                                         f"unsafe call to 'sort' in {ctx}: its first argument must "
+                                         f"name the comparison function literally"))
+        for item in args[1:]:
+            self.expr(item, ctx)
 
     def random(self, head: Atom, args: list, ctx: str) -> None:
         """``(random lo hi)``: CLIPS divides by ``hi - lo + 1``, which overflows to 0

@@ -154,7 +154,8 @@ def test_a_rule_over_its_firing_budget_during_supervision_is_a_fault_of_its_file
                    "(deffacts zz-start (zz-tick 0))\n(defmodule ZZ)\n")
     res = _supervise(clp, tmp_path)
     assert res.returncode == 1, (res.stdout, res.stderr)
-    assert f"{clp}: [KB310]" in res.stderr and "firing budget" in res.stderr and "'zz-loop'" in res.stderr
+    assert f"{clp}: [KB310]" in res.stderr and "past a budget" in res.stderr
+    assert "rule firings" in res.stderr and "'zz-loop'" in res.stderr
     assert "Traceback" not in res.stderr and "cellsup: error" not in res.stderr, res.stderr
     assert "goes on with the knowledge base's own rules" in res.stderr
     assert "pick-and-place: succeeded" in res.stdout
@@ -238,3 +239,32 @@ def test_a_crash_in_the_kb_own_rules_stops_supervision(tmp_path):
                          cwd=PLAN.parents[2], env=env)
     assert "kb/rules/x.clp: [KB310]" in res.stderr and "supervision stopped" in res.stderr, res.stderr
     assert res.stdout.strip() == "kb/rules/x.clp"
+
+
+@pytest.mark.slow
+def test_evaluate_with_rules_that_crash_clips_reports_a_fault_of_the_file(tmp_path):
+    """`cellsup evaluate --rules` runs the files' rules under the guardian: a
+    recursion that overflows CLIPS's C stack is a KB310 naming the file, not a
+    dead command (red team)."""
+    import numpy as np
+
+    from learning.dataset import Dataset
+    from learning.formats import write_uci
+    from learning.synthetic import make_traces
+
+    traces, labels = make_traces(40, seed=4)
+    data = tmp_path / "new.data"
+    write_uci(Dataset(np.round(traces), list(labels)), data)
+    env = dict(os.environ, PYTHONDONTWRITEBYTECODE="1")
+    clp = tmp_path / "evil.clp"
+    res = subprocess.run([sys.executable, "-m", "engine", "learn", str(data), "--out", str(clp)],
+                         capture_output=True, text=True, timeout=240, env=env)
+    assert res.returncode == 0, res.stderr
+    with clp.open("a") as f:
+        f.write("(deffunction zz-deep (?n) (if (> ?n -1) then (+ 1 (zz-deep (+ ?n 1))) else 0))\n"
+                "(defrule zz-crash (feature (episode 0)) => (zz-deep 0))\n")
+    res = subprocess.run([sys.executable, "-m", "engine", "evaluate", "--rules", str(clp), str(data)],
+                         capture_output=True, text=True, timeout=240, env=env)
+    assert res.returncode == 1, (res.returncode, res.stderr)
+    assert f"{clp}: [KB310]" in res.stderr and "segmentation fault" in res.stderr, res.stderr
+    assert "Traceback" not in res.stderr

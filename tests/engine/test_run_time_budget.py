@@ -208,3 +208,41 @@ def test_a_run_that_fills_the_memory_is_stopped_by_its_memory_budget_naming_the_
 def test_the_memory_budget_is_on_by_default_and_can_be_changed():
     assert Engine(record=False).max_memory_mib == budget.RUN_MEMORY_MIB
     assert Engine(record=False, max_memory_mib=None).max_memory_mib is None
+
+
+MATCH_CHILD = """
+import json, sys
+from engine.clips import Engine
+from engine.errors import BudgetError
+clp = sys.argv[1]
+engine = Engine(max_seconds=1)
+engine.load_rules([clp])
+out = []
+for call in (lambda: engine.assert_string("(zz-go)"), engine.reset):
+    try:
+        call()
+        out.append(None)
+    except BudgetError as exc:
+        out.append(str(exc))
+engine.build("(defrule after => (assert (after-ran)))")
+print(json.dumps({"stops": out, "next": engine.run()}))
+"""
+
+
+def test_conditions_that_never_end_are_stopped_in_asserts_and_resets_from_python(tmp_path):
+    """A test CE that spins runs while a fact asserted from Python is matched, or
+    at a reset, outside any run: the time budget holds there too (red team: it
+    hung cellsup run for ever; a second reset that differs from the first hung
+    kb shell)."""
+    clp = tmp_path / "spin.clp"
+    clp.write_text("(defglobal ?*zz-g* = (set-reset-globals FALSE))\n(defglobal ?*zz-n* = 0)\n"
+                   "(deffunction zz-spin () (while TRUE (bind ?x 1)) TRUE)\n"
+                   "(defrule zz-r (zz-go) (test (zz-spin)) => )\n"
+                   "(deffacts zz-a (zz-count (bind ?*zz-n* (+ ?*zz-n* 1))))\n"
+                   "(deffacts zz-b (zz-bomb (if (> ?*zz-n* 1) then (zz-spin) else 0)))\n")
+    res = subprocess.run([sys.executable, "-c", MATCH_CHILD, str(clp)], capture_output=True, text=True,
+                         timeout=60, cwd=ROOT, env=dict(os.environ, PYTHONPATH=str(ROOT)))
+    assert res.returncode == 0, res.stderr[-2000:]
+    out = json.loads(res.stdout.strip().splitlines()[-1])
+    assert all(stop and "match facts" in stop and "after 1 s" in stop for stop in out["stops"]), out
+    assert out["next"] == 1
