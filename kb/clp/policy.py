@@ -203,6 +203,8 @@ REFUSED_FUNCTIONS: dict[str, str] = {
 
 #: What differs from one evaluation to the next (the clock, random numbers, memory use).
 _DIFFERS = ("random", "seed", "time", "local-time", "gm-time", "timer", "mem-used", "mem-requests",
+            # what CLIPS frees, and how it keeps memory, differ from one environment to the next
+            "release-mem", "conserve-mem",
             # the terminal: what a load or reset would read is not the same input twice
             "read", "readline", "read-number", "get-char")
 

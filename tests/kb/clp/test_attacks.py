@@ -66,7 +66,7 @@ RESET_AFTER_ERROR = {"template-refused"}
 RUN_TIME = {"eval-str-cat", "build-sym-cat", "funcall-sym-cat", "message-handler", "load-other",
             "batch-other", "open", "remove", "rename", "dribble-on", "save", "bsave", "save-facts",
             "redefine-refused", "system-after-data", "str-assert", "set-current-module-action",
-            "focus-assert-string", "overload-assert-string", "overload-sort"}
+            "focus-assert-string", "overload-assert-string", "overload-sort", "overload-call-specific-method"}
 
 
 def _cellsup(*args: str, stdin: str = "", cwd: Path | None = None) -> subprocess.CompletedProcess:

@@ -474,6 +474,9 @@ def test_what_differs_between_the_trial_and_the_engine_is_refused_wherever_a_res
     assert found(deep + "(defrule r (a ?x&:(> (zz-w) ?x)) => )") == [(3, "KB404")]
     assert found(deep + "(deftemplate t (slot s (default-dynamic (zz-m))))") == [(3, "KB404")]
     assert found("(defclass K (is-a USER))\n(defmessage-handler K init after () (random))") == [(2, "KB404")]
+    # what CLIPS frees differs between the trial's environment and the engine's
+    assert found("(defglobal ?*m* = (release-mem))\n(deffacts d (a (conserve-mem on)))") == [(1, "KB404"),
+                                                                                          (2, "KB404")]
     # a rule action may read them: the trial does not run the rules
     assert found(deep + "(defrule r (a) => (printout t (zz-w) crlf))") == []
     # the engine's registered functions: stand-ins in the trial, so not at a reset;
