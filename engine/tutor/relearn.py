@@ -199,7 +199,7 @@ class Trainer:
         tmp = self.out_dir / f".learned-{operation}.clp.new"
         try:
             self.out_dir.mkdir(parents=True, exist_ok=True)
-            tmp.write_text(text, encoding="utf-8")
+            _write_new(tmp, text)
         except OSError as exc:
             # Nothing written, nothing loaded: the rules running stay (a run is not stopped by it).
             log.warning("cannot write learned rules for %s: %s", operation, exc)
@@ -230,7 +230,8 @@ class Trainer:
             if old is None:
                 final.unlink()
             else:
-                final.write_text(old, encoding="utf-8")
+                _write_new(tmp, old)
+                os.replace(tmp, final)
             log.warning("hot-load of %s failed, old rules kept: %s", final, exc)
             return {"path": str(final), "loaded": False, "diagnostics": [str(exc)]}
         self.learned[operation] = final
@@ -238,3 +239,15 @@ class Trainer:
 
     def learn_all(self, operations: Iterable[str]) -> list[LearnResult]:
         return [self.learn(op) for op in operations]
+
+
+def _write_new(path: Path, text: str) -> None:
+    """Write ``text`` into a new file ``path``, never through a link planted there
+    (whatever is at that name is taken away first; the file is made exclusively)."""
+    try:
+        path.unlink()
+    except FileNotFoundError:
+        pass
+    fd = os.open(path, os.O_WRONLY | os.O_CREAT | os.O_EXCL | getattr(os, "O_NOFOLLOW", 0), 0o644)
+    with os.fdopen(fd, "w", encoding="utf-8") as f:
+        f.write(text)

@@ -145,3 +145,23 @@ def test_loading_a_kb_with_a_broken_rule_file_keeps_the_kb_that_was_loaded(kb, t
     assert any(d.path == str(diag) and d.line for d in exc.value.diagnostics), exc.value
     assert _state(engine) == before and engine.facts() == facts
     assert engine.kb is kb
+
+
+def test_relearning_never_writes_through_a_link_planted_in_the_learned_folder(tmp_path):
+    """A link at the temporary name of a relearn once had the new rules written
+    into the file it pointed at (red team)."""
+    from engine.clips import Engine
+    from engine.tutor import Trainer
+    from kb.loader import load_kb
+
+    kb = load_kb()
+    learned, victim = tmp_path / "learned", tmp_path / "victim.txt"
+    learned.mkdir()
+    victim.write_text("precious user data\n")
+    (learned / ".learned-approach-ungrasp.clp.new").symlink_to(victim)
+    trainer = Trainer(kb, Engine(kb), None, learned)
+    out = trainer.install("approach-ungrasp", "; learned rules\n(defrule zz-learned (deviation) => )\n")
+    assert out["loaded"], out
+    assert victim.read_text() == "precious user data\n"
+    final = learned / "learned-approach-ungrasp.clp"
+    assert not final.is_symlink() and "zz-learned" in final.read_text()
