@@ -54,7 +54,8 @@ ffi, lib = clips._clips.ffi, clips._clips.lib  # for the modules of engine/clips
 
 __all__ = ["ffi", "lib", "SUPPORTED", "check_version", "addr", "STRING_BUILDERS", "open_string_builder",
            "close_string_builder", "FIRED", "add_after_rule_fires", "remove_after_rule_fires",
-           "call_function", "HALT_EXECUTION", "set_halt_execution", "halt_execution", "mem_used"]
+           "call_function", "HALT_EXECUTION", "set_halt_execution", "halt_execution", "mem_used",
+           "guard_format"]
 
 _SO = ctypes.CDLL(clips._clips.__file__)
 
@@ -172,3 +173,66 @@ _mem_used.restype = ctypes.c_longlong
 def mem_used(env_address: int) -> int:
     """The bytes of memory CLIPS holds for the environment at ``env_address``."""
     return int(_mem_used(env_address))
+
+
+# CLIPS's format, guarded. Its control string may come from a variable at run
+# time, and CLIPS 6.4.2 formats each field into a fixed buffer (a width of 400
+# corrupts its memory), so each environment's entry for ``format`` (a
+# ``struct functionDefinition``: the C function is its fourth pointer, after
+# the call name, the C name and the return types) is pointed at a checker
+# that reads the control string (the call's second argument) and either
+# refuses it (an evaluation error: CLIPS stops the rule's actions) or calls
+# CLIPS's own FormatFunction. The layout is checked on each environment: the
+# C name must be "FormatFunction" and the pointer CLIPS's own function.
+_UDF = ctypes.CFUNCTYPE(None, ctypes.c_void_p, ctypes.c_void_p, ctypes.c_void_p)
+_find_function = _SO.FindFunction
+_find_function.argtypes = [ctypes.c_void_p, ctypes.c_char_p]
+_find_function.restype = ctypes.c_void_p
+_set_evaluation_error = _SO.SetEvaluationError
+_set_evaluation_error.argtypes = [ctypes.c_void_p, ctypes.c_bool]
+_set_evaluation_error.restype = None
+_FORMAT = ctypes.cast(_SO.FormatFunction, ctypes.c_void_p).value
+_format = _UDF(_FORMAT)
+_LEXEME_BITS = 0x0C   # SYMBOL_BIT | STRING_BIT
+_check_control = None  # control string -> what is wrong with it, or None
+
+
+_CONTEXT_BYTES = 48   # struct udfContext: environment, context, theFunction, lastPosition, lastArg, returnValue
+
+
+def _guarded(env, context, out) -> None:
+    value = ffi.new("UDFValue *")
+    # reading the second argument moves the context's place in the argument
+    # list, from which CLIPS's format goes on: it is put back as it was
+    saved = ctypes.create_string_buffer(_CONTEXT_BYTES)
+    ctypes.memmove(saved, context, _CONTEXT_BYTES)
+    got = lib.UDFNthArgument(ffi.cast("UDFContext *", context), 2, _LEXEME_BITS, value)
+    ctypes.memmove(context, saved, _CONTEXT_BYTES)
+    if got:
+        control = ffi.string(value.lexemeValue.contents).decode("utf-8", "replace")
+        problem = _check_control(control)
+        if problem is not None:
+            lib.WriteString(ffi.cast("Environment *", env), b"stderr",
+                            f"[CELLSUP1] format refused its control string: {problem}\n".encode())
+            _set_evaluation_error(env, True)
+            ffi.cast("UDFValue *", out).lexemeValue = lib.CreateString(ffi.cast("Environment *", env), b"")
+            return
+    _format(env, context, out)
+
+
+_GUARDED = _UDF(_guarded)
+
+
+def guard_format(env_ptr, check) -> None:
+    """Have CLIPS's ``format`` in the environment ``env_ptr`` check its control
+    string when it runs, with ``check(control) -> problem or None``; EngineError
+    when the environment's ``format`` is not CLIPS's own as this module knows it."""
+    global _check_control
+    _check_control = check
+    entry = _find_function(addr(env_ptr), b"format")
+    slots = ctypes.cast(entry, ctypes.POINTER(ctypes.c_void_p)) if entry else None
+    if slots is None or ctypes.string_at(slots[1]) != b"FormatFunction" or \
+            slots[3] not in (_FORMAT, ctypes.cast(_GUARDED, ctypes.c_void_p).value):
+        raise EngineError("CLIPS's format function is not laid out as this clipspy build's should be; "
+                          f"cellsup's engine supports clipspy {SUPPORTED} (CLIPS {SUPPORTED_CLIPS}) only")
+    slots[3] = ctypes.cast(_GUARDED, ctypes.c_void_p).value

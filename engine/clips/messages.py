@@ -23,7 +23,7 @@ from .values import to_python
 
 __all__ = ["escape_controls", "clips_diagnostics", "halted_rule", "raise_run_errors", "wrap_callback", "Capture",
            "ErrorCapture",
-           "Input", "fresh_env", "capture_of", "set_watch",
+           "Input", "fresh_env", "guard_format", "capture_of", "set_watch",
            "trace_tokens", "split_trace"]
 
 clips_log = logging.getLogger("engine.clips")
@@ -182,11 +182,20 @@ class ErrorCapture(clips.Router):
 def fresh_env(input_box: list) -> clips.Environment:
     """A new environment with the engine's routers (output capture, stderr, input)."""
     env = clips.Environment()
+    guard_format(env)
     cap = Capture()
     env.add_router(cap)
     env.add_router(ErrorCapture(cap))
     env.add_router(Input(input_box))
     return env
+
+
+def guard_format(env: clips.Environment) -> None:
+    """CLIPS's ``format`` in ``env`` checks a control string made at run time as
+    the safety check does a literal one (see :func:`kb.clp.expressions.format_problem`)."""
+    from kb.clp.expressions import format_problem
+
+    _capi.guard_format(env._env, format_problem)
 
 
 def capture_of(env: clips.Environment) -> Capture:

@@ -40,6 +40,7 @@ from kb.errors import Diagnostic, escape_controls
 from .. import guardian
 from ..errors import BudgetError, RuleError
 from .loading import builtin_rule_files
+from .messages import guard_format
 
 __all__ = ["AVAILABLE", "LoadBudget", "probe_load", "guarded", "LAST_FAULT"]
 
@@ -118,6 +119,7 @@ def _child(pieces: list[tuple[str, list[str]]], functions: list[str], seconds: f
         import clips
 
         env = clips.Environment()
+        guard_format(env)  # as the engine's environments
         for name in functions:
             def stand_in(*_args):
                 return clips.Symbol("nil")

@@ -20,10 +20,33 @@ from .policy import (
 )
 from .reader import INTEGER, Atom, ClpSyntaxError, SList, base_name, read_forms, unquote
 
-__all__ = ["ExpressionWalker", "moved"]
+__all__ = ["ExpressionWalker", "moved", "format_problem"]
 
 # A format directive: flags, width, precision, conversion (CLIPS's own set).
 _DIRECTIVE = re.compile(r"%([-+ #0]*)(\d*)(?:\.(\d*))?([a-zA-Z%])")
+
+
+def format_problem(control: str) -> str | None:
+    """What is wrong with a ``format`` control string (None: nothing). CLIPS's
+    format only formats (``%n`` is a new line, not C's write-back), but it
+    formats numbers into a fixed buffer: a width or precision over 99, or
+    ``%f`` of a large number, corrupts its memory; ``%c`` writes a raw byte.
+    The engine applies this to a control string made at run time too.
+
+    >>> format_problem("%-10s %5.2e%n"), format_problem("%400d")
+    (None, "directive '%400d' can overflow CLIPS's format buffer and crash the supervisor (use widths and precisions up to 99, and %e or %g instead of %f)")
+    """
+    for m in _DIRECTIVE.finditer(control):
+        width, precision, conv = m.group(2), m.group(3), m.group(4)
+        if conv == "f" or max(int(width or 0), int(precision or 0)) > 99:
+            return (f"directive '{m.group()}' can overflow CLIPS's format buffer and crash the supervisor "
+                    f"(use widths and precisions up to 99, and %e or %g instead of %f)")
+        if conv == "c":
+            # (format nil "%c" 255) makes a string that is not UTF-8: every
+            # later read of it (output, facts) fails in Python
+            return (f"directive '{m.group()}' writes a raw byte, which can make text that is not UTF-8 "
+                    f"(write the character itself instead)")
+    return None
 
 
 def moved(node, lines: int):
@@ -271,38 +294,30 @@ class ExpressionWalker:
             self.run_time_fact = outer
 
     def format(self, head: Atom, args: list, ctx: str) -> None:
-        """``(format name "control" args...)``: CLIPS 6.4.2 formats numbers into a
-        fixed buffer and corrupts memory past ~250 characters (a width of 300, or
-        ``%f`` of 1e230, crash the process), so the control string must be literal,
-        widths and precisions at most 99, and ``%f`` (unbounded) is refused."""
+        """``(format name "control" args...)``: the control string must pass
+        :func:`format_problem`; a literal one is checked here, one held by a
+        variable is checked by the engine when the call runs (a call that makes
+        it is refused: the engine reads it before CLIPS's format does)."""
         for item in args:
             self.expr(item, ctx)
         if len(args) < 2:
             self.diags.append(Diagnostic(self.path, head.line, "KB401",
                                          f"unsafe call to 'format' in {ctx}: it needs a logical name and a "
-                                         f"literal control string"))
+                                         f"control string"))
             return
         control = args[1]
+        if isinstance(control, Atom) and control.is_variable and not control.text.startswith("$"):
+            return  # checked at run time
         if not (isinstance(control, Atom) and control.is_string):
             self.diags.append(Diagnostic(self.path, head.line, "KB401",
                                          f"unsafe call to 'format' in {ctx}: its control string must be "
-                                         f"literal (CLIPS's format overflows a buffer on long fields)"))
+                                         f"literal or a variable (CLIPS's format overflows a buffer on long "
+                                         f"fields, so the string is checked)"))
             return
-        for m in _DIRECTIVE.finditer(unquote(control.text)):
-            width, precision, conv = m.group(2), m.group(3), m.group(4)
-            if conv == "f" or max(int(width or 0), int(precision or 0)) > 99:
-                self.diags.append(Diagnostic(
-                    self.path, control.line, "KB401",
-                    f"unsafe call to 'format' in {ctx}: directive '{m.group()}' can overflow CLIPS's "
-                    f"format buffer and crash the supervisor (use widths and precisions up to 99, "
-                    f"and %e or %g instead of %f)"))
-            elif conv == "c":
-                # (format nil "%c" 255) makes a string that is not UTF-8: every
-                # later read of it (output, facts) fails in Python
-                self.diags.append(Diagnostic(
-                    self.path, control.line, "KB401",
-                    f"unsafe call to 'format' in {ctx}: directive '{m.group()}' writes a raw byte, "
-                    f"which can make text that is not UTF-8 (write the character itself instead)"))
+        problem = format_problem(unquote(control.text))
+        if problem:
+            self.diags.append(Diagnostic(self.path, control.line, "KB401",
+                                         f"unsafe call to 'format' in {ctx}: {problem}"))
 
     def slot_values(self, spec, ctx: str) -> None:
         """``(slot-name value...)``: the name is data, the values are expressions."""

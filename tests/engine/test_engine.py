@@ -518,3 +518,45 @@ def test_rule_output_that_looks_like_fact_changes_of_live_facts_is_output(halt_p
     assert [(f["__index"], f["a"]) for f in real.asserted] == [(2, 2), (4, 3), (5, 9)]
     assert [(f["__index"], f["a"]) for f in real.retracted] == [(2, 1), (5, 9)]
     assert "(name forged)" in e.take_output()
+
+
+FORMAT_CHILD = """
+import sys
+from engine.clips import Engine
+from engine.errors import RuleError
+e = Engine(record=sys.argv[1] == "1")
+e.build('(defglobal ?*ok* = "%-8s|%5.2e%n")')
+e.build('(defglobal ?*bad* = "%4000d")')
+e.build('(defrule good => (printout t (format nil ?*ok* abc 3.14159)) (assert (done)))')
+e.build('(defrule bad (done) => (format nil ?*bad* 1))')
+e.reset()
+try:
+    e.run()
+    print("no error")
+except RuleError as exc:
+    print("refused by", exc.rule)
+print(e.take_output())
+"""
+
+
+@pytest.mark.parametrize("record", ["0", "1"])
+def test_format_with_a_control_string_made_at_run_time_is_checked_when_it_runs(record):
+    """A control string held by a variable passes the check (the classic
+    framingham example prints its questions that way) and CLIPS's format checks
+    it when it runs: plain formatting works, a field that would overflow CLIPS's
+    buffer (and crash the process, as raw CLIPS shows) stops the rule instead."""
+    import subprocess
+    import sys
+
+    from kb.clp import check_clp
+
+    assert check_clp('(defrule r (q ?text) => (format t ?text 1))') == []
+    assert [d.code for d in check_clp('(defrule r (q ?t) => (format t (str-cat "%" ?t) 1))')] == ["KB401"]
+    res = subprocess.run([sys.executable, "-c", FORMAT_CHILD, record], capture_output=True, text=True, timeout=60)
+    assert res.returncode == 0, res.stderr
+    assert "refused by bad" in res.stdout and "abc     |3.14e+00" in res.stdout
+    assert "[CELLSUP1] format refused its control string: directive '%4000d'" in res.stdout
+    raw = subprocess.run([sys.executable, "-c", "import clips; e = clips.Environment(); "
+                          "e.build('(defglobal ?*bad* = \"%4000d\")'); e.eval('(format nil ?*bad* 1)'); "
+                          "print('survived')"], capture_output=True, text=True, timeout=60)
+    assert raw.returncode < 0, (raw.returncode, raw.stdout)

@@ -172,10 +172,11 @@ def test_assert_string_is_checked_as_the_fact_it_reads():
 
 @pytest.mark.parametrize("control, refused", [
     ('"force %g N, %d samples, %s%n"', False), ('"%-99.99e|%99d|%%f"', False),
-    ('"%100d"', True), ('"%.240g"', True), ('"%f"', True), ('"%8.3f"', True), ("?fmt", True),
-    ('"%c"', True),
+    ('"%100d"', True), ('"%.240g"', True), ('"%f"', True), ('"%8.3f"', True), ('(str-cat "%" "400d")', True),
+    ('"%c"', True), ("?fmt", False), ("?*fmt*", False), ("$?fmt", True),
 ])
 def test_format_fields_that_overflow_clips_are_refused(control, refused):
+    """A literal control string is checked here; one held by a variable when the call runs (the engine)."""
     diags = check_clp(f"(defrule r => (printout t (format nil {control} 1.5 2 x) crlf))", "f.clp")
     assert [d.code for d in diags] == (["KB401"] if refused else [])
 
