@@ -291,3 +291,20 @@ def test_a_file_name_with_terminal_escapes_is_shown_escaped(tmp_path):
         out = res.stdout + res.stderr
         assert "zz-\\x1b]0;PWNED\\x07\\x1b[2J.clp" in out, out
         assert "\x1b" not in out and "\x07" not in out
+
+
+def test_a_function_of_a_sibling_in_a_plain_folder_is_named_where_it_is_defined(tmp_path):
+    """Files of a folder that is no KB folder load one by one: a call to a
+    sibling's deffunction is refused, and the diagnostic says where the
+    function is and why it is not there, not that it is an unknown function."""
+    import subprocess
+    import sys
+
+    (tmp_path / "a.clp").write_text("(deffunction helper (?x) (* 2 ?x))\n")
+    (tmp_path / "b.clp").write_text("(defrule r (v ?x) => (printout t (helper ?x) crlf))\n")
+    res = subprocess.run([sys.executable, "-m", "engine", "kb", "check", str(tmp_path)], capture_output=True,
+                         text=True, timeout=120)
+    assert res.returncode == 1
+    lines = [ln for ln in res.stderr.splitlines() if "[KB" in ln]
+    assert len(lines) == 1 and lines[0].startswith(f"{tmp_path / 'b.clp'}:1: [KB402]"), lines
+    assert f"which {tmp_path / 'a.clp'} defines" in lines[0] and "loads on its own" in lines[0]
