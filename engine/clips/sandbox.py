@@ -96,8 +96,8 @@ def _limit_memory(limit: int) -> None:
 
 
 def _child(pieces: list[tuple[str, list[str]]], functions: list[str], seconds: float, memory: int,
-           report: int, jail: str, populate=None,
-           per_file: bool = False) -> None:  # pragma: no cover - runs in the forked child
+           report: int, jail: str, populate=None, per_file: bool = False,
+           trace: bool = False) -> None:  # pragma: no cover - runs in the forked child
     code = 4
     try:
         import faulthandler
@@ -125,6 +125,8 @@ def _child(pieces: list[tuple[str, list[str]]], functions: list[str], seconds: f
                 return clips.Symbol("nil")
             stand_in.__name__ = name
             env.define_function(stand_in, name)
+        if trace:
+            _trace_calls(env, report)
         _confine(jail)
         failed = False
         last = len(pieces) - 1
@@ -162,6 +164,50 @@ def _child(pieces: list[tuple[str, list[str]]], functions: list[str], seconds: f
         os._exit(code)
 
 
+def _trace_calls(env, report: int) -> None:  # pragma: no cover - runs in the forked child
+    """Have CLIPS tell, on the ``report`` pipe, each call of a deffunction or
+    generic function (its ``watch`` trace): the last one before a fault names
+    the function that was running."""
+    import clips
+
+    class Trace(clips.Router):  # CLIPS writes "DFN ", ">> ", the name, ... one token a call
+        want = 0
+
+        def query(self, name):
+            return name == "stdout"
+
+        def write(self, name, message):
+            if message in ("DFN ", "GNC ", "MTH "):
+                self.want = 1
+            elif message == ">> " and self.want == 1:
+                self.want = 2
+            else:
+                if self.want == 2:
+                    os.write(report, f"call {message.strip()}\n".encode(errors="replace"))
+                self.want = 0
+
+    env.add_router(Trace("cellsup-trace", 60))
+    for item in ("deffunctions", "generic-functions"):
+        env.eval(f"(watch {item})")
+
+
+def _running_file(lines: list[str], pieces: list[tuple[str, list[str]]]) -> tuple[str, str] | None:
+    """The file defining the function the trace of a trial child named last, and its name."""
+    from kb.clp import ClpSyntaxError, scan_definitions
+
+    calls = [ln[5:] for ln in lines if ln.startswith("call ") and ln[5:]]
+    if not calls:
+        return None
+    name = calls[-1].split("::")[-1]
+    for path, texts in pieces:
+        try:
+            if name in scan_definitions("\n".join(texts)).functions:
+                return path, name
+        except ClpSyntaxError:
+            continue
+    return None
+
+
 def probe_load(pieces: list[tuple[str, list[str]]], *, functions: tuple[str, ...] = (),
                seconds: float = 20.0, memory_mib: int = 1024, populate=None) -> Diagnostic | None:
     """Load ``pieces`` (``(path, [construct text, ...])`` per file) and reset, in a
@@ -193,6 +239,13 @@ def probe_load(pieces: list[tuple[str, list[str]]], *, functions: tuple[str, ...
         facts = " and the knowledge base's own facts" if populate is not None else ""
         path, doing = pieces[number][0], f"the reset after loading this file and those before it (their " \
                                          f"deffacts and definstances{facts}, and the rules they match)"
+        # the file of the function that was running, told by a third child that traces the calls
+        traced, _, _ = _trial(pieces, functions, seconds, memory_mib, populate, per_file=False, trace=True)
+        running = _running_file(traced, pieces)
+        if running is not None:
+            path = running[0]
+            doing = (f"the reset after loading the files (their deffacts and definstances{facts}, and the "
+                     f"rules they match), in function '{running[1]}' of this file,")
     else:
         path = pieces[int(stage) if stage.isdigit() else 0][0]
         doing = "loading this file into CLIPS"
@@ -212,7 +265,7 @@ def probe_load(pieces: list[tuple[str, list[str]]], *, functions: tuple[str, ...
 
 
 def _trial(pieces, functions, seconds: float, memory_mib: int, populate,
-           per_file: bool) -> tuple[list[str], int, bool]:
+           per_file: bool, trace: bool = False) -> tuple[list[str], int, bool]:
     """One trial child: the stages it reported, its wait status, whether it timed out."""
     jail = tempfile.mkdtemp(prefix="cellsup-probe-")
     os.chmod(jail, 0o555)
@@ -220,7 +273,7 @@ def _trial(pieces, functions, seconds: float, memory_mib: int, populate,
     pid = os.fork()
     if pid == 0:  # pragma: no cover - the child
         os.close(read)
-        _child(pieces, list(functions), seconds, memory_mib * 2**20, write, jail, populate, per_file)
+        _child(pieces, list(functions), seconds, memory_mib * 2**20, write, jail, populate, per_file, trace)
     os.close(write)
     said = b""
     deadline = time.monotonic() + seconds

@@ -190,3 +190,21 @@ def test_a_long_file_of_many_constructs_loads_in_memory_of_its_own_size(tmp_path
     assert res.returncode == 1 and "MemoryError" not in res.stderr, res.stderr
     # CLIPS's own word on the last construct keeps the file's line number
     assert f"{f}:1001001: [KB3" in res.stderr, res.stderr
+
+
+@pytest.mark.parametrize("command", ["check", "load"])
+def test_a_reset_fault_names_the_file_of_the_function_that_was_running(tmp_path, command):
+    """A counter one file's deffacts raise and another file's deffacts read (the
+    reset-counting attack): the trial resets as the engine does and crashes,
+    and the fault names the file whose function was running, not the last file
+    of the KB (a built-in one)."""
+    kb = _kb_with(tmp_path, "04-zz-a.clp", "(defglobal ?*zz-g* = (set-reset-globals FALSE))\n"
+                                          "(defglobal ?*zz-n* = 0)\n"
+                                          "(deffacts zz-a-count (zz-count (bind ?*zz-n* (+ ?*zz-n* 1))))\n")
+    (kb / "rules" / "05-zz-b.clp").write_text(
+        "(deffunction zz-deep (?n) (if (> ?n -1) then (+ 1 (zz-deep (+ ?n 1))) else 0))\n"
+        "(deffacts zz-b-bomb (zz-bomb (if (= ?*zz-n* 1) then (zz-deep 0) else 0)))\n")
+    res = _cellsup("kb", command, kb)
+    assert res.returncode == 1, res.stdout + res.stderr
+    assert f"{kb / 'rules' / '05-zz-b.clp'}: [KB310]" in res.stderr, res.stderr
+    assert "in function 'zz-deep' of this file" in res.stderr and "segmentation fault" in res.stderr
