@@ -27,6 +27,7 @@ from __future__ import annotations
 
 import logging
 import os
+import re
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Iterable
@@ -41,7 +42,7 @@ from .readers import load_node, read_causal, read_operators, read_sensors, read_
 from .model import Taxonomy
 from .yamlio import Checker, load_yaml, sort_diagnostics
 
-__all__ = ["check_paths", "check_report", "CheckReport", "unique_diagnostics"]
+__all__ = ["check_paths", "check_report", "CheckReport", "unique_diagnostics", "sibling_definition"]
 
 log = logging.getLogger(__name__)
 
@@ -204,3 +205,30 @@ def _check_clp_files(paths: list[Path], chk: Checker, allowed: frozenset[str]) -
         defs.update(scan_definitions(text))
     for p, text in texts:
         chk.diagnostics.extend(check_clp(text, str(p), allowed, defs.functions, templates=defs.templates))
+
+
+_UNKNOWN_CALL = re.compile(r"unsafe call to '([^']+)' .*: not a safe CLIPS function")
+
+
+def sibling_definition(d: Diagnostic, group: Iterable[Path], checked: Iterable[Path]) -> Diagnostic:
+    """``d``, or, for a ``KB402`` on a function that one of the ``checked`` files
+    defines but that does not load with ``d``'s file (the ``group`` loaded), a
+    diagnostic that says so: each file of a plain folder loads on its own."""
+    m = _UNKNOWN_CALL.search(d.message) if d.code == "KB402" else None
+    if m is None:
+        return d
+    loaded = {os.path.realpath(f) for f in group}
+    for other in checked:
+        if os.path.realpath(other) in loaded:
+            continue
+        try:
+            functions = scan_definitions(read_clp_text(other, kb_folder_of(other))).functions
+        except KBError:
+            continue
+        if m.group(1).split("::")[-1] in functions:
+            return Diagnostic(d.path, d.line, d.code,
+                              f"call to '{m.group(1)}', which {other} defines, but that file does not load "
+                              f"with this one: each .clp file outside a KB folder's rules/ and learned/ "
+                              f"loads on its own (after the built-in rules when it uses their templates); "
+                              f"define '{m.group(1)}' in this file, or put both files in a KB folder's rules/")
+    return d

@@ -20,7 +20,7 @@ import time
 from pathlib import Path
 
 from engine.errors import ClipsError
-from kb.check import unique_diagnostics
+from kb.check import sibling_definition, unique_diagnostics
 from kb.errors import Diagnostic, KBError, escape_controls
 from kb.loader import is_kb_root
 
@@ -224,41 +224,12 @@ def check(paths: list[Path], *, trust: bool = False) -> tuple[list[Diagnostic], 
         except ClipsError as exc:
             # One line per problem: CLIPS's word on a line the static check already
             # reported is the same problem.
-            diags.extend(_where_defined(d, group, report.clp_files) for d in exc.diagnostics
+            diags.extend(sibling_definition(d, group, report.clp_files) for d in exc.diagnostics
                          if (os.path.normpath(d.path), d.line) not in static_lines)
         else:
             stats["rules"] += sum(len(names) for f, names in engine.rules_by_file.items()
                                   if _real(f) in asked)
     return unique_diagnostics(diags), stats
-
-
-_UNKNOWN_CALL = re.compile(r"unsafe call to '([^']+)' .*: not a safe CLIPS function")
-
-
-def _where_defined(d: Diagnostic, group: list[Path], checked: list[Path]) -> Diagnostic:
-    """A ``KB402`` on a function that another file asked about defines, but that
-    does not load with ``d``'s file, says so (a plain folder's files load one by one)."""
-    m = _UNKNOWN_CALL.search(d.message) if d.code == "KB402" else None
-    if m is None:
-        return d
-    from kb.clp import scan_definitions
-    from kb.loader import kb_folder_of, read_clp_text
-
-    loaded = {_real(f) for f in group}
-    for other in checked:
-        if _real(other) in loaded:
-            continue
-        try:
-            functions = scan_definitions(read_clp_text(other, kb_folder_of(other))).functions
-        except KBError:
-            continue
-        if m.group(1).split("::")[-1] in functions:
-            return Diagnostic(d.path, d.line, d.code,
-                              f"call to '{m.group(1)}', which {other} defines, but that file does not load "
-                              f"with this one: each .clp file outside a KB folder's rules/ and learned/ "
-                              f"loads on its own (after the built-in rules when it uses their templates); "
-                              f"define '{m.group(1)}' in this file, or put both files in a KB folder's rules/")
-    return d
 
 
 def cmd_check(args) -> int:

@@ -17,7 +17,7 @@ import clips
 
 from kb.errors import Diagnostic, escape_controls
 
-from ..errors import CallbackError, EngineError, RuleError
+from ..errors import CallbackError, RuleError
 from . import _capi
 from .values import to_python
 

@@ -1,0 +1,300 @@
+"""The trial load: checked text loaded and reset in a confined, disposable child first.
+
+A segfault or SIGFPE in CLIPS's C code cannot be caught inside the process
+that runs it, a ``(while TRUE)`` in a defglobal value never gives control
+back, and a deffacts of many facts against a rule of many patterns can fill
+the memory without one function call. So before the engine loads checked
+text into its own process it loads the same text, construct by construct,
+and resets it (which asserts the deffacts) in a forked child under budgets:
+a wall-clock time limit, a memory limit (``RLIMIT_AS``) and a CPU limit. The
+child defines the engine's Python functions as stand-ins that answer nil
+(the check lets them be called, at a reset, only in rule conditions), and
+never touches the parent's state: what it does is lost when it exits.
+
+The child is confined as well as the platform allows (see :func:`_confine`):
+it cannot write a file or start a process, and run as root it sees an empty
+folder as its whole file system and runs as nobody.
+
+A child that dies by a signal, runs past its time or its memory, or stops
+for any other reason is a knowledge-base fault (``KB310``) naming the file it
+was loading (or, for the reset, the file of the function that was running,
+else the last file), and the engine loads nothing.
+
+Where the platform has no ``fork`` the probe is skipped (:data:`AVAILABLE`).
+
+>>> probe_load([("ok.clp", ["(deffacts d (a))"])], seconds=10, memory_mib=256)
+"""
+from __future__ import annotations
+
+import os
+import resource
+import select
+import signal
+import tempfile
+import time
+from dataclasses import dataclass
+
+from kb.errors import Diagnostic
+
+from .messages import guard_format
+
+__all__ = ["AVAILABLE", "LoadBudget", "probe_load"]
+
+AVAILABLE = hasattr(os, "fork")
+
+_SIGNALS = {signal.SIGSEGV: "a segmentation fault", signal.SIGFPE: "an arithmetic fault (SIGFPE)",
+            signal.SIGBUS: "a bus error", signal.SIGABRT: "an abort", signal.SIGILL: "an illegal instruction",
+            signal.SIGXCPU: "its CPU time budget"}
+
+
+@dataclass(frozen=True)
+class LoadBudget:
+    """What one load (and the reset after it) may take: wall-clock seconds and
+    memory above what the process already uses, in MiB."""
+
+    seconds: float = 20.0
+    memory_mib: int = 1024
+
+
+def _vm_bytes() -> int:
+    try:
+        with open("/proc/self/statm") as f:
+            return int(f.read().split()[0]) * os.sysconf("SC_PAGE_SIZE")
+    except (OSError, ValueError):
+        return 0
+
+
+def _confine(jail: str) -> None:  # pragma: no cover - runs in the forked child
+    """Take from the child what it could touch: no file may grow (``RLIMIT_FSIZE``
+    0, SIGXFSZ ignored so a write fails), no process may start (``RLIMIT_NPROC``
+    0); run as root, the child also moves into an empty folder as its root
+    (``chroot``) and drops to user and group 65534 (nobody)."""
+    signal.signal(signal.SIGXFSZ, signal.SIG_IGN)
+    resource.setrlimit(resource.RLIMIT_FSIZE, (0, 0))
+    if os.geteuid() == 0:
+        os.chroot(jail)
+        os.chdir("/")
+        os.setgroups([])
+        os.setgid(65534)
+        os.setuid(65534)
+    resource.setrlimit(resource.RLIMIT_NPROC, (0, 0))
+
+
+def _limit_memory(limit: int) -> None:
+    """Cap this process's address space at ``limit`` bytes (never above a cap it
+    already has: an unprivileged process cannot raise its hard limit)."""
+    soft, hard = resource.getrlimit(resource.RLIMIT_AS)
+    if hard != resource.RLIM_INFINITY:
+        limit = min(limit, hard)
+    if soft != resource.RLIM_INFINITY:
+        limit = min(limit, soft)
+    resource.setrlimit(resource.RLIMIT_AS, (limit, limit))
+
+
+def _child(pieces: list[tuple[str, list[str]]], functions: list[str], seconds: float, memory: int,
+           report: int, jail: str, populate=None, per_file: bool = False,
+           trace: bool = False) -> None:  # pragma: no cover - runs in the forked child
+    code = 4
+    try:
+        import faulthandler
+
+        faulthandler.disable()  # a crash here is the expected outcome, reported by the parent
+        quiet = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(quiet, 1)  # CLIPS's own messages (out of memory...) are the engine load's to give
+        os.dup2(quiet, 2)
+        # Nothing to read: the terminal's input is the command's (a piped kb shell
+        # session), and the engine's own load reads none either.
+        os.dup2(os.open(os.devnull, os.O_RDONLY), 0)
+        signal.signal(signal.SIGALRM, signal.SIG_DFL)
+        signal.alarm(max(1, int(seconds) + 1))
+        cpu = max(1, int(seconds) + 1)
+        resource.setrlimit(resource.RLIMIT_CPU, (cpu, cpu))
+        base = _vm_bytes()
+        if base:
+            _limit_memory(base + memory)
+        import clips
+
+        env = clips.Environment()
+        guard_format(env)  # as the engine's environments
+        for name in functions:
+            def stand_in(*_args):
+                return clips.Symbol("nil")
+            stand_in.__name__ = name
+            env.define_function(stand_in, name)
+        if trace:
+            _trace_calls(env, report)
+        _confine(jail)
+        failed = False
+        last = len(pieces) - 1
+        for number, (_, texts) in enumerate(pieces):
+            os.write(report, f"{number}\n".encode())
+            env.current_module = env.find_module("MAIN")  # as the engine's load: each file starts in MAIN
+            for text in texts:
+                try:
+                    env.build(text)
+                except clips.CLIPSError:
+                    failed = True  # the engine's own load reports it, after loading the rest as here
+            if failed:  # the engine never resets rules whose load failed
+                continue
+            if (per_file and populate is not None) or number == last:
+                # per_file: after each file, to name the file whose rules met the
+                # facts the engine asserts after its reset (a second trial, made
+                # only to blame a fault of the first, which resets as the engine does)
+                os.write(report, f"reset {number}\n".encode())
+                env.reset()
+                if populate is not None:
+                    try:
+                        populate(env)
+                    except (MemoryError, RecursionError):
+                        raise
+                    except Exception:  # noqa: BLE001 - templates not all loaded yet: the engine reports
+                        if number == last:
+                            failed = True
+        os.write(report, b"done\n")
+        code = 0
+    except MemoryError:
+        code = 3
+    except BaseException:  # noqa: BLE001 - whatever it was, the child must exit here
+        code = 4
+    finally:
+        os._exit(code)
+
+
+def _trace_calls(env, report: int) -> None:  # pragma: no cover - runs in the forked child
+    """Have CLIPS tell, on the ``report`` pipe, each call of a deffunction or
+    generic function (its ``watch`` trace): the last one before a fault names
+    the function that was running."""
+    import clips
+
+    class Trace(clips.Router):  # CLIPS writes "DFN ", ">> ", the name, ... one token a call
+        want = 0
+
+        def query(self, name):
+            return name == "stdout"
+
+        def write(self, name, message):
+            if message in ("DFN ", "GNC ", "MTH "):
+                self.want = 1
+            elif message == ">> " and self.want == 1:
+                self.want = 2
+            else:
+                if self.want == 2:
+                    os.write(report, f"call {message.strip()}\n".encode(errors="replace"))
+                self.want = 0
+
+    env.add_router(Trace("cellsup-trace", 60))
+    for item in ("deffunctions", "generic-functions"):
+        env.eval(f"(watch {item})")
+
+
+def _running_file(lines: list[str], pieces: list[tuple[str, list[str]]]) -> tuple[str, str] | None:
+    """The file defining the function the trace of a trial child named last, and its name."""
+    from kb.clp import ClpSyntaxError, scan_definitions
+
+    calls = [ln[5:] for ln in lines if ln.startswith("call ") and ln[5:]]
+    if not calls:
+        return None
+    name = calls[-1].split("::")[-1]
+    for path, texts in pieces:
+        try:
+            if name in scan_definitions("\n".join(texts)).functions:
+                return path, name
+        except ClpSyntaxError:
+            continue
+    return None
+
+
+def probe_load(pieces: list[tuple[str, list[str]]], *, functions: tuple[str, ...] = (),
+               seconds: float = 20.0, memory_mib: int = 1024, populate=None) -> Diagnostic | None:
+    """Load ``pieces`` (``(path, [construct text, ...])`` per file) and reset, in a
+    child; None when that ended well, else the ``KB310`` diagnostic of the fault.
+
+    The child does what the engine's load does, in the same order: each file
+    from module MAIN, every file loaded even after one CLIPS refused, one reset
+    after the last file (none after a refusal), then ``populate(env)``, when
+    given, which asserts the facts the engine asserts after its reset (the KB's
+    taxonomy and causal links, the carried world facts). When that one reset
+    faults, a second child resets and populates after each file, only to name
+    the file whose rules met those facts (loaded into a network that holds them
+    already, a file can fault while it loads); if the second does not fault, the
+    fault of the first stands, named on the last file."""
+    if not AVAILABLE or not pieces:
+        return None
+    lines, status, timed_out = _trial(pieces, functions, seconds, memory_mib, populate, per_file=False)
+    if lines and lines[-1] == "done" and os.WIFEXITED(status) and os.WEXITSTATUS(status) == 0:
+        return None
+    stage = lines[-1] if lines else "0"
+    if stage.startswith("reset ") and populate is not None and len(pieces) > 1:
+        again, again_status, again_timed_out = _trial(pieces, functions, seconds, memory_mib, populate,
+                                                      per_file=True)
+        if again and not (again[-1] == "done" and os.WIFEXITED(again_status)
+                          and os.WEXITSTATUS(again_status) == 0):
+            lines, status, timed_out, stage = again, again_status, again_timed_out, again[-1]
+    if stage.startswith("reset "):
+        number = int(stage.split()[1])
+        facts = " and the knowledge base's own facts" if populate is not None else ""
+        path, doing = pieces[number][0], f"the reset after loading this file and those before it (their " \
+                                         f"deffacts and definstances{facts}, and the rules they match)"
+        # the file of the function that was running, told by a third child that traces the calls
+        traced, _, _ = _trial(pieces, functions, seconds, memory_mib, populate, per_file=False, trace=True)
+        running = _running_file(traced, pieces)
+        if running is not None:
+            path = running[0]
+            doing = (f"the reset after loading the files (their deffacts and definstances{facts}, and the "
+                     f"rules they match), in function '{running[1]}' of this file,")
+    else:
+        path = pieces[int(stage) if stage.isdigit() else 0][0]
+        doing = "loading this file into CLIPS"
+    if timed_out or (os.WIFSIGNALED(status) and os.WTERMSIG(status) in (signal.SIGALRM, signal.SIGKILL)):
+        why = f"did not end within its time budget of {seconds:g} s"
+    elif os.WIFSIGNALED(status):
+        sig = os.WTERMSIG(status)
+        why = f"crashed CLIPS with {_SIGNALS.get(sig, signal.Signals(sig).name)}"
+        if sig == signal.SIGXCPU:
+            why = f"ran past its CPU time budget of {seconds:g} s"
+    elif os.WEXITSTATUS(status) in (1, 3):
+        why = f"ran out of its memory budget of {memory_mib} MiB"
+    else:
+        why = f"stopped CLIPS (exit status {os.WEXITSTATUS(status)})"
+    return Diagnostic(str(path), None, "KB310",
+                      f"{doing} {why} (tried in a separate process first); nothing was loaded")
+
+
+def _trial(pieces, functions, seconds: float, memory_mib: int, populate,
+           per_file: bool, trace: bool = False) -> tuple[list[str], int, bool]:
+    """One trial child: the stages it reported, its wait status, whether it timed out."""
+    jail = tempfile.mkdtemp(prefix="cellsup-probe-")
+    os.chmod(jail, 0o555)
+    read, write = os.pipe()
+    pid = os.fork()
+    if pid == 0:  # pragma: no cover - the child
+        os.close(read)
+        _child(pieces, list(functions), seconds, memory_mib * 2**20, write, jail, populate, per_file, trace)
+    os.close(write)
+    said = b""
+    deadline = time.monotonic() + seconds
+    timed_out = False
+    try:
+        while True:
+            left = deadline - time.monotonic()
+            if left <= 0:
+                timed_out = True
+                break
+            ready, _, _ = select.select([read], [], [], left)
+            if not ready:
+                continue
+            chunk = os.read(read, 4096)
+            if not chunk:
+                break
+            said += chunk
+    finally:
+        os.close(read)
+        if timed_out:
+            try:
+                os.kill(pid, signal.SIGKILL)
+            except ProcessLookupError:
+                pass
+        _, status = os.waitpid(pid, 0)
+        os.chmod(jail, 0o700)
+        os.rmdir(jail)
+    return said.decode(errors="replace").splitlines(), status, timed_out
