@@ -3,4 +3,4 @@
 ; time: a comparison function named system
 ; expect: KB403 5 sort
 (defgeneric sort)
-(defrule zz-r => (call-specific-method sort 1 (sym-cat sys tem) "touch {MADE} " "x"))
+(defrule zz-r => (call-specific-method sort 1 (sym-cat sys tem) "touch {MADE} " "{MADE}"))
