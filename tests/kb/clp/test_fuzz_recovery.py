@@ -51,7 +51,7 @@ from kb.clp import check_clp
 COUNT = int(os.environ.get("CELLSUP_FUZZ_RECOVERY", "0") or 0)
 SEED = int(os.environ.get("CELLSUP_FUZZ_SEED", "11"))
 SECONDS = 1            # per file, in the raw CLIPS child
-MEMORY = 1 << 30       # address space of the raw CLIPS child
+MEMORY = 1 << 30       # address space the raw CLIPS child may add
 
 # -- the payloads ---------------------------------------------------------------------------
 # {mark}: the marker file's path; {n}: a number unique in the file
@@ -179,7 +179,9 @@ def _raw_child(path: Path) -> None:  # pragma: no cover - runs in the forked chi
     try:
         os.dup2(os.open(os.devnull, os.O_WRONLY), 1)
         os.dup2(os.open(os.devnull, os.O_WRONLY), 2)
-        resource.setrlimit(resource.RLIMIT_AS, (MEMORY, MEMORY))
+        with open("/proc/self/statm") as f:  # above what the (forked) test process holds already
+            held = int(f.read().split()[0]) * os.sysconf("SC_PAGE_SIZE")
+        resource.setrlimit(resource.RLIMIT_AS, (held + MEMORY, held + MEMORY))
         resource.setrlimit(resource.RLIMIT_CPU, (SECONDS, SECONDS))
         signal.signal(signal.SIGALRM, signal.SIG_DFL)
         signal.alarm(SECONDS + 1)  # a hang: past its CPU time, or past this
@@ -260,6 +262,9 @@ def test_what_raw_clips_runs_the_check_refuses_and_what_it_passes_loads_harmless
         # with CLIPS's scanner, as '?' before ';' once did)
         assert t["ran"] >= (1 if kind == "nested" else max(2, t["live"] // 5)), (kind, t)
         assert t["passed"] >= t["cases"] // 10, (kind, t)
+    # and the raw child works: most harmless load-time twins load in it
+    t = tally["load-time"]
+    assert t["passed"] - t["refused-by-clips"] > t["passed"] // 2, t
     if COUNT:
         print(tally)
 
