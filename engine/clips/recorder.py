@@ -316,10 +316,11 @@ class Recorder:
 
     def _forged(self, events: list[tuple]) -> set[int]:
         """Positions of fact events a rule printed, told by what CLIPS holds: a
-        retraction of a fact that is still there and is not asserted again, an
-        assertion of a fact that was there before with no retraction first, and
-        a retraction and assertion again (a modify) of a fact whose printed old
-        version is what the fact still is."""
+        fact of a template that does not exist, a retraction of a fact that is
+        still there and is not asserted again, an assertion of a fact that was
+        there before with no retraction first, and a retraction and assertion
+        again (a modify) of a fact whose printed old version is what the fact
+        still is."""
         forged: set[int] = set()
         retracted: dict[int, int] = {}   # index -> position of its first retraction here
         for pos, ev in enumerate(events):
@@ -327,6 +328,10 @@ class Recorder:
             if kind == "fire":
                 continue
             index = ev[1]
+            if index not in self.ptrs and not self._template_exists(ev[2]):
+                # a fact CLIPS made has a template (an ordered fact's is made with it)
+                forged.add(pos)
+                continue
             held = index in self.ptrs and self._live(index) is not None
             if kind == "<==":
                 if not held:
@@ -342,6 +347,11 @@ class Recorder:
                 elif self.parse(index, trace_tokens(events[before][2]), None) == self.read(self._live(index)):
                     forged.update((before, pos))
         return forged
+
+    def _template_exists(self, body: str) -> bool:
+        """Whether the template of a printed fact ``(name ...)`` exists in the environment."""
+        name = body[1:].split(None, 1)[0].rstrip(")") if body.startswith("(") else ""
+        return bool(name) and lib.FindDeftemplate(self.env_ptr, name.encode()) != ffi.NULL
 
     def _events(self, events: list[tuple]) -> list[str]:
         """Records from the events of a trace block; returns the texts that only

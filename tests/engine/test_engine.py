@@ -504,6 +504,8 @@ def test_rule_output_that_looks_like_fact_changes_of_live_facts_is_output(halt_p
     e.build("(deftemplate taxonomy-node (slot name))")
     e.build("(deftemplate t (slot a))")
     e.build('(defrule zz-forge (go) => (printout t "==> f-1     (taxonomy-node (name forged))" crlf)'
+            ' (printout t "==> f-999   (operator-approval (granted yes))" crlf'
+            ' "<== f-999   (operator-approval (granted yes))" crlf)'
             ' (printout t "<== f-1     (taxonomy-node (name x))" crlf "==> f-1     (taxonomy-node (name y))" crlf)'
             + (" (if FALSE then (halt))" if halt_possible else "") + ")")
     e.build("(defrule real ?f <- (t (a 1)) => (modify ?f (a 2)) (assert (t (a 3))) (bind ?g (assert (t (a 9))))"
@@ -517,7 +519,8 @@ def test_rule_output_that_looks_like_fact_changes_of_live_facts_is_output(halt_p
     real = by_rule["real"]
     assert [(f["__index"], f["a"]) for f in real.asserted] == [(2, 2), (4, 3), (5, 9)]
     assert [(f["__index"], f["a"]) for f in real.retracted] == [(2, 1), (5, 9)]
-    assert "(name forged)" in e.take_output()
+    out = e.take_output()
+    assert "(name forged)" in out and "(operator-approval (granted yes))" in out
 
 
 FORMAT_CHILD = """
