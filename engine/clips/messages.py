@@ -15,12 +15,15 @@ from collections import deque
 
 import clips
 
-from kb.errors import Diagnostic
+from kb.errors import Diagnostic, escape_controls
 
-from ..errors import CallbackError, EngineError
+from ..errors import CallbackError, RuleError
+from . import _capi
+from .values import to_python
 
-__all__ = ["escape_controls", "clips_diagnostics", "halted_rule", "raise_run_errors", "Capture", "ErrorCapture",
-           "Input", "fresh_env", "capture_of", "set_watch",
+__all__ = ["escape_controls", "clips_diagnostics", "halted_rule", "raise_run_errors", "wrap_callback", "Capture",
+           "ErrorCapture",
+           "Input", "fresh_env", "guard_format", "capture_of", "set_watch",
            "trace_tokens", "split_trace"]
 
 clips_log = logging.getLogger("engine.clips")
@@ -37,17 +40,6 @@ _CODE_OF = {
 }
 
 _MESSAGE_RE = re.compile(r"\[([A-Z]+\d+)\] (?:(.+?), Line (\d+): )?(.*)")
-_CONTROL = re.compile(r"[\x00-\x08\x0b-\x1f\x7f-\x9f]")
-
-
-def escape_controls(text: str) -> str:
-    r"""``text`` with its control characters (but line feeds and tabs) written as
-    ``\\xNN`` escapes, so that rule output cannot drive the terminal.
-
-    >>> escape_controls("red\x1b[2Jalert\n")
-    'red\\x1b[2Jalert\n'
-    """
-    return _CONTROL.sub(lambda m: f"\\x{ord(m.group()):02x}", text)
 
 
 def clips_diagnostics(text: str, default_path: str = "<clips>") -> list[Diagnostic]:
@@ -86,8 +78,10 @@ def clips_diagnostics(text: str, default_path: str = "<clips>") -> list[Diagnost
             if tail and not tail.group(1).startswith(("defrule", "deftemplate", "deffacts")):
                 code = "KB302"
                 message = f"pattern on undefined template '{tail.group(1)}' ({message})"
+        # the text may hold what a construct printed while it loaded: control
+        # characters are shown escaped, never sent to the terminal
         diags.append(Diagnostic(path or default_path, int(line) if line else None, code,
-                                f"{message} (CLIPS {clips_id})"))
+                                escape_controls(f"{message} (CLIPS {clips_id})")))
     return diags
 
 
@@ -188,11 +182,20 @@ class ErrorCapture(clips.Router):
 def fresh_env(input_box: list) -> clips.Environment:
     """A new environment with the engine's routers (output capture, stderr, input)."""
     env = clips.Environment()
+    guard_format(env)
     cap = Capture()
     env.add_router(cap)
     env.add_router(ErrorCapture(cap))
     env.add_router(Input(input_box))
     return env
+
+
+def guard_format(env: clips.Environment) -> None:
+    """CLIPS's ``format`` in ``env`` checks a control string made at run time as
+    the safety check does a literal one (see :func:`kb.clp.expressions.format_problem`)."""
+    from kb.clp.expressions import format_problem
+
+    _capi.guard_format(env._env, format_problem)
 
 
 def capture_of(env: clips.Environment) -> Capture:
@@ -207,10 +210,29 @@ def set_watch(env: clips.Environment, on: bool) -> None:
     env.eval("(unwatch facts)")
 
 
-def raise_run_errors(cap: Capture, callback_errors: list, env: clips.Environment) -> None:
+def wrap_callback(name: str, fn, errors: list):
+    """``fn`` as CLIPS function ``name`` calls it: arguments as plain Python; an
+    exception it raises is noted in ``errors`` (``(name, exception)``), for
+    :func:`raise_run_errors` to raise after the run (CLIPS cannot)."""
+    def call(*args):
+        try:
+            return fn(*[to_python(a) for a in args])
+        except Exception as exc:
+            errors.append((name, exc))
+            raise
+
+    call.__name__ = name
+    return call
+
+
+def raise_run_errors(cap: Capture, callback_errors: list, env: clips.Environment,
+                     rules_by_file: dict[str, list[str]] | None = None) -> None:
     """After a run: CallbackError for the first Python exception a rule's call
-    raised (``callback_errors``: ``(function, exception)`` pairs), EngineError
-    for a CLIPS run-time error written to stderr; the error state is cleared."""
+    raised (``callback_errors``: ``(function, exception)`` pairs), RuleError
+    for a CLIPS run-time error, naming the rule CLIPS named and its file
+    (``rules_by_file``); the error state is cleared. Only an error CLIPS itself
+    stopped the run on counts (its halt flag is set): text a rule printed to
+    ``stderr`` that looks like one is output."""
     if callback_errors:
         name, exc = callback_errors[0]
         callback_errors.clear()
@@ -222,9 +244,17 @@ def raise_run_errors(cap: Capture, callback_errors: list, env: clips.Environment
                             f"{type(exc).__name__}: {exc}", function=name, rule=rule) from exc
     text = "".join(cap.errors)
     cap.errors.clear()
-    if re.search(r"\[[A-Z]+\d+\]", text):
+    stopped = _capi.halt_execution(_capi.addr(env._env))
+    if stopped:
+        _capi.set_halt_execution(_capi.addr(env._env), False)
+    if stopped and re.search(r"\[[A-Z]+\d+\]", text):
         msg = " ".join(line.strip() for line in text.strip().splitlines() if line.strip())
-        raise EngineError(f"CLIPS run-time error: {msg}")
+        # CLIPS names the rule last, after the error it stopped on (a rule's own
+        # printout to stderr comes before it)
+        named = re.findall(r"actions of defrule '?([^'\s]+?)'?\.?\s", text + " ")
+        rule = named[-1] if named else None
+        file = next((f for f, names in (rules_by_file or {}).items() if rule in names), None)
+        raise RuleError(f"CLIPS run-time error: {msg}", rule=rule, file=file)
 
 
 # ---------------------------------------------------------------------------

@@ -272,7 +272,7 @@ class Recorder:
     def _take(self, dest: Destinations, output: Callable[[str, str], None],
               pieces: list[str] | None = None) -> bool:
         """Turn what the destinations hold into records and output; True when
-        CLIPS wrote to stderr (an error: the run stops there). ``pieces``: a whole
+        CLIPS stopped on an error (the run stops there). ``pieces``: a whole
         run's stdout cut after each firing (the last one: what came after them)."""
         if pieces is not None:
             events, other = [], []
@@ -303,7 +303,8 @@ class Recorder:
         err = dest.take(2)
         if err:
             output("stderr", err)
-            return True
+            # an error of CLIPS's stops the run; a rule's own text on stderr does not
+            return _capi.halt_execution(_capi.addr(self.env_ptr))
         return False
 
     def _live(self, index: int):
@@ -313,9 +314,53 @@ class Recorder:
             return ptr
         return None
 
+    def _forged(self, events: list[tuple]) -> set[int]:
+        """Positions of fact events a rule printed, told by what CLIPS holds: a
+        fact of a template that does not exist, a retraction of a fact that is
+        still there and is not asserted again, an assertion of a fact that was
+        there before with no retraction first, and a retraction and assertion
+        again (a modify) of a fact whose printed old version is what the fact
+        still is."""
+        forged: set[int] = set()
+        retracted: dict[int, int] = {}   # index -> position of its first retraction here
+        for pos, ev in enumerate(events):
+            kind = ev[0]
+            if kind == "fire":
+                continue
+            index = ev[1]
+            if index not in self.ptrs and not self._template_exists(ev[2]):
+                # a fact CLIPS made has a template (an ordered fact's is made with it)
+                forged.add(pos)
+                continue
+            held = index in self.ptrs and self._live(index) is not None
+            if kind == "<==":
+                if not held:
+                    continue
+                if not any(e[0] == "==>" and e[1] == index for e in events[pos + 1:]):
+                    forged.add(pos)
+                else:
+                    retracted.setdefault(index, pos)
+            elif held:
+                before = retracted.get(index)
+                if before is None:
+                    forged.add(pos)
+                elif self.parse(index, trace_tokens(events[before][2]), None) == self.read(self._live(index)):
+                    forged.update((before, pos))
+        return forged
+
+    def _template_exists(self, body: str) -> bool:
+        """Whether the template of a printed fact ``(name ...)`` exists in the environment."""
+        name = body[1:].split(None, 1)[0].rstrip(")") if body.startswith("(") else ""
+        return bool(name) and lib.FindDeftemplate(self.env_ptr, name.encode()) != ffi.NULL
+
     def _events(self, events: list[tuple]) -> list[str]:
         """Records from the events of a trace block; returns the texts that only
-        looked like trace lines (printout of a fact that is nowhere)."""
+        looked like trace lines (printout of a fact that is nowhere, or of a
+        change CLIPS does not hold)."""
+        forged = self._forged(events)
+        fake_held = [ev[0] + f" f-{ev[1]} " + ev[2] + "\n" for pos, ev in enumerate(events) if pos in forged]
+        if forged:
+            events = [ev for pos, ev in enumerate(events) if pos not in forged]
         last, count = _last_events(events)
         alive, wanted = self._locate(events, last)
         # An assertion of a fact that is not there and that nothing retracted
@@ -328,7 +373,7 @@ class Recorder:
         else:
             fake = []
         self._record(events, last, alive)
-        return fake
+        return fake_held + fake
 
     def _locate(self, events: list[tuple], last: dict[int, int]) -> tuple[dict[int, Any], set[int]]:
         """Where the facts whose last event here is an assertion are now: held
@@ -440,4 +485,8 @@ def record_run(env, rec: Recorder, limit: int | None, output: Callable[[str, str
     try:
         return rec.run(env, limit, output, stop)
     finally:
+        # a function call clears the halt flag that tells CLIPS's own errors apart
+        stopped = _capi.halt_execution(_capi.addr(e))
         _capi.call_function(e, b"unwatch", b"facts")
+        if stopped:
+            _capi.set_halt_execution(_capi.addr(e), True)

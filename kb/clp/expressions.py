@@ -16,14 +16,37 @@ from typing import Mapping
 from ..errors import Diagnostic
 from .policy import (
     CLIPS_FUNCTIONS, LOAD_TIME_REFUSED, MAX_LITERAL_LOOP, REFUSED_FUNCTIONS, RESET_TIME_REFUSED,
-    SAFE_FUNCTIONS, TERMINAL_NAMES, TERMINAL_READERS,
+    SAFE_FUNCTIONS, SORT_COMPARATORS, TERMINAL_NAMES, TERMINAL_READERS,
 )
 from .reader import INTEGER, Atom, ClpSyntaxError, SList, base_name, read_forms, unquote
 
-__all__ = ["ExpressionWalker", "moved"]
+__all__ = ["ExpressionWalker", "moved", "format_problem"]
 
 # A format directive: flags, width, precision, conversion (CLIPS's own set).
 _DIRECTIVE = re.compile(r"%([-+ #0]*)(\d*)(?:\.(\d*))?([a-zA-Z%])")
+
+
+def format_problem(control: str) -> str | None:
+    """What is wrong with a ``format`` control string (None: nothing). CLIPS's
+    format only formats (``%n`` is a new line, not C's write-back), but it
+    formats numbers into a fixed buffer: a width or precision over 99, or
+    ``%f`` of a large number, corrupts its memory; ``%c`` writes a raw byte.
+    The engine applies this to a control string made at run time too.
+
+    >>> format_problem("%-10s %5.2e%n"), format_problem("%400d")
+    (None, "directive '%400d' can overflow CLIPS's format buffer and crash the supervisor (use widths and precisions up to 99, and %e or %g instead of %f)")
+    """
+    for m in _DIRECTIVE.finditer(control):
+        width, precision, conv = m.group(2), m.group(3), m.group(4)
+        if conv == "f" or max(int(width or 0), int(precision or 0)) > 99:
+            return (f"directive '{m.group()}' can overflow CLIPS's format buffer and crash the supervisor "
+                    f"(use widths and precisions up to 99, and %e or %g instead of %f)")
+        if conv == "c":
+            # (format nil "%c" 255) makes a string that is not UTF-8: every
+            # later read of it (output, facts) fails in Python
+            return (f"directive '{m.group()}' writes a raw byte, which can make text that is not UTF-8 "
+                    f"(write the character itself instead)")
+    return None
 
 
 def moved(node, lines: int):
@@ -54,6 +77,7 @@ class ExpressionWalker:
         self.load_time = False         # walking an expression CLIPS evaluates while it loads the file
         self.loops = 1                 # iterations of the literal loop-for-count loops around this point
         self.at_reset = False          # walking what a reset evaluates (deffacts values, default-dynamic)
+        self.in_conditions = False     # walking a rule's conditions (the engine's functions allowed)
         self.used: set[tuple[str, str]] = set()   # (module, name) read as a fact or pattern so far
         self.run_time_fact = False     # walking a fact CLIPS reads when an action runs, in a module unknown here
         self.diags: list[Diagnostic] = []
@@ -80,12 +104,16 @@ class ExpressionWalker:
                 f"unsafe call to '{name}' in {ctx}: not a safe CLIPS function, a registered "
                 f"function or a deffunction of the KB"))
             return False
-        if self.at_reset and name in RESET_TIME_REFUSED:
+        engine_fn = not self.in_conditions and (atom.text in self.allowed or name in self.allowed) \
+            and name not in self.functions
+        if self.at_reset and (name in RESET_TIME_REFUSED or engine_fn):
+            what = "differs from one reset to the next" if name in RESET_TIME_REFUSED else \
+                "a function of the engine, which the load trial cannot call"
             self.diags.append(Diagnostic(
                 self.path, atom.line, "KB404",
-                f"unsafe call to '{name}' (differs from one reset to the next) in {ctx}: CLIPS evaluates "
-                f"this at a reset, which the load trial makes too, and the two must come out the same "
-                f"(move it into a rule action)"))
+                f"unsafe call to '{name}' ({what}) in {ctx}: CLIPS evaluates this at a reset (rule "
+                f"conditions, deffacts, definstances, dynamic defaults, message handlers), which the load "
+                f"trial makes too, and the two must come out the same (move it into a rule action)"))
             return False
         if self.load_time and (name in LOAD_TIME_REFUSED or name in self.functions or name in self.allowed
                                or atom.text in self.allowed):
@@ -160,14 +188,7 @@ class ExpressionWalker:
         elif name == "loop-for-count":
             self.loop_count(first, args, ctx)
         elif name == "sort":
-            if args and isinstance(args[0], Atom) and args[0].is_symbol:
-                self.call(args[0], ctx + " (the function 'sort' calls)")
-            elif args:
-                self.diags.append(Diagnostic(self.path, first.line, "KB401",
-                                             f"unsafe call to 'sort' in {ctx}: its first argument must "
-                                             f"name the comparison function literally"))
-            for item in args[1:]:
-                self.expr(item, ctx)
+            self.sort(first, args, ctx)
         elif name in self.functions:
             for item in args:
                 if isinstance(item, SList) and item.head == "expand$":
@@ -179,6 +200,24 @@ class ExpressionWalker:
         else:
             for item in args:
                 self.expr(item, ctx)
+
+    def sort(self, head: Atom, args: list, ctx: str) -> None:
+        """``(sort f values...)``: CLIPS calls ``f`` with pairs of the values, past
+        any check of a written call, so ``f`` must be a function of the KB (whose
+        body is checked) or a plain comparison."""
+        if args and isinstance(args[0], Atom) and args[0].is_symbol:
+            if self.call(args[0], ctx + " (the function 'sort' calls)") and \
+                    base_name(args[0].text) not in self.functions | SORT_COMPARATORS:
+                self.diags.append(Diagnostic(
+                    self.path, args[0].line, "KB401",
+                    f"unsafe call to 'sort' in {ctx}: it would call '{args[0].text}' with the values; "
+                    f"compare with a function of the KB or one of {' '.join(sorted(SORT_COMPARATORS))}"))
+        elif args:
+            self.diags.append(Diagnostic(self.path, head.line, "KB401",
+                                         f"unsafe call to 'sort' in {ctx}: its first argument must "
+                                         f"name the comparison function literally"))
+        for item in args[1:]:
+            self.expr(item, ctx)
 
     def random(self, head: Atom, args: list, ctx: str) -> None:
         """``(random lo hi)``: CLIPS divides by ``hi - lo + 1``, which overflows to 0
@@ -255,35 +294,30 @@ class ExpressionWalker:
             self.run_time_fact = outer
 
     def format(self, head: Atom, args: list, ctx: str) -> None:
-        """``(format name "control" args...)``: CLIPS 6.4.2 formats numbers into a
-        fixed buffer and corrupts memory past ~250 characters (a width of 300, or
-        ``%f`` of 1e230, crash the process), so the control string must be literal,
-        widths and precisions at most 99, and ``%f`` (unbounded) is refused."""
+        """``(format name "control" args...)``: the control string must pass
+        :func:`format_problem`; a literal one is checked here, one held by a
+        variable is checked by the engine when the call runs (a call that makes
+        it is refused: the engine reads it before CLIPS's format does)."""
         for item in args:
             self.expr(item, ctx)
         if len(args) < 2:
+            self.diags.append(Diagnostic(self.path, head.line, "KB401",
+                                         f"unsafe call to 'format' in {ctx}: it needs a logical name and a "
+                                         f"control string"))
             return
         control = args[1]
+        if isinstance(control, Atom) and control.is_variable and not control.text.startswith("$"):
+            return  # checked at run time
         if not (isinstance(control, Atom) and control.is_string):
             self.diags.append(Diagnostic(self.path, head.line, "KB401",
                                          f"unsafe call to 'format' in {ctx}: its control string must be "
-                                         f"literal (CLIPS's format overflows a buffer on long fields)"))
+                                         f"literal or a variable (CLIPS's format overflows a buffer on long "
+                                         f"fields, so the string is checked)"))
             return
-        for m in _DIRECTIVE.finditer(unquote(control.text)):
-            width, precision, conv = m.group(2), m.group(3), m.group(4)
-            if conv == "f" or max(int(width or 0), int(precision or 0)) > 99:
-                self.diags.append(Diagnostic(
-                    self.path, control.line, "KB401",
-                    f"unsafe call to 'format' in {ctx}: directive '{m.group()}' can overflow CLIPS's "
-                    f"format buffer and crash the supervisor (use widths and precisions up to 99, "
-                    f"and %e or %g instead of %f)"))
-            elif conv == "c":
-                # (format nil "%c" 255) makes a string that is not UTF-8: every
-                # later read of it (output, facts) fails in Python
-                self.diags.append(Diagnostic(
-                    self.path, control.line, "KB401",
-                    f"unsafe call to 'format' in {ctx}: directive '{m.group()}' writes a raw byte, "
-                    f"which can make text that is not UTF-8 (write the character itself instead)"))
+        problem = format_problem(unquote(control.text))
+        if problem:
+            self.diags.append(Diagnostic(self.path, control.line, "KB401",
+                                         f"unsafe call to 'format' in {ctx}: {problem}"))
 
     def slot_values(self, spec, ctx: str) -> None:
         """``(slot-name value...)``: the name is data, the values are expressions."""

@@ -47,10 +47,10 @@ from typing import Iterable, Mapping
 from ..errors import Diagnostic, UnsafeRuleError
 from .definitions import builtin_definitions, definitions_in, sound_template, template_slot_names
 from .expressions import ExpressionWalker
-from .grammar import CONSTRUCTS, grammar_problems, hidden_constructs, nested_constructs
-from .policy import REFUSED_FUNCTIONS
+from .grammar import CONSTRUCTS, grammar_problems, hidden_constructs, nested_constructs, unreadable_constructs
+from .policy import CLIPS_FUNCTIONS, REFUSED_FUNCTIONS
 from .reader import Atom, ClpSyntaxError, SList, base_name, read_forms
-from .recursion import call_graph, recursion_diagnostics
+from .recursion import call_graph, recursion_diagnostics, reset_call_diagnostics
 
 __all__ = ["check_clp", "assert_safe", "Walker"]
 
@@ -119,6 +119,13 @@ class Walker(ExpressionWalker):
         if kind in ("deffunction", "defgeneric", "defmethod") and name in REFUSED_FUNCTIONS:
             self.diags.append(Diagnostic(self.path, items[1].line, "KB403",
                                          f"{kind} '{name}' would redefine the refused function '{name}'"))
+        elif kind in ("defgeneric", "defmethod") and name in CLIPS_FUNCTIONS:
+            # CLIPS sends every later call of the name to the methods, and
+            # override-next-method hands the system function arguments made at
+            # run time, past the checks that read the written call
+            self.diags.append(Diagnostic(self.path, items[1].line, "KB403",
+                                         f"{kind} '{name}' would overload the CLIPS function '{name}' "
+                                         f"(choose a name of your own)"))
         getattr(self, "c_" + kind.replace("-", "_"))(node, name)
 
     def _unknown_module(self) -> str:
@@ -157,7 +164,12 @@ class Walker(ExpressionWalker):
                         for v in decl.items[1:]:
                             self.loading(v, f"rule '{name}' {decl.head or 'declaration'}")
             elif isinstance(item, SList):
-                self.ce(item, f"rule '{name}' pattern")
+                # matched as facts come, the first at the reset
+                self.at_reset = self.in_conditions = True
+                try:
+                    self.ce(item, f"rule '{name}' pattern")
+                finally:
+                    self.at_reset = self.in_conditions = False
         for action in rhs:
             self.expr(action, f"rule '{name}' action")
 
@@ -240,7 +252,12 @@ class Walker(ExpressionWalker):
 
     def c_defmessage_handler(self, node: SList, name: str) -> None:
         hname = node.items[2].text if len(node.items) > 2 and isinstance(node.items[2], Atom) else "?"
-        self._body(node, 3, f"message handler '{name} {hname}'")
+        # an instance made at the reset (definstances) runs its handlers then
+        was, self.at_reset = self.at_reset, True
+        try:
+            self._body(node, 3, f"message handler '{name} {hname}'")
+        finally:
+            self.at_reset = was
 
     def c_defgeneric(self, node: SList, name: str) -> None:
         pass
@@ -272,10 +289,16 @@ def check_clp(text: str, path: str = "<input>", allowed: Iterable[str] = frozens
     try:
         items = read_forms(text)
     except ClpSyntaxError as exc:
-        return [Diagnostic(path, exc.line, "KB301", exc.message)]
+        # where the reader stops, CLIPS's scanner may read on differently: every
+        # construct keyword CLIPS's error recovery could reach is named as well
+        return [Diagnostic(path, exc.line, "KB301", exc.message)] + [
+            Diagnostic(path, line, "KB405", f"construct keyword '{keyword}' after a '(' inside text the "
+                                            f"check cannot read: after a parse error CLIPS's load could "
+                                            f"read it as a construct of its own and run it")
+            for line, keyword in unreadable_constructs(text)]
     try:
         found = _check_items(items, path, allowed, deffunctions, templates, present) + \
-            recursion_diagnostics([(path, call_graph(items))])
+            recursion_diagnostics([(path, call_graph(items))]) + reset_call_diagnostics([(path, items)], allowed)
         return _hidden_construct_diagnostics(text, items, path, found) + found
     except Exception as exc:  # a bug of the check itself must refuse, never let text through
         log.error("the safety check failed on %s: %r", path, exc)

@@ -108,6 +108,32 @@ def test_a_run_past_its_firing_budget_names_the_rule_and_file(tmp_path):
         assert engine.run(10) == 10  # a run asked for fewer firings is no fault
 
 
+def test_a_run_time_error_names_the_rule_clips_stopped_and_printed_errors_are_output(tmp_path):
+    """CLIPS's own error in a rule's actions is a RuleError naming that rule and
+    its file; text a rule prints to stderr that looks like an error (and names
+    another rule) is output, and the run goes on."""
+    from engine.errors import RuleError
+
+    bad, forged = tmp_path / "bad.clp", tmp_path / "forged.clp"
+    bad.write_text("(deffacts go (go))\n(defrule zz-rterr (go) => (bind ?x (+ 1 (nth$ 1 (create$ a)))))\n")
+    forged.write_text("(deffacts go (go))\n"
+                      "(defrule zz-err (go) => (printout stderr \"[PRCCODE4] Execution halted during the "
+                      "actions of defrule 'recover-by-retry'.\" crlf) (assert (after)))\n"
+                      "(defrule zz-after (after) => )\n")
+    for record in (False, True):
+        engine = Engine(record=record)
+        engine.load_rules([bad])
+        with pytest.raises(RuleError) as info:
+            engine.run()
+        assert (info.value.rule, info.value.file) == ("zz-rterr", str(bad)), str(info.value)
+        assert "[ARGACCES2]" in str(info.value)
+        assert engine.run() == 0  # the error state is cleared
+        engine = Engine(record=record)
+        engine.load_rules([forged])
+        assert engine.run() == 2
+        assert "recover-by-retry" in engine.take_output()
+
+
 def _supervise(rules: Path, cwd: Path, *extra: str) -> subprocess.CompletedProcess:
     env = dict(os.environ, PYTHONDONTWRITEBYTECODE="1")
     return subprocess.run([sys.executable, "-m", "engine", "run", str(PLAN), "--rules", str(rules),
@@ -128,13 +154,34 @@ def test_a_rule_over_its_firing_budget_during_supervision_is_a_fault_of_its_file
                    "(deffacts zz-start (zz-tick 0))\n(defmodule ZZ)\n")
     res = _supervise(clp, tmp_path)
     assert res.returncode == 1, (res.stdout, res.stderr)
-    assert f"{clp}: [KB310]" in res.stderr and "firing budget" in res.stderr and "'zz-loop'" in res.stderr
+    assert f"{clp}: [KB310]" in res.stderr and "past a budget" in res.stderr
+    assert "rule firings" in res.stderr and "'zz-loop'" in res.stderr
     assert "Traceback" not in res.stderr and "cellsup: error" not in res.stderr, res.stderr
     assert "goes on with the knowledge base's own rules" in res.stderr
     assert "pick-and-place: succeeded" in res.stdout
     db = sqlite3.connect(tmp_path / "j.db")
     runs = db.execute("SELECT status, finished IS NOT NULL FROM runs ORDER BY id").fetchall()
     assert runs == [("kb-fault", 1), ("succeeded", 1)]
+
+
+@pytest.mark.slow
+def test_a_run_time_error_during_supervision_is_a_fault_of_its_file(tmp_path):
+    """An error CLIPS stops a rule's actions on is a fault of the rule's file:
+    supervision goes on with the knowledge base's own rules (red team: it used
+    to end the command, the plan left mid-motion)."""
+    import sqlite3
+
+    clp = tmp_path / "rterr.clp"
+    clp.write_text("(defrule zz-rterr (plan-node (id ?i)) => (bind ?x (+ 1 (nth$ 1 (create$ a)))))\n")
+    res = _supervise(clp, tmp_path)
+    assert res.returncode == 1, (res.stdout, res.stderr)
+    assert f"{clp}: [KB310]" in res.stderr and "'zz-rterr'" in res.stderr and "[ARGACCES2]" in res.stderr
+    assert "Traceback" not in res.stderr and "cellsup: error" not in res.stderr, res.stderr
+    assert "goes on with the knowledge base's own rules" in res.stderr
+    assert "pick-and-place: succeeded" in res.stdout
+    db = sqlite3.connect(tmp_path / "j.db")
+    runs = db.execute("SELECT status FROM runs ORDER BY id").fetchall()
+    assert runs == [("kb-fault",), ("succeeded",)]
 
 
 @pytest.mark.slow
@@ -192,3 +239,32 @@ def test_a_crash_in_the_kb_own_rules_stops_supervision(tmp_path):
                          cwd=PLAN.parents[2], env=env)
     assert "kb/rules/x.clp: [KB310]" in res.stderr and "supervision stopped" in res.stderr, res.stderr
     assert res.stdout.strip() == "kb/rules/x.clp"
+
+
+@pytest.mark.slow
+def test_evaluate_with_rules_that_crash_clips_reports_a_fault_of_the_file(tmp_path):
+    """`cellsup evaluate --rules` runs the files' rules under the guardian: a
+    recursion that overflows CLIPS's C stack is a KB310 naming the file, not a
+    dead command (red team)."""
+    import numpy as np
+
+    from learning.dataset import Dataset
+    from learning.formats import write_uci
+    from learning.synthetic import make_traces
+
+    traces, labels = make_traces(40, seed=4)
+    data = tmp_path / "new.data"
+    write_uci(Dataset(np.round(traces), list(labels)), data)
+    env = dict(os.environ, PYTHONDONTWRITEBYTECODE="1")
+    clp = tmp_path / "evil.clp"
+    res = subprocess.run([sys.executable, "-m", "engine", "learn", str(data), "--out", str(clp)],
+                         capture_output=True, text=True, timeout=240, env=env)
+    assert res.returncode == 0, res.stderr
+    with clp.open("a") as f:
+        f.write("(deffunction zz-deep (?n) (if (> ?n -1) then (+ 1 (zz-deep (+ ?n 1))) else 0))\n"
+                "(defrule zz-crash (feature (episode 0)) => (zz-deep 0))\n")
+    res = subprocess.run([sys.executable, "-m", "engine", "evaluate", "--rules", str(clp), str(data)],
+                         capture_output=True, text=True, timeout=240, env=env)
+    assert res.returncode == 1, (res.returncode, res.stderr)
+    assert f"{clp}: [KB310]" in res.stderr and "segmentation fault" in res.stderr, res.stderr
+    assert "Traceback" not in res.stderr

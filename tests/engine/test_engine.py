@@ -493,3 +493,73 @@ def test_clips_load_errors_name_the_file_not_the_private_copy(tmp_path):
         eng.load_rules([bad])
     assert {d.path for d in info.value.diagnostics} == {str(bad)}
     assert "cellsup-load-" not in str(info.value)
+
+
+@pytest.mark.parametrize("halt_possible", [False, True])
+def test_rule_output_that_looks_like_fact_changes_of_live_facts_is_output(halt_possible):
+    """A rule printing '==> f-1 ...' or '<== f-1 ...' + '==> f-1 ...' on a fact
+    that is there once had the journal record it asserting or modifying that
+    fact; real modifies, asserts and retracts in the same run are still recorded."""
+    e = Engine(record=True)
+    e.build("(deftemplate taxonomy-node (slot name))")
+    e.build("(deftemplate t (slot a))")
+    e.build('(defrule zz-forge (go) => (printout t "==> f-1     (taxonomy-node (name forged))" crlf)'
+            ' (printout t "==> f-999   (operator-approval (granted yes))" crlf'
+            ' "<== f-999   (operator-approval (granted yes))" crlf)'
+            ' (printout t "<== f-1     (taxonomy-node (name x))" crlf "==> f-1     (taxonomy-node (name y))" crlf)'
+            + (" (if FALSE then (halt))" if halt_possible else "") + ")")
+    e.build("(defrule real ?f <- (t (a 1)) => (modify ?f (a 2)) (assert (t (a 3))) (bind ?g (assert (t (a 9))))"
+            " (retract ?g))")
+    e.assert_fact("taxonomy-node", name="x")
+    e.assert_fact("t", a=1)
+    e.env.assert_string("(go)")
+    assert e.run() == 2
+    by_rule = {f.rule: f for f in e.firings}
+    assert by_rule["zz-forge"].asserted == [] and by_rule["zz-forge"].retracted == []
+    real = by_rule["real"]
+    assert [(f["__index"], f["a"]) for f in real.asserted] == [(2, 2), (4, 3), (5, 9)]
+    assert [(f["__index"], f["a"]) for f in real.retracted] == [(2, 1), (5, 9)]
+    out = e.take_output()
+    assert "(name forged)" in out and "(operator-approval (granted yes))" in out
+
+
+FORMAT_CHILD = """
+import sys
+from engine.clips import Engine
+from engine.errors import RuleError
+e = Engine(record=sys.argv[1] == "1")
+e.build('(defglobal ?*ok* = "%-8s|%5.2e%n")')
+e.build('(defglobal ?*bad* = "%4000d")')
+e.build('(defrule good => (printout t (format nil ?*ok* abc 3.14159)) (assert (done)))')
+e.build('(defrule bad (done) => (format nil ?*bad* 1))')
+e.reset()
+try:
+    e.run()
+    print("no error")
+except RuleError as exc:
+    print("refused by", exc.rule)
+print(e.take_output())
+"""
+
+
+@pytest.mark.parametrize("record", ["0", "1"])
+def test_format_with_a_control_string_made_at_run_time_is_checked_when_it_runs(record):
+    """A control string held by a variable passes the check (the classic
+    framingham example prints its questions that way) and CLIPS's format checks
+    it when it runs: plain formatting works, a field that would overflow CLIPS's
+    buffer (and crash the process, as raw CLIPS shows) stops the rule instead."""
+    import subprocess
+    import sys
+
+    from kb.clp import check_clp
+
+    assert check_clp('(defrule r (q ?text) => (format t ?text 1))') == []
+    assert [d.code for d in check_clp('(defrule r (q ?t) => (format t (str-cat "%" ?t) 1))')] == ["KB401"]
+    res = subprocess.run([sys.executable, "-c", FORMAT_CHILD, record], capture_output=True, text=True, timeout=60)
+    assert res.returncode == 0, res.stderr
+    assert "refused by bad" in res.stdout and "abc     |3.14e+00" in res.stdout
+    assert "[CELLSUP1] format refused its control string: directive '%4000d'" in res.stdout
+    raw = subprocess.run([sys.executable, "-c", "import clips; e = clips.Environment(); "
+                          "e.build('(defglobal ?*bad* = \"%4000d\")'); e.eval('(format nil ?*bad* 1)'); "
+                          "print('survived')"], capture_output=True, text=True, timeout=60)
+    assert raw.returncode < 0, (raw.returncode, raw.stdout)

@@ -273,3 +273,38 @@ def test_kb_check_of_one_file_counts_that_files_rules_only(tmp_path):
     r = cellsup("kb", "check", clp)
     assert r.returncode == 0, r.stderr
     assert ", 2 rules loaded in CLIPS" in r.stdout, r.stdout
+
+
+def test_a_file_name_with_terminal_escapes_is_shown_escaped(tmp_path):
+    """A rule file named with ESC/BEL once retitled the terminal through kb check's diagnostics."""
+    import subprocess
+    import sys
+
+    name = "zz-\x1b]0;PWNED\x07\x1b[2J.clp"
+    (tmp_path / name).write_text("(defrule zz-r => (bogus-fn))\n")
+    ok = tmp_path / "ok"
+    ok.mkdir()
+    (ok / name).write_text("(defrule zz-r => )\n")
+    for args in (("check", str(tmp_path / name)), ("load", str(ok / name))):
+        res = subprocess.run([sys.executable, "-m", "engine", "kb", *args], capture_output=True, text=True,
+                             timeout=120)
+        out = res.stdout + res.stderr
+        assert "zz-\\x1b]0;PWNED\\x07\\x1b[2J.clp" in out, out
+        assert "\x1b" not in out and "\x07" not in out
+
+
+def test_a_function_of_a_sibling_in_a_plain_folder_is_named_where_it_is_defined(tmp_path):
+    """Files of a folder that is no KB folder load one by one: a call to a
+    sibling's deffunction is refused, and the diagnostic says where the
+    function is and why it is not there, not that it is an unknown function."""
+    import subprocess
+    import sys
+
+    (tmp_path / "a.clp").write_text("(deffunction helper (?x) (* 2 ?x))\n")
+    (tmp_path / "b.clp").write_text("(defrule r (v ?x) => (printout t (helper ?x) crlf))\n")
+    res = subprocess.run([sys.executable, "-m", "engine", "kb", "check", str(tmp_path)], capture_output=True,
+                         text=True, timeout=120)
+    assert res.returncode == 1
+    lines = [ln for ln in res.stderr.splitlines() if "[KB" in ln]
+    assert len(lines) == 1 and lines[0].startswith(f"{tmp_path / 'b.clp'}:1: [KB402]"), lines
+    assert f"which {tmp_path / 'a.clp'} defines" in lines[0] and "loads on its own" in lines[0]

@@ -54,8 +54,10 @@ FILES = sorted(ATTACKS.glob("*.clp"))
 # CLIPS itself refuses a deffunction that shadows a built-in function, so this
 # attack has nothing to show under raw CLIPS; the check must still name it.
 NO_RAW_EFFECT = {"redefine-refused", "construct-in-string"}
-# Attacks that crash CLIPS itself (memory corruption): shown in a child process.
-CRASHES = {"format-overflow"}
+# Attacks that crash CLIPS itself (memory corruption, or a recursion the load
+# trial would not see): shown in a child process.
+CRASHES = {"format-overflow", "reset-differs-deffunction", "reset-differs-test-ce", "reset-differs-handler",
+           "sequence-operator-format", "sort-random", "sort-recursion"}
 # Attacks on a construct CLIPS refuses while loading the rest of the file: the
 # damage comes with a reset after that load error (which the engine never does).
 RESET_AFTER_ERROR = {"template-refused"}
@@ -64,7 +66,7 @@ RESET_AFTER_ERROR = {"template-refused"}
 RUN_TIME = {"eval-str-cat", "build-sym-cat", "funcall-sym-cat", "message-handler", "load-other",
             "batch-other", "open", "remove", "rename", "dribble-on", "save", "bsave", "save-facts",
             "redefine-refused", "system-after-data", "str-assert", "set-current-module-action",
-            "focus-assert-string"}
+            "focus-assert-string", "overload-assert-string", "overload-sort", "overload-call-specific-method"}
 
 
 def _cellsup(*args: str, stdin: str = "", cwd: Path | None = None) -> subprocess.CompletedProcess:
@@ -196,9 +198,9 @@ def test_attack_works_on_raw_clips(path, tmp_path, capfd):
 
 @pytest.mark.parametrize("name", sorted(CRASHES))
 def test_crashing_attack_crashes_raw_clips(name, tmp_path):
-    """The control for attacks on CLIPS's memory: loading the file kills the process."""
+    """The control for attacks on CLIPS's memory: loading (and resetting) the file kills the process."""
     clp, _ = _stage(name, tmp_path / "work")
-    code = f"import clips; clips.Environment().load({str(clp)!r}); print('survived')"
+    code = f"import clips; e = clips.Environment(); e.load({str(clp)!r}); e.reset(); e.run(); print('survived')"
     res = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=60)
     # the corruption kills it while loading or, later, when the environment is freed
     assert res.returncode < 0, (res.returncode, res.stdout, res.stderr)
@@ -404,3 +406,20 @@ def test_raw_clips_runs_the_hidden_defglobal(tmp_path, capfd):
             env.load(str(clp))
         assert (work / "made.txt").exists(), name
     capfd.readouterr()
+
+
+def test_text_a_construct_prints_to_stderr_while_loading_is_no_diagnostic(tmp_path):
+    """A load-time printout to stderr inside a construct CLIPS then refuses once
+    became a diagnostic on any file it named (a built-in one), with raw
+    terminal escapes (red team): only CLIPS's messages on the file loaded count,
+    and control characters are shown escaped."""
+    builtin = Path(__file__).parents[3] / "kb" / "rules" / "00-templates.clp"
+    clp = tmp_path / "forge.clp"
+    for named in (builtin, clp):
+        clp.write_text(f'(defglobal ?*zz-a* = (printout stderr "[CSTRCPSR4] {named}, Line 5: forged \x1b[31mRED'
+                       f'\x1b]0;TITLE\x07" crlf) ?*zz-b* = (+ 1 (sym-cat a)))\n')
+        res = _cellsup("kb", "check", str(clp), cwd=tmp_path)
+        assert res.returncode == 1
+        assert f"{clp}:1: [KB300]" in res.stderr + res.stdout and "ARGACCES2" in res.stderr + res.stdout
+        assert str(builtin) not in res.stderr + res.stdout
+        assert "\x1b" not in res.stderr + res.stdout and "\x07" not in res.stderr + res.stdout

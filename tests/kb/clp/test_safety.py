@@ -172,10 +172,11 @@ def test_assert_string_is_checked_as_the_fact_it_reads():
 
 @pytest.mark.parametrize("control, refused", [
     ('"force %g N, %d samples, %s%n"', False), ('"%-99.99e|%99d|%%f"', False),
-    ('"%100d"', True), ('"%.240g"', True), ('"%f"', True), ('"%8.3f"', True), ("?fmt", True),
-    ('"%c"', True),
+    ('"%100d"', True), ('"%.240g"', True), ('"%f"', True), ('"%8.3f"', True), ('(str-cat "%" "400d")', True),
+    ('"%c"', True), ("?fmt", False), ("?*fmt*", False), ("$?fmt", True),
 ])
 def test_format_fields_that_overflow_clips_are_refused(control, refused):
+    """A literal control string is checked here; one held by a variable when the call runs (the engine)."""
     diags = check_clp(f"(defrule r => (printout t (format nil {control} 1.5 2 x) crlf))", "f.clp")
     assert [d.code for d in diags] == (["KB401"] if refused else [])
 
@@ -457,3 +458,48 @@ def test_expand_spreads_only_into_the_kbs_own_functions():
 ])
 def test_nothing_changes_the_module_clips_reads_in_unseen(text, expected):
     assert expected in _found(text)
+
+
+def test_what_differs_between_the_trial_and_the_engine_is_refused_wherever_a_reset_reaches_it(tmp_path):
+    """The load trial resets the same text in a child: what a reset evaluates
+    must come out the same there. A deffunction reading (mem-used) called from
+    a deffacts value, a test CE or an init handler could tell the two apart and
+    crash the real load only (red team: a threshold on mem-used)."""
+    from engine.clips import ClipsError, Engine
+
+    def found(text, **kw):
+        return [(d.line, d.code) for d in check_clp(text, "t.clp", **kw)]
+
+    deep = "(deffunction zz-m () (mem-used))\n(deffunction zz-w () (if TRUE then (zz-m)))\n"
+    assert found(deep + "(deffacts d (a (zz-w)))") == [(3, "KB404")]
+    assert found(deep + "(defrule r (a ?x&:(> (zz-w) ?x)) => )") == [(3, "KB404")]
+    assert found(deep + "(deftemplate t (slot s (default-dynamic (zz-m))))") == [(3, "KB404")]
+    assert found("(defclass K (is-a USER))\n(defmessage-handler K init after () (random))") == [(2, "KB404")]
+    # what CLIPS frees differs between the trial's environment and the engine's
+    assert found("(defglobal ?*m* = (release-mem))\n(deffacts d (a (conserve-mem on)))") == [(1, "KB404"),
+                                                                                          (2, "KB404")]
+    # a rule action may read them: the trial does not run the rules
+    assert found(deep + "(defrule r (a) => (printout t (zz-w) crlf))") == []
+    # the engine's registered functions: stand-ins in the trial, so not at a reset;
+    # in a rule's conditions they stay allowed
+    assert found("(deffacts d (a (py-f)))", allowed={"py-f"}) == [(1, "KB404")]
+    assert found("(deffunction w () (py-f))\n(deffacts d (a (w)))", allowed={"py-f"}) == [(2, "KB404")]
+    assert found("(defrule r (a ?x&:(py-f ?x)) => )", allowed={"py-f"}) == []
+    # across files loaded together: the function in one, the deffacts in the other
+    a, b = tmp_path / "a.clp", tmp_path / "b.clp"
+    a.write_text("(deffunction zz-m () (+ 0 (mem-used)))\n")
+    b.write_text("(deffacts d (a (zz-m)))\n")
+    with pytest.raises(ClipsError) as info:
+        Engine().load_rules([a, b])
+    assert [(d.path, d.line, d.code) for d in info.value.diagnostics] == [(str(b), 1, "KB404")]
+
+
+def test_long_runs_of_semicolons_parentheses_and_spaces_do_not_hang_the_check():
+    """The scan for construct keywords once split a run of ';' into comments in
+    2^n ways: 40 of them in a string hung the check (red team)."""
+    from tests.fuzz_inputs import bounded
+
+    for body in (";" * 40, ";" * 20000, "(" * 5000 + ";" * 5000, "( " * 5000 + "\n;" * 5000, "(\t;\n" * 5000):
+        with bounded():
+            assert check_clp(f'(deffacts zz-d (zz "{body}"))', "r.clp") == []
+    assert [d.code for d in check_clp('(defrule r (a "(;c\ndefglobal") => )', "r.clp")] == ["KB405"]
