@@ -34,7 +34,7 @@ from typing import Sequence
 import numpy as np
 
 from learning.tree import Node, leaf_paths, route
-from learning.condis import Condis, _check_X, _Params
+from learning.learner import CondisTree, _check_X, _Params
 from learning.errors import NotFittedError
 
 __all__ = ["RuleEnsemble", "Vote"]
@@ -58,9 +58,11 @@ class Vote:
 class RuleEnsemble(_Params):
     """Bagged or boosted CONDIS trees (see the module docstring).
 
-    Fitted attributes: ``members_`` (the :class:`~learning.condis.Condis` trees),
+    Fitted attributes: ``members_`` (the :class:`~learning.learner.CondisTree` trees),
     ``member_weights_`` (whole numbers), ``classes_``, ``n_features_in_``, ``votes_``
-    (per member, leaf id -> {class index: weight}).
+    (per member, leaf id -> {class index: weight}); with bagging ``oob_errors_``, the
+    out-of-bag errors (each example voted on by the members whose bootstrap left it out;
+    scaled to all examples when a few were in every bootstrap).
     """
 
     _param_names = ("n_estimators", "method", "max_features", "stop", "confidence", "transform_features",
@@ -115,12 +117,13 @@ class RuleEnsemble(_Params):
         rng = np.random.default_rng(self.random_state)
         w = np.full(n, 1.0 / n)
         self.members_, self.member_weights_, self.votes_ = [], [], []
+        oob = np.zeros((n, k), dtype=np.int64) if self.method == "bagging" else None
         for m in range(int(self.n_estimators)):
             if self.method == "bagging":
                 idx = rng.integers(0, n, size=n)
             else:
                 idx = rng.choice(n, size=n, replace=True, p=w)
-            tree = Condis(stop=self.stop, confidence=self.confidence, transform_features=self.transform_features,
+            tree = CondisTree(stop=self.stop, confidence=self.confidence, transform_features=self.transform_features,
                           partition=self.partition, min_split=self.min_split, attribute=self.attribute)
             tree_rng = np.random.default_rng(rng.integers(2**63))
             tree._feature_sampler = (None if per_node >= f else
@@ -156,13 +159,31 @@ class RuleEnsemble(_Params):
             self.members_.append(tree)
             self.member_weights_.append(weight)
             self.votes_.append(votes)
+            if oob is not None:
+                self._add_votes(oob, tree, votes, X, np.setdiff1d(np.arange(n), idx))
         self.classes_ = classes
         self.n_features_in_ = f
+        self.oob_errors_ = None
+        if oob is not None:
+            voted = oob.sum(axis=1) > 0
+            wrong = int(np.count_nonzero(voted & (oob.argmax(axis=1) != codes)))
+            self.oob_errors_ = wrong * n / max(int(voted.sum()), 1)
         if self.feature_names is not None:
             self.feature_names_in_ = np.asarray([str(v) for v in self.feature_names], dtype=object)
         return self
 
-    def _shares(self, node: Node, tree: Condis, own: np.ndarray) -> dict[int, int]:
+    @staticmethod
+    def _add_votes(tally: np.ndarray, tree, votes: dict, X: np.ndarray, rows: np.ndarray) -> None:
+        """Add the votes of one member for ``X[rows]`` to ``tally`` (n, classes)."""
+        if len(rows) == 0:
+            return
+        leaves = route(tree.tree_, X[rows])
+        for lid in np.unique(leaves).tolist():
+            hit = rows[leaves == lid]
+            for c, wgt in votes[lid].items():
+                tally[hit, c] += wgt
+
+    def _shares(self, node: Node, tree: CondisTree, own: np.ndarray) -> dict[int, int]:
         counts = node.counts.get(self.attribute, {})
         total = sum(counts.values())
         if total == 0:  # an empty leaf votes for the class it predicts
@@ -184,12 +205,9 @@ class RuleEnsemble(_Params):
         self._check_fitted()
         X = _check_X(X, self.n_features_in_, "RuleEnsemble")
         out = np.zeros((X.shape[0], len(self.classes_)), dtype=np.int64)
+        every = np.arange(X.shape[0])
         for tree, votes in zip(self.members_, self.votes_):
-            leaves = route(tree.tree_, X)
-            for lid in np.unique(leaves).tolist():
-                rows = leaves == lid
-                for c, wgt in votes[lid].items():
-                    out[rows, c] += wgt
+            self._add_votes(out, tree, votes, X, every)
         return out
 
     def predict(self, X) -> np.ndarray:

@@ -82,6 +82,8 @@ class CVResult:
 
 
 def _settings_key(s: Mapping) -> str:
+    if s.get("members", 1) > 1:
+        return f"vote of {s['members']} trees"
     stop = s.get("stop")
     stop = stop if isinstance(stop, str) else getattr(stop, "__name__", "custom")
     if stop == "R1.2":

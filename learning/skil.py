@@ -60,7 +60,7 @@ import numpy as np
 
 from learning.tree import H_LEAF, H_NODE, route
 from learning.discretize import DEFAULT_SIGNIFICANCE
-from learning.condis import Rule, _check_X, _TreeLearner
+from learning.learner import Rule, _check_X, _TreeLearner
 from learning.errors import DataError
 from learning.tune import AUTO
 

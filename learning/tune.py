@@ -32,7 +32,7 @@ import numpy as np
 
 from learning.tree import Inducer, Node, route
 
-__all__ = ["AUTO", "CONFIDENCES", "Choice", "candidates", "inner_fold_ids", "search"]
+__all__ = ["AUTO", "CONFIDENCES", "Choice", "candidates", "inner_fold_ids", "rescore", "search"]
 
 AUTO = "auto"
 #: confidences of R1.2 the search tries (the paper's 97.5 % among them)
@@ -59,10 +59,12 @@ class Choice:
         return f"{r1} {self.transform_features} {self.partition}"
 
 
-def candidates(stop, confidence: float, transform, partition) -> list[tuple[str, str, list[tuple[str, float]]]]:
-    """The (R5, R4, [(stop, confidence), ...]) groups to score; one tree per group and fold."""
-    transforms = TRANSFORM_CANDIDATES if transform == AUTO else (transform,)
-    partitions = PARTITION_CANDIDATES if partition == AUTO else (partition,)
+def candidates(stop, confidence: float, transform, partition, transforms=TRANSFORM_CANDIDATES,
+               partitions=PARTITION_CANDIDATES) -> list[tuple[str, str, list[tuple[str, float]]]]:
+    """The (R5, R4, [(stop, confidence), ...]) groups to score; one tree per group and fold.
+    ``transforms`` and ``partitions`` are what an ``"auto"`` R5 and R4 try."""
+    transforms = tuple(transforms) if transform == AUTO else (transform,)
+    partitions = tuple(partitions) if partition == AUTO else (partition,)
     if stop == AUTO:
         stops = [("R1.2", c) for c in CONFIDENCES] + [("R1.1", 1.0)]
     else:
@@ -136,16 +138,18 @@ def _desc_codes(node: Node, attributes, values) -> np.ndarray:
 
 def search(make_inducer, X: np.ndarray, Y: np.ndarray, strata: np.ndarray, *, stop, confidence: float,
            irrelevance: str, transform, partition, folds: int, seed: int,
-           attributes, values) -> tuple[Choice, dict]:
+           attributes, values, transforms=TRANSFORM_CANDIDATES,
+           partitions=PARTITION_CANDIDATES) -> tuple[Choice, dict]:
     """Score every candidate by ``folds``-fold cross-validation on ``X``, ``Y`` (value codes, -1 unknown).
 
     ``make_inducer(transform, partition, stop, confidence)`` returns an :class:`~learning.Inducer`;
     ``strata`` is one label per example for the stratified folds. An example is an
     error when a known value of it differs from the prediction (as in Table III).
+    ``transforms`` and ``partitions`` are the R5 and R4 an ``"auto"`` one tries.
     Returns the chosen :class:`Choice` and a summary (candidates and their errors).
     """
     n = X.shape[0]
-    groups = candidates(stop, confidence, transform, partition)
+    groups = candidates(stop, confidence, transform, partition, transforms, partitions)
     ids = inner_fold_ids(strata, max(2, min(folds, n)), seed)
     k = int(ids.max()) + 1
     errors: dict[Choice, int] = {}
@@ -185,3 +189,17 @@ def search(make_inducer, X: np.ndarray, Y: np.ndarray, strata: np.ndarray, *, st
     summary = {"inner_folds": k, "n_examples": n, "errors": {str(ch): w for ch, w in errors.items()},
                "chosen": str(best), "chosen_errors": errors[best]}
     return best, summary
+
+
+def rescore(make_inducer, X: np.ndarray, Y: np.ndarray, strata: np.ndarray, choice: Choice, *, irrelevance: str,
+            folds: int, seed: int, attributes, values) -> int:
+    """The ``folds``-fold cross-validated errors of one setting, on a split of its own (``seed``).
+
+    The errors :func:`search` gives its chosen setting are the least of many
+    candidates' on one split, so they flatter it; scored again on another split
+    the setting's errors are an honest figure to set beside another learner's.
+    """
+    _, summary = search(make_inducer, X, Y, strata, stop=choice.stop, confidence=choice.confidence,
+                        irrelevance=irrelevance, transform=choice.transform_features, partition=choice.partition,
+                        folds=folds, seed=seed, attributes=attributes, values=values)
+    return int(summary["chosen_errors"])

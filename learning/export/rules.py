@@ -39,6 +39,7 @@ from typing import Mapping, Sequence
 
 from learning.errors import NotFittedError
 from learning.export.clips import _interval, _mapped_errors, _patterns, _symbol, rule_name
+from learning.export.voting import export_ensemble
 
 
 def export_rules(model, domain: str, feature_names: Sequence[str] | None = None,
@@ -46,12 +47,18 @@ def export_rules(model, domain: str, feature_names: Sequence[str] | None = None,
                  operation: str | None = None) -> str:
     """The ``.clp`` text of ``model``'s leaves (see the module docstring).
 
-    ``model`` is a fitted :class:`~learning.condis.Condis` or :class:`~learning.skil.Skil`;
+    ``model`` is a fitted :class:`~learning.condis.Condis` or :class:`~learning.skil.Skil`
+    (a Condis that answers by a vote of trees is written as :func:`export_ensemble` writes it);
     ``feature_names`` name its columns (the engine's feature fact names);
     ``operation`` scopes every rule to the deviations of that operation.
     """
     if not hasattr(model, "tree_"):
         raise NotFittedError("export_rules needs a fitted model")
+    if getattr(model, "ensemble_", None) is not None:  # a Condis that answers by its vote: the vote's rules
+        why = f"chosen by Condis (members=auto): {model.settings()['members_chosen_by']}" \
+            if model.members_choice_ is not None else f"Condis(members={model.members_})"
+        return export_ensemble(model.ensemble_, domain, feature_names, label_map=label_map, operation=operation,
+                               header="\n".join(x for x in (why, header) if x))
     _symbol(domain, "domain name")
     if operation is not None:
         _symbol(operation, "operation name")
