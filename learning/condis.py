@@ -47,14 +47,16 @@ transformed; they branch on each value seen in training.
 
 By default (``"auto"``) R1, R5 and R4 are chosen on each training set by an
 inner cross-validation (:mod:`learning.tune`), among R5.1 and midpoints cuts,
-binary partition. Then ``members="auto"`` chooses between that one tree and a
+binary partition. Then ``members="auto"`` (with all three ``"auto"``; a tree
+setting given grows the one tree asked for) chooses between that one tree and a
 vote of :data:`AUTO_MEMBERS` bagged trees (:class:`~learning.ensemble.RuleEnsemble`,
 R1.2 at 97.5 %, midpoint cuts, a random √f of the features at each node): the
 vote is taken when its out-of-bag errors are fewer than the tree's
 cross-validated errors on a split of their own (:func:`learning.tune.rescore`).
 Out-of-bag, each example is voted on by about a third of the members, so the
 figure is pessimistic for the vote: the choice leans to the one readable tree.
-``members=1`` always grows one tree, ``members=N`` always the vote of N.
+``members=1`` always grows one tree, ``members=N`` always the vote of N
+(its members grown with the settings given, else those above).
 
 >>> import numpy as np
 >>> rng = np.random.default_rng(0)
@@ -125,6 +127,8 @@ class Condis(CondisTree):
         """Grow the tree on ``X`` (n, f) and class labels ``y`` (n,), and the vote where
         ``members`` asks for it (see the module docstring). Returns self."""
         asked = self._members_asked()
+        if asked == AUTO and not (self.stop == self.transform_features == self.partition == AUTO):
+            asked = 1  # a setting of the tree given: the tree the user asked for
         self._rescore = asked == AUTO and self._can_bag()
         super().fit(X, y)
         self.ensemble_, self.members_, self.members_choice_ = None, 1, None
@@ -134,8 +138,14 @@ class Condis(CondisTree):
             return self
         k = AUTO_MEMBERS if asked == AUTO else asked
         names = getattr(self, "feature_names_in_", None)
-        vote = RuleEnsemble(n_estimators=k, method="bagging", stop="R1.2", confidence=0.975,
-                            transform_features="midpoints", partition="binary", max_features="sqrt",
+        # the members' settings: those the user gave, else R1.2 at 97.5 %, midpoints, binary
+        given = {k: v for k, v in (("stop", self.stop), ("transform_features", self.transform_features),
+                                   ("partition", self.partition)) if v != AUTO}
+        member = {"stop": "R1.2", "confidence": 0.975, "transform_features": "midpoints", "partition": "binary",
+                  **given}
+        if "stop" in given:
+            member["confidence"] = float(self.confidence)
+        vote = RuleEnsemble(n_estimators=k, method="bagging", max_features="sqrt", **member,
                             min_split=self.min_split, random_state=self.random_state,
                             feature_names=None if names is None else list(names), attribute=self.attribute)
         vote.fit(Xc, np.asarray(y).reshape(-1))
@@ -190,7 +200,9 @@ class Condis(CondisTree):
         text = super().settings_text()
         s = self.settings()
         if self.members_ > 1:
-            text = (f"vote of {self.members_} bagged trees (R1.2 (confidence 0.975), midpoints, binary, "
+            e = self.ensemble_
+            stop = e.stop if e.stop != "R1.2" else f"R1.2 (confidence {e.confidence:g})"
+            text = (f"vote of {self.members_} bagged trees ({stop}, {e.transform_features}, {e.partition}, "
                     f"sqrt of the features per node) instead of one tree ({text})")
         if "members_chosen_by" in s:
             text += f"; {s['members_chosen_by']}"

@@ -287,9 +287,10 @@ class CondisTree(_TreeLearner):
     """
 
     # measured on 36 simulated development problems (10-fold, 4,060 examples): choosing among
-    # R5.1 and midpoints with binary cuts made 829 errors against 838 for every R5 and R4, in
-    # under half the time; the multiway trees were the worst of all (957-993 at R5.1)
-    _auto_transforms = ("R5.1", "midpoints")
+    # midpoints and R5.1 with binary cuts made 835 errors against 838 for every R5 and R4, in
+    # under half the time; the multiway trees were the worst of all (957-993 at R5.1).
+    # Midpoints first: a tie goes to the cut halfway between two examples, as a CART tree cuts
+    _auto_transforms = ("midpoints", "R5.1")
     _auto_partitions = ("binary",)
 
     _param_names = ("stop", "transform_features", "partition", "select", "confidence", "irrelevance", "significance",

@@ -32,7 +32,11 @@ def test_learn_writes_loadable_rules_and_json(uci_file, tmp_path):
     r = _cellsup("learn", str(uci_file), "--spec", "approach-grasp", "--out", str(out), "--json")
     assert r.returncode == 0, r.stderr
     summary = json.loads(r.stdout)
-    assert summary["n_rules"] == out.read_text().count("(defrule learned-approach-grasp-")
+    text = out.read_text()
+    # one defrule per rule; a vote of trees (members chosen "auto") adds its tally rule
+    tally = "(defrule learned-approach-grasp-tally" in text
+    assert summary["n_rules"] == text.count("(defrule learned-approach-grasp-") - tally
+    assert tally == (summary["settings"]["members"] > 1)
     assert summary["n_examples"] == 90 and summary["domain"] == "approach-grasp"
     # a flat model with a spec asserts the label's attribute values
     assert "(attribute behavior)" in out.read_text()
