@@ -4,7 +4,7 @@
 without the choice of an ensemble: one tree, grown with the settings given or
 chosen by the inner search (:mod:`learning.tune`). :class:`~learning.condis.Condis`
 adds that choice; :class:`~learning.ensemble.RuleEnsemble` grows its members as
-``CondisTree``\ s. ``_TreeLearner`` holds what CONDIS and SKIL share.
+``CondisTree`` trees. ``_TreeLearner`` holds what CONDIS and SKIL share.
 """
 from __future__ import annotations
 
