@@ -18,7 +18,9 @@ Figures:
   inside each fit) against the paper's fixed settings, the rule ensemble,
   scikit-learn's entropy tree and forest; the error at 80 % coverage;
 - :func:`paper_experiment`: SKIL against flat CONDIS on the seven-class simulated
-  approach-ungrasp problem (``python bench/bench_learning.py --paper``).
+  approach-ungrasp problem (``python bench/bench_learning.py --paper``);
+- ``--dev``, ``--heldout``, ``--heldout2``: those learners on the development problems
+  (:data:`~bench.learning_problems.DEV_PROBLEMS`) or on one of the held-out sets.
 """
 from __future__ import annotations
 
@@ -31,7 +33,7 @@ if __package__ in (None, ""):  # run as a script (python bench/bench_learning.py
     import sys
 
     sys.path.insert(0, str(__import__("pathlib").Path(__file__).resolve().parent.parent))
-from bench.learning_problems import (HELDOUT_PROBLEMS, LEARNERS, PAPER_TABLE_I, UCI, _uci, generalisation_rows,
+from bench.learning_problems import (DEV_PROBLEMS, HELDOUT2_PROBLEMS, HELDOUT_PROBLEMS, LEARNERS, PAPER_TABLE_I, UCI, _uci, generalisation_rows,
                                      paper_experiment)
 
 PAPER_SKIL_ERROR = {"lp4": 0.15, "lp1": 0.30}   # Table III (Approach-Ungrasp), Table V (Approach-Grasp)
@@ -328,14 +330,17 @@ def main() -> None:
     if "--paper" in sys.argv:
         print(json.dumps(paper_experiment(), indent=1, default=float))
         return
-    if "--heldout" in sys.argv:  # the defaults on problems at seeds used for nothing else
-        gen = generalisation_rows(problems=HELDOUT_PROBLEMS, include_uci=False)
+    sets = {"--heldout": HELDOUT_PROBLEMS, "--heldout2": HELDOUT2_PROBLEMS, "--dev": DEV_PROBLEMS}
+    chosen = [flag for flag in sets if flag in sys.argv]
+    if chosen:  # the defaults on the development problems, or on problems at seeds used for nothing else
+        gen = generalisation_rows(problems=sets[chosen[0]], include_uci=False)
         keys = [k for k in gen[0] if k in LEARNERS]
-        print("| problem | examples | classes | " + " | ".join(keys) + " | ensemble rules |")
-        print("|---" * (len(keys) + 4) + "|")
+        print("| problem | examples | classes | " + " | ".join(keys) + " | ensemble rules | defaults' folds "
+              "answered by a vote |")
+        print("|---" * (len(keys) + 5) + "|")
         for g in gen:
             print(f"| {g['problem']} | {g['n']} | {g['classes']} | " + " | ".join(str(g[k]) for k in keys)
-                  + f" | {g['ensemble rules']} |")
+                  + f" | {g['ensemble rules']} | {g.get('defaults folds answered by a vote', '0/10')} |")
         for r in summary_rows(gen):
             _print_row(r)
         return

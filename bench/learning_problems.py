@@ -1,8 +1,9 @@
 """The learning benchmarks' problems: simulated example stores, LP1/LP4, and the experiments run on them.
 
 - :func:`sim_store`: an example store of simulated episodes, made once by ``cellsup train`` and cached
-  (:func:`sim_cache`); :data:`SIM_PROBLEMS` the problems the bench reports, :data:`HELDOUT_PROBLEMS`
-  the same operations and sizes at seeds used for nothing else (a check of the defaults on unseen data);
+  (:func:`sim_cache`); :data:`SIM_PROBLEMS` the problems the bench reports, :data:`DEV_PROBLEMS` the
+  ones the defaults are developed on, :data:`HELDOUT_PROBLEMS` and :data:`HELDOUT2_PROBLEMS` the same
+  operations and sizes at seeds used for nothing else (a check of the defaults on unseen data);
 - :func:`generalisation_rows`: the defaults, the paper's fixed settings, the rule ensemble,
   scikit-learn's entropy tree and forest on every problem, and the error at 80 % coverage;
 - :func:`paper_experiment`: SKIL against flat CONDIS on the seven-class simulated approach-ungrasp problem.
@@ -42,6 +43,12 @@ SIM_PROBLEMS = (("grasp-40", "approach-grasp", 1, 40), ("grasp-100", "approach-g
                 ("ungrasp-200", "approach-ungrasp", 3, 200))
 #: the same operations and sizes at store seeds never used to develop or choose anything
 HELDOUT_PROBLEMS = tuple((name + "-heldout", op, seed + 30, n) for name, op, seed, n in SIM_PROBLEMS)
+#: a second such set, at store seeds 61-63, for one last look
+HELDOUT2_PROBLEMS = tuple((name + "-heldout2", op, seed + 60, n) for name, op, seed, n in SIM_PROBLEMS)
+#: where the defaults are developed: SIM_PROBLEMS' operations, each size at every third store seed 1-12
+#: (seeds 1-3 are SIM_PROBLEMS themselves), 36 problems, 4,060 examples
+DEV_PROBLEMS = tuple((f"{name.rsplit('-', 1)[0]}-{n}-s{seed + 3 * k}", op, seed + 3 * k, n)
+                     for k in range(4) for name, op, seed, n in SIM_PROBLEMS)
 SIM_EPISODES = 200
 PAPER7_SEEDS = (11, 12, 13)
 PAPER7_EPISODES = 500
@@ -115,12 +122,15 @@ def paper7_examples(seed: int) -> tuple[np.ndarray, np.ndarray]:
 
 
 # ------------------------------------------------------------------ generalisation, ensembles, abstention
-def _errors_on_folds(make, X, y, ids) -> tuple[int, list]:
-    """Held-out errors of a fresh ``make()`` per fold of ``ids``; also the (confidence, wrong) pairs."""
+def _errors_on_folds(make, X, y, ids, votes: list | None = None) -> tuple[int, list]:
+    """Held-out errors of a fresh ``make()`` per fold of ``ids``; also the (confidence, wrong) pairs.
+    ``votes`` collects, per fold, whether the learner answered by a vote of trees (``members_``)."""
     wrong, pairs = 0, []
     for f in np.unique(ids):
         tr, te = ids != f, ids == f
         est = make().fit(X[tr], y[tr])
+        if votes is not None:
+            votes.append(getattr(est, "members_", 1) > 1)
         pred = est.predict(X[te])
         bad = pred != y[te]
         wrong += int(bad.sum())
@@ -181,8 +191,11 @@ def generalisation_rows(include_uci: bool = True, problems=None) -> list[dict]:
         row = {"problem": name, "n": len(y), "classes": len(set(y.tolist())), "method": how}
         for k, make in learners.items():
             t0 = time.perf_counter()
-            wrong, pairs = _errors_on_folds(make, X, y, ids)
+            votes: list = []
+            wrong, pairs = _errors_on_folds(make, X, y, ids, votes)
             row[k] = wrong
+            if any(votes):
+                row[f"{k} folds answered by a vote"] = f"{sum(votes)}/{len(votes)}"
             row[f"{k} seconds"] = round(time.perf_counter() - t0, 2)
             if pairs and not k.startswith("sklearn"):
                 full, at80 = _error_at_coverage(pairs)
