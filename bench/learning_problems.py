@@ -124,13 +124,13 @@ def paper7_examples(seed: int) -> tuple[np.ndarray, np.ndarray]:
 # ------------------------------------------------------------------ generalisation, ensembles, abstention
 def _errors_on_folds(make, X, y, ids, votes: list | None = None) -> tuple[int, list]:
     """Held-out errors of a fresh ``make()`` per fold of ``ids``; also the (confidence, wrong) pairs.
-    ``votes`` collects, per fold, whether the learner answered by a vote of trees (``members_``)."""
+    ``votes`` collects, per fold, whether a Condis answered by a vote of trees (``ensemble_``)."""
     wrong, pairs = 0, []
     for f in np.unique(ids):
         tr, te = ids != f, ids == f
         est = make().fit(X[tr], y[tr])
         if votes is not None:
-            votes.append(getattr(est, "members_", 1) > 1)
+            votes.append(getattr(est, "ensemble_", None) is not None)
         pred = est.predict(X[te])
         bad = pred != y[te]
         wrong += int(bad.sum())

@@ -37,6 +37,10 @@ def model_settings_text(settings: dict) -> str:
     text = f"{stop}, {settings.get('transform_features')}, {settings.get('partition')}"
     if settings.get("chosen_by"):
         text += f"; chosen by {settings['chosen_by']}"
+    if settings.get("members", 1) > 1:
+        text = f"vote of {settings['members']} bagged trees instead of one tree ({text})"
+    if settings.get("members_chosen_by"):
+        text += f"; {settings['members_chosen_by']}"
     return text
 
 

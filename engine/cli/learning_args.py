@@ -31,6 +31,9 @@ def add_model_args(p, with_out: bool) -> None:
                    help="R4: binary cuts among the qualitative values or one branch per value (default auto)")
     p.add_argument("--inner-folds", type=int, default=4, metavar="K",
                    help="folds of the inner cross-validation that chooses the auto settings (default 4)")
+    p.add_argument("--trees", default="auto", metavar="auto|N",
+                   help="CONDIS: one tree (1), a vote of N bagged trees, or auto (default: the vote of 10 when "
+                        "its out-of-bag errors are fewer than the tree's cross-validated errors)")
     p.add_argument("--ensemble", choices=("boosting", "bagging"),
                    help="learn a rule ensemble of CONDIS trees whose rules vote (AdaBoost or bootstrap samples)")
     p.add_argument("--members", type=int, default=50, metavar="N", help="trees in the ensemble (default 50)")
@@ -100,7 +103,18 @@ def make_model(args, spec, feature_names):
         return Skil(spec, **params)
     from learning.condis import Condis
 
-    return Condis(**params)
+    return Condis(members=_trees(args), **params)
+
+
+def _trees(args) -> int | str:
+    """``--trees``: ``auto`` or a whole number >= 1 (LD113 otherwise)."""
+    t = str(args.trees).strip().lower()
+    if t == "auto":
+        return t
+    if not t.isdigit() or int(t) < 1:
+        raise InputError(f"--trees needs auto or a whole number N >= 1, got {args.trees!r}", path=args.data,
+                         code="LD113")
+    return int(t)
 
 
 def training_data(args, spec):
