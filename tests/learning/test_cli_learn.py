@@ -102,3 +102,13 @@ def test_bad_input_is_one_line_no_traceback_exit_1(uci_file, tmp_path, args, cod
     assert r.returncode == 1
     assert "Traceback" not in r.stderr and f"[{code}]" in r.stderr
     assert not (tmp_path / "x.clp").exists()
+
+
+def test_learn_a_vote_of_trees_prints_it_and_writes_its_tally(uci_file, tmp_path):
+    out = tmp_path / "v.clp"
+    r = _cellsup("learn", str(uci_file), "--trees", "5", "--out", str(out), "--print-rules")
+    assert r.returncode == 0, r.stderr
+    assert "settings: vote of 5 bagged trees" in r.stdout and "⇒ vote " in r.stdout
+    text = out.read_text()
+    assert "(defrule learned-syn-tally" in text
+    assert "Condis(members=5)" in text

@@ -130,3 +130,12 @@ def test_rules_and_exports_go_through_a_link(tmp_path, capsys, small_uci, store)
         assert link.is_symlink() and real.stat().st_size > 0
     assert "(defrule learned-" in (tmp_path / "real-rules.clp").read_text()
     assert not [p for p in tmp_path.iterdir() if p.name.endswith(".tmp")]
+
+
+@pytest.mark.parametrize("trees", ["0", "many", "-3"])
+def test_learn_with_a_bad_trees_count_is_a_diagnostic(capsys, tmp_path, small_uci, trees):
+    out = tmp_path / "r.clp"
+    rc, _, err = _run(capsys, "learn", small_uci, "--trees", trees, "--out", out)
+    assert rc == 1
+    _diagnostic(err, "LD113")
+    assert "--trees" in err and not out.exists()
