@@ -71,6 +71,8 @@ def export_rules(model, domain: str, feature_names: Sequence[str] | None = None,
             conf += f", confidence={chosen['confidence']:g}"
         if chosen.get("chosen_by"):
             conf += f"; chosen by {chosen['chosen_by']}"
+        if chosen.get("members_chosen_by"):  # a Condis that weighed a vote of trees and kept the tree
+            conf += f"; rather than a {chosen['members_chosen_by']}"
     else:
         params = model.get_params()
         conf = ", ".join(f"{k}={params[k]}" for k in ("stop", "transform_features", "partition") if k in params)
