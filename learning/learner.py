@@ -133,6 +133,11 @@ class _TreeLearner(_Params):
         tags.input_tags.allow_nan = False
         return tags
 
+    def _store(self, params: dict) -> None:
+        """``__init__``'s parameters kept as given (scikit-learn's rule: no check, no change in ``__init__``)."""
+        for k, v in params.items():
+            setattr(self, k, v)
+
     def _check_fitted(self) -> None:
         if not hasattr(self, "tree_"):
             raise NotFittedError(f"This {type(self).__name__} instance is not fitted yet; call fit first.")
@@ -303,23 +308,7 @@ class CondisTree(_TreeLearner):
                  discrete_features=None, classify: Callable | None = None, init: Callable | None = None,
                  min_split: int = 2, max_depth: int | None = None, feature_names=None, attribute: str = "class",
                  inner_folds: int = 4, random_state: int = 0):
-        self.inner_folds = inner_folds
-        self.random_state = random_state
-        self.stop = stop
-        self.transform_features = transform_features
-        self.partition = partition
-        self.select = select
-        self.confidence = confidence
-        self.irrelevance = irrelevance
-        self.significance = significance
-        self.feature_cost = feature_cost
-        self.discrete_features = discrete_features
-        self.classify = classify
-        self.init = init
-        self.min_split = min_split
-        self.max_depth = max_depth
-        self.feature_names = feature_names
-        self.attribute = attribute
+        self._store({k: v for k, v in locals().items() if k != "self"})
 
     def fit(self, X, y):
         """Grow the tree on ``X`` (n, f) and class labels ``y`` (n,). Returns self."""

@@ -140,23 +140,7 @@ class Skil(_TreeLearner):
                  confidence=0.975, irrelevance="relevance", significance=DEFAULT_SIGNIFICANCE, feature_cost=None,
                  discrete_features=None, classify=None, init=None, min_split=2, max_depth=None,
                  feature_names=None, inner_folds=4, random_state=0):
-        self.inner_folds = inner_folds
-        self.random_state = random_state
-        self.spec = spec
-        self.stop = stop
-        self.transform_features = transform_features
-        self.partition = partition
-        self.select = select
-        self.confidence = confidence
-        self.irrelevance = irrelevance
-        self.significance = significance
-        self.feature_cost = feature_cost
-        self.discrete_features = discrete_features
-        self.classify = classify
-        self.init = init
-        self.min_split = min_split
-        self.max_depth = max_depth
-        self.feature_names = feature_names
+        self._store({k: v for k, v in locals().items() if k != "self"})
 
     # -- labels <-> attribute values
     def _decompose(self, spec, y) -> list[dict[str, str]]:
