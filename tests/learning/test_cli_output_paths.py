@@ -143,3 +143,12 @@ def test_a_link_planted_beside_the_output_is_not_written_through(tmp_path, capsy
         assert victim.read_text() == "precious user data"
         assert (tmp_path / name).is_file() and not (tmp_path / name).is_symlink()
         assert (tmp_path / name).stat().st_size > 0 and (tmp_path / f"{name}.tmp").is_symlink()
+
+
+@pytest.mark.parametrize("trees", ["0", "many", "-3"])
+def test_learn_with_a_bad_trees_count_is_a_diagnostic(capsys, tmp_path, small_uci, trees):
+    out = tmp_path / "r.clp"
+    rc, _, err = _run(capsys, "learn", small_uci, "--trees", trees, "--out", out)
+    assert rc == 1
+    _diagnostic(err, "LD113")
+    assert "--trees" in err and not out.exists()
