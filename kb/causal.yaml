@@ -271,6 +271,14 @@ links:
     description: with no part at the pick position the gripper closes on nothing
     supports: [gripper-state=closed, part-in-feeder=false]
     excludes: [gripper-state=clamping, gripper-state=open, part-in-feeder=true]
+  - cause: part-moved
+    effect: collision
+    weight: 0.5
+    description: >-
+      a part an earlier collision moved in the fingers meets the jig or the base part where it
+      is placed (part-position: the world model marks the held part's position unsure after a
+      collision that no part strategy put right)
+    supports: [part-position=unsure]
   # ------------------------------------------------ execution failures -> external exceptions
   - cause: part-lost
     effect: unexpected-stopped-object

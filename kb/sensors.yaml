@@ -1,6 +1,7 @@
 # Discrete sensors of the B-LEARN cell (paper §V-A), two signal-health
-# readings the low-level monitor and the operational server derive, and one
-# reading diagnosis derives from the force trace of the hold after a stop. Causal-link
+# readings the low-level monitor and the operational server derive, and two
+# readings the supervisor derives: from the force trace of the hold after a stop, and
+# from its world model (a held part's position made unsure by a collision). Causal-link
 # evidence and operator sensor checks may only name these sensors and values.
 # They reach CLIPS as (sensor (name N) (value V)) facts.
 # Nominal readings: what an operator lists under `sensors` in operators.yaml is
@@ -43,3 +44,6 @@ sensors:
   contact-motion:
     values: [none, still, moving]
     description: after a stop, with the arm held still, whether what it touched stands still (a steady push back along the motion) or moves (a push from the side, or one that keeps changing); none without a contact
+  part-position:
+    values: [known, unsure]
+    description: where the held part sits in the fingers; unsure after a collision while carrying it that no part strategy (regrasp, repick) put right, until the part is let go or grasped anew (derived by the supervisor's world model)

@@ -34,6 +34,7 @@ from engine.plans import Plan, PlanNode, ground
 from engine.supervisor.diagnoser import Diagnosis
 from engine.supervisor.monitor import Symptom
 from engine.supervisor.reports import FailureReport
+from engine.supervisor.world import WorldModel
 
 __all__ = ["Proposal", "Choice", "Recoverer", "STRATEGY_ASKS_OPERATOR", "Failure", "Escalated", "Restart",
            "climb", "diagnosis_fact", "replan_request", "root_cause", "strips_operator"]
@@ -43,6 +44,10 @@ _MOTIONS = ("move", "approach-grasp", "depart", "transfer", "approach-ungrasp", 
 
 log = logging.getLogger(__name__)
 
+#: Motions that carry the part in the fingers (a collision may move it there).
+_CARRYING = ("transfer", "approach-ungrasp", "peg-into-hole")
+#: Strategies that put a displaced part right (it is measured and grasped anew, or replaced).
+PART_STRATEGIES = ("regrasp-after-calibration", "repick-from-feeder")
 #: Strategies that need the human operator (they are chosen, then the human operator is asked).
 STRATEGY_ASKS_OPERATOR = {"ask-operator", "retract-ask-operator"}
 #: The reason of a still object the hold and the probe established (a recovery rule reads it).
@@ -164,7 +169,26 @@ class Recoverer:
             if choice.chosen is not None:
                 choice.alternatives.insert(0, choice.chosen)
             choice.chosen = mine
+        self._part_in_doubt(node, d, choice)
         return choice
+
+    def _part_in_doubt(self, node: PlanNode, d: Diagnosis, choice: Choice) -> None:
+        """A collision (or obstruction) while carrying the part, recovered by a strategy that
+        does not put the part right (a retract and retry): the impact may have moved the part
+        in the fingers without the diagnosis seeing it, so the world model marks its position
+        unsure until it is let go or grasped anew (``WorldModel.mark_part_unsure``); a later
+        collision where the part is placed is then put right by a regrasp
+        (40-recovery.clp, rec-regrasp-part-position-unsure)."""
+        tax = self.kb.taxonomy
+        chain = [n for f in [d.failure] + list(d.also) if f in tax for n in tax.path(f)]
+        hit = "collision" in chain or "obstruction" in chain
+        strategy = choice.chosen.strategy if choice.chosen is not None else None
+        if not hit or node.operator not in _CARRYING or strategy is None \
+                or strategy in PART_STRATEGIES or self.regrasps(strategy):
+            return
+        parts = WorldModel(self.engine).mark_part_unsure()
+        if parts:
+            log.info("%s: %s after a collision with %s held: position marked unsure", node.id, strategy, parts)
 
     def _from_tables(self, node: PlanNode, failures: list[str]) -> list[Proposal]:
         tax = self.kb.taxonomy

@@ -19,9 +19,12 @@ from __future__ import annotations
 import logging
 from typing import Any, Iterable, Mapping
 
-__all__ = ["WorldModel", "NODE_STATES"]
+__all__ = ["WorldModel", "NODE_STATES", "UNSURE"]
 
 log = logging.getLogger(__name__)
+
+#: The world literal of a held part whose position in the fingers is in doubt (:meth:`WorldModel.mark_part_unsure`).
+UNSURE = "part-position-unsure"
 
 NODE_STATES = ("pending", "running", "succeeded", "failed", "recovered", "escalated")
 
@@ -71,10 +74,15 @@ class WorldModel:
         literals (a tool exchange takes the robot to the magazine from wherever it was).
         """
         add = list(add)
+        delete = list(delete)
+        # A part grasped anew or let go: where it sits in the fingers is no longer in doubt.
+        regrasped = {l[2] for l in add + delete if len(l) == 3 and l[0] == "holding" and _bound(l)}
+        if regrasped:
+            delete += [l for l in self.literals() if l[0] == UNSURE and len(l) == 2 and l[1] in regrasped]
         moved = {l[1] for l in add if len(l) == 3 and l[0] == "at" and _bound(l)}
         if moved:
             places = {tuple(l) for l in add if len(l) == 3 and l[0] == "at"}
-            delete = list(delete) + [l for l in self.literals() if len(l) == 3 and l[0] == "at"
+            delete = delete + [l for l in self.literals() if len(l) == 3 and l[0] == "at"
                                      and l[1] in moved and l not in places]
         self.delete(delete)
         self.add(add)
@@ -97,7 +105,21 @@ class WorldModel:
         return changed
 
     def sensors(self) -> dict[str, str]:
-        return {str(f["name"]): str(f.get("value")) for f in self.engine.facts("sensor")}
+        """The sensor readings, with ``part-position=unsure`` while a held part is marked
+        (:meth:`mark_part_unsure`): a reading the supervisor derives, evidence for the
+        causal links of ``kb/causal.yaml``."""
+        out = {str(f["name"]): str(f.get("value")) for f in self.engine.facts("sensor")}
+        if any(l[0] == UNSURE for l in self.literals()):
+            out["part-position"] = "unsure"
+        return out
+
+    def mark_part_unsure(self) -> list[str]:
+        """After a collision while a part is held that no part strategy put right: the part may
+        sit out of place in the fingers (``(part-position-unsure PART)``) until it is let go or
+        grasped anew. Returns the parts marked (none when nothing is held)."""
+        parts = [l[2] for l in self.literals() if l[0] == "holding" and len(l) == 3]
+        self.add([(UNSURE, p) for p in parts])
+        return parts
 
     # -- plan nodes
     def load_plan(self, plan: Any, kb: Any) -> None:
@@ -163,6 +185,6 @@ class WorldModel:
             return []
         held = [l for l in self.literals() if l[0] == "holding"]
         if held:
-            self.delete(held)
+            self.delete(held + [l for l in self.literals() if l[0] == UNSURE])
             self.add([("gripper-empty", l[1]) for l in held if len(l) > 1])
         return held

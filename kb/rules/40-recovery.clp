@@ -17,7 +17,8 @@
 ;;; then, if it happens again, as a stopped one.
 ;;;
 ;;; Priorities: 100 escalate a system fault; 90 fix a resource (tool, feeder);
-;;; 80 regrasp; 70 repick; 60 retract and retry; 50 retract and ask;
+;;; 80 regrasp; 70 repick; 65 regrasp of a part whose position an earlier
+;;; collision made unsure; 60 retract and retry; 50 retract and ask;
 ;;; 45 regrasp of a part moved that the hold does not confirm; 40 ask the
 ;;; operator to refill an empty feeder, or retry after the cell was cleared;
 ;;; 0 nothing known (escalate).
@@ -97,6 +98,22 @@
   (assert (recovery-proposal (episode ?e) (node ?n) (strategy regrasp-after-calibration) (priority 45)
                              (reason (str-cat "part moved by the learned rules, not confirmed by the hold (the push kept "
                                               ?k "): after the object strategies")))))
+
+(defrule rec-regrasp-part-position-unsure
+  "A collision where the part is placed, while the world model marks the held part's
+   position unsure (an earlier collision while carrying it was recovered by a strategy
+   that does not put the part right): the part, out of place in the fingers, is the
+   likely cause of the new collision. Place it in the positioning device, calibrate and
+   grasp it again before retracting and retrying (priority 65, above 60)."
+  (declare (salience ?*salience-recovery*))
+  (deviation (episode ?e) (node ?n) (operation approach-ungrasp|peg-into-hole))
+  (diagnosis (episode ?e) (failure collision|obstruction))
+  (world (relation part-position-unsure) (args ?p))
+  (not (recovery-proposal (episode ?e) (strategy regrasp-after-calibration)))
+  =>
+  (assert (recovery-proposal (episode ?e) (node ?n) (strategy regrasp-after-calibration) (priority 65)
+                             (reason (str-cat "collision where the part is placed, the position of " ?p
+                                              " in the fingers unsure since an earlier collision")))))
 
 (defrule rec-repick-from-feeder
   "The part is gone from the gripper (lost, or never grasped): take a new one."
