@@ -351,3 +351,17 @@ def test_diag_part_lost_before_a_node_that_needs_it_held(eng, gripper, lost):
     assert ("part-lost" in found) is lost
     if lost:
         assert "repick-from-feeder" in [s for _, s in proposals(eng, "t1-before")]
+
+
+@pytest.mark.parametrize("operator, unsure, first", [
+    ("approach-ungrasp", True, (65, "regrasp-after-calibration")),
+    ("approach-ungrasp", False, (60, "retract-wait-retry")),
+    # while carrying the part, the collision itself is the impact: no regrasp before the retry
+    ("transfer", True, (60, "retract-wait-retry"))])
+def test_rec_collision_where_the_part_is_placed_regrasps_a_part_made_unsure(eng, operator, unsure, first):
+    """An earlier collision left the held part's position unsure (world model): a collision where
+    the part is placed is put right by the positioning device before any retry."""
+    world = [("holding", "robot-1", "part-1")] + ([("part-position-unsure", "part-1")] if unsure else [])
+    situation(eng, operator=operator, world=world, classes=FRONT)
+    assert proposals(eng)[0] == first
+    assert (60, "retract-wait-retry") in proposals(eng)

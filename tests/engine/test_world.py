@@ -65,3 +65,24 @@ def test_reset_retracts_every_template_the_supervisor_owns(kb):
     before = len(engine.facts())
     world.reset()
     assert _counts(engine) == {} and len(engine.facts()) == before - 5
+
+
+def test_a_held_part_marked_unsure_until_it_is_let_go_or_grasped_anew(kb):
+    """After a collision that no part strategy put right, the held part's position is unsure
+    (a world literal, and the derived part-position reading the causal links read)."""
+    world = WorldModel(Engine(kb))
+    assert world.mark_part_unsure() == []            # nothing held: nothing to doubt
+    world.add([("holding", "robot-1", "part-1")])
+    assert world.mark_part_unsure() == ["part-1"]
+    assert world.holds(("part-position-unsure", "part-1"))
+    assert world.sensors().get("part-position") == "unsure"
+    world.apply([("at", "robot-1", "fixture-1")], [])            # moving on keeps the doubt
+    assert world.holds(("part-position-unsure", "part-1"))
+    world.apply([("gripper-empty", "robot-1")], [("holding", "robot-1", "part-1")])   # let go
+    assert not world.holds(("part-position-unsure", "part-1"))
+    assert "part-position" not in world.sensors()
+    world.apply([("holding", "robot-1", "part-1")], [])
+    world.mark_part_unsure()
+    world.sync_sensors({"gripper-state": "closed"})             # the gripper lost it
+    world.follow_gripper(world.sensors())
+    assert not world.holds(("part-position-unsure", "part-1"))
