@@ -29,7 +29,14 @@ where the arm stopped against it, so what hit the robot went on (it passed, or
 knocked the part out of the fingers). The judgement is the ``contact-motion`` reading (``still``,
 ``moving``, ``none`` without a contact), evidence for the causal links of
 ``kb/causal.yaml`` and a ``sensor`` fact for the rules; :func:`probed_motion`
-revises it with the active probe after the stop.
+revises it with the active probe after the stop (every contact is probed).
+
+These hand thresholds overlap for head-on contacts, so a probed contact is read by
+the learned rules of :mod:`engine.supervisor.contact` (:func:`learned_motion`), grown
+on the features recorded here (the push's axis at its onset, its rise, how it changed
+over the hold, what was left of it as the robot backed away) with the real motion of
+the objects of training runs; the hand reading stays in the record (``hand``) and
+decides where the model has nothing to say.
 """
 from __future__ import annotations
 
@@ -41,9 +48,10 @@ import numpy as np
 
 from engine.plans import PlanNode, ground
 from engine.supervisor.cellport import MOTIONS
+from engine.supervisor.contact import default_model, hold_onset, probe_shape
 
-__all__ = ["ExecutionMonitor", "Symptom", "object_motion", "probed_motion", "hold_evidence", "breach_excess",
-           "motion_direction"]
+__all__ = ["ExecutionMonitor", "Symptom", "object_motion", "probed_motion", "learned_motion", "hold_evidence",
+           "breach_excess", "motion_direction"]
 
 log = logging.getLogger(__name__)
 
@@ -100,7 +108,9 @@ def object_motion(trace: np.ndarray | None, sample: int | None, direction: np.nd
     change = float(np.std(kept) / max(float(kept.mean()), 1e-9))
     trend = float((kept[-3:].mean() - kept[:3].mean()) / max(float(kept[:3].mean()), 1e-9))
     info = {"force": round(first, 2), "change": round(change, 3), "trend": round(trend, 3),
-            "push_kept": round(float(mag[-4:].min()) / max(first, 1e-9), 3)}
+            "push_kept": round(float(mag[-4:].min()) / max(first, 1e-9), 3),
+            "hold_last": round(float(np.median(mag[-3:])), 2)}
+    info.update(hold_onset(tr, int(sample), HOLD_START, direction, CONTACT_N))
     lateral = False
     if direction is not None and np.linalg.norm(direction) > 1e-9:
         mean = push[:3].mean(axis=0)
@@ -152,9 +162,25 @@ def probed_motion(trace: np.ndarray | None, probe: Mapping | None, judged: str, 
     first, last = float(np.median(mag[:3])), float(np.median(mag[-3:]))
     kept = last / first if first > 1e-9 else 0.0
     info.update(hold=judged, probe_first=round(first, 2), probe_last=round(last, 2), probe_kept=round(kept, 3))
+    info.update(probe_shape(tr, pt, probe.get("backoff_samples"), float(info.get("hold_last") or first)))
     verdict = "moving" if first > PROBE_CONTACT_N and kept >= PROBE_KEPT else judged
     info["probe"] = verdict
     return verdict, info
+
+
+def learned_motion(judged: str, contact: dict, operation: str | None, model: Any = None) -> str:
+    """The learned reading of a probed contact (:class:`~engine.supervisor.contact.ContactModel`,
+    the shipped one unless ``model`` is given) in place of the hand reading ``judged``, which
+    ``contact`` keeps (``hand``), with the rule that read it (``learned_rule``); the hand
+    reading stands where the model has no rule for the contact."""
+    model = model if model is not None else default_model()
+    if model is None or "probe_first" not in contact:
+        return judged
+    value, rule = model.judge(contact, operation)
+    if value not in ("still", "moving"):
+        return judged
+    contact.update(hand=judged, learned_rule=rule, probe=value)
+    return value
 
 
 def hold_evidence(symptom: "Symptom") -> tuple[dict[str, str], dict]:
@@ -167,6 +193,7 @@ def hold_evidence(symptom: "Symptom") -> tuple[dict[str, str], dict]:
         judged, contact = object_motion(symptom.trace, (symptom.breach or {}).get("sample"), symptom.direction)
         if symptom.probe is not None and judged in ("still", "moving"):
             judged, contact = probed_motion(symptom.trace, symptom.probe, judged, contact)
+            judged = learned_motion(judged, contact, symptom.operation)
         if judged is not None:
             sensors["contact-motion"] = judged
     return sensors, contact
@@ -424,15 +451,16 @@ class ExecutionMonitor:
             self._say("fault", f"{node.id}: {ex.fault}: {ex.message}", node=node.id)
 
     def probe(self, node: PlanNode, ex: Any, direction: Any) -> dict | None:
-        """Probe the contact that stopped a guarded move when the hold after the stop says the
-        object stands still: a hand pushing an object steadily looks the same through the
-        wrist sensor. The port backs off and holds again (``FramePort.probe``); the sensors
-        are read after it."""
+        """Probe the contact that stopped a guarded move when the hold after the stop found one
+        (still or moving): a hand pushing an object steadily looks like a still object through
+        the wrist sensor, and what is left of the push as the robot backs away is evidence for
+        the learned reading. The port backs off and holds again (``FramePort.probe``); the
+        sensors are read after it."""
         probe = getattr(self.port, "probe", None)
         if probe is None:
             return None
         judged, _ = object_motion(ex.trace, (ex.breach or {}).get("sample"), direction)
-        if judged != "still":
+        if judged not in ("still", "moving"):
             return None
         out = probe(node)
         if out is not None:

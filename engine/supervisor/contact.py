@@ -1,0 +1,164 @@
+"""Was the object the robot touched moving? The learned reading of the hold and the probe.
+
+After a guarded move is stopped the robot holds still, then backs off slowly and holds again
+(the active probe); the wrist's force/torque sensor records both. The execution monitor's
+hand reading of them (:func:`engine.supervisor.monitor.object_motion` and
+:func:`~engine.supervisor.monitor.probed_motion`) uses fixed thresholds; their inputs overlap
+for the two kinds of object (a still object a head-on push eases off, a moving one met
+head-on), and thresholds set by hand on a few hundred runs do not carry over.
+
+This module learns the reading instead, as the paper's learning feeds supervision: the
+features of every contact (:data:`FEATURES`: how hard and along which axis the push came at
+its onset and over the hold, how it changed, what was left of it as the robot backed away)
+are recorded in the diagnosis's ``contact`` record of the journal; the harness records what
+really happened beside it. :mod:`engine.campaign.contact` pairs the two for every confirmed
+collision with a provoked object of a campaign's journal, grows a CONDIS tree
+(:class:`learning.Condis`, the project's own learner) on them and writes its leaves as
+rules (``kb/learned/contact-motion.yaml``, shipped). :class:`ContactModel` applies them: the leaf a contact's features reach gives the
+``contact-motion`` reading, evidence for the causal links of ``kb/causal.yaml``.
+The hand reading stays where the model has nothing to say (no contact, no probe, no
+model file).
+
+>>> m = ContactModel({"features": ["force"], "rules": [
+...     {"if": {"force": [None, 50.0]}, "then": "moving", "support": 12, "error": 0.1},
+...     {"if": {"force": [50.0, None]}, "then": "still", "support": 30, "error": 0.0}]})
+>>> m.judge({"force": 80.0}, "transfer")
+('still', 2)
+"""
+from __future__ import annotations
+
+import math
+from pathlib import Path
+from typing import Any, Mapping
+
+import numpy as np
+
+__all__ = ["FEATURES", "OPERATIONS", "MODEL_PATH", "ContactModel", "contact_vector", "hold_onset", "probe_shape",
+           "default_model"]
+
+#: The operations a contact is read in (the model's ``operation`` feature is the index).
+OPERATIONS = ("approach-grasp", "transfer", "approach-ungrasp")
+#: The contact record's features the model reads, in order (missing ones read -1).
+FEATURES = ("operation", "force", "stop_force", "change", "trend", "axis_cos", "push_kept", "turn_cos",
+            "lateral_share", "onset_cos", "peak_cos", "rise", "probe_first", "probe_kept", "probe_follow",
+            "probe_mid", "probe_hold", "probe_peak")
+#: A probe force above this (over the rest reading) still touches the object (N).
+FOLLOW_N = 15.0
+#: Where the shipped model lives.
+MODEL_PATH = Path(__file__).resolve().parents[2] / "kb" / "learned" / "contact-motion.yaml"
+
+
+def _cos(v: np.ndarray, d: np.ndarray) -> float:
+    n = float(np.linalg.norm(v)) * float(np.linalg.norm(d))
+    return float(v @ d / n) if n > 1e-9 else 0.0
+
+
+def hold_onset(tr: np.ndarray, sample: int, hold_start: int, direction: np.ndarray | None,
+               contact_n: float) -> dict:
+    """Features of the push from its onset to the end of the hold (``tr``: the move's F/T
+    samples, ``sample``: where it was stopped): the push's axis at its onset and at its peak,
+    how fast it rose, the peak before the hold (``stop_force``), how far it turned over the
+    hold and the share of it across the motion's axis."""
+    rest = tr[:2, :3].mean(axis=0)
+    pre = tr[:sample + hold_start, :3] - rest
+    mag = np.linalg.norm(pre, axis=1)
+    stop = mag[max(sample, 0):sample + hold_start]
+    out = {"stop_force": round(float(stop.max()) if len(stop) else 0.0, 2)}
+    hold = tr[sample + hold_start:, :3] - rest
+    a, b = hold[:3].mean(axis=0), hold[-3:].mean(axis=0)
+    out["turn_cos"] = round(_cos(a, b), 3)
+    on = np.nonzero(mag > contact_n * 2 / 3)[0]
+    if len(on):
+        i0 = int(on[0])
+        out["rise"] = round(float(np.diff(mag[i0:]).max()) if len(mag) - i0 > 1 else 0.0, 2)
+    if direction is None or np.linalg.norm(direction) < 1e-9:
+        return out
+    d = np.asarray(direction, dtype=float)
+    d = d / np.linalg.norm(d)
+    axial = hold @ d
+    across = np.linalg.norm(hold - np.outer(axial, d), axis=1)
+    total = float(np.abs(axial).mean() + across.mean())
+    out["lateral_share"] = round(float(across.mean()) / total, 3) if total > 1e-9 else 0.0
+    if len(on):
+        out["onset_cos"] = round(_cos(pre[min(int(on[0]) + 1, len(pre) - 1)], d), 3)
+        out["peak_cos"] = round(_cos(pre[int(np.argmax(mag))], d), 3)
+    return out
+
+
+def probe_shape(tr: np.ndarray, pt: np.ndarray, backoff: int | None, hold_last: float) -> dict:
+    """Features of the probe (``pt``: its F/T samples, the back-off then the holds): how long
+    the push followed the robot backing away, and what was left of it midway, at the end of
+    the back-off and in the holds, as shares of the push at the end of the hold (``hold_last``)."""
+    rest = tr[:2, :3].mean(axis=0)
+    mag = np.linalg.norm(pt[:, :3] - rest, axis=1)
+    nb = int(backoff or len(mag))
+    back = mag[:nb]
+    ref = max(float(hold_last), 1e-9)
+    out = {"probe_follow": round(float(np.mean(back > FOLLOW_N)) if len(back) else 0.0, 3),
+           "probe_peak": round(float(mag.max()) / ref, 3)}
+    if len(back) > 3:
+        mid = len(back) // 2
+        out["probe_mid"] = round(float(np.median(back[mid - 1:mid + 2])) / ref, 3)
+    if len(mag) > nb:
+        out["probe_hold"] = round(float(np.median(mag[nb:])) / ref, 3)
+    return out
+
+
+#: Shares of the push that mean nothing once the robot no longer touches anything.
+_SHARES = ("probe_kept", "probe_mid", "probe_hold", "probe_peak")
+
+
+def contact_vector(info: Mapping[str, Any], operation: str | None) -> list[float]:
+    """The model's input for a contact record (``info``) in ``operation`` (:data:`FEATURES`).
+    A probe that starts with no contact (under :data:`FOLLOW_N`) keeps nothing: its shares
+    of the push, ratios of sensor noise, read 0."""
+    gone = float(info.get("probe_first") or 0.0) < FOLLOW_N
+    out = []
+    for name in FEATURES:
+        v = OPERATIONS.index(operation) if name == "operation" and operation in OPERATIONS else info.get(name)
+        if gone and name in _SHARES and v is not None:
+            v = 0.0
+        out.append(float(v) if isinstance(v, (int, float)) and math.isfinite(float(v)) else -1.0)
+    return out
+
+
+class ContactModel:
+    """Learned rules that read a contact as ``moving`` or ``still`` (see the module doc).
+
+    ``spec``: ``{"features": [...], "rules": [{"if": {feature: [lo, hi]}, "then": value,
+    "support": n, "error": e}, ...]}``; an interval is ``[lo, hi[`` (None: unbounded).
+    """
+
+    def __init__(self, spec: Mapping[str, Any]) -> None:
+        self.features = list(spec.get("features") or FEATURES)
+        self.rules = list(spec.get("rules") or [])
+        self.trained = dict(spec.get("trained") or {})
+
+    def judge(self, info: Mapping[str, Any], operation: str | None) -> tuple[str | None, int | None]:
+        """``(value, rule number)`` of the rule the contact's features satisfy; ``(None, None)``
+        when the operation is not one the model knows or no rule holds."""
+        if operation not in OPERATIONS:
+            return None, None
+        x = dict(zip(FEATURES, contact_vector(info, operation)))
+        for k, rule in enumerate(self.rules, 1):
+            if all((lo is None or x.get(f, -1.0) >= lo) and (hi is None or x.get(f, -1.0) < hi)
+                   for f, (lo, hi) in rule["if"].items()):
+                return str(rule["then"]), k
+        return None, None
+
+    @classmethod
+    def load(cls, path: str | Path) -> "ContactModel":
+        import yaml
+
+        with open(path, encoding="utf-8") as fh:
+            return cls(yaml.safe_load(fh) or {})
+
+
+_DEFAULT: list = []
+
+
+def default_model() -> ContactModel | None:
+    """The shipped model (``kb/learned/contact-motion.yaml``), loaded once; None without it."""
+    if not _DEFAULT:
+        _DEFAULT.append(ContactModel.load(MODEL_PATH) if MODEL_PATH.exists() else None)
+    return _DEFAULT[0]

@@ -1,0 +1,95 @@
+"""The learned moving/still reading of a contact: learned from a campaign's journal, applied by the supervisor.
+
+On the real cell, CLIPS engine and SQLite journals: a campaign with moving and still objects
+leaves the contact features and the objects' real motion in its journal; the reading learned
+from them (CONDIS) is written, read back and applied the same; the shipped model reads every
+probed contact of a supervised run, and the hand reading stays in the record.
+"""
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+
+import pytest
+
+from engine.campaign import Mix, run_campaign
+from engine.campaign.contact import learn_contact_model, rows_from_journal, write_contact_model
+from engine.journal import open_readonly, read_truth
+from engine.supervisor.contact import FEATURES, ContactModel, contact_vector, default_model
+from engine.supervisor.monitor import learned_motion
+
+MOVING_AND_STILL = """\
+nominal: 0.0
+provoke:
+  - {kind: object-moving, nodes: [approach-grasp, transfer, approach-ungrasp]}
+  - {kind: object-still, nodes: [approach-grasp, transfer, approach-ungrasp]}
+"""
+
+
+@pytest.fixture(scope="module")
+def journal(tmp_path_factory, plan):
+    out = tmp_path_factory.mktemp("contacts")
+    run_campaign(runs=8, seed=11, mix=Mix.parse(MOVING_AND_STILL, path="mix.yaml", plan=plan), nominal_runs=3,
+                 out=out / "c")
+    return out / "c" / "journal.db"
+
+
+def test_a_learned_reading_replaces_the_hand_one_and_the_record_keeps_both():
+    model = ContactModel({"rules": [{"if": {"onset_cos": [None, 0.6]}, "then": "moving", "support": 9, "error": 0},
+                                    {"if": {"onset_cos": [0.6, None]}, "then": "still", "support": 7, "error": 0}]})
+    contact = {"force": 80.0, "onset_cos": 0.1, "probe_first": 78.0}
+    assert learned_motion("still", contact, "approach-grasp", model) == "moving"
+    assert (contact["hand"], contact["learned_rule"], contact["probe"]) == ("still", 1, "moving")
+    # not probed (no probe features) or an operation the model does not know: the hand reading stands
+    assert learned_motion("still", {"force": 80.0, "onset_cos": 0.1}, "approach-grasp", model) == "still"
+    assert learned_motion("still", {"onset_cos": 0.1, "probe_first": 78.0}, "peg-into-hole", model) == "still"
+
+
+def test_the_reading_is_learned_from_a_campaign_and_read_back_the_same(journal, tmp_path):
+    rows = rows_from_journal(journal)
+    db = open_readonly(journal)
+    try:
+        causes = {t["event"]: t["cause"] for t in read_truth(db) if t["failure"] and not t["in_recovery"]}
+    finally:
+        db.close()
+    assert rows and {r["truth"] for r in rows} <= {"moving", "still"}
+    assert len(rows) <= sum(c in ("unexpected-moving-object", "unexpected-stopped-object") for c in causes.values())
+    # every probed contact carries the features the model reads
+    assert all(contact_vector(r["contact"], r["operation"])[FEATURES.index("probe_kept")] >= 0 for r in rows)
+    spec = learn_contact_model(rows)
+    write_contact_model(spec, tmp_path / "m.yaml", source=str(journal))
+    back = ContactModel.load(tmp_path / "m.yaml")
+    right = sum(back.judge(r["contact"], r["operation"])[0] == r["truth"] for r in rows)
+    assert right / len(rows) == pytest.approx(spec["trained"]["accuracy"], abs=1e-3)
+    assert spec["trained"]["examples"] == len(rows)
+
+
+def test_learning_from_a_journal_that_is_not_there_is_a_clear_error(tmp_path):
+    out = subprocess.run([sys.executable, "-m", "engine.campaign.contact", str(tmp_path / "none.db"),
+                          "--out", str(tmp_path / "m.yaml")], capture_output=True, text=True)
+    assert out.returncode == 1 and "none.db: no such journal" in out.stderr and "Traceback" not in out.stderr
+    assert not (tmp_path / "m.yaml").exists()
+
+
+def test_every_contact_is_probed_and_read_by_the_shipped_model(journal, plan):
+    model = default_model()
+    assert model is not None and model.rules
+    operator = {n.id: n.operator for n in plan.walk()}
+    db = open_readonly(journal)
+    try:
+        failures = db.execute("SELECT e.node, d.data FROM events e JOIN diagnoses d ON d.run = e.run AND "
+                              "d.episode = e.episode WHERE e.kind = 'failure'").fetchall()
+        probes = db.execute("SELECT COUNT(*) FROM events WHERE kind='contact-probe'").fetchone()[0]
+    finally:
+        db.close()
+    read = []
+    for node, data in failures:
+        contact = json.loads(data).get("contact") or {}
+        if contact.get("hold") in ("still", "moving") and node in operator:
+            # a contact the hold found, moving or still, was probed, and the learned rules read it
+            assert "probe_first" in contact and contact.get("learned_rule"), contact
+            assert contact["probe"] == model.judge(contact, operator[node])[0], contact
+            assert contact["hand"] in ("still", "moving")
+            read.append(contact)
+    assert read and probes >= len(read)
