@@ -311,8 +311,8 @@ def test_second_collision_after_the_retry_falls_through_to_asking_the_operator(k
 
 
 @pytest.mark.parametrize("provoke,judged,cause", [
-    # a large object standing under the fingers, met head-on: a steady push back along the motion
-    (("object-still", "approach-grasp", {"size": "large", "hardness": "soft", "weight": "high", "at": 0.5}),
+    # a heavy object standing under the fingers, met head-on: a steady push back along the motion
+    (("object-still", "approach-grasp", {"size": "small", "hardness": "soft", "weight": "high", "at": 0.5}),
      "still", "unexpected-stopped-object"),
     # a heavy object pushed into the gripper from its left while it comes down: the push is sideways
     (("object-moving", "approach-grasp", {"size": "large", "hardness": "hard", "weight": "high", "body": "tool",
@@ -364,7 +364,7 @@ def test_a_still_object_shown_by_the_hold_and_the_probe_is_cleared_before_any_re
     from engine.supervisor.recovery import STILL_BY_PROBE
     report, path = _run(kb, plan, cell, bands, tmp_path, operator=ScriptedOperator.parse(CLEAR_ANSWERS, kb=kb),
                         provoke=[("object-still", "approach-grasp",
-                                  {"size": "large", "hardness": "soft", "weight": "high", "at": 0.5})])
+                                  {"size": "large", "hardness": "soft", "weight": "high", "at": 0.65})])
     f = next(f for f in report.failures if f.node == "approach-grasp" and f.outcome != "not-confirmed")
     assert f.diagnosis["contact"].get("probe") == "still", f.diagnosis["contact"]
     assert f.diagnosis["causes"][0]["nodes"][0] == "unexpected-stopped-object"
