@@ -114,7 +114,9 @@ def test_tilted_part_is_regrasped_in_the_positioning_device_and_placed(kb, plan,
 
 
 def test_cli_regrasp_after_calibration_recovers_and_the_journal_shows_the_sub_plan(kb, tmp_path):
-    report, events = _cli(tmp_path, "--provoke", "object-still@approach-ungrasp")
+    # seed 5: the still object moves the part in the fingers (at the default seed it knocks the
+    # part out of them: part lost, a new part is taken instead)
+    report, events = _cli(tmp_path, "--provoke", "object-still@approach-ungrasp", "--seed", "5")
     real = [f for f in report["failures"] if f["outcome"] != "not-confirmed"]
     assert len(real) == 1, real
     f = real[0]
