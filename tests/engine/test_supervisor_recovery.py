@@ -208,3 +208,36 @@ def test_empty_feeder_whose_supply_comes_during_the_wait_is_recovered_by_waiting
     assert f.diagnosis["failure"] == "feeder-empty"
     assert [(r["strategy"], r["outcome"]) for r in f.recoveries if r["strategy"]] == [("wait-for-feeder", "sub-plan done")]
     assert not f.requests and report.status == "recovered"
+
+
+@pytest.mark.parametrize("operator, also, marked", [
+    ("transfer", [], True),                  # retracted and retried: the part may sit out of place
+    ("transfer", ["part-moved"], False),     # regrasped: the part is put right
+    ("approach-grasp", [], False)])          # nothing carried
+def test_a_collision_recovered_without_a_part_strategy_marks_the_held_part_unsure(kb, operator, also, marked):
+    """Recovery choice on the real rules: a collision while the part is carried, put right by a
+    strategy that does not measure or replace the part, leaves its position in doubt."""
+    from engine.plans import PlanNode
+    from engine.supervisor.diagnoser import Diagnosis
+    from engine.supervisor.monitor import Symptom
+    from engine.supervisor.recovery import Failure, Recoverer
+    from engine.supervisor.reports import FailureReport
+    from engine.supervisor.world import WorldModel
+
+    engine = Engine(kb)
+    world = WorldModel(engine)
+    world.add([("holding", "robot-1", "part-1")] if operator != "approach-grasp" else [])
+    node = PlanNode(id=operator, operator=operator, operands={}, level=2)
+    engine.assert_fact("plan-node", id=operator, operator=operator, state="running")
+    engine.assert_fact("deviation", episode="e1", node=operator, operation=operator, channel="Fz", sample=30,
+                       amount=20.0)
+    for name in ["collision-in-tool"] + also:
+        engine.assert_fact("diagnosis", episode="e1", failure=name, level=int(kb.taxonomy[name].level), source="hand")
+    engine.run()
+    d = Diagnosis(episode="e1", node=operator, operation=operator, failure="collision-in-tool", also=list(also))
+    failure = Failure(Symptom(kind="deviation", node=node, operation=operator), d,
+                      FailureReport("e1", operator, operator, "deviation", 1, None, {}), "e1")
+    choice = Recoverer(kb, engine).choose(node, failure, [])
+    assert choice.chosen is not None
+    assert world.holds(("part-position-unsure", "part-1")) is marked, choice.chosen
+    assert ("part-position" in world.sensors()) is marked
