@@ -38,7 +38,7 @@ def test_dot_text_of_a_graph():
     assert '"a" [label="say \\"hi\\""' in dot and '"a" -> "a" [style=solid, label="w"' in dot
 
 
-@pytest.mark.parametrize("what,count", [("causal", "46 links"), ("taxonomy", "69 nodes")])
+@pytest.mark.parametrize("what,count", [("causal", "47 links"), ("taxonomy", "69 nodes")])
 def test_kb_show_png(tmp_path, what, count):
     out = tmp_path / f"{what}.png"
     r = subprocess.run([CELLSUP, "kb", "show", what, "--format", "png", "--out", str(out)],
