@@ -184,7 +184,6 @@ def run(quick: bool = False) -> list[dict]:
     from learning.condis import Condis
     from learning.evaluate import cross_validate
     from learning.features import FeatureExtractor
-    from learning.skil import Skil
     from learning.synthetic import make_traces
 
     try:

@@ -30,7 +30,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from learning.tree import Inducer, Node, route
+from learning.tree import Node, route
 
 __all__ = ["AUTO", "CONFIDENCES", "Choice", "candidates", "inner_fold_ids", "rescore", "search"]
 

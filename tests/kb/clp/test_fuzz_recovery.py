@@ -44,7 +44,6 @@ from dataclasses import dataclass
 from pathlib import Path
 
 import clips
-import pytest
 
 from kb.clp import check_clp
 
