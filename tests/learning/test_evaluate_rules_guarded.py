@@ -78,8 +78,8 @@ def test_rules_that_never_come_to_rest_are_stopped_by_the_firing_budget(toy):
     restless = _with(d, base, RESTLESS, "restless.clp")
     r = _cellsup("evaluate", "--rules", str(restless), str(data))
     assert r.returncode == 1 and "Traceback" not in r.stderr, r.stderr[-2000:]
-    assert r.stderr.startswith(f"{restless}: [KB310] a run of the rules went past its firing budget")
-    assert "zz-again" in r.stderr
+    assert r.stderr.startswith(f"{restless}: [KB310] the rules went past a budget (the run was stopped after")
+    assert "zz-again" in r.stderr and "nothing was scored" in r.stderr
 
 
 def test_a_spinning_test_ce_is_stopped_and_the_caller_goes_on(toy, tmp_path):
