@@ -114,8 +114,11 @@ def hidden_constructs(text: str) -> Iterator[tuple[int, str]]:
     """
     for start, end, line, _head in top_level_forms(text):
         body = text[start + 1:end]
+        seen = 0   # lines counted from where the last match was, so the scan stays linear
         for m in _RAW_CONSTRUCT.finditer(body):
-            yield line + body.count("\n", 0, m.start()), m.group(1)
+            line += body.count("\n", seen, m.start())
+            seen = m.start()
+            yield line, m.group(1)
 
 
 def unreadable_constructs(text: str) -> Iterator[tuple[int, str]]:
@@ -146,11 +149,18 @@ def unreadable_constructs(text: str) -> Iterator[tuple[int, str]]:
             break
         elif kind in ("str", "comment") and depth:
             inside.append((m.start(), m.end()))
+    # One sweep in text order: the spans are sorted and do not overlap, and lines
+    # are counted from the last match on, so the scan stays linear in the text.
+    span, line, seen = 0, 1, 0
     for m in _RAW_CONSTRUCT.finditer(text):
         at = m.start()
-        if at in tops and not any(a <= at < b for a, b in inside):
+        while span < len(inside) and inside[span][1] <= at:
+            span += 1
+        line += len(_NEWLINES.findall(text, seen, at))
+        seen = at
+        if at in tops and not (span < len(inside) and inside[span][0] <= at):
             continue
-        yield len(_NEWLINES.findall(text, 0, at)) + 1, m.group(1)
+        yield line, m.group(1)
 
 
 def grammar_problems(items: list) -> Iterator[tuple[int, str, str]]:

@@ -5,6 +5,8 @@ again overflows the C stack and kills the process, which no budget catches.
 """
 from __future__ import annotations
 
+from collections import deque
+
 from typing import Iterable
 
 from ..errors import Diagnostic
@@ -137,19 +139,29 @@ def reset_call_diagnostics(sources: list[tuple[str, list]],
 
 
 def _reaching(edges: dict[str, set[str]], differs: frozenset[str]) -> dict[str, str]:
-    """KB function -> a function of ``differs`` it may call, through any chain of the KB's functions."""
+    """KB function -> a function of ``differs`` it may call, through any chain of the KB's functions.
+
+    One breadth-first walk back along the calls from the functions that call one
+    of ``differs`` themselves, so the work is linear in the call graph (a fixed
+    point over all functions took quadratic time on a long chain of calls)."""
+    callers: dict[str, set[str]] = {}
+    for name, calls in edges.items():
+        for callee in calls:
+            if callee in edges:
+                callers.setdefault(callee, set()).add(name)
     reaches: dict[str, str] = {}
-    changed = True
-    while changed:
-        changed = False
-        for name, calls in edges.items():
-            if name in reaches:
-                continue
-            hit = next((c for c in sorted(calls) if c in differs and c not in edges), None) or \
-                next((reaches[c] for c in sorted(calls) if c in reaches), None)
-            if hit is not None:
-                reaches[name] = hit
-                changed = True
+    queue: deque[str] = deque()
+    for name in sorted(edges):
+        hit = next((c for c in sorted(edges[name]) if c in differs and c not in edges), None)
+        if hit is not None:
+            reaches[name] = hit
+            queue.append(name)
+    while queue:
+        callee = queue.popleft()
+        for caller in sorted(callers.get(callee, ())):
+            if caller not in reaches:
+                reaches[caller] = reaches[callee]
+                queue.append(caller)
     return reaches
 
 
