@@ -433,7 +433,8 @@ def cmd_show(args) -> int:
         args._parser.error("--out goes with --format png")
     if args.what == "rules":
         engine, _ = _load_engine(args.path, args.trust)
-        sys.stdout.write(show_rules(engine, args.format))
+        # rule comments and names are the file's text: shown with their controls escaped
+        sys.stdout.write(escape_controls(show_rules(engine, args.format)))
         return 0
     if args.path is not None and not Path(args.path).is_dir():
         raise KBError("expected a KB folder", path=str(args.path), code="KB240")
@@ -449,7 +450,7 @@ def cmd_show(args) -> int:
         print(f"wrote {out} ({what}, drawn with {'Graphviz' if how == 'graphviz' else 'the built-in layout'})")
         return 0
     text = show_taxonomy(kb, args.format) if args.what == "taxonomy" else show_causal(kb, args.format)
-    sys.stdout.write(text)
+    sys.stdout.write(escape_controls(text))
     return 0
 
 

@@ -293,6 +293,21 @@ def test_a_file_name_with_terminal_escapes_is_shown_escaped(tmp_path):
         assert "\x1b" not in out and "\x07" not in out
 
 
+def test_kb_show_rules_shows_a_rule_comment_with_its_controls_escaped(tmp_path):
+    """A rule's comment string may hold any byte but NUL: kb show rules printed it raw,
+    so a file could retitle or clear the operator's terminal."""
+    import subprocess
+    import sys
+
+    clp = tmp_path / "doc.clp"
+    clp.write_text('(defrule zz-r "DOC\x1b]0;PWNED\x07\x1b[2J" => (assert (zz-e 1)))\n')
+    res = subprocess.run([sys.executable, "-m", "engine", "kb", "show", "rules", "--kb", str(clp)],
+                         capture_output=True, text=True, timeout=120)
+    assert res.returncode == 0, res.stderr
+    assert "zz-r" in res.stdout and "DOC\\x1b]0;PWNED\\x07\\x1b[2J" in res.stdout, res.stdout
+    assert "\x1b" not in res.stdout and "\x07" not in res.stdout
+
+
 def test_a_function_of_a_sibling_in_a_plain_folder_is_named_where_it_is_defined(tmp_path):
     """Files of a folder that is no KB folder load one by one: a call to a
     sibling's deffunction is refused, and the diagnostic says where the
