@@ -42,6 +42,10 @@ _CODE_OF = {
 _MESSAGE_RE = re.compile(r"\[([A-Z]+\d+)\] (?:(.+?), Line (\d+): )?(.*)")
 
 
+#: how much of CLIPS's error output one load or check reads (1 MiB)
+MAX_MESSAGE_TEXT = 1 << 20
+
+
 def clips_diagnostics(text: str, default_path: str = "<clips>") -> list[Diagnostic]:
     """Turn CLIPS error output into diagnostics ``path:line: [KB3xx] message``.
 
@@ -50,7 +54,9 @@ def clips_diagnostics(text: str, default_path: str = "<clips>") -> list[Diagnost
     "r.clp:4: [KB303] Invalid slot 'y' not defined. (CLIPS TMPLTDEF1)"
     """
     diags: list[Diagnostic] = []
-    lines = text.splitlines()
+    # CLIPS's own messages for a load are short; what is past this is what a
+    # construct printed while it loaded, read no further (it could be huge)
+    lines = text[:MAX_MESSAGE_TEXT].splitlines()
     for i, raw in enumerate(lines):
         m = _MESSAGE_RE.search(raw)
         if not m or not raw.lstrip().startswith("["):
@@ -59,7 +65,10 @@ def clips_diagnostics(text: str, default_path: str = "<clips>") -> list[Diagnost
         message = message.strip()
         # The rest of the message runs to the blank line; the echo follows "ERROR:".
         j = i + 1
-        while j < len(lines) and lines[j].strip() and not lines[j].startswith("ERROR:"):
+        # (a line that starts a message of its own ends it: each line is read by one
+        # message, so the scan stays linear however many lines there are)
+        while j < len(lines) and lines[j].strip() and not lines[j].startswith("ERROR:") and \
+                not lines[j].lstrip().startswith("["):
             message += " " + lines[j].strip()
             j += 1
         echo = []
@@ -95,7 +104,9 @@ class Capture(clips.Router):
         # Above clipspy's error router (40); stderr is left to that router,
         # which passes it on to _ErrorCapture below it.
         super().__init__("cellsup-capture", 50)
-        self.partial: dict[str, str] = {}
+        # the pieces of each name's unfinished line, joined only when it ends, so a
+        # long line written a piece at a time costs its length, not its square
+        self.partial: dict[str, list[str]] = {}
         self.lines: deque[str] = deque(maxlen=2000)
         self.errors: list[str] = []          # stderr text since the last mark
         self.quiet = False
@@ -106,9 +117,13 @@ class Capture(clips.Router):
     def write(self, name: str, message: str) -> None:
         if name == "stderr":
             self.errors.append(message)
-        text = self.partial.get(name, "") + message
+        if "\n" not in message:
+            self.partial.setdefault(name, []).append(message)
+            return
+        text = "".join(self.partial.pop(name, ())) + message
         *done, rest = text.split("\n")
-        self.partial[name] = rest
+        if rest:
+            self.partial[name] = [rest]
         for line in done:
             self.lines.append(line)
             if not self.quiet:
@@ -123,7 +138,7 @@ class Capture(clips.Router):
             text += "\n"
         self.lines.clear()
         for name in list(self.partial):
-            text += self.partial.pop(name)
+            text += "".join(self.partial.pop(name))
         return text
 
 

@@ -56,6 +56,33 @@ def moved(node, lines: int):
     return SList([moved(i, lines) for i in node.items], node.line + lines)
 
 
+
+class _Templates(dict):
+    """The templates a file defines, ``(module, name) -> slot names``, with a
+    count of each name over the modules, so that asking whether any module
+    defines a name takes constant time (a scan per fact was quadratic)."""
+
+    def __init__(self):
+        super().__init__()
+        self._bases: dict[str, int] = {}
+
+    def __setitem__(self, key, value):
+        if key not in self:
+            self._bases[key[1]] = self._bases.get(key[1], 0) + 1
+        super().__setitem__(key, value)
+
+    def pop(self, key, *default):
+        if key in self:
+            left = self._bases[key[1]] - 1
+            if left:
+                self._bases[key[1]] = left
+            else:
+                del self._bases[key[1]]
+        return super().pop(key, *default)
+
+    def has_base(self, name: str) -> bool:
+        return name in self._bases
+
 class ExpressionWalker:
     """Walks the expressions of one text, checking every call position against
     the policy; its diagnostics gather in :attr:`diags`. :class:`kb.clp.safety.Walker`
@@ -70,7 +97,7 @@ class ExpressionWalker:
         # Templates this text has defined so far, by (module, name). CLIPS reads a
         # fact of a template it does not know yet, or cannot see from the current
         # module, as an ordered fact whose nested lists are function calls.
-        self.local: dict[tuple[str, str], set[str]] = {}
+        self.local: _Templates = _Templates()
         self.module = ""               # the current module; "" until a defmodule names one
         self.modules = {"MAIN"}        # modules known to exist
         self.stretches = 0             # numbers the stretches of text in a module not known for sure
@@ -207,7 +234,8 @@ class ExpressionWalker:
         body is checked) or a plain comparison."""
         if args and isinstance(args[0], Atom) and args[0].is_symbol:
             if self.call(args[0], ctx + " (the function 'sort' calls)") and \
-                    base_name(args[0].text) not in self.functions | SORT_COMPARATORS:
+                    base_name(args[0].text) not in self.functions and \
+                    base_name(args[0].text) not in SORT_COMPARATORS:
                 self.diags.append(Diagnostic(
                     self.path, args[0].line, "KB401",
                     f"unsafe call to 'sort' in {ctx}: it would call '{args[0].text}' with the values; "
@@ -348,7 +376,7 @@ class ExpressionWalker:
         # loads later or the module does not import it: then CLIPS reads an
         # ordered fact and calls the nested lists. So each nested list is read
         # both ways: as a call when its head is a CLIPS function, else as a slot.
-        elsewhere = base in self.templates or any(b == base for _, b in self.local)
+        elsewhere = base in self.templates or self.local.has_base(base)
         if self.run_time_fact and elsewhere:
             why_unknown = (f"CLIPS reads this string when the action runs, in the module current then, "
                            f"which may not see template '{base}': rename the slot or use 'assert'")

@@ -178,8 +178,9 @@ def recursion_diagnostics(graphs: list[tuple[str, dict[str, tuple[int, set[str]]
         for name, (line, calls) in graph.items():
             where.setdefault(name, (path, line))
             edges.setdefault(name, set()).update(calls)
+    known = set(edges)
     for name in edges:
-        edges[name] &= set(edges)
+        edges[name] &= known
     # Tarjan's strongly connected components, iteratively
     index: dict[str, int] = {}
     low: dict[str, int] = {}

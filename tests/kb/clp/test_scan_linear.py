@@ -47,3 +47,39 @@ def test_a_long_chain_of_functions_to_a_reset_time_refusal_is_followed_in_one_wa
     took = time.perf_counter() - t0
     hit = [d for d in diags if d.code == "KB404"]
     assert hit and hit[0].line == n + 1 and "'mem-used'" in hit[0].message and took < 60
+
+
+def test_many_templates_and_many_ordered_facts_are_checked_in_linear_time():
+    # 5,000 templates and 50,000 ordered facts of a name no template has: each
+    # fact asked every template whether it was its own (250 M comparisons, 45 s)
+    from kb.clp.safety import check_clp
+    text = "".join(f"(deftemplate zz-t{i} (slot a))\n" for i in range(5000))
+    text += "(deffacts zz-d " + "(zz-o 1) " * 50_000 + ")\n"
+    t0 = time.perf_counter()
+    diags = check_clp(text, "t.clp")
+    assert not [d for d in diags if d.code.startswith("KB4")] and time.perf_counter() - t0 < 20
+
+
+def test_what_a_construct_prints_while_it_loads_is_read_in_linear_time(tmp_path):
+    # 2^14 printed lines that each look like the start of a CLIPS message: each
+    # was read as a message running to the end of the text (10 s and 700 MB at
+    # 2^13, four times that per doubling); each line now ends the one before
+    from engine.clips.messages import clips_diagnostics
+    text = "[A1] x\n" * (1 << 14) + "[ARGACCES2] f.clp, Line 3: Function '+' expected argument #2.\n"
+    t0 = time.perf_counter()
+    diags = clips_diagnostics(text, "f.clp")
+    assert len(diags) == (1 << 14) + 1 and diags[-1].line == 3 and time.perf_counter() - t0 < 20
+    assert all(len(d.message) < 100 for d in diags)
+
+
+def test_a_long_line_printed_a_piece_at_a_time_is_taken_in_linear_time():
+    # a deffacts that printed 100,000 pieces with no line end kept the trial busy
+    # for 19 s and the real reset for a minute more: each piece rebuilt the line
+    from engine.clips.messages import Capture
+    cap = Capture()
+    t0 = time.perf_counter()
+    for _ in range(300_000):
+        cap.write("stdout", "ab")
+    cap.write("stdout", "c\nd")
+    took = time.perf_counter() - t0
+    assert cap.take() == "ab" * 300_000 + "c\nd" and took < 20
