@@ -182,6 +182,20 @@ class ExampleStore:
             raise _store_error(exc, str(self.path)) from None
 
     # -- schema
+    def _wal(self) -> None:
+        """Switch to WAL mode. Two programs creating one store at once can find
+        the switch refused at once ("database is locked"): SQLite's busy handler
+        does not wait for it. Try again until the busy timeout has passed."""
+        deadline = time.monotonic() + BUSY_TIMEOUT_MS / 1000
+        while True:
+            try:
+                self._conn.execute("PRAGMA journal_mode = WAL")
+                return
+            except sqlite3.OperationalError as exc:
+                if ("locked" not in str(exc) and "busy" not in str(exc)) or time.monotonic() > deadline:
+                    raise
+                time.sleep(0.02)
+
     def _open_schema(self) -> None:
         conn = self._conn
         # Look before writing anything: reading an empty or foreign file must not
@@ -193,7 +207,7 @@ class ExampleStore:
             raise DataError("SQLite file without the example-store tables", path=str(self.path), code="LD201")
         if tables and self._version() > SCHEMA_VERSION:
             self._newer(self._version())
-        conn.execute("PRAGMA journal_mode = WAL")
+        self._wal()
         if tables and self._version() == SCHEMA_VERSION:
             return
         with self._transaction():

@@ -228,3 +228,18 @@ def test_a_newer_schema_is_refused_through_the_cli(tmp_path):
     res = _cellsup("dataset", "info", str(db), cwd=tmp_path)
     assert res.returncode == 1 and "Traceback" not in res.stderr
     assert f"{db}: [LD202]" in res.stderr
+
+
+@pytest.mark.slow
+def test_programs_creating_one_store_at_once_all_open_it(tmp_path):
+    # SQLite refuses the switch to WAL mode at once (no busy wait) while another
+    # program is creating the same file: about one opening in 60 failed with a
+    # false "locked (waited 10 s)" before the switch was retried
+    code = ("import sys\nfrom learning.store import ExampleStore\n"
+            "with ExampleStore(sys.argv[1]):\n    print('ok')\n")
+    for i in range(20):
+        db = tmp_path / f"s{i}.db"
+        procs = [subprocess.Popen([sys.executable, "-c", code, str(db)], stdout=subprocess.PIPE,
+                                  stderr=subprocess.PIPE, text=True, env=ENV) for _ in range(3)]
+        outs = [p.communicate(timeout=60) for p in procs]
+        assert [o.strip() for o, _ in outs] == ["ok"] * 3, outs
