@@ -119,10 +119,15 @@ def _unpack(blob: bytes | None, shape: str | None) -> np.ndarray | None:
     return np.frombuffer(blob, dtype="<f8").reshape(dims).copy()
 
 
+def _busy(exc: sqlite3.Error) -> bool:
+    """Whether SQLite refused because another program holds the file."""
+    return "locked" in str(exc) or "busy" in str(exc)
+
+
 def _store_error(exc: sqlite3.Error, where: str) -> DataError:
     """The DataError a user sees for what SQLite said about the store file."""
     text = str(exc)
-    if "locked" in text or "busy" in text:
+    if _busy(exc):
         return DataError(f"the example store is locked by another program (waited {BUSY_TIMEOUT_MS / 1000:g} s): "
                          f"{text}", path=where, code="LD201")
     if "readonly" in text or "read-only" in text:
@@ -192,7 +197,7 @@ class ExampleStore:
                 self._conn.execute("PRAGMA journal_mode = WAL")
                 return
             except sqlite3.OperationalError as exc:
-                if ("locked" not in str(exc) and "busy" not in str(exc)) or time.monotonic() > deadline:
+                if not _busy(exc) or time.monotonic() > deadline:
                     raise
                 time.sleep(0.02)
 
