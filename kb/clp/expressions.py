@@ -105,9 +105,15 @@ class ExpressionWalker:
         self.loops = 1                 # iterations of the literal loop-for-count loops around this point
         self.at_reset = False          # walking what a reset evaluates (deffacts values, default-dynamic)
         self.in_conditions = False     # walking a rule's conditions (the engine's functions allowed)
-        self.used: set[tuple[str, str]] = set()   # (module, name) read as a fact or pattern so far
+        self.used_names: set[str] = set()   # names read as a fact or pattern so far (in any module)
         self.run_time_fact = False     # walking a fact CLIPS reads when an action runs, in a module unknown here
         self.diags: list[Diagnostic] = []
+
+    def note_used(self, name: str) -> None:
+        """``name`` was read as a fact or a pattern: CLIPS refuses a template of
+        that name defined later (checked against every module's use: the text's
+        first stretch may well be MAIN)."""
+        self.used_names.add(name)
 
     # -- reporting -----------------------------------------------------------
     def syntax(self, line: int, message: str) -> None:
@@ -366,7 +372,7 @@ class ExpressionWalker:
             return
         module, base = (name.rsplit("::", 1)[0].split("::")[-1], base_name(name)) if "::" in name \
             else (self.module, name)
-        self.used.add((module, base))
+        self.note_used(base)
         if (module, base) in self.local and not self.load_time and not self.run_time_fact:
             for spec in fact.items[1:]:
                 self.slot_values(spec, ctx)

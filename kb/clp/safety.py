@@ -77,8 +77,7 @@ class Walker(ExpressionWalker):
                 self.ce(item, ctx)
         else:
             if head is not None:  # a pattern of a template not yet defined makes it an ordered one
-                self.used.add((head.rsplit("::", 1)[0].split("::")[-1], base_name(head)) if "::" in head
-                              else (self.module, head))
+                self.note_used(base_name(head))
             self.pattern(node, ctx)
 
     def pattern(self, node: SList, ctx: str) -> None:
@@ -193,7 +192,7 @@ class Walker(ExpressionWalker):
         # The name is checked against every module's use: the text's first
         # stretch ("") may well be MAIN.
         if (not self.module.startswith("?") or "::" not in node.items[1].text) \
-                and all(b != name for _, b in self.used) and sound_template(node):
+                and name not in self.used_names and sound_template(node):
             self.local[(self.module, name)] = template_slot_names(node)
         else:
             # a redefinition CLIPS refuses has taken the old definition away too

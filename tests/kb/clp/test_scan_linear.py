@@ -83,3 +83,16 @@ def test_a_long_line_printed_a_piece_at_a_time_is_taken_in_linear_time():
     cap.write("stdout", "c\nd")
     took = time.perf_counter() - t0
     assert cap.take() == "ab" * 300_000 + "c\nd" and took < 20
+
+
+def test_many_ordered_facts_then_many_templates_are_checked_in_linear_time():
+    # 20,000 ordered facts of distinct names, then 20,000 templates: each
+    # template asked every name read so far whether it was its own (400 M
+    # comparisons, 83 s); it is one lookup now
+    from kb.clp.safety import check_clp
+    n = 20_000
+    text = "(deffacts zz-d " + "".join(f"(zz-o{i})" for i in range(n)) + ")\n"
+    text += "".join(f"(deftemplate zz-t{i})\n" for i in range(n))
+    t0 = time.perf_counter()
+    diags = check_clp(text, "u.clp")
+    assert not [d for d in diags if d.code.startswith("KB4")] and time.perf_counter() - t0 < 20
