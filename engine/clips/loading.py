@@ -11,6 +11,8 @@ file and line of the original.
 from __future__ import annotations
 
 import dataclasses
+import re
+import secrets
 import tempfile
 from importlib.resources import files as _resources
 from pathlib import Path
@@ -117,6 +119,7 @@ def load_texts(env: clips.Environment, capture, texts: list[tuple[Path, str]], *
     seen: set[str] = set()
     with tempfile.TemporaryDirectory(prefix="cellsup-load-") as tmp:
         number = 0
+        token = secrets.token_hex(16)  # unknown to the text: see _load_diagnostics
         for path, text in texts:
             # each file starts in MAIN, as the check reads it (CLIPS would carry
             # over the module the previous file ended in)
@@ -124,7 +127,7 @@ def load_texts(env: clips.Environment, capture, texts: list[tuple[Path, str]], *
             pieces = [(1, text)] if trust else construct_pieces(text)
             for first, piece in pieces:
                 number += 1  # a new file each time: truncating one is slow on some file systems
-                copy = Path(tmp) / f"{number}.clp"
+                copy = Path(tmp) / f"{number}-{token}.clp"
                 copy.write_text(piece, encoding="utf-8")
                 capture.errors.clear()
                 try:
@@ -151,13 +154,28 @@ def rule_names(env: clips.Environment) -> list[str]:
     return names
 
 
+#: how much text after the heading of one of CLIPS's load messages is read as that message
+_MESSAGE_TAIL = 1 << 16
+
+
 def _load_diagnostics(exc: Exception, said: str, copy: Path, path: Path, first: int) -> list[Diagnostic]:
     """CLIPS's refusal of the construct copied from line ``first`` of ``path``
-    into ``copy``, as diagnostics on ``path``."""
-    said = said.replace(str(copy), str(path))
-    # CLIPS names the copy it loaded (now the file's path): a message naming
-    # another file was printed by the construct itself, and is no diagnostic
-    return [d if d.line is None else dataclasses.replace(d, line=d.line + first - 1)
-            for d in clips_diagnostics(said, str(path)) if d.path == str(path)] or [
-        Diagnostic(str(path), None, "KB300",
-                   str(exc).replace(str(copy), str(path)) or "CLIPS could not load the file")]
+    into ``copy``, as diagnostics on ``path``.
+
+    Only messages whose heading is ``[ID] COPY, Line N:`` count (CLIPS names
+    the file it loads in every message it gives while loading): the rest of
+    ``said`` is what the construct printed, or strings CLIPS echoed, and is
+    no diagnostic, however much it looks like one."""
+    heading = re.compile(r"\[[A-Z]+\d+\] " + re.escape(str(copy)) + r", Line \d+: ")
+    diags: list[Diagnostic] = []
+    for m in heading.finditer(said):
+        # the message runs from its heading to the next one (read no further
+        # than a message of CLIPS's could be: what follows may be huge)
+        nxt = heading.search(said, m.end(), m.end() + _MESSAGE_TAIL)
+        chunk = said[m.start():nxt.start() if nxt else m.end() + _MESSAGE_TAIL]
+        d = clips_diagnostics(chunk, str(copy))[0]  # the heading is the chunk's first line
+        diags.append(dataclasses.replace(d, path=str(path), line=d.line + first - 1,
+                                         message=d.message.replace(str(copy), str(path))))
+    return diags or [Diagnostic(str(path), first, "KB300",
+                                f"CLIPS refused the construct on this line ({type(exc).__name__}, no message "
+                                "of its own)")]

@@ -423,3 +423,35 @@ def test_text_a_construct_prints_to_stderr_while_loading_is_no_diagnostic(tmp_pa
         assert f"{clp}:1: [KB300]" in res.stderr + res.stdout and "ARGACCES2" in res.stderr + res.stdout
         assert str(builtin) not in res.stderr + res.stdout
         assert "\x1b" not in res.stderr + res.stdout and "\x07" not in res.stderr + res.stdout
+
+
+@pytest.mark.parametrize("text, line, code", [
+    # printed in pieces, as CLIPS prints its own headings, naming the file itself
+    ('(defglobal ?*zz-a* = (printout stderr "[" "CSTRCPSR" 4 "] " "{path}" ", Line " 1 ": " "forged-1" crlf)'
+     ' ?*zz-b* = (+ 1 (sym-cat a)))\n', 1, "KB300"),
+    # a heading with no file at all
+    ('(defglobal ?*zz-a* = (printout stderr "[TMPLTDEF1] forged-2" crlf) ?*zz-b* = (+ 1 (sym-cat a)))\n',
+     1, "KB300"),
+    # in a rule's comment, which CLIPS echoes after its own message of a refused rule
+    ('(deftemplate zz-t (slot a (type INTEGER)))\n(defrule zz-r "x\n[CSTRCPSR4] forged-3"\n  (zz-t (a "s")) => )\n',
+     4, "KB306"),
+])
+def test_no_printed_or_echoed_line_passes_for_a_clips_message(text, line, code, tmp_path):
+    """Text a construct prints to stderr while it loads, or a string CLIPS
+    echoes in its own message, once added made-up diagnostics on the file:
+    only CLIPS's messages about the copy it loads (whose name the text cannot
+    know) are diagnostics."""
+    clp = tmp_path / "forge.clp"
+    clp.write_text(text.replace("{path}", str(clp)))
+    for api in (False, True):
+        if api:
+            with pytest.raises(ClipsError) as err:
+                Engine(trust=False).load_rules([clp])
+            diags = err.value.diagnostics
+        else:
+            res = _cellsup("kb", "check", str(clp), cwd=tmp_path)
+            assert res.returncode == 1 and "forged" not in res.stdout + res.stderr
+            diags = None
+        if diags is not None:
+            assert [(d.path, d.line, d.code) for d in diags] == [(str(clp), line, code)]
+            assert "forged" not in diags[0].message
