@@ -22,12 +22,15 @@ import threading
 import time
 
 from .. import guardian
-from ..errors import BudgetError
+from kb.errors import Diagnostic
+
+from ..errors import BudgetError, ClipsError
 from . import _capi
 from ._capi import ffi, lib
 from .messages import halted_rule
 
-__all__ = ["RUN_SECONDS", "RUN_MEMORY_MIB", "POLL", "Watchdog", "WATCHDOG", "check_rest", "raise_halted", "matching"]
+__all__ = ["RUN_SECONDS", "RUN_MEMORY_MIB", "POLL", "Watchdog", "WATCHDOG", "check_rest", "raise_halted", "matching",
+           "loading", "load_fault"]
 
 _HALTED = "[PRCCODE4]"    # CLIPS's "Execution halted during the actions of defrule"
 
@@ -40,12 +43,15 @@ POLL = 0.01
 
 
 class _Armed:
-    __slots__ = ("address", "deadline", "expired", "capture", "limit", "why")
+    __slots__ = ("address", "deadline", "expired", "capture", "limit", "why", "loading", "budget", "reported")
 
-    def __init__(self, address: int, deadline: float, capture, limit: int | None):
+    def __init__(self, address: int, deadline: float, capture, limit: int | None, loading: bool = False):
         self.address, self.deadline, self.expired, self.capture = address, deadline, False, capture
         self.limit = limit        # bytes CLIPS may hold before the run is halted (None: no limit)
         self.why = "time"         # what halted it: "time" or "memory"
+        self.loading = loading    # a load: halted with CLIPS's evaluation error set as well
+        self.budget: tuple = ()   # a load's (seconds, MiB), for its error
+        self.reported = False     # a load's halt was raised as an error already
 
 
 class Watchdog:
@@ -57,16 +63,21 @@ class Watchdog:
         self._wake: float | None = None   # when the thread will look next (None: idle)
         self._thread: threading.Thread | None = None
 
-    def arm(self, env_ptr, seconds: float | None, capture=None, memory_mib: float | None = None) -> _Armed:
+    def arm(self, env_ptr, seconds: float | None, capture=None, memory_mib: float | None = None, *,
+            loading: bool = False) -> _Armed:
         """Start watching a run of the environment ``env_ptr``; returns its token
         (``seconds`` and ``memory_mib`` None: a token that never expires, nothing
         is watched). ``memory_mib``: what the run may add to the memory CLIPS
         holds now. ``capture``: the environment's output capture, made quiet at
-        the halt (CLIPS's warning about it becomes the BudgetError, not a log line)."""
+        the halt (CLIPS's warning about it becomes the BudgetError, not a log line).
+        ``loading``: the token of a load, which the halt flag alone does not
+        stop (CLIPS looks at it only in loops and between actions): the
+        evaluation error is set too, and CLIPS refuses the construct whose
+        value it was evaluating, and the rest of the file."""
         address = _capi.addr(env_ptr)
         limit = None if memory_mib is None else _capi.mem_used(address) + int(memory_mib * 2**20)
         deadline = time.monotonic() + (seconds if seconds is not None else 365 * 86400.0)
-        token = _Armed(address, deadline, capture, limit)
+        token = _Armed(address, deadline, capture, limit, loading)
         if seconds is None and limit is None:
             return token
         look = min(deadline, time.monotonic() + POLL) if limit is not None else deadline
@@ -93,6 +104,8 @@ class Watchdog:
         if token.capture is not None:
             token.capture.quiet = True
         _capi.set_halt_execution(token.address, True)
+        if token.loading:
+            _capi._set_evaluation_error(token.address, True)
 
     def _watch(self) -> None:
         with self._cv:
@@ -160,6 +173,10 @@ def raise_halted(env, cap, callback_errors: list, seconds: float, rules_by_file:
         raise BudgetError(f"a call from Python that made CLIPS match facts (an assert, a retract, a reset) was "
                           f"stopped after {seconds:g} s, its time budget: the conditions of a rule do not end "
                           f"(CLIPS does not say which rule's)")
+    if why == "matching-memory":
+        raise BudgetError(f"a call from Python that made CLIPS match facts or evaluate them (an assert, a "
+                          f"retract, a reset) was stopped when it had taken more than {memory_mib:g} MiB of "
+                          f"memory, its memory budget")
     if why == "memory":
         raise BudgetError(f"the run was stopped when it had taken more than {memory_mib:g} MiB of memory, its "
                           f"memory budget: {where}", rule=rule, file=file)
@@ -168,12 +185,14 @@ def raise_halted(env, cap, callback_errors: list, seconds: float, rules_by_file:
 
 
 @contextlib.contextmanager
-def matching(env, cap, callback_errors: list, seconds: float | None, rules_by_file: dict[str, list[str]]):
-    """The time budget around a call from Python that makes CLIPS match facts
-    against the rules' conditions (an assert, a retract, a modify, a reset): a
-    ``test`` CE that never ends runs there, outside any run. The watchdog halts
-    it as it does a run (BudgetError), and the guardian times it as a run."""
-    token = WATCHDOG.arm(env._env, seconds, cap)
+def matching(env, cap, callback_errors: list, seconds: float | None, rules_by_file: dict[str, list[str]],
+             memory_mib: float | None = None):
+    """The time and memory budgets around a call from Python that makes CLIPS
+    match facts against the rules' conditions (an assert, a retract, a modify,
+    a reset): a ``test`` CE that never ends runs there, outside any run, and a
+    reset evaluates the deffacts. The watchdog halts it as it does a run
+    (BudgetError), and the guardian times it as a run."""
+    token = WATCHDOG.arm(env._env, seconds, cap, memory_mib)
     guardian.run_started()
     try:
         yield
@@ -181,4 +200,36 @@ def matching(env, cap, callback_errors: list, seconds: float | None, rules_by_fi
         guardian.run_ended()
         halted = WATCHDOG.disarm(token)
     if halted:
-        raise_halted(env, cap, callback_errors, seconds, rules_by_file, "matching")
+        raise_halted(env, cap, callback_errors, seconds, rules_by_file,
+                     "matching" if token.why == "time" else "matching-memory", memory_mib)
+
+
+def load_fault(token: _Armed, path: str, what: str = "the load") -> ClipsError:
+    """The KB310 error of a load (``what``: what was halted) that the watchdog
+    halted at its time or memory budget, on ``path``; the token is marked reported."""
+    seconds, memory_mib = token.budget
+    token.reported = True
+    over = (f"did not end within its time budget of {seconds:g} s" if token.why == "time" else
+            f"took more than {memory_mib:g} MiB of memory, its memory budget")
+    return ClipsError(diagnostics=[Diagnostic(path, None, "KB310", f"{what} of the rule files {over}; "
+                                              "nothing was loaded")])
+
+
+@contextlib.contextmanager
+def loading(env, seconds: float | None, memory_mib: float | None, files: list):
+    """The time and memory budgets of a load into ``env``, its reset and the
+    facts asserted after it, in this process: the watchdog halts CLIPS there
+    as it does a run, and CLIPS refuses what it was evaluating (see
+    :meth:`Watchdog.arm`). Yields the token, for the load to stop on at once
+    with :func:`load_fault` naming the file it was in; a halt after the load
+    is a ClipsError (KB310) on the last of ``files``, raised at the end of the
+    block over whatever error the halt caused there."""
+    token = WATCHDOG.arm(env._env, seconds, None, memory_mib, loading=True)
+    token.budget = (seconds, memory_mib)
+    try:
+        yield token
+    finally:
+        if WATCHDOG.disarm(token):
+            env.clear_error_state()
+            if not token.reported:
+                raise load_fault(token, str(files[-1]) if files else "<kb>", "the reset after the load")

@@ -265,16 +265,15 @@ class Engine:
         cap.quiet = True
         for name, fn in self._functions.items():
             env.define_function(self._wrap(name, fn), name)
-        diags, by_file = loading.load_texts(env, cap, texts, trust=trust)
-        if diags:
-            raise ClipsError(diagnostics=diags)
-        cap.errors.clear()
-        try:
-            env.reset()
-        except clips.CLIPSError as exc:
-            raise ClipsError(f"reset failed: {''.join(cap.errors) or exc}",
-                             path=str(files[0]) if files else "<kb>", code="KB300") from exc
-        self._populate(env, kb, carried)
+        lb = self.load_budget
+        # the load, the reset and the engine's facts have the load's budgets here too
+        with budget.loading(env, lb and lb.seconds, lb and lb.memory_mib, files) as watch:
+            diags, by_file = loading.load_texts(env, cap, texts, trust=trust, watch=watch)
+            if diags:
+                raise ClipsError(diagnostics=diags)
+            cap.errors.clear()
+            env.reset()  # CLIPS's Reset returns nothing: it never raises
+            self._populate(env, kb, carried)
         cap.quiet = False
         cap.errors.clear()
         self._loaded_rules_by_file = by_file
@@ -333,7 +332,7 @@ class Engine:
 
     def _matching(self):  # what asserts from Python make CLIPS evaluate (test CEs) has a budget too
         return budget.matching(self._env, self._capture, self._callback_errors, self.max_seconds,
-                               self.rules_by_file)
+                               self.rules_by_file, self.max_memory_mib)
 
     def assert_fact(self, template: str, **slots) -> int:
         """Assert one template fact; returns its fact index.

@@ -23,6 +23,7 @@ import clips
 from kb.errors import Diagnostic, KBError
 from kb.loader import kb_folder_of, read_clp_text
 
+from .budget import load_fault
 from .messages import clips_diagnostics
 
 __all__ = ["builtin_rule_files", "read_texts", "safety_diagnostics", "check_typed", "construct_pieces", "load_texts",
@@ -102,10 +103,13 @@ def construct_pieces(text: str) -> list[tuple[int, str]]:
 
 
 def load_texts(env: clips.Environment, capture, texts: list[tuple[Path, str]], *,
-               trust: bool) -> tuple[list[Diagnostic], dict[str, list[str]]]:
+               trust: bool, watch=None) -> tuple[list[Diagnostic], dict[str, list[str]]]:
     """Load ``texts`` into ``env``; the diagnostics of what CLIPS refused, and
     the names of the rules each file defined (``capture``: the environment's
     :class:`~engine.clips.messages.Capture`, whose stderr text is read).
+    ``watch``: the token of the load's budgets (:func:`engine.clips.budget.loading`);
+    once the watchdog has halted it, the load stops with that error (a
+    ClipsError, KB310, naming the file it was in).
 
     CLIPS loads the very text that was checked, from a private copy: the
     file itself may change between the check and the load. Its messages name
@@ -134,6 +138,8 @@ def load_texts(env: clips.Environment, capture, texts: list[tuple[Path, str]], *
                     env.load(str(copy))
                 except clips.CLIPSError as exc:
                     diags.extend(_load_diagnostics(exc, "".join(capture.errors), copy, path, first))
+                if watch is not None and watch.expired:
+                    raise load_fault(watch, str(path))
             names = rule_names(env)
             by_file[str(path)] = [n for n in names if n not in seen]
             seen.update(names)

@@ -1,0 +1,81 @@
+"""A load, the reset after it and a later reset have a memory budget in the
+process too, not only in the trial's child: CLIPS is halted there as a run is,
+and what it was evaluating refused, before the process runs out of memory.
+
+Each case runs in a child process whose address space is capped a few GiB
+above what it holds: a load or reset past its budget there would end the
+child (CLIPS cannot recover from a failed allocation). The files are trusted
+(no trial in a child first), so the process's own budget is what holds.
+"""
+from __future__ import annotations
+
+import subprocess
+import sys
+import textwrap
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).parents[3]
+
+# a string doubled 32 times (4 GiB) in what CLIPS evaluates while it loads
+_LOAD = "(defglobal ?*zz-s0* = \"" + "x" * 1024 + "\" " + " ".join(
+    f"?*zz-s{i}* = (str-cat ?*zz-s{i - 1}* ?*zz-s{i - 1}*)" for i in range(1, 23)) + ")\n"
+# 1 MiB held by a global, and facts of 4 MiB each when a reset asserts them
+_MIB = "(defglobal ?*zz-m0* = \"" + "x" * 1024 + "\" " + " ".join(
+    f"?*zz-m{i}* = (str-cat ?*zz-m{i - 1}* ?*zz-m{i - 1}*)" for i in range(1, 11)) + ")\n"
+
+
+def _facts(n: int, when: str = "TRUE") -> str:
+    # (each string its own: CLIPS keeps one copy of equal ones)
+    return "(deffacts zz-d " + " ".join(f"(zz-f{i} (if {when} then (str-cat ?*zz-m10* ?*zz-m10* ?*zz-m10* "
+                                       f"?*zz-m10* {i}) else 0))" for i in range(n)) + ")\n"
+
+
+_CHILD = textwrap.dedent("""
+    import resource, sys
+    from engine.clips import ClipsError, Engine, LoadBudget
+    from engine.errors import BudgetError
+    with open("/proc/self/statm") as f:
+        held = int(f.read().split()[0]) * resource.getpagesize()
+    resource.setrlimit(resource.RLIMIT_AS, (held + (3 << 30), held + (3 << 30)))
+    eng = Engine(trust=True, load_budget=LoadBudget(seconds=60, memory_mib=int(sys.argv[2])),
+                 max_memory_mib=64)
+    try:
+        eng.load_rules([sys.argv[1]])
+    except ClipsError as exc:
+        print("refused:", exc)
+        sys.exit(0)
+    print("loaded")
+    eng.run()
+    try:
+        eng.reset()
+    except BudgetError as exc:
+        print("reset stopped:", exc)
+""")
+
+
+def _child(clp: Path, memory_mib: int) -> subprocess.CompletedProcess:
+    return subprocess.run([sys.executable, "-c", _CHILD, str(clp), str(memory_mib)], capture_output=True,
+                          text=True, timeout=120, cwd=ROOT)
+
+
+@pytest.mark.parametrize("text, what", [(_LOAD, "the load"), (_MIB + _facts(1000), "the reset after the load")])
+def test_a_load_past_its_memory_budget_is_refused_in_the_process(text, what, tmp_path):
+    clp = tmp_path / "big.clp"
+    clp.write_text(text)
+    res = _child(clp, 64)
+    assert res.returncode == 0, res.stderr[-2000:]
+    assert f"refused: {clp}: [KB310] {what} of the rule files took more than 64 MiB of memory" in res.stdout
+
+
+def test_a_reset_past_the_memory_budget_is_stopped(tmp_path):
+    # the load's reset asserts 40 small facts; a rule then sets a global the
+    # reset does not set back, and the next reset makes them 4 MiB each: it has
+    # the run's memory budget (64 MiB above what CLIPS held)
+    clp = tmp_path / "reset.clp"
+    clp.write_text("(defglobal ?*zz-g* = (set-reset-globals FALSE) ?*zz-big* = FALSE)\n" + _MIB
+                   + _facts(40, "?*zz-big*") + "(defrule zz-r => (bind ?*zz-big* TRUE))\n")
+    res = _child(clp, 512)
+    assert res.returncode == 0, res.stderr[-2000:]
+    assert "loaded" in res.stdout and "reset stopped:" in res.stdout and "64 MiB" in res.stdout, res.stdout
