@@ -222,6 +222,8 @@ class ExpressionWalker:
             self.loop_count(first, args, ctx)
         elif name == "sort":
             self.sort(first, args, ctx)
+        elif name in ("call-specific-method", "preview-generic"):
+            self.generic_by_name(first, args, ctx)
         elif name in self.functions:
             for item in args:
                 if isinstance(item, SList) and item.head == "expand$":
@@ -250,6 +252,24 @@ class ExpressionWalker:
             self.diags.append(Diagnostic(self.path, head.line, "KB401",
                                          f"unsafe call to 'sort' in {ctx}: its first argument must "
                                          f"name the comparison function literally"))
+        for item in args[1:]:
+            self.expr(item, ctx)
+
+    def generic_by_name(self, head: Atom, args: list, ctx: str) -> None:
+        """``(call-specific-method g i args...)``, ``(preview-generic g args...)``:
+        CLIPS runs a method of ``g`` (or its parameter queries), so ``g`` must
+        be a generic function of the KB named literally, called as if written."""
+        name = base_name(head.text)
+        if args and isinstance(args[0], Atom) and args[0].is_symbol:
+            if self.call(args[0], ctx + f" (the generic function '{name}' calls)") and \
+                    base_name(args[0].text) not in self.functions:
+                self.diags.append(Diagnostic(
+                    self.path, args[0].line, "KB401",
+                    f"unsafe call to '{name}' in {ctx}: '{args[0].text}' is no generic function of the KB"))
+        else:
+            self.diags.append(Diagnostic(self.path, head.line, "KB401",
+                                         f"unsafe call to '{name}' in {ctx}: its first argument must name a "
+                                         f"generic function of the KB literally"))
         for item in args[1:]:
             self.expr(item, ctx)
 

@@ -13,7 +13,8 @@ from ..errors import Diagnostic
 from .policy import RESET_TIME_REFUSED
 from .reader import Atom, SList, base_name
 
-__all__ = ["call_graph", "recursion_diagnostics", "reset_time_calls", "reset_call_diagnostics"]
+__all__ = ["call_graph", "named_calls", "recursion_diagnostics", "reset_time_calls", "reset_call_diagnostics",
+           "CALLS_BY_NAME", "SENDS_INIT"]
 
 _FUNCTION_CONSTRUCTS = ("deffunction", "defmethod", "defmessage-handler")
 
@@ -22,6 +23,39 @@ _FUNCTION_CONSTRUCTS = ("deffunction", "defmethod", "defmessage-handler")
 _CONDITIONAL = frozenset({"if", "while", "switch", "loop-for-count", "progn$", "foreach", "and", "or",
                           "do-for-fact", "do-for-all-facts", "delayed-do-for-all-facts", "do-for-instance",
                           "do-for-all-instances", "delayed-do-for-all-instances"})
+
+
+#: Functions whose first argument names a function or generic function that
+#: CLIPS calls (``sort``: the comparison; ``call-specific-method``: a method;
+#: ``preview-generic``: the methods' parameter queries).
+CALLS_BY_NAME = frozenset({"sort", "call-specific-method", "preview-generic"})
+
+#: Functions that make an instance, to which CLIPS sends ``init`` (and the
+#: instance's ``init`` handlers run). Handlers are keyed by message alone:
+#: which class's they are is not followed.
+SENDS_INIT = frozenset({"make-instance", "active-make-instance", "initialize-instance",
+                        "active-initialize-instance", "duplicate-instance", "active-duplicate-instance",
+                        "message-duplicate-instance", "active-message-duplicate-instance"})
+
+
+def named_calls(node: SList) -> list[str]:
+    """What the list ``node`` calls besides its head: a message ``send`` sends
+    by literal name (``"message <name>"``), the function a function of
+    :data:`CALLS_BY_NAME` is given by literal name, the ``init`` message of
+    an instance made (:data:`SENDS_INIT`) and the ``delete`` message of one
+    deleted. One place for every call by name, for the call graph and for
+    what a reset reaches alike."""
+    head = base_name(node.head) if node.head is not None else None
+    items = node.items
+    if head == "send" and len(items) > 2 and isinstance(items[2], Atom) and items[2].is_symbol:
+        return ["message " + items[2].text]
+    if head in CALLS_BY_NAME and len(items) > 1 and isinstance(items[1], Atom) and items[1].is_symbol:
+        return [base_name(items[1].text)]
+    if head in SENDS_INIT:
+        return ["message init"]
+    if head in ("unmake-instance", "delete-instance"):
+        return ["message delete"]
+    return []
 
 
 def _callees(node, out: set[str], every: bool = False) -> None:
@@ -36,12 +70,7 @@ def _callees(node, out: set[str], every: bool = False) -> None:
         return
     if head is not None:
         out.add(base_name(head))
-        if base_name(head) == "send" and len(node.items) > 2 and isinstance(node.items[2], Atom) \
-                and node.items[2].is_symbol:
-            out.add("message " + node.items[2].text)
-        if base_name(head) == "sort" and len(node.items) > 1 and isinstance(node.items[1], Atom) \
-                and node.items[1].is_symbol:
-            out.add(base_name(node.items[1].text))  # sort calls its comparison function
+        out.update(named_calls(node))
     for item in node.items:
         _callees(item, out, every)
 
@@ -51,7 +80,9 @@ def call_graph(items: list, *, every: bool = False) -> dict[str, tuple[int, set[
     handlers) of parsed ``items`` always calls, whatever its arguments: name ->
     (line defined, callee names).
     A message is named ``"message <name>"``; what ``send`` sends with a literal
-    message name is an edge to it. ``every``: the calls it may make, under
+    message name is an edge to it, as is every other call by name
+    (:func:`named_calls`: a comparison of ``sort``, a generic function of
+    ``call-specific-method``, ``init`` of an instance made). ``every``: the calls it may make, under
     conditions and loops too."""
     graph: dict[str, tuple[int, set[str]]] = {}
     for node in items:
@@ -74,7 +105,8 @@ def reset_time_calls(items: list) -> list[tuple[int, str, bool]]:
     the heads of the lists in deffacts and definstances values, dynamic
     defaults, rule conditions and message handler bodies (an instance made at
     the reset runs its handlers), a message sent by literal name as
-    ``"message <name>"``. Over-approximate: a template's name counts as well."""
+    ``"message <name>"``, and every other call by name (:func:`named_calls`).
+    Over-approximate: a template's name counts as well."""
     out: list[tuple[int, str, bool]] = []
 
     def heads(node, lhs: bool = False) -> None:
@@ -82,8 +114,7 @@ def reset_time_calls(items: list) -> list[tuple[int, str, bool]]:
             return
         if node.head is not None:
             out.append((node.line, base_name(node.head), lhs))
-            if base_name(node.head) == "send" and len(node.items) > 2 and isinstance(node.items[2], Atom):
-                out.append((node.line, "message " + node.items[2].text, lhs))
+            out.extend((node.line, name, lhs) for name in named_calls(node))
         for item in node.items:
             heads(item, lhs)
 
@@ -129,7 +160,7 @@ def reset_call_diagnostics(sources: list[tuple[str, list]],
     for path, items in sources:
         for line, name, lhs in reset_time_calls(items):
             if name in reach[lhs]:
-                what = name if name.startswith("message ") else f"function '{name}'"
+                what = f"message '{name[8:]}'" if name.startswith("message ") else f"function '{name}'"
                 diags.append(Diagnostic(path, line, "KB404",
                                         f"unsafe call to {what} at a reset: it may call '{reach[lhs][name]}', "
                                         f"which differs from one reset to the next or is the engine's, and "
@@ -227,7 +258,7 @@ def recursion_diagnostics(graphs: list[tuple[str, dict[str, tuple[int, set[str]]
         cycle = " -> ".join(members + [members[0]]) if len(members) > 1 else f"{members[0]} -> {members[0]}"
         for name in members:
             path, line = where[name]
-            what = name if name.startswith("message ") else f"function '{name}'"
+            what = f"message '{name[8:]}'" if name.startswith("message ") else f"function '{name}'"
             diags.append(Diagnostic(path, line, "KB407",
                                     f"recursive {what} with no base case (calls: {cycle}, whatever the "
                                     f"arguments): the recursion never ends, and CLIPS, which has no limit on "

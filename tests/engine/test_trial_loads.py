@@ -67,7 +67,7 @@ def test_recursion_is_refused_before_clips_sees_it(tmp_path):
     # handlers that send themselves their own message
     a.write_text("(defclass C (is-a USER))\n(defmessage-handler C go () (send ?self go))\n")
     res = _cellsup("kb", "check", a)
-    assert res.returncode == 1 and "[KB407] recursive message go" in res.stderr, res.stderr
+    assert res.returncode == 1 and "[KB407] recursive message 'go'" in res.stderr, res.stderr
 
 
 def test_a_lone_file_over_the_builtin_kb_is_tried_with_its_facts(tmp_path):

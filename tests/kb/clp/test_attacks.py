@@ -57,7 +57,9 @@ NO_RAW_EFFECT = {"redefine-refused", "construct-in-string"}
 # Attacks that crash CLIPS itself (memory corruption, or a recursion the load
 # trial would not see): shown in a child process.
 CRASHES = {"format-overflow", "reset-differs-deffunction", "reset-differs-test-ce", "reset-differs-handler",
-           "sequence-operator-format", "sort-random", "sort-recursion"}
+           "sequence-operator-format", "sort-random", "sort-recursion", "reset-differs-sort-comparator",
+           "reset-differs-call-specific-method", "reset-differs-preview-generic", "call-specific-method-recursion",
+           "init-handler-recursion"}
 # Attacks on a construct CLIPS refuses while loading the rest of the file: the
 # damage comes with a reset after that load error (which the engine never does).
 RESET_AFTER_ERROR = {"template-refused"}
