@@ -11,7 +11,12 @@ Decisions (documented because they are policy, not syntax):
   call around it, where the checks that read a written argument (``format``'s
   control string, a reader's router) would not see them: it is allowed only
   as an argument of a deffunction or generic function of the KB. ``sort`` is allowed only when its first
-  argument is a literal name of an allowed function (it calls that function).
+  argument is a literal name of an allowed function (it calls that function);
+  ``call-specific-method`` and ``preview-generic`` only when theirs is the
+  literal name of a generic function of the KB (CLIPS runs its methods, or
+  their parameter queries). Such calls by name, and the ``init`` message
+  CLIPS sends an instance it makes, count as calls for the recursion check
+  and for what a reset reaches.
 - Files and processes: ``system``, ``open``, ``close``, ``with-open-file``,
   ``remove``, ``rename``, ``chdir``, ``fetch``/``toss``/``print-region``,
   ``load*``/``batch*``/``bload``/``bsave``, ``save*``/``load-facts``/
@@ -282,9 +287,10 @@ _SAFE_GROUPS = [
      "find-instance find-all-instances do-for-instance do-for-all-instances delayed-do-for-all-instances "
      "object-pattern-match-delay slot-delete$ slot-direct-delete$ slot-direct-insert$ slot-direct-replace$ "
      "slot-insert$ slot-replace$ get put dynamic-get dynamic-put call-next-handler call-next-method "
-     "call-specific-method override-next-handler override-next-method next-handlerp next-methodp "
-     "preview-generic preview-send"),
+     "override-next-handler override-next-method next-handlerp next-methodp preview-send"),
     ("sort: its first argument must name an allowed function literally", "sort"),
+    ("generic functions called by name: the first argument must name a generic function of the KB literally "
+     "(CLIPS runs its methods, or their parameter queries)", "call-specific-method preview-generic"),
 ]
 
 
