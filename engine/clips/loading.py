@@ -23,6 +23,7 @@ import clips
 from kb.errors import Diagnostic, KBError
 from kb.loader import kb_folder_of, read_clp_text
 
+from ._capi import ffi, lib
 from .budget import load_fault
 from .messages import clips_diagnostics
 
@@ -87,11 +88,23 @@ def check_typed(env: clips.Environment, text: str, path: str, allowed: frozenset
     its functions, generics and templates count as defined."""
     from kb.clp import check_clp
 
-    own = {f.name for f in env.functions()} | {g.name for g in env.generics()}
+    own = {f.name for f in env.functions()} | _generic_names(env)
     templates = {t.name: {sl.name for sl in t.slots} for t in env.templates() if not t.implied}
     # the loaded templates exist before this text is read: their slots are slots
     return check_clp(text, path, allowed=allowed, deffunctions=frozenset(own), templates=templates,
                      present=frozenset(templates))
+
+
+def _generic_names(env: clips.Environment) -> set[str]:
+    """The generic functions of the current module (clipspy 1.0.6's
+    ``generics()`` fails once there is one: it hands a name back to CLIPS where
+    a pointer is due)."""
+    names: set[str] = set()
+    generic = lib.GetNextDefgeneric(env._env, ffi.NULL)
+    while generic != ffi.NULL:
+        names.add(ffi.string(lib.DefgenericName(generic)).decode())
+        generic = lib.GetNextDefgeneric(env._env, generic)
+    return names
 
 
 def construct_pieces(text: str) -> list[tuple[int, str]]:

@@ -457,3 +457,21 @@ def test_no_printed_or_echoed_line_passes_for_a_clips_message(text, line, code, 
         if diags is not None:
             assert [(d.path, d.line, d.code) for d in diags] == [(str(clp), line, code)]
             assert "forged" not in diags[0].message
+
+
+def test_text_typed_beside_a_generic_function_is_checked(tmp_path):
+    """Once a loaded file had a defgeneric, every typed check ended in a
+    traceback (clipspy's list of generics is broken): ``kb shell`` died on its
+    first line, ``Engine.build`` and ``assert_string`` raised TypeError."""
+    clp = tmp_path / "g.clp"
+    clp.write_text("(defgeneric zz-g)\n(defmethod zz-g ((?a INTEGER)) (+ ?a 1))\n")
+    res = _cellsup("kb", "shell", str(clp), stdin="(assert (zz-go))\n(printout t (zz-g 4) crlf)\n"
+                   "(printout t (system \"true\") crlf)\n", cwd=tmp_path)
+    assert "Traceback" not in res.stderr, res.stderr
+    assert "5" in res.stdout.split() and "[KB401] unsafe call to 'system'" in res.stdout + res.stderr
+    eng = Engine(trust=False)
+    eng.load_rules([clp])
+    eng.assert_string("(zz-go)")
+    eng.build("(deffunction zz-h (?a) (zz-g ?a))")
+    with pytest.raises(ClipsError, match="KB401"):
+        eng.build("(deffunction zz-k () (system \"true\"))")
