@@ -361,7 +361,15 @@ class ExpressionWalker:
             return
         control = args[1]
         if isinstance(control, Atom) and control.is_variable and not control.text.startswith("$"):
-            return  # checked at run time
+            # checked at run time, before CLIPS's format evaluates the logical
+            # name: an expression there could bind the variable anew
+            if not isinstance(args[0], Atom):
+                self.diags.append(Diagnostic(self.path, head.line, "KB401",
+                                             f"unsafe call to 'format' in {ctx}: with a control string held by "
+                                             f"a variable, the logical name must be a name or a variable (an "
+                                             f"expression there runs after the string is checked, and could "
+                                             f"change it)"))
+            return
         if not (isinstance(control, Atom) and control.is_string):
             self.diags.append(Diagnostic(self.path, head.line, "KB401",
                                          f"unsafe call to 'format' in {ctx}: its control string must be "

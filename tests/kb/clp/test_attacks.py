@@ -59,7 +59,7 @@ NO_RAW_EFFECT = {"redefine-refused", "construct-in-string"}
 CRASHES = {"format-overflow", "reset-differs-deffunction", "reset-differs-test-ce", "reset-differs-handler",
            "sequence-operator-format", "sort-random", "sort-recursion", "reset-differs-sort-comparator",
            "reset-differs-call-specific-method", "reset-differs-preview-generic", "call-specific-method-recursion",
-           "init-handler-recursion"}
+           "init-handler-recursion", "format-rebind"}
 # Attacks on a construct CLIPS refuses while loading the rest of the file: the
 # damage comes with a reset after that load error (which the engine never does).
 RESET_AFTER_ERROR = {"template-refused"}
@@ -68,7 +68,8 @@ RESET_AFTER_ERROR = {"template-refused"}
 RUN_TIME = {"eval-str-cat", "build-sym-cat", "funcall-sym-cat", "message-handler", "load-other",
             "batch-other", "open", "remove", "rename", "dribble-on", "save", "bsave", "save-facts",
             "redefine-refused", "system-after-data", "str-assert", "set-current-module-action",
-            "focus-assert-string", "overload-assert-string", "overload-sort", "overload-call-specific-method"}
+            "focus-assert-string", "overload-assert-string", "overload-sort", "overload-call-specific-method",
+            "format-rebind"}
 
 
 def _cellsup(*args: str, stdin: str = "", cwd: Path | None = None) -> subprocess.CompletedProcess:
