@@ -196,6 +196,10 @@ def _reaching(edges: dict[str, set[str]], differs: frozenset[str]) -> dict[str, 
     return reaches
 
 
+#: how many members of a cycle of calls a KB407 message names
+_CYCLE_SHOWN = 5
+
+
 def recursion_diagnostics(graphs: list[tuple[str, dict[str, tuple[int, set[str]]]]]) -> list[Diagnostic]:
     """``KB407`` for every function, generic function or message on a cycle of
     calls it always makes (no condition, loop or base case on the way), across
@@ -255,7 +259,10 @@ def recursion_diagnostics(graphs: list[tuple[str, dict[str, tuple[int, set[str]]
                     cyclic.append(sorted(members))
     diags = []
     for members in cyclic:
-        cycle = " -> ".join(members + [members[0]]) if len(members) > 1 else f"{members[0]} -> {members[0]}"
+        # each member's message names a few of the cycle, not all: n messages
+        # of n names each were quadratic in the text (gigabytes for a long chain)
+        shown = members[:_CYCLE_SHOWN] + ([f"... ({len(members)} in all)"] if len(members) > _CYCLE_SHOWN else [])
+        cycle = " -> ".join(shown + [members[0]]) if len(members) > 1 else f"{members[0]} -> {members[0]}"
         for name in members:
             path, line = where[name]
             what = f"message '{name[8:]}'" if name.startswith("message ") else f"function '{name}'"

@@ -96,3 +96,15 @@ def test_many_ordered_facts_then_many_templates_are_checked_in_linear_time():
     t0 = time.perf_counter()
     diags = check_clp(text, "u.clp")
     assert not [d for d in diags if d.code.startswith("KB4")] and time.perf_counter() - t0 < 20
+
+
+def test_a_long_cycle_of_calls_gives_short_messages():
+    # 20,000 deffunctions calling each other in a ring: each of the 20,000
+    # KB407 messages spelled the whole ring (4 GB of diagnostics)
+    from kb.clp.safety import check_clp
+    n = 20_000
+    text = "".join(f"(deffunction zz-f{i} () (zz-f{(i + 1) % n}))\n" for i in range(n))
+    t0 = time.perf_counter()
+    diags = [d for d in check_clp(text, "c.clp") if d.code == "KB407"]
+    assert len(diags) == n and time.perf_counter() - t0 < 30
+    assert max(len(d.message) for d in diags) < 400 and f"({n} in all)" in diags[0].message
