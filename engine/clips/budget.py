@@ -17,6 +17,7 @@ or every :data:`POLL` seconds while a run with a memory budget lasts.
 from __future__ import annotations
 
 import contextlib
+import ctypes
 import os
 import threading
 import time
@@ -24,13 +25,13 @@ import time
 from .. import guardian
 from kb.errors import Diagnostic
 
-from ..errors import BudgetError, ClipsError
+from ..errors import BudgetError, ClipsError, EngineError
 from . import _capi
 from ._capi import ffi, lib
 from .messages import halted_rule
 
 __all__ = ["RUN_SECONDS", "RUN_MEMORY_MIB", "POLL", "Watchdog", "WATCHDOG", "check_rest", "raise_halted", "matching",
-           "loading", "load_fault"]
+           "loading", "load_fault", "STR_REPLACE_MAX", "guard_str_replace"]
 
 _HALTED = "[PRCCODE4]"    # CLIPS's "Execution halted during the actions of defrule"
 
@@ -233,3 +234,58 @@ def loading(env, seconds: float | None, memory_mib: float | None, files: list):
             env.clear_error_state()
             if not token.reported:
                 raise load_fault(token, str(files[-1]) if files else "<kb>", "the reset after the load")
+
+
+# -- one call that makes a great deal at once -------------------------------------
+
+#: the longest string one ``str-replace`` may make, in bytes (64 MiB): one call
+#: of it multiplies its string's length by the replacement's (a 32 KB string
+#: by a 128 KB one is 4 GB), inside CLIPS, before the watchdog can look
+STR_REPLACE_MAX = 1 << 26
+
+_LEXEMES = 0x4 | 0x8 | 0x100          # SYMBOL_BIT | STRING_BIT | INSTANCE_NAME_BIT
+_MAKE = {2: lib.CreateSymbol, 3: lib.CreateString, 8: lib.CreateInstanceName}   # by CLIPS's type
+
+
+def _str_replace(env, context, out) -> None:
+    """CLIPS's ``str-replace``, each argument evaluated once (a check and a
+    second evaluation could see two values), refused with an evaluation
+    error (CLIPS stops the rule's actions) when its result would be longer
+    than :data:`STR_REPLACE_MAX`."""
+    env_ptr, ctx = ffi.cast("Environment *", env), ffi.cast("UDFContext *", context)
+    args = [ffi.new("UDFValue *") for _ in range(3)]
+    result = ffi.cast("UDFValue *", out)
+    for n, value in enumerate(args, 1):
+        if not lib.UDFNthArgument(ctx, n, _LEXEMES, value):
+            result.lexemeValue = lib.CreateString(env_ptr, b"")
+            return   # CLIPS reported the argument's type and set its error
+    text, old, new = (ffi.string(v.lexemeValue.contents) for v in args)
+    hits = text.count(old) if old else 0
+    size = len(text) + hits * (len(new) - len(old))
+    if size > STR_REPLACE_MAX:
+        lib.WriteString(env_ptr, b"stderr", f"[CELLSUP2] str-replace refused: its result would be {size} bytes, "
+                                            f"over the {STR_REPLACE_MAX} one call may make\n".encode())
+        _capi._set_evaluation_error(env, True)
+        result.lexemeValue = lib.CreateString(env_ptr, b"")
+        return
+    made = text.replace(old, new) if old else text
+    result.lexemeValue = _MAKE.get(args[0].header.type, lib.CreateString)(env_ptr, made)
+
+
+_STR_REPLACE = _capi._UDF(_str_replace)
+_CLIPS_STR_REPLACE = ctypes.cast(_capi._SO.StrReplaceFunction, ctypes.c_void_p).value
+
+
+def guard_str_replace(env) -> None:
+    """Have ``str-replace`` in ``env`` (a clipspy environment) bounded by
+    :data:`STR_REPLACE_MAX`; EngineError when its entry is not CLIPS's own as
+    this build lays it out (see :func:`engine.clips._capi.guard_format`)."""
+    entry = _capi._find_function(_capi.addr(env._env), b"str-replace")
+    slots = ctypes.cast(entry, ctypes.POINTER(ctypes.c_void_p)) if entry else None
+    mine = ctypes.cast(_STR_REPLACE, ctypes.c_void_p).value
+    if slots is None or ctypes.string_at(slots[1]) != b"StrReplaceFunction" or \
+            slots[3] not in (_CLIPS_STR_REPLACE, mine):
+        raise EngineError("CLIPS's str-replace function is not laid out as this clipspy build's should be; "
+                          f"cellsup's engine supports clipspy {_capi.SUPPORTED} (CLIPS {_capi.SUPPORTED_CLIPS}) "
+                          "only")
+    slots[3] = mine

@@ -79,3 +79,48 @@ def test_a_reset_past_the_memory_budget_is_stopped(tmp_path):
     res = _child(clp, 512)
     assert res.returncode == 0, res.stderr[-2000:]
     assert "loaded" in res.stdout and "reset stopped:" in res.stdout and "64 MiB" in res.stdout, res.stdout
+
+
+_STR_REPLACE = textwrap.dedent("""
+    import resource, sys
+    from engine.clips import Engine
+    from engine.errors import EngineError
+    with open("/proc/self/statm") as f:
+        held = int(f.read().split()[0]) * resource.getpagesize()
+    resource.setrlimit(resource.RLIMIT_AS, (held + (3 << 30), held + (3 << 30)))
+    eng = Engine(trust=False, max_seconds=30, max_memory_mib=100)
+    eng.load_rules([sys.argv[1]])
+    try:
+        eng.run()
+    except EngineError as exc:
+        print("stopped:", exc)
+    print("survived")
+""")
+
+
+def test_one_str_replace_that_would_make_gigabytes_is_refused(tmp_path):
+    # a 32 KB string of "a", each replaced by 128 KB: 4 GB in one call of CLIPS,
+    # before the memory budget's watchdog can look; the process was ended by
+    # CLIPS (out of memory: exit status 1, no message)
+    clp = tmp_path / "m.clp"
+    clp.write_text('(defrule zz-r => (bind ?a "a") (loop-for-count 15 (bind ?a (str-cat ?a ?a)))\n'
+                   '  (bind ?b "bbbbbbbbbbbbbbbb") (loop-for-count 13 (bind ?b (str-cat ?b ?b)))\n'
+                   '  (bind ?c (str-replace ?a "a" ?b)) (printout t (str-length ?c) crlf))\n')
+    res = subprocess.run([sys.executable, "-c", _STR_REPLACE, str(clp)], capture_output=True, text=True,
+                         timeout=120, cwd=ROOT)
+    assert res.returncode == 0 and "survived" in res.stdout, (res.returncode, res.stdout, res.stderr[-2000:])
+    assert "[CELLSUP2] str-replace refused: its result would be 4294967296 bytes" in res.stdout
+    assert "rule='zz-r'" in res.stdout or "zz-r" in res.stdout
+
+
+@pytest.mark.parametrize("call", ['(str-replace "aXbXc" "X" "yy")', '(str-replace abc b "")',
+                                  '(str-replace "abc" "" "z")', '(str-replace [i1] "1" "2")',
+                                  '(str-replace "a\\"b" "b" "\\\\")', '(str-replace "x" "x" "")'])
+def test_str_replace_answers_as_clips_does(call):
+    # the bounded str-replace answers as CLIPS's own: value and type
+    import clips
+    from engine.clips.budget import guard_str_replace
+    raw, guarded = clips.Environment(), clips.Environment()
+    guard_str_replace(guarded)
+    got, want = guarded.eval(call), raw.eval(call)
+    assert (got, type(got)) == (want, type(want))
