@@ -210,22 +210,29 @@ def _check_clp_files(paths: list[Path], chk: Checker, allowed: frozenset[str]) -
 _UNKNOWN_CALL = re.compile(r"unsafe call to '([^']+)' .*: not a safe CLIPS function")
 
 
-def sibling_definition(d: Diagnostic, group: Iterable[Path], checked: Iterable[Path]) -> Diagnostic:
+def sibling_definition(d: Diagnostic, group: Iterable[Path], checked: Iterable[Path],
+                       known: dict[str, frozenset[str]] | None = None) -> Diagnostic:
     """``d``, or, for a ``KB402`` on a function that one of the ``checked`` files
     defines but that does not load with ``d``'s file (the ``group`` loaded), a
-    diagnostic that says so: each file of a plain folder loads on its own."""
+    diagnostic that says so: each file of a plain folder loads on its own.
+    ``known``: the functions each file defines, filled in as files are read
+    (pass one dict for all the diagnostics of a check: each file is then read
+    once, not once per diagnostic)."""
     m = _UNKNOWN_CALL.search(d.message) if d.code == "KB402" else None
     if m is None:
         return d
+    known = {} if known is None else known
     loaded = {os.path.realpath(f) for f in group}
     for other in checked:
-        if os.path.realpath(other) in loaded:
+        real = os.path.realpath(other)
+        if real in loaded:
             continue
-        try:
-            functions = scan_definitions(read_clp_text(other, kb_folder_of(other))).functions
-        except KBError:
-            continue
-        if m.group(1).split("::")[-1] in functions:
+        if real not in known:
+            try:
+                known[real] = frozenset(scan_definitions(read_clp_text(other, kb_folder_of(other))).functions)
+            except KBError:
+                known[real] = frozenset()
+        if m.group(1).split("::")[-1] in known[real]:
             return Diagnostic(d.path, d.line, d.code,
                               f"call to '{m.group(1)}', which {other} defines, but that file does not load "
                               f"with this one: each .clp file outside a KB folder's rules/ and learned/ "

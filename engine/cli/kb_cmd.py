@@ -207,6 +207,7 @@ def check(paths: list[Path], *, trust: bool = False) -> tuple[list[Diagnostic], 
     asked = {_real(p) for p in report.clp_files}
     stats = {"rules": 0, "skipped": 0, "yaml": len(set(report.yaml_files)),
              "clp": len(set(report.clp_files))}
+    known: dict[str, frozenset[str]] = {}  # the functions each file defines, read once
     for group in clp_sets([p for p in paths if p.exists()]):
         # Never hand CLIPS a file the static check refused, not even to check it:
         # the rest of its group goes in without it (and is checked again, as a
@@ -224,7 +225,7 @@ def check(paths: list[Path], *, trust: bool = False) -> tuple[list[Diagnostic], 
         except ClipsError as exc:
             # One line per problem: CLIPS's word on a line the static check already
             # reported is the same problem.
-            diags.extend(sibling_definition(d, group, report.clp_files) for d in exc.diagnostics
+            diags.extend(sibling_definition(d, group, report.clp_files, known) for d in exc.diagnostics
                          if (os.path.normpath(d.path), d.line) not in static_lines)
         else:
             stats["rules"] += sum(len(names) for f, names in engine.rules_by_file.items()

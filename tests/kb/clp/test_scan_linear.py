@@ -9,6 +9,7 @@ shared machine, not a speed target (the quadratic scans took minutes on them).
 from __future__ import annotations
 
 import time
+from pathlib import Path
 
 from kb.clp.grammar import hidden_constructs, unreadable_constructs
 
@@ -108,3 +109,20 @@ def test_a_long_cycle_of_calls_gives_short_messages():
     diags = [d for d in check_clp(text, "c.clp") if d.code == "KB407"]
     assert len(diags) == n and time.perf_counter() - t0 < 30
     assert max(len(d.message) for d in diags) < 400 and f"({n} in all)" in diags[0].message
+
+
+def test_kb_check_of_a_folder_reads_each_sibling_once_for_its_hints(tmp_path, monkeypatch, capsys):
+    # 200 calls in one file to a function only its sibling defines: each call's
+    # diagnostic read and parsed every other file of the folder again (a 3 MB
+    # folder took over 5 minutes)
+    import kb.check
+    from engine.cli import main
+    (tmp_path / "b.clp").write_text("".join(f"(defrule zz-r{i} (zz-go) => (zz-f {i}))\n" for i in range(200)))
+    (tmp_path / "z.clp").write_text("(deffunction zz-f (?x) ?x)\n")
+    reads = []
+    real = kb.check.read_clp_text
+    monkeypatch.setattr(kb.check, "read_clp_text", lambda path, *a: reads.append(Path(path).name) or real(path, *a))
+    assert main(["kb", "check", str(tmp_path)]) == 1
+    err = capsys.readouterr().err
+    assert err.count("which " + str(tmp_path / "z.clp") + " defines") >= 1
+    assert reads.count("z.clp") <= 2, reads.count("z.clp")  # the static check, then the hints
