@@ -170,10 +170,11 @@ def raise_halted(env, cap, callback_errors: list, seconds: float, rules_by_file:
              if rule else "no rule was named by CLIPS")
     if why == "matching":
         # CLIPS names no rule whose conditions it was matching: a rule named in
-        # its messages fired earlier
-        raise BudgetError(f"a call from Python that made CLIPS match facts (an assert, a retract, a reset) was "
-                          f"stopped after {seconds:g} s, its time budget: the conditions of a rule do not end "
-                          f"(CLIPS does not say which rule's)")
+        # its messages fired earlier (and a warning naming a function could be
+        # printed by a rule), so no file is named here, on a guess
+        raise BudgetError(f"the engine's own call from Python that made CLIPS match facts (an assert, a "
+                          f"retract, a reset) was stopped after {seconds:g} s, its time budget: the conditions "
+                          f"of a rule do not end (CLIPS does not say which rule's)")
     if why == "matching-memory":
         raise BudgetError(f"a call from Python that made CLIPS match facts or evaluate them (an assert, a "
                           f"retract, a reset) was stopped when it had taken more than {memory_mib:g} MiB of "

@@ -208,7 +208,10 @@ def _report_fault(watcher: _Watcher, timed_out: bool, status: int, then: str) ->
         why = f"CLIPS ended the process (exit status {os.WEXITSTATUS(status)}; out of memory?)"
     builtin = {str(p) for p in builtin_rule_files()}
     own = [f for f in watcher.files if f not in builtin] or watcher.files
-    where = own[-1] if own else "<rules>"
+    # with no rule named (a crash, a hang, the conditions matched when the
+    # engine asserted a fact), every file that may have run is named: none
+    # is singled out on a guess
+    where = ", ".join(own) if own else "<rules>"
     if watcher.over_budget is not None and watcher.over_budget[0]:
         where = watcher.over_budget[0]  # the file of the rule that was stopped
         own = [where]

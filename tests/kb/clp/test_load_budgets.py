@@ -1,11 +1,17 @@
-"""A load, the reset after it and a later reset have a memory budget in the
+"""Budgets that hold in the process, and the file a fault names.
+
+A load, the reset after it and a later reset have a memory budget in the
 process too, not only in the trial's child: CLIPS is halted there as a run is,
 and what it was evaluating refused, before the process runs out of memory.
+One ``str-replace`` that would make gigabytes at once is refused. A hang in
+the engine's own assert, where CLIPS names no rule, names every file in use,
+not the last one on a guess.
 
-Each case runs in a child process whose address space is capped a few GiB
-above what it holds: a load or reset past its budget there would end the
-child (CLIPS cannot recover from a failed allocation). The files are trusted
-(no trial in a child first), so the process's own budget is what holds.
+The memory cases run in a child process whose address space is capped a few
+GiB above what it holds: a load or reset past its budget there would end the
+child (CLIPS cannot recover from a failed allocation). The files of the load
+cases are trusted (no trial in a child first), so the process's own budget is
+what holds.
 """
 from __future__ import annotations
 
@@ -124,3 +130,33 @@ def test_str_replace_answers_as_clips_does(call):
     guard_str_replace(guarded)
     got, want = guarded.eval(call), raw.eval(call)
     assert (got, type(got)) == (want, type(want))
+
+
+_MATCH_HANG = textwrap.dedent("""
+    import sys
+    from engine import guardian
+    from engine.clips import Engine, sandbox
+    def body():
+        eng = Engine(trust=False, max_seconds=2)
+        eng.load_rules(sys.argv[1:])
+        eng.assert_string("(zz-dev 1)")   # the engine's own assert: a test CE spins
+        return 0
+    code = sandbox.guarded(body)
+    print("files:", sandbox.LAST_FAULT and sandbox.LAST_FAULT["files"])
+    sys.exit(code)
+""")
+
+
+def test_a_hang_in_the_engines_own_assert_names_every_file_not_the_last(tmp_path):
+    # the spin is in the first file; the fault named the last one, which only
+    # holds a rule that never fires
+    spin, innocent = tmp_path / "spin.clp", tmp_path / "innocent.clp"
+    spin.write_text("(deffunction zz-spin () (while TRUE (bind ?x 1)) TRUE)\n"
+                    "(defrule zz-r (zz-dev ?n) (test (zz-spin)) => )\n")
+    innocent.write_text("(defrule zz-quiet (zz-never) => )\n")
+    res = subprocess.run([sys.executable, "-c", _MATCH_HANG, str(spin), str(innocent)], capture_output=True,
+                         text=True, timeout=120, cwd=ROOT)
+    assert res.returncode == 1, (res.stdout, res.stderr)
+    assert f"{spin}, {innocent}: [KB310]" in res.stderr, res.stderr
+    assert "the engine's own call from Python" in res.stderr and "does not say which rule's" in res.stderr
+    assert str(spin) in res.stdout and str(innocent) in res.stdout
