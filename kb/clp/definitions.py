@@ -121,8 +121,11 @@ def sound_template(node: SList) -> bool:
         constraints = ([types] if types else []) + allowed
         if len(allowed) > 1 or ("default" in heads and "default-dynamic" in heads):
             return False
+        type_set = _type_set(types) if types else None
+        # the allowed values, as a set made once per slot (once per default value was quadratic)
+        allowed_texts = {x.text for x in allowed[0].items[1:] if isinstance(x, Atom)} if allowed else None
         if types and allowed and not all(
-                isinstance(a, Atom) and _field_type(a) in _type_set(types) for a in allowed[0].items[1:]):
+                isinstance(a, Atom) and _field_type(a) in type_set for a in allowed[0].items[1:]):
             return False
         for f in facets:
             args = f.items[1:]
@@ -142,9 +145,9 @@ def sound_template(node: SList) -> bool:
                         or (single and len(args) != 1):
                     return False
                 for a in args:  # a literal default must meet the slot's constraints
-                    if types and _field_type(a) not in _type_set(types):
+                    if types and _field_type(a) not in type_set:
                         return False
-                    if allowed and a.text not in {x.text for x in allowed[0].items[1:]}:
+                    if allowed and a.text not in allowed_texts:
                         return False
             elif f.head == "default-dynamic":
                 if constraints or (single and not (len(args) == 1 and (

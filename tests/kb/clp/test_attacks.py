@@ -476,3 +476,13 @@ def test_text_typed_beside_a_generic_function_is_checked(tmp_path):
     eng.build("(deffunction zz-h (?a) (zz-g ?a))")
     with pytest.raises(ClipsError, match="KB401"):
         eng.build("(deffunction zz-k () (system \"true\"))")
+
+
+def test_a_generic_called_by_name_while_loading_is_refused():
+    """call-specific-method in a defglobal value ran a method of the KB, with
+    its assert and mem-used, in the middle of the load (red team)."""
+    text = ("(defgeneric zz-g)\n(defmethod zz-g ((?a INTEGER)) (assert (zz-loaded (mem-used))) (mem-used))\n"
+            "(defglobal ?*zz-x* = (call-specific-method zz-g 1 5))\n")
+    diags = check_clp(text, "load.clp")
+    assert [(d.line, d.code) for d in diags if d.code == "KB404"] == [(3, "KB404")], diags
+    assert "'zz-g'" in next(d.message for d in diags if d.code == "KB404")

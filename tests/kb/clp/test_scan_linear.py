@@ -126,3 +126,16 @@ def test_kb_check_of_a_folder_reads_each_sibling_once_for_its_hints(tmp_path, mo
     err = capsys.readouterr().err
     assert err.count("which " + str(tmp_path / "z.clp") + " defines") >= 1
     assert reads.count("z.clp") <= 2, reads.count("z.clp")  # the static check, then the hints
+
+
+def test_a_slot_with_many_allowed_values_and_defaults_is_checked_in_linear_time():
+    # 20,000 allowed symbols and 20,000 default values: the set of the allowed
+    # ones was made again for each default value (80 s)
+    from kb.clp.safety import check_clp
+    n = 20_000
+    text = ("(deftemplate zz-t (multislot a (allowed-symbols " + " ".join(f"s{i}" for i in range(n))
+            + ") (default " + " ".join("s0" for _ in range(n)) + ")))\n"
+            "(deffacts zz-d (zz-t (a s1)))\n")
+    t0 = time.perf_counter()
+    diags = check_clp(text, "t.clp")
+    assert not diags and time.perf_counter() - t0 < 20
