@@ -193,8 +193,13 @@ class ExpressionWalker:
         elif name.endswith("modify-instance") or name.endswith("duplicate-instance"):
             if args:
                 self.expr(args[0], ctx)
-            for spec in args[1:]:
-                self.slot_values(spec, ctx)
+            rest = args[1:]
+            if name.endswith("duplicate-instance") and rest and isinstance(rest[0], Atom) and rest[0].text == "to":
+                for item in rest[1:2]:   # the new instance's name: an expression
+                    self.expr(item, ctx)
+                rest = rest[2:]
+            for spec in rest:
+                self.instance_slot_values(spec, ctx)
         elif name == "switch":
             if args:
                 self.expr(args[0], ctx)
@@ -389,6 +394,14 @@ class ExpressionWalker:
         else:
             self.expr(spec, ctx)
 
+    def instance_slot_values(self, spec, ctx: str) -> None:
+        """``(slot-name value...)`` of an instance made or changed: CLIPS
+        evaluates a list in the name's place (it must give a slot name), so it
+        is an expression there, unlike in a fact."""
+        if isinstance(spec, SList) and spec.items and isinstance(spec.items[0], SList):
+            self.expr(spec.items[0], ctx)
+        self.slot_values(spec, ctx)
+
     def fact(self, fact, ctx: str) -> None:
         """An asserted or deffacts fact: template slots, or ordered fields where lists are calls."""
         if not isinstance(fact, SList) or not fact.items:
@@ -445,4 +458,4 @@ class ExpressionWalker:
         for a in args[:of + 2]:
             self.expr(a, ctx)
         for spec in args[of + 2:]:
-            self.slot_values(spec, ctx)
+            self.instance_slot_values(spec, ctx)
