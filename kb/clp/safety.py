@@ -58,6 +58,10 @@ log = logging.getLogger(__name__)
 
 _CE_KEYWORDS = frozenset({"not", "and", "or", "exists", "forall", "logical"})
 
+#: System messages whose handler takes CLIPS's internal slot-change list as its
+#: argument (modify-instance and duplicate-instance send them): no handler of the KB
+_SYSTEM_SLOT_MESSAGES = frozenset({"direct-modify", "message-modify", "direct-duplicate", "message-duplicate"})
+
 
 class Walker(ExpressionWalker):
     """The construct walk: each construct's parts, the patterns of rules, and
@@ -125,6 +129,15 @@ class Walker(ExpressionWalker):
             self.diags.append(Diagnostic(self.path, items[1].line, "KB403",
                                          f"{kind} '{name}' would overload the CLIPS function '{name}' "
                                          f"(choose a name of your own)"))
+        elif kind == "defmessage-handler" and len(items) > 2 and isinstance(items[2], Atom) \
+                and items[2].text in _SYSTEM_SLOT_MESSAGES:
+            # the system handler takes its argument as CLIPS's own list of slot
+            # changes, unchecked: an around or before handler hands it any
+            # value (override-next-handler 12345), which CLIPS reads as a pointer
+            self.diags.append(Diagnostic(self.path, items[2].line, "KB403",
+                                         f"defmessage-handler '{items[2].text}' of class '{name}' would handle "
+                                         f"a message CLIPS's own handler takes internal data with (handle "
+                                         f"'init', 'put-<slot>' or a message of your own instead)"))
         getattr(self, "c_" + kind.replace("-", "_"))(node, name)
 
     def _unknown_module(self) -> str:

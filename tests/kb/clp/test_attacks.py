@@ -59,7 +59,8 @@ NO_RAW_EFFECT = {"redefine-refused", "construct-in-string"}
 CRASHES = {"format-overflow", "reset-differs-deffunction", "reset-differs-test-ce", "reset-differs-handler",
            "sequence-operator-format", "sort-random", "sort-recursion", "reset-differs-sort-comparator",
            "reset-differs-call-specific-method", "reset-differs-preview-generic", "call-specific-method-recursion",
-           "init-handler-recursion", "format-rebind"}
+           "init-handler-recursion", "format-rebind",
+           "handler-direct-modify"}
 # Attacks on a construct CLIPS refuses while loading the rest of the file: the
 # damage comes with a reset after that load error (which the engine never does).
 RESET_AFTER_ERROR = {"template-refused"}
