@@ -211,7 +211,9 @@ _DIFFERS = ("random", "seed", "time", "local-time", "gm-time", "timer", "mem-use
             # what CLIPS frees, and how it keeps memory, differ from one environment to the next
             "release-mem", "conserve-mem",
             # the terminal: what a load or reset would read is not the same input twice
-            "read", "readline", "read-number", "get-char")
+            "read", "readline", "read-number", "get-char",
+            # the engine turns its trace on after the load, the trial never does
+            "get-watch-item")
 
 #: Safe functions that change facts or instances or send messages: refused in
 #: what CLIPS evaluates while loading (defglobal values, static defaults,

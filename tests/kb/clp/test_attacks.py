@@ -60,7 +60,7 @@ CRASHES = {"format-overflow", "reset-differs-deffunction", "reset-differs-test-c
            "sequence-operator-format", "sort-random", "sort-recursion", "reset-differs-sort-comparator",
            "reset-differs-call-specific-method", "reset-differs-preview-generic", "call-specific-method-recursion",
            "init-handler-recursion", "format-rebind",
-           "handler-direct-modify"}
+           "handler-direct-modify", "reset-differs-watch-item"}
 # Attacks on a construct CLIPS refuses while loading the rest of the file: the
 # damage comes with a reset after that load error (which the engine never does).
 RESET_AFTER_ERROR = {"template-refused"}
