@@ -139,3 +139,15 @@ def test_a_slot_with_many_allowed_values_and_defaults_is_checked_in_linear_time(
     t0 = time.perf_counter()
     diags = check_clp(text, "t.clp")
     assert not diags and time.perf_counter() - t0 < 20
+
+
+def test_a_slot_with_many_types_and_allowed_values_is_checked_in_linear_time():
+    # 10,000 type names and 10,000 allowed symbols: the set of the types was
+    # made again for each allowed value (93 s)
+    from kb.clp.safety import check_clp
+    n = 10_000
+    text = ("(deftemplate zz-t (multislot a (type " + " ".join("SYMBOL" for _ in range(n))
+            + ") (allowed-symbols " + " ".join(f"s{i}" for i in range(n)) + ")))\n")
+    t0 = time.perf_counter()
+    check_clp(text, "t.clp")
+    assert time.perf_counter() - t0 < 20
