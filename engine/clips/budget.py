@@ -239,9 +239,12 @@ def loading(env, seconds: float | None, memory_mib: float | None, files: list):
 
 # -- one call that makes a great deal at once -------------------------------------
 
-#: the longest string one ``str-replace`` may make, in bytes (64 MiB): one call
-#: of it multiplies its string's length by the replacement's (a 32 KB string
-#: by a 128 KB one is 4 GB), inside CLIPS, before the watchdog can look
+#: the longest string one ``str-replace`` or ``implode$`` may make, in bytes
+#: (64 MiB): one call of str-replace multiplies its string's length by the
+#: replacement's (a 32 KB string by a 128 KB one is 4 GB), one of implode$ the
+#: length of a string by the times a multifield holds it (a few KB of
+#: multifield can hold a 1 MiB string 4096 times), inside CLIPS, before the
+#: watchdog can look
 STR_REPLACE_MAX = 1 << 26
 
 _LEXEMES = 0x4 | 0x8 | 0x100          # SYMBOL_BIT | STRING_BIT | INSTANCE_NAME_BIT
@@ -273,20 +276,84 @@ def _str_replace(env, context, out) -> None:
     result.lexemeValue = _MAKE.get(args[0].header.type, lib.CreateString)(env_ptr, made)
 
 
-_STR_REPLACE = _capi._UDF(_str_replace)
+def _safe(fn):
+    """``fn`` as CLIPS may call it: an exception (which ctypes would drop,
+    leaving the result unset) becomes CLIPS's evaluation error and an empty string."""
+    def call(env, context, out) -> None:
+        try:
+            fn(env, context, out)
+        except Exception:  # noqa: BLE001 - nothing may leave a C callback
+            _capi._set_evaluation_error(env, True)
+            ffi.cast("UDFValue *", out).lexemeValue = lib.CreateString(ffi.cast("Environment *", env), b"")
+    return call
+
+
+_STR_REPLACE = _capi._UDF(_safe(_str_replace))
+_implode = _capi._SO.ImplodeMultifield
+_implode.argtypes = [ctypes.c_void_p, ctypes.c_void_p]
+_implode.restype = ctypes.c_void_p
+_strlen = ctypes.CDLL(None).strlen
+_strlen.argtypes = [ctypes.c_void_p]
+_strlen.restype = ctypes.c_size_t
+
+
+def _implode_size(value) -> int:
+    """A bound on the length of ``(implode$ value)``, counted no further than
+    past :data:`STR_REPLACE_MAX` (each string's length read once, however
+    often the multifield holds it)."""
+    fields = ffi.cast("CLIPSValue *", value.multifieldValue.contents)   # (declared [1] in C)
+    lengths: dict[int, int] = {}
+    size = 0
+    for i in range(value.begin, value.begin + value.range):
+        field = fields[i]
+        kind = field.header.type
+        if kind in (2, 3, 8):                 # symbol, string, instance name
+            where = int(ffi.cast("uintptr_t", field.lexemeValue))
+            if where not in lengths:
+                lengths[where] = _strlen(int(ffi.cast("uintptr_t", field.lexemeValue.contents)))
+            size += lengths[where] * (2 if kind == 3 else 1) + 3   # escapes, quotes or brackets, a space
+        else:
+            size += 64                         # a number or an address
+        if size > STR_REPLACE_MAX:
+            break
+    return size
+
+
+def _implode_guarded(env, context, out) -> None:
+    """CLIPS's ``implode$``, its argument evaluated once, refused as
+    :func:`_str_replace` is when its result would be too long."""
+    env_ptr = ffi.cast("Environment *", env)
+    value = ffi.new("UDFValue *")
+    result = ffi.cast("UDFValue *", out)
+    if not lib.UDFNthArgument(ffi.cast("UDFContext *", context), 1, 0x10, value):   # MULTIFIELD_BIT
+        result.lexemeValue = lib.CreateString(env_ptr, b"")
+        return
+    size = _implode_size(value)
+    if size > STR_REPLACE_MAX:
+        lib.WriteString(env_ptr, b"stderr", f"[CELLSUP2] implode$ refused: its result would be over "
+                                            f"{STR_REPLACE_MAX} bytes, what one call may make\n".encode())
+        _capi._set_evaluation_error(env, True)
+        result.lexemeValue = lib.CreateString(env_ptr, b"")
+        return
+    result.lexemeValue = ffi.cast("CLIPSLexeme *", _implode(env, _capi.addr(value)))
+
+
+_IMPLODE = _capi._UDF(_safe(_implode_guarded))
+_CLIPS_IMPLODE = ctypes.cast(_capi._SO.ImplodeFunction, ctypes.c_void_p).value
 _CLIPS_STR_REPLACE = ctypes.cast(_capi._SO.StrReplaceFunction, ctypes.c_void_p).value
 
 
 def guard_str_replace(env) -> None:
-    """Have ``str-replace`` in ``env`` (a clipspy environment) bounded by
-    :data:`STR_REPLACE_MAX`; EngineError when its entry is not CLIPS's own as
-    this build lays it out (see :func:`engine.clips._capi.guard_format`)."""
-    entry = _capi._find_function(_capi.addr(env._env), b"str-replace")
-    slots = ctypes.cast(entry, ctypes.POINTER(ctypes.c_void_p)) if entry else None
-    mine = ctypes.cast(_STR_REPLACE, ctypes.c_void_p).value
-    if slots is None or ctypes.string_at(slots[1]) != b"StrReplaceFunction" or \
-            slots[3] not in (_CLIPS_STR_REPLACE, mine):
-        raise EngineError("CLIPS's str-replace function is not laid out as this clipspy build's should be; "
-                          f"cellsup's engine supports clipspy {_capi.SUPPORTED} (CLIPS {_capi.SUPPORTED_CLIPS}) "
-                          "only")
-    slots[3] = mine
+    """Have ``str-replace`` and ``implode$`` in ``env`` (a clipspy environment)
+    bounded by :data:`STR_REPLACE_MAX`; EngineError when their entries are not
+    CLIPS's own as this build lays them out (see :func:`engine.clips._capi.guard_format`)."""
+    for name, c_name, clips_own, mine in ((b"str-replace", b"StrReplaceFunction", _CLIPS_STR_REPLACE, _STR_REPLACE),
+                                          (b"implode$", b"ImplodeFunction", _CLIPS_IMPLODE, _IMPLODE)):
+        entry = _capi._find_function(_capi.addr(env._env), name)
+        slots = ctypes.cast(entry, ctypes.POINTER(ctypes.c_void_p)) if entry else None
+        ours = ctypes.cast(mine, ctypes.c_void_p).value
+        if slots is None or ctypes.string_at(slots[1]) != c_name or slots[3] not in (clips_own, ours):
+            raise EngineError(f"CLIPS's {name.decode()} function is not laid out as this clipspy build's should "
+                              f"be; cellsup's engine supports clipspy {_capi.SUPPORTED} (CLIPS "
+                              f"{_capi.SUPPORTED_CLIPS}) only")
+        slots[3] = ours

@@ -121,7 +121,9 @@ def test_one_str_replace_that_would_make_gigabytes_is_refused(tmp_path):
 
 @pytest.mark.parametrize("call", ['(str-replace "aXbXc" "X" "yy")', '(str-replace abc b "")',
                                   '(str-replace "abc" "" "z")', '(str-replace [i1] "1" "2")',
-                                  '(str-replace "a\\"b" "b" "\\\\")', '(str-replace "x" "x" "")'])
+                                  '(str-replace "a\\"b" "b" "\\\\")', '(str-replace "x" "x" "")',
+                                  '(implode$ (create$ a "b c" 1 2.5 [x] "q\\"z"))', '(implode$ (create$))',
+                                  '(implode$ (rest$ (create$ a b c)))'])
 def test_str_replace_answers_as_clips_does(call):
     # the bounded str-replace answers as CLIPS's own: value and type
     import clips
@@ -160,3 +162,16 @@ def test_a_hang_in_the_engines_own_assert_names_every_file_not_the_last(tmp_path
     assert f"{spin}, {innocent}: [KB310]" in res.stderr, res.stderr
     assert "the engine's own call from Python" in res.stderr and "does not say which rule's" in res.stderr
     assert str(spin) in res.stdout and str(innocent) in res.stdout
+
+
+def test_one_implode_that_would_make_gigabytes_is_refused(tmp_path):
+    # a 1 MiB string held 4096 times by a multifield of a few KB: implode$ made
+    # 4 GB in one call, and CLIPS ended the process
+    clp = tmp_path / "i.clp"
+    clp.write_text('(defrule zz-r => (bind ?s "a") (loop-for-count 20 (bind ?s (str-cat ?s ?s)))\n'
+                   '  (bind ?m (create$ ?s)) (loop-for-count 12 (bind ?m (create$ ?m ?m)))\n'
+                   '  (bind ?c (implode$ ?m)) (printout t (str-length ?c) crlf))\n')
+    res = subprocess.run([sys.executable, "-c", _STR_REPLACE, str(clp)], capture_output=True, text=True,
+                         timeout=120, cwd=ROOT)
+    assert res.returncode == 0 and "survived" in res.stdout, (res.returncode, res.stdout, res.stderr[-2000:])
+    assert "[CELLSUP2] implode$ refused" in res.stdout
