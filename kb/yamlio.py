@@ -66,6 +66,7 @@ import logging
 import math
 import os
 import re
+import stat
 from pathlib import Path
 from typing import Any, Iterable, Iterator, Sequence
 
@@ -312,39 +313,60 @@ def parse_yaml(text: str, path: str | os.PathLike = "<string>", *, code_prefix: 
                     code=code_prefix + SYNTAX) from None
 
 
-def load_yaml(path: str | os.PathLike, *, code_prefix: str = "KB1", error: type[InputError] = KBError) -> Node:
+def load_yaml(path: str | os.PathLike, *, code_prefix: str = "KB1", error: type[InputError] = KBError,
+              inside: str | os.PathLike | None = None) -> Node:
     """Read and parse the YAML file at ``path`` (see :func:`parse_yaml`).
 
     An unreadable file or one that is not UTF-8 text is reported the same way,
-    with line ``None``.
+    with line ``None``. The file is opened once, without blocking, and what
+    was opened is checked on its descriptor: a regular file, no larger than
+    :data:`MAX_BYTES` (read no further). ``inside``: the KB folder it must lie
+    in, through whatever links, with one name only (a file swapped for a link
+    or a FIFO between a check of the path and the read is caught here).
     """
     p = Path(path)
+    where = dict(path=str(p), code=code_prefix + SYNTAX)
     try:
-        if p.is_file() and p.stat().st_size > MAX_BYTES:
-            raise error(f"file too large ({p.stat().st_size / 2**20:.0f} MiB; the limit is "
-                        f"{MAX_BYTES // 2**20} MiB)", path=str(p), code=code_prefix + SYNTAX)
-        if p.exists() and not p.is_file() and not p.is_dir():
-            raise error("not a regular file", path=str(p), code=code_prefix + SYNTAX)
-        text = p.read_text(encoding="utf-8")
-    except UnicodeDecodeError as exc:
-        raise error(f"not UTF-8 text: {exc.reason}", path=str(p), line=_bad_byte_line(p),
-                    code=code_prefix + SYNTAX) from None
+        data = _read_once(p, inside, error, where)
     except OSError as exc:
-        raise error(f"cannot read file: {exc.strerror or exc}", path=str(p), code=code_prefix + SYNTAX) from None
+        raise error(f"cannot read file: {exc.strerror or exc}", **where) from None
+    try:
+        text = data.decode("utf-8")
+    except UnicodeDecodeError as exc:
+        raise error(f"not UTF-8 text: {exc.reason}", path=str(p), line=data.count(b"\n", 0, exc.start) + 1,
+                    code=code_prefix + SYNTAX) from None
     return parse_yaml(text, p, code_prefix=code_prefix, error=error)
 
 
-def _bad_byte_line(p: Path) -> int | None:
-    """The line of the first byte of ``p`` that is no UTF-8 (the text decoder's
-    offset is within a buffer, so the whole file is decoded again)."""
+def _read_once(p: Path, inside, error, where: dict) -> bytes:
+    fd = os.open(p, os.O_RDONLY | os.O_NONBLOCK | getattr(os, "O_NOCTTY", 0))
     try:
-        data = p.read_bytes()
-        data.decode("utf-8")
-    except UnicodeDecodeError as exc:
-        return data.count(b"\n", 0, exc.start) + 1
-    except OSError:
-        return None
-    return None
+        st = os.fstat(fd)
+        if stat.S_ISDIR(st.st_mode):
+            raise IsADirectoryError(21, "Is a directory")
+        if not stat.S_ISREG(st.st_mode):
+            raise error("not a regular file", **where)
+        if inside is not None:
+            home = Path(inside).resolve()
+            opened = Path(f"/proc/self/fd/{fd}")
+            real = Path(os.path.realpath(opened)) if opened.exists() else p.resolve()
+            if home not in real.parents:
+                raise error(f"leads outside its folder {inside} (to {real}): refused unread", **where)
+            if st.st_nlink > 1:
+                raise error(f"a file with {st.st_nlink} hard links (another name for it may lie outside the "
+                            f"folder {inside}): refused unread", **where)
+        if st.st_size > MAX_BYTES:
+            raise error(f"file too large ({st.st_size / 2**20:.0f} MiB; the limit is "
+                        f"{MAX_BYTES // 2**20} MiB)", **where)
+        chunks, total = [], 0
+        while chunk := os.read(fd, 1 << 20):
+            total += len(chunk)
+            if total > MAX_BYTES:  # grew while being read
+                raise error(f"file too large (over {MAX_BYTES // 2**20} MiB)", **where)
+            chunks.append(chunk)
+        return b"".join(chunks)
+    finally:
+        os.close(fd)
 
 
 _TYPE_NAMES = {"mapping": "a mapping", "sequence": "a list", "scalar": "a single value"}

@@ -206,7 +206,10 @@ def _report_fault(watcher: _Watcher, timed_out: bool, status: int, then: str) ->
         why = f"the rules crashed CLIPS with {_SIGNALS.get(sig, signal.Signals(sig).name)}"
     else:
         why = f"CLIPS ended the process (exit status {os.WEXITSTATUS(status)}; out of memory?)"
-    builtin = {str(p) for p in builtin_rule_files()}
+    # the knowledge base's own files (its rules and learned rules) are not blamed while others are in use
+    shipped = builtin_rule_files()
+    learned = (shipped[0].parents[1] / "learned").glob("*.clp") if shipped else ()
+    builtin = {str(p) for p in shipped} | {str(p) for p in learned}
     own = [f for f in watcher.files if f not in builtin] or watcher.files
     # with no rule named (a crash, a hang, the conditions matched when the
     # engine asserted a fact), every file that may have run is named: none

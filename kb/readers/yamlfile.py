@@ -39,7 +39,7 @@ def load_node(path: Path, chk: Checker) -> Node | None:
         chk.report(str(path), None, "KB100", f"cannot resolve the path: {exc}")
         return None
     try:
-        return load_yaml(path)
+        return load_yaml(path, inside=home)  # checked again on what is opened
     except KBError as exc:
         chk.diagnostics.extend(exc.diagnostics)
         return None
