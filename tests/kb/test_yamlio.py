@@ -149,3 +149,26 @@ def test_a_bad_explicit_tag_is_a_diagnostic_not_a_traceback():
     with pytest.raises(KBError) as info:
         parse_yaml("sensors:\n  x: !!int abc\n", "s.yaml")
     assert str(info.value) == "s.yaml:2: [KB101] 'abc' is not a valid int"
+
+
+def test_what_is_opened_is_checked_not_only_the_path(tmp_path):
+    """A KB's YAML file swapped, after the path was checked, for a link leading
+    out of the folder, a file with a second name or a FIFO was read (or the
+    read blocked): the checks are made again on what is opened."""
+    import os
+
+    from kb.errors import KBError
+    from kb.yamlio import load_yaml
+    kb, outside = tmp_path / "kb", tmp_path / "outside"
+    (kb / "domains").mkdir(parents=True)
+    outside.mkdir()
+    (outside / "secret.yaml").write_text("SECRET: hunter2\n")
+    (kb / "domains" / "link.yaml").symlink_to(outside / "secret.yaml")
+    os.link(outside / "secret.yaml", kb / "domains" / "hard.yaml")
+    os.mkfifo(kb / "domains" / "fifo.yaml")
+    (kb / "domains" / "ok.yaml").write_text("name: ok\n")
+    for name, why in (("link", "leads outside"), ("hard", "hard links"), ("fifo", "not a regular file")):
+        with pytest.raises(KBError, match=why) as err:
+            load_yaml(kb / "domains" / f"{name}.yaml", inside=kb)
+        assert "hunter2" not in str(err.value) and err.value.diagnostics[0].code == "KB100"
+    assert load_yaml(kb / "domains" / "ok.yaml", inside=kb).value["name"].value == "ok"
