@@ -213,7 +213,9 @@ _DIFFERS = ("random", "seed", "time", "local-time", "gm-time", "timer", "mem-use
             # the terminal: what a load or reset would read is not the same input twice
             "read", "readline", "read-number", "get-char",
             # the engine turns its trace on after the load, the trial never does
-            "get-watch-item")
+            "get-watch-item",
+            # counters a reset does not set back: a later reset (the trial makes one) tells them apart
+            "gensym", "gensym*", "setgen", "timetag")
 
 #: Safe functions that change facts or instances or send messages: refused in
 #: what CLIPS evaluates while loading (defglobal values, static defaults,

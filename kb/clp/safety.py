@@ -324,12 +324,16 @@ def _hidden_construct_diagnostics(text: str, items: list, path: str, found: list
     already refuses (a ``build`` of a construct's text, say) needs no second word."""
     listed = {(line, kw) for line, kw in nested_constructs(items)}
     refused_lines = {d.line for d in found}
-    return [Diagnostic(path, line, "KB405",
-                       f"construct keyword '{keyword}' after a '(' inside a construct, in a string or "
-                       f"comment: after a parse error CLIPS's load could read it as a construct of "
-                       f"its own and run it")
-            for line, keyword in hidden_constructs(text)
-            if (line, keyword) not in listed and line not in refused_lines]
+    out: list[Diagnostic] = []
+    for line, keyword in hidden_constructs(text):
+        # one word per line and keyword (a string can hold millions of them)
+        if (line, keyword) not in listed and line not in refused_lines:
+            listed.add((line, keyword))
+            out.append(Diagnostic(path, line, "KB405",
+                                  f"construct keyword '{keyword}' after a '(' inside a construct, in a string "
+                                  f"or comment: after a parse error CLIPS's load could read it as a construct "
+                                  f"of its own and run it"))
+    return out
 
 
 def _check_items(items: list, path: str, allowed, deffunctions, templates, present) -> list[Diagnostic]:

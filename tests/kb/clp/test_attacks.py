@@ -487,3 +487,12 @@ def test_a_generic_called_by_name_while_loading_is_refused():
     diags = check_clp(text, "load.clp")
     assert [(d.line, d.code) for d in diags if d.code == "KB404"] == [(3, "KB404")], diags
     assert "'zz-g'" in next(d.message for d in diags if d.code == "KB404")
+
+
+@pytest.mark.parametrize("call", ["(gensym)", "(gensym*)", "(setgen 5)", "(get-watch-item rules)"])
+def test_counters_a_reset_keeps_are_not_read_at_a_reset(call):
+    """gensym's counter goes on from one reset to the next, and the engine's
+    trace is on where the trial's is off: read at a reset, they tell a later
+    reset (Engine.reset) or the engine from the trial (red team)."""
+    diags = check_clp(f"(deffacts zz-d (zz-v {call}))\n", "r.clp")
+    assert [(d.line, d.code) for d in diags] == [(1, "KB404")], diags

@@ -151,3 +151,12 @@ def test_a_slot_with_many_types_and_allowed_values_is_checked_in_linear_time():
     t0 = time.perf_counter()
     check_clp(text, "t.clp")
     assert time.perf_counter() - t0 < 20
+
+
+def test_a_string_of_many_construct_keywords_gives_one_diagnostic():
+    # 110,000 '(defrule ' in one string: one diagnostic object each (444,444 for
+    # 4 MB, 1.6 GB for the 32 MiB the reader takes) before the printed dedupe
+    from kb.clp.safety import check_clp
+    text = '(deffacts zz-d (zz-v "' + "(defrule " * 110_000 + '"))\n'
+    diags = [d for d in check_clp(text, "s.clp") if d.code == "KB405"]
+    assert len(diags) == 1 and diags[0].line == 1
