@@ -251,6 +251,15 @@ _LEXEMES = 0x4 | 0x8 | 0x100          # SYMBOL_BIT | STRING_BIT | INSTANCE_NAME_
 _MAKE = {2: lib.CreateSymbol, 3: lib.CreateString, 8: lib.CreateInstanceName}   # by CLIPS's type
 
 
+def _refuse(env, result, why: str) -> None:
+    """Stop the call: CLIPS's evaluation error (it stops the rule's actions),
+    ``why`` on stderr, an empty string as the value."""
+    lib.WriteString(ffi.cast("Environment *", env), b"stderr",
+                    f"[CELLSUP2] {why}, over the {STR_REPLACE_MAX} one call may make\n".encode())
+    _capi._set_evaluation_error(env, True)
+    result.lexemeValue = lib.CreateString(ffi.cast("Environment *", env), b"")
+
+
 def _str_replace(env, context, out) -> None:
     """CLIPS's ``str-replace``, each argument evaluated once (a check and a
     second evaluation could see two values), refused with an evaluation
@@ -267,10 +276,7 @@ def _str_replace(env, context, out) -> None:
     hits = text.count(old) if old else 0
     size = len(text) + hits * (len(new) - len(old))
     if size > STR_REPLACE_MAX:
-        lib.WriteString(env_ptr, b"stderr", f"[CELLSUP2] str-replace refused: its result would be {size} bytes, "
-                                            f"over the {STR_REPLACE_MAX} one call may make\n".encode())
-        _capi._set_evaluation_error(env, True)
-        result.lexemeValue = lib.CreateString(env_ptr, b"")
+        _refuse(env, result, f"str-replace refused: its result would be {size} bytes")
         return
     made = text.replace(old, new) if old else text
     result.lexemeValue = _MAKE.get(args[0].header.type, lib.CreateString)(env_ptr, made)
@@ -330,10 +336,7 @@ def _implode_guarded(env, context, out) -> None:
         return
     size = _implode_size(value)
     if size > STR_REPLACE_MAX:
-        lib.WriteString(env_ptr, b"stderr", f"[CELLSUP2] implode$ refused: its result would be over "
-                                            f"{STR_REPLACE_MAX} bytes, what one call may make\n".encode())
-        _capi._set_evaluation_error(env, True)
-        result.lexemeValue = lib.CreateString(env_ptr, b"")
+        _refuse(env, result, f"implode$ refused: its result would be over {STR_REPLACE_MAX} bytes")
         return
     result.lexemeValue = ffi.cast("CLIPSLexeme *", _implode(env, _capi.addr(value)))
 

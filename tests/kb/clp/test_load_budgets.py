@@ -104,19 +104,26 @@ _STR_REPLACE = textwrap.dedent("""
 """)
 
 
+def _one_call(tmp_path, text: str) -> subprocess.CompletedProcess:
+    """Run the rules of ``text`` in a child capped 3 GiB above what it holds;
+    it must survive."""
+    clp = tmp_path / "one.clp"
+    clp.write_text(text)
+    res = subprocess.run([sys.executable, "-c", _STR_REPLACE, str(clp)], capture_output=True, text=True,
+                         timeout=120, cwd=ROOT)
+    assert res.returncode == 0 and "survived" in res.stdout, (res.returncode, res.stdout, res.stderr[-2000:])
+    return res
+
+
 def test_one_str_replace_that_would_make_gigabytes_is_refused(tmp_path):
     # a 32 KB string of "a", each replaced by 128 KB: 4 GB in one call of CLIPS,
     # before the memory budget's watchdog can look; the process was ended by
     # CLIPS (out of memory: exit status 1, no message)
-    clp = tmp_path / "m.clp"
-    clp.write_text('(defrule zz-r => (bind ?a "a") (loop-for-count 15 (bind ?a (str-cat ?a ?a)))\n'
-                   '  (bind ?b "bbbbbbbbbbbbbbbb") (loop-for-count 13 (bind ?b (str-cat ?b ?b)))\n'
-                   '  (bind ?c (str-replace ?a "a" ?b)) (printout t (str-length ?c) crlf))\n')
-    res = subprocess.run([sys.executable, "-c", _STR_REPLACE, str(clp)], capture_output=True, text=True,
-                         timeout=120, cwd=ROOT)
-    assert res.returncode == 0 and "survived" in res.stdout, (res.returncode, res.stdout, res.stderr[-2000:])
+    res = _one_call(tmp_path, '(defrule zz-r => (bind ?a "a") (loop-for-count 15 (bind ?a (str-cat ?a ?a)))\n'
+                              '  (bind ?b "bbbbbbbbbbbbbbbb") (loop-for-count 13 (bind ?b (str-cat ?b ?b)))\n'
+                              '  (bind ?c (str-replace ?a "a" ?b)) (printout t (str-length ?c) crlf))\n')
     assert "[CELLSUP2] str-replace refused: its result would be 4294967296 bytes" in res.stdout
-    assert "rule='zz-r'" in res.stdout or "zz-r" in res.stdout
+    assert "zz-r" in res.stdout
 
 
 @pytest.mark.parametrize("call", ['(str-replace "aXbXc" "X" "yy")', '(str-replace abc b "")',
@@ -167,11 +174,7 @@ def test_a_hang_in_the_engines_own_assert_names_every_file_not_the_last(tmp_path
 def test_one_implode_that_would_make_gigabytes_is_refused(tmp_path):
     # a 1 MiB string held 4096 times by a multifield of a few KB: implode$ made
     # 4 GB in one call, and CLIPS ended the process
-    clp = tmp_path / "i.clp"
-    clp.write_text('(defrule zz-r => (bind ?s "a") (loop-for-count 20 (bind ?s (str-cat ?s ?s)))\n'
-                   '  (bind ?m (create$ ?s)) (loop-for-count 12 (bind ?m (create$ ?m ?m)))\n'
-                   '  (bind ?c (implode$ ?m)) (printout t (str-length ?c) crlf))\n')
-    res = subprocess.run([sys.executable, "-c", _STR_REPLACE, str(clp)], capture_output=True, text=True,
-                         timeout=120, cwd=ROOT)
-    assert res.returncode == 0 and "survived" in res.stdout, (res.returncode, res.stdout, res.stderr[-2000:])
+    res = _one_call(tmp_path, '(defrule zz-r => (bind ?s "a") (loop-for-count 20 (bind ?s (str-cat ?s ?s)))\n'
+                              '  (bind ?m (create$ ?s)) (loop-for-count 12 (bind ?m (create$ ?m ?m)))\n'
+                              '  (bind ?c (implode$ ?m)) (printout t (str-length ?c) crlf))\n')
     assert "[CELLSUP2] implode$ refused" in res.stdout
