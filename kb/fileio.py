@@ -28,7 +28,7 @@ import stat
 import tempfile
 from pathlib import Path
 
-__all__ = ["create_new", "folder_refusal", "read_regular", "refusal", "replace_file"]
+__all__ = ["create_new", "folder_refusal", "read_once", "read_regular", "refusal", "replace_file"]
 
 
 def _kind(mode: int) -> str:
@@ -116,3 +116,39 @@ def read_regular(path: str | os.PathLike) -> bytes | None:
         if not stat.S_ISREG(os.fstat(f.fileno()).st_mode):
             raise OSError(f"{path}: not a regular file")
         return f.read()
+
+
+def read_once(p: Path, limit: int, error, where: dict, *, inside=None) -> bytes:
+    """The bytes of the file ``p``, opened once without blocking and checked
+    on its descriptor: a regular file (else ``error(message, **where)``), no
+    larger than ``limit`` (read no further), and with ``inside`` (a folder)
+    lying in that folder through whatever links, with one name only. OSError
+    when it cannot be opened or is a folder."""
+    fd = os.open(p, os.O_RDONLY | os.O_NONBLOCK | getattr(os, "O_NOCTTY", 0))
+    try:
+        st = os.fstat(fd)
+        if stat.S_ISDIR(st.st_mode):
+            raise IsADirectoryError(21, "Is a directory")
+        if not stat.S_ISREG(st.st_mode):
+            raise error("not a regular file", **where)
+        if inside is not None:
+            home = Path(inside).resolve()
+            opened = Path(f"/proc/self/fd/{fd}")
+            real = Path(os.path.realpath(opened)) if opened.exists() else p.resolve()
+            if home not in real.parents:
+                raise error(f"leads outside its folder {inside} (to {real}): refused unread", **where)
+            if st.st_nlink > 1:
+                raise error(f"a file with {st.st_nlink} hard links (another name for it may lie outside the "
+                            f"folder {inside}): refused unread", **where)
+        if st.st_size > limit:
+            raise error(f"file too large ({st.st_size / 2**20:.0f} MiB; the limit is "
+                        f"{limit // 2**20} MiB)", **where)
+        chunks, total = [], 0
+        while chunk := os.read(fd, 1 << 20):
+            total += len(chunk)
+            if total > limit:  # grew while being read
+                raise error(f"file too large (over {limit // 2**20} MiB)", **where)
+            chunks.append(chunk)
+        return b"".join(chunks)
+    finally:
+        os.close(fd)

@@ -66,13 +66,13 @@ import logging
 import math
 import os
 import re
-import stat
 from pathlib import Path
 from typing import Any, Iterable, Iterator, Sequence
 
 import yaml
 
 from .errors import Diagnostic, InputError, KBError
+from .fileio import read_once
 
 __all__ = ["Node", "load_yaml", "parse_yaml", "Checker", "sort_diagnostics"]
 
@@ -327,7 +327,7 @@ def load_yaml(path: str | os.PathLike, *, code_prefix: str = "KB1", error: type[
     p = Path(path)
     where = dict(path=str(p), code=code_prefix + SYNTAX)
     try:
-        data = _read_once(p, inside, error, where)
+        data = read_once(p, MAX_BYTES, error, where, inside=inside)
     except OSError as exc:
         raise error(f"cannot read file: {exc.strerror or exc}", **where) from None
     try:
@@ -336,37 +336,6 @@ def load_yaml(path: str | os.PathLike, *, code_prefix: str = "KB1", error: type[
         raise error(f"not UTF-8 text: {exc.reason}", path=str(p), line=data.count(b"\n", 0, exc.start) + 1,
                     code=code_prefix + SYNTAX) from None
     return parse_yaml(text, p, code_prefix=code_prefix, error=error)
-
-
-def _read_once(p: Path, inside, error, where: dict) -> bytes:
-    fd = os.open(p, os.O_RDONLY | os.O_NONBLOCK | getattr(os, "O_NOCTTY", 0))
-    try:
-        st = os.fstat(fd)
-        if stat.S_ISDIR(st.st_mode):
-            raise IsADirectoryError(21, "Is a directory")
-        if not stat.S_ISREG(st.st_mode):
-            raise error("not a regular file", **where)
-        if inside is not None:
-            home = Path(inside).resolve()
-            opened = Path(f"/proc/self/fd/{fd}")
-            real = Path(os.path.realpath(opened)) if opened.exists() else p.resolve()
-            if home not in real.parents:
-                raise error(f"leads outside its folder {inside} (to {real}): refused unread", **where)
-            if st.st_nlink > 1:
-                raise error(f"a file with {st.st_nlink} hard links (another name for it may lie outside the "
-                            f"folder {inside}): refused unread", **where)
-        if st.st_size > MAX_BYTES:
-            raise error(f"file too large ({st.st_size / 2**20:.0f} MiB; the limit is "
-                        f"{MAX_BYTES // 2**20} MiB)", **where)
-        chunks, total = [], 0
-        while chunk := os.read(fd, 1 << 20):
-            total += len(chunk)
-            if total > MAX_BYTES:  # grew while being read
-                raise error(f"file too large (over {MAX_BYTES // 2**20} MiB)", **where)
-            chunks.append(chunk)
-        return b"".join(chunks)
-    finally:
-        os.close(fd)
 
 
 _TYPE_NAMES = {"mapping": "a mapping", "sequence": "a list", "scalar": "a single value"}
