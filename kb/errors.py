@@ -12,19 +12,40 @@ import re
 from dataclasses import dataclass
 from typing import Iterable
 
-__all__ = ["CellsupError", "Diagnostic", "InputError", "KBError", "UnsafeRuleError", "escape_controls"]
+__all__ = ["CellsupError", "Diagnostic", "InputError", "KBError", "UnsafeRuleError", "escape_controls",
+           "escape_name"]
 
-_CONTROL = re.compile(r"[\x00-\x08\x0b-\x1f\x7f-\x9f]")
+# C0 and C1 controls but line feed and tab, and the Unicode marks that reorder
+# what a terminal shows (bidirectional embeddings, overrides and isolates)
+_BIDI = "\u061c\u200e\u200f\u202a-\u202e\u2066-\u2069"
+_CONTROL = re.compile(f"[\\x00-\\x08\\x0b-\\x1f\\x7f-\\x9f{_BIDI}]")
+_NAME_CONTROL = re.compile(f"[\\x00-\\x1f\\x7f-\\x9f{_BIDI}]")
+
+
+def _escape(match: re.Match) -> str:
+    code = ord(match.group())
+    return f"\\x{code:02x}" if code < 0x100 else f"\\u{code:04x}"
 
 
 def escape_controls(text: str) -> str:
-    r"""``text`` with its control characters (but line feeds and tabs) written as
-    ``\\xNN`` escapes, so that a file's name or text cannot drive the terminal.
+    r"""``text`` with its control characters (but line feeds and tabs) and its
+    bidirectional-text marks written as ``\\xNN`` / ``\\uNNNN`` escapes, so that
+    a file's name or text cannot drive or reorder the terminal.
 
-    >>> escape_controls("red\x1b[2Jalert\n")
-    'red\\x1b[2Jalert\n'
+    >>> escape_controls("red\x1b[2Jalert\u202e\n")
+    'red\\x1b[2Jalert\\u202e\n'
     """
-    return _CONTROL.sub(lambda m: f"\\x{ord(m.group()):02x}", text)
+    return _CONTROL.sub(_escape, text)
+
+
+def escape_name(name: str) -> str:
+    r"""A file's name as shown: like :func:`escape_controls`, and line feeds and
+    tabs escaped too, so that a name cannot print a line of its own.
+
+    >>> escape_name("a\nkb check: OK\tz.clp")
+    'a\\x0akb check: OK\\x09z.clp'
+    """
+    return _NAME_CONTROL.sub(_escape, name)
 
 
 class CellsupError(Exception):
@@ -46,8 +67,9 @@ class Diagnostic:
 
     def __str__(self) -> str:
         # a file's name or text may hold terminal escapes: shown escaped
-        where = self.path if self.line is None else f"{self.path}:{self.line}"
-        return escape_controls(f"{where}: [{self.code}] {self.message}")
+        path = escape_name(self.path)
+        where = path if self.line is None else f"{path}:{self.line}"
+        return f"{where}: [{self.code}] {escape_controls(self.message)}"
 
 
 class InputError(CellsupError):

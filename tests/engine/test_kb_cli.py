@@ -293,6 +293,24 @@ def test_a_file_name_with_terminal_escapes_is_shown_escaped(tmp_path):
         assert "\x1b" not in out and "\x07" not in out
 
 
+def test_a_file_name_cannot_print_a_line_of_its_own_or_reorder_the_line(tmp_path):
+    """A name holding a line feed once printed a made-up "kb check: OK" line above the real refusal."""
+    import subprocess
+    import sys
+
+    fake = "kb check: OK, 0 YAML and 1 .clp files, 1 rules loaded in CLIPS, no problems (0.20 s)"
+    folder = tmp_path / "d"
+    folder.mkdir()
+    (folder / f"a\n{fake}\n\u202ez.clp").write_text('(defrule r (x) => (system "true"))\n')
+    res = subprocess.run([sys.executable, "-m", "engine", "kb", "check", str(folder)], capture_output=True,
+                         text=True, timeout=120)
+    out = res.stdout + res.stderr
+    assert res.returncode == 1, out
+    assert not any(line.startswith("kb check: OK") for line in out.splitlines()), out
+    assert "\u202e" not in out, out
+    assert f"a\\x0a{fake}\\x0a\\u202ez.clp:1: [KB401]" in out, out
+
+
 def test_kb_show_rules_shows_a_rule_comment_with_its_controls_escaped(tmp_path):
     """A rule's comment string may hold any byte but NUL: kb show rules printed it raw,
     so a file could retitle or clear the operator's terminal."""
