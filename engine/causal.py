@@ -114,6 +114,19 @@ class CausalGraph(nx.DiGraph):
                        path=getattr(link, "path", None), line=getattr(link, "line", None))
         return g
 
+    def fingerprint(self) -> str:
+        """A digest of what explanations depend on: the nodes, the causal links
+        and the sensors, with their data. Two graphs of the same KB have the same
+        fingerprint; any change to a node, a link or a sensor changes it."""
+        import hashlib
+
+        def plain(data: dict) -> list:
+            return sorted((k, repr(v)) for k, v in data.items() if k not in ("path", "line"))
+        text = repr((sorted((n, plain(d)) for n, d in self.nodes(data=True)),
+                     sorted((u, v, plain(d)) for u, v, d in self.edges(data=True)),
+                     sorted((k, repr(v)) for k, v in self.graph.items())))
+        return hashlib.sha1(text.encode()).hexdigest()
+
     # -- taxonomy views --------------------------------------------------------------
 
     def ancestors_of(self, name: str) -> list[str]:

@@ -53,7 +53,8 @@ import clips._clips  # noqa: E402 - only once the version is known to fit
 ffi, lib = clips._clips.ffi, clips._clips.lib  # for the modules of engine/clips
 
 __all__ = ["ffi", "lib", "SUPPORTED", "check_version", "addr", "STRING_BUILDERS", "open_string_builder",
-           "close_string_builder", "FIRED", "add_after_rule_fires", "remove_after_rule_fires",
+           "close_string_builder", "RULE_FIRES", "FACT_CHANGES", "CALLBACKS", "add_hook", "remove_hook",
+           "set_halt_rules",
            "call_function", "HALT_EXECUTION", "set_halt_execution", "halt_execution", "mem_used",
            "guard_format"]
 
@@ -91,29 +92,53 @@ def close_string_builder(env_ptr, name: bytes) -> bool:
     return _close_sb(addr(env_ptr), name)
 
 
-# CLIPS calls the functions added with AddAfterRuleFiresFunction right after each
-# firing, inside Run, before it looks at the halt flag.
-FIRED = ctypes.CFUNCTYPE(None, ctypes.c_void_p, ctypes.c_void_p, ctypes.c_void_p)
-try:
-    _add_after = _SO.AddAfterRuleFiresFunction
-    _remove_after = _SO.RemoveAfterRuleFiresFunction
-except AttributeError:  # pragma: no cover - every clipspy 1.0.6 build has them
-    _add_after = _remove_after = None
-else:
-    _add_after.argtypes = [ctypes.c_void_p, ctypes.c_char_p, FIRED, ctypes.c_int, ctypes.c_void_p]
-    _add_after.restype = ctypes.c_bool
-    _remove_after.argtypes = [ctypes.c_void_p, ctypes.c_char_p]
-    _remove_after.restype = ctypes.c_bool
+# CLIPS's own callbacks, which the firing recorder takes its records from: the
+# functions added with Add{Before,After}RuleFiresFunction run right before a
+# rule's actions (with its activation) and right after them, inside Run; those
+# added with Add{Assert,Retract}Function run for every fact CLIPS asserts (once
+# it is in the fact list) and retracts (before it leaves it), a modify being a
+# retraction and an assertion of the same index. The callbacks are cffi
+# callbacks (faster than ctypes ones); these functions take their addresses.
+RULE_FIRES = "void(Environment *, Activation *, void *)"
+FACT_CHANGES = "void(Environment *, void *, void *)"
+_HOOKS = {}
+for _kind in ("AfterRuleFires", "BeforeRuleFires", "Assert", "Retract"):
+    try:
+        _add, _remove = getattr(_SO, f"Add{_kind}Function"), getattr(_SO, f"Remove{_kind}Function")
+    except AttributeError:  # pragma: no cover - every clipspy 1.0.6 build has them
+        continue
+    _add.argtypes = [ctypes.c_void_p, ctypes.c_char_p, ctypes.c_void_p, ctypes.c_int, ctypes.c_void_p]
+    _add.restype = ctypes.c_bool
+    _remove.argtypes = [ctypes.c_void_p, ctypes.c_char_p]
+    _remove.restype = ctypes.c_bool
+    _HOOKS[_kind] = (_add, _remove)
+
+#: True when this clipspy build exports the rule-firing and fact callbacks firing records need
+CALLBACKS = len(_HOOKS) == 4
 
 
-def add_after_rule_fires(env_ptr, name: bytes, hook) -> bool:
-    """Have CLIPS call ``hook`` (a :data:`FIRED`) after each firing; False when
-    this build cannot."""
-    return _add_after is not None and bool(_add_after(addr(env_ptr), name, hook, 0, None))
+def add_hook(env_ptr, kind: str, name: bytes, callback) -> bool:
+    """Have CLIPS call the cffi ``callback`` (of type :data:`RULE_FIRES` for
+    kinds ``"BeforeRuleFires"``/``"AfterRuleFires"``, :data:`FACT_CHANGES` for
+    ``"Assert"``/``"Retract"``) under ``name``; False when it cannot. The caller
+    keeps ``callback`` alive for as long as it is added."""
+    hook = _HOOKS.get(kind)
+    return hook is not None and bool(hook[0](addr(env_ptr), name, addr(callback), 0, None))
 
 
-def remove_after_rule_fires(env_ptr, name: bytes) -> None:
-    _remove_after(addr(env_ptr), name)
+def remove_hook(env_ptr, kind: str, name: bytes) -> None:
+    _HOOKS[kind][1](addr(env_ptr), name)
+
+
+# SetHaltRules: what (halt) does, from Python: Run stops after the current firing.
+_set_halt_rules = _SO.SetHaltRules
+_set_halt_rules.argtypes = [ctypes.c_void_p, ctypes.c_bool]
+_set_halt_rules.restype = None
+
+
+def set_halt_rules(env_ptr, on: bool) -> None:
+    """Have the running ``Run`` of the environment stop after the current firing."""
+    _set_halt_rules(addr(env_ptr), on)
 
 
 def call_function(env_ptr, name: bytes, *symbols: bytes) -> None:

@@ -22,7 +22,6 @@ Example:
 from __future__ import annotations
 
 import logging
-import re
 from pathlib import Path
 from typing import Any, Callable, Iterable, Sequence
 
@@ -33,10 +32,9 @@ from kb.errors import Diagnostic
 from ..errors import ClipsError, EngineError
 from .. import guardian
 from . import budget, loading, sandbox
-from ._capi import lib
-from .facts import FactList, assert_carried, assert_kb_facts, fact_ptrs, flush_garbage
-from .messages import Capture, capture_of, clips_diagnostics, fresh_env, raise_run_errors, set_watch, wrap_callback
-from .recorder import AVAILABLE as _RECORDING, Firing, Recorder, calls_halt, record_run
+from .facts import FactList, assert_carried, assert_kb_facts, flush_garbage
+from .messages import Capture, capture_of, clips_diagnostics, fresh_env, raise_run_errors, wrap_callback
+from .recorder import AVAILABLE as _RECORDING, Firing, Recorder, calls_read, record_run
 from .values import to_python
 
 __all__ = ["Engine", "KB_TEMPLATES"]
@@ -47,7 +45,6 @@ log = logging.getLogger(__name__)
 # is world-model state that survives a reload.
 KB_TEMPLATES = frozenset({"taxonomy-node", "taxonomy-attribute", "causal-link", "initial-fact"})
 
-_RESTARTS_FACTS = re.compile(r"\(\s*(?:clear|reset)[\s)]")
 _KEEP = object()
 
 
@@ -92,7 +89,7 @@ class Engine:
         self._loaded_rules_by_file: dict[str, list[str]] = {}
         self._kb = None
         self._recorder: Recorder | None = None
-        self._may_halt = False     # a loaded construct can call (halt)
+        self._may_read = False     # a loaded construct can read the terminal
         self._capture: Capture
         self._table: FactList | None = None
         self._input: list = [None]
@@ -118,48 +115,46 @@ class Engine:
             self._table.recorder = rec
 
     def _install(self, env: clips.Environment) -> None:
-        """Make ``env`` the engine's environment (router, fact list, recorder)."""
+        """Make ``env`` the engine's environment (router, fact list and its
+        index, recorder)."""
+        if self._table is not None:
+            self._table.untrack()
         self._env = env
         self._capture = capture_of(env)
         self._table = FactList(env, self._capture)
+        self._table.track()
+        # records come from CLIPS's callbacks: its printed trace stays off
+        # (as it was when records were taken from it with record=False; the
+        # Python objects this evaluation makes also leave the interpreter the
+        # slack to report CLIPS running out of memory in a later load)
+        env.eval("(unwatch rules)")
+        env.eval("(unwatch facts)")
         if self._recorder is not None:
             self._recorder.close()
         self._set_recorder(self._new_recorder() if self._record else None)
-        set_watch(env, self._record)
 
     def _new_recorder(self) -> Recorder:
         if not _RECORDING:
             raise EngineError("this clipspy build does not export CLIPS's string-builder "
-                              "router functions; firing records need them (use record=False)")
-        rec = Recorder(self._env._env, self._table.read, self._table.parse, self.firings)
-        rec.halt_possible = self._may_halt
+                              "and callback functions; firing records need them (use record=False)")
+        rec = Recorder(self._env._env, self._table.read, self._table.live, self.firings)
+        rec.may_read = self._may_read
         return rec
 
-    def _fresh_recorder(self) -> None:
-        """A new recorder that holds every fact now in the environment."""
-        self._set_recorder(self._new_recorder())
-        self._replay_known()
-
-    def _replay_known(self) -> None:
-        rec = self._recorder
-        if rec is not None:
-            for ptr in fact_ptrs(self._env._env):
-                rec.hold(lib.FactIndex(ptr), ptr)
-
     def _note_constructs(self, text: str) -> None:
-        """Remember when CLIPS text entering the engine can call ``(halt)``."""
-        if not self._may_halt and calls_halt(text):
-            self._may_halt = True
+        """Remember when CLIPS text entering the engine can read the terminal."""
+        if not self._may_read and calls_read(text):
+            self._may_read = True
             if self._recorder is not None:
-                self._recorder.halt_possible = True
+                self._recorder.may_read = True
 
     @property
     def env(self) -> clips.Environment:
         """The raw ``clips.Environment`` (for the shell and benches)."""
         # whoever holds the raw environment may change its templates, or build
-        # a rule that halts
+        # a rule that reads the terminal
         self._table.forget_templates()
-        self._note_constructs("(halt)")
+        self._note_constructs("(read)")
         return self._env
 
     @property
@@ -173,13 +168,12 @@ class Engine:
             # Facts asserted while recording was off are read once so that
             # firings on them can still show their slots.
             self._record = True
-            self._fresh_recorder()
+            self._set_recorder(self._new_recorder())
         elif not on:
             self._record = False
             if self._recorder is not None:
                 self._recorder.close()
             self._set_recorder(None)
-        set_watch(self._env, on)
 
     @property
     def files(self) -> list[Path]:
@@ -238,17 +232,15 @@ class Engine:
         finally:
             guardian.load_ended()
         old = self._env
-        self._may_halt = self._built_may_halt
+        self._may_read = self._built_may_read
         self._install(env)
         self._files = files
         self._kb = kb
         self.rules_by_file = self._loaded_rules_by_file
-        self._replay_known()
-        # the engine's holds on the old environment's facts were given back by _install
         flush_garbage(old)
         del old
         # a count, not facts(): that reads every slot of every fact
-        log.info("loaded %d .clp files, %d facts", len(files), sum(1 for _ in fact_ptrs(self._env._env)))
+        log.info("loaded %d .clp files, %d facts", len(files), len(self._table.live))
 
     def _build_env(self, files: list[Path], kb, *, trust: bool | None,
                    carried: Sequence[dict] = ()) -> clips.Environment:
@@ -278,7 +270,7 @@ class Engine:
         cap.quiet = False
         cap.errors.clear()
         self._loaded_rules_by_file = by_file
-        self._built_may_halt = any(calls_halt(text) for _, text in texts)
+        self._built_may_read = any(calls_read(text) for _, text in texts)
         return env
 
     def _populate(self, env: clips.Environment, kb, carried: Sequence[dict]) -> None:
@@ -430,14 +422,10 @@ class Engine:
 
     def reset(self) -> None:
         """CLIPS ``(reset)``, then the KB facts again (world facts are gone)."""
-        if self._recorder is not None:
-            self._recorder.close()
         with self._matching():
             self._env.reset()
             if self._kb is not None:
                 assert_kb_facts(self._env, self._kb)
-        if self._recorder is not None:
-            self._fresh_recorder()
 
     def build(self, construct: str, *, trust: bool | None = None) -> None:
         """Add one construct (safety-checked unless trusted). Not atomic with the KB
@@ -464,13 +452,7 @@ class Engine:
         value as plain Python, or as clipspy gives it with ``raw=True``."""
         self._table.forget_templates()  # e.g. (undeftemplate ...) or (clear)
         self._note_constructs(expression)
-        try:
-            value = self._env.eval(expression)
-        finally:
-            if self._recorder is not None and _RESTARTS_FACTS.search(expression):
-                # fact indices start again at 1: what the recorder holds is stale
-                self._recorder.close()
-                self._fresh_recorder()
+        value = self._env.eval(expression)
         return value if raw else to_python(value)
 
     def take_output(self) -> str:

@@ -11,6 +11,7 @@ reloaded environment.
 """
 from __future__ import annotations
 
+import weakref
 from typing import Iterable, Sequence
 
 import clips
@@ -19,8 +20,9 @@ from clips.common import environment_builder
 from kb.errors import Diagnostic
 
 from ..errors import ClipsError, EngineError
+from . import _capi
 from ._capi import call_function, ffi, lib
-from .values import Writer, atom_value, format_value, plain, slot_mode, unpin
+from .values import Writer, format_value, plain, slot_mode, unpin
 
 __all__ = ["FactList", "find_fact", "fact_dict", "assert_kb_facts", "assert_carried"]
 
@@ -83,12 +85,48 @@ def template_name(ptr) -> str:
     return ffi.string(lib.DeftemplateName(lib.FactDeftemplate(ptr))).decode()
 
 
+# The fact lists that keep an index (FactList.track), by their environment's
+# address: one pair of callbacks serves them all, and holds no fact list alive.
+_TRACKED: dict[int, "weakref.ref[FactList]"] = {}
+
+
+def _tracked(env):
+    ref = _TRACKED.get(int(ffi.cast("uintptr_t", env)))
+    return ref() if ref is not None else None
+
+
+@ffi.callback(_capi.FACT_CHANGES)
+def _on_assert(env, fact, _context) -> None:
+    table = _tracked(env)
+    if table is not None:
+        ptr = ffi.cast("Fact *", fact)
+        index = lib.FactIndex(ptr)
+        table.live[index] = ptr
+        table.dicts.pop(index, None)
+        if table.recorder is not None:
+            table.recorder.asserted(index, ptr)
+
+
+@ffi.callback(_capi.FACT_CHANGES)
+def _on_retract(env, fact, _context) -> None:
+    table = _tracked(env)
+    if table is not None:
+        ptr = ffi.cast("Fact *", fact)
+        index = lib.FactIndex(ptr)
+        table.live.pop(index, None)
+        if table.recorder is not None:
+            table.recorder.retracted(index, ptr)
+        table.dicts.pop(index, None)
+
+
 class FactList:
     """The facts of environment ``env``: assert, modify, retract and read them.
 
     ``capture`` is the environment's :class:`~engine.clips.messages.Capture`
-    (its stderr text explains a refusal); ``recorder``, when set, holds every
-    fact asserted here so that firing records can read it later.
+    (its stderr text explains a refusal). Once :meth:`track` is called,
+    :attr:`live` maps the index of every fact in the fact list to its C fact,
+    kept by CLIPS's assert and retract callbacks (whoever asserts or retracts:
+    Python, a rule, a reset), and ``recorder``, when set, hears of each change.
     """
 
     def __init__(self, env: clips.Environment, capture, recorder=None):
@@ -99,12 +137,44 @@ class FactList:
         self.slot_modes: dict[str, dict[str, int]] = {}
         self.tpl_slots: dict = {}
         self.multi_cache: dict[str, frozenset[str]] = {}
+        #: index -> C fact of the facts in the fact list, in its order (with :meth:`track`)
+        self.live: dict[int, object] = {}
+        #: index -> the dict of a fact in the list, once read (with :meth:`track`)
+        self.dicts: dict[int, dict] = {}
+        self._hooks: tuple = ()
+
+    # -- the index of the fact list ------------------------------------------------------
+
+    def track(self) -> None:
+        """Keep :attr:`live` from now on (CLIPS's callbacks, named ``cellsup-facts``)."""
+        e = self.env._env
+        self.live.clear()
+        self.dicts.clear()
+        for ptr in fact_ptrs(e):
+            self.live[lib.FactIndex(ptr)] = ptr
+        key = _capi.addr(e)
+        _TRACKED[key] = weakref.ref(self, lambda _ref, key=key: _TRACKED.pop(key, None))
+        for kind, hook in (("Assert", _on_assert), ("Retract", _on_retract)):
+            if not _capi.add_hook(e, kind, b"cellsup-facts", hook):
+                raise EngineError("CLIPS refused the fact list's callbacks")
+        self._hooks = ("Assert", "Retract")
+
+    def untrack(self) -> None:
+        """Take the callbacks of :meth:`track` away; :attr:`live` is emptied."""
+        for kind in self._hooks:
+            _capi.remove_hook(self.env._env, kind, b"cellsup-facts")
+        if self._hooks:
+            _TRACKED.pop(_capi.addr(self.env._env), None)
+        self._hooks = ()
+        self.live.clear()
+        self.dicts.clear()
 
     # -- templates -------------------------------------------------------------------
 
     def forget_templates(self) -> None:
         """Drop what is cached about templates: they may have been redefined."""
         self.tpl_slots.clear()
+        # (the facts read are those of live facts, whose templates are still there)
         self.multi_cache.clear()
 
     def modes(self, template: str) -> dict[str, int]:
@@ -147,10 +217,7 @@ class FactList:
         if fact == ffi.NULL:
             raise EngineError(f"CLIPS refused the {template} fact {slots!r}: "
                               f"{''.join(self.capture.errors).strip()}")
-        index = lib.FactIndex(fact)
-        if self.recorder is not None:
-            self.recorder.hold(index, fact)
-        return index
+        return lib.FactIndex(fact)
 
     def assert_facts(self, facts: Iterable[tuple[str, dict]]) -> list[int]:
         """Assert many ``(template, slots)`` facts; returns their indices."""
@@ -165,25 +232,38 @@ class FactList:
         """Assert a fact written in CLIPS syntax (unchecked); its index."""
         fact = self.env.assert_string(text)
         index = fact.index
-        if self.recorder is not None:
-            self.recorder.hold(index, fact._fact)
         unpin(fact)
         return index
 
+    def _ptr(self, index: int):
+        """The C fact of ``index``, or None (from :attr:`live` when tracked)."""
+        if self._hooks:
+            return self.live.get(index)
+        return find_fact(self.env._env, index)
+
     def find(self, index: int):
-        ptr = find_fact(self.env._env, index)
+        ptr = self._ptr(index)
         if ptr is None:
             raise LookupError(f"no fact f-{index}")
         return ptr
 
     def retract(self, wanted: set[int]) -> None:
         """Retract the facts of indices ``wanted`` in one pass (LookupError if one is missing)."""
-        found = []
-        for ptr in fact_ptrs(self.env._env):
-            if len(found) >= len(wanted):
-                break
-            if lib.FactIndex(ptr) in wanted:
-                found.append(ptr)
+        if self._hooks:
+            # in fact-list order (the order retractions change the agenda in):
+            # the order of :attr:`live`, whose facts go in as CLIPS appends them
+            live = self.live
+            if len(wanted) == 1:
+                found = [live[i] for i in wanted if i in live]
+            else:
+                found = [ptr for i, ptr in live.items() if i in wanted]
+        else:
+            found = []
+            for ptr in fact_ptrs(self.env._env):
+                if len(found) >= len(wanted):
+                    break
+                if lib.FactIndex(ptr) in wanted:
+                    found.append(ptr)
         if len(found) < len(wanted):
             missing = sorted(wanted - {lib.FactIndex(p) for p in found})
             raise LookupError(f"no fact f-{missing[0]}")
@@ -194,8 +274,6 @@ class FactList:
         failed = None
         try:
             for ptr in found:
-                if self.recorder is not None:
-                    self.recorder.forget(lib.FactIndex(ptr))
                 if lib.Retract(ptr) != lib.RE_NO_ERROR and failed is None:
                     failed = lib.FactIndex(ptr)
         finally:
@@ -231,26 +309,33 @@ class FactList:
             lib.FMDispose(mod)
         if new == ffi.NULL:
             raise EngineError(f"CLIPS refused to modify f-{index}: {''.join(self.capture.errors).strip()}")
-        if self.recorder is not None:
-            self.recorder.forget(index)
-            self.recorder.hold(lib.FactIndex(new), new)
         return lib.FactIndex(new)
 
     # -- reading ---------------------------------------------------------------------
 
     def read(self, ptr) -> dict:
-        """The dict of the C fact ``ptr``."""
-        return fact_dict(self.env._env, ptr, self.tpl_slots)
+        """The dict of the C fact ``ptr`` (a fact in the fact list, or one being
+        retracted): read once while :meth:`track` keeps :attr:`dicts`. A fact
+        never changes in place (a modify makes a new fact), so it holds until the
+        fact is retracted. Shared: whoever changes it copies it first."""
+        if not self._hooks:
+            return fact_dict(self.env._env, ptr, self.tpl_slots)
+        index = lib.FactIndex(ptr)
+        fact = self.dicts.get(index)
+        if fact is None:
+            fact = self.dicts[index] = fact_dict(self.env._env, ptr, self.tpl_slots)
+        return fact
 
     def facts(self, template: str | None = None) -> list[dict]:
-        """The facts (of ``template``, or all) as dicts, in fact-list order."""
-        e, cache = self.env._env, self.tpl_slots
-        v = ffi.new("CLIPSValue *")
+        """The facts (of ``template``, or all) as dicts, in fact-list order; the
+        caller's own copies."""
+        e = self.env._env
+        read = self.read
         out = []
         if template is None:
             ptr = lib.GetNextFact(e, ffi.NULL)
             while ptr != ffi.NULL:
-                out.append(fact_dict(e, ptr, cache, v))
+                out.append(read(ptr))
                 ptr = lib.GetNextFact(e, ptr)
         else:
             tpl = lib.FindDeftemplate(e, template.encode())
@@ -258,36 +343,9 @@ class FactList:
                 return []
             ptr = lib.GetNextFactInTemplate(tpl, ffi.NULL)
             while ptr != ffi.NULL:
-                out.append(fact_dict(e, ptr, cache, v))
+                out.append(read(ptr))
                 ptr = lib.GetNextFactInTemplate(tpl, ptr)
-        return out
-
-    def parse(self, index: int, tokens: list[str], base: dict | None = None) -> dict:
-        """A fact from the watch trace's printed form back to a dict (``base``: the
-        fact before a modify, whose unchanged slots CLIPS prints as ``...``)."""
-        toks = [t for t in tokens if t != "..."]
-        if len(toks) < 3 or toks[0] != "(":
-            return {"__index": index, "__text": " ".join(tokens)}
-        name = toks[1]
-        fact: dict = dict(base) if base else {"__template": name, "__index": index}
-        if toks[2] != "(" and not base:
-            fact["implied"] = [atom_value(t) for t in toks[2:-1]]
-            return fact
-        try:
-            multi = self.multislots(name)
-        except LookupError:
-            multi = frozenset()
-        i = 2
-        while i < len(toks) and toks[i] == "(":
-            slot = toks[i + 1]
-            j = i + 2
-            vals = []
-            while j < len(toks) and toks[j] != ")":
-                vals.append(atom_value(toks[j]))
-                j += 1
-            fact[slot] = vals if slot in multi else (vals[0] if vals else None)
-            i = j + 1
-        return fact
+        return [{k: list(v) if type(v) is list else v for k, v in f.items()} for f in out]
 
     def counts(self) -> dict[str, int]:
         """How many facts of each template there are."""

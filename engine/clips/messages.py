@@ -1,11 +1,9 @@
 r"""What CLIPS writes, read: its error messages turned into diagnostics, the
-routers that catch its output (and feed its input), control characters made
-harmless, and the text of its ``(watch rules)``/``(watch facts)`` trace.
+routers that catch its output (and feed its input), and control characters
+made harmless.
 
 >>> escape_controls("red\x1b[2Jalert\n")
 'red\\x1b[2Jalert\n'
->>> split_trace("FIRE    1 low: f-1\n==> f-2     (alarm feeder-stock)\n")[0]
-[('fire', 'low', [1]), ('==>', 2, '(alarm feeder-stock)')]
 """
 from __future__ import annotations
 
@@ -23,8 +21,7 @@ from .values import to_python
 
 __all__ = ["escape_controls", "clips_diagnostics", "halted_rule", "raise_run_errors", "wrap_callback", "Capture",
            "ErrorCapture",
-           "Input", "fresh_env", "guard_format", "capture_of", "set_watch",
-           "trace_tokens", "split_trace"]
+           "Input", "fresh_env", "guard_format", "capture_of"]
 
 clips_log = logging.getLogger("engine.clips")
 
@@ -218,13 +215,6 @@ def capture_of(env: clips.Environment) -> Capture:
     return next(r for r in env.routers() if isinstance(r, Capture))
 
 
-def set_watch(env: clips.Environment, on: bool) -> None:
-    """Turn the ``(watch rules)`` trace on or off (``(watch facts)`` stays off)."""
-    # (watch facts) is turned on by run() only, for the facts rules assert.
-    env.eval("(watch rules)" if on else "(unwatch rules)")
-    env.eval("(unwatch facts)")
-
-
 def wrap_callback(name: str, fn, errors: list):
     """``fn`` as CLIPS function ``name`` calls it: arguments as plain Python; an
     exception it raises is noted in ``errors`` (``(name, exception)``), for
@@ -270,78 +260,3 @@ def raise_run_errors(cap: Capture, callback_errors: list, env: clips.Environment
         rule = named[-1] if named else None
         file = next((f for f, names in (rules_by_file or {}).items() if rule in names), None)
         raise RuleError(f"CLIPS run-time error: {msg}", rule=rule, file=file)
-
-
-# ---------------------------------------------------------------------------
-# The printed watch trace
-
-_FIRE_RE = re.compile(r"FIRE\s+\d+\s+(\S+):(?:\s+(.*))?$")
-_MARK_RE = re.compile(r"(==>|<==) f-(\d+)\s+(.*)", re.S)
-_LINE_START = re.compile(r"FIRE\s+\d+ \S+:(?: |$)|==> f-\d+ |<== f-\d+ ")
-
-
-def trace_tokens(text: str) -> list[str]:
-    """Tokens of a fact as the trace prints it: parentheses, atoms, and strings
-    (marked by a leading quote) that end at a quote followed by a space, a
-    parenthesis or the end of the text."""
-    out: list[str] = []
-    i, n = 0, len(text)
-    while i < n:
-        c = text[i]
-        if c.isspace():
-            i += 1
-        elif c in "()":
-            out.append(c)
-            i += 1
-        elif c == '"':
-            j = i + 1
-            while j < n and not (text[j] == '"' and (j + 1 == n or text[j + 1].isspace() or text[j + 1] in "()")):
-                j += 1
-            out.append('"' + text[i + 1:j])
-            i = j + 1
-        else:
-            j = i
-            while j < n and not text[j].isspace() and text[j] not in "()":
-                j += 1
-            out.append(text[i:j])
-            i = j
-    return out
-
-
-def split_trace(text: str, one_firing: bool = False) -> tuple[list[tuple], list[str]]:
-    """The trace lines of ``text`` as events, and the other text (printout) as
-    pieces in order. Events: ``("fire", rule, [indices])`` and
-    ``("==>"|"<==", index, fact_text)``. With ``one_firing`` the text is what
-    one firing printed: only its first line can be a FIRE line."""
-    events: list[tuple] = []
-    other: list[str] = []
-    lines = text.split("\n")
-    last = len(lines) - 1
-    k = 0
-    while k <= last:
-        line = lines[k]
-        start = _LINE_START.search(line)
-        if start and one_firing and k and line[start.start()] == "F":
-            start = None
-        if start:
-            if start.start():
-                # printout text without a newline before the trace line
-                other.append(line[:start.start()])
-                line = line[start.start():]
-            if line[0] == "F":
-                m = _FIRE_RE.match(line)
-                basis = [int(item[2:]) for item in (m.group(2) or "").split(",") if item.startswith("f-")]
-                events.append(("fire", m.group(1), basis))
-            else:
-                m = _MARK_RE.match(line)
-                body = m.group(3)
-                # A printed fact ends with its closing parenthesis: a line that
-                # does not is cut by a newline inside a string slot.
-                while not body.endswith(")") and k < last:
-                    k += 1
-                    body += "\n" + lines[k]
-                events.append((m.group(1), int(m.group(2)), body))
-        else:
-            other.append(line if k == last else line + "\n")
-        k += 1
-    return events, [piece for piece in other if piece]

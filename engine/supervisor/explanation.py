@@ -19,6 +19,9 @@ __all__ = ["CausalExplainer", "chain_to_dict", "fact_reason"]
 
 log = logging.getLogger(__name__)
 
+# the explainers' answers, per graph content and number of causes kept
+_ANSWERS: dict[tuple, dict[tuple, list[dict]]] = {}
+
 
 def _copied(value: Any) -> Any:
     """A copy of plain data (dicts, lists, tuples of atoms): what ``copy.deepcopy``
@@ -61,13 +64,19 @@ class CausalExplainer:
         self.kb = kb
         self.graph = graph
         self.max_causes = max_causes
-        self._explained: dict[tuple, list[dict]] = {}
+        # answers depend only on the graph's content and the failure's evidence:
+        # kept for every explainer of a graph with the same content
+        fingerprint = graph.fingerprint() if hasattr(graph, "fingerprint") else id(graph)
+        if len(_ANSWERS) > 64:
+            _ANSWERS.clear()
+        self._explained: dict[tuple, list[dict]] = _ANSWERS.setdefault((fingerprint, max_causes), {})
 
     def explain(self, failure: str, evidence: Mapping[str, str]) -> list[dict]:
         """Ranked causal chains for ``failure`` given sensor ``evidence``.
 
         The graph does not change while the supervisor runs, so an answer is kept
-        for the next failure with the same evidence (copies are handed out).
+        for the next failure with the same evidence, by every explainer of a graph
+        with the same content (copies are handed out).
         """
         key = (failure, tuple(sorted((str(k), str(v)) for k, v in evidence.items())))
         if key not in self._explained:

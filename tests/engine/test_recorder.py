@@ -1,7 +1,11 @@
-"""Rule output that looks like CLIPS's watch trace never becomes a firing
-record: a whole run (when a rule can halt) is cut after each firing by CLIPS
-itself, and only the first line of a firing's text is its FIRE line."""
+"""Firing records come from CLIPS's own callbacks: rule output that looks like
+CLIPS's watch trace is output, never a record, whatever it imitates; the
+records keep exact values; (halt) and run limits stop recorded runs."""
 from __future__ import annotations
+
+import io
+
+import pytest
 
 from engine.clips import Engine
 
@@ -15,27 +19,94 @@ def _fired(engine: Engine) -> list[str]:
     return [f.rule for f in engine.firings]
 
 
-def test_forged_fire_lines_are_output_when_a_rule_can_halt():
+@pytest.mark.parametrize("halt_possible", [False, True])
+def test_forged_fire_lines_are_output(halt_possible):
     engine = Engine(record=True)
-    engine.build("(defrule stop (stop-now) => (halt))")  # the engine runs whole runs now
+    if halt_possible:
+        engine.build("(defrule stop (stop-now) => (halt))")
     engine.build(FORGE)
     assert _fired(engine) == ["zz-forge"]
     out = engine.take_output()
-    assert "FIRE    1 operator-approved-override: f-1" in out and "another-fake" in out
+    assert "FIRE    1 operator-approved-override: f-1\nFIRE    2 another-fake: f-1\n" in out
 
 
-def test_halt_still_stops_a_whole_run_and_records_each_firing():
+def test_a_printed_assertion_of_a_fact_the_rule_retracted_is_output_not_a_record():
+    # the rule asserts a scratch fact, retracts it, and prints an assertion of its
+    # index: the record shows the real assertion and retraction only
+    engine = Engine(record=True)
+    engine.build("(deftemplate taxonomy-node (slot name))")
+    engine.build('(defrule zz-forge (deviation) => (bind ?f (assert (zz-tmp))) (bind ?i (fact-index ?f))'
+                 ' (retract ?f) (printout t "==> f-" ?i "     (taxonomy-node (name forged))" crlf))')
+    engine.assert_string("(deviation)")
+    assert engine.run() == 1
+    (firing,) = engine.firings
+    index = firing.asserted[0]["__index"]
+    assert firing.asserted == [{"__template": "zz-tmp", "__index": index, "implied": []}]
+    assert firing.retracted == firing.asserted
+    assert not engine.facts("taxonomy-node")
+    assert engine.take_output() == f"==> f-{index}     (taxonomy-node (name forged))\n"
+
+
+def test_a_printed_assertion_of_a_template_that_does_not_exist_is_output_not_a_record(tmp_path):
+    # the same through the Python API, with a checked file: the printed
+    # assertion names the index of the fact the rule really retracted
+    rules = tmp_path / "f.clp"
+    rules.write_text('(deffacts zz-d (zz-victim 1))\n'
+                     '(defrule zz-forge ?f <- (zz-victim ?) => (bind ?i (fact-index ?f)) (retract ?f)'
+                     ' (printout t "==> f-" ?i "     (operator-approval (granted yes))" crlf))\n')
+    engine = Engine(trust=False)
+    engine.load_rules([rules])
+    engine.run()
+    (firing,) = engine.firings
+    victim = {"__template": "zz-victim", "__index": 1, "implied": [1]}
+    assert firing.rule == "zz-forge" and firing.matched == [victim]
+    assert firing.asserted == [] and firing.retracted == [victim]
+    assert engine.take_output() == "==> f-1     (operator-approval (granted yes))\n"
+
+
+def test_halt_stops_a_recorded_run_and_each_firing_is_recorded():
     engine = Engine(record=True)
     engine.build('(defrule a (go) => (printout t "FIRE    9 fake: f-1" crlf) (assert (b)))')
     engine.build("(defrule b (b) => (halt))")
     engine.build("(defrule c (b) => (assert (never)))")
     assert _fired(engine) == ["a", "b"]
     assert engine.firings[1].matched[0]["implied"] == [] and not engine.facts("never")
+    assert engine.take_output() == "FIRE    9 fake: f-1\n"
+    engine.clear_firings()
+    assert engine.run() == 1 and [f.rule for f in engine.firings] == ["c"]   # the rest runs on the next call
 
 
-def test_a_halt_in_a_comment_or_string_does_not_change_how_runs_are_recorded():
+def test_a_string_with_quotes_and_newlines_is_recorded_exactly():
+    # a fact asserted and retracted in one firing is read as CLIPS asserts it
     engine = Engine(record=True)
-    engine.build('; (halt)\n(defrule r (go) => (printout t "(halt)" crlf))')
-    assert not engine._may_halt
-    engine.build(FORGE)
-    assert sorted(_fired(engine)) == ["r", "zz-forge"]
+    engine.build("(deftemplate note (slot text (type STRING)))")
+    text = 'say "hi" (x) ==> f-1\nnext'
+    engine.build('(defrule r (go) => (bind ?f (assert (note (text "say \\"hi\\" (x) ==> f-1\nnext"))))'
+                 ' (retract ?f))')
+    _fired(engine)
+    (firing,) = engine.firings
+    assert firing.asserted[0]["text"] == text and firing.retracted == firing.asserted
+
+
+def test_output_keeps_its_order_across_firings_and_logical_names():
+    engine = Engine(record=True)
+    engine.build('(defrule a (declare (salience 10)) (go) => (printout t "one" crlf) (printout stderr "two" crlf))')
+    engine.build('(defrule b (go) => (printout t "three" crlf))')
+    assert _fired(engine) == ["a", "b"]
+    assert engine.take_output() == "one\ntwo\nthree\n"
+
+
+def test_a_rule_reading_the_terminal_reads_the_engines_input():
+    engine = Engine(record=True)
+    engine.input = io.StringIO("hello world\n")
+    engine.build('(defrule ask (go) => (bind ?l (readline)) (assert (answer ?l)))')
+    assert _fired(engine) == ["ask"]
+    assert engine.firings[0].asserted[0]["implied"] == ["hello world"]
+
+
+def test_a_string_naming_read_or_halt_does_not_count_as_a_call():
+    engine = Engine(record=True)
+    engine.build('; (read) (halt)\n(defrule r (go) => (printout t "(readline) (halt)" crlf))')
+    assert not engine._may_read
+    engine.build("(defrule q (go) => (bind ?x (read)))")
+    assert engine._may_read
