@@ -28,11 +28,11 @@ What the engine guarantees:
   the process's stdout.
 * **Firing records.** With ``record=True`` every rule firing is kept as a
   :class:`Firing`: the rule, the facts that matched it and the facts its actions
-  asserted and retracted. The engine turns on CLIPS's own ``(watch rules)`` and
-  ``(watch facts)`` trace (the only place CLIPS 6.4 reports an activation's
-  basis at firing time), has CLIPS write it into C string buffers, and reads
-  the facts themselves from CLIPS after each firing (see :mod:`engine.clips.recorder`).
-  With ``record=False`` the trace is off and recording costs nothing.
+  asserted and retracted. They come from CLIPS's own callbacks (before each
+  rule's actions, and for each fact asserted or retracted), with the facts
+  read from CLIPS as they change, never from printed text: what a rule prints
+  is output (see :mod:`engine.clips.recorder`). With ``record=False`` only the
+  fact list's index is kept.
 * **Trial loads.** Checked text may still crash, hang or exhaust CLIPS: it is
   loaded first in a confined child process under a time and memory budget
   (:mod:`engine.clips.sandbox`, which also holds the guardian of ``cellsup run``).
@@ -41,8 +41,7 @@ What the engine guarantees:
   never ends (:mod:`engine.clips.budget`); both raise a ``BudgetError`` naming the rule.
 
 The parts, one module each: ``engine`` (the :class:`Engine`), ``values``
-(Python <-> CLIPS values), ``messages`` (CLIPS's messages, the routers, the
-printed trace), ``facts`` (reading and writing facts), ``loading`` (checked
+(Python <-> CLIPS values), ``messages`` (CLIPS's messages and the routers), ``facts`` (reading and writing facts), ``loading`` (checked
 text, construct by construct), ``recorder`` (the firing recorder),
 ``sandbox`` (trial loads and the guardian), ``budget`` (the run budgets), ``shell`` (the ``kb shell`` prompt) and ``_capi``, the
 only module that reaches below clipspy's public API.
