@@ -95,28 +95,28 @@ def _tracked(env):
     return ref() if ref is not None else None
 
 
-@ffi.callback(_capi.FACT_CHANGES)
-def _on_assert(env, fact, _context) -> None:
+def _changed(env, fact, asserted: bool) -> None:
+    """A fact CLIPS asserted (or is about to retract) in a tracked environment."""
     table = _tracked(env)
-    if table is not None:
-        ptr = ffi.cast("Fact *", fact)
-        index = lib.FactIndex(ptr)
+    if table is None:
+        return
+    ptr = ffi.cast("Fact *", fact)
+    index = lib.FactIndex(ptr)
+    rec = table.recorder
+    if asserted:
         table.live[index] = ptr
-        table.dicts.pop(index, None)
-        if table.recorder is not None:
-            table.recorder.asserted(index, ptr)
-
-
-@ffi.callback(_capi.FACT_CHANGES)
-def _on_retract(env, fact, _context) -> None:
-    table = _tracked(env)
-    if table is not None:
-        ptr = ffi.cast("Fact *", fact)
-        index = lib.FactIndex(ptr)
+        table.dicts.pop(index, None)      # a new fact at this index
+        if rec is not None:
+            rec.asserted(index, ptr)
+    else:
         table.live.pop(index, None)
-        if table.recorder is not None:
-            table.recorder.retracted(index, ptr)
+        if rec is not None:
+            rec.retracted(index, ptr)     # read (or taken from dicts) before it goes
         table.dicts.pop(index, None)
+
+
+_on_assert = ffi.callback(_capi.FACT_CHANGES, lambda env, fact, _context: _changed(env, fact, True))
+_on_retract = ffi.callback(_capi.FACT_CHANGES, lambda env, fact, _context: _changed(env, fact, False))
 
 
 class FactList:

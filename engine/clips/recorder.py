@@ -190,8 +190,9 @@ class Recorder:
         self.may_read = False                # a loaded construct can read the terminal
         self.errors: list[BaseException] = []
         self._text = None
+        self._run: tuple | None = None      # (destinations, output, stop) of the recorded run going on
         self._before = ffi.callback(_capi.RULE_FIRES, self._fire, onerror=self._failed)
-        self._after = None
+        self._after = ffi.callback(_capi.RULE_FIRES, self._fired, onerror=self._failed)
 
     # -- fact changes (called by the fact list's callbacks) ----------------------------
 
@@ -233,6 +234,14 @@ class Recorder:
         self.firings.append(firing)
         self.current = firing
 
+    def _fired(self, env, act, context) -> None:
+        """After a rule's actions: its output handed on; the run stops here if it must."""
+        self.current = None
+        dest, output, stop = self._run
+        dest.flush(output)
+        if stop():
+            _capi.set_halt_rules(self.env_ptr, True)
+
     def _failed(self, kind, value, tb) -> None:
         self.errors.append(value)
         _capi.set_halt_rules(self.env_ptr, True)
@@ -251,12 +260,7 @@ class Recorder:
         routers = ROUTERS if self.may_read else ROUTERS + (INPUT_ROUTER,)
         self.errors.clear()
         with Destinations(e, STEP_BUFFER, routers) as dest:
-            def after(_env, _act, _context) -> None:
-                self.current = None
-                dest.flush(output)
-                if stop():
-                    _capi.set_halt_rules(e, True)
-            self._after = ffi.callback(_capi.RULE_FIRES, after, onerror=self._failed)
+            self._run = (dest, output, stop)
             self._text = lib.CreateStringBuilder(e, 256)
             added = []
             try:
@@ -270,7 +274,7 @@ class Recorder:
                     _capi.remove_hook(e, kind, _HOOK)
                 self.current = None
                 lib.SBDispose(self._text)
-                self._text = self._after = None
+                self._text = self._run = None
                 dest.flush(output)     # what came after the last firing
         if self.errors:
             exc = self.errors[0]
