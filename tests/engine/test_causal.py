@@ -195,3 +195,19 @@ def test_dot_output_names_every_node_and_edge(toy):
         assert f'"{u}" -> "{v}" [label=' in text
     for n in toy.nodes:
         assert f'"{n}" [fillcolor=' in text
+
+
+def test_the_fingerprint_follows_what_explanations_depend_on():
+    # explanations are kept per fingerprint, for every supervisor of the same KB
+    from engine.supervisor.explanation import CausalExplainer
+
+    kb = load_kb()
+    a, b = CausalGraph.from_kb(kb), CausalGraph.from_kb(kb)
+    assert a.fingerprint() == b.fingerprint()
+    cause, effect = next(iter(b.edges))
+    b.edges[cause, effect]["weight"] += 0.1
+    assert a.fingerprint() != b.fingerprint()
+    first, again, other = CausalExplainer(kb, a), CausalExplainer(kb, CausalGraph.from_kb(kb)), CausalExplainer(kb, b)
+    chains = first.explain(effect, {})
+    assert again.explain(effect, {}) == chains and again._explained is first._explained
+    assert other._explained is not first._explained

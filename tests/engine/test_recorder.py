@@ -110,3 +110,20 @@ def test_a_string_naming_read_or_halt_does_not_count_as_a_call():
     assert not engine._may_read
     engine.build("(defrule q (go) => (bind ?x (read)))")
     assert engine._may_read
+
+
+def test_facts_changed_through_the_raw_environment_stay_indexed():
+    # the fact list's index is kept by CLIPS's own callbacks, whoever changes the facts
+    engine = Engine(record=True)
+    engine.build("(deftemplate t (slot a))")
+    engine.env.eval("(assert (t (a 1)))")
+    engine.env.eval("(assert (t (a 2)))")
+    first, second = (f["__index"] for f in engine.facts("t"))
+    engine.modify(second, a=3)
+    engine.env.eval(f"(retract {first})")
+    with pytest.raises(LookupError):
+        engine.retract(first)
+    assert [f["a"] for f in engine.facts("t")] == [3]
+    engine.eval("(reset)")
+    assert engine.facts("t") == []
+    assert engine.assert_fact("t", a=4) == 1 and engine.facts("t")[0]["a"] == 4
