@@ -22,7 +22,10 @@ __all__ = ["NUMBER_RE", "is_symbol_text", "to_python", "unpin", "format_value", 
 
 #: a CLIPS number (integer or float) as a whole token
 NUMBER_RE = re.compile(r"[+-]?(\d+\.?\d*([eE][+-]?\d+)?|\.\d+([eE][+-]?\d+)?)$")
-_BAD_IN_SYMBOL = re.compile(r'[\s()&|~;"]')
+# what ends a symbol or is a token of its own in CLIPS's reader: a symbol
+# holding one of these is written as a string, so it stays one field ('<'
+# only ends a symbol after its first character, which is refused below)
+_BAD_IN_SYMBOL = re.compile(r'[\s()&|~;"<\x00-\x1f\x7f]')
 _SPECIAL_FLOATS = {"inf.0": float("inf"), "-inf.0": float("-inf"), "+inf.0": float("inf")}
 
 

@@ -124,6 +124,19 @@ def test_successful_reload_carries_world_facts(tmp_path, kb):
     assert any(f["attribute"] == "behavior" for f in eng.facts("classification"))
 
 
+def test_a_carried_ordered_fact_keeps_its_fields_when_a_symbol_holds_a_less_than_sign(tmp_path):
+    """A symbol like a<b was written back bare over a reload, and CLIPS read it as two fields."""
+    rules = write(tmp_path / "zz.clp", '(deffacts zz-d (zz-go))\n'
+                  '(defrule zz-r (zz-go) => (assert (zz-v (sym-cat "a<b") (sym-cat "x" "<y") 3)))\n')
+    eng = Engine(record=False)
+    eng.load_rules([rules])
+    eng.run()
+    before = [f["implied"] for f in eng.facts("zz-v")]
+    eng.load_rules([rules])
+    assert before == [["a<b", "x<y", 3]]
+    assert [f["implied"] for f in eng.facts("zz-v")] == before
+
+
 def test_load_kb_asserts_taxonomy_and_causal_links(kb):
     eng = Engine(kb, record=False)
     nodes = {f["name"]: f for f in eng.facts("taxonomy-node")}
