@@ -118,7 +118,15 @@ class Capture(clips.Router):
             self.partial.setdefault(name, []).append(message)
             return
         text = "".join(self.partial.pop(name, ())) + message
-        *done, rest = text.split("\n")
+        keep = self.lines.maxlen
+        if text.count("\n") > keep and not clips_log.isEnabledFor(logging.DEBUG):
+            # only the last lines are kept: the older ones are never made into
+            # Python strings (a rule printing millions of lines cost ~50 bytes each)
+            head, *done, rest = text.rsplit("\n", keep)
+            done.insert(0, head.rpartition("\n")[2])
+            done = done[-keep:]
+        else:
+            *done, rest = text.split("\n")
         if rest:
             self.partial[name] = [rest]
         for line in done:
