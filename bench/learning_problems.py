@@ -45,6 +45,8 @@ SIM_PROBLEMS = (("grasp-40", "approach-grasp", 1, 40), ("grasp-100", "approach-g
 HELDOUT_PROBLEMS = tuple((name + "-heldout", op, seed + 30, n) for name, op, seed, n in SIM_PROBLEMS)
 #: a second such set, at store seeds 61-63, for one last look
 HELDOUT2_PROBLEMS = tuple((name + "-heldout2", op, seed + 60, n) for name, op, seed, n in SIM_PROBLEMS)
+#: a third, at store seeds 91-93, for one last look after the second was looked at
+HELDOUT3_PROBLEMS = tuple((name + "-heldout3", op, seed + 90, n) for name, op, seed, n in SIM_PROBLEMS)
 #: where the defaults are developed: SIM_PROBLEMS' operations, each size at every third store seed 1-12
 #: (seeds 1-3 are SIM_PROBLEMS themselves), 36 problems, 4,060 examples
 DEV_PROBLEMS = tuple((f"{name.rsplit('-', 1)[0]}-{n}-s{seed + 3 * k}", op, seed + 3 * k, n)

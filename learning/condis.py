@@ -48,24 +48,31 @@ transformed; they branch on each value seen in training.
 By default (``"auto"``) R1, R5 and R4 are chosen on each training set by an
 inner cross-validation (:mod:`learning.tune`), among R5.1 and midpoints cuts,
 binary partition. Then ``members="auto"`` (with all three ``"auto"``; a tree
-setting given grows the one tree asked for) chooses between that one tree and a
-vote of :data:`AUTO_MEMBERS` bagged trees (:class:`~learning.ensemble.RuleEnsemble`,
-R1.2 at 97.5 %, midpoint cuts, a random √f of the features at each node): the
-vote is taken when its out-of-bag errors are fewer than the tree's
-cross-validated errors on a split of their own (:func:`learning.tune.rescore`).
-Out-of-bag, each example is voted on by about a third of the members, so the
-figure is pessimistic for the vote: the choice leans to the one readable tree.
+setting given grows the one tree asked for) answers by a vote of
+:data:`AUTO_MEMBERS` bagged trees (:class:`~learning.ensemble.RuleEnsemble`,
+R1.2 at 97.5 %, midpoint cuts, a random √f of the features at each node)
+whenever there are :data:`MIN_BAGGED` training examples or more and no rule of
+the user's own (``init``, ``classify``, costs, discrete features, a depth limit)
+to honour; below that, by the one tree. The vote's out-of-bag errors are kept
+in ``members_choice_``. (Weighing the vote's out-of-bag errors against the
+tree's cross-validated errors was tried and dropped: out of bag, each example
+is voted on by about a third of the members, so the figure is pessimistic for
+the vote, and the choice kept the tree where the vote was better; on the 36
+development problems 780 errors against 689 for always taking a vote of 10.)
 ``members=1`` always grows one tree, ``members=N`` always the vote of N
 (its members grown with the settings given, else those above).
 
 >>> import numpy as np
 >>> rng = np.random.default_rng(0)
 >>> X = rng.normal(size=(60, 3)); y = np.where(X[:, 1] > 0.2, "collision", "normal")
->>> clf = Condis().fit(X, y)
+>>> clf = Condis(members=1).fit(X, y)
 >>> clf.score(X, y)
 1.0
 >>> clf.tree_.feature, clf.statistics()["decisions"]
 (1, 1)
+>>> vote = Condis().fit(X, y)
+>>> vote.members_, vote.score(X, y)
+(25, 1.0)
 """
 from __future__ import annotations
 
@@ -78,8 +85,8 @@ from learning.tune import AUTO
 
 __all__ = ["AUTO_MEMBERS", "Condis", "Rule"]
 
-#: the members of the vote ``members="auto"`` weighs against one tree
-AUTO_MEMBERS = 10
+#: the members of the vote ``members="auto"`` answers by
+AUTO_MEMBERS = 25
 #: below this many training examples ``members="auto"`` grows one tree (too few to bag)
 MIN_BAGGED = 20
 
@@ -129,15 +136,8 @@ class Condis(CondisTree):
         asked = self._members_asked()
         if asked == AUTO and not (self.stop == self.transform_features == self.partition == AUTO):
             asked = 1  # a setting of the tree given: the tree the user asked for
-        self._rescore = asked == AUTO and self._can_bag()
-        super().fit(X, y)
-        self.ensemble_, self.members_, self.members_choice_ = None, 1, None
-        Xc = _check_X(self._prepare(X))
-        n = Xc.shape[0]
-        if asked == 1 or (asked == AUTO and (not self._can_bag() or n < MIN_BAGGED or self.rescore_ is None)):
-            return self
-        k = AUTO_MEMBERS if asked == AUTO else asked
-        names = getattr(self, "feature_names_in_", None)
+        n = len(X) if hasattr(X, "__len__") else 0  # the examples (checked by the tree's fit)
+        voting = asked != 1 and not (asked == AUTO and (not self._can_bag() or n < MIN_BAGGED))
         # the members' settings: those the user gave, else R1.2 at 97.5 %, midpoints, binary
         given = {k: v for k, v in (("stop", self.stop), ("transform_features", self.transform_features),
                                    ("partition", self.partition)) if v != AUTO}
@@ -145,16 +145,27 @@ class Condis(CondisTree):
                   **given}
         if "stop" in given:
             member["confidence"] = float(self.confidence)
+        # when the vote answers, the one tree beside it is grown with the members' settings (no search)
+        self._fixed_tree = ((member["stop"], member["confidence"], member["transform_features"],
+                             member["partition"]) if voting and asked == AUTO else None)
+        try:
+            super().fit(X, y)
+        finally:
+            self._fixed_tree = None
+        self.ensemble_, self.members_, self.members_choice_ = None, 1, None
+        if not voting:
+            return self
+        Xc = _check_X(self._prepare(X))
+        n = Xc.shape[0]
+        k = AUTO_MEMBERS if asked == AUTO else asked
+        names = getattr(self, "feature_names_in_", None)
         vote = RuleEnsemble(n_estimators=k, method="bagging", max_features="sqrt", **member,
                             min_split=self.min_split, random_state=self.random_state,
                             feature_names=None if names is None else list(names), attribute=self.attribute)
         vote.fit(Xc, np.asarray(y).reshape(-1))
         if asked == AUTO:
             self.members_choice_ = {"members": k, "oob_errors": round(float(vote.oob_errors_), 1),
-                                    "tree_errors": self.rescore_, "n_examples": n,
-                                    "chosen": "vote" if vote.oob_errors_ < self.rescore_ else "tree"}
-            if vote.oob_errors_ >= self.rescore_:
-                return self
+                                    "n_examples": n, "chosen": "vote"}
         self.ensemble_, self.members_ = vote, k
         return self
 
@@ -190,9 +201,8 @@ class Condis(CondisTree):
         out["members"] = self.members_
         c = self.members_choice_
         if c is not None:
-            out["members_chosen_by"] = (f"vote of {c['members']}: {c['oob_errors']:g}/{c['n_examples']} "
-                                        f"out-of-bag errors; one tree: {c['tree_errors']}/{c['n_examples']} "
-                                        f"cross-validated errors")
+            out["members_chosen_by"] = (f"vote of {c['members']} ({MIN_BAGGED} examples or more): "
+                                        f"{c['oob_errors']:g}/{c['n_examples']} out-of-bag errors")
         return out
 
     def settings_text(self) -> str:

@@ -130,6 +130,7 @@ class RuleEnsemble(_Params):
                                      (lambda feats, r=tree_rng: r.choice(feats, size=min(per_node, len(feats)),
                                                                          replace=False)))
             tree.fit(X[idx], classes[codes[idx]])
+            del tree._feature_sampler  # a closure on the fit's generator: not kept (the model pickles)
             # the member's class indices in the ensemble's classes (a bootstrap may miss a class)
             own = np.searchsorted(classes, tree.classes_)
             if self.method == "bagging":

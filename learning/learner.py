@@ -188,7 +188,11 @@ class _TreeLearner(_Params):
             )
 
         auto = AUTO in (self.stop, self.transform_features, self.partition)
-        if auto and X.shape[0] >= 4:
+        fixed = getattr(self, "_fixed_tree", None)  # set by Condis when a vote answers: no search for the tree
+        if fixed is not None:
+            stop, conf, transform, partition = fixed
+            summary = None
+        elif auto and X.shape[0] >= 4:
             choice, summary = tune.search(
                 make, X, Y, strata, stop=self.stop, confidence=float(self.confidence), irrelevance=self.irrelevance,
                 transform=self.transform_features, partition=self.partition, folds=int(self.inner_folds),
@@ -204,12 +208,6 @@ class _TreeLearner(_Params):
         self.stop_, self.confidence_ = stop, conf
         self.transform_features_, self.partition_ = transform, partition
         self.search_ = summary
-        self.rescore_ = None
-        if getattr(self, "_rescore", False) and X.shape[0] >= 4 and not callable(stop):
-            # the chosen setting scored again on a split of its own (an honest figure, see tune.rescore)
-            self.rescore_ = tune.rescore(make, X, Y, strata, tune.Choice(stop, conf, transform, partition),
-                                         irrelevance=self.irrelevance, folds=int(self.inner_folds),
-                                         seed=int(self.random_state) + 1, attributes=attributes, values=values)
         inducer = make(transform, partition, stop, conf)
         inducer.feature_sampler = getattr(self, "_feature_sampler", None)  # set by learning.ensemble
         return inducer.fit(X, Y)

@@ -32,7 +32,7 @@ import numpy as np
 
 from learning.tree import Node, route
 
-__all__ = ["AUTO", "CONFIDENCES", "Choice", "candidates", "inner_fold_ids", "rescore", "search"]
+__all__ = ["AUTO", "CONFIDENCES", "Choice", "candidates", "inner_fold_ids", "search"]
 
 AUTO = "auto"
 #: confidences of R1.2 the search tries (the paper's 97.5 % among them)
@@ -190,16 +190,3 @@ def search(make_inducer, X: np.ndarray, Y: np.ndarray, strata: np.ndarray, *, st
                "chosen": str(best), "chosen_errors": errors[best]}
     return best, summary
 
-
-def rescore(make_inducer, X: np.ndarray, Y: np.ndarray, strata: np.ndarray, choice: Choice, *, irrelevance: str,
-            folds: int, seed: int, attributes, values) -> int:
-    """The ``folds``-fold cross-validated errors of one setting, on a split of its own (``seed``).
-
-    The errors :func:`search` gives its chosen setting are the least of many
-    candidates' on one split, so they flatter it; scored again on another split
-    the setting's errors are an honest figure to set beside another learner's.
-    """
-    _, summary = search(make_inducer, X, Y, strata, stop=choice.stop, confidence=choice.confidence,
-                        irrelevance=irrelevance, transform=choice.transform_features, partition=choice.partition,
-                        folds=folds, seed=seed, attributes=attributes, values=values)
-    return int(summary["chosen_errors"])

@@ -29,7 +29,7 @@ def test_a_clean_split_is_found(stop, transform, partition):
 
 def test_binary_r52_gives_the_single_rule_a_person_would_write():
     X, y = _clean_split()
-    clf = Condis().fit(X, y)
+    clf = Condis(members=1).fit(X, y)
     assert clf.statistics() == {"tree_nodes": 3, "decisions": 1, "rules": 2, "decisions_per_rule": 0.5,
                                 "taxonomy_nodes": 0, "taxonomy_leaves": 0, "taxonomy_interior": 0, "depth": 1}
     cut = float(clf.tree_.cuts[0])

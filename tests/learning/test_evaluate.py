@@ -4,7 +4,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from learning.condis import Condis
+from learning.condis import AUTO_MEMBERS, Condis
 from learning.evaluate import condis_table, cross_validate, format_table, plot_value_errors, value_errors
 from learning.features import FeatureExtractor
 from learning.skil import Skil
@@ -72,7 +72,8 @@ def test_default_condis_within_two_errors_of_the_sklearn_tree_on_uci(uci_dir, na
     X, y = _uci(uci_dir, name)
     r = cross_validate(Condis(), X, y)
     assert r.n_errors <= tree_errors + 2
-    assert r.statistics["rules"] <= 30
+    # a vote of bagged trees answers (the rules of every member, each a few conditions long)
+    assert r.settings["members"] == AUTO_MEMBERS and r.statistics["rules"] <= 15 * AUTO_MEMBERS
 
 
 @pytest.mark.slow

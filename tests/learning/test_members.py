@@ -4,7 +4,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from learning.condis import AUTO_MEMBERS, Condis
+from learning.condis import AUTO_MEMBERS, MIN_BAGGED, Condis
 from learning.evaluate import cross_validate, fold_ids
 from learning.export import export_rules
 from learning.features import FeatureExtractor
@@ -21,15 +21,20 @@ def traces():
     return fx.transform(T), np.asarray(y), fx.transform(make_traces(40, seed=8, noise=9.0)[0]), fx.names_
 
 
-def test_auto_weighs_the_vote_against_the_tree_and_says_so(traces):
+def test_auto_answers_by_a_vote_from_enough_examples_and_says_so(traces):
     X, y, _, names = traces
     m = Condis(feature_names=names).fit(X, y)
     c = m.members_choice_
-    assert c["members"] == AUTO_MEMBERS and c["n_examples"] == len(y)
-    assert c["chosen"] == ("vote" if c["oob_errors"] < c["tree_errors"] else "tree")
-    assert m.members_ == (AUTO_MEMBERS if c["chosen"] == "vote" else 1)
-    assert (m.ensemble_ is not None) == (m.members_ > 1)
+    assert c["members"] == AUTO_MEMBERS and c["n_examples"] == len(y) and c["chosen"] == "vote"
+    assert m.members_ == AUTO_MEMBERS and m.ensemble_ is not None
+    assert c["oob_errors"] == round(float(m.ensemble_.oob_errors_), 1)
     assert "out-of-bag errors" in m.settings_text() and m.settings()["members"] == m.members_
+    # the one tree beside the vote is grown with the members' settings, not searched for
+    assert m.search_ is None and m.settings()["transform_features"] == "midpoints"
+    # too few examples to bag: the one tree, its settings chosen by the inner search
+    few = Condis(feature_names=names).fit(X[:MIN_BAGGED - 1], y[:MIN_BAGGED - 1])
+    assert few.members_ == 1 and few.ensemble_ is None and few.members_choice_ is None
+    assert few.search_ is not None
 
 
 def test_a_chosen_vote_answers_and_its_rule_file_decides_as_predict(traces, tmp_path):

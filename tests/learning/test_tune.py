@@ -22,7 +22,7 @@ def _noisy(n=90, seed=0):
 
 def test_auto_settings_are_fitted_attributes_shown_in_the_rule_file():
     X, y = _noisy()
-    m = Condis().fit(X, y)
+    m = Condis(members=1).fit(X, y)  # one tree: its settings searched for (a vote's members are fixed)
     assert m.stop_ in ("R1.1", "R1.2") and m.transform_features_ in ("R5.1", "R5.2", "midpoints")
     assert m.partition_ in ("binary", "multiway") and 0 < m.confidence_ < 1
     assert m.search_["inner_folds"] == 4 and str(m.search_["chosen"]) in m.search_["errors"]
@@ -87,15 +87,15 @@ def test_a_label_leak_planted_in_the_held_out_fold_is_not_used():
     leaky = clean.copy()
     codes = np.unique(y, return_inverse=True)[1]
     leaky[held, 4] = 10.0 * codes[held]
-    a = cross_validate(Condis(), clean, y, folds=5)
-    b = cross_validate(Condis(), leaky, y, folds=5)
+    a = cross_validate(Condis(members=1), clean, y, folds=5)
+    b = cross_validate(Condis(members=1), leaky, y, folds=5)
     assert a.fold_settings[0] == b.fold_settings[0]
-    fold0 = Condis().fit(leaky[~held], y[~held])
-    assert fold0.search_ == Condis().fit(clean[~held], y[~held]).search_
+    fold0 = Condis(members=1).fit(leaky[~held], y[~held])
+    assert fold0.search_ == Condis(members=1).fit(clean[~held], y[~held]).search_
     # the leak is strong enough to be used when it is in the training examples
-    peeked = Condis().fit(leaky, y)
+    peeked = Condis(members=1).fit(leaky, y)
     assert any(n.feature == 4 for n in peeked.tree_.walk() if not n.is_leaf)
-    assert peeked.search_["errors"] != Condis().fit(clean, y).search_["errors"]
+    assert peeked.search_["errors"] != Condis(members=1).fit(clean, y).search_["errors"]
 
 
 def test_bad_inner_folds_are_refused():
