@@ -33,7 +33,8 @@ if __package__ in (None, ""):  # run as a script (python bench/bench_learning.py
     import sys
 
     sys.path.insert(0, str(__import__("pathlib").Path(__file__).resolve().parent.parent))
-from bench.learning_problems import (DEV_PROBLEMS, HELDOUT2_PROBLEMS, HELDOUT_PROBLEMS, LEARNERS, PAPER_TABLE_I, UCI, _uci, generalisation_rows,
+from bench.learning_problems import (DEV_PROBLEMS, HELDOUT2_PROBLEMS, HELDOUT3_PROBLEMS, HELDOUT_PROBLEMS, LEARNERS,
+                                     PAPER_TABLE_I, UCI, _uci, ensemble_export_rows, generalisation_rows,
                                      paper_experiment)
 
 PAPER_SKIL_ERROR = {"lp4": 0.15, "lp1": 0.30}   # Table III (Approach-Ungrasp), Table V (Approach-Grasp)
@@ -218,6 +219,9 @@ def run(quick: bool = False) -> list[dict]:
     rows += growth_rows(quick, DecisionTreeClassifier)
     if not quick and DecisionTreeClassifier is not None:
         rows += summary_rows(generalisation_rows(include_uci=have_uci))
+    if have_uci and not quick:
+        X, y = _uci("lp4")
+        rows += ensemble_export_rows(X, y, fx.names_, "LP4")
     return rows
 
 
@@ -225,8 +229,8 @@ def summary_rows(gen: list[dict]) -> list[dict]:
     """Bench rows from :func:`generalisation_rows`: pooled errors, and the 80 %-coverage target."""
     rows = []
     sim = [g for g in gen if g["problem"] not in ("LP1", "LP4")]
-    keys = ("defaults", "paper R1.2/R5.2/binary", "ensemble (boosting, 50)", "sklearn entropy tree",
-            "sklearn forest(200)")
+    keys = ("defaults", "paper R1.2/R5.2/binary", "ensemble (boosting, 50)", "ensemble (bagging, 100)",
+            "sklearn entropy tree", "sklearn forest(200)")
     for label, group in (("simulated problems (10-fold)", sim), ("LP1+LP4 (LOO)", [g for g in gen if g not in sim])):
         if not group:
             continue
@@ -240,15 +244,15 @@ def summary_rows(gen: list[dict]) -> list[dict]:
                      "target": "<= the tree pooled, never > 2 errors worse on one problem",
                      "ok": pooled["defaults"] <= pooled["sklearn entropy tree"] and worst <= 2,
                      "note": "; ".join(f"{k} {v}" for k, v in pooled.items()) + f"; worst problem +{worst}"})
-        rows.append({"figure": f"pooled errors over {len(group)} {label}: rule ensemble (boosting, 50 trees)",
-                     "value": pooled["ensemble (boosting, 50)"], "unit": "errors",
-                     "baseline_name": "sklearn forest(200)", "baseline": pooled["sklearn forest(200)"],
-                     "ratio": round(pooled["ensemble (boosting, 50)"] / max(pooled["sklearn forest(200)"], 1), 2),
-                     "target": "<= the forest",
-                     "ok": pooled["ensemble (boosting, 50)"] <= pooled["sklearn forest(200)"],
-                     "note": "rules per problem: " + ", ".join(f"{g['problem']} {g['ensemble rules']}" for g in group)})
+        for ens in ("ensemble (boosting, 50)", "ensemble (bagging, 100)"):
+            rows.append({"figure": f"pooled errors over {len(group)} {label}: rule {ens}",
+                         "value": pooled[ens], "unit": "errors",
+                         "baseline_name": "sklearn forest(200)", "baseline": pooled["sklearn forest(200)"],
+                         "ratio": round(pooled[ens] / max(pooled["sklearn forest(200)"], 1), 2),
+                         "target": "<= the forest", "ok": pooled[ens] <= pooled["sklearn forest(200)"]})
+        rows[-1]["note"] = "rules per problem: " + ", ".join(f"{g['problem']} {g['ensemble rules']}" for g in group)
     for g in gen:
-        for k in ("defaults", "ensemble (boosting, 50)"):
+        for k in ("defaults", "ensemble (bagging, 100)"):
             full, at80 = g.get(f"{k} error@100%"), g.get(f"{k} error@80%")
             if full is None:
                 continue
@@ -329,22 +333,43 @@ def main() -> None:
     if "--paper" in sys.argv:
         print(json.dumps(paper_experiment(), indent=1, default=float))
         return
-    sets = {"--heldout": HELDOUT_PROBLEMS, "--heldout2": HELDOUT2_PROBLEMS, "--dev": DEV_PROBLEMS}
+    sets = {"--heldout": HELDOUT_PROBLEMS, "--heldout2": HELDOUT2_PROBLEMS, "--heldout3": HELDOUT3_PROBLEMS,
+            "--dev": DEV_PROBLEMS, "--uci": ()}
     chosen = [flag for flag in sets if flag in sys.argv]
-    if chosen:  # the defaults on the development problems, or on problems at seeds used for nothing else
-        gen = generalisation_rows(problems=sets[chosen[0]], include_uci=False)
-        keys = [k for k in gen[0] if k in LEARNERS]
-        print("| problem | examples | classes | " + " | ".join(keys) + " | ensemble rules | defaults' folds "
-              "answered by a vote |")
-        print("|---" * (len(keys) + 5) + "|")
-        for g in gen:
-            print(f"| {g['problem']} | {g['n']} | {g['classes']} | " + " | ".join(str(g[k]) for k in keys)
-                  + f" | {g['ensemble rules']} | {g.get('defaults folds answered by a vote', '0/10')} |")
+    if chosen:  # the learners on the development problems, a held-out set, or LP1/LP4 (--uci, leave-one-out)
+        gen = generalisation_rows(problems=sets[chosen[0]], include_uci=chosen[0] == "--uci")
+        _print_generalisation(gen)
         for r in summary_rows(gen):
             _print_row(r)
+        if chosen[0] == "--uci" and (UCI / "lp4.data").is_file():
+            from learning.features import FeatureExtractor
+
+            X, y = _uci("lp4")
+            for r in ensemble_export_rows(X, y, FeatureExtractor().names_, "LP4"):
+                _print_row(r)
         return
     for r in run(quick=False):
         _print_row(r)
+
+
+def _print_generalisation(gen: list[dict]) -> None:
+    """The errors table (Markdown), the pooled row, and each problem's error at full and 80 % coverage."""
+    keys = [k for k in gen[0] if k in LEARNERS]
+    print("| problem | examples | classes | " + " | ".join(keys) + " | bagged ensemble rules |")
+    print("|---" * (len(keys) + 4) + "|")
+    for g in gen:
+        print(f"| {g['problem']} | {g['n']} | {g['classes']} | " + " | ".join(str(g[k]) for k in keys)
+              + f" | {g['ensemble rules']} |")
+    print(f"| **pooled** | {sum(g['n'] for g in gen)} | | " + " | ".join(str(sum(g[k] for g in gen)) for k in keys)
+          + " | |")
+    print()
+    ranked = [k for k in keys if f"{k} error@80%" in gen[0]]
+    print("| problem | " + " | ".join(f"{k}: 100 % -> 80 %" for k in ranked) + " |")
+    print("|---" * (len(ranked) + 1) + "|")
+    for g in gen:
+        print(f"| {g['problem']} | " + " | ".join(f"{100 * g[f'{k} error@100%']:.1f} % -> {100 * g[f'{k} error@80%']:.1f} %"
+                                                for k in ranked) + " |")
+    print()
 
 
 def _print_row(r: dict) -> None:

@@ -161,14 +161,18 @@ def _make(name: str):
     return {"defaults": lambda: Condis(),
             "paper R1.2/R5.2/binary": lambda: Condis(stop="R1.2", transform_features="R5.2", partition="binary"),
             "ensemble (boosting, 50)": lambda: RuleEnsemble(),
+            "ensemble (bagging, 100)": lambda: RuleEnsemble(**FOREST),
             "sklearn entropy tree": lambda: DecisionTreeClassifier(criterion="entropy", random_state=0),
             "sklearn forest(200)": lambda: RandomForestClassifier(n_estimators=200, random_state=0)}[name]()
 
 
+#: the rule ensemble grown as a forest is: bagged, grown-out (R1.1) trees, a random √f features per node
+FOREST = {"n_estimators": 100, "method": "bagging", "stop": "R1.1", "max_features": "sqrt"}
+
 #: the learners compared on every problem, by the name of their column
 LEARNERS = {name: (lambda name=name: _make(name)) for name in
-            ("defaults", "paper R1.2/R5.2/binary", "ensemble (boosting, 50)", "sklearn entropy tree",
-             "sklearn forest(200)")}
+            ("defaults", "paper R1.2/R5.2/binary", "ensemble (boosting, 50)", "ensemble (bagging, 100)",
+             "sklearn entropy tree", "sklearn forest(200)")}
 
 
 def generalisation_rows(include_uci: bool = True, problems=None) -> list[dict]:
@@ -180,7 +184,8 @@ def generalisation_rows(include_uci: bool = True, problems=None) -> list[dict]:
 
     learners = LEARNERS
     sim = problems
-    problems = {name: (X, y, fold_ids(len(y), 10, 0), "10-fold") for name, (X, y) in sim_problems(sim).items()}
+    problems = {name: (X, y, fold_ids(len(y), 10, 0), "10-fold")
+                for name, (X, y) in (sim_problems(sim).items() if sim != () else ())}
     if sim is None:
         X7, y7 = paper7_examples(PAPER7_SEEDS[0])
         problems["paper7-164"] = (X7[:164], y7[:164], fold_ids(164, 10, 0), "10-fold")
@@ -203,10 +208,37 @@ def generalisation_rows(include_uci: bool = True, problems=None) -> list[dict]:
                 full, at80 = _error_at_coverage(pairs)
                 row[f"{k} error@80%"] = round(at80, 3)
                 row[f"{k} error@100%"] = round(full, 3)
-        ens = RuleEnsemble().fit(X, y)
-        row["ensemble rules"] = ens.statistics()["rules"]
+        row["ensemble rules"] = RuleEnsemble(**FOREST).fit(X, y).statistics()["rules"]
         rows.append(row)
     return rows
+
+
+def ensemble_export_rows(X, y, names, label: str) -> list[dict]:
+    """The bagged ensemble (:data:`FOREST`) on all of ``X``: its rules, the time to export them as CLIPS
+    rules, and the time to load them in CLIPS (checked as the supervisor loads them) and classify ``X``,
+    decided as ``predict`` decides."""
+    import tempfile
+
+    from engine.learned_rules import classify
+    from learning.ensemble import RuleEnsemble
+    from learning.export import export_ensemble
+
+    ens = RuleEnsemble(**FOREST, feature_names=names).fit(X, y)
+    t0 = time.perf_counter()
+    text = export_ensemble(ens, "bench", names)
+    t_export = time.perf_counter() - t0
+    with tempfile.TemporaryDirectory() as tmp:
+        clp = Path(tmp) / "learned-bench.clp"
+        clp.write_text(text)
+        t0 = time.perf_counter()
+        got = classify([clp], X, names)
+        t_load = time.perf_counter() - t0
+    same = [g["attributes"].get("class") for g in got] == [str(c) for c in ens.predict(X)]
+    stats = ens.statistics()
+    return [{"figure": f"bagged ensemble (100 trees) on {label}: export to CLIPS", "value": round(t_export, 3),
+             "unit": "s", "note": f"{stats['rules']} voting rules + 1 tally, {len(text) / 1e6:.2f} MB"},
+            {"figure": f"bagged ensemble (100 trees) on {label}: check, load in CLIPS, classify {len(y)} examples",
+             "value": round(t_load, 3), "unit": "s", "target": "decides as predict", "ok": same}]
 
 
 def paper_experiment(sizes=(40, 80, 160), seeds=PAPER7_SEEDS) -> dict:

@@ -50,7 +50,7 @@ inner cross-validation (:mod:`learning.tune`), among R5.1 and midpoints cuts,
 binary partition. Then ``members="auto"`` (with all three ``"auto"``; a tree
 setting given grows the one tree asked for) answers by a vote of
 :data:`AUTO_MEMBERS` bagged trees (:class:`~learning.ensemble.RuleEnsemble`,
-R1.2 at 97.5 %, midpoint cuts, a random √f of the features at each node)
+R1.1: grown out, midpoint cuts, a random √f of the features at each node)
 whenever there are :data:`MIN_BAGGED` training examples or more and no rule of
 the user's own (``init``, ``classify``, costs, discrete features, a depth limit)
 to honour; below that, by the one tree. The vote's out-of-bag errors are kept
@@ -58,7 +58,8 @@ in ``members_choice_``. (Weighing the vote's out-of-bag errors against the
 tree's cross-validated errors was tried and dropped: out of bag, each example
 is voted on by about a third of the members, so the figure is pessimistic for
 the vote, and the choice kept the tree where the vote was better; on the 36
-development problems 780 errors against 689 for always taking a vote of 10.)
+development problems 780 errors against 689 for always taking a vote of 10.
+Grown-out members made 621 errors there, members stopped by R1.2 at 97.5 % 634.)
 ``members=1`` always grows one tree, ``members=N`` always the vote of N
 (its members grown with the settings given, else those above).
 
@@ -138,13 +139,11 @@ class Condis(CondisTree):
             asked = 1  # a setting of the tree given: the tree the user asked for
         n = len(X) if hasattr(X, "__len__") else 0  # the examples (checked by the tree's fit)
         voting = asked != 1 and not (asked == AUTO and (not self._can_bag() or n < MIN_BAGGED))
-        # the members' settings: those the user gave, else R1.2 at 97.5 %, midpoints, binary
+        # the members' settings: those the user gave, else R1.1 (grown out), midpoints, binary
         given = {k: v for k, v in (("stop", self.stop), ("transform_features", self.transform_features),
                                    ("partition", self.partition)) if v != AUTO}
-        member = {"stop": "R1.2", "confidence": 0.975, "transform_features": "midpoints", "partition": "binary",
+        member = {"stop": "R1.1", "confidence": float(self.confidence), "transform_features": "midpoints", "partition": "binary",
                   **given}
-        if "stop" in given:
-            member["confidence"] = float(self.confidence)
         # when the vote answers, the one tree beside it is grown with the members' settings (no search)
         self._fixed_tree = ((member["stop"], member["confidence"], member["transform_features"],
                              member["partition"]) if voting and asked == AUTO else None)
