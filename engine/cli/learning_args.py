@@ -32,8 +32,8 @@ def add_model_args(p, with_out: bool) -> None:
     p.add_argument("--inner-folds", type=int, default=4, metavar="K",
                    help="folds of the inner cross-validation that chooses the auto settings (default 4)")
     p.add_argument("--trees", default="auto", metavar="auto|N",
-                   help="CONDIS: one tree (1), a vote of N bagged trees, or auto (default: the vote of 10 when "
-                        "its out-of-bag errors are fewer than the tree's cross-validated errors)")
+                   help="CONDIS: one tree (1), a vote of N bagged trees, or auto (default: a vote of 25 "
+                        "grown-out bagged trees from 20 training examples, one tree below)")
     p.add_argument("--ensemble", choices=("boosting", "bagging"),
                    help="learn a rule ensemble of CONDIS trees whose rules vote (AdaBoost or bootstrap samples)")
     p.add_argument("--members", type=int, default=50, metavar="N", help="trees in the ensemble (default 50)")
