@@ -55,7 +55,7 @@ def export_rules(model, domain: str, feature_names: Sequence[str] | None = None,
     if not hasattr(model, "tree_"):
         raise NotFittedError("export_rules needs a fitted model")
     if getattr(model, "ensemble_", None) is not None:  # a Condis that answers by its vote: the vote's rules
-        why = f"chosen by Condis (members=auto): {model.settings()['members_chosen_by']}" \
+        why = f"the vote of Condis (members=auto): {model.settings()['members_chosen_by']}" \
             if model.members_choice_ is not None else f"Condis(members={model.members_})"
         return export_ensemble(model.ensemble_, domain, feature_names, label_map=label_map, operation=operation,
                                header="\n".join(x for x in (why, header) if x))
