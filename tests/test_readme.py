@@ -23,7 +23,9 @@ def test_python_tour_runs(monkeypatch):
     # the values the README shows in its comments
     assert len(scope["engine"].facts("taxonomy-node")) == 69
     assert scope["answer"].chains[0].nodes == ["gripper-weak-grip", "part-slippage", "part-lost"]
-    assert "(defrule learned-approach-ungrasp-1" in scope["clp"]
+    # the default answers by a vote of trees: one rule per member leaf, and the tally
+    assert "(defrule learned-approach-ungrasp-m1-1" in scope["clp"]
+    assert "(defrule learned-approach-ungrasp-tally" in scope["clp"]
 
 
 def test_readme_commands_are_real_commands():
