@@ -17,7 +17,8 @@ LD2xx, example store (``learning.store``)
     newer than this code knows; LD203 bad example (shape, label, types);
     LD204 no examples for the requested operation, or a store of several
     operations read without one chosen; LD205 a stored example is
-    corrupt (its bytes do not fit its shape, or its JSON does not parse).
+    corrupt (its bytes do not fit its shape, or its JSON does not parse); LD206 the
+    store's path is a symbolic link or not a regular file (refused, not opened).
 """
 from __future__ import annotations
 

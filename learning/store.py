@@ -38,6 +38,7 @@ from typing import Any
 
 import numpy as np
 
+from kb.fileio import refusal
 from learning.dataset import Dataset
 from learning.errors import DataError
 
@@ -165,6 +166,11 @@ class ExampleStore:
         if create and not self.path.exists() and not self.path.parent.is_dir():
             raise DataError(f"cannot create the example store: folder {self.path.parent} does not exist",
                             path=where, code="LD101")
+        why = refusal(self.path)
+        if why is not None:
+            # SQLite would create or rewrite a database wherever a link planted under the name leads
+            raise DataError(f"{why}: refused, the example store is not opened through it", path=where,
+                            code="LD206")
         self._create = create
         self._conn = None
         try:

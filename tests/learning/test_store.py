@@ -139,3 +139,22 @@ def test_import_is_all_or_nothing(tmp_path):
         with pytest.raises(DataError):
             s.add_many([good, bad])
         assert len(s) == 0
+
+
+def test_a_store_path_that_is_a_symbolic_link_is_refused_and_its_target_left_alone(tmp_path):
+    """A link planted under the store's name once had SQLite rewrite the file it led to."""
+    from learning.errors import DataError
+    from learning.store import ExampleStore
+
+    victim = tmp_path / "elsewhere.txt"
+    victim.write_text("precious")
+    link = tmp_path / "examples.db"
+    link.symlink_to(victim)
+    absent = tmp_path / "other.db"
+    absent.symlink_to(tmp_path / "made-elsewhere.db")
+    for path in (link, absent):
+        with pytest.raises(DataError) as err:
+            ExampleStore(path)
+        assert err.value.code == "LD206" and "symbolic link" in str(err.value)
+    assert victim.read_text() == "precious"
+    assert not (tmp_path / "made-elsewhere.db").exists()
