@@ -18,6 +18,8 @@ import subprocess
 from pathlib import Path
 from typing import Mapping, Sequence
 
+from kb.fileio import replace_file, save_figure
+
 __all__ = ["draw_causal", "draw_explanation", "draw_learned_tree", "draw_png", "draw_taxonomy", "graphviz_available",
            "layers", "learned_tree_graph", "to_dot"]
 
@@ -164,7 +166,7 @@ def _builtin(nodes: Mapping[str, Mapping], edges: Sequence[Edge], out: Path, tit
     if title:
         ax.set_title(title, fontsize=10)
     fig.tight_layout()
-    fig.savefig(out, dpi=90)
+    save_figure(fig, out, dpi=90)
     plt.close(fig)
 
 
@@ -178,8 +180,9 @@ def draw_png(nodes: Mapping[str, Mapping], edges: Sequence[Edge], png: str | Pat
     out = Path(png)
     out.parent.mkdir(parents=True, exist_ok=True)
     if engine == "graphviz" or (engine == "auto" and graphviz_available()):
-        subprocess.run(["dot", "-Tpng", "-o", str(out)], input=to_dot(nodes, edges, title=title, rankdir=rankdir),
-                       text=True, check=True, capture_output=True, timeout=60)
+        drawn = subprocess.run(["dot", "-Tpng"], input=to_dot(nodes, edges, title=title, rankdir=rankdir).encode(),
+                               check=True, capture_output=True, timeout=60)
+        replace_file(out, drawn.stdout)
         return "graphviz"
     _builtin(nodes, edges, out, title, rankdir)
     return "builtin"

@@ -28,7 +28,8 @@ import stat
 import tempfile
 from pathlib import Path
 
-__all__ = ["create_new", "folder_refusal", "read_once", "read_regular", "refusal", "replace_file"]
+__all__ = ["create_new", "folder_refusal", "read_once", "read_regular", "refusal", "replace_file",
+           "save_figure"]
 
 
 def _kind(mode: int) -> str:
@@ -103,6 +104,19 @@ def replace_file(path: str | os.PathLike, text: str | bytes, *, mode: int = 0o64
     except BaseException:
         tmp.unlink(missing_ok=True)
         raise
+
+
+def save_figure(fig, path: str | os.PathLike, **options) -> Path:
+    """Draw the matplotlib figure ``fig`` to ``path`` (its format from the name's
+    suffix) as :func:`replace_file` writes: a link at ``path`` is replaced, never
+    written through. ``options`` go to ``savefig``."""
+    import io
+
+    p = Path(path)
+    buf = io.BytesIO()
+    fig.savefig(buf, format=p.suffix.lstrip(".").lower() or "png", **options)
+    replace_file(p, buf.getvalue())
+    return p
 
 
 def read_regular(path: str | os.PathLike) -> bytes | None:

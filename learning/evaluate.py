@@ -34,6 +34,8 @@ from typing import Callable, Mapping, Sequence
 
 import numpy as np
 
+from kb.fileio import save_figure
+
 __all__ = ["CVResult", "ROW_LABELS", "condis_table", "cross_validate", "fold_ids", "format_risk_coverage", "format_table",
            "plot_risk_coverage", "plot_value_errors", "risk_coverage", "table", "value_errors"]
 
@@ -272,8 +274,7 @@ def _save(fig, path) -> Path:
     import matplotlib.pyplot as plt
 
     fig.tight_layout()
-    path = Path(path)
-    fig.savefig(path)
+    path = save_figure(fig, path)
     plt.close(fig)
     return path
 

@@ -33,6 +33,35 @@ def test_builtin_layout_draws_a_graph(tmp_path):
     assert w >= 400 and h >= 200
 
 
+@pytest.mark.parametrize("engine", ["builtin", "graphviz"])
+def test_a_picture_replaces_a_planted_link_instead_of_writing_through_it(tmp_path, engine):
+    """A PNG name that was a link to another file once had that file overwritten with the picture."""
+    if engine == "graphviz" and not graphdraw.graphviz_available():
+        pytest.skip("Graphviz's dot is not installed")
+    victim = tmp_path / "victim.txt"
+    victim.write_text("precious")
+    out = tmp_path / "g.png"
+    out.symlink_to(victim)
+    graphdraw.draw_png({"a": {}, "b": {}}, [("a", "b", {})], out, engine=engine)
+    assert victim.read_text() == "precious"
+    assert not out.is_symlink()
+    png_size(out)
+
+
+def test_a_risk_coverage_plot_replaces_a_planted_link(tmp_path):
+    from learning.evaluate import plot_risk_coverage
+
+    victim = tmp_path / "victim.txt"
+    victim.write_text("precious")
+    out = tmp_path / "risk.png"
+    out.symlink_to(victim)
+    rows = [{"target_coverage": 1.0, "coverage": 1.0, "error_rate": 0.1},
+            {"target_coverage": 0.8, "coverage": 0.8, "error_rate": 0.05}]
+    plot_risk_coverage(rows, out)
+    assert victim.read_text() == "precious" and not out.is_symlink()
+    png_size(out)
+
+
 def test_dot_text_of_a_graph():
     dot = graphdraw.to_dot({"a": {"label": 'say "hi"'}}, [("a", "a", {"label": "w"})])
     assert '"a" [label="say \\"hi\\""' in dot and '"a" -> "a" [style=solid, label="w"' in dot

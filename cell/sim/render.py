@@ -14,6 +14,8 @@ from pathlib import Path
 
 import numpy as np
 
+from kb.fileio import replace_file, save_figure
+
 from .bullet import p
 
 __all__ = ["labelled_snapshot", "project", "write_png", "camera_image"]
@@ -45,7 +47,7 @@ def write_png(sim, path, width: int = 640, height: int = 480) -> None:
 
     png = b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", struct.pack(">IIBBBBB", width, height, 8, 2, 0, 0, 0))
     png += chunk(b"IDAT", zlib.compress(raw, 6)) + chunk(b"IEND", b"")
-    Path(path).write_bytes(png)
+    replace_file(path, png)
 
 
 def project(point, view, proj, width: int, height: int) -> tuple[float, float] | None:
@@ -128,6 +130,6 @@ def labelled_snapshot(sim, png: str | Path, width: int = 640, height: int = 480,
                 bbox=dict(boxstyle="round,pad=0.2", fc="white", ec="none", alpha=0.8))
     out = Path(png)
     out.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(out, dpi=dpi)
+    save_figure(fig, out, dpi=dpi)
     plt.close(fig)
     return named

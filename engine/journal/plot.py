@@ -9,6 +9,7 @@ from typing import Any, Mapping
 
 import numpy as np
 
+from kb.fileio import save_figure
 from kb.model import CHANNELS
 
 from .explain import explain_event
@@ -60,7 +61,7 @@ def plot_trace_band(tr: Mapping[str, Any], png: str | Path, *, detection: Mappin
     fig = trace_figure(tr, detection=detection, title=title)
     out = Path(png)
     out.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(out, dpi=90)
+    save_figure(fig, out, dpi=90)
     plt.close(fig)
     return out
 
