@@ -48,6 +48,7 @@ EXAMPLES = {
                       "--out examples.db",
     "dataset export": "cellsup dataset export sim.db --format uci --out sim.data",
     "campaign": "cellsup campaign --runs 100 --seed 90000 --band-k 4 6 8 --out campaign",
+    "learn-contact": "cellsup learn-contact c7000/journal.db --out contact-motion.yaml",
     "run": "cellsup run examples/plans/pick-and-place.yaml --provoke slippage@transfer --journal run.db",
     "bench": "cellsup bench kb",
 }
@@ -119,6 +120,7 @@ COMMAND_MODULES = (
     "engine.cli.dataset_cmd",
     "engine.cli.run_cmd",
     "engine.cli.campaign_cmd",
+    "engine.cli.contact_cmd",
     "engine.cli.bench_cmd",
 )
 

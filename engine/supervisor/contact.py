@@ -33,7 +33,8 @@ from typing import Any, Mapping
 
 import numpy as np
 
-__all__ = ["FEATURES", "OPERATIONS", "MODEL_PATH", "ContactModel", "contact_vector", "hold_onset", "probe_shape",
+__all__ = ["FEATURES", "OPERATIONS", "MODEL_PATH", "OBSTRUCTION_N", "FRONT_COS", "FRONT_OPERATIONS", "TYPED_OPERATIONS",
+           "end_push", "ContactModel", "contact_vector", "hold_onset", "probe_shape",
            "default_model"]
 
 #: The operations a contact is read in (the model's ``operation`` feature is the index).
@@ -46,6 +47,26 @@ FEATURES = ("operation", "force", "stop_force", "change", "trend", "axis_cos", "
 FOLLOW_N = 15.0
 #: Where the shipped model lives.
 MODEL_PATH = Path(__file__).resolve().parents[2] / "kb" / "learned" / "contact-motion.yaml"
+
+
+#: The labels' obstruction: still pressing this hard at the end (N).
+OBSTRUCTION_N = 100.0   # the labels' obstruction: still pressing this hard at the end (cell.sim.labels)
+#: The labels' front collision: the push within 50 degrees of the motion, against it (cell.sim.labels).
+FRONT_COS = math.cos(math.radians(50.0))
+#: Operations whose failure types tell a front collision from another (approach-ungrasp's do not).
+FRONT_OPERATIONS = ("approach-grasp", "transfer")
+#: Operations whose failures have a failure type (collision, front collision, obstruction).
+TYPED_OPERATIONS = ("approach-grasp", "transfer", "approach-ungrasp")
+
+
+def end_push(trace: np.ndarray | None, last: int = 4) -> float | None:
+    """The least force over the rest reading in the ``last`` samples of a trace (N)."""
+    if trace is None:
+        return None
+    tr = np.asarray(trace, dtype=float)
+    if tr.ndim != 2 or len(tr) < last + 2 or not np.all(np.isfinite(tr[:, :3])):
+        return None
+    return float(np.linalg.norm(tr[-last:, :3] - tr[:2, :3].mean(axis=0), axis=1).min())
 
 
 def _cos(v: np.ndarray, d: np.ndarray) -> float:
@@ -126,25 +147,43 @@ class ContactModel:
     """Learned rules that read a contact as ``moving`` or ``still`` (see the module doc).
 
     ``spec``: ``{"features": [...], "rules": [{"if": {feature: [lo, hi]}, "then": value,
-    "support": n, "error": e}, ...]}``; an interval is ``[lo, hi[`` (None: unbounded).
+    "support": n, "error": e}, ...]}``; an interval is ``[lo, hi[`` (None: unbounded). The
+    first rule that holds gives the reading. A vote of several trees (``"vote": true``) has
+    rules with ``"votes": {value: weight}`` instead of ``then``, one rule of each tree holding
+    for any contact: the value with the largest summed weight is the reading (a tie: the first
+    value in name order).
     """
 
     def __init__(self, spec: Mapping[str, Any]) -> None:
         self.features = list(spec.get("features") or FEATURES)
         self.rules = list(spec.get("rules") or [])
+        self.vote = bool(spec.get("vote"))
         self.trained = dict(spec.get("trained") or {})
 
     def judge(self, info: Mapping[str, Any], operation: str | None) -> tuple[str | None, int | None]:
-        """``(value, rule number)`` of the rule the contact's features satisfy; ``(None, None)``
-        when the operation is not one the model knows or no rule holds."""
+        """``(value, rule number)`` of the rule the contact's features satisfy (of a vote: the
+        value voted for and the rule that gave it the most weight); ``(None, None)`` when the
+        operation is not one the model knows or no rule holds."""
         if operation not in OPERATIONS:
             return None, None
         x = dict(zip(FEATURES, contact_vector(info, operation)))
-        for k, rule in enumerate(self.rules, 1):
-            if all((lo is None or x.get(f, -1.0) >= lo) and (hi is None or x.get(f, -1.0) < hi)
-                   for f, (lo, hi) in rule["if"].items()):
-                return str(rule["then"]), k
-        return None, None
+        held = (k for k, rule in enumerate(self.rules, 1)
+                if all((lo is None or x.get(f, -1.0) >= lo) and (hi is None or x.get(f, -1.0) < hi)
+                       for f, (lo, hi) in rule["if"].items()))
+        if not self.vote:
+            k = next(held, None)
+            return (None, None) if k is None else (str(self.rules[k - 1]["then"]), k)
+        tally: dict[str, float] = {}
+        strongest: dict[str, tuple[float, int]] = {}
+        for k in held:
+            for value, w in self.rules[k - 1]["votes"].items():
+                tally[str(value)] = tally.get(str(value), 0.0) + float(w)
+                if float(w) > strongest.get(str(value), (-1.0, 0))[0]:
+                    strongest[str(value)] = (float(w), k)
+        if not tally:
+            return None, None
+        value = sorted(tally, key=lambda v: (-tally[v], v))[0]
+        return value, strongest[value][1]
 
     @classmethod
     def load(cls, path: str | Path) -> "ContactModel":

@@ -46,6 +46,19 @@ def test_a_learned_reading_replaces_the_hand_one_and_the_record_keeps_both():
     assert learned_motion("still", {"onset_cos": 0.1, "probe_first": 78.0}, "peg-into-hole", model) == "still"
 
 
+def test_a_vote_of_trees_reads_the_value_with_the_most_weight():
+    vote = ContactModel({"features": ["force"], "vote": True, "rules": [
+        {"if": {"force": [None, 50.0]}, "votes": {"moving": 900, "still": 100}},
+        {"if": {"force": [50.0, None]}, "votes": {"still": 1000}},
+        {"if": {"onset_cos": [None, 0.5]}, "votes": {"still": 700, "moving": 300}},
+        {"if": {"onset_cos": [0.5, None]}, "votes": {"moving": 1000}}]})
+    # one leaf of each tree holds: 900 + 300 for moving against 100 + 700 for still
+    assert vote.judge({"force": 20.0, "onset_cos": 0.1}, "transfer") == ("moving", 1)
+    assert vote.judge({"force": 80.0, "onset_cos": 0.1}, "transfer") == ("still", 2)
+    assert vote.judge({"force": 80.0, "onset_cos": 0.9}, "transfer") == ("moving", 4)   # a tie: moving first
+    assert vote.judge({"force": 80.0}, "peg-into-hole") == (None, None)
+
+
 def test_the_reading_is_learned_from_a_campaign_and_read_back_the_same(journal, tmp_path):
     rows = rows_from_journal(journal)
     db = open_readonly(journal)
@@ -66,9 +79,34 @@ def test_the_reading_is_learned_from_a_campaign_and_read_back_the_same(journal, 
 
 
 def test_learning_from_a_journal_that_is_not_there_is_a_clear_error(tmp_path):
-    out = subprocess.run([sys.executable, "-m", "engine.campaign.contact", str(tmp_path / "none.db"),
+    for cmd in (["-m", "engine.campaign.contact"], ["-m", "engine", "learn-contact"]):
+        out = subprocess.run([sys.executable, *cmd, str(tmp_path / "none.db"), "--out", str(tmp_path / "m.yaml")],
+                             capture_output=True, text=True)
+        assert out.returncode == 1 and "none.db: [JN100]" in out.stderr and "Traceback" not in out.stderr, cmd
+        assert not (tmp_path / "m.yaml").exists()
+
+
+def test_cellsup_learn_contact_writes_the_model_the_supervisor_reads(journal, tmp_path):
+    out = subprocess.run([sys.executable, "-m", "engine", "learn-contact", str(journal), "--out",
+                          str(tmp_path / "m.yaml"), "--source", "a test campaign", "--json"],
+                         capture_output=True, text=True)
+    assert out.returncode == 0, out.stderr
+    figures = json.loads(out.stdout)
+    rows = rows_from_journal(journal)
+    assert figures["examples"] == len(rows) and figures["rules"] >= 1
+    text = (tmp_path / "m.yaml").read_text(encoding="utf-8")
+    assert "# Trained on: a test campaign" in text
+    back = ContactModel.load(tmp_path / "m.yaml")
+    right = sum(back.judge(r["contact"], r["operation"])[0] == r["truth"] for r in rows)
+    assert right / len(rows) == pytest.approx(figures["accuracy"], abs=1e-3)
+
+
+def test_learning_from_a_journal_without_probed_contacts_is_refused(tmp_path):
+    # a campaign of nominal runs only: no collision, nothing to learn from
+    run_campaign(runs=1, seed=3, mix=Mix(nominal=1.0), nominal_runs=2, out=tmp_path / "c")
+    out = subprocess.run([sys.executable, "-m", "engine", "learn-contact", str(tmp_path / "c" / "journal.db"),
                           "--out", str(tmp_path / "m.yaml")], capture_output=True, text=True)
-    assert out.returncode == 1 and "none.db: no such journal" in out.stderr and "Traceback" not in out.stderr
+    assert out.returncode == 1 and "[CP130] no probed contacts" in out.stderr and "Traceback" not in out.stderr
     assert not (tmp_path / "m.yaml").exists()
 
 
