@@ -8,6 +8,7 @@ probed contact of a supervised run, and the hand reading stays in the record.
 from __future__ import annotations
 
 import json
+import math
 import subprocess
 import sys
 
@@ -16,7 +17,8 @@ import pytest
 from engine.campaign import Mix, run_campaign
 from engine.campaign.contact import learn_contact_model, rows_from_journal, write_contact_model
 from engine.journal import open_readonly, read_truth
-from engine.supervisor.contact import FEATURES, ContactModel, contact_vector, default_model
+from engine.supervisor.contact import (FEATURES, FRONT_OPERATIONS, OBSTRUCTION_N, ContactModel, contact_vector,
+                                       default_model)
 from engine.supervisor.monitor import learned_motion
 
 MOVING_AND_STILL = """\
@@ -131,3 +133,25 @@ def test_every_contact_is_probed_and_read_by_the_shipped_model(journal, plan):
             assert contact["hand"] in ("still", "moving")
             read.append(contact)
     assert read and probes >= len(read)
+
+
+def test_a_collision_is_head_on_when_the_push_came_within_50_degrees_of_the_motion(journal, plan, kb):
+    # the labels' front collision (cell.sim.labels): the push at its peak within 50 degrees of the motion
+    operator = {n.id: n.operator for n in plan.walk()}
+    db = open_readonly(journal)
+    try:
+        rows = db.execute("SELECT node, failure, data FROM diagnoses").fetchall()
+    finally:
+        db.close()
+    checked = []
+    for node, failure, data in rows:
+        d = json.loads(data)
+        c = d.get("contact") or {}
+        if operator.get(node) not in FRONT_OPERATIONS or "end_force" not in c or "peak_cos" not in c \
+                or c["end_force"] > OBSTRUCTION_N:
+            continue
+        head_on = c["peak_cos"] >= math.cos(math.radians(50))
+        assert d["attributes"]["failure_type"] == ("fr_collision" if head_on else "collision"), (node, c)
+        assert ("front-collision" in kb.taxonomy.path(failure)) == head_on, (node, failure, c)
+        checked.append(head_on)
+    assert checked
