@@ -30,7 +30,7 @@ def test_readme_commands_are_real_commands():
     from engine.cli import build_parser
 
     sub = next(a for a in build_parser()._actions if a.dest == "command")
-    listed = set(re.findall(r"^\| `cellsup (\w+)", README, re.M))
+    listed = set(re.findall(r"^\| `cellsup ([\w-]+)", README, re.M))
     assert listed, "README has no command table"
     assert listed <= set(sub.choices), f"README lists unknown commands: {sorted(listed - set(sub.choices))}"
     assert set(sub.choices) <= listed, f"README does not list: {sorted(set(sub.choices) - listed)}"
