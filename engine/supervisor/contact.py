@@ -159,6 +159,34 @@ class ContactModel:
         self.rules = list(spec.get("rules") or [])
         self.vote = bool(spec.get("vote"))
         self.trained = dict(spec.get("trained") or {})
+        self._bounds = None
+
+    def _matrix(self) -> tuple:
+        """The rules' intervals as arrays (one row per rule, one column per feature named):
+        a vote of many trees is checked at once, not a rule at a time in Python."""
+        if self._bounds is None:
+            names = sorted({f for rule in self.rules for f in rule["if"]})
+            col = {f: j for j, f in enumerate(names)}
+            shape = (len(self.rules), len(names))
+            lo, hi = np.zeros(shape), np.zeros(shape)
+            has_lo, has_hi = np.zeros(shape, bool), np.zeros(shape, bool)
+            for i, rule in enumerate(self.rules):
+                for f, (a, b) in rule["if"].items():
+                    if a is not None:
+                        lo[i, col[f]], has_lo[i, col[f]] = a, True
+                    if b is not None:
+                        hi[i, col[f]], has_hi[i, col[f]] = b, True
+            self._bounds = (names, lo, hi, has_lo, has_hi)
+        return self._bounds
+
+    def _held(self, x: Mapping[str, float]) -> list[int]:
+        """The numbers (from 1) of the rules ``x`` satisfies, in order; a feature ``x`` lacks
+        reads -1, and a bound is compared only where the rule sets one (so NaN fails it)."""
+        names, lo, hi, has_lo, has_hi = self._matrix()
+        v = np.array([x.get(f, -1.0) for f in names], dtype=float)
+        with np.errstate(invalid="ignore"):
+            ok = (~has_lo | (v >= lo)) & (~has_hi | (v < hi))
+        return (np.flatnonzero(ok.all(axis=1)) + 1).tolist()
 
     def judge(self, info: Mapping[str, Any], operation: str | None) -> tuple[str | None, int | None]:
         """``(value, rule number)`` of the rule the contact's features satisfy (of a vote: the
@@ -167,9 +195,7 @@ class ContactModel:
         if operation not in OPERATIONS:
             return None, None
         x = dict(zip(FEATURES, contact_vector(info, operation)))
-        held = (k for k, rule in enumerate(self.rules, 1)
-                if all((lo is None or x.get(f, -1.0) >= lo) and (hi is None or x.get(f, -1.0) < hi)
-                       for f, (lo, hi) in rule["if"].items()))
+        held = iter(self._held(x))
         if not self.vote:
             k = next(held, None)
             return (None, None) if k is None else (str(self.rules[k - 1]["then"]), k)

@@ -155,3 +155,27 @@ def test_a_collision_is_head_on_when_the_push_came_within_50_degrees_of_the_moti
         assert ("front-collision" in kb.taxonomy.path(failure)) == head_on, (node, failure, c)
         checked.append(head_on)
     assert checked
+
+
+def test_the_vote_read_all_at_once_holds_the_rules_a_rule_at_a_time_check_holds():
+    """The shipped vote's rules are checked as arrays; a contact on or beside every bound, or
+    lacking a feature, is read as checking each rule's intervals one by one reads it."""
+    import random
+
+    from engine.supervisor.contact import FEATURES, OPERATIONS, contact_vector, default_model
+
+    model = default_model()
+    bounds = {}
+    for rule in model.rules:
+        for f, pair in rule["if"].items():
+            bounds.setdefault(f, []).extend(t for t in pair if t is not None)
+    rng = random.Random(7)
+    for _ in range(300):
+        info = {f: rng.choice([t, t + 1e-9, t - 1e-9, None, float("nan")])
+                for f in FEATURES if f != "operation" for t in [rng.choice(bounds.get(f) or [0.0])]}
+        op = rng.choice(OPERATIONS)
+        x = dict(zip(FEATURES, contact_vector(info, op)))
+        held = [k for k, rule in enumerate(model.rules, 1)
+                if all((lo is None or x.get(f, -1.0) >= lo) and (hi is None or x.get(f, -1.0) < hi)
+                       for f, (lo, hi) in rule["if"].items())]
+        assert model._held(x) == held
