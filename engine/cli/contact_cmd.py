@@ -16,8 +16,9 @@ __all__ = ["register", "run"]
 def register(sub) -> None:
     p = sub.add_parser("learn-contact", help="learn the moving/still reading of a contact from campaign journals",
                        description="Pair every probed contact of the journals' confirmed collisions with the "
-                                   "object's real motion, grow a CONDIS tree on them and write its leaves as "
-                                   "the model the supervisor reads contacts with.")
+                                   "object's real motion, grow a vote of CONDIS trees on them (one tree with "
+                                   "--members 1) and write their leaves as the model the supervisor reads "
+                                   "contacts with.")
     p.add_argument("journals", nargs="+", metavar="JOURNAL",
                    help="journal.db files of campaigns that provoke moving and still objects")
     p.add_argument("--out", required=True, metavar="FILE.yaml",
