@@ -418,6 +418,7 @@ def test_a_classic_question_and_answer_program_passes_unchanged():
     "(deffacts d (t (time)))",
     "(deffacts d (r (random 1 5)))",
     "(deftemplate q (slot a (default-dynamic (mem-requests))))",
+    "(deftemplate q (slot id (default-dynamic (gensym*))))",
     "(defclass C (is-a USER))\n(definstances i (c of C (x (mem-used))))",
 ])
 def test_what_differs_between_trial_and_load_is_refused_at_reset(text):
@@ -426,8 +427,7 @@ def test_what_differs_between_trial_and_load_is_refused_at_reset(text):
 
 
 @pytest.mark.parametrize("text", [
-    "(defrule r => (printout t (mem-used) (time) (random 1 5) crlf))",
-    "(deftemplate q (slot id (default-dynamic (gensym*))))",
+    "(defrule r => (printout t (mem-used) (time) (random 1 5) (gensym*) crlf))",
     "(deffacts d (m 1 (+ 1 2)))",
 ])
 def test_the_same_calls_elsewhere_are_allowed(text):
