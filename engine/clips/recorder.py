@@ -38,7 +38,7 @@ from . import _capi
 from ._capi import ffi, lib
 from .facts import find_fact
 
-__all__ = ["AVAILABLE", "Firing", "Recorder", "Destinations", "calls_halt", "calls_read", "record_run"]
+__all__ = ["AVAILABLE", "Firing", "Recorder", "Destinations", "calls_read", "record_run"]
 
 AVAILABLE = _capi.STRING_BUILDERS and _capi.CALLBACKS
 
@@ -55,7 +55,6 @@ _OUTPUT = ("stdout", "stdwrn", "stderr")
 STEP_BUFFER = 1 << 16
 _HOOK = b"cellsup-record"
 
-HALT_RE = re.compile(r"\(\s*halt[\s)]")
 # functions that read the terminal, or run text that may (a construct built or
 # loaded at run time, a command file)
 READERS = frozenset({"read", "readline", "read-number", "get-char", "peek-char", "eval", "build", "load",
@@ -72,15 +71,6 @@ def _calls(text: str, names: frozenset[str]) -> bool:
     except ClpSyntaxError:
         return True  # text the checker cannot read: assume the worst
     return any(a == "(" and b.rpartition("::")[2] in names for a, b in zip(tokens, tokens[1:]))
-
-
-def calls_halt(text: str) -> bool:
-    """True when CLIPS text calls ``(halt)`` (in code: not in a comment or a string).
-
-    >>> calls_halt('; (halt)\\n(defrule r => (printout t "(halt)" crlf))'), calls_halt("(defrule r => (halt))")
-    (False, True)
-    """
-    return bool(HALT_RE.search(text)) and _calls(text, frozenset({"halt"}))
 
 
 def calls_read(text: str) -> bool:

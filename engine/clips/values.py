@@ -4,8 +4,6 @@ into CLIPS's C value structs (for facts asserted and modified without parsing).
 
 >>> format_value(["robot-1", "a b", 3, None])
 'robot-1 "a b" 3 nil'
->>> atom_value("-2.5e3"), atom_value('"hello'), atom_value("gripper")
-(-2500.0, 'hello', 'gripper')
 """
 from __future__ import annotations
 
@@ -17,21 +15,20 @@ from clips.common import environment_builder
 
 from ._capi import ffi, lib
 
-__all__ = ["NUMBER_RE", "is_symbol_text", "to_python", "unpin", "format_value", "atom_value", "plain",
+__all__ = ["NUMBER_RE", "is_symbol_text", "to_python", "unpin", "format_value", "plain",
            "slot_mode", "Writer", "SYM", "STR", "AUTO"]
 
 #: a CLIPS number (integer or float) as a whole token
 NUMBER_RE = re.compile(r"[+-]?(\d+\.?\d*([eE][+-]?\d+)?|\.\d+([eE][+-]?\d+)?)$")
-# what ends a symbol or is a token of its own in CLIPS's reader: a symbol
-# holding one of these is written as a string, so it stays one field ('<'
-# only ends a symbol after its first character, which is refused below)
+# what ends a symbol or is a token of its own in CLIPS's reader (a '<' ends
+# one after its first character): a symbol holding one of these is written
+# as a string, so it stays one field
 _BAD_IN_SYMBOL = re.compile(r'[\s()&|~;"<\x00-\x1f\x7f]')
-_SPECIAL_FLOATS = {"inf.0": float("inf"), "-inf.0": float("-inf"), "+inf.0": float("inf")}
 
 
 def is_symbol_text(text: str) -> bool:
     """True when ``text`` can be written as a bare CLIPS symbol."""
-    return bool(text) and not _BAD_IN_SYMBOL.search(text) and text[0] not in "?$<" \
+    return bool(text) and not _BAD_IN_SYMBOL.search(text) and text[0] not in "?$" \
         and not NUMBER_RE.match(text)
 
 
@@ -81,21 +78,6 @@ def format_value(value: Any) -> str:
     if isinstance(value, clips.Symbol) or is_symbol_text(text):
         return text
     return '"' + text.replace("\\", "\\\\").replace('"', '\\"') + '"'
-
-
-def atom_value(token: str) -> Any:
-    """A token of CLIPS's printed trace as Python (a string token keeps its
-    leading quote mark, which is dropped here)."""
-    if token.startswith('"'):
-        return token[1:]
-    if token in _SPECIAL_FLOATS:
-        return _SPECIAL_FLOATS[token]
-    if NUMBER_RE.match(token):
-        try:
-            return int(token)
-        except ValueError:
-            return float(token)
-    return token
 
 
 _T = clips.common.CLIPSType
