@@ -118,24 +118,23 @@ class Capture(clips.Router):
             self.partial.setdefault(name, []).append(message)
             return
         text = "".join(self.partial.pop(name, ())) + message
+        # stderr text becomes an exception or a diagnostic; log it quietly.
+        level = {"stdout": logging.INFO, "stdwrn": logging.WARNING}.get(name, logging.DEBUG)
+        logged = not self.quiet and clips_log.isEnabledFor(level)
         keep = self.lines.maxlen
-        if text.count("\n") > keep and not clips_log.isEnabledFor(logging.DEBUG):
+        if text.count("\n") > keep and not logged:
             # only the last lines are kept: the older ones are never made into
             # Python strings (a rule printing millions of lines cost ~50 bytes each)
             head, *done, rest = text.rsplit("\n", keep)
             done.insert(0, head.rpartition("\n")[2])
-            done = done[-keep:]
         else:
             *done, rest = text.split("\n")
         if rest:
             self.partial[name] = [rest]
         for line in done:
             self.lines.append(line)
-            if not self.quiet:
-                # stderr text becomes an exception or a diagnostic; log it quietly.
-                level = {"stdout": logging.INFO, "stdwrn": logging.WARNING}.get(name, logging.DEBUG)
-                if clips_log.isEnabledFor(level):
-                    clips_log.log(level, "%s", escape_controls(line))
+            if logged:
+                clips_log.log(level, "%s", escape_controls(line))
 
     def take(self) -> str:
         text = "\n".join(self.lines)
