@@ -159,30 +159,28 @@ class ContactModel:
         self.rules = list(spec.get("rules") or [])
         self.vote = bool(spec.get("vote"))
         self.trained = dict(spec.get("trained") or {})
-        self._bounds = None
+        self._bounds = self._matrix()
 
     def _matrix(self) -> tuple:
         """The rules' intervals as arrays (one row per rule, one column per feature named):
         a vote of many trees is checked at once, not a rule at a time in Python."""
-        if self._bounds is None:
-            names = sorted({f for rule in self.rules for f in rule["if"]})
-            col = {f: j for j, f in enumerate(names)}
-            shape = (len(self.rules), len(names))
-            lo, hi = np.zeros(shape), np.zeros(shape)
-            has_lo, has_hi = np.zeros(shape, bool), np.zeros(shape, bool)
-            for i, rule in enumerate(self.rules):
-                for f, (a, b) in rule["if"].items():
-                    if a is not None:
-                        lo[i, col[f]], has_lo[i, col[f]] = a, True
-                    if b is not None:
-                        hi[i, col[f]], has_hi[i, col[f]] = b, True
-            self._bounds = (names, lo, hi, has_lo, has_hi)
-        return self._bounds
+        names = sorted({f for rule in self.rules for f in rule["if"]})
+        col = {f: j for j, f in enumerate(names)}
+        shape = (len(self.rules), len(names))
+        lo, hi = np.zeros(shape), np.zeros(shape)
+        has_lo, has_hi = np.zeros(shape, bool), np.zeros(shape, bool)
+        for i, rule in enumerate(self.rules):
+            for f, (a, b) in rule["if"].items():
+                if a is not None:
+                    lo[i, col[f]], has_lo[i, col[f]] = a, True
+                if b is not None:
+                    hi[i, col[f]], has_hi[i, col[f]] = b, True
+        return names, lo, hi, has_lo, has_hi
 
     def _held(self, x: Mapping[str, float]) -> list[int]:
         """The numbers (from 1) of the rules ``x`` satisfies, in order; a feature ``x`` lacks
         reads -1, and a bound is compared only where the rule sets one (so NaN fails it)."""
-        names, lo, hi, has_lo, has_hi = self._matrix()
+        names, lo, hi, has_lo, has_hi = self._bounds
         v = np.array([x.get(f, -1.0) for f in names], dtype=float)
         with np.errstate(invalid="ignore"):
             ok = (~has_lo | (v >= lo)) & (~has_hi | (v < hi))
