@@ -31,7 +31,7 @@ from typing import Any, Callable
 import numpy as np
 
 from kb.errors import InputError
-from kb.fileio import replace_file
+from kb.fileio import replace_file, save_figure
 from kb.loader import load_kb
 from learning.store import ExampleStore
 
@@ -406,7 +406,7 @@ def _plot_bands(bands: dict, traces: dict, png: Path) -> Path:
     axes[0][0].legend(fontsize=6)
     fig.suptitle(f"nominal force profiles and their bands (mean ± k·std, k = {', '.join(ks)})", fontsize=10)
     fig.tight_layout()
-    fig.savefig(png, dpi=80)
+    save_figure(fig, png, dpi=80)
     plt.close(fig)
     return png
 

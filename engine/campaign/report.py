@@ -6,6 +6,8 @@ from typing import Any
 
 import numpy as np
 
+from kb.fileio import save_figure
+
 __all__ = ["render_summary", "write_plots"]
 
 
@@ -85,7 +87,7 @@ def write_plots(report: dict, out: Path) -> list[str]:
         ax.set_title(f"{op}", fontsize=9)
         fig.tight_layout()
         png = out / f"confusion-{op}.png"
-        fig.savefig(png, dpi=80)
+        save_figure(fig, png, dpi=80)
         plt.close(fig)
         written.append(png.name)
     curve = [c for c in report["operating_curve"] if c["recall"] is not None]
@@ -97,7 +99,7 @@ def write_plots(report: dict, out: Path) -> list[str]:
     ax.set_ylabel("detection recall (%)")
     ax.set_title("monitor operating curve", fontsize=9)
     fig.tight_layout()
-    fig.savefig(out / "operating-curve.png", dpi=80)
+    save_figure(fig, out / "operating-curve.png", dpi=80)
     plt.close(fig)
     written.append("operating-curve.png")
     return written
