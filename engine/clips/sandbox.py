@@ -219,6 +219,7 @@ def _report_fault(watcher: _Watcher, timed_out: bool, status: int, then: str) ->
         where = watcher.over_budget[0]  # the file of the rule that was stopped
         own = [where]
     # names are shown escaped whole: a line feed in a file's name must not print a line of its own
+    shown = escape_name(where)
     message = f"{why} during supervision: a fault of the knowledge base (rule files in use: " \
               f"{', '.join(escape_name(f) for f in own) or 'none'})"
     LAST_FAULT = {"files": own, "why": why, "doing": watcher.doing_now, "file": where}
@@ -226,9 +227,8 @@ def _report_fault(watcher: _Watcher, timed_out: bool, status: int, then: str) ->
     if watcher.over_budget is not None and watcher.stopped_run is not None:
         runs.setdefault(watcher.stopped_run, True)  # a fault of the knowledge base, not an abort
     if runs:
-        _close_runs(runs, "kb-fault", f"{escape_name(where)}: [KB310] {message}")
-    print(escape_controls(f"{escape_name(where)}: [KB310] {message}. The cell stopped with the supervising process; "
-                          f"{then}."),
+        _close_runs(runs, "kb-fault", f"{shown}: [KB310] {message}")
+    print(escape_controls(f"{shown}: [KB310] {message}. The cell stopped with the supervising process; {then}."),
           file=sys.stderr)
 
 
