@@ -20,6 +20,7 @@ UA110  a mapping file or section is malformed (keys, node ids)
 UA111  a mapping names a frame or slot the cell model does not have
 UA112  no mapping of that name
 UA113  a file of the PKI folder is a symbolic link or not a regular file (refused, nothing written)
+UA114  the PKI folder or its key belongs to another user, or others may write the folder or read the key
 ====== ==================================================================
 
 >>> str(OpcuaInputError("--insecure needs a loopback endpoint", path="--insecure", code="UA102"))

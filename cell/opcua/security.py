@@ -19,6 +19,7 @@ import ipaddress
 import logging
 import os
 import socket
+import stat
 from dataclasses import dataclass
 from pathlib import Path
 from urllib.parse import urlparse
@@ -110,6 +111,29 @@ def _refuse(path: Path, why: str | None) -> None:
                               path=str(path), code="UA113")
 
 
+def _refuse_shared(path: Path, *, folder: bool) -> None:
+    """UA114 when ``path`` belongs to another user, or others may write it (a folder)
+    or read it (the private key)."""
+    st = os.stat(path)
+    loose = st.st_mode & (0o022 if folder else 0o077)
+    if hasattr(os, "geteuid") and st.st_uid != os.geteuid():
+        why = f"owned by user {st.st_uid}, not by you"
+    elif loose:
+        why = (f"mode {stat.S_IMODE(st.st_mode):04o}: " +
+               ("others may write in it" if folder else "others may read the private key"))
+    else:
+        return
+    fix = f"chmod {'700' if folder else '600'} it" if not why.startswith("owned") else "use a folder of your own"
+    raise OpcuaInputError(f"{why}: refused ({fix}, or give another --pki folder)", path=str(path), code="UA114")
+
+
+def _write_private(path: Path, data: bytes) -> None:
+    """Create ``path`` with mode 0600 from the start (never through a link, never over a file)."""
+    fd = os.open(path, os.O_WRONLY | os.O_CREAT | os.O_EXCL | getattr(os, "O_NOFOLLOW", 0), 0o600)
+    with os.fdopen(fd, "wb") as out:
+        out.write(data)
+
+
 class Pki:
     """A PKI folder: this side's key and self-signed certificate (made on first use) and
     ``trusted/``, the client certificates a server accepts for certificate login.
@@ -132,25 +156,44 @@ class Pki:
         return APP_URI_SERVER if self.role == "server" else APP_URI_CLIENT
 
     async def ensure(self) -> None:
-        """Create the folder, the key and the certificate when missing (or no longer valid)."""
-        from asyncua.crypto.cert_gen import setup_self_signed_certificate
+        """Create the folder, the key and the certificate when missing (or no longer valid).
+
+        The folder is made readable by its owner only, and the key is created with mode
+        0600 in the same call that creates it, so there is no moment when another user
+        could open it. A folder or key that someone else owns or can write, or a key
+        others can read, is refused (UA114): its key may be known, its trust planted.
+        """
+        from asyncua.crypto import cert_gen
+        from cryptography import x509
+        from cryptography.hazmat.primitives.serialization import Encoding
         from cryptography.x509.oid import ExtendedKeyUsageOID
 
         for p in (self.folder, self.trusted_dir):
             _refuse(p, folder_refusal(p))
         for p in (self.key_path, self.cert_path):
             _refuse(p, refusal(p))  # the key would be written wherever a link leads
-        self.folder.mkdir(parents=True, exist_ok=True)
-        self.trusted_dir.mkdir(exist_ok=True)
-        use = [ExtendedKeyUsageOID.SERVER_AUTH if self.role == "server" else ExtendedKeyUsageOID.CLIENT_AUTH]
-        fresh = not self.cert_path.exists()
-        await setup_self_signed_certificate(self.key_path, self.cert_path, self.app_uri, socket.gethostname(),
-                                            use, {"commonName": f"cellsup {self.role}"})
-        try:
-            os.chmod(self.key_path, 0o600)
-        except OSError:  # pragma: no cover - a file system without modes
-            pass
+        for p in (self.folder, self.trusted_dir):
+            if not p.exists():
+                p.mkdir(mode=0o700, parents=p is self.folder)
+            _refuse_shared(p, folder=True)
+        if self.key_path.exists():
+            _refuse_shared(self.key_path, folder=False)
+            key = await cert_gen.load_private_key(self.key_path)
+            fresh = not self.cert_path.exists()
+        else:
+            key = cert_gen.generate_private_key()
+            _write_private(self.key_path, cert_gen.dump_private_key_as_pem(key))
+            fresh = True
+        if not fresh:
+            fresh = cert_gen.check_certificate(await cert_gen.load_certificate(self.cert_path),
+                                               self.app_uri, socket.gethostname())
         if fresh:
+            use = [ExtendedKeyUsageOID.SERVER_AUTH if self.role == "server" else ExtendedKeyUsageOID.CLIENT_AUTH]
+            cert = cert_gen.generate_self_signed_app_certificate(
+                key, self.app_uri, {"commonName": f"cellsup {self.role}"},
+                [x509.UniformResourceIdentifier(self.app_uri), x509.DNSName(socket.gethostname())],
+                extended=use, days=365)
+            replace_file(self.cert_path, cert.public_bytes(encoding=Encoding.DER))
             log.info("created %s certificate %s (%s)", self.role, self.cert_path, self.fingerprint())
 
     def fingerprint(self) -> str:

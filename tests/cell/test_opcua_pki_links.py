@@ -47,3 +47,40 @@ def test_a_planted_fingerprint_link_is_refused_and_a_real_one_is_kept(tmp_path, 
     kept = servers / "127.0.0.1_4841.sha256"
     assert kept.read_text() == "cd" * 32 + "\n" and not kept.is_symlink()
     pki.check_server("opc.tcp://127.0.0.1:4841/cellsup", "cd" * 32)   # the same again: accepted
+
+
+def test_the_key_is_private_from_its_creation_even_under_a_permissive_umask(tmp_path):
+    """The key is created 0600 by the call that creates it (an open with that mode), not
+    chmod-ed afterwards: under umask 000 a chmod-after writer would leave it 0666 first."""
+    import os
+    import stat
+
+    old = os.umask(0)
+    try:
+        asyncio.run(Pki(tmp_path / "pki", "server").ensure())
+    finally:
+        os.umask(old)
+    mode = lambda p: stat.S_IMODE(os.stat(p).st_mode)  # noqa: E731
+    assert mode(tmp_path / "pki") == 0o700 and mode(tmp_path / "pki" / "trusted") == 0o700
+    assert mode(tmp_path / "pki" / "server-key.pem") == 0o600
+    assert (tmp_path / "pki" / "server-cert.der").read_bytes()[:1] == b"\x30"   # a DER certificate
+
+
+def test_a_key_others_may_read_or_a_folder_others_may_write_is_refused(tmp_path):
+    import os
+
+    pki = Pki(tmp_path / "pki", "client")
+    asyncio.run(pki.ensure())
+    first = pki.fingerprint()
+    asyncio.run(pki.ensure())                      # a second use keeps the key and the certificate
+    assert pki.fingerprint() == first
+    os.chmod(pki.key_path, 0o644)
+    with pytest.raises(OpcuaInputError) as info:
+        asyncio.run(pki.ensure())
+    assert str(info.value) == (f"{pki.key_path}: [UA114] mode 0644: others may read the private key: "
+                               f"refused (chmod 600 it, or give another --pki folder)")
+    os.chmod(pki.key_path, 0o600)
+    os.chmod(pki.trusted_dir, 0o777)               # anyone could plant a trusted client certificate
+    with pytest.raises(OpcuaInputError) as info:
+        asyncio.run(pki.ensure())
+    assert info.value.code == "UA114" and "others may write in it" in str(info.value)
