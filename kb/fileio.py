@@ -64,8 +64,11 @@ def _refusal(p: Path, *, folder: bool) -> str | None:
     except OSError as exc:
         return f"cannot be examined: {exc.strerror or exc}"
     if stat.S_ISLNK(st.st_mode):
-        return f"a symbolic link (to {os.readlink(p)}), " + ("not a folder of its own" if folder else
-                                                             "not a file cellsup wrote")
+        try:
+            to = f" (to {os.readlink(p)})"
+        except OSError:   # removed or replaced since: a link all the same
+            to = ""
+        return f"a symbolic link{to}, " + ("not a folder of its own" if folder else "not a file cellsup wrote")
     if folder and not stat.S_ISDIR(st.st_mode):
         return f"{'a file' if stat.S_ISREG(st.st_mode) else _kind(st.st_mode)}, not a folder"
     if not folder and not stat.S_ISREG(st.st_mode):
@@ -166,3 +169,55 @@ def read_once(p: Path, limit: int, error, where: dict, *, inside=None) -> bytes:
         return b"".join(chunks)
     finally:
         os.close(fd)
+
+
+class LinkedDatabase(OSError):
+    """An SQLite file that cellsup must not open: its name is (or became) a symbolic
+    link, or not a regular file. ``why`` says which, as :func:`refusal` does."""
+
+    def __init__(self, why: str) -> None:
+        super().__init__(why)
+        self.why = why
+
+
+def connect_sqlite(path: str | os.PathLike, *, create: bool = True, timeout: float = 10.0):
+    """An SQLite connection to the regular file ``path``, never through a link.
+
+    Checking the name first and then connecting leaves a moment in which a link can
+    be planted there, and SQLite follows links. So the file is created, when
+    ``create`` and it is missing, by an exclusive open that refuses links, then
+    opened without SQLite's create flag; the name SQLite resolved is compared with
+    the file's own before anything is read or written. Raises :class:`LinkedDatabase`
+    when the name is a link (nothing is created or written where it leads), and
+    ``sqlite3.Error``/``OSError`` for the rest.
+    """
+    import sqlite3
+    from urllib.parse import quote
+
+    p = Path(path)
+    why = refusal(p)
+    if why is not None:
+        raise LinkedDatabase(why)
+    for _attempt in range(3 if create else 0):
+        try:
+            os.close(os.open(p, os.O_WRONLY | os.O_CREAT | os.O_EXCL | getattr(os, "O_NOFOLLOW", 0), 0o644))
+            break
+        except FileExistsError:   # there already: a regular file, or a link planted just now
+            why = refusal(p)
+            if why is not None:
+                raise LinkedDatabase(why) from None
+            if os.path.lexists(p):
+                break
+    real = Path(os.path.realpath(p.parent)) / p.name
+    conn = sqlite3.connect(f"file:{quote(str(real))}?mode=rw", uri=True, timeout=timeout, isolation_level=None)
+    try:
+        opened = conn.execute("PRAGMA database_list").fetchone()[2]
+        why = refusal(p)
+        if why is None and opened != str(real):
+            why = f"a name SQLite resolved to {opened}"
+        if why is not None:
+            raise LinkedDatabase(why)
+    except BaseException:
+        conn.close()
+        raise
+    return conn

@@ -38,7 +38,7 @@ from typing import Any
 
 import numpy as np
 
-from kb.fileio import refusal
+from kb.fileio import LinkedDatabase, connect_sqlite
 from learning.dataset import Dataset
 from learning.errors import DataError
 
@@ -166,17 +166,17 @@ class ExampleStore:
         if create and not self.path.exists() and not self.path.parent.is_dir():
             raise DataError(f"cannot create the example store: folder {self.path.parent} does not exist",
                             path=where, code="LD101")
-        why = refusal(self.path)
-        if why is not None:
-            # SQLite would create or rewrite a database wherever a link planted under the name leads
-            raise DataError(f"{why}: refused, the example store is not opened through it", path=where,
-                            code="LD206")
         self._create = create
         self._conn = None
         try:
-            self._conn = sqlite3.connect(str(self.path), timeout=BUSY_TIMEOUT_MS / 1000, isolation_level=None)
+            # SQLite would create or rewrite a database wherever a link planted under the name
+            # leads, even one planted after a check of the name
+            self._conn = connect_sqlite(self.path, create=create, timeout=BUSY_TIMEOUT_MS / 1000)
             self._conn.execute(f"PRAGMA busy_timeout = {BUSY_TIMEOUT_MS}")
             self._open_schema()
+        except LinkedDatabase as exc:
+            raise DataError(f"{exc.why}: refused, the example store is not opened through it", path=where,
+                            code="LD206") from None
         except sqlite3.Error as exc:
             self._close_quietly()
             raise _store_error(exc, where) from None

@@ -20,7 +20,7 @@ import time
 from pathlib import Path
 from typing import Any, Iterable, Mapping
 
-from kb.fileio import refusal
+from kb.fileio import LinkedDatabase, connect_sqlite
 from kb.model import CHANNELS
 
 from engine import guardian
@@ -41,14 +41,14 @@ class Journal:
 
     def __init__(self, path: str | Path) -> None:
         self.path = Path(path)
-        why = refusal(self.path)
-        if why is not None:
-            # SQLite would create or write the database wherever a link planted under the
-            # (default, fixed) name leads; its -wal and -shm files it opens without following
-            raise JournalError(f"{why}: refused, the journal is not written through it (remove it, or give "
-                               f"another --journal)", path=str(self.path), code="JN106")
         self.path.parent.mkdir(parents=True, exist_ok=True)
-        self._db = sqlite3.connect(str(self.path), timeout=10.0, isolation_level=None)
+        try:
+            # SQLite would create or write the database wherever a link planted under the
+            # (default, fixed) name leads, even one planted after a check of the name
+            self._db = connect_sqlite(self.path, timeout=10.0)
+        except LinkedDatabase as exc:
+            raise JournalError(f"{exc.why}: refused, the journal is not written through it (remove it, or give "
+                               f"another --journal)", path=str(self.path), code="JN106") from None
         self._db.execute("PRAGMA journal_mode=WAL")
         # In WAL mode, synchronous=NORMAL writes each commit to the WAL file without
         # waiting for the disk: a killed process (SIGKILL, a crash of CLIPS's C code)
