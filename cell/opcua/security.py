@@ -206,8 +206,10 @@ class Pki:
         known = self.folder / "servers" / f"{host}_{port}.sha256"
         _refuse(known.parent, folder_refusal(known.parent))
         _refuse(known, refusal(known))
+        if not known.parent.exists():
+            known.parent.mkdir(mode=0o700, parents=True)
+        _refuse_shared(known.parent, folder=True)   # whoever can write it can pin a server of theirs
         if not known.exists():
-            known.parent.mkdir(parents=True, exist_ok=True)
             replace_file(known, seen + "\n")
             log.info("trusting the server certificate of %s on first use: %s", endpoint, seen)
             return

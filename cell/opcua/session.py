@@ -134,10 +134,18 @@ class Session:
         client.session_timeout = int(self.session_timeout * 1000)
         client.application_uri = APP_URI_CLIENT
         client.name = client.description = "cellsup supervisor"
+        self.server_fingerprint = None
         if not creds.insecure or creds.certificate:
             await self.pki.ensure()
+            # set_security asks the endpoint for its certificate (GetEndpoints) and opens the
+            # secure channel to that certificate only; it is checked against the one trusted on
+            # first use here, before a session exists and before a password is sent
             await client.set_security(SecurityPolicyBasic256Sha256, str(self.pki.cert_path), str(self.pki.key_path),
                                       mode=ua.MessageSecurityMode.SignAndEncrypt)
+            cert = client.security_policy.peer_certificate
+            self.server_fingerprint = fingerprint(cert) if cert else None
+            if self.server_fingerprint:
+                self.pki.check_server(self.endpoint, self.server_fingerprint)
         if creds.user:
             client.set_user(creds.user)
             client.set_password(creds.password or "")
@@ -153,10 +161,6 @@ class Session:
                 pass
             raise
         try:
-            cert = client.security_policy.peer_certificate
-            self.server_fingerprint = fingerprint(cert) if cert else None
-            if self.server_fingerprint:
-                self.pki.check_server(self.endpoint, self.server_fingerprint)
             namespaces = await client.get_namespace_array()
             self._nodes = {}
             for _what, text in self.mapping.nodes():

@@ -84,3 +84,15 @@ def test_a_key_others_may_read_or_a_folder_others_may_write_is_refused(tmp_path)
     with pytest.raises(OpcuaInputError) as info:
         asyncio.run(pki.ensure())
     assert info.value.code == "UA114" and "others may write in it" in str(info.value)
+
+
+def test_a_servers_folder_others_may_write_is_refused(tmp_path):
+    import os
+
+    pki = Pki(tmp_path / "pki", "client")
+    asyncio.run(pki.ensure())
+    pki.check_server("opc.tcp://127.0.0.1:4840/cellsup", "ab" * 32)
+    os.chmod(tmp_path / "pki" / "servers", 0o777)      # anyone could pin a server certificate of theirs
+    with pytest.raises(OpcuaInputError) as info:
+        pki.check_server("opc.tcp://127.0.0.1:4840/cellsup", "ab" * 32)
+    assert info.value.code == "UA114" and str(info.value).startswith(f"{tmp_path / 'pki' / 'servers'}: [UA114]")
