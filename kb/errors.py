@@ -15,22 +15,28 @@ from typing import Iterable
 __all__ = ["CellsupError", "Diagnostic", "InputError", "KBError", "UnsafeRuleError", "escape_controls",
            "escape_name"]
 
-# C0 and C1 controls but line feed and tab, and the Unicode marks that reorder
-# what a terminal shows (bidirectional embeddings, overrides and isolates)
-_BIDI = "\u061c\u200e\u200f\u202a-\u202e\u2066-\u2069"
+#: escaped besides the C0 and C1 controls: characters that show nothing or move text: every Unicode format character (category Cf: bidi marks
+#: and isolates, zero-width space and joiners, the BOM, tag characters, ...), line and paragraph
+#: separators, variation selectors and the fillers that print as blanks. A name holding one could
+#: look exactly like another (a rule named like a shipped one) or reorder what follows it.
+_BIDI = ("\u00ad\u034f\u0600-\u0605\u061c\u06dd\u070f\u0890\u0891\u08e2\u115f\u1160\u17b4\u17b5"
+         "\u180b-\u180f\u200b-\u200f\u2028-\u202e\u2060-\u206f\u3164\ufe00-\ufe0f\ufeff\uffa0"
+         "\ufff9-\ufffb\U000110bd\U000110cd\U00013430-\U0001343f\U0001bca0-\U0001bca3"
+         "\U0001d173-\U0001d17a\U000e0001-\U000e007f\U000e0100-\U000e01ef")
 _CONTROL = re.compile(f"[\\x00-\\x08\\x0b-\\x1f\\x7f-\\x9f{_BIDI}]")
 _NAME_CONTROL = re.compile(f"[\\x00-\\x1f\\x7f-\\x9f{_BIDI}]")
 
 
 def _escape(match: re.Match) -> str:
     code = ord(match.group())
-    return f"\\x{code:02x}" if code < 0x100 else f"\\u{code:04x}"
+    return f"\\x{code:02x}" if code < 0x100 else f"\\u{code:04x}" if code < 0x10000 else f"\\U{code:08x}"
 
 
 def escape_controls(text: str) -> str:
-    r"""``text`` with its control characters (but line feeds and tabs) and its
-    bidirectional-text marks written as ``\\xNN`` / ``\\uNNNN`` escapes, so that
-    a file's name or text cannot drive or reorder the terminal.
+    r"""``text`` with its control characters (but line feeds and tabs), its
+    bidirectional-text marks and its invisible characters written as ``\\xNN`` /
+    ``\\uNNNN`` escapes, so that a file's name or text cannot drive or reorder
+    the terminal, nor pass for another name.
 
     >>> escape_controls("red\x1b[2Jalert\u202e\n")
     'red\\x1b[2Jalert\\u202e\n'

@@ -341,3 +341,24 @@ def test_a_function_of_a_sibling_in_a_plain_folder_is_named_where_it_is_defined(
     lines = [ln for ln in res.stderr.splitlines() if "[KB" in ln]
     assert len(lines) == 1 and lines[0].startswith(f"{tmp_path / 'b.clp'}:1: [KB402]"), lines
     assert f"which {tmp_path / 'a.clp'} defines" in lines[0] and "loads on its own" in lines[0]
+
+
+def test_a_rule_named_like_a_shipped_one_with_an_invisible_character_shows_the_difference(tmp_path):
+    """A zero-width space makes `mon-precondition-not-met\u200b` look exactly like the shipped
+    rule in kb show, the journal and fault lines: every invisible or format character is
+    shown escaped."""
+    import subprocess
+    import sys
+    import unicodedata
+
+    from kb.errors import escape_controls
+
+    clp = tmp_path / "zw.clp"
+    clp.write_text("(defrule mon-precondition-not-met\u200b (zz-never) => )\n", encoding="utf-8")
+    res = subprocess.run([sys.executable, "-m", "engine", "kb", "show", "rules", "--kb", str(clp)],
+                         capture_output=True, text=True, timeout=120)
+    assert res.returncode == 0, res.stderr
+    assert "\u200b" not in res.stdout and "mon-precondition-not-met\\u200b" in res.stdout, res.stdout
+    invisible = [chr(c) for c in range(0x110000) if unicodedata.category(chr(c)) == "Cf"]
+    assert invisible and all(escape_controls(ch) != ch for ch in invisible)
+    assert escape_controls("\U000e0041") == "\\U000e0041" and escape_controls("caf\u00e9 \u4e2d") == "caf\u00e9 \u4e2d"
