@@ -204,7 +204,8 @@
    episode: the node is diagnosed (unless a system fault explains it)."
   (declare (salience ?*salience-learned-diagnosis*))
   (classification (episode ?e))
-  (taxonomy-attribute (node ?n) (set ?s))
+  (taxonomy-attribute (node ?n) (set ?s) (attribute ?a1) (value ?v1))
+  (exists (classification (episode ?e) (attribute ?a1) (value ?v1)))
   (forall (taxonomy-attribute (node ?n) (set ?s) (attribute ?a) (value ?v))
           (classification (episode ?e) (attribute ?a) (value ?v)))
   (taxonomy-node (name ?n) (level ?l))
