@@ -205,6 +205,7 @@
   (declare (salience ?*salience-learned-diagnosis*))
   (classification (episode ?e))
   (taxonomy-attribute (node ?n) (set ?s) (attribute ?a1) (value ?v1))
+  ; implied by the forall below: it spares the forall the attributes not classified
   (exists (classification (episode ?e) (attribute ?a1) (value ?v1)))
   (forall (taxonomy-attribute (node ?n) (set ?s) (attribute ?a) (value ?v))
           (classification (episode ?e) (attribute ?a) (value ?v)))
