@@ -195,23 +195,31 @@ class Journal:
         ``diagnosis``: ``{"failure", "family", "level", "source", "summary", ...}``;
         ``recovery``: ``{"strategy", "reason", "priority", "attempt", "outcome", ...}``.
         """
-        now = time.time()
-        with self._tx():
-            cur = self._db.execute(
-                "INSERT INTO events (run, time, kind, node, episode, data) VALUES (?,?,?,?,?,?)",
-                (run, now, kind, node, episode, _dumps(data)))
-            ev = int(cur.lastrowid)
-            details = (ev, run, node, episode, dict(trace) if trace is not None else None,
-                       dict(deviation) if deviation is not None else None,
-                       [_firing(f) for f in firings] if firings is not None else None,
-                       dict(diagnosis) if diagnosis is not None else None,
-                       dict(recovery) if recovery is not None else None)
-            if self._batch is None:
-                self._details(*details)
-            else:   # written with the batch's commit, in this order (the event's row is there now)
-                self._pending.append(details)
+        row = (run, time.time(), kind, node, episode, _dumps(data))
+        details = (run, node, episode, dict(trace) if trace is not None else None,
+                   dict(deviation) if deviation is not None else None,
+                   [_firing(f) for f in firings] if firings is not None else None,
+                   dict(diagnosis) if diagnosis is not None else None,
+                   dict(recovery) if recovery is not None else None)
+        if self._batch is None:
+            with self._tx():
+                ev = self._insert_event(row)
+                self._details(ev, *details)
+        else:
+            # In a batch the event's row is its only statement until the commit (its details
+            # are written then, in this order), and one statement is undone by itself when it
+            # fails: no savepoint of its own is needed.
+            if not self._batch:
+                self._db.execute("BEGIN IMMEDIATE")
+                self._batch = True
+            ev = self._insert_event(row)
+            self._pending.append((ev, *details))
         log.debug("journal event %d %s node=%s episode=%s", ev, kind, node, episode)
         return ev
+
+    def _insert_event(self, row: tuple) -> int:
+        cur = self._db.execute("INSERT INTO events (run, time, kind, node, episode, data) VALUES (?,?,?,?,?,?)", row)
+        return int(cur.lastrowid)
 
     def _write_pending(self) -> None:
         pending, self._pending = self._pending, []
