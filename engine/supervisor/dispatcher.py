@@ -20,8 +20,8 @@
    the failure goes up to the parent with its context, and from the top to the human operator with a
    replan/reschedule request. The nominal plan is never altered.
 
-Every step is journalled (:mod:`engine.journal`); ``observer(kind, text, data)`` gets a
-readable account as it goes. The result is a :class:`~engine.supervisor.reports.RunReport`.
+Every step is journalled (:mod:`engine.journal`, a failure's records at its decision: :mod:`.latency`);
+``observer(kind, text, data)`` gets a readable account. The result is a :class:`~engine.supervisor.reports.RunReport`.
 """
 from __future__ import annotations
 
@@ -32,11 +32,11 @@ from typing import Any, Callable
 
 import numpy as np
 
-from engine.journal.store import journal_batch, journal_flush
 from engine.plans import Plan, PlanNode
 from engine.supervisor.cellport import CellPort, Execution
 from engine.supervisor.concurrency import StageState, run_concurrent_stage
 from engine.supervisor.diagnoser import Diagnoser
+from engine.supervisor.latency import decision_made, failure_window
 from engine.supervisor.frameport import FramePort
 from engine.supervisor.monitor import ExecutionMonitor, Symptom, breach_excess, motion_direction
 from engine.tutor import AbsentOperator
@@ -212,7 +212,7 @@ class Supervisor:
                 self._say("done", f"{'  ' * depth}{node.id} {state}", node=node.id)
                 return state
             self.world.set_state(node.id, "failed")
-            with journal_batch(self.journal):   # committed when the recovery is chosen (_recover)
+            with failure_window(self.journal):   # its records commit when the recovery is chosen
                 if failure is None:
                     failure = self._diagnose(node, symptom, depth)
                 else:
@@ -420,7 +420,7 @@ class Supervisor:
         failure = Failure(symptom, d, report, clips_ep)
         self.stages.branch_failed(self, node, depth)   # the branches beside it: finish or pause
         if d.needs_operator:
-            journal_flush(self.journal)   # what is known so far, before waiting for the operator
+            decision_made(self.journal)   # what is known so far, before waiting for the operator
             self.questions.ask(node, failure, reason=d.reason)
         report.diagnosis = d.to_dict()
         removed = self.world.follow_gripper(symptom.sensors)
@@ -452,12 +452,12 @@ class Supervisor:
             self._rec("recovery-chosen", node, failure.report.episode, firings=choice.firings,
                       recovery=dict(entry))
             self._say("recovery", f"{'  ' * depth}{node.id}: no recovery at this level", node=node.id)
-            journal_flush(self.journal)
+            decision_made(self.journal)
             return False
         strategy = choice.chosen.strategy
         tried.append(strategy)
         self._say("recovery", f"{'  ' * depth}{node.id}: {strategy} ({choice.chosen.reason})", node=node.id)
-        journal_flush(self.journal)   # the failure's events, committed before the recovery acts
+        decision_made(self.journal)   # the failure's events, committed before the recovery acts
         steps = self.recoverer.subplan(strategy, node, self._plan, attempt)
         ok = self._run_subplan(node, steps, depth, entry)
         if ok and strategy in STRATEGY_ASKS_OPERATOR:
