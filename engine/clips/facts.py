@@ -135,6 +135,8 @@ class FactList:
         self.recorder = recorder
         self.writer = Writer(env)
         self.slot_modes: dict[str, dict[str, int]] = {}
+        self.slot_keys: dict[str, dict[str, tuple[bytes, int]]] = {}
+        self._builder = None    # the environment's fact builder (clipspy's, made with it)
         self.tpl_slots: dict = {}
         self.multi_cache: dict[str, frozenset[str]] = {}
         #: index -> C fact of the facts in the fact list, in its order (with :meth:`track`)
@@ -176,6 +178,7 @@ class FactList:
         self.tpl_slots.clear()
         # (the facts read are those of live facts, whose templates are still there)
         self.multi_cache.clear()
+        self.slot_keys.clear()
 
     def modes(self, template: str) -> dict[str, int]:
         modes = self.slot_modes.get(template)
@@ -194,21 +197,31 @@ class FactList:
 
     # -- writing ---------------------------------------------------------------------
 
+    def _slot_keys(self, template: str) -> dict[str, tuple[bytes, int]]:
+        """Slot name -> (its name in C, its mode), per template (as :meth:`modes`)."""
+        keys = self.slot_keys.get(template)
+        if keys is None:
+            keys = self.slot_keys[template] = {s: (s.encode(), m) for s, m in self.modes(template).items()}
+        return keys
+
     def assert_fact(self, template: str, slots: dict, set_template: bool = True) -> int:
         """Assert one template fact; its index. LookupError (unknown template),
         KeyError (unknown slot), TypeError/ValueError (value refused)."""
-        modes = self.modes(template)
-        builder = environment_builder(self.env._env, "fact")
+        keys = self._slot_keys(template)
+        builder = self._builder
+        if builder is None:
+            builder = self._builder = environment_builder(self.env._env, "fact")
         # A fact builder keeps its template after FBAssert: a batch of facts of
         # one template sets it once (set_template=False for the next ones).
         if set_template and lib.FBSetDeftemplate(builder, template.encode()) != lib.FBE_NO_ERROR:
             raise LookupError(f"template '{template}' not found")
+        value_of = self.writer.value
         for slot, value in slots.items():
-            mode = modes.get(slot)
-            if mode is None:
+            key = keys.get(slot)
+            if key is None:
                 lib.FBAbort(builder)
                 raise KeyError(f"template '{template}' has no slot '{slot}'")
-            ret = lib.FBPutSlot(builder, slot.encode(), self.writer.value(value, mode))
+            ret = lib.FBPutSlot(builder, key[0], value_of(value, key[1]))
             if ret != lib.PSE_NO_ERROR:
                 lib.FBAbort(builder)
                 err = clips.common.PUT_SLOT_ERROR[ret](slot)

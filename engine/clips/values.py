@@ -131,6 +131,11 @@ class Writer:
 
     def atom(self, value: Any, mode: int):
         ptr = self.ptr
+        t = type(value)   # the common exact types first (a feature's float, a count), then the general checks
+        if t is float:
+            return lib.CreateFloat(ptr, value)
+        if t is int:
+            return lib.CreateInteger(ptr, value)
         if isinstance(value, str):
             if isinstance(value, clips.Symbol):
                 return lib.CreateSymbol(ptr, value.encode())
