@@ -185,10 +185,9 @@ def branch_decisions(kb: Any, engine: Any, failed: PlanNode | str, running: list
         facts.append(engine.assert_fact("concurrent-branch", node=n.id, operator=n.operator, kind=how[0],
                                         **{"failed-node": failed_id, "failed-operator": "none"}))
     engine.run()
-    out = {}
-    for f in engine.facts("branch-decision"):
-        out[str(f["node"])] = (str(f["decision"]), str(f["reason"]))
-    engine.retract([f["__index"] for f in engine.facts("branch-decision")] + facts)
+    decided = engine.facts("branch-decision")
+    out = {str(f["node"]): (str(f["decision"]), str(f["reason"])) for f in decided}
+    engine.retract([f["__index"] for f in decided] + facts)
     return {n.id: out.get(n.id, ("pause", "no rule decided")) for n in running}
 
 
