@@ -21,6 +21,9 @@ password login):
   the trace and the sensors), the journal's records, diagnosis and the recovery
   choice. Median, beside the
   same runs on the in-process link;
+- **the supervisor's CPU time** in the same runs, from the deviation announced to
+  the recovery chosen (its thread's own time: the figure a loaded machine does not
+  inflate, for comparing trees side by side);
 - **slot read through frames + OPC UA** (``feeder_1.part_present``) beside a
   raw asyncua read of the same node on its own session, and the in-process read;
 - **sensor sweep** (the ten discrete sensors and the controller's health) in
@@ -109,7 +112,7 @@ def _latencies(harness, plan, kb, engine, runs: int, answered_at, arrived_at, li
     from engine.supervisor.dispatcher import Supervisor
 
     out: dict[str, list[float]] = {k: [] for k in ("total", "arrived", "decision", "journal", "sweep", "requests",
-                                                   "commit")}
+                                                   "commit", "cpu")}
     with tempfile.TemporaryDirectory() as tmp:
         for r in range(runs):
             harness.arm([("object-still", "transfer", {"size": "large", "hardness": "hard", "at": 0.5})])
@@ -120,13 +123,17 @@ def _latencies(harness, plan, kb, engine, runs: int, answered_at, arrived_at, li
             seen: list[float] = []
             spans: list[tuple[str, float, float]] = []
 
+            cpu: list[float] = []
+
             def observe(kind, text, data):
                 if kind == "deviation" and not marks:
                     seen.append(time.time())
+                    cpu.append(time.thread_time())
                     marks.append(answered_at())
                     marks.append(arrived_at())
                 elif kind in ("recovery", "escalate") and marks and not chosen:
                     chosen.append(time.time())   # the recovery chosen, or none at this level
+                    cpu.append(time.thread_time())
             with Journal(path) as journal:
                 port = harness.new_port(plan)
                 _timed(journal, "record", "journal", spans)
@@ -142,6 +149,7 @@ def _latencies(harness, plan, kb, engine, runs: int, answered_at, arrived_at, li
                 out["total"].append((end - marks[0]) * 1000.0)
                 out["arrived"].append((seen[0] - marks[0]) * 1000.0)
                 out["decision"].append((end - start) * 1000.0)
+                out["cpu"].append((cpu[1] - cpu[0]) * 1000.0)
                 sweeps = [(a, b) for k, a, b in spans if k == "sweep"]
                 commits = [b - a for k, a, b in spans if k == "commit" and a >= end]
                 out["commit"].append((commits[0] if commits else 0.0) * 1000.0)
@@ -208,6 +216,11 @@ def latency_rows(quick: bool, endpoint: str, pki: Path) -> list[dict]:
                      f"diagnosis, recovery and the rest {rest:.2f} ms; in process {local_parts}; then the "
                      f"commit of the failure's records {med(over_['commit']):.2f} ms over OPC UA, "
                      f"{med(local_['commit']):.2f} ms in process"},
+            {"figure": "supervisor's CPU time, deviation announced -> chosen recovery over OPC UA (median)",
+             "value": med(over_["cpu"]), "unit": "ms", "baseline_name": "in-process link, same runs",
+             "baseline": med(local_["cpu"]), "ratio": med(over_["cpu"]) / max(med(local_["cpu"]), 1e-9),
+             "note": "the supervisor thread's own CPU time (time.thread_time) for the diagnosis, the journal's "
+                     "records and the recovery choice: what a busy machine does not inflate"},
             {"figure": "deviation reaches the supervisor over OPC UA (median; notification, trace, sensor sweep)",
              "value": med(over_["arrived"]), "unit": "ms",
              "baseline_name": "in-process link, same runs", "baseline": med(local_["arrived"]),
