@@ -358,6 +358,8 @@ class FactList:
             while ptr != ffi.NULL:
                 out.append(read(ptr))
                 ptr = lib.GetNextFactInTemplate(tpl, ptr)
+            if not lib.ImpliedDeftemplate(tpl) and not self.multislots(template):
+                return [dict(f) for f in out]   # single-field slots only: nothing shared below the dict
         return [{k: list(v) if type(v) is list else v for k, v in f.items()} for f in out]
 
     def counts(self) -> dict[str, int]:
