@@ -180,7 +180,7 @@ class Condis(CondisTree):
         return self.ensemble_.predict_proba(self._checked(X))
 
     def prediction_confidence(self, X) -> np.ndarray:
-        """The leaf's Laplace estimate (one tree) or the vote's margin (see :class:`RuleEnsemble`)."""
+        """The leaf's Laplace estimate (one tree) or the winner's share of the vote (see :class:`RuleEnsemble`)."""
         if getattr(self, "ensemble_", None) is None:
             return super().prediction_confidence(X)
         return self.ensemble_.prediction_confidence(self._checked(X))

@@ -26,7 +26,8 @@ def export_ensemble(model, domain: str, feature_names: Sequence[str] | None = No
     :data:`TALLY_SALIENCE`) sums the weights per class, in whole numbers, and
     asserts the winner as ``classification`` facts (``class``, or the label's
     attribute values with ``label_map``) with ``support`` the training examples
-    of the leaves that voted and ``error`` 1 − the margin ``(best − second) / total``.
+    of the leaves that voted and ``error`` 1 − the winner's share ``best / total`` of the summed
+    weights (with ``label_map``, for each attribute, 1 − the share of the classes that agree on its value).
     """
     if not hasattr(model, "members_"):
         raise NotFittedError("export_ensemble needs a fitted ensemble")
@@ -97,10 +98,9 @@ def _tally_rule(model, domain: str, classes: list[str], label_map) -> str:
                  f"  (do-for-all-facts ((?v vote)) (and (eq ?v:episode ?e) (eq ?v:ensemble {domain}) "
                  f"(eq ?v:value {c}))",
                  f"    (bind ?w{i} (+ ?w{i} ?v:weight)))"]
-    body += [f"  (bind ?best {classes[0]})", "  (bind ?bw ?w1)", "  (bind ?sw 0)"]
+    body += [f"  (bind ?best {classes[0]})", "  (bind ?bw ?w1)"]
     for i, c in enumerate(classes[1:], 2):
-        body.append(f"  (if (> ?w{i} ?bw) then (bind ?sw ?bw) (bind ?bw ?w{i}) (bind ?best {c}) "
-                    f"else (if (> ?w{i} ?sw) then (bind ?sw ?w{i})))")
+        body.append(f"  (if (> ?w{i} ?bw) then (bind ?bw ?w{i}) (bind ?best {c}))")
     body.append(f"  (bind ?total (+ 0 {' '.join(f'?w{i}' for i in range(1, len(classes) + 1))}))")
 
     def assert_fact(a, value, error):
@@ -109,7 +109,7 @@ def _tally_rule(model, domain: str, classes: list[str], label_map) -> str:
 
     flat = getattr(model, "attribute", "class")
     if label_map is None:
-        body.append("  " + assert_fact(flat, "?best", "(- 1.0 (/ (- ?bw ?sw) (max ?total 1)))"))
+        body.append("  " + assert_fact(flat, "?best", "(- 1.0 (/ ?bw (max ?total 1)))"))
     else:
         # each attribute's error: the share of the vote weight of classes that say otherwise for it
         body.append("  (switch ?best")

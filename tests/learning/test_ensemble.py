@@ -79,8 +79,10 @@ def test_margin_and_votes():
     assert ((0 <= m) & (m <= 1)).all()
     far = np.array([[5.0, 0, 0], [-5.0, 0, 0]])
     assert (ens.margin(far) > 0.5).all() and m.mean() < ens.margin(far).mean()  # far from the boundary: agreement
-    # abstention ranks by the margin: a 6-4 vote is less sure than its 60 % share says
-    np.testing.assert_array_equal(ens.prediction_confidence(X), m)
+    # abstention ranks by the winner's share of the vote: 1 unanimous, 1/classes at worst
+    t = ens.tally(X)
+    np.testing.assert_allclose(ens.prediction_confidence(X), t.max(axis=1) / t.sum(axis=1))
+    assert (ens.prediction_confidence(far) > 0.75).all()
     assert ens.statistics()["members"] == 10 and len(ens.votes()) == ens.statistics()["rules"]
     with pytest.raises(ValueError):
         RuleEnsemble(method="stacking").fit(X, y)
@@ -127,3 +129,23 @@ def test_explain_event_shows_which_rules_voted_for_what(tmp_path):
 
     spec = load_domain(files("kb") / "domains" / "approach-ungrasp.yaml")
     assert tallied == dict(spec.label_map[winner])
+
+
+def test_the_clips_tally_gives_as_error_one_minus_the_confidence(tmp_path, data):
+    """The supervisor's abstention reads the tally's error: the same confidence as prediction_confidence."""
+    from engine.clips import Engine
+    from engine.learned_rules import _templates
+
+    X, y, X2, names = data
+    ens = RuleEnsemble(n_estimators=7, method="bagging", random_state=5).fit(X, y)
+    clp = tmp_path / "learned-toy.clp"
+    clp.write_text(export_ensemble(ens, "toy", names))
+    eng = Engine(record=False)
+    eng.load_rules([_templates(), clp])
+    eng.assert_facts([("feature", {"episode": i, "name": n, "value": float(v)})
+                      for i, row in enumerate(X2) for n, v in zip(names, row)])
+    eng.run()
+    error = {int(f["episode"]): float(f["error"]) for f in eng.facts("classification")}
+    conf = ens.prediction_confidence(X2)
+    assert len(error) == len(X2) and conf.min() < 1.0  # some votes split: the figure is not trivially 0
+    np.testing.assert_allclose([1.0 - error[i] for i in range(len(X2))], conf, atol=1e-9)
