@@ -71,7 +71,7 @@ operators:
     intended_effects: ["(at-grasp ?robot ?part)"]
     profile: approach-grasp
     sensors: [gripper-state=open]
-    recovery: [retract-wait-retry, retract-ask-operator]
+    recovery: [retract-wait-retry, retract-ask-operator, repick-from-feeder]
   grasp:
     level: 1
     description: close the gripper on the part

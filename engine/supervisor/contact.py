@@ -33,8 +33,8 @@ from typing import Any, Mapping
 
 import numpy as np
 
-__all__ = ["FEATURES", "OPERATIONS", "MODEL_PATH", "OBSTRUCTION_N", "FRONT_COS", "FRONT_OPERATIONS", "TYPED_OPERATIONS",
-           "end_push", "ContactModel", "contact_vector", "hold_onset", "probe_shape",
+__all__ = ["FEATURES", "OPERATIONS", "MODEL_PATH", "OBSTRUCTION_N", "OBSTRUCTION_PRESS_N", "FRONT_COS",
+           "FRONT_OPERATIONS", "TYPED_OPERATIONS", "end_push", "end_press", "ContactModel", "contact_vector", "hold_onset", "probe_shape",
            "default_model"]
 
 #: The operations a contact is read in (the model's ``operation`` feature is the index).
@@ -51,6 +51,10 @@ MODEL_PATH = Path(__file__).resolve().parents[2] / "kb" / "learned" / "contact-m
 
 #: The labels' obstruction: still pressing this hard at the end (N).
 OBSTRUCTION_N = 100.0   # the labels' obstruction: still pressing this hard at the end (cell.sim.labels)
+#: What :func:`end_press` must exceed for an obstruction (N): the labels' 100 N, plus a margin
+#: for a single push that comes in at a slant to the tool's axis, which :func:`end_press`
+#: overstates by up to 41 % (tuning campaigns, seeds 10000 and 20000: 105-115 N serve alike).
+OBSTRUCTION_PRESS_N = 110.0
 #: The labels' front collision: the push within 50 degrees of the motion, against it (cell.sim.labels).
 FRONT_COS = math.cos(math.radians(50.0))
 #: Operations whose failure types tell a front collision from another (approach-ungrasp's do not).
@@ -61,12 +65,40 @@ TYPED_OPERATIONS = ("approach-grasp", "transfer", "approach-ungrasp")
 
 def end_push(trace: np.ndarray | None, last: int = 4) -> float | None:
     """The least force over the rest reading in the ``last`` samples of a trace (N)."""
+    d = _end_forces(trace, last)
+    return None if d is None else float(np.linalg.norm(d, axis=1).min())
+
+
+def _end_forces(trace: np.ndarray | None, last: int) -> np.ndarray | None:
+    """The force of the ``last`` samples of a trace over its rest reading (the first two samples)."""
     if trace is None:
         return None
     tr = np.asarray(trace, dtype=float)
     if tr.ndim != 2 or len(tr) < last + 2 or not np.all(np.isfinite(tr[:, :3])):
         return None
-    return float(np.linalg.norm(tr[-last:, :3] - tr[:2, :3].mean(axis=0), axis=1).min())
+    return tr[-last:, :3] - tr[:2, :3].mean(axis=0)
+
+
+def end_press(trace: np.ndarray | None, last: int = 4) -> float | None:
+    """The least, over the ``last`` samples of a trace, of the push along the tool's axis plus
+    the push across it (N, over the rest reading).
+
+    The labels' obstruction adds up the pushes on every face the robot presses on
+    (``cell.sim.labels``); the sensor measures their vector sum. An object wedged under the
+    gripper and against its side presses on the bottom face (along the tool's axis, Fz) and
+    on a side face (across it, Fx and Fy) at once: the two add up to what the labels count,
+    while the vector's length is only about 70 % of it. A single push reads the same both
+    ways when it comes along or across the axis, and up to 41 % more here when it comes in
+    at a slant.
+
+    >>> tr = np.zeros((8, 6)); tr[4:, 1] = -51.0; tr[4:, 2] = 50.0
+    >>> round(end_press(tr), 1), round(end_push(tr), 1)
+    (101.0, 71.4)
+    """
+    d = _end_forces(trace, last)
+    if d is None:
+        return None
+    return float((np.abs(d[:, 2]) + np.linalg.norm(d[:, :2], axis=1)).min())
 
 
 def _cos(v: np.ndarray, d: np.ndarray) -> float:

@@ -38,7 +38,8 @@ import numpy as np
 from engine.causal import CausalGraph
 from engine.supervisor.abstention import abstain, confidence
 from engine.supervisor.explanation import CausalExplainer, fact_reason
-from engine.supervisor.contact import FRONT_COS, FRONT_OPERATIONS, OBSTRUCTION_N, TYPED_OPERATIONS, end_push
+from engine.supervisor.contact import (FRONT_COS, FRONT_OPERATIONS, OBSTRUCTION_PRESS_N, TYPED_OPERATIONS, end_press,
+                                      end_push)
 from engine.supervisor.monitor import Symptom, hold_evidence
 
 __all__ = ["Diagnosis", "Diagnoser", "SIGNAL_SENSORS", "end_push"]  # end_push: from engine.supervisor.contact
@@ -390,22 +391,27 @@ class Diagnoser:
 
         The labels call a failure an obstruction when the robot, holding its last
         increment, still presses on something with more than 100 N in each of the last
-        four samples, else a front collision when the contact pushed within 50 degrees of
-        the motion, against it (``cell.sim.labels``). The F/T sensor measures that push
-        (over its reading before the move): how hard at the end of the hold, and along
-        which axis at its peak (``peak_cos``, the cosine between the push and the motion).
+        four samples (the pushes on all the faces it touches added up), else a front
+        collision when the contact pushed within 50 degrees of the motion, against it
+        (``cell.sim.labels``). The F/T sensor measures that push (over its reading before
+        the move): how hard at the end of the hold, along the tool's axis plus across it
+        (:func:`~engine.supervisor.contact.end_press`: an object wedged under the gripper
+        and against its side presses on two faces, which the sensor's vector sum
+        understates), and along which axis at its peak (``peak_cos``, the cosine between
+        the push and the motion).
         A learned type that contradicts them gives way (on the tuning campaigns, seeds
         10000-12000, the axis of the peak read front or not right in 94 % of the
         collisions, the learned rules in 91 %).
         """
         tax = self.kb.taxonomy
-        push = end_push(symptom.trace)
-        if push is None:
+        push, press = end_push(symptom.trace), end_press(symptom.trace)
+        if push is None or press is None:
             return
         d.contact["end_force"] = round(push, 2)
+        d.contact["end_press"] = round(press, 2)
         learned = d.attributes.get("failure_type")
         axis = d.contact.get("peak_cos")
-        if push > OBSTRUCTION_N:
+        if press > OBSTRUCTION_PRESS_N:
             kind = "obstruction"
         elif symptom.operation in FRONT_OPERATIONS and isinstance(axis, (int, float)):
             kind = "fr_collision" if axis >= FRONT_COS else "collision"
@@ -420,8 +426,9 @@ class Diagnoser:
         chain = tax.path(d.failure) if d.failure in tax else []
         if node in chain and not (kind == "collision" and "front-collision" in chain):
             return
-        reason = (f"the robot still presses with {push:.0f} N at the end of the hold" if kind == "obstruction"
-                  else f"the push falls to {push:.0f} N by the end of the hold: nothing blocks the motion")
+        reason = (f"the robot still presses with {press:.0f} N (along and across the tool's axis) at the end of "
+                  "the hold" if kind == "obstruction"
+                  else f"the push falls to {press:.0f} N by the end of the hold: nothing blocks the motion")
         if kind != "obstruction" and symptom.operation in FRONT_OPERATIONS and isinstance(axis, (int, float)):
             angle = math.degrees(math.acos(max(-1.0, min(1.0, float(axis)))))
             reason += f"; at its peak it pushed {angle:.0f} degrees off the motion's axis (" + (

@@ -21,6 +21,8 @@
 ;;; collision made unsure; 60 retract and retry; 50 retract and ask;
 ;;; 45 regrasp of a part moved that the hold does not confirm; 40 ask the
 ;;; operator to refill an empty feeder, or retry after the cell was cleared;
+;;; 30 take a new part when a part moved was not put right below, or have the
+;;; feeder present the part again when the fingers were blocked on the way to it;
 ;;; 0 nothing known (escalate).
 
 (defrule rec-escalate-system-fault
@@ -124,6 +126,36 @@
   =>
   (assert (recovery-proposal (episode ?e) (node ?n) (strategy repick-from-feeder) (priority 70)
                              (reason (str-cat ?f ": take a new part from the feeder")))))
+
+;;; A part moved in the fingers that the node below could not put right, taken up here.
+(defrule rec-repick-after-failed-regrasp
+  "A part moved in the gripper, escalated from the node below once its strategies were
+   spent (the regrasp failed: the part would not seat in the positioning device, so its
+   position could not be calibrated, and it stays there): take a new part from the
+   feeder and carry on. Below the regrasp (80), so it is the next strategy after it."
+  (declare (salience ?*salience-recovery*))
+  (deviation (episode ?e) (node ?n))
+  (diagnosis (episode ?e) (failure part-moved))
+  (diagnosis (episode ?e) (reason ?r&:(eq (str-index "escalated from " ?r) 1)))
+  (not (diagnosis (episode ?e) (failure part-lost)))
+  (not (recovery-proposal (episode ?e) (strategy repick-from-feeder)))
+  =>
+  (assert (recovery-proposal (episode ?e) (node ?n) (strategy repick-from-feeder) (priority 30)
+                             (reason "part moved, not put right below: take a new part from the feeder"))))
+
+(defrule rec-repick-after-blocked-approach-grasp
+  "A collision or obstruction on the way down to the part: once retracting (and
+   clearing the cell) has not got the fingers past it, nothing foreign is left in the
+   way and what blocks them is the part itself, lying off its nest (an object it met
+   may have pushed it there). Have the feeder present it again and pick it anew; below
+   the retract strategies (60, 50, 40), so it comes after them."
+  (declare (salience ?*salience-recovery*))
+  (deviation (episode ?e) (node ?n) (operation approach-grasp))
+  (diagnosis (episode ?e) (failure collision|obstruction))
+  (not (recovery-proposal (episode ?e) (strategy repick-from-feeder)))
+  =>
+  (assert (recovery-proposal (episode ?e) (node ?n) (strategy repick-from-feeder) (priority 30)
+                             (reason "blocked on the way to the part: have the feeder present it again"))))
 
 (defrule rec-retract-wait-retry
   "A collision whose object is not known to stand still: a moving object will
