@@ -296,6 +296,21 @@ def test_rec_part_moved_not_put_right_below_takes_a_new_part(eng, escalated, rep
         assert got.index((30, "repick-from-feeder")) > got.index((80, "regrasp-after-calibration"))
 
 
+@pytest.mark.parametrize("failure, ladder", [
+    ("obstruction", [(50, "retract-ask-operator"), (30, "repick-from-feeder")]),
+    ("collision", [(60, "retract-wait-retry"), (50, "retract-ask-operator"), (30, "repick-from-feeder")]),
+])
+def test_rec_fingers_blocked_on_the_way_to_the_part_have_it_presented_again_after_retracting(
+        eng, kb, failure, ladder):
+    """At approach-grasp the retract strategies come first; when they are spent, the part itself,
+    off its nest, is what blocks the fingers: the feeder presents it again (repick-from-feeder,
+    which the operator lists)."""
+    eng.assert_fact("diagnosis", episode=1, failure=failure, level=2, source="hand", reason="diag-test")
+    situation(eng, operator="approach-grasp")
+    assert proposals(eng) == ladder
+    assert "repick-from-feeder" in kb.operators["approach-grasp"].recovery
+
+
 def test_rec_collision_with_moving_object_retracts_and_retries(eng):
     eng.assert_fact("diagnosis", episode=1, failure="unexpected-moving-object", level=2, source="operator")
     situation(eng, classes={"behavior": "failure", "failure_type": "collision", "collision_type": "front"})

@@ -12,13 +12,14 @@ import math
 import subprocess
 import sys
 
+import numpy as np
 import pytest
 
 from engine.campaign import Mix, run_campaign
 from engine.campaign.contact import learn_contact_model, rows_from_journal, write_contact_model
 from engine.journal import open_readonly, read_truth
-from engine.supervisor.contact import (FEATURES, FRONT_OPERATIONS, OBSTRUCTION_N, ContactModel, contact_vector,
-                                       default_model)
+from engine.supervisor.contact import (FEATURES, FRONT_OPERATIONS, OBSTRUCTION_PRESS_N, TYPED_OPERATIONS, ContactModel,
+                                       contact_vector, default_model, end_press, end_push)
 from engine.supervisor.monitor import learned_motion
 
 MOVING_AND_STILL = """\
@@ -147,14 +148,52 @@ def test_a_collision_is_head_on_when_the_push_came_within_50_degrees_of_the_moti
     for node, failure, data in rows:
         d = json.loads(data)
         c = d.get("contact") or {}
-        if operator.get(node) not in FRONT_OPERATIONS or "end_force" not in c or "peak_cos" not in c \
-                or c["end_force"] > OBSTRUCTION_N:
+        if operator.get(node) not in FRONT_OPERATIONS or "end_press" not in c or "peak_cos" not in c \
+                or c["end_press"] > OBSTRUCTION_PRESS_N:
             continue
         head_on = c["peak_cos"] >= math.cos(math.radians(50))
         assert d["attributes"]["failure_type"] == ("fr_collision" if head_on else "collision"), (node, c)
         assert ("front-collision" in kb.taxonomy.path(failure)) == head_on, (node, failure, c)
         checked.append(head_on)
     assert checked
+
+
+def test_an_object_wedged_under_and_beside_the_gripper_presses_what_both_faces_take():
+    """The labels add up the pushes on each face; the sensor's vector sum of a push on the
+    bottom (Fz) and one on a side (Fy) is only about 70 % of that: the press reads their sum,
+    and a single push along or across the tool's axis reads the same both ways."""
+    rest = [[-2.0, 1.0, 15.0, 0.5, -0.5, 0.0]] * 2
+    wedged = np.array(rest + [[-2.0, -50.0, 66.0, 0.5, -0.5, 0.0]] * 6)
+    assert end_push(wedged) == pytest.approx(72.1, abs=0.1)
+    assert end_press(wedged) == pytest.approx(102.0)
+    assert end_press(wedged) > 100.0 > end_push(wedged)
+    for push in ([-2.0, 1.0, 135.0], [88.0, 1.0, 15.0]):
+        single = np.array(rest + [push + [0.5, -0.5, 0.0]] * 6)
+        assert end_press(single) == pytest.approx(end_push(single))
+    assert end_press(wedged[:4]) is None      # too short to have a rest reading and an end
+
+
+def test_an_obstruction_is_named_when_the_push_along_and_across_the_tool_stays_above_the_bound(journal, plan, kb):
+    """On the real cell: every typed failure whose press at the end of the hold exceeds the bound
+    is an obstruction, every other one is not, and the record keeps both readings."""
+    operator = {n.id: n.operator for n in plan.walk()}
+    db = open_readonly(journal)
+    try:
+        rows = db.execute("SELECT node, failure, data FROM diagnoses").fetchall()
+    finally:
+        db.close()
+    seen = []
+    for node, failure, data in rows:
+        d = json.loads(data)
+        c = d.get("contact") or {}
+        if operator.get(node) not in TYPED_OPERATIONS or "end_press" not in c:
+            continue
+        assert c["end_press"] >= c["end_force"] - 1e-6, c
+        blocked = c["end_press"] > OBSTRUCTION_PRESS_N
+        assert (d["attributes"]["failure_type"] == "obstruction") == blocked, (node, c)
+        assert ("obstruction" in kb.taxonomy.path(failure)) == blocked, (node, failure, c)
+        seen.append(blocked)
+    assert seen
 
 
 def test_the_vote_read_all_at_once_holds_the_rules_a_rule_at_a_time_check_holds():
