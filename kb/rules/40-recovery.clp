@@ -21,7 +21,7 @@
 ;;; collision made unsure; 60 retract and retry; 50 retract and ask;
 ;;; 45 regrasp of a part moved that the hold does not confirm; 40 ask the
 ;;; operator to refill an empty feeder, or retry after the cell was cleared;
-;;; 30 take a new part when a part moved was not put right below, or have the
+;;; 30 take a new part when the part could not be placed below, or have the
 ;;; feeder present the part again when the fingers were blocked on the way to it;
 ;;; 0 nothing known (escalate).
 
@@ -127,21 +127,21 @@
   (assert (recovery-proposal (episode ?e) (node ?n) (strategy repick-from-feeder) (priority 70)
                              (reason (str-cat ?f ": take a new part from the feeder")))))
 
-;;; A part moved in the fingers that the node below could not put right, taken up here.
-(defrule rec-repick-after-failed-regrasp
-  "A part moved in the gripper, escalated from the node below once its strategies were
-   spent (the regrasp failed: the part would not seat in the positioning device, so its
-   position could not be calibrated, and it stays there): take a new part from the
-   feeder and carry on. Below the regrasp (80), so it is the next strategy after it."
+(defrule rec-repick-after-failed-placing
+  "The part could not be placed: a collision, an obstruction or a part moved in the
+   fingers, escalated from the node below once its strategies were spent (retracting,
+   clearing the cell, the regrasp: when the part will not seat in the positioning device
+   its position cannot be calibrated, and it stays there). Take a new part from the
+   feeder and carry on; below the regrasp (80), so it comes after it."
   (declare (salience ?*salience-recovery*))
-  (deviation (episode ?e) (node ?n))
-  (diagnosis (episode ?e) (failure part-moved))
+  (deviation (episode ?e) (node ?n) (operation place|mate))
+  (diagnosis (episode ?e) (failure part-moved|collision|obstruction))
   (diagnosis (episode ?e) (reason ?r&:(eq (str-index "escalated from " ?r) 1)))
   (not (diagnosis (episode ?e) (failure part-lost)))
   (not (recovery-proposal (episode ?e) (strategy repick-from-feeder)))
   =>
   (assert (recovery-proposal (episode ?e) (node ?n) (strategy repick-from-feeder) (priority 30)
-                             (reason "part moved, not put right below: take a new part from the feeder"))))
+                             (reason "the part could not be placed: take a new part from the feeder"))))
 
 (defrule rec-repick-after-blocked-approach-grasp
   "A collision or obstruction on the way down to the part: once retracting (and

@@ -280,20 +280,23 @@ def test_rec_part_moved_said_by_a_hand_rule_needs_no_confirmation_from_the_hold(
     assert proposals(eng)[0] == (80, "regrasp-after-calibration")
 
 
-@pytest.mark.parametrize("escalated, repick", [(True, True), (False, False)])
-def test_rec_part_moved_not_put_right_below_takes_a_new_part(eng, escalated, repick):
-    """At the node above (place), a part moved escalated from its child (the regrasp there
-    failed) is left aside and a new one taken from the feeder, after the regrasp; a part moved
-    found at the node itself keeps to the regrasp."""
+@pytest.mark.parametrize("failures, escalated, repick", [
+    (("obstruction", "part-moved"), True, True),
+    (("collision-in-tool",), True, True),
+    (("obstruction", "part-moved"), False, False),
+])
+def test_rec_part_not_placed_below_takes_a_new_part(eng, failures, escalated, repick):
+    """At the node above (place), a part that could not be placed, escalated from its child (the
+    regrasp there failed) is left aside and a new one taken from the feeder, after the regrasp;
+    a failure found at the node itself keeps to its own strategies."""
     why = "escalated from approach-ungrasp" if escalated else "diag-test"
-    eng.assert_fact("diagnosis", episode=1, failure="obstruction", level=2, source="hand", reason=why)
-    eng.assert_fact("diagnosis", episode=1, failure="part-moved", level=2, source="hand", reason=why)
+    for failure in failures:
+        eng.assert_fact("diagnosis", episode=1, failure=failure, level=3, source="hand", reason=why)
     situation(eng, node="place", operator="place")
     got = proposals(eng)
-    assert got[0] == (80, "regrasp-after-calibration")
     assert ((30, "repick-from-feeder") in got) == repick, got
-    if repick:
-        assert got.index((30, "repick-from-feeder")) > got.index((80, "regrasp-after-calibration"))
+    if "part-moved" in failures:
+        assert got[0] == (80, "regrasp-after-calibration")
 
 
 @pytest.mark.parametrize("failure, ladder", [
