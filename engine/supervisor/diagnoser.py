@@ -394,11 +394,9 @@ class Diagnoser:
         four samples (the pushes on all the faces it touches added up), else a front
         collision when the contact pushed within 50 degrees of the motion, against it
         (``cell.sim.labels``). The F/T sensor measures that push (over its reading before
-        the move): how hard at the end of the hold, along the tool's axis plus across it
-        (:func:`~engine.supervisor.contact.end_press`: an object wedged under the gripper
-        and against its side presses on two faces, which the sensor's vector sum
-        understates), and along which axis at its peak (``peak_cos``, the cosine between
-        the push and the motion).
+        the move): how hard at the end of the hold, along plus across the tool's axis
+        (:func:`~engine.supervisor.contact.end_press`: the vector sum understates an object
+        pressing on two faces), and along which axis at its peak (``peak_cos``).
         A learned type that contradicts them gives way (on the tuning campaigns, seeds
         10000-12000, the axis of the peak read front or not right in 94 % of the
         collisions, the learned rules in 91 %).
