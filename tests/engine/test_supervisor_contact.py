@@ -136,20 +136,27 @@ def test_every_contact_is_probed_and_read_by_the_shipped_model(journal, plan):
     assert read and probes >= len(read)
 
 
-def test_a_collision_is_head_on_when_the_push_came_within_50_degrees_of_the_motion(journal, plan, kb):
-    # the labels' front collision (cell.sim.labels): the push at its peak within 50 degrees of the motion
+def _pushes_read(journal, plan, operations):
+    """``(node, failure, diagnosis, contact)`` of the journal's diagnoses at ``operations`` whose
+    contact record has the push at the end of the hold."""
     operator = {n.id: n.operator for n in plan.walk()}
     db = open_readonly(journal)
     try:
         rows = db.execute("SELECT node, failure, data FROM diagnoses").fetchall()
     finally:
         db.close()
-    checked = []
     for node, failure, data in rows:
         d = json.loads(data)
         c = d.get("contact") or {}
-        if operator.get(node) not in FRONT_OPERATIONS or "end_press" not in c or "peak_cos" not in c \
-                or c["end_press"] > OBSTRUCTION_PRESS_N:
+        if operator.get(node) in operations and "end_press" in c:
+            yield node, failure, d, c
+
+
+def test_a_collision_is_head_on_when_the_push_came_within_50_degrees_of_the_motion(journal, plan, kb):
+    # the labels' front collision (cell.sim.labels): the push at its peak within 50 degrees of the motion
+    checked = []
+    for node, failure, d, c in _pushes_read(journal, plan, FRONT_OPERATIONS):
+        if "peak_cos" not in c or c["end_press"] > OBSTRUCTION_PRESS_N:
             continue
         head_on = c["peak_cos"] >= math.cos(math.radians(50))
         assert d["attributes"]["failure_type"] == ("fr_collision" if head_on else "collision"), (node, c)
@@ -176,18 +183,8 @@ def test_an_object_wedged_under_and_beside_the_gripper_presses_what_both_faces_t
 def test_an_obstruction_is_named_when_the_push_along_and_across_the_tool_stays_above_the_bound(journal, plan, kb):
     """On the real cell: every typed failure whose press at the end of the hold exceeds the bound
     is an obstruction, every other one is not, and the record keeps both readings."""
-    operator = {n.id: n.operator for n in plan.walk()}
-    db = open_readonly(journal)
-    try:
-        rows = db.execute("SELECT node, failure, data FROM diagnoses").fetchall()
-    finally:
-        db.close()
     seen = []
-    for node, failure, data in rows:
-        d = json.loads(data)
-        c = d.get("contact") or {}
-        if operator.get(node) not in TYPED_OPERATIONS or "end_press" not in c:
-            continue
+    for node, failure, d, c in _pushes_read(journal, plan, TYPED_OPERATIONS):
         assert c["end_press"] >= c["end_force"] - 1e-6, c
         blocked = c["end_press"] > OBSTRUCTION_PRESS_N
         assert (d["attributes"]["failure_type"] == "obstruction") == blocked, (node, c)

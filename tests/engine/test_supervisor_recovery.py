@@ -139,7 +139,7 @@ def test_cli_regrasp_after_calibration_recovers_and_the_journal_shows_the_sub_pl
     assert "approach-ungrasp" in dispatched[i:] and "ungrasp" in dispatched[i:]
 
 
-def test_regrasp_escalates_when_the_part_is_gone_from_the_positioning_device(kb, plan, cell, bands, tmp_path):
+def test_a_new_part_is_taken_when_the_part_is_gone_from_the_positioning_device(kb, plan, cell, bands, tmp_path):
     sim = cell.sim
 
     def knock_away(node, attempt):
@@ -155,10 +155,14 @@ def test_regrasp_escalates_when_the_part_is_gone_from_the_positioning_device(kb,
     first = f.recoveries[0]
     assert first["strategy"] == "regrasp-after-calibration" and first["outcome"] == "sub-plan failed"
     assert first["failed_step"].endswith("calibrate-position")
-    # nothing claims the part was recovered: the failure goes up to the operator
-    assert f.outcome == "escalated" and report.status == "escalated"
-    assert report.escalation["request"] == "replan-or-reschedule"
-    assert report.states["approach-ungrasp"] == "escalated"
+    # the part could not be put right: the failure goes up to place, which takes a new part
+    last = f.recoveries[-1]
+    assert (last["node"], last["strategy"], last["outcome"]) == ("place", "repick-from-feeder", "sub-plan done"), \
+        f.recoveries
+    assert f.outcome == "recovered" and report.status == "recovered"
+    assert report.escalation is None
+    # place started over with the new part, and this time it was placed
+    assert report.states["approach-ungrasp"] == "succeeded" and report.states["ungrasp"] == "succeeded"
     # a strategy whose sub-plan failed below is not tried again above
     assert [r["strategy"] for r in f.recoveries].count("regrasp-after-calibration") == 1, f.recoveries
 
