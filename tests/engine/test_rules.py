@@ -280,6 +280,40 @@ def test_rec_part_moved_said_by_a_hand_rule_needs_no_confirmation_from_the_hold(
     assert proposals(eng)[0] == (80, "regrasp-after-calibration")
 
 
+@pytest.mark.parametrize("failures, escalated, repick", [
+    (("obstruction", "part-moved"), True, True),
+    (("collision-in-tool",), True, True),
+    (("obstruction", "part-moved"), False, False),
+])
+def test_rec_part_not_placed_below_takes_a_new_part(eng, failures, escalated, repick):
+    """At the node above (place), a part that could not be placed, escalated from its child (the
+    regrasp there failed) is left aside and a new one taken from the feeder, after the regrasp;
+    a failure found at the node itself keeps to its own strategies."""
+    why = "escalated from approach-ungrasp" if escalated else "diag-test"
+    for failure in failures:
+        eng.assert_fact("diagnosis", episode=1, failure=failure, level=3, source="hand", reason=why)
+    situation(eng, node="place", operator="place")
+    got = proposals(eng)
+    assert ((30, "repick-from-feeder") in got) == repick, got
+    if "part-moved" in failures:
+        assert got[0] == (80, "regrasp-after-calibration")
+
+
+@pytest.mark.parametrize("failure, ladder", [
+    ("obstruction", [(50, "retract-ask-operator"), (30, "repick-from-feeder")]),
+    ("collision", [(60, "retract-wait-retry"), (50, "retract-ask-operator"), (30, "repick-from-feeder")]),
+])
+def test_rec_fingers_blocked_on_the_way_to_the_part_have_it_presented_again_after_retracting(
+        eng, kb, failure, ladder):
+    """At approach-grasp the retract strategies come first; when they are spent, the part itself,
+    off its nest, is what blocks the fingers: the feeder presents it again (repick-from-feeder,
+    which the operator lists)."""
+    eng.assert_fact("diagnosis", episode=1, failure=failure, level=2, source="hand", reason="diag-test")
+    situation(eng, operator="approach-grasp")
+    assert proposals(eng) == ladder
+    assert "repick-from-feeder" in kb.operators["approach-grasp"].recovery
+
+
 def test_rec_collision_with_moving_object_retracts_and_retries(eng):
     eng.assert_fact("diagnosis", episode=1, failure="unexpected-moving-object", level=2, source="operator")
     situation(eng, classes={"behavior": "failure", "failure_type": "collision", "collision_type": "front"})
