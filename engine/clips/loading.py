@@ -92,7 +92,7 @@ def check_typed(env: clips.Environment, text: str, path: str, allowed: frozenset
     templates = {t.name: {sl.name for sl in t.slots} for t in env.templates() if not t.implied}
     # the loaded templates exist before this text is read: their slots are slots
     return check_clp(text, path, allowed=allowed, deffunctions=frozenset(own), templates=templates,
-                     present=frozenset(templates))
+                     present=frozenset(templates), every_handler_at_reset=True)
 
 
 def _generic_names(env: clips.Environment) -> set[str]:

@@ -145,7 +145,7 @@ class ExpressionWalker:
             self.diags.append(Diagnostic(
                 self.path, atom.line, "KB404",
                 f"unsafe call to '{name}' ({what}) in {ctx}: CLIPS evaluates this at a reset (rule "
-                f"conditions, deffacts, definstances, dynamic defaults, message handlers), which the load "
+                f"conditions, deffacts, definstances, dynamic defaults), which the load "
                 f"trial makes too, and the two must come out the same (move it into a rule action)"))
             return False
         if self.load_time and (name in LOAD_TIME_REFUSED or name in self.functions or name in self.allowed

@@ -14,7 +14,7 @@ from .policy import RESET_TIME_REFUSED
 from .reader import Atom, SList, base_name
 
 __all__ = ["call_graph", "named_calls", "recursion_diagnostics", "reset_time_calls", "reset_call_diagnostics",
-           "CALLS_BY_NAME", "SENDS_INIT"]
+           "reset_messages", "CALLS_BY_NAME", "SENDS_INIT", "ANY_MESSAGE", "PUT_MESSAGES"]
 
 _FUNCTION_CONSTRUCTS = ("deffunction", "defmethod", "defmessage-handler")
 
@@ -38,23 +38,41 @@ SENDS_INIT = frozenset({"make-instance", "active-make-instance", "initialize-ins
                         "message-duplicate-instance", "active-message-duplicate-instance"})
 
 
+#: What stands, in :func:`named_calls`, for messages no literal name gives:
+#: any message at all (a ``send`` of a message computed at run time), and the
+#: slot-writing messages CLIPS sends for the slot values of an instance made or
+#: changed through messages (``put-<slot>``, or a slot's ``override-message``).
+#: Neither can be a handler's name (a symbol holds no parenthesis).
+ANY_MESSAGE = "message (any)"
+PUT_MESSAGES = "message (put)"
+
+#: Functions that set an instance's slots through messages (``put-<slot>``).
+_SENDS_PUT = SENDS_INIT | {"message-modify-instance", "active-message-modify-instance"}
+
+
 def named_calls(node: SList) -> list[str]:
     """What the list ``node`` calls besides its head: a message ``send`` sends
-    by literal name (``"message <name>"``), the function a function of
-    :data:`CALLS_BY_NAME` is given by literal name, the ``init`` message of
-    an instance made (:data:`SENDS_INIT`) and the ``delete`` message of one
-    deleted. One place for every call by name, for the call graph and for
-    what a reset reaches alike."""
+    by literal name (``"message <name>"``; :data:`ANY_MESSAGE` for one computed
+    at run time), the function a function of :data:`CALLS_BY_NAME` is given by
+    literal name, the ``create`` and ``init`` messages of an instance made
+    (:data:`SENDS_INIT`), the slot messages of one made or changed through
+    messages (:data:`PUT_MESSAGES`) and the ``delete`` message of one deleted.
+    One place for every call by name, for the call graph and for what a reset
+    reaches alike."""
     head = base_name(node.head) if node.head is not None else None
     items = node.items
-    if head == "send" and len(items) > 2 and isinstance(items[2], Atom) and items[2].is_symbol:
-        return ["message " + items[2].text]
+    if head == "send" and len(items) > 2:
+        return ["message " + items[2].text] if isinstance(items[2], Atom) and items[2].is_symbol else [ANY_MESSAGE]
     if head in CALLS_BY_NAME and len(items) > 1 and isinstance(items[1], Atom) and items[1].is_symbol:
         return [base_name(items[1].text)]
     if head in SENDS_INIT:
-        return ["message init"]
+        return ["message create", "message init", PUT_MESSAGES]
+    if head in _SENDS_PUT:
+        return [PUT_MESSAGES]
     if head in ("unmake-instance", "delete-instance"):
         return ["message delete"]
+    if head == "ppinstance":
+        return ["message print"]
     return []
 
 
@@ -100,14 +118,16 @@ def call_graph(items: list, *, every: bool = False) -> dict[str, tuple[int, set[
     return graph
 
 
-def reset_time_calls(items: list) -> list[tuple[int, str, bool]]:
+def reset_time_calls(items: list, handlers: Iterable[str] = ()) -> list[tuple[int, str, bool]]:
     """``(line, name, in_conditions)`` of what the constructs of ``items`` may call at a reset:
     the heads of the lists in deffacts and definstances values, dynamic
-    defaults, rule conditions and message handler bodies (an instance made at
-    the reset runs its handlers), a message sent by literal name as
+    defaults and rule conditions, a message sent by literal name as
     ``"message <name>"``, and every other call by name (:func:`named_calls`).
-    Over-approximate: a template's name counts as well."""
+    The bodies of the message handlers of ``handlers``
+    (``"message <name>"``: those a reset reaches, :func:`reset_messages`) count
+    as well. Over-approximate: a template's name counts as well."""
     out: list[tuple[int, str, bool]] = []
+    handlers = frozenset(handlers)
 
     def heads(node, lhs: bool = False) -> None:
         if not isinstance(node, SList):
@@ -122,9 +142,13 @@ def reset_time_calls(items: list) -> list[tuple[int, str, bool]]:
         if not isinstance(node, SList) or node.head is None:
             continue
         kind = base_name(node.head)
-        if kind in ("deffacts", "definstances", "defmessage-handler"):
+        if kind in ("deffacts", "definstances"):
             for item in node.items[2:]:
                 heads(item)
+        elif kind == "defmessage-handler":
+            if len(node.items) > 3 and isinstance(node.items[2], Atom) and "message " + node.items[2].text in handlers:
+                for item in node.items[3:]:
+                    heads(item)
         elif kind in ("deftemplate", "defclass"):
             for slot in node.items[2:]:
                 for facet in (slot.items[2:] if isinstance(slot, SList) else []):
@@ -139,13 +163,54 @@ def reset_time_calls(items: list) -> list[tuple[int, str, bool]]:
     return out
 
 
+def reset_messages(sources: list[tuple[str, list]], edges: dict[str, set[str]]) -> frozenset[str]:
+    """The messages (``"message <name>"``) whose handlers a reset may run: a
+    reset deletes every instance (``delete``), and what it evaluates
+    (:func:`reset_time_calls`) may make instances or send messages, directly
+    or through any chain of the KB's functions and handlers (``edges``: the
+    calls each may make). A message computed at run time may be any message;
+    the slot messages are every ``put-<slot>`` and every slot's
+    ``override-message``."""
+    handlers = {name for name in edges if name.startswith("message ")}
+    puts = {name for name in handlers if name.startswith("message put-")}
+    made = []
+    for _, items in sources:
+        for node in items:
+            if isinstance(node, SList) and node.head is not None and base_name(node.head) == "definstances":
+                # the reset makes their instances: create, init and the slot messages
+                made = ["message create", "message init", PUT_MESSAGES]
+            if isinstance(node, SList) and node.head is not None and base_name(node.head) == "defclass":
+                puts.update("message " + facet.items[1].text
+                            for slot in node.items[2:] if isinstance(slot, SList)
+                            for facet in slot.items[2:]
+                            if isinstance(facet, SList) and facet.head == "override-message"
+                            and len(facet.items) > 1 and isinstance(facet.items[1], Atom))
+    seen: set[str] = set()
+    queue = deque(["message delete"] + made + [name for _, items in sources for _, name, _ in reset_time_calls(items)])
+    while queue:
+        name = queue.popleft()
+        if name in seen:
+            continue
+        seen.add(name)
+        if name == ANY_MESSAGE:
+            queue.extend(handlers)
+        elif name == PUT_MESSAGES:
+            queue.extend(puts)
+        queue.extend(edges.get(name, ()))
+    return frozenset(name for name in seen if name.startswith("message "))
+
+
 def reset_call_diagnostics(sources: list[tuple[str, list]],
-                           engine_functions: Iterable[str] = frozenset()) -> list[Diagnostic]:
+                           engine_functions: Iterable[str] = frozenset(), *,
+                           every_handler: bool = False) -> list[Diagnostic]:
     """``KB404`` for every call, in what a reset evaluates, to a function or
     message of the KB that may call (through any chain of the KB's functions)
     what differs from one reset to the next (:data:`~kb.clp.policy.RESET_TIME_REFUSED`)
-    or a function of the engine (``engine_functions``): the load trial resets
-    the same text in a child, and that reset must come out as the engine's.
+    or a function of the engine (``engine_functions``), and for every such call
+    in the body of a message handler a reset may run (:func:`reset_messages`;
+    ``every_handler``: every handler, for text added to an engine whose
+    instances the check does not see): the load trial resets the same text in
+    a child, and that reset must come out as the engine's.
     ``sources``: ``(path, items)`` of the files that load together."""
     edges: dict[str, set[str]] = {}
     for _, items in sources:
@@ -156,9 +221,14 @@ def reset_call_diagnostics(sources: list[tuple[str, list]],
     # functions are allowed (the trial's stand-ins answer for them)
     reach = {False: _reaching(edges, frozenset(RESET_TIME_REFUSED) | engine),
              True: _reaching(edges, frozenset(RESET_TIME_REFUSED))}
+    messages = frozenset(n for n in edges if n.startswith("message ")) if every_handler \
+        else reset_messages(sources, edges)
     diags = []
     for path, items in sources:
-        for line, name, lhs in reset_time_calls(items):
+        in_handlers = set(reset_time_calls(items, messages)) - set(reset_time_calls(items))
+        for line, name, lhs in reset_time_calls(items, messages):
+            if name.startswith("message ") and (line, name, lhs) in in_handlers:
+                continue  # a handler a reset runs is refused in its own body
             if name in reach[lhs]:
                 what = f"message '{name[8:]}'" if name.startswith("message ") else f"function '{name}'"
                 diags.append(Diagnostic(path, line, "KB404",
@@ -166,6 +236,15 @@ def reset_call_diagnostics(sources: list[tuple[str, list]],
                                         f"which differs from one reset to the next or is the engine's, and "
                                         f"the load trial resets too, so the two must come out the same "
                                         f"(call it from a rule action)"))
+            elif (line, name, lhs) in in_handlers and name not in edges and \
+                    (name in RESET_TIME_REFUSED or name in engine):
+                what = "differs from one reset to the next" if name in RESET_TIME_REFUSED else \
+                    "a function of the engine, which the load trial cannot call"
+                diags.append(Diagnostic(path, line, "KB404",
+                                        f"unsafe call to '{name}' ({what}) in a message handler a reset may "
+                                        f"run (the reset deletes instances, and makes those of definstances), "
+                                        f"which the load trial makes too, and the two must come out the same "
+                                        f"(call it from a handler only rule actions reach)"))
     return diags
 
 

@@ -264,12 +264,9 @@ class Walker(ExpressionWalker):
 
     def c_defmessage_handler(self, node: SList, name: str) -> None:
         hname = node.items[2].text if len(node.items) > 2 and isinstance(node.items[2], Atom) else "?"
-        # an instance made at the reset (definstances) runs its handlers then
-        was, self.at_reset = self.at_reset, True
-        try:
-            self._body(node, 3, f"message handler '{name} {hname}'")
-        finally:
-            self.at_reset = was
+        # a handler runs at a reset only when the reset reaches it (the
+        # instances of definstances, a deletion): reset_call_diagnostics decides
+        self._body(node, 3, f"message handler '{name} {hname}'")
 
     def c_defgeneric(self, node: SList, name: str) -> None:
         pass
@@ -281,7 +278,7 @@ class Walker(ExpressionWalker):
 def check_clp(text: str, path: str = "<input>", allowed: Iterable[str] = frozenset(),
               deffunctions: Iterable[str] = frozenset(), *,
               templates: Mapping[str, Iterable[str]] | None = None,
-              present: Iterable[str] = frozenset()) -> list[Diagnostic]:
+              present: Iterable[str] = frozenset(), every_handler_at_reset: bool = False) -> list[Diagnostic]:
     """Every unsafe call and syntax problem of CLIPS ``text``, as diagnostics.
 
     ``allowed``: the registered Python functions; ``deffunctions``: functions
@@ -292,6 +289,9 @@ def check_clp(text: str, path: str = "<input>", allowed: Iterable[str] = frozens
     text load first; the message says so. ``present``: templates that exist,
     seen from the current module, before ``text`` is read (those of an
     engine's loaded KB, for text typed at its shell): their slots are slots.
+    ``every_handler_at_reset``: count every message handler of ``text`` as
+    code a reset runs (text added to an engine, whose instances and
+    definstances the check does not see).
     An empty list means the text may be given to CLIPS. Never raises on bad
     text: a syntax error comes back as a ``KB301`` diagnostic.
 
@@ -310,7 +310,8 @@ def check_clp(text: str, path: str = "<input>", allowed: Iterable[str] = frozens
             for line, keyword in unreadable_constructs(text)]
     try:
         found = _check_items(items, path, allowed, deffunctions, templates, present) + \
-            recursion_diagnostics([(path, call_graph(items))]) + reset_call_diagnostics([(path, items)], allowed)
+            recursion_diagnostics([(path, call_graph(items))]) + \
+            reset_call_diagnostics([(path, items)], allowed, every_handler=every_handler_at_reset)
         return _hidden_construct_diagnostics(text, items, path, found) + found
     except Exception as exc:  # a bug of the check itself must refuse, never let text through
         log.error("the safety check failed on %s: %r", path, exc)

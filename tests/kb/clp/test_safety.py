@@ -474,7 +474,8 @@ def test_what_differs_between_the_trial_and_the_engine_is_refused_wherever_a_res
     assert found(deep + "(deffacts d (a (zz-w)))") == [(3, "KB404")]
     assert found(deep + "(defrule r (a ?x&:(> (zz-w) ?x)) => )") == [(3, "KB404")]
     assert found(deep + "(deftemplate t (slot s (default-dynamic (zz-m))))") == [(3, "KB404")]
-    assert found("(defclass K (is-a USER))\n(defmessage-handler K init after () (random))") == [(2, "KB404")]
+    assert found("(defclass K (is-a USER))\n(defmessage-handler K init after () (random))\n"
+                 "(definstances i (k of K))") == [(2, "KB404")]
     # what CLIPS frees differs between the trial's environment and the engine's
     assert found("(defglobal ?*m* = (release-mem))\n(deffacts d (a (conserve-mem on)))") == [(1, "KB404"),
                                                                                           (2, "KB404")]
@@ -503,3 +504,56 @@ def test_long_runs_of_semicolons_parentheses_and_spaces_do_not_hang_the_check():
         with bounded():
             assert check_clp(f'(deffacts zz-d (zz "{body}"))', "r.clp") == []
     assert [d.code for d in check_clp('(defrule r (a "(;c\ndefglobal") => )', "r.clp")] == ["KB405"]
+
+
+_MOVES = ("(defclass ZZ-S (is-a USER) (slot parent) (slot depth (default 0)))\n"
+          "(defmessage-handler ZZ-S move ()\n"
+          "  (bind ?x (make-instance (gensym) of ZZ-S (parent ?self) (depth (+ ?self:depth 1))))\n"
+          "  (if (< (send ?x get-depth) 3) then (send ?x move)))\n")
+
+
+def test_a_handler_only_rule_actions_reach_may_read_what_differs_between_resets(tmp_path):
+    """The classic dilemma2.clp makes its states with (make-instance (gensym)
+    ...) in handlers that only a rule action sends to: a reset never runs
+    them, so they may name instances with gensym. A handler a reset does run
+    is still refused: those of the instances definstances make (init, create,
+    the slot messages and what they send), delete (a reset deletes every
+    instance), and every handler once a reset sends a message computed at run
+    time."""
+    from engine.clips import ClipsError, Engine
+
+    def found(text, **kw):
+        return [(d.line, d.code) for d in check_clp(text, "t.clp", **kw)]
+
+    rule = "(defrule zz-go => (send (make-instance zz-start of ZZ-S) move))\n"
+    assert found(_MOVES + rule) == []
+    # the same handler, reached from an init handler of the instances definstances make
+    init = "(defmessage-handler ZZ-S init after () (if (= ?self:depth 0) then (send ?self move)))\n"
+    assert found(_MOVES + init + "(definstances zz-i (zz-a of ZZ-S))\n") == [(3, "KB404")]
+    # a slot message of a definstances' slot value, through a deffunction
+    assert found("(defclass ZZ-T (is-a USER) (slot a (create-accessor read)))\n"
+                 "(deffunction zz-name () (gensym*))\n"
+                 "(defmessage-handler ZZ-T put-a ($?v) (bind ?self:a (zz-name)))\n"
+                 "(definstances zz-i (zz-a of ZZ-T (a 1)))\n") == [(3, "KB404")]
+    # the message a slot's override-message facet names stands for put-<slot>
+    assert found("(defclass ZZ-T (is-a USER) (slot a (override-message zz-set)))\n"
+                 "(defmessage-handler ZZ-T zz-set ($?v) (bind ?self:a (gensym)))\n"
+                 "(definstances zz-i (zz-a of ZZ-T (a 1)))\n") == [(2, "KB404")]
+    # a reset deletes the instances the rules made
+    assert found("(defclass ZZ-T (is-a USER))\n(defmessage-handler ZZ-T delete before () (setgen 9))\n") \
+        == [(2, "KB404")]
+    # a message computed at run time, at a reset: any handler
+    assert found(_MOVES + init.replace("move", "(sym-cat mo ve)") + "(definstances zz-i (zz-a of ZZ-S))\n") \
+        == [(3, "KB404")]
+    # the handler in one file, the definstances in another loaded with it
+    a, b = tmp_path / "a.clp", tmp_path / "b.clp"
+    a.write_text(_MOVES + init)
+    b.write_text("(definstances zz-i (zz-a of ZZ-S))\n")
+    with pytest.raises(ClipsError) as info:
+        Engine(trust=False).load_rules([a, b])
+    assert [(d.path, d.line, d.code) for d in info.value.diagnostics] == [(str(a), 3, "KB404")]
+    # text added to a loaded engine: its instances are not in the text, so every handler counts
+    eng = Engine(trust=False)
+    eng.build("(defclass ZZ-U (is-a USER))")
+    with pytest.raises(ClipsError, match="KB404"):
+        eng.build("(defmessage-handler ZZ-U zz-m () (gensym))")
