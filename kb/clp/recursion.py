@@ -65,15 +65,55 @@ def named_calls(node: SList) -> list[str]:
         return ["message " + items[2].text] if isinstance(items[2], Atom) and items[2].is_symbol else [ANY_MESSAGE]
     if head in CALLS_BY_NAME and len(items) > 1 and isinstance(items[1], Atom) and items[1].is_symbol:
         return [base_name(items[1].text)]
-    if head in SENDS_INIT:
-        return ["message create", "message init", PUT_MESSAGES]
     if head in _SENDS_PUT:
-        return [PUT_MESSAGES]
+        made = ["message create", "message init"] if head in SENDS_INIT else []
+        return made + _slot_messages(head, items)
     if head in ("unmake-instance", "delete-instance"):
         return ["message delete"]
     if head == "ppinstance":
         return ["message print"]
     return []
+
+
+def _slot_messages(head: str, items: list) -> list[str]:
+    """The slot messages a call of :data:`_SENDS_PUT` sends: ``put-<slot>``
+    for each slot value it gives (a slot's ``override-message`` stands for it
+    in :func:`call_graph`), :data:`PUT_MESSAGES` for a slot named at run time.
+    ``duplicate-instance`` and ``modify-instance`` put the values directly."""
+    if head in ("duplicate-instance", "active-duplicate-instance"):
+        return []
+    rest = items[2:]
+    if head in ("make-instance", "active-make-instance"):
+        at = next((i for i, x in enumerate(items) if isinstance(x, Atom) and x.text == "of"), None)
+        rest = items[at + 2:] if at is not None else items[1:]
+    elif head in ("message-duplicate-instance", "active-message-duplicate-instance"):
+        rest = [x for i, x in enumerate(rest) if not (isinstance(x, Atom) or
+                                                      (i and isinstance(rest[i - 1], Atom) and rest[i - 1].text == "to"))]
+    out = []
+    for override in rest:
+        if not isinstance(override, SList) or not override.items:
+            continue
+        slot = override.items[0]
+        if isinstance(slot, Atom) and slot.is_symbol:
+            out.append("message put-" + slot.text)
+        elif PUT_MESSAGES not in out:
+            out.append(PUT_MESSAGES)
+    return out
+
+
+def _override_messages(node: SList) -> list[tuple[str, str]]:
+    """``(slot, message)`` of each slot of the defclass ``node`` whose
+    ``override-message`` facet names the message CLIPS sends for it instead of
+    ``put-<slot>``."""
+    out = []
+    for slot in node.items[2:]:
+        if not isinstance(slot, SList) or len(slot.items) < 2 or not isinstance(slot.items[1], Atom):
+            continue
+        for facet in slot.items[2:]:
+            if isinstance(facet, SList) and facet.head == "override-message" and len(facet.items) > 1 \
+                    and isinstance(facet.items[1], Atom) and facet.items[1].is_symbol:
+                out.append((slot.items[1].text, facet.items[1].text))
+    return out
 
 
 def _callees(node, out: set[str], every: bool = False) -> None:
@@ -104,6 +144,10 @@ def call_graph(items: list, *, every: bool = False) -> dict[str, tuple[int, set[
     conditions and loops too."""
     graph: dict[str, tuple[int, set[str]]] = {}
     for node in items:
+        if isinstance(node, SList) and node.head is not None and base_name(node.head) == "defclass":
+            # the slot's put-<slot> message is sent as the override message
+            for slot, message in _override_messages(node):
+                graph.setdefault("message put-" + slot, (node.line, set()))[1].add("message " + message)
         if not isinstance(node, SList) or node.head is None or base_name(node.head) not in _FUNCTION_CONSTRUCTS:
             continue
         kind = base_name(node.head)
@@ -173,18 +217,10 @@ def reset_messages(sources: list[tuple[str, list]], edges: dict[str, set[str]]) 
     ``override-message``."""
     handlers = {name for name in edges if name.startswith("message ")}
     puts = {name for name in handlers if name.startswith("message put-")}
-    made = []
-    for _, items in sources:
-        for node in items:
-            if isinstance(node, SList) and node.head is not None and base_name(node.head) == "definstances":
-                # the reset makes their instances: create, init and the slot messages
-                made = ["message create", "message init", PUT_MESSAGES]
-            if isinstance(node, SList) and node.head is not None and base_name(node.head) == "defclass":
-                puts.update("message " + facet.items[1].text
-                            for slot in node.items[2:] if isinstance(slot, SList)
-                            for facet in slot.items[2:]
-                            if isinstance(facet, SList) and facet.head == "override-message"
-                            and len(facet.items) > 1 and isinstance(facet.items[1], Atom))
+    # the reset makes the instances of definstances: create, init and the slot messages
+    made = ["message create", "message init", PUT_MESSAGES] if any(
+        isinstance(node, SList) and node.head is not None and base_name(node.head) == "definstances"
+        for _, items in sources for node in items) else []
     seen: set[str] = set()
     queue = deque(["message delete"] + made + [name for _, items in sources for _, name, _ in reset_time_calls(items)])
     while queue:
