@@ -17,7 +17,6 @@ or every :data:`POLL` seconds while a run with a memory budget lasts.
 from __future__ import annotations
 
 import contextlib
-import ctypes
 import os
 import threading
 import time
@@ -31,7 +30,7 @@ from ._capi import ffi, lib
 from .messages import halted_rule
 
 __all__ = ["RUN_SECONDS", "RUN_MEMORY_MIB", "POLL", "Watchdog", "WATCHDOG", "check_rest", "raise_halted", "matching",
-           "loading", "load_fault", "STR_REPLACE_MAX", "guard_str_replace"]
+           "loading", "load_fault"]
 
 _HALTED = "[PRCCODE4]"    # CLIPS's "Execution halted during the actions of defrule"
 
@@ -235,128 +234,3 @@ def loading(env, seconds: float | None, memory_mib: float | None, files: list):
             env.clear_error_state()
             if not token.reported:
                 raise load_fault(token, str(files[-1]) if files else "<kb>", "the reset after the load")
-
-
-# -- one call that makes a great deal at once -------------------------------------
-
-#: the longest string one ``str-replace`` or ``implode$`` may make, in bytes
-#: (64 MiB): one call of str-replace multiplies its string's length by the
-#: replacement's (a 32 KB string by a 128 KB one is 4 GB), one of implode$ the
-#: length of a string by the times a multifield holds it (a few KB of
-#: multifield can hold a 1 MiB string 4096 times), inside CLIPS, before the
-#: watchdog can look
-STR_REPLACE_MAX = 1 << 26
-
-_LEXEMES = 0x4 | 0x8 | 0x100          # SYMBOL_BIT | STRING_BIT | INSTANCE_NAME_BIT
-_MAKE = {2: lib.CreateSymbol, 3: lib.CreateString, 8: lib.CreateInstanceName}   # by CLIPS's type
-
-
-def _refuse(env, result, why: str) -> None:
-    """Stop the call: CLIPS's evaluation error (it stops the rule's actions),
-    ``why`` on stderr, an empty string as the value."""
-    lib.WriteString(ffi.cast("Environment *", env), b"stderr",
-                    f"[CELLSUP2] {why}, over the {STR_REPLACE_MAX} one call may make\n".encode())
-    _capi._set_evaluation_error(env, True)
-    result.lexemeValue = lib.CreateString(ffi.cast("Environment *", env), b"")
-
-
-def _str_replace(env, context, out) -> None:
-    """CLIPS's ``str-replace``, each argument evaluated once (a check and a
-    second evaluation could see two values), refused with an evaluation
-    error (CLIPS stops the rule's actions) when its result would be longer
-    than :data:`STR_REPLACE_MAX`."""
-    env_ptr, ctx = ffi.cast("Environment *", env), ffi.cast("UDFContext *", context)
-    args = [ffi.new("UDFValue *") for _ in range(3)]
-    result = ffi.cast("UDFValue *", out)
-    for n, value in enumerate(args, 1):
-        if not lib.UDFNthArgument(ctx, n, _LEXEMES, value):
-            result.lexemeValue = lib.CreateString(env_ptr, b"")
-            return   # CLIPS reported the argument's type and set its error
-    text, old, new = (ffi.string(v.lexemeValue.contents) for v in args)
-    hits = text.count(old) if old else 0
-    size = len(text) + hits * (len(new) - len(old))
-    if size > STR_REPLACE_MAX:
-        _refuse(env, result, f"str-replace refused: its result would be {size} bytes")
-        return
-    made = text.replace(old, new) if old else text
-    result.lexemeValue = _MAKE.get(args[0].header.type, lib.CreateString)(env_ptr, made)
-
-
-def _safe(fn):
-    """``fn`` as CLIPS may call it: an exception (which ctypes would drop,
-    leaving the result unset) becomes CLIPS's evaluation error and an empty string."""
-    def call(env, context, out) -> None:
-        try:
-            fn(env, context, out)
-        except Exception:  # noqa: BLE001 - nothing may leave a C callback
-            _capi._set_evaluation_error(env, True)
-            ffi.cast("UDFValue *", out).lexemeValue = lib.CreateString(ffi.cast("Environment *", env), b"")
-    return call
-
-
-_STR_REPLACE = _capi._UDF(_safe(_str_replace))
-_implode = _capi._SO.ImplodeMultifield
-_implode.argtypes = [ctypes.c_void_p, ctypes.c_void_p]
-_implode.restype = ctypes.c_void_p
-_strlen = ctypes.CDLL(None).strlen
-_strlen.argtypes = [ctypes.c_void_p]
-_strlen.restype = ctypes.c_size_t
-
-
-def _implode_size(value) -> int:
-    """A bound on the length of ``(implode$ value)``, counted no further than
-    past :data:`STR_REPLACE_MAX` (each string's length read once, however
-    often the multifield holds it)."""
-    fields = ffi.cast("CLIPSValue *", value.multifieldValue.contents)   # (declared [1] in C)
-    lengths: dict[int, int] = {}
-    size = 0
-    for i in range(value.begin, value.begin + value.range):
-        field = fields[i]
-        kind = field.header.type
-        if kind in (2, 3, 8):                 # symbol, string, instance name
-            where = int(ffi.cast("uintptr_t", field.lexemeValue))
-            if where not in lengths:
-                lengths[where] = _strlen(int(ffi.cast("uintptr_t", field.lexemeValue.contents)))
-            size += lengths[where] * (2 if kind == 3 else 1) + 3   # escapes, quotes or brackets, a space
-        else:
-            size += 64                         # a number or an address
-        if size > STR_REPLACE_MAX:
-            break
-    return size
-
-
-def _implode_guarded(env, context, out) -> None:
-    """CLIPS's ``implode$``, its argument evaluated once, refused as
-    :func:`_str_replace` is when its result would be too long."""
-    env_ptr = ffi.cast("Environment *", env)
-    value = ffi.new("UDFValue *")
-    result = ffi.cast("UDFValue *", out)
-    if not lib.UDFNthArgument(ffi.cast("UDFContext *", context), 1, 0x10, value):   # MULTIFIELD_BIT
-        result.lexemeValue = lib.CreateString(env_ptr, b"")
-        return
-    size = _implode_size(value)
-    if size > STR_REPLACE_MAX:
-        _refuse(env, result, f"implode$ refused: its result would be over {STR_REPLACE_MAX} bytes")
-        return
-    result.lexemeValue = ffi.cast("CLIPSLexeme *", _implode(env, _capi.addr(value)))
-
-
-_IMPLODE = _capi._UDF(_safe(_implode_guarded))
-_CLIPS_IMPLODE = ctypes.cast(_capi._SO.ImplodeFunction, ctypes.c_void_p).value
-_CLIPS_STR_REPLACE = ctypes.cast(_capi._SO.StrReplaceFunction, ctypes.c_void_p).value
-
-
-def guard_str_replace(env) -> None:
-    """Have ``str-replace`` and ``implode$`` in ``env`` (a clipspy environment)
-    bounded by :data:`STR_REPLACE_MAX`; EngineError when their entries are not
-    CLIPS's own as this build lays them out (see :func:`engine.clips._capi.guard_format`)."""
-    for name, c_name, clips_own, mine in ((b"str-replace", b"StrReplaceFunction", _CLIPS_STR_REPLACE, _STR_REPLACE),
-                                          (b"implode$", b"ImplodeFunction", _CLIPS_IMPLODE, _IMPLODE)):
-        entry = _capi._find_function(_capi.addr(env._env), name)
-        slots = ctypes.cast(entry, ctypes.POINTER(ctypes.c_void_p)) if entry else None
-        ours = ctypes.cast(mine, ctypes.c_void_p).value
-        if slots is None or ctypes.string_at(slots[1]) != c_name or slots[3] not in (clips_own, ours):
-            raise EngineError(f"CLIPS's {name.decode()} function is not laid out as this clipspy build's should "
-                              f"be; cellsup's engine supports clipspy {_capi.SUPPORTED} (CLIPS "
-                              f"{_capi.SUPPORTED_CLIPS}) only")
-        slots[3] = ours

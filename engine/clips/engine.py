@@ -31,7 +31,7 @@ from kb.errors import Diagnostic
 
 from ..errors import ClipsError, EngineError
 from .. import guardian
-from . import budget, loading, sandbox
+from . import budget, guards, loading, sandbox
 from .facts import FactList, assert_carried, assert_kb_facts, flush_garbage
 from .messages import Capture, capture_of, clips_diagnostics, fresh_env, raise_run_errors, wrap_callback
 from .recorder import AVAILABLE as _RECORDING, Firing, Recorder, calls_read, record_run
@@ -120,6 +120,7 @@ class Engine:
         if self._table is not None:
             self._table.untrack()
         self._env = env
+        guards.install_guards(env)  # one call of str-cat, str-replace ... can make gigabytes
         self._capture = capture_of(env)
         self._table = FactList(env, self._capture)
         self._table.track()

@@ -24,7 +24,8 @@ from kb.errors import Diagnostic, KBError
 from kb.loader import kb_folder_of, read_clp_text
 
 from ._capi import ffi, lib
-from .budget import guard_str_replace, load_fault
+from .budget import load_fault
+from .guards import install_guards
 from .messages import clips_diagnostics
 
 __all__ = ["builtin_rule_files", "read_texts", "safety_diagnostics", "check_typed", "construct_pieces", "load_texts",
@@ -134,7 +135,7 @@ def load_texts(env: clips.Environment, capture, texts: list[tuple[Path, str]], *
     diags: list[Diagnostic] = []
     by_file: dict[str, list[str]] = {}
     seen: set[str] = set()
-    guard_str_replace(env)  # one call of it can make gigabytes
+    install_guards(env)  # one call of them can make gigabytes
     with tempfile.TemporaryDirectory(prefix="cellsup-load-") as tmp:
         number = 0
         token = secrets.token_hex(16)  # unknown to the text: see _load_diagnostics

@@ -36,7 +36,7 @@ from dataclasses import dataclass
 
 from kb.errors import Diagnostic
 
-from .budget import guard_str_replace
+from .guards import install_guards
 from .messages import guard_format
 
 __all__ = ["AVAILABLE", "LoadBudget", "probe_load"]
@@ -117,7 +117,7 @@ def _child(pieces: list[tuple[str, list[str]]], functions: list[str], seconds: f
 
         env = clips.Environment()
         guard_format(env)  # as the engine's environments
-        guard_str_replace(env)
+        install_guards(env)
         for name in functions:
             def stand_in(*_args):
                 return clips.Symbol("nil")

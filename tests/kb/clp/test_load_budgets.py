@@ -134,9 +134,9 @@ def test_one_str_replace_that_would_make_gigabytes_is_refused(tmp_path):
 def test_str_replace_answers_as_clips_does(call):
     # the bounded str-replace answers as CLIPS's own: value and type
     import clips
-    from engine.clips.budget import guard_str_replace
+    from engine.clips.guards import install_guards
     raw, guarded = clips.Environment(), clips.Environment()
-    guard_str_replace(guarded)
+    install_guards(guarded)
     got, want = guarded.eval(call), raw.eval(call)
     assert (got, type(got)) == (want, type(want))
 
@@ -178,3 +178,57 @@ def test_one_implode_that_would_make_gigabytes_is_refused(tmp_path):
                               '  (bind ?m (create$ ?s)) (loop-for-count 12 (bind ?m (create$ ?m ?m)))\n'
                               '  (bind ?c (implode$ ?m)) (printout t (str-length ?c) crlf))\n')
     assert "[CELLSUP2] implode$ refused" in res.stdout
+
+
+# a 1 MiB string ?s, then one call that joins it 2048 times: 2 GiB, and CLIPS
+# copies the result once more (the child's cap is 3 GiB above what it holds)
+_ONE_MIB = '(bind ?s "a") (loop-for-count 20 (bind ?s (str-cat ?s ?s)))'
+_JOIN = "(bind ?c ({f} " + " ".join(["?s"] * 2048) + ")) (printout t (str-length ?c) crlf)"
+
+
+@pytest.mark.parametrize("function", ["str-cat", "sym-cat"])
+def test_one_str_cat_of_many_written_arguments_is_refused(function, tmp_path):
+    res = _one_call(tmp_path, f"(defrule zz-r => {_ONE_MIB}\n  {_JOIN.format(f=function)})\n")
+    assert f"[CELLSUP2] {function} refused: its result would be over 67108864 bytes" in res.stdout, res.stdout
+    assert "zz-r" in res.stdout
+
+
+_UNLOADED = textwrap.dedent("""
+    import resource, sys
+    from engine.clips import Engine
+    from engine.errors import EngineError
+    with open("/proc/self/statm") as f:
+        held = int(f.read().split()[0]) * resource.getpagesize()
+    resource.setrlimit(resource.RLIMIT_AS, (held + (3 << 30), held + (3 << 30)))
+    text = sys.stdin.read()
+    eng = Engine(trust=False, max_seconds=30, max_memory_mib=100)
+    eng.build(text)      # no rule file loaded: an engine of the Python API from scratch
+    try:
+        eng.run()
+    except EngineError as exc:
+        print("stopped:", exc)
+    print("survived")
+""")
+
+
+def test_the_bounds_hold_in_an_engine_that_loaded_no_file(tmp_path):
+    """The bounds were set by a load only: an engine of the Python API that
+    was given its rules by build, and kb shell's typed text, had CLIPS's own
+    str-cat, str-replace and implode$ (the process ended for want of memory)."""
+    rule = f"(defrule zz-r => {_ONE_MIB} {_JOIN.format(f='str-cat')})"
+    res = subprocess.run([sys.executable, "-c", _UNLOADED], input=rule, capture_output=True, text=True,
+                         timeout=120, cwd=ROOT)
+    assert res.returncode == 0 and "survived" in res.stdout, (res.returncode, res.stdout, res.stderr[-2000:])
+    assert "[CELLSUP2] str-cat refused" in res.stdout + res.stderr
+    # kb shell, with no file and with one: the typed line is bounded as well
+    clp = tmp_path / "empty.clp"
+    clp.write_text("(deffacts zz-d (zz-v 1))\n")
+    big = f'(progn {_ONE_MIB} (bind ?m (create$ ?s)) (loop-for-count 12 (bind ?m (create$ ?m ?m))) ' \
+          f'(str-length (implode$ ?m)))\n'
+    for args in ([], [str(clp)]):
+        res = subprocess.run([sys.executable, "-c", "import resource, sys; from engine.cli import main; "
+                              "resource.setrlimit(resource.RLIMIT_AS, (6 << 30, 6 << 30)); "
+                              "sys.exit(main(sys.argv[1:]))", "kb", "shell", *args],
+                             input=big + "(+ 1 2)\n", capture_output=True, text=True, timeout=120, cwd=ROOT)
+        assert "[CELLSUP2] implode$ refused" in res.stdout + res.stderr, (args, res.stdout, res.stderr[-2000:])
+        assert "3" in res.stdout.split(), (args, res.stdout)
