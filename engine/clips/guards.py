@@ -220,7 +220,8 @@ def _clips_own(c_name: str) -> int:
 _GUARDS = [(b"str-replace", b"StrReplaceFunction", _capi._UDF(_safe(_str_replace))),
            (b"implode$", b"ImplodeFunction", _capi._UDF(_safe(_implode_guarded))),
            (b"str-cat", b"StrCatFunction", _capi._UDF(_safe(_cat(lib.CreateString, "str-cat")))),
-           (b"sym-cat", b"SymCatFunction", _capi._UDF(_safe(_cat(lib.CreateSymbol, "sym-cat"), lib.CreateSymbol)))]
+           (b"sym-cat", b"SymCatFunction", _capi._UDF(_safe(_cat(lib.CreateSymbol, "sym-cat"), lib.CreateSymbol))),
+           (b"explode$", b"ExplodeFunction", _capi._UDF(_safe(_explode_guarded, None)))]
 _OWN = {c_name: _clips_own(c_name.decode()) for _, c_name, _ in _GUARDS}
 
 

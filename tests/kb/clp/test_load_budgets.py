@@ -130,7 +130,12 @@ def test_one_str_replace_that_would_make_gigabytes_is_refused(tmp_path):
                                   '(str-replace "abc" "" "z")', '(str-replace [i1] "1" "2")',
                                   '(str-replace "a\\"b" "b" "\\\\")', '(str-replace "x" "x" "")',
                                   '(implode$ (create$ a "b c" 1 2.5 [x] "q\\"z"))', '(implode$ (create$))',
-                                  '(implode$ (rest$ (create$ a b c)))'])
+                                  '(implode$ (rest$ (create$ a b c)))',
+                                  '(str-cat a "b c" 1 2.5 [x] 1e20 -0.0 3.14159265358979 -7)', '(str-cat "")',
+                                  '(sym-cat [a] b 1.5e-7 123456789012345678.0)', '(sym-cat "")',
+                                  '(str-cat (str-cat a b) (sym-cat c 1))',
+                                  '(explode$ "a b (c) 1 2.5 \\"s t\\" [i] ?x $?y")', '(explode$ "")',
+                                  '(explode$ "   ")'])
 def test_str_replace_answers_as_clips_does(call):
     # the bounded str-replace answers as CLIPS's own: value and type
     import clips
@@ -191,6 +196,14 @@ def test_one_str_cat_of_many_written_arguments_is_refused(function, tmp_path):
     res = _one_call(tmp_path, f"(defrule zz-r => {_ONE_MIB}\n  {_JOIN.format(f=function)})\n")
     assert f"[CELLSUP2] {function} refused: its result would be over 67108864 bytes" in res.stdout, res.stdout
     assert "zz-r" in res.stdout
+
+
+def test_one_explode_of_a_long_string_is_refused(tmp_path):
+    # a 4 MiB string of one-letter words: 2 million fields and their symbols
+    # in one call (a 64 MiB one asked for 2 GB at once)
+    res = _one_call(tmp_path, '(defrule zz-r => (bind ?s "a ") (loop-for-count 21 (bind ?s (str-cat ?s ?s)))\n'
+                              '  (bind ?m (explode$ ?s)) (printout t (length$ ?m) crlf))\n')
+    assert "[CELLSUP2] explode$ refused: its string is 4194304 bytes, over the 2097152" in res.stdout, res.stdout
 
 
 _UNLOADED = textwrap.dedent("""
