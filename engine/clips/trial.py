@@ -36,12 +36,16 @@ from dataclasses import dataclass
 
 from kb.errors import Diagnostic
 
+from ..errors import ClipsError
 from .guards import install_guards
-from .messages import guard_format
+from .messages import fresh_env
 
 __all__ = ["AVAILABLE", "LoadBudget", "probe_load"]
 
 AVAILABLE = hasattr(os, "fork")
+
+#: a trial child's exit status when the engine's own facts could not be asserted there
+_UNTRIED = 5
 
 _SIGNALS = {signal.SIGSEGV: "a segmentation fault", signal.SIGFPE: "an arithmetic fault (SIGFPE)",
             signal.SIGBUS: "a bus error", signal.SIGABRT: "an abort", signal.SIGILL: "an illegal instruction",
@@ -115,8 +119,7 @@ def _child(pieces: list[tuple[str, list[str]]], functions: list[str], seconds: f
             _limit_memory(base + memory)
         import clips
 
-        env = clips.Environment()
-        guard_format(env)  # as the engine's environments
+        env = fresh_env([None])  # the engine's routers (what asserts its facts needs them) and format check
         install_guards(env)
         for name in functions:
             def stand_in(*_args):
@@ -149,15 +152,20 @@ def _child(pieces: list[tuple[str, list[str]]], functions: list[str], seconds: f
                         populate(env)
                     except (MemoryError, RecursionError):
                         raise
-                    except Exception:  # noqa: BLE001 - templates not all loaded yet: the engine reports
+                    except ClipsError:  # facts that do not fit: the engine's own load says which
+                        pass
+                    except Exception:  # noqa: BLE001
                         if number == last:
-                            failed = True
+                            # the facts were not all tried: fail, never pass what was not tried
+                            code = _UNTRIED
+                            raise
+                        # per file: templates not all loaded yet
         os.write(report, b"done\n")
         code = 0
     except MemoryError:
         code = 3
     except BaseException:  # noqa: BLE001 - whatever it was, the child must exit here
-        code = 4
+        code = code if code == _UNTRIED else 4
     finally:
         os._exit(code)
 
@@ -226,12 +234,14 @@ def probe_load(pieces: list[tuple[str, list[str]]], *, functions: tuple[str, ...
     if lines and lines[-1] == "done" and os.WIFEXITED(status) and os.WEXITSTATUS(status) == 0:
         return None
     stage = lines[-1] if lines else "0"
+    after_facts = False     # the stage is a file loaded into a network that holds the engine's facts
     if stage.startswith("reset ") and populate is not None and len(pieces) > 1:
         again, again_status, again_timed_out = _trial(pieces, functions, seconds, memory_mib, populate,
                                                       per_file=True)
         if again and not (again[-1] == "done" and os.WIFEXITED(again_status)
                           and os.WEXITSTATUS(again_status) == 0):
             lines, status, timed_out, stage = again, again_status, again_timed_out, again[-1]
+            after_facts = True
     if stage.startswith("reset "):
         number = int(stage.split()[1])
         facts = " and the knowledge base's own facts" if populate is not None else ""
@@ -246,7 +256,9 @@ def probe_load(pieces: list[tuple[str, list[str]]], *, functions: tuple[str, ...
                      f"rules they match), in function '{running[1]}' of this file,")
     else:
         path = pieces[int(stage) if stage.isdigit() else 0][0]
-        doing = "loading this file into CLIPS"
+        doing = "loading this file into CLIPS" + (
+            ", its rules matched against the facts the engine asserts after its reset (the knowledge "
+            "base's, the carried world facts)," if after_facts and stage.isdigit() and int(stage) > 0 else "")
     if timed_out or (os.WIFSIGNALED(status) and os.WTERMSIG(status) in (signal.SIGALRM, signal.SIGKILL)):
         why = f"did not end within its time budget of {seconds:g} s"
     elif os.WIFSIGNALED(status):
@@ -256,6 +268,8 @@ def probe_load(pieces: list[tuple[str, list[str]]], *, functions: tuple[str, ...
             why = f"ran past its CPU time budget of {seconds:g} s"
     elif os.WEXITSTATUS(status) in (1, 3):
         why = f"ran out of its memory budget of {memory_mib} MiB"
+    elif os.WEXITSTATUS(status) == _UNTRIED:
+        why = "could not be tried: the facts the engine asserts after its reset failed to assert there"
     else:
         why = f"stopped CLIPS (exit status {os.WEXITSTATUS(status)})"
     return Diagnostic(str(path), None, "KB310",

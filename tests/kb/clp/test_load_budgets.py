@@ -245,3 +245,39 @@ def test_the_bounds_hold_in_an_engine_that_loaded_no_file(tmp_path):
                              input=big + "(+ 1 2)\n", capture_output=True, text=True, timeout=120, cwd=ROOT)
         assert "[CELLSUP2] implode$ refused" in res.stdout + res.stderr, (args, res.stdout, res.stderr[-2000:])
         assert "3" in res.stdout.split(), (args, res.stdout)
+
+
+_RELOAD = textwrap.dedent("""
+    import sys
+    from engine.clips import ClipsError, Engine
+    eng = Engine(trust=False)
+    eng.load_rules([sys.argv[1]])
+    eng.run()                         # the world now holds (zz-w 1)
+    try:
+        eng.load_rules([sys.argv[2]])     # a reload carries it over
+    except ClipsError as exc:
+        print("refused:", exc)
+    print("survived", [f["implied"] for f in eng.facts() if f["__template"] == "zz-w"])
+""")
+
+
+def test_the_load_trial_asserts_the_carried_world_facts(tmp_path):
+    """The trial of a reload never asserted the world facts carried over (its
+    environment lacked the engine's routers, and the failure was taken for a
+    pass): rules that fault on a carried fact were met with it first in the
+    supervisor's own process (red team: a deep recursion in a test CE)."""
+    a, b = tmp_path / "a.clp", tmp_path / "b.clp"
+    a.write_text("(defrule zz-a => (assert (zz-w 1)))\n")
+    b.write_text("(deffunction zz-deep (?n) (if (> ?n 0) then (+ 1 (zz-deep (- ?n 1))) else 0))\n"
+                 "(defrule zz-b (zz-w 1) (test (> (zz-deep 1000000) 0)) => (printout t \"b fired\" crlf))\n")
+    res = subprocess.run([sys.executable, "-c", _RELOAD, str(a), str(b)], capture_output=True, text=True,
+                         timeout=120, cwd=ROOT)
+    assert res.returncode == 0, (res.returncode, res.stdout, res.stderr[-2000:])
+    assert f"{b}: [KB310]" in res.stdout and "segmentation fault" in res.stdout, res.stdout
+    assert "carried world facts" in res.stdout
+    assert "survived [[1]]" in res.stdout     # the old rules and the world are kept
+    # the control: raw CLIPS with the same rules and fact dies
+    code = (f"import clips; e = clips.Environment(); e.load({str(b)!r}); e.reset(); "
+            f"e.assert_string('(zz-w 1)'); print('survived')")
+    raw = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=60)
+    assert raw.returncode < 0, (raw.returncode, raw.stdout)
