@@ -59,7 +59,7 @@ _HOOK = b"cellsup-record"
 # loaded at run time, a command file)
 READERS = frozenset({"read", "readline", "read-number", "get-char", "peek-char", "eval", "build", "load",
                      "load*", "batch", "batch*", "bload", "restore"})
-READ_RE = re.compile(r"\(\s*(?:\S+::)?(?:" + "|".join(re.escape(n) for n in sorted(READERS)) + r")[\s)]")
+READ_RE = re.compile(r"\(\s*(?:[^\s():]+::)?(?:" + "|".join(re.escape(n) for n in sorted(READERS)) + r")[\s)]")
 
 
 def _calls(text: str, names: frozenset[str]) -> bool:

@@ -160,3 +160,15 @@ def test_a_string_of_many_construct_keywords_gives_one_diagnostic():
     text = '(deffacts zz-d (zz-v "' + "(defrule " * 110_000 + '"))\n'
     diags = [d for d in check_clp(text, "s.clp") if d.code == "KB405"]
     assert len(diags) == 1 and diags[0].line == 1
+
+
+def test_the_scan_for_terminal_reads_is_linear_in_a_long_run_of_parentheses():
+    # the engine asks every loaded text whether it reads the terminal: at each
+    # '(' the module prefix of the pattern ran to the end of the run of
+    # non-blank characters and back (200 KB of '(' in a string: 99 s)
+    from engine.clips.recorder import calls_read
+    for text in ("(deffacts zz-d (zz-v \"" + "(" * N + "\"))\n", "(deffacts zz-d (zz-v " + "(a)" * N + "))\n"):
+        t0 = time.perf_counter()
+        assert not calls_read(text)
+        assert time.perf_counter() - t0 < 20
+    assert calls_read("(defrule r => (bind ?x (MAIN::readline)))") and calls_read("(defrule r => (read))")
