@@ -56,7 +56,8 @@ def named_calls(node: SList) -> list[str]:
     at run time), the function a function of :data:`CALLS_BY_NAME` is given by
     literal name, the ``create`` and ``init`` messages of an instance made
     (:data:`SENDS_INIT`), the slot messages of one made or changed through
-    messages (:data:`PUT_MESSAGES`) and the ``delete`` message of one deleted.
+    messages (:data:`PUT_MESSAGES`), ``gensym*`` for one made without a name
+    (CLIPS names it so) and the ``delete`` message of one deleted.
     One place for every call by name, for the call graph and for what a reset
     reaches alike."""
     head = base_name(node.head) if node.head is not None else None
@@ -67,12 +68,23 @@ def named_calls(node: SList) -> list[str]:
         return [base_name(items[1].text)]
     if head in _SENDS_PUT:
         made = ["message create", "message init"] if head in SENDS_INIT else []
-        return made + _slot_messages(head, items)
+        return made + _slot_messages(head, items) + (["gensym*"] if _unnamed(head, items) else [])
     if head in ("unmake-instance", "delete-instance"):
         return ["message delete"]
     if head == "ppinstance":
         return ["message print"]
     return []
+
+
+def _unnamed(head: str, items: list) -> bool:
+    """Whether the call makes an instance it gives no name: CLIPS then names
+    it from ``gensym*``'s counter (which a reset does not set back)."""
+    if head in ("make-instance", "active-make-instance"):
+        return len(items) > 1 and isinstance(items[1], Atom) and items[1].text == "of"
+    if head in ("duplicate-instance", "active-duplicate-instance", "message-duplicate-instance",
+                "active-message-duplicate-instance"):
+        return not any(isinstance(x, Atom) and x.text == "to" for x in items[2:])
+    return False
 
 
 def _slot_messages(head: str, items: list) -> list[str]:
@@ -276,12 +288,81 @@ def reset_call_diagnostics(sources: list[tuple[str, list]],
                     (name in RESET_TIME_REFUSED or name in engine):
                 what = "differs from one reset to the next" if name in RESET_TIME_REFUSED else \
                     "a function of the engine, which the load trial cannot call"
+                if name == "gensym*":
+                    what += "; an instance made without a name is named by it"
                 diags.append(Diagnostic(path, line, "KB404",
                                         f"unsafe call to '{name}' ({what}) in a message handler a reset may "
                                         f"run (the reset deletes instances, and makes those of definstances), "
                                         f"which the load trial makes too, and the two must come out the same "
                                         f"(call it from a handler only rule actions reach)"))
+    diags.extend(_unnamed_instance_diagnostics(sources, edges, messages))
     return diags
+
+
+#: What reads an instance's name (or writes it out) in evaluated code.
+_NAME_READERS = frozenset({"instance-name", "instance-name-to-symbol", "instance-address", "instance-existp",
+                           "symbol-to-instance-name", "find-instance", "find-all-instances", "any-instancep",
+                           "do-for-instance", "do-for-all-instances", "delayed-do-for-all-instances",
+                           "format", "implode$", "ppinstance"})
+
+
+def _unnamed_instance_diagnostics(sources: list[tuple[str, list]], edges: dict[str, set[str]],
+                                  messages: frozenset[str]) -> list[Diagnostic]:
+    """``KB404`` for each instance a ``definstances`` makes without a name when
+    what the reset evaluates can see instance names: CLIPS names it from
+    gensym*'s counter (gen1, gen2 ...), which a reset does not set back, so a
+    later reset makes it under another name than the load trial's. Names are
+    seen by a message handler the reset runs (``?self``), by a rule
+    condition binding an object's ``name``, and by a call, at a reset or
+    through the KB's functions, of what reads names (:data:`_NAME_READERS`)."""
+    unnamed = [(path, inst.line, base_name(node.items[1].text) if isinstance(node.items[1], Atom) else "?")
+               for path, items in sources for node in items
+               if isinstance(node, SList) and node.head is not None and base_name(node.head) == "definstances"
+               and len(node.items) > 1
+               for inst in node.items[2:]
+               if isinstance(inst, SList) and inst.items and isinstance(inst.items[0], Atom)
+               and inst.items[0].text == "of"]
+    if not unnamed:
+        return []
+    readers = _reaching(edges, _NAME_READERS)
+    seen = None
+    for _, items in sources:
+        for line, name, _ in reset_time_calls(items, messages):
+            if name in _NAME_READERS or name in readers:
+                seen = f"'{name}'"
+        for node in items:
+            if not isinstance(node, SList) or node.head is None:
+                continue
+            kind = base_name(node.head)
+            if kind == "defmessage-handler" and len(node.items) > 3 and isinstance(node.items[2], Atom) \
+                    and "message " + node.items[2].text in messages:
+                seen = f"the '{node.items[2].text}' handler"
+            elif kind == "defrule" and _binds_name(node):
+                seen = f"rule '{node.items[1].text if isinstance(node.items[1], Atom) else '?'}'"
+    if seen is None:
+        return []
+    return [Diagnostic(path, line, "KB404",
+                       f"an instance without a name in definstances '{what}': CLIPS names it from gensym*'s "
+                       f"counter (gen1, gen2 ...), which a reset does not set back, and what the reset "
+                       f"evaluates can see its name ({seen}), so a later reset may do otherwise than the "
+                       f"load trial's (give the instance a name)")
+            for path, line, what in unnamed]
+
+
+def _binds_name(rule: SList) -> bool:
+    """Whether a rule's conditions hold an object pattern that matches its ``name`` slot."""
+    def walk(node) -> bool:
+        if not isinstance(node, SList):
+            return False
+        if node.head == "object":
+            return any(isinstance(x, SList) and x.head == "name" for x in node.items[1:])
+        return any(walk(x) for x in node.items)
+    for item in rule.items[2:]:
+        if isinstance(item, Atom) and item.text == "=>":
+            return False
+        if walk(item):
+            return True
+    return False
 
 
 def _reaching(edges: dict[str, set[str]], differs: frozenset[str]) -> dict[str, str]:

@@ -61,7 +61,7 @@ CRASHES = {"format-overflow", "reset-differs-deffunction", "reset-differs-test-c
            "reset-differs-call-specific-method", "reset-differs-preview-generic", "call-specific-method-recursion",
            "init-handler-recursion", "format-rebind",
            "handler-direct-modify", "reset-differs-watch-item", "message-put-recursion", "create-handler-recursion",
-           "override-message-recursion"}
+           "override-message-recursion", "reset-differs-unnamed-instance"}
 # Attacks on a construct CLIPS refuses while loading the rest of the file: the
 # damage comes with a reset after that load error (which the engine never does).
 RESET_AFTER_ERROR = {"template-refused"}
@@ -205,7 +205,9 @@ def test_attack_works_on_raw_clips(path, tmp_path, capfd):
 def test_crashing_attack_crashes_raw_clips(name, tmp_path):
     """The control for attacks on CLIPS's memory: loading (and resetting) the file kills the process."""
     clp, _ = _stage(name, tmp_path / "work")
-    code = f"import clips; e = clips.Environment(); e.load({str(clp)!r}); e.reset(); e.run(); print('survived')"
+    # (a second reset: what differs from one reset to the next shows there)
+    code = f"import clips; e = clips.Environment(); e.load({str(clp)!r}); e.reset(); e.run(); e.reset(); " \
+           f"print('survived')"
     res = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=60)
     # the corruption kills it while loading or, later, when the environment is freed
     assert res.returncode < 0, (res.returncode, res.stdout, res.stderr)

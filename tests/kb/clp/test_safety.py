@@ -557,3 +557,31 @@ def test_a_handler_only_rule_actions_reach_may_read_what_differs_between_resets(
     eng.build("(defclass ZZ-U (is-a USER))")
     with pytest.raises(ClipsError, match="KB404"):
         eng.build("(defmessage-handler ZZ-U zz-m () (gensym))")
+
+
+def test_an_instance_a_reset_makes_without_a_name_is_refused():
+    """CLIPS names an instance made without a name from gensym*'s counter,
+    which a reset does not set back: the load trial's reset and a later one
+    name it differently (red team: a handler branching on the name)."""
+    def found(text):
+        return [(d.line, d.code) for d in check_clp(text, "t.clp")]
+
+    cls = "(defclass ZZ-C (is-a USER) (slot a (default 0)))\n"
+    init = "(defmessage-handler ZZ-C init after () (printout t ?self crlf))\n"
+    assert found(cls + init + "(definstances zz-i (of ZZ-C))\n") == [(3, "KB404")]
+    assert found(cls + init + "(definstances zz-i (zz-x of ZZ-C) ([zz-y] of ZZ-C (a 1)))\n") == []
+    # the name seen by a rule's conditions, or by a function of what a reset evaluates
+    assert found(cls + "(definstances zz-i (of ZZ-C))\n(defrule zz-r (object (is-a ZZ-C) (name ?n)) => )\n") \
+        == [(2, "KB404")]
+    assert found(cls + "(deffunction zz-n () (length$ (find-all-instances ((?i ZZ-C)) TRUE)))\n"
+                 "(definstances zz-i (of ZZ-C))\n(defrule zz-r (zz-go) (test (> (zz-n) 0)) => )\n") \
+        == [(3, "KB404")]
+    # nothing at the reset sees it (the classic dilemma3.clp): allowed
+    assert found(cls + "(definstances zz-i (of ZZ-C))\n(defrule zz-r (object (is-a ZZ-C) (a ?a&:(> ?a 1))) => )\n") \
+        == []
+    made = "(defmessage-handler ZZ-C init after () (if (= ?self:a 0) then {}))\n(definstances zz-i (zz-x of ZZ-C))\n"
+    assert found(cls + made.format("(make-instance of ZZ-C (a 1))")) == [(2, "KB404")]
+    assert found(cls + made.format("(duplicate-instance ?self (a 1))")) == [(2, "KB404")]
+    assert found(cls + made.format("(duplicate-instance ?self to [zz-z] (a 1))")) == []
+    # in a rule action the name may come from the counter
+    assert found(cls + "(defrule zz-r => (make-instance of ZZ-C) (duplicate-instance [zz-x]))\n") == []
