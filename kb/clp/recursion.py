@@ -44,6 +44,8 @@ SENDS_INIT = frozenset({"make-instance", "active-make-instance", "initialize-ins
 #: changed through messages (``put-<slot>``, or a slot's ``override-message``).
 #: Neither can be a handler's name (a symbol holds no parenthesis).
 ANY_MESSAGE = "message (any)"
+#: a message computed at run time sent to the instance itself (``?self``)
+ANY_SELF_MESSAGE = "message (any, self)"
 PUT_MESSAGES = "message (put)"
 
 #: Functions that set an instance's slots through messages (``put-<slot>``).
@@ -63,7 +65,10 @@ def named_calls(node: SList) -> list[str]:
     head = base_name(node.head) if node.head is not None else None
     items = node.items
     if head == "send" and len(items) > 2:
-        return ["message " + items[2].text] if isinstance(items[2], Atom) and items[2].is_symbol else [ANY_MESSAGE]
+        if isinstance(items[2], Atom) and items[2].is_symbol:
+            return ["message " + items[2].text]
+        to_self = isinstance(items[1], Atom) and items[1].text == "?self"
+        return [ANY_MESSAGE] + ([ANY_SELF_MESSAGE] if to_self else [])
     if head in CALLS_BY_NAME and len(items) > 1 and isinstance(items[1], Atom) and items[1].is_symbol:
         return [base_name(items[1].text)]
     if head in _SENDS_PUT:
@@ -160,6 +165,12 @@ def call_graph(items: list, *, every: bool = False) -> dict[str, tuple[int, set[
             # the slot's put-<slot> message is sent as the override message
             for slot, message in _override_messages(node):
                 graph.setdefault("message put-" + slot, (node.line, set()))[1].add("message " + message)
+            # a slot's default-dynamic is evaluated as each instance is initialised (init)
+            for slot in node.items[2:]:
+                for facet in (slot.items[2:] if isinstance(slot, SList) else []):
+                    if isinstance(facet, SList) and facet.head == "default-dynamic":
+                        for item in facet.items[1:]:
+                            _callees(item, graph.setdefault("message init", (node.line, set()))[1], every)
         if not isinstance(node, SList) or node.head is None or base_name(node.head) not in _FUNCTION_CONSTRUCTS:
             continue
         kind = base_name(node.head)
@@ -410,8 +421,11 @@ def recursion_diagnostics(graphs: list[tuple[str, dict[str, tuple[int, set[str]]
             where.setdefault(name, (path, line))
             edges.setdefault(name, set()).update(calls)
     known = set(edges)
+    handlers = {name for name in known if name.startswith("message ")}
     for name in edges:
-        edges[name] &= known
+        # a message named at run time and sent to the instance itself may be any of its handlers'
+        # (one sent to another instance is not followed: it may well be another class's)
+        edges[name] = (edges[name] & known) | (handlers if ANY_SELF_MESSAGE in edges[name] else set())
     # Tarjan's strongly connected components, iteratively
     index: dict[str, int] = {}
     low: dict[str, int] = {}

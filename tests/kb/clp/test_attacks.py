@@ -61,7 +61,8 @@ CRASHES = {"format-overflow", "reset-differs-deffunction", "reset-differs-test-c
            "reset-differs-call-specific-method", "reset-differs-preview-generic", "call-specific-method-recursion",
            "init-handler-recursion", "format-rebind",
            "handler-direct-modify", "reset-differs-watch-item", "message-put-recursion", "create-handler-recursion",
-           "override-message-recursion", "reset-differs-unnamed-instance"}
+           "override-message-recursion", "reset-differs-unnamed-instance", "computed-send-recursion",
+           "default-dynamic-recursion"}
 # Attacks on a construct CLIPS refuses while loading the rest of the file: the
 # damage comes with a reset after that load error (which the engine never does).
 RESET_AFTER_ERROR = {"template-refused"}
