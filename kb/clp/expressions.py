@@ -26,6 +26,10 @@ __all__ = ["ExpressionWalker", "moved", "format_problem"]
 _DIRECTIVE = re.compile(r"%([-+ #0]*)(\d*)(?:\.(\d*))?([a-zA-Z%])")
 
 
+#: the most directives taking an argument one ``format`` control string may hold
+MAX_FORMAT_ARGUMENTS = 8
+
+
 def format_problem(control: str) -> str | None:
     """What is wrong with a ``format`` control string (None: nothing). CLIPS's
     format only formats (``%n`` is a new line, not C's write-back), but it
@@ -36,8 +40,15 @@ def format_problem(control: str) -> str | None:
     >>> format_problem("%-10s %5.2e%n"), format_problem("%400d")
     (None, "directive '%400d' can overflow CLIPS's format buffer and crash the supervisor (use widths and precisions up to 99, and %e or %g instead of %f)")
     """
+    taking = 0
     for m in _DIRECTIVE.finditer(control):
         width, precision, conv = m.group(2), m.group(3), m.group(4)
+        taking += conv not in ("n", "r", "%")
+        if taking > MAX_FORMAT_ARGUMENTS:
+            # each one copies its argument into the result in one call (512 times
+            # a 1 MiB string made 512 MiB, in time growing as its square)
+            return (f"more than {MAX_FORMAT_ARGUMENTS} directives that take an argument: one call would "
+                    f"copy that many values into its result at once (join the text in several calls)")
         if conv == "f" or max(int(width or 0), int(precision or 0)) > 99:
             return (f"directive '{m.group()}' can overflow CLIPS's format buffer and crash the supervisor "
                     f"(use widths and precisions up to 99, and %e or %g instead of %f)")

@@ -281,3 +281,21 @@ def test_the_load_trial_asserts_the_carried_world_facts(tmp_path):
             f"e.assert_string('(zz-w 1)'); print('survived')")
     raw = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=60)
     assert raw.returncode < 0, (raw.returncode, raw.stdout)
+
+
+def test_a_format_of_many_arguments_is_refused_written_or_computed(tmp_path):
+    """format copies each %s argument into its result in one call: 512 times a
+    1 MiB string was 512 MiB, in time growing as its square, past both the
+    time and the memory budget (red team). A control string may hold at most
+    8 directives that take an argument, written or made at run time."""
+    from kb.clp import check_clp
+    text = "(defrule zz-r => (bind ?s \"a\") (bind ?c (format nil \"{}\" {})))\n"
+    assert check_clp(text.format("%s" * 8 + "%n%%", " ".join(["?s"] * 8)), "f.clp") == []
+    diags = check_clp(text.format("%s" * 9, " ".join(["?s"] * 9)), "f.clp")
+    assert [(d.line, d.code) for d in diags] == [(1, "KB401")] and "more than 8 directives" in diags[0].message
+    # made at run time: refused as the format runs
+    res = _one_call(tmp_path, f"(defrule zz-r => {_ONE_MIB} (bind ?f (str-cat \"%s\"))\n"
+                              "  (loop-for-count 9 (bind ?f (str-cat ?f \"%s\")))\n"
+                              "  (bind ?c (format nil ?f " + " ".join(["?s"] * 512) + ")) "
+                              "(printout t (str-length ?c) crlf))\n")
+    assert "[CELLSUP1] format refused its control string: more than 8 directives" in res.stdout, res.stdout
