@@ -53,11 +53,12 @@ def test_a_rule_set_that_counts_resets_is_caught_by_the_trial(tmp_path):
 
 
 def test_a_file_clips_refuses_does_not_hide_the_next_from_the_trial(tmp_path):
-    doubling = ['(defglobal ?*zz-s0* = "' + "x" * 1024 + '")']
-    doubling += [f"(defglobal ?*zz-s{i}* = (str-cat ?*zz-s{i - 1}* ?*zz-s{i - 1}*))" for i in range(1, 24)]
+    # (multifields: one str-cat may make at most 64 MiB, and is refused past that)
+    doubling = ["(defglobal ?*zz-s0* = (create$ " + "x " * 1024 + "))"]
+    doubling += [f"(defglobal ?*zz-s{i}* = (create$ ?*zz-s{i - 1}* ?*zz-s{i - 1}*))" for i in range(1, 24)]
     kb = _kb_with(tmp_path, {
         "zz-a.clp": '(deftemplate zz-t (slot s (type INTEGER) (default "x")))\n',  # CLIPS refuses it
-        "zz-b.clp": "\n".join(doubling) + "\n",  # 8 GiB of string while it loads
+        "zz-b.clp": "\n".join(doubling) + "\n",  # 8 G fields while it loads
     })
     res = _cellsup("kb", "check", kb)
     assert res.returncode == 1, (res.returncode, res.stderr)
