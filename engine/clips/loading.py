@@ -134,7 +134,7 @@ def load_texts(env: clips.Environment, capture, texts: list[tuple[Path, str]], *
     """
     diags: list[Diagnostic] = []
     by_file: dict[str, list[str]] = {}
-    seen: set[str] = set()
+    seen: dict[str, tuple[int, str]] = {}
     install_guards(env)  # one call of them can make gigabytes
     with tempfile.TemporaryDirectory(prefix="cellsup-load-") as tmp:
         number = 0
@@ -155,10 +155,29 @@ def load_texts(env: clips.Environment, capture, texts: list[tuple[Path, str]], *
                     diags.extend(_load_diagnostics(exc, "".join(capture.errors), copy, path, first))
                 if watch is not None and watch.expired:
                     raise load_fault(watch, str(path))
-            names = rule_names(env)
-            by_file[str(path)] = [n for n in names if n not in seen]
-            seen.update(names)
+            # a rule is the last file's that defined it: CLIPS replaces a rule of the
+            # same name without a word, and a fault of the new one is that file's
+            now = _rule_forms(env)
+            mine = [n for n in now if seen.get(n) != now[n]]
+            for other in by_file.values():
+                other[:] = [n for n in other if n not in mine]
+            by_file[str(path)] = mine
+            seen = now
     return diags, by_file
+
+
+def _rule_forms(env: clips.Environment) -> dict[str, tuple[int, str]]:
+    """Each rule's name -> (where CLIPS keeps it, its text), in every module."""
+    current = env.current_module
+    forms: dict[str, tuple[int, str]] = {}
+    try:
+        for module in env.modules():
+            env.current_module = module
+            for r in env.rules():
+                forms.setdefault(r.name, (int(ffi.cast("uintptr_t", r._ptr())), str(r)))
+    finally:
+        env.current_module = current
+    return forms
 
 
 def rule_names(env: clips.Environment) -> list[str]:

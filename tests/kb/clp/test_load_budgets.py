@@ -15,6 +15,7 @@ what holds.
 """
 from __future__ import annotations
 
+import re
 import subprocess
 import sys
 import textwrap
@@ -299,3 +300,20 @@ def test_a_format_of_many_arguments_is_refused_written_or_computed(tmp_path):
                               "  (bind ?c (format nil ?f " + " ".join(["?s"] * 512) + ")) "
                               "(printout t (str-length ?c) crlf))\n")
     assert "[CELLSUP1] format refused its control string: more than 8 directives" in res.stdout, res.stdout
+
+
+def test_a_rule_redefined_by_a_later_file_is_that_files(tmp_path):
+    """CLIPS replaces a rule of the same name without a word: a --rules file
+    redefining a rule of the knowledge base's own files had its fault blamed
+    on the shipped file, and supervision stopped instead of going on without
+    --rules (red team)."""
+    from engine.clips import Engine
+    from engine.errors import BudgetError
+    a, b = tmp_path / "a.clp", tmp_path / "b.clp"
+    a.write_text('(deffacts zz-d (zz-go))\n(defrule zz-r (zz-go) => (printout t "a" crlf))\n(defrule zz-q => )\n')
+    b.write_text("(defrule zz-r (zz-go) => (while TRUE))\n")
+    eng = Engine(trust=False, max_seconds=1)
+    eng.load_rules([a, b])
+    assert eng.rules_by_file == {str(a): ["zz-q"], str(b): ["zz-r"]}
+    with pytest.raises(BudgetError, match=f"rule 'zz-r' \\(of {re.escape(str(b))}\\) was firing"):
+        eng.run()
