@@ -469,7 +469,8 @@ def cmd_shell(args) -> int:
     # terminal. The engine's own time budget stops a run first; the guardian's,
     # a little longer, is the backstop.
     return sandbox.guarded(lambda: _shell(args), run_seconds=budget.RUN_SECONDS + 5,
-                           report=lambda exc: report_error(exc, args), then="the shell stopped")
+                           report=lambda exc: report_error(exc, args), then="the shell stopped",
+                           during="the kb shell session")
 
 
 def _shell(args) -> int:

@@ -190,7 +190,8 @@ def _watch(read: int, pid: int, watcher: _Watcher) -> tuple[bool, int]:
     return timed_out, status
 
 
-def _report_fault(watcher: _Watcher, timed_out: bool, status: int, then: str) -> None:
+def _report_fault(watcher: _Watcher, timed_out: bool, status: int, then: str,
+                  during: str = "supervision") -> None:
     """Print the KB310 fault of a child that did not finish, note it in
     :data:`LAST_FAULT` and close the journal runs it left open."""
     global LAST_FAULT
@@ -220,7 +221,7 @@ def _report_fault(watcher: _Watcher, timed_out: bool, status: int, then: str) ->
         own = [where]
     # names are shown escaped whole: a line feed in a file's name must not print a line of its own
     shown = escape_name(where)
-    message = f"{why} during supervision: a fault of the knowledge base (rule files in use: " \
+    message = f"{why} during {during}: a fault of the knowledge base (rule files in use: " \
               f"{', '.join(escape_name(f) for f in own) or 'none'})"
     LAST_FAULT = {"files": own, "why": why, "doing": watcher.doing_now, "file": where}
     runs = dict(watcher.runs)
@@ -228,12 +229,13 @@ def _report_fault(watcher: _Watcher, timed_out: bool, status: int, then: str) ->
         runs.setdefault(watcher.stopped_run, True)  # a fault of the knowledge base, not an abort
     if runs:
         _close_runs(runs, "kb-fault", f"{shown}: [KB310] {message}")
-    print(escape_controls(f"{shown}: [KB310] {message}. The cell stopped with the supervising process; {then}."),
-          file=sys.stderr)
+    ended = "The cell stopped with the supervising process; " if during == "supervision" else \
+        "The engine's process ended with it; "
+    print(escape_controls(f"{shown}: [KB310] {message}. {ended}{then}."), file=sys.stderr)
 
 
 def guarded(fn, *, run_seconds: float = 30.0, load_seconds: float = 60.0, memory_mib: int = 4096,
-            report=None, then: str = "supervision stopped") -> int:
+            report=None, then: str = "supervision stopped", during: str = "supervision") -> int:
     """Run ``fn()`` (a command's body; returns its exit status) in a forked child
     watched by this process, the guardian, which CLIPS's code never runs in.
 
@@ -245,8 +247,9 @@ def guarded(fn, *, run_seconds: float = 30.0, load_seconds: float = 60.0, memory
     ``memory_mib`` MiB of memory above what it started with, the guardian prints a ``KB310`` knowledge-base fault naming the rule
     files the engine held and returns 1: the cell, simulated inside the child,
     stops with it, and supervision stops cleanly. ``report(exc)`` turns an
-    exception of ``fn`` into an exit status in the child (printing it). Where
-    there is no ``fork``, ``fn`` runs here.
+    exception of ``fn`` into an exit status in the child (printing it).
+    ``during``: what the fault stopped, for its message (``"supervision"``:
+    the cell stopped with it). Where there is no ``fork``, ``fn`` runs here.
     """
     global LAST_FAULT
     if not AVAILABLE:
@@ -268,5 +271,5 @@ def guarded(fn, *, run_seconds: float = 30.0, load_seconds: float = 60.0, memory
             _close_runs(watcher.runs, "interrupted", f"the supervising process ended (exit status "
                                                      f"{watcher.finished}) before the run did")
         return watcher.finished
-    _report_fault(watcher, timed_out, status, then)
+    _report_fault(watcher, timed_out, status, then, during)
     return 1

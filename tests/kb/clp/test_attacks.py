@@ -500,3 +500,17 @@ def test_counters_a_reset_keeps_are_not_read_at_a_reset(call):
     reset (Engine.reset) or the engine from the trial (red team)."""
     diags = check_clp(f"(deffacts zz-d (zz-v {call}))\n", "r.clp")
     assert [(d.line, d.code) for d in diags] == [(1, "KB404")], diags
+
+
+def test_a_crash_in_the_shell_is_told_as_the_shells(tmp_path):
+    """The untrusted kb shell runs in a child its guardian watches: a crash of
+    CLIPS there was told as one 'during supervision', with 'the cell stopped'."""
+    clp = tmp_path / "deep.clp"
+    clp.write_text("(deffunction zz-deep (?n) (if (> ?n 0) then (+ 1 (zz-deep (- ?n 1))) else 0))\n"
+                   "(defrule zz-r => (printout t (zz-deep 1000000) crlf))\n")
+    res = _cellsup("kb", "shell", str(clp), stdin="(run)\n", cwd=tmp_path)
+    assert res.returncode == 1 and "Traceback" not in res.stderr, res.stderr
+    assert f"{clp}: [KB310] the rules crashed CLIPS with a segmentation fault during the kb shell session" \
+        in res.stderr, res.stderr
+    assert "supervision" not in res.stderr and "The cell stopped" not in res.stderr
+    assert "the shell stopped." in res.stderr
