@@ -59,7 +59,9 @@ _HOOK = b"cellsup-record"
 # loaded at run time, a command file)
 READERS = frozenset({"read", "readline", "read-number", "get-char", "peek-char", "eval", "build", "load",
                      "load*", "batch", "batch*", "bload", "restore"})
-READ_RE = re.compile(r"\(\s*(?:[^\s():]+::)?(?:" + "|".join(re.escape(n) for n in sorted(READERS)) + r")[\s)]")
+# a quick test first, a superset of the calls (a comment may stand between the
+# '(' and the name): the tokens decide
+READ_RE = re.compile("|".join(re.escape(n) for n in sorted(READERS)))
 
 
 def _calls(text: str, names: frozenset[str]) -> bool:

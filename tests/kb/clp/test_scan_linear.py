@@ -172,3 +172,26 @@ def test_the_scan_for_terminal_reads_is_linear_in_a_long_run_of_parentheses():
         assert not calls_read(text)
         assert time.perf_counter() - t0 < 20
     assert calls_read("(defrule r => (bind ?x (MAIN::readline)))") and calls_read("(defrule r => (read))")
+
+
+def test_a_terminal_read_behind_a_comment_is_seen():
+    # CLIPS skips a comment between '(' and the function's name; the quick
+    # test did not, and a recorded run then let the rule read the process's
+    # own standard input (the operator's terminal) instead of end of input
+    from engine.clips.recorder import calls_read
+    assert calls_read("(defrule zz-r => (bind ?x (;c\n  readline)) (printout t ?x crlf))")
+    assert not calls_read("(defrule zz-r => (printout t \"(;c\n readline)\" crlf)) ; (read)\n")
+
+
+def test_a_rule_reading_behind_a_comment_gets_end_of_input_not_the_terminal(tmp_path):
+    import subprocess
+    import sys
+    clp = tmp_path / "rd.clp"
+    clp.write_text('(deffacts zz-d (zz-go))\n(defrule zz-r (zz-go) => (bind ?x (;c\n  readline)) '
+                   '(printout t "GOT " ?x crlf))\n')
+    code = ("import sys; from engine.clips import Engine; e = Engine(trust=False); e.load_rules([sys.argv[1]]); "
+            "e.run(); print(e.take_output())")
+    res = subprocess.run([sys.executable, "-c", code, str(clp)], input="operator-secret-answer\n",
+                         capture_output=True, text=True, timeout=60, cwd=Path(__file__).parents[3])
+    assert "operator-secret-answer" not in res.stdout + res.stderr, res.stdout
+    assert "GOT EOF" in res.stdout + res.stderr, (res.stdout, res.stderr[-1000:])
