@@ -29,6 +29,17 @@ _DIRECTIVE = re.compile(r"%([-+ #0]*)(\d*)(?:\.(\d*))?([a-zA-Z%])")
 #: the most directives taking an argument one ``format`` control string may hold
 MAX_FORMAT_ARGUMENTS = 8
 
+#: Functions that copy every field of their multifield arguments into a new
+#: multifield in one call, and the most arguments one call of them may take
+#: that are not written out (a variable holding a long multifield, a call)
+MULTIFIELD_JOINERS = frozenset({"create$", "insert$", "replace$", "union$"})
+MAX_JOINED = 8
+
+
+def _literal(node) -> bool:
+    """A value written out: a number, string or symbol, not a variable or a call."""
+    return isinstance(node, Atom) and not node.is_variable
+
 
 def format_problem(control: str) -> str | None:
     """What is wrong with a ``format`` control string (None: nothing). CLIPS's
@@ -191,6 +202,13 @@ class ExpressionWalker:
         self.call(first, ctx)
         name = base_name(first.text)
         args = node.items[1:]
+        if name in MULTIFIELD_JOINERS and sum(not _literal(a) for a in args) > MAX_JOINED:
+            # each value copies all its fields into the result in one call
+            self.diags.append(Diagnostic(
+                self.path, first.line, "KB401",
+                f"unsafe call to '{name}' in {ctx}: more than {MAX_JOINED} values that are not written "
+                f"out (variables or calls) in one call, which copies every field of each at once (join "
+                f"them in several calls)"))
         if name == "assert":
             for fact in args:
                 self.fact(fact, ctx)

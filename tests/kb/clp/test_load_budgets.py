@@ -317,3 +317,17 @@ def test_a_rule_redefined_by_a_later_file_is_that_files(tmp_path):
     assert eng.rules_by_file == {str(a): ["zz-q"], str(b): ["zz-r"]}
     with pytest.raises(BudgetError, match=f"rule 'zz-r' \\(of {re.escape(str(b))}\\) was firing"):
         eng.run()
+
+
+@pytest.mark.parametrize("call", ["(create$ {})", "(insert$ ?m 1 {})", "(replace$ ?m 1 1 {})", "(union$ {})"])
+def test_one_call_joining_many_multifields_is_refused(call):
+    """create$ of one long multifield written many times copies every field of
+    each in one call (100 times 2^20 fields asked for 1.6 GiB at once, past
+    the memory budget's watchdog; red team): at most 8 values that are not
+    written out."""
+    from kb.clp import check_clp
+    rule = "(defrule zz-r => (bind ?m (create$ a)) (bind ?c {}))\n"
+    own = call.count("?m")   # the multifield insert$ and replace$ change counts too
+    assert check_clp(rule.format(call.format(" ".join(["?m"] * (8 - own)) + " a b c d e f g h i j")), "m.clp") == []
+    diags = check_clp(rule.format(call.format(" ".join(["?m"] * (9 - own)))), "m.clp")
+    assert [(d.line, d.code) for d in diags] == [(1, "KB401")] and "more than 8 values" in diags[0].message
