@@ -185,14 +185,16 @@ def call_graph(items: list, *, every: bool = False) -> dict[str, tuple[int, set[
     return graph
 
 
-def reset_time_calls(items: list, handlers: Iterable[str] = ()) -> list[tuple[int, str, bool]]:
+def reset_time_calls(items: list, handlers: Iterable[str] = (), *,
+                     only_handlers: bool = False) -> list[tuple[int, str, bool]]:
     """``(line, name, in_conditions)`` of what the constructs of ``items`` may call at a reset:
     the heads of the lists in deffacts and definstances values, dynamic
     defaults and rule conditions, a message sent by literal name as
     ``"message <name>"``, and every other call by name (:func:`named_calls`).
     The bodies of the message handlers of ``handlers``
     (``"message <name>"``: those a reset reaches, :func:`reset_messages`) count
-    as well. Over-approximate: a template's name counts as well."""
+    as well (``only_handlers``: those alone). Over-approximate: a template's
+    name counts as well."""
     out: list[tuple[int, str, bool]] = []
     handlers = frozenset(handlers)
 
@@ -209,6 +211,8 @@ def reset_time_calls(items: list, handlers: Iterable[str] = ()) -> list[tuple[in
         if not isinstance(node, SList) or node.head is None:
             continue
         kind = base_name(node.head)
+        if only_handlers and kind != "defmessage-handler":
+            continue
         if kind in ("deffacts", "definstances"):
             for item in node.items[2:]:
                 heads(item)
@@ -230,7 +234,8 @@ def reset_time_calls(items: list, handlers: Iterable[str] = ()) -> list[tuple[in
     return out
 
 
-def reset_messages(sources: list[tuple[str, list]], edges: dict[str, set[str]]) -> frozenset[str]:
+def reset_messages(sources: list[tuple[str, list]], edges: dict[str, set[str]],
+                   roots: Iterable[str] | None = None) -> frozenset[str]:
     """The messages (``"message <name>"``) whose handlers a reset may run: a
     reset deletes every instance (``delete``), and what it evaluates
     (:func:`reset_time_calls`) may make instances or send messages, directly
@@ -245,7 +250,9 @@ def reset_messages(sources: list[tuple[str, list]], edges: dict[str, set[str]]) 
         isinstance(node, SList) and node.head is not None and base_name(node.head) == "definstances"
         for _, items in sources for node in items) else []
     seen: set[str] = set()
-    queue = deque(["message delete"] + made + [name for _, items in sources for _, name, _ in reset_time_calls(items)])
+    if roots is None:
+        roots = [name for _, items in sources for _, name, _ in reset_time_calls(items)]
+    queue = deque(["message delete"] + made + list(roots))
     while queue:
         name = queue.popleft()
         if name in seen:
@@ -280,13 +287,16 @@ def reset_call_diagnostics(sources: list[tuple[str, list]],
     # functions are allowed (the trial's stand-ins answer for them)
     reach = {False: _reaching(edges, frozenset(RESET_TIME_REFUSED) | engine),
              True: _reaching(edges, frozenset(RESET_TIME_REFUSED))}
+    roots = [reset_time_calls(items) for _, items in sources]
     messages = frozenset(n for n in edges if n.startswith("message ")) if every_handler \
-        else reset_messages(sources, edges)
+        else reset_messages(sources, edges, (name for calls in roots for _, name, _ in calls))
     diags = []
-    for path, items in sources:
-        in_handlers = set(reset_time_calls(items, messages)) - set(reset_time_calls(items))
-        for line, name, lhs in reset_time_calls(items, messages):
-            if name.startswith("message ") and (line, name, lhs) in in_handlers:
+    sites = []
+    for (path, items), calls in zip(sources, roots):
+        in_handlers = reset_time_calls(items, messages, only_handlers=True)
+        sites.append(calls + in_handlers)
+        for line, name, lhs, handler in [c + (False,) for c in calls] + [c + (True,) for c in in_handlers]:
+            if name.startswith("message ") and handler:
                 continue  # a handler a reset runs is refused in its own body
             if name in reach[lhs]:
                 what = f"message '{name[8:]}'" if name.startswith("message ") else f"function '{name}'"
@@ -295,7 +305,7 @@ def reset_call_diagnostics(sources: list[tuple[str, list]],
                                         f"which differs from one reset to the next or is the engine's, and "
                                         f"the load trial resets too, so the two must come out the same "
                                         f"(call it from a rule action)"))
-            elif (line, name, lhs) in in_handlers and name not in edges and \
+            elif handler and name not in edges and \
                     (name in RESET_TIME_REFUSED or name in engine):
                 what = "differs from one reset to the next" if name in RESET_TIME_REFUSED else \
                     "a function of the engine, which the load trial cannot call"
@@ -306,7 +316,7 @@ def reset_call_diagnostics(sources: list[tuple[str, list]],
                                         f"run (the reset deletes instances, and makes those of definstances), "
                                         f"which the load trial makes too, and the two must come out the same "
                                         f"(call it from a handler only rule actions reach)"))
-    diags.extend(_unnamed_instance_diagnostics(sources, edges, messages))
+    diags.extend(_unnamed_instance_diagnostics(sources, edges, messages, sites))
     return diags
 
 
@@ -318,7 +328,7 @@ _NAME_READERS = frozenset({"instance-name", "instance-name-to-symbol", "instance
 
 
 def _unnamed_instance_diagnostics(sources: list[tuple[str, list]], edges: dict[str, set[str]],
-                                  messages: frozenset[str]) -> list[Diagnostic]:
+                                  messages: frozenset[str], sites: list[list]) -> list[Diagnostic]:
     """``KB404`` for each instance a ``definstances`` makes without a name when
     what the reset evaluates can see instance names: CLIPS names it from
     gensym*'s counter (gen1, gen2 ...), which a reset does not set back, so a
@@ -337,8 +347,8 @@ def _unnamed_instance_diagnostics(sources: list[tuple[str, list]], edges: dict[s
         return []
     readers = _reaching(edges, _NAME_READERS)
     seen = None
-    for _, items in sources:
-        for line, name, _ in reset_time_calls(items, messages):
+    for (_, items), calls in zip(sources, sites):
+        for line, name, _ in calls:
             if name in _NAME_READERS or name in readers:
                 seen = f"'{name}'"
         for node in items:
