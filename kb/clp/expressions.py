@@ -130,6 +130,8 @@ class ExpressionWalker:
         self.used_names: set[str] = set()   # names read as a fact or pattern so far (in any module)
         self.run_time_fact = False     # walking a fact CLIPS reads when an action runs, in a module unknown here
         self.diags: list[Diagnostic] = []
+        self.calls = 0                 # expressions walked
+        self.clock = None              # the check's time budget (None: none)
 
     def note_used(self, name: str) -> None:
         """``name`` was read as a fact or a pattern: CLIPS refuses a template of
@@ -186,6 +188,9 @@ class ExpressionWalker:
     def expr(self, node, ctx: str) -> None:
         if isinstance(node, Atom) or not node.items:
             return
+        self.calls += 1
+        if self.clock is not None and not self.calls & 4095:
+            self.clock.check()   # the check's time budget, within one long construct too
         first = node.items[0]
         if isinstance(first, SList):          # ((f) ...) is no CLIPS, but look inside
             for item in node.items:

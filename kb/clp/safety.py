@@ -25,6 +25,11 @@ are data (in an asserted fact, see below).
 
 The decisions behind the refusals are in :mod:`kb.clp.policy`.
 
+The check of one text has a time budget (:data:`CHECK_SECONDS`): past it the
+text is refused with ``KB311`` (measured: about 4 s a MiB of plain facts on a
+busy machine, so the largest file allowed, 32 MiB, is checked in about two
+minutes).
+
 Codes: ``KB301`` syntax (unterminated string, unbalanced parentheses, text
 outside a construct, malformed construct, nesting too deep); ``KB401`` a call
 to a refused function (the message says why); ``KB402`` a call to a function
@@ -42,6 +47,7 @@ r.clp:1: [KB401] unsafe call to 'system' (runs a shell command) in rule 'r' acti
 from __future__ import annotations
 
 import logging
+import time
 from typing import Iterable, Mapping
 
 from ..errors import Diagnostic, UnsafeRuleError
@@ -52,7 +58,7 @@ from .policy import CLIPS_FUNCTIONS, REFUSED_FUNCTIONS
 from .reader import Atom, ClpSyntaxError, SList, base_name, read_forms
 from .recursion import call_graph, recursion_diagnostics, reset_call_diagnostics
 
-__all__ = ["check_clp", "assert_safe", "Walker"]
+__all__ = ["check_clp", "assert_safe", "Walker", "CHECK_SECONDS", "OutOfTime"]
 
 log = logging.getLogger(__name__)
 
@@ -61,6 +67,27 @@ _CE_KEYWORDS = frozenset({"not", "and", "or", "exists", "forall", "logical"})
 #: System messages whose handler takes CLIPS's internal slot-change list as its
 #: argument (modify-instance and duplicate-instance send them): no handler of the KB
 _SYSTEM_SLOT_MESSAGES = frozenset({"direct-modify", "message-modify", "direct-duplicate", "message-duplicate"})
+
+
+#: seconds the safety check of one text may take (the whole built-in KB takes
+#: well under one; 32 MiB of plain facts, the most a file may hold, about 80)
+CHECK_SECONDS = 300.0
+
+
+class OutOfTime(Exception):
+    """The safety check ran past its time budget (``KB311``)."""
+
+
+class _Clock:
+    """The time budget of one check: :meth:`check` raises :class:`OutOfTime` past it."""
+
+    def __init__(self, seconds: float):
+        self.seconds = seconds
+        self.deadline = time.monotonic() + seconds
+
+    def check(self) -> None:
+        if time.monotonic() > self.deadline:
+            raise OutOfTime
 
 
 class Walker(ExpressionWalker):
@@ -298,6 +325,7 @@ def check_clp(text: str, path: str = "<input>", allowed: Iterable[str] = frozens
     >>> [d.code for d in check_clp('(defglobal ?*x* = (eval "(system \\\\"ls\\\\")"))')]
     ['KB401']
     """
+    clock = _Clock(CHECK_SECONDS)
     try:
         items = read_forms(text)
     except ClpSyntaxError as exc:
@@ -309,10 +337,18 @@ def check_clp(text: str, path: str = "<input>", allowed: Iterable[str] = frozens
                                             f"read it as a construct of its own and run it")
             for line, keyword in unreadable_constructs(text)]
     try:
-        found = _check_items(items, path, allowed, deffunctions, templates, present) + \
-            recursion_diagnostics([(path, call_graph(items))]) + \
-            reset_call_diagnostics([(path, items)], allowed, every_handler=every_handler_at_reset)
+        clock.check()
+        found = _check_items(items, path, allowed, deffunctions, templates, present, clock)
+        clock.check()
+        found += recursion_diagnostics([(path, call_graph(items))])
+        clock.check()
+        found += reset_call_diagnostics([(path, items)], allowed, every_handler=every_handler_at_reset)
+        clock.check()
         return _hidden_construct_diagnostics(text, items, path, found) + found
+    except OutOfTime:
+        return [Diagnostic(path, None, "KB311", f"the safety check of this file took more than its time "
+                                                f"budget of {clock.seconds:g} s; it is refused (split it "
+                                                f"into smaller files)")]
     except Exception as exc:  # a bug of the check itself must refuse, never let text through
         log.error("the safety check failed on %s: %r", path, exc)
         return [Diagnostic(path, None, "KB301", f"the text could not be checked ({type(exc).__name__}); "
@@ -337,7 +373,8 @@ def _hidden_construct_diagnostics(text: str, items: list, path: str, found: list
     return out
 
 
-def _check_items(items: list, path: str, allowed, deffunctions, templates, present) -> list[Diagnostic]:
+def _check_items(items: list, path: str, allowed, deffunctions, templates, present,
+                 clock: "_Clock | None" = None) -> list[Diagnostic]:
     early: list[Diagnostic] = []
     for line, keyword in nested_constructs(items):
         early.append(Diagnostic(path, line, "KB405",
@@ -354,7 +391,10 @@ def _check_items(items: list, path: str, allowed, deffunctions, templates, prese
                 known_templates)
     for name in present:
         w.local[("", base_name(name))] = known_templates.get(base_name(name), set())
+    w.clock = clock
     for item in items:
+        if clock is not None:
+            clock.check()
         try:
             if isinstance(item, Atom):
                 w.syntax(item.line, f"unexpected {'string' if item.is_string else repr(item.text)} "

@@ -195,3 +195,18 @@ def test_a_rule_reading_behind_a_comment_gets_end_of_input_not_the_terminal(tmp_
                          capture_output=True, text=True, timeout=60, cwd=Path(__file__).parents[3])
     assert "operator-secret-answer" not in res.stdout + res.stderr, res.stdout
     assert "GOT EOF" in res.stdout + res.stderr, (res.stdout, res.stderr[-1000:])
+
+
+def test_the_check_has_a_time_budget_and_names_the_file(tmp_path, monkeypatch, capsys):
+    # a check past its budget refuses the file with KB311 (the default budget,
+    # 300 s, is far above what the largest file allowed takes; here 0.05 s)
+    import kb.clp.safety as safety
+    from engine.cli import main
+    clp = tmp_path / "facts.clp"
+    clp.write_text("(deffacts zz-d " + "(zz-v 1 \"abc\" x) " * 10_000 + ")\n")
+    monkeypatch.setattr(safety, "CHECK_SECONDS", 0.05)
+    assert main(["kb", "check", str(clp)]) == 1
+    err = capsys.readouterr().err
+    assert f"{clp}: [KB311] the safety check of this file took more than its time budget of 0.05 s" in err, err
+    monkeypatch.setattr(safety, "CHECK_SECONDS", 300.0)
+    assert main(["kb", "check", str(clp)]) == 0
