@@ -188,32 +188,18 @@ class ExpressionWalker:
     def expr(self, node, ctx: str) -> None:
         if isinstance(node, Atom) or not node.items:
             return
-        self.calls += 1
-        if self.clock is not None and not self.calls & 4095:
-            self.clock.check()   # the check's time budget, within one long construct too
+        self.tick()
         first = node.items[0]
-        if isinstance(first, SList):          # ((f) ...) is no CLIPS, but look inside
-            for item in node.items:
-                self.expr(item, ctx)
-            return
-        if first.is_variable:                 # (?i 1 10), ((?f tmpl)) bindings: values are calls
-            for item in node.items[1:]:
-                self.expr(item, ctx)
-            return
-        if first.is_string:
-            for item in node.items[1:]:
+        # ((f) ...) is no CLIPS, but look inside; (?i 1 10), ((?f tmpl)) bindings: values are calls
+        if isinstance(first, SList) or first.is_variable or first.is_string:
+            for item in node.items[0 if isinstance(first, SList) else 1:]:
                 self.expr(item, ctx)
             return
         self.call(first, ctx)
         name = base_name(first.text)
         args = node.items[1:]
-        if name in MULTIFIELD_JOINERS and sum(not _literal(a) for a in args) > MAX_JOINED:
-            # each value copies all its fields into the result in one call
-            self.diags.append(Diagnostic(
-                self.path, first.line, "KB401",
-                f"unsafe call to '{name}' in {ctx}: more than {MAX_JOINED} values that are not written "
-                f"out (variables or calls) in one call, which copies every field of each at once (join "
-                f"them in several calls)"))
+        if name in MULTIFIELD_JOINERS:
+            self.joined(first, args, ctx)
         if name == "assert":
             for fact in args:
                 self.fact(fact, ctx)
@@ -274,6 +260,23 @@ class ExpressionWalker:
         else:
             for item in args:
                 self.expr(item, ctx)
+
+    def tick(self) -> None:
+        """One more expression walked: the check's time budget is looked at
+        every 4096 (within one long construct too)."""
+        self.calls += 1
+        if self.clock is not None and not self.calls & 4095:
+            self.clock.check()
+
+    def joined(self, head: Atom, args: list, ctx: str) -> None:
+        """A call of :data:`MULTIFIELD_JOINERS`: each value not written out may
+        be a long multifield, whose fields it copies into its result at once."""
+        if sum(not _literal(a) for a in args) > MAX_JOINED:
+            self.diags.append(Diagnostic(
+                self.path, head.line, "KB401",
+                f"unsafe call to '{base_name(head.text)}' in {ctx}: more than {MAX_JOINED} values that are "
+                f"not written out (variables or calls) in one call, which copies every field of each at "
+                f"once (join them in several calls)"))
 
     def sort(self, head: Atom, args: list, ctx: str) -> None:
         """``(sort f values...)``: CLIPS calls ``f`` with pairs of the values, past
