@@ -217,8 +217,16 @@ def _report_fault(watcher: _Watcher, timed_out: bool, status: int, then: str,
     # is singled out on a guess
     where = ", ".join(own) if own else "<rules>"
     if watcher.over_budget is not None and watcher.over_budget[0]:
-        where = watcher.over_budget[0]  # the file of the rule that was stopped
-        own = [where]
+        # the file of the rule that was stopped; past a budget, though, the rule
+        # named is only a witness (the one firing or next, whose actions other
+        # files' rules may have slowed): the knowledge base's own file is not
+        # blamed while others are in use
+        stopped = watcher.over_budget[0]
+        others = [f for f in watcher.files if f not in builtin]
+        if watcher.over_budget[3] == "budget" and stopped in builtin and others:
+            where, own = ", ".join(others), others
+        else:
+            where, own = stopped, [stopped]
     # names are shown escaped whole: a line feed in a file's name must not print a line of its own
     shown = escape_name(where)
     message = f"{why} during {during}: a fault of the knowledge base (rule files in use: " \

@@ -331,3 +331,29 @@ def test_one_call_joining_many_multifields_is_refused(call):
     assert check_clp(rule.format(call.format(" ".join(["?m"] * (8 - own)) + " a b c d e f g h i j")), "m.clp") == []
     diags = check_clp(rule.format(call.format(" ".join(["?m"] * (9 - own)))), "m.clp")
     assert [(d.line, d.code) for d in diags] == [(1, "KB401")] and "more than 8 values" in diags[0].message
+
+
+_PLAN = ROOT / "examples" / "plans" / "pick-and-place.yaml"
+
+
+@pytest.mark.slow
+def test_a_budget_past_which_rules_files_drive_a_shipped_rule_blames_the_rules_files(tmp_path):
+    """A --rules file that drives a shipped rule round a loop: the firing
+    budget named the shipped rule next on the agenda, and supervision stopped
+    on the knowledge base's own file instead of going on without --rules
+    (red team). The rule named is a witness: the --rules files are blamed."""
+    clp = tmp_path / "loop.clp"
+    clp.write_text("(deffacts zz-d (zz-go))\n"
+                   "(defrule zz-setup (zz-go) => (assert (plan-node (id zz-n) (operator zz-op))) "
+                   "(assert (condition (node zz-n) (kind precondition) (relation zz-rel) (holds TRUE))) "
+                   "(assert (monitor-request (node zz-n) (phase before))))\n"
+                   "(defrule zz-again (declare (salience -1000)) ?d <- (deviation (node zz-n)) => (retract ?d) "
+                   "(assert (monitor-request (node zz-n) (phase before))))\n"
+                   "(defrule zz-pad (zz-go) => )\n")
+    res = subprocess.run([sys.executable, "-m", "engine", "run", str(_PLAN), "--rules", str(clp), "--journal",
+                          str(tmp_path / "j.db"), "--nominal-runs", "0"], capture_output=True, text=True,
+                         timeout=240, cwd=tmp_path)
+    assert res.returncode == 1, (res.stdout, res.stderr)
+    assert f"\n{clp}: [KB310] the rules went past a budget" in "\n" + res.stderr, res.stderr
+    assert "goes on with the knowledge base's own rules" in res.stderr, res.stderr
+    assert "not in --rules" not in res.stderr
