@@ -36,9 +36,15 @@ MULTIFIELD_JOINERS = frozenset({"create$", "insert$", "replace$", "union$"})
 MAX_JOINED = 8
 
 
-def _literal(node) -> bool:
-    """A value written out: a number, string or symbol, not a variable or a call."""
-    return isinstance(node, Atom) and not node.is_variable
+def _joined_values(node) -> int:
+    """How many values not written out (variables, calls) ``node`` joins into
+    a multifield: a call of :data:`MULTIFIELD_JOINERS` counts those it joins
+    itself (nested, they multiply in the outer call)."""
+    if isinstance(node, Atom):
+        return int(node.is_variable)
+    if node.items and isinstance(node.items[0], Atom) and base_name(node.items[0].text) in MULTIFIELD_JOINERS:
+        return sum(_joined_values(a) for a in node.items[1:])
+    return 1
 
 
 def format_problem(control: str) -> str | None:
@@ -271,7 +277,7 @@ class ExpressionWalker:
     def joined(self, head: Atom, args: list, ctx: str) -> None:
         """A call of :data:`MULTIFIELD_JOINERS`: each value not written out may
         be a long multifield, whose fields it copies into its result at once."""
-        if sum(not _literal(a) for a in args) > MAX_JOINED:
+        if sum(_joined_values(a) for a in args) > MAX_JOINED:
             self.diags.append(Diagnostic(
                 self.path, head.line, "KB401",
                 f"unsafe call to '{base_name(head.text)}' in {ctx}: more than {MAX_JOINED} values that are "

@@ -357,3 +357,13 @@ def test_a_budget_past_which_rules_files_drive_a_shipped_rule_blames_the_rules_f
     assert f"\n{clp}: [KB310] the rules went past a budget" in "\n" + res.stderr, res.stderr
     assert "goes on with the knowledge base's own rules" in res.stderr, res.stderr
     assert "not in --rules" not in res.stderr
+
+
+def test_nested_joins_count_every_value_they_join():
+    """Eight create$ of eight values each, inside one create$, copied 64 of
+    them at once in the outer call (red team): nested, the values count together."""
+    from kb.clp import check_clp
+    rule = "(defrule zz-r => (bind ?m (create$ a)) (bind ?c (create$ {})))\n"
+    diags = check_clp(rule.format(" ".join(["(create$ " + "?m " * 8 + ")"] * 8)), "n.clp")
+    assert [(d.line, d.code) for d in diags] == [(1, "KB401")] and "'create$'" in diags[0].message
+    assert check_clp(rule.format(" ".join(["(create$ ?m ?m)"] * 4) + " a b"), "n.clp") == []
