@@ -47,21 +47,18 @@ _LEXEMES = 0x4 | 0x8 | 0x100          # SYMBOL_BIT | STRING_BIT | INSTANCE_NAME_
 _NUMBERS = 0x1 | 0x2                  # FLOAT_BIT | INTEGER_BIT
 _MAKE = {_SYMBOL: lib.CreateSymbol, _STRING: lib.CreateString, _INSTANCE_NAME: lib.CreateInstanceName}
 
-_strlen = ctypes.CDLL(None).strlen
-_strlen.argtypes = [ctypes.c_void_p]
-_strlen.restype = ctypes.c_size_t
-_float_text = _capi._SO.FloatToString
-_float_text.argtypes = [ctypes.c_void_p, ctypes.c_double]
-_float_text.restype = ctypes.c_char_p
-_integer_text = _capi._SO.LongIntegerToString
-_integer_text.argtypes = [ctypes.c_void_p, ctypes.c_longlong]
-_integer_text.restype = ctypes.c_char_p
-_implode = _capi._SO.ImplodeMultifield
-_implode.argtypes = [ctypes.c_void_p, ctypes.c_void_p]
-_implode.restype = ctypes.c_void_p
-_explode = _capi._SO.StringToMultifield
-_explode.argtypes = [ctypes.c_void_p, ctypes.c_void_p]
-_explode.restype = ctypes.c_void_p
+def _c(library, name: str, args: list, result):
+    """The C function ``name`` of ``library``, typed."""
+    fn = getattr(library, name)
+    fn.argtypes, fn.restype = args, result
+    return fn
+
+
+_strlen = _c(ctypes.CDLL(None), "strlen", [ctypes.c_void_p], ctypes.c_size_t)
+_float_text = _c(_capi._SO, "FloatToString", [ctypes.c_void_p, ctypes.c_double], ctypes.c_char_p)
+_integer_text = _c(_capi._SO, "LongIntegerToString", [ctypes.c_void_p, ctypes.c_longlong], ctypes.c_char_p)
+_implode = _c(_capi._SO, "ImplodeMultifield", [ctypes.c_void_p, ctypes.c_void_p], ctypes.c_void_p)
+_explode = _c(_capi._SO, "StringToMultifield", [ctypes.c_void_p, ctypes.c_void_p], ctypes.c_void_p)
 
 
 def _refuse(env, result, why: str, limit: int = MAX_RESULT, empty=lib.CreateString) -> None:
