@@ -54,8 +54,9 @@ def test_a_small_random_range_still_works():
 
 # What passes the static check but not the budgets: shown with the engine's own
 # trial of the load in a child process.
-DOUBLING = ['(defglobal ?*a0* = "0123456789012345678901234567890123456789")'] + [
-    f"(defglobal ?*a{i + 1}* = (str-cat ?*a{i}* ?*a{i}*))" for i in range(40)]
+# (multifields: one str-cat may make at most 64 MiB, and is refused past that)
+DOUBLING = ["(defglobal ?*a0* = (create$ " + "x " * 40 + "))"] + [
+    f"(defglobal ?*a{i + 1}* = (create$ ?*a{i}* ?*a{i}*))" for i in range(40)]
 JOIN = ["(deffacts many " + " ".join(f"(n {i})" for i in range(40)) + ")",
         "(defrule join " + " ".join(f"(n ?x{i})" for i in range(8)) + " => )"]
 
