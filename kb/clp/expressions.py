@@ -37,9 +37,7 @@ MAX_JOINED = 8
 
 
 def _joined_values(node) -> int:
-    """How many values not written out (variables, calls) ``node`` joins into
-    a multifield: a call of :data:`MULTIFIELD_JOINERS` counts those it joins
-    itself (nested, they multiply in the outer call)."""
+    """Values not written out (variables, calls) ``node`` joins; a nested joiner's count with it."""
     if isinstance(node, Atom):
         return int(node.is_variable)
     if node.items and isinstance(node.items[0], Atom) and base_name(node.items[0].text) in MULTIFIELD_JOINERS:
@@ -82,7 +80,6 @@ def moved(node, lines: int):
     if isinstance(node, Atom):
         return Atom(node.text, node.line + lines, node.is_string)
     return SList([moved(i, lines) for i in node.items], node.line + lines)
-
 
 
 class _Templates(dict):
@@ -268,8 +265,7 @@ class ExpressionWalker:
                 self.expr(item, ctx)
 
     def tick(self) -> None:
-        """One more expression walked: the check's time budget is looked at
-        every 4096 (within one long construct too)."""
+        """One more expression walked: the time budget is looked at every 4096."""
         self.calls += 1
         if self.clock is not None and not self.calls & 4095:
             self.clock.check()
