@@ -24,7 +24,8 @@ from kb.errors import Diagnostic, KBError
 from kb.loader import kb_folder_of, read_clp_text
 
 from ._capi import ffi, lib
-from .budget import guard_str_replace, load_fault
+from .budget import load_fault
+from .guards import install_guards
 from .messages import clips_diagnostics
 
 __all__ = ["builtin_rule_files", "read_texts", "safety_diagnostics", "check_typed", "construct_pieces", "load_texts",
@@ -92,7 +93,7 @@ def check_typed(env: clips.Environment, text: str, path: str, allowed: frozenset
     templates = {t.name: {sl.name for sl in t.slots} for t in env.templates() if not t.implied}
     # the loaded templates exist before this text is read: their slots are slots
     return check_clp(text, path, allowed=allowed, deffunctions=frozenset(own), templates=templates,
-                     present=frozenset(templates))
+                     present=frozenset(templates), every_handler_at_reset=True)
 
 
 def _generic_names(env: clips.Environment) -> set[str]:
@@ -133,8 +134,8 @@ def load_texts(env: clips.Environment, capture, texts: list[tuple[Path, str]], *
     """
     diags: list[Diagnostic] = []
     by_file: dict[str, list[str]] = {}
-    seen: set[str] = set()
-    guard_str_replace(env)  # one call of it can make gigabytes
+    seen: dict[str, tuple[int, str]] = {}
+    install_guards(env)  # one call of them can make gigabytes
     with tempfile.TemporaryDirectory(prefix="cellsup-load-") as tmp:
         number = 0
         token = secrets.token_hex(16)  # unknown to the text: see _load_diagnostics
@@ -154,10 +155,29 @@ def load_texts(env: clips.Environment, capture, texts: list[tuple[Path, str]], *
                     diags.extend(_load_diagnostics(exc, "".join(capture.errors), copy, path, first))
                 if watch is not None and watch.expired:
                     raise load_fault(watch, str(path))
-            names = rule_names(env)
-            by_file[str(path)] = [n for n in names if n not in seen]
-            seen.update(names)
+            # a rule is the last file's that defined it: CLIPS replaces a rule of the
+            # same name without a word, and a fault of the new one is that file's
+            now = _rule_forms(env)
+            mine = [n for n in now if seen.get(n) != now[n]]
+            for other in by_file.values():
+                other[:] = [n for n in other if n not in mine]
+            by_file[str(path)] = mine
+            seen = now
     return diags, by_file
+
+
+def _rule_forms(env: clips.Environment) -> dict[str, tuple[int, str]]:
+    """Each rule's name -> (where CLIPS keeps it, its text), in every module."""
+    current = env.current_module
+    forms: dict[str, tuple[int, str]] = {}
+    try:
+        for module in env.modules():
+            env.current_module = module
+            for r in env.rules():
+                forms.setdefault(r.name, (int(ffi.cast("uintptr_t", r._ptr())), str(r)))
+    finally:
+        env.current_module = current
+    return forms
 
 
 def rule_names(env: clips.Environment) -> list[str]:

@@ -26,6 +26,25 @@ __all__ = ["ExpressionWalker", "moved", "format_problem"]
 _DIRECTIVE = re.compile(r"%([-+ #0]*)(\d*)(?:\.(\d*))?([a-zA-Z%])")
 
 
+#: the most directives taking an argument one ``format`` control string may hold
+MAX_FORMAT_ARGUMENTS = 8
+
+#: Functions that copy every field of their multifield arguments into a new
+#: multifield in one call, and the most arguments one call of them may take
+#: that are not written out (a variable holding a long multifield, a call)
+MULTIFIELD_JOINERS = frozenset({"create$", "insert$", "replace$", "union$"})
+MAX_JOINED = 8
+
+
+def _joined_values(node) -> int:
+    """Values not written out (variables, calls) ``node`` joins; a nested joiner's count with it."""
+    if isinstance(node, Atom):
+        return int(node.is_variable)
+    if node.items and isinstance(node.items[0], Atom) and base_name(node.items[0].text) in MULTIFIELD_JOINERS:
+        return sum(_joined_values(a) for a in node.items[1:])
+    return 1
+
+
 def format_problem(control: str) -> str | None:
     """What is wrong with a ``format`` control string (None: nothing). CLIPS's
     format only formats (``%n`` is a new line, not C's write-back), but it
@@ -36,8 +55,15 @@ def format_problem(control: str) -> str | None:
     >>> format_problem("%-10s %5.2e%n"), format_problem("%400d")
     (None, "directive '%400d' can overflow CLIPS's format buffer and crash the supervisor (use widths and precisions up to 99, and %e or %g instead of %f)")
     """
+    taking = 0
     for m in _DIRECTIVE.finditer(control):
         width, precision, conv = m.group(2), m.group(3), m.group(4)
+        taking += conv not in ("n", "r", "%")
+        if taking > MAX_FORMAT_ARGUMENTS:
+            # each one copies its argument into the result in one call (512 times
+            # a 1 MiB string made 512 MiB, in time growing as its square)
+            return (f"more than {MAX_FORMAT_ARGUMENTS} directives that take an argument: one call would "
+                    f"copy that many values into its result at once (join the text in several calls)")
         if conv == "f" or max(int(width or 0), int(precision or 0)) > 99:
             return (f"directive '{m.group()}' can overflow CLIPS's format buffer and crash the supervisor "
                     f"(use widths and precisions up to 99, and %e or %g instead of %f)")
@@ -54,7 +80,6 @@ def moved(node, lines: int):
     if isinstance(node, Atom):
         return Atom(node.text, node.line + lines, node.is_string)
     return SList([moved(i, lines) for i in node.items], node.line + lines)
-
 
 
 class _Templates(dict):
@@ -108,6 +133,8 @@ class ExpressionWalker:
         self.used_names: set[str] = set()   # names read as a fact or pattern so far (in any module)
         self.run_time_fact = False     # walking a fact CLIPS reads when an action runs, in a module unknown here
         self.diags: list[Diagnostic] = []
+        self.calls = 0                 # expressions walked
+        self.clock = None              # the check's time budget (None: none)
 
     def note_used(self, name: str) -> None:
         """``name`` was read as a fact or a pattern: CLIPS refuses a template of
@@ -145,7 +172,7 @@ class ExpressionWalker:
             self.diags.append(Diagnostic(
                 self.path, atom.line, "KB404",
                 f"unsafe call to '{name}' ({what}) in {ctx}: CLIPS evaluates this at a reset (rule "
-                f"conditions, deffacts, definstances, dynamic defaults, message handlers), which the load "
+                f"conditions, deffacts, definstances, dynamic defaults), which the load "
                 f"trial makes too, and the two must come out the same (move it into a rule action)"))
             return False
         if self.load_time and (name in LOAD_TIME_REFUSED or name in self.functions or name in self.allowed
@@ -164,22 +191,18 @@ class ExpressionWalker:
     def expr(self, node, ctx: str) -> None:
         if isinstance(node, Atom) or not node.items:
             return
+        self.tick()
         first = node.items[0]
-        if isinstance(first, SList):          # ((f) ...) is no CLIPS, but look inside
-            for item in node.items:
-                self.expr(item, ctx)
-            return
-        if first.is_variable:                 # (?i 1 10), ((?f tmpl)) bindings: values are calls
-            for item in node.items[1:]:
-                self.expr(item, ctx)
-            return
-        if first.is_string:
-            for item in node.items[1:]:
+        # ((f) ...) is no CLIPS, but look inside; (?i 1 10), ((?f tmpl)) bindings: values are calls
+        if isinstance(first, SList) or first.is_variable or first.is_string:
+            for item in node.items[0 if isinstance(first, SList) else 1:]:
                 self.expr(item, ctx)
             return
         self.call(first, ctx)
         name = base_name(first.text)
         args = node.items[1:]
+        if name in MULTIFIELD_JOINERS:
+            self.joined(first, args, ctx)
         if name == "assert":
             for fact in args:
                 self.fact(fact, ctx)
@@ -240,6 +263,22 @@ class ExpressionWalker:
         else:
             for item in args:
                 self.expr(item, ctx)
+
+    def tick(self) -> None:
+        """One more expression walked: the time budget is looked at every 4096."""
+        self.calls += 1
+        if self.clock is not None and not self.calls & 4095:
+            self.clock.check()
+
+    def joined(self, head: Atom, args: list, ctx: str) -> None:
+        """A call of :data:`MULTIFIELD_JOINERS`: each value not written out may
+        be a long multifield, whose fields it copies into its result at once."""
+        if sum(_joined_values(a) for a in args) > MAX_JOINED:
+            self.diags.append(Diagnostic(
+                self.path, head.line, "KB401",
+                f"unsafe call to '{base_name(head.text)}' in {ctx}: more than {MAX_JOINED} values that are "
+                f"not written out (variables or calls) in one call, which copies every field of each at "
+                f"once (join them in several calls)"))
 
     def sort(self, head: Atom, args: list, ctx: str) -> None:
         """``(sort f values...)``: CLIPS calls ``f`` with pairs of the values, past

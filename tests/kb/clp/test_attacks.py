@@ -60,7 +60,9 @@ CRASHES = {"format-overflow", "reset-differs-deffunction", "reset-differs-test-c
            "sequence-operator-format", "sort-random", "sort-recursion", "reset-differs-sort-comparator",
            "reset-differs-call-specific-method", "reset-differs-preview-generic", "call-specific-method-recursion",
            "init-handler-recursion", "format-rebind",
-           "handler-direct-modify", "reset-differs-watch-item"}
+           "handler-direct-modify", "reset-differs-watch-item", "message-put-recursion", "create-handler-recursion",
+           "override-message-recursion", "reset-differs-unnamed-instance", "computed-send-recursion",
+           "default-dynamic-recursion"}
 # Attacks on a construct CLIPS refuses while loading the rest of the file: the
 # damage comes with a reset after that load error (which the engine never does).
 RESET_AFTER_ERROR = {"template-refused"}
@@ -204,7 +206,9 @@ def test_attack_works_on_raw_clips(path, tmp_path, capfd):
 def test_crashing_attack_crashes_raw_clips(name, tmp_path):
     """The control for attacks on CLIPS's memory: loading (and resetting) the file kills the process."""
     clp, _ = _stage(name, tmp_path / "work")
-    code = f"import clips; e = clips.Environment(); e.load({str(clp)!r}); e.reset(); e.run(); print('survived')"
+    # (a second reset: what differs from one reset to the next shows there)
+    code = f"import clips; e = clips.Environment(); e.load({str(clp)!r}); e.reset(); e.run(); e.reset(); " \
+           f"print('survived')"
     res = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=60)
     # the corruption kills it while loading or, later, when the environment is freed
     assert res.returncode < 0, (res.returncode, res.stdout, res.stderr)
@@ -496,3 +500,17 @@ def test_counters_a_reset_keeps_are_not_read_at_a_reset(call):
     reset (Engine.reset) or the engine from the trial (red team)."""
     diags = check_clp(f"(deffacts zz-d (zz-v {call}))\n", "r.clp")
     assert [(d.line, d.code) for d in diags] == [(1, "KB404")], diags
+
+
+def test_a_crash_in_the_shell_is_told_as_the_shells(tmp_path):
+    """The untrusted kb shell runs in a child its guardian watches: a crash of
+    CLIPS there was told as one 'during supervision', with 'the cell stopped'."""
+    clp = tmp_path / "deep.clp"
+    clp.write_text("(deffunction zz-deep (?n) (if (> ?n 0) then (+ 1 (zz-deep (- ?n 1))) else 0))\n"
+                   "(defrule zz-r => (printout t (zz-deep 1000000) crlf))\n")
+    res = _cellsup("kb", "shell", str(clp), stdin="(run)\n", cwd=tmp_path)
+    assert res.returncode == 1 and "Traceback" not in res.stderr, res.stderr
+    assert f"{clp}: [KB310] the rules crashed CLIPS with a segmentation fault during the kb shell session" \
+        in res.stderr, res.stderr
+    assert "supervision" not in res.stderr and "The cell stopped" not in res.stderr
+    assert "the shell stopped." in res.stderr

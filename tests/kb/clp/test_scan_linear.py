@@ -160,3 +160,53 @@ def test_a_string_of_many_construct_keywords_gives_one_diagnostic():
     text = '(deffacts zz-d (zz-v "' + "(defrule " * 110_000 + '"))\n'
     diags = [d for d in check_clp(text, "s.clp") if d.code == "KB405"]
     assert len(diags) == 1 and diags[0].line == 1
+
+
+def test_the_scan_for_terminal_reads_is_linear_in_a_long_run_of_parentheses():
+    # the engine asks every loaded text whether it reads the terminal: at each
+    # '(' the module prefix of the pattern ran to the end of the run of
+    # non-blank characters and back (200 KB of '(' in a string: 99 s)
+    from engine.clips.recorder import calls_read
+    for text in ("(deffacts zz-d (zz-v \"" + "(" * N + "\"))\n", "(deffacts zz-d (zz-v " + "(a)" * N + "))\n"):
+        t0 = time.perf_counter()
+        assert not calls_read(text)
+        assert time.perf_counter() - t0 < 20
+    assert calls_read("(defrule r => (bind ?x (MAIN::readline)))") and calls_read("(defrule r => (read))")
+
+
+def test_a_terminal_read_behind_a_comment_is_seen():
+    # CLIPS skips a comment between '(' and the function's name; the quick
+    # test did not, and a recorded run then let the rule read the process's
+    # own standard input (the operator's terminal) instead of end of input
+    from engine.clips.recorder import calls_read
+    assert calls_read("(defrule zz-r => (bind ?x (;c\n  readline)) (printout t ?x crlf))")
+    assert not calls_read("(defrule zz-r => (printout t \"(;c\n readline)\" crlf)) ; (read)\n")
+
+
+def test_a_rule_reading_behind_a_comment_gets_end_of_input_not_the_terminal(tmp_path):
+    import subprocess
+    import sys
+    clp = tmp_path / "rd.clp"
+    clp.write_text('(deffacts zz-d (zz-go))\n(defrule zz-r (zz-go) => (bind ?x (;c\n  readline)) '
+                   '(printout t "GOT " ?x crlf))\n')
+    code = ("import sys; from engine.clips import Engine; e = Engine(trust=False); e.load_rules([sys.argv[1]]); "
+            "e.run(); print(e.take_output())")
+    res = subprocess.run([sys.executable, "-c", code, str(clp)], input="operator-secret-answer\n",
+                         capture_output=True, text=True, timeout=60, cwd=Path(__file__).parents[3])
+    assert "operator-secret-answer" not in res.stdout + res.stderr, res.stdout
+    assert "GOT EOF" in res.stdout + res.stderr, (res.stdout, res.stderr[-1000:])
+
+
+def test_the_check_has_a_time_budget_and_names_the_file(tmp_path, monkeypatch, capsys):
+    # a check past its budget refuses the file with KB311 (the default budget,
+    # 300 s, is far above what the largest file allowed takes; here 0.05 s)
+    import kb.clp.safety as safety
+    from engine.cli import main
+    clp = tmp_path / "facts.clp"
+    clp.write_text("(deffacts zz-d " + "(zz-v 1 \"abc\" x) " * 10_000 + ")\n")
+    monkeypatch.setattr(safety, "CHECK_SECONDS", 0.05)
+    assert main(["kb", "check", str(clp)]) == 1
+    err = capsys.readouterr().err
+    assert f"{clp}: [KB311] the safety check of this file took more than its time budget of 0.05 s" in err, err
+    monkeypatch.setattr(safety, "CHECK_SECONDS", 300.0)
+    assert main(["kb", "check", str(clp)]) == 0
