@@ -60,7 +60,7 @@ def run_evaluate(args) -> int:
 
         # rule files from anywhere: a crash or a hang in CLIPS is a fault of the files (KB310)
         return sandbox.guarded(lambda: _evaluate_rules(args), report=lambda exc: report_error(exc, args),
-                               then="the evaluation stopped")
+                               then="the evaluation stopped", during="the evaluation of the rules")
     spec = spec_of(args)
     if args.folds is not None and args.folds < 2:
         raise InputError("--folds needs K >= 2", path=args.data, code="LD113")

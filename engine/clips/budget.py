@@ -24,7 +24,7 @@ import time
 from .. import guardian
 from kb.errors import Diagnostic
 
-from ..errors import BudgetError, ClipsError, EngineError
+from ..errors import BudgetError, ClipsError
 from . import _capi
 from ._capi import ffi, lib
 from .messages import halted_rule
