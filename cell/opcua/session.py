@@ -135,7 +135,9 @@ class Session:
         client.application_uri = APP_URI_CLIENT
         client.name = client.description = "cellsup supervisor"
         self.server_fingerprint = None
-        if not creds.insecure or creds.certificate:
+        # a password never goes out without Sign&Encrypt to the pinned certificate: --insecure
+        # allows an anonymous session, not a password sent in clear to whoever answers
+        if not creds.insecure or creds.certificate or creds.user:
             await self.pki.ensure()
             # set_security asks the endpoint for its certificate (GetEndpoints) and opens the
             # secure channel to that certificate only; it is checked against the one trusted on
@@ -204,7 +206,8 @@ class Session:
             raise
         except Exception as exc:  # noqa: BLE001 - asyncua raises plain exceptions for refused sessions
             if "No matching endpoints" in str(exc):
-                mode = "None (no encryption)" if self.credentials.insecure and not self.credentials.certificate \
+                creds = self.credentials
+                mode = "None (no encryption)" if creds.insecure and not (creds.certificate or creds.user) \
                     else "Basic256Sha256 Sign&Encrypt"
                 raise OpcuaInputError(f"{self.endpoint} refused the connection: it offers no endpoint with "
                                       f"security mode {mode}", path="--cell", code="UA104") from None

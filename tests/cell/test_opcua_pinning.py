@@ -30,14 +30,14 @@ class _Recorder(UserManager):
         return User(role=UserRole.User, name=username)
 
 
-def _serve(pki_dir, endpoint, users, ready, stop):
+def _serve(pki_dir, endpoint, users, ready, stop, policy=ua.SecurityPolicyType.Basic256Sha256_SignAndEncrypt):
     async def main():
         pki = Pki(pki_dir, "server")
         await pki.ensure()
         server = Server(user_manager=users)
         await server.init()
         server.set_endpoint(endpoint)
-        server.set_security_policy([ua.SecurityPolicyType.Basic256Sha256_SignAndEncrypt])
+        server.set_security_policy([policy])
         server.set_identity_tokens([ua.UserNameIdentityToken])
         await server.load_certificate(str(pki.cert_path))
         await server.load_private_key(str(pki.key_path))
@@ -49,10 +49,12 @@ def _serve(pki_dir, endpoint, users, ready, stop):
 
 
 @pytest.fixture
-def impostor(tmp_path):
+def impostor(tmp_path, request):
     endpoint = f"opc.tcp://127.0.0.1:{free_port()}/cellsup"
     users, ready, stop = _Recorder(), threading.Event(), threading.Event()
-    thread = threading.Thread(target=_serve, args=(tmp_path / "spki", endpoint, users, ready, stop), daemon=True)
+    policy = getattr(request, "param", ua.SecurityPolicyType.Basic256Sha256_SignAndEncrypt)
+    thread = threading.Thread(target=_serve, args=(tmp_path / "spki", endpoint, users, ready, stop, policy),
+                              daemon=True)
     thread.start()
     assert ready.wait(30), "the test server did not start"
     yield endpoint, users
@@ -86,3 +88,17 @@ def test_the_first_connection_trusts_the_certificate_and_logs_in(tmp_path, impos
         session.close()
     assert users.logins == [("operator", "pw")]
     assert list((tmp_path / "cpki" / "servers").iterdir())[0].read_text().strip() == session.server_fingerprint
+
+
+@pytest.mark.parametrize("impostor", [ua.SecurityPolicyType.NoSecurity], indirect=True)
+def test_a_password_is_never_sent_in_clear_even_with_insecure(tmp_path, impostor):
+    """--insecure allows an anonymous session; with --user the password still goes only
+    through Sign&Encrypt, so a server offering security mode None gets no password."""
+    endpoint, users = impostor
+    session = Session(endpoint, credentials=Credentials(user="operator", password="pw", insecure=True),
+                      pki=tmp_path / "cpki", connect_timeout=20)
+    with pytest.raises(OpcuaInputError) as info:
+        session.connect()
+    session.close()
+    assert info.value.code == "UA104" and "no endpoint with security mode Basic256Sha256 Sign&Encrypt" in str(info.value)
+    assert users.logins == []
