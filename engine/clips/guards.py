@@ -227,7 +227,7 @@ def install_guards(env) -> None:
     ``explode$`` in ``env`` (a clipspy environment) bounded as the module
     says; EngineError when their entries are not CLIPS's own as this build
     lays them out (see :func:`engine.clips._capi.guard_format`). Installing
-    twice is harmless."""
+    twice is harmless. Dynamic constraint checking is switched on too."""
     for name, c_name, mine in _GUARDS:
         entry = _capi._find_function(_capi.addr(env._env), name)
         slots = ctypes.cast(entry, ctypes.POINTER(ctypes.c_void_p)) if entry else None
@@ -237,3 +237,7 @@ def install_guards(env) -> None:
                               f"be; cellsup's engine supports clipspy {_capi.SUPPORTED} (CLIPS "
                               f"{_capi.SUPPORTED_CLIPS}) only")
         slots[3] = ours
+    # a slot given a value of the wrong type (through a function CLIPS cannot type when it
+    # reads the rule) is CLIPS's run-time error in the rule that did it, not a value the
+    # supervisor later fails to read; rules cannot switch this off
+    env.eval("(set-dynamic-constraint-checking TRUE)")

@@ -144,7 +144,7 @@ call-next-handler call-next-method call-specific-method override-next-handler
 override-next-method next-handlerp next-methodp preview-generic preview-send
 sort
 read readline read-number get-char
-set-strategy set-salience-evaluation set-fact-duplication set-dynamic-constraint-checking
+set-strategy set-salience-evaluation set-fact-duplication
 set-reset-globals set-class-defaults-mode set-beta-memory-resizing
 conserve-mem release-mem
 """
@@ -190,6 +190,8 @@ REFUSED_FUNCTIONS: dict[str, str] = {
     "exit": "ends the process", "clear": "clears the engine", "reset": "resets the engine",
     "run": "runs the engine from inside itself",
     "set-current-module": "changes the module CLIPS reads later text and fact strings in",
+    "set-dynamic-constraint-checking": "switches off the engine's run-time check of slot types: a rule could "
+                                       "then give the supervisor's facts values of the wrong type",
     "set-sequence-operator-recognition": "changes how CLIPS reads later text: '$?' then spreads a multifield "
                                          "into the arguments of a call, whose checks read the written ones",
     "set-locale": "changes an engine setting", "set-profile-percent-threshold": "changes an engine setting",
@@ -280,7 +282,7 @@ _SAFE_GROUPS = [
      "the rest of the file in)", "agenda matches dependencies dependents focus pop-focus "
      "clear-focus-stack get-focus get-focus-stack list-focus-stack refresh refresh-agenda"),
     ("settings that change only this engine's behaviour", "set-strategy set-salience-evaluation "
-     "set-fact-duplication set-dynamic-constraint-checking "
+     "set-fact-duplication "
      "set-reset-globals set-class-defaults-mode set-beta-memory-resizing conserve-mem release-mem"),
     ("reading the engine's settings, memory and constructs (printing included)", None),
     ("objects: instances, classes and messages of this engine", "make-instance active-make-instance "
