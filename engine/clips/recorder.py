@@ -62,6 +62,8 @@ READERS = frozenset({"read", "readline", "read-number", "get-char", "peek-char",
 # a quick test first, a superset of the calls (a comment may stand between the
 # '(' and the name): the tokens decide
 READ_RE = re.compile("|".join(re.escape(n) for n in sorted(READERS)))
+#: a fact of an activation's basis as CLIPS writes it (an instance matched is "[name]")
+_FACT_ITEM = re.compile(r"f-[0-9]+")
 
 
 def _calls(text: str, names: frozenset[str]) -> bool:
@@ -222,7 +224,9 @@ class Recorder:
         # rule's name holds no space)
         basis = ffi.string(sb.contents, sb.length).decode().partition(": ")[2]
         lookup = self.lookup
-        firing = Firing(rule, [lookup(int(item[2:])) for item in basis.split(",") if item.startswith("f-")])
+        # an instance matched is written "[name]", and a name may hold commas and brackets:
+        # only items that are a fact's index whole are read (never a failure of the run)
+        firing = Firing(rule, [lookup(int(item[2:])) for item in basis.split(",") if _FACT_ITEM.fullmatch(item)])
         self.firings.append(firing)
         self.current = firing
 

@@ -127,3 +127,17 @@ def test_facts_changed_through_the_raw_environment_stay_indexed():
     engine.eval("(reset)")
     assert engine.facts("t") == []
     assert engine.assert_fact("t", a=4) == 1 and engine.facts("t")[0]["a"] == 4
+
+
+def test_an_instance_name_written_like_a_fact_index_does_not_stop_the_run():
+    """CLIPS writes an object pattern's match as "[name]" in the activation's basis, and a
+    name may hold commas and brackets: "x,f-2]" made the recorder fail and the run stop."""
+    engine = Engine(record=True)
+    engine.build("(defclass ZZ-C (is-a USER) (slot a))")
+    engine.build('(defrule zz-mk (zz-go) => (make-instance (sym-cat "x,f-2]") of ZZ-C))')
+    engine.build('(defrule zz-r (object (is-a ZZ-C)) (zz-go) => (printout t "zz-r fired" crlf))')
+    engine.assert_string("(zz-go)")
+    assert engine.run() == 2
+    assert [f.rule for f in engine.firings] == ["zz-mk", "zz-r"]
+    assert [m["__template"] for m in engine.firings[1].matched] == ["zz-go"]
+    assert engine.take_output() == "zz-r fired\n"
