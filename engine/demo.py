@@ -172,7 +172,7 @@ def run_demo(seed: int = 0, out: str | Path = "cellsup-demo", *, fault: str = "f
             report["learned_files"] = sorted(str(p.relative_to(out)) for p in (out / "learned").glob("*.clp"))
             timings["total_s"] = time.perf_counter() - t_start
             report["timings"] = {k: round(v, 2) for k, v in timings.items()}
-            (out / "report.json").write_text(json.dumps(report, indent=2, default=str), encoding="utf-8")
+            replace_file(out / "report.json", json.dumps(report, indent=2, default=str))
             say(f"training done in {timings['total_s']:.1f} s: {out / 'learned'}")
             return report
         with _timed(timings, "supervised_runs_s"):
@@ -190,7 +190,8 @@ def run_demo(seed: int = 0, out: str | Path = "cellsup-demo", *, fault: str = "f
     timings["total_s"] = time.perf_counter() - t_start
     report["timings"] = {k: round(v, 2) for k, v in timings.items()}
     report["summary"] = _summary(report)
-    (out / "report.json").write_text(json.dumps(report, indent=2, sort_keys=False, default=str), encoding="utf-8")
+    # replaced, never written through a link planted under the name while the demo ran
+    replace_file(out / "report.json", json.dumps(report, indent=2, sort_keys=False, default=str))
     say(f"done in {timings['total_s']:.1f} s: {out / 'report.json'}")
     return report
 

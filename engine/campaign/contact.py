@@ -20,6 +20,8 @@ from typing import Any, Iterable, Mapping
 
 import numpy as np
 
+from kb.fileio import replace_file
+
 from engine.supervisor.contact import FEATURES, contact_vector
 
 __all__ = ["MEMBERS", "rows_from_journal", "learn_contact_model", "write_contact_model", "learn_from_journals", "model_summary",
@@ -108,7 +110,7 @@ def write_contact_model(spec: Mapping[str, Any], path: str | Path, *, source: st
                if spec.get("vote") else "")
             + "# Each rule: the features' intervals [lo, hi[ (null: unbounded) => the reading.\n")
     text = yaml.safe_dump(json.loads(json.dumps(spec)), sort_keys=False, width=120, default_flow_style=None)
-    Path(path).write_text(head + text, encoding="utf-8")
+    replace_file(path, head + text)
 
 
 def learn_from_journals(journals: Iterable[str | Path], out: str | Path, *, source: str | None = None,

@@ -15,6 +15,7 @@ from typing import Any, Callable
 
 import numpy as np
 
+from kb.fileio import replace_file
 from kb.loader import load_kb
 
 from engine.clips import Engine
@@ -133,8 +134,9 @@ def run_campaign(plan: str | Path | None = None, *, runs: int = 100, seed: int =
     report = {"plan": plan_obj.name, "runs": int(runs), "seed": int(seed), "band_k": ks,
               "nominal_runs": int(nominal_runs), "max_retries": int(max_retries),
               "mix": the_mix.to_dict(), **report, "runs_index": index}
-    (out / "report.json").write_text(json.dumps(report, indent=2, sort_keys=True), encoding="utf-8")
-    (out / "summary.md").write_text(render_summary(report), encoding="utf-8")
+    # replaced, never written through a link planted under the name while the campaign ran
+    replace_file(out / "report.json", json.dumps(report, indent=2, sort_keys=True))
+    replace_file(out / "summary.md", render_summary(report))
     report["plots"] = write_plots(report, out)
     # runs/s of the supervised runs (their truth recorded), nominal training and scoring not counted
     report["timing"] = {"wall_s": round(time.perf_counter() - t0, 2),

@@ -290,3 +290,16 @@ def test_help_shows_defaults_and_an_example():
                         cwd=ROOT)
     assert cp.returncode == 0
     assert "default 100" in cp.stdout and "default 6" in cp.stdout and "cellsup campaign --runs" in cp.stdout
+
+
+def test_the_contact_model_replaces_a_link_at_its_name_and_leaves_its_target_alone(tmp_path, victim):
+    """A learned model, a campaign's report and a demo's report are written to a new file
+    renamed over the name: a link planted there (even while the work ran) is replaced,
+    never written through."""
+    from engine.campaign.contact import write_contact_model
+
+    out = tmp_path / "contact.yaml"
+    out.symlink_to(victim)
+    write_contact_model({"features": ["f"], "rules": []}, out, source="test")
+    assert victim.read_text() == "precious user data"
+    assert not out.is_symlink() and "rules: []" in out.read_text()
