@@ -15,14 +15,16 @@ from typing import Iterable
 __all__ = ["CellsupError", "Diagnostic", "InputError", "KBError", "UnsafeRuleError", "escape_controls",
            "escape_name"]
 
-#: escaped besides the C0 and C1 controls: characters that show nothing or move text: every Unicode format character (category Cf: bidi marks
-#: and isolates, zero-width space and joiners, the BOM, tag characters, ...), line and paragraph
-#: separators, variation selectors and the fillers that print as blanks. A name holding one could
-#: look exactly like another (a rule named like a shipped one) or reorder what follows it.
-_BIDI = ("\u00ad\u034f\u0600-\u0605\u061c\u06dd\u070f\u0890\u0891\u08e2\u115f\u1160\u17b4\u17b5"
-         "\u180b-\u180f\u200b-\u200f\u2028-\u202e\u2060-\u206f\u3164\ufe00-\ufe0f\ufeff\uffa0"
-         "\ufff9-\ufffb\U000110bd\U000110cd\U00013430-\U0001343f\U0001bca0-\U0001bca3"
-         "\U0001d173-\U0001d17a\U000e0001-\U000e007f\U000e0100-\U000e01ef")
+#: escaped besides the C0 and C1 controls: characters that show nothing or move text:
+#: every Unicode format character (category Cf: bidi marks and isolates, zero-width space
+#: and joiners, the BOM, tag characters, ...), line and paragraph separators, every space
+#: but the plain one, variation selectors and the fillers that print as blanks. A name
+#: holding one could look exactly like another (a rule named like a shipped one) or
+#: reorder what follows it.
+_BIDI = ("\u00a0\u00ad\u034f\u0600-\u0605\u061c\u06dd\u070f\u0890\u0891\u08e2\u115f\u1160"
+         "\u1680\u17b4\u17b5\u180b-\u180f\u2000-\u200f\u2028-\u202f\u205f-\u206f\u2800\u3000"
+         "\u3164\ufe00-\ufe0f\ufeff\uffa0\ufff9-\ufffb\U000110bd\U000110cd\U00013430-\U0001343f"
+         "\U0001bca0-\U0001bca3\U0001d173-\U0001d17a\U000e0001-\U000e007f\U000e0100-\U000e01ef")
 _CONTROL = re.compile(f"[\\x00-\\x08\\x0b-\\x1f\\x7f-\\x9f{_BIDI}]")
 _NAME_CONTROL = re.compile(f"[\\x00-\\x1f\\x7f-\\x9f{_BIDI}]")
 

@@ -362,3 +362,5 @@ def test_a_rule_named_like_a_shipped_one_with_an_invisible_character_shows_the_d
     invisible = [chr(c) for c in range(0x110000) if unicodedata.category(chr(c)) == "Cf"]
     assert invisible and all(escape_controls(ch) != ch for ch in invisible)
     assert escape_controls("\U000e0041") == "\\U000e0041" and escape_controls("caf\u00e9 \u4e2d") == "caf\u00e9 \u4e2d"
+    spaces = [chr(c) for c in range(0x110000) if unicodedata.category(chr(c)) == "Zs" and chr(c) != " "]
+    assert all(escape_controls(ch) != ch for ch in spaces + ["\u2800"])    # blanks that pass for a name's end
