@@ -166,32 +166,29 @@ def load_texts(env: clips.Environment, capture, texts: list[tuple[Path, str]], *
     return diags, by_file
 
 
-def _rule_forms(env: clips.Environment) -> dict[str, tuple[int, str]]:
-    """Each rule's name -> (where CLIPS keeps it, its text), in every module."""
+def _every_rule(env: clips.Environment):
+    """Each rule of every module (clipspy's ``rules()`` lists the current module's
+    only), in module order; the current module is left as it was."""
     current = env.current_module
-    forms: dict[str, tuple[int, str]] = {}
     try:
         for module in env.modules():
             env.current_module = module
-            for r in env.rules():
-                forms.setdefault(r.name, (int(ffi.cast("uintptr_t", r._ptr())), str(r)))
+            yield from env.rules()
     finally:
         env.current_module = current
+
+
+def _rule_forms(env: clips.Environment) -> dict[str, tuple[int, str]]:
+    """Each rule's name -> (where CLIPS keeps it, its text), in every module."""
+    forms: dict[str, tuple[int, str]] = {}
+    for r in _every_rule(env):
+        forms.setdefault(r.name, (int(ffi.cast("uintptr_t", r._ptr())), str(r)))
     return forms
 
 
 def rule_names(env: clips.Environment) -> list[str]:
-    """The names of the rules of every module (clipspy's ``rules()`` lists the
-    current module's only); the current module is left as it was."""
-    current = env.current_module
-    names: list[str] = []
-    try:
-        for module in env.modules():
-            env.current_module = module
-            names.extend(r.name for r in env.rules() if r.name not in names)
-    finally:
-        env.current_module = current
-    return names
+    """The names of the rules of every module, each once; the current module is left as it was."""
+    return list(dict.fromkeys(r.name for r in _every_rule(env)))
 
 
 #: how much text after the heading of one of CLIPS's load messages is read as that message
