@@ -82,9 +82,7 @@ class Journal:
                 if journal._batch is None:
                     db.execute("BEGIN IMMEDIATE")
                     return
-                if not journal._batch:
-                    db.execute("BEGIN IMMEDIATE")
-                    journal._batch = True
+                journal._begin_batch()
                 db.execute("SAVEPOINT journal_event")
 
             def __exit__(self_inner, et, ev, tb):
@@ -209,13 +207,17 @@ class Journal:
             # In a batch the event's row is its only statement until the commit (its details
             # are written then, in this order), and one statement is undone by itself when it
             # fails: no savepoint of its own is needed.
-            if not self._batch:
-                self._db.execute("BEGIN IMMEDIATE")
-                self._batch = True
+            self._begin_batch()
             ev = self._insert_event(row)
             self._pending.append((ev, *details))
         log.debug("journal event %d %s node=%s episode=%s", ev, kind, node, episode)
         return ev
+
+    def _begin_batch(self) -> None:
+        """Inside :meth:`batch`: its transaction, begun at its first write."""
+        if not self._batch:
+            self._db.execute("BEGIN IMMEDIATE")
+            self._batch = True
 
     def _insert_event(self, row: tuple) -> int:
         cur = self._db.execute("INSERT INTO events (run, time, kind, node, episode, data) VALUES (?,?,?,?,?,?)", row)
