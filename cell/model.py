@@ -37,6 +37,7 @@ from importlib import resources
 from pathlib import Path
 from typing import Iterable
 
+from kb.errors import escape_name
 from kb.yamlio import Checker, Node, load_yaml
 
 from .demons import Demon, Method
@@ -126,6 +127,8 @@ def _read_files(files: list[Path], chk: Checker) -> tuple[dict[str, _Raw], set[s
                 continue
             if name in RESERVED:
                 chk.report(str(path), frames.key_line(name), "CM118", f"'{name}' is reserved and cannot name a frame")
+                continue
+            if _hidden(name, path, frames.key_line(name), "frame", chk):
                 continue
             if node.is_null:
                 node = Node("mapping", {}, node.path, node.line)
@@ -217,6 +220,8 @@ def _build_frames(fs: FrameSystem, raws: dict[str, _Raw], chk: Checker,
                 if relation_frame and key in RELATION_KEYS:
                     frame.slots[key] = Slot(key, value=value.plain(), path=str(value.path), line=node.key_line(key))
                 continue
+            if _hidden(key, node.path, node.key_line(key), f"frame '{raw.name}': slot", chk):
+                continue
             where = f"frame '{raw.name}', slot '{key}'"
             if key in fs.relations:
                 targets = [value.value] if value.is_scalar and isinstance(value.value, str) else chk.str_list(value, where)
@@ -235,6 +240,16 @@ def _build_frames(fs: FrameSystem, raws: dict[str, _Raw], chk: Checker,
     for name in fs.relations:
         fs.frames.setdefault(name, Frame(name, is_a=[RELATION_ROOT]))
     return links
+
+
+def _hidden(name: str, path, line: int | None, what: str, chk: Checker) -> bool:
+    """Report (CM119) and say whether ``name`` holds a control, bidirectional or
+    invisible character: YAML's escapes can write one, and a name holding one
+    could drive the terminal it is shown on or pass for another name."""
+    if escape_name(name) == name:
+        return False
+    chk.report(str(path), line, "CM119", f"{what} name '{escape_name(name)}' holds a control or invisible character")
+    return True
 
 
 def _cycles(start: str, raws: dict[str, _Raw]) -> list[str] | None:

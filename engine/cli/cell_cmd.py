@@ -11,7 +11,7 @@ import json
 import time
 from collections import Counter
 
-from kb.errors import InputError
+from kb.errors import InputError, escape_controls
 
 __all__ = ["register"]
 
@@ -83,6 +83,13 @@ def _facet_text(facets: dict) -> str:
     return "; ".join(parts) if parts else "(empty)"
 
 
+def _say(line: str) -> None:
+    """Print a line of ``cell show``: names, docs and node ids come from files
+    and servers the user may not control, so their control and invisible
+    characters are shown escaped."""
+    print(escape_controls(line))
+
+
 def run_show(args) -> int:
     from cell.model import load_cell_model
 
@@ -101,22 +108,22 @@ def run_show(args) -> int:
         head = f"frame {name}"
         if f["is_a"]:
             head += f"  (is_a {', '.join(f['is_a'])})"
-        print(head)
+        _say(head)
         if f["doc"]:
-            print(f"  # {f['doc']}")
+            _say(f"  # {f['doc']}")
         for rel, targets in f["relations"].items():
-            print(f"  {rel} -> {', '.join(targets)}")
+            _say(f"  {rel} -> {', '.join(targets)}")
         for slot, s in f["slots"].items():
             mark = ""
             if s["inherited"]:
                 mark = "  [inherited from " + s["from"] + ("" if not s.get("via") else " via " + " / ".join(s["via"])) + "]"
-            print(f"  {slot}: {_facet_text(s['facets'])}{mark}")
+            _say(f"  {slot}: {_facet_text(s['facets'])}{mark}")
     print()
     print("relations")
     for name, r in d["relations"].items():
         extra = f", inherits inclusion({', '.join(r['inherits'])})" if r["inherits"] else ""
         inv = f", inverse {r['inverse_relation']}" if r["inverse_relation"] else ""
-        print(f"  {name}: {r['type']}{inv}{extra}")
+        _say(f"  {name}: {r['type']}{inv}{extra}")
     return 0
 
 
@@ -177,10 +184,10 @@ def run_browse(args) -> int:
     if args.json:
         print(json.dumps(report, indent=2))
     else:
-        print(f"{args.cell}: mapping {link.mapping.name}, {total} nodes, {len(missing)} missing "
+        _say(f"{args.cell}: mapping {link.mapping.name}, {total} nodes, {len(missing)} missing "
               f"(server certificate SHA-256 {link.server_fingerprint})")
         for w, n in missing:
-            print(f"  missing: {w} -> {n}")
+            _say(f"  missing: {w} -> {n}")
     return 0
 
 
