@@ -176,33 +176,53 @@ def test_child_process_exit_code_and_no_traceback():
     assert res.stderr.startswith("isa-cycle.yaml:4: [CM111] ")
 
 
-def test_names_with_control_or_invisible_characters_are_refused(tmp_path, capsys):
-    # YAML's double-quoted escapes write ESC, C1 controls and bidi marks past the reader's check of the
-    # raw text; a frame or slot name holding one would drive the terminal `cell show` prints it on
+
+def test_quoted_escapes_that_write_control_characters_are_refused(tmp_path, capsys):
+    # YAML's double-quoted escapes write ESC, C1 controls and bidi overrides past the reader's check
+    # of the raw text; shown by `cell show`, they would drive the terminal
+    p = _write(tmp_path, "esc.yaml", r"""
+        frames:
+          okframe:
+            doc: plain
+          "zz\e]0;title\a\e[2Jframe": {doc: plain}
+          other: {doc: "evil \u202e"}
+        """)
+    with pytest.raises(CellModelError) as info:
+        load_cell_model([p])
+    assert _codes(info.value) == [(4, "CM100")]
+    assert main(["cell", "show", "--model", str(p)]) == 1
+    out, err = capsys.readouterr()
+    assert out == "" and "\x1b" not in err
+    assert err == (f"{p}:4: [CM100] a quoted escape writes the control character U+001B: "
+                   "no value of a cellsup file may hold one\n")
+
+
+def test_names_with_invisible_characters_are_refused(tmp_path, capsys):
+    # a zero-width space or a no-break space makes a name look like another one
     p = _write(tmp_path, "hidden.yaml", r"""
         frames:
-          "zz\e]0;title\a\e[2Jframe": {doc: plain}
+          "gripper\u200b": {doc: plain}
           okframe:
-            "slot\e[5mblink": {value: 1}
-            "gripper\u200b": 2
+            "slot\u00a0x": {value: 1}
+            "fingers\u2800": 2
         """)
     with pytest.raises(CellModelError) as info:
         load_cell_model([p])
     assert _codes(info.value) == [(2, "CM119"), (4, "CM119"), (5, "CM119")]
     assert main(["cell", "show", "--model", str(p)]) == 1
-    out, err = capsys.readouterr()
-    assert out == "" and "\x1b" not in err and "\u200b" not in err
-    assert f"{p}:2: [CM119] frame name 'zz\\x1b]0;title\\x07\\x1b[2Jframe' holds a control or invisible character" in err
+    err = capsys.readouterr().err
+    assert "\u200b" not in err
+    assert f"{p}:2: [CM119] frame name 'gripper\\u200b' holds a control or invisible character" in err
 
 
-def test_cell_show_escapes_control_characters_in_docs(tmp_path, capsys):
+def test_cell_show_escapes_invisible_characters_in_docs(tmp_path, capsys):
     p = _write(tmp_path, "doc.yaml", r"""
         frames:
           okframe:
-            doc: "red \e[31mRED\e[0m, C1 \x9b31m and \u202eevil"
+            doc: "looks\u200blike\u2028two lines"
             plain: 1
         """)
     assert main(["cell", "show", "--model", str(p)]) == 0
     out = capsys.readouterr().out
-    assert "  # red \\x1b[31mRED\\x1b[0m, C1 \\x9b31m and \\u202eevil" in out.splitlines()
-    assert not re.search("[\x00-\x08\x0b-\x1f\x7f-\x9f\u202e]", out)
+    assert "  # looks\\u200blike\\u2028two lines" in out.splitlines()
+    assert "\u200b" not in out and "\u2028" not in out

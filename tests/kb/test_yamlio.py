@@ -172,3 +172,17 @@ def test_what_is_opened_is_checked_not_only_the_path(tmp_path):
             load_yaml(kb / "domains" / f"{name}.yaml", inside=kb)
         assert "hunter2" not in str(err.value) and err.value.diagnostics[0].code == "KB100"
     assert load_yaml(kb / "domains" / "ok.yaml", inside=kb).value["name"].value == "ok"
+
+
+@pytest.mark.parametrize("escape, code", [("\\e[2J", "U+001B"), ("\\x9b31m", "U+009B"), ("\\u202eevil", "U+202E"),
+                                          ("\\0", "U+0000"), ("\\a", "U+0007")])
+def test_a_quoted_escape_that_writes_a_control_character_is_refused(escape, code):
+    # the reader checks the raw text only; a double-quoted escape writes the character into the value,
+    # and a label or doc holding ESC or a bidi override would drive the terminal that shows it
+    text = f'nodes:\n  a:\n    label: plain\n  b:\n    label: "system {escape} fault"\n'
+    with pytest.raises(KBError) as info:
+        parse_yaml(text, "t.yaml")
+    assert str(info.value) == f"t.yaml:5: [KB100] a quoted escape writes the control character {code}: " \
+                              "no value of a cellsup file may hold one"
+    # a tab, a line feed and plain Unicode text still pass
+    assert parse_yaml('a: "tab\\there\\nnext é ✓"\n', "t.yaml")["a"].value == "tab\there\nnext é ✓"
