@@ -65,22 +65,24 @@ def _check_parents(raw: dict[str, dict], path: Path, chk: Checker) -> None:
 
 
 def _check_cycles(raw: dict[str, dict], path: Path, chk: Checker) -> None:
-    """Follow parents: a node is in a cycle if it reaches itself (``KB202``, once per cycle)."""
-    reported: set[str] = set()
+    """Follow parents: a node is in a cycle if it reaches itself (``KB202``, once per cycle).
+
+    Each node is walked once: a walk stops at a node an earlier walk finished,
+    so a deep taxonomy costs its size, not its size times its depth."""
+    done: set[str] = set()
     for name in raw:
-        seen: list[str] = []
+        seen: dict[str, int] = {}  # this walk's nodes, in order
         cur: str | None = name
-        while cur is not None and cur in raw and cur not in seen:
-            seen.append(cur)
+        while cur is not None and cur in raw and cur not in seen and cur not in done:
+            seen[cur] = len(seen)
             cur = raw[cur]["parent"]
         if cur is not None and cur in seen:
-            cycle = seen[seen.index(cur):]
-            if not (set(cycle) & reported):
-                reported.update(cycle)
-                first = min(cycle, key=lambda c: raw[c]["line"])
-                order = cycle[cycle.index(first):] + cycle[:cycle.index(first)]
-                chk.report(str(path), raw[first]["line"], "KB202",
-                           "taxonomy cycle: " + " -> ".join(order + [first]) + " (each node's parent)")
+            cycle = list(seen)[seen[cur]:]
+            first = min(cycle, key=lambda c: raw[c]["line"])
+            order = cycle[cycle.index(first):] + cycle[:cycle.index(first)]
+            chk.report(str(path), raw[first]["line"], "KB202",
+                       "taxonomy cycle: " + " -> ".join(order + [first]) + " (each node's parent)")
+        done.update(seen)
 
 
 def _check_roots(raw: dict[str, dict], nodes_node: Node, path: Path, chk: Checker) -> None:
@@ -103,22 +105,35 @@ def _check_roots(raw: dict[str, dict], nodes_node: Node, path: Path, chk: Checke
                 chk.report(str(path), nodes_node.line, "KB203", f"taxonomy has no root for family '{fam}'")
 
 
+def _ancestry(raw: dict[str, dict]) -> dict[str, tuple[str | None, int]]:
+    """Each node's family (``None`` where its ancestry is unsound: an unknown
+    parent, a cycle, a root that is no family) and depth, each node walked once."""
+    known: dict[str, tuple[str | None, int]] = {}
+    for name in raw:
+        chain: dict[str, None] = {}
+        cur: str | None = name
+        while cur is not None and cur in raw and cur not in known and cur not in chain:
+            chain[cur] = None
+            cur = raw[cur]["parent"]
+        if cur is None:  # the last node of the chain is a root
+            *_, root = chain
+            family, depth = (root if root in FAMILIES else None), -1
+        elif cur in known:
+            family, depth = known[cur]
+        else:  # an unknown parent, or a cycle
+            family, depth = None, 0
+        for node in reversed(chain):
+            depth += 1
+            known[node] = (family, depth)
+    return known
+
+
 def _build_nodes(raw: dict[str, dict], path: Path, chk: Checker) -> list[TaxonomyNode]:
     """The family and depth of each node whose ancestry is sound (``KB204``), and the nodes."""
     built: list[TaxonomyNode] = []
+    ancestry = _ancestry(raw)
     for name, r in raw.items():
-        chain = [name]
-        cur = r["parent"]
-        ok = True
-        while cur is not None:
-            if cur not in raw or cur in chain:
-                ok = False
-                break
-            chain.append(cur)
-            cur = raw[cur]["parent"]
-        root = chain[-1]
-        family = root if ok and root in FAMILIES else None
-        depth = len(chain) - 1
+        family, depth = ancestry[name]
         if family is not None and r["level"] is not None and r["level"] != depth:
             chk.report(str(path), r["node"]["level"].line, "KB204",
                        f"taxonomy node '{name}': level {r['level']} but it is {depth} below "
