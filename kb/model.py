@@ -136,12 +136,12 @@ class Taxonomy:
 
     def ancestors(self, name: str) -> list[str]:
         """Parent, grandparent, ... up to the family root (nearest first)."""
-        out: list[str] = []
+        out: dict[str, None] = {}  # ordered, and a lookup per step that does not grow with the depth
         node = self[name]
         while node.parent is not None and node.parent not in out:
-            out.append(node.parent)
+            out[node.parent] = None
             node = self.nodes[node.parent]
-        return out
+        return list(out)
 
     def path(self, name: str) -> list[str]:
         """Family root → ... → ``name``."""
