@@ -22,7 +22,8 @@ so a user fixes a file in one go. Codes:
 - ``KB220`` causal link endpoint not in the taxonomy, ``KB221`` unknown sensor,
   ``KB222`` value not a value of that sensor, ``KB223`` duplicate link,
   ``KB224`` a link from a node to itself, ``KB225`` a reading that both
-  supports and excludes the same link.
+  supports and excludes the same link, ``KB226`` more chains of at most four
+  links could explain one node than an explanation may walk.
 - ``KB230`` unknown child operator, ``KB231`` unknown recovery strategy,
   ``KB232`` a strategy handles an unknown taxonomy node, ``KB233`` a strategy
   step that is not an operator, ``KB234`` a literal uses a variable that is not

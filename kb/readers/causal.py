@@ -8,9 +8,15 @@ from ..model import CausalLink, Evidence, Taxonomy
 from ..yamlio import BAD_VALUE, Checker, Node
 from .yamlfile import load_node
 
-__all__ = ["read_causal", "read_evidence"]
+__all__ = ["read_causal", "read_evidence", "chain_bound"]
 
 _LINK_REQUIRED = ("cause", "effect", "weight", "description")
+#: An explanation follows chains of at most this many links (``engine.causal.explain``) ...
+CHAIN_LINKS = 4
+#: ... and a causal graph through which more chains than this could reach one
+#: failure is refused (``KB226``): explaining it would take minutes and
+#: gigabytes. The built-in KB's bound is a few hundred.
+MAX_CHAINS = 50_000
 _LINK_OPTIONAL = ("supports", "excludes", "inherit")
 
 
@@ -80,4 +86,48 @@ def read_causal(path: Path, chk: Checker, taxonomy: Taxonomy, sensors: dict[str,
         links.append(CausalLink(cause=cause, effect=effect, description=description, supports=supports,
                                 excludes=excludes, weight=float(weight), path=str(path), line=item.line,
                                 inherit=inherit is not False))
+    if links and len(taxonomy):
+        worst, node = chain_bound(links, taxonomy)
+        if worst > MAX_CHAINS:
+            chk.report(str(path), doc.key_line("links"), "KB226",
+                       f"up to {worst} chains of at most {CHAIN_LINKS} links could explain '{node}' (at most "
+                       f"{MAX_CHAINS}): explaining a failure would take too long; link fewer causes to each other")
     return links
+
+
+def chain_bound(links: list[CausalLink], taxonomy: Taxonomy) -> tuple[int, str]:
+    """An upper bound on the chains of at most :data:`CHAIN_LINKS` links an
+    explanation can walk back from one node, and that node.
+
+    An explanation of ``v`` follows the links into ``v``, into its taxonomy
+    ancestors and into its descendants, then the same from each cause. Let
+    ``a(e)`` be the links into ``e``, each counted with the chains behind its
+    cause: then the chains at ``v`` are ``a`` summed over ``v``'s ancestors,
+    ``v`` and its descendants, two sums the tree gives for all nodes in one
+    pass each. Ignoring ``inherit`` and repeated nodes only makes the bound
+    larger. Linear in nodes and links per step, however the links fan in.
+    """
+    order = []  # parents before children (a node in a parent cycle, already an error, is left out)
+    for root in (n for n, node in taxonomy.nodes.items() if node.parent is None):
+        order.append(root)
+        order.extend(taxonomy.descendants(root))
+    placed = set(order)
+    into: dict[str, list[str]] = {}
+    for link in links:
+        if link.cause in placed and link.effect in placed:
+            into.setdefault(link.effect, []).append(link.cause)
+    chains = dict.fromkeys(order, 0)
+    for _ in range(CHAIN_LINKS):
+        a = {e: sum(1 + chains[c] for c in causes) for e, causes in into.items()}
+        down = {}  # a summed over each node and its ancestors
+        for n in order:
+            parent = taxonomy.nodes[n].parent
+            down[n] = a.get(n, 0) + (down[parent] if parent is not None else 0)
+        up = dict.fromkeys(order, 0)  # a summed over each node's descendants
+        for n in reversed(order):
+            parent = taxonomy.nodes[n].parent
+            if parent is not None:
+                up[parent] += up[n] + a.get(n, 0)
+        chains = {n: down[n] + up[n] for n in order}
+    node = max(order, key=lambda n: chains[n])
+    return chains[node], node
