@@ -14,8 +14,9 @@ _LINK_REQUIRED = ("cause", "effect", "weight", "description")
 #: An explanation follows chains of at most this many links (``engine.causal.explain``) ...
 CHAIN_LINKS = 4
 #: ... and a causal graph through which more chains than this could reach one
-#: failure is refused (``KB226``): explaining it would take minutes and
-#: gigabytes. The built-in KB's bound is a few hundred.
+#: failure is refused (``KB226``). Under it an explanation takes well under a
+#: second; 40 causes of each other make 90 million chains. The built-in KB's
+#: bound is under a thousand.
 MAX_CHAINS = 50_000
 _LINK_OPTIONAL = ("supports", "excludes", "inherit")
 
@@ -91,7 +92,7 @@ def read_causal(path: Path, chk: Checker, taxonomy: Taxonomy, sensors: dict[str,
         if worst > MAX_CHAINS:
             chk.report(str(path), doc.key_line("links"), "KB226",
                        f"up to {worst} chains of at most {CHAIN_LINKS} links could explain '{node}' (at most "
-                       f"{MAX_CHAINS}): explaining a failure would take too long; link fewer causes to each other")
+                       f"{MAX_CHAINS}): explaining a failure could take minutes; link fewer causes to each other")
     return links
 
 
