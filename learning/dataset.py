@@ -10,8 +10,24 @@ from typing import Mapping, Sequence
 
 import numpy as np
 
+from kb.errors import escape_name
 from learning.errors import DataError
 from learning.features import FeatureExtractor
+
+
+def _hidden_names(ds: "Dataset") -> str | None:
+    """The first label, attribute, value, operation or feature name of ``ds``
+    holding a control, bidirectional or invisible character, as shown, or None."""
+    names = {("label", x) for x in ds.labels} | {("attribute", k) for a in ds.attributes for k in a}
+    names |= {("attribute value", v) for a in ds.attributes for v in a.values()}
+    names |= {("feature name", f) for f in ds.feature_names or ()}
+    if ds.operation is not None:
+        names.add(("operation", ds.operation))
+    bad = [(what, name) for what, name in names if isinstance(name, str) and escape_name(name) != name]
+    if not bad:
+        return None
+    what, name = min(bad)
+    return f"{what} '{escape_name(name)}'"
 
 
 @dataclass
@@ -57,6 +73,11 @@ class Dataset:
                 )
         if problems:
             raise DataError("; ".join(problems), path=self.source or "<dataset>", code="LD110")
+        hidden = _hidden_names(self)
+        if hidden:
+            raise DataError(f"{hidden} holds a control or invisible character: the names of classes, "
+                            "attributes and operations are shown on terminals and written into CLIPS rules",
+                            path=self.source or "<dataset>", code="LD114")
 
     def __len__(self) -> int:
         return len(self.labels)

@@ -11,7 +11,10 @@ LD1xx, readers (``learning.formats``)
     lengths or a vector not terminated by ``.``; LD109 unknown or undetectable
     format; LD110 inconsistent arrays given to :class:`~learning.dataset.Dataset`;
     LD111 a label or attribute value the domain spec does not know; LD112 no
-    such domain spec, or SKIL without one; LD113 bad evaluation option.
+    such domain spec, or SKIL without one; LD113 bad evaluation option; LD114 a
+    class, attribute, value, operation or feature name holding a control or
+    invisible character; LD115 a class or attribute name that is no CLIPS symbol,
+    so learned rules cannot be written.
 LD2xx, example store (``learning.store``)
     LD201 not an example store / unreadable SQLite file; LD202 schema version
     newer than this code knows; LD203 bad example (shape, label, types);

@@ -54,12 +54,15 @@ def run_info(args) -> int:
     if args.json:
         print(json.dumps(info, indent=2))
         return 0
+    from kb.errors import escape_name
+
     version = info.get("schema_version")
-    print(f"{info['path']}: {info['n_examples']} examples" + (f", schema version {version}" if version else ""))
-    for op, counts in info["classes"].items():
-        print(f"  {op}: {info['operations'][op]}")
+    print(f"{escape_name(str(info['path']))}: {info['n_examples']} examples"
+          + (f", schema version {version}" if version else ""))
+    for op, counts in info["classes"].items():  # names read from a store someone else may have written
+        print(f"  {escape_name(str(op))}: {info['operations'][op]}")
         for label, n in counts.items():
-            print(f"    {label:30s} {n:6d}")
+            print(f"    {escape_name(str(label)):30s} {n:6d}")
     return 0
 
 

@@ -48,14 +48,16 @@ def run_learn(args) -> int:
         train_err = 1.0 - model.score(X, ds.labels)
     fit_s = time.perf_counter() - t0
     domain = _domain_name(args, spec, ds)
-    if args.ensemble:
-        from learning.export import export_ensemble
+    from learning.errors import DataError
+    from learning.export import export_ensemble
+    from learning.export.clips import NotASymbol
 
-        text = export_ensemble(model, domain, names, label_map=spec.label_map if spec is not None else None,
-                               header=f"trained on {len(ds)} examples of {args.data}")
-    else:
-        text = export_rules(model, domain, names, label_map=spec.label_map if spec is not None else None,
-                            header=f"trained on {len(ds)} examples of {args.data}")
+    export = export_ensemble if args.ensemble else export_rules
+    try:
+        text = export(model, domain, names, label_map=spec.label_map if spec is not None else None,
+                      header=f"trained on {len(ds)} examples of {args.data}")
+    except NotASymbol as exc:  # nothing is written
+        raise DataError(f"{exc}: the rules cannot be written", path=args.data, code="LD115") from None
     from learning.formats import write_text
 
     write_text(out, text)  # a regular file is replaced in one step: never half a rule file for the engine

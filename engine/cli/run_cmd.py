@@ -17,6 +17,8 @@ import sys
 from dataclasses import replace
 from pathlib import Path
 
+from kb.errors import escape_controls, escape_name
+
 __all__ = ["register", "run"]
 
 DEFAULT_JOURNAL = "cellsup-journal.db"
@@ -79,7 +81,8 @@ def run(args) -> int:
         return 1
     # The last good rules: the knowledge base's own, before the --rules files were loaded.
     # The cell stopped with the process that died: the plan starts again from a reset cell.
-    print(f"supervision goes on with the knowledge base's own rules, without {', '.join(sorted(own))}; "
+    print(f"supervision goes on with the knowledge base's own rules, without "
+          f"{', '.join(escape_name(str(f)) for f in sorted(own))}; "
           f"the plan starts again on a reset cell (the faulty run is closed in the journal as a "
           f"knowledge-base fault)", file=sys.stderr, flush=True)
     again = copy.copy(args)
@@ -91,7 +94,7 @@ def run(args) -> int:
 
 def _run(args) -> int:
     from engine.cli.progress import Progress
-    from engine.clips import Engine, escape_controls
+    from engine.clips import Engine
     from engine.journal import Journal
     from engine.plans import load_plan
     from engine.supervisor.dispatcher import Supervisor
@@ -161,9 +164,10 @@ def _run(args) -> int:
     if args.json:
         print(json.dumps(report.to_dict(), indent=2, default=str))
     else:
-        print(f"\n{plan.name}: {report.status} ({len(report.failures)} failure(s), {report.duration_s:.2f} s); "
-              f"journal {args.journal}")
+        journal = escape_name(str(args.journal))
+        print(escape_controls(f"\n{plan.name}: {report.status} ({len(report.failures)} failure(s), "
+                              f"{report.duration_s:.2f} s); journal {journal}"))
         for f in report.failures:
-            print(f"  event {f.event}: {f.diagnosis.get('summary')} at {f.escalated_from or f.node}: {f.outcome}"
-                  f"  (cellsup explain --event {f.event} --journal {args.journal})")
+            print(escape_controls(f"  event {f.event}: {f.diagnosis.get('summary')} at {f.escalated_from or f.node}: "
+                                  f"{f.outcome}  (cellsup explain --event {f.event} --journal {journal})"))
     return 0

@@ -9,7 +9,11 @@ import math
 import re
 from typing import Mapping
 
-_SYMBOL = re.compile(r"^[A-Za-z][A-Za-z0-9_\-]*$")
+_SYMBOL = re.compile(r"[A-Za-z][A-Za-z0-9_\-]*")
+
+
+class NotASymbol(ValueError):
+    """A class or attribute name that cannot be written as a CLIPS symbol."""
 
 
 def rule_name(domain: str, n: int) -> str:
@@ -18,9 +22,9 @@ def rule_name(domain: str, n: int) -> str:
 
 
 def _symbol(text: str, what: str) -> str:
-    """``text``, checked to be a CLIPS symbol (ValueError naming ``what`` otherwise)."""
-    if not _SYMBOL.match(text):
-        raise ValueError(f"{what} {text!r} is not a CLIPS symbol (letters, digits, _ and -)")
+    """``text``, checked to be a CLIPS symbol (:class:`NotASymbol` naming ``what`` otherwise)."""
+    if not _SYMBOL.fullmatch(text):
+        raise NotASymbol(f"{what} {text!r} is not a CLIPS symbol (letters, digits, _ and -)")
     return text
 
 
