@@ -27,7 +27,7 @@ from asyncua import ua
 
 from ..errors import ConnectionLost, ControllerFault, ControllerTimeout, SensorFault, UnknownServiceError
 
-__all__ = ["dumps", "loads", "to_variant", "from_plain", "status_of", "fault_record", "raise_fault",
+__all__ = ["dumps", "loads", "loads_mapping", "to_variant", "from_plain", "status_of", "fault_record", "raise_fault",
            "FAULT_STATUS"]
 
 
@@ -45,8 +45,37 @@ def dumps(value: Any) -> str:
     return json.dumps(value, default=_default)
 
 
-def loads(text: str) -> Any:
-    return json.loads(text) if text else None
+#: The longest JSON text read from the other side; the deepest nesting is
+#: what Python's decoder allows before its recursion limit.
+MAX_TEXT = 16 * 2**20
+
+
+def loads(text: str, *, what: str = "answer") -> Any:
+    """JSON text from the other side of the link, or None for no text.
+
+    The other side may be any server (or client) on the endpoint: a text
+    longer than :data:`MAX_TEXT`, nested past the decoder's limit or not JSON
+    at all raises :class:`~cell.errors.ControllerFault` (``controller-fault``),
+    never a Python error.
+    """
+    if not text:
+        return None
+    if len(text) > MAX_TEXT:
+        raise ControllerFault(f"the {what} is {len(text)} characters long, more than {MAX_TEXT}")
+    try:
+        return json.loads(text)
+    except RecursionError:
+        raise ControllerFault(f"the {what} is JSON nested too deeply to read") from None
+    except ValueError as exc:
+        raise ControllerFault(f"the {what} is not JSON: {exc}") from None
+
+
+def loads_mapping(text: str, *, what: str = "answer") -> dict | None:
+    """:func:`loads` for a text that must hold a JSON object (or nothing)."""
+    value = loads(text, what=what)
+    if value is not None and not isinstance(value, dict):
+        raise ControllerFault(f"the {what} is a JSON {type(value).__name__}, not an object")
+    return value
 
 
 def _plain(value: Any) -> Any:
@@ -83,11 +112,12 @@ def from_plain(value: Any, encoding: str = "plain") -> Any:
     """A variant's Python value back as the slot value: JSON text (``encoding: json``, or text
     that opens with ``[`` or ``{``) is parsed."""
     if isinstance(value, str) and (encoding == "json" or value[:1] in ("[", "{")):
+        if encoding == "json":
+            return loads(value, what="slot value")
         try:
-            return json.loads(value)
-        except ValueError:
-            if encoding == "json":
-                raise
+            return loads(value, what="slot value")
+        except ControllerFault:
+            pass  # plain text that opens with a bracket
     return value
 
 

@@ -263,7 +263,7 @@ class OpcuaLink(Session):
         if isinstance(out, list):
             out = out[0] if out else None
         if entry.answer == "json":
-            return codec.loads(out) if isinstance(out, str) else {"value": out}
+            return codec.loads_mapping(out, what=f"answer of {what}") if isinstance(out, str) else {"value": out}
         return {"value": codec.from_plain(out)}
 
     async def _bad(self, client: Client, status: int, what: str, server: str, service: str) -> None:
@@ -273,8 +273,8 @@ class OpcuaLink(Session):
         if self.mapping.diagnostics:
             try:
                 text = await client.get_node(self._nodes[self.mapping.diagnostics]).read_value()
-                record = codec.loads(text) if isinstance(text, str) else None
-            except Exception:  # noqa: BLE001 - a server without diagnostics: the status code alone
+                record = codec.loads_mapping(text, what="diagnostics") if isinstance(text, str) else None
+            except Exception:  # noqa: BLE001 - a server without (readable) diagnostics: the status code alone
                 record = None
         codec.raise_fault(status, record, what=what, server=server, service=service)
 
@@ -322,7 +322,7 @@ class OpcuaLink(Session):
                 ua.Variant(codec.dumps(request), ua.VariantType.String))
         except ua.UaStatusCodeError as exc:
             await self._bad(self.client, exc.code, f"simulation {op}", "simulation", str(op))
-        return codec.loads(out[0] if isinstance(out, list) else out)
+        return codec.loads(out[0] if isinstance(out, list) else out, what=f"answer of simulation {op}")
 
     def bind(self, frames: Any) -> None:
         """Rebind ``frames``: mapped slots read, write and call OPC UA nodes; each controller
