@@ -25,6 +25,18 @@ __all__ = ["escape_controls", "clips_diagnostics", "halted_rule", "raise_run_err
 
 clips_log = logging.getLogger("engine.clips")
 
+def _undefined_template(echo: str) -> str | None:
+    """``name`` where the echo ends in ``... (name (``, else None. The last
+    token is read by hand: a search for that shape over the whole echo backtracks
+    quadratically through a long run of ``(`` (a rule's comment can hold one)."""
+    head = echo[:-2]
+    if not echo.endswith(" (") or not head or head[-1].isspace():
+        return None
+    token = head.split()[-1]
+    start = token.find("(")
+    return token[start + 1:] if 0 <= start < len(token) - 1 else None
+
+
 # CLIPS message ids -> our stable codes.
 _CODE_OF = {
     "PRNTUTIL2": "KB301",   # syntax error
@@ -80,10 +92,10 @@ def clips_diagnostics(text: str, default_path: str = "<clips>") -> list[Diagnost
         if clips_id == "PRNTUTIL2" and echo:
             # CLIPS calls a pattern on a template it does not know a syntax error;
             # the echo ends at the offending "(name (" so the name can be given.
-            tail = re.search(r"\((\S+) \($", " ".join(echo))
-            if tail and not tail.group(1).startswith(("defrule", "deftemplate", "deffacts")):
+            name = _undefined_template(" ".join(echo))
+            if name and not name.startswith(("defrule", "deftemplate", "deffacts")):
                 code = "KB302"
-                message = f"pattern on undefined template '{tail.group(1)}' ({message})"
+                message = f"pattern on undefined template '{name}' ({message})"
         # the text may hold what a construct printed while it loaded: control
         # characters are shown escaped, never sent to the terminal
         diags.append(Diagnostic(path or default_path, int(line) if line else None, code,
