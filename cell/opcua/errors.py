@@ -21,6 +21,7 @@ UA111  a mapping names a frame or slot the cell model does not have
 UA112  no mapping of that name
 UA113  a file of the PKI folder is a symbolic link or not a regular file (refused, nothing written)
 UA114  the PKI folder or its key belongs to another user, or others may write the folder or read the key
+UA115  the PKI folder's key or certificate is not one (damaged, or another kind of file)
 ====== ==================================================================
 
 >>> str(OpcuaInputError("--insecure needs a loopback endpoint", path="--insecure", code="UA102"))

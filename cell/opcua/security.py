@@ -134,6 +134,16 @@ def _write_private(path: Path, data: bytes) -> None:
         out.write(data)
 
 
+async def _unreadable_is_refused(path: Path, what: str, load):
+    """``load(path)``, or UA115 when the file does not hold ``what`` (a damaged or
+    foreign file in the PKI folder ended the command in a traceback)."""
+    try:
+        return await load(path)
+    except (ValueError, TypeError, OSError) as exc:
+        raise OpcuaInputError(f"not {what} ({type(exc).__name__}): remove it to have a new one made",
+                              path=str(path), code="UA115") from None
+
+
 class Pki:
     """A PKI folder: this side's key and self-signed certificate (made on first use) and
     ``trusted/``, the client certificates a server accepts for certificate login.
@@ -178,15 +188,15 @@ class Pki:
             _refuse_shared(p, folder=True)
         if self.key_path.exists():
             _refuse_shared(self.key_path, folder=False)
-            key = await cert_gen.load_private_key(self.key_path)
+            key = await _unreadable_is_refused(self.key_path, "a PEM private key", cert_gen.load_private_key)
             fresh = not self.cert_path.exists()
         else:
             key = cert_gen.generate_private_key()
             _write_private(self.key_path, cert_gen.dump_private_key_as_pem(key))
             fresh = True
         if not fresh:
-            fresh = cert_gen.check_certificate(await cert_gen.load_certificate(self.cert_path),
-                                               self.app_uri, socket.gethostname())
+            cert = await _unreadable_is_refused(self.cert_path, "a DER or PEM certificate", cert_gen.load_certificate)
+            fresh = cert_gen.check_certificate(cert, self.app_uri, socket.gethostname())
         if fresh:
             use = [ExtendedKeyUsageOID.SERVER_AUTH if self.role == "server" else ExtendedKeyUsageOID.CLIENT_AUTH]
             cert = cert_gen.generate_self_signed_app_certificate(

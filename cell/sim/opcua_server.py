@@ -73,14 +73,21 @@ class _Users(UserManager):
     def trusted(self) -> list[bytes]:
         """The trusted client certificates, read at each login (a certificate put in
         ``trusted/`` is accepted without restarting the server)."""
+        from cryptography import x509
+
+        from kb.fileio import read_regular
+
         out = []
         for p in self.pki.trusted_certificates():
-            data = p.read_bytes()
-            if p.suffix == ".pem":
-                from cryptography import x509
-
-                data = uacrypto.der_from_x509(x509.load_pem_x509_certificate(data))
-            out.append(data)
+            try:  # a link, a FIFO or a damaged file is left out, never followed, blocked on or raised
+                data = read_regular(p)
+                if data is not None and p.suffix == ".pem":
+                    data = uacrypto.der_from_x509(x509.load_pem_x509_certificate(data))
+            except (OSError, ValueError) as exc:
+                log.warning("trusted certificate %s left out: %s", p, exc)
+                continue
+            if data is not None:
+                out.append(data)
         return out
 
     def get_user(self, iserver, username=None, password=None, certificate=None):

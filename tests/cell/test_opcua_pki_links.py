@@ -96,3 +96,39 @@ def test_a_servers_folder_others_may_write_is_refused(tmp_path):
     with pytest.raises(OpcuaInputError) as info:
         pki.check_server("opc.tcp://127.0.0.1:4840/cellsup", "ab" * 32)
     assert info.value.code == "UA114" and str(info.value).startswith(f"{tmp_path / 'pki' / 'servers'}: [UA114]")
+
+
+@pytest.mark.parametrize("name", ["server-key.pem", "server-cert.der"])
+def test_a_damaged_key_or_certificate_is_refused_with_a_diagnostic(tmp_path, name, capsys):
+    import os
+
+    from engine.cli import main
+
+    pki = tmp_path / "pki"
+    asyncio.run(Pki(pki, "server").ensure())
+    (pki / name).write_bytes(b"garbage\n")
+    os.chmod(pki / name, 0o600)
+    with pytest.raises(OpcuaInputError) as info:
+        asyncio.run(Pki(pki, "server").ensure())
+    assert info.value.code == "UA115" and str(info.value).startswith(f"{pki / name}: [UA115] not a ")
+    assert main(["cell", "serve", "--pki", str(pki), "--endpoint", "opc.tcp://127.0.0.1:4/cellsup",
+                 "--insecure"]) == 1
+    err = capsys.readouterr().err
+    assert "[UA115]" in err and "Traceback" not in err
+    assert (pki / name).read_bytes() == b"garbage\n"   # left for the user to look at
+
+
+def test_a_trusted_certificate_that_is_damaged_or_a_link_is_left_out(tmp_path):
+    from cell.sim.opcua_server import _Users
+
+    pki = tmp_path / "pki"
+    asyncio.run(Pki(pki, "server").ensure())
+    client = tmp_path / "client"
+    asyncio.run(Pki(client, "client").ensure())
+    (pki / "trusted" / "good.der").write_bytes((client / "client-cert.der").read_bytes())
+    (pki / "trusted" / "bad.pem").write_bytes(b"garbage\n")
+    (pki / "trusted" / "zero.der").symlink_to("/dev/zero")
+    os_fifo = pki / "trusted" / "fifo.der"
+    __import__("os").mkfifo(os_fifo)
+    users = _Users({}, Pki(pki, "server"), anonymous=False)
+    assert users.trusted == [(client / "client-cert.der").read_bytes()]
