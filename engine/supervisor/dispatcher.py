@@ -89,8 +89,7 @@ class Supervisor:
                  observer: Callable | None = None) -> None:
         if port is None and frames is None:
             raise ValueError("Supervisor needs the cell's frames (or a port)")
-        self.kb = kb
-        self.engine = engine
+        self.kb, self.engine = kb, engine
         self.port: CellPort = port if port is not None else FramePort(frames)
         self.journal = journal
         self.bands = dict(bands or {})
@@ -387,7 +386,8 @@ class Supervisor:
             return None
         direction = motion_direction(self.port, node)
         guarded = ex.kind == "deviation" and band is not None and guard
-        probe = self.monitor.probe(node, ex, direction) if guarded else None
+        hold = self.monitor.hold(ex, direction) if guarded else None   # read once: the probe's and the diagnosis's
+        probe = self.monitor.probe(node, ex, direction, hold) if guarded else None
         sensors = self.monitor.read_sensors()
         kind = "fault" if ex.kind == "fault" else "deviation"
         self.monitor.say_stopped(node, ex)
@@ -396,7 +396,7 @@ class Supervisor:
         noise = breach_excess(band, ex.trace, ex.breach) if kind == "deviation" else None
         return Symptom(kind=kind, node=node, operation=node.operator, breach=ex.breach, fault=ex.fault,
                        message=ex.message, trace=ex.trace, window=ex.window, sensors=sensors, excess_sigma=noise,
-                       direction=direction, probe=probe)
+                       direction=direction, probe=probe, hold=hold)
 
     # ------------------------------------------------------------------ diagnosis
     def _diagnose(self, node: PlanNode, symptom: Symptom, depth: int) -> Failure:

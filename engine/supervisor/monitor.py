@@ -190,7 +190,10 @@ def hold_evidence(symptom: "Symptom") -> tuple[dict[str, str], dict]:
     end of the hold, which a part sliding in the fingers lowers)."""
     sensors, contact = dict(symptom.sensors), {}
     if symptom.kind == "deviation" and symptom.trace is not None:
-        judged, contact = object_motion(symptom.trace, (symptom.breach or {}).get("sample"), symptom.direction)
+        if symptom.hold is not None:   # read before the probe, from the same trace and direction
+            judged, contact = symptom.hold[0], dict(symptom.hold[1])
+        else:
+            judged, contact = object_motion(symptom.trace, (symptom.breach or {}).get("sample"), symptom.direction)
         if symptom.probe is not None and judged in ("still", "moving"):
             judged, contact = probed_motion(symptom.trace, symptom.probe, judged, contact)
             judged = learned_motion(judged, contact, symptom.operation)
@@ -269,6 +272,7 @@ class Symptom:
     excess_sigma: float | None = None     # a band breach's size in the band's standard deviations
     direction: np.ndarray | None = None   # the interrupted motion's unit direction (sensor frame)
     probe: dict | None = None             # the active probe after the stop (FramePort.probe)
+    hold: tuple | None = None             # object_motion's reading of the hold, when already made
     firings: list[Any] = field(default_factory=list)  # of the check that found it
 
     def detection(self) -> dict:
@@ -450,16 +454,21 @@ class ExecutionMonitor:
         else:
             self._say("fault", f"{node.id}: {ex.fault}: {ex.message}", node=node.id)
 
-    def probe(self, node: PlanNode, ex: Any, direction: Any) -> dict | None:
+    def hold(self, ex: Any, direction: Any) -> tuple[str | None, dict]:
+        """The hold after ``ex``'s stop read by :func:`object_motion` (made once per stop: the
+        probe's choice and the diagnosis's evidence both start from it, ``Symptom.hold``)."""
+        return object_motion(ex.trace, (ex.breach or {}).get("sample"), direction)
+
+    def probe(self, node: PlanNode, ex: Any, direction: Any, hold: tuple | None = None) -> dict | None:
         """Probe the contact that stopped a guarded move when the hold after the stop found one
         (still or moving): a hand pushing an object steadily looks like a still object through
         the wrist sensor, and what is left of the push as the robot backs away is evidence for
         the learned reading. The port backs off and holds again (``FramePort.probe``); the
-        sensors are read after it."""
+        sensors are read after it. ``hold``: :meth:`hold`'s reading, when already made."""
         probe = getattr(self.port, "probe", None)
         if probe is None:
             return None
-        judged, _ = object_motion(ex.trace, (ex.breach or {}).get("sample"), direction)
+        judged = (hold if hold is not None else self.hold(ex, direction))[0]
         if judged not in ("still", "moving"):
             return None
         out = probe(node)
