@@ -35,6 +35,7 @@ from . import budget, guards, loading, sandbox
 from .facts import FactList, assert_carried, assert_kb_facts, flush_garbage
 from .messages import Capture, capture_of, clips_diagnostics, fresh_env, raise_run_errors, wrap_callback
 from .recorder import AVAILABLE as _RECORDING, Firing, Recorder, calls_read, record_run
+from .patterns import slot_constants
 from .values import to_python
 
 __all__ = ["Engine", "KB_TEMPLATES"]
@@ -120,6 +121,7 @@ class Engine:
         if self._table is not None:
             self._table.untrack()
         self._env = env
+        self._reads: dict[tuple[str, str], frozenset[str] | None] = {}   # see slot_values
         guards.install_guards(env)  # one call of str-cat, str-replace ... can make gigabytes
         self._capture = capture_of(env)
         self._table = FactList(env, self._capture)
@@ -143,7 +145,9 @@ class Engine:
         return rec
 
     def _note_constructs(self, text: str) -> None:
-        """Remember when CLIPS text entering the engine can read the terminal."""
+        """Remember when CLIPS text entering the engine can read the terminal (and forget
+        which slot values the constructs read: they may change)."""
+        self._reads.clear()
         if not self._may_read and calls_read(text):
             self._may_read = True
             if self._recorder is not None:
@@ -367,6 +371,15 @@ class Engine:
         """Change slots of a template fact in place (CLIPS 6.4 keeps its index)."""
         with self._matching():
             return self._table.modify(index, slots)
+
+    def slot_values(self, template: str, slot: str) -> frozenset[str] | None:
+        """The values of ``template``'s ``slot`` that the loaded rules, functions and handlers
+        can read (:func:`~engine.clips.patterns.slot_constants`), or None: any value may be
+        read. A fact with another value there takes part in no match."""
+        key = (template, slot)
+        if key not in self._reads:
+            self._reads[key] = slot_constants(self._env, template, slot)
+        return self._reads[key]
 
     def facts(self, template: str | None = None) -> list[dict]:
         """The facts as plain dicts ``{"__template", "__index", **slots}``; an
