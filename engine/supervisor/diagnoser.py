@@ -266,8 +266,9 @@ class Diagnoser:
             fx = self._extractor(symptom.operation)
             X = fx.transform(np.asarray(window, dtype=float)[None, :, :])[0]
             d.features = {n: float(v) for n, v in zip(fx.names_, X)}
+            read = eng.slot_values("feature", "name")   # a feature no rule reads is left out
             facts.extend(("feature", {"episode": episode, "name": n, "value": float(v)})
-                         for n, v in d.features.items())
+                         for n, v in d.features.items() if read is None or n in read)
         if facts:
             eng.assert_facts(facts)
         eng.run()
