@@ -23,7 +23,10 @@ password login):
   same runs on the in-process link;
 - **the supervisor's CPU time** in the same runs, from the deviation announced to
   the recovery chosen (its thread's own time: the figure a loaded machine does not
-  inflate, for comparing trees side by side);
+  inflate, for comparing trees side by side), and in process once more with the
+  supervisor's thread blocked for a while at the stop, as it is over OPC UA while
+  it waits for the cell's answer (a thread that wakes from a wait runs the same
+  work on cold caches);
 - **slot read through frames + OPC UA** (``feeder_1.part_present``) beside a
   raw asyncua read of the same node on its own session, and the in-process read;
 - **sensor sweep** (the ten discrete sensors and the controller's health) in
@@ -48,6 +51,7 @@ if str(ROOT) not in sys.path:  # runnable as a script from anywhere
 
 REPEAT = 1   # the figures are medians of many measurements within one run
 PASSWORD = "bench-password"
+NAP_S = 0.03   # the in-process control series: the supervisor's thread blocked this long at the stop
 
 
 def _port() -> int:
@@ -162,6 +166,31 @@ def _latencies(harness, plan, kb, engine, runs: int, answered_at, arrived_at, li
     return out
 
 
+def _in_process(kb, plan, runs: int, nap: float) -> dict[str, list[float]]:
+    """:func:`_latencies` on the in-process link, from the operational server's return of the
+    stopped move; ``nap`` seconds slept in the supervisor's thread before that return."""
+    from engine.clips import Engine
+    from engine.supervisor.harness import SimHarness
+
+    local = SimHarness(seed=5)
+    stamp: dict[str, float | None] = {"t": None}
+    server = local.sim.server
+    original = server.request
+
+    def timed(service, **kw):
+        ans = original(service, **kw)
+        if service == "MOVE_WC" and isinstance(ans, dict) and ans.get("status") == "interrupted":
+            if nap:
+                time.sleep(nap)
+            stamp["t"] = time.time()
+        return ans
+    server.request = timed
+    try:
+        return _latencies(local, plan, kb, Engine(kb), runs, lambda: stamp["t"], lambda: stamp["t"])
+    finally:
+        local.close()
+
+
 def latency_rows(quick: bool, endpoint: str, pki: Path) -> list[dict]:
     from engine.clips import Engine
     from engine.plans import load_plan
@@ -172,22 +201,10 @@ def latency_rows(quick: bool, endpoint: str, pki: Path) -> list[dict]:
     kb = load_kb()
     plan = load_plan(ROOT / "examples" / "plans" / "pick-and-place.yaml", kb=kb)
     runs = 6 if quick else 20
-    # in process: the operational server's return of the stopped move
-    local = SimHarness(seed=5)
-    stamp: dict[str, float | None] = {"t": None}
-    server = local.sim.server
-    original = server.request
-
-    def timed(service, **kw):
-        ans = original(service, **kw)
-        if service == "MOVE_WC" and isinstance(ans, dict) and ans.get("status") == "interrupted":
-            stamp["t"] = time.time()
-        return ans
-    server.request = timed
-    try:
-        local_ = _latencies(local, plan, kb, Engine(kb), runs, lambda: stamp["t"], lambda: stamp["t"])
-    finally:
-        local.close()
+    local_ = _in_process(kb, plan, runs, 0.0)
+    # the same, the supervisor's thread first blocked at the stop as it is over OPC UA (waiting
+    # for the cell's answer) instead of running the simulation up to it
+    napped = _in_process(kb, plan, runs, NAP_S)
     link = _link(endpoint, pki / "client")
     remote = SimHarness(seed=5, remote=RemoteCell(link))
     try:
@@ -220,7 +237,9 @@ def latency_rows(quick: bool, endpoint: str, pki: Path) -> list[dict]:
              "value": med(over_["cpu"]), "unit": "ms", "baseline_name": "in-process link, same runs",
              "baseline": med(local_["cpu"]), "ratio": med(over_["cpu"]) / max(med(local_["cpu"]), 1e-9),
              "note": "the supervisor thread's own CPU time (time.thread_time) for the diagnosis, the journal's "
-                     "records and the recovery choice: what a busy machine does not inflate"},
+                     "records and the recovery choice: what a busy machine does not inflate; in process with "
+                     f"the thread blocked {NAP_S * 1000:.0f} ms at the stop first, as over OPC UA: "
+                     f"{med(napped['cpu']):.2f} ms"},
             {"figure": "deviation reaches the supervisor over OPC UA (median; notification, trace, sensor sweep)",
              "value": med(over_["arrived"]), "unit": "ms",
              "baseline_name": "in-process link, same runs", "baseline": med(local_["arrived"]),
