@@ -8,8 +8,8 @@ Facts of that template with another value in that slot cannot take part in
 any match, so a caller may leave them out. The answer is None, "any value may
 be read", as soon as one use of the template is not such a pattern: a pattern
 that leaves the slot open or constrains it (``(name ?n)``, ``(name a|b)``), a
-fact-set query (``(do-for-all-facts ((?f feature)) ...)``), any other mention
-outside a string.
+fact-set query (``(do-for-all-facts ((?f feature)) ...)``), a call of
+``get-fact-list`` (every fact), any other mention outside a string.
 
 >>> import clips
 >>> env = clips.Environment()
@@ -33,6 +33,7 @@ __all__ = ["slot_constants"]
 _STRING = re.compile(r'"(?:[^"\\]|\\.)*"')
 # a CLIPS symbol ends at white space, a parenthesis, a quote, a connective or a semicolon
 _DELIMITERS = set(' \t\r\n()"&|~;<')
+_EVERY_FACT = re.compile(r"\(\s*get-fact-list(?![^\s()])")
 _PLAIN = re.compile(r"[^\s()\"&|~;<?$:=]+")
 
 
@@ -95,6 +96,8 @@ def slot_constants(env: clips.Environment, template: str, slot: str) -> frozense
     word = re.compile(r"(?<![^\s()&|~<])" + re.escape(template) + r"(?![^\s()\"&|~;])")
     for text in _texts(env):
         text = _STRING.sub('""', text)
+        if _EVERY_FACT.search(text):
+            return None   # any fact at all
         for m in word.finditer(text):
             before = text[:m.start()].rstrip()
             if not before.endswith("("):

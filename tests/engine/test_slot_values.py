@@ -38,6 +38,7 @@ def test_the_names_a_rule_tests_in_and_not_patterns_are_the_values_read():
     "(defrule r (feature (value ?v&:(> ?v 1))) => (printout t ?v crlf))",         # the slot left open
     "(defrule r (go) => (do-for-all-facts ((?f feature)) TRUE (printout t ?f:name crlf)))",  # a query
     "(deffunction count-them () (length$ (find-all-facts ((?f feature)) TRUE)))",
+    "(defrule r (go) => (progn$ (?f (get-fact-list)) (printout t ?f crlf)))",     # every fact
 ])
 def test_a_rule_or_function_that_may_read_any_name_gives_none(construct):
     eng = _engine("(deftemplate go (slot x))", construct)
