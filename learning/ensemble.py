@@ -34,7 +34,7 @@ from typing import Sequence
 
 import numpy as np
 
-from learning.tree import Node, leaf_paths, route
+from learning.tree import Node, leaf_paths, route, route_nearness
 from learning.learner import CondisTree, _check_X, _Params
 from learning.errors import NotFittedError
 
@@ -42,6 +42,9 @@ __all__ = ["RuleEnsemble", "Vote"]
 
 #: vote weights are whole numbers: shares and AdaBoost weights in thousandths
 SCALE = 1000
+#: ``weighting="nearness"``: a member's vote counts d / (d + NEARNESS), d the example's least
+#: distance to the cuts on its path in feature standard deviations
+NEARNESS = 0.5
 
 
 @dataclass(frozen=True)
@@ -67,11 +70,12 @@ class RuleEnsemble(_Params):
     """
 
     _param_names = ("n_estimators", "method", "max_features", "stop", "confidence", "transform_features",
-                    "partition", "min_split", "random_state", "feature_names", "attribute")
+                    "partition", "min_split", "random_state", "feature_names", "attribute", "weighting", "nearness")
 
     def __init__(self, n_estimators: int = 50, method: str = "boosting", max_features="sqrt", stop: str = "R1.1",
                  confidence: float = 0.975, transform_features: str = "midpoints", partition: str = "binary",
-                 min_split: int = 2, random_state: int = 0, feature_names=None, attribute: str = "class"):
+                 min_split: int = 2, random_state: int = 0, feature_names=None, attribute: str = "class",
+                 weighting: str = "nearness", nearness: float = NEARNESS):
         self.n_estimators = n_estimators
         self.method = method
         self.max_features = max_features
@@ -83,6 +87,8 @@ class RuleEnsemble(_Params):
         self.random_state = random_state
         self.feature_names = feature_names
         self.attribute = attribute
+        self.weighting = weighting
+        self.nearness = nearness
 
     def __repr__(self) -> str:
         return f"RuleEnsemble(n_estimators={self.n_estimators}, method={self.method!r})"
@@ -107,6 +113,10 @@ class RuleEnsemble(_Params):
             raise ValueError(f"method must be 'bagging' or 'boosting', got {self.method!r}")
         if int(self.n_estimators) < 1:
             raise ValueError("n_estimators must be at least 1")
+        if self.weighting not in ("shares", "nearness"):
+            raise ValueError(f"weighting must be 'shares' or 'nearness', got {self.weighting!r}")
+        if not float(self.nearness) > 0:
+            raise ValueError(f"nearness must be a positive number, got {self.nearness!r}")
         X = _check_X(X, name="RuleEnsemble")
         y = np.asarray(y)
         if y.ndim != 1 or len(y) != X.shape[0]:
@@ -115,6 +125,10 @@ class RuleEnsemble(_Params):
         n, f = X.shape
         k = len(classes)
         per_node = self._n_features_per_node(f)
+        self.near_ = self.method == "bagging" and self.weighting == "nearness"
+        if self.near_:
+            sd = X.std(axis=0)
+            self.feature_scale_ = np.where(sd > 0, sd, 1.0)
         rng = np.random.default_rng(self.random_state)
         w = np.full(n, 1.0 / n)
         self.members_, self.member_weights_, self.votes_ = [], [], []
@@ -174,16 +188,31 @@ class RuleEnsemble(_Params):
             self.feature_names_in_ = np.asarray([str(v) for v in self.feature_names], dtype=object)
         return self
 
-    @staticmethod
-    def _add_votes(tally: np.ndarray, tree, votes: dict, X: np.ndarray, rows: np.ndarray) -> None:
-        """Add the votes of one member for ``X[rows]`` to ``tally`` (n, classes)."""
+    def _add_votes(self, tally: np.ndarray, tree, votes: dict, X: np.ndarray, rows: np.ndarray) -> None:
+        """Add the votes of one member for ``X[rows]`` to ``tally`` (n, classes): each leaf's weights,
+        with ``weighting="nearness"`` scaled by :meth:`_nearness_factor` and rounded to whole numbers."""
         if len(rows) == 0:
             return
-        leaves = route(tree.tree_, X[rows])
+        if getattr(self, "near_", False):
+            leaves, near = route_nearness(tree.tree_, X[rows], self.feature_scale_)
+            factor = self._nearness_factor(near)
+        else:
+            leaves, factor = route(tree.tree_, X[rows]), None
         for lid in np.unique(leaves).tolist():
-            hit = rows[leaves == lid]
+            at = leaves == lid
+            hit = rows[at]
             for c, wgt in votes[lid].items():
-                tally[hit, c] += wgt
+                if factor is None:
+                    tally[hit, c] += wgt
+                else:  # the same steps as the exported rule: floor(weight * d / (d + nearness) + 0.5)
+                    tally[hit, c] += np.floor(wgt * factor[at] + 0.5).astype(np.int64)
+
+    def _nearness_factor(self, near: np.ndarray) -> np.ndarray:
+        """``d / (d + nearness)`` of the least distance ``d`` to the member's cuts (in feature standard
+        deviations): near 0 close to a cut, near 1 far from every cut; 1 for a member with no test."""
+        tau = float(self.nearness)
+        with np.errstate(invalid="ignore"):
+            return np.where(np.isfinite(near), near / (near + tau), 1.0)
 
     def _shares(self, node: Node, tree: CondisTree, own: np.ndarray) -> dict[int, int]:
         counts = node.counts.get(self.attribute, {})
@@ -267,4 +296,6 @@ class RuleEnsemble(_Params):
         self._check_fitted()
         return {"stop": self.stop, "confidence": self.confidence, "transform_features": self.transform_features,
                 "partition": self.partition, "ensemble": self.method, "members": len(self.members_),
-                "max_features": self.max_features}
+                "max_features": self.max_features,
+                "weighting": "nearness" if getattr(self, "near_", False) else
+                ("shares" if self.method == "bagging" else "member weight")}

@@ -15,10 +15,14 @@ __all__ = ["confidence", "level_order", "abstain"]
 
 def confidence(fact: Mapping[str, Any]) -> float:
     """How far a learned conclusion can be trusted: the Laplace estimate of its rule's accuracy
-    for that attribute, ``(support · (1 − error) + 1) / (support + 2)`` (an ensemble's tally
-    gives as error 1 − the vote share of the value)."""
-    n = max(float(fact.get("support") or 0), 0.0)
+    for that attribute, ``(support · (1 − error) + 1) / (support + 2)``; for an ensemble's tally
+    (rule ``learned-<domain>-tally``, whose error is 1 − the vote share of the value) that share
+    itself, the confidence ``evaluate`` ranks the ensemble's answers by."""
     err = min(max(float(fact.get("error") or 0.0), 0.0), 1.0)
+    rule = str(fact.get("rule") or "")
+    if rule.startswith("learned-") and rule.endswith("-tally"):
+        return 1.0 - err
+    n = max(float(fact.get("support") or 0), 0.0)
     return (n * (1.0 - err) + 1.0) / (n + 2.0)
 
 

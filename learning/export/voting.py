@@ -5,10 +5,11 @@ Every vote is a ``vote`` fact naming its rule, member, weight and support, so
 """
 from __future__ import annotations
 
+import math
 from typing import Mapping, Sequence
 
 from learning.errors import NotFittedError
-from learning.export.clips import _interval, _patterns, _symbol
+from learning.export.clips import _interval, _num, _patterns, _symbol
 
 #: the ensemble's tally runs after every vote of the episode is in (the votes keep salience 0),
 #: before recovery (salience -100) looks at the diagnoses
@@ -57,6 +58,9 @@ def _header(model, domain: str, header: str | None) -> str:
         f";;; {stats['rules']} voting rules ({stats['rules_per_member']:.1f} per member) and one tally rule, "
         f"{tally}: the class with the largest summed vote weight wins.",
     ]
+    if getattr(model, "near_", False):
+        out.append(f";;; A member's vote counts d / (d + {model.nearness:g}) of its weight, d the episode's least distance "
+                   "to the leaf's bounds in feature standard deviations (a value near a cut is uncertain).")
     if header:
         out += [f";;; {line}" for line in header.splitlines()]
     return "\n".join(out)
@@ -73,12 +77,34 @@ def _vote_rules(model, domain: str, names: list[str], operation: str | None) -> 
         lines = [f"(defrule {name}",
                  f'  "member {v.member}, leaf {v.leaf}: support {v.support}; votes {votes}; {qual}"']
         lines += _patterns(v.conditions, operation, first_feature)
+        near = _nearness_lines(model, v.conditions, names)
+        lines += near
         for c, w in v.weights.items():
+            weight = f"(integer (+ (* {int(w)} ?near) 0.5))" if near else str(int(w))
             lines.append(f"  (assert (vote (episode ?e) (ensemble {domain}) (attribute class) (value {c}) "
-                         f"(weight {int(w)}) (member {v.member}) (support {v.support}) (rule {name})))")
+                         f"(weight {weight}) (member {v.member}) (support {v.support}) (rule {name})))")
         lines[-1] += ")"
         out.append("\n".join(lines))
     return out
+
+
+def _nearness_lines(model, conditions, names: list[str]) -> list[str]:
+    """With ``weighting="nearness"``: the right-hand side lines that bind ``?near``, the factor
+    ``d / (d + nearness)`` of the episode's least distance ``d`` to the leaf's bounds in feature
+    standard deviations (the steps :meth:`RuleEnsemble._add_votes` takes); none for a leaf without
+    conditions (its vote is whole) or a vote by plain shares."""
+    if not getattr(model, "near_", False) or not conditions:
+        return []
+    index = {n: i for i, n in enumerate(names)}
+    terms = []
+    for k, (f, (lo, hi)) in enumerate(conditions.items(), 1):
+        s = _num(model.feature_scale_[index[f]])
+        if lo != -math.inf:
+            terms.append(f"(/ (- ?v{k} {_num(lo)}) {s})")
+        if hi != math.inf:
+            terms.append(f"(/ (- {_num(hi)} ?v{k}) {s})")
+    d = terms[0] if len(terms) == 1 else f"(min {' '.join(terms)})"
+    return [f"  (bind ?d {d})", f"  (bind ?near (/ ?d (+ ?d {_num(model.nearness)})))"]
 
 
 def _tally_rule(model, domain: str, classes: list[str], label_map) -> str:

@@ -68,6 +68,35 @@ def route(root: Node, X: np.ndarray) -> np.ndarray:
     return out
 
 
+def route_nearness(root: Node, X: np.ndarray, scale: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Leaf node id reached by each row of ``X`` and how far the row lies from the cuts on its path:
+    the least ``|x_j − cut| / scale_j`` over the tests it passed (``inf`` at a tree of one leaf).
+
+    The nearest cut on a path is a bound of the leaf's interval on that feature, so the figure is
+    also the least of ``(x − low) / scale`` and ``(high − x) / scale`` over the leaf's conditions
+    (what the exported rules compute, with the same floating-point steps).
+    """
+    out = np.empty(X.shape[0], dtype=np.int64)
+    near = np.full(X.shape[0], np.inf)
+    stack = [(root, np.arange(X.shape[0]))]
+    while stack:
+        node, rows = stack.pop()
+        if node.is_leaf or len(rows) == 0:
+            out[rows] = node.id
+            continue
+        x = X[rows, node.feature]
+        codes = np.searchsorted(node.cuts, x, side="right")
+        s = scale[node.feature]
+        edges = np.r_[-np.inf, node.cuts, np.inf]
+        below = (x - edges[codes]) / s      # -inf side: +inf, never the least
+        above = (edges[codes + 1] - x) / s
+        np.minimum(near[rows], np.minimum(below, above), out=below)
+        near[rows] = below
+        for k, child in enumerate(node.children):
+            stack.append((child, rows[codes == k]))
+    return out, near
+
+
 def tree_statistics(root: Node) -> dict:
     """The statistics of the paper's Tables I, III and V."""
     kinds = [n.kind for n in root.walk()]

@@ -23,10 +23,11 @@ def data():
     return fx.transform(T), np.asarray(y), X2, fx.names_
 
 
-@pytest.mark.parametrize("method", ["boosting", "bagging"])
-def test_ensemble_round_trips_through_clips(tmp_path, data, method):
+@pytest.mark.parametrize("method,weighting", [("boosting", "nearness"), ("bagging", "nearness"),
+                                              ("bagging", "shares")])
+def test_ensemble_round_trips_through_clips(tmp_path, data, method, weighting):
     X, y, X2, names = data
-    ens = RuleEnsemble(n_estimators=8, method=method, random_state=3).fit(X, y)
+    ens = RuleEnsemble(n_estimators=8, method=method, random_state=3, weighting=weighting).fit(X, y)
     clp = tmp_path / "learned-toy.clp"
     text = export_ensemble(ens, "toy", names)
     clp.write_text(text)
@@ -41,8 +42,29 @@ def test_ensemble_round_trips_through_clips(tmp_path, data, method):
             for v in g["votes"]:
                 assert v["rule"].startswith(f"learned-toy-m{v['member']}-")
                 summed[v["value"]] = summed.get(v["value"], 0) + v["weight"]
-            assert summed == {str(c): int(w) for c, w in zip(ens.classes_, tally[i]) if w}
+            # (a vote right on a member's cut weighs 0 with nearness weighting)
+            assert {c: w for c, w in summed.items() if w} == {str(c): int(w) for c, w in zip(ens.classes_, tally[i])
+                                                              if w}
     assert text.count("(defrule ") == ens.statistics()["rules"] + 1
+    assert ("(bind ?near" in text) == (method == "bagging" and weighting == "nearness")
+
+
+def test_a_bagged_members_vote_counts_less_near_its_cuts():
+    """An example close to where the members cut is uncertain: their votes weigh less there."""
+    rng = np.random.default_rng(1)
+    X = rng.uniform(-1, 1, size=(200, 2))
+    y = np.where(X[:, 0] > 0, "a", "b")
+    ens = RuleEnsemble(n_estimators=15, method="bagging", random_state=0).fit(X, y)
+    near, far = np.array([[0.03, 0.0]]), np.array([[0.9, 0.0]])
+    assert ens.predict(near)[0] == ens.predict(far)[0] == "a"
+    assert ens.tally(near).sum() < 0.5 * ens.tally(far).sum()
+    # by plain shares, every member's vote weighs its leaf's share wherever the example lies
+    flat = RuleEnsemble(n_estimators=15, method="bagging", random_state=0, weighting="shares").fit(X, y)
+    assert flat.tally(near).sum() == flat.tally(far).sum() == 15 * 1000
+    with pytest.raises(ValueError, match="weighting"):
+        RuleEnsemble(method="bagging", weighting="distance").fit(X, y)
+    with pytest.raises(ValueError, match="nearness"):
+        RuleEnsemble(method="bagging", nearness=0).fit(X, y)
 
 
 @pytest.mark.slow
@@ -149,3 +171,8 @@ def test_the_clips_tally_gives_as_error_one_minus_the_confidence(tmp_path, data)
     conf = ens.prediction_confidence(X2)
     assert len(error) == len(X2) and conf.min() < 1.0  # some votes split: the figure is not trivially 0
     np.testing.assert_allclose([1.0 - error[i] for i in range(len(X2))], conf, atol=1e-9)
+    # and the supervisor's abstention trusts each tallied answer exactly that far
+    from engine.supervisor.abstention import confidence
+
+    facts = {int(f["episode"]): f for f in eng.facts("classification")}
+    np.testing.assert_allclose([confidence(facts[i]) for i in range(len(X2))], conf, atol=1e-9)
