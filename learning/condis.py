@@ -50,7 +50,8 @@ inner cross-validation (:mod:`learning.tune`), among R5.1 and midpoints cuts,
 binary partition. Then ``members="auto"`` (with all three ``"auto"``; a tree
 setting given grows the one tree asked for) answers by a vote of
 :data:`AUTO_MEMBERS` bagged trees (:class:`~learning.ensemble.RuleEnsemble`,
-R1.1: grown out, midpoint cuts, a random √f of the features at each node)
+R1.1: grown out, midpoint cuts, a random √f of the features at each node,
+each member's vote weighed by how far the example lies from its cuts)
 whenever there are :data:`MIN_BAGGED` training examples or more and no rule of
 the user's own (``init``, ``classify``, costs, discrete features, a depth limit)
 to honour; below that, by the one tree. The vote's out-of-bag errors are kept
@@ -211,8 +212,9 @@ class Condis(CondisTree):
         if self.members_ > 1:
             e = self.ensemble_
             stop = e.stop if e.stop != "R1.2" else f"R1.2 (confidence {e.confidence:g})"
+            near = ", votes weighed by nearness to the cuts" if getattr(e, "near_", False) else ""
             text = (f"vote of {self.members_} bagged trees ({stop}, {e.transform_features}, {e.partition}, "
-                    f"sqrt of the features per node) instead of one tree ({text})")
+                    f"sqrt of the features per node{near}) instead of one tree ({text})")
         if "members_chosen_by" in s:
             text += f"; {s['members_chosen_by']}"
         return text

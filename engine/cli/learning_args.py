@@ -37,6 +37,9 @@ def add_model_args(p, with_out: bool) -> None:
     p.add_argument("--ensemble", choices=("boosting", "bagging"),
                    help="learn a rule ensemble of CONDIS trees whose rules vote (AdaBoost or bootstrap samples)")
     p.add_argument("--members", type=int, default=50, metavar="N", help="trees in the ensemble (default 50)")
+    p.add_argument("--weighting", choices=("nearness", "shares"), default="nearness",
+                   help="--ensemble bagging: a member's vote counts less for an example near its cuts (nearness, "
+                        "default) or always its leaf's class shares (shares)")
     p.add_argument("--spec", metavar="DOMAIN", help="domain spec YAML or built-in domain name (needed by SKIL)")
     p.add_argument("--json", action="store_true", help="print a JSON object")
     if with_out:
@@ -91,7 +94,7 @@ def make_model(args, spec, feature_names):
         fixed = {k: v for k, v in (("stop", args.stop), ("transform_features", args.transform),
                                    ("partition", args.partition)) if v != "auto"}
         return RuleEnsemble(n_estimators=args.members, method=args.ensemble, feature_names=feature_names,
-                            confidence=args.confidence, **fixed)
+                            confidence=args.confidence, weighting=args.weighting, **fixed)
     params = dict(stop=args.stop, transform_features=args.transform, partition=args.partition,
                   confidence=args.confidence, inner_folds=args.inner_folds, feature_names=feature_names)
     if args.algorithm == "skil":
