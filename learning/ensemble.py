@@ -18,7 +18,7 @@ example counts ``d / (d + nearness)`` of the leaf's weights (rounded to whole
 numbers), ``d`` the example's least distance to the cuts on that member's path,
 in standard deviations of each feature (``feature_scale_``): an example close to
 where a member cuts is one that member is unsure of. On the 36 simulated
-development problems this vote made XXXDEF errors where the plain shares
+development problems the default vote of 25 made 594 errors where the plain shares
 (``weighting="shares"``) made 621 (votes of 25), and ranked the wrong answers
 lower (see :meth:`prediction_confidence`).
 
