@@ -19,8 +19,8 @@ numbers), ``d`` the example's least distance to the cuts on that member's path,
 in standard deviations of each feature (``feature_scale_``): an example close to
 where a member cuts is one that member is unsure of. On the 36 simulated
 development problems the default vote of 25 made 594 errors where the plain shares
-(``weighting="shares"``) made 621 (votes of 25), and ranked the wrong answers
-lower (see :meth:`prediction_confidence`).
+(``weighting="shares"``) made 621, and a vote of 100 made 590 against 615 for
+scikit-learn's 200-tree forest (see :meth:`prediction_confidence` for the ranking).
 
 Whole numbers add up the same in any order, and the exported rule computes
 the factor with the same floating-point steps, so the CLIPS rules
@@ -265,9 +265,11 @@ class RuleEnsemble(_Params):
 
     def prediction_confidence(self, X) -> np.ndarray:
         """The winner's share of the summed votes, ``best / total`` (what the CLIPS tally gives as
-        1 − error). On the 36 development problems it ranked the held-out errors a little better
-        than the :meth:`margin`: the error among the 80 % most confident was at most half the full
-        error on 13 of them, against 10 for the margin (pooled, 61.0 % of the full error against 61.2 %)."""
+        1 − error). On the 36 development problems, with plain shares, it ranked the held-out errors
+        a little better than the :meth:`margin`: the error among the 80 % most confident was at most
+        half the full error on 13 of them, against 10 for the margin. With the votes weighed by
+        nearness: on 12 of them for the vote of 25 (the mean error at 80 % coverage 58.2 % of the
+        full error, before 61.0 %), on 16 for a vote of 100 (53.0 %)."""
         t = self.tally(X)
         return t.max(axis=1) / np.maximum(t.sum(axis=1), 1)
 
