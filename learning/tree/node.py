@@ -53,8 +53,9 @@ class Node:
 
 
 
-def route(root: Node, X: np.ndarray) -> np.ndarray:
-    """Leaf node id reached by each row of X."""
+def _descend(root: Node, X: np.ndarray, on_test=None) -> np.ndarray:
+    """Leaf node id reached by each row of X; ``on_test(node, rows, x, codes)`` at every test a
+    group of rows passes (``x`` their values of the node's feature, ``codes`` the child each takes)."""
     out = np.empty(X.shape[0], dtype=np.int64)
     stack = [(root, np.arange(X.shape[0]))]
     while stack:
@@ -62,10 +63,18 @@ def route(root: Node, X: np.ndarray) -> np.ndarray:
         if node.is_leaf or len(rows) == 0:
             out[rows] = node.id
             continue
-        codes = np.searchsorted(node.cuts, X[rows, node.feature], side="right")
+        x = X[rows, node.feature]
+        codes = np.searchsorted(node.cuts, x, side="right")
+        if on_test is not None:
+            on_test(node, rows, x, codes)
         for k, child in enumerate(node.children):
             stack.append((child, rows[codes == k]))
     return out
+
+
+def route(root: Node, X: np.ndarray) -> np.ndarray:
+    """Leaf node id reached by each row of X."""
+    return _descend(root, X)
 
 
 def route_nearness(root: Node, X: np.ndarray, scale: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -76,25 +85,16 @@ def route_nearness(root: Node, X: np.ndarray, scale: np.ndarray) -> tuple[np.nda
     also the least of ``(x − low) / scale`` and ``(high − x) / scale`` over the leaf's conditions
     (what the exported rules compute, with the same floating-point steps).
     """
-    out = np.empty(X.shape[0], dtype=np.int64)
     near = np.full(X.shape[0], np.inf)
-    stack = [(root, np.arange(X.shape[0]))]
-    while stack:
-        node, rows = stack.pop()
-        if node.is_leaf or len(rows) == 0:
-            out[rows] = node.id
-            continue
-        x = X[rows, node.feature]
-        codes = np.searchsorted(node.cuts, x, side="right")
+
+    def on_test(node, rows, x, codes):
         s = scale[node.feature]
         edges = np.r_[-np.inf, node.cuts, np.inf]
-        below = (x - edges[codes]) / s      # -inf side: +inf, never the least
+        below = (x - edges[codes]) / s      # the -inf side gives +inf, never the least
         above = (edges[codes + 1] - x) / s
-        np.minimum(near[rows], np.minimum(below, above), out=below)
-        near[rows] = below
-        for k, child in enumerate(node.children):
-            stack.append((child, rows[codes == k]))
-    return out, near
+        near[rows] = np.minimum(near[rows], np.minimum(below, above))
+
+    return _descend(root, X, on_test), near
 
 
 def tree_statistics(root: Node) -> dict:
