@@ -120,8 +120,7 @@ class RuleEnsemble(_Params):
             return min(int(m), f)
         raise ValueError(f"max_features must be 'sqrt', 'log2', a share in ]0, 1], a count or None, got {m!r}")
 
-    def fit(self, X, y):
-        """Grow the members on ``X`` (n, f) and labels ``y``. Returns self."""
+    def _check_params(self) -> None:
         if self.method not in ("bagging", "boosting"):
             raise ValueError(f"method must be 'bagging' or 'boosting', got {self.method!r}")
         if int(self.n_estimators) < 1:
@@ -130,6 +129,10 @@ class RuleEnsemble(_Params):
             raise ValueError(f"weighting must be 'shares' or 'nearness', got {self.weighting!r}")
         if not float(self.nearness) > 0:
             raise ValueError(f"nearness must be a positive number, got {self.nearness!r}")
+
+    def fit(self, X, y):
+        """Grow the members on ``X`` (n, f) and labels ``y``. Returns self."""
+        self._check_params()
         X = _check_X(X, name="RuleEnsemble")
         y = np.asarray(y)
         if y.ndim != 1 or len(y) != X.shape[0]:
