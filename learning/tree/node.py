@@ -89,10 +89,13 @@ def route_nearness(root: Node, X: np.ndarray, scale: np.ndarray) -> tuple[np.nda
 
     def on_test(node, rows, x, codes):
         s = scale[node.feature]
-        edges = np.r_[-np.inf, node.cuts, np.inf]
-        below = (x - edges[codes]) / s      # the -inf side gives +inf, never the least
-        above = (edges[codes + 1] - x) / s
-        near[rows] = np.minimum(near[rows], np.minimum(below, above))
+        if len(node.cuts) == 1:  # a binary test: its one cut is the nearest (|x − c| is x − c or c − x exactly)
+            d = np.abs(x - node.cuts[0]) / s
+        else:
+            edges = np.r_[-np.inf, node.cuts, np.inf]
+            d = np.minimum((x - edges[codes]) / s, (edges[codes + 1] - x) / s)  # -inf sides give +inf
+        np.minimum(near[rows], d, out=d)
+        near[rows] = d
 
     return _descend(root, X, on_test), near
 
