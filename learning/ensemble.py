@@ -12,7 +12,18 @@ whole-number weights (bagging: the class shares of the leaf's training
 examples, in thousandths; boosting: the member's AdaBoost weight, in
 thousandths, for the leaf's class). The ensemble's class is the one with
 the largest summed weight (ties: the first class in ``classes_`` order).
-Whole numbers add up the same in any order, so the CLIPS rules
+
+With bagging and ``weighting="nearness"`` (the default) a member's vote for an
+example counts ``d / (d + nearness)`` of the leaf's weights (rounded to whole
+numbers), ``d`` the example's least distance to the cuts on that member's path,
+in standard deviations of each feature (``feature_scale_``): an example close to
+where a member cuts is one that member is unsure of. On the 36 simulated
+development problems the default vote of 25 made 594 errors where the plain shares
+(``weighting="shares"``) made 621, and a vote of 100 made 590 against 615 for
+scikit-learn's 200-tree forest (see :meth:`prediction_confidence` for the ranking).
+
+Whole numbers add up the same in any order, and the exported rule computes
+the factor with the same floating-point steps, so the CLIPS rules
 (:func:`learning.export.export_ensemble`) decide exactly as :meth:`predict`.
 
 The winner's share ``best / total`` of the summed weights is the
@@ -34,7 +45,7 @@ from typing import Sequence
 
 import numpy as np
 
-from learning.tree import Node, leaf_paths, route
+from learning.tree import Node, leaf_paths, route, route_nearness
 from learning.learner import CondisTree, _check_X, _Params
 from learning.errors import NotFittedError
 
@@ -42,6 +53,9 @@ __all__ = ["RuleEnsemble", "Vote"]
 
 #: vote weights are whole numbers: shares and AdaBoost weights in thousandths
 SCALE = 1000
+#: ``weighting="nearness"``: a member's vote counts d / (d + NEARNESS), d the example's least
+#: distance to the cuts on its path in feature standard deviations
+NEARNESS = 0.5
 
 
 @dataclass(frozen=True)
@@ -63,15 +77,18 @@ class RuleEnsemble(_Params):
     ``member_weights_`` (whole numbers), ``classes_``, ``n_features_in_``, ``votes_``
     (per member, leaf id -> {class index: weight}); with bagging ``oob_errors_``, the
     out-of-bag errors (each example voted on by the members whose bootstrap left it out;
-    scaled to all examples when a few were in every bootstrap).
+    scaled to all examples when a few were in every bootstrap); ``near_`` (whether the votes are
+    weighed by nearness) and, when they are, ``feature_scale_`` (each feature's standard deviation
+    on the training examples, to three significant digits; 1 for a constant feature).
     """
 
     _param_names = ("n_estimators", "method", "max_features", "stop", "confidence", "transform_features",
-                    "partition", "min_split", "random_state", "feature_names", "attribute")
+                    "partition", "min_split", "random_state", "feature_names", "attribute", "weighting", "nearness")
 
     def __init__(self, n_estimators: int = 50, method: str = "boosting", max_features="sqrt", stop: str = "R1.1",
                  confidence: float = 0.975, transform_features: str = "midpoints", partition: str = "binary",
-                 min_split: int = 2, random_state: int = 0, feature_names=None, attribute: str = "class"):
+                 min_split: int = 2, random_state: int = 0, feature_names=None, attribute: str = "class",
+                 weighting: str = "nearness", nearness: float = NEARNESS):
         self.n_estimators = n_estimators
         self.method = method
         self.max_features = max_features
@@ -83,6 +100,8 @@ class RuleEnsemble(_Params):
         self.random_state = random_state
         self.feature_names = feature_names
         self.attribute = attribute
+        self.weighting = weighting
+        self.nearness = nearness
 
     def __repr__(self) -> str:
         return f"RuleEnsemble(n_estimators={self.n_estimators}, method={self.method!r})"
@@ -101,12 +120,19 @@ class RuleEnsemble(_Params):
             return min(int(m), f)
         raise ValueError(f"max_features must be 'sqrt', 'log2', a share in ]0, 1], a count or None, got {m!r}")
 
-    def fit(self, X, y):
-        """Grow the members on ``X`` (n, f) and labels ``y``. Returns self."""
+    def _check_params(self) -> None:
         if self.method not in ("bagging", "boosting"):
             raise ValueError(f"method must be 'bagging' or 'boosting', got {self.method!r}")
         if int(self.n_estimators) < 1:
             raise ValueError("n_estimators must be at least 1")
+        if self.weighting not in ("shares", "nearness"):
+            raise ValueError(f"weighting must be 'shares' or 'nearness', got {self.weighting!r}")
+        if not float(self.nearness) > 0:
+            raise ValueError(f"nearness must be a positive number, got {self.nearness!r}")
+
+    def fit(self, X, y):
+        """Grow the members on ``X`` (n, f) and labels ``y``. Returns self."""
+        self._check_params()
         X = _check_X(X, name="RuleEnsemble")
         y = np.asarray(y)
         if y.ndim != 1 or len(y) != X.shape[0]:
@@ -115,6 +141,11 @@ class RuleEnsemble(_Params):
         n, f = X.shape
         k = len(classes)
         per_node = self._n_features_per_node(f)
+        self.near_ = self.method == "bagging" and self.weighting == "nearness"
+        if self.near_:
+            # three significant digits: the same value here and in the exported rules, in short text
+            sd = np.asarray([float(f"{v:.3g}") for v in X.std(axis=0).tolist()])
+            self.feature_scale_ = np.where(sd > 0, sd, 1.0)
         rng = np.random.default_rng(self.random_state)
         w = np.full(n, 1.0 / n)
         self.members_, self.member_weights_, self.votes_ = [], [], []
@@ -174,16 +205,31 @@ class RuleEnsemble(_Params):
             self.feature_names_in_ = np.asarray([str(v) for v in self.feature_names], dtype=object)
         return self
 
-    @staticmethod
-    def _add_votes(tally: np.ndarray, tree, votes: dict, X: np.ndarray, rows: np.ndarray) -> None:
-        """Add the votes of one member for ``X[rows]`` to ``tally`` (n, classes)."""
+    def _add_votes(self, tally: np.ndarray, tree, votes: dict, X: np.ndarray, rows: np.ndarray) -> None:
+        """Add the votes of one member for ``X[rows]`` to ``tally`` (n, classes): each leaf's weights,
+        with ``weighting="nearness"`` scaled by :meth:`_nearness_factor` and rounded to whole numbers."""
         if len(rows) == 0:
             return
-        leaves = route(tree.tree_, X[rows])
+        if getattr(self, "near_", False):
+            leaves, near = route_nearness(tree.tree_, X[rows], self.feature_scale_)
+            factor = self._nearness_factor(near)
+        else:
+            leaves, factor = route(tree.tree_, X[rows]), None
         for lid in np.unique(leaves).tolist():
-            hit = rows[leaves == lid]
+            at = leaves == lid
+            hit = rows[at]
             for c, wgt in votes[lid].items():
-                tally[hit, c] += wgt
+                if factor is None:
+                    tally[hit, c] += wgt
+                else:  # the same steps as the exported rule: floor(weight * d / (d + nearness) + 0.5)
+                    tally[hit, c] += np.floor(wgt * factor[at] + 0.5).astype(np.int64)
+
+    def _nearness_factor(self, near: np.ndarray) -> np.ndarray:
+        """``d / (d + nearness)`` of the least distance ``d`` to the member's cuts (in feature standard
+        deviations): near 0 close to a cut, near 1 far from every cut; 1 for a member with no test."""
+        tau = float(self.nearness)
+        with np.errstate(invalid="ignore"):
+            return np.where(np.isfinite(near), near / (near + tau), 1.0)
 
     def _shares(self, node: Node, tree: CondisTree, own: np.ndarray) -> dict[int, int]:
         counts = node.counts.get(self.attribute, {})
@@ -222,9 +268,11 @@ class RuleEnsemble(_Params):
 
     def prediction_confidence(self, X) -> np.ndarray:
         """The winner's share of the summed votes, ``best / total`` (what the CLIPS tally gives as
-        1 − error). On the 36 development problems it ranked the held-out errors a little better
-        than the :meth:`margin`: the error among the 80 % most confident was at most half the full
-        error on 13 of them, against 10 for the margin (pooled, 61.0 % of the full error against 61.2 %)."""
+        1 − error). On the 36 development problems, with plain shares, it ranked the held-out errors
+        a little better than the :meth:`margin`: the error among the 80 % most confident was at most
+        half the full error on 13 of them, against 10 for the margin. With the votes weighed by
+        nearness: on 12 of them for the vote of 25 (the mean error at 80 % coverage 58.2 % of the
+        full error, before 61.0 %), on 16 for a vote of 100 (53.0 %)."""
         t = self.tally(X)
         return t.max(axis=1) / np.maximum(t.sum(axis=1), 1)
 
@@ -267,4 +315,6 @@ class RuleEnsemble(_Params):
         self._check_fitted()
         return {"stop": self.stop, "confidence": self.confidence, "transform_features": self.transform_features,
                 "partition": self.partition, "ensemble": self.method, "members": len(self.members_),
-                "max_features": self.max_features}
+                "max_features": self.max_features,
+                "weighting": "nearness" if getattr(self, "near_", False) else
+                ("shares" if self.method == "bagging" else "member weight")}

@@ -53,8 +53,9 @@ class Node:
 
 
 
-def route(root: Node, X: np.ndarray) -> np.ndarray:
-    """Leaf node id reached by each row of X."""
+def _descend(root: Node, X: np.ndarray, on_test=None) -> np.ndarray:
+    """Leaf node id reached by each row of X; ``on_test(node, rows, x, codes)`` at every test a
+    group of rows passes (``x`` their values of the node's feature, ``codes`` the child each takes)."""
     out = np.empty(X.shape[0], dtype=np.int64)
     stack = [(root, np.arange(X.shape[0]))]
     while stack:
@@ -62,10 +63,41 @@ def route(root: Node, X: np.ndarray) -> np.ndarray:
         if node.is_leaf or len(rows) == 0:
             out[rows] = node.id
             continue
-        codes = np.searchsorted(node.cuts, X[rows, node.feature], side="right")
+        x = X[rows, node.feature]
+        codes = np.searchsorted(node.cuts, x, side="right")
+        if on_test is not None:
+            on_test(node, rows, x, codes)
         for k, child in enumerate(node.children):
             stack.append((child, rows[codes == k]))
     return out
+
+
+def route(root: Node, X: np.ndarray) -> np.ndarray:
+    """Leaf node id reached by each row of X."""
+    return _descend(root, X)
+
+
+def route_nearness(root: Node, X: np.ndarray, scale: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Leaf node id reached by each row of ``X`` and how far the row lies from the cuts on its path:
+    the least ``|x_j − cut| / scale_j`` over the tests it passed (``inf`` at a tree of one leaf).
+
+    The nearest cut on a path is a bound of the leaf's interval on that feature, so the figure is
+    also the least of ``(x − low) / scale`` and ``(high − x) / scale`` over the leaf's conditions
+    (what the exported rules compute, with the same floating-point steps).
+    """
+    near = np.full(X.shape[0], np.inf)
+
+    def on_test(node, rows, x, codes):
+        s = scale[node.feature]
+        if len(node.cuts) == 1:  # a binary test: its one cut is the nearest (|x − c| is x − c or c − x exactly)
+            d = np.abs(x - node.cuts[0]) / s
+        else:
+            edges = np.r_[-np.inf, node.cuts, np.inf]
+            d = np.minimum((x - edges[codes]) / s, (edges[codes + 1] - x) / s)  # -inf sides give +inf
+        np.minimum(near[rows], d, out=d)
+        near[rows] = d
+
+    return _descend(root, X, on_test), near
 
 
 def tree_statistics(root: Node) -> dict:
