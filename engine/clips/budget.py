@@ -40,6 +40,8 @@ RUN_SECONDS = 30.0
 RUN_MEMORY_MIB = 1024
 #: seconds between two readings of a running environment's memory
 POLL = 0.01
+#: the bytes under which a single call's result is not weighed against the memory budget
+SMALL = 1 << 20
 
 
 class _Armed:
@@ -97,6 +99,21 @@ class Watchdog:
         if token.expired:
             _capi.set_halt_execution(token.address, False)
         return token.expired
+
+    def over(self, address: int, size: int) -> bool:
+        """True when a call about to make ``size`` bytes in the environment at
+        ``address`` would take its run past the memory budget: the run is
+        halted then, as the watchdog would once the memory was taken (one call
+        can take gigabytes before the watchdog looks). Results under
+        :data:`SMALL` bytes are not looked at."""
+        if size < SMALL or not self._armed:
+            return False
+        with self._cv:
+            past = [t for t in self._armed if t.address == address and t.limit is not None
+                    and _capi.mem_used(address) + size > t.limit]
+            for token in past:
+                self._halt(token, "memory")
+        return bool(past)
 
     def _halt(self, token: _Armed, why: str) -> None:
         token.expired, token.why = True, why

@@ -30,12 +30,13 @@ import ctypes
 from ..errors import EngineError
 from . import _capi
 from ._capi import ffi, lib
+from .joins import MAX_RESULT, install_joins
 
 __all__ = ["MAX_RESULT", "MAX_EXPLODE", "STR_REPLACE_MAX", "install_guards"]
 
 #: the longest string one ``str-replace``, ``implode$``, ``str-cat`` or
-#: ``sym-cat`` may make, in bytes (64 MiB)
-MAX_RESULT = 1 << 26
+#: ``sym-cat`` may make, in bytes (64 MiB); the biggest result of a call of
+#: :mod:`.joins` too
 #: the former name of :data:`MAX_RESULT`
 STR_REPLACE_MAX = MAX_RESULT
 #: the longest string ``explode$`` may split, in bytes (2 MiB): each word
@@ -222,21 +223,29 @@ _GUARDS = [(b"str-replace", b"StrReplaceFunction", _capi._UDF(_safe(_str_replace
 _OWN = {c_name: _clips_own(c_name.decode()) for _, c_name, _ in _GUARDS}
 
 
+def _check_entry(slots, name: bytes, c_name: bytes, allowed) -> None:
+    """EngineError unless ``slots`` (a function entry's pointers) is CLIPS's
+    ``name`` as this build lays it out, its C function one of ``allowed``."""
+    if slots is None or ctypes.string_at(slots[1]) != c_name or slots[3] not in allowed:
+        raise EngineError(f"CLIPS's {name.decode()} function is not laid out as this clipspy build's should "
+                          f"be; cellsup's engine supports clipspy {_capi.SUPPORTED} (CLIPS "
+                          f"{_capi.SUPPORTED_CLIPS}) only")
+
+
 def install_guards(env) -> None:
     """Have ``str-replace``, ``implode$``, ``str-cat``, ``sym-cat`` and
     ``explode$`` in ``env`` (a clipspy environment) bounded as the module
-    says; EngineError when their entries are not CLIPS's own as this build
-    lays them out (see :func:`engine.clips._capi.guard_format`). Installing
-    twice is harmless. Dynamic constraint checking is switched on too."""
+    says, and the joining calls of :mod:`.joins` as that module says;
+    EngineError when their entries are not CLIPS's own as this build lays
+    them out (see :func:`engine.clips._capi.guard_format`). Installing twice
+    is harmless. Dynamic constraint checking is switched on too."""
     for name, c_name, mine in _GUARDS:
         entry = _capi._find_function(_capi.addr(env._env), name)
         slots = ctypes.cast(entry, ctypes.POINTER(ctypes.c_void_p)) if entry else None
         ours = ctypes.cast(mine, ctypes.c_void_p).value
-        if slots is None or ctypes.string_at(slots[1]) != c_name or slots[3] not in (_OWN[c_name], ours):
-            raise EngineError(f"CLIPS's {name.decode()} function is not laid out as this clipspy build's should "
-                              f"be; cellsup's engine supports clipspy {_capi.SUPPORTED} (CLIPS "
-                              f"{_capi.SUPPORTED_CLIPS}) only")
+        _check_entry(slots, name, c_name, (_OWN[c_name], ours))
         slots[3] = ours
+    install_joins(env, _check_entry)
     # a slot given a value of the wrong type (through a function CLIPS cannot type when it
     # reads the rule) is CLIPS's run-time error in the rule that did it, not a value the
     # supervisor later fails to read; rules cannot switch this off

@@ -54,7 +54,8 @@ def test_a_small_random_range_still_works():
 
 # What passes the static check but not the budgets: shown with the engine's own
 # trial of the load in a child process.
-# (multifields: one str-cat may make at most 64 MiB, and is refused past that)
+# (one str-cat or create$ may make at most 64 MiB, and is refused past that: the
+# doubling reaches the 64 MiB budget of the load before one call reaches that)
 DOUBLING = ["(defglobal ?*a0* = (create$ " + "x " * 40 + "))"] + [
     f"(defglobal ?*a{i + 1}* = (create$ ?*a{i}* ?*a{i}*))" for i in range(40)]
 JOIN = ["(deffacts many " + " ".join(f"(n {i})" for i in range(40)) + ")",
@@ -69,7 +70,7 @@ def test_a_load_past_its_memory_budget_is_a_fault_of_the_file(name, lines, why, 
     clp = tmp_path / f"{name}.clp"
     clp.write_text("\n".join(lines) + "\n")
     assert check_clp(clp.read_text(), str(clp)) == []  # the walker has nothing against it
-    engine = Engine(record=False, load_budget=LoadBudget(seconds=30, memory_mib=256))
+    engine = Engine(record=False, load_budget=LoadBudget(seconds=30, memory_mib=64))
     with pytest.raises(ClipsError) as info:
         engine.load_rules([clp])
     [d] = info.value.diagnostics
