@@ -27,6 +27,7 @@ from kb.errors import Diagnostic
 from ..errors import BudgetError, ClipsError
 from . import _capi
 from ._capi import ffi, lib
+from .blame import next_rule
 from .messages import halted_rule
 
 __all__ = ["RUN_SECONDS", "RUN_MEMORY_MIB", "POLL", "Watchdog", "WATCHDOG", "check_rest", "raise_halted", "matching",
@@ -152,10 +153,9 @@ def _file_of(rule: str | None, rules_by_file: dict[str, list[str]]) -> str | Non
 
 def check_rest(env_ptr, n: int, rules_by_file: dict[str, list[str]]) -> None:
     """BudgetError when an activation is still waiting after ``n`` firings, the budget."""
-    nxt = lib.GetNextActivation(env_ptr, ffi.NULL)
-    if nxt == ffi.NULL:
+    rule = next_rule(env_ptr)
+    if rule is None:
         return
-    rule = ffi.string(lib.ActivationRuleName(nxt)).decode()
     file = _file_of(rule, rules_by_file)
     raise BudgetError(
         f"the run was stopped after {n} rule firings, its budget: rule '{rule}' (of "
@@ -164,16 +164,18 @@ def check_rest(env_ptr, n: int, rules_by_file: dict[str, list[str]]) -> None:
 
 
 def raise_halted(env, cap, callback_errors: list, seconds: float, rules_by_file: dict[str, list[str]],
-                 why: str = "time", memory_mib: float | None = None) -> None:
-    """BudgetError for a run the watchdog halted at its time or memory budget (``why``): CLIPS's
-    warning (on ``stdwrn``, in the captured output) names the rule whose actions
-    were halted; that warning, the error text, the callback errors and the error
-    state are cleared."""
-    halts = [line for line in cap.lines if _HALTED in line]
-    rule = halted_rule(halts[-1] + "\n") if halts else None
-    if rule is None:  # halted between two firings: the one about to fire
-        nxt = lib.GetNextActivation(env._env, ffi.NULL)
-        rule = None if nxt == ffi.NULL else ffi.string(lib.ActivationRuleName(nxt)).decode()
+                 why: str = "time", memory_mib: float | None = None, running=None) -> None:
+    """BudgetError for a run the watchdog halted at its time or memory budget (``why``):
+    the rule is the one whose actions CLIPS halted (``running``, a
+    :class:`~engine.clips.blame.Running`), else the one about to fire; CLIPS's
+    warning (on ``stdwrn``, in the captured output), the error text, the
+    callback errors and the error state are cleared. (Without ``running``
+    the rule is read from CLIPS's warning, which a rule's output can imitate.)"""
+    if running is not None:
+        rule = running.stopped or next_rule(env._env)
+    else:
+        halts = [line for line in cap.lines if _HALTED in line]
+        rule = (halted_rule(halts[-1] + "\n") if halts else None) or next_rule(env._env)
     kept = [line for line in cap.lines if _HALTED not in line]
     cap.lines.clear()
     cap.lines.extend(kept)

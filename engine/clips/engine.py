@@ -32,6 +32,7 @@ from kb.errors import Diagnostic
 from ..errors import ClipsError, EngineError
 from .. import guardian
 from . import budget, guards, loading, sandbox
+from .blame import Running
 from .facts import FactList, assert_carried, assert_kb_facts, flush_garbage
 from .messages import Capture, capture_of, clips_diagnostics, fresh_env, raise_run_errors, wrap_callback
 from .recorder import AVAILABLE as _RECORDING, Firing, Recorder, calls_read, record_run
@@ -121,6 +122,7 @@ class Engine:
             self._table.untrack()
         self._env = env
         guards.install_guards(env)  # one call of str-cat, str-replace ... can make gigabytes
+        self._running = Running(env)  # the rule CLIPS runs, for blame (never read from text)
         self._capture = capture_of(env)
         self._table = FactList(env, self._capture)
         self._table.track()
@@ -396,6 +398,7 @@ class Engine:
         self._callback_errors.clear()
         env.clear_error_state()
         cap.errors.clear()
+        self._running.clear()
         most = self.max_firings
         if limit is not None and limit < 0:  # CLIPS's (run -1): no limit
             limit = None
@@ -414,8 +417,8 @@ class Engine:
             halted = budget.WATCHDOG.disarm(token)
         if halted:
             budget.raise_halted(env, cap, self._callback_errors, self.max_seconds, self.rules_by_file,
-                                token.why, self.max_memory_mib)
-        raise_run_errors(self._capture, self._callback_errors, self._env, self.rules_by_file)
+                                token.why, self.max_memory_mib, self._running)
+        raise_run_errors(self._capture, self._callback_errors, self._env, self.rules_by_file, self._running)
         if capped and n >= most:
             budget.check_rest(env._env, n, self.rules_by_file)
         return n

@@ -30,7 +30,7 @@ import ctypes
 from ..errors import EngineError
 from . import _capi
 from ._capi import ffi, lib
-from .joins import MAX_RESULT, install_joins
+from .joins import MAX_RESULT, install_joins, refuse
 
 __all__ = ["MAX_RESULT", "MAX_EXPLODE", "STR_REPLACE_MAX", "install_guards"]
 
@@ -65,9 +65,7 @@ _explode = _c(_capi._SO, "StringToMultifield", [ctypes.c_void_p, ctypes.c_void_p
 def _refuse(env, result, why: str, limit: int = MAX_RESULT, empty=lib.CreateString) -> None:
     """Stop the call: CLIPS's evaluation error (it stops the rule's actions),
     ``why`` on stderr, ``empty`` (an empty string) as the value."""
-    lib.WriteString(ffi.cast("Environment *", env), b"stderr",
-                    f"[CELLSUP2] {why}, over the {limit} one call may make\n".encode())
-    _capi._set_evaluation_error(env, True)
+    refuse(env, why, limit)
     if empty is not None:
         result.lexemeValue = empty(ffi.cast("Environment *", env), b"")
 

@@ -23,9 +23,10 @@ import ctypes
 
 from . import _capi
 from ._capi import ffi, lib
+from .blame import _c_function, _error, _halted
 from .budget import WATCHDOG
 
-__all__ = ["MAX_RESULT", "FIELD_BYTES", "JOINS", "install_joins"]
+__all__ = ["MAX_RESULT", "FIELD_BYTES", "JOINS", "REFUSED", "refuse", "install_joins"]
 
 #: the most bytes one guarded call (here and in :mod:`.guards`) may make (64 MiB)
 MAX_RESULT = 1 << 26
@@ -40,18 +41,8 @@ _MULTIFIELD, _SYMBOL, _STRING, _INSTANCE_NAME = 4, 2, 3, 8
 _UDF = "void(Environment *, UDFContext *, UDFValue *)"
 
 
-def _c_function(c_name: str, kind: str):
-    """CLIPS's C function ``c_name`` (which clipspy's cffi layer does not
-    declare), callable through cffi as type ``kind``."""
-    return ffi.cast(kind, ctypes.cast(getattr(_capi._SO, c_name), ctypes.c_void_p).value)
-
-
 _fcb_append = _c_function("FCBAppendUDFValue", "void(*)(FunctionCallBuilder *, UDFValue *)")
 _mb_append = _c_function("MBAppendUDFValue", "void(*)(MultifieldBuilder *, UDFValue *)")
-_error = _c_function("GetEvaluationError", "bool(*)(Environment *)")
-_halted = _c_function("GetHaltExecution", "bool(*)(Environment *)")
-
-
 def _stopped(env) -> bool:
     return _error(env) or _halted(env)
 
@@ -62,6 +53,21 @@ _strlen.argtypes, _strlen.restype = [ctypes.c_void_p], ctypes.c_size_t
 # the environments whose next guarded call is CLIPS's own, made by a guard
 # with constant arguments (see _hand_over)
 _THROUGH: set[int] = set()
+
+
+#: environment address -> why the last guarded call there was refused, set by
+#: :func:`refuse` only (never read from text, which a rule can print): a load
+#: that a refusal stopped reports it
+REFUSED: dict[int, str] = {}
+
+
+def refuse(env_address: int, why: str, limit: int = MAX_RESULT) -> None:
+    """Stop a guarded call: CLIPS's evaluation error (it stops the rule's
+    actions, or the construct being loaded), ``why`` on stderr and in :data:`REFUSED`."""
+    text = f"{why}, over the {limit} one call may make"
+    REFUSED[env_address] = text
+    lib.WriteString(ffi.cast("Environment *", env_address), b"stderr", f"[CELLSUP2] {text}\n".encode())
+    _capi._set_evaluation_error(env_address, True)
 
 
 def _fields(value) -> int:
@@ -218,10 +224,7 @@ def _guard(name: bytes, own_address: int, kinds, size_of, multifield: bool):
                 _empty(env, out, multifield)
                 return
             if size > limit:
-                lib.WriteString(ffi.cast("Environment *", env), b"stderr",
-                                f"[CELLSUP2] {label} refused: its result would be {size} bytes, over the "
-                                f"{limit} one call may make\n".encode())
-                _capi._set_evaluation_error(_capi.addr(env), True)
+                refuse(_capi.addr(env), f"{label} refused: its result would be {size} bytes", limit)
                 _empty(env, out, multifield)
                 return
             if build is not None:

@@ -23,9 +23,13 @@ import clips
 from kb.errors import Diagnostic, KBError
 from kb.loader import kb_folder_of, read_clp_text
 
+from ..errors import ClipsError
+from . import _capi
 from ._capi import ffi, lib
+from .blame import qualified
 from .budget import load_fault
 from .guards import install_guards
+from .joins import REFUSED
 from .messages import clips_diagnostics
 
 __all__ = ["builtin_rule_files", "read_texts", "safety_diagnostics", "check_typed", "construct_pieces", "load_texts",
@@ -149,12 +153,18 @@ def load_texts(env: clips.Environment, capture, texts: list[tuple[Path, str]], *
                 copy = Path(tmp) / f"{number}-{token}.clp"
                 copy.write_text(piece, encoding="utf-8")
                 capture.errors.clear()
+                REFUSED.pop(_capi.addr(env._env), None)
                 try:
                     env.load(str(copy))
                 except clips.CLIPSError as exc:
                     diags.extend(_load_diagnostics(exc, "".join(capture.errors), copy, path, first))
                 if watch is not None and watch.expired:
                     raise load_fault(watch, str(path))
+                refused = REFUSED.pop(_capi.addr(env._env), None)
+                if refused is not None:   # one call would have made too much: the load stops here
+                    raise ClipsError(diagnostics=[Diagnostic(str(path), first, "KB310", (
+                        f"the load of the rule files was stopped on a call CLIPS evaluated: {refused} (a "
+                        "memory budget); nothing was loaded"))])
             # a rule is the last file's that defined it: CLIPS replaces a rule of the
             # same name without a word, and a fault of the new one is that file's
             now = _rule_forms(env)
@@ -179,10 +189,12 @@ def _every_rule(env: clips.Environment):
 
 
 def _rule_forms(env: clips.Environment) -> dict[str, tuple[int, str]]:
-    """Each rule's name -> (where CLIPS keeps it, its text), in every module."""
+    """Each rule's name, module-qualified outside MAIN (a rule of another
+    module may carry the bare name of a rule of MAIN) -> (where CLIPS keeps
+    it, its text), in every module."""
     forms: dict[str, tuple[int, str]] = {}
     for r in _every_rule(env):
-        forms.setdefault(r.name, (int(ffi.cast("uintptr_t", r._ptr())), str(r)))
+        forms.setdefault(qualified(r.module.name, r.name), (int(ffi.cast("uintptr_t", r._ptr())), str(r)))
     return forms
 
 

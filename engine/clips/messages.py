@@ -238,10 +238,12 @@ def wrap_callback(name: str, fn, errors: list):
 
 
 def raise_run_errors(cap: Capture, callback_errors: list, env: clips.Environment,
-                     rules_by_file: dict[str, list[str]] | None = None) -> None:
+                     rules_by_file: dict[str, list[str]] | None = None, running=None) -> None:
     """After a run: CallbackError for the first Python exception a rule's call
     raised (``callback_errors``: ``(function, exception)`` pairs), RuleError
-    for a CLIPS run-time error, naming the rule CLIPS named and its file
+    for a CLIPS run-time error, naming the rule whose actions CLIPS stopped
+    (``running``, a :class:`~engine.clips.blame.Running`; without it, the
+    rule CLIPS's text names, which a rule's output can imitate) and its file
     (``rules_by_file``); the error state is cleared. Only an error CLIPS itself
     stopped the run on counts (its halt flag is set): text a rule printed to
     ``stderr`` that looks like one is output."""
@@ -249,7 +251,7 @@ def raise_run_errors(cap: Capture, callback_errors: list, env: clips.Environment
         name, exc = callback_errors[0]
         callback_errors.clear()
         env.clear_error_state()
-        rule = halted_rule("".join(cap.errors))
+        rule = running.stopped if running is not None else halted_rule("".join(cap.errors))
         cap.errors.clear()
         where = f" in the actions of rule '{rule}'" if rule else ""
         raise CallbackError(f"Python function '{name}'{where} raised "
@@ -264,6 +266,6 @@ def raise_run_errors(cap: Capture, callback_errors: list, env: clips.Environment
         # CLIPS names the rule last, after the error it stopped on (a rule's own
         # printout to stderr comes before it)
         named = re.findall(r"actions of defrule '?([^'\s]+?)'?\.?\s", text + " ")
-        rule = named[-1] if named else None
+        rule = running.stopped if running is not None else named[-1] if named else None
         file = next((f for f, names in (rules_by_file or {}).items() if rule in names), None)
         raise RuleError(f"CLIPS run-time error: {msg}", rule=rule, file=file)

@@ -36,6 +36,7 @@ from typing import Any, Callable
 from ..errors import EngineError
 from . import _capi
 from ._capi import ffi, lib
+from .blame import firing_rule
 from .facts import find_fact
 
 __all__ = ["AVAILABLE", "Firing", "Recorder", "Destinations", "calls_read", "record_run"]
@@ -216,7 +217,7 @@ class Recorder:
 
     def _fire(self, env, act, context) -> None:
         """Before a rule's actions: a new record, with its basis read now."""
-        rule = ffi.string(lib.ActivationRuleName(act)).decode()
+        rule = firing_rule(env, act)   # module-qualified outside MAIN, as rules_by_file names it
         sb = self._text
         lib.SBReset(sb)
         lib.ActivationPPForm(act, sb)

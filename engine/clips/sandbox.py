@@ -217,13 +217,15 @@ def _report_fault(watcher: _Watcher, timed_out: bool, status: int, then: str,
     # is singled out on a guess
     where = ", ".join(own) if own else "<rules>"
     if watcher.over_budget is not None and watcher.over_budget[0]:
-        # the file of the rule that was stopped; past a budget, though, the rule
-        # named is only a witness (the one firing or next, whose actions other
-        # files' rules may have slowed): the knowledge base's own file is not
-        # blamed while others are in use
+        # the file of the rule that was stopped; the knowledge base's own file is
+        # not blamed while others are in use, though: past a budget the rule named
+        # is only a witness (the one firing or next, whose actions other files'
+        # rules may have slowed), and an error in a shipped rule's actions may be
+        # another file's doing (its join test, run by the shipped rule's assert;
+        # a value of its making)
         stopped = watcher.over_budget[0]
         others = [f for f in watcher.files if f not in builtin]
-        if watcher.over_budget[3] == "budget" and stopped in builtin and others:
+        if stopped in builtin and others:
             where, own = ", ".join(others), others
         else:
             where, own = stopped, [stopped]

@@ -62,7 +62,8 @@ def test_a_file_clips_refuses_does_not_hide_the_next_from_the_trial(tmp_path):
     })
     res = _cellsup("kb", "check", kb)
     assert res.returncode == 1, (res.returncode, res.stderr)
-    assert f"{kb / 'rules' / 'zz-b.clp'}: [KB310]" in res.stderr and "memory budget" in res.stderr, res.stderr
+    # (the doubling is stopped at the first create$ that would make over 64 MiB in one call)
+    assert f"{kb / 'rules' / 'zz-b.clp'}:15: [KB310]" in res.stderr and "memory budget" in res.stderr, res.stderr
 
 
 def test_every_file_starts_in_module_main(tmp_path):
@@ -82,7 +83,8 @@ def test_rules_of_every_module_are_counted_and_named(tmp_path):
     engine = Engine(record=False)
     engine.load_rules([f])
     assert sorted(engine.rules()) == ["one", "three", "two"]
-    assert sorted(engine.rules_by_file[str(f)]) == ["one", "three", "two"]
+    # a rule outside MAIN is named with its module (another file may define one of the same bare name)
+    assert sorted(engine.rules_by_file[str(f)]) == ["ZZ::three", "ZZ::two", "one"]
 
 
 # The trial child must read what the engine reads: nothing. A reset that reads
