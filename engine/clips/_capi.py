@@ -226,6 +226,14 @@ _CONTEXT_BYTES = 48   # struct udfContext: environment, context, theFunction, la
 
 
 def _guarded(env, context, out) -> None:
+    try:
+        _check_then_format(env, context, out)
+    except Exception:  # noqa: BLE001 - nothing may leave a C callback: refused, as CLIPS's error
+        _set_evaluation_error(env, True)
+        ffi.cast("UDFValue *", out).lexemeValue = lib.CreateString(ffi.cast("Environment *", env), b"")
+
+
+def _check_then_format(env, context, out) -> None:
     value = ffi.new("UDFValue *")
     # reading the second argument moves the context's place in the argument
     # list, from which CLIPS's format goes on: it is put back as it was

@@ -141,3 +141,21 @@ def test_a_comparator_that_joins_runs_as_in_clips(tmp_path):
         env.build(text.splitlines()[0])
         env.build(text.splitlines()[1])
     assert guarded.eval("(zz-go)") == raw.eval("(zz-go)")
+
+
+def test_a_format_width_of_thousands_of_digits_is_refused_not_a_callback_failure(tmp_path, capfd):
+    """A control string made at run time with a width of 5000 digits made the
+    format check's int() raise inside CLIPS's callback: Python printed a
+    traceback and format answered nothing, with no error (red team)."""
+    from engine.errors import RuleError
+    clp = tmp_path / "fmt.clp"
+    clp.write_text("(deffacts zz-d (zz-go))\n(defrule zz-r (zz-go) => (bind ?w \"\") (loop-for-count 5000 "
+                   "(bind ?w (str-cat ?w \"9\"))) (bind ?c (str-cat \"%\" ?w \"d\")) (bind ?x (format nil ?c 1)))\n")
+    from engine.clips import Engine
+    eng = Engine(trust=False)
+    eng.load_rules([clp])
+    eng.reset()
+    with pytest.raises(RuleError, match=r"\[CELLSUP1\] format refused its control string: directive") as info:
+        eng.run()
+    assert info.value.rule == "zz-r"
+    assert "Traceback" not in capfd.readouterr().err
