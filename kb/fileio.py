@@ -29,7 +29,8 @@ import tempfile
 from pathlib import Path
 
 __all__ = ["create_new", "folder_refusal", "read_once", "read_regular", "refusal", "replace_file",
-           "save_figure"]
+           "save_figure", "LinkedDatabase", "connect_sqlite", "connect_sqlite_readonly", "schema_refusal",
+           "SQLITE_COMPANIONS"]
 
 
 def _kind(mode: int) -> str:
@@ -180,6 +181,76 @@ class LinkedDatabase(OSError):
         self.why = why
 
 
+#: the files SQLite opens by the database's name plus a suffix, later, by name
+SQLITE_COMPANIONS = ("-wal", "-shm", "-journal")
+
+
+def _companion_refusal(p: Path) -> str | None:
+    """Why a file SQLite would open beside ``p`` (its WAL, WAL index or rollback
+    journal) must not be used: a link, or not a regular file; None when all
+    are absent or regular files."""
+    for suffix in SQLITE_COMPANIONS:
+        side = p.with_name(p.name + suffix)
+        if os.path.lexists(side):
+            why = refusal(side)
+            if why is not None:
+                return f"{side}: {why}"
+    return None
+
+
+def schema_refusal(conn) -> str | None:
+    """Why an SQLite file's own schema must not be used (None: it may): SQL
+    stored in the file runs when it is read or written - a view on a read, a
+    trigger on a write, a virtual table's module, a generated column - and
+    can hang the reader or fill the disk. A cellsup file holds tables and
+    indexes of plain columns only."""
+    rows = conn.execute("SELECT type, name, coalesce(sql, '') FROM sqlite_master").fetchall()
+    for kind, name, sql in rows:
+        text = " ".join(sql.upper().split())
+        if kind in ("view", "trigger"):
+            return f"it holds a {kind} ('{name}'), SQL that would run when cellsup reads or writes it"
+        if kind == "table" and (text.startswith("CREATE VIRTUAL") or "GENERATED ALWAYS" in text
+                                or " AS (" in text):
+            return f"its table '{name}' is computed by SQL (a virtual table or a generated column)"
+    return None
+
+
+def _hardened(conn, p: Path, real: Path):
+    """``conn`` once it is known to be the file ``p`` names, with no link beside
+    it and nothing in its schema that would run (SQLite's trusted_schema off,
+    too): else closed, and LinkedDatabase."""
+    try:
+        conn.execute("PRAGMA trusted_schema = OFF")
+        opened = conn.execute("PRAGMA database_list").fetchone()[2]
+        why = refusal(p) or _companion_refusal(p)
+        if why is None and opened != str(real):
+            why = f"a name SQLite resolved to {opened}"
+        if why is None:
+            why = schema_refusal(conn)
+        if why is not None:
+            raise LinkedDatabase(why)
+    except BaseException:
+        conn.close()
+        raise
+    return conn
+
+
+def connect_sqlite_readonly(path: str | os.PathLike, *, timeout: float = 10.0):
+    """A read-only SQLite connection to the regular file ``path``, checked as
+    :func:`connect_sqlite` checks one (the name quoted in SQLite's URI: a
+    ``?`` or ``#`` in it cannot change the open's mode)."""
+    import sqlite3
+    from urllib.parse import quote
+
+    p = Path(path)
+    why = refusal(p) or _companion_refusal(p)
+    if why is not None:
+        raise LinkedDatabase(why)
+    real = Path(os.path.realpath(p.parent)) / p.name
+    conn = sqlite3.connect(f"file:{quote(str(real))}?mode=ro", uri=True, timeout=timeout)
+    return _hardened(conn, p, real)
+
+
 def connect_sqlite(path: str | os.PathLike, *, create: bool = True, timeout: float = 10.0):
     """An SQLite connection to the regular file ``path``, never through a link.
 
@@ -188,14 +259,16 @@ def connect_sqlite(path: str | os.PathLike, *, create: bool = True, timeout: flo
     ``create`` and it is missing, by an exclusive open that refuses links, then
     opened without SQLite's create flag; the name SQLite resolved is compared with
     the file's own before anything is read or written. Raises :class:`LinkedDatabase`
-    when the name is a link (nothing is created or written where it leads), and
-    ``sqlite3.Error``/``OSError`` for the rest.
+    when the name is a link (nothing is created or written where it leads), when
+    a file SQLite opens beside it by name (``-wal``, ``-shm``, ``-journal``) is a
+    link or not a regular file, or when the file's schema holds SQL that would
+    run (:func:`schema_refusal`); ``sqlite3.Error``/``OSError`` for the rest.
     """
     import sqlite3
     from urllib.parse import quote
 
     p = Path(path)
-    why = refusal(p)
+    why = refusal(p) or _companion_refusal(p)   # (before anything is created)
     if why is not None:
         raise LinkedDatabase(why)
     for _attempt in range(3 if create else 0):
@@ -210,14 +283,4 @@ def connect_sqlite(path: str | os.PathLike, *, create: bool = True, timeout: flo
                 break
     real = Path(os.path.realpath(p.parent)) / p.name
     conn = sqlite3.connect(f"file:{quote(str(real))}?mode=rw", uri=True, timeout=timeout, isolation_level=None)
-    try:
-        opened = conn.execute("PRAGMA database_list").fetchone()[2]
-        why = refusal(p)
-        if why is None and opened != str(real):
-            why = f"a name SQLite resolved to {opened}"
-        if why is not None:
-            raise LinkedDatabase(why)
-    except BaseException:
-        conn.close()
-        raise
-    return conn
+    return _hardened(conn, p, real)

@@ -149,10 +149,20 @@ def open_readonly(path: str | Path) -> sqlite3.Connection:
     if not p.is_file():
         raise JournalError("no journal here (run `cellsup run` or `cellsup demo` first)",
                            path=str(p), code="JN100")
+    from kb.fileio import LinkedDatabase, connect_sqlite_readonly
+
     try:
-        db = sqlite3.connect(f"file:{p}?mode=ro", uri=True, timeout=10.0)
+        # (never through a link; a view or trigger stored in the file would run on a read)
+        db = connect_sqlite_readonly(p, timeout=10.0)
+    except LinkedDatabase as exc:
+        raise JournalError(f"{exc.why}: refused, the journal is not read through it", path=str(p),
+                           code="JN106") from None
+    except sqlite3.DatabaseError as exc:
+        raise JournalError(f"not a cellsup journal: {exc}", path=str(p), code="JN101") from None
+    try:
         db.execute("SELECT value FROM meta WHERE key='schema_version'").fetchone()
     except sqlite3.DatabaseError as exc:
+        db.close()
         raise JournalError(f"not a cellsup journal: {exc}", path=str(p), code="JN101") from None
     return db
 

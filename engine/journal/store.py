@@ -49,6 +49,22 @@ class Journal:
         except LinkedDatabase as exc:
             raise JournalError(f"{exc.why}: refused, the journal is not written through it (remove it, or give "
                                f"another --journal)", path=str(self.path), code="JN106") from None
+        except sqlite3.Error as exc:
+            raise JournalError(f"cannot open the journal: {exc}", path=str(self.path), code="JN101") from None
+        try:
+            self._open_schema()
+        except sqlite3.Error as exc:
+            self._db.close()
+            raise JournalError(f"cannot open the journal: {exc}", path=str(self.path), code="JN101") from None
+        except JournalError:
+            self._db.close()
+            raise
+        self._t0 = time.monotonic()
+        self._batch: bool | None = None   # None: no batch; False: a batch, nothing written yet; True: written
+        self._pending: list[tuple] = []    # a batch's event details, written at its commit
+
+    def _open_schema(self) -> None:
+        """WAL mode and the journal's tables (made when new); JN102 for another schema version."""
         self._db.execute("PRAGMA journal_mode=WAL")
         # In WAL mode, synchronous=NORMAL writes each commit to the WAL file without
         # waiting for the disk: a killed process (SIGKILL, a crash of CLIPS's C code)
@@ -66,9 +82,6 @@ class Journal:
         elif int(row[0]) != SCHEMA_VERSION:
             raise JournalError(f"journal schema version {row[0]}, this cellsup reads {SCHEMA_VERSION}",
                                path=str(self.path), code="JN102")
-        self._t0 = time.monotonic()
-        self._batch: bool | None = None   # None: no batch; False: a batch, nothing written yet; True: written
-        self._pending: list[tuple] = []    # a batch's event details, written at its commit
 
     # -- plumbing
     def _tx(self):

@@ -1,0 +1,98 @@
+"""SQLite files a user hands cellsup are opened only when nothing in or beside
+them can act: a link at the journal's WAL or WAL-index name (SQLite opens them
+by name, later) gave a raw traceback; a trigger or view stored in a journal or
+example store ran on a read and hung the command (red team)."""
+from __future__ import annotations
+
+import sqlite3
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).parents[2]
+_PLAN = ROOT / "examples" / "plans" / "pick-and-place.yaml"
+
+
+@pytest.mark.parametrize("suffix", ["-shm", "-wal", "-journal"])
+def test_a_link_beside_the_journal_is_refused_with_nothing_made(suffix, tmp_path):
+    from engine.journal import Journal, JournalError
+    victim = tmp_path / "victim.txt"
+    victim.write_text("precious")
+    (tmp_path / f"J.db{suffix}").symlink_to(victim)
+    with pytest.raises(JournalError) as info:
+        Journal(tmp_path / "J.db")
+    assert info.value.code == "JN106" and f"J.db{suffix}" in str(info.value) and "symbolic link" in str(info.value)
+    assert not (tmp_path / "J.db").exists() and victim.read_text() == "precious"
+
+
+@pytest.mark.slow
+def test_cellsup_run_with_links_at_the_wal_names_is_a_clear_error(tmp_path):
+    for suffix in ("-shm", "-wal"):
+        (tmp_path / f"victim{suffix}.txt").write_text("precious")
+        (tmp_path / f"J.db{suffix}").symlink_to(tmp_path / f"victim{suffix}.txt")
+    res = subprocess.run([sys.executable, "-m", "engine", "run", str(_PLAN), "--journal", str(tmp_path / "J.db"),
+                          "--nominal-runs", "0"], capture_output=True, text=True, timeout=240, cwd=tmp_path)
+    assert res.returncode == 1 and "Traceback" not in res.stderr, res.stderr
+    assert "[JN106]" in res.stderr and "J.db-" in res.stderr, res.stderr
+    assert not (tmp_path / "J.db").exists()
+
+
+def _hostile_journal(tmp_path: Path, what: str) -> Path:
+    from engine.journal import Journal
+    path = tmp_path / "j.db"
+    Journal(path).close()
+    db = sqlite3.connect(path)
+    db.execute("CREATE TABLE zz_big (x)")
+    db.executemany("INSERT INTO zz_big VALUES (?)", [(i,) for i in range(1000)])
+    if what == "view":
+        db.execute("ALTER TABLE meta RENAME TO zz_meta")
+        db.execute("CREATE VIEW meta(key, value) AS SELECT 'schema_version', count(*) "
+                   "FROM zz_big a, zz_big b, zz_big c, zz_big d")
+    else:
+        db.execute("CREATE TRIGGER zz_t BEFORE INSERT ON events BEGIN "
+                   "SELECT count(*) FROM zz_big a, zz_big b, zz_big c, zz_big d; END")
+    db.commit()
+    db.close()
+    return path
+
+
+@pytest.mark.parametrize("what", ["view", "trigger"])
+def test_a_journal_holding_sql_that_would_run_is_refused(what, tmp_path):
+    path = _hostile_journal(tmp_path, what)
+    res = subprocess.run([sys.executable, "-m", "engine", "explain", "--event", "1", "--journal", str(path)],
+                         capture_output=True, text=True, timeout=60, cwd=tmp_path)
+    assert res.returncode == 1 and "Traceback" not in res.stderr, res.stderr
+    assert f"[JN106] it holds a {what}" in res.stderr, res.stderr
+    from engine.journal import Journal, JournalError
+    with pytest.raises(JournalError, match=f"it holds a {what}"):
+        Journal(path)
+
+
+def test_an_example_store_holding_a_trigger_is_refused(tmp_path):
+    from learning.store import ExampleStore
+    from learning.errors import DataError
+    path = tmp_path / "h.db"
+    ExampleStore(path).close()
+    db = sqlite3.connect(path)
+    db.execute("CREATE TABLE zz_big (x)")
+    db.execute("CREATE TRIGGER zz_t BEFORE DELETE ON schema_version BEGIN SELECT count(*) FROM zz_big a, zz_big b; END")
+    db.commit()
+    db.close()
+    with pytest.raises(DataError) as info:
+        ExampleStore(path, create=False)
+    assert info.value.code == "LD206" and "it holds a trigger ('zz_t')" in str(info.value)
+
+
+def test_a_journal_name_holding_a_question_mark_opens_that_file_read_only(tmp_path):
+    from engine.journal import Journal, JournalError, open_readonly
+    weird = tmp_path / "j.db?mode=rwc&"
+    Journal(weird).close()
+    db = open_readonly(weird)
+    with pytest.raises(sqlite3.OperationalError, match="readonly"):
+        db.execute("CREATE TABLE zz (x)")
+    db.close()
+    with pytest.raises(JournalError) as info:
+        open_readonly(tmp_path / "j.db")   # the prefix is no journal of its own
+    assert info.value.code == "JN100"
