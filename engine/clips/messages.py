@@ -97,6 +97,11 @@ class Capture(clips.Router):
 
     NAMES = frozenset({"stdout", "stdwrn"})
 
+    #: the longest line of output kept, in characters (a longer one is cut, and says so)
+    MAX_LINE = 4096
+    #: the stderr text kept between two marks, in characters (the latest is kept)
+    MAX_ERRORS = 1 << 20
+
     def __init__(self):
         # Above clipspy's error router (40); stderr is left to that router,
         # which passes it on to _ErrorCapture below it.
@@ -104,6 +109,8 @@ class Capture(clips.Router):
         # the pieces of each name's unfinished line, joined only when it ends, so a
         # long line written a piece at a time costs its length, not its square
         self.partial: dict[str, list[str]] = {}
+        self._pending: dict[str, list[int]] = {}   # name -> [characters kept, characters cut] of its line
+        # at most 2000 lines of at most MAX_LINE characters: some 8 MiB, whatever the rules print
         self.lines: deque[str] = deque(maxlen=2000)
         self.errors: list[str] = []          # stderr text since the last mark
         self.quiet = False
@@ -111,13 +118,45 @@ class Capture(clips.Router):
     def query(self, name: str) -> bool:
         return name in self.NAMES
 
+    def _error(self, message: str) -> None:
+        errors = self.errors
+        errors.append(message[-self.MAX_ERRORS:])
+        if len(errors) % 256 == 0 or len(message) > self.MAX_LINE:
+            text = "".join(errors)
+            if len(text) > self.MAX_ERRORS:   # the latest is kept: CLIPS's own message comes last
+                errors[:] = [text[-self.MAX_ERRORS:]]
+
+    def _pend(self, name: str, piece: str) -> None:
+        """``piece`` of ``name``'s unfinished line, kept up to :data:`MAX_LINE` characters."""
+        kept = self._pending.setdefault(name, [0, 0])
+        room = self.MAX_LINE - kept[0]
+        if len(piece) > room:
+            kept[1] += len(piece) - max(room, 0)
+            piece = piece[:max(room, 0)]
+        if piece:
+            self.partial.setdefault(name, []).append(piece)
+            kept[0] += len(piece)
+
+    def _ended(self, name: str, last: str) -> str:
+        """``name``'s unfinished line ended by ``last``, cut to :data:`MAX_LINE` (saying so)."""
+        self._pend(name, last)
+        kept = self._pending.pop(name, [0, 0])
+        line = "".join(self.partial.pop(name, ()))
+        return line + f" [... {kept[1]} more characters of this line cut]" if kept[1] else line
+
+    def _whole(self, line: str) -> str:
+        if len(line) <= self.MAX_LINE:
+            return line
+        return line[:self.MAX_LINE] + f" [... {len(line) - self.MAX_LINE} more characters of this line cut]"
+
     def write(self, name: str, message: str) -> None:
         if name == "stderr":
-            self.errors.append(message)
+            self._error(message)
         if "\n" not in message:
-            self.partial.setdefault(name, []).append(message)
+            self._pend(name, message)
             return
-        text = "".join(self.partial.pop(name, ())) + message
+        first, _, text = message.partition("\n")
+        done = [self._ended(name, first)]
         # stderr text becomes an exception or a diagnostic; log it quietly.
         level = {"stdout": logging.INFO, "stdwrn": logging.WARNING}.get(name, logging.DEBUG)
         logged = not self.quiet and clips_log.isEnabledFor(level)
@@ -125,12 +164,13 @@ class Capture(clips.Router):
         if text.count("\n") > keep and not logged:
             # only the last lines are kept: the older ones are never made into
             # Python strings (a rule printing millions of lines cost ~50 bytes each)
-            head, *done, rest = text.rsplit("\n", keep)
-            done.insert(0, head.rpartition("\n")[2])
+            head, *more, rest = text.rsplit("\n", keep)
+            done = [self._whole(head.rpartition("\n")[2])]
         else:
-            *done, rest = text.split("\n")
+            *more, rest = text.split("\n")
+        done.extend(self._whole(line) for line in more)
         if rest:
-            self.partial[name] = [rest]
+            self._pend(name, rest)
         for line in done:
             self.lines.append(line)
             if logged:
@@ -142,7 +182,8 @@ class Capture(clips.Router):
             text += "\n"
         self.lines.clear()
         for name in list(self.partial):
-            text += "".join(self.partial.pop(name))
+            text += self._ended(name, "")   # (an unfinished line, its cut said too)
+        self._pending.clear()
         return text
 
 
