@@ -6,12 +6,12 @@ episode and answers from the detection to the outcome.
 """
 from __future__ import annotations
 
-import json
 import sqlite3
 from pathlib import Path
 from typing import Any
 
-from .schema import _EVENT_COLUMNS, JournalError, _event, _events, open_readonly, read_truth
+from .schema import (_EVENT_COLUMNS, Damaged, JournalError, _event, _events, _json, damaged, open_readonly,
+                     read_truth)
 
 __all__ = ["explain_event", "failure_events", "truth_rows"]
 
@@ -47,7 +47,7 @@ def _add_diagnosis(db: sqlite3.Connection, where: str, args: tuple, out: dict) -
     dg = db.execute(f"SELECT failure, family, level, source, summary, data, event FROM diagnoses"
                     f" WHERE {where} ORDER BY id DESC", args).fetchone()
     if dg:
-        extra = json.loads(dg[5])
+        extra = _json(dg[5])
         out["diagnosis"] = {"failure": dg[0], "family": dg[1], "level": dg[2], "source": dg[3],
                             "summary": dg[4], "event": dg[6],
                             **{k: v for k, v in extra.items() if k != "causes"}}
@@ -76,7 +76,7 @@ def _explain(db: sqlite3.Connection, path: str, event_id: int, *, include_trace:
     out: dict[str, Any] = {
         "event": event,
         "run": ({"id": run_row[0], "plan": run_row[1], "seed": run_row[2], "status": run_row[3],
-                 **json.loads(run_row[4])} if run_row else None),
+                 **_json(run_row[4])} if run_row else None),
         "node": event["node"], "operation": None, "episode": event["episode"],
         "detection": None, "trace": None, "classification": [], "rules": [],
         "diagnosis": None, "causes": [], "recovery": [], "outcome": None, "timeline": [],
@@ -96,16 +96,16 @@ def _explain(db: sqlite3.Connection, path: str, event_id: int, *, include_trace:
         out["node"] = dev[0] or out["node"]
         out["operation"] = dev[1]
         out["detection"] = {"channel": dev[2], "sample": dev[3], "value": dev[4], "low": dev[5],
-                            "high": dev[6], "amount": dev[7], "event": dev[9], **json.loads(dev[8])}
+                            "high": dev[6], "amount": dev[7], "event": dev[9], **_json(dev[8])}
     tr = db.execute(f"SELECT operation, channels, trace, band_low, band_high, band_mean, n_samples, event"
                     f" FROM traces WHERE {where} ORDER BY id", args).fetchone()
     if tr:
         out["operation"] = out["operation"] or tr[0]
-        out["trace"] = {"operation": tr[0], "channels": json.loads(tr[1]), "n_samples": tr[6], "event": tr[7]}
+        out["trace"] = {"operation": tr[0], "channels": _json(tr[1], list), "n_samples": tr[6], "event": tr[7]}
         if include_trace:
-            out["trace"].update(trace=json.loads(tr[2]), band_low=json.loads(tr[3]),
-                                band_high=json.loads(tr[4]), band_mean=json.loads(tr[5]))
-    firings = [{"seq": r[0], "rule": r[1], "matched": json.loads(r[2]), "asserted": json.loads(r[3])}
+            out["trace"].update(trace=_json(tr[2], None), band_low=_json(tr[3], None),
+                                band_high=_json(tr[4], None), band_mean=_json(tr[5], None))
+    firings = [{"seq": r[0], "rule": r[1], "matched": _json(r[2], list), "asserted": _json(r[3], list)}
                for r in db.execute(f"SELECT seq, rule, matched, asserted FROM firings WHERE {where}"
                                    f" ORDER BY event, seq", args)]
     out["rules"] = firings
@@ -115,7 +115,7 @@ def _explain(db: sqlite3.Connection, path: str, event_id: int, *, include_trace:
     for r in db.execute(f"SELECT strategy, reason, priority, attempt, outcome, data, event FROM recoveries"
                         f" WHERE {where} ORDER BY id", args):
         out["recovery"].append({"strategy": r[0], "reason": r[1], "priority": r[2], "attempt": r[3],
-                                "outcome": r[4], "event": r[6], **json.loads(r[5])})
+                                "outcome": r[4], "event": r[6], **_json(r[5])})
     for e in reversed(out["timeline"]):
         if e["kind"] in ("outcome", "escalated", "recovered", "node-failed"):
             out["outcome"] = e["data"].get("outcome") or e["kind"]
@@ -134,6 +134,8 @@ def truth_rows(journal_path: str | Path, run: int | None = None) -> list[dict]:
     db = open_readonly(journal_path)
     try:
         return read_truth(db, run=run)
+    except Damaged as exc:
+        raise damaged(exc, journal_path) from None
     finally:
         db.close()
 
@@ -156,6 +158,8 @@ def explain_event(journal_path: str | Path, event_id: int, *, include_trace: boo
     db = open_readonly(journal_path)
     try:
         return _explain(db, str(journal_path), event_id, include_trace=include_trace)
+    except Damaged as exc:
+        raise damaged(exc, journal_path) from None
     finally:
         db.close()
 
@@ -165,6 +169,8 @@ def failure_events(journal_path: str | Path, run: int | None = None) -> list[dic
     db = open_readonly(journal_path)
     try:
         return _events(db, run=run, kind="failure")
+    except Damaged as exc:
+        raise damaged(exc, journal_path) from None
     finally:
         db.close()
 

@@ -63,6 +63,36 @@ class JournalError(InputError):
     """The journal file is missing, not a journal, or has no such event (JN1xx)."""
 
 
+#: the longest JSON text of one journal column that is read, in characters
+MAX_JSON = 64 << 20
+
+
+class Damaged(ValueError):
+    """A journal column that does not hold what cellsup writes there."""
+
+
+def _json(text, kind: type | None = dict):
+    """The JSON of one journal column, checked: at most :data:`MAX_JSON`
+    characters, nested no deeper than Python's JSON reader goes, and a
+    ``kind`` (None: any) where cellsup writes one; :class:`Damaged` else (a
+    journal made or changed by someone else may hold anything)."""
+    if not isinstance(text, str) or len(text) > MAX_JSON:
+        raise Damaged(f"a column holds {type(text).__name__} data of {len(text) if text else 0} characters, "
+                      "not the JSON cellsup writes")
+    try:
+        value = json.loads(text)
+    except (ValueError, RecursionError) as exc:
+        raise Damaged(f"a column holds text that is not JSON cellsup can read ({type(exc).__name__})") from None
+    if kind is not None and not isinstance(value, kind):
+        raise Damaged(f"a column holds a JSON {type(value).__name__} where cellsup writes a {kind.__name__}")
+    return value
+
+
+def damaged(exc: Damaged, path) -> JournalError:
+    """The JN107 error of a damaged journal."""
+    return JournalError(f"damaged journal: {exc}", path=str(path), code="JN107")
+
+
 _PLAIN = (str, int, bool, type(None))
 
 
@@ -125,7 +155,7 @@ _EVENT_COLUMNS = "id, run, time, kind, node, episode, data"
 def _event(r: tuple) -> dict:
     """An ``events`` row (selected as ``_EVENT_COLUMNS``) as a dict."""
     return {"id": r[0], "run": r[1], "time": r[2], "kind": r[3], "node": r[4], "episode": r[5],
-            "data": json.loads(r[6])}
+            "data": _json(r[6])}
 
 
 def _events(db: sqlite3.Connection, *, run: int | None = None, kind: str | None = None,
@@ -186,7 +216,7 @@ def read_truth(db: sqlite3.Connection, *, run: int | None = None) -> list[dict]:
     for r in rows:
         d = dict(zip(_TRUTH_COLUMNS, r))
         d["in_recovery"], d["failure"] = bool(d["in_recovery"]), bool(d["failure"])
-        d.update(json.loads(d.pop("data")))
+        d.update(_json(d.pop("data")))
         out.append(d)
     return out
 

@@ -26,7 +26,7 @@ from kb.model import CHANNELS
 from engine import guardian
 
 from .explain import _explain
-from .schema import _SCHEMA, SCHEMA_VERSION, JournalError, _clean, _dumps, _events, _num
+from .schema import _SCHEMA, SCHEMA_VERSION, Damaged, JournalError, _clean, _dumps, _events, _num, damaged
 
 __all__ = ["Journal", "journal_batch", "journal_flush"]
 
@@ -315,7 +315,10 @@ class Journal:
     def explain_event(self, event_id: int, *, include_trace: bool = False) -> dict:
         """Same as the module function, on this open journal."""
         self._write_pending()
-        return _explain(self._db, str(self.path), event_id, include_trace=include_trace)
+        try:
+            return _explain(self._db, str(self.path), event_id, include_trace=include_trace)
+        except Damaged as exc:
+            raise damaged(exc, self.path) from None
 
 
 

@@ -96,3 +96,27 @@ def test_a_journal_name_holding_a_question_mark_opens_that_file_read_only(tmp_pa
     with pytest.raises(JournalError) as info:
         open_readonly(tmp_path / "j.db")   # the prefix is no journal of its own
     assert info.value.code == "JN100"
+
+
+@pytest.mark.parametrize("events, runs", [("deep", None), ("[1]", None), (None, "[2]")],
+                         ids=["deep", "a list", "a run's list"])
+def test_a_damaged_journal_is_a_clear_error_not_a_traceback(events, runs, tmp_path):
+    from engine.journal import JournalError, explain_event
+    path = tmp_path / "j.db"
+    res = subprocess.run([sys.executable, "-m", "engine", "run", str(_PLAN), "--journal", str(path),
+                          "--nominal-runs", "0"], capture_output=True, text=True, timeout=240, cwd=tmp_path)
+    assert res.returncode == 0, res.stderr
+    db = sqlite3.connect(path)
+    deep = "[" * 100000 + "]" * 100000
+    if events is not None:
+        db.execute("UPDATE events SET data = ? WHERE id = 1", (deep if events == "deep" else events,))
+    if runs is not None:
+        db.execute("UPDATE runs SET data = ?", (runs,))
+    db.commit()
+    db.close()
+    res = subprocess.run([sys.executable, "-m", "engine", "explain", "--event", "1", "--journal", str(path)],
+                         capture_output=True, text=True, timeout=60, cwd=tmp_path)
+    assert res.returncode == 1 and "Traceback" not in res.stderr, res.stderr
+    assert "[JN107] damaged journal:" in res.stderr, res.stderr
+    with pytest.raises(JournalError, match="damaged journal"):
+        explain_event(path, 1)
