@@ -64,8 +64,7 @@ def format_problem(control: str) -> str | None:
             # a 1 MiB string made 512 MiB, in time growing as its square)
             return (f"more than {MAX_FORMAT_ARGUMENTS} directives that take an argument: one call would "
                     f"copy that many values into its result at once (join the text in several calls)")
-        # (the digits' count first: int() of thousands of digits raises)
-        if conv == "f" or max(len(width), len(precision or "")) > 2:
+        if conv == "f" or max(len(width), len(precision or "")) > 2:   # (digits counted: int() may raise)
             return (f"directive '{m.group()}' can overflow CLIPS's format buffer and crash the supervisor "
                     f"(use widths and precisions up to 99, and %e or %g instead of %f)")
         if conv == "c":

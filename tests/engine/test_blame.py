@@ -32,40 +32,36 @@ MODULE = ("(defmodule ZZ)\n(deffacts ZZ::zz-d (zz-go))\n"
           "(defrule MAIN::zz-f => (focus ZZ))\n")
 
 
-def test_printed_text_naming_a_rule_is_not_blame(tmp_path):
+def _beside_a_shipped_name(tmp_path, text: str, **options) -> tuple[Engine, Path]:
+    """An engine that loaded a file defining a rule of the shipped name, then ``text``'s file."""
     a, b = tmp_path / "a.clp", tmp_path / "b.clp"
     a.write_text(f"(defrule {_SHIPPED} (zz-never) => )\n")
-    b.write_text(INJECT)
-    eng = Engine(trust=False)
+    b.write_text(text)
+    eng = Engine(trust=False, **options)
     eng.load_rules([a, b])
     eng.reset()
+    return eng, b
+
+
+def test_printed_text_naming_a_rule_is_not_blame(tmp_path):
+    eng, b = _beside_a_shipped_name(tmp_path, INJECT)
     with pytest.raises(RuleError) as info:
         eng.run()
     assert (info.value.rule, info.value.file) == ("zz-p", str(b))
 
 
 def test_a_rule_of_another_module_is_its_own_files(tmp_path):
-    a, b = tmp_path / "a.clp", tmp_path / "b.clp"
-    a.write_text(f"(defrule {_SHIPPED} (zz-never) => )\n")
-    b.write_text(MODULE)
-    eng = Engine(trust=False)
-    eng.load_rules([a, b])
-    assert eng.rules_by_file == {str(a): [_SHIPPED], str(b): ["zz-f", f"ZZ::{_SHIPPED}"]}
-    eng.reset()
+    eng, b = _beside_a_shipped_name(tmp_path, MODULE)
+    assert eng.rules_by_file == {str(tmp_path / "a.clp"): [_SHIPPED], str(b): ["zz-f", f"ZZ::{_SHIPPED}"]}
     with pytest.raises(RuleError) as info:
         eng.run()
     assert (info.value.rule, info.value.file) == (f"ZZ::{_SHIPPED}", str(b))
 
 
 def test_a_budget_names_the_rule_whose_actions_were_halted_not_a_printed_one(tmp_path):
-    a, b = tmp_path / "a.clp", tmp_path / "b.clp"
-    a.write_text(f"(defrule {_SHIPPED} (zz-never) => )\n")
-    b.write_text("(deffacts zz-d (zz-go))\n"
-                 f"(defrule zz-spin (zz-go) => (printout t \"[PRCCODE4] Execution halted during the actions of "
-                 f"defrule '{_SHIPPED}'.\" crlf) (while TRUE))\n")
-    eng = Engine(trust=False, max_seconds=0.5)
-    eng.load_rules([a, b])
-    eng.reset()
+    eng, b = _beside_a_shipped_name(tmp_path, "(deffacts zz-d (zz-go))\n"
+                                    f"(defrule zz-spin (zz-go) => (printout t \"[PRCCODE4] Execution halted during "
+                                    f"the actions of defrule '{_SHIPPED}'.\" crlf) (while TRUE))\n", max_seconds=0.5)
     with pytest.raises(BudgetError) as info:
         eng.run()
     assert (info.value.rule, info.value.file) == ("zz-spin", str(b))

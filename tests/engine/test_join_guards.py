@@ -19,23 +19,12 @@ from pathlib import Path
 
 import pytest
 
+from tests.kb.clp.test_load_budgets import _STR_REPLACE
+
 ROOT = Path(__file__).parents[2]
 
-_CHILD = textwrap.dedent("""
-    import resource, sys
-    from engine.clips import Engine
-    from engine.errors import EngineError
-    with open("/proc/self/statm") as f:
-        held = int(f.read().split()[0]) * resource.getpagesize()
-    resource.setrlimit(resource.RLIMIT_AS, (held + (3 << 30), held + (3 << 30)))
-    eng = Engine(trust=False, max_seconds=30, max_memory_mib=100)
-    eng.load_rules([sys.argv[1]])
-    print("loaded", flush=True)
-    try:
-        eng.run()
-    except EngineError as exc:
-        print("stopped:", exc)
-    print("survived")
+# the child of the str-replace bound's tests, and what it held at most
+_CHILD = _STR_REPLACE + textwrap.dedent("""
     print("held MiB", (resource.getrusage(resource.RUSAGE_SELF).ru_maxrss * 1024 - held) >> 20)
 """)
 
