@@ -80,14 +80,10 @@ def clips_diagnostics(text: str, default_path: str = "<clips>") -> list[Diagnost
         if clips_id == "PRNTUTIL2" and echo:
             # CLIPS calls a pattern on a template it does not know a syntax error;
             # the echo ends at the offending "(name (" so the name can be given.
-            # (read from the end by hand: a regular expression over a long run of
-            # "(" in the echo backtracked for minutes)
-            said = " ".join(echo)
-            name = said[:-2].rpartition("(")[2] if said.endswith(" (") else ""
-            if name and not any(c.isspace() for c in name) and \
-                    not name.startswith(("defrule", "deftemplate", "deffacts")):
+            tail = re.search(r"\((\S+) \($", " ".join(echo))
+            if tail and not tail.group(1).startswith(("defrule", "deftemplate", "deffacts")):
                 code = "KB302"
-                message = f"pattern on undefined template '{name}' ({message})"
+                message = f"pattern on undefined template '{tail.group(1)}' ({message})"
         # the text may hold what a construct printed while it loaded: control
         # characters are shown escaped, never sent to the terminal
         diags.append(Diagnostic(path or default_path, int(line) if line else None, code,
