@@ -123,16 +123,65 @@ def save_figure(fig, path: str | os.PathLike, **options) -> Path:
     return p
 
 
+class _NotRegular(OSError):
+    """The path names something other than a regular file (``kind`` says what)."""
+
+    def __init__(self, kind: str) -> None:
+        super().__init__(kind)
+        self.kind = kind
+
+
+def _open_regular(p, *, follow: bool) -> tuple[int, os.stat_result]:
+    """A descriptor opened for reading on the regular file ``p``, and its
+    status. What ``p`` names is looked at first through a descriptor that
+    opens nothing (``O_PATH``): opening a device can act by itself (a
+    hardware watchdog starts, a tape rewinds), so only a regular file is
+    ever opened, and it is the same file the look saw. ``follow``: through
+    a link (else a link is refused, ``_NotRegular``). IsADirectoryError for
+    a folder."""
+    nofollow = 0 if follow else getattr(os, "O_NOFOLLOW", 0)
+    o_path = getattr(os, "O_PATH", None)
+    if o_path is not None:
+        look = os.open(p, o_path | nofollow)
+        try:
+            st = os.fstat(look)
+            if stat.S_ISLNK(st.st_mode):
+                raise _NotRegular("a symbolic link")
+            if stat.S_ISDIR(st.st_mode):
+                raise IsADirectoryError(21, "Is a directory")
+            if not stat.S_ISREG(st.st_mode):
+                raise _NotRegular(_kind(st.st_mode))
+            fd = os.open(f"/proc/self/fd/{look}", os.O_RDONLY | os.O_NONBLOCK | getattr(os, "O_NOCTTY", 0))
+        finally:
+            os.close(look)
+    else:   # pragma: no cover - Linux has O_PATH
+        st = os.stat(p) if follow else os.lstat(p)
+        if not stat.S_ISREG(st.st_mode):
+            raise IsADirectoryError(21, "Is a directory") if stat.S_ISDIR(st.st_mode) else _NotRegular(
+                _kind(st.st_mode))
+        fd = os.open(p, os.O_RDONLY | os.O_NONBLOCK | getattr(os, "O_NOCTTY", 0) | nofollow)
+    got = os.fstat(fd)
+    if (got.st_dev, got.st_ino) != (st.st_dev, st.st_ino) or not stat.S_ISREG(got.st_mode):
+        os.close(fd)
+        raise _NotRegular("a file that changed while it was opened")
+    return fd, got
+
+
 def read_regular(path: str | os.PathLike) -> bytes | None:
     """The bytes of the regular file ``path`` (None when absent), read without
-    following a link; ``OSError`` for a link or anything but a regular file."""
+    following a link; ``OSError`` for a link or anything but a regular file
+    (which is never opened)."""
     try:
-        fd = os.open(os.fspath(path), os.O_RDONLY | os.O_NONBLOCK | getattr(os, "O_NOFOLLOW", 0))
+        fd, _st = _open_regular(os.fspath(path), follow=False)
     except FileNotFoundError:
         return None
+    except _NotRegular as exc:
+        raise OSError(f"{path}: {exc.kind}, not a regular file") from None
+    except OSError as exc:
+        if exc.errno == 40:   # ELOOP: O_NOFOLLOW on a link
+            raise OSError(f"{path}: a symbolic link, not a regular file") from None
+        raise
     with os.fdopen(fd, "rb") as f:
-        if not stat.S_ISREG(os.fstat(f.fileno()).st_mode):
-            raise OSError(f"{path}: not a regular file")
         return f.read()
 
 
@@ -142,13 +191,11 @@ def read_once(p: Path, limit: int, error, where: dict, *, inside=None) -> bytes:
     larger than ``limit`` (read no further), and with ``inside`` (a folder)
     lying in that folder through whatever links, with one name only. OSError
     when it cannot be opened or is a folder."""
-    fd = os.open(p, os.O_RDONLY | os.O_NONBLOCK | getattr(os, "O_NOCTTY", 0))
     try:
-        st = os.fstat(fd)
-        if stat.S_ISDIR(st.st_mode):
-            raise IsADirectoryError(21, "Is a directory")
-        if not stat.S_ISREG(st.st_mode):
-            raise error("not a regular file", **where)
+        fd, st = _open_regular(p, follow=True)   # (a device is never opened)
+    except _NotRegular:
+        raise error("not a regular file", **where) from None
+    try:
         if inside is not None:
             home = Path(inside).resolve()
             opened = Path(f"/proc/self/fd/{fd}")
