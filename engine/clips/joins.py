@@ -36,7 +36,7 @@ MAX_RESULT = 1 << 26
 FIELD_BYTES = ffi.sizeof("CLIPSValue")
 
 _ANY, _MULTIFIELD_BIT, _INTEGER_BIT, _LEXEME_BITS, _STRING_BIT = 0x3FF, 0x10, 0x2, 0x4 | 0x8, 0x8
-_MULTIFIELD, _SYMBOL, _STRING, _INSTANCE_NAME = 4, 2, 3, 8
+_MULTIFIELD, _SYMBOL, _STRING, _INSTANCE_NAME, _VOID = 4, 2, 3, 8, 9
 
 _UDF = "void(Environment *, UDFContext *, UDFValue *)"
 
@@ -71,7 +71,8 @@ def refuse(env_address: int, why: str, limit: int = MAX_RESULT) -> None:
 
 
 def _fields(value) -> int:
-    return value.range if value.header.type == _MULTIFIELD else 1
+    kind = value.header.type
+    return value.range if kind == _MULTIFIELD else 0 if kind == _VOID else 1   # (CLIPS joins no void)
 
 
 def _items(value) -> list[tuple[int, int]]:
@@ -189,17 +190,31 @@ def _hand_over(env, name: bytes, values, out, multifield: bool) -> None:
         result.begin, result.range = 0, got.multifieldValue.length
 
 
+_create_multifield = _c_function("CreateMultifield", "Multifield *(*)(Environment *, size_t)")
+
+
 def _create(env, values, out) -> None:
-    """``create$`` of ``values``, as CLIPS's own makes it (no call to hand over)."""
-    mb = lib.CreateMultifieldBuilder(env, len(values))
-    try:
-        for value in values:
-            _mb_append(mb, value)
-        made = lib.MBCreate(mb)
-    finally:
-        lib.MBDispose(mb)
+    """``create$`` of ``values``, as CLIPS's own makes it (no call to hand
+    over): one multifield of just the size needed, each multifield's fields
+    copied in one go."""
+    total = sum(_fields(v) for v in values)
+    if not total:
+        out.multifieldValue = lib.EmptyMultifield(env)
+        out.begin, out.range = 0, 0
+        return
+    made = _create_multifield(env, total)
+    into = ffi.cast("CLIPSValue *", made.contents)
+    at = 0
+    for value in values:
+        if value.header.type == _MULTIFIELD:
+            fields = ffi.cast("CLIPSValue *", value.multifieldValue.contents)
+            ffi.memmove(into + at, fields + value.begin, value.range * FIELD_BYTES)
+            at += value.range
+        elif value.header.type != _VOID:
+            into[at].value = value.value
+            at += 1
     out.multifieldValue = made
-    out.begin, out.range = 0, made.length
+    out.begin, out.range = 0, total
 
 
 def _guard(name: bytes, own_address: int, kinds, size_of, multifield: bool):

@@ -81,7 +81,8 @@ def test_one_format_over_the_bytes_one_call_may_make_is_refused(tmp_path):
     assert "[CELLSUP2] format refused" in res.stdout, res.stdout
 
 
-_SMALL = ['(create$ a b (create$ c d) 1 2.5 "s" [i])', '(create$)', '(create$ (create$))',
+_SMALL = ['(create$ a b (create$ c d) 1 2.5 "s" [i])', '(create$ a (printout t "") b)', '(create$ (printout t ""))',
+          '(insert$ (create$ a) 1 (printout t "") b)', '(create$)', '(create$ (create$))',
           '(insert$ (create$ a b c) 2 x (create$ y z))', '(replace$ (create$ a b c d) 2 3 x (create$ y z))',
           '(replace-member$ (create$ a b a c a) (create$ x y) a)',
           '(replace-member$ (create$ a b a b c) z (create$ a b) c)', '(replace-member$ (create$ a b a) (create$) a)',
