@@ -86,6 +86,26 @@ _FLOAT_TYPE, _INTEGER_TYPE = int(_T.FLOAT), int(_T.INTEGER)
 _MULTIFIELD_TYPE, _FACT_ADDRESS_TYPE = int(_T.MULTIFIELD), int(_T.FACT_ADDRESS)
 
 
+def _shared(env_ptr, mf) -> list:
+    """A long multifield's fields as plain Python, each distinct string decoded
+    once: CLIPS keeps one copy of equal strings, and a multifield of a few KB
+    can hold one 16 MiB string 512 times (8 GiB decoded field by field)."""
+    seen: dict = {}   # a lexeme's address (a cffi pointer hashes by it) -> its text
+    out = []
+    lexemes, string, base = _LEXEME_TYPES, ffi.string, mf.contents
+    for i in range(mf.length):
+        f = base + i
+        if f.header.type in lexemes:
+            where = f.lexemeValue
+            text = seen.get(where)
+            if text is None:
+                text = seen[where] = string(where.contents).decode()
+            out.append(text)
+        else:
+            out.append(plain(env_ptr, f))
+    return out
+
+
 def plain(env_ptr, v) -> Any:
     """A CLIPSValue as plain Python, read straight from the C struct (what
     ``to_python(clips.values.python_value(...))`` gives, without the objects)."""
@@ -98,7 +118,9 @@ def plain(env_ptr, v) -> Any:
         return v.floatValue.contents
     if t == _MULTIFIELD_TYPE:
         mf = v.multifieldValue
-        return [plain(env_ptr, mf.contents + i) for i in range(mf.length)]
+        if mf.length <= 16:
+            return [plain(env_ptr, mf.contents + i) for i in range(mf.length)]
+        return _shared(env_ptr, mf)
     if t == _FACT_ADDRESS_TYPE:
         return lib.FactIndex(v.factValue)
     return to_python(clips.values.python_value(env_ptr, v))
