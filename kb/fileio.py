@@ -24,6 +24,7 @@ True
 from __future__ import annotations
 
 import os
+import re
 import stat
 import tempfile
 from pathlib import Path
@@ -259,7 +260,19 @@ def schema_refusal(conn) -> str | None:
         if kind == "table" and (text.startswith("CREATE VIRTUAL") or "GENERATED ALWAYS" in text
                                 or " AS (" in text):
             return f"its table '{name}' is computed by SQL (a virtual table or a generated column)"
+        if kind == "table" and (_CHECK.search(text) or _DEFAULT_EXPRESSION.search(text)):
+            return f"its table '{name}' checks or fills its rows with SQL (a CHECK or a DEFAULT expression)"
+        if kind == "index" and sql and not _PLAIN_INDEX.fullmatch(text):
+            return f"its index '{name}' is computed by SQL (an expression or a WHERE clause)"
     return None
+
+
+# what cellsup's own schemas use: literal defaults, indexes on plain columns
+_CHECK = re.compile(r"\bCHECK\s*\(")
+_DEFAULT_EXPRESSION = re.compile(r"\bDEFAULT\s*\(")
+_NAME = r'(?:"[^"]*"|`[^`]*`|\[[^\]]*\]|[A-Z_][A-Z0-9_$]*)'
+_PLAIN_INDEX = re.compile(rf"CREATE (?:UNIQUE )?INDEX (?:IF NOT EXISTS )?{_NAME} ON {_NAME} ?\( ?{_NAME}(?: (?:ASC|DESC))?"
+                          rf"(?: ?, ?{_NAME}(?: (?:ASC|DESC))?)* ?\)")
 
 
 def _hardened(conn, p: Path, real: Path):

@@ -120,3 +120,31 @@ def test_a_damaged_journal_is_a_clear_error_not_a_traceback(events, runs, tmp_pa
     assert "[JN107] damaged journal:" in res.stderr, res.stderr
     with pytest.raises(JournalError, match="damaged journal"):
         explain_event(path, 1)
+
+
+@pytest.mark.parametrize("sql, what", [
+    ("CREATE INDEX zz_slow ON events(length(printf('%.*c', 2000, 'x')))", "index 'zz_slow' is computed"),
+    ("CREATE INDEX zz_part ON events(kind) WHERE length(kind) > 0", "index 'zz_part' is computed"),
+    ("CREATE TABLE zz_c (x CHECK (length(zeroblob(10)) > 0))", "table 'zz_c' checks or fills"),
+    ("CREATE TABLE zz_d (x DEFAULT (printf('%.*c', 2000, 'x')))", "table 'zz_d' checks or fills")])
+def test_sql_an_index_or_a_table_evaluates_on_a_write_is_refused(sql, what, tmp_path):
+    from engine.journal import Journal, JournalError
+    path = tmp_path / "j.db"
+    Journal(path).close()
+    db = sqlite3.connect(path)
+    db.execute(sql)
+    db.commit()
+    db.close()
+    with pytest.raises(JournalError, match=what) as info:
+        Journal(path)
+    assert info.value.code == "JN106"
+
+
+def test_cellsups_own_files_pass_the_schema_check(tmp_path):
+    from engine.journal import Journal, open_readonly
+    from learning.store import ExampleStore
+    Journal(tmp_path / "j.db").close()
+    Journal(tmp_path / "j.db").close()
+    open_readonly(tmp_path / "j.db").close()
+    ExampleStore(tmp_path / "s.db").close()
+    ExampleStore(tmp_path / "s.db", create=False).close()
