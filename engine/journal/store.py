@@ -261,10 +261,16 @@ class Journal:
                 (ev, run, episode, node, d.pop("operation", None), _clean(d.pop("channel", None)),
                  d.pop("sample", None), _num(d.pop("value", None)), _num(d.pop("low", None)),
                  _num(d.pop("high", None)), _num(d.pop("amount", None)), _dumps(d)))
-        for seq, (rule, matched, asserted) in enumerate(firings or ()):
+        firings = list(firings or ())
+        for seq, (rule, matched, asserted) in enumerate(firings[:MAX_FIRINGS]):
             self._db.execute(
                 "INSERT INTO firings (event, run, episode, seq, rule, matched, asserted) VALUES (?,?,?,?,?,?,?)",
-                (ev, run, episode, seq, str(rule), _dumps(matched), _dumps(asserted)))
+                (ev, run, episode, seq, str(rule)[:MAX_TEXT], _dumps(_cut(matched)), _dumps(_cut(asserted))))
+        if len(firings) > MAX_FIRINGS:   # the rest is counted, not written (a record must not fill the disk)
+            self._db.execute(
+                "INSERT INTO firings (event, run, episode, seq, rule, matched, asserted) VALUES (?,?,?,?,?,?,?)",
+                (ev, run, episode, MAX_FIRINGS, f"({len(firings) - MAX_FIRINGS} more firings not journaled)",
+                 "[]", "[]"))
         if diagnosis is not None:
             d = dict(diagnosis)
             self._db.execute(
@@ -320,6 +326,25 @@ class Journal:
         except Damaged as exc:
             raise damaged(exc, self.path) from None
 
+
+
+#: the most firings one event journals (the rest are counted in one more row)
+MAX_FIRINGS = 2000
+#: the longest text a firing's record keeps of one value (the rest is counted)
+MAX_TEXT = 4096
+
+
+def _cut(value):
+    """A firing's facts with every text longer than :data:`MAX_TEXT` cut,
+    saying how long it was: a rule firing many times on a fact holding a long
+    string wrote it out whole each time (64 KiB x 3000 firings: 198 MB)."""
+    if isinstance(value, str):
+        return value if len(value) <= MAX_TEXT else f"{value[:MAX_TEXT]}... ({len(value)} characters)"
+    if isinstance(value, list):
+        return [_cut(v) for v in value]
+    if isinstance(value, dict):
+        return {k: _cut(v) for k, v in value.items()}
+    return value
 
 
 def _firing(f: Any) -> tuple[Any, Any, Any]:

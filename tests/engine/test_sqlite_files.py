@@ -148,3 +148,21 @@ def test_cellsups_own_files_pass_the_schema_check(tmp_path):
     open_readonly(tmp_path / "j.db").close()
     ExampleStore(tmp_path / "s.db").close()
     ExampleStore(tmp_path / "s.db", create=False).close()
+
+
+def test_a_firing_record_keeps_long_texts_cut_and_many_firings_counted(tmp_path):
+    """A --rules file firing 3,000 times on a fact holding a 64 KiB string
+    wrote 198 MB into the journal (red team): each text of a firing's facts
+    is kept up to 4,096 characters, and at most 2,000 firings an event."""
+    from engine.journal import Journal
+    from engine.journal.store import MAX_FIRINGS
+    path = tmp_path / "j.db"
+    j = Journal(path)
+    big = {"__template": "zz-big", "__index": 1, "implied": ["x" * 65536] * 4}
+    j.record("deviation", firings=[{"rule": "zz-loop", "matched": [big], "asserted": []}] * 3000)
+    j.close()
+    db = sqlite3.connect(path)
+    rows = db.execute("SELECT rule, length(matched) FROM firings ORDER BY seq").fetchall()
+    db.close()
+    assert len(rows) == MAX_FIRINGS + 1 and rows[-1][0] == "(1000 more firings not journaled)"
+    assert max(n for _, n in rows) < 5 * 4200 and path.stat().st_size < 64 << 20
