@@ -68,9 +68,10 @@ def test_nested_joins_hidden_behind_a_wrapper_are_refused(wrap, tmp_path):
     res = _run(tmp_path, "pg.clp", "(deffacts zz-d (zz-v 1))\n(defrule zz-r (zz-v 1) => " + _BIG +
                " (bind ?c (create$ " + " ".join([inner] * 8) + ")) (printout t (length$ ?c) crlf))\n")
     # the first inner join is made, the next one would take the run past its
-    # 100 MiB budget: it is never made (the watchdog alone let 2.3 times the budget through)
+    # 100 MiB budget: it is never made, so the process holds at most the budget
+    # and one call's 64 MiB more (the watchdog alone let 2.3 times the budget through)
     assert "stopped: the run was stopped when it had taken more than 100 MiB of memory" in res.stdout, res.stdout
-    assert int(res.stdout.split("held MiB")[1]) < 150, res.stdout
+    assert int(res.stdout.split("held MiB")[1]) < 200, res.stdout
 
 
 def test_one_format_over_the_bytes_one_call_may_make_is_refused(tmp_path):
