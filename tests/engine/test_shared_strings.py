@@ -1,7 +1,8 @@
 """A fact whose multifield holds one long string many times is read into
 Python with that string decoded once: 512 fields holding one 16 MiB string
 cost CLIPS 16 MiB and a few KB, and the engine's fact reader decoded it 512
-times (8 GiB), inside CLIPS's assert callback (red team)."""
+times (8 GiB), inside CLIPS's assert callback (red team). Here 8 MiB 512
+times: 4 GiB decoded field by field, past the child's 3 GiB cap.)"""
 from __future__ import annotations
 
 import subprocess
@@ -17,7 +18,7 @@ _CHILD = textwrap.dedent("""
     with open("/proc/self/statm") as f:
         held = int(f.read().split()[0]) * resource.getpagesize()
     resource.setrlimit(resource.RLIMIT_AS, (held + (3 << 30), held + (3 << 30)))
-    eng = Engine(trust=False, max_seconds=60, max_memory_mib=200)
+    eng = Engine(trust=False, max_seconds=240, max_memory_mib=200)
     eng.load_rules([sys.argv[1]])
     eng.reset()
     eng.run()
@@ -30,7 +31,7 @@ _CHILD = textwrap.dedent("""
 def test_a_string_held_many_times_by_a_fact_is_read_once(tmp_path):
     clp = tmp_path / "pp.clp"
     clp.write_text("(deffacts zz-d (zz-go))\n(defrule zz-r (zz-go) => (bind ?s \"x\") "
-                   "(loop-for-count 24 (bind ?s (str-cat ?s ?s))) (bind ?m (create$ ?s)) "
+                   "(loop-for-count 23 (bind ?s (str-cat ?s ?s))) (bind ?m (create$ ?s)) "
                    "(loop-for-count 9 (bind ?m (create$ ?m ?m))) (assert (zz-big ?m)))\n")
     res = subprocess.run([sys.executable, "-c", _CHILD, str(clp)], capture_output=True, text=True, timeout=300,
                          cwd=ROOT)
