@@ -24,12 +24,14 @@ True
 from __future__ import annotations
 
 import os
+import re
 import stat
 import tempfile
 from pathlib import Path
 
 __all__ = ["create_new", "folder_refusal", "read_once", "read_regular", "refusal", "replace_file",
-           "save_figure"]
+           "save_figure", "LinkedDatabase", "connect_sqlite", "connect_sqlite_readonly", "schema_refusal",
+           "SQLITE_COMPANIONS"]
 
 
 def _kind(mode: int) -> str:
@@ -122,16 +124,65 @@ def save_figure(fig, path: str | os.PathLike, **options) -> Path:
     return p
 
 
+class _NotRegular(OSError):
+    """The path names something other than a regular file (``kind`` says what)."""
+
+    def __init__(self, kind: str) -> None:
+        super().__init__(kind)
+        self.kind = kind
+
+
+def _open_regular(p, *, follow: bool) -> tuple[int, os.stat_result]:
+    """A descriptor opened for reading on the regular file ``p``, and its
+    status. What ``p`` names is looked at first through a descriptor that
+    opens nothing (``O_PATH``): opening a device can act by itself (a
+    hardware watchdog starts, a tape rewinds), so only a regular file is
+    ever opened, and it is the same file the look saw. ``follow``: through
+    a link (else a link is refused, ``_NotRegular``). IsADirectoryError for
+    a folder."""
+    nofollow = 0 if follow else getattr(os, "O_NOFOLLOW", 0)
+    o_path = getattr(os, "O_PATH", None)
+    if o_path is not None:
+        look = os.open(p, o_path | nofollow)
+        try:
+            st = os.fstat(look)
+            if stat.S_ISLNK(st.st_mode):
+                raise _NotRegular("a symbolic link")
+            if stat.S_ISDIR(st.st_mode):
+                raise IsADirectoryError(21, "Is a directory")
+            if not stat.S_ISREG(st.st_mode):
+                raise _NotRegular(_kind(st.st_mode))
+            fd = os.open(f"/proc/self/fd/{look}", os.O_RDONLY | os.O_NONBLOCK | getattr(os, "O_NOCTTY", 0))
+        finally:
+            os.close(look)
+    else:   # pragma: no cover - Linux has O_PATH
+        st = os.stat(p) if follow else os.lstat(p)
+        if not stat.S_ISREG(st.st_mode):
+            raise IsADirectoryError(21, "Is a directory") if stat.S_ISDIR(st.st_mode) else _NotRegular(
+                _kind(st.st_mode))
+        fd = os.open(p, os.O_RDONLY | os.O_NONBLOCK | getattr(os, "O_NOCTTY", 0) | nofollow)
+    got = os.fstat(fd)
+    if (got.st_dev, got.st_ino) != (st.st_dev, st.st_ino) or not stat.S_ISREG(got.st_mode):
+        os.close(fd)
+        raise _NotRegular("a file that changed while it was opened")
+    return fd, got
+
+
 def read_regular(path: str | os.PathLike) -> bytes | None:
     """The bytes of the regular file ``path`` (None when absent), read without
-    following a link; ``OSError`` for a link or anything but a regular file."""
+    following a link; ``OSError`` for a link or anything but a regular file
+    (which is never opened)."""
     try:
-        fd = os.open(os.fspath(path), os.O_RDONLY | os.O_NONBLOCK | getattr(os, "O_NOFOLLOW", 0))
+        fd, _st = _open_regular(os.fspath(path), follow=False)
     except FileNotFoundError:
         return None
+    except _NotRegular as exc:
+        raise OSError(f"{path}: {exc.kind}, not a regular file") from None
+    except OSError as exc:
+        if exc.errno == 40:   # ELOOP: O_NOFOLLOW on a link
+            raise OSError(f"{path}: a symbolic link, not a regular file") from None
+        raise
     with os.fdopen(fd, "rb") as f:
-        if not stat.S_ISREG(os.fstat(f.fileno()).st_mode):
-            raise OSError(f"{path}: not a regular file")
         return f.read()
 
 
@@ -141,13 +192,11 @@ def read_once(p: Path, limit: int, error, where: dict, *, inside=None) -> bytes:
     larger than ``limit`` (read no further), and with ``inside`` (a folder)
     lying in that folder through whatever links, with one name only. OSError
     when it cannot be opened or is a folder."""
-    fd = os.open(p, os.O_RDONLY | os.O_NONBLOCK | getattr(os, "O_NOCTTY", 0))
     try:
-        st = os.fstat(fd)
-        if stat.S_ISDIR(st.st_mode):
-            raise IsADirectoryError(21, "Is a directory")
-        if not stat.S_ISREG(st.st_mode):
-            raise error("not a regular file", **where)
+        fd, st = _open_regular(p, follow=True)   # (a device is never opened)
+    except _NotRegular:
+        raise error("not a regular file", **where) from None
+    try:
         if inside is not None:
             home = Path(inside).resolve()
             opened = Path(f"/proc/self/fd/{fd}")
@@ -180,6 +229,88 @@ class LinkedDatabase(OSError):
         self.why = why
 
 
+#: the files SQLite opens by the database's name plus a suffix, later, by name
+SQLITE_COMPANIONS = ("-wal", "-shm", "-journal")
+
+
+def _companion_refusal(p: Path) -> str | None:
+    """Why a file SQLite would open beside ``p`` (its WAL, WAL index or rollback
+    journal) must not be used: a link, or not a regular file; None when all
+    are absent or regular files."""
+    for suffix in SQLITE_COMPANIONS:
+        side = p.with_name(p.name + suffix)
+        if os.path.lexists(side):
+            why = refusal(side)
+            if why is not None:
+                return f"{side}: {why}"
+    return None
+
+
+def schema_refusal(conn) -> str | None:
+    """Why an SQLite file's own schema must not be used (None: it may): SQL
+    stored in the file runs when it is read or written - a view on a read, a
+    trigger on a write, a virtual table's module, a generated column - and
+    can hang the reader or fill the disk. A cellsup file holds tables and
+    indexes of plain columns only."""
+    rows = conn.execute("SELECT type, name, coalesce(sql, '') FROM sqlite_master").fetchall()
+    for kind, name, sql in rows:
+        text = " ".join(sql.upper().split())
+        if kind in ("view", "trigger"):
+            return f"it holds a {kind} ('{name}'), SQL that would run when cellsup reads or writes it"
+        if kind == "table" and (text.startswith("CREATE VIRTUAL") or "GENERATED ALWAYS" in text
+                                or " AS (" in text):
+            return f"its table '{name}' is computed by SQL (a virtual table or a generated column)"
+        if kind == "table" and (_CHECK.search(text) or _DEFAULT_EXPRESSION.search(text)):
+            return f"its table '{name}' checks or fills its rows with SQL (a CHECK or a DEFAULT expression)"
+        if kind == "index" and sql and not _PLAIN_INDEX.fullmatch(text):
+            return f"its index '{name}' is computed by SQL (an expression or a WHERE clause)"
+    return None
+
+
+# what cellsup's own schemas use: literal defaults, indexes on plain columns
+_CHECK = re.compile(r"\bCHECK\s*\(")
+_DEFAULT_EXPRESSION = re.compile(r"\bDEFAULT\s*\(")
+_NAME = r'(?:"[^"]*"|`[^`]*`|\[[^\]]*\]|[A-Z_][A-Z0-9_$]*)'
+_PLAIN_INDEX = re.compile(rf"CREATE (?:UNIQUE )?INDEX (?:IF NOT EXISTS )?{_NAME} ON {_NAME} ?\( ?{_NAME}(?: (?:ASC|DESC))?"
+                          rf"(?: ?, ?{_NAME}(?: (?:ASC|DESC))?)* ?\)")
+
+
+def _hardened(conn, p: Path, real: Path):
+    """``conn`` once it is known to be the file ``p`` names, with no link beside
+    it and nothing in its schema that would run (SQLite's trusted_schema off,
+    too): else closed, and LinkedDatabase."""
+    try:
+        conn.execute("PRAGMA trusted_schema = OFF")
+        opened = conn.execute("PRAGMA database_list").fetchone()[2]
+        why = refusal(p) or _companion_refusal(p)
+        if why is None and opened != str(real):
+            why = f"a name SQLite resolved to {opened}"
+        if why is None:
+            why = schema_refusal(conn)
+        if why is not None:
+            raise LinkedDatabase(why)
+    except BaseException:
+        conn.close()
+        raise
+    return conn
+
+
+def connect_sqlite_readonly(path: str | os.PathLike, *, timeout: float = 10.0):
+    """A read-only SQLite connection to the regular file ``path``, checked as
+    :func:`connect_sqlite` checks one (the name quoted in SQLite's URI: a
+    ``?`` or ``#`` in it cannot change the open's mode)."""
+    import sqlite3
+    from urllib.parse import quote
+
+    p = Path(path)
+    why = refusal(p) or _companion_refusal(p)
+    if why is not None:
+        raise LinkedDatabase(why)
+    real = Path(os.path.realpath(p.parent)) / p.name
+    conn = sqlite3.connect(f"file:{quote(str(real))}?mode=ro", uri=True, timeout=timeout)
+    return _hardened(conn, p, real)
+
+
 def connect_sqlite(path: str | os.PathLike, *, create: bool = True, timeout: float = 10.0):
     """An SQLite connection to the regular file ``path``, never through a link.
 
@@ -188,14 +319,16 @@ def connect_sqlite(path: str | os.PathLike, *, create: bool = True, timeout: flo
     ``create`` and it is missing, by an exclusive open that refuses links, then
     opened without SQLite's create flag; the name SQLite resolved is compared with
     the file's own before anything is read or written. Raises :class:`LinkedDatabase`
-    when the name is a link (nothing is created or written where it leads), and
-    ``sqlite3.Error``/``OSError`` for the rest.
+    when the name is a link (nothing is created or written where it leads), when
+    a file SQLite opens beside it by name (``-wal``, ``-shm``, ``-journal``) is a
+    link or not a regular file, or when the file's schema holds SQL that would
+    run (:func:`schema_refusal`); ``sqlite3.Error``/``OSError`` for the rest.
     """
     import sqlite3
     from urllib.parse import quote
 
     p = Path(path)
-    why = refusal(p)
+    why = refusal(p) or _companion_refusal(p)   # (before anything is created)
     if why is not None:
         raise LinkedDatabase(why)
     for _attempt in range(3 if create else 0):
@@ -210,14 +343,4 @@ def connect_sqlite(path: str | os.PathLike, *, create: bool = True, timeout: flo
                 break
     real = Path(os.path.realpath(p.parent)) / p.name
     conn = sqlite3.connect(f"file:{quote(str(real))}?mode=rw", uri=True, timeout=timeout, isolation_level=None)
-    try:
-        opened = conn.execute("PRAGMA database_list").fetchone()[2]
-        why = refusal(p)
-        if why is None and opened != str(real):
-            why = f"a name SQLite resolved to {opened}"
-        if why is not None:
-            raise LinkedDatabase(why)
-    except BaseException:
-        conn.close()
-        raise
-    return conn
+    return _hardened(conn, p, real)

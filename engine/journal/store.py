@@ -26,7 +26,7 @@ from kb.model import CHANNELS
 from engine import guardian
 
 from .explain import _explain
-from .schema import _SCHEMA, SCHEMA_VERSION, JournalError, _clean, _dumps, _events, _num
+from .schema import _SCHEMA, SCHEMA_VERSION, Damaged, JournalError, _clean, _dumps, _events, _num, damaged
 
 __all__ = ["Journal", "journal_batch", "journal_flush"]
 
@@ -49,6 +49,22 @@ class Journal:
         except LinkedDatabase as exc:
             raise JournalError(f"{exc.why}: refused, the journal is not written through it (remove it, or give "
                                f"another --journal)", path=str(self.path), code="JN106") from None
+        except sqlite3.Error as exc:
+            raise JournalError(f"cannot open the journal: {exc}", path=str(self.path), code="JN101") from None
+        try:
+            self._open_schema()
+        except sqlite3.Error as exc:
+            self._db.close()
+            raise JournalError(f"cannot open the journal: {exc}", path=str(self.path), code="JN101") from None
+        except JournalError:
+            self._db.close()
+            raise
+        self._t0 = time.monotonic()
+        self._batch: bool | None = None   # None: no batch; False: a batch, nothing written yet; True: written
+        self._pending: list[tuple] = []    # a batch's event details, written at its commit
+
+    def _open_schema(self) -> None:
+        """WAL mode and the journal's tables (made when new); JN102 for another schema version."""
         self._db.execute("PRAGMA journal_mode=WAL")
         # In WAL mode, synchronous=NORMAL writes each commit to the WAL file without
         # waiting for the disk: a killed process (SIGKILL, a crash of CLIPS's C code)
@@ -66,9 +82,6 @@ class Journal:
         elif int(row[0]) != SCHEMA_VERSION:
             raise JournalError(f"journal schema version {row[0]}, this cellsup reads {SCHEMA_VERSION}",
                                path=str(self.path), code="JN102")
-        self._t0 = time.monotonic()
-        self._batch: bool | None = None   # None: no batch; False: a batch, nothing written yet; True: written
-        self._pending: list[tuple] = []    # a batch's event details, written at its commit
 
     # -- plumbing
     def _tx(self):
@@ -248,10 +261,16 @@ class Journal:
                 (ev, run, episode, node, d.pop("operation", None), _clean(d.pop("channel", None)),
                  d.pop("sample", None), _num(d.pop("value", None)), _num(d.pop("low", None)),
                  _num(d.pop("high", None)), _num(d.pop("amount", None)), _dumps(d)))
-        for seq, (rule, matched, asserted) in enumerate(firings or ()):
+        firings = list(firings or ())
+        for seq, (rule, matched, asserted) in enumerate(firings[:MAX_FIRINGS]):
             self._db.execute(
                 "INSERT INTO firings (event, run, episode, seq, rule, matched, asserted) VALUES (?,?,?,?,?,?,?)",
-                (ev, run, episode, seq, str(rule), _dumps(matched), _dumps(asserted)))
+                (ev, run, episode, seq, str(rule)[:MAX_TEXT], _dumps(_cut(matched)), _dumps(_cut(asserted))))
+        if len(firings) > MAX_FIRINGS:   # the rest is counted, not written (a record must not fill the disk)
+            self._db.execute(
+                "INSERT INTO firings (event, run, episode, seq, rule, matched, asserted) VALUES (?,?,?,?,?,?,?)",
+                (ev, run, episode, MAX_FIRINGS, f"({len(firings) - MAX_FIRINGS} more firings not journaled)",
+                 "[]", "[]"))
         if diagnosis is not None:
             d = dict(diagnosis)
             self._db.execute(
@@ -302,8 +321,30 @@ class Journal:
     def explain_event(self, event_id: int, *, include_trace: bool = False) -> dict:
         """Same as the module function, on this open journal."""
         self._write_pending()
-        return _explain(self._db, str(self.path), event_id, include_trace=include_trace)
+        try:
+            return _explain(self._db, str(self.path), event_id, include_trace=include_trace)
+        except Damaged as exc:
+            raise damaged(exc, self.path) from None
 
+
+
+#: the most firings one event journals (the rest are counted in one more row)
+MAX_FIRINGS = 2000
+#: the longest text a firing's record keeps of one value (the rest is counted)
+MAX_TEXT = 4096
+
+
+def _cut(value):
+    """A firing's facts with every text longer than :data:`MAX_TEXT` cut,
+    saying how long it was: a rule firing many times on a fact holding a long
+    string wrote it out whole each time (64 KiB x 3000 firings: 198 MB)."""
+    if isinstance(value, str):
+        return value if len(value) <= MAX_TEXT else f"{value[:MAX_TEXT]}... ({len(value)} characters)"
+    if isinstance(value, list):
+        return [_cut(v) for v in value]
+    if isinstance(value, dict):
+        return {k: _cut(v) for k, v in value.items()}
+    return value
 
 
 def _firing(f: Any) -> tuple[Any, Any, Any]:
