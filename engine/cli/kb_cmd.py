@@ -19,10 +19,11 @@ import sys
 import time
 from pathlib import Path
 
-from engine.errors import ClipsError
 from kb.check import sibling_definition, unique_diagnostics
 from kb.errors import Diagnostic, KBError, escape_controls
 from kb.loader import is_kb_root
+
+from .kb_loads import clips_loads
 
 __all__ = ["register"]
 
@@ -159,30 +160,6 @@ def _load_engine(path: str | None, trust: bool):
 # kb check
 
 
-def _facts_kb(group: list[Path]):
-    """The knowledge base whose facts (taxonomy, causal links) load with the
-    .clp ``group``: the KB folder its files are in, or the built-in KB when it
-    loads after the built-in rules; None for a program of its own (or a KB whose
-    YAML files do not load: they are reported on their own)."""
-    from engine.clips import builtin_rule_files
-    from kb.loader import load_kb
-
-    builtin = {_real(b) for b in builtin_rule_files()}
-    root = None
-    for f in group:
-        parent = f.parent
-        if _real(f) in builtin:
-            root = root or "builtin"
-        elif parent.name in ("rules", "learned") and is_kb_root(parent.parent):
-            root = parent.parent
-    if root is None:
-        return None
-    try:
-        return load_kb(None if root == "builtin" else root)
-    except KBError:
-        return None
-
-
 def check(paths: list[Path], *, trust: bool = False) -> tuple[list[Diagnostic], dict]:
     """All diagnostics for ``paths`` and counts for the summary line.
 
@@ -195,7 +172,6 @@ def check(paths: list[Path], *, trust: bool = False) -> tuple[list[Diagnostic], 
     alone skips the check). ``stats["rules"]`` counts the rules of the files
     asked about, not those of the built-in rules they load after.
     """
-    from engine.clips import Engine
     from kb.check import check_report
 
     report = check_report(paths)
@@ -208,6 +184,7 @@ def check(paths: list[Path], *, trust: bool = False) -> tuple[list[Diagnostic], 
     stats = {"rules": 0, "skipped": 0, "yaml": len(set(report.yaml_files)),
              "clp": len(set(report.clp_files))}
     known: dict[str, frozenset[str]] = {}  # the functions each file defines, read once
+    groups = []
     for group in clp_sets([p for p in paths if p.exists()]):
         # Never hand CLIPS a file the static check refused, not even to check it:
         # the rest of its group goes in without it (and is checked again, as a
@@ -215,21 +192,19 @@ def check(paths: list[Path], *, trust: bool = False) -> tuple[list[Diagnostic], 
         kept = [f for f in group if _real(f) not in refused]
         if len(kept) < len(group):
             stats["skipped"] += 1
-        group = kept
-        if not group:
-            continue
-        engine = Engine(trust=trust, record=False)
-        try:
-            # with the facts of the KB the group loads with, as the real load asserts them
-            engine.reload_rules(group, trust=trust, kb=_facts_kb(group))
-        except ClipsError as exc:
-            # One line per problem: CLIPS's word on a line the static check already
-            # reported is the same problem.
-            diags.extend(sibling_definition(d, group, report.clp_files, known) for d in exc.diagnostics
-                         if (os.path.normpath(d.path), d.line) not in static_lines)
-        else:
-            stats["rules"] += sum(len(names) for f, names in engine.rules_by_file.items()
-                                  if _real(f) in asked)
+        if kept:
+            groups.append(kept)
+    loaded = clips_loads(groups, trust)
+    if loaded is None:
+        stats["crashed"] = True   # the guardian has reported the fault
+        loaded = []
+    for group, (clips_diags, rules_by_file) in zip(groups, loaded):
+        # One line per problem: CLIPS's word on a line the static check already
+        # reported is the same problem.
+        diags.extend(sibling_definition(d, group, report.clp_files, known) for d in clips_diags
+                     if (os.path.normpath(d.path), d.line) not in static_lines)
+        if not clips_diags:
+            stats["rules"] += sum(len(names) for f, names in rules_by_file.items() if _real(f) in asked)
     return unique_diagnostics(diags), stats
 
 
@@ -243,6 +218,8 @@ def cmd_check(args) -> int:
     diags, stats = check(paths, trust=args.trust)
     if diags:
         raise KBError(diagnostics=diags)
+    if stats.get("crashed"):
+        return 1
     where = "built-in KB" if not args.paths else ", ".join(args.paths)
     extra = " (safety check skipped: --trust)" if args.trust else ""
     _say(f"kb check: OK, {where}: {stats['yaml']} YAML and {stats['clp']} .clp files, "

@@ -5,7 +5,8 @@
 - :mod:`kb.clp.policy`: which functions are allowed, refused or terminal-only;
 - :mod:`kb.clp.definitions`: the functions and templates a text defines;
 - :mod:`kb.clp.expressions` and :mod:`kb.clp.safety`: the checking walk;
-- :mod:`kb.clp.recursion`: recursions that never end (``KB407``).
+- :mod:`kb.clp.recursion`: recursions that never end (``KB407``);
+- :mod:`kb.clp.reset_reach`: what a reset may reach (``KB404``).
 
 >>> [d.code for d in check_clp('(defrule r => (system "ls"))', "r.clp")]
 ['KB401']
@@ -15,7 +16,8 @@ from .policy import CLIPS_FUNCTIONS, REFUSED_FUNCTIONS, SAFE_FUNCTIONS, function
 from .reader import (
     NUMBER, Atom, ClpSyntaxError, SList, open_parens, read_forms, split_forms, tokenize, top_level_forms,
 )
-from .recursion import call_graph, recursion_diagnostics, reset_call_diagnostics
+from .recursion import call_graph, recursion_diagnostics
+from .reset_reach import reset_call_diagnostics
 from .safety import assert_safe, check_clp
 
 __all__ = [

@@ -18,9 +18,9 @@ from .policy import (
     CLIPS_FUNCTIONS, LOAD_TIME_REFUSED, MAX_LITERAL_LOOP, REFUSED_FUNCTIONS, RESET_TIME_REFUSED,
     SAFE_FUNCTIONS, SORT_COMPARATORS, TERMINAL_NAMES, TERMINAL_READERS,
 )
-from .reader import INTEGER, Atom, ClpSyntaxError, SList, base_name, read_forms, unquote
+from .reader import INTEGER, Atom, SList, base_name, moved, string_fact, unquote
 
-__all__ = ["ExpressionWalker", "moved", "format_problem"]
+__all__ = ["ExpressionWalker", "format_problem"]
 
 # A format directive: flags, width, precision, conversion (CLIPS's own set).
 _DIRECTIVE = re.compile(r"%([-+ #0]*)(\d*)(?:\.(\d*))?([a-zA-Z%])")
@@ -73,13 +73,6 @@ def format_problem(control: str) -> str | None:
             return (f"directive '{m.group()}' writes a raw byte, which can make text that is not UTF-8 "
                     f"(write the character itself instead)")
     return None
-
-
-def moved(node, lines: int):
-    """``node`` with every line number shifted by ``lines`` (text read out of a string)."""
-    if isinstance(node, Atom):
-        return Atom(node.text, node.line + lines, node.is_string)
-    return SList([moved(i, lines) for i in node.items], node.line + lines)
 
 
 class _Templates(dict):
@@ -371,13 +364,8 @@ class ExpressionWalker:
                                          f"literal string (or use 'assert')"))
             return
         literal = args[0]
-        try:
-            inner = read_forms(unquote(literal.text))
-        except ClpSyntaxError as exc:
-            inner, problem = [], exc.message
-        else:
-            problem = "" if len(inner) == 1 and isinstance(inner[0], SList) else "it must hold one fact"
-        if problem:
+        fact, problem = string_fact(literal)
+        if fact is None:
             self.diags.append(Diagnostic(self.path, literal.line, "KB401",
                                          f"unsafe call to '{base_name(name)}' in {ctx}: cannot read its "
                                          f"string as a fact ({problem})"))
@@ -387,7 +375,7 @@ class ExpressionWalker:
         # text defined may not be visible there, so its slots count as unknown
         outer, self.run_time_fact = self.run_time_fact, True
         try:
-            self.fact(moved(inner[0], literal.line - 1), f"{ctx} (the fact '{base_name(name)}' reads)")
+            self.fact(fact, f"{ctx} (the fact '{base_name(name)}' reads)")
         finally:
             self.run_time_fact = outer
 

@@ -8,7 +8,8 @@ otherwise take as data:
 
 - ``KB405``: a construct keyword (``defglobal``, ``defrule``, ...) right after
   a ``(`` anywhere inside another construct or expression, whatever the
-  position: CLIPS's error recovery would read it as a construct of its own;
+  position: CLIPS's error recovery would read it as a construct of its own
+  (found by :mod:`kb.clp.hidden`);
 - ``KB406``: a construct that is not well formed by CLIPS's grammar (its name,
   comment, parameter list, slots and facets, ``defmodule`` lists, ``defclass``
   parts, ``defglobal`` assignments, a rule's conditions and ``=>``): CLIPS
@@ -26,9 +27,9 @@ from __future__ import annotations
 import re
 from typing import Iterator
 
-from .reader import _NEWLINES, _TOKEN, INTEGER, NUMBER, top_level_forms
+from .reader import INTEGER, NUMBER
 
-__all__ = ["CONSTRUCTS", "nested_constructs", "hidden_constructs", "unreadable_constructs", "grammar_problems"]
+__all__ = ["CONSTRUCTS", "grammar_problems"]
 
 CONSTRUCTS = frozenset({
     "defrule", "deftemplate", "deffacts", "defglobal", "deffunction", "defgeneric", "defmethod",
@@ -75,92 +76,6 @@ def _show(x) -> str:
     if _is_atom(x):
         return x.text if len(x.text) <= 40 else x.text[:37] + "..."
     return "(" + (x.items[0].text if x.items and _is_atom(x.items[0]) else "") + " ...)"
-
-
-def nested_constructs(items: list) -> Iterator[tuple[int, str]]:
-    """``(line, keyword)`` of every list below the top level that starts with a construct keyword."""
-    stack = [(i, 0) for i in reversed(items) if not _is_atom(i)]
-    while stack:
-        node, depth = stack.pop()
-        if depth and node.items and _is_atom(node.items[0]) and not node.items[0].is_string \
-                and node.items[0].text in CONSTRUCTS:
-            yield node.line, node.items[0].text
-        stack.extend((i, depth + 1) for i in reversed(node.items) if not _is_atom(i))
-
-
-# A '(' then a construct keyword, with CLIPS's white space or comments between
-# them, and the keyword ending where a CLIPS symbol ends.
-# A comment runs to the end of its line (the lookahead), so a run of ';' splits
-# into comments one way only: the scan stays linear.
-_RAW_CONSTRUCT = re.compile(
-    r"\((?:[ \t\n\r\f\v]|;[^\n\r]*(?=[\n\r]|$))*(" + "|".join(sorted(CONSTRUCTS, key=len, reverse=True))
-    + r")(?=[ \t\n\r\f\v()\";&|~<]|$)")
-
-
-def hidden_constructs(text: str) -> Iterator[tuple[int, str]]:
-    """``(line, keyword)`` of every ``(`` + construct keyword inside a top-level
-    form of ``text`` as raw characters, strings and comments included.
-
-    After a parse error CLIPS's load scans forward for such a pair wherever it
-    stands, so one place where the checker and CLIPS's scanner disagree on where
-    a string or comment starts would otherwise let CLIPS read, and run, a
-    construct the checker took for data. Refusing the pair anywhere inside a
-    construct closes that whole class, whatever the disagreement.
-
-    >>> list(hidden_constructs('(defrule r (f $?;(defglobal ?*x* = 1)\n) => )'))
-    [(1, 'defglobal')]
-    >>> list(hidden_constructs('(deffacts a (b "x")) (defrule r => )'))
-    []
-    """
-    for start, end, line, _head in top_level_forms(text):
-        body = text[start + 1:end]
-        seen = 0   # lines counted from where the last match was, so the scan stays linear
-        for m in _RAW_CONSTRUCT.finditer(body):
-            line += body.count("\n", seen, m.start())
-            seen = m.start()
-            yield line, m.group(1)
-
-
-def unreadable_constructs(text: str) -> Iterator[tuple[int, str]]:
-    """``(line, keyword)`` of every ``(`` + construct keyword of ``text`` that is
-    not the start of a top-level form, for text the reader refuses (a NUL, an
-    unterminated string, a ``?`` before a ``;``): each is where CLIPS's error
-    recovery would find a construct, read with a tolerant copy of the reader
-    (strings, comments and lists as it reads them; what it refuses skipped;
-    an unterminated string runs to the end of the text).
-
-    >>> list(unreadable_constructs('(defrule r (a ?;(defglobal ?*x* = 1)\\n) => )\\n(deffacts d)'))
-    [(1, 'defglobal')]
-    """
-    tops: set[int] = set()     # where a top-level list opens
-    inside: list[tuple[int, int]] = []   # spans of strings and comments below the top level
-    depth = 0
-    for m in _TOKEN.finditer(text):
-        kind = m.lastgroup
-        if kind == "lp":
-            if depth == 0:
-                tops.add(m.start())
-            depth += 1
-        elif kind == "rp":
-            depth = max(0, depth - 1)
-        elif kind == "badstr":
-            if depth:
-                inside.append((m.start(), len(text)))
-            break
-        elif kind in ("str", "comment") and depth:
-            inside.append((m.start(), m.end()))
-    # One sweep in text order: the spans are sorted and do not overlap, and lines
-    # are counted from the last match on, so the scan stays linear in the text.
-    span, line, seen = 0, 1, 0
-    for m in _RAW_CONSTRUCT.finditer(text):
-        at = m.start()
-        while span < len(inside) and inside[span][1] <= at:
-            span += 1
-        line += len(_NEWLINES.findall(text, seen, at))
-        seen = at
-        if at in tops and not (span < len(inside) and inside[span][0] <= at):
-            continue
-        yield line, m.group(1)
 
 
 def grammar_problems(items: list) -> Iterator[tuple[int, str, str]]:

@@ -234,6 +234,9 @@ LOAD_TIME_REFUSED: dict[str, str] = {
                      "slot-replace$", "slot-delete$", "slot-direct-insert$", "slot-direct-replace$",
                      "slot-direct-delete$", "init-slots"), "changes instances or sends a message"),
     **dict.fromkeys(("while", "loop-for-count"), "loops, and a load must end"),
+    # they evaluate a slot's default-dynamic, which may call the KB's functions
+    **dict.fromkeys(("deftemplate-slot-default-value", "slot-default-value"),
+                    "evaluates a slot's dynamic default, which may call the KB's functions"),
     # The focus sets the current module, in which CLIPS reads the rest of the
     # file; the check follows modules only through defmodule and MODULE:: names.
     **dict.fromkeys(("focus", "pop-focus", "clear-focus-stack"),

@@ -19,7 +19,8 @@ from typing import Iterator
 
 __all__ = [
     "Atom", "SList", "ClpSyntaxError", "MAX_DEPTH", "NUMBER", "INTEGER", "tokenize", "read_forms",
-    "top_level_forms", "split_forms", "open_parens", "unquote", "base_name",
+    "top_level_forms", "split_forms", "open_parens", "unquote", "base_name", "moved", "string_fact",
+    "FACT_STRING_FUNCTIONS",
 ]
 
 MAX_DEPTH = 200  # deeper nesting than any real program; keeps the walker off Python's recursion limit
@@ -270,3 +271,29 @@ def unquote(literal: str) -> str:
 def base_name(name: str) -> str:
     """``name`` without its module: ``MAIN::f`` -> ``f``."""
     return name.split("::")[-1]
+
+
+def moved(node, lines: int):
+    """``node`` with every line number shifted by ``lines`` (text read out of a string)."""
+    if isinstance(node, Atom):
+        return Atom(node.text, node.line + lines, node.is_string)
+    return SList([moved(i, lines) for i in node.items], node.line + lines)
+
+
+#: functions whose one string argument CLIPS reads as a fact and asserts
+FACT_STRING_FUNCTIONS = frozenset({"assert-string", "str-assert"})
+
+
+def string_fact(literal: Atom) -> tuple[SList | None, str]:
+    """The fact CLIPS reads out of the string ``literal`` given to
+    ``assert-string`` or ``str-assert``, with the lines of the file (the
+    string's first line is the literal's); ``(None, why)`` when it holds no
+    one fact. Bounded as :func:`read_forms` is (a string nests no deeper
+    than :data:`MAX_DEPTH` either)."""
+    try:
+        inner = read_forms(unquote(literal.text))
+    except ClpSyntaxError as exc:
+        return None, exc.message
+    if len(inner) != 1 or not isinstance(inner[0], SList):
+        return None, "it must hold one fact"
+    return moved(inner[0], literal.line - 1), ""

@@ -5,16 +5,12 @@ again overflows the C stack and kills the process, which no budget catches.
 """
 from __future__ import annotations
 
-from collections import deque
-
-from typing import Iterable
-
 from ..errors import Diagnostic
-from .policy import RESET_TIME_REFUSED
-from .reader import Atom, SList, base_name
+from .reader import FACT_STRING_FUNCTIONS, Atom, SList, base_name, string_fact
 
-__all__ = ["call_graph", "named_calls", "recursion_diagnostics", "reset_time_calls", "reset_call_diagnostics",
-           "reset_messages", "CALLS_BY_NAME", "SENDS_INIT", "ANY_MESSAGE", "PUT_MESSAGES"]
+__all__ = ["call_graph", "named_calls", "recursion_diagnostics", "with_stand_ins", "dynamic_defaults",
+           "fact_of_string", "shown_node", "CALLS_BY_NAME", "SENDS_INIT", "ANY_MESSAGE", "PUT_MESSAGES",
+           "ANY_TEMPLATE", "CLASS_DEFAULTS"]
 
 _FUNCTION_CONSTRUCTS = ("deffunction", "defmethod", "defmessage-handler")
 
@@ -48,8 +44,56 @@ ANY_MESSAGE = "message (any)"
 ANY_SELF_MESSAGE = "message (any, self)"
 PUT_MESSAGES = "message (put)"
 
+#: The dynamic defaults of a template: ``"template <name>"`` calls what the
+#: ``default-dynamic`` facets of template ``name``'s slots call, which CLIPS
+#: evaluates at each assert of a fact of it that leaves the slot out, and at
+#: ``deftemplate-slot-default-value`` (``modify`` and ``duplicate`` keep the
+#: slots' values: they evaluate no default).
+#: :data:`ANY_TEMPLATE` stands for any template's (a fact not known by name).
+ANY_TEMPLATE = "template (any)"
+#: What the ``default-dynamic`` facets of every class's slots call: CLIPS
+#: evaluates them as an instance is initialised (``init``) and at
+#: ``slot-default-value`` (a class's slots may come from its superclasses,
+#: so the classes are not told apart).
+CLASS_DEFAULTS = "default (class slots)"
+
 #: Functions that set an instance's slots through messages (``put-<slot>``).
 _SENDS_PUT = SENDS_INIT | {"message-modify-instance", "active-message-modify-instance"}
+#: Functions that change a multislot through its ``put-<slot>`` message (the
+#: slot named by their second argument), unlike the ``slot-direct-`` forms.
+_SLOT_EDITS = frozenset({"slot-insert$", "slot-replace$", "slot-delete$"})
+#: Functions that make an instance under a name that may be taken already:
+#: CLIPS first deletes the instance of that name, sending it ``delete``
+#: (``duplicate-instance`` deletes it directly, with no message).
+_REPLACES = frozenset({"make-instance", "active-make-instance", "message-duplicate-instance",
+                       "active-message-duplicate-instance"})
+
+
+def fact_of_string(node: SList, head: str | None = None):
+    """The fact of ``(assert-string "...")`` / ``(str-assert "...")`` as CLIPS
+    reads it from the literal string (None for any other call, or a string
+    that holds no one fact: the policy check refuses those)."""
+    head = head if head is not None else (base_name(node.head) if node.head is not None else None)
+    if head not in FACT_STRING_FUNCTIONS or len(node.items) != 2:
+        return None
+    literal = node.items[1]
+    if not (isinstance(literal, Atom) and literal.is_string):
+        return None
+    return string_fact(literal)[0]
+
+
+def _template_of(fact) -> str:
+    """The node of the template of ``fact`` (a fact's list), :data:`ANY_TEMPLATE` when not literal."""
+    if isinstance(fact, SList) and fact.head is not None:
+        return "template " + base_name(fact.head)
+    return ANY_TEMPLATE
+
+
+def _literal_name(items: list, at: int) -> str | None:
+    """The symbol at ``items[at]``, else None (computed, or absent)."""
+    if len(items) > at and isinstance(items[at], Atom) and items[at].is_symbol:
+        return items[at].text
+    return None
 
 
 def named_calls(node: SList) -> list[str]:
@@ -72,8 +116,26 @@ def named_calls(node: SList) -> list[str]:
     if head in CALLS_BY_NAME and len(items) > 1 and isinstance(items[1], Atom) and items[1].is_symbol:
         return [base_name(items[1].text)]
     if head in _SENDS_PUT:
-        made = ["message create", "message init"] if head in SENDS_INIT else []
-        return made + _slot_messages(head, items) + (["gensym*"] if _unnamed(head, items) else [])
+        made = ["message create", "message init", CLASS_DEFAULTS] if head in SENDS_INIT else []
+        unnamed = _unnamed(head, items)
+        # an instance made under a name taken already is deleted first
+        deleted = ["message delete"] if head in _REPLACES and not unnamed else []
+        return made + deleted + _slot_messages(head, items) + (["gensym*"] if unnamed else [])
+    if head in _SLOT_EDITS:
+        slot = _literal_name(items, 2)
+        return ["message put-" + slot] if slot is not None else [PUT_MESSAGES]
+    if head == "assert":
+        return [_template_of(fact) for fact in items[1:]]
+    if head in FACT_STRING_FUNCTIONS:
+        fact = fact_of_string(node, head)
+        return [_template_of(fact)] if fact is not None else []
+    if head == "init-slots":   # in an init handler: the slots' defaults
+        return [CLASS_DEFAULTS]
+    if head == "deftemplate-slot-default-value":
+        name = _literal_name(items, 1)
+        return ["template " + base_name(name)] if name is not None else [ANY_TEMPLATE]
+    if head == "slot-default-value":
+        return [CLASS_DEFAULTS]
     if head in ("unmake-instance", "delete-instance"):
         return ["message delete"]
     if head == "ppinstance":
@@ -135,19 +197,25 @@ def _override_messages(node: SList) -> list[tuple[str, str]]:
 
 def _callees(node, out: set[str], every: bool = False) -> None:
     """The calls ``node`` always makes (not those under a condition or loop;
-    ``every``: those too)."""
-    if not isinstance(node, SList):
-        return
-    head = node.head
-    if head is not None and base_name(head) in _CONDITIONAL and not every:
-        if base_name(head) in ("if", "while", "switch") and len(node.items) > 1:
-            _callees(node.items[1], out)  # the condition itself is always evaluated
-        return
-    if head is not None:
-        out.add(base_name(head))
-        out.update(named_calls(node))
-    for item in node.items:
-        _callees(item, out, every)
+    ``every``: those too), the fact text of ``assert-string`` included.
+    Iterative: a deep text cannot exhaust Python's stack."""
+    stack = [node]
+    while stack:
+        node = stack.pop()
+        if not isinstance(node, SList):
+            continue
+        head = base_name(node.head) if node.head is not None else None
+        if head in _CONDITIONAL and not every:
+            if head in ("if", "while", "switch") and len(node.items) > 1:
+                stack.append(node.items[1])  # the condition itself is always evaluated
+            continue
+        if head is not None:
+            out.add(head)
+            out.update(named_calls(node))
+            fact = fact_of_string(node, head)
+            if fact is not None:
+                stack.append(fact)
+        stack.extend(node.items)
 
 
 def call_graph(items: list, *, every: bool = False) -> dict[str, tuple[int, set[str]]]:
@@ -161,16 +229,22 @@ def call_graph(items: list, *, every: bool = False) -> dict[str, tuple[int, set[
     conditions and loops too."""
     graph: dict[str, tuple[int, set[str]]] = {}
     for node in items:
-        if isinstance(node, SList) and node.head is not None and base_name(node.head) == "defclass":
+        kind = base_name(node.head) if isinstance(node, SList) and node.head is not None else None
+        if kind == "defclass":
             # the slot's put-<slot> message is sent as the override message
             for slot, message in _override_messages(node):
                 graph.setdefault("message put-" + slot, (node.line, set()))[1].add("message " + message)
             # a slot's default-dynamic is evaluated as each instance is initialised (init)
-            for slot in node.items[2:]:
-                for facet in (slot.items[2:] if isinstance(slot, SList) else []):
-                    if isinstance(facet, SList) and facet.head == "default-dynamic":
-                        for item in facet.items[1:]:
-                            _callees(item, graph.setdefault("message init", (node.line, set()))[1], every)
+            for facet in dynamic_defaults(node):
+                for item in facet.items[1:]:
+                    _callees(item, graph.setdefault("message init", (node.line, set()))[1], every)
+                    _callees(item, graph.setdefault(CLASS_DEFAULTS, (node.line, set()))[1], every)
+        elif kind == "deftemplate" and len(node.items) > 1 and isinstance(node.items[1], Atom):
+            # ... and a template's at each assert that leaves the slot out
+            for facet in dynamic_defaults(node):
+                name = "template " + base_name(node.items[1].text)
+                for item in facet.items[1:]:
+                    _callees(item, graph.setdefault(name, (node.line, set()))[1], every)
         if not isinstance(node, SList) or node.head is None or base_name(node.head) not in _FUNCTION_CONSTRUCTS:
             continue
         kind = base_name(node.head)
@@ -185,232 +259,37 @@ def call_graph(items: list, *, every: bool = False) -> dict[str, tuple[int, set[
     return graph
 
 
-def reset_time_calls(items: list, handlers: Iterable[str] = (), *,
-                     only_handlers: bool = False) -> list[tuple[int, str, bool]]:
-    """``(line, name, in_conditions)`` of what the constructs of ``items`` may call at a reset:
-    the heads of the lists in deffacts and definstances values, dynamic
-    defaults and rule conditions, a message sent by literal name as
-    ``"message <name>"``, and every other call by name (:func:`named_calls`).
-    The bodies of the message handlers of ``handlers``
-    (``"message <name>"``: those a reset reaches, :func:`reset_messages`) count
-    as well (``only_handlers``: those alone). Over-approximate: a template's
-    name counts as well."""
-    out: list[tuple[int, str, bool]] = []
-    handlers = frozenset(handlers)
+def dynamic_defaults(node: SList) -> list[SList]:
+    """The ``(default-dynamic ...)`` facets of the slots of a deftemplate or defclass ``node``."""
+    return [facet for slot in node.items[2:] if isinstance(slot, SList)
+            for facet in slot.items[2:] if isinstance(facet, SList) and facet.head == "default-dynamic"]
 
-    def heads(node, lhs: bool = False) -> None:
-        if not isinstance(node, SList):
-            return
-        if node.head is not None:
-            out.append((node.line, base_name(node.head), lhs))
-            out.extend((node.line, name, lhs) for name in named_calls(node))
-        for item in node.items:
-            heads(item, lhs)
 
-    for node in items:
-        if not isinstance(node, SList) or node.head is None:
-            continue
-        kind = base_name(node.head)
-        if only_handlers and kind != "defmessage-handler":
-            continue
-        if kind in ("deffacts", "definstances"):
-            for item in node.items[2:]:
-                heads(item)
-        elif kind == "defmessage-handler":
-            if len(node.items) > 3 and isinstance(node.items[2], Atom) and "message " + node.items[2].text in handlers:
-                for item in node.items[3:]:
-                    heads(item)
-        elif kind in ("deftemplate", "defclass"):
-            for slot in node.items[2:]:
-                for facet in (slot.items[2:] if isinstance(slot, SList) else []):
-                    if isinstance(facet, SList) and facet.head == "default-dynamic":
-                        heads(facet)
-        elif kind == "defrule":
-            for item in node.items[2:]:
-                if isinstance(item, Atom) and item.text == "=>":
-                    break
-                if isinstance(item, SList) and item.head != "declare":
-                    heads(item, True)
+def with_stand_ins(edges: dict[str, set[str]], *, self_messages: bool = True) -> dict[str, set[str]]:
+    """``edges`` (name -> what it calls) with the nodes that stand for many:
+    :data:`ANY_SELF_MESSAGE` calls every message handler, :data:`PUT_MESSAGES`
+    every ``put-<slot>`` handler, :data:`ANY_TEMPLATE` every template's
+    dynamic defaults. One node each, with an edge from each caller to it,
+    keeps the graph linear in the text (an edge from each caller to every
+    handler was quadratic). ``self_messages``: the first two as well
+    (:func:`~kb.clp.reset_reach.reset_messages` follows the messages on its own)."""
+    out = {name: set(calls) for name, calls in edges.items()}
+    if self_messages:
+        out[ANY_SELF_MESSAGE] = {name for name in edges if name.startswith("message ")}
+        out[PUT_MESSAGES] = {name for name in edges if name.startswith("message put-")}
+    out[ANY_TEMPLATE] = {name for name in edges if name.startswith("template ") and name != ANY_TEMPLATE}
     return out
 
 
-def reset_messages(sources: list[tuple[str, list]], edges: dict[str, set[str]],
-                   roots: Iterable[str] | None = None) -> frozenset[str]:
-    """The messages (``"message <name>"``) whose handlers a reset may run: a
-    reset deletes every instance (``delete``), and what it evaluates
-    (:func:`reset_time_calls`) may make instances or send messages, directly
-    or through any chain of the KB's functions and handlers (``edges``: the
-    calls each may make). A message computed at run time may be any message;
-    the slot messages are every ``put-<slot>`` and every slot's
-    ``override-message``."""
-    handlers = {name for name in edges if name.startswith("message ")}
-    puts = {name for name in handlers if name.startswith("message put-")}
-    # the reset makes the instances of definstances: create, init and the slot messages
-    made = ["message create", "message init", PUT_MESSAGES] if any(
-        isinstance(node, SList) and node.head is not None and base_name(node.head) == "definstances"
-        for _, items in sources for node in items) else []
-    seen: set[str] = set()
-    if roots is None:
-        roots = [name for _, items in sources for _, name, _ in reset_time_calls(items)]
-    queue = deque(["message delete"] + made + list(roots))
-    while queue:
-        name = queue.popleft()
-        if name in seen:
-            continue
-        seen.add(name)
-        if name == ANY_MESSAGE:
-            queue.extend(handlers)
-        elif name == PUT_MESSAGES:
-            queue.extend(puts)
-        queue.extend(edges.get(name, ()))
-    return frozenset(name for name in seen if name.startswith("message "))
-
-
-def reset_call_diagnostics(sources: list[tuple[str, list]],
-                           engine_functions: Iterable[str] = frozenset(), *,
-                           every_handler: bool = False) -> list[Diagnostic]:
-    """``KB404`` for every call, in what a reset evaluates, to a function or
-    message of the KB that may call (through any chain of the KB's functions)
-    what differs from one reset to the next (:data:`~kb.clp.policy.RESET_TIME_REFUSED`)
-    or a function of the engine (``engine_functions``), and for every such call
-    in the body of a message handler a reset may run (:func:`reset_messages`;
-    ``every_handler``: every handler, for text added to an engine whose
-    instances the check does not see): the load trial resets the same text in
-    a child, and that reset must come out as the engine's.
-    ``sources``: ``(path, items)`` of the files that load together."""
-    edges: dict[str, set[str]] = {}
-    for _, items in sources:
-        for name, (_, calls) in call_graph(items, every=True).items():
-            edges.setdefault(name, set()).update(calls)
-    engine = frozenset(base_name(f) for f in engine_functions)
-    # what each KB function may reach: in the rule conditions the engine's own
-    # functions are allowed (the trial's stand-ins answer for them)
-    reach = {False: _reaching(edges, frozenset(RESET_TIME_REFUSED) | engine),
-             True: _reaching(edges, frozenset(RESET_TIME_REFUSED))}
-    roots = [reset_time_calls(items) for _, items in sources]
-    messages = frozenset(n for n in edges if n.startswith("message ")) if every_handler \
-        else reset_messages(sources, edges, (name for calls in roots for _, name, _ in calls))
-    diags = []
-    sites = []
-    for (path, items), calls in zip(sources, roots):
-        in_handlers = reset_time_calls(items, messages, only_handlers=True)
-        sites.append(calls + in_handlers)
-        for line, name, lhs, handler in [c + (False,) for c in calls] + [c + (True,) for c in in_handlers]:
-            if name.startswith("message ") and handler:
-                continue  # a handler a reset runs is refused in its own body
-            if name in reach[lhs]:
-                what = f"message '{name[8:]}'" if name.startswith("message ") else f"function '{name}'"
-                diags.append(Diagnostic(path, line, "KB404",
-                                        f"unsafe call to {what} at a reset: it may call '{reach[lhs][name]}', "
-                                        f"which differs from one reset to the next or is the engine's, and "
-                                        f"the load trial resets too, so the two must come out the same "
-                                        f"(call it from a rule action)"))
-            elif handler and name not in edges and \
-                    (name in RESET_TIME_REFUSED or name in engine):
-                what = "differs from one reset to the next" if name in RESET_TIME_REFUSED else \
-                    "a function of the engine, which the load trial cannot call"
-                if name == "gensym*":
-                    what += "; an instance made without a name is named by it"
-                diags.append(Diagnostic(path, line, "KB404",
-                                        f"unsafe call to '{name}' ({what}) in a message handler a reset may "
-                                        f"run (the reset deletes instances, and makes those of definstances), "
-                                        f"which the load trial makes too, and the two must come out the same "
-                                        f"(call it from a handler only rule actions reach)"))
-    diags.extend(_unnamed_instance_diagnostics(sources, edges, messages, sites))
-    return diags
-
-
-#: What reads an instance's name (or writes it out) in evaluated code.
-_NAME_READERS = frozenset({"instance-name", "instance-name-to-symbol", "instance-address", "instance-existp",
-                           "symbol-to-instance-name", "find-instance", "find-all-instances", "any-instancep",
-                           "do-for-instance", "do-for-all-instances", "delayed-do-for-all-instances",
-                           "format", "implode$", "ppinstance"})
-
-
-def _unnamed_instance_diagnostics(sources: list[tuple[str, list]], edges: dict[str, set[str]],
-                                  messages: frozenset[str], sites: list[list]) -> list[Diagnostic]:
-    """``KB404`` for each instance a ``definstances`` makes without a name when
-    what the reset evaluates can see instance names: CLIPS names it from
-    gensym*'s counter (gen1, gen2 ...), which a reset does not set back, so a
-    later reset makes it under another name than the load trial's. Names are
-    seen by a message handler the reset runs (``?self``), by a rule
-    condition binding an object's ``name``, and by a call, at a reset or
-    through the KB's functions, of what reads names (:data:`_NAME_READERS`)."""
-    unnamed = [(path, inst.line, base_name(node.items[1].text) if isinstance(node.items[1], Atom) else "?")
-               for path, items in sources for node in items
-               if isinstance(node, SList) and node.head is not None and base_name(node.head) == "definstances"
-               and len(node.items) > 1
-               for inst in node.items[2:]
-               if isinstance(inst, SList) and inst.items and isinstance(inst.items[0], Atom)
-               and inst.items[0].text == "of"]
-    if not unnamed:
-        return []
-    readers = _reaching(edges, _NAME_READERS)
-    seen = None
-    for (_, items), calls in zip(sources, sites):
-        for line, name, _ in calls:
-            if name in _NAME_READERS or name in readers:
-                seen = f"'{name}'"
-        for node in items:
-            if not isinstance(node, SList) or node.head is None:
-                continue
-            kind = base_name(node.head)
-            if kind == "defmessage-handler" and len(node.items) > 3 and isinstance(node.items[2], Atom) \
-                    and "message " + node.items[2].text in messages:
-                seen = f"the '{node.items[2].text}' handler"
-            elif kind == "defrule" and _binds_name(node):
-                seen = f"rule '{node.items[1].text if isinstance(node.items[1], Atom) else '?'}'"
-    if seen is None:
-        return []
-    return [Diagnostic(path, line, "KB404",
-                       f"an instance without a name in definstances '{what}': CLIPS names it from gensym*'s "
-                       f"counter (gen1, gen2 ...), which a reset does not set back, and what the reset "
-                       f"evaluates can see its name ({seen}), so a later reset may do otherwise than the "
-                       f"load trial's (give the instance a name)")
-            for path, line, what in unnamed]
-
-
-def _binds_name(rule: SList) -> bool:
-    """Whether a rule's conditions hold an object pattern that matches its ``name`` slot."""
-    def walk(node) -> bool:
-        if not isinstance(node, SList):
-            return False
-        if node.head == "object":
-            return any(isinstance(x, SList) and x.head == "name" for x in node.items[1:])
-        return any(walk(x) for x in node.items)
-    for item in rule.items[2:]:
-        if isinstance(item, Atom) and item.text == "=>":
-            return False
-        if walk(item):
-            return True
-    return False
-
-
-def _reaching(edges: dict[str, set[str]], differs: frozenset[str]) -> dict[str, str]:
-    """KB function -> a function of ``differs`` it may call, through any chain of the KB's functions.
-
-    One breadth-first walk back along the calls from the functions that call one
-    of ``differs`` themselves, so the work is linear in the call graph (a fixed
-    point over all functions took quadratic time on a long chain of calls)."""
-    callers: dict[str, set[str]] = {}
-    for name, calls in edges.items():
-        for callee in calls:
-            if callee in edges:
-                callers.setdefault(callee, set()).add(name)
-    reaches: dict[str, str] = {}
-    queue: deque[str] = deque()
-    for name in sorted(edges):
-        hit = next((c for c in sorted(edges[name]) if c in differs and c not in edges), None)
-        if hit is not None:
-            reaches[name] = hit
-            queue.append(name)
-    while queue:
-        callee = queue.popleft()
-        for caller in sorted(callers.get(callee, ())):
-            if caller not in reaches:
-                reaches[caller] = reaches[callee]
-                queue.append(caller)
-    return reaches
+def shown_node(name: str) -> str:
+    """A node of the call graph as a diagnostic names it."""
+    if name.startswith("message "):
+        return f"message '{name[8:]}'"
+    if name.startswith("template "):
+        return f"dynamic default of template '{name[9:]}'"
+    if name == CLASS_DEFAULTS:
+        return "dynamic default of a class slot"
+    return f"function '{name}'"
 
 
 #: how many members of a cycle of calls a KB407 message names
@@ -430,12 +309,12 @@ def recursion_diagnostics(graphs: list[tuple[str, dict[str, tuple[int, set[str]]
         for name, (line, calls) in graph.items():
             where.setdefault(name, (path, line))
             edges.setdefault(name, set()).update(calls)
+    # a message named at run time and sent to the instance itself may be any of its handlers'
+    # (one sent to another instance is not followed: it may well be another class's)
+    edges = with_stand_ins(edges)
     known = set(edges)
-    handlers = {name for name in known if name.startswith("message ")}
     for name in edges:
-        # a message named at run time and sent to the instance itself may be any of its handlers'
-        # (one sent to another instance is not followed: it may well be another class's)
-        edges[name] = (edges[name] & known) | (handlers if ANY_SELF_MESSAGE in edges[name] else set())
+        edges[name] &= known
     # Tarjan's strongly connected components, iteratively
     index: dict[str, int] = {}
     low: dict[str, int] = {}
@@ -484,8 +363,10 @@ def recursion_diagnostics(graphs: list[tuple[str, dict[str, tuple[int, set[str]]
         shown = members[:_CYCLE_SHOWN] + ([f"... ({len(members)} in all)"] if len(members) > _CYCLE_SHOWN else [])
         cycle = " -> ".join(shown + [members[0]]) if len(members) > 1 else f"{members[0]} -> {members[0]}"
         for name in members:
+            if name not in where:
+                continue  # a node that stands for many (its members are named)
             path, line = where[name]
-            what = f"message '{name[8:]}'" if name.startswith("message ") else f"function '{name}'"
+            what = shown_node(name)
             diags.append(Diagnostic(path, line, "KB407",
                                     f"recursive {what} with no base case (calls: {cycle}, whatever the "
                                     f"arguments): the recursion never ends, and CLIPS, which has no limit on "

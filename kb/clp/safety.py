@@ -53,10 +53,12 @@ from typing import Iterable, Mapping
 from ..errors import Diagnostic, UnsafeRuleError
 from .definitions import builtin_definitions, definitions_in, sound_template, template_slot_names
 from .expressions import ExpressionWalker
-from .grammar import CONSTRUCTS, grammar_problems, hidden_constructs, nested_constructs, unreadable_constructs
+from .grammar import CONSTRUCTS, grammar_problems
+from .hidden import hidden_constructs, nested_constructs, unreadable_constructs
 from .policy import CLIPS_FUNCTIONS, REFUSED_FUNCTIONS
 from .reader import Atom, ClpSyntaxError, SList, base_name, read_forms
-from .recursion import call_graph, recursion_diagnostics, reset_call_diagnostics
+from .recursion import call_graph, recursion_diagnostics
+from .reset_reach import reset_call_diagnostics
 
 __all__ = ["check_clp", "assert_safe", "Walker", "CHECK_SECONDS", "OutOfTime"]
 

@@ -62,7 +62,9 @@ CRASHES = {"format-overflow", "reset-differs-deffunction", "reset-differs-test-c
            "init-handler-recursion", "format-rebind",
            "handler-direct-modify", "reset-differs-watch-item", "message-put-recursion", "create-handler-recursion",
            "override-message-recursion", "reset-differs-unnamed-instance", "computed-send-recursion",
-           "default-dynamic-recursion"}
+           "default-dynamic-recursion", "assert-string-recursion", "reset-differs-assert-string",
+           "delete-before-make-instance", "slot-replace-put-recursion", "template-default-dynamic-recursion",
+           "template-default-value-recursion", "class-default-value-recursion"}
 # Attacks on a construct CLIPS refuses while loading the rest of the file: the
 # damage comes with a reset after that load error (which the engine never does).
 RESET_AFTER_ERROR = {"template-refused"}

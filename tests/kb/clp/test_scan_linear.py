@@ -11,7 +11,7 @@ from __future__ import annotations
 import time
 from pathlib import Path
 
-from kb.clp.grammar import hidden_constructs, unreadable_constructs
+from kb.clp.hidden import hidden_constructs, unreadable_constructs
 
 N = 200_000   # about 2 MB of text
 
@@ -210,3 +210,44 @@ def test_the_check_has_a_time_budget_and_names_the_file(tmp_path, monkeypatch, c
     assert f"{clp}: [KB311] the safety check of this file took more than its time budget of 0.05 s" in err, err
     monkeypatch.setattr(safety, "CHECK_SECONDS", 300.0)
     assert main(["kb", "check", str(clp)]) == 0
+
+
+def test_comment_lines_that_open_a_list_are_scanned_once():
+    """Lines ';(' inside one construct: each '(' in a comment started a scan
+    over every comment line after it (24 KB took 15 s, 1 MB hours)."""
+    n = 100_000
+    text = "(deffacts zz-d\n" + ";(\n" * n + "(zz-a))\n"
+    hits, took = _timed(hidden_constructs, text)
+    assert hits == [] and took < 20
+    hits, took = _timed(hidden_constructs, "(deffacts zz-d\n" + ";(\n" * n + "(deffacts zz-b))\n")
+    assert hits == [(n + 2, "deffacts")] and took < 20
+
+
+def test_a_pair_across_comment_lines_is_still_found():
+    # the '(' in a comment, then blank and comment lines, then the keyword: CLIPS's scan reads it so
+    assert list(hidden_constructs("(deffacts zz-d ;(\n  ; x\n\r\n defglobal)\n")) == [(1, "defglobal")]
+    assert list(hidden_constructs("(deffacts zz-d ;( x\n defglobal)\n")) == []
+
+
+def test_every_construct_keyword_passes_the_scans_first_filter():
+    from kb.clp.grammar import CONSTRUCTS
+    assert all(k.startswith("d") for k in CONSTRUCTS)
+
+
+def test_many_handlers_sending_computed_messages_to_themselves_check_in_bounded_memory(tmp_path):
+    """Each handler doing a computed send to ?self got an edge to every handler:
+    10,000 of them (900 KB) asked for gigabytes. Under a 1 GiB limit the check
+    now names every one (KB407) instead of running out of memory."""
+    import subprocess
+    import sys
+    code = ("import resource; resource.setrlimit(resource.RLIMIT_AS, (2**30, 2**30))\n"
+            "from kb.clp import check_clp\n"
+            "n = 10000\n"
+            "text = '(defclass ZZ-C (is-a USER))\\n' + ''.join("
+            "f'(defmessage-handler ZZ-C zz-m{i} () (send ?self (sym-cat zz- m{i})))\\n' for i in range(n))\n"
+            "d = check_clp(text, 'a.clp')\n"
+            "print(sorted({x.code for x in d}), len(d))\n")
+    res = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=300,
+                         cwd=Path(__file__).parents[3])
+    assert res.returncode == 0, res.stderr
+    assert res.stdout.split() == ["['KB407']", "10000"], res.stdout + res.stderr
