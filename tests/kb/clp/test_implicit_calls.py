@@ -207,3 +207,52 @@ def test_a_default_read_at_a_reset_reaches_what_the_default_calls():
             "(deftemplate zz-t (slot a (default-dynamic (zz-f))))\n"
             "(deffacts zz-d (zz-v (deftemplate-slot-default-value zz-t a)))\n")
     assert (3, "KB404") in _codes(text)
+
+
+# -- the other places CLIPS calls user code by itself: each already followed ----------------
+
+@pytest.mark.parametrize("text, refused", [
+    # the handlers of one message are one node: call-next-handler / override-next-handler stay inside it
+    ("(defclass C (is-a USER))\n(defmessage-handler C zz-m around () (call-next-handler))\n"
+     "(defmessage-handler C zz-m () 1)", False),
+    ("(defclass C (is-a USER))\n(defmessage-handler C zz-m around () (override-next-handler))\n"
+     "(defmessage-handler C zz-m () (send ?self zz-m))", True),
+    # the methods of one generic function too (call-next-method)
+    ("(defgeneric zz-g)\n(defmethod zz-g ((?x INTEGER)) (call-next-method))\n(defmethod zz-g ((?x NUMBER)) 1)", False),
+    ("(defgeneric zz-g)\n(defmethod zz-g ((?x INTEGER)) (call-next-method))\n"
+     "(defmethod zz-g ((?x NUMBER)) (zz-g ?x))", True),
+    # a method's parameter query runs at each dispatch of its generic function
+    ("(defgeneric zz-g)\n(defmethod zz-g ((?x INTEGER (> (zz-g ?x) 0))) 1)", True),
+    # a before handler runs with the primary one, at every send of the message
+    ("(defclass C (is-a USER))\n(defmessage-handler C zz-m before () (send ?self zz-m))", True),
+])
+def test_handlers_and_methods_of_one_name_count_as_one(text, refused):
+    codes = {code for _, code in _codes(text)}
+    assert ("KB407" in codes) == refused, codes
+
+
+@pytest.mark.parametrize("write, refused", [
+    ("(dynamic-put s 1)", False), ("(bind ?self:s 1)", False), ("(send ?self put-s 1)", True),
+])
+def test_a_put_handler_writing_its_own_slot(write, refused):
+    """dynamic-put and a bind of ?self:s write the slot directly (raw CLIPS sends
+    no put-s message for them); a send of put-s is a recursion."""
+    text = f"(defclass C (is-a USER) (slot s))\n(defmessage-handler C put-s after (?v) {write})\n"
+    assert ((2, "KB407") in _codes(text)) == refused
+    if not refused:
+        shown = _clips_prints("(defclass C (is-a USER) (slot s))",
+                              '(defmessage-handler C put-s before ($?v) (printout t "PUT-S" crlf))',
+                              f"(defmessage-handler C zz-w () {write})",
+                              call="(progn (make-instance zz-c of C) (send [zz-c] zz-w))")
+        assert "PUT-S" not in shown
+
+
+def test_an_assert_in_a_rule_condition_cannot_recurse():
+    """A function called in a rule's conditions that asserts a fact those
+    conditions match: CLIPS refuses an assert during pattern matching, so the
+    pattern network cannot call back into itself."""
+    shown = _clips_prints("(defglobal ?*zz-n* = 0)",
+                          "(deffunction zz-f () (bind ?*zz-n* (+ ?*zz-n* 1)) (assert (zz-a ?*zz-n*)) 1)",
+                          "(defrule zz-r (zz-a ?x) (test (> (zz-f) 0)) => )",
+                          call="(zz-f)")
+    assert "[FACTMNGR2] Facts may not be asserted during pattern-matching" in shown
