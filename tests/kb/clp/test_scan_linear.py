@@ -221,6 +221,9 @@ def test_comment_lines_that_open_a_list_are_scanned_once():
     assert hits == [] and took < 20
     hits, took = _timed(hidden_constructs, "(deffacts zz-d\n" + ";(\n" * n + "(deffacts zz-b))\n")
     assert hits == [(n + 2, "deffacts")] and took < 20
+    # the same in text the reader refuses (an unterminated string at the end)
+    hits, took = _timed(unreadable_constructs, text + '"')
+    assert hits == [] and took < 20
 
 
 def test_a_pair_across_comment_lines_is_still_found():
