@@ -102,8 +102,11 @@ def named_calls(node: SList) -> list[str]:
     at run time), the function a function of :data:`CALLS_BY_NAME` is given by
     literal name, the ``create`` and ``init`` messages of an instance made
     (:data:`SENDS_INIT`), the slot messages of one made or changed through
-    messages (:data:`PUT_MESSAGES`), ``gensym*`` for one made without a name
-    (CLIPS names it so) and the ``delete`` message of one deleted.
+    messages (:data:`PUT_MESSAGES`; ``slot-insert$`` and its kin too),
+    ``gensym*`` for one made without a name (CLIPS names it so), the ``delete``
+    message of one deleted or replaced under its name, and the dynamic
+    defaults an assert (``"template <name>"``), ``init-slots`` or a
+    ``*-slot-default-value`` function evaluates (:data:`CLASS_DEFAULTS`).
     One place for every call by name, for the call graph and for what a reset
     reaches alike."""
     head = base_name(node.head) if node.head is not None else None
