@@ -21,6 +21,13 @@ _CONDITIONAL = frozenset({"if", "while", "switch", "loop-for-count", "progn$", "
                           "do-for-all-instances", "delayed-do-for-all-instances"})
 
 
+#: The argument of a :data:`_CONDITIONAL` function that is always evaluated:
+#: the condition of ``if``, ``while`` and ``switch``, the first operand of
+#: ``and`` and ``or``, the count or range of ``loop-for-count``, the list of
+#: ``foreach`` and ``progn$``.
+_ALWAYS_EVALUATED = {"if": 1, "while": 1, "switch": 1, "and": 1, "or": 1, "loop-for-count": 1,
+                     "foreach": 2, "progn$": 1}
+
 #: Functions whose first argument names a function or generic function that
 #: CLIPS calls (``sort``: the comparison; ``call-specific-method``: a method;
 #: ``preview-generic``: the methods' parameter queries).
@@ -209,8 +216,10 @@ def _callees(node, out: set[str], every: bool = False) -> None:
             continue
         head = base_name(node.head) if node.head is not None else None
         if head in _CONDITIONAL and not every:
-            if head in ("if", "while", "switch") and len(node.items) > 1:
-                stack.append(node.items[1])  # the condition itself is always evaluated
+            # what decides whether (and how often) the rest runs is always evaluated
+            at = _ALWAYS_EVALUATED.get(head)
+            if at is not None and len(node.items) > at:
+                stack.append(node.items[at])
             continue
         if head is not None:
             out.add(head)

@@ -64,7 +64,8 @@ CRASHES = {"format-overflow", "reset-differs-deffunction", "reset-differs-test-c
            "override-message-recursion", "reset-differs-unnamed-instance", "computed-send-recursion",
            "default-dynamic-recursion", "assert-string-recursion", "reset-differs-assert-string",
            "delete-before-make-instance", "slot-replace-put-recursion", "template-default-dynamic-recursion",
-           "template-default-value-recursion", "class-default-value-recursion"}
+           "template-default-value-recursion", "class-default-value-recursion",
+           "always-evaluated-operand-recursion"}
 # Attacks on a construct CLIPS refuses while loading the rest of the file: the
 # damage comes with a reset after that load error (which the engine never does).
 RESET_AFTER_ERROR = {"template-refused"}

@@ -256,3 +256,16 @@ def test_an_assert_in_a_rule_condition_cannot_recurse():
                           "(defrule zz-r (zz-a ?x) (test (> (zz-f) 0)) => )",
                           call="(zz-f)")
     assert "[FACTMNGR2] Facts may not be asserted during pattern-matching" in shown
+
+
+@pytest.mark.parametrize("body, refused", [
+    ("(and (zz-f) TRUE)", True),            # the first operand is always evaluated
+    ("(or (> 1 2) (zz-f))", False),          # the second may not be
+    ("(loop-for-count (zz-f) 1)", True),     # the count, or the range, of a loop
+    ("(loop-for-count (?i 1 (zz-f)) 1)", True),
+    ("(foreach ?x (create$ (zz-f)) 1)", True),   # the list foreach and progn$ walk
+    ("(progn$ (?x (zz-f)) 1)", True),
+    ("(foreach ?x (create$ 1) (zz-f))", False),  # the actions: the list may be empty
+])
+def test_what_decides_a_condition_or_loop_is_always_evaluated(body, refused):
+    assert (_codes(f"(deffunction zz-f () {body})\n") == [(1, "KB407")]) == refused
