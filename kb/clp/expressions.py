@@ -22,6 +22,14 @@ from .reader import INTEGER, Atom, SList, base_name, moved, string_fact, unquote
 
 __all__ = ["ExpressionWalker", "format_problem"]
 
+#: The functions that change or copy an instance, with slot overrides after
+#: the instance (exact names: a function of the KB whose name merely ends so
+#: is an ordinary call, its arguments expressions).
+INSTANCE_COPIES = frozenset({"duplicate-instance", "active-duplicate-instance", "message-duplicate-instance",
+                             "active-message-duplicate-instance"})
+INSTANCE_CHANGES = INSTANCE_COPIES | {"modify-instance", "active-modify-instance", "message-modify-instance",
+                                      "active-message-modify-instance"}
+
 # A format directive: flags, width, precision, conversion (CLIPS's own set).
 _DIRECTIVE = re.compile(r"%([-+ #0]*)(\d*)(?:\.(\d*))?([a-zA-Z%])")
 
@@ -196,7 +204,18 @@ class ExpressionWalker:
         args = node.items[1:]
         if name in MULTIFIELD_JOINERS:
             self.joined(first, args, ctx)
-        if name == "assert":
+        # The arguments of the KB's own functions are expressions, whatever the
+        # name: only CLIPS's functions, by their exact names, read some
+        # arguments as data (facts, slot overrides).
+        if name in self.functions:
+            for item in args:
+                if isinstance(item, SList) and item.head == "expand$":
+                    # spread into the KB's own function, whose body is checked on its own
+                    for inner in item.items[1:]:
+                        self.expr(inner, ctx)
+                else:
+                    self.expr(item, ctx)
+        elif name == "assert":
             for fact in args:
                 self.fact(fact, ctx)
         elif name in ("modify", "duplicate"):
@@ -206,11 +225,11 @@ class ExpressionWalker:
                 self.slot_values(spec, ctx)
         elif name in ("make-instance", "active-make-instance"):
             self.instance(args, ctx)
-        elif name.endswith("modify-instance") or name.endswith("duplicate-instance"):
+        elif name in INSTANCE_CHANGES:
             if args:
                 self.expr(args[0], ctx)
             rest = args[1:]
-            if name.endswith("duplicate-instance") and rest and isinstance(rest[0], Atom) and rest[0].text == "to":
+            if name in INSTANCE_COPIES and rest and isinstance(rest[0], Atom) and rest[0].text == "to":
                 for item in rest[1:2]:   # the new instance's name: an expression
                     self.expr(item, ctx)
                 rest = rest[2:]
@@ -245,14 +264,6 @@ class ExpressionWalker:
             self.sort(first, args, ctx)
         elif name in ("call-specific-method", "preview-generic"):
             self.generic_by_name(first, args, ctx)
-        elif name in self.functions:
-            for item in args:
-                if isinstance(item, SList) and item.head == "expand$":
-                    # spread into the KB's own function, whose body is checked on its own
-                    for inner in item.items[1:]:
-                        self.expr(inner, ctx)
-                else:
-                    self.expr(item, ctx)
         else:
             for item in args:
                 self.expr(item, ctx)

@@ -75,7 +75,7 @@ RUN_TIME = {"eval-str-cat", "build-sym-cat", "funcall-sym-cat", "message-handler
             "batch-other", "open", "remove", "rename", "dribble-on", "save", "bsave", "save-facts",
             "redefine-refused", "system-after-data", "str-assert", "set-current-module-action",
             "focus-assert-string", "overload-assert-string", "overload-sort", "overload-call-specific-method",
-            "format-rebind", "instance-slot-name-action"}
+            "format-rebind", "instance-slot-name-action", "suffix-deffunction", "suffix-generic"}
 
 
 def _cellsup(*args: str, stdin: str = "", cwd: Path | None = None) -> subprocess.CompletedProcess:
