@@ -307,14 +307,15 @@ def show_taxonomy(kb, fmt: str) -> str:
         return "\n".join(out) + "\n"
     lines = []
 
-    # depth first, in the children's order, without recursion (a taxonomy may be deep)
-    stack = [(root, 0) for root in reversed(list(tax.roots()))]
-    while stack:
-        name, depth = stack.pop()
+    def walk(name: str, depth: int) -> None:
         n = tax.nodes[name]
         attrs = "; ".join(", ".join(f"{a}={v}" for a, v in s.items()) for s in (n.attribute_sets or ()) if s)
         lines.append(f"{'  ' * depth}{n.name} [{n.level}]  {n.description}" + (f"  {{{attrs}}}" if attrs else ""))
-        stack.extend((child, depth + 1) for child in reversed(list(tax.children(name))))
+        for child in tax.children(name):
+            walk(child, depth + 1)
+
+    for root in tax.roots():
+        walk(root, 0)
     return "\n".join(lines) + "\n"
 
 
