@@ -425,19 +425,20 @@ class ExpressionWalker:
                                          f"unsafe call to 'format' in {ctx}: {problem}"))
 
     def slot_values(self, spec, ctx: str) -> None:
-        """``(slot-name value...)``: the name is data, the values are expressions."""
+        """``(slot-name value...)``: the name is data, the values are
+        expressions. A list in the name's place is checked as an expression:
+        CLIPS evaluates one there for an instance (it must give a slot name),
+        and refuses one for a fact, which is no reason to let it through."""
         if isinstance(spec, SList):
+            if spec.items and isinstance(spec.items[0], SList):
+                self.expr(spec.items[0], ctx)
             for item in spec.items[1:]:
                 self.expr(item, ctx)
         else:
             self.expr(spec, ctx)
 
     def instance_slot_values(self, spec, ctx: str) -> None:
-        """``(slot-name value...)`` of an instance made or changed: CLIPS
-        evaluates a list in the name's place (it must give a slot name), so it
-        is an expression there, unlike in a fact."""
-        if isinstance(spec, SList) and spec.items and isinstance(spec.items[0], SList):
-            self.expr(spec.items[0], ctx)
+        """``(slot-name value...)`` of an instance made or changed (:meth:`slot_values`)."""
         self.slot_values(spec, ctx)
 
     def fact(self, fact, ctx: str) -> None:
