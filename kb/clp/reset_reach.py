@@ -123,10 +123,12 @@ def reset_call_diagnostics(sources: list[tuple[str, list]],
     # (a message computed at run time is followed by reset_messages)
     edges = with_stand_ins(edges, self_messages=False)
     engine = frozenset(base_name(f) for f in engine_functions)
-    # what each KB function may reach: in the rule conditions the engine's own
-    # functions are allowed (the trial's stand-ins answer for them)
-    reach = {False: _reaching(edges, frozenset(RESET_TIME_REFUSED) | engine),
-             True: _reaching(edges, frozenset(RESET_TIME_REFUSED))}
+    # what each KB function may reach. A rule condition may call an engine
+    # function itself (the trial's stand-in answers nil, which holds as a
+    # constraint does), but not a KB function that calls one: the stand-in's
+    # value would steer the KB's code another way than the real one's
+    reaching = _reaching(edges, frozenset(RESET_TIME_REFUSED) | engine)
+    reach = {False: reaching, True: reaching}
     roots = [reset_time_calls(items) for _, items in sources]
     messages = frozenset(n for n in edges if n.startswith("message ")) if every_handler \
         else reset_messages(sources, edges, (name for calls in roots for _, name, _ in calls))

@@ -120,7 +120,14 @@ class Walker(ExpressionWalker):
             if isinstance(item, SList):
                 prev = items[i - 1] if i else None
                 if isinstance(prev, Atom) and prev.is_symbol and prev.text in (":", "="):
-                    self.expr(item, ctx + f" ('{prev.text}' constraint)")
+                    # a '=' constraint's value is what the slot must hold, bound to the
+                    # pattern's variable and so passed on: no engine function there
+                    outer = self.in_conditions
+                    self.in_conditions = outer and prev.text == ":"
+                    try:
+                        self.expr(item, ctx + f" ('{prev.text}' constraint)")
+                    finally:
+                        self.in_conditions = outer
                 else:
                     self.pattern(item, ctx)
 

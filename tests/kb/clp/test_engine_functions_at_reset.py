@@ -1,0 +1,63 @@
+"""The engine's registered functions in what a reset evaluates (``KB404``).
+
+The load trial resets the text in a child where the engine's Python functions
+are stand-ins answering nil. A rule condition may call one itself (nil holds
+as a constraint does: the trial matches the most), but its value must not
+reach the KB's own code: a KB function given the real value may take another
+branch than the trial's (a deep recursion, a long loop) and crash the engine's
+own reset after the trial passed.
+"""
+from __future__ import annotations
+
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+from kb.clp import check_clp
+
+DEEP = ("(deffunction zz-deep (?n) (if (> ?n 0) then (+ 1 (zz-deep (- ?n 1))) else 0))\n"
+        "(deffunction zz-g (?v) (if (neq ?v nil) then (zz-deep 1000000) else 0))\n")
+ROOT = Path(__file__).parents[3]
+
+
+def _codes(text: str) -> list[tuple[int, str]]:
+    return [(d.line, d.code) for d in check_clp(text, "e.clp", allowed=frozenset({"zz-py"}))]
+
+
+@pytest.mark.parametrize("rule", [
+    "(defrule zz-r (zz-go) (test (> (zz-g (zz-py)) -1)) => )",              # into a KB function
+    "(deffunction zz-h () (zz-g (zz-py)))\n(defrule zz-r (zz-go) (test (> (zz-h) -1)) => )",  # through one
+    "(defrule zz-r (zz-a ?x&=(zz-py)) (test (> (zz-g ?x) -1)) => )",        # bound by a '=' constraint
+])
+def test_an_engine_functions_value_may_not_reach_the_kbs_code_at_a_reset(rule):
+    text = DEEP + "(deffacts zz-d (zz-go) (zz-a 1))\n" + rule + "\n"
+    codes = _codes(text)
+    assert codes and all(code == "KB404" for _, code in codes), codes
+
+
+@pytest.mark.parametrize("rule", [
+    "(defrule zz-r (zz-a ?x&:(zz-py ?x)) => )",
+    "(defrule zz-r (zz-a ?x) (test (> (zz-py) ?x)) => )",
+    "(defrule zz-r (zz-a ?x) (test (> (zz-g 0) (zz-py))) => )",   # side by side, not passed in
+])
+def test_an_engine_function_called_by_a_condition_itself_stays_allowed(rule):
+    assert _codes(DEEP + "(deffacts zz-d (zz-a 1))\n" + rule + "\n") == []
+
+
+def test_the_refused_file_crashes_the_engine_that_trusts_it(tmp_path):
+    """The control: loaded with trust (no check), the engine's own reset, where
+    zz-py answers 1, takes the deep branch and the process dies; refused, the
+    same file never reaches CLIPS."""
+    clp = tmp_path / "eng.clp"
+    clp.write_text(DEEP + "(deffacts zz-d (zz-go))\n(defrule zz-r (zz-go) (test (> (zz-g (zz-py)) -1)) => )\n")
+    code = ("import sys\nfrom engine.clips import Engine, ClipsError\n"
+            "e = Engine(trust=sys.argv[2] == 'trust'); e.define_function('zz-py', lambda: 1)\n"
+            "try:\n    e.load_rules([sys.argv[1]]); print('loaded')\n"
+            "except ClipsError as exc:\n    print('refused', exc.diagnostics[0].code)\n")
+    run = [sys.executable, "-c", code, str(clp)]
+    res = subprocess.run(run + ["trust"], capture_output=True, text=True, timeout=120, cwd=ROOT)
+    assert res.returncode < 0, (res.returncode, res.stdout, res.stderr)
+    res = subprocess.run(run + ["check"], capture_output=True, text=True, timeout=120, cwd=ROOT)
+    assert res.returncode == 0 and res.stdout.split() == ["refused", "KB404"], (res.stdout, res.stderr)
