@@ -208,19 +208,13 @@ class ExpressionWalker:
         # name: only CLIPS's functions, by their exact names, read some
         # arguments as data (facts, slot overrides).
         if name in self.functions:
-            # in a rule condition, an engine function's value may not reach the
-            # KB's code: the trial's stand-in (nil) would steer it otherwise
-            outer, self.in_conditions = self.in_conditions, False
-            try:
-                for item in args:
-                    if isinstance(item, SList) and item.head == "expand$":
-                        # spread into the KB's own function, whose body is checked on its own
-                        for inner in item.items[1:]:
-                            self.expr(inner, ctx)
-                    else:
-                        self.expr(item, ctx)
-            finally:
-                self.in_conditions = outer
+            for item in args:
+                if isinstance(item, SList) and item.head == "expand$":
+                    # spread into the KB's own function, whose body is checked on its own
+                    for inner in item.items[1:]:
+                        self.expr(inner, ctx)
+                else:
+                    self.expr(item, ctx)
         elif name == "assert":
             for fact in args:
                 self.fact(fact, ctx)

@@ -57,7 +57,7 @@ from .grammar import CONSTRUCTS, grammar_problems
 from .hidden import hidden_constructs, nested_constructs, unreadable_constructs
 from .policy import CLIPS_FUNCTIONS, REFUSED_FUNCTIONS
 from .reader import Atom, ClpSyntaxError, SList, base_name, read_forms
-from .recursion import call_graph, recursion_diagnostics
+from .recursion import CALLS_BY_NAME, call_graph, recursion_diagnostics
 from .reset_reach import reset_call_diagnostics
 
 __all__ = ["check_clp", "assert_safe", "Walker", "CHECK_SECONDS", "OutOfTime"]
@@ -104,7 +104,7 @@ class Walker(ExpressionWalker):
         head = node.head
         if head == "test":
             for item in node.items[1:]:
-                self.expr(item, ctx.replace("pattern", "test CE"))
+                self.condition(item, ctx.replace("pattern", "test CE"))
         elif head in _CE_KEYWORDS:
             for item in node.items[1:]:
                 self.ce(item, ctx)
@@ -112,6 +112,31 @@ class Walker(ExpressionWalker):
             if head is not None:  # a pattern of a template not yet defined makes it an ordered one
                 self.note_used(base_name(head))
             self.pattern(node, ctx)
+
+    def condition(self, node, ctx: str, engine_allowed: bool = True) -> None:
+        """An expression of a rule condition (a ``test`` CE, a constraint). The
+        engine's functions may be called there only when nothing in the same
+        expression is the KB's own code (a function or generic of the KB, or
+        one CLIPS calls by name): the load trial's stand-ins answer nil, and
+        the KB's code given another value than the real one may go another
+        way at the engine's own reset (a deep recursion, a long loop)."""
+        outer = self.in_conditions
+        self.in_conditions = outer and engine_allowed and not self._reaches_kb(node)
+        try:
+            self.expr(node, ctx)
+        finally:
+            self.in_conditions = outer
+
+    def _reaches_kb(self, node) -> bool:
+        stack = [node]
+        while stack:
+            node = stack.pop()
+            if isinstance(node, SList):
+                head = base_name(node.head) if node.head is not None else None
+                if head in self.functions or head in CALLS_BY_NAME:
+                    return True
+                stack.extend(node.items)
+        return False
 
     def pattern(self, node: SList, ctx: str) -> None:
         """Data, except what follows a ``:`` (predicate) or ``=`` (return value) constraint."""
@@ -122,12 +147,7 @@ class Walker(ExpressionWalker):
                 if isinstance(prev, Atom) and prev.is_symbol and prev.text in (":", "="):
                     # a '=' constraint's value is what the slot must hold, bound to the
                     # pattern's variable and so passed on: no engine function there
-                    outer = self.in_conditions
-                    self.in_conditions = outer and prev.text == ":"
-                    try:
-                        self.expr(item, ctx + f" ('{prev.text}' constraint)")
-                    finally:
-                        self.in_conditions = outer
+                    self.condition(item, ctx + f" ('{prev.text}' constraint)", prev.text == ":")
                 else:
                     self.pattern(item, ctx)
 

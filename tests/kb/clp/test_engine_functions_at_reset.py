@@ -1,9 +1,9 @@
 """The engine's registered functions in what a reset evaluates (``KB404``).
 
 The load trial resets the text in a child where the engine's Python functions
-are stand-ins answering nil. A rule condition may call one itself (nil holds
-as a constraint does: the trial matches the most), but its value must not
-reach the KB's own code: a KB function given the real value may take another
+are stand-ins answering nil. A rule condition may call one (nil holds as a
+constraint does: the trial matches the most), but not in an expression that
+also runs the KB's own code, nor in a ``=`` constraint, whose value is bound: a KB function given the real value may take another
 branch than the trial's (a deep recursion, a long loop) and crash the engine's
 own reset after the trial passed.
 """
@@ -17,7 +17,8 @@ import pytest
 
 from kb.clp import check_clp
 
-DEEP = ("(deffunction zz-deep (?n) (if (> ?n 0) then (+ 1 (zz-deep (- ?n 1))) else 0))\n"
+DEEP = ("(deffunction zz-c (?a ?b) (> ?a ?b))\n"
+        "(deffunction zz-deep (?n) (if (> ?n 0) then (+ 1 (zz-deep (- ?n 1))) else 0))\n"
         "(deffunction zz-g (?v) (if (neq ?v nil) then (zz-deep 1000000) else 0))\n")
 ROOT = Path(__file__).parents[3]
 
@@ -30,6 +31,9 @@ def _codes(text: str) -> list[tuple[int, str]]:
     "(defrule zz-r (zz-go) (test (> (zz-g (zz-py)) -1)) => )",              # into a KB function
     "(deffunction zz-h () (zz-g (zz-py)))\n(defrule zz-r (zz-go) (test (> (zz-h) -1)) => )",  # through one
     "(defrule zz-r (zz-a ?x&=(zz-py)) (test (> (zz-g ?x) -1)) => )",        # bound by a '=' constraint
+    "(defrule zz-r (zz-go) (test (progn$ (?v (create$ (zz-py))) (zz-g ?v))) => )",  # by a variable
+    "(defrule zz-r (zz-go) (test (> (zz-g 0) (zz-py))) => )",                # beside the KB's code
+    "(defrule zz-r (zz-a ?x&:(> (length$ (sort zz-c (zz-py) 1)) 0)) => )",   # a comparison CLIPS calls
 ])
 def test_an_engine_functions_value_may_not_reach_the_kbs_code_at_a_reset(rule):
     text = DEEP + "(deffacts zz-d (zz-go) (zz-a 1))\n" + rule + "\n"
@@ -40,7 +44,7 @@ def test_an_engine_functions_value_may_not_reach_the_kbs_code_at_a_reset(rule):
 @pytest.mark.parametrize("rule", [
     "(defrule zz-r (zz-a ?x&:(zz-py ?x)) => )",
     "(defrule zz-r (zz-a ?x) (test (> (zz-py) ?x)) => )",
-    "(defrule zz-r (zz-a ?x) (test (> (zz-g 0) (zz-py))) => )",   # side by side, not passed in
+    "(defrule zz-r (zz-a ?x) (test (> (zz-g 0) 1)) (test (> (zz-py) ?x)) => )",  # in separate conditions
 ])
 def test_an_engine_function_called_by_a_condition_itself_stays_allowed(rule):
     assert _codes(DEEP + "(deffacts zz-d (zz-a 1))\n" + rule + "\n") == []
