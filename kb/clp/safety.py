@@ -57,7 +57,7 @@ from .grammar import CONSTRUCTS, grammar_problems
 from .hidden import hidden_constructs, nested_constructs, unreadable_constructs
 from .policy import CLIPS_FUNCTIONS, REFUSED_FUNCTIONS
 from .reader import Atom, ClpSyntaxError, SList, base_name, read_forms
-from .recursion import CALLS_BY_NAME, call_graph, recursion_diagnostics
+from .recursion import call_graph, named_calls, recursion_diagnostics
 from .reset_reach import reset_call_diagnostics
 
 __all__ = ["check_clp", "assert_safe", "Walker", "CHECK_SECONDS", "OutOfTime"]
@@ -117,7 +117,8 @@ class Walker(ExpressionWalker):
         """An expression of a rule condition (a ``test`` CE, a constraint). The
         engine's functions may be called there only when nothing in the same
         expression is the KB's own code (a function or generic of the KB, or
-        one CLIPS calls by name): the load trial's stand-ins answer nil, and
+        what CLIPS calls by itself: a message sent, a comparison of ``sort``,
+        :func:`~kb.clp.recursion.named_calls`): the load trial's stand-ins answer nil, and
         the KB's code given another value than the real one may go another
         way at the engine's own reset (a deep recursion, a long loop)."""
         outer = self.in_conditions
@@ -133,7 +134,7 @@ class Walker(ExpressionWalker):
             node = stack.pop()
             if isinstance(node, SList):
                 head = base_name(node.head) if node.head is not None else None
-                if head in self.functions or head in CALLS_BY_NAME:
+                if head in self.functions or named_calls(node):   # the KB's code, or what CLIPS calls
                     return True
                 stack.extend(node.items)
         return False

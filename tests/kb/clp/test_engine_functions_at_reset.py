@@ -34,6 +34,8 @@ def _codes(text: str) -> list[tuple[int, str]]:
     "(defrule zz-r (zz-go) (test (progn$ (?v (create$ (zz-py))) (zz-g ?v))) => )",  # by a variable
     "(defrule zz-r (zz-go) (test (> (zz-g 0) (zz-py))) => )",                # beside the KB's code
     "(defrule zz-r (zz-a ?x&:(> (length$ (sort zz-c (zz-py) 1)) 0)) => )",   # a comparison CLIPS calls
+    "(defclass C (is-a USER))\n(defmessage-handler C zz-m (?v) (zz-g ?v))\n"
+    "(defrule zz-r (object (is-a C) (name ?o)) (test (send ?o zz-m (zz-py))) => )",  # a message's handler
 ])
 def test_an_engine_functions_value_may_not_reach_the_kbs_code_at_a_reset(rule):
     text = DEEP + "(deffacts zz-d (zz-go) (zz-a 1))\n" + rule + "\n"
