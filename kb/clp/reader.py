@@ -15,15 +15,20 @@ from __future__ import annotations
 
 import re
 from dataclasses import dataclass
+from sys import intern
 from typing import Iterator
 
 __all__ = [
-    "Atom", "SList", "ClpSyntaxError", "MAX_DEPTH", "NUMBER", "INTEGER", "tokenize", "read_forms",
+    "Atom", "SList", "ClpSyntaxError", "ClpTooLarge", "MAX_DEPTH", "MAX_TOKENS", "NUMBER", "INTEGER", "tokenize", "read_forms",
     "top_level_forms", "split_forms", "open_parens", "unquote", "base_name", "moved", "string_fact",
     "FACT_STRING_FUNCTIONS",
 ]
 
 MAX_DEPTH = 200  # deeper nesting than any real program; keeps the walker off Python's recursion limit
+#: Tokens one text may hold: each costs some 80 bytes read, so a file of
+#: millions of one-letter symbols would take gigabytes before any budget looks
+#: (the shipped rules hold some 12,000 in all).
+MAX_TOKENS = 2_000_000
 
 #: A CLIPS number (integer or float) as one token's whole text.
 NUMBER = re.compile(r"[+-]?(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?")
@@ -31,7 +36,7 @@ NUMBER = re.compile(r"[+-]?(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?")
 INTEGER = re.compile(r"[+-]?\d+")
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, slots=True)
 class Atom:
     """A symbol, number, variable, connective or string, with its line."""
 
@@ -48,7 +53,7 @@ class Atom:
         return not self.is_string and not self.is_variable
 
 
-@dataclass
+@dataclass(slots=True)
 class SList:
     """A parenthesised list; ``line`` is the line of its ``(``."""
 
@@ -70,6 +75,10 @@ class ClpSyntaxError(Exception):
         super().__init__(message)
         self.line = line
         self.message = message
+
+
+class ClpTooLarge(ClpSyntaxError):
+    """Text of more than :data:`MAX_TOKENS` tokens (read no further)."""
 
 
 # One pass over the text, token for token as CLIPS's scanner reads it, so that
@@ -141,14 +150,17 @@ def read_forms(text: str) -> list:
     """Read CLIPS text into top-level :class:`Atom`/:class:`SList` items.
 
     Raises :class:`ClpSyntaxError` (line, message) on an unterminated string,
-    an unbalanced parenthesis or nesting deeper than :data:`MAX_DEPTH`.
+    an unbalanced parenthesis, nesting deeper than :data:`MAX_DEPTH` or more
+    than :data:`MAX_TOKENS` tokens.
 
     >>> [x.head for x in read_forms('(deffacts a (b "c)")) ; (d\\n(e)')]
     ['deffacts', 'e']
     """
     top: list = []
     stack: list[SList] = []
-    for kind, value, line in tokenize(text):
+    for count, (kind, value, line) in enumerate(tokenize(text)):
+        if count >= MAX_TOKENS:
+            raise ClpTooLarge(line, f"more than {MAX_TOKENS:,} tokens in one text (split it into smaller files)")
         if kind == "lp":
             if len(stack) >= MAX_DEPTH:
                 raise ClpSyntaxError(line, f"parentheses nested deeper than {MAX_DEPTH}")
@@ -160,7 +172,9 @@ def read_forms(text: str) -> list:
                 raise ClpSyntaxError(line, "unexpected ')' with no matching '('")
             stack.pop()
         else:
-            atom = Atom(value, line, is_string=(kind == "str"))
+            # one copy of each name or number however often it stands (a long
+            # file repeats a few); strings are kept as they are
+            atom = Atom(value, line, True) if kind == "str" else Atom(intern(value), line)
             (stack[-1].items if stack else top).append(atom)
     if stack:
         raise ClpSyntaxError(stack[0].line, "'(' opened here is never closed"

@@ -56,7 +56,7 @@ from .expressions import ExpressionWalker
 from .grammar import CONSTRUCTS, grammar_problems
 from .hidden import hidden_constructs, nested_constructs, unreadable_constructs
 from .policy import CLIPS_FUNCTIONS, REFUSED_FUNCTIONS
-from .reader import Atom, ClpSyntaxError, SList, base_name, read_forms
+from .reader import Atom, ClpSyntaxError, ClpTooLarge, SList, base_name, read_forms
 from .recursion import call_graph, named_calls, recursion_diagnostics
 from .reset_reach import reset_call_diagnostics
 
@@ -361,6 +361,9 @@ def check_clp(text: str, path: str = "<input>", allowed: Iterable[str] = frozens
     except ClpSyntaxError as exc:
         # where the reader stops, CLIPS's scanner may read on differently: every
         # construct keyword CLIPS's error recovery could reach is named as well
+        # (not in a text too large to read on: it is refused whole)
+        if isinstance(exc, ClpTooLarge):
+            return [Diagnostic(path, exc.line, "KB301", exc.message)]
         return [Diagnostic(path, exc.line, "KB301", exc.message)] + [
             Diagnostic(path, line, "KB405", f"construct keyword '{keyword}' after a '(' inside text the "
                                             f"check cannot read: after a parse error CLIPS's load could "

@@ -254,3 +254,18 @@ def test_many_handlers_sending_computed_messages_to_themselves_check_in_bounded_
                          cwd=Path(__file__).parents[3])
     assert res.returncode == 0, res.stderr
     assert res.stdout.split() == ["['KB407']", "10000"], res.stdout + res.stderr
+
+
+def test_a_text_of_millions_of_tokens_is_refused_before_it_fills_the_memory(monkeypatch):
+    """Each token read costs some 80 bytes: 8 MiB of one-letter symbols took
+    half a gigabyte, and a set of 32 MiB files gigabytes, before any budget
+    looked. Past MAX_TOKENS (2 million; 10,000 here, for speed) a text is
+    refused whole (KB301)."""
+    from kb.clp import check_clp, reader
+    from kb.clp.reader import Atom
+    assert reader.MAX_TOKENS == 2_000_000
+    monkeypatch.setattr(reader, "MAX_TOKENS", 10_000)
+    text = "(deffacts zz-d (zz-a " + "a " * 10_010 + "))\n"
+    diags = check_clp(text, "big.clp")
+    assert [(d.line, d.code) for d in diags] == [(1, "KB301")] and "tokens" in diags[0].message
+    assert not hasattr(Atom("a", 1), "__dict__")   # a token holds its three fields only
