@@ -9,7 +9,8 @@ from ..errors import Diagnostic
 from .reader import FACT_STRING_FUNCTIONS, Atom, SList, base_name, string_fact
 
 __all__ = ["call_graph", "named_calls", "recursion_diagnostics", "with_stand_ins", "dynamic_defaults",
-           "fact_of_string", "shown_node", "CALLS_BY_NAME", "SENDS_INIT", "ANY_MESSAGE", "PUT_MESSAGES",
+           "fact_of_string", "shown_node", "CALLS_BY_NAME", "SENDS_INIT", "ANY_MESSAGE", "ANY_LINKED_MESSAGE",
+           "PUT_MESSAGES",
            "ANY_TEMPLATE", "CLASS_DEFAULTS"]
 
 _FUNCTION_CONSTRUCTS = ("deffunction", "defmethod", "defmessage-handler")
@@ -27,6 +28,12 @@ _CONDITIONAL = frozenset({"if", "while", "switch", "loop-for-count", "progn$", "
 #: ``foreach`` and ``progn$``.
 _ALWAYS_EVALUATED = {"if": 1, "while": 1, "switch": 1, "and": 1, "or": 1, "loop-for-count": 1,
                      "foreach": 2, "progn$": 1}
+
+#: The instance-set and fact-set queries of :data:`_CONDITIONAL`: the classes
+#: (templates) their variables range over are always evaluated, the query and
+#: the actions may never be (no instance, no fact).
+_QUERIES = frozenset({"do-for-instance", "do-for-all-instances", "delayed-do-for-all-instances",
+                      "do-for-fact", "do-for-all-facts", "delayed-do-for-all-facts"})
 
 #: Functions whose first argument names a function or generic function that
 #: CLIPS calls (``sort``: the comparison; ``call-specific-method``: a method;
@@ -47,8 +54,11 @@ SENDS_INIT = frozenset({"make-instance", "active-make-instance", "initialize-ins
 #: changed through messages (``put-<slot>``, or a slot's ``override-message``).
 #: Neither can be a handler's name (a symbol holds no parenthesis).
 ANY_MESSAGE = "message (any)"
-#: a message computed at run time sent to the instance itself (``?self``)
-ANY_SELF_MESSAGE = "message (any, self)"
+#: a message computed at run time sent to an instance read from a slot of
+#: ``?self`` (``?self:next``, ``dynamic-get``): the walk of a structure of
+#: linked instances (a circuit's gates), which the recursion check does not
+#: follow (a reset's reach does)
+ANY_LINKED_MESSAGE = "message (any, linked)"
 PUT_MESSAGES = "message (put)"
 
 #: The dynamic defaults of a template: ``"template <name>"`` calls what the
@@ -89,6 +99,23 @@ def fact_of_string(node: SList, head: str | None = None):
     return string_fact(literal)[0]
 
 
+def _linked(target) -> bool:
+    """Whether a send's target is read from a slot of ``?self`` (and is not
+    ``?self`` itself anywhere in the expression)."""
+    slot_read = False
+    stack = [target]
+    while stack:
+        node = stack.pop()
+        if isinstance(node, Atom):
+            if node.text == "?self":
+                return False
+            slot_read = slot_read or node.text.startswith("?self:")
+        else:
+            slot_read = slot_read or node.head == "dynamic-get"
+            stack.extend(node.items)
+    return slot_read
+
+
 def _template_of(fact) -> str:
     """The node of the template of ``fact`` (a fact's list), :data:`ANY_TEMPLATE` when not literal."""
     if isinstance(fact, SList) and fact.head is not None:
@@ -106,7 +133,7 @@ def _literal_name(items: list, at: int) -> str | None:
 def named_calls(node: SList) -> list[str]:
     """What the list ``node`` calls besides its head: a message ``send`` sends
     by literal name (``"message <name>"``; :data:`ANY_MESSAGE` for one computed
-    at run time), the function a function of :data:`CALLS_BY_NAME` is given by
+    at run time, :data:`ANY_LINKED_MESSAGE` when sent to an instance a slot holds), the function a function of :data:`CALLS_BY_NAME` is given by
     literal name, the ``create`` and ``init`` messages of an instance made
     (:data:`SENDS_INIT`), the slot messages of one made or changed through
     messages (:data:`PUT_MESSAGES`; ``slot-insert$`` and its kin too),
@@ -121,8 +148,7 @@ def named_calls(node: SList) -> list[str]:
     if head == "send" and len(items) > 2:
         if isinstance(items[2], Atom) and items[2].is_symbol:
             return ["message " + items[2].text]
-        to_self = isinstance(items[1], Atom) and items[1].text == "?self"
-        return [ANY_MESSAGE] + ([ANY_SELF_MESSAGE] if to_self else [])
+        return [ANY_LINKED_MESSAGE if _linked(items[1]) else ANY_MESSAGE]
     if head in CALLS_BY_NAME and len(items) > 1 and isinstance(items[1], Atom) and items[1].is_symbol:
         return [base_name(items[1].text)]
     if head in _SENDS_PUT:
@@ -220,6 +246,10 @@ def _callees(node, out: set[str], every: bool = False) -> None:
             at = _ALWAYS_EVALUATED.get(head)
             if at is not None and len(node.items) > at:
                 stack.append(node.items[at])
+            elif head in _QUERIES and len(node.items) > 1 and isinstance(node.items[1], SList):
+                # the class (or template) of each query variable: ((?v CLASS-EXPR...) ...)
+                stack.extend(item for spec in node.items[1].items if isinstance(spec, SList)
+                             for item in spec.items[1:])
             continue
         if head is not None:
             out.add(head)
@@ -279,7 +309,7 @@ def dynamic_defaults(node: SList) -> list[SList]:
 
 def with_stand_ins(edges: dict[str, set[str]], *, self_messages: bool = True) -> dict[str, set[str]]:
     """``edges`` (name -> what it calls) with the nodes that stand for many:
-    :data:`ANY_SELF_MESSAGE` calls every message handler, :data:`PUT_MESSAGES`
+    :data:`ANY_MESSAGE` calls every message handler, :data:`PUT_MESSAGES`
     every ``put-<slot>`` handler, :data:`ANY_TEMPLATE` every template's
     dynamic defaults. One node each, with an edge from each caller to it,
     keeps the graph linear in the text (an edge from each caller to every
@@ -287,7 +317,9 @@ def with_stand_ins(edges: dict[str, set[str]], *, self_messages: bool = True) ->
     (:func:`~kb.clp.reset_reach.reset_messages` follows the messages on its own)."""
     out = {name: set(calls) for name, calls in edges.items()}
     if self_messages:
-        out[ANY_SELF_MESSAGE] = {name for name in edges if name.startswith("message ")}
+        # a message computed at run time may be any handler's, whatever instance it is sent to
+        # (?self, an alias of it, one a function returns), but one read from a slot
+        out[ANY_MESSAGE] = {name for name in edges if name.startswith("message ")}
         out[PUT_MESSAGES] = {name for name in edges if name.startswith("message put-")}
     out[ANY_TEMPLATE] = {name for name in edges if name.startswith("template ") and name != ANY_TEMPLATE}
     return out
@@ -321,8 +353,8 @@ def recursion_diagnostics(graphs: list[tuple[str, dict[str, tuple[int, set[str]]
         for name, (line, calls) in graph.items():
             where.setdefault(name, (path, line))
             edges.setdefault(name, set()).update(calls)
-    # a message named at run time and sent to the instance itself may be any of its handlers'
-    # (one sent to another instance is not followed: it may well be another class's)
+    # a message named at run time may be any handler's (sent to ?self, to an alias of
+    # it or to another instance alike: any instance may be of any class)
     edges = with_stand_ins(edges)
     known = set(edges)
     for name in edges:

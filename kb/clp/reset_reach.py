@@ -14,8 +14,8 @@ from typing import Iterable
 from ..errors import Diagnostic
 from .policy import RESET_TIME_REFUSED
 from .reader import Atom, SList, base_name
-from .recursion import (ANY_MESSAGE, PUT_MESSAGES, call_graph, dynamic_defaults, fact_of_string, named_calls,
-                        shown_node, with_stand_ins)
+from .recursion import (ANY_LINKED_MESSAGE, ANY_MESSAGE, PUT_MESSAGES, call_graph, dynamic_defaults,
+                        fact_of_string, named_calls, shown_node, with_stand_ins)
 
 __all__ = ["reset_time_calls", "reset_messages", "reset_call_diagnostics"]
 
@@ -96,7 +96,7 @@ def reset_messages(sources: list[tuple[str, list]], edges: dict[str, set[str]],
         if name in seen:
             continue
         seen.add(name)
-        if name == ANY_MESSAGE:
+        if name in (ANY_MESSAGE, ANY_LINKED_MESSAGE):
             queue.extend(handlers)
         elif name == PUT_MESSAGES:
             queue.extend(puts)

@@ -65,7 +65,7 @@ CRASHES = {"format-overflow", "reset-differs-deffunction", "reset-differs-test-c
            "default-dynamic-recursion", "assert-string-recursion", "reset-differs-assert-string",
            "delete-before-make-instance", "slot-replace-put-recursion", "template-default-dynamic-recursion",
            "template-default-value-recursion", "class-default-value-recursion",
-           "always-evaluated-operand-recursion"}
+           "always-evaluated-operand-recursion", "query-class-recursion", "computed-send-alias-recursion"}
 # Attacks on a construct CLIPS refuses while loading the rest of the file: the
 # damage comes with a reset after that load error (which the engine never does).
 RESET_AFTER_ERROR = {"template-refused"}

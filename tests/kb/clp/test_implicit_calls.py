@@ -266,6 +266,22 @@ def test_an_assert_in_a_rule_condition_cannot_recurse():
     ("(foreach ?x (create$ (zz-f)) 1)", True),   # the list foreach and progn$ walk
     ("(progn$ (?x (zz-f)) 1)", True),
     ("(foreach ?x (create$ 1) (zz-f))", False),  # the actions: the list may be empty
+    ("(or (zz-f) TRUE)", True),
+    ("(do-for-all-instances ((?x (zz-c))) TRUE 1)", True),   # the class of a query's variable
+    ("(do-for-instance ((?x ZZ-C)) (zz-f) 1)", False),        # the query: there may be no instance
 ])
 def test_what_decides_a_condition_or_loop_is_always_evaluated(body, refused):
-    assert (_codes(f"(deffunction zz-f () {body})\n") == [(1, "KB407")]) == refused
+    text = f"(defclass ZZ-C (is-a USER))\n(deffunction zz-c () (zz-f) ZZ-C)\n(deffunction zz-f () {body})\n"
+    assert ((3, "KB407") in _codes(text)) == refused
+
+
+@pytest.mark.parametrize("target, refused", [
+    ("?self", True), ("?me", True),                    # ?self, or an alias of it
+    ("(zz-me ?self)", True), ("(instance-address [zz-x])", True),   # what a function returns
+    ("?self:next", False), ("(dynamic-get next)", False),          # an instance a slot holds: a linked structure
+    ("(if ?self:next then ?self:next else ?self)", True),
+])
+def test_a_computed_message_is_any_handlers_whatever_the_instance(target, refused):
+    text = ("(deffunction zz-me (?x) ?x)\n(defclass ZZ-C (is-a USER) (slot next))\n"
+            f"(defmessage-handler ZZ-C zz-m () (bind ?me ?self) (send {target} (sym-cat zz- m)))\n")
+    assert ((3, "KB407") in _codes(text)) == refused
