@@ -20,7 +20,7 @@ import time
 from pathlib import Path
 
 from kb.check import sibling_definition, unique_diagnostics
-from kb.errors import Diagnostic, KBError, escape_controls
+from kb.errors import Diagnostic, KBError, escape_controls, escape_name
 from kb.loader import is_kb_root
 
 from .kb_loads import clips_loads
@@ -248,8 +248,9 @@ def load_summary(engine, kb) -> dict:
 
 
 def _say(text: str) -> None:
-    """Print a line that may hold file names or CLIPS names (escapes shown escaped)."""
-    print(escape_controls(text))
+    """Print one line that may hold file names or CLIPS names: escapes, line
+    feeds and tabs shown escaped, so that a name cannot print a line of its own."""
+    print(escape_name(text))
 
 
 def cmd_load(args) -> int:
