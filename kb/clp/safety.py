@@ -92,6 +92,25 @@ class _Clock:
             raise OutOfTime
 
 
+def _condition_exprs(node):
+    """The expressions of a rule's condition ``node``: a ``test`` CE's, and
+    those after a ``:`` or ``=`` constraint in its patterns, nested CEs too."""
+    stack = [node]
+    while stack:
+        node = stack.pop()
+        if not isinstance(node, SList):
+            continue
+        if node.head == "test":
+            yield from node.items[1:]
+            continue
+        for i, item in enumerate(node.items):
+            prev = node.items[i - 1] if i else None
+            if isinstance(item, SList) and isinstance(prev, Atom) and prev.text in (":", "="):
+                yield item
+            elif isinstance(item, SList):
+                stack.append(item)
+
+
 class Walker(ExpressionWalker):
     """The construct walk: each construct's parts, the patterns of rules, and
     the expressions in them (:class:`ExpressionWalker`)."""
@@ -114,19 +133,27 @@ class Walker(ExpressionWalker):
             self.pattern(node, ctx)
 
     def condition(self, node, ctx: str, engine_allowed: bool = True) -> None:
-        """An expression of a rule condition (a ``test`` CE, a constraint). The
-        engine's functions may be called there only when nothing in the same
-        expression is the KB's own code (a function or generic of the KB, or
-        what CLIPS calls by itself: a message sent, a comparison of ``sort``,
-        :func:`~kb.clp.recursion.named_calls`): the load trial's stand-ins answer nil, and
-        the KB's code given another value than the real one may go another
-        way at the engine's own reset (a deep recursion, a long loop)."""
+        """An expression of a rule condition (a ``test`` CE, a constraint);
+        ``engine_allowed``: False where the engine's functions may not be
+        called even when the rule's conditions allow them (a ``=`` constraint,
+        whose value is bound and passed on)."""
         outer = self.in_conditions
-        self.in_conditions = outer and engine_allowed and not self._reaches_kb(node)
+        self.in_conditions = outer and engine_allowed
         try:
             self.expr(node, ctx)
         finally:
             self.in_conditions = outer
+
+    def engine_allowed_in(self, conditions: list) -> bool:
+        """Whether the engine's functions may be called in a rule's
+        ``conditions``: only when none of them runs the KB's own code (a
+        function or generic of the KB, or what CLIPS calls by itself: a
+        message sent, a comparison of ``sort``, :func:`~kb.clp.recursion.named_calls`).
+        The load trial's stand-ins answer nil where the real function answers
+        something else, so the two resets may match other facts, in a ``not``
+        CE as anywhere, and the KB's code, given other values than the trial
+        gave it, may go another way (a deep recursion, a long loop)."""
+        return not any(self._reaches_kb(expr) for item in conditions for expr in _condition_exprs(item))
 
     def _reaches_kb(self, node) -> bool:
         stack = [node]
@@ -226,6 +253,8 @@ class Walker(ExpressionWalker):
             lhs, rhs = body, []
         else:
             lhs, rhs = body[:arrow], body[arrow + 1:]
+        engine_ok = self.engine_allowed_in([item for item in lhs if isinstance(item, SList)
+                                            and item.head != "declare"])
         for item in lhs:
             if isinstance(item, SList) and item.head == "declare":
                 for decl in item.items[1:]:
@@ -234,7 +263,7 @@ class Walker(ExpressionWalker):
                             self.loading(v, f"rule '{name}' {decl.head or 'declaration'}")
             elif isinstance(item, SList):
                 # matched as facts come, the first at the reset
-                self.at_reset = self.in_conditions = True
+                self.at_reset, self.in_conditions = True, engine_ok
                 try:
                     self.ce(item, f"rule '{name}' pattern")
                 finally:

@@ -1,11 +1,13 @@
 """The engine's registered functions in what a reset evaluates (``KB404``).
 
 The load trial resets the text in a child where the engine's Python functions
-are stand-ins answering nil. A rule condition may call one (nil holds as a
-constraint does: the trial matches the most), but not in an expression that
-also runs the KB's own code, nor in a ``=`` constraint, whose value is bound: a KB function given the real value may take another
-branch than the trial's (a deep recursion, a long loop) and crash the engine's
-own reset after the trial passed.
+are stand-ins answering nil. A rule's conditions may call one, but not when
+any of them runs the KB's own code, nor in a ``=`` constraint, whose value is
+bound: the stand-in's answer makes the trial match other facts than the
+engine's reset (a ``not`` CE turns "more" into "fewer"), and the KB's code,
+given values the trial never gave it, may take another branch (a deep
+recursion, a long loop) and crash the engine's own reset after the trial
+passed.
 """
 from __future__ import annotations
 
@@ -32,6 +34,10 @@ def _codes(text: str) -> list[tuple[int, str]]:
     "(deffunction zz-h () (zz-g (zz-py)))\n(defrule zz-r (zz-go) (test (> (zz-h) -1)) => )",  # through one
     "(defrule zz-r (zz-a ?x&=(zz-py)) (test (> (zz-g ?x) -1)) => )",        # bound by a '=' constraint
     "(defrule zz-r (zz-go) (test (progn$ (?v (create$ (zz-py))) (zz-g ?v))) => )",  # by a variable
+    # in another condition of the rule: the stand-in's nil makes the 'not' fail in the trial, the
+    # real FALSE lets it hold, and the KB's function runs on a match the trial never saw
+    "(defrule zz-r (zz-a ?x) (not (zz-a ?y&:(zz-py))) (test (zz-g ?x)) => )",
+    "(defrule zz-r (zz-a ?x&:(> (zz-py) 0)) (test (> (zz-g ?x) -1)) => )",
     "(defrule zz-r (zz-go) (test (> (zz-g 0) (zz-py))) => )",                # beside the KB's code
     "(defrule zz-r (zz-a ?x&:(> (length$ (sort zz-c (zz-py) 1)) 0)) => )",   # a comparison CLIPS calls
     "(defclass C (is-a USER))\n(defmessage-handler C zz-m (?v) (zz-g ?v))\n"
@@ -46,7 +52,7 @@ def test_an_engine_functions_value_may_not_reach_the_kbs_code_at_a_reset(rule):
 @pytest.mark.parametrize("rule", [
     "(defrule zz-r (zz-a ?x&:(zz-py ?x)) => )",
     "(defrule zz-r (zz-a ?x) (test (> (zz-py) ?x)) => )",
-    "(defrule zz-r (zz-a ?x) (test (> (zz-g 0) 1)) (test (> (zz-py) ?x)) => )",  # in separate conditions
+    "(defrule zz-r (zz-a ?x) (not (zz-b ?x&:(zz-py ?x))) => )",
 ])
 def test_an_engine_function_called_by_a_condition_itself_stays_allowed(rule):
     assert _codes(DEEP + "(deffacts zz-d (zz-a 1))\n" + rule + "\n") == []
