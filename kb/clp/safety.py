@@ -55,7 +55,7 @@ from .definitions import builtin_definitions, definitions_in, sound_template, te
 from .expressions import ExpressionWalker
 from .grammar import CONSTRUCTS, grammar_problems
 from .hidden import hidden_constructs, nested_constructs, unreadable_constructs
-from .policy import CLIPS_FUNCTIONS, REFUSED_FUNCTIONS
+from .policy import CLIPS_FUNCTIONS, LOAD_TIME_REFUSED, REFUSED_FUNCTIONS
 from .reader import Atom, ClpSyntaxError, ClpTooLarge, SList, base_name, read_forms
 from .recursion import call_graph, named_calls, recursion_diagnostics
 from .reset_reach import reset_call_diagnostics
@@ -90,6 +90,36 @@ class _Clock:
     def check(self) -> None:
         if time.monotonic() > self.deadline:
             raise OutOfTime
+
+
+#: What writes state another condition (of the rule or of another rule) may
+#: read back while the same reset matches: facts, instances, slots.
+_STATE_WRITERS = frozenset(name for name, why in LOAD_TIME_REFUSED.items()
+                           if why in ("changes the facts", "changes instances or sends a message"))
+
+
+def _writes_state(node) -> bool:
+    """Whether the expression ``node`` calls one of :data:`_STATE_WRITERS`."""
+    stack = [node]
+    while stack:
+        node = stack.pop()
+        if isinstance(node, SList):
+            if node.head is not None and base_name(node.head) in _STATE_WRITERS:
+                return True
+            stack.extend(node.items)
+    return False
+
+
+def _global_binds(node):
+    """The ``(bind ?*global* ...)`` lists in the expression ``node``."""
+    stack = [node]
+    while stack:
+        node = stack.pop()
+        if isinstance(node, SList):
+            if node.head == "bind" and len(node.items) > 1 and isinstance(node.items[1], Atom) \
+                    and node.items[1].text.startswith("?*"):
+                yield node
+            stack.extend(node.items)
 
 
 def _condition_exprs(node):
@@ -137,6 +167,12 @@ class Walker(ExpressionWalker):
         ``engine_allowed``: False where the engine's functions may not be
         called even when the rule's conditions allow them (a ``=`` constraint,
         whose value is bound and passed on)."""
+        for bind in _global_binds(node):
+            self.diags.append(Diagnostic(
+                self.path, bind.line, "KB401",
+                f"unsafe call to 'bind' of the global '{bind.items[1].text}' in {ctx}: CLIPS cannot change a "
+                f"global while it matches patterns and ends the process (a system error); bind it in a "
+                f"deffunction the condition calls, or in a rule action"))
         outer = self.in_conditions
         self.in_conditions = outer and engine_allowed
         try:
@@ -152,8 +188,11 @@ class Walker(ExpressionWalker):
         The load trial's stand-ins answer nil where the real function answers
         something else, so the two resets may match other facts, in a ``not``
         CE as anywhere, and the KB's code, given other values than the trial
-        gave it, may go another way (a deep recursion, a long loop)."""
-        return not any(self._reaches_kb(expr) for item in conditions for expr in _condition_exprs(item))
+        gave it, may go another way (a deep recursion, a long loop). Nor when
+        one of them writes state (an instance's slot, :data:`_STATE_WRITERS`):
+        another rule's condition could read the engine's value back."""
+        return not any(self._reaches_kb(expr) or _writes_state(expr)
+                       for item in conditions for expr in _condition_exprs(item))
 
     def _reaches_kb(self, node) -> bool:
         stack = [node]

@@ -38,6 +38,12 @@ def _codes(text: str) -> list[tuple[int, str]]:
     # real FALSE lets it hold, and the KB's function runs on a match the trial never saw
     "(defrule zz-r (zz-a ?x) (not (zz-a ?y&:(zz-py))) (test (zz-g ?x)) => )",
     "(defrule zz-r (zz-a ?x&:(> (zz-py) 0)) (test (> (zz-g ?x) -1)) => )",
+    # it only decides whether the next condition runs at all
+    "(defrule zz-r (zz-go) (test (neq (zz-py) nil)) (test (> (zz-deep 1000000) -1)) => )",
+    # written into a non-reactive slot by one rule's condition, read back by another rule's
+    "(defclass ZZ-C (is-a USER) (slot a (pattern-match non-reactive)))\n(definstances zz-i (zz-o of ZZ-C (a nil)))\n"
+    "(defrule zz-ra (zz-go) (test (progn (modify-instance [zz-o] (a (zz-py))) TRUE)) => )\n"
+    "(defrule zz-rb (zz-go) (test (> (zz-g (send [zz-o] get-a)) -1)) => )",
     "(defrule zz-r (zz-go) (test (> (zz-g 0) (zz-py))) => )",                # beside the KB's code
     "(defrule zz-r (zz-a ?x&:(> (length$ (sort zz-c (zz-py) 1)) 0)) => )",   # a comparison CLIPS calls
     "(defclass C (is-a USER))\n(defmessage-handler C zz-m (?v) (zz-g ?v))\n"
@@ -73,3 +79,25 @@ def test_the_refused_file_crashes_the_engine_that_trusts_it(tmp_path):
     assert res.returncode < 0, (res.returncode, res.stdout, res.stderr)
     res = subprocess.run(run + ["check"], capture_output=True, text=True, timeout=120, cwd=ROOT)
     assert res.returncode == 0 and res.stdout.split() == ["refused", "KB404"], (res.stdout, res.stderr)
+
+
+def test_a_global_bound_in_a_rule_condition_is_refused(tmp_path):
+    """CLIPS cannot change a global while it matches patterns: binding one in
+    a test CE or a constraint ends the process with a system error."""
+    text = ("(defglobal ?*zz-g* = nil)\n(deffacts zz-d (zz-go))\n"
+            "(defrule zz-a (zz-go) => (assert (zz-x)))\n"
+            "(defrule zz-r (zz-x) (test (progn (bind ?*zz-g* 1) TRUE)) => )\n"
+            "(defrule zz-s (zz-x ?v&:(progn (bind ?*zz-g* ?v) TRUE)) => )\n")
+    diags = check_clp(text, "g.clp")
+    assert [(d.line, d.code) for d in diags] == [(4, "KB401"), (5, "KB401")], diags
+    assert all("'?*zz-g*'" in d.message for d in diags)
+    # a deffunction the condition calls may bind it, and a local variable may be bound there
+    assert check_clp("(defglobal ?*zz-g* = nil)\n(deffunction zz-b (?v) (bind ?*zz-g* ?v) TRUE)\n"
+                     "(defrule zz-r (zz-x ?v&:(zz-b ?v)) (test (progn (bind ?l 1) TRUE)) => )\n", "ok.clp") == []
+    # the control: raw CLIPS ends the process
+    clp = tmp_path / "g.clp"
+    clp.write_text(text)
+    code = f"import clips; e = clips.Environment(); e.load({str(clp)!r}); e.reset(); e.run(); print('survived')"
+    res = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=60)
+    assert res.returncode != 0 and "survived" not in res.stdout
+    assert "EVALUATN3" in res.stdout + res.stderr
