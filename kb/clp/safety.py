@@ -55,7 +55,7 @@ from .definitions import builtin_definitions, definitions_in, sound_template, te
 from .expressions import ExpressionWalker
 from .grammar import CONSTRUCTS, grammar_problems
 from .hidden import hidden_constructs, nested_constructs, unreadable_constructs
-from .policy import CLIPS_FUNCTIONS, LOAD_TIME_REFUSED, REFUSED_FUNCTIONS
+from .policy import CLIPS_FUNCTIONS, LOAD_TIME_REFUSED, REFUSED_FUNCTIONS, SAFE_FUNCTIONS
 from .reader import Atom, ClpSyntaxError, ClpTooLarge, SList, base_name, read_forms
 from .recursion import call_graph, named_calls, recursion_diagnostics
 from .reset_reach import reset_call_diagnostics
@@ -93,9 +93,12 @@ class _Clock:
 
 
 #: What writes state another condition (of the rule or of another rule) may
-#: read back while the same reset matches: facts, instances, slots.
+#: read back while the same reset matches: facts, instances, slots, the
+#: engine's settings, its error flag, the focus stack, the agenda.
 _STATE_WRITERS = frozenset(name for name, why in LOAD_TIME_REFUSED.items()
-                           if why in ("changes the facts", "changes instances or sends a message"))
+                           if why in ("changes the facts", "changes instances or sends a message")) | \
+    frozenset(name for name in SAFE_FUNCTIONS if name.startswith("set-")) | \
+    {"setgen", "clear-error", "focus", "pop-focus", "clear-focus-stack", "refresh", "refresh-agenda", "halt"}
 
 
 def _writes_state(node) -> bool:
@@ -189,8 +192,9 @@ class Walker(ExpressionWalker):
         something else, so the two resets may match other facts, in a ``not``
         CE as anywhere, and the KB's code, given other values than the trial
         gave it, may go another way (a deep recursion, a long loop). Nor when
-        one of them writes state (an instance's slot, :data:`_STATE_WRITERS`):
-        another rule's condition could read the engine's value back."""
+        one of them writes state (an instance's slot, a setting,
+        :data:`_STATE_WRITERS`): another rule's condition could read the
+        engine's value back."""
         return not any(self._reaches_kb(expr) or _writes_state(expr)
                        for item in conditions for expr in _condition_exprs(item))
 

@@ -44,6 +44,9 @@ def _codes(text: str) -> list[tuple[int, str]]:
     "(defclass ZZ-C (is-a USER) (slot a (pattern-match non-reactive)))\n(definstances zz-i (zz-o of ZZ-C (a nil)))\n"
     "(defrule zz-ra (zz-go) (test (progn (modify-instance [zz-o] (a (zz-py))) TRUE)) => )\n"
     "(defrule zz-rb (zz-go) (test (> (zz-g (send [zz-o] get-a)) -1)) => )",
+    # ... or into the engine's error flag, read back by another rule's condition
+    "(defrule zz-ra (zz-go) (test (progn (set-error (zz-py)) TRUE)) => )\n"
+    "(defrule zz-rb (zz-go) (test (> (zz-g (get-error)) -1)) => )",
     "(defrule zz-r (zz-go) (test (> (zz-g 0) (zz-py))) => )",                # beside the KB's code
     "(defrule zz-r (zz-a ?x&:(> (length$ (sort zz-c (zz-py) 1)) 0)) => )",   # a comparison CLIPS calls
     "(defclass C (is-a USER))\n(defmessage-handler C zz-m (?v) (zz-g ?v))\n"
