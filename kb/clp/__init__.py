@@ -6,7 +6,8 @@
 - :mod:`kb.clp.definitions`: the functions and templates a text defines;
 - :mod:`kb.clp.expressions` and :mod:`kb.clp.safety`: the checking walk;
 - :mod:`kb.clp.recursion`: recursions that never end (``KB407``);
-- :mod:`kb.clp.reset_reach`: what a reset may reach (``KB404``).
+- :mod:`kb.clp.reset_reach`: what a reset may reach (``KB404``);
+- :mod:`kb.clp.conditions`: rule conditions and the engine's functions at a reset.
 
 >>> [d.code for d in check_clp('(defrule r => (system "ls"))', "r.clp")]
 ['KB401']

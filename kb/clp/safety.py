@@ -52,12 +52,13 @@ from typing import Iterable, Mapping
 
 from ..errors import Diagnostic, UnsafeRuleError
 from .definitions import builtin_definitions, definitions_in, sound_template, template_slot_names
+from .conditions import engine_allowed_in, global_binds
 from .expressions import ExpressionWalker
 from .grammar import CONSTRUCTS, grammar_problems
 from .hidden import hidden_constructs, nested_constructs, unreadable_constructs
-from .policy import CLIPS_FUNCTIONS, LOAD_TIME_REFUSED, REFUSED_FUNCTIONS, SAFE_FUNCTIONS
+from .policy import CLIPS_FUNCTIONS, REFUSED_FUNCTIONS
 from .reader import Atom, ClpSyntaxError, ClpTooLarge, SList, base_name, read_forms
-from .recursion import call_graph, named_calls, recursion_diagnostics
+from .recursion import call_graph, recursion_diagnostics
 from .reset_reach import reset_call_diagnostics
 
 __all__ = ["check_clp", "assert_safe", "Walker", "CHECK_SECONDS", "OutOfTime"]
@@ -92,58 +93,6 @@ class _Clock:
             raise OutOfTime
 
 
-#: What writes state another condition (of the rule or of another rule) may
-#: read back while the same reset matches: facts, instances, slots, the
-#: engine's settings, its error flag, the focus stack, the agenda.
-_STATE_WRITERS = frozenset(name for name, why in LOAD_TIME_REFUSED.items()
-                           if why in ("changes the facts", "changes instances or sends a message")) | \
-    frozenset(name for name in SAFE_FUNCTIONS if name.startswith("set-")) | \
-    {"setgen", "clear-error", "focus", "pop-focus", "clear-focus-stack", "refresh", "refresh-agenda", "halt"}
-
-
-def _writes_state(node) -> bool:
-    """Whether the expression ``node`` calls one of :data:`_STATE_WRITERS`."""
-    stack = [node]
-    while stack:
-        node = stack.pop()
-        if isinstance(node, SList):
-            if node.head is not None and base_name(node.head) in _STATE_WRITERS:
-                return True
-            stack.extend(node.items)
-    return False
-
-
-def _global_binds(node):
-    """The ``(bind ?*global* ...)`` lists in the expression ``node``."""
-    stack = [node]
-    while stack:
-        node = stack.pop()
-        if isinstance(node, SList):
-            if node.head == "bind" and len(node.items) > 1 and isinstance(node.items[1], Atom) \
-                    and node.items[1].text.startswith("?*"):
-                yield node
-            stack.extend(node.items)
-
-
-def _condition_exprs(node):
-    """The expressions of a rule's condition ``node``: a ``test`` CE's, and
-    those after a ``:`` or ``=`` constraint in its patterns, nested CEs too."""
-    stack = [node]
-    while stack:
-        node = stack.pop()
-        if not isinstance(node, SList):
-            continue
-        if node.head == "test":
-            yield from node.items[1:]
-            continue
-        for i, item in enumerate(node.items):
-            prev = node.items[i - 1] if i else None
-            if isinstance(item, SList) and isinstance(prev, Atom) and prev.text in (":", "="):
-                yield item
-            elif isinstance(item, SList):
-                stack.append(item)
-
-
 class Walker(ExpressionWalker):
     """The construct walk: each construct's parts, the patterns of rules, and
     the expressions in them (:class:`ExpressionWalker`)."""
@@ -170,7 +119,7 @@ class Walker(ExpressionWalker):
         ``engine_allowed``: False where the engine's functions may not be
         called even when the rule's conditions allow them (a ``=`` constraint,
         whose value is bound and passed on)."""
-        for bind in _global_binds(node):
+        for bind in global_binds(node):
             self.diags.append(Diagnostic(
                 self.path, bind.line, "KB401",
                 f"unsafe call to 'bind' of the global '{bind.items[1].text}' in {ctx}: CLIPS cannot change a "
@@ -182,32 +131,6 @@ class Walker(ExpressionWalker):
             self.expr(node, ctx)
         finally:
             self.in_conditions = outer
-
-    def engine_allowed_in(self, conditions: list) -> bool:
-        """Whether the engine's functions may be called in a rule's
-        ``conditions``: only when none of them runs the KB's own code (a
-        function or generic of the KB, or what CLIPS calls by itself: a
-        message sent, a comparison of ``sort``, :func:`~kb.clp.recursion.named_calls`).
-        The load trial's stand-ins answer nil where the real function answers
-        something else, so the two resets may match other facts, in a ``not``
-        CE as anywhere, and the KB's code, given other values than the trial
-        gave it, may go another way (a deep recursion, a long loop). Nor when
-        one of them writes state (an instance's slot, a setting,
-        :data:`_STATE_WRITERS`): another rule's condition could read the
-        engine's value back."""
-        return not any(self._reaches_kb(expr) or _writes_state(expr)
-                       for item in conditions for expr in _condition_exprs(item))
-
-    def _reaches_kb(self, node) -> bool:
-        stack = [node]
-        while stack:
-            node = stack.pop()
-            if isinstance(node, SList):
-                head = base_name(node.head) if node.head is not None else None
-                if head in self.functions or named_calls(node):   # the KB's code, or what CLIPS calls
-                    return True
-                stack.extend(node.items)
-        return False
 
     def pattern(self, node: SList, ctx: str) -> None:
         """Data, except what follows a ``:`` (predicate) or ``=`` (return value) constraint."""
@@ -296,8 +219,8 @@ class Walker(ExpressionWalker):
             lhs, rhs = body, []
         else:
             lhs, rhs = body[:arrow], body[arrow + 1:]
-        engine_ok = self.engine_allowed_in([item for item in lhs if isinstance(item, SList)
-                                            and item.head != "declare"])
+        engine_ok = engine_allowed_in([item for item in lhs if isinstance(item, SList)
+                                       and item.head != "declare"], self.functions)
         for item in lhs:
             if isinstance(item, SList) and item.head == "declare":
                 for decl in item.items[1:]:
