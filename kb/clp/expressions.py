@@ -206,8 +206,9 @@ class ExpressionWalker:
             self.joined(first, args, ctx)
         # The arguments of the KB's own functions are expressions, whatever the
         # name: only CLIPS's functions, by their exact names, read some
-        # arguments as data (facts, slot overrides).
-        if name in self.functions:
+        # arguments as data (facts, slot overrides). A method the KB adds to a
+        # CLIPS function (refused, KB403) leaves that function's own reading.
+        if name in self.functions and name not in CLIPS_FUNCTIONS:
             for item in args:
                 if isinstance(item, SList) and item.head == "expand$":
                     # spread into the KB's own function, whose body is checked on its own
