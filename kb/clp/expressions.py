@@ -204,10 +204,8 @@ class ExpressionWalker:
         args = node.items[1:]
         if name in MULTIFIELD_JOINERS:
             self.joined(first, args, ctx)
-        # The arguments of the KB's own functions are expressions, whatever the
-        # name: only CLIPS's functions, by their exact names, read some
-        # arguments as data (facts, slot overrides). A method the KB adds to a
-        # CLIPS function (refused, KB403) leaves that function's own reading.
+        # The KB's own functions take expressions, whatever the name: only CLIPS's, by exact
+        # name, read some arguments as data (a method added to one, KB403, leaves its reading).
         if name in self.functions and name not in CLIPS_FUNCTIONS:
             for item in args:
                 if isinstance(item, SList) and item.head == "expand$":
