@@ -18,9 +18,17 @@ from .policy import (
     CLIPS_FUNCTIONS, LOAD_TIME_REFUSED, MAX_LITERAL_LOOP, REFUSED_FUNCTIONS, RESET_TIME_REFUSED,
     SAFE_FUNCTIONS, SORT_COMPARATORS, TERMINAL_NAMES, TERMINAL_READERS,
 )
-from .reader import INTEGER, Atom, ClpSyntaxError, SList, base_name, read_forms, unquote
+from .reader import INTEGER, Atom, SList, base_name, moved, string_fact, unquote
 
-__all__ = ["ExpressionWalker", "moved", "format_problem"]
+__all__ = ["ExpressionWalker", "format_problem"]
+
+#: The functions that change or copy an instance, with slot overrides after
+#: the instance (exact names: a function of the KB whose name merely ends so
+#: is an ordinary call, its arguments expressions).
+INSTANCE_COPIES = frozenset({"duplicate-instance", "active-duplicate-instance", "message-duplicate-instance",
+                             "active-message-duplicate-instance"})
+INSTANCE_CHANGES = INSTANCE_COPIES | {"modify-instance", "active-modify-instance", "message-modify-instance",
+                                      "active-message-modify-instance"}
 
 # A format directive: flags, width, precision, conversion (CLIPS's own set).
 _DIRECTIVE = re.compile(r"%([-+ #0]*)(\d*)(?:\.(\d*))?([a-zA-Z%])")
@@ -73,13 +81,6 @@ def format_problem(control: str) -> str | None:
             return (f"directive '{m.group()}' writes a raw byte, which can make text that is not UTF-8 "
                     f"(write the character itself instead)")
     return None
-
-
-def moved(node, lines: int):
-    """``node`` with every line number shifted by ``lines`` (text read out of a string)."""
-    if isinstance(node, Atom):
-        return Atom(node.text, node.line + lines, node.is_string)
-    return SList([moved(i, lines) for i in node.items], node.line + lines)
 
 
 class _Templates(dict):
@@ -203,7 +204,17 @@ class ExpressionWalker:
         args = node.items[1:]
         if name in MULTIFIELD_JOINERS:
             self.joined(first, args, ctx)
-        if name == "assert":
+        # The KB's own functions take expressions, whatever the name: only CLIPS's, by exact
+        # name, read some arguments as data (a method added to one, KB403, leaves its reading).
+        if name in self.functions and name not in CLIPS_FUNCTIONS:
+            for item in args:
+                if isinstance(item, SList) and item.head == "expand$":
+                    # spread into the KB's own function, whose body is checked on its own
+                    for inner in item.items[1:]:
+                        self.expr(inner, ctx)
+                else:
+                    self.expr(item, ctx)
+        elif name == "assert":
             for fact in args:
                 self.fact(fact, ctx)
         elif name in ("modify", "duplicate"):
@@ -213,11 +224,11 @@ class ExpressionWalker:
                 self.slot_values(spec, ctx)
         elif name in ("make-instance", "active-make-instance"):
             self.instance(args, ctx)
-        elif name.endswith("modify-instance") or name.endswith("duplicate-instance"):
+        elif name in INSTANCE_CHANGES:
             if args:
                 self.expr(args[0], ctx)
             rest = args[1:]
-            if name.endswith("duplicate-instance") and rest and isinstance(rest[0], Atom) and rest[0].text == "to":
+            if name in INSTANCE_COPIES and rest and isinstance(rest[0], Atom) and rest[0].text == "to":
                 for item in rest[1:2]:   # the new instance's name: an expression
                     self.expr(item, ctx)
                 rest = rest[2:]
@@ -252,14 +263,6 @@ class ExpressionWalker:
             self.sort(first, args, ctx)
         elif name in ("call-specific-method", "preview-generic"):
             self.generic_by_name(first, args, ctx)
-        elif name in self.functions:
-            for item in args:
-                if isinstance(item, SList) and item.head == "expand$":
-                    # spread into the KB's own function, whose body is checked on its own
-                    for inner in item.items[1:]:
-                        self.expr(inner, ctx)
-                else:
-                    self.expr(item, ctx)
         else:
             for item in args:
                 self.expr(item, ctx)
@@ -371,13 +374,8 @@ class ExpressionWalker:
                                          f"literal string (or use 'assert')"))
             return
         literal = args[0]
-        try:
-            inner = read_forms(unquote(literal.text))
-        except ClpSyntaxError as exc:
-            inner, problem = [], exc.message
-        else:
-            problem = "" if len(inner) == 1 and isinstance(inner[0], SList) else "it must hold one fact"
-        if problem:
+        fact, problem = string_fact(literal)
+        if fact is None:
             self.diags.append(Diagnostic(self.path, literal.line, "KB401",
                                          f"unsafe call to '{base_name(name)}' in {ctx}: cannot read its "
                                          f"string as a fact ({problem})"))
@@ -387,7 +385,7 @@ class ExpressionWalker:
         # text defined may not be visible there, so its slots count as unknown
         outer, self.run_time_fact = self.run_time_fact, True
         try:
-            self.fact(moved(inner[0], literal.line - 1), f"{ctx} (the fact '{base_name(name)}' reads)")
+            self.fact(fact, f"{ctx} (the fact '{base_name(name)}' reads)")
         finally:
             self.run_time_fact = outer
 
@@ -426,19 +424,20 @@ class ExpressionWalker:
                                          f"unsafe call to 'format' in {ctx}: {problem}"))
 
     def slot_values(self, spec, ctx: str) -> None:
-        """``(slot-name value...)``: the name is data, the values are expressions."""
+        """``(slot-name value...)``: the name is data, the values are
+        expressions. A list in the name's place is checked as an expression:
+        CLIPS evaluates one there for an instance (it must give a slot name),
+        and refuses one for a fact, which is no reason to let it through."""
         if isinstance(spec, SList):
+            if spec.items and isinstance(spec.items[0], SList):
+                self.expr(spec.items[0], ctx)
             for item in spec.items[1:]:
                 self.expr(item, ctx)
         else:
             self.expr(spec, ctx)
 
     def instance_slot_values(self, spec, ctx: str) -> None:
-        """``(slot-name value...)`` of an instance made or changed: CLIPS
-        evaluates a list in the name's place (it must give a slot name), so it
-        is an expression there, unlike in a fact."""
-        if isinstance(spec, SList) and spec.items and isinstance(spec.items[0], SList):
-            self.expr(spec.items[0], ctx)
+        """``(slot-name value...)`` of an instance made or changed (:meth:`slot_values`)."""
         self.slot_values(spec, ctx)
 
     def fact(self, fact, ctx: str) -> None:

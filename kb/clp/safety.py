@@ -52,11 +52,14 @@ from typing import Iterable, Mapping
 
 from ..errors import Diagnostic, UnsafeRuleError
 from .definitions import builtin_definitions, definitions_in, sound_template, template_slot_names
+from .conditions import engine_allowed_in, global_binds
 from .expressions import ExpressionWalker
-from .grammar import CONSTRUCTS, grammar_problems, hidden_constructs, nested_constructs, unreadable_constructs
+from .grammar import CONSTRUCTS, grammar_problems
+from .hidden import hidden_constructs, nested_constructs, unreadable_constructs
 from .policy import CLIPS_FUNCTIONS, REFUSED_FUNCTIONS
-from .reader import Atom, ClpSyntaxError, SList, base_name, read_forms
-from .recursion import call_graph, recursion_diagnostics, reset_call_diagnostics
+from .reader import Atom, ClpSyntaxError, ClpTooLarge, SList, base_name, read_forms
+from .recursion import call_graph, recursion_diagnostics
+from .reset_reach import reset_call_diagnostics
 
 __all__ = ["check_clp", "assert_safe", "Walker", "CHECK_SECONDS", "OutOfTime"]
 
@@ -102,7 +105,7 @@ class Walker(ExpressionWalker):
         head = node.head
         if head == "test":
             for item in node.items[1:]:
-                self.expr(item, ctx.replace("pattern", "test CE"))
+                self.condition(item, ctx.replace("pattern", "test CE"))
         elif head in _CE_KEYWORDS:
             for item in node.items[1:]:
                 self.ce(item, ctx)
@@ -111,6 +114,24 @@ class Walker(ExpressionWalker):
                 self.note_used(base_name(head))
             self.pattern(node, ctx)
 
+    def condition(self, node, ctx: str, engine_allowed: bool = True) -> None:
+        """An expression of a rule condition (a ``test`` CE, a constraint);
+        ``engine_allowed``: False where the engine's functions may not be
+        called even when the rule's conditions allow them (a ``=`` constraint,
+        whose value is bound and passed on)."""
+        for bind in global_binds(node):
+            self.diags.append(Diagnostic(
+                self.path, bind.line, "KB401",
+                f"unsafe call to 'bind' of the global '{bind.items[1].text}' in {ctx}: CLIPS cannot change a "
+                f"global while it matches patterns and ends the process (a system error); bind it in a "
+                f"deffunction the condition calls, or in a rule action"))
+        outer = self.in_conditions
+        self.in_conditions = outer and engine_allowed
+        try:
+            self.expr(node, ctx)
+        finally:
+            self.in_conditions = outer
+
     def pattern(self, node: SList, ctx: str) -> None:
         """Data, except what follows a ``:`` (predicate) or ``=`` (return value) constraint."""
         items = node.items
@@ -118,7 +139,9 @@ class Walker(ExpressionWalker):
             if isinstance(item, SList):
                 prev = items[i - 1] if i else None
                 if isinstance(prev, Atom) and prev.is_symbol and prev.text in (":", "="):
-                    self.expr(item, ctx + f" ('{prev.text}' constraint)")
+                    # a '=' constraint's value is what the slot must hold, bound to the
+                    # pattern's variable and so passed on: no engine function there
+                    self.condition(item, ctx + f" ('{prev.text}' constraint)", prev.text == ":")
                 else:
                     self.pattern(item, ctx)
 
@@ -196,6 +219,8 @@ class Walker(ExpressionWalker):
             lhs, rhs = body, []
         else:
             lhs, rhs = body[:arrow], body[arrow + 1:]
+        engine_ok = engine_allowed_in([item for item in lhs if isinstance(item, SList)
+                                       and item.head != "declare"], self.functions)
         for item in lhs:
             if isinstance(item, SList) and item.head == "declare":
                 for decl in item.items[1:]:
@@ -204,7 +229,7 @@ class Walker(ExpressionWalker):
                             self.loading(v, f"rule '{name}' {decl.head or 'declaration'}")
             elif isinstance(item, SList):
                 # matched as facts come, the first at the reset
-                self.at_reset = self.in_conditions = True
+                self.at_reset, self.in_conditions = True, engine_ok
                 try:
                     self.ce(item, f"rule '{name}' pattern")
                 finally:
@@ -331,6 +356,9 @@ def check_clp(text: str, path: str = "<input>", allowed: Iterable[str] = frozens
     except ClpSyntaxError as exc:
         # where the reader stops, CLIPS's scanner may read on differently: every
         # construct keyword CLIPS's error recovery could reach is named as well
+        # (not in a text too large to read on: it is refused whole)
+        if isinstance(exc, ClpTooLarge):
+            return [Diagnostic(path, exc.line, "KB301", exc.message)]
         return [Diagnostic(path, exc.line, "KB301", exc.message)] + [
             Diagnostic(path, line, "KB405", f"construct keyword '{keyword}' after a '(' inside text the "
                                             f"check cannot read: after a parse error CLIPS's load could "

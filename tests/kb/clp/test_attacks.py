@@ -62,7 +62,10 @@ CRASHES = {"format-overflow", "reset-differs-deffunction", "reset-differs-test-c
            "init-handler-recursion", "format-rebind",
            "handler-direct-modify", "reset-differs-watch-item", "message-put-recursion", "create-handler-recursion",
            "override-message-recursion", "reset-differs-unnamed-instance", "computed-send-recursion",
-           "default-dynamic-recursion"}
+           "default-dynamic-recursion", "assert-string-recursion", "reset-differs-assert-string",
+           "delete-before-make-instance", "slot-replace-put-recursion", "template-default-dynamic-recursion",
+           "template-default-value-recursion", "class-default-value-recursion",
+           "always-evaluated-operand-recursion", "query-class-recursion", "computed-send-alias-recursion"}
 # Attacks on a construct CLIPS refuses while loading the rest of the file: the
 # damage comes with a reset after that load error (which the engine never does).
 RESET_AFTER_ERROR = {"template-refused"}
@@ -72,7 +75,7 @@ RUN_TIME = {"eval-str-cat", "build-sym-cat", "funcall-sym-cat", "message-handler
             "batch-other", "open", "remove", "rename", "dribble-on", "save", "bsave", "save-facts",
             "redefine-refused", "system-after-data", "str-assert", "set-current-module-action",
             "focus-assert-string", "overload-assert-string", "overload-sort", "overload-call-specific-method",
-            "format-rebind", "instance-slot-name-action"}
+            "format-rebind", "instance-slot-name-action", "suffix-deffunction", "suffix-generic"}
 
 
 def _cellsup(*args: str, stdin: str = "", cwd: Path | None = None) -> subprocess.CompletedProcess:
