@@ -189,23 +189,19 @@ MAX_NODES = 200_000
 #: link to /dev/zero or a runaway export would otherwise fill the memory).
 MAX_BYTES = 32 * 2**20
 
-# What the YAML reader refuses (YAML 1.1 printable set, as PyYAML's reader has it).
-# Double-quoted escapes (\e, \x9b, \u202e) still write such characters into a value:
-# C0 and C1 controls but tab and line ends, and the bidirectional embeddings,
-# overrides, isolates and marks, which would drive or reorder a terminal showing them.
-_ESCAPED_CONTROL = re.compile("[\x00-\x08\x0b\x0c\x0e-\x1f\x7f-\x9f\u061c\u200e\u200f"
-                              "\u202a-\u202e\u2066-\u2069]")
+# What the YAML reader refuses (YAML 1.1 printable set, as PyYAML's reader has it), and what
+# double-quoted escapes (\e, \x9b, \u202e) still write: controls, bidi overrides and marks.
+_ESCAPED_CONTROL = re.compile("[\x00-\x08\x0b\x0c\x0e-\x1f\x7f-\x9f\u061c\u200e\u200f\u202a-\u202e\u2066-\u2069]")
 _NON_PRINTABLE = re.compile("[^\x09\x0A\x0D\x20-\x7E\x85\xA0-\uD7FF\uE000-\uFFFD\U00010000-\U0010FFFF]")
 
 
 def _check_size(root: yaml.Node, path: str, prefix: str, error: type) -> None:
-    """Refuse a document deeper than MAX_DEPTH or expanding (aliases counted
-    at every use) to more than MAX_NODES nodes, or one whose quoted escapes
-    write a control character (the first line holding one is named). Iterative
-    and bounded by MAX_NODES, so it also ends on recursive aliases."""
+    """Refuse a document deeper than MAX_DEPTH, expanding (aliases counted at every use) to more
+    than MAX_NODES nodes, or whose quoted escapes write a control character (the first line is
+    named). Iterative and bounded by MAX_NODES, so it also ends on recursive aliases."""
     stack = [(root, 1)]
     seen = 0
-    first = (10**9, 0)  # the first line (and character) where an escape writes a control character
+    first = (10**9, 0)  # the first (line, character) where an escape writes a control character
     while stack:
         node, depth = stack.pop()
         seen += 1
