@@ -34,7 +34,8 @@ from typing import Any, Mapping
 import numpy as np
 
 __all__ = ["FEATURES", "OPERATIONS", "MODEL_PATH", "OBSTRUCTION_N", "OBSTRUCTION_PRESS_N", "FRONT_COS",
-           "FRONT_OPERATIONS", "TYPED_OPERATIONS", "end_push", "end_press", "ContactModel", "contact_vector", "hold_onset", "probe_shape",
+           "GROWING_TREND", "GROWING_PRESS_N", "blocked", "push_type", "push_reason",
+           "FRONT_OPERATIONS", "TYPED_OPERATIONS", "end_push", "end_press", "push_cos", "ContactModel", "contact_vector", "hold_onset", "probe_shape",
            "default_model"]
 
 #: The operations a contact is read in (the model's ``operation`` feature is the index).
@@ -55,6 +56,15 @@ OBSTRUCTION_N = 100.0   # the labels' obstruction: still pressing this hard at t
 #: for a single push that comes in at a slant to the tool's axis, which :func:`end_press`
 #: overstates by up to 41 % (tuning campaigns, seeds 10000 and 20000: 105-115 N serve alike).
 OBSTRUCTION_PRESS_N = 110.0
+#: A push still growing at the end of the hold (its ``trend``, the change over the hold as a share
+#: of its start) ...
+GROWING_TREND = 0.5
+#: ... that ends the hold above this press (N) and meets the probe's back-off harder than
+#: :data:`OBSTRUCTION_PRESS_N` is an obstruction too: a moving object that keeps driving into
+#: the gripper while it presses on the part or a finger from the other side, where the pushes
+#: partly cancel on the sensor (tuning campaigns, seeds 11000 and 17000: 3 obstructions read
+#: as collisions, no collision read as an obstruction).
+GROWING_PRESS_N = 90.0
 #: The labels' front collision: the push within 50 degrees of the motion, against it (cell.sim.labels).
 FRONT_COS = math.cos(math.radians(50.0))
 #: Operations whose failure types tell a front collision from another (approach-ungrasp's do not).
@@ -79,6 +89,51 @@ def _end_forces(trace: np.ndarray | None, last: int) -> np.ndarray | None:
     return tr[-last:, :3] - tr[:2, :3].mean(axis=0)
 
 
+def blocked(press: float, contact: Mapping[str, Any]) -> bool:
+    """Whether a contact is an obstruction: the press at the end of the hold (:func:`end_press`)
+    above :data:`OBSTRUCTION_PRESS_N`, or near it and still growing, the probe's back-off meeting
+    it harder than that (``contact``: the diagnosis's record, ``trend`` and ``probe_first``).
+
+    >>> blocked(120.0, {}), blocked(97.0, {"trend": 0.8, "probe_first": 165.0}), blocked(97.0, {"trend": 0.1})
+    (True, True, False)
+    """
+    if press > OBSTRUCTION_PRESS_N:
+        return True
+    trend, first = contact.get("trend"), contact.get("probe_first")
+    return (press > GROWING_PRESS_N and isinstance(trend, (int, float)) and trend > GROWING_TREND
+            and isinstance(first, (int, float)) and first > OBSTRUCTION_PRESS_N)
+
+
+def push_type(press: float, axis: float | None, contact: Mapping[str, Any], operation: str | None,
+              learned: str | None) -> str | None:
+    """The failure type the push reads (obstruction, fr_collision, collision): ``press`` at the
+    end of the hold (:func:`end_press`), ``axis`` summed over the contact (:func:`push_cos`);
+    None where it cannot tell a front collision from another and the ``learned`` type already
+    names a collision."""
+    if blocked(press, contact):
+        return "obstruction"
+    if operation in FRONT_OPERATIONS and isinstance(axis, (int, float)):
+        return "fr_collision" if axis >= FRONT_COS else "collision"
+    return None if learned in ("collision", "fr_collision") else "collision"
+
+
+def push_reason(kind: str, press: float, axis: float | None, contact: Mapping[str, Any],
+                operation: str | None) -> str:
+    """Why the push reads ``kind`` (:func:`push_type`), in words."""
+    if kind == "obstruction":
+        reason = f"the robot still presses with {press:.0f} N (along and across the tool's axis) at the end of the hold"
+        if press <= OBSTRUCTION_PRESS_N:
+            reason += (f", still growing, and the back-off meets {float(contact['probe_first']):.0f} N: "
+                       "something keeps driving into the gripper")
+        return reason
+    reason = f"the push falls to {press:.0f} N by the end of the hold: nothing blocks the motion"
+    if operation in FRONT_OPERATIONS and isinstance(axis, (int, float)):
+        angle = math.degrees(math.acos(max(-1.0, min(1.0, float(axis)))))
+        reason += f"; over the contact it pushed {angle:.0f} degrees off the motion's axis (" + (
+            "head-on)" if kind == "fr_collision" else "not head-on)")
+    return reason
+
+
 def end_press(trace: np.ndarray | None, last: int = 4) -> float | None:
     """The least, over the ``last`` samples of a trace, of the push along the tool's axis plus
     the push across it (N, over the rest reading).
@@ -99,6 +154,41 @@ def end_press(trace: np.ndarray | None, last: int = 4) -> float | None:
     if d is None:
         return None
     return float((np.abs(d[:, 2]) + np.linalg.norm(d[:, :2], axis=1)).min())
+
+
+def push_cos(trace: np.ndarray | None, direction: np.ndarray | None, contact_n: float = 15.0) -> float | None:
+    """The cosine between the motion's ``direction`` and the push summed over every sample
+    of a trace in contact (over ``contact_n`` N above the rest reading, its first two samples)
+    that pushes against the motion, not along it; -1 when none does.
+
+    The labels' front collision reads the contact normals of the whole episode, each weighted
+    by its force (``cell.sim.labels``): the sum of the pushes is that average's sensor twin.
+    One sample's axis (the peak's) misreads a contact that turns: a glancing blow whose
+    largest sample comes head-on, a head-on push whose peak slides off to the side. A reading
+    that pushes the tool along its motion is no push of what it ran into (the arm's recoil
+    once stopped against a still object, or a hit from behind): left out, it cannot turn a
+    head-on contact into a side one. None without a contact or a direction.
+
+    >>> tr = np.zeros((10, 6)); tr[3:5, :2] = [40.0, 0.0]; tr[5:, :2] = [0.0, 30.0]
+    >>> round(push_cos(tr, np.array([1.0, 0.0, 0.0])), 3)
+    0.471
+    >>> tr[5:, :2] = [-30.0, 5.0]                # the recoil after a head-on stop
+    >>> round(push_cos(tr, np.array([1.0, 0.0, 0.0])), 3)
+    1.0
+    """
+    if trace is None or direction is None:
+        return None
+    tr = np.asarray(trace, dtype=float)
+    d = np.asarray(direction, dtype=float)
+    if tr.ndim != 2 or len(tr) < 3 or not np.all(np.isfinite(tr[:, :3])) or np.linalg.norm(d) < 1e-9:
+        return None
+    d = d / np.linalg.norm(d)
+    push = tr[:, :3] - tr[:2, :3].mean(axis=0)
+    on = push[np.linalg.norm(push, axis=1) > contact_n]
+    if not len(on):
+        return None
+    against = on[on @ d >= 0.0]
+    return _cos(against.sum(axis=0), d) if len(against) else -1.0
 
 
 def _cos(v: np.ndarray, d: np.ndarray) -> float:

@@ -29,7 +29,6 @@ reason recorded.
 from __future__ import annotations
 
 import logging
-import math
 from dataclasses import dataclass, field
 from typing import Any, Mapping
 
@@ -38,7 +37,7 @@ import numpy as np
 from engine.causal import CausalGraph
 from engine.supervisor.abstention import abstain, confidence
 from engine.supervisor.explanation import CausalExplainer, fact_reason
-from engine.supervisor.contact import (FRONT_COS, FRONT_OPERATIONS, OBSTRUCTION_PRESS_N, TYPED_OPERATIONS, end_press,
+from engine.supervisor.contact import (TYPED_OPERATIONS, end_press, push_cos, push_reason, push_type,
                                       end_push)
 from engine.supervisor.monitor import Symptom, hold_evidence
 
@@ -396,10 +395,13 @@ class Diagnoser:
         (``cell.sim.labels``). The F/T sensor measures that push (over its reading before
         the move): how hard at the end of the hold, along plus across the tool's axis
         (:func:`~engine.supervisor.contact.end_press`: the vector sum understates an object
-        pressing on two faces), and along which axis at its peak (``peak_cos``).
-        A learned type that contradicts them gives way (on the tuning campaigns, seeds
-        10000-12000, the axis of the peak read front or not right in 94 % of the
-        collisions, the learned rules in 91 %).
+        pressing on two faces; a push near the bound still growing is one that pushes cancel
+        on, :func:`~engine.supervisor.contact.blocked`), and along which axis it pushed,
+        summed over the whole contact (:func:`~engine.supervisor.contact.push_cos`,
+        ``push_cos``; the labels weigh every contact normal of the episode by its force).
+        A learned type that contradicts them gives way (on the tuning campaigns, seeds 11000,
+        13000 and 17000, the summed push read front or not right in 116 of 119 collisions,
+        the axis of the peak alone in 107).
         """
         tax = self.kb.taxonomy
         push, press = end_push(symptom.trace), end_press(symptom.trace)
@@ -408,29 +410,18 @@ class Diagnoser:
         d.contact["end_force"] = round(push, 2)
         d.contact["end_press"] = round(press, 2)
         learned = d.attributes.get("failure_type")
-        axis = d.contact.get("peak_cos")
-        if press > OBSTRUCTION_PRESS_N:
-            kind = "obstruction"
-        elif symptom.operation in FRONT_OPERATIONS and isinstance(axis, (int, float)):
-            kind = "fr_collision" if axis >= FRONT_COS else "collision"
-        elif learned in ("collision", "fr_collision"):
-            return
-        else:
-            kind = "collision"
-        if learned == kind:
+        axis = push_cos(symptom.trace, symptom.direction)
+        if axis is not None:
+            d.contact["push_cos"] = round(axis, 3)
+        kind = push_type(press, axis, d.contact, symptom.operation, learned)
+        if kind is None or learned == kind:
             return
         d.attributes["failure_type"] = kind
         node = {"fr_collision": "front-collision"}.get(kind, kind)
         chain = tax.path(d.failure) if d.failure in tax else []
         if node in chain and not (kind == "collision" and "front-collision" in chain):
             return
-        reason = (f"the robot still presses with {press:.0f} N (along and across the tool's axis) at the end of "
-                  "the hold" if kind == "obstruction"
-                  else f"the push falls to {press:.0f} N by the end of the hold: nothing blocks the motion")
-        if kind != "obstruction" and symptom.operation in FRONT_OPERATIONS and isinstance(axis, (int, float)):
-            angle = math.degrees(math.acos(max(-1.0, min(1.0, float(axis)))))
-            reason += f"; at its peak it pushed {angle:.0f} degrees off the motion's axis (" + (
-                "head-on)" if kind == "fr_collision" else "not head-on)")
+        reason = push_reason(kind, press, axis, d.contact, symptom.operation)
         consequence = d.failure if d.failure in tax and any(
             x in tax.path(d.failure) for x in ("part-moved", "part-lost")) else None
         also = [a for a in ([consequence] if consequence else []) + list(d.also)

@@ -19,7 +19,8 @@ from engine.campaign import Mix, run_campaign
 from engine.campaign.contact import learn_contact_model, rows_from_journal, write_contact_model
 from engine.journal import open_readonly, read_truth
 from engine.supervisor.contact import (FEATURES, FRONT_OPERATIONS, OBSTRUCTION_PRESS_N, TYPED_OPERATIONS, ContactModel,
-                                       contact_vector, default_model, end_press, end_push)
+                                       blocked,
+                                       contact_vector, default_model, end_press, end_push, push_cos)
 from engine.supervisor.monitor import learned_motion
 
 MOVING_AND_STILL = """\
@@ -153,16 +154,54 @@ def _pushes_read(journal, plan, operations):
 
 
 def test_a_collision_is_head_on_when_the_push_came_within_50_degrees_of_the_motion(journal, plan, kb):
-    # the labels' front collision (cell.sim.labels): the push at its peak within 50 degrees of the motion
+    # the labels' front collision (cell.sim.labels): the push summed over the contact within
+    # 50 degrees of the motion
     checked = []
     for node, failure, d, c in _pushes_read(journal, plan, FRONT_OPERATIONS):
-        if "peak_cos" not in c or c["end_press"] > OBSTRUCTION_PRESS_N:
+        if "push_cos" not in c or blocked(c["end_press"], c):
             continue
-        head_on = c["peak_cos"] >= math.cos(math.radians(50))
+        head_on = c["push_cos"] >= math.cos(math.radians(50))
         assert d["attributes"]["failure_type"] == ("fr_collision" if head_on else "collision"), (node, c)
         assert ("front-collision" in kb.taxonomy.path(failure)) == head_on, (node, failure, c)
         checked.append(head_on)
     assert checked
+
+
+def test_the_push_s_axis_is_the_sum_over_the_whole_contact_not_its_peak():
+    """The labels weigh every contact normal of the episode by its force: a blow that peaks
+    head-on but pushes from the side for the rest of the contact is not head-on, and one that
+    pushes head-on throughout is, whatever its peak does; no contact, or no direction, no axis."""
+    ahead = np.array([1.0, 0.0, 0.0])
+    rest = [[3.0, -2.0, 12.0, 0.0, 0.0, 0.0]] * 3
+    glancing = np.array(rest + [[3.0 + 90.0, -2.0, 12.0, 0, 0, 0]] + [[3.0 + 10.0, -2.0 + 45.0, 12.0, 0, 0, 0]] * 10)
+    mag = np.linalg.norm(glancing[:, :3] - glancing[:2, :3].mean(axis=0), axis=1)
+    peak = glancing[int(np.argmax(mag)), :3] - glancing[:2, :3].mean(axis=0)
+    assert peak @ ahead / np.linalg.norm(peak) > math.cos(math.radians(50))    # the peak alone: head-on
+    assert push_cos(glancing, ahead) < math.cos(math.radians(50))
+    head_on = np.array(rest + [[3.0 + 60.0, -2.0 + 20.0, 12.0, 0, 0, 0]] * 6 + [[3.0 + 5.0, -2.0 + 40.0, 12.0, 0, 0, 0]])
+    assert push_cos(head_on, ahead) > math.cos(math.radians(50))
+    # the arm's recoil once stopped (a reading that pushes it along its motion) is no push of the object
+    recoil = np.array(rest + [[3.0 + 60.0, -2.0 + 20.0, 12.0, 0, 0, 0]] * 3 + [[3.0 - 70.0, -2.0 + 5.0, 12.0, 0, 0, 0]] * 8)
+    assert push_cos(recoil, ahead) == pytest.approx(push_cos(recoil[:6], ahead))
+    assert push_cos(recoil, ahead) > math.cos(math.radians(50))
+    # pushed only along the motion (from behind): not head-on at all
+    assert push_cos(head_on, -ahead) == -1.0
+    # a reading under the contact bound (sensor noise) adds nothing; no contact, or no direction: no axis
+    assert push_cos(np.array(rest * 4), ahead) is None
+    assert push_cos(head_on, None) is None and push_cos(None, ahead) is None
+
+
+def test_a_push_near_the_bound_still_growing_into_the_probe_is_an_obstruction():
+    """A moving object that keeps driving into the gripper while it presses on something on the
+    other side: the pushes partly cancel on the sensor, so the press sits under the bound, but
+    it is still growing and the back-off meets it harder than the bound; a push that has settled,
+    one far under the bound, or one the back-off finds eased, is not."""
+    driving = {"trend": 0.78, "probe_first": 165.0}
+    assert blocked(OBSTRUCTION_PRESS_N + 1.0, {}) and blocked(97.7, driving)
+    assert not blocked(97.7, {"trend": 0.05, "probe_first": 165.0})     # settled
+    assert not blocked(60.7, {"trend": 1.56, "probe_first": 130.0})     # far under the bound
+    assert not blocked(97.7, {"trend": 0.78, "probe_first": 99.0})      # eased by the back-off
+    assert not blocked(97.7, {"trend": 0.78})                           # not probed
 
 
 def test_an_object_wedged_under_and_beside_the_gripper_presses_what_both_faces_take():
@@ -186,10 +225,10 @@ def test_an_obstruction_is_named_when_the_push_along_and_across_the_tool_stays_a
     seen = []
     for node, failure, d, c in _pushes_read(journal, plan, TYPED_OPERATIONS):
         assert c["end_press"] >= c["end_force"] - 1e-6, c
-        blocked = c["end_press"] > OBSTRUCTION_PRESS_N
-        assert (d["attributes"]["failure_type"] == "obstruction") == blocked, (node, c)
-        assert ("obstruction" in kb.taxonomy.path(failure)) == blocked, (node, failure, c)
-        seen.append(blocked)
+        stuck = blocked(c["end_press"], c)
+        assert (d["attributes"]["failure_type"] == "obstruction") == stuck, (node, c)
+        assert ("obstruction" in kb.taxonomy.path(failure)) == stuck, (node, failure, c)
+        seen.append(stuck)
     assert seen
 
 
