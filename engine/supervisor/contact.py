@@ -62,8 +62,8 @@ GROWING_TREND = 0.5
 #: ... that ends the hold above this press (N) and meets the probe's back-off harder than
 #: :data:`OBSTRUCTION_PRESS_N` is an obstruction too: a moving object that keeps driving into
 #: the gripper while it presses on the part or a finger from the other side, where the pushes
-#: partly cancel on the sensor (tuning campaigns, seeds 11000 and 17000: 3 obstructions read
-#: as collisions, no collision read as an obstruction).
+#: partly cancel on the sensor (read again on the diagnoses of the tuning campaigns at seeds
+#: 11000, 13000, 17000 and 23000: 3 obstructions read as collisions put right, none put wrong).
 GROWING_PRESS_N = 90.0
 #: The labels' front collision: the push within 50 degrees of the motion, against it (cell.sim.labels).
 FRONT_COS = math.cos(math.radians(50.0))
