@@ -12,6 +12,7 @@ import pytest
 from hypothesis import HealthCheck, given, settings, strategies as st
 
 from engine.cli import main
+from kb.errors import escape_name
 from learning.formats import load_dataset
 from learning.errors import DataError
 from learning.store import SCHEMA_VERSION, Example, ExampleStore
@@ -208,6 +209,13 @@ def test_examples_come_back_identical(tmp_path, rows):
         assert (got.trace is None) == (T is None)
         if T is not None:
             assert got.trace.shape == (T, 6)
+    # a data set made of them refuses names that hold a control or invisible character (LD114)
+    names = [r[0] for r in rows] + [t for r in rows for kv in r[1].items() for t in kv]
+    if any(escape_name(t) != t for t in names):
+        with pytest.raises(DataError) as info:
+            load_dataset(db)
+        assert info.value.code == "LD114"
+        return
     ds = load_dataset(db)
     assert ds.labels == [r[0] for r in rows] and ds.attributes == [r[1] for r in rows]
 

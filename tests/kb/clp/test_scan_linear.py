@@ -83,7 +83,9 @@ def test_a_long_line_printed_a_piece_at_a_time_is_taken_in_linear_time():
         cap.write("stdout", "ab")
     cap.write("stdout", "c\nd")
     took = time.perf_counter() - t0
-    assert cap.take() == "ab" * 300_000 + "c\nd" and took < 20
+    # the line is kept up to 4,096 characters, and says how many more were cut
+    kept = "ab" * 2048
+    assert cap.take() == kept + f" [... {600_001 - len(kept)} more characters of this line cut]\nd" and took < 20
 
 
 def test_many_ordered_facts_then_many_templates_are_checked_in_linear_time():
