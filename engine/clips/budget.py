@@ -26,7 +26,6 @@ from kb.errors import Diagnostic
 
 from ..errors import BudgetError, ClipsError
 from . import _capi
-from ._capi import ffi, lib
 from .blame import next_rule
 from .messages import halted_rule
 

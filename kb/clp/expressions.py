@@ -18,7 +18,7 @@ from .policy import (
     CLIPS_FUNCTIONS, LOAD_TIME_REFUSED, MAX_LITERAL_LOOP, REFUSED_FUNCTIONS, RESET_TIME_REFUSED,
     SAFE_FUNCTIONS, SORT_COMPARATORS, TERMINAL_NAMES, TERMINAL_READERS,
 )
-from .reader import INTEGER, Atom, SList, base_name, moved, string_fact, unquote
+from .reader import INTEGER, Atom, SList, base_name, string_fact, unquote
 
 __all__ = ["ExpressionWalker", "format_problem"]
 
