@@ -24,8 +24,15 @@ from tests.kb.clp.test_load_budgets import _STR_REPLACE
 ROOT = Path(__file__).parents[2]
 
 # the child of the str-replace bound's tests, and what it held at most
-_CHILD = _STR_REPLACE + textwrap.dedent("""
-    print("held MiB", (resource.getrusage(resource.RUSAGE_SELF).ru_maxrss * 1024 - held) >> 20)
+_CHILD = textwrap.dedent("""
+    import resource
+    with open("/proc/self/statm") as f:   # resident at the start; the peak below is this process's own
+        resident = int(f.read().split()[1]) * resource.getpagesize()
+""") + _STR_REPLACE + textwrap.dedent("""
+    # VmHWM, not ru_maxrss: a child's ru_maxrss starts at its parent's peak (Linux keeps it
+    # across exec), so under a grown pytest process it read hundreds of MiB never held here
+    peak = next(int(line.split()[1]) for line in open("/proc/self/status") if line.startswith("VmHWM:"))
+    print("held MiB", (peak * 1024 - resident) >> 20)
 """)
 
 # a multifield of 2^20 fields (8 MiB): far under the budget alone
@@ -71,7 +78,8 @@ def test_nested_joins_hidden_behind_a_wrapper_are_refused(wrap, tmp_path):
     # 100 MiB budget: it is never made, so the process holds at most the budget
     # and one call's 64 MiB more (the watchdog alone let 2.3 times the budget through)
     assert "stopped: the run was stopped when it had taken more than 100 MiB of memory" in res.stdout, res.stdout
-    assert int(res.stdout.split("held MiB")[1]) < 200, res.stdout
+    held = int(res.stdout.split("held MiB")[1])
+    assert 0 < held < 200, res.stdout
 
 
 def test_one_format_over_the_bytes_one_call_may_make_is_refused(tmp_path):

@@ -17,8 +17,8 @@ ROOT = Path(__file__).parents[2]
 _CHILD = textwrap.dedent("""
     import resource, sys
     from engine.clips import Engine
-    with open("/proc/self/statm") as f:
-        held = int(f.read().split()[0]) * resource.getpagesize()
+    with open("/proc/self/statm") as f:   # resident now; the peak below is this process's own
+        held = int(f.read().split()[1]) * resource.getpagesize()
     eng = Engine(trust=False, max_seconds=60, max_memory_mib=100, record=sys.argv[2] == "1")
     eng.load_rules([sys.argv[1]])
     eng.reset()
@@ -26,7 +26,10 @@ _CHILD = textwrap.dedent("""
     out = eng.take_output()
     print("fired", n, "kept", len(out))
     print("tail", repr(out[-80:]))
-    print("held MiB", (resource.getrusage(resource.RUSAGE_SELF).ru_maxrss * 1024 - held) >> 20)
+    # VmHWM, not ru_maxrss: a child's ru_maxrss starts at its parent's peak (Linux keeps it
+    # across exec), so under a grown pytest process it read hundreds of MiB never held here
+    peak = next(int(line.split()[1]) for line in open("/proc/self/status") if line.startswith("VmHWM:"))
+    print("held MiB", (peak * 1024 - held) >> 20)
 """)
 
 

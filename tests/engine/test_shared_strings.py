@@ -15,8 +15,8 @@ ROOT = Path(__file__).parents[2]
 _CHILD = textwrap.dedent("""
     import resource, sys
     from engine.clips import Engine
-    with open("/proc/self/statm") as f:
-        held = int(f.read().split()[0]) * resource.getpagesize()
+    with open("/proc/self/statm") as f:   # resident now; the peak below is this process's own
+        held = int(f.read().split()[1]) * resource.getpagesize()
     resource.setrlimit(resource.RLIMIT_AS, (held + (3 << 30), held + (3 << 30)))
     eng = Engine(trust=False, max_seconds=240, max_memory_mib=200)
     eng.load_rules([sys.argv[1]])
@@ -24,7 +24,10 @@ _CHILD = textwrap.dedent("""
     eng.run()
     [big] = eng.facts("zz-big")
     print("fields", len(big["implied"]), "distinct", len({id(s) for s in big["implied"]}))
-    print("held MiB", (resource.getrusage(resource.RUSAGE_SELF).ru_maxrss * 1024 - held) >> 20)
+    # VmHWM, not ru_maxrss: a child's ru_maxrss starts at its parent's peak (Linux keeps it
+    # across exec), so under a grown pytest process it read hundreds of MiB never held here
+    peak = next(int(line.split()[1]) for line in open("/proc/self/status") if line.startswith("VmHWM:"))
+    print("held MiB", (peak * 1024 - held) >> 20)
 """)
 
 
