@@ -5,12 +5,9 @@ import subprocess
 import sys
 from pathlib import Path
 
+from tests.engine.test_slot_types import WRONG_TYPE as FAULTY  # a --rules file whose fault stops its run
+
 ROOT = Path(__file__).resolve().parents[2]
-FAULTY = """
-(deffunction zz-v () (sym-cat zz-not-a-number))
-(defrule zz-p (declare (salience 100)) ?p <- (recovery-proposal (priority ?x&:(numberp ?x)))
-  => (modify ?p (priority (zz-v))))
-"""
 
 
 def test_a_rule_file_and_a_journal_named_with_escapes_are_shown_escaped(tmp_path):
