@@ -37,17 +37,22 @@ def _tables(db):
         return conn.execute("SELECT name FROM sqlite_master").fetchall()
 
 
-def _race(tmp_path, open_and_write, seconds):
+def _race(tmp_path, open_and_write, seconds, enough=lambda opened, refused: True, most=30.0):
     """Open ``x.db`` and write it, again and again, while another process plants and removes
-    a link to the user's ``other.db`` under that name; (opened, refused) counts."""
+    a link to the user's ``other.db`` under that name; (opened, refused) counts. It races
+    ``seconds``, then on until ``enough(opened, refused)`` holds or ``most`` seconds have
+    passed: on a loaded machine the swapper may start late."""
     name, other = tmp_path / "x.db", tmp_path / "other.db"
     with sqlite3.connect(other) as conn:      # the user's own database, elsewhere
         conn.execute("CREATE TABLE mine (v)")
-    swapper = subprocess.Popen([sys.executable, "-c", SWAPPER, str(name), str(other), str(seconds + 0.5)])
+    swapper = subprocess.Popen([sys.executable, "-c", SWAPPER, str(name), str(other), str(most + 0.5)])
     opened = refused = 0
     try:
-        until = time.monotonic() + seconds
-        while time.monotonic() < until:
+        start = time.monotonic()
+        while True:
+            spent = time.monotonic() - start
+            if spent >= most or (spent >= seconds and enough(opened, refused)):
+                break
             try:
                 open_and_write(name)
                 opened += 1
@@ -58,6 +63,7 @@ def _race(tmp_path, open_and_write, seconds):
                 if not f.is_symlink():
                     f.unlink(missing_ok=True)
     finally:
+        swapper.terminate()
         swapper.wait(timeout=10)
     assert [t[0] for t in _tables(other)] == ["mine"]   # nothing of ours went into it
     return opened, refused
@@ -72,13 +78,13 @@ def _connect_and_write(name):
 
 
 def test_a_link_swapped_in_while_connect_sqlite_opens_never_gets_written(tmp_path):
-    opened, refused = _race(tmp_path, _connect_and_write, 3.0)
+    opened, refused = _race(tmp_path, _connect_and_write, 3.0, enough=lambda o, r: o > 0 and r > 0)
     assert opened > 0 and refused > 0
 
 
 @pytest.mark.parametrize("opener", [Journal, ExampleStore], ids=["journal", "store"])
 def test_the_journal_and_the_store_open_through_it(tmp_path, opener):
-    opened, refused = _race(tmp_path, lambda name: opener(name).close(), 2.0)
+    opened, refused = _race(tmp_path, lambda name: opener(name).close(), 2.0, enough=lambda o, r: o + r > 0)
     assert opened + refused > 0
 
 
