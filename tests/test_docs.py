@@ -8,12 +8,19 @@ from the runs instead of failing.
 from __future__ import annotations
 
 import os
+import warnings
 
 import pytest
 
 from tests import docblocks
 
 UPDATE = os.environ.get("CELLSUP_UPDATE_DOCS", "") not in ("", "0")
+
+
+class DocBlocksNotRun(UserWarning):
+    """Some blocks of a document could not run here (data or a tool missing); the rest were compared."""
+
+
 DOC_IDS = [str(d.relative_to(docblocks.ROOT)) for d in docblocks.DOCS]
 
 
@@ -49,8 +56,11 @@ def test_documented_output(doc, sessions, tmp_path_factory):
             problems += docblocks.check(block, res)
     assert not problems, ("\n\n".join(problems)
                           + "\n\nIf the new output is right: CELLSUP_UPDATE_DOCS=1 python -m pytest tests/test_docs.py")
-    if skipped:
+    if skipped and len(skipped) == len(blocks):
         pytest.skip("not run: " + "; ".join(skipped))
+    if skipped:   # the others were run and compared: a pass, with the rest named
+        warnings.warn(f"{doc.name}: {len(blocks) - len(skipped)} of {len(blocks)} blocks compared; "
+                      "not run: " + "; ".join(skipped), DocBlocksNotRun)
 
 
 def test_every_command_block_is_recognised():

@@ -28,8 +28,8 @@ against false stops) per value. Same arguments, same report.
 """
 from .mix import CampaignError, Mix, MixItem, default_mix
 from .report import render_summary
-from .runner import OUTPUTS, progress_printer, run_campaign
+from .runner import OUTPUTS, check_campaign, progress_printer, run_campaign
 from .scoring import ACCEPTED_CAUSES, SUITABLE, score_journal
 
-__all__ = ["run_campaign", "score_journal", "Mix", "MixItem", "CampaignError", "default_mix",
+__all__ = ["run_campaign", "check_campaign", "score_journal", "Mix", "MixItem", "CampaignError", "default_mix",
            "SUITABLE", "ACCEPTED_CAUSES", "render_summary", "progress_printer", "OUTPUTS"]

@@ -130,7 +130,7 @@ def build_parser() -> argparse.ArgumentParser:
         prog="cellsup",
         description="Evolutive execution supervisor for robotized assembly cells.",
         epilog="The flags above may also follow the command (cellsup kb load --debug).\n"
-               "example: cellsup demo, then cellsup explain --event 77 --journal cellsup-demo/journal.db",
+               "example: cellsup demo, then cellsup explain --event 86 --journal cellsup-demo/journal.db",
     )
     parser.add_argument("--version", action="version", version=f"cellsup {version()}")
     parser.add_argument("--debug", action="store_true", help="show tracebacks and debug logging")

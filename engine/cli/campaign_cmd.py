@@ -90,7 +90,7 @@ def _headline_text(h: dict) -> str:
     def f(v):
         return "-" if v is None else f"{v:g}"
     return (f"detection recall {f(h['detection_recall_pct'])}%, false stops {f(h['false_stops_per_100_motions'])}"
-            f"/100 nominal motions; failure type right {f(h['failure_type_right_pct'])}%; system faults named "
+            f" per 100 nominal motions; failure type right {f(h['failure_type_right_pct'])}%; system faults named "
             f"{f(h['system_faults_named_pct'])}%; cause top-1 {f(h['cause_top1_pct'])}% (top-3 "
             f"{f(h['cause_top3_pct'])}%, moving vs still {f(h['moving_vs_still_pct'])}%); recovered or rightly "
             f"escalated {f(h['recovered_or_rightly_escalated_pct'])}%")

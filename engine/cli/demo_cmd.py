@@ -106,7 +106,8 @@ def run(args) -> int:
         c = report["campaign"]
         print(f"\ncampaign of {c['runs']} runs (seed {c['seed']}), against the ground truth: "
               + _headline_text(c["headline"]))
-    print(f"\nwritten to {args.out}/: report.json, journal.db, learned/*.clp, plots/*.png"
+    print(f"\nwritten to {args.out}/: report.json, journal.db, examples.db, learned/*.clp, plots/*.png, "
+          "operator-answers.yaml"
           + (", campaign/" if report.get("campaign") else ""))
     print(f"ask why: cellsup explain --event ID --journal {args.out}/journal.db")
     return 0
