@@ -129,7 +129,8 @@ def run_demo(seed: int = 0, out: str | Path = "cellsup-demo", *, fault: str = "f
              episodes: int = 60, nominal_runs: int = 12, progress: Callable[[str], None] | None = None,
              bar: Callable[[int, str], Any] | None = None,
              band_k: float = 6.0, min_support: float = 5.0, train_only: bool = False,
-             campaign_runs: int = 20, cell: Callable[[int], Any] | None = None) -> dict:
+             campaign_runs: int = 20, cell: Callable[[int], Any] | None = None,
+             skil_settings: dict | None = None) -> dict:
     """Run the whole demonstration; returns the report (also written to ``out/report.json``).
 
     ``train_only``: stop after learning (steps 1-3): ``out/learned/`` then holds the rules
@@ -142,6 +143,10 @@ def run_demo(seed: int = 0, out: str | Path = "cellsup-demo", *, fault: str = "f
 
     ``min_support``: a learned classification whose rules rest on fewer training examples
     goes to the (scripted) operator, whose answer becomes an example and is re-learned.
+
+    ``skil_settings``: fixed SKIL settings for the learning (``stop``, ``transform_features``,
+    ``partition``, as :class:`learning.skil.Skil` takes them); default: SKIL's own, chosen by
+    cross-validation on the training examples. ``kb/learned/`` is made with the paper's fixed ones.
 
     ``cell``: ``cell(seed)`` gives the simulated cell to run on, a
     :class:`~engine.supervisor.harness.SimHarness` (e.g. one served over OPC UA); default:
@@ -160,7 +165,13 @@ def run_demo(seed: int = 0, out: str | Path = "cellsup-demo", *, fault: str = "f
                               "nominal_runs": nominal_runs, "band_k": band_k}
     timings: dict[str, float] = {}
     with (cell or _local_cell)(seed) as harness, ExampleStore(out / "examples.db") as store:
-        trainer = Trainer(kb, engine, store, out / "learned", relearn_after=1, k=band_k)
+        learner = None
+        if skil_settings:
+            from learning.skil import Skil
+
+            def learner(spec, _settings=dict(skil_settings)):
+                return Skil(spec, **_settings)
+        trainer = Trainer(kb, engine, store, out / "learned", relearn_after=1, k=band_k, learner=learner)
         steps = _Steps(kb, engine, plan, harness, trainer, out, say, bar, seed)
         with _timed(timings, "nominal_training_s"):
             traces, bands = steps.nominal_training(nominal_runs, report)

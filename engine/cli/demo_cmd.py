@@ -31,6 +31,13 @@ def register(sub) -> None:
     p.add_argument("--train-only", action="store_true",
                    help="stop after learning: write the rules learned from the simulated training to "
                         "--out/learned/ (how kb/learned/ is made)")
+    p.add_argument("--stop", choices=("auto", "R1.1", "R1.2"), default="auto",
+                   help="SKIL's R1 stop rule for the learning (default auto: chosen by cross-validation on the "
+                        "training examples; kb/learned/ uses R1.2)")
+    p.add_argument("--transform", choices=("auto", "R5.1", "R5.2", "midpoints"), default="auto",
+                   help="SKIL's R5 signals to symbols (default auto; kb/learned/ uses R5.2)")
+    p.add_argument("--partition", choices=("auto", "binary", "multiway"), default="auto",
+                   help="SKIL's R4 partition (default auto; kb/learned/ uses binary)")
     p.add_argument("--campaign-runs", type=int, default=20, metavar="N",
                    help="runs of the short campaign scored against the ground truth at the end (default 20; "
                         "0: none)")
@@ -75,7 +82,7 @@ def run(args) -> int:
         cell = served
     report = run_demo(seed=args.seed, out=args.out, fault=fault or "", episodes=args.episodes,
                       nominal_runs=args.nominal_runs, progress=say, train_only=args.train_only,
-                      campaign_runs=args.campaign_runs,
+                      campaign_runs=args.campaign_runs, skil_settings=_skil_settings(args),
                       bar=progress.Progress if progress.enabled() else None, cell=cell)
     if args.json:
         print(json.dumps(report, indent=2, default=str))
@@ -111,3 +118,10 @@ def run(args) -> int:
           + (", campaign/" if report.get("campaign") else ""))
     print(f"ask why: cellsup explain --event ID --journal {args.out}/journal.db")
     return 0
+
+
+def _skil_settings(args) -> dict | None:
+    """The fixed SKIL settings given on the command line, or None when all are auto."""
+    given = {"stop": args.stop, "transform_features": args.transform, "partition": args.partition}
+    fixed = {k: v for k, v in given.items() if v != "auto"}
+    return fixed or None

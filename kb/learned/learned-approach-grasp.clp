@@ -1,10 +1,11 @@
 ;;; kb/learned/learned-approach-grasp.clp: diagnosis rules of the built-in KB for approach-grasp.
 ;;; Made by examples/scripts/regenerate-learned.sh (cellsup demo --train-only --seed 0
-;;; --episodes 60 --nominal-runs 12): SKIL on the simulated cell's training.
+;;; --episodes 60 --nominal-runs 12 --stop R1.2 --transform R5.2 --partition binary):
+;;; SKIL on the simulated cell's training.
 ;;; Generated: never edit by hand; run the script again to change them.
 ;;; Every rule first matches (deviation (episode ?e) (operation approach-grasp)): it classifies
 ;;; only deviations of approach-grasp.
-;;; learned-approach-grasp.clp: rules learned by cellsup (Skil: stop=R1.2, transform_features=R5.2, partition=binary).
+;;; learned-approach-grasp.clp: rules learned by cellsup (Skil: stop=R1.2, transform_features=R5.2, partition=binary, confidence=0.975).
 ;;; Generated file: never edit by hand; relearn with `cellsup learn`.
 ;;; 13 rules, 12 decisions, 25 tree nodes.
 ;;; operation approach-grasp: 60 examples from (demo --out)/examples.db

@@ -1,10 +1,11 @@
 ;;; kb/learned/learned-approach-ungrasp.clp: diagnosis rules of the built-in KB for approach-ungrasp.
 ;;; Made by examples/scripts/regenerate-learned.sh (cellsup demo --train-only --seed 0
-;;; --episodes 60 --nominal-runs 12): SKIL on the simulated cell's training.
+;;; --episodes 60 --nominal-runs 12 --stop R1.2 --transform R5.2 --partition binary):
+;;; SKIL on the simulated cell's training.
 ;;; Generated: never edit by hand; run the script again to change them.
 ;;; Every rule first matches (deviation (episode ?e) (operation approach-ungrasp)): it classifies
 ;;; only deviations of approach-ungrasp.
-;;; learned-approach-ungrasp.clp: rules learned by cellsup (Skil: stop=R1.2, transform_features=R5.2, partition=binary).
+;;; learned-approach-ungrasp.clp: rules learned by cellsup (Skil: stop=R1.2, transform_features=R5.2, partition=binary, confidence=0.975).
 ;;; Generated file: never edit by hand; relearn with `cellsup learn`.
 ;;; 8 rules, 7 decisions, 15 tree nodes.
 ;;; operation approach-ungrasp: 60 examples from (demo --out)/examples.db

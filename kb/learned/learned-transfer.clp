@@ -1,10 +1,11 @@
 ;;; kb/learned/learned-transfer.clp: diagnosis rules of the built-in KB for transfer.
 ;;; Made by examples/scripts/regenerate-learned.sh (cellsup demo --train-only --seed 0
-;;; --episodes 60 --nominal-runs 12): SKIL on the simulated cell's training.
+;;; --episodes 60 --nominal-runs 12 --stop R1.2 --transform R5.2 --partition binary):
+;;; SKIL on the simulated cell's training.
 ;;; Generated: never edit by hand; run the script again to change them.
 ;;; Every rule first matches (deviation (episode ?e) (operation transfer)): it classifies
 ;;; only deviations of transfer.
-;;; learned-transfer.clp: rules learned by cellsup (Skil: stop=R1.2, transform_features=R5.2, partition=binary).
+;;; learned-transfer.clp: rules learned by cellsup (Skil: stop=R1.2, transform_features=R5.2, partition=binary, confidence=0.975).
 ;;; Generated file: never edit by hand; relearn with `cellsup learn`.
 ;;; 7 rules, 6 decisions, 13 tree nodes.
 ;;; operation transfer: 60 examples from (demo --out)/examples.db

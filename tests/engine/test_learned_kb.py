@@ -75,3 +75,26 @@ def test_relearning_an_operation_replaces_its_shipped_rules(tmp_path):
     assert now and len(now) < len(shipped)    # one-class data: one rule, the shipped ones gone
     # the other operations' shipped rules are still there
     assert any(r.startswith("learned-approach-ungrasp-") for r in engine.rules())
+
+
+def test_the_regeneration_script_makes_exactly_the_shipped_rules(tmp_path):
+    # kb/learned/ is documented as made by examples/scripts/regenerate-learned.sh: same seed, same files
+    import os
+    import shutil
+    import subprocess
+    import sys
+    from pathlib import Path
+
+    root = Path(__file__).resolve().parents[2]
+    work = tmp_path / "checkout"
+    (work / "examples" / "scripts").mkdir(parents=True)
+    shutil.copy(root / "examples" / "scripts" / "regenerate-learned.sh", work / "examples" / "scripts")
+    cellsup = Path(sys.executable).with_name("cellsup")     # the installed command, as the script runs it
+    assert cellsup.exists(), cellsup
+    env = dict(os.environ, CELLSUP=str(cellsup), CELLSUP_PROGRESS="off")
+    r = subprocess.run(["sh", "examples/scripts/regenerate-learned.sh"], cwd=work, env=env,
+                       capture_output=True, text=True, timeout=900)
+    assert r.returncode == 0, r.stderr[-2000:]
+    for op in OPERATIONS:
+        name = f"learned-{op}.clp"
+        assert (work / "kb" / "learned" / name).read_text() == (root / "kb" / "learned" / name).read_text(), name
