@@ -125,6 +125,14 @@ class _Progress:
             self.fn(f"[{time.perf_counter() - self.t0:6.1f}s] {text}")
 
 
+def _fixed_skil(settings: dict) -> Callable:
+    """A learner for the trainer: SKIL with these settings fixed."""
+    from learning.skil import Skil
+
+    fixed = dict(settings)
+    return lambda spec: Skil(spec, **fixed)
+
+
 def run_demo(seed: int = 0, out: str | Path = "cellsup-demo", *, fault: str = "ft-dropout",
              episodes: int = 60, nominal_runs: int = 12, progress: Callable[[str], None] | None = None,
              bar: Callable[[int, str], Any] | None = None,
@@ -165,12 +173,7 @@ def run_demo(seed: int = 0, out: str | Path = "cellsup-demo", *, fault: str = "f
                               "nominal_runs": nominal_runs, "band_k": band_k}
     timings: dict[str, float] = {}
     with (cell or _local_cell)(seed) as harness, ExampleStore(out / "examples.db") as store:
-        learner = None
-        if skil_settings:
-            from learning.skil import Skil
-
-            def learner(spec, _settings=dict(skil_settings)):
-                return Skil(spec, **_settings)
+        learner = _fixed_skil(skil_settings) if skil_settings else None
         trainer = Trainer(kb, engine, store, out / "learned", relearn_after=1, k=band_k, learner=learner)
         steps = _Steps(kb, engine, plan, harness, trainer, out, say, bar, seed)
         with _timed(timings, "nominal_training_s"):
