@@ -80,6 +80,7 @@ def run(quick: bool = False) -> list[dict]:
     from kb.loader import load_kb
 
     kb = load_kb()
+    n_files = len(kb.rule_files) + len(kb.learned_files)
     t0 = time.perf_counter()
     eng = Engine(kb, record=False)
     load = time.perf_counter() - t0
@@ -97,8 +98,8 @@ def run(quick: bool = False) -> list[dict]:
         {"figure": f"Engine assert+fire throughput, record=True ({n} facts)", "value": on_rate,
          "unit": "facts/s", "baseline_name": "raw clipspy Template.assert_fact + run", "baseline": raw_rate,
          "ratio": on_rate / raw_rate,
-         "note": "firing records from the (watch rules)/(watch facts) trace, written in C; ratio = Engine rate / raw rate"},
-        {"figure": "Engine(kb) load of the built-in KB (safety check, 5 .clp files, KB facts)",
+         "note": "firing records from CLIPS's before-firing, assert and retract callbacks; ratio = Engine rate / raw rate"},
+        {"figure": f"Engine(kb) load of the built-in KB (safety check, {n_files} .clp files, KB facts)",
          "value": load * 1000, "unit": "ms"},
         {"figure": "Engine.reload_rules() with 200 world facts carried over", "value": reload * 1000,
          "unit": "ms"},
