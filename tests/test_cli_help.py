@@ -4,6 +4,7 @@ from __future__ import annotations
 import argparse
 import io
 import os
+import re
 import shlex
 import subprocess
 import sys
@@ -26,8 +27,13 @@ def test_every_command_has_an_example_that_parses():
     assert set(EXAMPLES) == set(leaves), "EXAMPLES and the commands differ"
     parser = build_parser()
     for name, example in EXAMPLES.items():
-        argv = shlex.split(example.split("<")[0])[1:]
-        args = parser.parse_args(argv)
+        # every cellsup command of the example parses (`... | cellsup kb shell`, `A && B`);
+        # the last one is the command the example is for
+        parts = [p.strip() for p in re.split(r"&&|\|", example.split("<")[0])]
+        commands = [shlex.split(p)[1:] for p in parts if p.startswith("cellsup ")]
+        assert commands, example
+        for argv in commands:
+            args = parser.parse_args(argv)
         assert args._parser.prog == leaves[name].prog, example
 
 

@@ -35,7 +35,7 @@ EXAMPLES = {
     "kb check": "cellsup kb check examples/clp/typo.clp",
     "kb load": "cellsup kb load --json",
     "kb show": "cellsup kb show causal --format png --out causal.png",
-    "kb shell": "cellsup kb shell < session.txt",
+    "kb shell": "echo '(facts)' | cellsup kb shell",
     "explain": "cellsup explain part-lost -e gripper-state=closed --top 3",
     "cell show": "cellsup cell show scara_1",
     "cell serve": "cellsup cell serve --endpoint opc.tcp://127.0.0.1:4840/cellsup --user operator --pki cellsup-pki",
@@ -48,7 +48,7 @@ EXAMPLES = {
                       "--out examples.db",
     "dataset export": "cellsup dataset export sim.db --format uci --out sim.data",
     "campaign": "cellsup campaign --runs 100 --seed 90000 --band-k 4 6 8 --out campaign",
-    "learn-contact": "cellsup learn-contact c7000/journal.db --out contact-motion.yaml",
+    "learn-contact": "cellsup campaign --runs 20 --out c && cellsup learn-contact c/journal.db --out contact-motion.yaml",
     "run": "cellsup run examples/plans/pick-and-place.yaml --provoke slippage@transfer --journal run.db",
     "bench": "cellsup bench kb",
 }

@@ -33,8 +33,8 @@ def register(sub) -> None:
                                   "report the mapped nodes it lacks (instead of printing the frames)")
     q.set_defaults(func=run_show)
     q = csub.add_parser("snapshot", help="a PNG picture of the simulated cell (works headless)")
-    q.add_argument("--png", required=True, metavar="FILE")
-    q.add_argument("--seed", type=int, default=0)
+    q.add_argument("--png", required=True, metavar="FILE", help="the picture to write")
+    q.add_argument("--seed", type=int, default=0, help="simulation seed")
     q.add_argument("--operation", choices=("approach-grasp", "transfer", "approach-ungrasp"),
                    help="show the cell at the start of this operation")
     q.add_argument("--provoke", metavar="KIND", help="with --operation: arm this provocation too")
