@@ -1,7 +1,6 @@
 """The command line a new user meets: help, examples, suggestions, flags, progress."""
 from __future__ import annotations
 
-import argparse
 import io
 import os
 import re
@@ -9,8 +8,6 @@ import shlex
 import subprocess
 import sys
 from pathlib import Path
-
-import pytest
 
 from engine.cli import EXAMPLES, _leaves, build_parser, main
 from engine.cli.progress import Progress
