@@ -124,6 +124,19 @@ def test_train_progress_in_a_log_is_plain_lines(tmp_path):
     assert q.returncode == 0 and q.stderr == ""
 
 
+def test_campaign_progress_goes_quiet_with_q(tmp_path):
+    env = {k: v for k, v in os.environ.items() if k != "CELLSUP_PROGRESS"}
+    argv = ["campaign", "--runs", "1", "--seed", "5", "--nominal-runs", "2"]
+    loud = subprocess.run([CELLSUP, *argv, "--out", str(tmp_path / "a")], capture_output=True, text=True,
+                          timeout=300, env=env)
+    assert loud.returncode == 0, loud.stderr
+    assert "nominal training" in loud.stderr and "run 1/1" in loud.stderr
+    quiet = subprocess.run([CELLSUP, "-q", *argv, "--out", str(tmp_path / "b")], capture_output=True, text=True,
+                           timeout=300, env=env)
+    assert quiet.returncode == 0 and quiet.stderr == "", quiet.stderr
+    assert quiet.stdout.startswith("campaign pick-and-place: 1 runs")
+
+
 def test_gui_without_a_display_says_so_and_leaves_no_store(tmp_path):
     env = {k: v for k, v in os.environ.items() if k not in ("DISPLAY", "WAYLAND_DISPLAY")}
     store = tmp_path / "s.db"

@@ -57,7 +57,9 @@ def register(sub) -> None:
 def run(args) -> int:
     from engine.campaign import progress_printer, run_campaign
 
-    say = progress_printer(sys.stderr)
+    from engine.cli import progress
+
+    say = progress_printer(sys.stderr) if progress.enabled() else None   # -q / CELLSUP_PROGRESS=off
     kwargs = dict(runs=args.runs, seed=args.seed, mix=args.mix, band_k=args.band_k, out=args.out,
                   nominal_runs=args.nominal_runs, max_retries=args.max_retries, progress=say)
     if getattr(args, "cell", None):
@@ -79,7 +81,7 @@ def run(args) -> int:
     print(_headline_text(h))
     if len(report["band_k"]) > 1:
         print("operating curve: " + ", ".join(
-            f"k={c['band_k']}: recall {c['recall']}%, {c['false_stops_per_100']} false stops/100"
+            f"k={c['band_k']}: recall {c['recall']}%, {c['false_stops_per_100']} false stops per 100"
             for c in report["operating_curve"]))
     print(f"written to {args.out}/: report.json, summary.md, journal.db, "
           + ", ".join(report.get("plots", [])))
