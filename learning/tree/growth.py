@@ -24,6 +24,7 @@ import numpy as np
 
 from learning.discretize import (class_interval_cut_matrix, equal_width_cut_matrix, midpoint_cut_matrix, pad_cuts,
                                  unit_cut_matrices)
+from learning.tree.flat import fits, grow_flat_midpoints
 from learning.tree.gain import _binary_gain, _multiway_gain, info_gain
 from learning.tree.node import H_LEAF, H_NODE, LEAF, TEST, Node
 from learning.tree.partition import _codes, _tables
@@ -37,6 +38,9 @@ _BATCH_ROWS = 4096
 
 class Inducer:
     """Grows one tree; see the module docstring. All arguments are already validated."""
+
+    #: grow flat midpoint trees on the fast path of :mod:`learning.tree.flat` (the same trees)
+    fast = True
 
     def __init__(self, *, attributes: Sequence[str], values: Sequence[Sequence[str]], top_level: Sequence[int],
                  enabling: dict[tuple[int, int], list[int]], hierarchical: bool, stop: str | Callable,
@@ -111,6 +115,8 @@ class Inducer:
         avail = np.ones(X.shape[1], dtype=bool)
         # binary splits pass this very mask down: its features need no np.nonzero, nor a column gather
         self._all_avail, self._all_feats = avail, np.arange(X.shape[1])
+        if self.fast and fits(self, X, Y):
+            return grow_flat_midpoints(self, X, Y)
         grow = self._grow_by_levels if self._batch else self._grow
         return grow(idx, list(self.top_level), avail, 0, {}, None)
 
