@@ -45,7 +45,7 @@ from typing import Sequence
 
 import numpy as np
 
-from learning.tree import Node, leaf_paths, route, route_nearness
+from learning.tree import Node, binary_arrays, leaf_paths, route, route_binary, route_nearness
 from learning.learner import CondisTree, _check_X, _Params
 from learning.errors import NotFittedError
 
@@ -149,6 +149,7 @@ class RuleEnsemble(_Params):
         rng = np.random.default_rng(self.random_state)
         w = np.full(n, 1.0 / n)
         self.members_, self.member_weights_, self.votes_ = [], [], []
+        plans: list[tuple] = []
         oob = np.zeros((n, k), dtype=np.int64) if self.method == "bagging" else None
         for m in range(int(self.n_estimators)):
             if self.method == "bagging":
@@ -192,9 +193,11 @@ class RuleEnsemble(_Params):
             self.members_.append(tree)
             self.member_weights_.append(weight)
             self.votes_.append(votes)
+            plans.append(self._plan(tree, votes, classes))
             if oob is not None:
-                self._add_votes(oob, tree, votes, X, np.setdiff1d(np.arange(n), idx))
+                self._add_votes(oob, tree, votes, X, np.setdiff1d(np.arange(n), idx), plans[-1])
         self.classes_ = classes
+        self._plans = plans
         self.n_features_in_ = f
         self.oob_errors_ = None
         if oob is not None:
@@ -205,24 +208,35 @@ class RuleEnsemble(_Params):
             self.feature_names_in_ = np.asarray([str(v) for v in self.feature_names], dtype=object)
         return self
 
-    def _add_votes(self, tally: np.ndarray, tree, votes: dict, X: np.ndarray, rows: np.ndarray) -> None:
+    def _plan(self, tree, votes: dict, classes: np.ndarray | None = None) -> tuple:
+        """How a member votes, made once: its binary tests as arrays (None: route node by node) and
+        its leaves' weights as a matrix (leaf id, class), 0 where a leaf gives a class nothing."""
+        arrays = binary_arrays(tree.tree_)
+        k = len(self.classes_ if classes is None else classes)
+        weights = np.zeros((max(votes) + 1, k), dtype=np.int64)
+        for lid, wv in votes.items():
+            for c, wgt in wv.items():
+                weights[lid, c] = wgt
+        return arrays, weights
+
+    def _add_votes(self, tally: np.ndarray, tree, votes: dict, X: np.ndarray, rows: np.ndarray,
+                   plan: tuple | None = None) -> None:
         """Add the votes of one member for ``X[rows]`` to ``tally`` (n, classes): each leaf's weights,
         with ``weighting="nearness"`` scaled by :meth:`_nearness_factor` and rounded to whole numbers."""
         if len(rows) == 0:
             return
+        arrays, weights = plan if plan is not None else self._plan(tree, votes)
         if getattr(self, "near_", False):
-            leaves, near = route_nearness(tree.tree_, X[rows], self.feature_scale_)
+            if arrays is not None:
+                leaves, near = route_binary(arrays, X[rows], self.feature_scale_)
+            else:
+                leaves, near = route_nearness(tree.tree_, X[rows], self.feature_scale_)
+            # the same steps as the exported rule: floor(weight * d / (d + nearness) + 0.5); a class
+            # the leaf gives nothing adds floor(0.5) = 0, and whole numbers add up in any order
             factor = self._nearness_factor(near)
+            tally[rows] += np.floor(weights[leaves] * factor[:, None] + 0.5).astype(np.int64)
         else:
-            leaves, factor = route(tree.tree_, X[rows]), None
-        for lid in np.unique(leaves).tolist():
-            at = leaves == lid
-            hit = rows[at]
-            for c, wgt in votes[lid].items():
-                if factor is None:
-                    tally[hit, c] += wgt
-                else:  # the same steps as the exported rule: floor(weight * d / (d + nearness) + 0.5)
-                    tally[hit, c] += np.floor(wgt * factor[at] + 0.5).astype(np.int64)
+            tally[rows] += weights[route(tree.tree_, X[rows])]
 
     def _nearness_factor(self, near: np.ndarray) -> np.ndarray:
         """``d / (d + nearness)`` of the least distance ``d`` to the member's cuts (in feature standard
@@ -254,8 +268,11 @@ class RuleEnsemble(_Params):
         X = _check_X(X, self.n_features_in_, "RuleEnsemble")
         out = np.zeros((X.shape[0], len(self.classes_)), dtype=np.int64)
         every = np.arange(X.shape[0])
-        for tree, votes in zip(self.members_, self.votes_):
-            self._add_votes(out, tree, votes, X, every)
+        plans = getattr(self, "_plans", None)
+        if plans is None or len(plans) != len(self.members_):
+            plans = self._plans = [self._plan(t, v) for t, v in zip(self.members_, self.votes_)]
+        for tree, votes, plan in zip(self.members_, self.votes_, plans):
+            self._add_votes(out, tree, votes, X, every, plan)
         return out
 
     def predict(self, X) -> np.ndarray:

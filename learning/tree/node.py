@@ -100,6 +100,49 @@ def route_nearness(root: Node, X: np.ndarray, scale: np.ndarray) -> tuple[np.nda
     return _descend(root, X, on_test), near
 
 
+def binary_arrays(root: Node):
+    """The tree as arrays for :func:`route_binary`, or None when a test has more than one cut:
+    per node (walk order) its feature (-1 at a leaf), cut, left and right child, and id."""
+    nodes = list(root.walk())
+    pos = {id(n): i for i, n in enumerate(nodes)}
+    k = len(nodes)
+    feature, cut = np.full(k, -1, dtype=np.intp), np.zeros(k)
+    left, right = np.zeros(k, dtype=np.intp), np.zeros(k, dtype=np.intp)
+    for i, n in enumerate(nodes):
+        if n.is_leaf:
+            continue
+        if len(n.cuts) != 1 or len(n.children) != 2:
+            return None
+        feature[i], cut[i] = n.feature, n.cuts[0]
+        left[i], right[i] = pos[id(n.children[0])], pos[id(n.children[1])]
+    return feature, cut, left, right, np.array([n.id for n in nodes], dtype=np.int64)
+
+
+def route_binary(arrays, X: np.ndarray, scale: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """:func:`route_nearness` of a tree of binary tests (``arrays`` from :func:`binary_arrays`): the
+    same leaf ids and distances, all rows taken one level down at a time instead of node by node."""
+    feature, cut, left, right, ids = arrays
+    n = X.shape[0]
+    at = np.zeros(n, dtype=np.intp)
+    near = np.full(n, np.inf)
+    rows = np.arange(n)
+    while rows.size:
+        nd = at[rows]
+        f = feature[nd]
+        inner = f >= 0
+        if not inner.all():
+            rows, nd, f = rows[inner], nd[inner], f[inner]
+            if not rows.size:
+                break
+        x = X[rows, f]
+        c = cut[nd]
+        d = np.abs(x - c) / scale[f]
+        np.minimum(near[rows], d, out=d)
+        near[rows] = d
+        at[rows] = np.where(x < c, left[nd], right[nd])
+    return ids[at], near
+
+
 def tree_statistics(root: Node) -> dict:
     """The statistics of the paper's Tables I, III and V."""
     kinds = [n.kind for n in root.walk()]

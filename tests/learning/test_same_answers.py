@@ -13,7 +13,8 @@ import pytest
 from learning.condis import Condis
 from learning.ensemble import RuleEnsemble
 from learning.learner import CondisTree
-from learning.tree import Inducer, LEAF, TEST, independence_p_value
+from learning.tree import (Inducer, LEAF, TEST, binary_arrays, independence_p_value, route_binary,
+                           route_nearness)
 from learning.tree.flat import two_row_p_value
 from tests.learning.same_answers import DEV, answers, problems, synthetic
 
@@ -110,3 +111,35 @@ def test_same_answers_as_before_on_development_problems(name):
 
     X, y = sim_problems([spec])[name]
     assert answers(X, y) == _reference()[name]
+
+
+def test_routing_a_level_at_a_time_is_routing_node_by_node():
+    X, y = _awkward(1)
+    ens = RuleEnsemble(n_estimators=6, method="bagging").fit(X, y)
+    probe = np.vstack([X, X + 0.05, X[:, ::-1]])
+    for member in ens.members_:
+        arrays = binary_arrays(member.tree_)
+        assert arrays is not None
+        ids, near = route_binary(arrays, probe, ens.feature_scale_)
+        ids0, near0 = route_nearness(member.tree_, probe, ens.feature_scale_)
+        assert ids.tolist() == ids0.tolist() and near.tolist() == near0.tolist()
+    multiway = CondisTree(stop="R1.1", transform_features="R5.1", partition="multiway").fit(X, y)
+    assert binary_arrays(multiway.tree_) is None
+
+
+@pytest.mark.parametrize("params", [{"method": "bagging"}, {"method": "bagging", "weighting": "shares"},
+                                    {"method": "boosting"}], ids=["nearness", "shares", "boosting"])
+def test_tally_is_each_members_leaf_votes_added_up(params):
+    X, y = synthetic(80, 3, 7)
+    ens = RuleEnsemble(n_estimators=5, **params).fit(X, y)
+    want = np.zeros((len(X), len(ens.classes_)), dtype=np.int64)
+    for member, votes in zip(ens.members_, ens.votes_):
+        leaves, near = route_nearness(member.tree_, X, getattr(ens, "feature_scale_", np.ones(X.shape[1])))
+        for r, (leaf, d) in enumerate(zip(leaves.tolist(), near.tolist())):
+            for c, w in votes[leaf].items():
+                if ens.near_:
+                    f = d / (d + ens.nearness) if np.isfinite(d) else 1.0
+                    want[r, c] += int(np.floor(w * f + 0.5))
+                else:
+                    want[r, c] += w
+    assert ens.tally(X).tolist() == want.tolist()
