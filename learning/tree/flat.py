@@ -61,6 +61,7 @@ class _FlatGrower:
     def __init__(self, inducer, X: np.ndarray, Y: np.ndarray):
         self.X, self.y = X, np.ascontiguousarray(Y[:, 0])
         self.XT = np.ascontiguousarray(X.T)
+        self.small = bool(np.abs(X).max() < 1e307)  # no midpoint of two values overflows
         self.rows: dict[int, np.ndarray] = {}
         self.ranks = np.arange(1, X.shape[0] + 1, dtype=np.float64)
         self.attr = inducer.attributes[0]
@@ -95,16 +96,18 @@ class _FlatGrower:
         closed = n in counts
         if closed:
             label = counts.index(n)
-        else:  # R2: the majority, ties to the parent's
-            c = np.array(counts, dtype=np.float64)
+        else:  # R2: the majority, ties to the parent's (max keeps the first of equal values, as argmax)
+            c = [float(v) for v in counts]
             if parent_label is not None:
                 c[parent_label] += 0.5
-            label = int(c.argmax())
+            label = max(range(self.C), key=c.__getitem__)
         feats = self.all_feats
         if self.sampler is not None:  # drawn at every node, as Inducer draws (the generator's order)
-            feats = np.sort(np.asarray(self.sampler(feats), dtype=np.intp))
+            drawn = self.sampler(feats)
         if closed or n < self.min_split or (self.max_depth is not None and depth >= self.max_depth):
             return self.node(LEAF, n, depth, counts, label, closed)
+        if self.sampler is not None:
+            feats = np.sort(np.asarray(drawn, dtype=np.intp))
         best = self.best_test(idx, yn, feats, counts)
         if best is None or best[1] <= 1e-12:
             return self.node(LEAF, n, depth, counts, label, False)
@@ -147,7 +150,8 @@ class _FlatGrower:
                 r = int(np.searchsorted(Vs[f], mid[f, i], side="left"))
                 parts[0, f, i] = parts[0, f, r - 1] if r else 0.0
                 ns[0, f, i] = r
-        valid &= np.isfinite(mid)  # past the largest float: no cut
+        if not self.small:
+            valid &= np.isfinite(mid)  # past the largest float: no cut
         parts[2] = np.array(counts, dtype=np.float64)
         np.subtract(parts[2], parts[0], out=parts[1])
         # the steps of _binary_gain: n * entropy of each part (the counts are whole numbers, so

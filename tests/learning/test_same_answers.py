@@ -44,6 +44,7 @@ def _awkward(seed: int) -> tuple[np.ndarray, np.ndarray]:
     X[rows, 4] = np.nextafter(X[rows + 1, 4], np.inf)  # just above another example's value
     X[rows, 7] = 1.0
     X[rows + 1, 7] = np.nextafter(1.0, 2.0)
+    X[rows + 2, 9] = np.finfo(np.float64).max / (1 + (rows % 2))  # midpoints past the largest float
     return X, y
 
 
