@@ -20,7 +20,7 @@ Figures:
 - :func:`paper_experiment`: SKIL against flat CONDIS on the seven-class simulated
   approach-ungrasp problem (``python bench/bench_learning.py --paper``);
 - ``--dev``, ``--heldout``, ``--heldout2``, ``--heldout3``, ``--heldout4`` (store seeds 121-123),
-  ``--heldout5`` (store seeds 151-153):
+  ``--heldout5`` (store seeds 151-153), ``--heldout6`` (store seeds 181-183):
   those learners on the development problems (:data:`~bench.learning_problems.DEV_PROBLEMS`) or on
   one of the held-out sets.
 """
@@ -36,7 +36,7 @@ if __package__ in (None, ""):  # run as a script (python bench/bench_learning.py
 
     sys.path.insert(0, str(__import__("pathlib").Path(__file__).resolve().parent.parent))
 from bench.learning_problems import (DEV_PROBLEMS, HELDOUT2_PROBLEMS, HELDOUT3_PROBLEMS, HELDOUT4_PROBLEMS,
-                                     HELDOUT5_PROBLEMS, HELDOUT_PROBLEMS, LEARNERS,
+                                     HELDOUT5_PROBLEMS, HELDOUT6_PROBLEMS, HELDOUT_PROBLEMS, LEARNERS,
                                      PAPER_TABLE_I, UCI, _uci, ensemble_export_rows, generalisation_rows,
                                      paper_experiment)
 
@@ -337,7 +337,8 @@ def main() -> None:
         print(json.dumps(paper_experiment(), indent=1, default=float))
         return
     sets = {"--heldout": HELDOUT_PROBLEMS, "--heldout2": HELDOUT2_PROBLEMS, "--heldout3": HELDOUT3_PROBLEMS,
-            "--heldout4": HELDOUT4_PROBLEMS, "--heldout5": HELDOUT5_PROBLEMS, "--dev": DEV_PROBLEMS, "--uci": ()}
+            "--heldout4": HELDOUT4_PROBLEMS, "--heldout5": HELDOUT5_PROBLEMS,
+            "--heldout6": HELDOUT6_PROBLEMS, "--dev": DEV_PROBLEMS, "--uci": ()}
     chosen = [flag for flag in sets if flag in sys.argv]
     if chosen:  # the learners on the development problems, a held-out set, or LP1/LP4 (--uci, leave-one-out)
         gen = generalisation_rows(problems=sets[chosen[0]], include_uci=chosen[0] == "--uci")

@@ -51,6 +51,8 @@ HELDOUT3_PROBLEMS = tuple((name + "-heldout3", op, seed + 90, n) for name, op, s
 HELDOUT4_PROBLEMS = tuple((name + "-heldout4", op, seed + 120, n) for name, op, seed, n in SIM_PROBLEMS)
 #: a fifth, at store seeds 151-153, kept for one look after the vote weighting and confidence change
 HELDOUT5_PROBLEMS = tuple((name + "-heldout5", op, seed + 150, n) for name, op, seed, n in SIM_PROBLEMS)
+#: a sixth, at store seeds 181-183, kept for one look after the faster growth of the vote's trees
+HELDOUT6_PROBLEMS = tuple((name + "-heldout6", op, seed + 180, n) for name, op, seed, n in SIM_PROBLEMS)
 #: where the defaults are developed: SIM_PROBLEMS' operations, each size at every third store seed 1-12
 #: (seeds 1-3 are SIM_PROBLEMS themselves), 36 problems, 4,060 examples
 DEV_PROBLEMS = tuple((f"{name.rsplit('-', 1)[0]}-{n}-s{seed + 3 * k}", op, seed + 3 * k, n)
