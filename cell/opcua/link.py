@@ -17,8 +17,11 @@ dropped connection, a closed session or a dropped subscription is
 reconnects, with exponential backoff.
 
 A deviation the low-level monitor finds beside the controller reaches the
-link as a subscribed change of the monitor's ``deviation`` variable; a move
-that was stopped is answered only once that notification has arrived.
+link as a subscribed change of the monitor's ``deviation`` variable. A move
+that was stopped is answered once that notification has arrived: from the
+notification itself when it names the call and comes first (it carries the
+call's answer), the call's own answer then joined by the link's next use;
+else from the call's answer with the notification's deviation.
 
 >>> from cell.opcua import Credentials
 >>> link = OpcuaLink("opc.tcp://127.0.0.1:4840/cellsup", credentials=Credentials(insecure=True))
@@ -29,6 +32,7 @@ from __future__ import annotations
 
 import asyncio
 import logging
+import secrets
 from dataclasses import replace
 from typing import Any
 
@@ -38,7 +42,7 @@ from ..demons import Demon, Method
 from ..errors import ConnectionLost, ControllerFault, UnknownServiceError
 from . import codec
 from .mapping import check_against_model
-from .session import SESSION_GONE, Session, node_id
+from .session import SESSION_GONE, EarlyNote, Session, node_id
 
 __all__ = ["OpcuaLink", "ServerProxy"]
 
@@ -81,6 +85,9 @@ class OpcuaLink(Session):
         #: params] ...]}``; set by the supervisor's port before a move; None: nothing).
         self.deviation_snapshot: dict | None = None
         self._deferred: list[tuple[str, list[tuple[str, dict]]]] = []
+        # the names this link gives its calls in the server's deviation notifications (unique
+        # among the clients of one server, whose notifications every subscriber sees)
+        self._call_prefix, self._calls = secrets.token_hex(6), 0
 
     def defer(self, server: str, requests: list[tuple[str, dict]]) -> None:
         """Send ``requests`` of ``server`` (as :meth:`request_many`) in one exchange right before
@@ -90,9 +97,9 @@ class OpcuaLink(Session):
         if requests:
             self._deferred.append((server, list(requests)))
 
-    def exchange(self, server: str, service: str, what: str, limit: float, make) -> Any:
+    def exchange(self, server: str, service: str, what: str, limit: float, make, *, first: str | None = None) -> Any:
         self._send_deferred()
-        return super().exchange(server, service, what, limit, make)
+        return super().exchange(server, service, what, limit, make, first=first)
 
     def _send_deferred(self) -> None:
         while self._deferred:
@@ -111,9 +118,29 @@ class OpcuaLink(Session):
         else:
             limit = self.call_timeout if service == SLOT_CALL else max(self.read_timeout, timeout or 0.0)
         what = params.get("_slot") or f"{server}.{service}"
-        answer = self.exchange(server, service, what, limit, lambda: self._request(server, service, timeout, params))
+        first = None
+        if service == SLOT_CALL and self.deviation_snapshot and self.mapping.deviation:
+            # the server names this call in the deviation notification of a move it stops: the
+            # supervisor goes on from the notification, the call's own answer is joined later
+            self._calls += 1
+            first = params["_first"] = f"{self._call_prefix}-{self._calls}"
+        answer = self.exchange(server, service, what, limit, lambda: self._request(server, service, timeout, params),
+                               first=first)
+        if isinstance(answer, EarlyNote):
+            return self._from_note(answer)
         if isinstance(answer, dict) and "deviation_seq" in answer:
             answer = self._with_deviation(server, service, answer)
+        return answer
+
+    def _from_note(self, note: EarlyNote) -> dict:
+        """A stopped move's answer as its deviation notification carries it (the same as the
+        call's own answer with the notification's deviation and snapshot)."""
+        answer = dict(note["answer"])
+        answer.pop("deviation_seq", None)
+        answer["deviation"] = note["deviation"]
+        if note.get("snapshot") is not None:
+            answer["snapshot"] = note["snapshot"]
+        self.last_deviation = dict(note)
         return answer
 
     def read_slots(self, reads: list[tuple[str, str, dict]], *, timeout: float | None = None) -> list:
@@ -247,12 +274,13 @@ class OpcuaLink(Session):
     async def _call(self, client: Client, entry, params: dict, timeout: float | None, what: str, server: str,
                     service: str) -> dict:
         params = dict(params)
+        first = params.pop("_first", None)
         inputs = [codec.to_variant(params.pop(n, None)) for n in (entry.inputs or ())]
         if entry.options:
             if timeout is not None:
                 params["timeout"] = timeout
             if service == SLOT_CALL and self.deviation_snapshot and self.mapping.deviation:
-                params["snapshot"] = self.deviation_snapshot
+                params["snapshot"] = dict(self.deviation_snapshot, call=first) if first else self.deviation_snapshot
             inputs.append(ua.Variant(codec.dumps(params), ua.VariantType.String))
         try:
             out = await client.get_node(self._nodes[entry.object]).call_method(self._nodes[entry.call], *inputs)
@@ -281,6 +309,7 @@ class OpcuaLink(Session):
     def has_simulation(self) -> bool:
         """Whether the server is a simulated cell with its control object (``cellsup cell serve``)."""
         with self._lock:
+            self.join()
             self._ensure("simulation", "browse")
             return self._submit(self._has_simulation(), self.read_timeout)
 
@@ -296,6 +325,7 @@ class OpcuaLink(Session):
     def simulation(self, request: dict, *, timeout: float | None = None) -> Any:
         """One request of a simulated cell's control object (``cellsup cell serve`` only; the
         supervisor never uses it): provocations, faults, scene resets for tests and training."""
+        self.join()
         self._send_deferred()
         with self._lock:
             self._ensure("simulation", str(request.get("name") or request.get("op")))
@@ -351,6 +381,7 @@ class OpcuaLink(Session):
 
     def missing_nodes(self) -> list[tuple[str, str]]:
         """The mapped ``(what, node)`` pairs the live server lacks."""
+        self.join()
         self._ensure("opcua", "browse")
         return self._submit(self._missing(), max(self.read_timeout, 30.0))
 

@@ -34,7 +34,7 @@ from .errors import OpcuaInputError
 from .mapping import DEFAULT_MAPPING, Mapping, builtin_mapping
 from .security import APP_URI_CLIENT, Credentials, Pki, check_endpoint, fingerprint
 
-__all__ = ["Session", "Deviations", "node_id", "SESSION_GONE"]
+__all__ = ["Session", "Deviations", "EarlyNote", "node_id", "SESSION_GONE"]
 
 log = logging.getLogger(__name__)
 
@@ -55,11 +55,13 @@ PUBLISHING_INTERVAL_MS = 2.0
 
 
 class Deviations:
-    """The subscription's handler: keeps the monitor's deviation notifications by sequence."""
+    """The subscription's handler: keeps the monitor's deviation notifications by sequence
+    (and by the call that asked for them, when the server names it: :meth:`first`)."""
 
     def __init__(self) -> None:
         self.cond = threading.Condition()
         self.seen: dict[int, dict] = {}
+        self.by_call: dict[str, int] = {}    # the call a notification names -> its sequence number
         self.status_changes: list[str] = []
 
     def datachange_notification(self, node, val, data) -> None:
@@ -68,7 +70,25 @@ class Deviations:
             note["received_at"] = time.time()   # when the deviation reached the supervisor
             with self.cond:
                 self.seen[int(note["seq"])] = note
+                if isinstance(note.get("call"), str) and isinstance(note.get("answer"), dict):
+                    self.by_call[note["call"]] = int(note["seq"])
                 self.cond.notify_all()
+
+    def first(self, fut: concurrent.futures.Future, call: str, timeout: float) -> dict | None:
+        """Wait until ``fut`` (the call named ``call``) is answered or a notification naming
+        ``call`` arrives, within ``timeout``: that notification (taken out) when it came before
+        the answer, else None (the answer came first, or neither within ``timeout``; the
+        notification of an answered call is met by :meth:`wait`)."""
+        def wake(_f) -> None:
+            with self.cond:
+                self.cond.notify_all()
+        fut.add_done_callback(wake)
+        with self.cond:
+            self.cond.wait_for(lambda: fut.done() or call in self.by_call, timeout)
+            seq = self.by_call.pop(call, None)
+            if seq is None or fut.done():
+                return None
+            return self.seen.pop(seq, None)
 
     def status_change_notification(self, status) -> None:
         self.status_changes.append(str(status))
@@ -77,7 +97,14 @@ class Deviations:
     def wait(self, seq: int, timeout: float) -> dict | None:
         with self.cond:
             self.cond.wait_for(lambda: seq in self.seen, timeout)
-            return self.seen.pop(seq, None)
+            note = self.seen.pop(seq, None)
+            if note is not None and note.get("call") is not None:
+                self.by_call.pop(note["call"], None)
+            return note
+
+
+class EarlyNote(dict):
+    """A deviation notification that came before the answer of the request that caused it."""
 
 
 class Session:
@@ -108,6 +135,8 @@ class Session:
         self._loop: asyncio.AbstractEventLoop | None = None
         self._thread: threading.Thread | None = None
         self._lock = threading.RLock()
+        # a request answered early by its deviation notification, its own answer still to come
+        self._pending: tuple | None = None
 
     @property
     def connected(self) -> bool:
@@ -218,6 +247,7 @@ class Session:
 
     def _lost(self) -> None:
         """Forget the connection (the next request reconnects)."""
+        self._drop_pending()
         client, self.client = self.client, None
         self._subscription = None
         if client is not None and self._loop is not None:
@@ -248,36 +278,78 @@ class Session:
         raise ConnectionLost(f"connection to {server} lost: {self.endpoint} did not answer {self.reconnect_tries} "
                              f"reconnection tries ({type(last).__name__}: {last})", server=server, service=service)
 
-    def exchange(self, server: str, service: str, what: str, limit: float, make) -> Any:
+    def exchange(self, server: str, service: str, what: str, limit: float, make, *, first: str | None = None) -> Any:
         """Run the coroutine ``make()`` on the link's loop within ``limit`` seconds, reconnecting
-        first when needed; link failures come out as the cell's named system faults."""
+        first when needed; link failures come out as the cell's named system faults.
+
+        ``first``: the name the request gave the server for its deviation notification. When
+        that notification arrives before the request's answer, it is returned at once (an
+        :class:`EarlyNote`) and the answer is joined by the link's next use (:meth:`join`):
+        a fault of that answer (none within ``limit``, a dropped connection) is raised there."""
         with self._lock:
+            self.join()
             self._ensure(server, service)
             self.exchanges += 1
-            try:
-                answer = self._submit(make(), limit)
-            except concurrent.futures.TimeoutError:
-                # the session may be half-dead now: the next request starts a fresh one
-                self.last_status = "timeout"
-                self._lost()
-                raise ControllerTimeout(f"{server} did not answer {what} within {limit:g} s", server=server,
-                                        service=service) from None
-            except ControllerFault:
-                raise
-            except ua.UaStatusCodeError as exc:
-                self.last_status = "disconnected"
-                self._lost()
-                raise ConnectionLost(f"connection to {server} lost during {what}: {ua.StatusCode(exc.code).name}",
-                                     server=server, service=service) from None
-            except (OSError, ConnectionError, asyncio.CancelledError, asyncio.TimeoutError, RuntimeError) as exc:
-                self.last_status = "disconnected"
-                self._lost()
-                raise ConnectionLost(f"connection to {server} lost during {what} ({type(exc).__name__})",
-                                     server=server, service=service) from None
+            deadline = time.monotonic() + limit
+            fut = asyncio.run_coroutine_threadsafe(make(), self._loop)
+            if first is not None:
+                note = self._deviations.first(fut, first, limit)
+                if note is not None:
+                    self._pending = (fut, server, service, what, limit, deadline)
+                    self.last_status = "ok"
+                    return EarlyNote(note)
+            answer = self._outcome(fut, max(0.0, deadline - time.monotonic()), server, service, what, limit)
             self.last_status = "ok"
         return answer
 
+    def join(self) -> Any:
+        """Wait for the answer of a request whose deviation notification came first (see
+        :meth:`exchange`), within what is left of its time limit; its faults are raised here,
+        named as that request's. Returns the answer (None when nothing was pending)."""
+        with self._lock:
+            pending, self._pending = self._pending, None
+            if pending is None:
+                return None
+            fut, server, service, what, limit, deadline = pending
+            answer = self._outcome(fut, max(0.0, deadline - time.monotonic()), server, service, what, limit)
+            self.last_status = "ok"
+            return answer
+
+    def _outcome(self, fut: concurrent.futures.Future, timeout: float, server: str, service: str, what: str,
+                 limit: float) -> Any:
+        """``fut``'s result within ``timeout``; link failures as the cell's named system faults."""
+        try:
+            try:
+                return fut.result(timeout)
+            except concurrent.futures.TimeoutError:
+                fut.cancel()
+                raise
+        except concurrent.futures.TimeoutError:
+            # the session may be half-dead now: the next request starts a fresh one
+            self.last_status = "timeout"
+            self._lost()
+            raise ControllerTimeout(f"{server} did not answer {what} within {limit:g} s", server=server,
+                                    service=service) from None
+        except ControllerFault:
+            raise
+        except ua.UaStatusCodeError as exc:
+            self.last_status = "disconnected"
+            self._lost()
+            raise ConnectionLost(f"connection to {server} lost during {what}: {ua.StatusCode(exc.code).name}",
+                                 server=server, service=service) from None
+        except (OSError, ConnectionError, asyncio.CancelledError, asyncio.TimeoutError, RuntimeError) as exc:
+            self.last_status = "disconnected"
+            self._lost()
+            raise ConnectionLost(f"connection to {server} lost during {what} ({type(exc).__name__})",
+                                 server=server, service=service) from None
+
+    def _drop_pending(self) -> None:
+        pending, self._pending = self._pending, None
+        if pending is not None:
+            pending[0].cancel()
+
     def close(self) -> None:
+        self._drop_pending()
         client, self.client = self.client, None
         if self._loop is not None:
             if client is not None:

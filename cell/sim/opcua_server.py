@@ -300,7 +300,11 @@ class CellServer:
                 raise ua.UaStatusCodeError(self._record(exc).value) from None
         return write
 
-    async def _answer(self, fn: Callable, *args: Any, **kwargs: Any):
+    async def _answer(self, fn: Callable, *args: Any, call: str | None = None, **kwargs: Any):
+        """``fn``'s answer, on the worker. A stopped move's deviation is written to the
+        monitor's ``deviation`` variable first; ``call``, the name the client gave the call,
+        goes into that notification with the call's whole answer (the client may go on from
+        the notification before the answer reaches it)."""
         await self._hang()
         self.calls += 1
         try:
@@ -317,6 +321,8 @@ class CellServer:
             if snapshot is not None:
                 note["snapshot"] = snapshot
             answer["deviation_seq"] = self._deviation_seq
+            if call is not None:
+                note["call"], note["answer"] = call, answer
             await self.server.write_attribute_value(self.deviation_node.nodeid,
                                                     ua.DataValue(ua.Variant(codec.dumps(note), ua.VariantType.String)))
         return [ua.Variant(codec.dumps(answer), ua.VariantType.String)]
@@ -329,14 +335,15 @@ class CellServer:
             while args and args[-1] is None:   # trailing arguments not given
                 args.pop()
             wanted = kwargs.pop("snapshot", None)
+            call = wanted.pop("call", None) if isinstance(wanted, dict) else None
 
-            def call():
+            def run():
                 answer = self.frames.call(frame, slot, *args, **kwargs)
                 if wanted and isinstance(answer, dict) and answer.get("status") == "interrupted" \
                         and answer.get("deviation"):
                     answer = dict(answer, snapshot=self._snapshot(wanted))
                 return answer
-            return await self._answer(call)
+            return await self._answer(run, call=str(call) if call is not None else None)
         return handler
 
     def _snapshot(self, wanted: dict) -> dict | None:
