@@ -142,6 +142,12 @@ class Session:
     def connected(self) -> bool:
         return self.client is not None
 
+    @property
+    def answer_pending(self) -> bool:
+        """Whether a request was answered by its deviation notification and its own answer is
+        still to be joined (by the link's next use, :meth:`join`)."""
+        return self._pending is not None
+
     def _start_loop(self) -> None:
         if self._loop is None:
             self._loop = asyncio.new_event_loop()

@@ -154,6 +154,7 @@ class CellServer:
         self.last_fault: dict | None = None
         self._deviation_seq = 0
         self._hang_until = 0.0
+        self._hold_stopped = 0.0   # seconds the next stopped move's answer waits behind its notification
         self.calls = 0
 
     # -- the simulation thread -----------------------------------------------------------
@@ -325,6 +326,10 @@ class CellServer:
                 note["call"], note["answer"] = call, answer
             await self.server.write_attribute_value(self.deviation_node.nodeid,
                                                     ua.DataValue(ua.Variant(codec.dumps(note), ua.VariantType.String)))
+            if self._hold_stopped:
+                # provoked (control object): the answer is late after its notification went out
+                held, self._hold_stopped = self._hold_stopped, 0.0
+                await asyncio.sleep(held)
         return [ua.Variant(codec.dumps(answer), ua.VariantType.String)]
 
     def _frame_method(self, frame: str, slot: str):
@@ -387,6 +392,11 @@ class CellServer:
             if name == "arm_for_move" and isinstance(args[0], dict):
                 args[0] = Provocation.make(args[0]["kind"], **args[0].get("params", {}))
             return getattr(self.sim, name)(*args, **kwargs)
+        if op == "hold-stopped-answer":
+            # the next stopped move's answer leaves this long after its deviation notification
+            # (a server that hangs or dies between the two)
+            self._hold_stopped = float(request["seconds"])
+            return None
         if op == "restart":
             # a fresh simulated cell from a seed, as a new in-process cell would be
             self.sim.close()
