@@ -54,15 +54,29 @@ REFUSED = {ua.StatusCodes.BadUserAccessDenied, ua.StatusCodes.BadIdentityTokenRe
 PUBLISHING_INTERVAL_MS = 2.0
 
 
+#: How long the link's event loop waits at most, after handing a stopped move's deviation to
+#: the supervisor ahead of the move's answer, before it goes on (see :class:`Deviations`).
+QUIET_S = 0.05
+
+
 class Deviations:
     """The subscription's handler: keeps the monitor's deviation notifications by sequence
-    (and by the call that asked for them, when the server names it: :meth:`first`)."""
+    (and by the call that asked for them, when the server names it: :meth:`first`).
+
+    A notification that answers the call the supervisor is waiting for (:meth:`first`) wakes
+    it, and the event loop's thread then waits, without the interpreter lock, until the
+    supervisor uses the link again (:meth:`resume`) or :data:`QUIET_S` has passed: the
+    diagnosis that follows runs without that thread taking turns with it (reading the move's
+    answer right behind the notification, asking for the next publication)."""
 
     def __init__(self) -> None:
         self.cond = threading.Condition()
         self.seen: dict[int, dict] = {}
         self.by_call: dict[str, int] = {}    # the call a notification names -> its sequence number
         self.status_changes: list[str] = []
+        self.waiting: str | None = None      # the call the supervisor waits on in first()
+        self.quiet = threading.Event()
+        self.quiet.set()
 
     def datachange_notification(self, node, val, data) -> None:
         note = codec.from_plain(val, "json") if val else None
@@ -70,9 +84,19 @@ class Deviations:
             note["received_at"] = time.time()   # when the deviation reached the supervisor
             with self.cond:
                 self.seen[int(note["seq"])] = note
-                if isinstance(note.get("call"), str) and isinstance(note.get("answer"), dict):
+                early = isinstance(note.get("call"), str) and isinstance(note.get("answer"), dict)
+                if early:
                     self.by_call[note["call"]] = int(note["seq"])
+                    if note["call"] == self.waiting:
+                        self.quiet.clear()
                 self.cond.notify_all()
+            if not self.quiet.is_set():
+                self.quiet.wait(QUIET_S)
+                self.quiet.set()
+
+    def resume(self) -> None:
+        """The supervisor uses the link again: the event loop goes on (see the class doc)."""
+        self.quiet.set()
 
     def first(self, fut: concurrent.futures.Future, call: str, timeout: float) -> dict | None:
         """Wait until ``fut`` (the call named ``call``) is answered or a notification naming
@@ -84,11 +108,16 @@ class Deviations:
                 self.cond.notify_all()
         fut.add_done_callback(wake)
         with self.cond:
-            self.cond.wait_for(lambda: fut.done() or call in self.by_call, timeout)
+            self.waiting = call
+            try:
+                self.cond.wait_for(lambda: fut.done() or call in self.by_call, timeout)
+            finally:
+                self.waiting = None
             seq = self.by_call.pop(call, None)
-            if seq is None or fut.done():
-                return None
-            return self.seen.pop(seq, None)
+            note = self.seen.pop(seq, None) if seq is not None and not fut.done() else None
+        if note is None:
+            self.resume()
+        return note
 
     def status_change_notification(self, status) -> None:
         self.status_changes.append(str(status))
@@ -316,6 +345,7 @@ class Session:
             pending, self._pending = self._pending, None
             if pending is None:
                 return None
+            self._deviations.resume()
             fut, server, service, what, limit, deadline = pending
             answer = self._outcome(fut, max(0.0, deadline - time.monotonic()), server, service, what, limit)
             self.last_status = "ok"
@@ -350,6 +380,7 @@ class Session:
                                  server=server, service=service) from None
 
     def _drop_pending(self) -> None:
+        self._deviations.resume()
         pending, self._pending = self._pending, None
         if pending is not None:
             pending[0].cancel()

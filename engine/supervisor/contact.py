@@ -191,6 +191,17 @@ def push_cos(trace: np.ndarray | None, direction: np.ndarray | None, contact_n: 
     return _cos(against.sum(axis=0), d) if len(against) else -1.0
 
 
+def mean_rows(a: np.ndarray):
+    """``a.mean(axis=0)``: numpy's own sum and division by the count, without its wrapper's cost."""
+    return np.add.reduce(a, axis=0) / a.shape[0]
+
+
+def row_norms(a: np.ndarray) -> np.ndarray:
+    """``np.linalg.norm(a, axis=1)`` of a real array: numpy's own squares, sum and root, without
+    its wrapper's cost."""
+    return np.sqrt(np.add.reduce(a * a, axis=1))
+
+
 def _cos(v: np.ndarray, d: np.ndarray) -> float:
     n = float(np.linalg.norm(v)) * float(np.linalg.norm(d))
     return float(v @ d / n) if n > 1e-9 else 0.0
@@ -202,13 +213,13 @@ def hold_onset(tr: np.ndarray, sample: int, hold_start: int, direction: np.ndarr
     samples, ``sample``: where it was stopped): the push's axis at its onset and at its peak,
     how fast it rose, the peak before the hold (``stop_force``), how far it turned over the
     hold and the share of it across the motion's axis."""
-    rest = tr[:2, :3].mean(axis=0)
+    rest = mean_rows(tr[:2, :3])
     pre = tr[:sample + hold_start, :3] - rest
-    mag = np.linalg.norm(pre, axis=1)
+    mag = row_norms(pre)
     stop = mag[max(sample, 0):sample + hold_start]
     out = {"stop_force": round(float(stop.max()) if len(stop) else 0.0, 2)}
     hold = tr[sample + hold_start:, :3] - rest
-    a, b = hold[:3].mean(axis=0), hold[-3:].mean(axis=0)
+    a, b = mean_rows(hold[:3]), mean_rows(hold[-3:])
     out["turn_cos"] = round(_cos(a, b), 3)
     on = np.nonzero(mag > contact_n * 2 / 3)[0]
     if len(on):
@@ -219,7 +230,7 @@ def hold_onset(tr: np.ndarray, sample: int, hold_start: int, direction: np.ndarr
     d = np.asarray(direction, dtype=float)
     d = d / np.linalg.norm(d)
     axial = hold @ d
-    across = np.linalg.norm(hold - np.outer(axial, d), axis=1)
+    across = row_norms(hold - np.outer(axial, d))
     total = float(np.abs(axial).mean() + across.mean())
     out["lateral_share"] = round(float(across.mean()) / total, 3) if total > 1e-9 else 0.0
     if len(on):

@@ -49,6 +49,7 @@ import numpy as np
 from engine.plans import PlanNode, ground
 from engine.supervisor.cellport import MOTIONS
 from engine.supervisor.contact import default_model, hold_onset, probe_shape
+from engine.supervisor.contact import mean_rows as _mean, row_norms as _norms
 
 __all__ = ["ExecutionMonitor", "Symptom", "object_motion", "probed_motion", "learned_motion", "hold_evidence",
            "breach_excess", "motion_direction"]
@@ -91,29 +92,34 @@ def object_motion(trace: np.ndarray | None, sample: int | None, direction: np.nd
     hold = tr[int(sample) + HOLD_START:, :3]
     if len(hold) < 4:
         return None, {}
-    rest = tr[:2, :3].mean(axis=0)     # before the move gets going: no motion, no contact
+    # (the sums, means, norms, medians and spread below are numpy's own operations, written
+    # out: the same numbers without its wrappers' cost, on the path to the recovery choice)
+    rest = _mean(tr[:2, :3])     # before the move gets going: no motion, no contact
     push = hold - rest
-    mag = np.linalg.norm(push, axis=1)
-    first = float(mag[:3].mean())
+    mag = _norms(push)
+    first = float(_mean(mag[:3]))
     if first < CONTACT_N and float(mag.max()) < CONTACT_N:
         stop = tr[max(int(sample), 0):int(sample) + HOLD_START, :3] - rest
-        peak = float(np.linalg.norm(stop, axis=1).max()) if len(stop) else 0.0
+        peak = float(_norms(stop).max()) if len(stop) else 0.0
         if peak >= GONE_N:
             # Hard enough to stop the move, yet nothing touches the arm held still: a still
             # object stays where the arm stopped against it, so this one went on.
             return "moving", {"force": round(first, 2), "stop_force": round(peak, 2), "gone": True}
         return "none", {"force": round(first, 2), "stop_force": round(peak, 2)}
-    med = float(np.median(mag))
+    med = _median(mag)
     kept = mag[mag >= 0.2 * med] if med > CONTACT_N else mag   # a contact flickering off for one sample
-    change = float(np.std(kept) / max(float(kept.mean()), 1e-9))
-    trend = float((kept[-3:].mean() - kept[:3].mean()) / max(float(kept[:3].mean()), 1e-9))
+    km = _mean(kept)
+    spread = kept - km
+    change = float(np.sqrt(np.add.reduce(spread * spread) / len(kept)) / max(float(km), 1e-9))
+    k0 = _mean(kept[:3])
+    trend = float((_mean(kept[-3:]) - k0) / max(float(k0), 1e-9))
     info = {"force": round(first, 2), "change": round(change, 3), "trend": round(trend, 3),
             "push_kept": round(float(mag[-4:].min()) / max(first, 1e-9), 3),
-            "hold_last": round(float(np.median(mag[-3:])), 2)}
+            "hold_last": round(_median(mag[-3:]), 2)}
     info.update(hold_onset(tr, int(sample), HOLD_START, direction, CONTACT_N))
     lateral = False
     if direction is not None and np.linalg.norm(direction) > 1e-9:
-        mean = push[:3].mean(axis=0)
+        mean = _mean(push[:3])
         n = float(np.linalg.norm(mean))
         cos = float(mean @ np.asarray(direction, dtype=float) / (n * float(np.linalg.norm(direction)))) \
             if n > 1e-9 else 0.0
@@ -124,6 +130,13 @@ def object_motion(trace: np.ndarray | None, sample: int | None, direction: np.nd
     if trend < GAVE_WAY:
         return "still", info            # met head-on and pushed aside: it gave way, it did not come
     return ("moving" if change > CHANGE else "still"), info
+
+
+def _median(a: np.ndarray) -> float:
+    """``np.median`` of a 1-D array of finite numbers: the middle one, or the mean of the two."""
+    v = sorted(a.tolist())
+    n = len(v)
+    return v[n // 2] if n % 2 else (v[n // 2 - 1] + v[n // 2]) / 2
 
 
 PROBE_CONTACT_N = 15.0  # a force below this (over the rest reading) at the probe's start: no contact
