@@ -6,8 +6,10 @@ password login):
 
 - **deviation arrival -> chosen recovery over OPC UA** (target <= 5 ms): the runs
   below, from the deviation notification reaching the supervisor to the recovery
-  chosen, with the time of it spent waiting for the stopped move's own answer
-  (it follows its notification), in requests to the cell after that (none: the
+  chosen, with the time of it spent in the stopped move's call after its
+  notification arrived (the notification names the call and carries its answer:
+  the call returns with it, and the call's own answer is read with the next
+  request), in requests to the cell after that (none: the
   notification carries the trace and the sensors, taken beside the controller,
   and the monitor's resets go out after the choice), in the sensor sweep (served
   from the notification) and in the journal's records; and the commit of the
@@ -215,7 +217,7 @@ def latency_rows(quick: bool, endpoint: str, pki: Path) -> list[dict]:
         remote.close()
     med = statistics.median
     over, in_process = over_["total"], local_["total"]
-    parts = (f"the stopped move's answer after its notification {med(over_['requests']):.2f} ms, "
+    parts = (f"the stopped move's call after its notification {med(over_['requests']):.2f} ms, "
              f"sweep {med(over_['sweep']):.2f} ms, journal records {med(over_['journal']):.2f} ms")
     local_parts = f"journal records {med(local_['journal']):.2f} ms, sweep {med(local_['sweep']):.2f} ms"
     rest = med([d - j - w - q for d, j, w, q in zip(over_["decision"], over_["journal"], over_["sweep"],
