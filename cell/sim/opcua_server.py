@@ -154,6 +154,7 @@ class CellServer:
         self.last_fault: dict | None = None
         self._deviation_seq = 0
         self._hang_until = 0.0
+        self._hold_stopped = 0.0   # seconds the next stopped move's answer waits behind its notification
         self.calls = 0
 
     # -- the simulation thread -----------------------------------------------------------
@@ -300,7 +301,11 @@ class CellServer:
                 raise ua.UaStatusCodeError(self._record(exc).value) from None
         return write
 
-    async def _answer(self, fn: Callable, *args: Any, **kwargs: Any):
+    async def _answer(self, fn: Callable, *args: Any, call: str | None = None, **kwargs: Any):
+        """``fn``'s answer, on the worker. A stopped move's deviation is written to the
+        monitor's ``deviation`` variable first; ``call``, the name the client gave the call,
+        goes into that notification with the call's whole answer (the client may go on from
+        the notification before the answer reaches it)."""
         await self._hang()
         self.calls += 1
         try:
@@ -317,8 +322,14 @@ class CellServer:
             if snapshot is not None:
                 note["snapshot"] = snapshot
             answer["deviation_seq"] = self._deviation_seq
+            if call is not None:
+                note["call"], note["answer"] = call, answer
             await self.server.write_attribute_value(self.deviation_node.nodeid,
                                                     ua.DataValue(ua.Variant(codec.dumps(note), ua.VariantType.String)))
+            if self._hold_stopped:
+                # provoked (control object): the answer is late after its notification went out
+                held, self._hold_stopped = self._hold_stopped, 0.0
+                await asyncio.sleep(held)
         return [ua.Variant(codec.dumps(answer), ua.VariantType.String)]
 
     def _frame_method(self, frame: str, slot: str):
@@ -329,14 +340,15 @@ class CellServer:
             while args and args[-1] is None:   # trailing arguments not given
                 args.pop()
             wanted = kwargs.pop("snapshot", None)
+            call = wanted.pop("call", None) if isinstance(wanted, dict) else None
 
-            def call():
+            def run():
                 answer = self.frames.call(frame, slot, *args, **kwargs)
                 if wanted and isinstance(answer, dict) and answer.get("status") == "interrupted" \
                         and answer.get("deviation"):
                     answer = dict(answer, snapshot=self._snapshot(wanted))
                 return answer
-            return await self._answer(call)
+            return await self._answer(run, call=str(call) if call is not None else None)
         return handler
 
     def _snapshot(self, wanted: dict) -> dict | None:
@@ -380,6 +392,11 @@ class CellServer:
             if name == "arm_for_move" and isinstance(args[0], dict):
                 args[0] = Provocation.make(args[0]["kind"], **args[0].get("params", {}))
             return getattr(self.sim, name)(*args, **kwargs)
+        if op == "hold-stopped-answer":
+            # the next stopped move's answer leaves this long after its deviation notification
+            # (a server that hangs or dies between the two)
+            self._hold_stopped = float(request["seconds"])
+            return None
         if op == "restart":
             # a fresh simulated cell from a seed, as a new in-process cell would be
             self.sim.close()
