@@ -32,7 +32,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Iterable
 
-from .clp import ClpDefinitions, builtin_definitions, check_clp, scan_definitions
+from .clp import ClpDefinitions, ReadText, builtin_definitions, check_read, scan_definitions
 from .domains import parse_domain, read_domains
 from .errors import Diagnostic, KBError
 from .loader import (
@@ -192,19 +192,19 @@ def _check_yaml_file(path: Path, chk: Checker) -> None:
 
 
 def _check_clp_files(paths: list[Path], chk: Checker, allowed: frozenset[str]) -> None:
-    texts: list[tuple[Path, str]] = []
+    texts: list[tuple[Path, ReadText]] = []
     defs = ClpDefinitions()
     defs.update(builtin_definitions())
     for p in paths:
         try:
-            text = read_clp_text(p, kb_folder_of(p))
+            read = ReadText(read_clp_text(p, kb_folder_of(p)))   # each text read once
         except KBError as exc:
             chk.diagnostics.extend(exc.diagnostics)
             continue
-        texts.append((p, text))
-        defs.update(scan_definitions(text))
-    for p, text in texts:
-        chk.diagnostics.extend(check_clp(text, str(p), allowed, defs.functions, templates=defs.templates))
+        texts.append((p, read))
+        defs.update(read.definitions)
+    for p, read in texts:
+        chk.diagnostics.extend(check_read(read, str(p), allowed, defs.functions, templates=defs.templates))
 
 
 _UNKNOWN_CALL = re.compile(r"unsafe call to '([^']+)' .*: not a safe CLIPS function")

@@ -7,7 +7,9 @@
 - :mod:`kb.clp.expressions` and :mod:`kb.clp.safety`: the checking walk;
 - :mod:`kb.clp.recursion`: recursions that never end (``KB407``);
 - :mod:`kb.clp.reset_reach`: what a reset may reach (``KB404``);
-- :mod:`kb.clp.conditions`: rule conditions and the engine's functions at a reset.
+- :mod:`kb.clp.conditions`: rule conditions and the engine's functions at a reset;
+- :mod:`kb.clp.texts`: a text read once, and what the checks derive from it;
+- :mod:`kb.clp.sets`: the check of the files that load together.
 
 >>> [d.code for d in check_clp('(defrule r => (system "ls"))', "r.clp")]
 ['KB401']
@@ -19,7 +21,9 @@ from .reader import (
 )
 from .recursion import call_graph, recursion_diagnostics
 from .reset_reach import reset_call_diagnostics
-from .safety import assert_safe, check_clp
+from .safety import assert_safe, check_clp, check_read
+from .sets import check_set
+from .texts import ReadText
 
 __all__ = [
     "ClpDefinitions", "builtin_definitions", "scan_definitions",
@@ -27,5 +31,5 @@ __all__ = [
     "NUMBER", "Atom", "ClpSyntaxError", "SList", "open_parens", "read_forms", "split_forms", "tokenize",
     "top_level_forms",
     "call_graph", "recursion_diagnostics", "reset_call_diagnostics",
-    "assert_safe", "check_clp",
+    "assert_safe", "check_clp", "check_read", "check_set", "ReadText",
 ]

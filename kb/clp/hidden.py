@@ -21,10 +21,13 @@ def nested_constructs(items: list) -> Iterator[tuple[int, str]]:
     stack = [(i, 0) for i in reversed(items) if not _is_atom(i)]
     while stack:
         node, depth = stack.pop()
-        if depth and node.items and _is_atom(node.items[0]) and not node.items[0].is_string \
-                and node.items[0].text in CONSTRUCTS:
-            yield node.line, node.items[0].text
-        stack.extend((i, depth + 1) for i in reversed(node.items) if not _is_atom(i))
+        sub = node.items
+        if depth and sub and _is_atom(sub[0]) and not sub[0].is_string and sub[0].text in CONSTRUCTS:
+            yield node.line, sub[0].text
+        depth += 1
+        for i in reversed(sub):
+            if not _is_atom(i):
+                stack.append((i, depth))
 
 
 # A '(' then a construct keyword, with CLIPS's white space or comments between

@@ -36,6 +36,9 @@ NUMBER = re.compile(r"[+-]?(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?")
 INTEGER = re.compile(r"[+-]?\d+")
 
 
+_VARIABLE_STARTS = ("?", "$?")
+
+
 @dataclass(frozen=True, slots=True)
 class Atom:
     """A symbol, number, variable, connective or string, with its line."""
@@ -46,11 +49,11 @@ class Atom:
 
     @property
     def is_variable(self) -> bool:
-        return not self.is_string and (self.text.startswith("?") or self.text.startswith("$?"))
+        return not self.is_string and self.text.startswith(_VARIABLE_STARTS)
 
     @property
     def is_symbol(self) -> bool:
-        return not self.is_string and not self.is_variable
+        return not self.is_string and not self.text.startswith(_VARIABLE_STARTS)
 
 
 @dataclass(slots=True)
@@ -63,8 +66,11 @@ class SList:
     @property
     def head(self) -> str | None:
         """The first item's text when it is a plain symbol (the name in call position)."""
-        if self.items and isinstance(self.items[0], Atom) and self.items[0].is_symbol:
-            return self.items[0].text
+        items = self.items   # read for every list the checks walk: kept to one pass
+        if items:
+            first = items[0]
+            if isinstance(first, Atom) and not first.is_string and not first.text.startswith(_VARIABLE_STARTS):
+                return first.text
         return None
 
 
@@ -119,11 +125,14 @@ def tokenize(text: str) -> Iterator[tuple[str, str, int]]:
     start = 1 if text.startswith(_BOM) else 0
     for m in _TOKEN.finditer(text, start):
         kind = m.lastgroup
-        value = m.group()
+        if kind == "ws" or kind == "comment":
+            continue
         if kind == "nl":
             line += 1
-        elif kind in ("ws", "comment"):
             continue
+        value = m.group()
+        if kind == "lp" or kind == "rp":
+            yield kind, value, line
         elif kind == "badstr":
             raise ClpSyntaxError(line, "unterminated string")
         elif kind == "ctrl":
@@ -158,24 +167,28 @@ def read_forms(text: str) -> list:
     """
     top: list = []
     stack: list[SList] = []
+    cur = top   # the items of the innermost open list
     for count, (kind, value, line) in enumerate(tokenize(text)):
         if count >= MAX_TOKENS:
             raise ClpTooLarge(line, f"more than {MAX_TOKENS:,} tokens in one text (split it into smaller files)")
-        if kind == "lp":
+        if kind == "sym" or kind == "conn":
+            # one copy of each name or number however often it stands (a long
+            # file repeats a few); strings are kept as they are
+            cur.append(Atom(intern(value), line))
+        elif kind == "lp":
             if len(stack) >= MAX_DEPTH:
                 raise ClpSyntaxError(line, f"parentheses nested deeper than {MAX_DEPTH}")
             lst = SList([], line)
-            (stack[-1].items if stack else top).append(lst)
+            cur.append(lst)
             stack.append(lst)
+            cur = lst.items
         elif kind == "rp":
             if not stack:
                 raise ClpSyntaxError(line, "unexpected ')' with no matching '('")
             stack.pop()
+            cur = stack[-1].items if stack else top
         else:
-            # one copy of each name or number however often it stands (a long
-            # file repeats a few); strings are kept as they are
-            atom = Atom(value, line, True) if kind == "str" else Atom(intern(value), line)
-            (stack[-1].items if stack else top).append(atom)
+            cur.append(Atom(value, line, True))
     if stack:
         raise ClpSyntaxError(stack[0].line, "'(' opened here is never closed"
                              + (f" (innermost open at line {stack[-1].line})" if len(stack) > 1 else ""))
@@ -284,7 +297,7 @@ def unquote(literal: str) -> str:
 
 def base_name(name: str) -> str:
     """``name`` without its module: ``MAIN::f`` -> ``f``."""
-    return name.split("::")[-1]
+    return name.rsplit("::", 1)[-1] if "::" in name else name
 
 
 def moved(node, lines: int):

@@ -106,7 +106,8 @@ def reset_messages(sources: list[tuple[str, list]], edges: dict[str, set[str]],
 
 def reset_call_diagnostics(sources: list[tuple[str, list]],
                            engine_functions: Iterable[str] = frozenset(), *,
-                           every_handler: bool = False) -> list[Diagnostic]:
+                           every_handler: bool = False, graphs: list | None = None,
+                           roots: list | None = None) -> list[Diagnostic]:
     """``KB404`` for every call, in what a reset evaluates, to a function or
     message of the KB that may call (through any chain of the KB's functions)
     what differs from one reset to the next (:data:`~kb.clp.policy.RESET_TIME_REFUSED`)
@@ -115,10 +116,14 @@ def reset_call_diagnostics(sources: list[tuple[str, list]],
     ``every_handler``: every handler, for text added to an engine whose
     instances the check does not see): the load trial resets the same text in
     a child, and that reset must come out as the engine's.
-    ``sources``: ``(path, items)`` of the files that load together."""
+    ``sources``: ``(path, items)`` of the files that load together;
+    ``graphs`` and ``roots``, when given, their ``call_graph(items, every=True)``
+    and ``reset_time_calls(items)``, worked out before."""
+    if graphs is None:
+        graphs = [call_graph(items, every=True) for _, items in sources]
     edges: dict[str, set[str]] = {}
-    for _, items in sources:
-        for name, (_, calls) in call_graph(items, every=True).items():
+    for graph in graphs:
+        for name, (_, calls) in graph.items():
             edges.setdefault(name, set()).update(calls)
     # (a message computed at run time is followed by reset_messages)
     edges = with_stand_ins(edges, self_messages=False)
@@ -129,7 +134,8 @@ def reset_call_diagnostics(sources: list[tuple[str, list]],
     # value would steer the KB's code another way than the real one's
     reaching = _reaching(edges, frozenset(RESET_TIME_REFUSED) | engine)
     reach = {False: reaching, True: reaching}
-    roots = [reset_time_calls(items) for _, items in sources]
+    if roots is None:
+        roots = [reset_time_calls(items) for _, items in sources]
     messages = frozenset(n for n in edges if n.startswith("message ")) if every_handler \
         else reset_messages(sources, edges, (name for calls in roots for _, name, _ in calls))
     diags = []

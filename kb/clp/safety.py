@@ -57,11 +57,12 @@ from .expressions import ExpressionWalker
 from .grammar import CONSTRUCTS, grammar_problems
 from .hidden import hidden_constructs, nested_constructs, unreadable_constructs
 from .policy import CLIPS_FUNCTIONS, REFUSED_FUNCTIONS
-from .reader import Atom, ClpSyntaxError, ClpTooLarge, SList, base_name, read_forms
-from .recursion import call_graph, recursion_diagnostics
+from .reader import Atom, ClpTooLarge, SList, base_name
+from .recursion import recursion_diagnostics
 from .reset_reach import reset_call_diagnostics
+from .texts import ReadText, gc_paused
 
-__all__ = ["check_clp", "assert_safe", "Walker", "CHECK_SECONDS", "OutOfTime"]
+__all__ = ["check_clp", "check_read", "assert_safe", "Walker", "CHECK_SECONDS", "OutOfTime"]
 
 log = logging.getLogger(__name__)
 
@@ -350,10 +351,24 @@ def check_clp(text: str, path: str = "<input>", allowed: Iterable[str] = frozens
     >>> [d.code for d in check_clp('(defglobal ?*x* = (eval "(system \\\\"ls\\\\")"))')]
     ['KB401']
     """
+    return check_read(ReadText(text), path, allowed, deffunctions, templates=templates, present=present,
+                      every_handler_at_reset=every_handler_at_reset)
+
+
+def check_read(read: ReadText, path: str = "<input>", allowed: Iterable[str] = frozenset(),
+               deffunctions: Iterable[str] = frozenset(), *,
+               templates: Mapping[str, Iterable[str]] | None = None,
+               present: Iterable[str] = frozenset(), every_handler_at_reset: bool = False) -> list[Diagnostic]:
+    """:func:`check_clp` of a text already read (:class:`~kb.clp.texts.ReadText`)."""
+    with gc_paused():
+        return _check_read(read, path, allowed, deffunctions, templates, present, every_handler_at_reset)
+
+
+def _check_read(read: ReadText, path: str, allowed, deffunctions, templates, present,
+                every_handler_at_reset: bool) -> list[Diagnostic]:
     clock = _Clock(CHECK_SECONDS)
-    try:
-        items = read_forms(text)
-    except ClpSyntaxError as exc:
+    text, items, exc = read.text, read.items, read.error
+    if items is None:
         # where the reader stops, CLIPS's scanner may read on differently: every
         # construct keyword CLIPS's error recovery could reach is named as well
         # (not in a text too large to read on: it is refused whole)
@@ -366,13 +381,15 @@ def check_clp(text: str, path: str = "<input>", allowed: Iterable[str] = frozens
             for line, keyword in unreadable_constructs(text)]
     try:
         clock.check()
-        found = _check_items(items, path, allowed, deffunctions, templates, present, clock)
+        nested = list(nested_constructs(items))
+        found = _check_items(items, path, allowed, deffunctions, templates, present, clock, nested)
         clock.check()
-        found += recursion_diagnostics([(path, call_graph(items))])
+        found += recursion_diagnostics([(path, read.graph())])
         clock.check()
-        found += reset_call_diagnostics([(path, items)], allowed, every_handler=every_handler_at_reset)
+        found += reset_call_diagnostics([(path, items)], allowed, every_handler=every_handler_at_reset,
+                                        graphs=[read.graph(every=True)], roots=[read.reset_calls()])
         clock.check()
-        return _hidden_construct_diagnostics(text, items, path, found) + found
+        return _hidden_construct_diagnostics(text, nested, path, found) + found
     except OutOfTime:
         return [Diagnostic(path, None, "KB311", f"the safety check of this file took more than its time "
                                                 f"budget of {clock.seconds:g} s; it is refused (split it "
@@ -383,11 +400,11 @@ def check_clp(text: str, path: str = "<input>", allowed: Iterable[str] = frozens
                                                 f"it is refused")]
 
 
-def _hidden_construct_diagnostics(text: str, items: list, path: str, found: list[Diagnostic]) -> list[Diagnostic]:
+def _hidden_construct_diagnostics(text: str, nested: list, path: str, found: list[Diagnostic]) -> list[Diagnostic]:
     """KB405 for a '(' + construct keyword inside a construct, in a string or a
     comment, where CLIPS's error recovery would still find it. A line ``found``
     already refuses (a ``build`` of a construct's text, say) needs no second word."""
-    listed = {(line, kw) for line, kw in nested_constructs(items)}
+    listed = set(nested)
     refused_lines = {d.line for d in found}
     out: list[Diagnostic] = []
     for line, keyword in hidden_constructs(text):
@@ -402,9 +419,9 @@ def _hidden_construct_diagnostics(text: str, items: list, path: str, found: list
 
 
 def _check_items(items: list, path: str, allowed, deffunctions, templates, present,
-                 clock: "_Clock | None" = None) -> list[Diagnostic]:
+                 clock: "_Clock | None", nested: list) -> list[Diagnostic]:
     early: list[Diagnostic] = []
-    for line, keyword in nested_constructs(items):
+    for line, keyword in nested:
         early.append(Diagnostic(path, line, "KB405",
                                 f"construct keyword '{keyword}' opens a list inside another construct or "
                                 f"expression: CLIPS's error recovery could read it as a construct of "
