@@ -143,8 +143,9 @@ def load_texts(env: clips.Environment, capture, texts: list[tuple[Path, str]], *
             # same name without a word, and a fault of the new one is that file's
             now = _rule_forms(env)
             mine = [n for n in now if seen.get(n) != now[n]]
+            taken = set(mine)   # a set: a list here made the load quadratic in the rules
             for other in by_file.values():
-                other[:] = [n for n in other if n not in mine]
+                other[:] = [n for n in other if n not in taken]
             by_file[str(path)] = mine
             seen = now
     return diags, by_file
@@ -166,9 +167,23 @@ def _rule_forms(env: clips.Environment) -> dict[str, tuple[int, str]]:
     """Each rule's name, module-qualified outside MAIN (a rule of another
     module may carry the bare name of a rule of MAIN) -> (where CLIPS keeps
     it, its text), in every module."""
+    # Walked with CLIPS's own list of each module's rules: clipspy's Rule finds
+    # itself by name (a linear search) for each of its properties, which made
+    # this quadratic in the rules (92 s of a load of 13,500 generated rules).
     forms: dict[str, tuple[int, str]] = {}
-    for r in _every_rule(env):
-        forms.setdefault(qualified(r.module.name, r.name), (int(ffi.cast("uintptr_t", r._ptr())), str(r)))
+    current = env.current_module
+    try:
+        for module in env.modules():
+            env.current_module = module
+            rule = lib.GetNextDefrule(env._env, ffi.NULL)
+            while rule != ffi.NULL:
+                name = ffi.string(lib.DefruleName(rule)).decode()
+                pp = lib.DefrulePPForm(rule)
+                forms.setdefault(qualified(ffi.string(lib.DefruleModule(rule)).decode(), name),
+                                 (int(ffi.cast("uintptr_t", rule)), ffi.string(pp).decode() if pp != ffi.NULL else ""))
+                rule = lib.GetNextDefrule(env._env, rule)
+    finally:
+        env.current_module = current
     return forms
 
 
