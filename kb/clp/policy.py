@@ -219,6 +219,12 @@ _DIFFERS = ("random", "seed", "time", "local-time", "gm-time", "timer", "mem-use
             # counters a reset does not set back: a later reset (the trial makes one) tells them apart
             "gensym", "gensym*", "setgen", "timetag")
 
+#: The fact and instance set queries: each tries every combination of the
+#: facts or instances of its templates or classes.
+_QUERIES = ("any-factp", "find-fact", "find-all-facts", "do-for-fact", "do-for-all-facts",
+            "delayed-do-for-all-facts", "any-instancep", "find-instance", "find-all-instances",
+            "do-for-instance", "do-for-all-instances", "delayed-do-for-all-instances")
+
 #: Safe functions that change facts or instances or send messages: refused in
 #: what CLIPS evaluates while loading (defglobal values, static defaults,
 #: salience), where the templates of the KB may not all be read yet and where
@@ -234,6 +240,11 @@ LOAD_TIME_REFUSED: dict[str, str] = {
                      "slot-replace$", "slot-delete$", "slot-direct-insert$", "slot-direct-replace$",
                      "slot-direct-delete$", "init-slots"), "changes instances or sends a message"),
     **dict.fromkeys(("while", "loop-for-count"), "loops, and a load must end"),
+    # nothing to loop over in a file's load, but a construct built into a running
+    # engine (typed at the shell) meets its facts and instances: every
+    # combination of them, four variables over 200 facts 1.6 billion times
+    **dict.fromkeys(_QUERIES, "loops over every combination of the facts or instances there are, and a "
+                              "load must end"),
     # they evaluate a slot's default-dynamic, which may call the KB's functions
     **dict.fromkeys(("deftemplate-slot-default-value", "slot-default-value"),
                     "evaluates a slot's dynamic default, which may call the KB's functions"),
