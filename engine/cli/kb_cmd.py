@@ -346,18 +346,26 @@ def show_causal(kb, fmt: str) -> str:
 
 
 _DOC_RE = re.compile(r'\(defrule \S+\s+"((?:[^"\\]|\\.)*)"')
+#: a rule's salience: CLIPS prints its declare right after the name and comment
+#: (matched there only: searched for anywhere, a long run of the words in a
+#: string made the search quadratic)
+_SALIENCE_RE = re.compile(r"\s*\(declare \(salience ([^)]+)\)\)")
+_NAME_RE = re.compile(r"\(defrule \S+")
 
 
 def rule_table(engine) -> dict[str, list[dict]]:
     """Rules per file with their documentation string and salience."""
+    from engine.clips.loading import rule_texts
+
     out: dict[str, list[dict]] = {}
-    texts = {r.name: str(r) for r in engine.env.rules()}
+    texts = rule_texts(engine.env)   # one walk: a rule looked up by name is a linear search
     for path, names in engine.rules_by_file.items():
         rows = []
         for name in names:
             text = texts.get(name, "")
             doc = _DOC_RE.match(text)
-            sal = re.search(r"\(declare \(salience ([^)]+)\)\)", text)
+            head = doc or _NAME_RE.match(text)
+            sal = _SALIENCE_RE.match(text, head.end()) if head else None
             lhs, _, rhs = text.partition(" => ")
             reads = sorted(set(re.findall(r"(?:^|\s|<-\s)\((?!declare|not |test |and |or |exists |forall )([a-z][\w-]*)[\s)]",
                                           lhs.split('"', 2)[-1] if doc else lhs)))

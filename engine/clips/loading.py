@@ -33,7 +33,7 @@ from .joins import REFUSED
 from .messages import clips_diagnostics
 
 __all__ = ["builtin_rule_files", "read_texts", "safety_diagnostics", "check_typed", "construct_pieces", "load_texts",
-           "rule_names"]
+           "rule_names", "rule_texts"]
 
 
 def builtin_rule_files() -> list[Path]:
@@ -185,6 +185,13 @@ def _rule_forms(env: clips.Environment) -> dict[str, tuple[int, str]]:
     finally:
         env.current_module = current
     return forms
+
+
+def rule_texts(env: clips.Environment) -> dict[str, str]:
+    """Each rule's name (module-qualified outside MAIN) -> its text as CLIPS
+    prints it, white space runs as one space (as clipspy's ``str`` of a rule),
+    in every module, in one walk of CLIPS's list of rules."""
+    return {name: " ".join(text.split()) for name, (_, text) in _rule_forms(env).items()}
 
 
 def rule_names(env: clips.Environment) -> list[str]:
