@@ -36,7 +36,7 @@ from .clp import ClpDefinitions, ReadText, builtin_definitions, check_read, scan
 from .domains import parse_domain, read_domains
 from .errors import Diagnostic, KBError
 from .loader import (
-    KB_FILES, REQUIRED_FILES, builtin_root, is_kb_root, kb_folder_of, read_clp_text, read_kb_parts,
+    KB_FILES, REQUIRED_FILES, builtin_root, is_kb_root, kb_folder_of, read_clp_text, read_kb_parts, walk_files,
 )
 from .readers import load_node, read_causal, read_operators, read_sensors, read_taxonomy
 from .model import Taxonomy
@@ -84,7 +84,10 @@ def check_report(paths: Iterable[str | os.PathLike], *, allowed: Iterable[str] =
         elif is_kb_root(t):
             roots.append(t)
         elif t.is_dir():
-            files.extend(sorted(f for f in t.rglob("*") if f.is_file() and f.suffix in YAML_SUFFIXES + (".clp",)))
+            found, problems = walk_files(t, YAML_SUFFIXES + (".clp",))
+            files.extend(found)
+            for problem in problems:
+                chk.report(str(t), None, "KB243", problem)
         else:
             files.append(t)
 

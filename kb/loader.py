@@ -55,6 +55,7 @@ from .readers import read_causal, read_operators, read_sensors, read_taxonomy
 from .yamlio import Checker
 
 __all__ = ["builtin_root", "load_kb", "read_kb_parts", "read_clp_text", "kb_folder_of", "is_kb_root",
+           "walk_files", "MAX_WALK_DEPTH", "MAX_WALK_ENTRIES",
            "KB_FILES", "REQUIRED_FILES", "MAX_CLP_BYTES"]
 
 log = logging.getLogger(__name__)
@@ -208,6 +209,55 @@ def read_clp_text(path: str | os.PathLike, folder: str | os.PathLike | None = No
         return b"".join(chunks).decode("utf-8")
     except UnicodeDecodeError as exc:
         raise KBError(f"not UTF-8 text: {exc.reason}", path=str(p), code="KB307") from None
+
+
+#: how deep below a folder given to ``kb check`` its files are looked for
+MAX_WALK_DEPTH = 32
+#: how many entries of such a folder (files and folders, at any depth) are looked at
+MAX_WALK_ENTRIES = 100_000
+
+
+def walk_files(folder: str | os.PathLike, suffixes: tuple[str, ...]) -> tuple[list[Path], list[str]]:
+    """The files (links to files too, which the readers then judge) below
+    ``folder`` whose suffix is one of ``suffixes``, sorted, and what kept
+    the walk from seeing all of it.
+
+    One explicit stack, never into a link to a folder, at most
+    :data:`MAX_WALK_DEPTH` levels and :data:`MAX_WALK_ENTRIES` entries: a
+    checkout can hold a tree deeper than Python's recursion (``Path.rglob``
+    died of it) or millions of empty folders."""
+    found: list[Path] = []
+    problems: list[str] = []
+    stack = [(Path(folder), 0)]
+    seen = 0
+    while stack:
+        here, depth = stack.pop()
+        try:
+            with os.scandir(here) as it:
+                entries = sorted(it, key=lambda e: e.name)
+        except OSError as exc:
+            problems.append(f"folder {here} could not be read ({exc.strerror or exc})")
+            continue
+        for entry in entries:
+            seen += 1
+            if seen > MAX_WALK_ENTRIES:
+                problems.append(f"more than {MAX_WALK_ENTRIES:,} files and folders below {folder}: the rest "
+                                f"is not checked")
+                return sorted(found), problems
+            try:
+                is_dir = entry.is_dir(follow_symlinks=False)
+                is_file = not is_dir and entry.is_file()
+            except OSError:
+                continue
+            if is_dir:
+                if depth + 1 >= MAX_WALK_DEPTH:
+                    problems.append(f"folder {entry.path} is nested more than {MAX_WALK_DEPTH} levels below "
+                                    f"{folder}: what is in it is not checked")
+                else:
+                    stack.append((Path(entry.path), depth + 1))
+            elif is_file and Path(entry.name).suffix in suffixes:
+                found.append(Path(entry.path))
+    return sorted(found), problems
 
 
 def kb_folder_of(path: str | os.PathLike) -> Path:

@@ -21,7 +21,7 @@ from pathlib import Path
 
 from kb.check import sibling_definition, unique_diagnostics
 from kb.errors import Diagnostic, KBError, escape_controls, escape_name
-from kb.loader import is_kb_root
+from kb.loader import is_kb_root, walk_files
 
 from .kb_loads import clips_loads
 
@@ -125,7 +125,7 @@ def clp_sets(paths: list[Path]) -> list[list[Path]]:
             if is_kb_root(path):
                 add(_kb_clp_set(path))
             else:
-                for f in sorted(path.rglob("*.clp")):
+                for f in walk_files(path, (".clp",))[0]:   # what keeps it from all: check_report says
                     add(_standalone_set(f))
         elif path.suffix == ".clp":
             parent = path.parent
