@@ -32,7 +32,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Iterable
 
-from .clp import ClpDefinitions, ReadText, builtin_definitions, check_read, scan_definitions
+from .clp import MAX_SET_TOKENS, ClpDefinitions, ReadText, builtin_definitions, check_read, scan_definitions
 from .domains import parse_domain, read_domains
 from .errors import Diagnostic, KBError
 from .loader import (
@@ -195,19 +195,26 @@ def _check_yaml_file(path: Path, chk: Checker) -> None:
 
 
 def _check_clp_files(paths: list[Path], chk: Checker, allowed: frozenset[str]) -> None:
-    texts: list[tuple[Path, ReadText]] = []
+    texts: list[tuple[Path, str, ReadText | None]] = []
     defs = ClpDefinitions()
     defs.update(builtin_definitions())
+    held = 0
     for p in paths:
         try:
-            read = ReadText(read_clp_text(p, kb_folder_of(p)))   # each text read once
+            text = read_clp_text(p, kb_folder_of(p))
         except KBError as exc:
             chk.diagnostics.extend(exc.diagnostics)
             continue
-        texts.append((p, read))
+        read = ReadText(text)
         defs.update(read.definitions)
-    for p, read in texts:
-        chk.diagnostics.extend(check_read(read, str(p), allowed, defs.functions, templates=defs.templates))
+        # each tree is kept for its check, as long as the trees kept stay
+        # within one set's worth (past it a file is read again: time, not memory)
+        held += read.tokens
+        texts.append((p, text, read if held <= MAX_SET_TOKENS else None))
+        del read
+    for p, text, read in texts:
+        chk.diagnostics.extend(check_read(read or ReadText(text), str(p), allowed, defs.functions,
+                                          templates=defs.templates))
 
 
 _UNKNOWN_CALL = re.compile(r"unsafe call to '([^']+)' .*: not a safe CLIPS function")

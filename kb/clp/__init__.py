@@ -22,7 +22,7 @@ from .reader import (
 from .recursion import call_graph, recursion_diagnostics
 from .reset_reach import reset_call_diagnostics
 from .safety import assert_safe, check_clp, check_read
-from .sets import check_set
+from .sets import MAX_SET_TOKENS, check_set
 from .texts import ReadText
 
 __all__ = [
@@ -31,5 +31,5 @@ __all__ = [
     "NUMBER", "Atom", "ClpSyntaxError", "SList", "open_parens", "read_forms", "split_forms", "tokenize",
     "top_level_forms",
     "call_graph", "recursion_diagnostics", "reset_call_diagnostics",
-    "assert_safe", "check_clp", "check_read", "check_set", "ReadText",
+    "assert_safe", "check_clp", "check_read", "check_set", "MAX_SET_TOKENS", "ReadText",
 ]

@@ -155,12 +155,12 @@ def tokenize(text: str) -> Iterator[tuple[str, str, int]]:
                 line += len(_NEWLINES.findall(value))
 
 
-def read_forms(text: str) -> list:
+def read_forms(text: str, limit: int = MAX_TOKENS) -> list:
     """Read CLIPS text into top-level :class:`Atom`/:class:`SList` items.
 
     Raises :class:`ClpSyntaxError` (line, message) on an unterminated string,
     an unbalanced parenthesis, nesting deeper than :data:`MAX_DEPTH` or more
-    than :data:`MAX_TOKENS` tokens.
+    than ``limit`` (:data:`MAX_TOKENS`) tokens.
 
     >>> [x.head for x in read_forms('(deffacts a (b "c)")) ; (d\\n(e)')]
     ['deffacts', 'e']
@@ -169,8 +169,8 @@ def read_forms(text: str) -> list:
     stack: list[SList] = []
     cur = top   # the items of the innermost open list
     for count, (kind, value, line) in enumerate(tokenize(text)):
-        if count >= MAX_TOKENS:
-            raise ClpTooLarge(line, f"more than {MAX_TOKENS:,} tokens in one text (split it into smaller files)")
+        if count >= limit:
+            raise ClpTooLarge(line, f"more than {limit:,} tokens in one text (split it into smaller files)")
         if kind == "sym" or kind == "conn":
             # one copy of each name or number however often it stands (a long
             # file repeats a few); strings are kept as they are

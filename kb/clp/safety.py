@@ -358,15 +358,17 @@ def check_clp(text: str, path: str = "<input>", allowed: Iterable[str] = frozens
 def check_read(read: ReadText, path: str = "<input>", allowed: Iterable[str] = frozenset(),
                deffunctions: Iterable[str] = frozenset(), *,
                templates: Mapping[str, Iterable[str]] | None = None,
-               present: Iterable[str] = frozenset(), every_handler_at_reset: bool = False) -> list[Diagnostic]:
-    """:func:`check_clp` of a text already read (:class:`~kb.clp.texts.ReadText`)."""
+               present: Iterable[str] = frozenset(), every_handler_at_reset: bool = False,
+               clock: "_Clock | None" = None) -> list[Diagnostic]:
+    """:func:`check_clp` of a text already read (:class:`~kb.clp.texts.ReadText`);
+    ``clock``: the time budget it shares with others (else one of its own)."""
     with gc_paused():
-        return _check_read(read, path, allowed, deffunctions, templates, present, every_handler_at_reset)
+        return _check_read(read, path, allowed, deffunctions, templates, present, every_handler_at_reset,
+                           clock or _Clock(CHECK_SECONDS))
 
 
 def _check_read(read: ReadText, path: str, allowed, deffunctions, templates, present,
-                every_handler_at_reset: bool) -> list[Diagnostic]:
-    clock = _Clock(CHECK_SECONDS)
+                every_handler_at_reset: bool, clock: "_Clock") -> list[Diagnostic]:
     text, items, exc = read.text, read.items, read.error
     if items is None:
         # where the reader stops, CLIPS's scanner may read on differently: every

@@ -12,7 +12,7 @@ from contextlib import contextmanager
 from typing import Callable, Iterator
 
 from .definitions import ClpDefinitions, definitions_in
-from .reader import ClpSyntaxError, read_forms
+from .reader import MAX_TOKENS, ClpSyntaxError, SList, read_forms
 from .recursion import call_graph
 from .reset_reach import reset_time_calls
 
@@ -39,17 +39,23 @@ class ReadText:
     """``text`` read with :func:`~kb.clp.reader.read_forms`: ``items`` its
     top-level forms, or None and ``error`` the syntax error."""
 
-    __slots__ = ("text", "items", "error", "_memo")
+    __slots__ = ("text", "items", "error", "limit", "_memo")
 
-    def __init__(self, text: str):
+    def __init__(self, text: str, limit: int = MAX_TOKENS):
         self.text = text
+        self.limit = limit   # the tokens it may hold (:class:`~kb.clp.reader.ClpTooLarge` past them)
         self._memo: dict[str, object] = {}
         try:
             with gc_paused():
-                self.items: list | None = read_forms(text)
+                self.items: list | None = read_forms(text, limit)
             self.error: ClpSyntaxError | None = None
         except ClpSyntaxError as exc:
             self.items, self.error = None, exc
+
+    @property
+    def tokens(self) -> int:
+        """The tokens the text was read from (none when it cannot be read)."""
+        return self._derived("tokens", _count) if self.items is not None else 0
 
     def _derived(self, key: str, make: Callable[[list], object]):
         if key not in self._memo:
@@ -71,3 +77,16 @@ class ReadText:
     def reset_calls(self) -> list[tuple[int, str, bool]]:
         """:func:`~kb.clp.reset_reach.reset_time_calls` of the text, handlers left out."""
         return self._derived("reset calls", reset_time_calls)
+
+
+def _count(items: list) -> int:
+    """The tokens :func:`~kb.clp.reader.read_forms` read ``items`` from (one walk, no recursion)."""
+    n, stack = 0, [items]
+    while stack:
+        level = stack.pop()
+        n += len(level)
+        for x in level:
+            if isinstance(x, SList):
+                n += 1   # its '(' and ')', as read_forms counts them
+                stack.append(x.items)
+    return n
