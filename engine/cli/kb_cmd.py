@@ -355,10 +355,8 @@ _NAME_RE = re.compile(r"\(defrule \S+")
 
 def rule_table(engine) -> dict[str, list[dict]]:
     """Rules per file with their documentation string and salience."""
-    from engine.clips.loading import rule_texts
-
     out: dict[str, list[dict]] = {}
-    texts = rule_texts(engine.env)   # one walk: a rule looked up by name is a linear search
+    texts = {r.name: str(r) for r in engine.env.rules()}
     for path, names in engine.rules_by_file.items():
         rows = []
         for name in names:

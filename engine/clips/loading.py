@@ -33,7 +33,7 @@ from .joins import REFUSED
 from .messages import clips_diagnostics
 
 __all__ = ["builtin_rule_files", "read_texts", "safety_diagnostics", "check_typed", "construct_pieces", "load_texts",
-           "rule_names", "rule_texts"]
+           "rule_names"]
 
 
 def builtin_rule_files() -> list[Path]:
@@ -57,9 +57,35 @@ def read_texts(files: Iterable[Path]) -> tuple[list[tuple[Path, str]], list[Diag
 def safety_diagnostics(texts: list[tuple[Path, str]], functions: Iterable[str]) -> list[Diagnostic]:
     """The static safety check of a set of files loaded together (``functions``:
     the Python functions the engine registered, allowed as well)."""
-    from kb.clp import check_set  # kb's static checker: each text read once
+    from kb.clp import (ClpSyntaxError, call_graph, check_clp, read_forms,  # kb's static checker
+                        recursion_diagnostics, reset_call_diagnostics, scan_definitions)
 
-    return check_set([(str(path), text) for path, text in texts], functions)
+    # Deffunctions and templates of any file of the set count for all of them.
+    own: set[str] = set()
+    templates: dict[str, set[str]] = {}
+    for _, text in texts:
+        defs = scan_definitions(text)
+        own |= set(defs.functions)
+        for name, slots in defs.templates.items():
+            templates.setdefault(name, set()).update(slots)
+    allowed = frozenset(functions)
+    diags: list[Diagnostic] = []
+    graphs = []
+    sources = []
+    for path, text in texts:
+        diags.extend(check_clp(text, str(path), allowed=allowed, deffunctions=frozenset(own),
+                               templates=templates))
+        try:
+            items = read_forms(text)
+        except ClpSyntaxError:
+            continue  # reported above
+        graphs.append((str(path), call_graph(items)))
+        sources.append((str(path), items))
+    # recursion, and what a reset may reach, through functions of several files
+    seen = {(d.path, d.line, d.code) for d in diags}
+    diags.extend(d for d in recursion_diagnostics(graphs) + reset_call_diagnostics(sources, allowed)
+                 if (d.path, d.line, d.code) not in seen)
+    return diags
 
 
 def check_typed(env: clips.Environment, text: str, path: str, allowed: frozenset[str]) -> list[Diagnostic]:
@@ -143,9 +169,8 @@ def load_texts(env: clips.Environment, capture, texts: list[tuple[Path, str]], *
             # same name without a word, and a fault of the new one is that file's
             now = _rule_forms(env)
             mine = [n for n in now if seen.get(n) != now[n]]
-            taken = set(mine)   # a set: a list here made the load quadratic in the rules
             for other in by_file.values():
-                other[:] = [n for n in other if n not in taken]
+                other[:] = [n for n in other if n not in mine]
             by_file[str(path)] = mine
             seen = now
     return diags, by_file
@@ -167,31 +192,10 @@ def _rule_forms(env: clips.Environment) -> dict[str, tuple[int, str]]:
     """Each rule's name, module-qualified outside MAIN (a rule of another
     module may carry the bare name of a rule of MAIN) -> (where CLIPS keeps
     it, its text), in every module."""
-    # Walked with CLIPS's own list of each module's rules: clipspy's Rule finds
-    # itself by name (a linear search) for each of its properties, which made
-    # this quadratic in the rules (92 s of a load of 13,500 generated rules).
     forms: dict[str, tuple[int, str]] = {}
-    current = env.current_module
-    try:
-        for module in env.modules():
-            env.current_module = module
-            rule = lib.GetNextDefrule(env._env, ffi.NULL)
-            while rule != ffi.NULL:
-                name = ffi.string(lib.DefruleName(rule)).decode()
-                pp = lib.DefrulePPForm(rule)
-                forms.setdefault(qualified(ffi.string(lib.DefruleModule(rule)).decode(), name),
-                                 (int(ffi.cast("uintptr_t", rule)), ffi.string(pp).decode() if pp != ffi.NULL else ""))
-                rule = lib.GetNextDefrule(env._env, rule)
-    finally:
-        env.current_module = current
+    for r in _every_rule(env):
+        forms.setdefault(qualified(r.module.name, r.name), (int(ffi.cast("uintptr_t", r._ptr())), str(r)))
     return forms
-
-
-def rule_texts(env: clips.Environment) -> dict[str, str]:
-    """Each rule's name (module-qualified outside MAIN) -> its text as CLIPS
-    prints it, white space runs as one space (as clipspy's ``str`` of a rule),
-    in every module, in one walk of CLIPS's list of rules."""
-    return {name: " ".join(text.split()) for name, (_, text) in _rule_forms(env).items()}
 
 
 def rule_names(env: clips.Environment) -> list[str]:

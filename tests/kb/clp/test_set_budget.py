@@ -10,7 +10,6 @@ from __future__ import annotations
 import pytest
 
 import kb.clp.sets as sets
-from engine.clips import ClipsError, Engine
 from kb.clp import MAX_SET_TOKENS, ReadText, check_set
 from kb.clp.reader import MAX_TOKENS, tokenize
 
@@ -38,19 +37,6 @@ def test_the_file_that_goes_past_the_sets_tokens_is_refused(monkeypatch, n_files
     assert "the files loaded together hold more than" in diags[0].message
     # each file alone is fine
     assert all(check_set([t]) == [] for t in texts)
-
-
-def test_the_engine_refuses_the_set_and_keeps_its_rules(monkeypatch, tmp_path):
-    a, b = tmp_path / "a.clp", tmp_path / "b.clp"
-    a.write_text(_facts("zz-da", 100))
-    b.write_text(_facts("zz-db", 100))
-    monkeypatch.setattr(sets, "MAX_SET_TOKENS", 150)
-    engine = Engine(trust=False, record=False)
-    with pytest.raises(ClipsError) as err:
-        engine.load_rules([a, b])
-    assert [(d.path, d.code) for d in err.value.diagnostics] == [(str(b), "KB301")]
-    engine.load_rules([a])   # alone it loads
-    assert any(f["__template"] == "zz-a" for f in engine.facts())
 
 
 def test_the_sets_time_budget_refuses_the_set(monkeypatch):
