@@ -239,7 +239,9 @@ LOAD_TIME_REFUSED: dict[str, str] = {
                      "active-message-duplicate-instance", "send", "put", "dynamic-put", "slot-insert$",
                      "slot-replace$", "slot-delete$", "slot-direct-insert$", "slot-direct-replace$",
                      "slot-direct-delete$", "init-slots"), "changes instances or sends a message"),
-    **dict.fromkeys(("while", "loop-for-count"), "loops, and a load must end"),
+    # foreach and progn$ too: nested over what a running engine holds (get-fact-list), as
+    # at a construct typed at the shell, they loop as many times as the product of the lists
+    **dict.fromkeys(("while", "loop-for-count", "foreach", "progn$"), "loops, and a load must end"),
     # nothing to loop over in a file's load, but a construct built into a running
     # engine (typed at the shell) meets its facts and instances: every
     # combination of them, four variables over 200 facts 1.6 billion times

@@ -3,9 +3,10 @@
 so what CLIPS evaluates while it reads the construct (a defglobal's value, a
 static slot default, a rule's salience) meets them. A fact or instance set
 query there tries every combination of them: four variables over 200 facts
-is 1.6 billion tries inside one build. The queries are refused wherever CLIPS
-evaluates code while it loads (``KB404``), as the loops already were; in a
-rule action they stay allowed.
+is 1.6 billion tries inside one build, and so are nested ``foreach`` or
+``progn$`` over ``(get-fact-list)``. The queries and the multifield loops are
+refused wherever CLIPS evaluates code while it loads (``KB404``), as ``while``
+and ``loop-for-count`` already were; in rule actions they stay allowed.
 """
 from __future__ import annotations
 
@@ -31,6 +32,11 @@ TYPED = {
                  "any-factp"),
     "instances": ("(defglobal ?*zz-i* = (find-all-instances ((?a USER) (?b USER)) TRUE))",
                   "find-all-instances"),
+    # red team P15: the same product with the multifield loops over what the engine holds
+    "foreach": ("(defglobal ?*zz-f* = (progn (foreach ?a (get-fact-list) (foreach ?b (get-fact-list) (+ 1 1))) 0))",
+                "foreach"),
+    "progn$ default": ("(deftemplate zz-u (slot s (default (progn$ (?a (get-fact-list)) (+ 1 1)))))", "progn$"),
+    "progn$ salience": ("(defrule zz-q (declare (salience (progn$ (?a (get-fact-list)) 1))) => )", "progn$"),
 }
 
 
@@ -41,6 +47,10 @@ def test_raw_clips_evaluates_a_query_over_the_facts_while_it_builds_a_defglobal(
     env.reset()
     env.build(PAIRS)
     assert env.eval("?*zz*") == 18   # 3 x 3 pairs, two facts each
+    env.build("(defglobal ?*zz-n* = 0)")
+    env.build("(defglobal ?*zz-m* = (progn (foreach ?a (get-fact-list) (foreach ?b (get-fact-list) "
+              "(bind ?*zz-n* (+ ?*zz-n* 1)))) ?*zz-n*))")
+    assert env.eval("?*zz-m*") == 9  # the nested loops ran over every pair as the construct was built
 
 
 @pytest.mark.parametrize("where", sorted(TYPED))
@@ -51,16 +61,18 @@ def test_a_query_typed_into_a_running_engine_is_refused(tmp_path, where):
     engine = Engine(trust=False, record=False)
     engine.load_rules([rules])
     diags = engine.check_text(text, "<shell>")
-    assert [(d.code, d.line) for d in diags] == [("KB404", 1)], diags
-    assert f"unsafe call to '{name}' (loops over every combination" in diags[0].message
+    assert [(d.code, d.line) for d in diags][:1] == [("KB404", 1)], diags
+    assert {d.code for d in diags} == {"KB404"}, diags
+    assert f"unsafe call to '{name}' (loops" in diags[0].message
     # the same text in a file is refused the same way (a file's load has no facts yet,
     # but it is built into the engine in one place as typed text is)
-    assert [d.code for d in check_clp(text, "x.clp")] == ["KB404"]
+    assert {d.code for d in check_clp(text, "x.clp")} == {"KB404"}
 
 
 def test_the_queries_stay_allowed_in_rule_actions_and_conditions():
     text = FACTS + ("(defrule zz-r (zz-a ?x&:(any-factp ((?b zz-a)) (> ?b:implied 0)))\n"
-                    "  => (printout t (length$ (find-all-facts ((?a zz-a) (?b zz-a)) TRUE)) crlf))\n")
+                    "  => (printout t (length$ (find-all-facts ((?a zz-a) (?b zz-a)) TRUE)) crlf)\n"
+                    "     (foreach ?f (get-fact-list) (progn$ (?g (get-fact-list)) (+ 1 1))))\n")
     assert check_clp(text, "ok.clp") == []
 
 
