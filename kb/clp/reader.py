@@ -155,7 +155,7 @@ def tokenize(text: str) -> Iterator[tuple[str, str, int]]:
                 line += len(_NEWLINES.findall(value))
 
 
-def read_forms(text: str, limit: int = MAX_TOKENS) -> list:
+def read_forms(text: str, limit: int | None = None) -> list:
     """Read CLIPS text into top-level :class:`Atom`/:class:`SList` items.
 
     Raises :class:`ClpSyntaxError` (line, message) on an unterminated string,
@@ -165,6 +165,7 @@ def read_forms(text: str, limit: int = MAX_TOKENS) -> list:
     >>> [x.head for x in read_forms('(deffacts a (b "c)")) ; (d\\n(e)')]
     ['deffacts', 'e']
     """
+    limit = MAX_TOKENS if limit is None else limit   # looked up at each call
     top: list = []
     stack: list[SList] = []
     cur = top   # the items of the innermost open list

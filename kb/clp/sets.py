@@ -9,7 +9,8 @@ from __future__ import annotations
 from typing import Iterable, Sequence
 
 from ..errors import Diagnostic
-from .reader import MAX_TOKENS, ClpTooLarge
+from . import reader
+from .reader import ClpTooLarge
 from .recursion import recursion_diagnostics
 from .reset_reach import reset_call_diagnostics
 from .safety import CHECK_SECONDS, OutOfTime, _Clock, check_read
@@ -41,8 +42,8 @@ def _check_set(texts: Sequence[tuple[str, str]], allowed: Iterable[str]) -> list
     over: list[Diagnostic] = []
     left = MAX_SET_TOKENS
     for path, text in texts:
-        r = ReadText(text, min(MAX_TOKENS, left))
-        if isinstance(r.error, ClpTooLarge) and r.limit < MAX_TOKENS:
+        r = ReadText(text, min(reader.MAX_TOKENS, left))
+        if isinstance(r.error, ClpTooLarge) and r.limit < reader.MAX_TOKENS:
             over.append(Diagnostic(str(path), r.error.line, "KB301", (
                 f"the files loaded together hold more than {MAX_SET_TOKENS:,} tokens, and this one goes past "
                 f"them: the check holds every file's tree at once (load fewer or smaller files together)")))

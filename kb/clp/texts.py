@@ -12,7 +12,8 @@ from contextlib import contextmanager
 from typing import Callable, Iterator
 
 from .definitions import ClpDefinitions, definitions_in
-from .reader import MAX_TOKENS, ClpSyntaxError, SList, read_forms
+from . import reader
+from .reader import ClpSyntaxError, SList, read_forms
 from .recursion import call_graph
 from .reset_reach import reset_time_calls
 
@@ -41,9 +42,10 @@ class ReadText:
 
     __slots__ = ("text", "items", "error", "limit", "_memo")
 
-    def __init__(self, text: str, limit: int = MAX_TOKENS):
+    def __init__(self, text: str, limit: int | None = None):
         self.text = text
-        self.limit = limit   # the tokens it may hold (:class:`~kb.clp.reader.ClpTooLarge` past them)
+        # the tokens it may hold (:class:`~kb.clp.reader.ClpTooLarge` past them)
+        self.limit = reader.MAX_TOKENS if limit is None else limit
         self._memo: dict[str, object] = {}
         try:
             with gc_paused():
