@@ -231,6 +231,39 @@ def _override_messages(node: SList) -> list[tuple[str, str]]:
     return out
 
 
+def _literal(item) -> bool | None:
+    """The truth of a literal operand as CLIPS takes it (anything but the symbol
+    FALSE is true), or None for what is known only at run time."""
+    if isinstance(item, Atom) and not item.is_variable:
+        return not (item.is_symbol and item.text == "FALSE")
+    return None
+
+
+def _decided(head: str, items: list) -> list:
+    """What a conditional form always evaluates besides its first argument when
+    literals decide it: the operands of ``and`` after literal true ones (of
+    ``or`` after literal FALSE), the branch of ``if`` a literal condition
+    takes, the body of ``while`` on a literal true condition (it runs at least
+    once). ``(and 1 (f))`` always calls ``f``."""
+    if head in ("and", "or"):
+        out = []
+        for prev, item in zip(items[1:], items[2:]):
+            if _literal(prev) is not (head == "and"):
+                break
+            out.append(item)
+        return out
+    truth = _literal(items[1]) if len(items) > 1 else None
+    if truth is None:
+        return []
+    words = [i for i, x in enumerate(items) if isinstance(x, Atom) and x.is_symbol and x.text in ("then", "else", "do")]
+    if head == "if" and words and items[words[0]].text == "then":
+        other = next((i for i in words[1:] if items[i].text == "else"), len(items))
+        return list(items[words[0] + 1:other]) if truth else list(items[other + 1:])
+    if head == "while" and truth:
+        return [x for x in items[2:] if not (isinstance(x, Atom) and x.is_symbol and x.text == "do")]
+    return []
+
+
 def _callees(node, out: set[str], every: bool = False) -> None:
     """The calls ``node`` always makes (not those under a condition or loop;
     ``every``: those too), the fact text of ``assert-string`` included.
@@ -246,6 +279,7 @@ def _callees(node, out: set[str], every: bool = False) -> None:
             at = _ALWAYS_EVALUATED.get(head)
             if at is not None and len(node.items) > at:
                 stack.append(node.items[at])
+                stack.extend(_decided(head, node.items))
             elif head in _QUERIES and len(node.items) > 1 and isinstance(node.items[1], SList):
                 # the class (or template) of each query variable: ((?v CLASS-EXPR...) ...)
                 stack.extend(item for spec in node.items[1].items if isinstance(spec, SList)
