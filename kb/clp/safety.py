@@ -62,7 +62,7 @@ from .recursion import recursion_diagnostics
 from .reset_reach import reset_call_diagnostics
 from .texts import ReadText, gc_paused
 
-__all__ = ["check_clp", "check_read", "assert_safe", "Walker", "CHECK_SECONDS", "OutOfTime"]
+__all__ = ["check_clp", "check_read", "assert_safe", "Walker", "CHECK_SECONDS", "OutOfTime", "Clock"]
 
 log = logging.getLogger(__name__)
 
@@ -82,8 +82,9 @@ class OutOfTime(Exception):
     """The safety check ran past its time budget (``KB311``)."""
 
 
-class _Clock:
-    """The time budget of one check: :meth:`check` raises :class:`OutOfTime` past it."""
+class Clock:
+    """The time budget of one check (or of several sharing it): :meth:`check`
+    raises :class:`OutOfTime` past it."""
 
     def __init__(self, seconds: float):
         self.seconds = seconds
@@ -92,6 +93,9 @@ class _Clock:
     def check(self) -> None:
         if time.monotonic() > self.deadline:
             raise OutOfTime
+
+
+_Clock = Clock
 
 
 class Walker(ExpressionWalker):

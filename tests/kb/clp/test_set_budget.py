@@ -43,3 +43,33 @@ def test_the_sets_time_budget_refuses_the_set(monkeypatch):
     monkeypatch.setattr(sets, "CHECK_SECONDS", 0.0)
     diags = check_set([("f0.clp", _facts("zz-d0", 10)), ("f1.clp", _facts("zz-d1", 10))])
     assert {d.code for d in diags} == {"KB311"} and {d.path for d in diags} == {"f0.clp", "f1.clp"}
+
+
+def test_kb_check_gives_all_its_files_one_time_budget(monkeypatch, tmp_path):
+    """Red team P12 addendum: the files one ``kb check`` is given share one
+    budget, so many files each under 300 s cannot add up to hours. A clock
+    that runs out after a number of looks stands in for the time: shared, it
+    runs out in the later files; one a file would never run out."""
+    import kb.check as check
+    from kb.clp.safety import Clock, OutOfTime
+
+    class Looks(Clock):
+        def __init__(self, seconds):
+            super().__init__(seconds)
+            self.looks = 0
+
+        def check(self):
+            self.looks += 1
+            if self.looks > 40:
+                raise OutOfTime
+
+    monkeypatch.setattr(check, "Clock", Looks)
+    files = []
+    for i in range(4):
+        f = tmp_path / f"f{i}.clp"
+        f.write_text("".join(f"(deffacts zz-d{i}-{k} (zz-a {k}))\n" for k in range(15)))
+        files.append(f)
+    diags = check.check_paths(files)
+    refused = [d.path for d in diags if d.code == "KB311"]
+    assert refused and str(files[0]) not in refused and str(files[-1]) in refused, diags
+    assert {d.code for d in diags} == {"KB311"}
