@@ -32,11 +32,12 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Iterable
 
-from .clp import ClpDefinitions, builtin_definitions, check_clp, scan_definitions
+from .clp import MAX_SET_TOKENS, ClpDefinitions, ReadText, builtin_definitions, check_read, scan_definitions
+from .clp.safety import CHECK_SECONDS, Clock
 from .domains import parse_domain, read_domains
 from .errors import Diagnostic, KBError
 from .loader import (
-    KB_FILES, REQUIRED_FILES, builtin_root, is_kb_root, kb_folder_of, read_clp_text, read_kb_parts,
+    KB_FILES, REQUIRED_FILES, builtin_root, is_kb_root, kb_folder_of, read_clp_text, read_kb_parts, walk_files,
 )
 from .readers import load_node, read_causal, read_operators, read_sensors, read_taxonomy
 from .model import Taxonomy
@@ -84,7 +85,10 @@ def check_report(paths: Iterable[str | os.PathLike], *, allowed: Iterable[str] =
         elif is_kb_root(t):
             roots.append(t)
         elif t.is_dir():
-            files.extend(sorted(f for f in t.rglob("*") if f.is_file() and f.suffix in YAML_SUFFIXES + (".clp",)))
+            found, problems = walk_files(t, YAML_SUFFIXES + (".clp",))
+            files.extend(found)
+            for problem in problems:
+                chk.report(str(t), None, "KB243", problem)
         else:
             files.append(t)
 
@@ -192,19 +196,27 @@ def _check_yaml_file(path: Path, chk: Checker) -> None:
 
 
 def _check_clp_files(paths: list[Path], chk: Checker, allowed: frozenset[str]) -> None:
-    texts: list[tuple[Path, str]] = []
+    texts: list[tuple[Path, str, ReadText | None]] = []
     defs = ClpDefinitions()
     defs.update(builtin_definitions())
+    held = 0
     for p in paths:
         try:
             text = read_clp_text(p, kb_folder_of(p))
         except KBError as exc:
             chk.diagnostics.extend(exc.diagnostics)
             continue
-        texts.append((p, text))
-        defs.update(scan_definitions(text))
-    for p, text in texts:
-        chk.diagnostics.extend(check_clp(text, str(p), allowed, defs.functions, templates=defs.templates))
+        read = ReadText(text)
+        defs.update(read.definitions)
+        # each tree is kept for its check, as long as the trees kept stay
+        # within one set's worth (past it a file is read again: time, not memory)
+        held += read.tokens
+        texts.append((p, text, read if held <= MAX_SET_TOKENS else None))
+        del read
+    clock = Clock(CHECK_SECONDS)   # one budget for every file one check is given, not one each
+    for p, text, read in texts:
+        chk.diagnostics.extend(check_read(read or ReadText(text), str(p), allowed, defs.functions,
+                                          templates=defs.templates, clock=clock))
 
 
 _UNKNOWN_CALL = re.compile(r"unsafe call to '([^']+)' .*: not a safe CLIPS function")

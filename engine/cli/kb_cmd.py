@@ -21,7 +21,7 @@ from pathlib import Path
 
 from kb.check import sibling_definition, unique_diagnostics
 from kb.errors import Diagnostic, KBError, escape_controls, escape_name
-from kb.loader import is_kb_root
+from kb.loader import is_kb_root, walk_files
 
 from .kb_loads import clips_loads
 
@@ -125,7 +125,7 @@ def clp_sets(paths: list[Path]) -> list[list[Path]]:
             if is_kb_root(path):
                 add(_kb_clp_set(path))
             else:
-                for f in sorted(path.rglob("*.clp")):
+                for f in walk_files(path, (".clp",))[0]:   # what keeps it from all: check_report says
                     add(_standalone_set(f))
         elif path.suffix == ".clp":
             parent = path.parent
@@ -346,6 +346,11 @@ def show_causal(kb, fmt: str) -> str:
 
 
 _DOC_RE = re.compile(r'\(defrule \S+\s+"((?:[^"\\]|\\.)*)"')
+#: a rule's salience: CLIPS prints its declare right after the name and comment
+#: (matched there only: searched for anywhere, a long run of the words in a
+#: string made the search quadratic)
+_SALIENCE_RE = re.compile(r"\s*\(declare \(salience ([^)]+)\)\)")
+_NAME_RE = re.compile(r"\(defrule \S+")
 
 
 def rule_table(engine) -> dict[str, list[dict]]:
@@ -357,7 +362,8 @@ def rule_table(engine) -> dict[str, list[dict]]:
         for name in names:
             text = texts.get(name, "")
             doc = _DOC_RE.match(text)
-            sal = re.search(r"\(declare \(salience ([^)]+)\)\)", text)
+            head = doc or _NAME_RE.match(text)
+            sal = _SALIENCE_RE.match(text, head.end()) if head else None
             lhs, _, rhs = text.partition(" => ")
             reads = sorted(set(re.findall(r"(?:^|\s|<-\s)\((?!declare|not |test |and |or |exists |forall )([a-z][\w-]*)[\s)]",
                                           lhs.split('"', 2)[-1] if doc else lhs)))
