@@ -27,6 +27,7 @@ Where the platform has no ``fork`` the probe is skipped (:data:`AVAILABLE`).
 from __future__ import annotations
 
 import os
+import re
 import resource
 import select
 import signal
@@ -38,7 +39,8 @@ from kb.errors import Diagnostic
 
 from ..errors import ClipsError
 from .guards import install_guards
-from .messages import fresh_env
+from . import _capi
+from .messages import capture_of, fresh_env
 
 __all__ = ["AVAILABLE", "LoadBudget", "probe_load"]
 
@@ -121,8 +123,10 @@ def _child(pieces: list[tuple[str, list[str]]], functions: list[str], seconds: f
 
         env = fresh_env([None])  # the engine's routers (what asserts its facts needs them) and format check
         install_guards(env)
+        answered: list[str] = []   # the stand-ins that answered since the reset began
         for name in functions:
-            def stand_in(*_args):
+            def stand_in(*_args, _name=name):
+                answered.append(_name)
                 return clips.Symbol("nil")
             stand_in.__name__ = name
             env.define_function(stand_in, name)
@@ -146,7 +150,10 @@ def _child(pieces: list[tuple[str, list[str]]], functions: list[str], seconds: f
                 # facts the engine asserts after its reset (a second trial, made
                 # only to blame a fault of the first, which resets as the engine does)
                 os.write(report, f"reset {number}\n".encode())
+                answered.clear()
+                capture_of(env).errors.clear()
                 env.reset()
+                _tell_stand_in_error(env, answered, report)
                 if populate is not None:
                     try:
                         populate(env)
@@ -160,6 +167,7 @@ def _child(pieces: list[tuple[str, list[str]]], functions: list[str], seconds: f
                             code = _UNTRIED
                             raise
                         # per file: templates not all loaded yet
+                    _tell_stand_in_error(env, answered, report)
         os.write(report, b"done\n")
         code = 0
     except MemoryError:
@@ -168,6 +176,29 @@ def _child(pieces: list[tuple[str, list[str]]], functions: list[str], seconds: f
         code = code if code == _UNTRIED else 4
     finally:
         os._exit(code)
+
+
+#: CLIPS's own heading of the rule whose conditions an error stopped ("Of pattern #1 in rule r")
+_IN_RULE = re.compile(r"in rule (\S+)")
+
+
+def _tell_stand_in_error(env, answered: list[str], report: int) -> None:  # pragma: no cover - in the child
+    """After the reset (or the engine's facts asserted after it): when a CLIPS
+    error stopped it (its halt flag is set) and a stand-in of the engine's
+    functions had answered, say so on ``report`` (``standin RULE FUNCTION``).
+
+    The stand-in's ``nil`` is no value the real function answers: an error it
+    makes (``(> nil 0)``) stops CLIPS's assertions here, where the engine's own
+    reset goes on and matches what this trial never saw. Without a stand-in's
+    answer the trial is the engine's reset, error and all."""
+    if not answered or not _capi.halt_execution(_capi.addr(env._env)):
+        return
+    said = "".join(capture_of(env).errors)
+    rules = _IN_RULE.findall(said[-4096:])
+    heading = next((ln.strip() for ln in said.splitlines() if ln.startswith("[")), "")
+    rule = rules[-1] if rules else "?"
+    os.write(report, f"standin {rule} {answered[-1]} {heading[:200]}\n".encode(errors="replace"))
+    answered.clear()
 
 
 def _trace_calls(env, report: int) -> None:  # pragma: no cover - runs in the forked child
@@ -231,6 +262,9 @@ def probe_load(pieces: list[tuple[str, list[str]]], *, functions: tuple[str, ...
     if not AVAILABLE or not pieces:
         return None
     lines, status, timed_out = _trial(pieces, functions, seconds, memory_mib, populate, per_file=False)
+    stood = next((ln for ln in lines if ln.startswith("standin ")), None)
+    if stood is not None:
+        return _stand_in_fault(stood, pieces)
     if lines and lines[-1] == "done" and os.WIFEXITED(status) and os.WEXITSTATUS(status) == 0:
         return None
     stage = lines[-1] if lines else "0"
@@ -274,6 +308,42 @@ def probe_load(pieces: list[tuple[str, list[str]]], *, functions: tuple[str, ...
         why = f"stopped CLIPS (exit status {os.WEXITSTATUS(status)})"
     return Diagnostic(str(path), None, "KB310",
                       f"{doing} {why} (tried in a separate process first); nothing was loaded")
+
+
+def _stand_in_fault(line: str, pieces: list[tuple[str, list[str]]]) -> Diagnostic:
+    """The refusal of a set whose reset a stand-in's ``nil`` stopped on a CLIPS
+    error (``line``: the child's ``standin RULE FUNCTION HEADING``), on the file
+    of the rule CLIPS named (the last file when none of them defines it)."""
+    _, rule, function, *heading = line.split(" ", 3)
+    path = pieces[-1][0]
+    base = rule.split("::")[-1]
+    for file, texts in pieces:
+        if any(_defined_rule(t) == base for t in texts):
+            path = file  # the last file defining it: CLIPS keeps the last definition
+    said = f" ({heading[0]})" if heading and heading[0] else ""
+    return Diagnostic(str(path), None, "KB310", (
+        f"the reset after the load stopped on a CLIPS error in the conditions of rule '{rule}'{said} where "
+        f"the engine's function '{function}' answered the trial's stand-in nil: the engine's own reset, with "
+        f"the real value, would go on past it to match what was never tried, so the set is refused (tried in "
+        f"a separate process first; call the engine's functions in rule actions, or test the value's type "
+        f"before comparing it); nothing was loaded"))
+
+
+def _defined_rule(text: str) -> str | None:
+    """The bare name of the rule a construct's text defines, if it is a defrule."""
+    from kb.clp import ClpSyntaxError, tokenize
+
+    head: list[str] = []
+    try:
+        for _, value, _ in tokenize(text):
+            head.append(value)
+            if len(head) == 3:
+                break
+    except ClpSyntaxError:
+        return None
+    if len(head) == 3 and head[0] == "(" and head[1] == "defrule":
+        return head[2].split("::")[-1]
+    return None
 
 
 def _trial(pieces, functions, seconds: float, memory_mib: int, populate,
