@@ -163,7 +163,8 @@ def check_rest(env_ptr, n: int, rules_by_file: dict[str, list[str]]) -> None:
 
 
 def raise_halted(env, cap, callback_errors: list, seconds: float, rules_by_file: dict[str, list[str]],
-                 why: str = "time", memory_mib: float | None = None, running=None) -> None:
+                 why: str = "time", memory_mib: float | None = None, running=None,
+                 call: str | None = None) -> None:
     """BudgetError for a run the watchdog halted at its time or memory budget (``why``):
     the rule is the one whose actions CLIPS halted (``running``, a
     :class:`~engine.clips.blame.Running`), else the one about to fire; CLIPS's
@@ -185,6 +186,10 @@ def raise_halted(env, cap, callback_errors: list, seconds: float, rules_by_file:
     file = _file_of(rule, rules_by_file)
     where = (f"rule '{rule}' (of {file or 'the rules typed in'}) was firing"
              if rule else "no rule was named by CLIPS")
+    if call is not None and why in ("matching", "matching-memory"):
+        over = (f"after {seconds:g} s, its time budget: it does not end" if why == "matching" else
+                f"when it had taken more than {memory_mib:g} MiB of memory, its memory budget")
+        raise BudgetError(f"{call} was stopped {over}")
     if why == "matching":
         # CLIPS names no rule whose conditions it was matching: a rule named in
         # its messages fired earlier (and a warning naming a function could be
@@ -205,12 +210,13 @@ def raise_halted(env, cap, callback_errors: list, seconds: float, rules_by_file:
 
 @contextlib.contextmanager
 def matching(env, cap, callback_errors: list, seconds: float | None, rules_by_file: dict[str, list[str]],
-             memory_mib: float | None = None):
+             memory_mib: float | None = None, call: str | None = None):
     """The time and memory budgets around a call from Python that makes CLIPS
     match facts against the rules' conditions (an assert, a retract, a modify,
     a reset): a ``test`` CE that never ends runs there, outside any run, and a
     reset evaluates the deffacts. The watchdog halts it as it does a run
-    (BudgetError), and the guardian times it as a run."""
+    (BudgetError), and the guardian times it as a run. ``call``: what the
+    error names instead (an expression evaluated from Python)."""
     token = WATCHDOG.arm(env._env, seconds, cap, memory_mib)
     guardian.run_started()
     try:
@@ -220,7 +226,7 @@ def matching(env, cap, callback_errors: list, seconds: float | None, rules_by_fi
         halted = WATCHDOG.disarm(token)
     if halted:
         raise_halted(env, cap, callback_errors, seconds, rules_by_file,
-                     "matching" if token.why == "time" else "matching-memory", memory_mib)
+                     "matching" if token.why == "time" else "matching-memory", memory_mib, call=call)
 
 
 def load_fault(token: _Armed, path: str, what: str = "the load") -> ClipsError:

@@ -468,7 +468,10 @@ class Engine:
         value as plain Python, or as clipspy gives it with ``raw=True``."""
         self._table.forget_templates()  # e.g. (undeftemplate ...) or (clear)
         self._note_constructs(expression)
-        value = self._env.eval(expression)
+        # a function it calls may never end or fill the memory: the run's budgets hold here too
+        with budget.matching(self._env, self._capture, self._callback_errors, self.max_seconds,
+                             self.rules_by_file, self.max_memory_mib, call="the expression evaluated"):
+            value = self._env.eval(expression)
         return value if raw else to_python(value)
 
     def take_output(self) -> str:

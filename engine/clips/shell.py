@@ -3,8 +3,11 @@ r"""The ``cellsup kb shell`` prompt: a CLIPS read-eval loop over one :class:`~en
 What is typed is checked like a rule file (unless ``--trust``), but for the
 engine commands a person may type with plain atoms as arguments
 (:data:`SHELL_COMMANDS`); ``(run)`` and ``(reset)`` go through the engine, so
-firings are bounded and the KB facts come back after a reset. Output and
-diagnostics have their control characters escaped.
+firings are bounded and the KB facts come back after a reset, and are refused
+(``KB315``) with any other argument than the engine takes, rather than handed
+to CLIPS's own command, which has no budget. An expression typed has the
+engine's time and memory budgets. Output and diagnostics have their control
+characters escaped.
 
 >>> import io
 >>> from engine.clips import Engine
@@ -42,6 +45,18 @@ SHELL_COMMANDS = (
 _DIRECT_RE = re.compile(r"\(\s*(?:" + "|".join(re.escape(c) for c in SHELL_COMMANDS)
                         + r")(?:\s+[^\s()\"]+)*\s*\)")
 _GLOBAL_RE = re.compile(r"\?\*[^\s()\"]+\*")
+_INTEGER = re.compile(r"[+-]?\d{1,18}")
+#: the commands the shell runs itself (or that end it), by what their arguments must be:
+#: anything else would reach CLIPS's own command, outside the engine's budgets
+_ARGUMENTS = {
+    "run": lambda a: not a or (len(a) == 1 and bool(_INTEGER.fullmatch(a[0]))),
+    "reset": lambda a: not a,
+    "clear": lambda a: not a,
+    "exit": lambda a: not a or (len(a) == 1 and bool(_INTEGER.fullmatch(a[0]))),
+}
+_SHAPES = {"run": "refused: (run) takes at most one integer, written as digits",
+           "reset": "refused: (reset) takes no argument", "clear": "refused: (clear) takes no argument",
+           "exit": "refused: (exit) takes at most one integer, written as digits"}
 
 
 class Shell:
@@ -64,10 +79,10 @@ class Shell:
         stripped = text.strip()
         if not stripped:
             return
-        if re.fullmatch(r"\(\s*exit\s*(\d+\s*)?\)", stripped):
+        direct = bool(_DIRECT_RE.fullmatch(stripped) or _GLOBAL_RE.fullmatch(stripped))
+        if direct and re.fullmatch(r"\(\s*exit\s*([+-]?\d+\s*)?\)", stripped):
             self.done = True
             return
-        direct = bool(_DIRECT_RE.fullmatch(stripped) or _GLOBAL_RE.fullmatch(stripped))
         if not self.trust and not direct:
             diags = self.engine.check_text(stripped, "<shell>")
             if diags:
@@ -78,14 +93,19 @@ class Shell:
                 return
         head = re.match(r"\(\s*([^\s()]+)", stripped)
         name = head.group(1) if head else ""
+        args = stripped[1:-1].split()[1:] if direct else []
+        if direct and name in _ARGUMENTS and not _ARGUMENTS[name](args):
+            # CLIPS's own (run +1) or (reset x) would run outside the engine's budgets
+            self.out.write(f"<shell>:{line}: [KB315] {escape_controls(stripped[:200])}: {_SHAPES[name]}\n")
+            self.errors += 1
+            return
         try:
-            m = re.fullmatch(r"\(\s*run(?:\s+(-?\d+))?\s*\)", stripped)
-            if m:
-                n = self.engine.run(int(m.group(1)) if m.group(1) else None)
+            if direct and name == "run":
+                n = self.engine.run(int(args[0]) if args else None)
                 self._flush()
                 self.out.write(f"{n} rules fired\n")
                 return
-            if re.fullmatch(r"\(\s*reset\s*\)", stripped):
+            if direct and name == "reset":
                 self.engine.reset()  # and the KB facts again, as a load would
                 self._flush()
                 return
