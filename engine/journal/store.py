@@ -39,8 +39,12 @@ class Journal:
     Use as a context manager, or call :meth:`close`.
     """
 
-    def __init__(self, path: str | Path) -> None:
+    def __init__(self, path: str | Path, *, firing_budget: int | None = None) -> None:
         self.path = Path(path)
+        #: the bytes of firing records one run may journal (:data:`MAX_RUN_FIRING_BYTES`)
+        self.firing_budget = MAX_RUN_FIRING_BYTES if firing_budget is None else int(firing_budget)
+        self._spent: dict[int | None, int] = {}   # run -> bytes of firing records written
+        self._full: set[int | None] = set()       # the runs whose firing budget is spent
         self.path.parent.mkdir(parents=True, exist_ok=True)
         try:
             # SQLite would create or write the database wherever a link planted under the
@@ -261,16 +265,8 @@ class Journal:
                 (ev, run, episode, node, d.pop("operation", None), _clean(d.pop("channel", None)),
                  d.pop("sample", None), _num(d.pop("value", None)), _num(d.pop("low", None)),
                  _num(d.pop("high", None)), _num(d.pop("amount", None)), _dumps(d)))
-        firings = list(firings or ())
-        for seq, (rule, matched, asserted) in enumerate(firings[:MAX_FIRINGS]):
-            self._db.execute(
-                "INSERT INTO firings (event, run, episode, seq, rule, matched, asserted) VALUES (?,?,?,?,?,?,?)",
-                (ev, run, episode, seq, str(rule)[:MAX_TEXT], _dumps(_cut(matched)), _dumps(_cut(asserted))))
-        if len(firings) > MAX_FIRINGS:   # the rest is counted, not written (a record must not fill the disk)
-            self._db.execute(
-                "INSERT INTO firings (event, run, episode, seq, rule, matched, asserted) VALUES (?,?,?,?,?,?,?)",
-                (ev, run, episode, MAX_FIRINGS, f"({len(firings) - MAX_FIRINGS} more firings not journaled)",
-                 "[]", "[]"))
+        if firings:
+            self._firings(ev, run, episode, list(firings))
         if diagnosis is not None:
             d = dict(diagnosis)
             self._db.execute(
@@ -285,6 +281,38 @@ class Journal:
                 " outcome, data) VALUES (?,?,?,?,?,?,?,?,?,?)",
                 (ev, run, episode, node, d.pop("strategy", None), d.pop("reason", None),
                  _num(d.pop("priority", None)), d.pop("attempt", None), d.pop("outcome", None), _dumps(d)))
+
+    def _firings(self, ev: int, run: int | None, episode: str | None, firings: list) -> None:
+        """The firing rows of event ``ev``: at most :data:`MAX_FIRINGS`, and no more
+        bytes in a run than :attr:`firing_budget`; what is left out is counted in one
+        more row, which says why (a rule set firing in a loop must not fill the disk)."""
+        spent = self._spent.get(run, 0)
+        seq = 0
+        for seq, (rule, matched, asserted) in enumerate(firings[:MAX_FIRINGS]):
+            if run in self._full:
+                break
+            row = (str(rule)[:MAX_TEXT], _dumps(_cut(matched)), _dumps(_cut(asserted)))
+            size = len(row[0].encode("utf-8", "replace")) + len(row[1]) + len(row[2])  # JSON is ASCII
+            if spent + size > self.firing_budget:
+                self._full.add(run)
+                log.warning("journal %s: run %s's firing records reached their budget of %d bytes; the "
+                            "later firings of the run are counted, not journaled", self.path, run,
+                            self.firing_budget)
+                break
+            spent += size
+            self._db.execute(
+                "INSERT INTO firings (event, run, episode, seq, rule, matched, asserted) VALUES (?,?,?,?,?,?,?)",
+                (ev, run, episode, seq, *row))
+        else:
+            seq = min(len(firings), MAX_FIRINGS)
+        self._spent[run] = spent
+        left = len(firings) - seq
+        if left > 0:   # the rest is counted, not written
+            why = (f"this run's firing records reached their budget of {self.firing_budget} bytes"
+                   if run in self._full else f"an event journals at most {MAX_FIRINGS} firings")
+            self._db.execute(
+                "INSERT INTO firings (event, run, episode, seq, rule, matched, asserted) VALUES (?,?,?,?,?,?,?)",
+                (ev, run, episode, seq, f"({left} more firings not journaled: {why})", "[]", "[]"))
 
     def last_event_id(self) -> int:
         """The id of the newest event (0 for an empty journal)."""
@@ -332,6 +360,9 @@ class Journal:
 MAX_FIRINGS = 2000
 #: the longest text a firing's record keeps of one value (the rest is counted)
 MAX_TEXT = 4096
+#: the bytes of firing records one run journals (its later firings are counted, not written):
+#: a supervised run of the built-in rules writes some 7 KB
+MAX_RUN_FIRING_BYTES = 16 << 20
 
 
 def _cut(value):

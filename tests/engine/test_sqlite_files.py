@@ -157,12 +157,13 @@ def test_a_firing_record_keeps_long_texts_cut_and_many_firings_counted(tmp_path)
     from engine.journal import Journal
     from engine.journal.store import MAX_FIRINGS
     path = tmp_path / "j.db"
-    j = Journal(path)
+    j = Journal(path, firing_budget=64 << 20)  # the run's budget is another test's
     big = {"__template": "zz-big", "__index": 1, "implied": ["x" * 65536] * 4}
     j.record("deviation", firings=[{"rule": "zz-loop", "matched": [big], "asserted": []}] * 3000)
     j.close()
     db = sqlite3.connect(path)
     rows = db.execute("SELECT rule, length(matched) FROM firings ORDER BY seq").fetchall()
     db.close()
-    assert len(rows) == MAX_FIRINGS + 1 and rows[-1][0] == "(1000 more firings not journaled)"
+    assert len(rows) == MAX_FIRINGS + 1 and rows[-1][0] == (
+        "(1000 more firings not journaled: an event journals at most 2000 firings)")
     assert max(n for _, n in rows) < 5 * 4200 and path.stat().st_size < 64 << 20
