@@ -25,6 +25,7 @@ a flat rule file (attribute ``class``) is compared with the label.
 from __future__ import annotations
 
 import contextlib
+import os
 import io
 import pickle
 import re
@@ -38,6 +39,7 @@ from typing import Mapping, Sequence
 import numpy as np
 
 from kb.errors import InputError
+from kb.loader import kb_folder_of, read_clp_text
 from learning.evaluate import value_counts
 
 from engine import guardian
@@ -56,15 +58,15 @@ def _templates() -> Path:
 
 
 def _texts(rule_files: Sequence[str | Path]) -> list[tuple[Path, str]]:
+    """Each rule file's text, read as the engine reads it: a regular file inside
+    its folder, of at most the engine's size, else refused unread (``KB307``: a
+    link to ``/dev/zero`` or a FIFO would read or block for ever)."""
     out = []
     for f in rule_files:
         p = Path(f)
-        try:
-            out.append((p, p.read_text(encoding="utf-8")))
-        except FileNotFoundError:
-            raise InputError("no such rule file", path=str(p), code="LD101") from None
-        except (OSError, UnicodeDecodeError) as exc:
-            raise InputError(f"cannot read the rule file: {exc}", path=str(p), code="LD101") from None
+        if not os.path.lexists(p):
+            raise InputError("no such rule file", path=str(p), code="LD101")
+        out.append((p, read_clp_text(p, kb_folder_of(p))))
     return out
 
 

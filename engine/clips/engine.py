@@ -329,9 +329,9 @@ class Engine:
 
     # -- facts ---------------------------------------------------------------------
 
-    def _matching(self):  # what asserts from Python make CLIPS evaluate (test CEs) has a budget too
+    def _matching(self, call=None):  # what asserts from Python make CLIPS evaluate (test CEs) has a budget too
         return budget.matching(self._env, self._capture, self._callback_errors, self.max_seconds,
-                               self.rules_by_file, self.max_memory_mib)
+                               self.rules_by_file, self.max_memory_mib, call)
 
     def assert_fact(self, template: str, **slots) -> int:
         """Assert one template fact; returns its fact index.
@@ -468,9 +468,7 @@ class Engine:
         value as plain Python, or as clipspy gives it with ``raw=True``."""
         self._table.forget_templates()  # e.g. (undeftemplate ...) or (clear)
         self._note_constructs(expression)
-        # a function it calls may never end or fill the memory: the run's budgets hold here too
-        with budget.matching(self._env, self._capture, self._callback_errors, self.max_seconds,
-                             self.rules_by_file, self.max_memory_mib, call="the expression evaluated"):
+        with self._matching("the expression evaluated"):  # a function it calls may never end
             value = self._env.eval(expression)
         return value if raw else to_python(value)
 
