@@ -70,13 +70,14 @@ def fact_dict(env_ptr, ptr, cache: dict, value=None) -> dict:
     name, slots = template_slots(cache, lib.FactDeftemplate(ptr))
     d = {"__template": name, "__index": lib.FactIndex(ptr)}
     v = value if value is not None else ffi.new("CLIPSValue *")
+    seen: dict = {}   # each distinct string of the fact decoded once, whatever its slots
     if slots is None:
         lib.GetFactSlot(ptr, ffi.NULL, v)
-        d["implied"] = plain(env_ptr, v)
+        d["implied"] = plain(env_ptr, v, seen)
     else:
         for slot, key in slots:
             lib.GetFactSlot(ptr, key, v)
-            d[slot] = plain(env_ptr, v)
+            d[slot] = plain(env_ptr, v, seen)
     return d
 
 

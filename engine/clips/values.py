@@ -86,41 +86,48 @@ _FLOAT_TYPE, _INTEGER_TYPE = int(_T.FLOAT), int(_T.INTEGER)
 _MULTIFIELD_TYPE, _FACT_ADDRESS_TYPE = int(_T.MULTIFIELD), int(_T.FACT_ADDRESS)
 
 
-def _shared(env_ptr, mf) -> list:
-    """A long multifield's fields as plain Python, each distinct string decoded
-    once: CLIPS keeps one copy of equal strings, and a multifield of a few KB
-    can hold one 16 MiB string 512 times (8 GiB decoded field by field)."""
-    seen: dict = {}   # a lexeme's address (a cffi pointer hashes by it) -> its text
+def _fields(env_ptr, mf, seen: dict) -> list:
+    """A multifield's fields as plain Python, each distinct string decoded once
+    (``seen``: a lexeme's address -> its text, shared by the whole read):
+    CLIPS keeps one copy of equal strings, and a multifield of a few KB can
+    hold one 16 MiB string 512 times (8 GiB decoded field by field)."""
     out = []
     lexemes, string, base = _LEXEME_TYPES, ffi.string, mf.contents
     for i in range(mf.length):
         f = base + i
         if f.header.type in lexemes:
-            where = f.lexemeValue
+            where = f.lexemeValue   # a cffi pointer hashes by its address
             text = seen.get(where)
             if text is None:
                 text = seen[where] = string(where.contents).decode()
             out.append(text)
         else:
-            out.append(plain(env_ptr, f))
+            out.append(plain(env_ptr, f, seen))
     return out
 
 
-def plain(env_ptr, v) -> Any:
+def plain(env_ptr, v, seen: dict | None = None) -> Any:
     """A CLIPSValue as plain Python, read straight from the C struct (what
-    ``to_python(clips.values.python_value(...))`` gives, without the objects)."""
+    ``to_python(clips.values.python_value(...))`` gives, without the objects).
+    ``seen``: the strings decoded so far in this read (a fact's slots), by
+    the address CLIPS keeps each at: a fact of 64 slots, or of 16 fields,
+    each holding one 16 MiB string is decoded once, not 64 or 16 times, out
+    of sight of the memory budget, which weighs what CLIPS holds."""
     t = v.header.type
     if t in _LEXEME_TYPES:
-        return ffi.string(v.lexemeValue.contents).decode()
+        if seen is None:
+            return ffi.string(v.lexemeValue.contents).decode()
+        where = v.lexemeValue
+        text = seen.get(where)
+        if text is None:
+            text = seen[where] = ffi.string(where.contents).decode()
+        return text
     if t == _INTEGER_TYPE:
         return v.integerValue.contents
     if t == _FLOAT_TYPE:
         return v.floatValue.contents
     if t == _MULTIFIELD_TYPE:
-        mf = v.multifieldValue
-        if mf.length <= 16:
-            return [plain(env_ptr, mf.contents + i) for i in range(mf.length)]
-        return _shared(env_ptr, mf)
+        return _fields(env_ptr, v.multifieldValue, {} if seen is None else seen)
     if t == _FACT_ADDRESS_TYPE:
         return lib.FactIndex(v.factValue)
     return to_python(clips.values.python_value(env_ptr, v))

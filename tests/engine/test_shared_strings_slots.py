@@ -1,0 +1,55 @@
+"""A fact holding one long string in many slots, or in a short multifield, is
+read into Python with the string decoded once per read, as a long
+multifield's fields already were: 64 slots holding one 16 MiB string cost
+CLIPS 16 MiB, and the engine's fact reader decoded it 64 times (1 GiB, 11x a
+100 MiB memory budget, which weighs what CLIPS holds and never saw it). Here
+an 8 MiB string in 64 slots (512 MiB decoded slot by slot) and in a
+multifield of 16 fields (128 MiB), each in a child process that reads its own
+peak memory."""
+from __future__ import annotations
+
+import subprocess
+import sys
+import textwrap
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).parents[2]
+
+_CHILD = textwrap.dedent("""
+    import resource, sys
+    from engine.clips import Engine
+    with open("/proc/self/statm") as f:   # resident now; the peak below is this process's own
+        held = int(f.read().split()[1]) * resource.getpagesize()
+    resource.setrlimit(resource.RLIMIT_AS, (held + (3 << 30), held + (3 << 30)))
+    eng = Engine(trust=False, max_seconds=240, max_memory_mib=100)
+    eng.load_rules([sys.argv[1]])
+    eng.run()
+    [big] = eng.facts(sys.argv[2])
+    values = [v for k, v in big.items() if not k.startswith("__")]
+    values = values[0] if sys.argv[2] == "zz-big" else values
+    print("values", len(values), "distinct", len({id(s) for s in values}))
+    peak = next(int(line.split()[1]) for line in open("/proc/self/status") if line.startswith("VmHWM:"))
+    print("held MiB", (peak * 1024 - held) >> 20)
+""")
+
+_STRING = "(bind ?s \"x\") (loop-for-count 23 (bind ?s (str-cat ?s ?s)))"   # 8 MiB
+
+
+@pytest.mark.parametrize("template, rules", [
+    ("zz-t", "(deftemplate zz-t " + " ".join(f"(slot s{i})" for i in range(64)) + ")\n"
+             "(deffacts zz-d (zz-go))\n(defrule zz-r (zz-go) => " + _STRING + " (assert (zz-t "
+             + " ".join(f"(s{i} ?s)" for i in range(64)) + ")))\n"),
+    ("zz-big", "(deffacts zz-d (zz-go))\n(defrule zz-r (zz-go) => " + _STRING + " (assert (zz-big "
+               + " ".join(["?s"] * 16) + ")))\n"),
+])
+def test_a_string_held_in_many_slots_or_a_short_multifield_is_read_once(tmp_path, template, rules):
+    clp = tmp_path / "slots.clp"
+    clp.write_text(rules)
+    res = subprocess.run([sys.executable, "-c", _CHILD, str(clp), template], capture_output=True, text=True,
+                         timeout=300, cwd=ROOT)
+    assert res.returncode == 0, res.stderr[-2000:]
+    n = 64 if template == "zz-t" else 16
+    assert f"values {n} distinct 1" in res.stdout, res.stdout
+    assert int(res.stdout.split("held MiB")[1]) < 100, res.stdout
