@@ -41,16 +41,39 @@ def builtin_rule_files() -> list[Path]:
     return sorted(Path(str(_resources("kb"))).joinpath("rules").glob("*.clp"))
 
 
+#: the most rule files one load reads (the built-in rules are 6 files)
+MAX_SET_FILES = 1000
+#: the most text, in characters, of all the rule files one load reads (each file may
+#: hold 32 MiB): the static check of a set holds every file's tree at once
+MAX_SET_CHARS = 64 << 20
+
+
 def read_texts(files: Iterable[Path]) -> tuple[list[tuple[Path, str]], list[Diagnostic]]:
     """Each file's text (read once, refused unread when it is no regular file),
-    and the diagnostics of those that could not be read."""
+    and the diagnostics of those that could not be read. A set of more than
+    :data:`MAX_SET_FILES` files, or of more than :data:`MAX_SET_CHARS`
+    characters in all, is refused (``KB307``) on the file that goes past, and
+    no file after it is read."""
     texts: list[tuple[Path, str]] = []
     diags: list[Diagnostic] = []
-    for path in files:
+    total = 0
+    for number, path in enumerate(files, 1):
+        if number > MAX_SET_FILES:
+            diags.append(Diagnostic(str(path), None, "KB307", (
+                f"more than {MAX_SET_FILES} rule files in one load: refused unread, with the files after it")))
+            break
         try:
-            texts.append((path, read_clp_text(path, kb_folder_of(path))))
+            text = read_clp_text(path, kb_folder_of(path))
         except KBError as exc:
             diags.extend(exc.diagnostics)
+            continue
+        total += len(text)
+        if total > MAX_SET_CHARS:
+            diags.append(Diagnostic(str(path), None, "KB307", (
+                f"the rule files of one load hold more than {MAX_SET_CHARS >> 20} Mi characters with this one "
+                f"({number} files): refused, with the files after it")))
+            break
+        texts.append((path, text))
     return texts, diags
 
 
