@@ -219,14 +219,19 @@ def matching(env, cap, callback_errors: list, seconds: float | None, rules_by_fi
     error names instead (an expression evaluated from Python)."""
     token = WATCHDOG.arm(env._env, seconds, cap, memory_mib)
     guardian.run_started()
+    failed = None
     try:
         yield
+    except Exception as exc:  # noqa: BLE001 - raised again below, unless the halt made it
+        failed = exc
     finally:
         guardian.run_ended()
         halted = WATCHDOG.disarm(token)
-    if halted:
+    if halted:  # CLIPS's own error of the construct it was building, say, is the halt's doing
         raise_halted(env, cap, callback_errors, seconds, rules_by_file,
                      "matching" if token.why == "time" else "matching-memory", memory_mib, call=call)
+    if failed is not None:
+        raise failed
 
 
 def load_fault(token: _Armed, path: str, what: str = "the load") -> ClipsError:

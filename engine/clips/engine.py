@@ -456,7 +456,8 @@ class Engine:
         self._table.forget_templates()
         self._note_constructs(construct)
         try:
-            self._env.build(construct)
+            with self._matching("the construct built"):  # a rule built is matched against the facts there
+                self._env.build(construct)
         except clips.CLIPSError as exc:
             diags = clips_diagnostics("".join(cap.errors), "<build>")
             raise ClipsError(diagnostics=diags or [Diagnostic("<build>", None, "KB300", str(exc))]) from exc

@@ -30,6 +30,7 @@ from engine.clips import Engine
 from engine.clips.shell import Shell
 engine = Engine(record=False, max_seconds=1.0)
 engine.load_rules([sys.argv[1]])
+engine.reset()
 out = io.StringIO()
 shell = Shell(engine, out=out)
 shell.loop(io.StringIO(sys.argv[2] + "\\n(+ 1 2)\\n"))
@@ -83,3 +84,15 @@ def test_kb_shell_refuses_a_raw_run_through_the_command(tmp_path):
                          capture_output=True, text=True, timeout=60, cwd=ROOT)
     assert res.returncode == 1 and "[KB315] (run 1.0): refused" in res.stdout + res.stderr, res
     assert "3" in res.stdout.splitlines()
+
+
+def test_a_typed_rule_whose_condition_never_ends_is_stopped(tmp_path):
+    """A rule built is matched against the facts already there while CLIPS builds it."""
+    clp = tmp_path / "spin.clp"
+    clp.write_text("(deffunction zz-spin () (bind ?i 0) (while TRUE (bind ?i (+ ?i 1))) TRUE)\n"
+                   "(deffacts zz-d (zz-go))\n")
+    res = subprocess.run([sys.executable, "-c", SESSION, str(clp), "(defrule zz-t (zz-go) (test (zz-spin)) => )"],
+                         capture_output=True, text=True, timeout=60, cwd=ROOT)
+    assert res.returncode == 0, (res.returncode, res.stdout, res.stderr)
+    assert res.stdout.startswith("<shell>:1: the construct built was stopped after 1 s, its time budget"), res.stdout
+    assert res.stdout.splitlines()[-2:] == ["3", "errors 1"], res.stdout
