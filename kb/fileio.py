@@ -295,10 +295,62 @@ def _hardened(conn, p: Path, real: Path):
     return conn
 
 
-def connect_sqlite_readonly(path: str | os.PathLike, *, timeout: float = 10.0):
+#: the wall-clock seconds one statement on an SQLite file read as data may take
+#: (from its execute to its last row): cellsup's own reads of its files are scans
+#: and index lookups, linear in the file
+STATEMENT_SECONDS = 60.0
+
+
+def _budgeted_connection():
+    """The class of connection :func:`connect_sqlite_readonly` makes (built
+    once, on first use: sqlite3 is imported only where SQLite is used)."""
+    global _BUDGETED
+    if _BUDGETED is None:
+        import sqlite3
+        import time
+
+        class Budgeted(sqlite3.Connection):
+            """A connection whose statements each have a time budget: SQLite's
+            progress handler, called every few thousand steps of its virtual
+            machine, interrupts a statement past its deadline, and
+            :attr:`over_budget` says that this is why it stopped."""
+
+            seconds = STATEMENT_SECONDS
+            over_budget = False
+            _deadline = float("inf")
+
+            def _tick(self) -> int:
+                if time.monotonic() > self._deadline:
+                    self.over_budget = True
+                    return 1   # SQLite stops the statement: OperationalError "interrupted"
+                return 0
+
+            def arm(self, seconds: float) -> None:
+                self.seconds = seconds
+                self.set_progress_handler(self._tick, 10_000)
+
+            def execute(self, *args, **kwargs):
+                self._deadline, self.over_budget = time.monotonic() + self.seconds, False
+                return super().execute(*args, **kwargs)
+
+            def executescript(self, *args, **kwargs):
+                self._deadline, self.over_budget = time.monotonic() + self.seconds, False
+                return super().executescript(*args, **kwargs)
+
+        _BUDGETED = Budgeted
+    return _BUDGETED
+
+
+_BUDGETED = None
+
+
+def connect_sqlite_readonly(path: str | os.PathLike, *, timeout: float = 10.0,
+                            statement_seconds: float = STATEMENT_SECONDS):
     """A read-only SQLite connection to the regular file ``path``, checked as
     :func:`connect_sqlite` checks one (the name quoted in SQLite's URI: a
-    ``?`` or ``#`` in it cannot change the open's mode)."""
+    ``?`` or ``#`` in it cannot change the open's mode). Each statement on it
+    may take ``statement_seconds`` (``over_budget`` is set on the connection
+    when SQLite was interrupted for that: ``sqlite3.OperationalError``)."""
     import sqlite3
     from urllib.parse import quote
 
@@ -307,7 +359,9 @@ def connect_sqlite_readonly(path: str | os.PathLike, *, timeout: float = 10.0):
     if why is not None:
         raise LinkedDatabase(why)
     real = Path(os.path.realpath(p.parent)) / p.name
-    conn = sqlite3.connect(f"file:{quote(str(real))}?mode=ro", uri=True, timeout=timeout)
+    conn = sqlite3.connect(f"file:{quote(str(real))}?mode=ro", uri=True, timeout=timeout,
+                           factory=_budgeted_connection())
+    conn.arm(statement_seconds)
     return _hardened(conn, p, real)
 
 

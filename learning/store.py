@@ -38,7 +38,7 @@ from typing import Any
 
 import numpy as np
 
-from kb.fileio import LinkedDatabase, connect_sqlite
+from kb.fileio import STATEMENT_SECONDS, LinkedDatabase, connect_sqlite, connect_sqlite_readonly
 from learning.dataset import Dataset
 from learning.errors import DataError
 
@@ -128,6 +128,9 @@ def _busy(exc: sqlite3.Error) -> bool:
 def _store_error(exc: sqlite3.Error, where: str) -> DataError:
     """The DataError a user sees for what SQLite said about the store file."""
     text = str(exc)
+    if "interrupted" in text:   # the read-only connection's statement budget (SQL stored in the file?)
+        return DataError(f"a statement on the example store took more than its time budget of "
+                         f"{STATEMENT_SECONDS:g} s: refused", path=where, code="LD207")
     if _busy(exc):
         return DataError(f"the example store is locked by another program (waited {BUSY_TIMEOUT_MS / 1000:g} s): "
                          f"{text}", path=where, code="LD201")
@@ -151,7 +154,8 @@ class ExampleStore:
     """SQLite store of :class:`Example` rows (see the module docstring).
 
     ``create=False`` refuses a missing file (LD101) instead of creating it, and
-    an empty one (LD201) instead of writing a schema into it. Raises
+    an empty one (LD201) instead of writing a schema into it, and opens it read-only (an old
+    schema migrated in a copy in memory; each statement has a time budget, LD207 past it). Raises
     :class:`DataError` LD201 (not a store, a damaged one, or locked by another
     program past the busy timeout; also from reads and writes later), LD202
     (newer schema). :meth:`dataset` without an operation refuses a store of
@@ -171,7 +175,10 @@ class ExampleStore:
         try:
             # SQLite would create or rewrite a database wherever a link planted under the name
             # leads, even one planted after a check of the name
-            self._conn = connect_sqlite(self.path, create=create, timeout=BUSY_TIMEOUT_MS / 1000)
+            if create:
+                self._conn = connect_sqlite(self.path, create=create, timeout=BUSY_TIMEOUT_MS / 1000)
+            else:   # a store read as data: never written (no WAL switch, no migration in place)
+                self._conn = connect_sqlite_readonly(self.path, timeout=BUSY_TIMEOUT_MS / 1000)
             self._conn.execute(f"PRAGMA busy_timeout = {BUSY_TIMEOUT_MS}")
             self._open_schema()
         except LinkedDatabase as exc:
@@ -218,6 +225,10 @@ class ExampleStore:
             raise DataError("SQLite file without the example-store tables", path=str(self.path), code="LD201")
         if tables and self._version() > SCHEMA_VERSION:
             self._newer(self._version())
+        if not self._create:
+            if self._version() < SCHEMA_VERSION:
+                self._migrated_copy()
+            return
         self._wal()
         if tables and self._version() == SCHEMA_VERSION:
             return
@@ -241,6 +252,26 @@ class ExampleStore:
                 conn.execute("DELETE FROM schema_version")
                 conn.execute("INSERT INTO schema_version(version) VALUES (?)", (SCHEMA_VERSION,))
 
+    def _migrated_copy(self) -> None:
+        """Read an old-schema store opened read-only through a copy in memory,
+        migrated there: the file is left as it was."""
+        copy = sqlite3.connect(":memory:", isolation_level=None)
+        try:
+            copy.execute("PRAGMA trusted_schema = OFF")
+            self._conn.backup(copy)
+            version = self._version()
+            copy.execute("BEGIN")
+            for v in range(version, SCHEMA_VERSION):
+                MIGRATIONS[v](copy)
+            copy.execute("DELETE FROM schema_version")
+            copy.execute("INSERT INTO schema_version(version) VALUES (?)", (SCHEMA_VERSION,))
+            copy.execute("COMMIT")
+        except BaseException:
+            copy.close()
+            raise
+        self._conn.close()
+        self._conn = copy
+
     def _tables(self) -> set[str]:
         return {r[0] for r in self._conn.execute("SELECT name FROM sqlite_master WHERE type='table'")}
 
@@ -260,6 +291,9 @@ class ExampleStore:
 
     def _transaction(self):
         store = self
+        if not self._create:
+            raise DataError("the example store was opened to be read: nothing is written to it",
+                            path=str(self.path), code="LD201")
 
         class _Tx:
             def __enter__(self):

@@ -160,6 +160,8 @@ def explain_event(journal_path: str | Path, event_id: int, *, include_trace: boo
         return _explain(db, str(journal_path), event_id, include_trace=include_trace)
     except Damaged as exc:
         raise damaged(exc, journal_path) from None
+    except sqlite3.OperationalError as exc:
+        raise over_budget(db, exc, journal_path) from None
     finally:
         db.close()
 
@@ -171,7 +173,20 @@ def failure_events(journal_path: str | Path, run: int | None = None) -> list[dic
         return _events(db, run=run, kind="failure")
     except Damaged as exc:
         raise damaged(exc, journal_path) from None
+    except sqlite3.OperationalError as exc:
+        raise over_budget(db, exc, journal_path) from None
     finally:
         db.close()
+
+
+def over_budget(db, exc: Exception, path) -> Exception:
+    """JN108 when SQLite interrupted a statement of a journal opened read-only at
+    its time budget (:func:`kb.fileio.connect_sqlite_readonly`), else ``exc``."""
+    if not getattr(db, "over_budget", False):
+        return exc
+    from kb.fileio import STATEMENT_SECONDS
+
+    return JournalError(f"a statement on the journal took more than its time budget of {STATEMENT_SECONDS:g} s: "
+                        "refused", path=str(path), code="JN108")
 
 
