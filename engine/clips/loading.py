@@ -33,7 +33,7 @@ from .joins import REFUSED
 from .messages import clips_diagnostics
 
 __all__ = ["builtin_rule_files", "read_texts", "safety_diagnostics", "check_typed", "construct_pieces", "load_texts",
-           "rule_names"]
+           "rule_names", "defined_rule"]
 
 
 def builtin_rule_files() -> list[Path]:
@@ -161,7 +161,7 @@ def load_texts(env: clips.Environment, capture, texts: list[tuple[Path, str]], *
     """
     diags: list[Diagnostic] = []
     by_file: dict[str, list[str]] = {}
-    seen: dict[str, tuple[int, str]] = {}
+    seen: dict[str, int] = {}
     install_guards(env)  # one call of them can make gigabytes
     with tempfile.TemporaryDirectory(prefix="cellsup-load-") as tmp:
         number = 0
@@ -171,6 +171,7 @@ def load_texts(env: clips.Environment, capture, texts: list[tuple[Path, str]], *
             # over the module the previous file ended in)
             env.current_module = env.find_module("MAIN")
             pieces = [(1, text)] if trust else construct_pieces(text)
+            defined: list[str] = []   # the rules this file's checked constructs defined
             for first, piece in pieces:
                 number += 1  # a new file each time: truncating one is slow on some file systems
                 copy = Path(tmp) / f"{number}-{token}.clp"
@@ -188,15 +189,50 @@ def load_texts(env: clips.Environment, capture, texts: list[tuple[Path, str]], *
                     raise ClipsError(diagnostics=[Diagnostic(str(path), first, "KB310", (
                         f"the load of the rule files was stopped on a call CLIPS evaluated: {refused} (a "
                         "memory budget); nothing was loaded"))])
+                if not trust:
+                    defined += _found_rule(env, piece)
             # a rule is the last file's that defined it: CLIPS replaces a rule of the
             # same name without a word, and a fault of the new one is that file's
-            now = _rule_forms(env)
-            mine = [n for n in now if seen.get(n) != now[n]]
-            for other in by_file.values():
-                other[:] = [n for n in other if n not in mine]
+            if trust:
+                # trusted text may make rules by itself (build, eval): a rule new or moved since
+                # the last file is this one's, and so is one whose name its text defines (CLIPS may
+                # put a redefined rule where the old one was)
+                now = _rule_pointers(env)
+                named = {(defined_rule(piece) or "").rsplit("::", 1)[-1] for _, piece in construct_pieces(text)}
+                mine = [n for n in now if seen.get(n) != now[n] or n.rsplit("::", 1)[-1] in named]
+                seen = now
+            else:   # checked text defines rules only by its defrules, one construct at a time
+                mine = _in_module_order(env, list(dict.fromkeys(defined)))
+            if mine:
+                taken = set(mine)
+                for other in by_file.values():
+                    if not taken.isdisjoint(other):
+                        other[:] = [n for n in other if n not in taken]
             by_file[str(path)] = mine
-            seen = now
     return diags, by_file
+
+
+def _in_module_order(env: clips.Environment, names: list[str]) -> list[str]:
+    """Engine rule names in CLIPS's order of their modules (MAIN first), each
+    module's in the order given."""
+    order: dict[str, int] = {}
+    module = lib.GetNextDefmodule(env._env, ffi.NULL)
+    while module != ffi.NULL:
+        order[ffi.string(lib.DefmoduleName(module)).decode()] = len(order)
+        module = lib.GetNextDefmodule(env._env, module)
+    return sorted(names, key=lambda n: order.get(n.rsplit("::", 1)[0] if "::" in n else "MAIN", len(order)))
+
+
+def _found_rule(env: clips.Environment, piece: str) -> list[str]:
+    """The rule the construct ``piece``, just loaded, defined: its engine name
+    (module-qualified outside MAIN), or nothing (no defrule, or CLIPS refused it)."""
+    name = defined_rule(piece)
+    if name is None:
+        return []
+    rule = lib.FindDefrule(env._env, name.encode())
+    if rule == ffi.NULL:
+        return []
+    return [qualified(ffi.string(lib.DefruleModule(rule)).decode(), ffi.string(lib.DefruleName(rule)).decode())]
 
 
 def _every_rule(env: clips.Environment):
@@ -211,14 +247,44 @@ def _every_rule(env: clips.Environment):
         env.current_module = current
 
 
-def _rule_forms(env: clips.Environment) -> dict[str, tuple[int, str]]:
-    """Each rule's name, module-qualified outside MAIN (a rule of another
-    module may carry the bare name of a rule of MAIN) -> (where CLIPS keeps
-    it, its text), in every module."""
-    forms: dict[str, tuple[int, str]] = {}
-    for r in _every_rule(env):
-        forms.setdefault(qualified(r.module.name, r.name), (int(ffi.cast("uintptr_t", r._ptr())), str(r)))
-    return forms
+def _rule_pointers(env: clips.Environment) -> dict[str, int]:
+    """Each rule's name, module-qualified outside MAIN -> where CLIPS keeps it, in
+    every module, read through CLIPS's C API (no rule's text is printed: a load of
+    many files asks this after each)."""
+    e = env._env
+    found: dict[str, int] = {}
+    current = lib.GetCurrentModule(e)
+    try:
+        module = lib.GetNextDefmodule(e, ffi.NULL)
+        while module != ffi.NULL:
+            lib.SetCurrentModule(e, module)
+            name = ffi.string(lib.DefmoduleName(module)).decode()
+            rule = lib.GetNextDefrule(e, ffi.NULL)
+            while rule != ffi.NULL:
+                found.setdefault(qualified(name, ffi.string(lib.DefruleName(rule)).decode()),
+                                 int(ffi.cast("uintptr_t", rule)))
+                rule = lib.GetNextDefrule(e, rule)
+            module = lib.GetNextDefmodule(e, module)
+    finally:
+        lib.SetCurrentModule(e, current)
+    return found
+
+
+def defined_rule(text: str) -> str | None:
+    """The name of the rule a construct's text defines, as written (None: no defrule)."""
+    from kb.clp import ClpSyntaxError, tokenize
+
+    head: list[str] = []
+    try:
+        for _, value, _ in tokenize(text):
+            head.append(value)
+            if len(head) == 3:
+                break
+    except ClpSyntaxError:
+        return None
+    if len(head) == 3 and head[0] == "(" and head[1] == "defrule":
+        return head[2]
+    return None
 
 
 def rule_names(env: clips.Environment) -> list[str]:

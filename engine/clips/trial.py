@@ -39,6 +39,7 @@ from kb.errors import Diagnostic
 
 from ..errors import ClipsError
 from .guards import install_guards
+from .loading import defined_rule
 from . import _capi
 from .messages import capture_of, fresh_env
 
@@ -318,7 +319,7 @@ def _stand_in_fault(line: str, pieces: list[tuple[str, list[str]]]) -> Diagnosti
     path = pieces[-1][0]
     base = rule.split("::")[-1]
     for file, texts in pieces:
-        if any(_defined_rule(t) == base for t in texts):
+        if any((defined_rule(t) or "").rsplit("::", 1)[-1] == base for t in texts):
             path = file  # the last file defining it: CLIPS keeps the last definition
     said = f" ({heading[0]})" if heading and heading[0] else ""
     return Diagnostic(str(path), None, "KB310", (
@@ -327,23 +328,6 @@ def _stand_in_fault(line: str, pieces: list[tuple[str, list[str]]]) -> Diagnosti
         f"the real value, would go on past it to match what was never tried, so the set is refused (tried in "
         f"a separate process first; call the engine's functions in rule actions, or test the value's type "
         f"before comparing it); nothing was loaded"))
-
-
-def _defined_rule(text: str) -> str | None:
-    """The bare name of the rule a construct's text defines, if it is a defrule."""
-    from kb.clp import ClpSyntaxError, tokenize
-
-    head: list[str] = []
-    try:
-        for _, value, _ in tokenize(text):
-            head.append(value)
-            if len(head) == 3:
-                break
-    except ClpSyntaxError:
-        return None
-    if len(head) == 3 and head[0] == "(" and head[1] == "defrule":
-        return head[2].split("::")[-1]
-    return None
 
 
 def _trial(pieces, functions, seconds: float, memory_mib: int, populate,

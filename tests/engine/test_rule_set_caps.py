@@ -44,3 +44,17 @@ def test_more_text_than_one_load_reads_is_refused(tmp_path):
     eng = Engine(record=False)   # two of them load
     eng.load_rules(files[:2])
     assert eng.files[-2:] == files[:2]
+
+
+def test_as_many_files_as_one_load_reads_load_each_with_its_rule(tmp_path):
+    """After each file the load listed and printed every rule loaded so far:
+    1,000 one-rule files ran past the load's 20 s time budget (KB310). Each
+    checked file's rules are now the ones its own defrules named."""
+    files = []
+    for i in range(MAX_SET_FILES):
+        f = tmp_path / f"f{i:04d}.clp"
+        f.write_text(f"(defrule zz-r{i} (zz-a{i} ?x) (zz-b ?x) => (printout t {i} crlf))\n")
+        files.append(f)
+    eng = Engine(record=False)
+    eng.load_rules(files)
+    assert [eng.rules_by_file[str(f)] for f in files] == [[f"zz-r{i}"] for i in range(MAX_SET_FILES)]
