@@ -48,12 +48,14 @@ def test_more_text_than_one_load_reads_is_refused(tmp_path):
 
 def test_as_many_files_as_one_load_reads_load_each_with_its_rule(tmp_path):
     """After each file the load listed and printed every rule loaded so far:
-    1,000 one-rule files ran past the load's 20 s time budget (KB310). Each
+    1,000 one-rule files ran past the load's 20 s time budget (KB310), the
+    more so when one rule is long (its text printed once a file). Each
     checked file's rules are now the ones its own defrules named."""
     files = []
     for i in range(MAX_SET_FILES):
         f = tmp_path / f"f{i:04d}.clp"
-        f.write_text(f"(defrule zz-r{i} (zz-a{i} ?x) (zz-b ?x) => (printout t {i} crlf))\n")
+        long = " ".join(['"' + "x" * 1000 + '"'] * 200) if i == 0 else i   # 200 KB of text in the first
+        f.write_text(f"(defrule zz-r{i} (zz-a{i} ?x) (zz-b ?x) => (printout t {long} crlf))\n")
         files.append(f)
     eng = Engine(record=False)
     eng.load_rules(files)
