@@ -44,12 +44,29 @@ POLL = 0.01
 SMALL = 1 << 20
 
 
-class _Armed:
-    __slots__ = ("address", "deadline", "expired", "capture", "limit", "why", "loading", "budget", "reported")
+def _resident() -> int:
+    """The bytes this process holds in memory now (0 where the system does not say)."""
+    try:
+        with open("/proc/self/statm", "rb") as f:
+            return int(f.read().split()[1]) * _PAGE
+    except (OSError, ValueError, IndexError):
+        return 0
 
-    def __init__(self, address: int, deadline: float, capture, limit: int | None, loading: bool = False):
+
+_PAGE = os.sysconf("SC_PAGE_SIZE") if hasattr(os, "sysconf") else 4096
+
+
+class _Armed:
+    __slots__ = ("address", "deadline", "expired", "capture", "limit", "resident", "why", "loading", "budget",
+                 "reported")
+
+    def __init__(self, address: int, deadline: float, capture, limit: int | None, loading: bool = False,
+                 resident: int | None = None):
         self.address, self.deadline, self.expired, self.capture = address, deadline, False, capture
         self.limit = limit        # bytes CLIPS may hold before the run is halted (None: no limit)
+        # bytes the process may hold before it is halted: what Python reads of CLIPS's
+        # values (one string shared by many facts is a copy in each fact read) counts too
+        self.resident = resident
         self.why = "time"         # what halted it: "time" or "memory"
         self.loading = loading    # a load: halted with CLIPS's evaluation error set as well
         self.budget: tuple = ()   # a load's (seconds, MiB), for its error
@@ -79,7 +96,9 @@ class Watchdog:
         address = _capi.addr(env_ptr)
         limit = None if memory_mib is None else _capi.mem_used(address) + int(memory_mib * 2**20)
         deadline = time.monotonic() + (seconds if seconds is not None else 365 * 86400.0)
-        token = _Armed(address, deadline, capture, limit, loading)
+        # the process's own budget is set at the watchdog's first look (a short call never pays for it)
+        token = _Armed(address, deadline, capture, limit, loading, None if memory_mib is None else -1)
+        token.budget = (seconds, memory_mib)
         if seconds is None and limit is None:
             return token
         look = min(deadline, time.monotonic() + POLL) if limit is not None else deadline
@@ -128,10 +147,14 @@ class Watchdog:
         with self._cv:
             while True:
                 now = time.monotonic()
+                held = _resident() if any(t.resident is not None for t in self._armed) else 0
                 for token in list(self._armed):
+                    if token.resident == -1 and held:
+                        token.resident = held + int(token.budget[1] * 2**20)
                     if token.deadline <= now:
                         self._halt(token, "time")
-                    elif token.limit is not None and _capi.mem_used(token.address) > token.limit:
+                    elif token.limit is not None and (_capi.mem_used(token.address) > token.limit
+                                                      or (token.resident not in (None, -1) and held > token.resident)):
                         self._halt(token, "memory")
                 wake = min((t.deadline for t in self._armed), default=None)
                 if any(t.limit is not None for t in self._armed):

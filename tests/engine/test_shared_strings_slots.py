@@ -53,3 +53,39 @@ def test_a_string_held_in_many_slots_or_a_short_multifield_is_read_once(tmp_path
     n = 64 if template == "zz-t" else 16
     assert f"values {n} distinct 1" in res.stdout, res.stdout
     assert int(res.stdout.split("held MiB")[1]) < 100, res.stdout
+
+
+_MANY = textwrap.dedent("""
+    import resource, sys
+    from engine.clips import Engine
+    from engine.errors import BudgetError
+    with open("/proc/self/statm") as f:
+        held = int(f.read().split()[1]) * resource.getpagesize()
+    resource.setrlimit(resource.RLIMIT_AS, (held + (3 << 30), held + (3 << 30)))
+    eng = Engine(trust=False, max_seconds=240, max_memory_mib=100)
+    eng.load_rules([sys.argv[1]])
+    try:
+        print("ran", eng.run())
+    except BudgetError as exc:
+        print("stopped:", exc)
+    peak = next(int(line.split()[1]) for line in open("/proc/self/status") if line.startswith("VmHWM:"))
+    print("held MiB", (peak * 1024 - held) >> 20)
+""")
+
+
+def test_many_facts_sharing_one_long_string_are_weighed_against_the_memory_budget(tmp_path):
+    """CLIPS holds the 16 MiB string once; each of 60 facts holding it is read into
+    Python with a copy of its own, kept by the firing records and the fact list
+    (1 GB against a 100 MiB budget, and the run ended well). The budget now
+    weighs the process's resident memory as well as CLIPS's own."""
+    clp = tmp_path / "many.clp"
+    clp.write_text("(deffacts zz-d (zz-go))\n"
+                   "(defrule zz-mk (zz-go) => (bind ?s \"x\") (loop-for-count 24 (bind ?s (str-cat ?s ?s)))"
+                   " (assert (zz-s ?s)) (assert (zz-n 0)))\n"
+                   "(defrule zz-loop (zz-s ?s) ?c <- (zz-n ?n&:(< ?n 60)) =>"
+                   " (retract ?c) (assert (zz-n (+ ?n 1))) (assert (zz-k ?n ?s)))\n")
+    res = subprocess.run([sys.executable, "-c", _MANY, str(clp)], capture_output=True, text=True, timeout=300,
+                         cwd=ROOT)
+    assert res.returncode == 0, res.stderr[-2000:]
+    assert "stopped: the run was stopped when it had taken more than 100 MiB of memory" in res.stdout, res.stdout
+    assert int(res.stdout.split("held MiB")[1]) < 400, res.stdout
