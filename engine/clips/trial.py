@@ -30,6 +30,7 @@ import os
 import re
 import resource
 import select
+import shutil
 import signal
 import tempfile
 import time
@@ -72,20 +73,24 @@ def _vm_bytes() -> int:
         return 0
 
 
-def _confine(jail: str) -> None:  # pragma: no cover - runs in the forked child
+def _confine(jail: str) -> str:  # pragma: no cover - runs in the forked child
     """Take from the child what it could touch: no file may grow (``RLIMIT_FSIZE``
     0, SIGXFSZ ignored so a write fails), no process may start (``RLIMIT_NPROC``
-    0); run as root, the child also moves into an empty folder as its root
-    (``chroot``) and drops to user and group 65534 (nobody)."""
+    0); run as root, the child also moves into the folder holding the copies
+    of the constructs (nothing else) as its root (``chroot``) and drops to
+    user and group 65534 (nobody). Returns where the child sees that folder."""
     signal.signal(signal.SIGXFSZ, signal.SIG_IGN)
     resource.setrlimit(resource.RLIMIT_FSIZE, (0, 0))
+    seen = jail
     if os.geteuid() == 0:
         os.chroot(jail)
         os.chdir("/")
         os.setgroups([])
         os.setgid(65534)
         os.setuid(65534)
+        seen = "/"
     resource.setrlimit(resource.RLIMIT_NPROC, (0, 0))
+    return seen
 
 
 def _limit_memory(limit: int) -> None:
@@ -133,15 +138,20 @@ def _child(pieces: list[tuple[str, list[str]]], functions: list[str], seconds: f
             env.define_function(stand_in, name)
         if trace:
             _trace_calls(env, report)
-        _confine(jail)
+        seen = _confine(jail)
         failed = False
         last = len(pieces) - 1
+        copy = 0
         for number, (_, texts) in enumerate(pieces):
             os.write(report, f"{number}\n".encode())
             env.current_module = env.find_module("MAIN")  # as the engine's load: each file starts in MAIN
-            for text in texts:
+            for _text in texts:
+                copy += 1
                 try:
-                    env.build(text)
+                    # the copy _trial wrote, loaded as the engine loads its own
+                    # (a build of the same text reads it through every router's
+                    # Python query, character by character: ten times slower)
+                    env.load(os.path.join(seen, f"{copy}.clp"))
                 except clips.CLIPSError:
                     failed = True  # the engine's own load reports it, after loading the rest as here
             if failed:  # the engine never resets rules whose load failed
@@ -334,6 +344,12 @@ def _trial(pieces, functions, seconds: float, memory_mib: int, populate,
            per_file: bool, trace: bool = False) -> tuple[list[str], int, bool]:
     """One trial child: the stages it reported, its wait status, whether it timed out."""
     jail = tempfile.mkdtemp(prefix="cellsup-probe-")
+    copy = 0
+    for _, texts in pieces:  # each construct in a file of its own, as the engine loads them
+        for text in texts:
+            copy += 1
+            with open(os.path.join(jail, f"{copy}.clp"), "w", encoding="utf-8") as f:
+                f.write(text)
     os.chmod(jail, 0o555)
     read, write = os.pipe()
     pid = os.fork()
@@ -366,5 +382,5 @@ def _trial(pieces, functions, seconds: float, memory_mib: int, populate,
                 pass
         _, status = os.waitpid(pid, 0)
         os.chmod(jail, 0o700)
-        os.rmdir(jail)
+        shutil.rmtree(jail, ignore_errors=True)
     return said.decode(errors="replace").splitlines(), status, timed_out
