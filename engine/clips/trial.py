@@ -50,6 +50,8 @@ AVAILABLE = hasattr(os, "fork")
 
 #: a trial child's exit status when the engine's own facts could not be asserted there
 _UNTRIED = 5
+#: a trial child's exit status when it could not read the copy of a construct
+_UNREAD = 6
 
 _SIGNALS = {signal.SIGSEGV: "a segmentation fault", signal.SIGFPE: "an arithmetic fault (SIGFPE)",
             signal.SIGBUS: "a bus error", signal.SIGABRT: "an abort", signal.SIGILL: "an illegal instruction",
@@ -147,11 +149,19 @@ def _child(pieces: list[tuple[str, list[str]]], functions: list[str], seconds: f
             env.current_module = env.find_module("MAIN")  # as the engine's load: each file starts in MAIN
             for _text in texts:
                 copy += 1
+                where = os.path.join(seen, f"{copy}.clp")
+                try:
+                    os.close(os.open(where, os.O_RDONLY))
+                except OSError:
+                    # a copy the child cannot read is no refusal of the text by CLIPS:
+                    # never pass (nor skip the reset of) what was not tried
+                    code = _UNREAD
+                    raise
                 try:
                     # the copy _trial wrote, loaded as the engine loads its own
                     # (a build of the same text reads it through every router's
                     # Python query, character by character: ten times slower)
-                    env.load(os.path.join(seen, f"{copy}.clp"))
+                    env.load(where)
                 except clips.CLIPSError:
                     failed = True  # the engine's own load reports it, after loading the rest as here
             if failed:  # the engine never resets rules whose load failed
@@ -184,7 +194,7 @@ def _child(pieces: list[tuple[str, list[str]]], functions: list[str], seconds: f
     except MemoryError:
         code = 3
     except BaseException:  # noqa: BLE001 - whatever it was, the child must exit here
-        code = code if code == _UNTRIED else 4
+        code = code if code in (_UNTRIED, _UNREAD) else 4
     finally:
         os._exit(code)
 
@@ -315,6 +325,8 @@ def probe_load(pieces: list[tuple[str, list[str]]], *, functions: tuple[str, ...
         why = f"ran out of its memory budget of {memory_mib} MiB"
     elif os.WEXITSTATUS(status) == _UNTRIED:
         why = "could not be tried: the facts the engine asserts after its reset failed to assert there"
+    elif os.WEXITSTATUS(status) == _UNREAD:
+        why = "could not be tried: the trial could not read its copy of the text"
     else:
         why = f"stopped CLIPS (exit status {os.WEXITSTATUS(status)})"
     return Diagnostic(str(path), None, "KB310",
@@ -348,7 +360,12 @@ def _trial(pieces, functions, seconds: float, memory_mib: int, populate,
     for _, texts in pieces:  # each construct in a file of its own, as the engine loads them
         for text in texts:
             copy += 1
-            with open(os.path.join(jail, f"{copy}.clp"), "w", encoding="utf-8") as f:
+            # readable by the child once it runs as nobody, whatever the umask (a new
+            # file, never through a link)
+            fd = os.open(os.path.join(jail, f"{copy}.clp"),
+                         os.O_WRONLY | os.O_CREAT | os.O_EXCL | getattr(os, "O_NOFOLLOW", 0), 0o644)
+            with os.fdopen(fd, "w", encoding="utf-8") as f:
+                os.fchmod(fd, 0o644)
                 f.write(text)
     os.chmod(jail, 0o555)
     read, write = os.pipe()
