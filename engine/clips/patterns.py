@@ -99,10 +99,14 @@ def slot_constants(env: clips.Environment, template: str, slot: str) -> frozense
         if _EVERY_FACT.search(text):
             return None   # any fact at all
         for m in word.finditer(text):
-            before = text[:m.start()].rstrip()
-            if not before.endswith("("):
+            # the parenthesis before the name, over blanks (never a copy of the text before it:
+            # a rule mentioning the template many times made that quadratic)
+            at = m.start() - 1
+            while at >= 0 and text[at].isspace():
+                at -= 1
+            if at < 0 or text[at] != "(":
                 return None     # a query, a function's argument: any fact may be read
-            value = _pattern_value(text, len(before) - 1, template, slot)
+            value = _pattern_value(text, at, template, slot)
             if value is None:
                 return None
             found.add(value)
