@@ -86,6 +86,11 @@ def _migrate_1_to_2(conn: sqlite3.Connection) -> None:
 
 #: from-version -> function that upgrades the schema by one version
 MIGRATIONS = {1: _migrate_1_to_2}
+#: from-version -> the temporary views that show a store opened read-only as the current schema
+READ_AS_CURRENT = {1: (
+    "CREATE TEMP VIEW examples AS SELECT id, operation, label, '{}' AS attributes, window, '15,6' AS window_shape,"
+    " NULL AS trace, NULL AS trace_shape, '' AS source, NULL AS seed, '{}' AS meta, created FROM main.examples",
+    f"CREATE TEMP VIEW schema_version AS SELECT {SCHEMA_VERSION} AS version")}
 
 
 @dataclass
@@ -155,7 +160,7 @@ class ExampleStore:
 
     ``create=False`` refuses a missing file (LD101) instead of creating it, and
     an empty one (LD201) instead of writing a schema into it, and opens it read-only (an old
-    schema migrated in a copy in memory; each statement has a time budget, LD207 past it). Raises
+    schema read through temporary views; each statement has a time budget, LD207 past it). Raises
     :class:`DataError` LD201 (not a store, a damaged one, or locked by another
     program past the busy timeout; also from reads and writes later), LD202
     (newer schema). :meth:`dataset` without an operation refuses a store of
@@ -253,24 +258,10 @@ class ExampleStore:
                 conn.execute("INSERT INTO schema_version(version) VALUES (?)", (SCHEMA_VERSION,))
 
     def _migrated_copy(self) -> None:
-        """Read an old-schema store opened read-only through a copy in memory,
-        migrated there: the file is left as it was."""
-        copy = sqlite3.connect(":memory:", isolation_level=None)
-        try:
-            copy.execute("PRAGMA trusted_schema = OFF")
-            self._conn.backup(copy)
-            version = self._version()
-            copy.execute("BEGIN")
-            for v in range(version, SCHEMA_VERSION):
-                MIGRATIONS[v](copy)
-            copy.execute("DELETE FROM schema_version")
-            copy.execute("INSERT INTO schema_version(version) VALUES (?)", (SCHEMA_VERSION,))
-            copy.execute("COMMIT")
-        except BaseException:
-            copy.close()
-            raise
-        self._conn.close()
-        self._conn = copy
+        """Read an old-schema store opened read-only as the current schema, through
+        temporary views over its own tables (nothing copied, nothing written)."""
+        for sql in READ_AS_CURRENT[self._version()]:
+            self._conn.execute(sql)
 
     def _tables(self) -> set[str]:
         return {r[0] for r in self._conn.execute("SELECT name FROM sqlite_master WHERE type='table'")}
