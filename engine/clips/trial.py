@@ -131,13 +131,7 @@ def _child(pieces: list[tuple[str, list[str]]], functions: list[str], seconds: f
 
         env = fresh_env([None])  # the engine's routers (what asserts its facts needs them) and format check
         install_guards(env)
-        answered: list[str] = []   # the stand-ins that answered since the reset began
-        for name in functions:
-            def stand_in(*_args, _name=name):
-                answered.append(_name)
-                return clips.Symbol("nil")
-            stand_in.__name__ = name
-            env.define_function(stand_in, name)
+        answered = _stand_ins(env, functions)   # the stand-ins that answered since the reset began
         if trace:
             _trace_calls(env, report)
         seen = _confine(jail)
@@ -150,17 +144,12 @@ def _child(pieces: list[tuple[str, list[str]]], functions: list[str], seconds: f
             for _text in texts:
                 copy += 1
                 where = os.path.join(seen, f"{copy}.clp")
+                code = _UNREAD   # a copy the child cannot read is no refusal of the text by CLIPS:
+                os.close(os.open(where, os.O_RDONLY))   # never pass (nor skip the reset of) what was not tried
+                code = 4
                 try:
-                    os.close(os.open(where, os.O_RDONLY))
-                except OSError:
-                    # a copy the child cannot read is no refusal of the text by CLIPS:
-                    # never pass (nor skip the reset of) what was not tried
-                    code = _UNREAD
-                    raise
-                try:
-                    # the copy _trial wrote, loaded as the engine loads its own
-                    # (a build of the same text reads it through every router's
-                    # Python query, character by character: ten times slower)
+                    # the copy _trial wrote, loaded as the engine loads its own (a build reads
+                    # the text through every router's Python query, character by character)
                     env.load(where)
                 except clips.CLIPSError:
                     failed = True  # the engine's own load reports it, after loading the rest as here
@@ -197,6 +186,21 @@ def _child(pieces: list[tuple[str, list[str]]], functions: list[str], seconds: f
         code = code if code in (_UNTRIED, _UNREAD) else 4
     finally:
         os._exit(code)
+
+
+def _stand_ins(env, functions: list[str]) -> list[str]:  # pragma: no cover - in the child
+    """Define the engine's ``functions`` in ``env`` as stand-ins answering nil;
+    the list each one's name is added to when it answers."""
+    import clips
+
+    answered: list[str] = []
+    for name in functions:
+        def stand_in(*_args, _name=name):
+            answered.append(_name)
+            return clips.Symbol("nil")
+        stand_in.__name__ = name
+        env.define_function(stand_in, name)
+    return answered
 
 
 #: CLIPS's own heading of the rule whose conditions an error stopped ("Of pattern #1 in rule r")
