@@ -8,6 +8,7 @@ into CLIPS's C value structs (for facts asserted and modified without parsing).
 from __future__ import annotations
 
 import re
+import sys
 from typing import Any
 
 import clips
@@ -86,6 +87,30 @@ _FLOAT_TYPE, _INTEGER_TYPE = int(_T.FLOAT), int(_T.INTEGER)
 _MULTIFIELD_TYPE, _FACT_ADDRESS_TYPE = int(_T.MULTIFIELD), int(_T.FACT_ADDRESS)
 
 
+#: a decoded text at least this long is one object in the whole process, whatever
+#: the facts and reads holding it (CLIPS too keeps one copy of equal strings)
+LONG_TEXT = 4096
+_LONG: dict[str, str] = {}
+_LONG_PRUNE = [64]   # the table's size at which its texts nobody else holds are let go
+
+
+def _one_copy(text: str) -> str:
+    """``text``, or the equal long text already held: 60 facts holding one
+    16 MiB string are read into one Python string, not 60 (kept by the fact
+    list and the firing records run after run)."""
+    held = _LONG.get(text)
+    if held is not None:
+        return held
+    if len(_LONG) >= _LONG_PRUNE[0]:
+        # a text only this table holds has 4 references here: key and value (one object), the
+        # comprehension's name and getrefcount's own
+        for key in [k for k in _LONG if sys.getrefcount(k) <= 4]:
+            del _LONG[key]
+        _LONG_PRUNE[0] = max(64, 2 * len(_LONG))
+    _LONG[text] = text
+    return text
+
+
 def _fields(env_ptr, mf, seen: dict) -> list:
     """A multifield's fields as plain Python, each distinct string decoded once
     (``seen``: a lexeme's address -> its text, shared by the whole read):
@@ -99,7 +124,8 @@ def _fields(env_ptr, mf, seen: dict) -> list:
             where = f.lexemeValue   # a cffi pointer hashes by its address
             text = seen.get(where)
             if text is None:
-                text = seen[where] = string(where.contents).decode()
+                text = string(where.contents).decode()
+                text = seen[where] = _one_copy(text) if len(text) >= LONG_TEXT else text
             out.append(text)
         else:
             out.append(plain(env_ptr, f, seen))
@@ -115,12 +141,14 @@ def plain(env_ptr, v, seen: dict | None = None) -> Any:
     of sight of the memory budget, which weighs what CLIPS holds."""
     t = v.header.type
     if t in _LEXEME_TYPES:
-        if seen is None:
-            return ffi.string(v.lexemeValue.contents).decode()
         where = v.lexemeValue
-        text = seen.get(where)
+        text = None if seen is None else seen.get(where)
         if text is None:
-            text = seen[where] = ffi.string(where.contents).decode()
+            text = ffi.string(where.contents).decode()
+            if len(text) >= LONG_TEXT:
+                text = _one_copy(text)
+            if seen is not None:
+                seen[where] = text
         return text
     if t == _INTEGER_TYPE:
         return v.integerValue.contents

@@ -76,8 +76,9 @@ _MANY = textwrap.dedent("""
 def test_many_facts_sharing_one_long_string_are_weighed_against_the_memory_budget(tmp_path):
     """CLIPS holds the 16 MiB string once; each of 60 facts holding it is read into
     Python with a copy of its own, kept by the firing records and the fact list
-    (1 GB against a 100 MiB budget, and the run ended well). The budget now
-    weighs the process's resident memory as well as CLIPS's own."""
+    (1 GB against a 100 MiB budget, and the run ended well). A long text is one
+    Python object now, and the budget weighs the process's resident memory as
+    well as CLIPS's own."""
     clp = tmp_path / "many.clp"
     clp.write_text("(deffacts zz-d (zz-go))\n"
                    "(defrule zz-mk (zz-go) => (bind ?s \"x\") (loop-for-count 24 (bind ?s (str-cat ?s ?s)))"
@@ -87,5 +88,39 @@ def test_many_facts_sharing_one_long_string_are_weighed_against_the_memory_budge
     res = subprocess.run([sys.executable, "-c", _MANY, str(clp)], capture_output=True, text=True, timeout=300,
                          cwd=ROOT)
     assert res.returncode == 0, res.stderr[-2000:]
-    assert "stopped: the run was stopped when it had taken more than 100 MiB of memory" in res.stdout, res.stdout
+    # the facts share one Python string now, and past the budget the run would be stopped
+    assert "ran 61" in res.stdout or "stopped: the run was stopped when it had taken more than 100 MiB" in \
+        res.stdout, res.stdout
     assert int(res.stdout.split("held MiB")[1]) < 400, res.stdout
+
+
+_RUNS = textwrap.dedent("""
+    import resource, sys
+    from engine.clips import Engine
+    with open("/proc/self/statm") as f:
+        held = int(f.read().split()[1]) * resource.getpagesize()
+    resource.setrlimit(resource.RLIMIT_AS, (held + (3 << 30), held + (3 << 30)))
+    eng = Engine(trust=False, max_seconds=60, max_memory_mib=100)
+    eng.load_rules([sys.argv[1]])
+    for i in range(14):
+        eng.eval(f"(assert (zz-go {i}))")
+        eng.run()
+    print("firings", len(eng.firings))
+    peak = next(int(line.split()[1]) for line in open("/proc/self/status") if line.startswith("VmHWM:"))
+    print("held MiB", (peak * 1024 - held) >> 20)
+""")
+
+
+def test_runs_that_each_stay_under_the_budget_do_not_pile_up_copies(tmp_path):
+    """Each run asserts four facts holding one 16 MiB string, under its budget, and the
+    firing records of every run stay: 14 runs held 958 MiB of copies of one string. A
+    long text decoded is one Python object for the whole process now."""
+    clp = tmp_path / "multi.clp"
+    clp.write_text("(defrule zz-mk (zz-go ?i) => (bind ?s \"x\") (loop-for-count 24 (bind ?s (str-cat ?s ?s)))\n"
+                   "  (assert (zz-k ?i 1 ?s)) (assert (zz-k ?i 2 ?s)) (assert (zz-k ?i 3 ?s))"
+                   " (assert (zz-k ?i 4 ?s)))\n")
+    res = subprocess.run([sys.executable, "-c", _RUNS, str(clp)], capture_output=True, text=True, timeout=300,
+                         cwd=ROOT)
+    assert res.returncode == 0, res.stderr[-2000:]
+    assert "firings 14" in res.stdout, res.stdout
+    assert int(res.stdout.split("held MiB")[1]) < 300, res.stdout
