@@ -210,12 +210,13 @@ class Journal:
         ``diagnosis``: ``{"failure", "family", "level", "source", "summary", ...}``;
         ``recovery``: ``{"strategy", "reason", "priority", "attempt", "outcome", ...}``.
         """
-        row = (run, time.time(), kind, node, episode, _dumps(data))
+        # what rules conclude (a diagnosis's attributes, its summary) is cut as a firing's facts are
+        row = (run, time.time(), kind, node, episode, _dumps(_cut(data)))
         details = (run, node, episode, dict(trace) if trace is not None else None,
                    dict(deviation) if deviation is not None else None,
                    [_firing(f) for f in firings] if firings is not None else None,
-                   dict(diagnosis) if diagnosis is not None else None,
-                   dict(recovery) if recovery is not None else None)
+                   _cut(dict(diagnosis)) if diagnosis is not None else None,
+                   _cut(dict(recovery)) if recovery is not None else None)
         if self._batch is None:
             with self._tx():
                 ev = self._insert_event(row)
@@ -365,16 +366,27 @@ MAX_TEXT = 4096
 MAX_RUN_FIRING_BYTES = 16 << 20
 
 
+#: the most items the journal keeps of one list or mapping in a record (the rest is counted)
+MAX_ITEMS = 2000
+
+
 def _cut(value):
-    """A firing's facts with every text longer than :data:`MAX_TEXT` cut,
-    saying how long it was: a rule firing many times on a fact holding a long
-    string wrote it out whole each time (64 KiB x 3000 firings: 198 MB)."""
+    """A firing's facts (or a diagnosis, a recovery, an event's data) with every
+    text longer than :data:`MAX_TEXT` cut and every list or mapping of more than
+    :data:`MAX_ITEMS` items shortened, each saying how long it was: a rule
+    firing many times on a fact holding a long string wrote it out whole each
+    time (64 KiB x 3000 firings: 198 MB), and 50 attributes a rule concluded,
+    each a 1 MiB symbol, made one diagnosis record of 52 MB."""
     if isinstance(value, str):
         return value if len(value) <= MAX_TEXT else f"{value[:MAX_TEXT]}... ({len(value)} characters)"
-    if isinstance(value, list):
-        return [_cut(v) for v in value]
+    if isinstance(value, (list, tuple)):
+        kept = [_cut(v) for v in value[:MAX_ITEMS]]
+        return kept + [f"... ({len(value) - MAX_ITEMS} more items)"] if len(value) > MAX_ITEMS else kept
     if isinstance(value, dict):
-        return {k: _cut(v) for k, v in value.items()}
+        kept = {k: _cut(v) for k, v in list(value.items())[:MAX_ITEMS]}
+        if len(value) > MAX_ITEMS:
+            kept["..."] = f"{len(value) - MAX_ITEMS} more items"
+        return kept
     return value
 
 

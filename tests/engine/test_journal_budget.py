@@ -78,3 +78,29 @@ def test_the_budget_is_per_run_and_counts_what_it_drops(tmp_path):
         (one, "(16 more firings not journaled: this run's firing records reached their budget of 100000 bytes)")]
     # run two's budget is its own
     assert [(r, rule) for r, rule, _ in rows if r == two] == [(two, "zz-r")] * 20
+
+
+#: at a deviation: 50 attributes concluded, each value a 1 MiB symbol (one shared symbol in CLIPS)
+CLASSIFY = ("(defrule zz-r (deviation (episode ?e)) =>\n"
+            "  (bind ?s \"x\") (loop-for-count 20 (bind ?s (str-cat ?s ?s))) (bind ?v (sym-cat ?s))\n"
+            + "".join(f"  (assert (classification (episode ?e) (attribute zz-a{i}) (value ?v) (rule zz-r)"
+                      f" (support 100)))\n" for i in range(50)) + ")\n")
+
+
+def test_what_rules_conclude_is_cut_in_the_diagnosis_record(tmp_path):
+    """The diagnosis record kept every attribute a --rules file concluded whole:
+    50 values of 1 MiB made a 52.8 MB journal for one deviation."""
+    clp, journal = tmp_path / "cls.clp", tmp_path / "j.db"
+    clp.write_text(CLASSIFY)
+    res = subprocess.run([sys.executable, "-m", "engine", "run", str(PLAN), "--provoke", "slippage@transfer",
+                          "--rules", str(clp), "--journal", str(journal), "--nominal-runs", "0"],
+                         capture_output=True, text=True, timeout=300, cwd=ROOT)
+    assert res.returncode == 0, (res.stdout, res.stderr[-2000:])
+    db = sqlite3.connect(journal)
+    try:
+        longest = db.execute("SELECT max(length(data)) FROM diagnoses").fetchone()[0]
+        cut = db.execute("SELECT count(*) FROM diagnoses WHERE data LIKE '%characters)%'").fetchone()[0]
+    finally:
+        db.close()
+    assert longest < 50 * 4200 + 20000 and cut >= 1, (longest, cut)
+    assert journal.stat().st_size < 8 << 20, journal.stat().st_size
