@@ -44,12 +44,29 @@ POLL = 0.01
 SMALL = 1 << 20
 
 
-class _Armed:
-    __slots__ = ("address", "deadline", "expired", "capture", "limit", "why", "loading", "budget", "reported")
+def _resident() -> int:
+    """The bytes this process holds in memory now (0 where the system does not say)."""
+    try:
+        with open("/proc/self/statm", "rb") as f:
+            return int(f.read().split()[1]) * _PAGE
+    except (OSError, ValueError, IndexError):
+        return 0
 
-    def __init__(self, address: int, deadline: float, capture, limit: int | None, loading: bool = False):
+
+_PAGE = os.sysconf("SC_PAGE_SIZE") if hasattr(os, "sysconf") else 4096
+
+
+class _Armed:
+    __slots__ = ("address", "deadline", "expired", "capture", "limit", "resident", "why", "loading", "budget",
+                 "reported")
+
+    def __init__(self, address: int, deadline: float, capture, limit: int | None, loading: bool = False,
+                 resident: int | None = None):
         self.address, self.deadline, self.expired, self.capture = address, deadline, False, capture
         self.limit = limit        # bytes CLIPS may hold before the run is halted (None: no limit)
+        # bytes the process may hold before it is halted: what Python reads of CLIPS's
+        # values (one string shared by many facts is a copy in each fact read) counts too
+        self.resident = resident
         self.why = "time"         # what halted it: "time" or "memory"
         self.loading = loading    # a load: halted with CLIPS's evaluation error set as well
         self.budget: tuple = ()   # a load's (seconds, MiB), for its error
@@ -79,7 +96,9 @@ class Watchdog:
         address = _capi.addr(env_ptr)
         limit = None if memory_mib is None else _capi.mem_used(address) + int(memory_mib * 2**20)
         deadline = time.monotonic() + (seconds if seconds is not None else 365 * 86400.0)
-        token = _Armed(address, deadline, capture, limit, loading)
+        # the process's own budget is set at the watchdog's first look (a short call never pays for it)
+        token = _Armed(address, deadline, capture, limit, loading, None if memory_mib is None else -1)
+        token.budget = (seconds, memory_mib)
         if seconds is None and limit is None:
             return token
         look = min(deadline, time.monotonic() + POLL) if limit is not None else deadline
@@ -128,10 +147,14 @@ class Watchdog:
         with self._cv:
             while True:
                 now = time.monotonic()
+                held = _resident() if any(t.resident is not None for t in self._armed) else 0
                 for token in list(self._armed):
+                    if token.resident == -1 and held:
+                        token.resident = held + int(token.budget[1] * 2**20)
                     if token.deadline <= now:
                         self._halt(token, "time")
-                    elif token.limit is not None and _capi.mem_used(token.address) > token.limit:
+                    elif token.limit is not None and (_capi.mem_used(token.address) > token.limit
+                                                      or (token.resident not in (None, -1) and held > token.resident)):
                         self._halt(token, "memory")
                 wake = min((t.deadline for t in self._armed), default=None)
                 if any(t.limit is not None for t in self._armed):
@@ -163,7 +186,8 @@ def check_rest(env_ptr, n: int, rules_by_file: dict[str, list[str]]) -> None:
 
 
 def raise_halted(env, cap, callback_errors: list, seconds: float, rules_by_file: dict[str, list[str]],
-                 why: str = "time", memory_mib: float | None = None, running=None) -> None:
+                 why: str = "time", memory_mib: float | None = None, running=None,
+                 call: str | None = None) -> None:
     """BudgetError for a run the watchdog halted at its time or memory budget (``why``):
     the rule is the one whose actions CLIPS halted (``running``, a
     :class:`~engine.clips.blame.Running`), else the one about to fire; CLIPS's
@@ -185,6 +209,10 @@ def raise_halted(env, cap, callback_errors: list, seconds: float, rules_by_file:
     file = _file_of(rule, rules_by_file)
     where = (f"rule '{rule}' (of {file or 'the rules typed in'}) was firing"
              if rule else "no rule was named by CLIPS")
+    if call is not None and why in ("matching", "matching-memory"):
+        over = (f"after {seconds:g} s, its time budget: it does not end" if why == "matching" else
+                f"when it had taken more than {memory_mib:g} MiB of memory, its memory budget")
+        raise BudgetError(f"{call} was stopped {over}")
     if why == "matching":
         # CLIPS names no rule whose conditions it was matching: a rule named in
         # its messages fired earlier (and a warning naming a function could be
@@ -205,22 +233,28 @@ def raise_halted(env, cap, callback_errors: list, seconds: float, rules_by_file:
 
 @contextlib.contextmanager
 def matching(env, cap, callback_errors: list, seconds: float | None, rules_by_file: dict[str, list[str]],
-             memory_mib: float | None = None):
+             memory_mib: float | None = None, call: str | None = None):
     """The time and memory budgets around a call from Python that makes CLIPS
     match facts against the rules' conditions (an assert, a retract, a modify,
     a reset): a ``test`` CE that never ends runs there, outside any run, and a
     reset evaluates the deffacts. The watchdog halts it as it does a run
-    (BudgetError), and the guardian times it as a run."""
+    (BudgetError), and the guardian times it as a run. ``call``: what the
+    error names instead (an expression evaluated from Python)."""
     token = WATCHDOG.arm(env._env, seconds, cap, memory_mib)
     guardian.run_started()
+    failed = None
     try:
         yield
+    except Exception as exc:  # noqa: BLE001 - raised again below, unless the halt made it
+        failed = exc
     finally:
         guardian.run_ended()
         halted = WATCHDOG.disarm(token)
-    if halted:
+    if halted:  # CLIPS's own error of the construct it was building, say, is the halt's doing
         raise_halted(env, cap, callback_errors, seconds, rules_by_file,
-                     "matching" if token.why == "time" else "matching-memory", memory_mib)
+                     "matching" if token.why == "time" else "matching-memory", memory_mib, call=call)
+    if failed is not None:
+        raise failed
 
 
 def load_fault(token: _Armed, path: str, what: str = "the load") -> ClipsError:

@@ -329,9 +329,9 @@ class Engine:
 
     # -- facts ---------------------------------------------------------------------
 
-    def _matching(self):  # what asserts from Python make CLIPS evaluate (test CEs) has a budget too
+    def _matching(self, call=None):  # what asserts from Python make CLIPS evaluate (test CEs) has a budget too
         return budget.matching(self._env, self._capture, self._callback_errors, self.max_seconds,
-                               self.rules_by_file, self.max_memory_mib)
+                               self.rules_by_file, self.max_memory_mib, call)
 
     def assert_fact(self, template: str, **slots) -> int:
         """Assert one template fact; returns its fact index.
@@ -456,7 +456,8 @@ class Engine:
         self._table.forget_templates()
         self._note_constructs(construct)
         try:
-            self._env.build(construct)
+            with self._matching("the construct built"):  # a rule built is matched against the facts there
+                self._env.build(construct)
         except clips.CLIPSError as exc:
             diags = clips_diagnostics("".join(cap.errors), "<build>")
             raise ClipsError(diagnostics=diags or [Diagnostic("<build>", None, "KB300", str(exc))]) from exc
@@ -468,7 +469,8 @@ class Engine:
         value as plain Python, or as clipspy gives it with ``raw=True``."""
         self._table.forget_templates()  # e.g. (undeftemplate ...) or (clear)
         self._note_constructs(expression)
-        value = self._env.eval(expression)
+        with self._matching("the expression evaluated"):  # a function it calls may never end
+            value = self._env.eval(expression)
         return value if raw else to_python(value)
 
     def take_output(self) -> str:

@@ -27,8 +27,10 @@ Where the platform has no ``fork`` the probe is skipped (:data:`AVAILABLE`).
 from __future__ import annotations
 
 import os
+import re
 import resource
 import select
+import shutil
 import signal
 import tempfile
 import time
@@ -38,7 +40,9 @@ from kb.errors import Diagnostic
 
 from ..errors import ClipsError
 from .guards import install_guards
-from .messages import fresh_env
+from .loading import defined_rule
+from . import _capi
+from .messages import capture_of, fresh_env
 
 __all__ = ["AVAILABLE", "LoadBudget", "probe_load"]
 
@@ -46,6 +50,8 @@ AVAILABLE = hasattr(os, "fork")
 
 #: a trial child's exit status when the engine's own facts could not be asserted there
 _UNTRIED = 5
+#: a trial child's exit status when it could not read the copy of a construct
+_UNREAD = 6
 
 _SIGNALS = {signal.SIGSEGV: "a segmentation fault", signal.SIGFPE: "an arithmetic fault (SIGFPE)",
             signal.SIGBUS: "a bus error", signal.SIGABRT: "an abort", signal.SIGILL: "an illegal instruction",
@@ -69,20 +75,24 @@ def _vm_bytes() -> int:
         return 0
 
 
-def _confine(jail: str) -> None:  # pragma: no cover - runs in the forked child
+def _confine(jail: str) -> str:  # pragma: no cover - runs in the forked child
     """Take from the child what it could touch: no file may grow (``RLIMIT_FSIZE``
     0, SIGXFSZ ignored so a write fails), no process may start (``RLIMIT_NPROC``
-    0); run as root, the child also moves into an empty folder as its root
-    (``chroot``) and drops to user and group 65534 (nobody)."""
+    0); run as root, the child also moves into the folder holding the copies
+    of the constructs (nothing else) as its root (``chroot``) and drops to
+    user and group 65534 (nobody). Returns where the child sees that folder."""
     signal.signal(signal.SIGXFSZ, signal.SIG_IGN)
     resource.setrlimit(resource.RLIMIT_FSIZE, (0, 0))
+    seen = jail
     if os.geteuid() == 0:
         os.chroot(jail)
         os.chdir("/")
         os.setgroups([])
         os.setgid(65534)
         os.setuid(65534)
+        seen = "/"
     resource.setrlimit(resource.RLIMIT_NPROC, (0, 0))
+    return seen
 
 
 def _limit_memory(limit: int) -> None:
@@ -121,22 +131,26 @@ def _child(pieces: list[tuple[str, list[str]]], functions: list[str], seconds: f
 
         env = fresh_env([None])  # the engine's routers (what asserts its facts needs them) and format check
         install_guards(env)
-        for name in functions:
-            def stand_in(*_args):
-                return clips.Symbol("nil")
-            stand_in.__name__ = name
-            env.define_function(stand_in, name)
+        answered = _stand_ins(env, functions)   # the stand-ins that answered since the reset began
         if trace:
             _trace_calls(env, report)
-        _confine(jail)
+        seen = _confine(jail)
         failed = False
         last = len(pieces) - 1
+        copy = 0
         for number, (_, texts) in enumerate(pieces):
             os.write(report, f"{number}\n".encode())
             env.current_module = env.find_module("MAIN")  # as the engine's load: each file starts in MAIN
-            for text in texts:
+            for _text in texts:
+                copy += 1
+                where = os.path.join(seen, f"{copy}.clp")
+                code = _UNREAD   # a copy the child cannot read is no refusal of the text by CLIPS:
+                os.close(os.open(where, os.O_RDONLY))   # never pass (nor skip the reset of) what was not tried
+                code = 4
                 try:
-                    env.build(text)
+                    # the copy _trial wrote, loaded as the engine loads its own (a build reads
+                    # the text through every router's Python query, character by character)
+                    env.load(where)
                 except clips.CLIPSError:
                     failed = True  # the engine's own load reports it, after loading the rest as here
             if failed:  # the engine never resets rules whose load failed
@@ -146,7 +160,10 @@ def _child(pieces: list[tuple[str, list[str]]], functions: list[str], seconds: f
                 # facts the engine asserts after its reset (a second trial, made
                 # only to blame a fault of the first, which resets as the engine does)
                 os.write(report, f"reset {number}\n".encode())
+                answered.clear()
+                capture_of(env).errors.clear()
                 env.reset()
+                _tell_stand_in_error(env, answered, report)
                 if populate is not None:
                     try:
                         populate(env)
@@ -160,14 +177,53 @@ def _child(pieces: list[tuple[str, list[str]]], functions: list[str], seconds: f
                             code = _UNTRIED
                             raise
                         # per file: templates not all loaded yet
+                    _tell_stand_in_error(env, answered, report)
         os.write(report, b"done\n")
         code = 0
     except MemoryError:
         code = 3
     except BaseException:  # noqa: BLE001 - whatever it was, the child must exit here
-        code = code if code == _UNTRIED else 4
+        code = code if code in (_UNTRIED, _UNREAD) else 4
     finally:
         os._exit(code)
+
+
+def _stand_ins(env, functions: list[str]) -> list[str]:  # pragma: no cover - in the child
+    """Define the engine's ``functions`` in ``env`` as stand-ins answering nil;
+    the list each one's name is added to when it answers."""
+    import clips
+
+    answered: list[str] = []
+    for name in functions:
+        def stand_in(*_args, _name=name):
+            answered.append(_name)
+            return clips.Symbol("nil")
+        stand_in.__name__ = name
+        env.define_function(stand_in, name)
+    return answered
+
+
+#: CLIPS's own heading of the rule whose conditions an error stopped ("Of pattern #1 in rule r")
+_IN_RULE = re.compile(r"in rule (\S+)")
+
+
+def _tell_stand_in_error(env, answered: list[str], report: int) -> None:  # pragma: no cover - in the child
+    """After the reset (or the engine's facts asserted after it): when a CLIPS
+    error stopped it (its halt flag is set) and a stand-in of the engine's
+    functions had answered, say so on ``report`` (``standin RULE FUNCTION``).
+
+    The stand-in's ``nil`` is no value the real function answers: an error it
+    makes (``(> nil 0)``) stops CLIPS's assertions here, where the engine's own
+    reset goes on and matches what this trial never saw. Without a stand-in's
+    answer the trial is the engine's reset, error and all."""
+    if not answered or not _capi.halt_execution(_capi.addr(env._env)):
+        return
+    said = "".join(capture_of(env).errors)
+    rules = _IN_RULE.findall(said[-4096:])
+    heading = next((ln.strip() for ln in said.splitlines() if ln.startswith("[")), "")
+    rule = rules[-1] if rules else "?"
+    os.write(report, f"standin {rule} {answered[-1]} {heading[:200]}\n".encode(errors="replace"))
+    answered.clear()
 
 
 def _trace_calls(env, report: int) -> None:  # pragma: no cover - runs in the forked child
@@ -231,6 +287,9 @@ def probe_load(pieces: list[tuple[str, list[str]]], *, functions: tuple[str, ...
     if not AVAILABLE or not pieces:
         return None
     lines, status, timed_out = _trial(pieces, functions, seconds, memory_mib, populate, per_file=False)
+    stood = next((ln for ln in lines if ln.startswith("standin ")), None)
+    if stood is not None:
+        return _stand_in_fault(stood, pieces)
     if lines and lines[-1] == "done" and os.WIFEXITED(status) and os.WEXITSTATUS(status) == 0:
         return None
     stage = lines[-1] if lines else "0"
@@ -270,16 +329,48 @@ def probe_load(pieces: list[tuple[str, list[str]]], *, functions: tuple[str, ...
         why = f"ran out of its memory budget of {memory_mib} MiB"
     elif os.WEXITSTATUS(status) == _UNTRIED:
         why = "could not be tried: the facts the engine asserts after its reset failed to assert there"
+    elif os.WEXITSTATUS(status) == _UNREAD:
+        why = "could not be tried: the trial could not read its copy of the text"
     else:
         why = f"stopped CLIPS (exit status {os.WEXITSTATUS(status)})"
     return Diagnostic(str(path), None, "KB310",
                       f"{doing} {why} (tried in a separate process first); nothing was loaded")
 
 
+def _stand_in_fault(line: str, pieces: list[tuple[str, list[str]]]) -> Diagnostic:
+    """The refusal of a set whose reset a stand-in's ``nil`` stopped on a CLIPS
+    error (``line``: the child's ``standin RULE FUNCTION HEADING``), on the file
+    of the rule CLIPS named (the last file when none of them defines it)."""
+    _, rule, function, *heading = line.split(" ", 3)
+    path = pieces[-1][0]
+    base = rule.split("::")[-1]
+    for file, texts in pieces:
+        if any((defined_rule(t) or "").rsplit("::", 1)[-1] == base for t in texts):
+            path = file  # the last file defining it: CLIPS keeps the last definition
+    said = f" ({heading[0]})" if heading and heading[0] else ""
+    return Diagnostic(str(path), None, "KB310", (
+        f"the reset after the load stopped on a CLIPS error in the conditions of rule '{rule}'{said} where "
+        f"the engine's function '{function}' answered the trial's stand-in nil: the engine's own reset, with "
+        f"the real value, would go on past it to match what was never tried, so the set is refused (tried in "
+        f"a separate process first; call the engine's functions in rule actions, or test the value's type "
+        f"before comparing it); nothing was loaded"))
+
+
 def _trial(pieces, functions, seconds: float, memory_mib: int, populate,
            per_file: bool, trace: bool = False) -> tuple[list[str], int, bool]:
     """One trial child: the stages it reported, its wait status, whether it timed out."""
     jail = tempfile.mkdtemp(prefix="cellsup-probe-")
+    copy = 0
+    for _, texts in pieces:  # each construct in a file of its own, as the engine loads them
+        for text in texts:
+            copy += 1
+            # readable by the child once it runs as nobody, whatever the umask (a new
+            # file, never through a link)
+            fd = os.open(os.path.join(jail, f"{copy}.clp"),
+                         os.O_WRONLY | os.O_CREAT | os.O_EXCL | getattr(os, "O_NOFOLLOW", 0), 0o644)
+            with os.fdopen(fd, "w", encoding="utf-8") as f:
+                os.fchmod(fd, 0o644)
+                f.write(text)
     os.chmod(jail, 0o555)
     read, write = os.pipe()
     pid = os.fork()
@@ -312,5 +403,5 @@ def _trial(pieces, functions, seconds: float, memory_mib: int, populate,
                 pass
         _, status = os.waitpid(pid, 0)
         os.chmod(jail, 0o700)
-        os.rmdir(jail)
+        shutil.rmtree(jail, ignore_errors=True)
     return said.decode(errors="replace").splitlines(), status, timed_out
