@@ -80,35 +80,9 @@ def read_texts(files: Iterable[Path]) -> tuple[list[tuple[Path, str]], list[Diag
 def safety_diagnostics(texts: list[tuple[Path, str]], functions: Iterable[str]) -> list[Diagnostic]:
     """The static safety check of a set of files loaded together (``functions``:
     the Python functions the engine registered, allowed as well)."""
-    from kb.clp import (ClpSyntaxError, call_graph, check_clp, read_forms,  # kb's static checker
-                        recursion_diagnostics, reset_call_diagnostics, scan_definitions)
+    from kb.clp import check_set  # kb's static checker: each text read once, one budget for the set
 
-    # Deffunctions and templates of any file of the set count for all of them.
-    own: set[str] = set()
-    templates: dict[str, set[str]] = {}
-    for _, text in texts:
-        defs = scan_definitions(text)
-        own |= set(defs.functions)
-        for name, slots in defs.templates.items():
-            templates.setdefault(name, set()).update(slots)
-    allowed = frozenset(functions)
-    diags: list[Diagnostic] = []
-    graphs = []
-    sources = []
-    for path, text in texts:
-        diags.extend(check_clp(text, str(path), allowed=allowed, deffunctions=frozenset(own),
-                               templates=templates))
-        try:
-            items = read_forms(text)
-        except ClpSyntaxError:
-            continue  # reported above
-        graphs.append((str(path), call_graph(items)))
-        sources.append((str(path), items))
-    # recursion, and what a reset may reach, through functions of several files
-    seen = {(d.path, d.line, d.code) for d in diags}
-    diags.extend(d for d in recursion_diagnostics(graphs) + reset_call_diagnostics(sources, allowed)
-                 if (d.path, d.line, d.code) not in seen)
-    return diags
+    return check_set([(str(path), text) for path, text in texts], functions)
 
 
 def check_typed(env: clips.Environment, text: str, path: str, allowed: frozenset[str]) -> list[Diagnostic]:
