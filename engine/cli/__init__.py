@@ -181,7 +181,40 @@ def _parse(parser: argparse.ArgumentParser, argv: list[str]) -> argparse.Namespa
     return args
 
 
+class _Escaped:
+    """A text stream that shows control characters written to it as escapes
+    (:func:`kb.errors.escape_controls`): a file's name or a rule's text printed
+    by any command cannot drive the terminal. ``keep`` are the controls a stream
+    may write itself (a progress bar's carriage return on stderr)."""
+
+    def __init__(self, stream, keep: str = "") -> None:
+        self._stream = stream
+        self._keep = keep
+
+    def write(self, text: str) -> int:
+        from kb.errors import escape_controls
+
+        if self._keep and self._keep in text:
+            shown = self._keep.join(escape_controls(part) for part in text.split(self._keep))
+        else:
+            shown = escape_controls(text)
+        self._stream.write(shown)
+        return len(text)
+
+    def __getattr__(self, name):
+        return getattr(self._stream, name)
+
+
 def main(argv: list[str] | None = None) -> int:
+    out, err = sys.stdout, sys.stderr
+    sys.stdout, sys.stderr = _Escaped(out), _Escaped(err, keep="\r")
+    try:
+        return _main(argv)
+    finally:
+        sys.stdout, sys.stderr = out, err
+
+
+def _main(argv: list[str] | None) -> int:
     parser = build_parser()
     argv = _hoist_global_flags(list(sys.argv[1:] if argv is None else argv))
     args = _parse(parser, argv)
