@@ -37,7 +37,6 @@ from __future__ import annotations
 import argparse
 import atexit
 import difflib
-import hashlib
 import os
 import re
 import shutil
@@ -227,7 +226,7 @@ class Session:
                 self.results[block.line] = need
                 continue
             for setup in block.marker("setup"):
-                out = run_script(self.cwd, [setup + "; exit $?"])[0]
+                run_script(self.cwd, [setup + "; exit $?"])  # its output is not compared
             if block.marker("cache"):
                 outputs = [self._cached(cmd.text) for cmd in block.commands]
             else:

@@ -3,7 +3,6 @@ rule needs the nodes depth first: the tree must be the one depth-first growth gi
 node, down to the ids, cuts, gains and counts (else the speed-up would change learned rules)."""
 from __future__ import annotations
 
-import numpy as np
 import pytest
 
 from kb.model import DomainSpec
