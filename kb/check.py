@@ -33,7 +33,8 @@ from pathlib import Path
 from typing import Iterable
 
 from .clp import MAX_SET_TOKENS, ClpDefinitions, ReadText, builtin_definitions, check_read, scan_definitions
-from .clp.safety import CHECK_SECONDS, Clock
+from .clp import safety
+from .clp.safety import Clock
 from .domains import parse_domain, read_domains
 from .errors import Diagnostic, KBError
 from .loader import (
@@ -213,7 +214,7 @@ def _check_clp_files(paths: list[Path], chk: Checker, allowed: frozenset[str]) -
         held += read.tokens
         texts.append((p, text, read if held <= MAX_SET_TOKENS else None))
         del read
-    clock = Clock(CHECK_SECONDS)   # one budget for every file one check is given, not one each
+    clock = Clock(safety.CHECK_SECONDS)   # one budget for every file one check is given, not one each
     for p, text, read in texts:
         chk.diagnostics.extend(check_read(read or ReadText(text), str(p), allowed, defs.functions,
                                           templates=defs.templates, clock=clock))

@@ -13,7 +13,8 @@ from . import reader
 from .reader import ClpTooLarge
 from .recursion import recursion_diagnostics
 from .reset_reach import reset_call_diagnostics
-from .safety import CHECK_SECONDS, OutOfTime, _Clock, check_read
+from . import safety
+from .safety import OutOfTime, _Clock, check_read
 from .texts import ReadText, gc_paused
 
 __all__ = ["check_set", "MAX_SET_TOKENS"]
@@ -37,7 +38,7 @@ def check_set(texts: Sequence[tuple[str, str]], allowed: Iterable[str] = frozens
 
 
 def _check_set(texts: Sequence[tuple[str, str]], allowed: Iterable[str]) -> list[Diagnostic]:
-    clock = _Clock(CHECK_SECONDS)   # one budget for the whole set, not one a file
+    clock = _Clock(safety.CHECK_SECONDS)   # one budget for the whole set, read when it starts (tests lower it)
     read: list[tuple[str, ReadText]] = []
     over: list[Diagnostic] = []
     left = MAX_SET_TOKENS

@@ -205,7 +205,7 @@ def test_the_check_has_a_time_budget_and_names_the_file(tmp_path, monkeypatch, c
     import kb.clp.safety as safety
     from engine.cli import main
     clp = tmp_path / "facts.clp"
-    clp.write_text("(deffacts zz-d " + "(zz-v 1 \"abc\" x) " * 10_000 + ")\n")
+    clp.write_text("(deffacts zz-d " + "(zz-v 1 \"abc\" x) " * 40_000 + ")\n")   # about 0.3 s to read alone
     monkeypatch.setattr(safety, "CHECK_SECONDS", 0.05)
     assert main(["kb", "check", str(clp)]) == 1
     err = capsys.readouterr().err

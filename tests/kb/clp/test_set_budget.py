@@ -40,7 +40,9 @@ def test_the_file_that_goes_past_the_sets_tokens_is_refused(monkeypatch, n_files
 
 
 def test_the_sets_time_budget_refuses_the_set(monkeypatch):
-    monkeypatch.setattr(sets, "CHECK_SECONDS", 0.0)
+    import kb.clp.safety as safety
+
+    monkeypatch.setattr(safety, "CHECK_SECONDS", 0.0)   # the one budget every check reads
     diags = check_set([("f0.clp", _facts("zz-d0", 10)), ("f1.clp", _facts("zz-d1", 10))])
     assert {d.code for d in diags} == {"KB311"} and {d.path for d in diags} == {"f0.clp", "f1.clp"}
 
