@@ -111,22 +111,31 @@ def _one_copy(text: str) -> str:
     return text
 
 
+def _text(where, seen: dict | None) -> str:
+    """The text of the lexeme at ``where``, decoded once per read (``seen``: a
+    lexeme's address -> its text; a cffi pointer hashes by its address), and
+    one object in the process when it is long."""
+    text = None if seen is None else seen.get(where)
+    if text is None:
+        text = ffi.string(where.contents).decode()
+        if len(text) >= LONG_TEXT:
+            text = _one_copy(text)
+        if seen is not None:
+            seen[where] = text
+    return text
+
+
 def _fields(env_ptr, mf, seen: dict) -> list:
     """A multifield's fields as plain Python, each distinct string decoded once
     (``seen``: a lexeme's address -> its text, shared by the whole read):
     CLIPS keeps one copy of equal strings, and a multifield of a few KB can
     hold one 16 MiB string 512 times (8 GiB decoded field by field)."""
     out = []
-    lexemes, string, base = _LEXEME_TYPES, ffi.string, mf.contents
+    lexemes, base = _LEXEME_TYPES, mf.contents
     for i in range(mf.length):
         f = base + i
         if f.header.type in lexemes:
-            where = f.lexemeValue   # a cffi pointer hashes by its address
-            text = seen.get(where)
-            if text is None:
-                text = string(where.contents).decode()
-                text = seen[where] = _one_copy(text) if len(text) >= LONG_TEXT else text
-            out.append(text)
+            out.append(_text(f.lexemeValue, seen))
         else:
             out.append(plain(env_ptr, f, seen))
     return out
@@ -141,15 +150,7 @@ def plain(env_ptr, v, seen: dict | None = None) -> Any:
     of sight of the memory budget, which weighs what CLIPS holds."""
     t = v.header.type
     if t in _LEXEME_TYPES:
-        where = v.lexemeValue
-        text = None if seen is None else seen.get(where)
-        if text is None:
-            text = ffi.string(where.contents).decode()
-            if len(text) >= LONG_TEXT:
-                text = _one_copy(text)
-            if seen is not None:
-                seen[where] = text
-        return text
+        return _text(v.lexemeValue, seen)
     if t == _INTEGER_TYPE:
         return v.integerValue.contents
     if t == _FLOAT_TYPE:

@@ -288,10 +288,9 @@ class Journal:
         bytes in a run than :attr:`firing_budget`; what is left out is counted in one
         more row, which says why (a rule set firing in a loop must not fill the disk)."""
         spent = self._spent.get(run, 0)
-        seq = 0
-        for seq, (rule, matched, asserted) in enumerate(firings[:MAX_FIRINGS]):
-            if run in self._full:
-                break
+        seq = 0   # the rows written, and the next row's seq
+        room = [] if run in self._full else firings[:MAX_FIRINGS]   # a run past its budget writes none
+        for rule, matched, asserted in room:
             row = (str(rule)[:MAX_TEXT], _dumps(_cut(matched)), _dumps(_cut(asserted)))
             size = len(row[0].encode("utf-8", "replace")) + len(row[1]) + len(row[2])  # JSON is ASCII
             if spent + size > self.firing_budget:
@@ -304,8 +303,7 @@ class Journal:
             self._db.execute(
                 "INSERT INTO firings (event, run, episode, seq, rule, matched, asserted) VALUES (?,?,?,?,?,?,?)",
                 (ev, run, episode, seq, *row))
-        else:
-            seq = min(len(firings), MAX_FIRINGS)
+            seq += 1
         self._spent[run] = spent
         left = len(firings) - seq
         if left > 0:   # the rest is counted, not written
