@@ -22,7 +22,7 @@ import logging
 import re
 import sys
 
-from kb.errors import CellsupError, InputError
+from kb.errors import CellsupError, InputError, escape_controls
 
 __all__ = ["main", "build_parser", "EXAMPLES", "version"]
 
@@ -192,8 +192,6 @@ class _Escaped:
         self._keep = keep
 
     def write(self, text: str) -> int:
-        from kb.errors import escape_controls
-
         if self._keep and self._keep in text:
             shown = self._keep.join(escape_controls(part) for part in text.split(self._keep))
         else:

@@ -11,7 +11,7 @@ import json
 import time
 from collections import Counter
 
-from kb.errors import InputError, escape_controls
+from kb.errors import InputError
 
 __all__ = ["register"]
 
@@ -85,9 +85,9 @@ def _facet_text(facets: dict) -> str:
 
 def _say(line: str) -> None:
     """Print a line of ``cell show``: names, docs and node ids come from files
-    and servers the user may not control, so their control and invisible
-    characters are shown escaped."""
-    print(escape_controls(line))
+    and servers the user may not control; the command line shows their control
+    and invisible characters escaped (:func:`engine.cli.main`)."""
+    print(line)
 
 
 def run_show(args) -> int:

@@ -68,7 +68,7 @@ def run(args) -> int:
     if args.json:
         print(json.dumps(exp.to_dict(), indent=2))
     else:
-        sys.stdout.write(_shown(format_explanation(exp, top=args.top)))
+        sys.stdout.write(format_explanation(exp, top=args.top))
     if args.png:
         _draw(exp, args.png, args.top)
     return 0
@@ -123,15 +123,7 @@ def _explain_event(args) -> int:
     if args.json:
         print(json.dumps(answer, indent=2, default=str))
     else:
+        # what rules wrote into the journal may hold control characters: the command line shows them escaped
         text = journal.render_explanation(answer)
-        text = _shown(text)
         print(text if not text.endswith("\n") else text[:-1])
     return 0
-
-
-def _shown(text: str) -> str:
-    """``text`` for the terminal: what rules wrote into the journal (fact values,
-    rule output) may hold control characters, shown escaped."""
-    from engine.clips import escape_controls
-
-    return escape_controls(text)

@@ -20,7 +20,7 @@ import time
 from pathlib import Path
 
 from kb.check import sibling_definition, unique_diagnostics
-from kb.errors import Diagnostic, KBError, escape_controls, escape_name
+from kb.errors import Diagnostic, KBError, escape_name
 from kb.loader import is_kb_root, walk_files
 
 from .kb_loads import clips_loads
@@ -417,8 +417,8 @@ def cmd_show(args) -> int:
         args._parser.error("--out goes with --format png")
     if args.what == "rules":
         engine, _ = _load_engine(args.path, args.trust)
-        # rule comments and names are the file's text: shown with their controls escaped
-        sys.stdout.write(escape_controls(show_rules(engine, args.format)))
+        # rule comments and names are the file's text: the command line shows their controls escaped
+        sys.stdout.write(show_rules(engine, args.format))
         return 0
     if args.path is not None and not Path(args.path).is_dir():
         raise KBError("expected a KB folder", path=str(args.path), code="KB240")
@@ -434,7 +434,7 @@ def cmd_show(args) -> int:
         print(f"wrote {out} ({what}, drawn with {'Graphviz' if how == 'graphviz' else 'the built-in layout'})")
         return 0
     text = show_taxonomy(kb, args.format) if args.what == "taxonomy" else show_causal(kb, args.format)
-    sys.stdout.write(escape_controls(text))
+    sys.stdout.write(text)
     return 0
 
 

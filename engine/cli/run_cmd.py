@@ -17,7 +17,7 @@ import sys
 from dataclasses import replace
 from pathlib import Path
 
-from kb.errors import escape_controls, escape_name
+from kb.errors import escape_name
 
 __all__ = ["register", "run"]
 
@@ -130,7 +130,7 @@ def _run(args) -> int:
 
     def account(kind: str, text: str, data: dict) -> None:
         if not args.json:
-            print(escape_controls(f"{kind:>10}  {text}"), flush=True)
+            print(f"{kind:>10}  {text}", flush=True)   # shown escaped by the command line
 
     from engine.cli.cell_link import open_harness
 
@@ -165,9 +165,9 @@ def _run(args) -> int:
         print(json.dumps(report.to_dict(), indent=2, default=str))
     else:
         journal = escape_name(str(args.journal))
-        print(escape_controls(f"\n{plan.name}: {report.status} ({len(report.failures)} failure(s), "
-                              f"{report.duration_s:.2f} s); journal {journal}"))
+        print(f"\n{plan.name}: {report.status} ({len(report.failures)} failure(s), "
+              f"{report.duration_s:.2f} s); journal {journal}")
         for f in report.failures:
-            print(escape_controls(f"  event {f.event}: {f.diagnosis.get('summary')} at {f.escalated_from or f.node}: "
-                                  f"{f.outcome}  (cellsup explain --event {f.event} --journal {journal})"))
+            print(f"  event {f.event}: {f.diagnosis.get('summary')} at {f.escalated_from or f.node}: "
+                  f"{f.outcome}  (cellsup explain --event {f.event} --journal {journal})")
     return 0
